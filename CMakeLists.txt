@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.16)
+# C is declared on purpose: Debian's VTK 9.1 config (pulled in by PCL) needs MPI::MPI_C.
+project(pcl_ibs VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PCL_IBS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PCL_IBS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PCL_IBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(PCL_IBS_CCACHE ccache)
+if(PCL_IBS_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PCL_IBS_CCACHE})
+endif()
+
+if(PCL_IBS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Never -march=native: Eigen's alignment would then differ from Debian's PCL build.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters features segmentation surface sample_consensus visualization)
+find_package(Qhull REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP)
+
+include(GNUInstallDirs)
+set(PCL_IBS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_ibs)
+
+# pcl_ibs_module(<target> DIR <dir> DEPS <libs...>): one library per module, headers under
+# <dir>/include, sources under <dir>/src, installed and exported as pcl_ibs::<target>.
+function(pcl_ibs_module target)
+  cmake_parse_arguments(M "" "DIR" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${M_DIR}/src/*.cpp)
+  add_library(${target} ${srcs})
+  add_library(pcl_ibs::${target} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${M_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${M_DEPS})
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
+  install(TARGETS ${target} EXPORT pcl_ibsTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY ${M_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+# PCL 1.13 has no imported targets: wrap its include dirs and libraries in one interface target
+# so the modules (and consumers, through the exported config) link it the same way.
+add_library(pcl_ibs_pcl INTERFACE)
+target_include_directories(pcl_ibs_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(pcl_ibs_pcl INTERFACE ${PCL_LIBRARIES})
+target_compile_definitions(pcl_ibs_pcl INTERFACE ${PCL_DEFINITIONS})
+install(TARGETS pcl_ibs_pcl EXPORT pcl_ibsTargets)
+
+add_subdirectory(pcl_ibs)
+add_subdirectory(filters)
+add_subdirectory(features)
+add_subdirectory(apps)
+
+if(PCL_IBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/pcl_ibsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfig.cmake INSTALL_DESTINATION ${PCL_IBS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(EXPORT pcl_ibsTargets NAMESPACE pcl_ibs:: DESTINATION ${PCL_IBS_CMAKE_DIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfigVersion.cmake DESTINATION ${PCL_IBS_CMAKE_DIR})

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+
+# Shared test support: procedural canonical scenes whose IBS topology is known by construction.
+file(GLOB support_srcs CONFIGURE_DEPENDS support/*.cpp)
+add_library(pcl_ibs_test_support STATIC ${support_srcs} ${PROJECT_SOURCE_DIR}/tests/support/test_paths.h)
+target_include_directories(pcl_ibs_test_support PUBLIC support)
+target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_features pcl_ibs_filters pcl_ibs_core GTest::gtest)
+
+set(PCL_IBS_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data)
+
+# Every tests/test_*.cpp is one GoogleTest executable and one ctest entry.
+file(GLOB test_srcs CONFIGURE_DEPENDS test_*.cpp)
+foreach(src ${test_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pcl_ibs_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}"
+    PCL_IBS_CLI="$<TARGET_FILE:pcl_ibs>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+endforeach()
+
+# The installed package must be usable by a separate project: install into a scratch prefix,
+# then configure, build and run tests/consumer against it.
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
+
+if(PCL_IBS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+#pragma once
+// Paths the test executables receive from CMake (see tests/CMakeLists.txt).
+#include <string>
+
+namespace pcl_ibs_test {
+/** Root of the shared real data (../shared/data relative to the project). */
+inline std::string dataDir() { return PCL_IBS_DATA_DIR; }
+/** The pcl_ibs command-line tool built by this tree. */
+inline std::string cliPath() { return PCL_IBS_CLI; }
+} // namespace pcl_ibs_test
