@@ -1,0 +1,20 @@
+#pragma once
+// The subcommands of the pcl_ibs tool.
+#include <vector>
+
+namespace pcl_ibs_cli {
+
+struct Command {
+  const char* name;
+  int (*run)(int argc, char** argv); ///< argv[0] is the command name
+};
+
+int runCompute(int argc, char** argv);
+int runRender(int argc, char** argv);
+
+inline const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {{"compute", runCompute}, {"render", runRender}};
+  return all;
+}
+
+} // namespace pcl_ibs_cli

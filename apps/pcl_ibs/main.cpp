@@ -1,0 +1,34 @@
+// pcl_ibs: command-line front end. Each subcommand lives in its own file; this one dispatches.
+#include "commands.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace {
+void printUsage(std::FILE* out) {
+  std::fprintf(out, "usage: pcl_ibs <command> [options]\n\n"
+                    "commands:\n"
+                    "  compute   compute the Interaction Bisector Surface of a scene\n"
+                    "  render    render a scene and its IBS to a PNG image\n\n"
+                    "Run 'pcl_ibs <command> --help' for a command's options.\n");
+}
+} // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    printUsage(stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    printUsage(stdout);
+    return 0;
+  }
+  for (const auto& c : pcl_ibs_cli::commands())
+    if (command == c.name)
+      return c.run(argc - 1, argv + 1);
+  std::fprintf(stderr, "pcl_ibs: error: unknown command '%s' (see 'pcl_ibs --help')\n",
+               command.c_str());
+  return 2;
+}

@@ -1,0 +1,73 @@
+#include "options.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <unistd.h>
+
+namespace pcl_ibs_cli {
+
+Options::Options(int argc, char** argv, const std::set<std::string>& valued,
+                 const std::set<std::string>& flags) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      help_ = true;
+    } else if (arg.rfind("--", 0) == 0) {
+      const std::string name = arg.substr(2);
+      if (flags.count(name)) {
+        set_flags_.insert(name);
+      } else if (valued.count(name)) {
+        if (i + 1 >= argc)
+          throw UsageError("option --" + name + " needs a value");
+        values_[name] = argv[++i];
+      } else {
+        throw UsageError("unknown option " + arg);
+      }
+    } else {
+      positional_.push_back(arg);
+    }
+  }
+}
+
+std::string Options::get(const std::string& name, const std::string& fallback) const {
+  const auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second;
+}
+
+unsigned long Options::getCount(const std::string& name, unsigned long fallback) const {
+  const auto it = values_.find(name);
+  if (it == values_.end())
+    return fallback;
+  const std::string& s = it->second;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+  if (s.empty() || s[0] == '-' || *end != '\0' || errno == ERANGE)
+    throw UsageError("--" + name + " takes a whole number, not '" + s + "'");
+  return v;
+}
+
+int Options::getInt(const std::string& name, int fallback) const {
+  const auto v = getCount(name, static_cast<unsigned long>(fallback));
+  if (v > 1000000000ul)
+    throw UsageError("--" + name + " is too large");
+  return static_cast<int>(v);
+}
+
+void checkWritableOutput(const std::string& path, bool overwrite) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  std::error_code ec;
+  if (fs::is_directory(p, ec))
+    throw UsageError("output '" + path + "' is a directory");
+  if (fs::exists(p, ec) && !overwrite)
+    throw UsageError("output '" + path + "' exists; pass --overwrite to replace it");
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec))
+    throw UsageError("cannot write '" + path + "': folder '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0 || (fs::exists(p, ec) && ::access(p.c_str(), W_OK) != 0))
+    throw UsageError("cannot write '" + path + "': permission denied");
+}
+
+} // namespace pcl_ibs_cli

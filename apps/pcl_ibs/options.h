@@ -1,0 +1,42 @@
+#pragma once
+// A small, strict option parser for the subcommands: positional arguments, "--name value"
+// options and "--flag" switches; anything unknown is an error, never silently ignored.
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pcl_ibs_cli {
+
+class UsageError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class Options {
+public:
+  /** valued: options that take a value; flags: switches. Throws UsageError. */
+  Options(int argc, char** argv, const std::set<std::string>& valued,
+          const std::set<std::string>& flags);
+
+  bool help() const { return help_; }
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool has(const std::string& name) const { return values_.count(name) || set_flags_.count(name); }
+  std::string get(const std::string& name, const std::string& fallback = "") const;
+  /** Whole non-negative number; UsageError naming the option otherwise. */
+  unsigned long getCount(const std::string& name, unsigned long fallback) const;
+  int getInt(const std::string& name, int fallback) const;
+
+private:
+  bool help_ = false;
+  std::vector<std::string> positional_;
+  std::map<std::string, std::string> values_;
+  std::set<std::string> set_flags_;
+};
+
+/** Refuses (UsageError) to write over an existing file unless allowed, and checks up front that
+ * the folder can be written, so a long run does not fail at its last step. */
+void checkWritableOutput(const std::string& path, bool overwrite);
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,102 @@
+// pcl_ibs render: the scene samples and the IBS in one PNG, through PCL's own visualizer rendered
+// off screen (run under xvfb-run where there is no display).
+#include "commands.h"
+#include "options.h"
+
+#include <pcl/common/common.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/visualization/pcl_visualizer.h>
+
+#include <vtkRenderWindow.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs render --scene-cloud SCENE.pcd --ibs IBS.ply --output VIEW.png [options]\n\n"
+    "Renders what `pcl_ibs compute` wrote, as pcl_viewer shows it, to a PNG.\n\n"
+    "options:\n"
+    "  --width W, --height H   image size (default 1024 x 768)\n"
+    "  --up x,y,z              the scene's up axis for the camera (default 0,0,1)\n"
+    "  --overwrite             replace the PNG if it exists\n";
+
+Eigen::Vector3f parseAxis(const std::string& s) {
+  Eigen::Vector3f v;
+  if (std::sscanf(s.c_str(), "%f,%f,%f", &v.x(), &v.y(), &v.z()) != 3 || v.norm() == 0.f)
+    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
+  return v.normalized();
+}
+
+int render(const Options& opt) {
+  const std::string cloud_path = opt.get("scene-cloud"), ibs_path = opt.get("ibs"),
+                    output = opt.get("output");
+  if (cloud_path.empty() || ibs_path.empty() || output.empty())
+    throw UsageError("--scene-cloud, --ibs and --output are required (see --help)");
+  checkWritableOutput(output, opt.has("overwrite"));
+  for (const auto& p : {cloud_path, ibs_path})
+    if (!std::filesystem::is_regular_file(p))
+      throw std::runtime_error("cannot read '" + p + "': no such file");
+
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
+  if (pcl::io::loadPCDFile(cloud_path, *cloud) != 0 || cloud->empty())
+    throw std::runtime_error("cannot read '" + cloud_path + "' as a point cloud");
+  pcl::PolygonMesh mesh;
+  if (pcl::io::loadPLYFile(ibs_path, mesh) != 0 || mesh.polygons.empty())
+    throw std::runtime_error("cannot read '" + ibs_path + "' as a mesh");
+  const Eigen::Vector3f up = parseAxis(opt.get("up", "0,0,1"));
+
+  pcl::visualization::PCLVisualizer viewer("pcl_ibs render", false);
+  viewer.getRenderWindow()->SetOffScreenRendering(1);
+  viewer.setSize(opt.getInt("width", 1024), opt.getInt("height", 768));
+  viewer.setBackgroundColor(1.0, 1.0, 1.0);
+  viewer.addPointCloud<pcl::PointXYZRGB>(cloud, "scene");
+  viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_POINT_SIZE, 3,
+                                          "scene");
+  viewer.addPolygonMesh(mesh, "ibs");
+  viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_OPACITY, 0.75, "ibs");
+
+  // Frame the objects (not the far-reaching IBS rim): look at their centre from a raised
+  // three-quarter view at a distance that fits their extent.
+  pcl::PointXYZRGB lo, hi;
+  pcl::getMinMax3D(*cloud, lo, hi);
+  const Eigen::Vector3f centre = 0.5f * (lo.getVector3fMap() + hi.getVector3fMap());
+  const float extent = (hi.getVector3fMap() - lo.getVector3fMap()).norm();
+  Eigen::Vector3f side = up.unitOrthogonal();
+  const Eigen::Vector3f eye =
+      centre + 1.6f * extent * (0.55f * up + 0.75f * side + 0.45f * up.cross(side)).normalized();
+  viewer.setCameraPosition(eye.x(), eye.y(), eye.z(), centre.x(), centre.y(), centre.z(), up.x(),
+                           up.y(), up.z());
+  viewer.spinOnce(1, true);
+  viewer.saveScreenshot(output);
+  if (!std::filesystem::is_regular_file(output))
+    throw std::runtime_error("rendering produced no image (is there a display? try xvfb-run)");
+  return 0;
+}
+
+} // namespace
+
+int runRender(int argc, char** argv) {
+  try {
+    const Options opt(argc, argv, {"scene-cloud", "ibs", "output", "width", "height", "up"},
+                      {"overwrite"});
+    if (opt.help()) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return render(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "pcl_ibs render: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pcl_ibs render: error: %s\n", e.what());
+    return 1;
+  }
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,30 @@
+#pragma once
+/**
+ * \file pair_summary.h
+ * Per object-pair description of an IBS: how much surface two objects share, how far it stands
+ * from them, and its topology (thesis 3.2 IBS(i, j), 3.4.1 Betti numbers).
+ */
+#include <pcl/ibs/betti_numbers.h>
+#include <pcl/ibs/ibs_mesh.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct PairSummary {
+  std::uint32_t label_a = 0;
+  std::uint32_t label_b = 0;
+  std::size_t polygons = 0;
+  double area = 0.0;
+  double min_distance = 0.0;  ///< closest approach of the IBS(a, b) to the objects
+  double mean_distance = 0.0; ///< area-weighted mean polygon-to-object distance
+  BettiNumbers betti;
+};
+
+/** One summary for every object pair that shares IBS polygons, ordered by (label_a, label_b). */
+std::vector<PairSummary> summarisePairs(const IBSMesh& ibs);
+
+} // namespace ibs
+} // namespace pcl

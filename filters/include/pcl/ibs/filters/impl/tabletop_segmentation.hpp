@@ -1,0 +1,177 @@
+#pragma once
+#include <pcl/common/point_tests.h>
+#include <pcl/filters/project_inliers.h>
+#include <pcl/ibs/filters/tabletop_segmentation.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/extract_polygonal_prism_data.h>
+#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/surface/convex_hull.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl {
+namespace ibs {
+
+template <typename PointT>
+bool TabletopSegmentation<PointT>::positiveSideHoldsObjects(const pcl::Indices& candidates,
+                                                            const Eigen::Vector4f& plane) const {
+  // A single-view scan sees the table top from the sensor, and whatever stands on the table lies
+  // between the two; below the table there is often more (floor, legs, chairs) than on it, so a
+  // majority vote would pick the wrong side on real scans. Use the sensor side when the sensor is
+  // clearly off the plane; synthetic clouds often leave sensor_origin_ at 0, on or near the plane,
+  // and there the majority of the non-plane points is the best remaining guess.
+  const Eigen::Vector4f sensor(input_->sensor_origin_[0], input_->sensor_origin_[1],
+                               input_->sensor_origin_[2], 1.0f);
+  const float sensor_distance = plane.dot(sensor);
+  if (std::abs(sensor_distance) > 2 * distance_threshold_)
+    return sensor_distance > 0;
+
+  std::size_t positive = 0, negative = 0;
+  for (const auto i : candidates) {
+    const float d = plane.dot((*input_)[i].getVector4fMap().template head<3>().homogeneous());
+    if (d > min_height_)
+      ++positive;
+    else if (d < -min_height_)
+      ++negative;
+  }
+  return positive >= negative;
+}
+
+template <typename PointT>
+void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out) {
+  out.clear();
+  plane_coefficients_ = pcl::ModelCoefficients();
+  plane_inliers_ = pcl::PointIndices();
+  clusters_.clear();
+  if (!initCompute())
+    return;
+  out.header = input_->header;
+
+  // Organized scans hold NaNs; none of the stages below may see them.
+  auto finite = std::make_shared<pcl::Indices>();
+  finite->reserve(indices_->size());
+  for (const auto i : *indices_)
+    if (pcl::isFinite((*input_)[i]))
+      finite->push_back(i);
+  if (finite->size() < 3) {
+    PCL_ERROR("[pcl::ibs::%s::segment] Input has %zu finite points; no plane can be fitted.\n",
+              getClassName().c_str(), finite->size());
+    deinitCompute();
+    return;
+  }
+
+  pcl::SACSegmentation<PointT> sac;
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(distance_threshold_);
+  sac.setMaxIterations(max_iterations_);
+  sac.setInputCloud(input_);
+  sac.setIndices(finite);
+  pcl::ModelCoefficients coefficients;
+  sac.segment(plane_inliers_, coefficients);
+  if (plane_inliers_.indices.size() < 3 || coefficients.values.size() != 4) {
+    PCL_ERROR("[pcl::ibs::%s::segment] No plane found (distance threshold %g m).\n",
+              getClassName().c_str(), distance_threshold_);
+    plane_inliers_ = pcl::PointIndices();
+    deinitCompute();
+    return;
+  }
+
+  // Everything finite that is not on the plane may belong to an object.
+  std::vector<bool> on_plane(input_->size(), false);
+  for (const auto i : plane_inliers_.indices)
+    on_plane[i] = true;
+  auto candidates = std::make_shared<pcl::Indices>();
+  for (const auto i : *finite)
+    if (!on_plane[i])
+      candidates->push_back(i);
+
+  Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                        coefficients.values[3]);
+  plane /= plane.head<3>().norm();
+  if (!positiveSideHoldsObjects(*candidates, plane))
+    plane = -plane;
+  plane_coefficients_.header = input_->header;
+  plane_coefficients_.values = {plane[0], plane[1], plane[2], plane[3]};
+
+  if (!candidates->empty()) {
+    // The table's footprint: convex hull of the inliers projected onto the plane.
+    auto plane_model = std::make_shared<pcl::ModelCoefficients>(plane_coefficients_);
+    auto projected = std::make_shared<PointCloud>();
+    pcl::ProjectInliers<PointT> project;
+    project.setModelType(pcl::SACMODEL_PLANE);
+    project.setInputCloud(input_);
+    project.setIndices(std::make_shared<pcl::PointIndices>(plane_inliers_));
+    project.setModelCoefficients(plane_model);
+    project.filter(*projected);
+
+    auto hull = std::make_shared<PointCloud>();
+    pcl::ConvexHull<PointT> hull_builder;
+    hull_builder.setDimension(2);
+    hull_builder.setInputCloud(projected);
+    hull_builder.reconstruct(*hull);
+
+    pcl::PointIndices above;
+    if (hull->size() >= 3) {
+      pcl::ExtractPolygonalPrismData<PointT> prism;
+      prism.setInputCloud(input_);
+      prism.setIndices(candidates);
+      prism.setInputPlanarHull(hull);
+      prism.setHeightLimits(min_height_, max_height_);
+      // The prism orients its own plane towards the viewpoint: put one on the object side.
+      const Eigen::Vector3f vp = (*hull)[0].getVector3fMap() + plane.head<3>();
+      prism.setViewPoint(vp[0], vp[1], vp[2]);
+      prism.segment(above);
+    }
+
+    if (!above.indices.empty()) {
+      auto tree = std::make_shared<pcl::search::KdTree<PointT>>();
+      tree->setInputCloud(input_, std::make_shared<pcl::Indices>(above.indices));
+      pcl::EuclideanClusterExtraction<PointT> clustering;
+      clustering.setClusterTolerance(cluster_tolerance_);
+      clustering.setMinClusterSize(min_cluster_size_);
+      clustering.setMaxClusterSize(max_cluster_size_);
+      clustering.setSearchMethod(tree);
+      clustering.setInputCloud(input_);
+      clustering.setIndices(std::make_shared<pcl::PointIndices>(above));
+      clustering.extract(clusters_);
+      std::stable_sort(clusters_.begin(), clusters_.end(),
+                       [](const pcl::PointIndices& a, const pcl::PointIndices& b) {
+                         return a.indices.size() > b.indices.size();
+                       });
+    }
+  }
+
+  if (clusters_.empty()) {
+    PCL_ERROR("[pcl::ibs::%s::segment] Found a plane (%zu points) but no clusters of at least %d "
+              "points %g-%g m above it.\n",
+              getClassName().c_str(), plane_inliers_.indices.size(), min_cluster_size_, min_height_,
+              max_height_);
+    deinitCompute();
+    return;
+  }
+
+  const auto append = [&](const pcl::Indices& indices, std::uint32_t label) {
+    for (const auto i : indices) {
+      pcl::PointXYZL p;
+      p.getVector3fMap() = (*input_)[i].getVector3fMap();
+      p.label = label;
+      out.push_back(p);
+    }
+  };
+  append(plane_inliers_.indices, 1);
+  for (std::size_t c = 0; c < clusters_.size(); ++c)
+    append(clusters_[c].indices, static_cast<std::uint32_t>(c + 2));
+  out.is_dense = true;
+  deinitCompute();
+}
+
+} // namespace ibs
+} // namespace pcl
+
+#define PCL_INSTANTIATE_TabletopSegmentation(T) template class pcl::ibs::TabletopSegmentation<T>;

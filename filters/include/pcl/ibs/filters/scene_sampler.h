@@ -1,0 +1,38 @@
+#pragma once
+/**
+ * \file scene_sampler.h
+ * Turns a scene (meshes and clouds) into what InteractionBisectorSurface takes: labelled samples,
+ * and labelled reference points against which penetrations are checked (thesis 3.2).
+ */
+#include <pcl/ibs/scene.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct SceneSamplingParameters {
+  /// Samples per object: meshes by area-uniform subdivision, clouds thinned to uniform spacing.
+  std::size_t samples_per_object = 2000;
+  /// Reference density for mesh objects, as a multiple of the sample count. The reference stands
+  /// in for the mesh surface when looking for penetrations, and supplies the refinement samples.
+  float reference_oversampling = 8.0f;
+  /// Use cloud objects' points as they are (no thinning); their reference is then the samples.
+  bool keep_all_points = false;
+  unsigned seed = 1;
+};
+
+struct SceneSamples {
+  pcl::PointCloud<pcl::PointXYZL>::Ptr samples{new pcl::PointCloud<pcl::PointXYZL>};
+  pcl::PointCloud<pcl::PointXYZL>::Ptr reference{new pcl::PointCloud<pcl::PointXYZL>};
+  std::vector<std::size_t> samples_per_label; ///< parallel to scene.objects
+};
+
+/** Samples every object of the scene. Throws SceneError when an object yields no sample. */
+SceneSamples sampleScene(const Scene& scene, const SceneSamplingParameters& params);
+
+} // namespace ibs
+} // namespace pcl

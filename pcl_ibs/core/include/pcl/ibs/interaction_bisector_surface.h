@@ -1,0 +1,87 @@
+#pragma once
+/**
+ * \file interaction_bisector_surface.h
+ * pcl::ibs::InteractionBisectorSurface: the IBS of a labelled point cloud (thesis ch. 3), as a
+ * PCL surface reconstruction.
+ *
+ * \code
+ * pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
+ * ibs.setInputCloud(samples);          // one label per object
+ * ibs.setReferenceCloud(dense_points); // optional: enables penetration refinement
+ * pcl::PolygonMesh mesh;
+ * ibs.reconstruct(mesh);               // pcl::io::savePLYFile("ibs.ply", mesh)
+ * const pcl::ibs::IBSMesh& detail = ibs.getIBS(); // object / sample pair of every polygon
+ * auto chair_desk = detail.polygonsOfPair(1, 2);
+ * \endcode
+ */
+#include <pcl/ibs/ibs_computation.h>
+#include <pcl/ibs/ibs_mesh.h>
+#include <pcl/surface/reconstruction.h>
+
+namespace pcl {
+namespace ibs {
+
+template <typename PointInT>
+class InteractionBisectorSurface : public pcl::SurfaceReconstruction<PointInT> {
+public:
+  using Ptr = shared_ptr<InteractionBisectorSurface<PointInT>>;
+  using ConstPtr = shared_ptr<const InteractionBisectorSurface<PointInT>>;
+  using PointCloudIn = pcl::PointCloud<PointInT>;
+  using PointCloudInConstPtr = typename PointCloudIn::ConstPtr;
+  using PointCloudInPtr = typename PointCloudIn::Ptr;
+
+  using pcl::SurfaceReconstruction<PointInT>::input_;
+  using pcl::SurfaceReconstruction<PointInT>::indices_;
+
+  InteractionBisectorSurface() { this->check_tree_ = false; }
+
+  /** Bounding sphere diameter as a multiple of the scene's AABB diagonal (default 1.5). */
+  void setBoundingSphereScale(float scale) { params_.bounding_sphere_scale = scale; }
+  float getBoundingSphereScale() const { return params_.bounding_sphere_scale; }
+
+  /** Samples on the bounding sphere; 0 (default) chooses max(256, samples / 8). */
+  void setBoundingSphereSamples(std::size_t n) { params_.bounding_sphere_samples = n; }
+  std::size_t getBoundingSphereSamples() const { return params_.bounding_sphere_samples; }
+
+  /** Dense points of the same objects (raw scan points, or a dense mesh sampling), with the
+   * same labels. Penetrations are looked for against them, and new samples drawn from them. */
+  void setReferenceCloud(const PointCloudInConstPtr& reference) { reference_ = reference; }
+  PointCloudInConstPtr getReferenceCloud() const { return reference_; }
+
+  /** Refinement rounds at most (default 4); 0 turns refinement off. */
+  void setMaxRefinementRounds(unsigned rounds) { params_.max_refinement_rounds = rounds; }
+  unsigned getMaxRefinementRounds() const { return params_.max_refinement_rounds; }
+
+  /** The last IBS with its per-polygon provenance. */
+  const IBSMesh& getIBS() const { return ibs_; }
+  /** The samples the last IBS was computed from: the input plus refinement's additions. */
+  PointCloudInConstPtr getSamples() const { return samples_; }
+  const RefinementReport& getRefinementReport() const { return report_; }
+  const BisectorStats& getBisectorStats() const { return stats_; }
+
+protected:
+  std::string getClassName() const override { return "InteractionBisectorSurface"; }
+
+  /** Output: the IBS vertices (xyz) and polygons. */
+  void performReconstruction(pcl::PolygonMesh& output) override;
+  /** Output: the IBS vertices (xyz; other fields zero) and polygons. */
+  void performReconstruction(PointCloudIn& points, std::vector<pcl::Vertices>& polygons) override;
+
+private:
+  /** Shared by both outputs; false (after PCL_ERROR) leaves the IBS empty. */
+  bool computeSurface();
+
+  IBSParameters params_;
+  PointCloudInConstPtr reference_;
+  PointCloudInPtr samples_;
+  IBSMesh ibs_;
+  RefinementReport report_;
+  BisectorStats stats_;
+};
+
+} // namespace ibs
+} // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl/ibs/impl/interaction_bisector_surface.hpp>
+#endif

@@ -1,0 +1,46 @@
+#pragma once
+// The scene model every layer consumes: a set of labelled objects (meshes or raw clouds) in one
+// metric, axis-known frame. Loading (scene_io.h) does all unit and transform work up front so
+// that the IBS and everything above it can assume metres and never look at files again.
+#include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct SceneObject {
+  std::string name;
+  /** Unique per scene; 0 is never produced by the JSON loader (labels start at 1). */
+  std::uint32_t label = 0;
+  /** Set for mesh objects (already transformed and scaled; vertex cloud has x y z only), else
+   * null. */
+  pcl::PolygonMesh::Ptr mesh;
+  /** Raw points for cloud objects (finite only, unorganized), else null. */
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+};
+
+struct Scene {
+  /** Unit up direction of the scene frame. */
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  /** Metres per file unit; already applied to every coordinate, kept for reporting. */
+  float unit = 1.0f;
+  std::vector<SceneObject> objects;
+  /** Set instead of objects when the input cloud had no label field (finite points only). */
+  pcl::PointCloud<pcl::PointXYZ>::Ptr unlabelled;
+  /** Path the scene was read from. */
+  std::string source;
+};
+
+/** Axis-aligned bounds of every mesh vertex, object point and unlabelled point (empty box if the
+ * scene has no points). */
+Eigen::AlignedBox3f sceneBounds(const Scene& scene);
+
+} // namespace ibs
+} // namespace pcl

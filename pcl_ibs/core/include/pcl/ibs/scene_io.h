@@ -1,0 +1,52 @@
+#pragma once
+// Reading scenes from disk: labelled point clouds (.pcd/.ply) and JSON scene files that place
+// meshes and clouds. Every failure is a SceneError with a one-line message naming the file, so
+// the CLI can print what() as-is.
+#include <pcl/ibs/scene.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+/** A scene could not be read or is unusable. what() is one user-facing line naming the file. */
+class SceneError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/** How the label field of a labelled cloud maps to objects. */
+enum class LabelScheme {
+  /** Every distinct label value is one object, label kept as it is. */
+  AsIs,
+  /** mOSD (PCL data, segmentation/mOSD): 0 = invalid (dropped), 1..9 = table parts (-> 1),
+   * 20..29 = parts of the 1st object (-> 2), 30..39 = the 2nd (-> 3), ... i.e. label / 10. */
+  MOSD
+};
+
+struct SceneLoadOptions {
+  LabelScheme label_scheme = LabelScheme::AsIs;
+};
+
+/** Load a scene.
+ *
+ * - `.pcd` / `.ply` point cloud with a `label` field: one object per distinct label (after
+ *   options.label_scheme), named "label_<n>", sorted by label; non-finite points dropped.
+ * - `.pcd` / `.ply` point cloud without a `label` field: Scene::unlabelled holds its finite points.
+ * - `.json`: {"up": [0,0,1], "unit": 1.0, "objects": [{"name": "chair", "mesh": "chair.obj",
+ *   "transform": [16 numbers, row-major 4x4]}, {"name": "cup", "cloud": "cup.pcd"}]}; paths are
+ *   relative to the JSON file; up, unit and transform are optional (z up, 1.0, identity); each
+ *   object has exactly one of mesh (.obj, .ply, .stl) or cloud (.pcd, .ply; labels ignored);
+ *   labels are 1..N in file order; coordinates are transformed, then multiplied by unit.
+ *
+ * \throws SceneError on any problem (missing file, bad type, malformed JSON, empty mesh,
+ * all-NaN cloud, duplicate names, ...).
+ */
+Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
+
+/** \throws SceneError if the scene has fewer than two objects (the IBS needs at least two). */
+void requireAtLeastTwoObjects(const Scene& scene);
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,487 @@
+#include <pcl/common/point_tests.h>
+#include <pcl/console/print.h>
+#include <pcl/conversions.h>
+#include <pcl/ibs/scene_io.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace pcl {
+namespace ibs {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+std::string quoted(const std::string& path) {
+  return "'" + path + "'";
+}
+
+/** Messages must stay one line: the CLI prints what() verbatim. */
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  throw SceneError(oneLine(quoted(file) + ": " + what));
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+/** \a context prefixes the message when the file was referenced from another (a JSON scene). */
+void requireReadableFile(const std::string& path, const std::string& context) {
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  std::string problem;
+  if (!fs::exists(status))
+    problem = "no such file";
+  else if (fs::is_directory(status))
+    problem = "is a directory";
+  else if (!std::ifstream(path).good())
+    problem = "permission denied";
+  if (!problem.empty())
+    throw SceneError(oneLine(context + "cannot read " + quoted(path) + ": " + problem));
+}
+
+/** PCL's PLY reader accepts meshes as clouds (it drops the faces), so look at the header: a PLY
+ * with a non-empty face element is a mesh. */
+bool plyHasFaces(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword, element;
+    long long count = 0;
+    words >> keyword;
+    if (keyword == "end_header")
+      break;
+    if (keyword == "element" && (words >> element >> count) && element == "face" && count > 0)
+      return true;
+  }
+  return false;
+}
+
+struct CloudFile {
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+};
+
+/** Read a .pcd/.ply cloud file; \a display is the name used in messages. */
+CloudFile readCloudFile(const std::string& path, const std::string& display) {
+  const std::string ext = lowerExtension(path);
+  CloudFile file;
+  int rc = -1;
+  if (ext == ".pcd") {
+    // PCL 1.13's PCDReader::read crashes on a file whose header has no FIELDS (any text file),
+    // so check the header first.
+    pcl::PCDReader reader;
+    int version = 0, data_type = 0;
+    unsigned int data_start = 0;
+    if (reader.readHeader(path, file.blob, file.origin, file.orientation, version, data_type,
+                          data_start) < 0 ||
+        file.blob.fields.empty())
+      fail(display, "not a valid PCD file (no FIELDS in its header)");
+    rc = reader.read(path, file.blob, file.origin, file.orientation, version);
+  } else if (ext == ".ply") {
+    if (plyHasFaces(path))
+      fail(display,
+           "is a mesh (it has faces), not a point cloud; reference it as a \"mesh\" from a "
+           ".json scene");
+    rc = pcl::io::loadPLYFile(path, file.blob, file.origin, file.orientation);
+  } else
+    fail(display, "unknown point cloud type '" + ext + "' (expected .pcd or .ply)");
+  if (rc < 0)
+    fail(display, ext == ".pcd" ? "not a valid PCD file (corrupt or truncated)"
+                                : "not a valid PLY point cloud (corrupt or truncated)");
+  return file;
+}
+
+const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& blob, const std::string& name) {
+  for (const auto& field : blob.fields)
+    if (field.name == name)
+      return &field;
+  return nullptr;
+}
+
+/** Finite points of \a blob, plus the index into the blob of each kept point. */
+Cloud::Ptr finitePoints(const CloudFile& file, const std::string& display,
+                        std::vector<std::size_t>* kept) {
+  const auto& blob = file.blob;
+  for (const char* axis : {"x", "y", "z"}) {
+    const pcl::PCLPointField* field = findField(blob, axis);
+    if (!field)
+      fail(display, std::string("point cloud has no '") + axis + "' field");
+    // fromPCLPointCloud2 silently leaves non-float coordinates at zero.
+    if (field->datatype != pcl::PCLPointField::FLOAT32)
+      fail(display, std::string("field '") + axis + "' must be a 32-bit float");
+  }
+  if (static_cast<std::size_t>(blob.width) * blob.height == 0)
+    fail(display, "point cloud has no points");
+
+  Cloud all;
+  pcl::fromPCLPointCloud2(blob, all);
+  auto cloud = std::make_shared<Cloud>();
+  cloud->header = all.header;
+  cloud->reserve(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (pcl::isFinite(all[i])) {
+      cloud->push_back(all[i]);
+      if (kept)
+        kept->push_back(i);
+    }
+  if (cloud->empty())
+    fail(display, "all points are NaN");
+  cloud->sensor_origin_ = file.origin;
+  cloud->sensor_orientation_ = file.orientation;
+  return cloud;
+}
+
+template <typename T>
+double readAs(const std::uint8_t* data) {
+  T value;
+  std::memcpy(&value, data, sizeof(T));
+  return static_cast<double>(value);
+}
+
+/** Labels of the points at \a indices, whatever integer (or integral float) type the file
+ * stores: fromPCLPointCloud2 only maps a uint32 'label', and scans come in every flavour. */
+std::vector<std::uint32_t> readLabels(const pcl::PCLPointCloud2& blob,
+                                      const pcl::PCLPointField& field,
+                                      const std::vector<std::size_t>& indices,
+                                      const std::string& display) {
+  std::vector<std::uint32_t> labels;
+  labels.reserve(indices.size());
+  for (const std::size_t i : indices) {
+    const std::size_t row = i / blob.width, col = i % blob.width;
+    const std::uint8_t* data =
+        &blob.data[row * blob.row_step + col * blob.point_step + field.offset];
+    double value = 0;
+    switch (field.datatype) {
+    case pcl::PCLPointField::INT8:
+      value = readAs<std::int8_t>(data);
+      break;
+    case pcl::PCLPointField::UINT8:
+      value = readAs<std::uint8_t>(data);
+      break;
+    case pcl::PCLPointField::INT16:
+      value = readAs<std::int16_t>(data);
+      break;
+    case pcl::PCLPointField::UINT16:
+      value = readAs<std::uint16_t>(data);
+      break;
+    case pcl::PCLPointField::INT32:
+      value = readAs<std::int32_t>(data);
+      break;
+    case pcl::PCLPointField::UINT32:
+      value = readAs<std::uint32_t>(data);
+      break;
+    case pcl::PCLPointField::FLOAT32:
+      value = readAs<float>(data);
+      break;
+    case pcl::PCLPointField::FLOAT64:
+      value = readAs<double>(data);
+      break;
+    default:
+      fail(display, "field 'label' has an unsupported type");
+    }
+    if (!(value >= 0) || value != std::floor(value) || value > 4294967295.0)
+      fail(display,
+           "field 'label' must hold non-negative integers (found " + std::to_string(value) + ")");
+    labels.push_back(static_cast<std::uint32_t>(value));
+  }
+  return labels;
+}
+
+/** Maps a file label to an object label; returns false for points the scheme drops. */
+bool applyScheme(LabelScheme scheme, std::uint32_t& label) {
+  if (scheme == LabelScheme::AsIs)
+    return true;
+  // mOSD: 0 marks invalid points; 1..9 are table parts; 10k..10k+9 are parts of object k-1.
+  if (label == 0)
+    return false;
+  label = label < 10 ? 1 : label / 10;
+  return true;
+}
+
+Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
+  const CloudFile file = readCloudFile(path, path);
+  Scene scene;
+  scene.source = path;
+  const pcl::PCLPointField* label_field = findField(file.blob, "label");
+  if (!label_field) {
+    scene.unlabelled = finitePoints(file, path, nullptr);
+    return scene;
+  }
+
+  std::vector<std::size_t> kept;
+  const Cloud::Ptr points = finitePoints(file, path, &kept);
+  const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
+  std::map<std::uint32_t, Cloud::Ptr> groups; // ordered, so objects come out sorted by label
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    std::uint32_t label = labels[i];
+    if (!applyScheme(options.label_scheme, label))
+      continue;
+    Cloud::Ptr& group = groups[label];
+    if (!group) {
+      group = std::make_shared<Cloud>();
+      group->header = points->header;
+      group->sensor_origin_ = points->sensor_origin_;
+      group->sensor_orientation_ = points->sensor_orientation_;
+    }
+    group->push_back((*points)[i]);
+  }
+  if (groups.empty())
+    fail(path, "no labelled points (every finite point has label 0)");
+  for (auto& [label, cloud] : groups) {
+    SceneObject object;
+    object.name = "label_" + std::to_string(label);
+    object.label = label;
+    object.cloud = cloud;
+    scene.objects.push_back(std::move(object));
+  }
+  return scene;
+}
+
+/** VTK's OBJ reader splits a vertex wherever its texture or normal index differs between faces
+ * (seams); weld bit-identical positions back so the mesh keeps the file's connectivity. */
+pcl::PolygonMesh::Ptr weldedMesh(const Cloud& vertices, const std::vector<pcl::Vertices>& polygons,
+                                 const std::string& display) {
+  struct Key {
+    std::array<std::uint32_t, 3> bits;
+    bool operator==(const Key& o) const { return bits == o.bits; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return (std::size_t(k.bits[0]) * 73856093u) ^ (std::size_t(k.bits[1]) * 19349663u) ^
+             (std::size_t(k.bits[2]) * 83492791u);
+    }
+  };
+  std::unordered_map<Key, std::uint32_t, KeyHash> index_of;
+  std::vector<std::uint32_t> remap(vertices.size());
+  Cloud welded;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const auto& p = vertices[i];
+    if (!pcl::isFinite(p))
+      fail(display, "mesh has non-finite vertex coordinates");
+    Key key;
+    std::memcpy(key.bits.data(), p.data, sizeof(key.bits));
+    const auto [it, inserted] = index_of.emplace(key, static_cast<std::uint32_t>(welded.size()));
+    if (inserted)
+      welded.push_back(p);
+    remap[i] = it->second;
+  }
+
+  auto mesh = std::make_shared<pcl::PolygonMesh>();
+  for (const auto& polygon : polygons) {
+    pcl::Vertices out;
+    for (const auto v : polygon.vertices) {
+      if (v < 0 || static_cast<std::size_t>(v) >= remap.size())
+        fail(display, "mesh has a face with an out-of-range vertex index");
+      out.vertices.push_back(remap[v]);
+    }
+    if (out.vertices.size() >= 3)
+      mesh->polygons.push_back(std::move(out));
+  }
+  if (welded.empty())
+    fail(display, "empty mesh (no vertices)");
+  if (mesh->polygons.empty())
+    fail(display, "empty mesh (no faces)");
+  pcl::toPCLPointCloud2(welded, mesh->cloud);
+  return mesh;
+}
+
+pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& display) {
+  const std::string ext = lowerExtension(path);
+  if (ext != ".obj" && ext != ".ply" && ext != ".stl")
+    fail(display, "unknown mesh type '" + ext + "' (expected .obj, .ply or .stl)");
+  // VTK's readers, not pcl::io::loadOBJFile: PCL 1.13's OBJ reader writes past its buffer when a
+  // file has more normals than vertices (e.g. meshes/hanging/backpack_0.obj) and fails on a
+  // missing .mtl; VTK ignores materials and keeps polygons of any size.
+  pcl::PolygonMesh raw;
+  if (pcl::io::loadPolygonFile(path, raw) < 0)
+    fail(display, "not a valid " + ext.substr(1) + " mesh file");
+  Cloud vertices;
+  if (!raw.cloud.data.empty())
+    pcl::fromPCLPointCloud2(raw.cloud, vertices);
+  return weldedMesh(vertices, raw.polygons, display);
+}
+
+/* ---- JSON scenes ---------------------------------------------------------------------------- */
+
+using nlohmann::json;
+
+bool isNumberArray(const json& value, std::size_t size) {
+  return value.is_array() && value.size() == size &&
+         std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_number(); });
+}
+
+void warnUnknownKeys(const json& object, std::initializer_list<const char*> known,
+                     const std::string& file, const std::string& where) {
+  for (const auto& item : object.items())
+    if (std::none_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; }))
+      PCL_WARN("[pcl::ibs::loadScene] '%s': %signoring unknown key '%s'\n", file.c_str(),
+               where.c_str(), item.key().c_str());
+}
+
+Eigen::Affine3f parseTransform(const json& value, const std::string& file,
+                               const std::string& where) {
+  if (!isNumberArray(value, 16))
+    fail(file, where + ".transform must have 16 numbers (a row-major 4x4 matrix)");
+  Eigen::Matrix4f m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      m(r, c) = value[4 * r + c].get<float>();
+  // A column-major matrix puts its translation in the last row: catch that instead of shearing.
+  if (!m.allFinite())
+    fail(file, where + ".transform has non-finite numbers");
+  if ((m.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6f)
+    fail(file, where + ".transform must be affine with last row 0 0 0 1 (row-major order)");
+  if (std::abs(m.topLeftCorner<3, 3>().determinant()) < 1e-12f)
+    fail(file, where + ".transform is singular");
+  Eigen::Affine3f t;
+  t.matrix() = m;
+  return t;
+}
+
+void transformCloud(Cloud& cloud, const Eigen::Affine3f& t) {
+  for (auto& p : cloud)
+    p.getVector3fMap() = t * p.getVector3fMap();
+  cloud.sensor_origin_.head<3>() = t * cloud.sensor_origin_.head<3>();
+  cloud.sensor_orientation_ = Eigen::Quaternionf(t.rotation()) * cloud.sensor_orientation_;
+}
+
+Scene loadJsonScene(const std::string& path) {
+  json root;
+  try {
+    std::ifstream in(path);
+    root = json::parse(in);
+  } catch (const json::exception& e) {
+    // Drop nlohmann's "[json.exception.parse_error.101] " tag; keep the position and reason.
+    std::string message = e.what();
+    const auto tag_end = message.find("] ");
+    if (message.rfind("[json.exception", 0) == 0 && tag_end != std::string::npos)
+      message = message.substr(tag_end + 2);
+    fail(path, "malformed JSON: " + message);
+  }
+  if (!root.is_object())
+    fail(path, "top level must be a JSON object with an \"objects\" array");
+  warnUnknownKeys(root, {"up", "unit", "objects"}, path, "");
+
+  Scene scene;
+  scene.source = path;
+  if (root.contains("up")) {
+    if (!isNumberArray(root["up"], 3))
+      fail(path, "up must be an array of 3 numbers");
+    const Eigen::Vector3f up(root["up"][0].get<float>(), root["up"][1].get<float>(),
+                             root["up"][2].get<float>());
+    if (!up.allFinite() || up.norm() < 1e-12f)
+      fail(path, "up must be a non-zero vector");
+    scene.up = up.normalized();
+  }
+  if (root.contains("unit")) {
+    const json& unit = root["unit"];
+    if (!unit.is_number() || !(unit.get<double>() > 0) || !std::isfinite(unit.get<double>()))
+      fail(path, "unit must be a positive number (metres per file unit)");
+    scene.unit = unit.get<float>();
+  }
+  if (!root.contains("objects") || !root["objects"].is_array())
+    fail(path, "objects must be an array");
+
+  const fs::path folder = fs::path(path).parent_path();
+  const Eigen::Affine3f to_metres(Eigen::Scaling(scene.unit));
+  std::map<std::string, std::size_t> seen_names;
+  const json& objects = root["objects"];
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const std::string where = "objects[" + std::to_string(i) + "]";
+    const json& entry = objects[i];
+    if (!entry.is_object())
+      fail(path, where + " must be a JSON object");
+    warnUnknownKeys(entry, {"name", "mesh", "cloud", "transform"}, path, where + ": ");
+    if (!entry.contains("name") || !entry["name"].is_string() ||
+        entry["name"].get<std::string>().empty())
+      fail(path, where + ".name must be a non-empty string");
+    const std::string name = entry["name"].get<std::string>();
+    if (const auto [it, inserted] = seen_names.emplace(name, i); !inserted)
+      fail(path, "duplicate object name '" + name + "' (objects[" + std::to_string(it->second) +
+                     "] and " + where + ")");
+    const bool has_mesh = entry.contains("mesh"), has_cloud = entry.contains("cloud");
+    if (has_mesh == has_cloud)
+      fail(path, where + " must have exactly one of \"mesh\" or \"cloud\"");
+    const char* kind = has_mesh ? "mesh" : "cloud";
+    if (!entry[kind].is_string() || entry[kind].get<std::string>().empty())
+      fail(path, where + "." + kind + " must be a file name (string)");
+    const Eigen::Affine3f transform =
+        to_metres * (entry.contains("transform") ? parseTransform(entry["transform"], path, where)
+                                                 : Eigen::Affine3f::Identity());
+
+    const std::string file = (folder / entry[kind].get<std::string>()).lexically_normal().string();
+    const std::string context = quoted(path) + ": " + where + "." + kind + ": ";
+    requireReadableFile(file, context);
+    SceneObject object;
+    object.name = name;
+    object.label = static_cast<std::uint32_t>(i + 1);
+    // Messages about the referenced file name both it and the scene that references it.
+    try {
+      if (has_mesh) {
+        object.mesh = readMeshFile(file, file);
+        Cloud vertices;
+        pcl::fromPCLPointCloud2(object.mesh->cloud, vertices);
+        transformCloud(vertices, transform);
+        pcl::toPCLPointCloud2(vertices, object.mesh->cloud);
+      } else {
+        object.cloud = finitePoints(readCloudFile(file, file), file, nullptr);
+        transformCloud(*object.cloud, transform);
+      }
+    } catch (const SceneError& e) {
+      throw SceneError(oneLine(context + e.what()));
+    }
+    scene.objects.push_back(std::move(object));
+  }
+  return scene;
+}
+
+} // namespace
+
+Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
+  requireReadableFile(path, "");
+  const std::string ext = lowerExtension(path);
+  if (ext == ".json")
+    return loadJsonScene(path);
+  if (ext == ".pcd" || ext == ".ply")
+    return loadCloudScene(path, options);
+  if (ext == ".obj" || ext == ".stl")
+    fail(path, "a mesh is not a scene; reference it as a \"mesh\" from a .json scene file");
+  fail(path, "unknown scene file type '" + ext + "' (expected .pcd, .ply or .json)");
+}
+
+void requireAtLeastTwoObjects(const Scene& scene) {
+  if (scene.objects.size() < 2)
+    fail(scene.source, scene.objects.size() == 1
+                           ? "scene has only one object; the IBS needs at least two"
+                           : "scene has no objects; the IBS needs at least two");
+}
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,9 @@
+# Google Benchmark targets (not tests: they assert nothing about time). Run them with
+# scripts/bench.sh, which prints the ratios against the baselines measured in the same run.
+find_package(benchmark REQUIRED)
+file(GLOB bench_srcs CONFIGURE_DEPENDS bench_*.cpp)
+foreach(src ${bench_srcs})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE pcl_ibs_test_support benchmark::benchmark)
+endforeach()

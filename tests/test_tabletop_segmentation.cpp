@@ -1,0 +1,233 @@
+// TabletopSegmentation on a synthetic table with two boxes (known answer) and on a real PCL scan.
+#include "test_paths.h"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/ibs/filters/scene_segmentation.h>
+#include <pcl/ibs/filters/tabletop_segmentation.h>
+#include <pcl/ibs/scene_io.h>
+#include <pcl/io/pcd_io.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+struct Box {
+  Eigen::Vector3f centre, size;
+};
+
+/** Solid grid of points filling \a box at \a step, offset half a step from its faces. */
+void addBox(Cloud& cloud, const Box& box, float step) {
+  const Eigen::Vector3f lo = box.centre - box.size / 2;
+  const Eigen::Vector3i n = (box.size / step).array().round().cast<int>();
+  for (int i = 0; i < n.x(); ++i)
+    for (int j = 0; j < n.y(); ++j)
+      for (int k = 0; k < n.z(); ++k)
+        cloud.push_back(pcl::PointXYZ(lo.x() + (i + 0.5f) * step, lo.y() + (j + 0.5f) * step,
+                                      lo.z() + (k + 0.5f) * step));
+}
+
+/** 1 m x 1 m table at z = 0 (1 cm grid, 1 mm Gaussian noise) with two boxes standing on it. */
+struct TableScene {
+  Cloud::Ptr cloud = std::make_shared<Cloud>();
+  std::size_t plane_points = 0;
+  Box big{{-0.2f, 0.1f, 0.05f}, {0.1f, 0.1f, 0.1f}};       // 10 x 10 x 10 grid points
+  Box small{{0.25f, -0.2f, 0.06f}, {0.08f, 0.06f, 0.12f}}; // 8 x 6 x 12 grid points
+
+  TableScene() {
+    std::mt19937 rng(42);
+    std::normal_distribution<float> noise(0.0f, 0.001f);
+    for (int i = 0; i < 100; ++i)
+      for (int j = 0; j < 100; ++j)
+        cloud->push_back(pcl::PointXYZ(-0.5f + 0.01f * i, -0.5f + 0.01f * j, noise(rng)));
+    plane_points = cloud->size();
+    addBox(*cloud, big, 0.01f);
+    addBox(*cloud, small, 0.01f);
+  }
+};
+
+std::map<std::uint32_t, Cloud> byLabel(const pcl::PointCloud<pcl::PointXYZL>& labelled) {
+  std::map<std::uint32_t, Cloud> groups;
+  for (const auto& p : labelled)
+    groups[p.label].push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  return groups;
+}
+
+Eigen::Vector3f centroidOf(const Cloud& cloud) {
+  Eigen::Vector4f c;
+  pcl::compute3DCentroid(cloud, c);
+  return c.head<3>();
+}
+
+TEST(TabletopSegmentation, DefaultsAreTheDocumentedOnes) {
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  EXPECT_DOUBLE_EQ(seg.getDistanceThreshold(), 0.01);
+  EXPECT_DOUBLE_EQ(seg.getMinHeight(), 0.005);
+  EXPECT_DOUBLE_EQ(seg.getMaxHeight(), 0.5);
+  EXPECT_DOUBLE_EQ(seg.getClusterTolerance(), 0.02);
+  EXPECT_EQ(seg.getMinClusterSize(), 100);
+  EXPECT_EQ(seg.getMaxClusterSize(), 10000000);
+  seg.setHeightLimits(0.01, 0.3);
+  EXPECT_DOUBLE_EQ(seg.getMinHeight(), 0.01);
+  EXPECT_DOUBLE_EQ(seg.getMaxHeight(), 0.3);
+}
+
+TEST(TabletopSegmentation, SyntheticTableWithTwoBoxes) {
+  const TableScene scene;
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+  seg.segment(out);
+  const auto groups = byLabel(out);
+  ASSERT_EQ(groups.size(), 3u);
+  ASSERT_EQ(groups.begin()->first, 1u);
+  ASSERT_EQ(groups.rbegin()->first, 3u);
+
+  // The plane takes the table points (plus at most the boxes' bottom layers, 5 mm up).
+  const std::size_t plane = groups.at(1).size();
+  EXPECT_GE(plane, std::size_t(0.99 * scene.plane_points));
+  EXPECT_LE(plane, scene.plane_points + 100 + 48);
+  // Object side is +z, where the boxes are.
+  ASSERT_EQ(seg.getPlaneCoefficients().values.size(), 4u);
+  EXPECT_GT(seg.getPlaneCoefficients().values[2], 0.99f);
+
+  // Label 2 is the bigger box; each centroid lies within 1 cm of its box centre (the bottom
+  // layer going to the plane moves it up by 5 mm).
+  EXPECT_GT(groups.at(2).size(), groups.at(3).size());
+  EXPECT_LT((centroidOf(groups.at(2)) - scene.big.centre).norm(), 0.01f);
+  EXPECT_LT((centroidOf(groups.at(3)) - scene.small.centre).norm(), 0.01f);
+  EXPECT_EQ(seg.getClusters().size(), 2u);
+}
+
+TEST(TabletopSegmentation, SensorSideWinsOverClutterBelowTheTable) {
+  // Under a real table there is often more (floor, chair) than on it: a big blob 30 cm below
+  // must not be mistaken for the objects when the sensor looks down from above.
+  TableScene scene;
+  addBox(*scene.cloud, Box{{0.0f, 0.0f, -0.3f}, {0.3f, 0.3f, 0.2f}}, 0.01f);
+  scene.cloud->sensor_origin_ = Eigen::Vector4f(0, 0, 1.5f, 0);
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+  seg.segment(out);
+  const auto groups = byLabel(out);
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_LT((centroidOf(groups.at(2)) - scene.big.centre).norm(), 0.01f);
+  EXPECT_LT((centroidOf(groups.at(3)) - scene.small.centre).norm(), 0.01f);
+}
+
+TEST(TabletopSegmentation, ColouredPointsAndNaNs) {
+  const TableScene scene;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+  for (const auto& p : *scene.cloud) {
+    pcl::PointXYZRGBA q;
+    q.getVector3fMap() = p.getVector3fMap();
+    q.rgba = 0xff808080u;
+    cloud->push_back(q);
+  }
+  pcl::PointXYZRGBA invalid;
+  invalid.x = invalid.y = invalid.z = std::numeric_limits<float>::quiet_NaN();
+  cloud->insert(cloud->begin() + 10, 50, invalid);
+  cloud->is_dense = false;
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZRGBA> seg;
+  seg.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+  seg.segment(out);
+  EXPECT_EQ(byLabel(out).size(), 3u);
+  for (const auto& p : out)
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+}
+
+TEST(TabletopSegmentation, FailuresLeaveOutputEmpty) {
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  pcl::PointCloud<pcl::PointXYZL> out;
+  out.push_back(pcl::PointXYZL(1, 2, 3, 4));
+
+  // A bare table: a plane but nothing on it.
+  auto table = std::make_shared<Cloud>();
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j)
+      table->push_back(pcl::PointXYZ(0.01f * i, 0.01f * j, 0));
+  seg.setInputCloud(table);
+  seg.segment(out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(seg.getPlaneInliers().indices.size(), table->size());
+
+  // Nothing finite at all.
+  auto nans = std::make_shared<Cloud>();
+  nans->resize(10, pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0));
+  seg.setInputCloud(nans);
+  seg.segment(out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(seg.getPlaneInliers().indices.empty());
+}
+
+TEST(TabletopSegmentation, RealMugScan) {
+  const std::string path = pcl_ibs_test::dataDir() + "/scans/table_scene_mug_stereo_textured.pcd";
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
+  ASSERT_EQ(pcl::io::loadPCDFile(path, *cloud), 0);
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZRGBA> seg;
+  seg.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+  seg.segment(out);
+  ASSERT_FALSE(out.empty());
+  const auto groups = byLabel(out);
+  ASSERT_GE(groups.size(), 2u); // the table and at least one object
+  const auto& n = seg.getPlaneCoefficients().values;
+  std::cout << "mug scan: " << cloud->size() << " points; plane (" << n[0] << ", " << n[1] << ", "
+            << n[2] << ", " << n[3] << ") with " << groups.at(1).size() << " points;";
+  for (const auto& [label, points] : groups) {
+    if (label == 1)
+      continue;
+    const Eigen::Vector3f c = centroidOf(points);
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(points, lo, hi);
+    std::cout << " cluster " << label << ": " << points.size() << " points at (" << c.transpose()
+              << "), extent (" << (hi - lo).head<3>().transpose() << ");";
+  }
+  std::cout << "\n";
+}
+
+TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
+  const std::string path = pcl_ibs_test::dataDir() + "/scans/table_scene_mug_stereo_textured.pcd";
+  const pcl::ibs::Scene scan = pcl::ibs::loadScene(path);
+  ASSERT_TRUE(scan.unlabelled);
+  const pcl::ibs::Scene scene = pcl::ibs::segmentUnlabelledScene(scan);
+  EXPECT_FALSE(scene.unlabelled);
+  EXPECT_EQ(scene.source, path);
+  ASSERT_GE(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].name, "table");
+  EXPECT_EQ(scene.objects[0].label, 1u);
+  EXPECT_EQ(scene.objects[1].name, "object_1");
+  EXPECT_EQ(scene.objects[1].label, 2u);
+  for (std::size_t i = 2; i < scene.objects.size(); ++i) // objects by decreasing size
+    EXPECT_GE(scene.objects[i - 1].cloud->size(), scene.objects[i].cloud->size());
+  EXPECT_NO_THROW(pcl::ibs::requireAtLeastTwoObjects(scene));
+}
+
+TEST(SceneSegmentation, ErrorsAreSceneErrors) {
+  pcl::ibs::Scene labelled; // no unlabelled cloud
+  labelled.source = "labelled.pcd";
+  EXPECT_THROW(pcl::ibs::segmentUnlabelledScene(labelled), pcl::ibs::SceneError);
+
+  pcl::ibs::Scene bare;
+  bare.source = "bare.pcd";
+  bare.unlabelled = std::make_shared<Cloud>();
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j)
+      bare.unlabelled->push_back(pcl::PointXYZ(0.01f * i, 0.01f * j, 0));
+  try {
+    pcl::ibs::segmentUnlabelledScene(bare);
+    ADD_FAILURE() << "no SceneError";
+  } catch (const pcl::ibs::SceneError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("bare.pcd"), std::string::npos) << message;
+    EXPECT_NE(message.find("no objects"), std::string::npos) << message;
+  }
+}
+
+} // namespace
