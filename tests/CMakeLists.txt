@@ -1,12 +1,12 @@
 find_package(GTest REQUIRED)
+set(PCL_IBS_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data)
 
 # Shared test support: procedural canonical scenes whose IBS topology is known by construction.
 file(GLOB support_srcs CONFIGURE_DEPENDS support/*.cpp)
 add_library(pcl_ibs_test_support STATIC ${support_srcs} ${PROJECT_SOURCE_DIR}/tests/support/test_paths.h)
 target_include_directories(pcl_ibs_test_support PUBLIC support)
 target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_features pcl_ibs_filters pcl_ibs_core GTest::gtest)
-
-set(PCL_IBS_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data)
+target_compile_definitions(pcl_ibs_test_support PUBLIC PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}")
 
 # Every tests/test_*.cpp is one GoogleTest executable and one ctest entry.
 file(GLOB test_srcs CONFIGURE_DEPENDS test_*.cpp)
@@ -14,9 +14,8 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pcl_ibs_test_support GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}"
-    PCL_IBS_CLI="$<TARGET_FILE:pcl_ibs>")
+  target_compile_definitions(${name} PRIVATE PCL_IBS_CLI="$<TARGET_FILE:pcl_ibs>")
+  add_dependencies(${name} pcl_ibs) # tests that run the CLI must not see a stale binary
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endforeach()

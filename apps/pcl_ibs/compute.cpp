@@ -15,8 +15,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -74,11 +76,15 @@ int compute(const Options& opt) {
   if (output.empty())
     throw UsageError("--output IBS.ply is required");
   const bool overwrite = opt.has("overwrite");
-  checkWritableOutput(output, overwrite);
-  if (opt.has("summary"))
-    checkWritableOutput(opt.get("summary"), overwrite);
-  if (opt.has("scene-cloud"))
-    checkWritableOutput(opt.get("scene-cloud"), overwrite);
+  std::set<std::string> outputs;
+  for (const char* name : {"output", "summary", "scene-cloud"}) {
+    if (!opt.has(name))
+      continue;
+    checkWritableOutput(opt.get(name), overwrite);
+    if (!outputs.insert(std::filesystem::weakly_canonical(opt.get(name)).string()).second)
+      throw UsageError("--" + std::string(name) + " '" + opt.get(name) +
+                       "' names the same file as another output");
+  }
 
   pcl::ibs::SceneLoadOptions load_options;
   const std::string scheme = opt.get("label-scheme", "as-is");
@@ -90,19 +96,12 @@ int compute(const Options& opt) {
   sampling.samples_per_object = opt.getCount("samples", 2000);
   if (sampling.samples_per_object < 4)
     throw UsageError("--samples must be at least 4");
-  sampling.seed = static_cast<unsigned>(opt.getCount("seed", 1));
+  sampling.seed = static_cast<unsigned>(opt.getCount("seed", 1, 0xffffffffUL));
   sampling.keep_all_points = opt.has("keep-all-points");
-  const unsigned rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 4));
-  float sphere_scale = 1.5f;
-  if (opt.has("sphere-scale")) {
-    try {
-      sphere_scale = std::stof(opt.get("sphere-scale"));
-    } catch (const std::exception&) {
-      throw UsageError("--sphere-scale takes a number");
-    }
-    if (!(sphere_scale > 1.0f))
-      throw UsageError("--sphere-scale must be greater than 1");
-  }
+  const unsigned rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 4, 1000));
+  const float sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 1.5));
+  if (!(sphere_scale > 1.0f) || sphere_scale > 1000.f)
+    throw UsageError("--sphere-scale must be greater than 1 (and sensible)");
 
   Progress progress(opt.has("quiet"));
   nlohmann::json timings;

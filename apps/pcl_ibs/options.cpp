@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
@@ -35,7 +36,8 @@ std::string Options::get(const std::string& name, const std::string& fallback) c
   return it == values_.end() ? fallback : it->second;
 }
 
-unsigned long Options::getCount(const std::string& name, unsigned long fallback) const {
+unsigned long Options::getCount(const std::string& name, unsigned long fallback,
+                                unsigned long max) const {
   const auto it = values_.find(name);
   if (it == values_.end())
     return fallback;
@@ -45,14 +47,25 @@ unsigned long Options::getCount(const std::string& name, unsigned long fallback)
   const unsigned long v = std::strtoul(s.c_str(), &end, 10);
   if (s.empty() || s[0] == '-' || *end != '\0' || errno == ERANGE)
     throw UsageError("--" + name + " takes a whole number, not '" + s + "'");
+  if (v > max)
+    throw UsageError("--" + name + " must be at most " + std::to_string(max));
+  return v;
+}
+
+double Options::getNumber(const std::string& name, double fallback) const {
+  const auto it = values_.find(name);
+  if (it == values_.end())
+    return fallback;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw UsageError("--" + name + " takes a number, not '" + it->second + "'");
   return v;
 }
 
 int Options::getInt(const std::string& name, int fallback) const {
-  const auto v = getCount(name, static_cast<unsigned long>(fallback));
-  if (v > 1000000000ul)
-    throw UsageError("--" + name + " is too large");
-  return static_cast<int>(v);
+  return static_cast<int>(getCount(name, static_cast<unsigned long>(fallback), 1000000000UL));
 }
 
 void checkWritableOutput(const std::string& path, bool overwrite) {

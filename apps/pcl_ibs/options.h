@@ -24,8 +24,11 @@ public:
   const std::vector<std::string>& positional() const { return positional_; }
   bool has(const std::string& name) const { return values_.count(name) || set_flags_.count(name); }
   std::string get(const std::string& name, const std::string& fallback = "") const;
-  /** Whole non-negative number; UsageError naming the option otherwise. */
-  unsigned long getCount(const std::string& name, unsigned long fallback) const;
+  /** Whole number in [0, max]; UsageError naming the option otherwise. */
+  unsigned long getCount(const std::string& name, unsigned long fallback,
+                         unsigned long max = 1000000000UL) const;
+  /** A finite decimal number; UsageError naming the option otherwise. */
+  double getNumber(const std::string& name, double fallback) const;
   int getInt(const std::string& name, int fallback) const;
 
 private:

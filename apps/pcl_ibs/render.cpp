@@ -9,7 +9,10 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/visualization/pcl_visualizer.h>
 
+#include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
+#include <vtkSmartPointer.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -71,8 +74,17 @@ int render(const Options& opt) {
       centre + 1.6f * extent * (0.55f * up + 0.75f * side + 0.45f * up.cross(side)).normalized();
   viewer.setCameraPosition(eye.x(), eye.y(), eye.z(), centre.x(), centre.y(), centre.z(), up.x(),
                            up.y(), up.z());
-  viewer.spinOnce(1, true);
-  viewer.saveScreenshot(output);
+  // The visualizer was made without an interactor (no event loop off screen), so grab the
+  // frame straight from its render window rather than through saveScreenshot.
+  viewer.getRenderWindow()->Render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(viewer.getRenderWindow());
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto png = vtkSmartPointer<vtkPNGWriter>::New();
+  png->SetFileName(output.c_str());
+  png->SetInputConnection(grab->GetOutputPort());
+  png->Write();
   if (!std::filesystem::is_regular_file(output))
     throw std::runtime_error("rendering produced no image (is there a display? try xvfb-run)");
   return 0;

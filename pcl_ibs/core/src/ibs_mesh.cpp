@@ -69,10 +69,11 @@ pcl::PolygonMesh IBSMesh::toPolygonMesh() const {
 
 Eigen::Vector3f IBSMesh::normal(std::size_t polygon) const {
   const auto& idx = polygons[polygon].vertices;
+  const Eigen::Vector3f c = centroid(polygon); // about the centroid: no cancellation far away
   Eigen::Vector3f n = Eigen::Vector3f::Zero();
   for (std::size_t i = 0; i < idx.size(); ++i) {
-    const Eigen::Vector3f p = vertices[idx[i]].getVector3fMap();
-    const Eigen::Vector3f q = vertices[idx[(i + 1) % idx.size()]].getVector3fMap();
+    const Eigen::Vector3f p = vertices[idx[i]].getVector3fMap() - c;
+    const Eigen::Vector3f q = vertices[idx[(i + 1) % idx.size()]].getVector3fMap() - c;
     n += p.cross(q);
   }
   const float len = n.norm();

@@ -151,17 +151,21 @@ struct RidgeCollector {
     FOREACHfacet_(centers) {
       poly.vertices.push_back(meshVertex(qh, facet));
     }
-    // Newell's method: twice the vector area; orient it from object a toward object b.
-    Eigen::Vector3d twice_area = Eigen::Vector3d::Zero(), centroid = Eigen::Vector3d::Zero();
     const std::size_t n = poly.vertices.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d p = out->vertices[poly.vertices[i]].getVector3fMap().cast<double>();
-      const Eigen::Vector3d q =
-          out->vertices[poly.vertices[(i + 1) % n]].getVector3fMap().cast<double>();
-      twice_area += p.cross(q);
-      centroid += p;
-    }
+    auto at = [&](std::size_t i) -> Eigen::Vector3d {
+      return out->vertices[poly.vertices[i]].getVector3fMap().cast<double>();
+    };
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+      centroid += at(i);
     centroid /= static_cast<double>(n);
+    // Newell's method about the centroid (double precision): twice the vector area. Qhull's
+    // ordering (qh_detvridge3) walks the Delaunay cells around the edge, so neighbouring faces
+    // agree on their shared edges even where cells are merged or nearly coincident; only the
+    // orientation is ours to choose: from object a toward object b.
+    Eigen::Vector3d twice_area = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i)
+      twice_area += (at(i) - centroid).cross(at((i + 1) % n) - centroid);
     if (twice_area.dot(site(sb) - site(sa)) < 0.0)
       std::reverse(poly.vertices.begin(), poly.vertices.end());
     IBSPolygon info;
@@ -286,7 +290,7 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
     if (id < num_sites && on_interface[id]) {
       ++local.interface_sites;
       qh_eachvoronoi(qh, reinterpret_cast<FILE*>(&collector), collectRidge, vertex, !qh_ALL,
-                     qh_RIDGEall, True);
+                     qh_RIDGEall, True /* corners in cyclic order */);
     }
   }
   local.unbounded_dropped = collector.unbounded_dropped;

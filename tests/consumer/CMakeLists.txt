@@ -1,0 +1,21 @@
+# A separate project that uses the installed pcl_ibs package the way a user's project would.
+cmake_minimum_required(VERSION 3.16)
+# C is needed: Debian's VTK 9.1 config (pulled in through PCL) wants MPI::MPI_C.
+project(consumer LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(pcl_ibs REQUIRED)
+# The package promises these three targets (see pcl_ibsConfig.cmake.in).
+foreach(module core filters features)
+  if(NOT TARGET pcl_ibs::pcl_ibs_${module})
+    message(FATAL_ERROR "pcl_ibs package found, but it has no target pcl_ibs::pcl_ibs_${module}")
+  endif()
+endforeach()
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE pcl_ibs::pcl_ibs_core)

@@ -1,0 +1,557 @@
+// The pcl_ibs command-line tool, run as a user runs it: the real binary on generated inputs in a
+// fresh temporary folder. Bad inputs must give a non-zero exit, exactly one stderr line
+// "pcl_ibs compute: error: ..." naming the problem, and no output files; a two-box scene must give
+// the IBS geometry and topology says it has.
+#include "test_paths.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/PolygonMesh.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kErrorPrefix = "pcl_ibs compute: error:";
+
+struct RunResult {
+  int exit_code = -1; ///< WEXITSTATUS, or -1 if the process did not exit normally
+  std::string out;    ///< stdout
+  std::string err;    ///< stderr
+};
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> result;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    result.push_back(line);
+  return result;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/** Unit cube [0,1]^3: 8 vertices, 6 outward quads. */
+const char* kCubeObj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                       "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+
+/** Two unit cubes, the second moved by 2 along x: [0,1]^3 and [2,3]x[0,1]^2. */
+const char* kTwoCubesJson = R"({
+  "objects": [
+    {"name": "left_box", "mesh": "cube.obj"},
+    {"name": "right_box", "mesh": "cube.obj",
+     "transform": [1, 0, 0, 2,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]}
+  ]
+})";
+
+class CliTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::is_regular_file(pcl_ibs_test::cliPath())) << pcl_ibs_test::cliPath();
+    std::string pattern = ::testing::TempDir() + "pcl_ibs_cli_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = fs::path(pattern);
+  }
+
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  std::string write(const std::string& name, const std::string& bytes) const {
+    std::ofstream(path(name), std::ios::binary) << bytes;
+    return path(name).string();
+  }
+
+  std::string writeTwoCubeScene() const {
+    write("cube.obj", kCubeObj);
+    return write("two_boxes.json", kTwoCubesJson);
+  }
+
+  /** Runs the CLI with \a args (stdout and stderr captured in files outside dir_'s listing). */
+  RunResult run(const std::vector<std::string>& args) const {
+    const fs::path out_file = dir_.string() + ".stdout", err_file = dir_.string() + ".stderr";
+    std::string command = shellQuote(pcl_ibs_test::cliPath());
+    for (const auto& a : args)
+      command += " " + shellQuote(a);
+    command += " >" + shellQuote(out_file.string()) + " 2>" + shellQuote(err_file.string()) +
+               " </dev/null";
+    const int status = std::system(command.c_str());
+    RunResult r;
+    if (status != -1 && WIFEXITED(status))
+      r.exit_code = WEXITSTATUS(status);
+    r.out = readFile(out_file);
+    r.err = readFile(err_file);
+    std::error_code ec;
+    fs::remove(out_file, ec);
+    fs::remove(err_file, ec);
+    return r;
+  }
+
+  /** Every file and folder under dir_, relative to it. */
+  std::set<std::string> listing() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::recursive_directory_iterator(dir_))
+      names.insert(fs::relative(e.path(), dir_).string());
+    return names;
+  }
+
+  /** Runs `compute SCENE --output out.ply --summary out.json --scene-cloud out.pcd --quiet` plus
+   * \a extra and checks the failure contract: non-zero exit (or exactly \a expected_code when it
+   * is not 0), one stderr line starting with the error prefix and containing every string of
+   * \a must_name (case-insensitive), and no new file in the folder. Returns the error line. */
+  std::string expectComputeError(const std::string& scene, const std::vector<std::string>& extra,
+                                 const std::vector<std::string>& must_name,
+                                 int expected_code = 0) const {
+    std::vector<std::string> args = {"compute",       scene,
+                                     "--output",      path("out.ply").string(),
+                                     "--summary",     path("out.json").string(),
+                                     "--scene-cloud", path("out.pcd").string(),
+                                     "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return expectFailure(args, must_name, expected_code);
+  }
+
+  std::string expectFailure(const std::vector<std::string>& args,
+                            const std::vector<std::string>& must_name,
+                            int expected_code = 0) const {
+    const auto before = listing();
+    const RunResult r = run(args);
+    std::string joined;
+    for (const auto& a : args)
+      joined += a + " ";
+    if (expected_code != 0)
+      EXPECT_EQ(r.exit_code, expected_code) << joined << "\nstderr: " << r.err;
+    else
+      EXPECT_GT(r.exit_code, 0) << joined << "\nstderr: " << r.err;
+    const auto err_lines = lines(r.err);
+    EXPECT_EQ(err_lines.size(), 1u) << joined << "\nstderr:\n" << r.err;
+    EXPECT_FALSE(r.err.empty() || r.err.back() != '\n') << "stderr does not end a line: " << r.err;
+    const std::string line = err_lines.empty() ? std::string() : err_lines.front();
+    EXPECT_EQ(line.rfind(kErrorPrefix, 0), 0u) << "stderr: " << r.err;
+    for (const auto& part : must_name)
+      EXPECT_TRUE(contains(lower(line), lower(part)))
+          << "'" << line << "' does not name '" << part << "'";
+    EXPECT_EQ(listing(), before) << joined << ": files were created or removed";
+    EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
+    return line;
+  }
+
+  fs::path dir_;
+};
+
+std::string pcdHeader(const std::string& fields, const std::string& size, const std::string& type,
+                      const std::string& count, std::size_t points, const std::string& data) {
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " +
+         size + "\nTYPE " + type + "\nCOUNT " + count + "\nWIDTH " + std::to_string(points) +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) + "\nDATA " +
+         data + "\n";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad scenes
+
+TEST_F(CliTest, MissingSceneFile) {
+  expectComputeError(path("no_such_scene.json").string(), {}, {"no_such_scene.json", "no such"});
+}
+
+TEST_F(CliTest, MalformedJson) {
+  write("cube.obj", kCubeObj);
+  const auto scene =
+      write("broken.json", "{\"objects\": [{\"name\": \"a\", \"mesh\": \"cube.obj\"");
+  expectComputeError(scene, {}, {"broken.json", "JSON"});
+}
+
+TEST_F(CliTest, GarbagePcd) {
+  std::mt19937 rng(7);
+  std::string bytes(4096, '\0');
+  for (auto& b : bytes)
+    b = static_cast<char>(rng() & 0xff);
+  const auto scene = write("garbage.pcd", bytes);
+  expectComputeError(scene, {}, {"garbage.pcd", "PCD"});
+}
+
+TEST_F(CliTest, PcdHeaderWithoutFields) {
+  // Looks like a PCD (version, sizes, types, data) but has no FIELDS line.
+  const auto scene = write("no_fields.pcd", "# .PCD v0.7\nVERSION 0.7\nSIZE 4 4 4 4\nTYPE F F F U\n"
+                                            "COUNT 1 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+                                            "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n"
+                                            "0 0 0 1\n1 0 0 1\n5 0 0 2\n");
+  expectComputeError(scene, {}, {"no_fields.pcd", "FIELDS"});
+}
+
+TEST_F(CliTest, TruncatedBinaryPcd) {
+  std::string bytes = pcdHeader("x y z label", "4 4 4 4", "F F F U", "1 1 1 1", 1000, "binary");
+  bytes += std::string(100, '\x01'); // 100 bytes where 16000 are promised
+  const auto scene = write("truncated.pcd", bytes);
+  expectComputeError(scene, {}, {"truncated.pcd", "PCD"});
+}
+
+TEST_F(CliTest, UnknownExtension) {
+  const auto scene = write("points.xyz", "0 0 0\n1 0 0\n0 1 0\n5 5 5\n");
+  expectComputeError(scene, {}, {"points.xyz", ".xyz"});
+}
+
+TEST_F(CliTest, LabelledCloudWithOneLabel) {
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) {
+      pcl::PointXYZL p;
+      p.x = 0.1f * i, p.y = 0.1f * j, p.z = 0.f, p.label = 5;
+      cloud.push_back(p);
+    }
+  ASSERT_EQ(pcl::io::savePCDFileASCII(path("one_label.pcd").string(), cloud), 0);
+  expectComputeError(path("one_label.pcd").string(), {}, {"one_label.pcd", "one object"});
+}
+
+TEST_F(CliTest, AllNaNLabelledCloud) {
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  for (std::uint32_t i = 0; i < 20; ++i) {
+    pcl::PointXYZL p;
+    p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+    p.label = 1 + i % 2;
+    cloud.push_back(p);
+  }
+  cloud.is_dense = false;
+  ASSERT_EQ(pcl::io::savePCDFileASCII(path("all_nan.pcd").string(), cloud), 0);
+  expectComputeError(path("all_nan.pcd").string(), {}, {"all_nan.pcd", "NaN"});
+}
+
+TEST_F(CliTest, JsonSceneWithEmptyMesh) {
+  write("cube.obj", kCubeObj);
+  write("no_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n");
+  const auto scene = write("empty_mesh.json", R"({"objects": [
+      {"name": "box", "mesh": "cube.obj"},
+      {"name": "nothing", "mesh": "no_faces.obj"}]})");
+  expectComputeError(scene, {}, {"no_faces.obj", "empty mesh"});
+}
+
+TEST_F(CliTest, JsonSceneWithOneObject) {
+  write("cube.obj", kCubeObj);
+  const auto scene = write("single.json", R"({"objects": [{"name": "box", "mesh": "cube.obj"}]})");
+  expectComputeError(scene, {}, {"single.json", "one object"});
+}
+
+TEST_F(CliTest, UnlabelledCloudThatCannotBeSegmented) {
+  // Random points filling a ball: no table plane with objects on it, and no labels.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  while (cloud.size() < 3000) {
+    const pcl::PointXYZ p(u(rng), u(rng), u(rng));
+    if (p.getVector3fMap().squaredNorm() <= 1.f)
+      cloud.push_back(p);
+  }
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path("ball.pcd").string(), cloud), 0);
+  const std::string line = expectComputeError(path("ball.pcd").string(), {}, {"ball.pcd"});
+  EXPECT_TRUE(contains(lower(line), "segment") || contains(lower(line), "label")) << line;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Outputs that cannot or must not be written
+
+TEST_F(CliTest, OutputInMissingFolder) {
+  const auto scene = writeTwoCubeScene();
+  expectFailure({"compute", scene, "--output", path("no_such_folder/ibs.ply").string(), "--quiet"},
+                {"no_such_folder", "does not exist"});
+}
+
+TEST_F(CliTest, OutputIsADirectory) {
+  const auto scene = writeTwoCubeScene();
+  fs::create_directory(path("a_folder"));
+  expectFailure({"compute", scene, "--output", path("a_folder").string(), "--quiet"},
+                {"a_folder", "directory"});
+}
+
+TEST_F(CliTest, SummaryInMissingFolderWritesNoIbs) {
+  // Checked before any work: the IBS must not be written when the summary cannot be.
+  const auto scene = writeTwoCubeScene();
+  expectFailure({"compute", scene, "--output", path("ibs.ply").string(), "--summary",
+                 path("missing/summary.json").string(), "--quiet"},
+                {"missing", "does not exist"});
+}
+
+TEST_F(CliTest, ExistingOutputRefusedWithoutOverwrite) {
+  const auto scene = writeTwoCubeScene();
+  const std::string original = "not an IBS, and it must stay that way\n\x01\x02\x03";
+  write("ibs.ply", original);
+  expectFailure(
+      {"compute", scene, "--output", path("ibs.ply").string(), "--samples", "400", "--quiet"},
+      {"ibs.ply", "exists", "--overwrite"});
+  EXPECT_EQ(readFile(path("ibs.ply")), original);
+
+  // An existing summary is protected the same way, and the IBS is then not written either.
+  const std::string summary = "{\"mine\": true}\n";
+  write("summary.json", summary);
+  expectFailure({"compute", scene, "--output", path("ibs2.ply").string(), "--summary",
+                 path("summary.json").string(), "--samples", "400", "--quiet"},
+                {"summary.json", "exists"});
+  EXPECT_EQ(readFile(path("summary.json")), summary);
+
+  // With --overwrite the same command replaces the file with a real PLY.
+  const RunResult r = run({"compute", scene, "--output", path("ibs.ply").string(), "--samples",
+                           "400", "--overwrite", "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  pcl::PolygonMesh mesh;
+  ASSERT_EQ(pcl::io::loadPLYFile(path("ibs.ply").string(), mesh), 0);
+  EXPECT_GT(mesh.polygons.size(), 0u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad option values: usage errors, exit 2
+
+TEST_F(CliTest, SamplesNotANumber) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--samples", "abc"}, {"--samples", "abc"}, 2);
+}
+
+TEST_F(CliTest, SamplesNegative) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--samples", "-3"}, {"--samples", "-3"}, 2);
+}
+
+TEST_F(CliTest, SamplesTooFewOrMissingValue) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--samples", "3"}, {"--samples"}, 2);
+  expectComputeError(scene, {"--samples", ""}, {"--samples"}, 2);
+  expectComputeError(scene, {"--samples"}, {"--samples"}, 2);
+}
+
+TEST_F(CliTest, UnknownOption) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--frobnicate"}, {"--frobnicate"}, 2);
+}
+
+TEST_F(CliTest, BadLabelSchemeAndMissingArguments) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--label-scheme", "rainbow"}, {"--label-scheme", "rainbow"}, 2);
+  expectFailure({"compute", scene, "--quiet"}, {"--output"}, 2);
+  expectFailure({"compute", "--output", path("ibs.ply").string(), "--quiet"}, {"SCENE"}, 2);
+}
+
+// A number with trailing garbage is refused, not read as its numeric prefix.
+TEST_F(CliTest, SphereScaleWithTrailingGarbage) {
+  const auto scene = writeTwoCubeScene();
+  expectComputeError(scene, {"--sphere-scale", "2abc"}, {"--sphere-scale"}, 2);
+}
+
+// Two outputs naming one file would have the summary replace the IBS: refused up front.
+TEST_F(CliTest, SummaryAndOutputSameFile) {
+  const auto scene = writeTwoCubeScene();
+  expectFailure({"compute", scene, "--output", path("ibs.ply").string(), "--summary",
+                 path("ibs.ply").string(), "--samples", "400", "--quiet"},
+                {"ibs.ply"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Help
+
+TEST_F(CliTest, HelpExitsZeroAndPrintsUsage) {
+  const RunResult top = run({"--help"});
+  EXPECT_EQ(top.exit_code, 0) << top.err;
+  EXPECT_TRUE(contains(top.out, "usage: pcl_ibs")) << top.out;
+  EXPECT_TRUE(contains(top.out, "compute")) << top.out;
+  EXPECT_TRUE(contains(top.out, "render")) << top.out;
+
+  const RunResult compute = run({"compute", "--help"});
+  EXPECT_EQ(compute.exit_code, 0) << compute.err;
+  EXPECT_TRUE(contains(compute.out, "usage: pcl_ibs compute")) << compute.out;
+  for (const char* option :
+       {"--output", "--summary", "--scene-cloud", "--samples", "--refine-rounds", "--seed",
+        "--label-scheme", "--keep-all-points", "--overwrite", "--quiet"})
+    EXPECT_TRUE(contains(compute.out, option)) << option << " missing from:\n" << compute.out;
+
+  const RunResult render = run({"render", "--help"});
+  EXPECT_EQ(render.exit_code, 0) << render.err;
+  EXPECT_TRUE(contains(render.out, "usage: pcl_ibs render")) << render.out;
+  for (const char* option : {"--scene-cloud", "--ibs", "--output"})
+    EXPECT_TRUE(contains(render.out, option)) << option << " missing from:\n" << render.out;
+
+  // Help wins over everything else and writes nothing.
+  const auto before = listing();
+  const RunResult help_with_args =
+      run({"compute", "whatever.json", "--output", path("x.ply").string(), "--help"});
+  EXPECT_EQ(help_with_args.exit_code, 0) << help_with_args.err;
+  EXPECT_EQ(listing(), before);
+}
+
+TEST_F(CliTest, NoCommandOrUnknownCommandIsAUsageError) {
+  const RunResult none = run({});
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_TRUE(contains(none.err, "usage: pcl_ibs")) << none.err;
+  const RunResult unknown = run({"frobnicate"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(lines(unknown.err).size(), 1u) << unknown.err;
+  EXPECT_TRUE(contains(unknown.err, "frobnicate")) << unknown.err;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A real run: two unit boxes 1 apart along x
+
+/** Vertices of a PLY mesh as x, y, z. */
+pcl::PointCloud<pcl::PointXYZ> meshVertices(const pcl::PolygonMesh& mesh) {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(mesh.cloud, v);
+  return v;
+}
+
+TEST_F(CliTest, TwoBoxesGiveOneDiskOnTheBisectorPlane) {
+  const auto scene = writeTwoCubeScene();
+  const std::string ibs_path = path("ibs.ply").string(),
+                    summary_path = path("summary.json").string(),
+                    cloud_path = path("samples.pcd").string();
+  const RunResult r = run({"compute", scene, "--output", ibs_path, "--summary", summary_path,
+                           "--scene-cloud", cloud_path, "--samples", "400", "--seed", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(lower(r.err), "error")) << r.err;
+  for (const auto& line : lines(r.err)) // without --quiet, progress lines only
+    EXPECT_EQ(line.rfind("[pcl_ibs]", 0), 0u) << line;
+
+  // The IBS: a mesh pcl_viewer can load.
+  pcl::PolygonMesh mesh;
+  ASSERT_EQ(pcl::io::loadPLYFile(ibs_path, mesh), 0);
+  ASSERT_GT(mesh.polygons.size(), 0u);
+  const auto vertices = meshVertices(mesh);
+  ASSERT_GT(vertices.size(), 0u);
+  for (const auto& polygon : mesh.polygons) {
+    ASSERT_GE(polygon.vertices.size(), 3u);
+    for (const auto v : polygon.vertices)
+      ASSERT_LT(v, vertices.size());
+  }
+
+  // Geometry: the boxes [0,1]^3 and [2,3]x[0,1]^2 face each other across the gap 1 < x < 2, so
+  // between the facing faces the IBS is the mid plane x = 1.5.
+  std::size_t in_window = 0;
+  for (const auto& p : vertices) {
+    if (std::abs(p.y - 0.5f) < 0.4f && std::abs(p.z - 0.5f) < 0.4f && p.x > 0.f && p.x < 3.f) {
+      ++in_window;
+      EXPECT_NEAR(p.x, 1.5f, 0.05f) << "vertex (" << p.x << ", " << p.y << ", " << p.z << ")";
+    }
+  }
+  EXPECT_GE(in_window, 10u) << "too few IBS vertices between the facing faces";
+  // Nothing of the IBS lies inside either box.
+  for (const auto& p : vertices) {
+    const bool in_y_z = p.y > 0.02f && p.y < 0.98f && p.z > 0.02f && p.z < 0.98f;
+    EXPECT_FALSE(in_y_z && ((p.x > 0.02f && p.x < 0.98f) || (p.x > 2.02f && p.x < 2.98f)))
+        << "vertex inside a box: (" << p.x << ", " << p.y << ", " << p.z << ")";
+  }
+
+  // The summary.
+  nlohmann::json s;
+  ASSERT_NO_THROW(s = nlohmann::json::parse(readFile(summary_path))) << readFile(summary_path);
+  ASSERT_TRUE(s.contains("objects") && s["objects"].is_array());
+  ASSERT_EQ(s["objects"].size(), 2u);
+  EXPECT_EQ(s["objects"][0]["name"], "left_box");
+  EXPECT_EQ(s["objects"][1]["name"], "right_box");
+  EXPECT_EQ(s["objects"][0]["label"], 1);
+  EXPECT_EQ(s["objects"][1]["label"], 2);
+  for (const auto& o : s["objects"]) {
+    ASSERT_TRUE(o.contains("samples") && o["samples"].is_number_integer()) << o.dump();
+    EXPECT_EQ(o["samples"].get<long>(), 400) << o.dump();
+  }
+
+  ASSERT_TRUE(s.contains("betti"));
+  EXPECT_EQ(s["betti"]["b0"], 1) << s["betti"].dump();
+  EXPECT_EQ(s["betti"]["b1"], 0) << s["betti"].dump();
+  EXPECT_EQ(s["betti"]["b2"], 0) << s["betti"].dump();
+
+  ASSERT_TRUE(s.contains("pairs") && s["pairs"].is_array());
+  ASSERT_EQ(s["pairs"].size(), 1u) << s["pairs"].dump();
+  const std::set<std::string> pair_names = {s["pairs"][0]["a"].get<std::string>(),
+                                            s["pairs"][0]["b"].get<std::string>()};
+  EXPECT_EQ(pair_names, (std::set<std::string>{"left_box", "right_box"}));
+  // The gap is 1, so the closest the IBS comes to the boxes is about half of it.
+  ASSERT_TRUE(s["pairs"][0].contains("min_distance"));
+  EXPECT_NEAR(s["pairs"][0]["min_distance"].get<double>(), 0.5, 0.05);
+
+  ASSERT_TRUE(s.contains("refinement"));
+  ASSERT_TRUE(s["refinement"].contains("rounds") && s["refinement"]["rounds"].is_number_integer());
+  ASSERT_TRUE(s["refinement"].contains("penetrations_left") &&
+              s["refinement"]["penetrations_left"].is_number_integer());
+  EXPECT_EQ(s["refinement"]["penetrations_left"], 0);
+
+  ASSERT_TRUE(s.contains("timings_ms") && s["timings_ms"].is_object());
+  EXPECT_FALSE(s["timings_ms"].empty());
+  for (const auto& [stage, ms] : s["timings_ms"].items()) {
+    EXPECT_TRUE(ms.is_number()) << stage << ": " << ms.dump();
+    if (ms.is_number())
+      EXPECT_GE(ms.get<double>(), 0.0) << stage;
+  }
+
+  // The scene cloud: the samples, labelled 1 and 2.
+  pcl::PointCloud<pcl::PointXYZL> samples;
+  ASSERT_EQ(pcl::io::loadPCDFile(cloud_path, samples), 0);
+  std::set<std::uint32_t> labels;
+  for (const auto& p : samples)
+    labels.insert(p.label);
+  EXPECT_EQ(labels, (std::set<std::uint32_t>{1, 2}));
+  EXPECT_GE(samples.size(), 800u);
+}
+
+TEST_F(CliTest, TwoBoxesBisectorPlaneHoldsForOtherSeeds) {
+  // The mid-plane position must not depend on the luck of one sampling.
+  const auto scene = writeTwoCubeScene();
+  for (const char* seed : {"1", "2", "17"}) {
+    const std::string ibs_path = path(std::string("ibs_") + seed + ".ply").string();
+    const RunResult r = run(
+        {"compute", scene, "--output", ibs_path, "--samples", "400", "--seed", seed, "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << "seed " << seed << ": " << r.err;
+    EXPECT_TRUE(r.err.empty()) << "--quiet, yet: " << r.err;
+    pcl::PolygonMesh mesh;
+    ASSERT_EQ(pcl::io::loadPLYFile(ibs_path, mesh), 0);
+    ASSERT_GT(mesh.polygons.size(), 0u);
+    std::size_t in_window = 0;
+    for (const auto& p : meshVertices(mesh))
+      if (std::abs(p.y - 0.5f) < 0.4f && std::abs(p.z - 0.5f) < 0.4f && p.x > 0.f && p.x < 3.f) {
+        ++in_window;
+        EXPECT_NEAR(p.x, 1.5f, 0.05f) << "seed " << seed;
+      }
+    EXPECT_GE(in_window, 10u) << "seed " << seed;
+  }
+}
+
+} // namespace
