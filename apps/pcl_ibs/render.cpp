@@ -5,6 +5,7 @@
 
 #include <pcl/common/common.h>
 #include <pcl/console/print.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/visualization/pcl_visualizer.h>
@@ -26,13 +27,36 @@ const char* kUsage =
     "options:\n"
     "  --width W, --height H   image size (default 1024 x 768)\n"
     "  --up x,y,z              the scene's up axis for the camera (default 0,0,1)\n"
+    "  --view x,y,z            direction from the scene centre to the camera\n"
+    "                          (default: a raised three-quarter view)\n"
+    "  --crop F                show only IBS polygons inside the samples' bounding box grown by\n"
+    "                          F times its size on each side (default 0.15; -1 shows all)\n"
     "  --overwrite             replace the PNG if it exists\n";
 
-Eigen::Vector3f parseAxis(const std::string& s) {
+Eigen::Vector3f parseAxis(const char* option, const std::string& s) {
   Eigen::Vector3f v;
-  if (std::sscanf(s.c_str(), "%f,%f,%f", &v.x(), &v.y(), &v.z()) != 3 || v.norm() == 0.f)
-    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 ||
+      !v.allFinite() || v.norm() == 0.f)
+    throw UsageError(std::string("--") + option + " takes three numbers x,y,z, not '" + s + "'");
   return v.normalized();
+}
+
+/** The polygons whose corners all lie in the box: the IBS reaches out to the trimming sphere,
+ * far beyond the objects, and its far rim hides what matters in a picture. */
+pcl::PolygonMesh cropped(const pcl::PolygonMesh& mesh, const Eigen::AlignedBox3f& box) {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(mesh.cloud, v);
+  pcl::PolygonMesh out;
+  out.cloud = mesh.cloud;
+  for (const auto& poly : mesh.polygons) {
+    bool inside = true;
+    for (const auto i : poly.vertices)
+      inside = inside && box.contains(v[i].getVector3fMap());
+    if (inside)
+      out.polygons.push_back(poly);
+  }
+  return out;
 }
 
 int render(const Options& opt) {
@@ -51,7 +75,17 @@ int render(const Options& opt) {
   pcl::PolygonMesh mesh;
   if (pcl::io::loadPLYFile(ibs_path, mesh) != 0 || mesh.polygons.empty())
     throw std::runtime_error("cannot read '" + ibs_path + "' as a mesh");
-  const Eigen::Vector3f up = parseAxis(opt.get("up", "0,0,1"));
+  const Eigen::Vector3f up = parseAxis("up", opt.get("up", "0,0,1"));
+  pcl::PointXYZRGB lo, hi;
+  pcl::getMinMax3D(*cloud, lo, hi);
+  const Eigen::AlignedBox3f bounds(lo.getVector3fMap(), hi.getVector3fMap());
+  const double crop = opt.getNumber("crop", 0.15);
+  if (crop >= 0.0) {
+    const Eigen::Vector3f grow = static_cast<float>(crop) * bounds.sizes();
+    mesh = cropped(mesh, Eigen::AlignedBox3f(bounds.min() - grow, bounds.max() + grow));
+    if (mesh.polygons.empty())
+      throw std::runtime_error("no IBS polygon lies within the crop box; try a larger --crop");
+  }
 
   pcl::visualization::PCLVisualizer viewer("pcl_ibs render", false);
   viewer.getRenderWindow()->SetOffScreenRendering(1);
@@ -63,15 +97,14 @@ int render(const Options& opt) {
   viewer.addPolygonMesh(mesh, "ibs");
   viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_OPACITY, 0.75, "ibs");
 
-  // Frame the objects (not the far-reaching IBS rim): look at their centre from a raised
-  // three-quarter view at a distance that fits their extent.
-  pcl::PointXYZRGB lo, hi;
-  pcl::getMinMax3D(*cloud, lo, hi);
-  const Eigen::Vector3f centre = 0.5f * (lo.getVector3fMap() + hi.getVector3fMap());
-  const float extent = (hi.getVector3fMap() - lo.getVector3fMap()).norm();
-  Eigen::Vector3f side = up.unitOrthogonal();
-  const Eigen::Vector3f eye =
-      centre + 1.6f * extent * (0.55f * up + 0.75f * side + 0.45f * up.cross(side)).normalized();
+  // Frame the objects: look at their centre from a distance that fits their extent.
+  const Eigen::Vector3f centre = bounds.center();
+  const float extent = bounds.diagonal().norm();
+  const Eigen::Vector3f side = up.unitOrthogonal();
+  const Eigen::Vector3f view =
+      opt.has("view") ? parseAxis("view", opt.get("view"))
+                      : Eigen::Vector3f(0.55f * up + 0.75f * side + 0.45f * up.cross(side));
+  const Eigen::Vector3f eye = centre + 1.4f * extent * view.normalized();
   viewer.setCameraPosition(eye.x(), eye.y(), eye.z(), centre.x(), centre.y(), centre.z(), up.x(),
                            up.y(), up.z());
   // The visualizer was made without an interactor (no event loop off screen), so grab the
@@ -94,7 +127,8 @@ int render(const Options& opt) {
 
 int runRender(int argc, char** argv) {
   try {
-    const Options opt(argc, argv, {"scene-cloud", "ibs", "output", "width", "height", "up"},
+    const Options opt(argc, argv,
+                      {"scene-cloud", "ibs", "output", "width", "height", "up", "view", "crop"},
                       {"overwrite"});
     if (opt.help()) {
       std::fputs(kUsage, stdout);

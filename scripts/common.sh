@@ -1,0 +1,29 @@
+# Shared by the quick-start scripts: install what is missing, configure, build.
+# Sourced, not run. Works as root on a fresh Debian 12 (sudo is used when not root).
+set -euo pipefail
+
+PCL_IBS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+PCL_IBS_BUILD="${PCL_IBS_BUILD:-$PCL_IBS_ROOT/build}"
+
+# Debian packages the build, the tests and the demo need.
+PCL_IBS_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libqhull-dev libeigen3-dev
+  libboost-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  libgl1-mesa-dri pcl-tools)
+
+ensure_packages() {
+  local missing=()
+  for p in "${PCL_IBS_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "[setup] installing: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  cmake -S "$PCL_IBS_ROOT" -B "$PCL_IBS_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$PCL_IBS_BUILD" -j"$(nproc)"
+}

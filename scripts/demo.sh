@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Quick start, command 1: the main job on shipped real data. For each scene it computes the IBS
+# and writes, under out/<scene>/: ibs.ply (coloured by object pair), scene.pcd (samples coloured
+# by object), summary.json, and view.png (a render). Open one in PCL's viewer with:
+#   pcl_viewer out/<scene>/scene.pcd out/<scene>/ibs.ply
+source "$(dirname "$0")/common.sh"
+ensure_packages
+configure_and_build
+DATA="$PCL_IBS_ROOT/../shared/data"
+OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
+TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
+[ -d "$DATA" ] || { echo "demo: error: shared data not found at $DATA" >&2; exit 1; }
+
+run_scene() { # name, up axis, view direction, scene, extra compute options...
+  local name=$1 up=$2 view=$3 scene=$4
+  shift 4
+  mkdir -p "$OUT/$name"
+  echo "== $name: $scene"
+  "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --scene-cloud "$OUT/$name/scene.pcd" \
+    --summary "$OUT/$name/summary.json" --overwrite "$@"
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render --scene-cloud "$OUT/$name/scene.pcd" \
+    --ibs "$OUT/$name/ibs.ply" --output "$OUT/$name/view.png" --up "$up" --view "$view" --overwrite
+  python3 - "$OUT/$name/summary.json" <<'PY' 2>/dev/null || true
+import json, sys
+s = json.load(open(sys.argv[1]))
+b = s["betti"]; r = s["refinement"]
+print(f"   objects {len(s['objects'])}, polygons {s['ibs']['polygons']}, betti ({b['b0']},{b['b1']},{b['b2']}),"
+      f" refinement {r['rounds']} rounds / {r['penetrations_left']} left, total {s['timings_ms']['total']:.0f} ms")
+PY
+}
+
+# Kinect tabletop scan with per-object labels (mOSD scheme: table parts -> 1, objects label/10).
+run_scene mosd_test43 0,-1,0 0.3,-0.8,-1 "$DATA/scans/mosd_test43.pcd" --label-scheme mosd
+# Unlabelled stereo scan: segmented into the table plane and the clusters on it.
+run_scene table_mug 0,-1,0 0.3,-0.8,-1 "$DATA/scans/table_scene_mug_stereo_textured.pcd"
+# Furniture meshes: a chair tucked under a desk (Y up).
+run_scene chair_under_desk 0,1,0 1,0.6,1.2 "$PCL_IBS_ROOT/data/scenes/chair_under_desk.json" --samples 4000
+echo "results in $OUT"
