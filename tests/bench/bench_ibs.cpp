@@ -474,6 +474,15 @@ public:
                         counter(*e, "polygons"));
           out << line;
         }
+    for (const auto& sc : scenes)
+      if (const Entry* e = find("IBS_reconstruct/" + sc); e && e->counters.count("rounds")) {
+        std::snprintf(
+            line, sizeof line,
+            "refinement %-11s rounds %.0f  samples added %.0f  penetrations %.0f -> %.0f\n",
+            sc.c_str(), counter(*e, "rounds"), counter(*e, "added"), counter(*e, "pen_init"),
+            counter(*e, "pen_left"));
+        out << line;
+      }
     out << "\n== peak memory (VmHWM after the case, and above the RSS at its start) ==\n";
     for (const auto& sc : scenes)
       for (const char* kind :

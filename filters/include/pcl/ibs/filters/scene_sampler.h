@@ -18,8 +18,9 @@ struct SceneSamplingParameters {
   /// Samples per object: meshes by area-uniform subdivision, clouds thinned to uniform spacing.
   std::size_t samples_per_object = 2000;
   /// Reference density for mesh objects, as a multiple of the sample count. The reference stands
-  /// in for the mesh surface when looking for penetrations, and supplies the refinement samples.
-  float reference_oversampling = 8.0f;
+  /// in for the mesh surface when looking for penetrations, and supplies the refinement samples;
+  /// refinement resolves gaps down to about its spacing (sample spacing / sqrt(this)).
+  float reference_oversampling = 16.0f;
   /// Use cloud objects' points as they are (no thinning); their reference is then the samples.
   bool keep_all_points = false;
   unsigned seed = 1;

@@ -1,0 +1,116 @@
+// Penetration refinement (thesis 3.2): a cup standing just above a table (3 cm gap), sampled too
+// coarsely for the gap, has an IBS that cuts through the objects; refinement must remove every
+// penetration and bring the bisector to the middle of the gap, where geometry puts it. (With
+// exact contact the two surfaces coincide and the bisector is not defined by them alone.)
+#include <pcl/ibs/filters/scene_sampler.h>
+#include <pcl/ibs/interaction_bisector_surface.h>
+#include <pcl/ibs/primitives.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+namespace prim = pcl::ibs::primitives;
+using V = Eigen::Vector3f;
+constexpr float kGap = 0.03f;
+
+pcl::ibs::Scene cupOnTable() {
+  pcl::ibs::Scene s;
+  s.objects.resize(2);
+  s.objects[0].name = "table";
+  s.objects[0].label = 1;
+  s.objects[0].mesh.reset(new pcl::PolygonMesh(prim::makeBox(V(-1, -1, -0.05f), V(1, 1, 0))));
+  s.objects[1].name = "cup";
+  s.objects[1].label = 2;
+  s.objects[1].mesh.reset(
+      new pcl::PolygonMesh(prim::makeTube(V(0, 0, kGap), V(0, 0, 1), 0.12f, 0.15f, 0.3f, 48)));
+  return s;
+}
+
+struct RefinedIBS {
+  pcl::ibs::IBSMesh ibs;
+  pcl::ibs::RefinementReport report;
+  std::size_t samples_in = 0, samples_out = 0;
+  pcl::PointCloud<pcl::PointXYZL> samples, reference;
+};
+
+RefinedIBS run(unsigned rounds) {
+  pcl::ibs::SceneSamplingParameters params;
+  params.samples_per_object = 600;
+  params.seed = 5;
+  const auto sampled = pcl::ibs::sampleScene(cupOnTable(), params);
+  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
+  ibs.setInputCloud(sampled.samples);
+  ibs.setReferenceCloud(sampled.reference);
+  ibs.setMaxRefinementRounds(rounds);
+  pcl::PolygonMesh mesh;
+  ibs.reconstruct(mesh);
+  return {ibs.getIBS(),
+          ibs.getRefinementReport(),
+          sampled.samples->size(),
+          ibs.getSamples()->size(),
+          *ibs.getSamples(),
+          *sampled.reference};
+}
+
+TEST(Refinement, CoarseContactPenetratesWithoutRefinement) {
+  const RefinedIBS r = run(0);
+  EXPECT_TRUE(r.report.checked);
+  EXPECT_GT(r.report.penetrations_initial, 0u) << "600 samples on a 2 m table cannot resolve it";
+  EXPECT_EQ(r.report.penetrations_left, r.report.penetrations_initial);
+  EXPECT_EQ(r.report.rounds, 0u);
+  EXPECT_EQ(r.samples_out, r.samples_in);
+}
+
+TEST(Refinement, RemovesEveryPenetrationInBoundedRounds) {
+  const RefinedIBS r = run(6);
+  EXPECT_GT(r.report.penetrations_initial, 0u);
+  EXPECT_EQ(r.report.penetrations_left, 0u);
+  EXPECT_GE(r.report.rounds, 1u);
+  EXPECT_LE(r.report.rounds, 6u);
+  EXPECT_EQ(r.samples_out, r.samples_in + r.report.samples_added);
+  EXPECT_EQ(r.report.per_round.size(), r.report.rounds);
+  // Independently of the class's own count: by brute force, every reference point's nearest
+  // final sample is of its own object.
+  std::size_t wrong = 0;
+  for (const auto& q : r.reference) {
+    float best = std::numeric_limits<float>::infinity();
+    std::uint32_t label = 0;
+    for (const auto& p : r.samples)
+      if (const float d = (p.getVector3fMap() - q.getVector3fMap()).squaredNorm(); d < best)
+        best = d, label = p.label;
+    wrong += label != q.label && best > 0.f;
+  }
+  EXPECT_EQ(wrong, 0u);
+}
+
+TEST(Refinement, BisectorSitsOnTheContactAfterRefinement) {
+  // Under the cup's rim (radius 0.12..0.15) the table top (z = 0) and the rim (z = kGap) face
+  // each other: the IBS between them is the plane z = kGap / 2. Measure how far the polygons
+  // under the rim stray from it.
+  auto rimError = [](const pcl::ibs::IBSMesh& ibs) {
+    float worst = 0.f;
+    for (const auto k : ibs.polygonsOfPair(1, 2)) {
+      const Eigen::Vector3f c = ibs.centroid(k);
+      const float r = c.head<2>().norm();
+      if (r > 0.125f && r < 0.145f && c.z() < kGap)
+        worst = std::max(worst, std::abs(c.z() - 0.5f * kGap));
+    }
+    return worst;
+  };
+  const RefinedIBS coarse = run(0), refined = run(6);
+  const float before = rimError(coarse.ibs), after = rimError(refined.ibs);
+  // The reference stands in for the table's surface only at its points; between them the
+  // bisector may sag into the surface by a fraction of their spacing.
+  std::size_t table_refs = 0;
+  for (const auto& q : refined.reference)
+    table_refs += q.label == 1;
+  const float table_area = 2 * 2 * 2 + 4 * 2 * 0.05f;
+  const float spacing = std::sqrt(table_area / static_cast<float>(table_refs));
+  EXPECT_LT(after, 0.5f * before);
+  EXPECT_LT(after, 0.5f * kGap + 0.25f * spacing) << "reference spacing " << spacing;
+}
+
+} // namespace
