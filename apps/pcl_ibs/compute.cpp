@@ -136,6 +136,7 @@ int compute(const Options& opt) {
   const auto& stats = ibs.getBisectorStats();
   timings["qhull"] = stats.qhull_ms;
   timings["ridge_extraction"] = stats.extraction_ms;
+  timings["refinement"] = report.milliseconds;
 
   const pcl::ibs::BettiNumbers betti = pcl::ibs::computeBettiNumbers(surface);
   const auto pairs = pcl::ibs::summarisePairs(surface);

@@ -1,47 +1,69 @@
+#include <flann/flann.hpp>
 #include <pcl/common/common.h>
 #include <pcl/common/io.h>
 #include <pcl/ibs/ibs_computation.h>
-#include <pcl/kdtree/kdtree_flann.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <set>
 
 namespace pcl {
 namespace ibs {
 
 namespace {
+using FlannIndex = flann::Index<flann::L2_Simple<float>>;
+
 /** Each reference point's nearest sample (its label and squared distance), kept up to date as
- * samples are added: a new sample can only take points closer to it than their current nearest,
- * so each round queries a tree of the new samples alone instead of all of them. */
+ * samples are added. The first pass is one batch k-NN query of all reference points. After that
+ * a new sample can only take reference points nearer to it than their current nearest sample,
+ * so each round only looks, around each new sample, within the largest such distance: a radius
+ * search in a tree of the reference points, built once. */
 class NearestSampleTracker {
 public:
   explicit NearestSampleTracker(const pcl::PointCloud<pcl::PointXYZL>& reference)
-      : reference_(reference), label_(reference.size(), 0),
+      : reference_(reference), ref_xyz_(xyzOf(reference, 0)), label_(reference.size(), 0),
         d2_(reference.size(), std::numeric_limits<float>::infinity()) {}
 
   void add(const pcl::PointCloud<pcl::PointXYZL>& samples, std::size_t from) {
-    if (from >= samples.size())
+    if (from >= samples.size() || reference_.empty())
       return;
-    // Index xyz only: FLANN must not see the label as a coordinate.
-    auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    xyz->reserve(samples.size() - from);
-    std::vector<std::uint32_t> labels;
-    for (std::size_t i = from; i < samples.size(); ++i) {
-      xyz->push_back(pcl::PointXYZ(samples[i].x, samples[i].y, samples[i].z));
-      labels.push_back(samples[i].label);
+    flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED, 0.f, false);
+    params.cores = 0; // all cores, where FLANN was built with OpenMP
+    std::vector<float> sample_xyz = xyzOf(samples, from);
+    const std::size_t m = samples.size() - from;
+    flann::Matrix<float> news(sample_xyz.data(), m, 3);
+    if (from == 0) {
+      FlannIndex tree(news, flann::KDTreeSingleIndexParams(15));
+      tree.buildIndex();
+      std::vector<int> nn(reference_.size());
+      std::vector<float> d2(reference_.size());
+      flann::Matrix<int> nn_m(nn.data(), nn.size(), 1);
+      flann::Matrix<float> d2_m(d2.data(), d2.size(), 1);
+      tree.knnSearch(refs(), nn_m, d2_m, 1, params);
+      for (std::size_t i = 0; i < reference_.size(); ++i)
+        if (nn[i] >= 0 && d2[i] < d2_[i])
+          d2_[i] = d2[i], label_[i] = samples[static_cast<std::size_t>(nn[i])].label;
+      return;
     }
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);
-    tree.setInputCloud(xyz);
-    pcl::Indices nn(1);
-    std::vector<float> d2(1);
-    for (std::size_t i = 0; i < reference_.size(); ++i) {
-      const auto& r = reference_[i];
-      if (tree.nearestKSearch(pcl::PointXYZ(r.x, r.y, r.z), 1, nn, d2) == 1 && d2[0] < d2_[i]) {
-        d2_[i] = d2[0];
-        label_[i] = labels[nn[0]];
+    if (!ref_tree_) {
+      ref_tree_ = std::make_unique<FlannIndex>(refs(), flann::KDTreeSingleIndexParams(15));
+      ref_tree_->buildIndex();
+    }
+    float reach = 0.f; // FLANN's L2 radius is a squared distance, like d2_
+    for (const float d : d2_)
+      if (std::isfinite(d))
+        reach = std::max(reach, d);
+    std::vector<std::vector<int>> hits;
+    std::vector<std::vector<float>> hit_d2;
+    ref_tree_->radiusSearch(news, hits, hit_d2, reach, params);
+    for (std::size_t j = 0; j < m; ++j)
+      for (std::size_t h = 0; h < hits[j].size(); ++h) {
+        const auto i = static_cast<std::size_t>(hits[j][h]);
+        if (hit_d2[j][h] < d2_[i])
+          d2_[i] = hit_d2[j][h], label_[i] = samples[from + j].label;
       }
-    }
   }
 
   /** Reference points whose nearest sample is another object's. A point that coincides with a
@@ -55,9 +77,22 @@ public:
   }
 
 private:
+  static std::vector<float> xyzOf(const pcl::PointCloud<pcl::PointXYZL>& c, std::size_t from) {
+    std::vector<float> xyz;
+    xyz.reserve(3 * (c.size() - std::min(from, c.size())));
+    for (std::size_t i = from; i < c.size(); ++i)
+      xyz.insert(xyz.end(), {c[i].x, c[i].y, c[i].z});
+    return xyz;
+  }
+  flann::Matrix<float> refs() {
+    return flann::Matrix<float>(ref_xyz_.data(), reference_.size(), 3);
+  }
+
   const pcl::PointCloud<pcl::PointXYZL>& reference_;
+  std::vector<float> ref_xyz_;
   std::vector<std::uint32_t> label_;
   std::vector<float> d2_;
+  std::unique_ptr<FlannIndex> ref_tree_;
 };
 } // namespace
 
@@ -123,6 +158,7 @@ bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
   // "refine, recompute, repeat" loop gives the same surface with one Qhull run instead of one per
   // round.
   if (reference && !reference->empty()) {
+    const auto t0 = std::chrono::steady_clock::now();
     report.checked = true;
     std::vector<char> promoted(reference->size(), 0);
     NearestSampleTracker tracker(*reference);
@@ -148,6 +184,8 @@ bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
     }
     report.penetrations_left = wrong.size();
     report.samples_added = added.size();
+    report.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
   const std::size_t sphere_count = params.bounding_sphere_samples > 0

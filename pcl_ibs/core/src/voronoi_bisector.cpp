@@ -181,14 +181,18 @@ struct RidgeCollector {
 
   /** A Voronoi ridge between sites sa and sb: an IBS polygon when the two belong to different
    * objects, otherwise a passage joining the two cells' regions of space. */
-  void ridge(qhT* qh, std::size_t sa, std::size_t sb, setT* centers, bool unbounded) {
+  bool separates(std::size_t sa, std::size_t sb) const {
     const auto ca = classOf(sa), cb = classOf(sb);
-    const bool separates = ca != cb && ca != kNonObject && cb != kNonObject;
-    if (separates && !unbounded) {
+    return ca != cb && ca != kNonObject && cb != kNonObject;
+  }
+
+  void ridge(qhT* qh, std::size_t sa, std::size_t sb, setT* centers, bool unbounded) {
+    const bool separating = separates(sa, sb);
+    if (separating && !unbounded) {
       addPolygon(qh, sa, sb, centers);
       return;
     }
-    if (separates)
+    if (separating)
       ++unbounded_dropped; // trimming too coarse to close it; it is not part of the IBS
     regions.unite(static_cast<std::uint32_t>(sa), static_cast<std::uint32_t>(sb));
     if (unbounded)
@@ -202,8 +206,17 @@ void collectRidge(qhT* qh, FILE* fp, vertexT* vertex, vertexT* vertex_a, setT* c
   const auto sa = static_cast<std::size_t>(qh_pointid(qh, vertex->point));
   const auto sb = static_cast<std::size_t>(qh_pointid(qh, vertex_a->point));
   if (sa >= c->num_sites || sb >= c->num_sites)
-    return; // Qz's point at infinity
-  c->ridge(qh, sa, sb, centers, unbounded != 0);
+    return;
+  if (!c->separates(sa, sb) || unbounded) {
+    c->ridge(qh, sa, sb, centers, unbounded != 0);
+    return;
+  }
+  // Only a face of the IBS needs its corners in cyclic order. qh_eachvoronoi would order every
+  // ridge it visits (most of them join two cells of one object); ordering here, in the state
+  // qh_eachvoronoi calls us in, is exactly what its 'inorder' option does.
+  setT* ordered = qh_detvridge3(qh, vertex, vertex_a);
+  c->ridge(qh, sa, sb, ordered, false);
+  qh_settempfree(qh, &ordered);
 }
 
 } // namespace
@@ -244,22 +257,26 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
   local.voronoi_vertices = centres - 1;
   RidgeCollector collector(xyz, labels, centres, out);
 
-  // One pass over the Delaunay cells. A cell whose sites all belong to one object (or all to the
-  // sphere) carries no IBS ridge: its sites' Voronoi cells meet at its centre without an IBS
-  // face there, so they lie in one region of space. Only sites of mixed cells can have an IBS
-  // ridge; only those are handed to qh_eachvoronoi, which keeps the extraction far cheaper than
+  // One pass over the Delaunay cells. A cell whose sites belong to at most one object (the rest
+  // being sphere sites) carries no IBS ridge: its sites' Voronoi cells meet at its centre without
+  // an IBS face there, so they lie in one region of space. Only sites of mixed cells can have an
+  // IBS ridge; only those are handed to qh_eachvoronoi, which keeps the extraction far cheaper than
   // walking every ridge of the diagram.
   std::vector<char> on_interface(num_sites, 0);
   FORALLfacets {
+    // Mixed = sites of two different objects; the sphere's sites do not count, as no IBS face
+    // has one (and most cells near the sphere would otherwise look mixed).
     std::uint32_t first = kNonObject;
-    bool mixed = false, any = false;
+    bool mixed = false;
     FOREACHvertex_(facet->vertices) {
       const auto id = static_cast<std::size_t>(qh_pointid(qh, vertex->point));
       if (id >= num_sites)
         continue;
       const auto c = collector.classOf(id);
-      if (!any)
-        first = c, any = true;
+      if (c == kNonObject)
+        continue;
+      if (first == kNonObject)
+        first = c;
       else if (c != first)
         mixed = true;
     }
@@ -290,7 +307,7 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
     if (id < num_sites && on_interface[id]) {
       ++local.interface_sites;
       qh_eachvoronoi(qh, reinterpret_cast<FILE*>(&collector), collectRidge, vertex, !qh_ALL,
-                     qh_RIDGEall, True /* corners in cyclic order */);
+                     qh_RIDGEall, False /* collectRidge orders the IBS faces */);
     }
   }
   local.unbounded_dropped = collector.unbounded_dropped;

@@ -33,6 +33,7 @@ struct RefinementReport {
   std::size_t penetrations_left = 0;    ///< ... when refinement stopped
   std::vector<std::size_t> per_round;   ///< penetrations found at the start of each round
   bool checked = false;                 ///< false when no reference cloud was given
+  double milliseconds = 0.0;            ///< time spent refining
 };
 
 /**
