@@ -22,6 +22,14 @@ endif()
 if(PCL_IBS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under AddressSanitizer and switches to
+  # its offset allocator, while Debian's (unsanitized) PCL keeps plain malloc: clouds allocated on
+  # one side and freed on the other would then be reported as bad frees. Keep Eigen's allocation
+  # the same as the PCL we link.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # Debian's PCL frees VTK's malloc'ed buffers with operator delete inside pcl::io::vtk2mesh;
+  # harmless with glibc, and not ours to fix.
+  set(PCL_IBS_TEST_ENVIRONMENT "ASAN_OPTIONS=alloc_dealloc_mismatch=0:detect_leaks=1")
 endif()
 
 # Never -march=native: Eigen's alignment would then differ from Debian's PCL build.

@@ -18,6 +18,9 @@ foreach(src ${test_srcs})
   add_dependencies(${name} pcl_ibs) # tests that run the CLI must not see a stale binary
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+  if(PCL_IBS_TEST_ENVIRONMENT)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PCL_IBS_TEST_ENVIRONMENT}")
+  endif()
 endforeach()
 
 # The installed package must be usable by a separate project: install into a scratch prefix,

@@ -3,7 +3,6 @@
 #include "ibs_output.h"
 #include "options.h"
 
-#include <pcl/console/print.h>
 #include <pcl/ibs/betti_numbers.h>
 #include <pcl/ibs/features/pair_summary.h>
 #include <pcl/ibs/filters/scene_sampler.h>
@@ -214,25 +213,10 @@ int compute(const Options& opt) {
 } // namespace
 
 int runCompute(int argc, char** argv) {
-  try {
-    const Options opt(argc, argv,
-                      {"output", "summary", "scene-cloud", "samples", "refine-rounds", "seed",
-                       "sphere-scale", "label-scheme"},
-                      {"keep-all-points", "overwrite", "quiet"});
-    if (opt.help()) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    // Library diagnostics would add lines to what must be one clear error line.
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return compute(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "pcl_ibs compute: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pcl_ibs compute: error: %s\n", e.what());
-    return 1;
-  }
+  return runCommand("compute", kUsage, argc, argv,
+                    {"output", "summary", "scene-cloud", "samples", "refine-rounds", "seed",
+                     "sphere-scale", "label-scheme"},
+                    {"keep-all-points", "overwrite", "quiet"}, compute);
 }
 
 } // namespace pcl_ibs_cli

@@ -1,7 +1,10 @@
 #include "options.h"
 
+#include <pcl/console/print.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <unistd.h>
@@ -66,6 +69,27 @@ double Options::getNumber(const std::string& name, double fallback) const {
 
 int Options::getInt(const std::string& name, int fallback) const {
   return static_cast<int>(getCount(name, static_cast<unsigned long>(fallback), 1000000000UL));
+}
+
+int runCommand(const char* name, const char* usage, int argc, char** argv,
+               const std::set<std::string>& valued, const std::set<std::string>& flags,
+               const std::function<int(const Options&)>& body) {
+  try {
+    const Options opt(argc, argv, valued, flags);
+    if (opt.help()) {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    // Library diagnostics would add lines to what must be one clear error line.
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return body(opt);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "pcl_ibs %s: error: %s\n", name, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pcl_ibs %s: error: %s\n", name, e.what());
+    return 1;
+  }
 }
 
 void checkWritableOutput(const std::string& path, bool overwrite) {

@@ -1,6 +1,7 @@
 #pragma once
 // A small, strict option parser for the subcommands: positional arguments, "--name value"
 // options and "--flag" switches; anything unknown is an error, never silently ignored.
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -37,6 +38,12 @@ private:
   std::map<std::string, std::string> values_;
   std::set<std::string> set_flags_;
 };
+
+/** Runs a subcommand the way every one runs: parse, --help, quiet PCL, and every error as one
+ * line "pcl_ibs <name>: error: ..." with exit 2 for usage errors and 1 otherwise. */
+int runCommand(const char* name, const char* usage, int argc, char** argv,
+               const std::set<std::string>& valued, const std::set<std::string>& flags,
+               const std::function<int(const Options&)>& body);
 
 /** Refuses (UsageError) to write over an existing file unless allowed, and checks up front that
  * the folder can be written, so a long run does not fail at its last step. */

@@ -4,7 +4,6 @@
 #include "options.h"
 
 #include <pcl/common/common.h>
-#include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -36,8 +35,8 @@ const char* kUsage =
 Eigen::Vector3f parseAxis(const char* option, const std::string& s) {
   Eigen::Vector3f v;
   char tail = 0;
-  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 ||
-      !v.allFinite() || v.norm() == 0.f)
+  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 || !v.allFinite() ||
+      v.norm() == 0.f)
     throw UsageError(std::string("--") + option + " takes three numbers x,y,z, not '" + s + "'");
   return v.normalized();
 }
@@ -126,23 +125,9 @@ int render(const Options& opt) {
 } // namespace
 
 int runRender(int argc, char** argv) {
-  try {
-    const Options opt(argc, argv,
-                      {"scene-cloud", "ibs", "output", "width", "height", "up", "view", "crop"},
-                      {"overwrite"});
-    if (opt.help()) {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-    return render(opt);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "pcl_ibs render: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pcl_ibs render: error: %s\n", e.what());
-    return 1;
-  }
+  return runCommand("render", kUsage, argc, argv,
+                    {"scene-cloud", "ibs", "output", "width", "height", "up", "view", "crop"},
+                    {"overwrite"}, render);
 }
 
 } // namespace pcl_ibs_cli

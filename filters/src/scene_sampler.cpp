@@ -7,19 +7,6 @@ namespace pcl {
 namespace ibs {
 namespace {
 
-void appendLabelled(const pcl::PointCloud<pcl::PointXYZ>& in, std::uint32_t label,
-                    pcl::PointCloud<pcl::PointXYZL>& out) {
-  out.reserve(out.size() + in.size());
-  for (const auto& p : in) {
-    pcl::PointXYZL q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    q.label = label;
-    out.push_back(q);
-  }
-}
-
 pcl::PointCloud<pcl::PointXYZ> sampleMesh(const SceneObject& object, std::size_t n, unsigned seed) {
   MeshSampling sampler;
   sampler.setInputMesh(object.mesh);
@@ -32,6 +19,19 @@ pcl::PointCloud<pcl::PointXYZ> sampleMesh(const SceneObject& object, std::size_t
 }
 
 } // namespace
+
+void appendLabelled(const pcl::PointCloud<pcl::PointXYZ>& points, std::uint32_t label,
+                    pcl::PointCloud<pcl::PointXYZL>& out) {
+  out.reserve(out.size() + points.size());
+  for (const auto& p : points) {
+    pcl::PointXYZL q;
+    q.x = p.x;
+    q.y = p.y;
+    q.z = p.z;
+    q.label = label;
+    out.push_back(q);
+  }
+}
 
 SceneSamples sampleScene(const Scene& scene, const SceneSamplingParameters& params) {
   if (params.samples_per_object == 0)

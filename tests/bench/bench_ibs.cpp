@@ -18,6 +18,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/conversions.h>
 #include <pcl/ibs/filters/mesh_sampling.h>
+#include <pcl/ibs/filters/scene_sampler.h>
 #include <pcl/ibs/ibs_computation.h>
 #include <pcl/ibs/interaction_bisector_surface.h>
 #include <pcl/ibs/primitives.h>
@@ -73,30 +74,16 @@ void sampleInto(const pcl::PolygonMesh& mesh, std::size_t n, std::uint32_t label
     std::fprintf(stderr, "bench_ibs: sampling label %u failed\n", label);
     std::exit(2);
   }
-  for (const auto& p : pts) {
-    pcl::PointXYZL q;
-    q.x = p.x;
-    q.y = p.y;
-    q.z = p.z;
-    q.label = label;
-    out.push_back(q);
-  }
+  pcl::ibs::appendLabelled(pts, label, out);
 }
 
-/** The xyz / labels computeIBS builds from these samples (bounding_sphere_samples = 0). */
+/** The xyz / labels computeIBS builds from these samples (default parameters). */
 void qhullInput(const Cloud& samples, std::vector<double>& xyz,
                 std::vector<std::uint32_t>& labels) {
-  const std::size_t count = std::max<std::size_t>(256, samples.size() / 8);
-  const auto sphere = pcl::ibs::boundingSphereSamples(samples, 1.5f, count);
-  xyz.clear();
+  xyz = pcl::ibs::voronoiSites(samples, pcl::ibs::IBSParameters());
   labels.clear();
-  xyz.reserve(3 * (samples.size() + sphere.size()));
-  for (const auto& p : samples) {
-    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+  for (const auto& p : samples)
     labels.push_back(p.label);
-  }
-  for (const auto& s : sphere)
-    xyz.insert(xyz.end(), {s.x(), s.y(), s.z()});
 }
 
 void finish(Scene& s) {

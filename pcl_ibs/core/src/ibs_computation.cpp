@@ -130,6 +130,21 @@ std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::Po
   return out;
 }
 
+std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                 const IBSParameters& params) {
+  const std::size_t sphere_count = params.bounding_sphere_samples > 0
+                                       ? params.bounding_sphere_samples
+                                       : std::max<std::size_t>(256, samples.size() / 8);
+  const auto sphere = boundingSphereSamples(samples, params.bounding_sphere_scale, sphere_count);
+  std::vector<double> xyz;
+  xyz.reserve(3 * (samples.size() + sphere.size()));
+  for (const auto& p : samples)
+    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+  for (const auto& s : sphere)
+    xyz.insert(xyz.end(), {s.x(), s.y(), s.z()});
+  return xyz;
+}
+
 bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
                 const pcl::PointCloud<pcl::PointXYZL>* reference, const IBSParameters& params,
                 IBSMesh& out, RefinementReport& report, std::vector<std::size_t>& added,
@@ -188,20 +203,11 @@ bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  const std::size_t sphere_count = params.bounding_sphere_samples > 0
-                                       ? params.bounding_sphere_samples
-                                       : std::max<std::size_t>(256, samples.size() / 8);
-  const auto sphere = boundingSphereSamples(samples, params.bounding_sphere_scale, sphere_count);
-  std::vector<double> xyz;
   std::vector<std::uint32_t> sample_labels;
-  xyz.reserve(3 * (samples.size() + sphere.size()));
   sample_labels.reserve(samples.size());
-  for (const auto& p : samples) {
-    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+  for (const auto& p : samples)
     sample_labels.push_back(p.label);
-  }
-  for (const auto& s : sphere)
-    xyz.insert(xyz.end(), {s.x(), s.y(), s.z()});
+  const std::vector<double> xyz = voronoiSites(samples, params);
   return computeVoronoiBisector(xyz, sample_labels, out, stats, error);
 }
 

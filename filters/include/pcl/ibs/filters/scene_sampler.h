@@ -32,6 +32,10 @@ struct SceneSamples {
   std::vector<std::size_t> samples_per_label; ///< parallel to scene.objects
 };
 
+/** Appends the points to out with the given label. */
+void appendLabelled(const pcl::PointCloud<pcl::PointXYZ>& points, std::uint32_t label,
+                    pcl::PointCloud<pcl::PointXYZL>& out);
+
 /** Samples every object of the scene. Throws SceneError when an object yields no sample. */
 SceneSamples sampleScene(const Scene& scene, const SceneSamplingParameters& params);
 

@@ -49,6 +49,10 @@ std::vector<std::size_t> findPenetrations(const pcl::PointCloud<pcl::PointXYZL>&
 std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                                    float diameter_scale, std::size_t count);
 
+/** What computeIBS hands Qhull for these samples: their xyz, then the bounding sphere's. */
+std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                 const IBSParameters& params);
+
 /**
  * Runs refinement (when reference is non-empty and rounds > 0) and then the bisector.
  * samples grows by the reference points added; added lists their indices in reference.
