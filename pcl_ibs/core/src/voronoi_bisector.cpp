@@ -2,7 +2,7 @@
 
 #include <pcl/ibs/voronoi_bisector.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <libqhull_r/qhull_ra.h>
 
 #include <chrono>
@@ -121,15 +121,16 @@ struct RidgeCollector {
     }
     if (p.size() < 4)
       return p.empty() ? Eigen::Vector3d::Zero() : p[0];
-    // |x - p0|^2 = |x - pi|^2  <=>  2 (pi - p0) . (x - p0) = |pi - p0|^2, solved relative to p0.
-    Eigen::Matrix3d m;
-    Eigen::Vector3d rhs;
-    for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector3d e = p[i + 1] - p[0];
-      m.row(i) = 2.0 * e.transpose();
-      rhs[i] = e.squaredNorm();
-    }
-    return p[0] + m.colPivHouseholderQr().solve(rhs);
+    // Closed form, relative to p0 for precision: with a, b, c the edges from p0,
+    // x - p0 = (|a|^2 b x c + |b|^2 c x a + |c|^2 a x b) / (2 a . (b x c)).
+    const Eigen::Vector3d a = p[1] - p[0], b = p[2] - p[0], c = p[3] - p[0];
+    const Eigen::Vector3d bc = b.cross(c);
+    const double det = 2.0 * a.dot(bc);
+    if (det == 0.0)
+      return p[0];
+    return p[0] +
+           (a.squaredNorm() * bc + b.squaredNorm() * c.cross(a) + c.squaredNorm() * a.cross(b)) /
+               det;
   }
 
   std::uint32_t meshVertex(qhT* qh, facetT* facet) {
