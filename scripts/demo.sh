@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Quick start, command 1: the main job on shipped real data. For each scene it computes the IBS
-# and writes, under out/<scene>/: ibs.ply (coloured by object pair), scene.pcd (samples coloured
-# by object), summary.json, and view.png (a render). Open one in PCL's viewer with:
-#   pcl_viewer out/<scene>/scene.pcd out/<scene>/ibs.ply
+# and writes, under out/<scene>/: ibs.ply and ibs.vtk (coloured by object pair; pcl_viewer opens
+# meshes as .vtk), scene.pcd (samples coloured by object), summary.json, and view.png (a render).
+# Open one in PCL's viewer with:
+#   pcl_viewer out/<scene>/scene.pcd out/<scene>/ibs.vtk
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build
@@ -18,6 +19,7 @@ run_scene() { # name, up axis, view direction, scene, extra compute options...
   echo "== $name: $scene"
   "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --scene-cloud "$OUT/$name/scene.pcd" \
     --summary "$OUT/$name/summary.json" --overwrite "$@"
+  pcl_ply2vtk "$OUT/$name/ibs.ply" "$OUT/$name/ibs.vtk" >/dev/null
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render --scene-cloud "$OUT/$name/scene.pcd" \
     --ibs "$OUT/$name/ibs.ply" --output "$OUT/$name/view.png" --up "$up" --view "$view" --overwrite
   python3 - "$OUT/$name/summary.json" <<'PY' 2>/dev/null || true

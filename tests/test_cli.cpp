@@ -9,6 +9,7 @@
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
 #include <pcl/point_types.h>
 
 #include <nlohmann/json.hpp>
@@ -377,6 +378,25 @@ TEST_F(CliTest, BadLabelSchemeAndMissingArguments) {
 TEST_F(CliTest, SphereScaleWithTrailingGarbage) {
   const auto scene = writeTwoCubeScene();
   expectComputeError(scene, {"--sphere-scale", "2abc"}, {"--sphere-scale"}, 2);
+}
+
+TEST_F(CliTest, OutputWithUnknownMeshExtension) {
+  const auto scene = writeTwoCubeScene();
+  expectFailure({"compute", scene, "--output", path("ibs.txt").string(), "--quiet"},
+                {"ibs.txt", ".vtk"}, 2);
+}
+
+// pcl_viewer opens meshes as legacy VTK: --output X.vtk writes one, with the same polygons.
+TEST_F(CliTest, VtkOutputHoldsTheSameMesh) {
+  const auto scene = writeTwoCubeScene();
+  const std::string ply = path("ibs.ply").string(), vtk = path("ibs.vtk").string();
+  for (const auto& out : {ply, vtk})
+    ASSERT_EQ(run({"compute", scene, "--output", out, "--samples", "400", "--quiet"}).exit_code, 0);
+  pcl::PolygonMesh from_ply, from_vtk;
+  ASSERT_EQ(pcl::io::loadPLYFile(ply, from_ply), 0);
+  ASSERT_GT(pcl::io::loadPolygonFileVTK(vtk, from_vtk), 0);
+  EXPECT_GT(from_vtk.polygons.size(), 0u);
+  EXPECT_EQ(from_vtk.polygons.size(), from_ply.polygons.size());
 }
 
 // Two outputs naming one file would have the summary replace the IBS: refused up front.

@@ -27,7 +27,8 @@ const char* kUsage =
     "SCENE is a labelled cloud (.pcd/.ply with a 'label' field), a JSON scene of meshes and\n"
     "clouds, or an unlabelled scan (segmented into a table and the objects on it).\n\n"
     "options:\n"
-    "  --output IBS.ply          the IBS mesh, vertices coloured by object pair (required)\n"
+    "  --output IBS.ply|IBS.vtk  the IBS mesh, vertices coloured by object pair (required);\n"
+    "                            .vtk is the mesh format pcl_viewer opens\n"
     "  --summary SUMMARY.json    objects, Betti numbers, pairs, refinement, timings\n"
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
     "  --samples N               samples per object (default 2000)\n"
@@ -74,6 +75,8 @@ int compute(const Options& opt) {
   const std::string output = opt.get("output");
   if (output.empty())
     throw UsageError("--output IBS.ply is required");
+  if (!hasExtension(output, ".ply") && !hasExtension(output, ".vtk"))
+    throw UsageError("--output '" + output + "' must end in .ply or .vtk");
   const bool overwrite = opt.has("overwrite");
   std::set<std::string> outputs;
   for (const char* name : {"output", "summary", "scene-cloud"}) {

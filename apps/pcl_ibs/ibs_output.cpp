@@ -3,11 +3,22 @@
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_io.h>
+
+#include <algorithm>
+#include <cctype>
 
 #include <cmath>
 #include <map>
 
 namespace pcl_ibs_cli {
+
+bool hasExtension(const std::string& path, const std::string& ext) {
+  return path.size() >= ext.size() &&
+         std::equal(ext.rbegin(), ext.rend(), path.rbegin(), [](char a, char b) {
+           return a == std::tolower(static_cast<unsigned char>(b));
+         });
+}
 
 std::uint32_t paletteColour(std::size_t k) {
   const double h = std::fmod(0.11 + 0.618033988749895 * static_cast<double>(k), 1.0) * 6.0;
@@ -59,6 +70,8 @@ bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path) {
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
   mesh.polygons = ibs.polygons;
+  if (hasExtension(path, ".vtk")) // what pcl_viewer opens as a mesh
+    return pcl::io::saveVTKFile(path, mesh) == 0;
   return pcl::io::savePLYFileBinary(path, mesh) == 0;
 }
 

@@ -14,7 +14,11 @@ namespace pcl_ibs_cli {
 /** A distinct, stable colour for index k (golden-ratio hue walk). */
 std::uint32_t paletteColour(std::size_t k);
 
-/** Saves the IBS mesh; each vertex takes the colour of the object pair of its first polygon. */
+/** Case-insensitive check of a file name's ending, e.g. ".vtk". */
+bool hasExtension(const std::string& path, const std::string& ext);
+
+/** Saves the IBS mesh as .ply (binary) or .vtk (legacy VTK: the mesh format pcl_viewer opens);
+ * each vertex takes the colour of the object pair of its first polygon. */
 bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path);
 
 /** Saves labelled samples as PointXYZRGBL (colour by label) so pcl_viewer can show either. */

@@ -6,7 +6,7 @@
 #include <pcl/common/common.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
 #include <pcl/visualization/pcl_visualizer.h>
 
 #include <vtkPNGWriter.h>
@@ -21,7 +21,8 @@ namespace pcl_ibs_cli {
 namespace {
 
 const char* kUsage =
-    "usage: pcl_ibs render --scene-cloud SCENE.pcd --ibs IBS.ply --output VIEW.png [options]\n\n"
+    "usage: pcl_ibs render --scene-cloud SCENE.pcd --ibs IBS.ply|.vtk --output VIEW.png "
+    "[options]\n\n"
     "Renders what `pcl_ibs compute` wrote, as pcl_viewer shows it, to a PNG.\n\n"
     "options:\n"
     "  --width W, --height H   image size (default 1024 x 768)\n"
@@ -72,7 +73,7 @@ int render(const Options& opt) {
   if (pcl::io::loadPCDFile(cloud_path, *cloud) != 0 || cloud->empty())
     throw std::runtime_error("cannot read '" + cloud_path + "' as a point cloud");
   pcl::PolygonMesh mesh;
-  if (pcl::io::loadPLYFile(ibs_path, mesh) != 0 || mesh.polygons.empty())
+  if (pcl::io::loadPolygonFile(ibs_path, mesh) == 0 || mesh.polygons.empty())
     throw std::runtime_error("cannot read '" + ibs_path + "' as a mesh");
   const Eigen::Vector3f up = parseAxis("up", opt.get("up", "0,0,1"));
   pcl::PointXYZRGB lo, hi;
