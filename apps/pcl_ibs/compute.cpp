@@ -75,8 +75,6 @@ int compute(const Options& opt) {
   const std::string output = opt.get("output");
   if (output.empty())
     throw UsageError("--output IBS.ply is required");
-  if (!hasExtension(output, ".ply") && !hasExtension(output, ".vtk"))
-    throw UsageError("--output '" + output + "' must end in .ply or .vtk");
   const bool overwrite = opt.has("overwrite");
   std::set<std::string> outputs;
   for (const char* name : {"output", "summary", "scene-cloud"}) {
@@ -87,6 +85,8 @@ int compute(const Options& opt) {
       throw UsageError("--" + std::string(name) + " '" + opt.get(name) +
                        "' names the same file as another output");
   }
+  if (!hasExtension(output, ".ply") && !hasExtension(output, ".vtk"))
+    throw UsageError("--output '" + output + "' must end in .ply or .vtk");
 
   pcl::ibs::SceneLoadOptions load_options;
   const std::string scheme = opt.get("label-scheme", "as-is");
