@@ -1,0 +1,148 @@
+#pragma once
+/**
+ * \file relation_descriptor.h
+ * The relationship descriptor of an object pair (thesis 3.4, 4.1.2): IBS shape (PFH mean + std),
+ * direction and distance histograms, Betti numbers (b1, b2) of IBS(a, b), and the DIS baseline;
+ * and their concatenation into the feature sets the thesis compares (table 4.2):
+ *   P    = shape                                   250 floats
+ *   PDI  = shape + direction                       260
+ *   PDD  = shape + direction + distance            270
+ *   PDDB = shape + direction + distance + (b1, b2) 272
+ *   DIS  = (height displacement, radial separation) 2
+ *
+ * Directedness: a descriptor is of the *reference* object a with respect to the other object b
+ * (thesis 3.4.3 "spatial relations are unidirectional"). The IBS normals are made to point
+ * toward the reference (orientToReference); that changes direction (bin i <-> 9 - i) and shape
+ * (f1, f3 change sign), not distance, Betti numbers or DIS, which are symmetric.
+ *
+ * concatenate() emits the raw values. The thesis then scales each feature type to [0, 1] over
+ * the data set before the SVM (4.1.2); that needs the whole training set, so it belongs to the
+ * classifier, not here. The histogram parts are already in [0, 1]; Betti numbers are counts and
+ * DIS is in metres.
+ */
+#include <pcl/ibs/betti_numbers.h>
+#include <pcl/ibs/features/dis.h>
+#include <pcl/ibs/features/ibs_histograms.h>
+#include <pcl/ibs/features/ibs_shape.h>
+#include <pcl/ibs/ibs_mesh.h>
+#include <pcl/ibs/point_types.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+enum class FeatureSet { P, PDI, PDD, PDDB, DIS };
+
+/** "P", "PDI", "PDD", "PDDB", "DIS". */
+const char* toString(FeatureSet set);
+/** Inverse of toString (case-insensitive; "PDDb" as the thesis's table spells it works too). */
+bool parseFeatureSet(const std::string& name, FeatureSet& set);
+
+struct RelationDescriptor {
+  std::uint32_t reference = 0;  ///< object a: the relation is of a with respect to b
+  std::uint32_t other = 0;      ///< object b
+  std::vector<float> shape;     ///< 2 b^3 (250): per-bin mean, then per-bin std
+  std::vector<float> direction; ///< 10 bins over [0, pi] of angle(normal toward a, up)
+  std::vector<float> distance;  ///< 10 bins over [0, 0.5 diagonal]
+  std::vector<float> betti;     ///< {b1, b2} of IBS(a, b)
+  std::vector<float> dis;       ///< {absolute height displacement, absolute radial separation}
+};
+
+/**
+ * The feature vector of one feature set. If a part the set needs is empty or holds a NaN,
+ * PCL_ERROR is printed and the result is empty.
+ */
+std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
+
+/** Length of concatenate(d, set) for the thesis's bin counts (b = 5, 10, 10). */
+std::size_t featureSetSize(FeatureSet set);
+
+/**
+ * The samples of IBS(reference, other) with normals pointing toward `reference`: a sample with
+ * label_a == reference is copied, one with label_a == other and label_b == reference gets its
+ * normal negated and its labels swapped, samples of other pairs are dropped. Returns the number
+ * of samples kept.
+ */
+std::size_t orientToReference(const pcl::PointCloud<IBSSample>& in, std::uint32_t reference,
+                              std::uint32_t other, pcl::PointCloud<IBSSample>& out);
+
+/** {b1, b2} of IBS(a, b) (core's computeBettiNumbers on the pair's polygons). Returns false (and
+ * {NaN, NaN}) with a PCL_ERROR when the pair shares no polygon. */
+bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out);
+
+/**
+ * Computes every part of a RelationDescriptor of `reference` w.r.t. `other`.
+ *
+ * Inputs: the IBS samples (setSamples; any orientation and may hold other pairs too, they are
+ * oriented and filtered with orientToReference), the IBS mesh for the Betti numbers (setIBS,
+ * optional: without it `betti` stays empty), the two objects' points (setObjects, optional:
+ * they give the DIS feature and the distance range 0.5 x their bounding-box diagonal; without
+ * them `dis` stays empty and setDiagonal must be called).
+ *
+ * The part estimators are reachable (shapeEstimator() etc.) to change their parameters (bins,
+ * threads); their input clouds are set by compute().
+ */
+class RelationDescriptorEstimation {
+public:
+  using Ptr = std::shared_ptr<RelationDescriptorEstimation>;
+  using ConstPtr = std::shared_ptr<const RelationDescriptorEstimation>;
+  using SampleCloud = pcl::PointCloud<IBSSample>;
+  using ObjectCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+  void setSamples(const SampleCloud::ConstPtr& samples) { samples_ = samples; }
+  void setIBS(const std::shared_ptr<const IBSMesh>& ibs) { ibs_ = ibs; }
+  void setObjects(const ObjectCloud::ConstPtr& reference, const ObjectCloud::ConstPtr& other) {
+    reference_cloud_ = reference;
+    other_cloud_ = other;
+  }
+  /** The relation computed is of `reference` with respect to `other`. */
+  void setLabels(std::uint32_t reference, std::uint32_t other) {
+    reference_ = reference;
+    other_ = other;
+  }
+  /** Scene up axis for direction and DIS (default +z). */
+  void setUpAxis(const Eigen::Vector3f& up) { up_ = up; }
+  /** Bounding-box diagonal for the distance range; overrides the one from setObjects. */
+  void setDiagonal(float diagonal) { diagonal_ = diagonal; }
+
+  IBSShapeEstimation& shapeEstimator() { return shape_; }
+  IBSDirectionEstimation& directionEstimator() { return direction_; }
+  IBSDistanceEstimation& distanceEstimator() { return distance_; }
+  DISEstimation& disEstimator() { return dis_; }
+
+  /**
+   * Fill out. Returns false (with PCL_ERROR; out keeps whatever parts could be computed, the
+   * failed ones NaN-filled) when a required input is missing: no samples of the pair, or no
+   * distance range.
+   */
+  bool compute(RelationDescriptor& out);
+
+  /** The oriented samples of the last compute. */
+  const SampleCloud::ConstPtr& getOrientedSamples() const { return oriented_; }
+
+private:
+  SampleCloud::ConstPtr samples_;
+  SampleCloud::ConstPtr oriented_;
+  std::shared_ptr<const IBSMesh> ibs_;
+  ObjectCloud::ConstPtr reference_cloud_, other_cloud_;
+  std::uint32_t reference_ = 0, other_ = 0;
+  Eigen::Vector3f up_ = Eigen::Vector3f::UnitZ();
+  float diagonal_ = 0.f;
+  IBSShapeEstimation shape_;
+  IBSDirectionEstimation direction_;
+  IBSDistanceEstimation distance_;
+  DISEstimation dis_;
+};
+
+} // namespace ibs
+} // namespace pcl
