@@ -158,8 +158,8 @@ protected:
   }
 
   std::string expectFailure(const std::vector<std::string>& args,
-                            const std::vector<std::string>& must_name,
-                            int expected_code = 0) const {
+                            const std::vector<std::string>& must_name, int expected_code = 0,
+                            const std::string& prefix = kErrorPrefix) const {
     const auto before = listing();
     const RunResult r = run(args);
     std::string joined;
@@ -173,7 +173,7 @@ protected:
     EXPECT_EQ(err_lines.size(), 1u) << joined << "\nstderr:\n" << r.err;
     EXPECT_FALSE(r.err.empty() || r.err.back() != '\n') << "stderr does not end a line: " << r.err;
     const std::string line = err_lines.empty() ? std::string() : err_lines.front();
-    EXPECT_EQ(line.rfind(kErrorPrefix, 0), 0u) << "stderr: " << r.err;
+    EXPECT_EQ(line.rfind(prefix, 0), 0u) << "stderr: " << r.err;
     for (const auto& part : must_name)
       EXPECT_TRUE(contains(lower(line), lower(part)))
           << "'" << line << "' does not name '" << part << "'";
@@ -575,3 +575,71 @@ TEST_F(CliTest, TwoBoxesBisectorPlaneHoldsForOtherSeeds) {
 }
 
 } // namespace
+
+// ---------------------------------------------------------------------------------------------
+// pcl_ibs features
+
+namespace {
+// A unit cube resting 0.5 above another (z up): the IBS between them is the plane z = 1.25.
+const char* kStackedCubesJson = R"({
+  "up": [0, 0, 1],
+  "objects": [
+    {"name": "bottom", "mesh": "cube.obj"},
+    {"name": "top", "mesh": "cube.obj",
+     "transform": [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 1.5,  0, 0, 0, 1]}
+  ]
+})";
+} // namespace
+
+TEST_F(CliTest, FeaturesOfStackedCubesFollowTheGeometry) {
+  write("cube.obj", kCubeObj);
+  const std::string scene = write("stacked.json", kStackedCubesJson);
+  const std::string out = path("f.json").string(), cloud = path("f.pcd").string();
+  const RunResult r = run({"features", scene, "--reference", "top", "--output", out, "--ibs-cloud",
+                           cloud, "--samples", "600", "--ibs-samples", "300", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["relations"].size(), 1u);
+  const auto& rel = j["relations"][0];
+  EXPECT_EQ(rel["reference"], "top");
+  EXPECT_EQ(rel["other"], "bottom");
+  EXPECT_EQ(rel["ibs_samples"], 300);
+  EXPECT_EQ(rel["shape"].size(), 250u);
+  // The samples concentrate where the cubes face each other, whose normals point up, toward the
+  // reference: most of the direction histogram is in its first bin.
+  const std::vector<float> dir = rel["direction"];
+  ASSERT_EQ(dir.size(), 10u);
+  EXPECT_GT(dir[0], 0.5f);
+  // Two separate boxes: IBS(a, b) is one disk, b1 = b2 = 0. DIS: centres 1.5 apart vertically,
+  // none horizontally.
+  EXPECT_EQ(rel["betti"], (std::vector<float>{0.f, 0.f}));
+  EXPECT_NEAR(rel["dis"][0].get<float>(), 1.5f, 0.05f);
+  EXPECT_NEAR(rel["dis"][1].get<float>(), 0.f, 0.05f);
+  // The importance samples, saved for pcl_viewer, keep their fields.
+  pcl::PCLPointCloud2 blob;
+  ASSERT_EQ(pcl::io::loadPCDFile(cloud, blob), 0);
+  EXPECT_EQ(blob.width * blob.height, 300u);
+  std::set<std::string> fields;
+  for (const auto& f : blob.fields)
+    fields.insert(f.name);
+  for (const char* f : {"normal_z", "label_a", "label_b", "weight", "distance"})
+    EXPECT_TRUE(fields.count(f)) << f;
+
+  // Swapping the reference mirrors the direction histogram.
+  const std::string out2 = path("g.json").string();
+  ASSERT_EQ(run({"features", scene, "--reference", "bottom", "--other", "top", "--output", out2,
+                 "--samples", "600", "--ibs-samples", "300", "--quiet"})
+                .exit_code,
+            0);
+  std::ifstream in2(out2);
+  const std::vector<float> mirrored = nlohmann::json::parse(in2)["relations"][0]["direction"];
+  EXPECT_GT(mirrored[9], 0.5f);
+}
+
+TEST_F(CliTest, FeaturesOfAnUnknownObjectIsAUsageError) {
+  const auto scene = writeTwoCubeScene();
+  expectFailure({"features", scene, "--reference", "teapot", "--output", path("f.json").string(),
+                 "--samples", "400", "--quiet"},
+                {"teapot", "left_box"}, 2, "pcl_ibs features: error:");
+}

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "ibs_output.h"
 #include "options.h"
+#include "scene_pipeline.h"
 
 #include <pcl/ibs/betti_numbers.h>
 #include <pcl/ibs/features/pair_summary.h>
@@ -22,7 +23,7 @@
 namespace pcl_ibs_cli {
 namespace {
 
-const char* kUsage =
+const char* kUsageFormat =
     "usage: pcl_ibs compute SCENE --output IBS.ply [options]\n\n"
     "SCENE is a labelled cloud (.pcd/.ply with a 'label' field), a JSON scene of meshes and\n"
     "clouds, or an unlabelled scan (segmented into a table and the objects on it).\n\n"
@@ -31,47 +32,14 @@ const char* kUsage =
     "                            .vtk is the mesh format pcl_viewer opens\n"
     "  --summary SUMMARY.json    objects, Betti numbers, pairs, refinement, timings\n"
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
-    "  --samples N               samples per object (default 2000)\n"
-    "  --refine-rounds K         penetration refinement rounds at most (default 4; 0 = off)\n"
-    "  --seed S                  sampling seed (default 1)\n"
-    "  --sphere-scale F          bounding sphere diameter / scene diagonal (default 1.5)\n"
-    "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
-    "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
-    "  --overwrite               replace output files that exist\n"
-    "  --quiet                   no progress lines\n";
-
-using Clock = std::chrono::steady_clock;
-
-/** Progress on stderr: one line a stage, so a long run shows where it is. */
-class Progress {
-public:
-  explicit Progress(bool quiet) : quiet_(quiet), start_(Clock::now()), stage_(start_) {}
-  /** Ends the current stage; returns its milliseconds. */
-  double done(const char* what, const std::string& detail = "") {
-    const auto now = Clock::now();
-    const double ms = std::chrono::duration<double, std::milli>(now - stage_).count();
-    stage_ = now;
-    if (!quiet_)
-      std::fprintf(stderr, "[pcl_ibs] %-10s %8.0f ms  %s\n", what, ms, detail.c_str());
-    return ms;
-  }
-  double total() const {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
-  }
-
-private:
-  bool quiet_;
-  Clock::time_point start_, stage_;
-};
+    "%s";
 
 nlohmann::json bettiJson(const pcl::ibs::BettiNumbers& b) {
   return {{"b0", b.b0}, {"b1", b.b1}, {"b2", b.b2}};
 }
 
 int compute(const Options& opt) {
-  if (opt.positional().size() != 1)
-    throw UsageError("expected exactly one SCENE argument (see --help)");
-  const std::string scene_path = opt.positional()[0];
+  auto run = parseSceneOptions(opt);
   const std::string output = opt.get("output");
   if (output.empty())
     throw UsageError("--output IBS.ply is required");
@@ -88,57 +56,16 @@ int compute(const Options& opt) {
   if (!hasExtension(output, ".ply") && !hasExtension(output, ".vtk"))
     throw UsageError("--output '" + output + "' must end in .ply or .vtk");
 
-  pcl::ibs::SceneLoadOptions load_options;
-  const std::string scheme = opt.get("label-scheme", "as-is");
-  if (scheme == "mosd")
-    load_options.label_scheme = pcl::ibs::LabelScheme::MOSD;
-  else if (scheme != "as-is")
-    throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + scheme + "'");
-  pcl::ibs::SceneSamplingParameters sampling;
-  sampling.samples_per_object = opt.getCount("samples", 2000);
-  if (sampling.samples_per_object < 4)
-    throw UsageError("--samples must be at least 4");
-  sampling.seed = static_cast<unsigned>(opt.getCount("seed", 1, 0xffffffffUL));
-  sampling.keep_all_points = opt.has("keep-all-points");
-  const unsigned rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 4, 1000));
-  const float sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 1.5));
-  if (!(sphere_scale > 1.0f) || sphere_scale > 1000.f)
-    throw UsageError("--sphere-scale must be greater than 1 (and sensible)");
-
   Progress progress(opt.has("quiet"));
-  nlohmann::json timings;
-  pcl::ibs::Scene scene = pcl::ibs::loadScene(scene_path, load_options);
-  timings["load"] = progress.done("load", scene_path);
-  if (scene.unlabelled) {
-    scene = pcl::ibs::segmentUnlabelledScene(scene);
-    timings["segment"] = progress.done("segment", std::to_string(scene.objects.size()) +
-                                                      " objects (table + clusters)");
-  }
-  pcl::ibs::requireAtLeastTwoObjects(scene);
-  const pcl::ibs::SceneSamples sampled = pcl::ibs::sampleScene(scene, sampling);
-  timings["sample"] =
-      progress.done("sample", std::to_string(sampled.samples->size()) + " samples, " +
-                                  std::to_string(sampled.reference->size()) + " reference points");
-
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
-  ibs.setInputCloud(sampled.samples);
-  ibs.setReferenceCloud(sampled.reference);
-  ibs.setMaxRefinementRounds(rounds);
-  ibs.setBoundingSphereScale(sphere_scale);
-  pcl::PolygonMesh mesh;
-  ibs.reconstruct(mesh);
+  computeSceneIBS(*run, progress);
+  const pcl::ibs::Scene& scene = run->scene;
+  const pcl::ibs::SceneSamples& sampled = run->sampled;
+  const auto& sampling = run->sampling;
+  const auto& ibs = run->ibs;
   const pcl::ibs::IBSMesh& surface = ibs.getIBS();
-  if (surface.empty())
-    throw std::runtime_error("the IBS is empty (Qhull failed, or no two objects face each other)");
   const auto& report = ibs.getRefinementReport();
-  timings["ibs"] =
-      progress.done("ibs", std::to_string(surface.size()) + " polygons, " +
-                               std::to_string(report.rounds) + " refinement rounds, " +
-                               std::to_string(report.penetrations_left) + " penetrations left");
   const auto& stats = ibs.getBisectorStats();
-  timings["qhull"] = stats.qhull_ms;
-  timings["ridge_extraction"] = stats.extraction_ms;
-  timings["refinement"] = report.milliseconds;
+  nlohmann::json& timings = run->timings;
 
   const pcl::ibs::BettiNumbers betti = pcl::ibs::computeBettiNumbers(surface);
   const auto pairs = pcl::ibs::summarisePairs(surface);
@@ -179,15 +106,15 @@ int compute(const Options& opt) {
                            {"mean_distance", s.mean_distance},
                            {"betti", bettiJson(s.betti)}});
     timings["total"] = progress.total();
-    const nlohmann::json summary = {{"scene", scene_path},
+    const nlohmann::json summary = {{"scene", run->scene_path},
                                     {"output", output},
                                     {"parameters",
                                      {{"samples_per_object", sampling.samples_per_object},
                                       {"seed", sampling.seed},
-                                      {"refine_rounds", rounds},
-                                      {"bounding_sphere_scale", sphere_scale},
+                                      {"refine_rounds", run->refine_rounds},
+                                      {"bounding_sphere_scale", run->sphere_scale},
                                       {"keep_all_points", sampling.keep_all_points},
-                                      {"label_scheme", scheme}}},
+                                      {"label_scheme", run->label_scheme}}},
                                     {"objects", objects},
                                     {"ibs",
                                      {{"polygons", surface.size()},
@@ -216,10 +143,10 @@ int compute(const Options& opt) {
 } // namespace
 
 int runCompute(int argc, char** argv) {
-  return runCommand("compute", kUsage, argc, argv,
-                    {"output", "summary", "scene-cloud", "samples", "refine-rounds", "seed",
-                     "sphere-scale", "label-scheme"},
-                    {"keep-all-points", "overwrite", "quiet"}, compute);
+  static const std::string usage = sceneUsage(kUsageFormat);
+  std::set<std::string> valued = sceneValuedOptions();
+  valued.insert({"output", "summary", "scene-cloud"});
+  return runCommand("compute", usage.c_str(), argc, argv, valued, sceneFlagOptions(), compute);
 }
 
 } // namespace pcl_ibs_cli

@@ -10,6 +10,7 @@ void printUsage(std::FILE* out) {
   std::fprintf(out, "usage: pcl_ibs <command> [options]\n\n"
                     "commands:\n"
                     "  compute   compute the Interaction Bisector Surface of a scene\n"
+                    "  features  relation descriptors of an object w.r.t. the others\n"
                     "  render    render a scene and its IBS to a PNG image\n\n"
                     "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }

@@ -1,0 +1,152 @@
+// pcl_ibs features: the relation descriptors of a reference object with respect to the others
+// (thesis 3.4): importance samples on IBS(a, b), PFH shape, direction, distance, Betti, DIS.
+#include "commands.h"
+#include "options.h"
+#include "scene_pipeline.h"
+
+#include <pcl/ibs/features/relation_descriptor.h>
+#include <pcl/ibs/filters/ibs_importance_sampling.h>
+#include <pcl/io/pcd_io.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsageFormat =
+    "usage: pcl_ibs features SCENE --reference NAME|LABEL --output F.json [options]\n\n"
+    "The relation of the reference object a with respect to every object b it shares IBS with\n"
+    "(or only --other): importance-sampled IBS(a, b) (thesis 3.4.2) and its descriptors.\n\n"
+    "options:\n"
+    "  --reference NAME|LABEL    object a (required)\n"
+    "  --other NAME|LABEL        only this object b\n"
+    "  --output F.json           descriptors per pair (required)\n"
+    "  --ibs-samples N           importance samples per IBS(a, b) (default 1000)\n"
+    "  --ibs-cloud S.pcd         the importance samples (fields: normal, label_a, label_b,\n"
+    "                            weight, distance; pcl_viewer colours by any of them)\n"
+    "  --up x,y,z                the scene's up axis (default: the scene's, else 0,0,1)\n"
+    "%s";
+
+Eigen::Vector3f parseUp(const std::string& s) {
+  Eigen::Vector3f v;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 || !v.allFinite() ||
+      v.norm() == 0.f)
+    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
+  return v.normalized();
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr pointsOf(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                             std::uint32_t label) {
+  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : samples)
+    if (p.label == label)
+      out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  return out;
+}
+
+int features(const Options& opt) {
+  auto run = parseSceneOptions(opt);
+  const std::string output = opt.get("output");
+  if (output.empty() || !opt.has("reference"))
+    throw UsageError("--reference and --output are required (see --help)");
+  checkWritableOutput(output, opt.has("overwrite"));
+  if (opt.has("ibs-cloud")) {
+    checkWritableOutput(opt.get("ibs-cloud"), opt.has("overwrite"));
+    if (std::filesystem::weakly_canonical(opt.get("ibs-cloud")) ==
+        std::filesystem::weakly_canonical(output))
+      throw UsageError("--ibs-cloud names the same file as --output");
+  }
+  const std::size_t ibs_samples = opt.getCount("ibs-samples", 1000, 50000000UL);
+  if (ibs_samples == 0)
+    throw UsageError("--ibs-samples must be at least 1");
+
+  Progress progress(opt.has("quiet"));
+  computeSceneIBS(*run, progress);
+  const pcl::ibs::Scene& scene = run->scene;
+  const auto& reference = findObject(scene, opt.get("reference"));
+  std::vector<const pcl::ibs::SceneObject*> others;
+  if (opt.has("other")) {
+    const auto& other = findObject(scene, opt.get("other"));
+    if (other.label == reference.label)
+      throw UsageError("--other names the reference object itself");
+    others.push_back(&other);
+  } else {
+    for (const auto& o : scene.objects)
+      if (o.label != reference.label &&
+          !run->ibs.getIBS().polygonsOfPair(reference.label, o.label).empty())
+        others.push_back(&o);
+  }
+  const Eigen::Vector3f up = opt.has("up") ? parseUp(opt.get("up")) : scene.up.normalized();
+
+  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
+  const auto& samples = *run->ibs.getSamples();
+  pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
+  nlohmann::json relations = nlohmann::json::array();
+  for (const auto* other : others) {
+    if (ibs->polygonsOfPair(reference.label, other->label).empty())
+      throw std::runtime_error("objects '" + reference.name + "' and '" + other->name +
+                               "' share no IBS");
+    pcl::ibs::IBSImportanceSampling sampler;
+    sampler.setInputIBS(ibs);
+    sampler.setInputSamples(run->ibs.getSamples());
+    sampler.setReferenceObject(reference.label);
+    sampler.setOtherObject(other->label);
+    sampler.setTargetSamples(ibs_samples);
+    sampler.setSeed(run->sampling.seed);
+    auto ibs_cloud = std::make_shared<pcl::PointCloud<pcl::ibs::IBSSample>>();
+    if (!sampler.filter(*ibs_cloud))
+      throw std::runtime_error("importance sampling of IBS('" + reference.name + "', '" +
+                               other->name + "') failed (no polygon with weight)");
+    all_samples += *ibs_cloud;
+
+    pcl::ibs::RelationDescriptorEstimation estimation;
+    estimation.setSamples(ibs_cloud);
+    estimation.setIBS(ibs);
+    estimation.setObjects(pointsOf(samples, reference.label), pointsOf(samples, other->label));
+    estimation.setLabels(reference.label, other->label);
+    estimation.setUpAxis(up);
+    pcl::ibs::RelationDescriptor d;
+    if (!estimation.compute(d))
+      throw std::runtime_error("descriptors of '" + reference.name + "' w.r.t. '" + other->name +
+                               "' could not be computed");
+    relations.push_back({{"reference", reference.name},
+                         {"other", other->name},
+                         {"reference_label", reference.label},
+                         {"other_label", other->label},
+                         {"ibs_samples", ibs_cloud->size()},
+                         {"shape", d.shape},
+                         {"direction", d.direction},
+                         {"distance", d.distance},
+                         {"betti", d.betti},
+                         {"dis", d.dis}});
+  }
+  run->timings["features"] = progress.done(
+      "features", std::to_string(relations.size()) + " relations of '" + reference.name + "'");
+  if (opt.has("ibs-cloud") &&
+      pcl::io::savePCDFileBinaryCompressed(opt.get("ibs-cloud"), all_samples) != 0)
+    throw std::runtime_error("cannot write '" + opt.get("ibs-cloud") + "'");
+  run->timings["total"] = progress.total();
+  std::ofstream out(output);
+  out << nlohmann::json({{"scene", run->scene_path},
+                         {"up", {up.x(), up.y(), up.z()}},
+                         {"relations", relations},
+                         {"timings_ms", run->timings}})
+             .dump(1)
+      << "\n";
+  if (!out)
+    throw std::runtime_error("cannot write '" + output + "'");
+  return 0;
+}
+
+} // namespace
+
+int runFeatures(int argc, char** argv) {
+  static const std::string usage = sceneUsage(kUsageFormat);
+  std::set<std::string> valued = sceneValuedOptions();
+  valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud", "up"});
+  return runCommand("features", usage.c_str(), argc, argv, valued, sceneFlagOptions(), features);
+}
+
+} // namespace pcl_ibs_cli

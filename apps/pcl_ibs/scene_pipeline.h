@@ -1,0 +1,60 @@
+#pragma once
+// What the subcommands that start from a scene share: its options, and load -> segment (for
+// unlabelled scans) -> sample -> IBS, with a progress line a stage.
+#include "options.h"
+
+#include <pcl/ibs/filters/scene_sampler.h>
+#include <pcl/ibs/interaction_bisector_surface.h>
+#include <pcl/ibs/scene.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <memory>
+#include <set>
+#include <string>
+
+namespace pcl_ibs_cli {
+
+/** Progress on stderr: one line a stage, so a long run shows where it is. */
+class Progress {
+public:
+  explicit Progress(bool quiet);
+  /** Ends the current stage; returns its milliseconds. */
+  double done(const char* what, const std::string& detail = "");
+  double total() const;
+
+private:
+  using Clock = std::chrono::steady_clock;
+  bool quiet_;
+  Clock::time_point start_, stage_;
+};
+
+/** The options every scene-based subcommand takes (valued, then flags). */
+const std::set<std::string>& sceneValuedOptions();
+const std::set<std::string>& sceneFlagOptions();
+/** A subcommand's usage text: its format with "%s" where the scene options' help goes. */
+std::string sceneUsage(const char* format);
+
+struct SceneIBS {
+  std::string scene_path;
+  pcl::ibs::Scene scene;
+  pcl::ibs::SceneSamplingParameters sampling;
+  pcl::ibs::SceneSamples sampled;
+  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
+  std::string label_scheme;
+  unsigned refine_rounds = 4;
+  float sphere_scale = 1.5f;
+  nlohmann::json timings;
+};
+
+/** Parses the scene options (UsageError on bad values); call before any output is written. */
+std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt);
+
+/** Loads, segments, samples and computes the IBS; throws on failure (one-line messages). */
+void computeSceneIBS(SceneIBS& run, Progress& progress);
+
+/** The scene object named `key`, or with label `key` when it is a number; UsageError if none. */
+const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key);
+
+} // namespace pcl_ibs_cli
