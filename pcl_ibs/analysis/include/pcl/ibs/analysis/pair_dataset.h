@@ -1,0 +1,69 @@
+#pragma once
+/**
+ * \file pair_dataset.h
+ * A seeded, reproducible generator of labelled object pairs for the 16 pairwise relationship
+ * classes of the thesis (table 4.1, section 4.1.1), built from the procedural primitives of
+ * pcl/ibs/primitives.h with ground truth known by construction.
+ *
+ * Object "a" (label 1) is the reference object, "b" (label 2) the other one; the class says what
+ * a is to b ("a enclosed_by b"). Directed classes come in pairs: class 2k is class 2k-1 with the
+ * same two meshes and a/b swapped (not 5 `interlocked` and 6 `side_by_side_similar`, which are
+ * symmetric). Classes 1-5 are the complex relations (non-zero Betti numbers of the IBS), 6-16 the
+ * simple ones. Meshes are in the scene frame (z up, metres); objects never interpenetrate and
+ * resting contacts keep a gap of 0.5-2 % of the resting object's size, so the IBS is defined.
+ *
+ * The same shape families (boxes, cylinders, spheres, tori, tubes, open cups, table- and
+ * chair-like shapes, closed box shells, bar cages) appear in several classes, so a class cannot
+ * be told by its objects alone, only by their arrangement.
+ */
+#include <pcl/ibs/scene.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct PairSample {
+  /** Unique within a dataset, also the scene file stem ("pair_00042"). */
+  std::string id;
+  /** 1..16, thesis table 4.1. */
+  int class_id = 0;
+  /** relationClassNames()[class_id - 1]. */
+  std::string class_name;
+  /** Objects "a" (label 1) and "b" (label 2), both meshes. */
+  pcl::ibs::Scene scene;
+  /** Class 1-5 (a complex relation: b1 or b2 of the IBS non-zero). */
+  bool complex = false;
+};
+
+/** The 16 class names; index 0 is class 1 (`enclosed_by`), index 15 class 16
+ * (`partially_contains`). */
+const std::vector<std::string>& relationClassNames();
+
+/**
+ * Generate at least `count` labelled pairs, at least `min_complex` of them from classes 1-5
+ * (thesis: 1381 pairs, 92 complex). Every class is represented; the complex classes share
+ * min_complex evenly (rounded up), classes 6-16 share the rest evenly (rounded up). Mirrored
+ * classes have exactly as many pairs as their odd partner. Everything is drawn from one
+ * std::mt19937 seeded with `seed` with its raw output only (no std distributions), so a seed
+ * gives the same vertex data on every platform.
+ */
+std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
+                                            std::size_t min_complex = 92);
+
+/**
+ * Write every sample as `<dir>/<id>.json` (the JSON scene format of scene_io.h) with its meshes
+ * `<id>_a.obj` and `<id>_b.obj`, plus `<dir>/index.json` mapping each scene file to its class
+ * id, class name and complex flag. The folder is created if missing. A non-empty folder is only
+ * written into when it holds an index.json written by this function (its old pair files are
+ * then removed first; other files are left alone).
+ *
+ * \throws std::runtime_error (one-line message) if dir is a non-empty folder that is not a
+ * previous pair dataset, is not a folder, or a file cannot be written.
+ */
+void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir);
+
+} // namespace ibs
+} // namespace pcl
