@@ -643,3 +643,38 @@ TEST_F(CliTest, FeaturesOfAnUnknownObjectIsAUsageError) {
                  "--samples", "400", "--quiet"},
                 {"teapot", "left_box"}, 2, "pcl_ibs features: error:");
 }
+
+// ---------------------------------------------------------------------------------------------
+// pcl_ibs dataset pairs
+
+TEST_F(CliTest, DatasetPairsWritesEveryClassAndLoadableScenes) {
+  const std::string dir = path("pairs").string();
+  const RunResult r =
+      run({"dataset", "pairs", "--output", dir, "--count", "40", "--seed", "3", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir + "/index.json");
+  const auto index = nlohmann::json::parse(in);
+  std::set<int> classes;
+  std::string first_scene;
+  std::size_t entries = 0;
+  for (const auto& [file, entry] : index["pairs"].items()) {
+    classes.insert(entry["class_id"].get<int>());
+    if (first_scene.empty())
+      first_scene = dir + "/" + file;
+    ++entries;
+  }
+  EXPECT_GE(entries, 40u);
+  EXPECT_EQ(classes.size(), 16u);
+  // A generated scene is an ordinary JSON scene: compute takes it as it is.
+  const RunResult c = run({"compute", first_scene, "--output", path("pair.ply").string(),
+                           "--samples", "300", "--quiet"});
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+}
+
+TEST_F(CliTest, DatasetRefusesAForeignFolder) {
+  write("precious.txt", "user data");
+  expectFailure({"dataset", "pairs", "--output", dir_.string(), "--count", "20", "--quiet"},
+                {"refusing"}, 1, "pcl_ibs dataset: error:");
+  std::ifstream in(path("precious.txt"));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "user data");
+}

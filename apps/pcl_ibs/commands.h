@@ -12,10 +12,13 @@ struct Command {
 int runCompute(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runFeatures(int argc, char** argv);
+int runDataset(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {
-      {"compute", runCompute}, {"features", runFeatures}, {"render", runRender}};
+  static const std::vector<Command> all = {{"compute", runCompute},
+                                           {"features", runFeatures},
+                                           {"dataset", runDataset},
+                                           {"render", runRender}};
   return all;
 }
 

@@ -11,6 +11,7 @@ void printUsage(std::FILE* out) {
                     "commands:\n"
                     "  compute   compute the Interaction Bisector Surface of a scene\n"
                     "  features  relation descriptors of an object w.r.t. the others\n"
+                    "  dataset   write the 16-class benchmark of object pairs\n"
                     "  render    render a scene and its IBS to a PNG image\n\n"
                     "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }
