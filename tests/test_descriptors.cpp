@@ -14,6 +14,8 @@
 #include <pcl/features/pfh.h>
 #include <pcl/features/pfh_tools.h>
 
+#include "ibs_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -694,18 +696,10 @@ Stacked stackedBoxes() {
   scene.objects[1].label = 2;
   scene.objects[1].mesh = std::make_shared<pcl::PolygonMesh>(
       prim::makeBox(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1)));
-  pcl::ibs::SceneSamplingParameters params;
-  params.samples_per_object = 1500;
-  params.seed = 2;
-  const auto sampled = pcl::ibs::sampleScene(scene, params);
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> builder;
-  builder.setInputCloud(sampled.samples);
-  builder.setMaxRefinementRounds(0);
-  pcl::PolygonMesh mesh;
-  builder.reconstruct(mesh);
+  const auto r = pcl_ibs_test::sceneIBS(scene, 1500, 2, 0);
   Stacked s;
-  s.ibs = builder.getIBS();
-  for (const auto& p : *sampled.samples)
+  s.ibs = r.ibs;
+  for (const auto& p : *r.samples)
     (p.label == 1 ? s.top : s.bottom)->push_back(pcl::PointXYZ(p.x, p.y, p.z));
   for (std::size_t k = 0; k < s.ibs.size(); ++k) {
     const auto& info = s.ibs.info[k];
@@ -766,19 +760,11 @@ TEST(RelationDescriptor, StackedBoxesEndToEnd) {
 
 TEST(RelationDescriptor, BettiOfBallInBoxAndMissingPairs) {
   const auto canonical = pcl_ibs_test::ballInClosedBox();
-  pcl::ibs::SceneSamplingParameters params;
-  params.samples_per_object = 3000;
-  params.seed = 3;
-  const auto sampled = pcl::ibs::sampleScene(canonical.scene, params);
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> builder;
-  builder.setInputCloud(sampled.samples);
-  builder.setMaxRefinementRounds(0);
-  pcl::PolygonMesh mesh;
-  builder.reconstruct(mesh);
+  const auto r = pcl_ibs_test::sceneIBS(canonical.scene, 3000, 3, 0);
   std::vector<float> betti;
-  ASSERT_TRUE(pcl::ibs::bettiFeature(builder.getIBS(), 2, 1, betti));
+  ASSERT_TRUE(pcl::ibs::bettiFeature(r.ibs, 2, 1, betti));
   EXPECT_EQ(betti, (std::vector<float>{0.f, 1.f})) << canonical.why;
-  EXPECT_FALSE(pcl::ibs::bettiFeature(builder.getIBS(), 1, 7, betti));
+  EXPECT_FALSE(pcl::ibs::bettiFeature(r.ibs, 1, 7, betti));
   EXPECT_TRUE(allNaN(betti));
 
   // No samples of the requested pair: the estimation reports it.

@@ -6,6 +6,8 @@
 #include <pcl/ibs/interaction_bisector_surface.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include "ibs_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,14 +20,7 @@
 namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZL>;
 
-void addPoint(Cloud& c, float x, float y, float z, std::uint32_t label) {
-  pcl::PointXYZL p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.label = label;
-  c.push_back(p);
-}
+using pcl_ibs_test::addPoint;
 
 /** Box surface sampled on a regular n x n grid per face: many exactly cospherical quadruples. */
 void gridBox(Cloud& c, const Eigen::Vector3f& lo, float size, int n, std::uint32_t label) {

@@ -8,6 +8,8 @@
 #include <pcl/ibs/primitives.h>
 #include <pcl/io/pcd_io.h>
 
+#include "ibs_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,14 +28,7 @@ using Samples = pcl::PointCloud<pcl::ibs::IBSSample>;
 using pcl::ibs::IBSImportanceSampling;
 using V = Eigen::Vector3f;
 
-void addPoint(Cloud& c, float x, float y, float z, std::uint32_t label) {
-  pcl::PointXYZL p;
-  p.x = x;
-  p.y = y;
-  p.z = z;
-  p.label = label;
-  c.push_back(p);
-}
+using pcl_ibs_test::addPoint;
 
 // ---- two parallel planar grids: the IBS between them is the plane z = gap / 2 ------------------
 
@@ -616,16 +611,8 @@ const BallInBox& ballInBox() {
     scene.objects[1].label = 2;
     scene.objects[1].mesh.reset(new pcl::PolygonMesh(
         prim::makeBoxShell(V(-0.6f, -0.6f, -0.6f), V(0.6f, 0.6f, 0.6f), 0.1f)));
-    pcl::ibs::SceneSamplingParameters params;
-    params.samples_per_object = 1500;
-    params.seed = 3;
-    const auto sampled = pcl::ibs::sampleScene(scene, params);
-    pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
-    ibs.setInputCloud(sampled.samples);
-    ibs.setReferenceCloud(sampled.reference);
-    pcl::PolygonMesh mesh;
-    ibs.reconstruct(mesh);
-    return BallInBox{ibs.getIBS(), ibs.getSamples()};
+    const auto r = pcl_ibs_test::sceneIBS(scene, 1500, 3, 4);
+    return BallInBox{r.ibs, r.samples};
   }();
   return r;
 }

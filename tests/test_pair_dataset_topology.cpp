@@ -3,23 +3,16 @@
 // IBS(a, b) must follow from how each class is built -- independently of the classifier.
 #include <pcl/ibs/analysis/pair_dataset.h>
 #include <pcl/ibs/betti_numbers.h>
-#include <pcl/ibs/filters/scene_sampler.h>
-#include <pcl/ibs/interaction_bisector_surface.h>
+
+#include "ibs_fixtures.h"
 
 #include <gtest/gtest.h>
 
 namespace {
 
 pcl::ibs::BettiNumbers pairBetti(const pcl::ibs::Scene& scene) {
-  pcl::ibs::SceneSamplingParameters params;
-  params.samples_per_object = 1500;
-  const auto sampled = pcl::ibs::sampleScene(scene, params);
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
-  ibs.setInputCloud(sampled.samples);
-  ibs.setReferenceCloud(sampled.reference);
-  pcl::PolygonMesh mesh;
-  ibs.reconstruct(mesh);
-  return pcl::ibs::computeBettiNumbers(ibs.getIBS(), ibs.getIBS().polygonsOfPair(1, 2));
+  const auto r = pcl_ibs_test::sceneIBS(scene, 1500, 1, 4);
+  return pcl::ibs::computeBettiNumbers(r.ibs, r.ibs.polygonsOfPair(1, 2));
 }
 
 TEST(PairDatasetTopology, EveryClassHasTheTopologyOfItsConstruction) {

@@ -37,6 +37,7 @@ struct RefinedIBS {
 };
 
 RefinedIBS run(unsigned rounds) {
+  // rounds = 0 still checks penetrations (reference given, no round run).
   pcl::ibs::SceneSamplingParameters params;
   params.samples_per_object = 600;
   params.seed = 5;

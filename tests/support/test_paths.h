@@ -4,7 +4,11 @@
 
 namespace pcl_ibs_test {
 /** Root of the shared real data (../shared/data relative to the project). */
-inline std::string dataDir() { return PCL_IBS_DATA_DIR; }
+inline std::string dataDir() {
+  return PCL_IBS_DATA_DIR;
+}
 /** The pcl_ibs command-line tool built by this tree. */
-inline std::string cliPath() { return PCL_IBS_CLI; }
+inline std::string cliPath() {
+  return PCL_IBS_CLI;
+}
 } // namespace pcl_ibs_test

@@ -1,0 +1,31 @@
+#pragma once
+// Plumbing the tests share: labelled points by hand, and scene -> samples -> IBS in one call.
+#include <pcl/ibs/filters/scene_sampler.h>
+#include <pcl/ibs/ibs_computation.h>
+#include <pcl/ibs/ibs_mesh.h>
+#include <pcl/ibs/scene.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cstdint>
+
+namespace pcl_ibs_test {
+
+using LabelledCloud = pcl::PointCloud<pcl::PointXYZL>;
+
+/** Appends one labelled point. */
+void addPoint(LabelledCloud& cloud, float x, float y, float z, std::uint32_t label);
+
+struct SceneIBS {
+  pcl::ibs::SceneSamples sampled;  ///< the samples and reference before refinement
+  LabelledCloud::ConstPtr samples; ///< the samples the IBS was computed from
+  pcl::ibs::IBSMesh ibs;
+  pcl::ibs::RefinementReport report;
+};
+
+/** Samples the scene (samples_per_object, seed) and computes its IBS; refine_rounds = 0 gives
+ * the IBS no reference cloud at all. */
+SceneIBS sceneIBS(const pcl::ibs::Scene& scene, std::size_t samples_per_object, unsigned seed,
+                  unsigned refine_rounds);
+
+} // namespace pcl_ibs_test
