@@ -6,6 +6,8 @@
 #include <pcl/ibs/interaction_bisector_surface.h>
 #include <pcl/ibs/primitives.h>
 
+#include "ibs_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,23 +39,13 @@ struct RefinedIBS {
 };
 
 RefinedIBS run(unsigned rounds) {
-  // rounds = 0 still checks penetrations (reference given, no round run).
-  pcl::ibs::SceneSamplingParameters params;
-  params.samples_per_object = 600;
-  params.seed = 5;
-  const auto sampled = pcl::ibs::sampleScene(cupOnTable(), params);
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
-  ibs.setInputCloud(sampled.samples);
-  ibs.setReferenceCloud(sampled.reference);
-  ibs.setMaxRefinementRounds(rounds);
-  pcl::PolygonMesh mesh;
-  ibs.reconstruct(mesh);
-  return {ibs.getIBS(),
-          ibs.getRefinementReport(),
-          sampled.samples->size(),
-          ibs.getSamples()->size(),
-          *ibs.getSamples(),
-          *sampled.reference};
+  const auto r = pcl_ibs_test::sceneIBS(cupOnTable(), 600, 5, rounds);
+  return {r.ibs,
+          r.report,
+          r.sampled.samples->size(),
+          r.samples->size(),
+          *r.samples,
+          *r.sampled.reference};
 }
 
 TEST(Refinement, CoarseContactPenetratesWithoutRefinement) {

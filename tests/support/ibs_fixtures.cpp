@@ -22,8 +22,7 @@ SceneIBS sceneIBS(const pcl::ibs::Scene& scene, std::size_t samples_per_object, 
   out.sampled = pcl::ibs::sampleScene(scene, params);
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(out.sampled.samples);
-  if (refine_rounds > 0)
-    ibs.setReferenceCloud(out.sampled.reference);
+  ibs.setReferenceCloud(out.sampled.reference);
   ibs.setMaxRefinementRounds(refine_rounds);
   pcl::PolygonMesh mesh;
   ibs.reconstruct(mesh);

@@ -23,8 +23,8 @@ struct SceneIBS {
   pcl::ibs::RefinementReport report;
 };
 
-/** Samples the scene (samples_per_object, seed) and computes its IBS; refine_rounds = 0 gives
- * the IBS no reference cloud at all. */
+/** Samples the scene (samples_per_object, seed) and computes its IBS with the reference cloud
+ * set, so penetrations are always counted; refine_rounds = 0 only turns the rounds off. */
 SceneIBS sceneIBS(const pcl::ibs::Scene& scene, std::size_t samples_per_object, unsigned seed,
                   unsigned refine_rounds);
 
