@@ -37,6 +37,8 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters featur
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP)
+# The relationship classifier (cv::ml::SVM) and its confusion-matrix pictures.
+find_package(OpenCV REQUIRED COMPONENTS core ml imgproc imgcodecs)
 
 include(GNUInstallDirs)
 set(PCL_IBS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_ibs)

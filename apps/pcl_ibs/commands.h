@@ -13,11 +13,13 @@ int runCompute(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runFeatures(int argc, char** argv);
 int runDataset(int argc, char** argv);
+int runClassify(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {{"compute", runCompute},
                                            {"features", runFeatures},
                                            {"dataset", runDataset},
+                                           {"classify", runClassify},
                                            {"render", runRender}};
   return all;
 }

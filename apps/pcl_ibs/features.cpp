@@ -4,8 +4,7 @@
 #include "options.h"
 #include "scene_pipeline.h"
 
-#include <pcl/ibs/features/relation_descriptor.h>
-#include <pcl/ibs/filters/ibs_importance_sampling.h>
+#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/io/pcd_io.h>
 
 #include <filesystem>
@@ -35,15 +34,6 @@ Eigen::Vector3f parseUp(const std::string& s) {
       v.norm() == 0.f)
     throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
   return v.normalized();
-}
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr pointsOf(const pcl::PointCloud<pcl::PointXYZL>& samples,
-                                             std::uint32_t label) {
-  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : samples)
-    if (p.label == label)
-      out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
-  return out;
 }
 
 int features(const Options& opt) {
@@ -81,41 +71,24 @@ int features(const Options& opt) {
   const Eigen::Vector3f up = opt.has("up") ? parseUp(opt.get("up")) : scene.up.normalized();
 
   const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
-  const auto& samples = *run->ibs.getSamples();
   pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
   nlohmann::json relations = nlohmann::json::array();
   for (const auto* other : others) {
     if (ibs->polygonsOfPair(reference.label, other->label).empty())
       throw std::runtime_error("objects '" + reference.name + "' and '" + other->name +
                                "' share no IBS");
-    pcl::ibs::IBSImportanceSampling sampler;
-    sampler.setInputIBS(ibs);
-    sampler.setInputSamples(run->ibs.getSamples());
-    sampler.setReferenceObject(reference.label);
-    sampler.setOtherObject(other->label);
-    sampler.setTargetSamples(ibs_samples);
-    sampler.setSeed(run->sampling.seed);
-    auto ibs_cloud = std::make_shared<pcl::PointCloud<pcl::ibs::IBSSample>>();
-    if (!sampler.filter(*ibs_cloud))
-      throw std::runtime_error("importance sampling of IBS('" + reference.name + "', '" +
-                               other->name + "') failed (no polygon with weight)");
-    all_samples += *ibs_cloud;
-
-    pcl::ibs::RelationDescriptorEstimation estimation;
-    estimation.setSamples(ibs_cloud);
-    estimation.setIBS(ibs);
-    estimation.setObjects(pointsOf(samples, reference.label), pointsOf(samples, other->label));
-    estimation.setLabels(reference.label, other->label);
-    estimation.setUpAxis(up);
-    pcl::ibs::RelationDescriptor d;
-    if (!estimation.compute(d))
-      throw std::runtime_error("descriptors of '" + reference.name + "' w.r.t. '" + other->name +
-                               "' could not be computed");
+    pcl::ibs::RelationParameters relation;
+    relation.ibs_samples = ibs_samples;
+    relation.seed = run->sampling.seed;
+    pcl::PointCloud<pcl::ibs::IBSSample> ibs_cloud;
+    const pcl::ibs::RelationDescriptor d = pcl::ibs::describeRelation(
+        ibs, run->ibs.getSamples(), reference.label, other->label, up, relation, &ibs_cloud);
+    all_samples += ibs_cloud;
     relations.push_back({{"reference", reference.name},
                          {"other", other->name},
                          {"reference_label", reference.label},
                          {"other_label", other->label},
-                         {"ibs_samples", ibs_cloud->size()},
+                         {"ibs_samples", ibs_cloud.size()},
                          {"shape", d.shape},
                          {"direction", d.direction},
                          {"distance", d.distance},

@@ -12,6 +12,7 @@ void printUsage(std::FILE* out) {
                     "  compute   compute the Interaction Bisector Surface of a scene\n"
                     "  features  relation descriptors of an object w.r.t. the others\n"
                     "  dataset   write the 16-class benchmark of object pairs\n"
+                    "  classify  train, apply and evaluate the relationship classifier\n"
                     "  render    render a scene and its IBS to a PNG image\n\n"
                     "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }

@@ -53,8 +53,12 @@ std::string sceneUsage(const char* format) {
 std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one SCENE argument (see --help)");
+  return parseSceneOptions(opt, opt.positional()[0]);
+}
+
+std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::string& scene_path) {
   auto run = std::make_unique<SceneIBS>();
-  run->scene_path = opt.positional()[0];
+  run->scene_path = scene_path;
   run->label_scheme = opt.get("label-scheme", "as-is");
   if (run->label_scheme != "as-is" && run->label_scheme != "mosd")
     throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + run->label_scheme + "'");

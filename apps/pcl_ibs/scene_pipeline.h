@@ -50,6 +50,8 @@ struct SceneIBS {
 
 /** Parses the scene options (UsageError on bad values); call before any output is written. */
 std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt);
+/** The same for a command whose positional arguments hold more than the scene. */
+std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::string& scene_path);
 
 /** Loads, segments, samples and computes the IBS; throws on failure (one-line messages). */
 void computeSceneIBS(SceneIBS& run, Progress& progress);

@@ -70,22 +70,24 @@ bool append(std::vector<float>& out, const std::vector<float>& part, const char*
 
 } // namespace
 
+std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet set) {
+  if (set == FeatureSet::DIS)
+    return {{"DIS", &d.dis}};
+  std::vector<FeaturePart> parts = {{"shape", &d.shape}};
+  if (set == FeatureSet::PDI || set == FeatureSet::PDD || set == FeatureSet::PDDB)
+    parts.push_back({"direction", &d.direction});
+  if (set == FeatureSet::PDD || set == FeatureSet::PDDB)
+    parts.push_back({"distance", &d.distance});
+  if (set == FeatureSet::PDDB)
+    parts.push_back({"Betti", &d.betti});
+  return parts;
+}
+
 std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set) {
   std::vector<float> out;
-  bool ok = true;
-  if (set == FeatureSet::DIS) {
-    ok = append(out, d.dis, "DIS", set);
-  } else {
-    ok = append(out, d.shape, "shape", set);
-    if (ok && (set == FeatureSet::PDI || set == FeatureSet::PDD || set == FeatureSet::PDDB))
-      ok = append(out, d.direction, "direction", set);
-    if (ok && (set == FeatureSet::PDD || set == FeatureSet::PDDB))
-      ok = append(out, d.distance, "distance", set);
-    if (ok && set == FeatureSet::PDDB)
-      ok = append(out, d.betti, "Betti", set);
-  }
-  if (!ok)
-    out.clear();
+  for (const auto& part : featureParts(d, set))
+    if (!append(out, *part.values, part.name, set))
+      return {};
   return out;
 }
 

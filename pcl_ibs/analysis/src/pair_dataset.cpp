@@ -1,5 +1,7 @@
 #include <pcl/ibs/analysis/pair_dataset.h>
 
+#include <pcl/ibs/analysis/dataset_features.h>
+
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/point_cloud.h>
@@ -917,6 +919,7 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
     s.class_name = names[class_id - 1];
     s.scene = std::move(scene);
     s.complex = class_id <= 5;
+    s.seed = seed;
     out.push_back(std::move(s));
   };
   for (const auto& rel : relations) {
@@ -952,7 +955,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
                                  "folder '" +
                                  dir + "': it is not a pair dataset (no index.json of ours)");
       for (const auto& entry : fs::directory_iterator(root))
-        if (entry.is_regular_file() && isPairFile(entry.path()))
+        if (entry.is_regular_file() &&
+            (isPairFile(entry.path()) || entry.path().filename() == kFeatureCacheFile))
           fs::remove(entry.path());
     }
   } else if (!fs::create_directories(root, ec)) {
@@ -963,6 +967,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
   nlohmann::json index;
   index["generator"] = kGeneratorTag;
   index["classes"] = relationClassNames();
+  if (!samples.empty())
+    index["seed"] = samples.front().seed;
   index["pairs"] = nlohmann::json::object();
   const std::vector<double> identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   for (const auto& s : samples) {

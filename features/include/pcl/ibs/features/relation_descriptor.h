@@ -58,9 +58,18 @@ struct RelationDescriptor {
   std::vector<float> dis;       ///< {absolute height displacement, absolute radial separation}
 };
 
+/** One feature type of a descriptor, as a feature set uses it. */
+struct FeaturePart {
+  const char* name;                 ///< "shape", "direction", "distance", "Betti", "DIS"
+  const std::vector<float>* values; ///< points into the descriptor
+};
+
+/** The feature types of `set`, in concatenation order (see the table above). */
+std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet set);
+
 /**
- * The feature vector of one feature set. If a part the set needs is empty or holds a NaN,
- * PCL_ERROR is printed and the result is empty.
+ * The feature vector of one feature set: its featureParts() one after the other. If a part the set
+ * needs is empty or holds a NaN, PCL_ERROR is printed and the result is empty.
  */
 std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
 

@@ -36,6 +36,9 @@ struct PairSample {
   pcl::ibs::Scene scene;
   /** Class 1-5 (a complex relation: b1 or b2 of the IBS non-zero). */
   bool complex = false;
+  /** The seed of the generatePairDataset call that made it (index.json records it, so a test
+   * set can be checked to come from a seed the training set did not use). */
+  unsigned seed = 0;
 };
 
 /** The 16 class names; index 0 is class 1 (`enclosed_by`), index 15 class 16
@@ -56,9 +59,9 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
 /**
  * Write every sample as `<dir>/<id>.json` (the JSON scene format of scene_io.h) with its meshes
  * `<id>_a.obj` and `<id>_b.obj`, plus `<dir>/index.json` mapping each scene file to its class
- * id, class name and complex flag. The folder is created if missing. A non-empty folder is only
- * written into when it holds an index.json written by this function (its old pair files are
- * then removed first; other files are left alone).
+ * id, class name and complex flag, and the generator seed. The folder is created if missing. A
+ * non-empty folder is only written into when it holds an index.json written by this function (its
+ * old pair files and feature cache are then removed first; other files are left alone).
  *
  * \throws std::runtime_error (one-line message) if dir is a non-empty folder that is not a
  * previous pair dataset, is not a folder, or a file cannot be written.

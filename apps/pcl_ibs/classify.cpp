@@ -1,0 +1,198 @@
+// pcl_ibs classify: the 16-class relationship classifier of thesis 4.1 (train on a pair data set,
+// predict the relations of a scene's objects, report table 4.2 / 4.3 on the project's data).
+#include "classify_report.h"
+#include "commands.h"
+#include "dataset_descriptors.h"
+#include "options.h"
+#include "progress_bar.h"
+#include "scene_pipeline.h"
+
+#include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/analysis/relation_extraction.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs classify train DATASET --model M.yml [--features SET] [options]\n"
+    "       pcl_ibs classify predict --model M.yml SCENE [--reference NAME|LABEL] [options]\n"
+    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n\n"
+    "train    descriptors of every pair of DATASET (computed once, cached in the data set),\n"
+    "         each feature type scaled to [0, 1], C-SVC with RBF kernel; C and gamma by 5-fold\n"
+    "         cross-validation and hierarchical grid search (thesis 4.1.2); the model is saved.\n"
+    "predict  the relation of every ordered object pair of SCENE that shares IBS (or of the\n"
+    "         reference object with every other), as JSON: class and per-class votes and\n"
+    "         decision values.\n"
+    "report   thesis table 4.2 (rows S, C, S+C; feature sets P, PDI, PDD, PDDB, DIS; 70/30\n"
+    "         split) and table 4.3 beside the thesis's numbers, per-class accuracy, and the\n"
+    "         PDDB and DIS confusion matrices as PNG; with --test, the S+C models are also\n"
+    "         scored on DATASET2 (a data set generated with another seed).\n\n"
+    "options:\n"
+    "  --model M             model file (.yml, .xml or .json; train writes, predict reads)\n"
+    "  --features SET        P, PDI, PDD, PDDB (default) or DIS\n"
+    "  --output F|DIR        predict: JSON file (default: stdout); report: folder (required)\n"
+    "  --test DATASET2       report: held-out data set, generated with another seed\n"
+    "  --reference NAME|LABEL  predict: only relations of this object\n"
+    "  --ibs-samples N       importance samples per IBS (default 1000; predict: the model's)\n"
+    "  --threads N           parallel pairs / trainings (default: all cores)\n"
+    "  --split-seed S        report: seed of the 70/30 split and the folds (default 1)\n"
+    "  --max-rounds K        grid refinement rounds after the coarse grid (default 4)\n"
+    "  --samples N           samples per object (default 1000; predict: the model's)\n"
+    "  --seed S              sampling seed (default 1)\n"
+    "  --overwrite           replace output files that exist\n"
+    "  --quiet               no progress\n"
+    "predict also takes the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
+
+pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
+  pcl::ibs::FeatureSet set = pcl::ibs::FeatureSet::PDDB;
+  if (opt.has("features") && !pcl::ibs::parseFeatureSet(opt.get("features"), set))
+    throw UsageError("--features is P, PDI, PDD, PDDB or DIS, not '" + opt.get("features") + "'");
+  return set;
+}
+
+pcl::ibs::GridSearchParameters gridOptions(const Options& opt) {
+  pcl::ibs::GridSearchParameters grid;
+  grid.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  grid.seed = static_cast<unsigned>(opt.getCount("split-seed", 1, 0xffffffffUL));
+  grid.max_rounds = static_cast<unsigned>(opt.getCount("max-rounds", 4, 20));
+  return grid;
+}
+
+int train(const Options& opt) {
+  if (opt.positional().size() != 2)
+    throw UsageError("expected 'pcl_ibs classify train DATASET --model M' (see --help)");
+  const std::string model = opt.get("model");
+  if (model.empty())
+    throw UsageError("--model M is required");
+  checkWritableOutput(model, opt.has("overwrite"));
+  const pcl::ibs::FeatureSet set = featureSetOption(opt);
+  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt);
+
+  const LabelledDescriptors data =
+      describeDatasetWithProgress(opt.positional()[1], descriptor_options, opt.has("quiet"));
+  pcl::ibs::RelationClassifier classifier;
+  classifier.setFeatureSet(set);
+  classifier.setGridSearchParameters(gridOptions(opt));
+  classifier.setClassNames(data.class_names);
+  classifier.setMetadata(descriptorMetadata(descriptor_options));
+  pcl::ibs::GridSearchResult search;
+  if (!trainWithProgress(classifier, data.descriptors, data.labels, opt.has("quiet"), search))
+    throw std::runtime_error("training failed");
+  if (!classifier.save(model))
+    throw std::runtime_error("cannot write the model '" + model + "'");
+  std::printf("trained %s on %zu pairs (%zu classes): C = 2^%g, gamma = 2^%g, %u-fold "
+              "cross-validation accuracy %.2f %% (%zu grid points, %.1f s); model %s\n",
+              pcl::ibs::toString(set), data.descriptors.size(), classifier.classes().size(),
+              search.best.log2_c, search.best.log2_gamma,
+              classifier.getGridSearchParameters().folds, 100.0 * search.best.accuracy,
+              search.evaluated.size(), search.milliseconds / 1000.0, model.c_str());
+  return 0;
+}
+
+int predict(const Options& opt) {
+  if (opt.positional().size() != 2)
+    throw UsageError("expected 'pcl_ibs classify predict --model M SCENE' (see --help)");
+  const std::string model_path = opt.get("model");
+  if (model_path.empty())
+    throw UsageError("--model M is required");
+  if (opt.has("output"))
+    checkWritableOutput(opt.get("output"), opt.has("overwrite"));
+  auto run = parseSceneOptions(opt, opt.positional()[1]);
+
+  pcl::ibs::RelationClassifier classifier;
+  if (!classifier.load(model_path))
+    throw std::runtime_error("cannot load the model '" + model_path + "'");
+  // Describe the scene the way the training pairs were described, unless told otherwise.
+  const DescriptorOptions trained = descriptorOptionsFromMetadata(classifier.getMetadata());
+  if (!opt.has("samples"))
+    run->sampling.samples_per_object = trained.pipeline.sampling.samples_per_object;
+  pcl::ibs::RelationParameters relation = trained.pipeline.relation;
+  relation.ibs_samples = opt.getCount("ibs-samples", relation.ibs_samples, 50000000UL);
+  relation.seed = run->sampling.seed;
+
+  Progress progress(opt.has("quiet"));
+  computeSceneIBS(*run, progress);
+  const pcl::ibs::Scene& scene = run->scene;
+  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
+  std::vector<const pcl::ibs::SceneObject*> references;
+  if (opt.has("reference"))
+    references.push_back(&findObject(scene, opt.get("reference")));
+  else
+    for (const auto& o : scene.objects)
+      references.push_back(&o);
+
+  nlohmann::json relations = nlohmann::json::array();
+  for (const auto* a : references)
+    for (const auto& b : scene.objects) {
+      if (b.label == a->label || ibs->polygonsOfPair(a->label, b.label).empty())
+        continue;
+      const pcl::ibs::RelationDescriptor d = pcl::ibs::describeRelation(
+          ibs, run->ibs.getSamples(), a->label, b.label, scene.up.normalized(), relation);
+      const pcl::ibs::RelationPrediction p = classifier.predict(d);
+      if (p.class_id == 0)
+        throw std::runtime_error("the model cannot classify '" + a->name + "' w.r.t. '" + b.name +
+                                 "'");
+      nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
+      for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
+        const std::string name = classifier.className(classifier.classes()[k]);
+        votes[name] = p.votes[k];
+        decision[name] = p.decision[k];
+      }
+      relations.push_back({{"reference", a->name},
+                           {"other", b.name},
+                           {"reference_label", a->label},
+                           {"other_label", b.label},
+                           {"class_id", p.class_id},
+                           {"class", classifier.className(p.class_id)},
+                           {"votes", votes},
+                           {"decision_values", decision}});
+    }
+  run->timings["classify"] =
+      progress.done("classify", std::to_string(relations.size()) + " ordered pairs");
+  const std::string text =
+      nlohmann::json({{"scene", run->scene_path},
+                      {"model", model_path},
+                      {"feature_set", pcl::ibs::toString(classifier.getFeatureSet())},
+                      {"relations", relations},
+                      {"timings_ms", run->timings}})
+          .dump(1);
+  if (!opt.has("output")) {
+    std::cout << text << "\n";
+    return 0;
+  }
+  std::ofstream out(opt.get("output"));
+  out << text << "\n";
+  if (!out)
+    throw std::runtime_error("cannot write '" + opt.get("output") + "'");
+  return 0;
+}
+
+int classify(const Options& opt) {
+  const std::string what = opt.positional().empty() ? "" : opt.positional()[0];
+  if (what == "train")
+    return train(opt);
+  if (what == "predict")
+    return predict(opt);
+  if (what == "report")
+    return report(opt, gridOptions(opt));
+  throw UsageError("expected 'classify train', 'classify predict' or 'classify report' "
+                   "(see --help)");
+}
+
+} // namespace
+
+int runClassify(int argc, char** argv) {
+  std::set<std::string> valued = sceneValuedOptions();
+  valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
+                 "split-seed", "max-rounds"});
+  return runCommand("classify", kUsage, argc, argv, valued, sceneFlagOptions(), classify);
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,72 @@
+#pragma once
+/**
+ * \file dataset_features.h
+ * The relationship descriptors of every pair of a pair data set (pair_dataset.h), computed once,
+ * in parallel over pairs, and cached beside the data.
+ *
+ * The cache is `<dataset>/features.cache.json`. It is keyed by parametersKey() and by the
+ * contents of index.json, and stores every descriptor with float round-trip precision: a
+ * descriptor read from it equals the one computed, bit for bit. A cache with another key is
+ * replaced; writePairDataset deletes it with the pairs it belonged to.
+ */
+#include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/features/relation_descriptor.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** The cache's file name inside a data set folder. */
+inline constexpr const char* kFeatureCacheFile = "features.cache.json";
+
+/** One pair of a data set's index.json. */
+struct PairIndexEntry {
+  std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
+  std::string id;
+  int class_id = 0;
+  std::string class_name;
+  bool complex = false;
+};
+
+/** A data set's index. */
+struct PairIndex {
+  std::vector<PairIndexEntry> pairs; ///< in scene file order
+  std::vector<std::string> classes;  ///< class names, index 0 = class 1
+  long long seed = -1;               ///< the generator seed, -1 if the index does not say
+};
+
+/** \throws std::runtime_error (one line) if `dir` holds no readable pair index. */
+PairIndex readPairIndex(const std::string& dir);
+
+/** Called with (pairs done, pairs in all) as pairs finish; from worker threads, but never
+ * concurrently. */
+using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
+
+struct DatasetFeatures {
+  PairIndex index;
+  /** Parallel to index.pairs; empty for a failed pair. */
+  std::vector<RelationDescriptor> descriptors;
+  /** "<scene file>: <reason>" for every pair whose descriptor could not be computed. */
+  std::vector<std::string> failed;
+  std::size_t from_cache = 0; ///< descriptors read from the cache
+  std::size_t computed = 0;   ///< descriptors computed now
+  double milliseconds = 0.0;
+};
+
+/**
+ * The descriptor of object "a" with respect to object "b" for every pair of the data set in
+ * `dir`, on `threads` threads (0 = all cores; each pair's shape loop then runs on one). Cached
+ * pairs are read, the rest computed and the cache rewritten (atomically, by rename). A pair that
+ * fails is listed in `failed` (and not cached), the others go on.
+ *
+ * \throws std::runtime_error if the index cannot be read.
+ */
+DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionParameters& params,
+                                unsigned threads, const ProgressCallback& progress = {});
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,86 @@
+#pragma once
+/**
+ * \file relation_extraction.h
+ * From a scene to the relationship descriptor of one object with respect to another (thesis
+ * 3.4): sample the objects, compute the IBS (with penetration refinement), importance-sample
+ * IBS(a, b) and estimate its descriptors. The `features` and `classify` commands, and the data
+ * set feature extraction, all go through here, so a descriptor means the same everywhere.
+ */
+#include <pcl/ibs/features/relation_descriptor.h>
+#include <pcl/ibs/filters/scene_sampler.h>
+#include <pcl/ibs/ibs_mesh.h>
+#include <pcl/ibs/point_types.h>
+#include <pcl/ibs/scene.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+/** Importance sampling and descriptor settings of one relation. */
+struct RelationParameters {
+  /** Importance samples on IBS(a, b) (thesis 3.4.2); the descriptors are computed on them. */
+  std::size_t ibs_samples = 1000;
+  /** Seed of the importance sampling. */
+  unsigned seed = 1;
+  /** Threads of the shape descriptor's pair loop (0 = all cores). Set 1 when pairs are
+   * themselves processed in parallel. */
+  unsigned shape_threads = 0;
+};
+
+/** Everything from a scene to a descriptor. */
+struct PairDescriptionParameters {
+  /** Object sampling; 1000 samples per object by default (the descriptor's own sample count
+   * is RelationParameters::ibs_samples, so the IBS need not be finer). */
+  SceneSamplingParameters sampling = [] {
+    SceneSamplingParameters s;
+    s.samples_per_object = 1000;
+    return s;
+  }();
+  unsigned max_refinement_rounds = 4;
+  float bounding_sphere_scale = 1.5f;
+  RelationParameters relation;
+};
+
+/** A short text naming every parameter value; equal keys mean equal descriptors (used to key
+ * caches). */
+std::string parametersKey(const PairDescriptionParameters& params);
+
+/** The points of `samples` with label `label`. */
+pcl::PointCloud<pcl::PointXYZ>::Ptr pointsWithLabel(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                                    std::uint32_t label);
+
+/**
+ * The descriptor of object `reference` with respect to `other`, from an IBS and the samples it
+ * was computed from (InteractionBisectorSurface::getSamples()). `up` is the scene's up axis
+ * (unit). The two objects' samples give DIS and the distance range. If importance_samples is not
+ * null it receives the samples the descriptors were computed on (normals toward the reference).
+ *
+ * \throws std::runtime_error (one-line message) if the two objects share no IBS or a descriptor
+ * part cannot be computed.
+ */
+RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
+                                    const pcl::PointCloud<pcl::PointXYZL>::ConstPtr& samples,
+                                    std::uint32_t reference, std::uint32_t other,
+                                    const Eigen::Vector3f& up, const RelationParameters& params,
+                                    pcl::PointCloud<IBSSample>* importance_samples = nullptr);
+
+/**
+ * The whole pipeline on a scene: sample every object, compute the IBS of the scene, describe
+ * `reference` with respect to `other` (labels) with the scene's up axis.
+ *
+ * \throws SceneError or std::runtime_error (one-line messages) on failure.
+ */
+RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
+                                     std::uint32_t other, const PairDescriptionParameters& params);
+
+} // namespace ibs
+} // namespace pcl

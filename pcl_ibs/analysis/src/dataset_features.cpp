@@ -1,0 +1,173 @@
+#include <pcl/ibs/analysis/dataset_features.h>
+
+#include <pcl/ibs/analysis/parallel_for.h>
+#include <pcl/ibs/scene_io.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (!in)
+    throw std::runtime_error("cannot read '" + path.string() + "'");
+  return s.str();
+}
+
+nlohmann::json toJson(const RelationDescriptor& d) {
+  return {{"shape", d.shape},
+          {"direction", d.direction},
+          {"distance", d.distance},
+          {"betti", d.betti},
+          {"dis", d.dis}};
+}
+
+bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
+  try {
+    d.shape = j.at("shape").get<std::vector<float>>();
+    d.direction = j.at("direction").get<std::vector<float>>();
+    d.distance = j.at("distance").get<std::vector<float>>();
+    d.betti = j.at("betti").get<std::vector<float>>();
+    d.dis = j.at("dis").get<std::vector<float>>();
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+  return !d.shape.empty() && !d.direction.empty() && !d.distance.empty() && !d.betti.empty() &&
+         !d.dis.empty();
+}
+
+std::uint32_t labelOf(const Scene& scene, const std::string& name) {
+  for (const auto& o : scene.objects)
+    if (o.name == name)
+      return o.label;
+  throw std::runtime_error("no object named '" + name + "'");
+}
+
+} // namespace
+
+PairIndex readPairIndex(const std::string& dir) {
+  const fs::path path = fs::path(dir) / "index.json";
+  if (!fs::is_regular_file(path))
+    throw std::runtime_error("'" + dir + "' is not a pair data set (no index.json)");
+  const nlohmann::json j = nlohmann::json::parse(readFile(path), nullptr, false);
+  if (!j.is_object() || !j.contains("pairs") || !j["pairs"].is_object())
+    throw std::runtime_error("'" + path.string() + "' is not a pair index (no \"pairs\" object)");
+  PairIndex index;
+  try {
+    if (j.contains("classes"))
+      index.classes = j["classes"].get<std::vector<std::string>>();
+    if (j.contains("seed"))
+      index.seed = j["seed"].get<long long>();
+    for (const auto& [file, e] : j["pairs"].items()) {
+      PairIndexEntry entry;
+      entry.scene_file = file;
+      entry.id = e.value("id", fs::path(file).stem().string());
+      entry.class_id = e.at("class_id").get<int>();
+      entry.class_name = e.value("class_name", std::string());
+      entry.complex = e.value("complex", false);
+      if (entry.class_id < 1)
+        throw std::runtime_error("pair '" + file + "' has class id " +
+                                 std::to_string(entry.class_id) + " (ids start at 1)");
+      index.pairs.push_back(std::move(entry));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("'" + path.string() + "' is malformed: " + e.what());
+  }
+  if (index.pairs.empty())
+    throw std::runtime_error("'" + path.string() + "' lists no pairs");
+  return index;
+}
+
+DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionParameters& params,
+                                unsigned threads, const ProgressCallback& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  DatasetFeatures out;
+  out.index = readPairIndex(dir);
+  const std::size_t n = out.index.pairs.size();
+  out.descriptors.resize(n);
+
+  // The cache is valid for these parameters and exactly this index.
+  const fs::path cache_path = fs::path(dir) / kFeatureCacheFile;
+  const std::string key =
+      parametersKey(params) +
+      " index=" + std::to_string(std::hash<std::string>{}(readFile(fs::path(dir) / "index.json")));
+  nlohmann::json cache;
+  if (fs::is_regular_file(cache_path)) {
+    cache = nlohmann::json::parse(readFile(cache_path), nullptr, false);
+    if (!cache.is_object() || cache.value("key", std::string()) != key)
+      cache = nlohmann::json();
+  }
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string& file = out.index.pairs[i].scene_file;
+    if (cache.contains("pairs") && cache["pairs"].contains(file) &&
+        fromJson(cache["pairs"][file], out.descriptors[i]))
+      ++out.from_cache;
+    else
+      todo.push_back(i);
+  }
+
+  std::vector<std::string> errors(n);
+  std::mutex progress_mutex;
+  std::size_t done = out.from_cache;
+  if (progress)
+    progress(done, n);
+  PairDescriptionParameters per_pair = params;
+  per_pair.relation.shape_threads = 1; // the parallelism is over pairs
+  parallelFor(todo.size(), threads, [&](std::size_t t) {
+    const std::size_t i = todo[t];
+    const std::string& file = out.index.pairs[i].scene_file;
+    try {
+      const Scene scene = loadScene((fs::path(dir) / file).string());
+      out.descriptors[i] =
+          describeScenePair(scene, labelOf(scene, "a"), labelOf(scene, "b"), per_pair);
+    } catch (const std::exception& e) {
+      errors[i] = file + ": " + e.what();
+      out.descriptors[i] = RelationDescriptor();
+    }
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (progress)
+      progress(done, n);
+  });
+
+  nlohmann::json pairs = nlohmann::json::object();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!errors[i].empty())
+      out.failed.push_back(errors[i]);
+    else
+      pairs[out.index.pairs[i].scene_file] = toJson(out.descriptors[i]);
+  }
+  out.computed = todo.size() - out.failed.size();
+  if (out.computed > 0) {
+    // Write beside, then rename: an interrupted run never leaves a truncated cache.
+    const fs::path tmp = cache_path.string() + ".tmp";
+    {
+      std::ofstream f(tmp);
+      f << nlohmann::json({{"key", key}, {"pairs", pairs}}).dump() << "\n";
+      if (!f)
+        throw std::runtime_error("cannot write the feature cache '" + tmp.string() + "'");
+    }
+    fs::rename(tmp, cache_path);
+  }
+  out.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,467 @@
+#include <pcl/ibs/analysis/relation_classifier.h>
+
+#include <pcl/ibs/analysis/parallel_for.h>
+
+#include <pcl/console/print.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <random>
+#include <set>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/** Fisher-Yates on std::mt19937's raw output: the same order on every platform (std::shuffle's
+ * use of the engine is implementation-defined). */
+void shuffle(std::vector<std::size_t>& v, std::mt19937& rng) {
+  for (std::size_t i = v.size(); i > 1; --i)
+    std::swap(v[i - 1], v[rng() % i]);
+}
+
+cv::Ptr<cv::ml::SVM> makeSVM(double c, double gamma) {
+  auto svm = cv::ml::SVM::create();
+  svm->setType(cv::ml::SVM::C_SVC);
+  svm->setKernel(cv::ml::SVM::RBF);
+  svm->setC(c);
+  svm->setGamma(gamma);
+  // libsvm's stopping tolerance (1e-3); OpenCV's default stops after 1000 iterations, which
+  // ends large-C problems before they converge.
+  svm->setTermCriteria(
+      cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 1000000, 1e-3));
+  return svm;
+}
+
+/** Rows `rows` of the scaled feature matrix, and their labels. */
+void subset(const cv::Mat& x, const std::vector<int>& y, const std::vector<std::size_t>& rows,
+            cv::Mat& xs, cv::Mat& ys) {
+  xs.create(static_cast<int>(rows.size()), x.cols, CV_32F);
+  ys.create(static_cast<int>(rows.size()), 1, CV_32S);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    x.row(static_cast<int>(rows[i])).copyTo(xs.row(static_cast<int>(i)));
+    ys.at<int>(static_cast<int>(i)) = y[rows[i]];
+  }
+}
+
+/** Better: higher accuracy; on a tie the smaller C, then the smaller gamma (the smoother
+ * model). */
+bool better(const GridPoint& a, const GridPoint& b) {
+  if (a.accuracy != b.accuracy)
+    return a.accuracy > b.accuracy;
+  if (a.log2_c != b.log2_c)
+    return a.log2_c < b.log2_c;
+  return a.log2_gamma < b.log2_gamma;
+}
+
+/** The scaled feature vectors as the rows of a CV_32F matrix. */
+bool scaledMatrix(const std::vector<RelationDescriptor>& descriptors, const FeatureScaling& scaling,
+                  cv::Mat& x) {
+  x.create(static_cast<int>(descriptors.size()), static_cast<int>(featureSetSize(scaling.set)),
+           CV_32F);
+  for (std::size_t i = 0; i < descriptors.size(); ++i) {
+    const std::vector<float> v = scaling.apply(descriptors[i]);
+    if (v.size() != static_cast<std::size_t>(x.cols))
+      return false;
+    std::copy(v.begin(), v.end(), x.ptr<float>(static_cast<int>(i)));
+  }
+  return true;
+}
+
+/** Checks the training input, fits the scaling on it and scales it into x. */
+bool prepareTraining(const std::vector<RelationDescriptor>& descriptors,
+                     const std::vector<int>& labels, FeatureSet set, FeatureScaling& scaling,
+                     cv::Mat& x) {
+  if (descriptors.size() != labels.size() ||
+      std::set<int>(labels.begin(), labels.end()).size() < 2) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier] Need as many labels as descriptors and at least "
+              "two classes (got %zu descriptors, %zu labels).\n",
+              descriptors.size(), labels.size());
+    return false;
+  }
+  return scaling.fit(descriptors, set) && scaledMatrix(descriptors, scaling, x);
+}
+
+} // namespace
+
+bool FeatureScaling::fit(const std::vector<RelationDescriptor>& descriptors, FeatureSet s) {
+  set = s;
+  min.clear();
+  max.clear();
+  if (descriptors.empty()) {
+    PCL_ERROR("[pcl::ibs::FeatureScaling::fit] No descriptors.\n");
+    return false;
+  }
+  for (const auto& d : descriptors) {
+    const auto parts = featureParts(d, set);
+    if (min.empty()) {
+      min.assign(parts.size(), std::numeric_limits<float>::max());
+      max.assign(parts.size(), std::numeric_limits<float>::lowest());
+    }
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      if (parts[p].values->empty()) {
+        PCL_ERROR("[pcl::ibs::FeatureScaling::fit] A descriptor has no %s part.\n", parts[p].name);
+        min.clear();
+        max.clear();
+        return false;
+      }
+      for (float v : *parts[p].values) {
+        min[p] = std::min(min[p], v);
+        max[p] = std::max(max[p], v);
+      }
+    }
+  }
+  return true;
+}
+
+std::vector<float> FeatureScaling::apply(const RelationDescriptor& d) const {
+  std::vector<float> out = concatenate(d, set);
+  const auto parts = featureParts(d, set);
+  if (out.empty() || parts.size() != min.size()) {
+    PCL_ERROR("[pcl::ibs::FeatureScaling::apply] The descriptor lacks a part of feature set %s, "
+              "or the scaling is not fitted.\n",
+              toString(set));
+    return {};
+  }
+  std::size_t at = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    // A type constant over the training set carries no information: map it to 0.
+    const float range = max[p] - min[p];
+    const float scale = range > 0.f ? 1.f / range : 0.f;
+    for (std::size_t k = 0; k < parts[p].values->size(); ++k, ++at)
+      out[at] = (out[at] - min[p]) * scale;
+  }
+  return out;
+}
+
+void stratifiedSplit(const std::vector<int>& labels, double fraction, unsigned seed,
+                     std::vector<std::size_t>& first, std::vector<std::size_t>& second) {
+  first.clear();
+  second.clear();
+  std::map<int, std::vector<std::size_t>> by_class;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    by_class[labels[i]].push_back(i);
+  std::mt19937 rng(seed);
+  for (auto& [label, members] : by_class) {
+    shuffle(members, rng);
+    std::size_t k = static_cast<std::size_t>(std::lround(fraction * members.size()));
+    if (members.size() >= 2)
+      k = std::clamp<std::size_t>(k, 1, members.size() - 1);
+    first.insert(first.end(), members.begin(), members.begin() + k);
+    second.insert(second.end(), members.begin() + k, members.end());
+  }
+  std::sort(first.begin(), first.end());
+  std::sort(second.begin(), second.end());
+}
+
+RelationClassifier::RelationClassifier() = default;
+RelationClassifier::~RelationClassifier() = default;
+RelationClassifier::RelationClassifier(RelationClassifier&&) noexcept = default;
+RelationClassifier& RelationClassifier::operator=(RelationClassifier&&) noexcept = default;
+
+bool RelationClassifier::isTrained() const {
+  return svm_ && svm_->isTrained();
+}
+
+std::string RelationClassifier::className(int class_id) const {
+  if (class_id >= 1 && static_cast<std::size_t>(class_id) <= class_names_.size())
+    return class_names_[class_id - 1];
+  return std::to_string(class_id);
+}
+
+bool RelationClassifier::trainWith(const std::vector<RelationDescriptor>& descriptors,
+                                   const std::vector<int>& labels, double c, double gamma) {
+  FeatureScaling scaling;
+  cv::Mat x;
+  if (!prepareTraining(descriptors, labels, set_, scaling, x))
+    return false;
+  const auto start = Clock::now();
+  cv::Ptr<cv::ml::SVM> svm = makeSVM(c, gamma);
+  if (!svm->train(x, cv::ml::ROW_SAMPLE, cv::Mat(labels, true))) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier] SVM training failed.\n");
+    return false;
+  }
+  train_ms_ = millisecondsSince(start);
+  svm_ = svm;
+  scaling_ = scaling;
+  const std::set<int> classes(labels.begin(), labels.end());
+  classes_.assign(classes.begin(), classes.end());
+  c_ = c;
+  gamma_ = gamma;
+  return true;
+}
+
+bool RelationClassifier::train(const std::vector<RelationDescriptor>& descriptors,
+                               const std::vector<int>& labels, GridSearchResult* search) {
+  const auto start = Clock::now();
+  if (grid_.folds < 2 || !(grid_.coarse_step > 0.0) || grid_.log2_c_max < grid_.log2_c_min ||
+      grid_.log2_gamma_max < grid_.log2_gamma_min) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::train] Need two folds at least and a non-empty "
+              "grid.\n");
+    return false;
+  }
+  // Scale once with the whole training set, as libsvm's svm-scale does before grid.py.
+  FeatureScaling scaling;
+  cv::Mat x;
+  if (!prepareTraining(descriptors, labels, set_, scaling, x))
+    return false;
+
+  // Stratified folds: each class dealt round-robin over the folds after a seeded shuffle.
+  std::vector<int> fold_of(labels.size());
+  {
+    std::map<int, std::vector<std::size_t>> by_class;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      by_class[labels[i]].push_back(i);
+    std::mt19937 rng(grid_.seed);
+    std::size_t dealt = 0;
+    for (auto& [label, members] : by_class) {
+      shuffle(members, rng);
+      for (std::size_t k : members)
+        fold_of[k] = static_cast<int>(dealt++ % grid_.folds);
+    }
+  }
+  struct Fold {
+    cv::Mat train_x, train_y, test_x, test_y;
+  };
+  std::vector<Fold> folds(grid_.folds);
+  for (unsigned f = 0; f < grid_.folds; ++f) {
+    std::vector<std::size_t> in, out;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      (fold_of[i] == static_cast<int>(f) ? out : in).push_back(i);
+    subset(x, labels, in, folds[f].train_x, folds[f].train_y);
+    subset(x, labels, out, folds[f].test_x, folds[f].test_y);
+  }
+
+  // Correct predictions of one (point, fold); a fold whose training part has one class only
+  // predicts that class.
+  auto correct = [&](const GridPoint& p, const Fold& fold) {
+    if (fold.test_x.rows == 0)
+      return 0;
+    cv::Ptr<cv::ml::SVM> svm = makeSVM(std::exp2(p.log2_c), std::exp2(p.log2_gamma));
+    if (!svm->train(fold.train_x, cv::ml::ROW_SAMPLE, fold.train_y))
+      return 0;
+    cv::Mat predicted;
+    svm->predict(fold.test_x, predicted);
+    int hits = 0;
+    for (int r = 0; r < fold.test_x.rows; ++r)
+      hits += static_cast<int>(std::lround(predicted.at<float>(r))) == fold.test_y.at<int>(r);
+    return hits;
+  };
+
+  GridSearchResult result;
+  std::set<std::pair<double, double>> seen;
+  auto evaluate = [&](std::vector<GridPoint> points, unsigned round) {
+    std::vector<GridPoint> fresh;
+    for (auto& p : points)
+      if (seen.insert({p.log2_c, p.log2_gamma}).second) {
+        p.round = round;
+        fresh.push_back(p);
+      }
+    const std::size_t jobs = fresh.size() * grid_.folds;
+    std::vector<int> hits(jobs, 0);
+    std::mutex progress_mutex;
+    std::size_t done = 0;
+    parallelFor(jobs, grid_.threads, [&](std::size_t j) {
+      hits[j] = correct(fresh[j / grid_.folds], folds[j % grid_.folds]);
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      if (progress_)
+        progress_(round, done, jobs);
+    });
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      int total = 0;
+      for (unsigned f = 0; f < grid_.folds; ++f)
+        total += hits[k * grid_.folds + f];
+      fresh[k].accuracy = static_cast<double>(total) / static_cast<double>(labels.size());
+      result.evaluated.push_back(fresh[k]);
+      if (result.evaluated.size() == 1 || better(fresh[k], result.best))
+        result.best = fresh[k];
+    }
+  };
+
+  std::vector<GridPoint> coarse;
+  for (double c = grid_.log2_c_min; c <= grid_.log2_c_max + 1e-9; c += grid_.coarse_step)
+    for (double g = grid_.log2_gamma_min; g <= grid_.log2_gamma_max + 1e-9; g += grid_.coarse_step)
+      coarse.push_back({c, g, 0.0, 0});
+  evaluate(coarse, 0);
+  double step = grid_.coarse_step;
+  for (unsigned round = 1; round <= grid_.max_rounds; ++round) {
+    // Subdivide the best cell: the 8 neighbours of the best point at half the spacing.
+    step /= 2.0;
+    const GridPoint centre = result.best;
+    std::vector<GridPoint> ring;
+    for (int dc = -1; dc <= 1; ++dc)
+      for (int dg = -1; dg <= 1; ++dg)
+        if (dc != 0 || dg != 0)
+          ring.push_back({centre.log2_c + dc * step, centre.log2_gamma + dg * step, 0.0, round});
+    evaluate(ring, round);
+    result.rounds = round;
+    if (result.best.accuracy - centre.accuracy < grid_.min_gain)
+      break;
+  }
+  result.milliseconds = millisecondsSince(start);
+  if (!trainWith(descriptors, labels, std::exp2(result.best.log2_c),
+                 std::exp2(result.best.log2_gamma)))
+    return false;
+  if (search)
+    *search = result;
+  return true;
+}
+
+RelationPrediction RelationClassifier::predict(const RelationDescriptor& d) const {
+  RelationPrediction out;
+  if (!isTrained()) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::predict] The classifier is not trained.\n");
+    return out;
+  }
+  const std::vector<float> v = scaling_.apply(d);
+  if (v.empty())
+    return out;
+  // The one-vs-one decision values, as OpenCV's predict computes them (decision function k is
+  // the pair (i, j), i < j in ascending class order; i wins when the value is positive), kept
+  // instead of reduced to a label.
+  const cv::Mat sv = svm_->getSupportVectors();
+  std::vector<double> kernel(static_cast<std::size_t>(sv.rows));
+  for (int s = 0; s < sv.rows; ++s) {
+    const float* row = sv.ptr<float>(s);
+    double d2 = 0.0;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      d2 += (row[k] - v[k]) * static_cast<double>(row[k] - v[k]);
+    kernel[s] = std::exp(-gamma_ * d2);
+  }
+  const std::size_t n = classes_.size();
+  out.votes.assign(n, 0);
+  out.decision.assign(n, 0.0);
+  int df = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j, ++df) {
+      cv::Mat alpha, index;
+      double sum = -svm_->getDecisionFunction(df, alpha, index);
+      for (int k = 0; k < alpha.rows * alpha.cols; ++k)
+        sum += alpha.at<double>(k) * kernel[index.at<int>(k)];
+      ++out.votes[sum > 0 ? i : j];
+      out.decision[i] += sum;
+      out.decision[j] -= sum;
+    }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (out.votes[i] > out.votes[best])
+      best = i;
+  for (auto& value : out.decision)
+    value /= static_cast<double>(n - 1);
+  out.class_id = classes_[best];
+  return out;
+}
+
+bool RelationClassifier::save(const std::string& path) const {
+  if (!isTrained()) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::save] The classifier is not trained.\n");
+    return false;
+  }
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::WRITE);
+    if (!fs.isOpened()) {
+      PCL_ERROR("[pcl::ibs::RelationClassifier::save] Cannot write '%s'.\n", path.c_str());
+      return false;
+    }
+    fs << "format"
+       << "pcl_ibs relation classifier 1";
+    fs << "feature_set" << toString(set_);
+    fs << "scaling_min" << scaling_.min << "scaling_max" << scaling_.max;
+    fs << "classes" << classes_;
+    fs << "class_names" << class_names_;
+    fs << "C" << c_ << "gamma" << gamma_;
+    fs << "metadata"
+       << "{";
+    for (const auto& [key, value] : metadata_)
+      fs << key << value;
+    fs << "}";
+    fs << "svm"
+       << "{";
+    svm_->write(fs);
+    fs << "}";
+    fs.release();
+  } catch (const cv::Exception& e) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::save] Cannot write '%s': %s.\n", path.c_str(),
+              e.err.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool RelationClassifier::load(const std::string& path) {
+  // Checked first: OpenCV would log its own multi-line message for a missing file.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::load] No model file '%s'.\n", path.c_str());
+    return false;
+  }
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened() ||
+        static_cast<std::string>(fs["format"]) != "pcl_ibs relation classifier 1") {
+      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' is not a pcl_ibs relation model.\n",
+                path.c_str());
+      return false;
+    }
+    FeatureSet set;
+    if (!parseFeatureSet(static_cast<std::string>(fs["feature_set"]), set)) {
+      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' names no known feature set.\n",
+                path.c_str());
+      return false;
+    }
+    FeatureScaling scaling;
+    scaling.set = set;
+    std::vector<int> classes;
+    std::vector<std::string> names;
+    fs["scaling_min"] >> scaling.min;
+    fs["scaling_max"] >> scaling.max;
+    fs["classes"] >> classes;
+    fs["class_names"] >> names;
+    std::map<std::string, std::string> metadata;
+    for (const auto& node : fs["metadata"])
+      metadata[node.name()] = static_cast<std::string>(node);
+    const double c = static_cast<double>(fs["C"]);
+    const double gamma = static_cast<double>(fs["gamma"]);
+    cv::Ptr<cv::ml::SVM> svm = cv::ml::SVM::create();
+    svm->read(fs["svm"]);
+    const std::size_t parts = featureParts(RelationDescriptor(), set).size();
+    if (!svm->isTrained() || classes.size() < 2 || scaling.min.size() != parts ||
+        scaling.max.size() != parts ||
+        svm->getVarCount() != static_cast<int>(featureSetSize(set))) {
+      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' is incomplete or inconsistent.\n",
+                path.c_str());
+      return false;
+    }
+    set_ = set;
+    scaling_ = scaling;
+    classes_ = classes;
+    class_names_ = names;
+    metadata_ = metadata;
+    c_ = c;
+    gamma_ = gamma;
+    svm_ = svm;
+  } catch (const cv::Exception& e) {
+    PCL_ERROR("[pcl::ibs::RelationClassifier::load] Cannot read '%s': %s.\n", path.c_str(),
+              e.err.c_str());
+    return false;
+  }
+  return true;
+}
+
+} // namespace ibs
+} // namespace pcl

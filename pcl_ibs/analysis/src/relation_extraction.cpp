@@ -1,0 +1,85 @@
+#include <pcl/ibs/analysis/relation_extraction.h>
+
+#include <pcl/ibs/filters/ibs_importance_sampling.h>
+#include <pcl/ibs/interaction_bisector_surface.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace pcl {
+namespace ibs {
+
+std::string parametersKey(const PairDescriptionParameters& p) {
+  std::ostringstream s;
+  s.precision(9);
+  s << "samples=" << p.sampling.samples_per_object
+    << " oversampling=" << p.sampling.reference_oversampling
+    << " keep_all=" << p.sampling.keep_all_points << " seed=" << p.sampling.seed
+    << " rounds=" << p.max_refinement_rounds << " sphere=" << p.bounding_sphere_scale
+    << " ibs_samples=" << p.relation.ibs_samples << " ibs_seed=" << p.relation.seed;
+  return s.str();
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr pointsWithLabel(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                                    std::uint32_t label) {
+  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : samples)
+    if (p.label == label)
+      out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  return out;
+}
+
+RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
+                                    const pcl::PointCloud<pcl::PointXYZL>::ConstPtr& samples,
+                                    std::uint32_t reference, std::uint32_t other,
+                                    const Eigen::Vector3f& up, const RelationParameters& params,
+                                    pcl::PointCloud<IBSSample>* importance_samples) {
+  const std::string pair = "(" + std::to_string(reference) + ", " + std::to_string(other) + ")";
+  if (!ibs || !samples || ibs->polygonsOfPair(reference, other).empty())
+    throw std::runtime_error("objects " + pair + " share no IBS");
+  IBSImportanceSampling sampler;
+  sampler.setInputIBS(ibs);
+  sampler.setInputSamples(samples);
+  sampler.setReferenceObject(reference);
+  sampler.setOtherObject(other);
+  sampler.setTargetSamples(params.ibs_samples);
+  sampler.setSeed(params.seed);
+  auto cloud = std::make_shared<pcl::PointCloud<IBSSample>>();
+  if (!sampler.filter(*cloud))
+    throw std::runtime_error("importance sampling of IBS" + pair +
+                             " failed (no polygon with weight)");
+
+  RelationDescriptorEstimation estimation;
+  estimation.setSamples(cloud);
+  estimation.setIBS(ibs);
+  estimation.setObjects(pointsWithLabel(*samples, reference), pointsWithLabel(*samples, other));
+  estimation.setLabels(reference, other);
+  estimation.setUpAxis(up);
+  estimation.shapeEstimator().setNumberOfThreads(params.shape_threads);
+  RelationDescriptor d;
+  if (!estimation.compute(d))
+    throw std::runtime_error("the descriptors of IBS" + pair + " could not be computed");
+  if (importance_samples)
+    *importance_samples = *cloud;
+  return d;
+}
+
+RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
+                                     std::uint32_t other, const PairDescriptionParameters& params) {
+  const SceneSamples sampled = sampleScene(scene, params.sampling);
+  InteractionBisectorSurface<pcl::PointXYZL> ibs;
+  ibs.setInputCloud(sampled.samples);
+  ibs.setReferenceCloud(sampled.reference);
+  ibs.setMaxRefinementRounds(params.max_refinement_rounds);
+  ibs.setBoundingSphereScale(params.bounding_sphere_scale);
+  pcl::PointCloud<pcl::PointXYZL> vertices; // the IBSMesh is what is used; this overload skips
+  std::vector<pcl::Vertices> polygons;      // the PCLPointCloud2 conversion
+  ibs.reconstruct(vertices, polygons);
+  if (ibs.getIBS().empty())
+    throw std::runtime_error("the IBS is empty (Qhull failed, or no two objects face each other)");
+  return describeRelation(std::make_shared<const IBSMesh>(ibs.getIBS()), ibs.getSamples(),
+                          reference, other, scene.up.normalized(), params.relation);
+}
+
+} // namespace ibs
+} // namespace pcl
