@@ -678,3 +678,100 @@ TEST_F(CliTest, DatasetRefusesAForeignFolder) {
   std::ifstream in(path("precious.txt"));
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "user data");
 }
+
+// ---------------------------------------------------------------------------------------------
+// pcl_ibs classify
+
+class ClassifyCliTest : public CliTest {
+protected:
+  /** A small data set (every class) and a model trained on it, made once for the suite. */
+  static void SetUpTestSuite() {
+    std::string pattern = ::testing::TempDir() + "pcl_ibs_classify_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    shared_ = pattern;
+    const std::string cli = shellQuote(pcl_ibs_test::cliPath());
+    const std::string data = shellQuote((shared_ / "pairs").string());
+    const std::string model = shellQuote((shared_ / "model.yml").string());
+    ASSERT_EQ(
+        std::system((cli + " dataset pairs --count 48 --seed 3 --quiet --output " + data).c_str()),
+        0);
+    ASSERT_EQ(std::system((cli + " classify train " + data + " --model " + model +
+                           " --samples 300 --ibs-samples 200 --max-rounds 1 --quiet >/dev/null")
+                              .c_str()),
+              0);
+  }
+  static void TearDownTestSuite() {
+    std::error_code ec;
+    fs::remove_all(shared_, ec);
+  }
+  static std::string dataset() { return (shared_ / "pairs").string(); }
+  static std::string model() { return (shared_ / "model.yml").string(); }
+  static fs::path shared_;
+};
+fs::path ClassifyCliTest::shared_;
+
+TEST_F(ClassifyCliTest, PredictPrintsTheClassAndEveryClassVotesForEachOrderedPair) {
+  const std::string scene = dataset() + "/pair_00000.json";
+  const RunResult r = run({"classify", "predict", "--model", model(), scene, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["feature_set"], "PDDB");
+  ASSERT_EQ(j["relations"].size(), 2u) << "a w.r.t. b and b w.r.t. a";
+  std::set<std::string> names;
+  for (const auto& n :
+       {"enclosed_by", "encloses", "encircled_by", "encircles", "interlocked",
+        "side_by_side_similar", "tucked_under", "has_tucked_under", "side_by_side_higher",
+        "side_by_side_lower", "loosely_above", "loosely_below", "on_top_of", "supports",
+        "partially_inside", "partially_contains"})
+    names.insert(n);
+  for (const auto& rel : j["relations"]) {
+    EXPECT_TRUE(names.count(rel["class"].get<std::string>())) << rel["class"];
+    ASSERT_EQ(rel["votes"].size(), 16u);
+    ASSERT_EQ(rel["decision_values"].size(), 16u);
+    int votes = 0;
+    for (const auto& [name, v] : rel["votes"].items()) {
+      EXPECT_TRUE(names.count(name)) << name;
+      votes += v.get<int>();
+    }
+    EXPECT_EQ(votes, 16 * 15 / 2) << "one vote per pairwise SVM";
+    EXPECT_EQ(rel["votes"][rel["class"].get<std::string>()].get<int>(), 15)
+        << "the predicted class of a clear-cut training pair wins all its contests";
+  }
+  // --reference keeps the relations of that object only.
+  const RunResult a =
+      run({"classify", "predict", "--model", model(), scene, "--reference", "a", "--quiet"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto ja = nlohmann::json::parse(a.out);
+  ASSERT_EQ(ja["relations"].size(), 1u);
+  EXPECT_EQ(ja["relations"][0]["reference"], "a");
+  EXPECT_EQ(ja["relations"][0]["class"], j["relations"][0]["class"]);
+}
+
+TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
+  const std::string prefix = "pcl_ibs classify: error:";
+  const std::string scene = dataset() + "/pair_00000.json";
+  expectFailure({"classify", "train", dataset(), "--quiet"}, {"--model"}, 2, prefix);
+  expectFailure({"classify", "train", dataset(), "--model", path("m.yml").string(), "--features",
+                 "XYZ", "--quiet"},
+                {"XYZ"}, 2, prefix);
+  expectFailure({"classify", "train", dir_.string(), "--model", path("m.yml").string(), "--quiet"},
+                {"index.json"}, 1, prefix);
+  expectFailure({"classify", "predict", "--model", path("none.yml").string(), scene, "--quiet"},
+                {"none.yml"}, 1, prefix);
+  const std::string not_a_model = write("not_a_model.yml", "%YAML:1.0\n---\nanswer: 42\n");
+  expectFailure({"classify", "predict", "--model", not_a_model, scene, "--quiet"},
+                {"not_a_model.yml"}, 1, prefix);
+  expectFailure({"classify", "predict", "--model", model(), scene, "--reference", "c", "--quiet"},
+                {"'c'"}, 2, prefix);
+  expectFailure({"classify", "predict", "--model", model(), scene, "--up", "0,0", "--quiet"},
+                {"--up"}, 2, prefix);
+  expectFailure({"classify", "report", dataset(), "--quiet"}, {"--output"}, 2, prefix);
+  expectFailure({"classify", "report", dataset(), "--test", dataset(), "--output",
+                 path("report").string(), "--quiet"},
+                {"seed"}, 2, prefix);
+  expectFailure({"classify", "fly", "--quiet"}, {"train"}, 2, prefix);
+  const std::string existing = write("existing.yml", "keep me");
+  expectFailure({"classify", "train", dataset(), "--model", existing, "--quiet"}, {"exists"}, 2,
+                prefix);
+  EXPECT_EQ(readFile(existing), "keep me");
+}

@@ -7,6 +7,7 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/analysis/parallel_for.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -40,6 +42,8 @@ const char* kUsage =
     "  --output F|DIR        predict: JSON file (default: stdout); report: folder (required)\n"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
+    "  --up x,y,z            predict: the scene's up axis (default: the scene's)\n"
+    "  --up-from NAME|LABEL  predict: up = normal of this object's plane (a scan's table)\n"
     "  --ibs-samples N       importance samples per IBS (default 1000; predict: the model's)\n"
     "  --threads N           parallel pairs / trainings (default: all cores)\n"
     "  --split-seed S        report: seed of the 70/30 split and the folds (default 1)\n"
@@ -113,53 +117,80 @@ int predict(const Options& opt) {
   const DescriptorOptions trained = descriptorOptionsFromMetadata(classifier.getMetadata());
   if (!opt.has("samples"))
     run->sampling.samples_per_object = trained.pipeline.sampling.samples_per_object;
-  pcl::ibs::RelationParameters relation = trained.pipeline.relation;
-  relation.ibs_samples = opt.getCount("ibs-samples", relation.ibs_samples, 50000000UL);
-  relation.seed = run->sampling.seed;
+  pcl::ibs::PairDescriptionParameters pipeline = trained.pipeline;
+  pipeline.sampling = run->sampling;
+  pipeline.max_refinement_rounds = run->refine_rounds;
+  pipeline.bounding_sphere_scale = run->sphere_scale;
+  pipeline.relation.ibs_samples =
+      opt.getCount("ibs-samples", pipeline.relation.ibs_samples, 50000000UL);
+  pipeline.relation.seed = run->sampling.seed;
+  pipeline.relation.shape_threads = 1; // the parallelism is over pairs
+  const unsigned threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
 
+  // The scene's IBS says which objects interact (share a bisector); each such ordered pair is
+  // then described on the IBS of the two objects alone, as the training pairs were.
   Progress progress(opt.has("quiet"));
   computeSceneIBS(*run, progress);
-  const pcl::ibs::Scene& scene = run->scene;
-  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
-  std::vector<const pcl::ibs::SceneObject*> references;
-  if (opt.has("reference"))
-    references.push_back(&findObject(scene, opt.get("reference")));
-  else
-    for (const auto& o : scene.objects)
-      references.push_back(&o);
+  pcl::ibs::Scene scene = run->scene;
+  scene.up = sceneUp(opt, scene);
+  const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
+  const pcl::ibs::SceneObject* only =
+      opt.has("reference") ? &findObject(scene, opt.get("reference")) : nullptr;
+  std::vector<std::pair<const pcl::ibs::SceneObject*, const pcl::ibs::SceneObject*>> pairs;
+  for (const auto& a : scene.objects)
+    for (const auto& b : scene.objects)
+      if (a.label != b.label && (!only || only->label == a.label) &&
+          !ibs.polygonsOfPair(a.label, b.label).empty())
+        pairs.emplace_back(&a, &b);
 
-  nlohmann::json relations = nlohmann::json::array();
-  for (const auto* a : references)
-    for (const auto& b : scene.objects) {
-      if (b.label == a->label || ibs->polygonsOfPair(a->label, b.label).empty())
-        continue;
-      const pcl::ibs::RelationDescriptor d = pcl::ibs::describeRelation(
-          ibs, run->ibs.getSamples(), a->label, b.label, scene.up.normalized(), relation);
-      const pcl::ibs::RelationPrediction p = classifier.predict(d);
+  std::vector<nlohmann::json> results(pairs.size());
+  std::size_t unclassified = 0;
+  ProgressBar bar("classify", opt.has("quiet"));
+  std::mutex bar_mutex;
+  std::size_t done = 0;
+  pcl::ibs::parallelFor(pairs.size(), threads, [&](std::size_t i) {
+    const auto& [a, b] = pairs[i];
+    nlohmann::json r = {{"reference", a->name},
+                        {"other", b->name},
+                        {"reference_label", a->label},
+                        {"other_label", b->label}};
+    try {
+      const pcl::ibs::RelationPrediction p =
+          classifier.predict(pcl::ibs::describeScenePair(scene, a->label, b->label, pipeline));
       if (p.class_id == 0)
-        throw std::runtime_error("the model cannot classify '" + a->name + "' w.r.t. '" + b.name +
-                                 "'");
+        throw std::runtime_error("the model cannot classify this descriptor");
       nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
       for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
         const std::string name = classifier.className(classifier.classes()[k]);
         votes[name] = p.votes[k];
         decision[name] = p.decision[k];
       }
-      relations.push_back({{"reference", a->name},
-                           {"other", b.name},
-                           {"reference_label", a->label},
-                           {"other_label", b.label},
-                           {"class_id", p.class_id},
-                           {"class", classifier.className(p.class_id)},
-                           {"votes", votes},
-                           {"decision_values", decision}});
+      r["class_id"] = p.class_id;
+      r["class"] = classifier.className(p.class_id);
+      r["votes"] = votes;
+      r["decision_values"] = decision;
+    } catch (const std::runtime_error& e) {
+      // E.g. a pair whose every IBS triangle has zero importance (too far apart, or facing
+      // away) has no descriptor: say so for this pair and go on with the others.
+      r["class"] = nullptr;
+      r["error"] = e.what();
     }
+    std::lock_guard<std::mutex> lock(bar_mutex);
+    unclassified += r.contains("error");
+    results[i] = std::move(r);
+    bar.update(++done, pairs.size());
+  });
   run->timings["classify"] =
-      progress.done("classify", std::to_string(relations.size()) + " ordered pairs");
+      bar.finish(std::to_string(pairs.size() - unclassified) + " ordered pairs classified, " +
+                 std::to_string(unclassified) + " without a descriptor");
+  run->timings["total"] = progress.total();
+  const nlohmann::json relations = results;
+  const Eigen::Vector3f& up = scene.up;
   const std::string text =
       nlohmann::json({{"scene", run->scene_path},
                       {"model", model_path},
                       {"feature_set", pcl::ibs::toString(classifier.getFeatureSet())},
+                      {"up", {up.x(), up.y(), up.z()}},
                       {"relations", relations},
                       {"timings_ms", run->timings}})
           .dump(1);
@@ -192,6 +223,7 @@ int runClassify(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
                  "split-seed", "max-rounds"});
+  valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("classify", kUsage, argc, argv, valued, sceneFlagOptions(), classify);
 }
 

@@ -3,6 +3,7 @@
 #include "dataset_descriptors.h"
 
 #include <pcl/ibs/analysis/confusion_matrix.h>
+#include <pcl/ibs/analysis/dataset_features.h>
 
 #include <nlohmann/json.hpp>
 
@@ -104,27 +105,31 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
     throw UsageError("--output DIR is required");
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw UsageError("--output '" + dir + "' is not a folder");
-  fs::create_directories(dir);
+  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt);
+  const bool quiet = opt.has("quiet");
+  const bool has_heldout = opt.has("test");
+  // Before anything is computed or written: a held-out set must come from another seed.
+  const long long train_seed = pcl::ibs::readPairIndex(opt.positional()[1]).seed;
+  if (has_heldout) {
+    const long long test_seed = pcl::ibs::readPairIndex(opt.get("test")).seed;
+    if (test_seed >= 0 && test_seed == train_seed)
+      throw UsageError("--test '" + opt.get("test") +
+                       "' was generated with the training data set's seed (" +
+                       std::to_string(train_seed) + "); generate it with another");
+  }
   const fs::path out(dir);
   const std::vector<std::string> files = {"report.md", "report.json", "confusion_PDDB.png",
                                           "confusion_DIS.png"};
+  std::error_code ec;
+  fs::create_directories(out, ec); // a new folder is empty: only an old one can refuse below
   for (const auto& f : files)
     checkWritableOutput((out / f).string(), opt.has("overwrite"));
-  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt);
-  const bool quiet = opt.has("quiet");
 
   const LabelledDescriptors data =
       describeDatasetWithProgress(opt.positional()[1], descriptor_options, quiet);
   LabelledDescriptors heldout;
-  const bool has_heldout = opt.has("test");
-  if (has_heldout) {
+  if (has_heldout)
     heldout = describeDatasetWithProgress(opt.get("test"), descriptor_options, quiet);
-    if (heldout.seed >= 0 && heldout.seed == data.seed)
-      throw UsageError("--test '" + opt.get("test") +
-                       "' was generated with the training data "
-                       "set's seed (" +
-                       std::to_string(data.seed) + "); generate it with another");
-  }
 
   Cell cells[3][5];
   nlohmann::json json_rows = nlohmann::json::object();

@@ -24,17 +24,7 @@ const char* kUsageFormat =
     "  --ibs-samples N           importance samples per IBS(a, b) (default 1000)\n"
     "  --ibs-cloud S.pcd         the importance samples (fields: normal, label_a, label_b,\n"
     "                            weight, distance; pcl_viewer colours by any of them)\n"
-    "  --up x,y,z                the scene's up axis (default: the scene's, else 0,0,1)\n"
     "%s";
-
-Eigen::Vector3f parseUp(const std::string& s) {
-  Eigen::Vector3f v;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 || !v.allFinite() ||
-      v.norm() == 0.f)
-    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
-  return v.normalized();
-}
 
 int features(const Options& opt) {
   auto run = parseSceneOptions(opt);
@@ -68,7 +58,7 @@ int features(const Options& opt) {
           !run->ibs.getIBS().polygonsOfPair(reference.label, o.label).empty())
         others.push_back(&o);
   }
-  const Eigen::Vector3f up = opt.has("up") ? parseUp(opt.get("up")) : scene.up.normalized();
+  const Eigen::Vector3f up = sceneUp(opt, scene);
 
   const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
   pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
@@ -116,9 +106,10 @@ int features(const Options& opt) {
 } // namespace
 
 int runFeatures(int argc, char** argv) {
-  static const std::string usage = sceneUsage(kUsageFormat);
+  static const std::string usage = sceneUsage(kUsageFormat, true);
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud", "up"});
+  valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud"});
+  valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("features", usage.c_str(), argc, argv, valued, sceneFlagOptions(), features);
 }
 

@@ -39,13 +39,14 @@ void ProgressBar::update(std::size_t done, std::size_t total) {
   }
 }
 
-void ProgressBar::finish(const std::string& detail) {
-  if (quiet_)
-    return;
+double ProgressBar::finish(const std::string& detail) {
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
+  if (quiet_)
+    return ms;
   if (drawn_)
     std::fputc('\n', stderr);
   std::fprintf(stderr, "[pcl_ibs] %-10s %8.0f ms  %s\n", what_.c_str(), ms, detail.c_str());
+  return ms;
 }
 
 } // namespace pcl_ibs_cli

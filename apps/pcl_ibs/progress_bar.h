@@ -13,8 +13,8 @@ public:
   ProgressBar(std::string what, bool quiet);
   /** done of total units; cheap to call often (redraws at most every 0.1 s). */
   void update(std::size_t done, std::size_t total);
-  /** Ends the bar with a summary line. */
-  void finish(const std::string& detail);
+  /** Ends the bar with a summary line; returns the milliseconds since construction. */
+  double finish(const std::string& detail);
 
 private:
   using Clock = std::chrono::steady_clock;

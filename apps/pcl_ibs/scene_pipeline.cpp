@@ -45,9 +45,36 @@ const char* kSceneOptionsHelp =
     "  --quiet                   no progress lines\n";
 } // namespace
 
-std::string sceneUsage(const char* format) {
+const char* kUpOptionsHelp =
+    "  --up x,y,z                the scene's up axis (default: the scene's; a segmented scan's\n"
+    "                            is its table's normal)\n"
+    "  --up-from NAME|LABEL      up = normal of the plane fitted to this object (the table of a\n"
+    "                            labelled tabletop scan), oriented toward the other objects\n";
+
+std::string sceneUsage(const char* format, bool with_up) {
   std::string u(format);
-  return u.replace(u.find("%s"), 2, kSceneOptionsHelp);
+  return u.replace(u.find("%s"), 2, std::string(with_up ? kUpOptionsHelp : "") + kSceneOptionsHelp);
+}
+
+const std::set<std::string>& upOptions() {
+  static const std::set<std::string> v = {"up", "up-from"};
+  return v;
+}
+
+Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene) {
+  if (opt.has("up") && opt.has("up-from"))
+    throw UsageError("give --up or --up-from, not both");
+  if (opt.has("up-from"))
+    return pcl::ibs::supportPlaneUp(scene, findObject(scene, opt.get("up-from")).label);
+  if (!opt.has("up"))
+    return scene.up.normalized();
+  const std::string s = opt.get("up");
+  Eigen::Vector3f v;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 || !v.allFinite() ||
+      v.norm() == 0.f)
+    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
+  return v.normalized();
 }
 
 std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt) {

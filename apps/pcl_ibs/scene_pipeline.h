@@ -33,8 +33,11 @@ private:
 /** The options every scene-based subcommand takes (valued, then flags). */
 const std::set<std::string>& sceneValuedOptions();
 const std::set<std::string>& sceneFlagOptions();
-/** A subcommand's usage text: its format with "%s" where the scene options' help goes. */
-std::string sceneUsage(const char* format);
+/** A subcommand's usage text: its format with "%s" where the scene options' help goes (with
+ * the up-axis options' first when with_up). */
+std::string sceneUsage(const char* format, bool with_up = false);
+/** --up and --up-from, for the subcommands whose descriptors depend on the up axis. */
+const std::set<std::string>& upOptions();
 
 struct SceneIBS {
   std::string scene_path;
@@ -55,6 +58,11 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
 
 /** Loads, segments, samples and computes the IBS; throws on failure (one-line messages). */
 void computeSceneIBS(SceneIBS& run, Progress& progress);
+
+/** The up axis the options ask for: --up x,y,z, or --up-from OBJECT (the normal of the plane
+ * fitted to that object, toward the others: the table of a tabletop scan), else the scene's.
+ * UsageError on bad values; SceneError if the object has no plane. */
+Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene);
 
 /** The scene object named `key`, or with label `key` when it is a number; UsageError if none. */
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key);

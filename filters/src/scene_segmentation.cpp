@@ -1,6 +1,11 @@
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/scene_io.h>
 
+#include <pcl/conversions.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
 #include <map>
 
 namespace pcl {
@@ -39,7 +44,9 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
   }
 
   Scene result;
-  result.up = scene.up;
+  const auto& plane = segmenter.getPlaneCoefficients().values; // oriented toward the objects
+  result.up =
+      plane.size() >= 3 ? Eigen::Vector3f(plane[0], plane[1], plane[2]).normalized() : scene.up;
   result.unit = scene.unit;
   result.source = scene.source;
   for (auto& [label, cloud] : groups) {
@@ -50,6 +57,62 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
     result.objects.push_back(std::move(object));
   }
   return result;
+}
+
+namespace {
+
+/** An object's points: its cloud, or its mesh's vertices. */
+pcl::PointCloud<pcl::PointXYZ>::Ptr objectPoints(const SceneObject& o) {
+  if (o.cloud)
+    return o.cloud;
+  auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  if (o.mesh)
+    pcl::fromPCLPointCloud2(o.mesh->cloud, *points);
+  return points;
+}
+
+} // namespace
+
+Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
+                               float distance_threshold) {
+  const std::string where = "'" + scene.source + "': ";
+  const SceneObject* support = nullptr;
+  Eigen::Vector3d others = Eigen::Vector3d::Zero();
+  std::size_t other_points = 0;
+  for (const auto& o : scene.objects) {
+    if (o.label == support_label) {
+      support = &o;
+      continue;
+    }
+    for (const auto& p : *objectPoints(o)) {
+      others += p.getVector3fMap().cast<double>();
+      ++other_points;
+    }
+  }
+  if (!support)
+    throw SceneError(where + "no object with label " + std::to_string(support_label));
+  if (other_points == 0)
+    throw SceneError(where + "no other object to orient the support plane toward");
+  const auto points = objectPoints(*support);
+  pcl::SACSegmentation<pcl::PointXYZ> sac;
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(distance_threshold);
+  sac.setMaxIterations(1000);
+  sac.setInputCloud(points);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  if (points->size() >= 3)
+    sac.segment(inliers, plane);
+  if (inliers.indices.size() < 3 || plane.values.size() < 4)
+    throw SceneError(where + "object '" + support->name + "' has no plane to take as the support");
+  // The sign of the signed distance of the others' centroid says which side is up.
+  const Eigen::Vector4f coefficients(plane.values[0], plane.values[1], plane.values[2],
+                                     plane.values[3]);
+  const Eigen::Vector3f normal = coefficients.head<3>().normalized();
+  const Eigen::Vector3f centroid = (others / static_cast<double>(other_points)).cast<float>();
+  const float side = coefficients.head<3>().dot(centroid) + coefficients[3];
+  return side >= 0.f ? normal : Eigen::Vector3f(-normal);
 }
 
 } // namespace ibs

@@ -3,6 +3,9 @@
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
 #include <pcl/ibs/interaction_bisector_surface.h>
 
+#include <pcl/ibs/scene_io.h>
+
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -64,9 +67,24 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   return d;
 }
 
+Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b) {
+  Scene pair;
+  pair.up = scene.up;
+  pair.unit = scene.unit;
+  pair.source = scene.source;
+  for (std::uint32_t label : {a, b}) {
+    const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                 [&](const SceneObject& o) { return o.label == label; });
+    if (it == scene.objects.end())
+      throw SceneError("'" + scene.source + "': no object with label " + std::to_string(label));
+    pair.objects.push_back(*it);
+  }
+  return pair;
+}
+
 RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
                                      std::uint32_t other, const PairDescriptionParameters& params) {
-  const SceneSamples sampled = sampleScene(scene, params.sampling);
+  const SceneSamples sampled = sampleScene(isolatePair(scene, reference, other), params.sampling);
   InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(sampled.samples);
   ibs.setReferenceCloud(sampled.reference);

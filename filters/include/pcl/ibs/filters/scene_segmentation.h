@@ -9,13 +9,24 @@ namespace ibs {
 
 /** Segment \a scene.unlabelled with a default TabletopSegmentation: the result has the objects
  * "table" (label 1) and "object_1", "object_2", ... (labels 2, 3, ..., by decreasing size) and no
- * unlabelled cloud; up, unit and source are kept.
+ * unlabelled cloud; unit and source are kept, and up becomes the table's normal (toward the
+ * objects): a scan's own frame is the sensor's, rarely level.
  * \throws SceneError if the scene has no unlabelled cloud or the segmentation finds no plane or
  * no object on it. */
 Scene segmentUnlabelledScene(const Scene& scene);
 
 /** As above with a configured segmenter (its input is replaced by the scene's cloud). */
 Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ> segmenter);
+
+/**
+ * The unit normal of the plane that RANSAC (pcl::SACSegmentation, inliers within
+ * distance_threshold metres) fits to the points (or mesh vertices) of object \a support_label,
+ * oriented toward the centroid of the other objects: the scene's up axis when that object is
+ * the table or floor the others stand on (a Kinect scan's frame is the camera's, tilted).
+ * \throws SceneError if there is no such object, no other object, or no plane.
+ */
+Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
+                               float distance_threshold = 0.01f);
 
 } // namespace ibs
 } // namespace pcl

@@ -73,9 +73,15 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
                                     const Eigen::Vector3f& up, const RelationParameters& params,
                                     pcl::PointCloud<IBSSample>* importance_samples = nullptr);
 
+/** The scene with objects `a` and `b` only (up, unit and source kept). \throws SceneError if
+ * either is missing. */
+Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b);
+
 /**
- * The whole pipeline on a scene: sample every object, compute the IBS of the scene, describe
- * `reference` with respect to `other` (labels) with the scene's up axis.
+ * The whole pipeline for one ordered pair of a scene: the two objects alone (isolatePair: the
+ * scene's other objects are left out, as in the training pairs of pair_dataset.h, so a relation
+ * does not change with what else stands nearby) are sampled, their IBS computed and `reference`
+ * described with respect to `other`, with the scene's up axis.
  *
  * \throws SceneError or std::runtime_error (one-line messages) on failure.
  */

@@ -1,0 +1,75 @@
+// The claim of thesis 4.1 on the project's data, at a size CI can afford: a PDDB classifier
+// trained on pairs of one generator seed labels pairs of another seed (never seen in training)
+// far better than the DIS baseline (Fisher & Hanrahan's two numbers). The full-size figures
+// (1,382 pairs) come from `pcl_ibs classify report`; see the README.
+#include <pcl/ibs/analysis/confusion_matrix.h>
+#include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/analysis/pair_dataset.h>
+#include <pcl/ibs/analysis/relation_classifier.h>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+
+namespace fs = std::filesystem;
+using pcl::ibs::FeatureSet;
+
+struct Labelled {
+  std::vector<pcl::ibs::RelationDescriptor> descriptors;
+  std::vector<int> labels;
+};
+
+Labelled describe(const fs::path& dir, std::size_t count, unsigned seed) {
+  pcl::ibs::writePairDataset(pcl::ibs::generatePairDataset(count, seed, 40), dir.string());
+  pcl::ibs::PairDescriptionParameters params;
+  params.sampling.samples_per_object = 500;
+  params.relation.ibs_samples = 500;
+  const auto f = pcl::ibs::describeDataset(dir.string(), params, 0);
+  EXPECT_TRUE(f.failed.empty()) << f.failed.front();
+  Labelled out;
+  for (std::size_t i = 0; i < f.descriptors.size(); ++i)
+    if (!f.descriptors[i].shape.empty()) {
+      out.descriptors.push_back(f.descriptors[i]);
+      out.labels.push_back(f.index.pairs[i].class_id);
+    }
+  return out;
+}
+
+double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& test) {
+  pcl::ibs::RelationClassifier c;
+  c.setFeatureSet(set);
+  pcl::ibs::GridSearchParameters grid;
+  grid.max_rounds = 2;
+  c.setGridSearchParameters(grid);
+  pcl::ibs::GridSearchResult search;
+  EXPECT_TRUE(c.train(train.descriptors, train.labels, &search));
+  pcl::ibs::ConfusionMatrix m(c.classes());
+  for (std::size_t i = 0; i < test.descriptors.size(); ++i)
+    m.add(test.labels[i], c.predict(test.descriptors[i]).class_id);
+  std::printf("%s: cross-validation %.3f, held-out %.3f on %zu pairs\n", pcl::ibs::toString(set),
+              search.best.accuracy, m.accuracy(), m.total());
+  return m.accuracy();
+}
+
+TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
+  std::string pattern = ::testing::TempDir() + "pcl_ibs_accuracy_XXXXXX";
+  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+  const fs::path root(pattern);
+  const Labelled train = describe(root / "train", 400, 11);
+  const Labelled test = describe(root / "test", 200, 12);
+  ASSERT_GE(train.labels.size(), 400u);
+  const double pddb = heldOutAccuracy(FeatureSet::PDDB, train, test);
+  const double dis = heldOutAccuracy(FeatureSet::DIS, train, test);
+  // 16 classes: chance is about 0.06. The full-size data reach 0.96 vs 0.42 (README).
+  EXPECT_GE(pddb, 0.90);
+  EXPECT_LE(dis, 0.60);
+  EXPECT_GE(pddb - dis, 0.30);
+  fs::remove_all(root);
+}
+
+} // namespace
