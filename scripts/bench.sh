@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Builds the IBS benchmark (Release, ./build) and runs it: 5 repetitions, median aggregates, and
-# the IBS / bare-Delaunay ratio table at the end. Extra arguments go to the benchmark, e.g.
-#   scripts/bench.sh --benchmark_filter=2obj
-#   scripts/bench.sh --benchmark_out=bench.json --benchmark_out_format=json
+# Builds a benchmark (Release, ./build) and runs it: 5 repetitions, median aggregates, and its
+# ratio table against the baselines of the same run at the end.
+#   scripts/bench.sh                      # IBS vs bare Qhull Delaunay
+#   scripts/bench.sh features             # descriptor extraction per pair
+#   scripts/bench.sh classifier           # grid search vs OpenCV trainAuto (3 repetitions)
+# Extra arguments go to the benchmark, e.g.
+#   scripts/bench.sh ibs --benchmark_filter=2obj
+#   scripts/bench.sh ibs --benchmark_out=bench.json --benchmark_out_format=json
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${root}/build"
@@ -13,7 +17,20 @@ elif ! grep -q '^PCL_IBS_BUILD_BENCHMARKS:BOOL=ON' "${build}/CMakeCache.txt" ||
   [[ ! -f "${build}/tests/bench/Makefile" && ! -f "${build}/build.ninja" ]]; then
   cmake -S "${root}" -B "${build}" -DCMAKE_BUILD_TYPE=Release -DPCL_IBS_BUILD_BENCHMARKS=ON
 fi
-cmake --build "${build}" -j2 --target bench_ibs
-exe="${build}/tests/bench/bench_ibs"
+which=ibs
+if [[ $# -gt 0 && "$1" != --* ]]; then
+  which="$1"
+  shift
+fi
+case "${which}" in
+ibs | features | classifier) ;;
+*) echo "bench.sh: unknown benchmark '${which}' (ibs, features or classifier)" >&2; exit 2 ;;
+esac
+repetitions=5
+[[ "${which}" == classifier ]] && repetitions=3 # each repetition is a whole grid search
+cmake --build "${build}" -j2 --target "bench_${which}"
+exe="${build}/tests/bench/bench_${which}"
 [[ -x "${exe}" ]] || { echo "bench.sh: ${exe} was not built" >&2; exit 1; }
-exec "${exe}" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true "$@"
+# The classifier benchmark keeps its generated pairs and their cached descriptors here.
+export PCL_IBS_BENCH_PAIRS="${PCL_IBS_BENCH_PAIRS:-${build}/bench_pairs}"
+exec "${exe}" --benchmark_repetitions="${repetitions}" --benchmark_report_aggregates_only=true "$@"

@@ -202,6 +202,11 @@ int predict(const Options& opt) {
   out << text << "\n";
   if (!out)
     throw std::runtime_error("cannot write '" + opt.get("output") + "'");
+  // The JSON went to the file: a line per relation for the reader on the terminal.
+  for (const auto& r : relations)
+    std::printf("%-16s %-22s %s\n", r["reference"].get<std::string>().c_str(),
+                r["class"].is_null() ? "(no descriptor)" : r["class"].get<std::string>().c_str(),
+                r["other"].get<std::string>().c_str());
   return 0;
 }
 

@@ -1,7 +1,9 @@
 // pcl_ibs dataset pairs: the seeded benchmark of labelled object pairs in the 16 relationship
 // classes of thesis table 4.1, written as JSON scenes plus an index.
 #include "commands.h"
+#include "dataset_pictures.h"
 #include "options.h"
+#include "progress_bar.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/pair_dataset.h>
@@ -14,22 +16,32 @@ namespace pcl_ibs_cli {
 namespace {
 
 const char* kUsage =
-    "usage: pcl_ibs dataset pairs --output DIR [--count N] [--seed S] [--min-complex M]\n\n"
-    "Writes N labelled object pairs (default 1381, as the thesis) in the 16 classes of thesis\n"
-    "table 4.1, at least M of them complex (classes 1-5; default 92), one JSON scene each "
-    "(objects\n"
-    "'a', the reference, and 'b') with its meshes, and DIR/index.json mapping scene to class.\n"
-    "DIR must be empty, missing, or a dataset written before (whose pair files are replaced).\n\n"
+    "usage: pcl_ibs dataset pairs --output DIR [--count N] [--seed S] [--min-complex M]\n"
+    "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n\n"
+    "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
+    "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
+    "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
+    "          DIR/index.json mapping scene to class. DIR must be empty, missing, or a data set\n"
+    "          written before (whose pair files are replaced).\n"
+    "pictures  a PNG contact sheet of the first K pairs of every class (a orange, b blue,\n"
+    "          their IBS green); needs a display (run under xvfb-run on a server).\n\n"
     "options:\n"
-    "  --output DIR      the dataset folder (required)\n"
+    "  --output DIR|PNG  the data set folder, or the contact sheet (required)\n"
     "  --count N         pairs (default 1381)\n"
     "  --seed S          generator seed (default 1)\n"
     "  --min-complex M   complex pairs at least (default: the thesis's 92 in 1381)\n"
+    "  --per-class K     pictures: pairs per class (default 2)\n"
+    "  --size PX         pictures: side of one picture (default 200)\n"
+    "  --samples N       pictures: samples per object for the IBS (default 800)\n"
+    "  --overwrite       pictures: replace the PNG if it exists\n"
     "  --quiet           no progress lines\n";
 
 int dataset(const Options& opt) {
+  if (!opt.positional().empty() && opt.positional()[0] == "pictures")
+    return datasetPictures(opt);
   if (opt.positional() != std::vector<std::string>{"pairs"})
-    throw UsageError("expected 'pcl_ibs dataset pairs --output DIR' (see --help)");
+    throw UsageError("expected 'pcl_ibs dataset pairs --output DIR' or 'pcl_ibs dataset "
+                     "pictures DIR --output SHEET.png' (see --help)");
   const std::string dir = opt.get("output");
   if (dir.empty())
     throw UsageError("--output DIR is required");
@@ -53,16 +65,19 @@ int dataset(const Options& opt) {
   }
   progress.done("generate", std::to_string(pairs.size()) + " pairs, " + std::to_string(complex) +
                                 " complex, " + std::to_string(per_class.size()) + " classes");
-  pcl::ibs::writePairDataset(pairs, dir);
-  progress.done("write", dir + "/index.json");
+  ProgressBar bar("write", opt.has("quiet"));
+  pcl::ibs::writePairDataset(pairs, dir,
+                             [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  bar.finish(dir + "/index.json");
   return 0;
 }
 
 } // namespace
 
 int runDataset(int argc, char** argv) {
-  return runCommand("dataset", kUsage, argc, argv, {"output", "count", "seed", "min-complex"},
-                    {"quiet"}, dataset);
+  std::set<std::string> valued = sceneValuedOptions();
+  valued.insert({"output", "count", "min-complex", "per-class", "size"});
+  return runCommand("dataset", kUsage, argc, argv, valued, sceneFlagOptions(), dataset);
 }
 
 } // namespace pcl_ibs_cli

@@ -86,7 +86,8 @@ bool trainWithProgress(pcl::ibs::RelationClassifier& classifier,
   classifier.setProgressCallback([&](unsigned round, std::size_t done, std::size_t total) {
     if (round != current_round) {
       if (bar)
-        bar->finish("");
+        bar->finish(current_round == 0 ? "coarse grid"
+                                       : "refinement round " + std::to_string(current_round));
       bar = std::make_unique<ProgressBar>(round == 0 ? "grid" : "grid +" + std::to_string(round),
                                           quiet);
       current_round = round;

@@ -92,6 +92,15 @@ int runCommand(const char* name, const char* usage, int argc, char** argv,
   }
 }
 
+Eigen::Vector3f parseAxis(const char* option, const std::string& text) {
+  Eigen::Vector3f v;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 ||
+      !v.allFinite() || v.norm() == 0.f)
+    throw UsageError(std::string("--") + option + " takes three numbers x,y,z, not '" + text + "'");
+  return v.normalized();
+}
+
 void checkWritableOutput(const std::string& path, bool overwrite) {
   namespace fs = std::filesystem;
   const fs::path p(path);

@@ -1,6 +1,8 @@
 #pragma once
 // A small, strict option parser for the subcommands: positional arguments, "--name value"
 // options and "--flag" switches; anything unknown is an error, never silently ignored.
+#include <Eigen/Core>
+
 #include <functional>
 #include <map>
 #include <set>
@@ -44,6 +46,10 @@ private:
 int runCommand(const char* name, const char* usage, int argc, char** argv,
                const std::set<std::string>& valued, const std::set<std::string>& flags,
                const std::function<int(const Options&)>& body);
+
+/** A unit direction from "x,y,z" (UsageError naming --option unless three finite numbers, not
+ * all zero). */
+Eigen::Vector3f parseAxis(const char* option, const std::string& text);
 
 /** Refuses (UsageError) to write over an existing file unless allowed, and checks up front that
  * the folder can be written, so a long run does not fail at its last step. */

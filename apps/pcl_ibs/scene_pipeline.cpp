@@ -68,13 +68,7 @@ Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene) {
     return pcl::ibs::supportPlaneUp(scene, findObject(scene, opt.get("up-from")).label);
   if (!opt.has("up"))
     return scene.up.normalized();
-  const std::string s = opt.get("up");
-  Eigen::Vector3f v;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%f,%f,%f%c", &v.x(), &v.y(), &v.z(), &tail) != 3 || !v.allFinite() ||
-      v.norm() == 0.f)
-    throw UsageError("--up takes three numbers x,y,z, not '" + s + "'");
-  return v.normalized();
+  return parseAxis("up", opt.get("up"));
 }
 
 std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt) {

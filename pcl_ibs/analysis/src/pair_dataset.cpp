@@ -943,7 +943,8 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
   return out;
 }
 
-void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir) {
+void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
+                      const ProgressCallback& progress) {
   const fs::path root(dir);
   std::error_code ec;
   if (fs::exists(root, ec)) {
@@ -994,6 +995,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
                                   {"class_id", s.class_id},
                                   {"class_name", s.class_name},
                                   {"complex", s.complex}};
+    if (progress)
+      progress(index["pairs"].size(), samples.size());
   }
   std::ofstream f(root / "index.json");
   f << index.dump(2) << "\n";

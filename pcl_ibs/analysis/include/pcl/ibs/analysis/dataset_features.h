@@ -9,11 +9,11 @@
  * descriptor read from it equals the one computed, bit for bit. A cache with another key is
  * replaced; writePairDataset deletes it with the pairs it belonged to.
  */
+#include <pcl/ibs/analysis/progress.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 
 #include <cstddef>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,10 +41,6 @@ struct PairIndex {
 
 /** \throws std::runtime_error (one line) if `dir` holds no readable pair index. */
 PairIndex readPairIndex(const std::string& dir);
-
-/** Called with (pairs done, pairs in all) as pairs finish; from worker threads, but never
- * concurrently. */
-using ProgressCallback = std::function<void(std::size_t, std::size_t)>;
 
 struct DatasetFeatures {
   PairIndex index;

@@ -16,6 +16,7 @@
  * chair-like shapes, closed box shells, bar cages) appear in several classes, so a class cannot
  * be told by its objects alone, only by their arrangement.
  */
+#include <pcl/ibs/analysis/progress.h>
 #include <pcl/ibs/scene.h>
 
 #include <cstddef>
@@ -63,10 +64,13 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
  * non-empty folder is only written into when it holds an index.json written by this function (its
  * old pair files and feature cache are then removed first; other files are left alone).
  *
+ * progress is called with (pairs written, pairs in all).
+ *
  * \throws std::runtime_error (one-line message) if dir is a non-empty folder that is not a
  * previous pair dataset, is not a folder, or a file cannot be written.
  */
-void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir);
+void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
+                      const ProgressCallback& progress = {});
 
 } // namespace ibs
 } // namespace pcl
