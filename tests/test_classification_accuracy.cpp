@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 namespace {
 
@@ -48,7 +49,9 @@ double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& te
   c.setGridSearchParameters(grid);
   pcl::ibs::GridSearchResult search;
   EXPECT_TRUE(c.train(train.descriptors, train.labels, &search));
-  pcl::ibs::ConfusionMatrix m(c.classes());
+  std::set<int> classes(c.classes().begin(), c.classes().end()); // and any the model lacks
+  classes.insert(test.labels.begin(), test.labels.end());
+  pcl::ibs::ConfusionMatrix m(std::vector<int>(classes.begin(), classes.end()));
   for (std::size_t i = 0; i < test.descriptors.size(); ++i)
     m.add(test.labels[i], c.predict(test.descriptors[i]).class_id);
   std::printf("%s: cross-validation %.3f, held-out %.3f on %zu pairs\n", pcl::ibs::toString(set),
@@ -60,6 +63,13 @@ TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
   std::string pattern = ::testing::TempDir() + "pcl_ibs_accuracy_XXXXXX";
   ASSERT_NE(mkdtemp(pattern.data()), nullptr);
   const fs::path root(pattern);
+  struct Cleanup { // also when an assertion ends the test early
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } cleanup{root};
   const Labelled train = describe(root / "train", 400, 11);
   const Labelled test = describe(root / "test", 200, 12);
   ASSERT_GE(train.labels.size(), 400u);
@@ -69,7 +79,6 @@ TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
   EXPECT_GE(pddb, 0.90);
   EXPECT_LE(dis, 0.60);
   EXPECT_GE(pddb - dis, 0.30);
-  fs::remove_all(root);
 }
 
 } // namespace

@@ -90,6 +90,17 @@ TEST_F(DatasetFeatures, OtherParametersOrARewrittenDataSetInvalidateTheCache) {
   params.relation.ibs_samples = 150;
   EXPECT_EQ(pcl::ibs::describeDataset(dir_.string(), params, 2).from_cache, 0u);
   EXPECT_EQ(pcl::ibs::describeDataset(dir_.string(), params, 2).from_cache, 16u);
+  // Another index (here: a class renamed by hand) is another data set, even with the cache left.
+  {
+    std::ifstream in(dir_ / "index.json");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find("\"on_top_of\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 11, "\"resting_on\"");
+    std::ofstream(dir_ / "index.json") << text;
+  }
+  ASSERT_TRUE(fs::exists(dir_ / pcl::ibs::kFeatureCacheFile));
+  EXPECT_EQ(pcl::ibs::describeDataset(dir_.string(), params, 2).from_cache, 0u);
   // Regenerated with another seed: same file names, other scenes.
   pcl::ibs::writePairDataset(pcl::ibs::generatePairDataset(16, 22, 5), dir_.string());
   EXPECT_FALSE(fs::exists(dir_ / pcl::ibs::kFeatureCacheFile)) << "writePairDataset drops it";

@@ -223,13 +223,37 @@ TEST(RelationClassifier, GridSearchStartsCoarseThenHalvesTheSpacingAroundTheBest
     EXPECT_LE(p.accuracy, r.best.accuracy);
     EXPECT_LE(p.round, 2u);
   }
-  // Refinement points sit at spacing 2 (round 1) or 1 (round 2) from a coarser grid point.
-  for (const auto& p : r.evaluated)
-    if (p.round > 0) {
-      const double step = 4.0 / std::exp2(p.round);
-      EXPECT_EQ(std::fmod(p.log2_c + 5.0, step), 0.0);
-      EXPECT_EQ(std::fmod(p.log2_gamma + 15.0, step), 0.0);
-    }
+  // Round k evaluates the 8 neighbours, at spacing 4 / 2^k, of the best point of the rounds
+  // before it (points already evaluated are not repeated).
+  for (unsigned round = 1; round <= r.rounds; ++round) {
+    const pcl::ibs::GridPoint* centre = nullptr;
+    for (const auto& p : r.evaluated)
+      if (p.round < round && (!centre || p.accuracy > centre->accuracy ||
+                              (p.accuracy == centre->accuracy &&
+                               (p.log2_c < centre->log2_c || (p.log2_c == centre->log2_c &&
+                                                              p.log2_gamma < centre->log2_gamma)))))
+        centre = &p;
+    ASSERT_NE(centre, nullptr);
+    const double step = 4.0 / std::exp2(round);
+    for (const auto& p : r.evaluated)
+      if (p.round == round) {
+        EXPECT_LE(std::abs(p.log2_c - centre->log2_c), step);
+        EXPECT_LE(std::abs(p.log2_gamma - centre->log2_gamma), step);
+        EXPECT_TRUE(std::abs(p.log2_c - centre->log2_c) == step ||
+                    std::abs(p.log2_gamma - centre->log2_gamma) == step)
+            << "a neighbour, not the centre";
+      }
+  }
+  // It stopped at the round limit (2), or when its last round gained less than 0.001.
+  if (r.rounds < 2) {
+    double best_before = 0.0, best_last = 0.0;
+    for (const auto& p : r.evaluated)
+      if (p.round < r.rounds)
+        best_before = std::max(best_before, p.accuracy);
+      else
+        best_last = std::max(best_last, p.accuracy);
+    EXPECT_LT(best_last - best_before, 0.001);
+  }
   EXPECT_DOUBLE_EQ(c.getC(), std::exp2(r.best.log2_c));
   EXPECT_DOUBLE_EQ(c.getGamma(), std::exp2(r.best.log2_gamma));
 }
@@ -306,6 +330,28 @@ TEST_F(TempDir, LoadRefusesFilesThatAreNotModelsAndKeepsTheModel) {
     EXPECT_TRUE(c.isTrained()) << name << ": a failed load must keep the model";
     EXPECT_EQ(c.getFeatureSet(), FeatureSet::PDDB);
   }
+}
+
+TEST_F(TempDir, LoadRefusesAModelWhoseClassesDoNotMatchItsSVM) {
+  std::vector<RelationDescriptor> train;
+  std::vector<int> labels;
+  synthetic(3, 10, 12, Informative::Betti, train, labels);
+  RelationClassifier c;
+  ASSERT_TRUE(c.trainWith(train, labels, 4.0, 0.1));
+  const std::string good = (dir_ / "good.yml").string();
+  ASSERT_TRUE(c.save(good));
+  std::ifstream in(good);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  // The model's own class list, as save() writes it, with one class more.
+  const std::string classes = "classes: [ 1, 2, 3 ]";
+  const auto at = text.find(classes);
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 400);
+  text.replace(at, classes.size(), "classes: [ 1, 2, 3, 4 ]");
+  std::ofstream(dir_ / "tampered.yml") << text;
+  RelationClassifier loaded;
+  EXPECT_FALSE(loaded.load((dir_ / "tampered.yml").string()));
+  EXPECT_NE(loaded.getLastError().find("inconsistent"), std::string::npos) << loaded.getLastError();
+  EXPECT_FALSE(loaded.isTrained());
 }
 
 TEST(RelationClassifier, RefusesBadTrainingInput) {

@@ -5,6 +5,7 @@
 #include <pcl/common/common.h>
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
+#include <pcl/ibs/primitives.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/io/pcd_io.h>
 
@@ -207,6 +208,41 @@ TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
   for (std::size_t i = 2; i < scene.objects.size(); ++i) // objects by decreasing size
     EXPECT_GE(scene.objects[i - 1].cloud->size(), scene.objects[i].cloud->size());
   EXPECT_NO_THROW(pcl::ibs::requireAtLeastTwoObjects(scene));
+  // The scan's frame is the camera's; the segmented scene's up is the table's normal, toward
+  // the mug: the mug's points lie above the table plane along it.
+  EXPECT_NEAR(scene.up.norm(), 1.0f, 1e-5f);
+  const Eigen::Vector3f up_from_table = pcl::ibs::supportPlaneUp(scene, 1);
+  EXPECT_GT(up_from_table.dot(scene.up), 0.99f);
+}
+
+/** A 1 x 1 m table top, 4 cm thick, and a 10 cm cube on it, turned by `pose`. */
+pcl::ibs::Scene slabAndCube(const Eigen::Affine3f& pose) {
+  pcl::ibs::Scene scene;
+  const std::pair<pcl::PolygonMesh, const char*> parts[] = {
+      {pcl::ibs::primitives::makeBox({-0.5f, -0.5f, -0.04f}, {0.5f, 0.5f, 0.f}), "table"},
+      {pcl::ibs::primitives::makeBox({-0.05f, -0.05f, 0.005f}, {0.05f, 0.05f, 0.105f}), "cube"}};
+  std::uint32_t label = 1;
+  for (const auto& [mesh, name] : parts) {
+    pcl::ibs::SceneObject o;
+    o.name = name;
+    o.label = label++;
+    o.mesh = std::make_shared<pcl::PolygonMesh>(pcl::ibs::primitives::transform(mesh, pose));
+    scene.objects.push_back(o);
+  }
+  return scene;
+}
+
+TEST(SupportPlane, UpIsTheTableTopNormalTowardTheObjectsInAnyPose) {
+  // The table top's normal is +z before the pose, whatever the pose.
+  for (const Eigen::Vector3f axis : {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0.3f, 1, 0.2f)})
+    for (float angle : {0.0f, 0.7f, 2.5f, 3.1f}) {
+      const Eigen::Affine3f pose(Eigen::AngleAxisf(angle, axis.normalized()));
+      const Eigen::Vector3f expected = pose.linear() * Eigen::Vector3f::UnitZ();
+      const Eigen::Vector3f up = pcl::ibs::supportPlaneUp(slabAndCube(pose), 1);
+      EXPECT_GT(up.dot(expected), 0.999f) << "angle " << angle << ": " << up.transpose();
+    }
+  EXPECT_THROW(pcl::ibs::supportPlaneUp(slabAndCube(Eigen::Affine3f::Identity()), 7),
+               pcl::ibs::SceneError);
 }
 
 TEST(SceneSegmentation, ErrorsAreSceneErrors) {

@@ -88,9 +88,9 @@ int train(const Options& opt) {
   classifier.setMetadata(descriptorMetadata(descriptor_options));
   pcl::ibs::GridSearchResult search;
   if (!trainWithProgress(classifier, data.descriptors, data.labels, opt.has("quiet"), search))
-    throw std::runtime_error("training failed");
+    throw std::runtime_error("training failed: " + classifier.getLastError());
   if (!classifier.save(model))
-    throw std::runtime_error("cannot write the model '" + model + "'");
+    throw std::runtime_error(classifier.getLastError());
   std::printf("trained %s on %zu pairs (%zu classes): C = 2^%g, gamma = 2^%g, %u-fold "
               "cross-validation accuracy %.2f %% (%zu grid points, %.1f s); model %s\n",
               pcl::ibs::toString(set), data.descriptors.size(), classifier.classes().size(),
@@ -109,22 +109,35 @@ int predict(const Options& opt) {
   if (opt.has("output"))
     checkWritableOutput(opt.get("output"), opt.has("overwrite"));
   auto run = parseSceneOptions(opt, opt.positional()[1]);
+  if (opt.has("up") && opt.has("up-from"))
+    throw UsageError("give --up or --up-from, not both");
+  if (opt.has("up"))
+    parseAxis("up", opt.get("up")); // checked before the long part; --up-from after loading
 
   pcl::ibs::RelationClassifier classifier;
   if (!classifier.load(model_path))
-    throw std::runtime_error("cannot load the model '" + model_path + "'");
+    throw std::runtime_error(classifier.getLastError());
   // Describe the scene the way the training pairs were described, unless told otherwise.
   const DescriptorOptions trained = descriptorOptionsFromMetadata(classifier.getMetadata());
-  if (!opt.has("samples"))
-    run->sampling.samples_per_object = trained.pipeline.sampling.samples_per_object;
   pcl::ibs::PairDescriptionParameters pipeline = trained.pipeline;
-  pipeline.sampling = run->sampling;
-  pipeline.max_refinement_rounds = run->refine_rounds;
-  pipeline.bounding_sphere_scale = run->sphere_scale;
+  if (opt.has("samples"))
+    pipeline.sampling.samples_per_object = run->sampling.samples_per_object;
+  if (opt.has("seed"))
+    pipeline.sampling.seed = run->sampling.seed;
+  if (opt.has("refine-rounds"))
+    pipeline.max_refinement_rounds = run->refine_rounds;
+  if (opt.has("sphere-scale"))
+    pipeline.bounding_sphere_scale = run->sphere_scale;
+  pipeline.sampling.keep_all_points = run->sampling.keep_all_points;
   pipeline.relation.ibs_samples =
       opt.getCount("ibs-samples", pipeline.relation.ibs_samples, 50000000UL);
-  pipeline.relation.seed = run->sampling.seed;
+  pipeline.relation.seed = pipeline.sampling.seed;
   pipeline.relation.shape_threads = 1; // the parallelism is over pairs
+  // The scene-wide IBS (which objects interact) with the same sampling.
+  run->sampling.samples_per_object = pipeline.sampling.samples_per_object;
+  run->sampling.seed = pipeline.sampling.seed;
+  run->refine_rounds = pipeline.max_refinement_rounds;
+  run->sphere_scale = pipeline.bounding_sphere_scale;
   const unsigned threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
 
   // The scene's IBS says which objects interact (share a bisector); each such ordered pair is
@@ -210,14 +223,32 @@ int predict(const Options& opt) {
   return 0;
 }
 
+/** The options a data set's descriptors take (train, report). */
+std::set<std::string> datasetOptions(std::initializer_list<const char*> more) {
+  std::set<std::string> o = {"samples",   "ibs-samples", "seed",       "threads",
+                             "overwrite", "quiet",       "split-seed", "max-rounds"};
+  o.insert(more.begin(), more.end());
+  return o;
+}
+
 int classify(const Options& opt) {
   const std::string what = opt.positional().empty() ? "" : opt.positional()[0];
-  if (what == "train")
+  if (what == "train") {
+    opt.requireOnly(datasetOptions({"model", "features"}), "classify train");
     return train(opt);
-  if (what == "predict")
-    return predict(opt);
-  if (what == "report")
+  }
+  if (what == "report") {
+    opt.requireOnly(datasetOptions({"output", "test"}), "classify report");
     return report(opt, gridOptions(opt));
+  }
+  if (what == "predict") {
+    std::set<std::string> allowed = sceneValuedOptions();
+    allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
+    allowed.insert(upOptions().begin(), upOptions().end());
+    allowed.insert({"model", "output", "reference", "ibs-samples", "threads"});
+    opt.requireOnly(allowed, "classify predict");
+    return predict(opt);
+  }
   throw UsageError("expected 'classify train', 'classify predict' or 'classify report' "
                    "(see --help)");
 }

@@ -29,11 +29,13 @@ const double kThesisAccuracy[3][5] = {{78.33, 84.07, 85.90, 82.77, 41.25},
 const double kThesisPDDB[3] = {83.56, 580.56, 0.22};
 const double kThesisDIS[3] = {39.36, 106.07, 0.06};
 
+/** Which pairs a row of table 4.2 takes. */
+enum class Classes { Simple, Complex, All };
 struct Row {
   const char* name;
-  int which; ///< 0 simple classes only, 1 complex only, 2 all
+  Classes classes;
 };
-const Row kRows[] = {{"S", 0}, {"C", 1}, {"S+C", 2}};
+const Row kRows[] = {{"S", Classes::Simple}, {"C", Classes::Complex}, {"S+C", Classes::All}};
 
 struct Cell {
   double test_accuracy = 0.0, heldout_accuracy = -1.0;
@@ -120,10 +122,13 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   const fs::path out(dir);
   const std::vector<std::string> files = {"report.md", "report.json", "confusion_PDDB.png",
                                           "confusion_DIS.png"};
-  std::error_code ec;
-  fs::create_directories(out, ec); // a new folder is empty: only an old one can refuse below
-  for (const auto& f : files)
-    checkWritableOutput((out / f).string(), opt.has("overwrite"));
+  // An existing folder is checked now; a new one is made only when the report is written, so
+  // a run that fails leaves nothing behind. Its parent must exist.
+  if (fs::is_directory(out))
+    for (const auto& f : files)
+      checkWritableOutput((out / f).string(), opt.has("overwrite"));
+  else
+    checkWritableOutput(out.string(), false);
 
   const LabelledDescriptors data =
       describeDatasetWithProgress(opt.positional()[1], descriptor_options, quiet);
@@ -132,13 +137,20 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
     heldout = describeDatasetWithProgress(opt.get("test"), descriptor_options, quiet);
 
   Cell cells[3][5];
+  struct Picture {
+    pcl::ibs::ConfusionMatrix matrix;
+    std::vector<std::string> names;
+    std::string title, path;
+  };
+  std::vector<Picture> pictures; // written with the report, at the end
   nlohmann::json json_rows = nlohmann::json::object();
   std::string confusion_notes;
   std::string per_class;
   for (int r = 0; r < 3; ++r) {
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < data.labels.size(); ++i)
-      if (kRows[r].which == 2 || data.complex[i] == (kRows[r].which == 1))
+      if (kRows[r].classes == Classes::All ||
+          data.complex[i] == (kRows[r].classes == Classes::Complex))
         members.push_back(i);
     std::vector<int> member_labels;
     for (std::size_t i : members)
@@ -169,11 +181,9 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
       cell.test_accuracy = m.accuracy();
       if (r == 2 && (kSets[s] == FeatureSet::PDDB || kSets[s] == FeatureSet::DIS)) {
         const std::string name = pcl::ibs::toString(kSets[s]);
-        const std::string png = (out / ("confusion_" + name + ".png")).string();
-        if (!pcl::ibs::writeConfusionMatrixPNG(
-                m, namesOf(m, classifier),
-                name + " on S+C, 30 % test split: " + percent(m.accuracy()) + " %", png))
-          throw std::runtime_error("cannot write '" + png + "'");
+        pictures.push_back({m, namesOf(m, classifier),
+                            name + " on S+C, 30 % test split: " + percent(m.accuracy()) + " %",
+                            (out / ("confusion_" + name + ".png")).string()});
         per_class += "\n### " + name + ", S+C, test split\n\n" + perClassTable(m, classifier);
       }
       if (r == 2 && has_heldout) {
@@ -247,6 +257,11 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   md << "\n## Per-class accuracy\n" << per_class;
   md << "\nConfusion matrices (S+C, test split): confusion_PDDB.png, confusion_DIS.png.\n";
 
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  for (const auto& p : pictures)
+    if (!pcl::ibs::writeConfusionMatrixPNG(p.matrix, p.names, p.title, p.path))
+      throw std::runtime_error("cannot write '" + p.path + "'");
   std::ofstream md_file(out / "report.md");
   md_file << md.str();
   std::ofstream json_file(out / "report.json");

@@ -37,8 +37,12 @@ const char* kUsage =
     "  --quiet           no progress lines\n";
 
 int dataset(const Options& opt) {
-  if (!opt.positional().empty() && opt.positional()[0] == "pictures")
+  if (!opt.positional().empty() && opt.positional()[0] == "pictures") {
+    opt.requireOnly({"output", "per-class", "size", "samples", "seed", "overwrite", "quiet"},
+                    "dataset pictures");
     return datasetPictures(opt);
+  }
+  opt.requireOnly({"output", "count", "seed", "min-complex", "quiet"}, "dataset pairs");
   if (opt.positional() != std::vector<std::string>{"pairs"})
     throw UsageError("expected 'pcl_ibs dataset pairs --output DIR' or 'pcl_ibs dataset "
                      "pictures DIR --output SHEET.png' (see --help)");

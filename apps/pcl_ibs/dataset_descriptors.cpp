@@ -4,8 +4,11 @@
 
 #include <pcl/ibs/analysis/dataset_features.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <stdexcept>
 
 namespace pcl_ibs_cli {
 
@@ -27,23 +30,38 @@ DescriptorOptions parseDescriptorOptions(const Options& opt) {
 
 std::map<std::string, std::string> descriptorMetadata(const DescriptorOptions& o) {
   const auto& p = o.pipeline;
+  char sphere[32];
+  std::snprintf(sphere, sizeof sphere, "%.9g", p.bounding_sphere_scale);
   return {{"samples_per_object", std::to_string(p.sampling.samples_per_object)},
           {"ibs_samples", std::to_string(p.relation.ibs_samples)},
           {"refinement_rounds", std::to_string(p.max_refinement_rounds)},
+          {"sphere_scale", sphere},
+          {"seed", std::to_string(p.sampling.seed)},
           {"descriptor_parameters", pcl::ibs::parametersKey(p)}};
 }
 
 DescriptorOptions descriptorOptionsFromMetadata(const std::map<std::string, std::string>& m) {
   DescriptorOptions o;
-  auto number = [&](const char* key, std::size_t fallback) {
+  auto number = [&](const char* key, double fallback) {
     const auto it = m.find(key);
-    return it == m.end() ? fallback : static_cast<std::size_t>(std::stoul(it->second));
+    if (it == m.end())
+      return fallback;
+    char* end = nullptr;
+    const double v = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+      throw std::runtime_error(std::string("the model's metadata '") + key +
+                               "' is not a number ('" + it->second + "')");
+    return v;
   };
   auto& p = o.pipeline;
-  p.sampling.samples_per_object = number("samples_per_object", p.sampling.samples_per_object);
-  p.relation.ibs_samples = number("ibs_samples", p.relation.ibs_samples);
+  p.sampling.samples_per_object =
+      static_cast<std::size_t>(number("samples_per_object", p.sampling.samples_per_object));
+  p.relation.ibs_samples = static_cast<std::size_t>(number("ibs_samples", p.relation.ibs_samples));
   p.max_refinement_rounds =
       static_cast<unsigned>(number("refinement_rounds", p.max_refinement_rounds));
+  p.bounding_sphere_scale = static_cast<float>(number("sphere_scale", p.bounding_sphere_scale));
+  p.sampling.seed = static_cast<unsigned>(number("seed", p.sampling.seed));
+  p.relation.seed = p.sampling.seed;
   return o;
 }
 
@@ -55,6 +73,8 @@ LabelledDescriptors describeDatasetWithProgress(const std::string& dir, const De
       [&](std::size_t done, std::size_t total) { bar.update(done, total); });
   for (const auto& f : features.failed)
     std::fprintf(stderr, "[pcl_ibs] warning: left out %s\n", f.c_str());
+  if (!features.cache_warning.empty() && !quiet)
+    std::fprintf(stderr, "[pcl_ibs] warning: %s\n", features.cache_warning.c_str());
   LabelledDescriptors out;
   out.class_names = features.index.classes;
   out.seed = features.index.seed;

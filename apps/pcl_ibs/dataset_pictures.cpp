@@ -83,6 +83,7 @@ int datasetPictures(const Options& opt) {
 
   const std::string dir = opt.positional()[1];
   const pcl::ibs::PairIndex index = pcl::ibs::readPairIndex(dir);
+  requireDisplay();
   std::map<int, std::vector<const pcl::ibs::PairIndexEntry*>> by_class;
   for (const auto& p : index.pairs)
     if (by_class[p.class_id].size() < per_class)

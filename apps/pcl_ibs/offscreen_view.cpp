@@ -2,12 +2,23 @@
 
 #include <pcl/conversions.h>
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include <vtkRenderWindow.h>
 #include <vtkWindowToImageFilter.h>
 
 namespace pcl_ibs_cli {
 
+void requireDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    throw std::runtime_error("rendering needs an X display; on a server run the command under "
+                             "xvfb-run -a");
+}
+
 std::unique_ptr<pcl::visualization::PCLVisualizer> offscreenViewer(int width, int height) {
+  requireDisplay();
   auto viewer = std::make_unique<pcl::visualization::PCLVisualizer>("pcl_ibs", false);
   viewer->getRenderWindow()->SetOffScreenRendering(1);
   viewer->setSize(width, height);

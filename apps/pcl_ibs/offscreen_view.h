@@ -15,6 +15,9 @@
 
 namespace pcl_ibs_cli {
 
+/** Throws (one line) unless there is an X display: VTK aborts the process without one. */
+void requireDisplay();
+
 /** A white-background visualizer of width x height that renders off screen. */
 std::unique_ptr<pcl::visualization::PCLVisualizer> offscreenViewer(int width, int height);
 

@@ -34,6 +34,15 @@ Options::Options(int argc, char** argv, const std::set<std::string>& valued,
   }
 }
 
+void Options::requireOnly(const std::set<std::string>& allowed, const std::string& what) const {
+  for (const auto& [name, value] : values_)
+    if (!allowed.count(name))
+      throw UsageError("--" + name + " does not apply to '" + what + "'");
+  for (const auto& name : set_flags_)
+    if (!allowed.count(name))
+      throw UsageError("--" + name + " does not apply to '" + what + "'");
+}
+
 std::string Options::get(const std::string& name, const std::string& fallback) const {
   const auto it = values_.find(name);
   return it == values_.end() ? fallback : it->second;

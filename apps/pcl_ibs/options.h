@@ -33,6 +33,9 @@ public:
   /** A finite decimal number; UsageError naming the option otherwise. */
   double getNumber(const std::string& name, double fallback) const;
   int getInt(const std::string& name, int fallback) const;
+  /** UsageError naming the first option given that is not in `allowed` ("--x does not apply to
+   * <what>"): for commands whose subcommands take different options. */
+  void requireOnly(const std::set<std::string>& allowed, const std::string& what) const;
 
 private:
   bool help_ = false;

@@ -41,6 +41,7 @@ int render(const Options& opt) {
   for (const auto& p : {cloud_path, ibs_path})
     if (!std::filesystem::is_regular_file(p))
       throw std::runtime_error("cannot read '" + p + "': no such file");
+  requireDisplay();
 
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGB>>();
   if (pcl::io::loadPCDFile(cloud_path, *cloud) != 0 || cloud->empty())

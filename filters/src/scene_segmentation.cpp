@@ -1,7 +1,8 @@
 #include <pcl/ibs/filters/scene_segmentation.h>
+
+#include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/scene_io.h>
 
-#include <pcl/conversions.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
@@ -61,13 +62,18 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
 
 namespace {
 
-/** An object's points: its cloud, or its mesh's vertices. */
+/** An object's points: its cloud, or samples spread over its mesh by area (a mesh's vertices
+ * alone would not do: a box's 8 corners lie on its diagonal planes as often as on its faces). */
 pcl::PointCloud<pcl::PointXYZ>::Ptr objectPoints(const SceneObject& o) {
   if (o.cloud)
     return o.cloud;
   auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  if (o.mesh)
-    pcl::fromPCLPointCloud2(o.mesh->cloud, *points);
+  if (o.mesh) {
+    MeshSampling sampling;
+    sampling.setInputMesh(o.mesh);
+    sampling.setTargetSamples(4000);
+    sampling.filter(*points);
+  }
   return points;
 }
 
@@ -84,7 +90,8 @@ Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
       support = &o;
       continue;
     }
-    for (const auto& p : *objectPoints(o)) {
+    const auto points = objectPoints(o); // held: the loop must not outlive a temporary
+    for (const auto& p : *points) {
       others += p.getVector3fMap().cast<double>();
       ++other_points;
     }

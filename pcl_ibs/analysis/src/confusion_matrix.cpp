@@ -96,7 +96,7 @@ bool writeConfusionMatrixPNG(const ConfusionMatrix& m, const std::vector<std::st
   bool ok = false;
   try {
     ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
+  } catch (const cv::Exception&) {
     ok = false;
   }
   if (!ok)

@@ -3,7 +3,11 @@
 #include <pcl/ibs/analysis/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
+#include <pcl/console/print.h>
+
 #include <nlohmann/json.hpp>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -18,6 +22,9 @@ namespace ibs {
 namespace {
 
 namespace fs = std::filesystem;
+/** Part of the cache key: bump it when the descriptor code changes what it computes, so caches
+ * of the old code are recomputed instead of trusted. */
+constexpr const char* kDescriptorFormat = "descriptors-v1";
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -46,8 +53,9 @@ bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
   } catch (const nlohmann::json::exception&) {
     return false;
   }
-  return !d.shape.empty() && !d.direction.empty() && !d.distance.empty() && !d.betti.empty() &&
-         !d.dis.empty();
+  // Complete and finite, with the sizes the pipeline produces.
+  return concatenate(d, FeatureSet::PDDB).size() == featureSetSize(FeatureSet::PDDB) &&
+         concatenate(d, FeatureSet::DIS).size() == featureSetSize(FeatureSet::DIS);
 }
 
 std::uint32_t labelOf(const Scene& scene, const std::string& name) {
@@ -154,15 +162,24 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
   }
   out.computed = todo.size() - out.failed.size();
   if (out.computed > 0) {
-    // Write beside, then rename: an interrupted run never leaves a truncated cache.
-    const fs::path tmp = cache_path.string() + ".tmp";
+    // Written beside (a name of this process's own), then renamed: an interrupted or concurrent
+    // run never leaves a truncated cache. A data set we cannot write into is still usable.
+    const fs::path tmp = cache_path.string() + "." + std::to_string(::getpid()) + ".tmp";
+    std::error_code ec;
     {
       std::ofstream f(tmp);
       f << nlohmann::json({{"key", key}, {"pairs", pairs}}).dump() << "\n";
       if (!f)
-        throw std::runtime_error("cannot write the feature cache '" + tmp.string() + "'");
+        ec = std::make_error_code(std::errc::io_error);
     }
-    fs::rename(tmp, cache_path);
+    if (!ec)
+      fs::rename(tmp, cache_path, ec);
+    if (ec) {
+      fs::remove(tmp, ec);
+      out.cache_warning = "cannot write the descriptor cache '" + cache_path.string() +
+                          "'; the descriptors will be computed again next time";
+      PCL_WARN("[pcl::ibs::describeDataset] %s.\n", out.cache_warning.c_str());
+    }
   }
   out.milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

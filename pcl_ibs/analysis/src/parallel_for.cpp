@@ -39,8 +39,15 @@ void parallelFor(std::size_t n, unsigned threads, const std::function<void(std::
     worker();
   } else {
     std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < count; ++t)
-      pool.emplace_back(worker);
+    try {
+      for (std::size_t t = 0; t < count; ++t)
+        pool.emplace_back(worker);
+    } catch (...) { // no more threads: the ones running finish the jobs, or stop on the error
+      if (pool.empty()) {
+        failed = true;
+        error = std::current_exception();
+      }
+    }
     for (auto& t : pool)
       t.join();
   }

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <string>
 
 namespace pcl {
 namespace ibs {
@@ -45,6 +46,19 @@ cv::Ptr<cv::ml::SVM> makeSVM(double c, double gamma) {
   svm->setTermCriteria(
       cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 1000000, 1e-3));
   return svm;
+}
+
+/** The indices of each class, each list shuffled by one generator seeded with `seed` (classes
+ * in ascending order, so the result depends on the seed and the labels only). */
+std::map<int, std::vector<std::size_t>> shuffledClasses(const std::vector<int>& labels,
+                                                        unsigned seed) {
+  std::map<int, std::vector<std::size_t>> by_class;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    by_class[labels[i]].push_back(i);
+  std::mt19937 rng(seed);
+  for (auto& [label, members] : by_class)
+    shuffle(members, rng);
+  return by_class;
 }
 
 /** Rows `rows` of the scaled feature matrix, and their labels. */
@@ -82,18 +96,19 @@ bool scaledMatrix(const std::vector<RelationDescriptor>& descriptors, const Feat
   return true;
 }
 
-/** Checks the training input, fits the scaling on it and scales it into x. */
-bool prepareTraining(const std::vector<RelationDescriptor>& descriptors,
-                     const std::vector<int>& labels, FeatureSet set, FeatureScaling& scaling,
-                     cv::Mat& x) {
-  if (descriptors.size() != labels.size() ||
-      std::set<int>(labels.begin(), labels.end()).size() < 2) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier] Need as many labels as descriptors and at least "
-              "two classes (got %zu descriptors, %zu labels).\n",
-              descriptors.size(), labels.size());
-    return false;
-  }
-  return scaling.fit(descriptors, set) && scaledMatrix(descriptors, scaling, x);
+/** Checks the training input, fits the scaling on it and scales it into x. Returns what is
+ * wrong, or an empty string. */
+std::string prepareTraining(const std::vector<RelationDescriptor>& descriptors,
+                            const std::vector<int>& labels, FeatureSet set, FeatureScaling& scaling,
+                            cv::Mat& x) {
+  if (descriptors.size() != labels.size() || std::set<int>(labels.begin(), labels.end()).size() < 2)
+    return "need as many labels as descriptors and at least two classes (got " +
+           std::to_string(descriptors.size()) + " descriptors, " + std::to_string(labels.size()) +
+           " labels)";
+  if (!scaling.fit(descriptors, set) || !scaledMatrix(descriptors, scaling, x))
+    return std::string("a descriptor lacks a part of feature set ") + toString(set) +
+           " (or holds a NaN)";
+  return {};
 }
 
 } // namespace
@@ -152,12 +167,7 @@ void stratifiedSplit(const std::vector<int>& labels, double fraction, unsigned s
                      std::vector<std::size_t>& first, std::vector<std::size_t>& second) {
   first.clear();
   second.clear();
-  std::map<int, std::vector<std::size_t>> by_class;
-  for (std::size_t i = 0; i < labels.size(); ++i)
-    by_class[labels[i]].push_back(i);
-  std::mt19937 rng(seed);
-  for (auto& [label, members] : by_class) {
-    shuffle(members, rng);
+  for (const auto& [label, members] : shuffledClasses(labels, seed)) {
     std::size_t k = static_cast<std::size_t>(std::lround(fraction * members.size()));
     if (members.size() >= 2)
       k = std::clamp<std::size_t>(k, 1, members.size() - 1);
@@ -183,18 +193,23 @@ std::string RelationClassifier::className(int class_id) const {
   return std::to_string(class_id);
 }
 
+bool RelationClassifier::fail(const char* method, const std::string& message) const {
+  error_ = message;
+  PCL_ERROR("[pcl::ibs::RelationClassifier::%s] %s.\n", method, message.c_str());
+  return false;
+}
+
 bool RelationClassifier::trainWith(const std::vector<RelationDescriptor>& descriptors,
                                    const std::vector<int>& labels, double c, double gamma) {
   FeatureScaling scaling;
   cv::Mat x;
-  if (!prepareTraining(descriptors, labels, set_, scaling, x))
-    return false;
+  const std::string problem = prepareTraining(descriptors, labels, set_, scaling, x);
+  if (!problem.empty())
+    return fail("trainWith", problem);
   const auto start = Clock::now();
   cv::Ptr<cv::ml::SVM> svm = makeSVM(c, gamma);
-  if (!svm->train(x, cv::ml::ROW_SAMPLE, cv::Mat(labels, true))) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier] SVM training failed.\n");
-    return false;
-  }
+  if (!svm->train(x, cv::ml::ROW_SAMPLE, cv::Mat(labels, true)))
+    return fail("trainWith", "OpenCV's SVM training failed");
   train_ms_ = millisecondsSince(start);
   svm_ = svm;
   scaling_ = scaling;
@@ -209,30 +224,22 @@ bool RelationClassifier::train(const std::vector<RelationDescriptor>& descriptor
                                const std::vector<int>& labels, GridSearchResult* search) {
   const auto start = Clock::now();
   if (grid_.folds < 2 || !(grid_.coarse_step > 0.0) || grid_.log2_c_max < grid_.log2_c_min ||
-      grid_.log2_gamma_max < grid_.log2_gamma_min) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier::train] Need two folds at least and a non-empty "
-              "grid.\n");
-    return false;
-  }
+      grid_.log2_gamma_max < grid_.log2_gamma_min)
+    return fail("train", "need two folds at least and a non-empty grid");
   // Scale once with the whole training set, as libsvm's svm-scale does before grid.py.
   FeatureScaling scaling;
   cv::Mat x;
-  if (!prepareTraining(descriptors, labels, set_, scaling, x))
-    return false;
+  const std::string problem = prepareTraining(descriptors, labels, set_, scaling, x);
+  if (!problem.empty())
+    return fail("train", problem);
 
   // Stratified folds: each class dealt round-robin over the folds after a seeded shuffle.
   std::vector<int> fold_of(labels.size());
   {
-    std::map<int, std::vector<std::size_t>> by_class;
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      by_class[labels[i]].push_back(i);
-    std::mt19937 rng(grid_.seed);
     std::size_t dealt = 0;
-    for (auto& [label, members] : by_class) {
-      shuffle(members, rng);
+    for (const auto& [label, members] : shuffledClasses(labels, grid_.seed))
       for (std::size_t k : members)
         fold_of[k] = static_cast<int>(dealt++ % grid_.folds);
-    }
   }
   struct Fold {
     cv::Mat train_x, train_y, test_x, test_y;
@@ -329,12 +336,14 @@ RelationPrediction RelationClassifier::predict(const RelationDescriptor& d) cons
     return out;
   }
   const std::vector<float> v = scaling_.apply(d);
-  if (v.empty())
-    return out;
-  // The one-vs-one decision values, as OpenCV's predict computes them (decision function k is
-  // the pair (i, j), i < j in ascending class order; i wins when the value is positive), kept
-  // instead of reduced to a label.
   const cv::Mat sv = svm_->getSupportVectors();
+  if (v.empty() || static_cast<int>(v.size()) != sv.cols)
+    return out;
+  // The label is OpenCV's own prediction. The one-vs-one decision values are recomputed the way
+  // OpenCV computes them (decision function k is the pair (i, j), i < j in ascending class
+  // order; i wins when the value is positive), to be kept instead of reduced to a label. OpenCV
+  // rounds the kernel to float, this does not: in a near-tie the vote winner may then differ
+  // from the label by one contest.
   std::vector<double> kernel(static_cast<std::size_t>(sv.rows));
   for (int s = 0; s < sv.rows; ++s) {
     const float* row = sv.ptr<float>(s);
@@ -357,27 +366,19 @@ RelationPrediction RelationClassifier::predict(const RelationDescriptor& d) cons
       out.decision[i] += sum;
       out.decision[j] -= sum;
     }
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < n; ++i)
-    if (out.votes[i] > out.votes[best])
-      best = i;
   for (auto& value : out.decision)
     value /= static_cast<double>(n - 1);
-  out.class_id = classes_[best];
+  out.class_id = static_cast<int>(std::lround(svm_->predict(cv::Mat(v, false).t())));
   return out;
 }
 
 bool RelationClassifier::save(const std::string& path) const {
-  if (!isTrained()) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier::save] The classifier is not trained.\n");
-    return false;
-  }
+  if (!isTrained())
+    return fail("save", "the classifier is not trained");
   try {
     cv::FileStorage fs(path, cv::FileStorage::WRITE);
-    if (!fs.isOpened()) {
-      PCL_ERROR("[pcl::ibs::RelationClassifier::save] Cannot write '%s'.\n", path.c_str());
-      return false;
-    }
+    if (!fs.isOpened())
+      return fail("save", "cannot write '" + path + "'");
     fs << "format"
        << "pcl_ibs relation classifier 1";
     fs << "feature_set" << toString(set_);
@@ -396,9 +397,7 @@ bool RelationClassifier::save(const std::string& path) const {
     fs << "}";
     fs.release();
   } catch (const cv::Exception& e) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier::save] Cannot write '%s': %s.\n", path.c_str(),
-              e.err.c_str());
-    return false;
+    return fail("save", "cannot write '" + path + "': " + e.err);
   }
   return true;
 }
@@ -406,59 +405,60 @@ bool RelationClassifier::save(const std::string& path) const {
 bool RelationClassifier::load(const std::string& path) {
   // Checked first: OpenCV would log its own multi-line message for a missing file.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier::load] No model file '%s'.\n", path.c_str());
-    return false;
-  }
+  if (!std::filesystem::is_regular_file(path, ec))
+    return fail("load", "no model file '" + path + "'");
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened() ||
-        static_cast<std::string>(fs["format"]) != "pcl_ibs relation classifier 1") {
-      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' is not a pcl_ibs relation model.\n",
-                path.c_str());
-      return false;
-    }
+    if (!fs.isOpened() || static_cast<std::string>(fs["format"]) != "pcl_ibs relation classifier 1")
+      return fail("load", "'" + path + "' is not a pcl_ibs relation model");
     FeatureSet set;
-    if (!parseFeatureSet(static_cast<std::string>(fs["feature_set"]), set)) {
-      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' names no known feature set.\n",
-                path.c_str());
-      return false;
-    }
+    if (!parseFeatureSet(static_cast<std::string>(fs["feature_set"]), set))
+      return fail("load", "'" + path + "' names no known feature set");
     FeatureScaling scaling;
     scaling.set = set;
-    std::vector<int> classes;
+    std::vector<int> classes, svm_classes;
     std::vector<std::string> names;
     fs["scaling_min"] >> scaling.min;
     fs["scaling_max"] >> scaling.max;
     fs["classes"] >> classes;
     fs["class_names"] >> names;
+    cv::Mat svm_labels; // written by OpenCV as a matrix
+    fs["svm"]["class_labels"] >> svm_labels;
+    if (svm_labels.type() == CV_32S)
+      svm_classes.assign(svm_labels.begin<int>(), svm_labels.end<int>());
     std::map<std::string, std::string> metadata;
     for (const auto& node : fs["metadata"])
       metadata[node.name()] = static_cast<std::string>(node);
-    const double c = static_cast<double>(fs["C"]);
-    const double gamma = static_cast<double>(fs["gamma"]);
     cv::Ptr<cv::ml::SVM> svm = cv::ml::SVM::create();
     svm->read(fs["svm"]);
+    // Everything predict() relies on: an RBF C-SVC over this feature set whose classes are the
+    // ones listed, ascending, one decision function per pair of them.
     const std::size_t parts = featureParts(RelationDescriptor(), set).size();
-    if (!svm->isTrained() || classes.size() < 2 || scaling.min.size() != parts ||
-        scaling.max.size() != parts ||
-        svm->getVarCount() != static_cast<int>(featureSetSize(set))) {
-      PCL_ERROR("[pcl::ibs::RelationClassifier::load] '%s' is incomplete or inconsistent.\n",
-                path.c_str());
-      return false;
-    }
+    const std::size_t n = classes.size();
+    const bool consistent =
+        svm->isTrained() && svm->getType() == cv::ml::SVM::C_SVC &&
+        svm->getKernelType() == cv::ml::SVM::RBF && n >= 2 && svm_classes == classes &&
+        std::is_sorted(classes.begin(), classes.end()) &&
+        std::adjacent_find(classes.begin(), classes.end()) == classes.end() &&
+        scaling.min.size() == parts && scaling.max.size() == parts &&
+        svm->getVarCount() == static_cast<int>(featureSetSize(set)) &&
+        svm->getSupportVectors().cols == static_cast<int>(featureSetSize(set)) &&
+        svm->getSupportVectors().type() == CV_32F;
+    if (!consistent)
+      return fail("load", "'" + path + "' is incomplete or inconsistent");
+    cv::Mat alpha, index;
+    const int last = static_cast<int>(n * (n - 1) / 2) - 1;
+    svm->getDecisionFunction(last, alpha, index); // throws if there are fewer
     set_ = set;
     scaling_ = scaling;
     classes_ = classes;
     class_names_ = names;
     metadata_ = metadata;
-    c_ = c;
-    gamma_ = gamma;
+    c_ = svm->getC();
+    gamma_ = svm->getGamma();
     svm_ = svm;
   } catch (const cv::Exception& e) {
-    PCL_ERROR("[pcl::ibs::RelationClassifier::load] Cannot read '%s': %s.\n", path.c_str(),
-              e.err.c_str());
-    return false;
+    return fail("load", "cannot read '" + path + "': " + e.err);
   }
   return true;
 }

@@ -20,7 +20,8 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
 
 /**
  * The unit normal of the plane that RANSAC (pcl::SACSegmentation, inliers within
- * distance_threshold metres) fits to the points (or mesh vertices) of object \a support_label,
+ * distance_threshold metres) fits to the points (or area-spread samples of the mesh) of object
+ * \a support_label — its largest flat part, e.g. a table top —
  * oriented toward the centroid of the other objects: the scene's up axis when that object is
  * the table or floor the others stand on (a Kinect scan's frame is the camera's, tilted).
  * \throws SceneError if there is no such object, no other object, or no plane.

@@ -4,10 +4,12 @@
  * The relationship descriptors of every pair of a pair data set (pair_dataset.h), computed once,
  * in parallel over pairs, and cached beside the data.
  *
- * The cache is `<dataset>/features.cache.json`. It is keyed by parametersKey() and by the
- * contents of index.json, and stores every descriptor with float round-trip precision: a
- * descriptor read from it equals the one computed, bit for bit. A cache with another key is
- * replaced; writePairDataset deletes it with the pairs it belonged to.
+ * The cache is `<dataset>/features.cache.json`. It is keyed by a descriptor format version,
+ * parametersKey() and the contents of index.json (so a regenerated data set invalidates it; the
+ * scene and mesh files themselves are not hashed: edit a pair by hand and delete the cache), and
+ * stores every descriptor with float round-trip precision: a descriptor read from it equals the one
+ * computed, bit for bit. A cache with another key is replaced; writePairDataset deletes it with the
+ * pairs it belonged to.
  */
 #include <pcl/ibs/analysis/progress.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
@@ -51,13 +53,16 @@ struct DatasetFeatures {
   std::size_t from_cache = 0; ///< descriptors read from the cache
   std::size_t computed = 0;   ///< descriptors computed now
   double milliseconds = 0.0;
+  /** Set when the cache could not be written (the descriptors are fine). */
+  std::string cache_warning;
 };
 
 /**
  * The descriptor of object "a" with respect to object "b" for every pair of the data set in
  * `dir`, on `threads` threads (0 = all cores; each pair's shape loop then runs on one). Cached
- * pairs are read, the rest computed and the cache rewritten (atomically, by rename). A pair that
- * fails is listed in `failed` (and not cached), the others go on.
+ * pairs are read, the rest computed and the cache rewritten (atomically, by rename; if that
+ * fails, cache_warning says so and the result is still complete). A pair that fails is listed
+ * in `failed` (and not cached), the others go on.
  *
  * \throws std::runtime_error if the index cannot be read.
  */

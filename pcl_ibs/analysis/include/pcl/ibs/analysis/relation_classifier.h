@@ -69,7 +69,7 @@ struct GridSearchParameters {
 
 struct GridPoint {
   double log2_c = 0.0, log2_gamma = 0.0;
-  double accuracy = 0.0; ///< mean over the folds' validation sets, in [0, 1]
+  double accuracy = 0.0; ///< correct validation predictions of all folds / samples, in [0, 1]
   unsigned round = 0;    ///< 0 = coarse grid
 };
 
@@ -138,6 +138,8 @@ public:
                  double c, double gamma);
 
   bool isTrained() const;
+  /** What the last failed train/trainWith/save/load found wrong (one line, no trailing dot). */
+  const std::string& getLastError() const { return error_; }
   double getC() const { return c_; }
   double getGamma() const { return gamma_; }
   /** Milliseconds of the last final training (after the search). */
@@ -146,8 +148,8 @@ public:
   const std::vector<int>& classes() const { return classes_; }
   const FeatureScaling& getScaling() const { return scaling_; }
 
-  /** Predicted class and per-class evidence. class_id 0 (PCL_ERROR) if untrained or d lacks a
-   * part of the feature set. */
+  /** Predicted class (OpenCV's predict) and per-class evidence. class_id 0 (PCL_ERROR) if
+   * untrained or d lacks a part of the feature set. Safe to call from several threads. */
   RelationPrediction predict(const RelationDescriptor& d) const;
 
   /** Save as an OpenCV FileStorage file (.yml, .xml or .json): the SVM plus feature set,
@@ -157,6 +159,9 @@ public:
   bool load(const std::string& path);
 
 private:
+  /** Records message as the last error, prints it with PCL_ERROR, returns false. */
+  bool fail(const char* method, const std::string& message) const;
+
   FeatureSet set_ = FeatureSet::PDDB;
   GridSearchParameters grid_;
   GridProgressCallback progress_;
@@ -166,6 +171,7 @@ private:
   std::vector<int> classes_;
   double c_ = 1.0, gamma_ = 1.0, train_ms_ = 0.0;
   std::shared_ptr<cv::ml::SVM> svm_;
+  mutable std::string error_; ///< set by fail(); save() is const
 };
 
 } // namespace ibs
