@@ -77,6 +77,17 @@ TEST_F(DatasetFeatures, ParallelRunEqualsTheOnePairPipelineAndTheCacheReturnsItE
                first.index.pairs[i].scene_file);
   }
 
+  // Both directions from one IBS equal the two one-direction calls.
+  {
+    const auto scene = pcl::ibs::loadScene((dir_ / first.index.pairs[2].scene_file).string());
+    auto serial = params;
+    serial.relation.shape_threads = 1;
+    const auto both = pcl::ibs::describeScenePairBothWays(scene, 1, 2, serial);
+    expectSame(both.first, first.descriptors[2], "a w.r.t. b");
+    expectSame(both.second, pcl::ibs::describeScenePair(scene, 2, 1, serial), "b w.r.t. a");
+    EXPECT_NE(both.first.direction, both.second.direction) << "directed: normals flip";
+  }
+
   const auto second = pcl::ibs::describeDataset(dir_.string(), params, 1);
   EXPECT_EQ(second.from_cache, 16u);
   EXPECT_EQ(second.computed, 0u);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 
 namespace pcl_ibs_cli {
@@ -149,55 +150,84 @@ int predict(const Options& opt) {
   const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
   const pcl::ibs::SceneObject* only =
       opt.has("reference") ? &findObject(scene, opt.get("reference")) : nullptr;
-  std::vector<std::pair<const pcl::ibs::SceneObject*, const pcl::ibs::SceneObject*>> pairs;
+  // Ordered pairs that interact; each unordered one is one job (one IBS, both directions)
+  // unless only the reference's relations are asked for.
+  using Pair = std::pair<const pcl::ibs::SceneObject*, const pcl::ibs::SceneObject*>;
+  std::vector<Pair> ordered, jobs;
   for (const auto& a : scene.objects)
     for (const auto& b : scene.objects)
       if (a.label != b.label && (!only || only->label == a.label) &&
-          !ibs.polygonsOfPair(a.label, b.label).empty())
-        pairs.emplace_back(&a, &b);
+          !ibs.polygonsOfPair(a.label, b.label).empty()) {
+        ordered.emplace_back(&a, &b);
+        if (only || &a < &b)
+          jobs.emplace_back(&a, &b);
+      }
 
-  std::vector<nlohmann::json> results(pairs.size());
-  std::size_t unclassified = 0;
+  // Filled per ordered pair (distinct slots: no lock needed for them).
+  std::map<Pair, nlohmann::json> results;
+  for (const auto& p : ordered)
+    results[p] = {{"reference", p.first->name},
+                  {"other", p.second->name},
+                  {"reference_label", p.first->label},
+                  {"other_label", p.second->label}};
+  auto record = [&](const Pair& p, const pcl::ibs::RelationDescriptor& d) {
+    nlohmann::json& r = results.at(p);
+    const pcl::ibs::RelationPrediction prediction = classifier.predict(d);
+    if (prediction.class_id == 0)
+      throw std::runtime_error("the model cannot classify this descriptor");
+    nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
+    for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
+      const std::string name = classifier.className(classifier.classes()[k]);
+      votes[name] = prediction.votes[k];
+      decision[name] = prediction.decision[k];
+    }
+    r["class_id"] = prediction.class_id;
+    r["class"] = classifier.className(prediction.class_id);
+    r["votes"] = votes;
+    r["decision_values"] = decision;
+  };
+  // E.g. a pair whose every IBS triangle has zero importance for one side (too far apart, or
+  // facing away) has no descriptor: say so for that relation and go on with the others.
+  auto describeOne = [&](const Pair& p) {
+    try {
+      record(p, pcl::ibs::describeScenePair(scene, p.first->label, p.second->label, pipeline));
+    } catch (const std::runtime_error& e) {
+      results.at(p)["class"] = nullptr;
+      results.at(p)["error"] = e.what();
+    }
+  };
   ProgressBar bar("classify", opt.has("quiet"));
   std::mutex bar_mutex;
   std::size_t done = 0;
-  pcl::ibs::parallelFor(pairs.size(), threads, [&](std::size_t i) {
-    const auto& [a, b] = pairs[i];
-    nlohmann::json r = {{"reference", a->name},
-                        {"other", b->name},
-                        {"reference_label", a->label},
-                        {"other_label", b->label}};
-    try {
-      const pcl::ibs::RelationPrediction p =
-          classifier.predict(pcl::ibs::describeScenePair(scene, a->label, b->label, pipeline));
-      if (p.class_id == 0)
-        throw std::runtime_error("the model cannot classify this descriptor");
-      nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
-      for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
-        const std::string name = classifier.className(classifier.classes()[k]);
-        votes[name] = p.votes[k];
-        decision[name] = p.decision[k];
+  pcl::ibs::parallelFor(jobs.size(), threads, [&](std::size_t i) {
+    const Pair& p = jobs[i];
+    const Pair back(p.second, p.first);
+    if (only) {
+      describeOne(p);
+    } else {
+      try {
+        const auto both =
+            pcl::ibs::describeScenePairBothWays(scene, p.first->label, p.second->label, pipeline);
+        record(p, both.first);
+        record(back, both.second);
+      } catch (const std::runtime_error&) { // one side may still have a descriptor
+        describeOne(p);
+        describeOne(back);
       }
-      r["class_id"] = p.class_id;
-      r["class"] = classifier.className(p.class_id);
-      r["votes"] = votes;
-      r["decision_values"] = decision;
-    } catch (const std::runtime_error& e) {
-      // E.g. a pair whose every IBS triangle has zero importance (too far apart, or facing
-      // away) has no descriptor: say so for this pair and go on with the others.
-      r["class"] = nullptr;
-      r["error"] = e.what();
     }
     std::lock_guard<std::mutex> lock(bar_mutex);
-    unclassified += r.contains("error");
-    results[i] = std::move(r);
-    bar.update(++done, pairs.size());
+    bar.update(++done, jobs.size());
   });
+  std::size_t unclassified = 0;
+  nlohmann::json relations = nlohmann::json::array();
+  for (const auto& p : ordered) {
+    unclassified += results.at(p).contains("error");
+    relations.push_back(results.at(p));
+  }
   run->timings["classify"] =
-      bar.finish(std::to_string(pairs.size() - unclassified) + " ordered pairs classified, " +
+      bar.finish(std::to_string(ordered.size() - unclassified) + " ordered pairs classified, " +
                  std::to_string(unclassified) + " without a descriptor");
   run->timings["total"] = progress.total();
-  const nlohmann::json relations = results;
   const Eigen::Vector3f& up = scene.up;
   const std::string text =
       nlohmann::json({{"scene", run->scene_path},

@@ -1,8 +1,9 @@
 // The classifier's model selection on the full benchmark data (1,381+ pairs, PDDB): our 5-fold
 // hierarchical grid search (thesis 4.1.2; goal <= 20 s on 2 cores, the thesis took 580 s) timed
 // beside two baselines in the same run: OpenCV's own SVM::trainAuto (exhaustive 5-fold search
-// over its default 6 x 5 grid, one thread of trainings) and one plain training at the chosen
-// C and gamma. Not a test: it asserts nothing.
+// over its default 6 x 5 grid, parallel through OpenCV's parallel_for_, with our stopping
+// tolerance so the two solve the same problems) and one plain training at the chosen C and
+// gamma. Not a test: it asserts nothing.
 //
 // The data set is generated into PCL_IBS_BENCH_PAIRS (default: ./bench_pairs) on the first run
 // and its descriptors cached there (about 1.5 min on 2 cores once; then a fraction of a second).
@@ -82,6 +83,8 @@ void BM_TrainAuto(benchmark::State& state) {
     auto svm = cv::ml::SVM::create();
     svm->setType(cv::ml::SVM::C_SVC);
     svm->setKernel(cv::ml::SVM::RBF);
+    svm->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS,
+                                          1000000, 1e-3)); // as RelationClassifier's
     svm->trainAuto(cv::ml::TrainData::create(d.scaled, cv::ml::ROW_SAMPLE, d.response), 5);
     cv::Mat predicted;
     svm->predict(d.scaled, predicted);

@@ -72,19 +72,31 @@ Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b) {
   pair.up = scene.up;
   pair.unit = scene.unit;
   pair.source = scene.source;
-  for (std::uint32_t label : {a, b}) {
-    const auto it = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                 [&](const SceneObject& o) { return o.label == label; });
-    if (it == scene.objects.end())
+  // In the scene's order, whichever is the reference: (a, b) and (b, a) get the same IBS.
+  for (const auto& o : scene.objects)
+    if (o.label == a || o.label == b)
+      pair.objects.push_back(o);
+  for (std::uint32_t label : {a, b})
+    if (std::none_of(pair.objects.begin(), pair.objects.end(),
+                     [&](const SceneObject& o) { return o.label == label; }))
       throw SceneError("'" + scene.source + "': no object with label " + std::to_string(label));
-    pair.objects.push_back(*it);
-  }
+  if (a == b)
+    throw SceneError("'" + scene.source + "': a pair needs two objects, not label " +
+                     std::to_string(a) + " twice");
   return pair;
 }
 
-RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
-                                     std::uint32_t other, const PairDescriptionParameters& params) {
-  const SceneSamples sampled = sampleScene(isolatePair(scene, reference, other), params.sampling);
+namespace {
+
+struct PairIBS {
+  std::shared_ptr<const IBSMesh> ibs;
+  pcl::PointCloud<pcl::PointXYZL>::ConstPtr samples;
+};
+
+/** The IBS of objects a and b alone, and the samples it was computed from. */
+PairIBS isolatedIBS(const Scene& scene, std::uint32_t a, std::uint32_t b,
+                    const PairDescriptionParameters& params) {
+  const SceneSamples sampled = sampleScene(isolatePair(scene, a, b), params.sampling);
   InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(sampled.samples);
   ibs.setReferenceCloud(sampled.reference);
@@ -95,8 +107,25 @@ RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference
   ibs.reconstruct(vertices, polygons);
   if (ibs.getIBS().empty())
     throw std::runtime_error("the IBS is empty (Qhull failed, or no two objects face each other)");
-  return describeRelation(std::make_shared<const IBSMesh>(ibs.getIBS()), ibs.getSamples(),
-                          reference, other, scene.up.normalized(), params.relation);
+  return {std::make_shared<const IBSMesh>(ibs.getIBS()), ibs.getSamples()};
+}
+
+} // namespace
+
+RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
+                                     std::uint32_t other, const PairDescriptionParameters& params) {
+  const PairIBS pair = isolatedIBS(scene, reference, other, params);
+  return describeRelation(pair.ibs, pair.samples, reference, other, scene.up.normalized(),
+                          params.relation);
+}
+
+std::pair<RelationDescriptor, RelationDescriptor>
+describeScenePairBothWays(const Scene& scene, std::uint32_t a, std::uint32_t b,
+                          const PairDescriptionParameters& params) {
+  const PairIBS pair = isolatedIBS(scene, a, b, params);
+  const Eigen::Vector3f up = scene.up.normalized();
+  return {describeRelation(pair.ibs, pair.samples, a, b, up, params.relation),
+          describeRelation(pair.ibs, pair.samples, b, a, up, params.relation)};
 }
 
 } // namespace ibs

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace pcl {
 namespace ibs {
@@ -73,8 +74,8 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
                                     const Eigen::Vector3f& up, const RelationParameters& params,
                                     pcl::PointCloud<IBSSample>* importance_samples = nullptr);
 
-/** The scene with objects `a` and `b` only (up, unit and source kept). \throws SceneError if
- * either is missing. */
+/** The scene with objects `a` and `b` only, in the scene's order (up, unit and source kept).
+ * \throws SceneError if either is missing or a == b. */
 Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b);
 
 /**
@@ -87,6 +88,12 @@ Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b);
  */
 RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
                                      std::uint32_t other, const PairDescriptionParameters& params);
+
+/** {a w.r.t. b, b w.r.t. a} from one IBS: the same as describeScenePair(scene, a, b, params)
+ * and describeScenePair(scene, b, a, params), for the price of one IBS. */
+std::pair<RelationDescriptor, RelationDescriptor>
+describeScenePairBothWays(const Scene& scene, std::uint32_t a, std::uint32_t b,
+                          const PairDescriptionParameters& params);
 
 } // namespace ibs
 } // namespace pcl
