@@ -69,6 +69,11 @@ add_library(pcl_ibs_pcl INTERFACE)
 target_include_directories(pcl_ibs_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_ibs_pcl INTERFACE ${PCL_LIBRARIES})
 target_compile_definitions(pcl_ibs_pcl INTERFACE ${PCL_DEFINITIONS})
+if(PCL_IBS_SANITIZE)
+  # Static libraries built with the sanitizers need their runtimes wherever they are linked:
+  # carry the flag to consumers of the installed package too.
+  target_link_options(pcl_ibs_pcl INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS pcl_ibs_pcl EXPORT pcl_ibsTargets)
 
 add_subdirectory(pcl_ibs)
