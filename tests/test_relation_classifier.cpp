@@ -354,6 +354,21 @@ TEST_F(TempDir, LoadRefusesAModelWhoseClassesDoNotMatchItsSVM) {
   EXPECT_FALSE(loaded.isTrained());
 }
 
+TEST(RelationClassifier, AClassWithOneSampleDoesNotBreakTheCrossValidation) {
+  std::vector<RelationDescriptor> d;
+  std::vector<int> labels;
+  synthetic(2, 1, 13, Informative::Betti, d, labels); // classes 1 and 2, one pair each
+  pcl::ibs::GridSearchParameters grid = smallGrid();
+  grid.max_rounds = 0;
+  RelationClassifier c;
+  c.setGridSearchParameters(grid);
+  pcl::ibs::GridSearchResult r;
+  ASSERT_TRUE(c.train(d, labels, &r)) << c.getLastError();
+  // Each fold trains on the other class only, so no validation pair can be right.
+  EXPECT_EQ(r.best.accuracy, 0.0);
+  EXPECT_TRUE(c.isTrained());
+}
+
 TEST(RelationClassifier, RefusesBadTrainingInput) {
   std::vector<RelationDescriptor> d;
   std::vector<int> labels;

@@ -208,8 +208,12 @@ bool RelationClassifier::trainWith(const std::vector<RelationDescriptor>& descri
     return fail("trainWith", problem);
   const auto start = Clock::now();
   cv::Ptr<cv::ml::SVM> svm = makeSVM(c, gamma);
-  if (!svm->train(x, cv::ml::ROW_SAMPLE, cv::Mat(labels, true)))
-    return fail("trainWith", "OpenCV's SVM training failed");
+  try {
+    if (!svm->train(x, cv::ml::ROW_SAMPLE, cv::Mat(labels, true)))
+      return fail("trainWith", "OpenCV's SVM training failed");
+  } catch (const cv::Exception& e) {
+    return fail("trainWith", "OpenCV's SVM training failed: " + e.err);
+  }
   train_ms_ = millisecondsSince(start);
   svm_ = svm;
   scaling_ = scaling;
@@ -258,12 +262,22 @@ bool RelationClassifier::train(const std::vector<RelationDescriptor>& descriptor
   auto correct = [&](const GridPoint& p, const Fold& fold) {
     if (fold.test_x.rows == 0)
       return 0;
-    cv::Ptr<cv::ml::SVM> svm = makeSVM(std::exp2(p.log2_c), std::exp2(p.log2_gamma));
-    if (!svm->train(fold.train_x, cv::ml::ROW_SAMPLE, fold.train_y))
-      return 0;
-    cv::Mat predicted;
-    svm->predict(fold.test_x, predicted);
     int hits = 0;
+    const std::set<int> seen_classes(fold.train_y.begin<int>(), fold.train_y.end<int>());
+    if (seen_classes.size() < 2) { // OpenCV refuses to train on one class (a rare class)
+      for (int r = 0; r < fold.test_y.rows; ++r)
+        hits += seen_classes.count(fold.test_y.at<int>(r)) > 0;
+      return hits;
+    }
+    cv::Ptr<cv::ml::SVM> svm = makeSVM(std::exp2(p.log2_c), std::exp2(p.log2_gamma));
+    cv::Mat predicted;
+    try {
+      if (!svm->train(fold.train_x, cv::ml::ROW_SAMPLE, fold.train_y))
+        return 0;
+      svm->predict(fold.test_x, predicted);
+    } catch (const cv::Exception&) { // a parameter pair OpenCV cannot train: it scores 0
+      return 0;
+    }
     for (int r = 0; r < fold.test_x.rows; ++r)
       hits += static_cast<int>(std::lround(predicted.at<float>(r))) == fold.test_y.at<int>(r);
     return hits;
