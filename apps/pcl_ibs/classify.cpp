@@ -144,12 +144,13 @@ int predict(const Options& opt) {
   // The scene's IBS says which objects interact (share a bisector); each such ordered pair is
   // then described on the IBS of the two objects alone, as the training pairs were.
   Progress progress(opt.has("quiet"));
-  computeSceneIBS(*run, progress);
-  pcl::ibs::Scene scene = run->scene;
+  loadSceneObjects(*run, progress);
+  pcl::ibs::Scene scene = run->scene; // names checked before the IBS is computed
   scene.up = sceneUp(opt, scene);
-  const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
   const pcl::ibs::SceneObject* only =
       opt.has("reference") ? &findObject(scene, opt.get("reference")) : nullptr;
+  computeLoadedSceneIBS(*run, progress);
+  const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
   // Ordered pairs that interact; each unordered one is one job (one IBS, both directions)
   // unless only the reference's relations are asked for.
   using Pair = std::pair<const pcl::ibs::SceneObject*, const pcl::ibs::SceneObject*>;

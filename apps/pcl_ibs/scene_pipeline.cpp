@@ -96,6 +96,11 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
 }
 
 void computeSceneIBS(SceneIBS& run, Progress& progress) {
+  loadSceneObjects(run, progress);
+  computeLoadedSceneIBS(run, progress);
+}
+
+void loadSceneObjects(SceneIBS& run, Progress& progress) {
   pcl::ibs::SceneLoadOptions load_options;
   if (run.label_scheme == "mosd")
     load_options.label_scheme = pcl::ibs::LabelScheme::MOSD;
@@ -107,6 +112,9 @@ void computeSceneIBS(SceneIBS& run, Progress& progress) {
                                                           " objects (table + clusters)");
   }
   pcl::ibs::requireAtLeastTwoObjects(run.scene);
+}
+
+void computeLoadedSceneIBS(SceneIBS& run, Progress& progress) {
   run.sampled = pcl::ibs::sampleScene(run.scene, run.sampling);
   run.timings["sample"] = progress.done(
       "sample", std::to_string(run.sampled.samples->size()) + " samples, " +

@@ -58,6 +58,10 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
 
 /** Loads, segments, samples and computes the IBS; throws on failure (one-line messages). */
 void computeSceneIBS(SceneIBS& run, Progress& progress);
+/** The two halves of computeSceneIBS, for commands that check object names in between:
+ * load (and segment an unlabelled scan), then sample and compute the IBS. */
+void loadSceneObjects(SceneIBS& run, Progress& progress);
+void computeLoadedSceneIBS(SceneIBS& run, Progress& progress);
 
 /** The up axis the options ask for: --up x,y,z, or --up-from OBJECT (the normal of the plane
  * fitted to that object, toward the others: the table of a tabletop scan), else the scene's.
