@@ -144,7 +144,6 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   };
   std::vector<Picture> pictures; // written with the report, at the end
   nlohmann::json json_rows = nlohmann::json::object();
-  std::string confusion_notes;
   std::string per_class;
   for (int r = 0; r < 3; ++r) {
     std::vector<std::size_t> members;
