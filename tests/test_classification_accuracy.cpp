@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
+#include "scratch_dir.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -60,16 +60,8 @@ double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& te
 }
 
 TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
-  std::string pattern = ::testing::TempDir() + "pcl_ibs_accuracy_XXXXXX";
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-  const fs::path root(pattern);
-  struct Cleanup { // also when an assertion ends the test early
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{root};
+  const pcl_ibs_test::ScratchDir scratch("pcl_ibs_accuracy");
+  const fs::path& root = scratch.path();
   const Labelled train = describe(root / "train", 400, 11);
   const Labelled test = describe(root / "test", 200, 12);
   ASSERT_GE(train.labels.size(), 400u);

@@ -5,9 +5,9 @@
 #include <pcl/ibs/analysis/pair_dataset.h>
 #include <pcl/ibs/scene_io.h>
 
-#include <gtest/gtest.h>
+#include "scratch_dir.h"
 
-#include <unistd.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -27,17 +27,11 @@ PairDescriptionParameters smallParameters() {
 class DatasetFeatures : public ::testing::Test {
 protected:
   void SetUp() override {
-    std::string pattern = ::testing::TempDir() + "pcl_ibs_dataset_features_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
     // One pair per class: 16 pairs, 5 complex.
     pcl::ibs::writePairDataset(pcl::ibs::generatePairDataset(16, 21, 5), dir_.string());
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
+  pcl_ibs_test::ScratchDir scratch_{"pcl_ibs_dataset_features"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 void expectSame(const pcl::ibs::RelationDescriptor& a, const pcl::ibs::RelationDescriptor& b,
@@ -134,13 +128,12 @@ TEST_F(DatasetFeatures, ABrokenPairIsReportedAndTheOthersAreDescribed) {
 
 TEST(PairIndex, MissingOrForeignFoldersAreErrors) {
   EXPECT_THROW(pcl::ibs::readPairIndex("/nonexistent/pcl_ibs"), std::runtime_error);
-  std::string pattern = ::testing::TempDir() + "pcl_ibs_index_XXXXXX";
-  ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-  std::ofstream(fs::path(pattern) / "index.json") << R"({"pairs": []})";
-  EXPECT_THROW(pcl::ibs::readPairIndex(pattern), std::runtime_error);
-  std::ofstream(fs::path(pattern) / "index.json") << R"({"pairs": {"x.json": {"class_id": 0}}})";
-  EXPECT_THROW(pcl::ibs::readPairIndex(pattern), std::runtime_error);
-  fs::remove_all(pattern);
+  const pcl_ibs_test::ScratchDir scratch("pcl_ibs_index");
+  const std::string dir = scratch.path().string();
+  std::ofstream(scratch.path() / "index.json") << R"({"pairs": []})";
+  EXPECT_THROW(pcl::ibs::readPairIndex(dir), std::runtime_error);
+  std::ofstream(scratch.path() / "index.json") << R"({"pairs": {"x.json": {"class_id": 0}}})";
+  EXPECT_THROW(pcl::ibs::readPairIndex(dir), std::runtime_error);
 }
 
 } // namespace

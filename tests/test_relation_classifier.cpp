@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
+#include "scratch_dir.h"
 
 #include <algorithm>
 #include <cmath>
@@ -87,16 +87,19 @@ pcl::ibs::GridSearchParameters smallGrid() {
 
 class TempDir : public ::testing::Test {
 protected:
-  void SetUp() override {
-    std::string pattern = ::testing::TempDir() + "pcl_ibs_classifier_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+  pcl_ibs_test::ScratchDir scratch_{"pcl_ibs_classifier"};
+  const fs::path& dir_ = scratch_.path();
+
+  /** A model of 3 classes trained with `seed`, saved to good.yml; its text. */
+  std::string savedModelText(RelationClassifier& c, unsigned seed) const {
+    std::vector<RelationDescriptor> train;
+    std::vector<int> labels;
+    synthetic(3, 10, seed, Informative::Betti, train, labels);
+    EXPECT_TRUE(c.trainWith(train, labels, 4.0, 0.1));
+    EXPECT_TRUE(c.save((dir_ / "good.yml").string()));
+    std::ifstream in(dir_ / "good.yml");
+    return std::string((std::istreambuf_iterator<char>(in)), {});
   }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
 };
 
 TEST(FeatureScaling, MapsEachTypeOntoTheUnitIntervalWithOneAffineMap) {
@@ -313,15 +316,9 @@ TEST_F(TempDir, ModelsSaveAndLoadWithIdenticalPredictions) {
 }
 
 TEST_F(TempDir, LoadRefusesFilesThatAreNotModelsAndKeepsTheModel) {
-  std::vector<RelationDescriptor> train;
-  std::vector<int> labels;
-  synthetic(3, 10, 10, Informative::Betti, train, labels);
   RelationClassifier c;
-  ASSERT_TRUE(c.trainWith(train, labels, 4.0, 0.1));
-  const std::string good = (dir_ / "good.yml").string();
-  ASSERT_TRUE(c.save(good));
-  std::ifstream in(good);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text = savedModelText(c, 10);
+  ASSERT_TRUE(c.isTrained());
   std::ofstream(dir_ / "truncated.yml") << text.substr(0, text.size() / 2);
   std::ofstream(dir_ / "other.yml") << "%YAML:1.0\n---\nanswer: 42\n";
   std::ofstream(dir_ / "garbage.yml") << "\x01\x02 not yaml {{{";
@@ -333,15 +330,8 @@ TEST_F(TempDir, LoadRefusesFilesThatAreNotModelsAndKeepsTheModel) {
 }
 
 TEST_F(TempDir, LoadRefusesAModelWhoseClassesDoNotMatchItsSVM) {
-  std::vector<RelationDescriptor> train;
-  std::vector<int> labels;
-  synthetic(3, 10, 12, Informative::Betti, train, labels);
   RelationClassifier c;
-  ASSERT_TRUE(c.trainWith(train, labels, 4.0, 0.1));
-  const std::string good = (dir_ / "good.yml").string();
-  ASSERT_TRUE(c.save(good));
-  std::ifstream in(good);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string text = savedModelText(c, 12);
   // The model's own class list, as save() writes it, with one class more.
   const std::string classes = "classes: [ 1, 2, 3 ]";
   const auto at = text.find(classes);

@@ -1,6 +1,7 @@
 // Descriptor extraction per object pair (issue: IBS + importance sampling + the four descriptors
 // at 1,000 samples; goal <= 100 ms per pair), timed beside two baselines in the same run: bare
 // Qhull Delaunay on the same points, and the DIS feature. Not a test: it asserts nothing.
+#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/dis.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
@@ -47,11 +48,7 @@ const Cloud::Ptr& pairSamples() {
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr objectPoints(std::uint32_t label) {
-  auto out = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : *pairSamples())
-    if (p.label == label)
-      out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
-  return out;
+  return pcl::ibs::pointsWithLabel(*pairSamples(), label);
 }
 
 void BM_Delaunay(benchmark::State& state) {
