@@ -7,7 +7,7 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
-#include <pcl/ibs/analysis/parallel_for.h>
+#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 

@@ -34,6 +34,32 @@ const char* kUsageFormat =
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
     "%s";
 
+/** The refinement report, each field named for what it counts (see RefinementReport). */
+nlohmann::json refinementJson(const pcl::ibs::RefinementReport& r) {
+  nlohmann::json rounds = nlohmann::json::array();
+  for (const auto& k : r.per_round)
+    rounds.push_back({{"offending_vertices", k.offending_vertices},
+                      {"max_excess", k.max_excess},
+                      {"inside_solid", k.inside},
+                      {"max_depth", k.max_depth},
+                      {"samples_added", k.samples_added}});
+  return {{"checked", r.checked},
+          {"criterion", "an IBS vertex nearer to an object's true surface (mesh triangles, or a "
+                        "cloud's points) than to the two samples it bisects, by more than "
+                        "contact_distance; vertices within contact_distance of both of their "
+                        "objects lie on the contact"},
+          {"contact_distance", r.contact_distance},
+          {"rounds", r.rounds},
+          {"penetrations_initial", r.penetrations_initial},
+          {"penetrations_left", r.penetrations_left},
+          {"max_excess_left", r.max_excess_left},
+          {"samples_added", r.samples_added},
+          {"reference_promoted", r.reference_promoted},
+          {"contact_paired", r.contact_paired},
+          {"coincident_removed", r.coincident_removed},
+          {"per_round", rounds}};
+}
+
 nlohmann::json bettiJson(const pcl::ibs::BettiNumbers& b) {
   return {{"b0", b.b0}, {"b1", b.b1}, {"b2", b.b2}};
 }
@@ -124,13 +150,7 @@ int compute(const Options& opt) {
                                       {"unbounded_ridges_dropped", stats.unbounded_dropped}}},
                                     {"betti", bettiJson(betti)},
                                     {"pairs", pair_list},
-                                    {"refinement",
-                                     {{"checked", report.checked},
-                                      {"rounds", report.rounds},
-                                      {"penetrations_initial", report.penetrations_initial},
-                                      {"penetrations_left", report.penetrations_left},
-                                      {"samples_added", report.samples_added},
-                                      {"per_round", report.per_round}}},
+                                    {"refinement", refinementJson(report)},
                                     {"timings_ms", timings}};
     std::ofstream out(opt.get("summary"));
     out << summary.dump(2) << "\n";

@@ -36,7 +36,7 @@ const std::set<std::string>& sceneFlagOptions() {
 namespace {
 const char* kSceneOptionsHelp =
     "  --samples N               samples per object (default 2000)\n"
-    "  --refine-rounds K         penetration refinement rounds at most (default 4; 0 = off)\n"
+    "  --refine-rounds K         refinement rounds at most (default 8; 0 = off)\n"
     "  --seed S                  sampling seed (default 1)\n"
     "  --sphere-scale F          bounding sphere diameter / scene diagonal (default 1.5)\n"
     "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
@@ -88,7 +88,8 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
     throw UsageError("--samples must be at least 4");
   run->sampling.seed = static_cast<unsigned>(opt.getCount("seed", 1, 0xffffffffUL));
   run->sampling.keep_all_points = opt.has("keep-all-points");
-  run->refine_rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 4, 1000));
+  run->refine_rounds = static_cast<unsigned>(
+      opt.getCount("refine-rounds", pcl::ibs::IBSParameters().max_refinement_rounds, 1000));
   run->sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 1.5));
   if (!(run->sphere_scale > 1.0f) || run->sphere_scale > 1000.f)
     throw UsageError("--sphere-scale must be greater than 1 (and sensible)");
@@ -122,6 +123,7 @@ void computeLoadedSceneIBS(SceneIBS& run, Progress& progress) {
 
   run.ibs.setInputCloud(run.sampled.samples);
   run.ibs.setReferenceCloud(run.sampled.reference);
+  run.ibs.setObjectSurfaces(run.sampled.surfaces);
   run.ibs.setMaxRefinementRounds(run.refine_rounds);
   run.ibs.setBoundingSphereScale(run.sphere_scale);
   pcl::PolygonMesh mesh;

@@ -46,7 +46,7 @@ struct SceneIBS {
   pcl::ibs::SceneSamples sampled;
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   std::string label_scheme;
-  unsigned refine_rounds = 4;
+  unsigned refine_rounds = pcl::ibs::IBSParameters().max_refinement_rounds;
   float sphere_scale = 1.5f;
   nlohmann::json timings;
 };

@@ -63,6 +63,8 @@ SceneSamples sampleScene(const Scene& scene, const SceneSamplingParameters& para
     } else {
       throw SceneError("object '" + object.name + "' has neither a mesh nor points");
     }
+    out.surfaces[object.label] = object.mesh ? ObjectSurface::fromMesh(*object.mesh)
+                                             : ObjectSurface::fromPoints(*object.cloud);
     appendLabelled(samples, object.label, *out.samples);
     appendLabelled(reference, object.label, *out.reference);
     out.samples_per_label.push_back(samples.size());

@@ -8,6 +8,7 @@
 #include <pcl/point_types.h>
 
 #include <cstdint>
+#include <string>
 
 namespace pcl_ibs_test {
 
@@ -27,5 +28,8 @@ struct SceneIBS {
  * set, so penetrations are always counted; refine_rounds = 0 only turns the rounds off. */
 SceneIBS sceneIBS(const pcl::ibs::Scene& scene, std::size_t samples_per_object, unsigned seed,
                   unsigned refine_rounds);
+
+/** The refinement's rounds in one line, for failure messages. */
+std::string describeRefinement(const pcl::ibs::RefinementReport& report);
 
 } // namespace pcl_ibs_test

@@ -1,6 +1,6 @@
 #include <pcl/ibs/analysis/dataset_features.h>
 
-#include <pcl/ibs/analysis/parallel_for.h>
+#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <pcl/console/print.h>
@@ -24,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 /** Part of the cache key: bump it when the descriptor code changes what it computes, so caches
  * of the old code are recomputed instead of trusted. */
-constexpr const char* kDescriptorFormat = "descriptors-v1";
+// v2: the IBS is refined against the true surfaces, with contact pairing (descriptors change).
+constexpr const char* kDescriptorFormat = "descriptors-v2";
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -1,6 +1,6 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 
-#include <pcl/ibs/analysis/parallel_for.h>
+#include <pcl/ibs/parallel_for.h>
 
 #include <pcl/console/print.h>
 

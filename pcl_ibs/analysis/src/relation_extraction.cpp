@@ -100,6 +100,7 @@ PairIBS isolatedIBS(const Scene& scene, std::uint32_t a, std::uint32_t b,
   InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(sampled.samples);
   ibs.setReferenceCloud(sampled.reference);
+  ibs.setObjectSurfaces(sampled.surfaces);
   ibs.setMaxRefinementRounds(params.max_refinement_rounds);
   ibs.setBoundingSphereScale(params.bounding_sphere_scale);
   pcl::PointCloud<pcl::PointXYZL> vertices; // the IBSMesh is what is used; this overload skips

@@ -3,9 +3,13 @@
 #include <pcl/common/io.h>
 #include <pcl/ibs/ibs_computation.h>
 
+#include "surface_refinement.h"
+
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -16,10 +20,7 @@ namespace {
 using FlannIndex = flann::Index<flann::L2_Simple<float>>;
 
 /** Each reference point's nearest sample (its label and squared distance), kept up to date as
- * samples are added. The first pass is one batch k-NN query of all reference points. After that
- * a new sample can only take reference points nearer to it than their current nearest sample,
- * so each round only looks, around each new sample, within the largest such distance: a radius
- * search in a tree of the reference points, built once. */
+ * samples are added: the cheap pre-pass of refinement, which needs no Voronoi diagram. */
 class NearestSampleTracker {
 public:
   explicit NearestSampleTracker(const pcl::PointCloud<pcl::PointXYZL>& reference)
@@ -34,44 +35,29 @@ public:
     std::vector<float> sample_xyz = xyzOf(samples, from);
     const std::size_t m = samples.size() - from;
     flann::Matrix<float> news(sample_xyz.data(), m, 3);
-    if (from == 0) {
-      FlannIndex tree(news, flann::KDTreeSingleIndexParams(15));
-      tree.buildIndex();
-      std::vector<int> nn(reference_.size());
-      std::vector<float> d2(reference_.size());
-      flann::Matrix<int> nn_m(nn.data(), nn.size(), 1);
-      flann::Matrix<float> d2_m(d2.data(), d2.size(), 1);
-      tree.knnSearch(refs(), nn_m, d2_m, 1, params);
-      for (std::size_t i = 0; i < reference_.size(); ++i)
-        if (nn[i] >= 0 && d2[i] < d2_[i])
-          d2_[i] = d2[i], label_[i] = samples[static_cast<std::size_t>(nn[i])].label;
-      return;
-    }
-    if (!ref_tree_) {
-      ref_tree_ = std::make_unique<FlannIndex>(refs(), flann::KDTreeSingleIndexParams(15));
-      ref_tree_->buildIndex();
-    }
-    float reach = 0.f; // FLANN's L2 radius is a squared distance, like d2_
-    for (const float d : d2_)
-      if (std::isfinite(d))
-        reach = std::max(reach, d);
-    std::vector<std::vector<int>> hits;
-    std::vector<std::vector<float>> hit_d2;
-    ref_tree_->radiusSearch(news, hits, hit_d2, reach, params);
-    for (std::size_t j = 0; j < m; ++j)
-      for (std::size_t h = 0; h < hits[j].size(); ++h) {
-        const auto i = static_cast<std::size_t>(hits[j][h]);
-        if (hit_d2[j][h] < d2_[i])
-          d2_[i] = hit_d2[j][h], label_[i] = samples[from + j].label;
-      }
+    // Only the new samples can take a reference point over (the first call: all of them), so
+    // one batch 1-NN query of every reference point against a tree of the new samples alone.
+    // Memory stays O(reference); a radius search around each new sample (within the farthest
+    // nearest-sample distance) made every query huge as soon as a few reference points were far
+    // from all samples.
+    FlannIndex tree(news, flann::KDTreeSingleIndexParams(15));
+    tree.buildIndex();
+    std::vector<int> nn(reference_.size());
+    std::vector<float> d2(reference_.size());
+    flann::Matrix<int> nn_m(nn.data(), nn.size(), 1);
+    flann::Matrix<float> d2_m(d2.data(), d2.size(), 1);
+    tree.knnSearch(refs(), nn_m, d2_m, 1, params);
+    for (std::size_t i = 0; i < reference_.size(); ++i)
+      if (nn[i] >= 0 && d2[i] < d2_[i])
+        d2_[i] = d2[i], label_[i] = samples[from + static_cast<std::size_t>(nn[i])].label;
   }
 
-  /** Reference points whose nearest sample is another object's. A point that coincides with a
-   * sample is not inside anything. */
-  std::vector<std::size_t> wrong() const {
+  /** Reference points whose nearest sample is another object's, except those marked skip. A
+   * point that coincides with a sample is not inside anything. */
+  std::vector<std::size_t> wrong(const std::vector<char>& skip) const {
     std::vector<std::size_t> out;
     for (std::size_t i = 0; i < reference_.size(); ++i)
-      if (label_[i] != reference_[i].label && d2_[i] > 0.f)
+      if (!skip[i] && label_[i] != reference_[i].label && d2_[i] > 0.f)
         out.push_back(i);
     return out;
   }
@@ -92,18 +78,8 @@ private:
   std::vector<float> ref_xyz_;
   std::vector<std::uint32_t> label_;
   std::vector<float> d2_;
-  std::unique_ptr<FlannIndex> ref_tree_;
 };
 } // namespace
-
-std::vector<std::size_t> findPenetrations(const pcl::PointCloud<pcl::PointXYZL>& samples,
-                                          const pcl::PointCloud<pcl::PointXYZL>& reference) {
-  if (samples.empty() || reference.empty())
-    return {};
-  NearestSampleTracker tracker(reference);
-  tracker.add(samples, 0);
-  return tracker.wrong();
-}
 
 std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                                    float diameter_scale, std::size_t count) {
@@ -145,70 +121,361 @@ std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
   return xyz;
 }
 
-bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
-                const pcl::PointCloud<pcl::PointXYZL>* reference, const IBSParameters& params,
-                IBSMesh& out, RefinementReport& report, std::vector<std::size_t>& added,
-                BisectorStats* stats, std::string* error) {
-  out = IBSMesh();
-  report = RefinementReport();
-  added.clear();
+namespace {
+
+/** Point surfaces from a reference cloud (and the samples), for callers that give no meshes. */
+ObjectSurfaces pointSurfaces(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                             const pcl::PointCloud<pcl::PointXYZL>& reference) {
+  std::map<std::uint32_t, pcl::PointCloud<pcl::PointXYZ>> by_label;
+  for (const auto* cloud : {&samples, &reference})
+    for (const auto& p : *cloud)
+      by_label[p.label].push_back(pcl::PointXYZ(p.x, p.y, p.z));
+  ObjectSurfaces out;
+  for (const auto& [label, points] : by_label)
+    out[label] = ObjectSurface::fromPoints(points);
+  return out;
+}
+
+/** True when q lies within `distance` of an object other than `label`. */
+bool nearOtherObject(const ObjectSurfaces& surfaces, std::uint32_t label, const Eigen::Vector3f& q,
+                     float distance) {
+  for (const auto& [other, s] : surfaces) {
+    if (other == label || !s)
+      continue;
+    const Eigen::Vector3f gap =
+        (s->bounds().min() - q).cwiseMax(q - s->bounds().max()).cwiseMax(0.f);
+    if (gap.norm() <= distance && s->nearest(q, distance).found)
+      return true;
+  }
+  return false;
+}
+
+/** Refinement's new samples: none within `floor` of an existing sample of the same object (the
+ * floor on the spacing), and per round at most one per object in any cell of a grid whose
+ * side is about the candidate's excess (powers of two of the floor). Where the IBS is far
+ * off, a few points a round suffice and the next round sees their effect; near the surface,
+ * points come as dense as the floor allows. */
+class SpacingFloor {
+public:
+  SpacingFloor(const pcl::PointCloud<pcl::PointXYZL>& samples, float floor)
+      : floor_(floor), xyz_(3 * samples.size()) {
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        xyz_[3 * i + a] = samples[i].data[a];
+    labels_.reserve(samples.size());
+    for (const auto& p : samples)
+      labels_.push_back(p.label);
+    if (!samples.empty()) {
+      tree_ = std::make_unique<FlannIndex>(flann::Matrix<float>(xyz_.data(), samples.size(), 3),
+                                           flann::KDTreeSingleIndexParams(15));
+      tree_->buildIndex();
+    }
+  }
+  bool accept(std::uint32_t label, const Eigen::Vector3f& q, float excess) {
+    const int level = excess > 2.f * floor_ ? static_cast<int>(std::log2(excess / floor_)) : 0;
+    const float side = std::ldexp(floor_, std::min(level, 30));
+    const auto cell = [&](int a) { return static_cast<std::int64_t>(std::floor(q[a] / side)); };
+    if (!cells_.insert({label, level, cell(0), cell(1), cell(2)}).second)
+      return false;
+    if (!tree_)
+      return true;
+    float query[3] = {q.x(), q.y(), q.z()};
+    constexpr std::size_t k = 8;
+    int nn[k];
+    float d2[k];
+    flann::Matrix<float> qm(query, 1, 3);
+    flann::Matrix<int> nm(nn, 1, k);
+    flann::Matrix<float> dm(d2, 1, k);
+    const std::size_t found = tree_->radiusSearch(
+        qm, nm, dm, floor_ * floor_, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+    for (std::size_t j = 0; j < std::min(found, k); ++j)
+      if (labels_[static_cast<std::size_t>(nn[j])] == label)
+        return false;
+    return true;
+  }
+
+private:
+  float floor_;
+  std::vector<float> xyz_;
+  std::vector<std::uint32_t> labels_;
+  std::unique_ptr<FlannIndex> tree_;
+  std::set<std::array<std::int64_t, 5>> cells_;
+};
+
+RefinementRound summarise(const std::vector<detail::SurfaceOffender>& offenders,
+                          const IBSMesh& mesh, const ObjectSurfaces& surfaces) {
+  RefinementRound r;
+  std::set<std::uint32_t> offending, inside;
+  for (const auto& o : offenders) {
+    if (!o.offending)
+      continue;
+    offending.insert(o.vertex);
+    r.max_excess = std::max(r.max_excess, o.excess);
+    const auto it = surfaces.find(o.label);
+    if (it != surfaces.end() && it->second && it->second->contains(o.vertex_position)) {
+      inside.insert(o.vertex);
+      r.max_depth = std::max(r.max_depth, (o.vertex_position - o.surface_point).norm());
+    }
+  }
+  r.offending_vertices = offending.size();
+  r.inside = inside.size();
+  return r;
+}
+
+/** The Voronoi diagram of the samples within `reach` of the new ones [first_new, end): what a
+ * refinement round changed. A vertex of it is a vertex of the full diagram when its empty
+ * sphere lies within the covered region (exact()). */
+class LocalDiagram {
+public:
+  LocalDiagram(const pcl::PointCloud<pcl::PointXYZL>& samples, std::size_t first_new, float reach,
+               float max_radius)
+      : reach_(reach), max_radius_(max_radius) {
+    for (std::size_t i = first_new; i < samples.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        new_xyz_.push_back(samples[i].data[a]);
+    const std::size_t m = samples.size() - first_new;
+    if (m == 0)
+      return;
+    tree_ = std::make_unique<FlannIndex>(flann::Matrix<float>(new_xyz_.data(), m, 3),
+                                         flann::KDTreeSingleIndexParams(15));
+    tree_->buildIndex();
+    for (const auto& p : samples)
+      if (nearestNew(p.getVector3fMap()) <= reach_) {
+        xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+        labels_.push_back(p.label);
+      }
+  }
+  bool compute() {
+    if (labels_.size() < 5)
+      return false;
+    return computeVoronoiBisector(xyz, labels_, mesh, nullptr, nullptr);
+  }
+  /** Every sample within r of v is in the local set -- and, r being under max_radius, no
+   * bounding-sphere site is either. */
+  bool exact(const Eigen::Vector3f& v, float r) const {
+    return r <= max_radius_ && r + nearestNew(v) <= reach_;
+  }
+
+  std::vector<double> xyz;
+  IBSMesh mesh;
+
+private:
+  float nearestNew(const Eigen::Vector3f& q) const {
+    float query[3] = {q.x(), q.y(), q.z()};
+    int nn = -1;
+    float d2 = 0.f;
+    flann::Matrix<float> qm(query, 1, 3);
+    flann::Matrix<int> nm(&nn, 1, 1);
+    flann::Matrix<float> dm(&d2, 1, 1);
+    tree_->knnSearch(qm, nm, dm, 1, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+    return nn < 0 ? std::numeric_limits<float>::infinity() : std::sqrt(d2);
+  }
+  float reach_, max_radius_;
+  std::vector<float> new_xyz_;
+  std::vector<std::uint32_t> labels_;
+  std::unique_ptr<FlannIndex> tree_;
+};
+
+IBSResult& finish(IBSResult& res, std::chrono::steady_clock::time_point t0) {
+  res.refinement.samples_added =
+      res.samples.size() - std::min(res.samples.size(), res.refinement.input_samples);
+  res.refinement.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() -
+      res.bisector.qhull_ms - res.bisector.extraction_ms;
+  res.samples.width = static_cast<std::uint32_t>(res.samples.size());
+  res.samples.height = 1;
+  return res;
+}
+
+} // namespace
+
+IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
+                     const pcl::PointCloud<pcl::PointXYZL>* reference,
+                     const ObjectSurfaces* given_surfaces, const IBSParameters& params) {
+  IBSResult res;
   std::set<std::uint32_t> labels;
-  for (const auto& p : samples)
+  for (const auto& p : input)
     labels.insert(p.label);
   if (labels.size() < 2) {
-    if (error)
-      *error = "the samples hold " + std::to_string(labels.size()) +
-               " object(s); the IBS needs at least two";
-    return false;
+    res.error = "the samples hold " + std::to_string(labels.size()) +
+                " object(s); the IBS needs at least two";
+    return res;
   }
   if (!(params.bounding_sphere_scale > 1.0f)) {
-    if (error)
-      *error = "bounding sphere scale must exceed 1 so the sphere encloses the scene";
-    return false;
+    res.error = "bounding sphere scale must exceed 1 so the sphere encloses the scene";
+    return res;
   }
+  if (!(params.contact_distance >= 0.f) || !(params.max_added_ratio >= 0.f)) {
+    res.error = "contact distance and added-sample ratio must not be negative";
+    return res;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  RefinementReport& report = res.refinement;
+  report.input_samples = input.size();
+  auto& samples = res.samples;
+  auto& origin = res.sample_origin;
+  samples = input;
+  origin.resize(input.size());
+  for (std::size_t i = 0; i < input.size(); ++i)
+    origin[i] = static_cast<std::int64_t>(i);
 
-  // Refinement. Penetrations are found from the samples alone (nearest-sample test, see
-  // findPenetrations), so the rounds promote reference points to samples until the samples
-  // separate every object, and the Voronoi diagram is then computed once -- the thesis's
-  // "refine, recompute, repeat" loop gives the same surface with one Qhull run instead of one per
-  // round.
-  if (reference && !reference->empty()) {
-    const auto t0 = std::chrono::steady_clock::now();
-    report.checked = true;
-    std::vector<char> promoted(reference->size(), 0);
+  ObjectSurfaces own_surfaces;
+  const ObjectSurfaces* surfaces = given_surfaces;
+  if ((!surfaces || surfaces->empty()) && reference && !reference->empty()) {
+    own_surfaces = pointSurfaces(input, *reference);
+    surfaces = &own_surfaces;
+  }
+  const bool test = surfaces && !surfaces->empty();             // the IBS is measured
+  const bool refine = test && params.max_refinement_rounds > 0; // ... and improved
+  pcl::PointXYZL lo, hi;
+  pcl::getMinMax3D(input, lo, hi);
+  const float diagonal = (hi.getVector3fMap() - lo.getVector3fMap()).norm();
+  const float contact = params.contact_distance * diagonal;
+  report.contact_distance = contact;
+  report.checked = test;
+  const auto budget = static_cast<std::size_t>(params.max_added_ratio * float(input.size()));
+  auto added = [&] { return samples.size() - std::min(samples.size(), input.size()); };
+
+  auto pairContacts = [&](std::size_t from) {
+    if (contact <= 0.f)
+      return;
+    const auto r =
+        detail::pairContactSamples(samples, origin, from, *surfaces, contact, 0.25f * contact);
+    report.contact_paired += r.paired;
+    report.contact_dropped += r.dropped;
+  };
+  if (refine)
+    pairContacts(0);
+
+  // Pre-pass: reference points whose nearest sample is another object's become samples. It
+  // needs no Voronoi diagram, so it is cheap, and it spares the surface rounds most of their
+  // work. Reference points on a contact are left to the pairing.
+  if (refine && reference && !reference->empty()) {
+    std::vector<char> skip(reference->size(), 0);
+    for (std::size_t i = 0; i < reference->size(); ++i)
+      skip[i] = contact > 0.f && nearOtherObject(*surfaces, (*reference)[i].label,
+                                                 (*reference)[i].getVector3fMap(), contact);
     NearestSampleTracker tracker(*reference);
     tracker.add(samples, 0);
-    auto wrong = tracker.wrong();
-    report.penetrations_initial = wrong.size();
-    while (!wrong.empty() && report.rounds < params.max_refinement_rounds) {
-      report.per_round.push_back(wrong.size());
+    std::vector<char> promoted(reference->size(), 0);
+    for (unsigned round = 0; round < params.reference_rounds && added() < budget; ++round) {
       const std::size_t first_new = samples.size();
-      std::size_t added_now = 0;
-      for (const auto i : wrong)
-        if (!promoted[i]) {
+      for (const auto i : tracker.wrong(skip))
+        if (!promoted[i] && added() < budget) {
           promoted[i] = 1;
           samples.push_back((*reference)[i]);
-          added.push_back(i);
-          ++added_now;
+          origin.push_back(-static_cast<std::int64_t>(i) - 2);
+          ++report.reference_promoted;
         }
-      ++report.rounds;
-      if (added_now == 0)
-        break; // what is left cannot be fixed by sampling (coincident points of two objects)
+      if (samples.size() == first_new)
+        break;
       tracker.add(samples, first_new);
-      wrong = tracker.wrong();
     }
-    report.penetrations_left = wrong.size();
-    report.samples_added = added.size();
-    report.milliseconds =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  std::vector<std::uint32_t> sample_labels;
-  sample_labels.reserve(samples.size());
-  for (const auto& p : samples)
-    sample_labels.push_back(p.label);
-  const std::vector<double> xyz = voronoiSites(samples, params);
-  return computeVoronoiBisector(xyz, sample_labels, out, stats, error);
+  // Surface rounds. The first and the last Voronoi diagrams are of all samples, and every
+  // vertex of them is tested; the returned IBS is the last. In between, a round adds the nearest
+  // surface points of the offenders (paired where they touch another object) and tests only
+  // what those points change: the Voronoi diagram of the samples within reach of them, whose
+  // vertices are those of the full diagram wherever their empty sphere lies inside that reach.
+  // So refinement costs two full diagrams plus small local ones, not one full diagram a round.
+  const float radius = std::max(1e-6f * diagonal, std::numeric_limits<float>::min());
+  auto fullDiagram = [&]() -> std::vector<double> {
+    report.coincident_removed +=
+        detail::resolveCoincidentSamples(samples, origin, radius, report.coincident);
+    std::vector<std::uint32_t> sample_labels;
+    sample_labels.reserve(samples.size());
+    for (const auto& p : samples)
+      sample_labels.push_back(p.label);
+    std::vector<double> xyz = voronoiSites(samples, params);
+    std::string error;
+    if (!computeVoronoiBisector(xyz, sample_labels, res.mesh, &res.bisector, &error)) {
+      res.error = error;
+      xyz.clear();
+    }
+    return xyz;
+  };
+  auto record = [&](const std::vector<detail::SurfaceOffender>& offenders, const IBSMesh& mesh,
+                    bool whole) {
+    report.per_round.push_back(summarise(offenders, mesh, *surfaces));
+    report.per_round.back().whole_ibs = whole;
+  };
+
+  std::vector<double> xyz = fullDiagram();
+  if (xyz.empty())
+    return res;
+  if (!test)
+    return finish(res, t0);
+  auto offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contact,
+                                                params.relative_tolerance, 2.f * contact);
+  record(offenders, res.mesh, true);
+  report.penetrations_initial = report.per_round.back().offending_vertices;
+  bool current = true; // res.mesh is the diagram of the current samples, offenders its test
+  auto testWhole = [&]() {
+    xyz = fullDiagram();
+    if (xyz.empty())
+      return false;
+    offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contact,
+                                             params.relative_tolerance, 2.f * contact);
+    record(offenders, res.mesh, true);
+    current = true;
+    return true;
+  };
+  while (refine && !offenders.empty() && report.rounds < params.max_refinement_rounds &&
+         added() < budget) {
+    SpacingFloor floor(samples, 0.5f * contact);
+    const std::size_t first_new = samples.size();
+    float reach = 0.f; // how far from the new points the diagram changes
+    // Worst vertices first; every candidate of a vertex is spaced by that vertex's excess.
+    std::map<std::uint32_t, float> worst;
+    for (const auto& o : offenders)
+      worst[o.vertex] = std::max(worst[o.vertex], o.excess);
+    std::sort(offenders.begin(), offenders.end(), [&](const auto& a, const auto& b) {
+      return std::make_pair(worst[a.vertex], a.excess) > std::make_pair(worst[b.vertex], b.excess);
+    });
+    // A round spends at most a third of the budget, so a badly undersampled start cannot use
+    // it all on its first guess; the worst vertices come first.
+    const std::size_t round_limit =
+        std::min(budget, added() + std::max<std::size_t>(budget / 3, 1));
+    for (const auto& o : offenders)
+      if (added() < round_limit && floor.accept(o.label, o.surface_point, worst[o.vertex])) {
+        pcl::PointXYZL q;
+        q.getVector3fMap() = o.surface_point;
+        q.label = o.label;
+        samples.push_back(q);
+        origin.push_back(-1);
+        const Eigen::Vector3f v = o.vertex_position;
+        reach = std::max(reach, (v - o.surface_point).norm() + o.site_distance);
+      }
+    pairContacts(first_new);
+    report.per_round.back().samples_added = samples.size() - first_new;
+    if (samples.size() == first_new)
+      break; // every offender is at the spacing floor: sampling cannot do better
+    ++report.rounds;
+    current = false;
+    if (report.rounds >= params.max_refinement_rounds || added() >= budget)
+      break; // the final full diagram tests what this round added
+    // The bounding sphere is at least (scale - 1) / 2 diagonals from the samples' box.
+    LocalDiagram local(samples, first_new, 2.f * reach,
+                       0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
+    if (!local.compute())
+      break;
+    const detail::VertexFilter exact = [&](const Eigen::Vector3f& v, float r) {
+      return local.exact(v, r);
+    };
+    offenders = detail::findSurfaceOffenders(local.mesh, local.xyz, *surfaces, contact,
+                                             params.relative_tolerance, 2.f * contact, &exact);
+    record(offenders, local.mesh, false);
+    // Clean where the new points reach; what they did not reach (offenders left at the floor,
+    // or vertices whose empty sphere the local diagram did not cover) only the whole shows.
+    if (offenders.empty() && !testWhole())
+      return res;
+  }
+  if (!current && !testWhole())
+    return res;
+  report.penetrations_left = report.per_round.back().offending_vertices;
+  report.max_excess_left = report.per_round.back().max_excess;
+  return finish(res, t0);
 }
 
 } // namespace ibs

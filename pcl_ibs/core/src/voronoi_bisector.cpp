@@ -20,8 +20,6 @@ namespace {
 // jittered off the sphere instead (see boundingSphereSamples).
 char kQhullOptions[] = "qhull v Qbb";
 
-constexpr std::uint32_t kNonObject = std::numeric_limits<std::uint32_t>::max();
-
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -83,9 +81,11 @@ struct RidgeCollector {
         vertex_of_center(centres, -1), out(&o) {}
 
   std::uint32_t outside() const { return static_cast<std::uint32_t>(num_sites); }
-  std::uint32_t classOf(std::size_t site) const {
-    return site < labels->size() ? (*labels)[site] : kNonObject;
-  }
+  /** Object sites come first; the rest (the bounding sphere) belong to no object. Decided by
+   * index, never by a label value, so every uint32 label (PCL's invalid 0xFFFFFFFF too) is an
+   * object like any other. */
+  bool isObject(std::size_t site) const { return site < labels->size(); }
+  std::uint32_t labelOf(std::size_t site) const { return (*labels)[site]; }
   Eigen::Vector3d site(std::size_t i) const {
     return {(*xyz)[3 * i], (*xyz)[3 * i + 1], (*xyz)[3 * i + 2]};
   }
@@ -145,7 +145,7 @@ struct RidgeCollector {
   }
 
   void addPolygon(qhT* qh, std::size_t sa, std::size_t sb, setT* centers) {
-    if (classOf(sa) > classOf(sb))
+    if (labelOf(sa) > labelOf(sb))
       std::swap(sa, sb);
     pcl::Vertices poly;
     facetT *facet, **facetp;
@@ -170,8 +170,8 @@ struct RidgeCollector {
     if (twice_area.dot(site(sb) - site(sa)) < 0.0)
       std::reverse(poly.vertices.begin(), poly.vertices.end());
     IBSPolygon info;
-    info.label_a = classOf(sa);
-    info.label_b = classOf(sb);
+    info.label_a = labelOf(sa);
+    info.label_b = labelOf(sb);
     info.sample_a = static_cast<std::uint32_t>(sa);
     info.sample_b = static_cast<std::uint32_t>(sb);
     info.distance = static_cast<float>((centroid - site(sa)).norm());
@@ -183,8 +183,7 @@ struct RidgeCollector {
   /** A Voronoi ridge between sites sa and sb: an IBS polygon when the two belong to different
    * objects, otherwise a passage joining the two cells' regions of space. */
   bool separates(std::size_t sa, std::size_t sb) const {
-    const auto ca = classOf(sa), cb = classOf(sb);
-    return ca != cb && ca != kNonObject && cb != kNonObject;
+    return isObject(sa) && isObject(sb) && labelOf(sa) != labelOf(sb);
   }
 
   void ridge(qhT* qh, std::size_t sa, std::size_t sb, setT* centers, bool unbounded) {
@@ -267,17 +266,15 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
   FORALLfacets {
     // Mixed = sites of two different objects; the sphere's sites do not count, as no IBS face
     // has one (and most cells near the sphere would otherwise look mixed).
-    std::uint32_t first = kNonObject;
-    bool mixed = false;
+    bool any = false, mixed = false;
+    std::uint32_t first = 0;
     FOREACHvertex_(facet->vertices) {
       const auto id = static_cast<std::size_t>(qh_pointid(qh, vertex->point));
-      if (id >= num_sites)
+      if (id >= num_sites || !collector.isObject(id))
         continue;
-      const auto c = collector.classOf(id);
-      if (c == kNonObject)
-        continue;
-      if (first == kNonObject)
-        first = c;
+      const auto c = collector.labelOf(id);
+      if (!any)
+        first = c, any = true;
       else if (c != first)
         mixed = true;
     }

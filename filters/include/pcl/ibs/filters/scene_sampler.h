@@ -4,6 +4,7 @@
  * Turns a scene (meshes and clouds) into what InteractionBisectorSurface takes: labelled samples,
  * and labelled reference points against which penetrations are checked (thesis 3.2).
  */
+#include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/scene.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -30,6 +31,8 @@ struct SceneSamples {
   pcl::PointCloud<pcl::PointXYZL>::Ptr samples{new pcl::PointCloud<pcl::PointXYZL>};
   pcl::PointCloud<pcl::PointXYZL>::Ptr reference{new pcl::PointCloud<pcl::PointXYZL>};
   std::vector<std::size_t> samples_per_label; ///< parallel to scene.objects
+  /// Each object's true surface for the IBS's surface test: its mesh, or its raw points.
+  ObjectSurfaces surfaces;
 };
 
 /** Appends the points to out with the given label. */

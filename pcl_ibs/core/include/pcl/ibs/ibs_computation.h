@@ -2,9 +2,11 @@
 /**
  * \file ibs_computation.h
  * The non-template engine behind InteractionBisectorSurface: bounding sphere (thesis 3.2),
- * penetration refinement, and the Voronoi bisector, on labelled xyz points.
+ * surface-tested refinement with contact pairing, and the Voronoi bisector, on labelled xyz
+ * points.
  */
 #include <pcl/ibs/ibs_mesh.h>
+#include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/voronoi_bisector.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -20,30 +22,82 @@ struct IBSParameters {
   float bounding_sphere_scale = 1.5f;
   /// Samples on the bounding sphere; 0 picks max(256, object samples / 8).
   std::size_t bounding_sphere_samples = 0;
-  /// Refinement rounds at most; 0 turns refinement off (thesis: "a threshold"; its example
-  /// needed 4).
-  unsigned max_refinement_rounds = 4;
+  /// Refinement rounds at most (thesis: "a threshold"; its example needed 4). A round adds
+  /// samples where the surface test failed and tests what they changed (a local Voronoi
+  /// diagram, so rounds are cheap); the whole IBS is tested first and last. Contacts between
+  /// surfaces at an angle converge geometrically and take 5 to 7 rounds to reach the spacing
+  /// floor, hence 8. 0 turns refinement off (the IBS is still tested when surfaces are given).
+  unsigned max_refinement_rounds = 8;
+  /// Contact distance, as a fraction of the samples' bounding-box diagonal (2 mm in a 1 m
+  /// scene). Surfaces nearer than this are in contact: where they face each other their
+  /// samples are paired across the contact (its bisector is the contact itself); where they
+  /// meet at an angle the samples on the other object's surface are dropped. It is the
+  /// tolerance of the surface test, an IBS vertex within twice it of every object it separates
+  /// lies on their contact, and refinement never puts two samples of an object nearer than
+  /// half of it: it bounds both the IBS's error and the sampling density.
+  float contact_distance = 2e-3f;
+  /// The surface test allows an IBS vertex to be nearer to a surface than to its sites by the
+  /// contact distance or this fraction of its site distance, whichever is larger. Far from the
+  /// objects a bisector of samples is off by about spacing^2 / (8 r) without passing through
+  /// anything; a penetrating vertex is off by most of r. 0 makes the test absolute.
+  float relative_tolerance = 0.1f;
+  /// Refinement adds at most this many samples per input sample (all rounds together).
+  float max_added_ratio = 2.0f;
+  /// Rounds of the cheap reference-point pass before the first Voronoi diagram: a reference
+  /// point whose nearest sample is another object's becomes a sample.
+  unsigned reference_rounds = 4;
 };
 
-/** What penetration refinement did. */
-struct RefinementReport {
-  unsigned rounds = 0;                  ///< rounds that added samples
-  std::size_t samples_added = 0;        ///< reference points promoted to samples
-  std::size_t penetrations_initial = 0; ///< reference points on the wrong side at the start
-  std::size_t penetrations_left = 0;    ///< ... when refinement stopped
-  std::vector<std::size_t> per_round;   ///< penetrations found at the start of each round
-  bool checked = false;                 ///< false when no reference cloud was given
-  double milliseconds = 0.0;            ///< time spent refining
+/** One test of the surface during refinement: of the whole IBS (the first and the last), or of
+ * the part of it that a round's new samples changed (the local diagrams in between). */
+struct RefinementRound {
+  bool whole_ibs = true;              ///< false: only the vertices near this round's new samples
+  std::size_t offending_vertices = 0; ///< IBS vertices failing the surface test
+  float max_excess = 0.f;        ///< largest (site distance - surface distance) among them, metres
+  std::size_t inside = 0;        ///< offending vertices inside a closed mesh's solid
+  float max_depth = 0.f;         ///< the deepest of those below the surface
+  std::size_t samples_added = 0; ///< samples added after this test (0 for the last IBS)
 };
 
 /**
- * Where the IBS passes through an object: the reference points of an object whose nearest
- * sample belongs to another object. Such a point lies in that other object's Voronoi region, so
- * the bisector separates it from its own object -- which is exactly a penetration of the
- * surface through the object at that point. Returns indices into reference.
+ * What refinement did. A *penetration* is an IBS vertex that fails the surface test: it is
+ * nearer to the true surface of some object (a mesh: exact point-triangle distance; a cloud:
+ * its reference points) than to the two samples it bisects, by more than the contact distance
+ * -- so the IBS there lies inside or beyond that object. A vertex within twice the contact
+ * distance of every object it separates lies on their contact and is not one.
  */
-std::vector<std::size_t> findPenetrations(const pcl::PointCloud<pcl::PointXYZL>& samples,
-                                          const pcl::PointCloud<pcl::PointXYZL>& reference);
+struct RefinementReport {
+  bool checked = false;          ///< false when no surface (meshes or reference points) was given
+  unsigned rounds = 0;           ///< rounds that added samples
+  std::size_t input_samples = 0; ///< finite samples given
+  std::size_t samples_added = 0; ///< all samples refinement added (every kind below)
+  std::size_t reference_promoted = 0; ///< reference points made samples by the pre-pass
+  std::size_t contact_paired = 0;     ///< samples replaced by a mirrored pair across a contact
+  std::size_t contact_dropped = 0;    ///< samples on another object's surface, not mirrorable
+  std::size_t coincident_removed = 0; ///< coincident samples of different objects removed
+  /// (removed, kept) sample origins of the coincidence rule (see IBSResult::sample_origin).
+  std::vector<std::pair<std::int64_t, std::int64_t>> coincident;
+  std::size_t penetrations_initial = 0;   ///< penetrations of the first IBS
+  std::size_t penetrations_left = 0;      ///< penetrations of the returned IBS
+  float max_excess_left = 0.f;            ///< their largest excess, metres
+  float contact_distance = 0.f;           ///< the contact distance used, metres
+  std::vector<RefinementRound> per_round; ///< one per test, the returned IBS's last
+  double milliseconds = 0.0;              ///< time refining (the final Voronoi run excluded)
+};
+
+/** Everything one IBS computation gives. */
+struct IBSResult {
+  IBSMesh mesh;
+  /// The samples the IBS was computed from; polygon sample indices refer to these.
+  pcl::PointCloud<pcl::PointXYZL> samples;
+  /// Per sample where it came from: input index i (>= 0), reference index r as -(r + 2), or -1
+  /// for a point refinement placed (a surface point, a contact pair's partner).
+  std::vector<std::int64_t> sample_origin;
+  RefinementReport refinement;
+  BisectorStats bisector;
+  std::string error; ///< one line; empty on success
+  bool ok() const { return error.empty(); }
+};
 
 /** Fibonacci-lattice samples of the trimming sphere around the samples' bounding box. */
 std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::PointXYZL>& samples,
@@ -54,13 +108,13 @@ std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                  const IBSParameters& params);
 
 /**
- * Runs refinement (when reference is non-empty and rounds > 0) and then the bisector.
- * samples grows by the reference points added; added lists their indices in reference.
+ * The IBS of labelled samples (finite xyz). With surfaces (per label: mesh or dense points), or
+ * failing that a reference cloud (its points become each object's surface), the IBS is refined
+ * and tested against them; see RefinementReport for what is measured.
  */
-bool computeIBS(pcl::PointCloud<pcl::PointXYZL>& samples,
-                const pcl::PointCloud<pcl::PointXYZL>* reference, const IBSParameters& params,
-                IBSMesh& out, RefinementReport& report, std::vector<std::size_t>& added,
-                BisectorStats* stats, std::string* error);
+IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                     const pcl::PointCloud<pcl::PointXYZL>* reference,
+                     const ObjectSurfaces* surfaces, const IBSParameters& params);
 
 } // namespace ibs
 } // namespace pcl

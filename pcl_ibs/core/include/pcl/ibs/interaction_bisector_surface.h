@@ -7,7 +7,9 @@
  * \code
  * pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
  * ibs.setInputCloud(samples);          // one label per object
- * ibs.setReferenceCloud(dense_points); // optional: enables penetration refinement
+ * ibs.setObjectSurfaces(surfaces);     // optional: meshes / dense points per label -> refinement
+ * ibs.setReferenceCloud(dense_points); // optional: raw scan points (a cheap pre-pass; they are
+ *                                      // the surfaces when none are given)
  * pcl::PolygonMesh mesh;
  * ibs.reconstruct(mesh);               // pcl::io::savePLYFile("ibs.ply", mesh)
  * const pcl::ibs::IBSMesh& detail = ibs.getIBS(); // object / sample pair of every polygon
@@ -48,14 +50,33 @@ public:
   void setReferenceCloud(const PointCloudInConstPtr& reference) { reference_ = reference; }
   PointCloudInConstPtr getReferenceCloud() const { return reference_; }
 
+  /** The objects' true surfaces by label (ObjectSurface::fromMesh / fromPoints). Every IBS
+   * vertex is tested against them and refinement adds samples where it fails; see
+   * RefinementReport. Without them, the reference cloud's points serve as the surfaces. */
+  void setObjectSurfaces(const ObjectSurfaces& surfaces) { surfaces_ = surfaces; }
+  const ObjectSurfaces& getObjectSurfaces() const { return surfaces_; }
+
+  /** Contact distance as a fraction of the scene diagonal (default 1e-3); see IBSParameters. */
+  void setContactDistance(float fraction) { params_.contact_distance = fraction; }
+  float getContactDistance() const { return params_.contact_distance; }
+
+  /** Refinement adds at most this many samples per input sample (default 2). */
+  void setMaxAddedRatio(float ratio) { params_.max_added_ratio = ratio; }
+  float getMaxAddedRatio() const { return params_.max_added_ratio; }
+
   /** Refinement rounds at most (default 4); 0 turns refinement off. */
   void setMaxRefinementRounds(unsigned rounds) { params_.max_refinement_rounds = rounds; }
   unsigned getMaxRefinementRounds() const { return params_.max_refinement_rounds; }
 
   /** The last IBS with its per-polygon provenance. */
   const IBSMesh& getIBS() const { return ibs_; }
-  /** The samples the last IBS was computed from: the input plus refinement's additions. */
+  /** The samples the last IBS was computed from (polygon sample indices refer to these): the
+   * input's finite points (contact pairs moved), then refinement's additions, with every field
+   * of the point they came from. */
   PointCloudInConstPtr getSamples() const { return samples_; }
+  /** Per sample of getSamples(): its index in the input cloud, or -1 for a point refinement
+   * added (a reference point, a surface point, a contact pair's partner). */
+  const pcl::Indices& getSampleInputIndices() const { return sample_input_; }
   const RefinementReport& getRefinementReport() const { return report_; }
   const BisectorStats& getBisectorStats() const { return stats_; }
 
@@ -72,7 +93,9 @@ private:
   bool computeSurface();
 
   IBSParameters params_;
+  ObjectSurfaces surfaces_;
   PointCloudInConstPtr reference_;
+  pcl::Indices sample_input_;
   PointCloudInPtr samples_;
   IBSMesh ibs_;
   RefinementReport report_;

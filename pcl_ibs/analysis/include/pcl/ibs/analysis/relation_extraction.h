@@ -8,6 +8,7 @@
  */
 #include <pcl/ibs/features/relation_descriptor.h>
 #include <pcl/ibs/filters/scene_sampler.h>
+#include <pcl/ibs/ibs_computation.h>
 #include <pcl/ibs/ibs_mesh.h>
 #include <pcl/ibs/point_types.h>
 #include <pcl/ibs/scene.h>
@@ -46,8 +47,8 @@ struct PairDescriptionParameters {
     s.samples_per_object = 1000;
     return s;
   }();
-  unsigned max_refinement_rounds = 4;
-  float bounding_sphere_scale = 1.5f;
+  unsigned max_refinement_rounds = IBSParameters().max_refinement_rounds;
+  float bounding_sphere_scale = IBSParameters().bounding_sphere_scale;
   RelationParameters relation;
 };
 

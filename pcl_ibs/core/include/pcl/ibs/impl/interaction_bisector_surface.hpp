@@ -39,24 +39,39 @@ bool InteractionBisectorSurface<PointInT>::computeSurface() {
   report_ = RefinementReport();
   stats_ = BisectorStats();
   samples_.reset(new PointCloudIn);
+  sample_input_.clear();
   pcl::PointCloud<pcl::PointXYZL> samples, reference;
   pcl::Indices sample_source, reference_source;
   detail::finiteLabelled(*input_, indices_.get(), samples, sample_source);
   if (reference_)
     detail::finiteLabelled(*reference_, nullptr, reference, reference_source);
-  std::vector<std::size_t> added;
-  std::string error;
-  if (!computeIBS(samples, reference.empty() ? nullptr : &reference, params_, ibs_, report_, added,
-                  &stats_, &error)) {
-    PCL_ERROR("[pcl::ibs::%s::reconstruct] %s\n", getClassName().c_str(), error.c_str());
-    ibs_ = IBSMesh();
+  IBSResult result = computeIBS(samples, reference.empty() ? nullptr : &reference,
+                                surfaces_.empty() ? nullptr : &surfaces_, params_);
+  if (!result.ok()) {
+    PCL_ERROR("[pcl::ibs::%s::reconstruct] %s\n", getClassName().c_str(), result.error.c_str());
     return false;
   }
-  samples_->reserve(sample_source.size() + added.size());
-  for (const auto i : sample_source)
-    samples_->push_back((*input_)[i]);
-  for (const auto r : added)
-    samples_->push_back((*reference_)[reference_source[r]]);
+  ibs_ = std::move(result.mesh);
+  report_ = std::move(result.refinement);
+  stats_ = result.bisector;
+  // Each final sample keeps every field of the point it came from; only xyz (contact pairs
+  // move) and, for new points, the label are set from the result.
+  samples_->reserve(result.samples.size());
+  sample_input_.reserve(result.samples.size());
+  for (std::size_t i = 0; i < result.samples.size(); ++i) {
+    const std::int64_t o = result.sample_origin[i];
+    PointInT p;
+    if (o >= 0)
+      p = (*input_)[sample_source[static_cast<std::size_t>(o)]];
+    else if (o <= -2)
+      p = (*reference_)[reference_source[static_cast<std::size_t>(-o - 2)]];
+    p.x = result.samples[i].x;
+    p.y = result.samples[i].y;
+    p.z = result.samples[i].z;
+    p.label = result.samples[i].label;
+    samples_->push_back(p);
+    sample_input_.push_back(o >= 0 ? sample_source[static_cast<std::size_t>(o)] : -1);
+  }
   return true;
 }
 

@@ -1,4 +1,4 @@
-#include <pcl/ibs/analysis/parallel_for.h>
+#include <pcl/ibs/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
