@@ -29,8 +29,7 @@ pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::Pol
 }
 
 std::string str(const BettiNumbers& b) {
-  return "(" + std::to_string(b.b0) + "," + std::to_string(b.b1) + "," + std::to_string(b.b2) +
-         ")";
+  return "(" + std::to_string(b.b0) + "," + std::to_string(b.b1) + "," + std::to_string(b.b2) + ")";
 }
 
 // A ball A inside a closed hollow box, a ball B outside it. IBS(A, box) closes around A

@@ -222,58 +222,92 @@ RefinementRound summarise(const std::vector<detail::SurfaceOffender>& offenders,
   return r;
 }
 
-/** The Voronoi diagram of the samples within `reach` of the new ones [first_new, end): what a
- * refinement round changed. A vertex of it is a vertex of the full diagram when its empty
- * sphere lies within the covered region (exact()). */
+/** The Voronoi diagram of the samples near the new ones [first_new, end): what a refinement
+ * round changed. Each new point n reaches R(n) = 4 x the distance to its 4th-nearest old
+ * sample (a new point changes the cells it lands in, whose size its neighbours tell); the
+ * local set is every sample within some R(n) of its n. A vertex of the local diagram is a vertex
+ * of the full one when its empty sphere lies inside the reach of one new point (exact()). */
 class LocalDiagram {
 public:
-  LocalDiagram(const pcl::PointCloud<pcl::PointXYZL>& samples, std::size_t first_new, float reach,
+  LocalDiagram(const pcl::PointCloud<pcl::PointXYZL>& samples, std::size_t first_new,
                float max_radius)
-      : reach_(reach), max_radius_(max_radius) {
-    for (std::size_t i = first_new; i < samples.size(); ++i)
-      for (int a = 0; a < 3; ++a)
-        new_xyz_.push_back(samples[i].data[a]);
-    const std::size_t m = samples.size() - first_new;
-    if (m == 0)
+      : max_radius_(max_radius) {
+    const std::size_t n = samples.size(), m = n - first_new;
+    if (m == 0 || first_new < 4)
       return;
-    tree_ = std::make_unique<FlannIndex>(flann::Matrix<float>(new_xyz_.data(), m, 3),
-                                         flann::KDTreeSingleIndexParams(15));
-    tree_->buildIndex();
-    for (const auto& p : samples)
-      if (nearestNew(p.getVector3fMap()) <= reach_) {
-        xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
-        labels_.push_back(p.label);
+    std::vector<float> all(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a)
+        all[3 * i + a] = samples[i].data[a];
+    new_xyz_.assign(all.begin() + 3 * first_new, all.end());
+    const flann::SearchParams exact_search(flann::FLANN_CHECKS_UNLIMITED, 0.f, false);
+    {
+      FlannIndex old(flann::Matrix<float>(all.data(), first_new, 3),
+                     flann::KDTreeSingleIndexParams(15));
+      old.buildIndex();
+      std::vector<int> nn(4 * m);
+      std::vector<float> d2(4 * m);
+      flann::Matrix<int> nm(nn.data(), m, 4);
+      flann::Matrix<float> dm(d2.data(), m, 4);
+      old.knnSearch(flann::Matrix<float>(new_xyz_.data(), m, 3), nm, dm, 4, exact_search);
+      reach_.resize(m);
+      for (std::size_t j = 0; j < m; ++j)
+        reach_[j] = 4.f * std::sqrt(d2[4 * j + 3]);
+    }
+    FlannIndex every(flann::Matrix<float>(all.data(), n, 3), flann::KDTreeSingleIndexParams(15));
+    every.buildIndex();
+    std::vector<char> in(n, 0);
+    std::vector<std::vector<int>> hits;
+    std::vector<std::vector<float>> hit_d2;
+    for (std::size_t j = 0; j < m; ++j) {
+      float q[3] = {new_xyz_[3 * j], new_xyz_[3 * j + 1], new_xyz_[3 * j + 2]};
+      every.radiusSearch(flann::Matrix<float>(q, 1, 3), hits, hit_d2, reach_[j] * reach_[j],
+                         exact_search);
+      for (const int h : hits[0])
+        in[static_cast<std::size_t>(h)] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (in[i]) {
+        xyz.insert(xyz.end(), {double(samples[i].x), double(samples[i].y), double(samples[i].z)});
+        labels_.push_back(samples[i].label);
       }
+    new_tree_ = std::make_unique<FlannIndex>(flann::Matrix<float>(new_xyz_.data(), m, 3),
+                                             flann::KDTreeSingleIndexParams(15));
+    new_tree_->buildIndex();
   }
   bool compute() {
     if (labels_.size() < 5)
       return false;
     return computeVoronoiBisector(xyz, labels_, mesh, nullptr, nullptr);
   }
-  /** Every sample within r of v is in the local set -- and, r being under max_radius, no
-   * bounding-sphere site is either. */
+  /** Every sample within r of v is in the local set (v and its sphere lie within one new
+   * point's reach) -- and, r being under max_radius, no bounding-sphere site is either. */
   bool exact(const Eigen::Vector3f& v, float r) const {
-    return r <= max_radius_ && r + nearestNew(v) <= reach_;
+    if (r > max_radius_ || !new_tree_)
+      return false;
+    constexpr std::size_t k = 8;
+    const std::size_t kk = std::min(k, reach_.size());
+    float query[3] = {v.x(), v.y(), v.z()};
+    int nn[k];
+    float d2[k];
+    flann::Matrix<float> qm(query, 1, 3);
+    flann::Matrix<int> nm(nn, 1, kk);
+    flann::Matrix<float> dm(d2, 1, kk);
+    new_tree_->knnSearch(qm, nm, dm, kk, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+    for (std::size_t j = 0; j < kk; ++j)
+      if (nn[j] >= 0 && std::sqrt(d2[j]) + r <= reach_[static_cast<std::size_t>(nn[j])])
+        return true;
+    return false;
   }
 
   std::vector<double> xyz;
   IBSMesh mesh;
 
 private:
-  float nearestNew(const Eigen::Vector3f& q) const {
-    float query[3] = {q.x(), q.y(), q.z()};
-    int nn = -1;
-    float d2 = 0.f;
-    flann::Matrix<float> qm(query, 1, 3);
-    flann::Matrix<int> nm(&nn, 1, 1);
-    flann::Matrix<float> dm(&d2, 1, 1);
-    tree_->knnSearch(qm, nm, dm, 1, flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
-    return nn < 0 ? std::numeric_limits<float>::infinity() : std::sqrt(d2);
-  }
-  float reach_, max_radius_;
-  std::vector<float> new_xyz_;
+  float max_radius_;
+  std::vector<float> new_xyz_, reach_;
   std::vector<std::uint32_t> labels_;
-  std::unique_ptr<FlannIndex> tree_;
+  std::unique_ptr<FlannIndex> new_tree_;
 };
 
 IBSResult& finish(IBSResult& res, std::chrono::steady_clock::time_point t0) {
@@ -376,8 +410,8 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   // Surface rounds. The first and the last Voronoi diagrams are of all samples, and every
   // vertex of them is tested; the returned IBS is the last. In between, a round adds the nearest
   // surface points of the offenders (paired where they touch another object) and tests only
-  // what those points change: the Voronoi diagram of the samples within reach of them, whose
-  // vertices are those of the full diagram wherever their empty sphere lies inside that reach.
+  // what those points change: the Voronoi diagram of the samples near them, whose vertices are
+  // those of the full diagram wherever their empty sphere lies inside the covered region.
   // So refinement costs two full diagrams plus small local ones, not one full diagram a round.
   const float radius = std::max(1e-6f * diagonal, std::numeric_limits<float>::min());
   auto fullDiagram = [&]() -> std::vector<double> {
@@ -425,7 +459,6 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
          added() < budget) {
     SpacingFloor floor(samples, 0.5f * contact);
     const std::size_t first_new = samples.size();
-    float reach = 0.f; // how far from the new points the diagram changes
     // Worst vertices first; every candidate of a vertex is spaced by that vertex's excess.
     std::map<std::uint32_t, float> worst;
     for (const auto& o : offenders)
@@ -444,8 +477,6 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
         q.label = o.label;
         samples.push_back(q);
         origin.push_back(-1);
-        const Eigen::Vector3f v = o.vertex_position;
-        reach = std::max(reach, (v - o.surface_point).norm() + o.site_distance);
       }
     pairContacts(first_new);
     report.per_round.back().samples_added = samples.size() - first_new;
@@ -456,8 +487,7 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     if (report.rounds >= params.max_refinement_rounds || added() >= budget)
       break; // the final full diagram tests what this round added
     // The bounding sphere is at least (scale - 1) / 2 diagonals from the samples' box.
-    LocalDiagram local(samples, first_new, 2.f * reach,
-                       0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
+    LocalDiagram local(samples, first_new, 0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
     if (!local.compute())
       break;
     const detail::VertexFilter exact = [&](const Eigen::Vector3f& v, float r) {
