@@ -7,6 +7,10 @@ namespace pcl_ibs_test {
 inline std::string dataDir() {
   return PCL_IBS_DATA_DIR;
 }
+/** The project's source tree (test inputs kept in the repository: tests/data). */
+inline std::string sourceDir() {
+  return PCL_IBS_SOURCE_DIR;
+}
 /** The pcl_ibs command-line tool built by this tree. */
 inline std::string cliPath() {
   return PCL_IBS_CLI;

@@ -1,3 +1,5 @@
+#include "header_check.h"
+
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
 #include <pcl/conversions.h>
@@ -89,8 +91,19 @@ struct CloudFile {
 };
 
 /** Read a .pcd/.ply cloud file; \a display is the name used in messages. */
-CloudFile readCloudFile(const std::string& path, const std::string& display) {
+/** Refuses a file whose header claims more than the file can hold, before a reader allocates it. */
+void checkHeader(const std::string& path, const std::string& ext, const std::string& display) {
+  const std::string problem = ext == ".pcd"   ? detail::pcdHeaderProblem(path)
+                              : ext == ".ply" ? detail::plyHeaderProblem(path)
+                              : ext == ".stl" ? detail::stlHeaderProblem(path)
+                                              : std::string();
+  if (!problem.empty())
+    fail(display, problem);
+}
+
+CloudFile readCloudFileUnguarded(const std::string& path, const std::string& display) {
   const std::string ext = lowerExtension(path);
+  checkHeader(path, ext, display);
   CloudFile file;
   int rc = -1;
   if (ext == ".pcd") {
@@ -116,6 +129,19 @@ CloudFile readCloudFile(const std::string& path, const std::string& display) {
     fail(display, ext == ".pcd" ? "not a valid PCD file (corrupt or truncated)"
                                 : "not a valid PLY point cloud (corrupt or truncated)");
   return file;
+}
+
+/** Read a .pcd/.ply cloud file; \a display is the name used in messages. PCL's and VTK's
+ * readers throw standard exceptions on some corrupt files (found by test_reader_fuzz): they
+ * become SceneErrors like every other refusal. */
+CloudFile readCloudFile(const std::string& path, const std::string& display) {
+  try {
+    return readCloudFileUnguarded(path, display);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(display, std::string("corrupt file (the reader gave up: ") + e.what() + ")");
+  }
 }
 
 const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& blob, const std::string& name) {
@@ -312,10 +338,11 @@ pcl::PolygonMesh::Ptr weldedMesh(const Cloud& vertices, const std::vector<pcl::V
   return mesh;
 }
 
-pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& display) {
+pcl::PolygonMesh::Ptr readMeshFileUnguarded(const std::string& path, const std::string& display) {
   const std::string ext = lowerExtension(path);
   if (ext != ".obj" && ext != ".ply" && ext != ".stl")
     fail(display, "unknown mesh type '" + ext + "' (expected .obj, .ply or .stl)");
+  checkHeader(path, ext, display);
   // VTK's readers, not pcl::io::loadOBJFile: PCL 1.13's OBJ reader writes past its buffer when a
   // file has more normals than vertices (e.g. meshes/hanging/backpack_0.obj) and fails on a
   // missing .mtl; VTK ignores materials and keeps polygons of any size.
@@ -326,6 +353,16 @@ pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& d
   if (!raw.cloud.data.empty())
     pcl::fromPCLPointCloud2(raw.cloud, vertices);
   return weldedMesh(vertices, raw.polygons, display);
+}
+
+pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& display) {
+  try {
+    return readMeshFileUnguarded(path, display);
+  } catch (const SceneError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(display, std::string("corrupt file (the reader gave up: ") + e.what() + ")");
+  }
 }
 
 /* ---- JSON scenes ---------------------------------------------------------------------------- */
