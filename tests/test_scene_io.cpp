@@ -181,6 +181,27 @@ TEST_F(SceneIoTest, LabelledPcdBecomesOneObjectPerLabel) {
   }
 }
 
+// A scan saved in millimetres, loaded with its unit, is the same scene in metres; a JSON scene
+// states its own unit, so the option is refused there.
+TEST_F(SceneIoTest, CloudUnitScalesToMetres) {
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  cloud.push_back(pcl::PointXYZL(1000.f, -250.f, 40.f, 1));
+  cloud.push_back(pcl::PointXYZL(0.f, 500.f, 2.f, 2));
+  pcl::io::savePCDFileBinary(dir_ + "mm.pcd", cloud);
+  pcl::ibs::SceneLoadOptions mm;
+  mm.cloud_unit = 0.001f;
+  const Scene scene = loadScene(dir_ + "mm.pcd", mm);
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_FLOAT_EQ(scene.unit, 0.001f);
+  EXPECT_NEAR((*scene.objects[0].cloud)[0].x, 1.0f, 1e-6f);
+  EXPECT_NEAR((*scene.objects[0].cloud)[0].y, -0.25f, 1e-6f);
+  EXPECT_NEAR((*scene.objects[1].cloud)[0].z, 0.002f, 1e-7f);
+  const std::string json = write("s.json", R"({"objects": [{"name": "a", "cloud": "mm.pcd"}]})");
+  EXPECT_TRUE(contains(expectSceneError(json, "s.json", mm), "unit"));
+  mm.cloud_unit = -1.f;
+  expectSceneError(dir_ + "mm.pcd", "mm.pcd", mm);
+}
+
 TEST_F(SceneIoTest, LabelledPlyAndRgblAreRead) {
   pcl::PointCloud<pcl::PointXYZRGBL> cloud;
   for (int i = 0; i < 6; ++i) {

@@ -24,7 +24,7 @@ double Progress::total() const {
 
 const std::set<std::string>& sceneValuedOptions() {
   static const std::set<std::string> v = {"samples", "refine-rounds", "seed", "sphere-scale",
-                                          "label-scheme"};
+                                          "label-scheme", "unit"};
   return v;
 }
 
@@ -40,6 +40,7 @@ const char* kSceneOptionsHelp =
     "  --seed S                  sampling seed (default 1)\n"
     "  --sphere-scale F          bounding sphere diameter / scene diagonal (default 1.5)\n"
     "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
+    "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
     "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
     "  --overwrite               replace output files that exist\n"
     "  --quiet                   no progress lines\n";
@@ -81,6 +82,15 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
   auto run = std::make_unique<SceneIBS>();
   run->scene_path = scene_path;
   run->label_scheme = opt.get("label-scheme", "as-is");
+  const std::string unit = opt.get("unit", "m");
+  if (unit == "m")
+    run->cloud_unit = 1.0f;
+  else if (unit == "cm")
+    run->cloud_unit = 0.01f;
+  else if (unit == "mm")
+    run->cloud_unit = 0.001f;
+  else
+    throw UsageError("--unit is 'm', 'cm' or 'mm', not '" + unit + "'");
   if (run->label_scheme != "as-is" && run->label_scheme != "mosd")
     throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + run->label_scheme + "'");
   run->sampling.samples_per_object = opt.getCount("samples", 2000);
@@ -105,6 +115,7 @@ void loadSceneObjects(SceneIBS& run, Progress& progress) {
   pcl::ibs::SceneLoadOptions load_options;
   if (run.label_scheme == "mosd")
     load_options.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  load_options.cloud_unit = run.cloud_unit;
   run.scene = pcl::ibs::loadScene(run.scene_path, load_options);
   run.timings["load"] = progress.done("load", run.scene_path);
   if (run.scene.unlabelled) {

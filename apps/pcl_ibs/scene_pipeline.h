@@ -46,6 +46,7 @@ struct SceneIBS {
   pcl::ibs::SceneSamples sampled;
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   std::string label_scheme;
+  float cloud_unit = 1.0f; ///< metres per unit of a .pcd/.ply scene (--unit)
   unsigned refine_rounds = pcl::ibs::IBSParameters().max_refinement_rounds;
   float sphere_scale = 1.5f;
   nlohmann::json timings;

@@ -251,18 +251,30 @@ bool applyScheme(LabelScheme scheme, std::uint32_t& label) {
   return true;
 }
 
+/** Coordinates times the unit (metres per file unit). */
+void scalePoints(Cloud& cloud, float unit) {
+  if (unit != 1.0f)
+    for (auto& p : cloud)
+      p.getVector3fMap() *= unit;
+}
+
 Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
+  if (!(options.cloud_unit > 0.f) || !std::isfinite(options.cloud_unit))
+    fail(path, "the unit must be a positive number of metres");
   const CloudFile file = readCloudFile(path, path);
   Scene scene;
   scene.source = path;
+  scene.unit = options.cloud_unit;
   const pcl::PCLPointField* label_field = findField(file.blob, "label");
   if (!label_field) {
     scene.unlabelled = finitePoints(file, path, nullptr);
+    scalePoints(*scene.unlabelled, options.cloud_unit);
     return scene;
   }
 
   std::vector<std::size_t> kept;
   const Cloud::Ptr points = finitePoints(file, path, &kept);
+  scalePoints(*points, options.cloud_unit);
   const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
   std::map<std::uint32_t, Cloud::Ptr> groups; // ordered, so objects come out sorted by label
   for (std::size_t i = 0; i < points->size(); ++i) {
@@ -504,8 +516,12 @@ Scene loadJsonScene(const std::string& path) {
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
   requireReadableFile(path, "");
   const std::string ext = lowerExtension(path);
-  if (ext == ".json")
+  if (ext == ".json") {
+    if (options.cloud_unit != 1.0f)
+      fail(path, "a JSON scene states its own \"unit\"; a unit option applies to .pcd/.ply "
+                 "scenes only");
     return loadJsonScene(path);
+  }
   if (ext == ".pcd" || ext == ".ply")
     return loadCloudScene(path, options);
   if (ext == ".obj" || ext == ".stl")

@@ -27,6 +27,10 @@ enum class LabelScheme {
 
 struct SceneLoadOptions {
   LabelScheme label_scheme = LabelScheme::AsIs;
+  /** Metres per unit of a .pcd/.ply scene's coordinates (0.001 for a scan in millimetres);
+   * applied at load, so everything after works in metres. JSON scenes state their own "unit";
+   * giving both is an error. */
+  float cloud_unit = 1.0f;
 };
 
 /** Load a scene.
