@@ -14,13 +14,12 @@ int runRender(int argc, char** argv);
 int runFeatures(int argc, char** argv);
 int runDataset(int argc, char** argv);
 int runClassify(int argc, char** argv);
+int runSection(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {{"compute", runCompute},
-                                           {"features", runFeatures},
-                                           {"dataset", runDataset},
-                                           {"classify", runClassify},
-                                           {"render", runRender}};
+  static const std::vector<Command> all = {{"compute", runCompute}, {"features", runFeatures},
+                                           {"dataset", runDataset}, {"classify", runClassify},
+                                           {"render", runRender},   {"section", runSection}};
   return all;
 }
 

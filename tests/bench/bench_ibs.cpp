@@ -6,7 +6,7 @@
 //
 // Benchmarks (scene after the first '/'):
 //   IBS_reconstruct/<scene>  InteractionBisectorSurface<PointXYZL>::reconstruct(PolygonMesh&),
-//                            no refinement (cup_table: 4 refinement rounds against the reference)
+//                            no refinement (cup_table: refined against the meshes, defaults)
 //   IBS_bisector/<scene>     computeVoronoiBisector on the xyz computeIBS would build
 //   Delaunay/<scene>         delaunayBaseline on that same xyz (cup_table: the initial points)
 //   Delaunay_refined/<scene> delaunayBaseline on the refined samples (cup_table only)
@@ -56,7 +56,8 @@ namespace prim = pcl::ibs::primitives;
 struct Scene {
   std::string name;
   Cloud::Ptr samples{new Cloud};
-  Cloud::Ptr reference{new Cloud}; // empty: no refinement
+  Cloud::Ptr reference{new Cloud};   // empty: no refinement
+  pcl::ibs::ObjectSurfaces surfaces; // the meshes, for the refinement's surface test
   // Exactly what computeIBS gives Qhull (before refinement): samples, then the bounding sphere.
   std::vector<double> xyz;
   std::vector<std::uint32_t> labels;
@@ -165,6 +166,8 @@ Scene makeCupTable(std::size_t per_object) {
   sampleInto(cup, per_object, 2, 22, *s.samples);
   sampleInto(table, 8 * per_object, 1, 31, *s.reference);
   sampleInto(cup, 8 * per_object, 2, 32, *s.reference);
+  s.surfaces[1] = pcl::ibs::ObjectSurface::fromMesh(table);
+  s.surfaces[2] = pcl::ibs::ObjectSurface::fromMesh(cup);
   finish(s);
   return s;
 }
@@ -240,9 +243,9 @@ void BM_Reconstruct(benchmark::State& st, std::string name, bool refine) {
   const Scene& s = scene(name);
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(s.samples);
-  if (refine) {
+  if (refine) { // default rounds and budget, as the CLI runs it
     ibs.setReferenceCloud(s.reference);
-    ibs.setMaxRefinementRounds(4);
+    ibs.setObjectSurfaces(s.surfaces);
   } else {
     ibs.setMaxRefinementRounds(0);
   }
@@ -348,7 +351,7 @@ void BM_DelaunayRefined(benchmark::State& st, std::string name) {
     pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
     ibs.setInputCloud(s.samples);
     ibs.setReferenceCloud(s.reference);
-    ibs.setMaxRefinementRounds(4);
+    ibs.setObjectSurfaces(s.surfaces);
     pcl::PolygonMesh mesh;
     ibs.reconstruct(mesh);
     Cloud refined;
@@ -419,15 +422,15 @@ public:
       const Entry* d = find("Delaunay/" + sc);
       const Entry* rec = find("IBS_reconstruct/" + sc);
       const Entry* bis = find("IBS_bisector/" + sc);
-      const bool refined = sc == "cup_table";
-      const double goal = refined ? 4.0 : 1.5;
-      if (d && rec) {
+      // The goals: 1.5x bare Delaunay without refinement; with refinement, 4x the Delaunay of
+      // the samples refinement ends with (the IBS of those points cannot cost less).
+      const Entry* dr = find("Delaunay_refined/" + sc);
+      if (d && rec && !dr) {
         std::snprintf(line, sizeof line,
-                      "ratio IBS/Delaunay  %-11s %s %5.2f   (goal <= %.1f%s)  IBS %9.2f ms  "
+                      "ratio IBS/Delaunay  %-11s %s %5.2f   (goal <= 1.5)  IBS %9.2f ms  "
                       "Delaunay %9.2f ms  %s\n",
-                      sc.c_str(), stat, rec->ms / d->ms, goal,
-                      refined ? ", 4 refinement rounds" : "", rec->ms, d->ms,
-                      rec->ms / d->ms <= goal ? "ok" : "ABOVE GOAL");
+                      sc.c_str(), stat, rec->ms / d->ms, rec->ms, d->ms,
+                      rec->ms / d->ms <= 1.5 ? "ok" : "ABOVE GOAL");
         out << line;
       }
       if (d && bis) {
@@ -436,11 +439,12 @@ public:
                       sc.c_str(), stat, bis->ms / d->ms);
         out << line;
       }
-      if (const Entry* dr = find("Delaunay_refined/" + sc); dr && rec) {
+      if (dr && rec) {
         std::snprintf(line, sizeof line,
-                      "ratio IBS/Delaunay(refined points)  %-11s %s %5.2f   (Delaunay of the "
-                      "%0.f refined samples: %.2f ms)\n",
-                      sc.c_str(), stat, rec->ms / dr->ms, counter(*dr, "samples"), dr->ms);
+                      "ratio IBS/Delaunay(refined points)  %-11s %s %5.2f   (goal <= 4.0; Delaunay "
+                      "of the %0.f refined samples: %.2f ms; of the initial ones: %.2f ms)  %s\n",
+                      sc.c_str(), stat, rec->ms / dr->ms, counter(*dr, "samples"), dr->ms,
+                      d ? d->ms : 0.0, rec->ms / dr->ms <= 4.0 ? "ok" : "ABOVE GOAL");
         out << line;
       }
     }
