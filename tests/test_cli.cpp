@@ -342,6 +342,26 @@ TEST_F(CliTest, ExistingOutputRefusedWithoutOverwrite) {
   EXPECT_GT(mesh.polygons.size(), 0u);
 }
 
+// section: a cut through the two cubes shows both outlines and the bisector plane between them;
+// a bad axis, a bad window or an existing PNG are refused with one line, nothing written.
+TEST_F(CliTest, SectionDrawsTheCutAndRefusesBadInput) {
+  const auto scene = writeTwoCubeScene();
+  const std::string png = path("cut.png").string();
+  const RunResult r = run({"section", scene, "--output", png, "--samples", "400", "--normal", "z",
+                           "--size", "300", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string bytes = readFile(png);
+  ASSERT_GT(bytes.size(), 8u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  const char* prefix = "pcl_ibs section: error:";
+  expectFailure({"section", scene, "--output", png, "--quiet"}, {"cut.png", "exists"}, 2, prefix);
+  expectFailure({"section", scene, "--output", path("c2.png").string(), "--normal", "w"},
+                {"--normal"}, 2, prefix);
+  expectFailure({"section", scene, "--output", path("c3.png").string(), "--window", "1,1,0,0"},
+                {"--window"}, 2, prefix);
+  expectFailure({"section", scene, "--output", path("c4.jpg").string()}, {".png"}, 2, prefix);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad option values: usage errors, exit 2
 

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <array>
+#include <sstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -61,20 +62,26 @@ int section(const Options& opt) {
   // The picture's axes: the other two in order, so with normal y, x runs right and z up.
   const int axis = normal[0] - 'x', u_axis = axis == 0 ? 1 : 0, v_axis = axis == 2 ? 1 : 2;
   const int width = static_cast<int>(opt.getCount("size", 1200, 10000));
+  // Every option is checked before the (long) IBS computation.
+  std::array<double, 4> window{};
+  if (opt.has("window")) {
+    std::istringstream in(opt.get("window"));
+    char comma = 0;
+    if (!(in >> window[0] >> comma >> window[1] >> comma >> window[2] >> comma >> window[3]) ||
+        !(window[2] > window[0]) || !(window[3] > window[1]))
+      throw UsageError("--window is x0,y0,x1,y1 with x1 > x0 and y1 > y0");
+  }
+  const bool at_given = opt.has("at");
+  const double at_value = at_given ? opt.getNumber("at", 0.0) : 0.0;
 
   Progress progress(opt.has("quiet"));
   computeSceneIBS(*run, progress);
   const Eigen::AlignedBox3f box = pcl::ibs::sceneBounds(run->scene);
-  const float at = static_cast<float>(opt.getNumber("at", box.center()[axis]));
+  const float at = static_cast<float>(at_given ? at_value : box.center()[axis]);
   std::array<double, 4> win = {box.min()[u_axis], box.min()[v_axis], box.max()[u_axis],
                                box.max()[v_axis]};
-  if (opt.has("window")) {
-    std::istringstream in(opt.get("window"));
-    char comma = 0;
-    if (!(in >> win[0] >> comma >> win[1] >> comma >> win[2] >> comma >> win[3]) ||
-        !(win[2] > win[0]) || !(win[3] > win[1]))
-      throw UsageError("--window is x0,y0,x1,y1 with x1 > x0 and y1 > y0");
-  }
+  if (opt.has("window"))
+    win = window;
   const double scale = width / (win[2] - win[0]);
   const int height = std::max(10, static_cast<int>((win[3] - win[1]) * scale));
   cv::Mat image(height + 40, width, CV_8UC3, cv::Scalar(255, 255, 255));
