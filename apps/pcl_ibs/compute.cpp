@@ -44,10 +44,11 @@ nlohmann::json refinementJson(const pcl::ibs::RefinementReport& r) {
                       {"max_depth", k.max_depth},
                       {"samples_added", k.samples_added}});
   return {{"checked", r.checked},
-          {"criterion", "an IBS vertex nearer to an object's true surface (mesh triangles, or a "
-                        "cloud's points) than to the two samples it bisects, by more than "
-                        "contact_distance; vertices within contact_distance of both of their "
-                        "objects lie on the contact"},
+          {"criterion", "a penetration is an IBS vertex nearer to an object's true surface "
+                        "(mesh triangles, or a cloud's points) than to the two samples it "
+                        "bisects, by more than max(contact_distance, 10% of that sample "
+                        "distance); vertices within twice contact_distance of every object "
+                        "they separate lie on the contact"},
           {"contact_distance", r.contact_distance},
           {"rounds", r.rounds},
           {"penetrations_initial", r.penetrations_initial},
@@ -56,6 +57,8 @@ nlohmann::json refinementJson(const pcl::ibs::RefinementReport& r) {
           {"samples_added", r.samples_added},
           {"reference_promoted", r.reference_promoted},
           {"contact_paired", r.contact_paired},
+          {"contact_moved", r.contact_moved},
+          {"contact_dropped", r.contact_dropped},
           {"coincident_removed", r.coincident_removed},
           {"per_round", rounds}};
 }

@@ -376,6 +376,7 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     const auto r =
         detail::pairContactSamples(samples, origin, from, *surfaces, contact, 0.25f * contact);
     report.contact_paired += r.paired;
+    report.contact_moved += r.moved;
     report.contact_dropped += r.dropped;
   };
   if (refine)

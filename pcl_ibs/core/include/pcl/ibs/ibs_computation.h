@@ -63,7 +63,8 @@ struct RefinementRound {
  * What refinement did. A *penetration* is an IBS vertex that fails the surface test: it is
  * nearer to the true surface of some object (a mesh: exact point-triangle distance; a cloud:
  * its reference points) than to the two samples it bisects, by more than the contact distance
- * -- so the IBS there lies inside or beyond that object. A vertex within twice the contact
+ * or relative_tolerance of that sample distance, whichever is larger -- so the IBS there lies
+ * inside or beyond that object. A vertex within twice the contact
  * distance of every object it separates lies on their contact and is not one.
  */
 struct RefinementReport {
@@ -73,7 +74,8 @@ struct RefinementReport {
   std::size_t samples_added = 0; ///< all samples refinement added (every kind below)
   std::size_t reference_promoted = 0; ///< reference points made samples by the pre-pass
   std::size_t contact_paired = 0;     ///< samples replaced by a mirrored pair across a contact
-  std::size_t contact_dropped = 0;    ///< samples on another object's surface, not mirrorable
+  std::size_t contact_moved = 0;      ///< samples slid out of an angle contact
+  std::size_t contact_dropped = 0;    ///< contact samples neither mirrored nor moved (clouds)
   std::size_t coincident_removed = 0; ///< coincident samples of different objects removed
   /// (removed, kept) sample origins of the coincidence rule (see IBSResult::sample_origin).
   std::vector<std::pair<std::int64_t, std::int64_t>> coincident;

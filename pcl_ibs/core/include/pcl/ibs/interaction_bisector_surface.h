@@ -60,6 +60,11 @@ public:
   void setContactDistance(float fraction) { params_.contact_distance = fraction; }
   float getContactDistance() const { return params_.contact_distance; }
 
+  /** Relative tolerance of the surface test (default 0.1 of a vertex's sample distance); see
+   * IBSParameters::relative_tolerance. */
+  void setRelativeTolerance(float fraction) { params_.relative_tolerance = fraction; }
+  float getRelativeTolerance() const { return params_.relative_tolerance; }
+
   /** Refinement adds at most this many samples per input sample (default 2). */
   void setMaxAddedRatio(float ratio) { params_.max_added_ratio = ratio; }
   float getMaxAddedRatio() const { return params_.max_added_ratio; }
