@@ -43,9 +43,11 @@ struct IBSParameters {
   float relative_tolerance = 0.1f;
   /// Refinement adds at most this many samples per input sample (all rounds together).
   float max_added_ratio = 2.0f;
-  /// Rounds of the cheap reference-point pass before the first Voronoi diagram: a reference
-  /// point whose nearest sample is another object's becomes a sample.
-  unsigned reference_rounds = 4;
+  /// Rounds of the reference-point pre-pass before the first Voronoi diagram (the old rule: a
+  /// reference point whose nearest sample is another object's becomes a sample). Off: the
+  /// surface rounds find the same places and more, and the IBS benchmark measured the refined
+  /// cup on a table at 3.1-3.9x the Delaunay of its final points without it, 3.8-4.2x with 4.
+  unsigned reference_rounds = 0;
 };
 
 /** One test of the surface during refinement: of the whole IBS (the first and the last), or of
