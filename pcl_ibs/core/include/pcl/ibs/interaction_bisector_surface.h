@@ -56,7 +56,7 @@ public:
   void setObjectSurfaces(const ObjectSurfaces& surfaces) { surfaces_ = surfaces; }
   const ObjectSurfaces& getObjectSurfaces() const { return surfaces_; }
 
-  /** Contact distance as a fraction of the scene diagonal (default 1e-3); see IBSParameters. */
+  /** Contact distance as a fraction of the scene diagonal (default 2e-3); see IBSParameters. */
   void setContactDistance(float fraction) { params_.contact_distance = fraction; }
   float getContactDistance() const { return params_.contact_distance; }
 
@@ -69,7 +69,7 @@ public:
   void setMaxAddedRatio(float ratio) { params_.max_added_ratio = ratio; }
   float getMaxAddedRatio() const { return params_.max_added_ratio; }
 
-  /** Refinement rounds at most (default 4); 0 turns refinement off. */
+  /** Refinement rounds at most (default 8); 0 turns refinement off (the IBS is still tested). */
   void setMaxRefinementRounds(unsigned rounds) { params_.max_refinement_rounds = rounds; }
   unsigned getMaxRefinementRounds() const { return params_.max_refinement_rounds; }
 
