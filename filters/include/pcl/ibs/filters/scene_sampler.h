@@ -18,9 +18,10 @@ namespace ibs {
 struct SceneSamplingParameters {
   /// Samples per object: meshes by area-uniform subdivision, clouds thinned to uniform spacing.
   std::size_t samples_per_object = 2000;
-  /// Reference density for mesh objects, as a multiple of the sample count. The reference stands
-  /// in for the mesh surface when looking for penetrations, and supplies the refinement samples;
-  /// refinement resolves gaps down to about its spacing (sample spacing / sqrt(this)).
+  /// Reference density for mesh objects, as a multiple of the sample count. The IBS is refined
+  /// against SceneSamples::surfaces (the meshes themselves); the reference serves callers that
+  /// give no surfaces (its points then stand in for them) and the optional reference pre-pass
+  /// (IBSParameters::reference_rounds). 0 skips it.
   float reference_oversampling = 16.0f;
   /// Use cloud objects' points as they are (no thinning); their reference is then the samples.
   bool keep_all_points = false;
