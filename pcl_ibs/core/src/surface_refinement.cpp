@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
-#include <mutex>
 
 namespace pcl {
 namespace ibs {
@@ -100,8 +100,8 @@ std::vector<SurfaceOffender> findSurfaceOffenders(const IBSMesh& ibs,
     if (accept && !(*accept)(x, r))
       return;
     // Every object nearer than the sites is a candidate; the vertex offends if one is nearer by
-    // more than the tolerance, and then all of them get the nearest point: refining both sides
-    // of a narrow gap at once halves the rounds.
+    // more than the tolerance, and then all of them get the nearest point, so a narrow gap is
+    // refined from both sides in the same round.
     bool offends = false;
     const float allowed = std::max(tolerance, relative_tolerance * r);
     for (const auto& [label, surface] : all) {
@@ -159,12 +159,11 @@ ContactResult pairContactSamples(pcl::PointCloud<pcl::PointXYZL>& samples,
       return;
     // Only surfaces that face each other are paired, along the mean of their normals. Where
     // they meet at an angle (a box standing on a table: its side and the table top) there is
-    // no common direction to mirror across.
-    // A sample on the other object's surface that cannot be mirrored would own a Voronoi cell
-    // reaching into that object. It slides along its own surface, away from the other object,
-    // to just beyond the contact distance (a table point beside a box it carries moves away
-    // from the box's side); where that fails it is dropped. The IBS there is the angle's
-    // bisector, resolved to the contact distance by the samples around.
+    // no common direction to mirror across, and a sample lying on the other object would own a
+    // Voronoi cell reaching into it: it slides along its own surface, away from the other
+    // object, to just beyond the contact distance (a table point beside the box moves away from
+    // the box's side); where that fails it is dropped. The IBS there is the angle's bisector,
+    // resolved to the contact distance by the samples around.
     pairs[k].action = Action::Drop;
     const auto own_it = surfaces.find(s.label);
     if (own_it == surfaces.end() || !own_it->second)
