@@ -7,6 +7,7 @@
 #include <pcl/ibs/betti_numbers.h>
 #include <pcl/ibs/primitives.h>
 
+#include "analytic_solids.h"
 #include "ibs_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -19,23 +20,11 @@ namespace {
 namespace prim = pcl::ibs::primitives;
 using V = Eigen::Vector3f;
 
-/** Depth inside an analytic solid: > 0 inside (distance to its boundary), <= 0 outside. */
-using Depth = std::function<float(const V&)>;
-
-Depth boxDepth(const V& lo, const V& hi) {
-  return [=](const V& p) { return std::min((p - lo).minCoeff(), (hi - p).minCoeff()); };
-}
-Depth ballDepth(const V& c, float r) {
-  return [=](const V& p) { return r - (p - c).norm(); };
-}
-/** Tube along z from base z0: ri <= radius <= ro, z0 <= z <= z0 + h. */
-Depth tubeDepth(const V& base, float ri, float ro, float h) {
-  return [=](const V& p) {
-    const float rho = (p - base).head<2>().norm();
-    const float z = p.z() - base.z();
-    return std::min({rho - ri, ro - rho, z, h - z});
-  };
-}
+using pcl_ibs_test::ballDepth;
+using pcl_ibs_test::boxDepth;
+using pcl_ibs_test::Depth;
+using pcl_ibs_test::DepthCheck;
+using pcl_ibs_test::tubeDepth;
 
 struct ContactScene {
   std::string name;
@@ -89,25 +78,8 @@ ContactScene boxOnTable(float gap) {
   return s;
 }
 
-struct DepthCheck {
-  std::size_t points = 0, inside = 0; ///< IBS vertices and centroids; inside either solid
-  float deepest = 0.f;
-};
-
-/** Every IBS vertex and polygon centroid against both analytic solids. */
 DepthCheck deepest(const pcl::ibs::IBSMesh& ibs, const ContactScene& s) {
-  DepthCheck c;
-  auto visit = [&](const V& p) {
-    const float d = std::max(s.depth_a(p), s.depth_b(p));
-    ++c.points;
-    if (d > 0.f)
-      ++c.inside, c.deepest = std::max(c.deepest, d);
-  };
-  for (const auto& v : ibs.vertices)
-    visit(v.getVector3fMap());
-  for (std::size_t k = 0; k < ibs.size(); ++k)
-    visit(ibs.centroid(k));
-  return c;
+  return pcl_ibs_test::deepestInside(ibs, {s.depth_a, s.depth_b});
 }
 
 constexpr std::size_t kSamples = 2000; // the CLI's default per object

@@ -6,6 +6,7 @@
 #include <pcl/ibs/interaction_bisector_surface.h>
 #include <pcl/ibs/primitives.h>
 
+#include "analytic_solids.h"
 #include "ibs_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -70,8 +71,14 @@ TEST(Refinement, RemovesEveryPenetrationInBoundedRounds) {
   EXPECT_TRUE(r.report.per_round.front().whole_ibs);
   EXPECT_TRUE(r.report.per_round.back().whole_ibs);
   EXPECT_EQ(r.report.per_round.back().offending_vertices, r.report.penetrations_left);
-  // (Whether the IBS really stays out of the solids is test_contact's question, answered there
-  // with analytic solids rather than with the refinement's own criterion.)
+  // And by a second method: no IBS vertex or centroid deeper inside the table or the cup (as
+  // analytic solids) than twice the contact distance. (Issue 7 measured this scene, refined
+  // by the old reference-point rule, with vertices 8.7 mm inside the table.)
+  const auto c = pcl_ibs_test::deepestInside(
+      r.ibs, {pcl_ibs_test::boxDepth(V(-1, -1, -0.05f), V(1, 1, 0)),
+              pcl_ibs_test::tubeDepth(V(0, 0, kGap), 0.12f, 0.15f, 0.3f)});
+  EXPECT_LE(c.deepest, 2.f * r.report.contact_distance)
+      << c.inside << " of " << c.points << " inside; deepest " << c.deepest;
 }
 
 TEST(Refinement, BisectorSitsOnTheContactAfterRefinement) {
