@@ -24,8 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 /** Part of the cache key: bump it when the descriptor code changes what it computes, so caches
  * of the old code are recomputed instead of trusted. */
-// v2: the IBS is refined against the true surfaces, with contact pairing (descriptors change).
-constexpr const char* kDescriptorFormat = "descriptors-v2";
+// v2: the IBS is refined against the true surfaces, with contact pairing; v3: without the
+// reference-point pre-pass (each changes the descriptors).
+constexpr const char* kDescriptorFormat = "descriptors-v3";
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -112,7 +113,7 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
   // The cache is valid for these parameters and exactly this index.
   const fs::path cache_path = fs::path(dir) / kFeatureCacheFile;
   const std::string key =
-      parametersKey(params) +
+      std::string(kDescriptorFormat) + " " + parametersKey(params) +
       " index=" + std::to_string(std::hash<std::string>{}(readFile(fs::path(dir) / "index.json")));
   nlohmann::json cache;
   if (fs::is_regular_file(cache_path)) {
