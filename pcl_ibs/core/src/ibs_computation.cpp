@@ -385,7 +385,7 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   // Pre-pass: reference points whose nearest sample is another object's become samples. It
   // needs no Voronoi diagram, so it is cheap, and it spares the surface rounds most of their
   // work. Reference points on a contact are left to the pairing.
-  if (refine && reference && !reference->empty()) {
+  if (refine && reference && !reference->empty() && params.reference_rounds > 0) {
     std::vector<char> skip(reference->size(), 0);
     for (std::size_t i = 0; i < reference->size(); ++i)
       skip[i] = contact > 0.f && nearOtherObject(*surfaces, (*reference)[i].label,

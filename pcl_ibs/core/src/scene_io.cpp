@@ -134,14 +134,19 @@ CloudFile readCloudFileUnguarded(const std::string& path, const std::string& dis
 /** Read a .pcd/.ply cloud file; \a display is the name used in messages. PCL's and VTK's
  * readers throw standard exceptions on some corrupt files (found by test_reader_fuzz): they
  * become SceneErrors like every other refusal. */
-CloudFile readCloudFile(const std::string& path, const std::string& display) {
+template <typename Read>
+auto guarded(const std::string& display, Read&& read) -> decltype(read()) {
   try {
-    return readCloudFileUnguarded(path, display);
+    return read();
   } catch (const SceneError&) {
     throw;
   } catch (const std::exception& e) {
     fail(display, std::string("corrupt file (the reader gave up: ") + e.what() + ")");
   }
+}
+
+CloudFile readCloudFile(const std::string& path, const std::string& display) {
+  return guarded(display, [&] { return readCloudFileUnguarded(path, display); });
 }
 
 const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& blob, const std::string& name) {
@@ -368,13 +373,7 @@ pcl::PolygonMesh::Ptr readMeshFileUnguarded(const std::string& path, const std::
 }
 
 pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& display) {
-  try {
-    return readMeshFileUnguarded(path, display);
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::exception& e) {
-    fail(display, std::string("corrupt file (the reader gave up: ") + e.what() + ")");
-  }
+  return guarded(display, [&] { return readMeshFileUnguarded(path, display); });
 }
 
 /* ---- JSON scenes ---------------------------------------------------------------------------- */
