@@ -33,11 +33,12 @@ if(PCL_IBS_SANITIZE)
 endif()
 
 # Never -march=native: Eigen's alignment would then differ from Debian's PCL build.
-find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters features segmentation surface sample_consensus visualization)
+# The libraries use these PCL components; visualization only the command-line tool's renders.
+set(PCL_IBS_PCL_COMPONENTS common io search kdtree filters features segmentation surface sample_consensus)
+find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_IBS_PCL_COMPONENTS} visualization)
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenMP)
-# The relationship classifier (cv::ml::SVM) and its confusion-matrix pictures.
+# The relationship classifier (cv::ml::SVM) and its confusion-matrix pictures: analysis only.
 find_package(OpenCV REQUIRED COMPONENTS core ml imgproc imgcodecs)
 
 include(GNUInstallDirs)
@@ -63,22 +64,36 @@ function(pcl_ibs_module target)
   install(DIRECTORY ${M_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
-# PCL 1.13 has no imported targets: wrap its include dirs and libraries in one interface target
-# so the modules (and consumers, through the exported config) link it the same way.
-add_library(pcl_ibs_pcl INTERFACE)
-target_include_directories(pcl_ibs_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(pcl_ibs_pcl INTERFACE ${PCL_LIBRARIES})
-target_compile_definitions(pcl_ibs_pcl INTERFACE ${PCL_DEFINITIONS})
-if(PCL_IBS_SANITIZE)
-  # Static libraries built with the sanitizers need their runtimes wherever they are linked:
-  # carry the flag to consumers of the installed package too.
-  target_link_options(pcl_ibs_pcl INTERFACE -fsanitize=address,undefined)
-endif()
-install(TARGETS pcl_ibs_pcl EXPORT pcl_ibsTargets)
+# PCL 1.13's config makes imported targets pcl_<c> (not namespaced, and leaving out FLANN, which
+# the kd-tree templates call and Debian's libpcl_segmentation/_features use without linking its LZ4): one interface target per component,
+# pcl_ibs_pcl_<c>, wraps them so each module links only the components it uses, and consumers of
+# the exported package get the same (the package config refreshes them from the local PCL).
+foreach(component ${PCL_IBS_PCL_COMPONENTS} visualization)
+  string(TOUPPER ${component} upper)
+  add_library(pcl_ibs_pcl_${component} INTERFACE)
+  target_include_directories(pcl_ibs_pcl_${component} SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(pcl_ibs_pcl_${component} INTERFACE ${PCL_${upper}_LIBRARIES})
+  if(NOT component MATCHES "^(common|io)$")
+    target_link_libraries(pcl_ibs_pcl_${component} INTERFACE FLANN::FLANN)
+  endif()
+  target_compile_definitions(pcl_ibs_pcl_${component} INTERFACE ${PCL_DEFINITIONS})
+  if(PCL_IBS_SANITIZE)
+    # Static libraries built with the sanitizers need their runtimes wherever they are linked:
+    # carry the flag to consumers of the installed package too.
+    target_link_options(pcl_ibs_pcl_${component} INTERFACE -fsanitize=address,undefined)
+  endif()
+endforeach()
+# visualization serves the command-line tool only and is not part of the package.
+foreach(component ${PCL_IBS_PCL_COMPONENTS})
+  install(TARGETS pcl_ibs_pcl_${component} EXPORT pcl_ibsTargets)
+endforeach()
 
+# Bottom to top: core <- filters, features <- generators <- analysis <- apps.
 add_subdirectory(pcl_ibs)
 add_subdirectory(filters)
 add_subdirectory(features)
+add_subdirectory(generators)
+add_subdirectory(analysis)
 add_subdirectory(apps)
 
 if(PCL_IBS_BUILD_TESTS)
@@ -87,6 +102,7 @@ if(PCL_IBS_BUILD_TESTS)
 endif()
 
 include(CMakePackageConfigHelpers)
+string(REPLACE ";" " " PCL_IBS_PCL_COMPONENTS "${PCL_IBS_PCL_COMPONENTS}")
 configure_package_config_file(cmake/pcl_ibsConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfig.cmake INSTALL_DESTINATION ${PCL_IBS_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pcl_ibsConfigVersion.cmake

@@ -4,7 +4,7 @@
 // (1,382 pairs) come from `pcl_ibs classify report`; see the README.
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/dataset_features.h>
-#include <pcl/ibs/analysis/pair_dataset.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // pipeline exactly; a second run reads them back from the cache bit for bit; other parameters
 // or a rewritten data set invalidate the cache; a broken pair is reported, not fatal.
 #include <pcl/ibs/analysis/dataset_features.h>
-#include <pcl/ibs/analysis/pair_dataset.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/scene_io.h>
 
 #include "scratch_dir.h"

@@ -2,7 +2,7 @@
 // class coverage as asked, mirrored classes really mirrored, and per class the geometric truth
 // that the construction promises. No IBS is computed here.
 #include <pcl/conversions.h>
-#include <pcl/ibs/analysis/pair_dataset.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -6,7 +6,7 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
-#include <pcl/ibs/analysis/pair_dataset.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -9,9 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(pcl_ibs REQUIRED)
-# The package promises these three targets (see pcl_ibsConfig.cmake.in).
-foreach(module core filters features)
+# Components below analysis: the package must not need OpenCV for them.
+find_package(pcl_ibs REQUIRED COMPONENTS core filters features generators)
+if(OpenCV_FOUND)
+  message(FATAL_ERROR "find_package(pcl_ibs COMPONENTS core filters features generators) looked "
+    "for OpenCV; only the analysis component needs it")
+endif()
+foreach(module core filters features generators)
   if(NOT TARGET pcl_ibs::pcl_ibs_${module})
     message(FATAL_ERROR "pcl_ibs package found, but it has no target pcl_ibs::pcl_ibs_${module}")
   endif()

@@ -11,9 +11,10 @@
  * computed, bit for bit. A cache with another key is replaced; writePairDataset deletes it with the
  * pairs it belonged to.
  */
-#include <pcl/ibs/analysis/progress.h>
+#include <pcl/ibs/progress.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/relation_descriptor.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <cstddef>
 #include <string>
@@ -21,9 +22,6 @@
 
 namespace pcl {
 namespace ibs {
-
-/** The cache's file name inside a data set folder. */
-inline constexpr const char* kFeatureCacheFile = "features.cache.json";
 
 /** One pair of a data set's index.json. */
 struct PairIndexEntry {

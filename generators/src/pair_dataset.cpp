@@ -1,6 +1,4 @@
-#include <pcl/ibs/analysis/pair_dataset.h>
-
-#include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>

@@ -16,7 +16,7 @@
  * chair-like shapes, closed box shells, bar cages) appear in several classes, so a class cannot
  * be told by its objects alone, only by their arrangement.
  */
-#include <pcl/ibs/analysis/progress.h>
+#include <pcl/ibs/progress.h>
 #include <pcl/ibs/scene.h>
 
 #include <cstddef>
@@ -45,6 +45,11 @@ struct PairSample {
 /** The 16 class names; index 0 is class 1 (`enclosed_by`), index 15 class 16
  * (`partially_contains`). */
 const std::vector<std::string>& relationClassNames();
+
+/** The file in a data set folder where the analysis layer caches the pairs' descriptors
+ * (dataset_features.h). Part of the folder's layout, so it is named here: writePairDataset
+ * removes it when it rewrites a data set, as the cache describes the old pairs. */
+inline constexpr const char* kFeatureCacheFile = "features.cache.json";
 
 /**
  * Generate at least `count` labelled pairs, at least `min_complex` of them from classes 1-5
