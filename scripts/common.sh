@@ -23,7 +23,18 @@ ensure_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
 }
 
+# configure_and_build [TARGET...]: configure, then build the given targets (all without any).
 configure_and_build() {
-  cmake -S "$PCL_IBS_ROOT" -B "$PCL_IBS_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  cmake --build "$PCL_IBS_BUILD" -j"$(nproc)"
+  cmake -S "$PCL_IBS_ROOT" -B "$PCL_IBS_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  local targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$PCL_IBS_BUILD" -j"$(nproc)" "${targets[@]}"
+}
+
+# timed NAME COMMAND...: runs the command, then says how long it took.
+timed() {
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "[time] $name: $((SECONDS - start)) s"
 }

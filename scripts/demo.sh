@@ -5,8 +5,9 @@
 # Open one in PCL's viewer with:
 #   pcl_viewer out/<scene>/scene.pcd out/<scene>/ibs.vtk
 source "$(dirname "$0")/common.sh"
-ensure_packages
-configure_and_build
+timed "setup (Debian packages)" ensure_packages
+# Only what the demo runs: the command-line tool and the libraries under it (no tests, benchmarks).
+timed "build (pcl_ibs tool)" configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
@@ -32,18 +33,21 @@ PY
 }
 
 # Kinect tabletop scan with per-object labels (mOSD scheme: table parts -> 1, objects label/10).
-run_scene mosd_test43 0,-1,0 0.3,-0.8,-1 "$DATA/scans/mosd_test43.pcd" --label-scheme mosd
+timed mosd_test43 run_scene mosd_test43 0,-1,0 0.3,-0.8,-1 "$DATA/scans/mosd_test43.pcd" --label-scheme mosd
 # Unlabelled stereo scan: segmented into the table plane and the clusters on it.
-run_scene table_mug 0,-1,0 0.3,-0.8,-1 "$DATA/scans/table_scene_mug_stereo_textured.pcd"
+timed table_mug run_scene table_mug 0,-1,0 0.3,-0.8,-1 "$DATA/scans/table_scene_mug_stereo_textured.pcd"
 # Furniture meshes: a chair tucked under a desk (Y up).
-run_scene chair_under_desk 0,1,0 1,0.6,1.2 "$PCL_IBS_ROOT/data/scenes/chair_under_desk.json" --samples 4000
+timed chair_under_desk run_scene chair_under_desk 0,1,0 1,0.6,1.2 "$PCL_IBS_ROOT/data/scenes/chair_under_desk.json" --samples 4000
 # A cup resting on a table (meshes, in contact): the cut through both shows the IBS of the
 # thesis's method (no refinement) pass through the table, and the refined one stay out of both.
 mkdir -p "$OUT/cup_on_table"
 echo "== cup_on_table: cross-sections before and after refinement"
-for rounds in 0 8; do
-  "$TOOL" section "$PCL_IBS_ROOT/data/scenes/cup_on_table.json" --normal y --at -0.02 \
-    --window -0.03,-0.03,0.13,0.12 --size 700 --refine-rounds "$rounds" --overwrite --quiet \
-    --title "refine-rounds $rounds" --output "$OUT/cup_on_table/section_rounds_$rounds.png"
-done
+sections() {
+  for rounds in 0 8; do
+    "$TOOL" section "$PCL_IBS_ROOT/data/scenes/cup_on_table.json" --normal y --at -0.02 \
+      --window -0.03,-0.03,0.13,0.12 --size 700 --refine-rounds "$rounds" --overwrite --quiet \
+      --title "refine-rounds $rounds" --output "$OUT/cup_on_table/section_rounds_$rounds.png"
+  done
+}
+timed cup_on_table sections
 echo "results in $OUT"

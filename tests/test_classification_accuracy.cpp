@@ -4,8 +4,9 @@
 // (1,382 pairs) come from `pcl_ibs classify report`; see the README.
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/dataset_features.h>
-#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/analysis/relation_experiment.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <gtest/gtest.h>
 
@@ -13,35 +14,24 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <set>
 
 namespace {
 
 namespace fs = std::filesystem;
 using pcl::ibs::FeatureSet;
 
-struct Labelled {
-  std::vector<pcl::ibs::RelationDescriptor> descriptors;
-  std::vector<int> labels;
-};
-
-Labelled describe(const fs::path& dir, std::size_t count, unsigned seed) {
+pcl::ibs::LabelledDescriptors describe(const fs::path& dir, std::size_t count, unsigned seed) {
   pcl::ibs::writePairDataset(pcl::ibs::generatePairDataset(count, seed, 40), dir.string());
   pcl::ibs::PairDescriptionParameters params;
   params.sampling.samples_per_object = 500;
   params.relation.ibs_samples = 500;
   const auto f = pcl::ibs::describeDataset(dir.string(), params, 0);
   EXPECT_TRUE(f.failed.empty()) << f.failed.front();
-  Labelled out;
-  for (std::size_t i = 0; i < f.descriptors.size(); ++i)
-    if (!f.descriptors[i].shape.empty()) {
-      out.descriptors.push_back(f.descriptors[i]);
-      out.labels.push_back(f.index.pairs[i].class_id);
-    }
-  return out;
+  return pcl::ibs::labelledDescriptors(f);
 }
 
-double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& test) {
+double heldOutAccuracy(FeatureSet set, const pcl::ibs::LabelledDescriptors& train,
+                       const pcl::ibs::LabelledDescriptors& test) {
   pcl::ibs::RelationClassifier c;
   c.setFeatureSet(set);
   pcl::ibs::GridSearchParameters grid;
@@ -49,11 +39,8 @@ double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& te
   c.setGridSearchParameters(grid);
   pcl::ibs::GridSearchResult search;
   EXPECT_TRUE(c.train(train.descriptors, train.labels, &search));
-  std::set<int> classes(c.classes().begin(), c.classes().end()); // and any the model lacks
-  classes.insert(test.labels.begin(), test.labels.end());
-  pcl::ibs::ConfusionMatrix m(std::vector<int>(classes.begin(), classes.end()));
-  for (std::size_t i = 0; i < test.descriptors.size(); ++i)
-    m.add(test.labels[i], c.predict(test.descriptors[i]).class_id);
+  const pcl::ibs::ConfusionMatrix m =
+      pcl::ibs::evaluateClassifier(c, test.descriptors, test.labels);
   std::printf("%s: cross-validation %.3f, held-out %.3f on %zu pairs\n", pcl::ibs::toString(set),
               search.best.accuracy, m.accuracy(), m.total());
   return m.accuracy();
@@ -62,8 +49,8 @@ double heldOutAccuracy(FeatureSet set, const Labelled& train, const Labelled& te
 TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
   const pcl_ibs_test::ScratchDir scratch("pcl_ibs_accuracy");
   const fs::path& root = scratch.path();
-  const Labelled train = describe(root / "train", 400, 11);
-  const Labelled test = describe(root / "test", 200, 12);
+  const auto train = describe(root / "train", 400, 11);
+  const auto test = describe(root / "test", 200, 12);
   ASSERT_GE(train.labels.size(), 400u);
   const double pddb = heldOutAccuracy(FeatureSet::PDDB, train, test);
   const double dis = heldOutAccuracy(FeatureSet::DIS, train, test);

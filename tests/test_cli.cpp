@@ -4,6 +4,9 @@
 // the IBS geometry and topology says it has.
 #include "test_paths.h"
 
+#include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/scene_io.h>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/PolygonMesh.h>
 #include <pcl/conversions.h>
@@ -768,6 +771,37 @@ TEST_F(ClassifyCliTest, PredictPrintsTheClassAndEveryClassVotesForEachOrderedPai
   ASSERT_EQ(ja["relations"].size(), 1u);
   EXPECT_EQ(ja["relations"][0]["reference"], "a");
   EXPECT_EQ(ja["relations"][0]["class"], j["relations"][0]["class"]);
+}
+
+TEST_F(ClassifyCliTest, TheLibraryPipelineClassifiesAsTheCommandLineDoes) {
+  // The model remembers how its training pairs were described (train ran with --samples 300
+  // --ibs-samples 200), and SceneRelationPipeline with that model gives what predict prints.
+  auto model_file = std::make_shared<pcl::ibs::RelationClassifier>();
+  ASSERT_TRUE(model_file->load(model())) << model_file->getLastError();
+  const auto& trained = model_file->getDescriptionParameters();
+  EXPECT_EQ(trained.sampling.samples_per_object, 300u);
+  EXPECT_EQ(trained.relation.ibs_samples, 200u);
+
+  const std::string scene_path = dataset() + "/pair_00005.json";
+  const RunResult r = run({"classify", "predict", "--model", model(), scene_path, "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto cli = nlohmann::json::parse(r.out)["relations"];
+
+  pcl::ibs::SceneRelationPipeline pipeline;
+  pipeline.setClassifier(model_file);
+  const pcl::ibs::SceneRelations lib = pipeline.compute(pcl::ibs::loadScene(scene_path));
+  ASSERT_EQ(lib.relations.size(), cli.size());
+  for (std::size_t i = 0; i < cli.size(); ++i) {
+    const auto& rel = lib.relations[i];
+    EXPECT_EQ(rel.reference, cli[i]["reference_label"].get<std::uint32_t>());
+    EXPECT_EQ(rel.other, cli[i]["other_label"].get<std::uint32_t>());
+    ASSERT_TRUE(rel.described()) << rel.error;
+    EXPECT_EQ(model_file->className(rel.prediction.class_id), cli[i]["class"]);
+    for (std::size_t k = 0; k < model_file->classes().size(); ++k)
+      EXPECT_DOUBLE_EQ(
+          rel.prediction.decision[k],
+          cli[i]["decision_values"][model_file->className(model_file->classes()[k])].get<double>());
+  }
 }
 
 TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {

@@ -1,8 +1,8 @@
 // The generated relationship classes have the IBS topology their geometry implies (thesis 3.4.1,
 // 4.1.1): the IBS is computed on every pair of a small generated set, and the Betti numbers of
 // IBS(a, b) must follow from how each class is built -- independently of the classifier.
-#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/betti_numbers.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include "ibs_fixtures.h"
 

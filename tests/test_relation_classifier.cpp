@@ -5,6 +5,7 @@
 // confusion matrix.
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/analysis/relation_experiment.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -389,6 +390,57 @@ TEST_F(TempDir, ConfusionMatrixCountsAndPicture) {
   ASSERT_FALSE(image.empty());
   EXPECT_GT(image.cols, 3 * 40);
   EXPECT_FALSE(pcl::ibs::writeConfusionMatrixPNG(m, {}, "t", (dir_ / "no/such/m.png").string()));
+}
+
+} // namespace
+
+namespace {
+
+/** Synthetic labelled descriptors (the Betti numbers hold the class), classes 1 and 2 marked
+ * complex, as a data set's described pairs. */
+pcl::ibs::LabelledDescriptors labelledSynthetic(unsigned seed, long long dataset_seed) {
+  pcl::ibs::LabelledDescriptors d;
+  synthetic(4, 20, seed, Informative::Betti, d.descriptors, d.labels);
+  for (int label : d.labels)
+    d.complex.push_back(label <= 2);
+  d.class_names = {"one", "two", "three", "four"};
+  d.seed = dataset_seed;
+  return d;
+}
+
+TEST(RelationExperiment, RowsTakeTheirPairsAndOnlyTheSetsWithTheInformationSeparate) {
+  const auto data = labelledSynthetic(5, 1);
+  const auto heldout = labelledSynthetic(6, 2);
+  pcl::ibs::RelationExperimentParameters params;
+  params.sets = {FeatureSet::PDDB, FeatureSet::DIS};
+  params.grid.max_rounds = 1;
+  const auto rows = pcl::ibs::runRelationExperiment(data, &heldout, params);
+  ASSERT_EQ(rows.size(), 3u);
+  const std::size_t complex = std::count(data.complex.begin(), data.complex.end(), true);
+  const std::size_t expected[3] = {data.labels.size() - complex, complex, data.labels.size()};
+  for (std::size_t r = 0; r < 3; ++r) {
+    ASSERT_EQ(rows[r].cells.size(), 2u);
+    for (const auto& cell : rows[r].cells) {
+      EXPECT_EQ(cell.train_pairs + cell.test_pairs, expected[r]) << toString(rows[r].rows);
+      EXPECT_NEAR(static_cast<double>(cell.train_pairs) / expected[r], 0.7, 0.1);
+      EXPECT_EQ(cell.test.total(), cell.test_pairs);
+      EXPECT_EQ(cell.heldout.has_value(), rows[r].rows == pcl::ibs::ExperimentRows::All)
+          << "only the S+C models are scored on the held-out set";
+    }
+  }
+  // By construction only the Betti numbers tell the classes apart: PDDB holds them, DIS not.
+  const auto& all = rows[2].cells;
+  EXPECT_GE(all[0].test.accuracy(), 0.95);
+  EXPECT_GE(all[0].heldout->accuracy(), 0.95);
+  EXPECT_LE(all[1].heldout->accuracy(), 0.6);
+}
+
+TEST(RelationExperiment, AHeldOutSetOfTheTrainingSeedIsRefused) {
+  const auto data = labelledSynthetic(5, 7);
+  const auto same_seed = labelledSynthetic(6, 7);
+  pcl::ibs::RelationExperimentParameters params;
+  params.sets = {FeatureSet::DIS};
+  EXPECT_THROW(pcl::ibs::runRelationExperiment(data, &same_seed, params), std::runtime_error);
 }
 
 } // namespace

@@ -183,8 +183,23 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
       PCL_WARN("[pcl::ibs::describeDataset] %s.\n", out.cache_warning.c_str());
     }
   }
-  out.milliseconds =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.milliseconds = millisecondsSince(start);
+  return out;
+}
+
+LabelledDescriptors labelledDescriptors(const DatasetFeatures& features) {
+  LabelledDescriptors out;
+  out.class_names = features.index.classes;
+  out.seed = features.index.seed;
+  for (std::size_t i = 0; i < features.index.pairs.size(); ++i) {
+    if (features.descriptors[i].shape.empty())
+      continue;
+    out.descriptors.push_back(features.descriptors[i]);
+    out.labels.push_back(features.index.pairs[i].class_id);
+    out.complex.push_back(features.index.pairs[i].complex);
+  }
+  if (out.descriptors.empty())
+    throw std::runtime_error("no pair of the data set could be described");
   return out;
 }
 

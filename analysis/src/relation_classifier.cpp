@@ -1,4 +1,5 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/progress.h>
 
 #include <pcl/ibs/parallel_for.h>
 
@@ -23,10 +24,6 @@ namespace ibs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double millisecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 /** Fisher-Yates on std::mt19937's raw output: the same order on every platform (std::shuffle's
  * use of the engine is implementation-defined). */
@@ -405,6 +402,11 @@ bool RelationClassifier::save(const std::string& path) const {
     for (const auto& [key, value] : metadata_)
       fs << key << value;
     fs << "}";
+    fs << "descriptor_parameters"
+       << "{";
+    for (const auto& [key, value] : toKeyValues(description_))
+      fs << key << value;
+    fs << "}";
     fs << "svm"
        << "{";
     svm_->write(fs);
@@ -443,6 +445,19 @@ bool RelationClassifier::load(const std::string& path) {
     std::map<std::string, std::string> metadata;
     for (const auto& node : fs["metadata"])
       metadata[node.name()] = static_cast<std::string>(node);
+    // Models written before the parameters had a node of their own kept them in the metadata.
+    std::map<std::string, std::string> description_values = metadata;
+    if (!fs["descriptor_parameters"].empty()) {
+      description_values.clear();
+      for (const auto& node : fs["descriptor_parameters"])
+        description_values[node.name()] = static_cast<std::string>(node);
+    }
+    PairDescriptionParameters description;
+    try {
+      description = descriptionFromKeyValues(description_values);
+    } catch (const std::runtime_error& e) {
+      return fail("load", "'" + path + "': " + e.what());
+    }
     cv::Ptr<cv::ml::SVM> svm = cv::ml::SVM::create();
     svm->read(fs["svm"]);
     // Everything predict() relies on: an RBF C-SVC over this feature set whose classes are the
@@ -468,6 +483,7 @@ bool RelationClassifier::load(const std::string& path) {
     classes_ = classes;
     class_names_ = names;
     metadata_ = metadata;
+    description_ = description;
     c_ = svm->getC();
     gamma_ = svm->getGamma();
     svm_ = svm;

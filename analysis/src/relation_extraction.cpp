@@ -1,26 +1,83 @@
 #include <pcl/ibs/analysis/relation_extraction.h>
 
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
-#include <pcl/ibs/interaction_bisector_surface.h>
-
 #include <pcl/ibs/scene_io.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace pcl {
 namespace ibs {
 
-std::string parametersKey(const PairDescriptionParameters& p) {
+namespace {
+
+std::string number(double v) {
   std::ostringstream s;
   s.precision(9);
-  s << "samples=" << p.sampling.samples_per_object
-    << " oversampling=" << p.sampling.reference_oversampling
-    << " keep_all=" << p.sampling.keep_all_points << " seed=" << p.sampling.seed
-    << " rounds=" << p.max_refinement_rounds << " sphere=" << p.bounding_sphere_scale
-    << " ibs_samples=" << p.relation.ibs_samples << " ibs_seed=" << p.relation.seed;
+  s << v;
   return s.str();
+}
+
+} // namespace
+
+std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& p) {
+  // The first five names are those model files have carried from the start.
+  return {{"samples_per_object", number(p.sampling.samples_per_object)},
+          {"ibs_samples", number(p.relation.ibs_samples)},
+          {"refinement_rounds", number(p.ibs.max_refinement_rounds)},
+          {"sphere_scale", number(p.ibs.bounding_sphere_scale)},
+          {"seed", number(p.sampling.seed)},
+          {"ibs_seed", number(p.relation.seed)},
+          {"reference_oversampling", number(p.sampling.reference_oversampling)},
+          {"keep_all_points", number(p.sampling.keep_all_points)},
+          {"sphere_samples", number(p.ibs.bounding_sphere_samples)},
+          {"contact_distance", number(p.ibs.contact_distance)},
+          {"relative_tolerance", number(p.ibs.relative_tolerance)},
+          {"max_added_ratio", number(p.ibs.max_added_ratio)},
+          {"reference_rounds", number(p.ibs.reference_rounds)}};
+}
+
+PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, std::string>& kv) {
+  PairDescriptionParameters p;
+  auto read = [&](const char* key, auto& field) {
+    const auto it = kv.find(key);
+    if (it == kv.end())
+      return false;
+    char* end = nullptr;
+    const double v = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+      throw std::runtime_error(std::string("descriptor parameter '") + key +
+                               "' is not a non-negative number ('" + it->second + "')");
+    field = static_cast<std::decay_t<decltype(field)>>(v);
+    return true;
+  };
+  read("samples_per_object", p.sampling.samples_per_object);
+  read("ibs_samples", p.relation.ibs_samples);
+  read("refinement_rounds", p.ibs.max_refinement_rounds);
+  read("sphere_scale", p.ibs.bounding_sphere_scale);
+  read("seed", p.sampling.seed);
+  // Older model files have one seed for both samplings.
+  if (!read("ibs_seed", p.relation.seed))
+    p.relation.seed = p.sampling.seed;
+  read("reference_oversampling", p.sampling.reference_oversampling);
+  read("keep_all_points", p.sampling.keep_all_points);
+  read("sphere_samples", p.ibs.bounding_sphere_samples);
+  read("contact_distance", p.ibs.contact_distance);
+  read("relative_tolerance", p.ibs.relative_tolerance);
+  read("max_added_ratio", p.ibs.max_added_ratio);
+  read("reference_rounds", p.ibs.reference_rounds);
+  return p;
+}
+
+std::string parametersKey(const PairDescriptionParameters& p) {
+  std::string key;
+  for (const auto& [name, value] : toKeyValues(p))
+    key += (key.empty() ? "" : " ") + name + "=" + value;
+  return key;
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr pointsWithLabel(const pcl::PointCloud<pcl::PointXYZL>& samples,
@@ -96,19 +153,8 @@ struct PairIBS {
 /** The IBS of objects a and b alone, and the samples it was computed from. */
 PairIBS isolatedIBS(const Scene& scene, std::uint32_t a, std::uint32_t b,
                     const PairDescriptionParameters& params) {
-  const SceneSamples sampled = sampleScene(isolatePair(scene, a, b), params.sampling);
-  InteractionBisectorSurface<pcl::PointXYZL> ibs;
-  ibs.setInputCloud(sampled.samples);
-  ibs.setReferenceCloud(sampled.reference);
-  ibs.setObjectSurfaces(sampled.surfaces);
-  ibs.setMaxRefinementRounds(params.max_refinement_rounds);
-  ibs.setBoundingSphereScale(params.bounding_sphere_scale);
-  pcl::PointCloud<pcl::PointXYZL> vertices; // the IBSMesh is what is used; this overload skips
-  std::vector<pcl::Vertices> polygons;      // the PCLPointCloud2 conversion
-  ibs.reconstruct(vertices, polygons);
-  if (ibs.getIBS().empty())
-    throw std::runtime_error("the IBS is empty (Qhull failed, or no two objects face each other)");
-  return {std::make_shared<const IBSMesh>(ibs.getIBS()), ibs.getSamples()};
+  const SceneIBS pair = computeSceneIBS(isolatePair(scene, a, b), params.sceneIBS());
+  return {std::make_shared<const IBSMesh>(pair.surface->getIBS()), pair.surface->getSamples()};
 }
 
 } // namespace

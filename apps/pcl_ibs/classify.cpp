@@ -7,9 +7,9 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
-#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/analysis/scene_relation_pipeline.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,8 +17,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <mutex>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -86,7 +84,7 @@ int train(const Options& opt) {
   classifier.setFeatureSet(set);
   classifier.setGridSearchParameters(gridOptions(opt));
   classifier.setClassNames(data.class_names);
-  classifier.setMetadata(descriptorMetadata(descriptor_options));
+  classifier.setDescriptionParameters(descriptor_options.pipeline);
   pcl::ibs::GridSearchResult search;
   if (!trainWithProgress(classifier, data.descriptors, data.labels, opt.has("quiet"), search))
     throw std::runtime_error("training failed: " + classifier.getLastError());
@@ -101,6 +99,38 @@ int train(const Options& opt) {
   return 0;
 }
 
+/** A relation as JSON: who, and the class with its per-class votes and decision values (or why
+ * there is none). */
+nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene,
+                            const pcl::ibs::RelationClassifier& classifier) {
+  auto name = [&](std::uint32_t label) {
+    for (const auto& o : scene.objects)
+      if (o.label == label)
+        return o.name;
+    return std::to_string(label);
+  };
+  nlohmann::json j = {{"reference", name(r.reference)},
+                      {"other", name(r.other)},
+                      {"reference_label", r.reference},
+                      {"other_label", r.other}};
+  if (!r.described()) {
+    j["class"] = nullptr;
+    j["error"] = r.error;
+    return j;
+  }
+  nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
+  for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
+    const std::string c = classifier.className(classifier.classes()[k]);
+    votes[c] = r.prediction.votes[k];
+    decision[c] = r.prediction.decision[k];
+  }
+  j["class_id"] = r.prediction.class_id;
+  j["class"] = classifier.className(r.prediction.class_id);
+  j["votes"] = votes;
+  j["decision_values"] = decision;
+  return j;
+}
+
 int predict(const Options& opt) {
   if (opt.positional().size() != 2)
     throw UsageError("expected 'pcl_ibs classify predict --model M SCENE' (see --help)");
@@ -109,131 +139,56 @@ int predict(const Options& opt) {
     throw UsageError("--model M is required");
   if (opt.has("output"))
     checkWritableOutput(opt.get("output"), opt.has("overwrite"));
-  auto run = parseSceneOptions(opt, opt.positional()[1]);
+  auto run = parseSceneOptions(opt, opt.positional()[1]); // checks the values before loading
   if (opt.has("up") && opt.has("up-from"))
     throw UsageError("give --up or --up-from, not both");
   if (opt.has("up"))
     parseAxis("up", opt.get("up")); // checked before the long part; --up-from after loading
 
-  pcl::ibs::RelationClassifier classifier;
-  if (!classifier.load(model_path))
-    throw std::runtime_error(classifier.getLastError());
-  // Describe the scene the way the training pairs were described, unless told otherwise.
-  const DescriptorOptions trained = descriptorOptionsFromMetadata(classifier.getMetadata());
-  pcl::ibs::PairDescriptionParameters pipeline = trained.pipeline;
-  if (opt.has("samples"))
-    pipeline.sampling.samples_per_object = run->sampling.samples_per_object;
+  auto classifier = std::make_shared<pcl::ibs::RelationClassifier>();
+  if (!classifier->load(model_path))
+    throw std::runtime_error(classifier->getLastError());
+  // Describe the scene the way the training pairs were described (the model's parameters),
+  // unless the options say otherwise.
+  pcl::ibs::SceneRelationPipeline pipeline;
+  pipeline.setClassifier(classifier);
+  pcl::ibs::PairDescriptionParameters params = pipeline.getParameters();
+  applySceneOptions(opt, params.sampling, params.ibs);
+  params.relation.ibs_samples =
+      opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
   if (opt.has("seed"))
-    pipeline.sampling.seed = run->sampling.seed;
-  if (opt.has("refine-rounds"))
-    pipeline.max_refinement_rounds = run->refine_rounds;
-  if (opt.has("sphere-scale"))
-    pipeline.bounding_sphere_scale = run->sphere_scale;
-  pipeline.sampling.keep_all_points = run->sampling.keep_all_points;
-  pipeline.relation.ibs_samples =
-      opt.getCount("ibs-samples", pipeline.relation.ibs_samples, 50000000UL);
-  pipeline.relation.seed = pipeline.sampling.seed;
-  pipeline.relation.shape_threads = 1; // the parallelism is over pairs
-  // The scene-wide IBS (which objects interact) with the same sampling.
-  run->sampling.samples_per_object = pipeline.sampling.samples_per_object;
-  run->sampling.seed = pipeline.sampling.seed;
-  run->refine_rounds = pipeline.max_refinement_rounds;
-  run->sphere_scale = pipeline.bounding_sphere_scale;
-  const unsigned threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+    params.relation.seed = params.sampling.seed;
+  pipeline.setParameters(params);
+  pipeline.setNumberOfThreads(static_cast<unsigned>(opt.getCount("threads", 0, 1024)));
 
-  // The scene's IBS says which objects interact (share a bisector); each such ordered pair is
-  // then described on the IBS of the two objects alone, as the training pairs were.
   Progress progress(opt.has("quiet"));
   loadSceneObjects(*run, progress);
-  pcl::ibs::Scene scene = run->scene; // names checked before the IBS is computed
+  pcl::ibs::Scene scene = run->scene;
   scene.up = sceneUp(opt, scene);
-  const pcl::ibs::SceneObject* only =
-      opt.has("reference") ? &findObject(scene, opt.get("reference")) : nullptr;
-  computeLoadedSceneIBS(*run, progress);
-  const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
-  // Ordered pairs that interact; each unordered one is one job (one IBS, both directions)
-  // unless only the reference's relations are asked for.
-  using Pair = std::pair<const pcl::ibs::SceneObject*, const pcl::ibs::SceneObject*>;
-  std::vector<Pair> ordered, jobs;
-  for (const auto& a : scene.objects)
-    for (const auto& b : scene.objects)
-      if (a.label != b.label && (!only || only->label == a.label) &&
-          !ibs.polygonsOfPair(a.label, b.label).empty()) {
-        ordered.emplace_back(&a, &b);
-        if (only || &a < &b)
-          jobs.emplace_back(&a, &b);
-      }
-
-  // Filled per ordered pair (distinct slots: no lock needed for them).
-  std::map<Pair, nlohmann::json> results;
-  for (const auto& p : ordered)
-    results[p] = {{"reference", p.first->name},
-                  {"other", p.second->name},
-                  {"reference_label", p.first->label},
-                  {"other_label", p.second->label}};
-  auto record = [&](const Pair& p, const pcl::ibs::RelationDescriptor& d) {
-    nlohmann::json& r = results.at(p);
-    const pcl::ibs::RelationPrediction prediction = classifier.predict(d);
-    if (prediction.class_id == 0)
-      throw std::runtime_error("the model cannot classify this descriptor");
-    nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
-    for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
-      const std::string name = classifier.className(classifier.classes()[k]);
-      votes[name] = prediction.votes[k];
-      decision[name] = prediction.decision[k];
-    }
-    r["class_id"] = prediction.class_id;
-    r["class"] = classifier.className(prediction.class_id);
-    r["votes"] = votes;
-    r["decision_values"] = decision;
-  };
-  // E.g. a pair whose every IBS triangle has zero importance for one side (too far apart, or
-  // facing away) has no descriptor: say so for that relation and go on with the others.
-  auto describeOne = [&](const Pair& p) {
-    try {
-      record(p, pcl::ibs::describeScenePair(scene, p.first->label, p.second->label, pipeline));
-    } catch (const std::runtime_error& e) {
-      results.at(p)["class"] = nullptr;
-      results.at(p)["error"] = e.what();
-    }
-  };
+  if (opt.has("reference"))
+    pipeline.setReferenceObject(findObject(scene, opt.get("reference")).label);
   ProgressBar bar("classify", opt.has("quiet"));
-  std::mutex bar_mutex;
-  std::size_t done = 0;
-  pcl::ibs::parallelFor(jobs.size(), threads, [&](std::size_t i) {
-    const Pair& p = jobs[i];
-    const Pair back(p.second, p.first);
-    if (only) {
-      describeOne(p);
-    } else {
-      try {
-        const auto both =
-            pcl::ibs::describeScenePairBothWays(scene, p.first->label, p.second->label, pipeline);
-        record(p, both.first);
-        record(back, both.second);
-      } catch (const std::runtime_error&) { // one side may still have a descriptor
-        describeOne(p);
-        describeOne(back);
-      }
-    }
-    std::lock_guard<std::mutex> lock(bar_mutex);
-    bar.update(++done, jobs.size());
-  });
+  pipeline.setProgressCallback(
+      [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  const pcl::ibs::SceneRelations result = pipeline.compute(scene);
+
   std::size_t unclassified = 0;
   nlohmann::json relations = nlohmann::json::array();
-  for (const auto& p : ordered) {
-    unclassified += results.at(p).contains("error");
-    relations.push_back(results.at(p));
+  for (const auto& r : result.relations) {
+    unclassified += !r.described();
+    relations.push_back(relationJson(r, scene, *classifier));
   }
-  run->timings["classify"] =
-      bar.finish(std::to_string(ordered.size() - unclassified) + " ordered pairs classified, " +
-                 std::to_string(unclassified) + " without a descriptor");
+  run->timings["scene_ibs"] = result.ibs.sample_ms + result.ibs.ibs_ms;
+  run->timings["classify"] = bar.finish(std::to_string(result.relations.size() - unclassified) +
+                                        " ordered pairs classified, " +
+                                        std::to_string(unclassified) + " without a descriptor");
   run->timings["total"] = progress.total();
   const Eigen::Vector3f& up = scene.up;
   const std::string text =
       nlohmann::json({{"scene", run->scene_path},
                       {"model", model_path},
-                      {"feature_set", pcl::ibs::toString(classifier.getFeatureSet())},
+                      {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
+                      {"descriptor_parameters", pcl::ibs::parametersKey(params)},
                       {"up", {up.x(), up.y(), up.z()}},
                       {"relations", relations},
                       {"timings_ms", run->timings}})

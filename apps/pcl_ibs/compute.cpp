@@ -88,9 +88,9 @@ int compute(const Options& opt) {
   Progress progress(opt.has("quiet"));
   computeSceneIBS(*run, progress);
   const pcl::ibs::Scene& scene = run->scene;
-  const pcl::ibs::SceneSamples& sampled = run->sampled;
-  const auto& sampling = run->sampling;
-  const auto& ibs = run->ibs;
+  const pcl::ibs::SceneSamples& sampled = run->result.sampled;
+  const auto& sampling = run->params.sampling;
+  const auto& ibs = run->ibs();
   const pcl::ibs::IBSMesh& surface = ibs.getIBS();
   const auto& report = ibs.getRefinementReport();
   const auto& stats = ibs.getBisectorStats();
@@ -135,27 +135,28 @@ int compute(const Options& opt) {
                            {"mean_distance", s.mean_distance},
                            {"betti", bettiJson(s.betti)}});
     timings["total"] = progress.total();
-    const nlohmann::json summary = {{"scene", run->scene_path},
-                                    {"output", output},
-                                    {"parameters",
-                                     {{"samples_per_object", sampling.samples_per_object},
-                                      {"seed", sampling.seed},
-                                      {"refine_rounds", run->refine_rounds},
-                                      {"bounding_sphere_scale", run->sphere_scale},
-                                      {"keep_all_points", sampling.keep_all_points},
-                                      {"label_scheme", run->label_scheme},
-                                      {"cloud_unit_m", run->cloud_unit}}},
-                                    {"objects", objects},
-                                    {"ibs",
-                                     {{"polygons", surface.size()},
-                                      {"vertices", surface.vertices.size()},
-                                      {"area", surface.area(surface.allPolygons())},
-                                      {"voronoi_sites", stats.sites},
-                                      {"unbounded_ridges_dropped", stats.unbounded_dropped}}},
-                                    {"betti", bettiJson(betti)},
-                                    {"pairs", pair_list},
-                                    {"refinement", refinementJson(report)},
-                                    {"timings_ms", timings}};
+    const nlohmann::json summary = {
+        {"scene", run->scene_path},
+        {"output", output},
+        {"parameters",
+         {{"samples_per_object", sampling.samples_per_object},
+          {"seed", sampling.seed},
+          {"refine_rounds", run->params.ibs.max_refinement_rounds},
+          {"bounding_sphere_scale", run->params.ibs.bounding_sphere_scale},
+          {"keep_all_points", sampling.keep_all_points},
+          {"label_scheme", run->label_scheme},
+          {"cloud_unit_m", run->cloud_unit}}},
+        {"objects", objects},
+        {"ibs",
+         {{"polygons", surface.size()},
+          {"vertices", surface.vertices.size()},
+          {"area", surface.area(surface.allPolygons())},
+          {"voronoi_sites", stats.sites},
+          {"unbounded_ridges_dropped", stats.unbounded_dropped}}},
+        {"betti", bettiJson(betti)},
+        {"pairs", pair_list},
+        {"refinement", refinementJson(report)},
+        {"timings_ms", timings}};
     std::ofstream out(opt.get("summary"));
     out << summary.dump(2) << "\n";
     if (!out)

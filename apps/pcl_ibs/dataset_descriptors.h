@@ -3,10 +3,10 @@
 // progress bar, and training with one.
 #include "options.h"
 
+#include <pcl/ibs/analysis/dataset_features.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 
-#include <map>
 #include <string>
 #include <vector>
 
@@ -17,18 +17,12 @@ struct DescriptorOptions {
   unsigned threads = 0;
 };
 
-/** --samples (per object, default 1000), --ibs-samples (1000), --seed (1), --threads. */
+/** --samples, --ibs-samples, --seed over the library's defaults (PairDescriptionParameters);
+ * --threads. */
 DescriptorOptions parseDescriptorOptions(const Options& opt);
-/** The options as model metadata, and back (missing keys keep the defaults). */
-std::map<std::string, std::string> descriptorMetadata(const DescriptorOptions& o);
-DescriptorOptions descriptorOptionsFromMetadata(const std::map<std::string, std::string>& m);
 
-struct LabelledDescriptors {
-  std::vector<pcl::ibs::RelationDescriptor> descriptors; ///< the pairs that could be described
-  std::vector<int> labels;                               ///< their class ids
-  std::vector<bool> complex;                             ///< their complex flags
-  std::vector<std::string> class_names;                  ///< the index's, class 1 first
-  long long seed = -1;                                   ///< the data set's generator seed
+/** A data set's described pairs and how they were obtained. */
+struct LabelledDescriptors : pcl::ibs::LabelledDescriptors {
   double milliseconds = 0.0;
   std::size_t computed = 0, from_cache = 0;
 };

@@ -33,13 +33,14 @@ cv::Mat toMat(vtkImageData* image) {
 /** One pair: a in orange, b in blue, their IBS in translucent green, cropped to the pair. */
 cv::Mat renderPair(const std::string& scene_path, const Options& opt, int size) {
   auto run = parseSceneOptions(opt, scene_path);
-  run->sampling.samples_per_object = opt.getCount("samples", 800);
+  if (!opt.has("samples"))
+    run->params.sampling.samples_per_object = 800; // a thumbnail needs no more
   Progress quiet(true);
   computeSceneIBS(*run, quiet);
   const pcl::ibs::Scene& scene = run->scene;
   const Eigen::AlignedBox3f box = pcl::ibs::sceneBounds(scene);
   const Eigen::Vector3f grow = 0.15f * box.sizes();
-  const pcl::PolygonMesh ibs = cropped(run->ibs.getIBS().toPolygonMesh(),
+  const pcl::PolygonMesh ibs = cropped(run->ibs().getIBS().toPolygonMesh(),
                                        Eigen::AlignedBox3f(box.min() - grow, box.max() + grow));
 
   auto viewer = offscreenViewer(size, size);

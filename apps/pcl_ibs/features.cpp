@@ -38,7 +38,8 @@ int features(const Options& opt) {
         std::filesystem::weakly_canonical(output))
       throw UsageError("--ibs-cloud names the same file as --output");
   }
-  const std::size_t ibs_samples = opt.getCount("ibs-samples", 1000, 50000000UL);
+  const std::size_t ibs_samples =
+      opt.getCount("ibs-samples", pcl::ibs::RelationParameters().ibs_samples, 50000000UL);
   if (ibs_samples == 0)
     throw UsageError("--ibs-samples must be at least 1");
 
@@ -55,12 +56,12 @@ int features(const Options& opt) {
   } else {
     for (const auto& o : scene.objects)
       if (o.label != reference.label &&
-          !run->ibs.getIBS().polygonsOfPair(reference.label, o.label).empty())
+          !run->ibs().getIBS().polygonsOfPair(reference.label, o.label).empty())
         others.push_back(&o);
   }
   const Eigen::Vector3f up = sceneUp(opt, scene);
 
-  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs.getIBS());
+  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs().getIBS());
   pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
   nlohmann::json relations = nlohmann::json::array();
   for (const auto* other : others) {
@@ -69,10 +70,10 @@ int features(const Options& opt) {
                                "' share no IBS");
     pcl::ibs::RelationParameters relation;
     relation.ibs_samples = ibs_samples;
-    relation.seed = run->sampling.seed;
+    relation.seed = run->params.sampling.seed;
     pcl::PointCloud<pcl::ibs::IBSSample> ibs_cloud;
     const pcl::ibs::RelationDescriptor d = pcl::ibs::describeRelation(
-        ibs, run->ibs.getSamples(), reference.label, other->label, up, relation, &ibs_cloud);
+        ibs, run->ibs().getSamples(), reference.label, other->label, up, relation, &ibs_cloud);
     all_samples += ibs_cloud;
     relations.push_back({{"reference", reference.name},
                          {"other", other->name},

@@ -10,9 +10,12 @@ namespace pcl_ibs_cli {
 Progress::Progress(bool quiet) : quiet_(quiet), start_(Clock::now()), stage_(start_) {}
 
 double Progress::done(const char* what, const std::string& detail) {
-  const auto now = Clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(now - stage_).count();
-  stage_ = now;
+  return report(what, std::chrono::duration<double, std::milli>(Clock::now() - stage_).count(),
+                detail);
+}
+
+double Progress::report(const char* what, double ms, const std::string& detail) {
+  stage_ = Clock::now();
   if (!quiet_)
     std::fprintf(stderr, "[pcl_ibs] %-10s %8.0f ms  %s\n", what, ms, detail.c_str());
   return ms;
@@ -23,8 +26,8 @@ double Progress::total() const {
 }
 
 const std::set<std::string>& sceneValuedOptions() {
-  static const std::set<std::string> v = {"samples", "refine-rounds", "seed", "sphere-scale",
-                                          "label-scheme", "unit"};
+  static const std::set<std::string> v = {"samples",      "refine-rounds", "seed",
+                                          "sphere-scale", "label-scheme",  "unit"};
   return v;
 }
 
@@ -34,16 +37,25 @@ const std::set<std::string>& sceneFlagOptions() {
 }
 
 namespace {
-const char* kSceneOptionsHelp =
-    "  --samples N               samples per object (default 2000)\n"
-    "  --refine-rounds K         refinement rounds at most (default 8; 0 = off)\n"
-    "  --seed S                  sampling seed (default 1)\n"
-    "  --sphere-scale F          bounding sphere diameter / scene diagonal (default 1.5)\n"
-    "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
-    "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
-    "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
-    "  --overwrite               replace output files that exist\n"
-    "  --quiet                   no progress lines\n";
+/** The help text of the scene options, with the library's defaults. */
+std::string sceneOptionsHelp() {
+  const pcl::ibs::SceneIBSParameters d;
+  char text[1024];
+  std::snprintf(
+      text, sizeof text,
+      "  --samples N               samples per object (default %zu)\n"
+      "  --refine-rounds K         refinement rounds at most (default %u; 0 = off)\n"
+      "  --seed S                  sampling seed (default %u)\n"
+      "  --sphere-scale F          bounding sphere diameter / scene diagonal (default %g)\n"
+      "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
+      "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
+      "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
+      "  --overwrite               replace output files that exist\n"
+      "  --quiet                   no progress lines\n",
+      d.sampling.samples_per_object, d.ibs.max_refinement_rounds, d.sampling.seed,
+      d.ibs.bounding_sphere_scale);
+  return text;
+}
 } // namespace
 
 const char* kUpOptionsHelp =
@@ -54,7 +66,8 @@ const char* kUpOptionsHelp =
 
 std::string sceneUsage(const char* format, bool with_up) {
   std::string u(format);
-  return u.replace(u.find("%s"), 2, std::string(with_up ? kUpOptionsHelp : "") + kSceneOptionsHelp);
+  return u.replace(u.find("%s"), 2,
+                   std::string(with_up ? kUpOptionsHelp : "") + sceneOptionsHelp());
 }
 
 const std::set<std::string>& upOptions() {
@@ -72,14 +85,14 @@ Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene) {
   return parseAxis("up", opt.get("up"));
 }
 
-std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt) {
+std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one SCENE argument (see --help)");
   return parseSceneOptions(opt, opt.positional()[0]);
 }
 
-std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::string& scene_path) {
-  auto run = std::make_unique<SceneIBS>();
+std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::string& scene_path) {
+  auto run = std::make_unique<SceneRun>();
   run->scene_path = scene_path;
   run->label_scheme = opt.get("label-scheme", "as-is");
   const std::string unit = opt.get("unit", "m");
@@ -93,25 +106,36 @@ std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::strin
     throw UsageError("--unit is 'm', 'cm' or 'mm', not '" + unit + "'");
   if (run->label_scheme != "as-is" && run->label_scheme != "mosd")
     throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + run->label_scheme + "'");
-  run->sampling.samples_per_object = opt.getCount("samples", 2000);
-  if (run->sampling.samples_per_object < 4)
-    throw UsageError("--samples must be at least 4");
-  run->sampling.seed = static_cast<unsigned>(opt.getCount("seed", 1, 0xffffffffUL));
-  run->sampling.keep_all_points = opt.has("keep-all-points");
-  run->refine_rounds = static_cast<unsigned>(
-      opt.getCount("refine-rounds", pcl::ibs::IBSParameters().max_refinement_rounds, 1000));
-  run->sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 1.5));
-  if (!(run->sphere_scale > 1.0f) || run->sphere_scale > 1000.f)
-    throw UsageError("--sphere-scale must be greater than 1 (and sensible)");
+  applySceneOptions(opt, run->params.sampling, run->params.ibs);
   return run;
 }
 
-void computeSceneIBS(SceneIBS& run, Progress& progress) {
+void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sampling,
+                       pcl::ibs::IBSParameters& ibs) {
+  if (opt.has("samples")) {
+    sampling.samples_per_object = opt.getCount("samples", 0);
+    if (sampling.samples_per_object < 4)
+      throw UsageError("--samples must be at least 4");
+  }
+  if (opt.has("seed"))
+    sampling.seed = static_cast<unsigned>(opt.getCount("seed", 0, 0xffffffffUL));
+  if (opt.has("keep-all-points"))
+    sampling.keep_all_points = true;
+  if (opt.has("refine-rounds"))
+    ibs.max_refinement_rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 0, 1000));
+  if (opt.has("sphere-scale")) {
+    ibs.bounding_sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 0.0));
+    if (!(ibs.bounding_sphere_scale > 1.0f) || ibs.bounding_sphere_scale > 1000.f)
+      throw UsageError("--sphere-scale must be greater than 1 (and sensible)");
+  }
+}
+
+void computeSceneIBS(SceneRun& run, Progress& progress) {
   loadSceneObjects(run, progress);
   computeLoadedSceneIBS(run, progress);
 }
 
-void loadSceneObjects(SceneIBS& run, Progress& progress) {
+void loadSceneObjects(SceneRun& run, Progress& progress) {
   pcl::ibs::SceneLoadOptions load_options;
   if (run.label_scheme == "mosd")
     load_options.label_scheme = pcl::ibs::LabelScheme::MOSD;
@@ -126,28 +150,18 @@ void loadSceneObjects(SceneIBS& run, Progress& progress) {
   pcl::ibs::requireAtLeastTwoObjects(run.scene);
 }
 
-void computeLoadedSceneIBS(SceneIBS& run, Progress& progress) {
-  run.sampled = pcl::ibs::sampleScene(run.scene, run.sampling);
-  run.timings["sample"] = progress.done(
-      "sample", std::to_string(run.sampled.samples->size()) + " samples, " +
-                    std::to_string(run.sampled.reference->size()) + " reference points");
-
-  run.ibs.setInputCloud(run.sampled.samples);
-  run.ibs.setReferenceCloud(run.sampled.reference);
-  run.ibs.setObjectSurfaces(run.sampled.surfaces);
-  run.ibs.setMaxRefinementRounds(run.refine_rounds);
-  run.ibs.setBoundingSphereScale(run.sphere_scale);
-  pcl::PolygonMesh mesh;
-  run.ibs.reconstruct(mesh);
-  const pcl::ibs::IBSMesh& surface = run.ibs.getIBS();
-  if (surface.empty())
-    throw std::runtime_error("the IBS is empty (Qhull failed, or no two objects face each other)");
-  const auto& report = run.ibs.getRefinementReport();
-  run.timings["ibs"] =
-      progress.done("ibs", std::to_string(surface.size()) + " polygons, " +
+void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {
+  run.result = pcl::ibs::computeSceneIBS(run.scene, run.params);
+  const pcl::ibs::SceneSamples& sampled = run.result.sampled;
+  const std::string sample_text = std::to_string(sampled.samples->size()) + " samples, " +
+                                  std::to_string(sampled.reference->size()) + " reference points";
+  const auto& report = run.ibs().getRefinementReport();
+  const auto& stats = run.ibs().getBisectorStats();
+  const std::string ibs_text = std::to_string(run.ibs().getIBS().size()) + " polygons, " +
                                std::to_string(report.rounds) + " refinement rounds, " +
-                               std::to_string(report.penetrations_left) + " penetrations left");
-  const auto& stats = run.ibs.getBisectorStats();
+                               std::to_string(report.penetrations_left) + " penetrations left";
+  run.timings["sample"] = progress.report("sample", run.result.sample_ms, sample_text);
+  run.timings["ibs"] = progress.report("ibs", run.result.ibs_ms, ibs_text);
   run.timings["qhull"] = stats.qhull_ms;
   run.timings["ridge_extraction"] = stats.extraction_ms;
   run.timings["refinement"] = report.milliseconds;

@@ -3,8 +3,7 @@
 // unlabelled scans) -> sample -> IBS, with a progress line a stage.
 #include "options.h"
 
-#include <pcl/ibs/filters/scene_sampler.h>
-#include <pcl/ibs/interaction_bisector_surface.h>
+#include <pcl/ibs/analysis/scene_ibs.h>
 #include <pcl/ibs/scene.h>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +21,8 @@ public:
   explicit Progress(bool quiet);
   /** Ends the current stage; returns its milliseconds. */
   double done(const char* what, const std::string& detail = "");
+  /** A stage timed elsewhere (a library call that measured its own steps); returns ms. */
+  double report(const char* what, double ms, const std::string& detail = "");
   double total() const;
 
 private:
@@ -39,30 +40,38 @@ std::string sceneUsage(const char* format, bool with_up = false);
 /** --up and --up-from, for the subcommands whose descriptors depend on the up axis. */
 const std::set<std::string>& upOptions();
 
-struct SceneIBS {
+/** One scene-based command's run: the scene options, the scene, its IBS. */
+struct SceneRun {
   std::string scene_path;
-  pcl::ibs::Scene scene;
-  pcl::ibs::SceneSamplingParameters sampling;
-  pcl::ibs::SceneSamples sampled;
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   std::string label_scheme;
   float cloud_unit = 1.0f; ///< metres per unit of a .pcd/.ply scene (--unit)
-  unsigned refine_rounds = pcl::ibs::IBSParameters().max_refinement_rounds;
-  float sphere_scale = 1.5f;
+  /** --samples, --seed, --keep-all-points, --refine-rounds, --sphere-scale over the library's
+   * defaults (SceneIBSParameters). */
+  pcl::ibs::SceneIBSParameters params;
+  pcl::ibs::Scene scene;
+  pcl::ibs::SceneIBS result;
   nlohmann::json timings;
+
+  const pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL>& ibs() const {
+    return *result.surface;
+  }
 };
 
 /** Parses the scene options (UsageError on bad values); call before any output is written. */
-std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt);
+std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt);
 /** The same for a command whose positional arguments hold more than the scene. */
-std::unique_ptr<SceneIBS> parseSceneOptions(const Options& opt, const std::string& scene_path);
+std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::string& scene_path);
+/** Sets the sampling and IBS parameters the options give (and only those) in `sampling` and
+ * `ibs`; UsageError on bad values. */
+void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sampling,
+                       pcl::ibs::IBSParameters& ibs);
 
-/** Loads, segments, samples and computes the IBS; throws on failure (one-line messages). */
-void computeSceneIBS(SceneIBS& run, Progress& progress);
-/** The two halves of computeSceneIBS, for commands that check object names in between:
- * load (and segment an unlabelled scan), then sample and compute the IBS. */
-void loadSceneObjects(SceneIBS& run, Progress& progress);
-void computeLoadedSceneIBS(SceneIBS& run, Progress& progress);
+/** Loads the scene (segmenting an unlabelled scan) and computes its IBS; throws on failure
+ * (one-line messages). */
+void computeSceneIBS(SceneRun& run, Progress& progress);
+/** The two halves of computeSceneIBS, for commands that check object names in between. */
+void loadSceneObjects(SceneRun& run, Progress& progress);
+void computeLoadedSceneIBS(SceneRun& run, Progress& progress);
 
 /** The up axis the options ask for: --up x,y,z, or --up-from OBJECT (the normal of the plane
  * fitted to that object, toward the others: the table of a tabletop scan), else the scene's.

@@ -89,7 +89,7 @@ int section(const Options& opt) {
     return cv::Point2d((p[u_axis] - win[0]) * scale, height - (p[v_axis] - win[1]) * scale);
   };
   std::array<V3, 2> seg;
-  const float slab = 0.5f * run->ibs.getRefinementReport().contact_distance;
+  const float slab = 0.5f * run->ibs().getRefinementReport().contact_distance;
   for (std::size_t k = 0; k < run->scene.objects.size(); ++k) {
     const auto& o = run->scene.objects[k];
     const cv::Scalar colour = kColours[k % 6];
@@ -108,14 +108,14 @@ int section(const Options& opt) {
           cv::circle(image, px(p.getVector3fMap()), 1, colour, cv::FILLED);
     }
   }
-  const pcl::ibs::IBSMesh& ibs = run->ibs.getIBS();
+  const pcl::ibs::IBSMesh& ibs = run->ibs().getIBS();
   for (const auto& poly : ibs.polygons)
     for (std::size_t i = 1; i + 1 < poly.vertices.size(); ++i)
       if (cutTriangle(ibs.vertices[poly.vertices[0]].getVector3fMap(),
                       ibs.vertices[poly.vertices[i]].getVector3fMap(),
                       ibs.vertices[poly.vertices[i + 1]].getVector3fMap(), axis, at, seg))
         cv::line(image, px(seg[0]), px(seg[1]), cv::Scalar(40, 170, 40), 1, cv::LINE_AA);
-  const auto& r = run->ibs.getRefinementReport();
+  const auto& r = run->ibs().getRefinementReport();
   const std::string caption = opt.get("title", "") + (opt.has("title") ? "   " : "") +
                               "penetrations left " + std::to_string(r.penetrations_left) +
                               ", rounds " + std::to_string(r.rounds);

@@ -3,6 +3,7 @@
 #include <pcl/common/io.h>
 #include <pcl/ibs/ibs_computation.h>
 
+#include "benchmark_baselines.h"
 #include "surface_refinement.h"
 
 #include <array>
@@ -278,7 +279,9 @@ public:
   bool compute() {
     if (labels_.size() < 5)
       return false;
-    return computeVoronoiBisector(xyz, labels_, mesh, nullptr, nullptr);
+    BisectorResult local = computeVoronoiBisector(xyz, labels_);
+    mesh = std::move(local.mesh);
+    return local.ok();
   }
   /** Every sample within r of v is in the local set (v and its sphere lie within one new
    * point's reach) -- and, r being under max_radius, no bounding-sphere site is either. */
@@ -318,6 +321,9 @@ IBSResult& finish(IBSResult& res, std::chrono::steady_clock::time_point t0) {
       res.bisector.qhull_ms - res.bisector.extraction_ms;
   res.samples.width = static_cast<std::uint32_t>(res.samples.size());
   res.samples.height = 1;
+  if (res.mesh.empty())
+    res.error = "the IBS has no polygon: no two objects share a Voronoi face inside the "
+                "bounding sphere";
   return res;
 }
 
@@ -423,9 +429,11 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     for (const auto& p : samples)
       sample_labels.push_back(p.label);
     std::vector<double> xyz = voronoiSites(samples, params);
-    std::string error;
-    if (!computeVoronoiBisector(xyz, sample_labels, res.mesh, &res.bisector, &error)) {
-      res.error = error;
+    BisectorResult bisector = computeVoronoiBisector(xyz, sample_labels);
+    res.mesh = std::move(bisector.mesh);
+    res.bisector = bisector.stats;
+    if (!bisector.ok()) {
+      res.error = bisector.error;
       xyz.clear();
     }
     return xyz;

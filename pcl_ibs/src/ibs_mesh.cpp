@@ -64,7 +64,12 @@ pcl::PolygonMesh IBSMesh::toPolygonMesh(const std::vector<std::size_t>& polygon_
 }
 
 pcl::PolygonMesh IBSMesh::toPolygonMesh() const {
-  return toPolygonMesh(allPolygons());
+  // The vertices as they are numbered here (every one is used by some polygon), so the mesh is
+  // the one reconstruct(points, polygons) gives, vertex for vertex.
+  pcl::PolygonMesh mesh;
+  pcl::toPCLPointCloud2(vertices, mesh.cloud);
+  mesh.polygons = polygons;
+  return mesh;
 }
 
 Eigen::Vector3f IBSMesh::normal(std::size_t polygon) const {

@@ -1,3 +1,4 @@
+#include "benchmark_baselines.h"
 #include "union_find.h"
 
 #include <pcl/ibs/voronoi_bisector.h>
@@ -40,18 +41,18 @@ public:
   QhullRun(const QhullRun&) = delete;
   QhullRun& operator=(const QhullRun&) = delete;
 
-  bool run(const std::vector<double>& xyz, std::string* error) {
+  bool run(const std::vector<double>& xyz, std::string& error) {
     const int n = static_cast<int>(xyz.size() / 3);
     // Qhull does not modify the input when ismalloc is False, but its API takes a non-const
     // pointer.
     auto* points = const_cast<coordT*>(xyz.data());
     const int code = qh_new_qhull(&qh_, 3, n, points, False, kQhullOptions, nullptr, err_);
-    if (code != 0 && error) {
+    if (code != 0) {
       std::fflush(err_);
       std::string text = err_text_ ? std::string(err_text_, err_size_) : std::string();
       const auto nl = text.find('\n');
-      *error = "Qhull failed (code " + std::to_string(code) +
-               "): " + (nl == std::string::npos ? text : text.substr(0, nl));
+      error = "Qhull failed (code " + std::to_string(code) +
+              "): " + (nl == std::string::npos ? text : text.substr(0, nl));
     }
     return code == 0;
   }
@@ -221,22 +222,20 @@ void collectRidge(qhT* qh, FILE* fp, vertexT* vertex, vertexT* vertex_a, setT* c
 
 } // namespace
 
-bool computeVoronoiBisector(const std::vector<double>& xyz,
-                            const std::vector<std::uint32_t>& labels, IBSMesh& out,
-                            BisectorStats* stats, std::string* error) {
-  out = IBSMesh();
+BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
+                                      const std::vector<std::uint32_t>& labels) {
+  BisectorResult result;
   const std::size_t num_sites = xyz.size() / 3;
   if (num_sites < 5 || labels.size() > num_sites) {
-    if (error)
-      *error = "need at least 5 points in general position";
-    return false;
+    result.error = "need at least 5 points in general position";
+    return result;
   }
-  BisectorStats local;
+  BisectorStats& local = result.stats;
   local.sites = num_sites;
   const auto t0 = Clock::now();
   QhullRun run;
-  if (!run.run(xyz, error))
-    return false;
+  if (!run.run(xyz, result.error))
+    return result;
   local.qhull_ms = msSince(t0);
   const auto t1 = Clock::now();
   qhT* qh = run.qh();
@@ -255,7 +254,7 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
     facet->visitid = facet->upperdelaunay ? 0 : centres++;
   }
   local.voronoi_vertices = centres - 1;
-  RidgeCollector collector(xyz, labels, centres, out);
+  RidgeCollector collector(xyz, labels, centres, result.mesh);
 
   // One pass over the Delaunay cells. A cell whose sites belong to at most one object (the rest
   // being sphere sites) carries no IBS ridge: its sites' Voronoi cells meet at its centre without
@@ -326,23 +325,23 @@ bool computeVoronoiBisector(const std::vector<double>& xyz,
     return r;
   };
   regionOf(collector.outside());
-  out.sample_region.assign(num_sites, -1);
+  result.mesh.sample_region.assign(num_sites, -1);
   for (std::size_t i = 0; i < num_sites; ++i)
     if (is_site[i])
-      out.sample_region[i] = regionOf(static_cast<std::uint32_t>(i));
-  out.sample_region.resize(labels.size()); // regions of non-object sites are not needed later
-  out.num_regions = regions;
-  out.vertices.width = static_cast<std::uint32_t>(out.vertices.size());
-  out.vertices.height = 1;
+      result.mesh.sample_region[i] = regionOf(static_cast<std::uint32_t>(i));
+  result.mesh.sample_region.resize(
+      labels.size()); // regions of non-object sites are not needed later
+  result.mesh.num_regions = regions;
+  result.mesh.vertices.width = static_cast<std::uint32_t>(result.mesh.vertices.size());
+  result.mesh.vertices.height = 1;
   local.extraction_ms = msSince(t1);
-  if (stats)
-    *stats = local;
-  return true;
+  return result;
 }
 
 long delaunayBaseline(const std::vector<double>& xyz) {
   QhullRun run;
-  if (!run.run(xyz, nullptr))
+  std::string ignored; // the baseline reports failure as -1 only
+  if (!run.run(xyz, ignored))
     return -1;
   return run.qh()->num_facets;
 }

@@ -1,6 +1,8 @@
 // Descriptor extraction per object pair (issue: IBS + importance sampling + the four descriptors
 // at 1,000 samples; goal <= 100 ms per pair), timed beside two baselines in the same run: bare
 // Qhull Delaunay on the same points, and the DIS feature. Not a test: it asserts nothing.
+#include "benchmark_baselines.h"
+
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/dis.h>
 #include <pcl/ibs/features/relation_descriptor.h>

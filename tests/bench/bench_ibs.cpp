@@ -15,8 +15,10 @@
 // (BisectorStats, per iteration), other_ms (wall - qhull - extraction: input copy, bounding
 // sphere, refinement, mesh conversion), peak_MB (VmHWM after the case; the peak is reset through
 // /proc/self/clear_refs before it) and peak_delta_MB (that peak above the RSS at the reset).
+#include "benchmark_baselines.h"
 #include <pcl/PolygonMesh.h>
 #include <pcl/conversions.h>
+
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/filters/scene_sampler.h>
 #include <pcl/ibs/ibs_computation.h>
@@ -298,14 +300,14 @@ void BM_Bisector(benchmark::State& st, std::string name) {
   for (auto _ : st) {
     const auto t0 = Clock::now();
     {
-      pcl::ibs::IBSMesh out;
-      std::string error;
-      if (!pcl::ibs::computeVoronoiBisector(s.xyz, s.labels, out, &stats, &error)) {
-        st.SkipWithError(error.c_str());
+      const pcl::ibs::BisectorResult out = pcl::ibs::computeVoronoiBisector(s.xyz, s.labels);
+      if (!out.ok()) {
+        st.SkipWithError(out.error.c_str());
         break;
       }
-      polygons = out.size();
-      benchmark::DoNotOptimize(out.polygons.data());
+      stats = out.stats;
+      polygons = out.mesh.size();
+      benchmark::DoNotOptimize(out.mesh.polygons.data());
     }
     wall += msSince(t0);
     qhull += stats.qhull_ms;

@@ -1,6 +1,6 @@
 #include "ibs_fixtures.h"
 
-#include <pcl/ibs/interaction_bisector_surface.h>
+#include <pcl/ibs/analysis/scene_ibs.h>
 
 #include <string>
 
@@ -17,21 +17,16 @@ void addPoint(LabelledCloud& cloud, float x, float y, float z, std::uint32_t lab
 
 SceneIBS sceneIBS(const pcl::ibs::Scene& scene, std::size_t samples_per_object, unsigned seed,
                   unsigned refine_rounds) {
+  pcl::ibs::SceneIBSParameters params;
+  params.sampling.samples_per_object = samples_per_object;
+  params.sampling.seed = seed;
+  params.ibs.max_refinement_rounds = refine_rounds;
+  const pcl::ibs::SceneIBS computed = pcl::ibs::computeSceneIBS(scene, params);
   SceneIBS out;
-  pcl::ibs::SceneSamplingParameters params;
-  params.samples_per_object = samples_per_object;
-  params.seed = seed;
-  out.sampled = pcl::ibs::sampleScene(scene, params);
-  pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
-  ibs.setInputCloud(out.sampled.samples);
-  ibs.setReferenceCloud(out.sampled.reference);
-  ibs.setObjectSurfaces(out.sampled.surfaces);
-  ibs.setMaxRefinementRounds(refine_rounds);
-  pcl::PolygonMesh mesh;
-  ibs.reconstruct(mesh);
-  out.samples = ibs.getSamples();
-  out.ibs = ibs.getIBS();
-  out.report = ibs.getRefinementReport();
+  out.sampled = computed.sampled;
+  out.samples = computed.surface->getSamples();
+  out.ibs = computed.surface->getIBS();
+  out.report = computed.surface->getRefinementReport();
   return out;
 }
 

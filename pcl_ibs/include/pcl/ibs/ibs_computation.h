@@ -107,10 +107,6 @@ struct IBSResult {
 std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                                    float diameter_scale, std::size_t count);
 
-/** What computeIBS hands Qhull for these samples: their xyz, then the bounding sphere's. */
-std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
-                                 const IBSParameters& params);
-
 /**
  * The IBS of labelled samples (finite xyz). With surfaces (per label: mesh or dense points), or
  * failing that a reference cloud (its points become each object's surface), the IBS is refined

@@ -37,6 +37,26 @@ public:
 
   InteractionBisectorSurface() { this->check_tree_ = false; }
 
+  /** As SurfaceReconstruction's, which reads the input's header before checking there is an
+   * input (a crash without setInputCloud): here that is a PCL_ERROR and an empty output. Call
+   * these on this class, not through a pcl::SurfaceReconstruction pointer, to get the check. */
+  void reconstruct(pcl::PolygonMesh& output) {
+    if (hasInput(output.polygons))
+      pcl::SurfaceReconstruction<PointInT>::reconstruct(output);
+    else
+      output.cloud = pcl::PCLPointCloud2();
+  }
+  void reconstruct(PointCloudIn& points, std::vector<pcl::Vertices>& polygons) {
+    if (hasInput(polygons))
+      pcl::SurfaceReconstruction<PointInT>::reconstruct(points, polygons);
+    else
+      points.clear();
+  }
+
+  /** Every parameter at once (the setters below change one each); defaults in IBSParameters. */
+  void setParameters(const IBSParameters& params) { params_ = params; }
+  const IBSParameters& getParameters() const { return params_; }
+
   /** Bounding sphere diameter as a multiple of the scene's AABB diagonal (default 1.5). */
   void setBoundingSphereScale(float scale) { params_.bounding_sphere_scale = scale; }
   float getBoundingSphereScale() const { return params_.bounding_sphere_scale; }
@@ -83,6 +103,14 @@ public:
    * added (a reference point, a surface point, a contact pair's partner). */
   const pcl::Indices& getSampleInputIndices() const { return sample_input_; }
   const RefinementReport& getRefinementReport() const { return report_; }
+  /** Why the last reconstruct left its output empty, in one line (PCL_ERROR printed the same);
+   * empty after a success. reconstruct stops before computing anything without an input cloud,
+   * so that case is reported from the input itself. */
+  std::string getLastError() const {
+    if (!input_ || input_->empty())
+      return "no input cloud (setInputCloud with labelled points)";
+    return error_;
+  }
   const BisectorStats& getBisectorStats() const { return stats_; }
 
 protected:
@@ -94,6 +122,16 @@ protected:
   void performReconstruction(PointCloudIn& points, std::vector<pcl::Vertices>& polygons) override;
 
 private:
+  /** False (PCL_ERROR, polygons cleared) when there is no input cloud. */
+  bool hasInput(std::vector<pcl::Vertices>& polygons) const {
+    if (input_)
+      return true;
+    PCL_ERROR("[pcl::ibs::%s::reconstruct] No input cloud (setInputCloud).\n",
+              getClassName().c_str());
+    polygons.clear();
+    return false;
+  }
+
   /** Shared by both outputs; false (after PCL_ERROR) leaves the IBS empty. */
   bool computeSurface();
 
@@ -105,6 +143,7 @@ private:
   IBSMesh ibs_;
   RefinementReport report_;
   BisectorStats stats_;
+  std::string error_;
 };
 
 } // namespace ibs

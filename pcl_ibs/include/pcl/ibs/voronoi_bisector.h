@@ -24,30 +24,27 @@ struct BisectorStats {
   double extraction_ms = 0.0;        ///< time collecting ridges and regions
 };
 
+/** What computeVoronoiBisector gives: the IBS, its counters, and why it failed if it did. */
+struct BisectorResult {
+  IBSMesh mesh; ///< polygon sample indices refer to positions in the input xyz
+  BisectorStats stats;
+  std::string error; ///< one line; empty on success (the mesh is then empty on failure)
+  bool ok() const { return error.empty(); }
+};
+
 /**
  * Computes the bisector surface between labelled point sets.
  *
  * \param xyz        3 * n coordinates: first the object samples, then the non-object
  *                   (bounding sphere) samples that trim the surface.
  * \param labels     object label per object sample (size = number of object samples).
- * \param out        the IBS; polygon sample indices refer to positions in xyz.
- * \param stats      optional counters.
- * \param error      set to a one-line reason when false is returned.
  *
  * Degenerate input (cospherical or coplanar samples, duplicates) is handled by Qhull's facet
  * merging ('Qbb', no 'Qt'/'QJ'): cospherical sites share one Voronoi vertex instead of a cluster
  * of coincident ones, so the mesh stays a proper cell complex.
  */
-bool computeVoronoiBisector(const std::vector<double>& xyz,
-                            const std::vector<std::uint32_t>& labels, IBSMesh& out,
-                            BisectorStats* stats = nullptr, std::string* error = nullptr);
-
-/**
- * Bare Qhull Delaunay triangulation of the same points with the same options, and nothing
- * else: the baseline the IBS benchmark compares against. Returns the number of Delaunay cells,
- * or -1 on failure.
- */
-long delaunayBaseline(const std::vector<double>& xyz);
+BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
+                                      const std::vector<std::uint32_t>& labels);
 
 } // namespace ibs
 } // namespace pcl

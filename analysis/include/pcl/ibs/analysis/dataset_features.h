@@ -11,10 +11,10 @@
  * computed, bit for bit. A cache with another key is replaced; writePairDataset deletes it with the
  * pairs it belonged to.
  */
-#include <pcl/ibs/progress.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 #include <pcl/ibs/generators/pair_dataset.h>
+#include <pcl/ibs/progress.h>
 
 #include <cstddef>
 #include <string>
@@ -66,6 +66,20 @@ struct DatasetFeatures {
  */
 DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionParameters& params,
                                 unsigned threads, const ProgressCallback& progress = {});
+
+/** The pairs of a described data set that have a descriptor, with their classes: what a
+ * classifier trains on. */
+struct LabelledDescriptors {
+  std::vector<RelationDescriptor> descriptors;
+  std::vector<int> labels;              ///< class ids, parallel to descriptors
+  std::vector<bool> complex;            ///< complex-relation flags (classes 1-5), parallel
+  std::vector<std::string> class_names; ///< the index's, class 1 first
+  long long seed = -1;                  ///< the data set's generator seed (-1 unknown)
+};
+
+/** The described pairs of `features` (the failed ones left out).
+ * \throws std::runtime_error if no pair could be described. */
+LabelledDescriptors labelledDescriptors(const DatasetFeatures& features);
 
 } // namespace ibs
 } // namespace pcl

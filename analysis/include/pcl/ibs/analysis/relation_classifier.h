@@ -14,6 +14,7 @@
  * int class_id = classifier.predict(descriptor).class_id;
  * \endcode
  */
+#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 
 #include <cstddef>
@@ -117,8 +118,12 @@ public:
   /** Names for the class ids, saved with the model (index 0 = class 1). */
   void setClassNames(const std::vector<std::string>& names) { class_names_ = names; }
   const std::vector<std::string>& getClassNames() const { return class_names_; }
-  /** Free-form key/value notes saved with the model (e.g. the descriptor parameters it was
-   * trained with, so predictions can use the same). */
+  /** How the training descriptors were computed (sampling, IBS, importance sampling), saved
+   * with the model and read back by load(), so that a scene is described for prediction the way
+   * the training pairs were: SceneRelationPipeline::setClassifier adopts them. */
+  void setDescriptionParameters(const PairDescriptionParameters& p) { description_ = p; }
+  const PairDescriptionParameters& getDescriptionParameters() const { return description_; }
+  /** Free-form key/value notes saved with the model. */
   void setMetadata(const std::map<std::string, std::string>& m) { metadata_ = m; }
   const std::map<std::string, std::string>& getMetadata() const { return metadata_; }
   /** The name of a class id, or its number when no name is known. */
@@ -153,7 +158,8 @@ public:
   RelationPrediction predict(const RelationDescriptor& d) const;
 
   /** Save as an OpenCV FileStorage file (.yml, .xml or .json): the SVM plus feature set,
-   * scaling, classes and names. Returns false (PCL_ERROR) on failure. */
+   * scaling, classes, names and the description parameters. Returns false (PCL_ERROR) on
+   * failure. */
   bool save(const std::string& path) const;
   /** Load a model written by save(). Returns false (PCL_ERROR, model unchanged) on failure. */
   bool load(const std::string& path);
@@ -167,6 +173,7 @@ private:
   GridProgressCallback progress_;
   std::vector<std::string> class_names_;
   std::map<std::string, std::string> metadata_;
+  PairDescriptionParameters description_;
   FeatureScaling scaling_;
   std::vector<int> classes_;
   double c_ = 1.0, gamma_ = 1.0, train_ms_ = 0.0;

@@ -6,6 +6,7 @@
  * IBS(a, b) and estimate its descriptors. The `features` and `classify` commands, and the data
  * set feature extraction, all go through here, so a descriptor means the same everywhere.
  */
+#include <pcl/ibs/analysis/scene_ibs.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 #include <pcl/ibs/filters/scene_sampler.h>
 #include <pcl/ibs/ibs_computation.h>
@@ -20,6 +21,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,23 +40,31 @@ struct RelationParameters {
   unsigned shape_threads = 0;
 };
 
-/** Everything from a scene to a descriptor. */
+/** Everything from a scene to a descriptor. The defaults are stated here once: object sampling
+ * 1000 per object (the descriptor's own sample count is RelationParameters::ibs_samples, so
+ * the IBS need not be finer than that), the IBS's own parameters as IBSParameters has them. */
 struct PairDescriptionParameters {
-  /** Object sampling; 1000 samples per object by default (the descriptor's own sample count
-   * is RelationParameters::ibs_samples, so the IBS need not be finer). */
   SceneSamplingParameters sampling = [] {
     SceneSamplingParameters s;
     s.samples_per_object = 1000;
     return s;
   }();
-  unsigned max_refinement_rounds = IBSParameters().max_refinement_rounds;
-  float bounding_sphere_scale = IBSParameters().bounding_sphere_scale;
+  IBSParameters ibs;
   RelationParameters relation;
+
+  /** The object sampling and IBS part, as computeSceneIBS takes it. */
+  SceneIBSParameters sceneIBS() const { return {sampling, ibs}; }
 };
 
-/** A short text naming every parameter value; equal keys mean equal descriptors (used to key
- * caches). */
+/** A short text naming every parameter value that changes a descriptor; equal keys mean equal
+ * descriptors (used to key caches). Threads are left out: they change no value. */
 std::string parametersKey(const PairDescriptionParameters& params);
+
+/** The parameters as key/value text (what a model file stores, RelationClassifier::save), and
+ * back: keys that are missing keep the defaults. \throws std::runtime_error (one line) on a
+ * value that is not a number. */
+std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& params);
+PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, std::string>& kv);
 
 /** The points of `samples` with label `label`. */
 pcl::PointCloud<pcl::PointXYZ>::Ptr pointsWithLabel(const pcl::PointCloud<pcl::PointXYZL>& samples,

@@ -47,8 +47,9 @@ bool InteractionBisectorSurface<PointInT>::computeSurface() {
     detail::finiteLabelled(*reference_, nullptr, reference, reference_source);
   IBSResult result = computeIBS(samples, reference.empty() ? nullptr : &reference,
                                 surfaces_.empty() ? nullptr : &surfaces_, params_);
+  error_ = result.error;
   if (!result.ok()) {
-    PCL_ERROR("[pcl::ibs::%s::reconstruct] %s\n", getClassName().c_str(), result.error.c_str());
+    PCL_ERROR("[pcl::ibs::%s::reconstruct] %s\n", getClassName().c_str(), error_.c_str());
     return false;
   }
   ibs_ = std::move(result.mesh);
