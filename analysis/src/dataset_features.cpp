@@ -69,39 +69,6 @@ std::uint32_t labelOf(const Scene& scene, const std::string& name) {
 
 } // namespace
 
-PairIndex readPairIndex(const std::string& dir) {
-  const fs::path path = fs::path(dir) / "index.json";
-  if (!fs::is_regular_file(path))
-    throw std::runtime_error("'" + dir + "' is not a pair data set (no index.json)");
-  const nlohmann::json j = nlohmann::json::parse(readFile(path), nullptr, false);
-  if (!j.is_object() || !j.contains("pairs") || !j["pairs"].is_object())
-    throw std::runtime_error("'" + path.string() + "' is not a pair index (no \"pairs\" object)");
-  PairIndex index;
-  try {
-    if (j.contains("classes"))
-      index.classes = j["classes"].get<std::vector<std::string>>();
-    if (j.contains("seed"))
-      index.seed = j["seed"].get<long long>();
-    for (const auto& [file, e] : j["pairs"].items()) {
-      PairIndexEntry entry;
-      entry.scene_file = file;
-      entry.id = e.value("id", fs::path(file).stem().string());
-      entry.class_id = e.at("class_id").get<int>();
-      entry.class_name = e.value("class_name", std::string());
-      entry.complex = e.value("complex", false);
-      if (entry.class_id < 1)
-        throw std::runtime_error("pair '" + file + "' has class id " +
-                                 std::to_string(entry.class_id) + " (ids start at 1)");
-      index.pairs.push_back(std::move(entry));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("'" + path.string() + "' is malformed: " + e.what());
-  }
-  if (index.pairs.empty())
-    throw std::runtime_error("'" + path.string() + "' lists no pairs");
-  return index;
-}
-
 DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionParameters& params,
                                 unsigned threads, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();

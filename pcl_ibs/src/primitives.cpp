@@ -1,5 +1,4 @@
 #include <pcl/common/io.h>
-#include <pcl/common/transforms.h>
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/point_cloud.h>
@@ -322,17 +321,28 @@ pcl::PolygonMesh merge(const std::vector<pcl::PolygonMesh>& parts) {
   return out;
 }
 
+pcl::PolygonMesh flip(const pcl::PolygonMesh& mesh) {
+  pcl::PolygonMesh out = mesh;
+  for (auto& poly : out.polygons)
+    if (poly.vertices.size() > 2)
+      std::reverse(poly.vertices.begin() + 1, poly.vertices.end());
+  return out;
+}
+
 pcl::PolygonMesh transform(const pcl::PolygonMesh& mesh, const Eigen::Affine3f& t) {
-  pcl::PointCloud<pcl::PointXYZ> moved;
-  pcl::transformPointCloud(xyzOf(mesh), moved, t);
+  // Eigen's product, not pcl::transformPointCloud: its SSE path sums the terms in another order,
+  // and the pair data set (generators/), whose vertices the README's classifier figures rest on,
+  // was generated with this one. The same transform must give the same bits.
+  pcl::PointCloud<pcl::PointXYZ> moved = xyzOf(mesh);
+  for (auto& p : moved) {
+    const Eigen::Vector3f q = t * Eigen::Vector3f(p.getVector3fMap());
+    p.getVector3fMap() = q;
+  }
   pcl::PolygonMesh out;
   out.header = mesh.header;
   pcl::toPCLPointCloud2(moved, out.cloud);
   out.polygons = mesh.polygons;
-  if (t.linear().determinant() < 0.f)
-    for (auto& poly : out.polygons)
-      std::reverse(poly.vertices.begin(), poly.vertices.end());
-  return out;
+  return t.linear().determinant() < 0.f ? flip(out) : out;
 }
 
 double surfaceArea(const pcl::PolygonMesh& mesh) {

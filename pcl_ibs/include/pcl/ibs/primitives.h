@@ -58,8 +58,16 @@ pcl::PolygonMesh makeTorus(const Eigen::Vector3f& centre, const Eigen::Vector3f&
 pcl::PolygonMesh merge(const std::vector<pcl::PolygonMesh>& parts);
 
 /**
- * The mesh with its vertices transformed by t (the cloud becomes PointXYZ). A reflection
- * (det < 0) would turn outward normals inward, so polygons are then reversed to keep them out.
+ * The mesh turned inside out: every polygon's winding reversed (its first vertex kept), so its
+ * normals point into the solid. Merged inside a larger closed mesh, it is the wall of a cavity
+ * (a hollow ball, a closed can), as the inner box of makeBoxShell is.
+ */
+pcl::PolygonMesh flip(const pcl::PolygonMesh& mesh);
+
+/**
+ * The mesh with its vertices transformed by t (the cloud becomes PointXYZ), each as Eigen's
+ * `t * p` in single precision. A reflection (det < 0) would turn outward normals inward, so the
+ * mesh is then flipped to keep them out.
  */
 pcl::PolygonMesh transform(const pcl::PolygonMesh& mesh, const Eigen::Affine3f& t);
 

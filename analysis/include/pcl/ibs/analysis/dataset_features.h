@@ -23,25 +23,6 @@
 namespace pcl {
 namespace ibs {
 
-/** One pair of a data set's index.json. */
-struct PairIndexEntry {
-  std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
-  std::string id;
-  int class_id = 0;
-  std::string class_name;
-  bool complex = false;
-};
-
-/** A data set's index. */
-struct PairIndex {
-  std::vector<PairIndexEntry> pairs; ///< in scene file order
-  std::vector<std::string> classes;  ///< class names, index 0 = class 1
-  long long seed = -1;               ///< the generator seed, -1 if the index does not say
-};
-
-/** \throws std::runtime_error (one line) if `dir` holds no readable pair index. */
-PairIndex readPairIndex(const std::string& dir);
-
 struct DatasetFeatures {
   PairIndex index;
   /** Parallel to index.pairs; empty for a failed pair. */

@@ -77,5 +77,30 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
 void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
                       const ProgressCallback& progress = {});
 
+/** One pair of a data set's index.json. */
+struct PairIndexEntry {
+  std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
+  std::string id;
+  int class_id = 0;
+  std::string class_name;
+  bool complex = false;
+};
+
+/** A data set's index: what writePairDataset records in `<dir>/index.json`. */
+struct PairIndex {
+  std::vector<PairIndexEntry> pairs; ///< in scene file order
+  std::vector<std::string> classes;  ///< class names, index 0 = class 1
+  long long seed = -1;               ///< the generator seed, -1 if the index does not say
+};
+
+/**
+ * The index of the data set in `dir`. An index written by hand is accepted as long as it lists
+ * pairs with class ids of at least 1 (id, class name and complex flag have defaults: the scene
+ * file's stem, empty, false).
+ *
+ * \throws std::runtime_error (one line) if `dir` holds no readable pair index.
+ */
+PairIndex readPairIndex(const std::string& dir);
+
 } // namespace ibs
 } // namespace pcl
