@@ -288,6 +288,30 @@ TEST(Primitives, MergeConcatenatesAndReindexes) {
   EXPECT_TRUE(prim::merge({}).polygons.empty());
 }
 
+TEST(Primitives, FlipTurnsASolidIntoTheWallOfACavity) {
+  // A closed can: a capped 48-gon prism with a smaller one flipped inside it. The solid is the
+  // wall, so its volume is the difference of the two prisms' (n/2) r^2 sin(2 pi / n) h.
+  const int n = 48;
+  const auto outer =
+      prim::makeCylinder(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f::UnitZ(), 1.f, 2.f, n, true);
+  const auto inner =
+      prim::makeCylinder(Eigen::Vector3f(0, 0, 0.5f), Eigen::Vector3f::UnitZ(), 0.5f, 1.f, n, true);
+  const auto can = prim::merge({outer, prim::flip(inner)});
+  EXPECT_TRUE(closedAndOriented(can));
+  EXPECT_EQ(euler(can), 4); // two spheres
+  const double prism = 0.5 * n * std::sin(2 * kPi / n);
+  EXPECT_NEAR(signedVolume(can), prism * (1.0 * 2.0 - 0.25 * 1.0), 1e-5);
+  EXPECT_NEAR(prim::surfaceArea(can), prim::surfaceArea(outer) + prim::surfaceArea(inner), 1e-5);
+
+  // Alone, a flipped box has the box's volume negated; flipping twice gives the mesh back.
+  const auto box = prim::makeBox(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 2, 3));
+  EXPECT_NEAR(signedVolume(prim::flip(box)), -6.0, 1e-5);
+  const auto twice = prim::flip(prim::flip(box));
+  ASSERT_EQ(twice.polygons.size(), box.polygons.size());
+  for (std::size_t i = 0; i < box.polygons.size(); ++i)
+    EXPECT_EQ(twice.polygons[i].vertices, box.polygons[i].vertices);
+}
+
 TEST(Primitives, TransformKeepsAreaVolumeAndOutwardWinding) {
   const auto box = prim::makeBox(Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 2, 3));
   Eigen::Affine3f rigid = Eigen::Affine3f::Identity();
