@@ -18,6 +18,7 @@
 
 namespace prim = pcl::ibs::primitives;
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using Thinning = pcl::ibs::CloudThinning<pcl::PointXYZ>;
 
 namespace {
 
@@ -346,11 +347,12 @@ TEST(CloudThinning, KeepsOriginalPointsAtGuaranteedSpacing) {
     input.emplace(p.x, p.y, p.z);
 
   const float leaf = 0.05f;
-  pcl::ibs::CloudThinning t;
+  Thinning t;
   t.setInputCloud(scan);
   t.setSpacing(leaf);
   Cloud::Ptr out(new Cloud);
-  ASSERT_TRUE(t.filter(*out));
+  t.filter(*out);
+  ASSERT_FALSE(out->empty());
   ASSERT_GT(out->size(), 100u);
   for (const auto& p : *out) {
     ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
@@ -376,14 +378,16 @@ TEST(CloudThinning, KeepsOriginalPointsAtGuaranteedSpacing) {
 TEST(CloudThinning, WithoutSeparationPassItIsUniformSampling) {
   const auto scan = tiltedPlaneScan(160, 120, 0.01f);
   const float leaf = 0.05f;
-  pcl::ibs::CloudThinning t;
+  Thinning t;
   t.setInputCloud(scan);
   t.setSpacing(leaf);
   t.setMinSeparationRatio(0.f);
   Cloud raw, separated;
-  ASSERT_TRUE(t.filter(raw));
+  t.filter(raw);
+  ASSERT_FALSE(raw.empty());
   t.setMinSeparationRatio(0.5f);
-  ASSERT_TRUE(t.filter(separated));
+  t.filter(separated);
+  ASSERT_FALSE(separated.empty());
 
   pcl::UniformSampling<pcl::PointXYZ> us;
   us.setInputCloud(scan);
@@ -412,12 +416,13 @@ TEST(CloudThinning, WithoutSeparationPassItIsUniformSampling) {
 TEST(CloudThinning, TargetCountHonoured) {
   const auto scan = tiltedPlaneScan(160, 120, 0.01f);
   for (const std::size_t n : {150u, 600u, 2500u}) {
-    pcl::ibs::CloudThinning t;
+    Thinning t;
     t.setInputCloud(scan);
     t.setSpacing(0.2f); // overridden by the later target
     t.setTargetSamples(n);
     Cloud out;
-    ASSERT_TRUE(t.filter(out));
+    t.filter(out);
+    ASSERT_FALSE(out.empty());
     EXPECT_NEAR(static_cast<double>(out.size()), static_cast<double>(n), 0.1 * n);
     EXPECT_GT(t.getEffectiveSpacing(), 0.f);
   }
@@ -425,11 +430,12 @@ TEST(CloudThinning, TargetCountHonoured) {
   std::size_t finite = 0;
   for (const auto& p : *scan)
     finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-  pcl::ibs::CloudThinning t;
+  Thinning t;
   t.setInputCloud(scan);
   t.setTargetSamples(scan->size());
   Cloud out;
-  ASSERT_TRUE(t.filter(out));
+  t.filter(out);
+  ASSERT_FALSE(out.empty());
   EXPECT_EQ(out.size(), finite);
 }
 
@@ -438,36 +444,41 @@ TEST(CloudThinning, AllNanFails) {
   for (auto& p : *nans)
     p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
   nans->is_dense = false;
-  pcl::ibs::CloudThinning t;
+  Thinning t;
   t.setInputCloud(nans);
   t.setSpacing(0.1f);
   Cloud out;
   out.push_back({1, 2, 3});
-  EXPECT_FALSE(t.filter(out));
+  t.filter(out);
   EXPECT_TRUE(out.empty());
   t.setTargetSamples(5);
-  EXPECT_FALSE(t.filter(out));
-  EXPECT_TRUE(std::isnan(pcl::ibs::CloudThinning::estimateSpacing(*nans)));
+  out.push_back({1, 2, 3});
+  t.filter(out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_TRUE(std::isnan(Thinning::estimateSpacing(*nans)));
 
-  pcl::ibs::CloudThinning none; // no input
-  EXPECT_FALSE(none.filter(out));
+  Thinning none; // no input
+  out.push_back({1, 2, 3});
+  none.filter(out);
+  EXPECT_TRUE(out.empty());
 }
 
 TEST(CloudThinning, RefusesLeafThatWouldOverflowVoxelIndices) {
   Cloud::Ptr far(new Cloud);
   far->push_back({0, 0, 0});
   far->push_back({1000, 1000, 1000});
-  pcl::ibs::CloudThinning t;
+  Thinning t;
   t.setInputCloud(far);
   t.setSpacing(1e-3f); // 1e18 voxels
   Cloud out;
-  EXPECT_FALSE(t.filter(out));
+  t.filter(out);
+  EXPECT_TRUE(out.empty());
 }
 
 TEST(CloudThinning, EstimateSpacingIsTheGridStep) {
   const auto scan = tiltedPlaneScan(40, 30, 0.02f);
   // Along x the step is 0.02 * sqrt(1 + 0.3^2), along y 0.02 * sqrt(1 + 0.2^2): the smaller one
   // is the nearest neighbour of almost every point.
-  const float spacing = pcl::ibs::CloudThinning::estimateSpacing(*scan);
+  const float spacing = Thinning::estimateSpacing(*scan);
   EXPECT_NEAR(spacing, 0.02f * std::sqrt(1.04f), 1e-5f);
 }

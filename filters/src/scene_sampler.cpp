@@ -52,10 +52,11 @@ SceneSamples sampleScene(const Scene& scene, const SceneSamplingParameters& para
       if (params.keep_all_points) {
         samples = *object.cloud;
       } else {
-        CloudThinning thinning;
+        CloudThinning<pcl::PointXYZ> thinning;
         thinning.setInputCloud(object.cloud);
         thinning.setTargetSamples(params.samples_per_object);
-        if (!thinning.filter(samples) || samples.empty())
+        thinning.filter(samples);
+        if (samples.empty())
           throw SceneError("object '" + object.name + "': its cloud has no finite point");
         if (samples.size() < object.cloud->size())
           reference = *object.cloud;
