@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace pcl {
@@ -165,6 +166,24 @@ public:
   const std::vector<WeightedTriangle>& getTriangles() const { return triangles_; }
 
 private:
+  /** Inputs present and parameters in range (else PCL_ERROR). */
+  bool validInput() const;
+  /** d_diag: the set one, or the samples' bounding box diagonal; 0 (after PCL_ERROR) if none. */
+  double sceneDiagonal() const;
+  /** The polygons of IBS(a, b), or of IBS(a, *) without an other object. */
+  std::vector<std::size_t> selectPolygons() const;
+  /** Polygon k's samples are those it was computed from and its vertex indices in range. */
+  bool polygonConsistent(std::size_t k) const;
+  /** triangles_ of the selected polygons with their eq. 3.1-3.3 terms; false (after PCL_ERROR)
+   * on inconsistent input or all weights 0. */
+  bool weighTriangles(const std::vector<std::size_t>& selected, double half_diagonal,
+                      double& total);
+  /** Normalised weights and exactly target_samples_ samples over triangles_. */
+  bool allocateSamples(double total, std::mt19937& rng);
+  /** The allocated samples, uniform inside their triangles. */
+  void drawSamples(std::mt19937& rng, OutputCloud& out,
+                   std::vector<std::uint32_t>& source_polygon) const;
+
   std::shared_ptr<const IBSMesh> ibs_;
   SampleCloud::ConstPtr samples_;
   std::uint32_t reference_ = 0;
