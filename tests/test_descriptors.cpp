@@ -104,23 +104,33 @@ SampleCloud::Ptr transformed(const SampleCloud& in, const Eigen::Affine3f& t) {
   return c;
 }
 
+/** The one point a whole-set estimator emits, as a vector; empty if it emitted none. Expects a
+ * described (finite) point unless `expect_described` is false. */
+template <typename Estimator>
+std::vector<float> describe(Estimator& est, bool expect_described = true) {
+  typename Estimator::PointCloudOut out;
+  est.compute(out);
+  if (out.empty())
+    return {};
+  EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(out.is_dense, expect_described) << est.getFailureReason();
+  EXPECT_EQ(est.getFailureReason().empty(), expect_described);
+  return std::vector<float>(out[0].histogram, out[0].histogram + out[0].descriptorSize());
+}
+
 std::vector<float> shapeOf(const SampleCloud::ConstPtr& cloud, unsigned threads = 0) {
-  pcl::ibs::IBSShapeEstimation est;
+  pcl::ibs::IBSShapeEstimation<IBSSample> est;
   est.setInputCloud(cloud);
   est.setNumberOfThreads(threads);
-  std::vector<float> d;
-  EXPECT_TRUE(est.compute(d));
-  return d;
+  return describe(est);
 }
 
 std::vector<float> directionOf(const SampleCloud::ConstPtr& cloud,
                                const Eigen::Vector3f& up = Eigen::Vector3f::UnitZ()) {
-  pcl::ibs::IBSDirectionEstimation est;
+  pcl::ibs::IBSDirectionEstimation<IBSSample> est;
   est.setInputCloud(cloud);
   est.setUpAxis(up);
-  std::vector<float> h;
-  EXPECT_TRUE(est.compute(h));
-  return h;
+  return describe(est);
 }
 
 float sum(const std::vector<float>& v) {
@@ -209,19 +219,18 @@ TEST(Direction, SwappingReferenceMirrorsTheHistogram) {
   EXPECT_NEAR(sum(h), 1.f, 1e-6f);
 }
 
-TEST(Direction, BadInputGivesNaNAndFalse) {
-  pcl::ibs::IBSDirectionEstimation est;
-  std::vector<float> h;
-  EXPECT_FALSE(est.compute(h)); // no input
+TEST(Direction, BadInputGivesEmptyOutputAndUndescribableSetsNaN) {
+  pcl::ibs::IBSDirectionEstimation<IBSSample> est;
+  EXPECT_TRUE(describe(est).empty()); // no input
+  EXPECT_FALSE(est.getFailureReason().empty());
+  est.setInputCloud(planarGrid(Eigen::Vector3f::Zero())); // no usable normal
+  const auto h = describe(est, false);
   EXPECT_EQ(h.size(), 10u);
   EXPECT_TRUE(allNaN(h));
-  est.setInputCloud(planarGrid(Eigen::Vector3f::Zero())); // no usable normal
-  EXPECT_FALSE(est.compute(h));
-  EXPECT_TRUE(allNaN(h));
   est.setInputCloud(planarGrid(Eigen::Vector3f::UnitZ()));
-  est.setUpAxis(Eigen::Vector3f::Zero());
-  EXPECT_FALSE(est.compute(h));
-  EXPECT_TRUE(allNaN(h));
+  est.setUpAxis(Eigen::Vector3f::Zero()); // a bad parameter
+  EXPECT_TRUE(describe(est).empty());
+  EXPECT_FALSE(est.getFailureReason().empty());
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -233,12 +242,11 @@ TEST(Distance, KnownDistancesLandInKnownBins) {
   const float d[] = {0.05f, 0.05f, 0.25f, 0.55f, 0.95f, 1.5f, 0.0f, 0.31f};
   for (float v : d)
     c->push_back(sample(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), v));
-  pcl::ibs::IBSDistanceEstimation est;
+  pcl::ibs::IBSDistanceEstimation<IBSSample> est;
   est.setInputCloud(finish(c));
   est.setDiagonal(2.f);
   EXPECT_FLOAT_EQ(est.getMaxDistance(), 1.f);
-  std::vector<float> h;
-  ASSERT_TRUE(est.compute(h));
+  const auto h = describe(est);
   ASSERT_EQ(h.size(), 10u);
   const std::vector<float> expected = {3 / 8.f, 0, 1 / 8.f, 1 / 8.f, 0, 1 / 8.f, 0, 0, 0, 2 / 8.f};
   for (int k = 0; k < 10; ++k)
@@ -252,13 +260,13 @@ TEST(Distance, InvalidDistancesAreSkippedAndRangeMustBeSet) {
   c->push_back(sample(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), -1.f));
   c->push_back(sample(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(),
                       std::numeric_limits<float>::quiet_NaN()));
-  pcl::ibs::IBSDistanceEstimation est;
+  pcl::ibs::IBSDistanceEstimation<IBSSample> est;
   est.setInputCloud(finish(c));
-  std::vector<float> h;
-  EXPECT_FALSE(est.compute(h)) << "no diagonal given";
-  EXPECT_TRUE(allNaN(h));
+  EXPECT_TRUE(describe(est).empty()) << "no diagonal given: bad input";
+  EXPECT_FALSE(est.getFailureReason().empty());
   est.setDiagonal(2.f);
-  ASSERT_TRUE(est.compute(h));
+  const auto h = describe(est);
+  ASSERT_EQ(h.size(), 10u);
   EXPECT_FLOAT_EQ(h[1], 1.f);
 }
 
@@ -407,10 +415,10 @@ TEST(Shape, MeanAndPopulationStdOfKnownHistograms) {
   c->push_back(sample(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ()));
   c->push_back(sample(Eigen::Vector3f(0, 1, 0), Eigen::Vector3f::UnitZ()));
   c->push_back(sample(Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, std::sqrt(3.f) / 2, 0.5f)));
-  pcl::ibs::IBSShapeEstimation est;
+  pcl::ibs::IBSShapeEstimation<IBSSample> est;
   est.setInputCloud(finish(c));
-  std::vector<float> d;
-  ASSERT_TRUE(est.compute(d));
+  const auto d = describe(est);
+  ASSERT_EQ(d.size(), 250u);
   const int used[] = {52, 62, 101};
   for (int k = 0; k < 125; ++k) {
     const bool in = std::find(std::begin(used), std::end(used), k) != std::end(used);
@@ -478,11 +486,10 @@ TEST(Shape, SymmetricPairLoopEqualsTheOrderedOne) {
                           Eigen::Vector3f::UnitZ()));
   finish(mixed);
   for (unsigned threads : {1u, 3u}) {
-    pcl::ibs::IBSShapeEstimation whole;
+    pcl::ibs::IBSShapeEstimation<IBSSample> whole;
     whole.setInputCloud(mixed);
     whole.setNumberOfThreads(threads);
-    std::vector<float> d;
-    ASSERT_TRUE(whole.compute(d));
+    ASSERT_EQ(describe(whole).size(), 250u);
     const auto& rows = whole.getSampleHistograms();
     pcl::ibs::IBSShapeHistogramEstimation per_sample;
     per_sample.setInputCloud(mixed);
@@ -523,29 +530,32 @@ TEST(Shape, SwappingReferenceMirrorsThetaAndPhi) {
   EXPECT_GT(differ, 0.05);
 }
 
-TEST(Shape, BadInputGivesNaNAndFalse) {
-  pcl::ibs::IBSShapeEstimation est;
-  std::vector<float> d;
-  EXPECT_FALSE(est.compute(d)); // no input
-  EXPECT_EQ(d.size(), 250u);
-  EXPECT_TRUE(allNaN(d));
+TEST(Shape, BadInputGivesEmptyOutputAndUndescribableSetsNaN) {
+  pcl::ibs::IBSShapeEstimation<IBSSample> est;
+  EXPECT_TRUE(describe(est).empty()); // no input
   auto one = std::make_shared<SampleCloud>();
   one->push_back(sample(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ()));
   est.setInputCloud(finish(one));
-  EXPECT_FALSE(est.compute(d)); // a single sample has no pair
+  auto d = describe(est, false); // a single sample has no pair
+  EXPECT_EQ(d.size(), 250u);
   EXPECT_TRUE(allNaN(d));
   auto same = std::make_shared<SampleCloud>();
   for (int k = 0; k < 5; ++k)
     same->push_back(sample(Eigen::Vector3f(1, 2, 3), Eigen::Vector3f::UnitZ()));
   est.setInputCloud(finish(same));
-  EXPECT_FALSE(est.compute(d)); // all coincide: no valid pair features
+  d = describe(est, false); // all coincide: no valid pair features
   EXPECT_TRUE(allNaN(d));
-  est.setInputCloud(planarGrid(Eigen::Vector3f::UnitZ()));
-  est.setNumberOfSubdivisions(0);
-  EXPECT_FALSE(est.compute(d));
-  EXPECT_TRUE(d.empty());
-  est.setNumberOfSubdivisions(3); // b is a parameter: 2 * 27 floats, planar set in bin 1+3+9
-  ASSERT_TRUE(est.compute(d));
+}
+
+TEST(Shape, SubdivisionsAreAParameterOfThePairLoop) {
+  // The signature fixes b = 5; the pair loop under it takes any b: with b = 3 the planar set's
+  // pairs land in the middle bin of each axis, 1 + 3 * 1 + 9 * 1.
+  pcl::ibs::detail::PackedSamples packed;
+  pcl::ibs::detail::packSamples(*planarGrid(Eigen::Vector3f::UnitZ()), nullptr, packed);
+  std::vector<float> histograms, d;
+  std::vector<std::size_t> valid;
+  pcl::ibs::detail::pairFeatureHistogramsSymmetric(packed, 3, 1, histograms, valid);
+  ASSERT_EQ(pcl::ibs::histogramMeanAndStd(histograms, 27, valid, d), 100u);
   ASSERT_EQ(d.size(), 54u);
   EXPECT_FLOAT_EQ(d[1 + 3 * 1 + 9 * 1], 1.f);
 }
@@ -554,12 +564,11 @@ TEST(Shape, TimingAtThousandSamples) {
   // Prints only: timing is the benchmarks' business, not a test's.
   const auto cloud = wavySheet(1000, 1);
   for (unsigned threads : {1u, 0u}) {
-    pcl::ibs::IBSShapeEstimation est;
+    pcl::ibs::IBSShapeEstimation<IBSSample> est;
     est.setInputCloud(cloud);
     est.setNumberOfThreads(threads);
-    std::vector<float> d;
     const auto t0 = std::chrono::steady_clock::now();
-    ASSERT_TRUE(est.compute(d));
+    ASSERT_EQ(describe(est).size(), 250u);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::printf("[ timing   ] shape descriptor, N = 1000 (999000 ordered pairs), %s: %.1f ms\n",
@@ -720,7 +729,7 @@ TEST(RelationDescriptor, StackedBoxesEndToEnd) {
     ASSERT_EQ(x.label_a, 1u) << "box 1 has the lower label";
 
   pcl::ibs::RelationDescriptorEstimation est;
-  est.setSamples(s.samples);
+  est.setInputCloud(s.samples);
   est.setIBS(std::make_shared<pcl::ibs::IBSMesh>(s.ibs));
   est.setObjects(s.top, s.bottom);
   est.setLabels(1, 2);
@@ -769,7 +778,7 @@ TEST(RelationDescriptor, BettiOfBallInBoxAndMissingPairs) {
 
   // No samples of the requested pair: the estimation reports it.
   pcl::ibs::RelationDescriptorEstimation est;
-  est.setSamples(planarGrid(Eigen::Vector3f::UnitZ())); // pair (1, 2)
+  est.setInputCloud(planarGrid(Eigen::Vector3f::UnitZ())); // pair (1, 2)
   est.setLabels(1, 3);
   est.setDiagonal(1.f);
   pcl::ibs::RelationDescriptor d;

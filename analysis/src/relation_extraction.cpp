@@ -53,7 +53,7 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
                              " failed (no polygon with weight)");
 
   RelationDescriptorEstimation estimation;
-  estimation.setSamples(cloud);
+  estimation.setInputCloud(cloud);
   estimation.setIBS(ibs);
   estimation.setObjects(pointsWithLabel(*samples, reference), pointsWithLabel(*samples, other));
   estimation.setLabels(reference, other);
@@ -61,7 +61,8 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   estimation.shapeEstimator().setNumberOfThreads(params.shape_threads);
   RelationDescriptor d;
   if (!estimation.compute(d))
-    throw std::runtime_error("the descriptors of IBS" + pair + " could not be computed");
+    throw std::runtime_error("the descriptors of IBS" + pair +
+                             " could not be computed: " + estimation.getFailureReason());
   if (importance_samples)
     *importance_samples = *cloud;
   return d;

@@ -1,4 +1,6 @@
-#include <pcl/ibs/features/ibs_histograms.h>
+#include <pcl/ibs/features/impl/ibs_histograms.hpp>
+
+#include <pcl/features/impl/feature.hpp>
 
 #include <pcl/common/point_tests.h>
 
@@ -11,15 +13,14 @@
 namespace pcl {
 namespace ibs {
 
-namespace {
+namespace detail {
 
-int binOf(double value, double range, int bins) {
+int histogramBin(double value, double range, int bins) {
   const int k = static_cast<int>(std::floor(value / range * bins));
   return std::min(std::max(k, 0), bins - 1);
 }
 
-bool normalise(const std::vector<std::size_t>& counts, std::size_t used,
-               std::vector<float>& histogram) {
+bool normaliseCounts(const std::vector<std::size_t>& counts, std::size_t used, float* histogram) {
   if (used == 0)
     return false;
   for (std::size_t k = 0; k < counts.size(); ++k)
@@ -27,81 +28,7 @@ bool normalise(const std::vector<std::size_t>& counts, std::size_t used,
   return true;
 }
 
-} // namespace
-
-bool IBSDirectionEstimation::compute(std::vector<float>& histogram) {
-  histogram.assign(bins_ > 0 ? bins_ : 0, std::numeric_limits<float>::quiet_NaN());
-  if (bins_ < 1) {
-    PCL_ERROR("[pcl::ibs::IBSDirectionEstimation::compute] Number of bins must be >= 1 (got "
-              "%d).\n",
-              bins_);
-    return false;
-  }
-  const float up_norm = up_.norm();
-  if (!std::isfinite(up_norm) || up_norm == 0.f) {
-    PCL_ERROR("[pcl::ibs::IBSDirectionEstimation::compute] The up axis must be a finite non-zero "
-              "vector.\n");
-    return false;
-  }
-  if (!initCompute()) {
-    PCL_ERROR("[pcl::ibs::IBSDirectionEstimation::compute] No input cloud (or bad indices).\n");
-    return false;
-  }
-  const Eigen::Vector3d up = up_.cast<double>() / up_norm;
-  std::vector<std::size_t> counts(bins_, 0);
-  std::size_t used = 0;
-  for (const auto idx : *indices_) {
-    const IBSSample& s = (*input_)[idx];
-    const Eigen::Vector3d n(s.normal_x, s.normal_y, s.normal_z);
-    const double len = n.norm();
-    if (!std::isfinite(len) || len == 0.0)
-      continue;
-    const double c = std::min(1.0, std::max(-1.0, n.dot(up) / len));
-    ++counts[binOf(std::acos(c), M_PI, bins_)];
-    ++used;
-  }
-  deinitCompute();
-  if (!normalise(counts, used, histogram)) {
-    PCL_ERROR("[pcl::ibs::IBSDirectionEstimation::compute] No sample with a usable normal.\n");
-    return false;
-  }
-  return true;
-}
-
-bool IBSDistanceEstimation::compute(std::vector<float>& histogram) {
-  histogram.assign(bins_ > 0 ? bins_ : 0, std::numeric_limits<float>::quiet_NaN());
-  if (bins_ < 1) {
-    PCL_ERROR("[pcl::ibs::IBSDistanceEstimation::compute] Number of bins must be >= 1 (got "
-              "%d).\n",
-              bins_);
-    return false;
-  }
-  if (!(max_distance_ > 0.f) || !std::isfinite(max_distance_)) {
-    PCL_ERROR("[pcl::ibs::IBSDistanceEstimation::compute] The distance range is not set: call "
-              "setDiagonal with the diagonal of the two objects' bounding box.\n");
-    return false;
-  }
-  if (!initCompute()) {
-    PCL_ERROR("[pcl::ibs::IBSDistanceEstimation::compute] No input cloud (or bad indices).\n");
-    return false;
-  }
-  std::vector<std::size_t> counts(bins_, 0);
-  std::size_t used = 0;
-  for (const auto idx : *indices_) {
-    const float d = (*input_)[idx].distance;
-    if (!std::isfinite(d) || d < 0.f)
-      continue;
-    ++counts[binOf(d, max_distance_, bins_)];
-    ++used;
-  }
-  deinitCompute();
-  if (!normalise(counts, used, histogram)) {
-    PCL_ERROR("[pcl::ibs::IBSDistanceEstimation::compute] No sample with a finite, non-negative "
-              "distance.\n");
-    return false;
-  }
-  return true;
-}
+} // namespace detail
 
 template <typename PointT>
 float boundingBoxDiagonal(const pcl::PointCloud<PointT>& a, const pcl::PointCloud<PointT>& b) {
@@ -122,3 +49,16 @@ template float boundingBoxDiagonal<pcl::PointXYZL>(const pcl::PointCloud<pcl::Po
 
 } // namespace ibs
 } // namespace pcl
+
+// The direction needs a normal only; the distance reads IBSSample's `distance` field.
+#define PCL_IBS_INSTANTIATE_DIRECTION(T)                                                           \
+  template class pcl::Feature<T, pcl::ibs::IBSDirectionSignature10>;                               \
+  template class pcl::ibs::WholeSetFeature<T, pcl::ibs::IBSDirectionSignature10>;                  \
+  template class pcl::ibs::IBSDirectionEstimation<T>;
+PCL_IBS_INSTANTIATE_DIRECTION(pcl::ibs::IBSSample)
+PCL_IBS_INSTANTIATE_DIRECTION(pcl::PointNormal)
+PCL_IBS_INSTANTIATE_DIRECTION(pcl::PointXYZRGBNormal)
+
+template class pcl::Feature<pcl::ibs::IBSSample, pcl::ibs::IBSDistanceSignature10>;
+template class pcl::ibs::WholeSetFeature<pcl::ibs::IBSSample, pcl::ibs::IBSDistanceSignature10>;
+template class pcl::ibs::IBSDistanceEstimation<pcl::ibs::IBSSample>;

@@ -1,4 +1,5 @@
-#include <pcl/ibs/features/ibs_shape.h>
+#include <pcl/ibs/features/impl/ibs_shape.hpp>
+#include <pcl/ibs/parallel_for.h>
 
 #include <pcl/features/pfh_tools.h>
 
@@ -16,7 +17,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 template class pcl::PCLBase<pcl::ibs::IBSSample>;
 template class pcl::search::Search<pcl::ibs::IBSSample>;
@@ -25,24 +25,20 @@ template class pcl::search::OrganizedNeighbor<pcl::ibs::IBSSample>;
 template class pcl::KdTreeFLANN<pcl::ibs::IBSSample>;
 template class pcl::Feature<pcl::ibs::IBSSample, pcl::PFHSignature125>;
 
+// The whole-set shape descriptor needs xyz + normal only.
+#define PCL_IBS_INSTANTIATE_SHAPE(T)                                                               \
+  template void pcl::ibs::detail::packSamples<T>(const pcl::PointCloud<T>&, const pcl::Indices*,   \
+                                                 pcl::ibs::detail::PackedSamples&);                \
+  template class pcl::Feature<T, pcl::ibs::IBSShapeSignature250>;                                  \
+  template class pcl::ibs::WholeSetFeature<T, pcl::ibs::IBSShapeSignature250>;                     \
+  template class pcl::ibs::IBSShapeEstimation<T>;
+PCL_IBS_INSTANTIATE_SHAPE(pcl::ibs::IBSSample)
+PCL_IBS_INSTANTIATE_SHAPE(pcl::PointNormal)
+PCL_IBS_INSTANTIATE_SHAPE(pcl::PointXYZRGBNormal)
+
 namespace pcl {
 namespace ibs {
 namespace detail {
-
-void packSamples(const pcl::PointCloud<IBSSample>& cloud, const pcl::Indices* indices,
-                 PackedSamples& out) {
-  const std::size_t n = indices ? indices->size() : cloud.size();
-  out.points.resize(n);
-  out.normals.resize(n);
-  out.finite.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const IBSSample& s = cloud[indices ? static_cast<std::size_t>((*indices)[k]) : k];
-    out.points[k] = Eigen::Vector4f(s.x, s.y, s.z, 0.f);
-    out.normals[k] = Eigen::Vector4f(s.normal_x, s.normal_y, s.normal_z, 0.f);
-    out.finite[k] = out.points[k].allFinite() && out.normals[k].allFinite() &&
-                    out.normals[k].squaredNorm() > 0.f;
-  }
-}
 
 int pfhBin(float f1, float f2, float f3, int b) {
   // Same arithmetic as pcl::PFHEstimation::computePointPFHSignature (impl/pfh.hpp).
@@ -63,26 +59,18 @@ int pfhBin(float f1, float f2, float f3, int b) {
 
 namespace {
 
-unsigned resolveThreads(unsigned threads, std::size_t work_items) {
-  if (threads == 0)
-    threads = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<unsigned>(
-      std::max<std::size_t>(1, std::min<std::size_t>(threads, work_items)));
+/** Runs work(t) for t = 0 .. stripes - 1 on `stripes` threads (stripe t handles items t, t +
+ * stripes, ...: interleaving balances the load, since every item costs about the same, and each
+ * stripe owns its buffers). */
+template <typename Work>
+void runStripes(unsigned stripes, const Work& work) {
+  parallelFor(stripes, stripes, [&work](std::size_t t) { work(static_cast<unsigned>(t)); });
 }
 
-template <typename Work>
-void runThreads(unsigned threads, Work& work) {
-  if (threads == 1) {
-    work(0u);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned t = 1; t < threads; ++t)
-    pool.emplace_back([&work, t] { work(t); });
-  work(0u);
-  for (auto& th : pool)
-    th.join();
+/** Stripes for `work_items` items: the requested threads (0 = all cores), at most one per item. */
+unsigned stripesFor(unsigned threads, std::size_t work_items) {
+  return static_cast<unsigned>(
+      std::max<std::size_t>(1, std::min<std::size_t>(effectiveThreads(threads), work_items)));
 }
 
 /** |n . d| / |d| in double, as the tie test of pairFeatureHistogramsSymmetric needs it. */
@@ -105,7 +93,7 @@ void pairFeatureHistograms(const PackedSamples& queries, const PackedSamples& su
   if (nq == 0)
     return;
 
-  threads = resolveThreads(threads, nq);
+  threads = stripesFor(threads, nq);
 
   auto work = [&](unsigned t) {
     std::vector<std::size_t> counts(bins); // one allocation per thread, reused for every query
@@ -140,8 +128,7 @@ void pairFeatureHistograms(const PackedSamples& queries, const PackedSamples& su
     }
   };
 
-  // Interleaved assignment of queries to threads balances the load (every query costs the same).
-  runThreads(threads, work);
+  runStripes(threads, work);
 }
 
 void pairFeatureHistogramsSymmetric(const PackedSamples& samples, int b, unsigned threads,
@@ -153,7 +140,7 @@ void pairFeatureHistogramsSymmetric(const PackedSamples& samples, int b, unsigne
   valid.assign(n, 0);
   if (n == 0)
     return;
-  threads = resolveThreads(threads, n);
+  threads = stripesFor(threads, n);
   // Each thread owns rows i = t, t + threads, ... and pairs (i, j > i); it counts into its own
   // n x bins matrix (pair (i, j) touches row j too), the matrices are summed afterwards.
   std::vector<std::vector<std::uint32_t>> counts(threads);
@@ -200,7 +187,7 @@ void pairFeatureHistogramsSymmetric(const PackedSamples& samples, int b, unsigne
       }
     }
   };
-  runThreads(threads, work);
+  runStripes(threads, work);
 
   // Sum the per-thread counts and normalise, rows split over the threads again.
   auto reduce = [&](unsigned t) {
@@ -223,7 +210,7 @@ void pairFeatureHistogramsSymmetric(const PackedSamples& samples, int b, unsigne
       }
     }
   };
-  runThreads(threads, reduce);
+  runStripes(threads, reduce);
 }
 
 } // namespace detail
@@ -298,44 +285,6 @@ void IBSShapeHistogramEstimation::computeFeature(PointCloudOut& output) {
     if (valid[q] == 0)
       output.is_dense = false;
   }
-}
-
-//////////////////////////////////////////////////////////////////////////////////////////////
-
-std::size_t IBSShapeEstimation::descriptorSize() const {
-  return b_ >= 1 ? 2 * static_cast<std::size_t>(b_) * b_ * b_ : 0;
-}
-
-bool IBSShapeEstimation::compute(std::vector<float>& descriptor) {
-  descriptor.assign(descriptorSize(), std::numeric_limits<float>::quiet_NaN());
-  histograms_.clear();
-  valid_.clear();
-  if (b_ < 1) {
-    PCL_ERROR("[pcl::ibs::IBSShapeEstimation::compute] Number of subdivisions must be >= 1 (got "
-              "%d).\n",
-              b_);
-    return false;
-  }
-  if (!initCompute()) {
-    PCL_ERROR("[pcl::ibs::IBSShapeEstimation::compute] No input cloud (or bad indices).\n");
-    return false;
-  }
-  if (indices_->size() < 2) {
-    PCL_ERROR("[pcl::ibs::IBSShapeEstimation::compute] Need at least 2 samples (got %zu).\n",
-              indices_->size());
-    deinitCompute();
-    return false;
-  }
-  detail::packSamples(*input_, indices_.get(), packed_);
-  detail::pairFeatureHistogramsSymmetric(packed_, b_, threads_, histograms_, valid_);
-  deinitCompute();
-  const std::size_t bins = static_cast<std::size_t>(b_) * b_ * b_;
-  if (histogramMeanAndStd(histograms_, bins, valid_, descriptor) == 0) {
-    PCL_ERROR("[pcl::ibs::IBSShapeEstimation::compute] No sample has a valid pair (all samples "
-              "coincide or are not finite).\n");
-    return false;
-  }
-  return true;
 }
 
 } // namespace ibs

@@ -1,5 +1,10 @@
 #include <pcl/ibs/features/relation_descriptor.h>
 
+#include <pcl/ibs/features/impl/whole_set_feature.hpp>
+
+#include <pcl/common/io.h>
+#include <pcl/features/impl/feature.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -37,21 +42,79 @@ bool parseFeatureSet(const std::string& name, FeatureSet& set) {
   return false;
 }
 
-std::size_t featureSetSize(FeatureSet set) {
-  const std::size_t shape = 2 * kShapeSubdivisions * kShapeSubdivisions * kShapeSubdivisions;
+FeatureSetSlice featureSetSlice(FeatureSet set) {
+  using S = RelationSignature274;
   switch (set) {
   case FeatureSet::P:
-    return shape;
+    return {S::kShapeOffset, S::kShapeSize};
   case FeatureSet::PDI:
-    return shape + kDirectionBins;
+    return {S::kShapeOffset, S::kDistanceOffset};
   case FeatureSet::PDD:
-    return shape + kDirectionBins + kDistanceBins;
+    return {S::kShapeOffset, S::kBettiOffset};
   case FeatureSet::PDDB:
-    return shape + kDirectionBins + kDistanceBins + 2;
+    return {S::kShapeOffset, S::kDISOffset};
   case FeatureSet::DIS:
-    return 2;
+    return {S::kDISOffset, S::kDISSize};
   }
-  return 0;
+  return {0, 0};
+}
+
+std::size_t featureSetSize(FeatureSet set) {
+  return static_cast<std::size_t>(featureSetSlice(set).size);
+}
+
+namespace {
+
+/** The parts of a RelationDescriptor with their place in the signature. */
+struct PartSlot {
+  std::vector<float> RelationDescriptor::*part;
+  int offset;
+  int size;
+  const char* name;
+};
+
+constexpr PartSlot kPartSlots[] = {
+    {&RelationDescriptor::shape, RelationSignature274::kShapeOffset,
+     RelationSignature274::kShapeSize, "shape"},
+    {&RelationDescriptor::direction, RelationSignature274::kDirectionOffset,
+     RelationSignature274::kDirectionSize, "direction"},
+    {&RelationDescriptor::distance, RelationSignature274::kDistanceOffset,
+     RelationSignature274::kDistanceSize, "distance"},
+    {&RelationDescriptor::betti, RelationSignature274::kBettiOffset,
+     RelationSignature274::kBettiSize, "Betti"},
+    {&RelationDescriptor::dis, RelationSignature274::kDISOffset, RelationSignature274::kDISSize,
+     "DIS"}};
+
+} // namespace
+
+RelationDescriptor toRelationDescriptor(const RelationSignature274& signature,
+                                        std::uint32_t reference, std::uint32_t other) {
+  RelationDescriptor d;
+  d.reference = reference;
+  d.other = other;
+  for (const auto& slot : kPartSlots)
+    (d.*slot.part)
+        .assign(signature.histogram + slot.offset, signature.histogram + slot.offset + slot.size);
+  return d;
+}
+
+bool toSignature(const RelationDescriptor& d, RelationSignature274& signature) {
+  bool ok = true;
+  for (const auto& slot : kPartSlots) {
+    const std::vector<float>& part = d.*slot.part;
+    float* out = signature.histogram + slot.offset;
+    if (part.size() == static_cast<std::size_t>(slot.size)) {
+      std::copy(part.begin(), part.end(), out);
+      continue;
+    }
+    std::fill(out, out + slot.size, std::numeric_limits<float>::quiet_NaN());
+    if (!part.empty()) {
+      PCL_ERROR("[pcl::ibs::toSignature] The %s part has %zu values, the layout %d.\n", slot.name,
+                part.size(), slot.size);
+      ok = false;
+    }
+  }
+  return ok;
 }
 
 namespace {
@@ -128,47 +191,77 @@ bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vec
   return true;
 }
 
-bool RelationDescriptorEstimation::compute(RelationDescriptor& out) {
-  out = RelationDescriptor();
-  out.reference = reference_;
-  out.other = other_;
-  if (!samples_) {
-    PCL_ERROR("[pcl::ibs::RelationDescriptorEstimation::compute] No IBS samples given.\n");
-    return false;
-  }
+template <typename Estimator>
+void RelationDescriptorEstimation::computePart(Estimator& estimator, const char* part,
+                                               RelationSignature274& signature, int offset) {
+  estimator.setInputCloud(oriented_);
+  typename Estimator::PointCloudOut out;
+  estimator.compute(out);
+  if (out.size() == 1)
+    std::copy(out[0].histogram, out[0].histogram + out[0].descriptorSize(),
+              signature.histogram + offset);
+  if (!estimator.getFailureReason().empty()) // the estimator has printed it
+    addFailureReason(std::string(part) + ": " + estimator.getFailureReason());
+}
+
+void RelationDescriptorEstimation::computeSignature(RelationSignature274& signature) {
+  SampleCloud subset;
+  pcl::copyPointCloud(*input_, *indices_, subset);
   auto oriented = std::make_shared<SampleCloud>();
-  orientToReference(*samples_, reference_, other_, *oriented);
+  orientToReference(subset, reference_, other_, *oriented);
   oriented_ = oriented;
-  bool ok = true;
-  if (oriented->empty()) {
-    PCL_ERROR("[pcl::ibs::RelationDescriptorEstimation::compute] No IBS sample of the pair (%u, "
-              "%u).\n",
-              reference_, other_);
-    ok = false;
-  }
+  if (oriented->empty())
+    reject("No IBS sample of the pair (" + std::to_string(reference_) + ", " +
+           std::to_string(other_) + ").");
 
-  shape_.setInputCloud(oriented_);
-  ok = shape_.compute(out.shape) && ok;
-  direction_.setInputCloud(oriented_);
+  computePart(shape_, "shape", signature, RelationSignature274::kShapeOffset);
   direction_.setUpAxis(up_);
-  ok = direction_.compute(out.direction) && ok;
-
+  computePart(direction_, "direction", signature, RelationSignature274::kDirectionOffset);
   float diagonal = diagonal_;
   if (!(diagonal > 0.f) && reference_cloud_ && other_cloud_)
     diagonal = boundingBoxDiagonal(*reference_cloud_, *other_cloud_);
-  distance_.setInputCloud(oriented_);
   distance_.setDiagonal(diagonal);
-  ok = distance_.compute(out.distance) && ok;
+  computePart(distance_, "distance", signature, RelationSignature274::kDistanceOffset);
 
-  if (ibs_)
-    ok = bettiFeature(*ibs_, reference_, other_, out.betti) && ok;
+  if (ibs_) {
+    std::vector<float> betti;
+    if (bettiFeature(*ibs_, reference_, other_, betti))
+      std::copy(betti.begin(), betti.end(),
+                signature.histogram + RelationSignature274::kBettiOffset);
+    else
+      addFailureReason("Betti: the objects share no IBS polygon.");
+  }
   if (reference_cloud_ && other_cloud_) {
     dis_.setInputObjects(reference_cloud_, other_cloud_);
     dis_.setUpAxis(up_);
-    ok = dis_.compute(out.dis) && ok;
+    DISFeature dis;
+    if (dis_.compute(dis)) {
+      signature.histogram[RelationSignature274::kDISOffset] = dis.height_displacement;
+      signature.histogram[RelationSignature274::kDISOffset + 1] = dis.radial_separation;
+    } else {
+      addFailureReason("DIS: an object has no finite point, or the up axis is zero.");
+    }
   }
-  return ok;
+}
+
+bool RelationDescriptorEstimation::compute(RelationDescriptor& out) {
+  PointCloudOut cloud;
+  compute(cloud);
+  out = RelationDescriptor();
+  out.reference = reference_;
+  out.other = other_;
+  if (cloud.size() != 1)
+    return false;
+  out = toRelationDescriptor(cloud[0], reference_, other_);
+  if (!ibs_)
+    out.betti.clear();
+  if (!(reference_cloud_ && other_cloud_))
+    out.dis.clear();
+  return getFailureReason().empty();
 }
 
 } // namespace ibs
 } // namespace pcl
+
+template class pcl::Feature<pcl::ibs::IBSSample, pcl::ibs::RelationSignature274>;
+template class pcl::ibs::WholeSetFeature<pcl::ibs::IBSSample, pcl::ibs::RelationSignature274>;

@@ -95,7 +95,7 @@ void BM_PairDescriptors(benchmark::State& state) {
     sampling_ms += ms(t0);
     t0 = Clock::now();
     pcl::ibs::RelationDescriptorEstimation estimation;
-    estimation.setSamples(samples);
+    estimation.setInputCloud(samples);
     estimation.setIBS(surface);
     estimation.setObjects(a, b);
     estimation.setLabels(2, 1);

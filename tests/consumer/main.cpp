@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
+bool readmeRelationDescriptorWorks(); // readme_relation_descriptor.cpp
+
 int main() {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZL>>();
   const int n = 12;
@@ -41,7 +43,7 @@ int main() {
               cloud->size(), mesh.polygons.size(), ibs.getIBS().size(), betti.b0, betti.b1,
               betti.b2, central, off_plane);
   const bool ok = !mesh.polygons.empty() && betti == pcl::ibs::BettiNumbers{1, 0, 0} &&
-                  central > 0 && off_plane == 0;
+                  central > 0 && off_plane == 0 && readmeRelationDescriptorWorks();
   std::printf("consumer: %s\n", ok ? "OK" : "FAILED");
   return ok ? 0 : 1;
 }

@@ -11,8 +11,10 @@
  *    per-point output, like pcl::PFHEstimation), where the "neighbourhood" of a sample is the
  *    whole search surface instead of a k / radius neighbourhood. Use it to look at or save the
  *    per-sample histograms (pcl_viewer's histogram view).
- *  - IBSShapeEstimation gives the whole-set descriptor (one vector per object pair). Its length
- *    depends on b, so it is a std::vector<float> rather than a fixed-size signature point type.
+ *  - IBSShapeEstimation<PointInT> gives the whole-set descriptor: a pcl::Feature that emits one
+ *    IBSShapeSignature250 for the whole input (like pcl::VFHEstimation), so b is the thesis's 5.
+ *    It only needs xyz and a normal: instantiated for IBSSample, pcl::PointNormal and
+ *    pcl::PointXYZRGBNormal (other types: define PCL_NO_PRECOMPILE).
  *
  * Conventions, taken from PCL so that a bin here means what it means in pcl::PFHEstimation:
  *  - pair features: pcl::computePairFeatures(p_i, n_i, p_j, n_j, f1, f2, f3, f4), with the
@@ -36,10 +38,12 @@
  *
  * Cost: N (N - 1) ordered pair features for N samples (1e6 at N = 1000). IBSShapeEstimation
  * computes each unordered pair once (see pairFeatureHistogramsSymmetric: same result, bit for
- * bit, half the calls). The work is split over samples on setNumberOfThreads threads
- * (std::thread, so nothing extra to link; 0 = all cores); the inner loop works on packed
- * position/normal arrays and allocates nothing.
+ * bit, half the calls). The work is split over samples on setNumberOfThreads threads (core's
+ * parallelFor; 0 = all cores); the inner loop works on packed position/normal arrays and
+ * allocates nothing.
  */
+#include <pcl/ibs/features/signature_types.h>
+#include <pcl/ibs/features/whole_set_feature.h>
 #include <pcl/ibs/point_types.h>
 
 #include <pcl/features/feature.h>
@@ -72,8 +76,9 @@ struct PackedSamples {
   std::vector<char> finite; ///< 0 when the point or its normal is not finite
 };
 
-/** Pack cloud[indices] (all points when indices is null). */
-void packSamples(const pcl::PointCloud<IBSSample>& cloud, const pcl::Indices* indices,
+/** Pack cloud[indices] (all points when indices is null); PointT needs xyz and normal_x/y/z. */
+template <typename PointT>
+void packSamples(const pcl::PointCloud<PointT>& cloud, const pcl::Indices* indices,
                  PackedSamples& out);
 
 /**
@@ -130,42 +135,33 @@ private:
 };
 
 /**
- * Whole-set shape descriptor of an IBS sample set: [mean_0 .. mean_{b^3-1}, std_0 ..
- * std_{b^3-1}] of the per-sample histograms (population std, i.e. divided by the number of
+ * Whole-set shape descriptor of a sample set: one IBSShapeSignature250 = [mean_0 .. mean_124,
+ * std_0 .. std_124] of the per-sample histograms (population std, i.e. divided by the number of
  * described samples). setIndices restricts the set (both the described samples and the samples
- * they are paired with).
+ * they are paired with). A set of fewer than 2 samples, or one in which no sample has a valid
+ * pair (all coincide or are not finite), cannot be described: NaN point, is_dense = false.
  */
-class IBSShapeEstimation : public pcl::PCLBase<IBSSample> {
+template <typename PointInT>
+class IBSShapeEstimation : public WholeSetFeature<PointInT, IBSShapeSignature250> {
 public:
-  using Ptr = std::shared_ptr<IBSShapeEstimation>;
-  using ConstPtr = std::shared_ptr<const IBSShapeEstimation>;
+  using Ptr = std::shared_ptr<IBSShapeEstimation<PointInT>>;
+  using ConstPtr = std::shared_ptr<const IBSShapeEstimation<PointInT>>;
+  using PointCloudOut = typename WholeSetFeature<PointInT, IBSShapeSignature250>::PointCloudOut;
 
-  IBSShapeEstimation() = default;
-
-  /** Subdivisions per angle, b (default 5: a 125-bin histogram, a 250-float descriptor). */
-  void setNumberOfSubdivisions(int b) { b_ = b; }
-  int getNumberOfSubdivisions() const { return b_; }
+  IBSShapeEstimation() { this->feature_name_ = "IBSShapeEstimation"; }
 
   /** Threads for the pair loop; 0 (default) = std::thread::hardware_concurrency(). */
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
   unsigned getNumberOfThreads() const { return threads_; }
 
-  /** Length of the descriptor: 2 b^3. */
-  std::size_t descriptorSize() const;
-
-  /**
-   * Compute the descriptor. On bad input (no cloud, b < 1, fewer than two samples, no sample
-   * with a valid pair) PCL_ERROR is printed and descriptor is filled with NaN (size 2 b^3 when
-   * b >= 1, else empty); returns false then.
-   */
-  bool compute(std::vector<float>& descriptor);
-
-  /** The per-sample histograms of the last compute (row-major, samples x b^3; NaN rows for
-   * samples without a valid pair). */
+  /** The per-sample histograms of the last compute (row-major, samples x 125, in indices
+   * order; NaN rows for samples without a valid pair). */
   const std::vector<float>& getSampleHistograms() const { return histograms_; }
 
+protected:
+  void computeSignature(IBSShapeSignature250& signature) override;
+
 private:
-  int b_ = kShapeSubdivisions;
   unsigned threads_ = 0;
   std::vector<float> histograms_;
   std::vector<std::size_t> valid_;
@@ -181,3 +177,7 @@ std::size_t histogramMeanAndStd(const std::vector<float>& histograms, std::size_
 
 } // namespace ibs
 } // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl/ibs/features/impl/ibs_shape.hpp>
+#endif

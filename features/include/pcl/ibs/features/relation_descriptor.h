@@ -15,6 +15,11 @@
  * toward the reference (orientToReference); that changes direction (bin i <-> 9 - i) and shape
  * (f1, f3 change sign), not distance, Betti numbers or DIS, which are symmetric.
  *
+ * Two views of the same values: RelationDescriptorEstimation is a pcl::Feature emitting one
+ * RelationSignature274 (the parts one after the other, offsets in signature_types.h), to save as
+ * PCD and search with pcl::KdTreeFLANN; RelationDescriptor holds the parts as vectors, as the
+ * classifier uses them (featureParts / concatenate). toRelationDescriptor / toSignature convert.
+ *
  * concatenate() emits the raw values. The thesis then scales each feature type to [0, 1] over
  * the data set before the SVM (4.1.2); that needs the whole training set, so it belongs to the
  * classifier, not here. The histogram parts are already in [0, 1]; Betti numbers are counts and
@@ -24,6 +29,8 @@
 #include <pcl/ibs/features/dis.h>
 #include <pcl/ibs/features/ibs_histograms.h>
 #include <pcl/ibs/features/ibs_shape.h>
+#include <pcl/ibs/features/signature_types.h>
+#include <pcl/ibs/features/whole_set_feature.h>
 #include <pcl/ibs/ibs_mesh.h>
 #include <pcl/ibs/point_types.h>
 
@@ -73,8 +80,23 @@ std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet se
  */
 std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
 
+/** Where a feature set lies in a RelationSignature274: histogram[offset, offset + size). */
+struct FeatureSetSlice {
+  int offset;
+  int size;
+};
+FeatureSetSlice featureSetSlice(FeatureSet set);
+
 /** Length of concatenate(d, set) for the thesis's bin counts (b = 5, 10, 10). */
 std::size_t featureSetSize(FeatureSet set);
+
+/** The parts view of a signature (every part full size; NaN values stay NaN). */
+RelationDescriptor toRelationDescriptor(const RelationSignature274& signature,
+                                        std::uint32_t reference, std::uint32_t other);
+
+/** The signature of a parts view; an empty part becomes NaN. Returns false (with PCL_ERROR, the
+ * part NaN) if a non-empty part does not have its layout size. */
+bool toSignature(const RelationDescriptor& d, RelationSignature274& signature);
 
 /**
  * The samples of IBS(reference, other) with normals pointing toward `reference`: a sample with
@@ -90,25 +112,31 @@ std::size_t orientToReference(const pcl::PointCloud<IBSSample>& in, std::uint32_
 bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out);
 
 /**
- * Computes every part of a RelationDescriptor of `reference` w.r.t. `other`.
+ * The relation descriptor of `reference` w.r.t. `other` as a pcl::Feature: one
+ * RelationSignature274 per compute, like pcl::VFHEstimation (see whole_set_feature.h for the
+ * failure contract).
  *
- * Inputs: the IBS samples (setSamples; any orientation and may hold other pairs too, they are
- * oriented and filtered with orientToReference), the IBS mesh for the Betti numbers (setIBS,
- * optional: without it `betti` stays empty), the two objects' points (setObjects, optional:
- * they give the DIS feature and the distance range 0.5 x their bounding-box diagonal; without
- * them `dis` stays empty and setDiagonal must be called).
+ * Inputs: the IBS samples (setInputCloud; any orientation and may hold other pairs too: the
+ * samples input[indices] are oriented and filtered with orientToReference), the IBS mesh for the
+ * Betti numbers (setIBS), and the two objects' points (setObjects: they give the DIS feature and
+ * the distance range 0.5 x their bounding-box diagonal; setDiagonal overrides the range). A part
+ * whose input was not given (no IBS: Betti; no objects: DIS) is NaN without being a failure;
+ * a part that cannot be computed is NaN and named by getFailureReason().
  *
- * The part estimators are reachable (shapeEstimator() etc.) to change their parameters (bins,
- * threads); their input clouds are set by compute().
+ * The part estimators are reachable (shapeEstimator() etc.) to change their parameters
+ * (threads); their input clouds are set by compute().
  */
-class RelationDescriptorEstimation {
+class RelationDescriptorEstimation : public WholeSetFeature<IBSSample, RelationSignature274> {
 public:
   using Ptr = std::shared_ptr<RelationDescriptorEstimation>;
   using ConstPtr = std::shared_ptr<const RelationDescriptorEstimation>;
   using SampleCloud = pcl::PointCloud<IBSSample>;
   using ObjectCloud = pcl::PointCloud<pcl::PointXYZ>;
+  using PointCloudOut = WholeSetFeature<IBSSample, RelationSignature274>::PointCloudOut;
+  using WholeSetFeature<IBSSample, RelationSignature274>::compute;
 
-  void setSamples(const SampleCloud::ConstPtr& samples) { samples_ = samples; }
+  RelationDescriptorEstimation() { feature_name_ = "RelationDescriptorEstimation"; }
+
   void setIBS(const std::shared_ptr<const IBSMesh>& ibs) { ibs_ = ibs; }
   void setObjects(const ObjectCloud::ConstPtr& reference, const ObjectCloud::ConstPtr& other) {
     reference_cloud_ = reference;
@@ -124,32 +152,39 @@ public:
   /** Bounding-box diagonal for the distance range; overrides the one from setObjects. */
   void setDiagonal(float diagonal) { diagonal_ = diagonal; }
 
-  IBSShapeEstimation& shapeEstimator() { return shape_; }
-  IBSDirectionEstimation& directionEstimator() { return direction_; }
-  IBSDistanceEstimation& distanceEstimator() { return distance_; }
+  IBSShapeEstimation<IBSSample>& shapeEstimator() { return shape_; }
+  IBSDirectionEstimation<IBSSample>& directionEstimator() { return direction_; }
+  IBSDistanceEstimation<IBSSample>& distanceEstimator() { return distance_; }
   DISEstimation& disEstimator() { return dis_; }
 
   /**
-   * Fill out. Returns false (with PCL_ERROR; out keeps whatever parts could be computed, the
-   * failed ones NaN-filled) when a required input is missing: no samples of the pair, or no
-   * distance range.
+   * The parts view of compute(cloud): true if every part whose input was given is finite. On
+   * failure out keeps the parts that could be computed, the failed ones NaN-filled (all empty on
+   * bad input); parts whose input was not given are empty.
    */
   bool compute(RelationDescriptor& out);
 
   /** The oriented samples of the last compute. */
   const SampleCloud::ConstPtr& getOrientedSamples() const { return oriented_; }
 
+protected:
+  void computeSignature(RelationSignature274& signature) override;
+
 private:
-  SampleCloud::ConstPtr samples_;
+  /** Run one part estimator on the oriented samples and copy its point to `offset`. */
+  template <typename Estimator>
+  void computePart(Estimator& estimator, const char* part, RelationSignature274& signature,
+                   int offset);
+
   SampleCloud::ConstPtr oriented_;
   std::shared_ptr<const IBSMesh> ibs_;
   ObjectCloud::ConstPtr reference_cloud_, other_cloud_;
   std::uint32_t reference_ = 0, other_ = 0;
   Eigen::Vector3f up_ = Eigen::Vector3f::UnitZ();
   float diagonal_ = 0.f;
-  IBSShapeEstimation shape_;
-  IBSDirectionEstimation direction_;
-  IBSDistanceEstimation distance_;
+  IBSShapeEstimation<IBSSample> shape_;
+  IBSDirectionEstimation<IBSSample> direction_;
+  IBSDistanceEstimation<IBSSample> distance_;
   DISEstimation dis_;
 };
 
