@@ -20,8 +20,9 @@
  *
  * Both values are absolute, so DIS is symmetric: DIS of a w.r.t. b equals DIS of b w.r.t. a
  * (one reason it cannot tell "above" from "below", which the IBS direction feature can).
- * This is a whole-pair feature (two floats), so it is a plain estimator class rather than a
- * pcl::Feature.
+ * Its input is two object clouds and its output two numbers, so it is a plain estimator class
+ * rather than a pcl::Feature; as a point type the two values are the DIS slice of
+ * RelationSignature274 (RelationDescriptorEstimation computes them through this class).
  */
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -62,7 +62,8 @@
 namespace pcl {
 namespace ibs {
 
-/** Default number of subdivisions per angle (thesis 3.4.3: b = 5). */
+/** Subdivisions per angle (thesis 3.4.3: b = 5), fixed by IBSShapeSignature250 = 2 b^3 floats;
+ * the pair loop in detail:: takes any b. */
 constexpr int kShapeSubdivisions = 5;
 
 namespace detail {

@@ -4,7 +4,9 @@
  * The descriptor point types of pcl_ibs, registered with PCL the way pcl::VFHSignature308 is:
  * one float array field, a DefaultPointRepresentation that exposes every float (PCL's generic
  * one stops at 3), so pcl::KdTreeFLANN searches all dimensions, and PCD I/O keeps every value.
- * pcl::KdTreeFLANN is instantiated for each of them in pcl_ibs_features.
+ * pcl::KdTreeFLANN is instantiated for each of them in pcl_ibs_features. PCD I/O needs nothing
+ * more: pcl/io/pcd_io.h's savePCDFile* / loadPCDFile templates compile for any registered type
+ * (array fields are written with COUNT = size and read back bit for bit).
  *
  *   IBSShapeSignature250     IBSShapeEstimation     per-bin mean (125), then per-bin std (125)
  *   IBSDirectionSignature10  IBSDirectionEstimation 10 bins of angle(normal, up) over [0, pi]
