@@ -593,51 +593,54 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr boxCorners(const Eigen::Vector3f& lo, const 
 TEST(DIS, BoxesWithKnownCentres) {
   const auto a = boxCorners({0, 0, 0}, {1, 1, 1});    // centre (0.5, 0.5, 0.5)
   const auto b = boxCorners({3, 4, 2}, {5, 4.5f, 4}); // centre (4, 4.25, 3)
-  pcl::ibs::DISEstimation dis;
+  pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
   dis.setInputObjects(a, b);
-  pcl::ibs::DISFeature f;
-  ASSERT_TRUE(dis.compute(f));
-  EXPECT_FLOAT_EQ(f.height_displacement, 2.5f);
-  EXPECT_FLOAT_EQ(f.radial_separation, std::hypot(3.5f, 3.75f));
+  auto f = describe(dis);
+  ASSERT_EQ(f.size(), 2u); // [height displacement, radial separation]
+  EXPECT_FLOAT_EQ(f[0], 2.5f);
+  EXPECT_FLOAT_EQ(f[1], std::hypot(3.5f, 3.75f));
   // symmetric: absolute values
   dis.setInputObjects(b, a);
-  std::vector<float> v;
-  ASSERT_TRUE(dis.compute(v));
-  ASSERT_EQ(v.size(), 2u);
-  EXPECT_FLOAT_EQ(v[0], 2.5f);
-  EXPECT_FLOAT_EQ(v[1], std::hypot(3.5f, 3.75f));
+  f = describe(dis);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_FLOAT_EQ(f[0], 2.5f);
+  EXPECT_FLOAT_EQ(f[1], std::hypot(3.5f, 3.75f));
   // up = +y: height is the y offset, radial the x-z one
   dis.setUpAxis(Eigen::Vector3f(0, 3, 0));
-  ASSERT_TRUE(dis.compute(f));
-  EXPECT_FLOAT_EQ(f.height_displacement, 3.75f);
-  EXPECT_FLOAT_EQ(f.radial_separation, std::hypot(3.5f, 2.5f));
+  f = describe(dis);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_FLOAT_EQ(f[0], 3.75f);
+  EXPECT_FLOAT_EQ(f[1], std::hypot(3.5f, 2.5f));
 }
 
 TEST(DIS, BoxCentreIgnoresSamplingDensityCentroidDoesNot) {
   const auto a = boxCorners({0, 0, 0}, {2, 2, 2}, 992); // 1000 points, 993 at the origin
   const auto b = boxCorners({0, 0, 4}, {2, 2, 6});
-  pcl::ibs::DISEstimation dis;
+  pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
   dis.setInputObjects(a, b);
-  pcl::ibs::DISFeature f;
-  ASSERT_TRUE(dis.compute(f));
-  EXPECT_FLOAT_EQ(f.height_displacement, 4.f);
-  EXPECT_NEAR(f.radial_separation, 0.f, 1e-6f);
+  auto f = describe(dis);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_FLOAT_EQ(f[0], 4.f);
+  EXPECT_NEAR(f[1], 0.f, 1e-6f);
   dis.setReferencePoint(pcl::ibs::DISReferencePoint::Centroid);
-  ASSERT_TRUE(dis.compute(f));
+  f = describe(dis);
+  ASSERT_EQ(f.size(), 2u);
   // centroid of a: 4 of 1000 points at each of x = 2, y = 2, z = 2 -> (0.008, 0.008, 0.008)
-  EXPECT_NEAR(f.height_displacement, 5.f - 0.008f, 1e-5f);
-  EXPECT_NEAR(f.radial_separation, std::hypot(1.f - 0.008f, 1.f - 0.008f), 1e-5f);
+  EXPECT_NEAR(f[0], 5.f - 0.008f, 1e-5f);
+  EXPECT_NEAR(f[1], std::hypot(1.f - 0.008f, 1.f - 0.008f), 1e-5f);
 }
 
-TEST(DIS, BadInputGivesNaNAndFalse) {
-  pcl::ibs::DISEstimation dis;
-  pcl::ibs::DISFeature f;
-  EXPECT_FALSE(dis.compute(f));
-  EXPECT_TRUE(std::isnan(f.height_displacement));
+TEST(DIS, BadInputGivesEmptyOutputAndObjectsWithoutFinitePointsNaN) {
+  pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
+  EXPECT_TRUE(describe(dis).empty()); // no objects
   dis.setInputObjects(boxCorners({0, 0, 0}, {1, 1, 1}),
                       std::make_shared<pcl::PointCloud<pcl::PointXYZ>>());
-  EXPECT_FALSE(dis.compute(f));
-  EXPECT_TRUE(std::isnan(f.radial_separation));
+  EXPECT_TRUE(describe(dis).empty()); // b empty
+  EXPECT_FALSE(dis.getFailureReason().empty());
+  auto nan = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  nan->push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0, 0));
+  dis.setInputObjects(boxCorners({0, 0, 0}, {1, 1, 1}), nan);
+  EXPECT_TRUE(allNaN(describe(dis, false)));
 }
 
 // ----------------------------------------------------------------------------------------------

@@ -168,6 +168,38 @@ TYPED_TEST(WholeSetContract, ASetThatCannotBeDescribedIsNaNAndNotDense) {
   EXPECT_FALSE(est.getFailureReason().empty());
 }
 
+TEST(DISContract, OnePointAndSetIndicesRestrictTheReferenceObject) {
+  // Object a: a unit cube's corners plus a far point at z = 10; b: the cube 3 higher. Without
+  // the far point (indices) a's box centre is at z = 0.5 and b's at 3.5: height 3, as for the
+  // copied subset; with it a's box spans z in [0, 10], centre 5: height 1.5.
+  auto a = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (int k = 0; k < 8; ++k)
+    a->push_back(pcl::PointXYZ(k & 1, (k >> 1) & 1, (k >> 2) & 1));
+  auto b = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : *a)
+    b->push_back(pcl::PointXYZ(p.x, p.y, p.z + 3.f));
+  a->push_back(pcl::PointXYZ(0.5f, 0.5f, 10.f));
+  auto cube = std::make_shared<pcl::Indices>(pcl::Indices{0, 1, 2, 3, 4, 5, 6, 7});
+  pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
+  dis.setInputObjects(a, b);
+  pcl::PointCloud<pcl::ibs::DISSignature2> all, by_indices, by_copy;
+  dis.compute(all);
+  dis.setIndices(cube);
+  dis.compute(by_indices);
+  auto subset = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pcl::copyPointCloud(*a, *cube, *subset);
+  pcl::ibs::DISEstimation<pcl::PointXYZ> copied;
+  copied.setInputObjects(subset, b);
+  copied.compute(by_copy);
+  ASSERT_EQ(all.size(), 1u);
+  ASSERT_EQ(by_indices.size(), 1u);
+  ASSERT_EQ(by_copy.size(), 1u);
+  EXPECT_TRUE(sameBits(values(by_indices[0]), values(by_copy[0])));
+  EXPECT_FLOAT_EQ(by_indices[0].histogram[0], 3.f);
+  EXPECT_FLOAT_EQ(all[0].histogram[0], 1.5f);
+  EXPECT_TRUE(all.is_dense);
+}
+
 // ----------------------------------------------------------------------------------------------
 // Point types
 
@@ -175,7 +207,8 @@ template <typename Signature>
 class SignatureType : public ::testing::Test {};
 using Signatures =
     ::testing::Types<pcl::ibs::IBSShapeSignature250, pcl::ibs::IBSDirectionSignature10,
-                     pcl::ibs::IBSDistanceSignature10, RelationSignature274>;
+                     pcl::ibs::IBSDistanceSignature10, pcl::ibs::DISSignature2,
+                     RelationSignature274>;
 TYPED_TEST_SUITE(SignatureType, Signatures);
 
 TYPED_TEST(SignatureType, KdTreesSeeEveryDimension) {
@@ -226,7 +259,7 @@ TYPED_TEST(SignatureType, PrintsEveryValueAsPclSignaturesDo) {
   std::ostringstream os;
   os << s;
   const std::string text = os.str();
-  EXPECT_EQ(text.rfind("(0.5, 0, ", 0), 0u) << text.substr(0, 20);
+  EXPECT_EQ(text.rfind("(0.5, ", 0), 0u) << text.substr(0, 20);
   EXPECT_EQ(text.substr(text.size() - 4), ", 2)");
   EXPECT_EQ(std::count(text.begin(), text.end(), ','), TypeParam::descriptorSize() - 1);
 }

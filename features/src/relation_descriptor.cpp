@@ -234,13 +234,13 @@ void RelationDescriptorEstimation::computeSignature(RelationSignature274& signat
   if (reference_cloud_ && other_cloud_) {
     dis_.setInputObjects(reference_cloud_, other_cloud_);
     dis_.setUpAxis(up_);
-    DISFeature dis;
-    if (dis_.compute(dis)) {
-      signature.histogram[RelationSignature274::kDISOffset] = dis.height_displacement;
-      signature.histogram[RelationSignature274::kDISOffset + 1] = dis.radial_separation;
-    } else {
-      addFailureReason("DIS: an object has no finite point, or the up axis is zero.");
-    }
+    pcl::PointCloud<DISSignature2> dis;
+    dis_.compute(dis);
+    if (dis.size() == 1)
+      std::copy(dis[0].histogram, dis[0].histogram + DISSignature2::descriptorSize(),
+                signature.histogram + RelationSignature274::kDISOffset);
+    if (!dis_.getFailureReason().empty()) // DISEstimation has printed it
+      addFailureReason("DIS: " + dis_.getFailureReason());
   }
 }
 

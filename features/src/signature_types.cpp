@@ -7,6 +7,7 @@
 template class pcl::KdTreeFLANN<pcl::ibs::IBSShapeSignature250>;
 template class pcl::KdTreeFLANN<pcl::ibs::IBSDirectionSignature10>;
 template class pcl::KdTreeFLANN<pcl::ibs::IBSDistanceSignature10>;
+template class pcl::KdTreeFLANN<pcl::ibs::DISSignature2>;
 template class pcl::KdTreeFLANN<pcl::ibs::RelationSignature274>;
 
 namespace pcl {
@@ -32,6 +33,9 @@ std::ostream& operator<<(std::ostream& os, const IBSDirectionSignature10& p) {
   return printHistogram(os, p);
 }
 std::ostream& operator<<(std::ostream& os, const IBSDistanceSignature10& p) {
+  return printHistogram(os, p);
+}
+std::ostream& operator<<(std::ostream& os, const DISSignature2& p) {
   return printHistogram(os, p);
 }
 std::ostream& operator<<(std::ostream& os, const RelationSignature274& p) {

@@ -60,10 +60,11 @@ void BM_Delaunay(benchmark::State& state) {
 void BM_DIS(benchmark::State& state) {
   const auto a = objectPoints(2), b = objectPoints(1);
   for (auto _ : state) {
-    pcl::ibs::DISEstimation dis;
+    pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
     dis.setInputObjects(a, b);
-    std::vector<float> out;
-    benchmark::DoNotOptimize(dis.compute(out));
+    pcl::PointCloud<pcl::ibs::DISSignature2> out;
+    dis.compute(out);
+    benchmark::DoNotOptimize(out.points.data());
   }
 }
 

@@ -20,17 +20,19 @@
  *
  * Both values are absolute, so DIS is symmetric: DIS of a w.r.t. b equals DIS of b w.r.t. a
  * (one reason it cannot tell "above" from "below", which the IBS direction feature can).
- * Its input is two object clouds and its output two numbers, so it is a plain estimator class
- * rather than a pcl::Feature; as a point type the two values are the DIS slice of
- * RelationSignature274 (RelationDescriptorEstimation computes them through this class).
+ * DISEstimation<PointT> is a one-point pcl::Feature (see whole_set_feature.h) whose input cloud
+ * is the reference object a (setIndices restricts it) and whose other object b is given with
+ * setOtherObject; the output is one DISSignature2, the DIS slice of RelationSignature274.
  */
+#include <pcl/ibs/features/signature_types.h>
+#include <pcl/ibs/features/whole_set_feature.h>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <Eigen/Core>
 
 #include <memory>
-#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -40,42 +42,56 @@ enum class DISReferencePoint {
   Centroid           ///< mean of the finite points
 };
 
-struct DISFeature {
-  float height_displacement = 0.f; ///< |vertical offset| between the objects' reference points
-  float radial_separation = 0.f;   ///< horizontal distance between them
-};
+namespace detail {
+/** Rows e1, e2, up (unit up): maps scene coordinates to the up-aligned frame of the file comment.
+ */
+Eigen::Matrix3f upAlignedFrame(const Eigen::Vector3f& up);
+} // namespace detail
 
-class DISEstimation {
+/** Any point type with xyz: instantiated for pcl::PointXYZ, PointXYZL, PointXYZRGB, PointNormal. */
+template <typename PointInT>
+class DISEstimation : public WholeSetFeature<PointInT, DISSignature2> {
 public:
-  using Ptr = std::shared_ptr<DISEstimation>;
-  using ConstPtr = std::shared_ptr<const DISEstimation>;
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using Ptr = std::shared_ptr<DISEstimation<PointInT>>;
+  using ConstPtr = std::shared_ptr<const DISEstimation<PointInT>>;
+  using PointCloudOut = typename WholeSetFeature<PointInT, DISSignature2>::PointCloudOut;
+  using Cloud = pcl::PointCloud<PointInT>;
 
-  /** The two objects' points (a is the reference; the result does not depend on the order). */
-  void setInputObjects(const Cloud::ConstPtr& a, const Cloud::ConstPtr& b) {
-    a_ = a;
-    b_ = b;
+  DISEstimation() { this->feature_name_ = "DISEstimation"; }
+
+  /** Object b; the input cloud is object a (the result does not depend on the order). A missing
+   * or empty b is bad input (empty output). */
+  void setOtherObject(const typename Cloud::ConstPtr& other) { other_ = other; }
+  /** setInputCloud(a) and setOtherObject(b). */
+  void setInputObjects(const typename Cloud::ConstPtr& a, const typename Cloud::ConstPtr& b) {
+    this->setInputCloud(a);
+    setOtherObject(b);
   }
-  /** Scene up axis (default +z); normalised on use. */
+  /** Scene up axis (default +z); normalised on use. A zero or non-finite axis is bad input. */
   void setUpAxis(const Eigen::Vector3f& up) { up_ = up; }
   const Eigen::Vector3f& getUpAxis() const { return up_; }
   void setReferencePoint(DISReferencePoint r) { reference_ = r; }
   DISReferencePoint getReferencePoint() const { return reference_; }
 
-  /** On bad input (missing or empty object, no finite point, zero up axis) PCL_ERROR is printed,
-   * the values are NaN and false is returned. */
-  bool compute(DISFeature& out) const;
-  /** [height_displacement, radial_separation]; NaN-filled on bad input. */
-  bool compute(std::vector<float>& out) const;
-
-  /** The reference point (box centre or centroid) of one cloud, in scene coordinates. */
-  bool referencePoint(const Cloud& cloud, Eigen::Vector3f& point) const;
+protected:
+  bool initCompute() override;
+  /** NaN if an object has no finite point. */
+  void computeSignature(DISSignature2& signature) override;
 
 private:
-  Cloud::ConstPtr a_, b_;
+  /** The reference point (box centre or centroid) of cloud[indices] (all if null), in scene
+   * coordinates; false if no point is finite. */
+  bool referencePoint(const Cloud& cloud, const pcl::Indices* indices, const Eigen::Vector3f& up,
+                      Eigen::Vector3f& point) const;
+
+  typename Cloud::ConstPtr other_;
   Eigen::Vector3f up_ = Eigen::Vector3f::UnitZ();
   DISReferencePoint reference_ = DISReferencePoint::BoundingBoxCentre;
 };
 
 } // namespace ibs
 } // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl/ibs/features/impl/dis.hpp>
+#endif

@@ -155,7 +155,7 @@ public:
   IBSShapeEstimation<IBSSample>& shapeEstimator() { return shape_; }
   IBSDirectionEstimation<IBSSample>& directionEstimator() { return direction_; }
   IBSDistanceEstimation<IBSSample>& distanceEstimator() { return distance_; }
-  DISEstimation& disEstimator() { return dis_; }
+  DISEstimation<pcl::PointXYZ>& disEstimator() { return dis_; }
 
   /**
    * The parts view of compute(cloud): true if every part whose input was given is finite. On
@@ -185,7 +185,7 @@ private:
   IBSShapeEstimation<IBSSample> shape_;
   IBSDirectionEstimation<IBSSample> direction_;
   IBSDistanceEstimation<IBSSample> distance_;
-  DISEstimation dis_;
+  DISEstimation<pcl::PointXYZ> dis_;
 };
 
 } // namespace ibs

@@ -11,6 +11,7 @@
  *   IBSShapeSignature250     IBSShapeEstimation     per-bin mean (125), then per-bin std (125)
  *   IBSDirectionSignature10  IBSDirectionEstimation 10 bins of angle(normal, up) over [0, pi]
  *   IBSDistanceSignature10   IBSDistanceEstimation  10 bins of distance over [0, 0.5 diagonal)
+ *   DISSignature2            DISEstimation          height displacement, radial separation [m]
  *   RelationSignature274     RelationDescriptorEstimation   all parts one after the other:
  *
  *     offset  size  part
@@ -59,6 +60,16 @@ struct IBSDistanceSignature10 {
   friend std::ostream& operator<<(std::ostream& os, const IBSDistanceSignature10& p);
 };
 
+/** The DIS baseline (thesis 4.1.2): [absolute height displacement, absolute radial separation]
+ * of the two objects, in metres. Not a histogram: the array is named `histogram` like every other
+ * signature's so that generic code (PCL's DefaultFeatureRepresentation, WholeSetFeature) treats
+ * all descriptors alike. */
+struct DISSignature2 {
+  float histogram[2] = {0.f};
+  static constexpr int descriptorSize() { return 2; }
+  friend std::ostream& operator<<(std::ostream& os, const DISSignature2& p);
+};
+
 /** The full relation descriptor of an object pair (layout in the file comment). */
 struct RelationSignature274 {
   static constexpr int kShapeOffset = 0;
@@ -70,7 +81,7 @@ struct RelationSignature274 {
   static constexpr int kBettiOffset = kDistanceOffset + kDistanceSize;
   static constexpr int kBettiSize = 2;
   static constexpr int kDISOffset = kBettiOffset + kBettiSize;
-  static constexpr int kDISSize = 2;
+  static constexpr int kDISSize = DISSignature2::descriptorSize();
 
   float histogram[274] = {0.f};
   static constexpr int descriptorSize() { return 274; }
@@ -89,6 +100,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::IBSDirectionSignature10,
                                   (float[10], histogram, ibs_direction))
 POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::IBSDistanceSignature10,
                                   (float[10], histogram, ibs_distance))
+POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::DISSignature2, (float[2], histogram, dis))
 POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::RelationSignature274,
                                   (float[274], histogram, ibs_relation))
 
@@ -103,6 +115,9 @@ class DefaultPointRepresentation<ibs::IBSDirectionSignature10>
 template <>
 class DefaultPointRepresentation<ibs::IBSDistanceSignature10>
     : public DefaultFeatureRepresentation<ibs::IBSDistanceSignature10> {};
+template <>
+class DefaultPointRepresentation<ibs::DISSignature2>
+    : public DefaultFeatureRepresentation<ibs::DISSignature2> {};
 template <>
 class DefaultPointRepresentation<ibs::RelationSignature274>
     : public DefaultFeatureRepresentation<ibs::RelationSignature274> {};
