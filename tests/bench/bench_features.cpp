@@ -62,10 +62,11 @@ void BM_Delaunay(benchmark::State& state) {
 void BM_DIS(benchmark::State& state) {
   const auto a = objectPoints(2), b = objectPoints(1);
   for (auto _ : state) {
-    pcl::ibs::DISEstimation dis;
+    pcl::ibs::DISEstimation<pcl::PointXYZ> dis;
     dis.setInputObjects(a, b);
-    std::vector<float> out;
-    benchmark::DoNotOptimize(dis.compute(out));
+    pcl::PointCloud<pcl::ibs::DISSignature2> out;
+    dis.compute(out);
+    benchmark::DoNotOptimize(out.points.data());
   }
 }
 
@@ -97,7 +98,7 @@ void BM_PairDescriptors(benchmark::State& state) {
     sampling_ms += ms(t0);
     t0 = Clock::now();
     pcl::ibs::RelationDescriptorEstimation estimation;
-    estimation.setSamples(samples);
+    estimation.setInputCloud(samples);
     estimation.setIBS(surface);
     estimation.setObjects(a, b);
     estimation.setLabels(2, 1);
