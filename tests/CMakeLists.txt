@@ -24,6 +24,9 @@ foreach(src ${test_srcs})
   endif()
 endforeach()
 
+# The README's scene-relations snippet is compiled (and run) by test_readme_snippets.
+target_sources(test_readme_snippets PRIVATE readme/scene_relations.cpp)
+
 # The installed package must be usable by a separate project: install into a scratch prefix,
 # then configure, build and run tests/consumer against it.
 add_test(NAME consumer_find_package

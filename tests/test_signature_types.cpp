@@ -25,7 +25,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <type_traits>
@@ -368,40 +367,6 @@ TEST(RelationDatabase, NearestNeighbourIsItselfAndTheMovedResampledSceneFindsIts
     EXPECT_LT(squared[0], 0.5f * squared[1]) << scenes[i].name << ": the original must be clearly "
                                              << "nearer than any other scene";
   }
-}
-
-// ----------------------------------------------------------------------------------------------
-// The README's relation-descriptor snippet is the file the consumer project compiles
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/** The text between the line holding `begin` and the next line holding `end`. */
-std::string between(const std::string& text, const std::string& begin, const std::string& end) {
-  const auto b = text.find(begin);
-  if (b == std::string::npos)
-    return {};
-  const auto start = text.find('\n', b) + 1;
-  const auto e = text.find(end, start);
-  if (e == std::string::npos)
-    return {};
-  return text.substr(start, text.rfind('\n', e) + 1 - start);
-}
-
-TEST(Readme, RelationDescriptorSnippetIsTheCompiledConsumerFile) {
-  const std::string readme = readFile(std::string(PCL_IBS_SOURCE_DIR) + "/README.md");
-  const std::string section = between(readme, "<!-- snippet:relation-descriptor -->",
-                                      "<!-- /snippet:relation-descriptor -->");
-  const std::string code = between(section, "```cpp", "```");
-  ASSERT_FALSE(code.empty()) << "README.md has no relation-descriptor snippet";
-  const std::string compiled = between(
-      readFile(std::string(PCL_IBS_SOURCE_DIR) + "/tests/consumer/readme_relation_descriptor.cpp"),
-      "// <snippet:relation-descriptor>", "// </snippet:relation-descriptor>");
-  EXPECT_EQ(code, compiled);
 }
 
 } // namespace
