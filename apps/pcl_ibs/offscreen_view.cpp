@@ -2,10 +2,15 @@
 
 #include <pcl/conversions.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
+#include <vtkCamera.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkWindowToImageFilter.h>
 
 namespace pcl_ibs_cli {
@@ -27,21 +32,48 @@ std::unique_ptr<pcl::visualization::PCLVisualizer> offscreenViewer(int width, in
   return viewer;
 }
 
-void frameBox(pcl::visualization::PCLVisualizer& viewer, const Eigen::AlignedBox3f& box,
-              const Eigen::Vector3f& up, const Eigen::Vector3f& view) {
-  const Eigen::Vector3f centre = box.center();
-  const float extent = box.diagonal().norm();
+Eigen::Vector3f defaultViewDirection(const Eigen::Vector3f& up) {
   const Eigen::Vector3f side = up.unitOrthogonal();
-  const Eigen::Vector3f direction =
-      view.isZero() ? Eigen::Vector3f(0.55f * up + 0.75f * side + 0.45f * up.cross(side)) : view;
-  const Eigen::Vector3f eye = centre + 1.4f * extent * direction.normalized();
-  viewer.setCameraPosition(eye.x(), eye.y(), eye.z(), centre.x(), centre.y(), centre.z(), up.x(),
-                           up.y(), up.z());
+  return Eigen::Vector3f(0.55f * up + 0.75f * side + 0.45f * up.cross(side)).normalized();
+}
+
+double frameBox(pcl::visualization::PCLVisualizer& viewer, const Eigen::AlignedBox3f& box,
+                const Eigen::Vector3f& up, const Eigen::Vector3f& view, double margin,
+                int left_reserved) {
+  const Eigen::Vector3f centre = box.center();
+  const Eigen::Vector3f direction = (view.isZero() ? defaultViewDirection(up) : view).normalized();
+  // The camera's own axes, then the nearest distance at which every corner of the box lies
+  // inside the (perspective) view, both across and up the image.
+  Eigen::Vector3f screen_up = up - up.dot(direction) * direction;
+  if (screen_up.squaredNorm() < 1e-8f)
+    screen_up = direction.unitOrthogonal();
+  screen_up.normalize();
+  const Eigen::Vector3f screen_right = screen_up.cross(direction);
+  const int* size = viewer.getRenderWindow()->GetSize();
+  const int free_width = std::max(1, size[0] - std::max(0, left_reserved));
+  const double aspect = size[1] > 0 ? static_cast<double>(free_width) / size[1] : 1.0;
+  const double view_angle = 30.0 * M_PI / 180.0; // vtkCamera's default, vertical
+  const double tan_v = std::tan(view_angle / 2) / margin, tan_h = tan_v * aspect;
+  double distance = 1e-3 + box.diagonal().norm() * 0.5;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3f o = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i)) - centre;
+    distance = std::max({distance, o.dot(direction) + std::abs(o.dot(screen_right)) / tan_h,
+                         o.dot(direction) + std::abs(o.dot(screen_up)) / tan_v});
+  }
+  const Eigen::Vector3f eye = centre + static_cast<float>(distance) * direction;
+  viewer.setCameraPosition(eye.x(), eye.y(), eye.z(), centre.x(), centre.y(), centre.z(),
+                           screen_up.x(), screen_up.y(), screen_up.z());
+  // Shift the picture so the box's centre falls in the middle of the free part.
+  viewer.getRendererCollection()->GetFirstRenderer()->GetActiveCamera()->SetWindowCenter(
+      size[0] > 0 ? -static_cast<double>(size[0] - free_width) / size[0] : 0.0, 0.0);
+  return 2.0 * distance * std::tan(view_angle / 2) / std::max(1, size[1]);
 }
 
 vtkSmartPointer<vtkImageData> grabFrame(pcl::visualization::PCLVisualizer& viewer) {
   // The visualizer has no interactor (no event loop off screen), so the frame comes straight
   // from its render window rather than through saveScreenshot.
+  // Near and far planes around what is drawn, set after every actor is in.
+  viewer.getRendererCollection()->GetFirstRenderer()->ResetCameraClippingRange();
   viewer.getRenderWindow()->Render();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
   grab->SetInput(viewer.getRenderWindow());

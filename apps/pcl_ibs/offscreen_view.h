@@ -21,10 +21,16 @@ void requireDisplay();
 /** A white-background visualizer of width x height that renders off screen. */
 std::unique_ptr<pcl::visualization::PCLVisualizer> offscreenViewer(int width, int height);
 
-/** Look at the box's centre from a distance that fits it, along `view` (toward the camera;
- * zero: a raised three-quarter view), with `up` up. */
-void frameBox(pcl::visualization::PCLVisualizer& viewer, const Eigen::AlignedBox3f& box,
-              const Eigen::Vector3f& up, const Eigen::Vector3f& view = Eigen::Vector3f::Zero());
+/** A raised three-quarter view: the direction from the scene toward the camera. */
+Eigen::Vector3f defaultViewDirection(const Eigen::Vector3f& up);
+
+/** Look at the box's centre along `view` (toward the camera; zero: defaultViewDirection), with
+ * `up` up, from the nearest distance at which the whole box is in the picture with `margin`
+ * (1: touching the edges; 1.1: a tenth of the view to spare), right of the first `left_reserved`
+ * pixels (a legend's). Returns the size of a pixel at the box's centre, in scene units. */
+double frameBox(pcl::visualization::PCLVisualizer& viewer, const Eigen::AlignedBox3f& box,
+                const Eigen::Vector3f& up, const Eigen::Vector3f& view = Eigen::Vector3f::Zero(),
+                double margin = 1.1, int left_reserved = 0);
 
 /** Render and grab the frame (RGB, 8 bit). */
 vtkSmartPointer<vtkImageData> grabFrame(pcl::visualization::PCLVisualizer& viewer);
