@@ -12,16 +12,17 @@ OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 [ -d "$DATA" ] || { echo "demo: error: shared data not found at $DATA" >&2; exit 1; }
 
-run_scene() { # name, up axis, view direction, scene, extra compute options...
-  local name=$1 up=$2 view=$3 scene=$4
-  shift 4
+run_scene() { # name, render options (one word-split string), scene, extra compute options...
+  local name=$1 render_options=$2 scene=$3
+  shift 3
   mkdir -p "$OUT/$name"
   echo "== $name: $scene"
   "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --scene-cloud "$OUT/$name/scene.pcd" \
     --summary "$OUT/$name/summary.json" --overwrite "$@"
   pcl_ply2vtk "$OUT/$name/ibs.ply" "$OUT/$name/ibs.vtk" >/dev/null
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render --scene-cloud "$OUT/$name/scene.pcd" \
-    --ibs "$OUT/$name/ibs.ply" --output "$OUT/$name/view.png" --up "$up" --view "$view" --overwrite
+  # shellcheck disable=SC2086 # the render options are several words
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render "$scene" --ibs "$OUT/$name/ibs.ply" \
+    --output "$OUT/$name/view.png" --overwrite $render_options
   python3 - "$OUT/$name/summary.json" <<'PY' 2>/dev/null || true
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -31,12 +32,16 @@ print(f"   objects {len(s['objects'])}, polygons {s['ibs']['polygons']}, betti (
 PY
 }
 
-# Kinect tabletop scan with per-object labels (mOSD scheme: table parts -> 1, objects label/10).
-run_scene mosd_test43 0,-1,0 0.3,-0.8,-1 "$DATA/scans/mosd_test43.pcd" --label-scheme mosd
-# Unlabelled stereo scan: segmented into the table plane and the clusters on it.
-run_scene table_mug 0,-1,0 0.3,-0.8,-1 "$DATA/scans/table_scene_mug_stereo_textured.pcd"
-# Furniture meshes: a chair tucked under a desk (Y up).
-run_scene chair_under_desk 0,1,0 1,0.6,1.2 "$PCL_IBS_ROOT/data/scenes/chair_under_desk.json" --samples 4000
+# Kinect tabletop scan with per-object labels (mOSD scheme: table parts -> 1, objects label/10);
+# the scan's frame is the camera's (y down).
+run_scene mosd_test43 "--label-scheme mosd --up 0,-1,0 --view 0.3,-0.8,-1" \
+  "$DATA/scans/mosd_test43.pcd" --label-scheme mosd
+# Unlabelled stereo scan: segmented into the table plane and the clusters on it (up: the table's
+# normal), seen from low down, as the stereo camera saw it.
+run_scene table_mug "--view 0,-0.3,-1" "$DATA/scans/table_scene_mug_stereo_textured.pcd"
+# Furniture meshes: a chair tucked under a desk (Y up), seen from the front left.
+run_scene chair_under_desk "--view -0.6,0.5,1.2" "$PCL_IBS_ROOT/data/scenes/chair_under_desk.json" \
+  --samples 4000
 # A cup resting on a table (meshes, in contact): the cut through both shows the IBS of the
 # thesis's method (no refinement) pass through the table, and the refined one stay out of both.
 mkdir -p "$OUT/cup_on_table"
