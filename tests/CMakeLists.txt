@@ -23,6 +23,8 @@ foreach(src ${test_srcs})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PCL_IBS_TEST_ENVIRONMENT}")
   endif()
 endforeach()
+# The CLI test reads the pictures the CLI draws.
+target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
 
 # The installed package must be usable by a separate project: install into a scratch prefix,
 # then configure, build and run tests/consumer against it.

@@ -16,6 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -113,10 +116,15 @@ protected:
     return write("two_boxes.json", kTwoCubesJson);
   }
 
-  /** Runs the CLI with \a args (stdout and stderr captured in files outside dir_'s listing). */
-  RunResult run(const std::vector<std::string>& args) const {
+  /** Runs the CLI with \a args (stdout and stderr captured in files outside dir_'s listing),
+   * through \a launcher when given (e.g. xvfb-run). */
+  RunResult run(const std::vector<std::string>& args,
+                const std::vector<std::string>& launcher = {}) const {
     const fs::path out_file = dir_.string() + ".stdout", err_file = dir_.string() + ".stderr";
-    std::string command = shellQuote(pcl_ibs_test::cliPath());
+    std::string command;
+    for (const auto& word : launcher)
+      command += shellQuote(word) + " ";
+    command += shellQuote(pcl_ibs_test::cliPath());
     for (const auto& a : args)
       command += " " + shellQuote(a);
     command += " >" + shellQuote(out_file.string()) + " 2>" + shellQuote(err_file.string()) +
@@ -362,6 +370,78 @@ TEST_F(CliTest, SectionDrawsTheCutAndRefusesBadInput) {
   expectFailure({"section", scene, "--output", path("c4.jpg").string()}, {".png"}, 2, prefix);
 }
 
+/** Pixels of \a image outside \a skip whose colour is \a colour shaded (a multiple of it between
+ * 0.3 and 1.05, within a few levels): how a lit object of that colour looks. */
+int shadedPixels(const cv::Mat& image, const cv::Vec3d& colour_rgb, const cv::Rect& skip) {
+  int count = 0;
+  const double norm2 = colour_rgb.dot(colour_rgb);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      if (skip.contains({x, y}))
+        continue;
+      const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
+      const cv::Vec3d p(bgr[2], bgr[1], bgr[0]);
+      const double s = p.dot(colour_rgb) / norm2;
+      count += s > 0.3 && s < 1.05 && cv::norm(p - s * colour_rgb) < 10.0;
+    }
+  return count;
+}
+
+// render: the two cubes and the plane between them, drawn in their colours beside a legend; bad
+// input refused with one line before any display is needed, nothing written.
+TEST_F(CliTest, RenderDrawsTheObjectsAndTheirIBSAndRefusesBadInput) {
+  const auto scene = writeTwoCubeScene();
+  const std::string ibs = path("ibs.ply").string(), png = path("view.png").string();
+  ASSERT_EQ(run({"compute", scene, "--output", ibs, "--samples", "400", "--quiet"}).exit_code, 0);
+
+  const char* prefix = "pcl_ibs render: error:";
+  expectFailure({"render", path("no_such.json").string(), "--ibs", ibs, "--output", png},
+                {"no_such.json"}, 1, prefix);
+  expectFailure({"render", scene, "--ibs", path("no_such.ply").string(), "--output", png},
+                {"no_such.ply"}, 1, prefix);
+  expectFailure({"render", scene, "--ibs", ibs, "--output", path("view.jpg").string()}, {".png"}, 2,
+                prefix);
+  expectFailure({"render", scene, "--ibs", ibs, "--output", png, "--opacity", "0"}, {"--opacity"},
+                2, prefix);
+  const std::string existing = write("existing.png", "keep me");
+  expectFailure({"render", scene, "--ibs", ibs, "--output", existing}, {"exists"}, 2, prefix);
+  EXPECT_EQ(readFile(existing), "keep me");
+
+  std::vector<std::string> launcher;
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+      GTEST_SKIP() << "no X display and no xvfb-run";
+    launcher = {"xvfb-run", "-a", "-s", "-screen 0 1024x768x24"};
+  }
+  const RunResult r =
+      run({"render", scene, "--ibs", ibs, "--output", png, "--width", "640", "--height", "480"},
+          launcher);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << png << " is not an image";
+  EXPECT_EQ(image.cols, 640);
+  EXPECT_EQ(image.rows, 480);
+  // The legend (top left: three lines) holds every colour as a swatch; the scene must show them
+  // outside it. The palette's first two object colours and first pair colour (scene_view.cpp).
+  const cv::Rect legend(0, 0, 320, 100);
+  EXPECT_GT(shadedPixels(image, {0xc9, 0xa7, 0x7c}, legend), 500) << "no left_box pixels";
+  EXPECT_GT(shadedPixels(image, {0x8d, 0xa0, 0xcb}, legend), 500) << "no right_box pixels";
+  int ibs_pixels = 0, white = 0;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
+      white += bgr[0] > 250 && bgr[1] > 250 && bgr[2] > 250;
+      // The red IBS seen through (45 % over white or an object): red well above green and blue.
+      ibs_pixels += !legend.contains({x, y}) && bgr[2] > bgr[1] + 50 && bgr[2] > bgr[0] + 50;
+    }
+  EXPECT_GT(ibs_pixels, 200) << "no IBS pixels";
+  EXPECT_GT(white, image.rows * image.cols / 10) << "no background: the camera is too close";
+
+  // An existing picture is replaced only with --overwrite.
+  expectFailure({"render", scene, "--ibs", ibs, "--output", png}, {"exists"}, 2, prefix);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad option values: usage errors, exit 2
 
@@ -448,7 +528,7 @@ TEST_F(CliTest, HelpExitsZeroAndPrintsUsage) {
   const RunResult render = run({"render", "--help"});
   EXPECT_EQ(render.exit_code, 0) << render.err;
   EXPECT_TRUE(contains(render.out, "usage: pcl_ibs render")) << render.out;
-  for (const char* option : {"--scene-cloud", "--ibs", "--output"})
+  for (const char* option : {"SCENE", "--ibs", "--output", "--min-weight", "--overwrite"})
     EXPECT_TRUE(contains(render.out, option)) << option << " missing from:\n" << render.out;
 
   // Help wins over everything else and writes nothing.

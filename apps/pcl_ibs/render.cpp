@@ -39,7 +39,7 @@ const char* kUsage =
     "                          (default 0.2; 0 shows all); the camera frames what is shown\n"
     "  --crop F                and only inside the objects' bounding box grown by F times its\n"
     "                          size on each side (default 0.05; -1: no box)\n"
-    "  --opacity A             of the IBS, in (0, 1] (default 0.45)\n"
+    "  --opacity A             of the IBS, in (0, 1] (default 0.5)\n"
     "  --label-scheme as-is|mosd, --unit m|cm|mm   read SCENE as compute did\n"
     "  --overwrite             replace the PNG if it exists\n";
 
@@ -74,7 +74,14 @@ ShownIBS selectPolygons(const PairedIBS& ibs, const pcl::ibs::Scene& scene, doub
     area[ibs.pair[k]] += ibs.area(k);
   }
   ShownIBS shown;
+  // The ball of radius d about a polygon touches both its objects: the bounds of the balls hold
+  // the shown IBS and the near sides of the objects it lies between.
   for (auto& [pair, polygons] : by_pair) {
+    for (const auto k : polygons) {
+      const Eigen::Vector3f c = ibs.bounds({k}).center();
+      shown.bounds.extend(c - Eigen::Vector3f::Constant(ibs.distance[k]));
+      shown.bounds.extend(c + Eigen::Vector3f::Constant(ibs.distance[k]));
+    }
     shown.bounds.extend(ibs.bounds(polygons));
     shown.pairs.emplace_back(pair, std::move(polygons));
   }
@@ -99,15 +106,15 @@ int render(const Options& opt) {
   if (width < 64 || height < 64)
     throw UsageError("--width and --height must be at least 64 pixels");
   const double min_weight = opt.getNumber("min-weight", 0.2), crop = opt.getNumber("crop", 0.05),
-               opacity = opt.getNumber("opacity", 0.45);
+               opacity = opt.getNumber("opacity", 0.5);
   if (min_weight < 0.0 || min_weight > 1.0)
     throw UsageError("--min-weight must be in [0, 1]");
   if (!(opacity > 0.0) || opacity > 1.0)
     throw UsageError("--opacity must be in (0, 1]");
   if (!std::filesystem::is_regular_file(ibs_path))
     throw std::runtime_error("cannot read '" + ibs_path + "': no such file");
-  requireDisplay();
 
+  // Every input is read and checked before the display is needed.
   Progress quiet(true);
   loadSceneObjects(*run, quiet);
   const pcl::ibs::Scene& scene = run->scene;
@@ -123,6 +130,7 @@ int render(const Options& opt) {
   const Eigen::Vector3f up = sceneUp(opt, scene);
   const Eigen::Vector3f view =
       opt.has("view") ? parseAxis("view", opt.get("view")) : defaultViewDirection(up);
+  requireDisplay();
 
   // The key light from above the camera, so tops (a table's, a seat's) read brighter than sides.
   const Lighting lighting{(view.normalized() + up).normalized(), view.normalized()};

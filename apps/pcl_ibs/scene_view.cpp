@@ -174,6 +174,11 @@ void addTranslucentMesh(pcl::visualization::PCLVisualizer& viewer, const pcl::Po
   viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_COLOR, colour.r,
                                           colour.g, colour.b, id);
   viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_OPACITY, opacity, id);
+  // Mostly ambient: a sheet seen at a slant keeps its colour, so its pair can be read.
+  vtkProperty* property = (*viewer.getCloudActorMap())[id].actor->GetProperty();
+  property->SetAmbient(0.6);
+  property->SetDiffuse(0.4);
+  property->SetSpecular(0.0);
 }
 
 void enableTranslucency(pcl::visualization::PCLVisualizer& viewer) {
