@@ -23,6 +23,8 @@ foreach(src ${test_srcs})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PCL_IBS_TEST_ENVIRONMENT}")
   endif()
 endforeach()
+# The CLI test reads the pictures the CLI draws.
+target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
 
 # The README's scene-relations snippet is compiled (and run) by test_readme_snippets.
 target_sources(test_readme_snippets PRIVATE readme/scene_relations.cpp)
