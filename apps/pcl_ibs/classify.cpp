@@ -61,10 +61,10 @@ pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
 }
 
 pcl::ibs::GridSearchParameters gridOptions(const Options& opt) {
-  pcl::ibs::GridSearchParameters grid;
-  grid.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
-  grid.seed = static_cast<unsigned>(opt.getCount("split-seed", 1, 0xffffffffUL));
-  grid.max_rounds = static_cast<unsigned>(opt.getCount("max-rounds", 4, 20));
+  pcl::ibs::GridSearchParameters grid; // the library's defaults, unless the options say otherwise
+  grid.threads = static_cast<unsigned>(opt.getCount("threads", grid.threads, 1024));
+  grid.seed = static_cast<unsigned>(opt.getCount("split-seed", grid.seed, 0xffffffffUL));
+  grid.max_rounds = static_cast<unsigned>(opt.getCount("max-rounds", grid.max_rounds, 20));
   return grid;
 }
 
