@@ -43,12 +43,13 @@ const char* kUsage =
     "  --reference NAME|LABEL  predict: only relations of this object\n"
     "  --up x,y,z            predict: the scene's up axis (default: the scene's)\n"
     "  --up-from NAME|LABEL  predict: up = normal of this object's plane (a scan's table)\n"
-    "  --ibs-samples N       importance samples per IBS (default 1000; predict: the model's)\n"
+    "  --ibs-samples N       importance samples per IBS (default {ibs_samples}; predict: the "
+    "model's)\n"
     "  --threads N           parallel pairs / trainings (default: all cores)\n"
-    "  --split-seed S        report: seed of the 70/30 split and the folds (default 1)\n"
-    "  --max-rounds K        grid refinement rounds after the coarse grid (default 4)\n"
-    "  --samples N           samples per object (default 1000; predict: the model's)\n"
-    "  --seed S              sampling seed (default 1)\n"
+    "  --split-seed S        report: seed of the 70/30 split and the folds (default {split_seed})\n"
+    "  --max-rounds K        grid refinement rounds after the coarse grid (default {max_rounds})\n"
+    "  --samples N           samples per object (default {samples}; predict: the model's)\n"
+    "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
     "  --quiet               no progress\n"
     "predict also takes the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
@@ -246,7 +247,15 @@ int runClassify(int argc, char** argv) {
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
                  "split-seed", "max-rounds"});
   valued.insert(upOptions().begin(), upOptions().end());
-  return runCommand("classify", kUsage, argc, argv, valued, sceneFlagOptions(), classify);
+  const pcl::ibs::PairDescriptionParameters description;
+  const pcl::ibs::GridSearchParameters grid;
+  static const std::string usage =
+      fillDefaults(kUsage, {{"ibs_samples", std::to_string(description.relation.ibs_samples)},
+                            {"samples", std::to_string(description.sampling.samples_per_object)},
+                            {"seed", std::to_string(description.sampling.seed)},
+                            {"split_seed", std::to_string(grid.seed)},
+                            {"max_rounds", std::to_string(grid.max_rounds)}});
+  return runCommand("classify", usage.c_str(), argc, argv, valued, sceneFlagOptions(), classify);
 }
 
 } // namespace pcl_ibs_cli

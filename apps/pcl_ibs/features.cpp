@@ -21,7 +21,7 @@ const char* kUsageFormat =
     "  --reference NAME|LABEL    object a (required)\n"
     "  --other NAME|LABEL        only this object b\n"
     "  --output F.json           descriptors per pair (required)\n"
-    "  --ibs-samples N           importance samples per IBS(a, b) (default 1000)\n"
+    "  --ibs-samples N           importance samples per IBS(a, b) (default {ibs_samples})\n"
     "  --ibs-cloud S.pcd         the importance samples (fields: normal, label_a, label_b,\n"
     "                            weight, distance; pcl_viewer colours by any of them)\n"
     "%s";
@@ -107,7 +107,9 @@ int features(const Options& opt) {
 } // namespace
 
 int runFeatures(int argc, char** argv) {
-  static const std::string usage = sceneUsage(kUsageFormat, true);
+  static const std::string usage =
+      fillDefaults(sceneUsage(kUsageFormat, true),
+                   {{"ibs_samples", std::to_string(pcl::ibs::RelationParameters().ibs_samples)}});
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud"});
   valued.insert(upOptions().begin(), upOptions().end());

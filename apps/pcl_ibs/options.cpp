@@ -125,4 +125,12 @@ void checkWritableOutput(const std::string& path, bool overwrite) {
     throw UsageError("cannot write '" + path + "': permission denied");
 }
 
+std::string fillDefaults(std::string text, const std::map<std::string, std::string>& values) {
+  for (const auto& [name, value] : values)
+    for (auto at = text.find("{" + name + "}"); at != std::string::npos;
+         at = text.find("{" + name + "}", at + value.size()))
+      text.replace(at, name.size() + 2, value);
+  return text;
+}
+
 } // namespace pcl_ibs_cli

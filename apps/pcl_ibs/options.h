@@ -58,4 +58,8 @@ Eigen::Vector3f parseAxis(const char* option, const std::string& text);
  * the folder can be written, so a long run does not fail at its last step. */
 void checkWritableOutput(const std::string& path, bool overwrite);
 
+/** `text` with every "{name}" of `values` replaced by its value: usage texts name the
+ * library's defaults this way, so they are stated once, in the library. */
+std::string fillDefaults(std::string text, const std::map<std::string, std::string>& values);
+
 } // namespace pcl_ibs_cli
