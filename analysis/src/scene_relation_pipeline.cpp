@@ -72,7 +72,10 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   }
 
   PairDescriptionParameters per_pair = params_;
-  per_pair.relation.shape_threads = 1; // the parallelism is over pairs
+  // The parallelism is over pairs; a single pair keeps the shape descriptor's own threads (its
+  // result does not depend on their number).
+  if (jobs.size() > 1)
+    per_pair.relation.shape_threads = 1;
   auto finish = [&](SceneRelation& r, RelationDescriptor d) {
     r.descriptor = std::move(d);
     if (!classifier_)
