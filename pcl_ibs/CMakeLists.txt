@@ -1,3 +1,4 @@
 # Core, the lowest layer: point types, scene model and I/O, the Interaction Bisector Surface, its
-# topology, parallelFor. Nothing here includes filters, features or analysis.
-pcl_ibs_module(pcl_ibs_core DIR . DEPS pcl_ibs_pcl_common pcl_ibs_pcl_io pcl_ibs_pcl_surface Qhull::qhull_r nlohmann_json::nlohmann_json)
+# topology, parallelFor, ray casting (Embree). Nothing here includes filters, features or analysis.
+pcl_ibs_module(pcl_ibs_core DIR . DEPS pcl_ibs_pcl_common pcl_ibs_pcl_io pcl_ibs_pcl_kdtree pcl_ibs_pcl_surface
+  Qhull::qhull_r nlohmann_json::nlohmann_json embree)

@@ -1,0 +1,74 @@
+#pragma once
+/**
+ * \file ray_caster.h
+ * Ray casting against one object on Intel Embree 3 (thesis 6.3: the shape coverage feature casts
+ * 400 rays from every query point; the open-space sampler and synthesis's penetration test cast
+ * more). One Embree scene per object, built once by setMesh / setPoints and then shared,
+ * read-only, by every query on every thread.
+ *
+ * Meshes are Embree triangle geometry (polygons fan-triangulated). Point clouds (scans) are
+ * Embree sphere points whose radius closes the gaps between samples: by default 0.75 x the
+ * median nearest-neighbour spacing (the centre of a square of four samples h apart is 0.71 h
+ * from each, so a ray cannot slip through a regularly sampled surface).
+ */
+#include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+class RayCaster {
+public:
+  using Ptr = std::shared_ptr<RayCaster>;
+  using ConstPtr = std::shared_ptr<const RayCaster>;
+  using Directions = std::vector<Eigen::Vector3f, Eigen::aligned_allocator<Eigen::Vector3f>>;
+
+  /** Default sphere radius of a cloud's points, as a multiple of their median spacing. */
+  static constexpr float kPointRadiusFactor = 0.75f;
+
+  RayCaster();
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  /** The object is this mesh. False (PCL_ERROR, getLastError, the caster left empty) if it has
+   * no triangle, a non-finite vertex or a polygon index out of range. */
+  bool setMesh(const pcl::PolygonMesh& mesh);
+  /** The object is these points, spheres of `radius` (0: kPointRadiusFactor x the median
+   * nearest-neighbour spacing). False as setMesh if there is no finite point or radius < 0. */
+  bool setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float radius = 0.f);
+
+  /** True until a setMesh / setPoints succeeded. */
+  bool empty() const;
+  /** The sphere radius of the points (0 for a mesh). */
+  float getPointRadius() const { return point_radius_; }
+  /** Why the last setMesh / setPoints failed; empty after a success. */
+  const std::string& getLastError() const { return error_; }
+
+  /** Distance from `origin` along `direction` (need not be unit) to the first surface hit;
+   * +infinity on a miss, an empty caster or a zero direction. Safe to call from many threads. */
+  float cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const;
+  /** The same for many unit directions from one origin, traced as one Embree ray stream:
+   * distances[i] for directions[i]. */
+  void cast(const Eigen::Vector3f& origin, const Directions& directions,
+            std::vector<float>& distances) const;
+
+private:
+  bool fail(const char* method, const std::string& why);
+
+  struct Scene;
+  std::unique_ptr<Scene> scene_;
+  float point_radius_ = 0.f;
+  std::string error_;
+};
+
+} // namespace ibs
+} // namespace pcl

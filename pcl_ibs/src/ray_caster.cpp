@@ -1,0 +1,197 @@
+#include <pcl/ibs/ray_caster.h>
+
+#include <pcl/common/point_tests.h>
+#include <pcl/console/print.h>
+#include <pcl/conversions.h>
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pcl {
+namespace ibs {
+
+namespace {
+
+/** One Embree device for the process: it owns Embree's worker threads, so it is made once. */
+RTCDevice device() {
+  static const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> d(rtcNewDevice(nullptr),
+                                                                   rtcReleaseDevice);
+  return d.get();
+}
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+} // namespace
+
+/** An Embree scene holding the one geometry of the object. */
+struct RayCaster::Scene {
+  RTCScene scene = nullptr;
+  ~Scene() {
+    if (scene)
+      rtcReleaseScene(scene);
+  }
+};
+
+RayCaster::RayCaster() = default;
+RayCaster::~RayCaster() = default;
+
+bool RayCaster::empty() const {
+  return !scene_;
+}
+
+bool RayCaster::fail(const char* method, const std::string& why) {
+  error_ = why;
+  scene_.reset();
+  point_radius_ = 0.f;
+  PCL_ERROR("[pcl::ibs::RayCaster::%s] %s\n", method, why.c_str());
+  return false;
+}
+
+bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
+  if (mesh.polygons.empty()) // before the conversion, which would complain about the fields
+    return fail("setMesh", "the mesh has no triangle");
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
+  std::vector<unsigned> triangles;
+  for (const auto& polygon : mesh.polygons) {
+    const auto& v = polygon.vertices;
+    for (const auto i : v)
+      if (i >= vertices.size())
+        return fail("setMesh", "polygon vertex index " + std::to_string(i) + " out of range (" +
+                                   std::to_string(vertices.size()) + " vertices)");
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) // fan
+      triangles.insert(triangles.end(), {v[0], v[k], v[k + 1]});
+  }
+  if (triangles.empty())
+    return fail("setMesh", "the mesh has no triangle");
+  for (const auto& p : vertices)
+    if (!pcl::isFinite(p))
+      return fail("setMesh", "the mesh has a non-finite vertex");
+
+  auto scene = std::make_unique<Scene>();
+  scene->scene = rtcNewScene(device());
+  RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* xyz = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    std::copy_n(vertices[i].data, 3, xyz + 3 * i);
+  auto* index = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(unsigned), triangles.size() / 3));
+  std::copy(triangles.begin(), triangles.end(), index);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene->scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene->scene);
+  if (rtcGetDeviceError(device()) != RTC_ERROR_NONE)
+    return fail("setMesh", "Embree could not build the scene");
+  scene_ = std::move(scene);
+  point_radius_ = 0.f;
+  error_.clear();
+  return true;
+}
+
+bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float radius) {
+  auto finite = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : points)
+    if (pcl::isFinite(p))
+      finite->push_back(p);
+  if (finite->empty())
+    return fail("setPoints", "the cloud has no finite point");
+  if (!(radius >= 0.f) || !std::isfinite(radius))
+    return fail("setPoints", "the point radius must be finite and not negative");
+  if (radius == 0.f) {
+    // The median nearest-neighbour spacing (a few far outliers do not change it).
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud(finite);
+    std::vector<float> spacing;
+    pcl::Indices nn(2);
+    std::vector<float> d2(2);
+    for (const auto& p : *finite)
+      if (tree.nearestKSearch(p, 2, nn, d2) == 2 && d2[1] > 0.f)
+        spacing.push_back(std::sqrt(d2[1]));
+    if (spacing.empty())
+      return fail("setPoints", "the points all coincide: give a radius");
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    radius = kPointRadiusFactor * spacing[spacing.size() / 2];
+  }
+
+  auto scene = std::make_unique<Scene>();
+  scene->scene = rtcNewScene(device());
+  RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* xyzr = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), finite->size()));
+  for (std::size_t i = 0; i < finite->size(); ++i) {
+    std::copy_n((*finite)[i].data, 3, xyzr + 4 * i);
+    xyzr[4 * i + 3] = radius;
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene->scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene->scene);
+  if (rtcGetDeviceError(device()) != RTC_ERROR_NONE)
+    return fail("setPoints", "Embree could not build the scene");
+  scene_ = std::move(scene);
+  point_radius_ = radius;
+  error_.clear();
+  return true;
+}
+
+namespace {
+
+RTCRayHit makeRay(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) {
+  RTCRayHit r;
+  r.ray.org_x = origin.x();
+  r.ray.org_y = origin.y();
+  r.ray.org_z = origin.z();
+  r.ray.dir_x = direction.x();
+  r.ray.dir_y = direction.y();
+  r.ray.dir_z = direction.z();
+  r.ray.tnear = 0.f;
+  r.ray.tfar = kInfinity;
+  r.ray.mask = 0xffffffffu;
+  r.ray.time = 0.f;
+  r.ray.flags = 0;
+  r.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  r.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return r;
+}
+
+} // namespace
+
+float RayCaster::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const {
+  const float length = direction.norm();
+  if (!scene_ || !(length > 0.f) || !origin.allFinite())
+    return kInfinity;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit r = makeRay(origin, direction / length);
+  rtcIntersect1(scene_->scene, &context, &r);
+  return r.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kInfinity : r.ray.tfar;
+}
+
+void RayCaster::cast(const Eigen::Vector3f& origin, const Directions& directions,
+                     std::vector<float>& distances) const {
+  distances.assign(directions.size(), kInfinity);
+  if (!scene_ || directions.empty() || !origin.allFinite())
+    return;
+  std::vector<RTCRayHit> rays; // RTCRayHit is 16-byte aligned; C++17 allocates it so
+  rays.reserve(directions.size());
+  for (const auto& d : directions)
+    rays.push_back(makeRay(origin, d));
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT; // rays from one point
+  rtcIntersect1M(scene_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+                 sizeof(RTCRayHit));
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    if (rays[i].hit.geomID != RTC_INVALID_GEOMETRY_ID)
+      distances[i] = rays[i].ray.tfar;
+}
+
+} // namespace ibs
+} // namespace pcl
