@@ -51,6 +51,21 @@ bool RayCaster::fail(const char* method, const std::string& why) {
   return false;
 }
 
+bool RayCaster::commit(const char* method, RTCGeometryTy* geometry, float point_radius) {
+  auto scene = std::make_unique<Scene>();
+  scene->scene = rtcNewScene(device());
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene->scene, geometry);
+  rtcReleaseGeometry(geometry); // the scene holds it now
+  rtcCommitScene(scene->scene);
+  if (rtcGetDeviceError(device()) != RTC_ERROR_NONE)
+    return fail(method, "Embree could not build the scene");
+  scene_ = std::move(scene);
+  point_radius_ = point_radius;
+  error_.clear();
+  return true;
+}
+
 bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
   if (mesh.polygons.empty()) // before the conversion, which would complain about the fields
     return fail("setMesh", "the mesh has no triangle");
@@ -72,8 +87,6 @@ bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
     if (!pcl::isFinite(p))
       return fail("setMesh", "the mesh has a non-finite vertex");
 
-  auto scene = std::make_unique<Scene>();
-  scene->scene = rtcNewScene(device());
   RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* xyz = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
@@ -83,16 +96,7 @@ bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                               3 * sizeof(unsigned), triangles.size() / 3));
   std::copy(triangles.begin(), triangles.end(), index);
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene->scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene->scene);
-  if (rtcGetDeviceError(device()) != RTC_ERROR_NONE)
-    return fail("setMesh", "Embree could not build the scene");
-  scene_ = std::move(scene);
-  point_radius_ = 0.f;
-  error_.clear();
-  return true;
+  return commit("setMesh", geometry, 0.f);
 }
 
 bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float radius) {
@@ -120,8 +124,6 @@ bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float ra
     radius = kPointRadiusFactor * spacing[spacing.size() / 2];
   }
 
-  auto scene = std::make_unique<Scene>();
-  scene->scene = rtcNewScene(device());
   RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
   auto* xyzr = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), finite->size()));
@@ -129,16 +131,7 @@ bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float ra
     std::copy_n((*finite)[i].data, 3, xyzr + 4 * i);
     xyzr[4 * i + 3] = radius;
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene->scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(scene->scene);
-  if (rtcGetDeviceError(device()) != RTC_ERROR_NONE)
-    return fail("setPoints", "Embree could not build the scene");
-  scene_ = std::move(scene);
-  point_radius_ = radius;
-  error_.clear();
-  return true;
+  return commit("setPoints", geometry, radius);
 }
 
 namespace {

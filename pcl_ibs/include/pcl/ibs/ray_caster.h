@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+struct RTCGeometryTy; // Embree's, kept out of this header
+
 namespace pcl {
 namespace ibs {
 
@@ -63,6 +65,8 @@ public:
 
 private:
   bool fail(const char* method, const std::string& why);
+  /** Puts the filled geometry into a new scene and builds it; false (fail) if Embree cannot. */
+  bool commit(const char* method, RTCGeometryTy* geometry, float point_radius);
 
   struct Scene;
   std::unique_ptr<Scene> scene_;
