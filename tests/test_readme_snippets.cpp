@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -91,8 +92,10 @@ TEST(Readme, SceneRelationsSnippetTrainsClassifiesAndReports) {
   }
   EXPECT_EQ(pairs, (std::set<std::string>{"1-2", "2-1"})) << printed;
 
-  // 16 classes: chance is about 6 %; even this small set puts PDDB far above it.
-  EXPECT_GE(pddbAccuracy(dataset, description), 0.3);
+  // 16 classes: chance is about 6 %; even this small set puts PDDB far above it (measured 0.81).
+  const double accuracy = pddbAccuracy(dataset, description);
+  std::printf("PDDB test accuracy on the 30 %% split of %s: %.3f\n", dataset.c_str(), accuracy);
+  EXPECT_GE(accuracy, 0.6);
 }
 
 } // namespace

@@ -88,7 +88,7 @@ std::vector<ExperimentRow> runRelationExperiment(const LabelledDescriptors& data
                              std::to_string(data.seed) + "); generate it with another");
   const ExperimentTrainer train =
       trainer ? trainer
-              : [](RelationClassifier& c, const std::vector<RelationDescriptor>& d,
+              : [](ExperimentRows, RelationClassifier& c, const std::vector<RelationDescriptor>& d,
                    const std::vector<int>& l, GridSearchResult& s) { return c.train(d, l, &s); };
   std::vector<ExperimentRow> out;
   for (const ExperimentRows rows : params.rows) {
@@ -121,7 +121,7 @@ std::vector<ExperimentRow> runRelationExperiment(const LabelledDescriptors& data
       cell.classifier->setClassNames(data.class_names);
       cell.train_pairs = training.labels.size();
       cell.test_pairs = test.labels.size();
-      if (!train(*cell.classifier, training.descriptors, training.labels, cell.search))
+      if (!train(rows, *cell.classifier, training.descriptors, training.labels, cell.search))
         throw std::runtime_error(std::string("training ") + toString(rows) + " " + toString(set) +
                                  " failed: " + cell.classifier->getLastError());
       cell.train_ms = cell.classifier->getTrainingMilliseconds();

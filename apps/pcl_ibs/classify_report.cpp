@@ -91,11 +91,11 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   experiment.grid = grid;
   const auto rows = pcl::ibs::runRelationExperiment(
       data, has_heldout ? &heldout : nullptr, experiment,
-      [&](pcl::ibs::RelationClassifier& classifier,
+      [&](pcl::ibs::ExperimentRows row, pcl::ibs::RelationClassifier& classifier,
           const std::vector<pcl::ibs::RelationDescriptor>& descriptors,
           const std::vector<int>& labels, pcl::ibs::GridSearchResult& search) {
         if (!quiet)
-          std::fprintf(stderr, "[pcl_ibs] %s: %zu training pairs\n",
+          std::fprintf(stderr, "[pcl_ibs] %s %s: %zu training pairs\n", pcl::ibs::toString(row),
                        pcl::ibs::toString(classifier.getFeatureSet()), labels.size());
         return trainWithProgress(classifier, descriptors, labels, quiet, search);
       });

@@ -73,10 +73,10 @@ ConfusionMatrix evaluateClassifier(const RelationClassifier& classifier,
                                    const std::vector<int>& labels);
 
 /** How a cell's classifier is trained: classifier.train by default; a caller may wrap it (e.g.
- * with a progress bar over the grid search). Returns false on failure. */
-using ExperimentTrainer =
-    std::function<bool(RelationClassifier& classifier, const std::vector<RelationDescriptor>&,
-                       const std::vector<int>&, GridSearchResult& search)>;
+ * with a progress bar over the grid search, naming the row). Returns false on failure. */
+using ExperimentTrainer = std::function<bool(ExperimentRows rows, RelationClassifier& classifier,
+                                             const std::vector<RelationDescriptor>&,
+                                             const std::vector<int>&, GridSearchResult& search)>;
 
 /**
  * Runs the experiment. `heldout` (may be null) must come from another generator seed than
