@@ -28,6 +28,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -447,6 +448,56 @@ TEST_F(CliTest, RenderDrawsTheObjectsAndTheirIBSAndRefusesBadInput) {
 
 // ---------------------------------------------------------------------------------------------
 // Bad option values: usage errors, exit 2
+
+// scf: the cube's centre sees its walls on every ray at distances 0.5 .. 0.87 (known VDF), a
+// point far outside sees nothing; the PCD has one field per signature value; bad inputs (a NaN
+// query point, an empty mesh, an existing output) are one-line errors that write nothing.
+TEST_F(CliTest, ScfWritesOneFieldPerValueAndRefusesBadInput) {
+  const std::string cube = write("cube.obj", kCubeObj);
+  const std::string points =
+      write("points.pcd",
+            pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", 2, "ascii") + "0.5 0.5 0.5\n1e7 0 0\n");
+  const RunResult r = run({"scf", cube, "--points", points, "--output", path("f.pcd").string(),
+                           "--summary", path("s.json").string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  pcl::PCLPointCloud2 cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(path("f.pcd").string(), cloud), 0);
+  ASSERT_EQ(cloud.width * cloud.height, 2u);
+  for (int k = 0; k < 10; ++k)
+    EXPECT_GE(pcl::getFieldIndex(cloud, "scf_" + std::to_string(k)), 0) << k;
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::fromPCLPointCloud2(cloud, xyz);
+  EXPECT_FLOAT_EQ(xyz[0].x, 0.5f);
+  float a00 = 0.f;
+  const auto& field = cloud.fields[pcl::getFieldIndex(cloud, "scf_0")];
+  std::memcpy(&a00, cloud.data.data() + field.offset, sizeof(float));
+  // VDF = 0.5 / d over the cube's walls seen from its centre; a_00 = sqrt(4 pi) x the mean VDF,
+  // which for the unit cube is 0.5 x the mean of 1/d, between 0.5/0.87 and 1.
+  EXPECT_GT(a00, std::sqrt(4 * M_PI) * 0.5 / 0.87);
+  EXPECT_LT(a00, std::sqrt(4 * M_PI));
+  const auto summary = nlohmann::json::parse(readFile(path("s.json")));
+  EXPECT_EQ(summary["points"], 2);
+  EXPECT_EQ(summary["rays_per_point"], 400);
+  EXPECT_EQ(summary["points_seeing_nothing"], 1);
+  for (const char* key : {"build", "cast", "transform", "total"})
+    EXPECT_TRUE(summary["timings_ms"].contains(key)) << key;
+
+  const std::string prefix = "pcl_ibs scf: error:";
+  const std::string nan_points =
+      write("nan.pcd",
+            pcdHeader("x y z", "4 4 4", "F F F", "1 1 1", 2, "ascii") + "0.5 0.5 0.5\nnan 0 0\n");
+  expectFailure(
+      {"scf", cube, "--points", nan_points, "--output", path("g.pcd").string(), "--quiet"},
+      {"query point 1", "not finite"}, 0, prefix);
+  const std::string empty = write("empty.obj", "v 0 0 0\nv 1 0 0\n");
+  expectFailure({"scf", empty, "--points", points, "--output", path("g.pcd").string(), "--quiet"},
+                {"empty.obj"}, 0, prefix);
+  expectFailure({"scf", cube, "--points", points, "--output", path("f.pcd").string(), "--quiet"},
+                {"exists", "--overwrite"}, 0, prefix);
+  expectFailure({"scf", cube, "--points", points, "--output", path("g.pcd").string(), "--degrees",
+                 "11", "--quiet"},
+                {"[1, B]"}, 0, prefix);
+}
 
 TEST_F(CliTest, SamplesNotANumber) {
   const auto scene = writeTwoCubeScene();

@@ -207,7 +207,7 @@ class SignatureType : public ::testing::Test {};
 using Signatures =
     ::testing::Types<pcl::ibs::IBSShapeSignature250, pcl::ibs::IBSDirectionSignature10,
                      pcl::ibs::IBSDistanceSignature10, pcl::ibs::DISSignature2,
-                     RelationSignature274>;
+                     pcl::ibs::SCFSignature, RelationSignature274>;
 TYPED_TEST_SUITE(SignatureType, Signatures);
 
 TYPED_TEST(SignatureType, KdTreesSeeEveryDimension) {

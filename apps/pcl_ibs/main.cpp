@@ -14,7 +14,8 @@ void printUsage(std::FILE* out) {
                     "  dataset   write the 16-class benchmark of object pairs\n"
                     "  classify  train, apply and evaluate the relationship classifier\n"
                     "  render    render a scene and its IBS to a PNG image\n"
-                    "  section   draw a planar cut through a scene and its IBS to a PNG\n\n"
+                    "  section   draw a planar cut through a scene and its IBS to a PNG\n"
+                    "  scf       shape coverage feature of query points around an object\n\n"
                     "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }
 } // namespace

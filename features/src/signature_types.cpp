@@ -8,6 +8,7 @@ template class pcl::KdTreeFLANN<pcl::ibs::IBSShapeSignature250>;
 template class pcl::KdTreeFLANN<pcl::ibs::IBSDirectionSignature10>;
 template class pcl::KdTreeFLANN<pcl::ibs::IBSDistanceSignature10>;
 template class pcl::KdTreeFLANN<pcl::ibs::DISSignature2>;
+template class pcl::KdTreeFLANN<pcl::ibs::SCFSignature>;
 template class pcl::KdTreeFLANN<pcl::ibs::RelationSignature274>;
 
 namespace pcl {
@@ -36,6 +37,9 @@ std::ostream& operator<<(std::ostream& os, const IBSDistanceSignature10& p) {
   return printHistogram(os, p);
 }
 std::ostream& operator<<(std::ostream& os, const DISSignature2& p) {
+  return printHistogram(os, p);
+}
+std::ostream& operator<<(std::ostream& os, const SCFSignature& p) {
   return printHistogram(os, p);
 }
 std::ostream& operator<<(std::ostream& os, const RelationSignature274& p) {

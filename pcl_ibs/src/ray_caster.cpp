@@ -8,6 +8,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -16,11 +17,30 @@ namespace ibs {
 
 namespace {
 
+/** Bytes Embree holds now, as its memory monitor reports them (geometry buffers and BVHs). */
+std::atomic<long long> embree_bytes{0};
+
+bool countBytes(void*, ssize_t bytes, bool) {
+  embree_bytes += bytes;
+  return true; // never refuse an allocation
+}
+
 /** One Embree device for the process: it owns Embree's worker threads, so it is made once. */
 RTCDevice device() {
-  static const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> d(rtcNewDevice(nullptr),
-                                                                   rtcReleaseDevice);
+  static const std::unique_ptr<RTCDeviceTy, void (*)(RTCDevice)> d(
+      [] {
+        RTCDevice created = rtcNewDevice(nullptr);
+        rtcSetDeviceMemoryMonitorFunction(created, countBytes, nullptr);
+        return created;
+      }(),
+      rtcReleaseDevice);
   return d.get();
+}
+
+/** embree_bytes, once the device (and with it the monitor) exists. */
+long long embreeBytes() {
+  device();
+  return embree_bytes.load();
 }
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
@@ -47,13 +67,17 @@ bool RayCaster::fail(const char* method, const std::string& why) {
   error_ = why;
   scene_.reset();
   point_radius_ = 0.f;
+  memory_bytes_ = 0;
   PCL_ERROR("[pcl::ibs::RayCaster::%s] %s\n", method, why.c_str());
   return false;
 }
 
-bool RayCaster::commit(const char* method, RTCGeometryTy* geometry, float point_radius) {
+bool RayCaster::commit(const char* method, RTCGeometryTy* geometry, float point_radius,
+                       long long bytes_before) {
   auto scene = std::make_unique<Scene>();
   scene->scene = rtcNewScene(device());
+  // Objects are built once and cast at many times: the slower, better (spatial-split) BVH pays.
+  rtcSetSceneBuildQuality(scene->scene, RTC_BUILD_QUALITY_HIGH);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(scene->scene, geometry);
   rtcReleaseGeometry(geometry); // the scene holds it now
@@ -62,6 +86,7 @@ bool RayCaster::commit(const char* method, RTCGeometryTy* geometry, float point_
     return fail(method, "Embree could not build the scene");
   scene_ = std::move(scene);
   point_radius_ = point_radius;
+  memory_bytes_ = static_cast<std::size_t>(std::max(0ll, embree_bytes.load() - bytes_before));
   error_.clear();
   return true;
 }
@@ -75,11 +100,12 @@ bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
   for (const auto& polygon : mesh.polygons) {
     const auto& v = polygon.vertices;
     for (const auto i : v)
-      if (i >= vertices.size())
+      if (static_cast<std::size_t>(i) >= vertices.size()) // pcl::index_t may be signed
         return fail("setMesh", "polygon vertex index " + std::to_string(i) + " out of range (" +
                                    std::to_string(vertices.size()) + " vertices)");
     for (std::size_t k = 1; k + 1 < v.size(); ++k) // fan
-      triangles.insert(triangles.end(), {v[0], v[k], v[k + 1]});
+      triangles.insert(triangles.end(), {static_cast<unsigned>(v[0]), static_cast<unsigned>(v[k]),
+                                         static_cast<unsigned>(v[k + 1])});
   }
   if (triangles.empty())
     return fail("setMesh", "the mesh has no triangle");
@@ -87,6 +113,7 @@ bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
     if (!pcl::isFinite(p))
       return fail("setMesh", "the mesh has a non-finite vertex");
 
+  const long long bytes_before = embreeBytes();
   RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* xyz = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertices.size()));
@@ -96,7 +123,7 @@ bool RayCaster::setMesh(const pcl::PolygonMesh& mesh) {
       rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                               3 * sizeof(unsigned), triangles.size() / 3));
   std::copy(triangles.begin(), triangles.end(), index);
-  return commit("setMesh", geometry, 0.f);
+  return commit("setMesh", geometry, 0.f, bytes_before);
 }
 
 bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float radius) {
@@ -124,6 +151,7 @@ bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float ra
     radius = kPointRadiusFactor * spacing[spacing.size() / 2];
   }
 
+  const long long bytes_before = embreeBytes();
   RTCGeometry geometry = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_SPHERE_POINT);
   auto* xyzr = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), finite->size()));
@@ -131,7 +159,7 @@ bool RayCaster::setPoints(const pcl::PointCloud<pcl::PointXYZ>& points, float ra
     std::copy_n((*finite)[i].data, 3, xyzr + 4 * i);
     xyzr[4 * i + 3] = radius;
   }
-  return commit("setPoints", geometry, radius);
+  return commit("setPoints", geometry, radius, bytes_before);
 }
 
 namespace {
@@ -169,21 +197,47 @@ float RayCaster::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dire
 
 void RayCaster::cast(const Eigen::Vector3f& origin, const Directions& directions,
                      std::vector<float>& distances) const {
-  distances.assign(directions.size(), kInfinity);
+  distances.resize(directions.size());
+  cast(origin, directions, distances.data());
+}
+
+void RayCaster::cast(const Eigen::Vector3f& origin, const Directions& directions,
+                     float* distances) const {
+  std::fill_n(distances, directions.size(), kInfinity);
   if (!scene_ || directions.empty() || !origin.allFinite())
     return;
-  std::vector<RTCRayHit> rays; // RTCRayHit is 16-byte aligned; C++17 allocates it so
-  rays.reserve(directions.size());
-  for (const auto& d : directions)
-    rays.push_back(makeRay(origin, d));
+  // Packets of 16 rays (rtcIntersect16): rays from one origin with neighbouring directions
+  // traverse the BVH together, which Embree runs in SIMD (16 lanes with AVX-512, two 8-lane
+  // halves with AVX2). Faster here than the same rays as a stream (rtcIntersect1M).
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT; // rays from one point
-  rtcIntersect1M(scene_->scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
-                 sizeof(RTCRayHit));
-  for (std::size_t i = 0; i < rays.size(); ++i)
-    if (rays[i].hit.geomID != RTC_INVALID_GEOMETRY_ID)
-      distances[i] = rays[i].ray.tfar;
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  RTCRayHit16 packet; // declared 64-byte aligned by Embree
+  alignas(64) int valid[16];
+  for (std::size_t first = 0; first < directions.size(); first += 16) {
+    const std::size_t count = std::min<std::size_t>(16, directions.size() - first);
+    for (std::size_t i = 0; i < 16; ++i) {
+      const Eigen::Vector3f& d = directions[first + std::min(i, count - 1)];
+      valid[i] = i < count ? -1 : 0;
+      packet.ray.org_x[i] = origin.x();
+      packet.ray.org_y[i] = origin.y();
+      packet.ray.org_z[i] = origin.z();
+      packet.ray.dir_x[i] = d.x();
+      packet.ray.dir_y[i] = d.y();
+      packet.ray.dir_z[i] = d.z();
+      packet.ray.tnear[i] = 0.f;
+      packet.ray.tfar[i] = kInfinity;
+      packet.ray.mask[i] = 0xffffffffu; // Debian's Embree has ray masks on: 0 would hit nothing
+      packet.ray.time[i] = 0.f;
+      packet.ray.flags[i] = 0;
+      packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene_->scene, &context, &packet);
+    for (std::size_t i = 0; i < count; ++i)
+      if (packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
+        distances[first + i] = packet.ray.tfar[i];
+  }
 }
 
 } // namespace ibs

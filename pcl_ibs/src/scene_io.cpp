@@ -512,6 +512,16 @@ Scene loadJsonScene(const std::string& path) {
 
 } // namespace
 
+bool isMeshFile(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".obj" || ext == ".stl" || (ext == ".ply" && plyHasFaces(path));
+}
+
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path) {
+  requireReadableFile(path, "");
+  return readMeshFile(path, path);
+}
+
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
   requireReadableFile(path, "");
   const std::string ext = lowerExtension(path);

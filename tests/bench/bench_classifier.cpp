@@ -8,8 +8,8 @@
 // The data set is generated into PCL_IBS_BENCH_PAIRS (default: ./bench_pairs) on the first run
 // and its descriptors cached there (about 1.5 min on 2 cores once; then a fraction of a second).
 #include <pcl/ibs/analysis/dataset_features.h>
-#include <pcl/ibs/generators/pair_dataset.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <opencv2/ml.hpp>
 

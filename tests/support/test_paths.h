@@ -11,8 +11,10 @@ inline std::string dataDir() {
 inline std::string sourceDir() {
   return PCL_IBS_SOURCE_DIR;
 }
+#ifdef PCL_IBS_CLI // defined for the test executables, not for the benchmarks
 /** The pcl_ibs command-line tool built by this tree. */
 inline std::string cliPath() {
   return PCL_IBS_CLI;
 }
+#endif
 } // namespace pcl_ibs_test

@@ -52,6 +52,9 @@ public:
   bool empty() const;
   /** The sphere radius of the points (0 for a mesh). */
   float getPointRadius() const { return point_radius_; }
+  /** Bytes Embree allocated for this object (geometry buffers and BVH), as its memory monitor
+   * counted them during the build; approximate if other scenes were built at the same time. */
+  std::size_t getMemoryBytes() const { return memory_bytes_; }
   /** Why the last setMesh / setPoints failed; empty after a success. */
   const std::string& getLastError() const { return error_; }
 
@@ -62,15 +65,20 @@ public:
    * distances[i] for directions[i]. */
   void cast(const Eigen::Vector3f& origin, const Directions& directions,
             std::vector<float>& distances) const;
+  /** The same into distances[0 .. directions.size()), reusing a per-thread ray buffer (no
+   * allocation per call once a thread has cast as many rays). */
+  void cast(const Eigen::Vector3f& origin, const Directions& directions, float* distances) const;
 
 private:
   bool fail(const char* method, const std::string& why);
   /** Puts the filled geometry into a new scene and builds it; false (fail) if Embree cannot. */
-  bool commit(const char* method, RTCGeometryTy* geometry, float point_radius);
+  bool commit(const char* method, RTCGeometryTy* geometry, float point_radius,
+              long long bytes_before);
 
   struct Scene;
   std::unique_ptr<Scene> scene_;
   float point_radius_ = 0.f;
+  std::size_t memory_bytes_ = 0;
   std::string error_;
 };
 

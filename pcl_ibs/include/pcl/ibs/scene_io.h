@@ -49,6 +49,15 @@ struct SceneLoadOptions {
  */
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
+/** True for a file loadMesh reads: .obj, .stl, or a .ply whose header declares faces (a .ply
+ * of vertices only is a cloud). */
+bool isMeshFile(const std::string& path);
+
+/** Load one mesh file (.obj, .ply, .stl) as a scene's mesh object would be: coincident
+ * vertices welded, faces of fewer than 3 vertices dropped, in file units.
+ * \throws SceneError on a missing or unreadable file or an empty mesh. */
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path);
+
 /** \throws SceneError if the scene has fewer than two objects (the IBS needs at least two). */
 void requireAtLeastTwoObjects(const Scene& scene);
 

@@ -12,6 +12,7 @@
  *   IBSDirectionSignature10  IBSDirectionEstimation 10 bins of angle(normal, up) over [0, pi]
  *   IBSDistanceSignature10   IBSDistanceEstimation  10 bins of distance over [0, 0.5 diagonal)
  *   DISSignature2            DISEstimation          height displacement, radial separation [m]
+ *   SCFSignature             SCFEstimation          shape coverage feature of a point (10 values)
  *   RelationSignature274     RelationDescriptorEstimation   all parts one after the other:
  *
  *     offset  size  part
@@ -70,6 +71,15 @@ struct DISSignature2 {
   friend std::ostream& operator<<(std::ostream& os, const DISSignature2& p);
 };
 
+/** The shape coverage feature of one point in open space (thesis 6.3, shape_coverage.h): the
+ * thesis's |a_lm|, 0 <= m <= l < 4, at l (l + 1) / 2 + m, or with SCFVariant::DegreeEnergies the
+ * energies of degrees l < 10. Dimensionless (a ratio of distances). */
+struct SCFSignature {
+  float histogram[10] = {0.f};
+  static constexpr int descriptorSize() { return 10; }
+  friend std::ostream& operator<<(std::ostream& os, const SCFSignature& p);
+};
+
 /** The full relation descriptor of an object pair (layout in the file comment). */
 struct RelationSignature274 {
   static constexpr int kShapeOffset = 0;
@@ -101,6 +111,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::IBSDirectionSignature10,
 POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::IBSDistanceSignature10,
                                   (float[10], histogram, ibs_distance))
 POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::DISSignature2, (float[2], histogram, dis))
+POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::SCFSignature, (float[10], histogram, scf))
 POINT_CLOUD_REGISTER_POINT_STRUCT(pcl::ibs::RelationSignature274,
                                   (float[274], histogram, ibs_relation))
 
@@ -118,6 +129,9 @@ class DefaultPointRepresentation<ibs::IBSDistanceSignature10>
 template <>
 class DefaultPointRepresentation<ibs::DISSignature2>
     : public DefaultFeatureRepresentation<ibs::DISSignature2> {};
+template <>
+class DefaultPointRepresentation<ibs::SCFSignature>
+    : public DefaultFeatureRepresentation<ibs::SCFSignature> {};
 template <>
 class DefaultPointRepresentation<ibs::RelationSignature274>
     : public DefaultFeatureRepresentation<ibs::RelationSignature274> {};

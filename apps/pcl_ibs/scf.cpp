@@ -1,0 +1,248 @@
+// pcl_ibs scf: the shape coverage feature (thesis 6.3) of query points around an object, to a
+// PCD that pcl_viewer colours by any signature dimension (one float field per dimension).
+#include "commands.h"
+#include "ibs_output.h"
+#include "options.h"
+#include "scene_pipeline.h"
+
+#include <pcl/ibs/features/shape_coverage.h>
+#include <pcl/ibs/ray_caster.h>
+#include <pcl/ibs/scene_io.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/point_tests.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs scf OBJECT --points P.pcd --output F.pcd [options]\n\n"
+    "The shape coverage feature (SCF) of query points w.r.t. OBJECT: a mesh (.obj/.ply/.stl),\n"
+    "a cloud (.pcd/.ply; a labelled one is one object per label) or a JSON scene (all its\n"
+    "objects). Rays from each point on a 2B x 2B grid, VDF = nearest / distance, and its\n"
+    "spherical harmonics: |a_lm| for l < L (the thesis), or per-degree energies (--invariant).\n"
+    "F.pcd holds x y z, scf_0 .. scf_<n-1> and status (0 valid, 1 nothing hit, 2 on a\n"
+    "surface: NaN).\n\n"
+    "options:\n"
+    "  --points P.pcd            the query points (x y z; every point must be finite)\n"
+    "  --bands B                 bandwidth of the ray grid (default {bandwidth})\n"
+    "  --degrees L               degrees l < L (default {pole_degrees}; {energy_degrees} with\n"
+    "                            --invariant)\n"
+    "  --invariant               per-degree energies: invariant to every rotation (the default\n"
+    "                            |a_lm| only to rotations about the pole)\n"
+    "  --pole x,y,z              the pole of the ray grid (default: the scene's up, +z)\n"
+    "  --object NAME|LABEL       only this object of a scene or labelled cloud\n"
+    "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
+    "  --summary S.json          points, rays_per_point, timings_ms {build, cast, transform,\n"
+    "                            total}, the points that see nothing\n"
+    "  --threads T               threads casting rays (default: all cores)\n"
+    "  --overwrite               replace existing output files\n"
+    "  --quiet                   no progress lines\n";
+
+/** OBJECT as a scene: a mesh file is a scene of that one mesh; an unlabelled cloud is one
+ * object; a labelled cloud or a JSON scene keeps its objects. */
+pcl::ibs::Scene loadObjects(const std::string& path, const SceneRun& options) {
+  pcl::ibs::Scene scene;
+  if (pcl::ibs::isMeshFile(path)) {
+    pcl::ibs::SceneObject o;
+    o.name = std::filesystem::path(path).stem().string();
+    o.label = 1;
+    o.mesh = pcl::ibs::loadMesh(path);
+    scene.objects.push_back(std::move(o));
+    scene.source = path;
+    return scene;
+  }
+  pcl::ibs::SceneLoadOptions load;
+  load.label_scheme =
+      options.label_scheme == "mosd" ? pcl::ibs::LabelScheme::MOSD : pcl::ibs::LabelScheme::AsIs;
+  scene = pcl::ibs::loadScene(path, load);
+  if (scene.unlabelled) {
+    pcl::ibs::SceneObject o;
+    o.name = std::filesystem::path(path).stem().string();
+    o.label = 1;
+    o.cloud = scene.unlabelled;
+    scene.objects.push_back(std::move(o));
+    scene.unlabelled.reset();
+  }
+  return scene;
+}
+
+/** The query points of --points; SceneError unless every one is finite. */
+pcl::ibs::ShapeCoverage::Points loadQueryPoints(const std::string& path) {
+  pcl::PCLPointCloud2 raw;
+  if (!std::filesystem::is_regular_file(path) || pcl::io::loadPCDFile(path, raw) < 0)
+    throw pcl::ibs::SceneError("'" + path + "': cannot read the query points (a .pcd file)");
+  for (const char* axis : {"x", "y", "z"})
+    if (pcl::getFieldIndex(raw, axis) < 0)
+      throw pcl::ibs::SceneError("'" + path + "': the query points have no '" + axis + "' field");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromPCLPointCloud2(raw, cloud);
+  if (cloud.empty())
+    throw pcl::ibs::SceneError("'" + path + "': no query point");
+  pcl::ibs::ShapeCoverage::Points points;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!pcl::isFinite(cloud[i]))
+      throw pcl::ibs::SceneError("'" + path + "': query point " + std::to_string(i) +
+                                 " is not finite");
+    points.push_back(cloud[i].getVector3fMap());
+  }
+  return points;
+}
+
+/** x y z, scf_0 .. scf_<n-1> (float) and status (uint8) per point. */
+pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points,
+                                   const Eigen::MatrixXf& signatures,
+                                   const std::vector<pcl::ibs::SCFPointStatus>& status) {
+  pcl::PCLPointCloud2 out;
+  const auto addField = [&](const std::string& name, std::uint8_t type, std::uint32_t size) {
+    pcl::PCLPointField f;
+    f.name = name;
+    f.offset = out.point_step;
+    f.datatype = type;
+    f.count = 1;
+    out.fields.push_back(f);
+    out.point_step += size;
+  };
+  for (const char* axis : {"x", "y", "z"})
+    addField(axis, pcl::PCLPointField::FLOAT32, 4);
+  for (Eigen::Index k = 0; k < signatures.rows(); ++k)
+    addField("scf_" + std::to_string(k), pcl::PCLPointField::FLOAT32, 4);
+  addField("status", pcl::PCLPointField::UINT8, 1);
+  out.width = static_cast<std::uint32_t>(points.size());
+  out.height = 1;
+  out.row_step = out.point_step * out.width;
+  out.is_dense = std::none_of(status.begin(), status.end(), [](pcl::ibs::SCFPointStatus s) {
+    return s == pcl::ibs::SCFPointStatus::OnSurface || s == pcl::ibs::SCFPointStatus::NotFinite;
+  });
+  out.data.resize(out.row_step);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::uint8_t* p = out.data.data() + i * out.point_step;
+    std::memcpy(p, points[i].data(), 3 * sizeof(float));
+    std::memcpy(p + 12, signatures.col(static_cast<Eigen::Index>(i)).data(),
+                signatures.rows() * sizeof(float));
+    p[out.point_step - 1] = static_cast<std::uint8_t>(status[i]);
+  }
+  return out;
+}
+
+std::size_t countStatus(const std::vector<pcl::ibs::SCFPointStatus>& status,
+                        pcl::ibs::SCFPointStatus which) {
+  return static_cast<std::size_t>(std::count(status.begin(), status.end(), which));
+}
+
+int scf(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one OBJECT argument (see --help)");
+  auto run = parseSceneOptions(opt, opt.positional()[0]);
+  const std::string output = opt.get("output");
+  if (output.empty())
+    throw UsageError("--output F.pcd is required");
+  if (!hasExtension(output, ".pcd"))
+    throw UsageError("--output '" + output + "' must end in .pcd");
+  if (!opt.has("points"))
+    throw UsageError("--points P.pcd is required (the query points)");
+  const bool overwrite = opt.has("overwrite");
+  checkWritableOutput(output, overwrite);
+  const std::string summary_path = opt.get("summary");
+  if (!summary_path.empty())
+    checkWritableOutput(summary_path, overwrite);
+
+  pcl::ibs::SCFParameters parameters;
+  parameters.bandwidth = opt.getInt("bands", parameters.bandwidth);
+  parameters.degrees = opt.getInt("degrees", 0);
+  parameters.variant = opt.has("invariant") ? pcl::ibs::SCFVariant::DegreeEnergies
+                                            : pcl::ibs::SCFVariant::PoleMagnitudes;
+  parameters.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  pcl::ibs::ShapeCoverage engine;
+  if (opt.has("pole"))
+    parameters.pole = parseAxis("pole", opt.get("pole"));
+  if (!engine.setParameters(parameters)) // checked again below once the scene's up is known
+    throw UsageError(engine.getLastError());
+
+  Progress progress(opt.has("quiet"));
+  pcl::ibs::Scene scene = loadObjects(run->scene_path, *run);
+  if (opt.has("object")) {
+    const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
+    scene.objects = {only};
+  }
+  const auto points = loadQueryPoints(opt.get("points"));
+  progress.done("load", std::to_string(scene.objects.size()) + " object(s), " +
+                            std::to_string(points.size()) + " query points");
+  if (!opt.has("pole"))
+    parameters.pole = scene.up;
+  engine.setParameters(parameters);
+
+  std::vector<pcl::ibs::RayCaster::ConstPtr> casters;
+  std::size_t memory = 0;
+  for (const auto& o : scene.objects) {
+    auto caster = std::make_shared<pcl::ibs::RayCaster>();
+    if (!(o.mesh ? caster->setMesh(*o.mesh) : caster->setPoints(*o.cloud)))
+      throw pcl::ibs::SceneError("object '" + o.name + "': " + caster->getLastError());
+    memory += caster->getMemoryBytes();
+    casters.push_back(caster);
+  }
+  const double build_ms =
+      progress.done("build", std::to_string(memory / 1024) + " KB of Embree scenes");
+  engine.setObjects(casters);
+  Eigen::MatrixXf signatures;
+  std::vector<pcl::ibs::SCFPointStatus> status;
+  if (!engine.compute(points, signatures, &status))
+    throw pcl::ibs::SceneError(engine.getLastError());
+  const auto& t = engine.getTimings();
+  progress.report("scf", t.total_ms,
+                  std::to_string(engine.raysPerPoint()) + " rays x " +
+                      std::to_string(points.size()) + " points");
+
+  const auto cloud = signatureCloud(points, signatures, status);
+  if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
+                           true) < 0)
+    throw pcl::ibs::SceneError("cannot write '" + output + "'");
+  if (!summary_path.empty()) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const auto& o : scene.objects)
+      objects.push_back(o.name);
+    const nlohmann::json summary = {
+        {"object", run->scene_path},
+        {"objects", objects},
+        {"points", points.size()},
+        {"rays_per_point", engine.raysPerPoint()},
+        {"bandwidth", engine.getParameters().bandwidth},
+        {"degrees", engine.getParameters().degrees},
+        {"variant", opt.has("invariant") ? "degree-energies" : "pole-magnitudes"},
+        {"signature_size", engine.signatureSize()},
+        {"points_seeing_nothing", countStatus(status, pcl::ibs::SCFPointStatus::NothingHit)},
+        {"points_on_a_surface", countStatus(status, pcl::ibs::SCFPointStatus::OnSurface)},
+        {"embree_bytes", memory},
+        {"timings_ms",
+         {{"build", build_ms},
+          {"cast", t.cast_ms},
+          {"transform", t.transform_ms},
+          {"total", progress.total()}}}};
+    std::ofstream(summary_path) << summary.dump(2) << "\n";
+  }
+  return 0;
+}
+
+} // namespace
+
+int runSCF(int argc, char** argv) {
+  const pcl::ibs::SCFParameters defaults;
+  const std::string usage = fillDefaults(kUsage, {{"bandwidth", std::to_string(defaults.bandwidth)},
+                                                  {"pole_degrees", "4"},
+                                                  {"energy_degrees", "10"}});
+  return runCommand("scf", usage.c_str(), argc, argv,
+                    {"points", "output", "bands", "degrees", "pole", "object", "label-scheme",
+                     "summary", "threads"},
+                    {"invariant", "overwrite", "quiet"}, scf);
+}
+
+} // namespace pcl_ibs_cli
