@@ -19,17 +19,6 @@
 namespace pcl_ibs_cli {
 namespace {
 
-/** The frame as an OpenCV BGR image (VTK's rows run bottom-up). */
-cv::Mat toMat(vtkImageData* image) {
-  int dims[3];
-  image->GetDimensions(dims);
-  const cv::Mat rgb(dims[1], dims[0], CV_8UC3, image->GetScalarPointer());
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::flip(bgr, bgr, 0);
-  return bgr;
-}
-
 /** One pair: a in orange, b in blue, their IBS in translucent green, cropped to the pair. */
 cv::Mat renderPair(const std::string& scene_path, const Options& opt, int size) {
   auto run = parseSceneOptions(opt, scene_path);
@@ -61,7 +50,7 @@ cv::Mat renderPair(const std::string& scene_path, const Options& opt, int size) 
                                              "ibs");
   }
   frameBox(*viewer, box, scene.up.normalized());
-  return toMat(grabFrame(*viewer));
+  return grabImage(*viewer);
 }
 
 } // namespace

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -97,6 +98,17 @@ pcl::PolygonMesh cropped(const pcl::PolygonMesh& mesh, const Eigen::AlignedBox3f
       out.polygons.push_back(poly);
   }
   return out;
+}
+
+cv::Mat grabImage(pcl::visualization::PCLVisualizer& viewer) {
+  const auto image = grabFrame(viewer);
+  int dims[3];
+  image->GetDimensions(dims);
+  const cv::Mat rgb(dims[1], dims[0], CV_8UC3, image->GetScalarPointer());
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::flip(bgr, bgr, 0);
+  return bgr;
 }
 
 } // namespace pcl_ibs_cli

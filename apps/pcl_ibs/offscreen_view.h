@@ -5,6 +5,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/visualization/pcl_visualizer.h>
 
+#include <opencv2/core.hpp>
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
@@ -34,6 +35,8 @@ double frameBox(pcl::visualization::PCLVisualizer& viewer, const Eigen::AlignedB
 
 /** Render and grab the frame (RGB, 8 bit). */
 vtkSmartPointer<vtkImageData> grabFrame(pcl::visualization::PCLVisualizer& viewer);
+/** The same as an OpenCV BGR image, top row first (VTK's rows run bottom-up). */
+cv::Mat grabImage(pcl::visualization::PCLVisualizer& viewer);
 
 /** The polygons whose corners all lie in the box: the IBS reaches out to the trimming sphere,
  * far beyond the objects, and its far rim hides what matters in a picture. */

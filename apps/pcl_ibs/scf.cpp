@@ -4,6 +4,7 @@
 #include "ibs_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
+#include "scf_render.h"
 
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/ray_caster.h>
@@ -45,6 +46,9 @@ const char* kUsage =
     "  --summary S.json          points, rays_per_point, timings_ms {build, cast, transform,\n"
     "                            total}, the points that see nothing\n"
     "  --threads T               threads casting rays (default: all cores)\n"
+    "  --render VIEW.png         the object and the points coloured by the first three values,\n"
+    "                            one panel each, red low to blue high (needs a display:\n"
+    "                            xvfb-run -a)\n"
     "  --overwrite               replace existing output files\n"
     "  --quiet                   no progress lines\n";
 
@@ -134,6 +138,17 @@ pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points
   return out;
 }
 
+/** What signature value k is: |a_lm| or a degree's energy. */
+std::string dimensionName(pcl::ibs::SCFVariant variant, int k) {
+  if (variant == pcl::ibs::SCFVariant::DegreeEnergies)
+    return "scf_" + std::to_string(k) + ": energy of degree " + std::to_string(k);
+  int l = 0;
+  while ((l + 1) * (l + 2) / 2 <= k)
+    ++l;
+  return "scf_" + std::to_string(k) + ": |a(" + std::to_string(l) + "," +
+         std::to_string(k - l * (l + 1) / 2) + ")|";
+}
+
 std::size_t countStatus(const std::vector<pcl::ibs::SCFPointStatus>& status,
                         pcl::ibs::SCFPointStatus which) {
   return static_cast<std::size_t>(std::count(status.begin(), status.end(), which));
@@ -152,9 +167,14 @@ int scf(const Options& opt) {
     throw UsageError("--points P.pcd is required (the query points)");
   const bool overwrite = opt.has("overwrite");
   checkWritableOutput(output, overwrite);
-  const std::string summary_path = opt.get("summary");
+  const std::string summary_path = opt.get("summary"), render_path = opt.get("render");
   if (!summary_path.empty())
     checkWritableOutput(summary_path, overwrite);
+  if (!render_path.empty()) {
+    if (!hasExtension(render_path, ".png"))
+      throw UsageError("--render '" + render_path + "' must end in .png");
+    checkWritableOutput(render_path, overwrite);
+  }
 
   pcl::ibs::SCFParameters parameters;
   parameters.bandwidth = opt.getInt("bands", parameters.bandwidth);
@@ -202,6 +222,13 @@ int scf(const Options& opt) {
                   std::to_string(engine.raysPerPoint()) + " rays x " +
                       std::to_string(points.size()) + " points");
 
+  if (!render_path.empty()) { // before the PCD: a missing display writes nothing
+    std::vector<std::string> names;
+    for (int k = 0; k < std::min(3, engine.signatureSize()); ++k)
+      names.push_back(dimensionName(engine.getParameters().variant, k));
+    renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600, render_path);
+    progress.done("render", render_path);
+  }
   const auto cloud = signatureCloud(points, signatures, status);
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)
@@ -241,7 +268,7 @@ int runSCF(int argc, char** argv) {
                                                   {"energy_degrees", "10"}});
   return runCommand("scf", usage.c_str(), argc, argv,
                     {"points", "output", "bands", "degrees", "pole", "object", "label-scheme",
-                     "summary", "threads"},
+                     "summary", "threads", "render"},
                     {"invariant", "overwrite", "quiet"}, scf);
 }
 
