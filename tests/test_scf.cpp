@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -243,6 +244,32 @@ TEST_F(SCFOnTeapot, ADenseCloudOfTheMeshGivesCloseSignatures) {
   // Rays that graze a silhouette can hit the spheres and miss the mesh (or the reverse): VDF 0
   // against a value there. Measured: worst dimension 0.071, dimension 0 0.030.
   EXPECT_LT(meanRelativeDifference(reference_, from_cloud), 0.10f);
+}
+
+// Thesis fig. 6.12: against B = 40, the B = 10 feature of the chair differs by less than 0.03
+// per dimension on average over the open-space points (its values range over [0, 1.6]; here,
+// with points 10-40 % outside the chair's box, over [0, 0.55]). Measured: at most 0.023.
+TEST(SCFEstimation, TenBandsAreWithinTwoPercentOfForty) {
+  const auto chair = pcl::ibs::loadMesh(pcl_ibs_test::dataDir() + "/meshes/furniture/chair.obj");
+  const auto box = boundsOf(*chair);
+  const auto points = pointsAround(box.min(), box.max(), 300);
+  const auto at = [&](int bands) {
+    SCFEstimation<pcl::PointXYZ> scf;
+    EXPECT_TRUE(scf.setSurfaceMesh(*chair));
+    scf.setPoleAxis(Eigen::Vector3f::UnitY()); // the chair stands along +y
+    scf.setBandwidth(bands);
+    scf.setInputCloud(points);
+    Signatures out;
+    scf.compute(out);
+    return out;
+  };
+  const auto ten = at(10), forty = at(40);
+  for (int k = 0; k < SCFSignature::descriptorSize(); ++k) {
+    double diff = 0.0;
+    for (std::size_t i = 0; i < ten.size(); ++i)
+      diff += std::abs(ten[i].histogram[k] - forty[i].histogram[k]);
+    EXPECT_LT(diff / ten.size(), 0.03) << "dimension " << k;
+  }
 }
 
 TEST(SCFEstimation, BadInputGivesAnEmptyOutputAndAReason) {

@@ -4,6 +4,7 @@
 #include "ibs_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
+#include "scf_inputs.h"
 #include "scf_render.h"
 
 #include <pcl/ibs/features/shape_coverage.h>
@@ -51,56 +52,6 @@ const char* kUsage =
     "                            xvfb-run -a)\n"
     "  --overwrite               replace existing output files\n"
     "  --quiet                   no progress lines\n";
-
-/** OBJECT as a scene: a mesh file is a scene of that one mesh; an unlabelled cloud is one
- * object; a labelled cloud or a JSON scene keeps its objects. */
-pcl::ibs::Scene loadObjects(const std::string& path, const SceneRun& options) {
-  pcl::ibs::Scene scene;
-  if (pcl::ibs::isMeshFile(path)) {
-    pcl::ibs::SceneObject o;
-    o.name = std::filesystem::path(path).stem().string();
-    o.label = 1;
-    o.mesh = pcl::ibs::loadMesh(path);
-    scene.objects.push_back(std::move(o));
-    scene.source = path;
-    return scene;
-  }
-  pcl::ibs::SceneLoadOptions load;
-  load.label_scheme =
-      options.label_scheme == "mosd" ? pcl::ibs::LabelScheme::MOSD : pcl::ibs::LabelScheme::AsIs;
-  scene = pcl::ibs::loadScene(path, load);
-  if (scene.unlabelled) {
-    pcl::ibs::SceneObject o;
-    o.name = std::filesystem::path(path).stem().string();
-    o.label = 1;
-    o.cloud = scene.unlabelled;
-    scene.objects.push_back(std::move(o));
-    scene.unlabelled.reset();
-  }
-  return scene;
-}
-
-/** The query points of --points; SceneError unless every one is finite. */
-pcl::ibs::ShapeCoverage::Points loadQueryPoints(const std::string& path) {
-  pcl::PCLPointCloud2 raw;
-  if (!std::filesystem::is_regular_file(path) || pcl::io::loadPCDFile(path, raw) < 0)
-    throw pcl::ibs::SceneError("'" + path + "': cannot read the query points (a .pcd file)");
-  for (const char* axis : {"x", "y", "z"})
-    if (pcl::getFieldIndex(raw, axis) < 0)
-      throw pcl::ibs::SceneError("'" + path + "': the query points have no '" + axis + "' field");
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2(raw, cloud);
-  if (cloud.empty())
-    throw pcl::ibs::SceneError("'" + path + "': no query point");
-  pcl::ibs::ShapeCoverage::Points points;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!pcl::isFinite(cloud[i]))
-      throw pcl::ibs::SceneError("'" + path + "': query point " + std::to_string(i) +
-                                 " is not finite");
-    points.push_back(cloud[i].getVector3fMap());
-  }
-  return points;
-}
 
 /** x y z, scf_0 .. scf_<n-1> (float) and status (uint8) per point. */
 pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points,
@@ -201,15 +152,8 @@ int scf(const Options& opt) {
     parameters.pole = scene.up;
   engine.setParameters(parameters);
 
-  std::vector<pcl::ibs::RayCaster::ConstPtr> casters;
   std::size_t memory = 0;
-  for (const auto& o : scene.objects) {
-    auto caster = std::make_shared<pcl::ibs::RayCaster>();
-    if (!(o.mesh ? caster->setMesh(*o.mesh) : caster->setPoints(*o.cloud)))
-      throw pcl::ibs::SceneError("object '" + o.name + "': " + caster->getLastError());
-    memory += caster->getMemoryBytes();
-    casters.push_back(caster);
-  }
+  const auto casters = rayCasters(scene, memory);
   const double build_ms =
       progress.done("build", std::to_string(memory / 1024) + " KB of Embree scenes");
   engine.setObjects(casters);
