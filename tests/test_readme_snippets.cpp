@@ -60,6 +60,10 @@ TEST(Readme, RelationDescriptorSnippetIsTheCompiledConsumerFile) {
   expectSnippetIsTheFile("relation-descriptor", "tests/consumer/readme_relation_descriptor.cpp");
 }
 
+TEST(Readme, SCFSnippetIsTheCompiledConsumerFile) {
+  expectSnippetIsTheFile("scf", "tests/consumer/readme_scf.cpp");
+}
+
 TEST(Readme, SceneRelationsSnippetIsTheCompiledFile) {
   expectSnippetIsTheFile("scene-relations", "tests/readme/scene_relations.cpp");
 }

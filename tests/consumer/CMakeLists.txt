@@ -24,6 +24,6 @@ endforeach()
 # The README snippet saves and loads PCD files: PCL's io, found as a user would.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree)
 
-add_executable(consumer main.cpp readme_relation_descriptor.cpp)
+add_executable(consumer main.cpp readme_relation_descriptor.cpp readme_scf.cpp)
 target_link_libraries(consumer PRIVATE pcl_ibs::pcl_ibs_core pcl_ibs::pcl_ibs_filters
   pcl_ibs::pcl_ibs_features ${PCL_IO_LIBRARIES})
