@@ -188,3 +188,43 @@ void RayCaster::cast(const Eigen::Vector3f& origin, const Directions& directions
 
 } // namespace ibs
 } // namespace pcl
+
+/* ---- All crossings along a ray (inside/outside tests) --------------------------------------- */
+
+namespace pcl {
+namespace ibs {
+
+void RayCaster::crossings(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                          std::vector<Crossing>& out) const {
+  out.clear();
+  const float length = direction.norm();
+  if (!scene_ || point_radius_ > 0.f || !(length > 0.f) || !origin.allFinite())
+    return;
+  const Eigen::Vector3f d = direction / length;
+  RTCBounds bounds;
+  rtcGetSceneBounds(scene_->scene, &bounds);
+  const float diagonal =
+      Eigen::Vector3f(bounds.upper_x - bounds.lower_x, bounds.upper_y - bounds.lower_y,
+                      bounds.upper_z - bounds.lower_z)
+          .norm();
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // Trace again from just past each hit: tnear grows by at least kCrossingGap x diagonal per
+  // step, and the ray leaves the object's bounds after finitely many.
+  float tnear = 0.f;
+  for (;;) {
+    RTCRayHit r = makeRay(origin, d);
+    r.ray.tnear = tnear;
+    rtcIntersect1(scene_->scene, &context, &r);
+    if (r.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+      return;
+    const float t = r.ray.tfar;
+    // Embree's Ng is the counter-clockwise normal (v1 - v0) x (v2 - v0), not normalised.
+    const float facing = r.hit.Ng_x * d.x() + r.hit.Ng_y * d.y() + r.hit.Ng_z * d.z();
+    out.push_back({t, facing < 0.f});
+    tnear = t + kCrossingGap * (t + diagonal);
+  }
+}
+
+} // namespace ibs
+} // namespace pcl

@@ -63,6 +63,22 @@ public:
   void cast(const Eigen::Vector3f& origin, const Directions& directions,
             std::vector<float>& distances) const;
 
+  /** A surface the ray crosses: its distance and which side of it the ray came from. */
+  struct Crossing {
+    float distance = 0.f; ///< along the unit direction, from the origin
+    /// The ray came from the side the triangle's normal faces (counter-clockwise winding): for a
+    /// mesh wound outward, the ray enters the solid here.
+    bool front = false;
+  };
+  /** Every surface the ray from `origin` along `direction` (need not be unit) crosses, nearest
+   * first, for ray parity and winding numbers. Surfaces closer together along the ray than
+   * kCrossingGap x (distance + the object's bounding-box diagonal) count once, so a ray through
+   * an edge shared by two triangles crosses it once. A mesh only: empty for points, an empty
+   * caster or a zero direction. Safe to call from many threads. */
+  void crossings(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+                 std::vector<Crossing>& out) const;
+  static constexpr float kCrossingGap = 1e-5f;
+
 private:
   bool fail(const char* method, const std::string& why);
   /** Puts the filled geometry into a new scene and builds it; false (fail) if Embree cannot. */

@@ -1,0 +1,63 @@
+#pragma once
+/**
+ * \file mesh_inside_test.h
+ * Is a point inside the solid a closed mesh bounds? Rays from the point through Embree
+ * (pcl::ibs::RayCaster::crossings) in a few fixed directions, each counting the surfaces it
+ * crosses; the majority decides, so one ray grazing an edge or a vertex cannot flip the answer.
+ *
+ * \code
+ * pcl::ibs::MeshInsideTest inside;
+ * if (inside.setMesh(*mesh) && inside.isClosed() && inside.isInside(q))
+ *   ; // q lies in the mesh's solid (the SCF CLI flags such query points)
+ * \endcode
+ */
+#include <pcl/ibs/filters/mesh_closure.h>
+#include <pcl/ibs/ray_caster.h>
+
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+class MeshInsideTest {
+public:
+  using Ptr = std::shared_ptr<MeshInsideTest>;
+  using ConstPtr = std::shared_ptr<const MeshInsideTest>;
+
+  /** Rays per point, odd so the vote has a majority. */
+  static constexpr int kRays = 5;
+
+  MeshInsideTest() = default;
+
+  /** Decide the mesh's closure (analyseClosure) and build its ray caster. False (PCL_ERROR,
+   * getLastError) on a mesh the caster refuses (no triangle, a non-finite vertex, an index out
+   * of range). An open mesh is accepted: it has no inside, so isInside() is false everywhere. */
+  bool setMesh(const pcl::PolygonMesh& mesh);
+
+  const MeshClosure& getClosure() const { return closure_; }
+  /** The mesh bounds a solid (MeshClosure::closed()). */
+  bool isClosed() const { return closure_.closed(); }
+  /** Why the last setMesh failed; empty after a success. */
+  const std::string& getLastError() const { return error_; }
+
+  /**
+   * True if q lies in the closed mesh's solid. Each ray votes by the winding number along it
+   * (crossings from the back minus crossings from the front, non-zero inside) when the mesh is
+   * consistently wound, so overlapping closed parts (a chair's legs pushed into its seat) count
+   * as one solid; by the parity of its crossings when it is not. False for an open mesh, before
+   * setMesh, and outside the mesh's bounding box. Safe to call from many threads.
+   */
+  bool isInside(const Eigen::Vector3f& q) const;
+
+private:
+  RayCaster caster_;
+  MeshClosure closure_;
+  Eigen::AlignedBox3f bounds_;
+  std::string error_;
+};
+
+} // namespace ibs
+} // namespace pcl
