@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -635,10 +636,13 @@ TEST(OpenSpaceSampling, ChairSamplesAreOutsideByWindingNumber) {
   s.setTargetSamples(2000);
   Cloud points;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   ASSERT_TRUE(s.filter(points)) << s.getLastError();
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "chair.obj, N = 2000: " << ms << " ms (diagonal " << s.getDiagonal() << ", margin "
+  std::cout << "chair.obj, N = 2000: " << ms << " ms wall, " << cpu_ms
+            << " ms CPU over all threads (diagonal " << s.getDiagonal() << ", margin "
             << s.getEffectiveMargin() << ", clearance " << s.getEffectiveClearance() << ")\n";
   ASSERT_EQ(points.size(), 2000u);
   EXPECT_EQ(s.getClosedInputs(), std::vector<bool>{true});

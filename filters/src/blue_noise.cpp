@@ -1,5 +1,6 @@
 #include "blue_noise.h"
 
+#include <pcl/ibs/parallel_for.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <cmath>
@@ -34,7 +35,7 @@ double packingRadius(double volume, std::size_t count) {
 }
 
 std::vector<std::size_t> eliminateToCount(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& pool,
-                                          std::size_t count, double volume) {
+                                          std::size_t count, double volume, unsigned threads) {
   const std::size_t n = pool->size();
   const double reach = 2.0 * packingRadius(volume, count);
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
@@ -42,8 +43,8 @@ std::vector<std::size_t> eliminateToCount(const pcl::PointCloud<pcl::PointXYZ>::
   std::vector<pcl::Indices> neighbours(n);
   std::vector<std::vector<double>> weights(n);
   std::vector<double> crowding(n, 0.0);
-  std::vector<float> d2;
-  for (std::size_t i = 0; i < n; ++i) {
+  parallelFor(n, threads, [&](std::size_t i) { // the tree is read-only: safe to share
+    std::vector<float> d2;
     tree.radiusSearch((*pool)[i], static_cast<float>(reach), neighbours[i], d2);
     weights[i].resize(neighbours[i].size());
     for (std::size_t k = 0; k < neighbours[i].size(); ++k) {
@@ -51,7 +52,7 @@ std::vector<std::size_t> eliminateToCount(const pcl::PointCloud<pcl::PointXYZ>::
       weights[i][k] = neighbours[i][k] == static_cast<int>(i) ? 0.0 : w;
       crowding[i] += weights[i][k];
     }
-  }
+  });
   // A max-heap with lazy updates: a point's entry is current while its weight matches.
   std::priority_queue<std::pair<double, std::size_t>> heap;
   for (std::size_t i = 0; i < n; ++i)

@@ -25,7 +25,7 @@ constexpr double kPoolPerSpacingCube = 10.0;
 /** Candidates drawn before the first estimate of how much of the region is open space. */
 constexpr std::size_t kFirstBatch = 20000;
 /** Candidates tested before giving up: a region with almost no open space, not a job. */
-constexpr std::size_t kMaxCandidates = 50000000;
+constexpr std::size_t kMaxCandidates = 20000000;
 /** Candidates per parallel job. */
 constexpr std::size_t kBlock = 256;
 
@@ -230,8 +230,9 @@ bool OpenSpaceSampling::sampleBlueNoise(const Objects& objects, Cloud& out) {
   }
   pool->resize(target); // the same pool whatever the batches overshot
 
-  const auto kept = use_spacing_ ? blue_noise::dartThrowing(pool, spacing_)
-                                 : blue_noise::eliminateToCount(pool, target_samples_, volume);
+  const auto kept = use_spacing_
+                        ? blue_noise::dartThrowing(pool, spacing_)
+                        : blue_noise::eliminateToCount(pool, target_samples_, volume, threads_);
   effective_spacing_ = use_spacing_
                            ? spacing_
                            : static_cast<float>(blue_noise::packingRadius(volume, target_samples_));
@@ -292,7 +293,7 @@ bool OpenSpaceSampling::sampleGrid(const Objects& objects, Cloud& out) {
   }
   const double volume = static_cast<double>(valid->size()) * h * h * h;
   effective_spacing_ = static_cast<float>(h);
-  for (const auto i : blue_noise::eliminateToCount(valid, target_samples_, volume))
+  for (const auto i : blue_noise::eliminateToCount(valid, target_samples_, volume, threads_))
     out.push_back((*valid)[i]);
   return true;
 }

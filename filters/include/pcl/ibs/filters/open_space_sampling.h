@@ -47,6 +47,9 @@ namespace ibs {
  *   within one cell; with a target N, the coarsest step tried that gives at least N valid nodes
  *   (about 1.1 N), thinned to exactly N by the same sample elimination.
  * Same inputs, settings and seed, same points, whatever the number of threads.
+ *
+ * This is not a pcl::Filter: its input is a set of objects, not the cloud it outputs; like
+ * pcl::Filter it offers filter(out) and leaves out empty on failure.
  */
 class OpenSpaceSampling {
 public:
@@ -64,7 +67,7 @@ public:
    * next to it, and mesh approximation or scan noise decide where the surface is. */
   static constexpr float kDefaultClearanceFactor = 0.02f;
   /** More output points than this is refused: a spacing typo, not a job. */
-  static constexpr std::size_t kMaxSamples = 2000000;
+  static constexpr std::size_t kMaxSamples = 1000000;
 
   OpenSpaceSampling();
   ~OpenSpaceSampling();
