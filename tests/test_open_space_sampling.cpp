@@ -583,6 +583,9 @@ TEST(OpenSpaceSampling, BadInputGivesAnErrorAndNoPoints) {
   OpenSpaceSampling empty;
   empty.setInputMesh(shared(pcl::PolygonMesh()));
   expectFailure(empty, "empty mesh");
+  OpenSpaceSampling null_mesh;
+  null_mesh.setInputMesh(nullptr);
+  expectFailure(null_mesh, "null mesh");
   OpenSpaceSampling no_cloud;
   no_cloud.setInputCloud(std::make_shared<Cloud>());
   expectFailure(no_cloud, "empty cloud");

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -28,6 +29,13 @@ constexpr std::size_t kFirstBatch = 20000;
 constexpr std::size_t kMaxCandidates = 20000000;
 /** Candidates per parallel job. */
 constexpr std::size_t kBlock = 256;
+
+/** A quantity for a message: three significant digits. */
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", x);
+  return text;
+}
 
 bool validFactor(float f) {
   return std::isfinite(f) && f >= 0.f;
@@ -170,8 +178,9 @@ bool OpenSpaceSampling::prepareObjects(Objects& objects) {
       closed_inputs_.push_back(false);
     }
     if (!surface)
-      return fail(name + (input.mesh || input.cloud ? "it has no usable triangle or finite point"
-                                                    : "null mesh or cloud"));
+      return fail(name + (input.mesh    ? "the mesh has no usable triangle"
+                          : input.cloud ? "the cloud has no finite point"
+                                        : "null mesh or cloud"));
     objects.bounds.extend(surface->bounds());
     objects.surfaces.push_back(surface);
   }
@@ -180,8 +189,8 @@ bool OpenSpaceSampling::prepareObjects(Objects& objects) {
   objects.clearance = absolute_clearance_ ? clearance_ : clearance_factor_ * diagonal;
   objects.threads = threads_;
   if (!(objects.margin > objects.clearance))
-    return fail("the margin (" + std::to_string(objects.margin) + ") must exceed the clearance (" +
-                std::to_string(objects.clearance) + "): there is no open space between them");
+    return fail("the margin (" + number(objects.margin) + ") must exceed the clearance (" +
+                number(objects.clearance) + "): there is no open space between them");
   diagonal_ = diagonal;
   effective_margin_ = objects.margin;
   effective_clearance_ = objects.clearance;
@@ -213,11 +222,13 @@ bool OpenSpaceSampling::sampleBlueNoise(const Objects& objects, Cloud& out) {
                   "outside every closed mesh");
     volume = box_volume * static_cast<double>(pool->size()) / static_cast<double>(drawn);
     if (use_spacing_) {
-      const double per_cube = volume / std::pow(static_cast<double>(spacing_), 3);
-      if (per_cube > static_cast<double>(kMaxSamples))
-        return fail("spacing " + std::to_string(spacing_) + " in about " + std::to_string(volume) +
-                    " of open space would give too many points");
-      target = static_cast<std::size_t>(std::ceil(kPoolPerSpacingCube * per_cube));
+      const double pool_size =
+          kPoolPerSpacingCube * volume / std::pow(static_cast<double>(spacing_), 3);
+      if (pool_size > static_cast<double>(kMaxCandidates))
+        return fail("spacing " + number(spacing_) + " is too fine for about " + number(volume) +
+                    " of open space: its pool would hold " + number(pool_size) + " points (limit " +
+                    std::to_string(kMaxCandidates) + ")");
+      target = static_cast<std::size_t>(std::ceil(pool_size));
     }
     if (pool->size() >= target)
       break;
@@ -269,15 +280,15 @@ bool OpenSpaceSampling::sampleGrid(const Objects& objects, Cloud& out) {
   auto valid = std::make_shared<Cloud>();
   if (use_spacing_) {
     if (!validNodes(spacing_, *valid))
-      return fail("spacing " + std::to_string(spacing_) + " gives a lattice of more than " +
+      return fail("spacing " + number(spacing_) + " gives a lattice of more than " +
                   std::to_string(kMaxCandidates) + " nodes");
     if (valid->size() > kMaxSamples)
-      return fail("spacing " + std::to_string(spacing_) + " gives more than " +
+      return fail("spacing " + number(spacing_) + " gives more than " +
                   std::to_string(kMaxSamples) + " points");
     effective_spacing_ = spacing_;
     out = *valid;
     return !out.empty() ||
-           fail("no lattice node of step " + std::to_string(spacing_) + " lies in the open space");
+           fail("no lattice node of step " + number(spacing_) + " lies in the open space");
   }
   // Coarsest first: N nodes in the whole box is too coarse, as only part of it is open space.
   const auto n = static_cast<double>(target_samples_);
