@@ -21,7 +21,7 @@ std::vector<std::size_t> dartThrowing(const pcl::PointCloud<pcl::PointXYZ>::Cons
  * one at a time the point most crowded by its neighbours within 2 r_max, weight
  * (1 - d / 2 r_max)^8, where r_max = cbrt(volume / (4 sqrt(2) count)) is the radius of the
  * densest packing of `count` points in `volume` (the region the pool covers). Deterministic
- * (ties go to the higher index), whatever the threads of the neighbour search. Indices into pool,
+ * (ties go to the higher index), whatever the threads. Indices into pool,
  * ascending. */
 std::vector<std::size_t> eliminateToCount(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& pool,
                                           std::size_t count, double volume, unsigned threads);
