@@ -452,7 +452,8 @@ TEST(OpenSpaceSampling, TorusHoleIsOpenSpace) {
   Cloud points;
   ASSERT_TRUE(s.filter(points)) << s.getLastError();
   ASSERT_EQ(points.size(), 2000u);
-  // The mesh is within 0.2 % of r of the analytic torus (inscribed polygons of 96 and 48 sides).
+  // The mesh's inscribed polygons of 96 and 48 sides sag from the analytic torus by at most
+  // (R + r)(1 - cos(pi / 96)) + r (1 - cos(pi / 48)) < 0.0014 R.
   const float approx = 0.002f * R;
   std::size_t in_hole = 0;
   for (const auto& p : points) {
