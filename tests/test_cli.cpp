@@ -497,6 +497,21 @@ TEST_F(CliTest, ScfWritesOneFieldPerValueAndRefusesBadInput) {
   expectFailure({"scf", cube, "--points", points, "--output", path("g.pcd").string(), "--degrees",
                  "11", "--quiet"},
                 {"[1, B]"}, 0, prefix);
+  expectFailure({"scf", cube, "--points", points, "--open-space", "10", "--output",
+                 path("g.pcd").string(), "--quiet"},
+                {"--points", "--open-space"}, 0, prefix);
+
+  // --open-space: exactly N points, none inside the (closed) cube, each with an SCF.
+  const RunResult open = run({"scf", cube, "--open-space", "50", "--output", path("o.pcd").string(),
+                              "--summary", path("o.json").string(), "--quiet"});
+  ASSERT_EQ(open.exit_code, 0) << open.err;
+  const auto open_summary = nlohmann::json::parse(readFile(path("o.json")));
+  EXPECT_EQ(open_summary["points"], 50);
+  EXPECT_EQ(open_summary["points_inside_a_closed_mesh"], 0);
+  pcl::PointCloud<pcl::PointXYZ> open_points;
+  ASSERT_EQ(pcl::io::loadPCDFile(path("o.pcd").string(), open_points), 0);
+  for (const auto& p : open_points)
+    EXPECT_FALSE(p.x > 0.f && p.x < 1.f && p.y > 0.f && p.y < 1.f && p.z > 0.f && p.z < 1.f) << p;
 }
 
 TEST_F(CliTest, SamplesNotANumber) {

@@ -8,6 +8,9 @@
 #include "scf_render.h"
 
 #include <pcl/ibs/features/shape_coverage.h>
+#include <pcl/ibs/filters/mesh_inside_test.h>
+#include <pcl/ibs/filters/open_space_sampling.h>
+#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/ray_caster.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -27,15 +30,19 @@ namespace pcl_ibs_cli {
 namespace {
 
 const char* kUsage =
-    "usage: pcl_ibs scf OBJECT --points P.pcd --output F.pcd [options]\n\n"
+    "usage: pcl_ibs scf OBJECT (--points P.pcd | --open-space N) --output F.pcd [options]\n\n"
     "The shape coverage feature (SCF) of query points w.r.t. OBJECT: a mesh (.obj/.ply/.stl),\n"
     "a cloud (.pcd/.ply; a labelled one is one object per label) or a JSON scene (all its\n"
     "objects). Rays from each point on a 2B x 2B grid, VDF = nearest / distance, and its\n"
     "spherical harmonics: |a_lm| for l < L (the thesis), or per-degree energies (--invariant).\n"
-    "F.pcd holds x y z, scf_0 .. scf_<n-1> and status (0 valid, 1 nothing hit, 2 on a\n"
-    "surface: NaN).\n\n"
+    "F.pcd holds x y z, scf_0 .. scf_<n-1>, status (0 valid, 1 nothing hit, 2 on a surface:\n"
+    "NaN) and inside (1: inside a closed mesh, allowed but counted in the summary).\n\n"
     "options:\n"
     "  --points P.pcd            the query points (x y z; every point must be finite)\n"
+    "  --open-space N            instead, N blue-noise points of the open space around the\n"
+    "                            object(s): outside closed meshes, {clearance} to {margin} of\n"
+    "                            the objects' diagonal from their surfaces (OpenSpaceSampling)\n"
+    "  --seed S                  seed of --open-space (default 0)\n"
     "  --bands B                 bandwidth of the ray grid (default {bandwidth})\n"
     "  --degrees L               degrees l < L (default {pole_degrees}; {energy_degrees} with\n"
     "                            --invariant)\n"
@@ -45,7 +52,7 @@ const char* kUsage =
     "  --object NAME|LABEL       only this object of a scene or labelled cloud\n"
     "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
     "  --summary S.json          points, rays_per_point, timings_ms {build, cast, transform,\n"
-    "                            total}, the points that see nothing\n"
+    "                            total}, the points that see nothing or lie inside\n"
     "  --threads T               threads casting rays (default: all cores)\n"
     "  --render VIEW.png         the object and the points coloured by the first three values,\n"
     "                            one panel each, red low to blue high (needs a display:\n"
@@ -56,7 +63,8 @@ const char* kUsage =
 /** x y z, scf_0 .. scf_<n-1> (float) and status (uint8) per point. */
 pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points,
                                    const Eigen::MatrixXf& signatures,
-                                   const std::vector<pcl::ibs::SCFPointStatus>& status) {
+                                   const std::vector<pcl::ibs::SCFPointStatus>& status,
+                                   const std::vector<std::uint8_t>& inside) {
   pcl::PCLPointCloud2 out;
   const auto addField = [&](const std::string& name, std::uint8_t type, std::uint32_t size) {
     pcl::PCLPointField f;
@@ -72,6 +80,7 @@ pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points
   for (Eigen::Index k = 0; k < signatures.rows(); ++k)
     addField("scf_" + std::to_string(k), pcl::PCLPointField::FLOAT32, 4);
   addField("status", pcl::PCLPointField::UINT8, 1);
+  addField("inside", pcl::PCLPointField::UINT8, 1);
   out.width = static_cast<std::uint32_t>(points.size());
   out.height = 1;
   out.row_step = out.point_step * out.width;
@@ -84,9 +93,47 @@ pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points
     std::memcpy(p, points[i].data(), 3 * sizeof(float));
     std::memcpy(p + 12, signatures.col(static_cast<Eigen::Index>(i)).data(),
                 signatures.rows() * sizeof(float));
-    p[out.point_step - 1] = static_cast<std::uint8_t>(status[i]);
+    p[out.point_step - 2] = static_cast<std::uint8_t>(status[i]);
+    p[out.point_step - 1] = inside[i];
   }
   return out;
+}
+
+/** N blue-noise points in the open space around the scene's objects (OpenSpaceSampling's
+ * defaults); SceneError with its reason if it cannot. */
+pcl::ibs::ShapeCoverage::Points openSpacePoints(const pcl::ibs::Scene& scene, std::size_t n,
+                                                unsigned seed) {
+  pcl::ibs::OpenSpaceSampling sampling;
+  for (const auto& o : scene.objects)
+    if (o.mesh)
+      sampling.addInputMesh(o.mesh);
+    else
+      sampling.addInputCloud(o.cloud);
+  sampling.setTargetSamples(n);
+  sampling.setSeed(seed);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  if (!sampling.filter(cloud))
+    throw pcl::ibs::SceneError("open-space sampling: " + sampling.getLastError());
+  pcl::ibs::ShapeCoverage::Points points;
+  for (const auto& p : cloud)
+    points.push_back(p.getVector3fMap());
+  return points;
+}
+
+/** 1 for the points inside any closed mesh of the scene (by MeshInsideTest), else 0. */
+std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
+                                             const pcl::ibs::ShapeCoverage::Points& points) {
+  std::vector<std::uint8_t> inside(points.size(), 0);
+  for (const auto& o : scene.objects) {
+    pcl::ibs::MeshInsideTest test;
+    if (!o.mesh || !test.setMesh(*o.mesh) || !test.isClosed())
+      continue;
+    pcl::ibs::parallelFor(points.size(), 0, [&](std::size_t i) {
+      if (test.isInside(points[i]))
+        inside[i] = 1;
+    });
+  }
+  return inside;
 }
 
 /** What signature value k is: |a_lm| or a degree's energy. */
@@ -114,8 +161,12 @@ int scf(const Options& opt) {
     throw UsageError("--output F.pcd is required");
   if (!hasExtension(output, ".pcd"))
     throw UsageError("--output '" + output + "' must end in .pcd");
-  if (!opt.has("points"))
-    throw UsageError("--points P.pcd is required (the query points)");
+  if (opt.has("points") == opt.has("open-space"))
+    throw UsageError("give the query points: --points P.pcd or --open-space N");
+  const std::size_t open_space =
+      opt.getCount("open-space", 0, pcl::ibs::OpenSpaceSampling::kMaxSamples);
+  if (opt.has("open-space") && open_space == 0)
+    throw UsageError("--open-space must be at least 1");
   const bool overwrite = opt.has("overwrite");
   checkWritableOutput(output, overwrite);
   const std::string summary_path = opt.get("summary"), render_path = opt.get("render");
@@ -145,7 +196,11 @@ int scf(const Options& opt) {
     const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
     scene.objects = {only};
   }
-  const auto points = loadQueryPoints(opt.get("points"));
+  const auto points =
+      opt.has("points")
+          ? loadQueryPoints(opt.get("points"))
+          : openSpacePoints(scene, open_space,
+                            static_cast<unsigned>(opt.getCount("seed", 0, 0xffffffffUL)));
   progress.done("load", std::to_string(scene.objects.size()) + " object(s), " +
                             std::to_string(points.size()) + " query points");
   if (!opt.has("pole"))
@@ -173,7 +228,8 @@ int scf(const Options& opt) {
     renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600, render_path);
     progress.done("render", render_path);
   }
-  const auto cloud = signatureCloud(points, signatures, status);
+  const auto inside = insideClosedMeshes(scene, points);
+  const auto cloud = signatureCloud(points, signatures, status, inside);
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)
     throw pcl::ibs::SceneError("cannot write '" + output + "'");
@@ -192,6 +248,7 @@ int scf(const Options& opt) {
         {"signature_size", engine.signatureSize()},
         {"points_seeing_nothing", countStatus(status, pcl::ibs::SCFPointStatus::NothingHit)},
         {"points_on_a_surface", countStatus(status, pcl::ibs::SCFPointStatus::OnSurface)},
+        {"points_inside_a_closed_mesh", std::count(inside.begin(), inside.end(), 1)},
         {"embree_bytes", memory},
         {"timings_ms",
          {{"build", build_ms},
@@ -211,8 +268,8 @@ int runSCF(int argc, char** argv) {
                                                   {"pole_degrees", "4"},
                                                   {"energy_degrees", "10"}});
   return runCommand("scf", usage.c_str(), argc, argv,
-                    {"points", "output", "bands", "degrees", "pole", "object", "label-scheme",
-                     "summary", "threads", "render"},
+                    {"points", "open-space", "seed", "output", "bands", "degrees", "pole", "object",
+                     "label-scheme", "summary", "threads", "render"},
                     {"invariant", "overwrite", "quiet"}, scf);
 }
 
