@@ -34,7 +34,8 @@ endif()
 
 # Never -march=native: Eigen's alignment would then differ from Debian's PCL build.
 # The libraries use these PCL components; visualization only the command-line tool's renders.
-set(PCL_IBS_PCL_COMPONENTS common io search kdtree filters features segmentation surface sample_consensus)
+set(PCL_IBS_PCL_COMPONENTS common io search kdtree filters features segmentation surface sample_consensus
+  registration)
 find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_IBS_PCL_COMPONENTS} visualization)
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -90,10 +91,11 @@ foreach(component ${PCL_IBS_PCL_COMPONENTS})
   install(TARGETS pcl_ibs_pcl_${component} EXPORT pcl_ibsTargets)
 endforeach()
 
-# Bottom to top: core <- filters, features <- generators <- analysis <- apps.
+# Bottom to top: core <- filters, features, registration <- generators <- analysis <- apps.
 add_subdirectory(pcl_ibs)
 add_subdirectory(filters)
 add_subdirectory(features)
+add_subdirectory(registration)
 add_subdirectory(generators)
 add_subdirectory(analysis)
 add_subdirectory(apps)

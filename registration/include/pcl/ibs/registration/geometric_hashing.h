@@ -1,0 +1,159 @@
+#pragma once
+/**
+ * \file geometric_hashing.h
+ * Partial matching of two point clouds under a similarity (rotation, uniform scale,
+ * translation) by geometric hashing, as a pcl::Registration (thesis 6.4.1, appendix G).
+ */
+#include <pcl/ibs/registration/feature_vectors.h>
+#include <pcl/ibs/registration/geometric_hashing_core.h>
+#include <pcl/registration/registration.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/**
+ * Geometric hashing in 3-D, with features gating the votes.
+ *
+ * Preprocessing (once per target): bases of three nearby target points (a point and two of its
+ * basis-neighbours nearest neighbours; bounded by setMaxTargetBases, drawn with a seeded
+ * std::mt19937), each with a similarity-invariant frame (SimilarityBasis); every target point
+ * within the hash radius of a basis is quantised in its frame into a hash table of (basis,
+ * point). Recognition: for each sampled source basis, the target bases of the same shape whose
+ * three vertices have features compatible with the source basis's are admissible (none: the basis
+ * is rejected early); every source point, in the source basis's frame, votes for the admissible
+ * target bases that have a compatible point in its bin. The best-voted basis pairs give
+ * correspondences, a least-squares similarity (Eigen::umeyama with scaling), refined on nearest
+ * compatible neighbours and scored by its inliers; the best becomes the final transformation.
+ *
+ * Features: one per point on each side, any point type with a pcl::PointRepresentation (SCF,
+ * FPFH, ...), compared by Euclidean distance against setFeatureDistanceThreshold. Without
+ * features on either side every pair is compatible (pure geometric hashing). Early rejection
+ * (6.4.1): when fewer than setMinFeatureMatchFraction of the source points have any compatible
+ * target feature, align() gives up before voting, hasConverged() false, getLastError() says why.
+ *
+ * Costs: the feature compatibility is a source x target table (bytes); the hash table holds about
+ * target bases x target points near each basis entries. Meant for hundreds to a few thousand
+ * points per side.
+ *
+ * getFitnessScore(max_range) is Registration's (mean squared distance to the nearest target
+ * point); with outliers or partial overlap pass max_range, or read getInliers().
+ */
+template <typename PointSource, typename PointTarget, typename Scalar = float>
+class GeometricHashingRegistration : public pcl::Registration<PointSource, PointTarget, Scalar> {
+public:
+  using Base = pcl::Registration<PointSource, PointTarget, Scalar>;
+  using typename Base::Matrix4;
+  using typename Base::PointCloudSource;
+  using typename Base::PointCloudTarget;
+  using PointCloudTargetConstPtr = typename PointCloudTarget::ConstPtr;
+  using Ptr = std::shared_ptr<GeometricHashingRegistration<PointSource, PointTarget, Scalar>>;
+  using ConstPtr =
+      std::shared_ptr<const GeometricHashingRegistration<PointSource, PointTarget, Scalar>>;
+
+  GeometricHashingRegistration() {
+    Base::reg_name_ = "GeometricHashingRegistration";
+    Base::corr_dist_threshold_ = 0.; // automatic: see setMaxCorrespondenceDistance
+  }
+
+  /** The target; its hash table is rebuilt on the next align(). */
+  void setInputTarget(const PointCloudTargetConstPtr& cloud) override {
+    Base::setInputTarget(cloud);
+    table_ready_ = false;
+  }
+
+  /** One feature per source point (as many as the source cloud), through `representation`
+   * (FeatureT's default representation when null). Copied. */
+  template <typename FeatureT>
+  void setSourceFeatures(
+      const pcl::PointCloud<FeatureT>& features,
+      typename pcl::PointRepresentation<FeatureT>::ConstPtr representation = nullptr) {
+    source_features_ = FeatureVectors::of(features, representation);
+  }
+  /** One feature per target point, as setSourceFeatures. */
+  template <typename FeatureT>
+  void setTargetFeatures(
+      const pcl::PointCloud<FeatureT>& features,
+      typename pcl::PointRepresentation<FeatureT>::ConstPtr representation = nullptr) {
+    target_features_ = FeatureVectors::of(features, representation);
+  }
+  /** Largest Euclidean distance between compatible features (default: infinite). */
+  void setFeatureDistanceThreshold(float d) { params_.feature_distance = d; }
+  float getFeatureDistanceThreshold() const { return params_.feature_distance; }
+  /** Early rejection when fewer source points than this fraction have a compatible target
+   * feature (default 0.1). */
+  void setMinFeatureMatchFraction(float f) { params_.min_feature_match_fraction = f; }
+  float getMinFeatureMatchFraction() const { return params_.min_feature_match_fraction; }
+
+  /** Target bases hashed (default 3000). */
+  void setMaxTargetBases(std::size_t n) { setTableParameter(params_.max_target_bases, n); }
+  std::size_t getMaxTargetBases() const { return params_.max_target_bases; }
+  /** Source bases voted with (default 500). */
+  void setMaxSourceBases(std::size_t n) { params_.max_source_bases = n; }
+  std::size_t getMaxSourceBases() const { return params_.max_source_bases; }
+  /** Basis vertices are a point and two of its k nearest neighbours (default 24). */
+  void setBasisNeighbours(int k) { setTableParameter(params_.basis_neighbours, k); }
+  int getBasisNeighbours() const { return params_.basis_neighbours; }
+  /** Which triangles make a basis (default: smallest angle 0.3 rad, sides 5 % apart). */
+  void setBasisShapeLimits(const BasisShapeLimits& l) { setTableParameter(params_.basis_shape, l); }
+  const BasisShapeLimits& getBasisShapeLimits() const { return params_.basis_shape; }
+  /** Largest difference of side ratios between corresponding bases (default 0.05). */
+  void setShapeTolerance(float t) { params_.shape_tolerance = t; }
+  float getShapeTolerance() const { return params_.shape_tolerance; }
+  /** Hash bin size and radius in basis units (defaults 0.4 and 3). */
+  void setQuantisation(const HashQuantisation& q) { setTableParameter(params_.quantisation, q); }
+  const HashQuantisation& getQuantisation() const { return params_.quantisation; }
+  /** Best-voted basis pairs verified by least squares (default 8). */
+  void setVerifiedCandidates(std::size_t n) { params_.verified_candidates = n; }
+  std::size_t getVerifiedCandidates() const { return params_.verified_candidates; }
+  /** Least-squares refinement rounds per verified candidate (default 15). */
+  void setRefinementIterations(int n) { params_.refinement_iterations = n; }
+  /** Accept a match with at least this fraction of usable source points as inliers (0.1). */
+  void setMinInlierFraction(float f) { params_.min_inlier_fraction = f; }
+  float getMinInlierFraction() const { return params_.min_inlier_fraction; }
+  /** Seed of the basis sampling (target bases from seed, source bases from seed + 1). */
+  void setSeed(unsigned seed) { setTableParameter(params_.seed, seed); }
+  unsigned getSeed() const { return params_.seed; }
+  // setMaxCorrespondenceDistance (Registration's) is the inlier distance in target units;
+  // 0, the default here, means 1.5 x the target's median nearest-neighbour spacing.
+
+  /** Source indices of the inliers of the final transformation. */
+  const pcl::Indices& getInliers() const { return inliers_; }
+  /** The (source, target) inlier pairs of the final transformation. */
+  const std::vector<std::pair<int, int>>& getInlierPairs() const { return match_.inliers; }
+  /** Scale of the final transformation. */
+  float getFinalScale() const { return match_.scale; }
+  /** The whole outcome of the last align(): votes, bases sampled and rejected, RMS. */
+  const GeometricHashingMatch& getMatch() const { return match_; }
+  /** Why the last align() did not converge (empty if it did). */
+  const std::string& getLastError() const { return error_; }
+
+protected:
+  void computeTransformation(PointCloudSource& output, const Matrix4& guess) override;
+
+private:
+  template <typename T, typename V>
+  void setTableParameter(T& parameter, const V& value) {
+    parameter = value;
+    table_ready_ = false;
+  }
+  bool fail(const std::string& reason);
+
+  GeometricHashingParameters params_;
+  FeatureVectors source_features_, target_features_;
+  HashedTarget target_table_;
+  bool table_ready_ = false;
+  GeometricHashingMatch match_;
+  pcl::Indices inliers_;
+  std::string error_;
+};
+
+} // namespace ibs
+} // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl/ibs/registration/impl/geometric_hashing.hpp>
+#endif

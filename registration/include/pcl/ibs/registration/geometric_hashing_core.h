@@ -1,0 +1,114 @@
+#pragma once
+/**
+ * \file geometric_hashing_core.h
+ * Geometric hashing of two point sets under a similarity (thesis 6.4.1, appendix G in 3-D),
+ * on plain positions and flattened features, so it does not depend on the point types:
+ * GeometricHashingRegistration is the pcl::Registration over it.
+ */
+#include <pcl/ibs/registration/feature_vectors.h>
+#include <pcl/ibs/registration/geometric_hash_table.h>
+#include <pcl/ibs/registration/similarity_basis.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct GeometricHashingParameters {
+  BasisShapeLimits basis_shape;
+  HashQuantisation quantisation;
+  /// A basis is a point and two of its this many nearest neighbours (both clouds).
+  int basis_neighbours = 24;
+  std::size_t max_target_bases = 3000; ///< bases hashed from the target
+  std::size_t max_source_bases = 500;  ///< source bases voted with
+  /// Two bases may correspond only if their side ratios (SimilarityBasis::shape) differ by at
+  /// most this much: a similarity keeps a triangle's shape.
+  float shape_tolerance = 0.05f;
+  /// Features farther apart than this (Euclidean, in the representation's space) are
+  /// incompatible: their points neither vote for each other nor correspond.
+  float feature_distance = std::numeric_limits<float>::infinity();
+  /// Early rejection (6.4.1): fewer source points than this fraction having any compatible
+  /// target feature means the source cannot match; nothing is voted.
+  float min_feature_match_fraction = 0.1f;
+  std::size_t verified_candidates = 8; ///< best-voted basis pairs checked by least squares
+  int refinement_iterations = 15;
+  /// A transformed source point within this distance of a compatible target point is an
+  /// inlier (target units); 0: 1.5 times the target's median nearest-neighbour spacing.
+  float inlier_distance = 0.f;
+  /// The match is accepted with at least this fraction of the usable source points as inliers
+  /// (and never fewer than 3).
+  float min_inlier_fraction = 0.1f;
+  unsigned seed = 0;
+};
+
+/** Whether source point s and target point t have compatible features. */
+class FeatureCompatibility {
+public:
+  /** Without features (both empty) every pair is compatible. */
+  void build(const FeatureVectors& source, const FeatureVectors& target, float max_distance,
+             std::size_t source_size, std::size_t target_size);
+  bool operator()(std::size_t s, std::size_t t) const {
+    return all_ || compatible_[s * target_size_ + t];
+  }
+  /** Source point s has at least one compatible target point. */
+  bool any(std::size_t s) const { return all_ || any_[s]; }
+
+private:
+  bool all_ = true;
+  std::size_t target_size_ = 0;
+  std::vector<std::uint8_t> compatible_, any_;
+};
+
+/** The target side, prepared once: its hash table and a kd-tree for verification. */
+class HashedTarget {
+public:
+  static constexpr int kCompatibleNeighbours = 8;
+
+  /** False if the target has fewer than 3 finite points or no usable basis. */
+  bool build(const std::vector<Eigen::Vector3f>& points, const GeometricHashingParameters& params);
+  const std::vector<Eigen::Vector3f>& points() const { return points_; }
+  const GeometricHashTable& table() const { return table_; }
+  /** Target point nearest to q among its kCompatibleNeighbours nearest that is compatible
+   * with source point s (by `compatible`) and within `radius`; -1 if none. */
+  int nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
+                        const FeatureCompatibility& compatible, float radius) const;
+  float medianSpacing() const { return spacing_; }
+
+private:
+  std::vector<Eigen::Vector3f> points_;
+  GeometricHashTable table_;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::vector<int> tree_to_point_;
+  float spacing_ = 0.f;
+};
+
+struct GeometricHashingMatch {
+  bool found = false;
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Identity(); ///< source -> target similarity
+  float scale = 1.f;
+  std::vector<std::pair<int, int>> inliers; ///< (source, target) point indices
+  float inlier_rms = 0.f;                   ///< RMS distance of the inlier pairs
+  int votes = 0;                            ///< votes of the basis pair it came from
+  std::size_t source_bases = 0;             ///< source bases sampled
+  std::size_t rejected_bases =
+      0;             ///< source bases with no shape- and feature-compatible target basis
+  std::string error; ///< why not found
+};
+
+/** Matches `source` to the prepared target. */
+GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
+                                            const std::vector<Eigen::Vector3f>& source,
+                                            const FeatureCompatibility& compatible,
+                                            const GeometricHashingParameters& params);
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,280 @@
+#include <pcl/ibs/registration/geometric_hashing_core.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace pcl {
+namespace ibs {
+
+void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVectors& target,
+                                 float max_distance, std::size_t source_size,
+                                 std::size_t target_size) {
+  all_ = source.empty() && target.empty();
+  target_size_ = target_size;
+  compatible_.clear();
+  any_.clear();
+  if (all_)
+    return;
+  compatible_.assign(source_size * target_size, 0);
+  any_.assign(source_size, 0);
+  const float max_sqr = max_distance * max_distance;
+  for (std::size_t s = 0; s < source_size; ++s)
+    for (std::size_t t = 0; t < target_size; ++t)
+      if (source.valid[s] && target.valid[t] &&
+          squaredFeatureDistance(source, s, target, t) <= max_sqr) {
+        compatible_[s * target_size + t] = 1;
+        any_[s] = 1;
+      }
+}
+
+bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
+                         const GeometricHashingParameters& params) {
+  points_ = points;
+  tree_to_point_.clear();
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].allFinite()) {
+      cloud->push_back(pcl::PointXYZ(points[i].x(), points[i].y(), points[i].z()));
+      tree_to_point_.push_back(static_cast<int>(i));
+    }
+  if (cloud->size() < 3)
+    return false;
+  tree_.setInputCloud(cloud);
+  std::vector<float> spacing;
+  pcl::Indices nn;
+  std::vector<float> sqr;
+  for (std::size_t i = 0; i < cloud->size(); ++i)
+    if (tree_.nearestKSearch(static_cast<int>(i), 2, nn, sqr) == 2)
+      spacing.push_back(std::sqrt(sqr[1]));
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  spacing_ = spacing[spacing.size() / 2];
+
+  std::mt19937 rng(params.seed);
+  auto bases = sampleLocalBases(
+      points, [&](int i) { return points[i].allFinite(); }, params.basis_neighbours,
+      params.max_target_bases, params.basis_shape, rng);
+  table_.build(points, std::move(bases), params.quantisation);
+  return !table_.empty();
+}
+
+int HashedTarget::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
+                                    const FeatureCompatibility& compatible, float radius) const {
+  pcl::Indices nn;
+  std::vector<float> sqr;
+  tree_.nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), kCompatibleNeighbours, nn, sqr);
+  for (std::size_t i = 0; i < nn.size() && sqr[i] <= radius * radius; ++i)
+    if (compatible(s, tree_to_point_[nn[i]]))
+      return tree_to_point_[nn[i]];
+  return -1;
+}
+
+namespace {
+
+struct Candidate {
+  int votes = 0;
+  std::size_t source_basis = 0, target_basis = 0;
+};
+
+Eigen::Matrix4f similarityOf(const std::vector<Eigen::Vector3f>& source,
+                             const std::vector<Eigen::Vector3f>& target,
+                             const std::vector<std::pair<int, int>>& pairs) {
+  Eigen::Matrix3Xf from(3, pairs.size()), to(3, pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    from.col(i) = source[pairs[i].first];
+    to.col(i) = target[pairs[i].second];
+  }
+  return Eigen::umeyama(from, to, true);
+}
+
+Eigen::Vector3f apply(const Eigen::Matrix4f& t, const Eigen::Vector3f& p) {
+  return t.topLeftCorner<3, 3>() * p + t.topRightCorner<3, 1>();
+}
+
+/** Pairs (source point, target point) the hash table gives for one basis pair: each source
+ * point with the compatible target point of the same bin closest in frame coordinates. */
+std::vector<std::pair<int, int>> hashedPairs(const HashedTarget& target,
+                                             const std::vector<Eigen::Vector3f>& source,
+                                             const std::vector<std::uint8_t>& usable,
+                                             const FeatureCompatibility& compatible,
+                                             const SimilarityBasis& sb, std::size_t t) {
+  const auto& table = target.table();
+  const SimilarityBasis& tb = table.bases()[t];
+  std::vector<std::pair<int, int>> pairs;
+  for (int v = 0; v < 3; ++v)
+    pairs.push_back({sb.vertices[v], tb.vertices[v]});
+  for (std::size_t p = 0; p < source.size(); ++p) {
+    std::uint64_t key;
+    const Eigen::Vector3f c = sb.toFrame(source[p]);
+    if (!usable[p] || !table.key(c, key))
+      continue;
+    int best = -1;
+    float best_sqr = std::numeric_limits<float>::infinity();
+    for (auto [e, end] = table.bin(key); e != end; ++e)
+      if (e->basis == t && compatible(p, e->point)) {
+        const float d = (tb.toFrame(target.points()[e->point]) - c).squaredNorm();
+        if (d < best_sqr) {
+          best_sqr = d;
+          best = static_cast<int>(e->point);
+        }
+      }
+    if (best >= 0)
+      pairs.push_back({static_cast<int>(p), best});
+  }
+  return pairs;
+}
+
+/** Nearest compatible target point of every usable source point under t, within radius. */
+std::vector<std::pair<int, int>> nearestPairs(const HashedTarget& target,
+                                              const std::vector<Eigen::Vector3f>& source,
+                                              const std::vector<std::uint8_t>& usable,
+                                              const FeatureCompatibility& compatible,
+                                              const Eigen::Matrix4f& t, float radius) {
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t p = 0; p < source.size(); ++p)
+    if (usable[p]) {
+      const int q = target.nearestCompatible(apply(t, source[p]), p, compatible, radius);
+      if (q >= 0)
+        pairs.push_back({static_cast<int>(p), q});
+    }
+  return pairs;
+}
+
+float rmsOf(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
+            const std::vector<std::pair<int, int>>& pairs, const Eigen::Matrix4f& t) {
+  double sum = 0.;
+  for (const auto& [s, q] : pairs)
+    sum += (apply(t, source[s]) - target[q]).squaredNorm();
+  return pairs.empty() ? 0.f : static_cast<float>(std::sqrt(sum / pairs.size()));
+}
+
+} // namespace
+
+GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
+                                            const std::vector<Eigen::Vector3f>& source,
+                                            const FeatureCompatibility& compatible,
+                                            const GeometricHashingParameters& params) {
+  GeometricHashingMatch match;
+  const auto& table = target.table();
+  std::vector<std::uint8_t> usable(source.size());
+  std::size_t n_usable = 0;
+  for (std::size_t p = 0; p < source.size(); ++p)
+    n_usable += usable[p] = source[p].allFinite() && compatible.any(p);
+  if (n_usable < 3 || n_usable < params.min_feature_match_fraction * source.size()) {
+    match.error = "feature similarity too low: " + std::to_string(n_usable) + " of " +
+                  std::to_string(source.size()) + " source points have a compatible target feature";
+    return match;
+  }
+
+  // Recognition (fig. G.2): vote with each sampled source basis for the target bases of the
+  // same shape whose vertices' features are compatible with its own.
+  std::mt19937 rng(params.seed + 1);
+  const auto source_bases = sampleLocalBases(
+      source, [&](int i) { return usable[i] != 0; }, params.basis_neighbours,
+      params.max_source_bases, params.basis_shape, rng);
+  match.source_bases = source_bases.size();
+  std::vector<int> votes(table.bases().size(), 0);
+  std::vector<std::uint32_t> stamp(table.bases().size(), 0);
+  std::vector<std::uint32_t> admissible;
+  std::vector<Candidate> best; // sorted by votes, descending
+  for (std::size_t s = 0; s < source_bases.size(); ++s) {
+    const SimilarityBasis& sb = source_bases[s];
+    const auto id = static_cast<std::uint32_t>(s + 1);
+    admissible.clear();
+    for (std::size_t t = 0; t < table.bases().size(); ++t) {
+      const SimilarityBasis& tb = table.bases()[t];
+      if ((sb.shape - tb.shape).cwiseAbs().maxCoeff() <= params.shape_tolerance &&
+          compatible(sb.vertices[0], tb.vertices[0]) &&
+          compatible(sb.vertices[1], tb.vertices[1]) &&
+          compatible(sb.vertices[2], tb.vertices[2])) {
+        stamp[t] = id;
+        admissible.push_back(static_cast<std::uint32_t>(t));
+      }
+    }
+    if (admissible.empty()) { // early rejection of this basis
+      ++match.rejected_bases;
+      continue;
+    }
+    for (std::size_t p = 0; p < source.size(); ++p) {
+      const auto& v = sb.vertices;
+      std::uint64_t key;
+      if (!usable[p] || static_cast<int>(p) == v[0] || static_cast<int>(p) == v[1] ||
+          static_cast<int>(p) == v[2] || !table.key(sb.toFrame(source[p]), key))
+        continue;
+      for (auto [e, end] = table.bin(key); e != end; ++e)
+        if (stamp[e->basis] == id && compatible(p, e->point))
+          ++votes[e->basis];
+    }
+    Candidate c;
+    c.source_basis = s;
+    for (const auto t : admissible) {
+      if (votes[t] > c.votes) {
+        c.votes = votes[t];
+        c.target_basis = t;
+      }
+      votes[t] = 0;
+    }
+    if (c.votes == 0)
+      continue;
+    const auto at =
+        std::upper_bound(best.begin(), best.end(), c,
+                         [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+    best.insert(at, c);
+    if (best.size() > params.verified_candidates)
+      best.pop_back();
+  }
+  if (best.empty()) {
+    match.error = "no basis pair received a vote (" + std::to_string(source_bases.size()) +
+                  " source bases, " + std::to_string(match.rejected_bases) +
+                  " without a compatible target basis)";
+    return match;
+  }
+
+  // Verification: least-squares similarity from the hashed pairs, refined on nearest
+  // compatible neighbours with a shrinking radius, scored by its inliers.
+  const float inlier_distance =
+      params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
+  for (const Candidate& c : best) {
+    const auto pairs = hashedPairs(target, source, usable, compatible, source_bases[c.source_basis],
+                                   c.target_basis);
+    Eigen::Matrix4f t = similarityOf(source, target.points(), pairs);
+    if (!t.allFinite())
+      continue;
+    for (int k = 0; k < params.refinement_iterations; ++k) {
+      const float radius = inlier_distance * std::max(1.f, 4.f - k);
+      const auto near = nearestPairs(target, source, usable, compatible, t, radius);
+      if (near.size() < 3)
+        break;
+      const Eigen::Matrix4f next = similarityOf(source, target.points(), near);
+      if (!next.allFinite())
+        break;
+      const bool settled =
+          (next - t).norm() < 1e-6f * (1.f + t.norm()) && radius == inlier_distance;
+      t = next;
+      if (settled)
+        break;
+    }
+    auto inliers = nearestPairs(target, source, usable, compatible, t, inlier_distance);
+    const float rms = rmsOf(source, target.points(), inliers, t);
+    if (inliers.size() > match.inliers.size() ||
+        (inliers.size() == match.inliers.size() && rms < match.inlier_rms)) {
+      match.transform = t;
+      match.inliers = std::move(inliers);
+      match.inlier_rms = rms;
+      match.votes = c.votes;
+    }
+  }
+  match.scale = match.transform.topLeftCorner<3, 3>().col(0).norm();
+  const auto needed = std::max<std::size_t>(
+      3, static_cast<std::size_t>(std::ceil(params.min_inlier_fraction * n_usable)));
+  match.found = match.inliers.size() >= needed;
+  if (!match.found)
+    match.error = "best match has " + std::to_string(match.inliers.size()) + " inliers, " +
+                  std::to_string(needed) + " needed";
+  return match;
+}
+
+} // namespace ibs
+} // namespace pcl
