@@ -98,16 +98,10 @@ Trial makeTrial(unsigned seed) {
   trial.target_features = fpfhAt(target);
 
   std::normal_distribution<float> gauss;
-  const Eigen::Vector3f cut = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
-  std::vector<float> heights;
-  for (const auto& p : all)
-    heights.push_back(cut.dot(p.getVector3fMap()));
-  std::vector<float> sorted = heights;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() * 7 / 10, sorted.end());
-  const float limit = sorted[sorted.size() * 7 / 10];
+  const std::vector<bool> part_of = pcl_ibs_test::belowRandomPlane(all, 0.7f, rng);
   pcl::PointCloud<pcl::PointNormal> part, feature_points;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (heights[i] <= limit) {
+    if (part_of[i]) {
       auto p = all[i];
       feature_points.push_back(p);
       p.getVector3fMap() += 0.003f * diameter * Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng));
@@ -136,15 +130,11 @@ Trial makeTrial(unsigned seed) {
   return trial;
 }
 
-/** RMS distance, over the source's surface points, between where the found and the true
- * transformation put them (target units). */
+/** Placement error over the source's surface points (target units). */
 double placementError(const Trial& trial, const Eigen::Matrix4f& found) {
-  double sum = 0.;
-  for (std::size_t i = 0; i < trial.true_points; ++i) {
-    const Eigen::Vector4f p = (*trial.source)[i].getVector4fMap();
-    sum += (found * p - trial.truth * p).head<3>().squaredNorm();
-  }
-  return std::sqrt(sum / trial.true_points);
+  return pcl_ibs_test::placementRms(*trial.source, trial.true_points, found, trial.truth);
+}
+return std::sqrt(sum / trial.true_points);
 }
 
 Registration::Ptr registrationFor(const Trial& trial) {

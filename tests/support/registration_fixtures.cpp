@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -66,6 +67,32 @@ Eigen::Matrix4f randomSimilarity(std::mt19937& rng, float min_scale, float max_s
   t.topLeftCorner<3, 3>() = std::exp(log_scale(rng)) * q.toRotationMatrix();
   t.topRightCorner<3, 1>() = Eigen::Vector3f(shift(rng), shift(rng), shift(rng));
   return t;
+}
+
+std::vector<bool> belowRandomPlane(const pcl::PointCloud<pcl::PointNormal>& cloud, float fraction,
+                                   std::mt19937& rng) {
+  std::normal_distribution<float> gauss;
+  const Eigen::Vector3f normal = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  std::vector<float> heights;
+  for (const auto& p : cloud)
+    heights.push_back(normal.dot(p.getVector3fMap()));
+  std::vector<float> sorted = heights;
+  const auto at = static_cast<std::size_t>(fraction * (sorted.size() - 1));
+  std::nth_element(sorted.begin(), sorted.begin() + at, sorted.end());
+  std::vector<bool> below(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    below[i] = heights[i] <= sorted[at];
+  return below;
+}
+
+double placementRms(const pcl::PointCloud<pcl::PointXYZ>& cloud, std::size_t n,
+                    const Eigen::Matrix4f& found, const Eigen::Matrix4f& truth) {
+  double sum = 0.;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector4f p = cloud[i].getVector4fMap();
+    sum += (found * p - truth * p).head<3>().squaredNorm();
+  }
+  return n ? std::sqrt(sum / n) : 0.;
 }
 
 double scaleOf(const Eigen::Matrix4f& t) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <random>
+#include <vector>
 
 namespace pcl_ibs_test {
 
@@ -25,6 +26,15 @@ float diameterOf(const pcl::PointCloud<pcl::PointNormal>& cloud);
  * translation up to `max_translation` per axis. */
 Eigen::Matrix4f randomSimilarity(std::mt19937& rng, float min_scale, float max_scale,
                                  float max_translation);
+
+/** Which points lie below a random plane (normal drawn from rng) that leaves `fraction` of them
+ * below it: a part of a cloud, as one side of an object is seen or faces another. */
+std::vector<bool> belowRandomPlane(const pcl::PointCloud<pcl::PointNormal>& cloud, float fraction,
+                                   std::mt19937& rng);
+
+/** RMS distance between where `found` and `truth` put the first n points of `cloud`. */
+double placementRms(const pcl::PointCloud<pcl::PointXYZ>& cloud, std::size_t n,
+                    const Eigen::Matrix4f& found, const Eigen::Matrix4f& truth);
 
 /** Rotation angle (degrees) between the rotation parts of two similarities. */
 double rotationErrorDeg(const Eigen::Matrix4f& a, const Eigen::Matrix4f& b);

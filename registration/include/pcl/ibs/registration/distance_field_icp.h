@@ -1,0 +1,142 @@
+#pragma once
+/**
+ * \file distance_field_icp.h
+ * Refinement of a pose by the distances its points should keep from an object (thesis 6.4.2):
+ * the IBS feature points keep, around a new object, the distances they had to the example's
+ * object.
+ */
+#include <pcl/PolygonMesh.h>
+#include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/registration/distance_field.h>
+#include <pcl/registration/registration.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/**
+ * Distance-field ICP. Target: an object, a point cloud (setInputTarget) or a mesh
+ * (setInputTargetMesh, whose vertices become the target cloud). Source: points, each with the
+ * distance it should have from the object (setOriginalDistances; for IBS samples, their
+ * `distance` field).
+ *
+ * Each iteration moves every point along the distance field's gradient by its distance error,
+ * v' = v + (d_original - d_current) g(v) (eq. 6.3: toward the object where it is too far, away
+ * where too near), fits the rigid motion taking the points to their goals (eq. 6.4-6.5, SVD) and
+ * applies it. It stops when no point moves more than setMinUpdate x the object's bounding
+ * diagonal, when the mean distance error falls under setDistanceErrorThreshold, or after
+ * setMaximumIterations rounds. getFitnessScore() is diff(d_current, d_original) of eq. 6.2, the
+ * sum of |d_current - d_original| over the points, at the final pose.
+ *
+ * The guess of align(output, guess) may be a similarity (geometric hashing's result): its scale
+ * stays fixed, the original distances are scaled with it, and the motion found is composed with
+ * it, so getFinalTransformation() maps the source into the target with the guess's scale.
+ *
+ * Distances: exact queries by default (ObjectSurface: point-triangle distance through a BVH, or
+ * a kd-tree for point clouds). setGridResolution(n) precomputes a regular grid of exact
+ * distances over the object's bounds plus a margin and interpolates trilinearly inside it
+ * (exact outside); it pays off only when many poses are refined against one object.
+ */
+template <typename PointSource, typename PointTarget, typename Scalar = float>
+class DistanceFieldICP : public pcl::Registration<PointSource, PointTarget, Scalar> {
+public:
+  using Base = pcl::Registration<PointSource, PointTarget, Scalar>;
+  using typename Base::Matrix4;
+  using typename Base::PointCloudSource;
+  using typename Base::PointCloudTarget;
+  using PointCloudTargetConstPtr = typename PointCloudTarget::ConstPtr;
+  using Ptr = std::shared_ptr<DistanceFieldICP<PointSource, PointTarget, Scalar>>;
+  using ConstPtr = std::shared_ptr<const DistanceFieldICP<PointSource, PointTarget, Scalar>>;
+
+  /** Why the last align() stopped. */
+  enum class StopReason { NOT_RUN, SMALL_UPDATE, SMALL_DISTANCE_ERROR, MAX_ITERATIONS, FAILED };
+
+  DistanceFieldICP() {
+    Base::reg_name_ = "DistanceFieldICP";
+    Base::max_iterations_ = 100;
+  }
+
+  /** The object as points (distances to the nearest point). */
+  void setInputTarget(const PointCloudTargetConstPtr& cloud) override {
+    Base::setInputTarget(cloud);
+    mesh_surface_.reset();
+    field_.reset();
+  }
+  /** The object as a mesh (distances to its triangles); its vertices are the target cloud. */
+  void setInputTargetMesh(const pcl::PolygonMesh& mesh);
+  /** The distance field of the last align() (null before). */
+  const DistanceField::ConstPtr& getDistanceField() const { return field_; }
+
+  /** d_original: one distance per source point (as many as the source cloud). */
+  void setOriginalDistances(std::vector<float> distances) { original_ = std::move(distances); }
+  const std::vector<float>& getOriginalDistances() const { return original_; }
+
+  /** 0 (default): exact distance queries; n > 0: a grid of n cells along the longest side. */
+  void setGridResolution(int cells) {
+    grid_cells_ = cells;
+    field_.reset();
+  }
+  int getGridResolution() const { return grid_cells_; }
+  /** Margin of the grid around the object's bounds, as a fraction of their diagonal (0.25). */
+  void setGridMargin(float fraction) {
+    grid_margin_ = fraction;
+    field_.reset();
+  }
+  float getGridMargin() const { return grid_margin_; }
+
+  /** Threads for the distance queries and the grid (0, the default: all cores). */
+  void setNumberOfThreads(unsigned threads) { threads_ = threads; }
+  unsigned getNumberOfThreads() const { return threads_; }
+
+  /** The move parameter |a_i| per unit of distance error (eq. 6.3; default 1). */
+  void setStepSize(float step) { step_ = step; }
+  float getStepSize() const { return step_; }
+  /** Stop when no point moves more than this fraction of the object's diagonal (1e-5). */
+  void setMinUpdate(float fraction) { min_update_ = fraction; }
+  float getMinUpdate() const { return min_update_; }
+  /** Stop when the mean |d_current - d_original| is under this (target units; default 0). */
+  void setDistanceErrorThreshold(float d) { distance_error_threshold_ = d; }
+  float getDistanceErrorThreshold() const { return distance_error_threshold_; }
+
+  /** diff(d_current, d_original) of eq. 6.2 at the final pose (sum over the points). Hides
+   * Registration::getFitnessScore(max_range), the mean squared distance to target points,
+   * which says nothing about distances that are meant to be non-zero. */
+  double getFitnessScore() const { return diff_; }
+  /** diff / number of points. */
+  double getMeanDistanceError() const { return mean_error_; }
+  int getIterations() const { return Base::nr_iterations_; }
+  StopReason getStopReason() const { return stop_; }
+  /** Why the last align() failed (empty if it did not). */
+  const std::string& getLastError() const { return error_; }
+
+protected:
+  void computeTransformation(PointCloudSource& output, const Matrix4& guess) override;
+
+private:
+  bool fail(const std::string& reason);
+  /** The field of the current target, built on first use. */
+  bool prepareField();
+
+  std::vector<float> original_;
+  ObjectSurface::ConstPtr mesh_surface_; ///< set by setInputTargetMesh
+  DistanceField::ConstPtr field_;
+  int grid_cells_ = 0;
+  float grid_margin_ = 0.25f;
+  unsigned threads_ = 0;
+  float step_ = 1.f;
+  float min_update_ = 1e-5f;
+  float distance_error_threshold_ = 0.f;
+  double diff_ = 0., mean_error_ = 0.;
+  StopReason stop_ = StopReason::NOT_RUN;
+  std::string error_;
+};
+
+} // namespace ibs
+} // namespace pcl
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl/ibs/registration/impl/distance_field_icp.hpp>
+#endif

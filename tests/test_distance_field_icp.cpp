@@ -1,0 +1,233 @@
+// DistanceFieldICP brings points that should keep known distances from an object (the Stanford
+// bunny) back to the pose where they do, from a perturbed guess: the answer is the pose the test
+// built the points in, not anything the class says.
+#include "registration_fixtures.h"
+
+#include <pcl/common/transforms.h>
+#include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/registration/distance_field_icp.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace {
+
+using pcl_ibs_test::bunnyMesh;
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using ICP = pcl::ibs::DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>;
+
+const pcl::ibs::ObjectSurface& bunnySurface() {
+  static const auto surface = pcl::ibs::ObjectSurface::fromMesh(bunnyMesh());
+  return *surface;
+}
+
+struct Trial {
+  Cloud::Ptr source;           ///< feature points, in the source frame
+  std::vector<float> original; ///< their distances from the object, source units
+  Eigen::Matrix4f truth;       ///< source -> object, a similarity
+  Eigen::Matrix4f guess;       ///< the truth, perturbed
+  std::size_t true_points = 0; ///< the first ones; the rest have wrong distances
+  float diameter = 0.f;        ///< of the object
+};
+
+/**
+ * 300 points off the bunny's surface (along the normal, 2-12 % of its diameter out, as IBS
+ * points lie between objects), only those below a random plane (60 %: the side facing another
+ * object), d_original their exact distance from the mesh; then `outlier_fraction` more points
+ * with random distances. All moved by the inverse of a random similarity (scale 0.5-2); the
+ * guess is the similarity perturbed by a rotation of up to max_deg about the object's centre and
+ * a shift of up to max_shift diameters.
+ */
+Trial makeTrial(unsigned seed, float max_deg, float max_shift, float outlier_fraction) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  std::normal_distribution<float> gauss;
+  const auto surface = pcl_ibs_test::sampleWithNormals(bunnyMesh(), 300, seed);
+  Trial trial;
+  trial.diameter = pcl_ibs_test::diameterOf(surface);
+  const std::vector<bool> part_of = pcl_ibs_test::belowRandomPlane(surface, 0.6f, rng);
+  Cloud object_frame;
+  for (std::size_t i = 0; i < surface.size(); ++i)
+    if (part_of[i]) {
+      const Eigen::Vector3f q = surface[i].getVector3fMap() + (0.02f + 0.1f * unit(rng)) *
+                                                                  trial.diameter *
+                                                                  surface[i].getNormalVector3fMap();
+      object_frame.push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+      trial.original.push_back(bunnySurface().nearest(q).distance);
+    }
+  trial.true_points = object_frame.size();
+  const auto outliers = static_cast<std::size_t>(outlier_fraction * trial.true_points);
+  for (std::size_t i = 0; i < outliers; ++i) {
+    object_frame.push_back(object_frame[i]);
+    trial.original.push_back(0.15f * trial.diameter * unit(rng));
+  }
+
+  trial.truth = pcl_ibs_test::randomSimilarity(rng, 0.5f, 2.f, trial.diameter);
+  trial.source = pcl::make_shared<Cloud>();
+  pcl::transformPointCloud(object_frame, *trial.source, Eigen::Matrix4f(trial.truth.inverse()));
+  const float s = static_cast<float>(pcl_ibs_test::scaleOf(trial.truth));
+  for (float& d : trial.original)
+    d /= s;
+
+  const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  const Eigen::Vector3f centre = bunnySurface().bounds().center();
+  Eigen::Affine3f perturb = Eigen::Translation3f(centre) *
+                            Eigen::AngleAxisf(max_deg * unit(rng) * float(M_PI) / 180.f, axis) *
+                            Eigen::Translation3f(-centre);
+  const Eigen::Vector3f shift = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  perturb.pretranslate(max_shift * unit(rng) * trial.diameter * shift);
+  trial.guess = perturb.matrix() * trial.truth;
+  return trial;
+}
+
+/** Placement error over the points with true distances, in object diameters. */
+double placementError(const Trial& trial, const Eigen::Matrix4f& found) {
+  return pcl_ibs_test::placementRms(*trial.source, trial.true_points, found, trial.truth) /
+         trial.diameter;
+}
+
+struct Outcome {
+  int succeeded = 0;
+  double worst = 0., start_worst = 0., ms = 0.;
+};
+
+/** Trials with one registration, as a user refines many poses against one object (the field,
+ * exact or gridded, is built once for the target). */
+Outcome runTrials(ICP& icp, int trials, float max_deg, float max_shift, float outliers,
+                  double bound, int first_trial = 0) {
+  Outcome out;
+  for (int k = first_trial; k < first_trial + trials; ++k) {
+    const Trial trial = makeTrial(200 + k, max_deg, max_shift, outliers);
+    icp.setInputSource(trial.source);
+    icp.setOriginalDistances(trial.original);
+    Cloud aligned;
+    const auto start = std::chrono::steady_clock::now();
+    icp.align(aligned, trial.guess);
+    out.ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double before = placementError(trial, trial.guess);
+    const double after = placementError(trial, icp.getFinalTransformation());
+    std::printf("  trial %2d: placement error %.4f -> %.5f diameters, %d iterations, mean "
+                "distance error %.5f diameters\n",
+                k, before, after, icp.getIterations(),
+                icp.getMeanDistanceError() / pcl_ibs_test::scaleOf(trial.truth) / trial.diameter);
+    const bool ok = icp.hasConverged() && after < bound;
+    out.succeeded += ok;
+    out.start_worst = std::max(out.start_worst, before);
+    if (ok)
+      out.worst = std::max(out.worst, after);
+  }
+  out.ms /= trials;
+  return out;
+}
+
+} // namespace
+
+TEST(DistanceFieldICP, ConvergesBackFromAPerturbedSimilarity) {
+  ICP icp;
+  icp.setInputTargetMesh(bunnyMesh());
+  const Outcome o = runTrials(icp, 20, 15.f, 0.05f, 0.f, 0.001);
+  std::printf("exact distances: %d of 20 within 0.1 %% of the diameter (worst %.5f, from up to "
+              "%.3f), %.1f ms per align\n",
+              o.succeeded, o.worst, o.start_worst, o.ms);
+  EXPECT_GE(o.succeeded, 18);
+}
+
+// Exact queries or a grid: the grid costs its nodes' exact queries once (64 cells: about 200 000
+// nodes), then each query is a trilinear lookup. Both timings are printed; the test asserts only
+// that the grid converges too (to within its interpolation error).
+TEST(DistanceFieldICP, GridFieldConvergesAsWell) {
+  ICP icp;
+  icp.setInputTargetMesh(bunnyMesh());
+  icp.setGridResolution(64);
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome first = runTrials(icp, 1, 15.f, 0.05f, 0.f, 0.005, 0);
+  const double build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(icp.getDistanceField() && icp.getDistanceField()->hasGrid());
+  const Outcome o = runTrials(icp, 10, 15.f, 0.05f, 0.f, 0.005, 1);
+  std::printf("64-cell grid: %d of 10 within 0.5 %% of the diameter (worst %.5f), %.1f ms per "
+              "align after a first align of %.0f ms (grid included)\n",
+              o.succeeded, o.worst, o.ms, build_ms);
+  EXPECT_EQ(first.succeeded, 1);
+  EXPECT_GE(o.succeeded, 9);
+}
+
+TEST(DistanceFieldICP, PointCloudTargetAndOutliers) {
+  // The object as 5000 points: distances to the nearest point are off by up to about half the
+  // spacing, and 10 % of the feature points carry wrong distances.
+  auto points = pcl::make_shared<Cloud>();
+  pcl::copyPointCloud(pcl_ibs_test::sampleWithNormals(bunnyMesh(), 5000, 5), *points);
+  ICP icp;
+  icp.setInputTarget(points);
+  const Outcome o = runTrials(icp, 10, 15.f, 0.05f, 0.1f, 0.01);
+  std::printf("point target, 10 %% outliers: %d of 10 within 1 %% of the diameter (worst %.5f)\n",
+              o.succeeded, o.worst);
+  EXPECT_GE(o.succeeded, 9);
+}
+
+TEST(DistanceFieldICP, FitnessIsTheDistanceDifferenceOfTheFinalPose) {
+  const Trial trial = makeTrial(3, 10.f, 0.03f, 0.f);
+  auto icp = pcl::make_shared<ICP>();
+  icp->setInputSource(trial.source);
+  icp->setInputTargetMesh(bunnyMesh());
+  icp->setOriginalDistances(trial.original);
+  Cloud aligned;
+  icp->align(aligned, trial.guess);
+  ASSERT_TRUE(icp->hasConverged()) << icp->getLastError();
+  // Recompute eq. 6.2 independently from the output cloud and the exact surface.
+  const double s = pcl_ibs_test::scaleOf(icp->getFinalTransformation());
+  double diff = 0.;
+  for (std::size_t i = 0; i < aligned.size(); ++i)
+    diff += std::abs(bunnySurface().nearest(aligned[i].getVector3fMap()).distance -
+                     s * trial.original[i]);
+  EXPECT_NEAR(icp->getFitnessScore(), diff, 1e-3 * diff + 1e-6);
+  EXPECT_NE(icp->getStopReason(), ICP::StopReason::FAILED);
+}
+
+TEST(DistanceFieldICP, BadInputFailsCleanly) {
+  const Trial trial = makeTrial(4, 10.f, 0.03f, 0.f);
+  Cloud aligned;
+  { // no target: Registration::initCompute refuses (PCL_ERROR)
+    ICP icp;
+    icp.setInputSource(trial.source);
+    icp.setOriginalDistances(trial.original);
+    icp.align(aligned);
+    EXPECT_FALSE(icp.hasConverged());
+  }
+  { // fewer than 3 points
+    auto two = pcl::make_shared<Cloud>();
+    two->push_back((*trial.source)[0]);
+    two->push_back((*trial.source)[1]);
+    ICP icp;
+    icp.setInputSource(two);
+    icp.setInputTargetMesh(bunnyMesh());
+    icp.setOriginalDistances({0.1f, 0.1f});
+    icp.align(aligned);
+    EXPECT_FALSE(icp.hasConverged());
+    EXPECT_NE(icp.getLastError().find("at least 3"), std::string::npos) << icp.getLastError();
+  }
+  { // no original distances
+    ICP icp;
+    icp.setInputSource(trial.source);
+    icp.setInputTargetMesh(bunnyMesh());
+    icp.align(aligned);
+    EXPECT_FALSE(icp.hasConverged());
+    EXPECT_NE(icp.getLastError().find("original distances"), std::string::npos);
+  }
+  { // an empty mesh
+    ICP icp;
+    icp.setInputSource(trial.source);
+    icp.setOriginalDistances(trial.original);
+    icp.setInputTargetMesh(pcl::PolygonMesh());
+    icp.align(aligned);
+    EXPECT_FALSE(icp.hasConverged());
+  }
+}
