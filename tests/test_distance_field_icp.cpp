@@ -38,7 +38,7 @@ struct Trial {
 };
 
 /**
- * 300 points off the bunny's surface (along the normal, 2-12 % of its diameter out, as IBS
+ * 240 points off the bunny's surface (along the normal, 2-12 % of its diameter out, as IBS
  * points lie between objects), only those below a random plane (60 %: the side facing another
  * object), d_original their exact distance from the mesh; then `outlier_fraction` more points
  * with random distances. All moved by the inverse of a random similarity (scale 0.5-2); the
@@ -49,7 +49,7 @@ Trial makeTrial(unsigned seed, float max_deg, float max_shift, float outlier_fra
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> unit(0.f, 1.f);
   std::normal_distribution<float> gauss;
-  const auto surface = pcl_ibs_test::sampleWithNormals(bunnyMesh(), 300, seed);
+  const auto surface = pcl_ibs_test::sampleWithNormals(bunnyMesh(), 240, seed);
   Trial trial;
   trial.diameter = pcl_ibs_test::diameterOf(surface);
   const std::vector<bool> part_of = pcl_ibs_test::belowRandomPlane(surface, 0.6f, rng);
@@ -140,20 +140,20 @@ TEST(DistanceFieldICP, ConvergesBackFromAPerturbedSimilarity) {
   EXPECT_GE(o.succeeded, 18);
 }
 
-// Exact queries or a grid: the grid costs its nodes' exact queries once (64 cells: about 200 000
+// Exact queries or a grid: the grid costs its nodes' exact queries once (48 cells: about 90 000
 // nodes), then each query is a trilinear lookup. Both timings are printed; the test asserts only
 // that the grid converges too (to within its interpolation error).
 TEST(DistanceFieldICP, GridFieldConvergesAsWell) {
   ICP icp;
   icp.setInputTargetMesh(bunnyMesh());
-  icp.setGridResolution(64);
+  icp.setGridResolution(48);
   const auto start = std::chrono::steady_clock::now();
   const Outcome first = runTrials(icp, 1, 15.f, 0.05f, 0.f, 0.005, 0);
   const double build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(icp.getDistanceField() && icp.getDistanceField()->hasGrid());
   const Outcome o = runTrials(icp, 10, 15.f, 0.05f, 0.f, 0.005, 1);
-  std::printf("64-cell grid: %d of 10 within 0.5 %% of the diameter (worst %.5f), %.1f ms per "
+  std::printf("48-cell grid: %d of 10 within 0.5 %% of the diameter (worst %.5f), %.1f ms per "
               "align after a first align of %.0f ms (grid included)\n",
               o.succeeded, o.worst, o.ms, build_ms);
   EXPECT_EQ(first.succeeded, 1);

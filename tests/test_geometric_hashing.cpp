@@ -134,8 +134,6 @@ Trial makeTrial(unsigned seed) {
 double placementError(const Trial& trial, const Eigen::Matrix4f& found) {
   return pcl_ibs_test::placementRms(*trial.source, trial.true_points, found, trial.truth);
 }
-return std::sqrt(sum / trial.true_points);
-}
 
 Registration::Ptr registrationFor(const Trial& trial) {
   auto reg = pcl::make_shared<Registration>();

@@ -10,12 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # Components below analysis: the package must not need OpenCV for them.
-find_package(pcl_ibs REQUIRED COMPONENTS core filters features generators)
+find_package(pcl_ibs REQUIRED COMPONENTS core filters features registration generators)
 if(OpenCV_FOUND)
-  message(FATAL_ERROR "find_package(pcl_ibs COMPONENTS core filters features generators) looked "
-    "for OpenCV; only the analysis component needs it")
+  message(FATAL_ERROR "find_package(pcl_ibs COMPONENTS core filters features registration "
+    "generators) looked for OpenCV; only the analysis component needs it")
 endif()
-foreach(module core filters features generators)
+foreach(module core filters features registration generators)
   if(NOT TARGET pcl_ibs::pcl_ibs_${module})
     message(FATAL_ERROR "pcl_ibs package found, but it has no target pcl_ibs::pcl_ibs_${module}")
   endif()
@@ -24,6 +24,8 @@ endforeach()
 # The README snippet saves and loads PCD files: PCL's io, found as a user would.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree)
 
-add_executable(consumer main.cpp readme_relation_descriptor.cpp)
+# The README's registration snippet lives with the other README snippets (tests/readme).
+add_executable(consumer main.cpp readme_relation_descriptor.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../readme/registration_usage.cpp)
 target_link_libraries(consumer PRIVATE pcl_ibs::pcl_ibs_core pcl_ibs::pcl_ibs_filters
-  pcl_ibs::pcl_ibs_features ${PCL_IO_LIBRARIES})
+  pcl_ibs::pcl_ibs_features pcl_ibs::pcl_ibs_registration ${PCL_IO_LIBRARIES})

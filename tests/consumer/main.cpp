@@ -8,6 +8,7 @@
 #include <cstdio>
 
 bool readmeRelationDescriptorWorks(); // readme_relation_descriptor.cpp
+bool readmeRegistrationWorks();       // ../readme/registration_usage.cpp
 
 int main() {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZL>>();
@@ -43,7 +44,8 @@ int main() {
               cloud->size(), mesh.polygons.size(), ibs.getIBS().size(), betti.b0, betti.b1,
               betti.b2, central, off_plane);
   const bool ok = !mesh.polygons.empty() && betti == pcl::ibs::BettiNumbers{1, 0, 0} &&
-                  central > 0 && off_plane == 0 && readmeRelationDescriptorWorks();
+                  central > 0 && off_plane == 0 && readmeRelationDescriptorWorks() &&
+                  readmeRegistrationWorks();
   std::printf("consumer: %s\n", ok ? "OK" : "FAILED");
   return ok ? 0 : 1;
 }

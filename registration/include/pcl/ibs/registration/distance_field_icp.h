@@ -21,7 +21,8 @@ namespace ibs {
  * Distance-field ICP. Target: an object, a point cloud (setInputTarget) or a mesh
  * (setInputTargetMesh, whose vertices become the target cloud). Source: points, each with the
  * distance it should have from the object (setOriginalDistances; for IBS samples, their
- * `distance` field).
+ * `distance` field). PCL 1.13's Registration::align compiles only with one point type for both
+ * sides; precompiled: PointXYZ, PointNormal, IBSSample.
  *
  * Each iteration moves every point along the distance field's gradient by its distance error,
  * v' = v + (d_original - d_current) g(v) (eq. 6.3: toward the object where it is too far, away

@@ -39,6 +39,9 @@ namespace ibs {
  * target bases x target points near each basis entries. Meant for hundreds to a few thousand
  * points per side.
  *
+ * PCL 1.13's Registration::align compiles only with one point type for both sides;
+ * precompiled: PointXYZ, PointNormal, IBSSample.
+ *
  * getFitnessScore(max_range) is Registration's (mean squared distance to the nearest target
  * point); with outliers or partial overlap pass max_range, or read getInliers().
  */

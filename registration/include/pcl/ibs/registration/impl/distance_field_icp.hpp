@@ -24,8 +24,12 @@ bool DistanceFieldICP<PointSource, PointTarget, Scalar>::fail(const std::string&
 template <typename PointSource, typename PointTarget, typename Scalar>
 void DistanceFieldICP<PointSource, PointTarget, Scalar>::setInputTargetMesh(
     const pcl::PolygonMesh& mesh) {
+  // Through PointXYZ: fromPCLPointCloud2 straight into a richer type would warn about each of
+  // its fields the mesh lacks.
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::fromPCLPointCloud2(mesh.cloud, xyz);
   auto vertices = pcl::make_shared<PointCloudTarget>();
-  pcl::fromPCLPointCloud2(mesh.cloud, *vertices);
+  pcl::copyPointCloud(xyz, *vertices);
   setInputTarget(vertices);
   mesh_surface_ = ObjectSurface::fromMesh(mesh); // null if no triangle is usable
   if (!mesh_surface_)
