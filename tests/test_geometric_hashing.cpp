@@ -197,14 +197,22 @@ TEST(GeometricHashing, SameSeedSameResultAndTheTableIsReused) {
   const Trial trial = makeTrial(7);
   auto reg = registrationFor(trial);
   Cloud aligned;
+  const auto t0 = std::chrono::steady_clock::now();
   reg->align(aligned);
+  const auto t1 = std::chrono::steady_clock::now();
   ASSERT_TRUE(reg->hasConverged()) << reg->getLastError();
   const Eigen::Matrix4f first = reg->getFinalTransformation();
   reg->align(aligned); // same target: the hash table is kept
+  const auto t2 = std::chrono::steady_clock::now();
   EXPECT_TRUE(reg->getFinalTransformation().isApprox(first));
   auto other = registrationFor(trial);
   other->align(aligned);
   EXPECT_TRUE(other->getFinalTransformation().isApprox(first));
+  using ms = std::chrono::duration<double, std::milli>;
+  std::printf("200 target points, %zu source points: first align %.1f ms (hash table of %zu "
+              "entries built), second %.1f ms (table reused)\n",
+              trial.source->size(), ms(t1 - t0).count(), reg->getHashTable().entries(),
+              ms(t2 - t1).count());
 }
 
 TEST(GeometricHashing, RejectsEarlyWhenNoFeatureIsCompatible) {

@@ -131,6 +131,9 @@ public:
   float getFinalScale() const { return match_.scale; }
   /** The whole outcome of the last align(): votes, bases sampled and rejected, RMS. */
   const GeometricHashingMatch& getMatch() const { return match_; }
+  /** The target's hash table (built by the first align() after the target or a table
+   * parameter changed). */
+  const GeometricHashTable& getHashTable() const { return target_table_.table(); }
   /** Why the last align() did not converge (empty if it did). */
   const std::string& getLastError() const { return error_; }
 
