@@ -19,7 +19,7 @@ namespace ibs {
  * Geometric hashing in 3-D, with features gating the votes.
  *
  * Preprocessing (once per target): bases of three nearby target points (a point and two of its
- * basis-neighbours nearest neighbours; bounded by setMaxTargetBases, drawn with a seeded
+ * setBasisNeighbours nearest neighbours; at most setMaxTargetBases, drawn with a seeded
  * std::mt19937), each with a similarity-invariant frame (SimilarityBasis); every target point
  * within the hash radius of a basis is quantised in its frame into a hash table of (basis,
  * point). Recognition: for each sampled source basis, the target bases of the same shape whose
@@ -35,9 +35,10 @@ namespace ibs {
  * (6.4.1): when fewer than setMinFeatureMatchFraction of the source points have any compatible
  * target feature, align() gives up before voting, hasConverged() false, getLastError() says why.
  *
- * Costs: the feature compatibility is a source x target table (bytes); the hash table holds about
- * target bases x target points near each basis entries. Meant for hundreds to a few thousand
- * points per side.
+ * Costs: the feature compatibility is a source x target table of bytes; the hash table has an
+ * entry per target basis and target point within its radius (200 points, 3000 bases: 170 000).
+ * Meant for hundreds to a few thousand points per side. The alignment guess is not used (as in
+ * SampleConsensusInitialAlignment): the hashed basis pairs are the starts.
  *
  * PCL 1.13's Registration::align compiles only with one point type for both sides;
  * precompiled: PointXYZ, PointNormal, IBSSample.
