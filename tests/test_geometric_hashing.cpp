@@ -151,9 +151,10 @@ Registration::Ptr registrationFor(const Trial& trial) {
 } // namespace
 
 // 20 seeded trials (about 2 s): each a new target sampling, source sampling, cut, outliers and
-// similarity. Measured with these settings: 50 of 50 seeds recovered, placement error at most
-// 2.4 % of the diameter (rotation within 7 degrees, scale within 3 %): the stage is coarse by
-// design (6.4.1), distance-field ICP refines it. Asserted: 90 % within 3 %.
+// similarity. Measured: 20 of 20 recovered, placement error at most 2.5 % of the diameter,
+// rotation error median 2.6 and at most 5.9 degrees, scale within 4.3 % (50 of 50 on an earlier
+// run of 50 seeds): the stage is coarse by design (6.4.1), distance-field ICP refines it.
+// Asserted: 90 % within 3 %.
 TEST(GeometricHashing, RecoversRandomSimilaritiesOfPartialNoisyCopiesWithOutliers) {
   const int trials = 20;
   int succeeded = 0;
