@@ -9,6 +9,7 @@
 
 bool readmeRelationDescriptorWorks(); // readme_relation_descriptor.cpp
 bool readmeScfWorks();                // readme_scf.cpp
+bool readmeRegistrationWorks();       // ../readme/registration_usage.cpp
 
 int main() {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZL>>();
@@ -45,7 +46,7 @@ int main() {
               betti.b2, central, off_plane);
   const bool ok = !mesh.polygons.empty() && betti == pcl::ibs::BettiNumbers{1, 0, 0} &&
                   central > 0 && off_plane == 0 && readmeRelationDescriptorWorks() &&
-                  readmeScfWorks();
+                  readmeScfWorks() && readmeRegistrationWorks();
   std::printf("consumer: %s\n", ok ? "OK" : "FAILED");
   return ok ? 0 : 1;
 }
