@@ -55,4 +55,36 @@ sections() {
   done
 }
 timed cup_on_table sections
+# The shape coverage feature (thesis 6.3) of the open space around a mesh (the chair, Y up) and
+# around one object of the Kinect scan (its points; the camera frame is y down), with renders
+# of a section coloured by the first three values, and the chair's convergence with the ray
+# grid's bandwidth (thesis fig. 6.12).
+mkdir -p "$OUT/scf"
+echo "== scf: chair.obj (mesh), mosd_test43 object 2 (scan points)"
+scf_demo() {
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" scf "$DATA/meshes/furniture/chair.obj" \
+    --pole 0,1,0 --open-space 20000 --output "$OUT/scf/chair.pcd" --summary "$OUT/scf/chair.json" \
+    --render "$OUT/scf/chair.png" --overwrite --quiet
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" scf "$DATA/scans/mosd_test43.pcd" \
+    --label-scheme mosd --object 2 --pole 0,-1,0 --open-space 8000 --output "$OUT/scf/scan_object.pcd" \
+    --summary "$OUT/scf/scan_object.json" --render "$OUT/scf/scan_object.png" --overwrite --quiet
+  "$TOOL" scf-bands "$DATA/meshes/furniture/chair.obj" --pole 0,1,0 --open-space 2000 \
+    --output "$OUT/scf/bands_chair.png" --summary "$OUT/scf/bands_chair.json" --overwrite --quiet
+  "$TOOL" scf-bands "$DATA/meshes/furniture/plant.obj" --pole 0,1,0 --open-space 2000 \
+    --output "$OUT/scf/bands_plant.png" --summary "$OUT/scf/bands_plant.json" --overwrite --quiet
+  python3 - "$OUT/scf" <<'PY' 2>/dev/null || true
+import json, sys
+for name in ("chair", "scan_object"):
+    s = json.load(open(f"{sys.argv[1]}/{name}.json"))
+    t = s["timings_ms"]
+    print(f"   {name}: {s['points']} points x {s['rays_per_point']} rays, cast {t['cast']:.0f} ms, "
+          f"transform {t['transform']:.0f} ms, {1000 * (t['cast'] + t['transform']) / s['points']:.1f} us/point")
+for name in ("chair", "plant"):
+    b = json.load(open(f"{sys.argv[1]}/bands_{name}.json"))
+    row = next(r for r in b["bandwidths"] if r["bands"] == 10)
+    print(f"   {name}: B = 10 vs B = 40: worst dimension {max(row['mean_abs_difference']):.4f} "
+          f"({100 * row['worst_relative_to_range']:.1f} % of the value range {b['value_range']:.2f})")
+PY
+}
+timed scf scf_demo
 echo "results in $OUT"

@@ -64,6 +64,10 @@ TEST(Readme, SCFSnippetIsTheCompiledConsumerFile) {
   expectSnippetIsTheFile("scf", "tests/consumer/readme_scf.cpp");
 }
 
+TEST(Readme, RegistrationSnippetIsTheCompiledConsumerFile) {
+  expectSnippetIsTheFile("registration", "tests/readme/registration_usage.cpp");
+}
+
 TEST(Readme, SceneRelationsSnippetIsTheCompiledFile) {
   expectSnippetIsTheFile("scene-relations", "tests/readme/scene_relations.cpp");
 }

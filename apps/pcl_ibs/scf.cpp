@@ -8,9 +8,7 @@
 #include "scf_render.h"
 
 #include <pcl/ibs/features/shape_coverage.h>
-#include <pcl/ibs/filters/mesh_inside_test.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
-#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/ray_caster.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -99,43 +97,6 @@ pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points
   return out;
 }
 
-/** N blue-noise points in the open space around the scene's objects (OpenSpaceSampling's
- * defaults); SceneError with its reason if it cannot. */
-pcl::ibs::ShapeCoverage::Points openSpacePoints(const pcl::ibs::Scene& scene, std::size_t n,
-                                                unsigned seed) {
-  pcl::ibs::OpenSpaceSampling sampling;
-  for (const auto& o : scene.objects)
-    if (o.mesh)
-      sampling.addInputMesh(o.mesh);
-    else
-      sampling.addInputCloud(o.cloud);
-  sampling.setTargetSamples(n);
-  sampling.setSeed(seed);
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  if (!sampling.filter(cloud))
-    throw pcl::ibs::SceneError("open-space sampling: " + sampling.getLastError());
-  pcl::ibs::ShapeCoverage::Points points;
-  for (const auto& p : cloud)
-    points.push_back(p.getVector3fMap());
-  return points;
-}
-
-/** 1 for the points inside any closed mesh of the scene (by MeshInsideTest), else 0. */
-std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
-                                             const pcl::ibs::ShapeCoverage::Points& points) {
-  std::vector<std::uint8_t> inside(points.size(), 0);
-  for (const auto& o : scene.objects) {
-    pcl::ibs::MeshInsideTest test;
-    if (!o.mesh || !test.setMesh(*o.mesh) || !test.isClosed())
-      continue;
-    pcl::ibs::parallelFor(points.size(), 0, [&](std::size_t i) {
-      if (test.isInside(points[i]))
-        inside[i] = 1;
-    });
-  }
-  return inside;
-}
-
 /** What signature value k is: |a_lm| or a degree's energy. */
 std::string dimensionName(pcl::ibs::SCFVariant variant, int k) {
   if (variant == pcl::ibs::SCFVariant::DegreeEnergies)
@@ -161,12 +122,7 @@ int scf(const Options& opt) {
     throw UsageError("--output F.pcd is required");
   if (!hasExtension(output, ".pcd"))
     throw UsageError("--output '" + output + "' must end in .pcd");
-  if (opt.has("points") == opt.has("open-space"))
-    throw UsageError("give the query points: --points P.pcd or --open-space N");
-  const std::size_t open_space =
-      opt.getCount("open-space", 0, pcl::ibs::OpenSpaceSampling::kMaxSamples);
-  if (opt.has("open-space") && open_space == 0)
-    throw UsageError("--open-space must be at least 1");
+  checkQueryPointOptions(opt);
   const bool overwrite = opt.has("overwrite");
   checkWritableOutput(output, overwrite);
   const std::string summary_path = opt.get("summary"), render_path = opt.get("render");
@@ -196,11 +152,7 @@ int scf(const Options& opt) {
     const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
     scene.objects = {only};
   }
-  const auto points =
-      opt.has("points")
-          ? loadQueryPoints(opt.get("points"))
-          : openSpacePoints(scene, open_space,
-                            static_cast<unsigned>(opt.getCount("seed", 0, 0xffffffffUL)));
+  const auto points = queryPoints(opt, scene);
   progress.done("load", std::to_string(scene.objects.size()) + " object(s), " +
                             std::to_string(points.size()) + " query points");
   if (!opt.has("pole"))
@@ -264,9 +216,15 @@ int scf(const Options& opt) {
 
 int runSCF(int argc, char** argv) {
   const pcl::ibs::SCFParameters defaults;
-  const std::string usage = fillDefaults(kUsage, {{"bandwidth", std::to_string(defaults.bandwidth)},
-                                                  {"pole_degrees", "4"},
-                                                  {"energy_degrees", "10"}});
+  const auto percent = [](float f) {
+    return std::to_string(static_cast<int>(100 * f + 0.5f)) + " %";
+  };
+  const std::string usage = fillDefaults(
+      kUsage, {{"bandwidth", std::to_string(defaults.bandwidth)},
+               {"clearance", percent(pcl::ibs::OpenSpaceSampling::kDefaultClearanceFactor)},
+               {"margin", percent(pcl::ibs::OpenSpaceSampling::kDefaultMarginFactor)},
+               {"pole_degrees", "4"},
+               {"energy_degrees", "10"}});
   return runCommand("scf", usage.c_str(), argc, argv,
                     {"points", "open-space", "seed", "output", "bands", "degrees", "pole", "object",
                      "label-scheme", "summary", "threads", "render"},

@@ -20,11 +20,14 @@ namespace pcl_ibs_cli {
 namespace {
 
 const char* kUsage =
-    "usage: pcl_ibs scf-bands OBJECT --points P.pcd --output CURVE.png [options]\n\n"
+    "usage: pcl_ibs scf-bands OBJECT (--points P.pcd | --open-space N) --output CURVE.png\n"
+    "                         [options]\n\n"
     "The thesis's SCF (|a_lm|, l < 4) of the query points at bandwidths B = 4, 6, ... up to\n"
     "--max-bands, and per dimension the mean |SCF_B - SCF_max| over the points (fig. 6.12).\n\n"
     "options:\n"
     "  --points P.pcd            the query points (x y z; every point must be finite)\n"
+    "  --open-space N            instead, N blue-noise points of the open space around it\n"
+    "  --seed S                  seed of --open-space (default 0)\n"
     "  --max-bands B             the benchmark bandwidth (default 40, as the thesis)\n"
     "  --pole x,y,z              the pole of the ray grid (default: the scene's up, +z)\n"
     "  --object NAME|LABEL       only this object of a scene or labelled cloud\n"
@@ -102,8 +105,7 @@ int scfBands(const Options& opt) {
   const std::string output = opt.get("output"), summary_path = opt.get("summary");
   if (output.empty() || !hasExtension(output, ".png"))
     throw UsageError("--output CURVE.png is required");
-  if (!opt.has("points"))
-    throw UsageError("--points P.pcd is required (the query points)");
+  checkQueryPointOptions(opt);
   const int max_bands = opt.getInt("max-bands", 40);
   if (max_bands < kDegrees + 2 || max_bands > 128)
     throw UsageError("--max-bands must be in [" + std::to_string(kDegrees + 2) + ", 128]");
@@ -115,7 +117,7 @@ int scfBands(const Options& opt) {
   pcl::ibs::Scene scene = loadObjects(run->scene_path, *run);
   if (opt.has("object"))
     scene.objects = {findObject(scene, opt.get("object"))};
-  const auto points = loadQueryPoints(opt.get("points"));
+  const auto points = queryPoints(opt, scene);
   std::size_t bytes = 0;
   pcl::ibs::ShapeCoverage engine;
   engine.setObjects(rayCasters(scene, bytes));
@@ -173,8 +175,8 @@ int scfBands(const Options& opt) {
 
 int runSCFBands(int argc, char** argv) {
   return runCommand("scf-bands", kUsage, argc, argv,
-                    {"points", "output", "max-bands", "pole", "object", "label-scheme", "summary",
-                     "title", "threads"},
+                    {"points", "open-space", "seed", "output", "max-bands", "pole", "object",
+                     "label-scheme", "summary", "title", "threads"},
                     {"overwrite", "quiet"}, scfBands);
 }
 

@@ -1,5 +1,8 @@
 #include "scf_inputs.h"
 
+#include <pcl/ibs/filters/mesh_inside_test.h>
+#include <pcl/ibs/filters/open_space_sampling.h>
+#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <pcl/PCLPointCloud2.h>
@@ -56,6 +59,62 @@ pcl::ibs::ShapeCoverage::Points loadQueryPoints(const std::string& path) {
     points.push_back(cloud[i].getVector3fMap());
   }
   return points;
+}
+
+namespace {
+
+/** N blue-noise points in the open space around the scene's objects (OpenSpaceSampling's
+ * defaults); SceneError with its reason if it cannot. */
+pcl::ibs::ShapeCoverage::Points openSpacePoints(const pcl::ibs::Scene& scene, std::size_t n,
+                                                unsigned seed) {
+  pcl::ibs::OpenSpaceSampling sampling;
+  for (const auto& o : scene.objects)
+    if (o.mesh)
+      sampling.addInputMesh(o.mesh);
+    else
+      sampling.addInputCloud(o.cloud);
+  sampling.setTargetSamples(n);
+  sampling.setSeed(seed);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  if (!sampling.filter(cloud))
+    throw pcl::ibs::SceneError("open-space sampling: " + sampling.getLastError());
+  pcl::ibs::ShapeCoverage::Points points;
+  for (const auto& p : cloud)
+    points.push_back(p.getVector3fMap());
+  return points;
+}
+
+} // namespace
+
+void checkQueryPointOptions(const Options& opt) {
+  if (opt.has("points") == opt.has("open-space"))
+    throw UsageError("give the query points: --points P.pcd or --open-space N");
+  if (opt.has("open-space") &&
+      opt.getCount("open-space", 0, pcl::ibs::OpenSpaceSampling::kMaxSamples) == 0)
+    throw UsageError("--open-space must be at least 1");
+  opt.getCount("seed", 0, 0xffffffffUL);
+}
+
+pcl::ibs::ShapeCoverage::Points queryPoints(const Options& opt, const pcl::ibs::Scene& scene) {
+  if (opt.has("points"))
+    return loadQueryPoints(opt.get("points"));
+  return openSpacePoints(scene, opt.getCount("open-space", 0),
+                         static_cast<unsigned>(opt.getCount("seed", 0, 0xffffffffUL)));
+}
+
+std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
+                                             const pcl::ibs::ShapeCoverage::Points& points) {
+  std::vector<std::uint8_t> inside(points.size(), 0);
+  for (const auto& o : scene.objects) {
+    pcl::ibs::MeshInsideTest test;
+    if (!o.mesh || !test.setMesh(*o.mesh) || !test.isClosed())
+      continue;
+    pcl::ibs::parallelFor(points.size(), 0, [&](std::size_t i) {
+      if (test.isInside(points[i]))
+        inside[i] = 1;
+    });
+  }
+  return inside;
 }
 
 std::vector<pcl::ibs::RayCaster::ConstPtr> rayCasters(const pcl::ibs::Scene& scene,

@@ -6,6 +6,7 @@
 #include <pcl/ibs/ray_caster.h>
 #include <pcl/ibs/scene.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ pcl::ibs::Scene loadObjects(const std::string& path, const SceneRun& options);
 
 /** The query points of a .pcd; SceneError unless there is one and every one is finite. */
 pcl::ibs::ShapeCoverage::Points loadQueryPoints(const std::string& path);
+
+/** The query points options (--points P.pcd | --open-space N [--seed S]): UsageError unless
+ * exactly one is given and N is valid. Call before any work. */
+void checkQueryPointOptions(const Options& opt);
+/** The query points they ask for around `scene`'s objects; SceneError if they cannot be had. */
+pcl::ibs::ShapeCoverage::Points queryPoints(const Options& opt, const pcl::ibs::Scene& scene);
+
+/** 1 for the points inside any closed mesh of the scene (by MeshInsideTest), else 0. */
+std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
+                                             const pcl::ibs::ShapeCoverage::Points& points);
 
 /** One ray caster per object (SceneError naming the object if one cannot be built); `bytes`
  * gets Embree's memory for all of them. */
