@@ -6,6 +6,7 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/generators/honest_pair_dataset.h>
 #include <pcl/ibs/generators/pair_dataset.h>
 
 #include <algorithm>
@@ -17,12 +18,19 @@ namespace {
 
 const char* kUsage =
     "usage: pcl_ibs dataset pairs --output DIR [--count N] [--seed S] [--min-complex M]\n"
+    "       pcl_ibs dataset pairs --generator honest --meshes MESHDIR --output DIR [--count N]\n"
+    "                             [--hard-groups G] [--seed S]\n"
     "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n\n"
     "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
     "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
     "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
     "          DIR/index.json mapping scene to class. DIR must be empty, missing, or a data set\n"
     "          written before (whose pair files are replaced).\n"
+    "          --generator honest: the benchmark of issue 8 instead (honest_pair_dataset.h):\n"
+    "          class boundaries crossed and labelled by rule, contact, real meshes from\n"
+    "          MESHDIR (classic/, household/, furniture/, hanging/), and G hard-negative\n"
+    "          groups (same boxes, other relation); every pair records its group, family and\n"
+    "          size in index.json.\n"
     "pictures  a PNG contact sheet of the first K pairs of every class (a orange, b blue,\n"
     "          their IBS green); needs a display (run under xvfb-run on a server).\n\n"
     "options:\n"
@@ -30,11 +38,43 @@ const char* kUsage =
     "  --count N         pairs (default 1381)\n"
     "  --seed S          generator seed (default 1)\n"
     "  --min-complex M   complex pairs at least (default: the thesis's 92 in 1381)\n"
+    "  --generator G     thesis (default) or honest\n"
+    "  --meshes MESHDIR  honest: the real-mesh folder (required)\n"
+    "  --hard-groups G   honest: hard-negative groups (default 100)\n"
     "  --per-class K     pictures: pairs per class (default 2)\n"
     "  --size PX         pictures: side of one picture (default 200)\n"
     "  --samples N       pictures: samples per object for the IBS (default 800)\n"
     "  --overwrite       pictures: replace the PNG if it exists\n"
     "  --quiet           no progress lines\n";
+
+void writeWithProgress(const std::vector<pcl::ibs::PairSample>& pairs, const std::string& dir,
+                       const std::string& generator, bool quiet) {
+  ProgressBar bar("write", quiet);
+  pcl::ibs::writePairDataset(pairs, dir, generator,
+                             [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  bar.finish(dir + "/index.json");
+}
+
+int honestDataset(const Options& opt, const std::string& dir, std::size_t count) {
+  if (opt.has("min-complex"))
+    throw UsageError("--min-complex is the thesis generator's; the honest one balances classes");
+  pcl::ibs::HonestDatasetParameters params;
+  params.count = count;
+  params.hard_groups = opt.getCount("hard-groups", params.hard_groups, 1000000UL);
+  params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
+  params.mesh_dir = opt.get("meshes");
+  if (params.mesh_dir.empty())
+    throw UsageError("--generator honest needs --meshes MESHDIR (e.g. ../shared/data/meshes)");
+  Progress progress(opt.has("quiet"));
+  const auto pairs = pcl::ibs::generateHonestPairDataset(params);
+  std::size_t hard = 0;
+  for (const auto& p : pairs)
+    hard += !p.hard.empty();
+  progress.done("generate", std::to_string(pairs.size()) + " pairs, " + std::to_string(hard) +
+                                " of them in hard-negative groups");
+  writeWithProgress(pairs, dir, "honest", opt.has("quiet"));
+  return 0;
+}
 
 int dataset(const Options& opt) {
   if (!opt.positional().empty() && opt.positional()[0] == "pictures") {
@@ -42,7 +82,9 @@ int dataset(const Options& opt) {
                     "dataset pictures");
     return datasetPictures(opt);
   }
-  opt.requireOnly({"output", "count", "seed", "min-complex", "quiet"}, "dataset pairs");
+  opt.requireOnly(
+      {"output", "count", "seed", "min-complex", "quiet", "generator", "meshes", "hard-groups"},
+      "dataset pairs");
   if (opt.positional() != std::vector<std::string>{"pairs"})
     throw UsageError("expected 'pcl_ibs dataset pairs --output DIR' or 'pcl_ibs dataset "
                      "pictures DIR --output SHEET.png' (see --help)");
@@ -52,6 +94,13 @@ int dataset(const Options& opt) {
   const std::size_t count = opt.getCount("count", 1381, 10000000UL);
   if (count == 0)
     throw UsageError("--count must be at least 1");
+  const std::string generator = opt.has("generator") ? opt.get("generator") : "thesis";
+  if (generator != "thesis" && generator != "honest")
+    throw UsageError("--generator must be 'thesis' or 'honest'");
+  if (generator == "honest")
+    return honestDataset(opt, dir, count);
+  if (opt.has("meshes") || opt.has("hard-groups"))
+    throw UsageError("--meshes and --hard-groups need --generator honest");
   // The thesis's share of complex pairs (92 of 1381), but at least one for each complex class.
   const std::size_t default_complex = std::min(count, std::max<std::size_t>(5, count * 92 / 1381));
   const std::size_t min_complex = opt.getCount("min-complex", default_complex, 10000000UL);
@@ -69,10 +118,7 @@ int dataset(const Options& opt) {
   }
   progress.done("generate", std::to_string(pairs.size()) + " pairs, " + std::to_string(complex) +
                                 " complex, " + std::to_string(per_class.size()) + " classes");
-  ProgressBar bar("write", opt.has("quiet"));
-  pcl::ibs::writePairDataset(pairs, dir,
-                             [&](std::size_t done, std::size_t total) { bar.update(done, total); });
-  bar.finish(dir + "/index.json");
+  writeWithProgress(pairs, dir, "", opt.has("quiet"));
   return 0;
 }
 
@@ -80,7 +126,8 @@ int dataset(const Options& opt) {
 
 int runDataset(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "count", "min-complex", "per-class", "size"});
+  valued.insert({"output", "count", "min-complex", "per-class", "size", "generator", "meshes",
+                 "hard-groups"});
   return runCommand("dataset", kUsage, argc, argv, valued, sceneFlagOptions(), dataset);
 }
 

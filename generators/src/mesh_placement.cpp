@@ -79,6 +79,11 @@ pcl::PolygonMesh restAt(const pcl::PolygonMesh& mesh, float z) {
   return translated(mesh, V3(0, 0, z - bounds(mesh).min().z()));
 }
 
+pcl::PolygonMesh centredOnAxis(const pcl::PolygonMesh& mesh) {
+  const V3 c = bounds(mesh).center();
+  return translated(mesh, V3(-c.x(), -c.y(), 0));
+}
+
 pcl::PolygonMesh withHeight(const pcl::PolygonMesh& mesh, float h) {
   const Eigen::AlignedBox3f bb = bounds(mesh);
   const V3 base(bb.center().x(), bb.center().y(), bb.min().z());

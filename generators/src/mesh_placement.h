@@ -37,6 +37,8 @@ pcl::PolygonMesh yawedAbout(const pcl::PolygonMesh& mesh, const V3& c, float ang
 pcl::PolygonMesh scaledAbout(const pcl::PolygonMesh& mesh, const V3& c, float s);
 /** The mesh moved up or down so that its lowest point is at height z. */
 pcl::PolygonMesh restAt(const pcl::PolygonMesh& mesh, float z);
+/** The mesh moved horizontally so that its bounding box is centred on the z axis. */
+pcl::PolygonMesh centredOnAxis(const pcl::PolygonMesh& mesh);
 /** Uniformly rescaled (about its base centre) to the given height. */
 pcl::PolygonMesh withHeight(const pcl::PolygonMesh& mesh, float h);
 

@@ -9,6 +9,7 @@
 #include <pcl/ibs/primitives.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -33,18 +34,6 @@ const Relation kRelations[] = {
     {6, false, sideBySideSimilar}, {7, true, tuckedUnder}, {9, true, sideBySideHigher},
     {11, true, looselyAbove},      {13, true, onTopOf},    {15, true, partiallyInside}};
 
-Scene makeScene(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b) {
-  Scene s;
-  s.objects.resize(2);
-  s.objects[0].name = "a";
-  s.objects[0].label = 1;
-  s.objects[0].mesh.reset(new pcl::PolygonMesh(a));
-  s.objects[1].name = "b";
-  s.objects[1].label = 2;
-  s.objects[1].mesh.reset(new pcl::PolygonMesh(b));
-  return s;
-}
-
 Scene swapped(const Scene& in) {
   Scene s = in;
   std::swap(s.objects[0].mesh, s.objects[1].mesh);
@@ -60,6 +49,29 @@ void require(bool ok, const char* what) {
     throw std::logic_error(std::string("[pcl::ibs::generatePairDataset] construction invariant "
                                        "violated: ") +
                            what);
+}
+
+Pair besideEachOther(Rng& r, pcl::PolygonMesh a, pcl::PolygonMesh b, float gap) {
+  a = restAt(a, 0);
+  b = restAt(b, 0);
+  const V3 ca = centroid(a), cb = centroid(b);
+  const float ra = horizontalRadius(a, ca), rb = horizontalRadius(b, cb);
+  const float dir = r.angle();
+  const V3 target = ca + (ra + rb + gap) * V3(std::cos(dir), std::sin(dir), 0);
+  b = translated(b, V3(target.x() - cb.x(), target.y() - cb.y(), 0));
+  return {a, b};
+}
+
+Scene makeScene(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b) {
+  Scene s;
+  s.objects.resize(2);
+  s.objects[0].name = "a";
+  s.objects[0].label = 1;
+  s.objects[0].mesh.reset(new pcl::PolygonMesh(a));
+  s.objects[1].name = "b";
+  s.objects[1].label = 2;
+  s.objects[1].mesh.reset(new pcl::PolygonMesh(b));
+  return s;
 }
 
 } // namespace pair_generator

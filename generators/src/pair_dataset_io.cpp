@@ -108,20 +108,38 @@ void writePair(const PairSample& s, const fs::path& root) {
 
 void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
                       const ProgressCallback& progress) {
+  writePairDataset(samples, dir, std::string(), progress);
+}
+
+void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
+                      const std::string& generator_name, const ProgressCallback& progress) {
   const fs::path root(dir);
   prepareFolder(root);
   nlohmann::json index;
   index["generator"] = kGeneratorTag;
+  // Only a named generator is recorded: the thesis generator's index stays as it was, so the
+  // descriptor caches keyed by its contents stay valid.
+  if (!generator_name.empty())
+    index["generator_name"] = generator_name;
   index["classes"] = relationClassNames();
   if (!samples.empty())
     index["seed"] = samples.front().seed;
   index["pairs"] = nlohmann::json::object();
   for (const auto& s : samples) {
     writePair(s, root);
-    index["pairs"][s.id + ".json"] = {{"id", s.id},
-                                      {"class_id", s.class_id},
-                                      {"class_name", s.class_name},
-                                      {"complex", s.complex}};
+    nlohmann::json entry = {{"id", s.id},
+                            {"class_id", s.class_id},
+                            {"class_name", s.class_name},
+                            {"complex", s.complex}};
+    if (!s.group.empty())
+      entry["group"] = s.group;
+    if (!s.family.empty())
+      entry["family"] = s.family;
+    if (s.scale > 0.f)
+      entry["scale"] = s.scale;
+    if (!s.hard.empty())
+      entry["hard"] = s.hard;
+    index["pairs"][s.id + ".json"] = std::move(entry);
     if (progress)
       progress(index["pairs"].size(), samples.size());
   }
@@ -146,6 +164,7 @@ PairIndex readPairIndex(const std::string& dir) {
       index.classes = j["classes"].get<std::vector<std::string>>();
     if (j.contains("seed"))
       index.seed = j["seed"].get<long long>();
+    index.generator = j.value("generator_name", std::string("thesis"));
     for (const auto& [file, e] : j["pairs"].items()) {
       PairIndexEntry entry;
       entry.scene_file = file;
@@ -153,6 +172,10 @@ PairIndex readPairIndex(const std::string& dir) {
       entry.class_id = e.at("class_id").get<int>();
       entry.class_name = e.value("class_name", std::string());
       entry.complex = e.value("complex", false);
+      entry.group = e.value("group", std::string());
+      entry.family = e.value("family", std::string());
+      entry.scale = e.value("scale", 0.f);
+      entry.hard = e.value("hard", std::string());
       if (entry.class_id < 1)
         throw std::runtime_error("pair '" + file + "' has class id " +
                                  std::to_string(entry.class_id) + " (ids start at 1)");

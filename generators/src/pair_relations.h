@@ -4,6 +4,8 @@
 // scene frame with the floor at z = 0, and checks the invariant that makes its label true.
 #include "seeded_random.h"
 
+#include <pcl/ibs/scene.h>
+
 #include <pcl/PolygonMesh.h>
 
 namespace pcl {
@@ -17,6 +19,13 @@ struct Pair {
 /** \throws std::logic_error naming the invariant if ok is false (a generator bug, not bad luck:
  * every construction leaves room for its check). */
 void require(bool ok, const char* what);
+
+/** The scene of a pair: objects "a" (label 1) and "b" (label 2) holding copies of the meshes. */
+Scene makeScene(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b);
+
+/** Place b beside a at horizontal clearance `gap` (between their circumscribed vertical
+ * cylinders about the centroids) in a random direction, both on the floor. */
+Pair besideEachOther(Rng& r, pcl::PolygonMesh a, pcl::PolygonMesh b, float gap);
 
 // Complex relations (complex_relations.cpp): the IBS has a non-zero Betti number.
 Pair enclosedBy(Rng& r);  ///< class 1: a inside a closed container b

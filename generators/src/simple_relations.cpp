@@ -17,18 +17,6 @@ namespace {
 
 namespace prim = pcl::ibs::primitives;
 
-/** Place b beside a at horizontal clearance `gap` in a random direction, both on the floor. */
-Pair besideEachOther(Rng& r, pcl::PolygonMesh a, pcl::PolygonMesh b, float gap) {
-  a = restAt(a, 0);
-  b = restAt(b, 0);
-  const V3 ca = centroid(a), cb = centroid(b);
-  const float ra = horizontalRadius(a, ca), rb = horizontalRadius(b, cb);
-  const float dir = r.angle();
-  const V3 target = ca + (ra + rb + gap) * V3(std::cos(dir), std::sin(dir), 0);
-  b = translated(b, V3(target.x() - cb.x(), target.y() - cb.y(), 0));
-  return {a, b};
-}
-
 /** a beside b, a's height over b's drawn from [ratio_lo, ratio_hi]. */
 Pair sideBySide(Rng& r, float ratio_lo, float ratio_hi) {
   const pcl::PolygonMesh a = randomObject(r, kUpright, r.scale());

@@ -512,6 +512,10 @@ Scene loadJsonScene(const std::string& path) {
 
 } // namespace
 
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path) {
+  return readMeshFile(path, path);
+}
+
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
   requireReadableFile(path, "");
   const std::string ext = lowerExtension(path);

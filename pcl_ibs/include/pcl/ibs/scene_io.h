@@ -49,6 +49,11 @@ struct SceneLoadOptions {
  */
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
+/** One mesh file (.obj, .ply, .stl) as loadScene reads a JSON scene's mesh: VTK's readers,
+ * seams welded, in the file's own coordinates.
+ * \throws SceneError (one line naming the file) if it cannot be read or is empty. */
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path);
+
 /** \throws SceneError if the scene has fewer than two objects (the IBS needs at least two). */
 void requireAtLeastTwoObjects(const Scene& scene);
 

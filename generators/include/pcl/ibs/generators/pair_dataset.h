@@ -40,6 +40,17 @@ struct PairSample {
   /** The seed of the generatePairDataset call that made it (index.json records it, so a test
    * set can be checked to come from a seed the training set did not use). */
   unsigned seed = 0;
+  /** Pairs that must stay on one side of every split (a pair and its mirrored twin, a
+   * hard-negative group). Empty: the pair is a group of its own (the thesis generator). */
+  std::string group;
+  /** Where the pair's shapes come from ("primitive", or the real-mesh folder: "classic",
+   * "household", "furniture", "hanging"), and its size factor: what an out-of-distribution split
+   * divides by. Empty / 0 when the generator does not record them. */
+  std::string family;
+  float scale = 0.f;
+  /** The hard-negative kind of the pair's group ("lid", "ring", "link", "cutout"), empty for
+   * the plain pairs. */
+  std::string hard;
 };
 
 /** The 16 class names; index 0 is class 1 (`enclosed_by`), index 15 class 16
@@ -77,6 +88,11 @@ std::vector<PairSample> generatePairDataset(std::size_t count, unsigned seed,
 void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
                       const ProgressCallback& progress = {});
 
+/** The same, recording `generator_name` in index.json ("honest" for honest_pair_dataset.h); the
+ * pairs' group, family, scale and hard-negative fields are written when set. */
+void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
+                      const std::string& generator_name, const ProgressCallback& progress = {});
+
 /** One pair of a data set's index.json. */
 struct PairIndexEntry {
   std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
@@ -84,6 +100,10 @@ struct PairIndexEntry {
   int class_id = 0;
   std::string class_name;
   bool complex = false;
+  std::string group;  ///< PairSample::group (empty: the pair is its own group)
+  std::string family; ///< PairSample::family
+  float scale = 0.f;  ///< PairSample::scale
+  std::string hard;   ///< PairSample::hard
 };
 
 /** A data set's index: what writePairDataset records in `<dir>/index.json`. */
@@ -91,6 +111,7 @@ struct PairIndex {
   std::vector<PairIndexEntry> pairs; ///< in scene file order
   std::vector<std::string> classes;  ///< class names, index 0 = class 1
   long long seed = -1;               ///< the generator seed, -1 if the index does not say
+  std::string generator;             ///< index.json's "generator_name" ("thesis" if absent)
 };
 
 /**
