@@ -1,14 +1,17 @@
+#include <pcl/ibs/analysis/box_baseline.h>
 #include <pcl/ibs/analysis/dataset_features.h>
 
 #include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <pcl/console/print.h>
+#include <pcl/conversions.h>
 
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -42,7 +45,9 @@ nlohmann::json toJson(const RelationDescriptor& d) {
           {"direction", d.direction},
           {"distance", d.distance},
           {"betti", d.betti},
-          {"dis", d.dis}};
+          {"dis", d.dis},
+          {"box", d.box},
+          {"dis_signed", d.dis_signed}};
 }
 
 bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
@@ -52,6 +57,10 @@ bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
     d.distance = j.at("distance").get<std::vector<float>>();
     d.betti = j.at("betti").get<std::vector<float>>();
     d.dis = j.at("dis").get<std::vector<float>>();
+    // The box baselines came later: a cache without them keeps its descriptors, and only the
+    // (cheap) box numbers are computed again.
+    d.box = j.value("box", std::vector<float>());
+    d.dis_signed = j.value("dis_signed", std::vector<float>());
   } catch (const nlohmann::json::exception&) {
     return false;
   }
@@ -60,11 +69,38 @@ bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
          concatenate(d, FeatureSet::DIS).size() == featureSetSize(FeatureSet::DIS);
 }
 
-std::uint32_t labelOf(const Scene& scene, const std::string& name) {
+const SceneObject& objectNamed(const Scene& scene, const std::string& name) {
   for (const auto& o : scene.objects)
     if (o.name == name)
-      return o.label;
+      return o;
   throw std::runtime_error("no object named '" + name + "'");
+}
+
+std::uint32_t labelOf(const Scene& scene, const std::string& name) {
+  return objectNamed(scene, name).label;
+}
+
+pcl::PointCloud<pcl::PointXYZ> pointsOf(const SceneObject& o) {
+  pcl::PointCloud<pcl::PointXYZ> points;
+  if (o.mesh)
+    pcl::fromPCLPointCloud2(o.mesh->cloud, points);
+  else if (o.cloud)
+    points = *o.cloud;
+  return points;
+}
+
+/** The box baselines (box_baseline.h) of a w.r.t. b from the objects' full geometry. */
+void addBoxBaselines(const Scene& scene, RelationDescriptor& d) {
+  const auto a = pointsOf(objectNamed(scene, "a")), b = pointsOf(objectNamed(scene, "b"));
+  d.box = boxFeatures(a, b, scene.up);
+  d.dis_signed = signedDIS(a, b, scene.up);
+  if (d.box.empty() || d.dis_signed.empty())
+    throw std::runtime_error("the box baselines cannot be computed");
+}
+
+bool hasBoxBaselines(const RelationDescriptor& d) {
+  return d.box.size() == featureSetSize(FeatureSet::BOX) &&
+         d.dis_signed.size() == featureSetSize(FeatureSet::DISN);
 }
 
 } // namespace
@@ -89,18 +125,25 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
       cache = nlohmann::json();
   }
   std::vector<std::size_t> todo;
+  std::vector<bool> boxes_only(n, false); // cached descriptors that lack the box baselines
   for (std::size_t i = 0; i < n; ++i) {
     const std::string& file = out.index.pairs[i].scene_file;
     if (cache.contains("pairs") && cache["pairs"].contains(file) &&
-        fromJson(cache["pairs"][file], out.descriptors[i]))
+        fromJson(cache["pairs"][file], out.descriptors[i])) {
       ++out.from_cache;
-    else
+      if (!hasBoxBaselines(out.descriptors[i])) {
+        todo.push_back(i);
+        boxes_only[i] = true;
+      }
+    } else {
       todo.push_back(i);
+    }
   }
 
   std::vector<std::string> errors(n);
   std::mutex progress_mutex;
-  std::size_t done = out.from_cache;
+  std::size_t done = out.from_cache - static_cast<std::size_t>(
+                                          std::count(boxes_only.begin(), boxes_only.end(), true));
   if (progress)
     progress(done, n);
   PairDescriptionParameters per_pair = params;
@@ -110,8 +153,10 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
     const std::string& file = out.index.pairs[i].scene_file;
     try {
       const Scene scene = loadScene((fs::path(dir) / file).string());
-      out.descriptors[i] =
-          describeScenePair(scene, labelOf(scene, "a"), labelOf(scene, "b"), per_pair);
+      if (out.descriptors[i].shape.empty())
+        out.descriptors[i] =
+            describeScenePair(scene, labelOf(scene, "a"), labelOf(scene, "b"), per_pair);
+      addBoxBaselines(scene, out.descriptors[i]);
     } catch (const std::exception& e) {
       errors[i] = file + ": " + e.what();
       out.descriptors[i] = RelationDescriptor();
@@ -129,8 +174,10 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
     else
       pairs[out.index.pairs[i].scene_file] = toJson(out.descriptors[i]);
   }
-  out.computed = todo.size() - out.failed.size();
-  if (out.computed > 0) {
+  out.computed = 0;
+  for (const std::size_t i : todo)
+    out.computed += !boxes_only[i] && errors[i].empty();
+  if (todo.size() > out.failed.size()) {
     // Written beside (a name of this process's own), then renamed: an interrupted or concurrent
     // run never leaves a truncated cache. A data set we cannot write into is still usable.
     const fs::path tmp = cache_path.string() + "." + std::to_string(::getpid()) + ".tmp";
@@ -163,7 +210,13 @@ LabelledDescriptors labelledDescriptors(const DatasetFeatures& features) {
       continue;
     out.descriptors.push_back(features.descriptors[i]);
     out.labels.push_back(features.index.pairs[i].class_id);
-    out.complex.push_back(features.index.pairs[i].complex);
+    const PairIndexEntry& e = features.index.pairs[i];
+    out.complex.push_back(e.complex);
+    // A pair without a group is a group of its own.
+    out.groups.push_back(e.group.empty() ? "pair:" + e.scene_file : e.group);
+    out.families.push_back(e.family);
+    out.sizes.push_back(e.scale);
+    out.hard.push_back(e.hard);
   }
   if (out.descriptors.empty())
     throw std::runtime_error("no pair of the data set could be described");

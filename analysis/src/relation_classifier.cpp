@@ -236,7 +236,25 @@ bool RelationClassifier::train(const std::vector<RelationDescriptor>& descriptor
 
   // Stratified folds: each class dealt round-robin over the folds after a seeded shuffle.
   std::vector<int> fold_of(labels.size());
-  {
+  if (!fold_groups_.empty()) {
+    if (fold_groups_.size() != labels.size())
+      return fail("train", "need one fold group per sample (got " +
+                               std::to_string(fold_groups_.size()) + " for " +
+                               std::to_string(labels.size()) + ")");
+    // Whole groups dealt like samples: each group stands for its first sample's class.
+    std::map<int, std::size_t> group_index;
+    std::vector<int> group_labels;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      if (group_index.emplace(fold_groups_[i], group_labels.size()).second)
+        group_labels.push_back(labels[i]);
+    std::vector<int> group_fold(group_labels.size());
+    std::size_t dealt = 0;
+    for (const auto& [label, members] : shuffledClasses(group_labels, grid_.seed))
+      for (std::size_t g : members)
+        group_fold[g] = static_cast<int>(dealt++ % grid_.folds);
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      fold_of[i] = group_fold[group_index[fold_groups_[i]]];
+  } else {
     std::size_t dealt = 0;
     for (const auto& [label, members] : shuffledClasses(labels, grid_.seed))
       for (std::size_t k : members)

@@ -26,8 +26,9 @@ int setIndex(FeatureSet set) {
     return 3;
   case FeatureSet::DIS:
     return 4;
+  default: // the baselines of issue 8 are not in the thesis's tables
+    return -1;
   }
-  return 0;
 }
 
 struct Subset {
@@ -66,7 +67,10 @@ double thesisTable42(ExperimentRows rows, FeatureSet set) {
   static const double kAccuracy[3][5] = {{78.33, 84.07, 85.90, 82.77, 41.25},
                                          {80.00, 96.00, 92.00, 100.00, 44.00},
                                          {76.47, 81.37, 83.33, 84.31, 38.73}};
-  return kAccuracy[rowIndex(rows)][setIndex(set)];
+  const int column = setIndex(set);
+  if (column < 0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return kAccuracy[rowIndex(rows)][column];
 }
 
 ThesisTable43 thesisTable43(FeatureSet set) {

@@ -1,5 +1,6 @@
 #include "classify_report.h"
 
+#include "classify_benchmark.h"
 #include "dataset_descriptors.h"
 
 #include <pcl/ibs/analysis/confusion_matrix.h>
@@ -71,6 +72,19 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
                        std::to_string(train_seed) + "); generate it with another");
   }
   const fs::path out(dir);
+  // A data set that records groups (the honest generator's) gets the benchmark of issue 8.
+  if (recordsGroups(opt.positional()[1])) {
+    if (has_heldout)
+      throw UsageError("--test does not apply to a benchmark data set (its splits are inside it)");
+    for (const char* f : {"benchmark.md", "benchmark.json"})
+      if (fs::is_directory(out))
+        checkWritableOutput((out / f).string(), opt.has("overwrite"));
+    if (!fs::is_directory(out))
+      checkWritableOutput(out.string(), false);
+    const LabelledDescriptors data =
+        describeDatasetWithProgress(opt.positional()[1], descriptor_options, quiet);
+    return benchmarkReport(opt.positional()[1], data, dir, grid, quiet);
+  }
   const std::vector<std::string> files = {"report.md", "report.json", "confusion_PDDB.png",
                                           "confusion_DIS.png"};
   // An existing folder is checked now; a new one is made only when the report is written, so

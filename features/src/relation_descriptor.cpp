@@ -25,16 +25,28 @@ const char* toString(FeatureSet set) {
     return "PDDB";
   case FeatureSet::DIS:
     return "DIS";
+  case FeatureSet::BOX:
+    return "BOX";
+  case FeatureSet::DISN:
+    return "DISN";
+  case FeatureSet::PDDBN:
+    return "PDDBN";
   }
   return "?";
+}
+
+const std::vector<FeatureSet>& allFeatureSets() {
+  static const std::vector<FeatureSet> sets = {FeatureSet::P,    FeatureSet::PDI,  FeatureSet::PDD,
+                                               FeatureSet::PDDB, FeatureSet::DIS,  FeatureSet::BOX,
+                                               FeatureSet::DISN, FeatureSet::PDDBN};
+  return sets;
 }
 
 bool parseFeatureSet(const std::string& name, FeatureSet& set) {
   std::string upper(name);
   std::transform(upper.begin(), upper.end(), upper.begin(),
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  for (FeatureSet s :
-       {FeatureSet::P, FeatureSet::PDI, FeatureSet::PDD, FeatureSet::PDDB, FeatureSet::DIS})
+  for (FeatureSet s : allFeatureSets())
     if (upper == toString(s)) {
       set = s;
       return true;
@@ -55,6 +67,12 @@ FeatureSetSlice featureSetSlice(FeatureSet set) {
     return {S::kShapeOffset, S::kDISOffset};
   case FeatureSet::DIS:
     return {S::kDISOffset, S::kDISSize};
+  case FeatureSet::BOX:
+    return {-1, 16};
+  case FeatureSet::DISN:
+    return {-1, 2};
+  case FeatureSet::PDDBN:
+    return {-1, S::kDISOffset - S::kShapeOffset + 2};
   }
   return {0, 0};
 }
@@ -136,13 +154,20 @@ bool append(std::vector<float>& out, const std::vector<float>& part, const char*
 std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet set) {
   if (set == FeatureSet::DIS)
     return {{"DIS", &d.dis}};
+  if (set == FeatureSet::BOX)
+    return {{"box", &d.box}};
+  if (set == FeatureSet::DISN)
+    return {{"DISN", &d.dis_signed}};
+  const bool pddb = set == FeatureSet::PDDB || set == FeatureSet::PDDBN;
   std::vector<FeaturePart> parts = {{"shape", &d.shape}};
-  if (set == FeatureSet::PDI || set == FeatureSet::PDD || set == FeatureSet::PDDB)
+  if (set == FeatureSet::PDI || set == FeatureSet::PDD || pddb)
     parts.push_back({"direction", &d.direction});
-  if (set == FeatureSet::PDD || set == FeatureSet::PDDB)
+  if (set == FeatureSet::PDD || pddb)
     parts.push_back({"distance", &d.distance});
-  if (set == FeatureSet::PDDB)
+  if (pddb)
     parts.push_back({"Betti", &d.betti});
+  if (set == FeatureSet::PDDBN)
+    parts.push_back({"DISN", &d.dis_signed});
   return parts;
 }
 

@@ -7,9 +7,10 @@
  * The cache is `<dataset>/features.cache.json`. It is keyed by a descriptor format version,
  * parametersKey() and the contents of index.json (so a regenerated data set invalidates it; the
  * scene and mesh files themselves are not hashed: edit a pair by hand and delete the cache), and
- * stores every descriptor with float round-trip precision: a descriptor read from it equals the one
- * computed, bit for bit. A cache with another key is replaced; writePairDataset deletes it with the
- * pairs it belonged to.
+ * stores every descriptor (with the box baselines of box_baseline.h, computed from the objects'
+ * full geometry; a cache without them has them added) with float round-trip precision: a descriptor
+ * read from it equals the one computed, bit for bit. A cache with another key is replaced;
+ * writePairDataset deletes it with the pairs it belonged to.
  */
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/features/relation_descriptor.h>
@@ -52,8 +53,13 @@ DatasetFeatures describeDataset(const std::string& dir, const PairDescriptionPar
  * classifier trains on. */
 struct LabelledDescriptors {
   std::vector<RelationDescriptor> descriptors;
-  std::vector<int> labels;              ///< class ids, parallel to descriptors
-  std::vector<bool> complex;            ///< complex-relation flags (classes 1-5), parallel
+  std::vector<int> labels;   ///< class ids, parallel to descriptors
+  std::vector<bool> complex; ///< complex-relation flags (classes 1-5), parallel
+  /** Parallel: the pair's group (PairIndexEntry::group; a pair without one is its own group,
+   * "pair:<scene file>"), shape family, size and hard-negative kind (empty / 0 when the index
+   * does not say). */
+  std::vector<std::string> groups, families, hard;
+  std::vector<float> sizes;
   std::vector<std::string> class_names; ///< the index's, class 1 first
   long long seed = -1;                  ///< the data set's generator seed (-1 unknown)
 };

@@ -115,6 +115,11 @@ public:
   void setGridSearchParameters(const GridSearchParameters& p) { grid_ = p; }
   const GridSearchParameters& getGridSearchParameters() const { return grid_; }
   void setProgressCallback(const GridProgressCallback& cb) { progress_ = cb; }
+  /** Group ids parallel to the next train()'s samples: the cross-validation then deals whole
+   * groups to the folds (stratified by each group's first label), so a pair's mirrored twin or
+   * hard-negative sibling never trains the model that validates it. Empty (default): samples
+   * are dealt one by one. */
+  void setFoldGroups(const std::vector<int>& groups) { fold_groups_ = groups; }
   /** Names for the class ids, saved with the model (index 0 = class 1). */
   void setClassNames(const std::vector<std::string>& names) { class_names_ = names; }
   const std::vector<std::string>& getClassNames() const { return class_names_; }
@@ -171,6 +176,7 @@ private:
   FeatureSet set_ = FeatureSet::PDDB;
   GridSearchParameters grid_;
   GridProgressCallback progress_;
+  std::vector<int> fold_groups_;
   std::vector<std::string> class_names_;
   std::map<std::string, std::string> metadata_;
   PairDescriptionParameters description_;

@@ -56,7 +56,8 @@ struct ExperimentRow {
 /** "S", "C", "S+C". */
 const char* toString(ExperimentRows rows);
 
-/** The thesis's table 4.2 accuracy (%) of a cell, to print beside ours. */
+/** The thesis's table 4.2 accuracy (%) of a cell, to print beside ours (NaN for the sets the
+ * thesis does not have: BOX, DISN, PDDBN). */
 double thesisTable42(ExperimentRows rows, FeatureSet set);
 
 /** Thesis table 4.3 (S+C): best cross-validation accuracy %, grid search s, training s; for

@@ -9,6 +9,11 @@
  *   PDD  = shape + direction + distance            270
  *   PDDB = shape + direction + distance + (b1, b2) 272
  *   DIS  = (height displacement, radial separation) 2
+ * and the baselines of issue 8, which look at the two objects' bounding boxes only (computed in
+ * the analysis layer, pcl/ibs/analysis/box_baseline.h; not part of RelationSignature274):
+ *   BOX  = 16 numbers of the two up-aligned boxes   16
+ *   DISN = DIS signed (a's centre minus b's) and normalised by the boxes' mean diagonal 2
+ *   PDDBN = PDDB + DISN                            274
  *
  * Directedness: a descriptor is of the *reference* object a with respect to the other object b
  * (thesis 3.4.3 "spatial relations are unidirectional"). The IBS normals are made to point
@@ -48,21 +53,26 @@
 namespace pcl {
 namespace ibs {
 
-enum class FeatureSet { P, PDI, PDD, PDDB, DIS };
+enum class FeatureSet { P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN };
 
-/** "P", "PDI", "PDD", "PDDB", "DIS". */
+/** Every feature set, in the order above. */
+const std::vector<FeatureSet>& allFeatureSets();
+
+/** "P", "PDI", "PDD", "PDDB", "DIS", "BOX", "DISN", "PDDBN". */
 const char* toString(FeatureSet set);
 /** Inverse of toString (case-insensitive; "PDDb" as the thesis's table spells it works too). */
 bool parseFeatureSet(const std::string& name, FeatureSet& set);
 
 struct RelationDescriptor {
-  std::uint32_t reference = 0;  ///< object a: the relation is of a with respect to b
-  std::uint32_t other = 0;      ///< object b
-  std::vector<float> shape;     ///< 2 b^3 (250): per-bin mean, then per-bin std
-  std::vector<float> direction; ///< 10 bins over [0, pi] of angle(normal toward a, up)
-  std::vector<float> distance;  ///< 10 bins over [0, 0.5 diagonal]
-  std::vector<float> betti;     ///< {b1, b2} of IBS(a, b)
-  std::vector<float> dis;       ///< {absolute height displacement, absolute radial separation}
+  std::uint32_t reference = 0;   ///< object a: the relation is of a with respect to b
+  std::uint32_t other = 0;       ///< object b
+  std::vector<float> shape;      ///< 2 b^3 (250): per-bin mean, then per-bin std
+  std::vector<float> direction;  ///< 10 bins over [0, pi] of angle(normal toward a, up)
+  std::vector<float> distance;   ///< 10 bins over [0, 0.5 diagonal]
+  std::vector<float> betti;      ///< {b1, b2} of IBS(a, b)
+  std::vector<float> dis;        ///< {absolute height displacement, absolute radial separation}
+  std::vector<float> box;        ///< BOX baseline (16), empty unless computed
+  std::vector<float> dis_signed; ///< DISN baseline {signed height, radial} / mean diagonal
 };
 
 /** One feature type of a descriptor, as a feature set uses it. */
@@ -80,7 +90,8 @@ std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet se
  */
 std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
 
-/** Where a feature set lies in a RelationSignature274: histogram[offset, offset + size). */
+/** Where a feature set lies in a RelationSignature274: histogram[offset, offset + size); offset
+ * -1 for the sets that are not in the signature (BOX, DISN, PDDBN), with their size. */
 struct FeatureSetSlice {
   int offset;
   int size;
