@@ -1,0 +1,120 @@
+// The box baselines (box_baseline.h) on boxes whose numbers are worked out by hand, and the
+// benchmark's splits (relation_benchmark.h): groups never straddle a split, the
+// out-of-distribution test side holds the held-out families and the larger pairs only.
+#include <pcl/ibs/analysis/box_baseline.h>
+#include <pcl/ibs/analysis/relation_benchmark.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace {
+
+/** The 8 corners of [lo, hi] (a box's extreme points are all the baselines look at). */
+pcl::PointCloud<pcl::PointXYZ> corners(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 8; ++i)
+    c.push_back(pcl::PointXYZ((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                              (i & 4) ? hi.z() : lo.z()));
+  return c;
+}
+
+TEST(BoxBaseline, CubeAboveAWideSlab) {
+  // a = [0,1]^2 x [2,3] floats 1 above b = [0,2]^2 x [0,1].
+  const auto a = corners({0, 0, 2}, {1, 1, 3});
+  const auto b = corners({0, 0, 0}, {2, 2, 1});
+  const float u = (std::sqrt(3.f) + 3.f) / 2; // mean diagonal
+  const std::vector<float> expected = {0, 0,  1 / u, -3 / u, -0.5f / u, -0.5f / u, 2 / u, 1,
+                                       1, -1, 1,     1,      0,         0.5f,      0.5f,  0};
+  const auto f = pcl::ibs::boxFeatures(a, b);
+  ASSERT_EQ(f.size(), 16u);
+  for (std::size_t k = 0; k < 16; ++k)
+    EXPECT_NEAR(f[k], expected[k], 1e-6f) << "feature " << k;
+  const auto dis = pcl::ibs::signedDIS(a, b);
+  ASSERT_EQ(dis.size(), 2u);
+  EXPECT_NEAR(dis[0], 2 / u, 1e-6f);
+  EXPECT_NEAR(dis[1], std::sqrt(0.5f) / u, 1e-6f);
+  // Seen from b: above and below swap sign, the distance does not.
+  const auto back = pcl::ibs::signedDIS(b, a);
+  EXPECT_NEAR(back[0], -dis[0], 1e-6f);
+  EXPECT_NEAR(back[1], dis[1], 1e-6f);
+}
+
+TEST(BoxBaseline, UpAxisIsRespected) {
+  // The same pair with y up: a's box lies above b's along y.
+  const auto a = corners({0, 2, 0}, {1, 3, 1});
+  const auto b = corners({0, 0, 0}, {2, 1, 2});
+  const auto dis = pcl::ibs::signedDIS(a, b, Eigen::Vector3f::UnitY());
+  const float u = (std::sqrt(3.f) + 3.f) / 2;
+  EXPECT_NEAR(dis[0], 2 / u, 1e-6f);
+  const auto f = pcl::ibs::boxFeatures(a, b, Eigen::Vector3f::UnitY());
+  ASSERT_EQ(f.size(), 16u);
+  EXPECT_NEAR(f[2], 1 / u, 1e-6f); // the gap along up
+}
+
+TEST(BoxBaseline, EmptyObjectIsRefused) {
+  EXPECT_TRUE(pcl::ibs::boxFeatures({}, corners({0, 0, 0}, {1, 1, 1})).empty());
+  EXPECT_TRUE(pcl::ibs::signedDIS(corners({0, 0, 0}, {1, 1, 1}), {}).empty());
+}
+
+/** 60 groups of two pairs (classes 2k-1, 2k of 1..16), 12 of them hard; families and sizes
+ * vary with the group. */
+pcl::ibs::LabelledDescriptors syntheticData() {
+  pcl::ibs::LabelledDescriptors d;
+  const char* families[] = {"primitive", "classic", "furniture", "household", "hanging"};
+  for (int g = 0; g < 60; ++g)
+    for (int twin = 0; twin < 2; ++twin) {
+      d.descriptors.emplace_back();
+      d.labels.push_back(2 * (g % 8) + 1 + twin);
+      d.complex.push_back(false);
+      d.groups.push_back("g" + std::to_string(g));
+      d.families.push_back(families[g % 5]);
+      d.sizes.push_back(0.1f + 0.05f * static_cast<float>((g * 7) % 60));
+      d.hard.push_back(g % 5 == 1 ? "lid" : "");
+    }
+  return d;
+}
+
+TEST(RelationBenchmark, GroupSplitKeepsGroupsTogether) {
+  const auto d = syntheticData();
+  const auto s = pcl::ibs::groupSplit(d, 0.7, 3);
+  EXPECT_EQ(s.train.size() + s.test.size(), d.labels.size());
+  std::set<std::string> train_groups, test_groups;
+  for (auto i : s.train)
+    train_groups.insert(d.groups[i]);
+  for (auto i : s.test)
+    test_groups.insert(d.groups[i]);
+  for (const auto& g : test_groups)
+    EXPECT_EQ(train_groups.count(g), 0u) << g << " on both sides";
+  EXPECT_NEAR(static_cast<double>(s.train.size()) / d.labels.size(), 0.7, 0.1);
+  bool hard_tested = false;
+  for (auto i : s.test)
+    hard_tested |= !d.hard[i].empty();
+  EXPECT_TRUE(hard_tested);
+}
+
+TEST(RelationBenchmark, OutOfDistributionSidesDoNotMeet) {
+  const auto d = syntheticData();
+  pcl::ibs::BenchmarkParameters p;
+  float lo = 0, hi = 0;
+  const auto s = pcl::ibs::oodSplit(d, p, &lo, &hi);
+  ASSERT_FALSE(s.train.empty());
+  ASSERT_FALSE(s.test.empty());
+  EXPECT_LT(lo, hi);
+  for (auto i : s.train) {
+    EXPECT_NE(d.families[i], "furniture");
+    EXPECT_NE(d.families[i], "household");
+    EXPECT_LE(d.sizes[i], lo);
+  }
+  for (auto i : s.test)
+    EXPECT_TRUE(d.families[i] == "furniture" || d.families[i] == "household" || d.sizes[i] > hi);
+  std::set<std::string> train_groups;
+  for (auto i : s.train)
+    train_groups.insert(d.groups[i]);
+  for (auto i : s.test)
+    EXPECT_EQ(train_groups.count(d.groups[i]), 0u);
+}
+
+} // namespace
