@@ -149,6 +149,9 @@ BenchmarkResult runRelationBenchmark(const LabelledDescriptors& data,
     std::map<int, bool> group_right;
     for (std::size_t i : hard) {
       const bool right = split_model->predict(data.descriptors[i]).class_id == data.labels[i];
+      auto& kind = cell.hard_by_kind[data.hard[i]];
+      kind.first += right;
+      ++kind.second;
       auto [it, fresh] = group_right.emplace(groups[i], right);
       if (!fresh)
         it->second = it->second && right;

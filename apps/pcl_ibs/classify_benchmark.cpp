@@ -99,6 +99,21 @@ int benchmarkReport(const std::string& dataset, const LabelledDescriptors& data,
                                              {"log2_c", c.search.best.log2_c},
                                              {"log2_gamma", c.search.best.log2_gamma}};
   }
+  md << "\n### Hard negatives by kind: test pairs right / in all\n\n| features |";
+  for (const auto& [k, n] : hard_kinds)
+    md << " " << k << " |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < hard_kinds.size(); ++k)
+    md << "---|";
+  md << "\n";
+  for (const auto& c : result.cells) {
+    md << "| " << pcl::ibs::toString(c.set) << " |";
+    for (const auto& [k, n] : hard_kinds) {
+      const auto it = c.hard_by_kind.find(k);
+      md << " " << (it == c.hard_by_kind.end() ? 0 : it->second.first) << "/" << n << " |";
+    }
+    md << "\n";
+  }
   md << "\nGroup split (70/30 by group: mirrored twins and hard-negative groups on one side, also "
         "in the cross-validation folds): "
      << result.split.train.size() << " training pairs; " << result.plain_test << " plain and "

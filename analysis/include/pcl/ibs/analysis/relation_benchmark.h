@@ -3,7 +3,7 @@
  * \file relation_benchmark.h
  * The benchmark of issue 8 on a data set of the honest generator (honest_pair_dataset.h): every
  * feature set (the IBS descriptors P, PDI, PDD, PDDB, the thesis's DIS, and the box baselines
- * DISN and BOX of box_baseline.h) trained and scored on
+ * DISN and BOX of box_baseline.h, and PDDBN = PDDB + DISN) trained and scored on
  * - the plain and the hard pairs of one 70/30 split by group (a pair's mirrored twin and a
  *   hard-negative group's pairs stay on one side), and
  * - an out-of-distribution split: trained on some shape families at the smaller sizes, scored
@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,9 @@ struct BenchmarkParameters {
   /** The classifiers' grid search; its seed also seeds the group split. */
   GridSearchParameters grid;
   double train_fraction = 0.7;
-  std::vector<FeatureSet> sets = {FeatureSet::P,    FeatureSet::PDI, FeatureSet::PDD,
-                                  FeatureSet::PDDB, FeatureSet::DIS, FeatureSet::DISN,
-                                  FeatureSet::BOX};
+  std::vector<FeatureSet> sets = {FeatureSet::P,    FeatureSet::PDI,  FeatureSet::PDD,
+                                  FeatureSet::PDDB, FeatureSet::DIS,  FeatureSet::DISN,
+                                  FeatureSet::BOX,  FeatureSet::PDDBN};
   /** Out of distribution: pairs of these families are test pairs only ... */
   std::vector<std::string> ood_families = {"furniture", "household"};
   /** ... and so are pairs larger than this quantile of the sizes; training takes the other
@@ -59,6 +60,8 @@ struct BenchmarkCell {
   ConfusionMatrix plain, hard, ood; ///< test pairs: plain, hard-negative, out of distribution
   /** Hard-negative groups on the test side whose every pair is labelled right, and in all. */
   std::size_t hard_groups_right = 0, hard_groups = 0;
+  /** Per hard-negative kind: {test pairs labelled right, test pairs}. */
+  std::map<std::string, std::pair<std::size_t, std::size_t>> hard_by_kind;
 };
 
 struct BenchmarkResult {
