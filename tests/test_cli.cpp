@@ -884,6 +884,49 @@ TEST_F(ClassifyCliTest, TheLibraryPipelineClassifiesAsTheCommandLineDoes) {
   }
 }
 
+TEST_F(ClassifyCliTest, FeaturesAndPredictDescribeAPairTheSameWay) {
+  // Two cubes side by side and a third over the gap between them: in the scene-wide IBS the
+  // third takes the upper part of the two cubes' bisector, so a description on it would differ
+  // from the pair's own. Both commands describe the pair alone: the same numbers as for the two
+  // cubes without the third, with the parameters the model was trained with.
+  write("cube.obj", kCubeObj);
+  const std::string three = write("three.json", R"({
+    "objects": [
+      {"name": "left_box", "mesh": "cube.obj"},
+      {"name": "right_box", "mesh": "cube.obj",
+       "transform": [1, 0, 0, 2,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]},
+      {"name": "lid", "mesh": "cube.obj",
+       "transform": [1, 0, 0, 1,  0, 1, 0, 0,  0, 0, 1, 1.3,  0, 0, 0, 1]}
+    ]
+  })");
+  const std::string two = write("two_boxes.json", kTwoCubesJson);
+  const std::vector<std::string> trained = {"--samples", "300", "--ibs-samples", "200", "--quiet"};
+  auto features = [&](const std::string& scene, const std::string& out) {
+    std::vector<std::string> args = {"features", scene,       "--reference", "left_box",
+                                     "--other",  "right_box", "--output",    path(out).string()};
+    args.insert(args.end(), trained.begin(), trained.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream in(path(out));
+    const auto relations = nlohmann::json::parse(in)["relations"];
+    EXPECT_EQ(relations.size(), 1u);
+    return relations.at(0);
+  };
+  const auto in_three = features(three, "three.json.out"), alone = features(two, "two.json.out");
+
+  const RunResult p =
+      run({"classify", "predict", "--model", model(), three, "--reference", "left_box", "--quiet"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const auto predicted = nlohmann::json::parse(p.out)["relations"];
+  const auto it = std::find_if(predicted.begin(), predicted.end(),
+                               [](const auto& r) { return r["other"] == "right_box"; });
+  ASSERT_NE(it, predicted.end()) << "the side-by-side cubes share IBS in the scene";
+  for (const char* part : {"shape", "direction", "distance", "betti", "dis"}) {
+    EXPECT_EQ(in_three[part], (*it)["descriptor"][part]) << part << ": features vs predict";
+    EXPECT_EQ(in_three[part], alone[part]) << part << ": the pair in the scene vs alone";
+  }
+}
+
 TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
   const std::string prefix = "pcl_ibs classify: error:";
   const std::string scene = dataset() + "/pair_00000.json";

@@ -161,19 +161,20 @@ PairIBS isolatedIBS(const Scene& scene, std::uint32_t a, std::uint32_t b,
 } // namespace
 
 RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
-                                     std::uint32_t other, const PairDescriptionParameters& params) {
+                                     std::uint32_t other, const PairDescriptionParameters& params,
+                                     pcl::PointCloud<IBSSample>* importance_samples) {
   const PairIBS pair = isolatedIBS(scene, reference, other, params);
   return describeRelation(pair.ibs, pair.samples, reference, other, scene.up.normalized(),
-                          params.relation);
+                          params.relation, importance_samples);
 }
 
-std::pair<RelationDescriptor, RelationDescriptor>
-describeScenePairBothWays(const Scene& scene, std::uint32_t a, std::uint32_t b,
-                          const PairDescriptionParameters& params) {
+std::pair<RelationDescriptor, RelationDescriptor> describeScenePairBothWays(
+    const Scene& scene, std::uint32_t a, std::uint32_t b, const PairDescriptionParameters& params,
+    pcl::PointCloud<IBSSample>* samples_ab, pcl::PointCloud<IBSSample>* samples_ba) {
   const PairIBS pair = isolatedIBS(scene, a, b, params);
   const Eigen::Vector3f up = scene.up.normalized();
-  return {describeRelation(pair.ibs, pair.samples, a, b, up, params.relation),
-          describeRelation(pair.ibs, pair.samples, b, a, up, params.relation)};
+  return {describeRelation(pair.ibs, pair.samples, a, b, up, params.relation, samples_ab),
+          describeRelation(pair.ibs, pair.samples, b, a, up, params.relation, samples_ba)};
 }
 
 } // namespace ibs

@@ -41,16 +41,19 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   }
   const Scene& scene = out.scene;
   requireAtLeastTwoObjects(scene);
-  if (reference_ && std::none_of(scene.objects.begin(), scene.objects.end(),
-                                 [&](const SceneObject& o) { return o.label == *reference_; }))
-    throw SceneError("'" + scene.source + "': no object with label " + std::to_string(*reference_));
+  if (other_ && !reference_)
+    throw SceneError("'" + scene.source + "': an other object needs a reference object");
+  for (const auto& label : {reference_, other_})
+    if (label && std::none_of(scene.objects.begin(), scene.objects.end(),
+                              [&](const SceneObject& o) { return o.label == *label; }))
+      throw SceneError("'" + scene.source + "': no object with label " + std::to_string(*label));
 
   out.ibs = computeSceneIBS(scene, params_.sceneIBS());
   const IBSMesh& ibs = out.ibs.surface->getIBS();
   for (const auto& a : scene.objects)
     for (const auto& b : scene.objects)
       if (a.label != b.label && (!reference_ || *reference_ == a.label) &&
-          !ibs.polygonsOfPair(a.label, b.label).empty()) {
+          (!other_ || *other_ == b.label) && !ibs.polygonsOfPair(a.label, b.label).empty()) {
         SceneRelation r;
         r.reference = a.label;
         r.other = b.label;
@@ -85,9 +88,16 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
       r.error = "the model cannot classify this descriptor (it lacks a part of the model's "
                 "feature set)";
   };
+  // Where a pair's importance samples go, if they are kept.
+  auto samplesOf = [&](SceneRelation& r) -> pcl::PointCloud<IBSSample>* {
+    if (!keep_importance_samples_)
+      return nullptr;
+    r.importance_samples = std::make_shared<pcl::PointCloud<IBSSample>>();
+    return r.importance_samples.get();
+  };
   auto describeOne = [&](SceneRelation& r) {
     try {
-      finish(r, describeScenePair(scene, r.reference, r.other, per_pair));
+      finish(r, describeScenePair(scene, r.reference, r.other, per_pair, samplesOf(r)));
     } catch (const std::exception& e) {
       r.error = e.what();
     }
@@ -102,7 +112,8 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
     } else {
       SceneRelation& s = out.relations[*jobs[k].back];
       try {
-        auto both = describeScenePairBothWays(scene, r.reference, r.other, per_pair);
+        auto both = describeScenePairBothWays(scene, r.reference, r.other, per_pair, samplesOf(r),
+                                              samplesOf(s));
         finish(r, std::move(both.first));
         finish(s, std::move(both.second));
       } catch (const std::exception&) { // one direction may still have a descriptor

@@ -5,6 +5,7 @@
 #include "dataset_descriptors.h"
 #include "options.h"
 #include "progress_bar.h"
+#include "relation_json.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
@@ -29,8 +30,9 @@ const char* kUsage =
     "         each feature type scaled to [0, 1], C-SVC with RBF kernel; C and gamma by 5-fold\n"
     "         cross-validation and hierarchical grid search (thesis 4.1.2); the model is saved.\n"
     "predict  the relation of every ordered object pair of SCENE that shares IBS (or of the\n"
-    "         reference object with every other), as JSON: class and per-class votes and\n"
-    "         decision values.\n"
+    "         reference object with every other), as JSON: class, per-class votes and\n"
+    "         decision values, and the descriptor (that of 'pcl_ibs features': the IBS of\n"
+    "         the two objects alone).\n"
     "report   thesis table 4.2 (rows S, C, S+C; feature sets P, PDI, PDD, PDDB, DIS; 70/30\n"
     "         split) and table 4.3 beside the thesis's numbers, per-class accuracy, and the\n"
     "         PDDB and DIS confusion matrices as PNG; with --test, the S+C models are also\n"
@@ -100,20 +102,11 @@ int train(const Options& opt) {
   return 0;
 }
 
-/** A relation as JSON: who, and the class with its per-class votes and decision values (or why
- * there is none). */
+/** A relation as JSON: who, its descriptor and the class with its per-class votes and decision
+ * values (or why there is none). */
 nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene,
                             const pcl::ibs::RelationClassifier& classifier) {
-  auto name = [&](std::uint32_t label) {
-    for (const auto& o : scene.objects)
-      if (o.label == label)
-        return o.name;
-    return std::to_string(label);
-  };
-  nlohmann::json j = {{"reference", name(r.reference)},
-                      {"other", name(r.other)},
-                      {"reference_label", r.reference},
-                      {"other_label", r.other}};
+  nlohmann::json j = pairJson(r, scene);
   if (!r.described()) {
     j["class"] = nullptr;
     j["error"] = r.error;
@@ -129,6 +122,7 @@ nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Sc
   j["class"] = classifier.className(r.prediction.class_id);
   j["votes"] = votes;
   j["decision_values"] = decision;
+  j["descriptor"] = descriptorJson(r.descriptor);
   return j;
 }
 

@@ -1,10 +1,15 @@
 // pcl_ibs features: the relation descriptors of a reference object with respect to the others
 // (thesis 3.4): importance samples on IBS(a, b), PFH shape, direction, distance, Betti, DIS.
+// The pairs and their descriptors are SceneRelationPipeline's, as in `classify predict`: the
+// scene-wide IBS says which objects interact with the reference, each pair is described on the
+// IBS of the two objects alone (relation_extraction.h, describeScenePair, says why).
 #include "commands.h"
 #include "options.h"
+#include "relation_json.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/io/pcd_io.h>
 
 #include <filesystem>
@@ -16,7 +21,8 @@ namespace {
 const char* kUsageFormat =
     "usage: pcl_ibs features SCENE --reference NAME|LABEL --output F.json [options]\n\n"
     "The relation of the reference object a with respect to every object b it shares IBS with\n"
-    "(or only --other): importance-sampled IBS(a, b) (thesis 3.4.2) and its descriptors.\n\n"
+    "in the scene (or only --other): importance-sampled IBS(a, b) of a and b alone (thesis\n"
+    "3.4.2) and its descriptors, as 'classify predict' describes the pair.\n\n"
     "options:\n"
     "  --reference NAME|LABEL    object a (required)\n"
     "  --other NAME|LABEL        only this object b\n"
@@ -38,63 +44,62 @@ int features(const Options& opt) {
         std::filesystem::weakly_canonical(output))
       throw UsageError("--ibs-cloud names the same file as --output");
   }
-  const std::size_t ibs_samples =
-      opt.getCount("ibs-samples", pcl::ibs::RelationParameters().ibs_samples, 50000000UL);
-  if (ibs_samples == 0)
+  // The description of `classify predict` with a model trained on the defaults: the library's
+  // PairDescriptionParameters, with the options over them as predict applies them.
+  pcl::ibs::PairDescriptionParameters params;
+  applySceneOptions(opt, params.sampling, params.ibs);
+  params.relation.ibs_samples =
+      opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
+  if (params.relation.ibs_samples == 0)
     throw UsageError("--ibs-samples must be at least 1");
+  params.relation.seed = params.sampling.seed;
 
   Progress progress(opt.has("quiet"));
-  computeSceneIBS(*run, progress);
-  const pcl::ibs::Scene& scene = run->scene;
+  loadSceneObjects(*run, progress);
+  pcl::ibs::Scene scene = run->scene;
+  scene.up = sceneUp(opt, scene);
   const auto& reference = findObject(scene, opt.get("reference"));
-  std::vector<const pcl::ibs::SceneObject*> others;
+  pcl::ibs::SceneRelationPipeline pipeline;
+  pipeline.setParameters(params);
+  pipeline.setReferenceObject(reference.label);
+  pipeline.setKeepImportanceSamples(true);
+  const pcl::ibs::SceneObject* other = nullptr;
   if (opt.has("other")) {
-    const auto& other = findObject(scene, opt.get("other"));
-    if (other.label == reference.label)
+    other = &findObject(scene, opt.get("other"));
+    if (other->label == reference.label)
       throw UsageError("--other names the reference object itself");
-    others.push_back(&other);
-  } else {
-    for (const auto& o : scene.objects)
-      if (o.label != reference.label &&
-          !run->ibs().getIBS().polygonsOfPair(reference.label, o.label).empty())
-        others.push_back(&o);
+    pipeline.setOtherObject(other->label);
   }
-  const Eigen::Vector3f up = sceneUp(opt, scene);
+  const pcl::ibs::SceneRelations result = pipeline.compute(scene);
+  run->timings["sample"] = progress.report("sample", result.ibs.sample_ms, "the whole scene");
+  run->timings["ibs"] = progress.report("ibs", result.ibs.ibs_ms, "the whole scene");
+  if (other && result.relations.empty())
+    throw std::runtime_error("objects '" + reference.name + "' and '" + other->name +
+                             "' share no IBS");
 
-  const auto ibs = std::make_shared<const pcl::ibs::IBSMesh>(run->ibs().getIBS());
   pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
   nlohmann::json relations = nlohmann::json::array();
-  for (const auto* other : others) {
-    if (ibs->polygonsOfPair(reference.label, other->label).empty())
-      throw std::runtime_error("objects '" + reference.name + "' and '" + other->name +
-                               "' share no IBS");
-    pcl::ibs::RelationParameters relation;
-    relation.ibs_samples = ibs_samples;
-    relation.seed = run->params.sampling.seed;
-    pcl::PointCloud<pcl::ibs::IBSSample> ibs_cloud;
-    const pcl::ibs::RelationDescriptor d = pcl::ibs::describeRelation(
-        ibs, run->ibs().getSamples(), reference.label, other->label, up, relation, &ibs_cloud);
-    all_samples += ibs_cloud;
-    relations.push_back({{"reference", reference.name},
-                         {"other", other->name},
-                         {"reference_label", reference.label},
-                         {"other_label", other->label},
-                         {"ibs_samples", ibs_cloud.size()},
-                         {"shape", d.shape},
-                         {"direction", d.direction},
-                         {"distance", d.distance},
-                         {"betti", d.betti},
-                         {"dis", d.dis}});
+  for (const auto& r : result.relations) {
+    if (!r.described())
+      throw std::runtime_error(r.error);
+    all_samples += *r.importance_samples;
+    nlohmann::json j = pairJson(r, scene);
+    j["ibs_samples"] = r.importance_samples->size();
+    j.update(descriptorJson(r.descriptor));
+    relations.push_back(std::move(j));
   }
-  run->timings["features"] = progress.done(
-      "features", std::to_string(relations.size()) + " relations of '" + reference.name + "'");
+  run->timings["features"] =
+      progress.report("features", result.describe_ms,
+                      std::to_string(relations.size()) + " relations of '" + reference.name + "'");
   if (opt.has("ibs-cloud") &&
       pcl::io::savePCDFileBinaryCompressed(opt.get("ibs-cloud"), all_samples) != 0)
     throw std::runtime_error("cannot write '" + opt.get("ibs-cloud") + "'");
   run->timings["total"] = progress.total();
+  const Eigen::Vector3f& up = scene.up;
   std::ofstream out(output);
   out << nlohmann::json({{"scene", run->scene_path},
                          {"up", {up.x(), up.y(), up.z()}},
+                         {"descriptor_parameters", pcl::ibs::parametersKey(params)},
                          {"relations", relations},
                          {"timings_ms", run->timings}})
              .dump(1)
@@ -108,7 +113,7 @@ int features(const Options& opt) {
 
 int runFeatures(int argc, char** argv) {
   static const std::string usage =
-      fillDefaults(sceneUsage(kUsageFormat, true),
+      fillDefaults(sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
                    {{"ibs_samples", std::to_string(pcl::ibs::RelationParameters().ibs_samples)}});
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud"});

@@ -38,8 +38,7 @@ const std::set<std::string>& sceneFlagOptions() {
 
 namespace {
 /** The help text of the scene options, with the library's defaults. */
-std::string sceneOptionsHelp() {
-  const pcl::ibs::SceneIBSParameters d;
+std::string sceneOptionsHelp(const pcl::ibs::SceneIBSParameters& d) {
   char text[1024];
   std::snprintf(
       text, sizeof text,
@@ -64,10 +63,11 @@ const char* kUpOptionsHelp =
     "  --up-from NAME|LABEL      up = normal of the plane fitted to this object (the table of a\n"
     "                            labelled tabletop scan), oriented toward the other objects\n";
 
-std::string sceneUsage(const char* format, bool with_up) {
+std::string sceneUsage(const char* format, bool with_up,
+                       const pcl::ibs::SceneIBSParameters& defaults) {
   std::string u(format);
   return u.replace(u.find("%s"), 2,
-                   std::string(with_up ? kUpOptionsHelp : "") + sceneOptionsHelp());
+                   std::string(with_up ? kUpOptionsHelp : "") + sceneOptionsHelp(defaults));
 }
 
 const std::set<std::string>& upOptions() {

@@ -35,8 +35,9 @@ private:
 const std::set<std::string>& sceneValuedOptions();
 const std::set<std::string>& sceneFlagOptions();
 /** A subcommand's usage text: its format with "%s" where the scene options' help goes (with
- * the up-axis options' first when with_up). */
-std::string sceneUsage(const char* format, bool with_up = false);
+ * the up-axis options' first when with_up), stating the defaults the subcommand uses. */
+std::string sceneUsage(const char* format, bool with_up = false,
+                       const pcl::ibs::SceneIBSParameters& defaults = {});
 /** --up and --up-from, for the subcommands whose descriptors depend on the up axis. */
 const std::set<std::string>& upOptions();
 

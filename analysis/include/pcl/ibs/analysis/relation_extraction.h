@@ -90,21 +90,31 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
 Scene isolatePair(const Scene& scene, std::uint32_t a, std::uint32_t b);
 
 /**
- * The whole pipeline for one ordered pair of a scene: the two objects alone (isolatePair: the
- * scene's other objects are left out, as in the training pairs of pair_dataset.h, so a relation
- * does not change with what else stands nearby) are sampled, their IBS computed and `reference`
- * described with respect to `other`, with the scene's up axis.
+ * The whole pipeline for one ordered pair of a scene, and the one description of a pair that
+ * `features`, `classify predict` and the data sets share: the two objects alone (isolatePair:
+ * the scene's other objects are left out) are sampled, their IBS computed and `reference`
+ * described with respect to `other`, with the scene's up axis. Why the pair alone and not the
+ * scene-wide IBS restricted to the pair: the training pairs of pair_dataset.h are two objects
+ * alone, so a model only knows that description; and a relation should not change with what
+ * else stands nearby (a third object takes a part of the pair's bisector in the scene-wide IBS,
+ * which changes its area, its Betti numbers and its importance samples). The scene-wide IBS
+ * only says which pairs interact (SceneRelationPipeline). If importance_samples is not null it
+ * receives the samples the descriptors were computed on (as describeRelation).
  *
  * \throws SceneError or std::runtime_error (one-line messages) on failure.
  */
 RelationDescriptor describeScenePair(const Scene& scene, std::uint32_t reference,
-                                     std::uint32_t other, const PairDescriptionParameters& params);
+                                     std::uint32_t other, const PairDescriptionParameters& params,
+                                     pcl::PointCloud<IBSSample>* importance_samples = nullptr);
 
 /** {a w.r.t. b, b w.r.t. a} from one IBS: the same as describeScenePair(scene, a, b, params)
- * and describeScenePair(scene, b, a, params), for the price of one IBS. */
+ * and describeScenePair(scene, b, a, params), for the price of one IBS; the importance samples
+ * of each direction go where samples_ab / samples_ba point, if they are not null. */
 std::pair<RelationDescriptor, RelationDescriptor>
 describeScenePairBothWays(const Scene& scene, std::uint32_t a, std::uint32_t b,
-                          const PairDescriptionParameters& params);
+                          const PairDescriptionParameters& params,
+                          pcl::PointCloud<IBSSample>* samples_ab = nullptr,
+                          pcl::PointCloud<IBSSample>* samples_ba = nullptr);
 
 } // namespace ibs
 } // namespace pcl

@@ -4,9 +4,10 @@
  * The relations of a scene's objects, end to end (thesis 3.2-4.1): scene -> (segmentation of an
  * unlabelled scan) -> samples -> IBS of the whole scene, which says which objects interact (they
  * share a bisector) -> for each such ordered pair, the descriptor of the two objects alone (as
- * the training pairs of pair_dataset.h are described) -> its class, if a classifier is given.
- * Pairs are processed in parallel. `pcl_ibs classify predict` is this class plus option parsing
- * and output, so a C++ user classifies a scene exactly as the command line does:
+ * the training pairs of pair_dataset.h are described; describeScenePair says why) -> its class,
+ * if a classifier is given. Pairs are processed in parallel. `pcl_ibs classify predict` and
+ * `pcl_ibs features` are this class plus option parsing and output (features without a model),
+ * so the two commands and a C++ user describe a pair the same way:
  *
  *   pcl::ibs::RelationClassifier::Ptr model(new pcl::ibs::RelationClassifier);
  *   model->load("relations.yml");              // also reads the descriptor parameters
@@ -40,6 +41,9 @@ struct SceneRelation {
   RelationDescriptor descriptor;
   /** Its class (class_id 0 when there is no classifier or no descriptor). */
   RelationPrediction prediction;
+  /** The importance samples the descriptor was computed on (normals toward the reference), when
+   * SceneRelationPipeline::setKeepImportanceSamples(true); else null. */
+  pcl::PointCloud<IBSSample>::Ptr importance_samples;
   /** Why there is no descriptor (e.g. every IBS triangle of the pair has zero importance for the
    * reference: too far apart, or facing away); empty when there is one. */
   std::string error;
@@ -78,6 +82,15 @@ public:
   /** All ordered pairs again (the default). */
   void clearReferenceObject() { reference_.reset(); }
 
+  /** With a reference object: only its relation with respect to this object (label), if the
+   * two share IBS in the scene. */
+  void setOtherObject(std::uint32_t label) { other_ = label; }
+  void clearOtherObject() { other_.reset(); }
+
+  /** Keep each pair's importance samples in SceneRelation::importance_samples (default off). */
+  void setKeepImportanceSamples(bool keep) { keep_importance_samples_ = keep; }
+  bool getKeepImportanceSamples() const { return keep_importance_samples_; }
+
   /** Pairs processed in parallel; 0 (default) = all cores. */
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
   unsigned getNumberOfThreads() const { return threads_; }
@@ -87,10 +100,10 @@ public:
 
   /**
    * The relations of the scene's objects (up axis: scene.up).
-   * \throws SceneError (fewer than two objects, a reference label the scene does not have, an
-   * object without samples) or std::runtime_error (the scene's IBS could not be computed), with
-   * a one-line reason. A pair that cannot be described is not an error: its SceneRelation says
-   * why, and the others go on.
+   * \throws SceneError (fewer than two objects, a reference or other label the scene does not
+   * have, an other object without a reference, an object without samples) or std::runtime_error
+   * (the scene's IBS could not be computed), with a one-line reason. A pair that cannot be
+   * described is not an error: its SceneRelation says why, and the others go on.
    */
   SceneRelations compute(const Scene& scene) const;
 
@@ -98,6 +111,8 @@ private:
   PairDescriptionParameters params_;
   RelationClassifier::ConstPtr classifier_;
   std::optional<std::uint32_t> reference_;
+  std::optional<std::uint32_t> other_;
+  bool keep_importance_samples_ = false;
   unsigned threads_ = 0;
   ProgressCallback progress_;
 };
