@@ -105,6 +105,44 @@ TEST(TabletopSegmentation, SyntheticTableWithTwoBoxes) {
   EXPECT_EQ(seg.getClusters().size(), 2u);
 }
 
+TEST(TabletopSegmentation, ClustersTooSmallForTheSceneAreMergedOrDropped) {
+  // Two 2 cm cubes of points (5 x 5 x 5 at 5 mm, 3.5 cm across; more than PCL's 100-point
+  // floor, less than a quarter of the big box's 15 cm): one 3 cm beside the big box (beyond
+  // the 2 cm cluster tolerance, within its own extent: a cut-off piece), one 20 cm from anything.
+  TableScene scene;
+  addBox(*scene.cloud, Box{{-0.115f, 0.1f, 0.03f}, {0.025f, 0.025f, 0.025f}}, 0.005f);
+  addBox(*scene.cloud, Box{{0.2f, 0.3f, 0.03f}, {0.025f, 0.025f, 0.025f}}, 0.005f);
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+
+  seg.setMinRelativeExtent(0.0); // every cluster an object: the two boxes and the two pieces
+  seg.segment(out);
+  EXPECT_EQ(seg.getClusters().size(), 4u);
+  EXPECT_TRUE(seg.getSmallClusters().empty());
+
+  seg.setMinRelativeExtent(0.25);
+  seg.segment(out);
+  const auto groups = byLabel(out);
+  ASSERT_EQ(groups.size(), 3u) << "table and the two boxes";
+  // The boxes less their bottom layers, 5 mm up, which the plane takes.
+  EXPECT_EQ(groups.at(2).size(), 900u + 125u) << "the big box with the piece beside it";
+  EXPECT_EQ(groups.at(3).size(), 8u * 6u * 11u) << "the small box as it was";
+  const auto& small = seg.getSmallClusters();
+  ASSERT_EQ(small.size(), 2u);
+  for (const auto& c : small) {
+    EXPECT_EQ(c.points, 125u);
+    EXPECT_NEAR(c.extent, 0.02f * std::sqrt(3.f), 1e-4f);
+    EXPECT_NEAR(c.largest_extent, Eigen::Vector3f(0.09f, 0.09f, 0.08f).norm(), 1e-4f);
+  }
+  const auto near = small[0].merged_into ? small[0] : small[1];
+  const auto far = small[0].merged_into ? small[1] : small[0];
+  EXPECT_EQ(near.merged_into, 2u);
+  EXPECT_NEAR(near.gap, 0.03f, 1e-3f);
+  EXPECT_EQ(far.merged_into, 0u) << "dropped";
+  EXPECT_GT(far.gap, 0.15f);
+}
+
 TEST(TabletopSegmentation, SensorSideWinsOverClutterBelowTheTable) {
   // Under a real table there is often more (floor, chair) than on it: a big blob 30 cm below
   // must not be mistaken for the objects when the sensor looks down from above.
@@ -167,30 +205,38 @@ TEST(TabletopSegmentation, FailuresLeaveOutputEmpty) {
   EXPECT_TRUE(seg.getPlaneInliers().indices.empty());
 }
 
-TEST(TabletopSegmentation, RealMugScan) {
+TEST(TabletopSegmentation, RealMugScanIsTheTableTheMugAndADroppedFragment) {
+  // PCL's stereo scan of a mug on a table: Euclidean clustering finds the table, the mug
+  // (15,596 points, 20 cm across its bounds' diagonal) and a 238-point fragment 2.7 cm across,
+  // 3.5 cm in front of the mug's foot: at the scan's scale no object, and too far from the mug
+  // to be a piece of it.
   const std::string path = pcl_ibs_test::dataDir() + "/scans/table_scene_mug_stereo_textured.pcd";
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
   ASSERT_EQ(pcl::io::loadPCDFile(path, *cloud), 0);
   pcl::ibs::TabletopSegmentation<pcl::PointXYZRGBA> seg;
   seg.setInputCloud(cloud);
   pcl::PointCloud<pcl::PointXYZL> out;
+  seg.setMinRelativeExtent(0.0);
   seg.segment(out);
-  ASSERT_FALSE(out.empty());
+  ASSERT_EQ(seg.getClusters().size(), 2u) << "the mug and the fragment";
+  EXPECT_EQ(seg.getClusters()[1].indices.size(), 238u);
+
+  seg.setMinRelativeExtent(0.25);
+  seg.segment(out);
   const auto groups = byLabel(out);
-  ASSERT_GE(groups.size(), 2u); // the table and at least one object
-  const auto& n = seg.getPlaneCoefficients().values;
-  std::cout << "mug scan: " << cloud->size() << " points; plane (" << n[0] << ", " << n[1] << ", "
-            << n[2] << ", " << n[3] << ") with " << groups.at(1).size() << " points;";
-  for (const auto& [label, points] : groups) {
-    if (label == 1)
-      continue;
-    const Eigen::Vector3f c = centroidOf(points);
-    Eigen::Vector4f lo, hi;
-    pcl::getMinMax3D(points, lo, hi);
-    std::cout << " cluster " << label << ": " << points.size() << " points at (" << c.transpose()
-              << "), extent (" << (hi - lo).head<3>().transpose() << ");";
-  }
-  std::cout << "\n";
+  ASSERT_EQ(groups.size(), 2u) << "the table and the mug";
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D(groups.at(2), lo, hi);
+  const Eigen::Vector3f size = (hi - lo).head<3>();
+  // A mug: about 13 x 12 x 9 cm in the camera's frame (handle included).
+  EXPECT_GT(size.minCoeff(), 0.05f);
+  EXPECT_LT(size.maxCoeff(), 0.2f);
+  ASSERT_EQ(seg.getSmallClusters().size(), 1u);
+  const auto& fragment = seg.getSmallClusters()[0];
+  EXPECT_EQ(fragment.points, 238u);
+  EXPECT_EQ(fragment.merged_into, 0u) << "dropped";
+  EXPECT_LT(fragment.extent, 0.25f * fragment.largest_extent);
+  EXPECT_GT(fragment.gap, fragment.extent);
 }
 
 TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
@@ -200,7 +246,7 @@ TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
   const pcl::ibs::Scene scene = pcl::ibs::segmentUnlabelledScene(scan);
   EXPECT_FALSE(scene.unlabelled);
   EXPECT_EQ(scene.source, path);
-  ASSERT_GE(scene.objects.size(), 2u);
+  ASSERT_EQ(scene.objects.size(), 2u) << "the table and the mug (the fragment dropped)";
   EXPECT_EQ(scene.objects[0].name, "table");
   EXPECT_EQ(scene.objects[0].label, 1u);
   EXPECT_EQ(scene.objects[1].name, "object_1");

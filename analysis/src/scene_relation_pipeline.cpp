@@ -34,7 +34,9 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   SceneRelations out;
   auto t = Clock::now();
   if (input.unlabelled) {
-    out.scene = segmentUnlabelledScene(input);
+    TabletopSegmentation<pcl::PointXYZ> segmenter;
+    out.scene = segmentUnlabelledScene(input, segmenter);
+    out.small_clusters = segmenter.getSmallClusters();
     out.segment_ms = millisecondsSince(t);
   } else {
     out.scene = input;

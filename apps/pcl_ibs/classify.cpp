@@ -185,6 +185,7 @@ int predict(const Options& opt) {
                       {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
                       {"descriptor_parameters", pcl::ibs::parametersKey(params)},
                       {"up", {up.x(), up.y(), up.z()}},
+                      {"small_clusters", smallClustersJson(run->small_clusters)},
                       {"relations", relations},
                       {"timings_ms", run->timings}})
           .dump(1);

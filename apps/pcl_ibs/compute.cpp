@@ -30,7 +30,8 @@ const char* kUsageFormat =
     "options:\n"
     "  --output IBS.ply|IBS.vtk  the IBS mesh, vertices coloured by object pair (required);\n"
     "                            .vtk is the mesh format pcl_viewer opens\n"
-    "  --summary SUMMARY.json    objects, Betti numbers, pairs, refinement, timings\n"
+    "  --summary SUMMARY.json    objects, small clusters, Betti numbers, pairs, refinement,\n"
+    "                            timings\n"
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
     "%s";
 
@@ -147,6 +148,7 @@ int compute(const Options& opt) {
           {"label_scheme", run->label_scheme},
           {"cloud_unit_m", run->cloud_unit}}},
         {"objects", objects},
+        {"small_clusters", smallClustersJson(run->small_clusters)},
         {"ibs",
          {{"polygons", surface.size()},
           {"vertices", surface.vertices.size()},

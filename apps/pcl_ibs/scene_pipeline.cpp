@@ -143,9 +143,25 @@ void loadSceneObjects(SceneRun& run, Progress& progress) {
   run.scene = pcl::ibs::loadScene(run.scene_path, load_options);
   run.timings["load"] = progress.done("load", run.scene_path);
   if (run.scene.unlabelled) {
-    run.scene = pcl::ibs::segmentUnlabelledScene(run.scene);
-    run.timings["segment"] = progress.done("segment", std::to_string(run.scene.objects.size()) +
-                                                          " objects (table + clusters)");
+    pcl::ibs::TabletopSegmentation<pcl::PointXYZ> segmenter;
+    run.scene = pcl::ibs::segmentUnlabelledScene(run.scene, segmenter);
+    run.small_clusters = segmenter.getSmallClusters();
+    std::string detail = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
+    for (const auto& c : run.small_clusters) {
+      char text[256];
+      std::snprintf(
+          text, sizeof text,
+          "; a %zu-point cluster %.1f cm across (< %.0f %% of the widest object's %.1f "
+          "cm) is no object: %s %.1f cm away",
+          c.points, 100 * c.extent, 100 * segmenter.getMinRelativeExtent(), 100 * c.largest_extent,
+          c.merged_into
+              ? ("merged into object_" + std::to_string(c.merged_into - 1) + ", its nearest,")
+                    .c_str()
+              : "dropped, its nearest object",
+          100 * c.gap);
+      detail += text;
+    }
+    run.timings["segment"] = progress.done("segment", detail);
   }
   pcl::ibs::requireAtLeastTwoObjects(run.scene);
 }
@@ -165,6 +181,17 @@ void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {
   run.timings["qhull"] = stats.qhull_ms;
   run.timings["ridge_extraction"] = stats.extraction_ms;
   run.timings["refinement"] = report.milliseconds;
+}
+
+nlohmann::json smallClustersJson(const std::vector<pcl::ibs::SmallCluster>& small) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& c : small)
+    j.push_back({{"points", c.points},
+                 {"extent_m", c.extent},
+                 {"largest_extent_m", c.largest_extent},
+                 {"gap_m", c.gap},
+                 {"merged_into", c.merged_into ? nlohmann::json(c.merged_into) : nullptr}});
+  return j;
 }
 
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key) {

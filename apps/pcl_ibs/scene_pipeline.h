@@ -4,6 +4,7 @@
 #include "options.h"
 
 #include <pcl/ibs/analysis/scene_ibs.h>
+#include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/scene.h>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace pcl_ibs_cli {
 
@@ -50,6 +52,8 @@ struct SceneRun {
    * defaults (SceneIBSParameters). */
   pcl::ibs::SceneIBSParameters params;
   pcl::ibs::Scene scene;
+  /** An unlabelled scan's clusters that were too small to be objects (merged or dropped). */
+  std::vector<pcl::ibs::SmallCluster> small_clusters;
   pcl::ibs::SceneIBS result;
   nlohmann::json timings;
 
@@ -66,6 +70,10 @@ std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::strin
  * `ibs`; UsageError on bad values. */
 void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sampling,
                        pcl::ibs::IBSParameters& ibs);
+
+/** What became of the small clusters, as JSON ([{points, extent_m, largest_extent_m, gap_m,
+ * merged_into (label, or null when dropped)}]), for a command's summary. */
+nlohmann::json smallClustersJson(const std::vector<pcl::ibs::SmallCluster>& small);
 
 /** Loads the scene (segmenting an unlabelled scan) and computes its IBS; throws on failure
  * (one-line messages). */

@@ -13,10 +13,11 @@ namespace pcl {
 namespace ibs {
 
 Scene segmentUnlabelledScene(const Scene& scene) {
-  return segmentUnlabelledScene(scene, TabletopSegmentation<pcl::PointXYZ>());
+  TabletopSegmentation<pcl::PointXYZ> segmenter;
+  return segmentUnlabelledScene(scene, segmenter);
 }
 
-Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ> segmenter) {
+Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ>& segmenter) {
   const std::string where = "'" + scene.source + "': ";
   if (!scene.unlabelled || scene.unlabelled->empty())
     throw SceneError(where + "scene has no unlabelled point cloud to segment");

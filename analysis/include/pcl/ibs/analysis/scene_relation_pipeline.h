@@ -21,6 +21,7 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/scene_ibs.h>
+#include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/scene.h>
 
@@ -58,6 +59,8 @@ struct SceneRelations {
   /** Every ordered pair of objects that share IBS polygons (only those of the reference object
    * if one was set), in the scene's object order. */
   std::vector<SceneRelation> relations;
+  /** Clusters of an unlabelled scan too small to be objects (merged or dropped). */
+  std::vector<SmallCluster> small_clusters;
   double segment_ms = 0.0;  ///< segmentation of an unlabelled scan (0 otherwise)
   double describe_ms = 0.0; ///< the pairs' IBS, descriptors and classes
 };

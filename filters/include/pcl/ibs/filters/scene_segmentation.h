@@ -15,8 +15,10 @@ namespace ibs {
  * no object on it. */
 Scene segmentUnlabelledScene(const Scene& scene);
 
-/** As above with a configured segmenter (its input is replaced by the scene's cloud). */
-Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ> segmenter);
+/** As above with a configured segmenter (its input is replaced by the scene's cloud); afterwards
+ * it tells what was found, e.g. getSmallClusters(): the clusters merged into an object or
+ * dropped as too small to be objects at the scan's scale. */
+Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ>& segmenter);
 
 /**
  * The unit normal of the plane that RANSAC (pcl::SACSegmentation, inliers within

@@ -8,13 +8,36 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace pcl {
 namespace ibs {
 
+/** A cluster too small to be an object at the scan's scale (TabletopSegmentation's relative
+ * extent rule), and what became of it. */
+struct SmallCluster {
+  std::size_t points = 0;
+  /** Its extent (diagonal of its axis-aligned bounds) and that of the largest cluster, metres. */
+  float extent = 0.f;
+  float largest_extent = 0.f;
+  /** Distance from its nearest point to the nearest object's, metres. */
+  float gap = 0.f;
+  /** The output label of the object it was merged into; 0 if it was dropped. */
+  std::uint32_t merged_into = 0;
+};
+
 /** Segments a cloud into its dominant plane (label 1) and the clusters standing on it (labels 2,
  * 3, ... by decreasing size). Points that are neither are dropped, as are non-finite points.
+ *
+ * The minimum cluster size in points is PCL's noise floor; whether a cluster is an object is
+ * decided relative to the scene (a fixed point count would not do: a Kinect sees an object with
+ * fewer points the farther it stands, and a fragment of a close object with many). A cluster
+ * whose extent is below setMinRelativeExtent() x the largest cluster's is not an object: it is
+ * merged into the nearest object if it lies within its own extent of it (a piece cut off by a
+ * hole or a shadow, e.g. a handle), otherwise dropped (a speck of noise, the edge of something
+ * out of view). getSmallClusters() says which and why.
  *
  * The objects are taken on the side of the plane that faces the sensor (the cloud's
  * sensor_origin_) when the sensor is clearly off the plane; otherwise (synthetic clouds, sensor
@@ -58,6 +81,11 @@ public:
   void setMaxClusterSize(int size) { max_cluster_size_ = size; }
   int getMaxClusterSize() const { return max_cluster_size_; }
 
+  /** A cluster whose extent is below this fraction of the largest cluster's is merged or
+   * dropped (default 0.25; 0 keeps every cluster). */
+  void setMinRelativeExtent(double fraction) { min_relative_extent_ = fraction; }
+  double getMinRelativeExtent() const { return min_relative_extent_; }
+
   /** Run the segmentation. \a out holds the plane inliers (label 1) and the clusters (labels
    * 2, 3, ... by decreasing size), unorganized. On failure (no plane, no clusters) \a out is empty
    * and PCL_ERROR says why. */
@@ -68,8 +96,11 @@ public:
   const pcl::ModelCoefficients& getPlaneCoefficients() const { return plane_coefficients_; }
   /** Input indices of the plane inliers of the last segment() call. */
   const pcl::PointIndices& getPlaneInliers() const { return plane_inliers_; }
-  /** Input indices of each cluster of the last segment() call, largest first. */
+  /** Input indices of each object cluster of the last segment() call (small clusters merged
+   * in), largest first: cluster c has output label c + 2. */
   const std::vector<pcl::PointIndices>& getClusters() const { return clusters_; }
+  /** The clusters of the last segment() call that were too small to be objects. */
+  const std::vector<SmallCluster>& getSmallClusters() const { return small_clusters_; }
 
 protected:
   using pcl::PCLBase<PointT>::input_;
@@ -82,6 +113,8 @@ protected:
 private:
   /** True when the side of the plane with positive signed distance is the object side. */
   bool positiveSideHoldsObjects(const pcl::Indices& candidates, const Eigen::Vector4f& plane) const;
+  /** Applies the relative extent rule to clusters_ (largest first), filling small_clusters_. */
+  void mergeSmallClusters();
 
   double distance_threshold_ = 0.01;
   int max_iterations_ = 1000;
@@ -90,10 +123,12 @@ private:
   double cluster_tolerance_ = 0.02;
   int min_cluster_size_ = 100;
   int max_cluster_size_ = 10000000;
+  double min_relative_extent_ = 0.25;
 
   pcl::ModelCoefficients plane_coefficients_;
   pcl::PointIndices plane_inliers_;
   std::vector<pcl::PointIndices> clusters_;
+  std::vector<SmallCluster> small_clusters_;
 };
 
 } // namespace ibs

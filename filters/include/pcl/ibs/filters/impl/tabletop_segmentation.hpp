@@ -1,4 +1,5 @@
 #pragma once
+#include <pcl/common/common.h>
 #include <pcl/common/point_tests.h>
 #include <pcl/filters/project_inliers.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
@@ -12,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace pcl {
 namespace ibs {
@@ -42,11 +45,86 @@ bool TabletopSegmentation<PointT>::positiveSideHoldsObjects(const pcl::Indices& 
 }
 
 template <typename PointT>
+void TabletopSegmentation<PointT>::mergeSmallClusters() {
+  if (clusters_.empty() || min_relative_extent_ <= 0)
+    return;
+  const auto extentOf = [&](const pcl::PointIndices& cluster) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(*input_, cluster.indices, lo, hi);
+    return (hi - lo).head<3>().norm();
+  };
+  std::vector<float> extent(clusters_.size());
+  for (std::size_t c = 0; c < clusters_.size(); ++c)
+    extent[c] = extentOf(clusters_[c]);
+  // The largest by points (clusters_[0]) need not be the widest; the scale is the widest.
+  const float largest = *std::max_element(extent.begin(), extent.end());
+  std::vector<std::size_t> objects, small;
+  for (std::size_t c = 0; c < clusters_.size(); ++c)
+    (extent[c] < min_relative_extent_ * largest ? small : objects).push_back(c);
+  if (small.empty())
+    return;
+
+  // One search over the objects' points, each point knowing its object.
+  auto object_points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::size_t> owner;
+  for (std::size_t objects_index = 0; objects_index < objects.size(); ++objects_index)
+    for (const auto i : clusters_[objects[objects_index]].indices) {
+      object_points->push_back(pcl::PointXYZ((*input_)[i].x, (*input_)[i].y, (*input_)[i].z));
+      owner.push_back(objects_index);
+    }
+  pcl::search::KdTree<pcl::PointXYZ> tree;
+  tree.setInputCloud(object_points);
+  // Per object (index into objects): its points and those merged into it.
+  std::vector<pcl::PointIndices> kept;
+  for (const auto c : objects)
+    kept.push_back(clusters_[c]);
+  std::vector<std::pair<std::size_t, std::size_t>> merged; // (small_clusters_ index, kept index)
+  for (const auto c : small) {
+    SmallCluster record;
+    record.points = clusters_[c].indices.size();
+    record.extent = extent[c];
+    record.largest_extent = largest;
+    record.gap = std::numeric_limits<float>::infinity();
+    std::size_t nearest = 0;
+    pcl::Indices k(1);
+    std::vector<float> d2(1);
+    for (const auto i : clusters_[c].indices) {
+      const pcl::PointXYZ q((*input_)[i].x, (*input_)[i].y, (*input_)[i].z);
+      if (tree.nearestKSearch(q, 1, k, d2) == 1 && std::sqrt(d2[0]) < record.gap) {
+        record.gap = std::sqrt(d2[0]);
+        nearest = owner[k[0]];
+      }
+    }
+    if (record.gap <= record.extent) {
+      auto& into = kept[nearest].indices;
+      into.insert(into.end(), clusters_[c].indices.begin(), clusters_[c].indices.end());
+      merged.emplace_back(small_clusters_.size(), nearest);
+    }
+    small_clusters_.push_back(record);
+  }
+  // Largest first again; an object's output label is its rank + 2.
+  std::vector<std::size_t> order(kept.size()), rank(kept.size());
+  for (std::size_t o = 0; o < order.size(); ++o)
+    order[o] = o;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return kept[a].indices.size() > kept[b].indices.size();
+  });
+  clusters_.clear();
+  for (std::size_t r = 0; r < order.size(); ++r) {
+    rank[order[r]] = r;
+    clusters_.push_back(std::move(kept[order[r]]));
+  }
+  for (const auto& [record, object] : merged)
+    small_clusters_[record].merged_into = static_cast<std::uint32_t>(rank[object] + 2);
+}
+
+template <typename PointT>
 void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out) {
   out.clear();
   plane_coefficients_ = pcl::ModelCoefficients();
   plane_inliers_ = pcl::PointIndices();
   clusters_.clear();
+  small_clusters_.clear();
   if (!initCompute())
     return;
   out.header = input_->header;
@@ -144,6 +222,7 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
                        [](const pcl::PointIndices& a, const pcl::PointIndices& b) {
                          return a.indices.size() > b.indices.size();
                        });
+      mergeSmallClusters();
     }
   }
 
