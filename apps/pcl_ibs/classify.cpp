@@ -1,6 +1,7 @@
 // pcl_ibs classify: the 16-class relationship classifier of thesis 4.1 (train on a pair data set,
 // predict the relations of a scene's objects, report table 4.2 / 4.3 on the project's data).
 #include "classify_report.h"
+#include "classify_scans.h"
 #include "commands.h"
 #include "dataset_descriptors.h"
 #include "options.h"
@@ -25,7 +26,8 @@ namespace {
 const char* kUsage =
     "usage: pcl_ibs classify train DATASET --model M.yml [--features SET] [options]\n"
     "       pcl_ibs classify predict --model M.yml SCENE [--reference NAME|LABEL] [options]\n"
-    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n\n"
+    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n"
+    "       pcl_ibs classify scans --model M.yml SCAN... [--table LABEL] [options]\n\n"
     "train    descriptors of every pair of DATASET (computed once, cached in the data set),\n"
     "         each feature type scaled to [0, 1], C-SVC with RBF kernel; C and gamma by 5-fold\n"
     "         cross-validation and hierarchical grid search (thesis 4.1.2); the model is saved.\n"
@@ -36,12 +38,18 @@ const char* kUsage =
     "report   thesis table 4.2 (rows S, C, S+C; feature sets P, PDI, PDD, PDDB, DIS; 70/30\n"
     "         split) and table 4.3 beside the thesis's numbers, per-class accuracy, and the\n"
     "         PDDB and DIS confusion matrices as PNG; with --test, the S+C models are also\n"
-    "         scored on DATASET2 (a data set generated with another seed).\n\n"
+    "         scored on DATASET2 (a data set generated with another seed).\n"
+    "scans    predict on each labelled tabletop SCAN (up: the normal of the table's plane)\n"
+    "         and score the support relations (X on_top_of Y, Y supports X) against those\n"
+    "         its ground-truth segmentation implies (who rests on whom); a line per scan:\n"
+    "         right / total, support claimed where there is none, table pairs taken for\n"
+    "         interlocked, seconds; with the relations missed.\n\n"
     "options:\n"
     "  --model M             model file (.yml, .xml or .json; train writes, predict reads)\n"
     "  --features SET        P, PDI, PDD, PDDB (default) or DIS\n"
     "  --output F|DIR        predict: JSON file (default: stdout); report: folder (required)\n"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
+    "  --table LABEL         scans: the table's label (default 1, as --label-scheme mosd gives)\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
     "  --up x,y,z            predict: the scene's up axis (default: the scene's)\n"
     "  --up-from NAME|LABEL  predict: up = normal of this object's plane (a scan's table)\n"
@@ -231,8 +239,15 @@ int classify(const Options& opt) {
     opt.requireOnly(allowed, "classify predict");
     return predict(opt);
   }
-  throw UsageError("expected 'classify train', 'classify predict' or 'classify report' "
-                   "(see --help)");
+  if (what == "scans") {
+    std::set<std::string> allowed = sceneValuedOptions();
+    allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
+    allowed.insert(scansOptions().begin(), scansOptions().end());
+    opt.requireOnly(allowed, "classify scans");
+    return scans(opt);
+  }
+  throw UsageError("expected 'classify train', 'classify predict', 'classify report' or "
+                   "'classify scans' (see --help)");
 }
 
 } // namespace
@@ -242,6 +257,7 @@ int runClassify(int argc, char** argv) {
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
                  "split-seed", "max-rounds"});
   valued.insert(upOptions().begin(), upOptions().end());
+  valued.insert(scansOptions().begin(), scansOptions().end());
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =
