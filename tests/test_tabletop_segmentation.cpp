@@ -291,6 +291,50 @@ TEST(SupportPlane, UpIsTheTableTopNormalTowardTheObjectsInAnyPose) {
                pcl::ibs::SceneError);
 }
 
+TEST(SupportPlane, CompletionFillsTheHolesAScanLeavesInTheTable) {
+  // A 1 x 1 m table top at z = 0 sampled every 5 mm (cell centres), with a 20 x 20 cm hole
+  // where a box stands (its footprint) and a 20 x 20 cm one behind it (its shadow); the box
+  // (label 2) is seen from above. Completion puts one point in each empty 5 mm cell of the
+  // table, on its plane: 40 x 80 = 3200 points, all in the holes, none elsewhere.
+  const float step = 0.005f;
+  auto inHole = [](float x, float y) { return x > -0.1f && x < 0.1f && y > -0.1f && y < 0.3f; };
+  auto table = std::make_shared<Cloud>();
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) {
+      const float x = -0.5f + (i + 0.5f) * step, y = -0.5f + (j + 0.5f) * step;
+      if (!inHole(x, y))
+        table->push_back(pcl::PointXYZ(x, y, 0.f));
+    }
+  auto box = std::make_shared<Cloud>();
+  addBox(*box, Box{{0.f, 0.f, 0.06f}, {0.2f, 0.2f, 0.1f}}, 0.01f);
+  pcl::ibs::Scene scene;
+  scene.source = "holes";
+  scene.objects.resize(2);
+  scene.objects[0].label = 1;
+  scene.objects[0].name = "table";
+  scene.objects[0].cloud = table;
+  scene.objects[1].label = 2;
+  scene.objects[1].name = "box";
+  scene.objects[1].cloud = box;
+  const std::size_t before = table->size();
+
+  // The plane's origin and axes are the completion's own; its cells need not align with the
+  // sampling grid, so a hole's border cells may or may not hold a table point: 3200 +- a row.
+  const std::size_t added = pcl::ibs::completeSupportPlane(scene, 1);
+  EXPECT_NEAR(static_cast<double>(added), 3200.0, 2 * (80.0 + 40.0));
+  const Cloud& completed = *scene.objects[0].cloud;
+  ASSERT_EQ(completed.size(), before + added);
+  std::size_t in_holes = 0;
+  for (std::size_t k = before; k < completed.size(); ++k) {
+    const auto& p = completed[k];
+    EXPECT_NEAR(p.z, 0.f, 1e-4f);
+    in_holes += inHole(p.x, p.y) ? 1 : 0;
+  }
+  EXPECT_GE(in_holes + 2 * (80 + 40), added) << "the added points lie in the holes";
+  EXPECT_EQ(pcl::ibs::completeSupportPlane(scene, 1), 0u) << "nothing left to fill";
+  EXPECT_EQ(scene.objects[1].cloud, box) << "the box is untouched";
+}
+
 TEST(SceneSegmentation, ErrorsAreSceneErrors) {
   pcl::ibs::Scene labelled; // no unlabelled cloud
   labelled.source = "labelled.pcd";

@@ -41,6 +41,8 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   } else {
     out.scene = input;
   }
+  if (support_)
+    out.support_points_added = completeSupportPlane(out.scene, *support_);
   const Scene& scene = out.scene;
   requireAtLeastTwoObjects(scene);
   if (other_ && !reference_)

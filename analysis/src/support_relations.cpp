@@ -19,7 +19,10 @@ using Cell = std::pair<long, long>;
 struct PlanView {
   std::map<Cell, std::pair<float, float>> cells; ///< cell -> (lowest, highest)
   float base = 0.f;
-  float top = 0.f; ///< the height below which all but base_percentile of its points lie
+  float top = 0.f;    ///< the height below which all but base_percentile of its points lie
+  float middle = 0.f; ///< the median height
+  Cell lo, hi;        ///< plan bounds, in cells
+  Cell centre;        ///< the cell of the plan centroid
 };
 
 PlanView planView(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3f& up,
@@ -41,7 +44,22 @@ PlanView planView(const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vect
       it->second.second = std::max(it->second.second, h);
     }
   }
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  view.lo = {std::numeric_limits<long>::max(), std::numeric_limits<long>::max()};
+  view.hi = {std::numeric_limits<long>::min(), std::numeric_limits<long>::min()};
+  for (const auto& [cell, range] : view.cells) {
+    view.lo = {std::min(view.lo.first, cell.first), std::min(view.lo.second, cell.second)};
+    view.hi = {std::max(view.hi.first, cell.first), std::max(view.hi.second, cell.second)};
+  }
+  for (const auto& point : cloud)
+    sum += Eigen::Vector2d(point.getVector3fMap().dot(u), point.getVector3fMap().dot(v));
+  if (!cloud.empty())
+    view.centre = {static_cast<long>(std::floor(sum.x() / cloud.size() / p.cell_size)),
+                   static_cast<long>(std::floor(sum.y() / cloud.size() / p.cell_size))};
   if (!heights.empty()) {
+    const auto m = heights.size() / 2;
+    std::nth_element(heights.begin(), heights.begin() + m, heights.end());
+    view.middle = heights[m];
     const auto k = static_cast<std::size_t>(p.base_percentile * (heights.size() - 1));
     std::nth_element(heights.begin(), heights.begin() + k, heights.end());
     view.base = heights[k];
@@ -82,7 +100,13 @@ std::vector<SupportRelation> findSupportRelations(const Scene& scene, const Eige
             (y_flat || high > y.base + params.base_band))
           ++contacts;
       }
-      if (contacts >= params.min_contact_cells)
+      // A flat support (a table) is a plane under everything over it: X rests on it when X's
+      // base is at its height over its plan extent, even where the scan saw no contact (X's
+      // foot hidden behind another object).
+      const bool on_plane = y_flat && std::abs(x.base - y.middle) <= params.max_gap &&
+                            y.lo.first <= x.centre.first && x.centre.first <= y.hi.first &&
+                            y.lo.second <= x.centre.second && x.centre.second <= y.hi.second;
+      if (contacts >= params.min_contact_cells || on_plane)
         out.push_back({x_label, y_label, contacts});
     }
   return out;

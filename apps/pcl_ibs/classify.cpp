@@ -1,5 +1,6 @@
 // pcl_ibs classify: the 16-class relationship classifier of thesis 4.1 (train on a pair data set,
 // predict the relations of a scene's objects, report table 4.2 / 4.3 on the project's data).
+#include "classify_pipeline.h"
 #include "classify_report.h"
 #include "classify_scans.h"
 #include "commands.h"
@@ -47,10 +48,14 @@ const char* kUsage =
     "options:\n"
     "  --model M             model file (.yml, .xml or .json; train writes, predict reads)\n"
     "  --features SET        P, PDI, PDD, PDDB (default) or DIS\n"
-    "  --output F|DIR        predict: JSON file (default: stdout); report: folder (required)\n"
+    "  --output F|DIR        predict, scans: JSON file (predict's default: stdout); report:\n"
+    "                        folder (required)\n"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
     "  --table LABEL         scans: the table's label (default 1, as --label-scheme mosd gives)\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
+    "  --complete-support LABEL  predict, scans: complete this object's plane (a scan's\n"
+    "                        table) under and behind the objects, where the sensor did not\n"
+    "                        see it, before the IBS\n"
     "  --up x,y,z            predict: the scene's up axis (default: the scene's)\n"
     "  --up-from NAME|LABEL  predict: up = normal of this object's plane (a scan's table)\n"
     "  --ibs-samples N       importance samples per IBS (default {ibs_samples}; predict: the "
@@ -148,21 +153,11 @@ int predict(const Options& opt) {
   if (opt.has("up"))
     parseAxis("up", opt.get("up")); // checked before the long part; --up-from after loading
 
-  auto classifier = std::make_shared<pcl::ibs::RelationClassifier>();
-  if (!classifier->load(model_path))
-    throw std::runtime_error(classifier->getLastError());
+  const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
   // Describe the scene the way the training pairs were described (the model's parameters),
   // unless the options say otherwise.
-  pcl::ibs::SceneRelationPipeline pipeline;
-  pipeline.setClassifier(classifier);
-  pcl::ibs::PairDescriptionParameters params = pipeline.getParameters();
-  applySceneOptions(opt, params.sampling, params.ibs);
-  params.relation.ibs_samples =
-      opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
-  if (opt.has("seed"))
-    params.relation.seed = params.sampling.seed;
-  pipeline.setParameters(params);
-  pipeline.setNumberOfThreads(static_cast<unsigned>(opt.getCount("threads", 0, 1024)));
+  pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
+  const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
 
   Progress progress(opt.has("quiet"));
   loadSceneObjects(*run, progress);
@@ -194,6 +189,7 @@ int predict(const Options& opt) {
                       {"descriptor_parameters", pcl::ibs::parametersKey(params)},
                       {"up", {up.x(), up.y(), up.z()}},
                       {"small_clusters", smallClustersJson(run->small_clusters)},
+                      {"support_points_added", result.support_points_added},
                       {"relations", relations},
                       {"timings_ms", run->timings}})
           .dump(1);
@@ -235,7 +231,8 @@ int classify(const Options& opt) {
     std::set<std::string> allowed = sceneValuedOptions();
     allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
     allowed.insert(upOptions().begin(), upOptions().end());
-    allowed.insert({"model", "output", "reference", "ibs-samples", "threads"});
+    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
+    allowed.insert({"output", "reference"});
     opt.requireOnly(allowed, "classify predict");
     return predict(opt);
   }
@@ -243,6 +240,7 @@ int classify(const Options& opt) {
     std::set<std::string> allowed = sceneValuedOptions();
     allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
     allowed.insert(scansOptions().begin(), scansOptions().end());
+    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
     opt.requireOnly(allowed, "classify scans");
     return scans(opt);
   }
@@ -258,6 +256,7 @@ int runClassify(int argc, char** argv) {
                  "split-seed", "max-rounds"});
   valued.insert(upOptions().begin(), upOptions().end());
   valued.insert(scansOptions().begin(), scansOptions().end());
+  valued.insert(pipelineOptions().begin(), pipelineOptions().end());
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =

@@ -1,5 +1,6 @@
 #include "classify_scans.h"
 
+#include "classify_pipeline.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
@@ -12,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,6 +33,9 @@ struct ScanScore {
   std::size_t false_support = 0; ///< on_top_of / supports predicted where there is no support
   std::size_t table_interlocked = 0;
   double seconds = 0.0;
+  /** CPU time of all threads: on a machine shared with other work, cpu_seconds / cores is what
+   * the scan takes on that many idle cores. */
+  double cpu_seconds = 0.0;
   nlohmann::json misses = nlohmann::json::array();
   nlohmann::json false_claims = nlohmann::json::array();
 };
@@ -53,7 +58,7 @@ int classIdOf(const pcl::ibs::RelationClassifier& classifier, const std::string&
 } // namespace
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"model", "output", "threads", "table"};
+  static const std::set<std::string> o = {"output", "table"};
   return o;
 }
 
@@ -61,36 +66,27 @@ int scans(const Options& opt) {
   if (opt.positional().size() < 2)
     throw UsageError("expected 'pcl_ibs classify scans --model M SCAN...' (see --help)");
   const std::string model_path = opt.get("model");
-  if (model_path.empty())
-    throw UsageError("--model M is required");
   if (opt.has("output"))
     checkWritableOutput(opt.get("output"), opt.has("overwrite"));
   const auto table = static_cast<std::uint32_t>(opt.getCount("table", 1, 0xffffffffUL));
-  auto classifier = std::make_shared<pcl::ibs::RelationClassifier>();
-  if (!classifier->load(model_path))
-    throw std::runtime_error(classifier->getLastError());
+  const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
   const int on_top_of = classIdOf(*classifier, "on_top_of"),
             supports = classIdOf(*classifier, "supports"),
             interlocked = classIdOf(*classifier, "interlocked");
   if (on_top_of == 0 || supports == 0)
     throw std::runtime_error("model '" + model_path + "' has no classes on_top_of and supports");
 
-  pcl::ibs::SceneRelationPipeline pipeline;
-  pipeline.setClassifier(classifier);
-  pcl::ibs::PairDescriptionParameters params = pipeline.getParameters();
-  pcl::ibs::IBSParameters ibs = params.ibs;
-  applySceneOptions(opt, params.sampling, ibs);
-  params.ibs = ibs;
-  pipeline.setParameters(params);
-  pipeline.setNumberOfThreads(static_cast<unsigned>(opt.getCount("threads", 0, 1024)));
+  const pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
+  const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
 
   ScanScore all;
   nlohmann::json per_scan = nlohmann::json::array();
-  std::printf("%-14s %7s %13s %9s %12s %7s\n", "scan", "objects", "support right", "false",
-              "table interl", "seconds");
+  std::printf("%-14s %7s %13s %9s %12s %7s %7s\n", "scan", "objects", "support right", "false",
+              "table interl", "seconds", "cpu s");
   for (std::size_t i = 1; i < opt.positional().size(); ++i) {
     const std::string path = opt.positional()[i];
     const auto start = Clock::now();
+    const std::clock_t cpu_start = std::clock();
     std::unique_ptr<SceneRun> run = parseSceneOptions(opt, path);
     Progress quiet(true);
     loadSceneObjects(*run, quiet);
@@ -99,6 +95,7 @@ int scans(const Options& opt) {
     const pcl::ibs::SceneRelations result = pipeline.compute(scene);
     ScanScore score;
     score.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    score.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     score.objects = scene.objects.size();
 
     // The directed relations the ground truth implies: X on_top_of Y and Y supports X.
@@ -141,9 +138,9 @@ int scans(const Options& opt) {
         ++score.table_interlocked;
     }
     const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f\n", name.c_str(), score.objects,
+    std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f %7.1f\n", name.c_str(), score.objects,
                 score.right, score.truth, score.false_support, score.table_interlocked,
-                score.seconds);
+                score.seconds, score.cpu_seconds);
     for (const auto& m : score.misses)
       std::printf("    missed: %s %s %s (predicted %s)\n",
                   m["reference"].get<std::string>().c_str(),
@@ -163,6 +160,7 @@ int scans(const Options& opt) {
                         {"false_support", score.false_support},
                         {"table_interlocked", score.table_interlocked},
                         {"seconds", score.seconds},
+                        {"cpu_seconds", score.cpu_seconds},
                         {"misses", score.misses},
                         {"false_claims", score.false_claims}});
     all.objects += score.objects;
@@ -171,10 +169,11 @@ int scans(const Options& opt) {
     all.false_support += score.false_support;
     all.table_interlocked += score.table_interlocked;
     all.seconds += score.seconds;
+    all.cpu_seconds += score.cpu_seconds;
   }
-  std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f  (%.1f %% right)\n", "all", all.objects,
-              all.right, all.truth, all.false_support, all.table_interlocked, all.seconds,
-              all.truth ? 100.0 * all.right / all.truth : 0.0);
+  std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f %7.1f  (%.1f %% right)\n", "all",
+              all.objects, all.right, all.truth, all.false_support, all.table_interlocked,
+              all.seconds, all.cpu_seconds, all.truth ? 100.0 * all.right / all.truth : 0.0);
   if (opt.has("output")) {
     std::ofstream out(opt.get("output"));
     out << nlohmann::json({{"model", model_path},

@@ -3,11 +3,18 @@
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/scene_io.h>
 
+#include <pcl/common/common.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/extract_polygonal_prism_data.h>
 #include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/surface/convex_hull.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
+#include <utility>
 
 namespace pcl {
 namespace ibs {
@@ -80,8 +87,17 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr objectPoints(const SceneObject& o) {
 
 } // namespace
 
-Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
-                               float distance_threshold) {
+namespace {
+
+/** The support's plane (RANSAC), oriented toward the other objects' centroid, and its inliers. */
+struct SupportPlane {
+  Eigen::Vector4f coefficients; ///< unit normal toward the objects, offset
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points;
+  pcl::PointIndices inliers;
+};
+
+SupportPlane fitSupportPlane(const Scene& scene, std::uint32_t support_label,
+                             float distance_threshold) {
   const std::string where = "'" + scene.source + "': ";
   const SceneObject* support = nullptr;
   Eigen::Vector3d others = Eigen::Vector3d::Zero();
@@ -101,26 +117,88 @@ Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
     throw SceneError(where + "no object with label " + std::to_string(support_label));
   if (other_points == 0)
     throw SceneError(where + "no other object to orient the support plane toward");
-  const auto points = objectPoints(*support);
+  SupportPlane plane;
+  plane.points = objectPoints(*support);
   pcl::SACSegmentation<pcl::PointXYZ> sac;
   sac.setModelType(pcl::SACMODEL_PLANE);
   sac.setMethodType(pcl::SAC_RANSAC);
   sac.setDistanceThreshold(distance_threshold);
   sac.setMaxIterations(1000);
-  sac.setInputCloud(points);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients plane;
-  if (points->size() >= 3)
-    sac.segment(inliers, plane);
-  if (inliers.indices.size() < 3 || plane.values.size() < 4)
+  sac.setInputCloud(plane.points);
+  pcl::ModelCoefficients model;
+  if (plane.points->size() >= 3)
+    sac.segment(plane.inliers, model);
+  if (plane.inliers.indices.size() < 3 || model.values.size() < 4)
     throw SceneError(where + "object '" + support->name + "' has no plane to take as the support");
   // The sign of the signed distance of the others' centroid says which side is up.
-  const Eigen::Vector4f coefficients(plane.values[0], plane.values[1], plane.values[2],
-                                     plane.values[3]);
-  const Eigen::Vector3f normal = coefficients.head<3>().normalized();
+  plane.coefficients =
+      Eigen::Vector4f(model.values[0], model.values[1], model.values[2], model.values[3]);
+  plane.coefficients /= plane.coefficients.head<3>().norm();
   const Eigen::Vector3f centroid = (others / static_cast<double>(other_points)).cast<float>();
-  const float side = coefficients.head<3>().dot(centroid) + coefficients[3];
-  return side >= 0.f ? normal : Eigen::Vector3f(-normal);
+  if (plane.coefficients.head<3>().dot(centroid) + plane.coefficients[3] < 0.f)
+    plane.coefficients = -plane.coefficients;
+  return plane;
+}
+
+} // namespace
+
+Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
+                               float distance_threshold) {
+  return fitSupportPlane(scene, support_label, distance_threshold).coefficients.head<3>();
+}
+
+std::size_t completeSupportPlane(Scene& scene, std::uint32_t support_label, float spacing,
+                                 float distance_threshold) {
+  for (const auto& o : scene.objects)
+    if (o.label == support_label && !o.cloud)
+      return 0; // a mesh has no holes where a sensor did not see
+  const SupportPlane plane = fitSupportPlane(scene, support_label, distance_threshold);
+  const Eigen::Vector3f n = plane.coefficients.head<3>();
+  const Eigen::Vector3f u = n.unitOrthogonal(), v = n.cross(u);
+  const Eigen::Vector3f origin = -plane.coefficients[3] * n; // the plane's point nearest 0
+  // The inliers in plane coordinates (x = u, y = v), their convex hull, and the occupied cells.
+  auto flat = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto i : plane.inliers.indices) {
+    const Eigen::Vector3f d = (*plane.points)[i].getVector3fMap() - origin;
+    flat->push_back(pcl::PointXYZ(d.dot(u), d.dot(v), 0.f));
+  }
+  pcl::PointCloud<pcl::PointXYZ> hull;
+  pcl::ConvexHull<pcl::PointXYZ> hull_builder;
+  hull_builder.setDimension(2);
+  hull_builder.setInputCloud(flat);
+  hull_builder.reconstruct(hull);
+  if (hull.size() < 3)
+    return 0;
+  auto cellOf = [&](float a, float b) {
+    return std::make_pair(static_cast<long>(std::floor(a / spacing)),
+                          static_cast<long>(std::floor(b / spacing)));
+  };
+  std::set<std::pair<long, long>> occupied;
+  for (const auto& p : *plane.points) {
+    const Eigen::Vector3f d = p.getVector3fMap() - origin;
+    occupied.insert(cellOf(d.dot(u), d.dot(v)));
+  }
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D(hull, lo, hi);
+  SceneObject& support =
+      *std::find_if(scene.objects.begin(), scene.objects.end(),
+                    [&](const SceneObject& o) { return o.label == support_label; });
+  auto completed = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*plane.points);
+  std::size_t added = 0;
+  for (long i = cellOf(lo.x(), 0).first; i <= cellOf(hi.x(), 0).first; ++i)
+    for (long j = cellOf(0, lo.y()).second; j <= cellOf(0, hi.y()).second; ++j) {
+      const pcl::PointXYZ centre((i + 0.5f) * spacing, (j + 0.5f) * spacing, 0.f);
+      if (occupied.count({i, j}) || !pcl::isXYPointIn2DXYPolygon(centre, hull))
+        continue;
+      const Eigen::Vector3f p = origin + centre.x * u + centre.y * v;
+      completed->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+      ++added;
+    }
+  if (added) {
+    support.cloud = completed;
+    support.mesh.reset();
+  }
+  return added;
 }
 
 } // namespace ibs

@@ -61,6 +61,8 @@ struct SceneRelations {
   std::vector<SceneRelation> relations;
   /** Clusters of an unlabelled scan too small to be objects (merged or dropped). */
   std::vector<SmallCluster> small_clusters;
+  /** Points added to the support's plane (setSupportCompletion). */
+  std::size_t support_points_added = 0;
   double segment_ms = 0.0;  ///< segmentation of an unlabelled scan (0 otherwise)
   double describe_ms = 0.0; ///< the pairs' IBS, descriptors and classes
 };
@@ -90,6 +92,11 @@ public:
   void setOtherObject(std::uint32_t label) { other_ = label; }
   void clearOtherObject() { other_.reset(); }
 
+  /** Before the IBS, complete the plane of this object (a scan's table: completeSupportPlane,
+   * scene_segmentation.h) under and behind the objects, where the sensor did not see it. */
+  void setSupportCompletion(std::uint32_t label) { support_ = label; }
+  void clearSupportCompletion() { support_.reset(); }
+
   /** Keep each pair's importance samples in SceneRelation::importance_samples (default off). */
   void setKeepImportanceSamples(bool keep) { keep_importance_samples_ = keep; }
   bool getKeepImportanceSamples() const { return keep_importance_samples_; }
@@ -115,6 +122,7 @@ private:
   RelationClassifier::ConstPtr classifier_;
   std::optional<std::uint32_t> reference_;
   std::optional<std::uint32_t> other_;
+  std::optional<std::uint32_t> support_;
   bool keep_importance_samples_ = false;
   unsigned threads_ = 0;
   ProgressCallback progress_;

@@ -13,8 +13,11 @@
  * base), Y's point is not (two objects' feet side by side are no contact). A one-sided scan hides
  * Y's top under X, but X's visible bottom edge stands over the visible top of Y around it, so the
  * cells along X's rim see the contact. X rests on Y if at least `min_contact_cells` cells are
- * contacts. A box beside a box fails (its lowest points are at table height, far below the other's
- * top), a box on a box passes, and a box on a box on the table rests on the box only.
+ * contacts, or if Y is flat and X's base is within `max_gap` of Y's median height with X's plan
+ * centroid inside Y's plan bounds: a table is a plane under all that stands on it, also where
+ * the scan saw no contact (a foot hidden behind another object). A box beside a box fails (its
+ * lowest points are at table height, far below the other's top), a box on a box passes, and a box
+ * on a box on the table rests on the box only.
  */
 #include <pcl/ibs/scene.h>
 

@@ -31,5 +31,18 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
 Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
                                float distance_threshold = 0.01f);
 
+/**
+ * Completes the support's plane where a one-sided scan leaves it empty: under each object (its
+ * footprint) and behind it (its shadow from the sensor). The IBS of a table with such holes
+ * passes through them and closes loops around the objects' feet (b1 > 0, read as `encircles` or
+ * `interlocked`); a real table has no holes. The plane is the one supportPlaneUp fits to object
+ * \a support_label; every cell of a `spacing` grid inside the convex hull (in the plane) of its
+ * inliers that holds none of the object's points gets one point on the plane at its centre.
+ * Returns the number of points added (0 if nothing was missing, or the support is a mesh).
+ * \throws SceneError as supportPlaneUp.
+ */
+std::size_t completeSupportPlane(Scene& scene, std::uint32_t support_label, float spacing = 0.005f,
+                                 float distance_threshold = 0.01f);
+
 } // namespace ibs
 } // namespace pcl
