@@ -67,7 +67,7 @@ const char* kUsage =
     "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
     "  --quiet               no progress\n"
-    "predict also takes the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
+    "predict and scans also take the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
 
 pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
   pcl::ibs::FeatureSet set = pcl::ibs::FeatureSet::PDDB;
