@@ -105,6 +105,44 @@ TEST(TabletopSegmentation, SyntheticTableWithTwoBoxes) {
   EXPECT_EQ(seg.getClusters().size(), 2u);
 }
 
+TEST(TabletopSegmentation, ClustersTooSmallForTheSceneAreMergedOrDropped) {
+  // Two 2 cm cubes of points (5 x 5 x 5 at 5 mm, 3.5 cm across; more than PCL's 100-point
+  // floor, less than a quarter of the big box's 15 cm): one 3 cm beside the big box (beyond
+  // the 2 cm cluster tolerance, within its own extent: a cut-off piece), one 20 cm from anything.
+  TableScene scene;
+  addBox(*scene.cloud, Box{{-0.115f, 0.1f, 0.03f}, {0.025f, 0.025f, 0.025f}}, 0.005f);
+  addBox(*scene.cloud, Box{{0.2f, 0.3f, 0.03f}, {0.025f, 0.025f, 0.025f}}, 0.005f);
+  pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> out;
+
+  seg.setMinRelativeExtent(0.0); // every cluster an object: the two boxes and the two pieces
+  seg.segment(out);
+  EXPECT_EQ(seg.getClusters().size(), 4u);
+  EXPECT_TRUE(seg.getSmallClusters().empty());
+
+  seg.setMinRelativeExtent(0.25);
+  seg.segment(out);
+  const auto groups = byLabel(out);
+  ASSERT_EQ(groups.size(), 3u) << "table and the two boxes";
+  // The boxes less their bottom layers, 5 mm up, which the plane takes.
+  EXPECT_EQ(groups.at(2).size(), 900u + 125u) << "the big box with the piece beside it";
+  EXPECT_EQ(groups.at(3).size(), 8u * 6u * 11u) << "the small box as it was";
+  const auto& small = seg.getSmallClusters();
+  ASSERT_EQ(small.size(), 2u);
+  for (const auto& c : small) {
+    EXPECT_EQ(c.points, 125u);
+    EXPECT_NEAR(c.extent, 0.02f * std::sqrt(3.f), 1e-4f);
+    EXPECT_NEAR(c.largest_extent, Eigen::Vector3f(0.09f, 0.09f, 0.08f).norm(), 1e-4f);
+  }
+  const auto near = small[0].merged_into ? small[0] : small[1];
+  const auto far = small[0].merged_into ? small[1] : small[0];
+  EXPECT_EQ(near.merged_into, 2u);
+  EXPECT_NEAR(near.gap, 0.03f, 1e-3f);
+  EXPECT_EQ(far.merged_into, 0u) << "dropped";
+  EXPECT_GT(far.gap, 0.15f);
+}
+
 TEST(TabletopSegmentation, SensorSideWinsOverClutterBelowTheTable) {
   // Under a real table there is often more (floor, chair) than on it: a big blob 30 cm below
   // must not be mistaken for the objects when the sensor looks down from above.
@@ -167,30 +205,38 @@ TEST(TabletopSegmentation, FailuresLeaveOutputEmpty) {
   EXPECT_TRUE(seg.getPlaneInliers().indices.empty());
 }
 
-TEST(TabletopSegmentation, RealMugScan) {
+TEST(TabletopSegmentation, RealMugScanIsTheTableTheMugAndADroppedFragment) {
+  // PCL's stereo scan of a mug on a table: Euclidean clustering finds the table, the mug
+  // (15,596 points, 20 cm across its bounds' diagonal) and a 238-point fragment 2.7 cm across,
+  // 3.5 cm in front of the mug's foot: at the scan's scale no object, and too far from the mug
+  // to be a piece of it.
   const std::string path = pcl_ibs_test::dataDir() + "/scans/table_scene_mug_stereo_textured.pcd";
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBA>>();
   ASSERT_EQ(pcl::io::loadPCDFile(path, *cloud), 0);
   pcl::ibs::TabletopSegmentation<pcl::PointXYZRGBA> seg;
   seg.setInputCloud(cloud);
   pcl::PointCloud<pcl::PointXYZL> out;
+  seg.setMinRelativeExtent(0.0);
   seg.segment(out);
-  ASSERT_FALSE(out.empty());
+  ASSERT_EQ(seg.getClusters().size(), 2u) << "the mug and the fragment";
+  EXPECT_EQ(seg.getClusters()[1].indices.size(), 238u);
+
+  seg.setMinRelativeExtent(0.25);
+  seg.segment(out);
   const auto groups = byLabel(out);
-  ASSERT_GE(groups.size(), 2u); // the table and at least one object
-  const auto& n = seg.getPlaneCoefficients().values;
-  std::cout << "mug scan: " << cloud->size() << " points; plane (" << n[0] << ", " << n[1] << ", "
-            << n[2] << ", " << n[3] << ") with " << groups.at(1).size() << " points;";
-  for (const auto& [label, points] : groups) {
-    if (label == 1)
-      continue;
-    const Eigen::Vector3f c = centroidOf(points);
-    Eigen::Vector4f lo, hi;
-    pcl::getMinMax3D(points, lo, hi);
-    std::cout << " cluster " << label << ": " << points.size() << " points at (" << c.transpose()
-              << "), extent (" << (hi - lo).head<3>().transpose() << ");";
-  }
-  std::cout << "\n";
+  ASSERT_EQ(groups.size(), 2u) << "the table and the mug";
+  Eigen::Vector4f lo, hi;
+  pcl::getMinMax3D(groups.at(2), lo, hi);
+  const Eigen::Vector3f size = (hi - lo).head<3>();
+  // A mug: about 13 x 12 x 9 cm in the camera's frame (handle included).
+  EXPECT_GT(size.minCoeff(), 0.05f);
+  EXPECT_LT(size.maxCoeff(), 0.2f);
+  ASSERT_EQ(seg.getSmallClusters().size(), 1u);
+  const auto& fragment = seg.getSmallClusters()[0];
+  EXPECT_EQ(fragment.points, 238u);
+  EXPECT_EQ(fragment.merged_into, 0u) << "dropped";
+  EXPECT_LT(fragment.extent, 0.25f * fragment.largest_extent);
+  EXPECT_GT(fragment.gap, fragment.extent);
 }
 
 TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
@@ -200,7 +246,7 @@ TEST(SceneSegmentation, UnlabelledScanBecomesTableAndObjects) {
   const pcl::ibs::Scene scene = pcl::ibs::segmentUnlabelledScene(scan);
   EXPECT_FALSE(scene.unlabelled);
   EXPECT_EQ(scene.source, path);
-  ASSERT_GE(scene.objects.size(), 2u);
+  ASSERT_EQ(scene.objects.size(), 2u) << "the table and the mug (the fragment dropped)";
   EXPECT_EQ(scene.objects[0].name, "table");
   EXPECT_EQ(scene.objects[0].label, 1u);
   EXPECT_EQ(scene.objects[1].name, "object_1");
@@ -243,6 +289,50 @@ TEST(SupportPlane, UpIsTheTableTopNormalTowardTheObjectsInAnyPose) {
     }
   EXPECT_THROW(pcl::ibs::supportPlaneUp(slabAndCube(Eigen::Affine3f::Identity()), 7),
                pcl::ibs::SceneError);
+}
+
+TEST(SupportPlane, CompletionFillsTheHolesAScanLeavesInTheTable) {
+  // A 1 x 1 m table top at z = 0 sampled every 5 mm (cell centres), with a 20 x 20 cm hole
+  // where a box stands (its footprint) and a 20 x 20 cm one behind it (its shadow); the box
+  // (label 2) is seen from above. Completion puts one point in each empty 5 mm cell of the
+  // table, on its plane: 40 x 80 = 3200 points, all in the holes, none elsewhere.
+  const float step = 0.005f;
+  auto inHole = [](float x, float y) { return x > -0.1f && x < 0.1f && y > -0.1f && y < 0.3f; };
+  auto table = std::make_shared<Cloud>();
+  for (int i = 0; i < 200; ++i)
+    for (int j = 0; j < 200; ++j) {
+      const float x = -0.5f + (i + 0.5f) * step, y = -0.5f + (j + 0.5f) * step;
+      if (!inHole(x, y))
+        table->push_back(pcl::PointXYZ(x, y, 0.f));
+    }
+  auto box = std::make_shared<Cloud>();
+  addBox(*box, Box{{0.f, 0.f, 0.06f}, {0.2f, 0.2f, 0.1f}}, 0.01f);
+  pcl::ibs::Scene scene;
+  scene.source = "holes";
+  scene.objects.resize(2);
+  scene.objects[0].label = 1;
+  scene.objects[0].name = "table";
+  scene.objects[0].cloud = table;
+  scene.objects[1].label = 2;
+  scene.objects[1].name = "box";
+  scene.objects[1].cloud = box;
+  const std::size_t before = table->size();
+
+  // The plane's origin and axes are the completion's own; its cells need not align with the
+  // sampling grid, so a hole's border cells may or may not hold a table point: 3200 +- a row.
+  const std::size_t added = pcl::ibs::completeSupportPlane(scene, 1);
+  EXPECT_NEAR(static_cast<double>(added), 3200.0, 2 * (80.0 + 40.0));
+  const Cloud& completed = *scene.objects[0].cloud;
+  ASSERT_EQ(completed.size(), before + added);
+  std::size_t in_holes = 0;
+  for (std::size_t k = before; k < completed.size(); ++k) {
+    const auto& p = completed[k];
+    EXPECT_NEAR(p.z, 0.f, 1e-4f);
+    in_holes += inHole(p.x, p.y) ? 1 : 0;
+  }
+  EXPECT_GE(in_holes + 2 * (80 + 40), added) << "the added points lie in the holes";
+  EXPECT_EQ(pcl::ibs::completeSupportPlane(scene, 1), 0u) << "nothing left to fill";
+  EXPECT_EQ(scene.objects[1].cloud, box) << "the box is untouched";
 }
 
 TEST(SceneSegmentation, ErrorsAreSceneErrors) {

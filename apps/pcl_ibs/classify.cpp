@@ -1,10 +1,13 @@
 // pcl_ibs classify: the 16-class relationship classifier of thesis 4.1 (train on a pair data set,
 // predict the relations of a scene's objects, report table 4.2 / 4.3 on the project's data).
+#include "classify_pipeline.h"
 #include "classify_report.h"
+#include "classify_scans.h"
 #include "commands.h"
 #include "dataset_descriptors.h"
 #include "options.h"
 #include "progress_bar.h"
+#include "relation_json.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
@@ -24,28 +27,57 @@ namespace {
 const char* kUsage =
     "usage: pcl_ibs classify train DATASET --model M.yml [--features SET] [options]\n"
     "       pcl_ibs classify predict --model M.yml SCENE [--reference NAME|LABEL] [options]\n"
-    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n\n"
+    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n"
+    "       pcl_ibs classify scans --model M.yml SCAN... [--table LABEL] [options]\n\n"
     "train    descriptors of every pair of DATASET (computed once, cached in the data set),\n"
     "         each feature type scaled to [0, 1], C-SVC with RBF kernel; C and gamma by 5-fold\n"
     "         cross-validation and hierarchical grid search (thesis 4.1.2); the model is saved.\n"
     "predict  the relation of every ordered object pair of SCENE that shares IBS (or of the\n"
-    "         reference object with every other), as JSON: class and per-class votes and\n"
-    "         decision values.\n"
+    "         reference object with every other), as JSON: class, per-class votes and\n"
+    "         decision values, and the descriptor (that of 'pcl_ibs features': the IBS of\n"
+    "         the two objects alone).\n"
     "report   thesis table 4.2 (rows S, C, S+C; feature sets P, PDI, PDD, PDDB, DIS; 70/30\n"
     "         split) and table 4.3 beside the thesis's numbers, per-class accuracy, and the\n"
     "         PDDB and DIS confusion matrices as PNG; with --test, the S+C models are also\n"
-    "         scored on DATASET2 (a data set generated with another seed). On a data set of\n"
-    "         'dataset pairs --generator honest' it writes the benchmark of issue 8 instead\n"
-    "         (DIR/benchmark.md, .json): P, PDI, PDD, PDDB beside the baselines DIS, DISN\n"
-    "         (DIS signed, normalised) and BOX (16 bounding-box numbers), on the plain and\n"
-    "         the hard-negative test pairs of a 70/30 split by group and on an\n"
-    "         out-of-distribution split.\n\n"
-    "options:\n"
-    "  --model M             model file (.yml, .xml or .json; train writes, predict reads)\n"
-    "  --features SET        P, PDI, PDD, PDDB (default), DIS, DISN, BOX or PDDBN\n"
-    "  --output F|DIR        predict: JSON file (default: stdout); report: folder (required)\n"
+    "         scored on DATASET2 (a data set generated with another seed). On a data set of
+"
+    "         'dataset pairs --generator honest' it writes the benchmark of issue 8 instead
+"
+    "         (DIR/benchmark.md, .json): P, PDI, PDD, PDDB beside the baselines DIS, DISN
+"
+    "         (DIS signed, normalised) and BOX (16 bounding-box numbers), on the plain and
+"
+    "         the hard-negative test pairs of a 70/30 split by group and on an
+"
+    "         out-of-distribution split.
+"
+    "scans    predict on each labelled tabletop SCAN (up: the normal of the table's plane)
+"
+    "         and score the support relations (X on_top_of Y, Y supports X) against those
+"
+    "         its ground-truth segmentation implies (who rests on whom); a line per scan:
+"
+    "         right / total, support claimed where there is none, table pairs taken for
+"
+    "         interlocked, seconds; with the relations missed.
+
+"
+    "options:
+"
+    "  --model M             model file (.yml, .xml or .json; train writes, predict reads)
+"
+    "  --features SET        P, PDI, PDD, PDDB (default), DIS, DISN, BOX or PDDBN
+"
+    "  --output F|DIR        predict, scans: JSON file (predict's default: stdout); report:
+"
+    "                        folder (required)
+"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
+    "  --table LABEL         scans: the table's label (default 1, as --label-scheme mosd gives)\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
+    "  --complete-support LABEL  predict, scans: complete this object's plane (a scan's\n"
+    "                        table) under and behind the objects, where the sensor did not\n"
+    "                        see it, before the IBS\n"
     "  --up x,y,z            predict: the scene's up axis (default: the scene's)\n"
     "  --up-from NAME|LABEL  predict: up = normal of this object's plane (a scan's table)\n"
     "  --ibs-samples N       importance samples per IBS (default {ibs_samples}; predict: the "
@@ -57,7 +89,7 @@ const char* kUsage =
     "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
     "  --quiet               no progress\n"
-    "predict also takes the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
+    "predict and scans also take the scene options of 'pcl_ibs compute' (--label-scheme, ...).\n";
 
 pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
   pcl::ibs::FeatureSet set = pcl::ibs::FeatureSet::PDDB;
@@ -105,20 +137,11 @@ int train(const Options& opt) {
   return 0;
 }
 
-/** A relation as JSON: who, and the class with its per-class votes and decision values (or why
- * there is none). */
+/** A relation as JSON: who, its descriptor and the class with its per-class votes and decision
+ * values (or why there is none). */
 nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene,
                             const pcl::ibs::RelationClassifier& classifier) {
-  auto name = [&](std::uint32_t label) {
-    for (const auto& o : scene.objects)
-      if (o.label == label)
-        return o.name;
-    return std::to_string(label);
-  };
-  nlohmann::json j = {{"reference", name(r.reference)},
-                      {"other", name(r.other)},
-                      {"reference_label", r.reference},
-                      {"other_label", r.other}};
+  nlohmann::json j = pairJson(r, scene);
   if (!r.described()) {
     j["class"] = nullptr;
     j["error"] = r.error;
@@ -134,6 +157,7 @@ nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Sc
   j["class"] = classifier.className(r.prediction.class_id);
   j["votes"] = votes;
   j["decision_values"] = decision;
+  j["descriptor"] = descriptorJson(r.descriptor);
   return j;
 }
 
@@ -151,21 +175,11 @@ int predict(const Options& opt) {
   if (opt.has("up"))
     parseAxis("up", opt.get("up")); // checked before the long part; --up-from after loading
 
-  auto classifier = std::make_shared<pcl::ibs::RelationClassifier>();
-  if (!classifier->load(model_path))
-    throw std::runtime_error(classifier->getLastError());
+  const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
   // Describe the scene the way the training pairs were described (the model's parameters),
   // unless the options say otherwise.
-  pcl::ibs::SceneRelationPipeline pipeline;
-  pipeline.setClassifier(classifier);
-  pcl::ibs::PairDescriptionParameters params = pipeline.getParameters();
-  applySceneOptions(opt, params.sampling, params.ibs);
-  params.relation.ibs_samples =
-      opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
-  if (opt.has("seed"))
-    params.relation.seed = params.sampling.seed;
-  pipeline.setParameters(params);
-  pipeline.setNumberOfThreads(static_cast<unsigned>(opt.getCount("threads", 0, 1024)));
+  pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
+  const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
 
   Progress progress(opt.has("quiet"));
   loadSceneObjects(*run, progress);
@@ -196,6 +210,8 @@ int predict(const Options& opt) {
                       {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
                       {"descriptor_parameters", pcl::ibs::parametersKey(params)},
                       {"up", {up.x(), up.y(), up.z()}},
+                      {"small_clusters", smallClustersJson(run->small_clusters)},
+                      {"support_points_added", result.support_points_added},
                       {"relations", relations},
                       {"timings_ms", run->timings}})
           .dump(1);
@@ -237,12 +253,21 @@ int classify(const Options& opt) {
     std::set<std::string> allowed = sceneValuedOptions();
     allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
     allowed.insert(upOptions().begin(), upOptions().end());
-    allowed.insert({"model", "output", "reference", "ibs-samples", "threads"});
+    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
+    allowed.insert({"output", "reference"});
     opt.requireOnly(allowed, "classify predict");
     return predict(opt);
   }
-  throw UsageError("expected 'classify train', 'classify predict' or 'classify report' "
-                   "(see --help)");
+  if (what == "scans") {
+    std::set<std::string> allowed = sceneValuedOptions();
+    allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
+    allowed.insert(scansOptions().begin(), scansOptions().end());
+    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
+    opt.requireOnly(allowed, "classify scans");
+    return scans(opt);
+  }
+  throw UsageError("expected 'classify train', 'classify predict', 'classify report' or "
+                   "'classify scans' (see --help)");
 }
 
 } // namespace
@@ -252,6 +277,8 @@ int runClassify(int argc, char** argv) {
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
                  "split-seed", "max-rounds"});
   valued.insert(upOptions().begin(), upOptions().end());
+  valued.insert(scansOptions().begin(), scansOptions().end());
+  valued.insert(pipelineOptions().begin(), pipelineOptions().end());
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =

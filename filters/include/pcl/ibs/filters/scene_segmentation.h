@@ -15,8 +15,10 @@ namespace ibs {
  * no object on it. */
 Scene segmentUnlabelledScene(const Scene& scene);
 
-/** As above with a configured segmenter (its input is replaced by the scene's cloud). */
-Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ> segmenter);
+/** As above with a configured segmenter (its input is replaced by the scene's cloud); afterwards
+ * it tells what was found, e.g. getSmallClusters(): the clusters merged into an object or
+ * dropped as too small to be objects at the scan's scale. */
+Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ>& segmenter);
 
 /**
  * The unit normal of the plane that RANSAC (pcl::SACSegmentation, inliers within
@@ -28,6 +30,19 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
  */
 Eigen::Vector3f supportPlaneUp(const Scene& scene, std::uint32_t support_label,
                                float distance_threshold = 0.01f);
+
+/**
+ * Completes the support's plane where a one-sided scan leaves it empty: under each object (its
+ * footprint) and behind it (its shadow from the sensor). The IBS of a table with such holes
+ * passes through them and closes loops around the objects' feet (b1 > 0, read as `encircles` or
+ * `interlocked`); a real table has no holes. The plane is the one supportPlaneUp fits to object
+ * \a support_label; every cell of a `spacing` grid inside the convex hull (in the plane) of its
+ * inliers that holds none of the object's points gets one point on the plane at its centre.
+ * Returns the number of points added (0 if nothing was missing, or the support is a mesh).
+ * \throws SceneError as supportPlaneUp.
+ */
+std::size_t completeSupportPlane(Scene& scene, std::uint32_t support_label, float spacing = 0.005f,
+                                 float distance_threshold = 0.01f);
 
 } // namespace ibs
 } // namespace pcl
