@@ -39,39 +39,22 @@ const char* kUsage =
     "report   thesis table 4.2 (rows S, C, S+C; feature sets P, PDI, PDD, PDDB, DIS; 70/30\n"
     "         split) and table 4.3 beside the thesis's numbers, per-class accuracy, and the\n"
     "         PDDB and DIS confusion matrices as PNG; with --test, the S+C models are also\n"
-    "         scored on DATASET2 (a data set generated with another seed). On a data set of
-"
-    "         'dataset pairs --generator honest' it writes the benchmark of issue 8 instead
-"
-    "         (DIR/benchmark.md, .json): P, PDI, PDD, PDDB beside the baselines DIS, DISN
-"
-    "         (DIS signed, normalised) and BOX (16 bounding-box numbers), on the plain and
-"
-    "         the hard-negative test pairs of a 70/30 split by group and on an
-"
-    "         out-of-distribution split.
-"
-    "scans    predict on each labelled tabletop SCAN (up: the normal of the table's plane)
-"
-    "         and score the support relations (X on_top_of Y, Y supports X) against those
-"
-    "         its ground-truth segmentation implies (who rests on whom); a line per scan:
-"
-    "         right / total, support claimed where there is none, table pairs taken for
-"
-    "         interlocked, seconds; with the relations missed.
-
-"
-    "options:
-"
-    "  --model M             model file (.yml, .xml or .json; train writes, predict reads)
-"
-    "  --features SET        P, PDI, PDD, PDDB (default), DIS, DISN, BOX or PDDBN
-"
-    "  --output F|DIR        predict, scans: JSON file (predict's default: stdout); report:
-"
-    "                        folder (required)
-"
+    "         scored on DATASET2 (a data set generated with another seed). On a data set of\n"
+    "         'dataset pairs --generator honest' it writes the benchmark of issue 8 instead\n"
+    "         (DIR/benchmark.md, .json): P, PDI, PDD, PDDB beside the baselines DIS, DISN\n"
+    "         (DIS signed, normalised) and BOX (16 bounding-box numbers), on the plain and\n"
+    "         the hard-negative test pairs of a 70/30 split by group and on an\n"
+    "         out-of-distribution split.\n"
+    "scans    predict on each labelled tabletop SCAN (up: the normal of the table's plane)\n"
+    "         and score the support relations (X on_top_of Y, Y supports X) against those\n"
+    "         its ground-truth segmentation implies (who rests on whom); a line per scan:\n"
+    "         right / total, support claimed where there is none, table pairs taken for\n"
+    "         interlocked, seconds; with the relations missed.\n\n"
+    "options:\n"
+    "  --model M             model file (.yml, .xml or .json; train writes, predict reads)\n"
+    "  --features SET        P, PDI, PDD, PDDB (default), DIS, DISN, BOX or PDDBN\n"
+    "  --output F|DIR        predict, scans: JSON file (predict's default: stdout); report:\n"
+    "                        folder (required)\n"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
     "  --table LABEL         scans: the table's label (default 1, as --label-scheme mosd gives)\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
