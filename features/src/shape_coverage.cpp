@@ -115,8 +115,11 @@ bool ShapeCoverage::compute(const Points& points, Eigen::MatrixXf& signatures,
           parameters_.variant == SCFVariant::PoleMagnitudes ? transform_->magnitudes(coefficients)
                                                             : transform_->energies(coefficients);
     });
-    timings_.cast_ms += millisecondsSince(cast_start) - millisecondsSince(transform_start);
-    timings_.transform_ms += millisecondsSince(transform_start);
+    const auto transform_end = std::chrono::steady_clock::now();
+    timings_.cast_ms +=
+        std::chrono::duration<double, std::milli>(transform_start - cast_start).count();
+    timings_.transform_ms +=
+        std::chrono::duration<double, std::milli>(transform_end - transform_start).count();
   }
   for (std::size_t i = 0; i < n; ++i)
     if (state[i] == SCFPointStatus::OnSurface || state[i] == SCFPointStatus::NotFinite)
