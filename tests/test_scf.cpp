@@ -8,6 +8,7 @@
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/scene_io.h>
 
+#include "query_points.h"
 #include "test_paths.h"
 
 #include <pcl/common/common.h>
@@ -75,18 +76,11 @@ TEST(SphericalHarmonicTransform, LowDegreePolynomialsHaveTheirClosedFormCoeffici
              SHT::coefficientIndex(3, 0), 4 * std::sqrt(kPi / 7), 1e-5);
 }
 
-/** Open-space query points around a box [lo, hi]: a shell of points 10-40 % of the size out. */
+/** Open-space query points around a box [lo, hi] (the shell of tests/support/query_points.h). */
 Cloud::Ptr pointsAround(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, int n) {
   auto points = std::make_shared<Cloud>();
-  const Eigen::Vector3f c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
-  for (int i = 0; i < n; ++i) {
-    const double u = (i + 0.5) / n, a = 2.399963229728653 * i; // golden-angle spiral
-    const Eigen::Vector3f d(std::sqrt(1 - (2 * u - 1) * (2 * u - 1)) * std::cos(a),
-                            std::sqrt(1 - (2 * u - 1) * (2 * u - 1)) * std::sin(a), 2 * u - 1);
-    const float reach = 1.1f + 0.3f * static_cast<float>((i * 7) % 10) / 10.f;
-    const Eigen::Vector3f p = c + reach * d.cwiseProduct(h) / d.cwiseAbs().maxCoeff();
+  for (const auto& p : pcl_ibs_test::shellAround(lo, hi, static_cast<std::size_t>(n)))
     points->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  }
   return points;
 }
 

@@ -10,6 +10,7 @@
 #include <pcl/ibs/features/spherical_harmonic_transform.h>
 #include <pcl/ibs/scene_io.h>
 
+#include "query_points.h"
 #include "test_paths.h"
 
 #include <pcl/common/common.h>
@@ -33,19 +34,6 @@ struct Object {
   RayCaster::Ptr caster = std::make_shared<RayCaster>();
   ShapeCoverage::Points queries;
 };
-
-ShapeCoverage::Points shellAround(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
-  ShapeCoverage::Points points;
-  const Eigen::Vector3f c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
-  for (std::size_t i = 0; i < kQueryPoints; ++i) {
-    const double u = (i + 0.5) / kQueryPoints, a = 2.399963229728653 * i;
-    const double r = std::sqrt(1 - (2 * u - 1) * (2 * u - 1));
-    const Eigen::Vector3f d(r * std::cos(a), r * std::sin(a), 2 * u - 1);
-    const float reach = 1.1f + 0.3f * static_cast<float>((i * 7) % 10) / 10.f;
-    points.push_back(c + reach * d.cwiseProduct(h) / d.cwiseAbs().maxCoeff());
-  }
-  return points;
-}
 
 /** The objects, built once (the build is not what is measured). */
 const Object& object(const std::string& name) {
@@ -73,7 +61,7 @@ const Object& object(const std::string& name) {
   }
   Eigen::Vector4f lo, hi;
   pcl::getMinMax3D(points, lo, hi);
-  o.queries = shellAround(lo.head<3>(), hi.head<3>());
+  o.queries = pcl_ibs_test::shellAround(lo.head<3>(), hi.head<3>(), kQueryPoints);
   return cache.emplace(name, std::move(o)).first->second;
 }
 
