@@ -1,7 +1,7 @@
 # The pcl_ibs command-line tool: thin, parses arguments and calls the libraries.
 file(GLOB app_srcs CONFIGURE_DEPENDS pcl_ibs/*.cpp)
 add_executable(pcl_ibs ${app_srcs})
-target_link_libraries(pcl_ibs PRIVATE pcl_ibs_analysis pcl_ibs_generators pcl_ibs_features pcl_ibs_filters
+target_link_libraries(pcl_ibs PRIVATE pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_generators pcl_ibs_features pcl_ibs_filters
   pcl_ibs_core pcl_ibs_pcl_io pcl_ibs_pcl_visualization opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_options(pcl_ibs PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS pcl_ibs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

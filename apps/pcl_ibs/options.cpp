@@ -25,6 +25,7 @@ Options::Options(int argc, char** argv, const std::set<std::string>& valued,
         if (i + 1 >= argc)
           throw UsageError("option --" + name + " needs a value");
         values_[name] = argv[++i];
+        all_values_[name].push_back(values_[name]);
       } else {
         throw UsageError("unknown option " + arg);
       }
@@ -46,6 +47,11 @@ void Options::requireOnly(const std::set<std::string>& allowed, const std::strin
 std::string Options::get(const std::string& name, const std::string& fallback) const {
   const auto it = values_.find(name);
   return it == values_.end() ? fallback : it->second;
+}
+
+std::vector<std::string> Options::getAll(const std::string& name) const {
+  const auto it = all_values_.find(name);
+  return it == all_values_.end() ? std::vector<std::string>() : it->second;
 }
 
 unsigned long Options::getCount(const std::string& name, unsigned long fallback,

@@ -27,6 +27,8 @@ public:
   const std::vector<std::string>& positional() const { return positional_; }
   bool has(const std::string& name) const { return values_.count(name) || set_flags_.count(name); }
   std::string get(const std::string& name, const std::string& fallback = "") const;
+  /** Every value of an option given several times, in order (get returns the last). */
+  std::vector<std::string> getAll(const std::string& name) const;
   /** Whole number in [0, max]; UsageError naming the option otherwise. */
   unsigned long getCount(const std::string& name, unsigned long fallback,
                          unsigned long max = 1000000000UL) const;
@@ -41,6 +43,7 @@ private:
   bool help_ = false;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
+  std::map<std::string, std::vector<std::string>> all_values_;
   std::set<std::string> set_flags_;
 };
 

@@ -256,6 +256,9 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
       if (settled)
         break;
     }
+    const float fitted_scale = t.topLeftCorner<3, 3>().col(0).norm();
+    if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
+      continue;
     auto inliers = nearestPairs(target, source, usable, compatible, t, inlier_distance);
     const float rms = rmsOf(source, target.points(), inliers, t);
     if (inliers.size() > match.inliers.size() ||
@@ -267,6 +270,10 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
     }
   }
   match.scale = match.transform.topLeftCorner<3, 3>().col(0).norm();
+  if (match.inliers.empty()) {
+    match.error = "no verified match within the scale range";
+    return match;
+  }
   const auto needed = std::max<std::size_t>(
       3, static_cast<std::size_t>(std::ceil(params.min_inlier_fraction * n_usable)));
   match.found = match.inliers.size() >= needed;

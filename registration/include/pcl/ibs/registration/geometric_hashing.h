@@ -118,6 +118,13 @@ public:
   /** Accept a match with at least this fraction of usable source points as inliers (0.1). */
   void setMinInlierFraction(float f) { params_.min_inlier_fraction = f; }
   float getMinInlierFraction() const { return params_.min_inlier_fraction; }
+  /** Source -> target scales allowed (default: any). */
+  void setScaleRange(float min_scale, float max_scale) {
+    params_.min_scale = min_scale;
+    params_.max_scale = max_scale;
+  }
+  float getMinScale() const { return params_.min_scale; }
+  float getMaxScale() const { return params_.max_scale; }
   /** Seed of the basis sampling (target bases from seed, source bases from seed + 1). */
   void setSeed(unsigned seed) { setTableParameter(params_.seed, seed); }
   unsigned getSeed() const { return params_.seed; }

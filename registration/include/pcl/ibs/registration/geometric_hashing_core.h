@@ -47,6 +47,12 @@ struct GeometricHashingParameters {
   /// The match is accepted with at least this fraction of the usable source points as inliers
   /// (and never fewer than 3).
   float min_inlier_fraction = 0.1f;
+  /// Source -> target scales allowed: verified fits outside are dropped. Without bounds a
+  /// partial match may shrink the source onto a few target points (many cheap inliers). Not
+  /// applied to the basis pairs: their scale ratio follows the two clouds' sampling densities,
+  /// which need not be alike (open-space candidates against IBS feature points).
+  float min_scale = 0.f;
+  float max_scale = std::numeric_limits<float>::infinity();
   unsigned seed = 0;
 };
 

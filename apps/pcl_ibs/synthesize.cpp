@@ -1,0 +1,312 @@
+// pcl_ibs synthesize: new scenes from an example scene and new objects (thesis ch. 6), written as
+// scenes `compute` reads, a results.json that ranks them, and pictures.
+#include "commands.h"
+#include "options.h"
+#include "progress_bar.h"
+#include "scene_pipeline.h"
+#include "synthesis_render.h"
+
+#include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/scene_synthesis.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+namespace pcl_ibs_cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kUsage =
+    "usage: pcl_ibs synthesize EXAMPLE.json --new NAME=MESH[,MESH...] [--new NAME=...]\n"
+    "                          --output DIR [options]\n\n"
+    "Replaces the objects of the example scene by new ones so that they relate as the example's\n"
+    "do (thesis ch. 6): the IBS of every close pair of example objects, {feature_points}\n"
+    "importance samples on each side with their SCF; around each new mesh, open-space samples\n"
+    "and their SCF; candidate points by SCF, geometric hashing and distance-field ICP fit each\n"
+    "new mesh (moved, turned, uniformly scaled) to its example object's sides; fits tilted more\n"
+    "than --upright-deg are dropped; every combination of one fit per example object is checked\n"
+    "for penetration between all its pairs and ranked by the distance error of eq. 6.2 (summed\n"
+    "|d_current - d_original| over summed d_original; 0 = the example's distances exactly).\n\n"
+    "Writes DIR/results.json (ranked results, rejections and why, timings), DIR/result_NN.json\n"
+    "for each result (a scene `pcl_ibs compute` reads; mesh paths relative to it) and, with\n"
+    "--render, DIR/result_NN.png and DIR/overview.png (the example beside the best results).\n\n"
+    "  --new NAME=MESH,...    the meshes that may replace example object NAME; one --new per\n"
+    "                         example object (.obj, .ply, .stl, in any units)\n"
+    "  --mesh-up MESH=x,y,z   up axis of a new mesh in its own frame (default: the example's up)\n"
+    "  --top K                results kept (default {top_k})\n"
+    "  --upright-deg A        largest tilt of a new object's up from the scene's (default\n"
+    "                         {upright})\n"
+    "  --open-space N         open-space samples per new mesh (default {open_space})\n"
+    "  --feature-points N     importance samples per IBS side (default {feature_points})\n"
+    "  --candidates N         candidate points per feature point (default {candidates})\n"
+    "  --seed S               seed of every random choice (default {seed})\n"
+    "  --threads T            0 = all cores (default)\n"
+    "  --render               pictures (needs a display: run under xvfb-run)\n"
+    "  --view x,y,z           direction toward the camera of the pictures\n"
+    "  --overwrite            replace DIR's results\n"
+    "  --quiet                no progress lines\n";
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t at; (at = text.find(separator, start)) != std::string::npos; start = at + 1)
+    parts.push_back(text.substr(start, at - start));
+  parts.push_back(text.substr(start));
+  return parts;
+}
+
+/** "NAME=VALUE" of option --`option`. */
+std::pair<std::string, std::string> nameValue(const char* option, const std::string& text) {
+  const auto at = text.find('=');
+  if (at == std::string::npos || at == 0 || at + 1 == text.size())
+    throw UsageError(std::string("--") + option + " takes NAME=VALUE, not '" + text + "'");
+  return {text.substr(0, at), text.substr(at + 1)};
+}
+
+std::string canonical(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? path : p.string();
+}
+
+nlohmann::json matrixJson(const Eigen::Matrix4f& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      rows.push_back(m(r, c));
+  return rows;
+}
+
+nlohmann::json fitJson(const pcl::ibs::ObjectFit& f) {
+  return {{"object", f.object},
+          {"mesh", f.candidate},
+          {"accepted", f.accepted},
+          {"reason", f.reason},
+          {"scale", f.scale},
+          {"tilt_deg", f.tilt_degrees},
+          {"relative_distance_error", f.relativeError()},
+          {"scf_mismatch", f.scf_mismatch},
+          {"feature_points", f.feature_points},
+          {"candidate_points", f.candidate_points},
+          {"hashing_inliers", f.hashing_inliers},
+          {"attempts", f.attempts},
+          {"timings_ms",
+           {{"open_space", f.ms.open_space},
+            {"scf", f.ms.scf},
+            {"candidates", f.ms.candidates},
+            {"hashing", f.ms.hashing},
+            {"icp", f.ms.icp},
+            {"total", f.ms.total}}}};
+}
+
+/** A result as a scene file: the example's up, unit 1 (the example's metres), each new mesh by a
+ * path relative to the file, placed by its similarity. */
+nlohmann::json sceneJson(const pcl::ibs::SynthesisResult& result,
+                         const pcl::ibs::SynthesizedScene& scene, const Eigen::Vector3f& up,
+                         const fs::path& dir) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const std::size_t f : scene.fits) {
+    const auto& fit = result.fits[f];
+    objects.push_back({{"name", fit.object},
+                       {"mesh", fs::relative(fit.candidate, fs::absolute(dir)).string()},
+                       {"transform", matrixJson(fit.placement)}});
+  }
+  return {{"up", {up.x(), up.y(), up.z()}}, {"unit", 1.0}, {"objects", objects}};
+}
+
+void writeJson(const nlohmann::json& json, const fs::path& path) {
+  std::ofstream out(path);
+  out << json.dump(2) << "\n";
+  if (!out)
+    throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+int synthesize(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("synthesize takes one example scene (see --help)");
+  if (!opt.has("output"))
+    throw UsageError("--output DIR is required");
+  const std::vector<std::string> news = opt.getAll("new");
+  if (news.empty())
+    throw UsageError("at least one --new NAME=MESH,... is required");
+
+  pcl::ibs::SynthesisParameters params;
+  params.top_k = opt.getCount("top", params.top_k, 100000);
+  params.upright_degrees = static_cast<float>(opt.getNumber("upright-deg", params.upright_degrees));
+  if (!(params.upright_degrees >= 0.f && params.upright_degrees <= 180.f))
+    throw UsageError("--upright-deg must be in [0, 180]");
+  params.open_space_samples = opt.getCount("open-space", params.open_space_samples, 1000000);
+  params.feature_points = opt.getCount("feature-points", params.feature_points, 100000);
+  params.candidates_per_point = opt.getCount("candidates", params.candidates_per_point, 1000);
+  if (params.candidates_per_point < 1)
+    throw UsageError("--candidates must be at least 1");
+  if (params.open_space_samples < 10 || params.feature_points < 3)
+    throw UsageError("--open-space needs at least 10 samples and --feature-points at least 3");
+  params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
+  params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  const bool render = opt.has("render"), quiet = opt.has("quiet");
+  const Eigen::Vector3f view =
+      opt.has("view") ? parseAxis("view", opt.get("view")) : Eigen::Vector3f::Zero();
+
+  const fs::path dir = opt.get("output");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UsageError("--output '" + dir.string() + "' is a file, not a folder");
+  const fs::path parent = fs::absolute(dir).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw UsageError("cannot write '" + dir.string() + "': folder '" + parent.string() +
+                     "' does not exist");
+  if (fs::exists(dir / "results.json", ec) && !opt.has("overwrite"))
+    throw UsageError("'" + (dir / "results.json").string() +
+                     "' exists; pass --overwrite to replace the results in it");
+
+  // Everything the user named is read before the long work starts.
+  const pcl::ibs::Scene example_scene = pcl::ibs::loadScene(opt.positional()[0]);
+  pcl::ibs::requireAtLeastTwoObjects(example_scene);
+  std::map<std::string, Eigen::Vector3f> mesh_up;
+  for (const auto& text : opt.getAll("mesh-up")) {
+    const auto [mesh, axis] = nameValue("mesh-up", text);
+    mesh_up[canonical(mesh)] = parseAxis("mesh-up", axis);
+  }
+  std::vector<std::pair<std::string, std::vector<std::string>>> offers;
+  for (const auto& text : news) {
+    const auto [name, meshes] = nameValue("new", text);
+    if (std::none_of(example_scene.objects.begin(), example_scene.objects.end(),
+                     [&](const pcl::ibs::SceneObject& o) { return o.name == name; }))
+      throw UsageError("--new " + name + ": the example has no object '" + name + "'");
+    offers.push_back({name, split(meshes, ',')});
+  }
+  for (const auto& o : example_scene.objects)
+    if (std::none_of(offers.begin(), offers.end(),
+                     [&](const auto& x) { return x.first == o.name; }))
+      throw UsageError("no --new for example object '" + o.name + "'");
+  std::map<std::string, pcl::ibs::CandidateObject::Ptr> candidates; // one per mesh file
+  for (const auto& [name, meshes] : offers)
+    for (const auto& mesh : meshes) {
+      const std::string path = canonical(mesh);
+      if (candidates.count(path))
+        continue;
+      const auto up = mesh_up.count(path) ? mesh_up.at(path) : example_scene.up;
+      candidates[path] =
+          std::make_shared<pcl::ibs::CandidateObject>(path, pcl::ibs::loadMesh(mesh), up);
+    }
+  fs::create_directories(dir);
+
+  Progress progress(quiet);
+  pcl::ibs::SceneSynthesis synthesis;
+  synthesis.setParameters(params);
+  synthesis.setExample(example_scene);
+  const auto& example = synthesis.getExample();
+  std::string constraints;
+  for (const auto& o : example.objects)
+    constraints +=
+        (constraints.empty() ? "" : ", ") + o.name + " " + std::to_string(o.feature_points->size());
+  progress.done("example (IBS, feature points, SCF)", std::to_string(example.interactions.size()) +
+                                                          " interacting pair(s); feature points " +
+                                                          constraints);
+  for (const auto& [name, meshes] : offers)
+    for (const auto& mesh : meshes)
+      synthesis.addCandidate(name, candidates.at(canonical(mesh)));
+  ProgressBar bar("fitting and combining", quiet);
+  synthesis.setProgressCallback([&](std::size_t done, std::size_t all) { bar.update(done, all); });
+  const pcl::ibs::SynthesisResult result = synthesis.compute();
+  bar.finish(std::to_string(result.valid_combinations) + " valid of " +
+             std::to_string(result.valid_combinations + result.rejected.size()) + " examined");
+
+  nlohmann::json results = nlohmann::json::array();
+  std::vector<cv::Mat> panels;
+  const int panel = 480;
+  if (render)
+    panels.push_back(renderSynthesizedScene(example_scene, "example", view, panel));
+  for (const auto& scene : result.scenes) {
+    char name[32];
+    std::snprintf(name, sizeof name, "result_%02zu", scene.rank);
+    const fs::path file = dir / (std::string(name) + ".json");
+    writeJson(sceneJson(result, scene, example_scene.up, dir), file);
+    nlohmann::json objects = nlohmann::json::array();
+    for (const std::size_t f : scene.fits)
+      objects.push_back({{"name", result.fits[f].object},
+                         {"mesh", result.fits[f].candidate},
+                         {"transform", matrixJson(result.fits[f].placement)}});
+    results.push_back({{"rank", scene.rank},
+                       {"score", scene.score},
+                       {"scene", file.filename().string()},
+                       {"objects", objects},
+                       {"tilt_deg", scene.tilt_degrees},
+                       {"penetration_depth", scene.penetration_depth}});
+    if (render) {
+      char title[64];
+      std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
+      const cv::Mat image =
+          renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel);
+      writeSheet({image}, (dir / (std::string(name) + ".png")).string());
+      if (panels.size() < 6)
+        panels.push_back(image);
+    }
+  }
+  if (render)
+    writeSheet(panels, (dir / "overview.png").string());
+
+  nlohmann::json rejected = nlohmann::json::array();
+  for (const auto& r : result.rejected)
+    rejected.push_back({{"objects", r.objects}, {"reason", r.reason}});
+  nlohmann::json fits = nlohmann::json::array(), per_object = nlohmann::json::object();
+  for (const auto& f : result.fits) {
+    fits.push_back(fitJson(f));
+    per_object[f.candidate] = per_object.value(f.candidate, 0.0) + f.ms.total;
+  }
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& x : example.interactions)
+    pairs.push_back({{"a", example.scene.objects[x.a - 1].name},
+                     {"b", example.scene.objects[x.b - 1].name},
+                     {"gap", x.gap},
+                     {"ibs_polygons", x.ibs_polygons}});
+  const nlohmann::json summary = {
+      {"example", canonical(opt.positional()[0])},
+      {"interactions", pairs},
+      {"criteria",
+       {{"score", "sum |d_current - d_original| / sum d_original over every object's IBS feature "
+                  "points (eq. 6.2); lower is better"},
+        {"tilt_deg", "largest angle between a new object's up axis, placed, and the scene's up"},
+        {"penetration_depth",
+         "deepest surface sample of one object inside another (5-ray majority vote; parity on "
+         "open meshes), scene units"},
+        {"penetration_tolerance", params.penetration_tolerance * example.diagonal},
+        {"upright_deg", params.upright_degrees}}},
+      {"results", results},
+      {"valid_combinations", result.valid_combinations},
+      {"rejected", rejected},
+      {"fits", fits},
+      {"timings_ms",
+       {{"example", example.total_ms}, {"per_object", per_object}, {"total", progress.total()}}}};
+  writeJson(summary, dir / "results.json");
+  if (!quiet)
+    std::fprintf(stderr, "%zu result(s) in %s (best score %s)\n", result.scenes.size(),
+                 dir.string().c_str(),
+                 result.scenes.empty() ? "-" : std::to_string(result.scenes[0].score).c_str());
+  return result.scenes.empty() ? 3 : 0;
+}
+
+} // namespace
+
+int runSynthesize(int argc, char** argv) {
+  const pcl::ibs::SynthesisParameters d;
+  const std::string usage =
+      fillDefaults(kUsage, {{"feature_points", std::to_string(d.feature_points)},
+                            {"top_k", std::to_string(d.top_k)},
+                                                  {"candidates", std::to_string(d.candidates_per_point)},
+                            {"upright", std::to_string(int(d.upright_degrees))},
+                            {"open_space", std::to_string(d.open_space_samples)},
+                            {"seed", std::to_string(d.seed)}});
+  return runCommand("synthesize", usage.c_str(), argc, argv,
+                    {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
+                     "feature-points", "candidates", "seed", "threads", "view"},
+                    {"render", "overwrite", "quiet"}, synthesize);
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,86 @@
+#pragma once
+/**
+ * \file candidate_object.h
+ * A new object offered to replace an example object, in its own file frame, with what every
+ * match against the example needs computed once (thesis 6.4.1: "done in advance during the
+ * feature extraction stage"): its open-space samples and their SCF about its up axis, a kd-tree
+ * over those signatures, its distance field for DF-ICP, and its solid for the penetration check.
+ */
+#include <pcl/PolygonMesh.h>
+#include <pcl/ibs/features/signature_types.h>
+#include <pcl/ibs/filters/mesh_inside_test.h>
+#include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/registration/distance_field_icp.h>
+#include <pcl/ibs/synthesis/synthesis_parameters.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+/** The open space around a candidate, described (its own frame). */
+struct CandidateOpenSpace {
+  /** Samples with a usable SCF, and their signatures. */
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points{new pcl::PointCloud<pcl::PointXYZ>};
+  pcl::PointCloud<SCFSignature>::Ptr signatures{new pcl::PointCloud<SCFSignature>};
+  pcl::KdTreeFLANN<SCFSignature> signature_tree;
+  /** Spacing of the samples over the object's diagonal (OpenSpaceSampling's effective spacing). */
+  float relative_spacing = 0.f;
+  double sampling_ms = 0.0, scf_ms = 0.0;
+};
+
+/** The candidate's surface for the penetration check (its own frame). */
+struct CandidateSolid {
+  MeshInsideTest inside; ///< votes on open meshes too (setVoteOnOpenMeshes)
+  ObjectSurface::ConstPtr surface;
+  pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
+};
+
+class CandidateObject {
+public:
+  using Ptr = std::shared_ptr<CandidateObject>;
+  using ConstPtr = std::shared_ptr<const CandidateObject>;
+  using ICP = DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>;
+
+  /** `id` names it in results (its file path, say); `up` is its up axis in its own frame.
+   * \throws std::runtime_error (one line) on a mesh without usable triangles or a zero up. */
+  CandidateObject(std::string id, pcl::PolygonMesh::ConstPtr mesh, const Eigen::Vector3f& up);
+
+  const std::string& id() const { return id_; }
+  const pcl::PolygonMesh::ConstPtr& mesh() const { return mesh_; }
+  const Eigen::Vector3f& up() const { return up_; }
+  /** Bounding-box diagonal in its own units. */
+  float diagonal() const { return diagonal_; }
+
+  /** Open space out to margin_factor x its diagonal, sampled and described at the first call;
+   * later calls with the same margin return the cache.
+   * \throws std::runtime_error (one line) when sampling or the SCF fails. */
+  const CandidateOpenSpace& openSpace(float margin_factor, const SynthesisParameters& params);
+  /** openSpace(margin_factor, ...) would return the cache. */
+  bool hasOpenSpace(float margin_factor) const {
+    return open_space_ && open_space_margin_ == margin_factor;
+  }
+  /** Built at the first call. */
+  const CandidateSolid& solid(const SynthesisParameters& params);
+  /** DF-ICP with this object as its target (the distance field is kept between aligns). */
+  ICP& icp() { return icp_; }
+
+private:
+  std::string id_;
+  pcl::PolygonMesh::ConstPtr mesh_;
+  Eigen::Vector3f up_;
+  float diagonal_ = 0.f;
+  std::unique_ptr<CandidateOpenSpace> open_space_;
+  float open_space_margin_ = 0.f;
+  std::unique_ptr<CandidateSolid> solid_;
+  ICP icp_;
+};
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,75 @@
+#pragma once
+/**
+ * \file object_fitting.h
+ * One new object fitted to one example object's sides of the example's IBSs (thesis 6.4.1-6.4.2,
+ * fig. 6.6 steps 4-6): candidate points by SCF, geometric hashing of the candidates onto the
+ * feature points, distance-field ICP of the feature points against the object, upright check.
+ */
+#include <pcl/ibs/registration/geometric_hashing.h>
+#include <pcl/ibs/synthesis/candidate_object.h>
+#include <pcl/ibs/synthesis/synthesis_example.h>
+#include <pcl/ibs/synthesis/synthesis_parameters.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+/** Milliseconds of each stage of one fit (open space and its SCF are 0 when cached). */
+struct ObjectFitTimings {
+  double open_space = 0.0, scf = 0.0, candidates = 0.0, hashing = 0.0, icp = 0.0, total = 0.0;
+};
+
+/** A candidate fitted to an example object. */
+struct ObjectFit {
+  std::string object;    ///< the example object it replaces
+  std::string candidate; ///< CandidateObject::id()
+  /** Upright and matched; when false, `reason` says why and the pose (if any) is the best
+   * attempt's. */
+  bool accepted = false;
+  std::string reason;
+  /** Candidate's own frame -> scene: a similarity (rotation, uniform scale, translation). */
+  Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
+  float scale = 1.f;
+  /** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
+  float tilt_degrees = 0.f;
+  /** Mean SCF distance from a feature point to its nearest candidate point over the feature
+   * points' mean SCF norm (the early-rejection figure). */
+  float scf_mismatch = 0.f;
+  /** eq. 6.2 at the final pose, in scene units: sum over the feature points of |d_current -
+   * d_original|, and the sum of d_original it is to be read against. */
+  double distance_error = 0.0, original_distance = 0.0;
+  std::size_t feature_points = 0, candidate_points = 0, hashing_inliers = 0;
+  int attempts = 0;
+  ObjectFitTimings ms;
+
+  /** distance_error / original_distance: 0 when the example's distances are kept exactly. */
+  double relativeError() const {
+    return original_distance > 0.0 ? distance_error / original_distance : 0.0;
+  }
+};
+
+/** The geometric-hashing table of one example object's feature points (their SCF gate the
+ * votes), built once and reused for every candidate. */
+using FeaturePointHashing = GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>;
+FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object);
+
+/** Open-space margin, as a fraction of a candidate's diagonal, that holds the example's feature
+ * points of every object: 1.25 x the largest d_original / object diagonal, within [0.1, 1]. */
+float openSpaceMarginFor(const SynthesisExample& example);
+
+/**
+ * Fits `candidate` to `object` of the example, whose scene up is `up`. Up to
+ * params.match_attempts hashing seeds until an upright fit (tilt <= params.upright_degrees).
+ * Never throws for a candidate that does not fit (accepted = false, reason); throws
+ * std::runtime_error only when the candidate's open space cannot be computed.
+ */
+ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
+                    CandidateObject& candidate, const Eigen::Vector3f& up, float margin_factor,
+                    const SynthesisParameters& params);
+
+} // namespace ibs
+} // namespace pcl

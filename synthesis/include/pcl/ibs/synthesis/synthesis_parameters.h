@@ -1,0 +1,72 @@
+#pragma once
+/**
+ * \file synthesis_parameters.h
+ * Every setting of scene synthesis (thesis 6.4-6.5) in one place. Where the thesis fixes a
+ * constant it is the default; the others say why they are what they are.
+ */
+#include <pcl/ibs/features/shape_coverage.h>
+
+#include <cstddef>
+
+namespace pcl {
+namespace ibs {
+
+struct SynthesisParameters {
+  /** Importance samples drawn on each side of each IBS of the example (thesis 6.4.1: 200). */
+  std::size_t feature_points = 200;
+  /** Candidate points per feature point: its nearest open-space points in SCF space. The
+   * thesis takes n = 10; here 3. With 10 the candidates are about 5 x the feature points,
+   * spread over every place of similar SCF, and the hashing bases (a point and two of its
+   * nearest neighbours) no longer have the same size on both sides: on the chair-under-desk
+   * example the example's own chair, offered back, found no match (n = 3: found, 3 % error). */
+  std::size_t candidates_per_point = 3;
+  /** Open-space samples around each new object (thesis table 6.1: 4,200-21,000 per object; the
+   * candidates only need the region the IBS occupies to be covered). */
+  std::size_t open_space_samples = 4000;
+  /** Closest open-space sample to a surface, as a fraction of the object's diagonal. Smaller
+   * than OpenSpaceSampling's 2 % default: importance sampling favours the IBS near the object,
+   * so feature points lie close to it and their candidates must too. */
+  float open_space_clearance = 0.005f;
+  /** Samples of each object's surface for the IBS of the example (per object). */
+  std::size_t ibs_samples_per_object = 2000;
+  /** Two example objects constrain each other when they are closer than this fraction of the
+   * example's diagonal (always for two objects; a chair far from a lamp on the desk does not). */
+  float interaction_gap = 0.1f;
+  /** Largest tilt of a new object's up axis from the scene's (thesis 6.5: 20 degrees). */
+  float upright_degrees = 20.f;
+  /** A combination is rejected when a surface sample of one object lies deeper than this inside
+   * another (fraction of the example's diagonal): contact and the fit's own error are allowed. */
+  float penetration_tolerance = 0.01f;
+  /** Surface samples per object for the penetration check. */
+  std::size_t penetration_samples = 3000;
+  /** Early rejection (6.4.1): a new object whose open space has no SCF like the feature
+   * points' — the mean SCF distance from a feature point to its nearest candidate, relative to
+   * the feature points' mean SCF norm, above this — is not matched. */
+  float max_scf_mismatch = 0.25f;
+  /** A candidate and a feature point vote together when their SCF distance is under this times
+   * the median distance from a feature point to its n-th candidate. */
+  float feature_slack = 1.5f;
+  /** Largest difference of side ratios between corresponding hashing bases. Twice the hashing's
+   * default: candidates sit on an open-space lattice, not where the feature points are, so
+   * corresponding triangles are only roughly alike. (On chair-under-desk, 1.5 and 0.1 fitted
+   * four of four chairs; 1 and 0.05 only the example's own.) */
+  float basis_shape_tolerance = 0.1f;
+  /** Geometric hashing attempts per object (different seeds) until one gives an upright fit:
+   * the thesis keeps the single best match, which for symmetric handles is often tilted. */
+  int match_attempts = 3;
+  /** A new object is scaled into the scene by s0 x f, s0 = example object's diagonal / its own
+   * (which also absorbs file units: cm, m, Minetest nodes), f within [1 / this, this]. */
+  float max_scale_change = 2.f;
+  /** Results kept, best first (all valid combinations are ranked; the rest are counted). */
+  std::size_t top_k = 10;
+  /** The SCF of feature points and open space (thesis: B = 10, |a_lm| for l < 4 about the pole;
+   * the pole is set per object to its up axis). */
+  SCFParameters scf;
+  /** Seed of every random choice (importance samples, open space, hashing). */
+  unsigned seed = 1;
+  /** 0: all cores. */
+  unsigned threads = 0;
+};
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,180 @@
+#include <pcl/ibs/progress.h>
+#include <pcl/ibs/synthesis/object_fitting.h>
+#include <pcl/ibs/synthesis/similarity.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+/** The candidate points (thesis 6.4.1 (b)): the union of each feature point's n nearest
+ * open-space points in SCF space; also the early-rejection figure and the feature distance
+ * under which a candidate and a feature point vote together. */
+struct CandidatePoints {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points{new pcl::PointCloud<pcl::PointXYZ>};
+  pcl::PointCloud<SCFSignature> signatures;
+  float mismatch = 0.f;
+  float feature_threshold = 0.f;
+};
+
+CandidatePoints selectCandidates(const ExampleObject& object, const CandidateOpenSpace& open,
+                                 std::size_t per_point) {
+  CandidatePoints out;
+  const int k = static_cast<int>(std::min(per_point, open.points->size()));
+  std::vector<char> chosen(open.points->size(), 0);
+  std::vector<float> kth;
+  pcl::Indices indices;
+  std::vector<float> squared;
+  double nearest = 0.0, norms = 0.0;
+  for (const auto& signature : *object.signatures) {
+    if (open.signature_tree.nearestKSearch(signature, k, indices, squared) < 1)
+      continue;
+    for (const auto i : indices)
+      chosen[i] = 1;
+    nearest += std::sqrt(squared.front());
+    kth.push_back(std::sqrt(squared.back()));
+    norms += Eigen::Map<const Eigen::VectorXf>(signature.histogram, SCFSignature::descriptorSize())
+                 .norm();
+  }
+  for (std::size_t i = 0; i < chosen.size(); ++i)
+    if (chosen[i]) {
+      out.points->push_back((*open.points)[i]);
+      out.signatures.push_back((*open.signatures)[i]);
+    }
+  out.mismatch = norms > 0.0 ? static_cast<float>(nearest / norms) : 1.f;
+  // A feature point and a candidate vote together when their SCF are as close as the typical
+  // feature point's n-th candidate: each feature point keeps about its own n.
+  if (!kth.empty()) {
+    std::nth_element(kth.begin(), kth.begin() + kth.size() / 2, kth.end());
+    out.feature_threshold = kth[kth.size() / 2];
+  }
+  return out;
+}
+
+std::string format(const char* pattern, double value, double limit) {
+  char text[160];
+  std::snprintf(text, sizeof text, pattern, value, limit);
+  return text;
+}
+
+} // namespace
+
+FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object) {
+  auto hashing = std::make_shared<FeaturePointHashing>();
+  hashing->setInputTarget(object.feature_points);
+  hashing->setTargetFeatures(*object.signatures);
+  return hashing;
+}
+
+float openSpaceMarginFor(const SynthesisExample& example) {
+  float ratio = 0.f;
+  for (const auto& o : example.objects)
+    for (const float d : o.distances)
+      ratio = std::max(ratio, d / o.diagonal);
+  return std::clamp(1.25f * ratio, 0.1f, 1.f);
+}
+
+ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
+                    CandidateObject& candidate, const Eigen::Vector3f& up, float margin_factor,
+                    const SynthesisParameters& params) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectFit fit;
+  fit.object = object.name;
+  fit.candidate = candidate.id();
+  fit.feature_points = object.feature_points->size();
+  for (const float d : object.distances)
+    fit.original_distance += d;
+
+  const bool cached = candidate.hasOpenSpace(margin_factor);
+  const CandidateOpenSpace& open = candidate.openSpace(margin_factor, params);
+  if (!cached) {
+    fit.ms.open_space = open.sampling_ms;
+    fit.ms.scf = open.scf_ms;
+  }
+
+  auto stage = std::chrono::steady_clock::now();
+  const CandidatePoints candidates = selectCandidates(object, open, params.candidates_per_point);
+  fit.candidate_points = candidates.points->size();
+  fit.scf_mismatch = candidates.mismatch;
+  fit.ms.candidates = millisecondsSince(stage);
+  if (candidates.mismatch > params.max_scf_mismatch) {
+    fit.reason = format("open space unlike the example's (SCF mismatch %.3f > %.3f)",
+                        candidates.mismatch, params.max_scf_mismatch);
+    fit.ms.total = millisecondsSince(start);
+    return fit;
+  }
+
+  hashing.setInputSource(candidates.points);
+  hashing.setSourceFeatures(candidates.signatures);
+  hashing.setFeatureDistanceThreshold(candidates.feature_threshold * params.feature_slack);
+  hashing.setShapeTolerance(params.basis_shape_tolerance);
+  // Inliers: a candidate lies within one open-space spacing of its feature point at best (the
+  // spacing carried to the example's scale by the diagonals), not within the feature points'
+  // own, much finer spacing (the hashing's default).
+  hashing.setMaxCorrespondenceDistance(open.relative_spacing * object.diagonal);
+  hashing.setMinInlierFraction(0.05f);
+  const float nominal_scale = object.diagonal / candidate.diagonal();
+  hashing.setScaleRange(nominal_scale / params.max_scale_change,
+                        nominal_scale * params.max_scale_change);
+  auto& icp = candidate.icp();
+  icp.setInputSource(object.feature_points);
+  icp.setOriginalDistances(object.distances);
+  icp.setNumberOfThreads(params.threads);
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  bool have_pose = false;
+  for (int attempt = 0; attempt < std::max(1, params.match_attempts) && !fit.accepted; ++attempt) {
+    ++fit.attempts;
+    // A new seed draws new bases (and rebuilds the table); the first attempt reuses the table.
+    const unsigned seed = params.seed + 7919u * static_cast<unsigned>(attempt);
+    if (hashing.getSeed() != seed)
+      hashing.setSeed(seed);
+    stage = std::chrono::steady_clock::now();
+    hashing.align(aligned);
+    fit.ms.hashing += millisecondsSince(stage);
+    if (!hashing.hasConverged()) {
+      if (!have_pose)
+        fit.reason = "geometric hashing found no match: " + hashing.getLastError();
+      continue;
+    }
+    // Hashing maps the candidate into the scene; DF-ICP moves the feature points about the
+    // candidate, so it starts from the inverse.
+    stage = std::chrono::steady_clock::now();
+    const Eigen::Matrix4f to_candidate = hashing.getFinalTransformation().inverse();
+    icp.align(aligned, to_candidate);
+    fit.ms.icp += millisecondsSince(stage);
+    if (!icp.hasConverged()) {
+      if (!have_pose)
+        fit.reason = "distance-field ICP failed: " + icp.getLastError();
+      continue;
+    }
+    const Eigen::Matrix4f placement = icp.getFinalTransformation().inverse();
+    const float scale = similarityScale(placement);
+    const Eigen::Vector3f placed_up =
+        (placement.topLeftCorner<3, 3>() / scale * candidate.up()).normalized();
+    const float tilt = std::acos(std::clamp(placed_up.dot(up.normalized()), -1.f, 1.f)) *
+                       static_cast<float>(180.0 / M_PI);
+    const double error = icp.getFitnessScore() * scale; // candidate units -> scene units
+    const bool upright = tilt <= params.upright_degrees;
+    if (!have_pose || upright || error < fit.distance_error) {
+      have_pose = true;
+      fit.placement = placement;
+      fit.scale = scale;
+      fit.tilt_degrees = tilt;
+      fit.distance_error = error;
+      fit.hashing_inliers = hashing.getInliers().size();
+      fit.accepted = upright;
+      fit.reason = upright ? std::string()
+                           : format("tilted %.1f degrees from the scene's up (limit %.0f)", tilt,
+                                    params.upright_degrees);
+    }
+  }
+  fit.ms.total = millisecondsSince(start);
+  return fit;
+}
+
+} // namespace ibs
+} // namespace pcl

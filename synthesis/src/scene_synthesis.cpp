@@ -1,0 +1,171 @@
+#include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/placement_penetration.h>
+#include <pcl/ibs/synthesis/scene_synthesis.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+/** More combinations than this is refused: the product of candidate counts is a typo then. */
+constexpr std::size_t kMaxCombinations = 100000;
+
+std::string describe(const ObjectFit& fit) {
+  return fit.object + "=" + fit.candidate;
+}
+
+} // namespace
+
+void SceneSynthesis::setExample(const Scene& scene) {
+  example_ = prepareSynthesisExample(scene, params_);
+  hashing_.clear();
+  for (const auto& o : example_.objects)
+    hashing_.push_back(hashFeaturePoints(o));
+  candidates_.assign(example_.objects.size(), {});
+  margin_factor_ = openSpaceMarginFor(example_);
+}
+
+std::size_t SceneSynthesis::indexOf(const std::string& name) const {
+  const int i = example_.find(name);
+  if (i < 0) {
+    std::string names;
+    for (const auto& o : example_.objects)
+      names += (names.empty() ? "" : ", ") + o.name;
+    throw SceneError("the example has no object '" + name + "' (it has: " + names + ")");
+  }
+  return static_cast<std::size_t>(i);
+}
+
+void SceneSynthesis::addCandidate(const std::string& name, const CandidateObject::Ptr& candidate) {
+  candidates_[indexOf(name)].push_back(candidate);
+}
+
+ObjectFit SceneSynthesis::fit(const std::string& name, CandidateObject& candidate) {
+  const std::size_t i = indexOf(name);
+  return fitObject(example_.objects[i], *hashing_[i], candidate, example_.scene.up, margin_factor_,
+                   params_);
+}
+
+SynthesisResult SceneSynthesis::compute() {
+  const auto start = std::chrono::steady_clock::now();
+  if (example_.objects.empty())
+    throw std::runtime_error("no example scene (setExample)");
+  std::size_t fits_total = 0, combinations = 1;
+  for (std::size_t i = 0; i < example_.objects.size(); ++i) {
+    if (candidates_[i].empty())
+      throw std::runtime_error("no new object offered for '" + example_.objects[i].name + "'");
+    fits_total += candidates_[i].size();
+    combinations *= candidates_[i].size();
+    if (combinations > kMaxCombinations)
+      throw std::runtime_error("more than " + std::to_string(kMaxCombinations) +
+                               " combinations of new objects");
+  }
+  // Progress: the fits, then the combinations of accepted fits (known once the fits are done).
+  std::size_t done = 0, work = fits_total;
+  auto advance = [&] {
+    if (progress_)
+      progress_(++done, work);
+  };
+
+  SynthesisResult result;
+  // Fits: per example object, the accepted ones (indices into result.fits).
+  std::vector<std::vector<std::size_t>> accepted(example_.objects.size());
+  std::vector<std::vector<CandidateObject*>> accepted_candidate(example_.objects.size());
+  for (std::size_t i = 0; i < example_.objects.size(); ++i)
+    for (const auto& candidate : candidates_[i]) {
+      result.fits.push_back(fit(example_.objects[i].name, *candidate));
+      const ObjectFit& f = result.fits.back();
+      if (f.accepted) {
+        accepted[i].push_back(result.fits.size() - 1);
+        accepted_candidate[i].push_back(candidate.get());
+      } else {
+        result.rejected.push_back({{describe(f)}, f.reason});
+      }
+      advance();
+    }
+
+  // Combinations: one accepted fit per object, every pair checked for penetration (each pair of
+  // fits once, however many combinations share it).
+  const float tolerance = params_.penetration_tolerance * example_.diagonal;
+  std::map<std::pair<std::size_t, std::size_t>, float> pair_depth;
+  auto depthOf = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
+    const std::size_t fa = accepted[oi][ai], fb = accepted[oj][aj];
+    const auto key = std::make_pair(fa, fb);
+    auto it = pair_depth.find(key);
+    if (it == pair_depth.end())
+      it = pair_depth
+               .emplace(key, penetrationDepth(accepted_candidate[oi][ai]->solid(params_),
+                                              result.fits[fa].placement,
+                                              accepted_candidate[oj][aj]->solid(params_),
+                                              result.fits[fb].placement, params_.threads))
+               .first;
+    return it->second;
+  };
+  const std::size_t k = example_.objects.size();
+  std::vector<std::size_t> choice(k, 0);
+  std::size_t accepted_combinations = 1;
+  for (const auto& a : accepted)
+    accepted_combinations *= a.size();
+  work += accepted_combinations;
+  if (accepted_combinations > 0) {
+    for (bool more = true; more;) {
+      SynthesizedScene scene;
+      double error = 0.0, original = 0.0;
+      std::string penetrating;
+      for (std::size_t i = 0; i < k; ++i) {
+        const ObjectFit& f = result.fits[accepted[i][choice[i]]];
+        scene.fits.push_back(accepted[i][choice[i]]);
+        scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
+        error += f.distance_error;
+        original += f.original_distance;
+        for (std::size_t j = 0; j < i; ++j) {
+          const float depth = depthOf(j, choice[j], i, choice[i]);
+          scene.penetration_depth = std::max(scene.penetration_depth, depth);
+          if (depth > tolerance && penetrating.empty()) {
+            char text[200];
+            std::snprintf(text, sizeof text, "'%s' and '%s' penetrate %.4g deep (tolerance %.4g)",
+                          result.fits[accepted[j][choice[j]]].object.c_str(), f.object.c_str(),
+                          depth, tolerance);
+            penetrating = text;
+          }
+        }
+      }
+      scene.score = original > 0.0 ? error / original : 0.0;
+      if (penetrating.empty()) {
+        result.scenes.push_back(scene);
+      } else {
+        SynthesisRejection rejection;
+        for (const std::size_t f : scene.fits)
+          rejection.objects.push_back(describe(result.fits[f]));
+        rejection.reason = penetrating;
+        result.rejected.push_back(rejection);
+      }
+      advance();
+      // Next combination (odometer over the accepted fits).
+      more = false;
+      for (std::size_t i = 0; i < k && !more; ++i) {
+        if (++choice[i] < accepted[i].size())
+          more = true;
+        else
+          choice[i] = 0;
+      }
+    }
+  }
+  std::stable_sort(
+      result.scenes.begin(), result.scenes.end(),
+      [](const SynthesizedScene& a, const SynthesizedScene& b) { return a.score < b.score; });
+  result.valid_combinations = result.scenes.size();
+  if (result.scenes.size() > params_.top_k)
+    result.scenes.resize(params_.top_k);
+  for (std::size_t r = 0; r < result.scenes.size(); ++r)
+    result.scenes[r].rank = r + 1;
+  result.total_ms = millisecondsSince(start);
+  return result;
+}
+
+} // namespace ibs
+} // namespace pcl
