@@ -5,6 +5,7 @@
 #   scripts/bench.sh features             # descriptor extraction per pair
 #   scripts/bench.sh classifier           # grid search vs OpenCV trainAuto (3 repetitions)
 #   scripts/bench.sh scf                  # SCF per query point vs rtcIntersect1 per ray
+#   scripts/bench.sh registration         # geometric hashing vs RANSAC on triplets
 # Extra arguments go to the benchmark, e.g.
 #   scripts/bench.sh ibs --benchmark_filter=2obj
 #   scripts/bench.sh ibs --benchmark_out=bench.json --benchmark_out_format=json
@@ -24,8 +25,11 @@ if [[ $# -gt 0 && "$1" != --* ]]; then
   shift
 fi
 case "${which}" in
-ibs | features | classifier | scf) ;;
-*) echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier or scf)" >&2; exit 2 ;;
+ibs | features | classifier | scf | registration) ;;
+*)
+  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf or registration)" >&2
+  exit 2
+  ;;
 esac
 repetitions=5
 [[ "${which}" == classifier ]] && repetitions=3 # each repetition is a whole grid search

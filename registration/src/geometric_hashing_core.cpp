@@ -30,8 +30,7 @@ void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVect
       }
 }
 
-bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
-                         const GeometricHashingParameters& params) {
+bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points) {
   points_ = points;
   tree_to_point_.clear();
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -51,7 +50,13 @@ bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
       spacing.push_back(std::sqrt(sqr[1]));
   std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
   spacing_ = spacing[spacing.size() / 2];
+  return true;
+}
 
+bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
+                         const GeometricHashingParameters& params) {
+  if (!TargetNeighbours::build(points))
+    return false;
   std::mt19937 rng(params.seed);
   auto bases = sampleLocalBases(
       points, [&](int i) { return points[i].allFinite(); }, params.basis_neighbours,
@@ -60,8 +65,9 @@ bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
   return !table_.empty();
 }
 
-int HashedTarget::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
-                                    const FeatureCompatibility& compatible, float radius) const {
+int TargetNeighbours::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
+                                        const FeatureCompatibility& compatible,
+                                        float radius) const {
   pcl::Indices nn;
   std::vector<float> sqr;
   tree_.nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), kCompatibleNeighbours, nn, sqr);
@@ -126,12 +132,21 @@ std::vector<std::pair<int, int>> hashedPairs(const HashedTarget& target,
   return pairs;
 }
 
-/** Nearest compatible target point of every usable source point under t, within radius. */
-std::vector<std::pair<int, int>> nearestPairs(const HashedTarget& target,
-                                              const std::vector<Eigen::Vector3f>& source,
-                                              const std::vector<std::uint8_t>& usable,
-                                              const FeatureCompatibility& compatible,
-                                              const Eigen::Matrix4f& t, float radius) {
+float rmsOf(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
+            const std::vector<std::pair<int, int>>& pairs, const Eigen::Matrix4f& t) {
+  double sum = 0.;
+  for (const auto& [s, q] : pairs)
+    sum += (apply(t, source[s]) - target[q]).squaredNorm();
+  return pairs.empty() ? 0.f : static_cast<float>(std::sqrt(sum / pairs.size()));
+}
+
+} // namespace
+
+std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& target,
+                                                        const std::vector<Eigen::Vector3f>& source,
+                                                        const std::vector<std::uint8_t>& usable,
+                                                        const FeatureCompatibility& compatible,
+                                                        const Eigen::Matrix4f& t, float radius) {
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t p = 0; p < source.size(); ++p)
     if (usable[p]) {
@@ -142,15 +157,30 @@ std::vector<std::pair<int, int>> nearestPairs(const HashedTarget& target,
   return pairs;
 }
 
-float rmsOf(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
-            const std::vector<std::pair<int, int>>& pairs, const Eigen::Matrix4f& t) {
-  double sum = 0.;
-  for (const auto& [s, q] : pairs)
-    sum += (apply(t, source[s]) - target[q]).squaredNorm();
-  return pairs.empty() ? 0.f : static_cast<float>(std::sqrt(sum / pairs.size()));
+RefinedSimilarity
+refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector3f>& source,
+                 const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
+                 const Eigen::Matrix4f& start, float inlier_distance, int iterations) {
+  Eigen::Matrix4f t = start;
+  for (int k = 0; k < iterations; ++k) {
+    const float radius = inlier_distance * std::max(1.f, 4.f - k);
+    const auto near = nearestCompatiblePairs(target, source, usable, compatible, t, radius);
+    if (near.size() < 3)
+      break;
+    const Eigen::Matrix4f next = similarityOf(source, target.points(), near);
+    if (!next.allFinite())
+      break;
+    const bool settled = (next - t).norm() < 1e-6f * (1.f + t.norm()) && radius == inlier_distance;
+    t = next;
+    if (settled)
+      break;
+  }
+  RefinedSimilarity refined;
+  refined.transform = t;
+  refined.inliers = nearestCompatiblePairs(target, source, usable, compatible, t, inlier_distance);
+  refined.inlier_rms = rmsOf(source, target.points(), refined.inliers, t);
+  return refined;
 }
-
-} // namespace
 
 GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
                                             const std::vector<Eigen::Vector3f>& source,
@@ -239,30 +269,16 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
   for (const Candidate& c : best) {
     const auto pairs = hashedPairs(target, source, usable, compatible, source_bases[c.source_basis],
                                    c.target_basis);
-    Eigen::Matrix4f t = similarityOf(source, target.points(), pairs);
-    if (!t.allFinite())
+    const Eigen::Matrix4f start = similarityOf(source, target.points(), pairs);
+    if (!start.allFinite())
       continue;
-    for (int k = 0; k < params.refinement_iterations; ++k) {
-      const float radius = inlier_distance * std::max(1.f, 4.f - k);
-      const auto near = nearestPairs(target, source, usable, compatible, t, radius);
-      if (near.size() < 3)
-        break;
-      const Eigen::Matrix4f next = similarityOf(source, target.points(), near);
-      if (!next.allFinite())
-        break;
-      const bool settled =
-          (next - t).norm() < 1e-6f * (1.f + t.norm()) && radius == inlier_distance;
-      t = next;
-      if (settled)
-        break;
-    }
-    auto inliers = nearestPairs(target, source, usable, compatible, t, inlier_distance);
-    const float rms = rmsOf(source, target.points(), inliers, t);
-    if (inliers.size() > match.inliers.size() ||
-        (inliers.size() == match.inliers.size() && rms < match.inlier_rms)) {
-      match.transform = t;
-      match.inliers = std::move(inliers);
-      match.inlier_rms = rms;
+    auto refined = refineSimilarity(target, source, usable, compatible, start, inlier_distance,
+                                    params.refinement_iterations);
+    if (refined.inliers.size() > match.inliers.size() ||
+        (refined.inliers.size() == match.inliers.size() && refined.inlier_rms < match.inlier_rms)) {
+      match.transform = refined.transform;
+      match.inliers = std::move(refined.inliers);
+      match.inlier_rms = refined.inlier_rms;
       match.votes = c.votes;
     }
   }

@@ -1,7 +1,11 @@
 #include "registration_fixtures.h"
 
+#include <pcl/common/io.h>
+#include <pcl/common/transforms.h>
+#include <pcl/features/fpfh.h>
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/io/vtk_lib_io.h>
+#include <pcl/search/kdtree.h>
 
 #include <Eigen/Geometry>
 
@@ -11,6 +15,57 @@
 #include <string>
 
 namespace pcl_ibs_test {
+namespace {
+
+using Features = pcl::PointCloud<pcl::FPFHSignature33>;
+
+/** A dense sampling of the bunny with normals, the surface FPFH is computed on. */
+const pcl::PointCloud<pcl::PointNormal>::ConstPtr& denseBunny() {
+  static const pcl::PointCloud<pcl::PointNormal>::ConstPtr dense(
+      new pcl::PointCloud<pcl::PointNormal>(sampleWithNormals(bunnyMesh(), 4000, 99)));
+  return dense;
+}
+
+/** FPFH of the dense surface, computed once. */
+const Features& denseFPFH() {
+  static const Features features = [] {
+    pcl::FPFHEstimation<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh;
+    fpfh.setInputCloud(denseBunny());
+    fpfh.setInputNormals(denseBunny());
+    fpfh.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>());
+    fpfh.setRadiusSearch(0.1f * diameterOf(*denseBunny()));
+    Features out;
+    fpfh.compute(out);
+    return out;
+  }();
+  return features;
+}
+
+/** The feature at each of `at` (points in the bunny's own frame): the FPFH of the nearest dense
+ * surface point. */
+Features fpfhAt(const pcl::PointCloud<pcl::PointNormal>& at) {
+  static const auto tree = [] {
+    auto t = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
+    t->setInputCloud(denseBunny());
+    return t;
+  }();
+  Features out;
+  pcl::Indices nn;
+  std::vector<float> sqr;
+  for (const auto& p : at) {
+    tree->nearestKSearch(p, 1, nn, sqr);
+    out.push_back(denseFPFH()[nn[0]]);
+  }
+  return out;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr xyzOf(const pcl::PointCloud<pcl::PointNormal>& in) {
+  auto out = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pcl::copyPointCloud(in, *out);
+  return out;
+}
+
+} // namespace
 
 const pcl::PolygonMesh& bunnyMesh() {
   static const pcl::PolygonMesh mesh = [] {
@@ -103,6 +158,53 @@ double rotationErrorDeg(const Eigen::Matrix4f& a, const Eigen::Matrix4f& b) {
   const Eigen::Matrix3d ra = a.topLeftCorner<3, 3>().cast<double>() / scaleOf(a);
   const Eigen::Matrix3d rb = b.topLeftCorner<3, 3>().cast<double>() / scaleOf(b);
   return Eigen::AngleAxisd(ra.transpose() * rb).angle() * 180.0 / M_PI;
+}
+
+BunnyTrial makeBunnyTrial(unsigned seed, std::size_t source_samples) {
+  std::mt19937 rng(seed);
+  BunnyTrial trial;
+  const auto target = sampleWithNormals(bunnyMesh(), 200, 2 * seed + 1);
+  const auto all = sampleWithNormals(bunnyMesh(), source_samples, 2 * seed + 2);
+  const float diameter = diameterOf(target);
+  trial.target = xyzOf(target);
+  trial.diameter = diameter;
+  trial.target_features = fpfhAt(target);
+
+  std::normal_distribution<float> gauss;
+  const std::vector<bool> part_of = belowRandomPlane(all, 0.7f, rng);
+  pcl::PointCloud<pcl::PointNormal> part, feature_points;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (part_of[i]) {
+      auto p = all[i];
+      feature_points.push_back(p);
+      p.getVector3fMap() += 0.003f * diameter * Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng));
+      part.push_back(p);
+    }
+  trial.true_points = part.size();
+  Eigen::AlignedBox3f box;
+  for (const auto& p : target)
+    box.extend(p.getVector3fMap());
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  std::uniform_int_distribution<std::size_t> any_point(0, denseBunny()->size() - 1);
+  const std::size_t outliers = part.size() / 4; // 20 % of the source
+  for (std::size_t i = 0; i < outliers; ++i) {
+    pcl::PointNormal p;
+    p.getVector3fMap() =
+        box.min() + box.sizes().cwiseProduct(Eigen::Vector3f(unit(rng), unit(rng), unit(rng)));
+    part.push_back(p);
+    feature_points.push_back((*denseBunny())[any_point(rng)]);
+  }
+  trial.source_features = fpfhAt(feature_points);
+
+  const Eigen::Matrix4f move = randomSimilarity(rng, 0.5f, 2.f, diameter);
+  trial.source = xyzOf(part);
+  pcl::transformPointCloud(*trial.source, *trial.source, move);
+  trial.truth = move.inverse();
+  return trial;
+}
+
+double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found) {
+  return placementRms(*trial.source, trial.true_points, found, trial.truth);
 }
 
 } // namespace pcl_ibs_test

@@ -41,4 +41,32 @@ double rotationErrorDeg(const Eigen::Matrix4f& a, const Eigen::Matrix4f& b);
 /** Uniform scale of a similarity. */
 double scaleOf(const Eigen::Matrix4f& t);
 
+/** A partial matching problem on the bunny with per-point FPFH, answer known (the problem of
+ * test_geometric_hashing and bench_registration). */
+struct BunnyTrial {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr source, target;
+  pcl::PointCloud<pcl::FPFHSignature33> source_features, target_features;
+  Eigen::Matrix4f truth = Eigen::Matrix4f::Identity(); ///< source -> target
+  std::size_t true_points = 0; ///< source points from the surface (the rest are outliers)
+  float diameter = 0.f;        ///< of the target
+};
+
+/// FPFH distances measured on these clouds: corresponding points median 12, 90 % under 28;
+/// random pairs median 40. The feature distance threshold of matchers on BunnyTrial.
+constexpr float kBunnyFeatureDistance = 25.f;
+
+/**
+ * Target: ~200 points on the bunny. Source: an independent ~source_samples-point sampling cut to
+ * the 70 % of points below a random plane through the bunny, with 0.3 %-of-diameter noise and
+ * 20 % outliers (uniform in the bounding box, carrying the features of random surface points),
+ * then moved by a random similarity (scale 0.5-2). Features: the FPFH of the nearest point of a
+ * dense sampling of the surface, the same function of the position on the shape for both clouds,
+ * as the SCF of a point is a function of its position relative to the object.
+ */
+BunnyTrial makeBunnyTrial(unsigned seed, std::size_t source_samples = 220);
+
+/** RMS distance (target units) between where `found` and the truth put the source's surface
+ * points. */
+double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found);
+
 } // namespace pcl_ibs_test

@@ -68,27 +68,38 @@ private:
   std::vector<std::uint8_t> compatible_, any_;
 };
 
-/** The target side, prepared once: its hash table and a kd-tree for verification. */
-class HashedTarget {
+/** The target's points with a kd-tree: the nearest compatible neighbours that verification
+ * pairs source points with, and the spacing that sets the default inlier distance. */
+class TargetNeighbours {
 public:
   static constexpr int kCompatibleNeighbours = 8;
 
-  /** False if the target has fewer than 3 finite points or no usable basis. */
-  bool build(const std::vector<Eigen::Vector3f>& points, const GeometricHashingParameters& params);
+  /** False if the target has fewer than 3 finite points. */
+  bool build(const std::vector<Eigen::Vector3f>& points);
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
-  const GeometricHashTable& table() const { return table_; }
   /** Target point nearest to q among its kCompatibleNeighbours nearest that is compatible
    * with source point s (by `compatible`) and within `radius`; -1 if none. */
   int nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
                         const FeatureCompatibility& compatible, float radius) const;
+  /** Median distance of a target point to its nearest neighbour. */
   float medianSpacing() const { return spacing_; }
 
 private:
   std::vector<Eigen::Vector3f> points_;
-  GeometricHashTable table_;
   pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
   std::vector<int> tree_to_point_;
   float spacing_ = 0.f;
+};
+
+/** The target side, prepared once: its neighbours for verification and its hash table. */
+class HashedTarget : public TargetNeighbours {
+public:
+  /** False if the target has fewer than 3 finite points or no usable basis. */
+  bool build(const std::vector<Eigen::Vector3f>& points, const GeometricHashingParameters& params);
+  const GeometricHashTable& table() const { return table_; }
+
+private:
+  GeometricHashTable table_;
 };
 
 struct GeometricHashingMatch {
@@ -103,6 +114,31 @@ struct GeometricHashingMatch {
       0;             ///< source bases with no shape- and feature-compatible target basis
   std::string error; ///< why not found
 };
+
+/** Nearest compatible target point of every usable source point (usable[p] != 0) moved by t,
+ * within radius: the (source, target) pairs verification fits and counts as inliers. */
+std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& target,
+                                                        const std::vector<Eigen::Vector3f>& source,
+                                                        const std::vector<std::uint8_t>& usable,
+                                                        const FeatureCompatibility& compatible,
+                                                        const Eigen::Matrix4f& t, float radius);
+
+struct RefinedSimilarity {
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Identity();
+  std::vector<std::pair<int, int>> inliers; ///< nearest compatible pairs within inlier_distance
+  float inlier_rms = 0.f;                   ///< RMS distance of the inlier pairs
+};
+
+/**
+ * Least-squares refinement of a similarity `start` (the verification of matchGeometricHashing,
+ * public so that other estimators of the start can end the same way): up to `iterations` rounds
+ * of Umeyama with scaling on nearestCompatiblePairs, the radius shrinking from 4 to 1 times
+ * inlier_distance, then the inliers at inlier_distance. Returns `start` when no round had 3 pairs.
+ */
+RefinedSimilarity
+refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector3f>& source,
+                 const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
+                 const Eigen::Matrix4f& start, float inlier_distance, int iterations);
 
 /** Matches `source` to the prepared target. */
 GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
