@@ -813,6 +813,28 @@ TEST_F(CliTest, FeaturesOfAnUnknownObjectIsAUsageError) {
                 {"teapot", "left_box"}, 2, "pcl_ibs features: error:");
 }
 
+TEST_F(CliTest, SynthesizeBadInputsAreOneLineErrorsAndWriteNothing) {
+  const auto scene = writeTwoCubeScene();
+  const std::string cube = path("cube.obj").string(), out = path("synthesis").string();
+  const std::string prefix = "pcl_ibs synthesize: error:";
+  // An object the example does not have.
+  expectFailure({"synthesize", scene, "--new", "teapot=" + cube, "--new", "left_box=" + cube,
+                 "--output", out, "--quiet"},
+                {"teapot", "left_box"}, 2, prefix);
+  // A mesh that does not load.
+  expectFailure({"synthesize", scene, "--new", "left_box=" + path("missing.obj").string(), "--new",
+                 "right_box=" + cube, "--output", out, "--quiet"},
+                {"missing.obj"}, 1, prefix);
+  // An example object left without a replacement.
+  expectFailure({"synthesize", scene, "--new", "left_box=" + cube, "--output", out, "--quiet"},
+                {"right_box"}, 2, prefix);
+  // An example of one object: nothing to relate.
+  const std::string single =
+      write("one_box.json", R"({"objects": [{"name": "box", "mesh": "cube.obj"}]})");
+  expectFailure({"synthesize", single, "--new", "box=" + cube, "--output", out, "--quiet"},
+                {"one_box.json"}, 1, prefix);
+}
+
 // ---------------------------------------------------------------------------------------------
 // pcl_ibs dataset pairs
 

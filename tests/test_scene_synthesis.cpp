@@ -72,9 +72,10 @@ TEST(SceneSynthesis, OwnObjectsMovedAndScaledLandWhereTheExampleHadThem) {
                 fit.object.c_str(), fit.scale, 1.f / moves[i].linear().col(0).norm(),
                 fit.tilt_degrees, error, 100.0 * error / diagonal, fit.relativeError());
     EXPECT_LT(fit.tilt_degrees, 5.f) << fit.object;
-    // Known failure, reported rather than asserted: the desk's side of this IBS (the knee space
-    // under its top) also fits elsewhere along the desk with a 10 % distance error, and the fit
-    // lands there. The chair, whose side of the IBS is its seat and back, comes back exactly.
+    // Known failure, reported rather than asserted: the desk's side of this IBS is mostly the
+    // underside of its top, which keeps its distances to the feature points wherever the top
+    // still covers them; the fit comes back at the right scale and upright but turned and slid
+    // under the chair. The chair, whose side of the IBS is its seat and back, comes back exactly.
     if (fit.object == "desk")
       continue;
     EXPECT_NEAR(fit.scale * moves[i].linear().col(0).norm(), 1.f, 0.1f) << fit.object;

@@ -174,11 +174,15 @@ int synthesize(const Options& opt) {
     mesh_up[canonical(mesh)] = parseAxis("mesh-up", axis);
   }
   std::vector<std::pair<std::string, std::vector<std::string>>> offers;
+  std::string names;
+  for (const auto& o : example_scene.objects)
+    names += (names.empty() ? "" : ", ") + o.name;
   for (const auto& text : news) {
     const auto [name, meshes] = nameValue("new", text);
     if (std::none_of(example_scene.objects.begin(), example_scene.objects.end(),
                      [&](const pcl::ibs::SceneObject& o) { return o.name == name; }))
-      throw UsageError("--new " + name + ": the example has no object '" + name + "'");
+      throw UsageError("--new " + name + ": the example has no object '" + name +
+                       "' (it has: " + names + ")");
     offers.push_back({name, split(meshes, ',')});
   }
   for (const auto& o : example_scene.objects)
@@ -238,7 +242,8 @@ int synthesize(const Options& opt) {
                        {"scene", file.filename().string()},
                        {"objects", objects},
                        {"tilt_deg", scene.tilt_degrees},
-                       {"penetration_depth", scene.penetration_depth}});
+                       {"penetration_depth", scene.penetration_depth},
+                       {"penetration_fraction", scene.penetration_fraction}});
     if (render) {
       char title[64];
       std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
@@ -276,7 +281,11 @@ int synthesize(const Options& opt) {
         {"penetration_depth",
          "deepest surface sample of one object inside another (5-ray majority vote; parity on "
          "open meshes), scene units"},
+        {"penetration_fraction", "largest share of one object's surface samples inside another "
+                                 "deeper than the contact band"},
         {"penetration_tolerance", params.penetration_tolerance * example.diagonal},
+        {"penetration_fraction_tolerance", params.penetration_fraction},
+        {"contact_band", params.contact_band * example.diagonal},
         {"upright_deg", params.upright_degrees}}},
       {"results", results},
       {"valid_combinations", result.valid_combinations},
@@ -299,7 +308,7 @@ int runSynthesize(int argc, char** argv) {
   const std::string usage =
       fillDefaults(kUsage, {{"feature_points", std::to_string(d.feature_points)},
                             {"top_k", std::to_string(d.top_k)},
-                                                  {"candidates", std::to_string(d.candidates_per_point)},
+                            {"candidates", std::to_string(d.candidates_per_point)},
                             {"upright", std::to_string(int(d.upright_degrees))},
                             {"open_space", std::to_string(d.open_space_samples)},
                             {"seed", std::to_string(d.seed)}});

@@ -1,7 +1,9 @@
+#include <pcl/common/centroid.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/synthesis/object_fitting.h>
 #include <pcl/ibs/synthesis/similarity.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,6 +55,23 @@ CandidatePoints selectCandidates(const ExampleObject& object, const CandidateOpe
     out.feature_threshold = kth[kth.size() / 2];
   }
   return out;
+}
+
+/** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
+float tiltDegrees(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
+                  const Eigen::Vector3f& scene_up) {
+  const Eigen::Vector3f placed =
+      (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
+  return std::acos(std::clamp(placed.dot(scene_up), -1.f, 1.f)) * static_cast<float>(180.0 / M_PI);
+}
+
+/** A rotation by `angle` about the axis through `centre` along `axis` (unit). */
+Eigen::Matrix4f turnAbout(const Eigen::Vector3f& centre, const Eigen::Vector3f& axis,
+                          double angle) {
+  const Eigen::Affine3f turn = Eigen::Translation3f(centre) *
+                               Eigen::AngleAxisf(static_cast<float>(angle), axis) *
+                               Eigen::Translation3f(-centre);
+  return turn.matrix();
 }
 
 std::string format(const char* pattern, double value, double limit) {
@@ -124,9 +143,48 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   icp.setInputSource(object.feature_points);
   icp.setOriginalDistances(object.distances);
   icp.setNumberOfThreads(params.threads);
+  // Hashing's scale comes from candidates on a lattice: let the refinement correct it a little.
+  icp.setEstimateScale(params.refine_scale);
   pcl::PointCloud<pcl::PointXYZ> aligned;
   bool have_pose = false;
-  for (int attempt = 0; attempt < std::max(1, params.match_attempts) && !fit.accepted; ++attempt) {
+  Eigen::Vector4f centroid;
+  pcl::compute3DCentroid(*object.feature_points, centroid);
+  const Eigen::Vector3f scene_up = up.normalized();
+
+  // DF-ICP from one start (candidate -> scene), the result kept if it is the best so far: the
+  // best upright fit, or without one the best tilted one (for the rejection's reason).
+  auto refineFrom = [&](const Eigen::Matrix4f& start_pose) {
+    stage = std::chrono::steady_clock::now();
+    // DF-ICP moves the feature points about the candidate: it starts from the inverse.
+    icp.align(aligned, start_pose.inverse());
+    fit.ms.icp += millisecondsSince(stage);
+    if (!icp.hasConverged()) {
+      if (!have_pose)
+        fit.reason = "distance-field ICP failed: " + icp.getLastError();
+      return;
+    }
+    const Eigen::Matrix4f placement = icp.getFinalTransformation().inverse();
+    const float scale = similarityScale(placement);
+    const float tilt = tiltDegrees(placement, candidate.up(), scene_up);
+    const double error = icp.getFitnessScore() * scale; // candidate units -> scene units
+    const bool upright = tilt <= params.upright_degrees;
+    const bool better = !have_pose || (upright && !fit.accepted) ||
+                        (upright == fit.accepted && error < fit.distance_error);
+    if (!better)
+      return;
+    have_pose = true;
+    fit.placement = placement;
+    fit.scale = scale;
+    fit.tilt_degrees = tilt;
+    fit.distance_error = error;
+    fit.hashing_inliers = hashing.getInliers().size();
+    fit.accepted = upright;
+    fit.reason = upright ? std::string()
+                         : format("tilted %.1f degrees from the scene's up (limit %.0f)", tilt,
+                                  params.upright_degrees);
+  };
+
+  for (int attempt = 0; attempt < std::max(1, params.match_attempts); ++attempt) {
     ++fit.attempts;
     // A new seed draws new bases (and rebuilds the table); the first attempt reuses the table.
     const unsigned seed = params.seed + 7919u * static_cast<unsigned>(attempt);
@@ -140,37 +198,15 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
         fit.reason = "geometric hashing found no match: " + hashing.getLastError();
       continue;
     }
-    // Hashing maps the candidate into the scene; DF-ICP moves the feature points about the
-    // candidate, so it starts from the inverse.
-    stage = std::chrono::steady_clock::now();
-    const Eigen::Matrix4f to_candidate = hashing.getFinalTransformation().inverse();
-    icp.align(aligned, to_candidate);
-    fit.ms.icp += millisecondsSince(stage);
-    if (!icp.hasConverged()) {
-      if (!have_pose)
-        fit.reason = "distance-field ICP failed: " + icp.getLastError();
-      continue;
-    }
-    const Eigen::Matrix4f placement = icp.getFinalTransformation().inverse();
-    const float scale = similarityScale(placement);
-    const Eigen::Vector3f placed_up =
-        (placement.topLeftCorner<3, 3>() / scale * candidate.up()).normalized();
-    const float tilt = std::acos(std::clamp(placed_up.dot(up.normalized()), -1.f, 1.f)) *
-                       static_cast<float>(180.0 / M_PI);
-    const double error = icp.getFitnessScore() * scale; // candidate units -> scene units
-    const bool upright = tilt <= params.upright_degrees;
-    if (!have_pose || upright || error < fit.distance_error) {
-      have_pose = true;
-      fit.placement = placement;
-      fit.scale = scale;
-      fit.tilt_degrees = tilt;
-      fit.distance_error = error;
-      fit.hashing_inliers = hashing.getInliers().size();
-      fit.accepted = upright;
-      fit.reason = upright ? std::string()
-                           : format("tilted %.1f degrees from the scene's up (limit %.0f)", tilt,
-                                    params.upright_degrees);
-    }
+    // The hashed pose, and turned about the up axis through the feature points' centre in
+    // params.refinement_turns steps: the distance error has a minimum for every place the
+    // object's side of the IBS also fits (the knee space of a desk seen from the front or the
+    // back), and hashing, whose SCF keeps only |a_lm| about the pole, cannot tell those turns
+    // apart.
+    const int turns = std::max(1, params.refinement_turns);
+    for (int k = 0; k < turns; ++k)
+      refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) *
+                 hashing.getFinalTransformation());
   }
   fit.ms.total = millisecondsSince(start);
   return fit;

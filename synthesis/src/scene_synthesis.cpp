@@ -91,17 +91,18 @@ SynthesisResult SceneSynthesis::compute() {
   // Combinations: one accepted fit per object, every pair checked for penetration (each pair of
   // fits once, however many combinations share it).
   const float tolerance = params_.penetration_tolerance * example_.diagonal;
-  std::map<std::pair<std::size_t, std::size_t>, float> pair_depth;
+  const float contact = params_.contact_band * example_.diagonal;
+  std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_depth;
   auto depthOf = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
     const std::size_t fa = accepted[oi][ai], fb = accepted[oj][aj];
     const auto key = std::make_pair(fa, fb);
     auto it = pair_depth.find(key);
     if (it == pair_depth.end())
       it = pair_depth
-               .emplace(key, penetrationDepth(accepted_candidate[oi][ai]->solid(params_),
-                                              result.fits[fa].placement,
-                                              accepted_candidate[oj][aj]->solid(params_),
-                                              result.fits[fb].placement, params_.threads))
+               .emplace(key, mutualPenetration(accepted_candidate[oi][ai]->solid(params_),
+                                               result.fits[fa].placement,
+                                               accepted_candidate[oj][aj]->solid(params_),
+                                               result.fits[fb].placement, contact, params_.threads))
                .first;
     return it->second;
   };
@@ -123,13 +124,18 @@ SynthesisResult SceneSynthesis::compute() {
         error += f.distance_error;
         original += f.original_distance;
         for (std::size_t j = 0; j < i; ++j) {
-          const float depth = depthOf(j, choice[j], i, choice[i]);
-          scene.penetration_depth = std::max(scene.penetration_depth, depth);
-          if (depth > tolerance && penetrating.empty()) {
-            char text[200];
-            std::snprintf(text, sizeof text, "'%s' and '%s' penetrate %.4g deep (tolerance %.4g)",
+          const Penetration p = depthOf(j, choice[j], i, choice[i]);
+          scene.penetration_depth = std::max(scene.penetration_depth, p.depth);
+          scene.penetration_fraction = std::max(scene.penetration_fraction, p.fraction);
+          if ((p.depth > tolerance || p.fraction > params_.penetration_fraction) &&
+              penetrating.empty()) {
+            char text[240];
+            std::snprintf(text, sizeof text,
+                          "'%s' and '%s' penetrate: %.4g deep (tolerance %.4g), %.2f %% of the "
+                          "samples of one inside the other (tolerance %.2f %%)",
                           result.fits[accepted[j][choice[j]]].object.c_str(), f.object.c_str(),
-                          depth, tolerance);
+                          p.depth, tolerance, 100.f * p.fraction,
+                          100.f * params_.penetration_fraction);
             penetrating = text;
           }
         }

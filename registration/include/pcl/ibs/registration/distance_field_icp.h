@@ -95,6 +95,17 @@ public:
   /** The move parameter |a_i| per unit of distance error (eq. 6.3; default 1). */
   void setStepSize(float step) { step_ = step; }
   float getStepSize() const { return step_; }
+  /** Fit a similarity, not a rigid motion, in each step (default false, the thesis's rigid
+   * eq. 6.4-6.5): the guess's scale may then change by a factor within [min_factor,
+   * max_factor] (a step that would leave it is taken without its scaling), and the original
+   * distances change with it. For a guess whose scale is only roughly right (geometric
+   * hashing on sampled candidates). */
+  void setEstimateScale(bool estimate, float min_factor = 0.8f, float max_factor = 1.25f) {
+    estimate_scale_ = estimate;
+    min_scale_ = min_factor;
+    max_scale_ = max_factor;
+  }
+  bool getEstimateScale() const { return estimate_scale_; }
   /** Stop when no point moves more than this fraction of the object's diagonal (1e-5). */
   void setMinUpdate(float fraction) { min_update_ = fraction; }
   float getMinUpdate() const { return min_update_; }
@@ -118,6 +129,8 @@ protected:
 
 private:
   bool fail(const std::string& reason);
+  bool estimate_scale_ = false;
+  float min_scale_ = 0.8f, max_scale_ = 1.25f;
   /** The field of the current target, built on first use. */
   bool prepareField();
 

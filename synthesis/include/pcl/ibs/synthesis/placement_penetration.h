@@ -5,6 +5,8 @@
  * contains any penetration"). Criterion: surface samples of one object (CandidateSolid::samples)
  * that the other's inside test (MeshInsideTest, 5 rays, majority; parity on open meshes) puts
  * inside it; the depth of such a sample is its distance to the other's surface, in scene units.
+ * Depth alone misses thin parts crossing (a stool's seat through a desk's top is at most half the
+ * top's thickness deep), so the share of samples deeper than a contact band is measured too.
  */
 #include <pcl/ibs/synthesis/candidate_object.h>
 
@@ -13,12 +15,24 @@
 namespace pcl {
 namespace ibs {
 
-/** Deepest sample of `a` inside `b` (0 if none); placements map each object's own frame into
- * the scene (similarities). */
-float depthInside(const CandidateSolid& a, const Eigen::Matrix4f& placement_a,
-                  const CandidateSolid& b, const Eigen::Matrix4f& placement_b, unsigned threads);
+struct Penetration {
+  float depth = 0.f;    ///< deepest sample inside the other object (0 if none), scene units
+  float fraction = 0.f; ///< share of the samples inside deeper than the contact band
+};
 
-/** The deeper of a in b and b in a. */
+/** Samples of `a` inside `b`; placements map each object's own frame into the scene
+ * (similarities); `contact` is the band (scene units) within which a sample inside counts as
+ * touching, not penetrating. */
+Penetration penetrationOf(const CandidateSolid& a, const Eigen::Matrix4f& placement_a,
+                          const CandidateSolid& b, const Eigen::Matrix4f& placement_b,
+                          float contact, unsigned threads);
+
+/** a in b and b in a: the larger depth and the larger fraction. */
+Penetration mutualPenetration(const CandidateSolid& a, const Eigen::Matrix4f& placement_a,
+                              const CandidateSolid& b, const Eigen::Matrix4f& placement_b,
+                              float contact, unsigned threads);
+
+/** mutualPenetration's depth. */
 float penetrationDepth(const CandidateSolid& a, const Eigen::Matrix4f& placement_a,
                        const CandidateSolid& b, const Eigen::Matrix4f& placement_b,
                        unsigned threads);

@@ -24,9 +24,10 @@
  * together (the summed eq. 6.2 error over the summed d_original) and checked for penetration
  * between every two of its objects.
  *
- * What is kept: one fit per (example object, candidate): the first upright one of up to
- * SynthesisParameters::match_attempts hashing seeds (the thesis keeps the single best match,
- * and discards it when tilted). Score: lower is better, 0 = the example's distances exactly.
+ * What is kept: one fit per (example object, candidate): the upright one with the smallest
+ * distance error of SynthesisParameters::match_attempts hashing seeds (the thesis keeps the
+ * single best match, and discards it when tilted). Score: lower is better, 0 = the example's
+ * distances exactly.
  */
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/scene.h>
@@ -54,6 +55,8 @@ struct SynthesizedScene {
   std::vector<std::size_t> fits;
   float tilt_degrees = 0.f;      ///< largest over its objects
   float penetration_depth = 0.f; ///< deepest over its pairs (placement_penetration.h), scene units
+  /** Largest share of one object's surface samples inside another beyond the contact band. */
+  float penetration_fraction = 0.f;
 };
 
 /** A fit or a combination that was discarded, and why. */

@@ -37,12 +37,18 @@ struct SynthesisParameters {
   /** A combination is rejected when a surface sample of one object lies deeper than this inside
    * another (fraction of the example's diagonal): contact and the fit's own error are allowed. */
   float penetration_tolerance = 0.01f;
+  /** ... or when more than this share of one's surface samples lie inside the other deeper
+   * than the contact band (thin parts crossing: a stool's seat through a desk's top). */
+  float penetration_fraction = 0.005f;
+  /** Contact band: a sample inside the other object by less than this fraction of the
+   * example's diagonal touches it. */
+  float contact_band = 0.0025f;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
   /** Early rejection (6.4.1): a new object whose open space has no SCF like the feature
    * points' — the mean SCF distance from a feature point to its nearest candidate, relative to
    * the feature points' mean SCF norm, above this — is not matched. */
-  float max_scf_mismatch = 0.25f;
+  float max_scf_mismatch = 0.3f;
   /** A candidate and a feature point vote together when their SCF distance is under this times
    * the median distance from a feature point to its n-th candidate. */
   float feature_slack = 1.5f;
@@ -51,9 +57,17 @@ struct SynthesisParameters {
    * corresponding triangles are only roughly alike. (On chair-under-desk, 1.5 and 0.1 fitted
    * four of four chairs; 1 and 0.05 only the example's own.) */
   float basis_shape_tolerance = 0.1f;
-  /** Geometric hashing attempts per object (different seeds) until one gives an upright fit:
-   * the thesis keeps the single best match, which for symmetric handles is often tilted. */
-  int match_attempts = 3;
+  /** Geometric hashing attempts per object (different seeds), each refined by DF-ICP; the
+   * upright one with the smallest eq. 6.2 error is kept. The thesis keeps its single best match,
+   * which for symmetric handles is often tilted, and one start can end in a wrong local minimum
+   * of the distance error. */
+  int match_attempts = 2;
+  /** Each hashed pose is refined from this many turns about the up axis (a
+   * quarter turn apart by default). */
+  int refinement_turns = 4;
+  /** DF-ICP fits a similarity (scale within 0.8-1.25 of the hashed one), not the thesis's rigid
+   * motion: hashing's scale is only as good as the candidates' lattice. */
+  bool refine_scale = true;
   /** A new object is scaled into the scene by s0 x f, s0 = example object's diagonal / its own
    * (which also absorbs file units: cm, m, Minetest nodes), f within [1 / this, this]. */
   float max_scale_change = 2.f;

@@ -101,6 +101,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
   const float min_move = min_update_ * (diagonal > 0.f ? diagonal : 1.f);
 
   Eigen::Matrix4f motion = Eigen::Matrix4f::Identity();
+  float points_scale = scale; // of the points in the target frame, the guess's times the steps'
   Eigen::Matrix3Xf goal(3, indices.size());
   double diff = 0.;
   Eigen::VectorXf error(indices.size());
@@ -119,11 +120,22 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
       stop_ = StopReason::SMALL_DISTANCE_ERROR;
       break;
     }
-    // Eq. 6.4-6.5: the rigid motion best taking the points to their goals (SVD, no scaling).
-    const Eigen::Matrix4f step = Eigen::umeyama(v, goal, false);
+    // Eq. 6.4-6.5: the rigid motion best taking the points to their goals (SVD; with
+    // setEstimateScale, the similarity, and the wanted distances scale with the points).
+    Eigen::Matrix4f step = Eigen::umeyama(v, goal, estimate_scale_);
     if (!step.allFinite()) {
       fail("the rigid fit failed (degenerate points)");
       return;
+    }
+    if (estimate_scale_) {
+      const float c = std::cbrt(std::abs(step.topLeftCorner<3, 3>().determinant()));
+      const float total = points_scale * c;
+      if (total < min_scale_ * scale || total > max_scale_ * scale) { // keep within the range
+        step = Eigen::umeyama(v, goal, false);
+      } else {
+        points_scale = total;
+        wanted *= c;
+      }
     }
     const Eigen::Matrix3Xf moved =
         (step.topLeftCorner<3, 3>() * v).colwise() + step.topRightCorner<3, 1>();
