@@ -25,27 +25,36 @@ if [ ! -f "$MODEL" ]; then
     --model "$MODEL" --overwrite
 fi
 
-experiment() { # name, example, synthesize options...
-  local name=$1 example=$2
-  shift 2
+experiment() { # name, example, view, synthesize options...
+  local name=$1 example=$2 view=$3
+  shift 3
   echo "== $name: $(basename "$example")"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$OUT/synthesis/$name" \
-    --render --overwrite --top 10 "$@" || true
+    --render --view "$view" --overwrite --top 10 --quiet "$@" || true
   "$TOOL" classify predict --model "$MODEL" "$example" --output "$OUT/synthesis/$name/example_relations.json" \
-    --overwrite --quiet
-  for scene in "$OUT/synthesis/$name"/result_*.json; do
+    --overwrite --quiet >/dev/null
+  for scene in "$OUT/synthesis/$name"/result_[0-9][0-9].json; do
     [ -f "$scene" ] || continue
     "$TOOL" classify predict --model "$MODEL" "$scene" --output "${scene%.json}_relations.json" \
-      --overwrite --quiet
+      --overwrite --quiet >/dev/null
   done
 }
 
-timed chair_under_desk experiment chair_under_desk "$SCENES/chair_under_desk.json" \
+timed chair_under_desk experiment chair_under_desk "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 \
   --new desk="$F/desk.obj,$F/table.obj,$F/squareTable.obj,$F/roundTable.obj,$F/coffeeTable.obj" \
   --new chair="$F/chair2.obj,$F/chair.obj,$F/stool.obj,$F/armchair2.obj"
-timed desk_chair_lamp experiment desk_chair_lamp "$SCENES/desk_chair_lamp.json" \
+# Hook and bag: the rack's mesh and the backpack are z up (the example's up), the bags and the
+# household racks y up (data/mesh_axes.json).
+H="$DATA/meshes/hanging"
+HH="$DATA/meshes/household"
+timed bag_on_rack experiment bag_on_rack "$SCENES/bag_on_rack.json" 0.3,-1,0.5 \
+  --new rack="$H/simple_rack.obj,$HH/homedecor_coatrack.obj,$HH/homedecor_towel_rod.obj" \
+  --new bag="$H/bag0_0.obj,$H/bag0_5.obj,$H/bag0_10.obj,$H/backpack_0.obj" \
+  --mesh-up "$H/bag0_0.obj=0,1,0" --mesh-up "$H/bag0_5.obj=0,1,0" --mesh-up "$H/bag0_10.obj=0,1,0" \
+  --mesh-up "$HH/homedecor_coatrack.obj=0,1,0" --mesh-up "$HH/homedecor_towel_rod.obj=0,1,0"
+timed desk_chair_lamp experiment desk_chair_lamp "$SCENES/desk_chair_lamp.json" -0.6,0.5,1.2 \
   --new desk="$F/desk.obj,$F/table.obj,$F/squareTable.obj" \
   --new chair="$F/chair2.obj,$F/stool.obj,$F/armchair2.obj" \
   --new lamp="$F/lamp.obj,$F/plant.obj,$F/laptop.obj"
 
-python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$OUT/synthesis" chair_under_desk desk_chair_lamp
+python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$OUT/synthesis" chair_under_desk bag_on_rack desk_chair_lamp

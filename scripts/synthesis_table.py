@@ -6,7 +6,7 @@ import json
 import statistics
 import sys
 
-THESIS_S = {"chair_under_desk": 661, "desk_chair_lamp": 661}
+THESIS_S = {"chair_under_desk": 661, "bag_on_rack": 226, "desk_chair_lamp": 661}
 
 
 def classes(path):

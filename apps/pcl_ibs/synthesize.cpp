@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -200,6 +201,12 @@ int synthesize(const Options& opt) {
           std::make_shared<pcl::ibs::CandidateObject>(path, pcl::ibs::loadMesh(mesh), up);
     }
   fs::create_directories(dir);
+  // --overwrite replaces the results of an earlier run: its numbered scenes and pictures go too,
+  // so DIR never mixes two runs (nothing else in DIR is touched).
+  const std::regex owned("result_[0-9]{2,}\\.(json|png)|overview\\.png");
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (std::regex_match(entry.path().filename().string(), owned))
+      fs::remove(entry.path());
 
   Progress progress(quiet);
   pcl::ibs::SceneSynthesis synthesis;
@@ -279,8 +286,8 @@ int synthesize(const Options& opt) {
                   "points (eq. 6.2); lower is better"},
         {"tilt_deg", "largest angle between a new object's up axis, placed, and the scene's up"},
         {"penetration_depth",
-         "deepest surface sample of one object inside another (5-ray majority vote; parity on "
-         "open meshes), scene units"},
+         "deepest surface sample of one object inside another that is a closed mesh (5-ray "
+         "majority vote; open meshes have no inside), scene units"},
         {"penetration_fraction", "largest share of one object's surface samples inside another "
                                  "deeper than the contact band"},
         {"penetration_tolerance", params.penetration_tolerance * example.diagonal},

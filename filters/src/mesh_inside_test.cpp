@@ -48,7 +48,7 @@ bool MeshInsideTest::setMesh(const pcl::PolygonMesh& mesh) {
 }
 
 bool MeshInsideTest::isInside(const Eigen::Vector3f& q) const {
-  if ((!isClosed() && !vote_on_open_) || caster_.empty() || !bounds_.contains(q))
+  if (!isClosed() || !bounds_.contains(q))
     return false;
   const bool winding = closure_.oriented();
   std::vector<RayCaster::Crossing> crossings;

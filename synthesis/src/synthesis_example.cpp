@@ -39,8 +39,11 @@ float gapBetween(const ExampleObject& a, const ExampleObject& b, unsigned seed) 
     pcl::PointCloud<pcl::PointXYZ> samples;
     if (!sampling.filter(samples))
       continue;
-    for (const auto& p : samples)
-      gap = std::min(gap, to.surface->nearest(p.getVector3fMap(), gap).distance);
+    for (const auto& p : samples) {
+      const SurfacePoint nearest = to.surface->nearest(p.getVector3fMap(), gap);
+      if (nearest.found)
+        gap = std::min(gap, nearest.distance);
+    }
   }
   return gap;
 }

@@ -40,12 +40,6 @@ public:
   const MeshClosure& getClosure() const { return closure_; }
   /** The mesh bounds a solid (MeshClosure::closed()). */
   bool isClosed() const { return closure_.closed(); }
-  /** Vote by parity on an open mesh too (default false: an open mesh has no inside). For a mesh
-   * that is closed but for a few holes (a desk with open leg ends, a bag's opening) the vote is
-   * right wherever at most two of the kRays rays leave through a hole: the synthesis penetration
-   * check uses it, since most furniture and household meshes are not watertight. */
-  void setVoteOnOpenMeshes(bool vote) { vote_on_open_ = vote; }
-  bool getVoteOnOpenMeshes() const { return vote_on_open_; }
   /** Why the last setMesh failed; empty after a success. */
   const std::string& getLastError() const { return error_; }
 
@@ -53,9 +47,8 @@ public:
    * True if q lies in the closed mesh's solid. Each ray votes by the winding number along it
    * (crossings from the back minus crossings from the front, non-zero inside) when the mesh is
    * consistently wound, so overlapping closed parts (a chair's legs pushed into its seat) count
-   * as one solid; by the parity of its crossings when it is not. False for an open mesh (unless
-   * setVoteOnOpenMeshes), before setMesh, and outside the mesh's bounding box. Safe to call from
-   * many threads.
+   * as one solid; by the parity of its crossings when it is not. False for an open mesh, before
+   * setMesh, and outside the mesh's bounding box. Safe to call from many threads.
    */
   bool isInside(const Eigen::Vector3f& q) const;
 
@@ -63,7 +56,6 @@ private:
   RayCaster caster_;
   MeshClosure closure_;
   Eigen::AlignedBox3f bounds_;
-  bool vote_on_open_ = false;
   std::string error_;
 };
 

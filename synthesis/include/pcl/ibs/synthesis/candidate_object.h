@@ -37,7 +37,7 @@ struct CandidateOpenSpace {
 
 /** The candidate's surface for the penetration check (its own frame). */
 struct CandidateSolid {
-  MeshInsideTest inside; ///< votes on open meshes too (setVoteOnOpenMeshes)
+  MeshInsideTest inside; ///< an open mesh has no inside: nothing is found in it
   ObjectSurface::ConstPtr surface;
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
 };
