@@ -1,6 +1,6 @@
 // Scene synthesis (thesis 6.4-6.5): offered back moved and scaled, the example's own chair
-// lands where the example had it; a new object whose declared up cannot be made upright is
-// rejected; the penetration check measures known overlaps of boxes.
+// lands where the example had it and its desk over the chair again; a new object whose declared up
+// cannot be made upright is rejected; the penetration check measures known overlaps of boxes.
 #include "support/test_paths.h"
 
 #include <pcl/conversions.h>
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 namespace {
 
@@ -40,6 +41,34 @@ double placementError(const pcl::PolygonMesh& original, const Eigen::Affine3f& m
     sum += (back - v.getVector3fMap()).norm();
   }
   return sum / vertices.size();
+}
+
+/** Share of the chair's vertices under the desk's top: inside the footprint of the top (the
+ * desk's vertices within 1 % of its height of its highest) and below it. The desk's vertices are
+ * mapped by `desk_pose` first. */
+double shareUnderTop(const pcl::PolygonMesh& desk, const Eigen::Matrix4f& desk_pose,
+                     const pcl::PolygonMesh& chair, const Eigen::Vector3f& up) {
+  pcl::PointCloud<pcl::PointXYZ> desk_vertices, chair_vertices;
+  pcl::fromPCLPointCloud2(desk.cloud, desk_vertices);
+  pcl::fromPCLPointCloud2(chair.cloud, chair_vertices);
+  std::vector<Eigen::Vector3f> placed;
+  float top = -std::numeric_limits<float>::infinity(), bottom = -top;
+  for (const auto& v : desk_vertices) {
+    placed.push_back((desk_pose * v.getVector3fMap().homogeneous()).head<3>());
+    top = std::max(top, up.dot(placed.back()));
+    bottom = std::min(bottom, up.dot(placed.back()));
+  }
+  const Eigen::Vector3f a = up.unitOrthogonal(), b = up.cross(a);
+  Eigen::AlignedBox2f footprint;
+  for (const auto& p : placed)
+    if (up.dot(p) > top - 0.01f * (top - bottom))
+      footprint.extend(Eigen::Vector2f(a.dot(p), b.dot(p)));
+  std::size_t under = 0;
+  for (const auto& v : chair_vertices) {
+    const Eigen::Vector3f p = v.getVector3fMap();
+    under += footprint.contains(Eigen::Vector2f(a.dot(p), b.dot(p))) && up.dot(p) < top;
+  }
+  return static_cast<double>(under) / chair_vertices.size();
 }
 
 TEST(SceneSynthesis, OwnObjectsMovedAndScaledLandWhereTheExampleHadThem) {
@@ -72,13 +101,22 @@ TEST(SceneSynthesis, OwnObjectsMovedAndScaledLandWhereTheExampleHadThem) {
                 fit.object.c_str(), fit.scale, 1.f / moves[i].linear().col(0).norm(),
                 fit.tilt_degrees, error, 100.0 * error / diagonal, fit.relativeError());
     EXPECT_LT(fit.tilt_degrees, 5.f) << fit.object;
-    // Known failure, reported rather than asserted: the desk's side of this IBS is mostly the
-    // underside of its top, which keeps its distances to the feature points wherever the top
-    // still covers them; the fit comes back at the right scale and upright but turned and slid
-    // under the chair. The chair, whose side of the IBS is its seat and back, comes back exactly.
-    if (fit.object == "desk")
-      continue;
     EXPECT_NEAR(fit.scale * moves[i].linear().col(0).norm(), 1.f, 0.1f) << fit.object;
+    if (fit.object == "desk") {
+      // The desk's side of this IBS (its knee space: the top's underside, the drawer unit's side
+      // and the right panel) is the same turned half round about the knee space, so the desk
+      // may come back with its drawers on the other side. What must hold either way: as much of
+      // the chair is under the desk's top as in the example.
+      const double example_share = shareUnderTop(
+          *scene.objects[i].mesh, Eigen::Matrix4f::Identity(), *scene.objects[1].mesh, up);
+      const double share = shareUnderTop(*scene.objects[i].mesh, fit.placement * moves[i].matrix(),
+                                         *scene.objects[1].mesh, up);
+      std::printf("desk: %.1f %% of the chair's vertices under its top (example %.1f %%)\n",
+                  100.0 * share, 100.0 * example_share);
+      EXPECT_GT(example_share, 0.2); // the example does tuck the chair in
+      EXPECT_NEAR(share, example_share, 0.05);
+      continue;
+    }
     EXPECT_LT(error, 0.08 * diagonal) << fit.object;
   }
 }

@@ -82,10 +82,26 @@ std::string format(const char* pattern, double value, double limit) {
 
 } // namespace
 
-FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object) {
+FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
+                                           const SynthesisParameters& params) {
+  // Feature points nearer the object than the open space's clearance can have no candidate
+  // near them (a lamp's base on a desk: 1 mm): they would only dilute the votes. DF-ICP still
+  // fits all of them.
+  auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pcl::PointCloud<SCFSignature> signatures;
+  const float clearance = params.open_space_clearance * object.diagonal;
+  for (std::size_t i = 0; i < object.distances.size(); ++i)
+    if (object.distances[i] >= clearance) {
+      points->push_back((*object.feature_points)[i]);
+      signatures.push_back((*object.signatures)[i]);
+    }
+  if (points->size() < 3) { // all in contact: hash them all rather than none
+    *points = *object.feature_points;
+    signatures = *object.signatures;
+  }
   auto hashing = std::make_shared<FeaturePointHashing>();
-  hashing->setInputTarget(object.feature_points);
-  hashing->setTargetFeatures(*object.signatures);
+  hashing->setInputTarget(points);
+  hashing->setTargetFeatures(signatures);
   return hashing;
 }
 
@@ -131,6 +147,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   hashing.setSourceFeatures(candidates.signatures);
   hashing.setFeatureDistanceThreshold(candidates.feature_threshold * params.feature_slack);
   hashing.setShapeTolerance(params.basis_shape_tolerance);
+  hashing.setVerifiedCandidates(params.verified_basis_pairs);
   // Inliers: a candidate lies within one open-space spacing of its feature point at best (the
   // spacing carried to the example's scale by the diagonals), not within the feature points'
   // own, much finer spacing (the hashing's default).

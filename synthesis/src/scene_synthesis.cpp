@@ -24,7 +24,7 @@ void SceneSynthesis::setExample(const Scene& scene) {
   example_ = prepareSynthesisExample(scene, params_);
   hashing_.clear();
   for (const auto& o : example_.objects)
-    hashing_.push_back(hashFeaturePoints(o));
+    hashing_.push_back(hashFeaturePoints(o, params_));
   candidates_.assign(example_.objects.size(), {});
   margin_factor_ = openSpaceMarginFor(example_);
 }

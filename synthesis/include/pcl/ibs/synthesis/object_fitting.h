@@ -55,7 +55,8 @@ struct ObjectFit {
 /** The geometric-hashing table of one example object's feature points (their SCF gate the
  * votes), built once and reused for every candidate. */
 using FeaturePointHashing = GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>;
-FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object);
+FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
+                                           const SynthesisParameters& params);
 
 /** Open-space margin, as a fraction of a candidate's diagonal, that holds the example's feature
  * points of every object: 1.25 x the largest d_original / object diagonal, within [0.1, 1]. */

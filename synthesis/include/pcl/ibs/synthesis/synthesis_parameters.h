@@ -57,6 +57,11 @@ struct SynthesisParameters {
    * corresponding triangles are only roughly alike. (On chair-under-desk, 1.5 and 0.1 fitted
    * four of four chairs; 1 and 0.05 only the example's own.) */
   float basis_shape_tolerance = 0.1f;
+  /** Best-voted basis pairs the hashing verifies (its default is 8). The candidates are
+   * denser than the feature points, so the right pair gets few votes and is often not among
+   * the first 8 (bench_registration: a 10 x denser source matched 5 of 10 problems with 8,
+   * 9 of 10 with 32). */
+  std::size_t verified_basis_pairs = 32;
   /** Geometric hashing attempts per object (different seeds), each refined by DF-ICP; the
    * upright one with the smallest eq. 6.2 error is kept. The thesis keeps its single best match,
    * which for symmetric handles is often tilted, and one start can end in a wrong local minimum
