@@ -101,6 +101,25 @@ TEST(GeometricHashing, SameSeedSameResultAndTheTableIsReused) {
               ms(t2 - t1).count());
 }
 
+TEST(GeometricHashing, UprightConstraintKeepsOnlyFitsThatKeepTheAxisUp) {
+  const Trial trial = makeBunnyTrial(7);
+  // An axis of the source and where the true similarity takes it: a constraint that names that
+  // image keeps the match; one that asks for an axis 90 degrees away leaves no admissible fit.
+  const Eigen::Vector3f axis = Eigen::Vector3f::UnitZ();
+  const Eigen::Vector3f image = (trial.truth.topLeftCorner<3, 3>() * axis).normalized();
+  Cloud aligned;
+  auto right = registrationFor(trial);
+  right->setUprightConstraint(axis, image, 10.f);
+  right->align(aligned);
+  ASSERT_TRUE(right->hasConverged()) << right->getLastError();
+  EXPECT_LT(placementError(trial, right->getFinalTransformation()), 0.025 * trial.diameter);
+  auto wrong = registrationFor(trial);
+  wrong->setUprightConstraint(axis, image.unitOrthogonal(), 10.f);
+  wrong->align(aligned);
+  EXPECT_FALSE(wrong->hasConverged());
+  EXPECT_NE(wrong->getLastError().find("tilt"), std::string::npos) << wrong->getLastError();
+}
+
 TEST(GeometricHashing, RejectsEarlyWhenNoFeatureIsCompatible) {
   Trial trial = makeBunnyTrial(3);
   for (auto& f : trial.source_features) // far from every FPFH (whose bins sum to 300)

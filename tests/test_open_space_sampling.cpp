@@ -282,6 +282,31 @@ TEST(MeshInsideTest, BoxBallTorusAgreeWithTheirSolids) {
   EXPECT_FALSE(torus.isInside({0, 0, 0})) << "the hole is open space";
 }
 
+TEST(MeshInsideTest, WatertightNonManifoldMeshHasAnInsideOnlyWhenAccepted) {
+  // Two unit boxes meeting along an edge: watertight, but that edge has four triangles.
+  const auto mesh =
+      prim::merge({prim::makeBox({0, 0, 0}, {1, 1, 1}), prim::makeBox({1, 1, 0}, {2, 2, 1})});
+  pcl::ibs::MeshInsideTest strict, accepting;
+  accepting.setAcceptNonManifold(true);
+  ASSERT_TRUE(strict.setMesh(mesh));
+  ASSERT_TRUE(accepting.setMesh(mesh));
+  EXPECT_FALSE(strict.hasInside());
+  EXPECT_TRUE(accepting.hasInside());
+  EXPECT_FALSE(strict.isInside(V(0.5f, 0.5f, 0.5f)));
+  for (const V& p : {V(0.5f, 0.5f, 0.5f), V(1.5f, 1.5f, 0.5f), V(0.9f, 0.2f, 0.7f)})
+    EXPECT_TRUE(accepting.isInside(p)) << p.transpose();
+  for (const V& p : {V(1.5f, 0.5f, 0.5f), V(0.5f, 1.5f, 0.5f), V(2.5f, 1.5f, 0.5f)})
+    EXPECT_FALSE(accepting.isInside(p)) << p.transpose();
+  // A box with its top removed keeps no inside, accepted or not.
+  pcl::ibs::MeshInsideTest open;
+  open.setAcceptNonManifold(true);
+  auto box = prim::makeBox({0, 0, 0}, {1, 1, 1});
+  box.polygons.pop_back();
+  ASSERT_TRUE(open.setMesh(box));
+  EXPECT_FALSE(open.hasInside());
+  EXPECT_FALSE(open.isInside(V(0.5f, 0.5f, 0.5f)));
+}
+
 TEST(MeshInsideTest, OverlappingPartsAreOneSolidAndUnorientedMeshesUseParity) {
   // Two closed boxes overlapping in [0.5, 1]^3: parity would call the overlap outside.
   pcl::ibs::MeshInsideTest overlap;

@@ -286,7 +286,7 @@ int synthesize(const Options& opt) {
                   "points (eq. 6.2); lower is better"},
         {"tilt_deg", "largest angle between a new object's up axis, placed, and the scene's up"},
         {"penetration_depth",
-         "deepest surface sample of one object inside another that is a closed mesh (5-ray "
+         "deepest surface sample of one object inside another that is watertight (5-ray "
          "majority vote; open meshes have no inside), scene units"},
         {"penetration_fraction", "largest share of one object's surface samples inside another "
                                  "deeper than the contact band"},

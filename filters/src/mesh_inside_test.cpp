@@ -48,7 +48,7 @@ bool MeshInsideTest::setMesh(const pcl::PolygonMesh& mesh) {
 }
 
 bool MeshInsideTest::isInside(const Eigen::Vector3f& q) const {
-  if (!isClosed() || !bounds_.contains(q))
+  if (!hasInside() || !bounds_.contains(q))
     return false;
   const bool winding = closure_.oriented();
   std::vector<RayCaster::Crossing> crossings;

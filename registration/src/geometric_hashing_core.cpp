@@ -277,6 +277,13 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
     const float fitted_scale = refined.transform.topLeftCorner<3, 3>().col(0).norm();
     if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
       continue;
+    if (params.source_up.norm() > 0.f && params.target_up.norm() > 0.f) {
+      const Eigen::Vector3f turned =
+          (refined.transform.topLeftCorner<3, 3>() * params.source_up).normalized();
+      const float cosine = turned.dot(params.target_up.normalized());
+      if (cosine < std::cos(params.max_tilt_degrees * static_cast<float>(M_PI / 180.0)))
+        continue;
+    }
     if (refined.inliers.size() > match.inliers.size() ||
         (refined.inliers.size() == match.inliers.size() && refined.inlier_rms < match.inlier_rms)) {
       match.transform = refined.transform;
@@ -288,7 +295,7 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
   match.scale = match.transform.topLeftCorner<3, 3>().col(0).norm();
   if (match.inliers.empty()) {
     match.error = "none of the best-voted basis pairs refined to a match with inliers (within "
-                  "the scale range)";
+                  "the scale range and the tilt limit)";
     return match;
   }
   const auto needed = std::max<std::size_t>(

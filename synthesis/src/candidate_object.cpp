@@ -74,6 +74,7 @@ const CandidateSolid& CandidateObject::solid(const SynthesisParameters& params) 
   if (solid_)
     return *solid_;
   auto out = std::make_unique<CandidateSolid>();
+  out->inside.setAcceptNonManifold(true);
   if (!out->inside.setMesh(*mesh_))
     throw std::runtime_error("'" + id_ + "': " + out->inside.getLastError());
   out->surface = ObjectSurface::fromMesh(*mesh_);

@@ -40,6 +40,17 @@ public:
   const MeshClosure& getClosure() const { return closure_; }
   /** The mesh bounds a solid (MeshClosure::closed()). */
   bool isClosed() const { return closure_.closed(); }
+  /** Treat a watertight mesh whose edges are not all manifold (no edge of one triangle, but
+   * some of three or more: closed parts meeting along an edge, as a coat rack's hooks meet its
+   * pole) as a solid too, by parity (default false: closed meshes only). A mesh with a boundary
+   * edge still has no inside. */
+  void setAcceptNonManifold(bool accept) { accept_nonmanifold_ = accept; }
+  bool getAcceptNonManifold() const { return accept_nonmanifold_; }
+  /** isInside() can answer true: the mesh is closed, or watertight and accepted as above. */
+  bool hasInside() const {
+    return isClosed() || (accept_nonmanifold_ && closure_.triangles > 0 &&
+                          closure_.boundary_edges == 0);
+  }
   /** Why the last setMesh failed; empty after a success. */
   const std::string& getLastError() const { return error_; }
 
@@ -47,8 +58,9 @@ public:
    * True if q lies in the closed mesh's solid. Each ray votes by the winding number along it
    * (crossings from the back minus crossings from the front, non-zero inside) when the mesh is
    * consistently wound, so overlapping closed parts (a chair's legs pushed into its seat) count
-   * as one solid; by the parity of its crossings when it is not. False for an open mesh, before
-   * setMesh, and outside the mesh's bounding box. Safe to call from many threads.
+   * as one solid; by the parity of its crossings when it is not. False for a mesh without an
+   * inside (hasInside), before setMesh, and outside the mesh's bounding box. Safe to call from
+   * many threads.
    */
   bool isInside(const Eigen::Vector3f& q) const;
 
@@ -56,6 +68,7 @@ private:
   RayCaster caster_;
   MeshClosure closure_;
   Eigen::AlignedBox3f bounds_;
+  bool accept_nonmanifold_ = false;
   std::string error_;
 };
 

@@ -124,6 +124,15 @@ public:
     params_.max_scale = max_scale;
   }
   float getMinScale() const { return params_.min_scale; }
+  /** Only fits that keep `source_up` (source frame) within `max_degrees` of `target_up` (target
+   * frame) are verified (default: any orientation). For upright objects: the best match is
+   * then the best upright one, not a tilted one that a later check would discard. */
+  void setUprightConstraint(const Eigen::Vector3f& source_up, const Eigen::Vector3f& target_up,
+                            float max_degrees) {
+    params_.source_up = source_up;
+    params_.target_up = target_up;
+    params_.max_tilt_degrees = max_degrees;
+  }
   float getMaxScale() const { return params_.max_scale; }
   /** Seed of the basis sampling (target bases from seed, source bases from seed + 1). */
   void setSeed(unsigned seed) { setTableParameter(params_.seed, seed); }

@@ -53,6 +53,11 @@ struct GeometricHashingParameters {
   /// which need not be alike (open-space candidates against IBS feature points).
   float min_scale = 0.f;
   float max_scale = std::numeric_limits<float>::infinity();
+  /// Orientation prior: verified fits that turn source_up more than max_tilt_degrees away from
+  /// target_up are dropped (objects that stand upright). Off when either axis is zero.
+  Eigen::Vector3f source_up = Eigen::Vector3f::Zero();
+  Eigen::Vector3f target_up = Eigen::Vector3f::Zero();
+  float max_tilt_degrees = 180.f;
   unsigned seed = 0;
 };
 

@@ -37,7 +37,9 @@ struct CandidateOpenSpace {
 
 /** The candidate's surface for the penetration check (its own frame). */
 struct CandidateSolid {
-  MeshInsideTest inside; ///< an open mesh has no inside: nothing is found in it
+  /** Watertight meshes (closed, or closed but for non-manifold edges) have an inside; a mesh
+   * with a boundary edge has none: nothing is found in it. */
+  MeshInsideTest inside;
   ObjectSurface::ConstPtr surface;
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
 };
