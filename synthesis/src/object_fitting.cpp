@@ -48,8 +48,9 @@ CandidatePoints selectCandidates(const ExampleObject& object, const CandidateOpe
       out.signatures.push_back((*open.signatures)[i]);
     }
   out.mismatch = norms > 0.0 ? static_cast<float>(nearest / norms) : 1.f;
-  // A feature point and a candidate vote together when their SCF are as close as the typical
-  // feature point's n-th candidate: each feature point keeps about its own n.
+  // The typical feature point's distance to its n-th candidate: with the caller's slack, the
+  // SCF distance under which a feature point and a candidate vote together (each feature point
+  // keeps about its own n).
   if (!kth.empty()) {
     std::nth_element(kth.begin(), kth.begin() + kth.size() / 2, kth.end());
     out.feature_threshold = kth[kth.size() / 2];
