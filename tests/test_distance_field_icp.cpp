@@ -192,6 +192,42 @@ TEST(DistanceFieldICP, FitnessIsTheDistanceDifferenceOfTheFinalPose) {
   EXPECT_NE(icp->getStopReason(), ICP::StopReason::FAILED);
 }
 
+TEST(DistanceFieldICP, EstimateScaleCorrectsAGuessWhoseScaleIsOff) {
+  // The true pose scaled by 1.15 about the object's centre: a rigid refinement keeps the wrong
+  // scale; with setEstimateScale the final scale comes back to the truth's.
+  int corrected = 0;
+  for (unsigned k = 0; k < 5; ++k) {
+    Trial trial = makeTrial(300 + k, 0.f, 0.f, 0.f);
+    const Eigen::Vector3f centre = bunnySurface().bounds().center();
+    const Eigen::Affine3f grow =
+        Eigen::Translation3f(centre) * Eigen::Scaling(1.15f) * Eigen::Translation3f(-centre);
+    trial.guess = grow.matrix() * trial.truth;
+    const double truth_scale = pcl_ibs_test::scaleOf(trial.truth);
+    Cloud aligned;
+    ICP rigid, scaled;
+    for (ICP* icp : {&rigid, &scaled}) {
+      icp->setInputTargetMesh(bunnyMesh());
+      icp->setInputSource(trial.source);
+      icp->setOriginalDistances(trial.original);
+    }
+    scaled.setEstimateScale(true);
+    rigid.align(aligned, trial.guess);
+    scaled.align(aligned, trial.guess);
+    ASSERT_TRUE(rigid.hasConverged() && scaled.hasConverged());
+    const double rigid_ratio = pcl_ibs_test::scaleOf(rigid.getFinalTransformation()) / truth_scale;
+    const double scaled_ratio =
+        pcl_ibs_test::scaleOf(scaled.getFinalTransformation()) / truth_scale;
+    std::printf("  trial %u: scale ratio rigid %.4f, estimated %.4f; placement error %.4f -> "
+                "%.4f diameters\n",
+                k, rigid_ratio, scaled_ratio, placementError(trial, rigid.getFinalTransformation()),
+                placementError(trial, scaled.getFinalTransformation()));
+    EXPECT_NEAR(rigid_ratio, 1.15, 1e-3); // rigid: the guess's scale, untouched
+    corrected += std::abs(scaled_ratio - 1.0) < 0.02 &&
+                 placementError(trial, scaled.getFinalTransformation()) < 0.01;
+  }
+  EXPECT_GE(corrected, 4);
+}
+
 TEST(DistanceFieldICP, BadInputFailsCleanly) {
   const Trial trial = makeTrial(4, 10.f, 0.03f, 0.f);
   Cloud aligned;

@@ -1,4 +1,5 @@
 #include <pcl/ibs/registration/geometric_hashing_core.h>
+#include <pcl/ibs/registration/similarity_scale.h>
 
 #include <Eigen/Geometry>
 
@@ -274,7 +275,7 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
       continue;
     auto refined = refineSimilarity(target, source, usable, compatible, start, inlier_distance,
                                     params.refinement_iterations);
-    const float fitted_scale = refined.transform.topLeftCorner<3, 3>().col(0).norm();
+    const float fitted_scale = similarityScale(refined.transform);
     if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
       continue;
     if (params.source_up.norm() > 0.f && params.target_up.norm() > 0.f) {
@@ -292,7 +293,7 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
       match.votes = c.votes;
     }
   }
-  match.scale = match.transform.topLeftCorner<3, 3>().col(0).norm();
+  match.scale = similarityScale(match.transform);
   if (match.inliers.empty()) {
     match.error = "none of the best-voted basis pairs refined to a match with inliers (within "
                   "the scale range and the tilt limit)";

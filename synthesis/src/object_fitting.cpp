@@ -1,7 +1,7 @@
 #include <pcl/common/centroid.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/synthesis/object_fitting.h>
-#include <pcl/ibs/synthesis/similarity.h>
+#include <pcl/ibs/registration/similarity_scale.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/registration/distance_field.h>
+#include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/registration/registration.h>
 
 #include <memory>

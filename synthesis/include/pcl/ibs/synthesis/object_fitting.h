@@ -63,8 +63,9 @@ FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
 float openSpaceMarginFor(const SynthesisExample& example);
 
 /**
- * Fits `candidate` to `object` of the example, whose scene up is `up`. Up to
- * params.match_attempts hashing seeds until an upright fit (tilt <= params.upright_degrees).
+ * Fits `candidate` to `object` of the example, whose scene up is `up`: params.match_attempts
+ * hashing seeds, each refined by DF-ICP from params.refinement_turns turns about up; the upright
+ * fit (tilt <= params.upright_degrees) with the smallest distance error is kept.
  * Never throws for a candidate that does not fit (accepted = false, reason); throws
  * std::runtime_error only when the candidate's open space cannot be computed.
  */

@@ -85,7 +85,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
 
   // Work in the target frame: the points under the guess, their distances at its scale.
   const Eigen::Matrix4f start = guess.template cast<float>();
-  const float scale = std::cbrt(std::abs(start.topLeftCorner<3, 3>().determinant()));
+  const float scale = similarityScale(start);
   Eigen::Matrix3Xf v(3, indices.size());
   Eigen::VectorXf wanted(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i) {
@@ -128,7 +128,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
       return;
     }
     if (estimate_scale_) {
-      const float c = std::cbrt(std::abs(step.topLeftCorner<3, 3>().determinant()));
+      const float c = similarityScale(step);
       const float total = points_scale * c;
       if (total < min_scale_ * scale || total > max_scale_ * scale) { // keep within the range
         step = Eigen::umeyama(v, goal, false);

@@ -1,5 +1,6 @@
 #pragma once
-/** \file similarity.h The uniform scale of a similarity transform (rotation x scale + shift). */
+/** \file similarity_scale.h The uniform scale of a similarity transform (rotation x scale +
+ * shift): what DF-ICP keeps of a guess, what hashing bounds, what synthesis reports. */
 #include <Eigen/Core>
 #include <Eigen/LU>
 
