@@ -5,6 +5,7 @@
 
 #include <pcl/common/transforms.h>
 #include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/registration/axis_similarity.h>
 #include <pcl/ibs/registration/distance_field_icp.h>
 
 #include <gtest/gtest.h>
@@ -226,6 +227,81 @@ TEST(DistanceFieldICP, EstimateScaleCorrectsAGuessWhoseScaleIsOff) {
                  placementError(trial, scaled.getFinalTransformation()) < 0.01;
   }
   EXPECT_GE(corrected, 4);
+}
+
+TEST(SimilarityAboutAxis, RecoversAKnownTurnScaleAndShift) {
+  std::mt19937 rng(11);
+  std::normal_distribution<float> gauss;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const float angle = 3.f * gauss(rng), scale = 0.5f + 0.1f * std::abs(gauss(rng)) * 10.f;
+    Eigen::Affine3f truth = Eigen::Translation3f(gauss(rng), gauss(rng), gauss(rng)) *
+                            Eigen::AngleAxisf(angle, axis) * Eigen::Scaling(scale);
+    Eigen::Matrix3Xf from = Eigen::Matrix3Xf::Random(3, 50), to(3, 50);
+    for (int i = 0; i < 50; ++i)
+      to.col(i) = truth * Eigen::Vector3f(from.col(i));
+    const Eigen::Matrix4f found = pcl::ibs::similarityAboutAxis(from, to, axis, true);
+    EXPECT_LT((found - truth.matrix()).cwiseAbs().maxCoeff(), 1e-4f) << "trial " << k;
+    const Eigen::Matrix4f rigid = pcl::ibs::similarityAboutAxis(from, to, axis, false);
+    EXPECT_NEAR((rigid.topLeftCorner<3, 3>().determinant()), 1.f, 1e-4f);
+  }
+  EXPECT_FALSE(pcl::ibs::similarityAboutAxis(Eigen::Matrix3Xf::Ones(3, 4),
+                                             Eigen::Matrix3Xf::Ones(3, 4), Eigen::Vector3f::UnitZ(),
+                                             false)
+                   .allFinite())
+      << "no extent: no turn";
+}
+
+TEST(DistanceFieldICP, RotationAxisKeepsTheTiltAndRecoversTheTurnAboutIt) {
+  // The truth turned about an axis through the object's centre: refining about that axis only
+  // brings it back. Tilted first about a perpendicular axis by 8 degrees, the refinement keeps
+  // the tilt exactly (the angle between the axis and the error rotation's image of it), where a
+  // free refinement removes it.
+  const Eigen::Vector3f centre = bunnySurface().bounds().center();
+  auto about = [&](const Eigen::Vector3f& axis, float degrees) {
+    const Eigen::Affine3f turn = Eigen::Translation3f(centre) *
+                                 Eigen::AngleAxisf(degrees * float(M_PI) / 180.f, axis) *
+                                 Eigen::Translation3f(-centre);
+    return turn.matrix();
+  };
+  auto tiltOf = [](const Eigen::Matrix4f& found, const Eigen::Matrix4f& truth,
+                   const Eigen::Vector3f& axis) {
+    const Eigen::Matrix3f f = found.topLeftCorner<3, 3>() / float(pcl_ibs_test::scaleOf(found));
+    const Eigen::Matrix3f t = truth.topLeftCorner<3, 3>() / float(pcl_ibs_test::scaleOf(truth));
+    const Eigen::Vector3f image = (f * t.transpose()).transpose() * axis;
+    return std::acos(std::clamp(image.normalized().dot(axis), -1.f, 1.f)) * 180.f / float(M_PI);
+  };
+  int recovered = 0;
+  for (unsigned k = 0; k < 5; ++k) {
+    Trial trial = makeTrial(400 + k, 0.f, 0.f, 0.f);
+    const Eigen::Vector3f axis = Eigen::Vector3f::UnitY(), across = Eigen::Vector3f::UnitX();
+    Cloud aligned;
+    ICP about_axis, free;
+    for (ICP* icp : {&about_axis, &free}) {
+      icp->setInputTargetMesh(bunnyMesh());
+      icp->setInputSource(trial.source);
+      icp->setOriginalDistances(trial.original);
+    }
+    about_axis.setRotationAxis(axis);
+    about_axis.align(aligned, about(axis, 15.f) * trial.truth);
+    ASSERT_TRUE(about_axis.hasConverged());
+    const double error = placementError(trial, about_axis.getFinalTransformation());
+    EXPECT_LT(tiltOf(about_axis.getFinalTransformation(), trial.truth, axis), 0.01f);
+    recovered += error < 0.01;
+
+    const Eigen::Matrix4f tilted = about(axis, 15.f) * about(across, 8.f) * trial.truth;
+    about_axis.align(aligned, tilted);
+    free.align(aligned, tilted);
+    ASSERT_TRUE(about_axis.hasConverged() && free.hasConverged());
+    const float kept = tiltOf(about_axis.getFinalTransformation(), trial.truth, axis);
+    const float freed = tiltOf(free.getFinalTransformation(), trial.truth, axis);
+    std::printf("  trial %u: turn of 15 deg -> placement error %.4f diameters; tilt of 8 deg "
+                "kept %.4f about the axis, %.4f free\n",
+                k, error, kept, freed);
+    EXPECT_NEAR(kept, 8.f, 0.01f);
+    EXPECT_LT(freed, 1.f);
+  }
+  EXPECT_GE(recovered, 4);
 }
 
 TEST(DistanceFieldICP, BadInputFailsCleanly) {

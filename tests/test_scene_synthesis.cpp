@@ -1,6 +1,7 @@
 // Scene synthesis (thesis 6.4-6.5): offered back moved and scaled, the example's own chair
 // lands where the example had it and its desk over the chair again; a new object whose declared up
-// cannot be made upright is rejected; the penetration check measures known overlaps of boxes.
+// cannot be made upright is rejected; the penetration check measures known overlaps of boxes, a
+// box sunk into the open desk's top, and no penetration of the bag hung with 1 mm clearance.
 #include "support/test_paths.h"
 
 #include <pcl/conversions.h>
@@ -169,6 +170,60 @@ TEST(PlacementPenetration, DepthOfOverlappingBoxesIsTheirOverlap) {
   // Touching (b's face on a's): contact is not penetration beyond round-off.
   shifted(0, 3) = 1.0f;
   EXPECT_LT(pcl::ibs::penetrationDepth(sa, at_origin, sb, shifted, 0), 1e-4f);
+}
+
+TEST(PlacementPenetration, BoxSunkIntoTheOpenDesksTopIsFoundByItsWindingNumber) {
+  // desk.obj has holes (48 boundary edges); its top is the slab -0.01 <= y <= 0.01. A 10 cm box
+  // standing on it sunk by 1 cm: its bottom's samples lie 1 cm from both faces of the top.
+  const auto desk = pcl::ibs::loadMesh(pcl_ibs_test::dataDir() + "/meshes/furniture/desk.obj");
+  ASSERT_TRUE(desk);
+  auto box = std::make_shared<pcl::PolygonMesh>(
+      pcl::ibs::primitives::makeBox(Eigen::Vector3f::Zero(), Eigen::Vector3f::Constant(0.1f)));
+  const Eigen::Matrix4f at_origin = Eigen::Matrix4f::Identity();
+  Eigen::Matrix4f sunk = at_origin, resting = at_origin;
+  sunk.topRightCorner<3, 1>() = Eigen::Vector3f(-0.05f, 0.0f, -0.05f);
+  resting.topRightCorner<3, 1>() = Eigen::Vector3f(-0.05f, 0.011f, -0.05f);
+  for (const bool open_meshes : {true, false}) {
+    pcl::ibs::SynthesisParameters params;
+    params.penetrate_open_meshes = open_meshes;
+    pcl::ibs::CandidateObject d("desk", desk, Eigen::Vector3f::UnitY());
+    pcl::ibs::CandidateObject b("box", box, Eigen::Vector3f::UnitY());
+    const auto& sd = d.solid(params);
+    const auto& sb = b.solid(params);
+    const pcl::ibs::Penetration in = pcl::ibs::mutualPenetration(sb, sunk, sd, at_origin, 0.f, 0);
+    const float above = pcl::ibs::penetrationDepth(sb, resting, sd, at_origin, 0);
+    std::printf("open meshes %s: box sunk 1 cm: depth %.4f, %.1f %% of samples inside; 1 mm "
+                "above: depth %.4f\n",
+                open_meshes ? "on" : "off", in.depth, 100.0 * in.fraction, above);
+    EXPECT_EQ(above, 0.f);
+    if (open_meshes) {
+      EXPECT_NEAR(in.depth, 0.01f, 0.001f);
+      EXPECT_GT(in.fraction, 0.1f) << "the box's bottom is a sixth of its surface";
+    } else {
+      // Only the desk's samples inside the watertight box are seen: 1 cm deep too, but a
+      // share of the whole desk's surface far under the fraction tolerance.
+      EXPECT_LT(in.fraction, params.penetration_fraction);
+    }
+  }
+}
+
+TEST(PlacementPenetration, BagHungWithClearanceOnThePegDoesNotPenetrate) {
+  // bag_on_rack.json hangs the open bag's handle on the rack's peg with 1 mm clearance: the peg
+  // runs through the handle's hole, next to the bag's opening, where its winding number must
+  // stay under 1/2.
+  const pcl::ibs::Scene scene =
+      pcl::ibs::loadScene(pcl_ibs_test::sourceDir() + "/data/scenes/bag_on_rack.json");
+  ASSERT_EQ(scene.objects.size(), 2u);
+  pcl::ibs::SynthesisParameters params;
+  pcl::ibs::CandidateObject rack("rack", scene.objects[0].mesh, scene.up);
+  pcl::ibs::CandidateObject bag("bag", scene.objects[1].mesh, scene.up);
+  ASSERT_TRUE(bag.solid(params).inside.byWindingNumber());
+  const Eigen::Matrix4f placed = Eigen::Matrix4f::Identity(); // loadScene placed the meshes
+  const pcl::ibs::Penetration p =
+      pcl::ibs::mutualPenetration(rack.solid(params), placed, bag.solid(params), placed, 0.f, 0);
+  std::printf("bag on the peg: depth %.5f, %.2f %% of samples inside\n", p.depth,
+              100.0 * p.fraction);
+  EXPECT_EQ(p.depth, 0.f);
 }
 
 } // namespace

@@ -286,8 +286,9 @@ int synthesize(const Options& opt) {
                   "points (eq. 6.2); lower is better"},
         {"tilt_deg", "largest angle between a new object's up axis, placed, and the scene's up"},
         {"penetration_depth",
-         "deepest surface sample of one object inside another that is watertight (5-ray "
-         "majority vote; open meshes have no inside), scene units"},
+         "deepest surface sample of one object inside another, scene units (inside a "
+         "watertight mesh by a 5-ray majority vote, inside an open one by its generalized "
+         "winding number, |w| > 1/2)"},
         {"penetration_fraction", "largest share of one object's surface samples inside another "
                                  "deeper than the contact band"},
         {"penetration_tolerance", params.penetration_tolerance * example.diagonal},

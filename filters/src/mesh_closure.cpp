@@ -50,10 +50,10 @@ struct EdgeUse {
 
 } // namespace
 
-MeshClosure analyseClosure(const pcl::PolygonMesh& mesh, double weld_tolerance) {
-  MeshClosure closure;
+WeldedTriangles weldTriangles(const pcl::PolygonMesh& mesh, double weld_tolerance) {
+  WeldedTriangles out;
   if (mesh.polygons.empty() || mesh.cloud.width * mesh.cloud.height == 0)
-    return closure;
+    return out;
   auto vertices = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl::fromPCLPointCloud2(mesh.cloud, *vertices);
   Eigen::AlignedBox3f bounds;
@@ -61,12 +61,9 @@ MeshClosure analyseClosure(const pcl::PolygonMesh& mesh, double weld_tolerance) 
     if (pcl::isFinite(p))
       bounds.extend(p.getVector3fMap());
   if (bounds.isEmpty())
-    return closure;
+    return out;
   const float radius = static_cast<float>(weld_tolerance * bounds.diagonal().norm());
   const std::vector<std::uint32_t> id = weld(vertices, radius);
-
-  std::unordered_map<std::uint64_t, EdgeUse> edges;
-  std::vector<bool> used(vertices->size(), false);
   for (const auto& polygon : mesh.polygons) {
     if (!triangle_sampling::verticesInRange(polygon, vertices->size()))
       continue;
@@ -77,17 +74,28 @@ MeshClosure analyseClosure(const pcl::PolygonMesh& mesh, double weld_tolerance) 
     if (!finite)
       continue;
     for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-      const std::uint32_t t[3] = {id[v[0]], id[v[k]], id[v[k + 1]]};
-      if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
-        continue; // collapsed by welding: it bounds nothing
-      ++closure.triangles;
-      for (int e = 0; e < 3; ++e) {
-        const std::uint32_t a = t[e], b = t[(e + 1) % 3];
-        EdgeUse& use = edges[std::uint64_t(std::min(a, b)) << 32 | std::max(a, b)];
-        ++use.count;
-        use.direction += a < b ? 1 : -1;
-        used[a] = true;
-      }
+      const std::array<std::uint32_t, 3> t = {id[v[0]], id[v[k]], id[v[k + 1]]};
+      if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0]) // else collapsed: it bounds nothing
+        out.triangles.push_back(t);
+    }
+  }
+  out.vertices = std::move(*vertices);
+  return out;
+}
+
+MeshClosure analyseClosure(const pcl::PolygonMesh& mesh, double weld_tolerance) {
+  MeshClosure closure;
+  const WeldedTriangles welded = weldTriangles(mesh, weld_tolerance);
+  std::unordered_map<std::uint64_t, EdgeUse> edges;
+  std::vector<bool> used(welded.vertices.size(), false);
+  for (const auto& t : welded.triangles) {
+    ++closure.triangles;
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = t[e], b = t[(e + 1) % 3];
+      EdgeUse& use = edges[std::uint64_t(std::min(a, b)) << 32 | std::max(a, b)];
+      ++use.count;
+      use.direction += a < b ? 1 : -1;
+      used[a] = true;
     }
   }
   for (const bool u : used)

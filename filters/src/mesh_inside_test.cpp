@@ -39,6 +39,9 @@ bool MeshInsideTest::setMesh(const pcl::PolygonMesh& mesh) {
     return false;
   }
   closure_ = analyseClosure(mesh);
+  winding_ = WindingNumber();
+  if (!closure_.closed() && closure_.triangles > 0) // the same welded triangles: it succeeds
+    winding_.setMesh(mesh);
   pcl::PointCloud<pcl::PointXYZ> vertices;
   pcl::fromPCLPointCloud2(mesh.cloud, vertices);
   for (const auto& p : vertices)
@@ -50,6 +53,8 @@ bool MeshInsideTest::setMesh(const pcl::PolygonMesh& mesh) {
 bool MeshInsideTest::isInside(const Eigen::Vector3f& q) const {
   if (!hasInside() || !bounds_.contains(q))
     return false;
+  if (!byRays())
+    return winding_.isInside(q);
   const bool winding = closure_.oriented();
   std::vector<RayCaster::Crossing> crossings;
   int inside_votes = 0;

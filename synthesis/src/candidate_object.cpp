@@ -75,6 +75,7 @@ const CandidateSolid& CandidateObject::solid(const SynthesisParameters& params) 
     return *solid_;
   auto out = std::make_unique<CandidateSolid>();
   out->inside.setAcceptNonManifold(true);
+  out->inside.setOpenMeshesByWindingNumber(params.penetrate_open_meshes);
   if (!out->inside.setMesh(*mesh_))
     throw std::runtime_error("'" + id_ + "': " + out->inside.getLastError());
   out->surface = ObjectSurface::fromMesh(*mesh_);

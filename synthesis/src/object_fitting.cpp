@@ -1,13 +1,14 @@
 #include <pcl/common/centroid.h>
 #include <pcl/ibs/progress.h>
-#include <pcl/ibs/synthesis/object_fitting.h>
 #include <pcl/ibs/registration/similarity_scale.h>
+#include <pcl/ibs/synthesis/object_fitting.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace pcl {
 namespace ibs {
@@ -73,6 +74,18 @@ Eigen::Matrix4f turnAbout(const Eigen::Vector3f& centre, const Eigen::Vector3f& 
                                Eigen::AngleAxisf(static_cast<float>(angle), axis) *
                                Eigen::Translation3f(-centre);
   return turn.matrix();
+}
+
+/** The placement turned about `centre` by the least rotation that brings the candidate's up,
+ * placed, onto the scene's up. */
+Eigen::Matrix4f straightened(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
+                             const Eigen::Vector3f& scene_up, const Eigen::Vector3f& centre) {
+  const Eigen::Vector3f placed =
+      (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
+  const Eigen::Affine3f turn = Eigen::Translation3f(centre) *
+                               Eigen::Quaternionf::FromTwoVectors(placed, scene_up) *
+                               Eigen::Translation3f(-centre);
+  return turn.matrix() * placement;
 }
 
 std::string format(const char* pattern, double value, double limit) {
@@ -164,42 +177,39 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // Hashing's scale comes from candidates on a lattice: let the refinement correct it a little.
   icp.setEstimateScale(params.refine_scale);
   pcl::PointCloud<pcl::PointXYZ> aligned;
-  bool have_pose = false;
   Eigen::Vector4f centroid;
   pcl::compute3DCentroid(*object.feature_points, centroid);
   const Eigen::Vector3f scene_up = up.normalized();
 
-  // DF-ICP from one start (candidate -> scene), the result kept if it is the best so far: the
-  // best upright fit, or without one the best tilted one (for the rejection's reason).
+  // DF-ICP from one start (candidate -> scene); the best upright and the best tilted result
+  // are kept.
+  struct Pose {
+    bool found = false;
+    Eigen::Matrix4f placement;
+    float scale = 1.f, tilt = 0.f;
+    double error = 0.0;
+    std::size_t inliers = 0;
+  } upright_pose, tilted_pose;
   auto refineFrom = [&](const Eigen::Matrix4f& start_pose) {
     stage = std::chrono::steady_clock::now();
     // DF-ICP moves the feature points about the candidate: it starts from the inverse.
     icp.align(aligned, start_pose.inverse());
     fit.ms.icp += millisecondsSince(stage);
     if (!icp.hasConverged()) {
-      if (!have_pose)
+      if (!upright_pose.found && !tilted_pose.found)
         fit.reason = "distance-field ICP failed: " + icp.getLastError();
       return;
     }
-    const Eigen::Matrix4f placement = icp.getFinalTransformation().inverse();
-    const float scale = similarityScale(placement);
-    const float tilt = tiltDegrees(placement, candidate.up(), scene_up);
-    const double error = icp.getFitnessScore() * scale; // candidate units -> scene units
-    const bool upright = tilt <= params.upright_degrees;
-    const bool better = !have_pose || (upright && !fit.accepted) ||
-                        (upright == fit.accepted && error < fit.distance_error);
-    if (!better)
-      return;
-    have_pose = true;
-    fit.placement = placement;
-    fit.scale = scale;
-    fit.tilt_degrees = tilt;
-    fit.distance_error = error;
-    fit.hashing_inliers = hashing.getInliers().size();
-    fit.accepted = upright;
-    fit.reason = upright ? std::string()
-                         : format("tilted %.1f degrees from the scene's up (limit %.0f)", tilt,
-                                  params.upright_degrees);
+    Pose pose;
+    pose.found = true;
+    pose.placement = icp.getFinalTransformation().inverse();
+    pose.scale = similarityScale(pose.placement);
+    pose.tilt = tiltDegrees(pose.placement, candidate.up(), scene_up);
+    pose.error = icp.getFitnessScore() * pose.scale; // candidate units -> scene units
+    pose.inliers = hashing.getInliers().size();
+    Pose& best = pose.tilt <= params.upright_degrees ? upright_pose : tilted_pose;
+    if (!best.found || pose.error < best.error)
+      best = pose;
   };
 
   for (int attempt = 0; attempt < std::max(1, params.match_attempts); ++attempt) {
@@ -212,7 +222,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     hashing.align(aligned);
     fit.ms.hashing += millisecondsSince(stage);
     if (!hashing.hasConverged()) {
-      if (!have_pose)
+      if (!upright_pose.found && !tilted_pose.found)
         fit.reason = "geometric hashing found no match: " + hashing.getLastError();
       continue;
     }
@@ -222,9 +232,39 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     // back), and hashing, whose SCF keeps only |a_lm| about the pole, cannot tell those turns
     // apart.
     const int turns = std::max(1, params.refinement_turns);
-    for (int k = 0; k < turns; ++k)
-      refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) *
-                 hashing.getFinalTransformation());
+    std::vector<Eigen::Matrix4f> starts{hashing.getFinalTransformation()};
+    if (params.straighten_tilted_matches &&
+        tiltDegrees(starts[0], candidate.up(), scene_up) > params.upright_degrees)
+      starts.push_back(straightened(starts[0], candidate.up(), scene_up, centroid.head<3>()));
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      // The straightened start turns about the candidate's up only: it stays upright.
+      icp.setRotationAxis(s == 0 ? Eigen::Vector3f::Zero() : candidate.up());
+      for (int k = 0; k < turns; ++k)
+        refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) * starts[s]);
+    }
+    icp.setRotationAxis(Eigen::Vector3f::Zero());
+  }
+  // The best upright fit, unless one tilted fits far better: then the object fits only tilted
+  // (its up axis declared wrong, or it does not belong in this role) and stood upright it was
+  // forced.
+  const double forced = upright_pose.found && tilted_pose.found && fit.original_distance > 0.0
+                            ? (upright_pose.error - tilted_pose.error) / fit.original_distance
+                            : 0.0;
+  const bool upright = upright_pose.found && forced <= params.upright_error_margin;
+  const Pose& chosen = upright ? upright_pose : tilted_pose;
+  if (chosen.found) {
+    fit.placement = chosen.placement;
+    fit.scale = chosen.scale;
+    fit.tilt_degrees = chosen.tilt;
+    fit.distance_error = chosen.error;
+    fit.hashing_inliers = chosen.inliers;
+    fit.accepted = upright;
+    if (!upright)
+      fit.reason = format("tilted %.1f degrees from the scene's up (limit %.0f)", chosen.tilt,
+                          params.upright_degrees);
+    if (!upright && upright_pose.found)
+      fit.reason += format("; upright it fits %.2f of d_original worse (limit %.2f)", forced,
+                           params.upright_error_margin);
   }
   fit.ms.total = millisecondsSince(start);
   return fit;

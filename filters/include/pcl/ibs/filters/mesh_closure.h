@@ -7,8 +7,13 @@
  * wound, so crossings along a ray can be signed and summed to a winding number).
  */
 #include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -30,6 +35,23 @@ struct MeshClosure {
 /** Default welding distance, as a fraction of the mesh's bounding-box diagonal: float round-off
  * of the coordinates of one vertex written twice, far below any real feature. */
 constexpr double kDefaultWeldTolerance = 1e-6;
+
+/** A mesh's triangles over its welded vertices (weldTriangles). */
+struct WeldedTriangles {
+  pcl::PointCloud<pcl::PointXYZ> vertices; ///< the mesh's vertices, as given (unused ones too)
+  /** Corners by index into `vertices`, each corner its weld class's representative; triangles
+   * with two corners in one class are left out. */
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
+/**
+ * The mesh's polygons fan-triangulated over welded vertices: vertices within weld_tolerance x
+ * the bounding-box diagonal of each other are one (the first in index order; not transitive).
+ * Polygons with out-of-range indices or non-finite corners are left out. What analyseClosure
+ * counts, and what WindingNumber orients.
+ */
+WeldedTriangles weldTriangles(const pcl::PolygonMesh& mesh,
+                              double weld_tolerance = kDefaultWeldTolerance);
 
 /**
  * The closure of `mesh` (its cloud any type with x, y, z; polygons fan-triangulated). Vertices

@@ -12,6 +12,7 @@
  * \endcode
  */
 #include <pcl/ibs/filters/mesh_closure.h>
+#include <pcl/ibs/filters/winding_number.h>
 #include <pcl/ibs/ray_caster.h>
 
 #include <Eigen/Geometry>
@@ -46,11 +47,17 @@ public:
    * edge still has no inside. */
   void setAcceptNonManifold(bool accept) { accept_nonmanifold_ = accept; }
   bool getAcceptNonManifold() const { return accept_nonmanifold_; }
-  /** isInside() can answer true: the mesh is closed, or watertight and accepted as above. */
-  bool hasInside() const {
-    return isClosed() || (accept_nonmanifold_ && closure_.triangles > 0 &&
-                          closure_.boundary_edges == 0);
-  }
+  /** Give a mesh that is not watertight (a boundary edge; or non-manifold edges, unless
+   * accepted above) the inside its generalized winding number bounds (WindingNumber: |w| > 1/2)
+   * instead of none (default false). Rays cannot do it: along a ray that leaves through a hole
+   * the crossings miscount. Watertight meshes keep the rays, which are faster. */
+  void setOpenMeshesByWindingNumber(bool use) { open_by_winding_ = use; }
+  bool getOpenMeshesByWindingNumber() const { return open_by_winding_; }
+  /** isInside() can answer true: the mesh is closed, watertight and accepted as above, or
+   * open with the winding number rule on. */
+  bool hasInside() const { return byRays() || (open_by_winding_ && closure_.triangles > 0); }
+  /** isInside() decides by the winding number (the mesh has an inside, but not by rays). */
+  bool byWindingNumber() const { return !byRays() && hasInside(); }
   /** Why the last setMesh failed; empty after a success. */
   const std::string& getLastError() const { return error_; }
 
@@ -58,14 +65,23 @@ public:
    * True if q lies in the closed mesh's solid. Each ray votes by the winding number along it
    * (crossings from the back minus crossings from the front, non-zero inside) when the mesh is
    * consistently wound, so overlapping closed parts (a chair's legs pushed into its seat) count
-   * as one solid; by the parity of its crossings when it is not. False for a mesh without an
+   * as one solid; by the parity of its crossings when it is not. By the winding number on an
+   * open mesh when setOpenMeshesByWindingNumber is on. False for a mesh without an
    * inside (hasInside), before setMesh, and outside the mesh's bounding box. Safe to call from
    * many threads.
    */
   bool isInside(const Eigen::Vector3f& q) const;
 
 private:
+  /** Watertight, as closed or as accepted non-manifold: the rays decide. */
+  bool byRays() const {
+    return isClosed() ||
+           (accept_nonmanifold_ && closure_.triangles > 0 && closure_.boundary_edges == 0);
+  }
+
   RayCaster caster_;
+  WindingNumber winding_; ///< set for meshes that are not closed
+  bool open_by_winding_ = false;
   MeshClosure closure_;
   Eigen::AlignedBox3f bounds_;
   bool accept_nonmanifold_ = false;

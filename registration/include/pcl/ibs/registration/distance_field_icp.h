@@ -107,6 +107,15 @@ public:
     max_scale_ = max_factor;
   }
   bool getEstimateScale() const { return estimate_scale_; }
+  /** Turn only about `axis` (target frame; its length is ignored): each step's rotation is the
+   * best one about the axis (closed form: the angle whose tangent is the summed cross over the
+   * summed dot products of the centred points, projected across the axis), so the angle between
+   * the axis and the source's frame stays as the guess set it. An object stood upright stays
+   * upright: the axis is its up. A zero axis (the default) frees the rotation again. */
+  void setRotationAxis(const Eigen::Vector3f& axis) {
+    axis_ = axis.squaredNorm() > 0.f ? axis.normalized() : Eigen::Vector3f::Zero();
+  }
+  const Eigen::Vector3f& getRotationAxis() const { return axis_; }
   /** Stop when no point moves more than this fraction of the object's diagonal (1e-5). */
   void setMinUpdate(float fraction) { min_update_ = fraction; }
   float getMinUpdate() const { return min_update_; }
@@ -132,6 +141,7 @@ private:
   bool fail(const std::string& reason);
   bool estimate_scale_ = false;
   float min_scale_ = 0.8f, max_scale_ = 1.25f;
+  Eigen::Vector3f axis_ = Eigen::Vector3f::Zero();
   /** The field of the current target, built on first use. */
   bool prepareField();
 

@@ -37,8 +37,8 @@ struct CandidateOpenSpace {
 
 /** The candidate's surface for the penetration check (its own frame). */
 struct CandidateSolid {
-  /** Watertight meshes (closed, or closed but for non-manifold edges) have an inside; a mesh
-   * with a boundary edge has none: nothing is found in it. */
+  /** Watertight meshes (closed, or closed but for non-manifold edges) have the inside rays
+   * find; open ones the inside of their winding number (params.penetrate_open_meshes), or none. */
   MeshInsideTest inside;
   ObjectSurface::ConstPtr surface;
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface

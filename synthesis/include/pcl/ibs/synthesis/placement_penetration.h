@@ -4,11 +4,13 @@
  * How deep two placed candidates run into each other (thesis 6.4.3: "check if the new scene
  * contains any penetration"). Criterion: surface samples of one object (CandidateSolid::samples)
  * that the other's inside test (MeshInsideTest, 5 rays, majority) puts inside it; the depth of
- * such a sample is its distance to the other's surface, in scene units. Only a watertight mesh
- * (no boundary edge; non-manifold edges allowed) has an inside: samples are tested against each
- * object of the pair that is watertight (a chair, a rack, a coat rack), and a pair of two open
- * meshes is not checked. (Parity on open meshes was tried: on the
- * bag hung on the rack it put the rack's peg 2 cm inside the open bag.)
+ * such a sample is its distance to the other's surface, in scene units. A watertight mesh (no
+ * boundary edge; non-manifold edges allowed) has the inside the rays find; a mesh with holes
+ * (the desk, whose panels lack their undersides; the lamp, the laptop, the plant, the bags) the
+ * inside its generalized winding number bounds (SynthesisParameters::penetrate_open_meshes).
+ * (Parity along rays on open meshes was tried first: on the bag hung on the rack it put the
+ * rack's peg 2 cm inside the open bag; the winding number puts it outside, and it finds the
+ * laptop sunk 1 cm into the desk's top, which left a watertight-only check blind.)
  * Depth alone misses thin parts crossing (a stool's seat through a desk's top is at most half the
  * top's thickness deep), so the share of samples deeper than a contact band is measured too.
  */

@@ -43,8 +43,21 @@ struct SynthesisParameters {
   /** Contact band: a sample inside the other object by less than this fraction of the
    * example's diagonal touches it. */
   float contact_band = 0.0025f;
+  /** A hashed pose tilted beyond upright_degrees is also refined stood upright (turned about
+   * the feature points' centre so the candidate's up is the scene's). */
+  bool straighten_tilted_matches = true;
+  /** ... but an upright fit is rejected when its eq. 6.2 error exceeds the best fit's at any
+   * tilt by more than this fraction of the summed d_original: it was forced upright (a chair
+   * declared upside down fits exactly tilted by 180 degrees, and 0.34 worse upright; tables in
+   * a desk's place fit 0.05-0.07 worse upright than tilted). */
+  float upright_error_margin = 0.2f;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
+  /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get
+   * the inside their generalized winding number bounds (MeshInsideTest::
+   * setOpenMeshesByWindingNumber); off, only watertight meshes can be penetrated and a pair of
+   * two open meshes is never checked. */
+  bool penetrate_open_meshes = true;
   /** Early rejection (6.4.1): a new object whose open space has no SCF like the feature
    * points' — the mean SCF distance from a feature point to its nearest candidate, relative to
    * the feature points' mean SCF norm, above this — is not matched. */

@@ -2,6 +2,7 @@
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
 #include <pcl/ibs/parallel_for.h>
+#include <pcl/ibs/registration/axis_similarity.h>
 #include <pcl/ibs/registration/distance_field_icp.h>
 #include <pcl/ibs/registration/impl/registered_output.hpp>
 
@@ -122,7 +123,13 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
     }
     // Eq. 6.4-6.5: the rigid motion best taking the points to their goals (SVD; with
     // setEstimateScale, the similarity, and the wanted distances scale with the points).
-    Eigen::Matrix4f step = Eigen::umeyama(v, goal, estimate_scale_);
+    const auto fitStep = [&](bool with_scale) {
+      return axis_.isZero() ? Eigen::Matrix4f(Eigen::umeyama(v, goal, with_scale))
+                            : similarityAboutAxis(v, goal, axis_, with_scale);
+    };
+    Eigen::Matrix4f step = fitStep(estimate_scale_);
+    if (estimate_scale_ && !step.allFinite())
+      step = fitStep(false); // no positive scale about the axis: a rigid step
     if (!step.allFinite()) {
       fail("the rigid fit failed (degenerate points)");
       return;
@@ -131,7 +138,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
       const float c = similarityScale(step);
       const float total = points_scale * c;
       if (total < min_scale_ * scale || total > max_scale_ * scale) { // keep within the range
-        step = Eigen::umeyama(v, goal, false);
+        step = fitStep(false);
       } else {
         points_scale = total;
         wanted *= c;

@@ -1,0 +1,25 @@
+#pragma once
+/**
+ * \file axis_similarity.h
+ * Least-squares fit of a rotation about a fixed axis (with an optional uniform scale) and a
+ * translation taking one set of points to another: Umeyama's problem with the rotation held to
+ * one degree of freedom. DistanceFieldICP::setRotationAxis uses it to refine an object that must
+ * stay upright.
+ */
+#include <Eigen/Core>
+
+namespace pcl {
+namespace ibs {
+
+/**
+ * The transform T = [c R(axis, theta) | t] minimising sum |T from_i - to_i|^2, for unit `axis`.
+ * With the points centred on their centroids, the projections across the axis give theta =
+ * atan2(sum axis . (p_i x q_i), sum p_i . q_i); c = sum q_i . R p_i / sum |p_i|^2 when
+ * with_scale (else 1); t = centroid(to) - c R centroid(from). Non-finite if `from` has no extent
+ * or the best scale is not positive.
+ */
+Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::Matrix3Xf& to,
+                                    const Eigen::Vector3f& axis, bool with_scale);
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,46 @@
+#include <pcl/ibs/registration/axis_similarity.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+
+namespace pcl {
+namespace ibs {
+
+Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::Matrix3Xf& to,
+                                    const Eigen::Vector3f& axis, bool with_scale) {
+  const Eigen::Vector3d a = axis.cast<double>().normalized();
+  const Eigen::Vector3d from_c = from.cast<double>().rowwise().mean();
+  const Eigen::Vector3d to_c = to.cast<double>().rowwise().mean();
+  double cross = 0.0, dot = 0.0, spread = 0.0;
+  for (Eigen::Index i = 0; i < from.cols(); ++i) {
+    const Eigen::Vector3d p = from.col(i).cast<double>() - from_c;
+    const Eigen::Vector3d q = to.col(i).cast<double>() - to_c;
+    const Eigen::Vector3d p_across = p - a * a.dot(p), q_across = q - a * a.dot(q);
+    cross += a.dot(p_across.cross(q_across));
+    dot += p_across.dot(q_across);
+    spread += p.squaredNorm();
+  }
+  Eigen::Matrix4f out = Eigen::Matrix4f::Constant(std::numeric_limits<float>::quiet_NaN());
+  if (!(spread > 0.0))
+    return out;
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(std::atan2(cross, dot), a).toRotationMatrix();
+  double scale = 1.0;
+  if (with_scale) {
+    double along = 0.0;
+    for (Eigen::Index i = 0; i < from.cols(); ++i)
+      along +=
+          (to.col(i).cast<double>() - to_c).dot(rotation * (from.col(i).cast<double>() - from_c));
+    scale = along / spread;
+    if (!(scale > 0.0))
+      return out; // the best scale would mirror the points
+  }
+  out.setIdentity();
+  out.topLeftCorner<3, 3>() = (scale * rotation).cast<float>();
+  out.topRightCorner<3, 1>() = (to_c - scale * rotation * from_c).cast<float>();
+  return out;
+}
+
+} // namespace ibs
+} // namespace pcl
