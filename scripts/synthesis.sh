@@ -6,6 +6,7 @@
 # as scripts/relations.sh trains it) must give each interacting pair of a result the class it
 # gives the example's pair. Upright and penetration are the synthesis's own criteria (results.json
 # names them); the classifier is the independent check. Results land in out/synthesis/<name>/.
+# SEED=S runs the synthesis with --seed S (default 1) into out/synthesis_seedS/ instead.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
@@ -15,7 +16,10 @@ SCENES="$PCL_IBS_ROOT/data/scenes"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 MODEL="$OUT/relations/pddb.yml"
-mkdir -p "$OUT/synthesis" "$OUT/relations"
+SEED="${SEED:-1}"
+RESULTS="$OUT/synthesis"
+[ "$SEED" = 1 ] || RESULTS="$OUT/synthesis_seed$SEED"
+mkdir -p "$RESULTS" "$OUT/relations"
 
 # The relation model (the one scripts/relations.sh trains; reused when it exists).
 if [ ! -f "$MODEL" ]; then
@@ -29,11 +33,11 @@ experiment() { # name, example, view, synthesize options...
   local name=$1 example=$2 view=$3
   shift 3
   echo "== $name: $(basename "$example")"
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$OUT/synthesis/$name" \
-    --render --view "$view" --overwrite --top 10 --quiet "$@" || true
-  "$TOOL" classify predict --model "$MODEL" "$example" --output "$OUT/synthesis/$name/example_relations.json" \
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
+    --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet "$@" || true
+  "$TOOL" classify predict --model "$MODEL" "$example" --output "$RESULTS/$name/example_relations.json" \
     --overwrite --quiet >/dev/null
-  for scene in "$OUT/synthesis/$name"/result_[0-9][0-9].json; do
+  for scene in "$RESULTS/$name"/result_[0-9][0-9].json; do
     [ -f "$scene" ] || continue
     "$TOOL" classify predict --model "$MODEL" "$scene" --output "${scene%.json}_relations.json" \
       --overwrite --quiet >/dev/null
@@ -57,4 +61,4 @@ timed desk_chair_lamp experiment desk_chair_lamp "$SCENES/desk_chair_lamp.json" 
   --new chair="$F/chair2.obj,$F/stool.obj,$F/armchair2.obj" \
   --new lamp="$F/lamp.obj,$F/plant.obj,$F/laptop.obj"
 
-python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$OUT/synthesis" chair_under_desk bag_on_rack desk_chair_lamp
+python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp

@@ -3,7 +3,9 @@ validity. A result is valid when it is upright (tilt <= the limit), does not pen
 share of samples inside within the tolerances) and the relation classifier gives its object
 pairs the classes it gives the example's. Two readings of "its pairs": every pair the classifier
 finds interacting in the example (strict), and the pairs the synthesis constrains (the example's
-interactions in results.json: close pairs, each with its IBS)."""
+interactions in results.json: close pairs, each with its IBS). `--seeds OUT NAMES...` prints one
+line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synthesis.sh)."""
+import glob
 import json
 import statistics
 import sys
@@ -16,34 +18,62 @@ def classes(path):
     return {(p["reference"], p["other"]): p["class"] for p in r["relations"]}
 
 
-root, names = sys.argv[1], sys.argv[2:]
-print("| experiment | new meshes | fits kept | valid combinations | top results | "
-      "time per object, median (max) | thesis | valid, every pair | valid, constrained pairs |")
-print("|---|---|---|---|---|---|---|---|---|")
-totals = [0, 0, 0]
-for name in names:
-    d = f"{root}/{name}"
+def tally(d):
+    """One experiment's results: (results, valid by every pair, valid by the constrained pairs,
+    per-object times in ms, fits, the meshes of the valid results)."""
     r = json.load(open(f"{d}/results.json"))
-    per = list(r["timings_ms"]["per_object"].values())
-    fits = r["fits"]
     example = classes(f"{d}/example_relations.json")
     constrained = {(x["a"], x["b"]) for x in r["interactions"]}
     constrained |= {(b, a) for a, b in constrained}
     valid = valid_constrained = 0
+    meshes = set()
     for res in r["results"]:
         got = classes(f"{d}/{res['scene'][:-5]}_relations.json")
         checks = res["tilt_deg"] <= r["criteria"]["upright_deg"] and \
             res["penetration_depth"] <= r["criteria"]["penetration_tolerance"] and \
             res["penetration_fraction"] <= r["criteria"]["penetration_fraction_tolerance"]
         valid += checks and all(got.get(k) == c for k, c in example.items())
-        valid_constrained += checks and all(got.get(k) == c for k, c in example.items()
-                                            if k in constrained)
+        ok = checks and all(got.get(k) == c for k, c in example.items() if k in constrained)
+        valid_constrained += ok
+        if ok:
+            meshes |= {o["mesh"].split("/")[-1] for o in res["objects"]}
+    return r, valid, valid_constrained, meshes
+
+
+def percent(a, b):
+    return f"{a} of {b} ({100 * a / max(b, 1):.0f} %)"
+
+
+if sys.argv[1] == "--seeds":  # synthesis_table.py --seeds OUT NAMES... : one line per seed
+    out, names = sys.argv[2], sys.argv[3:]
+    print("| seed | results | valid, every pair | valid, constrained pairs | meshes in valid results |")
+    print("|---|---|---|---|---|")
+    dirs = sorted(glob.glob(f"{out}/synthesis") + glob.glob(f"{out}/synthesis_seed*"),
+                  key=lambda d: int(d.rsplit("seed", 1)[1]) if "seed" in d.rsplit("/", 1)[1] else 1)
+    for d in dirs:
+        seed = d.rsplit("seed", 1)[1] if "seed" in d.rsplit("/", 1)[1] else "1"
+        n = v = vc = 0
+        meshes = set()
+        for name in names:
+            r, a, b, m = tally(f"{d}/{name}")
+            n, v, vc, meshes = n + len(r["results"]), v + a, vc + b, meshes | m
+        print(f"| {seed} | {n} | {percent(v, n)} | {percent(vc, n)} | {len(meshes)} |")
+    sys.exit(0)
+
+root, names = sys.argv[1], sys.argv[2:]
+print("| experiment | new meshes | fits kept | valid combinations | top results | "
+      "time per object, median (max) | thesis | valid, every pair | valid, constrained pairs |")
+print("|---|---|---|---|---|---|---|---|---|")
+totals = [0, 0, 0]
+for name in names:
+    r, valid, valid_constrained, _ = tally(f"{root}/{name}")
+    per = list(r["timings_ms"]["per_object"].values())
+    fits = r["fits"]
     n = len(r["results"])
     print(f"| {name} | {len(per)} | {sum(f['accepted'] for f in fits)} of {len(fits)} | "
           f"{r['valid_combinations']} | {n} | {statistics.median(per) / 1000:.2f} s "
           f"({max(per) / 1000:.2f} s) | {THESIS_S[name]} s | {valid} of {n} | "
           f"{valid_constrained} of {n} |")
     totals = [totals[0] + valid, totals[1] + valid_constrained, totals[2] + n]
-print(f"\nall experiments: {totals[0]} of {totals[2]} valid ({100 * totals[0] / max(totals[2], 1):.0f} %) "
-      f"by every pair, {totals[1]} of {totals[2]} ({100 * totals[1] / max(totals[2], 1):.0f} %) by the "
-      f"constrained pairs")
+print(f"\nall experiments: {percent(totals[0], totals[2])} valid by every pair, "
+      f"{percent(totals[1], totals[2])} by the constrained pairs")

@@ -213,6 +213,8 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   };
 
   for (int attempt = 0; attempt < std::max(1, params.match_attempts); ++attempt) {
+    if (upright_pose.found && upright_pose.error < params.good_fit_error * fit.original_distance)
+      break; // nothing better to find
     ++fit.attempts;
     // A new seed draws new bases (and rebuilds the table); the first attempt reuses the table.
     const unsigned seed = params.seed + 7919u * static_cast<unsigned>(attempt);
@@ -232,17 +234,20 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     // back), and hashing, whose SCF keeps only |a_lm| about the pole, cannot tell those turns
     // apart.
     const int turns = std::max(1, params.refinement_turns);
-    std::vector<Eigen::Matrix4f> starts{hashing.getFinalTransformation()};
-    if (params.straighten_tilted_matches &&
-        tiltDegrees(starts[0], candidate.up(), scene_up) > params.upright_degrees)
-      starts.push_back(straightened(starts[0], candidate.up(), scene_up, centroid.head<3>()));
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      // The straightened start turns about the candidate's up only: it stays upright.
-      icp.setRotationAxis(s == 0 ? Eigen::Vector3f::Zero() : candidate.up());
+    const Eigen::Matrix4f hashed = hashing.getFinalTransformation();
+    auto refineTurns = [&](const Eigen::Matrix4f& pose) {
       for (int k = 0; k < turns; ++k)
-        refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) * starts[s]);
+        refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) * pose);
+    };
+    refineTurns(hashed);
+    // Tilted, and no upright fit yet: stood upright, DF-ICP turning about the candidate's up
+    // only, so that it stays upright.
+    if (params.straighten_tilted_matches && !upright_pose.found &&
+        tiltDegrees(hashed, candidate.up(), scene_up) > params.upright_degrees) {
+      icp.setRotationAxis(candidate.up());
+      refineTurns(straightened(hashed, candidate.up(), scene_up, centroid.head<3>()));
+      icp.setRotationAxis(Eigen::Vector3f::Zero());
     }
-    icp.setRotationAxis(Eigen::Vector3f::Zero());
   }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted
   // (its up axis declared wrong, or it does not belong in this role) and stood upright it was

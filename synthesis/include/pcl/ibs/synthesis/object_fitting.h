@@ -63,9 +63,12 @@ FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
 float openSpaceMarginFor(const SynthesisExample& example);
 
 /**
- * Fits `candidate` to `object` of the example, whose scene up is `up`: params.match_attempts
- * hashing seeds, each refined by DF-ICP from params.refinement_turns turns about up; the upright
- * fit (tilt <= params.upright_degrees) with the smallest distance error is kept.
+ * Fits `candidate` to `object` of the example, whose scene up is `up`: up to
+ * params.match_attempts hashing seeds (fewer once an upright fit is within
+ * params.good_fit_error), each refined by DF-ICP from params.refinement_turns turns about up, and
+ * a tilted hashed pose also stood upright (params.straighten_tilted_matches); the upright fit
+ * (tilt <= params.upright_degrees) with the smallest distance error is kept, unless a tilted one
+ * is better by more than params.upright_error_margin (rejected: it fits only tilted).
  * Never throws for a candidate that does not fit (accepted = false, reason); throws
  * std::runtime_error only when the candidate's open space cannot be computed.
  */

@@ -38,18 +38,24 @@ struct SynthesisParameters {
    * another (fraction of the example's diagonal): contact and the fit's own error are allowed. */
   float penetration_tolerance = 0.01f;
   /** ... or when more than this share of one's surface samples lie inside the other deeper
-   * than the contact band (thin parts crossing: a stool's seat through a desk's top). */
-  float penetration_fraction = 0.005f;
+   * than the contact band (thin parts crossing: a stool's seat through a desk's top, a coffee
+   * table's top through a chair's back). Set on seeds 1-5 of scripts/synthesis.sh: the results
+   * the classifier calls interlocked or partially inside had 0.27-0.33 %, all but one valid
+   * result 0-0.13 % (0.5 % let the coffee table through the chair); seeds 6-10 are held out. */
+  float penetration_fraction = 0.002f;
   /** Contact band: a sample inside the other object by less than this fraction of the
    * example's diagonal touches it. */
   float contact_band = 0.0025f;
-  /** A hashed pose tilted beyond upright_degrees is also refined stood upright (turned about
-   * the feature points' centre so the candidate's up is the scene's). */
+  /** A hashed pose tilted beyond upright_degrees, while no upright fit is found, is also
+   * refined stood upright (turned about the feature points' centre so the candidate's up is the
+   * scene's), by DF-ICP turning about the candidate's up only
+   * (DistanceFieldICP::setRotationAxis). */
   bool straighten_tilted_matches = true;
   /** ... but an upright fit is rejected when its eq. 6.2 error exceeds the best fit's at any
    * tilt by more than this fraction of the summed d_original: it was forced upright (a chair
    * declared upside down fits exactly tilted by 180 degrees, and 0.34 worse upright; tables in
-   * a desk's place fit 0.05-0.07 worse upright than tilted). */
+   * a desk's place fit 0.10-0.13 worse upright than tilted; set on seeds 1-5 of
+   * scripts/synthesis.sh, between the two). */
   float upright_error_margin = 0.2f;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
@@ -79,7 +85,11 @@ struct SynthesisParameters {
    * upright one with the smallest eq. 6.2 error is kept. The thesis keeps its single best match,
    * which for symmetric handles is often tilted, and one start can end in a wrong local minimum
    * of the distance error. */
-  int match_attempts = 2;
+  int match_attempts = 3;
+  /** ... but no more once an upright fit's eq. 6.2 error is under this fraction of the summed
+   * d_original (the example's own object found again is at 0.000-0.008). Over seeds 1-3 of
+   * scripts/synthesis.sh, 2 attempts missed the example's own chair or desk in 2 of 12 fits. */
+  float good_fit_error = 0.02f;
   /** Each hashed pose is refined from this many turns about the up axis (a
    * quarter turn apart by default). */
   int refinement_turns = 4;
