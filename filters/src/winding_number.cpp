@@ -1,6 +1,7 @@
 #include <pcl/console/print.h>
 #include <pcl/ibs/filters/winding_number.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
