@@ -7,6 +7,7 @@ interactions in results.json: close pairs, each with its IBS). `--seeds OUT NAME
 line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synthesis.sh)."""
 import glob
 import json
+import os
 import statistics
 import sys
 
@@ -19,8 +20,8 @@ def classes(path):
 
 
 def tally(d):
-    """One experiment's results: (results, valid by every pair, valid by the constrained pairs,
-    per-object times in ms, fits, the meshes of the valid results)."""
+    """One experiment: (its results.json, valid by every pair, valid by the constrained pairs,
+    the meshes of the results valid by the constrained pairs)."""
     r = json.load(open(f"{d}/results.json"))
     example = classes(f"{d}/example_relations.json")
     constrained = {(x["a"], x["b"]) for x in r["interactions"]}
@@ -48,10 +49,15 @@ if sys.argv[1] == "--seeds":  # synthesis_table.py --seeds OUT NAMES... : one li
     out, names = sys.argv[2], sys.argv[3:]
     print("| seed | results | valid, every pair | valid, constrained pairs | meshes in valid results |")
     print("|---|---|---|---|---|")
-    dirs = sorted(glob.glob(f"{out}/synthesis") + glob.glob(f"{out}/synthesis_seed*"),
-                  key=lambda d: int(d.rsplit("seed", 1)[1]) if "seed" in d.rsplit("/", 1)[1] else 1)
-    for d in dirs:
-        seed = d.rsplit("seed", 1)[1] if "seed" in d.rsplit("/", 1)[1] else "1"
+    runs = {1: f"{out}/synthesis"}  # seed -> directory; other names are not runs
+    for d in glob.glob(f"{out}/synthesis_seed*"):
+        suffix = d.rsplit("_seed", 1)[1]
+        if suffix.isdigit() and int(suffix) != 1:
+            runs[int(suffix)] = d
+    for seed, d in sorted(runs.items()):
+        if not all(os.path.isfile(f"{d}/{name}/results.json") for name in names):
+            print(f"| {seed} | (incomplete run: {d}) | | | |")
+            continue
         n = v = vc = 0
         meshes = set()
         for name in names:

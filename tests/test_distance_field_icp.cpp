@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -244,6 +245,33 @@ TEST(SimilarityAboutAxis, RecoversAKnownTurnScaleAndShift) {
     EXPECT_LT((found - truth.matrix()).cwiseAbs().maxCoeff(), 1e-4f) << "trial " << k;
     const Eigen::Matrix4f rigid = pcl::ibs::similarityAboutAxis(from, to, axis, false);
     EXPECT_NEAR((rigid.topLeftCorner<3, 3>().determinant()), 1.f, 1e-4f);
+  }
+  // With noise there is no exact answer: the fit must be the least-squares optimum, which a
+  // brute-force scan over the angle (each with its best scale and shift) cannot beat.
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    Eigen::Matrix3Xf from = Eigen::Matrix3Xf::Random(3, 40), to(3, 40);
+    const Eigen::Matrix3f truth = 1.3f * Eigen::AngleAxisf(1.f + k, axis).toRotationMatrix();
+    for (int i = 0; i < 40; ++i)
+      to.col(i) = truth * from.col(i) + 0.2f * Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng));
+    auto cost = [&](const Eigen::Matrix4f& t) -> double {
+      return ((t.topLeftCorner<3, 3>() * from).colwise() + t.topRightCorner<3, 1>() - to)
+          .squaredNorm();
+    };
+    const double found = cost(pcl::ibs::similarityAboutAxis(from, to, axis, true));
+    double best = std::numeric_limits<double>::infinity();
+    const Eigen::Vector3f from_c = from.rowwise().mean(), to_c = to.rowwise().mean();
+    const Eigen::Matrix3Xf p = from.colwise() - from_c, q = to.colwise() - to_c;
+    for (int step = 0; step < 3600; ++step) {
+      const Eigen::Matrix3f r =
+          Eigen::AngleAxisf(float(2.0 * M_PI * step / 3600), axis).toRotationMatrix();
+      const float c = std::max(0.f, (q.cwiseProduct(r * p)).sum() / p.squaredNorm());
+      Eigen::Matrix4f t = Eigen::Matrix4f::Identity();
+      t.topLeftCorner<3, 3>() = c * r;
+      t.topRightCorner<3, 1>() = to_c - c * r * from_c;
+      best = std::min(best, cost(t));
+    }
+    EXPECT_LE(found, best * (1.0 + 1e-5)) << "trial " << k;
   }
   EXPECT_FALSE(pcl::ibs::similarityAboutAxis(Eigen::Matrix3Xf::Ones(3, 4),
                                              Eigen::Matrix3Xf::Ones(3, 4), Eigen::Vector3f::UnitZ(),

@@ -141,7 +141,9 @@ TEST(SceneSynthesis, ObjectWhoseUpCannotBeMadeUprightIsRejected) {
     if (fit.candidate == "chair_upside_down") {
       EXPECT_FALSE(fit.accepted);
       EXPECT_GT(fit.tilt_degrees, 160.f);
-      chair_rejected_as_tilted = fit.reason.find("tilted") != std::string::npos;
+      // Stood upright it was refined too, and found forced: far worse than the 180 degree fit.
+      chair_rejected_as_tilted = fit.reason.find("tilted") != std::string::npos &&
+                                 fit.reason.find("upright it fits") != std::string::npos;
     }
   EXPECT_TRUE(chair_rejected_as_tilted);
 }

@@ -176,6 +176,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   icp.setNumberOfThreads(params.threads);
   // Hashing's scale comes from candidates on a lattice: let the refinement correct it a little.
   icp.setEstimateScale(params.refine_scale);
+  icp.setRotationAxis(Eigen::Vector3f::Zero()); // free, whatever an earlier fit left
   pcl::PointCloud<pcl::PointXYZ> aligned;
   Eigen::Vector4f centroid;
   pcl::compute3DCentroid(*object.feature_points, centroid);
@@ -264,6 +265,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     fit.distance_error = chosen.error;
     fit.hashing_inliers = chosen.inliers;
     fit.accepted = upright;
+    fit.reason.clear(); // an earlier attempt's failure does not explain this fit
     if (!upright)
       fit.reason = format("tilted %.1f degrees from the scene's up (limit %.0f)", chosen.tilt,
                           params.upright_degrees);

@@ -8,8 +8,8 @@
  * the undersides of its panels, a lamp shade open at both ends) it changes smoothly across the
  * hole instead of flipping, so |w| > 1/2 is an inside test for meshes that are not watertight,
  * where the parity of crossings along a ray depends on whether the ray leaves through a hole.
- * A lone sheet (a leaf, a bag's handle) subtends at most a hemisphere from either side: it has
- * no inside.
+ * A flat sheet (a leaf, a bag's handle) subtends at most a hemisphere from either side: it has
+ * no inside; a curved shell has one only where it wraps round a point by more than that.
  *
  * \code
  * pcl::ibs::WindingNumber winding;
@@ -54,7 +54,9 @@ public:
 
   /** |compute(q)| > 1/2 (the sign is dropped so a mesh wound inside out still has an inside).
    * False outside the mesh's bounding box without summing: there a plane separates q from
-   * every triangle, which then subtend at most a hemisphere. */
+   * every triangle, so a surface that does not cover itself as seen from q subtends at most a
+   * hemisphere (layers wound the same way over each other could sum to more; they are taken
+   * as outside). */
   bool isInside(const Eigen::Vector3f& q) const;
 
   /** Triangles whose winding setMesh reversed to agree with their patch. */
