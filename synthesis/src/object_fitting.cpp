@@ -59,33 +59,39 @@ CandidatePoints selectCandidates(const ExampleObject& object, const CandidateOpe
   return out;
 }
 
+/** The candidate's up axis carried into the scene by the placement (unit). */
+Eigen::Vector3f placedUp(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up) {
+  return (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
+}
+
 /** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
 float tiltDegrees(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
                   const Eigen::Vector3f& scene_up) {
-  const Eigen::Vector3f placed =
-      (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
-  return std::acos(std::clamp(placed.dot(scene_up), -1.f, 1.f)) * static_cast<float>(180.0 / M_PI);
+  return std::acos(std::clamp(placedUp(placement, candidate_up).dot(scene_up), -1.f, 1.f)) *
+         static_cast<float>(180.0 / M_PI);
+}
+
+/** The rotation `rotation` about the point `centre`. */
+template <typename Rotation>
+Eigen::Matrix4f rotationAbout(const Eigen::Vector3f& centre, const Rotation& rotation) {
+  const Eigen::Affine3f turn =
+      Eigen::Translation3f(centre) * rotation * Eigen::Translation3f(-centre);
+  return turn.matrix();
 }
 
 /** A rotation by `angle` about the axis through `centre` along `axis` (unit). */
 Eigen::Matrix4f turnAbout(const Eigen::Vector3f& centre, const Eigen::Vector3f& axis,
                           double angle) {
-  const Eigen::Affine3f turn = Eigen::Translation3f(centre) *
-                               Eigen::AngleAxisf(static_cast<float>(angle), axis) *
-                               Eigen::Translation3f(-centre);
-  return turn.matrix();
+  return rotationAbout(centre, Eigen::AngleAxisf(static_cast<float>(angle), axis));
 }
 
 /** The placement turned about `centre` by the least rotation that brings the candidate's up,
  * placed, onto the scene's up. */
 Eigen::Matrix4f straightened(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
                              const Eigen::Vector3f& scene_up, const Eigen::Vector3f& centre) {
-  const Eigen::Vector3f placed =
-      (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
-  const Eigen::Affine3f turn = Eigen::Translation3f(centre) *
-                               Eigen::Quaternionf::FromTwoVectors(placed, scene_up) *
-                               Eigen::Translation3f(-centre);
-  return turn.matrix() * placement;
+  return rotationAbout(centre, Eigen::Quaternionf::FromTwoVectors(placedUp(placement, candidate_up),
+                                                                  scene_up)) *
+         placement;
 }
 
 std::string format(const char* pattern, double value, double limit) {

@@ -92,13 +92,13 @@ SynthesisResult SceneSynthesis::compute() {
   // fits once, however many combinations share it).
   const float tolerance = params_.penetration_tolerance * example_.diagonal;
   const float contact = params_.contact_band * example_.diagonal;
-  std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_depth;
-  auto depthOf = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
+  std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_penetration;
+  auto penetrationOfPair = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
     const std::size_t fa = accepted[oi][ai], fb = accepted[oj][aj];
     const auto key = std::make_pair(fa, fb);
-    auto it = pair_depth.find(key);
-    if (it == pair_depth.end())
-      it = pair_depth
+    auto it = pair_penetration.find(key);
+    if (it == pair_penetration.end())
+      it = pair_penetration
                .emplace(key, mutualPenetration(accepted_candidate[oi][ai]->solid(params_),
                                                result.fits[fa].placement,
                                                accepted_candidate[oj][aj]->solid(params_),
@@ -124,7 +124,7 @@ SynthesisResult SceneSynthesis::compute() {
         error += f.distance_error;
         original += f.original_distance;
         for (std::size_t j = 0; j < i; ++j) {
-          const Penetration p = depthOf(j, choice[j], i, choice[i]);
+          const Penetration p = penetrationOfPair(j, choice[j], i, choice[i]);
           scene.penetration_depth = std::max(scene.penetration_depth, p.depth);
           scene.penetration_fraction = std::max(scene.penetration_fraction, p.fraction);
           if ((p.depth > tolerance || p.fraction > params_.penetration_fraction) &&
