@@ -18,12 +18,13 @@ int runSection(int argc, char** argv);
 int runSCF(int argc, char** argv);
 int runSCFBands(int argc, char** argv);
 int runSynthesize(int argc, char** argv);
+int runHierarchy(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"compute", runCompute},   {"features", runFeatures},  {"dataset", runDataset},
       {"classify", runClassify}, {"render", runRender},      {"section", runSection},
-      {"scf", runSCF},           {"scf-bands", runSCFBands}, {"synthesize", runSynthesize}};
+      {"scf", runSCF},           {"scf-bands", runSCFBands}, {"synthesize", runSynthesize}, {"hierarchy", runHierarchy}};
   return all;
 }
 

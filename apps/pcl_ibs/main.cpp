@@ -17,7 +17,9 @@ void printUsage(std::FILE* out) {
                "  render    render a scene and its IBS to a PNG image\n"
                "  section   draw a planar cut through a scene and its IBS to a PNG\n"
                "  scf       shape coverage feature of query points around an object\n"
-               "  scf-bands how the SCF converges with the ray grid's bandwidth (fig. 6.12)\n\n"
+               "  scf-bands how the SCF converges with the ray grid's bandwidth (fig. 6.12)\n"
+               "  synthesize scenes like an example, from candidate objects (thesis 6.4)\n"
+               "  hierarchy the scene's objects grouped level by level by shared IBS (4.2)\n\n"
                "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }
 } // namespace

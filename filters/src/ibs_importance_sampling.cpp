@@ -17,7 +17,7 @@ using WeightedTriangle = IBSImportanceSampling::WeightedTriangle;
 
 /** The terms of eq. 3.1-3.3 for t, whose generating sample on the reference object is s_a; a
  * degenerate or non-finite triangle keeps weight 0 and normal 0. */
-void weigh(WeightedTriangle& t, const Eigen::Vector3d& s_a, double half_diagonal, double exponent,
+void weighTriangle(WeightedTriangle& t, const Eigen::Vector3d& s_a, double half_diagonal, double exponent,
            double max_angle) {
   const double rad_to_deg = 180.0 / M_PI;
   t.normal.setZero();
@@ -187,7 +187,7 @@ bool IBSImportanceSampling::weighTriangles(const std::vector<std::size_t>& selec
                              t.v0 = v0;
                              t.v1 = v1;
                              t.v2 = v2;
-                             weigh(t, s_a, half_diagonal, exponent_, max_angle_);
+                             weighTriangle(t, s_a, half_diagonal, exponent_, max_angle_);
                              total += t.raw_weight;
                              triangles_.push_back(t);
                            });
@@ -277,19 +277,11 @@ bool IBSImportanceSampling::filter(OutputCloud& out, std::vector<std::uint32_t>&
   out.height = 1;
   out.is_dense = true;
   source_polygon.clear();
-  triangles_.clear();
-  effective_diagonal_ = 0.f;
-  if (!validInput())
-    return false;
-  const double diagonal = sceneDiagonal(); // D = d_diag / 2 in eq. 3.3
-  if (!(diagonal > 0.0))
-    return false;
-  const std::vector<std::size_t> selected = selectPolygons();
   double total = 0.0;
   std::mt19937 rng(seed_);
-  if (selected.empty() || !weighTriangles(selected, 0.5 * diagonal, total) ||
-      !allocateSamples(total, rng)) {
+  if (!weighSelected(total) || !allocateSamples(total, rng)) {
     triangles_.clear();
+    effective_diagonal_ = 0.f;
     return false;
   }
   drawSamples(rng, out, source_polygon);
@@ -298,6 +290,32 @@ bool IBSImportanceSampling::filter(OutputCloud& out, std::vector<std::uint32_t>&
   out.width = static_cast<std::uint32_t>(out.size());
   out.height = 1;
   out.is_dense = true;
+  return true;
+}
+
+bool IBSImportanceSampling::weigh() {
+  double total = 0.0;
+  if (!weighSelected(total))
+    return false;
+  for (auto& t : triangles_)
+    t.weight = t.raw_weight / total;
+  return true;
+}
+
+bool IBSImportanceSampling::weighSelected(double& total) {
+  triangles_.clear();
+  effective_diagonal_ = 0.f;
+  total = 0.0;
+  if (!validInput())
+    return false;
+  const double diagonal = sceneDiagonal(); // D = d_diag / 2 in eq. 3.3
+  if (!(diagonal > 0.0))
+    return false;
+  const std::vector<std::size_t> selected = selectPolygons();
+  if (selected.empty() || !weighTriangles(selected, 0.5 * diagonal, total)) {
+    triangles_.clear();
+    return false;
+  }
   effective_diagonal_ = static_cast<float>(diagonal);
   return true;
 }

@@ -1,4 +1,4 @@
-#include "union_find.h"
+#include <pcl/ibs/union_find.h>
 
 #include <pcl/ibs/betti_numbers.h>
 

@@ -1,6 +1,6 @@
 #include "surface_refinement.h"
 
-#include "union_find.h"
+#include <pcl/ibs/union_find.h>
 
 #include <flann/flann.hpp>
 #include <pcl/ibs/parallel_for.h>

@@ -1,5 +1,5 @@
 #include "benchmark_baselines.h"
-#include "union_find.h"
+#include <pcl/ibs/union_find.h>
 
 #include <pcl/ibs/voronoi_bisector.h>
 

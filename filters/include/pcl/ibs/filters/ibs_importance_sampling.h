@@ -158,6 +158,11 @@ public:
   /** Draw the samples. False (after PCL_ERROR) with out empty on missing or inconsistent input,
    * bad parameters, no polygon between the objects, or all weights 0. */
   bool filter(OutputCloud& out);
+  /** Weigh the selected triangles (eq. 3.1-3.3) without drawing samples: getTriangles() then
+   * holds every triangle with its raw and normalised weight (samples 0). What the weight of an
+   * IBS subset needs (the closeness of thesis 4.2.2) without the noise of a sample count.
+   * Fails as filter() does. */
+  bool weigh();
 
   /** As filter(out), also giving for each sample the index of the IBS polygon it lies on. */
   bool filter(OutputCloud& out, std::vector<std::uint32_t>& source_polygon);
@@ -178,6 +183,9 @@ private:
    * on inconsistent input or all weights 0. */
   bool weighTriangles(const std::vector<std::size_t>& selected, double half_diagonal,
                       double& total);
+  /** Input checks, d_diag, the selected polygons and their weighed triangles_ (summing to
+   * total); false (after PCL_ERROR, triangles_ empty) where filter() fails before sampling. */
+  bool weighSelected(double& total);
   /** Normalised weights and exactly target_samples_ samples over triangles_. */
   bool allocateSamples(double total, std::mt19937& rng);
   /** The allocated samples, uniform inside their triangles. */

@@ -1,5 +1,6 @@
 #pragma once
-// Disjoint sets with path halving and union by size; private to the core library.
+// Disjoint sets with path halving and union by size (core: Betti numbers, facet merging;
+// analysis: merging the communities of a scene hierarchy).
 #include <cstdint>
 #include <numeric>
 #include <vector>

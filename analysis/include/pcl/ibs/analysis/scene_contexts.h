@@ -1,0 +1,88 @@
+#pragma once
+/**
+ * \file scene_contexts.h
+ * What retrieval compares (thesis 4.3): every object's profile at each depth of the scene's
+ * hierarchy, i.e. the relations of its community with the communities it joins.
+ *
+ * Depths. The thesis defines the level-d profile of o (eq. 4.9) as the relations of o's level-d
+ * community with the other communities of that level, while its example (fig. 4.5) and 4.3.2
+ * take the local community: at depth 1 the relations of o with the other members of the first
+ * community o joins. We follow the example, for every depth: an object's chain of communities
+ * is C_1 = {o} and C_{k+1} = the first community strictly larger than C_k (carried-up nodes
+ * skipped); the depth-k profile is the set of relations f(C_k, S) for every other community S
+ * that joined C_k to make C_{k+1} (the siblings of C_k), where the two share IBS. So depth 1 is
+ * s_local's profile (eq. 4.6), and depth k looks one community further out, as in fig. 4.5.
+ * An object whose chain is shorter than k has an empty depth-k profile.
+ *
+ * Each relation f(C, S) is described on the IBS of the whole scene (community_relations.h), of
+ * C with respect to S (directed, C the reference).
+ */
+#include <pcl/ibs/analysis/scene_hierarchy.h>
+#include <pcl/ibs/features/relation_descriptor.h>
+#include <pcl/ibs/progress.h>
+#include <pcl/ibs/scene.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** f(from, to): the relation of community `from` with respect to `to` (labels ascending). */
+struct CommunityRelation {
+  std::vector<std::uint32_t> from;
+  std::vector<std::uint32_t> to;
+  RelationDescriptor descriptor;
+};
+
+struct ObjectContext {
+  std::uint32_t label = 0;
+  std::string name;
+  /** profile[k]: indices into SceneContexts::relations of the depth-(k + 1) profile. */
+  std::vector<std::vector<std::size_t>> profile;
+};
+
+/** A scene as retrieval sees it: its hierarchy, the community relations, each object's
+ * profiles. Everything a query needs, so an index stores this and never recomputes an IBS. */
+struct SceneContexts {
+  std::string name; ///< the scene's file name without extension
+  Hierarchy hierarchy;
+  std::vector<CommunityRelation> relations;
+  std::vector<ObjectContext> objects; ///< in the scene's object order
+  /** Relations that could not be described (too little importance), left out of profiles. */
+  std::size_t undescribed = 0;
+};
+
+struct SceneContextParameters {
+  SceneHierarchyParameters hierarchy;
+  /** Profiles are kept up to this depth (a query's d_depth cannot exceed it). */
+  std::size_t max_depth = 4;
+  /** Relations described in parallel; 0 = all cores. */
+  unsigned threads = 0;
+};
+
+/** The chain of communities of `label` (C_1 = {label}, each strictly larger) and, for each
+ * C_k but the last, the siblings that joined it into C_{k+1}. */
+struct CommunityChain {
+  std::vector<std::vector<std::uint32_t>> communities;
+  std::vector<std::vector<std::vector<std::uint32_t>>> siblings;
+};
+CommunityChain communityChain(const Hierarchy& hierarchy, std::uint32_t label);
+
+/**
+ * Profiles of every object from a computed hierarchy (its IBS and samples); `name` is stored.
+ * Progress: (relations described, relations in all).
+ * \throws std::runtime_error (one line) if the hierarchy does not hold the scene's objects.
+ */
+SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& hierarchy,
+                               const std::string& name, const SceneContextParameters& params,
+                               const ProgressCallback& progress = {});
+
+/** Scene -> IBS -> hierarchy -> profiles; the name is the scene file's stem. */
+SceneContexts describeContexts(const Scene& scene, const SceneContextParameters& params,
+                               const ProgressCallback& progress = {});
+
+} // namespace ibs
+} // namespace pcl

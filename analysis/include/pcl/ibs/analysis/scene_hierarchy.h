@@ -1,0 +1,144 @@
+#pragma once
+/**
+ * \file scene_hierarchy.h
+ * The hierarchy of a scene's objects by how much IBS they share (thesis 4.2, Algorithm 1), and
+ * the stability of hierarchies under the threshold (appendix C, Goodman-Kruskal gamma).
+ *
+ * \code
+ * pcl::ibs::SceneHierarchy builder;                 // parameters: SceneHierarchyParameters
+ * const pcl::ibs::SceneHierarchyResult r = builder.compute(pcl::ibs::loadScene("room.json"));
+ * for (std::size_t level = 0; level < r.hierarchy.levels.size(); ++level)
+ *   for (const auto& node : r.hierarchy.levels[level])
+ *     ... node.members (object labels), node.closeness ...
+ * \endcode
+ *
+ * Algorithm 1, as implemented (buildHierarchy). Level 1 holds every object alone. While a level
+ * has more than one node: for every pair of nodes (communities) g_x, g_y,
+ *   R_c(x, y) = R_ratio(x, y) + R_ratio(y, x),  R_ratio(x, y) = W(g_x, g_y) / W(g_x, G \ g_x)
+ * (eq. 4.1-4.2, W of scene_interactions.h summed over the members), M2(x, y) = 1 if any member
+ * of g_x touches any member of g_y; M3 = M1 .* M2 if some pair of nodes touches, else M1. Every
+ * pair with M3 > tau is joined, transitively (a merge can combine more than two nodes), and the
+ * joined and the unjoined nodes together make the next level.
+ *
+ * Where this departs from the thesis's pseudo-code, and why:
+ * - Nodes that join nothing are carried to the next level unchanged. The pseudo-code builds G'
+ *   from merged groups only, which would drop those objects from every higher level.
+ * - Joining is transitive (union-find). The pseudo-code adds g_j to the group holding g_i, and so
+ *   may leave a node in two groups when g_i and g_j already sit in different ones.
+ * - When no pair passes tau, the pseudo-code loops forever (G' stays G). Here the pair with the
+ *   largest M3 is joined alone (the node marked `forced`); if every M3 is 0 (no two nodes share
+ *   IBS), all nodes are joined into the root. So every level has at least one node fewer than the
+ *   one below, and the loop ends after at most n - 1 levels.
+ */
+#include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/analysis/scene_ibs.h>
+#include <pcl/ibs/analysis/scene_interactions.h>
+#include <pcl/ibs/progress.h>
+#include <pcl/ibs/scene.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** One community of a level. */
+struct HierarchyNode {
+  /** Object labels, ascending. */
+  std::vector<std::uint32_t> members;
+  /** Nodes of the level below it is made of (empty at level 1). */
+  std::vector<std::size_t> children;
+  /** The largest M3 (closeness, contact-gated) among the node pairs joined to make it; 0 for a
+   * leaf or a node carried up unchanged. */
+  double closeness = 0.0;
+  /** Made by the no-pair-passes-tau rule (see the file comment), not by closeness > tau. */
+  bool forced = false;
+};
+
+/** A hierarchy: levels[0] is the thesis's level 1 (one node per object), the last level holds a
+ * single node with every object. Each level's nodes partition the objects. */
+struct Hierarchy {
+  std::vector<std::vector<HierarchyNode>> levels;
+
+  /** The node of `level` (0-based) holding `label`, or the level's size if none does. */
+  std::size_t nodeOf(std::size_t level, std::uint32_t label) const;
+  /** The thesis's rank r(h, p) (appendix C): the 1-based level at which a and b first share a
+   * node (>= 2 for a != b); 0 if they never do (a label the hierarchy does not have). */
+  std::size_t rank(std::uint32_t a, std::uint32_t b) const;
+  /** Every object label, ascending. */
+  std::vector<std::uint32_t> objects() const;
+};
+
+/** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
+ * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
+Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32);
+
+/**
+ * Goodman-Kruskal gamma between two hierarchies of the same objects (appendix C, eq. C.1-C.2):
+ * over all pairs of object pairs (p_i, p_j), (concordant - discordant) / (concordant +
+ * discordant), where a pair of pairs is concordant if both hierarchies order r(p_i), r(p_j) the
+ * same way, discordant if they order them oppositely, and tied (left out) if either ranks them
+ * equally. NaN when no pair of pairs is untied in both (e.g. either hierarchy has only the leaves
+ * and the root): the orders then say nothing.
+ * \throws std::runtime_error if the hierarchies do not hold the same objects.
+ */
+double goodmanKruskalGamma(const Hierarchy& h1, const Hierarchy& h2);
+
+/** Stability of one scene's hierarchy under tau (thesis 4.2.3): gamma of every pair of the
+ * hierarchies built with the given thresholds, its mean and minimum (NaN pairs left out). */
+struct HierarchyStability {
+  std::vector<double> taus;
+  std::vector<double> gammas; ///< one per pair (i < j) of taus, in order
+  double mean = 0.0;
+  double minimum = 0.0;
+  std::size_t undefined = 0; ///< pairs whose gamma is NaN (left out of mean and minimum)
+};
+/** Default thresholds: 0.1, 0.2, ..., 0.5 (thesis 4.2.3). */
+HierarchyStability hierarchyStability(const SceneInteractions& interactions,
+                                      const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4,
+                                                                         0.5});
+
+struct SceneHierarchyParameters {
+  /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */
+  double tau = 0.32;
+  /** Weights and contacts (scene_interactions.h). */
+  InteractionParameters interactions;
+  /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
+   * samples per object, refinement on), so the descriptors of retrieval see the same IBS. */
+  PairDescriptionParameters description;
+};
+
+struct SceneHierarchyResult {
+  /** The IBS of the whole scene the matrices were read from. */
+  SceneIBS ibs;
+  SceneInteractions interactions;
+  Hierarchy hierarchy;
+  double hierarchy_ms = 0.0; ///< matrices and Algorithm 1 (the IBS's time is in ibs)
+};
+
+/** Scene -> one IBS -> interaction matrices -> hierarchy. */
+class SceneHierarchy {
+public:
+  using Ptr = std::shared_ptr<SceneHierarchy>;
+  using ConstPtr = std::shared_ptr<const SceneHierarchy>;
+
+  void setParameters(const SceneHierarchyParameters& params) { params_ = params; }
+  const SceneHierarchyParameters& getParameters() const { return params_; }
+  /** Called with (steps done, steps in all): the IBS, then the matrices. */
+  void setProgressCallback(const ProgressCallback& progress) { progress_ = progress; }
+
+  /** \throws SceneError (fewer than two objects, an unlabelled scan) or std::runtime_error
+   * (the IBS could not be computed), with a one-line reason. */
+  SceneHierarchyResult compute(const Scene& scene) const;
+  /** The same from an IBS already computed (its surface's IBS and samples). */
+  SceneHierarchyResult compute(SceneIBS ibs) const;
+
+private:
+  SceneHierarchyParameters params_;
+  ProgressCallback progress_;
+};
+
+} // namespace ibs
+} // namespace pcl

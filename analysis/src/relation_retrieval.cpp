@@ -1,0 +1,165 @@
+#include <pcl/ibs/analysis/relation_retrieval.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+namespace pcl {
+namespace ibs {
+
+const char* toString(RetrievalMeasure measure) {
+  switch (measure) {
+  case RetrievalMeasure::IBS:
+    return "ibs";
+  case RetrievalMeasure::DIS:
+    return "dis";
+  case RetrievalMeasure::Box:
+    return "box";
+  }
+  return "?";
+}
+
+bool parseRetrievalMeasure(const std::string& text, RetrievalMeasure& measure) {
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const auto m : {RetrievalMeasure::IBS, RetrievalMeasure::DIS, RetrievalMeasure::Box})
+    if (lower == toString(m)) {
+      measure = m;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+/** Half the L1 distance of the first n values (histograms summing to 1: in [0, 1]). */
+double halfL1(const std::vector<float>& x, const std::vector<float>& y, std::size_t n) {
+  n = std::min({n, x.size(), y.size()});
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    sum += std::abs(static_cast<double>(x[k]) - y[k]);
+  return std::min(1.0, 0.5 * sum);
+}
+
+/** 1 - mean |x - y| / range over the numbers, at least 0 (a number with no spread adds 0). */
+double rangeSimilarity(const std::vector<float>& x, const std::vector<float>& y,
+                       const std::vector<float>& range) {
+  const std::size_t n = std::min({x.size(), y.size(), range.size()});
+  if (n == 0)
+    return 0.0;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (range[k] > 0.f)
+      sum += std::min(1.0, std::abs(static_cast<double>(x[k]) - y[k]) / range[k]);
+  return std::max(0.0, 1.0 - sum / static_cast<double>(n));
+}
+
+void widen(std::vector<float>& lo, std::vector<float>& hi, const std::vector<float>& v) {
+  if (lo.empty()) {
+    lo = v;
+    hi = v;
+    return;
+  }
+  for (std::size_t k = 0; k < std::min(v.size(), lo.size()); ++k) {
+    lo[k] = std::min(lo[k], v[k]);
+    hi[k] = std::max(hi[k], v[k]);
+  }
+}
+
+/** K of eq. 4.8 between two profiles. */
+double kernel(const SceneContexts& s1, const std::vector<std::size_t>& p1,
+              const SceneContexts& s2, const std::vector<std::size_t>& p2,
+              const RetrievalParameters& params, const FeatureRanges& ranges) {
+  double k = 0.0;
+  for (const auto r1 : p1)
+    for (const auto r2 : p2)
+      k += relationSimilarity(s1.relations[r1].descriptor, s2.relations[r2].descriptor, params,
+                              ranges);
+  return k;
+}
+
+const std::vector<std::size_t>& profileAt(const ObjectContext& o, std::size_t depth) {
+  static const std::vector<std::size_t> none;
+  return depth < o.profile.size() ? o.profile[depth] : none;
+}
+
+} // namespace
+
+FeatureRanges featureRanges(const std::vector<SceneContexts>& database) {
+  std::vector<float> dis_lo, dis_hi, box_lo, box_hi;
+  for (const auto& scene : database)
+    for (const auto& r : scene.relations) {
+      widen(dis_lo, dis_hi, r.descriptor.dis);
+      widen(box_lo, box_hi, r.descriptor.box);
+    }
+  FeatureRanges ranges;
+  for (std::size_t k = 0; k < dis_lo.size(); ++k)
+    ranges.dis.push_back(dis_hi[k] - dis_lo[k]);
+  for (std::size_t k = 0; k < box_lo.size(); ++k)
+    ranges.box.push_back(box_hi[k] - box_lo[k]);
+  return ranges;
+}
+
+double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor& f2,
+                          const RetrievalParameters& params, const FeatureRanges& ranges) {
+  switch (params.measure) {
+  case RetrievalMeasure::DIS:
+    return rangeSimilarity(f1.dis, f2.dis, ranges.dis);
+  case RetrievalMeasure::Box:
+    return rangeSimilarity(f1.box, f2.box, ranges.box);
+  case RetrievalMeasure::IBS:
+    break;
+  }
+  if (params.betti_switch != 0 && f1.betti != f2.betti)
+    return 0.0; // delta(b1, b2)^w with w = 1
+  // The PFH part's first half is the mean histogram (ibs_shape.h); its second, the per-bin
+  // standard deviation, is not a distribution and is left out of the L1.
+  const std::size_t pfh = f1.shape.size() / 2;
+  const double d_geo = params.a * halfL1(f1.shape, f2.shape, pfh) +
+                       params.b * halfL1(f1.direction, f2.direction, f1.direction.size()) +
+                       params.c * halfL1(f1.distance, f2.distance, f1.distance.size());
+  return std::max(0.0, 1.0 - d_geo);
+}
+
+double objectSimilarity(const SceneContexts& s1, std::size_t o1, const SceneContexts& s2,
+                        std::size_t o2, const RetrievalParameters& params,
+                        const FeatureRanges& ranges) {
+  const ObjectContext &c1 = s1.objects.at(o1), &c2 = s2.objects.at(o2);
+  double total = 0.0, discount = 1.0;
+  for (std::size_t d = 0; d < params.depth; ++d, discount *= params.gamma) {
+    const auto &p1 = profileAt(c1, d), &p2 = profileAt(c2, d);
+    if (p1.empty() || p2.empty())
+      continue;
+    const double k12 = kernel(s1, p1, s2, p2, params, ranges);
+    const double norm = std::max(kernel(s1, p1, s1, p1, params, ranges),
+                                 kernel(s2, p2, s2, p2, params, ranges));
+    if (norm > 0.0)
+      total += discount * k12 / norm;
+  }
+  return total;
+}
+
+std::vector<RetrievalResult> retrieve(const std::vector<SceneContexts>& database,
+                                      std::size_t query_scene, std::size_t query_object,
+                                      const RetrievalParameters& params,
+                                      const FeatureRanges& ranges, std::size_t top) {
+  std::vector<RetrievalResult> results;
+  for (std::size_t s = 0; s < database.size(); ++s)
+    for (std::size_t o = 0; o < database[s].objects.size(); ++o)
+      if (s != query_scene || o != query_object)
+        results.push_back({s, o,
+                           objectSimilarity(database.at(query_scene), query_object, database[s],
+                                            o, params, ranges)});
+  std::stable_sort(results.begin(), results.end(),
+                   [](const RetrievalResult& x, const RetrievalResult& y) {
+                     return x.score > y.score;
+                   });
+  if (top > 0 && results.size() > top)
+    results.resize(top);
+  return results;
+}
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,124 @@
+#include <pcl/ibs/analysis/community_relations.h>
+#include <pcl/ibs/analysis/scene_contexts.h>
+#include <pcl/ibs/parallel_for.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace pcl {
+namespace ibs {
+
+CommunityChain communityChain(const Hierarchy& h, std::uint32_t label) {
+  CommunityChain chain;
+  chain.communities.push_back({label});
+  for (std::size_t level = 1; level < h.levels.size(); ++level) {
+    const std::size_t x = h.nodeOf(level, label);
+    if (x >= h.levels[level].size())
+      throw std::runtime_error("hierarchy has no object " + std::to_string(label));
+    const HierarchyNode& node = h.levels[level][x];
+    if (node.members.size() <= chain.communities.back().size())
+      continue; // carried up unchanged
+    std::vector<std::vector<std::uint32_t>> siblings;
+    for (const auto c : node.children) {
+      const auto& child = h.levels[level - 1][c].members;
+      if (!std::binary_search(child.begin(), child.end(), label))
+        siblings.push_back(child);
+    }
+    chain.siblings.push_back(std::move(siblings));
+    chain.communities.push_back(node.members);
+  }
+  return chain;
+}
+
+SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& result,
+                               const std::string& name, const SceneContextParameters& params,
+                               const ProgressCallback& progress) {
+  if (!result.ibs.surface)
+    throw std::runtime_error("scene contexts: the hierarchy carries no IBS");
+  const IBSMesh& ibs = result.ibs.surface->getIBS();
+  const auto& samples = *result.ibs.surface->getSamples();
+  SceneContexts out;
+  out.name = name;
+  out.hierarchy = result.hierarchy;
+
+  // The relations every profile needs, each once.
+  using Key = std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>;
+  std::map<Key, std::size_t> index;
+  std::vector<Key> wanted;
+  std::vector<std::vector<std::vector<std::size_t>>> profiles; // per object: per depth: wanted
+  for (const auto& object : scene.objects) {
+    const CommunityChain chain = communityChain(result.hierarchy, object.label);
+    const std::size_t depths = std::min(params.max_depth, chain.siblings.size());
+    profiles.emplace_back(depths);
+    for (std::size_t k = 0; k < depths; ++k)
+      for (const auto& sibling : chain.siblings[k]) {
+        Key key{chain.communities[k], sibling};
+        auto it = index.find(key);
+        if (it == index.end()) {
+          if (!shareIBS(ibs, key.first, key.second))
+            continue;
+          it = index.emplace(key, wanted.size()).first;
+          wanted.push_back(key);
+        }
+        profiles.back()[k].push_back(it->second);
+      }
+  }
+
+  RelationParameters relation = params.hierarchy.description.relation;
+  relation.shape_threads = 1; // the relations themselves run in parallel
+  std::vector<RelationDescriptor> described(wanted.size());
+  std::vector<char> ok(wanted.size(), 0);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  const Eigen::Vector3f up = scene.up.normalized();
+  parallelFor(wanted.size(), params.threads, [&](std::size_t r) {
+    try {
+      described[r] = describeCommunities(ibs, samples, wanted[r].first, wanted[r].second, up,
+                                         relation);
+      ok[r] = 1;
+    } catch (const std::runtime_error&) {
+      ok[r] = 0; // too little importance on this IBS subset: left out, counted
+    }
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    if (progress)
+      progress(++done, wanted.size());
+  });
+
+  std::vector<std::size_t> kept(wanted.size(), 0);
+  for (std::size_t r = 0; r < wanted.size(); ++r) {
+    if (!ok[r]) {
+      ++out.undescribed;
+      continue;
+    }
+    kept[r] = out.relations.size();
+    out.relations.push_back({wanted[r].first, wanted[r].second, std::move(described[r])});
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    ObjectContext context;
+    context.label = scene.objects[i].label;
+    context.name = scene.objects[i].name;
+    for (const auto& depth : profiles[i]) {
+      context.profile.emplace_back();
+      for (const auto r : depth)
+        if (ok[r])
+          context.profile.back().push_back(kept[r]);
+    }
+    out.objects.push_back(std::move(context));
+  }
+  return out;
+}
+
+SceneContexts describeContexts(const Scene& scene, const SceneContextParameters& params,
+                               const ProgressCallback& progress) {
+  SceneHierarchy builder;
+  builder.setParameters(params.hierarchy);
+  const SceneHierarchyResult result = builder.compute(scene);
+  return describeContexts(scene, result, std::filesystem::path(scene.source).stem().string(),
+                          params, progress);
+}
+
+} // namespace ibs
+} // namespace pcl

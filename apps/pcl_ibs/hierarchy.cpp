@@ -1,0 +1,150 @@
+// pcl_ibs hierarchy: the hierarchy of a scene's objects by shared IBS (thesis 4.2, Algorithm 1)
+// as JSON, its stability over tau (appendix C) and a picture of the groups per level (fig. 4.4).
+// The pipeline is pcl::ibs::SceneHierarchy; this file parses options and writes outputs.
+#include "commands.h"
+#include "hierarchy_picture.h"
+#include "options.h"
+#include "scene_pipeline.h"
+
+#include <pcl/ibs/analysis/scene_hierarchy.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsageFormat =
+    "usage: pcl_ibs hierarchy SCENE --output H.json [--tau T] [--picture H.png] [options]\n\n"
+    "Groups the scene's objects level by level by how much IBS they share (thesis 4.2,\n"
+    "Algorithm 1): communities whose closeness R_c exceeds tau join, pairs in contact first.\n"
+    "Writes the tree (nodes with members, level, closeness), the contacts, and the stability\n"
+    "of the hierarchy over tau = 0.1 ... 0.5 (Goodman-Kruskal gamma, appendix C).\n\n"
+    "options:\n"
+    "  --output H.json         the hierarchy (required)\n"
+    "  --tau T                 grouping threshold in [0, 2] (default {tau})\n"
+    "  --contact-spacings K    objects touch when their closest samples are at most K sample\n"
+    "                          spacings apart (default {contact_spacings})\n"
+    "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
+    "                          display: run under xvfb-run on a machine without one)\n"
+    "%s";
+
+nlohmann::json hierarchyJson(const pcl::ibs::Hierarchy& h,
+                             const std::map<std::uint32_t, std::string>& names) {
+  nlohmann::json levels = nlohmann::json::array();
+  for (std::size_t level = 0; level < h.levels.size(); ++level) {
+    nlohmann::json nodes = nlohmann::json::array();
+    for (const auto& node : h.levels[level]) {
+      nlohmann::json members = nlohmann::json::array();
+      for (const auto label : node.members)
+        members.push_back(names.at(label));
+      nodes.push_back({{"members", members},
+                       {"labels", node.members},
+                       {"children", node.children},
+                       {"closeness", node.closeness},
+                       {"forced", node.forced}});
+    }
+    levels.push_back({{"level", level + 1}, {"nodes", nodes}});
+  }
+  return levels;
+}
+
+nlohmann::json stabilityJson(const pcl::ibs::HierarchyStability& s) {
+  auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  nlohmann::json gammas = nlohmann::json::array();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.taus.size(); ++i)
+    for (std::size_t j = i + 1; j < s.taus.size(); ++j, ++k)
+      gammas.push_back({{"tau_a", s.taus[i]}, {"tau_b", s.taus[j]}, {"gamma", number(s.gammas[k])}});
+  return {{"criterion", "Goodman-Kruskal gamma of the hierarchies built with each pair of taus; "
+                        "null where no pair of object pairs is ordered by both"},
+          {"mean", number(s.mean)},
+          {"minimum", number(s.minimum)},
+          {"undefined", s.undefined},
+          {"pairs", gammas}};
+}
+
+int hierarchy(const Options& opt) {
+  auto run = parseSceneOptions(opt);
+  const std::string output = opt.get("output");
+  if (output.empty())
+    throw UsageError("--output is required (see --help)");
+  checkWritableOutput(output, opt.has("overwrite"));
+  const std::string picture = opt.get("picture");
+  if (!picture.empty()) {
+    if (std::filesystem::path(picture).extension() != ".png")
+      throw UsageError("--picture must name a .png file, not '" + picture + "'");
+    checkWritableOutput(picture, opt.has("overwrite"));
+  }
+  pcl::ibs::SceneHierarchyParameters params;
+  params.tau = opt.getNumber("tau", params.tau);
+  if (!(params.tau >= 0.0 && params.tau <= 2.0))
+    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
+  params.interactions.contact_spacings = static_cast<float>(
+      opt.getNumber("contact-spacings", params.interactions.contact_spacings));
+  if (params.interactions.contact_spacings < 0.f)
+    throw UsageError("--contact-spacings must be >= 0");
+  applySceneOptions(opt, params.description.sampling, params.description.ibs);
+
+  Progress progress(opt.has("quiet"));
+  loadSceneObjects(*run, progress);
+  const pcl::ibs::Scene& scene = run->scene;
+  pcl::ibs::SceneHierarchy builder;
+  builder.setParameters(params);
+  const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);
+  run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
+  run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
+  const pcl::ibs::HierarchyStability stability = pcl::ibs::hierarchyStability(r.interactions);
+  run->timings["hierarchy"] =
+      progress.report("hierarchy", r.hierarchy_ms,
+                      std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
+                          (std::isnan(stability.mean) ? std::string("undefined")
+                                                      : std::to_string(stability.mean)));
+
+  std::map<std::uint32_t, std::string> names;
+  for (const auto& o : scene.objects)
+    names[o.label] = o.name;
+  nlohmann::json contacts = nlohmann::json::array();
+  const auto& in = r.interactions;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    for (std::size_t j = i + 1; j < in.size(); ++j)
+      if (in.contact(i, j))
+        contacts.push_back({names.at(in.labels[i]), names.at(in.labels[j])});
+  if (!picture.empty()) {
+    writeHierarchyPicture(scene, r.hierarchy, picture);
+    run->timings["picture"] = progress.done("picture", picture);
+  }
+  run->timings["total"] = progress.total();
+  std::ofstream out(output);
+  out << nlohmann::json({{"scene", run->scene_path},
+                         {"tau", params.tau},
+                         {"contact_criterion",
+                          "closest samples at most " +
+                              std::to_string(params.interactions.contact_spacings) +
+                              " x the coarser object's sample spacing apart"},
+                         {"levels", hierarchyJson(r.hierarchy, names)},
+                         {"contacts", contacts},
+                         {"stability", stabilityJson(stability)},
+                         {"timings_ms", run->timings}})
+             .dump(1)
+      << "\n";
+  if (!out)
+    throw std::runtime_error("cannot write '" + output + "'");
+  return 0;
+}
+
+} // namespace
+
+int runHierarchy(int argc, char** argv) {
+  static const std::string usage = fillDefaults(
+      sceneUsage(kUsageFormat, false, pcl::ibs::PairDescriptionParameters().sceneIBS()),
+      {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
+       {"contact_spacings",
+        std::to_string(pcl::ibs::InteractionParameters().contact_spacings)}});
+  std::set<std::string> valued = sceneValuedOptions();
+  valued.insert({"output", "tau", "contact-spacings", "picture"});
+  return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,65 @@
+#include "hierarchy_picture.h"
+#include "offscreen_view.h"
+#include "scene_view.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pcl_ibs_cli {
+namespace {
+
+/** One level: each object in its node's colour; a single-object node of a level above the
+ * first is drawn grey, so the eye sees the groups, not a rainbow of loners. */
+cv::Mat renderLevel(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& h, std::size_t level,
+                    int width, int height) {
+  const Eigen::Vector3f up = scene.up.normalized();
+  const Eigen::Vector3f view = defaultViewDirection(up);
+  const Lighting lighting{(view + up).normalized(), view};
+  auto viewer = offscreenViewer(width, height);
+  setLighting(*viewer, lighting);
+  const double pixel_size =
+      frameBox(*viewer, pcl::ibs::sceneBounds(scene), up, view, 1.05, 0);
+  const auto& nodes = h.levels[level];
+  std::size_t groups = 0;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const std::size_t x = h.nodeOf(level, scene.objects[i].label);
+    const bool alone = x >= nodes.size() || nodes[x].members.size() < 2;
+    const Colour grey{0.8, 0.8, 0.8};
+    addObject(*viewer, scene.objects[i], level > 0 && alone ? grey : objectColour(x), lighting,
+              pixel_size, "object" + std::to_string(i));
+  }
+  for (const auto& node : nodes)
+    groups += node.members.size() > 1 ? 1 : 0;
+  cv::Mat image = grabImage(*viewer);
+  const std::string title = "level " + std::to_string(level + 1) + ": " +
+                            std::to_string(nodes.size()) + " nodes, " + std::to_string(groups) +
+                            " groups";
+  cv::putText(image, title, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {40, 40, 40}, 1,
+              cv::LINE_AA);
+  return image;
+}
+
+} // namespace
+
+void writeHierarchyPicture(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& hierarchy,
+                           const std::string& png, int panel_width, int panel_height) {
+  requireDisplay();
+  const std::size_t levels = hierarchy.levels.size();
+  const int columns = static_cast<int>(std::min<std::size_t>(4, levels));
+  const int rows = static_cast<int>((levels + columns - 1) / columns);
+  cv::Mat sheet(rows * panel_height, columns * panel_width, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (std::size_t level = 0; level < levels; ++level) {
+    const cv::Mat panel = renderLevel(scene, hierarchy, level, panel_width, panel_height);
+    if (panel.empty())
+      throw std::runtime_error("rendering produced no image (is there a display? try xvfb-run)");
+    const int r = static_cast<int>(level) / columns, c = static_cast<int>(level) % columns;
+    panel.copyTo(sheet(cv::Rect(c * panel_width, r * panel_height, panel_width, panel_height)));
+  }
+  if (!cv::imwrite(png, sheet))
+    throw std::runtime_error("cannot write '" + png + "'");
+}
+
+} // namespace pcl_ibs_cli
