@@ -3,8 +3,9 @@
 // pipeline on procedural scenes whose contacts are known by construction (what rests on what),
 // and for invariance under the scene's unit.
 #include <pcl/ibs/analysis/scene_hierarchy.h>
-#include <pcl/ibs/primitives.h>
 #include <pcl/ibs/scene_io.h>
+
+#include "stacked_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,8 @@ namespace {
 
 using pcl::ibs::Hierarchy;
 using pcl::ibs::SceneInteractions;
+using pcl_ibs_test::twoTablesResting;
+using pcl_ibs_test::twoTablesWithStacks;
 
 /** Interactions of n objects labelled 1..n with the given symmetric weights and contacts. */
 SceneInteractions matrices(const std::vector<std::vector<double>>& w,
@@ -108,12 +111,8 @@ TEST(BuildHierarchy, MergesMoreThanTwoNodesAtOnce) {
 
 TEST(BuildHierarchy, TerminatesWhenNoPairPassesTau) {
   // tau = 2 cannot be passed (R_c <= 2): each level joins the closest pair alone.
-  const auto in = matrices({{0, 3, 1, 0, 0},
-                            {3, 0, 1, 0, 0},
-                            {1, 1, 0, 2, 0},
-                            {0, 0, 2, 0, 4},
-                            {0, 0, 0, 4, 0}},
-                           {});
+  const auto in = matrices(
+      {{0, 3, 1, 0, 0}, {3, 0, 1, 0, 0}, {1, 1, 0, 2, 0}, {0, 0, 2, 0, 4}, {0, 0, 0, 4, 0}}, {});
   const Hierarchy h = pcl::ibs::buildHierarchy(in, 2.0);
   expectWellFormed(h);
   ASSERT_EQ(h.levels.size(), 5u); // one node fewer a level
@@ -185,38 +184,6 @@ TEST(GoodmanKruskalGamma, UndefinedWithoutUntiedPairsAndRefusedOnOtherObjects) {
 
 // --- The whole pipeline on geometry --------------------------------------------------------
 
-pcl::ibs::SceneObject box(const std::string& name, std::uint32_t label, const Eigen::Vector3f& lo,
-                          const Eigen::Vector3f& hi, float scale) {
-  pcl::ibs::SceneObject o;
-  o.name = name;
-  o.label = label;
-  o.mesh.reset(new pcl::PolygonMesh(pcl::ibs::primitives::makeBox(lo * scale, hi * scale)));
-  return o;
-}
-
-/** Two tables 3 m apart (slabs 1.2 x 0.8 m), a stack of two boxes on the first (1 mm gaps) and
- * one box on the second; `scale` = file units per metre (the scene's unit is 1 / scale). */
-pcl::ibs::Scene twoTablesWithStacks(float scale) {
-  pcl::ibs::Scene s;
-  s.unit = 1.f / scale;
-  using V = Eigen::Vector3f;
-  s.objects.push_back(box("table_a", 1, V(0, 0, 0.70f), V(1.2f, 0.8f, 0.75f), scale));
-  s.objects.push_back(box("box_a1", 2, V(0.4f, 0.3f, 0.751f), V(0.7f, 0.5f, 0.95f), scale));
-  s.objects.push_back(box("box_a2", 3, V(0.45f, 0.32f, 0.951f), V(0.65f, 0.48f, 1.05f), scale));
-  s.objects.push_back(box("table_b", 4, V(4.2f, 0, 0.70f), V(5.4f, 0.8f, 0.75f), scale));
-  s.objects.push_back(box("box_b1", 5, V(4.6f, 0.3f, 0.751f), V(4.9f, 0.5f, 0.90f), scale));
-  // What a loader does: coordinates in metres.
-  for (auto& o : s.objects) {
-    pcl::PointCloud<pcl::PointXYZ> v;
-    pcl::fromPCLPointCloud2(o.mesh->cloud, v);
-    for (auto& p : v)
-      p.getVector3fMap() *= s.unit;
-    pcl::toPCLPointCloud2(v, o.mesh->cloud);
-  }
-  s.source = "two_tables";
-  return s;
-}
-
 pcl::ibs::SceneHierarchyResult hierarchyOf(const pcl::ibs::Scene& scene) {
   pcl::ibs::SceneHierarchyParameters p;
   p.description.sampling.samples_per_object = 600;
@@ -230,7 +197,7 @@ TEST(SceneHierarchy, StacksGroupWithTheirTableBeforeTheTablesJoin) {
   const auto& in = r.interactions;
   ASSERT_EQ(in.size(), 5u);
   // Contacts as built: 1-2, 2-3, 4-5 rest on each other (1 mm); nothing else touches.
-  const std::set<std::pair<std::uint32_t, std::uint32_t>> resting = {{1, 2}, {2, 3}, {4, 5}};
+  const auto resting = twoTablesResting();
   for (std::size_t i = 0; i < in.size(); ++i)
     for (std::size_t j = i + 1; j < in.size(); ++j) {
       const bool rests = resting.count({in.labels[i], in.labels[j]}) > 0;
@@ -248,9 +215,9 @@ TEST(SceneHierarchy, StacksGroupWithTheirTableBeforeTheTablesJoin) {
   EXPECT_EQ(h.rank(1, 4), h.levels.size()); // the tables meet at the root only
 }
 
-TEST(SceneHierarchy, SameHierarchyInMillimetres) {
+TEST(SceneHierarchy, SameHierarchyTurnedAndWrittenInMillimetres) {
   const auto metres = hierarchyOf(twoTablesWithStacks(1.f));
-  const auto millimetres = hierarchyOf(twoTablesWithStacks(1000.f));
+  const auto millimetres = hierarchyOf(twoTablesWithStacks(1000.f, 0.7f));
   ASSERT_EQ(metres.hierarchy.levels.size(), millimetres.hierarchy.levels.size());
   for (std::size_t level = 0; level < metres.hierarchy.levels.size(); ++level)
     EXPECT_EQ(groups(metres.hierarchy, level), groups(millimetres.hierarchy, level));

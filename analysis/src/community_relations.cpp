@@ -70,7 +70,8 @@ CommunityIBS communityIBS(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXY
     if (!sides.between(info))
       continue;
     pcl::Vertices polygon = ibs.polygons[k];
-    if (sides(info.label_a) == 2) { // keep label_a < label_b and the winding from label_a toward label_b
+    if (sides(info.label_a) ==
+        2) { // keep label_a < label_b and the winding from label_a toward label_b
       std::swap(info.sample_a, info.sample_b);
       std::reverse(polygon.vertices.begin(), polygon.vertices.end());
     }
@@ -87,11 +88,10 @@ CommunityIBS communityIBS(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXY
   return out;
 }
 
-RelationDescriptor describeCommunities(const IBSMesh& ibs,
-                                       const pcl::PointCloud<pcl::PointXYZL>& samples,
-                                       const std::vector<std::uint32_t>& from,
-                                       const std::vector<std::uint32_t>& to,
-                                       const Eigen::Vector3f& up, const RelationParameters& params) {
+RelationDescriptor
+describeCommunities(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXYZL>& samples,
+                    const std::vector<std::uint32_t>& from, const std::vector<std::uint32_t>& to,
+                    const Eigen::Vector3f& up, const RelationParameters& params) {
   const CommunityIBS pair = communityIBS(ibs, samples, from, to);
   RelationDescriptor d = describeRelation(pair.ibs, pair.samples, 1, 2, up, params);
   const auto a = pointsWithLabel(*pair.samples, 1), b = pointsWithLabel(*pair.samples, 2);

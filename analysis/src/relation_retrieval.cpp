@@ -69,9 +69,9 @@ void widen(std::vector<float>& lo, std::vector<float>& hi, const std::vector<flo
 }
 
 /** K of eq. 4.8 between two profiles. */
-double kernel(const SceneContexts& s1, const std::vector<std::size_t>& p1,
-              const SceneContexts& s2, const std::vector<std::size_t>& p2,
-              const RetrievalParameters& params, const FeatureRanges& ranges) {
+double kernel(const SceneContexts& s1, const std::vector<std::size_t>& p1, const SceneContexts& s2,
+              const std::vector<std::size_t>& p2, const RetrievalParameters& params,
+              const FeatureRanges& ranges) {
   double k = 0.0;
   for (const auto r1 : p1)
     for (const auto r2 : p2)
@@ -133,8 +133,8 @@ double objectSimilarity(const SceneContexts& s1, std::size_t o1, const SceneCont
     if (p1.empty() || p2.empty())
       continue;
     const double k12 = kernel(s1, p1, s2, p2, params, ranges);
-    const double norm = std::max(kernel(s1, p1, s1, p1, params, ranges),
-                                 kernel(s2, p2, s2, p2, params, ranges));
+    const double norm =
+        std::max(kernel(s1, p1, s1, p1, params, ranges), kernel(s2, p2, s2, p2, params, ranges));
     if (norm > 0.0)
       total += discount * k12 / norm;
   }
@@ -150,12 +150,11 @@ std::vector<RetrievalResult> retrieve(const std::vector<SceneContexts>& database
     for (std::size_t o = 0; o < database[s].objects.size(); ++o)
       if (s != query_scene || o != query_object)
         results.push_back({s, o,
-                           objectSimilarity(database.at(query_scene), query_object, database[s],
-                                            o, params, ranges)});
-  std::stable_sort(results.begin(), results.end(),
-                   [](const RetrievalResult& x, const RetrievalResult& y) {
-                     return x.score > y.score;
-                   });
+                           objectSimilarity(database.at(query_scene), query_object, database[s], o,
+                                            params, ranges)});
+  std::stable_sort(
+      results.begin(), results.end(),
+      [](const RetrievalResult& x, const RetrievalResult& y) { return x.score > y.score; });
   if (top > 0 && results.size() > top)
     results.resize(top);
   return results;

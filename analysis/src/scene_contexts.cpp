@@ -33,6 +33,30 @@ CommunityChain communityChain(const Hierarchy& h, std::uint32_t label) {
   return chain;
 }
 
+namespace {
+
+/** W(IBS(from, to)) / W(IBS(from, everything else)); 0 when `from` carries no weight. */
+double relationShare(const SceneInteractions& in, const std::vector<std::uint32_t>& from,
+                     const std::vector<std::uint32_t>& to) {
+  double between = 0.0, outside = 0.0;
+  for (const auto a : from) {
+    const std::size_t i = in.indexOf(a);
+    if (i == in.size())
+      continue;
+    for (std::size_t j = 0; j < in.size(); ++j) {
+      const std::uint32_t b = in.labels[j];
+      if (std::find(from.begin(), from.end(), b) != from.end())
+        continue;
+      outside += in.weight(i, j);
+      if (std::find(to.begin(), to.end(), b) != to.end())
+        between += in.weight(i, j);
+    }
+  }
+  return outside > 0.0 ? between / outside : 0.0;
+}
+
+} // namespace
+
 SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& result,
                                const std::string& name, const SceneContextParameters& params,
                                const ProgressCallback& progress) {
@@ -58,7 +82,9 @@ SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& r
         Key key{chain.communities[k], sibling};
         auto it = index.find(key);
         if (it == index.end()) {
-          if (!shareIBS(ibs, key.first, key.second))
+          if (relationShare(result.interactions, key.first, key.second) <
+                  params.min_relation_share ||
+              !shareIBS(ibs, key.first, key.second))
             continue;
           it = index.emplace(key, wanted.size()).first;
           wanted.push_back(key);
@@ -76,8 +102,8 @@ SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& r
   const Eigen::Vector3f up = scene.up.normalized();
   parallelFor(wanted.size(), params.threads, [&](std::size_t r) {
     try {
-      described[r] = describeCommunities(ibs, samples, wanted[r].first, wanted[r].second, up,
-                                         relation);
+      described[r] =
+          describeCommunities(ibs, samples, wanted[r].first, wanted[r].second, up, relation);
       ok[r] = 1;
     } catch (const std::runtime_error&) {
       ok[r] = 0; // too little importance on this IBS subset: left out, counted

@@ -43,8 +43,8 @@ namespace {
 /** Member indices (into interactions.labels) of each node of a level. */
 using Level = std::vector<std::vector<std::size_t>>;
 
-/** M3 of Algorithm 1 for the nodes of one level (symmetric, zero diagonal). */
-Eigen::MatrixXd gatedCloseness(const SceneInteractions& in, const Level& nodes) {
+/** R_c of the nodes of one level (symmetric, zero diagonal), and M3 (gated by M2) if `gate`. */
+Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, bool gate) {
   const std::size_t m = nodes.size();
   Eigen::MatrixXd between = Eigen::MatrixXd::Zero(m, m); // W(IBS(g_x, g_y))
   Eigen::MatrixXi touching = Eigen::MatrixXi::Zero(m, m);
@@ -65,14 +65,21 @@ Eigen::MatrixXd gatedCloseness(const SceneInteractions& in, const Level& nodes) 
   for (std::size_t x = 0; x < m; ++x)
     for (std::size_t y = 0; y < m; ++y)
       if (x != y && outside(x) > 0.0)
-        closeness(x, y) += between(x, y) / outside(x); // R_ratio(x, y)
+        closeness(x, y) += between(x, y) / outside(x);    // R_ratio(x, y)
   closeness = (closeness + closeness.transpose()).eval(); // R_c = R_ratio(x, y) + R_ratio(y, x)
-  if (touching.any())
+  if (gate && touching.any())
     closeness = closeness.cwiseProduct(touching.cast<double>());
   return closeness;
 }
 
 } // namespace
+
+Eigen::MatrixXd objectCloseness(const SceneInteractions& in) {
+  Level singles(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i)
+    singles[i] = {i};
+  return closenessOf(in, singles, false);
+}
 
 Hierarchy buildHierarchy(const SceneInteractions& in, double tau) {
   if (!(std::isfinite(tau) && tau >= 0.0 && tau <= 2.0))
@@ -90,7 +97,7 @@ Hierarchy buildHierarchy(const SceneInteractions& in, double tau) {
   }
   while (nodes.size() > 1) {
     const std::size_t m = nodes.size();
-    const Eigen::MatrixXd closeness = gatedCloseness(in, nodes);
+    const Eigen::MatrixXd closeness = closenessOf(in, nodes, true);
     detail::UnionFind groups(m);
     std::vector<double> formed_at(m, 0.0); // largest joined closeness, per root
     bool joined = false;

@@ -14,8 +14,7 @@ namespace pcl {
 namespace ibs {
 
 std::size_t SceneInteractions::indexOf(std::uint32_t label) const {
-  return static_cast<std::size_t>(std::find(labels.begin(), labels.end(), label) -
-                                  labels.begin());
+  return static_cast<std::size_t>(std::find(labels.begin(), labels.end(), label) - labels.begin());
 }
 
 namespace {
@@ -87,10 +86,10 @@ SceneInteractions measureInteractions(const std::shared_ptr<const IBSMesh>& ibs,
       throw std::runtime_error("interactions: IBS polygon " + std::to_string(k) +
                                " names an object or sample the samples do not have (they are "
                                "not the samples the IBS was computed from)");
-    const double d = ((*samples)[info.sample_a].getVector3fMap() -
-                      (*samples)[info.sample_b].getVector3fMap())
-                         .cast<double>()
-                         .norm();
+    const double d =
+        ((*samples)[info.sample_a].getVector3fMap() - (*samples)[info.sample_b].getVector3fMap())
+            .cast<double>()
+            .norm();
     out.gap(i, j) = out.gap(j, i) = std::min(out.gap(i, j), d);
   }
 
@@ -115,10 +114,10 @@ SceneInteractions measureInteractions(const std::shared_ptr<const IBSMesh>& ibs,
 
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      const double tolerance = params.contact_distance > 0.f
-                                   ? params.contact_distance
-                                   : params.contact_spacings *
-                                         std::max(out.spacing[i], out.spacing[j]);
+      const double tolerance =
+          params.contact_distance > 0.f
+              ? params.contact_distance
+              : params.contact_spacings * std::max(out.spacing[i], out.spacing[j]);
       out.contact(i, j) = out.contact(j, i) = out.gap(i, j) <= tolerance ? 1 : 0;
     }
   return out;

@@ -21,10 +21,16 @@ int runSynthesize(int argc, char** argv);
 int runHierarchy(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {
-      {"compute", runCompute},   {"features", runFeatures},  {"dataset", runDataset},
-      {"classify", runClassify}, {"render", runRender},      {"section", runSection},
-      {"scf", runSCF},           {"scf-bands", runSCFBands}, {"synthesize", runSynthesize}, {"hierarchy", runHierarchy}};
+  static const std::vector<Command> all = {{"compute", runCompute},
+                                           {"features", runFeatures},
+                                           {"dataset", runDataset},
+                                           {"classify", runClassify},
+                                           {"render", runRender},
+                                           {"section", runSection},
+                                           {"scf", runSCF},
+                                           {"scf-bands", runSCFBands},
+                                           {"synthesize", runSynthesize},
+                                           {"hierarchy", runHierarchy}};
   return all;
 }
 

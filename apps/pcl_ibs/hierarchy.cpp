@@ -19,7 +19,8 @@ const char* kUsageFormat =
     "usage: pcl_ibs hierarchy SCENE --output H.json [--tau T] [--picture H.png] [options]\n\n"
     "Groups the scene's objects level by level by how much IBS they share (thesis 4.2,\n"
     "Algorithm 1): communities whose closeness R_c exceeds tau join, pairs in contact first.\n"
-    "Writes the tree (nodes with members, level, closeness), the contacts, and the stability\n"
+    "Writes the tree (nodes with members, level, closeness), every pair of objects sharing\n"
+    "IBS (weight, closeness R_c, contact, gap), and the stability\n"
     "of the hierarchy over tau = 0.1 ... 0.5 (Goodman-Kruskal gamma, appendix C).\n\n"
     "options:\n"
     "  --output H.json         the hierarchy (required)\n"
@@ -28,6 +29,7 @@ const char* kUsageFormat =
     "                          spacings apart (default {contact_spacings})\n"
     "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
     "                          display: run under xvfb-run on a machine without one)\n"
+    "  --view x,y,z            the picture's direction from the scene toward the camera\n"
     "%s";
 
 nlohmann::json hierarchyJson(const pcl::ibs::Hierarchy& h,
@@ -56,7 +58,8 @@ nlohmann::json stabilityJson(const pcl::ibs::HierarchyStability& s) {
   std::size_t k = 0;
   for (std::size_t i = 0; i < s.taus.size(); ++i)
     for (std::size_t j = i + 1; j < s.taus.size(); ++j, ++k)
-      gammas.push_back({{"tau_a", s.taus[i]}, {"tau_b", s.taus[j]}, {"gamma", number(s.gammas[k])}});
+      gammas.push_back(
+          {{"tau_a", s.taus[i]}, {"tau_b", s.taus[j]}, {"gamma", number(s.gammas[k])}});
   return {{"criterion", "Goodman-Kruskal gamma of the hierarchies built with each pair of taus; "
                         "null where no pair of object pairs is ordered by both"},
           {"mean", number(s.mean)},
@@ -81,52 +84,66 @@ int hierarchy(const Options& opt) {
   params.tau = opt.getNumber("tau", params.tau);
   if (!(params.tau >= 0.0 && params.tau <= 2.0))
     throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
-  params.interactions.contact_spacings = static_cast<float>(
-      opt.getNumber("contact-spacings", params.interactions.contact_spacings));
+  params.interactions.contact_spacings =
+      static_cast<float>(opt.getNumber("contact-spacings", params.interactions.contact_spacings));
   if (params.interactions.contact_spacings < 0.f)
     throw UsageError("--contact-spacings must be >= 0");
   applySceneOptions(opt, params.description.sampling, params.description.ibs);
 
   Progress progress(opt.has("quiet"));
   loadSceneObjects(*run, progress);
-  const pcl::ibs::Scene& scene = run->scene;
+  pcl::ibs::Scene& scene = run->scene;
+  scene.up = sceneUp(opt, scene); // only the picture looks at it: closeness has no direction
   pcl::ibs::SceneHierarchy builder;
   builder.setParameters(params);
   const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);
   run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
   run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
   const pcl::ibs::HierarchyStability stability = pcl::ibs::hierarchyStability(r.interactions);
-  run->timings["hierarchy"] =
-      progress.report("hierarchy", r.hierarchy_ms,
-                      std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
-                          (std::isnan(stability.mean) ? std::string("undefined")
-                                                      : std::to_string(stability.mean)));
+  run->timings["hierarchy"] = progress.report(
+      "hierarchy", r.hierarchy_ms,
+      std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
+          (std::isnan(stability.mean) ? std::string("undefined") : std::to_string(stability.mean)));
 
   std::map<std::uint32_t, std::string> names;
   for (const auto& o : scene.objects)
     names[o.label] = o.name;
-  nlohmann::json contacts = nlohmann::json::array();
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.interactions.size(); ++i)
+    objects.push_back({{"name", names.at(r.interactions.labels[i])},
+                       {"label", r.interactions.labels[i]},
+                       {"sample_spacing_m", r.interactions.spacing[i]}});
+  // Every pair of objects that shares IBS: what level 1 of Algorithm 1 compares.
+  nlohmann::json pairs = nlohmann::json::array();
   const auto& in = r.interactions;
+  const Eigen::MatrixXd closeness = pcl::ibs::objectCloseness(in);
   for (std::size_t i = 0; i < in.size(); ++i)
     for (std::size_t j = i + 1; j < in.size(); ++j)
-      if (in.contact(i, j))
-        contacts.push_back({names.at(in.labels[i]), names.at(in.labels[j])});
+      if (std::isfinite(in.gap(i, j)))
+        pairs.push_back({{"objects", {names.at(in.labels[i]), names.at(in.labels[j])}},
+                         {"weight", in.weight(i, j)},
+                         {"closeness", closeness(i, j)},
+                         {"contact", in.contact(i, j) == 1},
+                         {"gap_m", in.gap(i, j)}});
   if (!picture.empty()) {
-    writeHierarchyPicture(scene, r.hierarchy, picture);
+    writeHierarchyPicture(scene, r.hierarchy, picture,
+                          opt.has("view") ? parseAxis("view", opt.get("view"))
+                                          : Eigen::Vector3f::Zero());
     run->timings["picture"] = progress.done("picture", picture);
   }
   run->timings["total"] = progress.total();
   std::ofstream out(output);
-  out << nlohmann::json({{"scene", run->scene_path},
-                         {"tau", params.tau},
-                         {"contact_criterion",
-                          "closest samples at most " +
-                              std::to_string(params.interactions.contact_spacings) +
-                              " x the coarser object's sample spacing apart"},
-                         {"levels", hierarchyJson(r.hierarchy, names)},
-                         {"contacts", contacts},
-                         {"stability", stabilityJson(stability)},
-                         {"timings_ms", run->timings}})
+  out << nlohmann::json(
+             {{"scene", run->scene_path},
+              {"tau", params.tau},
+              {"contact_criterion", "closest samples at most " +
+                                        std::to_string(params.interactions.contact_spacings) +
+                                        " x the coarser object's sample spacing apart"},
+              {"objects", objects},
+              {"levels", hierarchyJson(r.hierarchy, names)},
+              {"pairs", pairs},
+              {"stability", stabilityJson(stability)},
+              {"timings_ms", run->timings}})
              .dump(1)
       << "\n";
   if (!out)
@@ -138,12 +155,12 @@ int hierarchy(const Options& opt) {
 
 int runHierarchy(int argc, char** argv) {
   static const std::string usage = fillDefaults(
-      sceneUsage(kUsageFormat, false, pcl::ibs::PairDescriptionParameters().sceneIBS()),
+      sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
-       {"contact_spacings",
-        std::to_string(pcl::ibs::InteractionParameters().contact_spacings)}});
+       {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)}});
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "tau", "contact-spacings", "picture"});
+  valued.insert({"output", "tau", "contact-spacings", "picture", "view"});
+  valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
 }
 

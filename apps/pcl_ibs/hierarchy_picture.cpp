@@ -14,14 +14,14 @@ namespace {
 /** One level: each object in its node's colour; a single-object node of a level above the
  * first is drawn grey, so the eye sees the groups, not a rainbow of loners. */
 cv::Mat renderLevel(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& h, std::size_t level,
-                    int width, int height) {
+                    const Eigen::Vector3f& toward_camera, int width, int height) {
   const Eigen::Vector3f up = scene.up.normalized();
-  const Eigen::Vector3f view = defaultViewDirection(up);
+  const Eigen::Vector3f view =
+      toward_camera.isZero() ? defaultViewDirection(up) : toward_camera.normalized();
   const Lighting lighting{(view + up).normalized(), view};
   auto viewer = offscreenViewer(width, height);
   setLighting(*viewer, lighting);
-  const double pixel_size =
-      frameBox(*viewer, pcl::ibs::sceneBounds(scene), up, view, 1.05, 0);
+  const double pixel_size = frameBox(*viewer, pcl::ibs::sceneBounds(scene), up, view, 1.05, 0);
   const auto& nodes = h.levels[level];
   std::size_t groups = 0;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -37,22 +37,22 @@ cv::Mat renderLevel(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& h, 
   const std::string title = "level " + std::to_string(level + 1) + ": " +
                             std::to_string(nodes.size()) + " nodes, " + std::to_string(groups) +
                             " groups";
-  cv::putText(image, title, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {40, 40, 40}, 1,
-              cv::LINE_AA);
+  cv::putText(image, title, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {40, 40, 40}, 1, cv::LINE_AA);
   return image;
 }
 
 } // namespace
 
 void writeHierarchyPicture(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& hierarchy,
-                           const std::string& png, int panel_width, int panel_height) {
+                           const std::string& png, const Eigen::Vector3f& view, int panel_width,
+                           int panel_height) {
   requireDisplay();
   const std::size_t levels = hierarchy.levels.size();
   const int columns = static_cast<int>(std::min<std::size_t>(4, levels));
   const int rows = static_cast<int>((levels + columns - 1) / columns);
   cv::Mat sheet(rows * panel_height, columns * panel_width, CV_8UC3, cv::Scalar(255, 255, 255));
   for (std::size_t level = 0; level < levels; ++level) {
-    const cv::Mat panel = renderLevel(scene, hierarchy, level, panel_width, panel_height);
+    const cv::Mat panel = renderLevel(scene, hierarchy, level, view, panel_width, panel_height);
     if (panel.empty())
       throw std::runtime_error("rendering produced no image (is there a display? try xvfb-run)");
     const int r = static_cast<int>(level) / columns, c = static_cast<int>(level) % columns;

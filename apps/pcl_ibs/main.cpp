@@ -7,20 +7,19 @@
 
 namespace {
 void printUsage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: pcl_ibs <command> [options]\n\n"
-               "commands:\n"
-               "  compute   compute the Interaction Bisector Surface of a scene\n"
-               "  features  relation descriptors of an object w.r.t. the others\n"
-               "  dataset   write the 16-class benchmark of object pairs\n"
-               "  classify  train, apply and evaluate the relationship classifier\n"
-               "  render    render a scene and its IBS to a PNG image\n"
-               "  section   draw a planar cut through a scene and its IBS to a PNG\n"
-               "  scf       shape coverage feature of query points around an object\n"
-               "  scf-bands how the SCF converges with the ray grid's bandwidth (fig. 6.12)\n"
-               "  synthesize scenes like an example, from candidate objects (thesis 6.4)\n"
-               "  hierarchy the scene's objects grouped level by level by shared IBS (4.2)\n\n"
-               "Run 'pcl_ibs <command> --help' for a command's options.\n");
+  std::fprintf(out, "usage: pcl_ibs <command> [options]\n\n"
+                    "commands:\n"
+                    "  compute   compute the Interaction Bisector Surface of a scene\n"
+                    "  features  relation descriptors of an object w.r.t. the others\n"
+                    "  dataset   write the 16-class benchmark of object pairs\n"
+                    "  classify  train, apply and evaluate the relationship classifier\n"
+                    "  render    render a scene and its IBS to a PNG image\n"
+                    "  section   draw a planar cut through a scene and its IBS to a PNG\n"
+                    "  scf       shape coverage feature of query points around an object\n"
+                    "  scf-bands how the SCF converges with the ray grid's bandwidth (fig. 6.12)\n"
+                    "  synthesize scenes like an example, from candidate objects (thesis 6.4)\n"
+                    "  hierarchy the scene's objects grouped level by level by shared IBS (4.2)\n\n"
+                    "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }
 } // namespace
 

@@ -17,8 +17,8 @@ using WeightedTriangle = IBSImportanceSampling::WeightedTriangle;
 
 /** The terms of eq. 3.1-3.3 for t, whose generating sample on the reference object is s_a; a
  * degenerate or non-finite triangle keeps weight 0 and normal 0. */
-void weighTriangle(WeightedTriangle& t, const Eigen::Vector3d& s_a, double half_diagonal, double exponent,
-           double max_angle) {
+void weighTriangle(WeightedTriangle& t, const Eigen::Vector3d& s_a, double half_diagonal,
+                   double exponent, double max_angle) {
   const double rad_to_deg = 180.0 / M_PI;
   t.normal.setZero();
   const Eigen::Vector3d a = t.v0.cast<double>(), b = t.v1.cast<double>(), c = t.v2.cast<double>();

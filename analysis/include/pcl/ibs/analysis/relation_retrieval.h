@@ -46,8 +46,8 @@ struct RetrievalParameters {
   float c = 0.5f; ///< weight of the distance-histogram distance
   /** w of eq. 4.5: 1 gates s_sr by equal Betti numbers, 0 ignores them. */
   int betti_switch = 0;
-  float gamma = 0.5f;      ///< depth discount of eq. 4.12
-  std::size_t depth = 2;   ///< d_depth of eq. 4.12
+  float gamma = 0.5f;    ///< depth discount of eq. 4.12
+  std::size_t depth = 2; ///< d_depth of eq. 4.12
 };
 
 /** Spread (max - min) of each DIS and BOX number over a database, for the baselines' s_sr. */

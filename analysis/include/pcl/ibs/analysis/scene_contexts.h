@@ -16,6 +16,13 @@
  *
  * Each relation f(C, S) is described on the IBS of the whole scene (community_relations.h), of
  * C with respect to S (directed, C the reference).
+ *
+ * Slivers are left out: a sibling enters the profile only if IBS(C, S) carries at least
+ * min_relation_share of C's importance weight W(IBS(C, G \ C)). A table and the box on top of a
+ * stack share a few IBS polygons seen past the lower box; described, such a sliver is sampling
+ * noise (two samplings of it, in a scene and its copy turned and written in millimetres, had
+ * s_sr = 0.20, below unrelated relations), and in the kernel of eq. 4.8 it would count as much
+ * as the box's real support.
  */
 #include <pcl/ibs/analysis/scene_hierarchy.h>
 #include <pcl/ibs/features/relation_descriptor.h>
@@ -57,6 +64,8 @@ struct SceneContexts {
 
 struct SceneContextParameters {
   SceneHierarchyParameters hierarchy;
+  /** A sibling S enters C's profile if W(IBS(C, S)) / W(IBS(C, G \ C)) >= this. */
+  double min_relation_share = 0.05;
   /** Profiles are kept up to this depth (a query's d_depth cannot exceed it). */
   std::size_t max_depth = 4;
   /** Relations described in parallel; 0 = all cores. */

@@ -71,6 +71,10 @@ struct Hierarchy {
   std::vector<std::uint32_t> objects() const;
 };
 
+/** R_c (eq. 4.1) of every pair of single objects (index as interactions.labels), not gated by
+ * contact: what level 1 of Algorithm 1 compares before M2. */
+Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions);
+
 /** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
  * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
 Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32);
@@ -97,8 +101,7 @@ struct HierarchyStability {
 };
 /** Default thresholds: 0.1, 0.2, ..., 0.5 (thesis 4.2.3). */
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
-                                      const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4,
-                                                                         0.5});
+                                      const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5});
 
 struct SceneHierarchyParameters {
   /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */

@@ -42,8 +42,11 @@ struct InteractionParameters {
   float exponent = 20.f;
   /** Angle (degrees) at which the angle term of eq. 3.2 reaches 0 (thesis: 45). */
   float max_angle = 45.f;
-  /** Contact when the objects' closest samples are at most this many sample spacings apart. */
-  float contact_spacings = 1.f;
+  /** Contact when the objects' closest samples are at most this many sample spacings apart:
+   * touching surfaces sampled independently leave their closest samples up to about one
+   * spacing apart, and a scan's noise adds as much again (mOSD: a box on a box 6 mm apart at
+   * spacings of 2.5-3.4 mm). */
+  float contact_spacings = 2.f;
   /** If > 0: contact when the closest samples are at most this far apart (metres), instead. */
   float contact_distance = 0.f;
 };

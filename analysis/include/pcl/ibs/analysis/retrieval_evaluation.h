@@ -1,0 +1,57 @@
+#pragma once
+/**
+ * \file retrieval_evaluation.h
+ * How well a retrieval measure finds objects of the same role (thesis 4.3.4): every object of a
+ * role queries all other objects of the database, its ranked list is scored against the role
+ * (relevant = same role), and the precision-recall curves of a role's queries are averaged.
+ *
+ * Precision at recall r is the interpolated precision (the largest precision at any recall >= r,
+ * the usual convention, so a curve never rises with recall); the thesis quotes precision at 50 %
+ * recall. The roles come from a ground-truth file the method never reads.
+ */
+#include <pcl/ibs/analysis/relation_retrieval.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** Precision and recall after each rank of one query's ranked list (relevant[k]: is the k-th
+ * result relevant), out of `relevant_total` relevant objects in the database. */
+struct PrecisionRecall {
+  std::vector<double> precision;
+  std::vector<double> recall;
+};
+PrecisionRecall precisionRecall(const std::vector<bool>& relevant, std::size_t relevant_total);
+
+/** Interpolated precision at the given recall (0 if the list never reaches it). */
+double precisionAtRecall(const PrecisionRecall& pr, double recall);
+
+/** The interpolated curve at recall 0, 0.05, ..., 1 (21 points). */
+std::vector<double> interpolatedCurve(const PrecisionRecall& pr);
+
+/** One role's result under one measure. */
+struct RoleRetrieval {
+  std::string role;
+  std::size_t queries = 0;        ///< objects of this role (each one query)
+  std::vector<double> curve;      ///< mean interpolated curve over the queries (21 points)
+  double precision_at_half = 0.0; ///< mean over the queries of precision at 50 % recall
+  std::vector<double> per_query;  ///< precision at 50 % recall of each query
+};
+
+/** roles[scene name][object name] = role. Objects without a role are retrieved (they compete)
+ * but never queried; a role needs at least two objects to be evaluated. */
+using RoleTable = std::map<std::string, std::map<std::string, std::string>>;
+
+/** Every role with at least two objects, evaluated over the database with the parameters. */
+std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& database,
+                                             const RoleTable& roles,
+                                             const RetrievalParameters& params);
+
+/** The mean of the roles' precision_at_half (each role weighs the same). */
+double meanPrecisionAtHalf(const std::vector<RoleRetrieval>& roles);
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,22 @@
+#pragma once
+/**
+ * Procedural multi-object scenes whose contacts are known by construction (what rests on what),
+ * for the scene hierarchy and retrieval tests: two tables 3.5 m apart, a stack of two boxes on
+ * the first, one box on the second, every resting gap 1 mm.
+ */
+#include <pcl/ibs/scene.h>
+
+#include <cstdint>
+#include <set>
+#include <utility>
+
+namespace pcl_ibs_test {
+
+/** Labels of twoTablesWithStacks: 1 table_a, 2 box_a1 (on table_a), 3 box_a2 (on box_a1),
+ * 4 table_b, 5 box_b1 (on table_b). */
+pcl::ibs::Scene twoTablesWithStacks(float file_units_per_metre = 1.f, float yaw_radians = 0.f);
+
+/** The pairs (lower label first) that rest on each other in twoTablesWithStacks. */
+std::set<std::pair<std::uint32_t, std::uint32_t>> twoTablesResting();
+
+} // namespace pcl_ibs_test

@@ -1,0 +1,186 @@
+// Relationship-based retrieval (thesis 4.3): the similarity measures' own properties, the
+// precision-recall bookkeeping on hand-counted lists, and retrieval on procedural scenes whose
+// objects' contexts are known by construction.
+#include <pcl/ibs/analysis/relation_retrieval.h>
+#include <pcl/ibs/analysis/retrieval_evaluation.h>
+#include <pcl/ibs/analysis/scene_contexts.h>
+
+#include "stacked_scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using pcl::ibs::RelationDescriptor;
+using pcl::ibs::RetrievalMeasure;
+using pcl::ibs::RetrievalParameters;
+
+/** A histogram of n bins with all its mass in bin k. */
+std::vector<float> spike(std::size_t n, std::size_t k) {
+  std::vector<float> h(n, 0.f);
+  h[k] = 1.f;
+  return h;
+}
+
+RelationDescriptor descriptor(std::size_t direction_bin, std::size_t distance_bin, float b1) {
+  RelationDescriptor d;
+  d.shape.assign(250, 0.f);
+  d.shape[0] = 1.f; // mean histogram: all in bin 0
+  d.direction = spike(10, direction_bin);
+  d.distance = spike(10, distance_bin);
+  d.betti = {b1, 0.f};
+  d.dis = {0.1f, 0.5f};
+  d.box.assign(16, 0.f);
+  return d;
+}
+
+TEST(RelationSimilarity, ExtremesOfEquation45) {
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  const auto f = descriptor(0, 0, 0);
+  EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, f, p, ranges), 1.0);
+  // Direction and distance entirely apart: d_geo = b + c = 0.9.
+  const auto g = descriptor(9, 9, 0);
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(f, g, p, ranges), 0.1, 1e-6);
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(g, f, p, ranges), 0.1, 1e-6);
+  // Betti numbers differ: ignored with w = 0, a veto with w = 1.
+  const auto h = descriptor(0, 0, 1);
+  EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, h, p, ranges), 1.0);
+  p.betti_switch = 1;
+  EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, h, p, ranges), 0.0);
+}
+
+TEST(RelationSimilarity, BaselinesUseTheDatabaseSpread) {
+  const pcl::ibs::FeatureRanges ranges{{0.2f, 1.0f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.measure = RetrievalMeasure::DIS;
+  auto f = descriptor(0, 0, 0), g = f;
+  g.dis = {0.2f, 0.5f}; // height differs by half the spread, radial the same: 1 - 0.25
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(f, g, p, ranges), 0.75, 1e-6);
+  RetrievalMeasure m;
+  EXPECT_TRUE(pcl::ibs::parseRetrievalMeasure("BOX", m));
+  EXPECT_EQ(m, RetrievalMeasure::Box);
+  EXPECT_FALSE(pcl::ibs::parseRetrievalMeasure("boxes", m));
+}
+
+TEST(PrecisionRecall, HandCountedList) {
+  // Relevant at ranks 1, 3, 4 of 5, out of 4 relevant in the database.
+  const auto pr = pcl::ibs::precisionRecall({true, false, true, true, false}, 4);
+  ASSERT_EQ(pr.precision.size(), 5u);
+  EXPECT_DOUBLE_EQ(pr.precision[2], 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(pr.recall[3], 0.75);
+  // Recall 0.5 is first reached at rank 3 (2/3), later precision is 3/4 at rank 4: the
+  // interpolated precision is the larger.
+  EXPECT_DOUBLE_EQ(pcl::ibs::precisionAtRecall(pr, 0.5), 0.75);
+  EXPECT_DOUBLE_EQ(pcl::ibs::precisionAtRecall(pr, 1.0), 0.0); // never reached
+  const auto curve = pcl::ibs::interpolatedCurve(pr);
+  ASSERT_EQ(curve.size(), 21u);
+  for (std::size_t k = 1; k < curve.size(); ++k)
+    EXPECT_LE(curve[k], curve[k - 1]);
+}
+
+pcl::ibs::SceneContexts contextsOf(const pcl::ibs::Scene& scene, const std::string& name) {
+  pcl::ibs::SceneContextParameters p;
+  p.hierarchy.description.sampling.samples_per_object = 600;
+  p.hierarchy.description.relation.ibs_samples = 400;
+  pcl::ibs::SceneHierarchy builder;
+  builder.setParameters(p.hierarchy);
+  return pcl::ibs::describeContexts(scene, builder.compute(scene), name, p);
+}
+
+TEST(SceneContexts, ProfilesFollowTheCommunities) {
+  const auto c = contextsOf(pcl_ibs_test::twoTablesWithStacks(), "a");
+  ASSERT_EQ(c.objects.size(), 5u);
+  // Every object joins its table's community at depth 1, and each depth-1 relation is of the
+  // object itself (its C_1 = {o}) with respect to a member of that community.
+  for (const auto& o : c.objects) {
+    ASSERT_FALSE(o.profile.empty()) << o.name;
+    EXPECT_FALSE(o.profile[0].empty()) << o.name;
+    for (const auto r : o.profile[0])
+      EXPECT_EQ(c.relations.at(r).from, std::vector<std::uint32_t>{o.label});
+  }
+}
+
+/** The relation of `from` w.r.t. `to` (labels) in c, or null. */
+const pcl::ibs::RelationDescriptor* relation(const pcl::ibs::SceneContexts& c,
+                                             std::vector<std::uint32_t> from,
+                                             std::vector<std::uint32_t> to) {
+  for (const auto& r : c.relations)
+    if (r.from == from && r.to == to)
+      return &r.descriptor;
+  return nullptr;
+}
+
+class TwoCopies : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    database_ = new std::vector<pcl::ibs::SceneContexts>;
+    database_->push_back(contextsOf(pcl_ibs_test::twoTablesWithStacks(), "metres"));
+    // A quarter turn: the distance histogram's range is the pair's axis-aligned box diagonal
+    // (relation_descriptor.h), which other yaws change.
+    database_->push_back(contextsOf(
+        pcl_ibs_test::twoTablesWithStacks(1000.f, static_cast<float>(M_PI / 2)), "turned"));
+  }
+  static void TearDownTestSuite() { delete database_; }
+  static std::vector<pcl::ibs::SceneContexts>* database_;
+};
+std::vector<pcl::ibs::SceneContexts>* TwoCopies::database_ = nullptr;
+
+TEST_F(TwoCopies, RelationsAreInvariantToTurnAndUnit) {
+  // The same relation in the copy turned a quarter and written in millimetres is closer than
+  // any other.
+  const auto& a = (*database_)[0];
+  const auto& b = (*database_)[1];
+  const auto ranges = pcl::ibs::featureRanges(*database_);
+  RetrievalParameters p;
+  for (const auto& r : a.relations) {
+    const auto* same = relation(b, r.from, r.to);
+    ASSERT_NE(same, nullptr);
+    const double s_same = pcl::ibs::relationSimilarity(r.descriptor, *same, p, ranges);
+    EXPECT_GT(s_same, 0.9);
+    for (const auto& other : b.relations)
+      if (other.from != r.from || other.to != r.to)
+        EXPECT_GT(s_same, pcl::ibs::relationSimilarity(r.descriptor, other.descriptor, p, ranges));
+  }
+}
+
+TEST_F(TwoCopies, SupportsFindSupportsAndTopsFindTops) {
+  // Tables (1, 4) hold things, the tops of the stacks (3, 5) rest on things: what each relates
+  // to differs in direction (up vs down), so each kind ranks all of its own kind first.
+  const std::vector<std::uint32_t> tables = {1, 4}, tops = {3, 5};
+  const auto& db = *database_;
+  const auto ranges = pcl::ibs::featureRanges(db);
+  RetrievalParameters p;
+  auto labelOf = [&](const pcl::ibs::RetrievalResult& r) {
+    return db[r.scene].objects[r.object].label;
+  };
+  auto in = [](const std::vector<std::uint32_t>& set, std::uint32_t label) {
+    return std::find(set.begin(), set.end(), label) != set.end();
+  };
+  for (std::size_t s = 0; s < db.size(); ++s)
+    for (std::size_t o = 0; o < db[s].objects.size(); ++o) {
+      const std::uint32_t q = db[s].objects[o].label;
+      const bool is_table = in(tables, q);
+      if (!is_table && !in(tops, q))
+        continue;
+      const auto& own = is_table ? tables : tops;
+      const auto& other = is_table ? tops : tables;
+      const auto results = pcl::ibs::retrieve(db, s, o, p, ranges);
+      ASSERT_EQ(results.size(), 9u); // every object but the query
+      double worst_own = 1e9, best_other = -1e9;
+      for (const auto& r : results) {
+        if (in(own, labelOf(r)))
+          worst_own = std::min(worst_own, r.score);
+        if (in(other, labelOf(r)))
+          best_other = std::max(best_other, r.score);
+      }
+      EXPECT_GT(worst_own, best_other) << db[s].name << "/" << db[s].objects[o].name;
+      for (std::size_t k = 1; k < results.size(); ++k)
+        EXPECT_LE(results[k].score, results[k - 1].score);
+    }
+}
+
+} // namespace
