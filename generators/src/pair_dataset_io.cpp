@@ -2,6 +2,8 @@
 // index.json, side by side so the format is stated in one place.
 #include <pcl/ibs/generators/pair_dataset.h>
 
+#include "obj_file.h"
+
 #include <pcl/conversions.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -23,24 +25,7 @@ namespace fs = std::filesystem;
 constexpr const char* kGeneratorTag = "pcl_ibs pair_dataset";
 
 void writeObj(const pcl::PolygonMesh& mesh, const fs::path& path) {
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2(mesh.cloud, cloud);
-  std::FILE* f = std::fopen(path.string().c_str(), "w");
-  if (!f)
-    throw std::runtime_error("[pcl::ibs::writePairDataset] cannot write '" + path.string() + "'");
-  std::fprintf(f, "# pcl_ibs pair dataset mesh\n");
-  // %.9g round-trips a float: the files hold the generated vertices exactly.
-  for (const auto& p : cloud)
-    std::fprintf(f, "v %.9g %.9g %.9g\n", p.x, p.y, p.z);
-  for (const auto& poly : mesh.polygons) {
-    std::fputc('f', f);
-    for (auto i : poly.vertices)
-      std::fprintf(f, " %lld", static_cast<long long>(i) + 1);
-    std::fputc('\n', f);
-  }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok)
-    throw std::runtime_error("[pcl::ibs::writePairDataset] cannot write '" + path.string() + "'");
+  writeObjFile(mesh, path.string(), "pcl_ibs pair dataset mesh", "pcl::ibs::writePairDataset");
 }
 
 bool isPreviousDataset(const fs::path& dir) {
