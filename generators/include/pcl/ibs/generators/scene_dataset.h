@@ -1,0 +1,120 @@
+#pragma once
+/**
+ * \file scene_dataset.h
+ * A seeded generator of multi-object indoor scenes (10-60 objects) with a ground-truth role for
+ * every object, the evaluation data of the scene hierarchy and relationship-based retrieval of
+ * thesis 4.2-4.3. A room has a floor, walls, and furniture groups: desks with monitors,
+ * keyboards, lamps and books and a chair tucked under; dining tables with plates, cups and chairs
+ * tucked under; shelves with books and boxes; beds with bedside tables; sofas with cushions, a
+ * coffee table and a side table; free chairs, boxes and plants on the floor; pictures on walls.
+ *
+ * A role describes an object's relation to its context (`chair_at_desk`, `chair_at_table`,
+ * `chair_free`, `book_on_shelf`, `book_stacked`, `cup_on_plate`, ...), not its type: every item
+ * type appears in several roles. Roles are ground truth for evaluation only; scene files carry
+ * none (objects are `object_NN` in shuffled order, procedural parts `parts/part_NNNN.obj` in
+ * shuffled numbering).
+ *
+ * Geometry: resting objects stand `contact_gap` metres above their support's top and inside its
+ * footprint, chairs tucked under a table fit its knee space (below the top, between the legs),
+ * books on a shelf stand within a board's span and below the next board; no two objects
+ * interpenetrate. Each scene is written in metres, centimetres or millimetres ("unit" = metres
+ * per file unit) with z or y up.
+ */
+#include <Eigen/Geometry>
+
+#include <pcl/PolygonMesh.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct SceneDatasetParameters {
+  /** Scenes to generate. */
+  std::size_t count = 10;
+  unsigned seed = 1;
+  /** Objects per scene (floor and walls included), drawn uniformly in [min, max]. */
+  std::size_t min_objects = 10;
+  std::size_t max_objects = 60;
+  /** The real-mesh folder (../shared/data/meshes, with furniture/ and household/); empty: every
+   * object procedural (and no plants or laptops, which only real meshes give). */
+  std::string mesh_dir;
+  /** data/mesh_axes.json: each real mesh's up axis and metres per file unit. Required with
+   * mesh_dir. */
+  std::string mesh_axes_file;
+  /** Gap between a resting object and its support (and a picture and its wall), in metres. */
+  float contact_gap = 0.001f;
+  /** Chance that an object with a real mesh (chair, lamp, bed, bedside table) uses it. */
+  float real_mesh_share = 0.4f;
+  /** Chance that a scene is written with y up (else z up). */
+  float y_up_share = 0.5f;
+};
+
+struct GeneratedSceneObject {
+  /** Neutral name in the scene file ("object_07"). */
+  std::string name;
+  /** Ground truth: the relation to its context ("plate_on_table"). Evaluation only. */
+  std::string role;
+  /** What the object is ("chair", "book", "table"): for checking that roles are not types. */
+  std::string type;
+  /** Name of the object it rests on or hangs on; empty for the floor. */
+  std::string support;
+  /** True if it stands on top of its support (false: a picture on a wall, or the floor). */
+  bool resting = false;
+  /** A real mesh: its path relative to mesh_dir ("furniture/lamp.obj"); empty for a part. */
+  std::string real_mesh;
+  /** A procedural part: its index in SceneDataset::parts; -1 for a real mesh. */
+  int part = -1;
+  /** Mesh file coordinates to scene file coordinates (file units, the scene's up). */
+  Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+};
+
+struct GeneratedScene {
+  /** Scene file stem ("scene_0003"). */
+  std::string id;
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  /** Metres per file unit: 1, 0.01 or 0.001. */
+  double unit = 1.0;
+  /** In the order of the scene file. */
+  std::vector<GeneratedSceneObject> objects;
+};
+
+struct SceneDataset {
+  unsigned seed = 0;
+  std::string mesh_dir;
+  std::vector<GeneratedScene> scenes;
+  /** Distinct procedural parts, each written once as parts/part_NNNN.obj; vertices in the file
+   * units of the scenes using them. */
+  std::vector<pcl::PolygonMesh> parts;
+};
+
+/** The mesh folder a mesh axes file describes: its "root", relative to the file's folder.
+ * \throws std::runtime_error if the file cannot be read or has no root. */
+std::string meshFolderOf(const std::string& mesh_axes_file);
+
+/** The parts file of part index i, relative to the data set folder ("parts/part_0007.obj"). */
+std::string scenePartFile(int part);
+
+/** Generate params.count scenes. Everything is drawn from one std::mt19937 seeded with
+ * params.seed (raw output only), so a seed gives the same scenes everywhere.
+ * \throws std::invalid_argument on bad parameters, std::runtime_error naming a missing or
+ * unreadable real mesh or mesh_axes file. */
+SceneDataset generateScenes(const SceneDatasetParameters& params);
+
+/**
+ * Write `DIR/scene_NNNN.json` (the JSON scene format of scene_io.h; real meshes referenced by
+ * relative path, not copied), `DIR/parts/part_NNNN.obj`, and `DIR/roles.json`:
+ * {"generator": ..., "seed": S, "scenes": {"scene_0000": {"object_00": "chair_at_desk", ...}}}.
+ * The folder is created if missing. A non-empty folder is refused unless `overwrite`, and even
+ * then only if it holds a roles.json written here (its scene and part files are then removed
+ * first); a foreign folder is never written into.
+ * \throws std::runtime_error with a one-line reason. `progress(done, total)` after each scene.
+ */
+void writeSceneDataset(const SceneDataset& dataset, const std::string& dir, bool overwrite,
+                       const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+} // namespace ibs
+} // namespace pcl
