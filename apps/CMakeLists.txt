@@ -5,3 +5,6 @@ target_link_libraries(pcl_ibs PRIVATE pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs
   pcl_ibs_core pcl_ibs_pcl_io pcl_ibs_pcl_visualization opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_options(pcl_ibs PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS pcl_ibs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# pcl_ibs dataset scenes reads the real meshes' axes from the source tree unless told otherwise.
+target_compile_definitions(pcl_ibs PRIVATE
+  PCL_IBS_DEFAULT_MESH_AXES="${PROJECT_SOURCE_DIR}/data/mesh_axes.json")

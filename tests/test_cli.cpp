@@ -871,6 +871,40 @@ TEST_F(CliTest, DatasetRefusesAForeignFolder) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// pcl_ibs dataset scenes
+
+TEST_F(CliTest, DatasetScenesWritesLoadableScenesAndRolesAndRefusesToOverwrite) {
+  const std::string dir = path("scenes").string();
+  const std::vector<std::string> args = {"dataset", "scenes", "--output",      dir, "--count", "2",
+                                         "--seed",  "3",      "--max-objects", "20"};
+  const RunResult r = run(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(lines(r.out).size(), 2u) << r.out; // a line per scene
+  std::ifstream in(dir + "/roles.json");
+  const auto roles = nlohmann::json::parse(in);
+  ASSERT_EQ(roles["scenes"].size(), 2u);
+  for (const auto& [id, objects] : roles["scenes"].items()) {
+    const auto scene = pcl::ibs::loadScene(dir + "/" + id + ".json");
+    EXPECT_EQ(scene.objects.size(), objects.size());
+    EXPECT_GE(scene.objects.size(), 10u);
+    EXPECT_LE(scene.objects.size(), 20u);
+  }
+  const std::string prefix = "pcl_ibs dataset: error:";
+  expectFailure(args, {"--overwrite"}, 2, prefix);
+  expectFailure({"dataset", "scenes", "--output", path("s2").string(), "--count", "x"}, {"--count"},
+                2, prefix);
+  expectFailure({"dataset", "scenes", "--output", path("s2").string(), "--min-objects", "30",
+                 "--max-objects", "20"},
+                {"--min-objects"}, 2, prefix);
+  std::vector<std::string> again = args;
+  again.push_back("--overwrite");
+  again.push_back("--quiet");
+  const RunResult o = run(again);
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(o.out.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
 // pcl_ibs classify
 
 class ClassifyCliTest : public CliTest {

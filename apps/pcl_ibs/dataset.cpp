@@ -1,13 +1,16 @@
 // pcl_ibs dataset pairs: the seeded benchmark of labelled object pairs in the 16 relationship
-// classes of thesis table 4.1, written as JSON scenes plus an index.
+// classes of thesis table 4.1, written as JSON scenes plus an index; pcl_ibs dataset scenes
+// (dataset_scenes.cpp): indoor scenes with ground-truth roles.
 #include "commands.h"
 #include "dataset_pictures.h"
+#include "dataset_scenes.h"
 #include "options.h"
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/generators/honest_pair_dataset.h>
 #include <pcl/ibs/generators/pair_dataset.h>
+#include <pcl/ibs/generators/scene_dataset.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -16,11 +19,14 @@
 namespace pcl_ibs_cli {
 namespace {
 
-const char* kUsage =
+const char* kUsageHead =
     "usage: pcl_ibs dataset pairs --output DIR [--count N] [--seed S] [--min-complex M]\n"
     "       pcl_ibs dataset pairs --generator honest --meshes MESHDIR --output DIR [--count N]\n"
     "                             [--hard-groups G] [--seed S]\n"
-    "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n\n"
+    "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n"
+    "       pcl_ibs dataset scenes --output DIR [--count N] [--seed S] [--min-objects A]\n"
+    "                              [--max-objects B] [--meshes MESHDIR] [--mesh-axes FILE]\n"
+    "                              [--overwrite]\n\n"
     "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
     "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
     "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
@@ -32,19 +38,27 @@ const char* kUsage =
     "          groups (same boxes, other relation); every pair records its group, family and\n"
     "          size in index.json.\n"
     "pictures  a PNG contact sheet of the first K pairs of every class (a orange, b blue,\n"
-    "          their IBS green); needs a display (run under xvfb-run on a server).\n\n"
-    "options:\n"
+    "          their IBS green); needs a display (run under xvfb-run on a server).\n";
+
+const char* kUsageOptions =
+    "\noptions:\n"
     "  --output DIR|PNG  the data set folder, or the contact sheet (required)\n"
-    "  --count N         pairs (default 1381)\n"
+    "  --count N         pairs (default 1381); scenes (default {scene_count})\n"
     "  --seed S          generator seed (default 1)\n"
     "  --min-complex M   complex pairs at least (default: the thesis's 92 in 1381)\n"
     "  --generator G     thesis (default) or honest\n"
-    "  --meshes MESHDIR  honest: the real-mesh folder (required)\n"
     "  --hard-groups G   honest: hard-negative groups (default 100)\n"
     "  --per-class K     pictures: pairs per class (default 2)\n"
     "  --size PX         pictures: side of one picture (default 200)\n"
     "  --samples N       pictures: samples per object for the IBS (default 800)\n"
-    "  --overwrite       pictures: replace the PNG if it exists\n"
+    "  --min-objects A   scenes: objects per scene at least (default {min_objects})\n"
+    "  --max-objects B   scenes: objects per scene at most (default {max_objects})\n"
+    "  --meshes MESHDIR  honest: the real-mesh folder (required); scenes: default the\n"
+    "                    folder the mesh axes file names\n"
+    "  --mesh-axes FILE  scenes: the real meshes' up axes and units (default the source\n"
+    "                    tree's data/mesh_axes.json)\n"
+    "  --overwrite       pictures: replace the PNG if it exists; scenes: replace a scene\n"
+    "                    data set written before\n"
     "  --quiet           no progress lines\n";
 
 void writeWithProgress(const std::vector<pcl::ibs::PairSample>& pairs, const std::string& dir,
@@ -77,6 +91,8 @@ int honestDataset(const Options& opt, const std::string& dir, std::size_t count)
 }
 
 int dataset(const Options& opt) {
+  if (!opt.positional().empty() && opt.positional()[0] == "scenes")
+    return datasetScenes(opt);
   if (!opt.positional().empty() && opt.positional()[0] == "pictures") {
     opt.requireOnly({"output", "per-class", "size", "samples", "seed", "overwrite", "quiet"},
                     "dataset pictures");
@@ -86,8 +102,9 @@ int dataset(const Options& opt) {
       {"output", "count", "seed", "min-complex", "quiet", "generator", "meshes", "hard-groups"},
       "dataset pairs");
   if (opt.positional() != std::vector<std::string>{"pairs"})
-    throw UsageError("expected 'pcl_ibs dataset pairs --output DIR' or 'pcl_ibs dataset "
-                     "pictures DIR --output SHEET.png' (see --help)");
+    throw UsageError("expected 'pcl_ibs dataset pairs --output DIR', 'pcl_ibs dataset "
+                     "pictures DIR --output SHEET.png' or 'pcl_ibs dataset scenes --output DIR' "
+                     "(see --help)");
   const std::string dir = opt.get("output");
   if (dir.empty())
     throw UsageError("--output DIR is required");
@@ -127,8 +144,14 @@ int dataset(const Options& opt) {
 int runDataset(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"output", "count", "min-complex", "per-class", "size", "generator", "meshes",
-                 "hard-groups"});
-  return runCommand("dataset", kUsage, argc, argv, valued, sceneFlagOptions(), dataset);
+                 "hard-groups", "min-objects", "max-objects", "mesh-axes"});
+  const pcl::ibs::SceneDatasetParameters scene_defaults;
+  static const std::string usage =
+      fillDefaults(std::string(kUsageHead) + kScenesUsage + kUsageOptions,
+                   {{"scene_count", std::to_string(scene_defaults.count)},
+                    {"min_objects", std::to_string(scene_defaults.min_objects)},
+                    {"max_objects", std::to_string(scene_defaults.max_objects)}});
+  return runCommand("dataset", usage.c_str(), argc, argv, valued, sceneFlagOptions(), dataset);
 }
 
 } // namespace pcl_ibs_cli

@@ -12,7 +12,7 @@ void printUsage(std::FILE* out) {
                "commands:\n"
                "  compute   compute the Interaction Bisector Surface of a scene\n"
                "  features  relation descriptors of an object w.r.t. the others\n"
-               "  dataset   write the 16-class benchmark of object pairs\n"
+               "  dataset   write data sets: object pairs (16 classes), scenes with roles\n"
                "  classify  train, apply and evaluate the relationship classifier\n"
                "  render    render a scene and its IBS to a PNG image\n"
                "  section   draw a planar cut through a scene and its IBS to a PNG\n"
