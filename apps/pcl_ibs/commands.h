@@ -6,6 +6,7 @@ namespace pcl_ibs_cli {
 
 struct Command {
   const char* name;
+  const char* summary; ///< one line for `pcl_ibs --help`
   int (*run)(int argc, char** argv); ///< argv[0] is the command name
 };
 
@@ -21,16 +22,19 @@ int runSynthesize(int argc, char** argv);
 int runHierarchy(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
-  static const std::vector<Command> all = {{"compute", runCompute},
-                                           {"features", runFeatures},
-                                           {"dataset", runDataset},
-                                           {"classify", runClassify},
-                                           {"render", runRender},
-                                           {"section", runSection},
-                                           {"scf", runSCF},
-                                           {"scf-bands", runSCFBands},
-                                           {"synthesize", runSynthesize},
-                                           {"hierarchy", runHierarchy}};
+  static const std::vector<Command> all = {
+      {"compute", "compute the Interaction Bisector Surface of a scene", runCompute},
+      {"features", "relation descriptors of an object w.r.t. the others", runFeatures},
+      {"dataset", "write data sets: object pairs (16 classes), scenes with roles", runDataset},
+      {"classify", "train, apply and evaluate the relationship classifier", runClassify},
+      {"render", "render a scene and its IBS to a PNG image", runRender},
+      {"section", "draw a planar cut through a scene and its IBS to a PNG", runSection},
+      {"scf", "shape coverage feature of query points around an object", runSCF},
+      {"scf-bands", "how the SCF converges with the ray grid's bandwidth (fig. 6.12)",
+       runSCFBands},
+      {"synthesize", "scenes like an example, from candidate objects (thesis 6.4)", runSynthesize},
+      {"hierarchy", "the scene's objects grouped level by level by shared IBS (thesis 4.2)",
+       runHierarchy}};
   return all;
 }
 
