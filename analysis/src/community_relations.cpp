@@ -61,29 +61,41 @@ CommunityIBS communityIBS(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXY
                           const std::vector<std::uint32_t>& to) {
   checkCommunities(from, to);
   const Sides sides(from, to);
+  // Only the two communities' samples, renumbered: their bounding box is then the "scene" of
+  // eq. 3.3 (D = half its diagonal), as for a pair described alone (describeScenePair).
+  CommunityIBS out;
+  out.samples.reset(new pcl::PointCloud<pcl::PointXYZL>);
+  std::vector<std::uint32_t> renumbered(samples.size(), 0);
   auto mesh = std::make_shared<IBSMesh>();
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const std::uint32_t side = sides(samples[k].label);
+    if (side == 3)
+      continue;
+    renumbered[k] = static_cast<std::uint32_t>(out.samples->size());
+    pcl::PointXYZL p = samples[k];
+    p.label = side;
+    out.samples->push_back(p);
+    mesh->sample_region.push_back(k < ibs.sample_region.size() ? ibs.sample_region[k] : -1);
+  }
   mesh->vertices = ibs.vertices;
-  mesh->sample_region = ibs.sample_region;
   mesh->num_regions = ibs.num_regions;
   for (std::size_t k = 0; k < ibs.size(); ++k) {
     IBSPolygon info = ibs.info[k];
-    if (!sides.between(info))
+    if (!sides.between(info) || info.sample_a >= samples.size() ||
+        info.sample_b >= samples.size())
       continue;
     pcl::Vertices polygon = ibs.polygons[k];
-    if (sides(info.label_a) ==
-        2) { // keep label_a < label_b and the winding from label_a toward label_b
+    if (sides(info.label_a) == 2) { // keep label_a < label_b, winding from a toward b
       std::swap(info.sample_a, info.sample_b);
       std::reverse(polygon.vertices.begin(), polygon.vertices.end());
     }
     info.label_a = 1;
     info.label_b = 2;
+    info.sample_a = renumbered[info.sample_a];
+    info.sample_b = renumbered[info.sample_b];
     mesh->polygons.push_back(std::move(polygon));
     mesh->info.push_back(info);
   }
-  CommunityIBS out;
-  out.samples.reset(new pcl::PointCloud<pcl::PointXYZL>(samples));
-  for (auto& p : *out.samples)
-    p.label = sides(p.label);
   out.ibs = std::move(mesh);
   return out;
 }

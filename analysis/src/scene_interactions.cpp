@@ -3,6 +3,8 @@
 
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -93,8 +95,13 @@ SceneInteractions measureInteractions(const std::shared_ptr<const IBSMesh>& ibs,
     out.gap(i, j) = out.gap(j, i) = std::min(out.gap(i, j), d);
   }
 
-  // W from each object's side; an object whose every triangle weighs 0 (all too far or too
-  // oblique) keeps a zero row from its side, and the other side still counts.
+  // W from each object's side (for the pair's own D, one pair at a time); an object whose
+  // triangles all weigh 0 (too far or too oblique) keeps a zero row from its side, and the other
+  // side still counts.
+  std::vector<Eigen::AlignedBox3f> boxes(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (const auto& p : *points.at(out.labels[i]))
+      boxes[i].extend(p.getVector3fMap());
   IBSImportanceSampling weigher;
   weigher.setInputIBS(ibs);
   weigher.setInputSamples(samples);
@@ -105,10 +112,22 @@ SceneInteractions measureInteractions(const std::shared_ptr<const IBSMesh>& ibs,
     if (!std::isfinite(out.gap.row(i).minCoeff()))
       continue; // shares no IBS: nothing to weigh
     weigher.setReferenceObject(out.labels[i]);
-    if (!weigher.weigh())
+    if (!params.pair_diagonal) {
+      weigher.clearOtherObject();
+      if (weigher.weigh())
+        for (const auto& t : weigher.getTriangles())
+          from_side(i, out.indexOf(t.label_b)) += t.raw_weight;
       continue;
-    for (const auto& t : weigher.getTriangles())
-      from_side(i, out.indexOf(t.label_b)) += t.raw_weight;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || !std::isfinite(out.gap(i, j)))
+        continue;
+      weigher.setOtherObject(out.labels[j]);
+      weigher.setSceneDiagonal(boxes[i].merged(boxes[j]).diagonal().norm());
+      if (weigher.weigh())
+        for (const auto& t : weigher.getTriangles())
+          from_side(i, j) += t.raw_weight;
+    }
   }
   out.weight = 0.5 * (from_side + from_side.transpose());
 

@@ -5,10 +5,11 @@
  * the whole scene (thesis 3.2, 4.3.3): IBS(g_x, g_y) is the union of IBS(i, j) over i in g_x,
  * j in g_y, so no new Voronoi diagram is needed.
  *
- * How: the scene's IBS and samples are relabelled, every object of g_x becoming object 1, of g_y
- * object 2 and of the rest object 3, and the polygons of IBS(g_x, g_y) kept. That is a
- * two-object IBS of the same geometry, which describeRelation (relation_extraction.h) describes
- * like any pair: importance samples weighed against the whole scene's diagonal, PFH shape,
+ * How: the scene's IBS and samples are relabelled, every object of g_x becoming object 1 and of
+ * g_y object 2, the other objects' samples dropped (the rest renumbered) and the polygons of
+ * IBS(g_x, g_y) kept. That is a two-object IBS of the same geometry, which describeRelation
+ * (relation_extraction.h) describes like any pair: importance samples weighed against the two
+ * communities' own diagonal (D of eq. 3.3, as for a pair described alone), PFH shape,
  * direction, distance, the Betti numbers of the union (the complement regions of the scene's
  * IBS are kept, so they stay right), DIS; plus the box baselines of the two communities' samples.
  * For single objects it is the pair's relation in the context of the scene (a third object
@@ -30,7 +31,7 @@
 namespace pcl {
 namespace ibs {
 
-/** IBS(g_x, g_y) as a two-object IBS (g_x = label 1, g_y = label 2, the rest 3). */
+/** IBS(g_x, g_y) as a two-object IBS (g_x = label 1, g_y = label 2, only their samples). */
 struct CommunityIBS {
   std::shared_ptr<const IBSMesh> ibs;
   pcl::PointCloud<pcl::PointXYZL>::Ptr samples;

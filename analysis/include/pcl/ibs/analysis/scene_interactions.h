@@ -14,6 +14,13 @@
  * both generating samples are equally far from the bisector and make the same angle with it, so
  * W is symmetric (it is computed from both sides and averaged, which also absorbs rounding).
  *
+ * Scale of the falloff. Eq. 3.3 divides the distance by D = half the "scene's" diagonal. For the
+ * weight of IBS(i, j) the scene here is the pair i, j (the bounding box of their samples), as when
+ * a pair is described alone (describeScenePair): with a room's diagonal, (1 - d / D)^20 is flat
+ * at the centimetre scale and the weight is nearly the area, so in a generated dining room a cup
+ * standing on a plate shared more weight with a chair's back 13 cm away (0.0106) than with the
+ * plate under it (0.0054). pair_diagonal = false gives the literal reading (one D for the room).
+ *
  * Contact. The thesis does not say when two objects "have contact(s)". Here: when the closest
  * pair of their samples is at most contact_spacings x the coarser of the two objects' sample
  * spacings apart (spacing = median distance from a sample to its nearest sample of the same
@@ -42,6 +49,8 @@ struct InteractionParameters {
   float exponent = 20.f;
   /** Angle (degrees) at which the angle term of eq. 3.2 reaches 0 (thesis: 45). */
   float max_angle = 45.f;
+  /** D of eq. 3.3 from each pair's own bounding box (true) or the whole scene's (false). */
+  bool pair_diagonal = true;
   /** Contact when the objects' closest samples are at most this many sample spacings apart:
    * touching surfaces sampled independently leave their closest samples up to about one
    * spacing apart, and a scan's noise adds as much again (mOSD: a box on a box 6 mm apart at
