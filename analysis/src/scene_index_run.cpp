@@ -28,12 +28,19 @@ std::string parametersJson(const IndexParameters& params) {
       .dump();
 }
 
+PreparedScene rejectedScene(const std::string& path, const std::string& error) {
+  PreparedScene p;
+  p.status = PreparedScene::Status::Failed;
+  p.path = path;
+  p.name = std::filesystem::path(path).stem().string();
+  p.error = error;
+  return p;
+}
+
 PreparedScene prepareScene(const std::string& path, const IndexParameters& params,
                            const IndexedPredicate& indexed) {
   const auto start = Clock::now();
-  PreparedScene p;
-  p.path = path;
-  p.name = std::filesystem::path(path).stem().string();
+  PreparedScene p = rejectedScene(path, "");
   try {
     p.hash = sceneContentHash(path);
     if (!params.force && indexed && indexed(p.name, p.hash)) {
@@ -112,14 +119,8 @@ IndexRun indexScenes(SceneIndex& index, const std::vector<std::string>& paths,
   };
   IndexRun run;
   for (std::size_t k = 0; k < paths.size(); ++k) {
-    PreparedScene p;
-    if (!duplicates[k].empty()) {
-      p.path = paths[k];
-      p.name = std::filesystem::path(paths[k]).stem().string();
-      p.error = duplicates[k];
-    } else {
-      p = prepareScene(paths[k], params, indexed);
-    }
+    const PreparedScene p = duplicates[k].empty() ? prepareScene(paths[k], params, indexed)
+                                                  : rejectedScene(paths[k], duplicates[k]);
     IndexOutcome o = commitPrepared(index, p, parameters);
     if (on_scene)
       on_scene(o);

@@ -19,12 +19,15 @@ int runSCF(int argc, char** argv);
 int runSCFBands(int argc, char** argv);
 int runSynthesize(int argc, char** argv);
 int runHierarchy(int argc, char** argv);
+int runIndex(int argc, char** argv);
+int runQuery(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"compute", runCompute},   {"features", runFeatures},  {"dataset", runDataset},
       {"classify", runClassify}, {"render", runRender},      {"section", runSection},
-      {"scf", runSCF},           {"scf-bands", runSCFBands}, {"synthesize", runSynthesize}, {"hierarchy", runHierarchy}};
+      {"scf", runSCF},           {"scf-bands", runSCFBands}, {"synthesize", runSynthesize}, {"hierarchy", runHierarchy},
+      {"index", runIndex},       {"query", runQuery}};
   return all;
 }
 

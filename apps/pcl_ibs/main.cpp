@@ -19,7 +19,9 @@ void printUsage(std::FILE* out) {
                "  scf       shape coverage feature of query points around an object\n"
                "  scf-bands how the SCF converges with the ray grid's bandwidth (fig. 6.12)\n"
                "  synthesize scenes like an example, from candidate objects (thesis 6.4)\n"
-               "  hierarchy the scene's objects grouped level by level by shared IBS (4.2)\n\n"
+               "  hierarchy the scene's objects grouped level by level by shared IBS (4.2)\n"
+               "  index     add scenes to a retrieval index (SQLite; mpirun shares them out), list it\n"
+               "  query     objects of an index ranked by how alike their relations are (4.3)\n\n"
                "Run 'pcl_ibs <command> --help' for a command's options.\n");
 }
 } // namespace

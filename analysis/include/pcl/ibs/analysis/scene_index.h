@@ -142,6 +142,8 @@ struct PreparedScene {
   SceneContexts contexts; ///< when Computed
   double compute_ms = 0.0;
 };
+/** A scene refused before any work (e.g. its name taken by an earlier path): Failed. */
+PreparedScene rejectedScene(const std::string& path, const std::string& error);
 /** Encoding of a PreparedScene (MPI); the contexts part is encodeContexts. */
 std::string encodePrepared(const PreparedScene& prepared);
 PreparedScene decodePrepared(const std::string& bytes);

@@ -1,0 +1,271 @@
+// pcl_ibs index add|list: the retrieval index (thesis 4.3) in one SQLite file. The pipeline is
+// pcl::ibs::indexScenes / prepareScene (analysis/scene_index.h); this file parses options,
+// shards scenes across MPI ranks when run under mpirun, and prints outcomes.
+#include "commands.h"
+#include "mpi_world.h"
+#include "options.h"
+#include "scene_pipeline.h"
+
+#include <pcl/ibs/analysis/scene_index.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <set>
+#include <sstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+using pcl::ibs::IndexOutcome;
+using pcl::ibs::PreparedScene;
+
+const char* kUsage =
+    "usage: pcl_ibs index add DB SCENE... [options]\n"
+    "       pcl_ibs index list DB\n\n"
+    "add: describes each scene (IBS, hierarchy, the profiles retrieval compares)\n"
+    "and stores it in the SQLite file DB (created if missing), one transaction a\n"
+    "scene: a scene already indexed with the same files (content hash of the\n"
+    "scene and its meshes) is skipped, a changed one replaced, and a scene that\n"
+    "fails is reported while the others go on (exit 1 if any failed). Under\n"
+    "mpirun the scenes are shared out across the ranks; rank 0 writes DB.\n"
+    "list: one line a scene: its name and its number of objects.\n\n"
+    "add options:\n"
+    "  --tau T                 grouping threshold of the hierarchy (default {tau})\n"
+    "  --contact-spacings K    contact distance in sample spacings (default "
+    "{contact_spacings})\n"
+    "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
+    "  --threads N             relations described in parallel (default 0 = all "
+    "cores)\n"
+    "  --force                 recompute scenes even when already indexed\n"
+    "%s";
+
+pcl::ibs::IndexParameters indexParameters(const Options& opt) {
+  pcl::ibs::IndexParameters params;
+  const auto run = parseSceneOptions(opt, "");
+  params.load.label_scheme =
+      run->label_scheme == "mosd" ? pcl::ibs::LabelScheme::MOSD : pcl::ibs::LabelScheme::AsIs;
+  params.load.cloud_unit = run->cloud_unit;
+  auto& hierarchy = params.contexts.hierarchy;
+  hierarchy.description.sampling = run->params.sampling;
+  hierarchy.description.ibs = run->params.ibs;
+  hierarchy.tau = opt.getNumber("tau", hierarchy.tau);
+  if (!(hierarchy.tau >= 0.0 && hierarchy.tau <= 2.0))
+    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
+  hierarchy.interactions.contact_spacings = static_cast<float>(
+      opt.getNumber("contact-spacings", hierarchy.interactions.contact_spacings));
+  if (hierarchy.interactions.contact_spacings < 0.f)
+    throw UsageError("--contact-spacings must be >= 0");
+  params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
+  if (params.contexts.max_depth < 1)
+    throw UsageError("--max-depth must be at least 1");
+  params.contexts.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  params.force = opt.has("force");
+  return params;
+}
+
+const char* statusText(PreparedScene::Status s) {
+  switch (s) {
+  case PreparedScene::Status::Computed:
+    return "added";
+  case PreparedScene::Status::Skipped:
+    return "skipped";
+  case PreparedScene::Status::Failed:
+    return "failed";
+  }
+  return "?";
+}
+
+void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
+  if (quiet)
+    return;
+  std::string detail;
+  if (o.status == PreparedScene::Status::Computed)
+    detail = std::to_string(o.objects) + " objects, " + std::to_string(o.relations) +
+             " relations, " + std::to_string(static_cast<long>(o.compute_ms)) + " ms + " +
+             std::to_string(static_cast<long>(o.write_ms)) + " ms write";
+  else if (o.status == PreparedScene::Status::Skipped)
+    detail = "already indexed with the same content";
+  else
+    detail = "see the error line";
+  if (rank >= 0)
+    detail += ", rank " + std::to_string(rank);
+  std::fprintf(stderr, "[pcl_ibs] index %-8s %s (%s)\n", statusText(o.status), o.name.c_str(),
+               detail.c_str());
+}
+
+/** The run's summary on stderr and, if any scene failed, the one error line (thrown). */
+int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
+  if (!quiet)
+    std::fprintf(stderr, "[pcl_ibs] index: %zu added, %zu skipped, %zu failed in %.1f s\n",
+                 run.added, run.skipped, run.failed, ms / 1000.0);
+  if (run.failed == 0)
+    return 0;
+  std::string line = std::to_string(run.failed) + " of " + std::to_string(run.scenes.size()) +
+                     " scenes failed (the others are indexed):";
+  for (const auto& o : run.scenes)
+    if (o.status == PreparedScene::Status::Failed)
+      line += " " + o.path + ": " + o.error + ";";
+  line.pop_back();
+  throw std::runtime_error(line);
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+/** (name, hash) lines of the indexed scenes, as rank 0 tells the others. */
+std::string indexedText(const pcl::ibs::SceneIndex& index) {
+  std::string text;
+  for (const auto& s : index.list())
+    text += s.name + '\n' + pcl::ibs::hashToHex(s.hash) + '\n';
+  return text;
+}
+
+std::set<std::pair<std::string, std::uint64_t>> parseIndexed(const std::string& text) {
+  std::set<std::pair<std::string, std::uint64_t>> out;
+  std::istringstream in(text);
+  for (std::string name, hex; std::getline(in, name) && std::getline(in, hex);)
+    out.insert({name, std::strtoull(hex.c_str(), nullptr, 16)});
+  return out;
+}
+
+/** index add under mpirun: rank r prepares scenes i with i % size == r and sends them to rank
+ * 0, which writes each in its own transaction as it arrives (between its own scenes, then
+ * waiting for the rest). Workers never open DB, so it need not be on a shared file system. */
+int addDistributed(const MpiWorld& world, const std::string& db,
+                   const std::vector<std::string>& paths, const pcl::ibs::IndexParameters& params,
+                   bool quiet) {
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<pcl::ibs::SceneIndex> index;
+  std::string opening; // rank 0 -> all: "1" + indexed scenes, or "0" + why DB cannot be used
+  if (world.rank() == 0) {
+    try {
+      index = std::make_unique<pcl::ibs::SceneIndex>(db, pcl::ibs::SceneIndex::Mode::Create);
+      opening = "1" + indexedText(*index);
+    } catch (const std::exception& e) {
+      opening = std::string("0") + e.what();
+    }
+  }
+  world.broadcast(opening);
+  if (opening[0] != '1') {
+    if (world.rank() == 0)
+      throw std::runtime_error(opening.substr(1));
+    return 1;
+  }
+  const auto indexed_set = parseIndexed(opening.substr(1));
+  const pcl::ibs::IndexedPredicate indexed = [&indexed_set](const std::string& name,
+                                                            std::uint64_t hash) {
+    return indexed_set.count({name, hash}) > 0;
+  };
+  const std::vector<std::string> duplicates = pcl::ibs::duplicateNames(paths);
+  auto prepare = [&](std::size_t i) {
+    return duplicates[i].empty() ? pcl::ibs::prepareScene(paths[i], params, indexed)
+                                 : pcl::ibs::rejectedScene(paths[i], duplicates[i]);
+  };
+  const auto size = static_cast<std::size_t>(world.size());
+  const auto rank = static_cast<std::size_t>(world.rank());
+  if (rank != 0) {
+    for (std::size_t i = rank; i < paths.size(); i += size)
+      world.send(0, std::to_string(i) + '\n' + pcl::ibs::encodePrepared(prepare(i)));
+    return 0;
+  }
+
+  const std::string parameters = pcl::ibs::parametersJson(params);
+  std::vector<IndexOutcome> outcomes(paths.size());
+  std::vector<int> computed_by(paths.size(), 0);
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    expected += i % size != 0;
+  auto commit = [&](const PreparedScene& p, std::size_t i, int by) {
+    outcomes[i] = pcl::ibs::commitPrepared(*index, p, parameters);
+    computed_by[i] = by;
+    printOutcome(outcomes[i], quiet, by);
+  };
+  auto receive = [&](bool wait) {
+    std::string bytes;
+    int from = 0;
+    if (!world.receive(bytes, from, wait))
+      return false;
+    const std::size_t newline = bytes.find('\n'); // "<scene position>\n<prepared scene>"
+    const std::size_t i = std::strtoull(bytes.c_str(), nullptr, 10);
+    if (newline == std::string::npos || i >= paths.size() || i % size != std::size_t(from))
+      throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed message");
+    commit(pcl::ibs::decodePrepared(bytes.substr(newline + 1)), i, from);
+    --expected;
+    return true;
+  };
+  for (std::size_t i = 0; i < paths.size(); i += size) {
+    commit(prepare(i), i, 0);
+    while (expected > 0 && receive(false)) {
+    }
+  }
+  while (expected > 0)
+    receive(true);
+  pcl::ibs::IndexRun run;
+  for (auto& o : outcomes)
+    pcl::ibs::record(run, std::move(o));
+  return finish(run, msSince(start), quiet);
+}
+
+int add(const Options& opt) {
+  const auto& args = opt.positional();
+  if (args.size() < 2)
+    throw UsageError("expected DB and at least one SCENE (see --help)");
+  const pcl::ibs::IndexParameters params = indexParameters(opt);
+  const std::vector<std::string> paths(args.begin() + 1, args.end());
+  const bool quiet = opt.has("quiet");
+  MpiWorld world;
+  if (world.size() > 1)
+    return addDistributed(world, args[0], paths, params, quiet);
+  const auto start = std::chrono::steady_clock::now();
+  pcl::ibs::SceneIndex index(args[0], pcl::ibs::SceneIndex::Mode::Create);
+  const pcl::ibs::IndexRun run = pcl::ibs::indexScenes(
+      index, paths, params, [quiet](const IndexOutcome& o) { printOutcome(o, quiet); });
+  return finish(run, msSince(start), quiet);
+}
+
+int list(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one DB (see --help)");
+  const pcl::ibs::SceneIndex index(opt.positional()[0], pcl::ibs::SceneIndex::Mode::Open);
+  for (const auto& s : index.list())
+    std::printf("%s %zu\n", s.name.c_str(), s.objects);
+  return std::fflush(stdout) == 0 ? 0 : 1;
+}
+
+} // namespace
+
+int runIndex(int argc, char** argv) {
+  static const std::string usage = fillDefaults(
+      sceneUsage(kUsage, false, pcl::ibs::PairDescriptionParameters().sceneIBS()),
+      {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
+       {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
+       {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)}});
+  const std::string sub = argc > 1 ? argv[1] : "";
+  if (sub == "list")
+    return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
+  if (sub == "add") {
+    // Under mpirun rank 0 speaks for every rank: the others' stderr (the same usage errors,
+    // library diagnostics) would only repeat it.
+    if (MpiWorld::launchedByMpirun() && std::getenv("OMPI_COMM_WORLD_RANK") &&
+        std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
+      std::freopen("/dev/null", "w", stderr);
+    std::set<std::string> valued = sceneValuedOptions();
+    valued.insert({"tau", "contact-spacings", "max-depth", "threads"});
+    std::set<std::string> flags = sceneFlagOptions();
+    flags.insert("force");
+    return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);
+  }
+  if (sub == "--help" || sub == "-h") {
+    std::fputs(usage.c_str(), stdout);
+    return 0;
+  }
+  std::fprintf(stderr, "pcl_ibs index: error: expected 'add' or 'list'%s (see --help)\n",
+               sub.empty() ? "" : (", not '" + sub + "'").c_str());
+  return 2;
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,125 @@
+// pcl_ibs query: relationship-based retrieval (thesis 4.3) answered from the index alone: the
+// stored profiles are read (SceneIndex::loadAll) and ranked by pcl::ibs::retrieve; no IBS is
+// computed. This file parses options and writes the JSON.
+#include "commands.h"
+#include "options.h"
+
+#include <pcl/ibs/analysis/relation_retrieval.h>
+#include <pcl/ibs/analysis/scene_index.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs query DB --scene NAME --object NAME [options]\n\n"
+    "Ranks every object of the index DB (made by 'pcl_ibs index add') by how alike its relations\n"
+    "to its surroundings are to those of the query object, at increasing depth of the scenes'\n"
+    "hierarchies (thesis 4.3, s_all of eq. 4.12), best first, the query itself left out. Writes\n"
+    "{\"query\": {\"scene\", \"object\"}, \"measure\", \"depth\", \"results\": [{\"scene\", "
+    "\"object\", \"score\"}]}.\n\n"
+    "options:\n"
+    "  --scene NAME            the query's scene (its file name without extension)\n"
+    "  --object NAME           the query object (its name in the scene file)\n"
+    "  --measure ibs|dis|box   relation similarity: IBS descriptors, or the DIS or BOX baseline\n"
+    "                          (default {measure})\n"
+    "  --depth D               hierarchy depths compared, d_depth of eq. 4.12 (default {depth})\n"
+    "  --top K                 the K best only (default: every object)\n"
+    "  --output R.json         write there instead of stdout\n"
+    "  --overwrite             replace R.json if it exists\n"
+    "  --quiet                 no timing line on stderr\n";
+
+/** The names of `items` (name() of each), comma separated, for an error line. */
+template <typename Items, typename Name>
+std::string names(const Items& items, Name name) {
+  std::string text;
+  for (const auto& item : items)
+    text += (text.empty() ? "" : ", ") + name(item);
+  return text.empty() ? "none" : text;
+}
+
+int query(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one DB (see --help)");
+  const std::string scene_name = opt.get("scene"), object_name = opt.get("object");
+  if (scene_name.empty() || object_name.empty())
+    throw UsageError("--scene and --object are required (see --help)");
+  pcl::ibs::RetrievalParameters params;
+  if (opt.has("measure") && !pcl::ibs::parseRetrievalMeasure(opt.get("measure"), params.measure))
+    throw UsageError("--measure is ibs, dis or box, not '" + opt.get("measure") + "'");
+  params.depth = opt.getCount("depth", params.depth, 100);
+  if (params.depth < 1)
+    throw UsageError("--depth must be at least 1");
+  const std::size_t top = opt.getCount("top", 0);
+  if (opt.has("top") && top < 1)
+    throw UsageError("--top must be at least 1");
+  const std::string output = opt.get("output");
+  if (!output.empty())
+    checkWritableOutput(output, opt.has("overwrite"));
+
+  const auto start = std::chrono::steady_clock::now();
+  const pcl::ibs::SceneIndex index(opt.positional()[0], pcl::ibs::SceneIndex::Mode::Open);
+  const std::vector<pcl::ibs::SceneContexts> database = index.loadAll();
+  std::size_t s = 0;
+  while (s < database.size() && database[s].name != scene_name)
+    ++s;
+  if (s == database.size())
+    throw std::runtime_error("index '" + index.path() + "' has no scene '" + scene_name +
+                             "' (it has: " + names(database, [](const auto& c) { return c.name; }) +
+                             ")");
+  const auto& objects = database[s].objects;
+  std::size_t o = 0;
+  while (o < objects.size() && objects[o].name != object_name)
+    ++o;
+  if (o == objects.size())
+    throw std::runtime_error("scene '" + scene_name + "' has no object '" + object_name +
+                             "' (it has: " + names(objects, [](const auto& x) { return x.name; }) +
+                             ")");
+  const auto results =
+      pcl::ibs::retrieve(database, s, o, params, pcl::ibs::featureRanges(database), top);
+
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : results)
+    list.push_back({{"scene", database[r.scene].name},
+                    {"object", database[r.scene].objects[r.object].name},
+                    {"score", r.score}});
+  const nlohmann::json answer = {{"query", {{"scene", scene_name}, {"object", object_name}}},
+                                 {"measure", pcl::ibs::toString(params.measure)},
+                                 {"depth", params.depth},
+                                 {"results", list}};
+  if (output.empty()) {
+    std::cout << answer.dump(1) << "\n" << std::flush;
+    if (!std::cout)
+      throw std::runtime_error("cannot write the results to stdout");
+  } else {
+    std::ofstream out(output);
+    out << answer.dump(1) << "\n";
+    if (!out)
+      throw std::runtime_error("cannot write '" + output + "'");
+  }
+  if (!opt.has("quiet"))
+    std::fprintf(stderr, "[pcl_ibs] query: %zu results from %zu scenes in %.1f ms\n",
+                 results.size(), database.size(),
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+  return 0;
+}
+
+} // namespace
+
+int runQuery(int argc, char** argv) {
+  static const std::string usage = fillDefaults(
+      kUsage, {{"measure", pcl::ibs::toString(pcl::ibs::RetrievalParameters().measure)},
+               {"depth", std::to_string(pcl::ibs::RetrievalParameters().depth)}});
+  return runCommand("query", usage.c_str(), argc, argv,
+                    {"scene", "object", "measure", "depth", "top", "output"},
+                    {"overwrite", "quiet"}, query);
+}
+
+} // namespace pcl_ibs_cli
