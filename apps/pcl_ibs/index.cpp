@@ -88,7 +88,7 @@ void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
   else if (o.status == PreparedScene::Status::Skipped)
     detail = "already indexed with the same content";
   else
-    detail = "see the error line";
+    detail = "the reason is on the last line";
   if (rank >= 0)
     detail += ", rank " + std::to_string(rank);
   std::fprintf(stderr, "[pcl_ibs] index %-8s %s (%s)\n", statusText(o.status), o.name.c_str(),
@@ -106,7 +106,8 @@ int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
                      " scenes failed (the others are indexed):";
   for (const auto& o : run.scenes)
     if (o.status == PreparedScene::Status::Failed)
-      line += " " + o.path + ": " + o.error + ";";
+      line +=
+          " " + (o.error.find(o.path) == std::string::npos ? o.path + ": " : "") + o.error + ";";
   line.pop_back();
   throw std::runtime_error(line);
 }
