@@ -6,10 +6,12 @@
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace pcl_ibs_cli {
 
@@ -50,13 +52,15 @@ void MpiWorld::send(int to, const std::string& bytes) const {
 
 bool MpiWorld::receive(std::string& bytes, int& from, bool wait) const {
   MPI_Status status;
-  if (wait) {
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
-  } else {
-    int pending = 0;
+  // Open MPI's blocking probe spins a core at 100 %: on a host whose cores the ranks share that
+  // core is taken from the workers. Poll instead, and sleep between polls.
+  for (int pending = 0;;) {
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &pending, &status);
-    if (!pending)
+    if (pending)
+      break;
+    if (!wait)
       return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   int n = 0;
   MPI_Get_count(&status, MPI_CHAR, &n);
