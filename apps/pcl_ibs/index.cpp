@@ -2,6 +2,7 @@
 // pcl::ibs::indexScenes / prepareScene (analysis/scene_index.h); this file parses options,
 // shards scenes across MPI ranks when run under mpirun, and prints outcomes.
 #include "commands.h"
+#include "hierarchy_options.h"
 #include "mpi_world.h"
 #include "options.h"
 #include "scene_pipeline.h"
@@ -50,13 +51,7 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   auto& hierarchy = params.contexts.hierarchy;
   hierarchy.description.sampling = run->params.sampling;
   hierarchy.description.ibs = run->params.ibs;
-  hierarchy.tau = opt.getNumber("tau", hierarchy.tau);
-  if (!(hierarchy.tau >= 0.0 && hierarchy.tau <= 2.0))
-    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
-  hierarchy.interactions.contact_spacings = static_cast<float>(
-      opt.getNumber("contact-spacings", hierarchy.interactions.contact_spacings));
-  if (hierarchy.interactions.contact_spacings < 0.f)
-    throw UsageError("--contact-spacings must be >= 0");
+  applyHierarchyOptions(opt, hierarchy);
   params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
   if (params.contexts.max_depth < 1)
     throw UsageError("--max-depth must be at least 1");

@@ -1,0 +1,15 @@
+#include "hierarchy_options.h"
+
+namespace pcl_ibs_cli {
+
+void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params) {
+  params.tau = opt.getNumber("tau", params.tau);
+  if (!(params.tau >= 0.0 && params.tau <= 2.0))
+    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
+  params.interactions.contact_spacings =
+      static_cast<float>(opt.getNumber("contact-spacings", params.interactions.contact_spacings));
+  if (params.interactions.contact_spacings < 0.f)
+    throw UsageError("--contact-spacings must be >= 0");
+}
+
+} // namespace pcl_ibs_cli

@@ -1,0 +1,13 @@
+#pragma once
+// The options of the scene hierarchy (thesis 4.2), for every command that builds one
+// (index add; hierarchy.cpp parses the same two and could use this too).
+#include "options.h"
+
+#include <pcl/ibs/analysis/scene_hierarchy.h>
+
+namespace pcl_ibs_cli {
+
+/** --tau and --contact-spacings into `params` (UsageError on values out of range). */
+void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params);
+
+} // namespace pcl_ibs_cli
