@@ -20,6 +20,8 @@ int runSCF(int argc, char** argv);
 int runSCFBands(int argc, char** argv);
 int runSynthesize(int argc, char** argv);
 int runHierarchy(int argc, char** argv);
+int runIndex(int argc, char** argv);
+int runQuery(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
@@ -34,7 +36,11 @@ inline const std::vector<Command>& commands() {
        runSCFBands},
       {"synthesize", "scenes like an example, from candidate objects (thesis 6.4)", runSynthesize},
       {"hierarchy", "the scene's objects grouped level by level by shared IBS (thesis 4.2)",
-       runHierarchy}};
+       runHierarchy},
+      {"index", "add scenes to a retrieval index (SQLite; mpirun shares them out), list it",
+       runIndex},
+      {"query", "objects of an index ranked by how alike their relations are (thesis 4.3)",
+       runQuery}};
   return all;
 }
 
