@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sqlite3.h>
 
 #include <fcntl.h>
@@ -193,9 +195,16 @@ TEST_F(IndexCliTest, AddListQuery) {
     if (k > 0)
       EXPECT_GE(results[k - 1]["score"].get<double>(), results[k]["score"].get<double>());
   }
-  // The box on a box in the scene most like s1 (s3 is not indexed; s0 and s2 have box_b too)
-  // ranks above every table.
-  EXPECT_EQ(results[0]["object"], "box_b") << q.out;
+  // The boxes on a box of the other scenes (s3 is not indexed; s0 and s2 have box_b too) rank
+  // above every table: what they rest on faces up, what a table holds faces down.
+  double worst_box_b = 1e9, best_table = -1e9;
+  for (const auto& r : results) {
+    if (r["object"] == "box_b")
+      worst_box_b = std::min(worst_box_b, r["score"].get<double>());
+    if (r["object"] == "table")
+      best_table = std::max(best_table, r["score"].get<double>());
+  }
+  EXPECT_GT(worst_box_b, best_table) << q.out;
 
   const fs::path out = dir_.path() / "r.json";
   const Result top = run({"query", db_.string(), "--scene", "s0", "--object", "table", "--top", "2",

@@ -81,8 +81,7 @@ CommunityIBS communityIBS(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXY
   mesh->num_regions = ibs.num_regions;
   for (std::size_t k = 0; k < ibs.size(); ++k) {
     IBSPolygon info = ibs.info[k];
-    if (!sides.between(info) || info.sample_a >= samples.size() ||
-        info.sample_b >= samples.size())
+    if (!sides.between(info) || info.sample_a >= samples.size() || info.sample_b >= samples.size())
       continue;
     pcl::Vertices polygon = ibs.polygons[k];
     if (sides(info.label_a) == 2) { // keep label_a < label_b, winding from a toward b

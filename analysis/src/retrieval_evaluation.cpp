@@ -1,7 +1,12 @@
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
 #include <pcl/ibs/parallel_for.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
+#include <fstream>
+#include <random>
+#include <stdexcept>
 
 namespace pcl {
 namespace ibs {
@@ -30,6 +35,23 @@ std::vector<double> interpolatedCurve(const PrecisionRecall& pr) {
   for (int k = 0; k <= 20; ++k)
     curve.push_back(precisionAtRecall(pr, k / 20.0));
   return curve;
+}
+
+RoleTable readRoleTable(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot read roles '" + path + "'");
+  RoleTable table;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    for (const auto& [scene, objects] : j.at("scenes").items())
+      for (const auto& [object, role] : objects.items())
+        table[scene][object] = role.get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error("'" + path +
+                             "' is not a roles file ({\"scenes\": {scene: {object: role}}})");
+  }
+  return table;
 }
 
 std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& database,
@@ -101,6 +123,23 @@ double meanPrecisionAtHalf(const std::vector<RoleRetrieval>& roles) {
   for (const auto& r : roles)
     sum += r.precision_at_half;
   return sum / static_cast<double>(roles.size());
+}
+
+std::pair<double, double> meanPrecisionInterval(const std::vector<RoleRetrieval>& roles,
+                                                unsigned seed) {
+  if (roles.empty())
+    return {0.0, 0.0};
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, roles.size() - 1);
+  std::vector<double> means;
+  for (int draw = 0; draw < 2000; ++draw) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < roles.size(); ++k)
+      sum += roles[pick(rng)].precision_at_half;
+    means.push_back(sum / static_cast<double>(roles.size()));
+  }
+  std::sort(means.begin(), means.end());
+  return {means[50], means[1949]};
 }
 
 } // namespace ibs

@@ -6,7 +6,7 @@ namespace pcl_ibs_cli {
 
 struct Command {
   const char* name;
-  const char* summary; ///< one line for `pcl_ibs --help`
+  const char* summary;               ///< one line for `pcl_ibs --help`
   int (*run)(int argc, char** argv); ///< argv[0] is the command name
 };
 
@@ -22,6 +22,7 @@ int runSynthesize(int argc, char** argv);
 int runHierarchy(int argc, char** argv);
 int runIndex(int argc, char** argv);
 int runQuery(int argc, char** argv);
+int runRetrieval(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
@@ -32,15 +33,16 @@ inline const std::vector<Command>& commands() {
       {"render", "render a scene and its IBS to a PNG image", runRender},
       {"section", "draw a planar cut through a scene and its IBS to a PNG", runSection},
       {"scf", "shape coverage feature of query points around an object", runSCF},
-      {"scf-bands", "how the SCF converges with the ray grid's bandwidth (fig. 6.12)",
-       runSCFBands},
+      {"scf-bands", "how the SCF converges with the ray grid's bandwidth (fig. 6.12)", runSCFBands},
       {"synthesize", "scenes like an example, from candidate objects (thesis 6.4)", runSynthesize},
       {"hierarchy", "the scene's objects grouped level by level by shared IBS (thesis 4.2)",
        runHierarchy},
       {"index", "add scenes to a retrieval index (SQLite; mpirun shares them out), list it",
        runIndex},
       {"query", "objects of an index ranked by how alike their relations are (thesis 4.3)",
-       runQuery}};
+       runQuery},
+      {"retrieval", "precision-recall of retrieval by ground-truth role (thesis 4.3.4)",
+       runRetrieval}};
   return all;
 }
 

@@ -2,6 +2,7 @@
 // as JSON, its stability over tau (appendix C) and a picture of the groups per level (fig. 4.4).
 // The pipeline is pcl::ibs::SceneHierarchy; this file parses options and writes outputs.
 #include "commands.h"
+#include "hierarchy_options.h"
 #include "hierarchy_picture.h"
 #include "options.h"
 #include "scene_pipeline.h"
@@ -81,13 +82,7 @@ int hierarchy(const Options& opt) {
     checkWritableOutput(picture, opt.has("overwrite"));
   }
   pcl::ibs::SceneHierarchyParameters params;
-  params.tau = opt.getNumber("tau", params.tau);
-  if (!(params.tau >= 0.0 && params.tau <= 2.0))
-    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
-  params.interactions.contact_spacings =
-      static_cast<float>(opt.getNumber("contact-spacings", params.interactions.contact_spacings));
-  if (params.interactions.contact_spacings < 0.f)
-    throw UsageError("--contact-spacings must be >= 0");
+  applyHierarchyOptions(opt, params);
   applySceneOptions(opt, params.description.sampling, params.description.ibs);
 
   Progress progress(opt.has("quiet"));
@@ -125,12 +120,6 @@ int hierarchy(const Options& opt) {
                          {"closeness", closeness(i, j)},
                          {"contact", in.contact(i, j) == 1},
                          {"gap_m", in.gap(i, j)}});
-  if (!picture.empty()) {
-    writeHierarchyPicture(scene, r.hierarchy, picture,
-                          opt.has("view") ? parseAxis("view", opt.get("view"))
-                                          : Eigen::Vector3f::Zero());
-    run->timings["picture"] = progress.done("picture", picture);
-  }
   run->timings["total"] = progress.total();
   std::ofstream out(output);
   out << nlohmann::json(
@@ -146,8 +135,16 @@ int hierarchy(const Options& opt) {
               {"timings_ms", run->timings}})
              .dump(1)
       << "\n";
+  out.close(); // on disk before the renderer runs (VTK aborts without a display)
   if (!out)
     throw std::runtime_error("cannot write '" + output + "'");
+  // The picture last: the hierarchy is saved even if rendering fails (no display).
+  if (!picture.empty()) {
+    writeHierarchyPicture(scene, r.hierarchy, picture,
+                          opt.has("view") ? parseAxis("view", opt.get("view"))
+                                          : Eigen::Vector3f::Zero());
+    progress.done("picture", picture);
+  }
   return 0;
 }
 

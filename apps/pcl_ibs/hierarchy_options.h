@@ -1,6 +1,6 @@
 #pragma once
 // The options of the scene hierarchy (thesis 4.2), for every command that builds one
-// (index add; hierarchy.cpp parses the same two and could use this too).
+// (hierarchy, index add).
 #include "options.h"
 
 #include <pcl/ibs/analysis/scene_hierarchy.h>

@@ -13,6 +13,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -45,6 +46,11 @@ struct RoleRetrieval {
  * but never queried; a role needs at least two objects to be evaluated. */
 using RoleTable = std::map<std::string, std::map<std::string, std::string>>;
 
+/** The roles file of `pcl_ibs dataset scenes` ({"scenes": {scene: {object: role}}}).
+ * \throws std::runtime_error (one line naming the file) if it cannot be read or has no
+ * "scenes" object of objects of strings. */
+RoleTable readRoleTable(const std::string& path);
+
 /** Every role with at least two objects, evaluated over the database with the parameters. */
 std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& database,
                                              const RoleTable& roles,
@@ -52,6 +58,11 @@ std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& d
 
 /** The mean of the roles' precision_at_half (each role weighs the same). */
 double meanPrecisionAtHalf(const std::vector<RoleRetrieval>& roles);
+
+/** A 95 % interval of the mean of the roles' precision_at_half: the roles resampled with
+ * replacement (2000 bootstrap draws, seeded), its 2.5 and 97.5 percentiles. */
+std::pair<double, double> meanPrecisionInterval(const std::vector<RoleRetrieval>& roles,
+                                                unsigned seed = 1);
 
 } // namespace ibs
 } // namespace pcl

@@ -1,0 +1,209 @@
+// pcl_ibs retrieval report: how well relationship-based retrieval (thesis 4.3.4) finds objects
+// of the same ground-truth role, for the IBS measure at each depth and for the DIS and BOX
+// baselines, from an index alone. The evaluation is pcl::ibs::evaluateRetrieval; this file
+// parses options, draws the precision-recall curves and writes the report.
+#include "commands.h"
+#include "line_plot.h"
+#include "options.h"
+
+#include <pcl/ibs/analysis/retrieval_evaluation.h>
+#include <pcl/ibs/analysis/scene_index.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs retrieval report DB --roles roles.json --output DIR [options]\n\n"
+    "Every object with a ground-truth role (roles.json of 'pcl_ibs dataset scenes'; the index\n"
+    "never saw it) queries all other objects of the index DB; relevant = same role. For the IBS\n"
+    "measure at depths 1..D and the DIS and BOX baselines (same profiles and kernel), writes\n"
+    "DIR/report.json and DIR/report.md (precision at 50 % recall per role, their mean with a\n"
+    "95 % bootstrap interval over roles) and precision-recall curves DIR/pr_mean.png and\n"
+    "DIR/pr_<role>.png.\n\n"
+    "options:\n"
+    "  --roles roles.json      ground truth (required)\n"
+    "  --output DIR            report folder (required; refused if it holds a report, unless\n"
+    "                          --overwrite)\n"
+    "  --max-depth D           IBS depths 1..D (default 3)\n"
+    "  --baseline-depth D      depth of the DIS and BOX baselines (default 2)\n"
+    "  --betti-switch          w = 1 in eq. 4.5 (Betti numbers must match)\n"
+    "  --overwrite             replace an earlier report in DIR\n"
+    "  --quiet                 no progress on stderr\n";
+
+struct Measured {
+  std::string name; ///< "IBS d=2", "DIS", "BOX"
+  pcl::ibs::RetrievalParameters params;
+  std::vector<pcl::ibs::RoleRetrieval> roles;
+  double mean = 0.0;
+  std::pair<double, double> interval;
+};
+
+std::vector<double> recallAxis() {
+  std::vector<double> x;
+  for (int k = 0; k <= 20; ++k)
+    x.push_back(k / 20.0);
+  return x;
+}
+
+/** A file-name-safe form of a role. */
+std::string fileSafe(std::string s) {
+  for (auto& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+      c = '_';
+  return s;
+}
+
+void writeCurves(const std::vector<Measured>& measured, std::size_t role, const std::string& title,
+                 const std::string& png) {
+  LinePlot plot;
+  plot.title = title;
+  plot.x_label = "recall";
+  plot.y_label = "precision";
+  for (const auto& m : measured) {
+    PlotSeries s;
+    s.name = m.name;
+    s.x = recallAxis();
+    s.dashed = m.params.measure != pcl::ibs::RetrievalMeasure::IBS;
+    if (role < m.roles.size()) {
+      s.y = m.roles[role].curve;
+    } else { // the mean over roles
+      s.y.assign(21, 0.0);
+      for (const auto& r : m.roles)
+        for (std::size_t i = 0; i < 21; ++i)
+          s.y[i] += r.curve[i] / static_cast<double>(m.roles.size());
+    }
+    plot.series.push_back(std::move(s));
+  }
+  writeLinePlot(plot, png);
+}
+
+int report(const Options& opt) {
+  if (opt.positional().size() != 2 || opt.positional()[0] != "report")
+    throw UsageError("expected 'report DB' (see --help)");
+  const std::string db = opt.positional()[1], roles_path = opt.get("roles"),
+                    output = opt.get("output");
+  if (roles_path.empty() || output.empty())
+    throw UsageError("--roles and --output are required (see --help)");
+  const std::size_t max_depth = opt.getCount("max-depth", 3, 16);
+  const std::size_t baseline_depth = opt.getCount("baseline-depth", 2, 16);
+  if (max_depth == 0 || baseline_depth == 0)
+    throw UsageError("--max-depth and --baseline-depth must be at least 1");
+  const std::filesystem::path dir(output);
+  if (std::filesystem::exists(dir / "report.json") && !opt.has("overwrite"))
+    throw UsageError("'" + output + "' already holds a report (give --overwrite to replace it)");
+  const pcl::ibs::RoleTable roles = pcl::ibs::readRoleTable(roles_path);
+  const pcl::ibs::SceneIndex index(db, pcl::ibs::SceneIndex::Mode::Open);
+  const std::vector<pcl::ibs::SceneContexts> database = index.loadAll();
+  std::size_t with_role = 0;
+  for (const auto& scene : database) {
+    const auto it = roles.find(scene.name);
+    if (it != roles.end())
+      for (const auto& o : scene.objects)
+        with_role += it->second.count(o.name);
+  }
+  if (with_role == 0)
+    throw std::runtime_error("no object of '" + db + "' has a role in '" + roles_path +
+                             "' (is it the roles file of these scenes?)");
+  std::filesystem::create_directories(dir);
+
+  std::vector<Measured> measured;
+  for (std::size_t d = 1; d <= max_depth; ++d) {
+    Measured m;
+    m.name = "IBS d=" + std::to_string(d);
+    m.params.depth = d;
+    m.params.betti_switch = opt.has("betti-switch") ? 1 : 0;
+    measured.push_back(m);
+  }
+  for (const auto measure : {pcl::ibs::RetrievalMeasure::DIS, pcl::ibs::RetrievalMeasure::Box}) {
+    Measured m;
+    m.name = measure == pcl::ibs::RetrievalMeasure::DIS ? "DIS" : "BOX";
+    m.params.measure = measure;
+    m.params.depth = baseline_depth;
+    measured.push_back(m);
+  }
+  for (auto& m : measured) {
+    m.roles = pcl::ibs::evaluateRetrieval(database, roles, m.params);
+    m.mean = pcl::ibs::meanPrecisionAtHalf(m.roles);
+    m.interval = pcl::ibs::meanPrecisionInterval(m.roles);
+    if (!opt.has("quiet"))
+      std::fprintf(stderr,
+                   "[pcl_ibs] %-8s precision at 50%% recall %.3f [%.3f, %.3f] over %zu roles\n",
+                   m.name.c_str(), m.mean, m.interval.first, m.interval.second, m.roles.size());
+  }
+
+  // report.json and report.md: one row per role, one column per measure.
+  nlohmann::json j_measures = nlohmann::json::array();
+  for (const auto& m : measured) {
+    nlohmann::json per_role = nlohmann::json::object();
+    for (const auto& r : m.roles)
+      per_role[r.role] = {{"queries", r.queries},
+                          {"precision_at_50_recall", r.precision_at_half},
+                          {"curve", r.curve}};
+    j_measures.push_back({{"measure", m.name},
+                          {"depth", m.params.depth},
+                          {"mean_precision_at_50_recall", m.mean},
+                          {"interval_95", {m.interval.first, m.interval.second}},
+                          {"roles", per_role}});
+  }
+  std::ofstream json((dir / "report.json").string());
+  json << nlohmann::json({{"index", db},
+                          {"roles", roles_path},
+                          {"scenes", database.size()},
+                          {"objects_with_role", with_role},
+                          {"criterion", "relevant = same role; interpolated precision at 50 % "
+                                        "recall, mean over a role's queries, then over roles"},
+                          {"measures", j_measures}})
+              .dump(1)
+       << "\n";
+  std::ofstream md((dir / "report.md").string());
+  md << "| role | queries |";
+  for (const auto& m : measured)
+    md << " " << m.name << " |";
+  md << "\n|---|---|";
+  for (std::size_t k = 0; k < measured.size(); ++k)
+    md << "---|";
+  md << "\n";
+  char cell[64];
+  for (std::size_t r = 0; r < measured.front().roles.size(); ++r) {
+    md << "| " << measured.front().roles[r].role << " | " << measured.front().roles[r].queries
+       << " |";
+    for (const auto& m : measured) {
+      std::snprintf(cell, sizeof cell, " %.2f |", m.roles[r].precision_at_half);
+      md << cell;
+    }
+    md << "\n";
+  }
+  md << "| **mean (95 % interval)** | |";
+  for (const auto& m : measured) {
+    std::snprintf(cell, sizeof cell, " **%.2f** (%.2f-%.2f) |", m.mean, m.interval.first,
+                  m.interval.second);
+    md << cell;
+  }
+  md << "\n";
+  if (!json || !md)
+    throw std::runtime_error("cannot write the report into '" + output + "'");
+
+  writeCurves(measured, measured.front().roles.size(), "mean over roles",
+              (dir / "pr_mean.png").string());
+  for (std::size_t r = 0; r < measured.front().roles.size(); ++r)
+    writeCurves(measured, r, measured.front().roles[r].role,
+                (dir / ("pr_" + fileSafe(measured.front().roles[r].role) + ".png")).string());
+  return 0;
+}
+
+} // namespace
+
+int runRetrieval(int argc, char** argv) {
+  return runCommand("retrieval", kUsage, argc, argv,
+                    {"roles", "output", "max-depth", "baseline-depth"},
+                    {"betti-switch", "overwrite", "quiet"}, report);
+}
+
+} // namespace pcl_ibs_cli

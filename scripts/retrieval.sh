@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Scene hierarchies and relationship-based retrieval (thesis 4.2-4.3) end to end, on generated
+# indoor scenes: generate (pcl_ibs dataset scenes) -> index (IBS, hierarchy, profiles per scene;
+# SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
+# (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
+# scan with its picture. The method never reads roles.json; only the report does.
+#   scripts/retrieval.sh                 # seed 7 (never looked at while developing), 10 scenes
+#   SEED=1 COUNT=6 scripts/retrieval.sh  # the development seed
+# Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
+source "$(dirname "$0")/common.sh"
+ensure_packages
+configure_and_build pcl_ibs
+DATA="$PCL_IBS_ROOT/../shared/data"
+OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
+TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
+SEED="${SEED:-7}"
+COUNT="${COUNT:-10}"
+RUN="$OUT/retrieval_seed$SEED"
+SHOW() { xvfb-run -a -s "-screen 0 1600x1200x24" "$@"; }
+mkdir -p "$RUN"
+
+[ -f "$RUN/scenes/roles.json" ] ||
+  timed "scenes" "$TOOL" dataset scenes --output "$RUN/scenes" --count "$COUNT" --seed "$SEED" \
+    --max-objects 40 --quiet
+# Incremental: a scene already indexed with the same files is skipped.
+timed "index" "$TOOL" index add "$RUN/index.sqlite" "$RUN"/scenes/scene_*.json
+"$TOOL" index list "$RUN/index.sqlite"
+timed "hierarchy picture" SHOW "$TOOL" hierarchy "$RUN/scenes/scene_0000.json" \
+  --output "$RUN/hierarchy_scene_0000.json" --picture "$RUN/hierarchy_scene_0000.png" \
+  --overwrite --quiet
+first_object=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['objects'][0]['name'])" \
+  "$RUN/scenes/scene_0000.json")
+timed "query" "$TOOL" query "$RUN/index.sqlite" --scene scene_0000 --object "$first_object" \
+  --top 10 --output "$RUN/query.json" --overwrite
+timed "report" "$TOOL" retrieval report "$RUN/index.sqlite" --roles "$RUN/scenes/roles.json" \
+  --output "$RUN/report" --overwrite
+cat "$RUN/report/report.md"
+
+# Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy
+# of every mOSD scan (objects as their labelled points; the Kinect's -y is up) with its picture.
+mkdir -p "$RUN/hierarchies" "$OUT/hierarchy_scans"
+for scene in "$RUN"/scenes/scene_*.json; do
+  "$TOOL" hierarchy "$scene" --output "$RUN/hierarchies/$(basename "$scene")" --overwrite --quiet ||
+    echo "hierarchy of $scene failed" >&2
+done
+for scan in "$DATA"/scans/mosd_*.pcd; do
+  name=$(basename "$scan" .pcd)
+  SHOW "$TOOL" hierarchy "$scan" --label-scheme mosd --up 0,-1,0 --view 0.3,-0.8,-1 \
+    --output "$OUT/hierarchy_scans/$name.json" --picture "$OUT/hierarchy_scans/$name.png" \
+    --overwrite --quiet || echo "hierarchy of $name failed" >&2
+done
+python3 - "$RUN/hierarchies" "$OUT/hierarchy_scans" <<'PY'
+import glob, json, os, sys
+for folder in sys.argv[1:]:
+    rows = []
+    for path in sorted(glob.glob(os.path.join(folder, "*.json"))):
+        h = json.load(open(path))
+        s = h["stability"]
+        groups = [sorted((len(n["members"]) for n in l["nodes"] if len(n["members"]) > 1), reverse=True)
+                  for l in h["levels"]]
+        rows.append((s["mean"], s["minimum"]))
+        print("%-16s %2d objects, %d levels, group sizes by level %s, gamma mean %s min %s" % (
+            os.path.basename(path)[:-5], len(h["objects"]), len(h["levels"]), groups[1:-1],
+            s["mean"], s["minimum"]))
+    defined = [r for r in rows if r[0] is not None]
+    if defined:
+        print("%s: gamma over tau 0.1..0.5, mean over scenes %.3f, lowest %.3f (%d of %d defined; "
+              "thesis: 0.989 / 0.779)" % (folder, sum(r[0] for r in defined) / len(defined),
+                                          min(r[1] for r in defined), len(defined), len(rows)))
+PY
+echo "results in $RUN and $OUT/hierarchy_scans"
