@@ -24,12 +24,22 @@ cv::Mat renderLevel(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarchy& h, 
   const double pixel_size = frameBox(*viewer, pcl::ibs::sceneBounds(scene), up, view, 1.05, 0);
   const auto& nodes = h.levels[level];
   std::size_t groups = 0;
+  const float scene_diagonal = pcl::ibs::sceneBounds(scene).diagonal().norm();
+  enableTranslucency(*viewer);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const std::size_t x = h.nodeOf(level, scene.objects[i].label);
+    const pcl::ibs::SceneObject& object = scene.objects[i];
+    const std::size_t x = h.nodeOf(level, object.label);
     const bool alone = x >= nodes.size() || nodes[x].members.size() < 2;
-    const Colour grey{0.8, 0.8, 0.8};
-    addObject(*viewer, scene.objects[i], level > 0 && alone ? grey : objectColour(x), lighting,
-              pixel_size, "object" + std::to_string(i));
+    const Colour colour = level > 0 && alone ? Colour{0.8, 0.8, 0.8} : objectColour(x);
+    const std::string id = "object" + std::to_string(i);
+    // What spans most of the scene (a room's floor and walls) is seen through, so it does not
+    // hide the furniture whose grouping the picture is about.
+    pcl::ibs::Scene alone_scene;
+    alone_scene.objects.push_back(object);
+    if (object.mesh && pcl::ibs::sceneBounds(alone_scene).diagonal().norm() > 0.6f * scene_diagonal)
+      addTranslucentMesh(*viewer, *object.mesh, colour, 0.18, id);
+    else
+      addObject(*viewer, object, colour, lighting, pixel_size, id);
   }
   for (const auto& node : nodes)
     groups += node.members.size() > 1 ? 1 : 0;
