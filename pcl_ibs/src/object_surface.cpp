@@ -1,4 +1,5 @@
 #include <pcl/conversions.h>
+#include <pcl/ibs/cloud_blob.h>
 #include <pcl/ibs/object_surface.h>
 
 #include <algorithm>
@@ -76,6 +77,8 @@ constexpr std::uint32_t kLeafSize = 4;
 } // namespace
 
 ObjectSurface::Ptr ObjectSurface::fromMesh(const pcl::PolygonMesh& mesh) {
+  if (!xyzBlobProblem(mesh.cloud).empty())
+    return nullptr; // fromPCLPointCloud2 would read an empty or short buffer
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(mesh.cloud, cloud);
   auto s = pcl::make_shared<ObjectSurface>();

@@ -38,7 +38,8 @@ public:
 
   /** Triangles of the mesh (polygons fan-triangulated; degenerate and out-of-range ones
    * skipped). A closed, consistently wound mesh is oriented outward by its signed volume, so
-   * normals and contains() hold for meshes wound either way. Null if no triangle is usable. */
+   * normals and contains() hold for meshes wound either way. Null if no triangle is usable
+   * or the vertices cannot be read (xyzBlobProblem). */
   static Ptr fromMesh(const pcl::PolygonMesh& mesh);
   /** A point set (finite points only). Null if it has none. */
   static Ptr fromPoints(const pcl::PointCloud<pcl::PointXYZ>& points);
