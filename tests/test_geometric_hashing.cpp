@@ -94,6 +94,23 @@ TEST(GeometricHashing, SameSeedSameResultAndTheTableIsReused) {
   auto other = registrationFor(trial);
   other->align(aligned);
   EXPECT_TRUE(other->getFinalTransformation().isApprox(first));
+  // One table per (target, seed, table parameters): built once, kept while they stay the same,
+  // also across seeds (synthesis cycles seeds for every candidate).
+  EXPECT_EQ(reg->getHashTableBuilds(), 1u);
+  reg->setSeed(8);
+  reg->align(aligned);
+  EXPECT_EQ(reg->getHashTableBuilds(), 2u);
+  reg->setSeed(7);
+  reg->align(aligned);
+  EXPECT_EQ(reg->getHashTableBuilds(), 2u) << "seed 7's table is kept";
+  EXPECT_TRUE(reg->getFinalTransformation().isApprox(first));
+  reg->setQuantisation(pcl::ibs::HashQuantisation{});
+  reg->align(aligned);
+  EXPECT_EQ(reg->getHashTableBuilds(), 3u) << "a table parameter drops the tables";
+  reg->setInputTarget(trial.target);
+  reg->align(aligned);
+  EXPECT_EQ(reg->getHashTableBuilds(), 4u) << "a new target drops the tables";
+  EXPECT_TRUE(reg->getFinalTransformation().isApprox(first));
   using ms = std::chrono::duration<double, std::milli>;
   std::printf("200 target points, %zu source points: first align %.1f ms (hash table of %zu "
               "entries built), second %.1f ms (table reused)\n",
@@ -170,4 +187,24 @@ TEST(GeometricHashing, BadInputFailsCleanly) {
     EXPECT_FALSE(reg->hasConverged());
     EXPECT_NE(reg->getLastError().find("do not match"), std::string::npos) << reg->getLastError();
   }
+}
+
+TEST(GeometricHashing, TheGuessIsTheFirstHypothesis) {
+  // No source basis at all (setMaximumIterations(0)): with the identity nothing is voted and
+  // align fails; with a guess near the truth the guess, refined, is the match.
+  const Trial trial = makeBunnyTrial(11);
+  auto reg = registrationFor(trial);
+  reg->setMaximumIterations(0);
+  Cloud aligned;
+  reg->align(aligned);
+  EXPECT_FALSE(reg->hasConverged());
+  EXPECT_EQ(reg->getMatch().source_bases, 0u);
+  const Eigen::Affine3f off(Eigen::AngleAxisf(0.05f, Eigen::Vector3f::UnitZ()));
+  const Eigen::Matrix4f guess = trial.truth * off.matrix();
+  reg->align(aligned, guess);
+  ASSERT_TRUE(reg->hasConverged()) << reg->getLastError();
+  EXPECT_TRUE(reg->getMatch().from_guess);
+  EXPECT_LT(placementError(trial, reg->getFinalTransformation()),
+            placementError(trial, guess) / 2.0);
+  EXPECT_LT(placementError(trial, reg->getFinalTransformation()), 0.02 * trial.diameter);
 }

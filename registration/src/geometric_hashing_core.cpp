@@ -1,5 +1,7 @@
 #include <pcl/ibs/registration/geometric_hashing_core.h>
 #include <pcl/ibs/registration/similarity_scale.h>
+#include <pcl/ibs/registration/transformation_change.h>
+#include <pcl/kdtree/kdtree_flann.h>
 
 #include <Eigen/Geometry>
 
@@ -32,38 +34,52 @@ void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVect
 }
 
 bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points) {
-  points_ = points;
-  tree_to_point_.clear();
   auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  auto tree_to_point = std::make_shared<std::vector<int>>();
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].allFinite()) {
       cloud->push_back(pcl::PointXYZ(points[i].x(), points[i].y(), points[i].z()));
-      tree_to_point_.push_back(static_cast<int>(i));
+      tree_to_point->push_back(static_cast<int>(i));
     }
   if (cloud->size() < 3)
     return false;
-  tree_.setInputCloud(cloud);
+  auto tree = std::make_shared<pcl::KdTreeFLANN<pcl::PointXYZ>>();
+  tree->setInputCloud(cloud);
+  return build(points, [tree, tree_to_point](const Eigen::Vector3f& q, int k, pcl::Indices& nn,
+                                             std::vector<float>& sqr) {
+    const int found = tree->nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), k, nn, sqr);
+    for (auto& i : nn)
+      i = (*tree_to_point)[i];
+    return found;
+  });
+}
+
+bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points,
+                             NearestTargetSearch search) {
+  points_ = points;
+  search_ = std::move(search);
   std::vector<float> spacing;
   pcl::Indices nn;
   std::vector<float> sqr;
-  for (std::size_t i = 0; i < cloud->size(); ++i)
-    if (tree_.nearestKSearch(static_cast<int>(i), 2, nn, sqr) == 2)
+  for (const auto& p : points)
+    if (p.allFinite() && search_(p, 2, nn, sqr) == 2)
       spacing.push_back(std::sqrt(sqr[1]));
+  if (spacing.size() < 3)
+    return false;
   std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
   spacing_ = spacing[spacing.size() / 2];
   return true;
 }
 
-bool HashedTarget::build(const std::vector<Eigen::Vector3f>& points,
-                         const GeometricHashingParameters& params) {
-  if (!TargetNeighbours::build(points))
-    return false;
+GeometricHashTable hashTarget(const std::vector<Eigen::Vector3f>& points,
+                              const GeometricHashingParameters& params) {
   std::mt19937 rng(params.seed);
   auto bases = sampleLocalBases(
       points, [&](int i) { return points[i].allFinite(); }, params.basis_neighbours,
       params.max_target_bases, params.basis_shape, rng);
-  table_.build(points, std::move(bases), params.quantisation);
-  return !table_.empty();
+  GeometricHashTable table;
+  table.build(points, std::move(bases), params.quantisation);
+  return table;
 }
 
 int TargetNeighbours::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
@@ -71,11 +87,20 @@ int TargetNeighbours::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
                                         float radius) const {
   pcl::Indices nn;
   std::vector<float> sqr;
-  tree_.nearestKSearch(pcl::PointXYZ(q.x(), q.y(), q.z()), kCompatibleNeighbours, nn, sqr);
-  for (std::size_t i = 0; i < nn.size() && sqr[i] <= radius * radius; ++i)
-    if (compatible(s, tree_to_point_[nn[i]]))
-      return tree_to_point_[nn[i]];
+  const int found = search_(q, kCompatibleNeighbours, nn, sqr);
+  for (int i = 0; i < found && sqr[i] <= radius * radius; ++i)
+    if (compatible(s, nn[i]))
+      return nn[i];
   return -1;
+}
+
+int TargetNeighbours::nearest(const Eigen::Vector3f& q, float& sqr_distance) const {
+  pcl::Indices nn;
+  std::vector<float> sqr;
+  if (!q.allFinite() || search_(q, 1, nn, sqr) < 1)
+    return -1;
+  sqr_distance = sqr[0];
+  return nn[0];
 }
 
 namespace {
@@ -102,12 +127,10 @@ Eigen::Vector3f apply(const Eigen::Matrix4f& t, const Eigen::Vector3f& p) {
 
 /** Pairs (source point, target point) the hash table gives for one basis pair: each source
  * point with the compatible target point of the same bin closest in frame coordinates. */
-std::vector<std::pair<int, int>> hashedPairs(const HashedTarget& target,
-                                             const std::vector<Eigen::Vector3f>& source,
-                                             const std::vector<std::uint8_t>& usable,
-                                             const FeatureCompatibility& compatible,
-                                             const SimilarityBasis& sb, std::size_t t) {
-  const auto& table = target.table();
+std::vector<std::pair<int, int>>
+hashedPairs(const TargetNeighbours& target, const GeometricHashTable& table,
+            const std::vector<Eigen::Vector3f>& source, const std::vector<std::uint8_t>& usable,
+            const FeatureCompatibility& compatible, const SimilarityBasis& sb, std::size_t t) {
   const SimilarityBasis& tb = table.bases()[t];
   std::vector<std::pair<int, int>> pairs;
   for (int v = 0; v < 3; ++v)
@@ -161,7 +184,8 @@ std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& 
 RefinedSimilarity
 refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector3f>& source,
                  const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
-                 const Eigen::Matrix4f& start, float inlier_distance, int iterations) {
+                 const Eigen::Matrix4f& start, float inlier_distance, int iterations,
+                 double transformation_epsilon, double rotation_epsilon) {
   Eigen::Matrix4f t = start;
   for (int k = 0; k < iterations; ++k) {
     const float radius = inlier_distance * std::max(1.f, 4.f - k);
@@ -171,7 +195,10 @@ refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector
     const Eigen::Matrix4f next = similarityOf(source, target.points(), near);
     if (!next.allFinite())
       break;
-    const bool settled = (next - t).norm() < 1e-6f * (1.f + t.norm()) && radius == inlier_distance;
+    const bool settled =
+        radius == inlier_distance &&
+        ((next - t).norm() < 1e-6f * (1.f + t.norm()) ||
+         smallTransformationChange(next * t.inverse(), transformation_epsilon, rotation_epsilon));
     t = next;
     if (settled)
       break;
@@ -183,12 +210,13 @@ refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector
   return refined;
 }
 
-GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
+GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
+                                            const GeometricHashTable& table,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
-                                            const GeometricHashingParameters& params) {
+                                            const GeometricHashingParameters& params,
+                                            const Eigen::Matrix4f* guess) {
   GeometricHashingMatch match;
-  const auto& table = target.table();
   std::vector<std::uint8_t> usable(source.size());
   std::size_t n_usable = 0;
   for (std::size_t p = 0; p < source.size(); ++p)
@@ -256,43 +284,53 @@ GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
     if (best.size() > params.verified_candidates)
       best.pop_back();
   }
-  if (best.empty()) {
+  if (best.empty() && !guess) {
     match.error = "no basis pair received a vote (" + std::to_string(source_bases.size()) +
                   " source bases, " + std::to_string(match.rejected_bases) +
                   " without a compatible target basis)";
     return match;
   }
 
-  // Verification: least-squares similarity from the hashed pairs, refined on nearest
-  // compatible neighbours with a shrinking radius, scored by its inliers.
+  // Verification: each start (the guess first, as SAC-IA scores it, then the least-squares
+  // similarity of each best-voted basis pair's hashed pairs) refined on nearest compatible
+  // neighbours with a shrinking radius, scored by its inliers.
   const float inlier_distance =
       params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
-  for (const Candidate& c : best) {
-    const auto pairs = hashedPairs(target, source, usable, compatible, source_bases[c.source_basis],
-                                   c.target_basis);
-    const Eigen::Matrix4f start = similarityOf(source, target.points(), pairs);
+  match.inlier_distance = inlier_distance;
+  const auto verify = [&](const Eigen::Matrix4f& start, int votes) {
     if (!start.allFinite())
-      continue;
+      return;
     auto refined = refineSimilarity(target, source, usable, compatible, start, inlier_distance,
-                                    params.refinement_iterations);
+                                    params.refinement_iterations, params.transformation_epsilon,
+                                    params.transformation_rotation_epsilon);
     const float fitted_scale = similarityScale(refined.transform);
     if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
-      continue;
+      return;
     if (params.source_up.norm() > 0.f && params.target_up.norm() > 0.f) {
       const Eigen::Vector3f turned =
           (refined.transform.topLeftCorner<3, 3>() * params.source_up).normalized();
       const float cosine = turned.dot(params.target_up.normalized());
       if (cosine < std::cos(params.max_tilt_degrees * static_cast<float>(M_PI / 180.0)))
-        continue;
+        return;
     }
     if (refined.inliers.size() > match.inliers.size() ||
         (refined.inliers.size() == match.inliers.size() && refined.inlier_rms < match.inlier_rms)) {
       match.transform = refined.transform;
       match.inliers = std::move(refined.inliers);
       match.inlier_rms = refined.inlier_rms;
-      match.votes = c.votes;
+      match.votes = votes;
+      match.from_guess = votes < 0;
     }
-  }
+  };
+  if (guess)
+    verify(*guess, -1);
+  for (const Candidate& c : best)
+    verify(similarityOf(source, target.points(),
+                        hashedPairs(target, table, source, usable, compatible,
+                                    source_bases[c.source_basis], c.target_basis)),
+           c.votes);
+  if (match.from_guess)
+    match.votes = 0;
   match.scale = similarityScale(match.transform);
   if (match.inliers.empty()) {
     match.error = "none of the best-voted basis pairs refined to a match with inliers (within "

@@ -8,6 +8,8 @@
 #include <pcl/ibs/registration/geometric_hashing_core.h>
 #include <pcl/registration/registration.h>
 
+#include <algorithm>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,8 +39,29 @@ namespace ibs {
  *
  * Costs: the feature compatibility is a source x target table of bytes; the hash table has an
  * entry per target basis and target point within its radius (200 points, 3000 bases: 170 000).
- * Meant for hundreds to a few thousand points per side. The alignment guess is not used (as in
- * SampleConsensusInitialAlignment): the hashed basis pairs are the starts.
+ * Meant for hundreds to a few thousand points per side.
+ *
+ * Registration's parameters, as PCL's SampleConsensusInitialAlignment and ICP read them:
+ * - the guess of align(output, guess), unless it is the identity (within 1 %, as SAC-IA tests
+ *   it), is the first hypothesis: refined and scored as the hashed basis pairs are, and kept
+ *   when none of them scores better (getMatch().from_guess), also when no basis pair got a vote;
+ * - setMaximumIterations: the number of source bases sampled and voted with (one hypothesis
+ *   each, as SAC-IA's iterations are samples; default 500, the same as setMaxSourceBases);
+ * - setTransformationEpsilon / setTransformationRotationEpsilon: the least-squares refinement of
+ *   each start stops when the change of the transform between two rounds is that small
+ *   (squared translation, rotation cosine; default 0: at a fixed point or after
+ *   setRefinementIterations rounds);
+ * - setMaxCorrespondenceDistance: the inlier distance (below);
+ * - getCorrespondences(): the inliers of the final transformation, source index -> nearest
+ *   compatible target index within the inlier distance, distance squared (as PCL's
+ *   CorrespondenceEstimation stores it).
+ *
+ * One kd-tree per target: Registration's own (built by align() when the target changes) serves
+ * the verification, getFitnessScore and the correspondences. Hash tables are kept per seed for
+ * the current target and table parameters (basis sampling, quantisation): a seed used before
+ * reuses its table (getHashTableBuilds counts the builds); setInputTarget or a table parameter
+ * drops them. The cache knows the target by its pointer, as Registration's kd-tree does: after
+ * changing the points behind it, call setInputTarget again.
  *
  * PCL 1.13's Registration::align compiles only with one point type for both sides;
  * precompiled: PointXYZ, PointNormal, IBSSample.
@@ -61,12 +84,15 @@ public:
   GeometricHashingRegistration() {
     Base::reg_name_ = "GeometricHashingRegistration";
     Base::corr_dist_threshold_ = 0.; // automatic: see setMaxCorrespondenceDistance
+    Base::max_iterations_ = 500;     // source bases
   }
 
-  /** The target; its hash table is rebuilt on the next align(). */
+  /** The target (refused, as by Registration, when empty); its neighbours and hash tables are
+   * built again by the next align(). */
   void setInputTarget(const PointCloudTargetConstPtr& cloud) override {
     Base::setInputTarget(cloud);
-    table_ready_ = false;
+    if (Base::target_ == cloud)
+      dropTarget();
   }
 
   /** One feature per source point (as many as the source cloud), through `representation`
@@ -95,9 +121,11 @@ public:
   /** Target bases hashed (default 3000). */
   void setMaxTargetBases(std::size_t n) { setTableParameter(params_.max_target_bases, n); }
   std::size_t getMaxTargetBases() const { return params_.max_target_bases; }
-  /** Source bases voted with (default 500). */
-  void setMaxSourceBases(std::size_t n) { params_.max_source_bases = n; }
-  std::size_t getMaxSourceBases() const { return params_.max_source_bases; }
+  /** Source bases voted with (default 500): Registration's setMaximumIterations. */
+  void setMaxSourceBases(std::size_t n) { Base::setMaximumIterations(static_cast<int>(n)); }
+  std::size_t getMaxSourceBases() const {
+    return static_cast<std::size_t>(std::max(0, Base::max_iterations_));
+  }
   /** Basis vertices are a point and two of its k nearest neighbours (default 24). */
   void setBasisNeighbours(int k) { setTableParameter(params_.basis_neighbours, k); }
   int getBasisNeighbours() const { return params_.basis_neighbours; }
@@ -134,8 +162,9 @@ public:
     params_.max_tilt_degrees = max_degrees;
   }
   float getMaxScale() const { return params_.max_scale; }
-  /** Seed of the basis sampling (target bases from seed, source bases from seed + 1). */
-  void setSeed(unsigned seed) { setTableParameter(params_.seed, seed); }
+  /** Seed of the basis sampling (target bases from seed, source bases from seed + 1); the
+   * target's table for a seed is built once and kept (see above). */
+  void setSeed(unsigned seed) { params_.seed = seed; }
   unsigned getSeed() const { return params_.seed; }
   // setMaxCorrespondenceDistance (Registration's) is the inlier distance in target units;
   // 0, the default here, means 1.5 x the target's median nearest-neighbour spacing.
@@ -148,9 +177,13 @@ public:
   float getFinalScale() const { return match_.scale; }
   /** The whole outcome of the last align(): votes, bases sampled and rejected, RMS. */
   const GeometricHashingMatch& getMatch() const { return match_; }
-  /** The target's hash table (built by the first align() after the target or a table
-   * parameter changed). */
-  const GeometricHashTable& getHashTable() const { return target_table_.table(); }
+  /** The (source, target) inlier pairs of the final transformation as PCL correspondences. */
+  const pcl::Correspondences& getCorrespondences() const { return *Base::correspondences_; }
+  /** The target's hash table for the current seed (empty before an align() built it). */
+  const GeometricHashTable& getHashTable() const;
+  /** Hash tables built since construction: a new (target, seed, table parameters) builds one,
+   * a seed seen before with the same target and parameters reuses it. */
+  std::size_t getHashTableBuilds() const { return table_builds_; }
   /** Why the last align() did not converge (empty if it did). */
   const std::string& getLastError() const { return error_; }
 
@@ -161,14 +194,22 @@ private:
   template <typename T, typename V>
   void setTableParameter(T& parameter, const V& value) {
     parameter = value;
-    table_ready_ = false;
+    tables_.clear();
+  }
+  void dropTarget() {
+    neighbours_tree_.reset();
+    tables_.clear();
   }
   bool fail(const std::string& reason);
+  /** The neighbours (over Registration's kd-tree) and the current seed's table. */
+  const GeometricHashTable* prepareTarget();
 
   GeometricHashingParameters params_;
   FeatureVectors source_features_, target_features_;
-  HashedTarget target_table_;
-  bool table_ready_ = false;
+  TargetNeighbours neighbours_;
+  typename Base::KdTreePtr neighbours_tree_; ///< the tree neighbours_ searches (null: not built)
+  std::map<unsigned, GeometricHashTable> tables_; ///< by seed
+  std::size_t table_builds_ = 0;
   GeometricHashingMatch match_;
   pcl::Indices inliers_;
   std::string error_;

@@ -8,13 +8,13 @@
 #include <pcl/ibs/registration/feature_vectors.h>
 #include <pcl/ibs/registration/geometric_hash_table.h>
 #include <pcl/ibs/registration/similarity_basis.h>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_types.h>
+#include <pcl/types.h>
 
 #include <Eigen/Core>
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <utility>
@@ -59,6 +59,10 @@ struct GeometricHashingParameters {
   Eigen::Vector3f target_up = Eigen::Vector3f::Zero();
   float max_tilt_degrees = 180.f;
   unsigned seed = 0;
+  /// The refinement of a start stops when the change of the transform between two rounds is
+  /// small in PCL's sense (smallTransformationChange: squared translation, rotation cosine);
+  /// 0, the default, leaves only the fixed point and refinement_iterations to stop it.
+  double transformation_epsilon = 0.0, transformation_rotation_epsilon = 0.0;
 };
 
 /** Whether source point s and target point t have compatible features. */
@@ -79,39 +83,42 @@ private:
   std::vector<std::uint8_t> compatible_, any_;
 };
 
-/** The target's points with a kd-tree: the nearest compatible neighbours that verification
- * pairs source points with, and the spacing that sets the default inlier distance. */
+/** The k nearest target points of q, nearest first: indices into the target's points and squared
+ * distances; returns how many were found. */
+using NearestTargetSearch = std::function<int(const Eigen::Vector3f& q, int k,
+                                              pcl::Indices& indices, std::vector<float>& sqr)>;
+
+/** The target's points with a nearest-neighbour search: the nearest compatible neighbours that
+ * verification pairs source points with, and the spacing that sets the default inlier distance. */
 class TargetNeighbours {
 public:
   static constexpr int kCompatibleNeighbours = 8;
 
-  /** False if the target has fewer than 3 finite points. */
+  /** With a kd-tree of its own over the finite points. False if fewer than 3 are finite. */
   bool build(const std::vector<Eigen::Vector3f>& points);
+  /** With the caller's search over the same points (a kd-tree it has already, so the target is
+   * not indexed twice); it must skip non-finite points. False if fewer than 3 are finite. */
+  bool build(const std::vector<Eigen::Vector3f>& points, NearestTargetSearch search);
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
   /** Target point nearest to q among its kCompatibleNeighbours nearest that is compatible
    * with source point s (by `compatible`) and within `radius`; -1 if none. */
   int nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
                         const FeatureCompatibility& compatible, float radius) const;
+  /** The nearest target point of q and its squared distance; -1 if none. */
+  int nearest(const Eigen::Vector3f& q, float& sqr_distance) const;
   /** Median distance of a target point to its nearest neighbour. */
   float medianSpacing() const { return spacing_; }
 
 private:
   std::vector<Eigen::Vector3f> points_;
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
-  std::vector<int> tree_to_point_;
+  NearestTargetSearch search_;
   float spacing_ = 0.f;
 };
 
-/** The target side, prepared once: its neighbours for verification and its hash table. */
-class HashedTarget : public TargetNeighbours {
-public:
-  /** False if the target has fewer than 3 finite points or no usable basis. */
-  bool build(const std::vector<Eigen::Vector3f>& points, const GeometricHashingParameters& params);
-  const GeometricHashTable& table() const { return table_; }
-
-private:
-  GeometricHashTable table_;
-};
+/** The target's hash table for params' seed, basis sampling and quantisation: the bases drawn
+ * with std::mt19937(params.seed) among the finite points (empty if none is usable). */
+GeometricHashTable hashTarget(const std::vector<Eigen::Vector3f>& points,
+                              const GeometricHashingParameters& params);
 
 struct GeometricHashingMatch {
   bool found = false;
@@ -122,8 +129,10 @@ struct GeometricHashingMatch {
   int votes = 0;                            ///< votes of the basis pair it came from
   std::size_t source_bases = 0;             ///< source bases sampled
   std::size_t rejected_bases =
-      0;             ///< source bases with no shape- and feature-compatible target basis
-  std::string error; ///< why not found
+      0;                       ///< source bases with no shape- and feature-compatible target basis
+  std::string error;           ///< why not found
+  bool from_guess = false;     ///< the refined guess beat every hashed basis pair
+  float inlier_distance = 0.f; ///< the inlier distance used (params' or the automatic one)
 };
 
 /** Nearest compatible target point of every usable source point (usable[p] != 0) moved by t,
@@ -144,18 +153,26 @@ struct RefinedSimilarity {
  * Least-squares refinement of a similarity `start` (the verification of matchGeometricHashing,
  * public so that other estimators of the start can end the same way): up to `iterations` rounds
  * of Umeyama with scaling on nearestCompatiblePairs, the radius shrinking from 4 to 1 times
- * inlier_distance, then the inliers at inlier_distance. Returns `start` when no round had 3 pairs.
+ * inlier_distance, then the inliers at inlier_distance. Once the radius is inlier_distance it
+ * stops at a fixed point or when smallTransformationChange(next * current^-1,
+ * transformation_epsilon, rotation_epsilon) holds. Returns `start` when no round had 3 pairs.
  */
 RefinedSimilarity
 refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector3f>& source,
                  const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
-                 const Eigen::Matrix4f& start, float inlier_distance, int iterations);
+                 const Eigen::Matrix4f& start, float inlier_distance, int iterations,
+                 double transformation_epsilon = 0.0, double rotation_epsilon = 0.0);
 
-/** Matches `source` to the prepared target. */
-GeometricHashingMatch matchGeometricHashing(const HashedTarget& target,
+/** Matches `source` to the target (its neighbours and its hash table for params). With a
+ * `guess`, the guess is the first start verified: refined and scored as the hashed basis pairs
+ * are (inliers, then their RMS), and kept if none does better, even when no basis pair got a
+ * vote. At most params.max_source_bases source bases are sampled and voted with. */
+GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
+                                            const GeometricHashTable& table,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
-                                            const GeometricHashingParameters& params);
+                                            const GeometricHashingParameters& params,
+                                            const Eigen::Matrix4f* guess = nullptr);
 
 } // namespace ibs
 } // namespace pcl

@@ -15,13 +15,55 @@ bool GeometricHashingRegistration<PointSource, PointTarget, Scalar>::fail(
 }
 
 template <typename PointSource, typename PointTarget, typename Scalar>
+const GeometricHashTable&
+GeometricHashingRegistration<PointSource, PointTarget, Scalar>::getHashTable() const {
+  static const GeometricHashTable none;
+  const auto it = tables_.find(params_.seed);
+  return it == tables_.end() ? none : it->second;
+}
+
+template <typename PointSource, typename PointTarget, typename Scalar>
+const GeometricHashTable*
+GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() {
+  if (neighbours_tree_ != Base::tree_) { // a new target or search method: new neighbours
+    tables_.clear();
+    const PointCloudTarget& target = *Base::target_;
+    std::vector<Eigen::Vector3f> points(target.size());
+    for (std::size_t i = 0; i < target.size(); ++i)
+      points[i] = target[i].getVector3fMap();
+    // Registration's kd-tree, which align() has just built on the target: the target is
+    // indexed once (it skips non-finite points and answers with target indices).
+    const typename Base::KdTreePtr tree = Base::tree_;
+    const bool built = neighbours_.build(
+        points, [tree](const Eigen::Vector3f& q, int k, pcl::Indices& nn, std::vector<float>& sqr) {
+          PointTarget p{};
+          p.x = q.x();
+          p.y = q.y();
+          p.z = q.z();
+          return tree->nearestKSearch(p, k, nn, sqr);
+        });
+    if (!built)
+      return nullptr;
+    neighbours_tree_ = tree;
+  }
+  auto it = tables_.find(params_.seed);
+  if (it == tables_.end()) {
+    constexpr std::size_t kMaxCachedTables = 8; // seeds kept per target
+    if (tables_.size() >= kMaxCachedTables)
+      tables_.clear();
+    it = tables_.emplace(params_.seed, hashTarget(neighbours_.points(), params_)).first;
+    ++table_builds_;
+  }
+  return it->second.empty() ? nullptr : &it->second;
+}
+
+template <typename PointSource, typename PointTarget, typename Scalar>
 void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTransformation(
     PointCloudSource& output, const Matrix4& guess) {
-  // The hashed basis pairs are the start: a guess has no use here (as in SAC-IA).
-  (void)guess;
   error_.clear();
   match_ = GeometricHashingMatch();
   inliers_.clear();
+  Base::correspondences_->clear();
   const auto& indices = *Base::indices_;
   const PointCloudTarget& target = *Base::target_;
   if (indices.size() < 3 || target.size() < 3) {
@@ -45,15 +87,10 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
     return;
   }
 
-  if (!table_ready_) {
-    std::vector<Eigen::Vector3f> points(target.size());
-    for (std::size_t i = 0; i < target.size(); ++i)
-      points[i] = target[i].getVector3fMap();
-    if (!target_table_.build(points, params_)) {
-      fail("the target has no usable basis (too few finite points or all triangles degenerate)");
-      return;
-    }
-    table_ready_ = true;
+  const GeometricHashTable* table = prepareTarget();
+  if (!table) {
+    fail("the target has no usable basis (too few finite points or all triangles degenerate)");
+    return;
   }
 
   // The core sees the source points in the order of indices_; features by original index.
@@ -75,14 +112,26 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
 
   GeometricHashingParameters params = params_;
   params.inlier_distance = static_cast<float>(Base::corr_dist_threshold_);
-  match_ = matchGeometricHashing(target_table_, source, compatible, params);
+  params.max_source_bases = static_cast<std::size_t>(std::max(0, Base::max_iterations_));
+  params.transformation_epsilon = Base::transformation_epsilon_;
+  params.transformation_rotation_epsilon = Base::transformation_rotation_epsilon_;
+  // The guess is the first hypothesis unless it is the identity (SAC-IA's test).
+  const Eigen::Matrix4f start = guess.template cast<float>();
+  const bool scored = !guess.isApprox(Matrix4::Identity(), static_cast<Scalar>(0.01));
+  match_ = matchGeometricHashing(neighbours_, *table, source, compatible, params,
+                                 scored ? &start : nullptr);
+  Base::nr_iterations_ = static_cast<int>(match_.source_bases);
   if (!match_.found) {
     fail(match_.error);
     return;
   }
   for (auto& pair : match_.inliers) {
+    const float sqr = (match_.transform.topLeftCorner<3, 3>() * source[pair.first] +
+                       match_.transform.topRightCorner<3, 1>() - neighbours_.points()[pair.second])
+                          .squaredNorm();
     pair.first = indices[pair.first];
     inliers_.push_back(pair.first);
+    Base::correspondences_->emplace_back(pair.first, pair.second, sqr);
   }
   Base::final_transformation_ = Base::transformation_ = match_.transform.template cast<Scalar>();
   transformRegisteredOutput(output, Base::final_transformation_);
