@@ -25,74 +25,11 @@ using pcl_ibs_test::bunnyMesh;
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 using ICP = pcl::ibs::DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>;
 
-const pcl::ibs::ObjectSurface& bunnySurface() {
-  static const auto surface = pcl::ibs::ObjectSurface::fromMesh(bunnyMesh());
-  return *surface;
-}
-
-struct Trial {
-  Cloud::Ptr source;           ///< feature points, in the source frame
-  std::vector<float> original; ///< their distances from the object, source units
-  Eigen::Matrix4f truth;       ///< source -> object, a similarity
-  Eigen::Matrix4f guess;       ///< the truth, perturbed
-  std::size_t true_points = 0; ///< the first ones; the rest have wrong distances
-  float diameter = 0.f;        ///< of the object
-};
-
-/**
- * 240 points off the bunny's surface (along the normal, 2-12 % of its diameter out, as IBS
- * points lie between objects), only those below a random plane (60 %: the side facing another
- * object), d_original their exact distance from the mesh; then `outlier_fraction` more points
- * with random distances. All moved by the inverse of a random similarity (scale 0.5-2); the
- * guess is the similarity perturbed by a rotation of up to max_deg about the object's centre and
- * a shift of up to max_shift diameters.
- */
+using pcl_ibs_test::bunnySurface;
+using Trial = pcl_ibs_test::DistanceTrial; // the problem: see makeDistanceTrial
+using pcl_ibs_test::placementError;
 Trial makeTrial(unsigned seed, float max_deg, float max_shift, float outlier_fraction) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> unit(0.f, 1.f);
-  std::normal_distribution<float> gauss;
-  const auto surface = pcl_ibs_test::sampleWithNormals(bunnyMesh(), 240, seed);
-  Trial trial;
-  trial.diameter = pcl_ibs_test::diameterOf(surface);
-  const std::vector<bool> part_of = pcl_ibs_test::belowRandomPlane(surface, 0.6f, rng);
-  Cloud object_frame;
-  for (std::size_t i = 0; i < surface.size(); ++i)
-    if (part_of[i]) {
-      const Eigen::Vector3f q = surface[i].getVector3fMap() + (0.02f + 0.1f * unit(rng)) *
-                                                                  trial.diameter *
-                                                                  surface[i].getNormalVector3fMap();
-      object_frame.push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
-      trial.original.push_back(bunnySurface().nearest(q).distance);
-    }
-  trial.true_points = object_frame.size();
-  const auto outliers = static_cast<std::size_t>(outlier_fraction * trial.true_points);
-  for (std::size_t i = 0; i < outliers; ++i) {
-    object_frame.push_back(object_frame[i]);
-    trial.original.push_back(0.15f * trial.diameter * unit(rng));
-  }
-
-  trial.truth = pcl_ibs_test::randomSimilarity(rng, 0.5f, 2.f, trial.diameter);
-  trial.source = pcl::make_shared<Cloud>();
-  pcl::transformPointCloud(object_frame, *trial.source, Eigen::Matrix4f(trial.truth.inverse()));
-  const float s = static_cast<float>(pcl_ibs_test::scaleOf(trial.truth));
-  for (float& d : trial.original)
-    d /= s;
-
-  const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
-  const Eigen::Vector3f centre = bunnySurface().bounds().center();
-  Eigen::Affine3f perturb = Eigen::Translation3f(centre) *
-                            Eigen::AngleAxisf(max_deg * unit(rng) * float(M_PI) / 180.f, axis) *
-                            Eigen::Translation3f(-centre);
-  const Eigen::Vector3f shift = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
-  perturb.pretranslate(max_shift * unit(rng) * trial.diameter * shift);
-  trial.guess = perturb.matrix() * trial.truth;
-  return trial;
-}
-
-/** Placement error over the points with true distances, in object diameters. */
-double placementError(const Trial& trial, const Eigen::Matrix4f& found) {
-  return pcl_ibs_test::placementRms(*trial.source, trial.true_points, found, trial.truth) /
-         trial.diameter;
+  return pcl_ibs_test::makeDistanceTrial(seed, max_deg, max_shift, outlier_fraction);
 }
 
 struct Outcome {
@@ -190,8 +127,37 @@ TEST(DistanceFieldICP, FitnessIsTheDistanceDifferenceOfTheFinalPose) {
   for (std::size_t i = 0; i < aligned.size(); ++i)
     diff += std::abs(bunnySurface().nearest(aligned[i].getVector3fMap()).distance -
                      s * trial.original[i]);
-  EXPECT_NEAR(icp->getFitnessScore(), diff, 1e-3 * diff + 1e-6);
+  EXPECT_NEAR(icp->getDistanceFieldError(), diff, 1e-3 * diff + 1e-6);
   EXPECT_NE(icp->getStopReason(), ICP::StopReason::FAILED);
+}
+
+TEST(DistanceFieldICP, TransformationEpsilonStopsOnASmallChange) {
+  // PCL's meaning: stop when the change of the transform between two iterations moves less
+  // than sqrt(epsilon) (and turns less than the rotation epsilon allows).
+  const Trial trial = makeTrial(6, 10.f, 0.03f, 0.f);
+  ICP icp;
+  icp.setInputTargetMesh(bunnyMesh());
+  icp.setInputSource(trial.source);
+  icp.setOriginalDistances(trial.original);
+  Cloud aligned;
+  icp.align(aligned, trial.guess);
+  ASSERT_TRUE(icp.hasConverged());
+  const int full = icp.getIterations();
+  const Eigen::Matrix4f full_pose = icp.getFinalTransformation();
+  icp.setTransformationEpsilon(1e6 * trial.diameter * trial.diameter); // any step is small
+  icp.setTransformationRotationEpsilon(1e-9); // cosine > 0: any turn under 90 degrees
+  icp.align(aligned, trial.guess);
+  EXPECT_EQ(icp.getIterations(), 1);
+  EXPECT_EQ(icp.getStopReason(), ICP::StopReason::SMALL_TRANSFORMATION);
+  icp.setTransformationEpsilon(1e-4 * trial.diameter * trial.diameter); // a step of 1 %
+  icp.setTransformationRotationEpsilon(0.0);                            // PCL's 0.99999
+  icp.align(aligned, trial.guess);
+  std::printf("iterations: %d without epsilon, %d with a 1 %%-of-diameter epsilon\n", full,
+              icp.getIterations());
+  EXPECT_GT(icp.getIterations(), 1);
+  EXPECT_LT(icp.getIterations(), full);
+  EXPECT_LT(placementError(trial, icp.getFinalTransformation()),
+            placementError(trial, full_pose) + 0.02);
 }
 
 TEST(DistanceFieldICP, EstimateScaleCorrectsAGuessWhoseScaleIsOff) {
@@ -362,12 +328,29 @@ TEST(DistanceFieldICP, BadInputFailsCleanly) {
     EXPECT_FALSE(icp.hasConverged());
     EXPECT_NE(icp.getLastError().find("original distances"), std::string::npos);
   }
-  { // an empty mesh
+  { // an empty mesh: refused before PCL's converter sees it (it would bind &data[0] of an
+    // empty vector)
     ICP icp;
     icp.setInputSource(trial.source);
     icp.setOriginalDistances(trial.original);
     icp.setInputTargetMesh(pcl::PolygonMesh());
+    EXPECT_NE(icp.getLastError().find("no points"), std::string::npos) << icp.getLastError();
     icp.align(aligned);
     EXPECT_FALSE(icp.hasConverged());
+  }
+  { // vertices without x, y, z fields, and a short buffer
+    pcl::PolygonMesh fieldless = bunnyMesh();
+    fieldless.cloud.fields.clear();
+    pcl::PolygonMesh short_data = bunnyMesh();
+    short_data.cloud.data.resize(short_data.cloud.data.size() / 2);
+    for (const auto* mesh : {&fieldless, &short_data}) {
+      ICP icp;
+      icp.setInputSource(trial.source);
+      icp.setOriginalDistances(trial.original);
+      icp.setInputTargetMesh(*mesh);
+      EXPECT_NE(icp.getLastError().find("cannot be read"), std::string::npos) << icp.getLastError();
+      icp.align(aligned);
+      EXPECT_FALSE(icp.hasConverged());
+    }
   }
 }

@@ -212,7 +212,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     pose.placement = icp.getFinalTransformation().inverse();
     pose.scale = similarityScale(pose.placement);
     pose.tilt = tiltDegrees(pose.placement, candidate.up(), scene_up);
-    pose.error = icp.getFitnessScore() * pose.scale; // candidate units -> scene units
+    pose.error = icp.getDistanceFieldError() * pose.scale; // candidate units -> scene units
     pose.inliers = hashing.getInliers().size();
     Pose& best = pose.tilt <= params.upright_degrees ? upright_pose : tilted_pose;
     if (!best.found || pose.error < best.error)
@@ -223,7 +223,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     if (upright_pose.found && upright_pose.error < params.good_fit_error * fit.original_distance)
       break; // nothing better to find
     ++fit.attempts;
-    // A new seed draws new bases (and rebuilds the table); the first attempt reuses the table.
+    // A new seed draws new bases: its hash table is built once and kept for the next candidates.
     const unsigned seed = params.seed + 7919u * static_cast<unsigned>(attempt);
     if (hashing.getSeed() != seed)
       hashing.setSeed(seed);

@@ -52,7 +52,7 @@ Eigen::Matrix4f keepDistances(const pcl::PointCloud<pcl::ibs::IBSSample>& sample
   icp.align(aligned, guess);
   if (!icp.hasConverged())
     throw std::runtime_error(icp.getLastError());
-  mean_distance_error = icp.getMeanDistanceError(); // getFitnessScore(): their sum (eq. 6.2)
+  mean_distance_error = icp.getMeanDistanceError(); // getDistanceFieldError(): their sum (eq. 6.2)
   return icp.getFinalTransformation();
 }
 // </snippet:registration>

@@ -207,4 +207,57 @@ double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found) {
   return placementRms(*trial.source, trial.true_points, found, trial.truth);
 }
 
+const pcl::ibs::ObjectSurface& bunnySurface() {
+  static const auto surface = pcl::ibs::ObjectSurface::fromMesh(bunnyMesh());
+  return *surface;
+}
+
+DistanceTrial makeDistanceTrial(unsigned seed, float max_deg, float max_shift,
+                                float outlier_fraction) {
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.f, 1.f);
+  std::normal_distribution<float> gauss;
+  const auto surface = sampleWithNormals(bunnyMesh(), 240, seed);
+  DistanceTrial trial;
+  trial.diameter = diameterOf(surface);
+  const std::vector<bool> part_of = belowRandomPlane(surface, 0.6f, rng);
+  Cloud object_frame;
+  for (std::size_t i = 0; i < surface.size(); ++i)
+    if (part_of[i]) {
+      const Eigen::Vector3f q = surface[i].getVector3fMap() + (0.02f + 0.1f * unit(rng)) *
+                                                                  trial.diameter *
+                                                                  surface[i].getNormalVector3fMap();
+      object_frame.push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+      trial.original.push_back(bunnySurface().nearest(q).distance);
+    }
+  trial.true_points = object_frame.size();
+  const auto outliers = static_cast<std::size_t>(outlier_fraction * trial.true_points);
+  for (std::size_t i = 0; i < outliers; ++i) {
+    object_frame.push_back(object_frame[i]);
+    trial.original.push_back(0.15f * trial.diameter * unit(rng));
+  }
+
+  trial.truth = randomSimilarity(rng, 0.5f, 2.f, trial.diameter);
+  trial.source = pcl::make_shared<Cloud>();
+  pcl::transformPointCloud(object_frame, *trial.source, Eigen::Matrix4f(trial.truth.inverse()));
+  const float s = static_cast<float>(scaleOf(trial.truth));
+  for (float& d : trial.original)
+    d /= s;
+
+  const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  const Eigen::Vector3f centre = bunnySurface().bounds().center();
+  Eigen::Affine3f perturb = Eigen::Translation3f(centre) *
+                            Eigen::AngleAxisf(max_deg * unit(rng) * float(M_PI) / 180.f, axis) *
+                            Eigen::Translation3f(-centre);
+  const Eigen::Vector3f shift = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  perturb.pretranslate(max_shift * unit(rng) * trial.diameter * shift);
+  trial.guess = perturb.matrix() * trial.truth;
+  return trial;
+}
+
+double placementError(const DistanceTrial& trial, const Eigen::Matrix4f& found) {
+  return placementRms(*trial.source, trial.true_points, found, trial.truth) / trial.diameter;
+}
+
 } // namespace pcl_ibs_test

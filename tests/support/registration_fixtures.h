@@ -2,6 +2,7 @@
 // Inputs whose registration is known: points sampled from a real mesh (the Stanford bunny),
 // moved by a seeded random similarity, cut to a part, with outliers.
 #include <pcl/PolygonMesh.h>
+#include <pcl/ibs/object_surface.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -68,5 +69,34 @@ BunnyTrial makeBunnyTrial(unsigned seed, std::size_t source_samples = 220);
 /** RMS distance (target units) between where `found` and the truth put the source's surface
  * points. */
 double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found);
+
+/** The bunny mesh's exact surface (ObjectSurface), built once. */
+const pcl::ibs::ObjectSurface& bunnySurface();
+
+/** A distance-field ICP problem on the bunny, answer known (test_distance_field_icp,
+ * test_registration_contract). */
+struct DistanceTrial {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr source; ///< feature points, in the source frame
+  std::vector<float> original;                ///< their distances from the object, source units
+  Eigen::Matrix4f truth;                      ///< source -> object, a similarity
+  Eigen::Matrix4f guess;                      ///< the truth, perturbed
+  std::size_t true_points = 0;                ///< the first ones; the rest have wrong distances
+  float diameter = 0.f;                       ///< of the object
+};
+
+/**
+ * 240 points off the bunny's surface (along the normal, 2-12 % of its diameter out, as IBS
+ * points lie between objects), only those below a random plane (60 %: the side facing another
+ * object), d_original their exact distance from the mesh; then `outlier_fraction` more points
+ * with random distances. All moved by the inverse of a random similarity (scale 0.5-2); the
+ * guess is the similarity perturbed by a rotation of up to max_deg about the object's centre and
+ * a shift of up to max_shift diameters.
+ */
+DistanceTrial makeDistanceTrial(unsigned seed, float max_deg, float max_shift,
+                                float outlier_fraction);
+
+/** Placement error of a DistanceTrial over the points with true distances, in object
+ * diameters. */
+double placementError(const DistanceTrial& trial, const Eigen::Matrix4f& found);
 
 } // namespace pcl_ibs_test

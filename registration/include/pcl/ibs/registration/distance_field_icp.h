@@ -29,9 +29,20 @@ namespace ibs {
  * v' = v + (d_original - d_current) g(v) (eq. 6.3: toward the object where it is too far, away
  * where too near), fits the rigid motion taking the points to their goals (eq. 6.4-6.5, SVD) and
  * applies it. It stops when no point moves more than setMinUpdate x the object's bounding
- * diagonal, when the mean distance error falls under setDistanceErrorThreshold, or after
- * setMaximumIterations rounds. getFitnessScore() is diff(d_current, d_original) of eq. 6.2, the
- * sum of |d_current - d_original| over the points, at the final pose.
+ * diagonal, when the mean distance error falls under setDistanceErrorThreshold, when the change
+ * of the transform between two iterations is under setTransformationEpsilon (squared
+ * translation, and setTransformationRotationEpsilon as a cosine, PCL's ICP test; 0, the
+ * default, turns it off), or after setMaximumIterations rounds (default 100).
+ * getDistanceFieldError() is diff(d_current, d_original) of eq. 6.2, the sum of |d_current -
+ * d_original| over the points, at the final pose; getFitnessScore(max_range) stays
+ * Registration's (mean squared distance to the nearest target point), the same number through
+ * a pcl::Registration pointer or this class.
+ *
+ * Source points with a non-finite coordinate or original distance are skipped (left out of the
+ * fit and of eq. 6.2; moved, as NaN, into the output); at least 3 must remain.
+ * getCorrespondences() holds, for each point used, its nearest target point at the final pose
+ * when within setMaxCorrespondenceDistance (default: any), through Registration's kd-tree, the
+ * one kd-tree of the target (a cloud target also gets the distance field's own hierarchy).
  *
  * The guess of align(output, guess) may be a similarity (geometric hashing's result): its scale
  * stays fixed, the original distances are scaled with it, and the motion found is composed with
@@ -54,20 +65,33 @@ public:
   using ConstPtr = std::shared_ptr<const DistanceFieldICP<PointSource, PointTarget, Scalar>>;
 
   /** Why the last align() stopped. */
-  enum class StopReason { NOT_RUN, SMALL_UPDATE, SMALL_DISTANCE_ERROR, MAX_ITERATIONS, FAILED };
+  enum class StopReason {
+    NOT_RUN,
+    SMALL_UPDATE,
+    SMALL_DISTANCE_ERROR,
+    SMALL_TRANSFORMATION, ///< setTransformationEpsilon's test
+    MAX_ITERATIONS,
+    FAILED
+  };
 
   DistanceFieldICP() {
     Base::reg_name_ = "DistanceFieldICP";
     Base::max_iterations_ = 100;
   }
 
-  /** The object as points (distances to the nearest point). */
+  /** The object as points (distances to the nearest point); an empty cloud is refused (PCL_ERROR,
+   * as by Registration) and the previous target kept. */
   void setInputTarget(const PointCloudTargetConstPtr& cloud) override {
     Base::setInputTarget(cloud);
+    if (Base::target_ != cloud)
+      return;
     mesh_surface_.reset();
     field_.reset();
   }
-  /** The object as a mesh (distances to its triangles); its vertices are the target cloud. */
+  /** The object as a mesh (distances to its triangles); its vertices are the target cloud. A
+   * mesh whose vertices cannot be read (no points, no float x/y/z, short data: xyzBlobProblem)
+   * is refused before any PCL converter sees it: PCL_ERROR, getLastError() says why, the
+   * previous target is kept (as Registration::setInputTarget does with an empty cloud). */
   void setInputTargetMesh(const pcl::PolygonMesh& mesh);
   /** The distance field of the last align() (null before). */
   const DistanceField::ConstPtr& getDistanceField() const { return field_; }
@@ -123,12 +147,17 @@ public:
   void setDistanceErrorThreshold(float d) { distance_error_threshold_ = d; }
   float getDistanceErrorThreshold() const { return distance_error_threshold_; }
 
-  /** diff(d_current, d_original) of eq. 6.2 at the final pose (sum over the points). Hides
-   * Registration::getFitnessScore(max_range), the mean squared distance to target points,
-   * which says nothing about distances that are meant to be non-zero. */
-  double getFitnessScore() const { return diff_; }
-  /** diff / number of points. */
+  /** diff(d_current, d_original) of eq. 6.2 at the final pose (sum over the points used), the
+   * error DF-ICP minimises. Registration::getFitnessScore(max_range), the mean squared distance
+   * to target points, says nothing about distances that are meant to be non-zero. */
+  double getDistanceFieldError() const { return diff_; }
+  /** diff / number of points used. */
   double getMeanDistanceError() const { return mean_error_; }
+  /** Source points left out of the last align() (non-finite coordinates or distance). */
+  std::size_t getSkippedPoints() const { return skipped_; }
+  /** For each point used, its nearest target point at the final pose within
+   * setMaxCorrespondenceDistance (distance squared, as PCL's CorrespondenceEstimation). */
+  const pcl::Correspondences& getCorrespondences() const { return *Base::correspondences_; }
   int getIterations() const { return Base::nr_iterations_; }
   StopReason getStopReason() const { return stop_; }
   /** Why the last align() failed (empty if it did not). */
@@ -155,6 +184,7 @@ private:
   float min_update_ = 1e-5f;
   float distance_error_threshold_ = 0.f;
   double diff_ = 0., mean_error_ = 0.;
+  std::size_t skipped_ = 0;
   StopReason stop_ = StopReason::NOT_RUN;
   std::string error_;
 };

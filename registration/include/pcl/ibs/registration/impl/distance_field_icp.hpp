@@ -1,10 +1,12 @@
 #pragma once
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
+#include <pcl/ibs/cloud_blob.h>
 #include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/registration/axis_similarity.h>
 #include <pcl/ibs/registration/distance_field_icp.h>
 #include <pcl/ibs/registration/impl/registered_output.hpp>
+#include <pcl/ibs/registration/transformation_change.h>
 
 #include <Eigen/Geometry>
 
@@ -25,6 +27,13 @@ bool DistanceFieldICP<PointSource, PointTarget, Scalar>::fail(const std::string&
 template <typename PointSource, typename PointTarget, typename Scalar>
 void DistanceFieldICP<PointSource, PointTarget, Scalar>::setInputTargetMesh(
     const pcl::PolygonMesh& mesh) {
+  const std::string problem = xyzBlobProblem(mesh.cloud);
+  if (!problem.empty()) { // PCL's converter would read an empty or short buffer
+    error_ = "the mesh's vertices cannot be read: " + problem;
+    PCL_ERROR("[pcl::ibs::%s::setInputTargetMesh] %s\n", Base::getClassName().c_str(),
+              error_.c_str());
+    return;
+  }
   // Through PointXYZ: fromPCLPointCloud2 straight into a richer type would warn about each of
   // its fields the mesh lacks.
   pcl::PointCloud<pcl::PointXYZ> xyz;
@@ -67,16 +76,24 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
     PointCloudSource& output, const Matrix4& guess) {
   error_.clear();
   diff_ = mean_error_ = 0.;
+  skipped_ = 0;
   Base::nr_iterations_ = 0;
+  Base::correspondences_->clear();
   stop_ = StopReason::NOT_RUN;
-  const auto& indices = *Base::indices_;
-  if (indices.size() < 3) {
-    fail("need at least 3 source points (have " + std::to_string(indices.size()) + ")");
-    return;
-  }
   if (original_.size() != Base::input_->size()) {
     fail(std::to_string(original_.size()) + " original distances for " +
          std::to_string(Base::input_->size()) + " source points");
+    return;
+  }
+  // The points used: finite coordinates and original distance (the others are skipped).
+  pcl::Indices indices;
+  for (const auto i : *Base::indices_)
+    if ((*Base::input_)[i].getVector3fMap().allFinite() && std::isfinite(original_[i]))
+      indices.push_back(i);
+  skipped_ = Base::indices_->size() - indices.size();
+  if (indices.size() < 3) {
+    fail("need at least 3 source points with finite coordinates and distance (have " +
+         std::to_string(indices.size()) + " of " + std::to_string(Base::indices_->size()) + ")");
     return;
   }
   if (!prepareField()) {
@@ -95,7 +112,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
     wanted[i] = scale * original_[indices[i]];
   }
   if (!v.allFinite() || !wanted.allFinite()) {
-    fail("non-finite source points or original distances");
+    fail("the guess is not a finite transformation");
     return;
   }
   const float diagonal = field_->surface()->bounds().diagonal().norm();
@@ -155,11 +172,29 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
       stop_ = StopReason::SMALL_UPDATE;
       break;
     }
+    // The change between two iterations' transforms (motion_k start) (motion_k-1 start)^-1.
+    if (smallTransformationChange(step, Base::transformation_epsilon_,
+                                  Base::transformation_rotation_epsilon_)) {
+      stop_ = StopReason::SMALL_TRANSFORMATION;
+      break;
+    }
   }
   diff_ = diff;
   mean_error_ = diff / v.cols();
   Base::transformation_ = motion.cast<Scalar>();
   Base::final_transformation_ = (motion * start).cast<Scalar>();
+  // Correspondences at the final pose, through Registration's kd-tree of the target.
+  const double max_sqr = Base::corr_dist_threshold_ * Base::corr_dist_threshold_;
+  pcl::Indices nn(1);
+  std::vector<float> sqr(1);
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    PointTarget q{};
+    q.x = v(0, i);
+    q.y = v(1, i);
+    q.z = v(2, i);
+    if (Base::tree_->nearestKSearch(q, 1, nn, sqr) == 1 && sqr[0] <= max_sqr)
+      Base::correspondences_->emplace_back(indices[i], nn[0], sqr[0]);
+  }
   transformRegisteredOutput(output, Base::final_transformation_);
   Base::converged_ = true;
 }
