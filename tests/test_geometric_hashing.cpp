@@ -23,14 +23,7 @@ using pcl_ibs_test::makeBunnyTrial;
 using pcl_ibs_test::placementError;
 
 Registration::Ptr registrationFor(const Trial& trial) {
-  auto reg = pcl::make_shared<Registration>();
-  reg->setInputSource(trial.source);
-  reg->setInputTarget(trial.target);
-  reg->setSourceFeatures(trial.source_features);
-  reg->setTargetFeatures(trial.target_features);
-  reg->setFeatureDistanceThreshold(pcl_ibs_test::kBunnyFeatureDistance);
-  reg->setSeed(7);
-  return reg;
+  return pcl_ibs_test::bunnyHashing(trial);
 }
 
 } // namespace

@@ -59,23 +59,14 @@ template <>
 struct Traits<Hashing> {
   static Problem make() {
     const auto trial = pcl_ibs_test::makeBunnyTrial(7);
-    auto reg = std::make_shared<Hashing>();
-    reg->setInputSource(trial.source);
-    reg->setInputTarget(trial.target);
-    reg->setSourceFeatures(trial.source_features);
-    reg->setTargetFeatures(trial.target_features);
-    reg->setFeatureDistanceThreshold(pcl_ibs_test::kBunnyFeatureDistance);
-    reg->setSeed(7);
-    Problem p;
-    p.reg = reg;
-    p.source = trial.source;
-    p.truth = trial.truth;
-    p.true_points = trial.true_points;
-    p.diameter = trial.diameter;
     Eigen::Vector4f centre;
     pcl::compute3DCentroid(*trial.target, centre);
-    p.near_guess = perturbed(trial.truth, centre.head<3>(), 4.f, 0.02f, trial.diameter);
-    return p;
+    return {pcl_ibs_test::bunnyHashing(trial),
+            trial.source,
+            trial.truth,
+            perturbed(trial.truth, centre.head<3>(), 4.f, 0.02f, trial.diameter),
+            trial.true_points,
+            trial.diameter};
   }
   /** What setMaximumIterations bounds: source bases voted with. */
   static std::size_t tried(Registration& reg) {
@@ -100,14 +91,7 @@ struct Traits<ICP> {
     reg->setOriginalDistances(trial.original);
     // The feature points lie 2-12 % of the diameter off the surface: the nearer ones are inliers.
     reg->setMaxCorrespondenceDistance(0.08 * trial.diameter);
-    Problem p;
-    p.reg = reg;
-    p.source = trial.source;
-    p.truth = trial.truth;
-    p.near_guess = trial.guess;
-    p.true_points = trial.true_points;
-    p.diameter = trial.diameter;
-    return p;
+    return {reg, trial.source, trial.truth, trial.guess, trial.true_points, trial.diameter};
   }
   /** What setMaximumIterations bounds: iterations. */
   static std::size_t tried(Registration& reg) {

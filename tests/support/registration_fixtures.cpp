@@ -207,6 +207,19 @@ double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found) {
   return placementRms(*trial.source, trial.true_points, found, trial.truth);
 }
 
+pcl::ibs::GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>::Ptr
+bunnyHashing(const BunnyTrial& trial) {
+  auto reg =
+      pcl::make_shared<pcl::ibs::GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>>();
+  reg->setInputSource(trial.source);
+  reg->setInputTarget(trial.target);
+  reg->setSourceFeatures(trial.source_features);
+  reg->setTargetFeatures(trial.target_features);
+  reg->setFeatureDistanceThreshold(kBunnyFeatureDistance);
+  reg->setSeed(7);
+  return reg;
+}
+
 const pcl::ibs::ObjectSurface& bunnySurface() {
   static const auto surface = pcl::ibs::ObjectSurface::fromMesh(bunnyMesh());
   return *surface;

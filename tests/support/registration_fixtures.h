@@ -3,6 +3,7 @@
 // moved by a seeded random similarity, cut to a part, with outliers.
 #include <pcl/PolygonMesh.h>
 #include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/registration/geometric_hashing.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -69,6 +70,11 @@ BunnyTrial makeBunnyTrial(unsigned seed, std::size_t source_samples = 220);
 /** RMS distance (target units) between where `found` and the truth put the source's surface
  * points. */
 double placementError(const BunnyTrial& trial, const Eigen::Matrix4f& found);
+
+/** Geometric hashing set up for the trial: its clouds and features, kBunnyFeatureDistance,
+ * seed 7. */
+pcl::ibs::GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>::Ptr
+bunnyHashing(const BunnyTrial& trial);
 
 /** The bunny mesh's exact surface (ObjectSurface), built once. */
 const pcl::ibs::ObjectSurface& bunnySurface();
