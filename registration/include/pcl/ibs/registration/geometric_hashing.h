@@ -84,7 +84,7 @@ public:
   GeometricHashingRegistration() {
     Base::reg_name_ = "GeometricHashingRegistration";
     Base::corr_dist_threshold_ = 0.; // automatic: see setMaxCorrespondenceDistance
-    Base::max_iterations_ = 500;     // source bases
+    Base::max_iterations_ = static_cast<int>(params_.max_source_bases); // the one cap
   }
 
   /** The target (refused, as by Registration, when empty); its neighbours and hash tables are

@@ -29,7 +29,8 @@ struct GeometricHashingParameters {
   /// A basis is a point and two of its this many nearest neighbours (both clouds).
   int basis_neighbours = 24;
   std::size_t max_target_bases = 3000; ///< bases hashed from the target
-  std::size_t max_source_bases = 500;  ///< source bases voted with
+  /// source bases voted with: the default of GeometricHashingRegistration::setMaximumIterations
+  std::size_t max_source_bases = 500;
   /// Two bases may correspond only if their side ratios (SimilarityBasis::shape) differ by at
   /// most this much: a similarity keeps a triangle's shape.
   float shape_tolerance = 0.05f;
