@@ -7,6 +7,7 @@
 #   scripts/bench.sh scf                  # SCF per query point vs rtcIntersect1 per ray
 #   scripts/bench.sh registration         # geometric hashing vs RANSAC on triplets
 #   scripts/bench.sh synthesis            # one new object matched to one side of an example IBS
+#   scripts/bench.sh retrieval            # hierarchy and profiles vs the scene IBS; a query vs 1000 scenes
 # Extra arguments go to the benchmark, e.g.
 #   scripts/bench.sh ibs --benchmark_filter=2obj
 #   scripts/bench.sh ibs --benchmark_out=bench.json --benchmark_out_format=json
@@ -26,9 +27,9 @@ if [[ $# -gt 0 && "$1" != --* ]]; then
   shift
 fi
 case "${which}" in
-ibs | features | classifier | scf | registration | synthesis) ;;
+ibs | features | classifier | scf | registration | synthesis | retrieval) ;;
 *)
-  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration or synthesis)" >&2
+  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration, synthesis or retrieval)" >&2
   exit 2
   ;;
 esac
