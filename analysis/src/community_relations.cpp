@@ -106,10 +106,10 @@ describeCommunities(const IBSMesh& ibs, const pcl::PointCloud<pcl::PointXYZL>& s
   const CommunityIBS pair = communityIBS(ibs, samples, from, to);
   RelationDescriptor d = describeRelation(pair.ibs, pair.samples, 1, 2, up, params);
   const auto a = pointsWithLabel(*pair.samples, 1), b = pointsWithLabel(*pair.samples, 2);
+  // A baseline that cannot be computed (BOX of a community flat along up: no height ratio) stays
+  // empty, and scores 0 in the baseline's s_sr; it must not cost the IBS descriptor its place.
   d.box = boxFeatures(*a, *b, up);
   d.dis_signed = signedDIS(*a, *b, up);
-  if (d.box.empty() || d.dis_signed.empty())
-    throw std::runtime_error("community relation: the box baselines cannot be computed");
   return d;
 }
 

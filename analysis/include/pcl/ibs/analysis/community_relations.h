@@ -48,7 +48,8 @@ bool shareIBS(const IBSMesh& ibs, const std::vector<std::uint32_t>& from,
               const std::vector<std::uint32_t>& to);
 
 /** The descriptor of community `from` with respect to `to` (reference 1, other 2), with the
- * BOX and DISN baselines of their samples filled in.
+ * BOX and DISN baselines of their samples filled in (left empty where they cannot be computed,
+ * e.g. BOX of a community flat along up).
  * \throws std::runtime_error (one line) as describeRelation does. */
 RelationDescriptor describeCommunities(const IBSMesh& ibs,
                                        const pcl::PointCloud<pcl::PointXYZL>& samples,
