@@ -243,3 +243,28 @@ TEST(SceneHierarchy, RefusesSceneWithoutObjects) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(BuildHierarchy, MinRuleNeedsBothSidesToCommit) {
+  // A floor (1) under a table (2) and a bed (3), a cup (4) on the table; W: floor-table 6,
+  // floor-bed 6, table-cup 1, all touching. Out-weights: floor 12, table 7, bed 6, cup 1.
+  // Cup-table: R_ratio(cup, table) = 1, R_ratio(table, cup) = 1/7. Sum: 1 + 1/7 > 0.32, the
+  // cup joins at level 2 on its own commitment; Min: 2/7 < 0.32, it does not. Floor-table
+  // (6/7 and 1/2) and floor-bed (1 and 1/2) pass under both rules.
+  const auto in =
+      matrices({{0, 6, 6, 0}, {6, 0, 0, 1}, {6, 0, 0, 0}, {0, 1, 0, 0}}, {{0, 1}, {0, 2}, {1, 3}});
+  const Hierarchy sum = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum);
+  const Hierarchy min = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Min);
+  expectWellFormed(sum);
+  expectWellFormed(min);
+  EXPECT_EQ(sum.rank(4, 2), 2u);
+  EXPECT_GT(min.rank(4, 2), 2u);
+  EXPECT_EQ(sum.rank(2, 3), 2u);
+  EXPECT_EQ(min.rank(2, 3), 2u);
+  const Eigen::MatrixXd c = pcl::ibs::objectCloseness(in, pcl::ibs::ClosenessRule::Min);
+  EXPECT_NEAR(c(1, 3), 2.0 / 7.0, 1e-12);
+  EXPECT_NEAR(c(0, 1), 1.0, 1e-12);
+}
+
+} // namespace

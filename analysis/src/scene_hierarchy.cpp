@@ -44,7 +44,8 @@ namespace {
 using Level = std::vector<std::vector<std::size_t>>;
 
 /** R_c of the nodes of one level (symmetric, zero diagonal), and M3 (gated by M2) if `gate`. */
-Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, bool gate) {
+Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, bool gate,
+                            ClosenessRule rule) {
   const std::size_t m = nodes.size();
   Eigen::MatrixXd between = Eigen::MatrixXd::Zero(m, m); // W(IBS(g_x, g_y))
   Eigen::MatrixXi touching = Eigen::MatrixXi::Zero(m, m);
@@ -65,8 +66,11 @@ Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, boo
   for (std::size_t x = 0; x < m; ++x)
     for (std::size_t y = 0; y < m; ++y)
       if (x != y && outside(x) > 0.0)
-        closeness(x, y) += between(x, y) / outside(x);    // R_ratio(x, y)
-  closeness = (closeness + closeness.transpose()).eval(); // R_c = R_ratio(x, y) + R_ratio(y, x)
+        closeness(x, y) += between(x, y) / outside(x); // R_ratio(x, y)
+  if (rule == ClosenessRule::Sum)
+    closeness = (closeness + closeness.transpose()).eval(); // R_ratio(x, y) + R_ratio(y, x)
+  else
+    closeness = (2.0 * closeness.cwiseMin(closeness.transpose())).eval();
   if (gate && touching.any())
     closeness = closeness.cwiseProduct(touching.cast<double>());
   return closeness;
@@ -74,14 +78,14 @@ Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, boo
 
 } // namespace
 
-Eigen::MatrixXd objectCloseness(const SceneInteractions& in) {
+Eigen::MatrixXd objectCloseness(const SceneInteractions& in, ClosenessRule rule) {
   Level singles(in.size());
   for (std::size_t i = 0; i < in.size(); ++i)
     singles[i] = {i};
-  return closenessOf(in, singles, false);
+  return closenessOf(in, singles, false, rule);
 }
 
-Hierarchy buildHierarchy(const SceneInteractions& in, double tau) {
+Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule rule) {
   if (!(std::isfinite(tau) && tau >= 0.0 && tau <= 2.0))
     throw std::runtime_error("hierarchy: tau must be in [0, 2] (the closeness R_c is at most 2)");
   const std::size_t n = in.size();
@@ -97,7 +101,7 @@ Hierarchy buildHierarchy(const SceneInteractions& in, double tau) {
   }
   while (nodes.size() > 1) {
     const std::size_t m = nodes.size();
-    const Eigen::MatrixXd closeness = closenessOf(in, nodes, true);
+    const Eigen::MatrixXd closeness = closenessOf(in, nodes, true, rule);
     detail::UnionFind groups(m);
     std::vector<double> formed_at(m, 0.0); // largest joined closeness, per root
     bool joined = false;
@@ -183,12 +187,12 @@ double goodmanKruskalGamma(const Hierarchy& h1, const Hierarchy& h2) {
 }
 
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
-                                      const std::vector<double>& taus) {
+                                      const std::vector<double>& taus, ClosenessRule rule) {
   HierarchyStability s;
   s.taus = taus;
   std::vector<Hierarchy> built;
   for (const double tau : taus)
-    built.push_back(buildHierarchy(interactions, tau));
+    built.push_back(buildHierarchy(interactions, tau, rule));
   double sum = 0.0;
   std::size_t defined = 0;
   s.minimum = std::numeric_limits<double>::quiet_NaN();
@@ -229,7 +233,7 @@ SceneHierarchyResult SceneHierarchy::compute(SceneIBS ibs) const {
   r.ibs = std::move(ibs);
   r.interactions = measureInteractions(std::make_shared<const IBSMesh>(r.ibs.surface->getIBS()),
                                        r.ibs.surface->getSamples(), params_.interactions);
-  r.hierarchy = buildHierarchy(r.interactions, params_.tau);
+  r.hierarchy = buildHierarchy(r.interactions, params_.tau, params_.closeness);
   r.hierarchy_ms = millisecondsSince(start);
   if (progress_)
     progress_(2, 2);

@@ -23,6 +23,7 @@ std::string parametersJson(const IndexParameters& params) {
   const SceneHierarchyParameters& h = c.hierarchy;
   return nlohmann::json({{"tau", h.tau},
                          {"contact_spacings", h.interactions.contact_spacings},
+                         {"closeness", h.closeness == ClosenessRule::Sum ? "sum" : "min"},
                          {"max_depth", c.max_depth},
                          {"description", parametersKey(h.description)}})
       .dump();

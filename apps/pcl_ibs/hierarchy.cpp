@@ -28,6 +28,8 @@ const char* kUsageFormat =
     "  --tau T                 grouping threshold in [0, 2] (default {tau})\n"
     "  --contact-spacings K    objects touch when their closest samples are at most K sample\n"
     "                          spacings apart (default {contact_spacings})\n"
+    "  --closeness sum|min     R_ratio(x, y) + R_ratio(y, x) (eq. 4.1, default), or twice\n"
+    "                          the smaller: both communities must commit\n"
     "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
     "                          display: run under xvfb-run on a machine without one)\n"
     "  --view x,y,z            the picture's direction from the scene toward the camera\n"
@@ -94,7 +96,8 @@ int hierarchy(const Options& opt) {
   const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);
   run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
   run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
-  const pcl::ibs::HierarchyStability stability = pcl::ibs::hierarchyStability(r.interactions);
+  const pcl::ibs::HierarchyStability stability =
+      pcl::ibs::hierarchyStability(r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness);
   run->timings["hierarchy"] = progress.report(
       "hierarchy", r.hierarchy_ms,
       std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
@@ -111,7 +114,7 @@ int hierarchy(const Options& opt) {
   // Every pair of objects that shares IBS: what level 1 of Algorithm 1 compares.
   nlohmann::json pairs = nlohmann::json::array();
   const auto& in = r.interactions;
-  const Eigen::MatrixXd closeness = pcl::ibs::objectCloseness(in);
+  const Eigen::MatrixXd closeness = pcl::ibs::objectCloseness(in, params.closeness);
   for (std::size_t i = 0; i < in.size(); ++i)
     for (std::size_t j = i + 1; j < in.size(); ++j)
       if (std::isfinite(in.gap(i, j)))
@@ -125,6 +128,7 @@ int hierarchy(const Options& opt) {
   out << nlohmann::json(
              {{"scene", run->scene_path},
               {"tau", params.tau},
+              {"closeness_rule", params.closeness == pcl::ibs::ClosenessRule::Sum ? "sum" : "min"},
               {"contact_criterion", "closest samples at most " +
                                         std::to_string(params.interactions.contact_spacings) +
                                         " x the coarser object's sample spacing apart"},
@@ -156,7 +160,7 @@ int runHierarchy(int argc, char** argv) {
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
        {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)}});
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "tau", "contact-spacings", "picture", "view"});
+  valued.insert({"output", "tau", "contact-spacings", "closeness", "picture", "view"});
   valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
 }

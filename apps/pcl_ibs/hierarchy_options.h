@@ -7,7 +7,8 @@
 
 namespace pcl_ibs_cli {
 
-/** --tau and --contact-spacings into `params` (UsageError on values out of range). */
+/** --tau, --contact-spacings and --closeness sum|min into `params` (UsageError on values out
+ * of range). */
 void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params);
 
 } // namespace pcl_ibs_cli

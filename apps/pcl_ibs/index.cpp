@@ -36,6 +36,7 @@ const char* kUsage =
     "  --tau T                 grouping threshold of the hierarchy (default {tau})\n"
     "  --contact-spacings K    contact distance in sample spacings (default "
     "{contact_spacings})\n"
+    "  --closeness sum|min     R_ratio sum (eq. 4.1, default) or twice the smaller\n"
     "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
     "  --threads N             relations described in parallel (default 0 = all "
     "cores)\n"
@@ -250,7 +251,7 @@ int runIndex(int argc, char** argv) {
         std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
       std::freopen("/dev/null", "w", stderr);
     std::set<std::string> valued = sceneValuedOptions();
-    valued.insert({"tau", "contact-spacings", "max-depth", "threads"});
+    valued.insert({"tau", "contact-spacings", "closeness", "max-depth", "threads"});
     std::set<std::string> flags = sceneFlagOptions();
     flags.insert("force");
     return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);

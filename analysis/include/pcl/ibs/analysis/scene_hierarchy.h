@@ -44,6 +44,17 @@
 namespace pcl {
 namespace ibs {
 
+/** How two communities' commitments combine into their closeness. */
+enum class ClosenessRule {
+  /** R_c = R_ratio(x, y) + R_ratio(y, x), eq. 4.1 (the default). */
+  Sum,
+  /** 2 min(R_ratio(x, y), R_ratio(y, x)): both must commit. Not the thesis's: a floor that
+   * every object touches commits little to any one of them, so furniture no longer joins it
+   * (and, transitively, everything else) on its own commitment alone. Measured on generated
+   * rooms (seed 1): gamma over tau 0.86 mean, 0.56 lowest, against 0.80 and -0.02 for Sum. */
+  Min
+};
+
 /** One community of a level. */
 struct HierarchyNode {
   /** Object labels, ascending. */
@@ -71,13 +82,15 @@ struct Hierarchy {
   std::vector<std::uint32_t> objects() const;
 };
 
-/** R_c (eq. 4.1) of every pair of single objects (index as interactions.labels), not gated by
- * contact: what level 1 of Algorithm 1 compares before M2. */
-Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions);
+/** R_c (eq. 4.1, or the rule given) of every pair of single objects (index as
+ * interactions.labels), not gated by contact: what level 1 of Algorithm 1 compares before M2. */
+Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions,
+                                ClosenessRule rule = ClosenessRule::Sum);
 
 /** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
  * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
-Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32);
+Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32,
+                         ClosenessRule rule = ClosenessRule::Sum);
 
 /**
  * Goodman-Kruskal gamma between two hierarchies of the same objects (appendix C, eq. C.1-C.2):
@@ -101,11 +114,14 @@ struct HierarchyStability {
 };
 /** Default thresholds: 0.1, 0.2, ..., 0.5 (thesis 4.2.3). */
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
-                                      const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5});
+                                      const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5},
+                                      ClosenessRule rule = ClosenessRule::Sum);
 
 struct SceneHierarchyParameters {
   /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */
   double tau = 0.32;
+  /** How commitments combine (thesis: Sum, eq. 4.1). */
+  ClosenessRule closeness = ClosenessRule::Sum;
   /** Weights and contacts (scene_interactions.h). */
   InteractionParameters interactions;
   /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
