@@ -78,7 +78,7 @@ TEST(BuildHierarchy, TwoTightPairsJoinFirstThenEachOther) {
   // R_c(2, 3) = 1/11 + 1/11 < 0.32; then the two pairs share only the 2-3 IBS, R_c = 2.
   const auto in = matrices({{0, 10, 0, 0}, {10, 0, 1, 0}, {0, 1, 0, 10}, {0, 0, 10, 0}},
                            {{0, 1}, {1, 2}, {2, 3}});
-  const Hierarchy h = pcl::ibs::buildHierarchy(in, 0.32);
+  const Hierarchy h = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum);
   expectWellFormed(h);
   ASSERT_EQ(h.levels.size(), 3u);
   EXPECT_EQ(groups(h, 1), (std::set<std::vector<std::uint32_t>>{{1, 2}, {3, 4}}));

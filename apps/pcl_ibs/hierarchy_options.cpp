@@ -10,13 +10,14 @@ void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameter
       static_cast<float>(opt.getNumber("contact-spacings", params.interactions.contact_spacings));
   if (params.interactions.contact_spacings < 0.f)
     throw UsageError("--contact-spacings must be >= 0");
-  const std::string rule = opt.get("closeness", "sum");
+  const std::string rule =
+      opt.get("closeness", params.closeness == pcl::ibs::ClosenessRule::Sum ? "sum" : "min");
   if (rule == "sum")
     params.closeness = pcl::ibs::ClosenessRule::Sum;
   else if (rule == "min")
     params.closeness = pcl::ibs::ClosenessRule::Min;
   else
-    throw UsageError("--closeness must be sum (eq. 4.1) or min, not '" + rule + "'");
+    throw UsageError("--closeness must be min or sum (eq. 4.1), not '" + rule + "'");
 }
 
 } // namespace pcl_ibs_cli

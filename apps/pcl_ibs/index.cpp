@@ -36,7 +36,7 @@ const char* kUsage =
     "  --tau T                 grouping threshold of the hierarchy (default {tau})\n"
     "  --contact-spacings K    contact distance in sample spacings (default "
     "{contact_spacings})\n"
-    "  --closeness sum|min     R_ratio sum (eq. 4.1, default) or twice the smaller\n"
+    "  --closeness min|sum     twice the smaller R_ratio (default) or their sum (eq. 4.1)\n"
     "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
     "  --threads N             relations described in parallel (default 0 = all "
     "cores)\n"

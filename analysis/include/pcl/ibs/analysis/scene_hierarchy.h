@@ -46,12 +46,16 @@ namespace ibs {
 
 /** How two communities' commitments combine into their closeness. */
 enum class ClosenessRule {
-  /** R_c = R_ratio(x, y) + R_ratio(y, x), eq. 4.1 (the default). */
+  /** R_c = R_ratio(x, y) + R_ratio(y, x), eq. 4.1 as the thesis writes it. */
   Sum,
-  /** 2 min(R_ratio(x, y), R_ratio(y, x)): both must commit. Not the thesis's: a floor that
-   * every object touches commits little to any one of them, so furniture no longer joins it
-   * (and, transitively, everything else) on its own commitment alone. Measured on generated
-   * rooms (seed 1): gamma over tau 0.86 mean, 0.56 lowest, against 0.80 and -0.02 for Sum. */
+  /** 2 min(R_ratio(x, y), R_ratio(y, x)): both must commit (the default). Why: a floor that
+   * every object touches commits little to any one of them, but under Sum each object's own
+   * commitment to it suffices, and with the contact gate and transitive joins a room's furniture
+   * and everything on it becomes one community at level 2 (24 of 26 objects in a generated
+   * room). Measured on generated rooms never used while developing (seed 7, 6 rooms): gamma over
+   * tau 0.935 mean, 0.64 lowest (Sum: 0.814, -0.16; thesis 0.989, 0.779); retrieval precision at
+   * 50 % recall 0.39 at depth 1 and 0.38 at depth 2 (Sum: 0.38, 0.30). It joins fewer nodes a
+   * level, so hierarchies are deeper (6-24 levels there, Sum 3-4). */
   Min
 };
 
@@ -85,12 +89,12 @@ struct Hierarchy {
 /** R_c (eq. 4.1, or the rule given) of every pair of single objects (index as
  * interactions.labels), not gated by contact: what level 1 of Algorithm 1 compares before M2. */
 Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions,
-                                ClosenessRule rule = ClosenessRule::Sum);
+                                ClosenessRule rule = ClosenessRule::Min);
 
 /** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
  * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
 Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32,
-                         ClosenessRule rule = ClosenessRule::Sum);
+                         ClosenessRule rule = ClosenessRule::Min);
 
 /**
  * Goodman-Kruskal gamma between two hierarchies of the same objects (appendix C, eq. C.1-C.2):
@@ -115,13 +119,13 @@ struct HierarchyStability {
 /** Default thresholds: 0.1, 0.2, ..., 0.5 (thesis 4.2.3). */
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
                                       const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5},
-                                      ClosenessRule rule = ClosenessRule::Sum);
+                                      ClosenessRule rule = ClosenessRule::Min);
 
 struct SceneHierarchyParameters {
   /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */
   double tau = 0.32;
-  /** How commitments combine (thesis: Sum, eq. 4.1). */
-  ClosenessRule closeness = ClosenessRule::Sum;
+  /** How commitments combine (Min; the thesis's eq. 4.1 is Sum: see ClosenessRule). */
+  ClosenessRule closeness = ClosenessRule::Min;
   /** Weights and contacts (scene_interactions.h). */
   InteractionParameters interactions;
   /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
