@@ -1,0 +1,107 @@
+#pragma once
+/**
+ * \file placement_oracle.h
+ * Is a synthesized scene what its example shows, judged by geometry alone (no IBS, no relation
+ * classifier)? The synthesis minimises an IBS distance error, so judging its results by an IBS
+ * classifier shares its blind spots; this oracle measures the placement instead:
+ *
+ * - one floor: two objects whose lowest points are level in the example (within
+ *   floor_tolerance) must be level in the result;
+ * - no penetration: surface samples of each object inside the other (MeshInsideTest: rays for
+ *   watertight meshes, the generalized winding number for open ones), the deepest (distance to
+ *   the other's nearest sample) and the share inside;
+ * - TuckedUnder(a, b): a's seat, its dominant upward-facing layer (the horizontal 2 cm layer of
+ *   its upward-facing surface samples with the most samples, above seat_min_height of its
+ *   height: a chair's or an armchair's seat, a stool's top), at least tucked_share of it
+ *   vertically under b's top (inside the 2D convex hull of b's dominant upward-facing layer
+ *   above top_min_height of its height) and below that top's underside;
+ * - HangingOn(a, b): a curve test. a's handle is its top handle_fraction of height; the peg is
+ *   the part of b within the handle's bounding box (grown by contact_tolerance), its axis the
+ *   samples' principal direction. Seen along the peg, the handle must wind round the peg's
+ *   centre line: its samples cover the directions round it but for one gap narrower than
+ *   180 degrees, opening downward (the handle's loop, closed by the bag's body, links the
+ *   peg); and a's centre of mass (area-weighted mean of its surface samples) lies below the
+ *   peg's axis;
+ * - OnTopOf(a, b): a rests on b: a's bottom samples (within contact_tolerance of its lowest
+ *   point) that have an upward-facing sample of b within contact_tolerance + sample spacing
+ *   span at least contact_area (their 2D convex hull), and a's centre of mass projects inside
+ *   the 2D convex hull of b's upward-facing samples at the contact level.
+ *
+ * Heights are along the scene's up; "horizontal" is the plane normal to it. Everything in
+ * scene units (metres after loadScene).
+ */
+#include <pcl/ibs/scene.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+enum class PlacementRelation { TuckedUnder, HangingOn, OnTopOf };
+
+/** "tucked_under", "hanging_on", "on_top_of". */
+const char* placementRelationName(PlacementRelation relation);
+/** The inverse of placementRelationName; false on an unknown name. */
+bool parsePlacementRelation(const std::string& name, PlacementRelation& relation);
+
+struct PlacementOracleParameters {
+  /** Surface samples per object (uniform by area, MeshSampling), for every measurement. */
+  std::size_t samples_per_object = 20000;
+  /** Lowest points of two objects on one floor differ by at most this (metres). */
+  float floor_tolerance = 0.01f;
+  /** Deepest sample of one object inside the other allowed (metres): resting contact and a
+   * fit's millimetres, not a box sunk 1 cm into a table. */
+  float penetration_depth = 0.005f;
+  /** Contact band (metres) for OnTopOf, and the peg's reach around the handle for HangingOn. */
+  float contact_tolerance = 0.01f;
+  /** Smallest contact area (m^2) for OnTopOf: 2 cm x 2 cm, not a point or an edge. */
+  float contact_area = 4e-4f;
+  /** Share of the seat's samples under the desk's top for TuckedUnder. */
+  float tucked_share = 0.2f;
+  /** The seat is searched above this fraction of the lower object's height (over floor bars). */
+  float seat_min_height = 0.25f;
+  /** The top is searched above this fraction of the upper object's height. */
+  float top_min_height = 0.5f;
+  /** A surface faces up when its normal is within this angle of up (cosine). */
+  float facing_cos = 0.9f;
+  /** HangingOn: the handle is the top fraction of the hanging object's height. */
+  float handle_fraction = 0.25f;
+  /** Sampling seed. */
+  unsigned seed = 1;
+};
+
+struct PlacementVerdict {
+  bool valid = false;
+  std::string reason; ///< empty when valid, else the first failed check
+  // one floor
+  bool floor_checked = false; ///< the example had both on one floor
+  float floor_offset = 0.f;   ///< |lowest(a) - lowest(b)| in the result
+  // penetration (both ways, the worse)
+  float penetration_depth = 0.f; ///< deepest sample inside the other
+  float penetration_share = 0.f; ///< share of one's samples inside the other
+  // the relation's own measure
+  float tucked_share = 0.f; ///< TuckedUnder: share of a's seat under b's top
+  float seat_height = 0.f, top_underside = 0.f;
+  float hanging_gap_deg = 360.f; ///< HangingOn: widest direction round the peg without handle
+  float com_below_peg = 0.f;     ///< HangingOn: peg axis height - a's centre of mass height
+  std::size_t peg_samples = 0;
+  float contact_area = 0.f; ///< OnTopOf: area of a's bottom touching b's upward surface
+  float contact_gap =
+      0.f; ///< OnTopOf: nearest horizontal surface of b to a's bottom (NaN: none in 10 cm)
+  bool com_over_support = false; ///< OnTopOf
+};
+
+/**
+ * Judges one pair of a synthesized scene. `a` and `b` name objects of `result` (SceneObject::
+ * name; meshes); `example` (the scene it was synthesized from, the same names) decides whether
+ * the one-floor check applies. Returns a verdict whose reason says what failed (also "no object
+ * named ..." or "... is not a mesh").
+ */
+PlacementVerdict judgePlacement(const Scene& result, const Scene& example, const std::string& a,
+                                const std::string& b, PlacementRelation relation,
+                                const PlacementOracleParameters& params = {});
+
+} // namespace ibs
+} // namespace pcl

@@ -1,0 +1,133 @@
+// The geometric oracle (no IBS, no classifier) on scenes whose verdict is known by construction:
+// the shipped examples are valid; moved, raised, shifted, hovering, overhanging and sunk copies
+// fail the check they break.
+#include <pcl/ibs/primitives.h>
+#include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/placement_oracle.h>
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+
+namespace {
+
+using pcl::ibs::judgePlacement;
+using pcl::ibs::PlacementRelation;
+using pcl::ibs::Scene;
+using pcl_ibs_test::sourceDir;
+
+Scene example(const std::string& name) {
+  return pcl::ibs::loadScene(sourceDir() + "/data/scenes/" + name + ".json");
+}
+
+/** A copy of the scene with object `name` moved by `offset`. */
+Scene moved(const Scene& scene, const std::string& name, const Eigen::Vector3f& offset) {
+  Scene out = scene;
+  for (auto& o : out.objects)
+    if (o.name == name)
+      o.mesh = std::make_shared<pcl::PolygonMesh>(
+          pcl::ibs::primitives::transform(*o.mesh, Eigen::Affine3f(Eigen::Translation3f(offset))));
+  return out;
+}
+
+/** A 1.2 x 0.6 m table block 0.75 m high (z up), and a 20 cm box resting on it at (x, y). */
+Scene boxOnTable(float x, float y, float lift) {
+  Scene s;
+  s.up = Eigen::Vector3f::UnitZ();
+  pcl::ibs::SceneObject table{"table", 1, nullptr, nullptr}, box{"box", 2, nullptr, nullptr};
+  table.mesh = std::make_shared<pcl::PolygonMesh>(pcl::ibs::primitives::makeBox(
+      Eigen::Vector3f(-0.6f, -0.3f, 0.f), Eigen::Vector3f(0.6f, 0.3f, 0.75f)));
+  box.mesh = std::make_shared<pcl::PolygonMesh>(
+      pcl::ibs::primitives::makeBox(Eigen::Vector3f(x - 0.1f, y - 0.1f, 0.75f + lift),
+                                    Eigen::Vector3f(x + 0.1f, y + 0.1f, 0.95f + lift)));
+  s.objects = {table, box};
+  return s;
+}
+
+TEST(PlacementOracle, ShippedExamplesAreValid) {
+  const Scene chair = example("chair_under_desk");
+  const auto tucked = judgePlacement(chair, chair, "chair", "desk", PlacementRelation::TuckedUnder);
+  EXPECT_TRUE(tucked.valid) << tucked.reason;
+  EXPECT_TRUE(tucked.floor_checked);
+  EXPECT_GE(tucked.tucked_share, 0.2f);
+
+  const Scene bag = example("bag_on_rack");
+  const auto hanging = judgePlacement(bag, bag, "bag", "rack", PlacementRelation::HangingOn);
+  EXPECT_TRUE(hanging.valid) << hanging.reason << " gap " << hanging.hanging_gap_deg;
+  EXPECT_FALSE(hanging.floor_checked); // the bag hangs: not on the rack's floor
+  EXPECT_GT(hanging.com_below_peg, 0.f);
+
+  const Scene three = example("desk_chair_lamp");
+  EXPECT_TRUE(judgePlacement(three, three, "chair", "desk", PlacementRelation::TuckedUnder).valid);
+  const auto lamp = judgePlacement(three, three, "lamp", "desk", PlacementRelation::OnTopOf);
+  EXPECT_TRUE(lamp.valid) << lamp.reason << " area " << lamp.contact_area;
+  EXPECT_TRUE(lamp.com_over_support);
+}
+
+TEST(PlacementOracle, ChairMovedOutOrRaisedFails) {
+  const Scene chair = example("chair_under_desk");
+  const auto out = judgePlacement(moved(chair, "chair", {0.f, 0.f, 1.f}), chair, "chair", "desk",
+                                  PlacementRelation::TuckedUnder);
+  EXPECT_FALSE(out.valid);
+  EXPECT_EQ(out.reason, "seat not under the top");
+  EXPECT_EQ(out.tucked_share, 0.f);
+
+  const auto raised = judgePlacement(moved(chair, "chair", {0.f, 0.05f, 0.f}), chair, "chair",
+                                     "desk", PlacementRelation::TuckedUnder);
+  EXPECT_FALSE(raised.valid);
+  EXPECT_EQ(raised.reason, "not on one floor");
+  EXPECT_NEAR(raised.floor_offset, 0.05f, 1e-3f);
+}
+
+TEST(PlacementOracle, BagOffThePegFails) {
+  const Scene bag = example("bag_on_rack");
+  for (const float side : {-0.1f, 0.1f}) {
+    const auto off = judgePlacement(moved(bag, "bag", {0.f, side, 0.f}), bag, "bag", "rack",
+                                    PlacementRelation::HangingOn);
+    EXPECT_FALSE(off.valid) << side;
+    EXPECT_FALSE(off.reason.empty());
+  }
+  // Slid along the peg past its end (the peg runs along x).
+  const auto slid = judgePlacement(moved(bag, "bag", {0.05f, 0.f, 0.f}), bag, "bag", "rack",
+                                   PlacementRelation::HangingOn);
+  EXPECT_FALSE(slid.valid);
+  EXPECT_EQ(slid.reason, "no peg in the handle's reach");
+}
+
+TEST(PlacementOracle, BoxOnTable) {
+  const Scene resting = boxOnTable(0.f, 0.f, 0.f);
+  const auto ok = judgePlacement(resting, resting, "box", "table", PlacementRelation::OnTopOf);
+  EXPECT_TRUE(ok.valid) << ok.reason;
+  EXPECT_NEAR(ok.contact_area, 0.04f, 0.01f);
+
+  const auto hovering = judgePlacement(boxOnTable(0.f, 0.f, 0.03f), resting, "box", "table",
+                                       PlacementRelation::OnTopOf);
+  EXPECT_FALSE(hovering.valid);
+  EXPECT_EQ(hovering.reason, "no contact with the support's top");
+
+  // Its centre 5 cm beyond the table's edge, its bottom still half on the table.
+  const auto overhanging = judgePlacement(boxOnTable(0.65f, 0.f, 0.f), resting, "box", "table",
+                                          PlacementRelation::OnTopOf);
+  EXPECT_FALSE(overhanging.valid);
+  EXPECT_EQ(overhanging.reason, "centre of mass not over the support");
+
+  const auto sunk = judgePlacement(boxOnTable(0.f, 0.f, -0.01f), resting, "box", "table",
+                                   PlacementRelation::OnTopOf);
+  EXPECT_FALSE(sunk.valid);
+  EXPECT_EQ(sunk.reason, "penetration");
+  EXPECT_NEAR(sunk.penetration_depth, 0.01f, 2e-3f);
+}
+
+TEST(PlacementOracle, BadInputHasAReason) {
+  const Scene chair = example("chair_under_desk");
+  const auto missing =
+      judgePlacement(chair, chair, "chair", "sofa", PlacementRelation::TuckedUnder);
+  EXPECT_FALSE(missing.valid);
+  EXPECT_NE(missing.reason.find("sofa"), std::string::npos);
+  PlacementRelation r;
+  EXPECT_TRUE(pcl::ibs::parsePlacementRelation("hanging_on", r));
+  EXPECT_EQ(r, PlacementRelation::HangingOn);
+  EXPECT_FALSE(pcl::ibs::parsePlacementRelation("beside", r));
+}
+
+} // namespace
