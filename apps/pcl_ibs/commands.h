@@ -23,6 +23,7 @@ int runHierarchy(int argc, char** argv);
 int runIndex(int argc, char** argv);
 int runQuery(int argc, char** argv);
 int runRetrieval(int argc, char** argv);
+int runOracle(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
@@ -35,6 +36,7 @@ inline const std::vector<Command>& commands() {
       {"scf", "shape coverage feature of query points around an object", runSCF},
       {"scf-bands", "how the SCF converges with the ray grid's bandwidth (fig. 6.12)", runSCFBands},
       {"synthesize", "scenes like an example, from candidate objects (thesis 6.4)", runSynthesize},
+      {"oracle", "judge synthesis results by geometry alone (no IBS, no classifier)", runOracle},
       {"hierarchy", "the scene's objects grouped level by level by shared IBS (thesis 4.2)",
        runHierarchy},
       {"index", "add scenes to a retrieval index (SQLite; mpirun shares them out), list it",

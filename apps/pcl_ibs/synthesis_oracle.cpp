@@ -1,0 +1,184 @@
+// pcl_ibs oracle: the geometric verdict (no IBS, no classifier; synthesis/placement_oracle.h) on
+// every result of a `pcl_ibs synthesize` run, written into its results.json.
+#include "commands.h"
+#include "options.h"
+
+#include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/placement_oracle.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kUsage =
+    "usage: pcl_ibs oracle DIR --relation A,B=RELATION [--relation ...] [options]\n\n"
+    "Judges every result of a synthesis run (DIR/results.json and its result_NN.json, as\n"
+    "`pcl_ibs synthesize` writes them) by geometry alone, no IBS and no classifier: A and B on\n"
+    "one floor where the example has them so, no penetration, and RELATION between them:\n"
+    "  tucked_under  A's seat (its dominant horizontal layer) under B's top, share >= --tucked\n"
+    "  hanging_on    A's handle (its top quarter) winds round B's peg, seen along the peg, and\n"
+    "                A's centre of mass is below the peg\n"
+    "  on_top_of     A's bottom touches B's horizontal top over an area and A's centre of mass\n"
+    "                projects inside that top\n"
+    "Writes, per result, \"oracle\": {valid, example_meshes, pairs: [verdict, numbers]} and the\n"
+    "example's own verdict and the criteria at the top (results.json is rewritten in place).\n\n"
+    "  --relation A,B=REL     a pair of example object names and its relation (repeatable)\n"
+    "  --samples N            surface samples per object (default {samples})\n"
+    "  --floor-tolerance M    lowest points level within M metres (default {floor})\n"
+    "  --penetration-depth M  deepest sample inside the other allowed (default {depth})\n"
+    "  --contact M            contact band, metres (default {contact})\n"
+    "  --tucked S             share of the seat under the top (default {tucked})\n"
+    "  --quiet                no summary line\n";
+
+struct Check {
+  std::string a, b;
+  pcl::ibs::PlacementRelation relation;
+};
+
+nlohmann::json verdictJson(const Check& c, const pcl::ibs::PlacementVerdict& v) {
+  return {{"a", c.a},
+          {"b", c.b},
+          {"relation", pcl::ibs::placementRelationName(c.relation)},
+          {"valid", v.valid},
+          {"reason", v.reason},
+          {"floor_checked", v.floor_checked},
+          {"floor_offset", v.floor_offset},
+          {"penetration_depth", v.penetration_depth},
+          {"penetration_share", v.penetration_share},
+          {"tucked_share", v.tucked_share},
+          {"seat_height", v.seat_height},
+          {"top_underside", v.top_underside},
+          {"hanging_gap_deg", v.hanging_gap_deg},
+          {"com_below_peg", v.com_below_peg},
+          {"peg_samples", v.peg_samples},
+          {"contact_area", v.contact_area},
+          {"contact_gap", v.contact_gap},
+          {"com_over_support", v.com_over_support}};
+}
+
+/** Every check on one scene: the verdicts and whether all hold. */
+nlohmann::json judgeScene(const pcl::ibs::Scene& scene, const pcl::ibs::Scene& example,
+                          const std::vector<Check>& checks,
+                          const pcl::ibs::PlacementOracleParameters& params) {
+  nlohmann::json pairs = nlohmann::json::array();
+  bool valid = true;
+  for (const auto& c : checks) {
+    const auto v = pcl::ibs::judgePlacement(scene, example, c.a, c.b, c.relation, params);
+    valid = valid && v.valid;
+    pairs.push_back(verdictJson(c, v));
+  }
+  return {{"valid", valid}, {"pairs", pairs}};
+}
+
+std::string canonicalPath(const fs::path& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  return ec ? path.string() : p.string();
+}
+
+int oracle(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("oracle takes one synthesis output folder (see --help)");
+  const fs::path dir = opt.positional()[0];
+  std::vector<Check> checks;
+  for (const auto& text : opt.getAll("relation")) {
+    const auto eq = text.find('='), comma = text.find(',');
+    Check c;
+    if (eq == std::string::npos || comma == std::string::npos || comma > eq || comma == 0 ||
+        comma + 1 == eq || !pcl::ibs::parsePlacementRelation(text.substr(eq + 1), c.relation))
+      throw UsageError("--relation takes A,B=tucked_under|hanging_on|on_top_of, not '" + text +
+                       "'");
+    c.a = text.substr(0, comma);
+    c.b = text.substr(comma + 1, eq - comma - 1);
+    checks.push_back(c);
+  }
+  if (checks.empty())
+    throw UsageError("at least one --relation A,B=RELATION is required");
+  pcl::ibs::PlacementOracleParameters params;
+  params.samples_per_object = opt.getCount("samples", params.samples_per_object, 10000000);
+  params.floor_tolerance =
+      static_cast<float>(opt.getNumber("floor-tolerance", params.floor_tolerance));
+  params.penetration_depth =
+      static_cast<float>(opt.getNumber("penetration-depth", params.penetration_depth));
+  params.contact_tolerance = static_cast<float>(opt.getNumber("contact", params.contact_tolerance));
+  params.tucked_share = static_cast<float>(opt.getNumber("tucked", params.tucked_share));
+  if (params.samples_per_object < 100)
+    throw UsageError("--samples must be at least 100");
+
+  const fs::path file = dir / "results.json";
+  std::ifstream in(file);
+  if (!in)
+    throw UsageError("cannot read '" + file.string() + "' (run pcl_ibs synthesize first)");
+  nlohmann::json results = nlohmann::json::parse(in);
+  const std::string example_path = results.at("example").get<std::string>();
+  const pcl::ibs::Scene example = pcl::ibs::loadScene(example_path);
+  for (const auto& c : checks)
+    for (const auto& name : {c.a, c.b})
+      if (std::none_of(example.objects.begin(), example.objects.end(),
+                       [&](const pcl::ibs::SceneObject& o) { return o.name == name; }))
+        throw UsageError("--relation: the example has no object '" + name + "'");
+  // The example's own mesh per object name, to tell results that re-find the example.
+  const nlohmann::json example_json = nlohmann::json::parse(std::ifstream(example_path));
+  std::map<std::string, std::string> own;
+  for (const auto& o : example_json.at("objects"))
+    own[o.at("name")] =
+        canonicalPath(fs::path(example_path).parent_path() / o.at("mesh").get<std::string>());
+
+  results["example_oracle"] = judgeScene(example, example, checks, params);
+  std::size_t valid = 0;
+  for (auto& r : results.at("results")) {
+    const pcl::ibs::Scene scene =
+        pcl::ibs::loadScene((dir / r.at("scene").get<std::string>()).string());
+    nlohmann::json verdict = judgeScene(scene, example, checks, params);
+    std::size_t same = 0;
+    for (const auto& o : r.at("objects"))
+      same += own.count(o.at("name")) &&
+              own.at(o.at("name")) == canonicalPath(o.at("mesh").get<std::string>());
+    verdict["example_meshes"] = same;
+    verdict["is_example"] = same == r.at("objects").size();
+    valid += verdict["valid"].get<bool>();
+    r["oracle"] = verdict;
+  }
+  results["oracle_criteria"] = {{"samples_per_object", params.samples_per_object},
+                                {"floor_tolerance", params.floor_tolerance},
+                                {"penetration_depth", params.penetration_depth},
+                                {"contact_tolerance", params.contact_tolerance},
+                                {"contact_area", params.contact_area},
+                                {"tucked_share", params.tucked_share},
+                                {"seat_min_height", params.seat_min_height},
+                                {"top_min_height", params.top_min_height},
+                                {"handle_fraction", params.handle_fraction}};
+  std::ofstream out(file);
+  out << results.dump(2) << "\n";
+  if (!out)
+    throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!opt.has("quiet"))
+    std::printf("%zu of %zu result(s) valid by the oracle (example: %s)\n", valid,
+                results.at("results").size(),
+                results["example_oracle"]["valid"].get<bool>() ? "valid" : "NOT valid");
+  return 0;
+}
+
+} // namespace
+
+int runOracle(int argc, char** argv) {
+  const pcl::ibs::PlacementOracleParameters d;
+  const std::string usage = fillDefaults(kUsage, {{"samples", std::to_string(d.samples_per_object)},
+                                                  {"floor", std::to_string(d.floor_tolerance)},
+                                                  {"depth", std::to_string(d.penetration_depth)},
+                                                  {"contact", std::to_string(d.contact_tolerance)},
+                                                  {"tucked", std::to_string(d.tucked_share)}});
+  return runCommand(
+      "oracle", usage.c_str(), argc, argv,
+      {"relation", "samples", "floor-tolerance", "penetration-depth", "contact", "tucked"},
+      {"quiet"}, oracle);
+}
+
+} // namespace pcl_ibs_cli
