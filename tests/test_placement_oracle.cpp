@@ -6,7 +6,12 @@
 #include <pcl/ibs/synthesis/placement_oracle.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cstdlib>
+#include <fstream>
+
+#include "scratch_dir.h"
 #include "test_paths.h"
 
 namespace {
@@ -128,6 +133,49 @@ TEST(PlacementOracle, BadInputHasAReason) {
   EXPECT_TRUE(pcl::ibs::parsePlacementRelation("hanging_on", r));
   EXPECT_EQ(r, PlacementRelation::HangingOn);
   EXPECT_FALSE(pcl::ibs::parsePlacementRelation("beside", r));
+}
+
+/** A synthesis run's folder by hand: result 1 is the example itself, result 2 a table in the
+ * desk's place with the chair a metre back. `pcl_ibs oracle` must judge both. */
+TEST(PlacementOracle, CliWritesVerdictsIntoResults) {
+  const pcl_ibs_test::ScratchDir dir("oracle_cli");
+  const std::string furniture = pcl_ibs_test::dataDir() + "/meshes/furniture/";
+  const nlohmann::json chair = {
+      {"name", "chair"},
+      {"mesh", furniture + "chair2.obj"},
+      {"transform", {-1, 0, 0, 0.2, 0, 1, 0, -0.545, 0, 0, -1, 0.4, 0, 0, 0, 1}}};
+  nlohmann::json back = chair;
+  back["transform"][11] = 1.4;
+  const nlohmann::json desk = {{"name", "desk"}, {"mesh", furniture + "desk.obj"}},
+                       table = {{"name", "desk"}, {"mesh", furniture + "table.obj"}};
+  auto write = [&](const std::string& name, const nlohmann::json& json) {
+    std::ofstream(dir.path() / name) << json.dump();
+  };
+  write("result_01.json", {{"up", {0, 1, 0}}, {"objects", {desk, chair}}});
+  write("result_02.json", {{"up", {0, 1, 0}}, {"objects", {table, back}}});
+  write("results.json",
+        {{"example", sourceDir() + "/data/scenes/chair_under_desk.json"},
+         {"results",
+          {{{"rank", 1}, {"scene", "result_01.json"}, {"objects", {desk, chair}}},
+           {{"rank", 2}, {"scene", "result_02.json"}, {"objects", {table, back}}}}}});
+  const std::string command = pcl_ibs_test::cliPath() + " oracle " + dir.path().string() +
+                              " --relation chair,desk=tucked_under --quiet";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const auto results = nlohmann::json::parse(std::ifstream(dir.path() / "results.json"));
+  EXPECT_TRUE(results["example_oracle"]["valid"].get<bool>());
+  const auto& first = results["results"][0]["oracle"];
+  EXPECT_TRUE(first["valid"].get<bool>());
+  EXPECT_TRUE(first["is_example"].get<bool>());
+  const auto& second = results["results"][1]["oracle"];
+  EXPECT_FALSE(second["valid"].get<bool>());
+  EXPECT_FALSE(second["is_example"].get<bool>());
+  EXPECT_EQ(second["example_meshes"].get<int>(), 1); // the chair is the example's own
+  EXPECT_EQ(second["pairs"][0]["reason"].get<std::string>(), "not on one floor");
+  // A relation naming no object of the example is a usage error.
+  EXPECT_NE(std::system((pcl_ibs_test::cliPath() + " oracle " + dir.path().string() +
+                         " --relation chair,sofa=on_top_of --quiet 2>/dev/null")
+                            .c_str()),
+            0);
 }
 
 } // namespace
