@@ -5,7 +5,12 @@
 # a second method: the project's relation classifier (a PDDB model trained on generated pairs,
 # as scripts/relations.sh trains it) must give each interacting pair of a result the class it
 # gives the example's pair. Upright and penetration are the synthesis's own criteria (results.json
-# names them); the classifier is the independent check. Results land in out/synthesis/<name>/.
+# names them); the classifier is a second check, and `pcl_ibs oracle` a third that uses no IBS at
+# all (one floor, no penetration, the seat under the top, the handle round the peg, contact and
+# centre of mass over the support: synthesis/placement_oracle.h), written into results.json.
+# chair_under_desk_household is held out: its meshes (../shared/data/meshes/household) were never
+# offered to the synthesis while its parameters were set, and the example's own are not among
+# them. Results land in out/synthesis/<name>/.
 # SEED=S runs the synthesis with --seed S (default 1) into out/synthesis_seedS/ instead.
 source "$(dirname "$0")/common.sh"
 ensure_packages
@@ -29,12 +34,16 @@ if [ ! -f "$MODEL" ]; then
     --model "$MODEL" --overwrite
 fi
 
-experiment() { # name, example, view, synthesize options...
-  local name=$1 example=$2 view=$3
-  shift 3
+experiment() { # name, example, view, oracle relations (A,B=REL, space-separated), synthesize options...
+  local name=$1 example=$2 view=$3 relations=$4
+  shift 4
   echo "== $name: $(basename "$example")"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
     --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet "$@" || true
+  [ -f "$RESULTS/$name/results.json" ] || return 0
+  local r oracle=()
+  for r in $relations; do oracle+=(--relation "$r"); done
+  "$TOOL" oracle "$RESULTS/$name" "${oracle[@]}"
   "$TOOL" classify predict --model "$MODEL" "$example" --output "$RESULTS/$name/example_relations.json" \
     --overwrite --quiet >/dev/null
   for scene in "$RESULTS/$name"/result_[0-9][0-9].json; do
@@ -45,20 +54,31 @@ experiment() { # name, example, view, synthesize options...
 }
 
 timed chair_under_desk experiment chair_under_desk "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 \
+  "chair,desk=tucked_under" \
   --new desk="$F/desk.obj,$F/table.obj,$F/squareTable.obj,$F/roundTable.obj,$F/coffeeTable.obj" \
   --new chair="$F/chair2.obj,$F/chair.obj,$F/stool.obj,$F/armchair2.obj"
 # Hook and bag: the rack's mesh and the backpack are z up (the example's up), the bags and the
 # household racks y up (data/mesh_axes.json).
 H="$DATA/meshes/hanging"
 HH="$DATA/meshes/household"
-timed bag_on_rack experiment bag_on_rack "$SCENES/bag_on_rack.json" 0.3,-1,0.5 \
+timed bag_on_rack experiment bag_on_rack "$SCENES/bag_on_rack.json" 0.3,-1,0.5 "bag,rack=hanging_on" \
   --new rack="$H/simple_rack.obj,$HH/homedecor_coatrack.obj,$HH/homedecor_towel_rod.obj" \
   --new bag="$H/bag0_0.obj,$H/bag0_5.obj,$H/bag0_10.obj,$H/backpack_0.obj" \
   --mesh-up "$H/bag0_0.obj=0,1,0" --mesh-up "$H/bag0_5.obj=0,1,0" --mesh-up "$H/bag0_10.obj=0,1,0" \
   --mesh-up "$HH/homedecor_coatrack.obj=0,1,0" --mesh-up "$HH/homedecor_towel_rod.obj=0,1,0"
 timed desk_chair_lamp experiment desk_chair_lamp "$SCENES/desk_chair_lamp.json" -0.6,0.5,1.2 \
+  "chair,desk=tucked_under lamp,desk=on_top_of" \
   --new desk="$F/desk.obj,$F/table.obj,$F/squareTable.obj" \
   --new chair="$F/chair2.obj,$F/stool.obj,$F/armchair2.obj" \
   --new lamp="$F/lamp.obj,$F/plant.obj,$F/laptop.obj"
+# Held out: household desks and chairs (the kitchen chair is z up), none the example's own.
+timed chair_under_desk_household experiment chair_under_desk_household \
+  "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 "chair,desk=tucked_under" \
+  --new desk="$HH/homedecor_desk.obj,$HH/homedecor_table_small_square.obj" \
+  --new chair="$HH/homedecor_kitchen_chair.obj,$HH/homedecor_office_chair_basic.obj" \
+  --mesh-up "$HH/homedecor_kitchen_chair.obj=0,0,1"
 
 python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp
+echo
+python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" --oracle "$OUT" chair_under_desk bag_on_rack \
+  desk_chair_lamp chair_under_desk_household

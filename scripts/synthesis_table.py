@@ -4,7 +4,12 @@ share of samples inside within the tolerances) and the relation classifier gives
 pairs the classes it gives the example's. Two readings of "its pairs": every pair the classifier
 finds interacting in the example (strict), and the pairs the synthesis constrains (the example's
 interactions in results.json: close pairs, each with its IBS). `--seeds OUT NAMES...` prints one
-line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synthesis.sh)."""
+line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synthesis.sh).
+`--oracle OUT NAMES...` prints the validity by the geometric oracle (`pcl_ibs oracle`, no IBS, no
+classifier) per experiment and seed, zeros shown: results that are the example's own meshes (the
+example found again) counted apart, valid ones among the others and among the top 3 of those,
+why the others fail, and recall (seeds with at least one valid result that is not the
+example)."""
 import glob
 import json
 import os
@@ -45,16 +50,61 @@ def percent(a, b):
     return f"{a} of {b} ({100 * a / max(b, 1):.0f} %)"
 
 
-if sys.argv[1] == "--seeds":  # synthesis_table.py --seeds OUT NAMES... : one line per seed
-    out, names = sys.argv[2], sys.argv[3:]
-    print("| seed | results | valid, every pair | valid, constrained pairs | meshes in valid results |")
-    print("|---|---|---|---|---|")
-    runs = {1: f"{out}/synthesis"}  # seed -> directory; other names are not runs
+def seed_runs(out):
+    """seed -> directory of every OUT/synthesis*/ run; other names are not runs."""
+    runs = {1: f"{out}/synthesis"} if os.path.isdir(f"{out}/synthesis") else {}
     for d in glob.glob(f"{out}/synthesis_seed*"):
         suffix = d.rsplit("_seed", 1)[1]
         if suffix.isdigit() and int(suffix) != 1:
             runs[int(suffix)] = d
-    for seed, d in sorted(runs.items()):
+    return runs
+
+
+def oracle_table(out, names):
+    print("| experiment | seed | results | the example found again | others | valid (oracle) | "
+          "valid in the top 3 | why the others fail |")
+    print("|---|---|---|---|---|---|---|---|")
+    recall = {name: [0, 0] for name in names}  # seeds with a valid novel result, seeds run
+    for name in names:
+        for seed, d in sorted(seed_runs(out).items()):
+            path = f"{d}/{name}/results.json"
+            if not os.path.isdir(f"{d}/{name}"):
+                continue  # this experiment was not part of that run
+            recall[name][1] += 1
+            r = json.load(open(path)) if os.path.isfile(path) else {"results": []}
+            if r["results"] and not all("oracle" in x for x in r["results"]):
+                print(f"| {name} | {seed} | (no oracle verdicts: run pcl_ibs oracle) | | | | | |")
+                continue
+            own = [x for x in r["results"] if x["oracle"]["is_example"]]
+            others = [x for x in r["results"] if not x["oracle"]["is_example"]]
+            valid = [x for x in others if x["oracle"]["valid"]]
+            top3 = [x for x in others[:3] if x["oracle"]["valid"]]
+            why = {}
+            for x in others:
+                for p in x["oracle"]["pairs"]:
+                    if not p["valid"]:
+                        key = f"{p['a']}-{p['b']}: {p['reason']}"
+                        why[key] = why.get(key, 0) + 1
+            own_valid = sum(x["oracle"]["valid"] for x in own)
+            recall[name][0] += bool(valid)
+            print(f"| {name} | {seed} | {len(r['results'])} | {len(own)} ({own_valid} valid) | "
+                  f"{len(others)} | {len(valid)} | {len(top3)} of {min(3, len(others))} | "
+                  f"{'; '.join(f'{k} ({n})' for k, n in sorted(why.items())) or '-'} |")
+    print("\n| experiment | recall: seeds with a valid result that is not the example |")
+    print("|---|---|")
+    for name, (hit, runs) in recall.items():
+        print(f"| {name} | {percent(hit, runs)} |")
+
+
+if sys.argv[1] == "--oracle":  # synthesis_table.py --oracle OUT NAMES...
+    oracle_table(sys.argv[2], sys.argv[3:])
+    sys.exit(0)
+
+if sys.argv[1] == "--seeds":  # synthesis_table.py --seeds OUT NAMES... : one line per seed
+    out, names = sys.argv[2], sys.argv[3:]
+    print("| seed | results | valid, every pair | valid, constrained pairs | meshes in valid results |")
+    print("|---|---|---|---|---|")
+    for seed, d in sorted(seed_runs(out).items()):
         if not all(os.path.isfile(f"{d}/{name}/results.json") for name in names):
             print(f"| {seed} | (incomplete run: {d}) | | | |")
             continue
