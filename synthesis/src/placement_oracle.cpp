@@ -366,7 +366,7 @@ PlacementVerdict judgePlacement(const Scene& result, const Scene& example, const
   }
   v.floor_checked =
       std::abs(lowest(*ea, example_frame) - lowest(*eb, example_frame)) <= params.floor_tolerance;
-  v.floor_offset = std::abs(lowest(*ra, frame) - lowest(*rb, frame));
+  v.floor_offset = lowest(*ra, frame) - lowest(*rb, frame);
   const auto ab = inside(sa, sb), ba = inside(sb, sa);
   v.penetration_depth = std::max(ab.first, ba.first);
   v.penetration_share = std::max(ab.second, ba.second);
@@ -381,7 +381,7 @@ PlacementVerdict judgePlacement(const Scene& result, const Scene& example, const
     onTopOf(sa, sb, frame, params, v);
     break;
   }
-  if (v.floor_checked && v.floor_offset > params.floor_tolerance)
+  if (v.floor_checked && std::abs(v.floor_offset) > params.floor_tolerance)
     v.reason = "not on one floor";
   else if (v.penetration_depth > params.penetration_depth)
     v.reason = "penetration";

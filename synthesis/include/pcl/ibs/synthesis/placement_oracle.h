@@ -77,7 +77,7 @@ struct PlacementVerdict {
   std::string reason; ///< empty when valid, else the first failed check
   // one floor
   bool floor_checked = false; ///< the example had both on one floor
-  float floor_offset = 0.f;   ///< |lowest(a) - lowest(b)| in the result
+  float floor_offset = 0.f;   ///< lowest(a) - lowest(b) in the result (> 0: a above b)
   // penetration (both ways, the worse)
   float penetration_depth = 0.f; ///< deepest sample inside the other
   float penetration_share = 0.f; ///< share of one's samples inside the other
