@@ -139,4 +139,11 @@ std::string fillDefaults(std::string text, const std::map<std::string, std::stri
   return text;
 }
 
+std::string canonicalPath(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path p =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
+  return ec ? path : p.string();
+}
+
 } // namespace pcl_ibs_cli

@@ -65,4 +65,8 @@ void checkWritableOutput(const std::string& path, bool overwrite);
  * library's defaults this way, so they are stated once, in the library. */
 std::string fillDefaults(std::string text, const std::map<std::string, std::string>& values);
 
+/** The absolute, normalised form of a path (symbolic links resolved as far as it exists), or
+ * the path as given when that fails: to compare paths named two ways. */
+std::string canonicalPath(const std::string& path);
+
 } // namespace pcl_ibs_cli

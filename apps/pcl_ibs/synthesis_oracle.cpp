@@ -77,12 +77,6 @@ nlohmann::json judgeScene(const pcl::ibs::Scene& scene, const pcl::ibs::Scene& e
   return {{"valid", valid}, {"pairs", pairs}};
 }
 
-std::string canonicalPath(const fs::path& path) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
-  return ec ? path.string() : p.string();
-}
-
 int oracle(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("oracle takes one synthesis output folder (see --help)");
@@ -128,8 +122,8 @@ int oracle(const Options& opt) {
   const nlohmann::json example_json = nlohmann::json::parse(std::ifstream(example_path));
   std::map<std::string, std::string> own;
   for (const auto& o : example_json.at("objects"))
-    own[o.at("name")] =
-        canonicalPath(fs::path(example_path).parent_path() / o.at("mesh").get<std::string>());
+    own[o.at("name")] = canonicalPath(
+        (fs::path(example_path).parent_path() / o.at("mesh").get<std::string>()).string());
 
   results["example_oracle"] = judgeScene(example, example, checks, params);
   std::size_t valid = 0;

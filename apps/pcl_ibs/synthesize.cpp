@@ -69,12 +69,6 @@ std::pair<std::string, std::string> nameValue(const char* option, const std::str
   return {text.substr(0, at), text.substr(at + 1)};
 }
 
-std::string canonical(const std::string& path) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
-  return ec ? path : p.string();
-}
-
 nlohmann::json matrixJson(const Eigen::Matrix4f& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r)
@@ -172,7 +166,7 @@ int synthesize(const Options& opt) {
   std::map<std::string, Eigen::Vector3f> mesh_up;
   for (const auto& text : opt.getAll("mesh-up")) {
     const auto [mesh, axis] = nameValue("mesh-up", text);
-    mesh_up[canonical(mesh)] = parseAxis("mesh-up", axis);
+    mesh_up[canonicalPath(mesh)] = parseAxis("mesh-up", axis);
   }
   std::vector<std::pair<std::string, std::vector<std::string>>> offers;
   std::string names;
@@ -193,7 +187,7 @@ int synthesize(const Options& opt) {
   std::map<std::string, pcl::ibs::CandidateObject::Ptr> candidates; // one per mesh file
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes) {
-      const std::string path = canonical(mesh);
+      const std::string path = canonicalPath(mesh);
       if (candidates.count(path))
         continue;
       const auto up = mesh_up.count(path) ? mesh_up.at(path) : example_scene.up;
@@ -222,7 +216,7 @@ int synthesize(const Options& opt) {
                                                           constraints);
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes)
-      synthesis.addCandidate(name, candidates.at(canonical(mesh)));
+      synthesis.addCandidate(name, candidates.at(canonicalPath(mesh)));
   ProgressBar bar("fitting and combining", quiet);
   synthesis.setProgressCallback([&](std::size_t done, std::size_t all) { bar.update(done, all); });
   const pcl::ibs::SynthesisResult result = synthesis.compute();
@@ -279,7 +273,7 @@ int synthesize(const Options& opt) {
                      {"gap", x.gap},
                      {"ibs_polygons", x.ibs_polygons}});
   const nlohmann::json summary = {
-      {"example", canonical(opt.positional()[0])},
+      {"example", canonicalPath(opt.positional()[0])},
       {"interactions", pairs},
       {"criteria",
        {{"score", "sum |d_current - d_original| / sum d_original over every object's IBS feature "
