@@ -15,12 +15,15 @@
  * Algorithm 1, as implemented (buildHierarchy). Level 1 holds every object alone. While a level
  * has more than one node: for every pair of nodes (communities) g_x, g_y,
  *   R_c(x, y) = R_ratio(x, y) + R_ratio(y, x),  R_ratio(x, y) = W(g_x, g_y) / W(g_x, G \ g_x)
- * (eq. 4.1-4.2, W of scene_interactions.h summed over the members), M2(x, y) = 1 if any member
+ * (eq. 4.1-4.2, W of scene_interactions.h summed over the members; by default the closeness is
+ * 2 min(R_ratio(x, y), R_ratio(y, x)) instead, see ClosenessRule), M2(x, y) = 1 if any member
  * of g_x touches any member of g_y; M3 = M1 .* M2 if some pair of nodes touches, else M1. Every
  * pair with M3 > tau is joined, transitively (a merge can combine more than two nodes), and the
  * joined and the unjoined nodes together make the next level.
  *
  * Where this departs from the thesis's pseudo-code, and why:
+ * - Both communities must commit (ClosenessRule::Min, the default; ClosenessRule::Sum is eq. 4.1):
+ *   under the sum a floor that every object touches gathers a room into one community.
  * - Nodes that join nothing are carried to the next level unchanged. The pseudo-code builds G'
  *   from merged groups only, which would drop those objects from every higher level.
  * - Joining is transitive (union-find). The pseudo-code adds g_j to the group holding g_i, and so
