@@ -224,15 +224,22 @@ TEST(SceneHierarchy, SameHierarchyTurnedAndWrittenInMillimetres) {
   EXPECT_DOUBLE_EQ(pcl::ibs::goodmanKruskalGamma(metres.hierarchy, millimetres.hierarchy), 1.0);
 }
 
-TEST(SceneHierarchy, StabilityOverTauIsReported) {
+TEST(SceneHierarchy, UnambiguousSceneIsStableOverTau) {
+  // Two tables 3.5 m apart, each with what rests on it: whatever tau in 0.1 ... 0.5, what rests
+  // on a table joins it before the tables meet, so every hierarchy orders the object pairs the
+  // same way and each defined gamma is 1 (appendix C).
   const auto r = hierarchyOf(twoTablesWithStacks(1.f));
   const auto s = pcl::ibs::hierarchyStability(r.interactions);
-  EXPECT_EQ(s.gammas.size(), 10u); // 5 thresholds, every pair
+  ASSERT_EQ(s.gammas.size(), 10u); // 5 thresholds, every pair
+  for (const double tau : s.taus) {
+    const Hierarchy h = pcl::ibs::buildHierarchy(r.interactions, tau);
+    EXPECT_LT(h.rank(2, 1), h.rank(2, 4)) << "tau " << tau;
+    EXPECT_LT(h.rank(5, 4), h.rank(5, 1)) << "tau " << tau;
+  }
+  EXPECT_LT(s.undefined, s.gammas.size());
   for (const double g : s.gammas)
-    if (!std::isnan(g)) {
-      EXPECT_GE(g, -1.0);
-      EXPECT_LE(g, 1.0);
-    }
+    if (!std::isnan(g))
+      EXPECT_DOUBLE_EQ(g, 1.0);
 }
 
 TEST(SceneHierarchy, RefusesSceneWithoutObjects) {

@@ -123,35 +123,57 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
   return std::max(0.0, 1.0 - d_geo);
 }
 
-double objectSimilarity(const SceneContexts& s1, std::size_t o1, const SceneContexts& s2,
-                        std::size_t o2, const RetrievalParameters& params,
-                        const FeatureRanges& ranges) {
+namespace {
+
+/** K(i, i) of eq. 4.8 at every depth up to d_depth (0 where the profile is empty). */
+std::vector<double> selfKernels(const SceneContexts& s, std::size_t o,
+                                const RetrievalParameters& params, const FeatureRanges& ranges) {
+  std::vector<double> k(params.depth, 0.0);
+  for (std::size_t d = 0; d < params.depth; ++d) {
+    const auto& p = profileAt(s.objects.at(o), d);
+    k[d] = kernel(s, p, s, p, params, ranges);
+  }
+  return k;
+}
+
+/** s_all (eq. 4.12) with the query's self-kernels given: a query compares them with every
+ * object of the database, so they are computed once, not once a candidate. */
+double similarityTo(const SceneContexts& s1, std::size_t o1, const std::vector<double>& self1,
+                    const SceneContexts& s2, std::size_t o2, const RetrievalParameters& params,
+                    const FeatureRanges& ranges) {
   const ObjectContext &c1 = s1.objects.at(o1), &c2 = s2.objects.at(o2);
   double total = 0.0, discount = 1.0;
   for (std::size_t d = 0; d < params.depth; ++d, discount *= params.gamma) {
     const auto &p1 = profileAt(c1, d), &p2 = profileAt(c2, d);
     if (p1.empty() || p2.empty())
       continue;
-    const double k12 = kernel(s1, p1, s2, p2, params, ranges);
-    const double norm =
-        std::max(kernel(s1, p1, s1, p1, params, ranges), kernel(s2, p2, s2, p2, params, ranges));
+    const double norm = std::max(self1[d], kernel(s2, p2, s2, p2, params, ranges));
     if (norm > 0.0)
-      total += discount * k12 / norm;
+      total += discount * kernel(s1, p1, s2, p2, params, ranges) / norm;
   }
   return total;
+}
+
+} // namespace
+
+double objectSimilarity(const SceneContexts& s1, std::size_t o1, const SceneContexts& s2,
+                        std::size_t o2, const RetrievalParameters& params,
+                        const FeatureRanges& ranges) {
+  return similarityTo(s1, o1, selfKernels(s1, o1, params, ranges), s2, o2, params, ranges);
 }
 
 std::vector<RetrievalResult> retrieve(const std::vector<SceneContexts>& database,
                                       std::size_t query_scene, std::size_t query_object,
                                       const RetrievalParameters& params,
                                       const FeatureRanges& ranges, std::size_t top) {
+  const SceneContexts& query = database.at(query_scene);
+  const std::vector<double> self = selfKernels(query, query_object, params, ranges);
   std::vector<RetrievalResult> results;
   for (std::size_t s = 0; s < database.size(); ++s)
     for (std::size_t o = 0; o < database[s].objects.size(); ++o)
       if (s != query_scene || o != query_object)
-        results.push_back({s, o,
-                           objectSimilarity(database.at(query_scene), query_object, database[s], o,
-                                            params, ranges)});
+        results.push_back(
+            {s, o, similarityTo(query, query_object, self, database[s], o, params, ranges)});
   std::stable_sort(
       results.begin(), results.end(),
       [](const RetrievalResult& x, const RetrievalResult& y) { return x.score > y.score; });

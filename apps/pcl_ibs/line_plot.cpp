@@ -61,7 +61,11 @@ void writeLinePlot(const LinePlot& plot, const std::string& png, int width, int 
               cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1, cv::LINE_AA);
   cv::putText(image, plot.y_label, {8, top - 12}, cv::FONT_HERSHEY_SIMPLEX, 0.55, black, 1,
               cv::LINE_AA);
-  cv::putText(image, plot.title, {left, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
+  int baseline = 0;
+  const int title_width =
+      cv::getTextSize(plot.title, cv::FONT_HERSHEY_SIMPLEX, 0.6, 1, &baseline).width;
+  cv::putText(image, plot.title, {(left + width - right - title_width) / 2, 22},
+              cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
   for (std::size_t s = 0; s < plot.series.size(); ++s) {
     const PlotSeries& series = plot.series[s];
     const cv::Scalar c = seriesColour(s);
