@@ -12,6 +12,8 @@
 # offered to the synthesis while its parameters were set, and the example's own are not among
 # them. Results land in out/synthesis/<name>/.
 # SEED=S runs the synthesis with --seed S (default 1) into out/synthesis_seedS/ instead.
+# SYNTHESIZE_OPTIONS="..." is passed to every `pcl_ibs synthesize` (e.g. --free-height, the thesis's
+# free fit, to compare). CLASSIFIER=0 skips the relation classifier (its model's training and its table): the oracle only.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
@@ -22,12 +24,13 @@ OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 MODEL="$OUT/relations/pddb.yml"
 SEED="${SEED:-1}"
+CLASSIFIER="${CLASSIFIER:-1}"
 RESULTS="$OUT/synthesis"
 [ "$SEED" = 1 ] || RESULTS="$OUT/synthesis_seed$SEED"
 mkdir -p "$RESULTS" "$OUT/relations"
 
 # The relation model (the one scripts/relations.sh trains; reused when it exists).
-if [ ! -f "$MODEL" ]; then
+if [ "$CLASSIFIER" != 0 ] && [ ! -f "$MODEL" ]; then
   [ -f "$OUT/relations/pairs_seed1/index.json" ] ||
     timed "pair data set (seed 1)" "$TOOL" dataset pairs --output "$OUT/relations/pairs_seed1" --seed 1
   timed "relation model (PDDB)" "$TOOL" classify train "$OUT/relations/pairs_seed1" --features PDDB \
@@ -39,11 +42,12 @@ experiment() { # name, example, view, oracle relations (A,B=REL, space-separated
   shift 4
   echo "== $name: $(basename "$example")"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
-    --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet "$@" || true
+    --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" || true
   [ -f "$RESULTS/$name/results.json" ] || return 0
   local r oracle=()
   for r in $relations; do oracle+=(--relation "$r"); done
   "$TOOL" oracle "$RESULTS/$name" "${oracle[@]}"
+  [ "$CLASSIFIER" != 0 ] || return 0
   "$TOOL" classify predict --model "$MODEL" "$example" --output "$RESULTS/$name/example_relations.json" \
     --overwrite --quiet >/dev/null
   for scene in "$RESULTS/$name"/result_[0-9][0-9].json; do
@@ -78,7 +82,9 @@ timed chair_under_desk_household experiment chair_under_desk_household \
   --new chair="$HH/homedecor_kitchen_chair.obj,$HH/homedecor_office_chair_basic.obj" \
   --mesh-up "$HH/homedecor_kitchen_chair.obj=0,0,1"
 
-python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp
-echo
+if [ "$CLASSIFIER" != 0 ]; then
+  python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp
+  echo
+fi
 python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" --oracle "$OUT" chair_under_desk bag_on_rack \
   desk_chair_lamp chair_under_desk_household

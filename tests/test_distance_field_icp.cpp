@@ -354,3 +354,104 @@ TEST(DistanceFieldICP, BadInputFailsCleanly) {
     }
   }
 }
+
+TEST(SimilarityAboutAxis, KeepHeightIsTheBestPlanarMotion) {
+  // Points turned about an axis and shifted along and across it: with keep_height the fit
+  // turns by the true angle, shifts only across the axis (the along-axis shift is what it may
+  // not do), keeps the scale at 1 even when asked to estimate one, and no planar motion of a
+  // brute-force scan over the angle does better.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> gauss;
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Eigen::Vector3f across = axis.unitOrthogonal();
+    const float angle = 2.f * gauss(rng), lift = gauss(rng);
+    const Eigen::Affine3f truth = Eigen::Translation3f(lift * axis + 0.7f * across) *
+                                  Eigen::AngleAxisf(angle, axis) * Eigen::Scaling(1.4f);
+    Eigen::Matrix3Xf from = Eigen::Matrix3Xf::Random(3, 60), to(3, 60);
+    for (int i = 0; i < 60; ++i)
+      to.col(i) = truth * Eigen::Vector3f(from.col(i));
+    const Eigen::Matrix4f found = pcl::ibs::similarityAboutAxis(from, to, axis, true, true);
+    ASSERT_TRUE(found.allFinite());
+    const float determinant = found.topLeftCorner<3, 3>().determinant();
+    EXPECT_NEAR(determinant, 1.f, 1e-4f) << "no scale";
+    for (int i = 0; i < 60; ++i) // every point keeps its height
+      EXPECT_NEAR(axis.dot(Eigen::Vector3f(found.topLeftCorner<3, 3>() * from.col(i) +
+                                           found.topRightCorner<3, 1>())),
+                  axis.dot(Eigen::Vector3f(from.col(i))), 1e-4f);
+    const Eigen::Matrix3f turn = found.topLeftCorner<3, 3>();
+    EXPECT_LT((turn - Eigen::AngleAxisf(angle, axis).toRotationMatrix()).cwiseAbs().maxCoeff(),
+              1e-3f)
+        << "trial " << k;
+    auto cost = [&](const Eigen::Matrix4f& t) -> double {
+      return ((t.topLeftCorner<3, 3>() * from).colwise() + t.topRightCorner<3, 1>() - to)
+          .squaredNorm();
+    };
+    double best = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 3600; ++step) {
+      const Eigen::Matrix3f r =
+          Eigen::AngleAxisf(float(2.0 * M_PI * step / 3600), axis).toRotationMatrix();
+      Eigen::Vector3f t = to.rowwise().mean() - r * from.rowwise().mean();
+      t -= axis * axis.dot(t);
+      Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+      m.topLeftCorner<3, 3>() = r;
+      m.topRightCorner<3, 1>() = t;
+      best = std::min(best, cost(m));
+    }
+    EXPECT_LE(cost(found), best * (1.0 + 1e-5)) << "trial " << k;
+  }
+}
+
+TEST(DistanceFieldICP, KeepHeightTurnsAndSlidesButNeverLifts) {
+  // The truth turned by 15 degrees about the vertical through the object's centre, shifted
+  // across it and lifted by 2 % of the object's diameter: refined with the vertical as rotation
+  // axis and heights kept, every point ends at the height the guess gave it (a free refinement
+  // of the same guess drops them back by the lift), the scale stays (setEstimateScale is on),
+  // and the turn and shift are undone: the result is the truth at the guess's height.
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitY(), centre = bunnySurface().bounds().center();
+  int recovered = 0;
+  for (unsigned k = 0; k < 5; ++k) {
+    Trial trial = makeTrial(500 + k, 0.f, 0.f, 0.f);
+    const float lift = 0.02f * trial.diameter;
+    const Eigen::Affine3f lifted = Eigen::Translation3f(lift * up) * Eigen::Affine3f::Identity();
+    const Eigen::Affine3f move =
+        lifted * Eigen::Translation3f(0.02f * trial.diameter * Eigen::Vector3f::UnitX()) *
+        Eigen::Translation3f(centre) * Eigen::AngleAxisf(15.f * float(M_PI) / 180.f, up) *
+        Eigen::Translation3f(-centre);
+    const Eigen::Matrix4f guess = move.matrix() * trial.truth;
+    ICP kept, free;
+    for (ICP* icp : {&kept, &free}) {
+      icp->setInputTargetMesh(bunnyMesh());
+      icp->setInputSource(trial.source);
+      icp->setOriginalDistances(trial.original);
+      icp->setEstimateScale(true);
+      icp->setRotationAxis(up);
+    }
+    kept.setKeepHeight(true);
+    Cloud aligned;
+    kept.align(aligned, guess);
+    free.align(aligned, guess);
+    ASSERT_TRUE(kept.hasConverged() && free.hasConverged());
+    const Eigen::Matrix4f found = kept.getFinalTransformation();
+    auto largestLift = [&](const Eigen::Matrix4f& pose) {
+      float largest = 0.f;
+      for (const auto& p : *trial.source) {
+        const Eigen::Vector4f q(p.x, p.y, p.z, 1.f);
+        largest = std::max(largest,
+                           std::abs(up.dot((pose * q).head<3>()) - up.dot((guess * q).head<3>())));
+      }
+      return largest;
+    };
+    EXPECT_LT(largestLift(found), 1e-4f * trial.diameter) << "trial " << k;
+    EXPECT_GT(largestLift(free.getFinalTransformation()), 0.5f * lift) << "trial " << k;
+    EXPECT_NEAR(pcl_ibs_test::scaleOf(found), pcl_ibs_test::scaleOf(guess),
+                1e-4 * pcl_ibs_test::scaleOf(guess));
+    const double before = placementError(trial, guess);
+    trial.truth = lifted.matrix() * trial.truth; // the answer at the guess's height
+    const double error = placementError(trial, found);
+    std::printf("  trial %u: placement error %.4f -> %.5f diameters from the lifted truth\n", k,
+                before, error);
+    recovered += error < 0.005;
+  }
+  EXPECT_GE(recovered, 4);
+}

@@ -14,6 +14,9 @@
 
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -120,6 +123,53 @@ TEST(SceneSynthesis, OwnObjectsMovedAndScaledLandWhereTheExampleHadThem) {
     }
     EXPECT_LT(error, 0.08 * diagonal) << fit.object;
   }
+}
+
+/** Lowest height along `up` of the mesh's vertices, placed. */
+float lowestVertex(const pcl::PolygonMesh& mesh, const Eigen::Matrix4f& placement,
+                   const Eigen::Vector3f& up) {
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
+  float low = std::numeric_limits<float>::infinity();
+  for (const auto& v : vertices)
+    low = std::min(low, up.dot((placement * v.getVector3fMap().homogeneous()).head<3>()));
+  return low;
+}
+
+TEST(SceneSynthesis, NewChairsAndDesksStandOnTheExamplesFloor) {
+  // The example's desk and chair stand on one floor. New chairs and tables of other shapes, in
+  // centimetres, must stand on it too in every result: their lowest vertices at the example's
+  // lowest. Fitted freely (the thesis's way) the same chairs ended 2-18 cm above or below it.
+  const pcl::ibs::Scene scene = pcl::ibs::loadScene(exampleScene());
+  const Eigen::Vector3f up = scene.up.normalized();
+  float floor = std::numeric_limits<float>::infinity();
+  for (const auto& o : scene.objects)
+    floor = std::min(floor, lowestVertex(*o.mesh, Eigen::Matrix4f::Identity(), up));
+  pcl::ibs::SceneSynthesis synthesis;
+  synthesis.setExample(scene);
+  const std::string furniture = pcl_ibs_test::dataDir() + "/meshes/furniture/";
+  std::map<std::string, pcl::PolygonMesh::Ptr> meshes;
+  for (const auto& [object, file] :
+       std::vector<std::pair<std::string, std::string>>{{"desk", "table.obj"},
+                                                        {"desk", "squareTable.obj"},
+                                                        {"chair", "chair.obj"},
+                                                        {"chair", "stool.obj"}}) {
+    meshes[file] = pcl::ibs::loadMesh(furniture + file);
+    synthesis.addCandidate(object,
+                           std::make_shared<pcl::ibs::CandidateObject>(file, meshes[file], up));
+  }
+  const pcl::ibs::SynthesisResult result = synthesis.compute();
+  int placed = 0;
+  for (const auto& fit : result.fits) {
+    if (!fit.accepted)
+      continue;
+    const float low = lowestVertex(*meshes[fit.candidate], fit.placement, up);
+    std::printf("%s = %s: lowest vertex %.5f m from the floor\n", fit.object.c_str(),
+                fit.candidate.c_str(), low - floor);
+    EXPECT_NEAR(low, floor, 1e-3f) << fit.candidate;
+    ++placed;
+  }
+  EXPECT_GE(placed, 3) << "most of the new objects fit";
 }
 
 TEST(SceneSynthesis, ObjectWhoseUpCannotBeMadeUprightIsRejected) {

@@ -45,6 +45,8 @@ const char* kUsage =
     "  --open-space N         open-space samples per new mesh (default {open_space})\n"
     "  --feature-points N     importance samples per IBS side (default {feature_points})\n"
     "  --candidates N         candidate points per feature point (default {candidates})\n"
+    "  --free-height          fit objects that stand on the example's floor freely, as the\n"
+    "                         thesis does (default: stood on that floor)\n"
     "  --seed S               seed of every random choice (default {seed})\n"
     "  --threads T            0 = all cores (default)\n"
     "  --render               pictures (needs a display: run under xvfb-run)\n"
@@ -83,6 +85,7 @@ nlohmann::json fitJson(const pcl::ibs::ObjectFit& f) {
           {"accepted", f.accepted},
           {"reason", f.reason},
           {"scale", f.scale},
+          {"transform", matrixJson(f.placement)},
           {"tilt_deg", f.tilt_degrees},
           {"relative_distance_error", f.relativeError()},
           {"scf_mismatch", f.scf_mismatch},
@@ -143,6 +146,7 @@ int synthesize(const Options& opt) {
   if (params.open_space_samples < 10 || params.feature_points < 3)
     throw UsageError("--open-space needs at least 10 samples and --feature-points at least 3");
   params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
+  params.stand_on_floor = !opt.has("free-height");
   params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   const bool render = opt.has("render"), quiet = opt.has("quiet");
   const Eigen::Vector3f view =
@@ -288,7 +292,9 @@ int synthesize(const Options& opt) {
         {"penetration_tolerance", params.penetration_tolerance * example.diagonal},
         {"penetration_fraction_tolerance", params.penetration_fraction},
         {"contact_band", params.contact_band * example.diagonal},
-        {"upright_deg", params.upright_degrees}}},
+        {"upright_deg", params.upright_degrees},
+        {"stand_on_floor", params.stand_on_floor},
+        {"floor_tolerance", params.floor_tolerance}}},
       {"results", results},
       {"valid_combinations", result.valid_combinations},
       {"rejected", rejected},
@@ -317,7 +323,7 @@ int runSynthesize(int argc, char** argv) {
   return runCommand("synthesize", usage.c_str(), argc, argv,
                     {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
                      "feature-points", "candidates", "seed", "threads", "view"},
-                    {"render", "overwrite", "quiet"}, synthesize);
+                    {"render", "overwrite", "quiet", "free-height"}, synthesize);
 }
 
 } // namespace pcl_ibs_cli

@@ -9,7 +9,8 @@ namespace pcl {
 namespace ibs {
 
 Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::Matrix3Xf& to,
-                                    const Eigen::Vector3f& axis, bool with_scale) {
+                                    const Eigen::Vector3f& axis, bool with_scale,
+                                    bool keep_height) {
   const Eigen::Vector3d a = axis.cast<double>().normalized();
   const Eigen::Vector3d from_c = from.cast<double>().rowwise().mean();
   const Eigen::Vector3d to_c = to.cast<double>().rowwise().mean();
@@ -27,7 +28,7 @@ Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::M
     return out;
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(std::atan2(cross, dot), a).toRotationMatrix();
   double scale = 1.0;
-  if (with_scale) {
+  if (with_scale && !keep_height) {
     double along = 0.0;
     for (Eigen::Index i = 0; i < from.cols(); ++i)
       along +=
@@ -38,7 +39,10 @@ Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::M
   }
   out.setIdentity();
   out.topLeftCorner<3, 3>() = (scale * rotation).cast<float>();
-  out.topRightCorner<3, 1>() = (to_c - scale * rotation * from_c).cast<float>();
+  Eigen::Vector3d t = to_c - scale * rotation * from_c;
+  if (keep_height)
+    t -= a * a.dot(t);
+  out.topRightCorner<3, 1>() = t.cast<float>();
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include <pcl/common/centroid.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/registration/similarity_scale.h>
+#include <pcl/ibs/synthesis/mesh_heights.h>
 #include <pcl/ibs/synthesis/object_fitting.h>
 
 #include <Eigen/Geometry>
@@ -197,6 +198,18 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     double error = 0.0;
     std::size_t inliers = 0;
   } upright_pose, tilted_pose;
+  // The pose DF-ICP's last align() gives.
+  auto refined = [&] {
+    Pose pose;
+    pose.found = true;
+    pose.placement = icp.getFinalTransformation().inverse();
+    pose.scale = similarityScale(pose.placement);
+    pose.tilt = tiltDegrees(pose.placement, candidate.up(), scene_up);
+    pose.error = icp.getDistanceFieldError() * pose.scale; // candidate units -> scene units
+    pose.inliers = hashing.getInliers().size();
+    return pose;
+  };
+  const bool stand_on_floor = params.stand_on_floor && object.on_floor;
   auto refineFrom = [&](const Eigen::Matrix4f& start_pose) {
     stage = std::chrono::steady_clock::now();
     // DF-ICP moves the feature points about the candidate: it starts from the inverse.
@@ -207,13 +220,26 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
         fit.reason = "distance-field ICP failed: " + icp.getLastError();
       return;
     }
-    Pose pose;
-    pose.found = true;
-    pose.placement = icp.getFinalTransformation().inverse();
-    pose.scale = similarityScale(pose.placement);
-    pose.tilt = tiltDegrees(pose.placement, candidate.up(), scene_up);
-    pose.error = icp.getDistanceFieldError() * pose.scale; // candidate units -> scene units
-    pose.inliers = hashing.getInliers().size();
+    Pose pose = refined();
+    // On the floor: stood fully upright, its lowest point put on the floor, and refined turning
+    // about its up and sliding across the floor only (SynthesisParameters::stand_on_floor).
+    if (stand_on_floor && pose.tilt <= params.upright_degrees) {
+      Eigen::Matrix4f stood =
+          straightened(pose.placement, candidate.up(), scene_up, centroid.head<3>());
+      const float lift = object.floor_height - lowestHeight(*candidate.mesh(), scene_up, stood);
+      stood.topRightCorner<3, 1>() += lift * scene_up;
+      const Eigen::Vector3f free_axis = icp.getRotationAxis();
+      icp.setRotationAxis(candidate.up());
+      icp.setKeepHeight(true);
+      stage = std::chrono::steady_clock::now();
+      icp.align(aligned, stood.inverse());
+      fit.ms.icp += millisecondsSince(stage);
+      icp.setKeepHeight(false);
+      icp.setRotationAxis(free_axis);
+      if (!icp.hasConverged())
+        return; // not standing on the floor: no pose
+      pose = refined();
+    }
     Pose& best = pose.tilt <= params.upright_degrees ? upright_pose : tilted_pose;
     if (!best.found || pose.error < best.error)
       best = pose;

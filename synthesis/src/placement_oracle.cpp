@@ -1,6 +1,7 @@
 #include <pcl/ibs/filters/mesh_inside_test.h>
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/object_surface.h>
+#include <pcl/ibs/synthesis/mesh_heights.h>
 #include <pcl/ibs/synthesis/placement_oracle.h>
 
 #include <pcl/conversions.h>
@@ -330,16 +331,6 @@ const SceneObject* find(const Scene& scene, const std::string& name) {
   return nullptr;
 }
 
-/** Lowest height of an object's mesh vertices. */
-float lowest(const SceneObject& o, const Frame& frame) {
-  pcl::PointCloud<pcl::PointXYZ> v;
-  pcl::fromPCLPointCloud2(o.mesh->cloud, v);
-  float low = std::numeric_limits<float>::max();
-  for (const auto& p : v)
-    low = std::min(low, frame.height(p.getVector3fMap()));
-  return low;
-}
-
 } // namespace
 
 PlacementVerdict judgePlacement(const Scene& result, const Scene& example, const std::string& a,
@@ -364,9 +355,9 @@ PlacementVerdict judgePlacement(const Scene& result, const Scene& example, const
     v.reason = sa.error.empty() ? b + ": " + sb.error : a + ": " + sa.error;
     return v;
   }
-  v.floor_checked =
-      std::abs(lowest(*ea, example_frame) - lowest(*eb, example_frame)) <= params.floor_tolerance;
-  v.floor_offset = lowest(*ra, frame) - lowest(*rb, frame);
+  v.floor_checked = std::abs(lowestHeight(*ea->mesh, example_frame.up) -
+                             lowestHeight(*eb->mesh, example_frame.up)) <= params.floor_tolerance;
+  v.floor_offset = lowestHeight(*ra->mesh, frame.up) - lowestHeight(*rb->mesh, frame.up);
   const auto ab = inside(sa, sb), ba = inside(sb, sa);
   v.penetration_depth = std::max(ab.first, ba.first);
   v.penetration_share = std::max(ab.second, ba.second);

@@ -1,6 +1,6 @@
 #include <pcl/ibs/parallel_for.h>
-#include <pcl/ibs/synthesis/placement_penetration.h>
 #include <pcl/ibs/registration/similarity_scale.h>
+#include <pcl/ibs/synthesis/placement_penetration.h>
 
 #include <algorithm>
 #include <vector>

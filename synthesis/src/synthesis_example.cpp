@@ -6,6 +6,7 @@
 #include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/mesh_heights.h>
 #include <pcl/ibs/synthesis/point_signatures.h>
 #include <pcl/ibs/synthesis/synthesis_example.h>
 
@@ -127,6 +128,17 @@ SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisPara
       throw SceneError("'" + scene.source + "': object '" + o.name + "' has no usable triangle");
     object.diagonal = diagonalOf(*o.mesh);
     example.objects.push_back(std::move(object));
+  }
+
+  // The floor: the lowest point of every object (the examples have no floor object; with one,
+  // only it is on "the floor" and the objects on it are not level with its underside).
+  std::vector<float> lowest;
+  for (const auto& o : example.objects)
+    lowest.push_back(lowestHeight(*o.mesh, scene.up.normalized()));
+  const float floor = *std::min_element(lowest.begin(), lowest.end());
+  for (std::size_t i = 0; i < example.objects.size(); ++i) {
+    example.objects[i].on_floor = lowest[i] - floor <= params.floor_tolerance;
+    example.objects[i].floor_height = floor;
   }
 
   // Which pairs constrain each other: all of two objects, the close ones of more.

@@ -17,9 +17,15 @@ namespace ibs {
  * atan2(sum axis . (p_i x q_i), sum p_i . q_i); c = sum q_i . R p_i / sum |p_i|^2 when
  * with_scale (else 1); t = centroid(to) - c R centroid(from). Non-finite if `from` has no extent
  * or the best scale is not positive.
+ *
+ * keep_height: the motion keeps every point's height along the axis (a planar motion: no scale,
+ * t across the axis). The rotation about the axis leaves heights alone, so the constrained
+ * optimum is the free one with t's component along the axis dropped. An object stood on the
+ * floor stays on it.
  */
 Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::Matrix3Xf& to,
-                                    const Eigen::Vector3f& axis, bool with_scale);
+                                    const Eigen::Vector3f& axis, bool with_scale,
+                                    bool keep_height = false);
 
 } // namespace ibs
 } // namespace pcl

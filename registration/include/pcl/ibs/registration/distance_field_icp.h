@@ -140,6 +140,11 @@ public:
     axis_ = axis.squaredNorm() > 0.f ? axis.normalized() : Eigen::Vector3f::Zero();
   }
   const Eigen::Vector3f& getRotationAxis() const { return axis_; }
+  /** With a rotation axis set: also keep every point's height along it (turn about it, slide
+   * across it, no scale; default false). An object stood on the floor stays on it, its height
+   * fixed by the floor and not by the distance error. Without an axis it does nothing. */
+  void setKeepHeight(bool keep) { keep_height_ = keep; }
+  bool getKeepHeight() const { return keep_height_; }
   /** Stop when no point moves more than this fraction of the object's diagonal (1e-5). */
   void setMinUpdate(float fraction) { min_update_ = fraction; }
   float getMinUpdate() const { return min_update_; }
@@ -171,6 +176,7 @@ private:
   bool estimate_scale_ = false;
   float min_scale_ = 0.8f, max_scale_ = 1.25f;
   Eigen::Vector3f axis_ = Eigen::Vector3f::Zero();
+  bool keep_height_ = false;
   /** The field of the current target, built on first use. */
   bool prepareField();
 

@@ -69,6 +69,10 @@ float openSpaceMarginFor(const SynthesisExample& example);
  * a tilted hashed pose also stood upright (params.straighten_tilted_matches); the upright fit
  * (tilt <= params.upright_degrees) with the smallest distance error is kept, unless a tilted one
  * is better by more than params.upright_error_margin (rejected: it fits only tilted).
+ * An object that stands on the example's floor (ExampleObject::on_floor, with
+ * params.stand_on_floor) has every upright pose stood on that floor before it is compared: fully
+ * upright, its lowest vertex at ExampleObject::floor_height, refined by DF-ICP turning about its
+ * up and sliding across it (DistanceFieldICP::setKeepHeight).
  * Never throws for a candidate that does not fit (accepted = false, reason); throws
  * std::runtime_error only when the candidate's open space cannot be computed.
  */

@@ -38,6 +38,10 @@ struct ExampleObject {
   pcl::PointCloud<SCFSignature>::Ptr signatures{new pcl::PointCloud<SCFSignature>};
   /** Per feature point, the label of the other object of its IBS. */
   std::vector<std::uint32_t> partners;
+  /** Its lowest point is level with the example's lowest (SynthesisParameters::
+   * floor_tolerance): it stands on the floor, at floor_height along the scene's up. */
+  bool on_floor = false;
+  float floor_height = 0.f;
 };
 
 /** Two example objects that constrain each other, and the IBS between them. */
@@ -63,7 +67,7 @@ struct SynthesisExample {
  * scene's diagonal; every pair of a two-object scene), the IBS of each such pair alone
  * (isolatePair, as relations are described), params.feature_points importance samples on each
  * side (reference = that side's object, so the samples favour the IBS near it), their exact
- * distances and SCF.
+ * distances and SCF; which objects stand on the floor (the lowest point of all the objects).
  * \throws SceneError (one line) for a scene of fewer than two objects, an object that is not a
  * mesh or interacts with nothing; std::runtime_error when an IBS or its sampling fails.
  */

@@ -57,6 +57,17 @@ struct SynthesisParameters {
    * a desk's place fit 0.10-0.13 worse upright than tilted; set on seeds 1-5 of
    * scripts/synthesis.sh, between the two). */
   float upright_error_margin = 0.2f;
+  /** An example object whose lowest point is level with the example's lowest (within
+   * floor_tolerance) stands on the floor; its replacement is stood upright on that floor (its
+   * lowest point at the floor's height) and refined turning about its up and sliding across it
+   * only (DistanceFieldICP::setKeepHeight). The thesis fits every object freely, which leaves a
+   * new chair 2-18 cm above or below its desk's floor: the IBS fixes the chair's height
+   * relative to the desk only as well as the distance error can tell it, and that error barely
+   * changes when the whole chair moves a few centimetres up. */
+  bool stand_on_floor = true;
+  /** Two lowest points are level within this (scene units: metres after loadScene; the
+   * oracle's one-floor tolerance, placement_oracle.h). */
+  float floor_tolerance = 0.01f;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
   /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get

@@ -142,7 +142,7 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
     // setEstimateScale, the similarity, and the wanted distances scale with the points).
     const auto fitStep = [&](bool with_scale) {
       return axis_.isZero() ? Eigen::Matrix4f(Eigen::umeyama(v, goal, with_scale))
-                            : similarityAboutAxis(v, goal, axis_, with_scale);
+                            : similarityAboutAxis(v, goal, axis_, with_scale, keep_height_);
     };
     Eigen::Matrix4f step = fitStep(estimate_scale_);
     if (estimate_scale_ && !step.allFinite())
