@@ -32,8 +32,8 @@ first_object=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['
   "$RUN/scenes/scene_0000.json")
 timed "query" "$TOOL" query "$RUN/index.sqlite" --scene scene_0000 --object "$first_object" \
   --top 10 --output "$RUN/query.json" --overwrite
-timed "report" "$TOOL" retrieval report "$RUN/index.sqlite" --roles "$RUN/scenes/roles.json" \
-  --output "$RUN/report" --overwrite
+timed "report" xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" retrieval report "$RUN/index.sqlite" \
+  --roles "$RUN/scenes/roles.json" --output "$RUN/report" --overwrite --strips
 cat "$RUN/report/report.md"
 
 # Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy

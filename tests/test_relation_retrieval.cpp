@@ -183,4 +183,36 @@ TEST_F(TwoCopies, SupportsFindSupportsAndTopsFindTops) {
     }
 }
 
+TEST_F(TwoCopies, FirstQueryOfARoleIsItsFirstObjectWithItsBestResults) {
+  // Roles by label in both copies: the pictured query of a role is its first object in database
+  // order, and its best results are those retrieve() ranks first (a top finds a top first).
+  const auto& db = *database_;
+  pcl::ibs::RoleTable roles;
+  for (const auto& scene : db)
+    for (const auto& o : scene.objects)
+      if (o.label == 3 || o.label == 5)
+        roles[scene.name][o.name] = "top";
+  const auto q = pcl::ibs::firstQueryOfRole(db, roles, "top", RetrievalParameters{}, 3);
+  ASSERT_TRUE(q.found);
+  EXPECT_EQ(q.scene, 0u);
+  std::size_t first = db[0].objects.size();
+  for (std::size_t o = 0; o < db[0].objects.size(); ++o)
+    if (db[0].objects[o].label == 3 || db[0].objects[o].label == 5)
+      first = std::min(first, o);
+  EXPECT_EQ(q.object, first);
+  ASSERT_EQ(q.results.size(), 3u);
+  const auto all =
+      pcl::ibs::retrieve(db, q.scene, q.object, RetrievalParameters{}, pcl::ibs::featureRanges(db));
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(q.results[k].scene, all[k].scene);
+    EXPECT_EQ(q.results[k].object, all[k].object);
+  }
+  EXPECT_EQ(pcl::ibs::roleOf(roles, db[q.results[0].scene].name,
+                             db[q.results[0].scene].objects[q.results[0].object].name),
+            "top");
+  EXPECT_FALSE(
+      pcl::ibs::firstQueryOfRole(db, roles, "no such role", RetrievalParameters{}, 3).found);
+  EXPECT_EQ(pcl::ibs::roleOf(roles, "no such scene", "object_00"), "");
+}
+
 } // namespace

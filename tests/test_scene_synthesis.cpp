@@ -137,7 +137,8 @@ float lowestVertex(const pcl::PolygonMesh& mesh, const Eigen::Matrix4f& placemen
 }
 
 TEST(SceneSynthesis, NewChairsAndDesksStandOnTheExamplesFloor) {
-  // The example's desk and chair stand on one floor. New chairs and tables of other shapes, in
+  // The example's desk and chair stand on one floor. New chairs and tables of other shapes (and
+  // the desk offered back in its own file), in
   // centimetres, must stand on it too in every result: their lowest vertices at the example's
   // lowest. Fitted freely (the thesis's way) the same chairs ended 2-18 cm above or below it.
   const pcl::ibs::Scene scene = pcl::ibs::loadScene(exampleScene());
@@ -150,7 +151,7 @@ TEST(SceneSynthesis, NewChairsAndDesksStandOnTheExamplesFloor) {
   const std::string furniture = pcl_ibs_test::dataDir() + "/meshes/furniture/";
   std::map<std::string, pcl::PolygonMesh::Ptr> meshes;
   for (const auto& [object, file] :
-       std::vector<std::pair<std::string, std::string>>{{"desk", "table.obj"},
+       std::vector<std::pair<std::string, std::string>>{{"desk", "desk.obj"},
                                                         {"desk", "squareTable.obj"},
                                                         {"chair", "chair.obj"},
                                                         {"chair", "stool.obj"}}) {
@@ -170,6 +171,14 @@ TEST(SceneSynthesis, NewChairsAndDesksStandOnTheExamplesFloor) {
     ++placed;
   }
   EXPECT_GE(placed, 3) << "most of the new objects fit";
+  // The results too: the combination's adjustments slide objects across the floor, never off it.
+  EXPECT_FALSE(result.scenes.empty());
+  for (const auto& scene : result.scenes)
+    for (std::size_t i = 0; i < scene.fits.size(); ++i) {
+      const auto& fit = result.fits[scene.fits[i]];
+      EXPECT_NEAR(lowestVertex(*meshes[fit.candidate], scene.placements[i], up), floor, 1e-3f)
+          << "result " << scene.rank << ": " << fit.candidate;
+    }
 }
 
 TEST(SceneSynthesis, ObjectWhoseUpCannotBeMadeUprightIsRejected) {

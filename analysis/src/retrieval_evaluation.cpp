@@ -54,6 +54,30 @@ RoleTable readRoleTable(const std::string& path) {
   return table;
 }
 
+std::string roleOf(const RoleTable& roles, const std::string& scene, const std::string& object) {
+  const auto s = roles.find(scene);
+  if (s == roles.end())
+    return "";
+  const auto it = s->second.find(object);
+  return it == s->second.end() ? "" : it->second;
+}
+
+RetrievalQueryResults firstQueryOfRole(const std::vector<SceneContexts>& database,
+                                       const RoleTable& roles, const std::string& role,
+                                       const RetrievalParameters& params, std::size_t top) {
+  RetrievalQueryResults out;
+  for (std::size_t s = 0; s < database.size() && !out.found; ++s)
+    for (std::size_t o = 0; o < database[s].objects.size() && !out.found; ++o)
+      if (roleOf(roles, database[s].name, database[s].objects[o].name) == role) {
+        out.found = true;
+        out.scene = s;
+        out.object = o;
+      }
+  if (out.found)
+    out.results = retrieve(database, out.scene, out.object, params, featureRanges(database), top);
+  return out;
+}
+
 std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& database,
                                              const RoleTable& roles,
                                              const RetrievalParameters& params) {
@@ -61,14 +85,8 @@ std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& d
   std::vector<std::vector<std::string>> role_of(database.size());
   std::map<std::string, std::vector<std::pair<std::size_t, std::size_t>>> members;
   for (std::size_t s = 0; s < database.size(); ++s) {
-    const auto scene = roles.find(database[s].name);
     for (std::size_t o = 0; o < database[s].objects.size(); ++o) {
-      std::string role;
-      if (scene != roles.end()) {
-        const auto it = scene->second.find(database[s].objects[o].name);
-        if (it != scene->second.end())
-          role = it->second;
-      }
+      const std::string role = roleOf(roles, database[s].name, database[s].objects[o].name);
       if (!role.empty())
         members[role].emplace_back(s, o);
       role_of[s].push_back(role);

@@ -5,9 +5,11 @@
 #include "commands.h"
 #include "line_plot.h"
 #include "options.h"
+#include "retrieval_strip.h"
 
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
 #include <pcl/ibs/analysis/scene_index.h>
+#include <pcl/ibs/scene_io.h>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -26,7 +30,10 @@ const char* kUsage =
     "measure at depths 1..D and the DIS and BOX baselines (same profiles and kernel), writes\n"
     "DIR/report.json and DIR/report.md (precision at 50 % recall per role, their mean with a\n"
     "95 % bootstrap interval over roles) and precision-recall curves DIR/pr_mean.png and\n"
-    "DIR/pr_<role>.png.\n\n"
+    "DIR/pr_<role>.png. With --strips, the queries of thesis 4.3.4 as pictures\n"
+    "DIR/query_<role>.png: for each role of --strip-roles its first object (in index order)\n"
+    "in its scene, then its best results by the IBS depth of highest mean precision, framed\n"
+    "green when of the query's role, red when not (needs a display: run under xvfb-run).\n\n"
     "options:\n"
     "  --roles roles.json      ground truth (required)\n"
     "  --output DIR            report folder (required; refused if it holds a report, unless\n"
@@ -34,6 +41,11 @@ const char* kUsage =
     "  --max-depth D           IBS depths 1..D (default 3)\n"
     "  --baseline-depth D      depth of the DIS and BOX baselines (default 2)\n"
     "  --betti-switch          w = 1 in eq. 4.5 (Betti numbers must match)\n"
+    "  --strips                the query pictures\n"
+    "  --strip-roles R,...     their roles (default plate_on_table,lamp_on_desk,\n"
+    "                          chair_at_table,desk: the thesis's plate, dispenser-like object\n"
+    "                          on a counter, chair and desk)\n"
+    "  --strip-results K       results per picture (default 5)\n"
     "  --overwrite             replace an earlier report in DIR\n"
     "  --quiet                 no progress on stderr\n";
 
@@ -190,6 +202,67 @@ int report(const Options& opt) {
   if (!json || !md)
     throw std::runtime_error("cannot write the report into '" + output + "'");
 
+  if (opt.has("strips")) {
+    // The IBS depth of highest mean precision answers the pictured queries.
+    const Measured* best = &measured.front();
+    for (const auto& m : measured)
+      if (m.params.measure == pcl::ibs::RetrievalMeasure::IBS && m.mean > best->mean)
+        best = &m;
+    std::map<std::string, std::string> sources;
+    for (const auto& s : index.list())
+      sources[s.name] = s.source;
+    const std::size_t top = opt.getCount("strip-results", 5, 20);
+    const std::string role_list =
+        opt.has("strip-roles") ? opt.get("strip-roles")
+                               : std::string("plate_on_table,lamp_on_desk,chair_at_table,desk");
+    nlohmann::json pictured = nlohmann::json::array();
+    std::stringstream roles_in(role_list);
+    for (std::string role; std::getline(roles_in, role, ',');) {
+      const pcl::ibs::RetrievalQueryResults q =
+          pcl::ibs::firstQueryOfRole(database, roles, role, best->params, top);
+      if (!q.found) {
+        std::fprintf(stderr, "[pcl_ibs] no object of role '%s' to picture\n", role.c_str());
+        continue;
+      }
+      std::vector<StripPanel> panels;
+      auto panelOf = [&](std::size_t scene, std::size_t object) {
+        const std::string& name = database[scene].name;
+        StripPanel p;
+        p.scene = pcl::ibs::loadScene(sources.at(name));
+        p.object = database[scene].objects[object].name;
+        return p;
+      };
+      StripPanel query = panelOf(q.scene, q.object);
+      query.caption = "query: " + database[q.scene].name + " " + query.object + " (" + role + ")";
+      panels.push_back(std::move(query));
+      nlohmann::json results = nlohmann::json::array();
+      for (std::size_t k = 0; k < q.results.size(); ++k) {
+        const auto& r = q.results[k];
+        StripPanel p = panelOf(r.scene, r.object);
+        const std::string result_role = pcl::ibs::roleOf(roles, database[r.scene].name, p.object);
+        p.kind = result_role == role ? StripPanel::Kind::Relevant : StripPanel::Kind::Irrelevant;
+        char caption[160];
+        std::snprintf(caption, sizeof caption, "%zu: %s (score %.3f)", k + 1,
+                      result_role.empty() ? "no role" : result_role.c_str(), r.score);
+        p.caption = caption;
+        results.push_back({{"scene", database[r.scene].name},
+                           {"object", p.object},
+                           {"role", result_role},
+                           {"score", r.score}});
+        panels.push_back(std::move(p));
+      }
+      const std::string png = (dir / ("query_" + fileSafe(role) + ".png")).string();
+      writeRetrievalStrip(panels, png);
+      pictured.push_back({{"role", role},
+                          {"measure", best->name},
+                          {"scene", database[q.scene].name},
+                          {"object", database[q.scene].objects[q.object].name},
+                          {"results", results},
+                          {"picture", png}});
+    }
+    std::ofstream queries((dir / "queries.json").string());
+    queries << pictured.dump(1) << "\n";
+  }
   writeCurves(measured, measured.front().roles.size(), "mean over roles",
               (dir / "pr_mean.png").string());
   for (std::size_t r = 0; r < measured.front().roles.size(); ++r)
@@ -201,9 +274,10 @@ int report(const Options& opt) {
 } // namespace
 
 int runRetrieval(int argc, char** argv) {
-  return runCommand("retrieval", kUsage, argc, argv,
-                    {"roles", "output", "max-depth", "baseline-depth"},
-                    {"betti-switch", "overwrite", "quiet"}, report);
+  return runCommand(
+      "retrieval", kUsage, argc, argv,
+      {"roles", "output", "max-depth", "baseline-depth", "strip-roles", "strip-results"},
+      {"betti-switch", "overwrite", "quiet", "strips"}, report);
 }
 
 } // namespace pcl_ibs_cli

@@ -47,6 +47,8 @@ const char* kUsage =
     "  --candidates N         candidate points per feature point (default {candidates})\n"
     "  --free-height          fit objects that stand on the example's floor freely, as the\n"
     "                         thesis does (default: stood on that floor)\n"
+    "  --independent          neither rest objects on their supports nor slide shallow\n"
+    "                         overlaps clear: combinations as the fits left them (thesis)\n"
     "  --seed S               seed of every random choice (default {seed})\n"
     "  --threads T            0 = all cores (default)\n"
     "  --render               pictures (needs a display: run under xvfb-run)\n"
@@ -108,11 +110,11 @@ nlohmann::json sceneJson(const pcl::ibs::SynthesisResult& result,
                          const pcl::ibs::SynthesizedScene& scene, const Eigen::Vector3f& up,
                          const fs::path& dir) {
   nlohmann::json objects = nlohmann::json::array();
-  for (const std::size_t f : scene.fits) {
-    const auto& fit = result.fits[f];
+  for (std::size_t i = 0; i < scene.fits.size(); ++i) {
+    const auto& fit = result.fits[scene.fits[i]];
     objects.push_back({{"name", fit.object},
                        {"mesh", fs::relative(fit.candidate, fs::absolute(dir)).string()},
-                       {"transform", matrixJson(fit.placement)}});
+                       {"transform", matrixJson(scene.placements[i])}});
   }
   return {{"up", {up.x(), up.y(), up.z()}}, {"unit", 1.0}, {"objects", objects}};
 }
@@ -147,6 +149,7 @@ int synthesize(const Options& opt) {
     throw UsageError("--open-space needs at least 10 samples and --feature-points at least 3");
   params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
   params.stand_on_floor = !opt.has("free-height");
+  params.rest_on_supports = params.clear_penetrations = !opt.has("independent");
   params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   const bool render = opt.has("render"), quiet = opt.has("quiet");
   const Eigen::Vector3f view =
@@ -238,17 +241,18 @@ int synthesize(const Options& opt) {
     const fs::path file = dir / (std::string(name) + ".json");
     writeJson(sceneJson(result, scene, example_scene.up, dir), file);
     nlohmann::json objects = nlohmann::json::array();
-    for (const std::size_t f : scene.fits)
-      objects.push_back({{"name", result.fits[f].object},
-                         {"mesh", result.fits[f].candidate},
-                         {"transform", matrixJson(result.fits[f].placement)}});
+    for (std::size_t i = 0; i < scene.fits.size(); ++i)
+      objects.push_back({{"name", result.fits[scene.fits[i]].object},
+                         {"mesh", result.fits[scene.fits[i]].candidate},
+                         {"transform", matrixJson(scene.placements[i])}});
     results.push_back({{"rank", scene.rank},
                        {"score", scene.score},
                        {"scene", file.filename().string()},
                        {"objects", objects},
                        {"tilt_deg", scene.tilt_degrees},
                        {"penetration_depth", scene.penetration_depth},
-                       {"penetration_fraction", scene.penetration_fraction}});
+                       {"penetration_fraction", scene.penetration_fraction},
+                       {"adjustments", scene.adjustments}});
     if (render) {
       char title[64];
       std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
@@ -294,7 +298,10 @@ int synthesize(const Options& opt) {
         {"contact_band", params.contact_band * example.diagonal},
         {"upright_deg", params.upright_degrees},
         {"stand_on_floor", params.stand_on_floor},
-        {"floor_tolerance", params.floor_tolerance}}},
+        {"floor_tolerance", params.floor_tolerance},
+        {"rest_on_supports", params.rest_on_supports},
+        {"clear_penetrations", params.clear_penetrations},
+        {"max_clearing_shift", params.max_clearing_shift}}},
       {"results", results},
       {"valid_combinations", result.valid_combinations},
       {"rejected", rejected},
@@ -323,7 +330,7 @@ int runSynthesize(int argc, char** argv) {
   return runCommand("synthesize", usage.c_str(), argc, argv,
                     {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
                      "feature-points", "candidates", "seed", "threads", "view"},
-                    {"render", "overwrite", "quiet", "free-height"}, synthesize);
+                    {"render", "overwrite", "quiet", "free-height", "independent"}, synthesize);
 }
 
 } // namespace pcl_ibs_cli

@@ -1,4 +1,6 @@
+#include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/combination_adjustment.h>
 #include <pcl/ibs/synthesis/placement_penetration.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 
@@ -88,66 +90,145 @@ SynthesisResult SceneSynthesis::compute() {
       advance();
     }
 
-  // Combinations: one accepted fit per object, every pair checked for penetration (each pair of
-  // fits once, however many combinations share it).
+  // Combinations: one accepted fit per object, adjusted to each other (combination_adjustment.h),
+  // every pair checked for penetration. A pair of fits left where their fits put them is checked
+  // once, however many combinations share it.
   const float tolerance = params_.penetration_tolerance * example_.diagonal;
   const float contact = params_.contact_band * example_.diagonal;
+  const Eigen::Vector3f up = example_.scene.up.normalized();
   std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_penetration;
-  auto penetrationOfPair = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
-    const std::size_t fa = accepted[oi][ai], fb = accepted[oj][aj];
-    const auto key = std::make_pair(fa, fb);
-    auto it = pair_penetration.find(key);
-    if (it == pair_penetration.end())
-      it = pair_penetration
-               .emplace(key, mutualPenetration(accepted_candidate[oi][ai]->solid(params_),
-                                               result.fits[fa].placement,
-                                               accepted_candidate[oj][aj]->solid(params_),
-                                               result.fits[fb].placement, contact, params_.threads))
-               .first;
-    return it->second;
-  };
   const std::size_t k = example_.objects.size();
+  // Supports before what rests on them (a cup on a plate on a table): by lowest point.
+  std::vector<std::size_t> rest_order(k);
+  for (std::size_t i = 0; i < k; ++i)
+    rest_order[i] = i;
+  std::sort(rest_order.begin(), rest_order.end(), [&](std::size_t a, std::size_t b) {
+    return example_.objects[a].lowest < example_.objects[b].lowest;
+  });
+  std::vector<char> supports(k, 0);
+  for (const auto& o : example_.objects)
+    if (o.resting_on >= 0)
+      supports[o.resting_on] = 1;
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
     accepted_combinations *= a.size();
   work += accepted_combinations;
+  auto name = [&](std::size_t i) { return example_.objects[i].name; };
   if (accepted_combinations > 0) {
     for (bool more = true; more;) {
       SynthesizedScene scene;
-      double error = 0.0, original = 0.0;
-      std::string penetrating;
+      std::vector<PlacedCandidate> placed(k);
+      std::vector<char> moved(k, 0);
       for (std::size_t i = 0; i < k; ++i) {
         const ObjectFit& f = result.fits[accepted[i][choice[i]]];
         scene.fits.push_back(accepted[i][choice[i]]);
         scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
-        error += f.distance_error;
-        original += f.original_distance;
-        for (std::size_t j = 0; j < i; ++j) {
-          const Penetration p = penetrationOfPair(j, choice[j], i, choice[i]);
-          scene.penetration_depth = std::max(scene.penetration_depth, p.depth);
-          scene.penetration_fraction = std::max(scene.penetration_fraction, p.fraction);
-          if ((p.depth > tolerance || p.fraction > params_.penetration_fraction) &&
-              penetrating.empty()) {
-            char text[240];
-            std::snprintf(text, sizeof text,
-                          "'%s' and '%s' penetrate: %.4g deep (tolerance %.4g), %.2f %% of the "
-                          "samples of one inside the other (tolerance %.2f %%)",
-                          result.fits[accepted[j][choice[j]]].object.c_str(), f.object.c_str(),
-                          p.depth, tolerance, 100.f * p.fraction,
-                          100.f * params_.penetration_fraction);
-            penetrating = text;
+        placed[i] = {&example_.objects[i], accepted_candidate[i][choice[i]], f.placement};
+      }
+      if (params_.rest_on_supports)
+        for (const std::size_t i : rest_order) {
+          const int support = example_.objects[i].resting_on;
+          if (support < 0)
+            continue;
+          const float lift = restOnSupport(placed[i], placed[support], up, params_);
+          if (lift != 0.f) {
+            moved[i] = 1;
+            char text[160];
+            std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up",
+                          name(i).c_str(), name(support).c_str(), lift);
+            scene.adjustments.push_back(text);
           }
         }
+      // The worst pair: its depth and share, and which pair.
+      struct Worst {
+        Penetration p; ///< of the worst pair
+        std::size_t i = 0, j = 0;
+        bool bad = false;
+        Penetration largest; ///< the largest depth and share over all pairs
+      };
+      auto check = [&] {
+        Worst worst;
+        for (std::size_t i = 0; i < k; ++i)
+          for (std::size_t j = 0; j < i; ++j) {
+            Penetration p;
+            const auto key = std::make_pair(scene.fits[j], scene.fits[i]);
+            const auto cached = pair_penetration.find(key);
+            if (!moved[i] && !moved[j] && cached != pair_penetration.end()) {
+              p = cached->second;
+            } else {
+              p = mutualPenetration(placed[j].candidate->solid(params_), placed[j].placement,
+                                    placed[i].candidate->solid(params_), placed[i].placement,
+                                    contact, params_.threads);
+              if (!moved[i] && !moved[j])
+                pair_penetration.emplace(key, p);
+            }
+            const bool bad = p.depth > tolerance || p.fraction > params_.penetration_fraction;
+            if ((bad && !worst.bad) || (bad == worst.bad && p.depth > worst.p.depth)) {
+              worst.p = p;
+              worst.i = j;
+              worst.j = i;
+              worst.bad = bad;
+            }
+            worst.largest.depth = std::max(worst.largest.depth, p.depth);
+            worst.largest.fraction = std::max(worst.largest.fraction, p.fraction);
+          }
+        return worst;
+      };
+      Worst worst = check();
+      // Slide the smaller of the deepest pair clear (not a support: what rests on it would
+      // float): out of the contact band if a tried shift gets it there, else within the
+      // tolerance when it is beyond it. An overlap the tolerance allows is still removed when a
+      // shift can: the tolerance is for the fits' error, not a licence to overlap.
+      for (int round = 0; params_.clear_penetrations && worst.p.depth > contact && round < 2;
+           ++round) {
+        const auto diagonal = [&](std::size_t i) {
+          return placed[i].candidate->diagonal() * similarityScale(placed[i].placement);
+        };
+        std::size_t mover = diagonal(worst.i) <= diagonal(worst.j) ? worst.i : worst.j;
+        const std::size_t other = mover == worst.i ? worst.j : worst.i;
+        if (supports[mover])
+          mover = other;
+        if (supports[mover])
+          break;
+        const Eigen::Matrix4f before = placed[mover].placement;
+        const float depth = worst.p.depth;
+        if (!clearPenetration(placed, mover, depth, up, contact, contact, params_) &&
+            !(worst.bad && clearPenetration(placed, mover, depth, up, contact, tolerance, params_)))
+          break;
+        moved[mover] = 1;
+        char text[160];
+        std::snprintf(
+            text, sizeof text, "%s slid clear of %s: moved %.4g across up", name(mover).c_str(),
+            name(mover == worst.i ? worst.j : worst.i).c_str(),
+            (placed[mover].placement.topRightCorner<3, 1>() - before.topRightCorner<3, 1>())
+                .norm());
+        scene.adjustments.push_back(text);
+        worst = check();
+      }
+      double error = 0.0, original = 0.0;
+      for (std::size_t i = 0; i < k; ++i) {
+        const ObjectFit& f = result.fits[scene.fits[i]];
+        error += moved[i] ? distanceErrorAt(placed[i], params_) : f.distance_error;
+        original += f.original_distance;
+        scene.placements.push_back(placed[i].placement);
       }
       scene.score = original > 0.0 ? error / original : 0.0;
-      if (penetrating.empty()) {
+      scene.penetration_depth = worst.largest.depth;
+      scene.penetration_fraction = worst.largest.fraction;
+      if (!worst.bad) {
         result.scenes.push_back(scene);
       } else {
+        char text[240];
+        std::snprintf(text, sizeof text,
+                      "'%s' and '%s' penetrate: %.4g deep (tolerance %.4g), %.2f %% of the "
+                      "samples of one inside the other (tolerance %.2f %%)",
+                      name(worst.i).c_str(), name(worst.j).c_str(), worst.p.depth, tolerance,
+                      100.f * worst.p.fraction, 100.f * params_.penetration_fraction);
         SynthesisRejection rejection;
         for (const std::size_t f : scene.fits)
           rejection.objects.push_back(describe(result.fits[f]));
-        rejection.reason = penetrating;
+        rejection.reason = text;
         result.rejected.push_back(rejection);
       }
       advance();

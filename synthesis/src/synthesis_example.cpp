@@ -49,6 +49,34 @@ float gapBetween(const ExampleObject& a, const ExampleObject& b, unsigned seed) 
   return gap;
 }
 
+/** The object `objects[i]` rests on: the one whose surface is within floor_tolerance of the
+ * most of its bottom vertices (within floor_tolerance of its lowest), if that is most of them;
+ * else -1. */
+int supportOf(const SynthesisExample& example, std::size_t i, const Eigen::Vector3f& up,
+              const SynthesisParameters& params) {
+  const ExampleObject& top = example.objects[i];
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(top.mesh->cloud, vertices);
+  std::vector<Eigen::Vector3f> bottom;
+  for (const auto& v : vertices)
+    if (up.dot(v.getVector3fMap()) <= top.lowest + params.floor_tolerance)
+      bottom.push_back(v.getVector3fMap());
+  int best = -1;
+  std::size_t best_count = bottom.size() / 2; // more than half
+  for (std::size_t j = 0; j < example.objects.size(); ++j) {
+    if (j == i)
+      continue;
+    std::size_t count = 0;
+    for (const auto& b : bottom)
+      count += example.objects[j].surface->nearest(b, params.floor_tolerance).found;
+    if (count > best_count) {
+      best_count = count;
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
 /** Appends the importance samples of `side`'s side of IBS(side, other). */
 void addFeaturePoints(const InteractionBisectorSurface<pcl::PointXYZL>& surface,
                       ExampleObject& side, std::uint32_t other, const SynthesisParameters& params) {
@@ -139,6 +167,9 @@ SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisPara
   for (std::size_t i = 0; i < example.objects.size(); ++i) {
     example.objects[i].on_floor = lowest[i] - floor <= params.floor_tolerance;
     example.objects[i].floor_height = floor;
+    example.objects[i].lowest = lowest[i];
+    if (!example.objects[i].on_floor)
+      example.objects[i].resting_on = supportOf(example, i, scene.up.normalized(), params);
   }
 
   // Which pairs constrain each other: all of two objects, the close ones of more.

@@ -51,6 +51,22 @@ using RoleTable = std::map<std::string, std::map<std::string, std::string>>;
  * "scenes" object of objects of strings. */
 RoleTable readRoleTable(const std::string& path);
 
+/** The role of object `object` of scene `scene` ("" when it has none). */
+std::string roleOf(const RoleTable& roles, const std::string& scene, const std::string& object);
+
+/** One query and its best results. */
+struct RetrievalQueryResults {
+  bool found = false;                   ///< the role has an object in the database
+  std::size_t scene = 0, object = 0;    ///< the query: indices into the database
+  std::vector<RetrievalResult> results; ///< best first, at most `top`
+};
+
+/** The first object of `role` in database order (scenes, then objects) as the query, and its
+ * `top` best results (the pictured queries of thesis 4.3.4). */
+RetrievalQueryResults firstQueryOfRole(const std::vector<SceneContexts>& database,
+                                       const RoleTable& roles, const std::string& role,
+                                       const RetrievalParameters& params, std::size_t top);
+
 /** Every role with at least two objects, evaluated over the database with the parameters. */
 std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& database,
                                              const RoleTable& roles,

@@ -24,6 +24,10 @@
  * together (the summed eq. 6.2 error over the summed d_original) and checked for penetration
  * between every two of its objects.
  *
+ * Before the check, a combination's objects are adjusted to each other (combination_adjustment.h):
+ * an object resting on another in the example is put on its replacement, and a shallow overlap is
+ * slid clear; the scene's placements and score are then the adjusted ones.
+ *
  * What is kept: one fit per (example object, candidate): the upright one with the smallest
  * distance error of SynthesisParameters::match_attempts hashing seeds (the thesis keeps the
  * single best match, and discards it when tilted). Score: lower is better, 0 = the example's
@@ -35,6 +39,8 @@
 #include <pcl/ibs/synthesis/object_fitting.h>
 #include <pcl/ibs/synthesis/synthesis_example.h>
 #include <pcl/ibs/synthesis/synthesis_parameters.h>
+
+#include <Eigen/StdVector>
 
 #include <cstddef>
 #include <map>
@@ -53,6 +59,11 @@ struct SynthesizedScene {
   double score = 0.0;
   /** Index into SynthesisResult::fits, one per example object, in the example's order. */
   std::vector<std::size_t> fits;
+  /** Each object's pose in this scene (candidate frame -> scene), in the example's order: its
+   * fit's placement, moved by the combination's adjustments (combination_adjustment.h). */
+  std::vector<Eigen::Matrix4f, Eigen::aligned_allocator<Eigen::Matrix4f>> placements;
+  /** What the adjustments did, one line each ("lamp rested on desk: moved 0.012 along up"). */
+  std::vector<std::string> adjustments;
   float tilt_degrees = 0.f;      ///< largest over its objects
   float penetration_depth = 0.f; ///< deepest over its pairs (placement_penetration.h), scene units
   /** Largest share of one object's surface samples inside another beyond the contact band. */

@@ -42,6 +42,12 @@ struct ExampleObject {
    * floor_tolerance): it stands on the floor, at floor_height along the scene's up. */
   bool on_floor = false;
   float floor_height = 0.f;
+  /** Lowest height of its vertices along the scene's up. */
+  float lowest = 0.f;
+  /** Index into SynthesisExample::objects of the object it rests on (most of its vertices
+   * within floor_tolerance of its lowest lie within floor_tolerance of that object's
+   * surface), or -1: on the floor, hanging, or touching only at its side. */
+  int resting_on = -1;
 };
 
 /** Two example objects that constrain each other, and the IBS between them. */

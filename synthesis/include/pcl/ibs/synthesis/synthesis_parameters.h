@@ -68,6 +68,14 @@ struct SynthesisParameters {
   /** Two lowest points are level within this (scene units: metres after loadScene; the
    * oracle's one-floor tolerance, placement_oracle.h). */
   float floor_tolerance = 0.01f;
+  /** An example object resting on another has its replacement put on the other's replacement
+   * in every combination (combination_adjustment.h). */
+  bool rest_on_supports = true;
+  /** A combination whose objects overlap has the smaller of the pair slid clear across up, by
+   * at most max_clearing_shift of its diagonal (combination_adjustment.h); off, it is rejected
+   * as the thesis does. */
+  bool clear_penetrations = true;
+  float max_clearing_shift = 0.05f;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
   /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get

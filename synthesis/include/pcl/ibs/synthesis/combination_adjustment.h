@@ -1,0 +1,72 @@
+#pragma once
+/**
+ * \file combination_adjustment.h
+ * What a combination of independently fitted objects still needs before it is judged (the
+ * thesis fits each object alone and keeps a combination only when nothing penetrates):
+ *
+ * - Resting on a support. An example object that rests on another (ExampleObject::resting_on:
+ *   its bottom on the other's surface) has its replacement lowered or lifted along up onto the
+ *   replacement of its support, where the support's surface lies under its footprint: each is
+ *   fitted to its own side of their IBS, and the two fits agree on the gap only as well as the
+ *   distance errors can tell (a lamp 1-3 cm above a new desk, or sunk into it).
+ * - Clearing an overlap. Two fits that overlap deeper than the contact band (a chair's armrest
+ *   2 cm into a desk's apron) are a placement away from a valid scene: the smaller object (not
+ *   a support) is slid across up by the shortest of a few tried shifts (16 directions, 1-3 x
+ *   the depth, at most SynthesisParameters::max_clearing_shift of its diagonal) that clears it
+ *   of every other object, to within the contact band if a shift gets it there, else to within
+ *   the penetration tolerance; heights stay, so an object on the floor or a support stays there.
+ *
+ * Both move whole objects; the combination's score is the eq. 6.2 error at the moved poses.
+ */
+#include <pcl/ibs/synthesis/candidate_object.h>
+#include <pcl/ibs/synthesis/placement_penetration.h>
+#include <pcl/ibs/synthesis/synthesis_example.h>
+#include <pcl/ibs/synthesis/synthesis_parameters.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** One object of a combination: the example object it replaces, the candidate, its pose. */
+struct PlacedCandidate {
+  const ExampleObject* object = nullptr;
+  CandidateObject* candidate = nullptr;
+  Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
+};
+
+/** eq. 6.2 at `placement`: sum over the example object's feature points of |d_current -
+ * d_original|, d_current the exact distance to the placed candidate (scene units). */
+double distanceErrorAt(const PlacedCandidate& placed, const SynthesisParameters& params);
+
+/**
+ * Moves `top` along `up` so that its lowest vertex lies on the highest surface sample of
+ * `support` under its footprint (the 2-D box of its vertices within params.floor_tolerance of
+ * its lowest), searched from the top's lowest point down to half the top's height below it and
+ * up to half above it. Returns the shift applied along up (0 when no sample of the support
+ * lies under the footprint in that range: the top is then left where it was).
+ */
+float restOnSupport(PlacedCandidate& top, PlacedCandidate& support, const Eigen::Vector3f& up,
+                    const SynthesisParameters& params);
+
+/**
+ * Penetration of `placed[i]` with every other object (the worst depth and share); `contact` is
+ * the band of mutualPenetration.
+ */
+Penetration penetrationWithOthers(std::vector<PlacedCandidate>& placed, std::size_t i,
+                                  float contact, const SynthesisParameters& params);
+
+/**
+ * Slides `placed[mover]` across `up` by the shortest tried shift after which it penetrates no
+ * other object beyond `depth_tolerance` and params.penetration_fraction (see the file comment);
+ * true when one was found (placement updated), false when none clears it (placement kept).
+ * `depth` is the current penetration depth, the unit of the tried shifts.
+ */
+bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, float depth,
+                      const Eigen::Vector3f& up, float contact, float depth_tolerance,
+                      const SynthesisParameters& params);
+
+} // namespace ibs
+} // namespace pcl

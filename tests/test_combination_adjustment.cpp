@@ -1,0 +1,98 @@
+// Adjusting a combination of fits to each other (combination_adjustment.h), on boxes whose
+// answers are known: a box held 2 cm above a table's top comes down onto it (or sunk 1 cm into it
+// comes up), a box beside the table is left alone, and a box run 1 cm into another's side is slid
+// clear by about that much without leaving its height, the clearance checked on the boxes'
+// coordinates, not by the penetration test the code uses.
+#include <pcl/conversions.h>
+#include <pcl/ibs/primitives.h>
+#include <pcl/ibs/synthesis/combination_adjustment.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <limits>
+#include <memory>
+
+namespace {
+
+using pcl::ibs::PlacedCandidate;
+
+const Eigen::Vector3f kUp = Eigen::Vector3f::UnitZ();
+
+/** A candidate made of one mesh, up +z. */
+std::shared_ptr<pcl::ibs::CandidateObject> candidate(const pcl::PolygonMesh& mesh) {
+  return std::make_shared<pcl::ibs::CandidateObject>("box",
+                                                     std::make_shared<pcl::PolygonMesh>(mesh), kUp);
+}
+
+Eigen::Matrix4f shift(const Eigen::Vector3f& t) {
+  return Eigen::Affine3f(Eigen::Translation3f(t)).matrix();
+}
+
+/** The placed mesh's box of vertices. */
+Eigen::AlignedBox3f placedBox(const PlacedCandidate& p) {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(p.candidate->mesh()->cloud, v);
+  Eigen::AlignedBox3f box;
+  for (const auto& q : v)
+    box.extend((p.placement * q.getVector3fMap().homogeneous()).head<3>());
+  return box;
+}
+
+/** An example object with no feature points: the error of any pose is 0. */
+pcl::ibs::ExampleObject exampleObject() {
+  return {};
+}
+
+} // namespace
+
+TEST(CombinationAdjustment, BoxAboveOrSunkIntoATableRestsOnItsTop) {
+  // A table top 1 x 1 m, 4 cm thick, its top at z = 0.75; a 20 cm box over its middle.
+  const auto table =
+      candidate(pcl::ibs::primitives::makeBox({-0.5f, -0.5f, 0.71f}, {0.5f, 0.5f, 0.75f}));
+  const auto box =
+      candidate(pcl::ibs::primitives::makeBox({-0.1f, -0.1f, 0.f}, {0.1f, 0.1f, 0.2f}));
+  const pcl::ibs::ExampleObject object = exampleObject();
+  pcl::ibs::SynthesisParameters params;
+  PlacedCandidate support{&object, table.get(), Eigen::Matrix4f::Identity()};
+  for (const float start : {0.77f, 0.74f}) { // 2 cm above, 1 cm sunk
+    PlacedCandidate top{&object, box.get(), shift({0.2f, 0.1f, start})};
+    const float lift = pcl::ibs::restOnSupport(top, support, kUp, params);
+    EXPECT_NEAR(lift, 0.75f - start, 1e-5f);
+    EXPECT_NEAR(placedBox(top).min().z(), 0.75f, 1e-5f) << "start " << start;
+    EXPECT_NEAR(placedBox(top).min().x(), 0.1f, 1e-5f) << "only moved along up";
+  }
+  // Beside the table: nothing under its footprint, left where it was.
+  PlacedCandidate beside{&object, box.get(), shift({1.f, 0.f, 0.77f})};
+  EXPECT_EQ(pcl::ibs::restOnSupport(beside, support, kUp, params), 0.f);
+  EXPECT_NEAR(placedBox(beside).min().z(), 0.77f, 1e-6f);
+}
+
+TEST(CombinationAdjustment, BoxRunIntoAnothersSideIsSlidClearAtItsHeight) {
+  // A 1 m cube and a 30 cm box whose side runs 1 cm into it along x.
+  const auto big = candidate(pcl::ibs::primitives::makeBox({0.f, 0.f, 0.f}, {1.f, 1.f, 1.f}));
+  const auto small = candidate(pcl::ibs::primitives::makeBox({-0.3f, 0.f, 0.f}, {0.f, 0.3f, 0.3f}));
+  const pcl::ibs::ExampleObject object = exampleObject();
+  pcl::ibs::SynthesisParameters params;
+  std::vector<PlacedCandidate> placed = {{&object, big.get(), Eigen::Matrix4f::Identity()},
+                                         {&object, small.get(), shift({0.01f, 0.3f, 0.2f})}};
+  const float contact = 0.002f, tolerance = 0.003f;
+  const pcl::ibs::Penetration before = pcl::ibs::penetrationWithOthers(placed, 1, contact, params);
+  EXPECT_NEAR(before.depth, 0.01f, 0.003f);
+  ASSERT_TRUE(pcl::ibs::clearPenetration(placed, 1, before.depth, kUp, contact, tolerance, params));
+  const Eigen::AlignedBox3f moved = placedBox(placed[1]);
+  // Clear of the cube: its x extent ends at the cube's face, or it left the cube's y-z extent.
+  const bool clear = moved.max().x() <= tolerance || moved.min().y() >= 1.f - tolerance ||
+                     moved.max().y() <= tolerance;
+  EXPECT_TRUE(clear) << "x " << moved.min().x() << ".." << moved.max().x() << ", y "
+                     << moved.min().y() << ".." << moved.max().y();
+  EXPECT_NEAR(moved.min().z(), 0.2f, 1e-6f) << "slid across up only";
+  const float distance = (moved.min() - Eigen::Vector3f(-0.29f, 0.3f, 0.2f)).norm();
+  EXPECT_LE(distance, 3.f * before.depth + 1e-4f) << "at most 3 x the depth";
+  // Too deep for the limit (5 % of its diagonal, 2.6 cm): no shift clears 10 cm, nothing moves.
+  placed[1].placement = shift({0.1f, 0.3f, 0.2f});
+  const pcl::ibs::Penetration deep = pcl::ibs::penetrationWithOthers(placed, 1, contact, params);
+  EXPECT_FALSE(pcl::ibs::clearPenetration(placed, 1, deep.depth, kUp, contact, tolerance, params));
+  EXPECT_NEAR(placedBox(placed[1]).min().x(), -0.2f, 1e-6f);
+}
