@@ -91,14 +91,15 @@ foreach(component ${PCL_IBS_PCL_COMPONENTS})
   install(TARGETS pcl_ibs_pcl_${component} EXPORT pcl_ibsTargets)
 endforeach()
 
-# Bottom to top: core <- filters, features, registration <- generators <- analysis <- synthesis
-# <- apps.
+# Bottom to top: core <- filters, features, registration <- generators <- analysis, motion <-
+# synthesis <- apps.
 add_subdirectory(pcl_ibs)
 add_subdirectory(filters)
 add_subdirectory(features)
 add_subdirectory(registration)
 add_subdirectory(generators)
 add_subdirectory(analysis)
+add_subdirectory(motion)
 add_subdirectory(synthesis)
 add_subdirectory(apps)
 

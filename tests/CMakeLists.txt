@@ -5,7 +5,7 @@ set(PCL_IBS_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data)
 file(GLOB support_srcs CONFIGURE_DEPENDS support/*.cpp)
 add_library(pcl_ibs_test_support STATIC ${support_srcs} ${PROJECT_SOURCE_DIR}/tests/support/test_paths.h)
 target_include_directories(pcl_ibs_test_support PUBLIC support)
-target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_generators pcl_ibs_registration
+target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_motion pcl_ibs_generators pcl_ibs_registration
   pcl_ibs_features pcl_ibs_filters pcl_ibs_core GTest::gtest)
 target_compile_definitions(pcl_ibs_test_support PUBLIC PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}"
   PCL_IBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

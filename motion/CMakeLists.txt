@@ -1,0 +1,4 @@
+# Motion (thesis ch. 5): BVH skeletons and forward kinematics, interaction clips (objects fixed,
+# tracked or attached to a joint), the capsule body model and its multiresolution regions.
+# Above core (scene meshes) and filters (mesh sampling, eq. 3.1 weights); below apps.
+pcl_ibs_module(pcl_ibs_motion DIR . DEPS pcl_ibs_filters pcl_ibs_core nlohmann_json::nlohmann_json)
