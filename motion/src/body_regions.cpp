@@ -1,0 +1,47 @@
+#include <pcl/ibs/motion/body_regions.h>
+
+namespace pcl {
+namespace ibs {
+
+const std::vector<BoneRegion>& cmuBoneRegions() {
+  using P = BodyPart;
+  using H = AxialHalf;
+  // Sides are the character's: CMU's Left* joints are the left arm and leg.
+  static const std::vector<BoneRegion> table = {
+      // Torso: pelvis, abdomen (lower half); chest, collar bones (upper half).
+      {"LHipJoint", "LeftUpLeg", P::Torso, "torso", H::Proximal, true, 0.09f},
+      {"RHipJoint", "RightUpLeg", P::Torso, "torso", H::Proximal, true, 0.09f},
+      {"LowerBack", "Spine", P::Torso, "torso", H::Proximal, true, 0.13f},
+      {"Spine", "Spine1", P::Torso, "torso", H::Distal, true, 0.13f},
+      {"LeftShoulder", "LeftArm", P::Torso, "torso", H::Distal, true, 0.05f},
+      {"RightShoulder", "RightArm", P::Torso, "torso", H::Distal, true, 0.05f},
+      // Head: neck (proximal), skull (distal).
+      {"Neck", "Neck1", P::Head, "head", H::Proximal, false, 0.055f},
+      {"Neck1", "Head", P::Head, "head", H::Proximal, false, 0.05f},
+      {"Head", "", P::Head, "head", H::Distal, false, 0.095f},
+      // Arms.
+      {"LeftArm", "LeftForeArm", P::LeftArm, "left upper arm", H::Split, true, 0.045f},
+      {"LeftForeArm", "LeftHand", P::LeftArm, "left forearm", H::Split, false, 0.035f},
+      {"LeftFingerBase", "LFingers", P::LeftArm, "left hand", H::Proximal, false, 0.03f},
+      {"LFingers", "", P::LeftArm, "left hand", H::Distal, false, 0.02f},
+      {"LThumb", "", P::LeftArm, "left hand", H::Distal, false, 0.015f},
+      {"RightArm", "RightForeArm", P::RightArm, "right upper arm", H::Split, true, 0.045f},
+      {"RightForeArm", "RightHand", P::RightArm, "right forearm", H::Split, false, 0.035f},
+      {"RightFingerBase", "RFingers", P::RightArm, "right hand", H::Proximal, false, 0.03f},
+      {"RFingers", "", P::RightArm, "right hand", H::Distal, false, 0.02f},
+      {"RThumb", "", P::RightArm, "right hand", H::Distal, false, 0.015f},
+      // Legs: foot = foot (proximal) and toes (distal).
+      {"LeftUpLeg", "LeftLeg", P::LeftLeg, "left thigh", H::Split, true, 0.075f},
+      {"LeftLeg", "LeftFoot", P::LeftLeg, "left shin", H::Split, false, 0.05f},
+      {"LeftFoot", "LeftToeBase", P::LeftLeg, "left foot", H::Proximal, false, 0.04f},
+      {"LeftToeBase", "", P::LeftLeg, "left foot", H::Distal, false, 0.03f},
+      {"RightUpLeg", "RightLeg", P::RightLeg, "right thigh", H::Split, true, 0.075f},
+      {"RightLeg", "RightFoot", P::RightLeg, "right shin", H::Split, false, 0.05f},
+      {"RightFoot", "RightToeBase", P::RightLeg, "right foot", H::Proximal, false, 0.04f},
+      {"RightToeBase", "", P::RightLeg, "right foot", H::Distal, false, 0.03f},
+  };
+  return table;
+}
+
+} // namespace ibs
+} // namespace pcl
