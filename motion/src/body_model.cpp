@@ -68,7 +68,8 @@ std::vector<std::pair<bool, bool>> rowCells(const BoneRegion& row) {
 } // namespace
 
 BodyModel::BodyModel(const Skeleton& skeleton, const PoseParameters& pose,
-                     const BodyModelParameters& params) {
+                     const BodyModelParameters& params)
+    : params_(params) {
   worldFromFile(pose); // checks unit and up
   if (params.samples == 0 || params.samples > 10000000)
     fail("the sample count must be in 1..10^7");

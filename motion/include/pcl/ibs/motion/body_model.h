@@ -74,6 +74,7 @@ public:
   BodyModel(const Skeleton& skeleton, const PoseParameters& pose,
             const BodyModelParameters& params = {});
 
+  const BodyModelParameters& parameters() const { return params_; }
   const std::vector<Capsule>& capsules() const { return capsules_; }
   const std::vector<BodySample>& samples() const { return samples_; }
 
@@ -92,6 +93,7 @@ public:
   void pose(const JointFrames& frames, pcl::PointCloud<pcl::PointNormal>& out) const;
 
 private:
+  BodyModelParameters params_;
   std::vector<Capsule> capsules_;
   std::vector<BodySample> samples_;
   std::array<std::vector<std::string>, kBodyLevels> names_;

@@ -1,0 +1,115 @@
+#pragma once
+/**
+ * \file motion_ibs.h
+ * The IBS of one frame of a clip between the body and the objects, and the correspondence
+ * vectors of thesis 5.3.2 read off it.
+ *
+ * Each IBS polygon between the body and an object is the Voronoi ridge of a body sample s^c and
+ * an object sample s^o; the polygon takes s^c's region at every level. V^r(i) (eq. 5.1) is the
+ * sum of the eq. 3.1 weights of the polygons of body region i at level r: area x (1 - d/D)^20 x
+ * the angle term, D half the diagonal of the frame's samples, with the weights normalised over
+ * every body-object polygon as eq. 3.1 normalises them (IBSImportanceSampling::weigh, reference
+ * object the body). So each V^r sums to 1, and V^r(i) is the share of the interaction that
+ * region i makes; a region that generates no IBS has 0.
+ *
+ * d_multi (eq. 5.2) = sum_r w_r / n_r |V^r - V'^r| (Euclidean norm), w_r = 0.5^r.
+ */
+#include <pcl/ibs/ibs_computation.h>
+#include <pcl/ibs/ibs_mesh.h>
+#include <pcl/ibs/motion/body_model.h>
+#include <pcl/ibs/motion/clip.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct MotionIBSParameters {
+  /** Samples per object, placed once in the object's frame (the 1,000-sample object). */
+  std::size_t object_samples = 1000;
+  /** The body's reference surface for the IBS's surface test and refinement: a denser capsule
+   * sampling, this many times the body's samples (its points carry regions too, so a sample
+   * refinement adds on the body gets the region of the reference point it is). 0: none. */
+  float body_reference_oversampling = 4.f;
+  /** The IBS itself (bounding sphere, refinement; max_refinement_rounds = 0: no refinement and no
+   * surfaces, the plain Voronoi IBS of the samples). */
+  IBSParameters ibs;
+  /** Exponent n of the distance falloff, eq. 3.3 (thesis: 20). */
+  float exponent = 20.f;
+  /** Angle (degrees) where the angle term of eq. 3.2 reaches 0 (thesis: 45). */
+  float max_angle = 45.f;
+  /** Seed of the objects' mesh sampling. */
+  unsigned seed = 1;
+};
+
+/** V^1 .. V^5 (index r - 1), each of BodyModel::regionCount(level) entries. */
+struct CorrespondenceVectors {
+  std::array<Eigen::VectorXd, kBodyLevels> level;
+};
+
+struct FrameIBS {
+  std::size_t frame = 0;
+  /** The IBS of body (label MotionIBS::kBodyLabel) and objects (labels 2, 3, ... in clip order). */
+  std::shared_ptr<const IBSMesh> ibs;
+  /** The samples it was computed from (refinement's additions included). */
+  pcl::PointCloud<pcl::PointXYZL>::ConstPtr samples;
+  /** Per IBS polygon: the regions of its body sample at each level, or -1 for polygons that do
+   * not touch the body (object-object ridges). */
+  std::vector<std::array<int, kBodyLevels>> polygon_regions;
+  CorrespondenceVectors V;
+  /** Sum of the raw eq. 3.1 weights before normalisation (0: nothing of the body faces an
+   * object within D, and V is all zero). */
+  double raw_weight = 0.0;
+};
+
+/** Computes FrameIBS for frames of one clip; the body and object samples are placed once. */
+class MotionIBS {
+public:
+  using Ptr = std::shared_ptr<MotionIBS>;
+  using ConstPtr = std::shared_ptr<const MotionIBS>;
+  static constexpr std::uint32_t kBodyLabel = 1;
+
+  /** \throws std::invalid_argument (one line) for a clip without objects, an object that gives
+   * no sample, or parameters out of range. */
+  MotionIBS(std::shared_ptr<const Clip> clip, BodyModel::ConstPtr body,
+            const MotionIBSParameters& params = {});
+
+  /** The frame's IBS and V. Thread-safe (frames may be computed in parallel).
+   * \throws std::runtime_error (one line) if the IBS cannot be computed. */
+  FrameIBS compute(std::size_t frame) const;
+  /** The same for joint frames not in the clip (a pose of one's own); \a object_frame places
+   * tracked objects. */
+  FrameIBS compute(const JointFrames& frames, std::size_t object_frame) const;
+
+  const BodyModel& body() const { return *body_; }
+  /** Object i's samples in its own frame. */
+  const pcl::PointCloud<pcl::PointXYZ>& objectSamples(std::size_t i) const {
+    return *object_samples_.at(i);
+  }
+
+private:
+  std::shared_ptr<const Clip> clip_;
+  BodyModel::ConstPtr body_;
+  std::unique_ptr<BodyModel> reference_;
+  MotionIBSParameters params_;
+  std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> object_samples_;
+};
+
+struct MultiDistanceParameters {
+  /** w_r of eq. 5.2 (thesis: 0.5^r). */
+  std::array<double, kBodyLevels> weights{{0.5, 0.25, 0.125, 0.0625, 0.03125}};
+};
+
+/** d_multi of eq. 5.2. \throws std::invalid_argument if the vectors' sizes differ. */
+double multiresolutionDistance(const CorrespondenceVectors& a, const CorrespondenceVectors& b,
+                               const MultiDistanceParameters& params = {});
+
+} // namespace ibs
+} // namespace pcl

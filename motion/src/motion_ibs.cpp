@@ -1,0 +1,225 @@
+#include <pcl/ibs/filters/ibs_importance_sampling.h>
+#include <pcl/ibs/filters/mesh_sampling.h>
+#include <pcl/ibs/interaction_bisector_surface.h>
+#include <pcl/ibs/motion/motion_ibs.h>
+#include <pcl/ibs/object_surface.h>
+
+#include <pcl/common/io.h>
+#include <pcl/common/transforms.h>
+#include <pcl/conversions.h>
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+
+namespace {
+
+void appendPosed(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3f& pose,
+                 std::uint32_t label, pcl::PointCloud<pcl::PointXYZL>& out) {
+  for (const auto& p : points) {
+    pcl::PointXYZL q;
+    q.getVector3fMap() = pose * p.getVector3fMap();
+    q.label = label;
+    out.push_back(q);
+  }
+}
+
+/** The object's true surface at a pose: its mesh moved there, or its whole cloud. */
+ObjectSurface::ConstPtr posedSurface(const ClipObject& object, const Eigen::Isometry3f& pose) {
+  if (object.mesh) {
+    pcl::PointCloud<pcl::PointXYZ> vertices;
+    pcl::fromPCLPointCloud2(object.mesh->cloud, vertices);
+    pcl::transformPointCloud(vertices, vertices, pose.matrix());
+    pcl::PolygonMesh posed;
+    posed.polygons = object.mesh->polygons;
+    pcl::toPCLPointCloud2(vertices, posed.cloud);
+    return ObjectSurface::fromMesh(posed);
+  }
+  pcl::PointCloud<pcl::PointXYZ> points;
+  pcl::transformPointCloud(*object.cloud, points, pose.matrix());
+  return ObjectSurface::fromPoints(points);
+}
+
+} // namespace
+
+MotionIBS::MotionIBS(std::shared_ptr<const Clip> clip, BodyModel::ConstPtr body,
+                     const MotionIBSParameters& params)
+    : clip_(std::move(clip)), body_(std::move(body)), params_(params) {
+  if (!clip_ || !body_)
+    throw std::invalid_argument("motion IBS: no clip or no body model");
+  if (clip_->objects.empty())
+    throw std::invalid_argument("motion IBS: the clip '" + clip_->source +
+                                "' has no objects to interact with");
+  if (params.object_samples == 0 || params.object_samples > MeshSampling::kMaxSamples)
+    throw std::invalid_argument("motion IBS: the object sample count must be in 1..5*10^7");
+  if (!(std::isfinite(params.body_reference_oversampling) &&
+        params.body_reference_oversampling >= 0.f))
+    throw std::invalid_argument("motion IBS: the body reference oversampling must be >= 0");
+  if (!(std::isfinite(params.exponent) && params.exponent >= 0.f) ||
+      !(std::isfinite(params.max_angle) && params.max_angle > 0.f && params.max_angle <= 90.f))
+    throw std::invalid_argument("motion IBS: the exponent must be >= 0 and the maximum angle in "
+                                "(0, 90] degrees");
+  if (params.ibs.max_refinement_rounds > 0 && params.body_reference_oversampling > 0.f) {
+    BodyModelParameters dense = body_->parameters();
+    dense.samples = static_cast<std::size_t>(
+        std::ceil(params.body_reference_oversampling * static_cast<double>(dense.samples)));
+    reference_ = std::make_unique<BodyModel>(clip_->motion.skeleton, clip_->pose, dense);
+  }
+  for (std::size_t i = 0; i < clip_->objects.size(); ++i) {
+    const ClipObject& object = clip_->objects[i];
+    pcl::PointCloud<pcl::PointXYZ>::Ptr samples(new pcl::PointCloud<pcl::PointXYZ>);
+    if (object.mesh) {
+      MeshSampling sampling;
+      sampling.setInputMesh(object.mesh);
+      sampling.setTargetSamples(params.object_samples);
+      sampling.setSeed(params.seed + static_cast<unsigned>(i));
+      sampling.filter(*samples);
+    } else if (object.cloud) {
+      // A cloud is thinned to the sample count by a seeded draw without replacement.
+      std::vector<std::size_t> order(object.cloud->size());
+      std::iota(order.begin(), order.end(), std::size_t(0));
+      std::mt19937 rng(params.seed + static_cast<unsigned>(i));
+      std::shuffle(order.begin(), order.end(), rng);
+      order.resize(std::min(order.size(), params.object_samples));
+      std::sort(order.begin(), order.end());
+      for (std::size_t k : order)
+        samples->push_back((*object.cloud)[k]);
+    }
+    if (samples->empty())
+      throw std::invalid_argument("motion IBS: object '" + object.name + "' of '" + clip_->source +
+                                  "' gives no sample (an empty or flat mesh?)");
+    object_samples_.push_back(samples);
+  }
+}
+
+FrameIBS MotionIBS::compute(std::size_t frame) const {
+  JointFrames frames;
+  jointFrames(clip_->motion, frame, clip_->pose, frames);
+  return compute(frames, frame);
+}
+
+FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame) const {
+  FrameIBS out;
+  out.frame = object_frame;
+  const std::size_t body_count = body_->samples().size();
+  pcl::PointCloud<pcl::PointNormal> body;
+  body_->pose(frames, body);
+  pcl::PointCloud<pcl::PointXYZL>::Ptr samples(new pcl::PointCloud<pcl::PointXYZL>);
+  samples->reserve(body_count + object_samples_.size() * params_.object_samples);
+  for (const auto& p : body) {
+    pcl::PointXYZL q;
+    q.getVector3fMap() = p.getVector3fMap();
+    q.label = kBodyLabel;
+    samples->push_back(q);
+  }
+  std::vector<Eigen::Isometry3f> poses;
+  for (std::size_t i = 0; i < object_samples_.size(); ++i) {
+    poses.push_back(clip_->objectPose(i, object_frame, frames));
+    appendPosed(*object_samples_[i], poses.back(), kBodyLabel + 1 + static_cast<std::uint32_t>(i),
+                *samples);
+  }
+
+  InteractionBisectorSurface<pcl::PointXYZL> surface;
+  surface.setParameters(params_.ibs);
+  surface.setInputCloud(samples);
+  pcl::PointCloud<pcl::PointNormal> reference;
+  if (params_.ibs.max_refinement_rounds > 0) {
+    ObjectSurfaces surfaces;
+    if (reference_) {
+      reference_->pose(frames, reference);
+      pcl::PointCloud<pcl::PointXYZ> points;
+      pcl::copyPointCloud(reference, points);
+      surfaces[kBodyLabel] = ObjectSurface::fromPoints(points);
+    }
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      surfaces[kBodyLabel + 1 + static_cast<std::uint32_t>(i)] =
+          posedSurface(clip_->objects[i], poses[i]);
+    surface.setObjectSurfaces(surfaces);
+  }
+  pcl::PointCloud<pcl::PointXYZL> vertices;
+  std::vector<pcl::Vertices> polygons;
+  surface.reconstruct(vertices, polygons);
+  if (surface.getIBS().empty())
+    throw std::runtime_error("motion IBS: no IBS at frame " + std::to_string(object_frame) +
+                             " of '" + clip_->source + "': " + surface.getLastError());
+  const auto ibs = std::make_shared<const IBSMesh>(surface.getIBS());
+  out.ibs = ibs;
+  out.samples = surface.getSamples();
+
+  // Each IBS sample's body sample: itself if it is an input body sample; a point refinement
+  // added on the body is a reference point (or moved off one), so it takes the regions of the
+  // nearest reference point (of the nearest body sample without a reference).
+  const pcl::Indices& input = surface.getSampleInputIndices();
+  const pcl::PointCloud<pcl::PointNormal>& dense = reference_ ? reference : body;
+  const std::vector<BodySample>& dense_samples =
+      reference_ ? reference_->samples() : body_->samples();
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  bool tree_built = false;
+  const auto regionsOf = [&](std::uint32_t sample) -> std::array<std::uint16_t, kBodyLevels> {
+    const int k = sample < input.size() ? input[sample] : -1;
+    if (k >= 0 && static_cast<std::size_t>(k) < body_count)
+      return body_->samples()[k].region;
+    if (!tree_built) {
+      tree.setInputCloud(dense.makeShared());
+      tree_built = true;
+    }
+    pcl::PointNormal q;
+    q.getVector3fMap() = (*out.samples)[sample].getVector3fMap();
+    std::vector<int> index(1);
+    std::vector<float> squared(1);
+    tree.nearestKSearch(q, 1, index, squared);
+    return dense_samples[index[0]].region;
+  };
+
+  for (int level = 0; level < kBodyLevels; ++level)
+    out.V.level[level] = Eigen::VectorXd::Zero(body_->regionCount(level));
+  out.polygon_regions.assign(ibs->size(), {-1, -1, -1, -1, -1});
+  IBSImportanceSampling weigher;
+  weigher.setInputIBS(ibs);
+  weigher.setInputSamples(out.samples);
+  weigher.setReferenceObject(kBodyLabel);
+  weigher.setExponent(params_.exponent);
+  weigher.setMaxAngle(params_.max_angle);
+  std::vector<std::array<std::uint16_t, kBodyLevels>> polygon_region(ibs->size());
+  std::vector<bool> known(ibs->size(), false);
+  if (weigher.weigh()) {
+    for (const auto& t : weigher.getTriangles()) {
+      if (!known[t.polygon]) {
+        polygon_region[t.polygon] = regionsOf(t.reference_sample);
+        known[t.polygon] = true;
+        for (int level = 0; level < kBodyLevels; ++level)
+          out.polygon_regions[t.polygon][level] = polygon_region[t.polygon][level];
+      }
+      out.raw_weight += t.raw_weight;
+      for (int level = 0; level < kBodyLevels; ++level)
+        out.V.level[level][polygon_region[t.polygon][level]] += t.weight;
+    }
+  }
+  return out;
+}
+
+double multiresolutionDistance(const CorrespondenceVectors& a, const CorrespondenceVectors& b,
+                               const MultiDistanceParameters& params) {
+  double d = 0.0;
+  for (int level = 0; level < kBodyLevels; ++level) {
+    const Eigen::VectorXd& x = a.level[level];
+    const Eigen::VectorXd& y = b.level[level];
+    if (x.size() != y.size() || x.size() == 0)
+      throw std::invalid_argument("d_multi: correspondence vectors of level " +
+                                  std::to_string(level + 1) + " differ in size (" +
+                                  std::to_string(x.size()) + " and " + std::to_string(y.size()) +
+                                  ")");
+    d += params.weights[level] / static_cast<double>(x.size()) * (x - y).norm();
+  }
+  return d;
+}
+
+} // namespace ibs
+} // namespace pcl
