@@ -10,12 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # Components below analysis: the package must not need OpenCV for them.
-find_package(pcl_ibs REQUIRED COMPONENTS core filters features registration generators)
+find_package(pcl_ibs REQUIRED COMPONENTS core filters features registration generators motion)
 if(OpenCV_FOUND)
   message(FATAL_ERROR "find_package(pcl_ibs COMPONENTS core filters features registration "
-    "generators) looked for OpenCV; only the analysis component needs it")
+    "generators motion) looked for OpenCV; only the analysis component needs it")
 endif()
-foreach(module core filters features registration generators)
+foreach(module core filters features registration generators motion)
   if(NOT TARGET pcl_ibs::pcl_ibs_${module})
     message(FATAL_ERROR "pcl_ibs package found, but it has no target pcl_ibs::pcl_ibs_${module}")
   endif()
