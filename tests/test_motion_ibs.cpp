@@ -5,6 +5,7 @@
 #include "test_paths.h"
 
 #include <pcl/ibs/motion/bvh_reader.h>
+#include <pcl/ibs/motion/clip_description.h>
 #include <pcl/ibs/motion/motion_ibs.h>
 
 #include <pcl/conversions.h>
@@ -79,6 +80,23 @@ std::shared_ptr<Clip> clipWithBox(const Motion& motion, const Eigen::Vector3f& s
   object.mesh = box(size);
   object.transform = Eigen::Translation3f(centre) * Eigen::Isometry3f::Identity();
   clip->objects.push_back(object);
+  return clip;
+}
+
+/** 01_01 with a 12 cm box attached to the right hand, 16 cm out along the hand's bone (the
+ * joint's -x for CMU's right hand): its near face 4 cm beyond the fingertips (6.3 cm from the
+ * hand joint). */
+std::shared_ptr<Clip> ballInTheRightHand() {
+  auto clip = std::make_shared<Clip>();
+  clip->motion = readBVH(pcl_ibs_test::dataDir() + "/motion/01_01.bvh");
+  clip->pose.unit = kUnit;
+  ClipObject ball;
+  ball.name = "ball";
+  ball.mesh = box(Eigen::Vector3f::Constant(0.12f));
+  ball.placement = ClipObject::Placement::Attached;
+  ball.joint = clip->motion.skeleton.find("RightHand");
+  ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
+  clip->objects.push_back(ball);
   return clip;
 }
 
@@ -276,18 +294,7 @@ TEST(MotionIBS, MultiresolutionDistanceOrdersInteractions) {
 // that the interaction is the right side's: the right hand carries a good share, the left arm
 // nothing, and right arm, right leg and torso all but everything.
 TEST(MotionIBS, AttachedObjectOnARealClip) {
-  auto clip = std::make_shared<Clip>();
-  clip->motion = readBVH(pcl_ibs_test::dataDir() + "/motion/01_01.bvh");
-  clip->pose.unit = kUnit;
-  ClipObject ball;
-  ball.name = "ball";
-  ball.mesh = box(Eigen::Vector3f::Constant(0.12f));
-  ball.placement = ClipObject::Placement::Attached;
-  ball.joint = clip->motion.skeleton.find("RightHand");
-  // 16 cm out along the hand's bone (the joint's -x for CMU's right hand): its near face 4 cm
-  // beyond the fingertips (6.3 cm from the hand joint).
-  ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
-  clip->objects.push_back(ball);
+  const auto clip = ballInTheRightHand();
   const BodyModel::ConstPtr body = std::make_shared<BodyModel>(clip->motion.skeleton, clip->pose);
   const MotionIBS ibs(clip, body);
   double arm = 0.0;
@@ -305,6 +312,62 @@ TEST(MotionIBS, AttachedObjectOnARealClip) {
     arm += share(f, *body, 1, "right arm");
   }
   EXPECT_GT(arm / frames, 0.5);
+}
+
+// describeClip: the frames of the range in order, each what MotionIBS::compute gives, the same on
+// one thread and two; the IBS of a ball beside a hand separates two regions of space, one disk
+// to the bounding sphere: Betti numbers (1, 0, 0).
+TEST(MotionIBS, DescribeClip) {
+  const Scene& s = scene();
+  const FrameIBS hand = s.handOnBox("RFingers", "RightHand");
+  std::vector<std::size_t> body;
+  for (std::size_t p = 0; p < hand.ibs->size(); ++p)
+    if (hand.ibs->info[p].label_a == MotionIBS::kBodyLabel)
+      body.push_back(p);
+  EXPECT_EQ(computeBettiNumbers(*hand.ibs, body), (BettiNumbers{1, 0, 0}));
+
+  const auto clip = ballInTheRightHand();
+  BodyModelParameters few;
+  few.samples = 800;
+  MotionIBSParameters params;
+  params.object_samples = 300;
+  const MotionIBS ibs(clip, std::make_shared<BodyModel>(clip->motion.skeleton, clip->pose, few),
+                      params);
+  ClipDescriptionParameters range;
+  range.first = 100;
+  range.last = 400;
+  range.step = 100;
+  range.threads = 1;
+  std::size_t calls = 0;
+  const auto one =
+      describeClip(ibs, clip->motion.frameCount(), range, [&](std::size_t done, std::size_t total) {
+        ++calls;
+        EXPECT_EQ(total, 3u);
+        EXPECT_EQ(done, calls);
+      });
+  EXPECT_EQ(calls, 3u);
+  range.threads = 2;
+  const auto two = describeClip(ibs, clip->motion.frameCount(), range);
+  ASSERT_EQ(one.size(), 3u);
+  ASSERT_EQ(two.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(one[k].frame, 100 + 100 * k);
+    EXPECT_EQ(two[k].frame, one[k].frame);
+    const FrameIBS direct = ibs.compute(one[k].frame);
+    for (int level = 0; level < kBodyLevels; ++level) {
+      EXPECT_TRUE(one[k].V.level[level] == direct.V.level[level]) << "level " << level + 1;
+      EXPECT_TRUE(two[k].V.level[level] == direct.V.level[level]) << "level " << level + 1;
+    }
+    EXPECT_EQ(one[k].betti, two[k].betti);
+    EXPECT_GE(one[k].betti.b0, 1);
+    EXPECT_GT(one[k].polygons, 0u);
+    EXPECT_EQ(one[k].samples, direct.samples->size());
+  }
+  range.step = 0;
+  EXPECT_THROW(describeClip(ibs, clip->motion.frameCount(), range), std::invalid_argument);
+  range.step = 1;
+  range.first = 5000;
+  EXPECT_THROW(describeClip(ibs, clip->motion.frameCount(), range), std::invalid_argument);
 }
 
 } // namespace

@@ -24,6 +24,7 @@ int runIndex(int argc, char** argv);
 int runQuery(int argc, char** argv);
 int runRetrieval(int argc, char** argv);
 int runOracle(int argc, char** argv);
+int runMotion(int argc, char** argv);
 
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
@@ -44,7 +45,9 @@ inline const std::vector<Command>& commands() {
       {"query", "objects of an index ranked by how alike their relations are (thesis 4.3)",
        runQuery},
       {"retrieval", "precision-recall of retrieval by ground-truth role (thesis 4.3.4)",
-       runRetrieval}};
+       runRetrieval},
+      {"motion", "per-frame IBS of a character and objects, body-region vectors (thesis 5.3)",
+       runMotion}};
   return all;
 }
 

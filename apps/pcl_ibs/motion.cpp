@@ -1,0 +1,173 @@
+// pcl_ibs motion describe: per frame of a clip, the IBS between body and objects, its Betti
+// numbers and the correspondence vectors V^r (thesis 5.3.2). The pipeline is
+// pcl::ibs::describeClip; this file parses options into its parameters and writes the JSON.
+#include "commands.h"
+#include "options.h"
+#include "progress_bar.h"
+
+#include <pcl/ibs/motion/clip.h>
+#include <pcl/ibs/motion/clip_description.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace pcl_ibs_cli {
+namespace {
+
+const char* kUsage =
+    "usage: pcl_ibs motion describe CLIP.json --output D.json [options]\n\n"
+    "Per frame of an interaction clip (a BVH and objects fixed, tracked or attached to a joint;\n"
+    "see motion/README.md): the IBS between the character's capsule body and the objects, the\n"
+    "Betti numbers of the body's IBS, and the correspondence vectors V^1..V^5 (eq. 5.1: the\n"
+    "normalised eq. 3.1 weight of the IBS each body region generates, over 2, 6, 14, 28 and 38\n"
+    "regions, each summing to 1), with the frame's time.\n\n"
+    "options:\n"
+    "  --output D.json           the description (required)\n"
+    "  --frames A:B              frames A .. B-1 (B may be left out: to the end; default all)\n"
+    "  --step K                  every K-th frame of the range (default 1)\n"
+    "  --body-samples N          samples on the body's capsules (default {body_samples})\n"
+    "  --object-samples N        samples per object (default {object_samples})\n"
+    "  --refinement-rounds R     IBS refinement rounds, 0 for none (default {rounds})\n"
+    "  --threads T               frames computed at once (default: every core)\n"
+    "  --overwrite               replace an existing output\n"
+    "  --quiet                   no progress on stderr\n";
+
+void parseFrames(const std::string& text, pcl::ibs::ClipDescriptionParameters& range) {
+  const auto colon = text.find(':');
+  const auto whole = [&](const std::string& s) {
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 12)
+      throw UsageError("--frames takes A:B (whole numbers, B optional), not '" + text + "'");
+    return static_cast<std::size_t>(std::stoull(s));
+  };
+  if (colon == std::string::npos)
+    throw UsageError("--frames takes A:B (whole numbers, B optional), not '" + text + "'");
+  range.first = whole(text.substr(0, colon));
+  if (colon + 1 < text.size())
+    range.last = whole(text.substr(colon + 1));
+  if (range.last <= range.first)
+    throw UsageError("--frames " + text + " holds no frame");
+}
+
+const char* placementName(pcl::ibs::ClipObject::Placement p) {
+  switch (p) {
+  case pcl::ibs::ClipObject::Placement::Fixed:
+    return "fixed";
+  case pcl::ibs::ClipObject::Placement::Track:
+    return "track";
+  case pcl::ibs::ClipObject::Placement::Attached:
+    return "attached";
+  }
+  return "?";
+}
+
+int describe(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one CLIP.json (see --help)");
+  const std::string output = opt.get("output");
+  if (output.empty())
+    throw UsageError("--output is required (see --help)");
+  checkWritableOutput(output, opt.has("overwrite"));
+  pcl::ibs::BodyModelParameters body_params;
+  body_params.samples = opt.getCount("body-samples", body_params.samples, 10000000UL);
+  pcl::ibs::MotionIBSParameters ibs_params;
+  ibs_params.object_samples = opt.getCount("object-samples", ibs_params.object_samples, 10000000UL);
+  ibs_params.ibs.max_refinement_rounds = static_cast<unsigned>(
+      opt.getCount("refinement-rounds", ibs_params.ibs.max_refinement_rounds, 100));
+  pcl::ibs::ClipDescriptionParameters range;
+  if (opt.has("frames"))
+    parseFrames(opt.get("frames"), range);
+  range.step = opt.getCount("step", range.step, 1000000000UL);
+  if (range.step == 0)
+    throw UsageError("--step must be at least 1");
+  range.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+
+  const bool quiet = opt.has("quiet");
+  const auto clip = std::make_shared<const pcl::ibs::Clip>(pcl::ibs::loadClip(opt.positional()[0]));
+  const auto body =
+      std::make_shared<const pcl::ibs::BodyModel>(clip->motion.skeleton, clip->pose, body_params);
+  const pcl::ibs::MotionIBS ibs(clip, body, ibs_params);
+  ProgressBar bar("frames", quiet);
+  const auto frames =
+      pcl::ibs::describeClip(ibs, clip->motion.frameCount(), range,
+                             [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  double frame_ms = 0.0;
+  for (const auto& f : frames)
+    frame_ms += f.milliseconds;
+  const double wall_ms = bar.finish(std::to_string(frames.size()) + " frames");
+
+  nlohmann::json levels = nlohmann::json::array();
+  for (int level = 0; level < pcl::ibs::kBodyLevels; ++level) {
+    nlohmann::json names = nlohmann::json::array();
+    for (std::size_t r = 0; r < body->regionCount(level); ++r)
+      names.push_back(body->regionName(level, r));
+    levels.push_back({{"level", level + 1}, {"regions", names}});
+  }
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < clip->objects.size(); ++i)
+    objects.push_back({{"name", clip->objects[i].name},
+                       {"label", pcl::ibs::MotionIBS::kBodyLabel + 1 + i},
+                       {"placement", placementName(clip->objects[i].placement)},
+                       {"samples", ibs.objectSamples(i).size()}});
+  nlohmann::json described = nlohmann::json::array();
+  for (const auto& f : frames) {
+    nlohmann::json v = nlohmann::json::array();
+    for (int level = 0; level < pcl::ibs::kBodyLevels; ++level)
+      v.push_back(std::vector<double>(f.V.level[level].data(),
+                                      f.V.level[level].data() + f.V.level[level].size()));
+    described.push_back({{"frame", f.frame},
+                         {"time_s", f.frame * clip->motion.frame_time},
+                         {"betti", {f.betti.b0, f.betti.b1, f.betti.b2}},
+                         {"polygons", f.polygons},
+                         {"samples", f.samples},
+                         {"raw_weight", f.raw_weight},
+                         {"V", v},
+                         {"ms", f.milliseconds}});
+  }
+  nlohmann::json doc = {{"clip", opt.positional()[0]},
+                        {"class", clip->label},
+                        {"skeleton",
+                         {{"joints", clip->motion.skeleton.joints.size()},
+                          {"frames", clip->motion.frameCount()},
+                          {"frame_time_s", clip->motion.frame_time},
+                          {"unit_m", clip->pose.unit}}},
+                        {"body",
+                         {{"samples", body->samples().size()},
+                          {"capsules", body->capsules().size()},
+                          {"levels", levels}}},
+                        {"objects", objects},
+                        {"frames", described},
+                        {"timings_ms", {{"frames_total", frame_ms}, {"wall", wall_ms}}}};
+  std::ofstream out(output);
+  out << doc.dump(1) << "\n";
+  out.close();
+  if (!out)
+    throw std::runtime_error("cannot write '" + output + "'");
+  return 0;
+}
+
+} // namespace
+
+int runMotion(int argc, char** argv) {
+  static const std::string usage = fillDefaults(
+      kUsage, {{"body_samples", std::to_string(pcl::ibs::BodyModelParameters().samples)},
+               {"object_samples", std::to_string(pcl::ibs::MotionIBSParameters().object_samples)},
+               {"rounds", std::to_string(pcl::ibs::IBSParameters().max_refinement_rounds)}});
+  const std::string sub = argc > 1 ? argv[1] : "";
+  if (sub == "describe")
+    return runCommand("motion describe", usage.c_str(), argc - 1, argv + 1,
+                      {"output", "frames", "step", "body-samples", "object-samples",
+                       "refinement-rounds", "threads"},
+                      {"overwrite", "quiet"}, describe);
+  if (sub == "--help" || sub == "-h") {
+    std::fputs(usage.c_str(), stdout);
+    return 0;
+  }
+  std::fprintf(stderr, "pcl_ibs motion: error: expected 'describe'%s (see --help)\n",
+               sub.empty() ? "" : (", not '" + sub + "'").c_str());
+  return 2;
+}
+
+} // namespace pcl_ibs_cli
