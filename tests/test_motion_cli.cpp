@@ -91,6 +91,8 @@ TEST_F(MotionCliTest, DescribeWritesFramesWithVectors) {
     const nlohmann::json& f = d["frames"][k];
     EXPECT_EQ(f["frame"], 100 + 100 * k);
     EXPECT_EQ(f["betti"].size(), 3u);
+    EXPECT_EQ(f["pfh"].size(), 250u);
+    EXPECT_EQ(f["pos_obj"].size(), 3u * (31 + 1));
     ASSERT_EQ(f["V"].size(), 5u);
     for (std::size_t level = 0; level < 5; ++level) {
       ASSERT_EQ(f["V"][level].size(), sizes[level]);

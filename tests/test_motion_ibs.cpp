@@ -314,6 +314,58 @@ TEST(MotionIBS, AttachedObjectOnARealClip) {
   EXPECT_GT(arm / frames, 0.5);
 }
 
+// Turning and moving the whole scene (character and box) changes none of the descriptors: V^r
+// and the IBS shape (the IBS turns with the scene; only the bounding sphere's far samples differ),
+// and POS+OBJ exactly, being in the root's frame. A quarter turn about the file's up (y) and a
+// step of 1 m.
+TEST(MotionIBS, DescriptorsIgnoreARigidMotionOfTheScene) {
+  const Scene& s = scene();
+  const Eigen::Vector3f tip = s.fingertip("RFingers");
+  const Eigen::Vector3f centre = tip + (tip - s.joint("RightHand")).normalized() * 0.125f;
+  const auto clip = clipWithBox(s.motion, Eigen::Vector3f::Constant(0.2f), centre);
+  // The moved scene: the root turned by 90 degrees about the file's y (its Yrotation channel,
+  // the others being 0) and shifted; the box's world pose moved the same way.
+  Motion moved = s.motion;
+  const Eigen::AngleAxisf turn_file(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitY());
+  const Eigen::Vector3f root = Eigen::Map<const Eigen::Vector3f>(s.motion.frame(0));
+  const Eigen::Vector3f shift(10.f, 0.f, 7.f); // file units
+  Eigen::Map<Eigen::Vector3f>(moved.values.data()) = turn_file * root + shift;
+  ASSERT_EQ(moved.skeleton.joints[0].channels[4], Channel::Yrotation);
+  moved.values[4] = 90.f;
+  const Eigen::Isometry3f to_world = worldFromFile(s.pose);
+  Eigen::Isometry3f motion_world = Eigen::Isometry3f::Identity();
+  motion_world.linear() =
+      to_world.linear() * turn_file.toRotationMatrix() * to_world.linear().transpose();
+  motion_world.translation() = to_world.linear() * (kUnit * shift);
+  auto moved_clip = clipWithBox(moved, Eigen::Vector3f::Constant(0.2f), centre);
+  moved_clip->objects[0].transform = motion_world * clip->objects[0].transform;
+
+  const MotionIBS a(clip, s.body), b(moved_clip, s.body);
+  const FrameIBS fa = a.compute(0), fb = b.compute(0);
+  EXPECT_LT(multiresolutionDistance(fa.V, fb.V), 1e-3);
+  ASSERT_TRUE(fa.shape.allFinite() && fb.shape.allFinite());
+  EXPECT_LT(shapeDistance(fa.shape, fb.shape), 0.05);
+  JointFrames ja, jb;
+  jointFrames(clip->motion, 0, clip->pose, ja);
+  jointFrames(moved_clip->motion, 0, moved_clip->pose, jb);
+  ASSERT_TRUE(jb[0].translation().isApprox(motion_world * ja[0].translation(), 1e-5f));
+  EXPECT_LT(posObjDistance(a.posObj(ja, 0), b.posObj(jb, 0)), 1e-4);
+  // POS+OBJ by hand: the root at the origin of its own frame, the box's centre where it was put.
+  const Eigen::VectorXf pos = a.posObj(ja, 0);
+  ASSERT_EQ(pos.size(), 3 * (31 + 1));
+  EXPECT_TRUE(pos.head<3>().isZero(1e-6f));
+  EXPECT_TRUE(pos.tail<3>().isApprox(ja[0].inverse() * centre, 1e-2f));
+  // d_relation is eq. 5.3 with its weights.
+  RelationDistanceParameters w;
+  w.w_multi = 2.0;
+  w.w_shape = 0.5;
+  EXPECT_NEAR(relationDistance(fa, fb, w),
+              2.0 * multiresolutionDistance(fa.V, fb.V) + 0.5 * shapeDistance(fa.shape, fb.shape),
+              1e-12);
+  EXPECT_THROW(shapeDistance(fa.shape, Eigen::VectorXf::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(posObjDistance(pos, Eigen::VectorXf::Zero(3)), std::invalid_argument);
+}
+
 // describeClip: the frames of the range in order, each what MotionIBS::compute gives, the same on
 // one thread and two; the IBS of a ball beside a hand separates two regions of space, one disk
 // to the bounding sphere: Betti numbers (1, 0, 0).

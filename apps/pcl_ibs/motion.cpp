@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -21,9 +22,11 @@ const char* kUsage =
     "usage: pcl_ibs motion describe CLIP.json --output D.json [options]\n\n"
     "Per frame of an interaction clip (a BVH and objects fixed, tracked or attached to a joint;\n"
     "see motion/README.md): the IBS between the character's capsule body and the objects, the\n"
-    "Betti numbers of the body's IBS, and the correspondence vectors V^1..V^5 (eq. 5.1: the\n"
+    "Betti numbers of the body's IBS, the correspondence vectors V^1..V^5 (eq. 5.1: the\n"
     "normalised eq. 3.1 weight of the IBS each body region generates, over 2, 6, 14, 28 and 38\n"
-    "regions, each summing to 1), with the frame's time.\n\n"
+    "regions, each summing to 1), the IBS shape descriptor (\"pfh\": 125 means, 125 stds;\n"
+    "the PFH of eq. 5.3) and POS+OBJ (joint positions, then object centres, in the root's\n"
+    "frame), with the frame's time.\n\n"
     "options:\n"
     "  --output D.json           the description (required)\n"
     "  --frames A:B              frames A .. B-1 (B may be left out: to the end; default all)\n"
@@ -31,6 +34,8 @@ const char* kUsage =
     "  --body-samples N          samples on the body's capsules (default {body_samples})\n"
     "  --object-samples N        samples per object (default {object_samples})\n"
     "  --refinement-rounds R     IBS refinement rounds, 0 for none (default {rounds})\n"
+    "  --shape-samples N         IBS samples for the shape descriptor, 0 for none (default\n"
+    "                            {shape_samples})\n"
     "  --threads T               frames computed at once (default: every core)\n"
     "  --overwrite               replace an existing output\n"
     "  --quiet                   no progress on stderr\n";
@@ -49,6 +54,14 @@ void parseFrames(const std::string& text, pcl::ibs::ClipDescriptionParameters& r
     range.last = whole(text.substr(colon + 1));
   if (range.last <= range.first)
     throw UsageError("--frames " + text + " holds no frame");
+}
+
+/** A vector as a JSON array; NaN (an undescribed shape) as null. */
+nlohmann::json numbers(const Eigen::VectorXf& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < v.size(); ++i)
+    out.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json());
+  return out;
 }
 
 const char* placementName(pcl::ibs::ClipObject::Placement p) {
@@ -76,6 +89,7 @@ int describe(const Options& opt) {
   ibs_params.object_samples = opt.getCount("object-samples", ibs_params.object_samples, 10000000UL);
   ibs_params.ibs.max_refinement_rounds = static_cast<unsigned>(
       opt.getCount("refinement-rounds", ibs_params.ibs.max_refinement_rounds, 100));
+  ibs_params.shape_samples = opt.getCount("shape-samples", ibs_params.shape_samples, 1000000UL);
   pcl::ibs::ClipDescriptionParameters range;
   if (opt.has("frames"))
     parseFrames(opt.get("frames"), range);
@@ -124,6 +138,8 @@ int describe(const Options& opt) {
                          {"samples", f.samples},
                          {"raw_weight", f.raw_weight},
                          {"V", v},
+                         {"pfh", numbers(f.shape)},
+                         {"pos_obj", numbers(f.pos_obj)},
                          {"ms", f.milliseconds}});
   }
   nlohmann::json doc = {{"clip", opt.positional()[0]},
@@ -154,12 +170,13 @@ int runMotion(int argc, char** argv) {
   static const std::string usage = fillDefaults(
       kUsage, {{"body_samples", std::to_string(pcl::ibs::BodyModelParameters().samples)},
                {"object_samples", std::to_string(pcl::ibs::MotionIBSParameters().object_samples)},
-               {"rounds", std::to_string(pcl::ibs::IBSParameters().max_refinement_rounds)}});
+               {"rounds", std::to_string(pcl::ibs::IBSParameters().max_refinement_rounds)},
+               {"shape_samples", std::to_string(pcl::ibs::MotionIBSParameters().shape_samples)}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "describe")
     return runCommand("motion describe", usage.c_str(), argc - 1, argv + 1,
                       {"output", "frames", "step", "body-samples", "object-samples",
-                       "refinement-rounds", "threads"},
+                       "refinement-rounds", "shape-samples", "threads"},
                       {"overwrite", "quiet"}, describe);
   if (sub == "--help" || sub == "-h") {
     std::fputs(usage.c_str(), stdout);

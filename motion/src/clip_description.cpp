@@ -29,6 +29,8 @@ describeClip(const MotionIBS& ibs, std::size_t frames, const ClipDescriptionPara
     FrameDescription& d = out[k];
     d.frame = f.frame;
     d.V = f.V;
+    d.shape = f.shape;
+    d.pos_obj = ibs.posObj(d.frame);
     d.samples = f.samples->size();
     d.raw_weight = f.raw_weight;
     std::vector<std::size_t> body;

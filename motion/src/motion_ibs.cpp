@@ -1,3 +1,4 @@
+#include <pcl/ibs/features/ibs_shape.h>
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/interaction_bisector_surface.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -202,6 +204,46 @@ FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame)
         out.V.level[level][polygon_region[t.polygon][level]] += t.weight;
     }
   }
+  if (params_.shape_samples > 0) {
+    out.shape = Eigen::VectorXf::Constant(IBSShapeSignature250::descriptorSize(),
+                                          std::numeric_limits<float>::quiet_NaN());
+    pcl::PointCloud<IBSSample>::Ptr points(new pcl::PointCloud<IBSSample>);
+    weigher.setTargetSamples(params_.shape_samples);
+    weigher.setSeed(params_.seed);
+    if (weigher.filter(*points)) {
+      IBSShapeEstimation<IBSSample> estimation;
+      estimation.setInputCloud(points);
+      estimation.setNumberOfThreads(1); // frames are what runs in parallel
+      pcl::PointCloud<IBSShapeSignature250> signature;
+      estimation.compute(signature);
+      if (signature.size() == 1 && signature.is_dense)
+        out.shape = Eigen::Map<const Eigen::VectorXf>(signature[0].histogram,
+                                                      IBSShapeSignature250::descriptorSize());
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXf MotionIBS::posObj(std::size_t frame) const {
+  JointFrames frames;
+  jointFrames(clip_->motion, frame, clip_->pose, frames);
+  return posObj(frames, frame);
+}
+
+Eigen::VectorXf MotionIBS::posObj(const JointFrames& frames, std::size_t object_frame) const {
+  const std::size_t joints = frames.size(), objects = object_samples_.size();
+  Eigen::VectorXf out(3 * (joints + objects));
+  const Eigen::Isometry3f root_from_world = frames.at(0).inverse();
+  for (std::size_t j = 0; j < joints; ++j)
+    out.segment<3>(3 * j) = root_from_world * frames[j].translation();
+  for (std::size_t i = 0; i < objects; ++i) {
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const auto& p : *object_samples_[i])
+      centre += p.getVector3fMap();
+    centre /= static_cast<float>(object_samples_[i]->size());
+    out.segment<3>(3 * (joints + i)) =
+        root_from_world * (clip_->objectPose(i, object_frame, frames) * centre);
+  }
   return out;
 }
 
@@ -219,6 +261,29 @@ double multiresolutionDistance(const CorrespondenceVectors& a, const Corresponde
     d += params.weights[level] / static_cast<double>(x.size()) * (x - y).norm();
   }
   return d;
+}
+
+double shapeDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
+  const int n = IBSShapeSignature250::descriptorSize();
+  if (a.size() != n || b.size() != n)
+    throw std::invalid_argument("d_PFH: shape descriptors must have " + std::to_string(n) +
+                                " values (got " + std::to_string(a.size()) + " and " +
+                                std::to_string(b.size()) + ")");
+  // The means are distributions (each sums to 1); the stds are not, and are left out.
+  return 0.5 * (a.head(n / 2) - b.head(n / 2)).cast<double>().lpNorm<1>();
+}
+
+double relationDistance(const FrameIBS& a, const FrameIBS& b,
+                        const RelationDistanceParameters& params) {
+  return params.w_multi * multiresolutionDistance(a.V, b.V, params.multi) +
+         params.w_shape * shapeDistance(a.shape, b.shape);
+}
+
+double posObjDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
+  if (a.size() != b.size())
+    throw std::invalid_argument("POS+OBJ: vectors of " + std::to_string(a.size()) + " and " +
+                                std::to_string(b.size()) + " values");
+  return (a - b).cast<double>().lpNorm<1>();
 }
 
 } // namespace ibs

@@ -2,6 +2,7 @@
 /**
  * \file clip_description.h
  * What `pcl_ibs motion describe` reports, per frame of a range: the correspondence vectors V^r,
+ * the IBS shape descriptor (the PFH of eq. 5.3), POS+OBJ,
  * the Betti numbers of the body's IBS (thesis 3.3; ch. 5 leaves them out of its distance because
  * mocap bodies penetrate objects, but they say whether the interaction encloses anything), the
  * IBS's size and what the frame cost. Frames are independent, so a range is computed in parallel
@@ -21,6 +22,8 @@ namespace ibs {
 struct FrameDescription {
   std::size_t frame = 0;
   CorrespondenceVectors V;
+  /** The body IBS's shape descriptor (FrameIBS::shape) and POS+OBJ (MotionIBS::posObj). */
+  Eigen::VectorXf shape, pos_obj;
   /** Of the polygons between the body and the objects. */
   BettiNumbers betti;
   std::size_t polygons = 0;  ///< body-object polygons

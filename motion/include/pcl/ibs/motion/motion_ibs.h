@@ -13,6 +13,12 @@
  * region i makes; a region that generates no IBS has 0.
  *
  * d_multi (eq. 5.2) = sum_r w_r / n_r |V^r - V'^r| (Euclidean norm), w_r = 0.5^r.
+ *
+ * The PFH term of eq. 5.3 is the IBS shape descriptor of thesis 3.4.3 (IBSShapeEstimation) on
+ * importance samples of the body's IBS, normals toward the body; d_PFH is half the L1 distance
+ * of its mean histograms (in [0, 1]), as the project's relation retrieval compares them.
+ * d_relation = w1 d_multi + w2 d_PFH (eq. 5.3). POS+OBJ, the thesis's baseline (5.5.2), is the
+ * joint positions and the objects' centres in the root joint's frame, compared by L1.
  */
 #include <pcl/ibs/ibs_computation.h>
 #include <pcl/ibs/ibs_mesh.h>
@@ -45,7 +51,10 @@ struct MotionIBSParameters {
   float exponent = 20.f;
   /** Angle (degrees) where the angle term of eq. 3.2 reaches 0 (thesis: 45). */
   float max_angle = 45.f;
-  /** Seed of the objects' mesh sampling. */
+  /** Importance samples on the body's IBS for its shape descriptor (the PFH of eq. 5.3; 200 as
+   * the thesis samples an IBS in 6.3); 0: no descriptor (FrameIBS::shape empty). */
+  std::size_t shape_samples = 200;
+  /** Seed of the objects' mesh sampling and of the IBS's importance sampling. */
   unsigned seed = 1;
 };
 
@@ -67,6 +76,9 @@ struct FrameIBS {
   /** Sum of the raw eq. 3.1 weights before normalisation (0: nothing of the body faces an
    * object within D, and V is all zero). */
   double raw_weight = 0.0;
+  /** The body IBS's shape descriptor (IBSShapeSignature250: 125 means, 125 stds); empty if
+   * shape_samples is 0, NaN if the IBS could not be described. */
+  Eigen::VectorXf shape;
 };
 
 /** Computes FrameIBS for frames of one clip; the body and object samples are placed once. */
@@ -87,6 +99,12 @@ public:
   /** The same for joint frames not in the clip (a pose of one's own); \a object_frame places
    * tracked objects. */
   FrameIBS compute(const JointFrames& frames, std::size_t object_frame) const;
+
+  /** POS+OBJ (thesis 5.5.2): every joint's position, then every object's centre (the centroid
+   * of its samples), in the root joint's frame: 3 (joints + objects) numbers. */
+  Eigen::VectorXf posObj(const JointFrames& frames, std::size_t object_frame) const;
+  /** POS+OBJ of a frame of the clip. */
+  Eigen::VectorXf posObj(std::size_t frame) const;
 
   const BodyModel& body() const { return *body_; }
   /** Object i's samples in its own frame. */
@@ -110,6 +128,27 @@ struct MultiDistanceParameters {
 /** d_multi of eq. 5.2. \throws std::invalid_argument if the vectors' sizes differ. */
 double multiresolutionDistance(const CorrespondenceVectors& a, const CorrespondenceVectors& b,
                                const MultiDistanceParameters& params = {});
+
+/** d_PFH: half the L1 distance of the mean histograms (the first 125 values) of two shape
+ * descriptors, in [0, 1]. \throws std::invalid_argument unless both have 250 values. NaN if
+ * either is NaN. */
+double shapeDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b);
+
+struct RelationDistanceParameters {
+  MultiDistanceParameters multi;
+  /** w1, w2 of eq. 5.3. The thesis gives no values; equal weights are the neutral choice until
+   * retrieval is evaluated (d_multi is at most about 0.43 with the default w_r, d_PFH at most 1).
+   */
+  double w_multi = 1.0;
+  double w_shape = 1.0;
+};
+
+/** d_relation of eq. 5.3 between two frames (their V and shape). */
+double relationDistance(const FrameIBS& a, const FrameIBS& b,
+                        const RelationDistanceParameters& params = {});
+
+/** L1 distance of two POS+OBJ vectors. \throws std::invalid_argument if their sizes differ. */
+double posObjDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b);
 
 } // namespace ibs
 } // namespace pcl
