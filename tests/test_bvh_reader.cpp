@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -356,6 +358,56 @@ TEST(BVHReader, EveryPrefixParsesOrFailsCleanly) {
     const std::string message = errorOf(text.substr(0, n));
     EXPECT_EQ(message.find('\n'), std::string::npos);
   }
+}
+
+// Seeded mutations (flipped, deleted, repeated and inserted bytes and lines) of the small file
+// and of 01_01's hierarchy with a few frames: each parses or is one BVHError line, never anything
+// else (the parse runs in process: a crash fails the test).
+TEST(BVHReader, MutatedFilesParseOrFailCleanly) {
+  std::string cmu;
+  {
+    std::ifstream in(motionFile("01_01"));
+    std::string line;
+    for (int n = 0; n < 190 && std::getline(in, line); ++n)
+      cmu += (line.rfind("Frames:", 0) == 0 ? "Frames: 2" : line) + "\n";
+  }
+  const std::string seeds[] = {kHeader + kFrames, cmu};
+  const char* tokens[] = {"{",          "}",   "JOINT X", "End Site",  "OFFSET",
+                          "CHANNELS 3", "nan", "1e308",   "-",         "MOTION",
+                          "Frames: 99", "\n",  " ",       "Xrotation", "ROOT"};
+  std::mt19937 rng(19);
+  std::size_t parsed = 0, failed = 0;
+  for (const std::string& seed : seeds)
+    for (int k = 0; k < 1500; ++k) {
+      std::string text = seed;
+      const int edits = 1 + static_cast<int>(rng() % 4);
+      for (int e = 0; e < edits && !text.empty(); ++e) {
+        const std::size_t at = rng() % text.size();
+        switch (rng() % 4) {
+        case 0:
+          text[at] = static_cast<char>(rng() % 256);
+          break;
+        case 1:
+          text.erase(at, 1 + rng() % 40);
+          break;
+        case 2:
+          text.insert(at, text.substr(at, 1 + rng() % 60));
+          break;
+        default:
+          text.insert(at, tokens[rng() % (sizeof tokens / sizeof *tokens)]);
+        }
+      }
+      try {
+        parse(text);
+        ++parsed;
+      } catch (const BVHError& e) {
+        ++failed;
+        ASSERT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+        ASSERT_EQ(std::string(e.what()).rfind("'test.bvh':", 0), 0u) << e.what();
+      }
+    }
+  EXPECT_GT(failed, 1000u);
+  EXPECT_GT(parsed, 10u); // edits in numbers or names can keep a file valid
 }
 
 TEST(BVHReader, MissingFile) {

@@ -5,12 +5,14 @@
 #include <pcl/ibs/motion/clip.h>
 
 #include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 namespace {
 
@@ -113,6 +115,31 @@ TEST_F(ClipTest, TrackHoldsEachKey) {
     EXPECT_TRUE(
         (pose.linear() * Eigen::Vector3f::UnitX()).isApprox(Eigen::Vector3f::UnitZ(), 1e-5f));
   }
+}
+
+// A cloud object: its finite points, in metres, posed like a mesh.
+TEST_F(ClipTest, CloudObject) {
+  pcl::PointCloud<pcl::PointXYZ> points;
+  points.push_back(pcl::PointXYZ(1.f, 2.f, 3.f));
+  points.push_back(pcl::PointXYZ(std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f));
+  points.push_back(pcl::PointXYZ(-1.f, 0.f, 0.f));
+  points.is_dense = false;
+  points.width = 3;
+  points.height = 1;
+  ASSERT_EQ(pcl::io::savePCDFileASCII(dir_ + "bag.pcd", points), 0);
+  const Clip c = loadClip(clip("[{\"name\": \"bag\", \"cloud\": \"bag.pcd\"}]"));
+  ASSERT_TRUE(c.objects[0].cloud);
+  EXPECT_FALSE(c.objects[0].mesh);
+  ASSERT_EQ(c.objects[0].cloud->size(), 2u);
+  EXPECT_TRUE((*c.objects[0].cloud)[0].getVector3fMap().isApprox(kUnit * Eigen::Vector3f(1, 2, 3)));
+  JointFrames frames;
+  jointFrames(c.motion, 0, c.pose, frames);
+  // No transform: the identity in the file's frame, i.e. y up -> z up in the world.
+  EXPECT_TRUE((c.objectPose(0, 0, frames) * (*c.objects[0].cloud)[0].getVector3fMap())
+                  .isApprox(kUnit * Eigen::Vector3f(1, -3, 2), 1e-5f));
+  EXPECT_NE(
+      errorOf(clip("[{\"name\": \"bag\", \"cloud\": \"none.pcd\"}]")).find("cannot read the cloud"),
+      std::string::npos);
 }
 
 TEST_F(ClipTest, MalformedClips) {

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 namespace pcl {
 namespace ibs {
@@ -165,6 +166,9 @@ Eigen::Isometry3f Clip::objectPose(std::size_t i, std::size_t frame,
                          [](std::size_t f, const std::pair<std::size_t, Eigen::Isometry3f>& key) {
                            return f < key.first;
                          });
+    if (after == object.track.begin()) // a track built in code that starts after this frame
+      throw std::out_of_range("clip: object '" + object.name + "' has no pose at frame " +
+                              std::to_string(frame));
     return std::prev(after)->second;
   }
   case ClipObject::Placement::Fixed:

@@ -70,7 +70,8 @@ struct Clip {
   std::string label;
 
   /** world_from_object of object i at a frame whose joint frames are \a frames (needed by
-   * attached objects). \throws std::out_of_range for a bad index. */
+   * attached objects). \throws std::out_of_range for a bad index, or a track (built in code)
+   * with no key at or before the frame. */
   Eigen::Isometry3f objectPose(std::size_t i, std::size_t frame, const JointFrames& frames) const;
 };
 
