@@ -48,6 +48,8 @@ experiment() { # name, example, view, oracle relations (A,B=REL, space-separated
   for r in $relations; do oracle+=(--relation "$r"); done
   "$TOOL" oracle "$RESULTS/$name" "${oracle[@]}"
   [ "$CLASSIFIER" != 0 ] || return 0
+  # A scan's example is classified as the synthesis saw it (its seen surfaces and the table).
+  [ ! -f "$RESULTS/$name/example.json" ] || example="$RESULTS/$name/example.json"
   "$TOOL" classify predict --model "$MODEL" "$example" --output "$RESULTS/$name/example_relations.json" \
     --overwrite --quiet >/dev/null
   for scene in "$RESULTS/$name"/result_[0-9][0-9].json; do
@@ -82,9 +84,36 @@ timed chair_under_desk_household experiment chair_under_desk_household \
   --new chair="$HH/homedecor_kitchen_chair.obj,$HH/homedecor_office_chair_basic.obj" \
   --mesh-up "$HH/homedecor_kitchen_chair.obj=0,0,1"
 
+# From a Kinect scan (synthesis/scan_example.h): mOSD test16's box (label 30, "top") on a box
+# (label 20, "bottom") on the table (label 1, the floor); the new objects are boxes of other
+# proportions (metres, z up), written here as OBJ files. Oracle: each new top box on the new
+# bottom box, each new bottom box on the scan's table.
+BOXES="$RESULTS/scan_boxes"
+mkdir -p "$BOXES"
+box_obj() { # FILE X Y Z: a box X x Y x Z metres standing on z = 0, centred on the z axis
+  awk -v x="$2" -v y="$3" -v z="$4" 'BEGIN {
+    for (i = 0; i < 8; ++i)
+      printf "v %g %g %g\n", (i % 2 ? x : -x) / 2, (int(i / 2) % 2 ? y : -y) / 2, (i >= 4 ? z : 0)
+    print "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6" }' >"$1"
+}
+box_obj "$BOXES/top_10x8x16.obj" 0.10 0.08 0.16
+box_obj "$BOXES/top_14x6x22.obj" 0.14 0.06 0.22
+box_obj "$BOXES/top_8x8x8.obj" 0.08 0.08 0.08
+box_obj "$BOXES/bottom_30x20x8.obj" 0.30 0.20 0.08
+box_obj "$BOXES/bottom_40x30x5.obj" 0.40 0.30 0.05
+box_obj "$BOXES/bottom_24x24x12.obj" 0.24 0.24 0.12
+ups=()
+for f in "$BOXES"/*.obj; do ups+=(--mesh-up "$f=0,0,1"); done
+timed scan_box_on_box experiment scan_box_on_box "$DATA/scans/mosd_test16.pcd" -0.3,-0.9,-1 \
+  "top,bottom=on_top_of bottom,table=on_top_of" \
+  --scan-object top=3 --scan-object bottom=2 --support 1 --label-scheme mosd \
+  --new top="$BOXES/top_10x8x16.obj,$BOXES/top_14x6x22.obj,$BOXES/top_8x8x8.obj" \
+  --new bottom="$BOXES/bottom_30x20x8.obj,$BOXES/bottom_40x30x5.obj,$BOXES/bottom_24x24x12.obj" \
+  "${ups[@]}"
+
 if [ "$CLASSIFIER" != 0 ]; then
   python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp
   echo
 fi
 python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" --oracle "$OUT" chair_under_desk bag_on_rack \
-  desk_chair_lamp chair_under_desk_household
+  desk_chair_lamp chair_under_desk_household scan_box_on_box

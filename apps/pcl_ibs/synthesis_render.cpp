@@ -3,6 +3,7 @@
 #include "offscreen_view.h"
 #include "scene_view.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -12,7 +13,8 @@
 namespace pcl_ibs_cli {
 
 cv::Mat renderSynthesizedScene(const pcl::ibs::Scene& scene, const std::string& title,
-                               const Eigen::Vector3f& view_direction, int size) {
+                               const Eigen::Vector3f& view_direction, int size,
+                               const std::string& unframed) {
   requireDisplay();
   const Eigen::Vector3f up = scene.up.normalized();
   const Eigen::Vector3f view =
@@ -24,7 +26,15 @@ cv::Mat renderSynthesizedScene(const pcl::ibs::Scene& scene, const std::string& 
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     legend.push_back({scene.objects[i].name, objectColour(i)});
   const int reserved = addLegend(*viewer, legend, size);
-  const double pixel = frameBox(*viewer, pcl::ibs::sceneBounds(scene), up, view, 1.1, reserved);
+  pcl::ibs::Scene framed = scene;
+  framed.objects.erase(std::remove_if(framed.objects.begin(), framed.objects.end(),
+                                      [&](const pcl::ibs::SceneObject& o) {
+                                        return !unframed.empty() && o.name == unframed;
+                                      }),
+                       framed.objects.end());
+  const double pixel =
+      frameBox(*viewer, pcl::ibs::sceneBounds(framed.objects.empty() ? scene : framed), up, view,
+               1.1, reserved);
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     addObject(*viewer, scene.objects[i], objectColour(i), lighting, pixel,
               "object" + std::to_string(i));

@@ -7,7 +7,9 @@
 #include "synthesis_render.h"
 
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/io/ply_io.h>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 
 namespace pcl_ibs_cli {
@@ -36,6 +39,12 @@ const char* kUsage =
     "Writes DIR/results.json (ranked results, rejections and why, timings), DIR/result_NN.json\n"
     "for each result (a scene `pcl_ibs compute` reads; mesh paths relative to it) and, with\n"
     "--render, DIR/result_NN.png and DIR/overview.png (the example beside the best results).\n\n"
+    "EXAMPLE may be a labelled, organized scan (.pcd/.ply, e.g. mOSD's) with --scan-object for\n"
+    "each object to replace: each becomes the mesh of what the sensor saw of it, the support's\n"
+    "completed plane is the floor, and only IBS feature points whose ball of radius d_original\n"
+    "is seen free space are kept (synthesis/scan_example.h). DIR/example.json is then the\n"
+    "example as a scene (seen surfaces and the support's slab, DIR/example_*.ply), and every\n"
+    "result holds the support too.\n\n"
     "  --new NAME=MESH,...    the meshes that may replace example object NAME; one --new per\n"
     "                         example object (.obj, .ply, .stl, in any units)\n"
     "  --mesh-up MESH=x,y,z   up axis of a new mesh in its own frame (default: the example's up)\n"
@@ -45,6 +54,12 @@ const char* kUsage =
     "  --open-space N         open-space samples per new mesh (default {open_space})\n"
     "  --feature-points N     importance samples per IBS side (default {feature_points})\n"
     "  --candidates N         candidate points per feature point (default {candidates})\n"
+    "  --scan-object NAME=LABEL  an object of a scan EXAMPLE to replace, by its label (after\n"
+    "                         --label-scheme); one per object, in the example's order\n"
+    "  --support LABEL        a scan's support, its floor (default {support})\n"
+    "  --label-scheme as-is|mosd  how a scan's labels map to objects (default as-is)\n"
+    "  --free-space-tolerance M  a point this far behind a seen surface still counts as seen\n"
+    "                         free (default {free_tolerance})\n"
     "  --free-height          fit objects that stand on the example's floor freely, as the\n"
     "                         thesis does (default: stood on that floor)\n"
     "  --seed S               seed of every random choice (default {seed})\n"
@@ -106,14 +121,17 @@ nlohmann::json fitJson(const pcl::ibs::ObjectFit& f) {
  * path relative to the file, placed by its similarity. */
 nlohmann::json sceneJson(const pcl::ibs::SynthesisResult& result,
                          const pcl::ibs::SynthesizedScene& scene, const Eigen::Vector3f& up,
-                         const fs::path& dir) {
+                         const fs::path& dir, const nlohmann::json& fixed) {
   nlohmann::json objects = nlohmann::json::array();
-  for (const std::size_t f : scene.fits) {
-    const auto& fit = result.fits[f];
+  for (std::size_t i = 0; i < scene.fits.size(); ++i) {
+    const auto& fit = result.fits[scene.fits[i]];
     objects.push_back({{"name", fit.object},
                        {"mesh", fs::relative(fit.candidate, fs::absolute(dir)).string()},
-                       {"transform", matrixJson(fit.placement)}});
+                       {"transform", matrixJson(scene.placements[i])}});
   }
+  if (fixed.is_array()) // after the new objects, so each keeps the example's colour
+    for (const auto& o : fixed)
+      objects.push_back(o);
   return {{"up", {up.x(), up.y(), up.z()}}, {"unit", 1.0}, {"objects", objects}};
 }
 
@@ -122,6 +140,65 @@ void writeJson(const nlohmann::json& json, const fs::path& path) {
   out << json.dump(2) << "\n";
   if (!out)
     throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+void writeMesh(const pcl::PolygonMesh& mesh, const fs::path& path) {
+  if (pcl::io::savePLYFileBinary(path.string(), mesh) != 0)
+    throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+/** A scan example as a scene file beside the results: each object's completed surface (what
+ * the synthesis used; its seen surface beside it, DIR/example_NAME_seen.ply) and the support's
+ * slab as DIR/example_NAME.ply (the oracle and `compute` read it; renders show it).
+ * Returns the path; `support` gets the support's entry, which every result also holds. */
+fs::path writeScanExample(const pcl::ibs::ScanExample& scan, const fs::path& dir,
+                          nlohmann::json& support) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < scan.scene.objects.size(); ++i) {
+    const auto& o = scan.scene.objects[i];
+    const std::string file = "example_" + o.name + ".ply";
+    writeMesh(*o.mesh, dir / file);
+    writeMesh(*scan.seen[i], dir / ("example_" + o.name + "_seen.ply")); // to look at
+    objects.push_back({{"name", o.name}, {"mesh", file}});
+  }
+  const std::string file = "example_" + scan.support_name + ".ply";
+  writeMesh(*scan.support, dir / file);
+  support = nlohmann::json::array({{{"name", scan.support_name}, {"mesh", file}}});
+  objects.push_back(support[0]);
+  const Eigen::Vector3f up = scan.scene.up;
+  const fs::path path = dir / "example.json";
+  writeJson({{"up", {up.x(), up.y(), up.z()}},
+             {"unit", 1.0},
+             {"scan", canonicalPath(scan.scene.source)},
+             {"objects", objects}},
+            path);
+  return path;
+}
+
+/** A scan's objects as the user named them (--scan-object NAME=LABEL). */
+pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
+  pcl::ibs::ScanExampleParameters params;
+  for (const auto& text : opt.getAll("scan-object")) {
+    const auto at = text.find('=');
+    if (at == std::string::npos || at == 0 || at + 1 == text.size())
+      throw UsageError("--scan-object takes NAME=LABEL, not '" + text + "'");
+    const std::string label = text.substr(at + 1);
+    if (label.find_first_not_of("0123456789") != std::string::npos || label.size() > 9)
+      throw UsageError("--scan-object " + text + ": the label must be a whole number");
+    params.objects.push_back({text.substr(0, at), static_cast<std::uint32_t>(std::stoul(label))});
+  }
+  params.support_label =
+      static_cast<std::uint32_t>(opt.getCount("support", params.support_label, 0xffffffffUL));
+  const std::string scheme = opt.get("label-scheme", "as-is");
+  if (scheme != "as-is" && scheme != "mosd")
+    throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + scheme + "'");
+  if (scheme == "mosd")
+    params.load.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  params.free_space_tolerance =
+      static_cast<float>(opt.getNumber("free-space-tolerance", params.free_space_tolerance));
+  if (!(params.free_space_tolerance >= 0.f) || params.free_space_tolerance > 1.f)
+    throw UsageError("--free-space-tolerance must be in [0, 1] metres");
+  return params;
 }
 
 int synthesize(const Options& opt) {
@@ -165,7 +242,21 @@ int synthesize(const Options& opt) {
                      "' exists; pass --overwrite to replace the results in it");
 
   // Everything the user named is read before the long work starts.
-  const pcl::ibs::Scene example_scene = pcl::ibs::loadScene(opt.positional()[0]);
+  const std::string example_path = opt.positional()[0];
+  const bool from_scan = opt.has("scan-object");
+  if (!from_scan &&
+      (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance")))
+    throw UsageError("--support, --label-scheme and --free-space-tolerance are for a scan "
+                     "example (with --scan-object)");
+  std::optional<pcl::ibs::ScanExample> scan;
+  if (from_scan)
+    scan = pcl::ibs::loadScanExample(example_path, scanParameters(opt));
+  else if (fs::path(example_path).extension() == ".pcd" ||
+           (fs::path(example_path).extension() == ".ply" && !pcl::ibs::isMeshFile(example_path)))
+    throw UsageError("'" + example_path +
+                     "' is a scan: name its objects with --scan-object "
+                     "NAME=LABEL (see --help)");
+  const pcl::ibs::Scene example_scene = scan ? scan->scene : pcl::ibs::loadScene(example_path);
   pcl::ibs::requireAtLeastTwoObjects(example_scene);
   std::map<std::string, Eigen::Vector3f> mesh_up;
   for (const auto& text : opt.getAll("mesh-up")) {
@@ -209,12 +300,21 @@ int synthesize(const Options& opt) {
   Progress progress(quiet);
   pcl::ibs::SceneSynthesis synthesis;
   synthesis.setParameters(params);
-  synthesis.setExample(example_scene);
+  nlohmann::json fixed; // a scan's support, in every result
+  fs::path example_file = example_path;
+  if (scan) {
+    example_file = writeScanExample(*scan, dir, fixed);
+    synthesis.setExample(*scan);
+  } else {
+    synthesis.setExample(example_scene);
+  }
   const auto& example = synthesis.getExample();
   std::string constraints;
   for (const auto& o : example.objects)
-    constraints +=
-        (constraints.empty() ? "" : ", ") + o.name + " " + std::to_string(o.feature_points->size());
+    constraints += (constraints.empty() ? "" : ", ") + o.name + " " +
+                   std::to_string(o.feature_points->size()) +
+                   (scan ? " (" + std::to_string(o.unseen_feature_points) + " unseen dropped)"
+                         : std::string());
   progress.done("example (IBS, feature points, SCF)", std::to_string(example.interactions.size()) +
                                                           " interacting pair(s); feature points " +
                                                           constraints);
@@ -231,17 +331,19 @@ int synthesize(const Options& opt) {
   std::vector<cv::Mat> panels;
   const int panel = 480;
   if (render)
-    panels.push_back(renderSynthesizedScene(example_scene, "example", view, panel));
+    panels.push_back(renderSynthesizedScene(pcl::ibs::loadScene(example_file.string()), "example",
+                                            view, panel,
+                                            scan ? scan->support_name : std::string()));
   for (const auto& scene : result.scenes) {
     char name[32];
     std::snprintf(name, sizeof name, "result_%02zu", scene.rank);
     const fs::path file = dir / (std::string(name) + ".json");
-    writeJson(sceneJson(result, scene, example_scene.up, dir), file);
+    writeJson(sceneJson(result, scene, example_scene.up, dir, fixed), file);
     nlohmann::json objects = nlohmann::json::array();
-    for (const std::size_t f : scene.fits)
-      objects.push_back({{"name", result.fits[f].object},
-                         {"mesh", result.fits[f].candidate},
-                         {"transform", matrixJson(result.fits[f].placement)}});
+    for (std::size_t i = 0; i < scene.fits.size(); ++i)
+      objects.push_back({{"name", result.fits[scene.fits[i]].object},
+                         {"mesh", result.fits[scene.fits[i]].candidate},
+                         {"transform", matrixJson(scene.placements[i])}});
     results.push_back({{"rank", scene.rank},
                        {"score", scene.score},
                        {"scene", file.filename().string()},
@@ -253,7 +355,8 @@ int synthesize(const Options& opt) {
       char title[64];
       std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
       const cv::Mat image =
-          renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel);
+          renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel,
+                                 scan ? scan->support_name : std::string());
       writeSheet({image}, (dir / (std::string(name) + ".png")).string());
       if (panels.size() < 6)
         panels.push_back(image);
@@ -277,7 +380,7 @@ int synthesize(const Options& opt) {
                      {"gap", x.gap},
                      {"ibs_polygons", x.ibs_polygons}});
   const nlohmann::json summary = {
-      {"example", canonicalPath(opt.positional()[0])},
+      {"example", canonicalPath(example_file.string())},
       {"interactions", pairs},
       {"criteria",
        {{"score", "sum |d_current - d_original| / sum d_original over every object's IBS feature "
@@ -313,16 +416,20 @@ int synthesize(const Options& opt) {
 
 int runSynthesize(int argc, char** argv) {
   const pcl::ibs::SynthesisParameters d;
-  const std::string usage =
-      fillDefaults(kUsage, {{"feature_points", std::to_string(d.feature_points)},
-                            {"top_k", std::to_string(d.top_k)},
-                            {"candidates", std::to_string(d.candidates_per_point)},
-                            {"upright", std::to_string(int(d.upright_degrees))},
-                            {"open_space", std::to_string(d.open_space_samples)},
-                            {"seed", std::to_string(d.seed)}});
+  const pcl::ibs::ScanExampleParameters scan_defaults;
+  const std::string usage = fillDefaults(
+      kUsage, {{"feature_points", std::to_string(d.feature_points)},
+               {"top_k", std::to_string(d.top_k)},
+               {"candidates", std::to_string(d.candidates_per_point)},
+               {"upright", std::to_string(int(d.upright_degrees))},
+               {"open_space", std::to_string(d.open_space_samples)},
+               {"seed", std::to_string(d.seed)},
+               {"support", std::to_string(scan_defaults.support_label)},
+               {"free_tolerance", std::to_string(scan_defaults.free_space_tolerance)}});
   return runCommand("synthesize", usage.c_str(), argc, argv,
                     {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
-                     "feature-points", "candidates", "seed", "threads", "view"},
+                     "feature-points", "candidates", "seed", "threads", "view", "scan-object",
+                     "support", "label-scheme", "free-space-tolerance"},
                     {"render", "overwrite", "quiet", "free-height"}, synthesize);
 }
 

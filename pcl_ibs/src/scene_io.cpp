@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -306,6 +307,47 @@ Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
   }
   return scene;
 }
+
+} // namespace
+
+OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions& options) {
+  requireReadableFile(path, "");
+  const std::string ext = lowerExtension(path);
+  if (ext != ".pcd" && ext != ".ply")
+    fail(path, "an organized scan is a .pcd or .ply cloud, not '" + ext + "'");
+  if (!(options.cloud_unit > 0.f) || !std::isfinite(options.cloud_unit))
+    fail(path, "the unit must be a positive number of metres");
+  const CloudFile file = readCloudFile(path, path);
+  if (file.blob.height < 2)
+    fail(path, "is not an organized scan (height " + std::to_string(file.blob.height) +
+                   "): its pixel grid is needed");
+  const pcl::PCLPointField* label_field = findField(file.blob, "label");
+  if (!label_field)
+    fail(path, "has no 'label' field: a scan's objects must be labelled");
+  std::vector<std::size_t> kept;
+  const Cloud::Ptr finite = finitePoints(file, path, &kept); // also checks the x y z fields
+  OrganizedScan scan;
+  scan.source = path;
+  scan.cloud->width = file.blob.width;
+  scan.cloud->height = file.blob.height;
+  scan.cloud->is_dense = false;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  scan.cloud->points.assign(static_cast<std::size_t>(file.blob.width) * file.blob.height,
+                            pcl::PointXYZ(nan, nan, nan));
+  scan.cloud->sensor_origin_ = file.origin;
+  scan.cloud->sensor_orientation_ = file.orientation;
+  scan.labels.assign(scan.cloud->size(), 0);
+  const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    std::uint32_t label = labels[i];
+    (*scan.cloud)[kept[i]].getVector3fMap() = (*finite)[i].getVector3fMap() * options.cloud_unit;
+    if (applyScheme(options.label_scheme, label))
+      scan.labels[kept[i]] = label;
+  }
+  return scan;
+}
+
+namespace {
 
 /** VTK's OBJ reader splits a vertex wherever its texture or normal index differs between faces
  * (seams); weld bit-identical positions back so the mesh keeps the file's connectivity. */

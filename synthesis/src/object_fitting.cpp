@@ -1,4 +1,6 @@
 #include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/conversions.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/synthesis/mesh_heights.h>
@@ -280,6 +282,27 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       icp.setRotationAxis(candidate.up());
       refineTurns(straightened(hashed, candidate.up(), scene_up, centroid.head<3>()));
       icp.setRotationAxis(Eigen::Vector3f::Zero());
+    }
+  }
+  // A floor object without an upright fit: started stood on the floor under the feature points'
+  // centre (SynthesisParameters::floor_starts), its bounding box's centre there, at every turn.
+  if (stand_on_floor && params.floor_starts && !upright_pose.found) {
+    pcl::PointCloud<pcl::PointXYZ> vertices;
+    pcl::fromPCLPointCloud2(candidate.mesh()->cloud, vertices);
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(vertices, lo, hi);
+    const Eigen::Vector3f middle = 0.5f * (lo + hi).head<3>();
+    Eigen::Matrix4f stood = Eigen::Matrix4f::Identity();
+    stood.topLeftCorner<3, 3>() =
+        nominal_scale * Eigen::Quaternionf::FromTwoVectors(candidate.up(), scene_up).matrix();
+    const Eigen::Vector3f centre = centroid.head<3>() - scene_up.dot(centroid.head<3>()) * scene_up;
+    stood.topRightCorner<3, 1>() = centre - stood.topLeftCorner<3, 3>() * middle;
+    const int turns = std::max(1, params.refinement_turns);
+    for (int k = 0; k < turns; ++k) {
+      Eigen::Matrix4f start = turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood;
+      start.topRightCorner<3, 1>() +=
+          (object.floor_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
+      refineFrom(start);
     }
   }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted

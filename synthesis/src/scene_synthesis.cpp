@@ -1,9 +1,11 @@
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/placement_penetration.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/ibs/synthesis/support_contact.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -21,7 +23,15 @@ std::string describe(const ObjectFit& fit) {
 } // namespace
 
 void SceneSynthesis::setExample(const Scene& scene) {
-  example_ = prepareSynthesisExample(scene, params_);
+  prepared(prepareSynthesisExample(scene, params_));
+}
+
+void SceneSynthesis::setExample(const ScanExample& scan) {
+  prepared(prepareSynthesisExample(scan, params_));
+}
+
+void SceneSynthesis::prepared(SynthesisExample example) {
+  example_ = std::move(example);
   hashing_.clear();
   for (const auto& o : example_.objects)
     hashing_.push_back(hashFeaturePoints(o, params_));
@@ -93,21 +103,57 @@ SynthesisResult SceneSynthesis::compute() {
   const float tolerance = params_.penetration_tolerance * example_.diagonal;
   const float contact = params_.contact_band * example_.diagonal;
   std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_penetration;
-  auto penetrationOfPair = [&](std::size_t oi, std::size_t ai, std::size_t oj, std::size_t aj) {
-    const std::size_t fa = accepted[oi][ai], fb = accepted[oj][aj];
+  const std::size_t k = example_.objects.size();
+  std::vector<std::size_t> choice(k, 0);
+  // Placements of the current combination (moved onto their supports), and which moved.
+  std::vector<Eigen::Matrix4f> placed(k);
+  std::vector<char> moved(k, 0);
+  auto solidOf = [&](std::size_t i) -> const CandidateSolid& {
+    return accepted_candidate[i][choice[i]]->solid(params_);
+  };
+  auto penetrationOfPair = [&](std::size_t oi, std::size_t oj) {
+    if (moved[oi] || moved[oj]) // this combination's own placements: not shared
+      return mutualPenetration(solidOf(oi), placed[oi], solidOf(oj), placed[oj], contact,
+                               params_.threads);
+    const std::size_t fa = accepted[oi][choice[oi]], fb = accepted[oj][choice[oj]];
     const auto key = std::make_pair(fa, fb);
     auto it = pair_penetration.find(key);
     if (it == pair_penetration.end())
       it = pair_penetration
-               .emplace(key, mutualPenetration(accepted_candidate[oi][ai]->solid(params_),
-                                               result.fits[fa].placement,
-                                               accepted_candidate[oj][aj]->solid(params_),
-                                               result.fits[fb].placement, contact, params_.threads))
+               .emplace(key, mutualPenetration(solidOf(oi), placed[oi], solidOf(oj), placed[oj],
+                                               contact, params_.threads))
                .first;
     return it->second;
   };
-  const std::size_t k = example_.objects.size();
-  std::vector<std::size_t> choice(k, 0);
+  // Supports before what rests on them: the example's objects from the lowest up.
+  const Eigen::Vector3f up = example_.scene.up.normalized();
+  std::vector<std::size_t> bottom_up(k);
+  for (std::size_t i = 0; i < k; ++i)
+    bottom_up[i] = i;
+  std::stable_sort(bottom_up.begin(), bottom_up.end(), [&](std::size_t a, std::size_t b) {
+    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+    return lowestSample(example_.objects[a].samples, identity, up) <
+           lowestSample(example_.objects[b].samples, identity, up);
+  });
+  // Each object that rests on another in the example put on its support's replacement; the
+  // reason when there is nothing of the support under it.
+  auto restOnSupports = [&]() -> std::string {
+    for (const std::size_t i : bottom_up) {
+      const int j = example_.objects[i].rests_on;
+      if (!params_.rest_on_support || j < 0)
+        continue;
+      const auto& object = solidOf(i).samples;
+      const float under = supportHeightUnder(object, placed[i], solidOf(j).samples, placed[j], up,
+                                             params_.footprint_cell);
+      if (!std::isfinite(under))
+        return "'" + example_.objects[i].name + "' rests on '" + example_.objects[j].name +
+               "' in the example, but nothing of it is under it";
+      const float shift = under - lowestSample(object, placed[i], up);
+      placed[i].topRightCorner<3, 1>() += shift * up;
+      moved[i] = shift != 0.f;
+    }
+    return "";
+  };
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
     accepted_combinations *= a.size();
@@ -116,15 +162,19 @@ SynthesisResult SceneSynthesis::compute() {
     for (bool more = true; more;) {
       SynthesizedScene scene;
       double error = 0.0, original = 0.0;
-      std::string penetrating;
+      for (std::size_t i = 0; i < k; ++i) {
+        placed[i] = result.fits[accepted[i][choice[i]]].placement;
+        moved[i] = 0;
+      }
+      std::string penetrating = restOnSupports();
       for (std::size_t i = 0; i < k; ++i) {
         const ObjectFit& f = result.fits[accepted[i][choice[i]]];
         scene.fits.push_back(accepted[i][choice[i]]);
         scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
         error += f.distance_error;
         original += f.original_distance;
-        for (std::size_t j = 0; j < i; ++j) {
-          const Penetration p = penetrationOfPair(j, choice[j], i, choice[i]);
+        for (std::size_t j = 0; j < i && penetrating.empty(); ++j) {
+          const Penetration p = penetrationOfPair(j, i);
           scene.penetration_depth = std::max(scene.penetration_depth, p.depth);
           scene.penetration_fraction = std::max(scene.penetration_fraction, p.fraction);
           if ((p.depth > tolerance || p.fraction > params_.penetration_fraction) &&
@@ -140,6 +190,7 @@ SynthesisResult SceneSynthesis::compute() {
           }
         }
       }
+      scene.placements = placed;
       scene.score = original > 0.0 ? error / original : 0.0;
       if (penetrating.empty()) {
         result.scenes.push_back(scene);

@@ -8,10 +8,12 @@
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/mesh_heights.h>
 #include <pcl/ibs/synthesis/point_signatures.h>
+#include <pcl/ibs/synthesis/support_contact.h>
 #include <pcl/ibs/synthesis/synthesis_example.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -70,45 +72,107 @@ void addFeaturePoints(const InteractionBisectorSurface<pcl::PointXYZL>& surface,
   }
 }
 
-/** d_original and the SCF of the feature points; points without a usable SCF are dropped. */
+/** d_original and the SCF of the feature points; points without a usable SCF are dropped, and
+ * with `evidence` (a scan) those whose ball of radius d_original is not all seen free space. */
 void describeFeaturePoints(ExampleObject& side, const Eigen::Vector3f& up,
-                           const SynthesisParameters& params, double& scf_ms) {
+                           const SynthesisParameters& params, const ScanEvidence* evidence,
+                           double& scf_ms) {
+  std::vector<float> distances(side.feature_points->size());
+  std::vector<char> seen(distances.size(), 1);
+  parallelFor(distances.size(), params.threads, [&](std::size_t i) {
+    const Eigen::Vector3f p = (*side.feature_points)[i].getVector3fMap();
+    distances[i] = side.surface->nearest(p).distance;
+    if (evidence)
+      seen[i] =
+          evidence->free_space->isBallSeenFree(p, distances[i], evidence->free_space_tolerance);
+  });
+  auto kept = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::uint32_t> kept_partners;
+  std::vector<float> kept_distances;
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    if (!seen[i]) {
+      ++side.unseen_feature_points;
+      continue;
+    }
+    kept->push_back((*side.feature_points)[i]);
+    kept_partners.push_back(side.partners[i]);
+    kept_distances.push_back(distances[i]);
+  }
   auto caster = std::make_shared<RayCaster>();
   if (!caster->setMesh(*side.mesh))
     throw std::runtime_error("object '" + side.name + "': " + caster->getLastError());
-  const PointSignatures scf = signaturesAround(caster, *side.feature_points, up, params.scf);
+  const PointSignatures scf = signaturesAround(caster, *kept, up, params.scf);
   scf_ms += scf.ms;
-  std::vector<float> distances(side.feature_points->size());
-  parallelFor(distances.size(), params.threads, [&](std::size_t i) {
-    distances[i] = side.surface->nearest((*side.feature_points)[i].getVector3fMap()).distance;
-  });
   auto points = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::vector<std::uint32_t> partners;
-  for (std::size_t i = 0; i < distances.size(); ++i) {
-    if (!scf.valid[i] || !(distances[i] > 0.f))
+  for (std::size_t i = 0; i < kept_distances.size(); ++i) {
+    if (!scf.valid[i] || !(kept_distances[i] > 0.f))
       continue;
-    points->push_back((*side.feature_points)[i]);
+    points->push_back((*kept)[i]);
     side.signatures->push_back((*scf.signatures)[i]);
-    side.distances.push_back(distances[i]);
-    partners.push_back(side.partners[i]);
+    side.distances.push_back(kept_distances[i]);
+    partners.push_back(kept_partners[i]);
   }
   side.feature_points = points;
   side.partners = std::move(partners);
   if (side.feature_points->size() < 3)
-    throw std::runtime_error("object '" + side.name +
-                             "': fewer than 3 IBS feature points see it (all on its surface?)");
+    throw std::runtime_error("object '" + side.name + "': fewer than 3 IBS feature points see it" +
+                             (evidence ? " where the scan saw free space (" +
+                                             std::to_string(side.unseen_feature_points) + " unseen)"
+                                       : std::string(" (all on its surface?)")));
 }
 
-} // namespace
-
-int SynthesisExample::find(const std::string& name) const {
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    if (objects[i].name == name)
-      return static_cast<int>(i);
-  return -1;
+/** The floor of a mesh example: the lowest point of every object (the examples have no floor
+ * object; with one, only it is on "the floor" and the objects on it are not level with its
+ * underside). */
+void meshFloor(SynthesisExample& example, const SynthesisParameters& params) {
+  std::vector<float> lowest;
+  for (const auto& o : example.objects)
+    lowest.push_back(lowestHeight(*o.mesh, example.scene.up.normalized()));
+  const float floor = *std::min_element(lowest.begin(), lowest.end());
+  for (std::size_t i = 0; i < example.objects.size(); ++i) {
+    example.objects[i].on_floor = lowest[i] - floor <= params.floor_tolerance;
+    example.objects[i].floor_height = floor;
+  }
 }
 
-SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisParameters& params) {
+/** The floor of a scan: its support's plane. */
+void scanFloor(SynthesisExample& example, const ScanEvidence& evidence,
+               const SynthesisParameters& params) {
+  for (std::size_t i = 0; i < example.objects.size(); ++i) {
+    example.objects[i].on_floor =
+        std::abs(evidence.lowest.at(i) - evidence.floor_height) <= params.floor_tolerance;
+    example.objects[i].floor_height = evidence.floor_height;
+  }
+}
+
+/** Which object rests on which: an object not on the floor whose lowest sample is within
+ * params.rest_tolerance of another's surface under it (the highest such surface). */
+void findRests(SynthesisExample& example, const SynthesisParameters& params) {
+  const Eigen::Vector3f up = example.scene.up.normalized();
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  for (auto& o : example.objects) {
+    if (o.on_floor)
+      continue;
+    const float low = lowestSample(o.samples, identity, up);
+    float best = -std::numeric_limits<float>::infinity();
+    for (std::size_t j = 0; j < example.objects.size(); ++j) {
+      const auto& support = example.objects[j];
+      if (&support == &o)
+        continue;
+      const float h = supportHeightUnder(o.samples, identity, support.samples, identity, up,
+                                         params.footprint_cell);
+      if (std::isfinite(h) && std::abs(low - h) <= params.rest_tolerance && h > best) {
+        best = h;
+        o.rests_on = static_cast<int>(j);
+        o.rest_gap = low - h;
+      }
+    }
+  }
+}
+
+SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
+                         const ScanEvidence* evidence) {
   const auto start = std::chrono::steady_clock::now();
   requireAtLeastTwoObjects(scene);
   SynthesisExample example;
@@ -116,9 +180,10 @@ SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisPara
   example.diagonal = sceneBounds(scene).diagonal().norm();
   for (const auto& o : scene.objects) {
     if (!o.mesh)
-      throw SceneError("'" + scene.source + "': object '" + o.name +
-                       "' is a point cloud; synthesis needs meshes (the penetration check and "
-                       "the distance field need surfaces)");
+      throw SceneError(
+          "'" + scene.source + "': object '" + o.name +
+          "' is a point cloud; synthesis needs meshes (the penetration check and "
+          "the distance field need surfaces; a labelled scan is read by loadScanExample)");
     ExampleObject object;
     object.name = o.name;
     object.label = o.label;
@@ -127,19 +192,20 @@ SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisPara
     if (!object.surface)
       throw SceneError("'" + scene.source + "': object '" + o.name + "' has no usable triangle");
     object.diagonal = diagonalOf(*o.mesh);
+    MeshSampling sampling;
+    sampling.setInputMesh(o.mesh);
+    sampling.setTargetSamples(params.penetration_samples);
+    sampling.setSeed(params.seed);
+    if (!sampling.filter(object.samples))
+      throw SceneError("'" + scene.source + "': object '" + o.name + "' cannot be sampled");
     example.objects.push_back(std::move(object));
   }
 
-  // The floor: the lowest point of every object (the examples have no floor object; with one,
-  // only it is on "the floor" and the objects on it are not level with its underside).
-  std::vector<float> lowest;
-  for (const auto& o : example.objects)
-    lowest.push_back(lowestHeight(*o.mesh, scene.up.normalized()));
-  const float floor = *std::min_element(lowest.begin(), lowest.end());
-  for (std::size_t i = 0; i < example.objects.size(); ++i) {
-    example.objects[i].on_floor = lowest[i] - floor <= params.floor_tolerance;
-    example.objects[i].floor_height = floor;
-  }
+  if (evidence)
+    scanFloor(example, *evidence, params);
+  else
+    meshFloor(example, params);
+  findRests(example, params);
 
   // Which pairs constrain each other: all of two objects, the close ones of more.
   const float max_gap = params.interaction_gap * example.diagonal;
@@ -174,9 +240,29 @@ SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisPara
   }
   example.ibs_ms = millisecondsSince(ibs_start);
   for (auto& o : example.objects)
-    describeFeaturePoints(o, scene.up, params, example.scf_ms);
+    describeFeaturePoints(o, scene.up, params, evidence, example.scf_ms);
   example.total_ms = millisecondsSince(start);
   return example;
+}
+
+} // namespace
+
+int SynthesisExample::find(const std::string& name) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].name == name)
+      return static_cast<int>(i);
+  return -1;
+}
+
+SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisParameters& params) {
+  return prepare(scene, params, nullptr);
+}
+
+SynthesisExample prepareSynthesisExample(const ScanExample& scan,
+                                         const SynthesisParameters& params) {
+  if (!scan.evidence.free_space || scan.evidence.lowest.size() != scan.scene.objects.size())
+    throw std::runtime_error("the scan example has no evidence (loadScanExample makes it)");
+  return prepare(scan.scene, params, &scan.evidence);
 }
 
 } // namespace ibs

@@ -3,9 +3,13 @@
 // meshes and clouds. Every failure is a SceneError with a one-line message naming the file, so
 // the CLI can print what() as-is.
 #include <pcl/ibs/scene.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -48,6 +52,24 @@ struct SceneLoadOptions {
  * all-NaN cloud, duplicate names, ...).
  */
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
+
+/** A labelled scan as the sensor gave it: loadScene's objects lose the pixel grid (finite points
+ * only), but the seen surface of an object (its neighbouring pixels joined) and the free space
+ * in front of it (what lies between the sensor and a seen point) need it. */
+struct OrganizedScan {
+  /** Every pixel, NaN where the sensor saw nothing; coordinates times the unit (metres), in the
+   * file's frame, which for a Kinect scan is the sensor's (the sensor at the origin). */
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud{new pcl::PointCloud<pcl::PointXYZ>};
+  /** Per pixel, its object's label after the label scheme (as loadScene labels objects);
+   * 0 for a pixel of no object (NaN, or dropped by the scheme). */
+  std::vector<std::uint32_t> labels;
+  std::string source;
+};
+
+/** Reads a labelled, organized .pcd/.ply cloud (height > 1) keeping its grid.
+ * \throws SceneError (one line) as loadScene, and for an unorganized cloud or one without a
+ * label field. */
+OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions& options = {});
 
 /** True for a file loadMesh reads: .obj, .stl, or a .ply whose header declares faces (a .ply
  * of vertices only is a cloud). */

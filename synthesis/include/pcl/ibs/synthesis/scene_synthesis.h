@@ -53,6 +53,10 @@ struct SynthesizedScene {
   double score = 0.0;
   /** Index into SynthesisResult::fits, one per example object, in the example's order. */
   std::vector<std::size_t> fits;
+  /** Each object's placement in this scene (candidate frame -> scene): its fit's, moved along
+   * up onto its support when it rests on one in the example (SynthesisParameters::
+   * rest_on_support). */
+  std::vector<Eigen::Matrix4f> placements;
   float tilt_degrees = 0.f;      ///< largest over its objects
   float penetration_depth = 0.f; ///< deepest over its pairs (placement_penetration.h), scene units
   /** Largest share of one object's surface samples inside another beyond the contact band. */
@@ -87,6 +91,9 @@ public:
   /** The example scene (meshes): its IBSs, feature points, SCF and hash tables are computed
    * here. Clears the candidates. \throws SceneError / std::runtime_error (one line). */
   void setExample(const Scene& scene);
+  /** An example read from a labelled scan (scan_example.h): its seen surfaces, its support
+   * plane as the floor, only the feature points the scan is evidence for. */
+  void setExample(const ScanExample& scan);
   const SynthesisExample& getExample() const { return example_; }
 
   /** Offers a replacement for the example object called `name` (a candidate may be offered for
@@ -101,6 +108,7 @@ public:
   ObjectFit fit(const std::string& name, CandidateObject& candidate);
 
 private:
+  void prepared(SynthesisExample example);
   std::size_t indexOf(const std::string& name) const;
 
   SynthesisParameters params_;

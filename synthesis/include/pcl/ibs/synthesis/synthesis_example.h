@@ -9,6 +9,7 @@
 #include <pcl/ibs/features/signature_types.h>
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/scene.h>
+#include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/synthesis_parameters.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -42,6 +43,16 @@ struct ExampleObject {
    * floor_tolerance): it stands on the floor, at floor_height along the scene's up. */
   bool on_floor = false;
   float floor_height = 0.f;
+  /** Index (into SynthesisExample::objects) of the object it rests on (support_contact.h;
+   * SynthesisParameters::rest_tolerance), or -1; and its lowest point's height over that
+   * support's surface under it. */
+  int rests_on = -1;
+  float rest_gap = 0.f;
+  /** Surface samples (scene frame), for the support tests. */
+  pcl::PointCloud<pcl::PointXYZ> samples;
+  /** From a scan: importance samples dropped because the scan is no evidence for them
+   * (ScanEvidence; their ball of radius d_original is not all seen free space). */
+  std::size_t unseen_feature_points = 0;
 };
 
 /** Two example objects that constrain each other, and the IBS between them. */
@@ -72,6 +83,14 @@ struct SynthesisExample {
  * mesh or interacts with nothing; std::runtime_error when an IBS or its sampling fails.
  */
 SynthesisExample prepareSynthesisExample(const Scene& scene, const SynthesisParameters& params);
+
+/** The same for an example read from a scan (scan_example.h): the floor is the scan's support
+ * plane (an object stands on it when its lowest seen height is within params.floor_tolerance
+ * of it), and only the feature points the scan is evidence for are kept (ScanEvidence: the
+ * ball of radius d_original about each is seen free space), before their SCF is computed.
+ * \throws as above, and when fewer than 3 feature points of an object are left. */
+SynthesisExample prepareSynthesisExample(const ScanExample& scan,
+                                         const SynthesisParameters& params);
 
 } // namespace ibs
 } // namespace pcl

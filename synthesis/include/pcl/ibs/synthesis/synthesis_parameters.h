@@ -68,6 +68,24 @@ struct SynthesisParameters {
   /** Two lowest points are level within this (scene units: metres after loadScene; the
    * oracle's one-floor tolerance, placement_oracle.h). */
   float floor_tolerance = 0.01f;
+  /** An example object that rests on another (its lowest point within rest_tolerance of the
+   * other's surface under it, support_contact.h) has its replacement, in every combination,
+   * moved along the up axis until its lowest point is on the replaced support's surface under
+   * it (the floor's counterpart for objects on objects: a new top box otherwise keeps the
+   * example's contact height and sinks into a taller new bottom box or floats over a flatter
+   * one); a combination with nothing of the support under it is rejected. */
+  bool rest_on_support = true;
+  /** Lowest point and support surface this close rest on each other (scene units: metres;
+   * findSupportRelations' 1.5 cm, which a scan's noise and hidden contact need). */
+  float rest_tolerance = 0.015f;
+  /** Plan-view cells of an object's footprint (metres; findSupportRelations' 1 cm). */
+  float footprint_cell = 0.01f;
+  /** A floor object whose hashing gave no upright fit is also started stood on the floor under
+   * its feature points' centre, at refinement_turns turns, and refined as floor objects are:
+   * a support's feature points often lie over one flat face (a box's top under a smaller box),
+   * whose open space looks the same everywhere, so hashing finds no basis pair; the floor
+   * already fixes its height and tilt, and the feature points its place. */
+  bool floor_starts = true;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
   /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get
