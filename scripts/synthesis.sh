@@ -14,6 +14,7 @@
 # SEED=S runs the synthesis with --seed S (default 1) into out/synthesis_seedS/ instead.
 # SYNTHESIZE_OPTIONS="..." is passed to every `pcl_ibs synthesize` (e.g. --free-height, the thesis's
 # free fit, to compare). CLASSIFIER=0 skips the relation classifier (its model's training and its table): the oracle only.
+# ONLY="NAME ..." runs only these experiments (e.g. ONLY=scan_box_on_box, the Kinect scan's).
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
@@ -40,6 +41,7 @@ fi
 experiment() { # name, example, view, oracle relations (A,B=REL, space-separated), synthesize options...
   local name=$1 example=$2 view=$3 relations=$4
   shift 4
+  [ -z "${ONLY:-}" ] || [[ " $ONLY " == *" $name "* ]] || return 0
   echo "== $name: $(basename "$example")"
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
     --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" || true
@@ -104,7 +106,7 @@ box_obj "$BOXES/bottom_40x30x5.obj" 0.40 0.30 0.05
 box_obj "$BOXES/bottom_24x24x12.obj" 0.24 0.24 0.12
 ups=()
 for f in "$BOXES"/*.obj; do ups+=(--mesh-up "$f=0,0,1"); done
-timed scan_box_on_box experiment scan_box_on_box "$DATA/scans/mosd_test16.pcd" -0.3,-0.9,-1 \
+timed scan_box_on_box experiment scan_box_on_box "$DATA/scans/mosd_test16.pcd" 0.7,0.1,-1 \
   "top,bottom=on_top_of bottom,table=on_top_of" \
   --scan-object top=3 --scan-object bottom=2 --support 1 --label-scheme mosd \
   --new top="$BOXES/top_10x8x16.obj,$BOXES/top_14x6x22.obj,$BOXES/top_8x8x8.obj" \

@@ -211,24 +211,37 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     pose.inliers = hashing.getInliers().size();
     return pose;
   };
-  const bool stand_on_floor = params.stand_on_floor && object.on_floor;
-  auto refineFrom = [&](const Eigen::Matrix4f& start_pose) {
-    stage = std::chrono::steady_clock::now();
-    // DF-ICP moves the feature points about the candidate: it starts from the inverse.
-    icp.align(aligned, start_pose.inverse());
-    fit.ms.icp += millisecondsSince(stage);
-    if (!icp.hasConverged()) {
-      if (!upright_pose.found && !tilted_pose.found)
-        fit.reason = "distance-field ICP failed: " + icp.getLastError();
-      return;
+  // Standing: on the floor, or resting on another example object (its replacement is put on
+  // that object's replacement per combination; here at the example's contact height).
+  const bool on_floor = params.stand_on_floor && object.on_floor;
+  const bool stands = on_floor || (params.rest_on_support && object.rests_on >= 0);
+  const float stand_height = on_floor ? object.floor_height : object.rest_height;
+  // From a start: DF-ICP free, then (standing objects) stood; a start already stood
+  // (`stood_start`) goes straight to the standing refinement.
+  auto refineFrom = [&](const Eigen::Matrix4f& start_pose, bool stood_start) {
+    Pose pose;
+    if (stood_start) {
+      pose.found = true;
+      pose.placement = start_pose;
+    } else {
+      stage = std::chrono::steady_clock::now();
+      // DF-ICP moves the feature points about the candidate: it starts from the inverse.
+      icp.align(aligned, start_pose.inverse());
+      fit.ms.icp += millisecondsSince(stage);
+      if (!icp.hasConverged()) {
+        if (!upright_pose.found && !tilted_pose.found)
+          fit.reason = "distance-field ICP failed: " + icp.getLastError();
+        return;
+      }
+      pose = refined();
     }
-    Pose pose = refined();
-    // On the floor: stood fully upright, its lowest point put on the floor, and refined turning
-    // about its up and sliding across the floor only (SynthesisParameters::stand_on_floor).
-    if (stand_on_floor && pose.tilt <= params.upright_degrees) {
+    // Standing: stood fully upright, its lowest point put on the floor (or at its contact
+    // height), and refined turning about its up and sliding across that plane only
+    // (SynthesisParameters::stand_on_floor, rest_on_support).
+    if (stands && pose.tilt <= params.upright_degrees) {
       Eigen::Matrix4f stood =
           straightened(pose.placement, candidate.up(), scene_up, centroid.head<3>());
-      const float lift = object.floor_height - lowestHeight(*candidate.mesh(), scene_up, stood);
+      const float lift = stand_height - lowestHeight(*candidate.mesh(), scene_up, stood);
       stood.topRightCorner<3, 1>() += lift * scene_up;
       const Eigen::Vector3f free_axis = icp.getRotationAxis();
       icp.setRotationAxis(candidate.up());
@@ -272,7 +285,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     const Eigen::Matrix4f hashed = hashing.getFinalTransformation();
     auto refineTurns = [&](const Eigen::Matrix4f& pose) {
       for (int k = 0; k < turns; ++k)
-        refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) * pose);
+        refineFrom(turnAbout(centroid.head<3>(), scene_up, 2.0 * M_PI * k / turns) * pose, false);
     };
     refineTurns(hashed);
     // Tilted, and no upright fit yet: stood upright, DF-ICP turning about the candidate's up
@@ -284,9 +297,10 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       icp.setRotationAxis(Eigen::Vector3f::Zero());
     }
   }
-  // A floor object without an upright fit: started stood on the floor under the feature points'
-  // centre (SynthesisParameters::floor_starts), its bounding box's centre there, at every turn.
-  if (stand_on_floor && params.floor_starts && !upright_pose.found) {
+  // A standing object without an upright fit: started stood on its plane under the feature
+  // points' centre (SynthesisParameters::floor_starts), its bounding box's centre there, at
+  // every turn.
+  if (stands && params.floor_starts && !upright_pose.found) {
     pcl::PointCloud<pcl::PointXYZ> vertices;
     pcl::fromPCLPointCloud2(candidate.mesh()->cloud, vertices);
     Eigen::Vector4f lo, hi;
@@ -301,8 +315,8 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     for (int k = 0; k < turns; ++k) {
       Eigen::Matrix4f start = turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood;
       start.topRightCorner<3, 1>() +=
-          (object.floor_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
-      refineFrom(start);
+          (stand_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
+      refineFrom(start, true);
     }
   }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted

@@ -24,19 +24,13 @@ float supportHeightUnder(const pcl::PointCloud<pcl::PointXYZ>& object,
                           static_cast<long>(std::floor(e2.dot(p) / cell)));
   };
   std::set<std::pair<long, long>> footprint;
-  float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const auto& s : object) {
-    const Eigen::Vector3f p = (object_placement * s.getVector3fMap().homogeneous()).head<3>();
-    footprint.insert(cellOf(p));
-    low = std::min(low, up.dot(p));
-    high = std::max(high, up.dot(p));
-  }
-  const float middle = 0.5f * (low + high);
+  for (const auto& s : object)
+    footprint.insert(cellOf((object_placement * s.getVector3fMap().homogeneous()).head<3>()));
   float under = -std::numeric_limits<float>::infinity();
   for (const auto& s : support) {
     const Eigen::Vector3f p = (support_placement * s.getVector3fMap().homogeneous()).head<3>();
     const float h = up.dot(p);
-    if (h < middle && h > under && footprint.count(cellOf(p)))
+    if (h > under && footprint.count(cellOf(p)))
       under = h;
   }
   return std::isfinite(under) ? under : nan;

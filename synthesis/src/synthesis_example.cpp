@@ -166,6 +166,7 @@ void findRests(SynthesisExample& example, const SynthesisParameters& params) {
         best = h;
         o.rests_on = static_cast<int>(j);
         o.rest_gap = low - h;
+        o.rest_height = low;
       }
     }
   }

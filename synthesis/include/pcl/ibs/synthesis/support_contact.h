@@ -9,9 +9,11 @@
  * rests on which (its lowest point at the other's surface under it); synthesis then puts the
  * replacement's lowest point on the replaced support's surface under it.
  *
- * "Under it": the support's surface samples inside the object's plan-view footprint (the
- * horizontal cells, `cell` wide, that the object's samples occupy), below the object's middle
- * height (a shelf above it does not hold it).
+ * "Under it": the highest of the support's surface samples inside the object's plan-view
+ * footprint (the horizontal cells, `cell` wide, that the object's samples occupy), wherever
+ * the object is along up: a replaced support may be taller than the object was high (a cap
+ * at the object's middle put a box 7 cm into a taller new bottom box). Not handled: a support
+ * with a part above the object (a desk's hutch over a lamp on its top).
  */
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -22,8 +24,8 @@ namespace pcl {
 namespace ibs {
 
 /** Height along `up` (unit) of the highest sample of `support` (mapped by support_placement)
- * inside the plan-view footprint of `object` (mapped by object_placement) and below its middle
- * height; NaN when no sample of the support is under it. */
+ * inside the plan-view footprint of `object` (mapped by object_placement); NaN when no sample
+ * of the support is under it. */
 float supportHeightUnder(const pcl::PointCloud<pcl::PointXYZ>& object,
                          const Eigen::Matrix4f& object_placement,
                          const pcl::PointCloud<pcl::PointXYZ>& support,

@@ -48,6 +48,8 @@ struct ExampleObject {
    * support's surface under it. */
   int rests_on = -1;
   float rest_gap = 0.f;
+  /** Its lowest point's height (along the scene's up) when it rests on another. */
+  float rest_height = 0.f;
   /** Surface samples (scene frame), for the support tests. */
   pcl::PointCloud<pcl::PointXYZ> samples;
   /** From a scan: importance samples dropped because the scan is no evidence for them
