@@ -833,6 +833,20 @@ TEST_F(CliTest, SynthesizeBadInputsAreOneLineErrorsAndWriteNothing) {
       write("one_box.json", R"({"objects": [{"name": "box", "mesh": "cube.obj"}]})");
   expectFailure({"synthesize", single, "--new", "box=" + cube, "--output", out, "--quiet"},
                 {"one_box.json"}, 1, prefix);
+  // A scan example: its objects must be named, by labels it has; scan options need a scan.
+  const std::string scan = pcl_ibs_test::dataDir() + "/scans/mosd_test16.pcd";
+  expectFailure({"synthesize", scan, "--new", "top=" + cube, "--output", out, "--quiet"},
+                {"--scan-object"}, 2, prefix);
+  expectFailure({"synthesize", scan, "--scan-object", "top=3", "--scan-object", "bottom=7",
+                 "--label-scheme", "mosd", "--new", "top=" + cube, "--new", "bottom=" + cube,
+                 "--output", out, "--quiet"},
+                {"label 7"}, 1, prefix);
+  expectFailure({"synthesize", scan, "--scan-object", "top=x", "--new", "top=" + cube, "--output",
+                 out, "--quiet"},
+                {"whole number"}, 2, prefix);
+  expectFailure({"synthesize", scene, "--support", "1", "--new", "left_box=" + cube, "--new",
+                 "right_box=" + cube, "--output", out, "--quiet"},
+                {"--scan-object"}, 2, prefix);
 }
 
 // ---------------------------------------------------------------------------------------------

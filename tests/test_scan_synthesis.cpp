@@ -108,6 +108,10 @@ TEST(ScanExample, SeenSurfacesTheTableAndTheFreeSpaceOfTest16) {
   EXPECT_GT(scan.evidence.lowest[0] - scan.evidence.floor_height, 0.05f);
   EXPECT_LT(scan.evidence.lowest[0] - scan.evidence.floor_height, 0.09f);
   // A Kinect's focal length is about 525 pixels at 640 x 480.
+  std::printf("camera: fx %.1f fy %.1f cx %.1f cy %.1f, fit RMS %.3f px\n",
+              scan.evidence.free_space->fx(), scan.evidence.free_space->fy(),
+              scan.evidence.free_space->cx(), scan.evidence.free_space->cy(),
+              scan.evidence.free_space->fitError());
   EXPECT_NEAR(scan.evidence.free_space->fx(), 525.f, 30.f);
   EXPECT_LT(scan.evidence.free_space->fitError(), 0.5f);
   // Free space: the sensor side of a seen point is free, 3 cm behind it is not.
@@ -143,8 +147,8 @@ TEST(ScanSynthesis, NewBoxesRestOnEachOtherAndOnTheTable) {
                 o.feature_points->size(), o.unseen_feature_points, o.on_floor);
   ASSERT_FALSE(prepared.objects[0].on_floor);
   ASSERT_TRUE(prepared.objects[1].on_floor);
-  // New boxes of other proportions than the example's (its bottom box about 32 x 25 x 6 cm,
-  // its top box about 6 x 20 cm in view): a wider and a narrower bottom, two tops.
+  // New boxes of other proportions than the example's (the hull of its bottom box is about
+  // 26 x 19 x 6 cm, of its top box 3.5 x 5 x 21 cm): a wider and a flatter bottom, two tops.
   const Eigen::Vector3f bottom_sizes[] = {{0.30f, 0.20f, 0.08f}, {0.40f, 0.30f, 0.05f}};
   const Eigen::Vector3f top_sizes[] = {{0.10f, 0.08f, 0.16f}, {0.14f, 0.06f, 0.22f}};
   std::vector<Eigen::Vector3f> sizes;

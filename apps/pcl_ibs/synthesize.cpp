@@ -40,11 +40,11 @@ const char* kUsage =
     "for each result (a scene `pcl_ibs compute` reads; mesh paths relative to it) and, with\n"
     "--render, DIR/result_NN.png and DIR/overview.png (the example beside the best results).\n\n"
     "EXAMPLE may be a labelled, organized scan (.pcd/.ply, e.g. mOSD's) with --scan-object for\n"
-    "each object to replace: each becomes the mesh of what the sensor saw of it, the support's\n"
-    "completed plane is the floor, and only IBS feature points whose ball of radius d_original\n"
-    "is seen free space are kept (synthesis/scan_example.h). DIR/example.json is then the\n"
-    "example as a scene (seen surfaces and the support's slab, DIR/example_*.ply), and every\n"
-    "result holds the support too.\n\n"
+    "each object to replace: each becomes the convex hull of what the sensor saw of it, the\n"
+    "support's completed plane is the floor, and only IBS feature points whose ball of radius\n"
+    "d_original is seen free space are kept (synthesis/scan_example.h). DIR/example.json is\n"
+    "then the example as a scene (the hulls and the support's slab, DIR/example_*.ply; the seen\n"
+    "surfaces as DIR/example_*_seen.ply), and every result holds the support too.\n\n"
     "  --new NAME=MESH,...    the meshes that may replace example object NAME; one --new per\n"
     "                         example object (.obj, .ply, .stl, in any units)\n"
     "  --mesh-up MESH=x,y,z   up axis of a new mesh in its own frame (default: the example's up)\n"
@@ -62,6 +62,9 @@ const char* kUsage =
     "                         free (default {free_tolerance})\n"
     "  --free-height          fit objects that stand on the example's floor freely, as the\n"
     "                         thesis does (default: stood on that floor)\n"
+    "  --free-rest            fit objects that rest on another in the example freely too\n"
+    "                         (default: stood at their contact height, then put on their\n"
+    "                         support's replacement)\n"
     "  --seed S               seed of every random choice (default {seed})\n"
     "  --threads T            0 = all cores (default)\n"
     "  --render               pictures (needs a display: run under xvfb-run)\n"
@@ -224,6 +227,7 @@ int synthesize(const Options& opt) {
     throw UsageError("--open-space needs at least 10 samples and --feature-points at least 3");
   params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
   params.stand_on_floor = !opt.has("free-height");
+  params.rest_on_support = !opt.has("free-rest");
   params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   const bool render = opt.has("render"), quiet = opt.has("quiet");
   const Eigen::Vector3f view =
@@ -430,7 +434,7 @@ int runSynthesize(int argc, char** argv) {
                     {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
                      "feature-points", "candidates", "seed", "threads", "view", "scan-object",
                      "support", "label-scheme", "free-space-tolerance"},
-                    {"render", "overwrite", "quiet", "free-height"}, synthesize);
+                    {"render", "overwrite", "quiet", "free-height", "free-rest"}, synthesize);
 }
 
 } // namespace pcl_ibs_cli

@@ -73,6 +73,11 @@ float openSpaceMarginFor(const SynthesisExample& example);
  * params.stand_on_floor) has every upright pose stood on that floor before it is compared: fully
  * upright, its lowest vertex at ExampleObject::floor_height, refined by DF-ICP turning about its
  * up and sliding across it (DistanceFieldICP::setKeepHeight).
+ * An object that rests on another in the example (ExampleObject::rests_on, with
+ * params.rest_on_support) is stood the same way at its contact height (ExampleObject::
+ * rest_height); SceneSynthesis then moves it onto its support's replacement. A standing object
+ * without an upright fit is also started stood under its feature points' centre
+ * (params.floor_starts).
  * Never throws for a candidate that does not fit (accepted = false, reason); throws
  * std::runtime_error only when the candidate's open space cannot be computed.
  */

@@ -24,6 +24,13 @@
  * together (the summed eq. 6.2 error over the summed d_original) and checked for penetration
  * between every two of its objects.
  *
+ * Objects on objects: an example object resting on another (support_contact.h) has its
+ * replacement, in each combination, moved along up onto the replaced support's highest surface
+ * under its footprint before the penetration check (SynthesisParameters::rest_on_support);
+ * SynthesizedScene::placements are those placements.
+ *
+ * From a scan: setExample(ScanExample) (scan_example.h).
+ *
  * What is kept: one fit per (example object, candidate): the upright one with the smallest
  * distance error of SynthesisParameters::match_attempts hashing seeds (the thesis keeps the
  * single best match, and discards it when tilted). Score: lower is better, 0 = the example's

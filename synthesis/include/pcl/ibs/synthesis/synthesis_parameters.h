@@ -80,11 +80,13 @@ struct SynthesisParameters {
   float rest_tolerance = 0.015f;
   /** Plan-view cells of an object's footprint (metres; findSupportRelations' 1 cm). */
   float footprint_cell = 0.01f;
-  /** A floor object whose hashing gave no upright fit is also started stood on the floor under
-   * its feature points' centre, at refinement_turns turns, and refined as floor objects are:
-   * a support's feature points often lie over one flat face (a box's top under a smaller box),
-   * whose open space looks the same everywhere, so hashing finds no basis pair; the floor
-   * already fixes its height and tilt, and the feature points its place. */
+  /** A standing object (on the floor, or resting on another: rest_on_support) whose hashing
+   * gave no upright fit is also started stood on its plane under its feature points' centre,
+   * at refinement_turns turns, and refined as standing objects are: a support's feature points
+   * often lie over one flat face (a box's top under a smaller box), whose open space looks the
+   * same everywhere, so hashing finds no basis pair (mOSD test16's bottom box: none for any of
+   * 4 new boxes); the plane already fixes its height and tilt, and the feature points its
+   * place. */
   bool floor_starts = true;
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
