@@ -112,10 +112,19 @@ timed scan_box_on_box experiment scan_box_on_box "$DATA/scans/mosd_test16.pcd" 0
   --new top="$BOXES/top_10x8x16.obj,$BOXES/top_14x6x22.obj,$BOXES/top_8x8x8.obj" \
   --new bottom="$BOXES/bottom_30x20x8.obj,$BOXES/bottom_40x30x5.obj,$BOXES/bottom_24x24x12.obj" \
   "${ups[@]}"
+# The same example with the new objects also scans: the boxes of the other stacked-box scans
+# (mosd_learn17/20/24: label 20 on the table, label 30 on it), each its convex hull, its open
+# space sampled only where its own scan saw free space.
+S="$DATA/scans"
+timed scan_box_on_box_scans experiment scan_box_on_box_scans "$S/mosd_test16.pcd" 0.7,0.1,-1 \
+  "top,bottom=on_top_of bottom,table=on_top_of" \
+  --scan-object top=3 --scan-object bottom=2 --support 1 --label-scheme mosd \
+  --new top="$S/mosd_learn17.pcd:3,$S/mosd_learn20.pcd:3,$S/mosd_learn24.pcd:3" \
+  --new bottom="$S/mosd_learn17.pcd:2,$S/mosd_learn20.pcd:2,$S/mosd_learn24.pcd:2"
 
 if [ "$CLASSIFIER" != 0 ]; then
   python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" "$RESULTS" chair_under_desk bag_on_rack desk_chair_lamp
   echo
 fi
 python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" --oracle "$OUT" chair_under_desk bag_on_rack \
-  desk_chair_lamp chair_under_desk_household scan_box_on_box
+  desk_chair_lamp chair_under_desk_household scan_box_on_box scan_box_on_box_scans

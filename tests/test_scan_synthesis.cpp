@@ -7,6 +7,7 @@
 #include <pcl/common/common.h>
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
+#include <pcl/ibs/synthesis/object_fitting.h>
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 
@@ -210,6 +211,89 @@ TEST(ScanSynthesis, NewBoxesRestOnEachOtherAndOnTheTable) {
     EXPECT_EQ(inside, 0u) << "no corner of one box inside the other";
     EXPECT_LE(scene.tilt_degrees, params.upright_degrees);
   }
+}
+
+TEST(ScanSynthesis, BoxesOfOtherScansAsNewObjects) {
+  // New objects that are themselves scans: mosd_learn17's two stacked boxes (label 2 on the
+  // table, 3 on it), each its convex hull in its own scan's frame, up its table's normal.
+  const std::string learn17 = pcl_ibs_test::dataDir() + "/scans/mosd_learn17.pcd";
+  pcl::ibs::SynthesisParameters params;
+  pcl::ibs::SceneSynthesis synthesis;
+  synthesis.setParameters(params);
+  synthesis.setExample(example());
+  std::vector<pcl::ibs::ScanObject> objects;
+  std::vector<pcl::ibs::CandidateObject::Ptr> candidates;
+  for (const std::uint32_t label : {3u, 2u}) {
+    objects.push_back(pcl::ibs::loadScanObject(learn17, label, boxOnBox()));
+    candidates.push_back(std::make_shared<pcl::ibs::CandidateObject>(
+        "learn17_" + std::to_string(label), objects.back().mesh, objects.back().up));
+    candidates.back()->setSeenFreeSpace(objects.back().free_space,
+                                        objects.back().free_space_tolerance);
+  }
+  synthesis.addCandidate("top", candidates[0]);
+  synthesis.addCandidate("bottom", candidates[1]);
+  const pcl::ibs::SynthesisResult result = synthesis.compute();
+  for (const auto& r : result.rejected)
+    std::printf("rejected %s: %s\n", r.objects.front().c_str(), r.reason.c_str());
+  ASSERT_EQ(result.scenes.size(), 1u);
+  // Open space only where learn17's sensor saw free space: some samples were dropped, and
+  // every kept one is in front of what the sensor saw.
+  const float margin = pcl::ibs::openSpaceMarginFor(synthesis.getExample());
+  for (std::size_t i = 0; i < 2; ++i) {
+    auto& candidate = *candidates[i];
+    EXPECT_GT(candidate.unseenOpenSpaceSamples(), 0u);
+    ASSERT_TRUE(candidate.hasOpenSpace(margin)); // the synthesis's own samples, not new ones
+    const auto& open = candidate.openSpace(margin, params);
+    for (const auto& p : *open.points)
+      ASSERT_TRUE(
+          objects[i].free_space->isSeenFree(p.getVector3fMap(), objects[i].free_space_tolerance));
+    std::printf("%s: %zu open-space samples kept, %zu unseen dropped\n", candidate.id().c_str(),
+                open.points->size(), candidate.unseenOpenSpaceSamples());
+  }
+  // The result, judged on its placed hulls: the top's lowest point on the bottom's surface
+  // under it (within 3 of the top's surface sample spacings), the bottom's on the table, no
+  // vertex of one inside the other (the oracle's inside test is not used: the boxes' hulls are
+  // convex, so a point is inside when it is behind every face).
+  const auto& scene = result.scenes.front();
+  const Eigen::Vector3f up = example().scene.up;
+  Cloud top, bottom;
+  pcl::fromPCLPointCloud2(objects[0].mesh->cloud, top);
+  pcl::fromPCLPointCloud2(objects[1].mesh->cloud, bottom);
+  auto placed = [](const Cloud& c, const Eigen::Matrix4f& m) {
+    std::vector<Eigen::Vector3f> out;
+    for (const auto& v : c)
+      out.push_back((m * v.getVector3fMap().homogeneous()).head<3>());
+    return out;
+  };
+  const auto top_v = placed(top, scene.placements[0]),
+             bottom_v = placed(bottom, scene.placements[1]);
+  const float scale = std::cbrt(scene.placements[0].topLeftCorner<3, 3>().determinant());
+  const float spacing =
+      scale * std::sqrt(static_cast<float>(pcl::ibs::primitives::surfaceArea(*objects[0].mesh)) /
+                        params.penetration_samples);
+  EXPECT_LE(std::abs(lowest(bottom_v, up) - example().evidence.floor_height), 3 * spacing);
+  // The bottom's highest vertex under the top's lowest vertices' plan-view extent.
+  const float top_low = lowest(top_v, up);
+  EXPECT_LE(top_low - highest(bottom_v, up), 3 * spacing) << "the top is not above the bottom";
+  EXPECT_GE(top_low - highest(bottom_v, up), -0.5f * (highest(top_v, up) - top_low))
+      << "the top sinks into the bottom";
+  auto insideHull = [](const pcl::PolygonMesh& mesh, const std::vector<Eigen::Vector3f>& v,
+                       const Eigen::Vector3f& q) {
+    for (const auto& polygon : mesh.polygons) {
+      const Eigen::Vector3f a = v[polygon.vertices[0]], b = v[polygon.vertices[1]],
+                            c = v[polygon.vertices[2]];
+      if ((b - a).cross(c - a).normalized().dot(q - a) > -0.003f)
+        return false; // outside (or within 3 mm of) this face
+    }
+    return true;
+  };
+  std::size_t inside = 0;
+  for (const auto& q : top_v)
+    inside += insideHull(*objects[1].mesh, bottom_v, q);
+  for (const auto& q : bottom_v)
+    inside += insideHull(*objects[0].mesh, top_v, q);
+  EXPECT_EQ(inside, 0u);
+  EXPECT_LE(scene.tilt_degrees, params.upright_degrees);
 }
 
 TEST(ScanExample, BadInputIsOneClearError) {

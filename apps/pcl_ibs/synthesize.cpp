@@ -46,7 +46,10 @@ const char* kUsage =
     "then the example as a scene (the hulls and the support's slab, DIR/example_*.ply; the seen\n"
     "surfaces as DIR/example_*_seen.ply), and every result holds the support too.\n\n"
     "  --new NAME=MESH,...    the meshes that may replace example object NAME; one --new per\n"
-    "                         example object (.obj, .ply, .stl, in any units)\n"
+    "                         example object (.obj, .ply, .stl, in any units); SCAN.pcd:LABEL\n"
+    "                         is object LABEL of a labelled scan (its convex hull, up its\n"
+    "                         table's normal, open space only where that scan saw free space;\n"
+    "                         --label-scheme and --support apply; written as DIR/new_*.ply)\n"
     "  --mesh-up MESH=x,y,z   up axis of a new mesh in its own frame (default: the example's up)\n"
     "  --top K                results kept (default {top_k})\n"
     "  --upright-deg A        largest tilt of a new object's up from the scene's (default\n"
@@ -178,6 +181,18 @@ fs::path writeScanExample(const pcl::ibs::ScanExample& scan, const fs::path& dir
   return path;
 }
 
+/** A --new item that is an object of a labelled scan: SCAN.pcd:LABEL (or .ply). */
+const std::regex kScanItem("(.*\\.(pcd|ply)):([0-9]{1,9})");
+
+/** The key of a --new item: a mesh by its canonical path, a scan's object by its scan's and
+ * its label. */
+std::string candidateKey(const std::string& item) {
+  std::smatch m;
+  if (std::regex_match(item, m, kScanItem))
+    return "scan " + canonicalPath(m[1].str()) + ":" + m[3].str();
+  return canonicalPath(item);
+}
+
 /** A scan's objects as the user named them (--scan-object NAME=LABEL). */
 pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
   pcl::ibs::ScanExampleParameters params;
@@ -248,10 +263,13 @@ int synthesize(const Options& opt) {
   // Everything the user named is read before the long work starts.
   const std::string example_path = opt.positional()[0];
   const bool from_scan = opt.has("scan-object");
-  if (!from_scan &&
+  const bool scan_items = std::any_of(news.begin(), news.end(), [](const std::string& text) {
+    return text.find(".pcd:") != std::string::npos || text.find(".ply:") != std::string::npos;
+  });
+  if (!from_scan && !scan_items &&
       (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance")))
-    throw UsageError("--support, --label-scheme and --free-space-tolerance are for a scan "
-                     "example (with --scan-object)");
+    throw UsageError("--support, --label-scheme and --free-space-tolerance are for scans (an "
+                     "example with --scan-object, or new objects SCAN.pcd:LABEL)");
   std::optional<pcl::ibs::ScanExample> scan;
   if (from_scan)
     scan = pcl::ibs::loadScanExample(example_path, scanParameters(opt));
@@ -284,16 +302,34 @@ int synthesize(const Options& opt) {
                      [&](const auto& x) { return x.first == o.name; }))
       throw UsageError("no --new for example object '" + o.name + "'");
   std::map<std::string, pcl::ibs::CandidateObject::Ptr> candidates; // one per mesh file
+  std::map<std::string, pcl::PolygonMesh::Ptr> scan_meshes;         // written once DIR exists
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes) {
-      const std::string path = canonicalPath(mesh);
-      if (candidates.count(path))
+      if (candidates.count(candidateKey(mesh)))
         continue;
+      std::smatch item;
+      if (std::regex_match(mesh, item, kScanItem)) { // an object of a scan: its hull
+        const std::uint32_t label = static_cast<std::uint32_t>(std::stoul(item[3].str()));
+        const auto object = pcl::ibs::loadScanObject(item[1].str(), label, scanParameters(opt));
+        const std::string stem = fs::path(item[1].str()).stem().string();
+        const std::string file =
+            (fs::absolute(dir) / ("new_" + stem + "_" + item[3].str() + ".ply"))
+                .lexically_normal()
+                .string();
+        auto candidate = std::make_shared<pcl::ibs::CandidateObject>(file, object.mesh, object.up);
+        candidate->setSeenFreeSpace(object.free_space, object.free_space_tolerance);
+        candidates[candidateKey(mesh)] = candidate;
+        scan_meshes[file] = object.mesh;
+        continue;
+      }
+      const std::string path = canonicalPath(mesh);
       const auto up = mesh_up.count(path) ? mesh_up.at(path) : example_scene.up;
       candidates[path] =
           std::make_shared<pcl::ibs::CandidateObject>(path, pcl::ibs::loadMesh(mesh), up);
     }
   fs::create_directories(dir);
+  for (const auto& [file, mesh] : scan_meshes)
+    writeMesh(*mesh, file);
   // --overwrite replaces the results of an earlier run: its numbered scenes and pictures go too,
   // so DIR never mixes two runs (nothing else in DIR is touched).
   const std::regex owned("result_[0-9]{2,}\\.(json|png)|overview\\.png");
@@ -324,7 +360,7 @@ int synthesize(const Options& opt) {
                                                           constraints);
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes)
-      synthesis.addCandidate(name, candidates.at(canonicalPath(mesh)));
+      synthesis.addCandidate(name, candidates.at(candidateKey(mesh)));
   ProgressBar bar("fitting and combining", quiet);
   synthesis.setProgressCallback([&](std::size_t done, std::size_t all) { bar.update(done, all); });
   const pcl::ibs::SynthesisResult result = synthesis.compute();
@@ -372,6 +408,11 @@ int synthesize(const Options& opt) {
   nlohmann::json rejected = nlohmann::json::array();
   for (const auto& r : result.rejected)
     rejected.push_back({{"objects", r.objects}, {"reason", r.reason}});
+  nlohmann::json scan_objects = nlohmann::json::object(); // new objects from scans
+  for (const auto& [key, candidate] : candidates)
+    if (scan_meshes.count(candidate->id()))
+      scan_objects[candidate->id()] = {
+          {"from", key}, {"unseen_open_space_samples", candidate->unseenOpenSpaceSamples()}};
   nlohmann::json fits = nlohmann::json::array(), per_object = nlohmann::json::object();
   for (const auto& f : result.fits) {
     fits.push_back(fitJson(f));
@@ -406,6 +447,7 @@ int synthesize(const Options& opt) {
       {"valid_combinations", result.valid_combinations},
       {"rejected", rejected},
       {"fits", fits},
+      {"scan_objects", scan_objects},
       {"timings_ms",
        {{"example", example.total_ms}, {"per_object", per_object}, {"total", progress.total()}}}};
   writeJson(summary, dir / "results.json");

@@ -49,6 +49,15 @@ const CandidateOpenSpace& CandidateObject::openSpace(float margin_factor,
   pcl::PointCloud<pcl::PointXYZ> samples;
   if (!sampler.filter(samples))
     throw std::runtime_error("'" + id_ + "': open-space sampling: " + sampler.getLastError());
+  unseen_samples_ = 0;
+  if (free_space_) { // a scan's object: only where its scan saw free space
+    pcl::PointCloud<pcl::PointXYZ> seen;
+    for (const auto& p : samples)
+      if (free_space_->isSeenFree(p.getVector3fMap(), free_space_tolerance_))
+        seen.push_back(p);
+    unseen_samples_ = samples.size() - seen.size();
+    samples = std::move(seen);
+  }
   out->sampling_ms = millisecondsSince(start);
   out->relative_spacing = sampler.getEffectiveSpacing() / diagonal_;
 

@@ -114,7 +114,65 @@ pcl::PolygonMesh::Ptr convexHull(const Cloud& points) {
   return mesh;
 }
 
+/** What the sensor saw of object `label` (named `name` in messages) and its completion. */
+struct Surfaces {
+  pcl::PolygonMesh::Ptr seen, completed;
+};
+
+Surfaces surfacesOf(const OrganizedScan& scan, std::uint32_t label, const std::string& name,
+                    const ScanExampleParameters& params, const std::string& path) {
+  std::vector<char> mask(scan.labels.size());
+  for (std::size_t p = 0; p < mask.size(); ++p)
+    mask[p] = scan.labels[p] == label;
+  Surfaces out;
+  out.seen = std::make_shared<pcl::PolygonMesh>();
+  std::string error;
+  if (!seenSurfaceMesh(scan.cloud, mask, *out.seen, error, params.surface))
+    fail(path, "object '" + name + "': " + error);
+  out.completed = out.seen;
+  if (params.completion == ScanCompletion::ConvexHull) {
+    Cloud vertices;
+    pcl::fromPCLPointCloud2(out.seen->cloud, vertices);
+    out.completed = convexHull(vertices);
+    if (!out.completed)
+      fail(path, "object '" + name + "': its seen points span no volume");
+  }
+  return out;
+}
+
+/** The scan's camera, for the free-space test. */
+ScanFreeSpace::ConstPtr freeSpaceOf(const OrganizedScan& scan, const std::string& path) {
+  auto free_space = std::make_shared<ScanFreeSpace>();
+  if (!free_space->setScan(scan.cloud))
+    fail(path, free_space->getLastError());
+  return free_space;
+}
+
 } // namespace
+
+ScanObject loadScanObject(const std::string& path, std::uint32_t label,
+                          const ScanExampleParameters& params) {
+  const OrganizedScan scan = loadOrganizedScan(path, params.load);
+  const std::set<std::uint32_t> labels(scan.labels.begin(), scan.labels.end());
+  if (label == 0 || label == params.support_label || !labels.count(label))
+    fail(path, "has no object with label " + std::to_string(label) + " (the support is " +
+                   std::to_string(params.support_label) + ")");
+  if (!labels.count(params.support_label))
+    fail(path, "has no support with label " + std::to_string(params.support_label));
+  Scene clouds;
+  clouds.source = path;
+  clouds.objects.push_back(
+      {"support", params.support_label, nullptr, pixelsOf(scan, params.support_label)});
+  clouds.objects.push_back({"object", label, nullptr, pixelsOf(scan, label)});
+  ScanObject out;
+  out.up = supportPlaneUp(clouds, params.support_label, params.support_distance_threshold);
+  const Surfaces surfaces = surfacesOf(scan, label, std::to_string(label), params, path);
+  out.seen = surfaces.seen;
+  out.mesh = surfaces.completed;
+  out.free_space = freeSpaceOf(scan, path);
+  out.free_space_tolerance = params.free_space_tolerance;
+  return out;
+}
 
 ScanExample loadScanExample(const std::string& path, const ScanExampleParameters& params) {
   const OrganizedScan scan = loadOrganizedScan(path, params.load);
@@ -158,33 +216,20 @@ ScanExample loadScanExample(const std::string& path, const ScanExampleParameters
   example.support_pixels = support->size();
 
   for (std::size_t i = 0; i < params.objects.size(); ++i) {
-    std::vector<char> mask(scan.labels.size());
-    for (std::size_t p = 0; p < mask.size(); ++p)
-      mask[p] = scan.labels[p] == params.objects[i].label;
-    auto mesh = std::make_shared<pcl::PolygonMesh>();
-    std::string error;
-    if (!seenSurfaceMesh(scan.cloud, mask, *mesh, error, params.surface))
-      fail(path, "object '" + params.objects[i].name + "': " + error);
+    const Surfaces surfaces =
+        surfacesOf(scan, params.objects[i].label, params.objects[i].name, params, path);
     Cloud vertices;
-    pcl::fromPCLPointCloud2(mesh->cloud, vertices);
+    pcl::fromPCLPointCloud2(surfaces.seen->cloud, vertices);
     SceneObject object;
     object.name = params.objects[i].name;
     object.label = static_cast<std::uint32_t>(i + 1); // 1..N in order, as JSON scenes have them
-    object.mesh = mesh;
-    if (params.completion == ScanCompletion::ConvexHull) {
-      object.mesh = convexHull(vertices);
-      if (!object.mesh)
-        fail(path, "object '" + object.name + "': its seen points span no volume");
-    }
+    object.mesh = surfaces.completed;
     example.scene.objects.push_back(object);
-    example.seen.push_back(mesh);
+    example.seen.push_back(surfaces.seen);
     example.evidence.lowest.push_back(heightQuantile(vertices, up, params.lowest_quantile));
     example.pixels.push_back(clouds.objects[i + 1].cloud->size());
   }
-  auto free_space = std::make_shared<ScanFreeSpace>();
-  if (!free_space->setScan(scan.cloud))
-    fail(path, free_space->getLastError());
-  example.evidence.free_space = free_space;
+  example.evidence.free_space = freeSpaceOf(scan, path);
   example.evidence.free_space_tolerance = params.free_space_tolerance;
   return example;
 }

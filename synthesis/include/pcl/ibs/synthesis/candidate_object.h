@@ -9,6 +9,7 @@
 #include <pcl/PolygonMesh.h>
 #include <pcl/ibs/features/signature_types.h>
 #include <pcl/ibs/filters/mesh_inside_test.h>
+#include <pcl/ibs/filters/seen_surface.h>
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/registration/distance_field_icp.h>
 #include <pcl/ibs/synthesis/synthesis_parameters.h>
@@ -60,6 +61,17 @@ public:
   /** Bounding-box diagonal in its own units. */
   float diagonal() const { return diagonal_; }
 
+  /** An object of a scan (its mesh and up in the scan's frame): open-space samples are kept
+   * only where that scan saw free space (ScanFreeSpace::isSeenFree within `tolerance`). Before
+   * the first openSpace(); drops a cached open space. */
+  void setSeenFreeSpace(const ScanFreeSpace::ConstPtr& free_space, float tolerance) {
+    free_space_ = free_space;
+    free_space_tolerance_ = tolerance;
+    open_space_.reset();
+  }
+  /** Open-space samples openSpace() dropped as unseen (0 without setSeenFreeSpace). */
+  std::size_t unseenOpenSpaceSamples() const { return unseen_samples_; }
+
   /** Open space out to margin_factor x its diagonal, sampled and described at the first call;
    * later calls with the same margin return the cache.
    * \throws std::runtime_error (one line) when sampling or the SCF fails. */
@@ -82,6 +94,9 @@ private:
   float open_space_margin_ = 0.f;
   std::unique_ptr<CandidateSolid> solid_;
   ICP icp_;
+  ScanFreeSpace::ConstPtr free_space_;
+  float free_space_tolerance_ = 0.f;
+  std::size_t unseen_samples_ = 0;
 };
 
 } // namespace ibs

@@ -32,7 +32,11 @@
  *   Then no surface the sensor missed is nearer than the seen one, so d_original is the true
  *   distance and the IBS point is where the objects would put it. Points behind an object, in
  *   the hidden contact between two boxes, or over pixels that saw nothing are dropped.
- * - The new objects are meshes (CandidateObject: closed, their whole open space is known).
+ * - The new objects are meshes (CandidateObject: closed, their whole open space is known), or
+ *   objects of other scans (loadScanObject, completed the same way): their open-space samples
+ *   are then kept only in the seen free space of their own scan (CandidateObject::
+ *   setSeenFreeSpace: a point between the sensor and a seen point is free; behind it, the
+ *   object may be), since the SCF of a sample where the object may continue describes nothing.
  */
 #include <pcl/PolygonMesh.h>
 #include <pcl/ibs/filters/seen_surface.h>
@@ -117,6 +121,20 @@ struct ScanExample {
   std::vector<std::size_t> pixels;
   std::size_t support_pixels = 0;
 };
+
+/** One object of a scan offered as a new object (CandidateObject::fromScan): its completed
+ * surface in the scan's frame, its up (the scan's support normal), the scan's free space. */
+struct ScanObject {
+  pcl::PolygonMesh::Ptr mesh, seen;
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  ScanFreeSpace::ConstPtr free_space;
+  float free_space_tolerance = 0.005f;
+};
+
+/** The object `label` of the scan at `path` on its support `params.support_label`
+ * (params.objects is not used). \throws SceneError as loadScanExample. */
+ScanObject loadScanObject(const std::string& path, std::uint32_t label,
+                          const ScanExampleParameters& params);
 
 /**
  * Reads the organized, labelled scan at `path` and makes the example of `params.objects` on
