@@ -844,6 +844,10 @@ TEST_F(CliTest, SynthesizeBadInputsAreOneLineErrorsAndWriteNothing) {
   expectFailure({"synthesize", scan, "--scan-object", "top=x", "--new", "top=" + cube, "--output",
                  out, "--quiet"},
                 {"whole number"}, 2, prefix);
+  expectFailure({"synthesize", scan, "--scan-object", "top=3", "--scan-object", "bottom=2",
+                 "--label-scheme", "mosd", "--new", "top=" + scan + ":8", "--new", "bottom=" + cube,
+                 "--output", out, "--quiet"},
+                {"label 8"}, 1, prefix);
   expectFailure({"synthesize", scene, "--support", "1", "--new", "left_box=" + cube, "--new",
                  "right_box=" + cube, "--output", out, "--quiet"},
                 {"--scan-object"}, 2, prefix);

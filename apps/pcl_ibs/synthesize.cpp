@@ -61,6 +61,8 @@ const char* kUsage =
     "                         --label-scheme); one per object, in the example's order\n"
     "  --support LABEL        a scan's support, its floor (default {support})\n"
     "  --label-scheme as-is|mosd  how a scan's labels map to objects (default as-is)\n"
+    "  --completion hull|seen  a scan object's surface: the convex hull of its seen points\n"
+    "                         (default) or what the sensor saw, as is\n"
     "  --free-space-tolerance M  a point this far behind a seen surface still counts as seen\n"
     "                         free (default {free_tolerance})\n"
     "  --free-height          fit objects that stand on the example's floor freely, as the\n"
@@ -212,6 +214,11 @@ pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
     throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + scheme + "'");
   if (scheme == "mosd")
     params.load.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  const std::string completion = opt.get("completion", "hull");
+  if (completion != "hull" && completion != "seen")
+    throw UsageError("--completion is 'hull' or 'seen', not '" + completion + "'");
+  params.completion = completion == "hull" ? pcl::ibs::ScanCompletion::ConvexHull
+                                           : pcl::ibs::ScanCompletion::SeenSurface;
   params.free_space_tolerance =
       static_cast<float>(opt.getNumber("free-space-tolerance", params.free_space_tolerance));
   if (!(params.free_space_tolerance >= 0.f) || params.free_space_tolerance > 1.f)
@@ -267,7 +274,8 @@ int synthesize(const Options& opt) {
     return text.find(".pcd:") != std::string::npos || text.find(".ply:") != std::string::npos;
   });
   if (!from_scan && !scan_items &&
-      (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance")))
+      (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance") ||
+       opt.has("completion")))
     throw UsageError("--support, --label-scheme and --free-space-tolerance are for scans (an "
                      "example with --scan-object, or new objects SCAN.pcd:LABEL)");
   std::optional<pcl::ibs::ScanExample> scan;
@@ -475,7 +483,7 @@ int runSynthesize(int argc, char** argv) {
   return runCommand("synthesize", usage.c_str(), argc, argv,
                     {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
                      "feature-points", "candidates", "seed", "threads", "view", "scan-object",
-                     "support", "label-scheme", "free-space-tolerance"},
+                     "support", "label-scheme", "free-space-tolerance", "completion"},
                     {"render", "overwrite", "quiet", "free-height", "free-rest"}, synthesize);
 }
 
