@@ -1,16 +1,18 @@
-// Adjusting a combination of fits to each other (combination_adjustment.h), on boxes whose
-// answers are known: a box held 2 cm above a table's top comes down onto it (or sunk 1 cm into it
-// comes up), a box beside the table is left alone, and a box run 1 cm into another's side is slid
-// clear by about that much without leaving its height, the clearance checked on the boxes'
-// coordinates, not by the penetration test the code uses.
+// Adjusting a combination of fits to each other, on boxes whose answers are known: under a box
+// held 2 cm above a table's top (or sunk 1 cm into it) the support's surface is the top, beside
+// the table there is none (support_contact.h); a box run 1 cm into another's side is slid clear
+// by about that much without leaving its height (combination_adjustment.h), the clearance
+// checked on the boxes' coordinates, not by the penetration test the code uses.
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
+#include <pcl/ibs/synthesis/support_contact.h>
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -47,26 +49,26 @@ pcl::ibs::ExampleObject exampleObject() {
 
 } // namespace
 
-TEST(CombinationAdjustment, BoxAboveOrSunkIntoATableRestsOnItsTop) {
-  // A table top 1 x 1 m, 4 cm thick, its top at z = 0.75; a 20 cm box over its middle.
+TEST(SupportContact, TheTableTopIsUnderABoxAboveOrSunkIntoItAndNothingBesideIt) {
+  // A table top 1 x 1 m, 4 cm thick, its top at z = 0.75; a 20 cm box over its middle, 2 cm
+  // above it or sunk 1 cm into it: the support's surface under the box is the top; beside the
+  // table there is none.
   const auto table =
       candidate(pcl::ibs::primitives::makeBox({-0.5f, -0.5f, 0.71f}, {0.5f, 0.5f, 0.75f}));
   const auto box =
       candidate(pcl::ibs::primitives::makeBox({-0.1f, -0.1f, 0.f}, {0.1f, 0.1f, 0.2f}));
-  const pcl::ibs::ExampleObject object = exampleObject();
   pcl::ibs::SynthesisParameters params;
-  PlacedCandidate support{&object, table.get(), Eigen::Matrix4f::Identity()};
-  for (const float start : {0.77f, 0.74f}) { // 2 cm above, 1 cm sunk
-    PlacedCandidate top{&object, box.get(), shift({0.2f, 0.1f, start})};
-    const float lift = pcl::ibs::restOnSupport(top, support, kUp, params);
-    EXPECT_NEAR(lift, 0.75f - start, 1e-5f);
-    EXPECT_NEAR(placedBox(top).min().z(), 0.75f, 1e-5f) << "start " << start;
-    EXPECT_NEAR(placedBox(top).min().x(), 0.1f, 1e-5f) << "only moved along up";
+  const auto& top = table->solid(params).samples;
+  const auto& samples = box->solid(params).samples;
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  for (const float start : {0.77f, 0.74f}) {
+    const float under = pcl::ibs::supportHeightUnder(samples, shift({0.2f, 0.1f, start}), top,
+                                                     identity, kUp, params.footprint_cell);
+    EXPECT_NEAR(under, 0.75f, 1e-4f) << "start " << start;
+    EXPECT_NEAR(pcl::ibs::lowestSample(samples, shift({0.2f, 0.1f, start}), kUp), start, 1e-4f);
   }
-  // Beside the table: nothing under its footprint, left where it was.
-  PlacedCandidate beside{&object, box.get(), shift({1.f, 0.f, 0.77f})};
-  EXPECT_EQ(pcl::ibs::restOnSupport(beside, support, kUp, params), 0.f);
-  EXPECT_NEAR(placedBox(beside).min().z(), 0.77f, 1e-6f);
+  EXPECT_FALSE(std::isfinite(pcl::ibs::supportHeightUnder(samples, shift({1.f, 0.f, 0.77f}), top,
+                                                          identity, kUp, params.footprint_cell)));
 }
 
 TEST(CombinationAdjustment, BoxRunIntoAnothersSideIsSlidClearAtItsHeight) {

@@ -12,20 +12,6 @@ namespace pcl {
 namespace ibs {
 namespace {
 
-/** The candidate's vertices placed in the scene. */
-std::vector<Eigen::Vector3f> placedVertices(const PlacedCandidate& p) {
-  std::vector<Eigen::Vector3f> out;
-  const auto& mesh = *p.candidate->mesh();
-  if (mesh.cloud.data.empty())
-    return out;
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
-  for (const auto& v : vertices)
-    if (v.getVector3fMap().allFinite())
-      out.push_back((p.placement * v.getVector3fMap().homogeneous()).head<3>());
-  return out;
-}
-
 Eigen::Matrix4f shiftedBy(const Eigen::Matrix4f& placement, const Eigen::Vector3f& shift) {
   Eigen::Matrix4f out = placement;
   out.topRightCorner<3, 1>() += shift;
@@ -45,37 +31,6 @@ double distanceErrorAt(const PlacedCandidate& placed, const SynthesisParameters&
     error += std::abs(solid.surface->nearest(q).distance * scale - placed.object->distances[i]);
   }
   return error;
-}
-
-float restOnSupport(PlacedCandidate& top, PlacedCandidate& support, const Eigen::Vector3f& up,
-                    const SynthesisParameters& params) {
-  const std::vector<Eigen::Vector3f> vertices = placedVertices(top);
-  if (vertices.empty())
-    return 0.f;
-  float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const auto& v : vertices) {
-    low = std::min(low, up.dot(v));
-    high = std::max(high, up.dot(v));
-  }
-  const Eigen::Vector3f e1 = up.unitOrthogonal(), e2 = up.cross(e1);
-  Eigen::AlignedBox2f footprint;
-  for (const auto& v : vertices)
-    if (up.dot(v) <= low + params.floor_tolerance)
-      footprint.extend(Eigen::Vector2f(e1.dot(v), e2.dot(v)));
-  const float reach = 0.5f * (high - low);
-  float surface = -std::numeric_limits<float>::infinity();
-  for (const auto& s : support.candidate->solid(params).samples) {
-    const Eigen::Vector3f p = (support.placement * s.getVector3fMap().homogeneous()).head<3>();
-    const float h = up.dot(p);
-    if (h >= low - reach && h <= low + reach &&
-        footprint.contains(Eigen::Vector2f(e1.dot(p), e2.dot(p))))
-      surface = std::max(surface, h);
-  }
-  if (!std::isfinite(surface))
-    return 0.f;
-  const float lift = surface - low;
-  top.placement = shiftedBy(top.placement, lift * up);
-  return lift;
 }
 
 Penetration penetrationWithOthers(std::vector<PlacedCandidate>& placed, std::size_t i,

@@ -3,9 +3,11 @@
 #include <pcl/ibs/synthesis/combination_adjustment.h>
 #include <pcl/ibs/synthesis/placement_penetration.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/ibs/synthesis/support_contact.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -23,7 +25,15 @@ std::string describe(const ObjectFit& fit) {
 } // namespace
 
 void SceneSynthesis::setExample(const Scene& scene) {
-  example_ = prepareSynthesisExample(scene, params_);
+  prepared(prepareSynthesisExample(scene, params_));
+}
+
+void SceneSynthesis::setExample(const ScanExample& scan) {
+  prepared(prepareSynthesisExample(scan, params_));
+}
+
+void SceneSynthesis::prepared(SynthesisExample example) {
+  example_ = std::move(example);
   hashing_.clear();
   for (const auto& o : example_.objects)
     hashing_.push_back(hashFeaturePoints(o, params_));
@@ -102,13 +112,15 @@ SynthesisResult SceneSynthesis::compute() {
   std::vector<std::size_t> rest_order(k);
   for (std::size_t i = 0; i < k; ++i)
     rest_order[i] = i;
-  std::sort(rest_order.begin(), rest_order.end(), [&](std::size_t a, std::size_t b) {
-    return example_.objects[a].lowest < example_.objects[b].lowest;
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  std::stable_sort(rest_order.begin(), rest_order.end(), [&](std::size_t a, std::size_t b) {
+    return lowestSample(example_.objects[a].samples, identity, up) <
+           lowestSample(example_.objects[b].samples, identity, up);
   });
   std::vector<char> supports(k, 0);
   for (const auto& o : example_.objects)
-    if (o.resting_on >= 0)
-      supports[o.resting_on] = 1;
+    if (o.rests_on >= 0)
+      supports[o.rests_on] = 1;
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
@@ -126,20 +138,32 @@ SynthesisResult SceneSynthesis::compute() {
         scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
         placed[i] = {&example_.objects[i], accepted_candidate[i][choice[i]], f.placement};
       }
-      if (params_.rest_on_supports)
-        for (const std::size_t i : rest_order) {
-          const int support = example_.objects[i].resting_on;
-          if (support < 0)
-            continue;
-          const float lift = restOnSupport(placed[i], placed[support], up, params_);
-          if (lift != 0.f) {
-            moved[i] = 1;
-            char text[160];
-            std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up",
-                          name(i).c_str(), name(support).c_str(), lift);
-            scene.adjustments.push_back(text);
-          }
+      // Each object that rests on another in the example put on its support's replacement
+      // (support_contact.h); nothing of the support under it rejects the combination.
+      std::string unsupported;
+      for (const std::size_t i : rest_order) {
+        const int j = example_.objects[i].rests_on;
+        if (!params_.rest_on_support || j < 0 || !unsupported.empty())
+          continue;
+        const auto& object = placed[i].candidate->solid(params_).samples;
+        const float under = supportHeightUnder(object, placed[i].placement,
+                                               placed[j].candidate->solid(params_).samples,
+                                               placed[j].placement, up, params_.footprint_cell);
+        if (!std::isfinite(under)) {
+          unsupported = "'" + name(i) + "' rests on '" + name(j) +
+                        "' in the example, but nothing of it is under it";
+          continue;
         }
+        const float lift = under - lowestSample(object, placed[i].placement, up);
+        if (lift != 0.f) {
+          placed[i].placement.topRightCorner<3, 1>() += lift * up;
+          moved[i] = 1;
+          char text[160];
+          std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up", name(i).c_str(),
+                        name(j).c_str(), lift);
+          scene.adjustments.push_back(text);
+        }
+      }
       // The worst pair: its depth and share, and which pair.
       struct Worst {
         Penetration p; ///< of the worst pair
@@ -216,7 +240,13 @@ SynthesisResult SceneSynthesis::compute() {
       scene.score = original > 0.0 ? error / original : 0.0;
       scene.penetration_depth = worst.largest.depth;
       scene.penetration_fraction = worst.largest.fraction;
-      if (!worst.bad) {
+      if (!unsupported.empty()) {
+        SynthesisRejection rejection;
+        for (const std::size_t f : scene.fits)
+          rejection.objects.push_back(describe(result.fits[f]));
+        rejection.reason = unsupported;
+        result.rejected.push_back(rejection);
+      } else if (!worst.bad) {
         result.scenes.push_back(scene);
       } else {
         char text[240];

@@ -24,9 +24,14 @@
  * together (the summed eq. 6.2 error over the summed d_original) and checked for penetration
  * between every two of its objects.
  *
- * Before the check, a combination's objects are adjusted to each other (combination_adjustment.h):
- * an object resting on another in the example is put on its replacement, and a shallow overlap is
- * slid clear; the scene's placements and score are then the adjusted ones.
+ * Before the check, a combination's objects are adjusted to each other: an object resting on
+ * another in the example has its replacement moved along up onto the replaced support's highest
+ * surface under its footprint (support_contact.h, SynthesisParameters::rest_on_support; nothing
+ * of the support under it rejects the combination), and an overlap deeper than the contact band
+ * is slid clear (combination_adjustment.h); the scene's placements and score are then the
+ * adjusted ones.
+ *
+ * From a scan: setExample(ScanExample) (scan_example.h).
  *
  * What is kept: one fit per (example object, candidate): the upright one with the smallest
  * distance error of SynthesisParameters::match_attempts hashing seeds (the thesis keeps the
@@ -98,6 +103,9 @@ public:
   /** The example scene (meshes): its IBSs, feature points, SCF and hash tables are computed
    * here. Clears the candidates. \throws SceneError / std::runtime_error (one line). */
   void setExample(const Scene& scene);
+  /** An example read from a labelled scan (scan_example.h): its seen surfaces, its support
+   * plane as the floor, only the feature points the scan is evidence for. */
+  void setExample(const ScanExample& scan);
   const SynthesisExample& getExample() const { return example_; }
 
   /** Offers a replacement for the example object called `name` (a candidate may be offered for
@@ -112,6 +120,7 @@ public:
   ObjectFit fit(const std::string& name, CandidateObject& candidate);
 
 private:
+  void prepared(SynthesisExample example);
   std::size_t indexOf(const std::string& name) const;
 
   SynthesisParameters params_;

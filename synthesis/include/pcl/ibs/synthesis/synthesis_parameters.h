@@ -68,12 +68,29 @@ struct SynthesisParameters {
   /** Two lowest points are level within this (scene units: metres after loadScene; the
    * oracle's one-floor tolerance, placement_oracle.h). */
   float floor_tolerance = 0.01f;
-  /** An example object resting on another has its replacement put on the other's replacement
-   * in every combination (combination_adjustment.h). */
-  bool rest_on_supports = true;
-  /** A combination whose objects overlap has the smaller of the pair slid clear across up, by
-   * at most max_clearing_shift of its diagonal (combination_adjustment.h); off, it is rejected
-   * as the thesis does. */
+  /** An example object that rests on another (its lowest point within rest_tolerance of the
+   * other's surface under it, support_contact.h) has its replacement, in every combination,
+   * moved along the up axis until its lowest point is on the replaced support's surface under
+   * it (the floor's counterpart for objects on objects: a new top box otherwise keeps the
+   * example's contact height and sinks into a taller new bottom box or floats over a flatter
+   * one); a combination with nothing of the support under it is rejected. */
+  bool rest_on_support = true;
+  /** Lowest point and support surface this close rest on each other (scene units: metres;
+   * findSupportRelations' 1.5 cm, which a scan's noise and hidden contact need). */
+  float rest_tolerance = 0.015f;
+  /** Plan-view cells of an object's footprint (metres; findSupportRelations' 1 cm). */
+  float footprint_cell = 0.01f;
+  /** A standing object (on the floor, or resting on another: rest_on_support) whose hashing
+   * gave no upright fit is also started stood on its plane under its feature points' centre,
+   * at refinement_turns turns, and refined as standing objects are: a support's feature points
+   * often lie over one flat face (a box's top under a smaller box), whose open space looks the
+   * same everywhere, so hashing finds no basis pair (mOSD test16's bottom box: none for any of
+   * 4 new boxes); the plane already fixes its height and tilt, and the feature points its
+   * place. */
+  bool floor_starts = true;
+  /** A combination whose objects overlap deeper than the contact band has the smaller of the
+   * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
+   * diagonal (combination_adjustment.h); off, it is judged as the fits left it (the thesis). */
   bool clear_penetrations = true;
   float max_clearing_shift = 0.05f;
   /** Surface samples per object for the penetration check. */

@@ -1,0 +1,40 @@
+#pragma once
+/**
+ * \file support_contact.h
+ * Where one object rests on another (thesis 6.5 judges results by eye; an object resting on
+ * another in the example should rest on it in the result). The IBS fixes a new object's height
+ * over its support only as well as the distance error can tell it, and a support replaced by
+ * a taller or flatter one moves its top: a box fitted where the example's top box was sinks
+ * 2 cm into a taller new bottom box or floats over a flatter one. The example says which object
+ * rests on which (its lowest point at the other's surface under it); synthesis then puts the
+ * replacement's lowest point on the replaced support's surface under it.
+ *
+ * "Under it": the highest of the support's surface samples inside the object's plan-view
+ * footprint (the horizontal cells, `cell` wide, that the object's samples occupy), wherever
+ * the object is along up: a replaced support may be taller than the object was high (a cap
+ * at the object's middle put a box 7 cm into a taller new bottom box). Not handled: a support
+ * with a part above the object (a desk's hutch over a lamp on its top).
+ */
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+namespace pcl {
+namespace ibs {
+
+/** Height along `up` (unit) of the highest sample of `support` (mapped by support_placement)
+ * inside the plan-view footprint of `object` (mapped by object_placement); NaN when no sample
+ * of the support is under it. */
+float supportHeightUnder(const pcl::PointCloud<pcl::PointXYZ>& object,
+                         const Eigen::Matrix4f& object_placement,
+                         const pcl::PointCloud<pcl::PointXYZ>& support,
+                         const Eigen::Matrix4f& support_placement, const Eigen::Vector3f& up,
+                         float cell);
+
+/** Lowest height along `up` of the samples mapped by `placement`. */
+float lowestSample(const pcl::PointCloud<pcl::PointXYZ>& samples, const Eigen::Matrix4f& placement,
+                   const Eigen::Vector3f& up);
+
+} // namespace ibs
+} // namespace pcl
