@@ -80,7 +80,8 @@ struct SynthesisExample {
  * scene's diagonal; every pair of a two-object scene), the IBS of each such pair alone
  * (isolatePair, as relations are described), params.feature_points importance samples on each
  * side (reference = that side's object, so the samples favour the IBS near it), their exact
- * distances and SCF; which objects stand on the floor (the lowest point of all the objects).
+ * distances and SCF; which objects stand on the floor (the lowest point of all the objects) and
+ * which rest on another (ExampleObject::rests_on).
  * \throws SceneError (one line) for a scene of fewer than two objects, an object that is not a
  * mesh or interacts with nothing; std::runtime_error when an IBS or its sampling fails.
  */
