@@ -6,6 +6,7 @@
 #   scripts/bench.sh classifier           # grid search vs OpenCV trainAuto (3 repetitions)
 #   scripts/bench.sh scf                  # SCF per query point vs rtcIntersect1 per ray
 #   scripts/bench.sh registration         # geometric hashing vs RANSAC on triplets
+#   scripts/bench.sh registration_real    # hashing vs PCL's SAC on FPFH of each cloud (1 pass)
 #   scripts/bench.sh synthesis            # one new object matched to one side of an example IBS
 #   scripts/bench.sh retrieval            # hierarchy and profiles vs the scene IBS; a query vs 1000 scenes
 # Extra arguments go to the benchmark, e.g.
@@ -27,14 +28,16 @@ if [[ $# -gt 0 && "$1" != --* ]]; then
   shift
 fi
 case "${which}" in
-ibs | features | classifier | scf | registration | synthesis | retrieval) ;;
+ibs | features | classifier | scf | registration | registration_real | synthesis | retrieval) ;;
 *)
-  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration, synthesis or retrieval)" >&2
+  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration, registration_real, synthesis or retrieval)" >&2
   exit 2
   ;;
 esac
 repetitions=5
 [[ "${which}" == classifier ]] && repetitions=3 # each repetition is a whole grid search
+# One pass over 120 seeded problems per method; it reports success counts and medians itself.
+[[ "${which}" == registration_real ]] && repetitions=1
 cmake --build "${build}" -j2 --target "bench_${which}"
 exe="${build}/tests/bench/bench_${which}"
 [[ -x "${exe}" ]] || { echo "bench.sh: ${exe} was not built" >&2; exit 1; }

@@ -6,15 +6,59 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
 namespace pcl {
 namespace ibs {
 
+namespace {
+
+/** Squared feature distances, source rows x target columns (|a|^2 + |b|^2 - 2 a.b, clamped at
+ * 0; invalid features infinitely far). */
+Eigen::MatrixXf squaredFeatureDistances(const FeatureVectors& source, const FeatureVectors& target,
+                                        std::size_t source_size, std::size_t target_size) {
+  const int d = source.dimensions;
+  const Eigen::Map<const Eigen::MatrixXf> a(source.values.data(), d,
+                                            static_cast<Eigen::Index>(source_size));
+  const Eigen::Map<const Eigen::MatrixXf> b(target.values.data(), d,
+                                            static_cast<Eigen::Index>(target_size));
+  Eigen::MatrixXf sqr = -2.f * (a.transpose() * b);
+  sqr.colwise() += a.colwise().squaredNorm().transpose();
+  sqr.rowwise() += b.colwise().squaredNorm();
+  sqr = sqr.cwiseMax(0.f);
+  for (std::size_t s = 0; s < source_size; ++s)
+    if (!source.valid[s])
+      sqr.row(static_cast<Eigen::Index>(s)).setConstant(std::numeric_limits<float>::infinity());
+  for (std::size_t t = 0; t < target_size; ++t)
+    if (!target.valid[t])
+      sqr.col(static_cast<Eigen::Index>(t)).setConstant(std::numeric_limits<float>::infinity());
+  return sqr;
+}
+
+/** The k-th smallest value of each row (column when `columns`) of m: the rank threshold. */
+std::vector<float> kthSmallest(const Eigen::MatrixXf& m, int k, bool columns) {
+  const Eigen::Index n = columns ? m.cols() : m.rows(), len = columns ? m.rows() : m.cols();
+  std::vector<float> out(static_cast<std::size_t>(n), -1.f);
+  if (len == 0)
+    return out;
+  const auto at = static_cast<std::size_t>(std::min<Eigen::Index>(k, len) - 1);
+  std::vector<float> line(static_cast<std::size_t>(len));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < len; ++j)
+      line[static_cast<std::size_t>(j)] = columns ? m(j, i) : m(i, j);
+    std::nth_element(line.begin(), line.begin() + at, line.end());
+    out[static_cast<std::size_t>(i)] = line[at];
+  }
+  return out;
+}
+
+} // namespace
+
 void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVectors& target,
                                  float max_distance, std::size_t source_size,
-                                 std::size_t target_size) {
+                                 std::size_t target_size, int neighbours) {
   all_ = source.empty() && target.empty();
   target_size_ = target_size;
   compatible_.clear();
@@ -24,13 +68,22 @@ void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVect
   compatible_.assign(source_size * target_size, 0);
   any_.assign(source_size, 0);
   const float max_sqr = max_distance * max_distance;
+  const Eigen::MatrixXf sqr = squaredFeatureDistances(source, target, source_size, target_size);
+  std::vector<float> row_k, col_k;
+  if (neighbours > 0) {
+    row_k = kthSmallest(sqr, neighbours, false);
+    col_k = kthSmallest(sqr, neighbours, true);
+  }
   for (std::size_t s = 0; s < source_size; ++s)
-    for (std::size_t t = 0; t < target_size; ++t)
-      if (source.valid[s] && target.valid[t] &&
-          squaredFeatureDistance(source, s, target, t) <= max_sqr) {
-        compatible_[s * target_size + t] = 1;
-        any_[s] = 1;
-      }
+    for (std::size_t t = 0; t < target_size; ++t) {
+      const float d = sqr(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(t));
+      if (!(d <= max_sqr) || !std::isfinite(d))
+        continue;
+      if (neighbours > 0 && d > row_k[s] && d > col_k[t])
+        continue;
+      compatible_[s * target_size + t] = 1;
+      any_[s] = 1;
+    }
 }
 
 bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points) {
@@ -72,14 +125,72 @@ bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points,
 }
 
 GeometricHashTable hashTarget(const std::vector<Eigen::Vector3f>& points,
-                              const GeometricHashingParameters& params) {
+                              const GeometricHashingParameters& params,
+                              const std::vector<std::uint8_t>* vertices) {
   std::mt19937 rng(params.seed);
   auto bases = sampleLocalBases(
-      points, [&](int i) { return points[i].allFinite(); }, params.basis_neighbours,
-      params.max_target_bases, params.basis_shape, rng);
+      points, [&](int i) { return points[i].allFinite() && (!vertices || (*vertices)[i]); },
+      params.basis_neighbours, params.max_target_bases, params.basis_shape, rng);
   GeometricHashTable table;
   table.build(points, std::move(bases), params.quantisation);
   return table;
+}
+
+std::vector<std::uint8_t> distinctivePoints(const std::vector<Eigen::Vector3f>& points,
+                                            const FeatureVectors& features,
+                                            const std::vector<std::uint8_t>& usable,
+                                            std::size_t count, int suppression) {
+  std::vector<std::uint8_t> mask(points.size(), 0);
+  if (features.empty() || features.size() != points.size()) {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      mask[i] = usable[i] && points[i].allFinite();
+    return mask;
+  }
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<int> original;
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(features.dimensions);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (usable[i] && features.valid[i] && points[i].allFinite()) {
+      cloud->push_back(pcl::PointXYZ(points[i].x(), points[i].y(), points[i].z()));
+      original.push_back(static_cast<int>(i));
+      for (int d = 0; d < features.dimensions; ++d)
+        mean[d] += features.row(i)[d];
+    }
+  if (cloud->empty())
+    return mask;
+  mean /= static_cast<double>(cloud->size());
+  std::vector<double> score(cloud->size());
+  for (std::size_t c = 0; c < cloud->size(); ++c) {
+    double sum = 0.;
+    for (int d = 0; d < features.dimensions; ++d) {
+      const double x = features.row(original[c])[d] - mean[d];
+      sum += x * x;
+    }
+    score[c] = sum;
+  }
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud);
+  std::vector<std::size_t> kept;
+  pcl::Indices nn;
+  std::vector<float> sqr;
+  for (std::size_t c = 0; c < cloud->size(); ++c) {
+    tree.nearestKSearch(static_cast<int>(c), suppression + 1, nn, sqr);
+    bool peak = true;
+    for (const auto n : nn)
+      if (static_cast<std::size_t>(n) != c &&
+          (score[n] > score[c] || (score[n] == score[c] && static_cast<std::size_t>(n) < c)))
+        peak = false;
+    if (peak)
+      kept.push_back(c);
+  }
+  std::sort(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) {
+    return score[a] > score[b] || (score[a] == score[b] && a < b);
+  });
+  if (kept.size() > count)
+    kept.resize(count);
+  for (const auto c : kept)
+    mask[original[c]] = 1;
+  return mask;
 }
 
 int TargetNeighbours::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
@@ -126,30 +237,33 @@ Eigen::Vector3f apply(const Eigen::Matrix4f& t, const Eigen::Vector3f& p) {
 }
 
 /** Pairs (source point, target point) the hash table gives for one basis pair: each source
- * point with the compatible target point of the same bin closest in frame coordinates. */
+ * point with the compatible target point of the same bin (of the 8 nearest with multi_bin)
+ * closest in frame coordinates. */
 std::vector<std::pair<int, int>>
 hashedPairs(const TargetNeighbours& target, const GeometricHashTable& table,
             const std::vector<Eigen::Vector3f>& source, const std::vector<std::uint8_t>& usable,
-            const FeatureCompatibility& compatible, const SimilarityBasis& sb, std::size_t t) {
+            const FeatureCompatibility& compatible, const SimilarityBasis& sb, std::size_t t,
+            bool multi_bin) {
   const SimilarityBasis& tb = table.bases()[t];
   std::vector<std::pair<int, int>> pairs;
   for (int v = 0; v < 3; ++v)
     pairs.push_back({sb.vertices[v], tb.vertices[v]});
+  std::array<std::uint64_t, 8> keys;
   for (std::size_t p = 0; p < source.size(); ++p) {
-    std::uint64_t key;
     const Eigen::Vector3f c = sb.toFrame(source[p]);
-    if (!usable[p] || !table.key(c, key))
+    if (!usable[p] || !(multi_bin ? table.nearestKeys(c, keys) : table.key(c, keys[0])))
       continue;
     int best = -1;
     float best_sqr = std::numeric_limits<float>::infinity();
-    for (auto [e, end] = table.bin(key); e != end; ++e)
-      if (e->basis == t && compatible(p, e->point)) {
-        const float d = (tb.toFrame(target.points()[e->point]) - c).squaredNorm();
-        if (d < best_sqr) {
-          best_sqr = d;
-          best = static_cast<int>(e->point);
+    for (int k = 0; k < (multi_bin ? 8 : 1); ++k)
+      for (auto [e, end] = table.bin(keys[k]); e != end; ++e)
+        if (e->basis == t && compatible(p, e->point)) {
+          const float d = (tb.toFrame(target.points()[e->point]) - c).squaredNorm();
+          if (d < best_sqr) {
+            best_sqr = d;
+            best = static_cast<int>(e->point);
+          }
         }
-      }
     if (best >= 0)
       pairs.push_back({static_cast<int>(p), best});
   }
@@ -215,7 +329,8 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
                                             const GeometricHashingParameters& params,
-                                            const Eigen::Matrix4f* guess) {
+                                            const Eigen::Matrix4f* guess,
+                                            const std::vector<std::uint8_t>* vertices) {
   GeometricHashingMatch match;
   std::vector<std::uint8_t> usable(source.size());
   std::size_t n_usable = 0;
@@ -231,11 +346,12 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   // same shape whose vertices' features are compatible with its own.
   std::mt19937 rng(params.seed + 1);
   const auto source_bases = sampleLocalBases(
-      source, [&](int i) { return usable[i] != 0; }, params.basis_neighbours,
-      params.max_source_bases, params.basis_shape, rng);
+      source, [&](int i) { return usable[i] != 0 && (!vertices || (*vertices)[i]); },
+      params.basis_neighbours, params.max_source_bases, params.basis_shape, rng);
   match.source_bases = source_bases.size();
   std::vector<int> votes(table.bases().size(), 0);
   std::vector<std::uint32_t> stamp(table.bases().size(), 0);
+  std::vector<std::uint32_t> last_voter(table.bases().size(), 0);
   std::vector<std::uint32_t> admissible;
   std::vector<Candidate> best; // sorted by votes, descending
   for (std::size_t s = 0; s < source_bases.size(); ++s) {
@@ -256,15 +372,28 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
       ++match.rejected_bases;
       continue;
     }
+    std::array<std::uint64_t, 8> keys;
     for (std::size_t p = 0; p < source.size(); ++p) {
       const auto& v = sb.vertices;
-      std::uint64_t key;
       if (!usable[p] || static_cast<int>(p) == v[0] || static_cast<int>(p) == v[1] ||
-          static_cast<int>(p) == v[2] || !table.key(sb.toFrame(source[p]), key))
+          static_cast<int>(p) == v[2])
         continue;
-      for (auto [e, end] = table.bin(key); e != end; ++e)
-        if (stamp[e->basis] == id && compatible(p, e->point))
-          ++votes[e->basis];
+      const Eigen::Vector3f c = sb.toFrame(source[p]);
+      int n_keys = 1;
+      if (params.multi_bin) {
+        if (!table.nearestKeys(c, keys))
+          continue;
+        n_keys = 8;
+      } else if (!table.key(c, keys[0])) {
+        continue;
+      }
+      const auto voter = static_cast<std::uint32_t>(p + 1);
+      for (int k = 0; k < n_keys; ++k)
+        for (auto [e, end] = table.bin(keys[k]); e != end; ++e)
+          if (stamp[e->basis] == id && last_voter[e->basis] != voter && compatible(p, e->point)) {
+            last_voter[e->basis] = voter; // one vote per point and basis, whichever bin
+            ++votes[e->basis];
+          }
     }
     Candidate c;
     c.source_basis = s;
@@ -274,6 +403,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
         c.target_basis = t;
       }
       votes[t] = 0;
+      last_voter[t] = 0;
     }
     if (c.votes == 0)
       continue;
@@ -297,10 +427,13 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   const float inlier_distance =
       params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
   match.inlier_distance = inlier_distance;
+  const FeatureCompatibility any_feature; // every pair: verification by geometry alone
+  const FeatureCompatibility& verifying =
+      params.feature_gated_verification ? compatible : any_feature;
   const auto verify = [&](const Eigen::Matrix4f& start, int votes) {
     if (!start.allFinite())
       return;
-    auto refined = refineSimilarity(target, source, usable, compatible, start, inlier_distance,
+    auto refined = refineSimilarity(target, source, usable, verifying, start, inlier_distance,
                                     params.refinement_iterations, params.transformation_epsilon,
                                     params.transformation_rotation_epsilon);
     const float fitted_scale = similarityScale(refined.transform);
@@ -325,10 +458,11 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   if (guess)
     verify(*guess, -1);
   for (const Candidate& c : best)
-    verify(similarityOf(source, target.points(),
-                        hashedPairs(target, table, source, usable, compatible,
-                                    source_bases[c.source_basis], c.target_basis)),
-           c.votes);
+    verify(
+        similarityOf(source, target.points(),
+                     hashedPairs(target, table, source, usable, compatible,
+                                 source_bases[c.source_basis], c.target_basis, params.multi_bin)),
+        c.votes);
   if (match.from_guess)
     match.votes = 0;
   match.scale = similarityScale(match.transform);

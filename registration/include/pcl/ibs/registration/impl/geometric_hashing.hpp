@@ -51,7 +51,18 @@ GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() 
     constexpr std::size_t kMaxCachedTables = 8; // seeds kept per target
     if (tables_.size() >= kMaxCachedTables)
       tables_.clear();
-    it = tables_.emplace(params_.seed, hashTarget(neighbours_.points(), params_)).first;
+    std::vector<std::uint8_t> vertices;
+    if (params_.distinctive_vertices > 0) { // bases among the target's distinctive points
+      std::vector<std::uint8_t> finite(neighbours_.points().size());
+      for (std::size_t i = 0; i < finite.size(); ++i)
+        finite[i] = neighbours_.points()[i].allFinite();
+      vertices = distinctivePoints(neighbours_.points(), target_features_, finite,
+                                   params_.distinctive_vertices, params_.distinctive_suppression);
+    }
+    it = tables_
+             .emplace(params_.seed, hashTarget(neighbours_.points(), params_,
+                                               vertices.empty() ? nullptr : &vertices))
+             .first;
     ++table_builds_;
   }
   return it->second.empty() ? nullptr : &it->second;
@@ -108,7 +119,7 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   }
   FeatureCompatibility compatible;
   compatible.build(selected, target_features_, params_.feature_distance, source.size(),
-                   target.size());
+                   target.size(), params_.feature_neighbours);
 
   GeometricHashingParameters params = params_;
   params.inlier_distance = static_cast<float>(Base::corr_dist_threshold_);
@@ -118,8 +129,16 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   // The guess is the first hypothesis unless it is the identity (SAC-IA's test).
   const Eigen::Matrix4f start = guess.template cast<float>();
   const bool scored = !guess.isApprox(Matrix4::Identity(), static_cast<Scalar>(0.01));
+  std::vector<std::uint8_t> vertices;
+  if (params_.distinctive_vertices > 0) {
+    std::vector<std::uint8_t> finite(source.size());
+    for (std::size_t i = 0; i < source.size(); ++i)
+      finite[i] = source[i].allFinite();
+    vertices = distinctivePoints(source, selected, finite, params_.distinctive_vertices,
+                                 params_.distinctive_suppression);
+  }
   match_ = matchGeometricHashing(neighbours_, *table, source, compatible, params,
-                                 scored ? &start : nullptr);
+                                 scored ? &start : nullptr, vertices.empty() ? nullptr : &vertices);
   Base::nr_iterations_ = static_cast<int>(match_.source_bases);
   if (!match_.found) {
     fail(match_.error);

@@ -1,0 +1,317 @@
+// Registration on the features a user has (issue 22): pcl::SampleConsensusPrerejective,
+// pcl::SampleConsensusInitialAlignment and pcl::ibs::GeometricHashingRegistration given the same
+// FPFH, computed on each cloud itself (view_trials.h: a partial view of 60 % of the surface,
+// noise 1 % of the diagonal per axis, 5 % outliers, random rotation and translation, voxel grid
+// at 1/40 of the diagonal, normals and FPFH at 2 and 5 leaves), 20 seeded problems per shape
+// (the Stanford bunny, the teapot, the Sweet Home 3D chair), at scale 1 and at a scale drawn in
+// 0.5-2. Success: rotation within 10 degrees, scale within 5 %, the seen part's centroid within
+// 2 target leaves of where the truth puts it (PoseError::success).
+//
+// The same time budget: PCL's two run for the number of iterations that takes them
+// kBudgetMs on a calibration problem of the shape (a seed not among the 20; measured in this
+// run, on this machine); geometric hashing runs at its settings below and its time is printed
+// beside theirs (it must stay within the budget for the comparison to be fair).
+//
+// Each benchmark is one pass over the 20 problems (the features are computed before, outside
+// the timing); the table at the end gives successes / 20 with a 95 % Wilson interval, the median
+// time per problem and the ratio of each median to that of the best PCL method of the same run.
+//   scripts/bench.sh registration_real
+//   scripts/bench.sh registration_real --benchmark_filter=bunny   # one shape
+//
+// What was measured while choosing geometric hashing's settings (RESULTS, below the code).
+#include "view_trials.h"
+
+#include <pcl/ibs/registration/geometric_hashing.h>
+#include <pcl/registration/ia_ransac.h>
+#include <pcl/registration/sample_consensus_prerejective.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Point = pcl::PointNormal;
+using Cloud = pcl::PointCloud<Point>;
+using Feature = pcl::FPFHSignature33;
+using pcl_ibs_test::ViewTrial;
+
+constexpr int kProblems = 20;
+constexpr unsigned kFirstSeed = 5000; // the test (test_geometric_hashing) uses seeds < 1000
+constexpr unsigned kCalibrationSeed = 4999;
+constexpr double kBudgetMs = 1000.0; // per problem, for every method
+constexpr int kCalibrationIterations = 2000;
+
+struct Shape {
+  const char* name;
+  const char* mesh; // under ../shared/data/meshes
+};
+const std::vector<Shape> kShapes = {
+    {"bunny", "classic/stanford-bunny.obj"},
+    {"teapot", "classic/teapot.obj"},
+    {"chair", "furniture/chair.obj"},
+};
+struct ScaleMode {
+  const char* name;
+  float min_scale, max_scale;
+};
+const std::vector<ScaleMode> kScales = {{"scale1", 1.f, 1.f}, {"scale0.5-2", 0.5f, 2.f}};
+
+pcl_ibs_test::ViewTrialOptions optionsFor(const ScaleMode& mode) {
+  pcl_ibs_test::ViewTrialOptions o;
+  o.min_scale = mode.min_scale;
+  o.max_scale = mode.max_scale;
+  return o;
+}
+
+/** The problems of a shape and scale mode, built once (not timed). */
+const std::vector<ViewTrial>& problems(std::size_t shape, std::size_t mode) {
+  static std::map<std::pair<std::size_t, std::size_t>, std::vector<ViewTrial>> cache;
+  auto& trials = cache[{shape, mode}];
+  if (trials.empty())
+    for (int k = 0; k < kProblems; ++k)
+      trials.push_back(pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh(kShapes[shape].mesh),
+                                                   kFirstSeed + k, optionsFor(kScales[mode])));
+  return trials;
+}
+
+/** One registration: the found similarity (source -> target) and whether it converged. */
+struct Outcome {
+  bool converged = false;
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Identity();
+};
+using Method = std::function<Outcome(const ViewTrial&, int iterations)>;
+
+/** The clouds, features and iterations, the same for both PCL methods. */
+template <typename Align>
+void setUpSampleConsensus(Align& align, const ViewTrial& trial, int iterations) {
+  align.setInputSource(trial.source.points);
+  align.setSourceFeatures(trial.source.features);
+  align.setInputTarget(trial.target.points);
+  align.setTargetFeatures(trial.target.features);
+  align.setMaximumIterations(iterations);
+  align.setNumberOfSamples(3);
+  align.setCorrespondenceRandomness(5);
+  align.setMaxCorrespondenceDistance(2.5f * trial.target.leaf);
+}
+
+// PCL's alignment tutorial ("Robust pose estimation of rigid objects"): 3 samples, each drawn
+// among the 5 nearest features, polygon similarity 0.9, inlier distance 2.5 leaves, 25 % inliers.
+Outcome prerejective(const ViewTrial& trial, int iterations) {
+  pcl::SampleConsensusPrerejective<Point, Point, Feature> align;
+  setUpSampleConsensus(align, trial, iterations);
+  align.setSimilarityThreshold(0.9f);
+  align.setInlierFraction(0.25f);
+  Cloud out;
+  align.align(out);
+  return {align.hasConverged(), align.getFinalTransformation()};
+}
+
+// SAC-IA as its tutorial sets it up: samples at least 5 source leaves apart, among the 5 nearest
+// features, the truncated error at 2.5 target leaves.
+Outcome initialAlignment(const ViewTrial& trial, int iterations) {
+  pcl::SampleConsensusInitialAlignment<Point, Point, Feature> align;
+  setUpSampleConsensus(align, trial, iterations);
+  align.setMinSampleDistance(5.f * trial.source.leaf);
+  Cloud out;
+  align.align(out);
+  return {align.hasConverged(), align.getFinalTransformation()};
+}
+
+/** Geometric hashing as a user sets it up for these clouds: the features, and the scale range
+ * they know (scale 1: within 5 %; unknown unit: a factor 4 either way). */
+using HashingSetup = std::function<void(pcl::ibs::GeometricHashingRegistration<Point, Point>&)>;
+Outcome hashing(const ViewTrial& trial, const HashingSetup& setup) {
+  pcl::ibs::GeometricHashingRegistration<Point, Point> reg;
+  reg.setInputSource(trial.source.points);
+  reg.setInputTarget(trial.target.points);
+  reg.setSourceFeatures(*trial.source.features);
+  reg.setTargetFeatures(*trial.target.features);
+  if (trial.known_unit)
+    reg.setScaleRange(0.95f, 1.05f);
+  else
+    reg.setScaleRange(0.25f, 4.f);
+  reg.setSeed(7);
+  setup(reg);
+  Cloud out;
+  reg.align(out);
+  return {reg.hasConverged(), reg.getFinalTransformation()};
+}
+
+/** Geometric hashing variants compared while choosing its settings (RESULTS below). */
+const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
+  static const std::vector<std::pair<std::string, HashingSetup>> variants = {
+      {"GH", [](auto& reg) { reg.setFeatureNeighbours(10); }},
+      {"GH_knn_geo",
+       [](auto& reg) {
+         reg.setFeatureNeighbours(10);
+         reg.setFeatureGatedVerification(false);
+       }},
+      {"GH_knn_geo_mb",
+       [](auto& reg) {
+         reg.setFeatureNeighbours(10);
+         reg.setFeatureGatedVerification(false);
+         reg.setMultiBinLookup(true);
+       }},
+      {"GH_dist",
+       [](auto& reg) {
+         reg.setFeatureNeighbours(10);
+         reg.setFeatureGatedVerification(false);
+         reg.setMultiBinLookup(true);
+         reg.setDistinctiveVertices(150);
+         reg.setBasisNeighbours(8);
+         reg.setShapeTolerance(0.15f);
+         reg.setMaxTargetBases(5000);
+         reg.setVerifiedCandidates(32);
+       }},
+      {"GH_defaults", [](auto&) {}},
+  };
+  return variants;
+}
+
+struct Figures {
+  int succeeded = 0, converged = 0;
+  double median_ms = 0.;
+  int iterations = 0;
+};
+std::map<std::string, Figures>& figures() {
+  static std::map<std::string, Figures> f;
+  return f;
+}
+
+double medianOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0. : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+/** Iterations of a PCL method that take it kBudgetMs on the shape's calibration problem. */
+int budgetIterations(const std::string& method, std::size_t shape, std::size_t mode,
+                     const Method& run) {
+  static std::map<std::string, int> cache;
+  const std::string key = method + "/" + kShapes[shape].name + "/" + kScales[mode].name;
+  auto it = cache.find(key);
+  if (it != cache.end())
+    return it->second;
+  const ViewTrial calibration = pcl_ibs_test::makeViewTrial(
+      pcl_ibs_test::sharedMesh(kShapes[shape].mesh), kCalibrationSeed, optionsFor(kScales[mode]));
+  const auto t0 = std::chrono::steady_clock::now();
+  run(calibration, kCalibrationIterations);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const int n = std::max(1, static_cast<int>(kCalibrationIterations * kBudgetMs / ms));
+  return cache[key] = n;
+}
+
+void runMethod(benchmark::State& st, const std::string& name, std::size_t shape, std::size_t mode,
+               const Method& run, bool budgeted) {
+  const auto& trials = problems(shape, mode);
+  const int iterations = budgeted ? budgetIterations(name, shape, mode, run) : 0;
+  Figures f;
+  for (auto _ : st) {
+    f = Figures();
+    std::vector<double> ms;
+    for (const auto& trial : trials) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Outcome o = run(trial, iterations);
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      f.converged += o.converged;
+      f.succeeded += o.converged && pcl_ibs_test::poseError(trial, o.transform).success();
+    }
+    f.median_ms = medianOf(ms);
+  }
+  f.iterations = iterations;
+  figures()[name + "/" + kShapes[shape].name + "/" + kScales[mode].name] = f;
+  st.counters["success"] = f.succeeded;
+  st.counters["median_ms"] = f.median_ms;
+  st.counters["iterations"] = iterations;
+}
+
+/** 95 % Wilson score interval of k successes in n. */
+std::pair<double, double> wilson(int k, int n) {
+  const double z = 1.959964, p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2.) / (1. + z2n);
+  const double half = z / (1. + z2n) * std::sqrt(p * (1. - p) / n + z2n / (4. * n));
+  return {std::max(0., centre - half), std::min(1., centre + half)};
+}
+
+void printTable() {
+  std::printf("\n== Registration on FPFH computed on each cloud, %d problems per row; budget "
+              "%.0f ms per problem ==\n",
+              kProblems, kBudgetMs);
+  std::printf("%-8s %-11s %-16s %8s %14s %10s %9s %10s\n", "shape", "scale", "method", "success",
+              "95% interval", "median ms", "vs best", "iterations");
+  for (const auto& shape : kShapes)
+    for (const auto& mode : kScales) {
+      const std::string suffix = std::string("/") + shape.name + "/" + mode.name;
+      // PCL's best: most successes, then the faster.
+      const Figures* best = nullptr;
+      for (const char* pcl_method : {"SAC-Prerejective", "SAC-IA"}) {
+        const auto it = figures().find(pcl_method + suffix);
+        if (it != figures().end() &&
+            (!best || it->second.succeeded > best->succeeded ||
+             (it->second.succeeded == best->succeeded && it->second.median_ms < best->median_ms)))
+          best = &it->second;
+      }
+      for (const auto& [name, f] : figures()) {
+        if (name.size() < suffix.size() ||
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+          continue;
+        const auto [lo, hi] = wilson(f.succeeded, kProblems);
+        char ratio[32] = "-";
+        if (best && best->median_ms > 0.)
+          std::snprintf(ratio, sizeof ratio, "%.2f x", f.median_ms / best->median_ms);
+        std::printf("%-8s %-11s %-16s %5d/%d %6.0f-%3.0f %% %10.1f %9s %10d\n", shape.name,
+                    mode.name, name.substr(0, name.size() - suffix.size()).c_str(), f.succeeded,
+                    kProblems, 100. * lo, 100. * hi, f.median_ms, ratio, f.iterations);
+      }
+    }
+  std::printf("(vs best: median time over that of the PCL method with most successes in the "
+              "row's shape and scale; iterations: PCL's, set by the budget)\n");
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  for (std::size_t shape = 0; shape < kShapes.size(); ++shape)
+    for (std::size_t mode = 0; mode < kScales.size(); ++mode) {
+      const std::string suffix = std::string("/") + kShapes[shape].name + "/" + kScales[mode].name;
+      const std::vector<std::pair<std::string, Method>> pcl_methods = {
+          {"SAC-Prerejective", prerejective}, {"SAC-IA", initialAlignment}};
+      for (const auto& [name, method] : pcl_methods)
+        benchmark::RegisterBenchmark(
+            (name + suffix).c_str(),
+            [name = name, method = method, shape, mode](benchmark::State& st) {
+              runMethod(st, name, shape, mode, method, true);
+            })
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      for (const auto& [name, setup] : hashingVariants())
+        benchmark::RegisterBenchmark(
+            (name + suffix).c_str(),
+            [name = name, setup = setup, shape, mode](benchmark::State& st) {
+              runMethod(
+                  st, name, shape, mode,
+                  [setup](const ViewTrial& t, int) { return hashing(t, setup); }, false);
+            })
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+    }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  printTable();
+  return 0;
+}
+
+// RESULTS (scripts/bench.sh registration_real; filled in as measured)
