@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <unordered_set>
 
 namespace pcl {
 namespace ibs {
@@ -63,6 +64,7 @@ void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVect
   target_size_ = target_size;
   compatible_.clear();
   any_.clear();
+  nearest_.clear();
   if (all_)
     return;
   compatible_.assign(source_size * target_size, 0);
@@ -73,6 +75,19 @@ void FeatureCompatibility::build(const FeatureVectors& source, const FeatureVect
   if (neighbours > 0) {
     row_k = kthSmallest(sqr, neighbours, false);
     col_k = kthSmallest(sqr, neighbours, true);
+    nearest_.resize(source_size);
+    std::vector<std::uint32_t> order(target_size);
+    for (std::size_t s = 0; s < source_size; ++s) {
+      for (std::size_t t = 0; t < target_size; ++t)
+        order[t] = static_cast<std::uint32_t>(t);
+      const auto n = std::min<std::size_t>(static_cast<std::size_t>(neighbours), target_size);
+      const auto row = sqr.row(static_cast<Eigen::Index>(s));
+      std::partial_sort(order.begin(), order.begin() + n, order.end(),
+                        [&](std::uint32_t a, std::uint32_t b) { return row(a) < row(b); });
+      for (std::size_t i = 0; i < n; ++i)
+        if (std::isfinite(row(order[i])))
+          nearest_[s].push_back(order[i]);
+    }
   }
   for (std::size_t s = 0; s < source_size; ++s)
     for (std::size_t t = 0; t < target_size; ++t) {
@@ -219,7 +234,174 @@ namespace {
 struct Candidate {
   int votes = 0;
   std::size_t source_basis = 0, target_basis = 0;
+  bool seeded = false;                                 ///< target basis not in the table
+  Eigen::Matrix4f start = Eigen::Matrix4f::Identity(); ///< when seeded: the basis pair's map
 };
+
+/** Keeps the `capacity` candidates with the most votes, sorted by votes, descending. */
+void keepBest(std::vector<Candidate>& best, const Candidate& c, std::size_t capacity) {
+  const auto at =
+      std::upper_bound(best.begin(), best.end(), c,
+                       [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  best.insert(at, c);
+  if (best.size() > capacity)
+    best.pop_back();
+}
+
+/** Which cells of a grid hold a target point: the seeded recognition's hash of the target in
+ * its own frame (a point of a hashed basis frame, mapped back, votes where the target is). */
+class Occupancy {
+public:
+  Occupancy(const std::vector<Eigen::Vector3f>& points, float cell) : cell_(cell) {
+    for (const auto& p : points)
+      if (p.allFinite())
+        cells_.insert(keyOf(p));
+  }
+  /** A target point in the cell of q or, per axis, the adjacent one q is nearer to. */
+  bool near(const Eigen::Vector3f& q) const { return occupiedNear(q, nullptr); }
+  /** As near(q), also giving the key of the occupied cell found. */
+  bool occupiedNear(const Eigen::Vector3f& q, std::uint64_t* found) const {
+    std::array<std::array<std::int64_t, 2>, 3> c{};
+    for (int axis = 0; axis < 3; ++axis) {
+      const float at = q[axis] / cell_;
+      const auto i = static_cast<std::int64_t>(std::floor(at));
+      c[axis] = {{i, at - static_cast<float>(i) < 0.5f ? i - 1 : i + 1}};
+    }
+    for (int corner = 0; corner < 8; ++corner) {
+      const std::uint64_t key =
+          pack(c[0][corner >> 2 & 1], c[1][corner >> 1 & 1], c[2][corner & 1]);
+      if (cells_.count(key)) {
+        if (found)
+          *found = key;
+        return true;
+      }
+    }
+    return false;
+  }
+
+private:
+  static std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    constexpr std::int64_t offset = 1 << 20;
+    return (static_cast<std::uint64_t>(x + offset) << 42) |
+           (static_cast<std::uint64_t>(y + offset) << 21) | static_cast<std::uint64_t>(z + offset);
+  }
+  std::uint64_t keyOf(const Eigen::Vector3f& p) const {
+    return pack(static_cast<std::int64_t>(std::floor(p.x() / cell_)),
+                static_cast<std::int64_t>(std::floor(p.y() / cell_)),
+                static_cast<std::int64_t>(std::floor(p.z() / cell_)));
+  }
+  float cell_;
+  std::unordered_set<std::uint64_t> cells_;
+};
+
+/// How far the scale of a seeded basis pair may fall outside the scale range: its vertices are
+/// independent samples, a voxel or so off their twins.
+constexpr float kBasisScaleSlack = 1.25f;
+
+/** The similarity that takes frame `from` onto frame `to` (vertex i onto vertex i). */
+Eigen::Matrix4f frameToFrame(const SimilarityBasis& from, const SimilarityBasis& to) {
+  const float scale = to.scale / from.scale;
+  const Eigen::Matrix3f r = to.rotation * from.rotation.transpose();
+  Eigen::Matrix4f t = Eigen::Matrix4f::Identity();
+  t.topLeftCorner<3, 3>() = scale * r;
+  t.topRightCorner<3, 1>() = to.origin - scale * r * from.origin;
+  return t;
+}
+
+/**
+ * Seeded recognition (GeometricHashingParameters::seeded_candidates): for each source basis,
+ * the triangles of its vertices' nearest target features (vertex i among the candidates of
+ * vertex i) of the same shape and a plausible scale, each hashed on the spot: its votes are the
+ * voters that the basis pair's map puts on the target's occupancy grid. Keeps the best-voted
+ * basis pairs, as the table's recognition does.
+ */
+std::vector<Candidate>
+seededCandidates(const TargetNeighbours& target, const std::vector<SimilarityBasis>& source_bases,
+                 const std::vector<Eigen::Vector3f>& source,
+                 const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
+                 const GeometricHashingParameters& params, float cell, std::size_t& rejected) {
+  // Cells of inlier_distance / sqrt(2): with the 8 nearest cells looked up, a voter counts when
+  // a target point is within about the inlier distance of where the pair's map puts it.
+  const Occupancy occupancy(target.points(), cell / std::sqrt(2.f));
+  const auto& tp = target.points();
+  const std::size_t shortlist = 4 * params.verified_candidates; // of the first round of votes
+  std::vector<Candidate> best;
+  // The voters: seeded_voters usable source points spread over the whole source, the same for
+  // every basis pair. Points near the basis alone do not tell pairs apart (measured: wrong pairs
+  // got 41-48 of 48 votes): any smooth patch of the target takes a small source patch onto
+  // occupied cells; the whole source does not fit a wrong map.
+  std::vector<int> voters;
+  for (std::size_t p = 0; p < source.size(); ++p)
+    if (usable[p])
+      voters.push_back(static_cast<int>(p));
+  if (voters.size() > params.seeded_voters) {
+    const std::size_t n = voters.size();
+    for (std::size_t i = 0; i < params.seeded_voters; ++i)
+      voters[i] = voters[i * n / params.seeded_voters];
+    voters.resize(params.seeded_voters);
+  }
+  for (std::size_t s = 0; s < source_bases.size(); ++s) {
+    const SimilarityBasis& sb = source_bases[s];
+    const auto candidates = [&](int v) {
+      const auto& all = compatible.nearestTargets(sb.vertices[v]);
+      return std::vector<std::uint32_t>(
+          all.begin(), all.begin() + std::min<std::size_t>(all.size(), params.seeded_candidates));
+    };
+    const auto c0 = candidates(0), c1 = candidates(1), c2 = candidates(2);
+    bool any = false;
+    for (const auto a : c0)
+      for (const auto b : c1)
+        for (const auto c : c2) {
+          if (a == b || b == c || a == c)
+            continue;
+          // The target triangle in the source basis's vertex order: a noisy twin may order its
+          // own sides differently.
+          const SimilarityBasis tb = orderedSimilarityBasis(
+              static_cast<int>(a), static_cast<int>(b), static_cast<int>(c), tp[a], tp[b], tp[c]);
+          if (!tb.shape.allFinite() ||
+              (sb.shape - tb.shape).cwiseAbs().maxCoeff() > params.shape_tolerance)
+            continue;
+          // The basis pair's scale, within the range widened by its noise (the refined fit is
+          // checked against the range itself).
+          const float scale = tb.scale / sb.scale;
+          if (!(scale >= params.min_scale / kBasisScaleSlack &&
+                scale <= params.max_scale * kBasisScaleSlack))
+            continue;
+          any = true;
+          Candidate cand;
+          cand.source_basis = s;
+          cand.seeded = true;
+          cand.start = frameToFrame(sb, tb);
+          const Eigen::Matrix3f m = cand.start.topLeftCorner<3, 3>();
+          const Eigen::Vector3f t = cand.start.topRightCorner<3, 1>();
+          for (const int p : voters)
+            cand.votes += occupancy.near(m * source[p] + t);
+          if (best.size() < shortlist || cand.votes > best.back().votes)
+            keepBest(best, cand, shortlist);
+        }
+    rejected += !any;
+  }
+  // Second round, on the shortlist: votes are the distinct occupied cells that all usable source
+  // points reach. A map that shrinks the source lands its points on a few cells (a small source
+  // patch fits anywhere); the voters of the first round are too sparse to tell.
+  std::vector<std::uint64_t> reached;
+  for (Candidate& cand : best) {
+    reached.clear();
+    const Eigen::Matrix3f m = cand.start.topLeftCorner<3, 3>();
+    const Eigen::Vector3f t = cand.start.topRightCorner<3, 1>();
+    std::uint64_t key;
+    for (std::size_t p = 0; p < source.size(); ++p)
+      if (usable[p] && occupancy.occupiedNear(m * source[p] + t, &key))
+        reached.push_back(key);
+    std::sort(reached.begin(), reached.end());
+    cand.votes = static_cast<int>(std::unique(reached.begin(), reached.end()) - reached.begin());
+  }
+  std::stable_sort(best.begin(), best.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  if (best.size() > params.verified_candidates)
+    best.resize(params.verified_candidates);
+  return best;
+}
 
 Eigen::Matrix4f similarityOf(const std::vector<Eigen::Vector3f>& source,
                              const std::vector<Eigen::Vector3f>& target,
@@ -268,6 +450,16 @@ hashedPairs(const TargetNeighbours& target, const GeometricHashTable& table,
       pairs.push_back({static_cast<int>(p), best});
   }
   return pairs;
+}
+
+/** How many distinct target points the pairs reach. */
+std::size_t coveredTargets(const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<int> targets;
+  targets.reserve(pairs.size());
+  for (const auto& pair : pairs)
+    targets.push_back(pair.second);
+  std::sort(targets.begin(), targets.end());
+  return static_cast<std::size_t>(std::unique(targets.begin(), targets.end()) - targets.begin());
 }
 
 float rmsOf(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
@@ -353,8 +545,13 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   std::vector<std::uint32_t> stamp(table.bases().size(), 0);
   std::vector<std::uint32_t> last_voter(table.bases().size(), 0);
   std::vector<std::uint32_t> admissible;
+  const float inlier_distance =
+      params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
   std::vector<Candidate> best; // sorted by votes, descending
-  for (std::size_t s = 0; s < source_bases.size(); ++s) {
+  if (params.seeded_candidates > 0)
+    best = seededCandidates(target, source_bases, source, usable, compatible, params,
+                            inlier_distance, match.rejected_bases);
+  for (std::size_t s = 0; s < source_bases.size() && params.seeded_candidates <= 0; ++s) {
     const SimilarityBasis& sb = source_bases[s];
     const auto id = static_cast<std::uint32_t>(s + 1);
     admissible.clear();
@@ -407,12 +604,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     }
     if (c.votes == 0)
       continue;
-    const auto at =
-        std::upper_bound(best.begin(), best.end(), c,
-                         [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
-    best.insert(at, c);
-    if (best.size() > params.verified_candidates)
-      best.pop_back();
+    keepBest(best, c, params.verified_candidates);
   }
   if (best.empty() && !guess) {
     match.error = "no basis pair received a vote (" + std::to_string(source_bases.size()) +
@@ -424,12 +616,11 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   // Verification: each start (the guess first, as SAC-IA scores it, then the least-squares
   // similarity of each best-voted basis pair's hashed pairs) refined on nearest compatible
   // neighbours with a shrinking radius, scored by its inliers.
-  const float inlier_distance =
-      params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
   match.inlier_distance = inlier_distance;
   const FeatureCompatibility any_feature; // every pair: verification by geometry alone
   const FeatureCompatibility& verifying =
       params.feature_gated_verification ? compatible : any_feature;
+  std::size_t best_score = 0;
   const auto verify = [&](const Eigen::Matrix4f& start, int votes) {
     if (!start.allFinite())
       return;
@@ -446,8 +637,10 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
       if (cosine < std::cos(params.max_tilt_degrees * static_cast<float>(M_PI / 180.0)))
         return;
     }
-    if (refined.inliers.size() > match.inliers.size() ||
-        (refined.inliers.size() == match.inliers.size() && refined.inlier_rms < match.inlier_rms)) {
+    const std::size_t score =
+        params.coverage_score ? coveredTargets(refined.inliers) : refined.inliers.size();
+    if (score > best_score || (score == best_score && refined.inlier_rms < match.inlier_rms)) {
+      best_score = score;
       match.transform = refined.transform;
       match.inliers = std::move(refined.inliers);
       match.inlier_rms = refined.inlier_rms;
@@ -458,11 +651,12 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   if (guess)
     verify(*guess, -1);
   for (const Candidate& c : best)
-    verify(
-        similarityOf(source, target.points(),
-                     hashedPairs(target, table, source, usable, compatible,
-                                 source_bases[c.source_basis], c.target_basis, params.multi_bin)),
-        c.votes);
+    verify(c.seeded ? c.start
+                    : similarityOf(source, target.points(),
+                                   hashedPairs(target, table, source, usable, compatible,
+                                               source_bases[c.source_basis], c.target_basis,
+                                               params.multi_bin)),
+           c.votes);
   if (match.from_guess)
     match.votes = 0;
   match.scale = similarityScale(match.transform);

@@ -36,7 +36,14 @@ bool makeSimilarityBasis(int i, int j, int k, const Eigen::Vector3f& pi, const E
   if (std::acos(cos_min) < limits.min_angle)
     return false;
 
-  const Eigen::Vector3f v0 = p[order[0]], v1 = p[order[1]], v2 = p[order[2]];
+  basis = orderedSimilarityBasis(index[order[0]], index[order[1]], index[order[2]], p[order[0]],
+                                 p[order[1]], p[order[2]]);
+  return true;
+}
+
+SimilarityBasis orderedSimilarityBasis(int i, int j, int k, const Eigen::Vector3f& v0,
+                                       const Eigen::Vector3f& v1, const Eigen::Vector3f& v2) {
+  SimilarityBasis basis;
   const Eigen::Vector3f centroid = (v0 + v1 + v2) / 3.f;
   const Eigen::Vector3f x = (v0 - centroid).normalized();
   const Eigen::Vector3f z = (v1 - v0).cross(v2 - v0).normalized();
@@ -44,14 +51,15 @@ bool makeSimilarityBasis(int i, int j, int k, const Eigen::Vector3f& pi, const E
   const float rms = std::sqrt(((v0 - centroid).squaredNorm() + (v1 - centroid).squaredNorm() +
                                (v2 - centroid).squaredNorm()) /
                               3.f);
-  basis.vertices = {{index[order[0]], index[order[1]], index[order[2]]}};
+  const float a = (v1 - v2).norm(), b = (v0 - v2).norm(), c = (v0 - v1).norm();
+  basis.vertices = {{i, j, k}};
   basis.rotation.col(0) = x;
   basis.rotation.col(1) = y;
   basis.rotation.col(2) = z;
   basis.origin = centroid;
   basis.scale = rms;
   basis.shape = Eigen::Vector3f(1.f, b / a, c / a);
-  return true;
+  return basis;
 }
 
 std::vector<SimilarityBasis> sampleLocalBases(const std::vector<Eigen::Vector3f>& points,

@@ -171,6 +171,18 @@ const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
          reg.setMaxTargetBases(5000);
          reg.setVerifiedCandidates(32);
        }},
+      {"GH_seeded",
+       [](auto& reg) {
+         reg.setFeatureNeighbours(5);
+         reg.setSeededCandidates(5);
+         reg.setFeatureGatedVerification(false);
+         reg.setCoverageScore(true);
+         reg.setBasisNeighbours(400);
+         reg.setShapeTolerance(0.1f);
+         reg.setMaximumIterations(3000);
+         reg.setVerifiedCandidates(32);
+       }},
+      {"GH_seeded_fast", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
       {"GH_defaults", [](auto&) {}},
   };
   return variants;

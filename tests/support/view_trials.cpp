@@ -153,4 +153,16 @@ PoseError poseError(const ViewTrial& trial, const Eigen::Matrix4f& found) {
   return e;
 }
 
+void setUpForFeaturesOfEachCloud(
+    pcl::ibs::GeometricHashingRegistration<pcl::PointNormal, pcl::PointNormal>& reg) {
+  reg.setFeatureNeighbours(5);
+  reg.setSeededCandidates(5);
+  reg.setFeatureGatedVerification(false);
+  reg.setCoverageScore(true);
+  reg.setBasisNeighbours(200);
+  reg.setShapeTolerance(0.1f);
+  reg.setMaximumIterations(2000);
+  reg.setVerifiedCandidates(12);
+}
+
 } // namespace pcl_ibs_test

@@ -4,6 +4,7 @@
 // object's mesh; both voxel-filtered and described by FPFH computed on each cloud itself
 // (pcl::NormalEstimationOMP, pcl::FPFHEstimationOMP), not by an oracle. The answer is known.
 #include <pcl/PolygonMesh.h>
+#include <pcl/ibs/registration/geometric_hashing.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -79,5 +80,14 @@ struct PoseError {
   }
 };
 PoseError poseError(const ViewTrial& trial, const Eigen::Matrix4f& found);
+
+/**
+ * Geometric hashing set up for FPFH computed on each cloud (what bench_registration_real
+ * measured best within its budget): seeded recognition from each source vertex's 5 nearest
+ * target features, source bases of a point and two of its 200 nearest, 2000 of them, shape
+ * tolerance 0.1, geometric verification of the 12 best-voted pairs ranked by target coverage.
+ */
+void setUpForFeaturesOfEachCloud(
+    pcl::ibs::GeometricHashingRegistration<pcl::PointNormal, pcl::PointNormal>& reg);
 
 } // namespace pcl_ibs_test

@@ -159,6 +159,18 @@ public:
    * nearest target point (features of a scan and of a model rarely agree on every true pair). */
   void setFeatureGatedVerification(bool on) { params_.feature_gated_verification = on; }
   bool getFeatureGatedVerification() const { return params_.feature_gated_verification; }
+  /** Seeded recognition from each source vertex's k nearest target features (default 0: the
+   * sampled table); see GeometricHashingParameters::seeded_candidates. Needs feature
+   * neighbours (setFeatureNeighbours >= k). */
+  void setSeededCandidates(int k) { params_.seeded_candidates = k; }
+  int getSeededCandidates() const { return params_.seeded_candidates; }
+  /** Source points voting for each seeded basis pair (default 128). */
+  void setSeededVoters(std::size_t n) { params_.seeded_voters = n; }
+  std::size_t getSeededVoters() const { return params_.seeded_voters; }
+  /** Rank verified fits by the target points their inliers reach (default off: by inliers);
+   * see GeometricHashingParameters::coverage_score. */
+  void setCoverageScore(bool on) { params_.coverage_score = on; }
+  bool getCoverageScore() const { return params_.coverage_score; }
   /** Best-voted basis pairs verified by least squares (default 8). */
   void setVerifiedCandidates(std::size_t n) { params_.verified_candidates = n; }
   std::size_t getVerifiedCandidates() const { return params_.verified_candidates; }

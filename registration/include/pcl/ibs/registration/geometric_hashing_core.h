@@ -67,6 +67,24 @@ struct GeometricHashingParameters {
   /// each cloud itself are compatible for a minority of the true pairs, which would leave the
   /// refinement few pairs and make the inlier count a count of feature agreements.
   bool feature_gated_verification = true;
+  /// When > 0, recognition compares each source basis not with the target bases sampled into
+  /// the table but with the triangles its vertices' this many nearest target features form
+  /// (vertex i among the candidates of vertex i; same shape within shape_tolerance, a scale
+  /// near the range), each hashed when it is seen: the basis pair's map takes seeded_voters
+  /// source points into the target, and each votes if it lands in an occupied cell of the
+  /// target's grid (about the inlier distance). Independent samplings of a shape share almost no
+  /// triangles of points, so a sampled table rarely holds the twin of a source basis; the
+  /// features name where the twin is. Large source bases (setBasisNeighbours in the hundreds)
+  /// give accurate maps, as no table has to hold their twins. 0 (the default): the table.
+  int seeded_candidates = 0;
+  /// Source points that vote for a seeded basis pair (spread over the source; 128).
+  std::size_t seeded_voters = 128;
+  /// Verified fits are ranked by the number of distinct target points their inliers reach
+  /// instead of the number of inliers. A source shrunk onto a patch of the target puts most of
+  /// its points near some target point, so its inliers can outnumber the true fit's when the
+  /// scale is free (measured: 4 of 6 unknown-scale bunny problems chose scales 0.15-0.36 of the
+  /// truth); shrunk, they reach few target points. Off by default (the inlier count).
+  bool coverage_score = false;
   std::size_t verified_candidates = 8; ///< best-voted basis pairs checked by least squares
   int refinement_iterations = 15;
   /// A transformed source point within this distance of a compatible target point is an
@@ -106,11 +124,18 @@ public:
   }
   /** Source point s has at least one compatible target point. */
   bool any(std::size_t s) const { return all_ || any_[s]; }
+  /** The `neighbours` (of build) nearest target features of source point s, nearest first
+   * (empty without features or neighbours). */
+  const std::vector<std::uint32_t>& nearestTargets(std::size_t s) const {
+    static const std::vector<std::uint32_t> none;
+    return s < nearest_.size() ? nearest_[s] : none;
+  }
 
 private:
   bool all_ = true;
   std::size_t target_size_ = 0;
   std::vector<std::uint8_t> compatible_, any_;
+  std::vector<std::vector<std::uint32_t>> nearest_;
 };
 
 /** The k nearest target points of q, nearest first: indices into the target's points and squared

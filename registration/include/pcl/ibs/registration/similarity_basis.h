@@ -56,6 +56,14 @@ bool makeSimilarityBasis(int i, int j, int k, const Eigen::Vector3f& pi, const E
                          SimilarityBasis& basis);
 
 /**
+ * The frame of points i, j, k in the order given (the first is the frame's first vertex, and so
+ * on), without the limits' checks: the frame of a triangle whose vertices are known to correspond
+ * to those of a canonical basis (the i-th to its i-th), whatever order its own sides would give.
+ */
+SimilarityBasis orderedSimilarityBasis(int i, int j, int k, const Eigen::Vector3f& v0,
+                                       const Eigen::Vector3f& v1, const Eigen::Vector3f& v2);
+
+/**
  * Up to max_bases distinct bases of nearby points: a random usable point a, and two points among
  * its k nearest usable neighbours. Bases of nearby points are what a partial, independently
  * sampled copy of the cloud shares with it; rank neighbourhoods (not radii) keep the choice

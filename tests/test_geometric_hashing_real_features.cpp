@@ -1,0 +1,110 @@
+// GeometricHashingRegistration on the features a user has (issue 22): FPFH computed on each cloud
+// itself (view_trials.h: a partial, noisy scan with outliers, voxel-filtered, normals and FPFH by
+// PCL's OMP estimators) against a sampling of the model, answer known. What it claims is
+// geometric: the similarity found against the one the problem applied.
+//
+// Asserted: recognition from the features alone (seeded recognition, setUpForFeaturesOfEachCloud)
+// at scale 1, and the refinement of a guess that is itself outside the success bounds, at scale
+// 1 and 0.5-2.
+#include "registration_fixtures.h"
+#include "view_trials.h"
+
+#include <pcl/ibs/registration/geometric_hashing.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdio>
+#include <random>
+
+namespace {
+
+using Point = pcl::PointNormal;
+using Registration = pcl::ibs::GeometricHashingRegistration<Point, Point>;
+
+/** The truth moved off: rotated by `degrees` about a random axis through the seen part,
+ * scaled by `scale` and shifted by `shift` target leaves. */
+Eigen::Matrix4f perturbed(const pcl_ibs_test::ViewTrial& trial, float degrees, float scale,
+                          float shift, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> gauss;
+  const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  const Eigen::Vector3f direction =
+      Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+  Eigen::Affine3f off =
+      Eigen::Translation3f(trial.seen_centroid + shift * trial.target.leaf * direction) *
+      Eigen::AngleAxisf(degrees * static_cast<float>(M_PI / 180.0), axis) * Eigen::Scaling(scale) *
+      Eigen::Translation3f(-trial.seen_centroid);
+  return off.matrix() * trial.truth;
+}
+
+} // namespace
+
+// 6 problems on the bunny at scale 1 (seeds the benchmark does not use). Success as in
+// bench_registration_real: rotation within 10 degrees, scale within 5 %, the seen part's centroid
+// within 2 voxels. Measured on the benchmark's 20 bunny problems: 19 of 20. Asserted: 4 of 6;
+// the table-based recognition these options replace gets 0-2 of 20, and a registration that
+// returned the identity or a wrong scale would get none.
+TEST(GeometricHashingRealFeatures, RecognisesPartialScansFromFeaturesComputedOnEachCloud) {
+  int succeeded = 0;
+  for (int k = 0; k < 6; ++k) {
+    const auto trial = pcl_ibs_test::makeViewTrial(
+        pcl_ibs_test::sharedMesh("classic/stanford-bunny.obj"), 950 + k);
+    Registration reg;
+    reg.setInputSource(trial.source.points);
+    reg.setInputTarget(trial.target.points);
+    reg.setSourceFeatures(*trial.source.features);
+    reg.setTargetFeatures(*trial.target.features);
+    reg.setScaleRange(0.95f, 1.05f); // the user knows both clouds are in one unit
+    reg.setSeed(7);
+    pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
+    pcl::PointCloud<Point> aligned;
+    reg.align(aligned);
+    const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
+    std::printf("problem %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves\n", k,
+                reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
+                e.translation);
+    succeeded += reg.hasConverged() && e.success();
+  }
+  EXPECT_GE(succeeded, 4);
+}
+
+// 6 problems on the bunny (3 at scale 1, 3 at scale 0.5-2), seeds never used while tuning the
+// benchmark's settings. Measured: 5 of 6 (rotation errors 1.7-8.5 degrees, one scale 5.7 % off).
+// Asserted: 5 of 6; the
+// guess alone fails every one (12 degrees, 8 % of scale), so a refinement that did nothing, or
+// drifted, fails the test.
+TEST(GeometricHashingRealFeatures, RefinesAGuessOnFeaturesComputedOnEachCloud) {
+  int succeeded = 0, trials = 0;
+  for (int k = 0; k < 6; ++k) {
+    pcl_ibs_test::ViewTrialOptions options;
+    if (k >= 3) {
+      options.min_scale = 0.5f;
+      options.max_scale = 2.f;
+    }
+    const auto trial = pcl_ibs_test::makeViewTrial(
+        pcl_ibs_test::sharedMesh("classic/stanford-bunny.obj"), 900 + k, options);
+    const Eigen::Matrix4f guess = perturbed(trial, 12.f, 1.08f, 3.f, 77 + k);
+    ASSERT_FALSE(pcl_ibs_test::poseError(trial, guess).success());
+    Registration reg;
+    reg.setInputSource(trial.source.points);
+    reg.setInputTarget(trial.target.points);
+    reg.setSourceFeatures(*trial.source.features);
+    reg.setTargetFeatures(*trial.target.features);
+    reg.setFeatureNeighbours(10);
+    reg.setFeatureGatedVerification(false);
+    reg.setScaleRange(0.25f, 4.f);
+    reg.setMaximumIterations(0); // the guess alone: what is claimed is its refinement
+    pcl::PointCloud<Point> aligned;
+    reg.align(aligned, guess);
+    const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
+    std::printf("problem %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves, %zu "
+                "inliers of %zu\n",
+                k, reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
+                e.translation, reg.getInliers().size(), trial.source.points->size());
+    succeeded += reg.hasConverged() && e.success();
+    ++trials;
+  }
+  EXPECT_GE(succeeded, 5) << succeeded << " of " << trials;
+}
