@@ -43,9 +43,9 @@ Eigen::Matrix4f perturbed(const pcl_ibs_test::ViewTrial& trial, float degrees, f
 
 // 6 problems on the bunny at scale 1 (seeds the benchmark does not use). Success as in
 // bench_registration_real: rotation within 10 degrees, scale within 5 %, the seen part's centroid
-// within 2 voxels. Measured on the benchmark's 20 bunny problems: 19 of 20. Asserted: 4 of 6;
-// the table-based recognition these options replace gets 0-2 of 20, and a registration that
-// returned the identity or a wrong scale would get none.
+// within 2 voxels. Measured: 5 of 6 here (the sixth 10.2 degrees off), 19 of 20 on the
+// benchmark's bunny problems. Asserted: 4 of 6; the table's recognition gets 0-3 of those 20, and
+// a registration that returned the identity or a wrong scale would get none.
 TEST(GeometricHashingRealFeatures, RecognisesPartialScansFromFeaturesComputedOnEachCloud) {
   int succeeded = 0;
   for (int k = 0; k < 6; ++k) {

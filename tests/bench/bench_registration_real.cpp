@@ -8,9 +8,10 @@
 // 2 target leaves of where the truth puts it (PoseError::success).
 //
 // The same time budget: PCL's two run for the number of iterations that takes them
-// kBudgetMs on a calibration problem of the shape (a seed not among the 20; measured in this
-// run, on this machine); geometric hashing runs at its settings below and its time is printed
-// beside theirs (it must stay within the budget for the comparison to be fair).
+// kBudgetMs on calibration problems of the shape (3 seeds not among the 20; the median time per
+// iteration, measured in this run, on this machine); geometric hashing runs at its settings below
+// and its time is printed beside theirs (it must stay within the budget for the comparison to be
+// fair).
 //
 // Each benchmark is one pass over the 20 problems (the features are computed before, outside
 // the timing); the table at the end gives successes / 20 with a 95 % Wilson interval, the median
@@ -18,7 +19,8 @@
 //   scripts/bench.sh registration_real
 //   scripts/bench.sh registration_real --benchmark_filter=bunny   # one shape
 //
-// What was measured while choosing geometric hashing's settings (RESULTS, below the code).
+// The figures of a run, and what each hashing variant below showed while its settings were
+// chosen, are in registration/README.md ("On features computed on each cloud").
 #include "view_trials.h"
 
 #include <pcl/ibs/registration/geometric_hashing.h>
@@ -48,6 +50,7 @@ constexpr unsigned kFirstSeed = 5000; // the test (test_geometric_hashing) uses 
 constexpr unsigned kCalibrationSeed = 4999;
 constexpr double kBudgetMs = 1000.0; // per problem, for every method
 constexpr int kCalibrationIterations = 2000;
+constexpr int kCalibrationProblems = 3; // seeds kCalibrationSeed, kCalibrationSeed - 1, ...
 
 struct Shape {
   const char* name;
@@ -145,10 +148,13 @@ Outcome hashing(const ViewTrial& trial, const HashingSetup& setup) {
   return {reg.hasConverged(), reg.getFinalTransformation()};
 }
 
-/** Geometric hashing variants compared while choosing its settings (RESULTS below). */
+/** Geometric hashing variants compared while choosing its settings (registration/README.md):
+ * the library's defaults (appendix G's table), then each option added in the order tried, then
+ * seeded recognition as the support sets it up, without the coverage score, and with twice the
+ * time. */
 const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
   static const std::vector<std::pair<std::string, HashingSetup>> variants = {
-      {"GH", [](auto& reg) { reg.setFeatureNeighbours(10); }},
+      {"GH_knn10", [](auto& reg) { reg.setFeatureNeighbours(10); }},
       {"GH_knn_geo",
        [](auto& reg) {
          reg.setFeatureNeighbours(10);
@@ -171,18 +177,19 @@ const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
          reg.setMaxTargetBases(5000);
          reg.setVerifiedCandidates(32);
        }},
-      {"GH_seeded",
+      {"GH_seeded", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
+      {"GH_seeded_more", // twice the time: more and larger bases, more pairs verified
        [](auto& reg) {
-         reg.setFeatureNeighbours(5);
-         reg.setSeededCandidates(5);
-         reg.setFeatureGatedVerification(false);
-         reg.setCoverageScore(true);
+         pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
          reg.setBasisNeighbours(400);
-         reg.setShapeTolerance(0.1f);
          reg.setMaximumIterations(3000);
          reg.setVerifiedCandidates(32);
        }},
-      {"GH_seeded_fast", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
+      {"GH_seeded_nocov",
+       [](auto& reg) {
+         pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
+         reg.setCoverageScore(false);
+       }},
       {"GH_defaults", [](auto&) {}},
   };
   return variants;
@@ -204,7 +211,10 @@ double medianOf(std::vector<double> v) {
   return n == 0 ? 0. : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
-/** Iterations of a PCL method that take it kBudgetMs on the shape's calibration problem. */
+/** Iterations of a PCL method that take it kBudgetMs on the shape's calibration problems: the
+ * median time per iteration over kCalibrationProblems seeds not among the measured ones (the
+ * cost of an iteration varies from problem to problem, e.g. with how many samples
+ * SampleConsensusPrerejective's polygon test rejects). */
 int budgetIterations(const std::string& method, std::size_t shape, std::size_t mode,
                      const Method& run) {
   static std::map<std::string, int> cache;
@@ -212,13 +222,24 @@ int budgetIterations(const std::string& method, std::size_t shape, std::size_t m
   auto it = cache.find(key);
   if (it != cache.end())
     return it->second;
-  const ViewTrial calibration = pcl_ibs_test::makeViewTrial(
-      pcl_ibs_test::sharedMesh(kShapes[shape].mesh), kCalibrationSeed, optionsFor(kScales[mode]));
-  const auto t0 = std::chrono::steady_clock::now();
-  run(calibration, kCalibrationIterations);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  const int n = std::max(1, static_cast<int>(kCalibrationIterations * kBudgetMs / ms));
+  std::vector<double> ms_per_iteration;
+  const auto msOf = [&](const ViewTrial& trial, int iterations) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run(trial, iterations);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  for (int k = 0; k < kCalibrationProblems; ++k) {
+    const ViewTrial calibration =
+        pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh(kShapes[shape].mesh),
+                                    kCalibrationSeed - k, optionsFor(kScales[mode]));
+    // The slope between two iteration counts: an align() also builds the feature kd-tree and
+    // the correspondences, once, which a per-iteration average of one run would charge to
+    // every iteration (measured: Prerejective then stopped at 0.1-0.3 of the budget).
+    ms_per_iteration.push_back(std::max(1e-6, (msOf(calibration, 5 * kCalibrationIterations) -
+                                               msOf(calibration, kCalibrationIterations)) /
+                                                  (4 * kCalibrationIterations)));
+  }
+  const int n = std::max(1, static_cast<int>(kBudgetMs / medianOf(ms_per_iteration)));
   return cache[key] = n;
 }
 
@@ -325,5 +346,3 @@ int main(int argc, char** argv) {
   printTable();
   return 0;
 }
-
-// RESULTS (scripts/bench.sh registration_real; filled in as measured)

@@ -46,6 +46,10 @@ GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() 
       return nullptr;
     neighbours_tree_ = tree;
   }
+  if (params_.seeded_candidates > 0) { // each basis pair is hashed when seen: no table
+    static const GeometricHashTable none;
+    return &none;
+  }
   auto it = tables_.find(params_.seed);
   if (it == tables_.end()) {
     constexpr std::size_t kMaxCachedTables = 8; // seeds kept per target
