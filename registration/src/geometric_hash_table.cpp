@@ -21,26 +21,6 @@ bool GeometricHashTable::key(const Eigen::Vector3f& c, std::uint64_t& key) const
   return true;
 }
 
-bool GeometricHashTable::nearestKeys(const Eigen::Vector3f& c,
-                                     std::array<std::uint64_t, 8>& keys) const {
-  if (!(c.squaredNorm() <= quantisation_.radius * quantisation_.radius))
-    return false;
-  std::array<std::array<std::int64_t, 2>, 3> cells{};
-  for (int axis = 0; axis < 3; ++axis) {
-    const float at = c[axis] / quantisation_.bin_size;
-    const auto cell = static_cast<std::int64_t>(std::floor(at));
-    cells[axis] = {{cell, at - static_cast<float>(cell) < 0.5f ? cell - 1 : cell + 1}};
-  }
-  for (int corner = 0; corner < 8; ++corner) {
-    std::uint64_t key = 0;
-    for (int axis = 0; axis < 3; ++axis)
-      key = (key << 21) |
-            static_cast<std::uint64_t>(cells[axis][(corner >> (2 - axis)) & 1] + kKeyOffset);
-    keys[corner] = key;
-  }
-  return true;
-}
-
 void GeometricHashTable::build(const std::vector<Eigen::Vector3f>& points,
                                std::vector<SimilarityBasis> bases,
                                const HashQuantisation& quantisation) {

@@ -140,72 +140,14 @@ bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points,
 }
 
 GeometricHashTable hashTarget(const std::vector<Eigen::Vector3f>& points,
-                              const GeometricHashingParameters& params,
-                              const std::vector<std::uint8_t>* vertices) {
+                              const GeometricHashingParameters& params) {
   std::mt19937 rng(params.seed);
   auto bases = sampleLocalBases(
-      points, [&](int i) { return points[i].allFinite() && (!vertices || (*vertices)[i]); },
-      params.basis_neighbours, params.max_target_bases, params.basis_shape, rng);
+      points, [&](int i) { return points[i].allFinite(); }, params.basis_neighbours,
+      params.max_target_bases, params.basis_shape, rng);
   GeometricHashTable table;
   table.build(points, std::move(bases), params.quantisation);
   return table;
-}
-
-std::vector<std::uint8_t> distinctivePoints(const std::vector<Eigen::Vector3f>& points,
-                                            const FeatureVectors& features,
-                                            const std::vector<std::uint8_t>& usable,
-                                            std::size_t count, int suppression) {
-  std::vector<std::uint8_t> mask(points.size(), 0);
-  if (features.empty() || features.size() != points.size()) {
-    for (std::size_t i = 0; i < points.size(); ++i)
-      mask[i] = usable[i] && points[i].allFinite();
-    return mask;
-  }
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  std::vector<int> original;
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(features.dimensions);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (usable[i] && features.valid[i] && points[i].allFinite()) {
-      cloud->push_back(pcl::PointXYZ(points[i].x(), points[i].y(), points[i].z()));
-      original.push_back(static_cast<int>(i));
-      for (int d = 0; d < features.dimensions; ++d)
-        mean[d] += features.row(i)[d];
-    }
-  if (cloud->empty())
-    return mask;
-  mean /= static_cast<double>(cloud->size());
-  std::vector<double> score(cloud->size());
-  for (std::size_t c = 0; c < cloud->size(); ++c) {
-    double sum = 0.;
-    for (int d = 0; d < features.dimensions; ++d) {
-      const double x = features.row(original[c])[d] - mean[d];
-      sum += x * x;
-    }
-    score[c] = sum;
-  }
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(cloud);
-  std::vector<std::size_t> kept;
-  pcl::Indices nn;
-  std::vector<float> sqr;
-  for (std::size_t c = 0; c < cloud->size(); ++c) {
-    tree.nearestKSearch(static_cast<int>(c), suppression + 1, nn, sqr);
-    bool peak = true;
-    for (const auto n : nn)
-      if (static_cast<std::size_t>(n) != c &&
-          (score[n] > score[c] || (score[n] == score[c] && static_cast<std::size_t>(n) < c)))
-        peak = false;
-    if (peak)
-      kept.push_back(c);
-  }
-  std::sort(kept.begin(), kept.end(), [&](std::size_t a, std::size_t b) {
-    return score[a] > score[b] || (score[a] == score[b] && a < b);
-  });
-  if (kept.size() > count)
-    kept.resize(count);
-  for (const auto c : kept)
-    mask[original[c]] = 1;
-  return mask;
 }
 
 int TargetNeighbours::nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
@@ -419,33 +361,30 @@ Eigen::Vector3f apply(const Eigen::Matrix4f& t, const Eigen::Vector3f& p) {
 }
 
 /** Pairs (source point, target point) the hash table gives for one basis pair: each source
- * point with the compatible target point of the same bin (of the 8 nearest with multi_bin)
- * closest in frame coordinates. */
+ * point with the compatible target point of the same bin closest in frame coordinates. */
 std::vector<std::pair<int, int>>
 hashedPairs(const TargetNeighbours& target, const GeometricHashTable& table,
             const std::vector<Eigen::Vector3f>& source, const std::vector<std::uint8_t>& usable,
-            const FeatureCompatibility& compatible, const SimilarityBasis& sb, std::size_t t,
-            bool multi_bin) {
+            const FeatureCompatibility& compatible, const SimilarityBasis& sb, std::size_t t) {
   const SimilarityBasis& tb = table.bases()[t];
   std::vector<std::pair<int, int>> pairs;
   for (int v = 0; v < 3; ++v)
     pairs.push_back({sb.vertices[v], tb.vertices[v]});
-  std::array<std::uint64_t, 8> keys;
   for (std::size_t p = 0; p < source.size(); ++p) {
+    std::uint64_t key;
     const Eigen::Vector3f c = sb.toFrame(source[p]);
-    if (!usable[p] || !(multi_bin ? table.nearestKeys(c, keys) : table.key(c, keys[0])))
+    if (!usable[p] || !table.key(c, key))
       continue;
     int best = -1;
     float best_sqr = std::numeric_limits<float>::infinity();
-    for (int k = 0; k < (multi_bin ? 8 : 1); ++k)
-      for (auto [e, end] = table.bin(keys[k]); e != end; ++e)
-        if (e->basis == t && compatible(p, e->point)) {
-          const float d = (tb.toFrame(target.points()[e->point]) - c).squaredNorm();
-          if (d < best_sqr) {
-            best_sqr = d;
-            best = static_cast<int>(e->point);
-          }
+    for (auto [e, end] = table.bin(key); e != end; ++e)
+      if (e->basis == t && compatible(p, e->point)) {
+        const float d = (tb.toFrame(target.points()[e->point]) - c).squaredNorm();
+        if (d < best_sqr) {
+          best_sqr = d;
+          best = static_cast<int>(e->point);
         }
+      }
     if (best >= 0)
       pairs.push_back({static_cast<int>(p), best});
   }
@@ -521,8 +460,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
                                             const GeometricHashingParameters& params,
-                                            const Eigen::Matrix4f* guess,
-                                            const std::vector<std::uint8_t>* vertices) {
+                                            const Eigen::Matrix4f* guess) {
   GeometricHashingMatch match;
   std::vector<std::uint8_t> usable(source.size());
   std::size_t n_usable = 0;
@@ -538,12 +476,11 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   // same shape whose vertices' features are compatible with its own.
   std::mt19937 rng(params.seed + 1);
   const auto source_bases = sampleLocalBases(
-      source, [&](int i) { return usable[i] != 0 && (!vertices || (*vertices)[i]); },
-      params.basis_neighbours, params.max_source_bases, params.basis_shape, rng);
+      source, [&](int i) { return usable[i] != 0; }, params.basis_neighbours,
+      params.max_source_bases, params.basis_shape, rng);
   match.source_bases = source_bases.size();
   std::vector<int> votes(table.bases().size(), 0);
   std::vector<std::uint32_t> stamp(table.bases().size(), 0);
-  std::vector<std::uint32_t> last_voter(table.bases().size(), 0);
   std::vector<std::uint32_t> admissible;
   const float inlier_distance =
       params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
@@ -569,28 +506,15 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
       ++match.rejected_bases;
       continue;
     }
-    std::array<std::uint64_t, 8> keys;
     for (std::size_t p = 0; p < source.size(); ++p) {
       const auto& v = sb.vertices;
+      std::uint64_t key;
       if (!usable[p] || static_cast<int>(p) == v[0] || static_cast<int>(p) == v[1] ||
-          static_cast<int>(p) == v[2])
+          static_cast<int>(p) == v[2] || !table.key(sb.toFrame(source[p]), key))
         continue;
-      const Eigen::Vector3f c = sb.toFrame(source[p]);
-      int n_keys = 1;
-      if (params.multi_bin) {
-        if (!table.nearestKeys(c, keys))
-          continue;
-        n_keys = 8;
-      } else if (!table.key(c, keys[0])) {
-        continue;
-      }
-      const auto voter = static_cast<std::uint32_t>(p + 1);
-      for (int k = 0; k < n_keys; ++k)
-        for (auto [e, end] = table.bin(keys[k]); e != end; ++e)
-          if (stamp[e->basis] == id && last_voter[e->basis] != voter && compatible(p, e->point)) {
-            last_voter[e->basis] = voter; // one vote per point and basis, whichever bin
-            ++votes[e->basis];
-          }
+      for (auto [e, end] = table.bin(key); e != end; ++e)
+        if (stamp[e->basis] == id && compatible(p, e->point))
+          ++votes[e->basis];
     }
     Candidate c;
     c.source_basis = s;
@@ -600,7 +524,6 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
         c.target_basis = t;
       }
       votes[t] = 0;
-      last_voter[t] = 0;
     }
     if (c.votes == 0)
       continue;
@@ -654,8 +577,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     verify(c.seeded ? c.start
                     : similarityOf(source, target.points(),
                                    hashedPairs(target, table, source, usable, compatible,
-                                               source_bases[c.source_basis], c.target_basis,
-                                               params.multi_bin)),
+                                               source_bases[c.source_basis], c.target_basis)),
            c.votes);
   if (match.from_guess)
     match.votes = 0;

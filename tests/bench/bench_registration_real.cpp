@@ -149,9 +149,9 @@ Outcome hashing(const ViewTrial& trial, const HashingSetup& setup) {
 }
 
 /** Geometric hashing variants compared while choosing its settings (registration/README.md):
- * the library's defaults (appendix G's table), then each option added in the order tried, then
- * seeded recognition as the support sets it up, without the coverage score, and with twice the
- * time. */
+ * the library's defaults (appendix G's table), then each option kept added in the order tried
+ * (multi-bin lookup and bases among distinctive points were measured and removed), then seeded
+ * recognition as the support sets it up, without the coverage score, and with twice the time. */
 const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
   static const std::vector<std::pair<std::string, HashingSetup>> variants = {
       {"GH_knn10", [](auto& reg) { reg.setFeatureNeighbours(10); }},
@@ -159,23 +159,6 @@ const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
        [](auto& reg) {
          reg.setFeatureNeighbours(10);
          reg.setFeatureGatedVerification(false);
-       }},
-      {"GH_knn_geo_mb",
-       [](auto& reg) {
-         reg.setFeatureNeighbours(10);
-         reg.setFeatureGatedVerification(false);
-         reg.setMultiBinLookup(true);
-       }},
-      {"GH_dist",
-       [](auto& reg) {
-         reg.setFeatureNeighbours(10);
-         reg.setFeatureGatedVerification(false);
-         reg.setMultiBinLookup(true);
-         reg.setDistinctiveVertices(150);
-         reg.setBasisNeighbours(8);
-         reg.setShapeTolerance(0.15f);
-         reg.setMaxTargetBases(5000);
-         reg.setVerifiedCandidates(32);
        }},
       {"GH_seeded", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
       {"GH_seeded_more", // twice the time: more and larger bases, more pairs verified

@@ -9,7 +9,6 @@
 
 #include <Eigen/Core>
 
-#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <utility>
@@ -41,9 +40,6 @@ public:
 
   /** The key of frame coordinates c, or false outside the hashed radius. */
   bool key(const Eigen::Vector3f& c, std::uint64_t& key) const;
-  /** The keys of the 8 bins nearest to c (its own first, then per axis the adjacent bin on the
-   * side c is nearer to); false outside the hashed radius. */
-  bool nearestKeys(const Eigen::Vector3f& c, std::array<std::uint64_t, 8>& keys) const;
   /** The entries in the bin of `key` (an empty range if none). */
   std::pair<const Entry*, const Entry*> bin(std::uint64_t key) const;
 

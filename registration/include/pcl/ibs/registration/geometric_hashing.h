@@ -109,8 +109,6 @@ public:
       const pcl::PointCloud<FeatureT>& features,
       typename pcl::PointRepresentation<FeatureT>::ConstPtr representation = nullptr) {
     target_features_ = FeatureVectors::of(features, representation);
-    if (params_.distinctive_vertices > 0)
-      tables_.clear(); // the target's bases depend on its features
   }
   /** Largest Euclidean distance between compatible features (default: infinite). */
   void setFeatureDistanceThreshold(float d) { params_.feature_distance = d; }
@@ -145,16 +143,6 @@ public:
   /** Hash bin size and radius in basis units (defaults 0.4 and 3). */
   void setQuantisation(const HashQuantisation& q) { setTableParameter(params_.quantisation, q); }
   const HashQuantisation& getQuantisation() const { return params_.quantisation; }
-  /** Basis vertices only among this many distinctive points per cloud (default 0: any point);
-   * see GeometricHashingParameters::distinctive_vertices. A table parameter. */
-  void setDistinctiveVertices(std::size_t n) { setTableParameter(params_.distinctive_vertices, n); }
-  std::size_t getDistinctiveVertices() const { return params_.distinctive_vertices; }
-  /** Non-maximum suppression rank of the distinctive points (default 6). A table parameter. */
-  void setDistinctiveSuppression(int k) { setTableParameter(params_.distinctive_suppression, k); }
-  int getDistinctiveSuppression() const { return params_.distinctive_suppression; }
-  /** Votes from the 8 bins nearest a point instead of its own (default off). */
-  void setMultiBinLookup(bool on) { params_.multi_bin = on; }
-  bool getMultiBinLookup() const { return params_.multi_bin; }
   /** Verification pairs points with feature-compatible targets only (default true) or with the
    * nearest target point (features of a scan and of a model rarely agree on every true pair). */
   void setFeatureGatedVerification(bool on) { params_.feature_gated_verification = on; }

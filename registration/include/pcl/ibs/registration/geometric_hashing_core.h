@@ -47,21 +47,6 @@ struct GeometricHashingParameters {
   /// Early rejection (6.4.1): fewer source points than this fraction having any compatible
   /// target feature means the source cannot match; nothing is voted.
   float min_feature_match_fraction = 0.1f;
-  /// When > 0, basis vertices are drawn only among this many distinctive points of each cloud
-  /// (distinctivePoints: features farthest from the cloud's mean feature, one per
-  /// neighbourhood), and basis_neighbours counts neighbours among those. Few vertices make the
-  /// bases of a cloud few enough that the target's table holds nearly all of them, so a source
-  /// basis of distinctive points has a twin there; among all points of two independent samplings
-  /// the twin of a random source triangle is almost never sampled. 0 (the default): every usable
-  /// point may be a vertex (the sampling of the thesis's 200 IBS feature points).
-  std::size_t distinctive_vertices = 0;
-  /// A point is distinctive only if its feature is the farthest from the mean among its this many
-  /// nearest neighbours (non-maximum suppression, by rank so it does not depend on the scale).
-  int distinctive_suppression = 6;
-  /// Each voting point looks up the 8 bins nearest to it (its own and, per axis, the adjacent
-  /// one on its nearer side) and votes at most once per target basis: a point near a bin edge,
-  /// moved across it by noise or sampling, still votes. Off by default (one bin, appendix G).
-  bool multi_bin = false;
   /// Whether verification pairs a source point only with feature-compatible target points
   /// (default) or with the nearest target point whatever its feature: features computed on
   /// each cloud itself are compatible for a minority of the true pairs, which would leave the
@@ -171,21 +156,9 @@ private:
 };
 
 /** The target's hash table for params' seed, basis sampling and quantisation: the bases drawn
- * with std::mt19937(params.seed) among the finite points (and, when `vertices` is given, only
- * those with vertices[i] != 0) (empty if none is usable). */
+ * with std::mt19937(params.seed) among the finite points (empty if none is usable). */
 GeometricHashTable hashTarget(const std::vector<Eigen::Vector3f>& points,
-                              const GeometricHashingParameters& params,
-                              const std::vector<std::uint8_t>* vertices = nullptr);
-
-/** Up to `count` distinctive points among the usable ones (usable[i] != 0 and a valid feature):
- * those whose feature is farther from the mean feature of the usable points than that of any of
- * their `suppression` nearest usable neighbours, the farthest first. Distance from the mean is
- * Rusu's persistence test for FPFH (rare local shapes); the suppression spreads the points so
- * that they are not one ridge. Returns a mask over points. Without features: every usable point. */
-std::vector<std::uint8_t> distinctivePoints(const std::vector<Eigen::Vector3f>& points,
-                                            const FeatureVectors& features,
-                                            const std::vector<std::uint8_t>& usable,
-                                            std::size_t count, int suppression);
+                              const GeometricHashingParameters& params);
 
 struct GeometricHashingMatch {
   bool found = false;
@@ -233,15 +206,13 @@ refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector
 /** Matches `source` to the target (its neighbours and its hash table for params). With a
  * `guess`, the guess is the first start verified: refined and scored as the hashed basis pairs
  * are (inliers, then their RMS), and kept if none does better, even when no basis pair got a
- * vote. At most params.max_source_bases source bases are sampled and voted with; with
- * `vertices`, their vertices only among source points with vertices[i] != 0. */
+ * vote. At most params.max_source_bases source bases are sampled and voted with. */
 GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
                                             const GeometricHashTable& table,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
                                             const GeometricHashingParameters& params,
-                                            const Eigen::Matrix4f* guess = nullptr,
-                                            const std::vector<std::uint8_t>* vertices = nullptr);
+                                            const Eigen::Matrix4f* guess = nullptr);
 
 } // namespace ibs
 } // namespace pcl

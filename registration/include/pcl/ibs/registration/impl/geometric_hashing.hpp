@@ -55,18 +55,7 @@ GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() 
     constexpr std::size_t kMaxCachedTables = 8; // seeds kept per target
     if (tables_.size() >= kMaxCachedTables)
       tables_.clear();
-    std::vector<std::uint8_t> vertices;
-    if (params_.distinctive_vertices > 0) { // bases among the target's distinctive points
-      std::vector<std::uint8_t> finite(neighbours_.points().size());
-      for (std::size_t i = 0; i < finite.size(); ++i)
-        finite[i] = neighbours_.points()[i].allFinite();
-      vertices = distinctivePoints(neighbours_.points(), target_features_, finite,
-                                   params_.distinctive_vertices, params_.distinctive_suppression);
-    }
-    it = tables_
-             .emplace(params_.seed, hashTarget(neighbours_.points(), params_,
-                                               vertices.empty() ? nullptr : &vertices))
-             .first;
+    it = tables_.emplace(params_.seed, hashTarget(neighbours_.points(), params_)).first;
     ++table_builds_;
   }
   return it->second.empty() ? nullptr : &it->second;
@@ -133,16 +122,8 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   // The guess is the first hypothesis unless it is the identity (SAC-IA's test).
   const Eigen::Matrix4f start = guess.template cast<float>();
   const bool scored = !guess.isApprox(Matrix4::Identity(), static_cast<Scalar>(0.01));
-  std::vector<std::uint8_t> vertices;
-  if (params_.distinctive_vertices > 0) {
-    std::vector<std::uint8_t> finite(source.size());
-    for (std::size_t i = 0; i < source.size(); ++i)
-      finite[i] = source[i].allFinite();
-    vertices = distinctivePoints(source, selected, finite, params_.distinctive_vertices,
-                                 params_.distinctive_suppression);
-  }
   match_ = matchGeometricHashing(neighbours_, *table, source, compatible, params,
-                                 scored ? &start : nullptr, vertices.empty() ? nullptr : &vertices);
+                                 scored ? &start : nullptr);
   Base::nr_iterations_ = static_cast<int>(match_.source_bases);
   if (!match_.found) {
     fail(match_.error);
