@@ -113,6 +113,11 @@ public:
   /** Largest Euclidean distance between compatible features (default: infinite). */
   void setFeatureDistanceThreshold(float d) { params_.feature_distance = d; }
   float getFeatureDistanceThreshold() const { return params_.feature_distance; }
+  /** Compatible features are also among each other's k nearest (either direction; default 0:
+   * off). For features computed on each cloud itself (FPFH of a scan against FPFH of a model),
+   * whose distances have no common scale: see GeometricHashingParameters::feature_neighbours. */
+  void setFeatureNeighbours(int k) { params_.feature_neighbours = k; }
+  int getFeatureNeighbours() const { return params_.feature_neighbours; }
   /** Early rejection when fewer source points than this fraction have a compatible target
    * feature (default 0.1). */
   void setMinFeatureMatchFraction(float f) { params_.min_feature_match_fraction = f; }
@@ -138,6 +143,22 @@ public:
   /** Hash bin size and radius in basis units (defaults 0.4 and 3). */
   void setQuantisation(const HashQuantisation& q) { setTableParameter(params_.quantisation, q); }
   const HashQuantisation& getQuantisation() const { return params_.quantisation; }
+  /** Verification pairs points with feature-compatible targets only (default true) or with the
+   * nearest target point (features of a scan and of a model rarely agree on every true pair). */
+  void setFeatureGatedVerification(bool on) { params_.feature_gated_verification = on; }
+  bool getFeatureGatedVerification() const { return params_.feature_gated_verification; }
+  /** Seeded recognition from each source vertex's k nearest target features (default 0: the
+   * sampled table); see GeometricHashingParameters::seeded_candidates. Needs feature
+   * neighbours (setFeatureNeighbours >= k). */
+  void setSeededCandidates(int k) { params_.seeded_candidates = k; }
+  int getSeededCandidates() const { return params_.seeded_candidates; }
+  /** Source points voting for each seeded basis pair (default 128). */
+  void setSeededVoters(std::size_t n) { params_.seeded_voters = n; }
+  std::size_t getSeededVoters() const { return params_.seeded_voters; }
+  /** Rank verified fits by the target points their inliers reach (default off: by inliers);
+   * see GeometricHashingParameters::coverage_score. */
+  void setCoverageScore(bool on) { params_.coverage_score = on; }
+  bool getCoverageScore() const { return params_.coverage_score; }
   /** Best-voted basis pairs verified by least squares (default 8). */
   void setVerifiedCandidates(std::size_t n) { params_.verified_candidates = n; }
   std::size_t getVerifiedCandidates() const { return params_.verified_candidates; }

@@ -46,6 +46,10 @@ GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() 
       return nullptr;
     neighbours_tree_ = tree;
   }
+  if (params_.seeded_candidates > 0) { // each basis pair is hashed when seen: no table
+    static const GeometricHashTable none;
+    return &none;
+  }
   auto it = tables_.find(params_.seed);
   if (it == tables_.end()) {
     constexpr std::size_t kMaxCachedTables = 8; // seeds kept per target
@@ -108,7 +112,7 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   }
   FeatureCompatibility compatible;
   compatible.build(selected, target_features_, params_.feature_distance, source.size(),
-                   target.size());
+                   target.size(), params_.feature_neighbours);
 
   GeometricHashingParameters params = params_;
   params.inlier_distance = static_cast<float>(Base::corr_dist_threshold_);
