@@ -2,12 +2,15 @@
 // numbers), and its errors as one line with exit 2 (usage) or 1 (input).
 #include "test_paths.h"
 
+#include <pcl/ibs/motion/motion_ibs.h>
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,17 +48,21 @@ protected:
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
+  /** clip.json: 01_01 with cube.obj attached to the right hand by \a transform (16 numbers). */
+  std::string cubeInTheRightHand(const std::string& transform) const {
+    return write("clip.json", "{\"skeleton\": \"" + pcl_ibs_test::dataDir() +
+                                  "/motion/01_01.bvh\", \"unit\": 0.056444, \"class\": \"hold\", "
+                                  "\"objects\": [{\"name\": \"ball\", \"mesh\": \"cube.obj\", "
+                                  "\"attach\": {\"joint\": \"RightHand\", \"transform\": [" +
+                                  transform + "]}}]}");
+  }
+
   std::string dir_;
 };
 
 TEST_F(MotionCliTest, DescribeWritesFramesWithVectors) {
   // A 10 cm cube (0.056444 m a unit: 1.77 units) held beyond the right hand of 01_01.
-  const std::string clip =
-      write("clip.json", "{\"skeleton\": \"" + pcl_ibs_test::dataDir() +
-                             "/motion/01_01.bvh\", \"unit\": 0.056444, \"class\": \"hold\", "
-                             "\"objects\": [{\"name\": \"ball\", \"mesh\": \"cube.obj\", "
-                             "\"attach\": {\"joint\": \"RightHand\", \"transform\": "
-                             "[1.77,0,0,-2.8, 0,1.77,0,0, 0,0,1.77,0, 0,0,0,1]}}]}");
+  const std::string clip = cubeInTheRightHand("1.77,0,0,-2.8, 0,1.77,0,0, 0,0,1.77,0, 0,0,0,1");
   std::string err;
   // A scaled attach transform is refused: one line, exit 1.
   EXPECT_EQ(run("motion describe " + clip + " --output " + dir_ + "d.json --quiet", err), 1);
@@ -69,11 +76,7 @@ TEST_F(MotionCliTest, DescribeWritesFramesWithVectors) {
   write("cube.obj", "v -0.9 -0.9 -0.9\nv 0.9 -0.9 -0.9\nv 0.9 0.9 -0.9\nv -0.9 0.9 -0.9\n"
                     "v -0.9 -0.9 0.9\nv 0.9 -0.9 0.9\nv 0.9 0.9 0.9\nv -0.9 0.9 0.9\n"
                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
-  write("clip.json", "{\"skeleton\": \"" + pcl_ibs_test::dataDir() +
-                         "/motion/01_01.bvh\", \"unit\": 0.056444, \"class\": \"hold\", "
-                         "\"objects\": [{\"name\": \"ball\", \"mesh\": \"cube.obj\", "
-                         "\"attach\": {\"joint\": \"RightHand\", \"transform\": "
-                         "[1,0,0,-2.8, 0,1,0,0, 0,0,1,0, 0,0,0,1]}}]}");
+  cubeInTheRightHand("1,0,0,-2.8, 0,1,0,0, 0,0,1,0, 0,0,0,1");
   ASSERT_EQ(run("motion describe " + clip + " --output " + dir_ +
                     "d.json --frames 100:300 --step 100 --body-samples 600 --object-samples 200 "
                     "--refinement-rounds 0 --threads 2 --quiet",
@@ -108,6 +111,72 @@ TEST_F(MotionCliTest, DescribeWritesFramesWithVectors) {
       2);
   EXPECT_NE(err.find("--frames 9:3 holds no frame"), std::string::npos) << err;
   EXPECT_EQ(run("motion shake", err), 2);
+}
+
+/** V of a described frame, read back from the JSON. */
+pcl::ibs::CorrespondenceVectors vectorsOf(const nlohmann::json& frame) {
+  pcl::ibs::CorrespondenceVectors v;
+  for (int level = 0; level < pcl::ibs::kBodyLevels; ++level) {
+    const auto values = frame["V"][level].get<std::vector<double>>();
+    v.level[level] = Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+  }
+  return v;
+}
+
+// The keyframes of the description obey the thesis's rule on the V it wrote: keyframes farther
+// than the threshold apart, every described frame within it of one; threshold 0 keeps every
+// frame (all differ); a negative threshold is a usage error.
+TEST_F(MotionCliTest, DescribeWritesKeyframes) {
+  // The 1 unit (5.6 cm) cube of SetUp, 2.8 units out along the hand.
+  const std::string clip = cubeInTheRightHand("1,0,0,-2.8, 0,1,0,0, 0,0,1,0, 0,0,0,1");
+  const std::string light = " --frames 0: --step 250 --body-samples 600 --object-samples 200 "
+                            "--refinement-rounds 0 --shape-samples 0 --threads 2 --quiet";
+  std::string err;
+  for (const double threshold : {0.03, 0.0}) {
+    ASSERT_EQ(run("motion describe " + clip + " --output " + dir_ + "d.json --overwrite" + light +
+                      " --keyframe-threshold " + std::to_string(threshold),
+                  err),
+              0)
+        << err;
+    const nlohmann::json d = nlohmann::json::parse(std::ifstream(dir_ + "d.json"));
+    const nlohmann::json& frames = d["frames"];
+    ASSERT_EQ(frames.size(), 12u); // 0, 250, .. 2750
+    const nlohmann::json& keys = d["keyframes"];
+    EXPECT_DOUBLE_EQ(keys["threshold"].get<double>(), threshold);
+    std::vector<std::size_t> index; // positions in "frames"
+    for (const auto& k : keys["frames"]) {
+      const std::size_t frame = k.get<std::size_t>();
+      ASSERT_EQ(frame % 250, 0u);
+      index.push_back(frame / 250);
+    }
+    ASSERT_FALSE(index.empty());
+    EXPECT_TRUE(std::is_sorted(index.begin(), index.end()));
+    EXPECT_EQ(keys["chosen"].size(), index.size());
+    for (std::size_t a = 0; a < index.size(); ++a)
+      for (std::size_t b = a + 1; b < index.size(); ++b)
+        EXPECT_GT(pcl::ibs::multiresolutionDistance(vectorsOf(frames[index[a]]),
+                                                    vectorsOf(frames[index[b]])),
+                  threshold);
+    double coverage = 0.0;
+    for (const auto& f : frames) {
+      double nearest = 1e9;
+      for (std::size_t k : index)
+        nearest = std::min(nearest,
+                           pcl::ibs::multiresolutionDistance(vectorsOf(f), vectorsOf(frames[k])));
+      EXPECT_LE(nearest, threshold);
+      coverage = std::max(coverage, nearest);
+    }
+    EXPECT_NEAR(keys["coverage"].get<double>(), coverage, 1e-9);
+    if (threshold == 0.0)
+      EXPECT_EQ(index.size(), frames.size());
+    else
+      EXPECT_LT(index.size(), frames.size());
+  }
+  EXPECT_EQ(run("motion describe " + clip + " --output " + dir_ + "d.json --overwrite" + light +
+                    " --keyframe-threshold -0.1",
+                err),
+            2);
+  EXPECT_NE(err.find("--keyframe-threshold must be a number >= 0"), std::string::npos) << err;
 }
 
 } // namespace

@@ -1,12 +1,14 @@
 // pcl_ibs motion describe: per frame of a clip, the IBS between body and objects, its Betti
-// numbers and the correspondence vectors V^r (thesis 5.3.2). The pipeline is
-// pcl::ibs::describeClip; this file parses options into its parameters and writes the JSON.
+// numbers and the correspondence vectors V^r (thesis 5.3.2), and the clip's keyframes (5.4.1).
+// The pipeline is pcl::ibs::describeClip and selectKeyframes; this file parses options into their
+// parameters and writes the JSON.
 #include "commands.h"
 #include "options.h"
 #include "progress_bar.h"
 
 #include <pcl/ibs/motion/clip.h>
 #include <pcl/ibs/motion/clip_description.h>
+#include <pcl/ibs/motion/keyframes.h>
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +28,9 @@ const char* kUsage =
     "normalised eq. 3.1 weight of the IBS each body region generates, over 2, 6, 14, 28 and 38\n"
     "regions, each summing to 1), the IBS shape descriptor (\"pfh\": 125 means, 125 stds;\n"
     "the PFH of eq. 5.3) and POS+OBJ (joint positions, then object centres, in the root's\n"
-    "frame), with the frame's time.\n\n"
+    "frame), with the frame's time; and the keyframes of the described frames (thesis 5.4.1:\n"
+    "farthest-point selection on d_multi, eq. 5.2), in time order, with the distance each was\n"
+    "chosen at.\n\n"
     "options:\n"
     "  --output D.json           the description (required)\n"
     "  --frames A:B              frames A .. B-1 (B may be left out: to the end; default all)\n"
@@ -36,6 +40,8 @@ const char* kUsage =
     "  --refinement-rounds R     IBS refinement rounds, 0 for none (default {rounds})\n"
     "  --shape-samples N         IBS samples for the shape descriptor, 0 for none (default\n"
     "                            {shape_samples})\n"
+    "  --keyframe-threshold T    a frame farther than T (d_multi) from every keyframe becomes\n"
+    "                            one (default {keyframe_threshold}, the thesis's)\n"
     "  --threads T               frames computed at once (default: every core)\n"
     "  --overwrite               replace an existing output\n"
     "  --quiet                   no progress on stderr\n";
@@ -97,6 +103,10 @@ int describe(const Options& opt) {
   if (range.step == 0)
     throw UsageError("--step must be at least 1");
   range.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  pcl::ibs::KeyframeParameters key_params;
+  key_params.threshold = opt.getNumber("keyframe-threshold", key_params.threshold);
+  if (!(key_params.threshold >= 0.0) || !std::isfinite(key_params.threshold))
+    throw UsageError("--keyframe-threshold must be a number >= 0");
 
   const bool quiet = opt.has("quiet");
   const auto clip = std::make_shared<const pcl::ibs::Clip>(pcl::ibs::loadClip(opt.positional()[0]));
@@ -110,7 +120,9 @@ int describe(const Options& opt) {
   double frame_ms = 0.0;
   for (const auto& f : frames)
     frame_ms += f.milliseconds;
-  const double wall_ms = bar.finish(std::to_string(frames.size()) + " frames");
+  const pcl::ibs::KeyframeSelection keys = pcl::ibs::selectKeyframes(frames, key_params);
+  const double wall_ms = bar.finish(std::to_string(frames.size()) + " frames, " +
+                                    std::to_string(keys.indices.size()) + " keyframes");
 
   nlohmann::json levels = nlohmann::json::array();
   for (int level = 0; level < pcl::ibs::kBodyLevels; ++level) {
@@ -142,6 +154,21 @@ int describe(const Options& opt) {
                          {"pos_obj", numbers(f.pos_obj)},
                          {"ms", f.milliseconds}});
   }
+  // Keyframes by frame number (the description's "frames" holds them too); "index" is the
+  // position in "frames", "distance" what each was chosen at (see keyframes.h).
+  nlohmann::json chosen = nlohmann::json::array();
+  for (std::size_t k = 0; k < keys.chosen.size(); ++k)
+    chosen.push_back({{"frame", frames[keys.chosen[k]].frame},
+                      {"index", keys.chosen[k]},
+                      {"distance", keys.distance[k]}});
+  nlohmann::json key_frames = nlohmann::json::array();
+  for (std::size_t k : keys.indices)
+    key_frames.push_back(frames[k].frame);
+  const nlohmann::json keyframes = {{"threshold", key_params.threshold},
+                                    {"measure", "multi"},
+                                    {"frames", key_frames},
+                                    {"chosen", chosen},
+                                    {"coverage", keys.coverage}};
   nlohmann::json doc = {{"clip", opt.positional()[0]},
                         {"class", clip->label},
                         {"skeleton",
@@ -155,6 +182,7 @@ int describe(const Options& opt) {
                           {"levels", levels}}},
                         {"objects", objects},
                         {"frames", described},
+                        {"keyframes", keyframes},
                         {"timings_ms", {{"frames_total", frame_ms}, {"wall", wall_ms}}}};
   std::ofstream out(output);
   out << doc.dump(1) << "\n";
@@ -168,15 +196,17 @@ int describe(const Options& opt) {
 
 int runMotion(int argc, char** argv) {
   static const std::string usage = fillDefaults(
-      kUsage, {{"body_samples", std::to_string(pcl::ibs::BodyModelParameters().samples)},
-               {"object_samples", std::to_string(pcl::ibs::MotionIBSParameters().object_samples)},
-               {"rounds", std::to_string(pcl::ibs::IBSParameters().max_refinement_rounds)},
-               {"shape_samples", std::to_string(pcl::ibs::MotionIBSParameters().shape_samples)}});
+      kUsage,
+      {{"body_samples", std::to_string(pcl::ibs::BodyModelParameters().samples)},
+       {"object_samples", std::to_string(pcl::ibs::MotionIBSParameters().object_samples)},
+       {"rounds", std::to_string(pcl::ibs::IBSParameters().max_refinement_rounds)},
+       {"shape_samples", std::to_string(pcl::ibs::MotionIBSParameters().shape_samples)},
+       {"keyframe_threshold", nlohmann::json(pcl::ibs::KeyframeParameters().threshold).dump()}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "describe")
     return runCommand("motion describe", usage.c_str(), argc - 1, argv + 1,
                       {"output", "frames", "step", "body-samples", "object-samples",
-                       "refinement-rounds", "shape-samples", "threads"},
+                       "refinement-rounds", "shape-samples", "keyframe-threshold", "threads"},
                       {"overwrite", "quiet"}, describe);
   if (sub == "--help" || sub == "-h") {
     std::fputs(usage.c_str(), stdout);

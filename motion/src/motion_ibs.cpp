@@ -273,10 +273,16 @@ double shapeDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {
   return 0.5 * (a.head(n / 2) - b.head(n / 2)).cast<double>().lpNorm<1>();
 }
 
+double relationDistance(const CorrespondenceVectors& va, const Eigen::VectorXf& shape_a,
+                        const CorrespondenceVectors& vb, const Eigen::VectorXf& shape_b,
+                        const RelationDistanceParameters& params) {
+  return params.w_multi * multiresolutionDistance(va, vb, params.multi) +
+         params.w_shape * shapeDistance(shape_a, shape_b);
+}
+
 double relationDistance(const FrameIBS& a, const FrameIBS& b,
                         const RelationDistanceParameters& params) {
-  return params.w_multi * multiresolutionDistance(a.V, b.V, params.multi) +
-         params.w_shape * shapeDistance(a.shape, b.shape);
+  return relationDistance(a.V, a.shape, b.V, b.shape, params);
 }
 
 double posObjDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b) {

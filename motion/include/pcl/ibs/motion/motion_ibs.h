@@ -146,6 +146,10 @@ struct RelationDistanceParameters {
 /** d_relation of eq. 5.3 between two frames (their V and shape). */
 double relationDistance(const FrameIBS& a, const FrameIBS& b,
                         const RelationDistanceParameters& params = {});
+/** The same from the vectors and shape descriptors themselves (a FrameDescription's, say). */
+double relationDistance(const CorrespondenceVectors& va, const Eigen::VectorXf& shape_a,
+                        const CorrespondenceVectors& vb, const Eigen::VectorXf& shape_b,
+                        const RelationDistanceParameters& params = {});
 
 /** L1 distance of two POS+OBJ vectors. \throws std::invalid_argument if their sizes differ. */
 double posObjDistance(const Eigen::VectorXf& a, const Eigen::VectorXf& b);
