@@ -1,7 +1,12 @@
 // Dynamic time warping (thesis 5.4.2): a hand-computed matrix; the least cost over every warping
 // path, enumerated, on small random matrices; and on keyframe sequences of described frames,
 // under each frame measure: a sequence against itself (0, the diagonal), against itself
-// time-warped (0), reversed or another (more), either way round (the same).
+// time-warped (0), reversed or another (more), either way round (the same); on a real clip, the
+// same interaction sampled at other frames is nearer than the same motion with the object in the
+// other hand.
+#include "motion_fixtures.h"
+
+#include <pcl/ibs/motion/keyframes.h>
 #include <pcl/ibs/motion/motion_distance.h>
 
 #include <gtest/gtest.h>
@@ -216,6 +221,54 @@ TEST(MotionDistance, RefusesWhatItCannotCompare) {
   for (FrameMeasure m : kMeasures)
     EXPECT_EQ(parseFrameMeasure(frameMeasureName(m)), m);
   EXPECT_THROW(parseFrameMeasure("pos"), std::invalid_argument);
+}
+
+// CMU 01_01 with a 12 cm cube in the right hand, described every 115th frame from 0 and again
+// from 57 (the same interaction, other frames), and with the cube in the left hand instead: by
+// d_multi, whose V^r say which side of the body holds the cube, the right hand's clips are nearer
+// each other than to the left hand's. Printed, not asserted: PFH and POS+OBJ do not tell the hands
+// apart here (a mirrored IBS has a like shape; POS+OBJ is mostly the pose, which differs more
+// between the frames of one clip than between the hands), and with w1 = w2 = 1 d_PFH (about 0.25
+// between frames, 200 shape samples) outweighs d_multi (about 0.08) in d_relation, so neither
+// does d_relation: the weights are for retrieval's evaluation (item 6) to set.
+TEST(MotionDistance, RealClipTellsTheHandsApart) {
+  BodyModelParameters body;
+  body.samples = 600;
+  MotionIBSParameters params;
+  params.object_samples = 200;
+  params.ibs.max_refinement_rounds = 0;
+  const auto describe = [&](bool left, std::size_t first) {
+    const auto clip = pcl_ibs_test::cmuClipWithCubeInRightHand(0.12f, left);
+    const MotionIBS ibs(clip, std::make_shared<BodyModel>(clip->motion.skeleton, clip->pose, body),
+                        params);
+    ClipDescriptionParameters range;
+    range.first = first;
+    range.step = 115;
+    range.threads = 2;
+    return describeClip(ibs, clip->motion.frameCount(), range);
+  };
+  const auto right = describe(false, 0), shifted = describe(false, 57), left = describe(true, 0);
+  KeyframeParameters k;
+  k.threshold = 0.05;
+  const auto kr = selectKeyframes(right, k).indices, ks = selectKeyframes(shifted, k).indices,
+             kl = selectKeyframes(left, k).indices;
+  std::printf("keyframes at 0.05: right %zu, shifted %zu, left %zu\n", kr.size(), ks.size(),
+              kl.size());
+  for (FrameMeasure measure : kMeasures) {
+    MotionDistanceParameters p;
+    p.measure = measure;
+    for (auto normalisation :
+         {DTWParameters::Normalisation::None, DTWParameters::Normalisation::PathLength}) {
+      p.dtw.normalisation = normalisation;
+      const double same = motionDistance(right, kr, shifted, ks, p).distance;
+      const double other = motionDistance(right, kr, left, kl, p).distance;
+      const bool mean = normalisation == DTWParameters::Normalisation::PathLength;
+      std::printf("%-9s %s DTW: right-shifted %.4f, right-left %.4f\n", frameMeasureName(measure),
+                  mean ? "mean " : "total", same, other);
+      if (measure == FrameMeasure::Multi)
+        EXPECT_LT(same, other) << (mean ? "mean" : "total");
+    }
+  }
 }
 
 } // namespace
