@@ -10,7 +10,9 @@
  * support) is slid across up by the shortest of a few tried shifts (16 directions, 1-3 x
  *   the depth, at most SynthesisParameters::max_clearing_shift of its diagonal) that clears it
  * of every other object, to within the contact band if a shift gets it there, else to within
- * the penetration tolerance; heights stay, so an object on the floor or a support stays there.
+ * the penetration tolerance; heights stay, so an object on the floor stays on it, and one on a
+ * support's flat top stays on it unless slid past its edge (which the oracle's centre-of-mass
+ * test of placement_oracle.h then sees; the slide does not check it).
  *
  * It moves whole objects; the combination's score is the eq. 6.2 error at the moved poses.
  */
