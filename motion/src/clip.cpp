@@ -1,3 +1,4 @@
+#include <pcl/ibs/json_matrix.h>
 #include <pcl/ibs/motion/bvh_reader.h>
 #include <pcl/ibs/motion/clip.h>
 #include <pcl/ibs/scene_io.h>
@@ -45,24 +46,13 @@ json readJson(const std::string& path, const std::string& context) {
   }
 }
 
-bool isNumberArray(const json& value, std::size_t size) {
-  return value.is_array() && value.size() == size &&
-         std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_number(); });
-}
-
 /** A rigid row-major 4x4 in file units, as an isometry in metres (translation times unit). */
 Eigen::Isometry3f parseRigid(const json& value, float unit, const std::string& file,
                              const std::string& where) {
-  if (!isNumberArray(value, 16))
-    fail(file, where + " must have 16 numbers (a row-major 4x4 matrix)");
   Eigen::Matrix4f m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      m(r, c) = value[4 * r + c].get<float>();
-  if (!m.allFinite())
-    fail(file, where + " has non-finite numbers");
-  if ((m.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6f)
-    fail(file, where + " must have last row 0 0 0 1 (row-major order)");
+  const std::string problem = readRowMajorAffine(value, m);
+  if (!problem.empty())
+    fail(file, where + " " + problem);
   const Eigen::Matrix3f r = m.topLeftCorner<3, 3>();
   // The body samples and the IBS assume rigid objects; a scaled or sheared transform would
   // make "the object" change shape between keys.

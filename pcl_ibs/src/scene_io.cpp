@@ -3,6 +3,7 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
 #include <pcl/conversions.h>
+#include <pcl/ibs/json_matrix.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -422,11 +423,6 @@ pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& d
 
 using nlohmann::json;
 
-bool isNumberArray(const json& value, std::size_t size) {
-  return value.is_array() && value.size() == size &&
-         std::all_of(value.begin(), value.end(), [](const json& v) { return v.is_number(); });
-}
-
 void warnUnknownKeys(const json& object, std::initializer_list<const char*> known,
                      const std::string& file, const std::string& where) {
   for (const auto& item : object.items())
@@ -437,17 +433,10 @@ void warnUnknownKeys(const json& object, std::initializer_list<const char*> know
 
 Eigen::Affine3f parseTransform(const json& value, const std::string& file,
                                const std::string& where) {
-  if (!isNumberArray(value, 16))
-    fail(file, where + ".transform must have 16 numbers (a row-major 4x4 matrix)");
   Eigen::Matrix4f m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      m(r, c) = value[4 * r + c].get<float>();
-  // A column-major matrix puts its translation in the last row: catch that instead of shearing.
-  if (!m.allFinite())
-    fail(file, where + ".transform has non-finite numbers");
-  if ((m.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6f)
-    fail(file, where + ".transform must be affine with last row 0 0 0 1 (row-major order)");
+  const std::string problem = readRowMajorAffine(value, m);
+  if (!problem.empty())
+    fail(file, where + ".transform " + problem);
   if (std::abs(m.topLeftCorner<3, 3>().determinant()) < 1e-12f)
     fail(file, where + ".transform is singular");
   Eigen::Affine3f t;

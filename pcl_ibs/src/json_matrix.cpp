@@ -1,0 +1,28 @@
+#include <pcl/ibs/json_matrix.h>
+
+#include <algorithm>
+
+namespace pcl {
+namespace ibs {
+
+bool isNumberArray(const nlohmann::json& value, std::size_t size) {
+  return value.is_array() && value.size() == size &&
+         std::all_of(value.begin(), value.end(),
+                     [](const nlohmann::json& v) { return v.is_number(); });
+}
+
+std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m) {
+  if (!isNumberArray(value, 16))
+    return "must have 16 numbers (a row-major 4x4 matrix)";
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      m(r, c) = value[4 * r + c].get<float>();
+  if (!m.allFinite())
+    return "has non-finite numbers";
+  if ((m.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6f)
+    return "must have last row 0 0 0 1 (row-major order)";
+  return "";
+}
+
+} // namespace ibs
+} // namespace pcl
