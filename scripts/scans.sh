@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The scan table of the README: support relations (X on_top_of Y, Y supports X) of a model on the
+# The scan table of docs/scans.md: support relations (X on_top_of Y, Y supports X) of a model on the
 # shipped mOSD Kinect scans, scored against those their ground-truth segmentation implies (who
 # rests on whom, pcl::ibs::findSupportRelations), with the thesis's way (the model trained on the
 # complete generated pairs, the scan as it is) beside ours (the same model, the table's plane

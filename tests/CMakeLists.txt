@@ -27,8 +27,9 @@ endforeach()
 # The CLI test reads the pictures the CLI draws.
 target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
 
-# The README's scene-relations snippet is compiled (and run) by test_readme_snippets.
-target_sources(test_readme_snippets PRIVATE readme/scene_relations.cpp)
+# The README's IBS snippet and the scene-relations snippet of docs/relations.md are compiled
+# (and run) by test_readme_snippets.
+target_sources(test_readme_snippets PRIVATE readme/scene_relations.cpp readme/ibs_usage.cpp)
 
 # The installed package must be usable by a separate project: install into a scratch prefix,
 # then configure, build and run tests/consumer against it.

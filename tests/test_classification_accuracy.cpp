@@ -1,7 +1,7 @@
 // The claim of thesis 4.1 on the project's data, at a size CI can afford: a PDDB classifier
 // trained on pairs of one generator seed labels pairs of another seed (never seen in training)
 // far better than the DIS baseline (Fisher & Hanrahan's two numbers). The full-size figures
-// (1,382 pairs) come from `pcl_ibs classify report`; see the README.
+// (1,382 pairs) come from `pcl_ibs classify report`; see docs/relations.md.
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/dataset_features.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
@@ -54,7 +54,7 @@ TEST(ClassificationAccuracy, PDDBLabelsPairsOfAnUnseenSeedFarBetterThanDIS) {
   ASSERT_GE(train.labels.size(), 400u);
   const double pddb = heldOutAccuracy(FeatureSet::PDDB, train, test);
   const double dis = heldOutAccuracy(FeatureSet::DIS, train, test);
-  // 16 classes: chance is about 0.06. The full-size data reach 0.96 vs 0.42 (README).
+  // 16 classes: chance is about 0.06. The full-size data reach 0.96 vs 0.42 (docs/relations.md).
   EXPECT_GE(pddb, 0.90);
   EXPECT_LE(dis, 0.60);
   EXPECT_GE(pddb - dis, 0.30);

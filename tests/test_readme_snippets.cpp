@@ -1,11 +1,16 @@
-// The README's C++ snippets are code that compiles and runs: each is a region of a file that a
-// build compiles (the relation-descriptor one against the installed package, in
-// tests/consumer; the scene-relations one here), and the README shows that region verbatim.
+// The C++ snippets of the README and of the docs pages are code that compiles and runs: each is
+// a region of a file that a build compiles (the relation-descriptor, SCF and registration ones
+// against the installed package, in tests/consumer; the IBS and scene-relations ones here), and
+// the page shows that region verbatim.
+#include "analytic_solids.h"
 #include "scratch_dir.h"
 #include "test_paths.h"
 
+#include <pcl/conversions.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/betti_numbers.h>
 #include <pcl/ibs/generators/pair_dataset.h>
+#include <pcl/ibs/primitives.h>
 
 #include <gtest/gtest.h>
 
@@ -22,6 +27,9 @@ void trainModel(const std::string& dataset, const std::string& model_file,
 void printRelations(const std::string& scene_file, const std::string& model_file);
 double pddbAccuracy(const std::string& dataset,
                     const pcl::ibs::PairDescriptionParameters& description);
+// tests/readme/ibs_usage.cpp
+pcl::PolygonMesh restingIBS(const pcl::PolygonMesh::ConstPtr& table,
+                            const pcl::PolygonMesh::ConstPtr& object, pcl::ibs::BettiNumbers& pair);
 
 namespace {
 
@@ -44,32 +52,69 @@ std::string between(const std::string& text, const std::string& begin, const std
   return text.substr(start, text.rfind('\n', e) + 1 - start);
 }
 
-/** The README's code block of snippet `name` equals the marked region of `file`. */
-void expectSnippetIsTheFile(const std::string& name, const std::string& file) {
-  const std::string readme = readFile(pcl_ibs_test::sourceDir() + "/README.md");
+/** The code block of snippet `name` in the page `page` (README.md or docs/*.md) equals the
+ * marked region of `file`. */
+void expectSnippetIsTheFile(const std::string& page, const std::string& name,
+                            const std::string& file) {
+  const std::string text = readFile(pcl_ibs_test::sourceDir() + "/" + page);
   const std::string section =
-      between(readme, "<!-- snippet:" + name + " -->", "<!-- /snippet:" + name + " -->");
+      between(text, "<!-- snippet:" + name + " -->", "<!-- /snippet:" + name + " -->");
   const std::string code = between(section, "```cpp", "```");
-  ASSERT_FALSE(code.empty()) << "README.md has no " << name << " snippet";
+  ASSERT_FALSE(code.empty()) << page << " has no " << name << " snippet";
   const std::string compiled = between(readFile(pcl_ibs_test::sourceDir() + "/" + file),
                                        "// <snippet:" + name + ">", "// </snippet:" + name + ">");
   EXPECT_EQ(code, compiled);
 }
 
+TEST(Readme, IBSSnippetIsTheCompiledFile) {
+  expectSnippetIsTheFile("README.md", "ibs", "tests/readme/ibs_usage.cpp");
+}
+
 TEST(Readme, RelationDescriptorSnippetIsTheCompiledConsumerFile) {
-  expectSnippetIsTheFile("relation-descriptor", "tests/consumer/readme_relation_descriptor.cpp");
+  expectSnippetIsTheFile("docs/relations.md", "relation-descriptor",
+                         "tests/consumer/readme_relation_descriptor.cpp");
 }
 
 TEST(Readme, SCFSnippetIsTheCompiledConsumerFile) {
-  expectSnippetIsTheFile("scf", "tests/consumer/readme_scf.cpp");
+  expectSnippetIsTheFile("docs/scf.md", "scf", "tests/consumer/readme_scf.cpp");
 }
 
 TEST(Readme, RegistrationSnippetIsTheCompiledConsumerFile) {
-  expectSnippetIsTheFile("registration", "tests/readme/registration_usage.cpp");
+  expectSnippetIsTheFile("docs/registration.md", "registration",
+                         "tests/readme/registration_usage.cpp");
 }
 
 TEST(Readme, SceneRelationsSnippetIsTheCompiledFile) {
-  expectSnippetIsTheFile("scene-relations", "tests/readme/scene_relations.cpp");
+  expectSnippetIsTheFile("docs/relations.md", "scene-relations",
+                         "tests/readme/scene_relations.cpp");
+}
+
+TEST(Readme, IBSSnippetGivesOneSheetOutsideBothSolids) {
+  // A box standing on a table top: their IBS is one sheet between them (b = (1, 0, 0)), and no
+  // vertex of the mesh lies inside either solid, checked against the analytic boxes (not the
+  // refinement's own mesh distances) with the IBS's contact tolerance: twice the contact
+  // distance, 0.2 % of the scene's diagonal (IBSParameters::contact_distance).
+  namespace prim = pcl::ibs::primitives;
+  const Eigen::Vector3f table_lo(-0.5f, -0.5f, -0.03f), table_hi(0.5f, 0.5f, 0.f);
+  const Eigen::Vector3f box_lo(-0.1f, -0.1f, 0.f), box_hi(0.1f, 0.1f, 0.2f);
+  const auto table = pcl::make_shared<pcl::PolygonMesh>(prim::makeBox(table_lo, table_hi));
+  const auto box = pcl::make_shared<pcl::PolygonMesh>(prim::makeBox(box_lo, box_hi));
+  pcl::ibs::BettiNumbers pair;
+  const pcl::PolygonMesh mesh = restingIBS(table, box, pair);
+  EXPECT_EQ(pair, (pcl::ibs::BettiNumbers{1, 0, 0}))
+      << "b0 " << pair.b0 << " b1 " << pair.b1 << " b2 " << pair.b2;
+
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
+  ASSERT_FALSE(vertices.empty());
+  const float diagonal = (Eigen::Vector3f(0.5f, 0.5f, 0.2f) - table_lo).norm();
+  const float tolerance = 2.f * 2e-3f * diagonal;
+  const auto in_table = pcl_ibs_test::boxDepth(table_lo, table_hi);
+  const auto in_box = pcl_ibs_test::boxDepth(box_lo, box_hi);
+  float deepest = 0.f;
+  for (const auto& v : vertices)
+    deepest = std::max({deepest, in_table(v.getVector3fMap()), in_box(v.getVector3fMap())});
+  EXPECT_LE(deepest, tolerance) << vertices.size() << " vertices";
 }
 
 TEST(Readme, SceneRelationsSnippetTrainsClassifiesAndReports) {

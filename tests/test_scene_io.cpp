@@ -239,7 +239,7 @@ TEST_F(SceneIoTest, UnlabelledCloudKeepsFinitePoints) {
 
 TEST_F(SceneIoTest, MosdRelabellingMatchesFileLabels) {
   const std::string path = pcl_ibs_test::dataDir() + "/scans/mosd_test43.pcd";
-  // Independent count: read the file's own labels and apply the README's rule by hand.
+  // Independent count: read the file's own labels and apply docs/ibs.md's rule by hand.
   pcl::PointCloud<pcl::PointXYZL> raw;
   ASSERT_EQ(pcl::io::loadPCDFile(path, raw), 0);
   std::map<std::uint32_t, std::size_t> file_labels, expected;

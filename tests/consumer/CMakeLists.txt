@@ -21,10 +21,11 @@ foreach(module core filters features registration generators motion)
   endif()
 endforeach()
 
-# The README snippet saves and loads PCD files: PCL's io, found as a user would.
+# The relation-descriptor snippet (docs/relations.md) saves and loads PCD files: PCL's io,
+# found as a user would.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree)
 
-# The README's registration snippet lives with the other README snippets (tests/readme).
+# The registration snippet (docs/registration.md) lives with the other snippets (tests/readme).
 add_executable(consumer main.cpp readme_relation_descriptor.cpp readme_scf.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../readme/registration_usage.cpp)
 target_link_libraries(consumer PRIVATE pcl_ibs::pcl_ibs_core pcl_ibs::pcl_ibs_filters

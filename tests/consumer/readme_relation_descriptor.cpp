@@ -1,4 +1,4 @@
-// The README's relation-descriptor snippet, verbatim between the snippet comments (the test
+// docs/relations.md's relation-descriptor snippet, verbatim between the snippet comments (the test
 // Readme.RelationDescriptorSnippetIsTheCompiledConsumerFile checks that), then the consumer's check
 // of what it returns on scenes whose answer is known from their construction.
 // <snippet:relation-descriptor>

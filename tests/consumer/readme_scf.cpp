@@ -1,4 +1,4 @@
-// The README's SCF snippet, verbatim between the snippet comments (test_readme_snippets checks
+// docs/scf.md's SCF snippet, verbatim between the snippet comments (test_readme_snippets checks
 // that), then the consumer's check of what it returns where the answer is known.
 // <snippet:scf>
 #include <pcl/ibs/features/scf.h>

@@ -1,6 +1,6 @@
-// The README's registration snippet, verbatim between the snippet comments, then a check of what
-// it returns on shapes whose answer is known from their construction. tests/consumer compiles
-// and runs this file against the installed package.
+// docs/registration.md's registration snippet, verbatim between the snippet comments, then a
+// check of what it returns on shapes whose answer is known from their construction.
+// tests/consumer compiles and runs this file against the installed package.
 // <snippet:registration>
 #include <pcl/common/io.h>
 #include <pcl/ibs/point_types.h>

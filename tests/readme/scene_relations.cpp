@@ -1,4 +1,4 @@
-// The README's scene-relations snippet, verbatim between the snippet comments (the test
+// docs/relations.md's scene-relations snippet, verbatim between the snippet comments (the test
 // Readme.SceneRelationsSnippetIsTheCompiledFile checks that); test_readme_snippets runs it.
 // <snippet:scene-relations>
 #include <pcl/ibs/analysis/dataset_features.h>
