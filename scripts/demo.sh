@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Quick start, command 1: the main job on shipped real data. For each scene it computes the IBS
-# and writes, under out/<scene>/: ibs.ply and ibs.vtk (coloured by object pair; pcl_viewer opens
-# meshes as .vtk), scene.pcd (samples coloured by object), summary.json, and view.png (a render).
+# and writes, under out/<scene>/: ibs.ply (the whole IBS) and ibs.vtk (the part near the objects,
+# --min-weight; coloured by object pair; pcl_viewer opens meshes as .vtk), scene.pcd (samples
+# coloured by object), summary.json, and view.png (a render).
 # Open one in PCL's viewer with:
 #   pcl_viewer out/<scene>/scene.pcd out/<scene>/ibs.vtk
 source "$(dirname "$0")/common.sh"
@@ -18,9 +19,8 @@ run_scene() { # name, render options (one word-split string), scene, extra compu
   shift 3
   mkdir -p "$OUT/$name"
   echo "== $name: $scene"
-  "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --scene-cloud "$OUT/$name/scene.pcd" \
-    --summary "$OUT/$name/summary.json" --overwrite "$@"
-  pcl_ply2vtk "$OUT/$name/ibs.ply" "$OUT/$name/ibs.vtk" >/dev/null
+  "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --output "$OUT/$name/ibs.vtk" \
+    --scene-cloud "$OUT/$name/scene.pcd" --summary "$OUT/$name/summary.json" --overwrite "$@"
   # shellcheck disable=SC2086 # the render options are several words
   xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render "$scene" --ibs "$OUT/$name/ibs.ply" \
     --output "$OUT/$name/view.png" --overwrite $render_options

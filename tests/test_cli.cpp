@@ -555,19 +555,6 @@ TEST_F(CliTest, OutputWithUnknownMeshExtension) {
                 {"ibs.txt", ".vtk"}, 2);
 }
 
-// pcl_viewer opens meshes as legacy VTK: --output X.vtk writes one, with the same polygons.
-TEST_F(CliTest, VtkOutputHoldsTheSameMesh) {
-  const auto scene = writeTwoCubeScene();
-  const std::string ply = path("ibs.ply").string(), vtk = path("ibs.vtk").string();
-  for (const auto& out : {ply, vtk})
-    ASSERT_EQ(run({"compute", scene, "--output", out, "--samples", "400", "--quiet"}).exit_code, 0);
-  pcl::PolygonMesh from_ply, from_vtk;
-  ASSERT_EQ(pcl::io::loadPLYFile(ply, from_ply), 0);
-  ASSERT_GT(pcl::io::loadPolygonFileVTK(vtk, from_vtk), 0);
-  EXPECT_GT(from_vtk.polygons.size(), 0u);
-  EXPECT_EQ(from_vtk.polygons.size(), from_ply.polygons.size());
-}
-
 // Two outputs naming one file would have the summary replace the IBS: refused up front.
 TEST_F(CliTest, SummaryAndOutputSameFile) {
   const auto scene = writeTwoCubeScene();
@@ -626,6 +613,59 @@ pcl::PointCloud<pcl::PointXYZ> meshVertices(const pcl::PolygonMesh& mesh) {
   pcl::PointCloud<pcl::PointXYZ> v;
   pcl::fromPCLPointCloud2(mesh.cloud, v);
   return v;
+}
+
+// pcl_viewer opens meshes as legacy VTK. compute writes the .ply (the whole surface) and the
+// .vtk in one run; the .vtk keeps the part of the IBS near the objects (--min-weight, default
+// 0.2) unless told to keep it all, and carries the per-vertex fields.
+TEST_F(CliTest, VtkOutputKeepsTheIBSNearTheObjects) {
+  const auto scene = writeTwoCubeScene();
+  const std::string ply = path("ibs.ply").string(), vtk = path("ibs.vtk").string(),
+                    full = path("full.vtk").string();
+  ASSERT_EQ(run({"compute", scene, "--output", ply, "--output", vtk, "--samples", "400", "--quiet"})
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run({"compute", scene, "--output", full, "--min-weight", "0", "--samples", "400", "--quiet"})
+          .exit_code,
+      0);
+  pcl::PolygonMesh from_ply, from_vtk, from_full;
+  ASSERT_EQ(pcl::io::loadPLYFile(ply, from_ply), 0);
+  ASSERT_GT(pcl::io::loadPolygonFileVTK(vtk, from_vtk), 0);
+  ASSERT_GT(pcl::io::loadPolygonFileVTK(full, from_full), 0);
+  EXPECT_EQ(from_full.polygons.size(), from_ply.polygons.size());
+  ASSERT_GT(from_vtk.polygons.size(), 0u);
+  EXPECT_LT(from_vtk.polygons.size(), from_ply.polygons.size());
+
+  // The boxes [0,1]^3 and [2,3]x[0,1]^2: the IBS is the plane x = 1.5, at distance
+  // d = sqrt(0.25 + r^2) from the boxes, r how far (y, z) lies outside the unit square. Half the
+  // scene's diagonal is D = sqrt(11) / 2; the weight (1 - d/D)^20 is at least 0.2 times its
+  // largest (at d = 0.5) up to d = D - 0.2^(1/20) (D - 0.5) = 0.59, i.e. r <= 0.31. A polygon is
+  // kept by its centroid's distance to its generating samples, which lie on the boxes, so no
+  // kept centroid is farther out than that (0.05 more: the nearest polygon's samples lie a
+  // little over 0.5 from it on a 400-sample cube, which moves the bound out by as much).
+  const auto outside = [](float u) { return std::max({0.f, -u, u - 1.f}); };
+  const auto farthest_centroid = [&](const pcl::PolygonMesh& mesh, bool on_plane) {
+    const auto v = meshVertices(mesh);
+    float farthest = 0.f;
+    for (const auto& polygon : mesh.polygons) {
+      Eigen::Vector3f c = Eigen::Vector3f::Zero();
+      for (const auto i : polygon.vertices)
+        c += v[i].getVector3fMap();
+      c /= static_cast<float>(polygon.vertices.size());
+      if (on_plane) // near the boxes the samples' bisector is the mid plane
+        EXPECT_NEAR(c.x(), 1.5f, 0.05f);
+      farthest = std::max(farthest, std::hypot(outside(c.y()), outside(c.z())));
+    }
+    return farthest;
+  };
+  EXPECT_LE(farthest_centroid(from_vtk, true), 0.31f + 0.05f);
+  EXPECT_GT(farthest_centroid(from_ply, false), 0.5f); // the whole surface reaches out much farther
+
+  std::ifstream in(vtk, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* field : {"pair", "label_a", "label_b", "weight", "distance"})
+    EXPECT_NE(bytes.find(field), std::string::npos) << field;
 }
 
 TEST_F(CliTest, TwoBoxesGiveOneDiskOnTheBisectorPlane) {

@@ -164,7 +164,7 @@ int predict(const Options& opt) {
   pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
   const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   loadSceneObjects(*run, progress);
   pcl::ibs::Scene scene = run->scene;
   scene.up = sceneUp(opt, scene);

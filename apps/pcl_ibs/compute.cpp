@@ -24,12 +24,18 @@ namespace pcl_ibs_cli {
 namespace {
 
 const char* kUsageFormat =
-    "usage: pcl_ibs compute SCENE --output IBS.ply [options]\n\n"
+    "usage: pcl_ibs compute SCENE --output IBS.ply|IBS.vtk [--output ...] [options]\n\n"
     "SCENE is a labelled cloud (.pcd/.ply with a 'label' field), a JSON scene of meshes and\n"
     "clouds, or an unlabelled scan (segmented into a table and the objects on it).\n\n"
     "options:\n"
-    "  --output IBS.ply|IBS.vtk  the IBS mesh, vertices coloured by object pair (required);\n"
-    "                            .vtk is the mesh format pcl_viewer opens\n"
+    "  --output IBS.ply|IBS.vtk  the IBS mesh, vertices coloured by object pair (required;\n"
+    "                            give it twice for both): .ply the whole surface (what render\n"
+    "                            reads), .vtk the mesh format pcl_viewer opens, with per-vertex\n"
+    "                            pair, label_a, label_b, weight and distance, cut to:\n"
+    "  --min-weight W            the .vtk keeps the polygons where the distance term of the\n"
+    "                            importance weight, (1 - d/D)^20 (thesis eq. 3.3, D half the\n"
+    "                            scene's diagonal), is at least W times its largest, as render\n"
+    "                            shows them (default 0.2; 0 keeps the whole surface)\n"
     "  --summary SUMMARY.json    objects, small clusters, Betti numbers, pairs, refinement,\n"
     "                            timings\n"
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
@@ -70,23 +76,28 @@ nlohmann::json bettiJson(const pcl::ibs::BettiNumbers& b) {
 
 int compute(const Options& opt) {
   auto run = parseSceneOptions(opt);
-  const std::string output = opt.get("output");
-  if (output.empty())
+  const std::vector<std::string> meshes = opt.getAll("output");
+  if (meshes.empty() || meshes.front().empty())
     throw UsageError("--output IBS.ply is required");
+  const std::string& output = meshes.front();
   const bool overwrite = opt.has("overwrite");
   std::set<std::string> outputs;
-  for (const char* name : {"output", "summary", "scene-cloud"}) {
-    if (!opt.has(name))
-      continue;
-    checkWritableOutput(opt.get(name), overwrite);
-    if (!outputs.insert(std::filesystem::weakly_canonical(opt.get(name)).string()).second)
-      throw UsageError("--" + std::string(name) + " '" + opt.get(name) +
-                       "' names the same file as another output");
-  }
-  if (!hasExtension(output, ".ply") && !hasExtension(output, ".vtk"))
-    throw UsageError("--output '" + output + "' must end in .ply or .vtk");
+  for (const char* name : {"output", "summary", "scene-cloud"})
+    for (const auto& path : opt.getAll(name)) {
+      checkWritableOutput(path, overwrite);
+      if (!outputs.insert(std::filesystem::weakly_canonical(path).string()).second)
+        throw UsageError("--" + std::string(name) + " '" + path +
+                         "' names the same file as another output");
+    }
+  for (const auto& path : meshes)
+    if (!hasExtension(path, ".ply") && !hasExtension(path, ".vtk"))
+      throw UsageError("--output '" + path + "' must end in .ply or .vtk");
+  IBSViewParameters view;
+  view.min_weight = opt.getNumber("min-weight", view.min_weight);
+  if (view.min_weight < 0.0 || view.min_weight > 1.0)
+    throw UsageError("--min-weight must be in [0, 1]");
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   computeSceneIBS(*run, progress);
   const pcl::ibs::Scene& scene = run->scene;
   const pcl::ibs::SceneSamples& sampled = run->result.sampled;
@@ -103,11 +114,16 @@ int compute(const Options& opt) {
                                                       " b1=" + std::to_string(betti.b1) +
                                                       " b2=" + std::to_string(betti.b2));
 
-  if (!saveColouredIBS(surface, output))
-    throw std::runtime_error("cannot write '" + output + "'");
+  view.half_diagonal = 0.5 * pcl::ibs::sceneBounds(scene).diagonal().norm();
+  for (const auto& path : meshes)
+    if (!saveColouredIBS(surface, path, view))
+      throw std::runtime_error("cannot write '" + path + "'");
   if (opt.has("scene-cloud") && !saveColouredSamples(*ibs.getSamples(), opt.get("scene-cloud")))
     throw std::runtime_error("cannot write '" + opt.get("scene-cloud") + "'");
-  timings["write"] = progress.done("write", output);
+  std::string written = output;
+  for (std::size_t i = 1; i < meshes.size(); ++i)
+    written += ", " + meshes[i];
+  timings["write"] = progress.done("write", written);
 
   if (opt.has("summary")) {
     std::map<std::uint32_t, std::string> names;
@@ -139,6 +155,8 @@ int compute(const Options& opt) {
     const nlohmann::json summary = {
         {"scene", run->scene_path},
         {"output", output},
+        {"outputs", meshes},
+        {"vtk_min_weight", view.min_weight},
         {"parameters",
          {{"samples_per_object", sampling.samples_per_object},
           {"seed", sampling.seed},
@@ -172,7 +190,7 @@ int compute(const Options& opt) {
 int runCompute(int argc, char** argv) {
   static const std::string usage = sceneUsage(kUsageFormat);
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "summary", "scene-cloud"});
+  valued.insert({"output", "summary", "scene-cloud", "min-weight"});
   return runCommand("compute", usage.c_str(), argc, argv, valued, sceneFlagOptions(), compute);
 }
 

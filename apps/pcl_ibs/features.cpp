@@ -54,7 +54,7 @@ int features(const Options& opt) {
     throw UsageError("--ibs-samples must be at least 1");
   params.relation.seed = params.sampling.seed;
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   loadSceneObjects(*run, progress);
   pcl::ibs::Scene scene = run->scene;
   scene.up = sceneUp(opt, scene);

@@ -87,7 +87,7 @@ int hierarchy(const Options& opt) {
   applyHierarchyOptions(opt, params);
   applySceneOptions(opt, params.description.sampling, params.description.ibs);
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   loadSceneObjects(*run, progress);
   pcl::ibs::Scene& scene = run->scene;
   scene.up = sceneUp(opt, scene); // only the picture looks at it: closeness has no direction

@@ -1,14 +1,25 @@
 #include "ibs_output.h"
+#include "paired_ibs.h"
 
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
-#include <pcl/io/vtk_io.h>
 
 #include <algorithm>
 #include <cctype>
 
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedIntArray.h>
+
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace pcl_ibs_cli {
@@ -50,15 +61,98 @@ std::uint32_t paletteColour(std::size_t k) {
   return q(r) << 16 | q(g) << 8 | q(b);
 }
 
-bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path) {
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> pair_index;
+namespace {
+
+/** Per polygon, the distance term of its importance weight relative to the IBS's largest. */
+std::vector<double> relativeWeights(const pcl::ibs::IBSMesh& ibs, double half_diagonal) {
+  float nearest = std::numeric_limits<float>::infinity();
+  for (const auto& info : ibs.info)
+    nearest = std::min(nearest, info.distance);
+  const double top = distanceWeight(nearest, half_diagonal);
+  std::vector<double> w(ibs.size(), 0.0);
+  for (std::size_t k = 0; k < ibs.size(); ++k)
+    w[k] = top > 0.0 ? distanceWeight(ibs.info[k].distance, half_diagonal) / top : 0.0;
+  return w;
+}
+
+/** The .vtk: the kept polygons over their own vertices, colour as active scalars (what
+ * pcl_viewer's vtkPolyDataReader + addModelFromPolyData show) and the fields beside it. */
+bool saveViewVTK(const pcl::ibs::IBSMesh& ibs, const std::vector<std::uint32_t>& pair_of,
+                 const std::string& path, const IBSViewParameters& view) {
+  const std::vector<double> weight = relativeWeights(ibs, view.half_diagonal);
+  constexpr vtkIdType kUnused = -1;
+  std::vector<vtkIdType> id(ibs.vertices.size(), kUnused);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colour->SetName("rgb");
+  colour->SetNumberOfComponents(3);
+  auto pair = vtkSmartPointer<vtkUnsignedIntArray>::New(),
+       label_a = vtkSmartPointer<vtkUnsignedIntArray>::New(),
+       label_b = vtkSmartPointer<vtkUnsignedIntArray>::New();
+  pair->SetName("pair");
+  label_a->SetName("label_a");
+  label_b->SetName("label_b");
+  auto vertex_weight = vtkSmartPointer<vtkFloatArray>::New(),
+       distance = vtkSmartPointer<vtkFloatArray>::New();
+  vertex_weight->SetName("weight");
+  distance->SetName("distance");
+  for (std::size_t k = 0; k < ibs.size(); ++k) {
+    if (weight[k] < view.min_weight || !std::isfinite(ibs.info[k].distance))
+      continue;
+    polys->InsertNextCell(static_cast<vtkIdType>(ibs.polygons[k].vertices.size()));
+    for (const auto v : ibs.polygons[k].vertices) {
+      if (id[v] == kUnused) { // first polygon of the vertex: its pair and colour
+        id[v] = points->InsertNextPoint(ibs.vertices[v].x, ibs.vertices[v].y, ibs.vertices[v].z);
+        const std::uint32_t rgb = paletteColour(pair_of[k]);
+        colour->InsertNextTuple3((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff);
+        pair->InsertNextValue(pair_of[k]);
+        label_a->InsertNextValue(ibs.info[k].label_a);
+        label_b->InsertNextValue(ibs.info[k].label_b);
+        vertex_weight->InsertNextValue(static_cast<float>(weight[k]));
+        distance->InsertNextValue(ibs.info[k].distance);
+      } else {
+        vertex_weight->SetValue(
+            id[v], std::max(vertex_weight->GetValue(id[v]), static_cast<float>(weight[k])));
+        distance->SetValue(id[v], std::min(distance->GetValue(id[v]), ibs.info[k].distance));
+      }
+      polys->InsertCellPoint(id[v]);
+    }
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  data->GetPointData()->SetScalars(colour);
+  for (vtkDataArray* field :
+       {static_cast<vtkDataArray*>(pair), static_cast<vtkDataArray*>(label_a),
+        static_cast<vtkDataArray*>(label_b), static_cast<vtkDataArray*>(vertex_weight),
+        static_cast<vtkDataArray*>(distance)})
+    data->GetPointData()->AddArray(field);
+  auto writer = vtkSmartPointer<vtkPolyDataWriter>::New();
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  writer->SetFileTypeToBinary();
+  return writer->Write() == 1;
+}
+
+} // namespace
+
+bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path,
+                     const IBSViewParameters& view) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> pair_index;
   for (const auto& p : ibs.pairs())
-    pair_index.emplace(p, pair_index.size());
+    pair_index.emplace(p, static_cast<std::uint32_t>(pair_index.size()));
+  std::vector<std::uint32_t> pair_of(ibs.size());
+  for (std::size_t k = 0; k < ibs.size(); ++k)
+    pair_of[k] = pair_index[{ibs.info[k].label_a, ibs.info[k].label_b}];
+  if (hasExtension(path, ".vtk"))
+    return saveViewVTK(ibs, pair_of, path, view);
+
   pcl::PointCloud<pcl::PointXYZRGB> vertices;
   vertices.resize(ibs.vertices.size());
   std::vector<char> coloured(ibs.vertices.size(), 0);
   for (std::size_t k = 0; k < ibs.size(); ++k) {
-    const auto rgb = paletteColour(pair_index[{ibs.info[k].label_a, ibs.info[k].label_b}]);
+    const auto rgb = paletteColour(pair_of[k]);
     for (const auto v : ibs.polygons[k].vertices)
       if (!coloured[v]) {
         coloured[v] = 1;
@@ -70,8 +164,6 @@ bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path) {
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
   mesh.polygons = ibs.polygons;
-  if (hasExtension(path, ".vtk")) // what pcl_viewer opens as a mesh
-    return pcl::io::saveVTKFile(path, mesh) == 0;
   return pcl::io::savePLYFileBinary(path, mesh) == 0;
 }
 

@@ -7,7 +7,10 @@
 
 namespace pcl_ibs_cli {
 
-Progress::Progress(bool quiet) : quiet_(quiet), start_(Clock::now()), stage_(start_) {}
+Progress::Progress(bool quiet, bool verbose)
+    : quiet_(quiet), verbose_(verbose && !quiet), start_(Clock::now()), stage_(start_) {}
+
+Progress::Progress(const Options& opt) : Progress(opt.has("quiet"), opt.has("verbose")) {}
 
 double Progress::done(const char* what, const std::string& detail) {
   return report(what, std::chrono::duration<double, std::milli>(Clock::now() - stage_).count(),
@@ -21,6 +24,11 @@ double Progress::report(const char* what, double ms, const std::string& detail) 
   return ms;
 }
 
+void Progress::detail(const std::string& line) const {
+  if (verbose_)
+    std::fprintf(stderr, "[pcl_ibs]   %s\n", line.c_str());
+}
+
 double Progress::total() const {
   return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
 }
@@ -32,7 +40,7 @@ const std::set<std::string>& sceneValuedOptions() {
 }
 
 const std::set<std::string>& sceneFlagOptions() {
-  static const std::set<std::string> f = {"keep-all-points", "overwrite", "quiet"};
+  static const std::set<std::string> f = {"keep-all-points", "overwrite", "quiet", "verbose"};
   return f;
 }
 
@@ -50,7 +58,8 @@ std::string sceneOptionsHelp(const pcl::ibs::SceneIBSParameters& d) {
       "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
       "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
       "  --overwrite               replace output files that exist\n"
-      "  --quiet                   no progress lines\n",
+      "  --quiet                   no progress lines\n"
+      "  --verbose                 progress lines with what each count is made of\n",
       d.sampling.samples_per_object, d.ibs.max_refinement_rounds, d.sampling.seed,
       d.ibs.bounding_sphere_scale);
   return text;
@@ -146,22 +155,36 @@ void loadSceneObjects(SceneRun& run, Progress& progress) {
     pcl::ibs::TabletopSegmentation<pcl::PointXYZ> segmenter;
     run.scene = pcl::ibs::segmentUnlabelledScene(run.scene, segmenter);
     run.small_clusters = segmenter.getSmallClusters();
-    std::string detail = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
-    for (const auto& c : run.small_clusters) {
-      char text[256];
-      std::snprintf(
-          text, sizeof text,
-          "; a %zu-point cluster %.1f cm across (< %.0f %% of the widest object's %.1f "
-          "cm) is no object: %s %.1f cm away",
-          c.points, 100 * c.extent, 100 * segmenter.getMinRelativeExtent(), 100 * c.largest_extent,
-          c.merged_into
-              ? ("merged into object_" + std::to_string(c.merged_into - 1) + ", its nearest,")
-                    .c_str()
-              : "dropped, its nearest object",
-          100 * c.gap);
-      detail += text;
+    // The line counts; which cluster went where is in the summary JSON (small_clusters) and,
+    // with --verbose, on a line of its own each (a cluttered scan has dozens).
+    std::size_t merged = 0;
+    for (const auto& c : run.small_clusters)
+      merged += c.merged_into != 0;
+    std::string counts = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
+    if (!run.small_clusters.empty())
+      counts += "; " + std::to_string(run.small_clusters.size()) +
+                " small clusters: " + std::to_string(merged) + " merged, " +
+                std::to_string(run.small_clusters.size() - merged) + " dropped";
+    run.timings["segment"] = progress.done("segment", counts);
+    if (!run.small_clusters.empty()) {
+      char rule[128];
+      std::snprintf(rule, sizeof rule, "no object: a cluster under %.0f %% of the widest's %.1f cm",
+                    100 * segmenter.getMinRelativeExtent(),
+                    100 * run.small_clusters.front().largest_extent);
+      progress.detail(rule);
     }
-    run.timings["segment"] = progress.done("segment", detail);
+    for (const auto& c : run.small_clusters) {
+      char text[160];
+      if (c.merged_into)
+        std::snprintf(text, sizeof text,
+                      "%zu points, %.1f cm across: merged into object_%u, %.1f cm away", c.points,
+                      100 * c.extent, c.merged_into - 1, 100 * c.gap);
+      else
+        std::snprintf(text, sizeof text,
+                      "%zu points, %.1f cm across: dropped, the nearest object %.1f cm away",
+                      c.points, 100 * c.extent, 100 * c.gap);
+      progress.detail(text);
+    }
   }
   pcl::ibs::requireAtLeastTwoObjects(run.scene);
 }

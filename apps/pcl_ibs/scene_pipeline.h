@@ -17,19 +17,25 @@
 
 namespace pcl_ibs_cli {
 
-/** Progress on stderr: one line a stage, so a long run shows where it is. */
+/** Progress on stderr: one line a stage, so a long run shows where it is. A stage's line holds
+ * counts and fits a terminal; what each counted item was goes on indented lines below it, only
+ * with --verbose (and into the command's summary JSON). */
 class Progress {
 public:
-  explicit Progress(bool quiet);
+  explicit Progress(bool quiet, bool verbose = false);
+  /** Quiet and verbose as the options --quiet and --verbose say. */
+  explicit Progress(const Options& opt);
   /** Ends the current stage; returns its milliseconds. */
   double done(const char* what, const std::string& detail = "");
   /** A stage timed elsewhere (a library call that measured its own steps); returns ms. */
   double report(const char* what, double ms, const std::string& detail = "");
+  /** One indented line under the last stage's, printed only when verbose. */
+  void detail(const std::string& line) const;
   double total() const;
 
 private:
   using Clock = std::chrono::steady_clock;
-  bool quiet_;
+  bool quiet_, verbose_;
   Clock::time_point start_, stage_;
 };
 

@@ -146,7 +146,7 @@ int scf(const Options& opt) {
   if (!engine.setParameters(parameters)) // checked again below once the scene's up is known
     throw UsageError(engine.getLastError());
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   pcl::ibs::Scene scene = loadObjects(run->scene_path, *run);
   if (opt.has("object")) {
     const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));

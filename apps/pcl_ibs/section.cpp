@@ -74,7 +74,7 @@ int section(const Options& opt) {
   const bool at_given = opt.has("at");
   const double at_value = at_given ? opt.getNumber("at", 0.0) : 0.0;
 
-  Progress progress(opt.has("quiet"));
+  Progress progress(opt);
   computeSceneIBS(*run, progress);
   const Eigen::AlignedBox3f box = pcl::ibs::sceneBounds(run->scene);
   const float at = static_cast<float>(at_given ? at_value : box.center()[axis]);

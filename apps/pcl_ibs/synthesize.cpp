@@ -77,7 +77,8 @@ const char* kUsage =
     "  --render               pictures (needs a display: run under xvfb-run)\n"
     "  --view x,y,z           direction toward the camera of the pictures\n"
     "  --overwrite            replace DIR's results\n"
-    "  --quiet                no progress lines\n";
+    "  --quiet                no progress lines\n"
+    "  --verbose              progress lines with each example object's feature points\n";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -348,7 +349,7 @@ int synthesize(const Options& opt) {
     if (std::regex_match(entry.path().filename().string(), owned))
       fs::remove(entry.path());
 
-  Progress progress(quiet);
+  Progress progress(opt);
   pcl::ibs::SceneSynthesis synthesis;
   synthesis.setParameters(params);
   nlohmann::json fixed; // a scan's support, in every result
@@ -360,15 +361,22 @@ int synthesize(const Options& opt) {
     synthesis.setExample(example_scene);
   }
   const auto& example = synthesis.getExample();
-  std::string constraints;
+  // Counts on the line (an example from a scan has many objects); each object's on its own line
+  // with --verbose, and in results.json.
+  std::size_t feature_points = 0, unseen = 0;
+  for (const auto& o : example.objects) {
+    feature_points += o.feature_points->size();
+    unseen += o.unseen_feature_points;
+  }
+  progress.done("example (IBS, feature points, SCF)",
+                std::to_string(example.interactions.size()) + " interacting pair(s), " +
+                    std::to_string(feature_points) + " feature points on " +
+                    std::to_string(example.objects.size()) + " objects" +
+                    (scan ? " (" + std::to_string(unseen) + " unseen dropped)" : std::string()));
   for (const auto& o : example.objects)
-    constraints += (constraints.empty() ? "" : ", ") + o.name + " " +
-                   std::to_string(o.feature_points->size()) +
-                   (scan ? " (" + std::to_string(o.unseen_feature_points) + " unseen dropped)"
-                         : std::string());
-  progress.done("example (IBS, feature points, SCF)", std::to_string(example.interactions.size()) +
-                                                          " interacting pair(s); feature points " +
-                                                          constraints);
+    progress.detail(o.name + ": " + std::to_string(o.feature_points->size()) + " feature points" +
+                    (scan ? " (" + std::to_string(o.unseen_feature_points) + " unseen dropped)"
+                          : std::string()));
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes)
       synthesis.addCandidate(name, candidates.at(candidateKey(mesh)));
@@ -436,8 +444,14 @@ int synthesize(const Options& opt) {
                      {"b", example.scene.objects[x.b - 1].name},
                      {"gap", x.gap},
                      {"ibs_polygons", x.ibs_polygons}});
+  nlohmann::json example_objects = nlohmann::json::array();
+  for (const auto& o : example.objects)
+    example_objects.push_back({{"name", o.name},
+                               {"feature_points", o.feature_points->size()},
+                               {"unseen_feature_points_dropped", o.unseen_feature_points}});
   const nlohmann::json summary = {
       {"example", canonicalPath(example_file.string())},
+      {"example_objects", example_objects},
       {"interactions", pairs},
       {"criteria",
        {{"score", "sum |d_current - d_original| / sum d_original over every object's IBS feature "
@@ -487,12 +501,13 @@ int runSynthesize(int argc, char** argv) {
                {"seed", std::to_string(d.seed)},
                {"support", std::to_string(scan_defaults.support_label)},
                {"free_tolerance", std::to_string(scan_defaults.free_space_tolerance)}});
-  return runCommand("synthesize", usage.c_str(), argc, argv,
-                    {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
-                     "feature-points", "candidates", "seed", "threads", "view", "scan-object",
-                     "support", "label-scheme", "free-space-tolerance", "completion"},
-                    {"render", "overwrite", "quiet", "free-height", "free-rest", "independent"},
-                    synthesize);
+  return runCommand(
+      "synthesize", usage.c_str(), argc, argv,
+      {"new", "mesh-up", "output", "top", "upright-deg", "open-space", "feature-points",
+       "candidates", "seed", "threads", "view", "scan-object", "support", "label-scheme",
+       "free-space-tolerance", "completion"},
+      {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest", "independent"},
+      synthesize);
 }
 
 } // namespace pcl_ibs_cli
