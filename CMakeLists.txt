@@ -103,6 +103,8 @@ add_subdirectory(motion)
 add_subdirectory(synthesis)
 add_subdirectory(apps)
 
+include(cmake/Doxygen.cmake)
+
 if(PCL_IBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -44,3 +44,11 @@ set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
 if(PCL_IBS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The API reference builds, with no Doxygen warning for the headers cmake/Doxygen.cmake lists.
+if(TARGET doc)
+  add_test(NAME doc_warnings
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      "-DCHECKED=${PCL_IBS_DOC_CHECKED}" -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_warnings.cmake)
+  set_tests_properties(doc_warnings PROPERTIES TIMEOUT 900)
+endif()

@@ -21,25 +21,40 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The Betti numbers (b0, b1, b2) of a surface (thesis 3.4.1). */
 struct BettiNumbers {
-  int b0 = 0;
-  int b1 = 0;
-  int b2 = 0;
+  int b0 = 0; ///< connected components
+  int b1 = 0; ///< independent loops
+  int b2 = 0; ///< closed cavities
+  /** \brief All three equal. \param o the other numbers \return whether they are equal */
   bool operator==(const BettiNumbers& o) const { return b0 == o.b0 && b1 == o.b1 && b2 == o.b2; }
+  /** \brief Any of the three differs. \param o the other numbers \return !(*this == o) */
   bool operator!=(const BettiNumbers& o) const { return !(*this == o); }
 };
 
-/** Euler characteristic V - E + F of the given polygons (vertices and edges they use). */
+/** \brief Euler characteristic of a set of polygons.
+ * \param ibs the IBS the polygons belong to
+ * \param polygon_subset indices into ibs.polygons
+ * \return V - E + F over the vertices and edges those polygons use */
 long eulerCharacteristic(const IBSMesh& ibs, const std::vector<std::size_t>& polygon_subset);
 
-/** Number of connected components of the given polygons. */
+/** \brief Number of connected components of a set of polygons (b0).
+ * \param ibs the IBS the polygons belong to
+ * \param polygon_subset indices into ibs.polygons
+ * \return components of the polygons' vertex graph */
 int connectedComponents(const IBSMesh& ibs, const std::vector<std::size_t>& polygon_subset);
 
-/** Betti numbers of the given polygons of an IBS. */
+/** \brief Betti numbers of a part of an IBS, e.g. IBS(i, j), without recomputing the Voronoi
+ * diagram.
+ * \param ibs the IBS (its sample_region holds the complement's regions)
+ * \param polygon_subset indices into ibs.polygons, e.g. IBSMesh::polygonsOfPair
+ * \return b2 by Alexander duality, b0 by union-find, b1 from the Euler characteristic */
 BettiNumbers computeBettiNumbers(const IBSMesh& ibs,
                                  const std::vector<std::size_t>& polygon_subset);
 
-/** Betti numbers of the whole IBS. */
+/** \brief Betti numbers of the whole IBS.
+ * \param ibs the IBS
+ * \return as computeBettiNumbers(ibs, every polygon) */
 BettiNumbers computeBettiNumbers(const IBSMesh& ibs);
 
 } // namespace ibs

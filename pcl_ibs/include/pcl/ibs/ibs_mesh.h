@@ -37,16 +37,18 @@ struct IBSPolygon {
  */
 class IBSMesh {
 public:
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  std::vector<pcl::Vertices> polygons;
-  std::vector<IBSPolygon> info; ///< parallel to polygons
+  pcl::PointCloud<pcl::PointXYZ> vertices; ///< Voronoi vertices, shared between polygons
+  std::vector<pcl::Vertices> polygons;      ///< Voronoi ridges, as indices into vertices
+  std::vector<IBSPolygon> info;             ///< parallel to polygons
 
   /// For each sample: the complement region its Voronoi cell belongs to, or -1 when the sample
   /// is not a Voronoi site (an exact duplicate of another sample).
   std::vector<int> sample_region;
-  int num_regions = 0;
+  int num_regions = 0; ///< regions of the complement of the whole IBS
 
+  /** \brief Number of polygons. \return polygons.size() */
   std::size_t size() const { return polygons.size(); }
+  /** \brief Whether there is no polygon. \return polygons.empty() */
   bool empty() const { return polygons.empty(); }
 
   /** The ordered object pairs (label_a < label_b) that share at least one polygon. */

@@ -24,17 +24,19 @@ namespace ibs {
 
 /** The point of a surface nearest to a query. */
 struct SurfacePoint {
-  Eigen::Vector3f point = Eigen::Vector3f::Zero();
+  Eigen::Vector3f point = Eigen::Vector3f::Zero(); ///< the nearest point
   /// Outward unit normal where known (a closed mesh, or a mesh as wound); zero for point sets.
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();
-  float distance = 0.f;
+  float distance = 0.f; ///< from the query to point
   bool found = false; ///< false when nothing lies within the query's distance bound
 };
 
+/** \brief The true surface of one object (a mesh or a dense point set), for the nearest point
+ * to a query and, for a closed mesh, inside tests. */
 class ObjectSurface {
 public:
-  using Ptr = shared_ptr<ObjectSurface>;
-  using ConstPtr = shared_ptr<const ObjectSurface>;
+  using Ptr = shared_ptr<ObjectSurface>;            ///< shared pointer, as PCL's classes
+  using ConstPtr = shared_ptr<const ObjectSurface>; ///< shared pointer to const
 
   /** Triangles of the mesh (polygons fan-triangulated; degenerate and out-of-range ones
    * skipped). A closed, consistently wound mesh is oriented outward by its signed volume, so
@@ -56,9 +58,11 @@ public:
    * sets and open meshes, whose inside is not defined. */
   bool contains(const Eigen::Vector3f& q) const;
 
+  /** \brief Axis-aligned bounds. \return the bounds of the triangles or points */
   const Eigen::AlignedBox3f& bounds() const { return bounds_; }
   /** Triangles of a mesh, or points of a point set. */
   std::size_t size() const { return tri_.size(); }
+  /** \brief Whether it was made by fromPoints. \return true for a point set */
   bool isPointSet() const { return points_only_; }
 
 private:

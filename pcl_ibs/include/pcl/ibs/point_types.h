@@ -16,8 +16,8 @@ namespace ibs {
 /** A sample on the IBS (thesis 3.4.2): position, unit normal pointing toward the reference
  * object label_a, the object pair, its importance weight and its distance to the objects. */
 struct EIGEN_ALIGN16 IBSSample {
-  PCL_ADD_POINT4D;
-  PCL_ADD_NORMAL4D;
+  PCL_ADD_POINT4D;  ///< x, y, z
+  PCL_ADD_NORMAL4D; ///< normal_x, normal_y, normal_z: unit, toward label_a
   std::uint32_t label_a; ///< the reference object: the normal points toward it
   std::uint32_t label_b; ///< the other object
   float weight;          ///< W(T) of eq. 3.1 of the triangle it was drawn from

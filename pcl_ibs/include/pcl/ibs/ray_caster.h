@@ -27,10 +27,13 @@ struct RTCGeometryTy; // Embree's, kept out of this header
 namespace pcl {
 namespace ibs {
 
+/** \brief Rays against one object (Embree 3): a mesh as triangles, a cloud as spheres; built
+ * once, then shared read-only by every thread. */
 class RayCaster {
 public:
-  using Ptr = std::shared_ptr<RayCaster>;
-  using ConstPtr = std::shared_ptr<const RayCaster>;
+  using Ptr = std::shared_ptr<RayCaster>;            ///< shared pointer
+  using ConstPtr = std::shared_ptr<const RayCaster>; ///< shared pointer to const
+  /** Unit ray directions, aligned for Eigen. */
   using Directions = std::vector<Eigen::Vector3f, Eigen::aligned_allocator<Eigen::Vector3f>>;
 
   /** Default sphere radius of a cloud's points, as a multiple of their median spacing. */
@@ -83,6 +86,7 @@ public:
    * caster or a zero direction. Safe to call from many threads. */
   void crossings(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
                  std::vector<Crossing>& out) const;
+  /** Surfaces nearer than this times (distance + diagonal) along a ray count as one crossing. */
   static constexpr float kCrossingGap = 1e-5f;
 
 private:

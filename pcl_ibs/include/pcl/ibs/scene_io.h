@@ -1,7 +1,10 @@
 #pragma once
-// Reading scenes from disk: labelled point clouds (.pcd/.ply) and JSON scene files that place
-// meshes and clouds. Every failure is a SceneError with a one-line message naming the file, so
-// the CLI can print what() as-is.
+/**
+ * \file scene_io.h
+ * Reading scenes from disk: labelled point clouds (.pcd/.ply) and JSON scene files that place
+ * meshes and clouds. Every failure is a SceneError with a one-line message naming the file, so
+ * the CLI can print what() as-is.
+ */
 #include <pcl/ibs/scene.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -14,13 +17,14 @@
 namespace pcl {
 namespace ibs {
 
-/** A scene could not be read or is unusable. what() is one user-facing line naming the file. */
+/** \brief A scene could not be read or is unusable. what() is one user-facing line naming the
+ * file. */
 class SceneError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
 
-/** How the label field of a labelled cloud maps to objects. */
+/** \brief How the label field of a labelled cloud maps to objects. */
 enum class LabelScheme {
   /** Every distinct label value is one object, label kept as it is. */
   AsIs,
@@ -29,15 +33,16 @@ enum class LabelScheme {
   MOSD
 };
 
+/** \brief How loadScene reads a cloud's labels and units. */
 struct SceneLoadOptions {
-  LabelScheme label_scheme = LabelScheme::AsIs;
+  LabelScheme label_scheme = LabelScheme::AsIs; ///< labels as they are, or mOSD's
   /** Metres per unit of a .pcd/.ply scene's coordinates (0.001 for a scan in millimetres);
    * applied at load, so everything after works in metres. JSON scenes state their own "unit";
    * giving both is an error. */
   float cloud_unit = 1.0f;
 };
 
-/** Load a scene.
+/** \brief Load a scene.
  *
  * - `.pcd` / `.ply` point cloud with a `label` field: one object per distinct label (after
  *   options.label_scheme), named "label_<n>", sorted by label; non-finite points dropped.
@@ -48,12 +53,15 @@ struct SceneLoadOptions {
  *   object has exactly one of mesh (.obj, .ply, .stl) or cloud (.pcd, .ply; labels ignored);
  *   labels are 1..N in file order; coordinates are transformed, then multiplied by unit.
  *
+ * \param path the scene file
+ * \param options label scheme and unit of a cloud
+ * \return the scene, in metres
  * \throws SceneError on any problem (missing file, bad type, malformed JSON, empty mesh,
  * all-NaN cloud, duplicate names, ...).
  */
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
-/** A labelled scan as the sensor gave it: loadScene's objects lose the pixel grid (finite points
+/** \brief A labelled scan as the sensor gave it: loadScene's objects lose the pixel grid (finite points
  * only), but the seen surface of an object (its neighbouring pixels joined) and the free space
  * in front of it (what lies between the sensor and a seen point) need it. */
 struct OrganizedScan {
@@ -63,24 +71,33 @@ struct OrganizedScan {
   /** Per pixel, its object's label after the label scheme (as loadScene labels objects);
    * 0 for a pixel of no object (NaN, or dropped by the scheme). */
   std::vector<std::uint32_t> labels;
-  std::string source;
+  std::string source; ///< the file it was read from
 };
 
-/** Reads a labelled, organized .pcd/.ply cloud (height > 1) keeping its grid.
+/** \brief Reads a labelled, organized .pcd/.ply cloud (height > 1) keeping its grid.
+ * \param path the cloud file
+ * \param options label scheme and unit
+ * \return every pixel and its label
  * \throws SceneError (one line) as loadScene, and for an unorganized cloud or one without a
  * label field. */
 OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions& options = {});
 
-/** True for a file loadMesh reads: .obj, .stl, or a .ply whose header declares faces (a .ply
- * of vertices only is a cloud). */
+/** \brief Whether loadMesh reads the file.
+ * \param path a file name (a .ply's header is read)
+ * \return true for .obj, .stl, or a .ply whose header declares faces (a .ply of vertices only is
+ * a cloud) */
 bool isMeshFile(const std::string& path);
 
-/** Load one mesh file (.obj, .ply, .stl) as a scene's mesh object would be: coincident
- * vertices welded, faces of fewer than 3 vertices dropped, in file units.
+/** \brief Load one mesh file (.obj, .ply, .stl) as a scene's mesh object would be.
+ * \param path the mesh file
+ * \return the mesh, coincident vertices welded, faces of fewer than 3 vertices dropped, in file
+ * units
  * \throws SceneError on a missing or unreadable file or an empty mesh. */
 pcl::PolygonMesh::Ptr loadMesh(const std::string& path);
 
-/** \throws SceneError if the scene has fewer than two objects (the IBS needs at least two). */
+/** \brief Checks a scene has an IBS to compute.
+ * \param scene the scene
+ * \throws SceneError if the scene has fewer than two objects (the IBS needs at least two). */
 void requireAtLeastTwoObjects(const Scene& scene);
 
 } // namespace ibs

@@ -1,6 +1,9 @@
 #pragma once
-// Disjoint sets with path halving and union by size (core: Betti numbers, facet merging;
-// analysis: merging the communities of a scene hierarchy).
+/**
+ * \file union_find.h
+ * Disjoint sets with path halving and union by size (core: Betti numbers, facet merging;
+ * analysis: merging the communities of a scene hierarchy).
+ */
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -9,11 +12,15 @@ namespace pcl {
 namespace ibs {
 namespace detail {
 
+/** \brief Disjoint sets of the elements 0..n-1. */
 class UnionFind {
 public:
+  /** \brief n singleton sets. \param n number of elements */
   explicit UnionFind(std::size_t n) : parent_(n), size_(n, 1) {
     std::iota(parent_.begin(), parent_.end(), std::uint32_t{0});
   }
+  /** \brief The representative of x's set (halving the path to it).
+   * \param x an element \return its set's representative */
   std::uint32_t find(std::uint32_t x) {
     while (parent_[x] != x) {
       parent_[x] = parent_[parent_[x]];
@@ -33,6 +40,7 @@ public:
     size_[a] += size_[b];
     return true;
   }
+  /** \brief Number of elements. \return n */
   std::size_t size() const { return parent_.size(); }
 
 private:

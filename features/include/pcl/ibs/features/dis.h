@@ -37,6 +37,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief Which point of each object DIS measures from. */
 enum class DISReferencePoint {
   BoundingBoxCentre, ///< centre of the up-aligned axis-aligned bounding box (default)
   Centroid           ///< mean of the finite points
@@ -52,10 +53,10 @@ Eigen::Matrix3f upAlignedFrame(const Eigen::Vector3f& up);
 template <typename PointInT>
 class DISEstimation : public WholeSetFeature<PointInT, DISSignature2> {
 public:
-  using Ptr = std::shared_ptr<DISEstimation<PointInT>>;
-  using ConstPtr = std::shared_ptr<const DISEstimation<PointInT>>;
-  using PointCloudOut = typename WholeSetFeature<PointInT, DISSignature2>::PointCloudOut;
-  using Cloud = pcl::PointCloud<PointInT>;
+  using Ptr = std::shared_ptr<DISEstimation<PointInT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const DISEstimation<PointInT>>; ///< shared pointer to const
+  using PointCloudOut = typename WholeSetFeature<PointInT, DISSignature2>::PointCloudOut; ///< the output cloud type
+  using Cloud = pcl::PointCloud<PointInT>; ///< an object's points
 
   DISEstimation() { this->feature_name_ = "DISEstimation"; }
 
@@ -69,11 +70,16 @@ public:
   }
   /** Scene up axis (default +z); normalised on use. A zero or non-finite axis is bad input. */
   void setUpAxis(const Eigen::Vector3f& up) { up_ = up; }
+  /** \brief The value set by setUpAxis. \return it */
   const Eigen::Vector3f& getUpAxis() const { return up_; }
+  /** \brief The point of each object measured from. \param r bounding-box centre (default) or
+   * centroid */
   void setReferencePoint(DISReferencePoint r) { reference_ = r; }
+  /** \brief The value set by setReferencePoint. \return it */
   DISReferencePoint getReferencePoint() const { return reference_; }
 
 protected:
+  /** \brief Checks the inputs before computing (pcl::Feature). \return false, with a reason, when they cannot be described */
   bool initCompute() override;
   /** NaN if an object has no finite point. */
   void computeSignature(DISSignature2& signature) override;

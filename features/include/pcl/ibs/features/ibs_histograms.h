@@ -34,6 +34,7 @@ namespace ibs {
 
 /** Thesis 3.4.3: 10 bins for both the direction and the distance histogram. */
 constexpr int kDirectionBins = IBSDirectionSignature10::descriptorSize();
+/** \brief Bins of the distance histogram (thesis 3.4.3). */
 constexpr int kDistanceBins = IBSDistanceSignature10::descriptorSize();
 
 namespace detail {
@@ -55,18 +56,20 @@ bool normaliseCounts(const std::vector<std::size_t>& counts, std::size_t used, f
 template <typename PointInT>
 class IBSDirectionEstimation : public WholeSetFeature<PointInT, IBSDirectionSignature10> {
 public:
-  using Ptr = std::shared_ptr<IBSDirectionEstimation<PointInT>>;
-  using ConstPtr = std::shared_ptr<const IBSDirectionEstimation<PointInT>>;
-  using PointCloudOut = typename WholeSetFeature<PointInT, IBSDirectionSignature10>::PointCloudOut;
+  using Ptr = std::shared_ptr<IBSDirectionEstimation<PointInT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const IBSDirectionEstimation<PointInT>>; ///< shared pointer to const
+  using PointCloudOut = typename WholeSetFeature<PointInT, IBSDirectionSignature10>::PointCloudOut; ///< the output cloud type
 
   IBSDirectionEstimation() { this->feature_name_ = "IBSDirectionEstimation"; }
 
   /** Scene up axis (default +z, as the thesis assumes); normalised on use. A zero or non-finite
    * axis is bad input (empty output). */
   void setUpAxis(const Eigen::Vector3f& up) { up_ = up; }
+  /** \brief The value set by setUpAxis. \return it */
   const Eigen::Vector3f& getUpAxis() const { return up_; }
 
 protected:
+  /** \brief Checks the inputs before computing (pcl::Feature). \return false, with a reason, when they cannot be described */
   bool initCompute() override;
   /** NaN if no sample has a usable normal. */
   void computeSignature(IBSDirectionSignature10& signature) override;
@@ -87,9 +90,9 @@ private:
 template <typename PointInT>
 class IBSDistanceEstimation : public WholeSetFeature<PointInT, IBSDistanceSignature10> {
 public:
-  using Ptr = std::shared_ptr<IBSDistanceEstimation<PointInT>>;
-  using ConstPtr = std::shared_ptr<const IBSDistanceEstimation<PointInT>>;
-  using PointCloudOut = typename WholeSetFeature<PointInT, IBSDistanceSignature10>::PointCloudOut;
+  using Ptr = std::shared_ptr<IBSDistanceEstimation<PointInT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const IBSDistanceEstimation<PointInT>>; ///< shared pointer to const
+  using PointCloudOut = typename WholeSetFeature<PointInT, IBSDistanceSignature10>::PointCloudOut; ///< the output cloud type
 
   IBSDistanceEstimation() { this->feature_name_ = "IBSDistanceEstimation"; }
 
@@ -97,9 +100,11 @@ public:
   void setDiagonal(float diagonal) { max_distance_ = 0.5f * diagonal; }
   /** The range's upper end directly. Unset, zero or non-finite is bad input (empty output). */
   void setMaxDistance(float max_distance) { max_distance_ = max_distance; }
+  /** \brief The value set by setMaxDistance. \return it */
   float getMaxDistance() const { return max_distance_; }
 
 protected:
+  /** \brief Checks the inputs before computing (pcl::Feature). \return false, with a reason, when they cannot be described */
   bool initCompute() override;
   /** NaN if no sample has a finite, non-negative distance. */
   void computeSignature(IBSDistanceSignature10& signature) override;

@@ -68,12 +68,13 @@ constexpr int kShapeSubdivisions = 5;
 
 namespace detail {
 
+/** \brief 4-float vectors, aligned for Eigen. */
 using AlignedVector4fs = std::vector<Eigen::Vector4f, Eigen::aligned_allocator<Eigen::Vector4f>>;
 
 /** Positions (w = 0) and normals (w = 0) packed for the pair loop. */
 struct PackedSamples {
-  AlignedVector4fs points;
-  AlignedVector4fs normals;
+  AlignedVector4fs points;  ///< positions, w = 0
+  AlignedVector4fs normals; ///< unit normals, w = 0
   std::vector<char> finite; ///< 0 when the point or its normal is not finite
 };
 
@@ -116,19 +117,21 @@ int pfhBin(float f1, float f2, float f3, int b);
  */
 class IBSShapeHistogramEstimation : public pcl::Feature<IBSSample, pcl::PFHSignature125> {
 public:
-  using Ptr = std::shared_ptr<IBSShapeHistogramEstimation>;
-  using ConstPtr = std::shared_ptr<const IBSShapeHistogramEstimation>;
-  using PointCloudOut = pcl::Feature<IBSSample, pcl::PFHSignature125>::PointCloudOut;
+  using Ptr = std::shared_ptr<IBSShapeHistogramEstimation>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const IBSShapeHistogramEstimation>; ///< shared pointer to const
+  using PointCloudOut = pcl::Feature<IBSSample, pcl::PFHSignature125>::PointCloudOut; ///< the output cloud type
 
   IBSShapeHistogramEstimation();
 
   /** Threads for the pair loop; 0 (default) = std::thread::hardware_concurrency(). */
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
+  /** \brief The value set by setNumberOfThreads. \return it */
   unsigned getNumberOfThreads() const { return threads_; }
 
 protected:
   /** PCLBase's checks plus a non-empty input; no search structure is built. */
   bool initCompute() override;
+  /** \brief Computes the signatures (pcl::Feature). \param output the signatures */
   void computeFeature(PointCloudOut& output) override;
 
 private:
@@ -145,14 +148,15 @@ private:
 template <typename PointInT>
 class IBSShapeEstimation : public WholeSetFeature<PointInT, IBSShapeSignature250> {
 public:
-  using Ptr = std::shared_ptr<IBSShapeEstimation<PointInT>>;
-  using ConstPtr = std::shared_ptr<const IBSShapeEstimation<PointInT>>;
-  using PointCloudOut = typename WholeSetFeature<PointInT, IBSShapeSignature250>::PointCloudOut;
+  using Ptr = std::shared_ptr<IBSShapeEstimation<PointInT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const IBSShapeEstimation<PointInT>>; ///< shared pointer to const
+  using PointCloudOut = typename WholeSetFeature<PointInT, IBSShapeSignature250>::PointCloudOut; ///< the output cloud type
 
   IBSShapeEstimation() { this->feature_name_ = "IBSShapeEstimation"; }
 
   /** Threads for the pair loop; 0 (default) = std::thread::hardware_concurrency(). */
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
+  /** \brief The value set by setNumberOfThreads. \return it */
   unsigned getNumberOfThreads() const { return threads_; }
 
   /** The per-sample histograms of the last compute (row-major, samples x 125, in indices

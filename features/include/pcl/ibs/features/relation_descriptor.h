@@ -53,6 +53,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The feature sets of thesis table 4.2 and the benchmark's additions. */
 enum class FeatureSet { P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN };
 
 /** Every feature set, in the order above. */
@@ -63,6 +64,7 @@ const char* toString(FeatureSet set);
 /** Inverse of toString (case-insensitive; "PDDb" as the thesis's table spells it works too). */
 bool parseFeatureSet(const std::string& name, FeatureSet& set);
 
+/** \brief The relation descriptor of an ordered pair as plain vectors, part by part. */
 struct RelationDescriptor {
   std::uint32_t reference = 0;   ///< object a: the relation is of a with respect to b
   std::uint32_t other = 0;       ///< object b
@@ -93,9 +95,11 @@ std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
 /** Where a feature set lies in a RelationSignature274: histogram[offset, offset + size); offset
  * -1 for the sets that are not in the signature (BOX, DISN, PDDBN), with their size. */
 struct FeatureSetSlice {
-  int offset;
-  int size;
+  int offset; ///< first value, -1 when not in the signature
+  int size;   ///< number of values
 };
+/** \brief Where a feature set lies in RelationSignature274.
+ * \param set the feature set \return its offset and size */
 FeatureSetSlice featureSetSlice(FeatureSet set);
 
 /** Length of concatenate(d, set) for the thesis's bin counts (b = 5, 10, 10). */
@@ -139,16 +143,19 @@ bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vec
  */
 class RelationDescriptorEstimation : public WholeSetFeature<IBSSample, RelationSignature274> {
 public:
-  using Ptr = std::shared_ptr<RelationDescriptorEstimation>;
-  using ConstPtr = std::shared_ptr<const RelationDescriptorEstimation>;
-  using SampleCloud = pcl::PointCloud<IBSSample>;
-  using ObjectCloud = pcl::PointCloud<pcl::PointXYZ>;
-  using PointCloudOut = WholeSetFeature<IBSSample, RelationSignature274>::PointCloudOut;
+  using Ptr = std::shared_ptr<RelationDescriptorEstimation>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const RelationDescriptorEstimation>; ///< shared pointer to const
+  using SampleCloud = pcl::PointCloud<IBSSample>;     ///< the importance samples (input)
+  using ObjectCloud = pcl::PointCloud<pcl::PointXYZ>; ///< an object's points
+  using PointCloudOut = WholeSetFeature<IBSSample, RelationSignature274>::PointCloudOut; ///< the output cloud type
   using WholeSetFeature<IBSSample, RelationSignature274>::compute;
 
   RelationDescriptorEstimation() { feature_name_ = "RelationDescriptorEstimation"; }
 
+  /** \brief The IBS the samples were drawn from (for the Betti numbers). \param ibs the IBS */
   void setIBS(const std::shared_ptr<const IBSMesh>& ibs) { ibs_ = ibs; }
+  /** \brief The two objects (for DIS and the distance range).
+   * \param reference object a \param other object b */
   void setObjects(const ObjectCloud::ConstPtr& reference, const ObjectCloud::ConstPtr& other) {
     reference_cloud_ = reference;
     other_cloud_ = other;
@@ -163,9 +170,13 @@ public:
   /** Bounding-box diagonal for the distance range; overrides the one from setObjects. */
   void setDiagonal(float diagonal) { diagonal_ = diagonal; }
 
+  /** \brief The part estimator, to set its parameters. \return the shape estimator */
   IBSShapeEstimation<IBSSample>& shapeEstimator() { return shape_; }
+  /** \brief The part estimator, to set its parameters. \return the direction estimator */
   IBSDirectionEstimation<IBSSample>& directionEstimator() { return direction_; }
+  /** \brief The part estimator, to set its parameters. \return the distance estimator */
   IBSDistanceEstimation<IBSSample>& distanceEstimator() { return distance_; }
+  /** \brief The part estimator, to set its parameters. \return the DIS estimator */
   DISEstimation<pcl::PointXYZ>& disEstimator() { return dis_; }
 
   /**

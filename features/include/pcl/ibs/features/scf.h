@@ -32,12 +32,15 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The shape coverage feature (thesis 6.3) of every input point, as a pcl::Feature:
+ * 2B x 2B rays from the point, their volume diameter function and its spherical harmonics.
+ * \tparam PointInT the query points' type \tparam PointOutT SCFSignature or any 10-float type */
 template <typename PointInT, typename PointOutT = SCFSignature>
 class SCFEstimation : public pcl::Feature<PointInT, PointOutT> {
 public:
-  using Ptr = std::shared_ptr<SCFEstimation<PointInT, PointOutT>>;
-  using ConstPtr = std::shared_ptr<const SCFEstimation<PointInT, PointOutT>>;
-  using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut;
+  using Ptr = std::shared_ptr<SCFEstimation<PointInT, PointOutT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const SCFEstimation<PointInT, PointOutT>>; ///< shared pointer to const
+  using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut; ///< the output cloud type
 
   SCFEstimation() { this->feature_name_ = "SCFEstimation"; }
 
@@ -53,12 +56,15 @@ public:
 
   /** B of the 2B x 2B ray grid (default 10: 400 rays per point). */
   void setBandwidth(int bandwidth) { parameters_.bandwidth = bandwidth; }
+  /** \brief The value set by setBandwidth. \return it */
   int getBandwidth() const { return parameters_.bandwidth; }
   /** L: degrees l < L (0, the default: 4 for PoleMagnitudes, 10 for DegreeEnergies). */
   void setDegrees(int degrees) { parameters_.degrees = degrees; }
+  /** \brief The value set by setDegrees. \return it */
   int getDegrees() const { return parameters_.degrees; }
   /** PoleMagnitudes (the thesis, default) or the rotation-invariant DegreeEnergies. */
   void setVariant(SCFVariant variant) { parameters_.variant = variant; }
+  /** \brief The value set by setVariant. \return it */
   SCFVariant getVariant() const { return parameters_.variant; }
   /** The pole of the ray grid (default +z; the scene's up for PoleMagnitudes' invariance). */
   void setPoleAxis(const Eigen::Vector3f& pole) { parameters_.pole = pole; }
@@ -79,6 +85,7 @@ protected:
 
   /** PCLBase's checks, the objects and the parameters; no search structure is built. */
   bool initCompute() override;
+  /** \brief Computes the signatures (pcl::Feature). \param output the signatures */
   void computeFeature(PointCloudOut& output) override;
 
 private:

@@ -33,15 +33,17 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief Which SCF values: the thesis's |a_lm|, or rotation-invariant degree energies. */
 enum class SCFVariant { PoleMagnitudes, DegreeEnergies };
 
+/** \brief Parameters of the shape coverage feature (thesis 6.3). */
 struct SCFParameters {
   /** B of the 2B x 2B ray grid (thesis: 10, 400 rays). */
   int bandwidth = 10;
   /** L: degrees l < L. 0 picks the variant's default: 4 for PoleMagnitudes (thesis, 10 values),
    * 10 for DegreeEnergies (10 values); at most bandwidth. */
   int degrees = 0;
-  SCFVariant variant = SCFVariant::PoleMagnitudes;
+  SCFVariant variant = SCFVariant::PoleMagnitudes; ///< the thesis's
   /** The pole (theta = 0) of the ray grid, e.g. the scene's up; need not be unit. */
   Eigen::Vector3f pole = Eigen::Vector3f::UnitZ();
   /** 0: all cores. */
@@ -61,18 +63,21 @@ enum class SCFPointStatus : std::uint8_t {
 
 /** Milliseconds of the last compute: casting rays, the harmonic transform, and both. */
 struct SCFTimings {
-  double cast_ms = 0.0;
-  double transform_ms = 0.0;
-  double total_ms = 0.0;
+  double cast_ms = 0.0;      ///< casting rays
+  double transform_ms = 0.0; ///< the harmonic transform
+  double total_ms = 0.0;     ///< both
 };
 
+/** \brief The SCF of query points around an object (the core SCFEstimation runs). */
 class ShapeCoverage {
 public:
+  /** Query points, aligned for Eigen. */
   using Points = std::vector<Eigen::Vector3f, Eigen::aligned_allocator<Eigen::Vector3f>>;
 
   /** False (getLastError) on an invalid parameter: bandwidth < 1, degrees > bandwidth, a
    * degrees count whose signature would be empty, or a zero pole. */
   bool setParameters(const SCFParameters& parameters);
+  /** \brief The value set by setParameters. \return it */
   const SCFParameters& getParameters() const { return parameters_; }
   /** The objects the rays hit (the nearest hit over all of them counts). Not owned. */
   void setObjects(std::vector<RayCaster::ConstPtr> objects) { objects_ = std::move(objects); }
@@ -87,7 +92,9 @@ public:
   bool compute(const Points& points, Eigen::MatrixXf& signatures,
                std::vector<SCFPointStatus>* status = nullptr);
 
+  /** \brief Timings of the last compute. \return milliseconds */
   const SCFTimings& getTimings() const { return timings_; }
+  /** \brief Why the last call failed. \return one line */
   const std::string& getLastError() const { return error_; }
 
 private:

@@ -40,24 +40,30 @@ namespace ibs {
 /** Whole-set IBS shape descriptor (thesis 3.4.3, b = 5): per-bin mean, then per-bin population
  * std, of the samples' 125-bin pair-feature histograms. */
 struct IBSShapeSignature250 {
-  float histogram[250] = {0.f};
+  float histogram[250] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 250; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const IBSShapeSignature250& p);
 };
 
 /** IBS direction histogram (thesis 3.4.3): 10 bins over [0, pi] of angle(normal toward the
  * reference object, up); sums to 1. */
 struct IBSDirectionSignature10 {
-  float histogram[10] = {0.f};
+  float histogram[10] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 10; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const IBSDirectionSignature10& p);
 };
 
 /** IBS distance histogram (thesis 3.4.3): 10 bins over [0, 0.5 x the objects' bounding-box
  * diagonal) of the samples' distance to the objects; sums to 1. */
 struct IBSDistanceSignature10 {
-  float histogram[10] = {0.f};
+  float histogram[10] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 10; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const IBSDistanceSignature10& p);
 };
 
@@ -66,8 +72,10 @@ struct IBSDistanceSignature10 {
  * signature's so that generic code (PCL's DefaultFeatureRepresentation, WholeSetFeature) treats
  * all descriptors alike. */
 struct DISSignature2 {
-  float histogram[2] = {0.f};
+  float histogram[2] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 2; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const DISSignature2& p);
 };
 
@@ -75,26 +83,30 @@ struct DISSignature2 {
  * thesis's |a_lm|, 0 <= m <= l < 4, at l (l + 1) / 2 + m, or with SCFVariant::DegreeEnergies the
  * energies of degrees l < 10. Dimensionless (a ratio of distances). */
 struct SCFSignature {
-  float histogram[10] = {0.f};
+  float histogram[10] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 10; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const SCFSignature& p);
 };
 
 /** The full relation descriptor of an object pair (layout in the file comment). */
 struct RelationSignature274 {
-  static constexpr int kShapeOffset = 0;
-  static constexpr int kShapeSize = IBSShapeSignature250::descriptorSize();
-  static constexpr int kDirectionOffset = kShapeOffset + kShapeSize;
-  static constexpr int kDirectionSize = IBSDirectionSignature10::descriptorSize();
-  static constexpr int kDistanceOffset = kDirectionOffset + kDirectionSize;
-  static constexpr int kDistanceSize = IBSDistanceSignature10::descriptorSize();
-  static constexpr int kBettiOffset = kDistanceOffset + kDistanceSize;
-  static constexpr int kBettiSize = 2;
-  static constexpr int kDISOffset = kBettiOffset + kBettiSize;
-  static constexpr int kDISSize = DISSignature2::descriptorSize();
+  static constexpr int kShapeOffset = 0; ///< where the shape part starts
+  static constexpr int kShapeSize = IBSShapeSignature250::descriptorSize(); ///< its length
+  static constexpr int kDirectionOffset = kShapeOffset + kShapeSize; ///< the direction part
+  static constexpr int kDirectionSize = IBSDirectionSignature10::descriptorSize(); ///< its length
+  static constexpr int kDistanceOffset = kDirectionOffset + kDirectionSize; ///< the distance part
+  static constexpr int kDistanceSize = IBSDistanceSignature10::descriptorSize(); ///< its length
+  static constexpr int kBettiOffset = kDistanceOffset + kDistanceSize; ///< b1, b2
+  static constexpr int kBettiSize = 2;                                 ///< their count
+  static constexpr int kDISOffset = kBettiOffset + kBettiSize;         ///< the DIS part
+  static constexpr int kDISSize = DISSignature2::descriptorSize();     ///< its length
 
-  float histogram[274] = {0.f};
+  float histogram[274] = {0.f}; ///< the values
+  /** \brief Number of values (PCL's feature representation). \return the histogram's length */
   static constexpr int descriptorSize() { return 274; }
+  /** \brief Prints the values. \param os the stream \param p the signature \return os */
   friend std::ostream& operator<<(std::ostream& os, const RelationSignature274& p);
 };
 static_assert(RelationSignature274::kDISOffset + RelationSignature274::kDISSize ==

@@ -27,20 +27,27 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The spherical harmonic transform of functions on the Driscoll-Healy grid, as one
+ * precomputed matrix. */
 class SphericalHarmonicTransform {
 public:
+  /** Grid directions, aligned for Eigen. */
   using Directions = std::vector<Eigen::Vector3f, Eigen::aligned_allocator<Eigen::Vector3f>>;
 
   /** Bandwidth B >= 1 (a 2B x 2B grid), degrees l < L with 1 <= L <= B. Invalid values are
    * clamped into range; check getBandwidth / getDegrees. */
   SphericalHarmonicTransform(int bandwidth, int degrees);
 
+  /** \brief B of the 2B x 2B grid. \return B */
   int getBandwidth() const { return bandwidth_; }
+  /** \brief L: degrees l < L are computed. \return L */
   int getDegrees() const { return degrees_; }
   /** 4 B^2. */
   int numberOfSamples() const { return 4 * bandwidth_ * bandwidth_; }
   /** L (L + 1) / 2: the pairs (l, m) with 0 <= m <= l < L; (l, m) is at l (l + 1) / 2 + m. */
   int numberOfCoefficients() const { return degrees_ * (degrees_ + 1) / 2; }
+  /** \brief Where a_lm is among the coefficients.
+   * \param l degree \param m order, 0 <= m <= l \return its index */
   static int coefficientIndex(int l, int m) { return l * (l + 1) / 2 + m; }
 
   /** The unit sample directions, pole = +z, in sample order. */

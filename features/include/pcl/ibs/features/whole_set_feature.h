@@ -22,10 +22,12 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief A pcl::Feature that describes its whole input (indices) as one output point, as
+ * pcl::VFHEstimation does. \tparam PointInT input type \tparam PointOutT signature type */
 template <typename PointInT, typename PointOutT>
 class WholeSetFeature : public pcl::Feature<PointInT, PointOutT> {
 public:
-  using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut;
+  using PointCloudOut = typename pcl::Feature<PointInT, PointOutT>::PointCloudOut; ///< the output cloud type
 
   /** One point describing input[indices] (or empty output on bad input; see the file comment).
    * Hides pcl::Feature::compute, as VFHEstimation::compute does, so that the output is not first

@@ -55,10 +55,12 @@ protected:
   using pcl::FilterIndices<PointT>::getClassName;
 
 public:
-  using Ptr = std::shared_ptr<CloudThinning<PointT>>;
-  using ConstPtr = std::shared_ptr<const CloudThinning<PointT>>;
-  using PointCloud = pcl::PointCloud<PointT>;
+  using Ptr = std::shared_ptr<CloudThinning<PointT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const CloudThinning<PointT>>; ///< shared pointer to const
+  using PointCloud = pcl::PointCloud<PointT>; ///< input and output cloud type
 
+  /** \brief A thinning filter. \param extract_removed_indices keep the indices it removes, as
+   * pcl::FilterIndices does */
   explicit CloudThinning(bool extract_removed_indices = false)
       : pcl::FilterIndices<PointT>(extract_removed_indices) {
     filter_name_ = "CloudThinning";
@@ -69,6 +71,7 @@ public:
     spacing_ = leaf;
     use_spacing_ = true;
   }
+  /** \brief The value set by setSpacing. \return it */
   float getSpacing() const { return spacing_; }
 
   /** Aim for n points (within about 5%; all finite points if there are fewer); overrides an
@@ -77,10 +80,12 @@ public:
     target_samples_ = n;
     use_spacing_ = false;
   }
+  /** \brief The value set by setTargetSamples. \return it */
   std::size_t getTargetSamples() const { return target_samples_; }
 
   /** Minimum distance between output points as a fraction of the leaf; 0 disables the pass. */
   void setMinSeparationRatio(float ratio) { min_separation_ratio_ = ratio; }
+  /** \brief The value set by setMinSeparationRatio. \return it */
   float getMinSeparationRatio() const { return min_separation_ratio_; }
 
   /** The leaf used by the last successful filter() call (0 if every finite point was kept). */

@@ -77,10 +77,10 @@ namespace ibs {
  */
 class IBSImportanceSampling {
 public:
-  using Ptr = std::shared_ptr<IBSImportanceSampling>;
-  using ConstPtr = std::shared_ptr<const IBSImportanceSampling>;
-  using SampleCloud = pcl::PointCloud<pcl::PointXYZL>;
-  using OutputCloud = pcl::PointCloud<IBSSample>;
+  using Ptr = std::shared_ptr<IBSImportanceSampling>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const IBSImportanceSampling>; ///< shared pointer to const
+  using SampleCloud = pcl::PointCloud<pcl::PointXYZL>; ///< the IBS's labelled samples
+  using OutputCloud = pcl::PointCloud<IBSSample>;      ///< the importance samples
 
   /** More samples than this is refused (about 2.4 GB of IBSSample): a typo, not a job. */
   static constexpr std::size_t kMaxSamples = 50000000;
@@ -88,7 +88,9 @@ public:
   /** One triangle of the last filter() call, with the terms of its weight. */
   struct WeightedTriangle {
     std::size_t polygon = 0;            ///< index into the IBS polygons
-    Eigen::Vector3f v0, v1, v2;         ///< corners (fan: polygon vertices 0, i, i + 1)
+    Eigen::Vector3f v0;                 ///< corner (fan: polygon vertex 0)
+    Eigen::Vector3f v1;                 ///< corner (fan: polygon vertex i)
+    Eigen::Vector3f v2;                 ///< corner (fan: polygon vertex i + 1)
     Eigen::Vector3f normal;             ///< unit, toward the reference object (0 if none)
     std::uint32_t label_b = 0;          ///< the polygon's other object
     std::uint32_t reference_sample = 0; ///< index of s_a in the samples
@@ -108,11 +110,13 @@ public:
   void setInputIBS(const std::shared_ptr<const IBSMesh>& ibs) { ibs_ = ibs; }
   /** The IBS to sample, copied (convenient with InteractionBisectorSurface::getIBS()). */
   void setInputIBS(const IBSMesh& ibs) { ibs_ = std::make_shared<const IBSMesh>(ibs); }
+  /** \brief The value set by setInputIBS. \return it */
   const std::shared_ptr<const IBSMesh>& getInputIBS() const { return ibs_; }
 
   /** The samples the IBS was computed from (InteractionBisectorSurface::getSamples(), which
    * includes refinement's additions): IBSPolygon::sample_a / sample_b index into them. */
   void setInputSamples(const SampleCloud::ConstPtr& samples) { samples_ = samples; }
+  /** \brief The value set by setInputSamples. \return it */
   const SampleCloud::ConstPtr& getInputSamples() const { return samples_; }
 
   /** Label of the reference object a: samples' normals point toward it. Required. */
@@ -120,7 +124,9 @@ public:
     reference_ = label_a;
     has_reference_ = true;
   }
+  /** \brief The value set by setReferenceObject. \return it */
   std::uint32_t getReferenceObject() const { return reference_; }
+  /** \brief Whether setReferenceObject was called. \return true once it was */
   bool hasReferenceObject() const { return has_reference_; }
 
   /** Restrict to IBS(a, b). Without it, every polygon between a and any other object. */
@@ -128,31 +134,39 @@ public:
     other_ = label_b;
     has_other_ = true;
   }
+  /** \brief Back to sampling the reference's IBS with every other object. */
   void clearOtherObject() { has_other_ = false; }
+  /** \brief The value set by setOtherObject. \return it */
   std::uint32_t getOtherObject() const { return other_; }
+  /** \brief Whether an other object is set. \return true after setOtherObject */
   bool hasOtherObject() const { return has_other_; }
 
   /** d_diag of eq. 3.3 (D = d_diag / 2). 0 (default): the diagonal of the axis-aligned bounding
    * box of all input samples, i.e. of the whole scene, every object included. */
   void setSceneDiagonal(float diagonal) { scene_diagonal_ = diagonal; }
+  /** \brief The value set by setSceneDiagonal. \return it */
   float getSceneDiagonal() const { return scene_diagonal_; }
   /** The d_diag the last successful filter() used. */
   float getEffectiveSceneDiagonal() const { return effective_diagonal_; }
 
   /** Exponent n of eq. 3.3 (thesis: 20); must be finite and >= 0 (0: no distance falloff). */
   void setExponent(float n) { exponent_ = n; }
+  /** \brief The value set by setExponent. \return it */
   float getExponent() const { return exponent_; }
 
   /** Angle (degrees) at which W_angle of eq. 3.2 reaches 0 (thesis: 45); in (0, 90]. */
   void setMaxAngle(float degrees) { max_angle_ = degrees; }
+  /** \brief The value set by setMaxAngle. \return it */
   float getMaxAngle() const { return max_angle_; }
 
   /** N: exactly this many samples are drawn (default 200, the thesis's count per IBS in 6.3). */
   void setTargetSamples(std::size_t n) { target_samples_ = n; }
+  /** \brief The value set by setTargetSamples. \return it */
   std::size_t getTargetSamples() const { return target_samples_; }
 
   /** Seed of the std::mt19937 behind the allocation offset and the in-triangle positions. */
   void setSeed(unsigned seed) { seed_ = seed; }
+  /** \brief The value set by setSeed. \return it */
   unsigned getSeed() const { return seed_; }
 
   /** Draw the samples. False (after PCL_ERROR) with out empty on missing or inconsistent input,

@@ -23,10 +23,12 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief Inside a mesh or not, by Embree rays and a majority vote (winding numbers on
+ * consistently wound meshes, parity otherwise). */
 class MeshInsideTest {
 public:
-  using Ptr = std::shared_ptr<MeshInsideTest>;
-  using ConstPtr = std::shared_ptr<const MeshInsideTest>;
+  using Ptr = std::shared_ptr<MeshInsideTest>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const MeshInsideTest>; ///< shared pointer to const
 
   /** Rays per point, odd so the vote has a majority. */
   static constexpr int kRays = 5;
@@ -38,6 +40,7 @@ public:
    * of range). An open mesh is accepted: it has no inside, so isInside() is false everywhere. */
   bool setMesh(const pcl::PolygonMesh& mesh);
 
+  /** \brief The closure setMesh found. \return the mesh's closure analysis */
   const MeshClosure& getClosure() const { return closure_; }
   /** The mesh bounds a solid (MeshClosure::closed()). */
   bool isClosed() const { return closure_.closed(); }
@@ -46,12 +49,14 @@ public:
    * pole) as a solid too, by parity (default false: closed meshes only). A mesh with a boundary
    * edge still has no inside. */
   void setAcceptNonManifold(bool accept) { accept_nonmanifold_ = accept; }
+  /** \brief The value set by setAcceptNonManifold. \return it */
   bool getAcceptNonManifold() const { return accept_nonmanifold_; }
   /** Give a mesh that is not watertight (a boundary edge; or non-manifold edges, unless
    * accepted above) the inside its generalized winding number bounds (WindingNumber: |w| > 1/2)
    * instead of none (default false). Rays cannot do it: along a ray that leaves through a hole
    * the crossings miscount. Watertight meshes keep the rays, which are faster. */
   void setOpenMeshesByWindingNumber(bool use) { open_by_winding_ = use; }
+  /** \brief The value set by setOpenMeshesByWindingNumber. \return it */
   bool getOpenMeshesByWindingNumber() const { return open_by_winding_; }
   /** isInside() can answer true: the mesh is closed, watertight and accepted as above, or
    * open with the winding number rule on. */

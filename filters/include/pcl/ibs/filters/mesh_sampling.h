@@ -39,15 +39,17 @@ namespace ibs {
  */
 class MeshSampling {
 public:
-  using Ptr = std::shared_ptr<MeshSampling>;
-  using ConstPtr = std::shared_ptr<const MeshSampling>;
+  using Ptr = std::shared_ptr<MeshSampling>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const MeshSampling>; ///< shared pointer to const
 
   /** More samples than this is refused (about 0.8 GB of PointXYZ): a spacing typo, not a job. */
   static constexpr std::size_t kMaxSamples = 50000000;
 
   MeshSampling() = default;
 
+  /** \brief The mesh to sample. \param mesh any mesh whose cloud has x, y, z */
   void setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh) { mesh_ = mesh; }
+  /** \brief The value set by setInputMesh. \return it */
   const pcl::PolygonMesh::ConstPtr& getInputMesh() const { return mesh_; }
 
   /** Aim for about n samples over the whole mesh; overrides an earlier setSpacing. */
@@ -55,6 +57,7 @@ public:
     target_samples_ = n;
     use_spacing_ = false;
   }
+  /** \brief The value set by setTargetSamples. \return it */
   std::size_t getTargetSamples() const { return target_samples_; }
 
   /** Sample at target triangle edge length h; overrides an earlier setTargetSamples. */
@@ -62,10 +65,12 @@ public:
     spacing_ = h;
     use_spacing_ = true;
   }
+  /** \brief The value set by setSpacing. \return it */
   float getSpacing() const { return spacing_; }
 
   /** Seed of the std::mt19937 that draws the sub-triangle offsets. */
   void setSeed(unsigned seed) { seed_ = seed; }
+  /** \brief The value set by setSeed. \return it */
   unsigned getSeed() const { return seed_; }
 
   /** The edge length h used by the last successful filter() call. */

@@ -53,10 +53,11 @@ namespace ibs {
  */
 class OpenSpaceSampling {
 public:
-  using Ptr = std::shared_ptr<OpenSpaceSampling>;
-  using ConstPtr = std::shared_ptr<const OpenSpaceSampling>;
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using Ptr = std::shared_ptr<OpenSpaceSampling>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const OpenSpaceSampling>; ///< shared pointer to const
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>; ///< an object as points, and the output
 
+  /** \brief How the samples are laid out (see the class description). */
   enum class Layout { BlueNoise, Grid };
 
   /** The open space reaches a quarter of D out from the surfaces: the IBS of an interacting
@@ -74,33 +75,46 @@ public:
 
   /** The objects: meshes and clouds, any number of each (at least one object). */
   void setInputMesh(const pcl::PolygonMesh::ConstPtr& mesh);
+  /** \brief The objects are this one cloud (earlier inputs cleared). \param cloud its points */
   void setInputCloud(const Cloud::ConstPtr& cloud);
+  /** \brief One more object, a mesh. \param mesh the object */
   void addInputMesh(const pcl::PolygonMesh::ConstPtr& mesh);
+  /** \brief One more object, a cloud. \param cloud the object */
   void addInputCloud(const Cloud::ConstPtr& cloud);
+  /** \brief No objects. */
   void clearInputs();
 
+  /** \brief Blue noise (default) or a seeded lattice. \param layout the layout */
   void setLayout(Layout layout) { layout_ = layout; }
+  /** \brief The value set by setLayout. \return it */
   Layout getLayout() const { return layout_; }
 
   /** Exactly n points (default 2000); overrides an earlier setSpacing. */
   void setTargetSamples(std::size_t n);
+  /** \brief The value set by setTargetSamples. \return it */
   std::size_t getTargetSamples() const { return target_samples_; }
   /** Points h apart (grid step, or the Poisson-disk radius); overrides setTargetSamples. */
   void setSpacing(float h);
+  /** \brief The value set by setSpacing. \return it */
   float getSpacing() const { return spacing_; }
 
   /** margin = factor x D; overrides an earlier setMargin. */
   void setMarginFactor(float factor);
+  /** \brief The value set by setMarginFactor. \return it */
   float getMarginFactor() const { return margin_factor_; }
   /** margin in the objects' units; overrides setMarginFactor. */
   void setMargin(float margin);
   /** clearance = factor x D; overrides an earlier setClearance. */
   void setClearanceFactor(float factor);
+  /** \brief The value set by setClearanceFactor. \return it */
   float getClearanceFactor() const { return clearance_factor_; }
   /** clearance in the objects' units; overrides setClearanceFactor. */
   void setClearance(float clearance);
 
+  /** \brief Seed of the sampling: the same seed gives the same points on any number of threads.
+   * \param seed the seed */
   void setSeed(unsigned seed) { seed_ = seed; }
+  /** \brief The value set by setSeed. \return it */
   unsigned getSeed() const { return seed_; }
   /** Threads for the per-point tests (0: all cores). */
   void setNumberOfThreads(unsigned threads) { threads_ = threads; }
@@ -117,8 +131,11 @@ public:
   /** D, margin, clearance and spacing (grid step, Poisson radius, or the packing radius r_max
    * of the elimination) of the last successful filter(). */
   float getDiagonal() const { return diagonal_; }
+  /** \brief The margin the last filter() used. \return metres */
   float getEffectiveMargin() const { return effective_margin_; }
+  /** \brief The clearance the last filter() used. \return metres */
   float getEffectiveClearance() const { return effective_clearance_; }
+  /** \brief The spacing the last filter() used. \return metres */
   float getEffectiveSpacing() const { return effective_spacing_; }
   /** Per input object, in the order added, whether the last filter() treated it as a closed
    * solid (meshes that pass analyseClosure; never clouds). */

@@ -15,6 +15,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief How sampleScene samples a scene's objects (thesis fig. 3.2). */
 struct SceneSamplingParameters {
   /// Samples per object: meshes by area-uniform subdivision, clouds thinned to uniform spacing.
   std::size_t samples_per_object = 2000;
@@ -25,11 +26,14 @@ struct SceneSamplingParameters {
   float reference_oversampling = 16.0f;
   /// Use cloud objects' points as they are (no thinning); their reference is then the samples.
   bool keep_all_points = false;
-  unsigned seed = 1;
+  unsigned seed = 1; ///< of the samplers: same seed, same samples
 };
 
+/** \brief The samples of a scene, what the IBS is computed from. */
 struct SceneSamples {
+  /** Every object's samples, labelled by object. */
   pcl::PointCloud<pcl::PointXYZL>::Ptr samples{new pcl::PointCloud<pcl::PointXYZL>};
+  /** Denser points of the same objects (SceneSamplingParameters::reference_oversampling). */
   pcl::PointCloud<pcl::PointXYZL>::Ptr reference{new pcl::PointCloud<pcl::PointXYZL>};
   std::vector<std::size_t> samples_per_label; ///< parallel to scene.objects
   /// Each object's true surface for the IBS's surface test: its mesh, or its raw points.

@@ -29,12 +29,15 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief How seenSurfaceMesh joins the pixels of an organized scan. */
 struct SeenSurfaceParameters {
   /** Longest triangle edge a + b z + c z^2 (metres, z the depth): a Kinect's depth step grows
    * with z^2 (about 3 mm at 1 m), so neighbouring pixels on one surface seen at a grazing angle
    * are a few millimetres apart; more than 1 cm + 1 cm z^2 (1.5 cm at 0.7 m) is an edge seen
    * against something behind it. */
-  float max_edge_a = 0.01f, max_edge_b = 0.f, max_edge_c = 0.01f;
+  float max_edge_a = 0.01f; ///< a, metres
+  float max_edge_b = 0.f;   ///< b, metres per metre of depth
+  float max_edge_c = 0.01f; ///< c, metres per square metre of depth
   /** Triangles seen at a grazing angle closer than this (degrees) to the viewing ray are
    * discarded (pcl::OrganizedFastMesh::setAngleTolerance): they join a front edge to the
    * surface behind it. */
@@ -58,12 +61,13 @@ bool seenSurfaceMesh(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& organized,
  * point's x / z and y / z). */
 class ScanFreeSpace {
 public:
-  using Ptr = std::shared_ptr<ScanFreeSpace>;
-  using ConstPtr = std::shared_ptr<const ScanFreeSpace>;
+  using Ptr = std::shared_ptr<ScanFreeSpace>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const ScanFreeSpace>; ///< shared pointer to const
 
   /** Fits the camera. \return false (getLastError) for an unorganized cloud, fewer than 100
    * finite pixels, or a grid that no pinhole camera explains (fit error over a pixel). */
   bool setScan(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& organized);
+  /** \brief Why setScan failed. \return one line */
   const std::string& getLastError() const { return error_; }
 
   /** p (the cloud's frame) projects onto a pixel that saw a surface at least as far as p less
@@ -78,9 +82,13 @@ public:
 
   /** Fitted intrinsics (pixels) and the fit's RMS error (pixels). */
   float fx() const { return fx_; }
+  /** \brief Focal length in y. \return pixels */
   float fy() const { return fy_; }
+  /** \brief Principal point x. \return pixels */
   float cx() const { return cx_; }
+  /** \brief Principal point y. \return pixels */
   float cy() const { return cy_; }
+  /** \brief RMS error of the fit. \return pixels */
   float fitError() const { return fit_error_; }
 
 private:

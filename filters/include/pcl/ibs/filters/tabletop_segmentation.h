@@ -18,10 +18,10 @@ namespace ibs {
 /** A cluster too small to be an object at the scan's scale (TabletopSegmentation's relative
  * extent rule), and what became of it. */
 struct SmallCluster {
-  std::size_t points = 0;
+  std::size_t points = 0; ///< its size
   /** Its extent (diagonal of its axis-aligned bounds) and that of the largest cluster, metres. */
   float extent = 0.f;
-  float largest_extent = 0.f;
+  float largest_extent = 0.f; ///< see extent
   /** Distance from its nearest point to the nearest object's, metres. */
   float gap = 0.f;
   /** The output label of the object it was merged into; 0 if it was dropped. */
@@ -46,18 +46,20 @@ struct SmallCluster {
 template <typename PointT>
 class TabletopSegmentation : public pcl::PCLBase<PointT> {
 public:
-  using Ptr = std::shared_ptr<TabletopSegmentation<PointT>>;
-  using ConstPtr = std::shared_ptr<const TabletopSegmentation<PointT>>;
-  using PointCloud = pcl::PointCloud<PointT>;
+  using Ptr = std::shared_ptr<TabletopSegmentation<PointT>>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const TabletopSegmentation<PointT>>; ///< shared pointer to const
+  using PointCloud = pcl::PointCloud<PointT>; ///< the input cloud type
 
   TabletopSegmentation() = default;
 
   /** RANSAC inlier distance to the plane in metres (default 0.01). */
   void setDistanceThreshold(double threshold) { distance_threshold_ = threshold; }
+  /** \brief The value set by setDistanceThreshold. \return it */
   double getDistanceThreshold() const { return distance_threshold_; }
 
   /** RANSAC iterations for the plane (default 1000; PCL's 50 misses tables in cluttered scans). */
   void setMaxIterations(int iterations) { max_iterations_ = iterations; }
+  /** \brief The value set by setMaxIterations. \return it */
   int getMaxIterations() const { return max_iterations_; }
 
   /** Height band above the plane, in metres, in which object points are kept
@@ -66,24 +68,33 @@ public:
     min_height_ = min_height;
     max_height_ = max_height;
   }
+  /** \brief Clusters start this high above the plane (metres). \param min_height the height */
   void setMinHeight(double min_height) { min_height_ = min_height; }
+  /** \brief The value set by setMinHeight. \return it */
   double getMinHeight() const { return min_height_; }
+  /** \brief Clusters end this high above the plane (metres). \param max_height the height */
   void setMaxHeight(double max_height) { max_height_ = max_height; }
+  /** \brief The value set by setMaxHeight. \return it */
   double getMaxHeight() const { return max_height_; }
 
   /** Euclidean clustering distance in metres (default 0.02). */
   void setClusterTolerance(double tolerance) { cluster_tolerance_ = tolerance; }
+  /** \brief The value set by setClusterTolerance. \return it */
   double getClusterTolerance() const { return cluster_tolerance_; }
 
   /** Cluster size limits in points (defaults 100 and 10^7). */
   void setMinClusterSize(int size) { min_cluster_size_ = size; }
+  /** \brief The value set by setMinClusterSize. \return it */
   int getMinClusterSize() const { return min_cluster_size_; }
+  /** \brief Largest cluster kept, in points. \param size the count */
   void setMaxClusterSize(int size) { max_cluster_size_ = size; }
+  /** \brief The value set by setMaxClusterSize. \return it */
   int getMaxClusterSize() const { return max_cluster_size_; }
 
   /** A cluster whose extent is below this fraction of the largest cluster's is merged or
    * dropped (default 0.25; 0 keeps every cluster). */
   void setMinRelativeExtent(double fraction) { min_relative_extent_ = fraction; }
+  /** \brief The value set by setMinRelativeExtent. \return it */
   double getMinRelativeExtent() const { return min_relative_extent_; }
 
   /** Run the segmentation. \a out holds the plane inliers (label 1) and the clusters (labels
@@ -108,6 +119,7 @@ protected:
   using pcl::PCLBase<PointT>::initCompute;
   using pcl::PCLBase<PointT>::deinitCompute;
 
+  /** \brief The name PCL_ERROR messages give. \return "TabletopSegmentation" */
   std::string getClassName() const { return "TabletopSegmentation"; }
 
 private:

@@ -49,10 +49,12 @@ void forEachFanTriangle(const pcl::Vertices& polygon,
  */
 class PCL_EXPORTS SystematicAllocation {
 public:
+  /** \brief Where in its interval each count is drawn. */
   enum class Offsets {
     kOne,    ///< one offset for every slot
     kPerSlot ///< a fresh offset per slot (jittered systematic sampling)
   };
+  /** \brief No capacity bound. */
   static constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max();
 
   /** Draws the first slot's offset from rng, which must outlive this object. */

@@ -31,10 +31,11 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The generalized winding number of a triangle mesh (inside where it rounds to 1). */
 class WindingNumber {
 public:
-  using Ptr = std::shared_ptr<WindingNumber>;
-  using ConstPtr = std::shared_ptr<const WindingNumber>;
+  using Ptr = std::shared_ptr<WindingNumber>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const WindingNumber>; ///< shared pointer to const
 
   WindingNumber() = default;
 
@@ -61,7 +62,9 @@ public:
 
   /** Triangles whose winding setMesh reversed to agree with their patch. */
   std::size_t getFlippedTriangles() const { return flipped_; }
+  /** \brief Triangles of the mesh. \return their number */
   std::size_t getTriangleCount() const { return triangles_.size(); }
+  /** \brief Why setMesh failed. \return one line, empty after a success */
   const std::string& getLastError() const { return error_; }
 
 private:

@@ -54,14 +54,16 @@ struct HonestBoundaries {
   float partial_depth_min;    ///< least share of a's height below the rim that is drawn
   float max_interpenetration; ///< deepest drawn overlap, as a share of the gap's unit
 };
+/** \brief The boundaries the honest generator labels by (docs/relations.md states them). */
 inline constexpr HonestBoundaries kHonestBoundaries = {1.4f, 0.08f, 0.3f, 0.1f, 0.01f};
 
+/** \brief What generateHonestPairDataset draws. */
 struct HonestDatasetParameters {
   /** Plain pairs at least (twins included; each draw makes a pair and its mirrored twin). */
   std::size_t count = 1000;
   /** Hard-negative groups at least (each 2 or 4 pairs), shared evenly by the four kinds. */
   std::size_t hard_groups = 100;
-  unsigned seed = 1;
+  unsigned seed = 1; ///< of the one std::mt19937 everything is drawn from
   /** The real-mesh folder (holding classic/, household/, furniture/, hanging/). */
   std::string mesh_dir;
 };

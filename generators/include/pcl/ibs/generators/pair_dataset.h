@@ -26,6 +26,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief One labelled pair of the relation data set (thesis 4.1.1). */
 struct PairSample {
   /** Unique within a dataset, also the scene file stem ("pair_00042"). */
   std::string id;
@@ -47,7 +48,7 @@ struct PairSample {
    * "household", "furniture", "hanging"), and its size factor: what an out-of-distribution split
    * divides by. Empty / 0 when the generator does not record them. */
   std::string family;
-  float scale = 0.f;
+  float scale = 0.f; ///< see family
   /** The hard-negative kind of the pair's group ("lid", "ring", "link", "cutout"), empty for
    * the plain pairs. */
   std::string hard;
@@ -96,10 +97,10 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
 /** One pair of a data set's index.json. */
 struct PairIndexEntry {
   std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
-  std::string id;
-  int class_id = 0;
-  std::string class_name;
-  bool complex = false;
+  std::string id;         ///< PairSample::id
+  int class_id = 0;       ///< PairSample::class_id
+  std::string class_name; ///< PairSample::class_name
+  bool complex = false;   ///< PairSample::complex
   std::string group;  ///< PairSample::group (empty: the pair is its own group)
   std::string family; ///< PairSample::family
   float scale = 0.f;  ///< PairSample::scale

@@ -32,13 +32,14 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief What generateSceneDataset draws (rooms with ground-truth roles, thesis 4.3.4). */
 struct SceneDatasetParameters {
   /** Scenes to generate. */
   std::size_t count = 10;
-  unsigned seed = 1;
+  unsigned seed = 1; ///< of the one generator everything is drawn from
   /** Objects per scene (floor and walls included), drawn uniformly in [min, max]. */
   std::size_t min_objects = 10;
-  std::size_t max_objects = 60;
+  std::size_t max_objects = 60; ///< see min_objects
   /** The real-mesh folder (../shared/data/meshes, with furniture/ and household/); empty: every
    * object procedural (and no plants or laptops, which only real meshes give). */
   std::string mesh_dir;
@@ -53,6 +54,7 @@ struct SceneDatasetParameters {
   float y_up_share = 0.5f;
 };
 
+/** \brief One object of a generated scene, with its ground truth. */
 struct GeneratedSceneObject {
   /** Neutral name in the scene file ("object_07"). */
   std::string name;
@@ -72,20 +74,22 @@ struct GeneratedSceneObject {
   Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
 };
 
+/** \brief One generated scene (a room). */
 struct GeneratedScene {
   /** Scene file stem ("scene_0003"). */
   std::string id;
-  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ(); ///< z or y, as the scene file says
   /** Metres per file unit: 1, 0.01 or 0.001. */
   double unit = 1.0;
   /** In the order of the scene file. */
   std::vector<GeneratedSceneObject> objects;
 };
 
+/** \brief A generated set of scenes and the procedural parts they use. */
 struct SceneDataset {
-  unsigned seed = 0;
-  std::string mesh_dir;
-  std::vector<GeneratedScene> scenes;
+  unsigned seed = 0;                  ///< SceneDatasetParameters::seed it was made with
+  std::string mesh_dir;               ///< SceneDatasetParameters::mesh_dir
+  std::vector<GeneratedScene> scenes; ///< the scenes, ids in order
   /** Distinct procedural parts, each written once as parts/part_NNNN.obj; vertices in the file
    * units of the scenes using them. */
   std::vector<pcl::PolygonMesh> parts;

@@ -29,11 +29,13 @@ namespace ibs {
 struct CandidateOpenSpace {
   /** Samples with a usable SCF, and their signatures. */
   pcl::PointCloud<pcl::PointXYZ>::Ptr points{new pcl::PointCloud<pcl::PointXYZ>};
+  /** The SCF of each point. */
   pcl::PointCloud<SCFSignature>::Ptr signatures{new pcl::PointCloud<SCFSignature>};
-  pcl::KdTreeFLANN<SCFSignature> signature_tree;
+  pcl::KdTreeFLANN<SCFSignature> signature_tree; ///< over signatures
   /** Spacing of the samples over the object's diagonal (OpenSpaceSampling's effective spacing). */
   float relative_spacing = 0.f;
-  double sampling_ms = 0.0, scf_ms = 0.0;
+  double sampling_ms = 0.0; ///< sampling the open space
+  double scf_ms = 0.0;      ///< their SCF
 };
 
 /** The candidate's surface for the penetration check (its own frame). */
@@ -41,22 +43,27 @@ struct CandidateSolid {
   /** Watertight meshes (closed, or closed but for non-manifold edges) have the inside rays
    * find; open ones the inside of their winding number (params.penetrate_open_meshes), or none. */
   MeshInsideTest inside;
-  ObjectSurface::ConstPtr surface;
+  ObjectSurface::ConstPtr surface; ///< nearest points on the mesh
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
 };
 
+/** \brief A new object offered to synthesis: its mesh, up axis, and (computed once, cached) its
+ * open space with its SCF, its solid and its distance-field ICP. */
 class CandidateObject {
 public:
-  using Ptr = std::shared_ptr<CandidateObject>;
-  using ConstPtr = std::shared_ptr<const CandidateObject>;
-  using ICP = DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>;
+  using Ptr = std::shared_ptr<CandidateObject>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const CandidateObject>; ///< shared pointer to const
+  using ICP = DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>; ///< the refinement it uses
 
   /** `id` names it in results (its file path, say); `up` is its up axis in its own frame.
    * \throws std::runtime_error (one line) on a mesh without usable triangles or a zero up. */
   CandidateObject(std::string id, pcl::PolygonMesh::ConstPtr mesh, const Eigen::Vector3f& up);
 
+  /** \brief Its name in results. \return the id given */
   const std::string& id() const { return id_; }
+  /** \brief Its mesh. \return the mesh given */
   const pcl::PolygonMesh::ConstPtr& mesh() const { return mesh_; }
+  /** \brief Its up axis in its own frame. \return unit */
   const Eigen::Vector3f& up() const { return up_; }
   /** Bounding-box diagonal in its own units. */
   float diagonal() const { return diagonal_; }

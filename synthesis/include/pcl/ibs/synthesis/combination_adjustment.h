@@ -30,9 +30,9 @@ namespace ibs {
 
 /** One object of a combination: the example object it replaces, the candidate, its pose. */
 struct PlacedCandidate {
-  const ExampleObject* object = nullptr;
-  CandidateObject* candidate = nullptr;
-  Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
+  const ExampleObject* object = nullptr;                   ///< the example object replaced
+  CandidateObject* candidate = nullptr;                    ///< the new object
+  Eigen::Matrix4f placement = Eigen::Matrix4f::Identity(); ///< its own frame -> scene
 };
 
 /** eq. 6.2 at `placement`: sum over the example object's feature points of |d_current -

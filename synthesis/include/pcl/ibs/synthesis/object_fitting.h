@@ -20,7 +20,12 @@ namespace ibs {
 
 /** Milliseconds of each stage of one fit (open space and its SCF are 0 when cached). */
 struct ObjectFitTimings {
-  double open_space = 0.0, scf = 0.0, candidates = 0.0, hashing = 0.0, icp = 0.0, total = 0.0;
+  double open_space = 0.0; ///< sampling the candidate's open space
+  double scf = 0.0;        ///< its SCF
+  double candidates = 0.0; ///< choosing candidate points by SCF
+  double hashing = 0.0;    ///< geometric hashing
+  double icp = 0.0;        ///< distance-field ICP
+  double total = 0.0;      ///< the whole fit
 };
 
 /** A candidate fitted to an example object. */
@@ -30,10 +35,10 @@ struct ObjectFit {
   /** Upright and matched; when false, `reason` says why and the pose (if any) is the best
    * attempt's. */
   bool accepted = false;
-  std::string reason;
+  std::string reason; ///< why not accepted; empty when accepted
   /** Candidate's own frame -> scene: a similarity (rotation, uniform scale, translation). */
   Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
-  float scale = 1.f;
+  float scale = 1.f; ///< the placement's uniform scale
   /** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
   float tilt_degrees = 0.f;
   /** Mean SCF distance from a feature point to its nearest candidate point over the feature
@@ -41,12 +46,16 @@ struct ObjectFit {
   float scf_mismatch = 0.f;
   /** eq. 6.2 at the final pose, in scene units: sum over the feature points of |d_current -
    * d_original|, and the sum of d_original it is to be read against. */
-  double distance_error = 0.0, original_distance = 0.0;
-  std::size_t feature_points = 0, candidate_points = 0, hashing_inliers = 0;
-  int attempts = 0;
-  ObjectFitTimings ms;
+  double distance_error = 0.0;
+  double original_distance = 0.0; ///< see distance_error
+  std::size_t feature_points = 0;   ///< the example object's feature points
+  std::size_t candidate_points = 0; ///< the candidate's open-space points matched to them
+  std::size_t hashing_inliers = 0;  ///< votes of the hashing match
+  int attempts = 0;                 ///< hashing seeds tried
+  ObjectFitTimings ms;              ///< per stage
 
-  /** distance_error / original_distance: 0 when the example's distances are kept exactly. */
+  /** \brief The fit's eq. 6.2 error relative to the distances it keeps.
+   * \return distance_error / original_distance: 0 when the example's distances are kept exactly */
   double relativeError() const {
     return original_distance > 0.0 ? distance_error / original_distance : 0.0;
   }
@@ -55,6 +64,9 @@ struct ObjectFit {
 /** The geometric-hashing table of one example object's feature points (their SCF gate the
  * votes), built once and reused for every candidate. */
 using FeaturePointHashing = GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ>;
+/** \brief The hashing table of an example object's feature points.
+ * \param object the example object \param params the synthesis parameters
+ * \return the registration, its target hashed */
 FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
                                            const SynthesisParameters& params);
 

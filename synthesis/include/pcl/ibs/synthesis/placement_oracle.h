@@ -39,6 +39,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The relations the oracle judges. */
 enum class PlacementRelation { TuckedUnder, HangingOn, OnTopOf };
 
 /** "tucked_under", "hanging_on", "on_top_of". */
@@ -46,6 +47,7 @@ const char* placementRelationName(PlacementRelation relation);
 /** The inverse of placementRelationName; false on an unknown name. */
 bool parsePlacementRelation(const std::string& name, PlacementRelation& relation);
 
+/** \brief What judgePlacement measures with (all in metres). */
 struct PlacementOracleParameters {
   /** Surface samples per object (uniform by area, MeshSampling), for every measurement. */
   std::size_t samples_per_object = 20000;
@@ -72,8 +74,9 @@ struct PlacementOracleParameters {
   unsigned seed = 1;
 };
 
+/** \brief The oracle's verdict on one result, with every measure it checked. */
 struct PlacementVerdict {
-  bool valid = false;
+  bool valid = false; ///< every check passed
   std::string reason; ///< empty when valid, else the first failed check
   // one floor
   bool floor_checked = false; ///< the example had both on one floor
@@ -83,10 +86,11 @@ struct PlacementVerdict {
   float penetration_share = 0.f; ///< share of one's samples inside the other
   // the relation's own measure
   float tucked_share = 0.f; ///< TuckedUnder: share of a's seat under b's top
-  float seat_height = 0.f, top_underside = 0.f;
+  float seat_height = 0.f;   ///< TuckedUnder: height of a's seat
+  float top_underside = 0.f; ///< TuckedUnder: height of b's top's underside
   float hanging_gap_deg = 360.f; ///< HangingOn: widest direction round the peg without handle
   float com_below_peg = 0.f;     ///< HangingOn: peg axis height - a's centre of mass height
-  std::size_t peg_samples = 0;
+  std::size_t peg_samples = 0; ///< HangingOn: samples of the peg under the handle
   float contact_area = 0.f; ///< OnTopOf: area of a's bottom touching b's upward surface
   float contact_gap =
       0.f; ///< OnTopOf: nearest horizontal surface of b to a's bottom (NaN: none in 10 cm)

@@ -21,6 +21,7 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief How far one placed object reaches into another. */
 struct Penetration {
   float depth = 0.f;    ///< deepest sample inside the other object (0 if none), scene units
   float fraction = 0.f; ///< share of the samples inside deeper than the contact band

@@ -18,12 +18,13 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The SCF of a set of points with respect to one object, with which are usable. */
 struct PointSignatures {
   /** Signature per input point (NaN where invalid). */
   pcl::PointCloud<SCFSignature>::Ptr signatures{new pcl::PointCloud<SCFSignature>};
   /** Per input point: the signature is usable (the point sees the object and is not on it). */
   std::vector<bool> valid;
-  double ms = 0.0;
+  double ms = 0.0; ///< milliseconds
 };
 
 /**

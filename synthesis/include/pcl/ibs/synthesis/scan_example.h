@@ -54,7 +54,7 @@ namespace ibs {
 
 /** One object of the scan to take into the example. */
 struct ScanExampleObject {
-  std::string name;
+  std::string name; ///< its name in the example
   std::uint32_t label = 0; ///< after the label scheme (mOSD: 2 = the file's 20-29, ...)
 };
 
@@ -68,6 +68,7 @@ enum class ScanCompletion {
   ConvexHull
 };
 
+/** \brief How loadScanExample reads a scan into an example. */
 struct ScanExampleParameters {
   /** How the scan's labels map to objects (mOSD for the mOSD scans) and its unit. */
   SceneLoadOptions load;
@@ -75,7 +76,7 @@ struct ScanExampleParameters {
   std::uint32_t support_label = 1;
   /** The objects to replace, in the example's order. */
   std::vector<ScanExampleObject> objects;
-  SeenSurfaceParameters surface;
+  SeenSurfaceParameters surface; ///< how the seen surfaces are meshed
   /** The objects' surfaces: ConvexHull by default. On mOSD test16's box on a box the SCF of the
    * example's feature points against the seen surfaces was unlike any closed box's (SCF
    * mismatch 0.25 for the top box, 0.14 for the bottom; the same boxes as meshes 0.05 and 0.01):
@@ -99,14 +100,15 @@ struct ScanExampleParameters {
 
 /** What a scan tells synthesis beyond its objects' surfaces. */
 struct ScanEvidence {
-  ScanFreeSpace::ConstPtr free_space;
-  float free_space_tolerance = 0.005f;
+  ScanFreeSpace::ConstPtr free_space;  ///< the scan's seen free space
+  float free_space_tolerance = 0.005f; ///< ScanExampleParameters::free_space_tolerance
   /** Height of the support's plane along the scene's up (up . p on the plane). */
   float floor_height = 0.f;
   /** Per example object (the scene's order), its lowest seen height (lowest_quantile). */
   std::vector<float> lowest;
 };
 
+/** \brief An example scene read from a labelled Kinect scan. */
 struct ScanExample {
   /** The objects' surfaces (params.completion), in the sensor's frame (metres); up = the
    * support's normal toward the objects; source = the scan's path. */
@@ -115,20 +117,21 @@ struct ScanExample {
   std::vector<pcl::PolygonMesh::Ptr> seen;
   /** The support's completed plane as a closed slab (scene frame). */
   pcl::PolygonMesh::Ptr support;
-  std::string support_name = "table";
-  ScanEvidence evidence;
+  std::string support_name = "table"; ///< the support's name in the scene
+  ScanEvidence evidence;              ///< free space, floor, lowest points
   /** Seen pixels per object (scene order) and of the support. */
   std::vector<std::size_t> pixels;
-  std::size_t support_pixels = 0;
+  std::size_t support_pixels = 0; ///< see pixels
 };
 
 /** One object of a scan offered as a new object (CandidateObject::fromScan): its completed
  * surface in the scan's frame, its up (the scan's support normal), the scan's free space. */
 struct ScanObject {
-  pcl::PolygonMesh::Ptr mesh, seen;
-  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
-  ScanFreeSpace::ConstPtr free_space;
-  float free_space_tolerance = 0.005f;
+  pcl::PolygonMesh::Ptr mesh;                    ///< completed surface
+  pcl::PolygonMesh::Ptr seen;                    ///< what the sensor saw
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ(); ///< the support's normal
+  ScanFreeSpace::ConstPtr free_space;            ///< the scan's free space
+  float free_space_tolerance = 0.005f;           ///< as in ScanEvidence
 };
 
 /** The object `label` of the scan at `path` on its support `params.support_label`

@@ -78,24 +78,28 @@ struct SynthesizedScene {
 /** A fit or a combination that was discarded, and why. */
 struct SynthesisRejection {
   std::vector<std::string> objects; ///< "example object=candidate id" for each involved
-  std::string reason;
+  std::string reason;               ///< why it was discarded
 };
 
+/** \brief What SceneSynthesis::compute gives: the fits, the ranked scenes, the rejections. */
 struct SynthesisResult {
   std::vector<ObjectFit> fits;          ///< every (example object, candidate) fit
   std::vector<SynthesizedScene> scenes; ///< the valid combinations, best first, at most top_k
   std::size_t valid_combinations = 0;   ///< before the top_k cut
-  std::vector<SynthesisRejection> rejected;
+  std::vector<SynthesisRejection> rejected; ///< every fit or combination discarded
   double total_ms = 0.0; ///< compute(); the example's preparation is SynthesisExample::total_ms
 };
 
+/** \brief Scene synthesis from an example (thesis 6.4.3): new meshes fitted to the example's
+ * objects' sides of its IBSs, combined, adjusted and ranked. */
 class SceneSynthesis {
 public:
-  using Ptr = std::shared_ptr<SceneSynthesis>;
-  using ConstPtr = std::shared_ptr<const SceneSynthesis>;
+  using Ptr = std::shared_ptr<SceneSynthesis>; ///< shared pointer
+  using ConstPtr = std::shared_ptr<const SceneSynthesis>; ///< shared pointer to const
 
   /** Before setExample (it uses them). */
   void setParameters(const SynthesisParameters& params) { params_ = params; }
+  /** \brief The value set by setParameters. \return it */
   const SynthesisParameters& getParameters() const { return params_; }
   /** Called with (fits and combinations done, in all) during compute(). */
   void setProgressCallback(const ProgressCallback& progress) { progress_ = progress; }
@@ -106,6 +110,7 @@ public:
   /** An example read from a labelled scan (scan_example.h): its seen surfaces, its support
    * plane as the floor, only the feature points the scan is evidence for. */
   void setExample(const ScanExample& scan);
+  /** \brief The value set by setExample. \return it */
   const SynthesisExample& getExample() const { return example_; }
 
   /** Offers a replacement for the example object called `name` (a candidate may be offered for

@@ -25,10 +25,10 @@ namespace ibs {
 
 /** One object of the example as constraints on its replacement (scene frame, metres). */
 struct ExampleObject {
-  std::string name;
-  std::uint32_t label = 0;
-  pcl::PolygonMesh::Ptr mesh;
-  ObjectSurface::ConstPtr surface;
+  std::string name;                ///< as in the example scene
+  std::uint32_t label = 0;         ///< as in the example scene
+  pcl::PolygonMesh::Ptr mesh;      ///< its surface (scene frame)
+  ObjectSurface::ConstPtr surface; ///< nearest points on it
   /** Bounding-box diagonal of the object. */
   float diagonal = 0.f;
   /** Importance samples of its side of each IBS it shares (normals toward it), concatenated. */
@@ -42,12 +42,12 @@ struct ExampleObject {
   /** Its lowest point is level with the example's lowest (SynthesisParameters::
    * floor_tolerance): it stands on the floor, at floor_height along the scene's up. */
   bool on_floor = false;
-  float floor_height = 0.f;
+  float floor_height = 0.f; ///< see on_floor
   /** Index (into SynthesisExample::objects) of the object it rests on (support_contact.h;
    * SynthesisParameters::rest_tolerance), or -1; and its lowest point's height over that
    * support's surface under it. */
   int rests_on = -1;
-  float rest_gap = 0.f;
+  float rest_gap = 0.f; ///< see rests_on
   /** Its lowest point's height (along the scene's up) when it rests on another. */
   float rest_height = 0.f;
   /** Surface samples (scene frame), for the support tests. */
@@ -59,17 +59,21 @@ struct ExampleObject {
 
 /** Two example objects that constrain each other, and the IBS between them. */
 struct ExampleInteraction {
-  std::uint32_t a = 0, b = 0; ///< labels
-  float gap = 0.f;            ///< closest distance between their surfaces (sampled)
-  std::size_t ibs_polygons = 0;
+  std::uint32_t a = 0;          ///< label of one
+  std::uint32_t b = 0;          ///< label of the other
+  float gap = 0.f;              ///< closest distance between their surfaces (sampled)
+  std::size_t ibs_polygons = 0; ///< polygons of IBS(a, b)
 };
 
+/** \brief An example scene prepared for synthesis: its objects as constraints, its IBSs. */
 struct SynthesisExample {
-  Scene scene;
+  Scene scene; ///< the example as loaded
   std::vector<ExampleObject> objects; ///< the scene's order
-  std::vector<ExampleInteraction> interactions;
+  std::vector<ExampleInteraction> interactions; ///< the close pairs
   float diagonal = 0.f; ///< of the whole scene
-  double ibs_ms = 0.0, scf_ms = 0.0, total_ms = 0.0;
+  double ibs_ms = 0.0;   ///< the example's IBSs
+  double scf_ms = 0.0;   ///< the feature points' SCF
+  double total_ms = 0.0; ///< preparing the example
 
   /** Index into objects of the object called `name`, or -1. */
   int find(const std::string& name) const;

@@ -11,6 +11,8 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief Every parameter of scene synthesis (thesis 6.4-6.5), with the thesis's values as
+ * defaults where it gives them. */
 struct SynthesisParameters {
   /** Importance samples drawn on each side of each IBS of the example (thesis 6.4.1: 200). */
   std::size_t feature_points = 200;
@@ -92,7 +94,7 @@ struct SynthesisParameters {
    * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
    * diagonal (combination_adjustment.h); off, it is judged as the fits left it (the thesis). */
   bool clear_penetrations = true;
-  float max_clearing_shift = 0.05f;
+  float max_clearing_shift = 0.05f; ///< see clear_penetrations
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
   /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get
