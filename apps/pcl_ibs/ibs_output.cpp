@@ -1,5 +1,6 @@
 #include "ibs_output.h"
-#include "paired_ibs.h"
+
+#include <pcl/ibs/analysis/paired_ibs.h>
 
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
@@ -68,10 +69,10 @@ std::vector<double> relativeWeights(const pcl::ibs::IBSMesh& ibs, double half_di
   float nearest = std::numeric_limits<float>::infinity();
   for (const auto& info : ibs.info)
     nearest = std::min(nearest, info.distance);
-  const double top = distanceWeight(nearest, half_diagonal);
+  const double top = pcl::ibs::distanceWeight(nearest, half_diagonal);
   std::vector<double> w(ibs.size(), 0.0);
   for (std::size_t k = 0; k < ibs.size(); ++k)
-    w[k] = top > 0.0 ? distanceWeight(ibs.info[k].distance, half_diagonal) / top : 0.0;
+    w[k] = top > 0.0 ? pcl::ibs::distanceWeight(ibs.info[k].distance, half_diagonal) / top : 0.0;
   return w;
 }
 

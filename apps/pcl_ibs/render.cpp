@@ -4,10 +4,10 @@
 #include "commands.h"
 #include "offscreen_view.h"
 #include "options.h"
-#include "paired_ibs.h"
 #include "scene_pipeline.h"
 #include "scene_view.h"
 
+#include <pcl/ibs/analysis/paired_ibs.h>
 #include <pcl/io/vtk_lib_io.h>
 
 #include <vtkPNGWriter.h>
@@ -19,6 +19,11 @@
 
 namespace pcl_ibs_cli {
 namespace {
+
+using pcl::ibs::distanceWeight;
+using pcl::ibs::ObjectPair;
+using pcl::ibs::PairedIBS;
+using pcl::ibs::pairPolygons;
 
 const char* kUsage =
     "usage: pcl_ibs render SCENE --ibs IBS.ply|.vtk --output VIEW.png [options]\n\n"

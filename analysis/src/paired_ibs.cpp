@@ -1,4 +1,4 @@
-#include "paired_ibs.h"
+#include <pcl/ibs/analysis/paired_ibs.h>
 
 #include <pcl/conversions.h>
 #include <pcl/ibs/object_surface.h>
@@ -9,7 +9,8 @@
 #include <limits>
 #include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 
 PairedIBS pairPolygons(const pcl::PolygonMesh& ibs, const pcl::ibs::Scene& scene) {
   PairedIBS out;
@@ -111,4 +112,5 @@ double distanceWeight(double d, double half_diagonal, double n) {
   return std::pow(std::max(0.0, 1.0 - d / half_diagonal), n);
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl
