@@ -9,6 +9,7 @@
 
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
+#include <pcl/ibs/filters/scene_inside.h>
 #include <pcl/ibs/ray_caster.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -180,7 +181,7 @@ int scf(const Options& opt) {
     renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600, render_path);
     progress.done("render", render_path);
   }
-  const auto inside = insideClosedMeshes(scene, points);
+  const auto inside = pcl::ibs::insideClosedMeshes(scene, points);
   const auto cloud = signatureCloud(points, signatures, status, inside);
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)

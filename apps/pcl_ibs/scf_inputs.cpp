@@ -1,8 +1,6 @@
 #include "scf_inputs.h"
 
-#include <pcl/ibs/filters/mesh_inside_test.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
-#include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <pcl/PCLPointCloud2.h>
@@ -100,21 +98,6 @@ pcl::ibs::ShapeCoverage::Points queryPoints(const Options& opt, const pcl::ibs::
     return loadQueryPoints(opt.get("points"));
   return openSpacePoints(scene, opt.getCount("open-space", 0),
                          static_cast<unsigned>(opt.getCount("seed", 0, 0xffffffffUL)));
-}
-
-std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
-                                             const pcl::ibs::ShapeCoverage::Points& points) {
-  std::vector<std::uint8_t> inside(points.size(), 0);
-  for (const auto& o : scene.objects) {
-    pcl::ibs::MeshInsideTest test;
-    if (!o.mesh || !test.setMesh(*o.mesh) || !test.isClosed())
-      continue;
-    pcl::ibs::parallelFor(points.size(), 0, [&](std::size_t i) {
-      if (test.isInside(points[i]))
-        inside[i] = 1;
-    });
-  }
-  return inside;
 }
 
 std::vector<pcl::ibs::RayCaster::ConstPtr> rayCasters(const pcl::ibs::Scene& scene,

@@ -25,10 +25,6 @@ void checkQueryPointOptions(const Options& opt);
 /** The query points they ask for around `scene`'s objects; SceneError if they cannot be had. */
 pcl::ibs::ShapeCoverage::Points queryPoints(const Options& opt, const pcl::ibs::Scene& scene);
 
-/** 1 for the points inside any closed mesh of the scene (by MeshInsideTest), else 0. */
-std::vector<std::uint8_t> insideClosedMeshes(const pcl::ibs::Scene& scene,
-                                             const pcl::ibs::ShapeCoverage::Points& points);
-
 /** One ray caster per object (SceneError naming the object if one cannot be built); `bytes`
  * gets Embree's memory for all of them. */
 std::vector<pcl::ibs::RayCaster::ConstPtr> rayCasters(const pcl::ibs::Scene& scene,
