@@ -163,7 +163,8 @@ void loadSceneObjects(SceneRun& run, Progress& progress) {
     std::string counts = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
     if (!run.small_clusters.empty())
       counts += "; " + std::to_string(run.small_clusters.size()) +
-                " small clusters: " + std::to_string(merged) + " merged, " +
+                (run.small_clusters.size() == 1 ? " small cluster: " : " small clusters: ") +
+                std::to_string(merged) + " merged, " +
                 std::to_string(run.small_clusters.size() - merged) + " dropped";
     run.timings["segment"] = progress.done("segment", counts);
     if (!run.small_clusters.empty()) {
