@@ -93,6 +93,46 @@ timed chair_under_desk_household experiment chair_under_desk_household \
   --new chair="$HH/homedecor_kitchen_chair.obj,$HH/homedecor_office_chair_basic.obj" \
   --mesh-up "$HH/homedecor_kitchen_chair.obj=0,0,1"
 
+# New shapes nobody tuned on: `pcl_ibs dataset furniture` with the run's seed (so each seed
+# offers other desks, chairs, lamps, racks and bags), each in its own unit (m, cm or mm), yaw,
+# offset and up axis (generators/furniture_set.h). Seeds 1-5 were used while the synthesis was
+# tuned; the others are held out.
+FURNITURE="$RESULTS/furniture"
+if [ -z "${ONLY:-}" ] || [[ "$ONLY" == *_generated* ]]; then
+  "$TOOL" dataset furniture --output "$FURNITURE" --seed "$SEED" --overwrite --quiet
+fi
+# shapes KIND [N]: --new-ready "file,file,..." of the first N shapes of KIND, and their --mesh-up.
+shapes() {
+  python3 - "$FURNITURE/manifest.json" "$1" "${2:-1000}" <<'PY'
+import json, os, sys
+m = json.load(open(sys.argv[1]))
+dir, kind, n = os.path.dirname(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+chosen = [s for s in m["shapes"] if s["kind"] == kind][:n]
+print(",".join(os.path.join(dir, s["file"]) for s in chosen))
+for s in chosen:
+    print("--mesh-up=%s=%s" % (os.path.join(dir, s["file"]), ",".join("%g" % u for u in s["up"])))
+PY
+}
+new_of() { # NAME KIND [N]: --new NAME=files and the files' --mesh-up options, one a line
+  local lines
+  mapfile -t lines < <(shapes "$2" "${3:-1000}")
+  printf '%s\n' --new "$1=${lines[0]}"
+  local l
+  for l in "${lines[@]:1}"; do printf '%s\n' --mesh-up "${l#--mesh-up=}"; done
+}
+if [ -f "$FURNITURE/manifest.json" ]; then
+  mapfile -t args < <(new_of desk desk; new_of chair chair)
+  timed chair_under_desk_generated experiment chair_under_desk_generated \
+    "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 "chair,desk=tucked_under" "${args[@]}"
+  mapfile -t args < <(new_of rack rack; new_of bag bag)
+  timed bag_on_rack_generated experiment bag_on_rack_generated "$SCENES/bag_on_rack.json" \
+    0.3,-1,0.5 "bag,rack=hanging_on" "${args[@]}"
+  mapfile -t args < <(new_of desk desk 3; new_of chair chair 3; new_of lamp lamp 3)
+  timed desk_chair_lamp_generated experiment desk_chair_lamp_generated \
+    "$SCENES/desk_chair_lamp.json" -0.6,0.5,1.2 "chair,desk=tucked_under lamp,desk=on_top_of" \
+    "${args[@]}"
+fi
+
 # From a Kinect scan (synthesis/scan_example.h): mOSD test16's box (label 30, "top") on a box
 # (label 20, "bottom") on the table (label 1, the floor); the new objects are boxes of other
 # proportions (metres, z up), written here as OBJ files. Oracle: each new top box on the new
@@ -134,4 +174,5 @@ if [ "$CLASSIFIER" != 0 ]; then
   echo
 fi
 python3 "$PCL_IBS_ROOT/scripts/synthesis_table.py" --oracle "$OUT" chair_under_desk bag_on_rack \
-  desk_chair_lamp chair_under_desk_household scan_box_on_box scan_box_on_box_scans
+  desk_chair_lamp chair_under_desk_household chair_under_desk_generated bag_on_rack_generated \
+  desk_chair_lamp_generated scan_box_on_box scan_box_on_box_scans

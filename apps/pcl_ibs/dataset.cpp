@@ -2,6 +2,7 @@
 // classes of thesis table 4.1, written as JSON scenes plus an index; pcl_ibs dataset scenes
 // (dataset_scenes.cpp): indoor scenes with ground-truth roles.
 #include "commands.h"
+#include "dataset_furniture.h"
 #include "dataset_pictures.h"
 #include "dataset_scenes.h"
 #include "options.h"
@@ -26,7 +27,10 @@ const char* kUsageHead =
     "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n"
     "       pcl_ibs dataset scenes --output DIR [--count N] [--seed S] [--min-objects A]\n"
     "                              [--max-objects B] [--meshes MESHDIR] [--mesh-axes FILE]\n"
-    "                              [--overwrite]\n\n"
+    "                              [--overwrite]\n"
+    "       pcl_ibs dataset furniture --output DIR [--seed S] [--desks N] [--chairs N]\n"
+    "                              [--lamps N] [--racks N] [--bags N] [--canonical] "
+    "[--overwrite]\n\n"
     "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
     "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
     "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
@@ -93,6 +97,8 @@ int honestDataset(const Options& opt, const std::string& dir, std::size_t count)
 int dataset(const Options& opt) {
   if (!opt.positional().empty() && opt.positional()[0] == "scenes")
     return datasetScenes(opt);
+  if (!opt.positional().empty() && opt.positional()[0] == "furniture")
+    return datasetFurniture(opt);
   if (!opt.positional().empty() && opt.positional()[0] == "pictures") {
     opt.requireOnly({"output", "per-class", "size", "samples", "seed", "overwrite", "quiet"},
                     "dataset pictures");
@@ -144,14 +150,17 @@ int dataset(const Options& opt) {
 int runDataset(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"output", "count", "min-complex", "per-class", "size", "generator", "meshes",
-                 "hard-groups", "min-objects", "max-objects", "mesh-axes"});
+                 "hard-groups", "min-objects", "max-objects", "mesh-axes", "desks", "chairs",
+                 "lamps", "racks", "bags"});
   const pcl::ibs::SceneDatasetParameters scene_defaults;
   static const std::string usage =
-      fillDefaults(std::string(kUsageHead) + kScenesUsage + kUsageOptions,
+      fillDefaults(std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kUsageOptions,
                    {{"scene_count", std::to_string(scene_defaults.count)},
                     {"min_objects", std::to_string(scene_defaults.min_objects)},
                     {"max_objects", std::to_string(scene_defaults.max_objects)}});
-  return runCommand("dataset", usage.c_str(), argc, argv, valued, sceneFlagOptions(), dataset);
+  std::set<std::string> flags = sceneFlagOptions();
+  flags.insert("canonical");
+  return runCommand("dataset", usage.c_str(), argc, argv, valued, flags, dataset);
 }
 
 } // namespace pcl_ibs_cli

@@ -10,13 +10,17 @@
 namespace pcl {
 namespace ibs {
 
+void throwWriterError(const std::string& caller, const std::string& what) {
+  throw std::runtime_error("[" + caller + "] " + what);
+}
+
 void writeObjFile(const pcl::PolygonMesh& mesh, const std::string& path, const std::string& comment,
                   const std::string& caller) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(mesh.cloud, cloud);
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f)
-    throw std::runtime_error("[" + caller + "] cannot write '" + path + "'");
+    throwWriterError(caller, "cannot write '" + path + "'");
   std::fprintf(f, "# %s\n", comment.c_str());
   // %.9g round-trips a float: the files hold the generated vertices exactly.
   for (const auto& p : cloud)
@@ -29,7 +33,7 @@ void writeObjFile(const pcl::PolygonMesh& mesh, const std::string& path, const s
   }
   const bool ok = std::ferror(f) == 0;
   if (std::fclose(f) != 0 || !ok)
-    throw std::runtime_error("[" + caller + "] cannot write '" + path + "'");
+    throwWriterError(caller, "cannot write '" + path + "'");
 }
 
 } // namespace ibs

@@ -23,7 +23,7 @@ constexpr const char* kCaller = "pcl::ibs::writeSceneDataset";
 constexpr const char* kGeneratorTag = "pcl_ibs scene_dataset";
 
 [[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error(std::string("[") + kCaller + "] " + what);
+  throwWriterError(kCaller, what);
 }
 
 bool isPreviousDataset(const fs::path& dir) {
