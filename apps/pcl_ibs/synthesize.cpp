@@ -13,7 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +23,14 @@
 #include <regex>
 
 namespace pcl_ibs_cli {
+namespace {
+/** A default in the usage text: %g ("0.05", not std::to_string's "0.050000"). */
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+} // namespace
 namespace {
 
 namespace fs = std::filesystem;
@@ -51,6 +61,11 @@ const char* kUsage =
     "                         table's normal, open space only where that scan saw free space;\n"
     "                         --label-scheme and --support apply; written as DIR/new_*.ply)\n"
     "  --mesh-up MESH=x,y,z   up axis of a new mesh in its own frame (default: the example's up)\n"
+    "  --mesh-unit MESH=M     a new mesh's unit in metres (with --size real)\n"
+    "  --size diagonal|real   a new object's size: the example object's diagonal, within\n"
+    "                         x/{scale_change} (default diagonal), or its real size within\n"
+    "                         x/{real_change} (its --mesh-unit, else its unit guessed: mm, cm,\n"
+    "                         inch, dm, foot or m)\n"
     "  --top K                results kept (default {top_k})\n"
     "  --upright-deg A        largest tilt of a new object's up from the scene's (default\n"
     "                         {upright})\n"
@@ -72,6 +87,8 @@ const char* kUsage =
     "                         support's replacement)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
     "                         support, no overlap slid clear (with --free-height: the thesis)\n"
+    "  --max-clearing-shift F  an overlap is slid clear by at most F x the moved object's\n"
+    "                         diagonal (default {clearing})\n"
     "  --seed S               seed of every random choice (default {seed})\n"
     "  --threads T            0 = all cores (default)\n"
     "  --render               pictures (needs a display: run under xvfb-run)\n"
@@ -253,6 +270,15 @@ int synthesize(const Options& opt) {
   params.stand_on_floor = !opt.has("free-height");
   params.rest_on_support = !opt.has("free-rest") && !opt.has("independent");
   params.clear_penetrations = !opt.has("independent");
+  const std::string size = opt.get("size", "diagonal");
+  if (size != "diagonal" && size != "real")
+    throw UsageError("--size must be 'diagonal' or 'real'");
+  if (size == "real")
+    params.scale_prior = pcl::ibs::SynthesisParameters::ScalePrior::RealSize;
+  params.max_clearing_shift =
+      static_cast<float>(opt.getNumber("max-clearing-shift", params.max_clearing_shift));
+  if (!(params.max_clearing_shift >= 0.f && params.max_clearing_shift <= 1.f))
+    throw UsageError("--max-clearing-shift must be in [0, 1]");
   params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   const bool render = opt.has("render"), quiet = opt.has("quiet");
   const Eigen::Vector3f view =
@@ -296,6 +322,15 @@ int synthesize(const Options& opt) {
     const auto [mesh, axis] = nameValue("mesh-up", text);
     mesh_up[canonicalPath(mesh)] = parseAxis("mesh-up", axis);
   }
+  std::map<std::string, float> mesh_unit;
+  for (const auto& text : opt.getAll("mesh-unit")) {
+    const auto [mesh, unit] = nameValue("mesh-unit", text);
+    char* end = nullptr;
+    const float metres = std::strtof(unit.c_str(), &end);
+    if (end == unit.c_str() || *end != '\0' || !(metres > 0.f) || !std::isfinite(metres))
+      throw UsageError("--mesh-unit " + text + ": the unit must be a positive number of metres");
+    mesh_unit[canonicalPath(mesh)] = metres;
+  }
   std::vector<std::pair<std::string, std::vector<std::string>>> offers;
   std::string names;
   for (const auto& o : example_scene.objects)
@@ -337,6 +372,8 @@ int synthesize(const Options& opt) {
       const auto up = mesh_up.count(path) ? mesh_up.at(path) : example_scene.up;
       candidates[path] =
           std::make_shared<pcl::ibs::CandidateObject>(path, pcl::ibs::loadMesh(mesh), up);
+      if (mesh_unit.count(path))
+        candidates[path]->setMetresPerUnit(mesh_unit.at(path));
     }
   fs::create_directories(dir);
   for (const auto& [file, mesh] : scan_meshes)
@@ -457,6 +494,7 @@ int synthesize(const Options& opt) {
         {"floor_tolerance", params.floor_tolerance},
         {"rest_on_support", params.rest_on_support},
         {"clear_penetrations", params.clear_penetrations},
+        {"size", size},
         {"max_clearing_shift", params.max_clearing_shift}}},
       {"results", results},
       {"valid_combinations", result.valid_combinations},
@@ -478,21 +516,24 @@ int synthesize(const Options& opt) {
 int runSynthesize(int argc, char** argv) {
   const pcl::ibs::SynthesisParameters d;
   const pcl::ibs::ScanExampleParameters scan_defaults;
-  const std::string usage = fillDefaults(
-      kUsage, {{"feature_points", std::to_string(d.feature_points)},
-               {"top_k", std::to_string(d.top_k)},
-               {"candidates", std::to_string(d.candidates_per_point)},
-               {"upright", std::to_string(int(d.upright_degrees))},
-               {"open_space", std::to_string(d.open_space_samples)},
-               {"seed", std::to_string(d.seed)},
-               {"support", std::to_string(scan_defaults.support_label)},
-               {"free_tolerance", std::to_string(scan_defaults.free_space_tolerance)}});
-  return runCommand("synthesize", usage.c_str(), argc, argv,
-                    {"new", "mesh-up", "output", "top", "upright-deg", "open-space",
-                     "feature-points", "candidates", "seed", "threads", "view", "scan-object",
-                     "support", "label-scheme", "free-space-tolerance", "completion"},
-                    {"render", "overwrite", "quiet", "free-height", "free-rest", "independent"},
-                    synthesize);
+  const std::string usage =
+      fillDefaults(kUsage, {{"feature_points", std::to_string(d.feature_points)},
+                            {"top_k", std::to_string(d.top_k)},
+                            {"candidates", std::to_string(d.candidates_per_point)},
+                            {"upright", std::to_string(int(d.upright_degrees))},
+                            {"open_space", std::to_string(d.open_space_samples)},
+                            {"seed", std::to_string(d.seed)},
+                            {"clearing", shortNumber(d.max_clearing_shift)},
+                            {"scale_change", shortNumber(d.max_scale_change)},
+                            {"real_change", shortNumber(d.max_real_size_change)},
+                            {"support", std::to_string(scan_defaults.support_label)},
+                            {"free_tolerance", shortNumber(scan_defaults.free_space_tolerance)}});
+  return runCommand(
+      "synthesize", usage.c_str(), argc, argv,
+      {"new", "mesh-up", "output", "top", "upright-deg", "open-space", "feature-points",
+       "candidates", "seed", "threads", "view", "scan-object", "support", "label-scheme",
+       "free-space-tolerance", "completion", "max-clearing-shift", "mesh-unit", "size"},
+      {"render", "overwrite", "quiet", "free-height", "free-rest", "independent"}, synthesize);
 }
 
 } // namespace pcl_ibs_cli

@@ -56,6 +56,21 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
   const Eigen::Vector3f e1 = up.unitOrthogonal(), e2 = up.cross(e1);
   const Eigen::Matrix4f start = placed[mover].placement;
   constexpr int kDirections = 16;
+  // Shifts across up, and along it for an object that stands on nothing (a bag on a peg hung a
+  // centimetre too low or too high: its handle through the peg, or the peg through its body).
+  std::vector<Eigen::Vector3f> directions;
+  for (int k = 0; k < kDirections; ++k) {
+    const double angle = 2.0 * M_PI * k / kDirections;
+    directions.push_back(static_cast<float>(std::cos(angle)) * e1 +
+                         static_cast<float>(std::sin(angle)) * e2);
+  }
+  const ExampleObject& object = *placed[mover].object;
+  const bool standing = (params.stand_on_floor && object.on_floor) ||
+                        (params.rest_on_support && object.rests_on >= 0);
+  if (!standing) {
+    directions.push_back(up.normalized());
+    directions.push_back(-up.normalized());
+  }
   for (const float factor : {1.f, 1.5f, 2.f, 3.f}) {
     const float length = factor * depth;
     if (length > limit)
@@ -64,11 +79,8 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
     // best.
     double best_error = std::numeric_limits<double>::infinity();
     Eigen::Matrix4f best;
-    for (int k = 0; k < kDirections; ++k) {
-      const double angle = 2.0 * M_PI * k / kDirections;
-      placed[mover].placement =
-          shiftedBy(start, length * (static_cast<float>(std::cos(angle)) * e1 +
-                                     static_cast<float>(std::sin(angle)) * e2));
+    for (const Eigen::Vector3f& direction : directions) {
+      placed[mover].placement = shiftedBy(start, length * direction);
       const Penetration p = penetrationWithOthers(placed, mover, contact, params);
       if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
         continue;

@@ -103,6 +103,23 @@ std::string format(const char* pattern, double value, double limit) {
   return text;
 }
 
+/** s0 of SynthesisParameters::max_scale_change: scene units (metres) per unit of the candidate's
+ * file, by the parameters' ScalePrior. */
+float nominalScale(const ExampleObject& object, const CandidateObject& candidate,
+                   const SynthesisParameters& params) {
+  const float ratio = object.diagonal / candidate.diagonal();
+  if (params.scale_prior != SynthesisParameters::ScalePrior::RealSize)
+    return ratio;
+  if (candidate.metresPerUnit() > 0.f)
+    return candidate.metresPerUnit();
+  static const float units[] = {0.001f, 0.01f, 0.0254f, 0.1f, 0.3048f, 1.f};
+  float best = 1.f;
+  for (const float u : units)
+    if (std::abs(std::log(ratio / u)) < std::abs(std::log(ratio / best)))
+      best = u;
+  return best;
+}
+
 } // namespace
 
 FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
@@ -176,9 +193,11 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // own, much finer spacing (the hashing's default).
   hashing.setMaxCorrespondenceDistance(open.relative_spacing * object.diagonal);
   hashing.setMinInlierFraction(0.05f);
-  const float nominal_scale = object.diagonal / candidate.diagonal();
-  hashing.setScaleRange(nominal_scale / params.max_scale_change,
-                        nominal_scale * params.max_scale_change);
+  const float nominal_scale = nominalScale(object, candidate, params);
+  const float scale_change = params.scale_prior == SynthesisParameters::ScalePrior::RealSize
+                                 ? params.max_real_size_change
+                                 : params.max_scale_change;
+  hashing.setScaleRange(nominal_scale / scale_change, nominal_scale * scale_change);
   auto& icp = candidate.icp();
   icp.setInputSource(object.feature_points);
   icp.setOriginalDistances(object.distances);

@@ -60,6 +60,9 @@ public:
   const Eigen::Vector3f& up() const { return up_; }
   /** Bounding-box diagonal in its own units. */
   float diagonal() const { return diagonal_; }
+  /** Its file's unit in metres, when known (0: unknown; SynthesisParameters::ScalePrior). */
+  void setMetresPerUnit(float metres) { metres_per_unit_ = metres; }
+  float metresPerUnit() const { return metres_per_unit_; }
 
   /** An object of a scan (its mesh and up in the scan's frame): open-space samples are kept
    * only where that scan saw free space (ScanFreeSpace::isSeenFree within `tolerance`). Before
@@ -90,6 +93,7 @@ private:
   pcl::PolygonMesh::ConstPtr mesh_;
   Eigen::Vector3f up_;
   float diagonal_ = 0.f;
+  float metres_per_unit_ = 0.f;
   std::unique_ptr<CandidateOpenSpace> open_space_;
   float open_space_margin_ = 0.f;
   std::unique_ptr<CandidateSolid> solid_;

@@ -7,8 +7,9 @@
  *
  * Clearing an overlap. Two fits that overlap deeper than the contact band (a chair's armrest
  * 2 cm into a desk's apron) are a placement away from a valid scene: the smaller object (not a
- * support) is slid across up by the shortest of a few tried shifts (16 directions, 1-3 x
- *   the depth, at most SynthesisParameters::max_clearing_shift of its diagonal) that clears it
+ * support) is slid across up by the shortest of a few tried shifts (16 directions, and up and
+ * down for an object that stands on nothing, such as a bag on a peg; 1-3 x the depth, at most
+ * SynthesisParameters::max_clearing_shift of its diagonal) that clears it
  * of every other object, to within the contact band if a shift gets it there, else to within
  * the penetration tolerance; heights stay, so an object on the floor stays on it, and one on a
  * support's flat top stays on it unless slid past its edge (which the oracle's centre-of-mass

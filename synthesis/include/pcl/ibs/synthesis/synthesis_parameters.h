@@ -135,6 +135,18 @@ struct SynthesisParameters {
   /** A new object is scaled into the scene by s0 x f, s0 = example object's diagonal / its own
    * (which also absorbs file units: cm, m, Minetest nodes), f within [1 / this, this]. */
   float max_scale_change = 2.f;
+  /** How a new object's size in the scene is set before the fit (s0 above).
+   * - Diagonal: s0 = the example object's diagonal / the new one's (the default, the thesis's
+   *   reading: every new object is the example object's size, within max_scale_change). A
+   *   stool offered for a chair is scaled by its diagonal to the chair's, up to twice its
+   *   height.
+   * - RealSize: a new object keeps its real size within max_real_size_change: s0 = its metres
+   *   per unit when known (CandidateObject::setMetresPerUnit), else the diagonal ratio snapped
+   *   to the nearest of the units files come in (mm, cm, inch, dm, foot, m; nearest in log
+   *   scale), so a chair in millimetres is read in millimetres and a stool stays stool-sized. */
+  enum class ScalePrior { Diagonal, RealSize };
+  ScalePrior scale_prior = ScalePrior::Diagonal;
+  float max_real_size_change = 1.25f;
   /** Results kept, best first (all valid combinations are ranked; the rest are counted). */
   std::size_t top_k = 10;
   /** The SCF of feature points and open space (thesis: B = 10, |a_lm| for l < 4 about the pole;
