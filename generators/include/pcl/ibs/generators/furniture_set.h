@@ -23,10 +23,14 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief What generateFurnitureSet makes. */
 struct FurnitureSetParameters {
-  unsigned seed = 1;
-  /** Shapes of each kind. */
-  std::size_t desks = 6, chairs = 6, lamps = 3, racks = 5, bags = 5;
+  unsigned seed = 1;      ///< seed of every random choice
+  std::size_t desks = 6;  ///< desks in the set
+  std::size_t chairs = 6; ///< chairs in the set
+  std::size_t lamps = 3;  ///< lamps in the set
+  std::size_t racks = 5;  ///< racks in the set
+  std::size_t bags = 5;   ///< bags in the set
   /** Each shape in a unit drawn from metres, centimetres and millimetres; off, all metres. */
   bool vary_units = true;
   /** Each shape turned by a random yaw about its up, moved by up to its own size, and written
@@ -34,22 +38,24 @@ struct FurnitureSetParameters {
   bool vary_pose = true;
 };
 
+/** \brief One generated shape, as its file holds it. */
 struct FurnitureShape {
-  std::string name;      ///< kind and number: "desk_03"
-  std::string kind;      ///< "desk", "chair", "lamp", "rack", "bag"
-  std::string variant;   ///< how it is built: "four_legs", "pedestal", "office", ...
-  pcl::PolygonMesh mesh; ///< in its file frame and unit
-  double metres_per_unit = 1.0;
+  std::string name;             ///< kind and number: "desk_03"
+  std::string kind;             ///< "desk", "chair", "lamp", "rack", "bag"
+  std::string variant;          ///< how it is built: "four_legs", "pedestal", "office", ...
+  pcl::PolygonMesh mesh;        ///< in its file frame and unit
+  double metres_per_unit = 1.0; ///< its file's unit
   Eigen::Vector3f up = Eigen::Vector3f::UnitZ(); ///< its up axis in its file frame
 };
 
+/** \brief A generated set of shapes. */
 struct FurnitureSet {
-  unsigned seed = 1;
+  unsigned seed = 1;                  ///< FurnitureSetParameters::seed it was made with
   std::vector<FurnitureShape> shapes; ///< desks, chairs, lamps, racks, bags, in that order
 };
 
 /**
- * The set of `params`: the same parameters give the same shapes, byte for byte.
+ * \brief The set of `params`: the same parameters give the same shapes, byte for byte.
  *
  * Kinds and variants (canonical sizes in metres):
  * - desk (top 0.70-0.78 high; under it, somewhere along its width, a knee space of 0.5 x 0.4 x
@@ -58,7 +64,7 @@ struct FurnitureSet {
  * - chair (seat 0.42-0.48 high, at most 0.50 wide, at most 1.05 tall): four_legs, stool (no
  *   back), office (five feet, a column, seat and back), sled (two side runners);
  * - lamp (0.2-0.6 tall, base under 0.2 across): pole (disc base, pole, shade), arm (a bent arm
- *   and a cone-like shade), block (a box base and a box shade on a pole);
+ *   and a round shade), block (a box base and a box shade on a pole);
  * - rack (a mug tree: base, post 0.25-0.45 high, 1-3 pegs rising at 30-60 degrees);
  * - bag (a box body 0.08-0.16 wide with a handle loop, a torus half buried in its top; the
  *   loop's hole is wider than the thickest peg of the racks).
@@ -66,7 +72,8 @@ struct FurnitureSet {
 FurnitureSet generateFurnitureSet(const FurnitureSetParameters& params);
 
 /**
- * Writes DIR/<name>.obj for every shape and DIR/manifest.json ({"generator", "seed", "shapes":
+ * \brief Writes DIR/<name>.obj for every shape and DIR/manifest.json ({"generator", "seed",
+ * "shapes":
  * [{"name", "file", "kind", "variant", "metres_per_unit", "up"}]}). DIR must be missing or
  * empty, or hold a set written here before and `overwrite` be set.
  * \throws std::runtime_error (one line) when the folder cannot be used or a file not written.

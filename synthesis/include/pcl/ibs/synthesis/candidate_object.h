@@ -60,8 +60,10 @@ public:
   const Eigen::Vector3f& up() const { return up_; }
   /** Bounding-box diagonal in its own units. */
   float diagonal() const { return diagonal_; }
-  /** Its file's unit in metres, when known (0: unknown; SynthesisParameters::ScalePrior). */
+  /** Its file's unit in metres, when known (SynthesisParameters::ScalePrior::RealSize).
+   * \param metres metres per unit of its file; 0: unknown (the default) */
   void setMetresPerUnit(float metres) { metres_per_unit_ = metres; }
+  /** \return setMetresPerUnit's value (0: unknown) */
   float metresPerUnit() const { return metres_per_unit_; }
 
   /** An object of a scan (its mesh and up in the scan's frame): open-space samples are kept

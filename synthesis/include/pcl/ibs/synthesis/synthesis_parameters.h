@@ -144,8 +144,12 @@ struct SynthesisParameters {
    *   per unit when known (CandidateObject::setMetresPerUnit), else the diagonal ratio snapped
    *   to the nearest of the units files come in (mm, cm, inch, dm, foot, m; nearest in log
    *   scale), so a chair in millimetres is read in millimetres and a stool stays stool-sized. */
-  enum class ScalePrior { Diagonal, RealSize };
-  ScalePrior scale_prior = ScalePrior::Diagonal;
+  enum class ScalePrior {
+    Diagonal, ///< the example object's diagonal
+    RealSize  ///< the object's own size
+  };
+  ScalePrior scale_prior = ScalePrior::Diagonal; ///< see ScalePrior
+  /** RealSize: the fitted scale stays within [s0 / this, s0 x this]. */
   float max_real_size_change = 1.25f;
   /** Results kept, best first (all valid combinations are ranked; the rest are counted). */
   std::size_t top_k = 10;
