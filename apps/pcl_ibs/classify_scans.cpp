@@ -4,41 +4,28 @@
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/analysis/scan_evaluation.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
-#include <pcl/ibs/analysis/support_relations.h>
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <utility>
+#include <optional>
 
 namespace pcl_ibs_cli {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/** One scan's score. */
-struct ScanScore {
-  std::size_t objects = 0;
-  std::size_t truth = 0;         ///< directed support relations the segmentation implies
-  std::size_t right = 0;         ///< of them, predicted as such
-  std::size_t false_support = 0; ///< on_top_of / supports predicted where there is no support
-  std::size_t table_interlocked = 0;
-  double seconds = 0.0;
-  /** CPU time of all threads: on a machine shared with other work, cpu_seconds / cores is what
-   * the scan takes on that many idle cores. */
-  double cpu_seconds = 0.0;
-  nlohmann::json misses = nlohmann::json::array();
-  nlohmann::json false_claims = nlohmann::json::array();
-};
 
 std::string objectName(const pcl::ibs::Scene& scene, std::uint32_t label) {
   for (const auto& o : scene.objects)
@@ -47,18 +34,70 @@ std::string objectName(const pcl::ibs::Scene& scene, std::uint32_t label) {
   return std::to_string(label);
 }
 
-/** The id of the class named `name`, 0 if the model has none. */
-int classIdOf(const pcl::ibs::RelationClassifier& classifier, const std::string& name) {
-  for (const int c : classifier.classes())
-    if (classifier.className(c) == name)
-      return c;
-  return 0;
+nlohmann::json pairJson(const pcl::ibs::Scene& scene, const pcl::ibs::DirectedPair& p) {
+  return {{"reference", objectName(scene, p.first)}, {"other", objectName(scene, p.second)}};
+}
+
+/** A percentage, or "-" when undefined. */
+std::string percent(double v) {
+  if (std::isnan(v))
+    return "    -";
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%5.1f", 100.0 * v);
+  return buffer;
+}
+
+std::string withInterval(double v, const pcl::ibs::MetricInterval& i) {
+  return percent(v) + " [" + percent(i.low) + "," + percent(i.high) + "]";
+}
+
+nlohmann::json countsJson(const pcl::ibs::RelationCounts& c) {
+  auto number = [](double v) {
+    return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+  };
+  return {{"true_positives", c.true_positives},   {"false_positives", c.false_positives},
+          {"false_negatives", c.false_negatives}, {"precision", number(c.precision())},
+          {"recall", number(c.recall())},         {"f1", number(c.f1())}};
+}
+
+nlohmann::json summaryJson(const pcl::ibs::MetricSummary& s) {
+  nlohmann::json j = countsJson(s.counts);
+  const char* names[] = {"precision_95", "recall_95", "f1_95"};
+  for (std::size_t m = 0; m < 3; ++m)
+    j[names[m]] = {s.intervals[m].low, s.intervals[m].high};
+  return j;
+}
+
+void printRow(const std::string& method, const std::string& what,
+              const pcl::ibs::MetricSummary& s) {
+  const auto& c = s.counts;
+  std::printf("%-20s %-10s %4zu %4zu %4zu  %s  %s  %s\n", method.c_str(), what.c_str(),
+              c.true_positives, c.false_positives, c.false_negatives,
+              withInterval(c.precision(), s.intervals[0]).c_str(),
+              withInterval(c.recall(), s.intervals[1]).c_str(),
+              withInterval(c.f1(), s.intervals[2]).c_str());
+}
+
+/** Every label of `truth` is an object of `scene` (a labels file written for another scan or
+ * another label scheme would otherwise score silently wrong). */
+void checkLabels(const pcl::ibs::SupportLabels& truth, const pcl::ibs::Scene& scene,
+                 const std::string& scan) {
+  auto known = [&](std::uint32_t label) {
+    for (const auto& o : scene.objects)
+      if (o.label == label)
+        return true;
+    return false;
+  };
+  for (const auto& [pair, name] : truth.relations)
+    if (!known(pair.first) || !known(pair.second))
+      throw std::runtime_error("--labels: scan '" + scan + "' has no object " +
+                               std::to_string(known(pair.first) ? pair.second : pair.first));
 }
 
 } // namespace
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output", "table"};
+  static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings"};
   return o;
 }
 
@@ -68,119 +107,159 @@ int scans(const Options& opt) {
   const std::string model_path = opt.get("model");
   if (opt.has("output"))
     checkWritableOutput(opt.get("output"), opt.has("overwrite"));
-  const auto table = static_cast<std::uint32_t>(opt.getCount("table", 1, 0xffffffffUL));
+  pcl::ibs::ScanEvaluationParameters eval;
+  eval.table = static_cast<std::uint32_t>(opt.getCount("table", 1, 0xffffffffUL));
+  eval.contact.contact_spacings =
+      static_cast<float>(opt.getNumber("contact-spacings", eval.contact.contact_spacings));
+  if (!(eval.contact.contact_spacings >= 0.f))
+    throw UsageError("--contact-spacings must be >= 0");
+  std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
+  if (opt.has("labels")) {
+    hand_labels = pcl::ibs::readSupportLabels(opt.get("labels"), eval.names);
+    for (std::size_t i = 1; i < opt.positional().size(); ++i) {
+      const std::string name = std::filesystem::path(opt.positional()[i]).stem().string();
+      if (!hand_labels->count(name))
+        throw UsageError("--labels '" + opt.get("labels") + "' has no scan '" + name + "'");
+    }
+  }
   const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
-  const int on_top_of = classIdOf(*classifier, "on_top_of"),
-            supports = classIdOf(*classifier, "supports"),
-            interlocked = classIdOf(*classifier, "interlocked");
-  if (on_top_of == 0 || supports == 0)
-    throw std::runtime_error("model '" + model_path + "' has no classes on_top_of and supports");
+  for (const std::string& name : {eval.names.on_top_of, eval.names.supports})
+    if (std::find_if(classifier->classes().begin(), classifier->classes().end(), [&](int c) {
+          return classifier->className(c) == name;
+        }) == classifier->classes().end())
+      throw std::runtime_error("model '" + model_path + "' has no class " + name);
 
   const pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
-  const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
-
-  ScanScore all;
+  const std::string model_row = pcl::ibs::scanMethods().front();
+  std::printf("truth: %s\n", hand_labels ? ("hand labels " + opt.get("labels")).c_str()
+                                         : "the segmentation (findSupportRelations)");
+  std::printf("%-14s %7s %6s %9s %9s %7s %6s %7s %7s\n", "scan", "objects", "truth", "model P",
+              "model R", "gated", "interl", "seconds", "cpu s");
+  std::vector<pcl::ibs::ScanEvaluation> evaluations;
   nlohmann::json per_scan = nlohmann::json::array();
-  std::printf("%-14s %7s %13s %9s %12s %7s %7s\n", "scan", "objects", "support right", "false",
-              "table interl", "seconds", "cpu s");
+  double seconds = 0.0, cpu_seconds = 0.0;
   for (std::size_t i = 1; i < opt.positional().size(); ++i) {
     const std::string path = opt.positional()[i];
+    const std::string name = std::filesystem::path(path).stem().string();
     const auto start = Clock::now();
     const std::clock_t cpu_start = std::clock();
     std::unique_ptr<SceneRun> run = parseSceneOptions(opt, path);
     Progress quiet(true);
     loadSceneObjects(*run, quiet);
     pcl::ibs::Scene scene = run->scene;
-    scene.up = pcl::ibs::supportPlaneUp(scene, table);
+    scene.up = pcl::ibs::supportPlaneUp(scene, eval.table);
+    pcl::ibs::SupportLabels truth;
+    if (hand_labels) {
+      truth = hand_labels->at(name);
+      checkLabels(truth, scene, name);
+    } else {
+      truth.relations = pcl::ibs::supportTruth(scene, scene.up, {}, eval.names);
+    }
     const pcl::ibs::SceneRelations result = pipeline.compute(scene);
-    ScanScore score;
-    score.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    score.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    score.objects = scene.objects.size();
-
-    // The directed relations the ground truth implies: X on_top_of Y and Y supports X.
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> truth;
-    nlohmann::json rests_on = nlohmann::json::array();
-    for (const auto& s : pcl::ibs::findSupportRelations(scene, scene.up)) {
-      truth[{s.supported, s.support}] = on_top_of;
-      truth[{s.support, s.supported}] = supports;
-      rests_on.push_back({{"supported", objectName(scene, s.supported)},
-                          {"support", objectName(scene, s.support)},
-                          {"contact_cells", s.contact_cells}});
-    }
-    std::map<std::pair<std::uint32_t, std::uint32_t>, int> predicted;
-    for (const auto& r : result.relations)
-      if (r.described())
-        predicted[{r.reference, r.other}] = r.prediction.class_id;
-    score.truth = truth.size();
-    for (const auto& [pair, expected] : truth) {
-      const auto it = predicted.find(pair);
-      if (it != predicted.end() && it->second == expected) {
-        ++score.right;
+    const pcl::ibs::ScanEvaluation e =
+        pcl::ibs::evaluateScan(name, result, *classifier, truth, eval);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    // CPU time of all threads: on a machine shared with other work, cpu / cores is what the
+    // scan takes on that many idle cores.
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    seconds += wall;
+    cpu_seconds += cpu;
+    const pcl::ibs::RelationCounts& c = e.scores.at(model_row).overall;
+    std::printf("%-14s %7zu %6zu %9s %9s %7zu %6zu %7.1f %7.1f\n", name.c_str(), e.objects,
+                e.truth.relations.size(), percent(c.precision()).c_str(),
+                percent(c.recall()).c_str(), e.gated.size(), e.table_interlocked, wall, cpu);
+    // What the model got wrong, against the truth (uncertain pairs are not listed).
+    nlohmann::json misses = nlohmann::json::array(), claims = nlohmann::json::array(),
+                   gated = nlohmann::json::array();
+    const pcl::ibs::PairLabels& model = e.claims.at(model_row);
+    for (const auto& [pair, expected] : e.truth.relations) {
+      if (e.truth.uncertain.count(pair))
         continue;
-      }
-      score.misses.push_back(
-          {{"reference", objectName(scene, pair.first)},
-           {"other", objectName(scene, pair.second)},
-           {"expected", classifier->className(expected)},
-           {"predicted", it == predicted.end()
-                             ? nlohmann::json(nullptr)
-                             : nlohmann::json(classifier->className(it->second))}});
+      const auto it = model.find(pair);
+      if (it != model.end() && it->second == expected)
+        continue;
+      nlohmann::json m = pairJson(scene, pair);
+      m["expected"] = expected;
+      m["predicted"] = it == model.end() ? nlohmann::json(nullptr) : nlohmann::json(it->second);
+      std::printf("    missed:  %s %s %s (predicted %s)\n", objectName(scene, pair.first).c_str(),
+                  expected.c_str(), objectName(scene, pair.second).c_str(),
+                  it == model.end() ? "nothing: no shared IBS or no descriptor"
+                                    : it->second.c_str());
+      misses.push_back(m);
     }
-    for (const auto& [pair, class_id] : predicted) {
-      if ((class_id == on_top_of || class_id == supports) && !truth.count(pair)) {
-        ++score.false_support;
-        score.false_claims.push_back({{"reference", objectName(scene, pair.first)},
-                                      {"other", objectName(scene, pair.second)},
-                                      {"predicted", classifier->className(class_id)}});
-      }
-      if (class_id == interlocked && (pair.first == table || pair.second == table))
-        ++score.table_interlocked;
+    for (const auto& [pair, predicted] : model) {
+      if (e.truth.uncertain.count(pair) ||
+          (predicted != eval.names.on_top_of && predicted != eval.names.supports))
+        continue;
+      const auto it = e.truth.relations.find(pair);
+      if (it != e.truth.relations.end() && it->second == predicted)
+        continue;
+      nlohmann::json m = pairJson(scene, pair);
+      m["predicted"] = predicted;
+      std::printf("    claimed: %s %s %s (not in the truth)\n",
+                  objectName(scene, pair.first).c_str(), predicted.c_str(),
+                  objectName(scene, pair.second).c_str());
+      claims.push_back(m);
     }
-    const std::string name = std::filesystem::path(path).stem().string();
-    std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f %7.1f\n", name.c_str(), score.objects,
-                score.right, score.truth, score.false_support, score.table_interlocked,
-                score.seconds, score.cpu_seconds);
-    for (const auto& m : score.misses)
-      std::printf("    missed: %s %s %s (predicted %s)\n",
-                  m["reference"].get<std::string>().c_str(),
-                  m["expected"].get<std::string>().c_str(), m["other"].get<std::string>().c_str(),
-                  m["predicted"].is_null() ? "nothing: no shared IBS or no descriptor"
-                                           : m["predicted"].get<std::string>().c_str());
-    for (const auto& m : score.false_claims)
-      std::printf("    claimed: %s %s %s (no support in the segmentation)\n",
-                  m["reference"].get<std::string>().c_str(),
-                  m["predicted"].get<std::string>().c_str(), m["other"].get<std::string>().c_str());
-    std::fflush(stdout);
+    for (const auto& g : e.gated) {
+      nlohmann::json m = pairJson(scene, g.pair);
+      m["from"] = g.from;
+      m["to"] = g.to;
+      m["gap"] = std::isfinite(g.gap) ? nlohmann::json(g.gap) : nlohmann::json(nullptr);
+      m["spacing"] = g.spacing;
+      gated.push_back(m);
+    }
+    nlohmann::json scores;
+    for (const auto& [method, score] : e.scores)
+      scores[method] = countsJson(score.overall);
+    nlohmann::json truth_json = nlohmann::json::array();
+    for (const auto& [pair, label] : e.truth.relations)
+      if (label == eval.names.on_top_of)
+        truth_json.push_back({{"supported", objectName(scene, pair.first)},
+                              {"support", objectName(scene, pair.second)}});
     per_scan.push_back({{"scan", path},
-                        {"objects", score.objects},
-                        {"support_relations", score.truth},
-                        {"rests_on", rests_on},
-                        {"right", score.right},
-                        {"false_support", score.false_support},
-                        {"table_interlocked", score.table_interlocked},
-                        {"seconds", score.seconds},
-                        {"cpu_seconds", score.cpu_seconds},
-                        {"misses", score.misses},
-                        {"false_claims", score.false_claims}});
-    all.objects += score.objects;
-    all.truth += score.truth;
-    all.right += score.right;
-    all.false_support += score.false_support;
-    all.table_interlocked += score.table_interlocked;
-    all.seconds += score.seconds;
-    all.cpu_seconds += score.cpu_seconds;
+                        {"objects", e.objects},
+                        {"rests_on", truth_json},
+                        {"scores", scores},
+                        {"contact_gated", gated},
+                        {"misses", misses},
+                        {"false_claims", claims},
+                        {"table_interlocked", e.table_interlocked},
+                        {"seconds", wall},
+                        {"cpu_seconds", cpu}});
+    std::fflush(stdout);
+    evaluations.push_back(e);
   }
-  std::printf("%-14s %7zu %6zu / %-4zu %9zu %12zu %7.1f %7.1f  (%.1f %% right)\n", "all",
-              all.objects, all.right, all.truth, all.false_support, all.table_interlocked,
-              all.seconds, all.cpu_seconds, all.truth ? 100.0 * all.right / all.truth : 0.0);
+
+  // The table: every method measured the same way over the same candidate pairs; intervals are
+  // 95 % bootstrap intervals over the scans.
+  const std::vector<pcl::ibs::MethodSummary> summary = pcl::ibs::summarizeScans(evaluations, eval);
+  std::printf("\n%zu scans, %.1f s (cpu %.1f s); 95 %% intervals: bootstrap over scans (%zu "
+              "draws)\n",
+              evaluations.size(), seconds, cpu_seconds, eval.bootstrap_resamples);
+  std::printf("%-20s %-10s %4s %4s %4s  %-21s  %-21s  %-21s\n", "method", "class", "TP", "FP", "FN",
+              "precision %", "recall %", "F1 %");
+  nlohmann::json table = nlohmann::json::array();
+  for (const auto& m : summary) {
+    nlohmann::json row = {{"method", m.method}, {"overall", summaryJson(m.overall)}};
+    printRow(m.method, "all", m.overall);
+    for (const auto& [name, s] : m.per_class) {
+      printRow("", name, s);
+      row["per_class"][name] = summaryJson(s);
+    }
+    table.push_back(row);
+  }
   if (opt.has("output")) {
     std::ofstream out(opt.get("output"));
-    out << nlohmann::json({{"model", model_path},
-                           {"descriptor_parameters", pcl::ibs::parametersKey(params)},
-                           {"scans", per_scan},
-                           {"right", all.right},
-                           {"support_relations", all.truth}})
+    out << nlohmann::json(
+               {{"model", model_path},
+                {"descriptor_parameters", pcl::ibs::parametersKey(pipeline.getParameters())},
+                {"truth", hand_labels ? opt.get("labels") : std::string("segmentation")},
+                {"contact_spacings", eval.contact.contact_spacings},
+                {"bootstrap",
+                 {{"resamples", eval.bootstrap_resamples}, {"seed", eval.bootstrap_seed}}},
+                {"table", table},
+                {"scans", per_scan}})
                .dump(1)
         << "\n";
     if (!out)

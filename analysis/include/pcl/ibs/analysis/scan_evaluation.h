@@ -1,0 +1,118 @@
+#pragma once
+/**
+ * \file scan_evaluation.h
+ * A relation model's support relations on labelled tabletop scans, scored with precision,
+ * recall and F1 (relation_metrics.h) beside the baselines of support_claims.h, measured the same
+ * way over the same candidate pairs: `pcl_ibs classify scans` is this plus option parsing,
+ * loading and output.
+ *
+ * \code
+ * pcl::ibs::SceneRelationPipeline pipeline;            // as for classify predict
+ * pipeline.setClassifier(model);
+ * std::vector<pcl::ibs::ScanEvaluation> scans;
+ * for (scene : scans_with_labels) {
+ *   scene.up = pcl::ibs::supportPlaneUp(scene, params.table);
+ *   const pcl::ibs::SceneRelations r = pipeline.compute(scene);
+ *   scans.push_back(pcl::ibs::evaluateScan(r, *model, pcl::ibs::supportTruth(scene, scene.up),
+ *                                          params));
+ * }
+ * for (const auto& m : pcl::ibs::summarizeScans(scans, params)) ... m.total.overall.precision()
+ * \endcode
+ *
+ * Candidate pairs are the ordered pairs that share IBS in the scan (SceneRelations::relations,
+ * described or not): the pairs the model is asked about. The baselines are given the same pairs,
+ * which helps them (a pair far apart shares no IBS, so the height rule never claims it). True
+ * relations outside the candidates count as missed by every method.
+ */
+#include <pcl/ibs/analysis/relation_classifier.h>
+#include <pcl/ibs/analysis/relation_metrics.h>
+#include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/analysis/support_claims.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+struct ScanEvaluationParameters {
+  /** The table's label (1 after the mOSD relabelling). */
+  std::uint32_t table = 1;
+  /** The contact rule of the gate on the model's support claims (support_claims.h; the scene
+   * hierarchy's defaults: 2 sample spacings). */
+  InteractionParameters contact;
+  SupportClassNames names;
+  /** Bootstrap over scans (relation_metrics.h). */
+  std::size_t bootstrap_resamples = 2000;
+  std::uint32_t bootstrap_seed = 1;
+};
+
+/** The methods of the table, in its row order: the model's claims gated by contact, the
+ * model's claims as the classifier makes them of each pair alone (the thesis's way), the height
+ * rule, everything on the table. */
+const std::vector<std::string>& scanMethods();
+
+/** What a scan is scored against: its support relations, and pairs (both directions) whose
+ * truth is not known, left out of every method's score. */
+struct SupportLabels {
+  PairLabels relations;
+  std::set<DirectedPair> uncertain;
+};
+
+/** One scan, every method. */
+struct ScanEvaluation {
+  std::string scan;
+  std::size_t objects = 0;
+  std::vector<DirectedPair> candidates;
+  SupportLabels truth;
+  /** Method (scanMethods()) -> its labels; the model's hold every class it predicted. */
+  std::map<std::string, PairLabels> claims;
+  std::map<std::string, RelationScore> scores;
+  /** The support claims the contact gate changed. */
+  std::vector<ContactGateChange> gated;
+  /** Pairs with the table the model called interlocked (a hole in a scan's table, see
+   * completeSupportPlane). */
+  std::size_t table_interlocked = 0;
+};
+
+/**
+ * Scores one scan's relations (SceneRelationPipeline::compute of it, with its IBS) against
+ * `truth`. \throws std::runtime_error (one line) if the relations hold no IBS.
+ */
+ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relations,
+                            const RelationClassifier& model, const SupportLabels& truth,
+                            const ScanEvaluationParameters& params = {});
+
+/** Precision, recall and F1 with their bootstrap intervals over scans. */
+struct MetricSummary {
+  RelationCounts counts;
+  std::array<MetricInterval, 3> intervals; ///< RelationMetric order: precision, recall, F1
+};
+
+struct MethodSummary {
+  std::string method;
+  std::map<std::string, MetricSummary> per_class;
+  MetricSummary overall;
+};
+
+/** Every method of scanMethods() over all scans. \throws std::runtime_error on no scan. */
+std::vector<MethodSummary> summarizeScans(const std::vector<ScanEvaluation>& scans,
+                                          const ScanEvaluationParameters& params = {});
+
+/**
+ * Support labels made by hand (an independent truth), per scan name (the file's stem):
+ *   {"scans": {"mosd_test16": {"rests_on": [[3, 2], [2, 1]], "uncertain": [[4, 2]]}, ...}}
+ * each [X, Y] of rests_on meaning X rests on Y (labels after the mOSD relabelling), so X
+ * on_top_of Y and Y supports X; "uncertain" (optional) lists pairs left out of the scoring.
+ * \throws std::runtime_error (one line) on a missing or malformed file.
+ */
+std::map<std::string, SupportLabels> readSupportLabels(const std::string& path,
+                                                       const SupportClassNames& names = {});
+
+} // namespace ibs
+} // namespace pcl
