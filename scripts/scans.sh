@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The scan table of the README: support relations (X on_top_of Y, Y supports X) of a model on the
-# shipped mOSD Kinect scans, scored against those their ground-truth segmentation implies (who
-# rests on whom, pcl::ibs::findSupportRelations), with the thesis's way (the model trained on the
-# complete generated pairs, the scan as it is) beside ours (the same model, the table's plane
-# completed under and behind the objects before the IBS: --complete-support 1).
+# The scan tables of docs/scan_metrics.md: support relations (X on_top_of Y, Y supports X) of a
+# model on the shipped mOSD Kinect scans, with precision, recall and F1 (95 % bootstrap intervals
+# over scans) beside the height rule and "every object on the table", scored against those their
+# ground-truth segmentation implies (who rests on whom, pcl::ibs::findSupportRelations): the
+# thesis's way (the scan as it is) beside ours (the table's plane completed under and behind the
+# objects before the IBS: --complete-support 1); then ours against the 10 scans labelled by hand
+# (data/scans/mosd_support_labels.json). Each table also holds the model's claims of each pair
+# alone, before the contact gate (support_claims.h).
 # Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
 # Tuning was done on the mosd_learn* scans only; the mosd_test* ones are the reported figures.
 source "$(dirname "$0")/common.sh"
@@ -24,4 +27,11 @@ echo "== the thesis's way: complete-mesh training, the scan as it is"
 echo "== ours: the same model, the table's plane completed under and behind the objects"
 "$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --label-scheme mosd --complete-support 1 \
   --output "$OUT/completed.json" --overwrite
+echo "== ours against the hand labels (10 scans)"
+LABELS="$PCL_IBS_ROOT/data/scans/mosd_support_labels.json"
+HAND=()
+for s in mosd_learn17 mosd_learn20 mosd_learn24 mosd_learn33 mosd_learn40 mosd_test16 mosd_test20 \
+  mosd_test31 mosd_test43 mosd_test47; do HAND+=("$DATA/$s.pcd"); done
+[ "${1:-}" = "--learn" ] || "$TOOL" classify scans --model "$MODEL" "${HAND[@]}" --label-scheme mosd \
+  --complete-support 1 --labels "$LABELS" --output "$OUT/hand_labels.json" --overwrite
 echo "results in $OUT"
