@@ -13,6 +13,7 @@
 #include "test_paths.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -101,6 +102,11 @@ std::string mutate(const std::string& in, std::mt19937& rng) {
 int loadInChild(const fs::path& path) {
   const pid_t pid = fork();
   if (pid == 0) {
+    // A mutated header can make a reader allocate gigabytes: with this limit that is a failed
+    // allocation in the child (a verdict), not a machine out of memory.
+    const rlim_t limit = rlim_t(2) << 30;
+    const rlimit as{limit, limit};
+    setrlimit(RLIMIT_AS, &as);
     alarm(20);
     int code = 0;
     try {
@@ -176,6 +182,30 @@ TEST(ReaderFuzz, AHeaderClaimingMoreThanTheFileHoldsIsRefusedAtOnce) {
     } catch (const pcl::ibs::SceneError& e) {
       EXPECT_NE(std::string(e.what()).find("header claims"), std::string::npos) << e.what();
     }
+  }
+}
+
+// 300 bytes of binary_compressed PCD whose header claims 10^9 points: the sizes agree with each
+// other, so only LZF's largest expansion (88x) shows the 200 compressed bytes cannot hold 4 GB.
+// Before that bound PCL allocated the 4 GB first (in a child with the memory limit: an
+// allocation failure, not a SceneError).
+TEST(ReaderFuzz, ACompressedPCDThatCannotExpandToItsClaimIsRefused) {
+  pcl_ibs_test::ScratchDir dir("reader_lzf");
+  const fs::path path = dir.path() / "lzf_bomb.pcd";
+  std::string bytes = "# .PCD v0.7\nVERSION 0.7\nFIELDS x\nSIZE 4\nTYPE F\nCOUNT 1\n"
+                      "WIDTH 1000000000\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+                      "POINTS 1000000000\nDATA binary_compressed\n";
+  const std::uint32_t compressed = 200, uncompressed = 4000000000u;
+  bytes.append(reinterpret_cast<const char*>(&compressed), 4);
+  bytes.append(reinterpret_cast<const char*>(&uncompressed), 4);
+  bytes.append(compressed, '\x1f');
+  writeAll(path, bytes);
+  EXPECT_EQ(loadInChild(path), 0) << kVerdict[std::min(loadInChild(path), 3)];
+  try {
+    pcl::ibs::loadScene(path.string());
+    ADD_FAILURE() << "loaded";
+  } catch (const pcl::ibs::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot expand"), std::string::npos) << e.what();
   }
 }
 

@@ -175,6 +175,12 @@ std::string pcdHeaderProblem(const std::string& path) {
       return "its compressed data is truncated";
     if (static_cast<double>(uncompressed) != n * point_bytes)
       return "its compressed data does not hold the points its header claims";
+    // LZF's best case is a back-reference of 264 bytes in 3: no stream expands more than 88x
+    // (plus a literal run), so a larger claim is a lie that PCL would allocate before finding.
+    if (static_cast<double>(uncompressed) > 88.0 * compressed + 64.0)
+      return "its compressed data (" + std::to_string(compressed) +
+             " bytes) cannot expand to the " + std::to_string(uncompressed) +
+             " bytes its header claims";
   }
   return "";
 }

@@ -1,4 +1,5 @@
 #include "benchmark_baselines.h"
+#include "qhull_guard.h"
 #include <pcl/ibs/union_find.h>
 
 #include <pcl/ibs/voronoi_bisector.h>
@@ -57,6 +58,12 @@ public:
     return code == 0;
   }
   qhT* qh() { return &qh_; }
+  /** The first line Qhull wrote to its error stream. */
+  std::string firstErrorLine() {
+    std::fflush(err_);
+    const std::string text = err_text_ ? std::string(err_text_, err_size_) : std::string();
+    return text.substr(0, text.find('\n'));
+  }
 
 private:
   qhT qh_;
@@ -242,8 +249,16 @@ BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
 
   // Set up what qh_eachvoronoi expects (as qh_eachvoronoi_all does): vertex neighbours, every
   // lower Delaunay cell numbered from 1 as a Voronoi vertex, upper cells 0 (at infinity).
-  qh_clearcenters(qh, qh_ASvoronoi);
-  qh_vertexneighbors(qh);
+  const auto qhullFailed = [&]() {
+    BisectorResult failed;
+    failed.error = "Qhull failed while reading its Voronoi diagram: " + run.firstErrorLine();
+    return failed;
+  };
+  if (!detail::qhullGuarded(qh, [&] {
+        qh_clearcenters(qh, qh_ASvoronoi);
+        qh_vertexneighbors(qh);
+      }))
+    return qhullFailed();
   maximize_(qh->visit_id, static_cast<unsigned int>(qh->num_facets));
   facetT* facet;
   vertexT *vertex, **vertexp;
@@ -303,8 +318,11 @@ BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
     const auto id = static_cast<std::size_t>(qh_pointid(qh, vertex->point));
     if (id < num_sites && on_interface[id]) {
       ++local.interface_sites;
-      qh_eachvoronoi(qh, reinterpret_cast<FILE*>(&collector), collectRidge, vertex, !qh_ALL,
-                     qh_RIDGEall, False /* collectRidge orders the IBS faces */);
+      if (!detail::qhullGuarded(qh, [&] {
+            qh_eachvoronoi(qh, reinterpret_cast<FILE*>(&collector), collectRidge, vertex, !qh_ALL,
+                           qh_RIDGEall, False /* collectRidge orders the IBS faces */);
+          }))
+        return qhullFailed();
     }
   }
   local.unbounded_dropped = collector.unbounded_dropped;
