@@ -1,4 +1,5 @@
 #include <pcl/ibs/registration/geometric_hashing_core.h>
+#include <pcl/ibs/registration/oriented_pair.h>
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/registration/transformation_change.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -250,6 +251,67 @@ Eigen::Matrix4f frameToFrame(const SimilarityBasis& from, const SimilarityBasis&
   return t;
 }
 
+/** Up to n usable source points spread over the whole source (every (size / n)-th), the same
+ * for every basis pair. Points near the basis alone do not tell pairs apart (measured: wrong
+ * pairs got 41-48 of 48 votes): any smooth patch of the target takes a small source patch onto
+ * occupied cells; the whole source does not fit a wrong map. */
+std::vector<int> spreadVoters(const std::vector<std::uint8_t>& usable, std::size_t n) {
+  std::vector<int> voters;
+  for (std::size_t p = 0; p < usable.size(); ++p)
+    if (usable[p])
+      voters.push_back(static_cast<int>(p));
+  if (voters.size() > n) {
+    const std::size_t all = voters.size();
+    for (std::size_t i = 0; i < n; ++i)
+      voters[i] = voters[i * all / n];
+    voters.resize(n);
+  }
+  return voters;
+}
+
+/** How many voters the map puts near a target point. */
+int occupancyVotes(const Occupancy& occupancy, const Eigen::Matrix4f& map,
+                   const std::vector<Eigen::Vector3f>& source, const std::vector<int>& voters) {
+  const Eigen::Matrix3f m = map.topLeftCorner<3, 3>();
+  const Eigen::Vector3f t = map.topRightCorner<3, 1>();
+  int votes = 0;
+  for (const int p : voters)
+    votes += occupancy.near(m * source[p] + t);
+  return votes;
+}
+
+/** Second round, on the shortlist: votes are the distinct occupied cells that all usable source
+ * points reach. A map that shrinks the source lands its points on a few cells (a small source
+ * patch fits anywhere); the voters of the first round are too sparse to tell. Keeps the best
+ * `keep`. */
+void rankByCoverage(std::vector<Candidate>& best, const Occupancy& occupancy,
+                    const std::vector<Eigen::Vector3f>& source,
+                    const std::vector<std::uint8_t>& usable, std::size_t keep) {
+  std::vector<std::uint64_t> reached;
+  for (Candidate& cand : best) {
+    reached.clear();
+    const Eigen::Matrix3f m = cand.start.topLeftCorner<3, 3>();
+    const Eigen::Vector3f t = cand.start.topRightCorner<3, 1>();
+    std::uint64_t key;
+    for (std::size_t p = 0; p < source.size(); ++p)
+      if (usable[p] && occupancy.occupiedNear(m * source[p] + t, &key))
+        reached.push_back(key);
+    std::sort(reached.begin(), reached.end());
+    cand.votes = static_cast<int>(std::unique(reached.begin(), reached.end()) - reached.begin());
+  }
+  std::stable_sort(best.begin(), best.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
+  if (best.size() > keep)
+    best.resize(keep);
+}
+
+/** The k nearest target features of source point s (at most k of nearestTargets). */
+std::vector<std::uint32_t> featureCandidates(const FeatureCompatibility& compatible, int s, int k) {
+  const auto& all = compatible.nearestTargets(s);
+  return std::vector<std::uint32_t>(
+      all.begin(), all.begin() + std::min<std::size_t>(all.size(), static_cast<std::size_t>(k)));
+}
+
 /**
  * Seeded recognition (GeometricHashingParameters::seeded_candidates): for each source basis,
  * the triangles of its vertices' nearest target features (vertex i among the candidates of
@@ -257,39 +319,23 @@ Eigen::Matrix4f frameToFrame(const SimilarityBasis& from, const SimilarityBasis&
  * voters that the basis pair's map puts on the target's occupancy grid. Keeps the best-voted
  * basis pairs, as the table's recognition does.
  */
-std::vector<Candidate>
-seededCandidates(const TargetNeighbours& target, const std::vector<SimilarityBasis>& source_bases,
-                 const std::vector<Eigen::Vector3f>& source,
-                 const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
-                 const GeometricHashingParameters& params, float cell, std::size_t& rejected) {
-  // Cells of inlier_distance / sqrt(2): with the 8 nearest cells looked up, a voter counts when
-  // a target point is within about the inlier distance of where the pair's map puts it.
-  const Occupancy occupancy(target.points(), cell / std::sqrt(2.f));
+std::vector<Candidate> seededCandidates(const TargetNeighbours& target,
+                                        const std::vector<SimilarityBasis>& source_bases,
+                                        const std::vector<Eigen::Vector3f>& source,
+                                        const std::vector<std::uint8_t>& usable,
+                                        const FeatureCompatibility& compatible,
+                                        const GeometricHashingParameters& params,
+                                        const Occupancy& occupancy, std::size_t& rejected) {
   const auto& tp = target.points();
   const std::size_t shortlist = 4 * params.verified_candidates; // of the first round of votes
   std::vector<Candidate> best;
-  // The voters: seeded_voters usable source points spread over the whole source, the same for
-  // every basis pair. Points near the basis alone do not tell pairs apart (measured: wrong pairs
-  // got 41-48 of 48 votes): any smooth patch of the target takes a small source patch onto
-  // occupied cells; the whole source does not fit a wrong map.
-  std::vector<int> voters;
-  for (std::size_t p = 0; p < source.size(); ++p)
-    if (usable[p])
-      voters.push_back(static_cast<int>(p));
-  if (voters.size() > params.seeded_voters) {
-    const std::size_t n = voters.size();
-    for (std::size_t i = 0; i < params.seeded_voters; ++i)
-      voters[i] = voters[i * n / params.seeded_voters];
-    voters.resize(params.seeded_voters);
-  }
+  const std::vector<int> voters = spreadVoters(usable, params.seeded_voters);
   for (std::size_t s = 0; s < source_bases.size(); ++s) {
     const SimilarityBasis& sb = source_bases[s];
-    const auto candidates = [&](int v) {
-      const auto& all = compatible.nearestTargets(sb.vertices[v]);
-      return std::vector<std::uint32_t>(
-          all.begin(), all.begin() + std::min<std::size_t>(all.size(), params.seeded_candidates));
-    };
-    const auto c0 = candidates(0), c1 = candidates(1), c2 = candidates(2);
+    const int k = params.seeded_candidates;
+    const auto c0 = featureCandidates(compatible, sb.vertices[0], k),
+               c1 = featureCandidates(compatible, sb.vertices[1], k),
+               c2 = featureCandidates(compatible, sb.vertices[2], k);
     bool any = false;
     for (const auto a : c0)
       for (const auto b : c1)
@@ -314,34 +360,83 @@ seededCandidates(const TargetNeighbours& target, const std::vector<SimilarityBas
           cand.source_basis = s;
           cand.seeded = true;
           cand.start = frameToFrame(sb, tb);
-          const Eigen::Matrix3f m = cand.start.topLeftCorner<3, 3>();
-          const Eigen::Vector3f t = cand.start.topRightCorner<3, 1>();
-          for (const int p : voters)
-            cand.votes += occupancy.near(m * source[p] + t);
+          cand.votes = occupancyVotes(occupancy, cand.start, source, voters);
           if (best.size() < shortlist || cand.votes > best.back().votes)
             keepBest(best, cand, shortlist);
         }
     rejected += !any;
   }
-  // Second round, on the shortlist: votes are the distinct occupied cells that all usable source
-  // points reach. A map that shrinks the source lands its points on a few cells (a small source
-  // patch fits anywhere); the voters of the first round are too sparse to tell.
-  std::vector<std::uint64_t> reached;
-  for (Candidate& cand : best) {
-    reached.clear();
-    const Eigen::Matrix3f m = cand.start.topLeftCorner<3, 3>();
-    const Eigen::Vector3f t = cand.start.topRightCorner<3, 1>();
-    std::uint64_t key;
-    for (std::size_t p = 0; p < source.size(); ++p)
-      if (usable[p] && occupancy.occupiedNear(m * source[p] + t, &key))
-        reached.push_back(key);
-    std::sort(reached.begin(), reached.end());
-    cand.votes = static_cast<int>(std::unique(reached.begin(), reached.end()) - reached.begin());
+  rankByCoverage(best, occupancy, source, usable, params.verified_candidates);
+  return best;
+}
+
+/**
+ * Recognition from oriented pairs (GeometricHashingParameters::oriented_pairs): for each source
+ * pair, the pairs of its two points' nearest target features whose angles (OrientedPair) agree
+ * and whose length gives a scale near the range; voted and ranked as seededCandidates does.
+ */
+std::vector<Candidate> orientedPairCandidates(const TargetNeighbours& target,
+                                              const std::vector<OrientedPair>& pairs,
+                                              const std::vector<Eigen::Vector3f>& source,
+                                              const std::vector<std::uint8_t>& usable,
+                                              const FeatureCompatibility& compatible,
+                                              const GeometricHashingParameters& params,
+                                              const Occupancy& occupancy, std::size_t& rejected) {
+  const auto& tp = target.points();
+  const auto& tn = target.normals();
+  const std::vector<int> voters = spreadVoters(usable, params.seeded_voters);
+  std::vector<std::uint32_t> every_target;
+  if (params.pair_partner_by_distance)
+    for (std::size_t t = 0; t < tp.size(); ++t)
+      if (tp[t].allFinite() && tn[t].allFinite())
+        every_target.push_back(static_cast<std::uint32_t>(t));
+  const std::vector<int> first_voters(voters.begin(), voters.begin() + voters.size() / 4),
+      other_voters(voters.begin() + voters.size() / 4, voters.end());
+  const std::size_t shortlist = 4 * params.verified_candidates;
+  std::vector<Candidate> best;
+  for (std::size_t s = 0; s < pairs.size(); ++s) {
+    const OrientedPair& sp = pairs[s];
+    const int k = params.seeded_candidates;
+    const auto c0 = featureCandidates(compatible, sp.first, k);
+    const auto by_features = params.pair_partner_by_distance
+                                 ? std::vector<std::uint32_t>()
+                                 : featureCandidates(compatible, sp.second, k);
+    const auto& c1 = params.pair_partner_by_distance ? every_target : by_features;
+    // The partner's distance from the first point's twin: the pair's length at a scale of the
+    // range, give or take the sampling's error in each point.
+    const float shortest = params.min_scale * sp.length / kBasisScaleSlack,
+                longest = params.max_scale * sp.length * kBasisScaleSlack;
+    bool any = false;
+    for (const auto a : c0)
+      for (const auto b : c1) {
+        if (a == b)
+          continue;
+        const float length = (tp[b] - tp[a]).squaredNorm();
+        if (!(length >= shortest * shortest && length <= longest * longest))
+          continue;
+        OrientedPair tpair;
+        if (!makeOrientedPair(static_cast<int>(a), static_cast<int>(b), tp[a], tn[a], tp[b], tn[b],
+                              tpair) ||
+            !similarPairs(sp, tpair, params.pair_cosine_tolerance))
+          continue;
+        any = true;
+        Candidate cand;
+        cand.source_basis = s;
+        cand.seeded = true;
+        cand.start = pairToPair(sp, tpair);
+        // Votes in two stages: a quarter of the voters first, the rest only for a pair that may
+        // still reach the shortlist (most pairs found by distance are wrong).
+        const int need = best.size() < shortlist ? 0 : best.back().votes;
+        cand.votes = occupancyVotes(occupancy, cand.start, source, first_voters);
+        if (4 * cand.votes < need)
+          continue;
+        cand.votes += occupancyVotes(occupancy, cand.start, source, other_voters);
+        if (best.size() < shortlist || cand.votes > best.back().votes)
+          keepBest(best, cand, shortlist);
+      }
+    rejected += !any;
   }
-  std::stable_sort(best.begin(), best.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
-  if (best.size() > params.verified_candidates)
-    best.resize(params.verified_candidates);
+  rankByCoverage(best, occupancy, source, usable, params.verified_candidates);
   return best;
 }
 
@@ -460,8 +555,15 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
                                             const std::vector<Eigen::Vector3f>& source,
                                             const FeatureCompatibility& compatible,
                                             const GeometricHashingParameters& params,
-                                            const Eigen::Matrix4f* guess) {
+                                            const Eigen::Matrix4f* guess,
+                                            const std::vector<Eigen::Vector3f>* source_normals) {
   GeometricHashingMatch match;
+  if (params.oriented_pairs && params.seeded_candidates > 0 &&
+      (!source_normals || source_normals->size() != source.size() ||
+       target.normals().size() != target.points().size())) {
+    match.error = "oriented pairs need a normal per source and per target point";
+    return match;
+  }
   std::vector<std::uint8_t> usable(source.size());
   std::size_t n_usable = 0;
   for (std::size_t p = 0; p < source.size(); ++p)
@@ -474,10 +576,13 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
 
   // Recognition (fig. G.2): vote with each sampled source basis for the target bases of the
   // same shape whose vertices' features are compatible with its own.
+  const bool pairs = params.oriented_pairs && params.seeded_candidates > 0;
   std::mt19937 rng(params.seed + 1);
-  const auto source_bases = sampleLocalBases(
-      source, [&](int i) { return usable[i] != 0; }, params.basis_neighbours,
-      params.max_source_bases, params.basis_shape, rng);
+  const auto source_bases =
+      pairs ? std::vector<SimilarityBasis>()
+            : sampleLocalBases(
+                  source, [&](int i) { return usable[i] != 0; }, params.basis_neighbours,
+                  params.max_source_bases, params.basis_shape, rng);
   match.source_bases = source_bases.size();
   std::vector<int> votes(table.bases().size(), 0);
   std::vector<std::uint32_t> stamp(table.bases().size(), 0);
@@ -485,9 +590,22 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   const float inlier_distance =
       params.inlier_distance > 0.f ? params.inlier_distance : 1.5f * target.medianSpacing();
   std::vector<Candidate> best; // sorted by votes, descending
-  if (params.seeded_candidates > 0)
-    best = seededCandidates(target, source_bases, source, usable, compatible, params,
-                            inlier_distance, match.rejected_bases);
+  if (params.seeded_candidates > 0) {
+    // Cells of inlier_distance / sqrt(2): with the 8 nearest cells looked up, a voter counts
+    // when a target point is within about the inlier distance of where the pair's map puts it.
+    const Occupancy occupancy(target.points(), inlier_distance / std::sqrt(2.f));
+    if (pairs) {
+      const auto source_pairs = sampleOrientedPairs(
+          source, source_normals ? *source_normals : std::vector<Eigen::Vector3f>(), usable,
+          params.basis_neighbours, params.max_source_bases, rng);
+      match.source_bases = source_pairs.size();
+      best = orientedPairCandidates(target, source_pairs, source, usable, compatible, params,
+                                    occupancy, match.rejected_bases);
+    } else {
+      best = seededCandidates(target, source_bases, source, usable, compatible, params, occupancy,
+                              match.rejected_bases);
+    }
+  }
   for (std::size_t s = 0; s < source_bases.size() && params.seeded_candidates <= 0; ++s) {
     const SimilarityBasis& sb = source_bases[s];
     const auto id = static_cast<std::uint32_t>(s + 1);

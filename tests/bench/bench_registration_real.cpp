@@ -21,9 +21,11 @@
 //
 // The figures of a run, and what each hashing variant below showed while its settings were
 // chosen, are in registration/README.md ("On features computed on each cloud").
+#include "registration_fixtures.h"
 #include "view_trials.h"
 
 #include <pcl/ibs/registration/geometric_hashing.h>
+#include <pcl/ibs/registration/hashing_presets.h>
 #include <pcl/registration/ia_ransac.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
 
@@ -33,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <string>
@@ -45,8 +48,15 @@ using Cloud = pcl::PointCloud<Point>;
 using Feature = pcl::FPFHSignature33;
 using pcl_ibs_test::ViewTrial;
 
-constexpr int kProblems = 20;
-constexpr unsigned kFirstSeed = 5000; // the test (test_geometric_hashing) uses seeds < 1000
+// 20 problems from seed 5000: the table of registration/README.md. Settings were chosen on other
+// seeds (PCL_IBS_BENCH_FIRST_SEED=6000, PCL_IBS_BENCH_PROBLEMS=8: a quicker run for development).
+int envOr(const char* name, int fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : fallback;
+}
+const int kProblems = std::max(1, envOr("PCL_IBS_BENCH_PROBLEMS", 20));
+const bool kVerbose = envOr("PCL_IBS_BENCH_VERBOSE", 0) != 0;
+const unsigned kFirstSeed = static_cast<unsigned>(envOr("PCL_IBS_BENCH_FIRST_SEED", 5000));
 constexpr unsigned kCalibrationSeed = 4999;
 constexpr double kBudgetMs = 1000.0; // per problem, for every method
 constexpr int kCalibrationIterations = 2000;
@@ -129,9 +139,16 @@ Outcome initialAlignment(const ViewTrial& trial, int iterations) {
 }
 
 /** Geometric hashing as a user sets it up for these clouds: the features, and the scale range
- * they know (scale 1: within 5 %; unknown unit: a factor 4 either way). */
+ * they know (scale 1: within 5 %; unknown unit: a factor 4 either way, or, for the variants
+ * marked `extents`, pcl::ibs::scaleRangeFromExtents: the scan shows 0.7-1.2 of the model's RMS
+ * radius). */
 using HashingSetup = std::function<void(pcl::ibs::GeometricHashingRegistration<Point, Point>&)>;
-Outcome hashing(const ViewTrial& trial, const HashingSetup& setup) {
+struct HashingVariant {
+  std::string name;
+  HashingSetup setup;
+  bool extents = false;
+};
+Outcome hashing(const ViewTrial& trial, const HashingVariant& variant) {
   pcl::ibs::GeometricHashingRegistration<Point, Point> reg;
   reg.setInputSource(trial.source.points);
   reg.setInputTarget(trial.target.points);
@@ -139,41 +156,38 @@ Outcome hashing(const ViewTrial& trial, const HashingSetup& setup) {
   reg.setTargetFeatures(*trial.target.features);
   if (trial.known_unit)
     reg.setScaleRange(0.95f, 1.05f);
-  else
+  else if (variant.extents) {
+    const auto [lo, hi] =
+        pcl::ibs::scaleRangeFromExtents(*trial.source.points, *trial.target.points);
+    reg.setScaleRange(lo, hi);
+  } else
     reg.setScaleRange(0.25f, 4.f);
   reg.setSeed(7);
-  setup(reg);
+  variant.setup(reg);
   Cloud out;
   reg.align(out);
   return {reg.hasConverged(), reg.getFinalTransformation()};
 }
 
-/** Geometric hashing variants compared while choosing its settings (registration/README.md):
- * the library's defaults (appendix G's table), then each option kept added in the order tried
- * (multi-bin lookup and bases among distinctive points were measured and removed), then seeded
- * recognition as the support sets it up, without the coverage score, and with twice the time. */
-const std::vector<std::pair<std::string, HashingSetup>>& hashingVariants() {
-  static const std::vector<std::pair<std::string, HashingSetup>> variants = {
-      {"GH_knn10", [](auto& reg) { reg.setFeatureNeighbours(10); }},
-      {"GH_knn_geo",
-       [](auto& reg) {
-         reg.setFeatureNeighbours(10);
-         reg.setFeatureGatedVerification(false);
-       }},
-      {"GH_seeded", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
-      {"GH_seeded_more", // twice the time: more and larger bases, more pairs verified
-       [](auto& reg) {
-         pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
-         reg.setBasisNeighbours(400);
-         reg.setMaximumIterations(3000);
-         reg.setVerifiedCandidates(32);
-       }},
-      {"GH_seeded_nocov",
-       [](auto& reg) {
-         pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
-         reg.setCoverageScore(false);
-       }},
+/** Geometric hashing variants (registration/README.md): the library's defaults (appendix G's
+ * table); seeded recognition from triangles (pcl_ibs_test::setUpForFeaturesOfEachCloud, the
+ * previous run's best), with a blind and with an extent-derived scale range; oriented pairs
+ * (pcl::ibs::setUpForScanToModel), with the partner found by features instead of distance, and
+ * with a blind scale range. Variants measured in earlier runs and dropped are in the README. */
+const std::vector<HashingVariant>& hashingVariants() {
+  static const std::vector<HashingVariant> variants = {
       {"GH_defaults", [](auto&) {}},
+      {"GH_seeded", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); }},
+      {"GH_seeded_extents", [](auto& reg) { pcl_ibs_test::setUpForFeaturesOfEachCloud(reg); },
+       true},
+      {"GH_pairs", [](auto& reg) { pcl::ibs::setUpForScanToModel(reg); }, true},
+      {"GH_pairs_featpartner",
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setPairPartnerByDistance(false);
+       },
+       true},
+      {"GH_pairs_blindscale", [](auto& reg) { pcl::ibs::setUpForScanToModel(reg); }},
   };
   return variants;
 }
@@ -239,8 +253,18 @@ void runMethod(benchmark::State& st, const std::string& name, std::size_t shape,
       const Outcome o = run(trial, iterations);
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      const auto e = pcl_ibs_test::poseError(trial, o.transform);
       f.converged += o.converged;
-      f.succeeded += o.converged && pcl_ibs_test::poseError(trial, o.transform).success();
+      f.succeeded += o.converged && e.success();
+      if (kVerbose && !trial.known_unit)
+        std::printf("  extent ratio %.3f\n", pcl_ibs_test::scaleOf(trial.truth) *
+                                                 pcl::ibs::rmsRadius(*trial.source.points) /
+                                                 pcl::ibs::rmsRadius(*trial.target.points));
+      if (kVerbose) // each problem's errors, for development
+        std::printf("  %s %s/%s problem %zu: %s rotation %.1f deg, scale ratio %.3f, %.1f leaves\n",
+                    name.c_str(), kShapes[shape].name, kScales[mode].name, ms.size() - 1,
+                    o.converged ? "converged" : "failed", e.rotation_deg, e.scale_ratio,
+                    e.translation);
     }
     f.median_ms = medianOf(ms);
   }
@@ -312,13 +336,13 @@ int main(int argc, char** argv) {
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
-      for (const auto& [name, setup] : hashingVariants())
+      for (const auto& variant : hashingVariants())
         benchmark::RegisterBenchmark(
-            (name + suffix).c_str(),
-            [name = name, setup = setup, shape, mode](benchmark::State& st) {
+            (variant.name + suffix).c_str(),
+            [variant, shape, mode](benchmark::State& st) {
               runMethod(
-                  st, name, shape, mode,
-                  [setup](const ViewTrial& t, int) { return hashing(t, setup); }, false);
+                  st, variant.name, shape, mode,
+                  [variant](const ViewTrial& t, int) { return hashing(t, variant); }, false);
             })
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond)

@@ -152,6 +152,18 @@ public:
    * neighbours (setFeatureNeighbours >= k). */
   void setSeededCandidates(int k) { params_.seeded_candidates = k; }
   int getSeededCandidates() const { return params_.seeded_candidates; }
+  /** Seeded recognition from pairs of oriented points instead of triangles (default off; needs
+   * setSeededCandidates > 0 and point types with normals, e.g. PointNormal, whose normals both
+   * clouds must carry); see GeometricHashingParameters::oriented_pairs. */
+  void setOrientedPairs(bool on) { params_.oriented_pairs = on; }
+  bool getOrientedPairs() const { return params_.oriented_pairs; }
+  /** With oriented pairs, find the second point's twin by distance from the first's instead of
+   * by features (default off); see GeometricHashingParameters::pair_partner_by_distance. */
+  void setPairPartnerByDistance(bool on) { params_.pair_partner_by_distance = on; }
+  bool getPairPartnerByDistance() const { return params_.pair_partner_by_distance; }
+  /** Largest difference of pair angle cosines for two oriented pairs to correspond (0.2). */
+  void setPairCosineTolerance(float t) { params_.pair_cosine_tolerance = t; }
+  float getPairCosineTolerance() const { return params_.pair_cosine_tolerance; }
   /** Source points voting for each seeded basis pair (default 128). */
   void setSeededVoters(std::size_t n) { params_.seeded_voters = n; }
   std::size_t getSeededVoters() const { return params_.seeded_voters; }

@@ -62,6 +62,24 @@ struct GeometricHashingParameters {
   /// features name where the twin is. Large source bases (setBasisNeighbours in the hundreds)
   /// give accurate maps, as no table has to hold their twins. 0 (the default): the table.
   int seeded_candidates = 0;
+  /// With seeded_candidates > 0: recognition from pairs of oriented points (OrientedPair: a
+  /// source point and one of its basis_neighbours nearest, with their normals; their target twins
+  /// among each one's seeded_candidates nearest target features, the pair angles alike) instead
+  /// of triangles. Two right feature matches are needed per hypothesis instead of three: with
+  /// features of each cloud, where a point's true match is among its 5 nearest target features for
+  /// 3-7 % of points, that is some 20-30 times more right hypotheses per hypothesis drawn.
+  /// Needs normals on both sides. Off by default (appendix G's triangles).
+  bool oriented_pairs = false;
+  /// Largest difference of the cosines of a source pair's and a target pair's angles
+  /// (OrientedPair::angles) for them to correspond; 0.2 is about 12 degrees near a right angle,
+  /// as noisy scan normals (1 % noise, radius 2 voxels) are off by that much.
+  float pair_cosine_tolerance = 0.2f;
+  /// With oriented_pairs: the twin of a source pair's second point is any target point at the
+  /// pair's length times a scale of the range from the first point's twin (which the features
+  /// name), not one of its own nearest features. One right feature match per hypothesis instead
+  /// of two; the pair angles prune the many wrong partners. Useful when the scale range is
+  /// narrow (a known unit): with a free scale every target point is at a possible distance.
+  bool pair_partner_by_distance = false;
   /// Source points that vote for a seeded basis pair (spread over the source; 128).
   std::size_t seeded_voters = 128;
   /// Verified fits are ranked by the number of distinct target points their inliers reach
@@ -140,6 +158,9 @@ public:
    * not indexed twice); it must skip non-finite points. False if fewer than 3 are finite. */
   bool build(const std::vector<Eigen::Vector3f>& points, NearestTargetSearch search);
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
+  /** One normal per point (oriented-pair recognition); empty when not given. */
+  void setNormals(std::vector<Eigen::Vector3f> normals) { normals_ = std::move(normals); }
+  const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
   /** Target point nearest to q among its kCompatibleNeighbours nearest that is compatible
    * with source point s (by `compatible`) and within `radius`; -1 if none. */
   int nearestCompatible(const Eigen::Vector3f& q, std::size_t s,
@@ -150,7 +171,7 @@ public:
   float medianSpacing() const { return spacing_; }
 
 private:
-  std::vector<Eigen::Vector3f> points_;
+  std::vector<Eigen::Vector3f> points_, normals_;
   NearestTargetSearch search_;
   float spacing_ = 0.f;
 };
@@ -203,16 +224,17 @@ refineSimilarity(const TargetNeighbours& target, const std::vector<Eigen::Vector
                  const Eigen::Matrix4f& start, float inlier_distance, int iterations,
                  double transformation_epsilon = 0.0, double rotation_epsilon = 0.0);
 
-/** Matches `source` to the target (its neighbours and its hash table for params). With a
+/** Matches `source` to the target (its neighbours and its hash table for params). With
+ * params.oriented_pairs, `source_normals` (one per source point) and the target's normals
+ * (TargetNeighbours::setNormals) are needed. With a
  * `guess`, the guess is the first start verified: refined and scored as the hashed basis pairs
  * are (inliers, then their RMS), and kept if none does better, even when no basis pair got a
  * vote. At most params.max_source_bases source bases are sampled and voted with. */
-GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
-                                            const GeometricHashTable& table,
-                                            const std::vector<Eigen::Vector3f>& source,
-                                            const FeatureCompatibility& compatible,
-                                            const GeometricHashingParameters& params,
-                                            const Eigen::Matrix4f* guess = nullptr);
+GeometricHashingMatch matchGeometricHashing(
+    const TargetNeighbours& target, const GeometricHashTable& table,
+    const std::vector<Eigen::Vector3f>& source, const FeatureCompatibility& compatible,
+    const GeometricHashingParameters& params, const Eigen::Matrix4f* guess = nullptr,
+    const std::vector<Eigen::Vector3f>* source_normals = nullptr);
 
 } // namespace ibs
 } // namespace pcl

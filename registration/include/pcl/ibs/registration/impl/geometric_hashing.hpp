@@ -5,6 +5,26 @@
 namespace pcl {
 namespace ibs {
 
+/** The normals of the points (all of them, or those of `indices`, in its order); empty for point
+ * types without normals. */
+template <typename PointT>
+std::vector<Eigen::Vector3f> normalsOf(const pcl::PointCloud<PointT>& cloud,
+                                       const pcl::Indices* indices = nullptr) {
+  std::vector<Eigen::Vector3f> normals;
+  if constexpr (pcl::traits::has_normal_v<PointT>) {
+    const std::size_t n = indices ? indices->size() : cloud.size();
+    normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      normals[i] = cloud[indices ? (*indices)[i] : i].getNormalVector3fMap();
+  }
+  return normals;
+}
+template <typename PointT>
+std::vector<Eigen::Vector3f> normalsOf(const pcl::PointCloud<PointT>& cloud,
+                                       const pcl::Indices& indices) {
+  return normalsOf(cloud, &indices);
+}
+
 template <typename PointSource, typename PointTarget, typename Scalar>
 bool GeometricHashingRegistration<PointSource, PointTarget, Scalar>::fail(
     const std::string& reason) {
@@ -44,6 +64,7 @@ GeometricHashingRegistration<PointSource, PointTarget, Scalar>::prepareTarget() 
         });
     if (!built)
       return nullptr;
+    neighbours_.setNormals(normalsOf(target));
     neighbours_tree_ = tree;
   }
   if (params_.seeded_candidates > 0) { // each basis pair is hashed when seen: no table
@@ -101,6 +122,7 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   std::vector<Eigen::Vector3f> source(indices.size());
   for (std::size_t i = 0; i < indices.size(); ++i)
     source[i] = (*Base::input_)[indices[i]].getVector3fMap();
+  const auto source_normals = normalsOf(*Base::input_, indices);
   FeatureVectors selected;
   if (!source_features_.empty()) {
     selected.dimensions = source_features_.dimensions;
@@ -123,7 +145,7 @@ void GeometricHashingRegistration<PointSource, PointTarget, Scalar>::computeTran
   const Eigen::Matrix4f start = guess.template cast<float>();
   const bool scored = !guess.isApprox(Matrix4::Identity(), static_cast<Scalar>(0.01));
   match_ = matchGeometricHashing(neighbours_, *table, source, compatible, params,
-                                 scored ? &start : nullptr);
+                                 scored ? &start : nullptr, &source_normals);
   Base::nr_iterations_ = static_cast<int>(match_.source_bases);
   if (!match_.found) {
     fail(match_.error);
