@@ -10,6 +10,7 @@
 #include "view_trials.h"
 
 #include <pcl/ibs/registration/geometric_hashing.h>
+#include <pcl/ibs/registration/hashing_presets.h>
 
 #include <gtest/gtest.h>
 
@@ -107,4 +108,65 @@ TEST(GeometricHashingRealFeatures, RefinesAGuessOnFeaturesComputedOnEachCloud) {
     ++trials;
   }
   EXPECT_GE(succeeded, 5) << succeeded << " of " << trials;
+}
+
+// Oriented-pair recognition (pcl::ibs::setUpForScanToModel) at an unknown scale, the range told
+// by pcl::ibs::scaleRangeFromExtents: 4 bunny and 4 teapot problems at scale 0.5-2 (seeds
+// 970-973, used neither while choosing the settings, 6000-6007, nor by the benchmark's table,
+// 5000-5019). Measured: 6 of 8 (bunny 4 of 4 within 1.6 degrees; the two teapot failures are
+// 180-degree turns about its axis). Asserted: 6 of 8. Seeded triangles with a blind scale range
+// (0.25-4), the previous setting, recovered 11 and 6 of the benchmark's 20 bunny and teapot
+// problems.
+TEST(GeometricHashingRealFeatures, RecognisesScansOfUnknownScaleFromOrientedPairs) {
+  int succeeded = 0, trials = 0;
+  for (const char* mesh : {"classic/stanford-bunny.obj", "classic/teapot.obj"})
+    for (int k = 0; k < 4; ++k) {
+      pcl_ibs_test::ViewTrialOptions options;
+      options.min_scale = 0.5f;
+      options.max_scale = 2.f;
+      const auto trial =
+          pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh(mesh), 970 + k, options);
+      Registration reg;
+      reg.setInputSource(trial.source.points);
+      reg.setInputTarget(trial.target.points);
+      reg.setSourceFeatures(*trial.source.features);
+      reg.setTargetFeatures(*trial.target.features);
+      pcl::ibs::setUpForScanToModel(reg);
+      const auto [lo, hi] =
+          pcl::ibs::scaleRangeFromExtents(*trial.source.points, *trial.target.points);
+      reg.setScaleRange(lo, hi);
+      reg.setSeed(7);
+      pcl::PointCloud<Point> aligned;
+      reg.align(aligned);
+      const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
+      std::printf("%s %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves\n", mesh, k,
+                  reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
+                  e.translation);
+      succeeded += reg.hasConverged() && e.success();
+      ++trials;
+    }
+  EXPECT_GE(succeeded, 6) << succeeded << " of " << trials;
+}
+
+// Oriented pairs need normals: with a point type without them align() fails with one clear
+// error instead of matching on garbage.
+TEST(GeometricHashingRealFeatures, OrientedPairsWithoutNormalsFailCleanly) {
+  const auto trial =
+      pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh("classic/stanford-bunny.obj"), 980);
+  const auto xyz = [](const pcl::PointCloud<Point>& cloud) {
+    auto out = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (const auto& p : cloud)
+      out->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+    return out;
+  };
+  pcl::ibs::GeometricHashingRegistration<pcl::PointXYZ, pcl::PointXYZ> reg;
+  reg.setInputSource(xyz(*trial.source.points));
+  reg.setInputTarget(xyz(*trial.target.points));
+  reg.setSourceFeatures(*trial.source.features);
+  reg.setTargetFeatures(*trial.target.features);
+  pcl::ibs::setUpForScanToModel(reg);
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  reg.align(aligned);
+  EXPECT_FALSE(reg.hasConverged());
+  EXPECT_NE(reg.getLastError().find("normal"), std::string::npos) << reg.getLastError();
 }
