@@ -188,6 +188,12 @@ const std::vector<HashingVariant>& hashingVariants() {
        },
        true},
       {"GH_pairs_blindscale", [](auto& reg) { pcl::ibs::setUpForScanToModel(reg); }},
+      {"GH_pairs_250", // a quarter of the pairs: about PCL's CPU time per problem
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setMaximumIterations(250);
+       },
+       true},
   };
   return variants;
 }
