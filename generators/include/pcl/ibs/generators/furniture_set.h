@@ -72,7 +72,7 @@ struct FurnitureSet {
 FurnitureSet generateFurnitureSet(const FurnitureSetParameters& params);
 
 /**
- * \brief Writes DIR/<name>.obj for every shape and DIR/manifest.json ({"generator", "seed",
+ * \brief Writes DIR/NAME.obj for every shape and DIR/manifest.json ({"generator", "seed",
  * "shapes":
  * [{"name", "file", "kind", "variant", "metres_per_unit", "up"}]}). DIR must be missing or
  * empty, or hold a set written here before and `overwrite` be set.
