@@ -1,6 +1,7 @@
 // Relationship-based retrieval (thesis 4.3): the similarity measures' own properties, the
 // precision-recall bookkeeping on hand-counted lists, and retrieval on procedural scenes whose
 // objects' contexts are known by construction.
+#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/relation_retrieval.h>
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
 #include <pcl/ibs/analysis/scene_contexts.h>
@@ -102,6 +103,33 @@ TEST(SceneContexts, ProfilesFollowTheCommunities) {
     for (const auto r : o.profile[0])
       EXPECT_EQ(c.relations.at(r).from, std::vector<std::uint32_t>{o.label});
   }
+}
+
+/** Mean bin index of a histogram that sums to 1. */
+double meanBin(const std::vector<float>& h) {
+  double m = 0.0;
+  for (std::size_t k = 0; k < h.size(); ++k)
+    m += static_cast<double>(k) * h[k];
+  return m;
+}
+
+TEST(DistanceRange, FromTheReferenceTheSmallObjectSeesItsSurroundingsAtItsOwnScale) {
+  // A 0.3 m box on a 1.2 m slab (twoTablesWithStacks' box_a1 on table_a, alone). Over both
+  // objects' diagonal (the thesis) the box's distances fill the first bins; over the box's own
+  // (0.41 m against 1.46 m) the same importance samples spread further, so
+  // the histogram says how far the slab is at the box's scale, and the two directions of the
+  // relation are told apart by it.
+  const pcl::ibs::Scene pair = pcl::ibs::isolatePair(pcl_ibs_test::twoTablesWithStacks(), 1, 2);
+  pcl::ibs::PairDescriptionParameters p;
+  p.sampling.samples_per_object = 600;
+  p.relation.ibs_samples = 400;
+  const auto thesis = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
+  p.relation.distance_from_reference = true;
+  const auto own = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
+  EXPECT_GT(meanBin(own.first.distance), meanBin(thesis.first.distance) + 0.5);
+  // From the slab's side its own diagonal is nearly the pair's: the histogram barely moves.
+  EXPECT_LT(std::abs(meanBin(own.second.distance) - meanBin(thesis.second.distance)), 0.5);
+  EXPECT_GT(meanBin(own.first.distance), meanBin(own.second.distance));
 }
 
 /** The relation of `from` w.r.t. `to` (labels) in c, or null. */

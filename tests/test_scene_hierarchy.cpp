@@ -109,6 +109,25 @@ TEST(BuildHierarchy, MergesMoreThanTwoNodesAtOnce) {
   EXPECT_EQ(h.levels[1][0].children.size(), 4u);
 }
 
+TEST(BuildHierarchy, PartnerRatioKeepsAHubFromChainingCommunities) {
+  // A floor (1) with a desk (2) and a free chair (3) on it, a book (4) on the desk; all in
+  // contact where they rest. Sum rule: R_c(floor, desk) = 3/7 + 3/7, R_c(floor, chair) =
+  // 4/7 + 1, R_c(desk, book) = 4/7 + 1. Every pair passes tau = 0.32, so without the partner
+  // rule the floor chains the room into one community at once; with it the desk-floor pair
+  // (0.86, below 0.75 x 1.57 for both) waits, and the desk joins its book, the floor its chair.
+  const auto in = matrices({{0, 3, 4, 0}, {3, 0, 0, 4}, {4, 0, 0, 0}, {0, 4, 0, 0}},
+                           {{0, 1}, {0, 2}, {1, 3}});
+  const Hierarchy chained = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum, 0.0);
+  expectWellFormed(chained);
+  EXPECT_EQ(chained.levels.size(), 2u);
+  const Hierarchy h = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum, 0.75);
+  expectWellFormed(h);
+  ASSERT_EQ(h.levels.size(), 3u);
+  EXPECT_EQ(groups(h, 1), (std::set<std::vector<std::uint32_t>>{{1, 3}, {2, 4}}));
+  EXPECT_THROW(pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum, 1.5),
+               std::runtime_error);
+}
+
 TEST(BuildHierarchy, TerminatesWhenNoPairPassesTau) {
   // tau = 2 cannot be passed (R_c <= 2): each level joins the closest pair alone.
   const auto in = matrices(

@@ -1,5 +1,6 @@
 #include <pcl/ibs/analysis/relation_extraction.h>
 
+#include <pcl/ibs/features/ibs_histograms.h>
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -26,7 +27,7 @@ std::string number(double v) {
 
 std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& p) {
   // The first five names are those model files have carried from the start.
-  return {{"samples_per_object", number(p.sampling.samples_per_object)},
+  std::map<std::string, std::string> kv{{"samples_per_object", number(p.sampling.samples_per_object)},
           {"ibs_samples", number(p.relation.ibs_samples)},
           {"refinement_rounds", number(p.ibs.max_refinement_rounds)},
           {"sphere_scale", number(p.ibs.bounding_sphere_scale)},
@@ -39,6 +40,10 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
           {"relative_tolerance", number(p.ibs.relative_tolerance)},
           {"max_added_ratio", number(p.ibs.max_added_ratio)},
           {"reference_rounds", number(p.ibs.reference_rounds)}};
+  // Written only when set, so the keys (and caches) of descriptors made without it stay valid.
+  if (p.relation.distance_from_reference)
+    kv["distance_from_reference"] = "1";
+  return kv;
 }
 
 PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, std::string>& kv) {
@@ -70,6 +75,7 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("relative_tolerance", p.ibs.relative_tolerance);
   read("max_added_ratio", p.ibs.max_added_ratio);
   read("reference_rounds", p.ibs.reference_rounds);
+  read("distance_from_reference", p.relation.distance_from_reference);
   return p;
 }
 
@@ -112,7 +118,10 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   RelationDescriptorEstimation estimation;
   estimation.setInputCloud(cloud);
   estimation.setIBS(ibs);
-  estimation.setObjects(pointsWithLabel(*samples, reference), pointsWithLabel(*samples, other));
+  const auto reference_points = pointsWithLabel(*samples, reference);
+  estimation.setObjects(reference_points, pointsWithLabel(*samples, other));
+  if (params.distance_from_reference)
+    estimation.setDiagonal(boundingBoxDiagonal(*reference_points, *reference_points));
   estimation.setLabels(reference, other);
   estimation.setUpAxis(up);
   estimation.shapeEstimator().setNumberOfThreads(params.shape_threads);

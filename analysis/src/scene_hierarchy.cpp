@@ -85,9 +85,12 @@ Eigen::MatrixXd objectCloseness(const SceneInteractions& in, ClosenessRule rule)
   return closenessOf(in, singles, false, rule);
 }
 
-Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule rule) {
+Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule rule,
+                         double partner_ratio) {
   if (!(std::isfinite(tau) && tau >= 0.0 && tau <= 2.0))
     throw std::runtime_error("hierarchy: tau must be in [0, 2] (the closeness R_c is at most 2)");
+  if (!(std::isfinite(partner_ratio) && partner_ratio >= 0.0 && partner_ratio <= 1.0))
+    throw std::runtime_error("hierarchy: the partner ratio must be in [0, 1]");
   const std::size_t n = in.size();
   if (n == 0)
     throw std::runtime_error("hierarchy: the scene has no objects");
@@ -102,12 +105,15 @@ Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule 
   while (nodes.size() > 1) {
     const std::size_t m = nodes.size();
     const Eigen::MatrixXd closeness = closenessOf(in, nodes, true, rule);
+    // Each node's closest partner: a pair joins only if it is near the closest of both.
+    const Eigen::VectorXd closest = closeness.rowwise().maxCoeff();
     detail::UnionFind groups(m);
     std::vector<double> formed_at(m, 0.0); // largest joined closeness, per root
     bool joined = false;
     for (std::size_t x = 0; x < m; ++x)
       for (std::size_t y = x + 1; y < m; ++y)
-        if (closeness(x, y) > tau) {
+        if (closeness(x, y) > tau &&
+            closeness(x, y) >= partner_ratio * std::max(closest(x), closest(y))) {
           groups.unite(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
           joined = true;
         }
@@ -187,12 +193,13 @@ double goodmanKruskalGamma(const Hierarchy& h1, const Hierarchy& h2) {
 }
 
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
-                                      const std::vector<double>& taus, ClosenessRule rule) {
+                                      const std::vector<double>& taus, ClosenessRule rule,
+                                      double partner_ratio) {
   HierarchyStability s;
   s.taus = taus;
   std::vector<Hierarchy> built;
   for (const double tau : taus)
-    built.push_back(buildHierarchy(interactions, tau, rule));
+    built.push_back(buildHierarchy(interactions, tau, rule, partner_ratio));
   double sum = 0.0;
   std::size_t defined = 0;
   s.minimum = std::numeric_limits<double>::quiet_NaN();
@@ -233,7 +240,8 @@ SceneHierarchyResult SceneHierarchy::compute(SceneIBS ibs) const {
   r.ibs = std::move(ibs);
   r.interactions = measureInteractions(std::make_shared<const IBSMesh>(r.ibs.surface->getIBS()),
                                        r.ibs.surface->getSamples(), params_.interactions);
-  r.hierarchy = buildHierarchy(r.interactions, params_.tau, params_.closeness);
+  r.hierarchy =
+      buildHierarchy(r.interactions, params_.tau, params_.closeness, params_.partner_ratio);
   r.hierarchy_ms = millisecondsSince(start);
   if (progress_)
     progress_(2, 2);

@@ -24,6 +24,7 @@ std::string parametersJson(const IndexParameters& params) {
   return nlohmann::json({{"tau", h.tau},
                          {"contact_spacings", h.interactions.contact_spacings},
                          {"closeness", h.closeness == ClosenessRule::Sum ? "sum" : "min"},
+                         {"partner_ratio", h.partner_ratio},
                          {"max_depth", c.max_depth},
                          {"description", parametersKey(h.description)}})
       .dump();

@@ -30,6 +30,8 @@ const char* kUsageFormat =
     "                          spacings apart (default {contact_spacings})\n"
     "  --closeness min|sum     twice the smaller of R_ratio(x, y), R_ratio(y, x): both must\n"
     "                          commit (default), or their sum (eq. 4.1, the thesis's)\n"
+    "  --partner-ratio R       a pair joins only if its closeness is at least R x each one's\n"
+    "                          closest partner's (default {partner_ratio}; 0: the thesis)\n"
     "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
     "                          display: run under xvfb-run on a machine without one)\n"
     "  --view x,y,z            the picture's direction from the scene toward the camera\n"
@@ -97,7 +99,8 @@ int hierarchy(const Options& opt) {
   run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
   run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
   const pcl::ibs::HierarchyStability stability =
-      pcl::ibs::hierarchyStability(r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness);
+      pcl::ibs::hierarchyStability(r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness,
+                                   params.partner_ratio);
   run->timings["hierarchy"] = progress.report(
       "hierarchy", r.hierarchy_ms,
       std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
@@ -129,6 +132,7 @@ int hierarchy(const Options& opt) {
              {{"scene", run->scene_path},
               {"tau", params.tau},
               {"closeness_rule", params.closeness == pcl::ibs::ClosenessRule::Sum ? "sum" : "min"},
+              {"partner_ratio", params.partner_ratio},
               {"contact_criterion", "closest samples at most " +
                                         std::to_string(params.interactions.contact_spacings) +
                                         " x the coarser object's sample spacing apart"},
@@ -158,9 +162,11 @@ int runHierarchy(int argc, char** argv) {
   static const std::string usage = fillDefaults(
       sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
-       {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)}});
+       {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
+       {"partner_ratio", std::to_string(pcl::ibs::SceneHierarchyParameters().partner_ratio)}});
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "tau", "contact-spacings", "closeness", "picture", "view"});
+  valued.insert(
+      {"output", "tau", "contact-spacings", "closeness", "partner-ratio", "picture", "view"});
   valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
 }

@@ -18,6 +18,9 @@ void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameter
     params.closeness = pcl::ibs::ClosenessRule::Min;
   else
     throw UsageError("--closeness must be min or sum (eq. 4.1), not '" + rule + "'");
+  params.partner_ratio = opt.getNumber("partner-ratio", params.partner_ratio);
+  if (!(params.partner_ratio >= 0.0 && params.partner_ratio <= 1.0))
+    throw UsageError("--partner-ratio must be in [0, 1]");
 }
 
 } // namespace pcl_ibs_cli

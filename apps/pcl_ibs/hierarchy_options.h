@@ -7,7 +7,7 @@
 
 namespace pcl_ibs_cli {
 
-/** --tau, --contact-spacings and --closeness sum|min into `params` (UsageError on values out
+/** --tau, --contact-spacings, --closeness sum|min and --partner-ratio into `params` (UsageError on values out
  * of range). */
 void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params);
 

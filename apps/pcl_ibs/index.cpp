@@ -37,6 +37,11 @@ const char* kUsage =
     "  --contact-spacings K    contact distance in sample spacings (default "
     "{contact_spacings})\n"
     "  --closeness min|sum     twice the smaller R_ratio (default) or their sum (eq. 4.1)\n"
+    "  --partner-ratio R       a pair joins only if at least R x each one's closest\n"
+    "                          partner's closeness (default {partner_ratio}; 0: the thesis)\n"
+    "  --distance-range reference|pair  distance histogram over 0.5 x the diagonal of\n"
+    "                          the reference community (default {distance_range}) or of\n"
+    "                          both (thesis 3.4.3)\n"
     "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
     "  --threads N             relations described in parallel (default 0 = all "
     "cores)\n"
@@ -53,6 +58,11 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   hierarchy.description.sampling = run->params.sampling;
   hierarchy.description.ibs = run->params.ibs;
   applyHierarchyOptions(opt, hierarchy);
+  bool& from_reference = hierarchy.description.relation.distance_from_reference;
+  const std::string range = opt.get("distance-range", from_reference ? "reference" : "pair");
+  if (range != "reference" && range != "pair")
+    throw UsageError("--distance-range must be reference or pair, not '" + range + "'");
+  from_reference = range == "reference";
   params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
   if (params.contexts.max_depth < 1)
     throw UsageError("--max-depth must be at least 1");
@@ -240,7 +250,13 @@ int runIndex(int argc, char** argv) {
       sceneUsage(kUsage, false, pcl::ibs::PairDescriptionParameters().sceneIBS()),
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
        {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
-       {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)}});
+       {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)},
+       {"partner_ratio",
+        std::to_string(pcl::ibs::SceneContextParameters().hierarchy.partner_ratio)},
+       {"distance_range", pcl::ibs::SceneContextParameters()
+                                  .hierarchy.description.relation.distance_from_reference
+                              ? "reference"
+                              : "pair"}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "list")
     return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
@@ -251,7 +267,8 @@ int runIndex(int argc, char** argv) {
         std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
       std::freopen("/dev/null", "w", stderr);
     std::set<std::string> valued = sceneValuedOptions();
-    valued.insert({"tau", "contact-spacings", "closeness", "max-depth", "threads"});
+    valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "distance-range",
+                   "max-depth", "threads"});
     std::set<std::string> flags = sceneFlagOptions();
     flags.insert("force");
     return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);

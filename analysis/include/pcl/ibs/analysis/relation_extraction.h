@@ -35,6 +35,13 @@ struct RelationParameters {
   std::size_t ibs_samples = 1000;
   /** Seed of the importance sampling. */
   unsigned seed = 1;
+  /** Range of the distance histogram: false, 0.5 x the diagonal of both objects' box (thesis
+   * 3.4.3); true, of the reference object's box alone. Why the option: a community relation
+   * (scene_contexts.h) often has a whole room on its other side, whose diagonal puts every
+   * sample of a chair under a desk into the first bin; measured from the reference, the
+   * histogram says how far the surroundings are at the reference's own scale, and it differs
+   * between the two directions of a relation. */
+  bool distance_from_reference = false;
   /** Threads of the shape descriptor's pair loop (0 = all cores). Set 1 when pairs are
    * themselves processed in parallel. */
   unsigned shape_threads = 0;

@@ -97,7 +97,7 @@ Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions,
 /** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
  * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
 Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32,
-                         ClosenessRule rule = ClosenessRule::Min);
+                         ClosenessRule rule = ClosenessRule::Min, double partner_ratio = 0.0);
 
 /**
  * Goodman-Kruskal gamma between two hierarchies of the same objects (appendix C, eq. C.1-C.2):
@@ -122,13 +122,17 @@ struct HierarchyStability {
 /** Default thresholds: 0.1, 0.2, ..., 0.5 (thesis 4.2.3). */
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
                                       const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5},
-                                      ClosenessRule rule = ClosenessRule::Min);
+                                      ClosenessRule rule = ClosenessRule::Min,
+                                      double partner_ratio = 0.0);
 
 struct SceneHierarchyParameters {
   /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */
   double tau = 0.32;
   /** How commitments combine (Min; the thesis's eq. 4.1 is Sum: see ClosenessRule). */
   ClosenessRule closeness = ClosenessRule::Min;
+  /** A pair of nodes joins only if its M3 is at least this fraction of each node's largest M3
+   * (its closest partner's); 0 joins every pair over tau (the thesis). See the file comment. */
+  double partner_ratio = 0.0;
   /** Weights and contacts (scene_interactions.h). */
   InteractionParameters interactions;
   /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
