@@ -4,8 +4,8 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 7 (never looked at while developing), 10 scenes
-#   SEED=1 COUNT=6 scripts/retrieval.sh  # the development seed
+#   scripts/retrieval.sh                 # seed 23 (reported once, never developed on), 6 scenes
+#   SEED=7 scripts/retrieval.sh          # a development seed (1-7 were looked at while developing)
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
 source "$(dirname "$0")/common.sh"
 ensure_packages
@@ -13,8 +13,8 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-7}"
-COUNT="${COUNT:-10}"
+SEED="${SEED:-23}"
+COUNT="${COUNT:-6}"
 RUN="$OUT/retrieval_seed$SEED"
 SHOW() { xvfb-run -a -s "-screen 0 1600x1200x24" "$@"; }
 mkdir -p "$RUN"

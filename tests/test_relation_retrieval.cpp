@@ -126,9 +126,15 @@ TEST(DistanceRange, FromTheReferenceTheSmallObjectSeesItsSurroundingsAtItsOwnSca
   const auto thesis = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
   p.relation.distance_from_reference = true;
   const auto own = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
-  EXPECT_GT(meanBin(own.first.distance), meanBin(thesis.first.distance) + 0.5);
+  // Over the pair's diagonal the two directions' histograms are alike (measured: 0.97 of the
+  // samples in bin 0 either way): the feature cannot say which side is the query.
+  for (std::size_t k = 0; k < thesis.first.distance.size(); ++k)
+    EXPECT_NEAR(thesis.first.distance[k], thesis.second.distance[k], 0.02) << "bin " << k;
+  // From the box's own diagonal the same samples leave the first bin (measured: 0.82 there).
+  EXPECT_LT(own.first.distance[0], thesis.first.distance[0] - 0.1);
+  EXPECT_GT(meanBin(own.first.distance), meanBin(thesis.first.distance));
   // From the slab's side its own diagonal is nearly the pair's: the histogram barely moves.
-  EXPECT_LT(std::abs(meanBin(own.second.distance) - meanBin(thesis.second.distance)), 0.5);
+  EXPECT_NEAR(own.second.distance[0], thesis.second.distance[0], 0.05);
   EXPECT_GT(meanBin(own.first.distance), meanBin(own.second.distance));
 }
 

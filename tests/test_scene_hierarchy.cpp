@@ -115,8 +115,8 @@ TEST(BuildHierarchy, PartnerRatioKeepsAHubFromChainingCommunities) {
   // 4/7 + 1, R_c(desk, book) = 4/7 + 1. Every pair passes tau = 0.32, so without the partner
   // rule the floor chains the room into one community at once; with it the desk-floor pair
   // (0.86, below 0.75 x 1.57 for both) waits, and the desk joins its book, the floor its chair.
-  const auto in = matrices({{0, 3, 4, 0}, {3, 0, 0, 4}, {4, 0, 0, 0}, {0, 4, 0, 0}},
-                           {{0, 1}, {0, 2}, {1, 3}});
+  const auto in =
+      matrices({{0, 3, 4, 0}, {3, 0, 0, 4}, {4, 0, 0, 0}, {0, 4, 0, 0}}, {{0, 1}, {0, 2}, {1, 3}});
   const Hierarchy chained = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum, 0.0);
   expectWellFormed(chained);
   EXPECT_EQ(chained.levels.size(), 2u);
@@ -280,8 +280,9 @@ TEST(BuildHierarchy, MinRuleNeedsBothSidesToCommit) {
   // (6/7 and 1/2) and floor-bed (1 and 1/2) pass under both rules.
   const auto in =
       matrices({{0, 6, 6, 0}, {6, 0, 0, 1}, {6, 0, 0, 0}, {0, 1, 0, 0}}, {{0, 1}, {0, 2}, {1, 3}});
-  const Hierarchy sum = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum);
-  const Hierarchy min = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Min);
+  // Partner ratio 0: the rules alone, every pair over tau joining.
+  const Hierarchy sum = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Sum, 0.0);
+  const Hierarchy min = pcl::ibs::buildHierarchy(in, 0.32, pcl::ibs::ClosenessRule::Min, 0.0);
   expectWellFormed(sum);
   expectWellFormed(min);
   EXPECT_EQ(sum.rank(4, 2), 2u);

@@ -27,19 +27,20 @@ std::string number(double v) {
 
 std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& p) {
   // The first five names are those model files have carried from the start.
-  std::map<std::string, std::string> kv{{"samples_per_object", number(p.sampling.samples_per_object)},
-          {"ibs_samples", number(p.relation.ibs_samples)},
-          {"refinement_rounds", number(p.ibs.max_refinement_rounds)},
-          {"sphere_scale", number(p.ibs.bounding_sphere_scale)},
-          {"seed", number(p.sampling.seed)},
-          {"ibs_seed", number(p.relation.seed)},
-          {"reference_oversampling", number(p.sampling.reference_oversampling)},
-          {"keep_all_points", number(p.sampling.keep_all_points)},
-          {"sphere_samples", number(p.ibs.bounding_sphere_samples)},
-          {"contact_distance", number(p.ibs.contact_distance)},
-          {"relative_tolerance", number(p.ibs.relative_tolerance)},
-          {"max_added_ratio", number(p.ibs.max_added_ratio)},
-          {"reference_rounds", number(p.ibs.reference_rounds)}};
+  std::map<std::string, std::string> kv{
+      {"samples_per_object", number(p.sampling.samples_per_object)},
+      {"ibs_samples", number(p.relation.ibs_samples)},
+      {"refinement_rounds", number(p.ibs.max_refinement_rounds)},
+      {"sphere_scale", number(p.ibs.bounding_sphere_scale)},
+      {"seed", number(p.sampling.seed)},
+      {"ibs_seed", number(p.relation.seed)},
+      {"reference_oversampling", number(p.sampling.reference_oversampling)},
+      {"keep_all_points", number(p.sampling.keep_all_points)},
+      {"sphere_samples", number(p.ibs.bounding_sphere_samples)},
+      {"contact_distance", number(p.ibs.contact_distance)},
+      {"relative_tolerance", number(p.ibs.relative_tolerance)},
+      {"max_added_ratio", number(p.ibs.max_added_ratio)},
+      {"reference_rounds", number(p.ibs.reference_rounds)}};
   // Written only when set, so the keys (and caches) of descriptors made without it stay valid.
   if (p.relation.distance_from_reference)
     kv["distance_from_reference"] = "1";

@@ -28,8 +28,8 @@ const char* kUsageFormat =
     "  --tau T                 grouping threshold in [0, 2] (default {tau})\n"
     "  --contact-spacings K    objects touch when their closest samples are at most K sample\n"
     "                          spacings apart (default {contact_spacings})\n"
-    "  --closeness min|sum     twice the smaller of R_ratio(x, y), R_ratio(y, x): both must\n"
-    "                          commit (default), or their sum (eq. 4.1, the thesis's)\n"
+    "  --closeness sum|min     R_ratio(x, y) + R_ratio(y, x) (eq. 4.1, default), or twice\n"
+    "                          the smaller: both must commit\n"
     "  --partner-ratio R       a pair joins only if its closeness is at least R x each one's\n"
     "                          closest partner's (default {partner_ratio}; 0: the thesis)\n"
     "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
@@ -98,9 +98,8 @@ int hierarchy(const Options& opt) {
   const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);
   run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
   run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
-  const pcl::ibs::HierarchyStability stability =
-      pcl::ibs::hierarchyStability(r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness,
-                                   params.partner_ratio);
+  const pcl::ibs::HierarchyStability stability = pcl::ibs::hierarchyStability(
+      r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness, params.partner_ratio);
   run->timings["hierarchy"] = progress.report(
       "hierarchy", r.hierarchy_ms,
       std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +

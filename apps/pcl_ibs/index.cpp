@@ -36,7 +36,8 @@ const char* kUsage =
     "  --tau T                 grouping threshold of the hierarchy (default {tau})\n"
     "  --contact-spacings K    contact distance in sample spacings (default "
     "{contact_spacings})\n"
-    "  --closeness min|sum     twice the smaller R_ratio (default) or their sum (eq. 4.1)\n"
+    "  --closeness sum|min     R_ratio(x, y) + R_ratio(y, x) (eq. 4.1, default) or twice\n"
+    "                          the smaller\n"
     "  --partner-ratio R       a pair joins only if at least R x each one's closest\n"
     "                          partner's closeness (default {partner_ratio}; 0: the thesis)\n"
     "  --distance-range reference|pair  distance histogram over 0.5 x the diagonal of\n"
@@ -253,10 +254,10 @@ int runIndex(int argc, char** argv) {
        {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)},
        {"partner_ratio",
         std::to_string(pcl::ibs::SceneContextParameters().hierarchy.partner_ratio)},
-       {"distance_range", pcl::ibs::SceneContextParameters()
-                                  .hierarchy.description.relation.distance_from_reference
-                              ? "reference"
-                              : "pair"}});
+       {"distance_range",
+        pcl::ibs::SceneContextParameters().hierarchy.description.relation.distance_from_reference
+            ? "reference"
+            : "pair"}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "list")
     return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
