@@ -38,6 +38,8 @@ set(PCL_IBS_PCL_COMPONENTS common io search kdtree filters features segmentation
   registration)
 find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_IBS_PCL_COMPONENTS} visualization)
 find_package(Qhull REQUIRED)
+# CGAL (header-only): the Delaunay engine of the IBS that the motion stream uses (core, private).
+find_package(CGAL 5 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # Ray casting (RayCaster in core: the shape coverage feature, open-space sampling, synthesis).
 find_package(embree 3 REQUIRED)

@@ -2,3 +2,5 @@
 # topology, parallelFor, ray casting (Embree). Nothing here includes filters, features or analysis.
 pcl_ibs_module(pcl_ibs_core DIR . DEPS pcl_ibs_pcl_common pcl_ibs_pcl_io pcl_ibs_pcl_kdtree pcl_ibs_pcl_surface
   Qhull::qhull_r nlohmann_json::nlohmann_json embree)
+# CGAL's Delaunay_triangulation_3 behind VoronoiEngine::CGAL (delaunay_bisector.cpp only).
+target_link_libraries(pcl_ibs_core PRIVATE CGAL::CGAL)

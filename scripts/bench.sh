@@ -9,6 +9,7 @@
 #   scripts/bench.sh registration_real    # hashing vs PCL's SAC on FPFH of each cloud (1 pass)
 #   scripts/bench.sh synthesis            # one new object matched to one side of an example IBS
 #   scripts/bench.sh retrieval            # hierarchy and profiles vs the scene IBS; a query vs 1000 scenes
+#   scripts/bench.sh motion               # the per-frame IBS stream vs from scratch (~15 min on 2 idle cores)
 # Extra arguments go to the benchmark, e.g.
 #   scripts/bench.sh ibs --benchmark_filter=2obj
 #   scripts/bench.sh ibs --benchmark_out=bench.json --benchmark_out_format=json
@@ -28,9 +29,9 @@ if [[ $# -gt 0 && "$1" != --* ]]; then
   shift
 fi
 case "${which}" in
-ibs | features | classifier | scf | registration | registration_real | synthesis | retrieval) ;;
+ibs | features | classifier | scf | registration | registration_real | synthesis | retrieval | motion) ;;
 *)
-  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration, registration_real, synthesis or retrieval)" >&2
+  echo "bench.sh: unknown benchmark '${which}' (ibs, features, classifier, scf, registration, registration_real, synthesis, retrieval or motion)" >&2
   exit 2
   ;;
 esac

@@ -276,10 +276,10 @@ public:
                                              flann::KDTreeSingleIndexParams(15));
     new_tree_->buildIndex();
   }
-  bool compute() {
+  bool compute(VoronoiEngine engine) {
     if (labels_.size() < 5)
       return false;
-    BisectorResult local = computeVoronoiBisector(xyz, labels_);
+    BisectorResult local = computeBisector(engine, xyz, labels_);
     mesh = std::move(local.mesh);
     return local.ok();
   }
@@ -429,7 +429,7 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     for (const auto& p : samples)
       sample_labels.push_back(p.label);
     std::vector<double> xyz = voronoiSites(samples, params);
-    BisectorResult bisector = computeVoronoiBisector(xyz, sample_labels);
+    BisectorResult bisector = computeBisector(params.engine, xyz, sample_labels);
     res.mesh = std::move(bisector.mesh);
     res.bisector = bisector.stats;
     if (!bisector.ok()) {
@@ -497,7 +497,7 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
       break; // the final full diagram tests what this round added
     // The bounding sphere is at least (scale - 1) / 2 diagonals from the samples' box.
     LocalDiagram local(samples, first_new, 0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
-    if (!local.compute())
+    if (!local.compute(params.engine))
       break;
     const detail::VertexFilter exact = [&](const Eigen::Vector3f& v, float r) {
       return local.exact(v, r);

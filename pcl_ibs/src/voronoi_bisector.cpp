@@ -1,4 +1,5 @@
 #include "benchmark_baselines.h"
+#include "bisector_assembly.h"
 #include <pcl/ibs/union_find.h>
 
 #include <pcl/ibs/voronoi_bisector.h>
@@ -146,39 +147,12 @@ struct RidgeCollector {
   }
 
   void addPolygon(qhT* qh, std::size_t sa, std::size_t sb, setT* centers) {
-    if (labelOf(sa) > labelOf(sb))
-      std::swap(sa, sb);
-    pcl::Vertices poly;
+    std::vector<std::uint32_t> corners;
     facetT *facet, **facetp;
     FOREACHfacet_(centers) {
-      poly.vertices.push_back(meshVertex(qh, facet));
+      corners.push_back(meshVertex(qh, facet));
     }
-    const std::size_t n = poly.vertices.size();
-    auto at = [&](std::size_t i) -> Eigen::Vector3d {
-      return out->vertices[poly.vertices[i]].getVector3fMap().cast<double>();
-    };
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < n; ++i)
-      centroid += at(i);
-    centroid /= static_cast<double>(n);
-    // Newell's method about the centroid (double precision): twice the vector area. Qhull's
-    // ordering (qh_detvridge3) walks the Delaunay cells around the edge, so neighbouring faces
-    // agree on their shared edges even where cells are merged or nearly coincident; only the
-    // orientation is ours to choose: from object a toward object b.
-    Eigen::Vector3d twice_area = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < n; ++i)
-      twice_area += (at(i) - centroid).cross(at((i + 1) % n) - centroid);
-    if (twice_area.dot(site(sb) - site(sa)) < 0.0)
-      std::reverse(poly.vertices.begin(), poly.vertices.end());
-    IBSPolygon info;
-    info.label_a = labelOf(sa);
-    info.label_b = labelOf(sb);
-    info.sample_a = static_cast<std::uint32_t>(sa);
-    info.sample_b = static_cast<std::uint32_t>(sb);
-    info.distance = static_cast<float>((centroid - site(sa)).norm());
-    info.area = static_cast<float>(0.5 * twice_area.norm());
-    out->polygons.push_back(std::move(poly));
-    out->info.push_back(info);
+    detail::appendRidgePolygon(sa, sb, labelOf(sa), labelOf(sb), site(sa), site(sb), corners, *out);
   }
 
   /** A Voronoi ridge between sites sa and sb: an IBS polygon when the two belong to different
@@ -310,28 +284,14 @@ BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
   local.unbounded_dropped = collector.unbounded_dropped;
 
   // Regions of space: components of the complement of the IBS, numbered densely.
-  std::vector<int> region_of_root(num_sites + 1, -1);
-  int regions = 0;
   std::vector<char> is_site(num_sites, 0);
   FORALLvertices {
     const auto id = static_cast<std::size_t>(qh_pointid(qh, vertex->point));
     if (id < num_sites)
       is_site[id] = 1;
   }
-  auto regionOf = [&](std::uint32_t node) {
-    int& r = region_of_root[collector.regions.find(node)];
-    if (r < 0)
-      r = regions++;
-    return r;
-  };
-  regionOf(collector.outside());
-  result.mesh.sample_region.assign(num_sites, -1);
-  for (std::size_t i = 0; i < num_sites; ++i)
-    if (is_site[i])
-      result.mesh.sample_region[i] = regionOf(static_cast<std::uint32_t>(i));
-  result.mesh.sample_region.resize(
-      labels.size()); // regions of non-object sites are not needed later
-  result.mesh.num_regions = regions;
+  detail::numberRegions(collector.regions, collector.outside(), is_site, labels.size(),
+                        result.mesh);
   result.mesh.vertices.width = static_cast<std::uint32_t>(result.mesh.vertices.size());
   result.mesh.vertices.height = 1;
   local.extraction_ms = msSince(t1);

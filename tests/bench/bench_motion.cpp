@@ -1,18 +1,31 @@
 // Costs of the motion input (thesis ch. 5) on CMU 01_01: reading the BVH, forward kinematics of
 // one frame, posing the 3,000 body samples, and the IBS + V^r of one frame with a 1,000-sample
-// ball attached to the right hand (refined, as MotionIBS does by default, and plain).
+// ball attached to the right hand (refined, as MotionIBS does by default, and plain); then the
+// stream (issue 19, items 7-8): MotionIBSStream against recomputing every frame from scratch
+// (MotionIBS with Qhull, one frame after another), the CGAL engine alone, the offline describe
+// of a 1,000-frame clip against from-scratch frames, and resident memory over a 10,000-frame
+// stream.
 //
-//   build/tests/bench/bench_motion --benchmark_repetitions=5 --benchmark_report_aggregates_only
+//   scripts/bench.sh motion          (the ratio table at the end)
 //
-// Per-frame benchmarks walk the clip (frame k of iteration k), so they time real poses, not one.
+// Per-frame benchmarks walk the clip, so they time real poses, not one. Times are wall (the
+// machine is shared: the CPU column, every thread of the process, says what the frames cost).
 #include "test_paths.h"
 
+#include "median_reporter.h"
 #include <pcl/ibs/motion/bvh_reader.h>
+
+#include <pcl/ibs/motion/clip_description.h>
 #include <pcl/ibs/motion/motion_ibs.h>
+#include <pcl/ibs/motion/motion_ibs_stream.h>
 
 #include <pcl/conversions.h>
 
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
 
 namespace {
 
@@ -89,37 +102,259 @@ pcl::PolygonMesh::Ptr cube(float size) {
   return mesh;
 }
 
-/** range(0): refinement rounds (0: the plain IBS of the samples). */
-void BM_FrameIBS(benchmark::State& state) {
-  auto clip = std::make_shared<Clip>();
-  clip->motion = readBVH(clipPath());
-  clip->pose = cmuPose();
-  ClipObject ball;
-  ball.name = "ball";
-  ball.mesh = cube(0.12f);
-  ball.placement = ClipObject::Placement::Attached;
-  ball.joint = clip->motion.skeleton.find("RightHand");
-  ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
-  clip->objects.push_back(ball);
-  const auto body = std::make_shared<BodyModel>(clip->motion.skeleton, clip->pose);
+/** 01_01 with a 12 cm cube held 16 cm beyond the right hand (1,000 samples on it). */
+std::shared_ptr<const Clip> ballClip() {
+  static const std::shared_ptr<const Clip> clip = [] {
+    auto c = std::make_shared<Clip>();
+    c->motion = readBVH(clipPath());
+    c->pose = cmuPose();
+    ClipObject ball;
+    ball.name = "ball";
+    ball.mesh = cube(0.12f);
+    ball.placement = ClipObject::Placement::Attached;
+    ball.joint = c->motion.skeleton.find("RightHand");
+    ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
+    c->objects.push_back(ball);
+    return c;
+  }();
+  return clip;
+}
+
+BodyModel::ConstPtr bodyOf(std::size_t samples) {
+  BodyModelParameters p;
+  p.samples = samples;
+  return std::make_shared<const BodyModel>(ballClip()->motion.skeleton, ballClip()->pose, p);
+}
+
+MotionIBS::ConstPtr motionIBS(unsigned rounds, VoronoiEngine engine, std::size_t body = 3000,
+                              std::size_t object = 1000) {
   MotionIBSParameters params;
-  params.ibs.max_refinement_rounds = static_cast<unsigned>(state.range(0));
-  const MotionIBS ibs(clip, body, params);
-  std::size_t f = 0, polygons = 0, samples = 0;
+  params.ibs.max_refinement_rounds = rounds;
+  params.ibs.engine = engine;
+  params.object_samples = object;
+  return std::make_shared<const MotionIBS>(ballClip(), bodyOf(body), params);
+}
+
+void frameCounters(benchmark::State& state, std::size_t frames, std::size_t polygons,
+                   std::size_t samples) {
+  state.counters["polygons"] =
+      benchmark::Counter(static_cast<double>(polygons) / static_cast<double>(frames));
+  state.counters["samples"] =
+      benchmark::Counter(static_cast<double>(samples) / static_cast<double>(frames));
+  state.counters["frames"] = static_cast<double>(frames);
+}
+
+/** range(0): refinement rounds (0: the plain IBS of the samples); range(1): 0 Qhull, 1 CGAL. */
+void BM_FrameIBS(benchmark::State& state) {
+  const auto ibs = motionIBS(static_cast<unsigned>(state.range(0)),
+                             state.range(1) ? VoronoiEngine::CGAL : VoronoiEngine::Qhull);
+  std::size_t f = 0, polygons = 0, samples = 0, frames = 0;
   for (auto _ : state) {
-    const FrameIBS out = ibs.compute(f);
+    const FrameIBS out = ibs->compute(f);
     polygons += out.ibs->size();
     samples += out.samples->size();
-    f = (f + 97) % clip->motion.frameCount(); // poses far apart
+    ++frames;
+    f = (f + 97) % ballClip()->motion.frameCount(); // poses far apart
   }
-  state.counters["polygons"] =
-      benchmark::Counter(static_cast<double>(polygons), benchmark::Counter::kAvgIterations);
-  state.counters["samples"] =
-      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kAvgIterations);
-  state.counters["fps"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  frameCounters(state, frames, polygons, samples);
 }
-BENCHMARK(BM_FrameIBS)->Arg(8)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_FrameIBS)
+    ->Args({8, 0})
+    ->Args({0, 0})
+    ->Args({8, 1})
+    ->Args({0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+constexpr std::size_t kBatch = 32; // consecutive frames an iteration (a repetition)
+
+/** From scratch, the baseline: every consecutive frame computed on its own, one after another.
+ * range(0): refinement rounds; range(1): 0 Qhull (MotionIBS's default), 1 CGAL. */
+void BM_Scratch(benchmark::State& state) {
+  const auto ibs = motionIBS(static_cast<unsigned>(state.range(0)),
+                             state.range(1) ? VoronoiEngine::CGAL : VoronoiEngine::Qhull);
+  std::size_t f = 0, polygons = 0, samples = 0, frames = 0;
+  for (auto _ : state)
+    for (std::size_t k = 0; k < kBatch; ++k, ++frames) {
+      const FrameIBS out = ibs->compute(f);
+      polygons += out.ibs->size();
+      samples += out.samples->size();
+      f = (f + 1) % ballClip()->motion.frameCount();
+    }
+  frameCounters(state, frames, polygons, samples);
+}
+BENCHMARK(BM_Scratch)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+/** The stream: consecutive frames pushed one by one, popped in order as they come, the queue
+ * kept full across iterations. range(0): refinement rounds; range(1): worker threads. */
+void BM_Stream(benchmark::State& state) {
+  MotionIBSStream stream(motionIBS(static_cast<unsigned>(state.range(0)), VoronoiEngine::CGAL),
+                         static_cast<unsigned>(state.range(1)));
+  FrameIBS out;
+  std::size_t f = 0, polygons = 0, samples = 0, frames = 0;
+  const std::size_t lag = 2 * stream.threads(); // the stream's queue
+  for (auto _ : state)
+    for (std::size_t k = 0; k < kBatch; ++k, ++frames) {
+      if (stream.pending() >= lag && stream.pop(out)) {
+        polygons += out.ibs->size();
+        samples += out.samples->size();
+      }
+      stream.push(f);
+      f = (f + 1) % ballClip()->motion.frameCount();
+    }
+  state.PauseTiming();
+  while (stream.pop(out)) {
+  }
+  state.ResumeTiming();
+  frameCounters(state, frames - lag, polygons, samples);
+}
+BENCHMARK(BM_Stream)
+    ->Args({0, 2})
+    ->Args({0, 1})
+    ->Args({8, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+/** Offline: describeClip (V^r, shape, POS+OBJ, Betti numbers) of the first range(0) frames,
+ * unrefined; range(1): 0 from scratch (Qhull, one frame after another), 1 CGAL on every core. */
+void BM_Describe(benchmark::State& state) {
+  const bool fast = state.range(1) != 0;
+  const auto ibs = motionIBS(0, fast ? VoronoiEngine::CGAL : VoronoiEngine::Qhull);
+  ClipDescriptionParameters params;
+  params.last = static_cast<std::size_t>(state.range(0));
+  params.threads = fast ? 0 : 1;
+  std::size_t frames = 0;
+  for (auto _ : state)
+    frames = describeClip(*ibs, ballClip()->motion.frameCount(), params).size();
+  state.counters["frames"] = static_cast<double>(frames);
+}
+BENCHMARK(BM_Describe)
+    ->Args({1000, 1})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+double residentMB() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+
+/** Resident memory over a stream of range(0) frames (the clip looped), refined as MotionIBS
+ * does by default, on a lighter body (range(1) samples, a 300-sample object) so 10,000 frames
+ * take minutes: after the first 100 frames, the largest seen later, and at the end. */
+void BM_StreamMemory(benchmark::State& state) {
+  const std::size_t total = static_cast<std::size_t>(state.range(0));
+  double first = 0.0, peak = 0.0, last = 0.0;
+  for (auto _ : state) {
+    MotionIBSStream stream(
+        motionIBS(8, VoronoiEngine::CGAL, static_cast<std::size_t>(state.range(1)), 300), 0);
+    FrameIBS out;
+    for (std::size_t f = 0; f < total; ++f) {
+      if (stream.pending() >= 2 * stream.threads())
+        stream.pop(out);
+      stream.push(f % ballClip()->motion.frameCount());
+      if (f == 100)
+        first = peak = residentMB();
+      if (f > 100 && f % 500 == 0)
+        peak = std::max(peak, residentMB());
+    }
+    while (stream.pop(out)) {
+    }
+    last = residentMB();
+  }
+  state.counters["rss_at_100_MB"] = first;
+  state.counters["rss_peak_MB"] = peak;
+  state.counters["rss_end_MB"] = last;
+  state.counters["frames"] = static_cast<double>(total);
+}
+BENCHMARK(BM_StreamMemory)
+    ->Args({10000, 600})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+class StreamReporter : public pcl_ibs_bench::MedianReporter {
+public:
+  void Finalize() override {
+    MedianReporter::Finalize();
+    std::printf("\n== motion stream, 01_01, 3,000 body + 1,000 object samples (%s; wall, CPU of "
+                "all threads) ==\n",
+                statistic());
+    const auto perFrame = [&](const Result* r, double frames) {
+      return std::make_pair(r->ms / frames, r->cpu_ms / frames);
+    };
+    for (const int rounds : {0, 8}) {
+      const std::string tail = "/" + std::to_string(rounds);
+      // Google Benchmark names a run with fixed iterations and repetitions by them too.
+      const std::string five = "/iterations:1/repeats:5";
+      const Result* qhull = find("BM_Scratch" + tail + "/0" + five);
+      const Result* cgal = find("BM_Scratch" + tail + "/1" + five);
+      const Result* s1 = find("BM_Stream" + tail + "/1" + five);
+      const Result* s2 = find("BM_Stream" + tail + "/2" + five);
+      if (!qhull)
+        continue;
+      const auto [qw, qc] = perFrame(qhull, kBatch);
+      std::printf("%s: from scratch (Qhull) %.1f ms wall, %.1f ms CPU a frame = %.1f fps",
+                  rounds ? "refined (8 rounds)" : "unrefined", qw, qc, 1000.0 / qw);
+      if (cgal) {
+        const auto [cw, cc] = perFrame(cgal, kBatch);
+        std::printf("; CGAL one by one %.1f ms wall, %.1f ms CPU (x%.1f CPU)", cw, cc, qc / cc);
+      }
+      std::printf("\n");
+      for (const Result* s : {s1, s2}) {
+        if (!s)
+          continue;
+        const auto [sw, sc] = perFrame(s, kBatch);
+        std::printf("  stream, %d worker(s): %.1f ms wall, %.1f ms CPU a frame = %.1f fps "
+                    "(x%.1f the from-scratch fps; on 2 idle cores: %.0f fps)\n",
+                    s == s1 ? 1 : 2, sw, sc, 1000.0 / sw, qw / sw,
+                    std::min(2.0, s == s1 ? 1.0 : 2.0) * 1000.0 / sc);
+      }
+    }
+    const std::string one = "/iterations:1/repeats:1";
+    const Result* fast = find("BM_Describe/1000/1" + one);
+    const Result* slow = find("BM_Describe/1000/0" + one);
+    if (fast && slow)
+      std::printf("describe 1,000 frames (unrefined): from scratch %.1f s wall (%.1f fps), "
+                  "CGAL on every core %.1f s wall (%.1f fps): x%.1f wall, x%.1f CPU\n",
+                  slow->ms / 1000.0, 1000.0 * 1000.0 / slow->ms, fast->ms / 1000.0,
+                  1000.0 * 1000.0 / fast->ms, slow->ms / fast->ms, slow->cpu_ms / fast->cpu_ms);
+    if (const Result* m = find("BM_StreamMemory/10000/600" + one))
+      std::printf("memory over a 10,000-frame refined stream (600 + 300 samples): resident %.1f "
+                  "MB after 100 frames, at most %.1f MB later, %.1f MB at the end\n",
+                  static_cast<double>(m->counters.at("rss_at_100_MB")),
+                  static_cast<double>(m->counters.at("rss_peak_MB")),
+                  static_cast<double>(m->counters.at("rss_end_MB")));
+  }
+};
 
 } // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  StreamReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -48,6 +48,10 @@ struct IBSParameters {
   /// surface rounds find the same places and more, and the IBS benchmark measured the refined
   /// cup on a table at 3.1-3.9x the Delaunay of its final points without it, 3.8-4.2x with 4.
   unsigned reference_rounds = 0;
+  /// The program under every Voronoi diagram (the full ones and refinement's local ones).
+  /// Qhull is the thesis's; CGAL gives the same IBS in general position, faster (see
+  /// VoronoiEngine), and is what the motion stream uses.
+  VoronoiEngine engine = VoronoiEngine::Qhull;
 };
 
 /** One test of the surface during refinement: of the whole IBS (the first and the last), or of

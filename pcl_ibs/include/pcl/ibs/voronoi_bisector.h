@@ -46,5 +46,28 @@ struct BisectorResult {
 BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
                                       const std::vector<std::uint32_t>& labels);
 
+/** Which program computes the Delaunay tetrahedralisation under the bisector. */
+enum class VoronoiEngine {
+  /** Qhull ('qhull v Qbb'): the thesis's (and PCL's) Voronoi program; the default. */
+  Qhull,
+  /** CGAL's Delaunay_triangulation_3 (exact predicates, spatially sorted insertion): the same
+   * diagram in general position (a whole unrefined motion frame of 4,000 samples: 2.9x less CPU
+   * than with Qhull, bench_motion). Co-spherical
+   * cells are merged by the exact in-sphere test, where Qhull merges within its round-off. */
+  CGAL
+};
+
+/**
+ * computeVoronoiBisector through CGAL (VoronoiEngine::CGAL): the same inputs, the same IBS
+ * polygons (same site pairs, corners, orientation, area, distance; the order of polygons and
+ * vertices in the mesh differs), the same regions of space.
+ */
+BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
+                                       const std::vector<std::uint32_t>& labels);
+
+/** The bisector by the given engine. */
+BisectorResult computeBisector(VoronoiEngine engine, const std::vector<double>& xyz,
+                               const std::vector<std::uint32_t>& labels);
+
 } // namespace ibs
 } // namespace pcl

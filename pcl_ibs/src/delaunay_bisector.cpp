@@ -1,0 +1,202 @@
+// The IBS's Voronoi step through CGAL's Delaunay_triangulation_3 instead of Qhull: the same
+// bisector (see voronoi_bisector.cpp for what each step means), about an order of magnitude
+// faster on the few thousand sites of a motion frame, which is what lets the per-frame IBS of
+// thesis ch. 5 stream. The two differ only where Qhull would merge cells within its round-off
+// and CGAL's exact in-sphere test does not (or the reverse): nearly but not exactly co-spherical
+// sites.
+#include "bisector_assembly.h"
+
+#include <pcl/ibs/union_find.h>
+#include <pcl/ibs/voronoi_bisector.h>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <chrono>
+#include <limits>
+#include <utility>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
+using CellBase =
+    CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, Kernel,
+                                              CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
+using Tds = CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Sequential_tag>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
+using Point = Kernel::Point_3;
+using Clock = std::chrono::steady_clock;
+constexpr std::uint32_t kInfinite = std::numeric_limits<std::uint32_t>::max();
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+} // namespace
+
+BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
+                                       const std::vector<std::uint32_t>& labels) {
+  BisectorResult result;
+  const std::size_t num_sites = xyz.size() / 3;
+  if (num_sites < 5 || labels.size() > num_sites) {
+    result.error = "need at least 5 points in general position";
+    return result;
+  }
+  BisectorStats& stats = result.stats;
+  stats.sites = num_sites;
+  const auto t0 = Clock::now();
+  std::vector<std::pair<Point, std::uint32_t>> points;
+  points.reserve(num_sites);
+  for (std::size_t i = 0; i < num_sites; ++i)
+    points.emplace_back(Point(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
+                        static_cast<std::uint32_t>(i));
+  Delaunay dt(points.begin(), points.end()); // spatially sorted; a duplicate point is dropped
+  if (dt.dimension() < 3) {
+    result.error = "the sites span only " + std::to_string(dt.dimension()) +
+                   " dimensions; need at least 5 points in general position";
+    return result;
+  }
+  stats.qhull_ms = msSince(t0);
+  const auto t1 = Clock::now();
+
+  const auto isObject = [&](std::uint32_t site) { return site < labels.size(); };
+  const auto site = [&](std::uint32_t i) {
+    return Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  };
+  // Finite cells numbered; cells whose circumspheres coincide exactly (a neighbour's far vertex
+  // on the sphere) are one Voronoi vertex, as Qhull's merged facet is.
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    c->info() = dt.is_infinite(c) ? kInfinite : static_cast<std::uint32_t>(cells.size());
+    if (!dt.is_infinite(c))
+      cells.push_back(c);
+  }
+  detail::UnionFind groups(cells.size());
+  for (const auto& c : cells)
+    for (int i = 0; i < 4; ++i) {
+      const auto n = c->neighbor(i);
+      if (n->info() == kInfinite || n->info() < c->info())
+        continue;
+      if (dt.side_of_sphere(c, n->vertex(n->index(c))->point()) == CGAL::ON_BOUNDARY)
+        groups.unite(c->info(), n->info());
+    }
+  // A Voronoi vertex is mixed when its sites include two objects' (sphere sites do not count).
+  constexpr std::uint32_t kNone = kInfinite;
+  std::vector<std::uint32_t> first_label(cells.size(), kNone);
+  std::vector<char> mixed(cells.size(), 0);
+  for (const auto& c : cells) {
+    const std::uint32_t g = groups.find(c->info());
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t s = c->vertex(i)->info();
+      if (!isObject(s))
+        continue;
+      if (first_label[g] == kNone)
+        first_label[g] = labels[s];
+      else if (labels[s] != first_label[g])
+        mixed[g] = 1;
+    }
+  }
+  const auto outside = static_cast<std::uint32_t>(num_sites);
+  detail::UnionFind regions(num_sites + 1);
+  std::vector<char> on_interface(num_sites, 0);
+  std::vector<int> vertex_of_group(cells.size(), -1);
+  for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c) {
+    if (c->info() == kInfinite) { // unbounded cells: joined at infinity
+      for (int i = 0; i < 4; ++i)
+        if (!dt.is_infinite(c->vertex(i)))
+          regions.unite(c->vertex(i)->info(), outside);
+      continue;
+    }
+    const std::uint32_t g = groups.find(c->info());
+    if (vertex_of_group[g] < 0) {
+      vertex_of_group[g] = -2; // counted; its mesh vertex is made when a polygon needs it
+      ++stats.voronoi_vertices;
+    }
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t s = c->vertex(i)->info();
+      if (mixed[g])
+        on_interface[s] = 1;
+      else
+        regions.unite(c->vertex(0)->info(), s);
+    }
+  }
+  for (std::size_t i = 0; i < num_sites; ++i)
+    stats.interface_sites += on_interface[i];
+
+  const auto meshVertex = [&](std::uint32_t g) {
+    int& v = vertex_of_group[g];
+    if (v < 0) {
+      const Point p = dt.dual(cells[g]); // the circumcentre (one cell of the group is enough)
+      v = static_cast<int>(result.mesh.vertices.size());
+      result.mesh.vertices.push_back(pcl::PointXYZ(
+          static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    }
+    return static_cast<std::uint32_t>(v);
+  };
+  // Every Delaunay edge at an interface site is a Voronoi ridge (once its cells are merged into
+  // at least three Voronoi vertices): an IBS polygon between two objects' sites, else a passage
+  // joining two cells' regions of space, as in computeVoronoiBisector.
+  std::vector<std::uint32_t> ring;
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const std::uint32_t sa = e->first->vertex(e->second)->info();
+    const std::uint32_t sb = e->first->vertex(e->third)->info();
+    if (!on_interface[sa] && !on_interface[sb])
+      continue;
+    ring.clear();
+    bool unbounded = false;
+    auto cc = dt.incident_cells(*e);
+    const auto done = cc;
+    do {
+      if (cc->info() == kInfinite) {
+        unbounded = true;
+      } else {
+        const std::uint32_t g = groups.find(cc->info());
+        if (ring.empty() || ring.back() != g)
+          ring.push_back(g);
+      }
+    } while (++cc != done);
+    if (ring.size() > 1 && ring.front() == ring.back())
+      ring.pop_back();
+    if (!unbounded && ring.size() < 3)
+      continue; // inside one merged cell: no ridge
+    const bool separating = isObject(sa) && isObject(sb) && labels[sa] != labels[sb];
+    if (separating && !unbounded) {
+      std::vector<std::uint32_t> corners;
+      corners.reserve(ring.size());
+      for (const std::uint32_t g : ring)
+        corners.push_back(meshVertex(g));
+      detail::appendRidgePolygon(sa, sb, labels[sa], labels[sb], site(sa), site(sb), corners,
+                                 result.mesh);
+      continue;
+    }
+    if (separating)
+      ++stats.unbounded_dropped; // trimming too coarse to close it; it is not part of the IBS
+    regions.unite(sa, sb);
+    if (unbounded)
+      regions.unite(sa, outside);
+  }
+
+  std::vector<char> is_site(num_sites, 0);
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    is_site[v->info()] = 1;
+  detail::numberRegions(regions, outside, is_site, labels.size(), result.mesh);
+  result.mesh.vertices.width = static_cast<std::uint32_t>(result.mesh.vertices.size());
+  result.mesh.vertices.height = 1;
+  stats.extraction_ms = msSince(t1);
+  return result;
+}
+
+BisectorResult computeBisector(VoronoiEngine engine, const std::vector<double>& xyz,
+                               const std::vector<std::uint32_t>& labels) {
+  return engine == VoronoiEngine::CGAL ? computeDelaunayBisector(xyz, labels)
+                                       : computeVoronoiBisector(xyz, labels);
+}
+
+} // namespace ibs
+} // namespace pcl
