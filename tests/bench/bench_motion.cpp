@@ -213,10 +213,8 @@ void BM_Stream(benchmark::State& state) {
       stream.push(f);
       f = (f + 1) % ballClip()->motion.frameCount();
     }
-  state.PauseTiming();
-  while (stream.pop(out)) {
+  while (stream.pop(out)) { // after the timed loop: the frames still in flight
   }
-  state.ResumeTiming();
   frameCounters(state, frames - lag, polygons, samples);
 }
 BENCHMARK(BM_Stream)
