@@ -10,4 +10,6 @@ target_compile_options(pcl_ibs PRIVATE -Wall -Wextra -Wno-unused-parameter)
 install(TARGETS pcl_ibs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # pcl_ibs dataset scenes reads the real meshes' axes from the source tree unless told otherwise.
 target_compile_definitions(pcl_ibs PRIVATE
-  PCL_IBS_DEFAULT_MESH_AXES="${PROJECT_SOURCE_DIR}/data/mesh_axes.json")
+  PCL_IBS_DEFAULT_MESH_AXES="${PROJECT_SOURCE_DIR}/data/mesh_axes.json"
+  # motion generate scales the CMU skeleton of the shared data unless told otherwise.
+  PCL_IBS_DEFAULT_SKELETON="${PROJECT_SOURCE_DIR}/../shared/data/motion/01_01.bvh")

@@ -3,6 +3,7 @@
 // The pipeline is pcl::ibs::describeClip and selectKeyframes; this file parses options into their
 // parameters and writes the JSON.
 #include "commands.h"
+#include "motion_commands.h"
 #include "options.h"
 #include "progress_bar.h"
 
@@ -208,11 +209,20 @@ int runMotion(int argc, char** argv) {
                       {"output", "frames", "step", "body-samples", "object-samples",
                        "refinement-rounds", "shape-samples", "keyframe-threshold", "threads"},
                       {"overwrite", "quiet"}, describe);
+  if (sub == "generate")
+    return runCommand(
+        "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
+        {"output", "count", "seed", "classes", "frame-rate", "skeleton", "skeleton-unit"},
+        {"overwrite", "quiet"}, motionGenerate);
+  if (sub == "retrieve" || sub == "report")
+    return runMotionRetrieval(sub, argc - 1, argv + 1);
   if (sub == "--help" || sub == "-h") {
     std::fputs(usage.c_str(), stdout);
     return 0;
   }
-  std::fprintf(stderr, "pcl_ibs motion: error: expected 'describe'%s (see --help)\n",
+  std::fprintf(stderr,
+               "pcl_ibs motion: error: expected 'describe', 'generate', 'retrieve' or 'report'%s "
+               "(see --help)\n",
                sub.empty() ? "" : (", not '" + sub + "'").c_str());
   return 2;
 }

@@ -1,0 +1,334 @@
+// pcl_ibs motion retrieve / motion report: clips of a folder ranked by DTW over keyframes
+// (thesis 5.4.2) under MULTI+PFH, PFH or POS+OBJ, and the evaluation of 5.5.3 (similarity
+// matrices, precision-recall per class, mAP with a bootstrap interval). The work is
+// pcl::ibs::loadClipDatabase, retrieveClips, clipDistanceMatrix and scoreClipRetrieval; this
+// file parses options, draws the pictures and writes the reports.
+#include "line_plot.h"
+#include "motion_commands.h"
+#include "progress_bar.h"
+
+#include <pcl/ibs/motion/motion_retrieval.h>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+namespace pcl_ibs_cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kShared =
+    "  --frames-per-clip N       frames described per clip, evenly spaced (default {frames})\n"
+    "  --body-samples N          body samples (default {body})\n"
+    "  --object-samples N        samples per object (default {object})\n"
+    "  --refinement-rounds R     IBS refinement rounds (default {rounds})\n"
+    "  --keyframe-threshold T    keyframes' d_multi threshold (default {threshold})\n"
+    "  --normalisation total|path  DTW's total cost or its mean per path cell (default path)\n"
+    "  --w-multi W, --w-pfh W    w1, w2 of d_relation, eq. 5.3 (default {w1}, {w2})\n"
+    "  --threads T               threads (default: every core)\n"
+    "  --quiet                   no progress on stderr\n";
+
+const std::set<std::string> kSharedValued = {"frames-per-clip",
+                                             "body-samples",
+                                             "object-samples",
+                                             "refinement-rounds",
+                                             "keyframe-threshold",
+                                             "normalisation",
+                                             "w-multi",
+                                             "w-pfh",
+                                             "threads"};
+
+/** The distance defaults the evaluation chose (motion/README.md: set on the development seed). */
+pcl::ibs::MotionDistanceParameters defaultDistance() {
+  pcl::ibs::MotionDistanceParameters d;
+  d.dtw.normalisation = pcl::ibs::DTWParameters::Normalisation::PathLength;
+  return d;
+}
+
+std::string sharedUsage() {
+  const pcl::ibs::ClipRetrievalDescription d;
+  const auto dist = defaultDistance();
+  return fillDefaults(kShared, {{"frames", std::to_string(d.frames_per_clip)},
+                                {"body", std::to_string(d.body.samples)},
+                                {"object", std::to_string(d.ibs.object_samples)},
+                                {"rounds", std::to_string(d.ibs.ibs.max_refinement_rounds)},
+                                {"threshold", nlohmann::json(d.keyframes.threshold).dump()},
+                                {"w1", nlohmann::json(dist.relation.w_multi).dump()},
+                                {"w2", nlohmann::json(dist.relation.w_shape).dump()}});
+}
+
+pcl::ibs::ClipRetrievalDescription describeOptions(const Options& opt) {
+  pcl::ibs::ClipRetrievalDescription d;
+  d.frames_per_clip = opt.getCount("frames-per-clip", d.frames_per_clip, 100000);
+  if (d.frames_per_clip == 0)
+    throw UsageError("--frames-per-clip must be at least 1");
+  d.body.samples = opt.getCount("body-samples", d.body.samples, 10000000UL);
+  d.ibs.object_samples = opt.getCount("object-samples", d.ibs.object_samples, 10000000UL);
+  d.ibs.ibs.max_refinement_rounds = static_cast<unsigned>(
+      opt.getCount("refinement-rounds", d.ibs.ibs.max_refinement_rounds, 100));
+  d.keyframes.threshold = opt.getNumber("keyframe-threshold", d.keyframes.threshold);
+  if (!(d.keyframes.threshold >= 0.0) || !std::isfinite(d.keyframes.threshold))
+    throw UsageError("--keyframe-threshold must be a number >= 0");
+  d.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
+  return d;
+}
+
+pcl::ibs::MotionDistanceParameters distanceOptions(const Options& opt) {
+  pcl::ibs::MotionDistanceParameters d = defaultDistance();
+  const std::string norm = opt.get("normalisation", "path");
+  if (norm == "total")
+    d.dtw.normalisation = pcl::ibs::DTWParameters::Normalisation::None;
+  else if (norm != "path")
+    throw UsageError("--normalisation takes total or path, not '" + norm + "'");
+  d.relation.w_multi = opt.getNumber("w-multi", d.relation.w_multi);
+  d.relation.w_shape = opt.getNumber("w-pfh", d.relation.w_shape);
+  if (!(d.relation.w_multi >= 0.0) || !(d.relation.w_shape >= 0.0))
+    throw UsageError("--w-multi and --w-pfh must be numbers >= 0");
+  return d;
+}
+
+std::vector<pcl::ibs::DescribedClip>
+loadDatabase(const std::string& folder, const pcl::ibs::ClipRetrievalDescription& d, bool quiet) {
+  if (!fs::is_directory(folder))
+    throw UsageError("'" + folder + "' is not a folder of clips");
+  ProgressBar bar("clips described", quiet);
+  auto db = pcl::ibs::loadClipDatabase(
+      folder, d, [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  bar.finish(std::to_string(db.size()) + " clips");
+  return db;
+}
+
+void writeJson(const nlohmann::json& doc, const std::string& path) {
+  std::ofstream out(path);
+  out << doc.dump(1) << "\n";
+  out.close();
+  if (!out)
+    throw std::runtime_error("cannot write '" + path + "'");
+}
+
+int retrieve(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one DB_DIR (see --help)");
+  const std::string query_path = opt.get("query");
+  if (query_path.empty())
+    throw UsageError("--query CLIP.json is required (see --help)");
+  const std::string output = opt.get("output");
+  if (!output.empty())
+    checkWritableOutput(output, opt.has("overwrite"));
+  pcl::ibs::MotionDistanceParameters distance = distanceOptions(opt);
+  try {
+    distance.measure = pcl::ibs::parseFrameMeasure(opt.get("measure", "multi+pfh"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--measure: ") + e.what());
+  }
+  const pcl::ibs::ClipRetrievalDescription describe = describeOptions(opt);
+  const auto db = loadDatabase(opt.positional()[0], describe, opt.has("quiet"));
+  // A query inside the database is its cached description (and is left out of its results).
+  pcl::ibs::DescribedClip query;
+  bool found = false;
+  const std::string query_name = fs::path(query_path).filename().string();
+  if (fs::exists(query_path) && fs::equivalent(fs::path(query_path).parent_path().empty()
+                                                   ? fs::path(".")
+                                                   : fs::path(query_path).parent_path(),
+                                               opt.positional()[0]))
+    for (const auto& c : db)
+      if (c.clip == query_name) {
+        query = c;
+        found = true;
+      }
+  if (!found) {
+    query = pcl::ibs::describeClipForRetrieval(query_path, describe);
+    query.clip = query_path; // outside the database: never left out of the results
+  }
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& m : pcl::ibs::retrieveClips(query, db, distance))
+    results.push_back({{"clip", db[m.index].clip}, {"distance", m.distance}});
+  const nlohmann::json doc = {{"query", query_path},
+                              {"measure", pcl::ibs::frameMeasureName(distance.measure)},
+                              {"results", results}};
+  if (output.empty())
+    std::cout << doc.dump(1) << "\n";
+  else
+    writeJson(doc, output);
+  return 0;
+}
+
+/** Clips in class order (then database order), for the matrices. */
+std::vector<std::size_t> byClass(const std::vector<pcl::ibs::DescribedClip>& db) {
+  std::vector<std::size_t> order(db.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return db[a].label < db[b].label; });
+  return order;
+}
+
+/** Fig. 5.14: similarity (1 - d / max d) of every pair of clips, grouped by class (white lines
+ * between classes), brighter = more similar. */
+void writeSimilarityMatrix(const Eigen::MatrixXd& d, const std::vector<pcl::ibs::DescribedClip>& db,
+                           const std::string& title, const std::string& png) {
+  const std::vector<std::size_t> order = byClass(db);
+  const int n = static_cast<int>(order.size());
+  const int cell = std::max(4, 640 / std::max(n, 1)), margin = 150, top = 40;
+  const double max = d.maxCoeff() > 0.0 ? d.maxCoeff() : 1.0;
+  cv::Mat grey(n * cell, n * cell, CV_8UC1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      grey(cv::Rect(j * cell, i * cell, cell, cell))
+          .setTo(cv::Scalar(255.0 * (1.0 - d(order[i], order[j]) / max)));
+  cv::Mat colour;
+  cv::applyColorMap(grey, colour, cv::COLORMAP_VIRIDIS);
+  cv::Mat sheet(n * cell + top + 10, n * cell + margin + 10, CV_8UC3, cv::Scalar(255, 255, 255));
+  colour.copyTo(sheet(cv::Rect(margin, top, n * cell, n * cell)));
+  cv::putText(sheet, title, cv::Point(10, 25), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0),
+              1, cv::LINE_AA);
+  for (int i = 0; i <= n; ++i) {
+    if (i < n && i > 0 && db[order[i]].label == db[order[i - 1]].label)
+      continue;
+    const int at = i * cell;
+    cv::line(sheet, cv::Point(margin, top + at), cv::Point(margin + n * cell, top + at),
+             cv::Scalar(255, 255, 255), 1);
+    cv::line(sheet, cv::Point(margin + at, top), cv::Point(margin + at, top + n * cell),
+             cv::Scalar(255, 255, 255), 1);
+    if (i < n) {
+      int end = i;
+      while (end < n && db[order[end]].label == db[order[i]].label)
+        ++end;
+      cv::putText(sheet, db[order[i]].label, cv::Point(5, top + (i + end) * cell / 2 + 5),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    }
+  }
+  if (!cv::imwrite(png, sheet))
+    throw std::runtime_error("cannot write '" + png + "'");
+}
+
+int report(const Options& opt) {
+  if (opt.positional().size() != 1)
+    throw UsageError("expected exactly one DB_DIR (see --help)");
+  const std::string output = opt.get("output");
+  if (output.empty())
+    throw UsageError("--output DIR is required (see --help)");
+  fs::create_directories(output);
+  checkWritableOutput((fs::path(output) / "report.json").string(), opt.has("overwrite"));
+  const pcl::ibs::MotionDistanceParameters base = distanceOptions(opt);
+  const pcl::ibs::ClipRetrievalDescription describe = describeOptions(opt);
+  const auto db = loadDatabase(opt.positional()[0], describe, opt.has("quiet"));
+  std::vector<std::string> labels;
+  for (const auto& c : db)
+    labels.push_back(c.label);
+
+  const pcl::ibs::FrameMeasure measures[] = {
+      pcl::ibs::FrameMeasure::Relation, pcl::ibs::FrameMeasure::Shape,
+      pcl::ibs::FrameMeasure::PosObj, pcl::ibs::FrameMeasure::Multi};
+  std::map<std::string, LinePlot> per_class;
+  nlohmann::json report_measures = nlohmann::json::object();
+  std::printf("%-10s %6s  %-15s", "measure", "mAP", "95% interval");
+  std::vector<pcl::ibs::RetrievalScores> all;
+  for (pcl::ibs::FrameMeasure m : measures) {
+    pcl::ibs::MotionDistanceParameters p = base;
+    p.measure = m;
+    const std::string name = pcl::ibs::frameMeasureName(m);
+    const Eigen::MatrixXd d = pcl::ibs::clipDistanceMatrix(db, p, describe.threads);
+    const pcl::ibs::RetrievalScores s = pcl::ibs::scoreClipRetrieval(d, labels);
+    all.push_back(s);
+    std::string file = name;
+    std::replace(file.begin(), file.end(), '+', '_');
+    writeSimilarityMatrix(d, db, "similarity, " + name,
+                          (fs::path(output) / ("similarity_" + file + ".png")).string());
+    nlohmann::json classes = nlohmann::json::object();
+    for (const auto& c : s.classes) {
+      classes[c.label] = {{"queries", c.queries}, {"mean_ap", c.mean_ap}, {"curve", c.curve}};
+      LinePlot& plot = per_class[c.label];
+      plot.title = "precision-recall, " + c.label;
+      plot.x_label = "recall";
+      plot.y_label = "precision";
+      PlotSeries series;
+      series.name = name;
+      series.dashed = m == pcl::ibs::FrameMeasure::Multi;
+      for (std::size_t k = 0; k < c.curve.size(); ++k) {
+        series.x.push_back(static_cast<double>(k) / static_cast<double>(c.curve.size() - 1));
+        series.y.push_back(c.curve[k]);
+      }
+      plot.series.push_back(series);
+    }
+    nlohmann::json matrix = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < d.rows(); ++i)
+      matrix.push_back(std::vector<double>(d.row(i).data(), d.row(i).data() + d.cols()));
+    report_measures[name] = {{"mean_ap", s.mean_ap},
+                             {"interval_95", {s.interval.first, s.interval.second}},
+                             {"classes", classes},
+                             {"average_precision", s.average_precision},
+                             {"distances", matrix}};
+  }
+  std::printf("\n");
+  for (std::size_t k = 0; k < all.size(); ++k)
+    std::printf("%-10s %6.3f  [%.3f, %.3f]\n", pcl::ibs::frameMeasureName(measures[k]),
+                all[k].mean_ap, all[k].interval.first, all[k].interval.second);
+  std::printf("MULTI+PFH / POS+OBJ mAP: %.2f\n", all[0].mean_ap / std::max(all[2].mean_ap, 1e-12));
+  for (auto& [label, plot] : per_class)
+    writeLinePlot(plot, (fs::path(output) / ("pr_" + label + ".png")).string());
+  nlohmann::json clips = nlohmann::json::array();
+  for (const auto& c : db)
+    clips.push_back({{"clip", c.clip},
+                     {"class", c.label},
+                     {"keyframes", c.keyframes.size()},
+                     {"frames", c.frames.size()}});
+  writeJson(
+      {{"database", opt.positional()[0]},
+       {"description", pcl::ibs::descriptionKey(describe)},
+       {"dtw",
+        base.dtw.normalisation == pcl::ibs::DTWParameters::Normalisation::None ? "total" : "path"},
+       {"w_multi", base.relation.w_multi},
+       {"w_pfh", base.relation.w_shape},
+       {"clips", clips},
+       {"measures", report_measures}},
+      (fs::path(output) / "report.json").string());
+  return 0;
+}
+
+} // namespace
+
+int runMotionRetrieval(const std::string& sub, int argc, char** argv) {
+  static const std::string retrieve_usage =
+      "usage: pcl_ibs motion retrieve DB_DIR --query CLIP.json [options]\n\n"
+      "The clips of DB_DIR ranked by their distance from the query, best first: DTW between\n"
+      "keyframe sequences (thesis 5.4.2) with a frame measure as the cost. Each clip's\n"
+      "description is cached in DB_DIR/descriptions (computed once).\n"
+      "Writes {\"results\": [{\"clip\", \"distance\"}]} to --output or stdout.\n\n"
+      "options:\n"
+      "  --query CLIP.json         the query clip (required)\n"
+      "  --measure M               multi+pfh (default, d_relation), multi, pfh, pos+obj\n"
+      "  --output R.json           the ranking (default: stdout)\n"
+      "  --overwrite               replace an existing output\n" +
+      sharedUsage();
+  static const std::string report_usage =
+      "usage: pcl_ibs motion report DB_DIR --output DIR [options]\n\n"
+      "Every clip of DB_DIR with a class queries all others (relevant = same class; the\n"
+      "measures never read it), under MULTI+PFH, PFH, POS+OBJ and MULTI (thesis 5.5.3).\n"
+      "Prints mAP per measure with a 95 % bootstrap interval over queries; writes\n"
+      "DIR/report.json (mAP, per class, average precision per query, the distance matrices),\n"
+      "DIR/similarity_<measure>.png (fig. 5.14) and DIR/pr_<class>.png (fig. 5.15).\n\n"
+      "options:\n"
+      "  --output DIR              the report folder (required)\n"
+      "  --overwrite               replace an existing report\n" +
+      sharedUsage();
+  std::set<std::string> valued = kSharedValued;
+  if (sub == "retrieve") {
+    valued.insert({"query", "measure", "output"});
+    return runCommand("motion retrieve", retrieve_usage.c_str(), argc, argv, valued,
+                      {"overwrite", "quiet"}, retrieve);
+  }
+  valued.insert("output");
+  return runCommand("motion report", report_usage.c_str(), argc, argv, valued,
+                    {"overwrite", "quiet"}, report);
+}
+
+} // namespace pcl_ibs_cli

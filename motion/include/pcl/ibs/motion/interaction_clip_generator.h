@@ -1,0 +1,154 @@
+#pragma once
+/**
+ * \file interaction_clip_generator.h
+ * Seeded interaction clips on a CMU skeleton (issue 19, item 5), standing in for the Edinburgh
+ * Interaction Database the thesis evaluates on (ch. 5.5): a character picks up or puts down a
+ * box, carries one, sits on a chair or stands up from it, kicks a ball, leans on a table or
+ * swings a stick.
+ *
+ * A clip is a script of key poses (the root's place, a spine bend and twist, where each ankle and
+ * wrist goes) joined by minimum-jerk curves; each frame is posed from the rest pose by the root
+ * and the spine, then two-bone IK (reachTwoBone) puts the ankles and wrists on their targets
+ * (the feet kept level), and encodePose turns it into channel values. A wrist's target is tied
+ * to an anchor: the shoulder (a free arm) or an object (a grasp), evaluated at the frame, so a
+ * held box moves with the hands. Each clip draws its own body proportions (a scale of the whole
+ * skeleton and a jitter of each limb), durations of every phase, object sizes and placements,
+ * and the character's place and heading in the world.
+ *
+ * The class is ground truth for evaluation only: the clip file carries it as "class" and the
+ * set's manifest lists it; nothing of the generator's script is written into the clip.
+ */
+#include <pcl/ibs/motion/forward_kinematics.h>
+#include <pcl/ibs/motion/skeleton.h>
+
+#include <pcl/PolygonMesh.h>
+
+#include <Eigen/Geometry>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** The interaction classes the generator knows (thesis 5.5.1's, those with one object). */
+enum class InteractionClass { PickUp, PutDown, Carry, SitDown, StandUp, Kick, Lean, Swing };
+
+/** "pick_up", "put_down", "carry", "sit_down", "stand_up", "kick", "lean", "swing". */
+const char* interactionClassName(InteractionClass c);
+/** The class of a name of interactionClassName. \throws std::invalid_argument naming them. */
+InteractionClass parseInteractionClass(const std::string& name);
+/** Every class, in enum order. */
+std::vector<InteractionClass> allInteractionClasses();
+
+struct InteractionClipParameters {
+  /** Seed of the set; clip i draws from (seed, i) alone, so a clip does not depend on how many
+   * come before it. */
+  unsigned seed = 1;
+  /** The classes, dealt round-robin: clip i has classes[i % size]. */
+  std::vector<InteractionClass> classes = allInteractionClasses();
+  /** Frames per second of the written BVH. */
+  double frame_rate = 30.0;
+  /** Metres per unit of the written BVH and meshes (centimetres). */
+  float unit = 0.01f;
+  /** The whole skeleton is scaled by a factor drawn from [scale_min, scale_max]... */
+  float scale_min = 0.9f, scale_max = 1.1f;
+  /** ... and each limb (arm, leg; left and right alike) by 1 +- up to this. */
+  float limb_jitter = 0.03f;
+  /** Every phase's duration is its nominal one times a factor drawn from [tempo_min, tempo_max]
+   * (one factor per clip, the character's speed) times one drawn from [0.85, 1.15] per phase. */
+  float tempo_min = 0.75f, tempo_max = 1.35f;
+  /** A grasping wrist stops this far outside the object's surface (the hand's thickness). */
+  float hand_clearance = 0.04f;
+  /** Height of the toes' End Sites above the floor when standing (the toe capsule's radius). */
+  float sole = 0.03f;
+};
+
+/** An object of a generated clip, in metres, world z up. */
+struct GeneratedObject {
+  enum class Placement { Fixed, Track, Attached };
+  std::string name;
+  /** The mesh in the object's own frame (metres). */
+  pcl::PolygonMesh mesh;
+  Placement placement = Placement::Fixed;
+  /** Fixed: world_from_object; Attached: joint_from_object (metres, the joint's frame). */
+  Eigen::Isometry3f transform = Eigen::Isometry3f::Identity();
+  /** Attached: the joint's name. */
+  std::string joint;
+  /** Track: world_from_object at every frame. */
+  std::vector<Eigen::Isometry3f> track;
+};
+
+/** A limb on an object point at a frame (what the script asked of the IK). */
+struct GeneratedContact {
+  std::size_t frame = 0;
+  /** The joint placed on it ("RightHand", "RightFoot", ...). */
+  std::string joint;
+  /** The object and the point in its frame (metres) the joint's origin was sent to. */
+  std::size_t object = 0;
+  Eigen::Vector3f point = Eigen::Vector3f::Zero();
+  /** What the IK left between the joint and the point (metres). */
+  float residual = 0.f;
+};
+
+struct GeneratedClip {
+  InteractionClass label = InteractionClass::PickUp;
+  /** The skeleton (scaled) and its frames, in the written units (InteractionClipParameters). */
+  Motion motion;
+  /** unit and up (y, as BVH) to read motion with. */
+  PoseParameters pose;
+  /** The joint frames the generator posed (world, metres), one per frame. */
+  std::vector<JointFrames> frames;
+  std::vector<GeneratedObject> objects;
+  /** Every grasp or kick the script asked for, frame by frame. */
+  std::vector<GeneratedContact> contacts;
+  /** The skeleton's scale and the seed the clip drew from. */
+  float scale = 1.f;
+  unsigned seed = 0;
+};
+
+/**
+ * Interaction clips on a CMU skeleton (that of 01_01.bvh, say). The skeleton must have CMU's
+ * joints: Hips, LowerBack, Spine, Spine1, Left/RightArm, -ForeArm, -Hand, Left/RightUpLeg, -Leg,
+ * -Foot, -ToeBase (with an End Site), each with three rotation channels (and the root its
+ * positions).
+ */
+class InteractionClipGenerator {
+public:
+  /** \a unit: metres per unit of \a skeleton's offsets (CMU: 0.056444).
+   * \throws std::invalid_argument (one line) for a skeleton without those joints or channels, or
+   * parameters out of range. */
+  InteractionClipGenerator(const Skeleton& skeleton, float unit,
+                           const InteractionClipParameters& params = {});
+
+  const InteractionClipParameters& parameters() const { return params_; }
+
+  /** Clip \a index of the set: class classes[index % size], drawn from (seed, index). */
+  GeneratedClip generate(std::size_t index) const;
+
+  /** A clip of a given class drawn from \a seed. */
+  GeneratedClip generate(InteractionClass label, unsigned seed) const;
+
+private:
+  Skeleton skeleton_;
+  float unit_;
+  InteractionClipParameters params_;
+};
+
+/** Writes \a clip as NAME.json (the clip file of clip.h), NAME.bvh, NAME_OBJECT.ply per object
+ * and NAME_OBJECT_track.json per tracked object into \a folder (created if missing). Returns the
+ * clip file's path. \throws std::runtime_error (one line) if a file cannot be written. */
+std::string writeGeneratedClip(const GeneratedClip& clip, const std::string& folder,
+                               const std::string& name);
+
+/** Generates clips 0 .. count-1 into \a folder (clip_0000.json, ...) and a manifest.json
+ * ({"seed", "count", "clips": [{"clip", "class", "seed", "frames", "scale"}]}, for evaluation
+ * only). \a progress (optional) is called after each clip. Returns the clip files' paths. */
+std::vector<std::string>
+writeGeneratedClipSet(const InteractionClipGenerator& generator, std::size_t count,
+                      const std::string& folder,
+                      const std::function<void(std::size_t)>& progress = {});
+
+} // namespace ibs
+} // namespace pcl

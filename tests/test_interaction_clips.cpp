@@ -1,0 +1,209 @@
+// Generated interaction clips (issue 19, item 5) on CMU 01_01's skeleton, checked against what
+// their construction fixes: the same seed writes the same bytes; every grasp or kick puts the
+// wrist or ankle within 1 cm of its object point in the clip as read back by loadClip; no foot
+// goes below the floor; a box rests on the floor before it is picked up and after it is put down;
+// loadClip gives the joint frames the generator posed; bodies and timings vary; and the IBS puts
+// the weight of a frame where the class says (upper body and both arms for a held box, the
+// kicking leg for a kick).
+#include "motion_fixtures.h"
+#include "scratch_dir.h"
+#include "test_paths.h"
+
+#include <pcl/ibs/motion/body_model.h>
+#include <pcl/ibs/motion/bvh_reader.h>
+#include <pcl/ibs/motion/clip.h>
+#include <pcl/ibs/motion/interaction_clip_generator.h>
+#include <pcl/ibs/motion/motion_ibs.h>
+
+#include <pcl/common/common.h>
+#include <pcl/conversions.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace {
+
+using namespace pcl::ibs;
+
+const Skeleton& cmuSkeleton() {
+  static const Motion m = readBVH(pcl_ibs_test::dataDir() + "/motion/01_01.bvh");
+  return m.skeleton;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/** The lowest z of a mesh's vertices placed by \a pose. */
+float lowest(const pcl::PolygonMesh& mesh, const Eigen::Isometry3f& pose) {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(mesh.cloud, v);
+  float z = std::numeric_limits<float>::max();
+  for (const auto& p : v)
+    z = std::min(z, (pose * p.getVector3fMap()).z());
+  return z;
+}
+
+TEST(InteractionClips, SameSeedSameBytesOtherSeedOtherClip) {
+  pcl_ibs_test::ScratchDir dir("clips");
+  InteractionClipParameters params;
+  params.seed = 5;
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
+  writeGeneratedClipSet(gen, 3, (dir.path() / "a").string());
+  writeGeneratedClipSet(gen, 3, (dir.path() / "b").string());
+  params.seed = 6;
+  writeGeneratedClipSet(InteractionClipGenerator(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params), 3,
+                        (dir.path() / "c").string());
+  for (const char* f : {"clip_0000.bvh", "clip_0001.json", "clip_0002_box_track.json",
+                        "clip_0000_box.ply", "manifest.json"}) {
+    SCOPED_TRACE(f);
+    const std::string a = slurp(dir.path() / "a" / f);
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a, slurp(dir.path() / "b" / f));
+  }
+  EXPECT_NE(slurp(dir.path() / "a" / "clip_0000.bvh"), slurp(dir.path() / "c" / "clip_0000.bvh"));
+  // Clip i depends on (seed, i) alone, not on the clips before it.
+  const GeneratedClip third = gen.generate(2);
+  InteractionClipParameters params5;
+  params5.seed = 5;
+  EXPECT_EQ(third.motion.values,
+            InteractionClipGenerator(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params5)
+                .generate(2)
+                .motion.values);
+}
+
+class EveryClass : public ::testing::TestWithParam<InteractionClass> {};
+
+TEST_P(EveryClass, ContactsFloorAndReadBack) {
+  const InteractionClass label = GetParam();
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
+  pcl_ibs_test::ScratchDir dir("clip");
+  for (unsigned seed : {1u, 2u, 3u, 4u}) {
+    SCOPED_TRACE(std::string(interactionClassName(label)) + " seed " + std::to_string(seed));
+    const GeneratedClip g = gen.generate(label, seed);
+    ASSERT_GT(g.motion.frameCount(), 30u);
+    ASSERT_EQ(g.frames.size(), g.motion.frameCount());
+    const std::string name = "c" + std::to_string(seed);
+    const Clip clip = loadClip(writeGeneratedClip(g, dir.path().string(), name));
+    EXPECT_EQ(clip.label, interactionClassName(label));
+    ASSERT_EQ(clip.objects.size(), g.objects.size());
+    const Skeleton& s = clip.motion.skeleton;
+    JointFrames frames;
+    float worst_readback = 0.f, floor = 1.f;
+    for (std::size_t f = 0; f < clip.motion.frameCount(); ++f) {
+      jointFrames(clip.motion, f, clip.pose, frames);
+      for (std::size_t j = 0; j < frames.size(); ++j)
+        worst_readback = std::max(worst_readback,
+                                  (frames[j].translation() - g.frames[f][j].translation()).norm());
+      for (const char* side : {"Left", "Right"}) {
+        const int foot = s.find(std::string(side) + "Foot"),
+                  toe = s.find(std::string(side) + "ToeBase");
+        floor = std::min({floor, frames[foot].translation().z(), frames[toe].translation().z(),
+                          endSitePosition(s, toe, frames, clip.pose).z()});
+      }
+    }
+    EXPECT_LT(worst_readback, 1e-3f) << "loadClip gives the posed joints";
+    EXPECT_GE(floor, 0.f) << "no foot joint below the floor";
+
+    // Contacts, checked on the clip as read back: the joint on the object's point.
+    const bool grasping = label != InteractionClass::SitDown &&
+                          label != InteractionClass::StandUp && label != InteractionClass::Swing;
+    EXPECT_EQ(!g.contacts.empty(), grasping);
+    float worst_contact = 0.f;
+    for (const GeneratedContact& c : g.contacts) {
+      jointFrames(clip.motion, c.frame, clip.pose, frames);
+      const Eigen::Vector3f target = clip.objectPose(c.object, c.frame, frames) * c.point;
+      worst_contact =
+          std::max(worst_contact, (frames[s.find(c.joint)].translation() - target).norm());
+      EXPECT_LE(c.residual, 0.01f);
+    }
+    EXPECT_LT(worst_contact, 0.01f) << g.contacts.size() << " contacts";
+
+    // Objects stand on the floor where nothing holds them up.
+    jointFrames(clip.motion, 0, clip.pose, frames);
+    const Eigen::Isometry3f first = clip.objectPose(0, 0, frames);
+    if (label == InteractionClass::PickUp || label == InteractionClass::Kick ||
+        label == InteractionClass::SitDown || label == InteractionClass::StandUp ||
+        label == InteractionClass::Lean)
+      EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
+    const std::size_t last = clip.motion.frameCount() - 1;
+    jointFrames(clip.motion, last, clip.pose, frames);
+    if (label == InteractionClass::PutDown)
+      EXPECT_NEAR(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.f, 1e-3f);
+    if (label == InteractionClass::PickUp || label == InteractionClass::Carry) {
+      EXPECT_GT(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.4f)
+          << "the box is held up at the end";
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, EveryClass, ::testing::ValuesIn(allInteractionClasses()),
+                         [](const auto& info) { return interactionClassName(info.param); });
+
+TEST(InteractionClips, BodiesAndTimingsVary) {
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
+  const int forearm = cmuSkeleton().find("RightForeArm");
+  const float cmu = cmuSkeleton().joints[forearm].offset.norm() * pcl_ibs_test::kCmuUnit;
+  std::vector<float> upper_arm;
+  std::vector<std::size_t> frames;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::PickUp, seed);
+    upper_arm.push_back(g.motion.skeleton.joints[forearm].offset.norm() * g.pose.unit);
+    frames.push_back(g.motion.frameCount());
+    EXPECT_GE(g.scale, 0.9f);
+    EXPECT_LE(g.scale, 1.1f);
+  }
+  const auto [amin, amax] = std::minmax_element(upper_arm.begin(), upper_arm.end());
+  const auto [fmin, fmax] = std::minmax_element(frames.begin(), frames.end());
+  // CMU's right upper arm (30 cm) scaled by 0.9-1.1 and jittered by 3 %.
+  EXPECT_GT(*amin, cmu * 0.9f * 0.97f - 1e-4f);
+  EXPECT_LT(*amax, cmu * 1.1f * 1.03f + 1e-4f);
+  EXPECT_GT(*amax - *amin, 0.01f);
+  EXPECT_GT(*fmax, *fmin + 10) << "durations vary by more than a third of a second";
+}
+
+/** V^2 of a frame (6 regions at level 2) by region name, on a light IBS. */
+std::map<std::string, double> levelTwo(const GeneratedClip& g, std::size_t frame,
+                                       const std::string& folder) {
+  const auto clip = std::make_shared<const Clip>(loadClip(writeGeneratedClip(g, folder, "v")));
+  BodyModelParameters bp;
+  bp.samples = 800;
+  const auto body = std::make_shared<const BodyModel>(clip->motion.skeleton, clip->pose, bp);
+  MotionIBSParameters ip;
+  ip.object_samples = 300;
+  ip.ibs.max_refinement_rounds = 0;
+  ip.shape_samples = 0;
+  const MotionIBS ibs(clip, body, ip);
+  const FrameIBS f = ibs.compute(frame);
+  std::map<std::string, double> out;
+  for (std::size_t r = 0; r < body->regionCount(1); ++r)
+    out[body->regionName(1, r)] = f.V.level[1][r];
+  return out;
+}
+
+TEST(InteractionClips, IBSWeightWhereTheClassSays) {
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
+  pcl_ibs_test::ScratchDir dir("weights");
+  // Holding the box at the chest (the last frame of a pick-up): the upper body makes nearly all
+  // of it, each arm a real share (both hands hold it); the lower body little.
+  const GeneratedClip pick = gen.generate(InteractionClass::PickUp, 3);
+  auto v = levelTwo(pick, pick.motion.frameCount() - 1, dir.path().string());
+  EXPECT_GT(v["left arm"] + v["right arm"] + v["torso"], 0.8);
+  EXPECT_GT(v["left arm"], 0.1);
+  EXPECT_GT(v["right arm"], 0.1);
+  EXPECT_LT(v["left leg"] + v["right leg"], 0.15);
+  // At the kick's contact the right leg does.
+  const GeneratedClip kick = gen.generate(InteractionClass::Kick, 3);
+  ASSERT_FALSE(kick.contacts.empty());
+  v = levelTwo(kick, kick.contacts.front().frame, dir.path().string());
+  EXPECT_GT(v["right leg"], 0.5);
+  EXPECT_GT(v["right leg"], 3.0 * v["left leg"]);
+}
+
+} // namespace
