@@ -214,6 +214,11 @@ int runMotion(int argc, char** argv) {
         "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
         {"output", "count", "seed", "classes", "frame-rate", "skeleton", "skeleton-unit"},
         {"overwrite", "quiet"}, motionGenerate);
+  if (sub == "render")
+    return runCommand("motion render", kMotionRenderUsage, argc - 1, argv + 1,
+                      {"frame", "output", "level", "body-samples", "object-samples",
+                       "refinement-rounds", "width", "height"},
+                      {"overwrite"}, motionRender);
   if (sub == "retrieve" || sub == "report")
     return runMotionRetrieval(sub, argc - 1, argv + 1);
   if (sub == "--help" || sub == "-h") {
@@ -221,7 +226,7 @@ int runMotion(int argc, char** argv) {
     return 0;
   }
   std::fprintf(stderr,
-               "pcl_ibs motion: error: expected 'describe', 'generate', 'retrieve' or 'report'%s "
+               "pcl_ibs motion: error: expected describe, generate, render, retrieve or report%s "
                "(see --help)\n",
                sub.empty() ? "" : (", not '" + sub + "'").c_str());
   return 2;

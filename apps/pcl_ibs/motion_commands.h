@@ -11,6 +11,10 @@ namespace pcl_ibs_cli {
 int motionGenerate(const Options& opt);
 extern const char* kMotionGenerateUsage;
 
+/** pcl_ibs motion render CLIP.json --frame F --output F.png ... */
+int motionRender(const Options& opt);
+extern const char* kMotionRenderUsage;
+
 /** pcl_ibs motion retrieve | report (sub), argv[0] being the subcommand. */
 int runMotionRetrieval(const std::string& sub, int argc, char** argv);
 

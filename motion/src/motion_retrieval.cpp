@@ -51,10 +51,15 @@ DescribedClip describeClipForRetrieval(const std::string& clip_path,
   const std::size_t frames = clip->motion.frameCount();
   ClipDescriptionParameters range;
   range.threads = params.threads;
-  range.step = params.frames_per_clip < 2 || frames < 2
-                   ? std::max<std::size_t>(frames, 1)
-                   : std::max<std::size_t>(1, (frames - 1 + params.frames_per_clip - 2) /
-                                                  (params.frames_per_clip - 1));
+  // frames_per_clip frames from frame 0, evenly spaced, the last as near the end as the
+  // spacing allows (all of them for a clip shorter than that).
+  const std::size_t n = params.frames_per_clip;
+  if (n >= 2 && frames > n) {
+    range.step = (frames - 1) / (n - 1);
+    range.last = (n - 1) * range.step + 1;
+  } else if (n == 1) {
+    range.last = 1;
+  }
   DescribedClip out;
   out.clip = fs::path(clip_path).filename().string();
   out.label = clip->label;
@@ -69,7 +74,7 @@ std::string descriptionCachePath(const std::string& folder, const std::string& c
 
 std::string descriptionKey(const ClipRetrievalDescription& p) {
   std::ostringstream s;
-  s << "body " << p.body.samples << " object " << p.ibs.object_samples << " oversampling "
+  s << "v2 body " << p.body.samples << " object " << p.ibs.object_samples << " oversampling "
     << p.ibs.body_reference_oversampling << " rounds " << p.ibs.ibs.max_refinement_rounds
     << " exponent " << p.ibs.exponent << " angle " << p.ibs.max_angle << " shape "
     << p.ibs.shape_samples << " seed " << p.ibs.seed << " frames " << p.frames_per_clip

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Character-object interaction retrieval (thesis 5.5) end to end on generated clips: generate
+# (pcl_ibs motion generate: 8 classes on CMU 01_01's skeleton) -> describe (every clip's frames,
+# keyframes; cached in clips/descriptions) -> report (similarity matrices, precision-recall per
+# class, mAP with a 95 % bootstrap interval for MULTI+PFH, PFH, POS+OBJ and MULTI), and one frame
+# of the first clip rendered (fig. 5.8). The measures never read the classes; only the report does.
+#   scripts/motion.sh                   # seed 2027 (never looked at while developing), 48 clips
+#   SEED=101 scripts/motion.sh          # the development seed
+# Results land in out/motion_seedS/. About 5-15 minutes on 2 loaded cores.
+source "$(dirname "$0")/common.sh"
+ensure_packages
+configure_and_build pcl_ibs
+OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
+TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
+SEED="${SEED:-2027}"
+COUNT="${COUNT:-48}"
+RUN="$OUT/motion_seed$SEED"
+mkdir -p "$RUN"
+
+[ -f "$RUN/clips/manifest.json" ] ||
+  timed "generate" "$TOOL" motion generate --output "$RUN/clips" --count "$COUNT" --seed "$SEED" \
+    --quiet
+# Incremental: descriptions cached under clips/descriptions are reused.
+timed "describe + report" "$TOOL" motion report "$RUN/clips" --output "$RUN/report" --overwrite \
+  --quiet | tee "$RUN/summary.txt"
+timed "render" xvfb-run -a -s "-screen 0 1600x1200x24" "$TOOL" motion render \
+  "$RUN/clips/clip_0000.json" --frame 40 --output "$RUN/clip_0000_frame40.png" --overwrite
+echo "report: $RUN/report"
