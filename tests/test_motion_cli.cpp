@@ -1,5 +1,6 @@
 // pcl_ibs motion describe: a clip's frames described as JSON (V^r per level summing to 1, Betti
 // numbers), and its errors as one line with exit 2 (usage) or 1 (input).
+#include "cli_run.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/motion/motion_ibs.h>
@@ -38,14 +39,7 @@ protected:
   }
   /** Exit code; stderr into err. */
   int run(const std::string& args, std::string& err) const {
-    const std::string err_file = dir_ + "stderr.txt";
-    const int status = std::system(
-        (pcl_ibs_test::cliPath() + " " + args + " 2>" + err_file + " >/dev/null").c_str());
-    std::ifstream in(err_file);
-    std::stringstream text;
-    text << in.rdbuf();
-    err = text.str();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return pcl_ibs_test::runCli(pcl_ibs_test::cliPath(), args, dir_ + "stderr.txt", err);
   }
 
   /** clip.json: 01_01 with cube.obj attached to the right hand by \a transform (16 numbers). */

@@ -2,6 +2,7 @@
 // known by hand; descriptions cached and read back only under the parameters they were made
 // with; a clip copied under another name is its own nearest clip at distance 0 (every measure),
 // through the library and through `pcl_ibs motion retrieve`; bad options are one line, exit 2.
+#include "cli_run.h"
 #include "scratch_dir.h"
 #include "test_paths.h"
 
@@ -12,11 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 namespace {
 
@@ -132,13 +129,7 @@ TEST_F(ClipDatabase, CachedDescriptionsAndSelfRetrieval) {
 }
 
 int run(const std::string& args, const std::string& err_file, std::string& err) {
-  const int status = std::system(
-      (pcl_ibs_test::cliPath() + " " + args + " 2>" + err_file + " >/dev/null").c_str());
-  std::ifstream in(err_file);
-  std::stringstream text;
-  text << in.rdbuf();
-  err = text.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return pcl_ibs_test::runCli(pcl_ibs_test::cliPath(), args, err_file, err);
 }
 
 TEST_F(ClipDatabase, RetrieveCommand) {
@@ -168,6 +159,34 @@ TEST_F(ClipDatabase, RetrieveCommand) {
   EXPECT_EQ(run("motion retrieve " + (dir_->path() / "nowhere").string() + " --query x.json",
                 err_file, err),
             2);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+TEST_F(ClipDatabase, ReportAndRenderCommands) {
+  const std::string db = (dir_->path() / "db").string();
+  const std::string out = (dir_->path() / "report").string();
+  const std::string err_file = (dir_->path() / "err.txt").string();
+  std::string err;
+  ASSERT_EQ(run("motion report " + db + " --output " + out +
+                    " --body-samples 300 --object-samples 100 --frames-per-clip 3 --quiet",
+                err_file, err),
+            0)
+      << err;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json r = nlohmann::json::parse(in);
+  for (const char* m : {"multi+pfh", "pfh", "pos+obj", "multi"}) {
+    const double map = r["measures"][m]["mean_ap"].get<double>();
+    EXPECT_GT(map, 0.0) << m;
+    EXPECT_LE(map, 1.0) << m;
+    EXPECT_LE(r["measures"][m]["interval_95"][0].get<double>(), map);
+  }
+  EXPECT_TRUE(fs::exists(out + "/similarity_multi_pfh.png"));
+  EXPECT_TRUE(fs::exists(out + "/pr_kick.png"));
+  // Render: a frame the clip lacks is one line, exit 2 (before any display is needed).
+  EXPECT_EQ(run("motion render " + db + "/clip_0000.json --frame 100000 --output " + out + "/f.png",
+                err_file, err),
+            2);
+  EXPECT_NE(err.find("frames"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
