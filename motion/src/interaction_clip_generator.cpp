@@ -2,6 +2,7 @@
 
 #include "interaction_script.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
