@@ -276,6 +276,8 @@ int synthesize(const Options& opt) {
     throw UsageError("--size must be 'diagonal' or 'real'");
   if (size == "real")
     params.scale_prior = pcl::ibs::SynthesisParameters::ScalePrior::RealSize;
+  else if (opt.has("mesh-unit"))
+    throw UsageError("--mesh-unit sets a new mesh's real size: it needs --size real");
   params.max_clearing_shift =
       static_cast<float>(opt.getNumber("max-clearing-shift", params.max_clearing_shift));
   if (!(params.max_clearing_shift >= 0.f && params.max_clearing_shift <= 1.f))
