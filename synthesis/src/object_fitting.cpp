@@ -103,8 +103,8 @@ std::string format(const char* pattern, double value, double limit) {
   return text;
 }
 
-/** s0 of SynthesisParameters::max_scale_change: scene units (metres) per unit of the candidate's
- * file, by the parameters' ScalePrior. */
+} // namespace
+
 float nominalScale(const ExampleObject& object, const CandidateObject& candidate,
                    const SynthesisParameters& params) {
   const float ratio = object.diagonal / candidate.diagonal();
@@ -119,8 +119,6 @@ float nominalScale(const ExampleObject& object, const CandidateObject& candidate
       best = u;
   return best;
 }
-
-} // namespace
 
 FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
                                            const SynthesisParameters& params) {

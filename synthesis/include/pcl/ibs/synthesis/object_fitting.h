@@ -47,7 +47,7 @@ struct ObjectFit {
   /** eq. 6.2 at the final pose, in scene units: sum over the feature points of |d_current -
    * d_original|, and the sum of d_original it is to be read against. */
   double distance_error = 0.0;
-  double original_distance = 0.0; ///< see distance_error
+  double original_distance = 0.0;   ///< see distance_error
   std::size_t feature_points = 0;   ///< the example object's feature points
   std::size_t candidate_points = 0; ///< the candidate's open-space points matched to them
   std::size_t hashing_inliers = 0;  ///< votes of the hashing match
@@ -73,6 +73,17 @@ FeaturePointHashing::Ptr hashFeaturePoints(const ExampleObject& object,
 /** Open-space margin, as a fraction of a candidate's diagonal, that holds the example's feature
  * points of every object: 1.25 x the largest d_original / object diagonal, within [0.1, 1]. */
 float openSpaceMarginFor(const SynthesisExample& example);
+
+/** s0 of SynthesisParameters::max_scale_change: scene units (metres) per unit of the
+ * candidate's file, by params.scale_prior (the diagonal ratio, or the real size: the
+ * candidate's known unit, else the diagonal ratio snapped to the nearest of mm, cm, inch, dm,
+ * foot and m in log scale).
+ * \param object the example object the candidate would replace
+ * \param candidate the new object
+ * \param params the synthesis parameters
+ * \return the nominal scale from the candidate's file frame to the scene */
+float nominalScale(const ExampleObject& object, const CandidateObject& candidate,
+                   const SynthesisParameters& params);
 
 /**
  * Fits `candidate` to `object` of the example, whose scene up is `up`: up to
