@@ -182,13 +182,9 @@ Clip loadClip(const std::string& path) {
     clip.pose.unit = unit.get<float>();
   }
   if (root.contains("up")) {
-    if (!isNumberArray(root["up"], 3))
-      fail(path, "up must be an array of 3 numbers");
-    const Eigen::Vector3f up(root["up"][0].get<float>(), root["up"][1].get<float>(),
-                             root["up"][2].get<float>());
-    if (!up.allFinite() || up.norm() < 1e-12f)
-      fail(path, "up must be a non-zero vector");
-    clip.pose.up = up.normalized();
+    const std::string problem = readUpAxis(root["up"], clip.pose.up);
+    if (!problem.empty())
+      fail(path, "up " + problem);
   }
   if (root.contains("class")) {
     if (!root["class"].is_string())

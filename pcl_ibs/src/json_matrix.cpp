@@ -24,5 +24,15 @@ std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m) 
   return "";
 }
 
+std::string readUpAxis(const nlohmann::json& value, Eigen::Vector3f& up) {
+  if (!isNumberArray(value, 3))
+    return "must be an array of 3 numbers";
+  const Eigen::Vector3f v(value[0].get<float>(), value[1].get<float>(), value[2].get<float>());
+  if (!v.allFinite() || v.norm() < 1e-12f)
+    return "must be a non-zero vector";
+  up = v.normalized();
+  return "";
+}
+
 } // namespace ibs
 } // namespace pcl

@@ -22,5 +22,10 @@ bool isNumberArray(const nlohmann::json& value, std::size_t size);
  * column-major matrix puts its translation in the last row: caught, not read as a shear). */
 std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m);
 
+/** Reads `value` as an up axis into `up`, normalised. Returns "" when it is one, else what is
+ * wrong, as a phrase to follow the field's name: "must be an array of 3 numbers" or "must be a
+ * non-zero vector". */
+std::string readUpAxis(const nlohmann::json& value, Eigen::Vector3f& up);
+
 } // namespace ibs
 } // namespace pcl
