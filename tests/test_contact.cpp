@@ -102,8 +102,13 @@ void expectOutsideSolids(const ContactScene& s, float overlap = 0.f) {
                             << "deepest " << c.deepest * 1000 << " mm, tolerance " << tol * 1000
                             << " mm\n"
                             << pcl_ibs_test::describeRefinement(r.report);
-  // What the refinement says of itself must agree: nothing left beyond the surfaces.
-  EXPECT_EQ(r.report.penetrations_left, 0u);
+  // What the refinement says of itself must agree: nothing left beyond the surfaces. A sunk
+  // box is the exception: the band is verified now, and along the rim of the overlap the IBS is
+  // not yet the bisector of the two solids (docs/contact.md, "what is left"), which the report
+  // says; tests/test_contact_scale.cpp checks that it says so.
+  if (overlap == 0.f)
+    EXPECT_EQ(r.report.penetrations_left, 0u);
+  EXPECT_EQ(r.report.inside_solid_left, 0u) << "1 mm is within half a contact distance";
   // The pair's IBS is one sheet without loops or cavities.
   const auto b = pcl::ibs::computeBettiNumbers(r.ibs, r.ibs.polygonsOfPair(1, 2));
   EXPECT_EQ(b, (pcl::ibs::BettiNumbers{1, 0, 0}))
@@ -141,7 +146,9 @@ TEST(Contact, WithoutRefinementTheIBSPassesThroughTheSolids) {
   const auto r = pcl_ibs_test::sceneIBS(s.scene, kSamples, 3, 0);
   const DepthCheck c = deepest(r.ibs, s);
   EXPECT_GT(c.inside, c.points / 20) << "deepest " << c.deepest;
-  EXPECT_GT(c.deepest, 5.f * tolerance(r));
+  // Deeper than five contact distances (the contact distance follows the sample spacing:
+  // about 1.2 mm here; the IBS of the raw samples reaches 7 mm into the solids).
+  EXPECT_GT(c.deepest, 5.f * r.report.contact_distance);
   EXPECT_GT(r.report.penetrations_left, 0u) << "the surface test must see it too";
 }
 

@@ -35,6 +35,20 @@ const char* kUsageFormat =
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
     "%s";
 
+/** Per pair of objects the contact distance and bisector tolerance (scene units), and per
+ * object its sample spacing. */
+nlohmann::json contactPairsJson(const pcl::ibs::RefinementReport& r) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : r.contact_pairs)
+    pairs.push_back({{"labels", {p.label_a, p.label_b}},
+                     {"contact_distance", p.contact_distance},
+                     {"bisector_tolerance", p.bisector_tolerance}});
+  nlohmann::json spacing = nlohmann::json::object();
+  for (const auto& [label, s] : r.sample_spacing)
+    spacing[std::to_string(label)] = s;
+  return {{"pairs", pairs}, {"sample_spacing", spacing}};
+}
+
 /** The refinement report, each field named for what it counts (see RefinementReport). */
 nlohmann::json refinementJson(const pcl::ibs::RefinementReport& r) {
   nlohmann::json rounds = nlohmann::json::array();
@@ -47,10 +61,18 @@ nlohmann::json refinementJson(const pcl::ibs::RefinementReport& r) {
   return {{"checked", r.checked},
           {"criterion", "a penetration is an IBS vertex nearer to an object's true surface "
                         "(mesh triangles, or a cloud's points) than to the two samples it "
-                        "bisects, by more than max(contact_distance, 10% of that sample "
-                        "distance); vertices within twice contact_distance of every object "
-                        "they separate lie on the contact"},
+                        "bisects, by more than max(contact distance, 10% of that sample "
+                        "distance); within twice its pair's contact distance of every object "
+                        "it separates (the band), a vertex whose signed distances to them "
+                        "differ by more than the pair's bisector_tolerance; and any vertex "
+                        "deeper than half that tolerance inside a solid, except in the overlap "
+                        "of the two it separates (inside_solid_left counts those)"},
           {"contact_distance", r.contact_distance},
+          {"contact_distance_max", r.contact_distance_max},
+          {"contact_rule", r.contact_rule},
+          {"contact_pairs", contactPairsJson(r)},
+          {"inside_solid_left", r.inside_solid_left},
+          {"max_inside_depth_left", r.max_inside_depth_left},
           {"rounds", r.rounds},
           {"penetrations_initial", r.penetrations_initial},
           {"penetrations_left", r.penetrations_left},

@@ -3,6 +3,7 @@
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/scene_io.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace pcl_ibs_cli {
@@ -26,8 +27,8 @@ double Progress::total() const {
 }
 
 const std::set<std::string>& sceneValuedOptions() {
-  static const std::set<std::string> v = {"samples",      "refine-rounds", "seed",
-                                          "sphere-scale", "label-scheme",  "unit"};
+  static const std::set<std::string> v = {
+      "samples", "refine-rounds", "seed", "sphere-scale", "label-scheme", "unit", "contact-length"};
   return v;
 }
 
@@ -46,13 +47,15 @@ std::string sceneOptionsHelp(const pcl::ibs::SceneIBSParameters& d) {
       "  --refine-rounds K         refinement rounds at most (default %u; 0 = off)\n"
       "  --seed S                  sampling seed (default %u)\n"
       "  --sphere-scale F          bounding sphere diameter / scene diagonal (default %g)\n"
+      "  --contact-length L        contact distance in scene units for every pair (default:\n"
+      "                            %g x the finer object's sample spacing)\n"
       "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
       "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
       "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
       "  --overwrite               replace output files that exist\n"
       "  --quiet                   no progress lines\n",
       d.sampling.samples_per_object, d.ibs.max_refinement_rounds, d.sampling.seed,
-      d.ibs.bounding_sphere_scale);
+      d.ibs.bounding_sphere_scale, d.ibs.contact_spacing_ratio);
   return text;
 }
 } // namespace
@@ -123,6 +126,11 @@ void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sa
     sampling.keep_all_points = true;
   if (opt.has("refine-rounds"))
     ibs.max_refinement_rounds = static_cast<unsigned>(opt.getCount("refine-rounds", 0, 1000));
+  if (opt.has("contact-length")) {
+    ibs.contact_length = static_cast<float>(opt.getNumber("contact-length", 0.0));
+    if (!(ibs.contact_length > 0.f) || !std::isfinite(ibs.contact_length))
+      throw UsageError("--contact-length must be a positive length");
+  }
   if (opt.has("sphere-scale")) {
     ibs.bounding_sphere_scale = static_cast<float>(opt.getNumber("sphere-scale", 0.0));
     if (!(ibs.bounding_sphere_scale > 1.0f) || ibs.bounding_sphere_scale > 1000.f)

@@ -137,11 +137,14 @@ ObjectSurfaces pointSurfaces(const pcl::PointCloud<pcl::PointXYZL>& samples,
   return out;
 }
 
-/** True when q lies within `distance` of an object other than `label`. */
+/** True when q lies within the pair's contact distance of an object other than `label`. */
 bool nearOtherObject(const ObjectSurfaces& surfaces, std::uint32_t label, const Eigen::Vector3f& q,
-                     float distance) {
+                     const detail::PairContacts& contacts) {
   for (const auto& [other, s] : surfaces) {
     if (other == label || !s)
+      continue;
+    const float distance = contacts.of(label, other);
+    if (!(distance > 0.f))
       continue;
     const Eigen::Vector3f gap =
         (s->bounds().min() - q).cwiseMax(q - s->bounds().max()).cwiseMax(0.f);
@@ -158,8 +161,8 @@ bool nearOtherObject(const ObjectSurfaces& surfaces, std::uint32_t label, const 
  * points come as dense as the floor allows. */
 class SpacingFloor {
 public:
-  SpacingFloor(const pcl::PointCloud<pcl::PointXYZL>& samples, float floor)
-      : floor_(floor), xyz_(3 * samples.size()) {
+  SpacingFloor(const pcl::PointCloud<pcl::PointXYZL>& samples, const detail::PairContacts& contacts)
+      : contacts_(contacts), xyz_(3 * samples.size()) {
     for (std::size_t i = 0; i < samples.size(); ++i)
       for (int a = 0; a < 3; ++a)
         xyz_[3 * i + a] = samples[i].data[a];
@@ -173,8 +176,14 @@ public:
     }
   }
   bool accept(std::uint32_t label, const Eigen::Vector3f& q, float excess) {
-    const int level = excess > 2.f * floor_ ? static_cast<int>(std::log2(excess / floor_)) : 0;
-    const float side = std::ldexp(floor_, std::min(level, 30));
+    // Half the smallest contact distance of the object's pairs (see IBSParameters).
+    // Without a spacing (no contact distance) only exact copies are refused.
+    const float floor_ =
+        std::max(0.5f * contacts_.smallestFor(label), std::numeric_limits<float>::min());
+    // Levels are bounded before the cast (an excess of 1e30 floors is still level 30).
+    const float ratio = std::min(excess / floor_, 1e9f);
+    const int level = ratio > 2.f ? std::min(static_cast<int>(std::log2(ratio)), 30) : 0;
+    const float side = std::ldexp(floor_, level);
     const auto cell = [&](int a) { return static_cast<std::int64_t>(std::floor(q[a] / side)); };
     if (!cells_.insert({label, level, cell(0), cell(1), cell(2)}).second)
       return false;
@@ -196,15 +205,14 @@ public:
   }
 
 private:
-  float floor_;
+  const detail::PairContacts& contacts_;
   std::vector<float> xyz_;
   std::vector<std::uint32_t> labels_;
   std::unique_ptr<FlannIndex> tree_;
   std::set<std::array<std::int64_t, 5>> cells_;
 };
 
-RefinementRound summarise(const std::vector<detail::SurfaceOffender>& offenders,
-                          const IBSMesh& mesh, const ObjectSurfaces& surfaces) {
+RefinementRound summarise(const std::vector<detail::SurfaceOffender>& offenders) {
   RefinementRound r;
   std::set<std::uint32_t> offending, inside;
   for (const auto& o : offenders) {
@@ -212,8 +220,7 @@ RefinementRound summarise(const std::vector<detail::SurfaceOffender>& offenders,
       continue;
     offending.insert(o.vertex);
     r.max_excess = std::max(r.max_excess, o.excess);
-    const auto it = surfaces.find(o.label);
-    if (it != surfaces.end() && it->second && it->second->contains(o.vertex_position)) {
+    if (o.inside_solid) {
       inside.insert(o.vertex);
       r.max_depth = std::max(r.max_depth, (o.vertex_position - o.surface_point).norm());
     }
@@ -345,8 +352,19 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     res.error = "bounding sphere scale must exceed 1 so the sphere encloses the scene";
     return res;
   }
-  if (!(params.contact_distance >= 0.f) || !(params.max_added_ratio >= 0.f)) {
-    res.error = "contact distance and added-sample ratio must not be negative";
+  for (const auto& [value, name] :
+       {std::make_pair(params.contact_distance, "contact distance (diagonal fraction)"),
+        std::make_pair(params.contact_length, "contact length"),
+        std::make_pair(params.contact_spacing_ratio, "contact spacing ratio"),
+        std::make_pair(params.bisector_tolerance_ratio, "bisector tolerance ratio"),
+        std::make_pair(params.contact_band_ratio, "contact band ratio"),
+        std::make_pair(params.relative_tolerance, "relative tolerance")})
+    if (!(value >= 0.f) || !std::isfinite(value)) {
+      res.error = std::string(name) + " must be a finite number >= 0";
+      return res;
+    }
+  if (!(params.max_added_ratio >= 0.f)) { // +inf is allowed: no limit
+    res.error = "added-sample ratio must not be negative";
     return res;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -370,17 +388,33 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   pcl::PointXYZL lo, hi;
   pcl::getMinMax3D(input, lo, hi);
   const float diagonal = (hi.getVector3fMap() - lo.getVector3fMap()).norm();
-  const float contact = params.contact_distance * diagonal;
+  if (!std::isfinite(diagonal)) {
+    res.error = "the samples' bounding box is not finite";
+    return res;
+  }
+  const detail::PairContacts contacts(input, params.contact_spacing_ratio, params.contact_length,
+                                      params.contact_distance, diagonal,
+                                      params.bisector_tolerance_ratio, params.contact_band_ratio);
+  const float contact = contacts.smallest();
   report.contact_distance = contact;
+  report.contact_distance_max = contacts.largest();
+  report.contact_rule = contacts.rule();
+  report.sample_spacing = contacts.spacing();
+  for (auto a = contacts.spacing().begin(); a != contacts.spacing().end(); ++a)
+    for (auto b = std::next(a); b != contacts.spacing().end(); ++b) {
+      const float c = contacts.of(a->first, b->first);
+      report.contact_pairs.push_back({a->first, b->first, c, contacts.tolerance(c)});
+    }
   report.checked = test;
-  const auto budget = static_cast<std::size_t>(params.max_added_ratio * float(input.size()));
+  // The product is bounded before the cast: an infinite ratio means no limit.
+  const double wanted = double(params.max_added_ratio) * double(input.size());
+  const auto budget = wanted >= 1e18 ? std::size_t(1e18) : static_cast<std::size_t>(wanted);
   auto added = [&] { return samples.size() - std::min(samples.size(), input.size()); };
 
   auto pairContacts = [&](std::size_t from) {
-    if (contact <= 0.f)
+    if (!(contacts.largest() > 0.f))
       return;
-    const auto r =
-        detail::pairContactSamples(samples, origin, from, *surfaces, contact, 0.25f * contact);
+    const auto r = detail::pairContactSamples(samples, origin, from, *surfaces, contacts, 0.25f);
     report.contact_paired += r.paired;
     report.contact_moved += r.moved;
     report.contact_dropped += r.dropped;
@@ -394,8 +428,8 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   if (refine && reference && !reference->empty() && params.reference_rounds > 0) {
     std::vector<char> skip(reference->size(), 0);
     for (std::size_t i = 0; i < reference->size(); ++i)
-      skip[i] = contact > 0.f && nearOtherObject(*surfaces, (*reference)[i].label,
-                                                 (*reference)[i].getVector3fMap(), contact);
+      skip[i] = nearOtherObject(*surfaces, (*reference)[i].label, (*reference)[i].getVector3fMap(),
+                                contacts);
     NearestSampleTracker tracker(*reference);
     tracker.add(samples, 0);
     std::vector<char> promoted(reference->size(), 0);
@@ -438,9 +472,8 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     }
     return xyz;
   };
-  auto record = [&](const std::vector<detail::SurfaceOffender>& offenders, const IBSMesh& mesh,
-                    bool whole) {
-    report.per_round.push_back(summarise(offenders, mesh, *surfaces));
+  auto record = [&](const std::vector<detail::SurfaceOffender>& offenders, bool whole) {
+    report.per_round.push_back(summarise(offenders));
     report.per_round.back().whole_ibs = whole;
   };
 
@@ -449,24 +482,24 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     return res;
   if (!test)
     return finish(res, t0);
-  auto offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contact,
-                                                params.relative_tolerance, 2.f * contact);
-  record(offenders, res.mesh, true);
+  auto offenders =
+      detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts, params.relative_tolerance);
+  record(offenders, true);
   report.penetrations_initial = report.per_round.back().offending_vertices;
   bool current = true; // res.mesh is the diagram of the current samples, offenders its test
   auto testWhole = [&]() {
     xyz = fullDiagram();
     if (xyz.empty())
       return false;
-    offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contact,
-                                             params.relative_tolerance, 2.f * contact);
-    record(offenders, res.mesh, true);
+    offenders =
+        detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts, params.relative_tolerance);
+    record(offenders, true);
     current = true;
     return true;
   };
   while (refine && !offenders.empty() && report.rounds < params.max_refinement_rounds &&
          added() < budget) {
-    SpacingFloor floor(samples, 0.5f * contact);
+    SpacingFloor floor(samples, contacts);
     const std::size_t first_new = samples.size();
     // Worst vertices first; every candidate of a vertex is spaced by that vertex's excess.
     std::map<std::uint32_t, float> worst;
@@ -502,9 +535,9 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     const detail::VertexFilter exact = [&](const Eigen::Vector3f& v, float r) {
       return local.exact(v, r);
     };
-    offenders = detail::findSurfaceOffenders(local.mesh, local.xyz, *surfaces, contact,
-                                             params.relative_tolerance, 2.f * contact, &exact);
-    record(offenders, local.mesh, false);
+    offenders = detail::findSurfaceOffenders(local.mesh, local.xyz, *surfaces, contacts,
+                                             params.relative_tolerance, &exact);
+    record(offenders, false);
     // Clean where the new points reach; what they did not reach (offenders left at the floor,
     // or vertices whose empty sphere the local diagram did not cover) only the whole shows.
     if (offenders.empty() && !testWhole())
@@ -514,6 +547,8 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     return res;
   report.penetrations_left = report.per_round.back().offending_vertices;
   report.max_excess_left = report.per_round.back().max_excess;
+  report.inside_solid_left = report.per_round.back().inside;
+  report.max_inside_depth_left = report.per_round.back().max_depth;
   return finish(res, t0);
 }
 

@@ -11,6 +11,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,14 +29,33 @@ struct IBSParameters {
   /// surfaces at an angle converge geometrically and take 5 to 7 rounds to reach the spacing
   /// floor, hence 8. 0 turns refinement off (the IBS is still tested when surfaces are given).
   unsigned max_refinement_rounds = 8;
-  /// Contact distance, as a fraction of the samples' bounding-box diagonal (2 mm in a 1 m
-  /// scene). Surfaces nearer than this are in contact: where they face each other their
+  /// Contact distance of a pair of objects, as a multiple of their sample spacing (the median
+  /// distance from a sample to its nearest sample of the same object; the finer of the two
+  /// objects'). Surfaces nearer than this are in contact: where they face each other their
   /// samples are paired across the contact (its bisector is the contact itself); where they
-  /// meet at an angle the samples on the other object's surface are dropped. It is the
-  /// tolerance of the surface test, an IBS vertex within twice it of every object it separates
-  /// lies on their contact, and refinement never puts two samples of an object nearer than
-  /// half of it: it bounds both the IBS's error and the sampling density.
-  float contact_distance = 2e-3f;
+  /// meet at an angle the samples on the other object's surface are slid away or dropped.
+  /// Refinement never puts two samples of an object nearer than half of it. Below about half
+  /// the sample spacing, the samples alone cannot tell two surfaces apart, hence 0.5. Not in
+  /// the thesis (its IBS has no contact rule); it follows the sampling, never the scene's size,
+  /// so a cup 3 cm above a shelf in a 20 m room is not in contact (docs/contact.md).
+  float contact_spacing_ratio = 0.5f;
+  /// An absolute contact distance in scene units for every pair; 0 (default): from the sample
+  /// spacing (contact_spacing_ratio).
+  float contact_length = 0.f;
+  /// Legacy: the contact distance as a fraction of the samples' bounding-box diagonal, the
+  /// rule before the spacing one (2e-3 then). 0 (default): off. Kept so model files that
+  /// store it reproduce their descriptors; it scales with the scene, which is wrong for a
+  /// small object in a large scene, so new code should leave it 0.
+  float contact_distance = 0.f;
+  /// Inside the contact band (a vertex within band_ratio x the pair's contact distance of every
+  /// object it separates), a vertex is tested against the true surfaces: |d_A - d_B| (signed
+  /// distances, negative inside a solid) must not exceed this multiple of the pair's contact
+  /// distance. Everywhere, a vertex deeper than half of that inside a solid is an offender,
+  /// except inside the overlap of the two solids it separates (a sunk object), where the
+  /// bisector test decides.
+  float bisector_tolerance_ratio = 1.0f;
+  /// Width of the contact band, as a multiple of the pair's contact distance.
+  float contact_band_ratio = 2.0f;
   /// The surface test allows an IBS vertex to be nearer to a surface than to its sites by the
   /// contact distance or this fraction of its site distance, whichever is larger. Far from the
   /// objects a bisector of samples is off by about spacing^2 / (8 r) without passing through
@@ -66,8 +86,10 @@ struct RefinementRound {
  * nearer to the true surface of some object (a mesh: exact point-triangle distance; a cloud:
  * its reference points) than to the two samples it bisects, by more than the contact distance
  * or relative_tolerance of that sample distance, whichever is larger -- so the IBS there lies
- * inside or beyond that object. A vertex within twice the contact
- * distance of every object it separates lies on their contact and is not one.
+ * inside or beyond that object. A vertex within the contact band of every object it separates
+ * (IBSParameters::contact_band_ratio) is tested against both true surfaces instead: it is one
+ * when |d_A - d_B| exceeds the pair's bisector tolerance. A vertex inside a solid is one
+ * wherever it is (see inside_solid_left).
  */
 struct RefinementReport {
   bool checked = false;          ///< false when no surface (meshes or reference points) was given
@@ -81,10 +103,29 @@ struct RefinementReport {
   std::size_t coincident_removed = 0; ///< coincident samples of different objects removed
   /// (removed, kept) sample origins of the coincidence rule (see IBSResult::sample_origin).
   std::vector<std::pair<std::int64_t, std::int64_t>> coincident;
-  std::size_t penetrations_initial = 0;   ///< penetrations of the first IBS
-  std::size_t penetrations_left = 0;      ///< penetrations of the returned IBS
-  float max_excess_left = 0.f;            ///< their largest excess, metres
-  float contact_distance = 0.f;           ///< the contact distance used, metres
+  std::size_t penetrations_initial = 0; ///< penetrations of the first IBS
+  std::size_t penetrations_left = 0;    ///< penetrations of the returned IBS
+  float max_excess_left = 0.f;          ///< their largest excess, metres
+  /// Vertices of the returned IBS deeper than half their bisector tolerance inside a solid
+  /// (a closed mesh) other than the overlap of the two they separate; never exempt, and
+  /// counted in penetrations_left too.
+  std::size_t inside_solid_left = 0;
+  float max_inside_depth_left = 0.f; ///< the deepest of those, scene units
+  /// The smallest contact distance of any pair, scene units (the per-pair values below).
+  float contact_distance = 0.f;
+  float contact_distance_max = 0.f; ///< the largest of any pair, scene units
+  /// How the contact distance was set: "sample spacing", "absolute" or "scene diagonal".
+  std::string contact_rule;
+  /// One pair of objects' contact distance and the bisector tolerance of its band.
+  struct PairContact {
+    std::uint32_t label_a = 0, label_b = 0;
+    float contact_distance = 0.f;   ///< scene units
+    float bisector_tolerance = 0.f; ///< |d_A - d_B| allowed in its band, scene units
+  };
+  std::vector<PairContact> contact_pairs; ///< every pair of labels, label_a < label_b
+  /// Per object label its sample spacing (median nearest-sample distance of its input
+  /// samples; 0 when it has fewer than 2 distinct samples).
+  std::map<std::uint32_t, float> sample_spacing;
   std::vector<RefinementRound> per_round; ///< one per test, the returned IBS's last
   double milliseconds = 0.0;              ///< time refining (the final Voronoi run excluded)
 };

@@ -76,9 +76,18 @@ public:
   void setObjectSurfaces(const ObjectSurfaces& surfaces) { surfaces_ = surfaces; }
   const ObjectSurfaces& getObjectSurfaces() const { return surfaces_; }
 
-  /** Contact distance as a fraction of the scene diagonal (default 2e-3); see IBSParameters. */
+  /** Legacy: contact distance as a fraction of the scene diagonal (default 0: off, the contact
+   * distance follows the sample spacing); see IBSParameters::contact_distance. */
   void setContactDistance(float fraction) { params_.contact_distance = fraction; }
   float getContactDistance() const { return params_.contact_distance; }
+
+  /** Contact distance in sample spacings of the finer object of a pair (default 0.5). */
+  void setContactSpacingRatio(float ratio) { params_.contact_spacing_ratio = ratio; }
+  float getContactSpacingRatio() const { return params_.contact_spacing_ratio; }
+
+  /** An absolute contact distance in scene units (default 0: from the sample spacing). */
+  void setContactLength(float length) { params_.contact_length = length; }
+  float getContactLength() const { return params_.contact_length; }
 
   /** Relative tolerance of the surface test (default 0.1 of a vertex's sample distance); see
    * IBSParameters::relative_tolerance. */
