@@ -14,6 +14,14 @@ option(PCL_IBS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_IBS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(PCL_IBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# The project's own code builds warning-free at these flags: every library, the tool, the tests
+# and the benchmarks take them (PCL's, VTK's and Eigen's headers come in as system headers, so
+# their warnings are not ours). Unused parameters are allowed: PCL's virtual interfaces
+# (computeFeature, applyFilter, ...) hand every override arguments some of them do not need.
+# scripts/common.sh fails the build on any warning from the project's files when
+# PCL_IBS_WARNINGS_FATAL=1, as CI (.ci/run) sets it.
+set(PCL_IBS_WARNING_FLAGS -Wall -Wextra -Wno-unused-parameter)
+
 find_program(PCL_IBS_CCACHE ccache)
 if(PCL_IBS_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${PCL_IBS_CCACHE})
@@ -60,7 +68,7 @@ function(pcl_ibs_module target)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${M_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${M_DEPS})
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE ${PCL_IBS_WARNING_FLAGS})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${target})
   install(TARGETS ${target} EXPORT pcl_ibsTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

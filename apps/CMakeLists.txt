@@ -6,7 +6,7 @@ target_link_libraries(pcl_ibs PRIVATE pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs
 # index add under mpirun (apps/pcl_ibs/mpi_world.h); MPI is initialised only when launched by it.
 find_package(MPI REQUIRED COMPONENTS C)
 target_link_libraries(pcl_ibs PRIVATE MPI::MPI_C)
-target_compile_options(pcl_ibs PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_options(pcl_ibs PRIVATE ${PCL_IBS_WARNING_FLAGS})
 install(TARGETS pcl_ibs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # pcl_ibs dataset scenes reads the real meshes' axes from the source tree unless told otherwise.
 target_compile_definitions(pcl_ibs PRIVATE

@@ -5,6 +5,7 @@ set(PCL_IBS_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data)
 file(GLOB support_srcs CONFIGURE_DEPENDS support/*.cpp)
 add_library(pcl_ibs_test_support STATIC ${support_srcs} ${PROJECT_SOURCE_DIR}/tests/support/test_paths.h)
 target_include_directories(pcl_ibs_test_support PUBLIC support)
+target_compile_options(pcl_ibs_test_support PRIVATE ${PCL_IBS_WARNING_FLAGS})
 target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_motion pcl_ibs_generators pcl_ibs_registration
   pcl_ibs_features pcl_ibs_filters pcl_ibs_core GTest::gtest)
 target_compile_definitions(pcl_ibs_test_support PUBLIC PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}"
@@ -16,6 +17,7 @@ foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pcl_ibs_test_support GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${PCL_IBS_WARNING_FLAGS})
   target_compile_definitions(${name} PRIVATE PCL_IBS_CLI="$<TARGET_FILE:pcl_ibs>")
   add_dependencies(${name} pcl_ibs) # tests that run the CLI must not see a stale binary
   add_test(NAME ${name} COMMAND ${name})

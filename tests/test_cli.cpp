@@ -653,8 +653,9 @@ TEST_F(CliTest, VtkOutputKeepsTheIBSNearTheObjects) {
       for (const auto i : polygon.vertices)
         c += v[i].getVector3fMap();
       c /= static_cast<float>(polygon.vertices.size());
-      if (on_plane) // near the boxes the samples' bisector is the mid plane
+      if (on_plane) { // near the boxes the samples' bisector is the mid plane
         EXPECT_NEAR(c.x(), 1.5f, 0.05f);
+      }
       farthest = std::max(farthest, std::hypot(outside(c.y()), outside(c.z())));
     }
     return farthest;
@@ -747,8 +748,9 @@ TEST_F(CliTest, TwoBoxesGiveOneDiskOnTheBisectorPlane) {
   EXPECT_FALSE(s["timings_ms"].empty());
   for (const auto& [stage, ms] : s["timings_ms"].items()) {
     EXPECT_TRUE(ms.is_number()) << stage << ": " << ms.dump();
-    if (ms.is_number())
+    if (ms.is_number()) {
       EXPECT_GE(ms.get<double>(), 0.0) << stage;
+    }
   }
 
   // The scene cloud: the samples, labelled 1 and 2.

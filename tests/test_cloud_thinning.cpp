@@ -223,8 +223,9 @@ TEST(CloudThinningFilter, KeepOrganizedReplacesRemovedPointsByNaN) {
     const bool is_finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
     finite_points += is_finite ? 1 : 0;
     EXPECT_EQ(is_finite, keep.count(static_cast<pcl::index_t>(i)) == 1) << "point " << i;
-    if (is_finite)
+    if (is_finite) {
       EXPECT_TRUE(sameBytes(p, (*input)[i])) << "point " << i;
+    }
     EXPECT_EQ(p.rgba, (*input)[i].rgba) << "only xyz is overwritten, as in pcl::FilterIndices";
   }
   EXPECT_EQ(finite_points, kept.size());

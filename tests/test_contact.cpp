@@ -106,8 +106,9 @@ void expectOutsideSolids(const ContactScene& s, float overlap = 0.f) {
   // box is the exception: the band is verified now, and along the rim of the overlap the IBS is
   // not yet the bisector of the two solids (docs/contact.md, "what is left"), which the report
   // says; tests/test_contact_scale.cpp checks that it says so.
-  if (overlap == 0.f)
+  if (overlap == 0.f) {
     EXPECT_EQ(r.report.penetrations_left, 0u);
+  }
   EXPECT_EQ(r.report.inside_solid_left, 0u) << "1 mm is within half a contact distance";
   // The pair's IBS is one sheet without loops or cavities.
   const auto b = pcl::ibs::computeBettiNumbers(r.ibs, r.ibs.polygonsOfPair(1, 2));

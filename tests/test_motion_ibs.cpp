@@ -35,8 +35,7 @@ pcl::PolygonMesh::Ptr box(const Eigen::Vector3f& size) {
                             {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
   for (const auto& f : faces) {
     pcl::Vertices p;
-    p.vertices = {static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
-                  static_cast<std::uint32_t>(f[2])};
+    p.vertices = {f[0], f[1], f[2]};
     mesh->polygons.push_back(p);
   }
   return mesh;

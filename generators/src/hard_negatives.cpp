@@ -81,7 +81,7 @@ pcl::PolygonMesh cutTorus(float major, float minor) {
       out.push_back(cloud[i * kMinor + j]);
   pcl::PolygonMesh mesh;
   auto id = [](std::size_t ring, int j) {
-    return static_cast<std::uint32_t>(ring * kMinor + (j % kMinor));
+    return static_cast<pcl::index_t>(ring * kMinor + (j % kMinor)); // pcl::Vertices holds index_t
   };
   // The same quads as makeTorus ((i, j) -> (i+1, j) -> (i+1, j+1) -> (i, j+1) winds outward).
   for (std::size_t k = 0; k + 1 < rings.size(); ++k)

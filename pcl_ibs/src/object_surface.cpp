@@ -86,7 +86,10 @@ ObjectSurface::Ptr ObjectSurface::fromMesh(const pcl::PolygonMesh& mesh) {
   for (const auto& poly : mesh.polygons) {
     const auto& v = poly.vertices;
     for (std::size_t k = 1; k + 1 < v.size(); ++k) {
-      const std::array<std::uint32_t, 3> t = {v[0], v[k], v[k + 1]};
+      // Unsigned on purpose: a negative index wraps past cloud.size() and is skipped below.
+      const std::array<std::uint32_t, 3> t = {static_cast<std::uint32_t>(v[0]),
+                                              static_cast<std::uint32_t>(v[k]),
+                                              static_cast<std::uint32_t>(v[k + 1])};
       if (t[0] >= cloud.size() || t[1] >= cloud.size() || t[2] >= cloud.size())
         continue;
       Triangle tri{cloud[t[0]].getVector3fMap(), cloud[t[1]].getVector3fMap(),

@@ -67,7 +67,7 @@ pcl::PolygonMesh::Ptr supportSlab(const Cloud& support, const Eigen::Vector3f& u
       vertices.push_back(pcl::PointXYZ(x.x(), x.y(), x.z()));
     }
   auto mesh = std::make_shared<pcl::PolygonMesh>();
-  auto triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  auto triangle = [&](pcl::index_t a, pcl::index_t b, pcl::index_t c) {
     pcl::Vertices t;
     t.vertices = {a, b, c};
     mesh->polygons.push_back(t);

@@ -6,6 +6,7 @@ foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pcl_ibs_test_support benchmark::benchmark)
+  target_compile_options(${name} PRIVATE ${PCL_IBS_WARNING_FLAGS})
   # The baselines (bare Qhull as the IBS runs it) are not installed: pcl_ibs/src holds them.
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/pcl_ibs/src)
 endforeach()

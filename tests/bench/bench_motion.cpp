@@ -91,9 +91,8 @@ pcl::PolygonMesh::Ptr cube(float size) {
                               (i & 4 ? 0.5f : -0.5f) * size));
   auto mesh = std::make_shared<pcl::PolygonMesh>();
   pcl::toPCLPointCloud2(v, mesh->cloud);
-  const std::uint32_t faces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},
-                                      {0, 1, 5}, {0, 5, 4}, {2, 6, 7}, {2, 7, 3},
-                                      {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  const int faces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                            {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
   for (const auto& f : faces) {
     pcl::Vertices p;
     p.vertices = {f[0], f[1], f[2]};
