@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <set>
@@ -234,6 +235,42 @@ TEST(HonestPairDataset, ClassesHaveRealMeshesAndCrossTheThesisGaps) {
   EXPECT_TRUE(touching);
   EXPECT_TRUE(sunk);
   EXPECT_TRUE(loose_below_25);
+}
+
+TEST(HonestPairDataset, EveryPairRecordsTheSourcesOfBothObjects) {
+  const auto pairs = generate(80, 8, 4);
+  std::size_t both_real = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const PairSample& p = pairs[i];
+    for (const std::string& s : {p.source_a, p.source_b}) {
+      ASSERT_FALSE(s.empty()) << p.id;
+      if (s != "primitive") // a real mesh file of the shared folder, as category/name
+        EXPECT_TRUE(
+            std::filesystem::is_regular_file(pcl_ibs_test::dataDir() + "/meshes/" + s + ".obj"))
+            << p.id << ": " << s;
+    }
+    both_real += p.source_a != "primitive" && p.source_b != "primitive";
+    // The family is the folder of a real object, if there is one.
+    const std::string real = p.source_a != "primitive" ? p.source_a : p.source_b;
+    EXPECT_EQ(p.family, real == "primitive" ? "primitive" : real.substr(0, real.find('/')));
+    // The mirrored twin (the next pair of an even index) swaps the objects and their sources.
+    if (i % 2 == 0) {
+      EXPECT_EQ(pairs[i + 1].source_a, p.source_b);
+      EXPECT_EQ(pairs[i + 1].source_b, p.source_a);
+    }
+  }
+  EXPECT_GT(both_real, 0u) << "side by side and over-top pairs can hold two real meshes";
+  // index.json keeps them.
+  const auto dir = std::filesystem::temp_directory_path() / "pcl_ibs_test_sources";
+  std::filesystem::remove_all(dir);
+  pcl::ibs::writePairDataset(pairs, dir.string(), "honest");
+  const auto index = pcl::ibs::readPairIndex(dir.string());
+  ASSERT_EQ(index.pairs.size(), pairs.size());
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    EXPECT_EQ(index.pairs[i].source_a, pairs[i].source_a);
+    EXPECT_EQ(index.pairs[i].source_b, pairs[i].source_b);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(HonestPairDataset, SameSeedSameData) {

@@ -1,8 +1,12 @@
 // The box baselines (box_baseline.h) on boxes whose numbers are worked out by hand, and the
 // benchmark's splits (relation_benchmark.h): groups never straddle a split, the
-// out-of-distribution test side holds the held-out families and the larger pairs only.
+// out-of-distribution test side holds the held-out families and the larger pairs only; on
+// generated data sets no group and no real mesh file is on both sides of any split.
 #include <pcl/ibs/analysis/box_baseline.h>
 #include <pcl/ibs/analysis/relation_benchmark.h>
+#include <pcl/ibs/generators/honest_pair_dataset.h>
+
+#include "test_paths.h"
 
 #include <gtest/gtest.h>
 
@@ -115,6 +119,78 @@ TEST(RelationBenchmark, OutOfDistributionSidesDoNotMeet) {
     train_groups.insert(d.groups[i]);
   for (auto i : s.test)
     EXPECT_EQ(train_groups.count(d.groups[i]), 0u);
+}
+
+/** What the splits read of a generated data set (no descriptors needed). */
+pcl::ibs::LabelledDescriptors splitInput(const std::vector<pcl::ibs::PairSample>& pairs) {
+  pcl::ibs::LabelledDescriptors d;
+  for (const auto& p : pairs) {
+    d.descriptors.emplace_back();
+    d.labels.push_back(p.class_id);
+    d.complex.push_back(p.complex);
+    d.groups.push_back(p.group);
+    d.families.push_back(p.family);
+    d.sizes.push_back(p.scale);
+    d.hard.push_back(p.hard);
+    d.sources_a.push_back(p.source_a);
+    d.sources_b.push_back(p.source_b);
+  }
+  return d;
+}
+
+/** Fails the test if a group or a real mesh file is on both sides of s. */
+void expectSidesApart(const pcl::ibs::LabelledDescriptors& d, const pcl::ibs::BenchmarkSplit& s,
+                      const std::string& what) {
+  std::set<std::string> train_groups, train_meshes;
+  for (auto i : s.train) {
+    train_groups.insert(d.groups[i]);
+    for (const auto& f : pcl::ibs::pairMeshFiles(d, i))
+      train_meshes.insert(f);
+  }
+  std::size_t groups_on_both = 0, meshes_on_both = 0;
+  for (auto i : s.test) {
+    groups_on_both += train_groups.count(d.groups[i]);
+    for (const auto& f : pcl::ibs::pairMeshFiles(d, i))
+      meshes_on_both += train_meshes.count(f);
+  }
+  EXPECT_EQ(groups_on_both, 0u) << what;
+  EXPECT_EQ(meshes_on_both, 0u) << what;
+  EXPECT_FALSE(s.train.empty()) << what;
+  EXPECT_FALSE(s.test.empty()) << what;
+}
+
+TEST(RelationBenchmark, NoGroupAndNoMeshFileOnBothSidesOfAnySplit) {
+  for (unsigned data_seed : {1u, 2u, 3u}) {
+    pcl::ibs::HonestDatasetParameters g;
+    g.count = 120;
+    g.hard_groups = 8;
+    g.seed = data_seed;
+    g.mesh_dir = pcl_ibs_test::dataDir() + "/meshes";
+    const auto d = splitInput(pcl::ibs::generateHonestPairDataset(g));
+    std::size_t real = 0;
+    for (std::size_t i = 0; i < d.labels.size(); ++i)
+      real += !pcl::ibs::pairMeshFiles(d, i).empty();
+    ASSERT_GT(real, d.labels.size() / 4) << "the data set should use real meshes";
+    for (unsigned split_seed : {1u, 2u, 3u}) {
+      const std::string what =
+          "data seed " + std::to_string(data_seed) + ", split seed " + std::to_string(split_seed);
+      const auto s = pcl::ibs::groupSplit(d, 0.7, split_seed);
+      expectSidesApart(d, s, "group split, " + what);
+      // Every pair is on a side or counted as mixing the sides.
+      EXPECT_EQ(s.train.size() + s.test.size() + s.mixed_left_out, d.labels.size()) << what;
+      EXPECT_GT(s.train_meshes, 0u);
+      EXPECT_GT(s.test_meshes, 0u);
+      pcl::ibs::BenchmarkParameters p;
+      p.grid.seed = split_seed;
+      const auto ood = pcl::ibs::oodSplit(d, p);
+      expectSidesApart(d, ood, "OOD split, " + what);
+      // Training sees no object of a held-out family, in either role.
+      for (auto i : ood.train)
+        for (const auto& f : pcl::ibs::pairMeshFiles(d, i))
+          EXPECT_TRUE(f.rfind("furniture/", 0) != 0 && f.rfind("household/", 0) != 0)
+              << f << " in OOD training, " << what;
+    }
+  }
 }
 
 } // namespace

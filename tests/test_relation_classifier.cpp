@@ -141,6 +141,46 @@ TEST(FeatureScaling, MapsEachTypeOntoTheUnitIntervalWithOneAffineMap) {
     EXPECT_TRUE(v >= 0.f && v <= 1.f);
 }
 
+TEST(FeatureScaling, ScalesTheBoxBaselinesPerDimension) {
+  // Box numbers of very different ranges: one range over all 16 would squash the small ones
+  // (here 0.01 wide next to 100); per dimension every number spans [0, 1] on the training set.
+  RelationDescriptor a, b, c;
+  for (auto* d : {&a, &b, &c})
+    d->box.assign(16, 0.f);
+  for (int k = 0; k < 16; ++k) {
+    const float width = k == 3 ? 100.f : 0.01f * static_cast<float>(k + 1);
+    a.box[k] = -width;
+    b.box[k] = width;
+    c.box[k] = 0.f; // the middle of each range
+  }
+  pcl::ibs::FeatureScaling s;
+  ASSERT_TRUE(s.fit({a, b}, FeatureSet::BOX));
+  ASSERT_EQ(s.min.size(), 16u);
+  const auto va = s.apply(a), vb = s.apply(b), vc = s.apply(c);
+  ASSERT_EQ(vc.size(), 16u);
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_FLOAT_EQ(va[k], 0.f) << k;
+    EXPECT_FLOAT_EQ(vb[k], 1.f) << k;
+    EXPECT_NEAR(vc[k], 0.5f, 1e-6f) << k;
+  }
+  // PDDBN: the IBS parts keep one range per part, the DISN part gets one per dimension.
+  for (auto* d : {&a, &b}) {
+    d->shape.assign(250, 0.f);
+    d->direction.assign(10, 0.f);
+    d->distance.assign(10, 0.f);
+    d->betti = {0, 0};
+  }
+  a.shape[0] = 1.f;
+  a.dis_signed = {-1.f, 0.f};
+  b.dis_signed = {1.f, 0.001f};
+  ASSERT_TRUE(s.fit({a, b}, FeatureSet::PDDBN));
+  EXPECT_EQ(s.min.size(), 6u);
+  const auto pb = s.apply(b);
+  ASSERT_EQ(pb.size(), 274u);
+  EXPECT_FLOAT_EQ(pb[272], 1.f);
+  EXPECT_FLOAT_EQ(pb[273], 1.f); // 0.001 is the top of its own range, not of [-1, 1]
+}
+
 TEST(FeatureScaling, RefusesDescriptorsWithoutAPartOfTheSet) {
   RelationDescriptor a;
   a.shape.assign(250, 0.1f);

@@ -217,6 +217,8 @@ LabelledDescriptors labelledDescriptors(const DatasetFeatures& features) {
     out.families.push_back(e.family);
     out.sizes.push_back(e.scale);
     out.hard.push_back(e.hard);
+    out.sources_a.push_back(e.source_a);
+    out.sources_b.push_back(e.source_b);
   }
   if (out.descriptors.empty())
     throw std::runtime_error("no pair of the data set could be described");

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -108,7 +109,30 @@ std::string prepareTraining(const std::vector<RelationDescriptor>& descriptors,
   return {};
 }
 
+/** The box baselines' parts mix heights, gaps, ratios and overlaps in one vector: they get one
+ * range per dimension, as any SVM baseline on such numbers is scaled; the IBS parts keep one
+ * range per part (thesis 4.1.2). */
+bool perDimension(const char* part) {
+  return std::strcmp(part, "box") == 0 || std::strcmp(part, "DISN") == 0;
+}
+
+/** Scaling ranges of a part: its dimension count if scaled per dimension, else 1. */
+std::size_t partUnits(const char* part) {
+  if (std::strcmp(part, "box") == 0)
+    return featureSetSize(FeatureSet::BOX);
+  if (std::strcmp(part, "DISN") == 0)
+    return featureSetSize(FeatureSet::DISN);
+  return 1;
+}
+
 } // namespace
+
+std::size_t scalingUnits(FeatureSet set) {
+  std::size_t units = 0;
+  for (const auto& part : featureParts(RelationDescriptor(), set))
+    units += partUnits(part.name);
+  return units;
+}
 
 bool FeatureScaling::fit(const std::vector<RelationDescriptor>& descriptors, FeatureSet s) {
   set = s;
@@ -121,20 +145,25 @@ bool FeatureScaling::fit(const std::vector<RelationDescriptor>& descriptors, Fea
   for (const auto& d : descriptors) {
     const auto parts = featureParts(d, set);
     if (min.empty()) {
-      min.assign(parts.size(), std::numeric_limits<float>::max());
-      max.assign(parts.size(), std::numeric_limits<float>::lowest());
+      const std::size_t units = scalingUnits(set);
+      min.assign(units, std::numeric_limits<float>::max());
+      max.assign(units, std::numeric_limits<float>::lowest());
     }
-    for (std::size_t p = 0; p < parts.size(); ++p) {
-      if (parts[p].values->empty()) {
-        PCL_ERROR("[pcl::ibs::FeatureScaling::fit] A descriptor has no %s part.\n", parts[p].name);
+    std::size_t unit = 0;
+    for (const auto& part : parts) {
+      if (part.values->empty() ||
+          (perDimension(part.name) && part.values->size() != partUnits(part.name))) {
+        PCL_ERROR("[pcl::ibs::FeatureScaling::fit] A descriptor has no %s part.\n", part.name);
         min.clear();
         max.clear();
         return false;
       }
-      for (float v : *parts[p].values) {
-        min[p] = std::min(min[p], v);
-        max[p] = std::max(max[p], v);
+      for (std::size_t k = 0; k < part.values->size(); ++k) {
+        const std::size_t u = unit + (perDimension(part.name) ? k : 0);
+        min[u] = std::min(min[u], (*part.values)[k]);
+        max[u] = std::max(max[u], (*part.values)[k]);
       }
+      unit += partUnits(part.name);
     }
   }
   return true;
@@ -143,19 +172,21 @@ bool FeatureScaling::fit(const std::vector<RelationDescriptor>& descriptors, Fea
 std::vector<float> FeatureScaling::apply(const RelationDescriptor& d) const {
   std::vector<float> out = concatenate(d, set);
   const auto parts = featureParts(d, set);
-  if (out.empty() || parts.size() != min.size()) {
+  if (out.empty() || min.size() != scalingUnits(set)) {
     PCL_ERROR("[pcl::ibs::FeatureScaling::apply] The descriptor lacks a part of feature set %s, "
               "or the scaling is not fitted.\n",
               toString(set));
     return {};
   }
-  std::size_t at = 0;
-  for (std::size_t p = 0; p < parts.size(); ++p) {
-    // A type constant over the training set carries no information: map it to 0.
-    const float range = max[p] - min[p];
-    const float scale = range > 0.f ? 1.f / range : 0.f;
-    for (std::size_t k = 0; k < parts[p].values->size(); ++k, ++at)
-      out[at] = (out[at] - min[p]) * scale;
+  std::size_t at = 0, unit = 0;
+  for (const auto& part : parts) {
+    for (std::size_t k = 0; k < part.values->size(); ++k, ++at) {
+      const std::size_t u = unit + (perDimension(part.name) ? k : 0);
+      // A unit constant over the training set carries no information: map it to 0.
+      const float range = max[u] - min[u];
+      out[at] = (out[at] - min[u]) * (range > 0.f ? 1.f / range : 0.f);
+    }
+    unit += partUnits(part.name);
   }
   return out;
 }
@@ -480,14 +511,13 @@ bool RelationClassifier::load(const std::string& path) {
     svm->read(fs["svm"]);
     // Everything predict() relies on: an RBF C-SVC over this feature set whose classes are the
     // ones listed, ascending, one decision function per pair of them.
-    const std::size_t parts = featureParts(RelationDescriptor(), set).size();
     const std::size_t n = classes.size();
     const bool consistent =
         svm->isTrained() && svm->getType() == cv::ml::SVM::C_SVC &&
         svm->getKernelType() == cv::ml::SVM::RBF && n >= 2 && svm_classes == classes &&
         std::is_sorted(classes.begin(), classes.end()) &&
         std::adjacent_find(classes.begin(), classes.end()) == classes.end() &&
-        scaling.min.size() == parts && scaling.max.size() == parts &&
+        scaling.min.size() == scalingUnits(set) && scaling.max.size() == scaling.min.size() &&
         svm->getVarCount() == static_cast<int>(featureSetSize(set)) &&
         svm->getSupportVectors().cols == static_cast<int>(featureSetSize(set)) &&
         svm->getSupportVectors().type() == CV_32F;

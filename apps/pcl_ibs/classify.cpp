@@ -27,7 +27,8 @@ namespace {
 const char* kUsage =
     "usage: pcl_ibs classify train DATASET --model M.yml [--features SET] [options]\n"
     "       pcl_ibs classify predict --model M.yml SCENE [--reference NAME|LABEL] [options]\n"
-    "       pcl_ibs classify report DATASET --output DIR [--test DATASET2] [options]\n"
+    "       pcl_ibs classify report DATASET... --output DIR [--test DATASET2] [--splits K] "
+    "[options]\n"
     "       pcl_ibs classify scans --model M.yml SCAN... [--table LABEL] [--labels F.json]\n"
     "                              [--contact-spacings K] [options]\n\n"
     "train    descriptors of every pair of DATASET (computed once, cached in the data set),\n"
@@ -74,6 +75,9 @@ const char* kUsage =
     "  --threads N           parallel pairs / trainings (default: all cores)\n"
     "  --split-seed S        report: seed of the 70/30 split and the folds (default {split_seed})\n"
     "  --max-rounds K        grid refinement rounds after the coarse grid (default {max_rounds})\n"
+    "  --splits K            report on benchmark data sets: K split seeds per data set (from\n"
+    "                        --split-seed on; default 1); several DATASETs pool their runs\n"
+    "  --commit SHA          report on benchmark data sets: the commit, for the manifest\n"
     "  --samples N           samples per object (default {samples}; predict: the model's)\n"
     "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
@@ -235,7 +239,7 @@ int classify(const Options& opt) {
     return train(opt);
   }
   if (what == "report") {
-    opt.requireOnly(datasetOptions({"output", "test"}), "classify report");
+    opt.requireOnly(datasetOptions({"output", "test", "splits", "commit"}), "classify report");
     return report(opt, gridOptions(opt));
   }
   if (what == "predict") {
@@ -264,7 +268,7 @@ int classify(const Options& opt) {
 int runClassify(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-                 "split-seed", "max-rounds"});
+                 "split-seed", "max-rounds", "splits", "commit"});
   valued.insert(upOptions().begin(), upOptions().end());
   valued.insert(scansOptions().begin(), scansOptions().end());
   valued.insert(pipelineOptions().begin(), pipelineOptions().end());

@@ -1,5 +1,6 @@
 #include "classify_benchmark.h"
 
+#include <pcl/ibs/analysis/benchmark_statistics.h>
 #include <pcl/ibs/analysis/relation_benchmark.h>
 #include <pcl/ibs/generators/pair_dataset.h>
 
@@ -9,16 +10,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace pcl_ibs_cli {
 namespace {
 
-std::string percent(double share) {
-  char s[16];
-  std::snprintf(s, sizeof s, "%.2f", 100.0 * share);
-  return s;
-}
+using pcl::ibs::BenchmarkRun;
+using pcl::ibs::BenchmarkTestSet;
+using pcl::ibs::kMajorityRow;
 
 const char* describe(pcl::ibs::FeatureSet set) {
   using pcl::ibs::FeatureSet;
@@ -28,12 +28,38 @@ const char* describe(pcl::ibs::FeatureSet set) {
   case FeatureSet::DISN:
     return "DIS signed, normalised";
   case FeatureSet::BOX:
-    return "bounding boxes (16 numbers)";
+    return "bounding boxes (16 numbers, scaled per dimension)";
   case FeatureSet::PDDBN:
     return "PDDB + DIS signed";
   default:
     return "IBS (thesis 3.4)";
   }
+}
+
+constexpr BenchmarkTestSet kSets[] = {BenchmarkTestSet::Plain, BenchmarkTestSet::Hard,
+                                      BenchmarkTestSet::OutOfDistribution};
+const char* setName(BenchmarkTestSet s) {
+  return s == BenchmarkTestSet::Plain ? "plain" : s == BenchmarkTestSet::Hard ? "hard" : "ood";
+}
+
+/** "87.75 [84.10, 90.92]" in percent (points for a difference, signed). */
+std::string cellText(const pcl::ibs::BenchmarkInterval& v, bool signed_points = false) {
+  char s[64];
+  std::snprintf(s, sizeof s, signed_points ? "%+.2f [%+.2f, %+.2f]" : "%.2f [%.2f, %.2f]",
+                100 * v.mean, 100 * v.low, 100 * v.high);
+  return s;
+}
+
+nlohmann::json intervalJson(const pcl::ibs::BenchmarkInterval& v) {
+  return {{"mean", v.mean}, {"low", v.low}, {"high", v.high}, {"test_pairs", v.test_pairs}};
+}
+
+int rowIndex(const std::vector<BenchmarkRun>& runs, pcl::ibs::FeatureSet set) {
+  const auto& cells = runs.front().result.cells;
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (cells[k].set == set)
+      return static_cast<int>(k);
+  return -2;
 }
 
 } // namespace
@@ -45,120 +71,193 @@ bool recordsGroups(const std::string& dataset) {
   return false;
 }
 
-int benchmarkReport(const std::string& dataset, const LabelledDescriptors& data,
-                    const std::string& dir, const pcl::ibs::GridSearchParameters& grid,
-                    bool quiet) {
+int benchmarkReport(const std::vector<LabelledDescriptors>& data,
+                    const BenchmarkReportOptions& options) {
   namespace fs = std::filesystem;
   pcl::ibs::BenchmarkParameters params;
-  params.grid = grid;
-  const auto result = pcl::ibs::runRelationBenchmark(
-      data, params,
+  params.grid = options.grid;
+  std::vector<const pcl::ibs::LabelledDescriptors*> sets;
+  for (const auto& d : data)
+    sets.push_back(&d);
+  const std::vector<BenchmarkRun> runs = pcl::ibs::runBenchmarkRuns(
+      sets, params, options.splits,
       [&](const char* what, pcl::ibs::RelationClassifier& classifier,
           const std::vector<pcl::ibs::RelationDescriptor>& descriptors,
           const std::vector<int>& labels, pcl::ibs::GridSearchResult& search) {
-        if (!quiet)
+        if (!options.quiet)
           std::fprintf(stderr, "[pcl_ibs] %s, %s: %zu training pairs\n",
                        pcl::ibs::toString(classifier.getFeatureSet()), what, labels.size());
-        return trainWithProgress(classifier, descriptors, labels, quiet, search);
+        return trainWithProgress(classifier, descriptors, labels, options.quiet, search);
       });
-
-  std::map<std::string, std::size_t> hard_kinds;
-  for (std::size_t i : result.split.test)
-    if (!data.hard[i].empty())
-      ++hard_kinds[data.hard[i]];
-  std::string kinds;
-  for (const auto& [k, n] : hard_kinds)
-    kinds += (kinds.empty() ? "" : ", ") + k + " " + std::to_string(n);
-
-  const pcl::ibs::BenchmarkCell* pddb = nullptr;
-  const pcl::ibs::BenchmarkCell* box = nullptr;
-  for (const auto& c : result.cells) {
-    if (c.set == pcl::ibs::FeatureSet::PDDB)
-      pddb = &c;
-    if (c.set == pcl::ibs::FeatureSet::BOX)
-      box = &c;
-  }
+  const auto& first = runs.front().result;
+  std::vector<int> rows;
+  for (std::size_t k = 0; k < first.cells.size(); ++k)
+    rows.push_back(static_cast<int>(k));
+  rows.push_back(kMajorityRow);
+  auto rowName = [&](int row) {
+    return row == kMajorityRow ? std::string("majority")
+                               : std::string(pcl::ibs::toString(first.cells[row].set));
+  };
 
   std::ostringstream md;
-  md << "## Benchmark (issue 8): accuracy %, test pairs\n\n"
+  std::set<long long> data_seeds;
+  for (const auto& d : data)
+    data_seeds.insert(d.seed);
+  md << "## Benchmark: accuracy % on test pairs, mean of " << runs.size() << " runs ("
+     << data.size() << " data sets x " << options.splits
+     << " split seeds) [group-bootstrap 95 % interval]\n\n"
      << "| features | what | plain | hard negatives | hard groups all right | out of "
         "distribution |\n|---|---|---|---|---|---|\n";
-  nlohmann::json json_cells = nlohmann::json::object();
-  for (const auto& c : result.cells) {
-    md << "| " << pcl::ibs::toString(c.set) << " | " << describe(c.set) << " | "
-       << percent(c.plain.accuracy()) << " | " << percent(c.hard.accuracy()) << " | "
-       << c.hard_groups_right << "/" << c.hard_groups << " | " << percent(c.ood.accuracy())
-       << " |\n";
-    json_cells[pcl::ibs::toString(c.set)] = {{"plain_accuracy", c.plain.accuracy()},
-                                             {"hard_accuracy", c.hard.accuracy()},
-                                             {"hard_groups_right", c.hard_groups_right},
-                                             {"hard_groups", c.hard_groups},
-                                             {"ood_accuracy", c.ood.accuracy()},
-                                             {"cv_accuracy", c.search.best.accuracy},
-                                             {"ood_cv_accuracy", c.ood_search.best.accuracy},
-                                             {"log2_c", c.search.best.log2_c},
-                                             {"log2_gamma", c.search.best.log2_gamma}};
+  nlohmann::json json_rows = nlohmann::json::object();
+  for (int row : rows) {
+    std::size_t groups_right = 0, groups = 0;
+    for (const auto& run : runs) {
+      const auto& c = row == kMajorityRow ? run.result.majority : run.result.cells[row];
+      groups_right += c.hard_groups_right;
+      groups += c.hard_groups;
+    }
+    md << "| " << rowName(row) << " | "
+       << (row == kMajorityRow ? "most frequent training class" : describe(first.cells[row].set));
+    nlohmann::json j;
+    for (const auto set : kSets) {
+      const auto v = pcl::ibs::accuracyInterval(runs, row, set);
+      md << " | " << cellText(v);
+      if (set == BenchmarkTestSet::Hard)
+        md << " | " << groups_right << " / " << groups;
+      j[setName(set)] = intervalJson(v);
+    }
+    j["hard_groups_right"] = groups_right;
+    j["hard_groups"] = groups;
+    json_rows[rowName(row)] = j;
+    md << " |\n";
   }
-  md << "\n### Hard negatives by kind: test pairs right / in all\n\n| features |";
-  for (const auto& [k, n] : hard_kinds)
+
+  nlohmann::json json_paired = nlohmann::json::object();
+  const int pddb = rowIndex(runs, pcl::ibs::FeatureSet::PDDB);
+  const int box = rowIndex(runs, pcl::ibs::FeatureSet::BOX);
+  if (pddb >= 0 && box >= 0) {
+    md << "\n### PDDB vs BOX, paired on the same test pairs\n\n"
+       << "| test set | PDDB - BOX, points [95 % interval] | PDDB right, BOX wrong | BOX right, "
+          "PDDB wrong | McNemar exact p |\n|---|---|---|---|---|\n";
+    for (const auto set : kSets) {
+      const auto d = pcl::ibs::differenceInterval(runs, pddb, box, set);
+      const auto m = pcl::ibs::mcnemarTest(runs, pddb, box, set);
+      char p[32];
+      std::snprintf(p, sizeof p, "%.3g", m.p);
+      md << "| " << setName(set) << " | " << cellText(d, true) << " | " << m.only_a << " | "
+         << m.only_b << " | " << p << " |\n";
+      json_paired[setName(set)] = {{"difference", intervalJson(d)},
+                                   {"pddb_only_right", m.only_a},
+                                   {"box_only_right", m.only_b},
+                                   {"mcnemar_p", m.p}};
+    }
+    md << "\nMcNemar counts pool every run's test pairs; runs of one data seed share pairs, so "
+          "they are not independent: the intervals are the figure to read.\n";
+  }
+
+  // Hard negatives by kind, pooled over the runs.
+  std::map<std::string, std::size_t> kind_pairs;
+  for (const auto& run : runs)
+    for (const auto& [k, n] : run.result.cells.front().hard_by_kind)
+      kind_pairs[k] += n.second;
+  md << "\n### Hard negatives by kind, pooled over the runs: test pairs right / in all\n\n"
+        "| features |";
+  for (const auto& [k, n] : kind_pairs)
     md << " " << k << " |";
   md << "\n|---|";
-  for (std::size_t k = 0; k < hard_kinds.size(); ++k)
+  for (std::size_t k = 0; k < kind_pairs.size(); ++k)
     md << "---|";
   md << "\n";
-  for (const auto& c : result.cells) {
-    md << "| " << pcl::ibs::toString(c.set) << " |";
-    for (const auto& [k, n] : hard_kinds) {
-      const auto it = c.hard_by_kind.find(k);
-      md << " " << (it == c.hard_by_kind.end() ? 0 : it->second.first) << "/" << n << " |";
+  for (int row : rows) {
+    md << "| " << rowName(row) << " |";
+    for (const auto& [k, n] : kind_pairs) {
+      std::size_t right = 0;
+      for (const auto& run : runs) {
+        const auto& c = row == kMajorityRow ? run.result.majority : run.result.cells[row];
+        const auto it = c.hard_by_kind.find(k);
+        right += it == c.hard_by_kind.end() ? 0 : it->second.first;
+      }
+      md << " " << right << "/" << n << " |";
     }
     md << "\n";
   }
-  md << "\nGroup split (70/30 by group: mirrored twins and hard-negative groups on one side, also "
-        "in the cross-validation folds): "
-     << result.split.train.size() << " training pairs; " << result.plain_test << " plain and "
-     << result.hard_test << " hard-negative test pairs (" << kinds << ").\n";
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "Out-of-distribution split: %zu training pairs (families other than furniture "
-                "and household, size <= %.3f m), %zu test pairs (furniture or household "
-                "meshes, or size > %.3f m); size = the larger bounding-box diagonal of the "
-                "pair.\n",
-                result.ood.train.size(), result.ood_size_train_max, result.ood.test.size(),
-                result.ood_size_test_min);
-  md << line;
-  if (pddb && box) {
-    const double overall =
-        (pddb->plain.accuracy() * result.plain_test + pddb->hard.accuracy() * result.hard_test) /
-        static_cast<double>(result.plain_test + result.hard_test);
-    std::snprintf(line, sizeof line,
-                  "\nIssue 8's goals: PDDB overall (plain + hard test pairs) %.2f %% (goal >= "
-                  "85); PDDB - BOX on the hard negatives %+.2f points (goal >= +25).\n",
-                  100.0 * overall, 100.0 * (pddb->hard.accuracy() - box->hard.accuracy()));
-    md << line;
+
+  // The runs and the manifest.
+  md << "\n### Runs\n\n| data seed | split seed | training pairs | plain / hard test | left out "
+        "(mesh files on both sides) | mesh files train / test | OOD training / test | OOD left "
+        "out (mesh files) |\n|---|---|---|---|---|---|---|---|\n";
+  nlohmann::json json_runs = nlohmann::json::array();
+  for (const auto& run : runs) {
+    const auto& r = run.result;
+    md << "| " << run.data_seed << " | " << run.split_seed << " | " << r.split.train.size() << " | "
+       << r.plain_test << " / " << r.hard_test << " | " << r.split.mixed_left_out << " | "
+       << r.split.train_meshes << " / " << r.split.test_meshes << " | " << r.ood.train.size()
+       << " / " << r.ood.test.size() << " | " << r.ood.mixed_left_out << " |\n";
+    nlohmann::json chosen = nlohmann::json::object();
+    for (const auto& c : r.cells)
+      chosen[pcl::ibs::toString(c.set)] = {{"split",
+                                            {{"log2_c", c.search.best.log2_c},
+                                             {"log2_gamma", c.search.best.log2_gamma},
+                                             {"cv_accuracy", c.search.best.accuracy}}},
+                                           {"ood",
+                                            {{"log2_c", c.ood_search.best.log2_c},
+                                             {"log2_gamma", c.ood_search.best.log2_gamma},
+                                             {"cv_accuracy", c.ood_search.best.accuracy}}}};
+    json_runs.push_back({{"data_seed", run.data_seed},
+                         {"split_seed", run.split_seed},
+                         {"train_pairs", r.split.train.size()},
+                         {"plain_test_pairs", r.plain_test},
+                         {"hard_test_pairs", r.hard_test},
+                         {"split_mixed_left_out", r.split.mixed_left_out},
+                         {"split_train_meshes", r.split.train_meshes},
+                         {"split_test_meshes", r.split.test_meshes},
+                         {"ood_train_pairs", r.ood.train.size()},
+                         {"ood_test_pairs", r.ood.test.size()},
+                         {"ood_mixed_left_out", r.ood.mixed_left_out},
+                         {"ood_size_train_max", r.ood_size_train_max},
+                         {"ood_size_test_min", r.ood_size_test_min},
+                         {"chosen", chosen}});
   }
-  md << "\nFeatures: " << data.descriptors.size() << " pairs of '" << dataset << "' (seed "
-     << data.seed << "), " << data.computed << " computed, " << data.from_cache
-     << " from the cache.\n";
+  const auto& g = options.grid;
+  const std::string commit = options.commit.empty() ? "unknown" : options.commit;
+  nlohmann::json manifest = {
+      {"commit", commit},
+      {"datasets", options.datasets},
+      {"data_seeds", std::vector<long long>(data_seeds.begin(), data_seeds.end())},
+      {"split_seeds", {g.seed, g.seed + options.splits - 1}},
+      {"grid",
+       {{"log2_c", {g.log2_c_min, g.log2_c_max}},
+        {"log2_gamma", {g.log2_gamma_min, g.log2_gamma_max}},
+        {"coarse_step", g.coarse_step},
+        {"folds", g.folds},
+        {"max_rounds", g.max_rounds},
+        {"min_gain", g.min_gain}}},
+      {"descriptor_parameters", options.descriptor_key},
+      {"bootstrap_replicates", pcl::ibs::BenchmarkStatisticsParameters().replicates}};
+  md << "\nManifest: commit " << commit << "; data sets";
+  for (std::size_t k = 0; k < data.size(); ++k)
+    md << " '" << options.datasets[k] << "' (seed " << data[k].seed << ", "
+       << data[k].descriptors.size() << " pairs)";
+  md << "; split seeds " << g.seed << "-" << g.seed + options.splits - 1 << "; grid log2 C "
+     << g.log2_c_min << ".." << g.log2_c_max << ", log2 gamma " << g.log2_gamma_min << ".."
+     << g.log2_gamma_max << ", coarse step " << g.coarse_step << ", " << g.folds << " group folds, "
+     << g.max_rounds
+     << " refinement rounds; chosen C and gamma per cell and run: benchmark.json (runs[].chosen)."
+     << "\n";
 
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  std::ofstream md_file(fs::path(dir) / "benchmark.md");
+  fs::create_directories(options.dir, ec);
+  std::ofstream md_file(fs::path(options.dir) / "benchmark.md");
   md_file << md.str();
-  std::ofstream json_file(fs::path(dir) / "benchmark.json");
-  json_file << nlohmann::json({{"dataset", dataset},
-                               {"dataset_seed", data.seed},
-                               {"split_seed", grid.seed},
-                               {"train_pairs", result.split.train.size()},
-                               {"plain_test_pairs", result.plain_test},
-                               {"hard_test_pairs", result.hard_test},
-                               {"ood_train_pairs", result.ood.train.size()},
-                               {"ood_test_pairs", result.ood.test.size()},
-                               {"sets", json_cells}})
+  std::ofstream json_file(fs::path(options.dir) / "benchmark.json");
+  json_file << nlohmann::json({{"manifest", manifest},
+                               {"rows", json_rows},
+                               {"pddb_vs_box", json_paired},
+                               {"runs", json_runs}})
                    .dump(1)
             << "\n";
   if (!md_file || !json_file)
-    throw std::runtime_error("cannot write the benchmark into '" + dir + "'");
+    throw std::runtime_error("cannot write the benchmark into '" + options.dir + "'");
   std::printf("%s", md.str().c_str());
   return 0;
 }

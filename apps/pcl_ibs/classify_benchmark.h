@@ -1,18 +1,30 @@
 #pragma once
-// pcl_ibs classify report on a data set of the honest generator: the benchmark of issue 8
-// (relation_benchmark.h) as tables, instead of thesis tables 4.2 / 4.3.
+// pcl_ibs classify report on data sets of the honest generator: the benchmark of issue 8
+// (relation_benchmark.h) over several data seeds and split seeds, with the statistics of
+// benchmark_statistics.h, as tables, instead of thesis tables 4.2 / 4.3.
 #include "dataset_descriptors.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
 
 #include <string>
+#include <vector>
 
 namespace pcl_ibs_cli {
 
-/** Runs the benchmark on `data` (described from `dataset`), writes DIR/benchmark.md and
- * DIR/benchmark.json and prints the tables. */
-int benchmarkReport(const std::string& dataset, const LabelledDescriptors& data,
-                    const std::string& dir, const pcl::ibs::GridSearchParameters& grid, bool quiet);
+struct BenchmarkReportOptions {
+  std::vector<std::string> datasets; ///< the folders, parallel to the described data
+  std::string dir;                   ///< where benchmark.md and benchmark.json go
+  pcl::ibs::GridSearchParameters grid;
+  unsigned splits = 1;        ///< split seeds per data set: grid.seed, grid.seed + 1, ...
+  std::string commit;         ///< recorded in the manifest ("unknown" if empty)
+  std::string descriptor_key; ///< parametersKey of the descriptors, for the manifest
+  bool quiet = false;
+};
+
+/** Runs the benchmark on every data set and split, writes DIR/benchmark.md and
+ * DIR/benchmark.json (tables, statistics and the manifest) and prints the tables. */
+int benchmarkReport(const std::vector<LabelledDescriptors>& data,
+                    const BenchmarkReportOptions& options);
 
 /** Whether the data set records groups (the honest generator's), so report runs the benchmark. */
 bool recordsGroups(const std::string& dataset);

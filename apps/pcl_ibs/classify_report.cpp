@@ -52,8 +52,9 @@ std::string perClassTable(const pcl::ibs::ConfusionMatrix& m,
 
 int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   namespace fs = std::filesystem;
-  if (opt.positional().size() != 2)
-    throw UsageError("expected 'pcl_ibs classify report DATASET --output DIR' (see --help)");
+  if (opt.positional().size() < 2)
+    throw UsageError("expected 'pcl_ibs classify report DATASET... --output DIR' (see --help)");
+  const std::vector<std::string> datasets(opt.positional().begin() + 1, opt.positional().end());
   const std::string dir = opt.get("output");
   if (dir.empty())
     throw UsageError("--output DIR is required");
@@ -63,7 +64,7 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   const bool quiet = opt.has("quiet");
   const bool has_heldout = opt.has("test");
   // Before anything is computed or written: a held-out set must come from another seed.
-  const long long train_seed = pcl::ibs::readPairIndex(opt.positional()[1]).seed;
+  const long long train_seed = pcl::ibs::readPairIndex(datasets.front()).seed;
   if (has_heldout) {
     const long long test_seed = pcl::ibs::readPairIndex(opt.get("test")).seed;
     if (test_seed >= 0 && test_seed == train_seed)
@@ -72,8 +73,19 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
                        std::to_string(train_seed) + "); generate it with another");
   }
   const fs::path out(dir);
-  // A data set that records groups (the honest generator's) gets the benchmark of issue 8.
-  if (recordsGroups(opt.positional()[1])) {
+  // Data sets that record groups (the honest generator's) get the benchmark of issue 8, over
+  // every data set and --splits split seeds.
+  const bool benchmark = recordsGroups(datasets.front());
+  for (const auto& d : datasets)
+    if (recordsGroups(d) != benchmark)
+      throw UsageError("'" + d + "' and '" + datasets.front() +
+                       "' are not both benchmark data sets (honest generator)");
+  if (!benchmark && (datasets.size() > 1 || opt.has("splits")))
+    throw UsageError("several data sets and --splits need benchmark data sets (generated with "
+                     "'--generator honest')");
+  if (opt.has("commit") && !benchmark)
+    throw UsageError("--commit applies to the benchmark's manifest only");
+  if (benchmark) {
     if (has_heldout)
       throw UsageError("--test does not apply to a benchmark data set (its splits are inside it)");
     for (const char* f : {"benchmark.md", "benchmark.json"})
@@ -81,9 +93,20 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
         checkWritableOutput((out / f).string(), opt.has("overwrite"));
     if (!fs::is_directory(out))
       checkWritableOutput(out.string(), false);
-    const LabelledDescriptors data =
-        describeDatasetWithProgress(opt.positional()[1], descriptor_options, quiet);
-    return benchmarkReport(opt.positional()[1], data, dir, grid, quiet);
+    BenchmarkReportOptions options;
+    options.datasets = datasets;
+    options.dir = dir;
+    options.grid = grid;
+    options.splits = static_cast<unsigned>(opt.getCount("splits", 1, 1000));
+    if (options.splits == 0)
+      throw UsageError("--splits must be at least 1");
+    options.commit = opt.get("commit");
+    options.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
+    options.quiet = quiet;
+    std::vector<LabelledDescriptors> data;
+    for (const auto& d : datasets)
+      data.push_back(describeDatasetWithProgress(d, descriptor_options, quiet));
+    return benchmarkReport(data, options);
   }
   const std::vector<std::string> files = {"report.md", "report.json", "confusion_PDDB.png",
                                           "confusion_DIS.png"};
@@ -96,7 +119,7 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
     checkWritableOutput(out.string(), false);
 
   const LabelledDescriptors data =
-      describeDatasetWithProgress(opt.positional()[1], descriptor_options, quiet);
+      describeDatasetWithProgress(datasets.front(), descriptor_options, quiet);
   LabelledDescriptors heldout;
   if (has_heldout)
     heldout = describeDatasetWithProgress(opt.get("test"), descriptor_options, quiet);
@@ -199,8 +222,8 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
                 pddb->search.best.log2_gamma, dis->search.evaluated.size(), dis->search.best.log2_c,
                 dis->search.best.log2_gamma);
   md << line;
-  md << "\nFeatures: " << data.descriptors.size() << " pairs of '" << opt.positional()[1]
-     << "' (seed " << data.seed << "), " << data.computed << " computed, " << data.from_cache
+  md << "\nFeatures: " << data.descriptors.size() << " pairs of '" << datasets.front() << "' (seed "
+     << data.seed << "), " << data.computed << " computed, " << data.from_cache
      << " from the cache, " << data.milliseconds / 1000.0 << " s.\n";
   md << "\n## Per-class accuracy\n" << per_class;
   md << "\nConfusion matrices (S+C, test split): confusion_PDDB.png, confusion_DIS.png.\n";
@@ -214,7 +237,7 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   md_file << md.str();
   std::ofstream json_file(out / "report.json");
   json_file << nlohmann::json(
-                   {{"dataset", opt.positional()[1]},
+                   {{"dataset", datasets.front()},
                     {"dataset_seed", data.seed},
                     {"heldout", has_heldout ? opt.get("test") : ""},
                     {"heldout_seed", heldout.seed},

@@ -56,9 +56,10 @@ pcl::PolygonMesh table(float W, float D, float under, float top, float leg, floa
   return prim::merge(parts);
 }
 
+/** b is procedural in every hard group; a may be a real mesh (source_a). */
 HonestPair pairOf(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b, int cls,
-                  const std::string& family) {
-  return {{a, b}, cls, family};
+                  const std::string& source_a = "primitive") {
+  return {{a, b}, cls, source_a};
 }
 
 } // namespace
@@ -118,12 +119,12 @@ HardGroup lidGroup(Rng& r, const RealMeshLibrary& lib) {
   const V3 lo(-e.x() / 2, -e.y() / 2, 0), hi(e.x() / 2, e.y() / 2, e.z());
   const pcl::PolygonMesh closed = prim::makeBoxShell(lo, hi, w);
   const pcl::PolygonMesh open = openBox(lo, hi, w);
-  std::string family = "primitive";
+  std::string source = "primitive";
   pcl::PolygonMesh a;
   if (r.coin(0.6f)) {
     const RealMesh& m = lib.pick(r, MeshRole::Item);
     a = placedReal(m, 1.f, r.angle());
-    family = m.category;
+    source = m.source();
   } else {
     a = r.coin() ? sphere(1.f)
                  : randomObject(r, {Family::Box, Family::Cylinder, Family::Torus}, 1.f);
@@ -141,7 +142,7 @@ HardGroup lidGroup(Rng& r, const RealMeshLibrary& lib) {
               sy = (cavity.y() - bs.sizes().y()) / 2 * 0.9f;
   a = translated(a, V3(r.uni(-sx, sx), r.uni(-sy, sy), 0));
   require(bounds(a).max().z() < e.z() - w, "hard lid: object reaches the lid");
-  return {"lid", {pairOf(a, closed, 1, family), pairOf(a, open, 15, family)}};
+  return {"lid", {pairOf(a, closed, 1, source), pairOf(a, open, 15, source)}};
 }
 
 /** A pole standing through a ring lying on the floor, and the same pole standing beside the
@@ -166,8 +167,8 @@ HardGroup ringGroup(Rng& r, const RealMeshLibrary&) {
   const int sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
   const pcl::PolygonMesh beside = translated(pole, V3(sx * c, sy * c, 0));
   return {"ring",
-          {pairOf(through, ring, 3, "primitive"),
-           pairOf(beside, ring, sideBySideClass(height(beside), height(ring)), "primitive")}};
+          {pairOf(through, ring, 3),
+           pairOf(beside, ring, sideBySideClass(height(beside), height(ring)))}};
 }
 
 /** A flat ring and a standing ring through it, linked; and the same standing ring through the
@@ -188,10 +189,9 @@ HardGroup linkGroup(Rng& r, const RealMeshLibrary&) {
   const pcl::PolygonMesh cut = cutTorus(R1, m1);
   const float lift = R2 + m2;
   auto up = [&](const pcl::PolygonMesh& m) { return translated(m, V3(0, 0, lift)); };
-  return {
-      "link",
-      {pairOf(up(closed), up(standing), 5, "primitive"),
-       pairOf(up(cut), up(standing), sideBySideClass(height(cut), height(standing)), "primitive")}};
+  return {"link",
+          {pairOf(up(closed), up(standing), 5),
+           pairOf(up(cut), up(standing), sideBySideClass(height(cut), height(standing)))}};
 }
 
 /** A chair (real or procedural) wholly under a table's top, and the same chair under the same
@@ -202,12 +202,12 @@ HardGroup cutoutGroup(Rng& r, const RealMeshLibrary& lib) {
   const float W = 0.3f * s * r.uni(0.8f, 1.6f), D = W * r.uni(0.6f, 1.0f);
   const float top = 0.45f * s * r.uni(0.9f, 1.4f), under = top * (1 - r.uni(0.05f, 0.1f));
   const float leg = std::min(W, D) * r.uni(0.08f, 0.15f);
-  std::string family = "primitive";
+  std::string source = "primitive";
   pcl::PolygonMesh a;
   if (r.coin(0.6f)) {
     const RealMesh& m = lib.pick(r, MeshRole::Seat);
     a = placedReal(m, 1.f, r.coin() ? 0.f : kPi / 2);
-    family = m.category;
+    source = m.source();
   } else {
     a = randomObject(r, {Family::Chair, Family::Box, Family::Cylinder}, 1.f);
   }
@@ -226,8 +226,8 @@ HardGroup cutoutGroup(Rng& r, const RealMeshLibrary& lib) {
   require(bs.max().z() <= under && bs.max().x() < hx && bs.max().y() < hy,
           "hard cutout: chair not under the hole");
   return {"cutout",
-          {pairOf(a, plate, 7, family),
-           pairOf(a, frame, sideBySideClass(height(a), height(frame)), family)}};
+          {pairOf(a, plate, 7, source),
+           pairOf(a, frame, sideBySideClass(height(a), height(frame)), source)}};
 }
 
 } // namespace pair_generator

@@ -8,6 +8,7 @@
 #include <pcl/ibs/generators/honest_pair_dataset.h>
 #include <pcl/ibs/primitives.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -28,15 +29,17 @@ public:
     const pcl::PolygonMesh a = primitives::transform(p.pair.a, heading);
     const pcl::PolygonMesh b = primitives::transform(p.pair.b, heading);
     const float size = std::max(bounds(a).sizes().norm(), bounds(b).sizes().norm());
-    push(makeScene(a, b), p.class_id, group, p.family, size, hard);
-    push(makeScene(b, a), mirroredClass(p.class_id), group, p.family, size, hard);
+    const std::string family = pairFamily(p);
+    push(makeScene(a, b), p.class_id, group, family, {p.source_a, p.source_b}, size, hard);
+    push(makeScene(b, a), mirroredClass(p.class_id), group, family, {p.source_b, p.source_a}, size,
+         hard);
   }
 
   std::vector<PairSample> take() { return std::move(out_); }
 
 private:
   void push(Scene scene, int class_id, const std::string& group, const std::string& family,
-            float size, const std::string& hard) {
+            std::array<std::string, 2> sources, float size, const std::string& hard) {
     PairSample s;
     char id[32];
     std::snprintf(id, sizeof id, "pair_%05zu", out_.size());
@@ -48,6 +51,8 @@ private:
     s.seed = seed_;
     s.group = group;
     s.family = family;
+    s.source_a = std::move(sources[0]);
+    s.source_b = std::move(sources[1]);
     s.scale = size;
     s.hard = hard;
     out_.push_back(std::move(s));

@@ -20,7 +20,7 @@ namespace prim = pcl::ibs::primitives;
 
 struct AnyObject {
   pcl::PolygonMesh mesh;
-  std::string family; ///< "primitive" or the mesh's folder
+  std::string source; ///< "primitive" or the mesh file (RealMesh::source)
 };
 
 /** A real mesh of `role` (with probability `real`) of largest extent about 0.4 s, or a
@@ -29,7 +29,7 @@ AnyObject anyObject(Rng& r, const RealMeshLibrary& lib, MeshRole role,
                     const std::vector<Family>& families, float s, float real = 0.5f) {
   if (r.coin(real)) {
     const RealMesh& m = lib.pick(r, role);
-    return {placedReal(m, 0.4f * s * r.uni(0.7f, 1.5f), r.angle()), m.category};
+    return {placedReal(m, 0.4f * s * r.uni(0.7f, 1.5f), r.angle()), m.source()};
   }
   return {randomObject(r, families, s), "primitive"};
 }
@@ -49,7 +49,7 @@ float diagonal(const pcl::PolygonMesh& m) {
 // ---- enclosed_by (1) ----------------------------------------------------------------------
 
 HonestPair enclosedProcedural(Rng& r, const RealMeshLibrary&) {
-  return {enclosedBy(r), 1, "primitive"};
+  return {enclosedBy(r), 1};
 }
 
 /** A real or procedural object anywhere in the free ball of a closed box, hollow ball or can,
@@ -72,13 +72,13 @@ HonestPair enclosedAny(Rng& r, const RealMeshLibrary& lib) {
   for (const auto& p : verticesOf(a.mesh))
     require((p.getVector3fMap() - e.centre).norm() < e.radius,
             "honest enclosed_by: object outside the cavity ball");
-  return {{a.mesh, e.mesh}, 1, a.family};
+  return {{a.mesh, e.mesh}, 1, a.source};
 }
 
 // ---- encircled_by (3) ---------------------------------------------------------------------
 
 HonestPair encircledFloating(Rng& r, const RealMeshLibrary&) {
-  return {encircledBy(r), 3, "primitive"};
+  return {encircledBy(r), 3};
 }
 
 /** Ring toss: a torus lying on the floor around a pole standing on the floor. */
@@ -97,7 +97,7 @@ HonestPair encircledToss(Rng& r, const RealMeshLibrary&) {
   pole = translated(pole, V3(off * std::cos(dir), off * std::sin(dir), 0));
   for (const auto& p : verticesOf(pole))
     require(p.getVector3fMap().head<2>().norm() < hole, "honest ring toss: pole touches the ring");
-  return {{pole, ring}, 3, "primitive"};
+  return {{pole, ring}, 3};
 }
 
 /** A ring floating around the stem of a real coat rack. */
@@ -126,13 +126,13 @@ HonestPair encircledRealPole(Rng& r, const RealMeshLibrary& lib) {
   const float hole = stem * r.uni(1.15f, 2.5f) + 0.01f * H;
   const float R = hole / (std::cos(kPi / 40) * 0.99f) + m;
   const pcl::PolygonMesh ring = translated(torusFlat(R, m), V3(0, 0, zc - m));
-  return {{pole, ring}, 3, rack.category};
+  return {{pole, ring}, 3, "primitive", rack.source()};
 }
 
 // ---- interlocked (5) ----------------------------------------------------------------------
 
 HonestPair interlockedTori(Rng& r, const RealMeshLibrary&) {
-  return {interlocked(r), 5, "primitive"};
+  return {interlocked(r), 5};
 }
 
 /** A flat torus through the opening of a square frame standing across its tube. */
@@ -156,8 +156,8 @@ HonestPair interlockedFrame(Rng& r, const RealMeshLibrary&) {
   frame = translated(frame, V3(0, 0, lift));
   ring = translated(ring, V3(0, 0, lift));
   if (r.coin())
-    return {{frame, ring}, 5, "primitive"};
-  return {{ring, frame}, 5, "primitive"};
+    return {{frame, ring}, 5};
+  return {{ring, frame}, 5};
 }
 
 // ---- side by side (6, 9, 10) --------------------------------------------------------------
@@ -176,7 +176,7 @@ HonestPair sideBySideAny(Rng& r, const RealMeshLibrary& lib) {
   b.mesh = withHeight(b.mesh, height(a.mesh) / ratio);
   const float size = std::max(diagonal(a.mesh), diagonal(b.mesh));
   const Pair p = besideEachOther(r, a.mesh, b.mesh, size * restingGap(r, 0.4f));
-  return {p, sideBySideClass(height(p.a), height(p.b)), pairFamily(a.family, b.family)};
+  return {p, sideBySideClass(height(p.a), height(p.b)), a.source, b.source};
 }
 
 // ---- above (11, 13) -----------------------------------------------------------------------
@@ -185,14 +185,14 @@ HonestPair sideBySideAny(Rng& r, const RealMeshLibrary& lib) {
 HonestPair overTop(Rng& r, const RealMeshLibrary& lib) {
   const float s = r.scale();
   Support sp;
-  std::string support_family = "primitive";
+  std::string support_source = "primitive";
   if (r.coin()) {
     const RealMesh& m = lib.pick(r, MeshRole::Support);
     sp.mesh = centredOnAxis(placedReal(m, 0.6f * s * r.uni(0.8f, 1.6f), 0.f));
     const Eigen::AlignedBox3f bb = bounds(sp.mesh);
     sp.top = bb.max().z();
     sp.half = V3(0.4f * bb.sizes().x(), 0.4f * bb.sizes().y(), 0); // round tops, rims
-    support_family = m.category;
+    support_source = m.source();
   } else {
     sp = randomSupport(r, s);
   }
@@ -214,7 +214,7 @@ HonestPair overTop(Rng& r, const RealMeshLibrary& lib) {
   a.mesh =
       translated(a.mesh, V3(r.uni(-sx, sx) - ba.center().x(), r.uni(-sy, sy) - ba.center().y(), 0));
   const int cls = gap <= kHonestBoundaries.on_top_gap ? 13 : 11;
-  return {{a.mesh, sp.mesh}, cls, pairFamily(a.family, support_family)};
+  return {{a.mesh, sp.mesh}, cls, a.source, support_source};
 }
 
 // ---- tucked under (7) ---------------------------------------------------------------------
@@ -246,13 +246,13 @@ HonestPair underTable(Rng& r, const RealMeshLibrary& lib) {
   const int cls = covered / wa >= kHonestBoundaries.tucked_share
                       ? 7
                       : sideBySideClass(height(a.mesh), height(t.mesh));
-  return {{a.mesh, t.mesh}, cls, a.family};
+  return {{a.mesh, t.mesh}, cls, a.source};
 }
 
 // ---- partially inside (15) ----------------------------------------------------------------
 
 HonestPair partialStick(Rng& r, const RealMeshLibrary&) {
-  return {partiallyInside(r), 15, "primitive"};
+  return {partiallyInside(r), 15};
 }
 
 /** Any object narrower than an open container's opening, from just dipping below the rim to
@@ -279,7 +279,7 @@ HonestPair partialAny(Rng& r, const RealMeshLibrary& lib) {
       require(p.getVector3fMap().head<2>().norm() < ri,
               "honest partially_inside: touches the wall");
   require(bounds(a.mesh).min().z() < c.rim_z, "honest partially_inside: not below the rim");
-  return {{a.mesh, c.mesh}, 15, a.family};
+  return {{a.mesh, c.mesh}, 15, a.source};
 }
 
 } // namespace
@@ -293,8 +293,12 @@ int sideBySideClass(float height_a, float height_b) {
   return 6;
 }
 
-std::string pairFamily(const std::string& a, const std::string& b) {
-  return a != "primitive" ? a : b;
+std::string sourceFamily(const std::string& source) {
+  return source.substr(0, source.find('/'));
+}
+
+std::string pairFamily(const HonestPair& p) {
+  return sourceFamily(p.source_a != "primitive" ? p.source_a : p.source_b);
 }
 
 const std::vector<ConstructionEntry>& honestConstructions() {

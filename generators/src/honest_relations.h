@@ -17,8 +17,10 @@ namespace pair_generator {
 /** One labelled pair of a construction. */
 struct HonestPair {
   Pair pair;
-  int class_id = 0;   ///< of a w.r.t. b
-  std::string family; ///< "primitive" or the real mesh's folder
+  int class_id = 0; ///< of a w.r.t. b
+  /** Where a and b come from: "primitive", or the real mesh file as "category/name"
+   * (RealMesh::source). */
+  std::string source_a = "primitive", source_b = "primitive";
 };
 
 /** A draw of a construction. */
@@ -36,8 +38,10 @@ const std::vector<ConstructionEntry>& honestConstructions();
 /** Side-by-side class of a w.r.t. b from their bounding-box heights (kHonestBoundaries). */
 int sideBySideClass(float height_a, float height_b);
 
-/** "primitive" unless one of the families is a real mesh's (a's first). */
-std::string pairFamily(const std::string& a, const std::string& b);
+/** The folder of a source ("household" of "household/mug"; "primitive" stays). */
+std::string sourceFamily(const std::string& source);
+/** "primitive" unless one of the objects is a real mesh (a's folder first). */
+std::string pairFamily(const HonestPair& p);
 
 /** A hard-negative group: pairs that share their objects' bounding boxes, with their classes. */
 struct HardGroup {

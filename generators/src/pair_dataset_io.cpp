@@ -124,6 +124,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
       entry["scale"] = s.scale;
     if (!s.hard.empty())
       entry["hard"] = s.hard;
+    if (!s.source_a.empty() || !s.source_b.empty())
+      entry["sources"] = {s.source_a, s.source_b};
     index["pairs"][s.id + ".json"] = std::move(entry);
     if (progress)
       progress(index["pairs"].size(), samples.size());
@@ -161,6 +163,14 @@ PairIndex readPairIndex(const std::string& dir) {
       entry.family = e.value("family", std::string());
       entry.scale = e.value("scale", 0.f);
       entry.hard = e.value("hard", std::string());
+      if (e.contains("sources")) {
+        const auto sources = e["sources"].get<std::vector<std::string>>();
+        if (sources.size() != 2)
+          throw std::runtime_error("pair '" + file + "' has " + std::to_string(sources.size()) +
+                                   " sources (two expected: a, b)");
+        entry.source_a = sources[0];
+        entry.source_b = sources[1];
+      }
       if (entry.class_id < 1)
         throw std::runtime_error("pair '" + file + "' has class id " +
                                  std::to_string(entry.class_id) + " (ids start at 1)");

@@ -17,6 +17,8 @@ struct RealMesh {
   std::string name;     ///< file stem ("teapot")
   std::string category; ///< its folder ("classic", "household", "furniture", "hanging")
   pcl::PolygonMesh mesh;
+  /** What a pair records as the object's source: "category/name", unique per mesh file. */
+  std::string source() const { return category + "/" + name; }
 };
 
 /** What a real mesh can be in a relation. */

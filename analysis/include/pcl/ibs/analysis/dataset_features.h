@@ -60,6 +60,9 @@ struct LabelledDescriptors {
    * does not say). */
   std::vector<std::string> groups, families, hard;
   std::vector<float> sizes;
+  /** Parallel: where objects a and b come from ("primitive" or the mesh file "category/name",
+   * PairIndexEntry::source_a / source_b); empty strings when the index does not say. */
+  std::vector<std::string> sources_a, sources_b;
   std::vector<std::string> class_names; ///< the index's, class 1 first
   long long seed = -1;                  ///< the data set's generator seed (-1 unknown)
 };

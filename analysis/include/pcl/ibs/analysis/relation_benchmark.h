@@ -27,7 +27,7 @@ namespace pcl {
 namespace ibs {
 
 struct BenchmarkParameters {
-  /** The classifiers' grid search; its seed also seeds the group split. */
+  /** The classifiers' grid search; its seed also seeds both splits (the split seed). */
   GridSearchParameters grid;
   double train_fraction = 0.7;
   std::vector<FeatureSet> sets = {FeatureSet::P,    FeatureSet::PDI,  FeatureSet::PDD,
@@ -44,13 +44,31 @@ struct BenchmarkParameters {
 /** Pair indices of the two sides of a split. */
 struct BenchmarkSplit {
   std::vector<std::size_t> train, test;
+  /** Pairs on neither side because their group uses real mesh files dealt to both sides (the
+   * OOD split also leaves out the size band between its sides, not counted here). */
+  std::size_t mixed_left_out = 0;
+  /** Real mesh files (LabelledDescriptors::sources_a / sources_b) dealt to each side. */
+  std::size_t train_meshes = 0, test_meshes = 0;
 };
 
-/** 70/30 by group, stratified by each group's first class (hard groups by their kind). */
+/** The real mesh files a pair uses (its sources other than "primitive" and empty). */
+std::vector<std::string> pairMeshFiles(const LabelledDescriptors& data, std::size_t pair);
+
+/**
+ * 70/30 by group and by mesh file: the real mesh files are dealt first (train_fraction of each
+ * folder's files to training, after a shuffle seeded with `seed`); a group that uses mesh files
+ * goes to the side that holds all of them, or to neither (counted in mixed_left_out); the groups
+ * of procedural objects only are dealt 70/30, stratified by their first class (hard groups by
+ * their kind). So no group and no mesh file is on both sides.
+ */
 BenchmarkSplit groupSplit(const LabelledDescriptors& data, double train_fraction, unsigned seed);
 
-/** The out-of-distribution split of the parameters; size_train_max / size_test_min receive the
- * size bounds used (may be null). */
+/** The out-of-distribution split of the parameters: a group is a test group if either object of
+ * any of its pairs is of a held-out family (ood_families) or a pair is larger than the test
+ * quantile; a training group has no held-out family and pairs up to the training quantile. The
+ * mesh files of the other families are dealt to the sides as in groupSplit (seeded by
+ * params.grid.seed), and a group goes to a side only if all its mesh files are there.
+ * size_train_max / size_test_min receive the size bounds used (may be null). */
 BenchmarkSplit oodSplit(const LabelledDescriptors& data, const BenchmarkParameters& params,
                         float* size_train_max = nullptr, float* size_test_min = nullptr);
 
@@ -62,11 +80,18 @@ struct BenchmarkCell {
   std::size_t hard_groups_right = 0, hard_groups = 0;
   /** Per hard-negative kind: {test pairs labelled right, test pairs}. */
   std::map<std::string, std::pair<std::size_t, std::size_t>> hard_by_kind;
+  /** The predicted class of every test pair, parallel to BenchmarkResult::plain, ::hard and
+   * ood.test (what paired tests and bootstraps of benchmark_statistics.h need). */
+  std::vector<int> plain_predicted, hard_predicted, ood_predicted;
 };
 
 struct BenchmarkResult {
   std::vector<BenchmarkCell> cells; ///< parallel to BenchmarkParameters::sets
+  /** The majority-class baseline: every test pair gets its split's most frequent training
+   * class (`set` is meaningless here; no search). */
+  BenchmarkCell majority;
   BenchmarkSplit split, ood;
+  std::vector<std::size_t> plain, hard; ///< the group split's test pairs, plain and hard
   std::size_t plain_test = 0, hard_test = 0;
   float ood_size_train_max = 0, ood_size_test_min = 0;
 };

@@ -38,17 +38,23 @@ namespace ibs {
  * min and max over every value of that type in the training set (thesis 4.1.2: "each type of
  * features is first normalized into the range [0, 1]"). One map per type, not per dimension, so
  * a histogram keeps its shape and every type weighs the same whatever its units (metres for
- * DIS, counts for Betti numbers). Values outside the training range are not clipped.
+ * DIS, counts for Betti numbers). The box baselines (parts "box" and "DISN") are the exception:
+ * their numbers are heterogeneous (gaps, ratios, overlaps), so each dimension gets its own range,
+ * the strongest simple form of that baseline. Values outside the training range are not clipped.
  */
 struct FeatureScaling {
   FeatureSet set = FeatureSet::PDDB;
-  std::vector<float> min, max; ///< one per featureParts() entry of `set`
+  std::vector<float> min, max; ///< one per scaling unit of `set` (scalingUnits)
 
   /** Fit on the descriptors. Returns false (PCL_ERROR) if one lacks a part of the set. */
   bool fit(const std::vector<RelationDescriptor>& descriptors, FeatureSet set);
   /** The scaled feature vector; empty (PCL_ERROR) if d lacks a part or the scaling is unfit. */
   std::vector<float> apply(const RelationDescriptor& d) const;
 };
+
+/** The number of ranges FeatureScaling fits for a set: one per part, one per dimension of the
+ * box baselines' parts. */
+std::size_t scalingUnits(FeatureSet set);
 
 /** The hierarchical grid search over (log2 C, log2 gamma). Defaults: libsvm's grid ranges. */
 struct GridSearchParameters {

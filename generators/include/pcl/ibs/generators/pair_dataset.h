@@ -49,6 +49,10 @@ struct PairSample {
    * divides by. Empty / 0 when the generator does not record them. */
   std::string family;
   float scale = 0.f; ///< see family
+  /** Where objects a and b come from: "primitive", or the real mesh file as "category/name"
+   * ("household/mug"). A split keeps every mesh file on one side (relation_benchmark.h). Empty
+   * when the generator does not record them. */
+  std::string source_a, source_b;
   /** The hard-negative kind of the pair's group ("lid", "ring", "link", "cutout"), empty for
    * the plain pairs. */
   std::string hard;
@@ -90,21 +94,23 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
                       const ProgressCallback& progress = {});
 
 /** The same, recording `generator_name` in index.json ("honest" for honest_pair_dataset.h); the
- * pairs' group, family, scale and hard-negative fields are written when set. */
+ * pairs' group, family, scale, hard-negative and source fields are written when set (sources
+ * as "sources": [a, b]). */
 void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
                       const std::string& generator_name, const ProgressCallback& progress = {});
 
 /** One pair of a data set's index.json. */
 struct PairIndexEntry {
-  std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
-  std::string id;         ///< PairSample::id
-  int class_id = 0;       ///< PairSample::class_id
-  std::string class_name; ///< PairSample::class_name
-  bool complex = false;   ///< PairSample::complex
-  std::string group;  ///< PairSample::group (empty: the pair is its own group)
-  std::string family; ///< PairSample::family
-  float scale = 0.f;  ///< PairSample::scale
-  std::string hard;   ///< PairSample::hard
+  std::string scene_file;         ///< relative to the data set folder ("pair_00042.json")
+  std::string id;                 ///< PairSample::id
+  int class_id = 0;               ///< PairSample::class_id
+  std::string class_name;         ///< PairSample::class_name
+  bool complex = false;           ///< PairSample::complex
+  std::string group;              ///< PairSample::group (empty: the pair is its own group)
+  std::string family;             ///< PairSample::family
+  float scale = 0.f;              ///< PairSample::scale
+  std::string hard;               ///< PairSample::hard
+  std::string source_a, source_b; ///< PairSample::source_a, source_b
 };
 
 /** A data set's index: what writePairDataset records in `<dir>/index.json`. */
