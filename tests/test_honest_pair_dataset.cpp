@@ -250,9 +250,17 @@ TEST(HonestPairDataset, EveryPairRecordsTheSourcesOfBothObjects) {
             << p.id << ": " << s;
     }
     both_real += p.source_a != "primitive" && p.source_b != "primitive";
-    // The family is the folder of a real object, if there is one.
-    const std::string real = p.source_a != "primitive" ? p.source_a : p.source_b;
-    EXPECT_EQ(p.family, real == "primitive" ? "primitive" : real.substr(0, real.find('/')));
+    // The family is the folder of one of its real objects ("primitive" without any); a pair
+    // and its mirrored twin share it.
+    auto folder = [](const std::string& src) { return src.substr(0, src.find('/')); };
+    if (p.source_a == "primitive" && p.source_b == "primitive")
+      EXPECT_EQ(p.family, "primitive") << p.id;
+    else
+      EXPECT_TRUE(p.family != "primitive" &&
+                  (p.family == folder(p.source_a) || p.family == folder(p.source_b)))
+          << p.id;
+    if (i % 2 == 1)
+      EXPECT_EQ(p.family, pairs[i - 1].family) << p.id;
     // The mirrored twin (the next pair of an even index) swaps the objects and their sources.
     if (i % 2 == 0) {
       EXPECT_EQ(pairs[i + 1].source_a, p.source_b);
