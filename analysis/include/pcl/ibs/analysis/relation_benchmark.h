@@ -4,10 +4,13 @@
  * The benchmark of issue 8 on a data set of the honest generator (honest_pair_dataset.h): every
  * feature set (the IBS descriptors P, PDI, PDD, PDDB, the thesis's DIS, and the box baselines
  * DISN and BOX of box_baseline.h, and PDDBN = PDDB + DISN) trained and scored on
- * - the plain and the hard pairs of one 70/30 split by group (a pair's mirrored twin and a
- *   hard-negative group's pairs stay on one side), and
+ * - the plain and the hard pairs of one 70/30 split by group and by real mesh file (a pair's
+ *   mirrored twin, a hard-negative group's pairs and every pair using a mesh file stay on one
+ *   side; groupSplit), and
  * - an out-of-distribution split: trained on some shape families at the smaller sizes, scored
- *   on the other families and the larger sizes.
+ *   on pairs with an object of the other families (either object) or of the larger sizes, mesh
+ *   files kept apart the same way (oodSplit).
+ * benchmark_statistics.h repeats it over data and split seeds, with intervals and McNemar.
  * Cross-validation inside each training deals whole groups to the folds as well
  * (RelationClassifier::setFoldGroups). `pcl_ibs classify report` prints it when the data set
  * records groups.
