@@ -121,9 +121,11 @@ TEST_F(DatasetFeatures, ABrokenPairIsReportedAndTheOthersAreDescribed) {
   EXPECT_EQ(f.failed.front().rfind(broken, 0), 0u) << f.failed.front();
   EXPECT_TRUE(f.descriptors[3].shape.empty());
   EXPECT_EQ(f.computed, 15u);
-  for (std::size_t i = 0; i < f.descriptors.size(); ++i)
-    if (i != 3)
+  for (std::size_t i = 0; i < f.descriptors.size(); ++i) {
+    if (i != 3) {
       EXPECT_EQ(f.descriptors[i].shape.size(), 250u);
+    }
+  }
 }
 
 TEST(PairIndex, MissingOrForeignFoldersAreErrors) {
