@@ -177,10 +177,11 @@ protected:
     std::string joined;
     for (const auto& a : args)
       joined += a + " ";
-    if (expected_code != 0)
+    if (expected_code != 0) {
       EXPECT_EQ(r.exit_code, expected_code) << joined << "\nstderr: " << r.err;
-    else
+    } else {
       EXPECT_GT(r.exit_code, 0) << joined << "\nstderr: " << r.err;
+    }
     const auto err_lines = lines(r.err);
     EXPECT_EQ(err_lines.size(), 1u) << joined << "\nstderr:\n" << r.err;
     EXPECT_FALSE(r.err.empty() || r.err.back() != '\n') << "stderr does not end a line: " << r.err;

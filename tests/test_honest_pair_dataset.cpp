@@ -173,9 +173,9 @@ TEST(HonestPairDataset, HardNegativeTwinsShareBoxesAndDifferInTheirRelation) {
     const Box ax = boxOf(meshA(x)), ay = boxOf(meshA(y)), bx = boxOf(meshB(x)),
               by = boxOf(meshB(y));
     EXPECT_TRUE(sameBox(bx, by)) << name << " " << kind << ": b's boxes differ";
-    if (kind == "ring") // the pole keeps its box's size and moves within the ring's box
+    if (kind == "ring") { // the pole keeps its box's size and moves within the ring's box
       EXPECT_TRUE(ax.sizes().isApprox(ay.sizes(), 1e-6f)) << name;
-    else
+    } else
       EXPECT_TRUE(sameBox(ax, ay)) << name << " " << kind << ": a's boxes differ";
 
     const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
@@ -227,8 +227,9 @@ TEST(HonestPairDataset, ClassesHaveRealMeshesAndCrossTheThesisGaps) {
   }
   for (int c = 1; c <= 16; ++c) {
     EXPECT_GE(count[c], 10) << "class " << c;
-    if (c != 5)
+    if (c != 5) {
       EXPECT_GE(real[c], 1) << "class " << c << " has no real mesh";
+    }
   }
   EXPECT_TRUE(similar_above_112);
   EXPECT_TRUE(higher_below_17);
@@ -244,23 +245,25 @@ TEST(HonestPairDataset, EveryPairRecordsTheSourcesOfBothObjects) {
     const PairSample& p = pairs[i];
     for (const std::string& s : {p.source_a, p.source_b}) {
       ASSERT_FALSE(s.empty()) << p.id;
-      if (s != "primitive") // a real mesh file of the shared folder, as category/name
+      if (s != "primitive") { // a real mesh file of the shared folder, as category/name
         EXPECT_TRUE(
             std::filesystem::is_regular_file(pcl_ibs_test::dataDir() + "/meshes/" + s + ".obj"))
             << p.id << ": " << s;
+      }
     }
     both_real += p.source_a != "primitive" && p.source_b != "primitive";
     // The family is the folder of one of its real objects ("primitive" without any); a pair
     // and its mirrored twin share it.
     auto folder = [](const std::string& src) { return src.substr(0, src.find('/')); };
-    if (p.source_a == "primitive" && p.source_b == "primitive")
+    if (p.source_a == "primitive" && p.source_b == "primitive") {
       EXPECT_EQ(p.family, "primitive") << p.id;
-    else
+    } else
       EXPECT_TRUE(p.family != "primitive" &&
                   (p.family == folder(p.source_a) || p.family == folder(p.source_b)))
           << p.id;
-    if (i % 2 == 1)
+    if (i % 2 == 1) {
       EXPECT_EQ(p.family, pairs[i - 1].family) << p.id;
+    }
     // The mirrored twin (the next pair of an even index) swaps the objects and their sources.
     if (i % 2 == 0) {
       EXPECT_EQ(pairs[i + 1].source_a, p.source_b);

@@ -86,8 +86,9 @@ void expectValidBisector(const Result& r) {
     const Eigen::Vector3f sa = r.samples[info.sample_a].getVector3fMap();
     const Eigen::Vector3f sb = r.samples[info.sample_b].getVector3fMap();
     // The normal points from a toward b (slivers have no meaningful float normal).
-    if (info.area > 1e-6f * (sb - sa).squaredNorm())
+    if (info.area > 1e-6f * (sb - sa).squaredNorm()) {
       EXPECT_GT(ibs.normal(k).dot(sb - sa), 0.f) << "area " << info.area;
+    }
     for (const auto v : poly) {
       const Eigen::Vector3f p = ibs.vertices[v].getVector3fMap();
       ASSERT_TRUE(p.allFinite());
@@ -138,8 +139,9 @@ TEST(IBSGeometry, GridSampledBoxesGiveOneDisk) {
   // Facing faces at x = 1 and x = 1.5: the bisector between them is the plane x = 1.25.
   for (std::size_t k = 0; k < r.ibs.size(); ++k) {
     const Eigen::Vector3f c0 = r.ibs.centroid(k);
-    if (c0.y() > 0.2f && c0.y() < 0.8f && c0.z() > 0.2f && c0.z() < 0.8f)
+    if (c0.y() > 0.2f && c0.y() < 0.8f && c0.z() > 0.2f && c0.z() < 0.8f) {
       EXPECT_NEAR(c0.x(), 1.25f, 1e-3f);
+    }
   }
 }
 

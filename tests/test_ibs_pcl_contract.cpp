@@ -157,8 +157,9 @@ TEST(IBSPclContract, SetIndicesEqualsTheExtractedCloud) {
   for (std::size_t i = 0; i < indexed_points.size(); ++i)
     EXPECT_EQ(indexed_points[i].getVector3fMap(), copied_points[i].getVector3fMap());
   for (const auto i : indexed.getSampleInputIndices())
-    if (i >= 0)
+    if (i >= 0) {
       EXPECT_TRUE(std::find(indices->begin(), indices->end(), i) != indices->end());
+    }
 }
 
 TEST(IBSPclContract, BadInputGivesAnEmptyOutputAndAReason) {

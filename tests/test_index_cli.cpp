@@ -192,8 +192,9 @@ TEST_F(IndexCliTest, AddListQuery) {
   ASSERT_EQ(results.size(), 3u + 4u + 3u - 1u) << "every object but the query";
   for (std::size_t k = 0; k < results.size(); ++k) {
     EXPECT_FALSE(results[k]["scene"] == "s1" && results[k]["object"] == "box_b");
-    if (k > 0)
+    if (k > 0) {
       EXPECT_GE(results[k - 1]["score"].get<double>(), results[k]["score"].get<double>());
+    }
   }
   // The boxes on a box of the other scenes (s3 is not indexed; s0 and s2 have box_b too) rank
   // above every table: what they rest on faces up, what a table holds faces down.

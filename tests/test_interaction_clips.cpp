@@ -134,8 +134,9 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
-    if (label == InteractionClass::PutDown)
+    if (label == InteractionClass::PutDown) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.f, 1e-3f);
+    }
     if (label == InteractionClass::PickUp || label == InteractionClass::Carry) {
       EXPECT_GT(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.4f)
           << "the box is held up at the end";

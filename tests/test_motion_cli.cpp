@@ -161,9 +161,9 @@ TEST_F(MotionCliTest, DescribeWritesKeyframes) {
       coverage = std::max(coverage, nearest);
     }
     EXPECT_NEAR(keys["coverage"].get<double>(), coverage, 1e-9);
-    if (threshold == 0.0)
+    if (threshold == 0.0) {
       EXPECT_EQ(index.size(), frames.size());
-    else
+    } else
       EXPECT_LT(index.size(), frames.size());
   }
   EXPECT_EQ(run("motion describe " + clip + " --output " + dir_ + "d.json --overwrite" + light +

@@ -265,8 +265,9 @@ TEST(MotionDistance, RealClipTellsTheHandsApart) {
       const bool mean = normalisation == DTWParameters::Normalisation::PathLength;
       std::printf("%-9s %s DTW: right-shifted %.4f, right-left %.4f\n", frameMeasureName(measure),
                   mean ? "mean " : "total", same, other);
-      if (measure == FrameMeasure::Multi)
+      if (measure == FrameMeasure::Multi) {
         EXPECT_LT(same, other) << (mean ? "mean" : "total");
+      }
     }
   }
 }

@@ -276,9 +276,9 @@ TEST_F(PairDataset, SideBySideHeights) {
           << s->id;
       const float top = std::max(g.a.max().z(), g.b.max().z());
       const float diff = g.a.max().z() - g.b.max().z();
-      if (c == 6)
+      if (c == 6) {
         EXPECT_LT(std::abs(diff), 0.15f * top) << s->id;
-      else if (c == 9)
+      } else if (c == 9)
         EXPECT_GT(diff, 0.35f * top) << s->id;
       else
         EXPECT_LT(diff, -0.35f * top) << s->id;

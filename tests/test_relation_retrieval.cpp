@@ -176,8 +176,9 @@ TEST_F(TwoCopies, RelationsAreInvariantToTurnAndUnit) {
     const double s_same = pcl::ibs::relationSimilarity(r.descriptor, *same, p, ranges);
     EXPECT_GT(s_same, 0.9);
     for (const auto& other : b.relations)
-      if (other.from != r.from || other.to != r.to)
+      if (other.from != r.from || other.to != r.to) {
         EXPECT_GT(s_same, pcl::ibs::relationSimilarity(r.descriptor, other.descriptor, p, ranges));
+      }
   }
 }
 

@@ -68,8 +68,9 @@ void expectWellFormed(const Hierarchy& h) {
     }
     std::sort(seen.begin(), seen.end());
     EXPECT_EQ(seen, all) << "level " << level + 1 << " is not a partition";
-    if (level > 0)
+    if (level > 0) {
       EXPECT_LT(h.levels[level].size(), h.levels[level - 1].size());
+    }
   }
 }
 
@@ -257,8 +258,9 @@ TEST(SceneHierarchy, UnambiguousSceneIsStableOverTau) {
   }
   EXPECT_LT(s.undefined, s.gammas.size());
   for (const double g : s.gammas)
-    if (!std::isnan(g))
+    if (!std::isnan(g)) {
       EXPECT_DOUBLE_EQ(g, 1.0);
+    }
 }
 
 TEST(SceneHierarchy, RefusesSceneWithoutObjects) {
