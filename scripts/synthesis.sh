@@ -95,8 +95,9 @@ timed chair_under_desk_household experiment chair_under_desk_household \
 
 # New shapes nobody tuned on: `pcl_ibs dataset furniture` with the run's seed (so each seed
 # offers other desks, chairs, lamps, racks and bags), each in its own unit (m, cm or mm), yaw,
-# offset and up axis (generators/furniture_set.h). Seeds 1-5 were used while the synthesis was
-# tuned; the others are held out.
+# offset and up axis (generators/furniture_set.h), each kept at its real size (--size real: its
+# unit guessed from mm, cm, inch, dm, foot, m; docs/synthesis.md "New shapes"). Seeds 1-5 were
+# used while the synthesis was tuned; the others are held out (11-15 reported).
 FURNITURE="$RESULTS/furniture"
 if [ -z "${ONLY:-}" ] || [[ "$ONLY" == *_generated* ]]; then
   "$TOOL" dataset furniture --output "$FURNITURE" --seed "$SEED" --overwrite --quiet
@@ -123,14 +124,14 @@ new_of() { # NAME KIND [N]: --new NAME=files and the files' --mesh-up options, o
 if [ -f "$FURNITURE/manifest.json" ]; then
   mapfile -t args < <(new_of desk desk; new_of chair chair)
   timed chair_under_desk_generated experiment chair_under_desk_generated \
-    "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 "chair,desk=tucked_under" "${args[@]}"
+    "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 "chair,desk=tucked_under" --size real "${args[@]}"
   mapfile -t args < <(new_of rack rack; new_of bag bag)
   timed bag_on_rack_generated experiment bag_on_rack_generated "$SCENES/bag_on_rack.json" \
-    0.3,-1,0.5 "bag,rack=hanging_on" "${args[@]}"
+    0.3,-1,0.5 "bag,rack=hanging_on" --size real "${args[@]}"
   mapfile -t args < <(new_of desk desk 3; new_of chair chair 3; new_of lamp lamp 3)
   timed desk_chair_lamp_generated experiment desk_chair_lamp_generated \
     "$SCENES/desk_chair_lamp.json" -0.6,0.5,1.2 "chair,desk=tucked_under lamp,desk=on_top_of" \
-    "${args[@]}"
+    --size real "${args[@]}"
 fi
 
 # From a Kinect scan (synthesis/scan_example.h): mOSD test16's box (label 30, "top") on a box

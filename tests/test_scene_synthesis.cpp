@@ -1,7 +1,8 @@
 // Scene synthesis (thesis 6.4-6.5): offered back moved and scaled, the example's own chair
 // lands where the example had it and its desk over the chair again; a new object whose declared up
 // cannot be made upright is rejected; the penetration check measures known overlaps of boxes, a
-// box sunk into the open desk's top, and no penetration of the bag hung with 1 mm clearance.
+// box sunk into the open desk's top, and no penetration of the bag hung with 1 mm clearance;
+// the desk's side under the lamp is left out of the desk's fit.
 #include "support/test_paths.h"
 
 #include <pcl/conversions.h>
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -205,6 +207,32 @@ TEST(SceneSynthesis, ObjectWhoseUpCannotBeMadeUprightIsRejected) {
                                  fit.reason.find("upright it fits") != std::string::npos;
     }
   EXPECT_TRUE(chair_rejected_as_tilted);
+}
+
+TEST(SynthesisExample, TheDesksSideUnderTheLampIsLeftOutOfTheDesksFit) {
+  // The lamp stands on the desk's top and the chair is tucked under it (known by the scene):
+  // the desk is placed by the chair's IBS, the lamp put on whatever desk replaces it, so the
+  // desk's feature points are all on its side of the chair's IBS; the lamp keeps its side of
+  // the desk's. With the option off (the thesis) the desk has both sides.
+  const pcl::ibs::Scene scene =
+      pcl::ibs::loadScene(pcl_ibs_test::sourceDir() + "/data/scenes/desk_chair_lamp.json");
+  auto partnersOf = [&](const pcl::ibs::SynthesisExample& example, const std::string& name) {
+    const auto& partners = example.objects[example.find(name)].partners;
+    return std::set<std::uint32_t>(partners.begin(), partners.end());
+  };
+  auto labelOf = [&](const pcl::ibs::SynthesisExample& example, const std::string& name) {
+    return example.objects[example.find(name)].label;
+  };
+  pcl::ibs::SynthesisParameters params;
+  params.feature_points = 60;
+  const auto example = pcl::ibs::prepareSynthesisExample(scene, params);
+  ASSERT_EQ(example.objects[example.find("lamp")].rests_on, example.find("desk"));
+  EXPECT_EQ(partnersOf(example, "desk"), std::set<std::uint32_t>{labelOf(example, "chair")});
+  EXPECT_EQ(partnersOf(example, "lamp"), std::set<std::uint32_t>{labelOf(example, "desk")});
+  params.support_ignores_resting = false;
+  const auto thesis = pcl::ibs::prepareSynthesisExample(scene, params);
+  EXPECT_EQ(partnersOf(thesis, "desk"),
+            (std::set<std::uint32_t>{labelOf(thesis, "chair"), labelOf(thesis, "lamp")}));
 }
 
 TEST(PlacementPenetration, DepthOfOverlappingBoxesIsTheirOverlap) {

@@ -66,6 +66,11 @@ const char* kUsage =
     "                         x/{scale_change} (default diagonal), or its real size within\n"
     "                         x/{real_change} (its --mesh-unit, else its unit guessed: mm, cm,\n"
     "                         inch, dm, foot or m)\n"
+    "  --real-size-change F   with --size real, the fitted scale stays within x/F of the real\n"
+    "                         size (default {real_change})\n"
+    "  --max-penetration M    a combination whose objects overlap deeper than M metres (or 1 %\n"
+    "                         of the example's diagonal, if less) is rejected (default\n"
+    "                         {penetration}; 0: the 1 % alone)\n"
     "  --top K                results kept (default {top_k})\n"
     "  --upright-deg A        largest tilt of a new object's up from the scene's (default\n"
     "                         {upright})\n"
@@ -85,6 +90,9 @@ const char* kUsage =
     "  --free-rest            fit objects that rest on another in the example freely too\n"
     "                         (default: stood at their contact height, then put on their\n"
     "                         support's replacement)\n"
+    "  --support-fits-resting  fit a support (a desk under a lamp) to its IBS with what rests\n"
+    "                         on it too, as the thesis does (default: left out when another\n"
+    "                         IBS places it; the resting object is put on it anyway)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
     "                         support, no overlap slid clear (with --free-height: the thesis)\n"
     "  --max-clearing-shift F  an overlap is slid clear by at most F x the moved object's\n"
@@ -271,6 +279,7 @@ int synthesize(const Options& opt) {
   params.stand_on_floor = !opt.has("free-height");
   params.rest_on_support = !opt.has("free-rest") && !opt.has("independent");
   params.clear_penetrations = !opt.has("independent");
+  params.support_ignores_resting = !opt.has("support-fits-resting");
   const std::string size = opt.get("size", "diagonal");
   if (size != "diagonal" && size != "real")
     throw UsageError("--size must be 'diagonal' or 'real'");
@@ -282,6 +291,14 @@ int synthesize(const Options& opt) {
       static_cast<float>(opt.getNumber("max-clearing-shift", params.max_clearing_shift));
   if (!(params.max_clearing_shift >= 0.f && params.max_clearing_shift <= 1.f))
     throw UsageError("--max-clearing-shift must be in [0, 1]");
+  params.max_real_size_change =
+      static_cast<float>(opt.getNumber("real-size-change", params.max_real_size_change));
+  if (!(params.max_real_size_change >= 1.f && params.max_real_size_change <= 10.f))
+    throw UsageError("--real-size-change must be in [1, 10]");
+  params.max_penetration_depth =
+      static_cast<float>(opt.getNumber("max-penetration", params.max_penetration_depth));
+  if (!(params.max_penetration_depth >= 0.f))
+    throw UsageError("--max-penetration must be at least 0 (0: no cap)");
   params.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   const bool render = opt.has("render"), quiet = opt.has("quiet");
   const Eigen::Vector3f view =
@@ -502,7 +519,7 @@ int synthesize(const Options& opt) {
          "winding number, |w| > 1/2)"},
         {"penetration_fraction", "largest share of one object's surface samples inside another "
                                  "deeper than the contact band"},
-        {"penetration_tolerance", params.penetration_tolerance * example.diagonal},
+        {"penetration_tolerance", params.penetrationToleranceFor(example.diagonal)},
         {"penetration_fraction_tolerance", params.penetration_fraction},
         {"contact_band", params.contact_band * example.diagonal},
         {"upright_deg", params.upright_degrees},
@@ -542,15 +559,34 @@ int runSynthesize(int argc, char** argv) {
                             {"clearing", shortNumber(d.max_clearing_shift)},
                             {"scale_change", shortNumber(d.max_scale_change)},
                             {"real_change", shortNumber(d.max_real_size_change)},
+                            {"penetration", shortNumber(d.max_penetration_depth)},
                             {"support", std::to_string(scan_defaults.support_label)},
                             {"free_tolerance", shortNumber(scan_defaults.free_space_tolerance)}});
-  return runCommand(
-      "synthesize", usage.c_str(), argc, argv,
-      {"new", "mesh-up", "output", "top", "upright-deg", "open-space", "feature-points",
-       "candidates", "seed", "threads", "view", "scan-object", "support", "label-scheme",
-       "free-space-tolerance", "completion", "max-clearing-shift", "mesh-unit", "size"},
-      {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest", "independent"},
-      synthesize);
+  return runCommand("synthesize", usage.c_str(), argc, argv,
+                    {"new",
+                     "mesh-up",
+                     "output",
+                     "top",
+                     "upright-deg",
+                     "open-space",
+                     "feature-points",
+                     "candidates",
+                     "seed",
+                     "threads",
+                     "view",
+                     "scan-object",
+                     "support",
+                     "label-scheme",
+                     "free-space-tolerance",
+                     "completion",
+                     "max-clearing-shift",
+                     "mesh-unit",
+                     "size",
+                     "real-size-change",
+                     "max-penetration"},
+                    {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
+                     "independent", "support-fits-resting"},
+                    synthesize);
 }
 
 } // namespace pcl_ibs_cli

@@ -172,6 +172,26 @@ void findRests(SynthesisExample& example, const SynthesisParameters& params) {
   }
 }
 
+/** Whether `self`'s side of its IBS with `other` is left out of self's fit
+ * (SynthesisParameters::support_ignores_resting): `other` rests on `self`, and `self` shares an
+ * IBS with an object that does not rest on it, which then places it. */
+bool sideLeftOut(const SynthesisExample& example, std::uint32_t self, std::uint32_t other,
+                 const SynthesisParameters& params) {
+  const auto restsOnSelf = [&](std::uint32_t label) {
+    for (const auto& o : example.objects)
+      if (o.label == label)
+        return o.rests_on >= 0 && example.objects[o.rests_on].label == self;
+    return false;
+  };
+  if (!params.support_ignores_resting || !restsOnSelf(other))
+    return false;
+  return std::any_of(example.interactions.begin(), example.interactions.end(),
+                     [&](const ExampleInteraction& x) {
+                       const std::uint32_t partner = x.a == self ? x.b : (x.b == self ? x.a : self);
+                       return partner != self && partner != other && !restsOnSelf(partner);
+                     });
+}
+
 SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
                          const ScanEvidence* evidence) {
   const auto start = std::chrono::steady_clock::now();
@@ -236,8 +256,10 @@ SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
     const SceneIBS pair =
         computeSceneIBS(isolatePair(scene, interaction.a, interaction.b), ibs_params);
     interaction.ibs_polygons = pair.surface->getIBS().polygons.size();
-    addFeaturePoints(*pair.surface, byLabel(interaction.a), interaction.b, params);
-    addFeaturePoints(*pair.surface, byLabel(interaction.b), interaction.a, params);
+    if (!sideLeftOut(example, interaction.a, interaction.b, params))
+      addFeaturePoints(*pair.surface, byLabel(interaction.a), interaction.b, params);
+    if (!sideLeftOut(example, interaction.b, interaction.a, params))
+      addFeaturePoints(*pair.surface, byLabel(interaction.b), interaction.a, params);
   }
   example.ibs_ms = millisecondsSince(ibs_start);
   for (auto& o : example.objects)

@@ -39,6 +39,21 @@ struct SynthesisParameters {
   /** A combination is rejected when a surface sample of one object lies deeper than this inside
    * another (fraction of the example's diagonal): contact and the fit's own error are allowed. */
   float penetration_tolerance = 0.01f;
+  /** ... and never deeper than this, in scene units (metres after loadScene): 1 % of a room's
+   * diagonal is 2 cm, and a new chair run 1-2 cm into a new desk's apron passed it (chair under
+   * generated desks seeds 3-4, desk, chair and lamp seed 2, --size real: there the oracle's
+   * 5 mm rejected them). 5 mm: contact and millimetres of fit (placement_oracle.h's figure, set
+   * there on the shipped examples before any result was judged). 0 or less: no cap (the fraction
+   * alone). */
+  float max_penetration_depth = 0.005f;
+  /** \brief The depth a combination may penetrate for an example of this diagonal.
+   * \param example_diagonal the example's diagonal (scene units)
+   * \return penetration_tolerance x example_diagonal, capped at max_penetration_depth */
+  float penetrationToleranceFor(float example_diagonal) const {
+    const float relative = penetration_tolerance * example_diagonal;
+    return max_penetration_depth > 0.f && max_penetration_depth < relative ? max_penetration_depth
+                                                                           : relative;
+  }
   /** ... or when more than this share of one's surface samples lie inside the other deeper
    * than the contact band (thin parts crossing: a stool's seat through a desk's top, a coffee
    * table's top through a chair's back). Set on seeds 1-5 of scripts/synthesis.sh: the results
@@ -77,6 +92,15 @@ struct SynthesisParameters {
    * example's contact height and sinks into a taller new bottom box or floats over a flatter
    * one); a combination with nothing of the support under it is rejected. */
   bool rest_on_support = true;
+  /** A support's side of its IBS with an object resting on it (the desk's under the lamp) is
+   * left out of the support's fit when the support shares another IBS (the desk's with the
+   * chair): the resting object's replacement is put on the support's (rest_on_support)
+   * wherever the support lands, while those feature points pull the support toward where the
+   * example's lamp stood, off the pose its other partner needs. (Generated desks, chairs and
+   * lamps, seed 1, --size real: the same desks fit 0.18-0.50 of d_original off to the chair's
+   * side alone, 0.24-0.70 with the lamp's, and the chair then stood beside the desk's top.)
+   * Off: every side, as the thesis fits. The resting object still fits its own side. */
+  bool support_ignores_resting = true;
   /** Lowest point and support surface this close rest on each other (scene units: metres;
    * findSupportRelations' 1.5 cm, which a scan's noise and hidden contact need). */
   float rest_tolerance = 0.015f;
