@@ -35,6 +35,12 @@ timed "query" "$TOOL" query "$RUN/index.sqlite" --scene scene_0000 --object "$fi
 timed "report" xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" retrieval report "$RUN/index.sqlite" \
   --roles "$RUN/scenes/roles.json" --output "$RUN/report" --overwrite --strips
 cat "$RUN/report/report.md"
+# The same index under the two options of issue 18's second pass (kernel power 16, a, b, c by
+# inverse variance), docs/hierarchy_and_retrieval.md.
+timed "report (kernel power 16, variance weights)" "$TOOL" retrieval report "$RUN/index.sqlite" \
+  --roles "$RUN/scenes/roles.json" --output "$RUN/report_p16" --overwrite --kernel-power 16 \
+  --weights variance
+cat "$RUN/report_p16/report.md"
 
 # Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy
 # of every mOSD scan (objects as their labelled points; the Kinect's -y is up) with its picture.

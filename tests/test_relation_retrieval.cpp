@@ -67,6 +67,74 @@ TEST(RelationSimilarity, BaselinesUseTheDatabaseSpread) {
   EXPECT_FALSE(pcl::ibs::parseRetrievalMeasure("boxes", m));
 }
 
+/** A scene of one relation per descriptor and one object per profile (indices into them). */
+pcl::ibs::SceneContexts profiles(const std::vector<RelationDescriptor>& relations,
+                                 const std::vector<std::vector<std::size_t>>& objects) {
+  pcl::ibs::SceneContexts s;
+  for (const auto& r : relations)
+    s.relations.push_back({{1}, {2}, r});
+  for (const auto& p : objects) {
+    pcl::ibs::ObjectContext o;
+    o.profile = {p};
+    s.objects.push_back(o);
+  }
+  return s;
+}
+
+TEST(RelationKernel, PowerWeighsHowAlikeNotHowMany) {
+  // f and g: directions opposite, distances equal, so s_sr(f, g) = 1 - b = 0.6.
+  const auto f = descriptor(0, 0, 0), g = descriptor(9, 0, 0);
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.depth = 1;
+  ASSERT_NEAR(pcl::ibs::relationSimilarity(f, g, p, ranges), 0.6, 1e-6);
+  // Query A = {f, f} (say two cushions on it); B = {f, f, f} (the same relation, once more);
+  // C = {g, g} (another relation, as many times).
+  const auto s = profiles({f, g}, {{0, 0}, {0, 0, 0}, {1, 1}});
+  const auto score = [&](std::size_t o) {
+    return pcl::ibs::objectSimilarity(s, 0, s, o, p, ranges);
+  };
+  // Eq. 4.8 (p = 1): B scores 6 / 9 and C 4 x 0.6 / 4: the unlike profile of the same size is
+  // within 0.07 of the like one.
+  p.kernel_power = 1.0;
+  EXPECT_NEAR(score(1), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(score(2), 0.6, 1e-6);
+  // s_sr^16: B keeps 2/3 (its pairs are alike, s_sr = 1), C falls to 0.6^16.
+  p.kernel_power = 16.0;
+  EXPECT_NEAR(score(1), 2.0 / 3.0, 1e-9);
+  EXPECT_NEAR(score(2), std::pow(0.6, 16.0), 1e-6);
+}
+
+TEST(RelationKernel, InverseVarianceWeightsFromTheDatabase) {
+  // Three relations whose half-L1 distances are, over the pairs (01, 02, 12): PFH 0, 1, 1;
+  // direction 1, 1, 0; distance 0.5, 0.5, 0. Variances 2/9, 2/9 and 1/18, so the weights
+  // (1 / variance, normalised) are 1/6, 1/6 and 2/3.
+  auto r0 = descriptor(0, 0, 0), r1 = descriptor(1, 0, 0), r2 = descriptor(1, 0, 0);
+  r2.shape[0] = 0.f;
+  r2.shape[1] = 1.f;
+  r1.distance = r2.distance = {0.5f, 0.5f, 0, 0, 0, 0, 0, 0, 0, 0};
+  const std::vector<pcl::ibs::SceneContexts> db{profiles({r0, r1, r2}, {{0}, {1}, {2}})};
+  const auto ranges = pcl::ibs::featureRanges(db);
+  EXPECT_NEAR(ranges.parts[0], 1.0 / 6.0, 1e-9);
+  EXPECT_NEAR(ranges.parts[1], 1.0 / 6.0, 1e-9);
+  EXPECT_NEAR(ranges.parts[2], 2.0 / 3.0, 1e-9);
+  // s_sr(r0, r1) with those weights: d_geo = 0 / 6 + 1 / 6 + 0.5 x 2/3 = 0.5; fixed: 0.65.
+  RetrievalParameters p;
+  p.weighting = pcl::ibs::PartWeighting::InverseVariance;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(r0, r1, p, ranges), 0.5, 1e-6);
+  p.weighting = pcl::ibs::PartWeighting::Fixed;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(r0, r1, p, ranges), 1.0 - 0.4 - 0.5 * 0.5, 1e-6);
+  // A part that never varies has no inverse variance: the thesis's a, b, c.
+  const std::vector<pcl::ibs::SceneContexts> same{profiles({r0, r0, r0}, {{0}, {1}, {2}})};
+  const auto fixed = pcl::ibs::featureRanges(same).parts;
+  EXPECT_DOUBLE_EQ(fixed[0], 0.1);
+  EXPECT_DOUBLE_EQ(fixed[2], 0.5);
+  pcl::ibs::PartWeighting w;
+  EXPECT_TRUE(pcl::ibs::parsePartWeighting("Variance", w));
+  EXPECT_EQ(w, pcl::ibs::PartWeighting::InverseVariance);
+  EXPECT_FALSE(pcl::ibs::parsePartWeighting("ivw", w));
+}
+
 TEST(PrecisionRecall, HandCountedList) {
   // Relevant at ranks 1, 3, 4 of 5, out of 4 relevant in the database.
   const auto pr = pcl::ibs::precisionRecall({true, false, true, true, false}, 4);

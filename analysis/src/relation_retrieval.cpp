@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 namespace pcl {
@@ -20,16 +21,35 @@ const char* toString(RetrievalMeasure measure) {
   return "?";
 }
 
-bool parseRetrievalMeasure(const std::string& text, RetrievalMeasure& measure) {
+namespace {
+
+/** The value among `values` whose toString is `text`, ignoring case. */
+template <typename Enum>
+bool parseName(const std::string& text, std::initializer_list<Enum> values, Enum& out) {
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const auto m : {RetrievalMeasure::IBS, RetrievalMeasure::DIS, RetrievalMeasure::Box})
-    if (lower == toString(m)) {
-      measure = m;
+  for (const auto v : values)
+    if (lower == toString(v)) {
+      out = v;
       return true;
     }
   return false;
+}
+
+} // namespace
+
+bool parseRetrievalMeasure(const std::string& text, RetrievalMeasure& measure) {
+  return parseName(text, {RetrievalMeasure::IBS, RetrievalMeasure::DIS, RetrievalMeasure::Box},
+                   measure);
+}
+
+const char* toString(PartWeighting weighting) {
+  return weighting == PartWeighting::Fixed ? "fixed" : "variance";
+}
+
+bool parsePartWeighting(const std::string& text, PartWeighting& weighting) {
+  return parseName(text, {PartWeighting::Fixed, PartWeighting::InverseVariance}, weighting);
 }
 
 namespace {
@@ -68,15 +88,17 @@ void widen(std::vector<float>& lo, std::vector<float>& hi, const std::vector<flo
   }
 }
 
-/** K of eq. 4.8 between two profiles. */
+/** K of eq. 4.8 between two profiles (s_sr raised to the kernel power). */
 double kernel(const SceneContexts& s1, const std::vector<std::size_t>& p1, const SceneContexts& s2,
               const std::vector<std::size_t>& p2, const RetrievalParameters& params,
               const FeatureRanges& ranges) {
   double k = 0.0;
   for (const auto r1 : p1)
-    for (const auto r2 : p2)
-      k += relationSimilarity(s1.relations[r1].descriptor, s2.relations[r2].descriptor, params,
-                              ranges);
+    for (const auto r2 : p2) {
+      const double s = relationSimilarity(s1.relations[r1].descriptor, s2.relations[r2].descriptor,
+                                          params, ranges);
+      k += params.kernel_power == 1.0 ? s : std::pow(s, params.kernel_power);
+    }
   return k;
 }
 
@@ -85,16 +107,68 @@ const std::vector<std::size_t>& profileAt(const ObjectContext& o, std::size_t de
   return depth < o.profile.size() ? o.profile[depth] : none;
 }
 
+/** The three half-L1 distances of eq. 4.4 (PFH mean histogram, direction, distance). The PFH
+ * part's first half is the mean histogram (ibs_shape.h); its second, the per-bin standard
+ * deviation, is not a distribution and is left out of the L1. */
+std::array<double, 3> partDistances(const RelationDescriptor& f1, const RelationDescriptor& f2) {
+  return {halfL1(f1.shape, f2.shape, f1.shape.size() / 2),
+          halfL1(f1.direction, f2.direction, f1.direction.size()),
+          halfL1(f1.distance, f2.distance, f1.distance.size())};
+}
+
+/** Inverse-variance weights of the three parts over pairs of the given relations, normalised
+ * to sum to 1; the thesis's a, b, c where fewer than two relations or a part never varies. */
+std::array<double, 3> inverseVarianceWeights(const std::vector<const RelationDescriptor*>& rs) {
+  std::array<double, 3> sum{}, sum2{};
+  double n = 0.0;
+  for (std::size_t i = 0; i < rs.size(); ++i)
+    for (std::size_t j = i + 1; j < rs.size(); ++j) {
+      const auto d = partDistances(*rs[i], *rs[j]);
+      for (int k = 0; k < 3; ++k) {
+        sum[k] += d[k];
+        sum2[k] += d[k] * d[k];
+      }
+      n += 1.0;
+    }
+  std::array<double, 3> w{{0.1, 0.4, 0.5}};
+  if (n < 1.0)
+    return w;
+  double total = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double variance = sum2[k] / n - (sum[k] / n) * (sum[k] / n);
+    if (!(variance > 1e-12))
+      return {{0.1, 0.4, 0.5}};
+    w[k] = 1.0 / variance;
+    total += w[k];
+  }
+  for (auto& x : w)
+    x /= total;
+  return w;
+}
+
 } // namespace
 
-FeatureRanges featureRanges(const std::vector<SceneContexts>& database) {
+FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
+                            std::size_t variance_sample) {
   std::vector<float> dis_lo, dis_hi, box_lo, box_hi;
   for (const auto& scene : database)
     for (const auto& r : scene.relations) {
       widen(dis_lo, dis_hi, r.descriptor.dis);
       widen(box_lo, box_hi, r.descriptor.box);
     }
+  std::vector<const RelationDescriptor*> all;
+  for (const auto& scene : database)
+    for (const auto& r : scene.relations)
+      if (!r.descriptor.shape.empty())
+        all.push_back(&r.descriptor);
+  std::vector<const RelationDescriptor*> sample;
+  const std::size_t stride =
+      std::max<std::size_t>(1, (all.size() + std::max<std::size_t>(variance_sample, 1) - 1) /
+                                   std::max<std::size_t>(variance_sample, 1));
+  for (std::size_t k = 0; k < all.size(); k += stride)
+    sample.push_back(all[k]);
   FeatureRanges ranges;
+  ranges.parts = inverseVarianceWeights(sample);
   for (std::size_t k = 0; k < dis_lo.size(); ++k)
     ranges.dis.push_back(dis_hi[k] - dis_lo[k]);
   for (std::size_t k = 0; k < box_lo.size(); ++k)
@@ -114,12 +188,11 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
   }
   if (params.betti_switch != 0 && f1.betti != f2.betti)
     return 0.0; // delta(b1, b2)^w with w = 1
-  // The PFH part's first half is the mean histogram (ibs_shape.h); its second, the per-bin
-  // standard deviation, is not a distribution and is left out of the L1.
-  const std::size_t pfh = f1.shape.size() / 2;
-  const double d_geo = params.a * halfL1(f1.shape, f2.shape, pfh) +
-                       params.b * halfL1(f1.direction, f2.direction, f1.direction.size()) +
-                       params.c * halfL1(f1.distance, f2.distance, f1.distance.size());
+  const auto d = partDistances(f1, f2);
+  const std::array<double, 3> w = params.weighting == PartWeighting::Fixed
+                                      ? std::array<double, 3>{{params.a, params.b, params.c}}
+                                      : ranges.parts;
+  const double d_geo = w[0] * d[0] + w[1] * d[1] + w[2] * d[2];
   return std::max(0.0, 1.0 - d_geo);
 }
 

@@ -3,6 +3,7 @@
 // computed. This file parses options and writes the JSON.
 #include "commands.h"
 #include "options.h"
+#include "retrieval_options.h"
 
 #include <pcl/ibs/analysis/relation_retrieval.h>
 #include <pcl/ibs/analysis/scene_index.h>
@@ -30,6 +31,7 @@ const char* kUsage =
     "  --measure ibs|dis|box   relation similarity: IBS descriptors, or the DIS or BOX baseline\n"
     "                          (default {measure})\n"
     "  --depth D               hierarchy depths compared, d_depth of eq. 4.12 (default {depth})\n"
+    "{measure_options}"
     "  --top K                 the K best only (default: every object)\n"
     "  --output R.json         write there instead of stdout\n"
     "  --overwrite             replace R.json if it exists\n"
@@ -53,6 +55,7 @@ int query(const Options& opt) {
   pcl::ibs::RetrievalParameters params;
   if (opt.has("measure") && !pcl::ibs::parseRetrievalMeasure(opt.get("measure"), params.measure))
     throw UsageError("--measure is ibs, dis or box, not '" + opt.get("measure") + "'");
+  parseRetrievalMeasureOptions(opt, params);
   params.depth = opt.getCount("depth", params.depth, 100);
   if (params.depth < 1)
     throw UsageError("--depth must be at least 1");
@@ -116,10 +119,12 @@ int query(const Options& opt) {
 int runQuery(int argc, char** argv) {
   static const std::string usage = fillDefaults(
       kUsage, {{"measure", pcl::ibs::toString(pcl::ibs::RetrievalParameters().measure)},
-               {"depth", std::to_string(pcl::ibs::RetrievalParameters().depth)}});
-  return runCommand("query", usage.c_str(), argc, argv,
-                    {"scene", "object", "measure", "depth", "top", "output"},
-                    {"overwrite", "quiet"}, query);
+               {"depth", std::to_string(pcl::ibs::RetrievalParameters().depth)},
+               {"measure_options", retrievalMeasureUsage()}});
+  return runCommand(
+      "query", usage.c_str(), argc, argv,
+      {"scene", "object", "measure", "depth", "top", "output", "kernel-power", "weights"},
+      {"overwrite", "quiet"}, query);
 }
 
 } // namespace pcl_ibs_cli

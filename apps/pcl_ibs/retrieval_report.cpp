@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "line_plot.h"
 #include "options.h"
+#include "retrieval_options.h"
 #include "retrieval_strip.h"
 
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
@@ -39,8 +40,10 @@ const char* kUsage =
     "  --output DIR            report folder (required; refused if it holds a report, unless\n"
     "                          --overwrite)\n"
     "  --max-depth D           IBS depths 1..D (default 3)\n"
-    "  --baseline-depth D      depth of the DIS and BOX baselines (default 2)\n"
+    "  --baseline-depth D      depth of the DIS and BOX baselines (default 1, the depth\n"
+    "                          of the best IBS figure, so they are compared there)\n"
     "  --betti-switch          w = 1 in eq. 4.5 (Betti numbers must match)\n"
+    "{measure_options}"
     "  --strips                the query pictures\n"
     "  --strip-roles R,...     their roles (default plate_on_table,lamp_on_desk,\n"
     "                          chair_at_table,desk: the thesis's plate, dispenser-like object\n"
@@ -104,7 +107,7 @@ int report(const Options& opt) {
   if (roles_path.empty() || output.empty())
     throw UsageError("--roles and --output are required (see --help)");
   const std::size_t max_depth = opt.getCount("max-depth", 3, 16);
-  const std::size_t baseline_depth = opt.getCount("baseline-depth", 2, 16);
+  const std::size_t baseline_depth = opt.getCount("baseline-depth", 1, 16);
   if (max_depth == 0 || baseline_depth == 0)
     throw UsageError("--max-depth and --baseline-depth must be at least 1");
   const std::filesystem::path dir(output);
@@ -125,16 +128,20 @@ int report(const Options& opt) {
                              "' (is it the roles file of these scenes?)");
   std::filesystem::create_directories(dir);
 
+  pcl::ibs::RetrievalParameters common;
+  parseRetrievalMeasureOptions(opt, common); // the same kernel for the IBS and the baselines
+  common.betti_switch = opt.has("betti-switch") ? 1 : 0;
   std::vector<Measured> measured;
   for (std::size_t d = 1; d <= max_depth; ++d) {
     Measured m;
+    m.params = common;
     m.name = "IBS d=" + std::to_string(d);
     m.params.depth = d;
-    m.params.betti_switch = opt.has("betti-switch") ? 1 : 0;
     measured.push_back(m);
   }
   for (const auto measure : {pcl::ibs::RetrievalMeasure::DIS, pcl::ibs::RetrievalMeasure::Box}) {
     Measured m;
+    m.params = common;
     m.name = measure == pcl::ibs::RetrievalMeasure::DIS ? "DIS" : "BOX";
     m.params.measure = measure;
     m.params.depth = baseline_depth;
@@ -160,6 +167,8 @@ int report(const Options& opt) {
                           {"curve", r.curve}};
     j_measures.push_back({{"measure", m.name},
                           {"depth", m.params.depth},
+                          {"kernel_power", m.params.kernel_power},
+                          {"weights", pcl::ibs::toString(m.params.weighting)},
                           {"mean_precision_at_50_recall", m.mean},
                           {"interval_95", {m.interval.first, m.interval.second}},
                           {"roles", per_role}});
@@ -274,10 +283,12 @@ int report(const Options& opt) {
 } // namespace
 
 int runRetrieval(int argc, char** argv) {
-  return runCommand(
-      "retrieval", kUsage, argc, argv,
-      {"roles", "output", "max-depth", "baseline-depth", "strip-roles", "strip-results"},
-      {"betti-switch", "overwrite", "quiet", "strips"}, report);
+  static const std::string usage =
+      fillDefaults(kUsage, {{"measure_options", retrievalMeasureUsage()}});
+  return runCommand("retrieval", usage.c_str(), argc, argv,
+                    {"roles", "output", "max-depth", "baseline-depth", "strip-roles",
+                     "strip-results", "kernel-power", "weights"},
+                    {"betti-switch", "overwrite", "quiet", "strips"}, report);
 }
 
 } // namespace pcl_ibs_cli
