@@ -22,6 +22,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -113,7 +114,8 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
 
     // Contacts, checked on the clip as read back: the joint on the object's point.
     const bool grasping = label != InteractionClass::SitDown &&
-                          label != InteractionClass::StandUp && label != InteractionClass::Swing;
+                          label != InteractionClass::StandUp && label != InteractionClass::Swing &&
+                          label != InteractionClass::StepOver;
     EXPECT_EQ(!g.contacts.empty(), grasping);
     float worst_contact = 0.f;
     for (const GeneratedContact& c : g.contacts) {
@@ -130,7 +132,7 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     const Eigen::Isometry3f first = clip.objectPose(0, 0, frames);
     if (label == InteractionClass::PickUp || label == InteractionClass::Kick ||
         label == InteractionClass::SitDown || label == InteractionClass::StandUp ||
-        label == InteractionClass::Lean)
+        label == InteractionClass::Lean || label == InteractionClass::StepOver)
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
@@ -198,12 +200,51 @@ TEST(InteractionClips, IBSWeightWhereTheClassSays) {
   EXPECT_GT(v["left arm"], 0.1);
   EXPECT_GT(v["right arm"], 0.1);
   EXPECT_LT(v["left leg"] + v["right leg"], 0.15);
-  // At the kick's contact the right leg does.
-  const GeneratedClip kick = gen.generate(InteractionClass::Kick, 3);
-  ASSERT_FALSE(kick.contacts.empty());
-  v = levelTwo(kick, kick.contacts.front().frame, dir.path().string());
-  EXPECT_GT(v["right leg"], 0.5);
-  EXPECT_GT(v["right leg"], 3.0 * v["left leg"]);
+  // At the kick's contact the kicking leg does, whichever it is.
+  for (unsigned seed : {3u, 4u}) {
+    const GeneratedClip kick = gen.generate(InteractionClass::Kick, seed);
+    ASSERT_FALSE(kick.contacts.empty());
+    const bool left = kick.contacts.front().joint == "LeftFoot";
+    v = levelTwo(kick, kick.contacts.front().frame, dir.path().string());
+    const double kicking = left ? v["left leg"] : v["right leg"];
+    const double standing = left ? v["right leg"] : v["left leg"];
+    EXPECT_GT(kicking, 0.5) << "seed " << seed;
+    EXPECT_GT(kicking, 3.0 * standing) << "seed " << seed;
+  }
+  // Stepping over a hoop on the floor: the legs make nearly all of it at every frame.
+  const GeneratedClip step = gen.generate(InteractionClass::StepOver, 3);
+  v = levelTwo(step, step.motion.frameCount() / 2, dir.path().string());
+  EXPECT_GT(v["left leg"] + v["right leg"], 0.8);
+}
+
+// Either side of the body, by the seed: kicks with the left and the right foot, a stick swung
+// in the left and the right hand, the other side's joints doing what the script's did (the
+// kicking toe ahead of the other, the stick's hand raised in the swing).
+TEST(InteractionClips, EitherSideOfTheBody) {
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
+  std::set<std::string> feet, hands;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const GeneratedClip kick = gen.generate(InteractionClass::Kick, seed);
+    ASSERT_FALSE(kick.contacts.empty());
+    const std::string joint = kick.contacts.front().joint;
+    feet.insert(joint);
+    const JointFrames& at = kick.frames[kick.contacts.front().frame];
+    const std::string other = joint == "LeftFoot" ? "RightFoot" : "LeftFoot";
+    const Eigen::Isometry3f root_from_world = at[0].inverse();
+    const Eigen::Vector3f toward =
+        root_from_world * at[kick.motion.skeleton.find(joint)].translation() -
+        root_from_world * at[kick.motion.skeleton.find(other)].translation();
+    EXPECT_GT(toward.norm(), 0.2f)
+        << "seed " << seed << ": the kicking foot is away from the other";
+    hands.insert(gen.generate(InteractionClass::Swing, seed).objects.at(0).joint);
+  }
+  EXPECT_EQ(feet, (std::set<std::string>{"LeftFoot", "RightFoot"}));
+  EXPECT_EQ(hands, (std::set<std::string>{"LeftHand", "RightHand"}));
+  InteractionClipParameters one_side;
+  one_side.mirror_share = 0.f;
+  const InteractionClipGenerator right(cmuSkeleton(), pcl_ibs_test::kCmuUnit, one_side);
+  for (unsigned seed = 1; seed <= 6; ++seed)
+    EXPECT_EQ(right.generate(InteractionClass::Kick, seed).contacts.front().joint, "RightFoot");
 }
 
 } // namespace

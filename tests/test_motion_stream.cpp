@@ -111,6 +111,49 @@ TEST(MotionIBSStream, UnrefinedFramesAreTheFromScratchIBS) {
   EXPECT_EQ(stream.current().frame, kFrames[6]);
 }
 
+// A frame's diagram made from a guess of the body samples that face the cube (MotionIBS::compute
+// with a guess, what the stream reuses): whatever the guess -- the frame's own sources, another
+// frame's, a single sample on the left foot -- the body-cube ridges are those of the whole
+// cloud's diagram (the same engine, so the same areas to round-off), and V^r is the same.
+TEST(MotionIBSStream, CulledDiagramsGiveTheWholeCloudsIBS) {
+  MotionIBSParameters plain;
+  plain.ibs.max_refinement_rounds = 0;
+  plain.ibs.engine = VoronoiEngine::CGAL;
+  plain.shape_samples = 0;
+  const auto ibs = std::make_shared<const MotionIBS>(heldCube(), body(), plain);
+  const std::size_t body_count = body()->samples().size();
+  const FrameIBS other = ibs->compute(1800);
+  std::uint32_t foot = 0;
+  while (body()->regionName(2, body()->samples()[foot].region[2]).find("left foot") ==
+         std::string::npos)
+    ++foot;
+  for (const std::size_t f : {std::size_t(0), std::size_t(900), std::size_t(2700)}) {
+    JointFrames frames;
+    jointFrames(heldCube()->motion, f, heldCube()->pose, frames);
+    const FrameIBS whole = ibs->compute(frames, f);
+    EXPECT_EQ(whole.body_sites, body_count);
+    const auto wr = ridges(whole);
+    const std::vector<std::uint32_t> guesses[] = {whole.body_sources, other.body_sources, {foot}};
+    for (const auto& guess : guesses) {
+      const FrameIBS culled = ibs->compute(frames, f, guess);
+      const auto cr = ridges(culled);
+      ASSERT_EQ(cr.size(), wr.size()) << "frame " << f;
+      for (const auto& [pair, area] : wr) {
+        const auto it = cr.find(pair);
+        ASSERT_NE(it, cr.end()) << "frame " << f << ": ridge " << pair.first << "-" << pair.second;
+        EXPECT_NEAR(it->second, area, 1e-4f * area + 1e-9f) << "frame " << f;
+      }
+      EXPECT_LT(multiresolutionDistance(culled.V, whole.V), 1e-3) << "frame " << f;
+      EXPECT_EQ(bodyBetti(culled), bodyBetti(whole)) << "frame " << f;
+      EXPECT_EQ(culled.body_sources, whole.body_sources) << "frame " << f;
+      EXPECT_EQ(culled.samples->size(), whole.samples->size());
+      EXPECT_LT(culled.body_sites, body_count) << "frame " << f; // it left samples out
+    }
+    // The frame's own sources are a guess the check accepts at once.
+    EXPECT_EQ(ibs->compute(frames, f, whole.body_sources).diagrams, 1u) << "frame " << f;
+  }
+}
+
 TEST(MotionIBSStream, RefinedFramesMatchFromScratch) {
   // Refinement adds samples at offending IBS vertices, taken in order of their excess; the two
   // engines' circumcentres differ in the last bits, so near-ties can be taken in another order

@@ -16,10 +16,11 @@ struct ClassName {
   const char* name;
 };
 constexpr ClassName kNames[] = {
-    {InteractionClass::PickUp, "pick_up"},   {InteractionClass::PutDown, "put_down"},
-    {InteractionClass::Carry, "carry"},      {InteractionClass::SitDown, "sit_down"},
-    {InteractionClass::StandUp, "stand_up"}, {InteractionClass::Kick, "kick"},
-    {InteractionClass::Lean, "lean"},        {InteractionClass::Swing, "swing"}};
+    {InteractionClass::PickUp, "pick_up"},    {InteractionClass::PutDown, "put_down"},
+    {InteractionClass::Carry, "carry"},       {InteractionClass::SitDown, "sit_down"},
+    {InteractionClass::StandUp, "stand_up"},  {InteractionClass::Kick, "kick"},
+    {InteractionClass::Lean, "lean"},         {InteractionClass::Swing, "swing"},
+    {InteractionClass::StepOver, "step_over"}};
 
 /** s(u) = 10u^3 - 15u^4 + 6u^5: minimum jerk from rest to rest. */
 float minimumJerk(float u) {
@@ -99,6 +100,10 @@ InteractionClipGenerator::InteractionClipGenerator(const Skeleton& skeleton, flo
   if (!(params.hand_clearance >= 0.f && params.hand_clearance < 0.2f) ||
       !(params.sole >= 0.f && params.sole < 0.2f))
     throw std::invalid_argument("interaction clips: hand_clearance and sole must be in [0, 0.2)");
+  if (!(params.mirror_share >= 0.f && params.mirror_share <= 1.f) ||
+      !(params.sideways_share >= 0.f && params.sideways_share <= 1.f))
+    throw std::invalid_argument("interaction clips: mirror_share and sideways_share must be in "
+                                "[0, 1]");
   if (params.classes.empty())
     throw std::invalid_argument("interaction clips: no class to generate");
   // Checks the joints (throws naming the first missing one).
@@ -135,6 +140,8 @@ GeneratedClip InteractionClipGenerator::generate(InteractionClass label, unsigne
   }
   const detail::Rig rig(skeleton, params_.unit, params_.sole);
   detail::Script script = detail::makeScript(label, rig, rng, tempo, params_);
+  if (detail::uniform(rng, 0.f, 1.f) < params_.mirror_share)
+    detail::mirror(script);
 
   // Key times on the frame grid, so a key (a kick's contact) is a frame.
   const double dt = 1.0 / params_.frame_rate;
@@ -216,9 +223,10 @@ GeneratedClip InteractionClipGenerator::generate(InteractionClass label, unsigne
                                   : f == key_frame[segment - 1] && a.kick ? &a
                                                                           : nullptr;
     if (kick)
-      clip.contacts.push_back({f, skeleton.joints[rig.foot[1]].name, kick->kick_object,
-                               object_pose[kick->kick_object].inverse() * state.ankle_target[1],
-                               state.ankle_residual[1]});
+      clip.contacts.push_back(
+          {f, skeleton.joints[rig.foot[kick->kick_side]].name, kick->kick_object,
+           object_pose[kick->kick_object].inverse() * state.ankle_target[kick->kick_side],
+           state.ankle_residual[kick->kick_side]});
   }
   return clip;
 }

@@ -30,8 +30,10 @@ struct KeyPose {
   /** Ankle (Foot joint) targets, left then right (character coordinates). */
   std::array<Eigen::Vector3f, 2> ankle{{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()}};
   std::array<WristAnchor, 2> wrist;
-  /** Set for a key whose right ankle target is a kick's contact with object kick_object. */
+  /** Set for a key whose ankle target of side kick_side (0 left, 1 right) is a kick's contact
+   * with object kick_object. */
   bool kick = false;
+  int kick_side = 1;
   std::size_t kick_object = 0;
 };
 
@@ -111,6 +113,11 @@ float uniform(std::mt19937& rng, float lo, float hi);
  * (a skeleton too far from CMU's). */
 Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, float tempo,
                   const InteractionClipParameters& params);
+
+/** The script done by the other side of the body: mirrored in the character's sagittal plane
+ * (y -> -y), left and right limbs swapped, an object attached to a joint moved to the joint of
+ * the other side. The scripts' objects are symmetric in their own y, so only their poses move. */
+void mirror(Script& script);
 
 } // namespace detail
 } // namespace ibs

@@ -8,6 +8,7 @@
 #include <pcl/ibs/primitives.h>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace pcl {
@@ -209,6 +210,34 @@ Script pickUpOrPutDown(const Rig& rig, std::mt19937& rng, const Timing& time,
   return s;
 }
 
+/** A walk forward (+x) from \a k: \a steps steps of \a step metres, the first with foot
+ * \a swing, the last closing the feet; each half step a key (the swing foot at mid-step, lifted
+ * by a height drawn from [lift_min, lift_max]; then landed), appended by \a add(key, duration).
+ * \a k ends as the last key. */
+void walk(std::mt19937& rng, const Timing& time, KeyPose& k, float step, int steps, int swing,
+          float lift_min, float lift_max, const std::function<void(const KeyPose&, double)>& add) {
+  std::array<float, 2> foot{{k.ankle[0].x(), k.ankle[1].x()}};
+  for (int i = 0; i < steps; ++i, swing = 1 - swing) {
+    const float from = foot[swing];
+    const float to = i + 1 == steps ? foot[1 - swing] : foot[1 - swing] + step;
+    const double half_step = time(0.28);
+    KeyPose mid = k;
+    mid.ankle[swing].x() = 0.5f * (from + to);
+    mid.ankle[swing].z() += uniform(rng, lift_min, lift_max);
+    mid.root.x() = 0.5f * (0.5f * (from + foot[1 - swing]) + 0.5f * (to + foot[1 - swing]));
+    mid.root.z() += 0.01f;
+    add(mid, half_step);
+    foot[swing] = to;
+    k.ankle[swing].x() = to;
+    k.root.x() = 0.5f * (foot[0] + foot[1]);
+    add(k, half_step);
+  }
+}
+
+float stepLength(const Rig& rig, std::mt19937& rng) {
+  return uniform(rng, 0.28f, 0.42f) * rig.leg_length / 0.82f;
+}
+
 Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
              const InteractionClipParameters& params) {
   const Eigen::Vector3f half(uniform(rng, 0.125f, 0.2f), uniform(rng, 0.14f, 0.2f),
@@ -218,10 +247,9 @@ Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
       holdingAtChest(rig, rng, half, boxGrasp(half, params.hand_clearance), at_chest);
   Script s;
   s.objects.push_back(boxObject(half));
-  const float step = uniform(rng, 0.28f, 0.42f) * rig.leg_length / 0.82f;
+  const float step = stepLength(rig, rng);
   const int steps = 3 + static_cast<int>(rng() % 3);
-  int swing = static_cast<int>(rng() % 2);
-  std::array<float, 2> foot{{rig.standingAnkle(0).x(), rig.standingAnkle(1).x()}};
+  const int swing = static_cast<int>(rng() % 2);
   std::vector<Eigen::Isometry3f> poses;
   const auto add = [&](KeyPose k, double duration) {
     k.duration = duration;
@@ -232,27 +260,65 @@ Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
   };
   add(hold, 0.0);
   KeyPose k = hold;
-  for (int i = 0; i < steps; ++i, swing = 1 - swing) {
-    const float from = foot[swing];
-    const float to = i + 1 == steps ? foot[1 - swing] : foot[1 - swing] + step;
-    const double half_step = time(0.28);
-    KeyPose mid = k;
-    mid.ankle[swing].x() = 0.5f * (from + to);
-    mid.ankle[swing].z() += uniform(rng, 0.06f, 0.1f);
-    mid.root.x() = 0.5f * (0.5f * (from + foot[1 - swing]) + 0.5f * (to + foot[1 - swing]));
-    mid.root.z() += 0.01f;
-    add(mid, half_step);
-    foot[swing] = to;
-    k.ankle[swing].x() = to;
-    k.root.x() = 0.5f * (foot[0] + foot[1]);
-    add(k, half_step);
-  }
+  walk(rng, time, k, step, steps, swing, 0.06f, 0.1f, add);
   add(k, time(0.3));
   keyObject(s.objects[0], s.keys, poses);
   return s;
 }
 
-Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time, bool sit) {
+/** Distance in the floor plane from a point to a hoop's rim (a circle of \a radius). */
+float toRim(const Eigen::Vector3f& p, const Eigen::Vector3f& centre, float radius) {
+  return std::abs((p - centre).head<2>().norm() - radius);
+}
+
+/** Stepping over a hula hoop lying on the floor (thesis 5.5.3's "stepping over an object", 27
+ * clips, hoops most of them): a walk across it, the swing foot lifted high; the hoop's place
+ * is drawn so no foot lands on the rim. */
+Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
+  const float radius = uniform(rng, 0.35f, 0.5f), tube = uniform(rng, 0.01f, 0.02f);
+  ScriptObject hoop;
+  hoop.object.name = "hoop";
+  hoop.object.mesh =
+      primitives::makeTorus(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), radius, tube, 48, 8);
+  hoop.object.placement = GeneratedObject::Placement::Fixed;
+  const float toes = rig.standingAnkle(0).x() + rig.toe_tip[0].x();
+  const float heel = 0.08f; // behind the ankle
+  for (int attempt = 0; attempt < kTries; ++attempt) {
+    const float step = stepLength(rig, rng);
+    const int swing = static_cast<int>(rng() % 2);
+    const float near = toes + uniform(rng, 0.1f, 0.3f);
+    const Eigen::Vector3f centre(near + radius, uniform(rng, -0.08f, 0.08f), tube);
+    // Enough steps to be past the far rim with both feet.
+    const int steps = 2 + static_cast<int>(std::ceil((near + 2.f * radius + 0.25f) / step));
+    Script s;
+    const auto add = [&](KeyPose k, double duration) {
+      k.duration = duration;
+      s.keys.push_back(k);
+    };
+    KeyPose k = standing(rig);
+    add(k, 0.0);
+    walk(rng, time, k, step, steps, swing, 0.14f, 0.22f, add);
+    add(k, time(0.3));
+    bool clear = true;
+    for (const KeyPose& key : s.keys)
+      for (int side = 0; side < 2 && clear; ++side) {
+        const Eigen::Vector3f& a = key.ankle[side];
+        if (a.z() > rig.ankle_height + 0.05f)
+          continue; // in the air
+        for (const float dx : {-heel, 0.f, rig.toe_tip[side].x()})
+          clear = clear && toRim(a + Eigen::Vector3f(dx, 0.f, 0.f), centre, radius) > tube + 0.06f;
+      }
+    if (!clear)
+      continue;
+    hoop.keys.push_back({0.0, placed(centre)});
+    s.objects.push_back(hoop);
+    return s;
+  }
+  throw std::runtime_error("interaction clips: no hoop placement clear of the feet");
+}
+
+Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
+                  const InteractionClipParameters& params, bool sit) {
   const float seat = uniform(rng, 0.40f, 0.48f), depth = uniform(rng, 0.40f, 0.48f),
               width = uniform(rng, 0.42f, 0.5f), back = uniform(rng, 0.35f, 0.5f);
   const float t = 0.04f, hd = 0.5f * depth, hw = 0.5f * width;
@@ -268,18 +334,28 @@ Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time, bool si
   chair.object.name = "chair";
   chair.object.mesh = primitives::merge(parts);
   chair.object.placement = GeneratedObject::Placement::Fixed;
-  // Behind the heels, facing the way the character faces.
+  // Behind the heels, facing the way the character faces, or turned by 75-90 degrees either
+  // way: people sit sideways on a chair, its back at their side (the thesis's chair clips are
+  // sitting down in more than one way).
+  const bool sideways = uniform(rng, 0.f, 1.f) < params.sideways_share;
+  const float yaw = sideways ? (rng() % 2 ? 1.f : -1.f) * uniform(rng, 1.31f, 1.571f) : 0.f;
   const float front = rig.standingAnkle(0).x() - uniform(rng, 0.06f, 0.12f);
-  const Eigen::Isometry3f pose =
-      placed(Eigen::Vector3f(front - hd, uniform(rng, -0.02f, 0.02f), 0.f));
+  // The seat's front edge at `front`; sideways, the back 26 cm or more beside the root.
+  const float side = sideways ? (yaw > 0.f ? 1.f : -1.f) * std::max(0.f, 0.26f - hd) : 0.f;
+  Eigen::Isometry3f pose = placed(
+      Eigen::Vector3f(front - (sideways ? hw : hd), side + uniform(rng, -0.02f, 0.02f), 0.f));
+  pose.linear() = Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()).toRotationMatrix();
   chair.keys.push_back({0.0, pose});
 
   KeyPose lowering = standing(rig);
   lowering.root = Eigen::Vector3f(front - 0.05f, 0.f, rig.stand_height - uniform(rng, 0.2f, 0.28f));
   lowering.bend = uniform(rng, 0.45f, 0.65f);
   KeyPose seated = standing(rig);
-  seated.root = Eigen::Vector3f(pose.translation().x() - hd + t + uniform(rng, 0.13f, 0.17f), 0.f,
-                                seat + 0.08f - rig.hip[0].z() + uniform(rng, 0.f, 0.02f));
+  // Against the back, or across the middle of the seat when sideways.
+  const float seated_x = sideways ? pose.translation().x() - uniform(rng, 0.02f, 0.06f)
+                                  : pose.translation().x() - hd + t + uniform(rng, 0.13f, 0.17f);
+  seated.root =
+      Eigen::Vector3f(seated_x, 0.f, seat + 0.08f - rig.hip[0].z() + uniform(rng, 0.f, 0.02f));
   seated.bend = -uniform(rng, 0.05f, 0.2f);
   seated.ankle[0].x() += uniform(rng, 0.f, 0.1f);
   seated.ankle[1].x() += uniform(rng, 0.f, 0.1f);
@@ -437,6 +513,42 @@ Script swing(const Rig& rig, std::mt19937& rng, const Timing& time) {
 
 } // namespace
 
+void mirror(Script& script) {
+  // Character axes: x forward, y left, z up; a joint's own axes are the file's in the rest pose,
+  // where x is the body's left.
+  const Eigen::Matrix3f m = Eigen::Vector3f(1.f, -1.f, 1.f).asDiagonal();
+  const Eigen::Matrix3f mx = Eigen::Vector3f(-1.f, 1.f, 1.f).asDiagonal();
+  const auto reflect = [](const Eigen::Isometry3f& pose, const Eigen::Matrix3f& r) {
+    Eigen::Isometry3f out = Eigen::Isometry3f::Identity();
+    out.linear() = r * pose.linear() * r;
+    out.translation() = r * pose.translation();
+    return out;
+  };
+  for (KeyPose& k : script.keys) {
+    k.root = m * k.root;
+    k.twist = -k.twist;
+    std::swap(k.ankle[0], k.ankle[1]);
+    std::swap(k.wrist[0], k.wrist[1]);
+    for (int side = 0; side < 2; ++side) {
+      k.ankle[side] = m * k.ankle[side];
+      k.wrist[side].point = m * k.wrist[side].point; // shoulder or object axes, both mirrored
+    }
+    k.kick_side = 1 - k.kick_side;
+  }
+  for (ScriptObject& o : script.objects) {
+    for (ObjectKey& key : o.keys)
+      key.pose = reflect(key.pose, m);
+    if (o.object.placement != GeneratedObject::Placement::Attached)
+      continue;
+    std::string& joint = o.object.joint;
+    if (joint.rfind("Right", 0) == 0)
+      joint = "Left" + joint.substr(5);
+    else if (joint.rfind("Left", 0) == 0)
+      joint = "Right" + joint.substr(4);
+    o.object.transform = reflect(o.object.transform, mx);
+  }
+}
+
 Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, float tempo,
                   const InteractionClipParameters& params) {
   const Timing time{rng, tempo};
@@ -448,15 +560,17 @@ Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, flo
   case InteractionClass::Carry:
     return carry(rig, rng, time, params);
   case InteractionClass::SitDown:
-    return sitOrStand(rig, rng, time, true);
+    return sitOrStand(rig, rng, time, params, true);
   case InteractionClass::StandUp:
-    return sitOrStand(rig, rng, time, false);
+    return sitOrStand(rig, rng, time, params, false);
   case InteractionClass::Kick:
     return kick(rig, rng, time);
   case InteractionClass::Lean:
     return lean(rig, rng, time, params);
   case InteractionClass::Swing:
     return swing(rig, rng, time);
+  case InteractionClass::StepOver:
+    return stepOver(rig, rng, time);
   }
   throw std::invalid_argument("interaction clips: unknown class");
 }

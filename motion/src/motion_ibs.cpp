@@ -5,6 +5,8 @@
 #include <pcl/ibs/motion/motion_ibs.h>
 #include <pcl/ibs/object_surface.h>
 
+#include "culled_ibs.h"
+
 #include <pcl/common/io.h>
 #include <pcl/common/transforms.h>
 #include <pcl/conversions.h>
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -47,6 +50,37 @@ ObjectSurface::ConstPtr posedSurface(const ClipObject& object, const Eigen::Isom
   pcl::PointCloud<pcl::PointXYZ> points;
   pcl::transformPointCloud(*object.cloud, points, pose.matrix());
   return ObjectSurface::fromPoints(points);
+}
+
+/** Per body sample, its nearest samples on the same bone (joint coordinates, so they stay its
+ * neighbours in every frame). */
+std::vector<std::vector<std::uint32_t>> boneNeighbours(const BodyModel& body) {
+  constexpr int kNeighbours = 6;
+  const std::vector<BodySample>& all = body.samples();
+  std::map<int, std::vector<std::uint32_t>> by_joint;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    by_joint[all[i].joint].push_back(static_cast<std::uint32_t>(i));
+  std::vector<std::vector<std::uint32_t>> out(all.size());
+  for (const auto& [joint, members] : by_joint) {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+    for (const std::uint32_t i : members) {
+      pcl::PointXYZ p;
+      p.getVector3fMap() = all[i].position;
+      cloud->push_back(p);
+    }
+    const int k = std::min<int>(kNeighbours + 1, static_cast<int>(members.size()));
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud(cloud);
+    pcl::Indices nn;
+    std::vector<float> d2;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      tree.nearestKSearch((*cloud)[m], k, nn, d2);
+      for (const auto n : nn)
+        if (members[n] != members[m])
+          out[members[m]].push_back(members[n]);
+    }
+  }
+  return out;
 }
 
 } // namespace
@@ -99,6 +133,7 @@ MotionIBS::MotionIBS(std::shared_ptr<const Clip> clip, BodyModel::ConstPtr body,
                                   "' gives no sample (an empty or flat mesh?)");
     object_samples_.push_back(samples);
   }
+  body_neighbours_ = boneNeighbours(*body_);
 }
 
 FrameIBS MotionIBS::compute(std::size_t frame) const {
@@ -108,6 +143,11 @@ FrameIBS MotionIBS::compute(std::size_t frame) const {
 }
 
 FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame) const {
+  return compute(frames, object_frame, {});
+}
+
+FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame,
+                            const std::vector<std::uint32_t>& guess) const {
   FrameIBS out;
   out.frame = object_frame;
   const std::size_t body_count = body_->samples().size();
@@ -128,37 +168,54 @@ FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame)
                 *samples);
   }
 
-  InteractionBisectorSurface<pcl::PointXYZL> surface;
-  surface.setParameters(params_.ibs);
-  surface.setInputCloud(samples);
+  std::shared_ptr<const IBSMesh> ibs;
+  pcl::Indices input; // per IBS sample, its index in samples (-1: refinement placed it)
   pcl::PointCloud<pcl::PointNormal> reference;
-  if (params_.ibs.max_refinement_rounds > 0) {
-    ObjectSurfaces surfaces;
-    if (reference_) {
-      reference_->pose(frames, reference);
-      pcl::PointCloud<pcl::PointXYZ> points;
-      pcl::copyPointCloud(reference, points);
-      surfaces[kBodyLabel] = ObjectSurface::fromPoints(points);
+  out.body_sites = body_count;
+  if (!guess.empty() && params_.ibs.max_refinement_rounds == 0) {
+    detail::CulledIBS culled =
+        detail::culledIBS(*samples, body_count, kBodyLabel, body_neighbours_, guess, params_.ibs);
+    if (!culled.result.ok())
+      throw std::runtime_error("motion IBS: no IBS at frame " + std::to_string(object_frame) +
+                               " of '" + clip_->source + "': " + culled.result.error);
+    ibs = std::make_shared<const IBSMesh>(std::move(culled.result.mesh));
+    out.samples = samples;
+    input.resize(samples->size());
+    std::iota(input.begin(), input.end(), 0);
+    out.body_sites = culled.body_sites;
+    out.diagrams = culled.rounds;
+  } else {
+    InteractionBisectorSurface<pcl::PointXYZL> surface;
+    surface.setParameters(params_.ibs);
+    surface.setInputCloud(samples);
+    if (params_.ibs.max_refinement_rounds > 0) {
+      ObjectSurfaces surfaces;
+      if (reference_) {
+        reference_->pose(frames, reference);
+        pcl::PointCloud<pcl::PointXYZ> points;
+        pcl::copyPointCloud(reference, points);
+        surfaces[kBodyLabel] = ObjectSurface::fromPoints(points);
+      }
+      for (std::size_t i = 0; i < poses.size(); ++i)
+        surfaces[kBodyLabel + 1 + static_cast<std::uint32_t>(i)] =
+            posedSurface(clip_->objects[i], poses[i]);
+      surface.setObjectSurfaces(surfaces);
     }
-    for (std::size_t i = 0; i < poses.size(); ++i)
-      surfaces[kBodyLabel + 1 + static_cast<std::uint32_t>(i)] =
-          posedSurface(clip_->objects[i], poses[i]);
-    surface.setObjectSurfaces(surfaces);
+    pcl::PointCloud<pcl::PointXYZL> vertices;
+    std::vector<pcl::Vertices> polygons;
+    surface.reconstruct(vertices, polygons);
+    if (surface.getIBS().empty())
+      throw std::runtime_error("motion IBS: no IBS at frame " + std::to_string(object_frame) +
+                               " of '" + clip_->source + "': " + surface.getLastError());
+    ibs = std::make_shared<const IBSMesh>(surface.getIBS());
+    out.samples = surface.getSamples();
+    input = surface.getSampleInputIndices();
   }
-  pcl::PointCloud<pcl::PointXYZL> vertices;
-  std::vector<pcl::Vertices> polygons;
-  surface.reconstruct(vertices, polygons);
-  if (surface.getIBS().empty())
-    throw std::runtime_error("motion IBS: no IBS at frame " + std::to_string(object_frame) +
-                             " of '" + clip_->source + "': " + surface.getLastError());
-  const auto ibs = std::make_shared<const IBSMesh>(surface.getIBS());
   out.ibs = ibs;
-  out.samples = surface.getSamples();
 
   // Each IBS sample's body sample: itself if it is an input body sample; a point refinement
   // added on the body is a reference point (or moved off one), so it takes the regions of the
   // nearest reference point (of the nearest body sample without a reference).
-  const pcl::Indices& input = surface.getSampleInputIndices();
   const pcl::PointCloud<pcl::PointNormal>& dense = reference_ ? reference : body;
   const std::vector<BodySample>& dense_samples =
       reference_ ? reference_->samples() : body_->samples();
@@ -204,6 +261,14 @@ FrameIBS MotionIBS::compute(const JointFrames& frames, std::size_t object_frame)
         out.V.level[level][polygon_region[t.polygon][level]] += t.weight;
     }
   }
+  for (const IBSPolygon& p : ibs->info) {
+    const int k = p.label_a == kBodyLabel && p.sample_a < input.size() ? input[p.sample_a] : -1;
+    if (k >= 0 && static_cast<std::size_t>(k) < body_count)
+      out.body_sources.push_back(static_cast<std::uint32_t>(k));
+  }
+  std::sort(out.body_sources.begin(), out.body_sources.end());
+  out.body_sources.erase(std::unique(out.body_sources.begin(), out.body_sources.end()),
+                         out.body_sources.end());
   if (params_.shape_samples > 0) {
     out.shape = Eigen::VectorXf::Constant(IBSShapeSignature250::descriptorSize(),
                                           std::numeric_limits<float>::quiet_NaN());

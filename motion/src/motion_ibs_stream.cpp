@@ -9,17 +9,19 @@ namespace ibs {
 MotionIBSStream::MotionIBSStream(std::shared_ptr<const Clip> clip, BodyModel::ConstPtr body,
                                  const MotionIBSStreamParameters& params)
     : ibs_(std::make_shared<const MotionIBS>(std::move(clip), std::move(body), params.ibs)) {
-  start(params.threads, params.queue);
+  start(params.threads, params.queue, params.reuse);
 }
 
-MotionIBSStream::MotionIBSStream(MotionIBS::ConstPtr ibs, unsigned threads, std::size_t queue)
+MotionIBSStream::MotionIBSStream(MotionIBS::ConstPtr ibs, unsigned threads, std::size_t queue,
+                                 bool reuse)
     : ibs_(std::move(ibs)) {
   if (!ibs_)
     throw std::invalid_argument("motion IBS stream: no MotionIBS");
-  start(threads, queue);
+  start(threads, queue, reuse);
 }
 
-void MotionIBSStream::start(unsigned threads, std::size_t queue) {
+void MotionIBSStream::start(unsigned threads, std::size_t queue, bool reuse) {
+  reuse_ = reuse;
   const unsigned n = effectiveThreads(threads);
   // At least one frame per worker in flight, else workers wait for the producer; more only
   // evens out frames of different cost.
@@ -58,14 +60,19 @@ void MotionIBSStream::work() {
         break;
       }
     job->taken = true;
+    const auto guess = reuse_ ? guess_ : nullptr;
     lock.unlock();
     try {
-      job->result = job->frames.empty() ? ibs_->compute(job->object_frame)
-                                        : ibs_->compute(job->frames, job->object_frame);
+      static const std::vector<std::uint32_t> kNone;
+      if (job->frames.empty())
+        jointFrames(ibs_->clip().motion, job->object_frame, ibs_->clip().pose, job->frames);
+      job->result = ibs_->compute(job->frames, job->object_frame, guess ? *guess : kNone);
     } catch (...) {
       job->error = std::current_exception();
     }
     lock.lock();
+    if (!job->error && reuse_) // the newest finished frame; any frame is a correct guess
+      guess_ = std::make_shared<const std::vector<std::uint32_t>>(job->result.body_sources);
     job->done = true;
     changed_.notify_all();
   }

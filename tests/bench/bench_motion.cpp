@@ -197,18 +197,23 @@ BENCHMARK(BM_Scratch)
     ->MeasureProcessCPUTime();
 
 /** The stream: consecutive frames pushed one by one, popped in order as they come, the queue
- * kept full across iterations. range(0): refinement rounds; range(1): worker threads. */
+ * kept full across iterations. range(0): refinement rounds; range(1): worker threads; range(2):
+ * 1 reuse (each frame's diagram from the body samples of the last frame's IBS, checked), 0 each
+ * frame on its own. */
 void BM_Stream(benchmark::State& state) {
   MotionIBSStream stream(motionIBS(static_cast<unsigned>(state.range(0)), VoronoiEngine::CGAL),
-                         static_cast<unsigned>(state.range(1)));
+                         static_cast<unsigned>(state.range(1)), 0, state.range(2) != 0);
   FrameIBS out;
-  std::size_t f = 0, polygons = 0, samples = 0, frames = 0;
+  std::size_t f = 0, polygons = 0, samples = 0, frames = 0, sites = 0, diagrams = 0, popped = 0;
   const std::size_t lag = 2 * stream.threads(); // the stream's queue
   for (auto _ : state)
     for (std::size_t k = 0; k < kBatch; ++k, ++frames) {
       if (stream.pending() >= lag && stream.pop(out)) {
         polygons += out.ibs->size();
         samples += out.samples->size();
+        sites += out.body_sites;
+        diagrams += out.diagrams;
+        ++popped;
       }
       stream.push(f);
       f = (f + 1) % ballClip()->motion.frameCount();
@@ -216,11 +221,14 @@ void BM_Stream(benchmark::State& state) {
   while (stream.pop(out)) { // after the timed loop: the frames still in flight
   }
   frameCounters(state, frames - lag, polygons, samples);
+  state.counters["body_sites"] = static_cast<double>(sites) / static_cast<double>(popped);
+  state.counters["diagrams"] = static_cast<double>(diagrams) / static_cast<double>(popped);
 }
 BENCHMARK(BM_Stream)
-    ->Args({0, 2})
-    ->Args({0, 1})
-    ->Args({8, 2})
+    ->Args({0, 2, 1})
+    ->Args({0, 2, 0})
+    ->Args({0, 1, 1})
+    ->Args({8, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(5)
@@ -308,8 +316,9 @@ public:
       const std::string five = "/iterations:1/repeats:5";
       const Result* qhull = find("BM_Scratch" + tail + "/0" + five);
       const Result* cgal = find("BM_Scratch" + tail + "/1" + five);
-      const Result* s1 = find("BM_Stream" + tail + "/1" + five);
-      const Result* s2 = find("BM_Stream" + tail + "/2" + five);
+      const Result* s2r = find("BM_Stream" + tail + "/2/1" + five);
+      const Result* s2 = find("BM_Stream" + tail + "/2/0" + five);
+      const Result* s1r = find("BM_Stream" + tail + "/1/1" + five);
       if (!qhull)
         continue;
       const auto [qw, qc] = perFrame(qhull, kBatch);
@@ -320,14 +329,22 @@ public:
         std::printf("; CGAL one by one %.1f ms wall, %.1f ms CPU (x%.1f CPU)", cw, cc, qc / cc);
       }
       std::printf("\n");
-      for (const Result* s : {s1, s2}) {
+      const std::pair<const Result*, const char*> streams[] = {
+          {s2, "2 workers, each frame on its own"},
+          {s2r, "2 workers, reusing the last frame's body samples"},
+          {s1r, "1 worker, reusing"}};
+      for (const auto& [s, what] : streams) {
         if (!s)
           continue;
         const auto [sw, sc] = perFrame(s, kBatch);
-        std::printf("  stream, %d worker(s): %.1f ms wall, %.1f ms CPU a frame = %.1f fps "
-                    "(x%.1f the from-scratch fps; on 2 idle cores: %.0f fps)\n",
-                    s == s1 ? 1 : 2, sw, sc, 1000.0 / sw, qw / sw,
-                    std::min(2.0, s == s1 ? 1.0 : 2.0) * 1000.0 / sc);
+        std::printf("  stream, %s: %.1f ms wall, %.1f ms CPU a frame = %.1f fps (x%.1f the "
+                    "from-scratch fps; CPU-bound on 2 idle cores: %.0f fps)",
+                    what, sw, sc, 1000.0 / sw, qw / sw, (s == s1r ? 1.0 : 2.0) * 1000.0 / sc);
+        if (s->counters.count("body_sites"))
+          std::printf("; %.0f body samples a diagram, %.2f diagrams a frame",
+                      static_cast<double>(s->counters.at("body_sites")),
+                      static_cast<double>(s->counters.at("diagrams")));
+        std::printf("\n");
       }
     }
     const std::string one = "/iterations:1/repeats:1";

@@ -3,8 +3,8 @@
  * \file interaction_clip_generator.h
  * Seeded interaction clips on a CMU skeleton (issue 19, item 5), standing in for the Edinburgh
  * Interaction Database the thesis evaluates on (ch. 5.5): a character picks up or puts down a
- * box, carries one, sits on a chair or stands up from it, kicks a ball, leans on a table or
- * swings a stick.
+ * box, carries one, sits on a chair or stands up from it, kicks a ball, leans on a table,
+ * swings a stick or steps over a hoop lying on the floor.
  *
  * A clip is a script of key poses (the root's place, a spine bend and twist, where each ankle and
  * wrist goes) joined by minimum-jerk curves; each frame is posed from the rest pose by the root
@@ -33,9 +33,20 @@ namespace pcl {
 namespace ibs {
 
 /** The interaction classes the generator knows (thesis 5.5.1's, those with one object). */
-enum class InteractionClass { PickUp, PutDown, Carry, SitDown, StandUp, Kick, Lean, Swing };
+enum class InteractionClass {
+  PickUp,
+  PutDown,
+  Carry,
+  SitDown,
+  StandUp,
+  Kick,
+  Lean,
+  Swing,
+  StepOver
+};
 
-/** "pick_up", "put_down", "carry", "sit_down", "stand_up", "kick", "lean", "swing". */
+/** "pick_up", "put_down", "carry", "sit_down", "stand_up", "kick", "lean", "swing",
+ * "step_over". */
 const char* interactionClassName(InteractionClass c);
 /** The class of a name of interactionClassName. \throws std::invalid_argument naming them. */
 InteractionClass parseInteractionClass(const std::string& name);
@@ -63,6 +74,14 @@ struct InteractionClipParameters {
   float hand_clearance = 0.04f;
   /** Height of the toes' End Sites above the floor when standing (the toe capsule's radius). */
   float sole = 0.03f;
+  /** The share of clips done by the other side of the body (mirrored: the left foot kicks, the
+   * left hand swings). Actors of a capture database are not all right-handed or right-footed,
+   * and one actor takes either hand or foot (the Edinburgh Interaction Database the thesis
+   * uses has several actors per interaction); 0 gives every clip its script's side. */
+  float mirror_share = 0.5f;
+  /** The share of sit-down and stand-up clips on a chair turned by 75-90 degrees (sitting
+   * sideways, the back at one's side). */
+  float sideways_share = 0.4f;
 };
 
 /** An object of a generated clip, in metres, world z up. */

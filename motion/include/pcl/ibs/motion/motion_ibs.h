@@ -79,6 +79,13 @@ struct FrameIBS {
   /** The body IBS's shape descriptor (IBSShapeSignature250: 125 means, 125 stds); empty if
    * shape_samples is 0, NaN if the IBS could not be described. */
   Eigen::VectorXf shape;
+  /** The body samples (BodyModel::samples() indices) whose Voronoi cells generate the body's IBS
+   * polygons, ascending: what the next frame of a stream starts its diagram from. */
+  std::vector<std::uint32_t> body_sources;
+  /** Body samples in the Voronoi diagram the IBS came from (all of them unless a guess was
+   * given), and the diagrams made (more than 1: the guess missed some, see compute). */
+  std::size_t body_sites = 0;
+  unsigned diagrams = 1;
 };
 
 /** Computes FrameIBS for frames of one clip; the body and object samples are placed once. */
@@ -99,6 +106,14 @@ public:
   /** The same for joint frames not in the clip (a pose of one's own); \a object_frame places
    * tracked objects. */
   FrameIBS compute(const JointFrames& frames, std::size_t object_frame) const;
+  /** The same, unrefined, from the Voronoi diagram of the objects' samples and only the body
+   * samples that can generate the body-object IBS, starting from \a guess (another frame's
+   * body_sources, with their neighbours on the bone) and adding left-out samples until none of
+   * them is nearer than the sites to an IBS vertex or inside an object's cell: the same IBS
+   * polygons, in the whole cloud's numbering (motion/src/culled_ibs.h says what is and is not
+   * checked). With refinement, or an empty guess, it is compute(frames, object_frame). */
+  FrameIBS compute(const JointFrames& frames, std::size_t object_frame,
+                   const std::vector<std::uint32_t>& guess) const;
 
   /** POS+OBJ (thesis 5.5.2): every joint's position, then every object's centre (the centroid
    * of its samples), in the root joint's frame: 3 (joints + objects) numbers. */
@@ -107,6 +122,7 @@ public:
   Eigen::VectorXf posObj(std::size_t frame) const;
 
   const BodyModel& body() const { return *body_; }
+  const Clip& clip() const { return *clip_; }
   /** Object i's samples in its own frame. */
   const pcl::PointCloud<pcl::PointXYZ>& objectSamples(std::size_t i) const {
     return *object_samples_.at(i);
@@ -118,6 +134,8 @@ private:
   std::unique_ptr<BodyModel> reference_;
   MotionIBSParameters params_;
   std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> object_samples_;
+  /** Per body sample, the nearest samples on its bone (what a culled diagram adds with it). */
+  std::vector<std::vector<std::uint32_t>> body_neighbours_;
 };
 
 struct MultiDistanceParameters {

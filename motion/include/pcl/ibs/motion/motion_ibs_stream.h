@@ -12,8 +12,12 @@
  *   order they were pushed: the throughput of the cores, one frame of latency per worker;
  * - what does not change between frames is made once (MotionIBS: the objects' samples in their
  *   own frames, the body samples in bone coordinates, the dense reference body).
- * Each frame's result is exactly MotionIBS::compute's for the stream's parameters: nothing is
- * carried from one frame to the next that could make a frame differ from its from-scratch IBS.
+ * - unrefined, what changes little between frames is which body samples face the objects: a
+ *   frame's Voronoi diagram is made of the objects' samples and the body samples that generated
+ *   the last computed frame's IBS (with their neighbours on the bone), checked and grown until
+ *   no left-out sample could generate a polygon (MotionIBS::compute with a guess; `reuse`).
+ * What is carried from one frame to the next is only that guess: each frame's IBS polygons are
+ * those of MotionIBS::compute from scratch (the check in motion/src/culled_ibs.h).
  * Memory is bounded by the queue (frames in flight) plus the results not yet popped, not by
  * the frames streamed.
  */
@@ -38,6 +42,8 @@ struct MotionIBSStreamParameters {
   /** Frames pushed and not yet computed at most; push waits beyond it (0: 2 x the workers).
    * Computed frames wait until popped: memory is bounded when the caller pops as it pushes. */
   std::size_t queue = 0;
+  /** Unrefined: start each frame's diagram from the last computed frame's body_sources. */
+  bool reuse = true;
   MotionIBSStreamParameters() { ibs.ibs.engine = VoronoiEngine::CGAL; }
 };
 
@@ -51,7 +57,8 @@ public:
   MotionIBSStream(std::shared_ptr<const Clip> clip, BodyModel::ConstPtr body,
                   const MotionIBSStreamParameters& params = {});
   /** A stream over an existing MotionIBS (its parameters, its engine). */
-  explicit MotionIBSStream(MotionIBS::ConstPtr ibs, unsigned threads = 0, std::size_t queue = 0);
+  explicit MotionIBSStream(MotionIBS::ConstPtr ibs, unsigned threads = 0, std::size_t queue = 0,
+                           bool reuse = true);
   /** Waits for the frames in flight and stops the workers. */
   ~MotionIBSStream();
   MotionIBSStream(const MotionIBSStream&) = delete;
@@ -79,7 +86,7 @@ private:
     FrameIBS result;
     std::exception_ptr error;
   };
-  void start(unsigned threads, std::size_t queue);
+  void start(unsigned threads, std::size_t queue, bool reuse);
   void work();
 
   MotionIBS::ConstPtr ibs_;
@@ -88,6 +95,9 @@ private:
   std::condition_variable changed_;
   std::deque<std::shared_ptr<Job>> jobs_; // in push order; the front is popped next
   bool stopping_ = false;
+  bool reuse_ = true;
+  /** The last computed frame's body_sources (the next frame's guess). */
+  std::shared_ptr<const std::vector<std::uint32_t>> guess_;
   std::vector<std::thread> workers_;
   FrameIBS current_;
 };
