@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # Character-object interaction retrieval (thesis 5.5) end to end on generated clips: generate
-# (pcl_ibs motion generate: 8 classes on CMU 01_01's skeleton) -> describe (every clip's frames,
+# (pcl_ibs motion generate: 9 classes on CMU 01_01's skeleton) -> describe (every clip's frames,
 # keyframes; cached in clips/descriptions) -> report (similarity matrices, precision-recall per
 # class, mAP with a 95 % bootstrap interval for MULTI+PFH, PFH, POS+OBJ and MULTI), and one frame
 # of the first clip rendered (fig. 5.8). The measures never read the classes; only the report does.
-#   scripts/motion.sh                   # seed 2027 (never looked at while developing), 48 clips
-#   SEED=101 scripts/motion.sh          # the development seed
+#   scripts/motion.sh                   # seed 4049 (never looked at while developing), 54 clips
+#   SEED=101 scripts/motion.sh          # a development seed (101 and 102 were used)
 # Results land in out/motion_seedS/. About 5-15 minutes on 2 loaded cores.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-2027}"
-COUNT="${COUNT:-48}"
+SEED="${SEED:-4049}"
+COUNT="${COUNT:-54}"
 RUN="$OUT/motion_seed$SEED"
 mkdir -p "$RUN"
 

@@ -194,7 +194,10 @@ TEST(InteractionClips, IBSWeightWhereTheClassSays) {
   pcl_ibs_test::ScratchDir dir("weights");
   // Holding the box at the chest (the last frame of a pick-up): the upper body makes nearly all
   // of it, each arm a real share (both hands hold it); the lower body little.
-  const GeneratedClip pick = gen.generate(InteractionClass::PickUp, 3);
+  InteractionClipParameters chest;
+  chest.low_hold_share = 0.f;
+  const GeneratedClip pick = InteractionClipGenerator(cmuSkeleton(), pcl_ibs_test::kCmuUnit, chest)
+                                 .generate(InteractionClass::PickUp, 3);
   auto v = levelTwo(pick, pick.motion.frameCount() - 1, dir.path().string());
   EXPECT_GT(v["left arm"] + v["right arm"] + v["torso"], 0.8);
   EXPECT_GT(v["left arm"], 0.1);

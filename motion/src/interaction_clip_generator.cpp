@@ -101,9 +101,10 @@ InteractionClipGenerator::InteractionClipGenerator(const Skeleton& skeleton, flo
       !(params.sole >= 0.f && params.sole < 0.2f))
     throw std::invalid_argument("interaction clips: hand_clearance and sole must be in [0, 0.2)");
   if (!(params.mirror_share >= 0.f && params.mirror_share <= 1.f) ||
-      !(params.sideways_share >= 0.f && params.sideways_share <= 1.f))
-    throw std::invalid_argument("interaction clips: mirror_share and sideways_share must be in "
-                                "[0, 1]");
+      !(params.sideways_share >= 0.f && params.sideways_share <= 1.f) ||
+      !(params.low_hold_share >= 0.f && params.low_hold_share <= 1.f))
+    throw std::invalid_argument("interaction clips: mirror_share, sideways_share and "
+                                "low_hold_share must be in [0, 1]");
   if (params.classes.empty())
     throw std::invalid_argument("interaction clips: no class to generate");
   // Checks the joints (throws naming the first missing one).
@@ -115,6 +116,21 @@ GeneratedClip InteractionClipGenerator::generate(std::size_t index) const {
 }
 
 GeneratedClip InteractionClipGenerator::generate(InteractionClass label, unsigned seed) const {
+  // A body whose draws leave a placement out of its reach (a short character and a high table,
+  // say) is drawn again from a seed derived from this one, so a clip still depends on its seed
+  // alone.
+  constexpr unsigned kAttempts = 8;
+  for (unsigned attempt = 0;; ++attempt) {
+    try {
+      return generateOnce(label, attempt == 0 ? seed : clipSeed(seed, attempt));
+    } catch (const std::runtime_error&) {
+      if (attempt + 1 == kAttempts)
+        throw;
+    }
+  }
+}
+
+GeneratedClip InteractionClipGenerator::generateOnce(InteractionClass label, unsigned seed) const {
   std::mt19937 rng(seed);
   GeneratedClip clip;
   clip.label = label;

@@ -110,17 +110,23 @@ struct BoxLift {
   KeyPose crouch, stand_hold;
 };
 
-KeyPose holdingAtChest(const Rig& rig, std::mt19937& rng, const Eigen::Vector3f& half,
-                       const std::array<Eigen::Vector3f, 2>& grasp, Eigen::Isometry3f& at_chest) {
+/** Holding a box in front with both hands: at the chest, or (\a low) at the hips with the arms
+ * nearly straight, as a heavier box is carried. */
+KeyPose holdingBox(const Rig& rig, std::mt19937& rng, const Eigen::Vector3f& half,
+                   const std::array<Eigen::Vector3f, 2>& grasp, bool low,
+                   Eigen::Isometry3f& at_chest) {
   float best = 1e9f;
   for (int t = 0; t < kTries; ++t) {
     KeyPose k = standing(rig);
     k.bend = uniform(rng, 0.f, 0.15f);
     const auto sh = shoulders(rig, k);
     // The box's back 13-16 cm ahead of the root: clear of the chest (the torso capsule's radius
-    // is 13 cm).
-    const float x = 0.13f + half.x() + uniform(rng, 0.f, 0.03f);
-    const float z = sh[0].z() - uniform(rng, 0.25f, 0.35f);
+    // is 13 cm); low, 36-44 cm below the shoulders (for a 55 cm arm), the arms nearly straight.
+    // Low: the later a draw, the higher, so a short-armed body finds a hold it reaches.
+    const float lower = 1.f - 0.4f * static_cast<float>(t) / kTries;
+    const float x = (low ? 0.14f : 0.13f) + half.x() + uniform(rng, 0.f, low ? 0.02f : 0.03f);
+    const float z = sh[0].z() - (low ? lower * uniform(rng, 0.36f, 0.44f) * rig.arm_reach / 0.55f
+                                     : uniform(rng, 0.25f, 0.35f));
     at_chest = placed(Eigen::Vector3f(x, 0.f, z));
     const float stretch = armStretch(rig, k, worldPoints(at_chest, grasp));
     best = std::min(best, stretch);
@@ -129,8 +135,14 @@ KeyPose holdingAtChest(const Rig& rig, std::mt19937& rng, const Eigen::Vector3f&
       return k;
     }
   }
-  throw std::runtime_error("interaction clips: the arms do not reach a box at the chest (" +
-                           std::to_string(best) + " of their length)");
+  throw std::runtime_error(std::string("interaction clips: the arms do not reach a box at the ") +
+                           (low ? "hips" : "chest") + " (" + std::to_string(best) +
+                           " of their length)");
+}
+
+/** Whether a clip holds its box low (InteractionClipParameters::low_hold_share). */
+bool holdLow(std::mt19937& rng, const InteractionClipParameters& params) {
+  return uniform(rng, 0.f, 1.f) < params.low_hold_share;
 }
 
 BoxLift boxLift(const Rig& rig, std::mt19937& rng, const InteractionClipParameters& params) {
@@ -159,7 +171,7 @@ BoxLift boxLift(const Rig& rig, std::mt19937& rng, const InteractionClipParamete
   if (!found)
     throw std::runtime_error("interaction clips: the arms do not reach a box on the floor (" +
                              std::to_string(best) + " of their length)");
-  b.stand_hold = holdingAtChest(rig, rng, b.half, b.grasp, b.at_chest);
+  b.stand_hold = holdingBox(rig, rng, b.half, b.grasp, holdLow(rng, params), b.at_chest);
   return b;
 }
 
@@ -243,8 +255,8 @@ Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
   const Eigen::Vector3f half(uniform(rng, 0.125f, 0.2f), uniform(rng, 0.14f, 0.2f),
                              uniform(rng, 0.12f, 0.18f));
   Eigen::Isometry3f at_chest;
-  const KeyPose hold =
-      holdingAtChest(rig, rng, half, boxGrasp(half, params.hand_clearance), at_chest);
+  const KeyPose hold = holdingBox(rig, rng, half, boxGrasp(half, params.hand_clearance),
+                                  holdLow(rng, params), at_chest);
   Script s;
   s.objects.push_back(boxObject(half));
   const float step = stepLength(rig, rng);
@@ -283,7 +295,9 @@ Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
   hoop.object.placement = GeneratedObject::Placement::Fixed;
   const float toes = rig.standingAnkle(0).x() + rig.toe_tip[0].x();
   const float heel = 0.08f; // behind the ankle
-  for (int attempt = 0; attempt < kTries; ++attempt) {
+  // Landings a stride apart leave gaps of a few decimetres for the rims: draws are cheap, and
+  // some bodies and strides need many.
+  for (int attempt = 0; attempt < 20 * kTries; ++attempt) {
     const float step = stepLength(rig, rng);
     const int swing = static_cast<int>(rng() % 2);
     const float near = toes + uniform(rng, 0.1f, 0.3f);
@@ -306,7 +320,7 @@ Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
         if (a.z() > rig.ankle_height + 0.05f)
           continue; // in the air
         for (const float dx : {-heel, 0.f, rig.toe_tip[side].x()})
-          clear = clear && toRim(a + Eigen::Vector3f(dx, 0.f, 0.f), centre, radius) > tube + 0.06f;
+          clear = clear && toRim(a + Eigen::Vector3f(dx, 0.f, 0.f), centre, radius) > tube + 0.03f;
       }
     if (!clear)
       continue;

@@ -44,13 +44,14 @@ float reachTwoBone(const Skeleton& skeleton, JointFrames& frames, int a, int b, 
     local[j] = parent < 0 ? frames[j] : frames[parent].inverse() * frames[j];
   }
   const Eigen::Matrix3f turn_a =
-      Eigen::Quaternionf::FromTwoVectors(pb - pa, new_b - pa).toRotationMatrix();
+      Eigen::Quaternionf::FromTwoVectors(pb - pa, new_b - pa).normalized().toRotationMatrix();
   frames[a].linear() = turn_a * frames[a].linear();
   // b's frame under the turned a, then turned so that c comes to new_c.
   const Eigen::Isometry3f b_moved = frames[a] * local[b];
   const Eigen::Vector3f c_moved = b_moved * local[c].translation();
   const Eigen::Matrix3f turn_b =
       Eigen::Quaternionf::FromTwoVectors(c_moved - b_moved.translation(), new_c - new_b)
+          .normalized()
           .toRotationMatrix();
   frames[b] = b_moved;
   frames[b].linear() = turn_b * b_moved.linear();

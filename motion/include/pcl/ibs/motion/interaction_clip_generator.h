@@ -82,6 +82,9 @@ struct InteractionClipParameters {
   /** The share of sit-down and stand-up clips on a chair turned by 75-90 degrees (sitting
    * sideways, the back at one's side). */
   float sideways_share = 0.4f;
+  /** The share of pick-up, put-down and carry clips that hold the box low, at the hips with the
+   * arms nearly straight (as a heavier box is carried), rather than at the chest. */
+  float low_hold_share = 0.5f;
 };
 
 /** An object of a generated clip, in metres, world z up. */
@@ -146,10 +149,14 @@ public:
   /** Clip \a index of the set: class classes[index % size], drawn from (seed, index). */
   GeneratedClip generate(std::size_t index) const;
 
-  /** A clip of a given class drawn from \a seed. */
+  /** A clip of a given class drawn from \a seed (GeneratedClip::seed: the seed it was drawn
+   * from, a seed derived from \a seed when the first draw's placements were out of reach). */
   GeneratedClip generate(InteractionClass label, unsigned seed) const;
 
 private:
+  /** One draw of a clip; \throws std::runtime_error if a placement is out of the body's reach. */
+  GeneratedClip generateOnce(InteractionClass label, unsigned seed) const;
+
   Skeleton skeleton_;
   float unit_;
   InteractionClipParameters params_;
