@@ -112,11 +112,11 @@ TEST(GeometricHashingRealFeatures, RefinesAGuessOnFeaturesComputedOnEachCloud) {
 
 // Oriented-pair recognition (pcl::ibs::setUpForScanToModel) at an unknown scale, the range told
 // by pcl::ibs::scaleRangeFromExtents: 4 bunny and 4 teapot problems at scale 0.5-2 (seeds
-// 970-973, used neither while choosing the settings, 6000-6007, nor by the benchmark's table,
-// 5000-5019). Measured: 6 of 8 (bunny 4 of 4 within 1.6 degrees; the two teapot failures are
-// 180-degree turns about its axis). Asserted: 6 of 8. Seeded triangles with a blind scale range
-// (0.25-4), the previous setting, recovered 11 and 6 of the benchmark's 20 bunny and teapot
-// problems.
+// 970-973, used neither while choosing the settings, 6000-6007 and 5000-5019, nor for the
+// held-out table, 7000-7019). Measured: 8 of 8 (within 3.8 degrees and 2.5 % of scale); without
+// the preset's half turns (setTurnedFits(0)) 6 of 8, the two teapot failures 180-degree turns
+// about its axis. Asserted: 8 of 8. Seeded triangles with a blind scale range (0.25-4), an
+// earlier setting, recovered 11 and 6 of the benchmark's 20 bunny and teapot problems.
 TEST(GeometricHashingRealFeatures, RecognisesScansOfUnknownScaleFromOrientedPairs) {
   int succeeded = 0, trials = 0;
   for (const char* mesh : {"classic/stanford-bunny.obj", "classic/teapot.obj"})
@@ -145,7 +145,7 @@ TEST(GeometricHashingRealFeatures, RecognisesScansOfUnknownScaleFromOrientedPair
       succeeded += reg.hasConverged() && e.success();
       ++trials;
     }
-  EXPECT_GE(succeeded, 6) << succeeded << " of " << trials;
+  EXPECT_GE(succeeded, 8) << succeeded << " of " << trials;
 }
 
 // Oriented pairs need normals: with a point type without them align() fails with one clear

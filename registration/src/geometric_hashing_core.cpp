@@ -4,6 +4,7 @@
 #include <pcl/ibs/registration/transformation_change.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -504,6 +505,37 @@ float rmsOf(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen:
   return pairs.empty() ? 0.f : static_cast<float>(std::sqrt(sum / pairs.size()));
 }
 
+/** The half turns about the three principal axes of the finite points through their centroid
+ * (none if fewer than 3 are finite). */
+std::vector<Eigen::Matrix4f>
+halfTurnsAboutPrincipalAxes(const std::vector<Eigen::Vector3f>& points) {
+  Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+  std::size_t n = 0;
+  for (const auto& p : points)
+    if (p.allFinite()) {
+      centroid += p;
+      ++n;
+    }
+  if (n < 3)
+    return {};
+  centroid /= static_cast<float>(n);
+  Eigen::Matrix3f covariance = Eigen::Matrix3f::Zero();
+  for (const auto& p : points)
+    if (p.allFinite())
+      covariance += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> axes(covariance);
+  std::vector<Eigen::Matrix4f> turns;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3f a = axes.eigenvectors().col(i).normalized();
+    const Eigen::Matrix3f r = 2.f * a * a.transpose() - Eigen::Matrix3f::Identity(); // by pi
+    Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+    turn.topLeftCorner<3, 3>() = r;
+    turn.topRightCorner<3, 1>() = centroid - r * centroid;
+    turns.push_back(turn);
+  }
+  return turns;
+}
+
 } // namespace
 
 std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& target,
@@ -662,6 +694,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
   const FeatureCompatibility& verifying =
       params.feature_gated_verification ? compatible : any_feature;
   std::size_t best_score = 0;
+  std::vector<std::pair<std::size_t, Eigen::Matrix4f>> fits; // (score, fit) of each accepted
   const auto verify = [&](const Eigen::Matrix4f& start, int votes) {
     if (!start.allFinite())
       return;
@@ -680,6 +713,7 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     }
     const std::size_t score =
         params.coverage_score ? coveredTargets(refined.inliers) : refined.inliers.size();
+    fits.emplace_back(score, refined.transform);
     if (score > best_score || (score == best_score && refined.inlier_rms < match.inlier_rms)) {
       best_score = score;
       match.transform = refined.transform;
@@ -697,6 +731,16 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
                                    hashedPairs(target, table, source, usable, compatible,
                                                source_bases[c.source_basis], c.target_basis)),
            c.votes);
+  if (params.turned_fits > 0 && !fits.empty()) {
+    std::stable_sort(fits.begin(), fits.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    fits.resize(std::min(fits.size(), params.turned_fits));
+    const auto tried = fits; // verify() appends to fits
+    const auto turns = halfTurnsAboutPrincipalAxes(target.points());
+    for (const auto& fit : tried)
+      for (const Eigen::Matrix4f& turn : turns)
+        verify(turn * fit.second, match.from_guess ? -1 : match.votes);
+  }
   if (match.from_guess)
     match.votes = 0;
   match.scale = similarityScale(match.transform);

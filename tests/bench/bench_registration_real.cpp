@@ -56,6 +56,9 @@ int envOr(const char* name, int fallback) {
 }
 const int kProblems = std::max(1, envOr("PCL_IBS_BENCH_PROBLEMS", 20));
 const bool kVerbose = envOr("PCL_IBS_BENCH_VERBOSE", 0) != 0;
+// 2: each hashing problem is also run with the truth as the guess (scored as a first hypothesis),
+// to tell a failure of recognition (the truth outscores what was found) from one of the score.
+const bool kDiagnose = envOr("PCL_IBS_BENCH_VERBOSE", 0) >= 2;
 const unsigned kFirstSeed = static_cast<unsigned>(envOr("PCL_IBS_BENCH_FIRST_SEED", 5000));
 constexpr unsigned kCalibrationSeed = 4999;
 constexpr double kBudgetMs = 1000.0; // per problem, for every method
@@ -148,7 +151,8 @@ struct HashingVariant {
   HashingSetup setup;
   bool extents = false;
 };
-Outcome hashing(const ViewTrial& trial, const HashingVariant& variant) {
+Outcome hashing(const ViewTrial& trial, const HashingVariant& variant,
+                const Eigen::Matrix4f* guess = nullptr) {
   pcl::ibs::GeometricHashingRegistration<Point, Point> reg;
   reg.setInputSource(trial.source.points);
   reg.setInputTarget(trial.target.points);
@@ -165,15 +169,26 @@ Outcome hashing(const ViewTrial& trial, const HashingVariant& variant) {
   reg.setSeed(7);
   variant.setup(reg);
   Cloud out;
-  reg.align(out);
+  if (guess)
+    reg.align(out, *guess);
+  else
+    reg.align(out);
+  if (kDiagnose) {
+    const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
+    std::printf("    %s: %zu inliers, votes %d, from guess %d, rotation %.1f deg, scale ratio "
+                "%.3f\n",
+                guess ? "truth as guess" : "found", reg.getMatch().inliers.size(),
+                reg.getMatch().votes, reg.getMatch().from_guess, e.rotation_deg, e.scale_ratio);
+  }
   return {reg.hasConverged(), reg.getFinalTransformation()};
 }
 
 /** Geometric hashing variants (registration/README.md): the library's defaults (appendix G's
  * table); seeded recognition from triangles (pcl_ibs_test::setUpForFeaturesOfEachCloud, the
  * previous run's best), with a blind and with an extent-derived scale range; oriented pairs
- * (pcl::ibs::setUpForScanToModel), with the partner found by features instead of distance, and
- * with a blind scale range. Variants measured in earlier runs and dropped are in the README. */
+ * (pcl::ibs::setUpForScanToModel), with the partner found by features instead of distance,
+ * with a blind scale range, without the half turns, and with 32 voted candidates verified
+ * instead of the half turns. Variants measured in earlier runs and dropped are in the README. */
 const std::vector<HashingVariant>& hashingVariants() {
   static const std::vector<HashingVariant> variants = {
       {"GH_defaults", [](auto&) {}},
@@ -188,6 +203,19 @@ const std::vector<HashingVariant>& hashingVariants() {
        },
        true},
       {"GH_pairs_blindscale", [](auto& reg) { pcl::ibs::setUpForScanToModel(reg); }},
+      {"GH_pairs_noturns", // the preset before the half turns (the README's previous table)
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setTurnedFits(0);
+       },
+       true},
+      {"GH_pairs_verify32", // more voted candidates verified instead of the half turns
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setTurnedFits(0);
+         reg.setVerifiedCandidates(32);
+       },
+       true},
       {"GH_pairs_250", // a quarter of the pairs: about PCL's CPU time per problem
        [](auto& reg) {
          pcl::ibs::setUpForScanToModel(reg);
@@ -343,13 +371,17 @@ int main(int argc, char** argv) {
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
       for (const auto& variant : hashingVariants())
-        benchmark::RegisterBenchmark(
-            (variant.name + suffix).c_str(),
-            [variant, shape, mode](benchmark::State& st) {
-              runMethod(
-                  st, variant.name, shape, mode,
-                  [variant](const ViewTrial& t, int) { return hashing(t, variant); }, false);
-            })
+        benchmark::RegisterBenchmark((variant.name + suffix).c_str(),
+                                     [variant, shape, mode](benchmark::State& st) {
+                                       runMethod(
+                                           st, variant.name, shape, mode,
+                                           [variant](const ViewTrial& t, int) {
+                                             if (kDiagnose)
+                                               hashing(t, variant, &t.truth);
+                                             return hashing(t, variant);
+                                           },
+                                           false);
+                                     })
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();

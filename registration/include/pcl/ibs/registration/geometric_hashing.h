@@ -174,6 +174,10 @@ public:
   /** Best-voted basis pairs verified by least squares (default 8). */
   void setVerifiedCandidates(std::size_t n) { params_.verified_candidates = n; }
   std::size_t getVerifiedCandidates() const { return params_.verified_candidates; }
+  /** The best n verified fits also verified half-turned about each of the target's principal
+   * axes (GeometricHashingParameters::turned_fits; default 0, off). */
+  void setTurnedFits(std::size_t n) { params_.turned_fits = n; }
+  std::size_t getTurnedFits() const { return params_.turned_fits; }
   /** Least-squares refinement rounds per verified candidate (default 15). */
   void setRefinementIterations(int n) { params_.refinement_iterations = n; }
   /** Accept a match with at least this fraction of usable source points as inliers (0.1). */

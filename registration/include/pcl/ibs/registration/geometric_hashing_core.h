@@ -89,6 +89,14 @@ struct GeometricHashingParameters {
   /// truth); shrunk, they reach few target points. Off by default (the inlier count).
   bool coverage_score = false;
   std::size_t verified_candidates = 8; ///< best-voted basis pairs checked by least squares
+  /// When > 0, the this many best verified fits are also verified turned by a half turn about
+  /// each principal axis of the target through its centroid. A shape that nearly maps onto
+  /// itself under such a turn (a teapot's body about its axis) lets a partial scan fit both
+  /// ways, and the voted hypotheses often hold only the turned one (measured on issue 22's
+  /// teapot at scale 0.5-2: 5 of its 7 failures were 173-178 degrees off, and given the truth
+  /// as the guess, the score kept it in 3 of those 5). 0 (the default): appendix G's
+  /// verification of the voted candidates only.
+  std::size_t turned_fits = 0;
   int refinement_iterations = 15;
   /// A transformed source point within this distance of a compatible target point is an
   /// inlier (target units); 0: 1.5 times the target's median nearest-neighbour spacing.

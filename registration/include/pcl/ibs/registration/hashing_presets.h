@@ -18,8 +18,9 @@ namespace ibs {
  * recognition, the first point's twin among its 5 nearest target features, the second's by
  * distance; 1000 source pairs of a point and one of its 100-200th nearest; pair angles within
  * 0.2 in cosine; verification by geometry alone (no feature gate) of the 12 best pairs ranked by
- * the target points they reach. Chosen on issue 22's problems (registration/README.md, seeds
- * 6000-6007 of bench_registration_real; the README's table is measured on seeds 5000-5019).
+ * the target points they reach, and of the 3 best fits half-turned about the target's principal
+ * axes. Chosen on issue 22's problems (registration/README.md: seeds 6000-6007 of
+ * bench_registration_real, the half turns on seeds 5000-5019; held out: seeds 7000-7019).
  * The scale range is the caller's (setScaleRange; see scaleRangeFromExtents).
  */
 template <typename PointSource, typename PointTarget, typename Scalar>
@@ -34,6 +35,7 @@ void setUpForScanToModel(GeometricHashingRegistration<PointSource, PointTarget, 
   reg.setFeatureGatedVerification(false);
   reg.setCoverageScore(true);
   reg.setVerifiedCandidates(12);
+  reg.setTurnedFits(3);
 }
 
 /** RMS distance of the finite points of a cloud to their centroid (0 if none): an extent that,
