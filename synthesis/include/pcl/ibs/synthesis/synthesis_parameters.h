@@ -31,6 +31,13 @@ struct SynthesisParameters {
   float open_space_clearance = 0.005f;
   /** Samples of each object's surface for the IBS of the example (per object). */
   std::size_t ibs_samples_per_object = 2000;
+  /** The example IBS's contact distance as a fraction of its diagonal (the scene-diagonal rule,
+   * IBSParameters::contact_distance), the rule the synthesis was tuned with. At 2,000 samples
+   * an object, the core's spacing rule (half the finer sample spacing) is several centimetres
+   * on furniture: the chair's samples under a desk's top count as contact, and the example's
+   * own desk offered back moved and scaled fits at 0.44 of its scale (test_scene_synthesis).
+   * 0: the core's spacing rule. */
+  float example_contact_fraction = 2e-3f;
   /** Two example objects constrain each other when they are closer than this fraction of the
    * example's diagonal (always for two objects; a chair far from a lamp on the desk does not). */
   float interaction_gap = 0.1f;
