@@ -17,6 +17,8 @@
 #include <string>
 
 namespace {
+
+using pcl_ibs_test::meshObject;
 namespace prim = pcl::ibs::primitives;
 using V = Eigen::Vector3f;
 
@@ -32,30 +34,23 @@ struct ContactScene {
   Depth depth_a, depth_b;
 };
 
-pcl::ibs::SceneObject object(const char* name, std::uint32_t label, const pcl::PolygonMesh& m) {
-  pcl::ibs::SceneObject o;
-  o.name = name;
-  o.label = label;
-  o.mesh.reset(new pcl::PolygonMesh(m));
-  return o;
-}
-
 ContactScene cupOnPlate(float gap) {
   const V lo(-0.12f, -0.12f, -0.015f), hi(0.12f, 0.12f, 0.f), base(0, 0, gap);
   ContactScene s{"cup " + std::to_string(gap * 1000) + " mm above a plate",
                  {},
                  boxDepth(lo, hi),
                  tubeDepth(base, 0.035f, 0.04f, 0.09f)};
-  s.scene.objects = {object("plate", 1, prim::makeBox(lo, hi)),
-                     object("cup", 2, prim::makeTube(base, V(0, 0, 1), 0.035f, 0.04f, 0.09f, 64))};
+  s.scene.objects = {
+      meshObject("plate", 1, prim::makeBox(lo, hi)),
+      meshObject("cup", 2, prim::makeTube(base, V(0, 0, 1), 0.035f, 0.04f, 0.09f, 64))};
   return s;
 }
 
 ContactScene ballOnPlane(float gap) {
   const V lo(-0.3f, -0.3f, -0.02f), hi(0.3f, 0.3f, 0.f), c(0, 0, 0.1f + gap);
   ContactScene s{"ball touching a plane", {}, boxDepth(lo, hi), ballDepth(c, 0.1f)};
-  s.scene.objects = {object("plane", 1, prim::makeBox(lo, hi)),
-                     object("ball", 2, prim::makeSphere(c, 0.1f, 4))};
+  s.scene.objects = {meshObject("plane", 1, prim::makeBox(lo, hi)),
+                     meshObject("ball", 2, prim::makeSphere(c, 0.1f, 4))};
   return s;
 }
 
@@ -63,8 +58,8 @@ ContactScene boxOnBox(float gap) {
   const V lo1(-0.1f, -0.1f, -0.1f), hi1(0.1f, 0.1f, 0.f);
   const V lo2(-0.06f, -0.03f, gap), hi2(0.04f, 0.07f, 0.08f + gap);
   ContactScene s{"box on a box", {}, boxDepth(lo1, hi1), boxDepth(lo2, hi2)};
-  s.scene.objects = {object("lower", 1, prim::makeBox(lo1, hi1)),
-                     object("upper", 2, prim::makeBox(lo2, hi2))};
+  s.scene.objects = {meshObject("lower", 1, prim::makeBox(lo1, hi1)),
+                     meshObject("upper", 2, prim::makeBox(lo2, hi2))};
   return s;
 }
 
@@ -73,8 +68,8 @@ ContactScene boxOnTable(float gap) {
   const V lo1(-0.5f, -0.5f, -0.03f), hi1(0.5f, 0.5f, 0.f);
   const V lo2(-0.1f, -0.1f, gap), hi2(0.1f, 0.1f, 0.2f);
   ContactScene s{"box on a table", {}, boxDepth(lo1, hi1), boxDepth(lo2, hi2)};
-  s.scene.objects = {object("table", 1, prim::makeBox(lo1, hi1)),
-                     object("box", 2, prim::makeBox(lo2, hi2))};
+  s.scene.objects = {meshObject("table", 1, prim::makeBox(lo1, hi1)),
+                     meshObject("box", 2, prim::makeBox(lo2, hi2))};
   return s;
 }
 

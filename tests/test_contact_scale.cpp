@@ -21,6 +21,8 @@
 #include <vector>
 
 namespace {
+
+using pcl_ibs_test::meshObject;
 namespace prim = pcl::ibs::primitives;
 using V = Eigen::Vector3f;
 using Signed = std::function<float(const V&)>;
@@ -94,14 +96,6 @@ pcl::PolygonMesh makeWedge(float half_width, float apex, float top, float y0, fl
   return m;
 }
 
-pcl::ibs::SceneObject object(const char* name, std::uint32_t label, const pcl::PolygonMesh& m) {
-  pcl::ibs::SceneObject o;
-  o.name = name;
-  o.label = label;
-  o.mesh.reset(new pcl::PolygonMesh(m));
-  return o;
-}
-
 struct Scene {
   std::string name;
   pcl::ibs::Scene scene;
@@ -115,8 +109,8 @@ Scene boxOnTable(float gap, float scale) {
   const V lo1 = scale * V(-0.5f, -0.5f, -0.1f), hi1 = scale * V(0.5f, 0.5f, 0.f);
   const V lo2 = scale * V(-0.1f, -0.1f, 0.f) + V(0, 0, gap), hi2 = scale * V(0.1f, 0.1f, 0.2f);
   Scene s{"box on a table", {}, {boxSigned(lo1, hi1), boxSigned(lo2, hi2)}, scale};
-  s.scene.objects = {object("table", 1, prim::makeBox(lo1, hi1)),
-                     object("box", 2, prim::makeBox(lo2, hi2))};
+  s.scene.objects = {meshObject("table", 1, prim::makeBox(lo1, hi1)),
+                     meshObject("box", 2, prim::makeBox(lo2, hi2))};
   return s;
 }
 
@@ -126,8 +120,8 @@ Scene cubeOverPlate(float gap, float scale) {
   const V lo2 = scale * V(-0.05f, -0.05f, 0.f) + V(0, 0, gap * scale);
   const V hi2 = scale * V(0.05f, 0.05f, 0.1f) + V(0, 0, gap * scale);
   Scene s{"cube over a plate", {}, {boxSigned(lo1, hi1), boxSigned(lo2, hi2)}, scale};
-  s.scene.objects = {object("plate", 1, prim::makeBox(lo1, hi1)),
-                     object("cube", 2, prim::makeBox(lo2, hi2))};
+  s.scene.objects = {meshObject("plate", 1, prim::makeBox(lo1, hi1)),
+                     meshObject("cube", 2, prim::makeBox(lo2, hi2))};
   return s;
 }
 
@@ -140,8 +134,8 @@ Scene wedgeOverPlate(float gap, float scale) {
           {},
           {boxSigned(lo1, hi1), prismSigned({{0.f, apex}, {w, top}, {-w, top}}, y0, y1)},
           scale};
-  s.scene.objects = {object("plate", 1, prim::makeBox(lo1, hi1)),
-                     object("wedge", 2, makeWedge(w, apex, top, y0, y1))};
+  s.scene.objects = {meshObject("plate", 1, prim::makeBox(lo1, hi1)),
+                     meshObject("wedge", 2, makeWedge(w, apex, top, y0, y1))};
   return s;
 }
 
@@ -342,9 +336,10 @@ TEST(ContactScale, CupAboveAShelfInALargeRoomIsNotInContact) {
            boxSigned(floor_lo, floor_hi)},
           1.f};
   // Labels: shelf 1, cup 2 (the pair checked), floor 3.
-  s.scene.objects = {object("shelf", 1, prim::makeBox(shelf_lo, shelf_hi)),
-                     object("cup", 2, prim::makeTube(base, V(0, 0, 1), 0.035f, 0.04f, 0.09f, 64)),
-                     object("floor", 3, prim::makeBox(floor_lo, floor_hi))};
+  s.scene.objects = {
+      meshObject("shelf", 1, prim::makeBox(shelf_lo, shelf_hi)),
+      meshObject("cup", 2, prim::makeTube(base, V(0, 0, 1), 0.035f, 0.04f, 0.09f, 64)),
+      meshObject("floor", 3, prim::makeBox(floor_lo, floor_hi))};
   const auto r = pcl_ibs_test::sceneIBS(s.scene, kSamples, 3, kRounds);
   ASSERT_FALSE(r.ibs.empty());
   float cup_shelf = -1.f;

@@ -3,21 +3,17 @@
 #include <pcl/ibs/filters/scene_inside.h>
 #include <pcl/ibs/primitives.h>
 
+#include "ibs_fixtures.h"
+
 #include <gtest/gtest.h>
 
 namespace {
 
+using pcl_ibs_test::meshObject;
+
 namespace prim = pcl::ibs::primitives;
 using V = Eigen::Vector3f;
 using Points = std::vector<V, Eigen::aligned_allocator<V>>;
-
-pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::PolygonMesh mesh) {
-  pcl::ibs::SceneObject o;
-  o.name = name;
-  o.label = label;
-  o.mesh.reset(new pcl::PolygonMesh(std::move(mesh)));
-  return o;
-}
 
 TEST(SceneInside, PointsInsideClosedMeshesAreFlaggedAndNoOthers) {
   pcl::ibs::Scene scene;

@@ -15,18 +15,12 @@
 #include <random>
 
 namespace {
+
+using pcl_ibs_test::meshObject;
 namespace prim = pcl::ibs::primitives;
 using V = Eigen::Vector3f;
 using Cloud = pcl::PointCloud<pcl::PointXYZL>;
 using pcl::ibs::BettiNumbers;
-
-pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::PolygonMesh m) {
-  pcl::ibs::SceneObject o;
-  o.name = name;
-  o.label = label;
-  o.mesh.reset(new pcl::PolygonMesh(std::move(m)));
-  return o;
-}
 
 std::string str(const BettiNumbers& b) {
   return "(" + std::to_string(b.b0) + "," + std::to_string(b.b1) + "," + std::to_string(b.b2) + ")";

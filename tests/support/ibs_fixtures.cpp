@@ -2,9 +2,19 @@
 
 #include <pcl/ibs/analysis/scene_ibs.h>
 
+#include <memory>
 #include <string>
+#include <utility>
 
 namespace pcl_ibs_test {
+
+pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::PolygonMesh mesh) {
+  pcl::ibs::SceneObject o;
+  o.name = name;
+  o.label = label;
+  o.mesh = std::make_shared<pcl::PolygonMesh>(std::move(mesh));
+  return o;
+}
 
 void addPoint(LabelledCloud& cloud, float x, float y, float z, std::uint32_t label) {
   pcl::PointXYZL p;

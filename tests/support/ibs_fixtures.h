@@ -14,6 +14,9 @@ namespace pcl_ibs_test {
 
 using LabelledCloud = pcl::PointCloud<pcl::PointXYZL>;
 
+/** A scene object holding `mesh`, as the scene loaders make it. */
+pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::PolygonMesh mesh);
+
 /** Appends one labelled point. */
 void addPoint(LabelledCloud& cloud, float x, float y, float z, std::uint32_t label);
 
