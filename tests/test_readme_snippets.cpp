@@ -52,7 +52,7 @@ std::string between(const std::string& text, const std::string& begin, const std
   return text.substr(start, text.rfind('\n', e) + 1 - start);
 }
 
-/** The code block of snippet `name` in the page `page` (README.md or docs/*.md) equals the
+/** The code block of snippet `name` in the page `page` (README.md or a page under docs/) equals the
  * marked region of `file`. */
 void expectSnippetIsTheFile(const std::string& page, const std::string& name,
                             const std::string& file) {

@@ -280,7 +280,7 @@ pcl::ibs::Scene slabAndCube(const Eigen::Affine3f& pose) {
 
 TEST(SupportPlane, UpIsTheTableTopNormalTowardTheObjectsInAnyPose) {
   // The table top's normal is +z before the pose, whatever the pose.
-  for (const Eigen::Vector3f axis : {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0.3f, 1, 0.2f)})
+  for (const Eigen::Vector3f& axis : {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0.3f, 1, 0.2f)})
     for (float angle : {0.0f, 0.7f, 2.5f, 3.1f}) {
       const Eigen::Affine3f pose(Eigen::AngleAxisf(angle, axis.normalized()));
       const Eigen::Vector3f expected = pose.linear() * Eigen::Vector3f::UnitZ();

@@ -56,8 +56,9 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
       run->label_scheme == "mosd" ? pcl::ibs::LabelScheme::MOSD : pcl::ibs::LabelScheme::AsIs;
   params.load.cloud_unit = run->cloud_unit;
   auto& hierarchy = params.contexts.hierarchy;
-  hierarchy.description.sampling = run->params.sampling;
-  hierarchy.description.ibs = run->params.ibs;
+  // The options given, over the hierarchy's own defaults (what the usage states), as
+  // `pcl_ibs hierarchy` does; not over the scene commands' defaults.
+  applySceneOptions(opt, hierarchy.description.sampling, hierarchy.description.ibs);
   applyHierarchyOptions(opt, hierarchy);
   bool& from_reference = hierarchy.description.relation.distance_from_reference;
   const std::string range = opt.get("distance-range", from_reference ? "reference" : "pair");
