@@ -247,7 +247,8 @@ SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
   SceneIBSParameters ibs_params;
   ibs_params.sampling.samples_per_object = params.ibs_samples_per_object;
   ibs_params.sampling.seed = params.seed;
-  ibs_params.ibs.contact_distance = params.example_contact_fraction;
+  if (!evidence) // see SynthesisParameters::example_contact_fraction
+    ibs_params.ibs.contact_distance = params.example_contact_fraction;
   const auto ibs_start = std::chrono::steady_clock::now();
   auto byLabel = [&](std::uint32_t label) -> ExampleObject& {
     return *std::find_if(example.objects.begin(), example.objects.end(),

@@ -49,14 +49,26 @@ struct RelationParameters {
 
 /** Everything from a scene to a descriptor. The defaults are stated here once: object sampling
  * 1000 per object (the descriptor's own sample count is RelationParameters::ibs_samples, so
- * the IBS need not be finer than that), the IBS's own parameters as IBSParameters has them. */
+ * the IBS need not be finer than that), the IBS's own parameters as IBSParameters has them
+ * except the contact rule (see `ibs`). */
 struct PairDescriptionParameters {
   SceneSamplingParameters sampling = [] {
     SceneSamplingParameters s;
     s.samples_per_object = 1000;
     return s;
   }();
-  IBSParameters ibs;
+  /** The IBS's parameters, with the scene-diagonal contact rule (IBSParameters::
+   * contact_distance = 2e-3) that the relation models, the scan figures, the hierarchy and
+   * retrieval were tuned and measured with. With the core's spacing rule at these 1,000
+   * samples an object, the mOSD hand-label recall of `classify scans` fell from 89 % to 57 %
+   * (objects on the table called tucked under it) and a table's best match in
+   * test_relation_retrieval was a box on top (docs/contact.md). contact_distance = 0 gives
+   * the core's rule. */
+  IBSParameters ibs = [] {
+    IBSParameters p;
+    p.contact_distance = 2e-3f;
+    return p;
+  }();
   RelationParameters relation;
 
   /** The object sampling and IBS part, as computeSceneIBS takes it. */

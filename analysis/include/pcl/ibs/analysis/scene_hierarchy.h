@@ -148,20 +148,9 @@ struct SceneHierarchyParameters {
   /** Weights and contacts (scene_interactions.h). */
   InteractionParameters interactions;
   /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
-   * samples per object, refinement on), so the descriptors of retrieval see the same IBS, except
-   * the contact rule: see diagonalContactDescription(). */
-  PairDescriptionParameters description = diagonalContactDescription();
-
-  /** PairDescriptionParameters with the scene-diagonal contact rule (IBSParameters::
-   * contact_distance = 2e-3) the hierarchy and retrieval were tuned with. With the core's
-   * spacing rule their figures were not re-tuned, and the supports-find-supports check of
-   * test_relation_retrieval fails (a table's best match is a box on top); set
-   * description.ibs.contact_distance = 0 for the core's rule. */
-  static PairDescriptionParameters diagonalContactDescription() {
-    PairDescriptionParameters p;
-    p.ibs.contact_distance = 2e-3f;
-    return p;
-  }
+   * samples per object, refinement on, the scene-diagonal contact rule), so the descriptors of
+   * retrieval see the same IBS. */
+  PairDescriptionParameters description;
 };
 
 struct SceneHierarchyResult {

@@ -49,10 +49,11 @@ struct PairSample {
    * divides by. Empty / 0 when the generator does not record them. */
   std::string family;
   float scale = 0.f; ///< see family
-  /** Where objects a and b come from: "primitive", or the real mesh file as "category/name"
+  /** Where object a comes from: "primitive", or the real mesh file as "category/name"
    * ("household/mug"). A split keeps every mesh file on one side (relation_benchmark.h). Empty
-   * when the generator does not record them. */
-  std::string source_a, source_b;
+   * when the generator does not record it. */
+  std::string source_a;
+  std::string source_b; ///< where object b comes from, as source_a
   /** The hard-negative kind of the pair's group ("lid", "ring", "link", "cutout"), empty for
    * the plain pairs. */
   std::string hard;
@@ -101,16 +102,17 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
 
 /** One pair of a data set's index.json. */
 struct PairIndexEntry {
-  std::string scene_file;         ///< relative to the data set folder ("pair_00042.json")
-  std::string id;                 ///< PairSample::id
-  int class_id = 0;               ///< PairSample::class_id
-  std::string class_name;         ///< PairSample::class_name
-  bool complex = false;           ///< PairSample::complex
-  std::string group;              ///< PairSample::group (empty: the pair is its own group)
-  std::string family;             ///< PairSample::family
-  float scale = 0.f;              ///< PairSample::scale
-  std::string hard;               ///< PairSample::hard
-  std::string source_a, source_b; ///< PairSample::source_a, source_b
+  std::string scene_file; ///< relative to the data set folder ("pair_00042.json")
+  std::string id;         ///< PairSample::id
+  int class_id = 0;       ///< PairSample::class_id
+  std::string class_name; ///< PairSample::class_name
+  bool complex = false;   ///< PairSample::complex
+  std::string group;      ///< PairSample::group (empty: the pair is its own group)
+  std::string family;     ///< PairSample::family
+  float scale = 0.f;      ///< PairSample::scale
+  std::string hard;       ///< PairSample::hard
+  std::string source_a;   ///< PairSample::source_a
+  std::string source_b;   ///< PairSample::source_b
 };
 
 /** A data set's index: what writePairDataset records in `<dir>/index.json`. */

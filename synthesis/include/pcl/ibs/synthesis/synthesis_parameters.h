@@ -36,7 +36,9 @@ struct SynthesisParameters {
    * an object, the core's spacing rule (half the finer sample spacing) is several centimetres
    * on furniture: the chair's samples under a desk's top count as contact, and the example's
    * own desk offered back moved and scaled fits at 0.44 of its scale (test_scene_synthesis).
-   * 0: the core's spacing rule. */
+   * For a mesh example only: a scanned example's samples are its points, millimetres apart,
+   * where the spacing rule is the finer one (test_scan_synthesis's boxes of other scans fit
+   * with it, not with this). 0: the core's spacing rule for meshes too. */
   float example_contact_fraction = 2e-3f;
   /** Two example objects constrain each other when they are closer than this fraction of the
    * example's diagonal (always for two objects; a chair far from a lamp on the desk does not). */
