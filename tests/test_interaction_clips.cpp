@@ -132,8 +132,9 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     const Eigen::Isometry3f first = clip.objectPose(0, 0, frames);
     if (label == InteractionClass::PickUp || label == InteractionClass::Kick ||
         label == InteractionClass::SitDown || label == InteractionClass::StandUp ||
-        label == InteractionClass::Lean || label == InteractionClass::StepOver)
+        label == InteractionClass::Lean || label == InteractionClass::StepOver) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
+    }
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
     if (label == InteractionClass::PutDown) {
