@@ -31,9 +31,10 @@ configure_and_build() {
   for t in "$@"; do targets+=(--target "$t"); done
   local log="$PCL_IBS_BUILD/build.log"
   cmake --build "$PCL_IBS_BUILD" -j"$(nproc)" "${targets[@]}" 2>&1 | tee "$log"
-  # The project's own code builds warning-free (CMakeLists.txt: PCL_IBS_WARNING_FLAGS). ccache
-  # replays a cached compile's warnings, so a warm build still shows every one of them. System
-  # headers (/usr/...) are not ours.
+  # The project's own code builds warning-free (CMakeLists.txt: PCL_IBS_WARNING_FLAGS). A fresh
+  # build directory (CI's clean clone) compiles every file, and ccache replays a cached
+  # compile's warnings, so it sees all of them; an incremental build sees those of the files it
+  # recompiles. System headers (/usr/...) are not ours.
   if [ "${PCL_IBS_WARNINGS_FATAL:-0}" = 1 ] && grep -E ': warning:' "$log" | grep -qv '^/usr/'; then
     echo "[build] warnings in the project's own code (PCL_IBS_WARNINGS_FATAL=1):" >&2
     grep -E ': warning:' "$log" | grep -v '^/usr/' | sort -u >&2
