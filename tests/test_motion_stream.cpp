@@ -4,12 +4,12 @@
 // body-object Voronoi ridges (pairs of samples), the same areas and Betti numbers, V^r within
 // what the weights' fan triangulation changes -- and frames must come out in the order they
 // went in, whatever the workers.
+#include "motion_fixtures.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/betti_numbers.h>
 #include <pcl/ibs/motion/bvh_reader.h>
 #include <pcl/ibs/motion/motion_ibs_stream.h>
-#include <pcl/ibs/primitives.h>
 
 #include <gtest/gtest.h>
 
@@ -23,20 +23,7 @@ using namespace pcl::ibs;
 
 /** 01_01 (CMU, real capture) with a 12 cm cube held beyond the right hand. */
 std::shared_ptr<const Clip> heldCube() {
-  static const std::shared_ptr<const Clip> clip = [] {
-    auto c = std::make_shared<Clip>();
-    c->motion = readBVH(pcl_ibs_test::dataDir() + "/motion/01_01.bvh");
-    c->pose.unit = 0.056444f;
-    ClipObject ball;
-    ball.name = "cube";
-    ball.mesh = std::make_shared<pcl::PolygonMesh>(
-        primitives::makeBox(Eigen::Vector3f::Constant(-0.06f), Eigen::Vector3f::Constant(0.06f)));
-    ball.placement = ClipObject::Placement::Attached;
-    ball.joint = c->motion.skeleton.find("RightHand");
-    ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
-    c->objects.push_back(ball);
-    return c;
-  }();
+  static const std::shared_ptr<const Clip> clip = pcl_ibs_test::cmuClipWithCubeInRightHand();
   return clip;
 }
 

@@ -10,6 +10,7 @@
 //
 // Per-frame benchmarks walk the clip, so they time real poses, not one. Times are wall (the
 // machine is shared: the CPU column, every thread of the process, says what the frames cost).
+#include "motion_fixtures.h"
 #include "test_paths.h"
 
 #include "median_reporter.h"
@@ -18,8 +19,6 @@
 #include <pcl/ibs/motion/clip_description.h>
 #include <pcl/ibs/motion/motion_ibs.h>
 #include <pcl/ibs/motion/motion_ibs_stream.h>
-
-#include <pcl/conversions.h>
 
 #include <benchmark/benchmark.h>
 
@@ -38,7 +37,7 @@ const std::string& clipPath() {
 
 PoseParameters cmuPose() {
   PoseParameters p;
-  p.unit = 0.056444f;
+  p.unit = pcl_ibs_test::kCmuUnit;
   return p;
 }
 
@@ -84,38 +83,9 @@ void BM_PoseBody(benchmark::State& state) {
 }
 BENCHMARK(BM_PoseBody)->Arg(3000)->Unit(benchmark::kMicrosecond);
 
-pcl::PolygonMesh::Ptr cube(float size) {
-  pcl::PointCloud<pcl::PointXYZ> v;
-  for (int i = 0; i < 8; ++i)
-    v.push_back(pcl::PointXYZ((i & 1 ? 0.5f : -0.5f) * size, (i & 2 ? 0.5f : -0.5f) * size,
-                              (i & 4 ? 0.5f : -0.5f) * size));
-  auto mesh = std::make_shared<pcl::PolygonMesh>();
-  pcl::toPCLPointCloud2(v, mesh->cloud);
-  const int faces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                            {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  for (const auto& f : faces) {
-    pcl::Vertices p;
-    p.vertices = {f[0], f[1], f[2]};
-    mesh->polygons.push_back(p);
-  }
-  return mesh;
-}
-
 /** 01_01 with a 12 cm cube held 16 cm beyond the right hand (1,000 samples on it). */
 std::shared_ptr<const Clip> ballClip() {
-  static const std::shared_ptr<const Clip> clip = [] {
-    auto c = std::make_shared<Clip>();
-    c->motion = readBVH(clipPath());
-    c->pose = cmuPose();
-    ClipObject ball;
-    ball.name = "ball";
-    ball.mesh = cube(0.12f);
-    ball.placement = ClipObject::Placement::Attached;
-    ball.joint = c->motion.skeleton.find("RightHand");
-    ball.transform = Eigen::Translation3f(-0.16f, 0.f, 0.f) * Eigen::Isometry3f::Identity();
-    c->objects.push_back(ball);
-    return c;
-  }();
+  static const std::shared_ptr<const Clip> clip = pcl_ibs_test::cmuClipWithCubeInRightHand();
   return clip;
 }
 
