@@ -13,9 +13,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 
 namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZL>;
@@ -120,13 +122,55 @@ void expectValidBisector(const Result& r) {
         << "an edge is shared by more faces than the objects could produce";
 }
 
-TEST(IBSGeometry, RandomPointsSatisfyTheVoronoiProperty) {
+/** n uniform random points in [-1, 1]^3, labelled 1..objects in turn: general position. */
+Cloud randomPoints(unsigned seed, int n, int objects) {
   Cloud c;
-  std::mt19937 rng(5);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-1.f, 1.f);
-  for (int i = 0; i < 600; ++i)
-    addPoint(c, u(rng), u(rng), u(rng), 1 + (i % 3));
-  expectValidBisector(compute(c));
+  for (int i = 0; i < n; ++i)
+    addPoint(c, u(rng), u(rng), u(rng), static_cast<std::uint32_t>(1 + (i % objects)));
+  return c;
+}
+
+TEST(IBSGeometry, RandomPointsSatisfyTheVoronoiProperty) {
+  expectValidBisector(compute(randomPoints(5, 600, 3)));
+}
+
+// The suite runs this file under both engines (ctest's *_cgal entries set the environment).
+TEST(IBSGeometry, TheDefaultEngineIsTheOneTheEnvironmentNames) {
+  const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
+  const bool cgal = value != nullptr && std::string(value) == "cgal";
+  EXPECT_EQ(pcl::ibs::IBSParameters().engine,
+            cgal ? pcl::ibs::VoronoiEngine::CGAL : pcl::ibs::VoronoiEngine::Qhull);
+}
+
+// Two programs, one diagram: in general position Qhull's and CGAL's IBS have the same polygon for
+// every pair of neighbouring sites of different objects, with the same area.
+TEST(IBSGeometry, BothEnginesGiveTheSameIBSInGeneralPosition) {
+  const Cloud c = randomPoints(17, 800, 4);
+  std::map<pcl::ibs::VoronoiEngine, std::map<std::pair<std::uint32_t, std::uint32_t>, double>>
+      area_by_pair;
+  for (const auto engine : {pcl::ibs::VoronoiEngine::Qhull, pcl::ibs::VoronoiEngine::CGAL}) {
+    pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
+    ibs.setInputCloud(std::make_shared<Cloud>(c));
+    ibs.setBackend(engine);
+    ASSERT_EQ(ibs.getBackend(), engine);
+    pcl::PolygonMesh mesh;
+    ibs.reconstruct(mesh);
+    ASSERT_FALSE(ibs.getIBS().empty());
+    for (const auto& info : ibs.getIBS().info)
+      area_by_pair[engine][{std::min(info.sample_a, info.sample_b),
+                            std::max(info.sample_a, info.sample_b)}] += info.area;
+  }
+  const auto& q = area_by_pair[pcl::ibs::VoronoiEngine::Qhull];
+  const auto& g = area_by_pair[pcl::ibs::VoronoiEngine::CGAL];
+  ASSERT_EQ(q.size(), g.size());
+  for (const auto& [pair, area] : q) {
+    const auto it = g.find(pair);
+    ASSERT_NE(it, g.end()) << "CGAL has no polygon between samples " << pair.first << ", "
+                           << pair.second;
+    EXPECT_NEAR(it->second, area, 1e-4 * std::max(1e-3, area));
+  }
 }
 
 TEST(IBSGeometry, GridSampledBoxesGiveOneDisk) {

@@ -14,7 +14,11 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <pcl/console/print.h>
+
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -190,6 +194,24 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
   result.mesh.vertices.height = 1;
   stats.extraction_ms = msSince(t1);
   return result;
+}
+
+VoronoiEngine defaultVoronoiEngine() {
+  static const VoronoiEngine engine = [] {
+    const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
+    if (value == nullptr || *value == '\0' || std::strcmp(value, "qhull") == 0)
+      return VoronoiEngine::Qhull;
+    if (std::strcmp(value, "cgal") == 0)
+      return VoronoiEngine::CGAL;
+    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using qhull\n",
+              value);
+    return VoronoiEngine::Qhull;
+  }();
+  return engine;
+}
+
+const char* voronoiEngineName(VoronoiEngine engine) {
+  return engine == VoronoiEngine::CGAL ? "cgal" : "qhull";
 }
 
 BisectorResult computeBisector(VoronoiEngine engine, const std::vector<double>& xyz,

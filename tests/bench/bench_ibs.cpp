@@ -8,6 +8,9 @@
 //   IBS_reconstruct/<scene>  InteractionBisectorSurface<PointXYZL>::reconstruct(PolygonMesh&),
 //                            no refinement (cup_table: refined against the meshes, defaults)
 //   IBS_bisector/<scene>     computeVoronoiBisector on the xyz computeIBS would build
+//   IBS_reconstruct_cgal/<scene>, IBS_bisector_cgal/<scene>
+//                            the same with VoronoiEngine::CGAL (issue 20: IBS(CGAL) against
+//                            bare Qhull and against IBS(Qhull), same points, same run)
 //   Delaunay/<scene>         delaunayBaseline on that same xyz (cup_table: the initial points)
 //   Delaunay_refined/<scene> delaunayBaseline on the refined samples (cup_table only)
 //
@@ -187,6 +190,8 @@ const Scene& scene(const std::string& name) {
       s = makeTwoObjects(16000);
     else if (name == "20obj/100k")
       s = makeTwentyObjects(100000);
+    else if (name == "20obj/1M")
+      s = makeTwentyObjects(1000000);
     else if (name == "cup_table")
       s = makeCupTable(1000);
     else {
@@ -241,10 +246,12 @@ benchmark::Counter perIteration(double sum) {
 // ---------------------------------------------------------------------------------------------
 // Cases
 
-void BM_Reconstruct(benchmark::State& st, std::string name, bool refine) {
+void BM_Reconstruct(benchmark::State& st, std::string name, bool refine,
+                    pcl::ibs::VoronoiEngine engine) {
   const Scene& s = scene(name);
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(s.samples);
+  ibs.setBackend(engine);
   if (refine) { // default rounds and budget, as the CLI runs it
     ibs.setReferenceCloud(s.reference);
     ibs.setObjectSurfaces(s.surfaces);
@@ -291,7 +298,7 @@ void BM_Reconstruct(benchmark::State& st, std::string name, bool refine) {
   }
 }
 
-void BM_Bisector(benchmark::State& st, std::string name) {
+void BM_Bisector(benchmark::State& st, std::string name, pcl::ibs::VoronoiEngine engine) {
   const Scene& s = scene(name);
   PeakMemory mem;
   double qhull = 0, extract = 0, wall = 0;
@@ -300,7 +307,7 @@ void BM_Bisector(benchmark::State& st, std::string name) {
   for (auto _ : st) {
     const auto t0 = Clock::now();
     {
-      const pcl::ibs::BisectorResult out = pcl::ibs::computeVoronoiBisector(s.xyz, s.labels);
+      const pcl::ibs::BisectorResult out = pcl::ibs::computeBisector(engine, s.xyz, s.labels);
       if (!out.ok()) {
         st.SkipWithError(out.error.c_str());
         break;
@@ -412,8 +419,8 @@ public:
       if (std::find(scenes.begin(), scenes.end(), sc) == scenes.end())
         scenes.push_back(sc);
     }
-    const std::vector<std::string> order = {"2obj/1k", "2obj/4k", "2obj/16k", "20obj/100k",
-                                            "cup_table"};
+    const std::vector<std::string> order = {"2obj/1k",    "2obj/4k",  "2obj/16k",
+                                            "20obj/100k", "20obj/1M", "cup_table"};
     std::stable_sort(scenes.begin(), scenes.end(), [&](const auto& a, const auto& b) {
       return std::find(order.begin(), order.end(), a) < std::find(order.begin(), order.end(), b);
     });
@@ -441,6 +448,21 @@ public:
                       sc.c_str(), stat, bis->ms / d->ms);
         out << line;
       }
+      // Issue 20's measures: the IBS on CGAL against bare Qhull (goal <= 0.5 at 16k and up)
+      // and against the IBS on Qhull, both on the same points in the same run.
+      const Entry* rec_cgal = find("IBS_reconstruct_cgal/" + sc);
+      if (d && rec_cgal) {
+        std::snprintf(line, sizeof line,
+                      "ratio IBS(CGAL)/Delaunay  %-11s %s %5.2f   IBS(CGAL) %9.2f ms%s\n",
+                      sc.c_str(), stat, rec_cgal->ms / (dr ? dr->ms : d->ms), rec_cgal->ms,
+                      dr ? "   (of the refined points' Delaunay)" : "");
+        out << line;
+      }
+      if (rec && rec_cgal) {
+        std::snprintf(line, sizeof line, "ratio IBS(CGAL)/IBS(Qhull)  %-11s %s %5.2f\n", sc.c_str(),
+                      stat, rec_cgal->ms / rec->ms);
+        out << line;
+      }
       if (dr && rec) {
         std::snprintf(line, sizeof line,
                       "ratio IBS/Delaunay(refined points)  %-11s %s %5.2f   (goal <= 4.0; Delaunay "
@@ -452,7 +474,8 @@ public:
     }
     out << "\n== where the IBS time goes (" << stat << " ms per call) ==\n";
     for (const auto& sc : scenes)
-      for (const char* kind : {"IBS_reconstruct/", "IBS_bisector/"})
+      for (const char* kind :
+           {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/", "IBS_bisector_cgal/"})
         if (const Entry* e = find(kind + sc)) {
           const double q = counter(*e, "qhull_ms"), x = counter(*e, "extract_ms"),
                        o = counter(*e, "other_ms"), t = q + x + o;
@@ -460,7 +483,7 @@ public:
                         "split %-28s qhull %8.2f (%4.1f%%)  extraction %8.2f (%4.1f%%)  "
                         "%s %8.2f (%4.1f%%)  samples %6.0f  sites %6.0f  polygons %7.0f\n",
                         (kind + sc).c_str(), q, 100 * q / t, x, 100 * x / t,
-                        sc == "cup_table" && std::string(kind) == "IBS_reconstruct/"
+                        sc == "cup_table" && std::string(kind).rfind("IBS_reconstruct", 0) == 0
                             ? "refine+other"
                             : "other",
                         o, 100 * o / t, counter(*e, "samples"), counter(*e, "sites"),
@@ -478,8 +501,8 @@ public:
       }
     out << "\n== peak memory (VmHWM after the case, and above the RSS at its start) ==\n";
     for (const auto& sc : scenes)
-      for (const char* kind :
-           {"IBS_reconstruct/", "IBS_bisector/", "Delaunay/", "Delaunay_refined/"})
+      for (const char* kind : {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/",
+                               "Delaunay/", "Delaunay_refined/"})
         if (const Entry* e = find(kind + sc)) {
           std::snprintf(line, sizeof line, "peak %-28s %8.1f MB   delta %8.1f MB\n",
                         (kind + sc).c_str(), counter(*e, "peak_MB"), counter(*e, "peak_delta_MB"));
@@ -528,21 +551,34 @@ private:
 };
 
 void registerAll() {
+  using pcl::ibs::VoronoiEngine;
   auto finishReg = [](benchmark::internal::Benchmark* b) {
     b->Unit(benchmark::kMillisecond)->UseRealTime();
   };
-  for (const std::string sc : {"2obj/1k", "2obj/4k", "2obj/16k", "20obj/100k"}) {
-    finishReg(benchmark::RegisterBenchmark(("Delaunay/" + sc).c_str(), BM_Delaunay, sc));
-    finishReg(benchmark::RegisterBenchmark(("IBS_bisector/" + sc).c_str(), BM_Bisector, sc));
-    finishReg(
-        benchmark::RegisterBenchmark(("IBS_reconstruct/" + sc).c_str(), BM_Reconstruct, sc, false));
+  for (const std::string sc : {"2obj/1k", "2obj/4k", "2obj/16k", "20obj/100k", "20obj/1M"}) {
+    // A million samples: one iteration a repetition, 3 repetitions (a Qhull run is minutes).
+    auto reg = [&](benchmark::internal::Benchmark* b) {
+      finishReg(b);
+      if (sc == "20obj/1M")
+        b->Iterations(1)->Repetitions(3);
+    };
+    reg(benchmark::RegisterBenchmark(("Delaunay/" + sc).c_str(), BM_Delaunay, sc));
+    for (const auto engine : {VoronoiEngine::Qhull, VoronoiEngine::CGAL}) {
+      const std::string tag = engine == VoronoiEngine::CGAL ? "_cgal/" : "/";
+      reg(benchmark::RegisterBenchmark(("IBS_bisector" + tag + sc).c_str(), BM_Bisector, sc,
+                                       engine));
+      reg(benchmark::RegisterBenchmark(("IBS_reconstruct" + tag + sc).c_str(), BM_Reconstruct, sc,
+                                       false, engine));
+    }
   }
   const std::string cup = "cup_table";
   finishReg(benchmark::RegisterBenchmark(("Delaunay/" + cup).c_str(), BM_Delaunay, cup));
   finishReg(
       benchmark::RegisterBenchmark(("Delaunay_refined/" + cup).c_str(), BM_DelaunayRefined, cup));
-  finishReg(
-      benchmark::RegisterBenchmark(("IBS_reconstruct/" + cup).c_str(), BM_Reconstruct, cup, true));
+  finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct/" + cup).c_str(), BM_Reconstruct, cup,
+                                         true, VoronoiEngine::Qhull));
+  finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct_cgal/" + cup).c_str(), BM_Reconstruct,
+                                         cup, true, VoronoiEngine::CGAL));
 }
 
 } // namespace

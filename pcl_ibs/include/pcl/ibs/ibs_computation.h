@@ -70,8 +70,9 @@ struct IBSParameters {
   unsigned reference_rounds = 0;
   /// The program under every Voronoi diagram (the full ones and refinement's local ones).
   /// Qhull is the thesis's; CGAL gives the same IBS in general position, faster (see
-  /// VoronoiEngine), and is what the motion stream uses.
-  VoronoiEngine engine = VoronoiEngine::Qhull;
+  /// VoronoiEngine), and is what the motion stream uses. The default is Qhull unless the
+  /// environment says otherwise (defaultVoronoiEngine).
+  VoronoiEngine engine = defaultVoronoiEngine();
 };
 
 /** One test of the surface during refinement: of the whole IBS (the first and the last), or of

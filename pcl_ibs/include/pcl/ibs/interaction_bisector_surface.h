@@ -98,6 +98,14 @@ public:
   void setMaxAddedRatio(float ratio) { params_.max_added_ratio = ratio; }
   float getMaxAddedRatio() const { return params_.max_added_ratio; }
 
+  /** \brief The program under every Voronoi diagram of this IBS (IBSParameters::engine): Qhull,
+   * the thesis's, or CGAL's exact-predicate Delaunay triangulation, the same IBS in general
+   * position and faster (docs/speed.md, both measured on the same points).
+   * \param engine VoronoiEngine::Qhull or VoronoiEngine::CGAL */
+  void setBackend(VoronoiEngine engine) { params_.engine = engine; }
+  /** \return the engine reconstruct() will use */
+  VoronoiEngine getBackend() const { return params_.engine; }
+
   /** Refinement rounds at most (default 8); 0 turns refinement off (the IBS is still tested). */
   void setMaxRefinementRounds(unsigned rounds) { params_.max_refinement_rounds = rounds; }
   unsigned getMaxRefinementRounds() const { return params_.max_refinement_rounds; }

@@ -58,6 +58,23 @@ enum class VoronoiEngine {
 };
 
 /**
+ * \brief The engine a default-constructed IBSParameters uses.
+ *
+ * Qhull, unless the environment variable `PCL_IBS_VORONOI_ENGINE` is `cgal` (or `qhull`) when
+ * the program first asks. It switches every IBS of a program (a command, a test) without a
+ * rebuild, which is how the suite runs its topology and geometry tests on both engines
+ * (tests/CMakeLists.txt, the `*_cgal` entries); code that sets IBSParameters::engine itself is
+ * not affected. An unknown value is reported once (PCL_ERROR) and Qhull is used.
+ * \return the engine, read from the environment once per process
+ */
+VoronoiEngine defaultVoronoiEngine();
+
+/** \brief The engine's name as `PCL_IBS_VORONOI_ENGINE` spells it: "qhull" or "cgal".
+ * \param engine the engine
+ * \return its name */
+const char* voronoiEngineName(VoronoiEngine engine);
+
+/**
  * computeVoronoiBisector through CGAL (VoronoiEngine::CGAL): the same inputs, the same IBS
  * polygons (same site pairs, corners, orientation, area, distance; the order of polygons and
  * vertices in the mesh differs), the same regions of space.
