@@ -100,6 +100,34 @@ TEST(BuildHierarchy, ContactGatesCloseness) {
   EXPECT_EQ(h.rank(1, 2), 3u);
 }
 
+TEST(BuildHierarchy, CommitmentsAmongContactsKeepAMonitorWithItsDesk) {
+  // A desk (1) on a floor (4), a monitor (2) on the desk 15 cm in front of a wall (3) that
+  // stands on the floor. The monitor's back shares 9 of its 10 units of IBS weight with the
+  // wall, which it does not touch, so the gate keeps them apart. Over all its weight (the
+  // thesis's R_ratio) the monitor commits 0.1 to the desk: R_c = 1/6 + 1/10 = 0.27, under
+  // 0.75 x the desk's 0.62 with the floor, so it waits, and joins only at the root (level 4,
+  // after the desk has joined the floor and wall). Among the nodes it touches (the gate's
+  // candidates) it commits wholly to the desk: R_c = 1/3 + 1/1, and it joins the desk at
+  // level 2 under every tau, the wall the floor, and the two groups at level 3.
+  const auto in =
+      matrices({{0, 1, 3, 2}, {1, 0, 9, 0}, {3, 9, 0, 5}, {2, 0, 5, 0}}, {{0, 1}, {0, 3}, {2, 3}});
+  using pcl::ibs::ClosenessRule;
+  for (const double tau : {0.1, 0.2, 0.3, 0.4, 0.5}) {
+    const Hierarchy thesis = pcl::ibs::buildHierarchy(in, tau, ClosenessRule::Sum, 0.75, false);
+    expectWellFormed(thesis);
+    ASSERT_EQ(thesis.levels.size(), 4u) << "tau " << tau;
+    EXPECT_EQ(thesis.rank(1, 2), 4u) << "tau " << tau;
+    const Hierarchy h = pcl::ibs::buildHierarchy(in, tau, ClosenessRule::Sum, 0.75, true);
+    expectWellFormed(h);
+    ASSERT_EQ(h.levels.size(), 3u) << "tau " << tau;
+    EXPECT_EQ(groups(h, 1), (std::set<std::vector<std::uint32_t>>{{1, 2}, {3, 4}}));
+    for (const auto& node : h.levels[1])
+      if (node.members == std::vector<std::uint32_t>{1, 2}) {
+        EXPECT_NEAR(node.closeness, 1.0 / 3.0 + 1.0, 1e-12);
+      }
+  }
+}
+
 TEST(BuildHierarchy, MergesMoreThanTwoNodesAtOnce) {
   // A table (1) with three cups (2, 3, 4), each cup's IBS mostly with the table.
   const auto in = matrices({{0, 5, 5, 5}, {5, 0, 0.1, 0}, {5, 0.1, 0, 0.1}, {5, 0, 0.1, 0}},

@@ -62,11 +62,18 @@ SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& r
                                const ProgressCallback& progress) {
   if (!result.ibs.surface)
     throw std::runtime_error("scene contexts: the hierarchy carries no IBS");
-  const IBSMesh& ibs = result.ibs.surface->getIBS();
-  const auto& samples = *result.ibs.surface->getSamples();
+  return describeContexts(scene, result.ibs.surface->getIBS(), *result.ibs.surface->getSamples(),
+                          result.interactions, result.hierarchy, name, params, progress);
+}
+
+SceneContexts describeContexts(const Scene& scene, const IBSMesh& ibs,
+                               const pcl::PointCloud<pcl::PointXYZL>& samples,
+                               const SceneInteractions& interactions, const Hierarchy& hierarchy,
+                               const std::string& name, const SceneContextParameters& params,
+                               const ProgressCallback& progress) {
   SceneContexts out;
   out.name = name;
-  out.hierarchy = result.hierarchy;
+  out.hierarchy = hierarchy;
 
   // The relations every profile needs, each once.
   using Key = std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>;
@@ -74,7 +81,7 @@ SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& r
   std::vector<Key> wanted;
   std::vector<std::vector<std::vector<std::size_t>>> profiles; // per object: per depth: wanted
   for (const auto& object : scene.objects) {
-    const CommunityChain chain = communityChain(result.hierarchy, object.label);
+    const CommunityChain chain = communityChain(hierarchy, object.label);
     const std::size_t depths = std::min(params.max_depth, chain.siblings.size());
     profiles.emplace_back(depths);
     for (std::size_t k = 0; k < depths; ++k)
@@ -82,9 +89,10 @@ SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& r
         Key key{chain.communities[k], sibling};
         auto it = index.find(key);
         if (it == index.end()) {
-          if (relationShare(result.interactions, key.first, key.second) <
-                  params.min_relation_share ||
-              !shareIBS(ibs, key.first, key.second))
+          const double share = std::max(
+              relationShare(interactions, key.first, key.second),
+              params.share_either_side ? relationShare(interactions, key.second, key.first) : 0.0);
+          if (share < params.min_relation_share || !shareIBS(ibs, key.first, key.second))
             continue;
           it = index.emplace(key, wanted.size()).first;
           wanted.push_back(key);

@@ -45,7 +45,7 @@ using Level = std::vector<std::vector<std::size_t>>;
 
 /** R_c of the nodes of one level (symmetric, zero diagonal), and M3 (gated by M2) if `gate`. */
 Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, bool gate,
-                            ClosenessRule rule) {
+                            ClosenessRule rule, bool contact_commitments) {
   const std::size_t m = nodes.size();
   Eigen::MatrixXd between = Eigen::MatrixXd::Zero(m, m); // W(IBS(g_x, g_y))
   Eigen::MatrixXi touching = Eigen::MatrixXi::Zero(m, m);
@@ -61,6 +61,11 @@ Eigen::MatrixXd closenessOf(const SceneInteractions& in, const Level& nodes, boo
       between(x, y) = between(y, x) = w;
       touching(x, y) = touching(y, x) = contact;
     }
+  // While the gate is on only touching nodes can join, so a node's commitments are taken among
+  // the nodes it touches (contact_commitments): a monitor that shares 90 % of its IBS weight
+  // with the wall 15 cm behind it still commits wholly to the desk it stands on.
+  if (gate && contact_commitments && touching.any())
+    between = between.cwiseProduct(touching.cast<double>()).eval();
   const Eigen::VectorXd outside = between.rowwise().sum(); // W(IBS(g_x, G \ g_x))
   Eigen::MatrixXd closeness = Eigen::MatrixXd::Zero(m, m);
   for (std::size_t x = 0; x < m; ++x)
@@ -82,11 +87,11 @@ Eigen::MatrixXd objectCloseness(const SceneInteractions& in, ClosenessRule rule)
   Level singles(in.size());
   for (std::size_t i = 0; i < in.size(); ++i)
     singles[i] = {i};
-  return closenessOf(in, singles, false, rule);
+  return closenessOf(in, singles, false, rule, false);
 }
 
 Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule rule,
-                         double partner_ratio) {
+                         double partner_ratio, bool contact_commitments) {
   if (!(std::isfinite(tau) && tau >= 0.0 && tau <= 2.0))
     throw std::runtime_error("hierarchy: tau must be in [0, 2] (the closeness R_c is at most 2)");
   if (!(std::isfinite(partner_ratio) && partner_ratio >= 0.0 && partner_ratio <= 1.0))
@@ -104,7 +109,7 @@ Hierarchy buildHierarchy(const SceneInteractions& in, double tau, ClosenessRule 
   }
   while (nodes.size() > 1) {
     const std::size_t m = nodes.size();
-    const Eigen::MatrixXd closeness = closenessOf(in, nodes, true, rule);
+    const Eigen::MatrixXd closeness = closenessOf(in, nodes, true, rule, contact_commitments);
     // Each node's closest partner: a pair joins only if it is near the closest of both.
     const Eigen::VectorXd closest = closeness.rowwise().maxCoeff();
     detail::UnionFind groups(m);
@@ -194,12 +199,12 @@ double goodmanKruskalGamma(const Hierarchy& h1, const Hierarchy& h2) {
 
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
                                       const std::vector<double>& taus, ClosenessRule rule,
-                                      double partner_ratio) {
+                                      double partner_ratio, bool contact_commitments) {
   HierarchyStability s;
   s.taus = taus;
   std::vector<Hierarchy> built;
   for (const double tau : taus)
-    built.push_back(buildHierarchy(interactions, tau, rule, partner_ratio));
+    built.push_back(buildHierarchy(interactions, tau, rule, partner_ratio, contact_commitments));
   double sum = 0.0;
   std::size_t defined = 0;
   s.minimum = std::numeric_limits<double>::quiet_NaN();
@@ -240,8 +245,8 @@ SceneHierarchyResult SceneHierarchy::compute(SceneIBS ibs) const {
   r.ibs = std::move(ibs);
   r.interactions = measureInteractions(std::make_shared<const IBSMesh>(r.ibs.surface->getIBS()),
                                        r.ibs.surface->getSamples(), params_.interactions);
-  r.hierarchy =
-      buildHierarchy(r.interactions, params_.tau, params_.closeness, params_.partner_ratio);
+  r.hierarchy = buildHierarchy(r.interactions, params_.tau, params_.closeness,
+                               params_.partner_ratio, params_.contact_commitments);
   r.hierarchy_ms = millisecondsSince(start);
   if (progress_)
     progress_(2, 2);

@@ -32,6 +32,8 @@ const char* kUsageFormat =
     "                          the smaller: both must commit\n"
     "  --partner-ratio R       a pair joins only if its closeness is at least R x each one's\n"
     "                          closest partner's (default {partner_ratio}; 0: the thesis)\n"
+    "  --commitments contacts|all  while some nodes touch, R_ratio among the nodes each\n"
+    "                          touches (default) or over all its IBS (the thesis)\n"
     "  --picture H.png         the objects coloured by group, one panel per level (needs a\n"
     "                          display: run under xvfb-run on a machine without one)\n"
     "  --view x,y,z            the picture's direction from the scene toward the camera\n"
@@ -98,8 +100,9 @@ int hierarchy(const Options& opt) {
   const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);
   run->timings["sample"] = progress.report("sample", r.ibs.sample_ms);
   run->timings["ibs"] = progress.report("ibs", r.ibs.ibs_ms);
-  const pcl::ibs::HierarchyStability stability = pcl::ibs::hierarchyStability(
-      r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness, params.partner_ratio);
+  const pcl::ibs::HierarchyStability stability =
+      pcl::ibs::hierarchyStability(r.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, params.closeness,
+                                   params.partner_ratio, params.contact_commitments);
   run->timings["hierarchy"] = progress.report(
       "hierarchy", r.hierarchy_ms,
       std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
@@ -132,6 +135,7 @@ int hierarchy(const Options& opt) {
               {"tau", params.tau},
               {"closeness_rule", params.closeness == pcl::ibs::ClosenessRule::Sum ? "sum" : "min"},
               {"partner_ratio", params.partner_ratio},
+              {"commitments", params.contact_commitments ? "contacts" : "all"},
               {"contact_criterion", "closest samples at most " +
                                         std::to_string(params.interactions.contact_spacings) +
                                         " x the coarser object's sample spacing apart"},
@@ -164,8 +168,8 @@ int runHierarchy(int argc, char** argv) {
        {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
        {"partner_ratio", std::to_string(pcl::ibs::SceneHierarchyParameters().partner_ratio)}});
   std::set<std::string> valued = sceneValuedOptions();
-  valued.insert(
-      {"output", "tau", "contact-spacings", "closeness", "partner-ratio", "picture", "view"});
+  valued.insert({"output", "tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
+                 "picture", "view"});
   valued.insert(upOptions().begin(), upOptions().end());
   return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
 }

@@ -21,6 +21,11 @@ void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameter
   params.partner_ratio = opt.getNumber("partner-ratio", params.partner_ratio);
   if (!(params.partner_ratio >= 0.0 && params.partner_ratio <= 1.0))
     throw UsageError("--partner-ratio must be in [0, 1]");
+  const std::string commitments =
+      opt.get("commitments", params.contact_commitments ? "contacts" : "all");
+  if (commitments != "contacts" && commitments != "all")
+    throw UsageError("--commitments must be contacts or all, not '" + commitments + "'");
+  params.contact_commitments = commitments == "contacts";
 }
 
 } // namespace pcl_ibs_cli

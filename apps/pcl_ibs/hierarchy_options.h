@@ -7,8 +7,8 @@
 
 namespace pcl_ibs_cli {
 
-/** --tau, --contact-spacings, --closeness sum|min and --partner-ratio into `params` (UsageError on values out
- * of range). */
+/** --tau, --contact-spacings, --closeness sum|min, --partner-ratio and --commitments
+ * contacts|all into `params` (UsageError on values out of range). */
 void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params);
 
 } // namespace pcl_ibs_cli

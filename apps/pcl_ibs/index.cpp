@@ -40,6 +40,8 @@ const char* kUsage =
     "                          the smaller\n"
     "  --partner-ratio R       a pair joins only if at least R x each one's closest\n"
     "                          partner's closeness (default {partner_ratio}; 0: the thesis)\n"
+    "  --commitments contacts|all  while some nodes touch, R_ratio among the nodes each\n"
+    "                          touches (default) or over all its IBS (the thesis)\n"
     "  --distance-range reference|pair  distance histogram over 0.5 x the diagonal of\n"
     "                          the reference community (default {distance_range}) or of\n"
     "                          both (thesis 3.4.3)\n"
@@ -269,8 +271,8 @@ int runIndex(int argc, char** argv) {
         std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
       std::freopen("/dev/null", "w", stderr);
     std::set<std::string> valued = sceneValuedOptions();
-    valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "distance-range",
-                   "max-depth", "threads"});
+    valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
+                   "distance-range", "max-depth", "threads"});
     std::set<std::string> flags = sceneFlagOptions();
     flags.insert("force");
     return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);

@@ -22,7 +22,11 @@
  * stack share a few IBS polygons seen past the lower box; described, such a sliver is sampling
  * noise (two samplings of it, in a scene and its copy turned and written in millimetres, had
  * s_sr = 0.20, below unrelated relations), and in the kernel of eq. 4.8 it would count as much
- * as the box's real support.
+ * as the box's real support. The share is taken from either side (share_either_side): what
+ * stands on a desk carries under 5 % of the desk's weight (the floor and the walls take most of
+ * it) but most of its own, and with the reference's side alone a desk, a dining table or a
+ * bedside table kept no depth-1 relation at all and scored 0 against every object (seed 23:
+ * 6 of 171 objects; seed 41: 14 of 183). A sliver is small from both sides.
  */
 #include <pcl/ibs/analysis/scene_hierarchy.h>
 #include <pcl/ibs/features/relation_descriptor.h>
@@ -64,8 +68,11 @@ struct SceneContexts {
 
 struct SceneContextParameters {
   SceneHierarchyParameters hierarchy;
-  /** A sibling S enters C's profile if W(IBS(C, S)) / W(IBS(C, G \ C)) >= this. */
+  /** A sibling S enters C's profile if W(IBS(C, S)) / W(IBS(C, G \ C)) >= this (or, with
+   * share_either_side, the same share of S's weight). */
   double min_relation_share = 0.05;
+  /** Keep a sibling whose share passes on either side (true) or on C's side only (false). */
+  bool share_either_side = true;
   /** Profiles are kept up to this depth (a query's d_depth cannot exceed it). */
   std::size_t max_depth = 4;
   /** Relations described in parallel; 0 = all cores. */
@@ -86,6 +93,14 @@ CommunityChain communityChain(const Hierarchy& hierarchy, std::uint32_t label);
  * \throws std::runtime_error (one line) if the hierarchy does not hold the scene's objects.
  */
 SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& hierarchy,
+                               const std::string& name, const SceneContextParameters& params,
+                               const ProgressCallback& progress = {});
+
+/** The same from the parts of a computed hierarchy: the scene's IBS and its samples (polygon
+ * sample indices refer to them), the interaction matrices and the hierarchy read off them. */
+SceneContexts describeContexts(const Scene& scene, const IBSMesh& ibs,
+                               const pcl::PointCloud<pcl::PointXYZL>& samples,
+                               const SceneInteractions& interactions, const Hierarchy& hierarchy,
                                const std::string& name, const SceneContextParameters& params,
                                const ProgressCallback& progress = {});
 

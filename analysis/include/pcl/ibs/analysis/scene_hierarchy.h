@@ -37,6 +37,17 @@
  *   merges two nodes at a time: 0.995 / 0.925; 0.5 lets the hub chain again: 0.984 / 0.855).
  *   The floor still gathers what stands on it alone (a free chair, a box); a desk first gathers
  *   what stands on it, a dining table its plates and then its chairs.
+ * - While the contact gate is on, R_ratio is taken among the nodes each node touches
+ *   (contact_commitments; false is the thesis's R_ratio over all of the node's IBS). Why: the
+ *   gate lets only touching nodes join, but the thesis's denominator still counts the weight a
+ *   node shares with what it does not touch. A monitor on a desk 15 cm in front of a wall
+ *   shares 90 % of its weight with the wall (its whole back), so it committed 0.08 to the desk
+ *   (R_c 0.11, generated room seed 23 scene_0003): it joined its desk at level 3 under
+ *   tau = 0.1 and at the root under tau = 0.5, and such low-closeness joins, early under a low
+ *   tau and last under a high one, were what lowered gamma over tau (0.775 on that room).
+ *   Among contacts it commits wholly to the desk and joins it at level 2 under every tau.
+ *   Gamma over tau 0.1 ... 0.5, mean / lowest over 6 rooms: seed 23 0.952 / 0.543 -> 0.987 /
+ *   0.807, seed 41 0.936 / 0.531 -> 0.962 / 0.706 (docs/hierarchy_and_retrieval.md).
  * - Nodes that join nothing are carried to the next level unchanged. The pseudo-code builds G'
  *   from merged groups only, which would drop those objects from every higher level.
  * - Joining is transitive (union-find). The pseudo-code adds g_j to the group holding g_i, and so
@@ -109,7 +120,8 @@ Eigen::MatrixXd objectCloseness(const SceneInteractions& interactions,
 /** Algorithm 1 on the interaction matrices (see the file comment); tau in [0, 2] (R_c <= 2).
  * \throws std::runtime_error (one line) on tau out of range or fewer than one object. */
 Hierarchy buildHierarchy(const SceneInteractions& interactions, double tau = 0.32,
-                         ClosenessRule rule = ClosenessRule::Sum, double partner_ratio = 0.75);
+                         ClosenessRule rule = ClosenessRule::Sum, double partner_ratio = 0.75,
+                         bool contact_commitments = true);
 
 /**
  * Goodman-Kruskal gamma between two hierarchies of the same objects (appendix C, eq. C.1-C.2):
@@ -135,7 +147,7 @@ struct HierarchyStability {
 HierarchyStability hierarchyStability(const SceneInteractions& interactions,
                                       const std::vector<double>& taus = {0.1, 0.2, 0.3, 0.4, 0.5},
                                       ClosenessRule rule = ClosenessRule::Sum,
-                                      double partner_ratio = 0.75);
+                                      double partner_ratio = 0.75, bool contact_commitments = true);
 
 struct SceneHierarchyParameters {
   /** Grouping threshold tau of Algorithm 1 (thesis: 0.32). */
@@ -145,6 +157,9 @@ struct SceneHierarchyParameters {
   /** A pair of nodes joins only if its M3 is at least this fraction of each node's largest M3
    * (its closest partner's); 0 joins every pair over tau (the thesis). See the file comment. */
   double partner_ratio = 0.75;
+  /** While some nodes touch (the contact gate of M3 is on), R_ratio over the touching nodes'
+   * weights only (true), or over all (false, the thesis). See the file comment. */
+  bool contact_commitments = true;
   /** Weights and contacts (scene_interactions.h). */
   InteractionParameters interactions;
   /** Sampling and IBS of the whole scene; the defaults are PairDescriptionParameters's (1000
