@@ -16,10 +16,12 @@
 
 #include <pcl/console/print.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 namespace pcl {
@@ -146,6 +148,17 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
   // Every Delaunay edge at an interface site is a Voronoi ridge (once its cells are merged into
   // at least three Voronoi vertices): an IBS polygon between two objects' sites, else a passage
   // joining two cells' regions of space, as in computeVoronoiBisector.
+  //
+  // CGAL reports each edge from one of its cells, chosen by comparing cell handles, i.e.
+  // addresses, so the order of edges (and of the cells around each) changes from one call to
+  // the next on the same input. The ridges are therefore collected first and the mesh is built
+  // in an order of their own (site pairs, each ring from its lowest cell group), so the same
+  // input gives the same mesh, vertex for vertex, in every call.
+  struct Ridge {
+    std::uint32_t sa, sb;
+    std::vector<std::uint32_t> ring;
+  };
+  std::vector<Ridge> ridges;
   std::vector<std::uint32_t> ring;
   for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
     const std::uint32_t sa = e->first->vertex(e->second)->info();
@@ -171,12 +184,7 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
       continue; // inside one merged cell: no ridge
     const bool separating = isObject(sa) && isObject(sb) && labels[sa] != labels[sb];
     if (separating && !unbounded) {
-      std::vector<std::uint32_t> corners;
-      corners.reserve(ring.size());
-      for (const std::uint32_t g : ring)
-        corners.push_back(meshVertex(g));
-      detail::appendRidgePolygon(sa, sb, labels[sa], labels[sb], site(sa), site(sb), corners,
-                                 result.mesh);
+      ridges.push_back({std::min(sa, sb), std::max(sa, sb), ring});
       continue;
     }
     if (separating)
@@ -184,6 +192,23 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
     regions.unite(sa, sb);
     if (unbounded)
       regions.unite(sa, outside);
+  }
+
+  std::sort(ridges.begin(), ridges.end(), [](const Ridge& a, const Ridge& b) {
+    return std::tie(a.sa, a.sb) < std::tie(b.sa, b.sb);
+  });
+  std::vector<std::uint32_t> corners;
+  for (Ridge& r : ridges) {
+    // One cyclic order whichever way the circulator went: from the lowest group, toward the
+    // lower of its two neighbours (appendRidgePolygon then orients it from a toward b).
+    std::rotate(r.ring.begin(), std::min_element(r.ring.begin(), r.ring.end()), r.ring.end());
+    if (r.ring.back() < r.ring[1])
+      std::reverse(r.ring.begin() + 1, r.ring.end());
+    corners.clear();
+    for (const std::uint32_t g : r.ring)
+      corners.push_back(meshVertex(g));
+    detail::appendRidgePolygon(r.sa, r.sb, labels[r.sa], labels[r.sb], site(r.sa), site(r.sb),
+                               corners, result.mesh);
   }
 
   std::vector<char> is_site(num_sites, 0);
