@@ -41,7 +41,7 @@ if(PCL_IBS_SANITIZE)
 endif()
 
 # Never -march=native: Eigen's alignment would then differ from Debian's PCL build.
-# The libraries use these PCL components; visualization only the command-line tool's renders.
+# The libraries use these PCL components; visualization only the visualization module (renders).
 set(PCL_IBS_PCL_COMPONENTS common io search kdtree filters features segmentation surface sample_consensus
   registration)
 find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_IBS_PCL_COMPONENTS} visualization)
@@ -96,13 +96,13 @@ foreach(component ${PCL_IBS_PCL_COMPONENTS} visualization)
     target_link_options(pcl_ibs_pcl_${component} INTERFACE -fsanitize=address,undefined)
   endif()
 endforeach()
-# visualization serves the command-line tool only and is not part of the package.
-foreach(component ${PCL_IBS_PCL_COMPONENTS})
+# visualization serves the visualization module only; the package finds it for that component.
+foreach(component ${PCL_IBS_PCL_COMPONENTS} visualization)
   install(TARGETS pcl_ibs_pcl_${component} EXPORT pcl_ibsTargets)
 endforeach()
 
 # Bottom to top: core <- filters, features, registration <- generators <- analysis, motion <-
-# synthesis <- apps.
+# synthesis, visualization <- apps.
 add_subdirectory(pcl_ibs)
 add_subdirectory(filters)
 add_subdirectory(features)
@@ -111,6 +111,7 @@ add_subdirectory(generators)
 add_subdirectory(analysis)
 add_subdirectory(motion)
 add_subdirectory(synthesis)
+add_subdirectory(visualization)
 add_subdirectory(apps)
 
 include(cmake/Doxygen.cmake)

@@ -1,7 +1,7 @@
 # The pcl_ibs command-line tool: thin, parses arguments and calls the libraries.
 file(GLOB app_srcs CONFIGURE_DEPENDS pcl_ibs/*.cpp)
 add_executable(pcl_ibs ${app_srcs})
-target_link_libraries(pcl_ibs PRIVATE pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_motion pcl_ibs_generators pcl_ibs_features pcl_ibs_filters
+target_link_libraries(pcl_ibs PRIVATE pcl_ibs_visualization pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_motion pcl_ibs_generators pcl_ibs_features pcl_ibs_filters
   pcl_ibs_core pcl_ibs_pcl_io pcl_ibs_pcl_visualization opencv_core opencv_imgproc opencv_imgcodecs)
 # index add under mpirun (apps/pcl_ibs/mpi_world.h); MPI is initialised only when launched by it.
 find_package(MPI REQUIRED COMPONENTS C)

@@ -9,7 +9,8 @@ if(NOT DOXYGEN_FOUND)
 endif()
 set(PCL_IBS_DOC_DIR ${PROJECT_BINARY_DIR}/doc)
 set(PCL_IBS_DOC_INPUT "")
-foreach(module pcl_ibs filters features registration generators analysis motion synthesis)
+foreach(module pcl_ibs filters features registration generators analysis motion synthesis
+    visualization)
   string(APPEND PCL_IBS_DOC_INPUT " \"${PROJECT_SOURCE_DIR}/${module}/include\"")
 endforeach()
 configure_file(${PROJECT_SOURCE_DIR}/doc/Doxyfile.in ${PCL_IBS_DOC_DIR}/Doxyfile @ONLY)
@@ -34,4 +35,6 @@ set(PCL_IBS_DOC_CHECKED
   pcl_ibs/include/pcl/ibs/scene.h pcl_ibs/include/pcl/ibs/scene_io.h
   pcl_ibs/include/pcl/ibs/union_find.h
   filters/include/ features/include/ generators/include/ synthesis/include/
+  visualization/include/ analysis/include/pcl/ibs/analysis/scene_preparation.h
+  analysis/include/pcl/ibs/analysis/scf_inputs.h analysis/include/pcl/ibs/analysis/relation_json.h
   CACHE INTERNAL "headers the doc_warnings test holds to zero Doxygen warnings")

@@ -28,6 +28,8 @@ foreach(src ${test_srcs})
 endforeach()
 # The CLI test reads the pictures the CLI draws.
 target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
+# The visualization module's own test (its VTK headers only where they are used).
+target_link_libraries(test_visualization PRIVATE pcl_ibs_visualization)
 
 # The README's IBS snippet and the scene-relations snippet of docs/relations.md are compiled
 # (and run) by test_readme_snippets.

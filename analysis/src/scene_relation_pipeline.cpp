@@ -1,6 +1,5 @@
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 
-#include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/parallel_for.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -32,19 +31,13 @@ void SceneRelationPipeline::setClassifier(const RelationClassifier::ConstPtr& cl
 
 SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   SceneRelations out;
-  auto t = Clock::now();
-  if (input.unlabelled) {
-    TabletopSegmentation<pcl::PointXYZ> segmenter;
-    out.scene = segmentUnlabelledScene(input, segmenter);
-    out.small_clusters = segmenter.getSmallClusters();
-    out.segment_ms = millisecondsSince(t);
-  } else {
-    out.scene = input;
-  }
-  if (support_)
-    out.support_points_added = completeSupportPlane(out.scene, *support_);
+  // Segmentation of a scan, support completion and the two-object check, as the commands do.
+  PreparedScene prepared = prepareScene(input, preparation_);
+  out.scene = std::move(prepared.scene);
+  out.small_clusters = std::move(prepared.small_clusters);
+  out.segment_ms = prepared.segment_ms;
+  out.support_points_added = prepared.support_points_added;
   const Scene& scene = out.scene;
-  requireAtLeastTwoObjects(scene);
   if (other_ && !reference_)
     throw SceneError("'" + scene.source + "': an other object needs a reference object");
   for (const auto& label : {reference_, other_})
@@ -108,7 +101,7 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   };
   std::mutex progress_mutex;
   std::size_t done = 0;
-  t = Clock::now();
+  const auto t = Clock::now();
   parallelFor(jobs.size(), threads_, [&](std::size_t k) {
     SceneRelation& r = out.relations[jobs[k].first];
     if (!jobs[k].back) {

@@ -1,6 +1,5 @@
 // pcl_ibs compute: scene in, IBS (PLY), samples (PCD) and a summary (JSON) out.
 #include "commands.h"
-#include "ibs_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 
@@ -10,6 +9,7 @@
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/interaction_bisector_surface.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/visualization/ibs_view_io.h>
 
 #include <nlohmann/json.hpp>
 
@@ -112,9 +112,9 @@ int compute(const Options& opt) {
                          "' names the same file as another output");
     }
   for (const auto& path : meshes)
-    if (!hasExtension(path, ".ply") && !hasExtension(path, ".vtk"))
+    if (!pcl::ibs::hasExtension(path, ".ply") && !pcl::ibs::hasExtension(path, ".vtk"))
       throw UsageError("--output '" + path + "' must end in .ply or .vtk");
-  IBSViewParameters view;
+  pcl::ibs::IBSViewParameters view;
   view.min_weight = opt.getNumber("min-weight", view.min_weight);
   if (view.min_weight < 0.0 || view.min_weight > 1.0)
     throw UsageError("--min-weight must be in [0, 1]");
@@ -138,9 +138,10 @@ int compute(const Options& opt) {
 
   view.half_diagonal = 0.5 * pcl::ibs::sceneBounds(scene).diagonal().norm();
   for (const auto& path : meshes)
-    if (!saveColouredIBS(surface, path, view))
+    if (!pcl::ibs::saveColouredIBS(surface, path, view))
       throw std::runtime_error("cannot write '" + path + "'");
-  if (opt.has("scene-cloud") && !saveColouredSamples(*ibs.getSamples(), opt.get("scene-cloud")))
+  if (opt.has("scene-cloud") &&
+      !pcl::ibs::saveColouredSamples(*ibs.getSamples(), opt.get("scene-cloud")))
     throw std::runtime_error("cannot write '" + opt.get("scene-cloud") + "'");
   std::string written = output;
   for (std::size_t i = 1; i < meshes.size(); ++i)

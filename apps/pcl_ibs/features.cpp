@@ -5,10 +5,10 @@
 // IBS of the two objects alone (relation_extraction.h, describeScenePair, says why).
 #include "commands.h"
 #include "options.h"
-#include "relation_json.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/analysis/relation_json.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/io/pcd_io.h>
 
@@ -83,9 +83,9 @@ int features(const Options& opt) {
     if (!r.described())
       throw std::runtime_error(r.error);
     all_samples += *r.importance_samples;
-    nlohmann::json j = pairJson(r, scene);
+    nlohmann::json j = pcl::ibs::pairJson(r, scene);
     j["ibs_samples"] = r.importance_samples->size();
-    j.update(descriptorJson(r.descriptor));
+    j.update(pcl::ibs::descriptorJson(r.descriptor));
     relations.push_back(std::move(j));
   }
   run->timings["features"] =

@@ -1,18 +1,14 @@
 // pcl_ibs motion render: one frame of a clip as fig. 5.8 shows it, the body (its capsule
 // samples), the objects and the IBS between them coloured by the body region each polygon's body
-// sample belongs to. The IBS is pcl::ibs::MotionIBS::compute; this file draws it.
+// sample belongs to. The IBS is pcl::ibs::MotionIBS::compute, the picture
+// pcl::ibs::renderMotionFrame; this file parses the options and writes the PNG.
 #include "motion_commands.h"
-#include "offscreen_view.h"
-#include "scene_view.h"
 
-#include <pcl/common/transforms.h>
-#include <pcl/conversions.h>
 #include <pcl/ibs/motion/motion_ibs.h>
+#include <pcl/ibs/visualization/motion_frame_render.h>
+#include <pcl/ibs/visualization/offscreen_view.h>
 
 #include <opencv2/imgcodecs.hpp>
-
-#include <filesystem>
-#include <map>
 
 namespace pcl_ibs_cli {
 
@@ -40,11 +36,12 @@ int motionRender(const Options& opt) {
     throw UsageError("--frame F and --output F.png are required (see --help)");
   checkWritableOutput(output, opt.has("overwrite"));
   const std::size_t frame = opt.getCount("frame", 0, 100000000UL);
-  const int level = static_cast<int>(opt.getCount("level", 2, pcl::ibs::kBodyLevels));
-  if (level < 1)
+  pcl::ibs::MotionFrameRenderParameters picture;
+  picture.level = static_cast<int>(opt.getCount("level", picture.level, pcl::ibs::kBodyLevels));
+  if (picture.level < 1)
     throw UsageError("--level takes 1 .. 5");
-  const int width = static_cast<int>(opt.getCount("width", 1000, 8000));
-  const int height = static_cast<int>(opt.getCount("height", 800, 8000));
+  picture.width = static_cast<int>(opt.getCount("width", picture.width, 8000));
+  picture.height = static_cast<int>(opt.getCount("height", picture.height, 8000));
   pcl::ibs::BodyModelParameters body_params;
   body_params.samples = opt.getCount("body-samples", body_params.samples, 10000000UL);
   pcl::ibs::MotionIBSParameters params;
@@ -61,78 +58,8 @@ int motionRender(const Options& opt) {
       std::make_shared<const pcl::ibs::BodyModel>(clip->motion.skeleton, clip->pose, body_params);
   const pcl::ibs::MotionIBS ibs(clip, body, params);
   const pcl::ibs::FrameIBS f = ibs.compute(frame);
-  requireDisplay();
-
-  // The body and the objects as scene objects, placed at the frame.
-  pcl::ibs::JointFrames joints;
-  pcl::ibs::jointFrames(clip->motion, frame, clip->pose, joints);
-  std::vector<pcl::ibs::SceneObject> shown;
-  pcl::PointCloud<pcl::PointNormal> posed;
-  body->pose(joints, posed);
-  pcl::ibs::SceneObject person;
-  person.name = "body";
-  person.cloud.reset(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::copyPointCloud(posed, *person.cloud);
-  shown.push_back(person);
-  Eigen::AlignedBox3f bounds;
-  for (const auto& p : *person.cloud)
-    bounds.extend(p.getVector3fMap());
-  for (std::size_t i = 0; i < clip->objects.size(); ++i) {
-    const pcl::ibs::ClipObject& o = clip->objects[i];
-    const Eigen::Affine3f pose(clip->objectPose(i, frame, joints).matrix());
-    pcl::ibs::SceneObject s;
-    s.name = o.name;
-    if (o.mesh) {
-      s.mesh.reset(new pcl::PolygonMesh(*o.mesh));
-      pcl::PointCloud<pcl::PointXYZ> v;
-      pcl::fromPCLPointCloud2(o.mesh->cloud, v);
-      pcl::transformPointCloud(v, v, pose);
-      pcl::toPCLPointCloud2(v, s.mesh->cloud);
-      for (const auto& p : v)
-        bounds.extend(p.getVector3fMap());
-    } else {
-      s.cloud.reset(new pcl::PointCloud<pcl::PointXYZ>);
-      pcl::transformPointCloud(*o.cloud, *s.cloud, pose);
-      for (const auto& p : *s.cloud)
-        bounds.extend(p.getVector3fMap());
-    }
-    shown.push_back(s);
-  }
-  // The body's IBS polygons grouped by region.
-  std::map<int, std::vector<std::size_t>> by_region;
-  for (std::size_t p = 0; p < f.polygon_regions.size(); ++p)
-    if (f.polygon_regions[p][level - 1] >= 0)
-      by_region[f.polygon_regions[p][level - 1]].push_back(p);
-  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(0.1f);
-  const Eigen::AlignedBox3f crop(bounds.min() - margin, bounds.max() + margin);
-
-  const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
-  const Eigen::Vector3f view = defaultViewDirection(up);
-  const Lighting lighting{(view + up).normalized(), view};
-  auto viewer = offscreenViewer(width, height);
-  enableTranslucency(*viewer);
-  setLighting(*viewer, lighting);
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 1; i < shown.size(); ++i)
-    legend.push_back({shown[i].name, objectColour(i)});
-  std::size_t k = 0;
-  for (const auto& [region, polygons] : by_region) {
-    char text[160];
-    std::snprintf(text, sizeof text, "IBS of %s (V %.2f)",
-                  body->regionName(level - 1, static_cast<std::size_t>(region)).c_str(),
-                  f.V.level[level - 1][region]);
-    legend.push_back({text, pairColour(k++)});
-  }
-  const int legend_width = addLegend(*viewer, legend, height);
-  const double pixel = frameBox(*viewer, bounds, up, view, 1.1, legend_width);
-  addObject(*viewer, shown[0], Colour{0.75, 0.75, 0.75}, lighting, pixel, "body");
-  for (std::size_t i = 1; i < shown.size(); ++i)
-    addObject(*viewer, shown[i], objectColour(i), lighting, pixel, "object" + std::to_string(i));
-  k = 0;
-  for (const auto& [region, polygons] : by_region)
-    addTranslucentMesh(*viewer, cropped(f.ibs->toPolygonMesh(polygons), crop), pairColour(k++),
-                       0.75, "ibs" + std::to_string(region));
-  if (!cv::imwrite(output, grabImage(*viewer)))
+  pcl::ibs::requireDisplay();
+  if (!cv::imwrite(output, pcl::ibs::renderMotionFrame(*clip, *body, f, picture)))
     throw std::runtime_error("cannot write '" + output + "'");
   return 0;
 }

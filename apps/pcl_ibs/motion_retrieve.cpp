@@ -8,11 +8,11 @@
 #include "progress_bar.h"
 
 #include <pcl/ibs/motion/motion_retrieval.h>
+#include <pcl/ibs/visualization/similarity_matrix.h>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -161,55 +161,6 @@ int retrieve(const Options& opt) {
   return 0;
 }
 
-/** Clips in class order (then database order), for the matrices. */
-std::vector<std::size_t> byClass(const std::vector<pcl::ibs::DescribedClip>& db) {
-  std::vector<std::size_t> order(db.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return db[a].label < db[b].label; });
-  return order;
-}
-
-/** Fig. 5.14: similarity (1 - d / max d) of every pair of clips, grouped by class (white lines
- * between classes), brighter = more similar. */
-void writeSimilarityMatrix(const Eigen::MatrixXd& d, const std::vector<pcl::ibs::DescribedClip>& db,
-                           const std::string& title, const std::string& png) {
-  const std::vector<std::size_t> order = byClass(db);
-  const int n = static_cast<int>(order.size());
-  const int cell = std::max(4, 640 / std::max(n, 1)), margin = 150, top = 40;
-  const double max = d.maxCoeff() > 0.0 ? d.maxCoeff() : 1.0;
-  cv::Mat grey(n * cell, n * cell, CV_8UC1);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      grey(cv::Rect(j * cell, i * cell, cell, cell))
-          .setTo(cv::Scalar(255.0 * (1.0 - d(order[i], order[j]) / max)));
-  cv::Mat colour;
-  cv::applyColorMap(grey, colour, cv::COLORMAP_VIRIDIS);
-  cv::Mat sheet(n * cell + top + 10, n * cell + margin + 10, CV_8UC3, cv::Scalar(255, 255, 255));
-  colour.copyTo(sheet(cv::Rect(margin, top, n * cell, n * cell)));
-  cv::putText(sheet, title, cv::Point(10, 25), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0),
-              1, cv::LINE_AA);
-  for (int i = 0; i <= n; ++i) {
-    if (i < n && i > 0 && db[order[i]].label == db[order[i - 1]].label)
-      continue;
-    const int at = i * cell;
-    cv::line(sheet, cv::Point(margin, top + at), cv::Point(margin + n * cell, top + at),
-             cv::Scalar(255, 255, 255), 1);
-    cv::line(sheet, cv::Point(margin + at, top), cv::Point(margin + at, top + n * cell),
-             cv::Scalar(255, 255, 255), 1);
-    if (i < n) {
-      int end = i;
-      while (end < n && db[order[end]].label == db[order[i]].label)
-        ++end;
-      cv::putText(sheet, db[order[i]].label, cv::Point(5, top + (i + end) * cell / 2 + 5),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    }
-  }
-  if (!cv::imwrite(png, sheet))
-    throw std::runtime_error("cannot write '" + png + "'");
-}
-
 int report(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one DB_DIR (see --help)");
@@ -241,8 +192,8 @@ int report(const Options& opt) {
     all.push_back(s);
     std::string file = name;
     std::replace(file.begin(), file.end(), '+', '_');
-    writeSimilarityMatrix(d, db, "similarity, " + name,
-                          (fs::path(output) / ("similarity_" + file + ".png")).string());
+    pcl::ibs::writeSimilarityMatrix(d, labels, "similarity, " + name,
+                                    (fs::path(output) / ("similarity_" + file + ".png")).string());
     nlohmann::json classes = nlohmann::json::object();
     for (const auto& c : s.classes) {
       classes[c.label] = {{"queries", c.queries}, {"mean_ap", c.mean_ap}, {"curve", c.curve}};

@@ -1,5 +1,6 @@
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/analysis/scene_preparation.h>
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -152,50 +153,55 @@ void computeSceneIBS(SceneRun& run, Progress& progress) {
   computeLoadedSceneIBS(run, progress);
 }
 
-void loadSceneObjects(SceneRun& run, Progress& progress) {
-  pcl::ibs::SceneLoadOptions load_options;
+pcl::ibs::SceneLoadOptions sceneLoadOptions(const SceneRun& run) {
+  pcl::ibs::SceneLoadOptions load;
   if (run.label_scheme == "mosd")
-    load_options.label_scheme = pcl::ibs::LabelScheme::MOSD;
-  load_options.cloud_unit = run.cloud_unit;
-  run.scene = pcl::ibs::loadScene(run.scene_path, load_options);
+    load.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  load.cloud_unit = run.cloud_unit;
+  return load;
+}
+
+void loadSceneObjects(SceneRun& run, Progress& progress) {
+  pcl::ibs::ScenePreparationParameters preparation;
+  preparation.load = sceneLoadOptions(run);
+  const pcl::ibs::Scene loaded = pcl::ibs::loadScene(run.scene_path, preparation.load);
   run.timings["load"] = progress.done("load", run.scene_path);
-  if (run.scene.unlabelled) {
-    pcl::ibs::TabletopSegmentation<pcl::PointXYZ> segmenter;
-    run.scene = pcl::ibs::segmentUnlabelledScene(run.scene, segmenter);
-    run.small_clusters = segmenter.getSmallClusters();
-    // The line counts; which cluster went where is in the summary JSON (small_clusters) and,
-    // with --verbose, on a line of its own each (a cluttered scan has dozens).
-    std::size_t merged = 0;
-    for (const auto& c : run.small_clusters)
-      merged += c.merged_into != 0;
-    std::string counts = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
-    if (!run.small_clusters.empty())
-      counts += "; " + std::to_string(run.small_clusters.size()) +
-                (run.small_clusters.size() == 1 ? " small cluster: " : " small clusters: ") +
-                std::to_string(merged) + " merged, " +
-                std::to_string(run.small_clusters.size() - merged) + " dropped";
-    run.timings["segment"] = progress.done("segment", counts);
-    if (!run.small_clusters.empty()) {
-      char rule[128];
-      std::snprintf(rule, sizeof rule, "no object: a cluster under %.0f %% of the widest's %.1f cm",
-                    100 * segmenter.getMinRelativeExtent(),
-                    100 * run.small_clusters.front().largest_extent);
-      progress.detail(rule);
-    }
-    for (const auto& c : run.small_clusters) {
-      char text[160];
-      if (c.merged_into)
-        std::snprintf(text, sizeof text,
-                      "%zu points, %.1f cm across: merged into object_%u, %.1f cm away", c.points,
-                      100 * c.extent, c.merged_into - 1, 100 * c.gap);
-      else
-        std::snprintf(text, sizeof text,
-                      "%zu points, %.1f cm across: dropped, the nearest object %.1f cm away",
-                      c.points, 100 * c.extent, 100 * c.gap);
-      progress.detail(text);
-    }
+  pcl::ibs::PreparedScene prepared = pcl::ibs::prepareScene(loaded, preparation);
+  run.scene = std::move(prepared.scene);
+  run.small_clusters = std::move(prepared.small_clusters);
+  if (!loaded.unlabelled)
+    return;
+  // The line counts; which cluster went where is in the summary JSON (small_clusters) and,
+  // with --verbose, on a line of its own each (a cluttered scan has dozens).
+  std::size_t merged = 0;
+  for (const auto& c : run.small_clusters)
+    merged += c.merged_into != 0;
+  std::string counts = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
+  if (!run.small_clusters.empty())
+    counts += "; " + std::to_string(run.small_clusters.size()) +
+              (run.small_clusters.size() == 1 ? " small cluster: " : " small clusters: ") +
+              std::to_string(merged) + " merged, " +
+              std::to_string(run.small_clusters.size() - merged) + " dropped";
+  run.timings["segment"] = progress.report("segment", prepared.segment_ms, counts);
+  if (!run.small_clusters.empty()) {
+    char rule[128];
+    std::snprintf(rule, sizeof rule, "no object: a cluster under %.0f %% of the widest's %.1f cm",
+                  100 * prepared.min_relative_extent,
+                  100 * run.small_clusters.front().largest_extent);
+    progress.detail(rule);
   }
-  pcl::ibs::requireAtLeastTwoObjects(run.scene);
+  for (const auto& c : run.small_clusters) {
+    char text[160];
+    if (c.merged_into)
+      std::snprintf(text, sizeof text,
+                    "%zu points, %.1f cm across: merged into object_%u, %.1f cm away", c.points,
+                    100 * c.extent, c.merged_into - 1, 100 * c.gap);
+    else
+      std::snprintf(text, sizeof text,
+                    "%zu points, %.1f cm across: dropped, the nearest object %.1f cm away",
+                    c.points, 100 * c.extent, 100 * c.gap);
+    progress.detail(text);
+  }
 }
 
 void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {
@@ -227,19 +233,11 @@ nlohmann::json smallClustersJson(const std::vector<pcl::ibs::SmallCluster>& smal
 }
 
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key) {
-  for (const auto& o : scene.objects)
-    if (o.name == key)
-      return o;
-  char* end = nullptr;
-  const unsigned long label = std::strtoul(key.c_str(), &end, 10);
-  if (!key.empty() && *end == '\0')
-    for (const auto& o : scene.objects)
-      if (o.label == label)
-        return o;
-  std::string names;
-  for (const auto& o : scene.objects)
-    names += (names.empty() ? "" : ", ") + o.name + " (" + std::to_string(o.label) + ")";
-  throw UsageError("no object '" + key + "' in the scene; it has " + names);
+  try {
+    return pcl::ibs::findSceneObject(scene, key);
+  } catch (const pcl::ibs::SceneError& e) { // a name the user typed: a usage error (exit 2)
+    throw UsageError(e.what());
+  }
 }
 
 } // namespace pcl_ibs_cli

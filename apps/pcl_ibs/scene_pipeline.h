@@ -1,11 +1,13 @@
 #pragma once
-// What the subcommands that start from a scene share: its options, and load -> segment (for
-// unlabelled scans) -> sample -> IBS, with a progress line a stage.
+// What the subcommands that start from a scene share: its options, parsed into the library's
+// parameters, and the library's load -> prepare (pcl/ibs/analysis/scene_preparation.h: segment an
+// unlabelled scan) -> sample -> IBS, with a progress line a stage.
 #include "options.h"
 
 #include <pcl/ibs/analysis/scene_ibs.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/scene.h>
+#include <pcl/ibs/scene_io.h>
 
 #include <nlohmann/json.hpp>
 
@@ -68,6 +70,9 @@ struct SceneRun {
   }
 };
 
+/** How a scene file is read, as --label-scheme and --unit say. */
+pcl::ibs::SceneLoadOptions sceneLoadOptions(const SceneRun& run);
+
 /** Parses the scene options (UsageError on bad values); call before any output is written. */
 std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt);
 /** The same for a command whose positional arguments hold more than the scene. */
@@ -93,7 +98,8 @@ void computeLoadedSceneIBS(SceneRun& run, Progress& progress);
  * UsageError on bad values; SceneError if the object has no plane. */
 Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene);
 
-/** The scene object named `key`, or with label `key` when it is a number; UsageError if none. */
+/** The scene object named `key`, or with label `key` when it is a number
+ * (pcl::ibs::findSceneObject); UsageError if none. */
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key);
 
 } // namespace pcl_ibs_cli

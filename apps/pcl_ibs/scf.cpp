@@ -1,27 +1,24 @@
 // pcl_ibs scf: the shape coverage feature (thesis 6.3) of query points around an object, to a
 // PCD that pcl_viewer colours by any signature dimension (one float field per dimension).
 #include "commands.h"
-#include "ibs_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
-#include "scf_render.h"
 
+#include <pcl/ibs/features/scf_cloud.h>
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
 #include <pcl/ibs/filters/scene_inside.h>
-#include <pcl/ibs/ray_caster.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/visualization/ibs_view_io.h>
+#include <pcl/ibs/visualization/scf_render.h>
 
 #include <pcl/PCLPointCloud2.h>
-#include <pcl/common/point_tests.h>
-#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -59,56 +56,6 @@ const char* kUsage =
     "  --overwrite               replace existing output files\n"
     "  --quiet                   no progress lines\n";
 
-/** x y z, scf_0 .. scf_<n-1> (float) and status (uint8) per point. */
-pcl::PCLPointCloud2 signatureCloud(const pcl::ibs::ShapeCoverage::Points& points,
-                                   const Eigen::MatrixXf& signatures,
-                                   const std::vector<pcl::ibs::SCFPointStatus>& status,
-                                   const std::vector<std::uint8_t>& inside) {
-  pcl::PCLPointCloud2 out;
-  const auto addField = [&](const std::string& name, std::uint8_t type, std::uint32_t size) {
-    pcl::PCLPointField f;
-    f.name = name;
-    f.offset = out.point_step;
-    f.datatype = type;
-    f.count = 1;
-    out.fields.push_back(f);
-    out.point_step += size;
-  };
-  for (const char* axis : {"x", "y", "z"})
-    addField(axis, pcl::PCLPointField::FLOAT32, 4);
-  for (Eigen::Index k = 0; k < signatures.rows(); ++k)
-    addField("scf_" + std::to_string(k), pcl::PCLPointField::FLOAT32, 4);
-  addField("status", pcl::PCLPointField::UINT8, 1);
-  addField("inside", pcl::PCLPointField::UINT8, 1);
-  out.width = static_cast<std::uint32_t>(points.size());
-  out.height = 1;
-  out.row_step = out.point_step * out.width;
-  out.is_dense = std::none_of(status.begin(), status.end(), [](pcl::ibs::SCFPointStatus s) {
-    return s == pcl::ibs::SCFPointStatus::OnSurface || s == pcl::ibs::SCFPointStatus::NotFinite;
-  });
-  out.data.resize(out.row_step);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::uint8_t* p = out.data.data() + i * out.point_step;
-    std::memcpy(p, points[i].data(), 3 * sizeof(float));
-    std::memcpy(p + 12, signatures.col(static_cast<Eigen::Index>(i)).data(),
-                signatures.rows() * sizeof(float));
-    p[out.point_step - 2] = static_cast<std::uint8_t>(status[i]);
-    p[out.point_step - 1] = inside[i];
-  }
-  return out;
-}
-
-/** What signature value k is: |a_lm| or a degree's energy. */
-std::string dimensionName(pcl::ibs::SCFVariant variant, int k) {
-  if (variant == pcl::ibs::SCFVariant::DegreeEnergies)
-    return "scf_" + std::to_string(k) + ": energy of degree " + std::to_string(k);
-  int l = 0;
-  while ((l + 1) * (l + 2) / 2 <= k)
-    ++l;
-  return "scf_" + std::to_string(k) + ": |a(" + std::to_string(l) + "," +
-         std::to_string(k - l * (l + 1) / 2) + ")|";
-}
-
 std::size_t countStatus(const std::vector<pcl::ibs::SCFPointStatus>& status,
                         pcl::ibs::SCFPointStatus which) {
   return static_cast<std::size_t>(std::count(status.begin(), status.end(), which));
@@ -121,7 +68,7 @@ int scf(const Options& opt) {
   const std::string output = opt.get("output");
   if (output.empty())
     throw UsageError("--output F.pcd is required");
-  if (!hasExtension(output, ".pcd"))
+  if (!pcl::ibs::hasExtension(output, ".pcd"))
     throw UsageError("--output '" + output + "' must end in .pcd");
   checkQueryPointOptions(opt);
   const bool overwrite = opt.has("overwrite");
@@ -130,7 +77,7 @@ int scf(const Options& opt) {
   if (!summary_path.empty())
     checkWritableOutput(summary_path, overwrite);
   if (!render_path.empty()) {
-    if (!hasExtension(render_path, ".png"))
+    if (!pcl::ibs::hasExtension(render_path, ".png"))
       throw UsageError("--render '" + render_path + "' must end in .png");
     checkWritableOutput(render_path, overwrite);
   }
@@ -148,7 +95,7 @@ int scf(const Options& opt) {
     throw UsageError(engine.getLastError());
 
   Progress progress(opt);
-  pcl::ibs::Scene scene = loadObjects(run->scene_path, *run);
+  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run->scene_path, sceneLoadOptions(*run));
   if (opt.has("object")) {
     const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
     scene.objects = {only};
@@ -161,7 +108,7 @@ int scf(const Options& opt) {
   engine.setParameters(parameters);
 
   std::size_t memory = 0;
-  const auto casters = rayCasters(scene, memory);
+  const auto casters = pcl::ibs::objectRayCasters(scene, memory);
   const double build_ms =
       progress.done("build", std::to_string(memory / 1024) + " KB of Embree scenes");
   engine.setObjects(casters);
@@ -177,12 +124,13 @@ int scf(const Options& opt) {
   if (!render_path.empty()) { // before the PCD: a missing display writes nothing
     std::vector<std::string> names;
     for (int k = 0; k < std::min(3, engine.signatureSize()); ++k)
-      names.push_back(dimensionName(engine.getParameters().variant, k));
-    renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600, render_path);
+      names.push_back(pcl::ibs::scfDimensionName(engine.getParameters().variant, k));
+    pcl::ibs::renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600,
+                        render_path);
     progress.done("render", render_path);
   }
   const auto inside = pcl::ibs::insideClosedMeshes(scene, points);
-  const auto cloud = signatureCloud(points, signatures, status, inside);
+  const auto cloud = pcl::ibs::scfSignatureCloud(points, signatures, status, inside);
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)
     throw pcl::ibs::SceneError("cannot write '" + output + "'");

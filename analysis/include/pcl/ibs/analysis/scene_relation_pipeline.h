@@ -21,6 +21,7 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/scene_ibs.h>
+#include <pcl/ibs/analysis/scene_preparation.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/scene.h>
@@ -92,10 +93,16 @@ public:
   void setOtherObject(std::uint32_t label) { other_ = label; }
   void clearOtherObject() { other_.reset(); }
 
+  /** How compute prepares its scene (prepareScene: segmentation of an unlabelled scan, support
+   * completion, up axis); its load options are not used, compute takes a loaded scene. Default:
+   * ScenePreparationParameters's (segment, no completion, the scene's up). */
+  void setPreparation(const ScenePreparationParameters& preparation) { preparation_ = preparation; }
+  const ScenePreparationParameters& getPreparation() const { return preparation_; }
+
   /** Before the IBS, complete the plane of this object (a scan's table: completeSupportPlane,
    * scene_segmentation.h) under and behind the objects, where the sensor did not see it. */
-  void setSupportCompletion(std::uint32_t label) { support_ = label; }
-  void clearSupportCompletion() { support_.reset(); }
+  void setSupportCompletion(std::uint32_t label) { preparation_.support_label = label; }
+  void clearSupportCompletion() { preparation_.support_label.reset(); }
 
   /** Keep each pair's importance samples in SceneRelation::importance_samples (default off). */
   void setKeepImportanceSamples(bool keep) { keep_importance_samples_ = keep; }
@@ -122,7 +129,7 @@ private:
   RelationClassifier::ConstPtr classifier_;
   std::optional<std::uint32_t> reference_;
   std::optional<std::uint32_t> other_;
-  std::optional<std::uint32_t> support_;
+  ScenePreparationParameters preparation_;
   bool keep_importance_samples_ = false;
   unsigned threads_ = 0;
   ProgressCallback progress_;

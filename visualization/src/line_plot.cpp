@@ -1,4 +1,4 @@
-#include "line_plot.h"
+#include <pcl/ibs/visualization/line_plot.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 namespace {
 
 cv::Scalar seriesColour(std::size_t k) {
@@ -88,4 +89,5 @@ void writeLinePlot(const LinePlot& plot, const std::string& png, int width, int 
     throw std::runtime_error("cannot write '" + png + "'");
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

@@ -1,10 +1,11 @@
-#include "relation_json.h"
+#include <pcl/ibs/analysis/relation_json.h>
 
 #include <string>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 
-nlohmann::json pairJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene) {
+nlohmann::json pairJson(const SceneRelation& r, const Scene& scene) {
   auto name = [&](std::uint32_t label) {
     for (const auto& o : scene.objects)
       if (o.label == label)
@@ -17,7 +18,7 @@ nlohmann::json pairJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene&
           {"other_label", r.other}};
 }
 
-nlohmann::json descriptorJson(const pcl::ibs::RelationDescriptor& d) {
+nlohmann::json descriptorJson(const RelationDescriptor& d) {
   return {{"shape", d.shape},
           {"direction", d.direction},
           {"distance", d.distance},
@@ -25,4 +26,5 @@ nlohmann::json descriptorJson(const pcl::ibs::RelationDescriptor& d) {
           {"dis", d.dis}};
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

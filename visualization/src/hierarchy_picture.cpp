@@ -1,6 +1,6 @@
-#include "hierarchy_picture.h"
-#include "offscreen_view.h"
-#include "scene_view.h"
+#include <pcl/ibs/visualization/hierarchy_picture.h>
+#include <pcl/ibs/visualization/offscreen_view.h>
+#include <pcl/ibs/visualization/scene_view.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -8,7 +8,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 namespace {
 
 /** One level: each object in its node's colour; a single-object node of a level above the
@@ -72,4 +73,5 @@ void writeHierarchyPicture(const pcl::ibs::Scene& scene, const pcl::ibs::Hierarc
     throw std::runtime_error("cannot write '" + png + "'");
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

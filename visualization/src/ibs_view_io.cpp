@@ -1,4 +1,4 @@
-#include "ibs_output.h"
+#include <pcl/ibs/visualization/ibs_view_io.h>
 
 #include <pcl/ibs/analysis/paired_ibs.h>
 
@@ -23,7 +23,8 @@
 #include <limits>
 #include <map>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 
 bool hasExtension(const std::string& path, const std::string& ext) {
   return path.size() >= ext.size() &&
@@ -183,4 +184,5 @@ bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const s
   return pcl::io::savePCDFileBinaryCompressed(path, out) == 0;
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

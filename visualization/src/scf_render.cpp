@@ -1,18 +1,18 @@
-#include "scf_render.h"
+#include <pcl/ibs/visualization/scf_render.h>
 
-#include "offscreen_view.h"
-#include "scene_view.h"
+#include <pcl/ibs/visualization/offscreen_view.h>
+#include <pcl/ibs/visualization/scene_view.h>
+#include <pcl/ibs/visualization/synthesis_render.h>
 
 #include <pcl/ibs/scene.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 namespace {
 
 /** The 2nd and 98th percentiles of the finite values of row k: a few extreme points (next to
@@ -84,10 +84,8 @@ void renderSCF(const pcl::ibs::Scene& objects, const pcl::ibs::ShapeCoverage::Po
                 cv::LINE_AA);
     panels.push_back(image);
   }
-  cv::Mat sheet;
-  cv::hconcat(panels, sheet);
-  if (!cv::imwrite(png, sheet))
-    throw std::runtime_error("cannot write '" + png + "'");
+  writeSheet(panels, png);
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

@@ -1,4 +1,4 @@
-#include "scene_view.h"
+#include <pcl/ibs/visualization/scene_view.h>
 
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/search/kdtree.h>
@@ -22,7 +22,8 @@
 #include <array>
 #include <cmath>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 namespace {
 
 // Shares of the light, for meshes and points alike.
@@ -215,4 +216,5 @@ int addLegend(pcl::visualization::PCLVisualizer& viewer, const std::vector<Legen
   return static_cast<int>(std::ceil(panel_x1));
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

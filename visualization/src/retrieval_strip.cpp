@@ -1,13 +1,14 @@
-#include "retrieval_strip.h"
-#include "offscreen_view.h"
-#include "scene_view.h"
-#include "synthesis_render.h"
+#include <pcl/ibs/visualization/offscreen_view.h>
+#include <pcl/ibs/visualization/retrieval_strip.h>
+#include <pcl/ibs/visualization/scene_view.h>
+#include <pcl/ibs/visualization/synthesis_render.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 namespace {
 
 Eigen::AlignedBox3f boundsOf(const pcl::ibs::SceneObject& object) {
@@ -73,4 +74,5 @@ void writeRetrievalStrip(const std::vector<StripPanel>& panels, const std::strin
   writeSheet(images, png);
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

@@ -1,7 +1,7 @@
-#include "synthesis_render.h"
+#include <pcl/ibs/visualization/synthesis_render.h>
 
-#include "offscreen_view.h"
-#include "scene_view.h"
+#include <pcl/ibs/visualization/offscreen_view.h>
+#include <pcl/ibs/visualization/scene_view.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -10,7 +10,8 @@
 
 #include <stdexcept>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 
 cv::Mat renderSynthesizedScene(const pcl::ibs::Scene& scene, const std::string& title,
                                const Eigen::Vector3f& view_direction, int size,
@@ -53,4 +54,5 @@ void writeSheet(const std::vector<cv::Mat>& panels, const std::string& png) {
     throw std::runtime_error("cannot write '" + png + "'");
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl

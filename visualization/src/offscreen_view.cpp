@@ -1,4 +1,4 @@
-#include "offscreen_view.h"
+#include <pcl/ibs/visualization/offscreen_view.h>
 
 #include <pcl/conversions.h>
 
@@ -14,7 +14,8 @@
 #include <vtkRendererCollection.h>
 #include <vtkWindowToImageFilter.h>
 
-namespace pcl_ibs_cli {
+namespace pcl {
+namespace ibs {
 
 void requireDisplay() {
   const char* display = std::getenv("DISPLAY");
@@ -111,4 +112,5 @@ cv::Mat grabImage(pcl::visualization::PCLVisualizer& viewer) {
   return bgr;
 }
 
-} // namespace pcl_ibs_cli
+} // namespace ibs
+} // namespace pcl
