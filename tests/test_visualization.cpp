@@ -83,7 +83,7 @@ TEST(Visualization, TheSectionOfTwoBoxesShowsTheIBSOnTheMidPlane) {
 pcl::ibs::PairedIBS handMadeIBS() {
   pcl::ibs::PairedIBS ibs;
   const auto tri = [&](const V& a, const V& b, const V& c, pcl::ibs::ObjectPair pair, float d) {
-    const auto first = static_cast<std::uint32_t>(ibs.vertices.size());
+    const auto first = static_cast<pcl::index_t>(ibs.vertices.size());
     for (const V& p : {a, b, c})
       ibs.vertices.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
     pcl::Vertices v;
