@@ -38,22 +38,34 @@ Eigen::Vector3f preparedUp(const Scene& scene, const ScenePreparationParameters&
 }
 
 PreparedScene prepareScene(const Scene& input, const ScenePreparationParameters& params) {
-  PreparedScene out;
+  // Every step that can throw works on locals and the result is assembled at the end: with the
+  // named result built first, an exception leaving here (a one-object scene) crashed pcl_ibs
+  // compute in ~PreparedScene during unwinding (GCC 12, -O2; not pinned down further).
+  Scene scene;
+  std::vector<SmallCluster> small_clusters;
+  double min_relative_extent = 0.0, segment_ms = 0.0;
   if (input.unlabelled) {
     const auto start = std::chrono::steady_clock::now();
     TabletopSegmentation<pcl::PointXYZ> segmenter;
-    out.scene = segmentUnlabelledScene(input, segmenter);
-    out.small_clusters = segmenter.getSmallClusters();
-    out.min_relative_extent = segmenter.getMinRelativeExtent();
-    out.segment_ms = millisecondsSince(start);
+    scene = segmentUnlabelledScene(input, segmenter);
+    small_clusters = segmenter.getSmallClusters();
+    min_relative_extent = segmenter.getMinRelativeExtent();
+    segment_ms = millisecondsSince(start);
   } else {
-    out.scene = input;
+    scene = input;
   }
+  std::size_t support_points_added = 0;
   if (params.support_label)
-    out.support_points_added = completeSupportPlane(out.scene, *params.support_label);
+    support_points_added = completeSupportPlane(scene, *params.support_label);
   if (params.up || !params.up_from.empty())
-    out.scene.up = preparedUp(out.scene, params);
-  requireAtLeastTwoObjects(out.scene);
+    scene.up = preparedUp(scene, params);
+  requireAtLeastTwoObjects(scene);
+  PreparedScene out;
+  out.scene = std::move(scene);
+  out.small_clusters = std::move(small_clusters);
+  out.min_relative_extent = min_relative_extent;
+  out.support_points_added = support_points_added;
+  out.segment_ms = segment_ms;
   return out;
 }
 
