@@ -40,6 +40,18 @@ Eigen::Matrix4f perturbed(const pcl_ibs_test::ViewTrial& trial, float degrees, f
   return off.matrix() * trial.truth;
 }
 
+/** Aligns the trial's scan with `reg` (its clouds, features and settings already given), prints
+ * the errors under `label` and says whether it succeeded (PoseError::success). */
+bool recovered(Registration& reg, const pcl_ibs_test::ViewTrial& trial, int label) {
+  pcl::PointCloud<Point> aligned;
+  reg.align(aligned);
+  const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
+  std::printf("problem %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves\n", label,
+              reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
+              e.translation);
+  return reg.hasConverged() && e.success();
+}
+
 } // namespace
 
 // 6 problems on the bunny at scale 1 (seeds the benchmark does not use). Success as in
@@ -60,13 +72,7 @@ TEST(GeometricHashingRealFeatures, RecognisesPartialScansFromFeaturesComputedOnE
     reg.setScaleRange(0.95f, 1.05f); // the user knows both clouds are in one unit
     reg.setSeed(7);
     pcl_ibs_test::setUpForFeaturesOfEachCloud(reg);
-    pcl::PointCloud<Point> aligned;
-    reg.align(aligned);
-    const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
-    std::printf("problem %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves\n", k,
-                reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
-                e.translation);
-    succeeded += reg.hasConverged() && e.success();
+    succeeded += recovered(reg, trial, k);
   }
   EXPECT_GE(succeeded, 4);
 }
@@ -169,4 +175,32 @@ TEST(GeometricHashingRealFeatures, OrientedPairsWithoutNormalsFailCleanly) {
   reg.align(aligned);
   EXPECT_FALSE(reg.hasConverged());
   EXPECT_NE(reg.getLastError().find("normal"), std::string::npos) << reg.getLastError();
+}
+
+// The normals' signs need not agree (setPairUnsignedNormals, in setUpForScanToModel): 3 bunny
+// problems at scale 1 (seeds 990-992, used nowhere else) with the normal of every other model
+// point reversed after the features were computed, as a model whose normals were oriented by a
+// rule its shape breaks has them. The pairs' angles then agree for the true pose only if the
+// reversed signs are tried. Asserted: all 3 recovered (rotation within 10 degrees, scale 5 %,
+// centroid 2 voxels).
+TEST(GeometricHashingRealFeatures, OrientedPairsIgnoreTheSignsOfNormals) {
+  int succeeded = 0;
+  for (int k = 0; k < 3; ++k) {
+    auto trial = pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh("classic/stanford-bunny.obj"),
+                                             990 + k);
+    auto flipped = pcl::make_shared<pcl::PointCloud<Point>>(*trial.target.points);
+    for (std::size_t i = 0; i < flipped->size(); i += 2)
+      (*flipped)[i].getNormalVector3fMap() *= -1.f;
+    Registration reg;
+    reg.setInputSource(trial.source.points);
+    reg.setInputTarget(flipped);
+    reg.setSourceFeatures(*trial.source.features);
+    reg.setTargetFeatures(*trial.target.features);
+    pcl::ibs::setUpForScanToModel(reg);
+    ASSERT_TRUE(reg.getPairUnsignedNormals());
+    reg.setScaleRange(0.95f, 1.05f);
+    reg.setSeed(7);
+    succeeded += recovered(reg, trial, k);
+  }
+  EXPECT_EQ(succeeded, 3);
 }

@@ -238,6 +238,15 @@ private:
   std::unordered_set<std::uint64_t> cells_;
 };
 
+/** A candidate of seeded recognition: source basis (or pair) s mapped by `start`, not voted yet. */
+Candidate seededCandidate(std::size_t s, const Eigen::Matrix4f& start) {
+  Candidate cand;
+  cand.source_basis = s;
+  cand.seeded = true;
+  cand.start = start;
+  return cand;
+}
+
 /// How far the scale of a seeded basis pair may fall outside the scale range: its vertices are
 /// independent samples, a voxel or so off their twins.
 constexpr float kBasisScaleSlack = 1.25f;
@@ -357,10 +366,7 @@ std::vector<Candidate> seededCandidates(const TargetNeighbours& target,
                 scale <= params.max_scale * kBasisScaleSlack))
             continue;
           any = true;
-          Candidate cand;
-          cand.source_basis = s;
-          cand.seeded = true;
-          cand.start = frameToFrame(sb, tb);
+          Candidate cand = seededCandidate(s, frameToFrame(sb, tb));
           cand.votes = occupancyVotes(occupancy, cand.start, source, voters);
           if (best.size() < shortlist || cand.votes > best.back().votes)
             keepBest(best, cand, shortlist);
@@ -415,25 +421,27 @@ std::vector<Candidate> orientedPairCandidates(const TargetNeighbours& target,
         const float length = (tp[b] - tp[a]).squaredNorm();
         if (!(length >= shortest * shortest && length <= longest * longest))
           continue;
-        OrientedPair tpair;
-        if (!makeOrientedPair(static_cast<int>(a), static_cast<int>(b), tp[a], tn[a], tp[b], tn[b],
-                              tpair) ||
-            !similarPairs(sp, tpair, params.pair_cosine_tolerance))
-          continue;
-        any = true;
-        Candidate cand;
-        cand.source_basis = s;
-        cand.seeded = true;
-        cand.start = pairToPair(sp, tpair);
-        // Votes in two stages: a quarter of the voters first, the rest only for a pair that may
-        // still reach the shortlist (most pairs found by distance are wrong).
-        const int need = best.size() < shortlist ? 0 : best.back().votes;
-        cand.votes = occupancyVotes(occupancy, cand.start, source, first_voters);
-        if (4 * cand.votes < need)
-          continue;
-        cand.votes += occupancyVotes(occupancy, cand.start, source, other_voters);
-        if (best.size() < shortlist || cand.votes > best.back().votes)
-          keepBest(best, cand, shortlist);
+        // The normals' signs the target pair is tried with: as given, or (unsigned normals)
+        // each reversed too; the angles keep only the combinations the source pair's match.
+        for (int signs = 0; signs < (params.pair_unsigned_normals ? 4 : 1); ++signs) {
+          const float sa = signs & 1 ? -1.f : 1.f, sb = signs & 2 ? -1.f : 1.f;
+          OrientedPair tpair;
+          if (!makeOrientedPair(static_cast<int>(a), static_cast<int>(b), tp[a], sa * tn[a], tp[b],
+                                sb * tn[b], tpair) ||
+              !similarPairs(sp, tpair, params.pair_cosine_tolerance))
+            continue;
+          any = true;
+          Candidate cand = seededCandidate(s, pairToPair(sp, tpair));
+          // Votes in two stages: a quarter of the voters first, the rest only for a pair that
+          // may still reach the shortlist (most pairs found by distance are wrong).
+          const int need = best.size() < shortlist ? 0 : best.back().votes;
+          cand.votes = occupancyVotes(occupancy, cand.start, source, first_voters);
+          if (4 * cand.votes < need)
+            continue;
+          cand.votes += occupancyVotes(occupancy, cand.start, source, other_voters);
+          if (best.size() < shortlist || cand.votes > best.back().votes)
+            keepBest(best, cand, shortlist);
+        }
       }
     rejected += !any;
   }

@@ -216,6 +216,12 @@ const std::vector<HashingVariant>& hashingVariants() {
          reg.setVerifiedCandidates(32);
        },
        true},
+      {"GH_pairs_signed", // the preset before unsigned normals (the normals' signs trusted)
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setPairUnsignedNormals(false);
+       },
+       true},
       {"GH_pairs_250", // a quarter of the pairs: about PCL's CPU time per problem
        [](auto& reg) {
          pcl::ibs::setUpForScanToModel(reg);

@@ -161,6 +161,10 @@ public:
    * by features (default off); see GeometricHashingParameters::pair_partner_by_distance. */
   void setPairPartnerByDistance(bool on) { params_.pair_partner_by_distance = on; }
   bool getPairPartnerByDistance() const { return params_.pair_partner_by_distance; }
+  /** With oriented pairs, let target pairs correspond with either normal reversed (default off);
+   * see GeometricHashingParameters::pair_unsigned_normals. */
+  void setPairUnsignedNormals(bool on) { params_.pair_unsigned_normals = on; }
+  bool getPairUnsignedNormals() const { return params_.pair_unsigned_normals; }
   /** Largest difference of pair angle cosines for two oriented pairs to correspond (0.2). */
   void setPairCosineTolerance(float t) { params_.pair_cosine_tolerance = t; }
   float getPairCosineTolerance() const { return params_.pair_cosine_tolerance; }

@@ -80,6 +80,14 @@ struct GeometricHashingParameters {
   /// of two; the pair angles prune the many wrong partners. Useful when the scale range is
   /// narrow (a known unit): with a free scale every target point is at a possible distance.
   bool pair_partner_by_distance = false;
+  /// With oriented_pairs: a target pair is also tried with either normal (or both) reversed, so
+  /// pairs correspond whatever the signs of the two clouds' normals. Normals estimated on a
+  /// cloud are oriented by a rule (toward a sensor, away from a centroid) that a non-convex
+  /// object breaks differently on each cloud: on issue 22's chair the scan's and the model's
+  /// normals agree in sign at 36 % of the scan's points (72 % on the bunny and the teapot,
+  /// whose back faces a position-cut view includes), so both normals of a pair are right for
+  /// about 13 %. Off by default (the signs are trusted).
+  bool pair_unsigned_normals = false;
   /// Source points that vote for a seeded basis pair (spread over the source; 128).
   std::size_t seeded_voters = 128;
   /// Verified fits are ranked by the number of distinct target points their inliers reach

@@ -17,11 +17,12 @@ namespace ibs {
  * (e.g. pcl::FPFHEstimationOMP on each), both with normals (PointNormal): oriented-pair
  * recognition, the first point's twin among its 5 nearest target features, the second's by
  * distance; 1000 source pairs of a point and one of its 100-200th nearest; pair angles within
- * 0.2 in cosine; verification by geometry alone (no feature gate) of the 12 best pairs ranked by
- * the target points they reach, and of the 3 best fits half-turned about the target's principal
- * axes. Chosen on issue 22's problems (registration/README.md: seeds 6000-6007 of
- * bench_registration_real, the half turns on seeds 5000-5019; held out: seeds 7000-7019).
- * The scale range is the caller's (setScaleRange; see scaleRangeFromExtents).
+ * 0.2 in cosine, the target's normals' signs not trusted (setPairUnsignedNormals: chosen on the
+ * chair at scale 0.5-2, seeds 100-119); verification by geometry alone (no feature gate) of the 12
+ * best pairs ranked by the target points they reach, and of the 3 best fits half-turned about the
+ * target's principal axes. Chosen on issue 22's problems (registration/README.md: seeds 6000-6007
+ * of bench_registration_real, the half turns on seeds 5000-5019; held out: seeds 7000-7019). The
+ * scale range is the caller's (setScaleRange; see scaleRangeFromExtents).
  */
 template <typename PointSource, typename PointTarget, typename Scalar>
 void setUpForScanToModel(GeometricHashingRegistration<PointSource, PointTarget, Scalar>& reg) {
@@ -29,6 +30,7 @@ void setUpForScanToModel(GeometricHashingRegistration<PointSource, PointTarget, 
   reg.setSeededCandidates(5);
   reg.setOrientedPairs(true);
   reg.setPairPartnerByDistance(true);
+  reg.setPairUnsignedNormals(true);
   reg.setPairCosineTolerance(0.2f);
   reg.setBasisNeighbours(200);
   reg.setMaximumIterations(1000);
