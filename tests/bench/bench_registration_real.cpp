@@ -187,8 +187,9 @@ Outcome hashing(const ViewTrial& trial, const HashingVariant& variant,
  * table); seeded recognition from triangles (pcl_ibs_test::setUpForFeaturesOfEachCloud, the
  * previous run's best), with a blind and with an extent-derived scale range; oriented pairs
  * (pcl::ibs::setUpForScanToModel), with the partner found by features instead of distance,
- * with a blind scale range, without the half turns, and with 32 voted candidates verified
- * instead of the half turns. Variants measured in earlier runs and dropped are in the README. */
+ * with a blind scale range, without the half turns, with 32 voted candidates verified instead
+ * of the half turns, and with the normals' signs trusted (the preset before unsigned normals).
+ * Variants measured in earlier runs and dropped are in the README. */
 const std::vector<HashingVariant>& hashingVariants() {
   static const std::vector<HashingVariant> variants = {
       {"GH_defaults", [](auto&) {}},
