@@ -163,6 +163,65 @@ TEST(SupportClaims, ContactGateRemovesTheTransitiveClaimOnAKnownStack) {
   EXPECT_DOUBLE_EQ(after.overall.recall(), 1.0);
 }
 
+/** Interactions of objects 1-4 whose touching pairs are given (gap 1 mm at 3 mm spacings where
+ * they touch, 12 mm elsewhere: a contact a scan hid). */
+pcl::ibs::SceneInteractions
+interactionsTouching(const std::vector<pcl::ibs::DirectedPair>& touching) {
+  pcl::ibs::SceneInteractions s;
+  s.labels = {1, 2, 3, 4};
+  s.weight = Eigen::MatrixXd::Ones(4, 4);
+  s.gap = Eigen::MatrixXd::Constant(4, 4, 0.012);
+  s.contact = Eigen::MatrixXi::Zero(4, 4);
+  s.spacing.assign(4, 0.003);
+  for (const auto& [a, b] : touching) {
+    const std::size_t i = s.indexOf(a), j = s.indexOf(b);
+    s.contact(i, j) = s.contact(j, i) = 1;
+    s.gap(i, j) = s.gap(j, i) = 0.001;
+  }
+  return s;
+}
+
+TEST(SupportClaims, UnchainedGateKeepsTheOnlySupportOfAnObjectAndDropsShortcuts) {
+  // Table 1; box 2 on it, box 3 on box 2, neither contact seen (12 mm gaps); cup 4 touching
+  // the table, beside box 2. The model claims every true support, the shortcut 3 on 1 and 4
+  // on the box beside it.
+  const pcl::ibs::SceneInteractions contacts = interactionsTouching({{4, 1}});
+  const PairLabels truth = {{{2, 1}, kOn},       {{1, 2}, kSupports}, {{3, 2}, kOn},
+                            {{2, 3}, kSupports}, {{4, 1}, kOn},       {{1, 4}, kSupports}};
+  PairLabels claims = truth;
+  claims[{3, 1}] = kOn;       // a chain's shortcut: 3 on 2, which is on 1
+  claims[{1, 3}] = kSupports; // the same, from the table's side
+  claims[{4, 2}] = kOn;       // 4 touches the table, not the box
+  claims[{2, 4}] = "side_by_side_similar";
+
+  PairLabels unchained = claims;
+  const auto changes = pcl::ibs::gateSupportByContact(unchained, contacts, {},
+                                                      pcl::ibs::SupportGate::TouchingOrUnchained);
+  ASSERT_EQ(changes.size(), 3u);
+  EXPECT_EQ(unchained.at({3, 1}), "loosely_above");
+  EXPECT_EQ(unchained.at({1, 3}), "loosely_below");
+  EXPECT_EQ(unchained.at({4, 2}), "loosely_above");
+  EXPECT_EQ(unchained.at({2, 4}), "side_by_side_similar");
+  const auto after = pcl::ibs::scoreRelations(truth, unchained, {kOn, kSupports});
+  EXPECT_DOUBLE_EQ(after.overall.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(after.overall.recall(), 1.0);
+
+  // Touching only: the true supports whose contact was not seen go too.
+  PairLabels touching = claims;
+  EXPECT_EQ(pcl::ibs::gateSupportByContact(touching, contacts).size(), 7u);
+  const auto strict = pcl::ibs::scoreRelations(truth, touching, {kOn, kSupports});
+  EXPECT_DOUBLE_EQ(strict.overall.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(strict.overall.recall(), 2.0 / 6.0);
+
+  // Seen contacts decide where there are any: box 3 touching box 2 drops 3 on 1 for that alone.
+  PairLabels seen = claims;
+  pcl::ibs::gateSupportByContact(seen, interactionsTouching({{4, 1}, {3, 2}}), {},
+                                 pcl::ibs::SupportGate::TouchingOrUnchained);
+  EXPECT_EQ(seen.at({3, 1}), "loosely_above");
+  EXPECT_EQ(seen.at({3, 2}), kOn);
+  EXPECT_EQ(seen.at({2, 1}), kOn);
+}
+
 TEST(ScanEvaluation, HandLabelsReadWithUncertainPairsBothWays) {
   pcl_ibs_test::ScratchDir dir("scan_labels");
   const std::string path = (dir.path() / "labels.json").string();

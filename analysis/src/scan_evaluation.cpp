@@ -12,6 +12,7 @@ namespace ibs {
 namespace {
 
 const char* const kModel = "model";
+const char* const kModelTouching = "model, touching only";
 const char* const kModelAlone = "model, pairs alone";
 const char* const kHeight = "height rule";
 const char* const kTable = "all on the table";
@@ -48,7 +49,8 @@ DirectedPair labelPair(const nlohmann::json& pair, const std::string& scan,
 } // namespace
 
 const std::vector<std::string>& scanMethods() {
-  static const std::vector<std::string> methods = {kModel, kModelAlone, kHeight, kTable};
+  static const std::vector<std::string> methods = {kModel, kModelTouching, kModelAlone, kHeight,
+                                                   kTable};
   return methods;
 }
 
@@ -73,12 +75,14 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
         (r.reference == params.table || r.other == params.table))
       ++e.table_interlocked;
   }
-  PairLabels gated = alone;
   const SceneInteractions contacts =
       measureInteractions(std::make_shared<const IBSMesh>(relations.ibs.surface->getIBS()),
                           relations.ibs.surface->getSamples(), params.contact);
-  e.gated = gateSupportByContact(gated, contacts, names);
+  PairLabels gated = alone, touching = alone;
+  e.gated = gateSupportByContact(gated, contacts, names, params.gate);
+  gateSupportByContact(touching, contacts, names, SupportGate::TouchingOnly);
   e.claims[kModel] = gated;
+  e.claims[kModelTouching] = touching;
   e.claims[kModelAlone] = alone;
   e.claims[kHeight] = heightRuleClaims(relations.scene, relations.scene.up, e.candidates, names);
   e.claims[kTable] = everythingOnTableClaims(params.table, e.candidates, names);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace pcl {
 namespace ibs {
@@ -56,18 +57,54 @@ PairLabels everythingOnTableClaims(std::uint32_t table, const std::vector<Direct
   return claims;
 }
 
+namespace {
+
+/** X rests on Y according to a claim in either direction. */
+bool claimsRest(const PairLabels& claims, std::uint32_t x, std::uint32_t y,
+                const SupportClassNames& names) {
+  const auto up = claims.find({x, y}), down = claims.find({y, x});
+  return (up != claims.end() && up->second == names.on_top_of) ||
+         (down != claims.end() && down->second == names.supports);
+}
+
+} // namespace
+
 std::vector<ContactGateChange> gateSupportByContact(PairLabels& claims,
                                                     const SceneInteractions& interactions,
-                                                    const SupportClassNames& names) {
+                                                    const SupportClassNames& names,
+                                                    SupportGate gate) {
+  auto touching = [&](std::uint32_t a, std::uint32_t b) {
+    const std::size_t i = interactions.indexOf(a), j = interactions.indexOf(b);
+    return i < interactions.size() && j < interactions.size() && interactions.contact(i, j) != 0;
+  };
+  // The claims as given: the chains are read from them, not from the claims already changed.
+  const PairLabels given = claims;
+  std::map<std::uint32_t, std::set<std::uint32_t>> supports_of; // X -> every Y claimed under X
+  for (const auto& [pair, name] : given)
+    if (name == names.on_top_of)
+      supports_of[pair.first].insert(pair.second);
+    else if (name == names.supports)
+      supports_of[pair.second].insert(pair.first);
+  auto kept = [&](std::uint32_t x, std::uint32_t y) {
+    if (touching(x, y))
+      return true;
+    if (gate == SupportGate::TouchingOnly)
+      return false;
+    const std::set<std::uint32_t>& under = supports_of[x];
+    return std::none_of(under.begin(), under.end(), [&](std::uint32_t z) {
+      return z != y && (touching(x, z) || claimsRest(given, z, y, names));
+    });
+  };
   std::vector<ContactGateChange> changes;
   for (auto& [pair, name] : claims) {
     const bool above = name == names.on_top_of;
     if (!above && name != names.supports)
       continue;
+    // Both claims say the same: X (the upper object) rests on Y.
+    if (above ? kept(pair.first, pair.second) : kept(pair.second, pair.first))
+      continue;
     const std::size_t i = interactions.indexOf(pair.first), j = interactions.indexOf(pair.second);
     const bool known = i < interactions.size() && j < interactions.size();
-    if (known && interactions.contact(i, j) != 0)
-      continue;
     ContactGateChange change;
     change.pair = pair;
     change.from = name;

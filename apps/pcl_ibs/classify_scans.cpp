@@ -97,7 +97,8 @@ void checkLabels(const pcl::ibs::SupportLabels& truth, const pcl::ibs::Scene& sc
 } // namespace
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings"};
+  static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings",
+                                          "support-gate"};
   return o;
 }
 
@@ -113,6 +114,13 @@ int scans(const Options& opt) {
       static_cast<float>(opt.getNumber("contact-spacings", eval.contact.contact_spacings));
   if (!(eval.contact.contact_spacings >= 0.f))
     throw UsageError("--contact-spacings must be >= 0");
+  if (opt.has("support-gate")) {
+    const std::string gate = opt.get("support-gate");
+    if (gate != "unchained" && gate != "touching")
+      throw UsageError("--support-gate must be 'unchained' or 'touching'");
+    eval.gate = gate == "touching" ? pcl::ibs::SupportGate::TouchingOnly
+                                   : pcl::ibs::SupportGate::TouchingOrUnchained;
+  }
   std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
   if (opt.has("labels")) {
     hand_labels = pcl::ibs::readSupportLabels(opt.get("labels"), eval.names);
@@ -256,6 +264,8 @@ int scans(const Options& opt) {
                 {"descriptor_parameters", pcl::ibs::parametersKey(pipeline.getParameters())},
                 {"truth", hand_labels ? opt.get("labels") : std::string("segmentation")},
                 {"contact_spacings", eval.contact.contact_spacings},
+                {"support_gate",
+                 eval.gate == pcl::ibs::SupportGate::TouchingOnly ? "touching" : "unchained"},
                 {"bootstrap",
                  {{"resamples", eval.bootstrap_resamples}, {"seed", eval.bootstrap_seed}}},
                 {"table", table},

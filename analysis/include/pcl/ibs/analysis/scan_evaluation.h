@@ -46,13 +46,16 @@ struct ScanEvaluationParameters {
   /** The contact rule of the gate on the model's support claims (support_claims.h; the scene
    * hierarchy's defaults: 2 sample spacings). */
   InteractionParameters contact;
+  /** Which untouching support claims the shipped row's gate keeps (support_claims.h). */
+  SupportGate gate = SupportGate::TouchingOrUnchained;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
   std::uint32_t bootstrap_seed = 1;
 };
 
-/** The methods of the table, in its row order: the model's claims gated by contact, the
+/** The methods of the table, in its row order: the model's claims gated by contact with
+ * `ScanEvaluationParameters::gate` (what ships), the same with SupportGate::TouchingOnly, the
  * model's claims as the classifier makes them of each pair alone (the thesis's way), the height
  * rule, everything on the table. */
 const std::vector<std::string>& scanMethods();
@@ -73,7 +76,7 @@ struct ScanEvaluation {
   /** Method (scanMethods()) -> its labels; the model's hold every class it predicted. */
   std::map<std::string, PairLabels> claims;
   std::map<std::string, RelationScore> scores;
-  /** The support claims the contact gate changed. */
+  /** The support claims the shipped row's contact gate changed. */
   std::vector<ContactGateChange> gated;
   /** Pairs with the table the model called interlocked (a hole in a scan's table, see
    * completeSupportPlane). */

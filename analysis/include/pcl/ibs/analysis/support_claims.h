@@ -64,15 +64,30 @@ struct ContactGateChange {
   double spacing = 0.0; ///< the coarser sample spacing of the two (what the tolerance scales)
 };
 
+/** Which support claims of a pair that does not touch the gate keeps. */
+enum class SupportGate {
+  /** None: every support claim of a pair that does not touch is changed. */
+  TouchingOnly,
+  /** Every object rests on something: when none of the supports claimed for X touches it (the
+   * scan did not see the contact: X's underside hidden, or a gap of a few sample spacings),
+   * the claims of X resting on Y are kept unless they are a chain's shortcut, i.e. X is also
+   * claimed to rest on some Z that is claimed to rest on Y (X on a box on the table is not on
+   * the table). When some support of X touches, only the touching ones are kept, as with
+   * TouchingOnly. */
+  TouchingOrUnchained,
+};
+
 /**
- * Every on_top_of / supports claim of a pair that does not touch in `interactions` becomes
- * above_without_contact / below_without_contact; every other label is kept. A pair whose
- * objects `interactions` does not hold is treated as not touching.
+ * The support claims (X on_top_of Y, or Y supports X: both say X rests on Y) of pairs that do
+ * not touch in `interactions` become above_without_contact / below_without_contact, except those
+ * `gate` keeps; every other label is kept. A pair whose objects `interactions` does not hold is
+ * treated as not touching. The chains of TouchingOrUnchained are read from `claims` as given.
  * \returns the changes, in pair order.
  */
 std::vector<ContactGateChange> gateSupportByContact(PairLabels& claims,
                                                     const SceneInteractions& interactions,
-                                                    const SupportClassNames& names = {});
+                                                    const SupportClassNames& names = {},
+                                                    SupportGate gate = SupportGate::TouchingOnly);
 
 } // namespace ibs
 } // namespace pcl
