@@ -12,7 +12,7 @@ namespace ibs {
 namespace {
 
 const char* const kModel = "model";
-const char* const kModelTouching = "model, touching only";
+const char* const kModelUnchained = "model, unchained gate";
 const char* const kModelAlone = "model, pairs alone";
 const char* const kHeight = "height rule";
 const char* const kTable = "all on the table";
@@ -49,7 +49,7 @@ DirectedPair labelPair(const nlohmann::json& pair, const std::string& scan,
 } // namespace
 
 const std::vector<std::string>& scanMethods() {
-  static const std::vector<std::string> methods = {kModel, kModelTouching, kModelAlone, kHeight,
+  static const std::vector<std::string> methods = {kModel, kModelUnchained, kModelAlone, kHeight,
                                                    kTable};
   return methods;
 }
@@ -78,11 +78,11 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
   const SceneInteractions contacts =
       measureInteractions(std::make_shared<const IBSMesh>(relations.ibs.surface->getIBS()),
                           relations.ibs.surface->getSamples(), params.contact);
-  PairLabels gated = alone, touching = alone;
+  PairLabels gated = alone, unchained = alone;
   e.gated = gateSupportByContact(gated, contacts, names, params.gate);
-  gateSupportByContact(touching, contacts, names, SupportGate::TouchingOnly);
+  gateSupportByContact(unchained, contacts, names, SupportGate::TouchingOrUnchained);
   e.claims[kModel] = gated;
-  e.claims[kModelTouching] = touching;
+  e.claims[kModelUnchained] = unchained;
   e.claims[kModelAlone] = alone;
   e.claims[kHeight] = heightRuleClaims(relations.scene, relations.scene.up, e.candidates, names);
   e.claims[kTable] = everythingOnTableClaims(params.table, e.candidates, names);

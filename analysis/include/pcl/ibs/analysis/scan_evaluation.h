@@ -46,8 +46,11 @@ struct ScanEvaluationParameters {
   /** The contact rule of the gate on the model's support claims (support_claims.h; the scene
    * hierarchy's defaults: 2 sample spacings). */
   InteractionParameters contact;
-  /** Which untouching support claims the shipped row's gate keeps (support_claims.h). */
-  SupportGate gate = SupportGate::TouchingOrUnchained;
+  /** Which untouching support claims the shipped row's gate keeps (support_claims.h). The
+   * unchained rule keeps the true supports a scan hides but more claims the segmentation's
+   * truth does not hold (mOSD test scans: precision 72.0 % against 89.7 %, recall 92.3 %
+   * against 89.7 %; docs/scan_metrics.md), so touching only is the default. */
+  SupportGate gate = SupportGate::TouchingOnly;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
@@ -55,8 +58,8 @@ struct ScanEvaluationParameters {
 };
 
 /** The methods of the table, in its row order: the model's claims gated by contact with
- * `ScanEvaluationParameters::gate` (what ships), the same with SupportGate::TouchingOnly, the
- * model's claims as the classifier makes them of each pair alone (the thesis's way), the height
+ * `ScanEvaluationParameters::gate` (what ships), the same with SupportGate::TouchingOrUnchained,
+ * the model's claims as the classifier makes them of each pair alone (the thesis's way), the height
  * rule, everything on the table. */
 const std::vector<std::string>& scanMethods();
 
