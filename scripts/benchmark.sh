@@ -12,7 +12,7 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/benchmark"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEEDS="${BENCH_SEEDS:-11 12 13 14 15 16}"
+SEEDS="${BENCH_SEEDS:-21 22 23}"
 COUNT="${BENCH_COUNT:-70}"
 HARD="${BENCH_HARD_GROUPS:-12}"
 SPLITS="${BENCH_SPLITS:-3}"

@@ -6,6 +6,7 @@
 #include <pcl/ibs/generators/honest_pair_dataset.h>
 #include <pcl/ibs/ray_caster.h>
 
+#include "honest_pairs.h"
 #include "test_paths.h"
 
 #include <pcl/common/common.h>
@@ -124,12 +125,7 @@ bool collidesWhenPulledOut(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b)
 }
 
 std::vector<PairSample> generate(std::size_t count, std::size_t hard, unsigned seed) {
-  pcl::ibs::HonestDatasetParameters p;
-  p.count = count;
-  p.hard_groups = hard;
-  p.seed = seed;
-  p.mesh_dir = pcl_ibs_test::dataDir() + "/meshes";
-  return pcl::ibs::generateHonestPairDataset(p);
+  return pcl_ibs_test::honestPairs(count, hard, seed);
 }
 
 /** The pairs of each hard group that are a w.r.t. b as built (the first of each twin). */
@@ -173,10 +169,7 @@ TEST(HonestPairDataset, HardNegativeTwinsShareBoxesAndDifferInTheirRelation) {
     const Box ax = boxOf(meshA(x)), ay = boxOf(meshA(y)), bx = boxOf(meshB(x)),
               by = boxOf(meshB(y));
     EXPECT_TRUE(sameBox(bx, by)) << name << " " << kind << ": b's boxes differ";
-    if (kind == "ring") { // the pole keeps its box's size and moves within the ring's box
-      EXPECT_TRUE(ax.sizes().isApprox(ay.sizes(), 1e-6f)) << name;
-    } else
-      EXPECT_TRUE(sameBox(ax, ay)) << name << " " << kind << ": a's boxes differ";
+    EXPECT_TRUE(sameBox(ax, ay)) << name << " " << kind << ": a's boxes differ";
 
     const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
     if (kind == "lid" || kind == "cutout") {
@@ -195,6 +188,22 @@ TEST(HonestPairDataset, HardNegativeTwinsShareBoxesAndDifferInTheirRelation) {
       EXPECT_GT(horizontalEscapes(meshB(y), Eigen::Vector3f(ay.center().x(), ay.center().y(), z)),
                 0)
           << name;
+      // The pole can leave the cut ring: rays from its axis and its two flanks, at three heights
+      // across the ring's tube, along the horizontal direction away from the ring's centre,
+      // escape the cut ring and hit the closed one.
+      Eigen::Vector3f out = ay.center() - by.center();
+      out.z() = 0;
+      out.normalize();
+      const Eigen::Vector3f side = Eigen::Vector3f::UnitZ().cross(out);
+      const float rho = ay.sizes().x() / 2 * 0.999f, tube = by.sizes().z();
+      for (float h : {0.25f, 0.5f, 0.75f})
+        for (float f : {-1.f, 0.f, 1.f}) {
+          const Eigen::Vector3f o(ay.center().x(), ay.center().y(), by.min().z() + h * tube);
+          EXPECT_TRUE(std::isinf(castOn(meshB(y), o + f * rho * side, out)))
+              << name << ": the cut ring holds the pole";
+          EXPECT_TRUE(std::isfinite(castOn(meshB(x), o + f * rho * side, out)))
+              << name << ": the closed ring lets the pole out";
+        }
     } else if (kind == "link") {
       // The standing ring pulled straight out along the line from the flat ring's centre to its
       // own: it must hit the closed ring on the way and pass the cut one.
@@ -203,6 +212,46 @@ TEST(HonestPairDataset, HardNegativeTwinsShareBoxesAndDifferInTheirRelation) {
     }
   }
   EXPECT_EQ(kinds, (std::set<std::string>{"cutout", "lid", "link", "ring"}));
+}
+
+TEST(HonestPairDataset, HardGroupShapesAlsoOccurInPlainPairsUnderSeveralRelations) {
+  // A hard group's distinctive shape (cut torus, holed table, open or closed box) seen only in
+  // its group would let a classifier learn the shape instead of the relation.
+  const auto pairs = generate(300, 8, 9);
+  std::set<std::string> hard_shapes;
+  std::map<std::string, std::set<int>> plain_relations; // unordered: min(class, mirrored)
+  for (const auto& p : pairs)
+    for (const std::string& shape : {p.shape_a, p.shape_b}) {
+      if (shape.empty())
+        continue;
+      if (!p.hard.empty())
+        hard_shapes.insert(shape);
+      else
+        plain_relations[shape].insert(std::min(p.class_id, pcl::ibs::mirroredClass(p.class_id)));
+    }
+  EXPECT_EQ(hard_shapes,
+            (std::set<std::string>{"closed_box", "cut_torus", "holed_table", "open_box"}));
+  for (const auto& shape : hard_shapes)
+    EXPECT_GE(plain_relations[shape].size(), 2u) << shape << " in plain pairs";
+  // The plain pairs' shapes are what their tags say: a cut torus keeps the closed torus's box
+  // but leaves a horizontal ray from its centre out through the gap; a holed table lets a ray
+  // up through its top.
+  int checked = 0;
+  for (const auto& p : pairs) {
+    if (!p.hard.empty() || p.shape_a.empty())
+      continue;
+    const Box b = boxOf(meshA(p));
+    const Eigen::Vector3f c = b.center();
+    if (p.shape_a == "cut_torus") {
+      EXPECT_GT(horizontalEscapes(meshA(p), c), 0) << p.id;
+      ++checked;
+    } else if (p.shape_a == "holed_table") {
+      const Eigen::Vector3f below(c.x(), c.y(), b.max().z() - b.sizes().z() * 0.2f);
+      EXPECT_TRUE(std::isinf(castOn(meshA(p), below, Eigen::Vector3f::UnitZ()))) << p.id;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 TEST(HonestPairDataset, ClassesHaveRealMeshesAndCrossTheThesisGaps) {

@@ -6,7 +6,9 @@
 #include <pcl/ibs/analysis/relation_benchmark.h>
 #include <pcl/ibs/generators/honest_pair_dataset.h>
 
-#include "test_paths.h"
+#include "honest_pairs.h"
+
+#include <pcl/conversions.h>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,43 @@ TEST(BoxBaseline, UpAxisIsRespected) {
 TEST(BoxBaseline, EmptyObjectIsRefused) {
   EXPECT_TRUE(pcl::ibs::boxFeatures({}, corners({0, 0, 0}, {1, 1, 1})).empty());
   EXPECT_TRUE(pcl::ibs::signedDIS(corners({0, 0, 0}, {1, 1, 1}), {}).empty());
+}
+
+/** The mesh vertices of a pair's object k (what BOX of a scene pair is computed on). */
+pcl::PointCloud<pcl::PointXYZ> verticesOf(const pcl::ibs::PairSample& p, std::size_t k) {
+  pcl::PointCloud<pcl::PointXYZ> c;
+  pcl::fromPCLPointCloud2(p.scene.objects[k].mesh->cloud, c);
+  return c;
+}
+
+TEST(BoxBaseline, MembersOfEveryHardGroupHaveTheSame16Numbers) {
+  // A hard group is box-identical: whatever tells its members apart is not in their boxes, so
+  // BOX can only guess (at most one member of each group right). Every kind, 3 data seeds.
+  std::set<std::string> kinds;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const auto pairs = pcl_ibs_test::honestPairs(2, 12, seed);
+    // Each group's pairs as built (a w.r.t. b) and their mirrored twins, in order.
+    std::map<std::string, std::vector<std::vector<float>>> as_built, twins;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const auto& p = pairs[i];
+      if (p.hard.empty())
+        continue;
+      kinds.insert(p.hard);
+      (i % 2 ? twins : as_built)[p.group].push_back(
+          pcl::ibs::boxFeatures(verticesOf(p, 0), verticesOf(p, 1)));
+    }
+    ASSERT_FALSE(as_built.empty());
+    for (const auto* members : {&as_built, &twins})
+      for (const auto& [group, f] : *members) {
+        ASSERT_EQ(f.size(), 2u) << group;
+        ASSERT_EQ(f[0].size(), 16u) << group;
+        ASSERT_EQ(f[1].size(), 16u) << group;
+        for (std::size_t k = 0; k < 16; ++k) // dimensionless; float noise of a 90-degree turn
+          EXPECT_NEAR(f[0][k], f[1][k], 1e-5f)
+              << "seed " << seed << " " << group << " number " << k;
+      }
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"cutout", "lid", "link", "ring"}));
 }
 
 /** 60 groups of two pairs (classes 2k-1, 2k of 1..16), 12 of them hard; families and sizes
@@ -161,12 +200,7 @@ void expectSidesApart(const pcl::ibs::LabelledDescriptors& d, const pcl::ibs::Be
 
 TEST(RelationBenchmark, NoGroupAndNoMeshFileOnBothSidesOfAnySplit) {
   for (unsigned data_seed : {1u, 2u, 3u}) {
-    pcl::ibs::HonestDatasetParameters g;
-    g.count = 120;
-    g.hard_groups = 8;
-    g.seed = data_seed;
-    g.mesh_dir = pcl_ibs_test::dataDir() + "/meshes";
-    const auto d = splitInput(pcl::ibs::generateHonestPairDataset(g));
+    const auto d = splitInput(pcl_ibs_test::honestPairs(120, 8, data_seed));
     std::size_t real = 0;
     for (std::size_t i = 0; i < d.labels.size(); ++i)
       real += !pcl::ibs::pairMeshFiles(d, i).empty();

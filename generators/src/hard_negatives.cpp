@@ -20,103 +20,17 @@ namespace {
 
 namespace prim = pcl::ibs::primitives;
 
-constexpr int kMajor = 40, kMinor = 16;
-/** Rings of cutTorus left out: azimuths 27..63 degrees (rings 3..7 of 40); the quads of rings
- * 2..7 go, so the gap spans 18..72 degrees and the extreme rings (0, 90, ...) stay. */
-constexpr int kFirstCut = 3, kLastCut = 7;
-
-/** An open-topped box: a bottom plate and four walls of the full height, the outer box [lo, hi]
- * as makeBoxShell's. */
-pcl::PolygonMesh openBox(const V3& lo, const V3& hi, float w) {
-  return prim::merge({box(lo, V3(hi.x(), hi.y(), lo.z() + w)),
-                      box(V3(lo.x(), lo.y(), lo.z() + w), V3(hi.x(), lo.y() + w, hi.z())),
-                      box(V3(lo.x(), hi.y() - w, lo.z() + w), V3(hi.x(), hi.y(), hi.z())),
-                      box(V3(lo.x(), lo.y() + w, lo.z() + w), V3(lo.x() + w, hi.y() - w, hi.z())),
-                      box(V3(hi.x() - w, lo.y() + w, lo.z() + w), V3(hi.x(), hi.y() - w, hi.z()))});
-}
-
-/** A table: a top [-W, W] x [-D, D] x [under, top] on four corner legs of width leg, the top
- * either a plate or a frame around the hole [-hx, hx] x [-hy, hy]. */
-pcl::PolygonMesh table(float W, float D, float under, float top, float leg, float hx = 0,
-                       float hy = 0) {
-  std::vector<pcl::PolygonMesh> parts;
-  if (hx <= 0) {
-    parts.push_back(box(V3(-W, -D, under), V3(W, D, top)));
-  } else {
-    parts.push_back(box(V3(-W, -D, under), V3(W, -hy, top)));
-    parts.push_back(box(V3(-W, hy, under), V3(W, D, top)));
-    parts.push_back(box(V3(-W, -hy, under), V3(-hx, hy, top)));
-    parts.push_back(box(V3(hx, -hy, under), V3(W, hy, top)));
-  }
-  for (int sx : {-1, 1})
-    for (int sy : {-1, 1}) {
-      const V3 c(sx * (W - leg / 2), sy * (D - leg / 2), 0);
-      parts.push_back(box(c - V3(leg / 2, leg / 2, 0), c + V3(leg / 2, leg / 2, under)));
-    }
-  return prim::merge(parts);
-}
-
-/** b is procedural in every hard group; a may be a real mesh (source_a). */
-HonestPair pairOf(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b, int cls,
-                  const std::string& source_a = "primitive") {
-  return {{a, b}, cls, source_a};
-}
+/** A procedural object that is no hard group's distinctive shape. */
+const AnyObject kPlain = origin("primitive");
 
 } // namespace
-
-pcl::PolygonMesh cutTorus(float major, float minor) {
-  const pcl::PolygonMesh full =
-      prim::makeTorus(V3::Zero(), V3::UnitZ(), major, minor, kMajor, kMinor);
-  const auto cloud = verticesOf(full);
-  auto kept_ring = [](int i) { return i < kFirstCut || i > kLastCut; };
-  // Rings kept, in order from the gap's far end (ring 8) round to its near end (ring 2).
-  std::vector<int> rings;
-  for (int k = 0; k < kMajor; ++k) {
-    const int i = (kLastCut + 1 + k) % kMajor;
-    if (kept_ring(i))
-      rings.push_back(i);
-  }
-  pcl::PointCloud<pcl::PointXYZ> out;
-  for (int i : rings)
-    for (int j = 0; j < kMinor; ++j)
-      out.push_back(cloud[i * kMinor + j]);
-  pcl::PolygonMesh mesh;
-  auto id = [](std::size_t ring, int j) {
-    return static_cast<pcl::index_t>(ring * kMinor + (j % kMinor)); // pcl::Vertices holds index_t
-  };
-  // The same quads as makeTorus ((i, j) -> (i+1, j) -> (i+1, j+1) -> (i, j+1) winds outward).
-  for (std::size_t k = 0; k + 1 < rings.size(); ++k)
-    for (int j = 0; j < kMinor; ++j) {
-      pcl::Vertices q;
-      q.vertices = {id(k, j), id(k + 1, j), id(k + 1, j + 1), id(k, j + 1)};
-      mesh.polygons.push_back(q);
-    }
-  // Caps: at the far end (ring 8, facing back along the sweep) and the near end (ring 2).
-  pcl::Vertices first, last;
-  for (int j = 0; j < kMinor; ++j) {
-    first.vertices.push_back(id(0, j));
-    last.vertices.push_back(id(rings.size() - 1, kMinor - 1 - j));
-  }
-  mesh.polygons.push_back(first);
-  mesh.polygons.push_back(last);
-  pcl::toPCLPointCloud2(out, mesh.cloud);
-  return mesh;
-}
-
-V3 cutTorusGapDirection() {
-  // makeTorus about +z starts at u = z.unitOrthogonal() = -y and turns towards v = z x u = +x.
-  const float t = kPi / 4;
-  return V3(std::sin(t), -std::cos(t), 0);
-}
 
 /** An object resting on (or just above) the floor of a closed box, and the same box without its
  * lid: 1 enclosed_by vs 15 partially_inside. */
 HardGroup lidGroup(Rng& r, const RealMeshLibrary& lib) {
-  const float s = r.scale();
-  const V3 e(0.5f * s * r.uni(0.7f, 1.4f), 0.5f * s * r.uni(0.7f, 1.4f),
-             0.5f * s * r.uni(0.7f, 1.4f));
-  const float w = e.minCoeff() * r.uni(0.04f, 0.1f);
-  const V3 lo(-e.x() / 2, -e.y() / 2, 0), hi(e.x() / 2, e.y() / 2, e.z());
+  const LidBox box = randomLidBox(r, r.scale());
+  const V3 lo = box.lo, hi = box.hi, e = hi - lo;
+  const float w = box.w;
   const pcl::PolygonMesh closed = prim::makeBoxShell(lo, hi, w);
   const pcl::PolygonMesh open = openBox(lo, hi, w);
   std::string source = "primitive";
@@ -142,33 +56,33 @@ HardGroup lidGroup(Rng& r, const RealMeshLibrary& lib) {
               sy = (cavity.y() - bs.sizes().y()) / 2 * 0.9f;
   a = translated(a, V3(r.uni(-sx, sx), r.uni(-sy, sy), 0));
   require(bounds(a).max().z() < e.z() - w, "hard lid: object reaches the lid");
-  return {"lid", {pairOf(a, closed, 1, source), pairOf(a, open, 15, source)}};
+  return {"lid",
+          {pairOf(a, closed, 1, origin(source), origin("primitive", kClosedBoxShape)),
+           pairOf(a, open, 15, origin(source), origin("primitive", kOpenBoxShape))}};
 }
 
-/** A pole standing through a ring lying on the floor, and the same pole standing beside the
- * ring in a corner of the ring's bounding box: 3 encircled_by vs side by side (the pole is the
- * higher). The poles' boxes have the same size, not the same place. */
+/** A pole standing through a ring lying on the floor, and the same pole at the same place in
+ * the same ring cut open towards it (cutTorus, its gap facing the pole), so that it can leave
+ * through the gap: 3 encircled_by vs side by side (the pole is the higher). Both objects' boxes
+ * are the same in the two pairs (the cut torus keeps the closed one's box). */
 HardGroup ringGroup(Rng& r, const RealMeshLibrary&) {
   const float s = r.scale();
   const float R = 0.3f * s * r.uni(0.7f, 1.3f), m = R * r.uni(0.1f, 0.3f);
-  const pcl::PolygonMesh ring = torusFlat(R, m);
-  const float outer = R + m;
-  // A corner of the box [-outer, outer]^2 holds a disc of radius rho outside the torus when
-  // sqrt(2) (outer - rho) >= outer + rho + clearance: rho <= 0.17 outer less the clearance.
-  const float rho = outer * r.uni(0.05f, 0.12f);
+  const float hole = (R - m) * std::cos(kPi / kRingSegments) * 0.99f; // inner equator: a 40-gon
+  const float rho = hole * r.uni(0.1f, 0.25f);
   const float length = 2 * m * r.uni(2.0f, 6.0f) + 2 * rho;
-  const pcl::PolygonMesh pole = cylinder(rho, length);
-  const float hole = (R - m) * std::cos(kPi / 40) * 0.99f;
-  const float in_off = (hole - rho) * r.uni(0.f, 0.8f), dir = r.angle();
-  const pcl::PolygonMesh through =
-      translated(pole, V3(in_off * std::cos(dir), in_off * std::sin(dir), 0));
-  const float c = outer - rho * 1.01f; // the pole's box touches the ring box's corner from inside
-  require(std::sqrt(2.f) * c - rho > outer, "hard ring: corner too small for the pole");
-  const int sx = r.coin() ? 1 : -1, sy = r.coin() ? 1 : -1;
-  const pcl::PolygonMesh beside = translated(pole, V3(sx * c, sy * c, 0));
+  // On the gap's middle line at `off` from the centre, the pole clears the gap's end caps (radial
+  // planes 27 degrees either side of the line) when off sin 27 > rho, and the closed ring's hole
+  // when off + rho < hole.
+  const float lo = 1.15f * rho / std::sin(27.f * kPi / 180.f), hi = hole - 1.1f * rho;
+  require(lo < hi, "hard ring: pole too thick for the gap");
+  const pcl::PolygonMesh pole =
+      translated(cylinder(rho, length), r.uni(lo, hi) * cutTorusGapDirection());
+  const pcl::PolygonMesh cut = translated(cutTorus(R, m), V3(0, 0, m)); // as torusFlat
   return {"ring",
-          {pairOf(through, ring, 3),
-           pairOf(beside, ring, sideBySideClass(height(beside), height(ring)))}};
+          {pairOf(pole, torusFlat(R, m), 3, kPlain, kPlain),
+           pairOf(pole, cut, sideBySideClass(height(pole), height(cut)), kPlain,
+                  origin("primitive", kCutTorusShape))}};
 }
 
 /** A flat ring and a standing ring through it, linked; and the same standing ring through the
@@ -184,24 +98,25 @@ HardGroup linkGroup(Rng& r, const RealMeshLibrary&) {
   const float R2 = r.uni(1.3f * (m1 + m2), 0.9f * R1);
   const V3 d = cutTorusGapDirection();
   const V3 axis = V3::UnitZ().cross(d); // the standing ring's plane holds d and z
-  const pcl::PolygonMesh standing = prim::makeTorus(R1 * d, axis, R2, m2, kMajor, kMinor);
-  const pcl::PolygonMesh closed = prim::makeTorus(V3::Zero(), V3::UnitZ(), R1, m1, kMajor, kMinor);
+  const pcl::PolygonMesh standing =
+      prim::makeTorus(R1 * d, axis, R2, m2, kRingSegments, kTubeSegments);
+  const pcl::PolygonMesh closed =
+      prim::makeTorus(V3::Zero(), V3::UnitZ(), R1, m1, kRingSegments, kTubeSegments);
   const pcl::PolygonMesh cut = cutTorus(R1, m1);
   const float lift = R2 + m2;
   auto up = [&](const pcl::PolygonMesh& m) { return translated(m, V3(0, 0, lift)); };
   return {"link",
-          {pairOf(up(closed), up(standing), 5),
-           pairOf(up(cut), up(standing), sideBySideClass(height(cut), height(standing)))}};
+          {pairOf(up(closed), up(standing), 5, kPlain, kPlain),
+           pairOf(up(cut), up(standing), sideBySideClass(height(cut), height(standing)),
+                  origin("primitive", kCutTorusShape), kPlain)}};
 }
 
 /** A chair (real or procedural) wholly under a table's top, and the same chair under the same
  * table with a hole cut in its top above the chair (same boxes): 7 tucked_under vs side by
  * side. */
 HardGroup cutoutGroup(Rng& r, const RealMeshLibrary& lib) {
-  const float s = r.scale();
-  const float W = 0.3f * s * r.uni(0.8f, 1.6f), D = W * r.uni(0.6f, 1.0f);
-  const float top = 0.45f * s * r.uni(0.9f, 1.4f), under = top * (1 - r.uni(0.05f, 0.1f));
-  const float leg = std::min(W, D) * r.uni(0.08f, 0.15f);
+  const TableSize z = randomTableSize(r, r.scale());
+  const float W = z.W, D = z.D, top = z.top, under = z.under, leg = z.leg;
   std::string source = "primitive";
   pcl::PolygonMesh a;
   if (r.coin(0.6f)) {
@@ -226,8 +141,9 @@ HardGroup cutoutGroup(Rng& r, const RealMeshLibrary& lib) {
   require(bs.max().z() <= under && bs.max().x() < hx && bs.max().y() < hy,
           "hard cutout: chair not under the hole");
   return {"cutout",
-          {pairOf(a, plate, 7, source),
-           pairOf(a, frame, sideBySideClass(height(a), height(frame)), source)}};
+          {pairOf(a, plate, 7, origin(source), kPlain),
+           pairOf(a, frame, sideBySideClass(height(a), height(frame)), origin(source),
+                  origin("primitive", kHoledTableShape))}};
 }
 
 } // namespace pair_generator

@@ -30,16 +30,18 @@ public:
     const pcl::PolygonMesh b = primitives::transform(p.pair.b, heading);
     const float size = std::max(bounds(a).sizes().norm(), bounds(b).sizes().norm());
     const std::string family = pairFamily(p);
-    push(makeScene(a, b), p.class_id, group, family, {p.source_a, p.source_b}, size, hard);
-    push(makeScene(b, a), mirroredClass(p.class_id), group, family, {p.source_b, p.source_a}, size,
-         hard);
+    push(makeScene(a, b), p.class_id, group, family, {p.source_a, p.source_b},
+         {p.shape_a, p.shape_b}, size, hard);
+    push(makeScene(b, a), mirroredClass(p.class_id), group, family, {p.source_b, p.source_a},
+         {p.shape_b, p.shape_a}, size, hard);
   }
 
   std::vector<PairSample> take() { return std::move(out_); }
 
 private:
   void push(Scene scene, int class_id, const std::string& group, const std::string& family,
-            std::array<std::string, 2> sources, float size, const std::string& hard) {
+            std::array<std::string, 2> sources, std::array<std::string, 2> shapes, float size,
+            const std::string& hard) {
     PairSample s;
     char id[32];
     std::snprintf(id, sizeof id, "pair_%05zu", out_.size());
@@ -53,6 +55,8 @@ private:
     s.family = family;
     s.source_a = std::move(sources[0]);
     s.source_b = std::move(sources[1]);
+    s.shape_a = std::move(shapes[0]);
+    s.shape_b = std::move(shapes[1]);
     s.scale = size;
     s.hard = hard;
     out_.push_back(std::move(s));

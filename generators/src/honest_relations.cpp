@@ -18,22 +18,6 @@ namespace {
 
 namespace prim = pcl::ibs::primitives;
 
-struct AnyObject {
-  pcl::PolygonMesh mesh;
-  std::string source; ///< "primitive" or the mesh file (RealMesh::source)
-};
-
-/** A real mesh of `role` (with probability `real`) of largest extent about 0.4 s, or a
- * procedural object of one of `families` at size factor s; turned about z at random. */
-AnyObject anyObject(Rng& r, const RealMeshLibrary& lib, MeshRole role,
-                    const std::vector<Family>& families, float s, float real = 0.5f) {
-  if (r.coin(real)) {
-    const RealMesh& m = lib.pick(r, role);
-    return {placedReal(m, 0.4f * s * r.uni(0.7f, 1.5f), r.angle()), m.source()};
-  }
-  return {randomObject(r, families, s), "primitive"};
-}
-
 /** A drawn resting gap as a share of the pair's size: exactly 0 (contact) with probability
  * 0.15, else uniform in [-max_interpenetration, hi]. */
 float restingGap(Rng& r, float hi) {
@@ -167,39 +151,87 @@ MeshRole anyRole(Rng& r) {
   return roles[r.pick(4)];
 }
 
-/** Two objects on the floor beside each other, a's height over b's log-uniform in
- * [1/2.5, 2.5], from touching (or slightly overlapping) to well apart. */
 HonestPair sideBySideAny(Rng& r, const RealMeshLibrary& lib) {
   const AnyObject a = anyObject(r, lib, anyRole(r), kUpright, r.scale());
-  AnyObject b = anyObject(r, lib, anyRole(r), kUpright, r.scale());
-  const float ratio = std::exp(r.uni(-std::log(2.5f), std::log(2.5f)));
-  b.mesh = withHeight(b.mesh, height(a.mesh) / ratio);
-  const float size = std::max(diagonal(a.mesh), diagonal(b.mesh));
-  const Pair p = besideEachOther(r, a.mesh, b.mesh, size * restingGap(r, 0.4f));
-  return {p, sideBySideClass(height(p.a), height(p.b)), a.source, b.source};
+  return sideBySide(r, a, anyObject(r, lib, anyRole(r), kUpright, r.scale()));
 }
 
 // ---- above (11, 13) -----------------------------------------------------------------------
 
-/** a over b's flat top, from slightly sunk in through touching to well above. */
+/** A real or procedural object over a real or procedural support's top. */
 HonestPair overTop(Rng& r, const RealMeshLibrary& lib) {
   const float s = r.scale();
   Support sp;
-  std::string support_source = "primitive";
+  AnyObject support;
   if (r.coin()) {
     const RealMesh& m = lib.pick(r, MeshRole::Support);
     sp.mesh = centredOnAxis(placedReal(m, 0.6f * s * r.uni(0.8f, 1.6f), 0.f));
     const Eigen::AlignedBox3f bb = bounds(sp.mesh);
     sp.top = bb.max().z();
     sp.half = V3(0.4f * bb.sizes().x(), 0.4f * bb.sizes().y(), 0); // round tops, rims
-    support_source = m.source();
+    support.source = m.source();
   } else {
     sp = randomSupport(r, s);
   }
   const std::vector<Family> load = {Family::Box,      Family::Cylinder, Family::Sphere,
                                     Family::Torus,    Family::Tube,     Family::Cup,
                                     Family::BoxShell, Family::Chair};
-  AnyObject a = anyObject(r, lib, MeshRole::Item, load, r.scale());
+  return overSupport(r, anyObject(r, lib, MeshRole::Item, load, r.scale()), sp, support);
+}
+
+// ---- tucked under (7) ---------------------------------------------------------------------
+
+HonestPair underTable(Rng& r, const RealMeshLibrary& lib) {
+  const Table t = randomTable(r, r.scale());
+  const std::vector<Family> under = {Family::Box,    Family::Chair, Family::Cylinder,
+                                     Family::Sphere, Family::Cup,   Family::Tube};
+  return underTableOf(r, anyObject(r, lib, MeshRole::Seat, under, r.scale(), 0.6f), t, {});
+}
+
+// ---- partially inside (15) ----------------------------------------------------------------
+
+HonestPair partialStick(Rng& r, const RealMeshLibrary&) {
+  return {partiallyInside(r), 15};
+}
+
+HonestPair partialAny(Rng& r, const RealMeshLibrary& lib) {
+  const Container c = randomContainer(r, r.scale());
+  const std::vector<Family> inner = {Family::Box,  Family::Cylinder, Family::Sphere,
+                                     Family::Tube, Family::Cup,      Family::Chair};
+  return partiallyIn(r, anyObject(r, lib, MeshRole::Item, inner, r.scale()), c, {});
+}
+
+/** The area of the intersection of two horizontal rectangles (empty: 0). */
+float overlapArea(const Eigen::AlignedBox2f& x, const Eigen::AlignedBox2f& y) {
+  const Eigen::AlignedBox2f i = x.intersection(y);
+  return i.isEmpty() ? 0.f : i.volume();
+}
+
+} // namespace
+
+AnyObject anyObject(Rng& r, const RealMeshLibrary& lib, MeshRole role,
+                    const std::vector<Family>& families, float s, float real) {
+  if (r.coin(real)) {
+    const RealMesh& m = lib.pick(r, role);
+    return {placedReal(m, 0.4f * s * r.uni(0.7f, 1.5f), r.angle()), m.source(), ""};
+  }
+  return {randomObject(r, families, s), "primitive", ""};
+}
+
+HonestPair pairOf(const pcl::PolygonMesh& a, const pcl::PolygonMesh& b, int cls,
+                  const AnyObject& from_a, const AnyObject& from_b) {
+  return {{a, b}, cls, from_a.source, from_b.source, from_a.shape, from_b.shape};
+}
+
+HonestPair sideBySide(Rng& r, const AnyObject& a, AnyObject b) {
+  const float ratio = std::exp(r.uni(-std::log(2.5f), std::log(2.5f)));
+  b.mesh = withHeight(b.mesh, height(a.mesh) / ratio);
+  const float size = std::max(diagonal(a.mesh), diagonal(b.mesh));
+  const Pair p = besideEachOther(r, a.mesh, b.mesh, size * restingGap(r, 0.4f));
+  return pairOf(p.a, p.b, sideBySideClass(height(p.a), height(p.b)), a, b);
+}
+
+HonestPair overSupport(Rng& r, AnyObject a, const Support& sp, const AnyObject& support) {
   Eigen::AlignedBox3f ba = bounds(a.mesh);
   const float fit = std::min(0.9f * sp.half.x() / (ba.sizes().x() / 2),
                              0.9f * sp.half.y() / (ba.sizes().y() / 2));
@@ -214,17 +246,11 @@ HonestPair overTop(Rng& r, const RealMeshLibrary& lib) {
   a.mesh =
       translated(a.mesh, V3(r.uni(-sx, sx) - ba.center().x(), r.uni(-sy, sy) - ba.center().y(), 0));
   const int cls = gap <= kHonestBoundaries.on_top_gap ? 13 : 11;
-  return {{a.mesh, sp.mesh}, cls, a.source, support_source};
+  return pairOf(a.mesh, sp.mesh, cls, a, support);
 }
 
-// ---- tucked under (7) ---------------------------------------------------------------------
-
-/** a on the floor under a table's top, from wholly under to wholly beside it along x. */
-HonestPair underTable(Rng& r, const RealMeshLibrary& lib) {
-  const Table t = randomTable(r, r.scale());
-  const std::vector<Family> under = {Family::Box,    Family::Chair, Family::Cylinder,
-                                     Family::Sphere, Family::Cup,   Family::Tube};
-  AnyObject a = anyObject(r, lib, MeshRole::Seat, under, r.scale(), 0.6f);
+HonestPair underTableOf(Rng& r, AnyObject a, const Table& t, const AnyObject& table, float hole_x,
+                        float hole_y) {
   a.mesh = restAt(a.mesh, 0);
   Eigen::AlignedBox3f ba = bounds(a.mesh);
   const float gap = r.coin(0.15f) ? 0.f : t.underside * r.uni(0.0f, 0.15f);
@@ -241,28 +267,22 @@ HonestPair underTable(Rng& r, const RealMeshLibrary& lib) {
   a.mesh = translated(a.mesh, V3(x0 - ba.min().x(), r.uni(-y_slack, y_slack) - ba.center().y(), 0));
   ba = bounds(a.mesh);
   require(ba.max().z() <= t.underside + 1e-5f, "honest tucked_under: object above the underside");
-  const float covered = std::max(0.f, std::min(ba.max().x(), t.top_half.x()) -
-                                          std::max(ba.min().x(), -t.top_half.x()));
-  const int cls = covered / wa >= kHonestBoundaries.tucked_share
+  // The share of a's footprint under the top's material (the top less its hole); a lies within
+  // the top along y, so without a hole this is the share of a's width under the top along x.
+  using Box2 = Eigen::AlignedBox2f;
+  const Box2 foot(ba.min().head<2>(), ba.max().head<2>());
+  const float top = overlapArea(foot, Box2(-t.top_half.head<2>(), t.top_half.head<2>()));
+  const float hole = hole_x > 0 ? overlapArea(foot, Box2(Eigen::Vector2f(-hole_x, -hole_y),
+                                                         Eigen::Vector2f(hole_x, hole_y)))
+                                : 0.f;
+  const int cls = (top - hole) / foot.volume() >= kHonestBoundaries.tucked_share
                       ? 7
                       : sideBySideClass(height(a.mesh), height(t.mesh));
-  return {{a.mesh, t.mesh}, cls, a.source};
+  return pairOf(a.mesh, t.mesh, cls, a, table);
 }
 
-// ---- partially inside (15) ----------------------------------------------------------------
-
-HonestPair partialStick(Rng& r, const RealMeshLibrary&) {
-  return {partiallyInside(r), 15};
-}
-
-/** Any object narrower than an open container's opening, from just dipping below the rim to
- * wholly below it, resting on the floor or held. */
-HonestPair partialAny(Rng& r, const RealMeshLibrary& lib) {
-  const Container c = randomContainer(r, r.scale());
+HonestPair partiallyIn(Rng& r, AnyObject a, const Container& c, const AnyObject& container) {
   const float ri = c.inner_radius, depth = c.rim_z - c.floor_z;
-  const std::vector<Family> inner = {Family::Box,  Family::Cylinder, Family::Sphere,
-                                     Family::Tube, Family::Cup,      Family::Chair};
-  AnyObject a = anyObject(r, lib, MeshRole::Item, inner, r.scale());
   a.mesh = restAt(centredOnAxis(a.mesh), 0);
   a.mesh = scaledAbout(a.mesh, V3::Zero(),
                        ri * r.uni(0.3f, 0.85f) / horizontalRadius(a.mesh, V3::Zero()));
@@ -279,10 +299,8 @@ HonestPair partialAny(Rng& r, const RealMeshLibrary& lib) {
       require(p.getVector3fMap().head<2>().norm() < ri,
               "honest partially_inside: touches the wall");
   require(bounds(a.mesh).min().z() < c.rim_z, "honest partially_inside: not below the rim");
-  return {{a.mesh, c.mesh}, 15, a.source};
+  return pairOf(a.mesh, c.mesh, 15, a, container);
 }
-
-} // namespace
 
 int sideBySideClass(float height_a, float height_b) {
   const float ratio = height_a / height_b;
@@ -314,7 +332,8 @@ const std::vector<ConstructionEntry>& honestConstructions() {
       {"over_top", overTop, 2.6f},
       {"under_table", underTable, 1.2f},
       {"partial_stick", partialStick, 0.4f},
-      {"partial_any", partialAny, 0.6f}};
+      {"partial_any", partialAny, 0.6f},
+      {"hard_shapes_plain", hardShapesPlain, 1.6f}};
   return list;
 }
 

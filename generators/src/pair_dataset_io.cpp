@@ -126,6 +126,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
       entry["hard"] = s.hard;
     if (!s.source_a.empty() || !s.source_b.empty())
       entry["sources"] = {s.source_a, s.source_b};
+    if (!s.shape_a.empty() || !s.shape_b.empty())
+      entry["shapes"] = {s.shape_a, s.shape_b};
     index["pairs"][s.id + ".json"] = std::move(entry);
     if (progress)
       progress(index["pairs"].size(), samples.size());
@@ -136,6 +138,21 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
     throw std::runtime_error("[pcl::ibs::writePairDataset] cannot write '" +
                              (root / "index.json").string() + "'");
 }
+
+namespace {
+/** An optional [a, b] array of strings of an index entry (the pair's sources or shapes). */
+void readTwo(const nlohmann::json& e, const char* key, const std::string& file, std::string& a,
+             std::string& b) {
+  if (!e.contains(key))
+    return;
+  const auto two = e[key].get<std::vector<std::string>>();
+  if (two.size() != 2)
+    throw std::runtime_error("pair '" + file + "' has " + std::to_string(two.size()) + " " + key +
+                             " (two expected: a, b)");
+  a = two[0];
+  b = two[1];
+}
+} // namespace
 
 PairIndex readPairIndex(const std::string& dir) {
   const fs::path path = fs::path(dir) / "index.json";
@@ -163,14 +180,8 @@ PairIndex readPairIndex(const std::string& dir) {
       entry.family = e.value("family", std::string());
       entry.scale = e.value("scale", 0.f);
       entry.hard = e.value("hard", std::string());
-      if (e.contains("sources")) {
-        const auto sources = e["sources"].get<std::vector<std::string>>();
-        if (sources.size() != 2)
-          throw std::runtime_error("pair '" + file + "' has " + std::to_string(sources.size()) +
-                                   " sources (two expected: a, b)");
-        entry.source_a = sources[0];
-        entry.source_b = sources[1];
-      }
+      readTwo(e, "sources", file, entry.source_a, entry.source_b);
+      readTwo(e, "shapes", file, entry.shape_a, entry.shape_b);
       if (entry.class_id < 1)
         throw std::runtime_error("pair '" + file + "' has class id " +
                                  std::to_string(entry.class_id) + " (ids start at 1)");

@@ -12,10 +12,13 @@
  * - Real meshes (the mesh folder's classic, household, furniture, hanging meshes) appear in every
  *   class but interlocked (5, two procedural rings), beside the procedural families, and most
  *   classes have several constructions.
- * - Hard negatives: groups of pairs whose two objects have the same bounding boxes (and, except
- *   for the ring group, the same placement) but different relations: an object in a closed box
- *   vs in the same box without its lid, a pole through a ring vs standing beside it in the
- *   ring's box, linked vs unlinked rings, a chair under a table top vs under a cut-out in it.
+ * - Hard negatives: groups of pairs whose two objects have the same bounding boxes in the same
+ *   places (so the 16 box numbers of box_baseline.h are equal) but different relations: an
+ *   object in a closed box vs in the same box without its lid, a pole through a ring vs the same
+ *   pole in the same ring cut open towards it, linked vs unlinked rings, a chair under a table
+ *   top vs under a cut-out in it. Each group's distinctive shape (cut torus, holed table, open
+ *   and closed box) also appears in plain pairs under several relations (PairSample::shape_a),
+ *   so the shape alone does not give a group's relation away.
  * - Every pair records its group (a pair and its mirrored twin, or a hard-negative group: keep
  *   a group on one side of a split), its shape family and its size factor (PairSample).
  *

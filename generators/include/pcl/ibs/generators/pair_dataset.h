@@ -54,6 +54,11 @@ struct PairSample {
    * when the generator does not record it. */
   std::string source_a;
   std::string source_b; ///< where object b comes from, as source_a
+  /** Which hard group's distinctive shape object a is ("cut_torus", "holed_table", "open_box",
+   * "closed_box"; built as in the hard groups), empty for any other object: lets a test check
+   * that those shapes also occur in plain pairs, under more than one relation. */
+  std::string shape_a;
+  std::string shape_b; ///< as shape_a, for object b
   /** The hard-negative kind of the pair's group ("lid", "ring", "link", "cutout"), empty for
    * the plain pairs. */
   std::string hard;
@@ -95,8 +100,8 @@ void writePairDataset(const std::vector<PairSample>& samples, const std::string&
                       const ProgressCallback& progress = {});
 
 /** The same, recording `generator_name` in index.json ("honest" for honest_pair_dataset.h); the
- * pairs' group, family, scale, hard-negative and source fields are written when set (sources
- * as "sources": [a, b]). */
+ * pairs' group, family, scale, hard-negative, source and shape fields are written when set
+ * (sources as "sources": [a, b], shapes as "shapes": [a, b]). */
 void writePairDataset(const std::vector<PairSample>& samples, const std::string& dir,
                       const std::string& generator_name, const ProgressCallback& progress = {});
 
@@ -113,6 +118,8 @@ struct PairIndexEntry {
   std::string hard;       ///< PairSample::hard
   std::string source_a;   ///< PairSample::source_a
   std::string source_b;   ///< PairSample::source_b
+  std::string shape_a;    ///< PairSample::shape_a
+  std::string shape_b;    ///< PairSample::shape_b
 };
 
 /** A data set's index: what writePairDataset records in `<dir>/index.json`. */
