@@ -93,6 +93,12 @@ const char* kUsage =
     "  --support-fits-resting  fit a support (a desk under a lamp) to its IBS with what rests\n"
     "                         on it too, as the thesis does (default: left out when another\n"
     "                         IBS places it; the resting object is put on it anyway)\n"
+    "  --carry-hanging        an object that hangs on another (a bag on a peg): its holder\n"
+    "                         fitted freely and stood carrying its IBS, the hung object\n"
+    "                         carried with it and hung on it (default: both fitted to the\n"
+    "                         example's IBS where it is; not yet better, docs/synthesis.md)\n"
+    "  --final-samples N      surface samples an object for the final penetration check of\n"
+    "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
     "                         support, no overlap slid clear (with --free-height: the thesis)\n"
     "  --max-clearing-shift F  an overlap is slid clear by at most F x the moved object's\n"
@@ -280,6 +286,9 @@ int synthesize(const Options& opt) {
   params.rest_on_support = !opt.has("free-rest") && !opt.has("independent");
   params.clear_penetrations = !opt.has("independent");
   params.support_ignores_resting = !opt.has("support-fits-resting");
+  params.carry_hung_objects = opt.has("carry-hanging") && !opt.has("independent");
+  params.final_penetration_samples =
+      opt.getCount("final-samples", params.final_penetration_samples, 10000000);
   const std::string size = opt.get("size", "diagonal");
   if (size != "diagonal" && size != "real")
     throw UsageError("--size must be 'diagonal' or 'real'");
@@ -557,6 +566,7 @@ int runSynthesize(int argc, char** argv) {
                             {"open_space", std::to_string(d.open_space_samples)},
                             {"seed", std::to_string(d.seed)},
                             {"clearing", shortNumber(d.max_clearing_shift)},
+                            {"final_samples", std::to_string(d.final_penetration_samples)},
                             {"scale_change", shortNumber(d.max_scale_change)},
                             {"real_change", shortNumber(d.max_real_size_change)},
                             {"penetration", shortNumber(d.max_penetration_depth)},
@@ -583,9 +593,10 @@ int runSynthesize(int argc, char** argv) {
                      "mesh-unit",
                      "size",
                      "real-size-change",
-                     "max-penetration"},
+                     "max-penetration",
+                     "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
-                     "independent", "support-fits-resting"},
+                     "independent", "support-fits-resting", "carry-hanging"},
                     synthesize);
 }
 

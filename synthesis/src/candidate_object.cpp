@@ -79,9 +79,8 @@ const CandidateOpenSpace& CandidateObject::openSpace(float margin_factor,
   return *open_space_;
 }
 
-const CandidateSolid& CandidateObject::solid(const SynthesisParameters& params) {
-  if (solid_)
-    return *solid_;
+std::unique_ptr<CandidateSolid> CandidateObject::makeSolid(const SynthesisParameters& params,
+                                                           std::size_t samples) const {
   auto out = std::make_unique<CandidateSolid>();
   out->inside.setAcceptNonManifold(true);
   out->inside.setOpenMeshesByWindingNumber(params.penetrate_open_meshes);
@@ -90,12 +89,23 @@ const CandidateSolid& CandidateObject::solid(const SynthesisParameters& params) 
   out->surface = ObjectSurface::fromMesh(*mesh_);
   MeshSampling sampling;
   sampling.setInputMesh(mesh_);
-  sampling.setTargetSamples(params.penetration_samples);
+  sampling.setTargetSamples(samples);
   sampling.setSeed(params.seed);
   if (!out->surface || !sampling.filter(out->samples))
     throw std::runtime_error("'" + id_ + "': no usable triangle for the penetration check");
-  solid_ = std::move(out);
+  return out;
+}
+
+const CandidateSolid& CandidateObject::solid(const SynthesisParameters& params) {
+  if (!solid_)
+    solid_ = makeSolid(params, params.penetration_samples);
   return *solid_;
+}
+
+const CandidateSolid& CandidateObject::denseSolid(const SynthesisParameters& params) {
+  if (!dense_solid_)
+    dense_solid_ = makeSolid(params, params.final_penetration_samples);
+  return *dense_solid_;
 }
 
 } // namespace ibs

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace pcl {
 namespace ibs {
@@ -22,7 +23,7 @@ Eigen::Matrix4f shiftedBy(const Eigen::Matrix4f& placement, const Eigen::Vector3
 
 double distanceErrorAt(const PlacedCandidate& placed, const SynthesisParameters& params) {
   const CandidateSolid& solid = placed.candidate->solid(params);
-  const Eigen::Matrix4f to_candidate = placed.placement.inverse();
+  const Eigen::Matrix4f to_candidate = placed.placement.inverse() * placed.ibs_motion;
   const float scale = similarityScale(placed.placement);
   double error = 0.0;
   const auto& points = *placed.object->feature_points;
@@ -78,7 +79,7 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
     // Of the shifts of this length that clear it, the one that keeps the example's distances
     // best.
     double best_error = std::numeric_limits<double>::infinity();
-    Eigen::Matrix4f best;
+    Eigen::Matrix4f best = start;
     for (const Eigen::Vector3f& direction : directions) {
       placed[mover].placement = shiftedBy(start, length * direction);
       const Penetration p = penetrationWithOthers(placed, mover, contact, params);
@@ -97,6 +98,55 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
   }
   placed[mover].placement = start;
   return false;
+}
+
+bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                  const Eigen::Vector3f& up, float contact, const SynthesisParameters& params,
+                  float& shift) {
+  const Eigen::Vector3f u = up.normalized();
+  const Eigen::Matrix4f start = placed[hung].placement;
+  const auto& samples = placed[hung].candidate->solid(params).samples;
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (const auto& s : samples) {
+    const float h = u.dot((start * s.getVector3fMap().homogeneous()).head<3>());
+    low = std::min(low, h);
+    high = std::max(high, h);
+  }
+  const float range = params.hang_search * (high - low);
+  if (!(range > 0.f) || !(contact > 0.f))
+    return false;
+  const float step = std::max(contact, range / 16.f);
+  const int steps = static_cast<int>(std::ceil(range / step));
+  const auto isFree = [&](float t) {
+    const Penetration p = mutualPenetration(
+        placed[hung].candidate->solid(params), shiftedBy(start, t * u),
+        placed[holder].candidate->solid(params), placed[holder].placement, contact, params.threads);
+    return p.depth <= contact;
+  };
+  std::map<int, bool> free; // by step, tried outward from the fit's height
+  const auto freeAt = [&](int k) {
+    const auto it = free.find(k);
+    return it != free.end() ? it->second : (free[k] = isFree(k * step));
+  };
+  // Held heights: free here, not a step lower; the nearest to where the fit put it.
+  float best = std::numeric_limits<float>::infinity();
+  for (int d = 0; d <= steps && !std::isfinite(best); ++d)
+    for (const int k : {-d, d}) {
+      if (k <= -steps || !freeAt(k) || freeAt(k - 1))
+        continue;
+      float lo = (k - 1) * step, hi = k * step; // lo penetrates, hi is free
+      while (hi - lo > 0.25f * contact) {
+        const float mid = 0.5f * (lo + hi);
+        (isFree(mid) ? hi : lo) = mid;
+      }
+      if (std::abs(hi) < std::abs(best))
+        best = hi;
+    }
+  if (!std::isfinite(best))
+    return false;
+  placed[hung].placement = shiftedBy(start, best * u);
+  shift = best;
+  return true;
 }
 
 } // namespace ibs

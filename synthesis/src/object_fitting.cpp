@@ -67,13 +67,6 @@ Eigen::Vector3f placedUp(const Eigen::Matrix4f& placement, const Eigen::Vector3f
   return (placement.topLeftCorner<3, 3>() / similarityScale(placement) * candidate_up).normalized();
 }
 
-/** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
-float tiltDegrees(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
-                  const Eigen::Vector3f& scene_up) {
-  return std::acos(std::clamp(placedUp(placement, candidate_up).dot(scene_up), -1.f, 1.f)) *
-         static_cast<float>(180.0 / M_PI);
-}
-
 /** The rotation `rotation` about the point `centre`. */
 template <typename Rotation>
 Eigen::Matrix4f rotationAbout(const Eigen::Vector3f& centre, const Rotation& rotation) {
@@ -104,6 +97,13 @@ std::string format(const char* pattern, double value, double limit) {
 }
 
 } // namespace
+
+float tiltDegrees(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
+                  const Eigen::Vector3f& scene_up) {
+  return std::acos(
+             std::clamp(placedUp(placement, candidate_up).dot(scene_up.normalized()), -1.f, 1.f)) *
+         static_cast<float>(180.0 / M_PI);
+}
 
 float nominalScale(const ExampleObject& object, const CandidateObject& candidate,
                    const SynthesisParameters& params) {
@@ -216,6 +216,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     float scale = 1.f, tilt = 0.f;
     double error = 0.0;
     std::size_t inliers = 0;
+    Eigen::Matrix4f carry = Eigen::Matrix4f::Identity(); ///< see ObjectFit::carry
   } upright_pose, tilted_pose;
   // The pose DF-ICP's last align() gives.
   auto refined = [&] {
@@ -233,6 +234,9 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   const bool on_floor = params.stand_on_floor && object.on_floor;
   const bool stands = on_floor || (params.rest_on_support && object.rests_on >= 0);
   const float stand_height = on_floor ? object.floor_height : object.rest_height;
+  // Something hangs on it: stood carrying its free fit's IBS (SynthesisParameters::
+  // carry_hung_objects), not refined against the IBS where the example had it.
+  const bool carries = stands && params.carry_hung_objects && object.holds;
   // From a start: DF-ICP free, then (standing objects) stood; a start already stood
   // (`stood_start`) goes straight to the standing refinement.
   auto refineFrom = [&](const Eigen::Matrix4f& start_pose, bool stood_start) {
@@ -260,6 +264,15 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
           straightened(pose.placement, candidate.up(), scene_up, centroid.head<3>());
       const float lift = stand_height - lowestHeight(*candidate.mesh(), scene_up, stood);
       stood.topRightCorner<3, 1>() += lift * scene_up;
+      if (carries && !stood_start) {
+        pose.carry = stood * pose.placement.inverse();
+        pose.placement = stood;
+        pose.tilt = 0.f;
+        Pose& best = upright_pose;
+        if (!best.found || pose.error < best.error)
+          best = pose;
+        return;
+      }
       const Eigen::Vector3f free_axis = icp.getRotationAxis();
       icp.setRotationAxis(candidate.up());
       icp.setKeepHeight(true);
@@ -317,7 +330,10 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // A standing object without an upright fit: started stood on its plane under the feature
   // points' centre (SynthesisParameters::floor_starts), its bounding box's centre there, at
   // every turn.
-  if (stands && params.floor_starts && !upright_pose.found) {
+  // Starts stood on its plane, its bounding box's centre over `centre` (a point on the plane
+  // through the origin), at `turns` turns; `stood_start`: refined as standing objects are,
+  // else freely first (a holder's, which is then stood carrying its IBS).
+  auto stoodStarts = [&](const Eigen::Vector3f& centre, int turns, bool stood_start) {
     pcl::PointCloud<pcl::PointXYZ> vertices;
     pcl::fromPCLPointCloud2(candidate.mesh()->cloud, vertices);
     Eigen::Vector4f lo, hi;
@@ -326,15 +342,27 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     Eigen::Matrix4f stood = Eigen::Matrix4f::Identity();
     stood.topLeftCorner<3, 3>() =
         nominal_scale * Eigen::Quaternionf::FromTwoVectors(candidate.up(), scene_up).matrix();
-    const Eigen::Vector3f centre = centroid.head<3>() - scene_up.dot(centroid.head<3>()) * scene_up;
     stood.topRightCorner<3, 1>() = centre - stood.topLeftCorner<3, 3>() * middle;
-    const int turns = std::max(1, params.refinement_turns);
     for (int k = 0; k < turns; ++k) {
       Eigen::Matrix4f start = turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood;
       start.topRightCorner<3, 1>() +=
           (stand_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
-      refineFrom(start, true);
+      refineFrom(start, stood_start);
     }
+  };
+  const auto onPlane = [&](const Eigen::Vector3f& p) {
+    return Eigen::Vector3f(p - scene_up.dot(p) * scene_up);
+  };
+  // A standing object without an upright fit: started stood on its plane under the feature
+  // points' centre (SynthesisParameters::floor_starts).
+  if (stands && params.floor_starts && !upright_pose.found)
+    stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true);
+  // A holder: also started where the example's object stood (SynthesisParameters::
+  // holder_starts), the feature points about its peg fitting any of its cylinders (its post).
+  if (carries && params.holder_starts > 0) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(object.samples, lo, hi);
+    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), params.holder_starts, false);
   }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted
   // (its up axis declared wrong, or it does not belong in this role) and stood upright it was
@@ -350,6 +378,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     fit.tilt_degrees = chosen.tilt;
     fit.distance_error = chosen.error;
     fit.hashing_inliers = chosen.inliers;
+    fit.carry = chosen.carry;
     fit.accepted = upright;
     fit.reason.clear(); // an earlier attempt's failure does not explain this fit
     if (!upright)

@@ -87,9 +87,11 @@ SynthesisResult SceneSynthesis::compute() {
   // Fits: per example object, the accepted ones (indices into result.fits).
   std::vector<std::vector<std::size_t>> accepted(example_.objects.size());
   std::vector<std::vector<CandidateObject*>> accepted_candidate(example_.objects.size());
+  std::vector<CandidateObject*> fit_candidate; // per result.fits
   for (std::size_t i = 0; i < example_.objects.size(); ++i)
     for (const auto& candidate : candidates_[i]) {
       result.fits.push_back(fit(example_.objects[i].name, *candidate));
+      fit_candidate.push_back(candidate.get());
       const ObjectFit& f = result.fits.back();
       if (f.accepted) {
         accepted[i].push_back(result.fits.size() - 1);
@@ -118,9 +120,12 @@ SynthesisResult SceneSynthesis::compute() {
            lowestSample(example_.objects[b].samples, identity, up);
   });
   std::vector<char> supports(k, 0);
-  for (const auto& o : example_.objects)
+  for (const auto& o : example_.objects) {
     if (o.rests_on >= 0)
       supports[o.rests_on] = 1;
+    if (o.hangs_on >= 0 && params_.carry_hung_objects)
+      supports[o.hangs_on] = 1; // what hangs on it would be left in the air
+  }
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
@@ -136,7 +141,7 @@ SynthesisResult SceneSynthesis::compute() {
         const ObjectFit& f = result.fits[accepted[i][choice[i]]];
         scene.fits.push_back(accepted[i][choice[i]]);
         scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
-        placed[i] = {&example_.objects[i], accepted_candidate[i][choice[i]], f.placement};
+        placed[i] = {&example_.objects[i], accepted_candidate[i][choice[i]], f.placement, f.carry};
       }
       // Each object that rests on another in the example put on its support's replacement
       // (support_contact.h); nothing of the support under it rejects the combination.
@@ -161,6 +166,33 @@ SynthesisResult SceneSynthesis::compute() {
           char text[160];
           std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up", name(i).c_str(),
                         name(j).c_str(), lift);
+          scene.adjustments.push_back(text);
+        }
+      }
+      // Each object that hangs on another in the example carried with its holder's IBS and
+      // hung on it (SynthesisParameters::carry_hung_objects, hangOnHolder).
+      for (std::size_t i = 0; i < k && params_.carry_hung_objects && unsupported.empty(); ++i) {
+        const int j = example_.objects[i].hangs_on;
+        if (j < 0)
+          continue;
+        placed[i].ibs_motion = placed[j].ibs_motion;
+        placed[i].placement = placed[j].ibs_motion * placed[i].placement;
+        moved[i] = !placed[j].ibs_motion.isIdentity();
+        const float tilt = tiltDegrees(placed[i].placement, placed[i].candidate->up(), up);
+        float shift = 0.f;
+        if (tilt > params_.upright_degrees) {
+          char text[160];
+          std::snprintf(text, sizeof text, "'%s' carried with '%s' tilts %.1f degrees (limit %.0f)",
+                        name(i).c_str(), name(j).c_str(), tilt, params_.upright_degrees);
+          unsupported = text;
+        } else if (!hangOnHolder(placed, i, j, up, contact, params_, shift)) {
+          unsupported = "'" + name(i) + "' hangs on '" + name(j) +
+                        "' in the example, but nothing of it holds it near where it was fitted";
+        } else if (shift != 0.f) {
+          moved[i] = 1;
+          char text[160];
+          std::snprintf(text, sizeof text, "%s hung on %s: moved %.4g along up", name(i).c_str(),
+                        name(j).c_str(), shift);
           scene.adjustments.push_back(text);
         }
       }
@@ -276,6 +308,44 @@ SynthesisResult SceneSynthesis::compute() {
       result.scenes.begin(), result.scenes.end(),
       [](const SynthesizedScene& a, const SynthesizedScene& b) { return a.score < b.score; });
   result.valid_combinations = result.scenes.size();
+  // The final check (SynthesisParameters::final_penetration_samples): best first, every pair
+  // again with denser samples, until top_k pass; those past them are not re-checked.
+  if (params_.final_penetration_samples > 0) {
+    std::vector<SynthesizedScene> kept;
+    for (const SynthesizedScene& scene : result.scenes) {
+      if (kept.size() >= params_.top_k)
+        break;
+      std::string failed;
+      for (std::size_t i = 0; i < k && failed.empty(); ++i)
+        for (std::size_t j = 0; j < i && failed.empty(); ++j) {
+          const Penetration p = mutualPenetration(fit_candidate[scene.fits[j]]->denseSolid(params_),
+                                                  scene.placements[j],
+                                                  fit_candidate[scene.fits[i]]->denseSolid(params_),
+                                                  scene.placements[i], contact, params_.threads);
+          if (p.depth <= tolerance && p.fraction <= params_.penetration_fraction)
+            continue;
+          char text[240];
+          std::snprintf(text, sizeof text,
+                        "'%s' and '%s' penetrate at the final check (%zu samples an object): "
+                        "%.4g deep (tolerance %.4g), %.2f %% inside (tolerance %.2f %%)",
+                        name(j).c_str(), name(i).c_str(), params_.final_penetration_samples,
+                        p.depth, tolerance, 100.f * p.fraction,
+                        100.f * params_.penetration_fraction);
+          failed = text;
+        }
+      if (failed.empty()) {
+        kept.push_back(scene);
+        continue;
+      }
+      SynthesisRejection rejection;
+      for (const std::size_t f : scene.fits)
+        rejection.objects.push_back(describe(result.fits[f]));
+      rejection.reason = failed;
+      result.rejected.push_back(rejection);
+      --result.valid_combinations;
+    }
+    result.scenes = std::move(kept);
+  }
   if (result.scenes.size() > params_.top_k)
     result.scenes.resize(params_.top_k);
   for (std::size_t r = 0; r < result.scenes.size(); ++r)

@@ -172,6 +172,40 @@ void findRests(SynthesisExample& example, const SynthesisParameters& params) {
   }
 }
 
+/** Which object hangs on which: one standing on nothing (not on the floor, resting on nothing)
+ * with a partner of its IBSs that stands (on the floor or resting) and has surface samples over
+ * its footprint above its lowest point (the rack's peg through the bag's handle); of several
+ * such partners, the one with the most samples there. The interactions must be known. */
+void findHangs(SynthesisExample& example, const SynthesisParameters& params) {
+  const Eigen::Vector3f up = example.scene.up.normalized();
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  const auto standing = [](const ExampleObject& o) { return o.on_floor || o.rests_on >= 0; };
+  for (ExampleObject& o : example.objects) {
+    if (standing(o))
+      continue;
+    const float low = lowestSample(o.samples, identity, up);
+    std::size_t most = 0;
+    for (const auto& x : example.interactions) {
+      if (x.a != o.label && x.b != o.label)
+        continue;
+      const std::uint32_t partner = x.a == o.label ? x.b : x.a;
+      for (std::size_t j = 0; j < example.objects.size(); ++j) {
+        const ExampleObject& holder = example.objects[j];
+        if (holder.label != partner || !standing(holder))
+          continue;
+        const std::size_t over = samplesOverFootprint(o.samples, identity, holder.samples, identity,
+                                                      up, params.footprint_cell, low);
+        if (over > most) {
+          most = over;
+          o.hangs_on = static_cast<int>(j);
+        }
+      }
+    }
+    if (o.hangs_on >= 0)
+      example.objects[o.hangs_on].holds = true;
+  }
+}
+
 /** Whether `self`'s side of its IBS with `other` is left out of self's fit
  * (SynthesisParameters::support_ignores_resting): `other` rests on `self`, and `self` shares an
  * IBS with an object that does not rest on it, which then places it. */
@@ -243,6 +277,7 @@ SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
       throw SceneError("'" + scene.source + "': object '" + o.name +
                        "' is farther than the interaction gap (" + std::to_string(max_gap) +
                        ") from every other object, so nothing constrains its replacement");
+  findHangs(example, params);
 
   SceneIBSParameters ibs_params;
   ibs_params.sampling.samples_per_object = params.ibs_samples_per_object;

@@ -43,7 +43,7 @@ struct CandidateSolid {
   /** Watertight meshes (closed, or closed but for non-manifold edges) have the inside rays
    * find; open ones the inside of their winding number (params.penetrate_open_meshes), or none. */
   MeshInsideTest inside;
-  ObjectSurface::ConstPtr surface; ///< nearest points on the mesh
+  ObjectSurface::ConstPtr surface;        ///< nearest points on the mesh
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
 };
 
@@ -51,8 +51,8 @@ struct CandidateSolid {
  * open space with its SCF, its solid and its distance-field ICP. */
 class CandidateObject {
 public:
-  using Ptr = std::shared_ptr<CandidateObject>; ///< shared pointer
-  using ConstPtr = std::shared_ptr<const CandidateObject>; ///< shared pointer to const
+  using Ptr = std::shared_ptr<CandidateObject>;               ///< shared pointer
+  using ConstPtr = std::shared_ptr<const CandidateObject>;    ///< shared pointer to const
   using ICP = DistanceFieldICP<pcl::PointXYZ, pcl::PointXYZ>; ///< the refinement it uses
 
   /** `id` names it in results (its file path, say); `up` is its up axis in its own frame.
@@ -92,8 +92,10 @@ public:
   bool hasOpenSpace(float margin_factor) const {
     return open_space_ && open_space_margin_ == margin_factor;
   }
-  /** Built at the first call. */
+  /** Built at the first call (params.penetration_samples on its surface). */
   const CandidateSolid& solid(const SynthesisParameters& params);
+  /** The same with params.final_penetration_samples: the final check of the ranked results. */
+  const CandidateSolid& denseSolid(const SynthesisParameters& params);
   /** DF-ICP with this object as its target (the distance field is kept between aligns). */
   ICP& icp() { return icp_; }
 
@@ -105,7 +107,9 @@ private:
   float metres_per_unit_ = 0.f;
   std::unique_ptr<CandidateOpenSpace> open_space_;
   float open_space_margin_ = 0.f;
-  std::unique_ptr<CandidateSolid> solid_;
+  std::unique_ptr<CandidateSolid> makeSolid(const SynthesisParameters& params,
+                                            std::size_t samples) const;
+  std::unique_ptr<CandidateSolid> solid_, dense_solid_;
   ICP icp_;
   ScanFreeSpace::ConstPtr free_space_;
   float free_space_tolerance_ = 0.f;

@@ -15,6 +15,8 @@
  * support's flat top stays on it unless slid past its edge (which the oracle's centre-of-mass
  * test of placement_oracle.h then sees; the slide does not check it).
  *
+ * Hanging: see hangOnHolder.
+ *
  * It moves whole objects; the combination's score is the eq. 6.2 error at the moved poses.
  */
 #include <pcl/ibs/synthesis/candidate_object.h>
@@ -34,6 +36,9 @@ struct PlacedCandidate {
   const ExampleObject* object = nullptr;                   ///< the example object replaced
   CandidateObject* candidate = nullptr;                    ///< the new object
   Eigen::Matrix4f placement = Eigen::Matrix4f::Identity(); ///< its own frame -> scene
+  /** Where the example's IBS was carried (ObjectFit::carry of the holder of a hung object, or
+   * of the holder itself): its distances are measured to the IBS moved so. */
+  Eigen::Matrix4f ibs_motion = Eigen::Matrix4f::Identity();
 };
 
 /** eq. 6.2 at `placement`: sum over the example object's feature points of |d_current -
@@ -56,6 +61,21 @@ Penetration penetrationWithOthers(std::vector<PlacedCandidate>& placed, std::siz
 bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, float depth,
                       const Eigen::Vector3f& up, float contact, float depth_tolerance,
                       const SynthesisParameters& params);
+
+/**
+ * Hanging. A hung object (ExampleObject::hangs_on) is held by its holder from below: moved
+ * along `up` to the nearest height, within params.hang_search of its height either way, at
+ * which it is free of the holder (no sample deeper than `contact` in the other) while a little
+ * lower it is not (the rack's peg at the top of the bag's handle, or under its body's top face:
+ * which, the oracle judges). Heights are tried outward from the fit's, every `contact` (at
+ * least 1/16 of the range: a peg in a handle's loop is free over 1.5-3.5 cm), and the first
+ * held one found refined by bisection to a quarter of `contact`.
+ * \return true with `placed[hung]` moved and `shift` the distance along up, false when no
+ * height in the range is held (placement kept)
+ */
+bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                  const Eigen::Vector3f& up, float contact, const SynthesisParameters& params,
+                  float& shift);
 
 } // namespace ibs
 } // namespace pcl

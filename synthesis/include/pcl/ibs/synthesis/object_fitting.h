@@ -39,6 +39,10 @@ struct ObjectFit {
   /** Candidate's own frame -> scene: a similarity (rotation, uniform scale, translation). */
   Eigen::Matrix4f placement = Eigen::Matrix4f::Identity();
   float scale = 1.f; ///< the placement's uniform scale
+  /** For an object something hangs on (SynthesisParameters::carry_hung_objects): the rigid
+   * motion from its free fit to `placement` (stood on the floor), which its IBS and what hangs
+   * on it follow; the identity otherwise. distance_error is then the free fit's. */
+  Eigen::Matrix4f carry = Eigen::Matrix4f::Identity();
   /** Angle between the candidate's up axis, placed, and the scene's up (degrees). */
   float tilt_degrees = 0.f;
   /** Mean SCF distance from a feature point to its nearest candidate point over the feature
@@ -60,6 +64,11 @@ struct ObjectFit {
     return original_distance > 0.0 ? distance_error / original_distance : 0.0;
   }
 };
+
+/** Angle between a candidate's up axis (its own frame), carried into the scene by
+ * `placement` (a similarity), and the scene's up (degrees). */
+float tiltDegrees(const Eigen::Matrix4f& placement, const Eigen::Vector3f& candidate_up,
+                  const Eigen::Vector3f& scene_up);
 
 /** The geometric-hashing table of one example object's feature points (their SCF gate the
  * votes), built once and reused for every candidate. */

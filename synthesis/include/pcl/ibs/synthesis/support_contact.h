@@ -20,6 +20,8 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
+
 namespace pcl {
 namespace ibs {
 
@@ -31,6 +33,15 @@ float supportHeightUnder(const pcl::PointCloud<pcl::PointXYZ>& object,
                          const pcl::PointCloud<pcl::PointXYZ>& support,
                          const Eigen::Matrix4f& support_placement, const Eigen::Vector3f& up,
                          float cell);
+
+/** Samples of `holder` (mapped by holder_placement) inside the plan-view footprint of `object`
+ * (mapped by object_placement) and higher than `above` along `up` (unit): what of a holder is
+ * over part of an object (a rack's peg in a bag's handle). */
+std::size_t samplesOverFootprint(const pcl::PointCloud<pcl::PointXYZ>& object,
+                                 const Eigen::Matrix4f& object_placement,
+                                 const pcl::PointCloud<pcl::PointXYZ>& holder,
+                                 const Eigen::Matrix4f& holder_placement, const Eigen::Vector3f& up,
+                                 float cell, float above);
 
 /** Lowest height along `up` of the samples mapped by `placement`. */
 float lowestSample(const pcl::PointCloud<pcl::PointXYZ>& samples, const Eigen::Matrix4f& placement,

@@ -50,6 +50,12 @@ struct ExampleObject {
   float rest_gap = 0.f; ///< see rests_on
   /** Its lowest point's height (along the scene's up) when it rests on another. */
   float rest_height = 0.f;
+  /** Index of the object it hangs on, or -1: it stands on nothing (not on the floor, resting
+   * on nothing) and an object it shares an IBS with, itself standing, has surface over part of
+   * it (a bag's handle on a rack's peg; findHangs in synthesis_example.cpp). */
+  int hangs_on = -1;
+  /** Some object hangs on it (see hangs_on). */
+  bool holds = false;
   /** Surface samples (scene frame), for the support tests. */
   pcl::PointCloud<pcl::PointXYZ> samples;
   /** From a scan: importance samples dropped because the scan is no evidence for them
@@ -67,13 +73,13 @@ struct ExampleInteraction {
 
 /** \brief An example scene prepared for synthesis: its objects as constraints, its IBSs. */
 struct SynthesisExample {
-  Scene scene; ///< the example as loaded
-  std::vector<ExampleObject> objects; ///< the scene's order
+  Scene scene;                                  ///< the example as loaded
+  std::vector<ExampleObject> objects;           ///< the scene's order
   std::vector<ExampleInteraction> interactions; ///< the close pairs
-  float diagonal = 0.f; ///< of the whole scene
-  double ibs_ms = 0.0;   ///< the example's IBSs
-  double scf_ms = 0.0;   ///< the feature points' SCF
-  double total_ms = 0.0; ///< preparing the example
+  float diagonal = 0.f;                         ///< of the whole scene
+  double ibs_ms = 0.0;                          ///< the example's IBSs
+  double scf_ms = 0.0;                          ///< the feature points' SCF
+  double total_ms = 0.0;                        ///< preparing the example
 
   /** Index into objects of the object called `name`, or -1. */
   int find(const std::string& name) const;

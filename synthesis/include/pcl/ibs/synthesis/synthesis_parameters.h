@@ -110,6 +110,28 @@ struct SynthesisParameters {
    * side alone, 0.24-0.70 with the lamp's, and the chair then stood beside the desk's top.)
    * Off: every side, as the thesis fits. The resting object still fits its own side. */
   bool support_ignores_resting = true;
+  /** An example object that hangs on another (ExampleObject::hangs_on: a bag on a rack's peg)
+   * follows its holder's replacement. The holder is fitted freely to its IBS, then stood on
+   * the floor (or its support) carrying that IBS with it, so it is ranked by its free fit's
+   * error and the hung object's fit moves with it (ObjectFit::carry); then the hung object is
+   * moved along up to the nearest height within hang_search of its height where the holder
+   * holds it (free of it, touching it from below: combination_adjustment.h); a combination
+   * where nothing of the holder holds it is rejected. Off: both fitted to the example's IBS
+   * where it is and the holder refined stood on the floor (before; generated racks, seed 1:
+   * their pegs at other heights than the example's, a stood rack's post ended where the
+   * example's peg was, through the bag's body, and no combination was free of penetration).
+   * Off by default: not yet better (generated racks and bags, seed 1: 1 result, not valid;
+   * seed 2: none; the holder's free fit still puts most new racks' posts where the example's
+   * peg was, see holder_starts; docs/synthesis.md). */
+  bool carry_hung_objects = false;
+  float hang_search = 0.3f; ///< see carry_hung_objects: a fraction of the hung object's height
+  /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
+   * bounding box's centre over the example object's), at this many turns about up, refined
+   * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the
+   * example's peg fit any cylinder of a new rack: hashed starts put the posts of 14 of 15
+   * generated racks (seeds 1-3) where the example's peg was, through the bag. 8: a peg at any
+   * azimuth within 22.5 degrees of a start. */
+  int holder_starts = 8;
   /** Lowest point and support surface this close rest on each other (scene units: metres;
    * findSupportRelations' 1.5 cm, which a scan's noise and hidden contact need). */
   float rest_tolerance = 0.015f;
@@ -130,6 +152,12 @@ struct SynthesisParameters {
   float max_clearing_shift = 0.05f; ///< see clear_penetrations
   /** Surface samples per object for the penetration check. */
   std::size_t penetration_samples = 3000;
+  /** ... and for a final check of the ranked results, best first, until top_k pass (0: none).
+   * 3,000 samples are about 5 mm apart on a desk: a chair's leg 5.2 mm into a generated desk's
+   * panel was seen 4.x mm deep and kept under the 5 mm cap (chair under generated desks, seed
+   * 1). 20,000: the spacing of the oracle's samples (placement_oracle.h), a fifth of a
+   * millimetre's error at the cap. */
+  std::size_t final_penetration_samples = 20000;
   /** Meshes that are not watertight (the desk, the lamp, the laptop, the plant, the bags) get
    * the inside their generalized winding number bounds (MeshInsideTest::
    * setOpenMeshesByWindingNumber); off, only watertight meshes can be penetrated and a pair of
