@@ -142,6 +142,8 @@ TEST(IBSGeometry, TheDefaultEngineIsTheOneTheEnvironmentNames) {
   const bool cgal = value != nullptr && std::string(value) == "cgal";
   EXPECT_EQ(pcl::ibs::IBSParameters().engine,
             cgal ? pcl::ibs::VoronoiEngine::CGAL : pcl::ibs::VoronoiEngine::Qhull);
+  EXPECT_STREQ(pcl::ibs::voronoiEngineName(pcl::ibs::defaultVoronoiEngine()),
+               cgal ? "cgal" : "qhull");
 }
 
 // Two programs, one diagram: in general position Qhull's and CGAL's IBS have the same polygon for

@@ -149,11 +149,12 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
   // at least three Voronoi vertices): an IBS polygon between two objects' sites, else a passage
   // joining two cells' regions of space, as in computeVoronoiBisector.
   //
-  // CGAL reports each edge from one of its cells, chosen by comparing cell handles, i.e.
-  // addresses, so the order of edges (and of the cells around each) changes from one call to
-  // the next on the same input. The ridges are therefore collected first and the mesh is built
-  // in an order of their own (site pairs, each ring from its lowest cell group), so the same
-  // input gives the same mesh, vertex for vertex, in every call.
+  // The order in which CGAL's edge iterator reports the edges (and the cell each one starts
+  // from) is not a function of the input alone: two calls on the same grid pair gave 183 of
+  // its 202 IBS vertices in another order (test_ibs_pcl_contract_cgal). The ridges are
+  // therefore collected first and the mesh is built in an order of their own (site pairs, each
+  // ring from its lowest cell group), so the same input gives the same mesh, vertex for
+  // vertex, in every call.
   struct Ridge {
     std::uint32_t sa, sb;
     std::vector<std::uint32_t> ring;
