@@ -45,7 +45,7 @@ TEST(ScenePreparation, FindsObjectsByNameThenByLabel) {
 TEST(ScenePreparation, UpFromTheTableIsItsNormalTowardTheCube) {
   pcl::ibs::ScenePreparationParameters params;
   params.up_from = "table";
-  const pcl::ibs::PreparedScene p = pcl::ibs::prepareScene(tableWithCube(), params);
+  const pcl::ibs::ScenePreparationResult p = pcl::ibs::prepareScene(tableWithCube(), params);
   EXPECT_GT(p.scene.up.dot(V::UnitZ()), 0.999f) << p.scene.up.transpose();
   EXPECT_EQ(p.scene.objects.size(), 2u);
   EXPECT_EQ(p.segment_ms, 0.0); // labelled: nothing to segment
@@ -87,8 +87,8 @@ pcl::ibs::Scene scannedTableWithBox(std::size_t& box_points) {
 
 TEST(ScenePreparation, AnUnlabelledScanIsSegmentedIntoTableAndBox) {
   std::size_t box_points = 0;
-  const pcl::ibs::PreparedScene p = pcl::ibs::prepareScene(scannedTableWithBox(box_points),
-                                                           pcl::ibs::ScenePreparationParameters{});
+  const pcl::ibs::ScenePreparationResult p = pcl::ibs::prepareScene(
+      scannedTableWithBox(box_points), pcl::ibs::ScenePreparationParameters{});
   ASSERT_EQ(p.scene.objects.size(), 2u);
   EXPECT_FALSE(p.scene.unlabelled);
   std::size_t largest = 0, smallest = SIZE_MAX;

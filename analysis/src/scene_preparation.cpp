@@ -37,10 +37,11 @@ Eigen::Vector3f preparedUp(const Scene& scene, const ScenePreparationParameters&
   return params.up->normalized();
 }
 
-PreparedScene prepareScene(const Scene& input, const ScenePreparationParameters& params) {
-  // Every step that can throw works on locals and the result is assembled at the end: with the
-  // named result built first, an exception leaving here (a one-object scene) crashed pcl_ibs
-  // compute in ~PreparedScene during unwinding (GCC 12, -O2; not pinned down further).
+ScenePreparationResult prepareScene(const Scene& input, const ScenePreparationParameters& params) {
+  // Every step that can throw works on locals and the result is assembled at the end. (This
+  // type was first called PreparedScene, the name of scene_index.h's unrelated struct in the
+  // same namespace: two definitions of one class (undefined behaviour), the likely cause of the
+  // crash in its destructor that an exception unwinding through here gave on a one-object scene.)
   Scene scene;
   std::vector<SmallCluster> small_clusters;
   double min_relative_extent = 0.0, segment_ms = 0.0;
@@ -60,7 +61,7 @@ PreparedScene prepareScene(const Scene& input, const ScenePreparationParameters&
   if (params.up || !params.up_from.empty())
     scene.up = preparedUp(scene, params);
   requireAtLeastTwoObjects(scene);
-  PreparedScene out;
+  ScenePreparationResult out;
   out.scene = std::move(scene);
   out.small_clusters = std::move(small_clusters);
   out.min_relative_extent = min_relative_extent;
@@ -69,11 +70,12 @@ PreparedScene prepareScene(const Scene& input, const ScenePreparationParameters&
   return out;
 }
 
-PreparedScene loadPreparedScene(const std::string& path, const ScenePreparationParameters& params) {
+ScenePreparationResult loadPreparedScene(const std::string& path,
+                                         const ScenePreparationParameters& params) {
   const auto start = std::chrono::steady_clock::now();
   const Scene loaded = loadScene(path, params.load);
   const double load_ms = millisecondsSince(start);
-  PreparedScene out = prepareScene(loaded, params);
+  ScenePreparationResult out = prepareScene(loaded, params);
   out.load_ms = load_ms;
   return out;
 }

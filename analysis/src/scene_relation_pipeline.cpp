@@ -32,7 +32,7 @@ void SceneRelationPipeline::setClassifier(const RelationClassifier::ConstPtr& cl
 SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   SceneRelations out;
   // Segmentation of a scan, support completion and the two-object check, as the commands do.
-  PreparedScene prepared = prepareScene(input, preparation_);
+  ScenePreparationResult prepared = prepareScene(input, preparation_);
   out.scene = std::move(prepared.scene);
   out.small_clusters = std::move(prepared.small_clusters);
   out.segment_ms = prepared.segment_ms;

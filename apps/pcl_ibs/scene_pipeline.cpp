@@ -166,7 +166,7 @@ void loadSceneObjects(SceneRun& run, Progress& progress) {
   preparation.load = sceneLoadOptions(run);
   const pcl::ibs::Scene loaded = pcl::ibs::loadScene(run.scene_path, preparation.load);
   run.timings["load"] = progress.done("load", run.scene_path);
-  pcl::ibs::PreparedScene prepared = pcl::ibs::prepareScene(loaded, preparation);
+  pcl::ibs::ScenePreparationResult prepared = pcl::ibs::prepareScene(loaded, preparation);
   run.scene = std::move(prepared.scene);
   run.small_clusters = std::move(prepared.small_clusters);
   if (!loaded.unlabelled)

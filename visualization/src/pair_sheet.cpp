@@ -69,7 +69,7 @@ PairSheetCounts writePairSheet(const std::string& dir, const PairSheetParameters
     cv::putText(sheet, name, {x0 + 6, y0 + 19}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0),
                 1, cv::LINE_AA);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const PreparedScene pair =
+      const ScenePreparationResult pair =
           loadPreparedScene((std::filesystem::path(dir) / pairs[k]->scene_file).string(), {});
       const SceneIBS ibs = computeSceneIBS(pair.scene, params.ibs);
       const cv::Mat image = renderPairThumbnail(pair.scene, ibs.surface->getIBS(), size);

@@ -9,7 +9,7 @@
  *   pcl::ibs::ScenePreparationParameters params;
  *   params.load.cloud_unit = 0.01f;              // a scan in centimetres
  *   params.up_from = "table";                    // up = the table's normal
- *   pcl::ibs::PreparedScene p = pcl::ibs::loadPreparedScene("scan.pcd", params);
+ *   pcl::ibs::ScenePreparationResult p = pcl::ibs::loadPreparedScene("scan.pcd", params);
  *   pcl::ibs::SceneIBS s = pcl::ibs::computeSceneIBS(p.scene, {});
  */
 #include <pcl/ibs/filters/tabletop_segmentation.h>
@@ -41,7 +41,7 @@ struct ScenePreparationParameters {
 };
 
 /** \brief A scene ready for the IBS, and what preparing it found. */
-struct PreparedScene {
+struct ScenePreparationResult {
   Scene scene; ///< labelled objects, at least two; its up as the parameters say
   /** An unlabelled scan's clusters too small to be objects (merged or dropped). */
   std::vector<SmallCluster> small_clusters;
@@ -76,14 +76,15 @@ Eigen::Vector3f preparedUp(const Scene& scene, const ScenePreparationParameters&
  * \return the prepared scene.
  * \throws SceneError (one line) if the segmentation finds no table or object, the support or
  * up_from object is missing, or fewer than two objects remain. */
-PreparedScene prepareScene(const Scene& scene, const ScenePreparationParameters& params);
+ScenePreparationResult prepareScene(const Scene& scene, const ScenePreparationParameters& params);
 
 /** \brief Loads a scene file (loadScene with params.load) and prepares it (prepareScene).
  * \param[in] path a JSON scene, a labelled or unlabelled cloud
  * \param[in] params the preparation
  * \return the prepared scene, load_ms filled.
  * \throws SceneError (one line) as loadScene and prepareScene. */
-PreparedScene loadPreparedScene(const std::string& path, const ScenePreparationParameters& params);
+ScenePreparationResult loadPreparedScene(const std::string& path,
+                                         const ScenePreparationParameters& params);
 
 } // namespace ibs
 } // namespace pcl
