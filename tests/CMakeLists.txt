@@ -8,8 +8,10 @@ target_include_directories(pcl_ibs_test_support PUBLIC support)
 target_compile_options(pcl_ibs_test_support PRIVATE ${PCL_IBS_WARNING_FLAGS})
 target_link_libraries(pcl_ibs_test_support PUBLIC pcl_ibs_synthesis pcl_ibs_analysis pcl_ibs_motion pcl_ibs_generators pcl_ibs_registration
   pcl_ibs_features pcl_ibs_filters pcl_ibs_core GTest::gtest)
-target_compile_definitions(pcl_ibs_test_support PUBLIC PCL_IBS_DATA_DIR="${PCL_IBS_DATA_DIR}"
-  PCL_IBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The build's paths go to test_paths.cpp alone (not to every compile line: ccache hashes the
+# definitions, so absolute paths made every test miss the cache in a new clone or worktree).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS "PCL_IBS_DATA_DIR=\"${PCL_IBS_DATA_DIR}\";PCL_IBS_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";PCL_IBS_CLI=\"$<TARGET_FILE:pcl_ibs>\"")
 
 # Every tests/test_*.cpp is one GoogleTest executable and one ctest entry.
 file(GLOB test_srcs CONFIGURE_DEPENDS test_*.cpp)
@@ -18,7 +20,6 @@ foreach(src ${test_srcs})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE pcl_ibs_test_support GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${PCL_IBS_WARNING_FLAGS})
-  target_compile_definitions(${name} PRIVATE PCL_IBS_CLI="$<TARGET_FILE:pcl_ibs>")
   add_dependencies(${name} pcl_ibs) # tests that run the CLI must not see a stale binary
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900)

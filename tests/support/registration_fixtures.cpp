@@ -1,4 +1,5 @@
 #include "registration_fixtures.h"
+#include "test_paths.h"
 
 #include <pcl/common/io.h>
 #include <pcl/common/transforms.h>
@@ -71,7 +72,7 @@ const pcl::PolygonMesh& bunnyMesh() {
   static const pcl::PolygonMesh mesh = [] {
     pcl::PolygonMesh m;
     // (test_paths.h needs the test executables' definitions; the data root is the support's too)
-    const std::string path = std::string(PCL_IBS_DATA_DIR) + "/meshes/classic/stanford-bunny.obj";
+    const std::string path = pcl_ibs_test::dataDir() + "/meshes/classic/stanford-bunny.obj";
     if (pcl::io::loadPolygonFile(path, m) == 0 || m.polygons.empty())
       throw std::runtime_error("cannot load " + path);
     return m;

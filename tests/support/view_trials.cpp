@@ -1,4 +1,5 @@
 #include "view_trials.h"
+#include "test_paths.h"
 
 #include "registration_fixtures.h"
 
@@ -26,7 +27,7 @@ const pcl::PolygonMesh& sharedMesh(const std::string& relative_path) {
   auto it = meshes.find(relative_path);
   if (it == meshes.end()) {
     pcl::PolygonMesh m;
-    const std::string path = std::string(PCL_IBS_DATA_DIR) + "/meshes/" + relative_path;
+    const std::string path = pcl_ibs_test::dataDir() + "/meshes/" + relative_path;
     if (pcl::io::loadPolygonFile(path, m) == 0 || m.polygons.empty())
       throw std::runtime_error("cannot load " + path);
     it = meshes.emplace(relative_path, std::move(m)).first;
