@@ -24,6 +24,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace {
 
@@ -79,15 +80,23 @@ TEST(InteractionClips, SameSeedSameBytesOtherSeedOtherClip) {
                 .motion.values);
 }
 
-class EveryClass : public ::testing::TestWithParam<InteractionClass> {};
+/** A class, and whether its objects and motions are pooled (pool_variants). */
+using ClassAndSet = std::tuple<InteractionClass, bool>;
+class EveryClass : public ::testing::TestWithParam<ClassAndSet> {};
 
 TEST_P(EveryClass, ContactsFloorAndReadBack) {
-  const InteractionClass label = GetParam();
-  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
+  const auto [label, pooled] = GetParam();
+  InteractionClipParameters params;
+  params.pool_variants = pooled;
+  const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
   pcl_ibs_test::ScratchDir dir("clip");
-  for (unsigned seed : {1u, 2u, 3u, 4u}) {
-    SCOPED_TRACE(std::string(interactionClassName(label)) + " seed " + std::to_string(seed));
+  // Pooled, enough seeds that each class's variants occur.
+  const std::vector<unsigned> seeds = pooled ? std::vector<unsigned>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10}
+                                             : std::vector<unsigned>{1, 2, 3, 4};
+  for (unsigned seed : seeds) {
     const GeneratedClip g = gen.generate(label, seed);
+    SCOPED_TRACE(std::string(interactionClassName(label)) + " (" + g.variant + ") seed " +
+                 std::to_string(seed));
     ASSERT_GT(g.motion.frameCount(), 30u);
     ASSERT_EQ(g.frames.size(), g.motion.frameCount());
     const std::string name = "c" + std::to_string(seed);
@@ -113,9 +122,10 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     EXPECT_GE(floor, 0.f) << "no foot joint below the floor";
 
     // Contacts, checked on the clip as read back: the joint on the object's point.
-    const bool grasping = label != InteractionClass::SitDown &&
-                          label != InteractionClass::StandUp && label != InteractionClass::Swing &&
-                          label != InteractionClass::StepOver;
+    const bool grasping =
+        label != InteractionClass::SitDown && label != InteractionClass::StandUp &&
+        label != InteractionClass::Swing && label != InteractionClass::StepOver &&
+        label != InteractionClass::StepThrough && label != InteractionClass::WalkPast;
     EXPECT_EQ(!g.contacts.empty(), grasping);
     float worst_contact = 0.f;
     for (const GeneratedContact& c : g.contacts) {
@@ -132,12 +142,14 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     const Eigen::Isometry3f first = clip.objectPose(0, 0, frames);
     if (label == InteractionClass::PickUp || label == InteractionClass::Kick ||
         label == InteractionClass::SitDown || label == InteractionClass::StandUp ||
-        label == InteractionClass::Lean || label == InteractionClass::StepOver) {
+        label == InteractionClass::Lean || label == InteractionClass::StepOver ||
+        label == InteractionClass::StepThrough || label == InteractionClass::Push ||
+        label == InteractionClass::WalkPast) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
     }
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
-    if (label == InteractionClass::PutDown) {
+    if (label == InteractionClass::PutDown || label == InteractionClass::Push) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.f, 1e-3f);
     }
     if (label == InteractionClass::PickUp || label == InteractionClass::Carry) {
@@ -147,8 +159,117 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Classes, EveryClass, ::testing::ValuesIn(allInteractionClasses()),
-                         [](const auto& info) { return interactionClassName(info.param); });
+std::string classAndSetName(const ::testing::TestParamInfo<ClassAndSet>& info) {
+  return std::string(std::get<1>(info.param) ? "pooled_" : "single_") +
+         interactionClassName(std::get<0>(info.param));
+}
+
+INSTANTIATE_TEST_SUITE_P(Single, EveryClass,
+                         ::testing::Combine(::testing::ValuesIn(allInteractionClasses()),
+                                            ::testing::Values(false)),
+                         classAndSetName);
+INSTANTIATE_TEST_SUITE_P(Pooled, EveryClass,
+                         ::testing::Combine(::testing::ValuesIn(pooledInteractionClasses()),
+                                            ::testing::Values(true)),
+                         classAndSetName);
+
+InteractionClipGenerator pooledGenerator() {
+  InteractionClipParameters params;
+  params.pool_variants = true;
+  params.classes = pooledInteractionClasses();
+  return InteractionClipGenerator(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
+}
+
+/** The mesh's vertices in its own frame. */
+pcl::PointCloud<pcl::PointXYZ> vertices(const pcl::PolygonMesh& mesh) {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(mesh.cloud, v);
+  return v;
+}
+
+// A pooled class draws every object and motion it pools (a variant that could never be placed
+// would be redrawn as another and silently drop out of the class).
+TEST(InteractionClips, PooledClassesDrawEveryVariant) {
+  const InteractionClipGenerator gen = pooledGenerator();
+  const std::set<std::string> lifted{"ball", "box", "hoop", "stick"};
+  const std::set<std::string> supports{"chair", "table", "tall_box"};
+  const std::map<InteractionClass, std::set<std::string>> expected{
+      {InteractionClass::PickUp, lifted},
+      {InteractionClass::PutDown, lifted},
+      {InteractionClass::Carry, {"ball", "box", "box_on_shoulder", "hoop", "stick"}},
+      {InteractionClass::SitDown, {"bench", "box_seat", "chair", "stool"}},
+      {InteractionClass::StepOver, {"beam", "hoop", "stick"}},
+      {InteractionClass::StepThrough, {"upright_hoop"}},
+      {InteractionClass::Push, {"box", "tall_box"}},
+      {InteractionClass::Lean, supports},
+      {InteractionClass::WalkPast, supports}};
+  for (const auto& [label, variants] : expected) {
+    std::map<std::string, int> seen;
+    for (unsigned seed = 1; seed <= 32; ++seed)
+      ++seen[gen.generate(label, seed).variant];
+    std::set<std::string> names;
+    for (const auto& [name, count] : seen) {
+      names.insert(name);
+      // Uniform draws: 32 / 5 = 6.4 expected or more; fewer than 3: the variant mostly fails.
+      EXPECT_GE(count, 3) << interactionClassName(label) << ": " << name;
+    }
+    EXPECT_EQ(names, variants) << interactionClassName(label);
+  }
+}
+
+// Stepping through an upright hoop: the head and the hips cross the hoop's plane inside the
+// ring (the duck makes room), and the feet are never below the floor (EveryClass).
+TEST(InteractionClips, StepThroughPassesInsideTheRing) {
+  const InteractionClipGenerator gen = pooledGenerator();
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const GeneratedClip g = gen.generate(InteractionClass::StepThrough, seed);
+    ASSERT_EQ(g.objects.size(), 1u);
+    const GeneratedObject& hoop = g.objects[0];
+    float inner = std::numeric_limits<float>::max();
+    for (const auto& p : vertices(hoop.mesh))
+      inner = std::min(inner, p.getVector3fMap().tail<2>().norm());
+    const Eigen::Isometry3f hoop_from_world = hoop.transform.inverse();
+    for (const char* name : {"Head", "Hips"}) {
+      const int j = g.motion.skeleton.find(name);
+      ASSERT_GE(j, 0);
+      int crossings = 0;
+      for (std::size_t f = 1; f < g.frames.size(); ++f) {
+        const Eigen::Vector3f a = hoop_from_world * g.frames[f - 1][j].translation();
+        const Eigen::Vector3f b = hoop_from_world * g.frames[f][j].translation();
+        if ((a.x() < 0.f) == (b.x() < 0.f))
+          continue;
+        ++crossings;
+        const Eigen::Vector3f at = a + (b - a) * (a.x() / (a.x() - b.x()));
+        // The head's capsule is about 10 cm in radius, the hips' about 13 cm.
+        EXPECT_LT(at.tail<2>().norm(), inner - 0.1f)
+            << name << " crosses the plane at frame " << f << ", the ring's inside " << inner;
+      }
+      EXPECT_EQ(crossings, 1) << name << " passes the hoop's plane once";
+    }
+  }
+}
+
+// Walking past a table, chair or tall box: no joint comes within 15 cm of its bounding box
+// (the supports are boxes inside it), while leaning puts both palms on it (EveryClass).
+TEST(InteractionClips, WalkPastNeverTouches) {
+  const InteractionClipGenerator gen = pooledGenerator();
+  for (unsigned seed = 1; seed <= 9; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::WalkPast, seed);
+    SCOPED_TRACE(g.variant + " seed " + std::to_string(seed));
+    ASSERT_EQ(g.objects.size(), 1u);
+    Eigen::AlignedBox3f box;
+    for (const auto& p : vertices(g.objects[0].mesh))
+      box.extend(p.getVector3fMap());
+    const Eigen::Isometry3f object_from_world = g.objects[0].transform.inverse();
+    float nearest = std::numeric_limits<float>::max();
+    for (const JointFrames& frames : g.frames)
+      for (const auto& joint : frames)
+        nearest = std::min(nearest, box.exteriorDistance(object_from_world * joint.translation()));
+    EXPECT_GT(nearest, 0.15f);
+    EXPECT_LT(nearest, 0.8f) << "beside the path, part of the scene";
+  }
+}
 
 TEST(InteractionClips, BodiesAndTimingsVary) {
   const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);

@@ -212,7 +212,7 @@ int runMotion(int argc, char** argv) {
   if (sub == "generate")
     return runCommand(
         "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
-        {"output", "count", "seed", "classes", "frame-rate", "skeleton", "skeleton-unit"},
+        {"output", "count", "seed", "set", "classes", "frame-rate", "skeleton", "skeleton-unit"},
         {"overwrite", "quiet"}, motionGenerate);
   if (sub == "render")
     return runCommand("motion render", kMotionRenderUsage, argc - 1, argv + 1,

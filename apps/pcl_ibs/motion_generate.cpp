@@ -17,9 +17,14 @@ namespace pcl_ibs_cli {
 
 const char* kMotionGenerateUsage =
     "usage: pcl_ibs motion generate --output DIR [options]\n\n"
-    "Seeded interaction clips on a CMU skeleton (motion/README.md): pick up / put down a box,\n"
-    "carry a box, sit down on / stand up from a chair, kick a ball, lean on a table, swing a\n"
-    "stick; body proportions, durations, object sizes and placements drawn per clip. Writes\n"
+    "Seeded interaction clips on a CMU skeleton (motion/README.md). --set pooled (default):\n"
+    "classes defined by the interaction, each pooling objects and motions (pick up / put down\n"
+    "a box, ball, hoop or stick; carry one; sit on a chair, stool, box or bench; step over a\n"
+    "hoop, stick or beam; step through an upright hoop; push a box; lean on / walk past a\n"
+    "table, chair or tall box). --set single: the one-object classes (pick up / put down /\n"
+    "carry a box, sit down / stand up on a chair, kick a ball, lean on a table, swing a stick,\n"
+    "step over a hoop). Body proportions, durations, object sizes and placements drawn per\n"
+    "clip. Writes\n"
     "DIR/clip_NNNN.json (clip files with their BVH, meshes and tracks) and DIR/manifest.json\n"
     "(each clip's class, for evaluation only).\n\n"
     "options:\n"
@@ -27,7 +32,8 @@ const char* kMotionGenerateUsage =
     "                            --overwrite)\n"
     "  --count N                 clips (default 16; classes dealt round-robin)\n"
     "  --seed S                  seed of the set (default 1)\n"
-    "  --classes A,B,...         only these classes (default all)\n"
+    "  --set pooled|single       the generator (default pooled)\n"
+    "  --classes A,B,...         only these classes (default the set's nine)\n"
     "  --frame-rate F            frames per second (default 30)\n"
     "  --skeleton BVH            the CMU skeleton to scale (default " PCL_IBS_DEFAULT_SKELETON ")\n"
     "  --skeleton-unit U         metres per unit of its offsets (default 0.056444, CMU's)\n"
@@ -49,6 +55,12 @@ int motionGenerate(const Options& opt) {
   pcl::ibs::InteractionClipParameters params;
   params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
   params.frame_rate = opt.getNumber("frame-rate", params.frame_rate);
+  const std::string set = opt.get("set", "pooled");
+  if (set != "pooled" && set != "single")
+    throw UsageError("--set must be pooled or single, not '" + set + "'");
+  params.pool_variants = set == "pooled";
+  if (params.pool_variants)
+    params.classes = pcl::ibs::pooledInteractionClasses();
   if (opt.has("classes")) {
     params.classes.clear();
     std::stringstream list(opt.get("classes"));

@@ -105,13 +105,17 @@ std::vector<std::string> writeGeneratedClipSet(const InteractionClipGenerator& g
     paths.push_back(writeGeneratedClip(clip, folder, name));
     clips.push_back({{"clip", std::string(name) + ".json"},
                      {"class", interactionClassName(clip.label)},
+                     {"variant", clip.variant},
                      {"seed", clip.seed},
                      {"frames", clip.motion.frameCount()},
                      {"scale", clip.scale}});
     if (progress)
       progress(i + 1);
   }
-  writeJson({{"seed", generator.parameters().seed}, {"count", count}, {"clips", clips}},
+  writeJson({{"seed", generator.parameters().seed},
+             {"count", count},
+             {"pooled", generator.parameters().pool_variants},
+             {"clips", clips}},
             fs::path(folder) / "manifest.json");
   return paths;
 }

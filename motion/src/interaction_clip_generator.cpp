@@ -16,11 +16,12 @@ struct ClassName {
   const char* name;
 };
 constexpr ClassName kNames[] = {
-    {InteractionClass::PickUp, "pick_up"},    {InteractionClass::PutDown, "put_down"},
-    {InteractionClass::Carry, "carry"},       {InteractionClass::SitDown, "sit_down"},
-    {InteractionClass::StandUp, "stand_up"},  {InteractionClass::Kick, "kick"},
-    {InteractionClass::Lean, "lean"},         {InteractionClass::Swing, "swing"},
-    {InteractionClass::StepOver, "step_over"}};
+    {InteractionClass::PickUp, "pick_up"},     {InteractionClass::PutDown, "put_down"},
+    {InteractionClass::Carry, "carry"},        {InteractionClass::SitDown, "sit_down"},
+    {InteractionClass::StandUp, "stand_up"},   {InteractionClass::Kick, "kick"},
+    {InteractionClass::Lean, "lean"},          {InteractionClass::Swing, "swing"},
+    {InteractionClass::StepOver, "step_over"}, {InteractionClass::StepThrough, "step_through"},
+    {InteractionClass::Push, "push"},          {InteractionClass::WalkPast, "walk_past"}};
 
 /** s(u) = 10u^3 - 15u^4 + 6u^5: minimum jerk from rest to rest. */
 float minimumJerk(float u) {
@@ -79,6 +80,18 @@ std::vector<InteractionClass> allInteractionClasses() {
   for (const auto& n : kNames)
     out.push_back(n.label);
   return out;
+}
+
+std::vector<InteractionClass> singleObjectInteractionClasses() {
+  using C = InteractionClass;
+  return {C::PickUp, C::PutDown, C::Carry, C::SitDown, C::StandUp,
+          C::Kick,   C::Lean,    C::Swing, C::StepOver};
+}
+
+std::vector<InteractionClass> pooledInteractionClasses() {
+  using C = InteractionClass;
+  return {C::PickUp,      C::PutDown, C::Carry, C::SitDown, C::StepOver,
+          C::StepThrough, C::Push,    C::Lean,  C::WalkPast};
 }
 
 InteractionClipGenerator::InteractionClipGenerator(const Skeleton& skeleton, float unit,
@@ -156,6 +169,7 @@ GeneratedClip InteractionClipGenerator::generateOnce(InteractionClass label, uns
   }
   const detail::Rig rig(skeleton, params_.unit, params_.sole);
   detail::Script script = detail::makeScript(label, rig, rng, tempo, params_);
+  clip.variant = script.variant;
   if (detail::uniform(rng, 0.f, 1.f) < params_.mirror_share)
     detail::mirror(script);
 

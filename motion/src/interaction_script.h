@@ -54,6 +54,8 @@ struct ScriptObject {
 struct Script {
   std::vector<KeyPose> keys;
   std::vector<ScriptObject> objects;
+  /** Which of its class's objects and motions the script is ("box", "ball", "stool", ...). */
+  std::string variant;
 };
 
 /** A pose in progress: joint frames in the world and how they were reached. */

@@ -3,7 +3,7 @@
 // seconds at tempo 1; placements are drawn, then checked against the rig's reach (an arm's
 // target within 0.92 of its reach from the shoulder, a leg's within 0.95), and drawn again if
 // the body could not reach them.
-#include "interaction_script.h"
+#include "script_parts.h"
 
 #include <pcl/ibs/primitives.h>
 
@@ -15,191 +15,15 @@ namespace pcl {
 namespace ibs {
 namespace detail {
 
-namespace {
-
-constexpr int kTries = 200;
-constexpr float kArmReach = 0.96f, kLegReach = 0.95f;
-
-Eigen::Isometry3f placed(const Eigen::Vector3f& t) {
-  Eigen::Isometry3f p = Eigen::Isometry3f::Identity();
-  p.translation() = t;
-  return p;
-}
-
-WristAnchor onShoulder(const Eigen::Vector3f& point) {
-  WristAnchor a;
-  a.point = point;
-  return a;
-}
-
-WristAnchor onObject(std::size_t object, const Eigen::Vector3f& point) {
-  WristAnchor a;
-  a.kind = WristAnchor::Kind::Object;
-  a.object = object;
-  a.point = point;
-  return a;
-}
-
-/** Arms hanging, the hands a little forward and out. */
-std::array<WristAnchor, 2> freeArms(const Rig& rig) {
-  const float down = -0.93f * rig.arm_reach;
-  return {{onShoulder(Eigen::Vector3f(0.05f, 0.06f, down)),
-           onShoulder(Eigen::Vector3f(0.05f, -0.06f, down))}};
-}
-
-KeyPose standing(const Rig& rig) {
-  KeyPose k;
-  k.root = rig.standingRoot();
-  k.ankle = {{rig.standingAnkle(0), rig.standingAnkle(1)}};
-  k.wrist = freeArms(rig);
-  return k;
-}
-
-KeyPose after(KeyPose k, double seconds) {
-  k.duration = seconds;
-  return k;
-}
-
-/** The shoulders of a trunk pose (character coordinates). */
-std::array<Eigen::Vector3f, 2> shoulders(const Rig& rig, const KeyPose& k) {
-  const JointFrames f = rig.trunk(Eigen::Isometry3f::Identity(), k.root, k.bend, k.twist);
-  return {{f[rig.arm[0]].translation(), f[rig.arm[1]].translation()}};
-}
-
-/** The farther wrist target's distance from its shoulder, over the arm's reach. */
-float armStretch(const Rig& rig, const KeyPose& k, const std::array<Eigen::Vector3f, 2>& wrists) {
-  const auto sh = shoulders(rig, k);
-  return std::max((wrists[0] - sh[0]).norm(), (wrists[1] - sh[1]).norm()) / rig.arm_reach;
-}
-
-bool armsReach(const Rig& rig, const KeyPose& k, const std::array<Eigen::Vector3f, 2>& wrists) {
-  return armStretch(rig, k, wrists) <= kArmReach;
-}
-
-/** A box's grasp points: on its left and right faces, in the middle and up toward the top edge
- * (where hands take a box), hand_clearance out. */
-std::array<Eigen::Vector3f, 2> boxGrasp(const Eigen::Vector3f& half, float clearance) {
-  return {{Eigen::Vector3f(0.f, half.y() + clearance, 0.4f * half.z()),
-           Eigen::Vector3f(0.f, -half.y() - clearance, 0.4f * half.z())}};
-}
-
-std::array<Eigen::Vector3f, 2> worldPoints(const Eigen::Isometry3f& pose,
-                                           const std::array<Eigen::Vector3f, 2>& p) {
-  return {{pose * p[0], pose * p[1]}};
-}
-
-std::array<WristAnchor, 2> grasp(std::size_t object, const std::array<Eigen::Vector3f, 2>& p,
-                                 const Eigen::Vector3f& away = Eigen::Vector3f::Zero()) {
-  return {{onObject(object, p[0] + Eigen::Vector3f(away.x(), away.y(), away.z())),
-           onObject(object, p[1] + Eigen::Vector3f(away.x(), -away.y(), away.z()))}};
-}
-
-/** Scales a nominal duration by the clip's tempo and a per-phase factor. */
-struct Timing {
-  std::mt19937& rng;
-  float tempo;
-  double operator()(double nominal) const { return nominal * tempo * uniform(rng, 0.85f, 1.15f); }
-};
-
-/** The poses of lifting a box from the floor to the chest, shared by pick up, put down and carry.
- */
-struct BoxLift {
-  Eigen::Vector3f half;
-  std::array<Eigen::Vector3f, 2> grasp;
-  Eigen::Isometry3f on_floor, at_chest;
-  KeyPose crouch, stand_hold;
-};
-
-/** Holding a box in front with both hands: at the chest, or (\a low) at the hips with the arms
- * nearly straight, as a heavier box is carried. */
-KeyPose holdingBox(const Rig& rig, std::mt19937& rng, const Eigen::Vector3f& half,
-                   const std::array<Eigen::Vector3f, 2>& grasp, bool low,
-                   Eigen::Isometry3f& at_chest) {
-  float best = 1e9f;
-  for (int t = 0; t < kTries; ++t) {
-    KeyPose k = standing(rig);
-    k.bend = uniform(rng, 0.f, 0.15f);
-    const auto sh = shoulders(rig, k);
-    // The box's back 13-16 cm ahead of the root: clear of the chest (the torso capsule's radius
-    // is 13 cm); low, 36-44 cm below the shoulders (for a 55 cm arm), the arms nearly straight.
-    // Low: the later a draw, the higher, so a short-armed body finds a hold it reaches.
-    const float lower = 1.f - 0.4f * static_cast<float>(t) / kTries;
-    const float x = (low ? 0.14f : 0.13f) + half.x() + uniform(rng, 0.f, low ? 0.02f : 0.03f);
-    const float z = sh[0].z() - (low ? lower * uniform(rng, 0.36f, 0.44f) * rig.arm_reach / 0.55f
-                                     : uniform(rng, 0.25f, 0.35f));
-    at_chest = placed(Eigen::Vector3f(x, 0.f, z));
-    const float stretch = armStretch(rig, k, worldPoints(at_chest, grasp));
-    best = std::min(best, stretch);
-    if (stretch <= kArmReach) {
-      k.wrist = ::pcl::ibs::detail::grasp(0, grasp);
-      return k;
-    }
-  }
-  throw std::runtime_error(std::string("interaction clips: the arms do not reach a box at the ") +
-                           (low ? "hips" : "chest") + " (" + std::to_string(best) +
-                           " of their length)");
-}
-
-/** Whether a clip holds its box low (InteractionClipParameters::low_hold_share). */
-bool holdLow(std::mt19937& rng, const InteractionClipParameters& params) {
-  return uniform(rng, 0.f, 1.f) < params.low_hold_share;
-}
-
-BoxLift boxLift(const Rig& rig, std::mt19937& rng, const InteractionClipParameters& params) {
-  BoxLift b;
-  b.half = Eigen::Vector3f(uniform(rng, 0.125f, 0.2f), uniform(rng, 0.14f, 0.2f),
-                           uniform(rng, 0.12f, 0.2f));
-  b.grasp = boxGrasp(b.half, params.hand_clearance);
-  const float toes = rig.hip[1].x() + rig.toe_tip[1].x();
-  bool found = false;
-  float best = 1e9f;
-  for (int t = 0; t < kTries && !found; ++t) {
-    KeyPose k = standing(rig);
-    k.root = Eigen::Vector3f(-uniform(rng, 0.02f, 0.06f), 0.f,
-                             rig.stand_height - uniform(rng, 0.42f, 0.6f));
-    k.bend = uniform(rng, 1.0f, 1.4f);
-    const float x = toes + b.half.x() + uniform(rng, 0.02f, 0.06f);
-    b.on_floor = placed(Eigen::Vector3f(x, uniform(rng, -0.03f, 0.03f), b.half.z()));
-    const float stretch = armStretch(rig, k, worldPoints(b.on_floor, b.grasp));
-    best = std::min(best, stretch);
-    if (stretch <= kArmReach) {
-      k.wrist = grasp(0, b.grasp);
-      b.crouch = k;
-      found = true;
-    }
-  }
-  if (!found)
-    throw std::runtime_error("interaction clips: the arms do not reach a box on the floor (" +
-                             std::to_string(best) + " of their length)");
-  b.stand_hold = holdingBox(rig, rng, b.half, b.grasp, holdLow(rng, params), b.at_chest);
-  return b;
-}
-
-ScriptObject boxObject(const Eigen::Vector3f& half) {
-  ScriptObject o;
-  o.object.name = "box";
-  o.object.mesh = primitives::makeBox(-half, half);
-  o.object.placement = GeneratedObject::Placement::Track;
-  return o;
-}
-
-/** Object keys at the keys' times: \a poses[i] at key i. */
-void keyObject(ScriptObject& o, const std::vector<KeyPose>& keys,
-               const std::vector<Eigen::Isometry3f>& poses) {
-  double t = 0.0;
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    t += keys[i].duration;
-    o.keys.push_back({t, poses[i]});
-  }
-}
-
-Script pickUpOrPutDown(const Rig& rig, std::mt19937& rng, const Timing& time,
-                       const InteractionClipParameters& params, bool pick_up) {
-  const BoxLift b = boxLift(rig, rng, params);
-  KeyPose near = b.crouch; // the hands beside the box, not yet on it
-  near.wrist = grasp(0, b.grasp, Eigen::Vector3f(0.f, 0.08f, 0.06f));
+Script liftScript(const Rig& rig, const BoxLift& b, ScriptObject object, const Timing& time,
+                  bool pick_up, const Eigen::Vector3f& approach) {
+  KeyPose near = b.crouch; // the hands beside the object, not yet on it
+  near.wrist = grasp(0, b.grasp, approach);
+  for (int side = 0; side < 2; ++side)
+    if (!b.holds[side])
+      near.wrist[side] = b.crouch.wrist[side];
   Script s;
-  s.objects.push_back(boxObject(b.half));
+  s.objects.push_back(std::move(object));
   std::vector<Eigen::Isometry3f> poses;
   if (pick_up) {
     s.keys = {standing(rig),
@@ -222,53 +46,28 @@ Script pickUpOrPutDown(const Rig& rig, std::mt19937& rng, const Timing& time,
   return s;
 }
 
-/** A walk forward (+x) from \a k: \a steps steps of \a step metres, the first with foot
- * \a swing, the last closing the feet; each half step a key (the swing foot at mid-step, lifted
- * by a height drawn from [lift_min, lift_max]; then landed), appended by \a add(key, duration).
- * \a k ends as the last key. */
-void walk(std::mt19937& rng, const Timing& time, KeyPose& k, float step, int steps, int swing,
-          float lift_min, float lift_max, const std::function<void(const KeyPose&, double)>& add) {
-  std::array<float, 2> foot{{k.ankle[0].x(), k.ankle[1].x()}};
-  for (int i = 0; i < steps; ++i, swing = 1 - swing) {
-    const float from = foot[swing];
-    const float to = i + 1 == steps ? foot[1 - swing] : foot[1 - swing] + step;
-    const double half_step = time(0.28);
-    KeyPose mid = k;
-    mid.ankle[swing].x() = 0.5f * (from + to);
-    mid.ankle[swing].z() += uniform(rng, lift_min, lift_max);
-    mid.root.x() = 0.5f * (0.5f * (from + foot[1 - swing]) + 0.5f * (to + foot[1 - swing]));
-    mid.root.z() += 0.01f;
-    add(mid, half_step);
-    foot[swing] = to;
-    k.ankle[swing].x() = to;
-    k.root.x() = 0.5f * (foot[0] + foot[1]);
-    add(k, half_step);
-  }
+Script pickUpOrPutDown(const Rig& rig, std::mt19937& rng, const Timing& time,
+                       const InteractionClipParameters& params, bool pick_up) {
+  const BoxLift b = boxLift(rig, rng, params);
+  Script s = liftScript(rig, b, boxObject(b.half), time, pick_up);
+  s.variant = "box";
+  return s;
 }
 
-float stepLength(const Rig& rig, std::mt19937& rng) {
-  return uniform(rng, 0.28f, 0.42f) * rig.leg_length / 0.82f;
-}
-
-Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
-             const InteractionClipParameters& params) {
-  const Eigen::Vector3f half(uniform(rng, 0.125f, 0.2f), uniform(rng, 0.14f, 0.2f),
-                             uniform(rng, 0.12f, 0.18f));
-  Eigen::Isometry3f at_chest;
-  const KeyPose hold = holdingBox(rig, rng, half, boxGrasp(half, params.hand_clearance),
-                                  holdLow(rng, params), at_chest);
+Script carryHeld(const Rig& rig, std::mt19937& rng, const Timing& time, const KeyPose& hold,
+                 const Eigen::Isometry3f& held, ScriptObject object) {
   Script s;
-  s.objects.push_back(boxObject(half));
+  s.objects.push_back(std::move(object));
   const float step = stepLength(rig, rng);
   const int steps = 3 + static_cast<int>(rng() % 3);
   const int swing = static_cast<int>(rng() % 2);
   std::vector<Eigen::Isometry3f> poses;
   const auto add = [&](KeyPose k, double duration) {
     k.duration = duration;
-    Eigen::Isometry3f box = at_chest;
-    box.translation().x() += k.root.x();
+    Eigen::Isometry3f pose = held;
+    pose.translation().x() += k.root.x();
     s.keys.push_back(k);
-    poses.push_back(box);
+    poses.push_back(pose);
   };
   add(hold, 0.0);
   KeyPose k = hold;
@@ -278,21 +77,82 @@ Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
   return s;
 }
 
-/** Distance in the floor plane from a point to a hoop's rim (a circle of \a radius). */
-float toRim(const Eigen::Vector3f& p, const Eigen::Vector3f& centre, float radius) {
-  return std::abs((p - centre).head<2>().norm() - radius);
+Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
+             const InteractionClipParameters& params) {
+  const Eigen::Vector3f half(uniform(rng, 0.125f, 0.2f), uniform(rng, 0.14f, 0.2f),
+                             uniform(rng, 0.12f, 0.18f));
+  Eigen::Isometry3f at_chest;
+  const KeyPose hold = holdingBox(rig, rng, half, boxGrasp(half, params.hand_clearance),
+                                  holdLow(rng, params), at_chest);
+  Script s = carryHeld(rig, rng, time, hold, at_chest, boxObject(half));
+  s.variant = "box";
+  return s;
 }
 
-/** Stepping over a hula hoop lying on the floor (thesis 5.5.3's "stepping over an object", 27
- * clips, hoops most of them): a walk across it, the swing foot lifted high; the hoop's place
- * is drawn so no foot lands on the rim. */
-Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
-  const float radius = uniform(rng, 0.35f, 0.5f), tube = uniform(rng, 0.01f, 0.02f);
-  ScriptObject hoop;
-  hoop.object.name = "hoop";
-  hoop.object.mesh =
-      primitives::makeTorus(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), radius, tube, 48, 8);
-  hoop.object.placement = GeneratedObject::Placement::Fixed;
+/** Stepping over (or through) an obstacle (thesis 5.5.3's "stepping over an object", 27 clips,
+ * hoops most of them): a walk across it, the swing foot lifted high; the obstacle's place is
+ * drawn so no foot lands on it. Through an upright hoop the walk ducks (the trunk bent, the root
+ * lowered) while the body passes its plane; only the feet are checked against the rim. */
+Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time, Obstacle obstacle) {
+  ScriptObject o;
+  o.object.placement = GeneratedObject::Placement::Fixed;
+  // The obstacle's extent along the walk and its centre's height; whether a foot point (relative
+  // to the centre) is clear of it in the floor plane.
+  float depth = 0.f, height = 0.f;
+  std::function<bool(const Eigen::Vector3f&)> clear_of;
+  switch (obstacle) {
+  case Obstacle::FlatHoop: {
+    const float radius = uniform(rng, 0.35f, 0.5f), tube = uniform(rng, 0.01f, 0.02f);
+    o.object.name = "hoop";
+    o.object.mesh = primitives::makeTorus(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitZ(), radius,
+                                          tube, 48, 8);
+    depth = 2.f * radius;
+    height = tube;
+    clear_of = [=](const Eigen::Vector3f& p) {
+      return toRim(p, Eigen::Vector3f::Zero(), radius) > tube + 0.03f;
+    };
+    break;
+  }
+  case Obstacle::UprightHoop: {
+    // Large hoops (1-1.2 m across), standing in the plane across the walk.
+    const float radius = uniform(rng, 0.5f, 0.6f), tube = uniform(rng, 0.01f, 0.02f);
+    o.object.name = "upright_hoop";
+    o.object.mesh = primitives::makeTorus(Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), radius,
+                                          tube, 48, 8);
+    depth = 2.f * tube;
+    height = radius + tube;
+    clear_of = [=](const Eigen::Vector3f& p) { return std::abs(p.x()) > tube + 0.03f; };
+    break;
+  }
+  case Obstacle::Stick: {
+    const float length = uniform(rng, 0.8f, 1.2f), radius = uniform(rng, 0.015f, 0.025f);
+    o.object.name = "stick";
+    o.object.mesh = primitives::makeCylinder(Eigen::Vector3f(0.f, -0.5f * length, 0.f),
+                                             Eigen::Vector3f::UnitY(), radius, length, 16);
+    depth = 2.f * radius;
+    height = radius;
+    clear_of = [=](const Eigen::Vector3f& p) { return std::abs(p.x()) > radius + 0.03f; };
+    break;
+  }
+  case Obstacle::Beam: {
+    // A beam on the floor, 4-7 cm deep: a walk's landings leave no room for a deeper box.
+    const Eigen::Vector3f half(uniform(rng, 0.02f, 0.035f), uniform(rng, 0.25f, 0.4f),
+                               uniform(rng, 0.04f, 0.07f));
+    o.object.name = "beam";
+    o.object.mesh = primitives::makeBox(-half, half);
+    depth = 2.f * half.x();
+    height = half.z();
+    clear_of = [=](const Eigen::Vector3f& p) { return std::abs(p.x()) > half.x() + 0.03f; };
+    break;
+  }
+  }
+  // Under a rim 0.9-1.1 m up the head must pass below about 0.85 m: the trunk bent by 70-80
+  // degrees, the root 30-38 cm down. The hoop stands farther ahead than a lying obstacle, so the
+  // duck is made before the head (leading the root by some 60 cm) reaches it.
+  const bool duck = obstacle == Obstacle::UprightHoop;
+  const float duck_bend = duck ? uniform(rng, 1.2f, 1.4f) : 0.f;
+  const float duck_drop = duck ? uniform(rng, 0.3f, 0.38f) : 0.f;
+  const float ahead = duck ? 0.8f : 0.f;
   const float toes = rig.standingAnkle(0).x() + rig.toe_tip[0].x();
   const float heel = 0.08f; // behind the ankle
   // Landings a stride apart leave gaps of a few decimetres for the rims: draws are cheap, and
@@ -300,13 +160,18 @@ Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
   for (int attempt = 0; attempt < 20 * kTries; ++attempt) {
     const float step = stepLength(rig, rng);
     const int swing = static_cast<int>(rng() % 2);
-    const float near = toes + uniform(rng, 0.1f, 0.3f);
-    const Eigen::Vector3f centre(near + radius, uniform(rng, -0.08f, 0.08f), tube);
-    // Enough steps to be past the far rim with both feet.
-    const int steps = 2 + static_cast<int>(std::ceil((near + 2.f * radius + 0.25f) / step));
+    const float near = toes + ahead + uniform(rng, 0.1f, 0.3f);
+    const Eigen::Vector3f centre(near + 0.5f * depth, uniform(rng, -0.08f, 0.08f), height);
+    // Enough steps to be past the far side with both feet.
+    const int steps = 2 + static_cast<int>(std::ceil((near + depth + 0.25f) / step));
     Script s;
     const auto add = [&](KeyPose k, double duration) {
       k.duration = duration;
+      // Bent under the rim from 1.1 m before its plane (the head leads the root) to 25 cm past.
+      if (duck && k.root.x() > centre.x() - 1.1f && k.root.x() < centre.x() + 0.25f) {
+        k.bend = duck_bend;
+        k.root.z() -= duck_drop;
+      }
       s.keys.push_back(k);
     };
     KeyPose k = standing(rig);
@@ -320,38 +185,69 @@ Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time) {
         if (a.z() > rig.ankle_height + 0.05f)
           continue; // in the air
         for (const float dx : {-heel, 0.f, rig.toe_tip[side].x()})
-          clear = clear && toRim(a + Eigen::Vector3f(dx, 0.f, 0.f), centre, radius) > tube + 0.03f;
+          clear = clear && clear_of(a + Eigen::Vector3f(dx, 0.f, 0.f) - centre);
       }
     if (!clear)
       continue;
-    hoop.keys.push_back({0.0, placed(centre)});
-    s.objects.push_back(hoop);
+    o.keys.push_back({0.0, placed(centre)});
+    s.objects.push_back(o);
+    s.variant = o.object.name;
     return s;
   }
-  throw std::runtime_error("interaction clips: no hoop placement clear of the feet");
+  throw std::runtime_error("interaction clips: no obstacle placement clear of the feet");
+}
+
+pcl::PolygonMesh seatMesh(Seat seat, float height, float hd, float hw, float back, float t) {
+  if (seat == Seat::Box)
+    return primitives::makeBox(Eigen::Vector3f(-hd, -hw, 0.f), Eigen::Vector3f(hd, hw, height));
+  std::vector<pcl::PolygonMesh> parts{
+      primitives::makeBox(Eigen::Vector3f(-hd, -hw, height - t), Eigen::Vector3f(hd, hw, height))};
+  if (seat == Seat::Chair)
+    parts.push_back(primitives::makeBox(Eigen::Vector3f(-hd, -hw, height),
+                                        Eigen::Vector3f(-hd + t, hw, height + back)));
+  if (seat == Seat::Bench) // two end panels
+    for (float y : {-hw, hw - t})
+      parts.push_back(primitives::makeBox(Eigen::Vector3f(-hd, y, 0.f),
+                                          Eigen::Vector3f(hd, y + t, height - t)));
+  else
+    for (float x : {-hd, hd - t})
+      for (float y : {-hw, hw - t})
+        parts.push_back(primitives::makeBox(Eigen::Vector3f(x, y, 0.f),
+                                            Eigen::Vector3f(x + t, y + t, height - t)));
+  return primitives::merge(parts);
+}
+
+const char* seatName(Seat seat) {
+  switch (seat) {
+  case Seat::Chair:
+    return "chair";
+  case Seat::Stool:
+    return "stool";
+  case Seat::Box:
+    return "box_seat";
+  case Seat::Bench:
+    return "bench";
+  }
+  return "seat";
 }
 
 Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
-                  const InteractionClipParameters& params, bool sit) {
-  const float seat = uniform(rng, 0.40f, 0.48f), depth = uniform(rng, 0.40f, 0.48f),
-              width = uniform(rng, 0.42f, 0.5f), back = uniform(rng, 0.35f, 0.5f);
+                  const InteractionClipParameters& params, bool sit, Seat kind) {
+  const float seat = uniform(rng, 0.40f, 0.48f), depth = uniform(rng, 0.40f, 0.48f);
+  float width = uniform(rng, 0.42f, 0.5f);
+  const float back_height = uniform(rng, 0.35f, 0.5f);
+  if (kind == Seat::Bench) // for two or three
+    width *= uniform(rng, 2.4f, 3.2f);
   const float t = 0.04f, hd = 0.5f * depth, hw = 0.5f * width;
-  std::vector<pcl::PolygonMesh> parts{
-      primitives::makeBox(Eigen::Vector3f(-hd, -hw, seat - t), Eigen::Vector3f(hd, hw, seat)),
-      primitives::makeBox(Eigen::Vector3f(-hd, -hw, seat),
-                          Eigen::Vector3f(-hd + t, hw, seat + back))};
-  for (float x : {-hd, hd - t})
-    for (float y : {-hw, hw - t})
-      parts.push_back(
-          primitives::makeBox(Eigen::Vector3f(x, y, 0.f), Eigen::Vector3f(x + t, y + t, seat - t)));
   ScriptObject chair;
-  chair.object.name = "chair";
-  chair.object.mesh = primitives::merge(parts);
+  chair.object.name = seatName(kind);
+  chair.object.mesh = seatMesh(kind, seat, hd, hw, back_height, t);
   chair.object.placement = GeneratedObject::Placement::Fixed;
   // Behind the heels, facing the way the character faces, or turned by 75-90 degrees either
   // way: people sit sideways on a chair, its back at their side (the thesis's chair clips are
   // sitting down in more than one way).
-  const bool sideways = uniform(rng, 0.f, 1.f) < params.sideways_share;
+  // (Only a chair: on a stool, box or bench turning changes nothing of the interaction.)
+  const bool sideways = uniform(rng, 0.f, 1.f) < params.sideways_share && kind == Seat::Chair;
   const float yaw = sideways ? (rng() % 2 ? 1.f : -1.f) * uniform(rng, 1.31f, 1.571f) : 0.f;
   const float front = rig.standingAnkle(0).x() - uniform(rng, 0.06f, 0.12f);
   // The seat's front edge at `front`; sideways, the back 26 cm or more beside the root.
@@ -378,6 +274,7 @@ Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
                    onShoulder(Eigen::Vector3f(0.28f, 0.02f, -0.36f))}};
   Script s;
   s.objects.push_back(chair);
+  s.variant = chair.object.name;
   if (sit)
     s.keys = {standing(rig), after(lowering, time(0.8)), after(seated, time(0.7)),
               after(seated, time(0.8))};
@@ -386,6 +283,8 @@ Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
               after(standing(rig), time(0.8))};
   return s;
 }
+
+namespace {
 
 /** Lowers the root (the other knee bends) until the right leg reaches its ankle target. */
 void supportKick(const Rig& rig, KeyPose& k) {
@@ -397,6 +296,8 @@ void supportKick(const Rig& rig, KeyPose& k) {
     k.root.z() -= d - kLegReach * rig.leg_length + 0.005f;
   }
 }
+
+} // namespace
 
 Script kick(const Rig& rig, std::mt19937& rng, const Timing& time) {
   const float r = uniform(rng, 0.10f, 0.13f);
@@ -443,24 +344,57 @@ Script kick(const Rig& rig, std::mt19937& rng, const Timing& time) {
             {end, placed(ball + Eigen::Vector3f(speed * static_cast<float>(end - contact_time), 0.f,
                                                 0.f))}};
   s.objects.push_back(o);
+  s.variant = "ball";
   return s;
 }
 
+Support makeSupport(SupportKind kind, std::mt19937& rng) {
+  Support sup;
+  sup.object.object.placement = GeneratedObject::Placement::Fixed;
+  switch (kind) {
+  case SupportKind::Table: {
+    const float height = uniform(rng, 0.70f, 0.8f), depth = uniform(rng, 0.5f, 0.8f),
+                width = uniform(rng, 0.8f, 1.2f), t = 0.04f, leg = 0.05f;
+    const float hd = 0.5f * depth, hw = 0.5f * width;
+    std::vector<pcl::PolygonMesh> parts{primitives::makeBox(Eigen::Vector3f(-hd, -hw, height - t),
+                                                            Eigen::Vector3f(hd, hw, height))};
+    for (float x : {-hd, hd - leg})
+      for (float y : {-hw, hw - leg})
+        parts.push_back(primitives::makeBox(Eigen::Vector3f(x, y, 0.f),
+                                            Eigen::Vector3f(x + leg, y + leg, height - t)));
+    sup.object.object.name = "table";
+    sup.object.object.mesh = primitives::merge(parts);
+    sup = {sup.object, height, -hd, 0.04f, 0.1f, hw};
+    break;
+  }
+  case SupportKind::ChairBack: {
+    // Leaning on a chair's back from behind it: the back toward the character, the palms on its
+    // top edge.
+    const float seat = uniform(rng, 0.42f, 0.48f), depth = uniform(rng, 0.40f, 0.48f),
+                width = uniform(rng, 0.42f, 0.5f), back = uniform(rng, 0.35f, 0.5f), t = 0.04f;
+    sup.object.object.name = "chair";
+    sup.object.object.mesh = seatMesh(Seat::Chair, seat, 0.5f * depth, 0.5f * width, back, t);
+    sup = {sup.object, seat + back, -0.5f * depth, 0.5f * t, 0.5f * t, 0.5f * width};
+    break;
+  }
+  case SupportKind::TallBox: {
+    const Eigen::Vector3f half(uniform(rng, 0.2f, 0.3f), uniform(rng, 0.25f, 0.4f),
+                               uniform(rng, 0.42f, 0.5f));
+    sup.object.object.name = "tall_box";
+    sup.object.object.mesh =
+        primitives::makeBox(Eigen::Vector3f(-half.x(), -half.y(), 0.f),
+                            Eigen::Vector3f(half.x(), half.y(), 2.f * half.z()));
+    sup = {sup.object, 2.f * half.z(), -half.x(), 0.04f, 0.1f, half.y()};
+    break;
+  }
+  }
+  return sup;
+}
+
 Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
-            const InteractionClipParameters& params) {
-  const float height = uniform(rng, 0.70f, 0.8f), depth = uniform(rng, 0.5f, 0.8f),
-              width = uniform(rng, 0.8f, 1.2f), t = 0.04f, leg = 0.05f;
-  const float hd = 0.5f * depth, hw = 0.5f * width;
-  std::vector<pcl::PolygonMesh> parts{
-      primitives::makeBox(Eigen::Vector3f(-hd, -hw, height - t), Eigen::Vector3f(hd, hw, height))};
-  for (float x : {-hd, hd - leg})
-    for (float y : {-hw, hw - leg})
-      parts.push_back(primitives::makeBox(Eigen::Vector3f(x, y, 0.f),
-                                          Eigen::Vector3f(x + leg, y + leg, height - t)));
-  ScriptObject table;
-  table.object.name = "table";
-  table.object.mesh = primitives::merge(parts);
-  table.object.placement = GeneratedObject::Placement::Fixed;
+            const InteractionClipParameters& params, SupportKind kind, bool walk_in) {
+  Support sup = makeSupport(kind, rng);
+  ScriptObject& table = sup.object;
   const float toes = rig.standingAnkle(0).x() + rig.toe_tip[0].x();
   for (int attempt = 0; attempt < kTries; ++attempt) {
     KeyPose leaning = standing(rig);
@@ -469,11 +403,12 @@ Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
     leaning.bend = uniform(rng, 0.7f, 1.1f);
     const float edge = toes + uniform(rng, 0.f, 0.12f);
     const Eigen::Isometry3f pose =
-        placed(Eigen::Vector3f(edge + hd, uniform(rng, -0.05f, 0.05f), 0.f));
-    const float in = uniform(rng, 0.04f, 0.1f), apart = uniform(rng, 0.18f, 0.28f);
+        placed(Eigen::Vector3f(edge - sup.edge, uniform(rng, -0.05f, 0.05f), 0.f));
+    const float in = uniform(rng, sup.in_min, sup.in_max);
+    const float apart = std::min(uniform(rng, 0.18f, 0.28f), sup.half_width - 0.04f);
+    const float z = sup.top + 0.5f * params.hand_clearance;
     const std::array<Eigen::Vector3f, 2> palms{
-        {Eigen::Vector3f(-hd + in, apart, height + 0.5f * params.hand_clearance),
-         Eigen::Vector3f(-hd + in, -apart, height + 0.5f * params.hand_clearance)}};
+        {Eigen::Vector3f(sup.edge + in, apart, z), Eigen::Vector3f(sup.edge + in, -apart, z)}};
     if (!armsReach(rig, leaning, worldPoints(pose, palms)))
       continue;
     leaning.wrist = grasp(0, palms);
@@ -482,15 +417,33 @@ Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
     table.keys.push_back({0.0, pose});
     Script s;
     s.objects.push_back(table);
+    s.variant = table.object.name;
     s.keys = {standing(rig),
               after(near, time(0.9)),
               after(leaning, time(0.3)),
               after(leaning, uniform(rng, 0.8f, 1.4f) * time(1.0)),
               after(near, time(0.3)),
               after(standing(rig), time(0.9))};
+    if (walk_in) {
+      // Two or three steps up to where the lean begins (the walk ends standing at the origin).
+      const float step = stepLength(rig, rng);
+      const int steps = 2 + static_cast<int>(rng() % 2);
+      const int swing = static_cast<int>(rng() % 2);
+      KeyPose k = standing(rig);
+      const float from = static_cast<float>(steps - 1) * step;
+      k.root.x() -= from;
+      k.ankle[0].x() -= from;
+      k.ankle[1].x() -= from;
+      std::vector<KeyPose> keys{k};
+      walk(rng, time, k, step, steps, swing, 0.06f, 0.1f,
+           [&](const KeyPose& key, double d) { keys.push_back(after(key, d)); });
+      keys.insert(keys.end(), s.keys.begin() + 1, s.keys.end());
+      s.keys = std::move(keys);
+    }
     return s;
   }
-  throw std::runtime_error("interaction clips: the arms do not reach a table");
+  throw std::runtime_error(std::string("interaction clips: the arms do not reach a ") +
+                           table.object.name);
 }
 
 Script swing(const Rig& rig, std::mt19937& rng, const Timing& time) {
@@ -516,6 +469,7 @@ Script swing(const Rig& rig, std::mt19937& rng, const Timing& time) {
   const float power = uniform(rng, 0.8f, 1.2f);
   Script s;
   s.objects.push_back(stick);
+  s.variant = "stick";
   s.keys = {standing(rig),
             after(at(0.3f, 0.05f, -0.3f, 0.f), time(0.6)),
             after(at(-0.05f, -0.2f, 0.2f, -0.35f * power), time(0.55)),
@@ -524,8 +478,6 @@ Script swing(const Rig& rig, std::mt19937& rng, const Timing& time) {
             after(standing(rig), time(0.7))};
   return s;
 }
-
-} // namespace
 
 void mirror(Script& script) {
   // Character axes: x forward, y left, z up; a joint's own axes are the file's in the rest pose,
@@ -566,6 +518,8 @@ void mirror(Script& script) {
 Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, float tempo,
                   const InteractionClipParameters& params) {
   const Timing time{rng, tempo};
+  if (params.pool_variants)
+    return makePooledScript(label, rig, rng, time, params);
   switch (label) {
   case InteractionClass::PickUp:
     return pickUpOrPutDown(rig, rng, time, params, true);
@@ -585,6 +539,12 @@ Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, flo
     return swing(rig, rng, time);
   case InteractionClass::StepOver:
     return stepOver(rig, rng, time);
+  case InteractionClass::StepThrough:
+    return stepOver(rig, rng, time, Obstacle::UprightHoop);
+  case InteractionClass::Push:
+    return push(rig, rng, time, params, false);
+  case InteractionClass::WalkPast:
+    return walkPast(rig, rng, time, SupportKind::Table);
   }
   throw std::invalid_argument("interaction clips: unknown class");
 }

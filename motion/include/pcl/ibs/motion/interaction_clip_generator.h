@@ -32,7 +32,10 @@
 namespace pcl {
 namespace ibs {
 
-/** The interaction classes the generator knows (thesis 5.5.1's, those with one object). */
+/** The interaction classes the generator knows (thesis 5.5.1's, those with one object), and
+ * three that share a motion with one of them but not the interaction: stepping through an
+ * upright hoop (step over's walk), pushing a box without taking it (pick up's crouch), walking
+ * past a table, chair or box (lean's walk up to it). */
 enum class InteractionClass {
   PickUp,
   PutDown,
@@ -42,23 +45,40 @@ enum class InteractionClass {
   Kick,
   Lean,
   Swing,
-  StepOver
+  StepOver,
+  StepThrough,
+  Push,
+  WalkPast
 };
 
 /** "pick_up", "put_down", "carry", "sit_down", "stand_up", "kick", "lean", "swing",
- * "step_over". */
+ * "step_over", "step_through", "push", "walk_past". */
 const char* interactionClassName(InteractionClass c);
 /** The class of a name of interactionClassName. \throws std::invalid_argument naming them. */
 InteractionClass parseInteractionClass(const std::string& name);
 /** Every class, in enum order. */
 std::vector<InteractionClass> allInteractionClasses();
+/** The nine classes of the one-object generator (pick_up ... step_over, each one object and
+ * one script): InteractionClipParameters' default. */
+std::vector<InteractionClass> singleObjectInteractionClasses();
+/** The nine classes of the pooled generator (pool_variants): pick_up, put_down, carry,
+ * sit_down, step_over, step_through, push, lean, walk_past. */
+std::vector<InteractionClass> pooledInteractionClasses();
 
 struct InteractionClipParameters {
   /** Seed of the set; clip i draws from (seed, i) alone, so a clip does not depend on how many
    * come before it. */
   unsigned seed = 1;
   /** The classes, dealt round-robin: clip i has classes[i % size]. */
-  std::vector<InteractionClass> classes = allInteractionClasses();
+  std::vector<InteractionClass> classes = singleObjectInteractionClasses();
+  /** Classes defined by the interaction, as the thesis's are (5.5.3), each pooling objects and
+   * motions: a clip draws one of its class's variants (motion/README.md, "Pooled classes"):
+   * pick up / put down a box with both hands, a ball or a stick with one, a hoop with both;
+   * carry one of them; sit on a chair, stool, box or bench; step over a hoop, a stick or a
+   * beam lying on the floor; lean on a table, a chair's back or a tall box after walking up to
+   * it; and push, step through and walk past (InteractionClass). Off: every class its one
+   * object and script (the earlier generator). */
+  bool pool_variants = false;
   /** Frames per second of the written BVH. */
   double frame_rate = 30.0;
   /** Metres per unit of the written BVH and meshes (centimetres). */
@@ -116,6 +136,9 @@ struct GeneratedContact {
 
 struct GeneratedClip {
   InteractionClass label = InteractionClass::PickUp;
+  /** Which of the class's objects and motions it is ("box", "ball", "stool", ...; evaluation
+   * only, like the class). */
+  std::string variant;
   /** The skeleton (scaled) and its frames, in the written units (InteractionClipParameters). */
   Motion motion;
   /** unit and up (y, as BVH) to read motion with. */
@@ -169,8 +192,9 @@ std::string writeGeneratedClip(const GeneratedClip& clip, const std::string& fol
                                const std::string& name);
 
 /** Generates clips 0 .. count-1 into \a folder (clip_0000.json, ...) and a manifest.json
- * ({"seed", "count", "clips": [{"clip", "class", "seed", "frames", "scale"}]}, for evaluation
- * only). \a progress (optional) is called after each clip. Returns the clip files' paths. */
+ * ({"seed", "count", "pooled", "clips": [{"clip", "class", "variant", "seed", "frames",
+ * "scale"}]}, for evaluation only). \a progress (optional) is called after each clip. Returns the
+ * clip files' paths. */
 std::vector<std::string>
 writeGeneratedClipSet(const InteractionClipGenerator& generator, std::size_t count,
                       const std::string& folder,

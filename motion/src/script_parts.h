@@ -1,0 +1,138 @@
+#pragma once
+// The parts the classes' scripts are made of (private to motion/): wrist anchors, the standing
+// pose, reach checks, holding and lifting a box, a walk. Shared by the one-object scripts
+// (interaction_scripts.cpp) and the pooled ones (pooled_scripts.cpp).
+#include "interaction_script.h"
+
+#include <functional>
+#include <string>
+
+namespace pcl {
+namespace ibs {
+namespace detail {
+
+/** Draws of a placement before giving up; the share of an arm's (a leg's) length a target may be
+ * from its shoulder (hip). */
+constexpr int kTries = 200;
+constexpr float kArmReach = 0.96f, kLegReach = 0.95f;
+
+/** Scales a nominal duration by the clip's tempo and a per-phase factor. */
+struct Timing {
+  std::mt19937& rng;
+  float tempo;
+  double operator()(double nominal) const { return nominal * tempo * uniform(rng, 0.85f, 1.15f); }
+};
+
+/** The poses of lifting an object (a box, a ball, a hoop, a stick) from the floor to a hold,
+ * shared by pick up, put down and carry. \a holds: which hands (left, right) grasp it; a free
+ * hand's anchors stay on its shoulder. */
+struct BoxLift {
+  Eigen::Vector3f half;
+  std::array<Eigen::Vector3f, 2> grasp;
+  std::array<bool, 2> holds{{true, true}};
+  Eigen::Isometry3f on_floor, at_chest;
+  KeyPose crouch, stand_hold;
+};
+
+/** What a seat is (sit down / stand up). */
+enum class Seat { Chair, Stool, Box, Bench };
+/** What is stepped over (or, an upright hoop, through). */
+enum class Obstacle { FlatHoop, UprightHoop, Stick, Beam };
+/** What is leaned on or walked past. */
+enum class SupportKind { Table, ChairBack, TallBox };
+
+/** Something to lean on or walk past: the top the palms go on (its height, the x of its near
+ * edge in the object's frame, how far in from that edge the palms go) and its half width. */
+struct Support {
+  ScriptObject object;
+  float top = 0.f, edge = 0.f, in_min = 0.f, in_max = 0.f, half_width = 0.f;
+};
+
+Eigen::Isometry3f placed(const Eigen::Vector3f& t);
+WristAnchor onShoulder(const Eigen::Vector3f& point);
+WristAnchor onObject(std::size_t object, const Eigen::Vector3f& point);
+/** Arms hanging, the hands a little forward and out. */
+std::array<WristAnchor, 2> freeArms(const Rig& rig);
+/** Upright, the feet under the hips, the arms hanging. */
+KeyPose standing(const Rig& rig);
+/** \a k reached \a seconds after the previous key. */
+KeyPose after(KeyPose k, double seconds);
+/** The shoulders of a trunk pose (character coordinates). */
+std::array<Eigen::Vector3f, 2> shoulders(const Rig& rig, const KeyPose& k);
+/** The farther wrist target's distance from its shoulder, over the arm's reach. */
+float armStretch(const Rig& rig, const KeyPose& k, const std::array<Eigen::Vector3f, 2>& wrists);
+bool armsReach(const Rig& rig, const KeyPose& k, const std::array<Eigen::Vector3f, 2>& wrists);
+/** A box's grasp points on its left and right faces, \a clearance out. */
+std::array<Eigen::Vector3f, 2> boxGrasp(const Eigen::Vector3f& half, float clearance);
+std::array<Eigen::Vector3f, 2> worldPoints(const Eigen::Isometry3f& pose,
+                                           const std::array<Eigen::Vector3f, 2>& p);
+/** Both wrists on points of \a object, moved \a away (y mirrored for the right hand). */
+std::array<WristAnchor, 2> grasp(std::size_t object, const std::array<Eigen::Vector3f, 2>& p,
+                                 const Eigen::Vector3f& away = Eigen::Vector3f::Zero());
+/** Holding a box in front with both hands, at the chest or (\a low) at the hips; sets
+ * \a at_chest to the box's pose. */
+KeyPose holdingBox(const Rig& rig, std::mt19937& rng, const Eigen::Vector3f& half,
+                   const std::array<Eigen::Vector3f, 2>& grasp, bool low,
+                   Eigen::Isometry3f& at_chest);
+/** Whether a clip holds its box low (InteractionClipParameters::low_hold_share). */
+bool holdLow(std::mt19937& rng, const InteractionClipParameters& params);
+/** A box drawn, placed on the floor in front of the toes, the crouch that grasps it and the hold
+ * that lifts it. */
+BoxLift boxLift(const Rig& rig, std::mt19937& rng, const InteractionClipParameters& params);
+/** A tracked box of half extents \a half. */
+ScriptObject boxObject(const Eigen::Vector3f& half);
+/** Object keys at the keys' times: \a poses[i] at key i. */
+void keyObject(ScriptObject& o, const std::vector<KeyPose>& keys,
+               const std::vector<Eigen::Isometry3f>& poses);
+/** A walk forward (+x) from \a k of \a steps steps (interaction_scripts.cpp). */
+void walk(std::mt19937& rng, const Timing& time, KeyPose& k, float step, int steps, int swing,
+          float lift_min, float lift_max, const std::function<void(const KeyPose&, double)>& add);
+/** A step's length drawn for the rig's legs. */
+float stepLength(const Rig& rig, std::mt19937& rng);
+/** Distance in the floor plane from a point to a hoop's rim (a circle of \a radius). */
+float toRim(const Eigen::Vector3f& p, const Eigen::Vector3f& centre, float radius);
+
+/** A table, a chair (its back's top) or a tall box, drawn (interaction_scripts.cpp). */
+Support makeSupport(SupportKind kind, std::mt19937& rng);
+
+/** The classes' scripts (interaction_scripts.cpp); the pooled scripts (pooled_scripts.cpp)
+ * reuse them with other objects. */
+/** Pick up (put down) the lifted object: crouch, grasp, stand holding it (and back); before
+ * (after) the grasp the holding hands wait \a approach off their grasp points (object axes, y
+ * mirrored for the right hand). */
+Script liftScript(const Rig& rig, const BoxLift& b, ScriptObject object, const Timing& time,
+                  bool pick_up,
+                  const Eigen::Vector3f& approach = Eigen::Vector3f(0.f, 0.08f, 0.06f));
+Script pickUpOrPutDown(const Rig& rig, std::mt19937& rng, const Timing& time,
+                       const InteractionClipParameters& params, bool pick_up);
+/** A walk of 3-5 steps holding \a object, at \a held (character frame) in the \a hold pose. */
+Script carryHeld(const Rig& rig, std::mt19937& rng, const Timing& time, const KeyPose& hold,
+                 const Eigen::Isometry3f& held, ScriptObject object);
+Script carry(const Rig& rig, std::mt19937& rng, const Timing& time,
+             const InteractionClipParameters& params);
+Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time,
+                Obstacle obstacle = Obstacle::FlatHoop);
+Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
+                  const InteractionClipParameters& params, bool sit, Seat seat = Seat::Chair);
+Script kick(const Rig& rig, std::mt19937& rng, const Timing& time);
+/** Leaning with both palms on a support's top, standing in front of it or (\a walk_in) after
+ * walking up to it. */
+Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
+            const InteractionClipParameters& params, SupportKind kind = SupportKind::Table,
+            bool walk_in = false);
+Script swing(const Rig& rig, std::mt19937& rng, const Timing& time);
+
+/** The pooled classes' own scripts (pooled_scripts.cpp). */
+/** Both hands pushing a box on the floor (crouched) or a tall box (standing) some centimetres
+ * away, then letting go: pick up's and put down's motion without the hold. */
+Script push(const Rig& rig, std::mt19937& rng, const Timing& time,
+            const InteractionClipParameters& params, bool tall);
+/** A walk past a support 35-55 cm beside the path, never touching it. */
+Script walkPast(const Rig& rig, std::mt19937& rng, const Timing& time, SupportKind kind);
+/** A class's script with its object and motion drawn from the class's pool (README). */
+Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rng,
+                        const Timing& time, const InteractionClipParameters& params);
+
+} // namespace detail
+} // namespace ibs
+} // namespace pcl
