@@ -1,25 +1,29 @@
 #!/usr/bin/env bash
 # Character-object interaction retrieval (thesis 5.5) end to end on generated clips: generate
-# (pcl_ibs motion generate: 9 classes on CMU 01_01's skeleton) -> describe (every clip's frames,
+# (pcl_ibs motion generate: 9 classes on CMU 01_01's skeleton; SET=pooled, the default: classes
+# defined by the interaction, each pooling objects and motions; SET=single: one object and one
+# script a class, the earlier generator) -> describe (every clip's frames,
 # keyframes; cached in clips/descriptions) -> report (similarity matrices, precision-recall per
 # class, mAP with a 95 % bootstrap interval for MULTI+PFH, PFH, POS+OBJ and MULTI), and one frame
 # of the first clip rendered (fig. 5.8). The measures never read the classes; only the report does.
-#   scripts/motion.sh                   # seed 4049 (never looked at while developing), 54 clips
-#   SEED=101 scripts/motion.sh          # a development seed (101 and 102 were used)
-# Results land in out/motion_seedS/. About 5-15 minutes on 2 loaded cores.
+#   scripts/motion.sh                   # pooled, seed 5051 (held out: run once, frozen), 54 clips
+#   SEED=101 COUNT=36 scripts/motion.sh # a development seed of the pooled set (101 and 102)
+#   SET=single SEED=4049 scripts/motion.sh  # the one-object generator's held-out seed
+# Results land in out/motion_SET_seedS/. About 5-15 minutes on 2 loaded cores.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-4049}"
+SET="${SET:-pooled}"
+SEED="${SEED:-5051}"
 COUNT="${COUNT:-54}"
-RUN="$OUT/motion_seed$SEED"
+RUN="$OUT/motion_${SET}_seed$SEED"
 mkdir -p "$RUN"
 
 [ -f "$RUN/clips/manifest.json" ] ||
   timed "generate" "$TOOL" motion generate --output "$RUN/clips" --count "$COUNT" --seed "$SEED" \
-    --quiet
+    --set "$SET" --quiet
 # Incremental: descriptions cached under clips/descriptions are reused.
 timed "describe + report" "$TOOL" motion report "$RUN/clips" --output "$RUN/report" --overwrite \
   --quiet | tee "$RUN/summary.txt"

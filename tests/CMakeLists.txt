@@ -37,8 +37,9 @@ foreach(name ${PCL_IBS_BOTH_ENGINE_TESTS})
   add_test(NAME ${name}_cgal COMMAND ${name})
   set_tests_properties(${name}_cgal PROPERTIES TIMEOUT 900 ENVIRONMENT "${cgal_environment}")
 endforeach()
-# The CLI test reads the pictures the CLI draws.
+# The CLI tests read the pictures the CLI draws.
 target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
+target_link_libraries(test_motion_cli PRIVATE opencv_core opencv_imgcodecs)
 # The visualization module's own test (its VTK headers only where they are used).
 target_link_libraries(test_visualization PRIVATE pcl_ibs_visualization)
 

@@ -2,6 +2,7 @@
 // fresh temporary folder. Bad inputs must give a non-zero exit, exactly one stderr line
 // "pcl_ibs compute: error: ..." naming the problem, and no output files; a two-box scene must give
 // the IBS geometry and topology says it has.
+#include "shaded_pixels.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
@@ -375,23 +376,6 @@ TEST_F(CliTest, SectionDrawsTheCutAndRefusesBadInput) {
   expectFailure({"section", scene, "--output", path("c4.jpg").string()}, {".png"}, 2, prefix);
 }
 
-/** Pixels of \a image outside \a skip whose colour is \a colour shaded (a multiple of it between
- * 0.3 and 1.05, within a few levels): how a lit object of that colour looks. */
-int shadedPixels(const cv::Mat& image, const cv::Vec3d& colour_rgb, const cv::Rect& skip) {
-  int count = 0;
-  const double norm2 = colour_rgb.dot(colour_rgb);
-  for (int y = 0; y < image.rows; ++y)
-    for (int x = 0; x < image.cols; ++x) {
-      if (skip.contains({x, y}))
-        continue;
-      const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
-      const cv::Vec3d p(bgr[2], bgr[1], bgr[0]);
-      const double s = p.dot(colour_rgb) / norm2;
-      count += s > 0.3 && s < 1.05 && cv::norm(p - s * colour_rgb) < 10.0;
-    }
-  return count;
-}
-
 // render: the two cubes and the plane between them, drawn in their colours beside a legend; bad
 // input refused with one line before any display is needed, nothing written.
 TEST_F(CliTest, RenderDrawsTheObjectsAndTheirIBSAndRefusesBadInput) {
@@ -430,8 +414,10 @@ TEST_F(CliTest, RenderDrawsTheObjectsAndTheirIBSAndRefusesBadInput) {
   // The legend (top left: three lines) holds every colour as a swatch; the scene must show them
   // outside it. The palette's first two object colours and first pair colour (scene_view.cpp).
   const cv::Rect legend(0, 0, 320, 100);
-  EXPECT_GT(shadedPixels(image, {0xc9, 0xa7, 0x7c}, legend), 500) << "no left_box pixels";
-  EXPECT_GT(shadedPixels(image, {0x8d, 0xa0, 0xcb}, legend), 500) << "no right_box pixels";
+  EXPECT_GT(pcl_ibs_test::shadedPixels(image, {0xc9, 0xa7, 0x7c}, legend), 500)
+      << "no left_box pixels";
+  EXPECT_GT(pcl_ibs_test::shadedPixels(image, {0x8d, 0xa0, 0xcb}, legend), 500)
+      << "no right_box pixels";
   int ibs_pixels = 0, white = 0;
   for (int y = 0; y < image.rows; ++y)
     for (int x = 0; x < image.cols; ++x) {

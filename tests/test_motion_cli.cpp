@@ -1,6 +1,7 @@
 // pcl_ibs motion describe: a clip's frames described as JSON (V^r per level summing to 1, Betti
 // numbers), and its errors as one line with exit 2 (usage) or 1 (input).
 #include "cli_run.h"
+#include "shaded_pixels.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/motion/motion_ibs.h>
@@ -8,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <sys/wait.h>
 
@@ -171,6 +174,40 @@ TEST_F(MotionCliTest, DescribeWritesKeyframes) {
                 err),
             2);
   EXPECT_NE(err.find("--keyframe-threshold must be a number >= 0"), std::string::npos) << err;
+}
+
+// motion render draws a frame offscreen: the body (grey) and the object in its colour outside
+// the legend. The clip is generated (pooled, seed 101, clip 19: a ball put down with the left
+// hand) and frame 30 is one where the right leg's IBS lies wholly outside the picture's crop,
+// which crashed the renderer (a null VTK actor for the empty mesh).
+TEST_F(MotionCliTest, RenderDrawsTheBodyAndTheObject) {
+  std::string launcher = pcl_ibs_test::cliPath();
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+      GTEST_SKIP() << "no X display and no xvfb-run";
+    launcher = "xvfb-run -a -s '-screen 0 1600x1200x24' " + launcher;
+  }
+  std::string err;
+  ASSERT_EQ(run("motion generate --output " + dir_ + "clips --count 20 --seed 101 --quiet", err), 0)
+      << err;
+  const std::string png = dir_ + "frame.png";
+  const int code =
+      pcl_ibs_test::runCli(launcher,
+                           "motion render " + dir_ + "clips/clip_0019.json --frame 30 --output " +
+                               png + " --width 800 --height 640",
+                           dir_ + "stderr.txt", err);
+  ASSERT_EQ(code, 0) << err;
+  const cv::Mat image = cv::imread(png, cv::IMREAD_COLOR);
+  ASSERT_FALSE(image.empty()) << png << " is not an image";
+  EXPECT_EQ(image.cols, 800);
+  EXPECT_EQ(image.rows, 640);
+  // The legend (top left: the object and up to 6 regions, 24 px a line) holds the colours as
+  // swatches; the scene must show them outside it. Body: 0.75 grey; the first object: the
+  // palette's second colour (scene_view.cpp).
+  const cv::Rect legend(0, 0, 360, 200);
+  EXPECT_GT(pcl_ibs_test::shadedPixels(image, {191, 191, 191}, legend), 500) << "no body pixels";
+  EXPECT_GT(pcl_ibs_test::shadedPixels(image, {0x8d, 0xa0, 0xcb}, legend), 500) << "no ball pixels";
 }
 
 } // namespace
