@@ -1,7 +1,7 @@
 // The classes' scripts (interaction_script.h): key poses and object keys in the character's
 // coordinates, with sizes, placements and durations drawn per clip. Nominal durations are
 // seconds at tempo 1; placements are drawn, then checked against the rig's reach (an arm's
-// target within 0.92 of its reach from the shoulder, a leg's within 0.95), and drawn again if
+// target within 0.96 of its reach from the shoulder, a leg's within 0.95), and drawn again if
 // the body could not reach them.
 #include "script_parts.h"
 

@@ -4,7 +4,10 @@
  * Seeded interaction clips on a CMU skeleton (issue 19, item 5), standing in for the Edinburgh
  * Interaction Database the thesis evaluates on (ch. 5.5): a character picks up or puts down a
  * box, carries one, sits on a chair or stands up from it, kicks a ball, leans on a table,
- * swings a stick or steps over a hoop lying on the floor.
+ * swings a stick or steps over a hoop lying on the floor (the one-object set); or, pooled
+ * (InteractionClipParameters::pool_variants), classes defined by the interaction whose clips
+ * draw one of several objects and motions, and classes that share a motion with another but not
+ * its interaction (push, step through, walk past).
  *
  * A clip is a script of key poses (the root's place, a spine bend and twist, where each ankle and
  * wrist goes) joined by minimum-jerk curves; each frame is posed from the rest pose by the root
