@@ -4,9 +4,9 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 59 (the third pass's unseen seed), 6 scenes
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23 and 41 were looked at
-#                                        # while developing; docs/hierarchy_and_retrieval.md)
+#   scripts/retrieval.sh                 # seed 83 (the fourth pass's unseen seed), 6 scenes
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41 and 59 were looked
+#                                        # at while developing; docs/hierarchy_and_retrieval.md)
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
 source "$(dirname "$0")/common.sh"
 ensure_packages
@@ -14,7 +14,7 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-59}"
+SEED="${SEED:-83}"
 COUNT="${COUNT:-6}"
 RUN="$OUT/retrieval_seed$SEED"
 SHOW() { xvfb-run -a -s "-screen 0 1600x1200x24" "$@"; }
@@ -36,12 +36,12 @@ timed "query" "$TOOL" query "$RUN/index.sqlite" --scene scene_0000 --object "$fi
 timed "report" xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" retrieval report "$RUN/index.sqlite" \
   --roles "$RUN/scenes/roles.json" --output "$RUN/report" --overwrite --strips
 cat "$RUN/report/report.md"
-# The same index under the two options of issue 18's second pass (kernel power 16, a, b, c by
-# inverse variance), docs/hierarchy_and_retrieval.md.
-timed "report (kernel power 16, variance weights)" "$TOOL" retrieval report "$RUN/index.sqlite" \
-  --roles "$RUN/scenes/roles.json" --output "$RUN/report_p16" --overwrite --kernel-power 16 \
-  --weights variance
-cat "$RUN/report_p16/report.md"
+# The same index under the thesis's kernel and weights (p = 1; a, b, c = 0.1, 0.4, 0.5), beside
+# the defaults above (p = 16, inverse-variance weights; docs/hierarchy_and_retrieval.md).
+timed "report (thesis kernel and weights)" "$TOOL" retrieval report "$RUN/index.sqlite" \
+  --roles "$RUN/scenes/roles.json" --output "$RUN/report_thesis" --overwrite --kernel-power 1 \
+  --weights fixed
+cat "$RUN/report_thesis/report.md"
 
 # Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy
 # of every mOSD scan (objects as their labelled points; the Kinect's -y is up) with its picture.

@@ -41,6 +41,7 @@ RelationDescriptor descriptor(std::size_t direction_bin, std::size_t distance_bi
 TEST(RelationSimilarity, ExtremesOfEquation45) {
   const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
   RetrievalParameters p;
+  p.weighting = pcl::ibs::PartWeighting::Fixed; // the thesis's a, b, c
   const auto f = descriptor(0, 0, 0);
   EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, f, p, ranges), 1.0);
   // Direction and distance entirely apart: d_geo = b + c = 0.9.
@@ -103,6 +104,63 @@ TEST(RelationKernel, PowerWeighsHowAlikeNotHowMany) {
   p.kernel_power = 16.0;
   EXPECT_NEAR(score(1), 2.0 / 3.0, 1e-9);
   EXPECT_NEAR(score(2), std::pow(0.6, 16.0), 1e-6);
+}
+
+TEST(RelationKernel, BestMatchScoresAProfileByTheKindsOfRelationsNotTheirCount) {
+  // The same three profiles as above: A = {f, f}, B = {f, f, f}, C = {g, g}, s_sr(f, g) = 0.6.
+  const auto f = descriptor(0, 0, 0), g = descriptor(9, 0, 0);
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.depth = 1;
+  p.kernel = pcl::ibs::ProfileKernel::BestMatch;
+  const auto s = profiles({f, g}, {{0, 0}, {0, 0, 0}, {1, 1}, {0, 1}});
+  const auto score = [&](std::size_t a, std::size_t b) {
+    return pcl::ibs::objectSimilarity(s, a, s, b, p, ranges);
+  };
+  for (const double power : {1.0, 4.0}) {
+    p.kernel_power = power;
+    // Every relation of A has its like in B and back: 1, where the sum's normalisation gives
+    // 2/3 for one relation more.
+    EXPECT_NEAR(score(0, 1), 1.0, 1e-9);
+    // Nothing of C is like A: each best match is s_sr(f, g)^p.
+    EXPECT_NEAR(score(0, 2), std::pow(0.6, power), 1e-6);
+    // D = {f, g} against A: from A's side each f finds f (1); from D's side f finds 1 and g
+    // finds 0.6^p; the mean of the two sides.
+    EXPECT_NEAR(score(0, 3), 0.5 * (1.0 + 0.5 * (1.0 + std::pow(0.6, power))), 1e-6);
+    EXPECT_NEAR(score(3, 0), score(0, 3), 1e-12); // symmetric
+  }
+  pcl::ibs::ProfileKernel k;
+  EXPECT_TRUE(pcl::ibs::parseProfileKernel("Match", k));
+  EXPECT_EQ(k, pcl::ibs::ProfileKernel::BestMatch);
+  EXPECT_TRUE(pcl::ibs::parseProfileKernel("sum", k));
+  EXPECT_EQ(k, pcl::ibs::ProfileKernel::Sum);
+  EXPECT_FALSE(pcl::ibs::parseProfileKernel("max", k));
+}
+
+TEST(RelationSimilarity, ThePfhPartIsTheThesisWhole250Values) {
+  // Same mean histogram (all in bin 0), deviations apart: f has 0.2 in the first deviation bin,
+  // g 0.2 in the second. Over the 250 values sum |f - g| = 0.4 and sum f + sum g = 2.4, so the
+  // PFH distance is 1/6 and, with a = 0.1 and the other parts equal, s_sr = 1 - 0.1 / 6. Over
+  // the 125 means alone the two are the same.
+  auto f = descriptor(0, 0, 0), g = f;
+  f.shape[125] = 0.2f;
+  g.shape[126] = 0.2f;
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.weighting = pcl::ibs::PartWeighting::Fixed;
+  p.shape_deviation = true;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(f, g, p, ranges), 1.0 - 0.1 / 6.0, 1e-6);
+  p.shape_deviation = false;
+  EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, g, p, ranges), 1.0);
+  // Means apart (bin 0 against bin 1), deviations equal: the means' half L1 is 1; over the 250
+  // values sum |f - h| = 2 of a norm 2.4 (the shared deviations count in it), 5/6.
+  auto h = f;
+  h.shape[0] = 0.f;
+  h.shape[1] = 1.f;
+  p.shape_deviation = true;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(f, h, p, ranges), 1.0 - 0.1 * 5.0 / 6.0, 1e-6);
+  p.shape_deviation = false;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(f, h, p, ranges), 0.9, 1e-6);
 }
 
 TEST(RelationKernel, InverseVarianceWeightsFromTheDatabase) {

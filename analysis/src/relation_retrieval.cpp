@@ -52,6 +52,14 @@ bool parsePartWeighting(const std::string& text, PartWeighting& weighting) {
   return parseName(text, {PartWeighting::Fixed, PartWeighting::InverseVariance}, weighting);
 }
 
+const char* toString(ProfileKernel kernel) {
+  return kernel == ProfileKernel::Sum ? "sum" : "match";
+}
+
+bool parseProfileKernel(const std::string& text, ProfileKernel& kernel) {
+  return parseName(text, {ProfileKernel::Sum, ProfileKernel::BestMatch}, kernel);
+}
+
 namespace {
 
 /** Half the L1 distance of the first n values (histograms summing to 1: in [0, 1]). */
@@ -61,6 +69,17 @@ double halfL1(const std::vector<float>& x, const std::vector<float>& y, std::siz
   for (std::size_t k = 0; k < n; ++k)
     sum += std::abs(static_cast<double>(x[k]) - y[k]);
   return std::min(1.0, 0.5 * sum);
+}
+
+/** sum |x - y| / (sum x + sum y) of non-negative values, in [0, 1] (0 when both are 0). */
+double normalisedL1(const std::vector<float>& x, const std::vector<float>& y) {
+  const std::size_t n = std::min(x.size(), y.size());
+  double difference = 0.0, norm = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    difference += std::abs(static_cast<double>(x[k]) - y[k]);
+    norm += std::abs(static_cast<double>(x[k])) + std::abs(static_cast<double>(y[k]));
+  }
+  return norm > 0.0 ? std::min(1.0, difference / norm) : 0.0;
 }
 
 /** 1 - mean |x - y| / range over the numbers, at least 0 (a number with no spread adds 0). */
@@ -88,18 +107,49 @@ void widen(std::vector<float>& lo, std::vector<float>& hi, const std::vector<flo
   }
 }
 
+/** s_sr^p of every relation of p1 (rows) with every relation of p2 (columns). */
+std::vector<double> powered(const SceneContexts& s1, const std::vector<std::size_t>& p1,
+                            const SceneContexts& s2, const std::vector<std::size_t>& p2,
+                            const RetrievalParameters& params, const FeatureRanges& ranges) {
+  std::vector<double> m;
+  m.reserve(p1.size() * p2.size());
+  for (const auto r1 : p1)
+    for (const auto r2 : p2) {
+      const double s = relationSimilarity(s1.relations[r1].descriptor, s2.relations[r2].descriptor,
+                                          params, ranges);
+      m.push_back(params.kernel_power == 1.0 ? s : std::pow(s, params.kernel_power));
+    }
+  return m;
+}
+
 /** K of eq. 4.8 between two profiles (s_sr raised to the kernel power). */
 double kernel(const SceneContexts& s1, const std::vector<std::size_t>& p1, const SceneContexts& s2,
               const std::vector<std::size_t>& p2, const RetrievalParameters& params,
               const FeatureRanges& ranges) {
   double k = 0.0;
-  for (const auto r1 : p1)
-    for (const auto r2 : p2) {
-      const double s = relationSimilarity(s1.relations[r1].descriptor, s2.relations[r2].descriptor,
-                                          params, ranges);
-      k += params.kernel_power == 1.0 ? s : std::pow(s, params.kernel_power);
-    }
+  for (const double s : powered(s1, p1, s2, p2, params, ranges))
+    k += s;
   return k;
+}
+
+/** ProfileKernel::BestMatch of two non-empty profiles: the mean over p1's relations of their
+ * best s_sr^p in p2, and the same from p2's side, averaged. */
+double bestMatch(const SceneContexts& s1, const std::vector<std::size_t>& p1,
+                 const SceneContexts& s2, const std::vector<std::size_t>& p2,
+                 const RetrievalParameters& params, const FeatureRanges& ranges) {
+  const std::vector<double> m = powered(s1, p1, s2, p2, params, ranges);
+  std::vector<double> row(p1.size(), 0.0), column(p2.size(), 0.0);
+  for (std::size_t i = 0; i < p1.size(); ++i)
+    for (std::size_t j = 0; j < p2.size(); ++j) {
+      row[i] = std::max(row[i], m[i * p2.size() + j]);
+      column[j] = std::max(column[j], m[i * p2.size() + j]);
+    }
+  double from1 = 0.0, from2 = 0.0;
+  for (const double v : row)
+    from1 += v;
+  for (const double v : column)
+    from2 += v;
+  return 0.5 * (from1 / static_cast<double>(p1.size()) + from2 / static_cast<double>(p2.size()));
 }
 
 const std::vector<std::size_t>& profileAt(const ObjectContext& o, std::size_t depth) {
@@ -107,23 +157,26 @@ const std::vector<std::size_t>& profileAt(const ObjectContext& o, std::size_t de
   return depth < o.profile.size() ? o.profile[depth] : none;
 }
 
-/** The three half-L1 distances of eq. 4.4 (PFH mean histogram, direction, distance). The PFH
- * part's first half is the mean histogram (ibs_shape.h); its second, the per-bin standard
- * deviation, is not a distribution and is left out of the L1. */
-std::array<double, 3> partDistances(const RelationDescriptor& f1, const RelationDescriptor& f2) {
-  return {halfL1(f1.shape, f2.shape, f1.shape.size() / 2),
+/** The three normalised L1 distances of eq. 4.4 (PFH, direction, distance). The PFH feature's
+ * first half is the mean histogram, its second the per-bin deviation (ibs_shape.h): both, or
+ * the mean alone without shape_deviation. */
+std::array<double, 3> partDistances(const RelationDescriptor& f1, const RelationDescriptor& f2,
+                                    bool shape_deviation) {
+  return {shape_deviation ? normalisedL1(f1.shape, f2.shape)
+                          : halfL1(f1.shape, f2.shape, f1.shape.size() / 2),
           halfL1(f1.direction, f2.direction, f1.direction.size()),
           halfL1(f1.distance, f2.distance, f1.distance.size())};
 }
 
 /** Inverse-variance weights of the three parts over pairs of the given relations, normalised
  * to sum to 1; the thesis's a, b, c where fewer than two relations or a part never varies. */
-std::array<double, 3> inverseVarianceWeights(const std::vector<const RelationDescriptor*>& rs) {
+std::array<double, 3> inverseVarianceWeights(const std::vector<const RelationDescriptor*>& rs,
+                                             bool shape_deviation) {
   std::array<double, 3> sum{}, sum2{};
   double n = 0.0;
   for (std::size_t i = 0; i < rs.size(); ++i)
     for (std::size_t j = i + 1; j < rs.size(); ++j) {
-      const auto d = partDistances(*rs[i], *rs[j]);
+      const auto d = partDistances(*rs[i], *rs[j], shape_deviation);
       for (int k = 0; k < 3; ++k) {
         sum[k] += d[k];
         sum2[k] += d[k] * d[k];
@@ -149,7 +202,7 @@ std::array<double, 3> inverseVarianceWeights(const std::vector<const RelationDes
 } // namespace
 
 FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
-                            std::size_t variance_sample) {
+                            const RetrievalParameters& params, std::size_t variance_sample) {
   std::vector<float> dis_lo, dis_hi, box_lo, box_hi;
   for (const auto& scene : database)
     for (const auto& r : scene.relations) {
@@ -168,7 +221,7 @@ FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
   for (std::size_t k = 0; k < all.size(); k += stride)
     sample.push_back(all[k]);
   FeatureRanges ranges;
-  ranges.parts = inverseVarianceWeights(sample);
+  ranges.parts = inverseVarianceWeights(sample, params.shape_deviation);
   for (std::size_t k = 0; k < dis_lo.size(); ++k)
     ranges.dis.push_back(dis_hi[k] - dis_lo[k]);
   for (std::size_t k = 0; k < box_lo.size(); ++k)
@@ -188,7 +241,7 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
   }
   if (params.betti_switch != 0 && f1.betti != f2.betti)
     return 0.0; // delta(b1, b2)^w with w = 1
-  const auto d = partDistances(f1, f2);
+  const auto d = partDistances(f1, f2, params.shape_deviation);
   const std::array<double, 3> w = params.weighting == PartWeighting::Fixed
                                       ? std::array<double, 3>{{params.a, params.b, params.c}}
                                       : ranges.parts;
@@ -198,11 +251,12 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
 
 namespace {
 
-/** K(i, i) of eq. 4.8 at every depth up to d_depth (0 where the profile is empty). */
+/** K(i, i) of eq. 4.8 at every depth up to d_depth (0 where the profile is empty; not needed,
+ * so not computed, by BestMatch). */
 std::vector<double> selfKernels(const SceneContexts& s, std::size_t o,
                                 const RetrievalParameters& params, const FeatureRanges& ranges) {
   std::vector<double> k(params.depth, 0.0);
-  for (std::size_t d = 0; d < params.depth; ++d) {
+  for (std::size_t d = 0; d < params.depth && params.kernel == ProfileKernel::Sum; ++d) {
     const auto& p = profileAt(s.objects.at(o), d);
     k[d] = kernel(s, p, s, p, params, ranges);
   }
@@ -220,6 +274,10 @@ double similarityTo(const SceneContexts& s1, std::size_t o1, const std::vector<d
     const auto &p1 = profileAt(c1, d), &p2 = profileAt(c2, d);
     if (p1.empty() || p2.empty())
       continue;
+    if (params.kernel == ProfileKernel::BestMatch) {
+      total += discount * bestMatch(s1, p1, s2, p2, params, ranges);
+      continue;
+    }
     const double norm = std::max(self1[d], kernel(s2, p2, s2, p2, params, ranges));
     if (norm > 0.0)
       total += discount * kernel(s1, p1, s2, p2, params, ranges) / norm;

@@ -74,7 +74,8 @@ RetrievalQueryResults firstQueryOfRole(const std::vector<SceneContexts>& databas
         out.object = o;
       }
   if (out.found)
-    out.results = retrieve(database, out.scene, out.object, params, featureRanges(database), top);
+    out.results =
+        retrieve(database, out.scene, out.object, params, featureRanges(database, params), top);
   return out;
 }
 
@@ -92,7 +93,7 @@ std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& d
       role_of[s].push_back(role);
     }
   }
-  const FeatureRanges ranges = featureRanges(database);
+  const FeatureRanges ranges = featureRanges(database, params);
   std::vector<std::pair<std::string, std::pair<std::size_t, std::size_t>>> queries;
   for (const auto& m : members)
     if (m.second.size() >= 2)

@@ -85,7 +85,7 @@ int query(const Options& opt) {
                              "' (it has: " + names(objects, [](const auto& x) { return x.name; }) +
                              ")");
   const auto results =
-      pcl::ibs::retrieve(database, s, o, params, pcl::ibs::featureRanges(database), top);
+      pcl::ibs::retrieve(database, s, o, params, pcl::ibs::featureRanges(database, params), top);
 
   nlohmann::json list = nlohmann::json::array();
   for (const auto& r : results)
@@ -121,10 +121,10 @@ int runQuery(int argc, char** argv) {
       kUsage, {{"measure", pcl::ibs::toString(pcl::ibs::RetrievalParameters().measure)},
                {"depth", std::to_string(pcl::ibs::RetrievalParameters().depth)},
                {"measure_options", retrievalMeasureUsage()}});
-  return runCommand(
-      "query", usage.c_str(), argc, argv,
-      {"scene", "object", "measure", "depth", "top", "output", "kernel-power", "weights"},
-      {"overwrite", "quiet"}, query);
+  return runCommand("query", usage.c_str(), argc, argv,
+                    {"scene", "object", "measure", "depth", "top", "output", "kernel-power",
+                     "weights", "kernel", "pfh"},
+                    {"overwrite", "quiet"}, query);
 }
 
 } // namespace pcl_ibs_cli

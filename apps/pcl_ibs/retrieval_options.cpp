@@ -13,7 +13,17 @@ std::string retrievalMeasureUsage() {
          "; the thesis: 1)\n"
          "  --weights fixed|variance  a, b, c of eq. 4.4: the thesis's 0.1, 0.4, 0.5, or by\n"
          "                          inverse variance over the database (default " +
-         pcl::ibs::toString(defaults.weighting) + ")\n";
+         pcl::ibs::toString(defaults.weighting) +
+         ")\n"
+         "  --pfh full|mean         the PFH part of eq. 4.4 over the thesis's 250 values\n"
+         "                          (means and per-bin deviations) or the 125 means only\n"
+         "                          (default " +
+         std::string(defaults.shape_deviation ? "full" : "mean") +
+         ")\n"
+         "  --kernel sum|match      profiles compared by eq. 4.8's sum over every pair of\n"
+         "                          relations (the thesis) or each relation's best match\n"
+         "                          (default " +
+         pcl::ibs::toString(defaults.kernel) + ")\n";
 }
 
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params) {
@@ -22,6 +32,12 @@ void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParamet
     throw UsageError("--kernel-power must be positive");
   if (opt.has("weights") && !pcl::ibs::parsePartWeighting(opt.get("weights"), params.weighting))
     throw UsageError("--weights is fixed or variance, not '" + opt.get("weights") + "'");
+  const std::string pfh = opt.get("pfh", params.shape_deviation ? "full" : "mean");
+  if (pfh != "full" && pfh != "mean")
+    throw UsageError("--pfh is full or mean, not '" + pfh + "'");
+  params.shape_deviation = pfh == "full";
+  if (opt.has("kernel") && !pcl::ibs::parseProfileKernel(opt.get("kernel"), params.kernel))
+    throw UsageError("--kernel is sum or match, not '" + opt.get("kernel") + "'");
 }
 
 } // namespace pcl_ibs_cli

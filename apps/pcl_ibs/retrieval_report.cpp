@@ -169,6 +169,8 @@ int report(const Options& opt) {
                           {"depth", m.params.depth},
                           {"kernel_power", m.params.kernel_power},
                           {"weights", pcl::ibs::toString(m.params.weighting)},
+                          {"kernel", pcl::ibs::toString(m.params.kernel)},
+                          {"pfh", m.params.shape_deviation ? "full" : "mean"},
                           {"mean_precision_at_50_recall", m.mean},
                           {"interval_95", {m.interval.first, m.interval.second}},
                           {"roles", per_role}});
@@ -287,7 +289,7 @@ int runRetrieval(int argc, char** argv) {
       fillDefaults(kUsage, {{"measure_options", retrievalMeasureUsage()}});
   return runCommand("retrieval", usage.c_str(), argc, argv,
                     {"roles", "output", "max-depth", "baseline-depth", "strip-roles",
-                     "strip-results", "kernel-power", "weights"},
+                     "strip-results", "kernel-power", "weights", "kernel", "pfh"},
                     {"betti-switch", "overwrite", "quiet", "strips"}, report);
 }
 

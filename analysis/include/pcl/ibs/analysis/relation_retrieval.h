@@ -10,12 +10,23 @@
  *   s_ext_d(i, i') = K(i, i') / max(K(i, i), K(i', i'))   (depth-d profiles),        eq. 4.7, 4.10
  *   s_all(i, i')  = sum_{d = 1}^{d_depth} gamma^(d - 1) s_ext_d(i, i')  (gamma = 0.5),   eq. 4.12
  *
- * The L1 distances are of histograms that each sum to 1 (the PFH part is the mean of the
- * samples' histograms, ibs_shape.h; direction and distance are normalised counts), so they lie
- * in [0, 2] and are halved into [0, 1] as the thesis's footnote says. The thesis mentions inverse
- * variance weighting and then fixes a, b, c; the fixed values are the defaults here. w is a
- * switch (thesis: 1 for data of complex relations, 0 for simple ones, where Betti numbers only
+ * The L1 distances are normalised into [0, 1] as the thesis's footnote says. Direction and
+ * distance are histograms that each sum to 1, so their L1 lies in [0, 2] and is halved. The PFH
+ * feature is the thesis's 250 values (3.4.3: the per-bin mean of the samples' 125-bin histograms,
+ * then the per-bin standard deviation; ibs_shape.h); its L1 is divided by the two features' own
+ * L1 norms summed, sum |x - y| / (sum x + sum y), which is half the L1 for the mean alone.
+ * RetrievalParameters::shape_deviation = false compares the 125 means only (the earlier rule):
+ * the deviations tell a bisector that is one flat patch (every sample's histogram alike) from
+ * one that is flat here and bent there with the same mean histogram. The thesis applies inverse
+ * variance weighting and then fixes the a, b, c it got; here the weights come from the same
+ * scheme on the database at hand (the default; the thesis's values are PartWeighting::Fixed). w is
+ * a switch (thesis: 1 for data of complex relations, 0 for simple ones, where Betti numbers only
  * add the noise of near-penetrations); indoor scenes are of simple relations, so the default is 0.
+ *
+ * Defaults: the best-validated setting on the generated rooms (inverse-variance weights, kernel
+ * power 16, depth 1, the 250-value PFH; docs/hierarchy_and_retrieval.md). The thesis's own
+ * constants: weighting Fixed, kernel_power 1, depth 2 (its fig. 4.5 example), shape_deviation
+ * true (its 250-value feature), kernel Sum.
  *
  * Kernel power p (thesis: 1). With p = 1 the kernel counts relation pairs more than it weighs
  * how alike they are: s_sr of unrelated relations is rarely below 0.5 (on the generated rooms
@@ -53,6 +64,22 @@ enum class RetrievalMeasure { IBS, DIS, Box };
  * data; on other data (the generated rooms: the distance histogram is nearly always all in its
  * first bin) the same scheme gives other weights. */
 enum class PartWeighting { Fixed, InverseVariance };
+
+/** How two profiles (sets of relations) are compared at one depth.
+ * Sum: eq. 4.7-4.8, K(i, i') = the sum of s_sr^p over every pair of relations, over
+ * max(K(i, i), K(i', i')) (the thesis, after the graph kernel of Fisher et al. 2011).
+ * BestMatch: each relation of one profile is matched with its most alike relation of the other,
+ * s_sr^p averaged over the relations of each profile, and the two directions averaged. The sum
+ * counts a profile's relations as much as it weighs them: a book between two books (two
+ * book-book relations and one with the shelf board) against a book at the end of the row (one
+ * book-book relation and the shelf) has K = 3 of a self-kernel 5 (0.6) although every relation
+ * of either has its like in the other; BestMatch scores that 1, and still scores an unlike
+ * relation low whichever profile it is in. */
+enum class ProfileKernel { Sum, BestMatch };
+/** "sum", "match". */
+const char* toString(ProfileKernel kernel);
+/** Inverse of toString (case-insensitive); false for anything else. */
+bool parseProfileKernel(const std::string& text, ProfileKernel& kernel);
 /** "fixed", "variance". */
 const char* toString(PartWeighting weighting);
 /** Inverse of toString (case-insensitive); false for anything else. */
@@ -69,17 +96,23 @@ struct RetrievalParameters {
   float c = 0.5f; ///< weight of the distance-histogram distance
   /** w of eq. 4.5: 1 gates s_sr by equal Betti numbers, 0 ignores them. */
   int betti_switch = 0;
-  /** a, b, c as given (Fixed, the thesis's values, the default) or from the database
-   * (InverseVariance, FeatureRanges::parts, the thesis's procedure; see PartWeighting). */
-  PartWeighting weighting = PartWeighting::Fixed;
+  /** a, b, c from the database (InverseVariance, FeatureRanges::parts, the thesis's procedure;
+   * the default, best measured) or as given (Fixed: the thesis's resulting 0.1, 0.4, 0.5). */
+  PartWeighting weighting = PartWeighting::InverseVariance;
   float gamma = 0.5f; ///< depth discount of eq. 4.12
-  /** d_depth of eq. 4.12 (2 as in the thesis's fig. 4.5; with kernel_power 16 and
-   * InverseVariance, 1 measured best on the generated rooms, docs). */
-  std::size_t depth = 2;
-  /** p: the kernel of eq. 4.8 sums s_sr^p (the thesis's 1 by default; 16, with
-   * InverseVariance at depth 1, measured best on the generated rooms, chosen among 1, 4, 8, 16,
-   * 32 on seeds 23 and 7; see the file comment and docs/hierarchy_and_retrieval.md). */
-  double kernel_power = 1.0;
+  /** d_depth of eq. 4.12: 1 (s_local alone) measured best on the generated rooms with
+   * kernel_power 16 and InverseVariance (docs/hierarchy_and_retrieval.md); the thesis's
+   * example of fig. 4.5 is 2. */
+  std::size_t depth = 1;
+  /** p: the kernel of eq. 4.8 sums s_sr^p. 16 (the default; with InverseVariance at depth 1)
+   * measured best on the generated rooms, chosen among 1, 4, 8, 16, 32 on seeds 23 and 7; the
+   * thesis's is 1. See the file comment and docs/hierarchy_and_retrieval.md. */
+  double kernel_power = 16.0;
+  /** The PFH part of eq. 4.4 over the thesis's whole PFH feature, means and per-bin
+   * deviations (true), or over the 125 means only (false, the earlier rule). */
+  bool shape_deviation = true;
+  /** How the profiles of one depth are compared (the thesis's Sum by default). */
+  ProfileKernel kernel = ProfileKernel::Sum;
 };
 
 /** What the measures need to know of a database: the spread (max - min) of each DIS and BOX
@@ -90,9 +123,11 @@ struct FeatureRanges {
   /** a, b, c by inverse variance (PartWeighting::InverseVariance); the thesis's until computed. */
   std::array<double, 3> parts{{0.1, 0.4, 0.5}};
 };
-/** The variances are of the half-L1 distances of every pair of at most `variance_sample`
- * relations (evenly strided over the database, so the result is deterministic). */
+/** The variances are of the normalised L1 distances (as params compares the PFH part) of
+ * every pair of at most `variance_sample` relations (evenly strided over the database, so the
+ * result is deterministic). */
 FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
+                            const RetrievalParameters& params = {},
                             std::size_t variance_sample = 400);
 
 /** s_sr of eq. 4.5 (or a baseline's, by params.measure), in [0, 1]. */
