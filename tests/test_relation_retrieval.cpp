@@ -172,7 +172,9 @@ TEST(RelationKernel, InverseVarianceWeightsFromTheDatabase) {
   r2.shape[1] = 1.f;
   r1.distance = r2.distance = {0.5f, 0.5f, 0, 0, 0, 0, 0, 0, 0, 0};
   const std::vector<pcl::ibs::SceneContexts> db{profiles({r0, r1, r2}, {{0}, {1}, {2}})};
-  const auto ranges = pcl::ibs::featureRanges(db);
+  RetrievalParameters few;
+  few.variance_min_relations = 3; // the scheme itself, on three relations
+  const auto ranges = pcl::ibs::featureRanges(db, few);
   EXPECT_NEAR(ranges.parts[0], 1.0 / 6.0, 1e-9);
   EXPECT_NEAR(ranges.parts[1], 1.0 / 6.0, 1e-9);
   EXPECT_NEAR(ranges.parts[2], 2.0 / 3.0, 1e-9);
@@ -182,9 +184,15 @@ TEST(RelationKernel, InverseVarianceWeightsFromTheDatabase) {
   EXPECT_NEAR(pcl::ibs::relationSimilarity(r0, r1, p, ranges), 0.5, 1e-6);
   p.weighting = pcl::ibs::PartWeighting::Fixed;
   EXPECT_NEAR(pcl::ibs::relationSimilarity(r0, r1, p, ranges), 1.0 - 0.4 - 0.5 * 0.5, 1e-6);
+  // Under the default minimum (30 relations) three relations are too few to weigh by: the
+  // thesis's a, b, c.
+  const auto too_few = pcl::ibs::featureRanges(db).parts;
+  EXPECT_DOUBLE_EQ(too_few[0], 0.1);
+  EXPECT_DOUBLE_EQ(too_few[1], 0.4);
+  EXPECT_DOUBLE_EQ(too_few[2], 0.5);
   // A part that never varies has no inverse variance: the thesis's a, b, c.
   const std::vector<pcl::ibs::SceneContexts> same{profiles({r0, r0, r0}, {{0}, {1}, {2}})};
-  const auto fixed = pcl::ibs::featureRanges(same).parts;
+  const auto fixed = pcl::ibs::featureRanges(same, few).parts;
   EXPECT_DOUBLE_EQ(fixed[0], 0.1);
   EXPECT_DOUBLE_EQ(fixed[2], 0.5);
   pcl::ibs::PartWeighting w;

@@ -221,7 +221,8 @@ FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
   for (std::size_t k = 0; k < all.size(); k += stride)
     sample.push_back(all[k]);
   FeatureRanges ranges;
-  ranges.parts = inverseVarianceWeights(sample, params.shape_deviation);
+  if (all.size() >= params.variance_min_relations)
+    ranges.parts = inverseVarianceWeights(sample, params.shape_deviation);
   for (std::size_t k = 0; k < dis_lo.size(); ++k)
     ranges.dis.push_back(dis_hi[k] - dis_lo[k]);
   for (std::size_t k = 0; k < box_lo.size(); ++k)

@@ -113,6 +113,12 @@ struct RetrievalParameters {
   bool shape_deviation = true;
   /** How the profiles of one depth are compared (the thesis's Sum by default). */
   ProfileKernel kernel = ProfileKernel::Sum;
+  /** InverseVariance needs a database: with fewer described relations than this the thesis's
+   * a, b, c are used. Over a handful of relations one part can vary hundreds of times less than
+   * the others and take all the weight (three scenes of boxes stacked on a table, 10
+   * relations: the distance histogram 0.997, so s_sr is near 1 for every pair and a table
+   * matches a box resting on a box). Not tuned: every generated-room index has over 280. */
+  std::size_t variance_min_relations = 30;
 };
 
 /** What the measures need to know of a database: the spread (max - min) of each DIS and BOX
@@ -125,7 +131,8 @@ struct FeatureRanges {
 };
 /** The variances are of the normalised L1 distances (as params compares the PFH part) of
  * every pair of at most `variance_sample` relations (evenly strided over the database, so the
- * result is deterministic). */
+ * result is deterministic); the thesis's a, b, c when the database holds fewer than
+ * params.variance_min_relations relations. */
 FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
                             const RetrievalParameters& params = {},
                             std::size_t variance_sample = 400);
