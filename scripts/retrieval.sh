@@ -17,7 +17,11 @@ TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 SEED="${SEED:-83}"
 COUNT="${COUNT:-6}"
 RUN="$OUT/retrieval_seed$SEED"
-SHOW() { xvfb-run -a -s "-screen 0 1600x1200x24" "$@"; }
+# xvfb-run -a takes the first free display from 99 up; two runs that start together (other
+# scripts on the same host) can pick the same one and one picture then dies with "bad X server
+# connection". Start the search at a display of this run's own.
+XVFB_FROM=$((200 + $$ % 700))
+SHOW() { xvfb-run -a -n "$XVFB_FROM" -s "-screen 0 1600x1200x24" "$@"; }
 mkdir -p "$RUN"
 
 [ -f "$RUN/scenes/roles.json" ] ||
@@ -33,7 +37,7 @@ first_object=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['
   "$RUN/scenes/scene_0000.json")
 timed "query" "$TOOL" query "$RUN/index.sqlite" --scene scene_0000 --object "$first_object" \
   --top 10 --output "$RUN/query.json" --overwrite
-timed "report" xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" retrieval report "$RUN/index.sqlite" \
+timed "report" SHOW "$TOOL" retrieval report "$RUN/index.sqlite" \
   --roles "$RUN/scenes/roles.json" --output "$RUN/report" --overwrite --strips
 cat "$RUN/report/report.md"
 # The same index under the thesis's kernel and weights (p = 1; a, b, c = 0.1, 0.4, 0.5), beside
