@@ -2,7 +2,10 @@
 // held 2 cm above a table's top (or sunk 1 cm into it) the support's surface is the top, beside
 // the table there is none (support_contact.h); a box run 1 cm into another's side is slid clear
 // by about that much without leaving its height (combination_adjustment.h), the clearance
-// checked on the boxes' coordinates, not by the penetration test the code uses.
+// checked on the boxes' coordinates, not by the penetration test the code uses. A box on a table
+// rests stably over its middle, not with its centre beyond the edge nor 3 cm above it; a box
+// beside the table is slid onto its top, just past its edge. A ring hung where a rack's peg was
+// turned a quarter and lowered 4 cm is moved onto the new peg, the peg through its hole.
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
@@ -97,4 +100,115 @@ TEST(CombinationAdjustment, BoxRunIntoAnothersSideIsSlidClearAtItsHeight) {
   const pcl::ibs::Penetration deep = pcl::ibs::penetrationWithOthers(placed, 1, contact, params);
   EXPECT_FALSE(pcl::ibs::clearPenetration(placed, 1, deep.depth, kUp, contact, tolerance, params));
   EXPECT_NEAR(placedBox(placed[1]).min().x(), -0.2f, 1e-6f);
+}
+
+namespace {
+
+/** The samples of `c`'s solid mapped by `placement`. */
+pcl::PointCloud<pcl::PointXYZ> placedSamples(pcl::ibs::CandidateObject& c,
+                                             const pcl::ibs::SynthesisParameters& params,
+                                             const Eigen::Matrix4f& placement) {
+  pcl::PointCloud<pcl::PointXYZ> out;
+  for (const auto& s : c.solid(params).samples) {
+    pcl::PointXYZ p;
+    p.getVector3fMap() = (placement * s.getVector3fMap().homogeneous()).head<3>();
+    out.push_back(p);
+  }
+  return out;
+}
+
+const auto kTable = [] {
+  return candidate(pcl::ibs::primitives::makeBox({-0.5f, -0.5f, 0.71f}, {0.5f, 0.5f, 0.75f}));
+};
+
+} // namespace
+
+TEST(SupportContact, ABoxRestsStablyOverATablesTopNotBeyondItsEdgeNorAboveIt) {
+  // A 20 x 20 x 30 cm box (own frame: its bottom at z = 0) on a 1 x 1 m top at z = 0.75.
+  const auto table = kTable();
+  const auto box =
+      candidate(pcl::ibs::primitives::makeBox({-0.1f, -0.1f, 0.f}, {0.1f, 0.1f, 0.3f}));
+  pcl::ibs::SynthesisParameters params;
+  const auto& top = table->denseSolid(params).samples;
+  const auto& samples = box->solid(params).samples;
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  const auto stable = [&](const Eigen::Vector3f& at) {
+    return pcl::ibs::restsStably(samples, shift(at), top, identity, kUp, params.footprint_cell,
+                                 params.rest_tolerance);
+  };
+  EXPECT_TRUE(stable({0.2f, 0.1f, 0.75f})) << "over the top's middle";
+  EXPECT_TRUE(stable({0.45f, 0.f, 0.75f})) << "its centre 5 cm inside the edge";
+  EXPECT_FALSE(stable({0.55f, 0.f, 0.75f})) << "its centre 5 cm beyond the edge";
+  EXPECT_FALSE(stable({0.2f, 0.1f, 0.78f})) << "3 cm above the top";
+}
+
+TEST(CombinationAdjustment, ABoxBesideATableIsSlidOntoItsTopJustPastTheEdge) {
+  const auto table = kTable();
+  const auto box =
+      candidate(pcl::ibs::primitives::makeBox({-0.1f, -0.1f, 0.f}, {0.1f, 0.1f, 0.3f}));
+  const pcl::ibs::ExampleObject object = exampleObject();
+  pcl::ibs::SynthesisParameters params;
+  // Its bottom 0.55-0.75 m along x, beside the top (which ends at 0.5), 5 cm above it.
+  const Eigen::Matrix4f beside = shift({0.65f, 0.f, 0.8f});
+  std::vector<PlacedCandidate> placed = {{&object, table.get(), Eigen::Matrix4f::Identity()},
+                                         {&object, box.get(), beside}};
+  float lift = 0.f, slide = 0.f;
+  ASSERT_TRUE(pcl::ibs::restOnSupport(placed, 1, 0, kUp, params, lift, slide));
+  const Eigen::AlignedBox3f moved = placedBox(placed[1]);
+  EXPECT_NEAR(moved.min().z(), 0.75f, 2e-3f) << "on the top";
+  EXPECT_NEAR(lift, -0.05f, 2e-3f);
+  const Eigen::Vector3f centre = moved.center();
+  EXPECT_LT(centre.x(), 0.5f) << "its centre over the top";
+  EXPECT_LT(std::abs(centre.y()), 0.5f);
+  // The shortest slide that does it: its centre just inside the edge (0.15 m), not the middle.
+  EXPECT_GT(slide, 0.15f);
+  EXPECT_LT(slide, 0.2f);
+  // Without the slide it is refused where it is and not moved.
+  params.max_support_slide = 0.f;
+  placed[1].placement = beside;
+  EXPECT_FALSE(pcl::ibs::restOnSupport(placed, 1, 0, kUp, params, lift, slide));
+  EXPECT_TRUE(placed[1].placement.isApprox(beside));
+}
+
+TEST(CombinationAdjustment, ARingIsHungOnTheNewRacksPegThroughItsHole) {
+  // A rack: a post 40 cm high and one peg 12 cm long along +x at a height `peg` (r 8 mm).
+  const auto rack = [](float peg) {
+    return candidate(pcl::ibs::primitives::merge(
+        {pcl::ibs::primitives::makeCylinder({0.f, 0.f, 0.f}, kUp, 0.012f, 0.4f, 24),
+         pcl::ibs::primitives::makeCylinder({0.f, 0.f, peg}, Eigen::Vector3f::UnitX(), 0.008f,
+                                            0.12f, 16)}));
+  };
+  // A ring (its hole 5 cm across) about the example's peg: the rack turned a quarter (peg
+  // along +y, at 30 cm), the ring's axis along the peg, 8 cm out.
+  const auto ring = candidate(pcl::ibs::primitives::makeTorus(
+      {0.f, 0.08f, 0.3f}, Eigen::Vector3f::UnitY(), 0.03f, 0.005f, 48, 12));
+  const auto example_rack = rack(0.3f);
+  pcl::ibs::SynthesisParameters params;
+  params.hang_starts = 12; // --hang-held-region
+  const Eigen::Matrix4f quarter =
+      Eigen::Affine3f(Eigen::AngleAxisf(static_cast<float>(M_PI / 2), kUp)).matrix();
+  const auto held = pcl::ibs::heldRegion(placedSamples(*ring, params, Eigen::Matrix4f::Identity()),
+                                         placedSamples(*example_rack, params, quarter), 0.03f);
+  ASSERT_GT(held->size(), 10u);
+  for (const auto& p : *held) // the peg's, not the post's
+    ASSERT_GT(p.y, 0.03f);
+  // The new rack: its peg along +x, 4 cm lower; the ring left where the example's peg was.
+  const auto new_rack = rack(0.26f);
+  const pcl::ibs::ExampleObject object = exampleObject();
+  pcl::ibs::ExampleObject example_ring = exampleObject();
+  example_ring.samples = placedSamples(*ring, params, Eigen::Matrix4f::Identity());
+  std::vector<PlacedCandidate> placed = {{&object, new_rack.get(), Eigen::Matrix4f::Identity()},
+                                         {&example_ring, ring.get(), Eigen::Matrix4f::Identity()}};
+  float error = 0.f;
+  ASSERT_TRUE(pcl::ibs::hangOnHeldRegion(placed, 1, 0, held, kUp, 0.002f, 0.005f, params, error));
+  EXPECT_LT(error, 0.005f);
+  const Eigen::Vector3f centre =
+      (placed[1].placement * Eigen::Vector4f(0.f, 0.08f, 0.3f, 1.f)).head<3>();
+  const Eigen::Vector3f axis = placed[1].placement.topLeftCorner<3, 3>() * Eigen::Vector3f::UnitY();
+  // The ring's hole round the new peg: its centre within 1.5 cm of the peg's axis, along it.
+  EXPECT_LT(std::hypot(centre.y(), centre.z() - 0.26f), 0.015f)
+      << centre.x() << " " << centre.y() << " " << centre.z();
+  EXPECT_GT(centre.x(), 0.02f);
+  EXPECT_LT(centre.x(), 0.12f);
+  EXPECT_GT(std::abs(axis.x()), 0.95f) << "its axis along the peg";
 }

@@ -97,12 +97,19 @@ const char* kUsage =
     "                         fitted freely and stood carrying its IBS, the hung object\n"
     "                         carried with it and hung on it (default: both fitted to the\n"
     "                         example's IBS where it is; not yet better, docs/synthesis.md)\n"
+    "  --hang-held-region     a hung object (a bag on a peg) moved so that where the\n"
+    "                         example's holder held it lies on the new holder, free of it\n"
+    "                         (default: where its fit put it; not yet better,\n"
+    "                         docs/synthesis.md)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
     "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
     "                         support, no overlap slid clear (with --free-height: the thesis)\n"
     "  --max-clearing-shift F  an overlap is slid clear by at most F x the moved object's\n"
     "                         diagonal (default {clearing})\n"
+    "  --max-support-slide F  an object resting on another that does not rest stably where\n"
+    "                         it was fitted is slid onto it by at most F x its support's\n"
+    "                         diagonal (default {support_slide}; 0: rested where fitted)\n"
     "  --seed S               seed of every random choice (default {seed})\n"
     "  --threads T            0 = all cores (default)\n"
     "  --render               pictures (needs a display: run under xvfb-run)\n"
@@ -287,6 +294,11 @@ int synthesize(const Options& opt) {
   params.clear_penetrations = !opt.has("independent");
   params.support_ignores_resting = !opt.has("support-fits-resting");
   params.carry_hung_objects = opt.has("carry-hanging") && !opt.has("independent");
+  if (opt.has("hang-held-region")) {
+    if (params.carry_hung_objects || opt.has("independent"))
+      throw UsageError("--hang-held-region goes with neither --carry-hanging nor --independent");
+    params.hang_starts = 12;
+  }
   params.final_penetration_samples =
       opt.getCount("final-samples", params.final_penetration_samples, 10000000);
   const std::string size = opt.get("size", "diagonal");
@@ -300,6 +312,10 @@ int synthesize(const Options& opt) {
       static_cast<float>(opt.getNumber("max-clearing-shift", params.max_clearing_shift));
   if (!(params.max_clearing_shift >= 0.f && params.max_clearing_shift <= 1.f))
     throw UsageError("--max-clearing-shift must be in [0, 1]");
+  params.max_support_slide =
+      static_cast<float>(opt.getNumber("max-support-slide", params.max_support_slide));
+  if (!(params.max_support_slide >= 0.f && params.max_support_slide <= 1.f))
+    throw UsageError("--max-support-slide must be in [0, 1]");
   params.max_real_size_change =
       static_cast<float>(opt.getNumber("real-size-change", params.max_real_size_change));
   if (!(params.max_real_size_change >= 1.f && params.max_real_size_change <= 10.f))
@@ -566,6 +582,7 @@ int runSynthesize(int argc, char** argv) {
                             {"open_space", std::to_string(d.open_space_samples)},
                             {"seed", std::to_string(d.seed)},
                             {"clearing", shortNumber(d.max_clearing_shift)},
+                            {"support_slide", shortNumber(d.max_support_slide)},
                             {"final_samples", std::to_string(d.final_penetration_samples)},
                             {"scale_change", shortNumber(d.max_scale_change)},
                             {"real_change", shortNumber(d.max_real_size_change)},
@@ -590,13 +607,14 @@ int runSynthesize(int argc, char** argv) {
                      "free-space-tolerance",
                      "completion",
                      "max-clearing-shift",
+                     "max-support-slide",
                      "mesh-unit",
                      "size",
                      "real-size-change",
                      "max-penetration",
                      "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
-                     "independent", "support-fits-resting", "carry-hanging"},
+                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region"},
                     synthesize);
 }
 

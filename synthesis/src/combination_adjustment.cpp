@@ -1,7 +1,10 @@
 #include <pcl/conversions.h>
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
+#include <pcl/ibs/synthesis/support_contact.h>
+#include <pcl/kdtree/kdtree_flann.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -12,6 +15,10 @@
 namespace pcl {
 namespace ibs {
 namespace {
+
+/** DF-ICP iterations of each hanging start: the held region is small, a start a peg's
+ * width from its place converges in a few. */
+constexpr int kHangIterations = 30;
 
 Eigen::Matrix4f shiftedBy(const Eigen::Matrix4f& placement, const Eigen::Vector3f& shift) {
   Eigen::Matrix4f out = placement;
@@ -98,6 +105,244 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
   }
   placed[mover].placement = start;
   return false;
+}
+
+bool restOnSupport(std::vector<PlacedCandidate>& placed, std::size_t object, std::size_t support,
+                   const Eigen::Vector3f& up, const SynthesisParameters& params, float& lift,
+                   float& slide) {
+  const Eigen::Vector3f u = up.normalized();
+  const auto& samples = placed[object].candidate->solid(params).samples;
+  const auto& under_samples = placed[support].candidate->solid(params).samples;
+  const Eigen::Matrix4f start = placed[object].placement;
+  const Eigen::Matrix4f& held = placed[support].placement;
+  // Shifted by `shift` across up and lowered or lifted onto the support's surface under it;
+  // `stable`: it rests stably there.
+  const auto restedAt = [&](const Eigen::Vector3f& shift, bool& stable) {
+    Eigen::Matrix4f p = shiftedBy(start, shift);
+    stable = false;
+    const float under =
+        supportHeightUnder(samples, p, under_samples, held, u, params.footprint_cell);
+    if (!std::isfinite(under))
+      return p;
+    p.topRightCorner<3, 1>() += (under - lowestSample(samples, p, u)) * u;
+    // The dense samples: a desk's 3,000 are 2-3 cm apart, as wide as a lamp's base.
+    stable = params.max_support_slide <= 0.f ||
+             restsStably(samples, p, placed[support].candidate->denseSolid(params).samples, held, u,
+                         params.footprint_cell, params.rest_tolerance);
+    return p;
+  };
+  const auto finish = [&](const Eigen::Matrix4f& p) {
+    const Eigen::Vector3f d = p.topRightCorner<3, 1>() - start.topRightCorner<3, 1>();
+    lift = u.dot(d);
+    slide = (d - lift * u).norm();
+    placed[object].placement = p;
+    return true;
+  };
+  bool stable = false;
+  const Eigen::Matrix4f here = restedAt(Eigen::Vector3f::Zero(), stable);
+  if (stable)
+    return finish(here);
+  const float limit =
+      params.max_support_slide * placed[support].candidate->diagonal() * similarityScale(held);
+  if (!(limit > 0.f))
+    return false;
+  constexpr int kDirections = 16, kSteps = 32;
+  const Eigen::Vector3f e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  for (int step = 1; step <= kSteps; ++step) {
+    const float length = limit * static_cast<float>(step) / kSteps;
+    double best_error = std::numeric_limits<double>::infinity();
+    Eigen::Matrix4f best = start;
+    for (int k = 0; k < kDirections; ++k) {
+      const double angle = 2.0 * M_PI * k / kDirections;
+      const Eigen::Vector3f direction =
+          static_cast<float>(std::cos(angle)) * e1 + static_cast<float>(std::sin(angle)) * e2;
+      placed[object].placement = restedAt(length * direction, stable);
+      if (!stable)
+        continue;
+      const double error = distanceErrorAt(placed[object], params);
+      if (error < best_error) {
+        best_error = error;
+        best = placed[object].placement;
+      }
+    }
+    placed[object].placement = start;
+    if (std::isfinite(best_error))
+      return finish(best);
+  }
+  return false;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr heldRegion(const pcl::PointCloud<pcl::PointXYZ>& hung,
+                                               const pcl::PointCloud<pcl::PointXYZ>& holder,
+                                               float reach) {
+  auto held = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  if (hung.empty() || !(reach > 0.f))
+    return held;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(hung.makeShared());
+  pcl::Indices index;
+  std::vector<float> squared;
+  for (const auto& p : holder)
+    if (tree.radiusSearch(p, reach, index, squared, 1) > 0)
+      held->push_back(p);
+  return held;
+}
+
+namespace {
+
+/** A box round placed samples, upright: its axes (columns) the samples' horizontal principal
+ * axes, then up; its centre and half extents along them. */
+struct UprightBox {
+  Eigen::Vector3f centre, half;
+  Eigen::Matrix3f axes;
+};
+
+UprightBox uprightBox(const pcl::PointCloud<pcl::PointXYZ>& samples,
+                      const Eigen::Matrix4f& placement, const Eigen::Vector3f& u) {
+  const Eigen::Vector3f e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  std::vector<Eigen::Vector3f> points;
+  Eigen::Vector2f mean = Eigen::Vector2f::Zero();
+  for (const auto& s : samples) {
+    points.push_back((placement * s.getVector3fMap().homogeneous()).head<3>());
+    mean += Eigen::Vector2f(e1.dot(points.back()), e2.dot(points.back()));
+  }
+  mean /= static_cast<float>(std::max<std::size_t>(1, points.size()));
+  Eigen::Matrix2f cov = Eigen::Matrix2f::Zero();
+  for (const auto& p : points) {
+    const Eigen::Vector2f d = Eigen::Vector2f(e1.dot(p), e2.dot(p)) - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::Vector2f major =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f>(cov).eigenvectors().col(1);
+  UprightBox box;
+  box.axes.col(0) = major.x() * e1 + major.y() * e2;
+  box.axes.col(1) = u.cross(box.axes.col(0));
+  box.axes.col(2) = u;
+  Eigen::AlignedBox3f local;
+  for (const auto& p : points)
+    local.extend(box.axes.transpose() * p);
+  box.centre = box.axes * local.center();
+  box.half = (0.5f * local.sizes()).cwiseMax(1e-6f);
+  return box;
+}
+
+} // namespace
+
+bool hangOnHeldRegion(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                      const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& held,
+                      const Eigen::Vector3f& up, float contact, float depth_tolerance,
+                      const SynthesisParameters& params, float& error) {
+  if (!held || held->size() < 3 || params.hang_starts <= 0 || placed[hung].object->samples.empty())
+    return false;
+  const Eigen::Vector3f u = up.normalized();
+  const PlacedCandidate& rack = placed[holder];
+  const auto& samples = placed[hung].candidate->solid(params).samples;
+  // Hung upright (it hangs from its handle), turned about its centre.
+  Eigen::Matrix4f start = placed[hung].placement;
+  {
+    const Eigen::Vector3f placed_up =
+        (start.topLeftCorner<3, 3>() / similarityScale(start) * placed[hung].candidate->up())
+            .normalized();
+    const Eigen::Vector3f c = uprightBox(samples, start, u).centre;
+    const Eigen::Affine3f straighten = Eigen::Translation3f(c) *
+                                       Eigen::Quaternionf::FromTwoVectors(placed_up, u) *
+                                       Eigen::Translation3f(-c);
+    start = straighten.matrix() * start;
+  }
+  // Where it is held, carried from the example's object to this one by their upright boxes
+  // (the same place on the box, along its longer and its shorter side, at the same share of
+  // its height): its fit to the IBS places it only roughly (generated bags, seed 16: 0.33 of
+  // d_original off, tilted 15 degrees, the example's peg through the new bag's body). Both
+  // ways along the longer side (its front and back look alike).
+  const UprightBox from = uprightBox(placed[hung].object->samples, Eigen::Matrix4f::Identity(), u);
+  const UprightBox to = uprightBox(samples, start, u);
+  // At most kHeldPoints of it, evenly through it: each start's DF-ICP queries the exact
+  // distance of every point per iteration (a few hundred starts a combination).
+  constexpr std::size_t kHeldPoints = 64;
+  const std::size_t stride = (held->size() + kHeldPoints - 1) / kHeldPoints;
+  std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> variants;
+  for (const float side : {1.f, -1.f}) {
+    Eigen::Matrix3f axes = to.axes;
+    axes.col(0) *= side;
+    axes.col(1) *= side;
+    variants.push_back(std::make_shared<pcl::PointCloud<pcl::PointXYZ>>());
+    for (std::size_t i = 0; i < held->size(); i += stride) {
+      const Eigen::Vector3f local =
+          (from.axes.transpose() * ((*held)[i].getVector3fMap() - from.centre))
+              .cwiseQuotient(from.half)
+              .cwiseProduct(to.half);
+      pcl::PointXYZ p;
+      p.getVector3fMap() = to.centre + axes * local;
+      variants.back()->push_back(p);
+    }
+  }
+  // The held region fitted onto the holder's surface: every original distance 0, turning about
+  // the holder's up only (the hung object stays upright), no scale.
+  auto& icp = rack.candidate->icp();
+  const int iterations = icp.getMaximumIterations();
+  icp.setMaximumIterations(kHangIterations);
+  icp.setEstimateScale(false);
+  icp.setRotationAxis(rack.candidate->up());
+  icp.setKeepHeight(false);
+  // Starts: turned about the holder's vertical centre line, at heights within hang_search of
+  // its height (a new holder's pegs are higher or lower than the example's).
+  const auto& rack_samples = rack.candidate->solid(params).samples;
+  const UprightBox rack_box = uprightBox(rack_samples, rack.placement, u);
+  const float range = params.hang_search * 2.f * rack_box.half.z();
+  const float rack_scale = similarityScale(rack.placement);
+  double best_error = std::numeric_limits<double>::infinity();
+  Eigen::Matrix4f best = Eigen::Matrix4f::Identity();
+  bool best_within = false;
+  float best_out = 0.f;
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  constexpr int kHeights = 2; // each way: 5 heights
+  for (const auto& points : variants) {
+    icp.setInputSource(points);
+    icp.setOriginalDistances(std::vector<float>(points->size(), 0.f));
+    for (int h = -kHeights; h <= kHeights; ++h)
+      for (int k = 0; k < params.hang_starts; ++k) {
+        const Eigen::Affine3f move =
+            Eigen::Translation3f(range * h / kHeights * u) * Eigen::Translation3f(rack_box.centre) *
+            Eigen::AngleAxisf(2.f * static_cast<float>(M_PI) * k / params.hang_starts, u) *
+            Eigen::Translation3f(-rack_box.centre);
+        icp.align(aligned, rack.placement.inverse() * move.matrix());
+        if (!icp.hasConverged())
+          continue;
+        const Eigen::Matrix4f motion = rack.placement * icp.getFinalTransformation();
+        const double e = icp.getDistanceFieldError() * rack_scale / points->size();
+        if (std::abs(similarityScale(motion) - 1.f) > 1e-3f ||
+            (!best_within && !(e < best_error)) || (best_within && e > depth_tolerance))
+          continue;
+        const Penetration p = mutualPenetration(placed[hung].candidate->solid(params),
+                                                motion * start, rack.candidate->solid(params),
+                                                rack.placement, contact, params.threads);
+        if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
+          continue;
+        // Of the fits within the depth tolerance, the one hanging farthest out from the holder's
+        // centre line (a peg holds it along its length; near the post, the post is in the
+        // handle's way); else the closest fit.
+        const Eigen::Vector3f c = uprightBox(samples, motion * start, u).centre - rack_box.centre;
+        const float out = (c - u.dot(c) * u).norm();
+        const bool within = e <= depth_tolerance;
+        if (within && best_within && out <= best_out)
+          continue;
+        if (!within && best_within)
+          continue;
+        best_within = within;
+        best_out = out;
+        best_error = e;
+        best = motion;
+      }
+  }
+  icp.setRotationAxis(Eigen::Vector3f::Zero());
+  icp.setMaximumIterations(iterations);
+  if (!std::isfinite(best_error))
+    return false;
+  placed[hung].ibs_motion =
+      best * start * placed[hung].placement.inverse() * placed[hung].ibs_motion;
+  placed[hung].placement = best * start;
+  error = static_cast<float>(best_error);
+  return true;
 }
 
 bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,

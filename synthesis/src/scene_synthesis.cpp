@@ -126,6 +126,14 @@ SynthesisResult SceneSynthesis::compute() {
     if (o.hangs_on >= 0 && params_.carry_hung_objects)
       supports[o.hangs_on] = 1; // what hangs on it would be left in the air
   }
+  // Where each hung object's holder held it in the example (SynthesisParameters::hang_starts).
+  std::vector<pcl::PointCloud<pcl::PointXYZ>::ConstPtr> held(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    const int j = example_.objects[i].hangs_on;
+    if (j >= 0 && !params_.carry_hung_objects && params_.hang_starts > 0)
+      held[i] = heldRegion(example_.objects[i].samples, example_.objects[j].samples,
+                           params_.hang_peg_reach * example_.diagonal);
+  }
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
@@ -143,29 +151,26 @@ SynthesisResult SceneSynthesis::compute() {
         scene.tilt_degrees = std::max(scene.tilt_degrees, f.tilt_degrees);
         placed[i] = {&example_.objects[i], accepted_candidate[i][choice[i]], f.placement, f.carry};
       }
-      // Each object that rests on another in the example put on its support's replacement
-      // (support_contact.h); nothing of the support under it rejects the combination.
+      // Each object that rests on another in the example put on its support's replacement,
+      // slid onto it when it does not rest stably where it was fitted (restOnSupport); nothing
+      // of the support holding it rejects the combination.
       std::string unsupported;
       for (const std::size_t i : rest_order) {
         const int j = example_.objects[i].rests_on;
         if (!params_.rest_on_support || j < 0 || !unsupported.empty())
           continue;
-        const auto& object = placed[i].candidate->solid(params_).samples;
-        const float under = supportHeightUnder(object, placed[i].placement,
-                                               placed[j].candidate->solid(params_).samples,
-                                               placed[j].placement, up, params_.footprint_cell);
-        if (!std::isfinite(under)) {
+        float lift = 0.f, slide = 0.f;
+        if (!restOnSupport(placed, i, static_cast<std::size_t>(j), up, params_, lift, slide)) {
           unsupported = "'" + name(i) + "' rests on '" + name(j) +
-                        "' in the example, but nothing of it is under it";
+                        "' in the example, but nothing of it holds it stably near where it was "
+                        "fitted";
           continue;
         }
-        const float lift = under - lowestSample(object, placed[i].placement, up);
-        if (lift != 0.f) {
-          placed[i].placement.topRightCorner<3, 1>() += lift * up;
+        if (lift != 0.f || slide != 0.f) {
           moved[i] = 1;
-          char text[160];
-          std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up", name(i).c_str(),
-                        name(j).c_str(), lift);
+          char text[200];
+          std::snprintf(text, sizeof text, "%s rested on %s: moved %.4g along up, %.4g across it",
+                        name(i).c_str(), name(j).c_str(), lift, slide);
           scene.adjustments.push_back(text);
         }
       }
@@ -195,6 +200,29 @@ SynthesisResult SceneSynthesis::compute() {
                         name(j).c_str(), shift);
           scene.adjustments.push_back(text);
         }
+      }
+      // Each hung object hung by where the example's holder held it (hangOnHeldRegion).
+      for (std::size_t i = 0; i < k && unsupported.empty(); ++i) {
+        const int j = example_.objects[i].hangs_on;
+        if (!held[i])
+          continue;
+        float gap = 0.f;
+        if (!hangOnHeldRegion(placed, i, static_cast<std::size_t>(j), held[i], up, contact,
+                              tolerance, params_, gap)) {
+          unsupported = "'" + name(i) + "' hangs on '" + name(j) +
+                        "' in the example, but nothing of the new one holds it there free of it";
+          continue;
+        }
+        moved[i] = 1;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "%s hung on %s by where it was held: moved %.4g (held region %.3g from it)",
+                      name(i).c_str(), name(j).c_str(),
+                      (placed[i].placement.topRightCorner<3, 1>() -
+                       result.fits[scene.fits[i]].placement.topRightCorner<3, 1>())
+                          .norm(),
+                      gap);
+        scene.adjustments.push_back(text);
       }
       // The worst pair: its depth and share, and which pair.
       struct Worst {

@@ -63,6 +63,41 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
                       const SynthesisParameters& params);
 
 /**
+ * Resting (SynthesisParameters::rest_on_support, max_support_slide): `placed[object]` put on
+ * `placed[support]`, its lowest point on the support's surface under it (supportHeightUnder),
+ * where its fit put it if it rests stably there (restsStably, on the support's dense samples),
+ * else slid across `up` by the shortest tried shift after which it does (see
+ * max_support_slide).
+ * \return true with `placed[object]` moved (`lift` along up, `slide` across it), false when
+ * nothing of the support holds it within the slide (placement kept)
+ */
+bool restOnSupport(std::vector<PlacedCandidate>& placed, std::size_t object, std::size_t support,
+                   const Eigen::Vector3f& up, const SynthesisParameters& params, float& lift,
+                   float& slide);
+
+/** The surface samples of `holder` within `reach` of a sample of `hung` (scene coordinates,
+ * the example's): where the holder held it (the peg in a bag's handle). */
+pcl::PointCloud<pcl::PointXYZ>::Ptr heldRegion(const pcl::PointCloud<pcl::PointXYZ>& hung,
+                                               const pcl::PointCloud<pcl::PointXYZ>& holder,
+                                               float reach);
+
+/**
+ * Hanging by the held region (SynthesisParameters::hang_starts): `placed[hung]` stood upright
+ * and moved by the rigid motion about `up` that puts `held` (the example holder's held region,
+ * scene coordinates, carried from the example object's upright box, `placed[hung].object->
+ * samples`, to the same place on the hung object's, either way round) on `placed[holder]`'s
+ * surface, free of the holder
+ * (no sample deeper than `depth_tolerance`, at most params.penetration_fraction inside), the
+ * best such fit from the tried starts (see hang_starts).
+ * \return true with `placed[hung]` moved, its ibs_motion with it, and `error` the mean
+ * distance of the moved held region to the holder; false when no start ends free of it
+ */
+bool hangOnHeldRegion(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                      const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& held,
+                      const Eigen::Vector3f& up, float contact, float depth_tolerance,
+                      const SynthesisParameters& params, float& error);
+
+/**
  * Hanging. A hung object (ExampleObject::hangs_on) is held by its holder from below: moved
  * along `up` to the nearest height, within params.hang_search of its height either way, at
  * which it is free of the holder (no sample deeper than `contact` in the other) while a little

@@ -43,6 +43,20 @@ std::size_t samplesOverFootprint(const pcl::PointCloud<pcl::PointXYZ>& object,
                                  const Eigen::Matrix4f& holder_placement, const Eigen::Vector3f& up,
                                  float cell, float above);
 
+/** Whether `object` (mapped by object_placement: already at its resting height) rests stably on
+ * `support` (mapped by support_placement): its bottom (its samples within `band` of its lowest
+ * point) is over at least `min_touching` samples of the support's level layer at that height
+ * (the support's samples within `band` of it, in the bottom's plan-view cells, `cell` wide),
+ * and its centre of mass (the mean of its area-uniform samples) projects inside the plan-view
+ * convex hull of that layer (pcl::ConvexHull). A lamp beside a desk's top, its base over
+ * nothing but its arm over the top's edge, is at the top's height yet rests on nothing: the
+ * footprint alone (supportHeightUnder) cannot tell. */
+bool restsStably(const pcl::PointCloud<pcl::PointXYZ>& object,
+                 const Eigen::Matrix4f& object_placement,
+                 const pcl::PointCloud<pcl::PointXYZ>& support,
+                 const Eigen::Matrix4f& support_placement, const Eigen::Vector3f& up, float cell,
+                 float band, std::size_t min_touching = 3);
+
 /** Lowest height along `up` of the samples mapped by `placement`. */
 float lowestSample(const pcl::PointCloud<pcl::PointXYZ>& samples, const Eigen::Matrix4f& placement,
                    const Eigen::Vector3f& up);

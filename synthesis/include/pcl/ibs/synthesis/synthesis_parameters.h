@@ -101,6 +101,17 @@ struct SynthesisParameters {
    * example's contact height and sinks into a taller new bottom box or floats over a flatter
    * one); a combination with nothing of the support under it is rejected. */
   bool rest_on_support = true;
+  /** ... and where its fit put it, it must rest stably (support_contact.h restsStably: its
+   * bottom over the support's level layer at its height, its centre of mass over that layer's
+   * convex hull); if it does not, it is slid across up by the shortest tried shift (16
+   * directions, in steps of 1/32 of this) of at most this fraction of its support's diagonal
+   * after which it does, the one keeping the example's distances best of that length; none:
+   * the combination is rejected. The lamp is fitted to its own side of its IBS with the desk,
+   * where the example's desk had its top, and the new desk, placed by the chair, has its top
+   * elsewhere: generated desks, chairs and lamps, seed 16, 4 of 4 lamps beside the desk's top
+   * (nothing of it under them) and the others at its height beside it (docs/synthesis.md). 0:
+   * rested where the fit put it whether stable or not (before). */
+  float max_support_slide = 0.5f;
   /** A support's side of its IBS with an object resting on it (the desk's under the lamp) is
    * left out of the support's fit when the support shares another IBS (the desk's with the
    * chair): the resting object's replacement is put on the support's (rest_on_support)
@@ -124,7 +135,24 @@ struct SynthesisParameters {
    * seed 2: none; the holder's free fit still puts most new racks' posts where the example's
    * peg was, see holder_starts; docs/synthesis.md). */
   bool carry_hung_objects = false;
-  float hang_search = 0.3f; ///< see carry_hung_objects: a fraction of the hung object's height
+  float hang_search =
+      0.3f; ///< carry_hung_objects: of the hung object's height; hang_starts: of the holder's
+  /** A hung object (ExampleObject::hangs_on, without carry_hung_objects) is hung by where its
+   * holder held it: the example holder's surface samples within hang_peg_reach (a fraction of
+   * the example's diagonal) of the hung object's (the peg in the bag's handle, its contact
+   * region) are carried with the hung object's fit, and the hung object moved, turning about up
+   * and sliding in any direction, so that those points lie on the new holder's surface
+   * (DF-ICP, every original distance 0, from hang_starts azimuths about the holder's vertical
+   * centre line at 7 heights within hang_search of the holder's height either way) and it is free
+   * of the holder: of those, the best fit (combination_adjustment.h hangOnHeldRegion). The
+   * holder's own fit to the IBS about the example's peg puts a new rack's post where the peg was,
+   * through the bag (generated racks, seeds 16-17: every combination 1.8-3.5 cm deep); the peg the
+   * bag's handle needs is elsewhere on it. 0 (the default): the hung object stays where its fit
+   * put it (as before). Off by default: not yet better (generated racks and bags, seed 16: 10
+   * results where there were none, none valid by the oracle: the handle is not round the peg
+   * as it sees it; docs/synthesis.md). `pcl_ibs synthesize --hang-held-region` sets 12. */
+  int hang_starts = 0;
+  float hang_peg_reach = 0.03f; ///< see hang_starts
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
    * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the
