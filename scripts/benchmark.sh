@@ -17,6 +17,9 @@ COUNT="${BENCH_COUNT:-70}"
 HARD="${BENCH_HARD_GROUPS:-12}"
 SPLITS="${BENCH_SPLITS:-3}"
 ROUNDS="${BENCH_MAX_ROUNDS:-2}"
+# Samples of the opt-in layout part (features/ibs_layout.h) and its rows PDIL, PDDBL, PDDBBOX,
+# PDDBLBOX; 0 gives the thesis's parts only (the table before issue 23 item 4).
+LAYOUT="${BENCH_LAYOUT_SAMPLES:-500}"
 mkdir -p "$OUT"
 
 sets=()
@@ -29,5 +32,5 @@ for seed in $SEEDS; do
 done
 commit="$(git -C "$PCL_IBS_ROOT" rev-parse HEAD 2>/dev/null || echo unknown)"
 timed benchmark "$TOOL" classify report "${sets[@]}" --splits "$SPLITS" --max-rounds "$ROUNDS" \
-  --commit "$commit" --output "$OUT/report" --overwrite
+  --commit "$commit" --layout-samples "$LAYOUT" --output "$OUT/report" --overwrite
 echo "results in $OUT/report (benchmark.md, benchmark.json)"

@@ -41,13 +41,17 @@ std::string readFile(const fs::path& path) {
 }
 
 nlohmann::json toJson(const RelationDescriptor& d) {
-  return {{"shape", d.shape},
-          {"direction", d.direction},
-          {"distance", d.distance},
-          {"betti", d.betti},
-          {"dis", d.dis},
-          {"box", d.box},
-          {"dis_signed", d.dis_signed}};
+  nlohmann::json j = {{"shape", d.shape},
+                      {"direction", d.direction},
+                      {"distance", d.distance},
+                      {"betti", d.betti},
+                      {"dis", d.dis},
+                      {"box", d.box},
+                      {"dis_signed", d.dis_signed}};
+  // Only when asked for (RelationParameters::layout_samples), so other caches stay as they were.
+  if (!d.layout.empty())
+    j["layout"] = d.layout;
+  return j;
 }
 
 bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
@@ -61,6 +65,7 @@ bool fromJson(const nlohmann::json& j, RelationDescriptor& d) {
     // (cheap) box numbers are computed again.
     d.box = j.value("box", std::vector<float>());
     d.dis_signed = j.value("dis_signed", std::vector<float>());
+    d.layout = j.value("layout", std::vector<float>());
   } catch (const nlohmann::json::exception&) {
     return false;
   }

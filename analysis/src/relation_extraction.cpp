@@ -1,12 +1,14 @@
 #include <pcl/ibs/analysis/relation_extraction.h>
 
 #include <pcl/ibs/features/ibs_histograms.h>
+#include <pcl/ibs/features/ibs_layout.h>
 #include <pcl/ibs/filters/ibs_importance_sampling.h>
 #include <pcl/ibs/scene_io.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -21,6 +23,37 @@ std::string number(double v) {
   s.precision(9);
   s << v;
   return s.str();
+}
+
+/** The layout part of IBS(reference, other) (RelationParameters::layout_samples), its distance
+ * range the distance histogram's. */
+std::vector<float> layoutPart(const std::shared_ptr<const IBSMesh>& ibs,
+                              const pcl::PointCloud<pcl::PointXYZL>::ConstPtr& samples,
+                              const pcl::PointCloud<pcl::PointXYZ>& reference_points,
+                              std::uint32_t reference, std::uint32_t other,
+                              const Eigen::Vector3f& up, const RelationParameters& params,
+                              float range, const std::string& pair) {
+  IBSImportanceSampling sampler;
+  sampler.setInputIBS(ibs);
+  sampler.setInputSamples(samples);
+  sampler.setReferenceObject(reference);
+  sampler.setOtherObject(other);
+  sampler.setTargetSamples(params.layout_samples);
+  sampler.setSeed(params.seed);
+  sampler.setExponent(1.f); // linear: the far parts count, those beyond D (the clip) do not
+  sampler.setMaxAngle(90.f);
+  pcl::PointCloud<IBSSample> cloud;
+  if (!sampler.filter(cloud))
+    throw std::runtime_error("layout sampling of IBS" + pair + " failed");
+  float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
+  for (const auto& p : reference_points) {
+    low = std::min(low, p.getVector3fMap().dot(up));
+    high = std::max(high, p.getVector3fMap().dot(up));
+  }
+  std::vector<float> layout;
+  if (!ibsLayoutHistogram(cloud, up, low, high, range, layout))
+    throw std::runtime_error("the layout part of IBS" + pair + " could not be computed");
+  return layout;
 }
 
 } // namespace
@@ -44,6 +77,8 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
   // Written only when set, so the keys (and caches) of descriptors made without it stay valid.
   if (p.relation.distance_from_reference)
     kv["distance_from_reference"] = "1";
+  if (p.relation.layout_samples > 0)
+    kv["layout_samples"] = number(p.relation.layout_samples);
   return kv;
 }
 
@@ -77,6 +112,7 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("max_added_ratio", p.ibs.max_added_ratio);
   read("reference_rounds", p.ibs.reference_rounds);
   read("distance_from_reference", p.relation.distance_from_reference);
+  read("layout_samples", p.relation.layout_samples);
   return p;
 }
 
@@ -130,6 +166,9 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   if (!estimation.compute(d))
     throw std::runtime_error("the descriptors of IBS" + pair +
                              " could not be computed: " + estimation.getFailureReason());
+  if (params.layout_samples > 0)
+    d.layout = layoutPart(ibs, samples, *reference_points, reference, other, up, params,
+                          estimation.distanceEstimator().getMaxDistance(), pair);
   if (importance_samples)
     *importance_samples = *cloud;
   return d;

@@ -82,6 +82,11 @@ const char* kUsage =
     "                        --split-seed on; default 1); several DATASETs pool their runs\n"
     "  --commit SHA          report on benchmark data sets: the commit, for the manifest\n"
     "  --samples N           samples per object (default {samples}; predict: the model's)\n"
+    "  --layout-samples N    train, report: add the layout part (features/ibs_layout.h) from N\n"
+    "                        samples over the whole IBS (default 0: none); the model keeps it\n"
+    "  --sets A,B,...        report on benchmark data sets: the rows (default: P, PDI, PDD,\n"
+    "                        PDDB, DIS, DISN, BOX, PDDBN, and with --layout-samples also PDIL,\n"
+    "                        PDDBL, PDDBBOX, PDDBLBOX)\n"
     "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
     "  --quiet               no progress\n"
@@ -90,7 +95,9 @@ const char* kUsage =
 pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
   pcl::ibs::FeatureSet set = pcl::ibs::FeatureSet::PDDB;
   if (opt.has("features") && !pcl::ibs::parseFeatureSet(opt.get("features"), set))
-    throw UsageError("--features is P, PDI, PDD, PDDB or DIS, not '" + opt.get("features") + "'");
+    throw UsageError("--features is a feature set (P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN, "
+                     "PDIL, PDDBL, PDDBBOX, PDDBLBOX), not '" +
+                     opt.get("features") + "'");
   return set;
 }
 
@@ -229,8 +236,8 @@ int predict(const Options& opt) {
 
 /** The options a data set's descriptors take (train, report). */
 std::set<std::string> datasetOptions(std::initializer_list<const char*> more) {
-  std::set<std::string> o = {"samples",   "ibs-samples", "seed",       "threads",
-                             "overwrite", "quiet",       "split-seed", "max-rounds"};
+  std::set<std::string> o = {"samples", "ibs-samples", "seed",       "threads",       "overwrite",
+                             "quiet",   "split-seed",  "max-rounds", "layout-samples"};
   o.insert(more.begin(), more.end());
   return o;
 }
@@ -242,7 +249,8 @@ int classify(const Options& opt) {
     return train(opt);
   }
   if (what == "report") {
-    opt.requireOnly(datasetOptions({"output", "test", "splits", "commit"}), "classify report");
+    opt.requireOnly(datasetOptions({"output", "test", "splits", "commit", "sets"}),
+                    "classify report");
     return report(opt, gridOptions(opt));
   }
   if (what == "predict") {
@@ -271,7 +279,7 @@ int classify(const Options& opt) {
 int runClassify(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-                 "split-seed", "max-rounds", "splits", "commit"});
+                 "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets"});
   valued.insert(upOptions().begin(), upOptions().end());
   valued.insert(scansOptions().begin(), scansOptions().end());
   valued.insert(pipelineOptions().begin(), pipelineOptions().end());

@@ -31,6 +31,14 @@ const char* describe(pcl::ibs::FeatureSet set) {
     return "bounding boxes (16 numbers, scaled per dimension)";
   case FeatureSet::PDDBN:
     return "PDDB + DIS signed";
+  case FeatureSet::PDIL:
+    return "PDI + IBS layout (up-axis frame, whole IBS)";
+  case FeatureSet::PDDBL:
+    return "PDDB + IBS layout";
+  case FeatureSet::PDDBBOX:
+    return "PDDB + BOX (fused)";
+  case FeatureSet::PDDBLBOX:
+    return "PDDB + IBS layout + BOX (fused)";
   default:
     return "IBS (thesis 3.4)";
   }
@@ -76,6 +84,8 @@ int benchmarkReport(const std::vector<LabelledDescriptors>& data,
   namespace fs = std::filesystem;
   pcl::ibs::BenchmarkParameters params;
   params.grid = options.grid;
+  if (!options.sets.empty())
+    params.sets = options.sets;
   std::vector<const pcl::ibs::LabelledDescriptors*> sets;
   for (const auto& d : data)
     sets.push_back(&d);
@@ -132,27 +142,37 @@ int benchmarkReport(const std::vector<LabelledDescriptors>& data,
     md << " |\n";
   }
 
-  nlohmann::json json_paired = nlohmann::json::object();
-  const int pddb = rowIndex(runs, pcl::ibs::FeatureSet::PDDB);
+  // Each IBS row that is in the table (PDDB, the thesis's, first) against BOX on the same pairs.
+  nlohmann::json json_paired = nlohmann::json::object(), json_vs_box = nlohmann::json::object();
   const int box = rowIndex(runs, pcl::ibs::FeatureSet::BOX);
-  if (pddb >= 0 && box >= 0) {
-    md << "\n### PDDB vs BOX, paired on the same test pairs\n\n"
-       << "| test set | PDDB - BOX, points [95 % interval] | PDDB right, BOX wrong | BOX right, "
-          "PDDB wrong | McNemar exact p |\n|---|---|---|---|---|\n";
+  using pcl::ibs::FeatureSet;
+  for (const FeatureSet paired : {FeatureSet::PDDB, FeatureSet::PDIL, FeatureSet::PDDBL,
+                                  FeatureSet::PDDBBOX, FeatureSet::PDDBLBOX}) {
+    const int row = rowIndex(runs, paired);
+    if (row < 0 || box < 0)
+      continue;
+    const std::string name = pcl::ibs::toString(paired);
+    md << "\n### " << name << " vs BOX, paired on the same test pairs\n\n"
+       << "| test set | " << name << " - BOX, points [95 % interval] | " << name
+       << " right, BOX wrong | BOX right, " << name
+       << " wrong | McNemar exact p |\n|---|---|---|---|---|\n";
+    nlohmann::json j = nlohmann::json::object();
     for (const auto set : kSets) {
-      const auto d = pcl::ibs::differenceInterval(runs, pddb, box, set);
-      const auto m = pcl::ibs::mcnemarTest(runs, pddb, box, set);
+      const auto d = pcl::ibs::differenceInterval(runs, row, box, set);
+      const auto m = pcl::ibs::mcnemarTest(runs, row, box, set);
       char p[32];
       std::snprintf(p, sizeof p, "%.3g", m.p);
       md << "| " << setName(set) << " | " << cellText(d, true) << " | " << m.only_a << " | "
          << m.only_b << " | " << p << " |\n";
-      json_paired[setName(set)] = {{"difference", intervalJson(d)},
-                                   {"pddb_only_right", m.only_a},
-                                   {"box_only_right", m.only_b},
-                                   {"mcnemar_p", m.p}};
+      j[setName(set)] = {{"difference", intervalJson(d)},
+                         {name == "PDDB" ? "pddb_only_right" : "row_only_right", m.only_a},
+                         {"box_only_right", m.only_b},
+                         {"mcnemar_p", m.p}};
     }
-    md << "\nMcNemar counts pool every run's test pairs; runs of one data seed share pairs, so "
-          "they are not independent: the intervals are the figure to read.\n";
+    (paired == FeatureSet::PDDB ? json_paired : json_vs_box[name]) = j;
+    if (paired == FeatureSet::PDDB)
+      md << "\nMcNemar counts pool every run's test pairs; runs of one data seed share pairs, so "
+            "they are not independent: the intervals are the figure to read.\n";
   }
 
   // Hard negatives by kind, pooled over the runs.
@@ -253,6 +273,7 @@ int benchmarkReport(const std::vector<LabelledDescriptors>& data,
   json_file << nlohmann::json({{"manifest", manifest},
                                {"rows", json_rows},
                                {"pddb_vs_box", json_paired},
+                               {"vs_box", json_vs_box},
                                {"runs", json_runs}})
                    .dump(1)
             << "\n";

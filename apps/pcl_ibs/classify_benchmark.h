@@ -18,6 +18,8 @@ struct BenchmarkReportOptions {
   unsigned splits = 1;        ///< split seeds per data set: grid.seed, grid.seed + 1, ...
   std::string commit;         ///< recorded in the manifest ("unknown" if empty)
   std::string descriptor_key; ///< parametersKey of the descriptors, for the manifest
+  /** The rows; empty: BenchmarkParameters's. */
+  std::vector<pcl::ibs::FeatureSet> sets;
   bool quiet = false;
 };
 

@@ -5,10 +5,12 @@
 
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/analysis/relation_benchmark.h>
 #include <pcl/ibs/analysis/relation_experiment.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +50,36 @@ std::string perClassTable(const pcl::ibs::ConfusionMatrix& m,
   return s.str();
 }
 
+/** The benchmark's rows: --sets A,B,... or the library's, with the layout rows when the
+ * descriptors have the layout part. */
+std::vector<FeatureSet> benchmarkSets(const Options& opt, bool layout) {
+  std::vector<FeatureSet> sets;
+  if (opt.has("sets")) {
+    std::stringstream list(opt.get("sets"));
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      FeatureSet set;
+      if (!pcl::ibs::parseFeatureSet(name, set))
+        throw UsageError("--sets: '" + name + "' is not a feature set");
+      sets.push_back(set);
+    }
+    if (sets.empty())
+      throw UsageError("--sets needs at least one feature set");
+  } else {
+    sets = pcl::ibs::BenchmarkParameters().sets;
+    if (layout)
+      sets.insert(sets.end(),
+                  {FeatureSet::PDIL, FeatureSet::PDDBL, FeatureSet::PDDBBOX, FeatureSet::PDDBLBOX});
+  }
+  const std::vector<FeatureSet> with_layout = {FeatureSet::PDIL, FeatureSet::PDDBL,
+                                               FeatureSet::PDDBLBOX};
+  for (const FeatureSet set : sets)
+    if (!layout && std::find(with_layout.begin(), with_layout.end(), set) != with_layout.end())
+      throw UsageError(std::string("--sets: ") + pcl::ibs::toString(set) +
+                       " needs the layout part (--layout-samples N)");
+  return sets;
+}
+
 } // namespace
 
 int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
@@ -85,6 +117,8 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
                      "'--generator honest')");
   if (opt.has("commit") && !benchmark)
     throw UsageError("--commit applies to the benchmark's manifest only");
+  if (opt.has("sets") && !benchmark)
+    throw UsageError("--sets applies to benchmark data sets only (thesis table 4.2 has its own)");
   if (benchmark) {
     if (has_heldout)
       throw UsageError("--test does not apply to a benchmark data set (its splits are inside it)");
@@ -102,6 +136,7 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
       throw UsageError("--splits must be at least 1");
     options.commit = opt.get("commit");
     options.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
+    options.sets = benchmarkSets(opt, descriptor_options.pipeline.relation.layout_samples > 0);
     options.quiet = quiet;
     std::vector<LabelledDescriptors> data;
     for (const auto& d : datasets)

@@ -22,6 +22,7 @@ DescriptorOptions parseDescriptorOptions(const Options& opt) {
   p.relation.ibs_samples = opt.getCount("ibs-samples", p.relation.ibs_samples, 50000000UL);
   if (p.relation.ibs_samples < 2)
     throw UsageError("--ibs-samples must be at least 2");
+  p.relation.layout_samples = opt.getCount("layout-samples", p.relation.layout_samples, 50000000UL);
   o.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   return o;
 }

@@ -17,8 +17,8 @@ struct DescriptorOptions {
   unsigned threads = 0;
 };
 
-/** --samples, --ibs-samples, --seed over the library's defaults (PairDescriptionParameters);
- * --threads. */
+/** --samples, --ibs-samples, --seed, --layout-samples over the library's defaults
+ * (PairDescriptionParameters); --threads. */
 DescriptorOptions parseDescriptorOptions(const Options& opt);
 
 /** A data set's described pairs and how they were obtained. */

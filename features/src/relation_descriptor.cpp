@@ -1,3 +1,4 @@
+#include <pcl/ibs/features/ibs_layout.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 
 #include <pcl/ibs/features/impl/whole_set_feature.hpp>
@@ -31,14 +32,23 @@ const char* toString(FeatureSet set) {
     return "DISN";
   case FeatureSet::PDDBN:
     return "PDDBN";
+  case FeatureSet::PDIL:
+    return "PDIL";
+  case FeatureSet::PDDBL:
+    return "PDDBL";
+  case FeatureSet::PDDBBOX:
+    return "PDDBBOX";
+  case FeatureSet::PDDBLBOX:
+    return "PDDBLBOX";
   }
   return "?";
 }
 
 const std::vector<FeatureSet>& allFeatureSets() {
-  static const std::vector<FeatureSet> sets = {FeatureSet::P,    FeatureSet::PDI,  FeatureSet::PDD,
-                                               FeatureSet::PDDB, FeatureSet::DIS,  FeatureSet::BOX,
-                                               FeatureSet::DISN, FeatureSet::PDDBN};
+  static const std::vector<FeatureSet> sets = {
+      FeatureSet::P,    FeatureSet::PDI,   FeatureSet::PDD,     FeatureSet::PDDB,
+      FeatureSet::DIS,  FeatureSet::BOX,   FeatureSet::DISN,    FeatureSet::PDDBN,
+      FeatureSet::PDIL, FeatureSet::PDDBL, FeatureSet::PDDBBOX, FeatureSet::PDDBLBOX};
   return sets;
 }
 
@@ -73,6 +83,14 @@ FeatureSetSlice featureSetSlice(FeatureSet set) {
     return {-1, 2};
   case FeatureSet::PDDBN:
     return {-1, S::kDISOffset - S::kShapeOffset + 2};
+  case FeatureSet::PDIL:
+    return {-1, S::kDistanceOffset - S::kShapeOffset + kLayoutSize};
+  case FeatureSet::PDDBL:
+    return {-1, S::kDISOffset - S::kShapeOffset + kLayoutSize};
+  case FeatureSet::PDDBBOX:
+    return {-1, S::kDISOffset - S::kShapeOffset + 16};
+  case FeatureSet::PDDBLBOX:
+    return {-1, S::kDISOffset - S::kShapeOffset + kLayoutSize + 16};
   }
   return {0, 0};
 }
@@ -158,9 +176,12 @@ std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet se
     return {{"box", &d.box}};
   if (set == FeatureSet::DISN)
     return {{"DISN", &d.dis_signed}};
-  const bool pddb = set == FeatureSet::PDDB || set == FeatureSet::PDDBN;
+  const bool pddb = set == FeatureSet::PDDB || set == FeatureSet::PDDBN ||
+                    set == FeatureSet::PDDBL || set == FeatureSet::PDDBBOX ||
+                    set == FeatureSet::PDDBLBOX;
+  const bool pdi = set == FeatureSet::PDI || set == FeatureSet::PDIL;
   std::vector<FeaturePart> parts = {{"shape", &d.shape}};
-  if (set == FeatureSet::PDI || set == FeatureSet::PDD || pddb)
+  if (pdi || set == FeatureSet::PDD || pddb)
     parts.push_back({"direction", &d.direction});
   if (set == FeatureSet::PDD || pddb)
     parts.push_back({"distance", &d.distance});
@@ -168,6 +189,10 @@ std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet se
     parts.push_back({"Betti", &d.betti});
   if (set == FeatureSet::PDDBN)
     parts.push_back({"DISN", &d.dis_signed});
+  if (set == FeatureSet::PDIL || set == FeatureSet::PDDBL || set == FeatureSet::PDDBLBOX)
+    parts.push_back({"layout", &d.layout});
+  if (set == FeatureSet::PDDBBOX || set == FeatureSet::PDDBLBOX)
+    parts.push_back({"box", &d.box});
   return parts;
 }
 

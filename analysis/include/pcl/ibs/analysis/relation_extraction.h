@@ -42,6 +42,13 @@ struct RelationParameters {
    * histogram says how far the surroundings are at the reference's own scale, and it differs
    * between the two directions of a relation. */
   bool distance_from_reference = false;
+  /** Samples of the layout part (features/ibs_layout.h): 0 (default), no layout part, and the
+   * descriptors are those of thesis 3.4 alone. N > 0: N more samples on IBS(a, b), drawn with
+   * a linear distance fall-off ((1 - d / D)^1) and no angle cut-off (90 degrees) instead of
+   * 3.4.2's (1 - d / D)^20 and 45 degrees, so the far parts of the IBS (the cap through a hole
+   * in a table top, through an open lid) get samples; they give RelationDescriptor::layout and
+   * change no other part. */
+  std::size_t layout_samples = 0;
   /** Threads of the shape descriptor's pair loop (0 = all cores). Set 1 when pairs are
    * themselves processed in parallel. */
   unsigned shape_threads = 0;

@@ -14,6 +14,12 @@
  *   BOX  = 16 numbers of the two up-aligned boxes   16
  *   DISN = DIS signed (a's centre minus b's) and normalised by the boxes' mean diagonal 2
  *   PDDBN = PDDB + DISN                            274
+ * and the opt-in layout part (ibs_layout.h: where the whole IBS lies in the up-axis frame, which
+ * the importance samples of 3.4.2 barely see), with the fusions that measure each part:
+ *   PDIL     = PDI + layout                        280
+ *   PDDBL    = PDDB + layout                       292
+ *   PDDBBOX  = PDDB + BOX                          288
+ *   PDDBLBOX = PDDB + layout + BOX                 308
  *
  * Directedness: a descriptor is of the *reference* object a with respect to the other object b
  * (thesis 3.4.3 "spatial relations are unidirectional"). The IBS normals are made to point
@@ -54,12 +60,13 @@ namespace pcl {
 namespace ibs {
 
 /** \brief The feature sets of thesis table 4.2 and the benchmark's additions. */
-enum class FeatureSet { P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN };
+enum class FeatureSet { P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN, PDIL, PDDBL, PDDBBOX, PDDBLBOX };
 
 /** Every feature set, in the order above. */
 const std::vector<FeatureSet>& allFeatureSets();
 
-/** "P", "PDI", "PDD", "PDDB", "DIS", "BOX", "DISN", "PDDBN". */
+/** "P", "PDI", "PDD", "PDDB", "DIS", "BOX", "DISN", "PDDBN", "PDIL", "PDDBL", "PDDBBOX",
+ * "PDDBLBOX". */
 const char* toString(FeatureSet set);
 /** Inverse of toString (case-insensitive; "PDDb" as the thesis's table spells it works too). */
 bool parseFeatureSet(const std::string& name, FeatureSet& set);
@@ -75,11 +82,14 @@ struct RelationDescriptor {
   std::vector<float> dis;        ///< {absolute height displacement, absolute radial separation}
   std::vector<float> box;        ///< BOX baseline (16), empty unless computed
   std::vector<float> dis_signed; ///< DISN baseline {signed height, radial} / mean diagonal
+  /** The layout part (ibs_layout.h, kLayoutSize values); empty unless it was asked for
+   * (RelationParameters::layout_samples). */
+  std::vector<float> layout;
 };
 
 /** One feature type of a descriptor, as a feature set uses it. */
 struct FeaturePart {
-  const char* name;                 ///< "shape", "direction", "distance", "Betti", "DIS"
+  const char* name; ///< "shape", "direction", "distance", "Betti", "DIS", "box", "DISN", "layout"
   const std::vector<float>* values; ///< points into the descriptor
 };
 
@@ -93,7 +103,8 @@ std::vector<FeaturePart> featureParts(const RelationDescriptor& d, FeatureSet se
 std::vector<float> concatenate(const RelationDescriptor& d, FeatureSet set);
 
 /** Where a feature set lies in a RelationSignature274: histogram[offset, offset + size); offset
- * -1 for the sets that are not in the signature (BOX, DISN, PDDBN), with their size. */
+ * -1 for the sets that are not in the signature (BOX, DISN, PDDBN and the layout and fused
+ * sets), with their size. */
 struct FeatureSetSlice {
   int offset; ///< first value, -1 when not in the signature
   int size;   ///< number of values
@@ -143,11 +154,12 @@ bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vec
  */
 class RelationDescriptorEstimation : public WholeSetFeature<IBSSample, RelationSignature274> {
 public:
-  using Ptr = std::shared_ptr<RelationDescriptorEstimation>; ///< shared pointer
+  using Ptr = std::shared_ptr<RelationDescriptorEstimation>;            ///< shared pointer
   using ConstPtr = std::shared_ptr<const RelationDescriptorEstimation>; ///< shared pointer to const
   using SampleCloud = pcl::PointCloud<IBSSample>;     ///< the importance samples (input)
   using ObjectCloud = pcl::PointCloud<pcl::PointXYZ>; ///< an object's points
-  using PointCloudOut = WholeSetFeature<IBSSample, RelationSignature274>::PointCloudOut; ///< the output cloud type
+  using PointCloudOut =
+      WholeSetFeature<IBSSample, RelationSignature274>::PointCloudOut; ///< the output cloud type
   using WholeSetFeature<IBSSample, RelationSignature274>::compute;
 
   RelationDescriptorEstimation() { feature_name_ = "RelationDescriptorEstimation"; }
