@@ -13,6 +13,7 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/features/ibs_layout.h>
 
 #include <nlohmann/json.hpp>
 
@@ -83,7 +84,8 @@ const char* kUsage =
     "  --commit SHA          report on benchmark data sets: the commit, for the manifest\n"
     "  --samples N           samples per object (default {samples}; predict: the model's)\n"
     "  --layout-samples N    train, report: add the layout part (features/ibs_layout.h) from N\n"
-    "                        samples over the whole IBS (default 0: none); the model keeps it\n"
+    "                        samples over the whole IBS (default 0: none; train with a set\n"
+    "                        that needs it: {layout_samples}); the model keeps it\n"
     "  --sets A,B,...        report on benchmark data sets: the rows (default: P, PDI, PDD,\n"
     "                        PDDB, DIS, DISN, BOX, PDDBN, and with --layout-samples also PDIL,\n"
     "                        PDDBL, PDDBBOX, PDDBLBOX)\n"
@@ -117,7 +119,7 @@ int train(const Options& opt) {
     throw UsageError("--model M is required");
   checkWritableOutput(model, opt.has("overwrite"));
   const pcl::ibs::FeatureSet set = featureSetOption(opt);
-  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt);
+  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt, needsLayout(set));
 
   const LabelledDescriptors data =
       describeDatasetWithProgress(opt.positional()[1], descriptor_options, opt.has("quiet"));
@@ -290,7 +292,8 @@ int runClassify(int argc, char** argv) {
                             {"samples", std::to_string(description.sampling.samples_per_object)},
                             {"seed", std::to_string(description.sampling.seed)},
                             {"split_seed", std::to_string(grid.seed)},
-                            {"max_rounds", std::to_string(grid.max_rounds)}});
+                            {"max_rounds", std::to_string(grid.max_rounds)},
+                            {"layout_samples", std::to_string(pcl::ibs::kDefaultLayoutSamples)}});
   return runCommand("classify", usage.c_str(), argc, argv, valued, sceneFlagOptions(), classify);
 }
 

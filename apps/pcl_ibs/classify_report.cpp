@@ -10,7 +10,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -71,10 +70,8 @@ std::vector<FeatureSet> benchmarkSets(const Options& opt, bool layout) {
       sets.insert(sets.end(),
                   {FeatureSet::PDIL, FeatureSet::PDDBL, FeatureSet::PDDBBOX, FeatureSet::PDDBLBOX});
   }
-  const std::vector<FeatureSet> with_layout = {FeatureSet::PDIL, FeatureSet::PDDBL,
-                                               FeatureSet::PDDBLBOX};
   for (const FeatureSet set : sets)
-    if (!layout && std::find(with_layout.begin(), with_layout.end(), set) != with_layout.end())
+    if (!layout && needsLayout(set))
       throw UsageError(std::string("--sets: ") + pcl::ibs::toString(set) +
                        " needs the layout part (--layout-samples N)");
   return sets;

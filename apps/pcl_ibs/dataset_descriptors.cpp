@@ -3,14 +3,23 @@
 #include "progress_bar.h"
 
 #include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/features/ibs_layout.h>
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
 namespace pcl_ibs_cli {
 
-DescriptorOptions parseDescriptorOptions(const Options& opt) {
+bool needsLayout(pcl::ibs::FeatureSet set) {
+  for (const auto& part : pcl::ibs::featureParts(pcl::ibs::RelationDescriptor(), set))
+    if (std::strcmp(part.name, "layout") == 0)
+      return true;
+  return false;
+}
+
+DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout) {
   DescriptorOptions o;
   auto& p = o.pipeline;
   p.sampling.samples_per_object =

@@ -18,8 +18,12 @@ struct DescriptorOptions {
 };
 
 /** --samples, --ibs-samples, --seed, --layout-samples over the library's defaults
- * (PairDescriptionParameters); --threads. */
-DescriptorOptions parseDescriptorOptions(const Options& opt);
+ * (PairDescriptionParameters); --threads. With `layout` (a feature set that needs the layout
+ * part) --layout-samples defaults to pcl::ibs::kDefaultLayoutSamples and 0 is refused. */
+DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout = false);
+
+/** Whether feature set `set` has the layout part (features/ibs_layout.h). */
+bool needsLayout(pcl::ibs::FeatureSet set);
 
 /** A data set's described pairs and how they were obtained. */
 struct LabelledDescriptors : pcl::ibs::LabelledDescriptors {

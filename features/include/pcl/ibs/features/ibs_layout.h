@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <vector>
 
 namespace pcl {
@@ -38,6 +39,9 @@ constexpr int kLayoutZones = 3;
 constexpr int kLayoutDirectionBins = 5;
 /** Distance bins of the layout part over [0, range). */
 constexpr int kLayoutDistanceBins = 5;
+/** Samples of the layout part where a tool needs one and the user named none: the honest
+ * benchmark's (scripts/benchmark.sh), half of 3.4.2's importance samples (the part has 20 bins). */
+constexpr std::size_t kDefaultLayoutSamples = 500;
 /** Values of the layout part: zone x direction, then distance. */
 constexpr int kLayoutSize = kLayoutZones * kLayoutDirectionBins + kLayoutDistanceBins;
 
