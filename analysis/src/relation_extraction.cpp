@@ -25,6 +25,22 @@ std::string number(double v) {
   return s.str();
 }
 
+/** The sampler of IBS(reference, other) with `n` samples and the relation's seed; the weights
+ * are 3.4.2's unless the caller changes them. */
+IBSImportanceSampling pairSampler(const std::shared_ptr<const IBSMesh>& ibs,
+                                  const pcl::PointCloud<pcl::PointXYZL>::ConstPtr& samples,
+                                  std::uint32_t reference, std::uint32_t other, std::size_t n,
+                                  unsigned seed) {
+  IBSImportanceSampling sampler;
+  sampler.setInputIBS(ibs);
+  sampler.setInputSamples(samples);
+  sampler.setReferenceObject(reference);
+  sampler.setOtherObject(other);
+  sampler.setTargetSamples(n);
+  sampler.setSeed(seed);
+  return sampler;
+}
+
 /** The layout part of IBS(reference, other) (RelationParameters::layout_samples), its distance
  * range the distance histogram's. */
 std::vector<float> layoutPart(const std::shared_ptr<const IBSMesh>& ibs,
@@ -33,13 +49,8 @@ std::vector<float> layoutPart(const std::shared_ptr<const IBSMesh>& ibs,
                               std::uint32_t reference, std::uint32_t other,
                               const Eigen::Vector3f& up, const RelationParameters& params,
                               float range, const std::string& pair) {
-  IBSImportanceSampling sampler;
-  sampler.setInputIBS(ibs);
-  sampler.setInputSamples(samples);
-  sampler.setReferenceObject(reference);
-  sampler.setOtherObject(other);
-  sampler.setTargetSamples(params.layout_samples);
-  sampler.setSeed(params.seed);
+  IBSImportanceSampling sampler =
+      pairSampler(ibs, samples, reference, other, params.layout_samples, params.seed);
   sampler.setExponent(1.f); // linear: the far parts count, those beyond D (the clip) do not
   sampler.setMaxAngle(90.f);
   pcl::PointCloud<IBSSample> cloud;
@@ -140,13 +151,8 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   const std::string pair = "(" + std::to_string(reference) + ", " + std::to_string(other) + ")";
   if (!ibs || !samples || ibs->polygonsOfPair(reference, other).empty())
     throw std::runtime_error("objects " + pair + " share no IBS");
-  IBSImportanceSampling sampler;
-  sampler.setInputIBS(ibs);
-  sampler.setInputSamples(samples);
-  sampler.setReferenceObject(reference);
-  sampler.setOtherObject(other);
-  sampler.setTargetSamples(params.ibs_samples);
-  sampler.setSeed(params.seed);
+  IBSImportanceSampling sampler =
+      pairSampler(ibs, samples, reference, other, params.ibs_samples, params.seed);
   auto cloud = std::make_shared<pcl::PointCloud<IBSSample>>();
   if (!sampler.filter(*cloud))
     throw std::runtime_error("importance sampling of IBS" + pair +
