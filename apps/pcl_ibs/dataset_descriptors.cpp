@@ -31,7 +31,12 @@ DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout) {
   p.relation.ibs_samples = opt.getCount("ibs-samples", p.relation.ibs_samples, 50000000UL);
   if (p.relation.ibs_samples < 2)
     throw UsageError("--ibs-samples must be at least 2");
-  p.relation.layout_samples = opt.getCount("layout-samples", p.relation.layout_samples, 50000000UL);
+  // A feature set with the layout part gets the benchmark's sample count unless told otherwise.
+  p.relation.layout_samples = opt.getCount(
+      "layout-samples", layout ? pcl::ibs::kDefaultLayoutSamples : p.relation.layout_samples,
+      50000000UL);
+  if (layout && p.relation.layout_samples == 0)
+    throw UsageError("--layout-samples 0: the feature set needs the layout part");
   o.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   return o;
 }
