@@ -1132,6 +1132,14 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
   expectFailure({"classify", "report", dataset(), "--test", dataset(), "--output",
                  path("report").string(), "--quiet"},
                 {"seed"}, 2, prefix);
+  // The layout part (features/ibs_layout.h): a set that needs it cannot go without it, and the
+  // report's rows are for benchmark data sets only.
+  expectFailure({"classify", "train", dataset(), "--model", path("m.yml").string(), "--features",
+                 "PDIL", "--layout-samples", "0", "--quiet"},
+                {"--layout-samples"}, 2, prefix);
+  expectFailure({"classify", "report", dataset(), "--sets", "PDDB", "--output",
+                 path("report").string(), "--quiet"},
+                {"--sets"}, 2, prefix);
   expectFailure({"classify", "fly", "--quiet"}, {"train"}, 2, prefix);
   // classify scans: hand labels that do not cover a scan, or a negative contact tolerance.
   const std::string labels = write("labels.json", R"({"scans": {"other_scan": {"rests_on": []}}})");
