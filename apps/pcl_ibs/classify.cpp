@@ -13,6 +13,7 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/features/ibs_layout.h>
 
 #include <nlohmann/json.hpp>
 
@@ -82,6 +83,12 @@ const char* kUsage =
     "                        --split-seed on; default 1); several DATASETs pool their runs\n"
     "  --commit SHA          report on benchmark data sets: the commit, for the manifest\n"
     "  --samples N           samples per object (default {samples}; predict: the model's)\n"
+    "  --layout-samples N    train, report: add the layout part (features/ibs_layout.h) from N\n"
+    "                        samples over the whole IBS (default 0: none; train with a set\n"
+    "                        that needs it: {layout_samples}); the model keeps it\n"
+    "  --sets A,B,...        report on benchmark data sets: the rows (default: P, PDI, PDD,\n"
+    "                        PDDB, DIS, DISN, BOX, PDDBN, and with --layout-samples also PDIL,\n"
+    "                        PDDBL, PDDBBOX, PDDBLBOX)\n"
     "  --seed S              sampling seed (default {seed})\n"
     "  --overwrite           replace output files that exist\n"
     "  --quiet               no progress\n"
@@ -90,7 +97,9 @@ const char* kUsage =
 pcl::ibs::FeatureSet featureSetOption(const Options& opt) {
   pcl::ibs::FeatureSet set = pcl::ibs::FeatureSet::PDDB;
   if (opt.has("features") && !pcl::ibs::parseFeatureSet(opt.get("features"), set))
-    throw UsageError("--features is P, PDI, PDD, PDDB or DIS, not '" + opt.get("features") + "'");
+    throw UsageError("--features is a feature set (P, PDI, PDD, PDDB, DIS, BOX, DISN, PDDBN, "
+                     "PDIL, PDDBL, PDDBBOX, PDDBLBOX), not '" +
+                     opt.get("features") + "'");
   return set;
 }
 
@@ -110,7 +119,7 @@ int train(const Options& opt) {
     throw UsageError("--model M is required");
   checkWritableOutput(model, opt.has("overwrite"));
   const pcl::ibs::FeatureSet set = featureSetOption(opt);
-  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt);
+  const DescriptorOptions descriptor_options = parseDescriptorOptions(opt, needsLayout(set));
 
   const LabelledDescriptors data =
       describeDatasetWithProgress(opt.positional()[1], descriptor_options, opt.has("quiet"));
@@ -229,8 +238,8 @@ int predict(const Options& opt) {
 
 /** The options a data set's descriptors take (train, report). */
 std::set<std::string> datasetOptions(std::initializer_list<const char*> more) {
-  std::set<std::string> o = {"samples",   "ibs-samples", "seed",       "threads",
-                             "overwrite", "quiet",       "split-seed", "max-rounds"};
+  std::set<std::string> o = {"samples", "ibs-samples", "seed",       "threads",       "overwrite",
+                             "quiet",   "split-seed",  "max-rounds", "layout-samples"};
   o.insert(more.begin(), more.end());
   return o;
 }
@@ -242,7 +251,8 @@ int classify(const Options& opt) {
     return train(opt);
   }
   if (what == "report") {
-    opt.requireOnly(datasetOptions({"output", "test", "splits", "commit"}), "classify report");
+    opt.requireOnly(datasetOptions({"output", "test", "splits", "commit", "sets"}),
+                    "classify report");
     return report(opt, gridOptions(opt));
   }
   if (what == "predict") {
@@ -271,7 +281,7 @@ int classify(const Options& opt) {
 int runClassify(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-                 "split-seed", "max-rounds", "splits", "commit"});
+                 "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets"});
   valued.insert(upOptions().begin(), upOptions().end());
   valued.insert(scansOptions().begin(), scansOptions().end());
   valued.insert(pipelineOptions().begin(), pipelineOptions().end());
@@ -282,7 +292,8 @@ int runClassify(int argc, char** argv) {
                             {"samples", std::to_string(description.sampling.samples_per_object)},
                             {"seed", std::to_string(description.sampling.seed)},
                             {"split_seed", std::to_string(grid.seed)},
-                            {"max_rounds", std::to_string(grid.max_rounds)}});
+                            {"max_rounds", std::to_string(grid.max_rounds)},
+                            {"layout_samples", std::to_string(pcl::ibs::kDefaultLayoutSamples)}});
   return runCommand("classify", usage.c_str(), argc, argv, valued, sceneFlagOptions(), classify);
 }
 

@@ -3,14 +3,23 @@
 #include "progress_bar.h"
 
 #include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/features/ibs_layout.h>
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
 namespace pcl_ibs_cli {
 
-DescriptorOptions parseDescriptorOptions(const Options& opt) {
+bool needsLayout(pcl::ibs::FeatureSet set) {
+  for (const auto& part : pcl::ibs::featureParts(pcl::ibs::RelationDescriptor(), set))
+    if (std::strcmp(part.name, "layout") == 0)
+      return true;
+  return false;
+}
+
+DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout) {
   DescriptorOptions o;
   auto& p = o.pipeline;
   p.sampling.samples_per_object =
@@ -22,6 +31,12 @@ DescriptorOptions parseDescriptorOptions(const Options& opt) {
   p.relation.ibs_samples = opt.getCount("ibs-samples", p.relation.ibs_samples, 50000000UL);
   if (p.relation.ibs_samples < 2)
     throw UsageError("--ibs-samples must be at least 2");
+  // A feature set with the layout part gets the benchmark's sample count unless told otherwise.
+  p.relation.layout_samples = opt.getCount(
+      "layout-samples", layout ? pcl::ibs::kDefaultLayoutSamples : p.relation.layout_samples,
+      50000000UL);
+  if (layout && p.relation.layout_samples == 0)
+    throw UsageError("--layout-samples 0: the feature set needs the layout part");
   o.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   return o;
 }
