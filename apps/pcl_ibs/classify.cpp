@@ -7,11 +7,11 @@
 #include "dataset_descriptors.h"
 #include "options.h"
 #include "progress_bar.h"
-#include "relation_json.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
+#include <pcl/ibs/analysis/relation_json.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/ibs/features/ibs_layout.h>
 
@@ -146,7 +146,7 @@ int train(const Options& opt) {
  * values (or why there is none). */
 nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene,
                             const pcl::ibs::RelationClassifier& classifier) {
-  nlohmann::json j = pairJson(r, scene);
+  nlohmann::json j = pcl::ibs::pairJson(r, scene);
   if (!r.described()) {
     j["class"] = nullptr;
     j["error"] = r.error;
@@ -162,7 +162,7 @@ nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Sc
   j["class"] = classifier.className(r.prediction.class_id);
   j["votes"] = votes;
   j["decision_values"] = decision;
-  j["descriptor"] = descriptorJson(r.descriptor);
+  j["descriptor"] = pcl::ibs::descriptorJson(r.descriptor);
   return j;
 }
 

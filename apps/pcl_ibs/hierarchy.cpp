@@ -3,11 +3,11 @@
 // The pipeline is pcl::ibs::SceneHierarchy; this file parses options and writes outputs.
 #include "commands.h"
 #include "hierarchy_options.h"
-#include "hierarchy_picture.h"
 #include "options.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/scene_hierarchy.h>
+#include <pcl/ibs/visualization/hierarchy_picture.h>
 
 #include <cmath>
 #include <filesystem>
@@ -151,9 +151,9 @@ int hierarchy(const Options& opt) {
     throw std::runtime_error("cannot write '" + output + "'");
   // The picture last: the hierarchy is saved even if rendering fails (no display).
   if (!picture.empty()) {
-    writeHierarchyPicture(scene, r.hierarchy, picture,
-                          opt.has("view") ? parseAxis("view", opt.get("view"))
-                                          : Eigen::Vector3f::Zero());
+    pcl::ibs::writeHierarchyPicture(scene, r.hierarchy, picture,
+                                    opt.has("view") ? parseAxis("view", opt.get("view"))
+                                                    : Eigen::Vector3f::Zero());
     progress.done("picture", picture);
   }
   return 0;

@@ -3,11 +3,11 @@
 // matrices, precision-recall per class, mAP with a bootstrap interval). The work is
 // pcl::ibs::loadClipDatabase, retrieveClips, clipDistanceMatrix and scoreClipRetrieval; this
 // file parses options, draws the pictures and writes the reports.
-#include "line_plot.h"
 #include "motion_commands.h"
 #include "progress_bar.h"
 
 #include <pcl/ibs/motion/motion_retrieval.h>
+#include <pcl/ibs/visualization/line_plot.h>
 #include <pcl/ibs/visualization/similarity_matrix.h>
 
 #include <nlohmann/json.hpp>
@@ -179,7 +179,7 @@ int report(const Options& opt) {
   const pcl::ibs::FrameMeasure measures[] = {
       pcl::ibs::FrameMeasure::Relation, pcl::ibs::FrameMeasure::Shape,
       pcl::ibs::FrameMeasure::PosObj, pcl::ibs::FrameMeasure::Multi};
-  std::map<std::string, LinePlot> per_class;
+  std::map<std::string, pcl::ibs::LinePlot> per_class;
   nlohmann::json report_measures = nlohmann::json::object();
   std::printf("%-10s %6s  %-15s", "measure", "mAP", "95% interval");
   std::vector<pcl::ibs::RetrievalScores> all;
@@ -197,11 +197,11 @@ int report(const Options& opt) {
     nlohmann::json classes = nlohmann::json::object();
     for (const auto& c : s.classes) {
       classes[c.label] = {{"queries", c.queries}, {"mean_ap", c.mean_ap}, {"curve", c.curve}};
-      LinePlot& plot = per_class[c.label];
+      pcl::ibs::LinePlot& plot = per_class[c.label];
       plot.title = "precision-recall, " + c.label;
       plot.x_label = "recall";
       plot.y_label = "precision";
-      PlotSeries series;
+      pcl::ibs::PlotSeries series;
       series.name = name;
       series.dashed = m == pcl::ibs::FrameMeasure::Multi;
       for (std::size_t k = 0; k < c.curve.size(); ++k) {
@@ -225,7 +225,7 @@ int report(const Options& opt) {
                 all[k].mean_ap, all[k].interval.first, all[k].interval.second);
   std::printf("MULTI+PFH / POS+OBJ mAP: %.2f\n", all[0].mean_ap / std::max(all[2].mean_ap, 1e-12));
   for (auto& [label, plot] : per_class)
-    writeLinePlot(plot, (fs::path(output) / ("pr_" + label + ".png")).string());
+    pcl::ibs::writeLinePlot(plot, (fs::path(output) / ("pr_" + label + ".png")).string());
   nlohmann::json clips = nlohmann::json::array();
   for (const auto& c : db)
     clips.push_back({{"clip", c.clip},

@@ -3,14 +3,14 @@
 // baselines, from an index alone. The evaluation is pcl::ibs::evaluateRetrieval; this file
 // parses options, draws the precision-recall curves and writes the report.
 #include "commands.h"
-#include "line_plot.h"
 #include "options.h"
 #include "retrieval_options.h"
-#include "retrieval_strip.h"
 
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
 #include <pcl/ibs/analysis/scene_index.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/visualization/line_plot.h>
+#include <pcl/ibs/visualization/retrieval_strip.h>
 
 #include <nlohmann/json.hpp>
 
@@ -77,12 +77,12 @@ std::string fileSafe(std::string s) {
 
 void writeCurves(const std::vector<Measured>& measured, std::size_t role, const std::string& title,
                  const std::string& png) {
-  LinePlot plot;
+  pcl::ibs::LinePlot plot;
   plot.title = title;
   plot.x_label = "recall";
   plot.y_label = "precision";
   for (const auto& m : measured) {
-    PlotSeries s;
+    pcl::ibs::PlotSeries s;
     s.name = m.name;
     s.x = recallAxis();
     s.dashed = m.params.measure != pcl::ibs::RetrievalMeasure::IBS;
@@ -96,7 +96,7 @@ void writeCurves(const std::vector<Measured>& measured, std::size_t role, const 
     }
     plot.series.push_back(std::move(s));
   }
-  writeLinePlot(plot, png);
+  pcl::ibs::writeLinePlot(plot, png);
 }
 
 int report(const Options& opt) {
@@ -235,23 +235,24 @@ int report(const Options& opt) {
         std::fprintf(stderr, "[pcl_ibs] no object of role '%s' to picture\n", role.c_str());
         continue;
       }
-      std::vector<StripPanel> panels;
+      std::vector<pcl::ibs::StripPanel> panels;
       auto panelOf = [&](std::size_t scene, std::size_t object) {
         const std::string& name = database[scene].name;
-        StripPanel p;
+        pcl::ibs::StripPanel p;
         p.scene = pcl::ibs::loadScene(sources.at(name));
         p.object = database[scene].objects[object].name;
         return p;
       };
-      StripPanel query = panelOf(q.scene, q.object);
+      pcl::ibs::StripPanel query = panelOf(q.scene, q.object);
       query.caption = "query: " + database[q.scene].name + " " + query.object + " (" + role + ")";
       panels.push_back(std::move(query));
       nlohmann::json results = nlohmann::json::array();
       for (std::size_t k = 0; k < q.results.size(); ++k) {
         const auto& r = q.results[k];
-        StripPanel p = panelOf(r.scene, r.object);
+        pcl::ibs::StripPanel p = panelOf(r.scene, r.object);
         const std::string result_role = pcl::ibs::roleOf(roles, database[r.scene].name, p.object);
-        p.kind = result_role == role ? StripPanel::Kind::Relevant : StripPanel::Kind::Irrelevant;
+        p.kind = result_role == role ? pcl::ibs::StripPanel::Kind::Relevant
+                                     : pcl::ibs::StripPanel::Kind::Irrelevant;
         char caption[160];
         std::snprintf(caption, sizeof caption, "%zu: %s (score %.3f)", k + 1,
                       result_role.empty() ? "no role" : result_role.c_str(), r.score);
@@ -263,7 +264,7 @@ int report(const Options& opt) {
         panels.push_back(std::move(p));
       }
       const std::string png = (dir / ("query_" + fileSafe(role) + ".png")).string();
-      writeRetrievalStrip(panels, png);
+      pcl::ibs::writeRetrievalStrip(panels, png);
       pictured.push_back({{"role", role},
                           {"measure", best->name},
                           {"scene", database[q.scene].name},

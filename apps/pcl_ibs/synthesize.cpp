@@ -4,11 +4,11 @@
 #include "options.h"
 #include "progress_bar.h"
 #include "scene_pipeline.h"
-#include "synthesis_render.h"
 
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/ibs/visualization/synthesis_render.h>
 #include <pcl/io/ply_io.h>
 
 #include <nlohmann/json.hpp>
@@ -471,9 +471,9 @@ int synthesize(const Options& opt) {
   std::vector<cv::Mat> panels;
   const int panel = 480;
   if (render)
-    panels.push_back(renderSynthesizedScene(pcl::ibs::loadScene(example_file.string()), "example",
-                                            view, panel,
-                                            scan ? scan->support_name : std::string()));
+    panels.push_back(pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(example_file.string()),
+                                                      "example", view, panel,
+                                                      scan ? scan->support_name : std::string()));
   for (const auto& scene : result.scenes) {
     char name[32];
     std::snprintf(name, sizeof name, "result_%02zu", scene.rank);
@@ -496,15 +496,15 @@ int synthesize(const Options& opt) {
       char title[64];
       std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
       const cv::Mat image =
-          renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel,
-                                 scan ? scan->support_name : std::string());
-      writeSheet({image}, (dir / (std::string(name) + ".png")).string());
+          pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel,
+                                           scan ? scan->support_name : std::string());
+      pcl::ibs::writeSheet({image}, (dir / (std::string(name) + ".png")).string());
       if (panels.size() < 6)
         panels.push_back(image);
     }
   }
   if (render)
-    writeSheet(panels, (dir / "overview.png").string());
+    pcl::ibs::writeSheet(panels, (dir / "overview.png").string());
 
   nlohmann::json rejected = nlohmann::json::array();
   for (const auto& r : result.rejected)

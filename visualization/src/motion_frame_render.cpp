@@ -82,15 +82,11 @@ cv::Mat renderMotionFrame(const Clip& clip, const BodyModel& body, const FrameIB
   for (std::size_t i = 1; i < shown.size(); ++i)
     addObject(*viewer, shown[i], objectColour(i), lighting, pixel, "object" + std::to_string(i));
   k = 0;
-  for (const auto& [region, polygons] : by_region) {
-    // A region whose polygons all reach beyond the crop (out toward the bounding sphere) has
-    // nothing left to draw: PCLVisualizer refuses an empty mesh and keeps no actor for it, so
-    // addTranslucentMesh's property lookup would dereference a null actor.
-    const pcl::PolygonMesh mesh = cropped(f.ibs->toPolygonMesh(polygons), crop);
-    const Colour colour = pairColour(k++);
-    if (!mesh.polygons.empty())
-      addTranslucentMesh(*viewer, mesh, colour, 0.75, "ibs" + std::to_string(region));
-  }
+  // A region whose polygons all reach beyond the crop has nothing left to draw; addTranslucentMesh
+  // then adds nothing (an empty mesh gave PCLVisualizer no actor: the segfault of issue 19).
+  for (const auto& [region, polygons] : by_region)
+    addTranslucentMesh(*viewer, cropped(f.ibs->toPolygonMesh(polygons), crop), pairColour(k++),
+                       0.75, "ibs" + std::to_string(region));
   return grabImage(*viewer);
 }
 

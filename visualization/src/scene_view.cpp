@@ -171,7 +171,10 @@ void addObject(pcl::visualization::PCLVisualizer& viewer, const pcl::ibs::SceneO
 
 void addTranslucentMesh(pcl::visualization::PCLVisualizer& viewer, const pcl::PolygonMesh& mesh,
                         const Colour& colour, double opacity, const std::string& id) {
-  viewer.addPolygonMesh(mesh, id);
+  // PCLVisualizer refuses an empty mesh (it returns false and keeps no actor); the property
+  // lookup below would then dereference a null actor: an empty mesh draws nothing instead.
+  if (mesh.polygons.empty() || !viewer.addPolygonMesh(mesh, id))
+    return;
   viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_COLOR, colour.r,
                                           colour.g, colour.b, id);
   viewer.setPointCloudRenderingProperties(pcl::visualization::PCL_VISUALIZER_OPACITY, opacity, id);
