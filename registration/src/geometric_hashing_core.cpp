@@ -1,5 +1,6 @@
 #include <pcl/ibs/registration/geometric_hashing_core.h>
 #include <pcl/ibs/registration/oriented_pair.h>
+#include <pcl/ibs/registration/reverse_refinement.h>
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/registration/transformation_change.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -290,13 +291,55 @@ int occupancyVotes(const Occupancy& occupancy, const Eigen::Matrix4f& map,
   return votes;
 }
 
+/** When distance > 0: hypotheses that take `centre` (the source's) within `distance` of each
+ * other, with a rotation and a scale alike, are one (GeometricHashingParameters::distinct_poses).
+ */
+struct DistinctPoses {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  float distance = 0.f;
+};
+
+/** Whether two maps put the source about the same place: they take `centre` within `distance`
+ * of each other and differ by at most `max_degrees` of rotation and 5 % of scale. */
+bool samePose(const Eigen::Matrix4f& a, const Eigen::Matrix4f& b, const Eigen::Vector3f& centre,
+              float distance, float max_degrees) {
+  const float sa = similarityScale(a), sb = similarityScale(b);
+  if (!(std::abs(sa / sb - 1.f) <= 0.05f))
+    return false;
+  const Eigen::Vector3f ca = a.topLeftCorner<3, 3>() * centre + a.topRightCorner<3, 1>(),
+                        cb = b.topLeftCorner<3, 3>() * centre + b.topRightCorner<3, 1>();
+  if ((ca - cb).norm() > distance)
+    return false;
+  const Eigen::Matrix3f r =
+      (a.topLeftCorner<3, 3>() / sa) * (b.topLeftCorner<3, 3>() / sb).transpose();
+  const float cosine = std::clamp(0.5f * (r.trace() - 1.f), -1.f, 1.f);
+  return std::acos(cosine) <= max_degrees * static_cast<float>(M_PI / 180.0);
+}
+
+/** Drops, from a list sorted best first, every candidate whose map is the same pose (samePose)
+ * as a better one's, then keeps the best `keep`: the verified hypotheses are distinct poses. */
+void keepDistinctPoses(std::vector<Candidate>& best, const Eigen::Vector3f& centre, float distance,
+                       std::size_t keep) {
+  std::vector<Candidate> distinct;
+  for (const Candidate& c : best) {
+    if (distinct.size() >= keep)
+      break;
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const Candidate& d) {
+          return samePose(c.start, d.start, centre, distance, 10.f);
+        }))
+      distinct.push_back(c);
+  }
+  best = std::move(distinct);
+}
+
 /** Second round, on the shortlist: votes are the distinct occupied cells that all usable source
  * points reach. A map that shrinks the source lands its points on a few cells (a small source
  * patch fits anywhere); the voters of the first round are too sparse to tell. Keeps the best
  * `keep`. */
 void rankByCoverage(std::vector<Candidate>& best, const Occupancy& occupancy,
                     const std::vector<Eigen::Vector3f>& source,
-                    const std::vector<std::uint8_t>& usable, std::size_t keep) {
+                    const std::vector<std::uint8_t>& usable, std::size_t keep,
+                    const DistinctPoses& distinct) {
   std::vector<std::uint64_t> reached;
   for (Candidate& cand : best) {
     reached.clear();
@@ -311,7 +354,9 @@ void rankByCoverage(std::vector<Candidate>& best, const Occupancy& occupancy,
   }
   std::stable_sort(best.begin(), best.end(),
                    [](const Candidate& a, const Candidate& b) { return a.votes > b.votes; });
-  if (best.size() > keep)
+  if (distinct.distance > 0.f)
+    keepDistinctPoses(best, distinct.centre, distinct.distance, keep);
+  else if (best.size() > keep)
     best.resize(keep);
 }
 
@@ -329,15 +374,15 @@ std::vector<std::uint32_t> featureCandidates(const FeatureCompatibility& compati
  * voters that the basis pair's map puts on the target's occupancy grid. Keeps the best-voted
  * basis pairs, as the table's recognition does.
  */
-std::vector<Candidate> seededCandidates(const TargetNeighbours& target,
-                                        const std::vector<SimilarityBasis>& source_bases,
-                                        const std::vector<Eigen::Vector3f>& source,
-                                        const std::vector<std::uint8_t>& usable,
-                                        const FeatureCompatibility& compatible,
-                                        const GeometricHashingParameters& params,
-                                        const Occupancy& occupancy, std::size_t& rejected) {
+std::vector<Candidate>
+seededCandidates(const TargetNeighbours& target, const std::vector<SimilarityBasis>& source_bases,
+                 const std::vector<Eigen::Vector3f>& source,
+                 const std::vector<std::uint8_t>& usable, const FeatureCompatibility& compatible,
+                 const GeometricHashingParameters& params, const Occupancy& occupancy,
+                 const DistinctPoses& distinct, std::size_t& rejected) {
   const auto& tp = target.points();
-  const std::size_t shortlist = 4 * params.verified_candidates; // of the first round of votes
+  const std::size_t shortlist = // of the first round of votes
+      (distinct.distance > 0.f ? 16 : 4) * params.verified_candidates;
   std::vector<Candidate> best;
   const std::vector<int> voters = spreadVoters(usable, params.seeded_voters);
   for (std::size_t s = 0; s < source_bases.size(); ++s) {
@@ -373,7 +418,7 @@ std::vector<Candidate> seededCandidates(const TargetNeighbours& target,
         }
     rejected += !any;
   }
-  rankByCoverage(best, occupancy, source, usable, params.verified_candidates);
+  rankByCoverage(best, occupancy, source, usable, params.verified_candidates, distinct);
   return best;
 }
 
@@ -382,13 +427,11 @@ std::vector<Candidate> seededCandidates(const TargetNeighbours& target,
  * pair, the pairs of its two points' nearest target features whose angles (OrientedPair) agree
  * and whose length gives a scale near the range; voted and ranked as seededCandidates does.
  */
-std::vector<Candidate> orientedPairCandidates(const TargetNeighbours& target,
-                                              const std::vector<OrientedPair>& pairs,
-                                              const std::vector<Eigen::Vector3f>& source,
-                                              const std::vector<std::uint8_t>& usable,
-                                              const FeatureCompatibility& compatible,
-                                              const GeometricHashingParameters& params,
-                                              const Occupancy& occupancy, std::size_t& rejected) {
+std::vector<Candidate> orientedPairCandidates(
+    const TargetNeighbours& target, const std::vector<OrientedPair>& pairs,
+    const std::vector<Eigen::Vector3f>& source, const std::vector<std::uint8_t>& usable,
+    const FeatureCompatibility& compatible, const GeometricHashingParameters& params,
+    const Occupancy& occupancy, const DistinctPoses& distinct, std::size_t& rejected) {
   const auto& tp = target.points();
   const auto& tn = target.normals();
   const std::vector<int> voters = spreadVoters(usable, params.seeded_voters);
@@ -399,7 +442,7 @@ std::vector<Candidate> orientedPairCandidates(const TargetNeighbours& target,
         every_target.push_back(static_cast<std::uint32_t>(t));
   const std::vector<int> first_voters(voters.begin(), voters.begin() + voters.size() / 4),
       other_voters(voters.begin() + voters.size() / 4, voters.end());
-  const std::size_t shortlist = 4 * params.verified_candidates;
+  const std::size_t shortlist = (distinct.distance > 0.f ? 16 : 4) * params.verified_candidates;
   std::vector<Candidate> best;
   for (std::size_t s = 0; s < pairs.size(); ++s) {
     const OrientedPair& sp = pairs[s];
@@ -445,7 +488,7 @@ std::vector<Candidate> orientedPairCandidates(const TargetNeighbours& target,
       }
     rejected += !any;
   }
-  rankByCoverage(best, occupancy, source, usable, params.verified_candidates);
+  rankByCoverage(best, occupancy, source, usable, params.verified_candidates, distinct);
   return best;
 }
 
@@ -634,16 +677,25 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     // Cells of inlier_distance / sqrt(2): with the 8 nearest cells looked up, a voter counts
     // when a target point is within about the inlier distance of where the pair's map puts it.
     const Occupancy occupancy(target.points(), inlier_distance / std::sqrt(2.f));
+    DistinctPoses distinct;
+    if (params.distinct_poses) {
+      for (std::size_t p = 0; p < source.size(); ++p)
+        if (usable[p])
+          distinct.centre += source[p];
+      distinct.centre /= static_cast<float>(n_usable);
+      // In target units: two inlier distances, about two of the target's voxels.
+      distinct.distance = 2.f * inlier_distance;
+    }
     if (pairs) {
       const auto source_pairs = sampleOrientedPairs(
           source, source_normals ? *source_normals : std::vector<Eigen::Vector3f>(), usable,
           params.basis_neighbours, params.max_source_bases, rng);
       match.source_bases = source_pairs.size();
       best = orientedPairCandidates(target, source_pairs, source, usable, compatible, params,
-                                    occupancy, match.rejected_bases);
+                                    occupancy, distinct, match.rejected_bases);
     } else {
       best = seededCandidates(target, source_bases, source, usable, compatible, params, occupancy,
-                              match.rejected_bases);
+                              distinct, match.rejected_bases);
     }
   }
   for (std::size_t s = 0; s < source_bases.size() && params.seeded_candidates <= 0; ++s) {
@@ -703,22 +755,27 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
       params.feature_gated_verification ? compatible : any_feature;
   std::size_t best_score = 0;
   std::vector<std::pair<std::size_t, Eigen::Matrix4f>> fits; // (score, fit) of each accepted
+  // A fit within the scale range and the tilt limit.
+  const auto allowedFit = [&](const Eigen::Matrix4f& fit) {
+    const float fitted_scale = similarityScale(fit);
+    if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
+      return false;
+    if (params.source_up.norm() > 0.f && params.target_up.norm() > 0.f) {
+      const Eigen::Vector3f turned = (fit.topLeftCorner<3, 3>() * params.source_up).normalized();
+      const float cosine = turned.dot(params.target_up.normalized());
+      if (cosine < std::cos(params.max_tilt_degrees * static_cast<float>(M_PI / 180.0)))
+        return false;
+    }
+    return true;
+  };
   const auto verify = [&](const Eigen::Matrix4f& start, int votes) {
     if (!start.allFinite())
       return;
     auto refined = refineSimilarity(target, source, usable, verifying, start, inlier_distance,
                                     params.refinement_iterations, params.transformation_epsilon,
                                     params.transformation_rotation_epsilon);
-    const float fitted_scale = similarityScale(refined.transform);
-    if (!(fitted_scale >= params.min_scale && fitted_scale <= params.max_scale))
+    if (!allowedFit(refined.transform))
       return;
-    if (params.source_up.norm() > 0.f && params.target_up.norm() > 0.f) {
-      const Eigen::Vector3f turned =
-          (refined.transform.topLeftCorner<3, 3>() * params.source_up).normalized();
-      const float cosine = turned.dot(params.target_up.normalized());
-      if (cosine < std::cos(params.max_tilt_degrees * static_cast<float>(M_PI / 180.0)))
-        return;
-    }
     const std::size_t score =
         params.coverage_score ? coveredTargets(refined.inliers) : refined.inliers.size();
     fits.emplace_back(score, refined.transform);
@@ -748,6 +805,17 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     for (const auto& fit : tried)
       for (const Eigen::Matrix4f& turn : turns)
         verify(turn * fit.second, match.from_guess ? -1 : match.votes);
+  }
+  if (params.reverse_refinement_iterations > 0 && !match.inliers.empty()) {
+    auto polished =
+        refineSimilarityReverse(target, source, usable, verifying, match.transform, inlier_distance,
+                                params.reverse_refinement_iterations, params.transformation_epsilon,
+                                params.transformation_rotation_epsilon);
+    if (allowedFit(polished.transform) && !polished.inliers.empty()) {
+      match.transform = polished.transform;
+      match.inliers = std::move(polished.inliers);
+      match.inlier_rms = polished.inlier_rms;
+    }
   }
   if (match.from_guess)
     match.votes = 0;

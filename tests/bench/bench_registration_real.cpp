@@ -59,6 +59,9 @@ const bool kVerbose = envOr("PCL_IBS_BENCH_VERBOSE", 0) != 0;
 // 2: each hashing problem is also run with the truth as the guess (scored as a first hypothesis),
 // to tell a failure of recognition (the truth outscores what was found) from one of the score.
 const bool kDiagnose = envOr("PCL_IBS_BENCH_VERBOSE", 0) >= 2;
+// 3: only the truth, refined alone (no recognition): where the refinement settles from it (the
+// row's successes are then those of the refinement from the truth).
+const bool kTruthAlone = envOr("PCL_IBS_BENCH_VERBOSE", 0) >= 3;
 const unsigned kFirstSeed = static_cast<unsigned>(envOr("PCL_IBS_BENCH_FIRST_SEED", 5000));
 constexpr unsigned kCalibrationSeed = 4999;
 constexpr double kBudgetMs = 1000.0; // per problem, for every method
@@ -168,6 +171,8 @@ Outcome hashing(const ViewTrial& trial, const HashingVariant& variant,
     reg.setScaleRange(0.25f, 4.f);
   reg.setSeed(7);
   variant.setup(reg);
+  if (guess && kTruthAlone)
+    reg.setMaximumIterations(0);
   Cloud out;
   if (guess)
     reg.align(out, *guess);
@@ -188,7 +193,8 @@ Outcome hashing(const ViewTrial& trial, const HashingVariant& variant,
  * previous run's best), with a blind and with an extent-derived scale range; oriented pairs
  * (pcl::ibs::setUpForScanToModel), with the partner found by features instead of distance,
  * with a blind scale range, without the half turns, with 32 voted candidates verified instead
- * of the half turns, and with the normals' signs trusted (the preset before unsigned normals).
+ * of the half turns, with the normals' signs trusted (the preset before unsigned normals), and
+ * without distinct poses, the reverse polish or both (the preset before them).
  * Variants measured in earlier runs and dropped are in the README. */
 const std::vector<HashingVariant>& hashingVariants() {
   static const std::vector<HashingVariant> variants = {
@@ -221,6 +227,25 @@ const std::vector<HashingVariant>& hashingVariants() {
        [](auto& reg) {
          pcl::ibs::setUpForScanToModel(reg);
          reg.setPairUnsignedNormals(false);
+       },
+       true},
+      {"GH_pairs_previous", // the preset before distinct poses and the reverse polish
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setDistinctPoses(false);
+         reg.setReverseRefinement(0);
+       },
+       true},
+      {"GH_pairs_norev", // without the reverse polish (the one-way refinement's scale)
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setReverseRefinement(0);
+       },
+       true},
+      {"GH_pairs_nodistinct", // without distinct poses among the verified candidates
+       [](auto& reg) {
+         pcl::ibs::setUpForScanToModel(reg);
+         reg.setDistinctPoses(false);
        },
        true},
       {"GH_pairs_250", // a quarter of the pairs: about PCL's CPU time per problem
@@ -383,6 +408,8 @@ int main(int argc, char** argv) {
                                        runMethod(
                                            st, variant.name, shape, mode,
                                            [variant](const ViewTrial& t, int) {
+                                             if (kTruthAlone)
+                                               return hashing(t, variant, &t.truth);
                                              if (kDiagnose)
                                                hashing(t, variant, &t.truth);
                                              return hashing(t, variant);

@@ -175,6 +175,10 @@ public:
    * see GeometricHashingParameters::coverage_score. */
   void setCoverageScore(bool on) { params_.coverage_score = on; }
   bool getCoverageScore() const { return params_.coverage_score; }
+  /** Verified candidates are distinct poses, from a larger shortlist (default off); see
+   * GeometricHashingParameters::distinct_poses. */
+  void setDistinctPoses(bool on) { params_.distinct_poses = on; }
+  bool getDistinctPoses() const { return params_.distinct_poses; }
   /** Best-voted basis pairs verified by least squares (default 8). */
   void setVerifiedCandidates(std::size_t n) { params_.verified_candidates = n; }
   std::size_t getVerifiedCandidates() const { return params_.verified_candidates; }
@@ -184,6 +188,10 @@ public:
   std::size_t getTurnedFits() const { return params_.turned_fits; }
   /** Least-squares refinement rounds per verified candidate (default 15). */
   void setRefinementIterations(int n) { params_.refinement_iterations = n; }
+  /** Rounds of the final polish from the target's points onto the source's (default 0, off);
+   * see GeometricHashingParameters::reverse_refinement_iterations. */
+  void setReverseRefinement(int iterations) { params_.reverse_refinement_iterations = iterations; }
+  int getReverseRefinement() const { return params_.reverse_refinement_iterations; }
   /** Accept a match with at least this fraction of usable source points as inliers (0.1). */
   void setMinInlierFraction(float f) { params_.min_inlier_fraction = f; }
   float getMinInlierFraction() const { return params_.min_inlier_fraction; }

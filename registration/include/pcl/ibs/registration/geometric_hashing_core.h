@@ -97,6 +97,13 @@ struct GeometricHashingParameters {
   /// truth); shrunk, they reach few target points. Off by default (the inlier count).
   bool coverage_score = false;
   std::size_t verified_candidates = 8; ///< best-voted basis pairs checked by least squares
+  /// With seeded_candidates > 0: the verified candidates are distinct poses (a candidate whose
+  /// map takes the source's centroid within two inlier distances of a better one's, turned by
+  /// at most 10 degrees more and scaled by at most 5 % more, is dropped), chosen from a shortlist
+  /// of 16 instead of 4 times verified_candidates. The best-voted maps of a near-symmetric shape
+  /// are many copies of a few poses (on issue 22's chair, wrong turns), so fewer distinct poses
+  /// are verified than candidates. Off by default.
+  bool distinct_poses = false;
   /// When > 0, the this many best verified fits are also verified turned by a half turn about
   /// each principal axis of the target through its centroid. A shape that nearly maps onto
   /// itself under such a turn (a teapot's body about its axis) lets a partial scan fit both
@@ -106,6 +113,13 @@ struct GeometricHashingParameters {
   /// verification of the voted candidates only.
   std::size_t turned_fits = 0;
   int refinement_iterations = 15;
+  /// When > 0, the chosen fit is polished by up to this many rounds of least squares from the
+  /// target's points onto the source's nearest points, inverted (refineSimilarityReverse), and
+  /// kept if it stays within the scale range and the tilt limit. The source -> target rounds of
+  /// the refinement shrink a noisy scan (the noise is in their regressor): issue 22's chair
+  /// settles at 0.96-0.98 of the true scale from the truth, where success allows 5 %; reversed,
+  /// at 0.98-1.01. 0 (the default): appendix G's refinement only.
+  int reverse_refinement_iterations = 0;
   /// A transformed source point within this distance of a compatible target point is an
   /// inlier (target units); 0: 1.5 times the target's median nearest-neighbour spacing.
   float inlier_distance = 0.f;
