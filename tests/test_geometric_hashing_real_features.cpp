@@ -52,6 +52,29 @@ bool recovered(Registration& reg, const pcl_ibs_test::ViewTrial& trial, int labe
   return reg.hasConverged() && e.success();
 }
 
+/** The problem of `seed` on `mesh` at a true scale drawn in 0.5-2, set up with
+ * pcl::ibs::setUpForScanToModel and the scale range a user derives from the clouds
+ * (scaleRangeFromExtents). */
+struct UnknownScaleProblem {
+  pcl_ibs_test::ViewTrial trial;
+  Registration reg;
+  UnknownScaleProblem(const char* mesh, unsigned seed) {
+    pcl_ibs_test::ViewTrialOptions options;
+    options.min_scale = 0.5f;
+    options.max_scale = 2.f;
+    trial = pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh(mesh), seed, options);
+    reg.setInputSource(trial.source.points);
+    reg.setInputTarget(trial.target.points);
+    reg.setSourceFeatures(*trial.source.features);
+    reg.setTargetFeatures(*trial.target.features);
+    pcl::ibs::setUpForScanToModel(reg);
+    const auto [lo, hi] =
+        pcl::ibs::scaleRangeFromExtents(*trial.source.points, *trial.target.points);
+    reg.setScaleRange(lo, hi);
+    reg.setSeed(7);
+  }
+};
+
 } // namespace
 
 // 6 problems on the bunny at scale 1 (seeds the benchmark does not use). Success as in
@@ -126,30 +149,9 @@ TEST(GeometricHashingRealFeatures, RefinesAGuessOnFeaturesComputedOnEachCloud) {
 TEST(GeometricHashingRealFeatures, RecognisesScansOfUnknownScaleFromOrientedPairs) {
   int succeeded = 0, trials = 0;
   for (const char* mesh : {"classic/stanford-bunny.obj", "classic/teapot.obj"})
-    for (int k = 0; k < 4; ++k) {
-      pcl_ibs_test::ViewTrialOptions options;
-      options.min_scale = 0.5f;
-      options.max_scale = 2.f;
-      const auto trial =
-          pcl_ibs_test::makeViewTrial(pcl_ibs_test::sharedMesh(mesh), 970 + k, options);
-      Registration reg;
-      reg.setInputSource(trial.source.points);
-      reg.setInputTarget(trial.target.points);
-      reg.setSourceFeatures(*trial.source.features);
-      reg.setTargetFeatures(*trial.target.features);
-      pcl::ibs::setUpForScanToModel(reg);
-      const auto [lo, hi] =
-          pcl::ibs::scaleRangeFromExtents(*trial.source.points, *trial.target.points);
-      reg.setScaleRange(lo, hi);
-      reg.setSeed(7);
-      pcl::PointCloud<Point> aligned;
-      reg.align(aligned);
-      const auto e = pcl_ibs_test::poseError(trial, reg.getFinalTransformation());
-      std::printf("%s %d: %s rotation %.2f deg, scale ratio %.3f, centroid %.2f leaves\n", mesh, k,
-                  reg.hasConverged() ? "converged" : "failed   ", e.rotation_deg, e.scale_ratio,
-                  e.translation);
-      succeeded += reg.hasConverged() && e.success();
-      ++trials;
+    for (unsigned k = 0; k < 4; ++k) {
+      UnknownScaleProblem problem(mesh, 970 + k);
+      succeeded += recovered(problem.reg, problem.trial, trials++);
     }
   EXPECT_GE(succeeded, 8) << succeeded << " of " << trials;
 }
@@ -203,4 +205,42 @@ TEST(GeometricHashingRealFeatures, OrientedPairsIgnoreTheSignsOfNormals) {
     succeeded += recovered(reg, trial, k);
   }
   EXPECT_EQ(succeeded, 3);
+}
+
+// The scale of a noisy scan, refined from the true pose: least squares from the scan onto the
+// model (Umeyama with scaling on nearest pairs) has the scan's noise in its regressor and shrinks
+// it (measured on these 4 chair problems, seeds 960-963, used nowhere else: 0.965-0.979 of the
+// true scale with setReverseRefinement(0), 3 of 4 outside the bound below); the reverse polish of
+// setUpForScanToModel regresses the model's points onto the scan's (measured: 0.989-1.000). The
+// truth is the guess and no hypothesis is voted (setMaximumIterations(0)), so what is asserted
+// is the refinement alone: the scale within 2 % of the true one and the rotation within 3
+// degrees on all 4.
+TEST(GeometricHashingRealFeatures, RefinementKeepsTheScaleOfANoisyScan) {
+  for (unsigned k = 0; k < 4; ++k) {
+    UnknownScaleProblem problem("furniture/chair.obj", 960 + k);
+    problem.reg.setMaximumIterations(0); // the truth alone
+    ASSERT_GT(problem.reg.getReverseRefinement(), 0);
+    pcl::PointCloud<Point> aligned;
+    problem.reg.align(aligned, problem.trial.truth);
+    ASSERT_TRUE(problem.reg.hasConverged()) << problem.reg.getLastError();
+    const auto e = pcl_ibs_test::poseError(problem.trial, problem.reg.getFinalTransformation());
+    std::printf("problem %u: rotation %.2f deg, scale ratio %.4f\n", k, e.rotation_deg,
+                e.scale_ratio);
+    EXPECT_NEAR(e.scale_ratio, 1.0, 0.02) << "problem " << k;
+    EXPECT_LE(e.rotation_deg, 3.0) << "problem " << k;
+  }
+}
+
+// Recognition of the chair at an unknown scale (setUpForScanToModel with its distinct poses and
+// reverse polish): 4 problems at scale 0.5-2, seeds 964-967, used nowhere else. Success as in
+// bench_registration_real (10 degrees, 5 % of scale, 2 voxels). The preset before distinct
+// poses and the polish recovered 15 of the benchmark's 20 chair problems at 0.5-2 on seeds
+// 7000-7019 (this one 20).
+TEST(GeometricHashingRealFeatures, RecognisesChairScansOfUnknownScale) {
+  int succeeded = 0;
+  for (unsigned k = 0; k < 4; ++k) {
+    UnknownScaleProblem problem("furniture/chair.obj", 964 + k);
+    succeeded += recovered(problem.reg, problem.trial, static_cast<int>(k));
+  }
+  EXPECT_GE(succeeded, 4);
 }

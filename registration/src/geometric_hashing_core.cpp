@@ -381,8 +381,7 @@ seededCandidates(const TargetNeighbours& target, const std::vector<SimilarityBas
                  const GeometricHashingParameters& params, const Occupancy& occupancy,
                  const DistinctPoses& distinct, std::size_t& rejected) {
   const auto& tp = target.points();
-  const std::size_t shortlist = // of the first round of votes
-      (distinct.distance > 0.f ? 16 : 4) * params.verified_candidates;
+  const std::size_t shortlist = 4 * params.verified_candidates; // of the first round of votes
   std::vector<Candidate> best;
   const std::vector<int> voters = spreadVoters(usable, params.seeded_voters);
   for (std::size_t s = 0; s < source_bases.size(); ++s) {
@@ -442,7 +441,7 @@ std::vector<Candidate> orientedPairCandidates(
         every_target.push_back(static_cast<std::uint32_t>(t));
   const std::vector<int> first_voters(voters.begin(), voters.begin() + voters.size() / 4),
       other_voters(voters.begin() + voters.size() / 4, voters.end());
-  const std::size_t shortlist = (distinct.distance > 0.f ? 16 : 4) * params.verified_candidates;
+  const std::size_t shortlist = 4 * params.verified_candidates;
   std::vector<Candidate> best;
   for (std::size_t s = 0; s < pairs.size(); ++s) {
     const OrientedPair& sp = pairs[s];

@@ -97,12 +97,15 @@ struct GeometricHashingParameters {
   /// truth); shrunk, they reach few target points. Off by default (the inlier count).
   bool coverage_score = false;
   std::size_t verified_candidates = 8; ///< best-voted basis pairs checked by least squares
-  /// With seeded_candidates > 0: the verified candidates are distinct poses (a candidate whose
-  /// map takes the source's centroid within two inlier distances of a better one's, turned by
-  /// at most 10 degrees more and scaled by at most 5 % more, is dropped), chosen from a shortlist
-  /// of 16 instead of 4 times verified_candidates. The best-voted maps of a near-symmetric shape
-  /// are many copies of a few poses (on issue 22's chair, wrong turns), so fewer distinct poses
-  /// are verified than candidates. Off by default.
+  /// With seeded_candidates > 0: the verified candidates are distinct poses. Of the shortlist
+  /// (4 times verified_candidates, by votes, then ranked by coverage), a candidate whose map
+  /// takes the source's centroid within two inlier distances of a better one's, turned by at
+  /// most 10 degrees more and scaled by at most 5 % more, is dropped. The best-voted maps of a
+  /// near-symmetric shape are many copies of a few wrong poses, so fewer distinct poses than
+  /// candidates were verified (issue 22's chair at scale 0.5-2, seeds 7000-7019: its 3 wrong
+  /// turns were failures of recognition, the score keeping the truth when given it; distinct
+  /// poses verified the truth in 1 of the 3. A shortlist of 16 times: all 3, chair 20/20, but
+  /// teapot 17/20 against 19/20; not kept). Off by default.
   bool distinct_poses = false;
   /// When > 0, the this many best verified fits are also verified turned by a half turn about
   /// each principal axis of the target through its centroid. A shape that nearly maps onto
