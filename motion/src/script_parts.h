@@ -127,7 +127,7 @@ Script swing(const Rig& rig, std::mt19937& rng, const Timing& time);
  * away, then letting go: pick up's and put down's motion without the hold. */
 Script push(const Rig& rig, std::mt19937& rng, const Timing& time,
             const InteractionClipParameters& params, bool tall);
-/** A walk past a support 35-55 cm beside the path, never touching it. */
+/** A walk past a support 45-65 cm beside the path, never touching it. */
 Script walkPast(const Rig& rig, std::mt19937& rng, const Timing& time, SupportKind kind);
 /** A class's script with its object and motion drawn from the class's pool (README). */
 Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rng,

@@ -143,7 +143,7 @@ struct SynthesisParameters {
    * region) are carried with the hung object's fit, and the hung object moved, turning about up
    * and sliding in any direction, so that those points lie on the new holder's surface
    * (DF-ICP, every original distance 0, from hang_starts azimuths about the holder's vertical
-   * centre line at 7 heights within hang_search of the holder's height either way) and it is free
+   * centre line at 5 heights within hang_search of the holder's height either way) and it is free
    * of the holder: of those, the best fit (combination_adjustment.h hangOnHeldRegion). The
    * holder's own fit to the IBS about the example's peg puts a new rack's post where the peg was,
    * through the bag (generated racks, seeds 16-17: every combination 1.8-3.5 cm deep); the peg the
