@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cstdio>
@@ -244,4 +245,55 @@ TEST(GeometricHashingRealFeatures, RecognisesChairScansOfUnknownScale) {
     succeeded += recovered(problem.reg, problem.trial, static_cast<int>(k));
   }
   EXPECT_GE(succeeded, 3);
+}
+
+// A chair nearly maps onto itself under a half turn about an axis in its mirror plane between
+// the seat and the back (none of its principal axes: measured on the benchmark's chair problems
+// at scale 1, seeds 7000-7019, the wrong fits' turns were 179-180 degrees about axes 89-90
+// degrees from the model's middle principal axis and 26-27 or 61 degrees from its first). Given
+// as the only hypothesis (setMaximumIterations(0)) the truth turned so, about both such axes
+// through the model's centroid (8 guesses on 4 problems at scale 0.5-2, seeds 968-971, used
+// nowhere else), the preset with the target's own near-symmetries verified
+// (setSymmetryTurns(4)) must bring more of them back within the benchmark's success bounds than
+// the preset without. Measured: 4 of 8 with, 0 of 8 without (each problem's other axis stays a
+// half turn: only one of the two is the seat-back swap). Asserted: at least 3 of 8 with and more
+// than without; a verification that ignored the near-symmetries would bring back none.
+TEST(GeometricHashingRealFeatures, HalfTurnedChairGuessesComeBackAboutTheChairsNearSymmetry) {
+  int with = 0, without = 0;
+  for (unsigned k = 0; k < 4; ++k) {
+    UnknownScaleProblem problem("furniture/chair.obj", 968 + k);
+    const auto& target = *problem.trial.target.points;
+    Eigen::Vector3f c = Eigen::Vector3f::Zero();
+    for (const auto& p : target)
+      c += p.getVector3fMap();
+    c /= static_cast<float>(target.size());
+    Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+    for (const auto& p : target)
+      cov += (p.getVector3fMap() - c) * (p.getVector3fMap() - c).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> axes(cov);
+    const float angle = 26.5f * static_cast<float>(M_PI / 180.0);
+    for (const float side : {1.f, -1.f}) {
+      const Eigen::Vector3f a = (std::cos(angle) * axes.eigenvectors().col(0) +
+                                 side * std::sin(angle) * axes.eigenvectors().col(2))
+                                    .normalized();
+      const Eigen::Affine3f turn = Eigen::Translation3f(c) *
+                                   Eigen::AngleAxisf(static_cast<float>(M_PI), a) *
+                                   Eigen::Translation3f(-c);
+      const Eigen::Matrix4f guess = turn.matrix() * problem.trial.truth;
+      for (const std::size_t symmetries : {std::size_t(0), std::size_t(4)}) {
+        problem.reg.setMaximumIterations(0); // the guess alone
+        problem.reg.setSymmetryTurns(symmetries);
+        pcl::PointCloud<Point> aligned;
+        problem.reg.align(aligned, guess);
+        const auto e = pcl_ibs_test::poseError(problem.trial, problem.reg.getFinalTransformation());
+        const bool ok = problem.reg.hasConverged() && e.success();
+        std::printf("problem %u side %+.0f symmetries %zu: rotation %.1f deg, scale ratio %.3f\n",
+                    k, side, symmetries, e.rotation_deg, e.scale_ratio);
+        (symmetries > 0 ? with : without) += ok;
+      }
+    }
+  }
+  std::printf("within bounds: %d of 8 with the near-symmetries, %d of 8 without\n", with, without);
+  EXPECT_GE(with, 3);
+  EXPECT_GT(with, without);
 }

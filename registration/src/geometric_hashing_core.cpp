@@ -588,6 +588,71 @@ halfTurnsAboutPrincipalAxes(const std::vector<Eigen::Vector3f>& points) {
 
 } // namespace
 
+namespace {
+
+/** Up to k near-symmetries of the target: half turns about 32 directions of a hemisphere
+ * through its centroid, each refined from (every 4th point of) the target onto itself, ranked
+ * by the target points reached; kept if at least 30 degrees from the identity and 10 degrees
+ * from a better one. */
+std::vector<Eigen::Matrix4f> nearSymmetries(const TargetNeighbours& target, std::size_t k,
+                                            float inlier_distance,
+                                            const GeometricHashingParameters& params) {
+  std::vector<Eigen::Vector3f> sample;
+  Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+  std::size_t finite = 0;
+  for (std::size_t i = 0; i < target.points().size(); ++i)
+    if (target.points()[i].allFinite()) {
+      centroid += target.points()[i];
+      if (finite++ % 4 == 0)
+        sample.push_back(target.points()[i]);
+    }
+  if (sample.size() < 3)
+    return {};
+  centroid /= static_cast<float>(finite);
+  const std::vector<std::uint8_t> usable(sample.size(), 1);
+  const FeatureCompatibility any_feature;
+  std::vector<std::pair<std::size_t, Eigen::Matrix4f>> found;
+  constexpr int n = 32;
+  for (int d = 0; d < n; ++d) { // Fibonacci points on the upper hemisphere
+    const float z = (d + 0.5f) / n, r = std::sqrt(1.f - z * z);
+    const float phi = d * 2.39996323f;
+    const Eigen::Vector3f a(r * std::cos(phi), r * std::sin(phi), z);
+    const Eigen::Matrix3f turn = 2.f * a * a.transpose() - Eigen::Matrix3f::Identity();
+    Eigen::Matrix4f start = Eigen::Matrix4f::Identity();
+    start.topLeftCorner<3, 3>() = turn;
+    start.topRightCorner<3, 1>() = centroid - turn * centroid;
+    const auto refined = refineSimilarity(
+        target, sample, usable, any_feature, start, inlier_distance, params.refinement_iterations,
+        params.transformation_epsilon, params.transformation_rotation_epsilon);
+    const Eigen::Matrix3f rot = refined.transform.topLeftCorner<3, 3>() /
+                                std::max(1e-6f, similarityScale(refined.transform));
+    const float cosine = std::clamp((rot.trace() - 1.f) / 2.f, -1.f, 1.f);
+    if (!refined.transform.allFinite() ||
+        std::acos(cosine) < 30.f * static_cast<float>(M_PI) / 180.f)
+      continue;
+    found.emplace_back(coveredTargets(refined.inliers), refined.transform);
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<Eigen::Matrix4f> kept;
+  for (const auto& [score, t] : found) {
+    if (kept.size() >= k)
+      break;
+    bool distinct = true;
+    for (const auto& u : kept) {
+      const Eigen::Matrix3f delta = t.topLeftCorner<3, 3>() * u.topLeftCorner<3, 3>().transpose() /
+                                    (similarityScale(t) * similarityScale(u));
+      const float cosine = std::clamp((delta.trace() - 1.f) / 2.f, -1.f, 1.f);
+      distinct = distinct && std::acos(cosine) > 10.f * static_cast<float>(M_PI) / 180.f;
+    }
+    if (distinct)
+      kept.push_back(t);
+  }
+  return kept;
+}
+
+} // namespace
+
 std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& target,
                                                         const std::vector<Eigen::Vector3f>& source,
                                                         const std::vector<std::uint8_t>& usable,
@@ -804,6 +869,23 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
     for (const auto& fit : tried)
       for (const Eigen::Matrix4f& turn : turns)
         verify(turn * fit.second, match.from_guess ? -1 : match.votes);
+    if (params.symmetry_turns > 0) {
+      for (const Eigen::Matrix4f& turn :
+           nearSymmetries(target, params.symmetry_turns, inlier_distance, params))
+        for (const auto& fit : tried)
+          verify(turn * fit.second, match.from_guess ? -1 : match.votes);
+    }
+    if (params.source_half_turns) {
+      std::vector<Eigen::Vector3f> used;
+      used.reserve(n_usable);
+      for (std::size_t p = 0; p < source.size(); ++p)
+        if (usable[p])
+          used.push_back(source[p]);
+      const auto source_turns = halfTurnsAboutPrincipalAxes(used);
+      for (const auto& fit : tried)
+        for (const Eigen::Matrix4f& turn : source_turns)
+          verify(fit.second * turn, match.from_guess ? -1 : match.votes);
+    }
   }
   if (params.reverse_refinement_iterations > 0 && !match.inliers.empty()) {
     auto polished =

@@ -186,6 +186,15 @@ public:
    * axes (GeometricHashingParameters::turned_fits; default 0, off). */
   void setTurnedFits(std::size_t n) { params_.turned_fits = n; }
   std::size_t getTurnedFits() const { return params_.turned_fits; }
+  /** With setTurnedFits(n > 0): also verify the turned fits' half turns about the source's own
+   * principal axes through its centroid (GeometricHashingParameters::source_half_turns; default
+   * off). */
+  void setSourceHalfTurns(bool on) { params_.source_half_turns = on; }
+  bool getSourceHalfTurns() const { return params_.source_half_turns; }
+  /** With setTurnedFits(n > 0): also verify the turned fits composed with k of the target's
+   * own near-symmetries (GeometricHashingParameters::symmetry_turns; default 0, none). */
+  void setSymmetryTurns(std::size_t k) { params_.symmetry_turns = k; }
+  std::size_t getSymmetryTurns() const { return params_.symmetry_turns; }
   /** Least-squares refinement rounds per verified candidate (default 15). */
   void setRefinementIterations(int n) { params_.refinement_iterations = n; }
   /** Rounds of the final polish from the target's points onto the source's (default 0, off);

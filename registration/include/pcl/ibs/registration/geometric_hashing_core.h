@@ -115,6 +115,18 @@ struct GeometricHashingParameters {
   /// as the guess, the score kept it in 3 of those 5). 0 (the default): appendix G's
   /// verification of the voted candidates only.
   std::size_t turned_fits = 0;
+  /// With turned_fits > 0: the turned fits are also verified turned by a half turn about each
+  /// principal axis of the usable source points through their centroid (fit * turn: the scan
+  /// flipped in place on the part of the target it covers, where the target's turns move it to
+  /// another part). Off by default.
+  bool source_half_turns = false;
+  /// With turned_fits > 0: the turned fits are also verified composed with this many of the
+  /// target's own near-symmetries: half turns about directions spread over a hemisphere through
+  /// the target's centroid, each refined from the target onto itself, the best self-overlaps
+  /// kept (distinct and at least 30 degrees from the identity). A chair's seat and back swap
+  /// under a half turn about an axis between them, which is none of its principal axes. 0 (the
+  /// default): none.
+  std::size_t symmetry_turns = 0;
   int refinement_iterations = 15;
   /// When > 0, the chosen fit is polished by up to this many rounds of least squares from the
   /// target's points onto the source's nearest points, inverted (refineSimilarityReverse), and

@@ -20,12 +20,13 @@ namespace ibs {
  * 0.2 in cosine, the target's normals' signs not trusted (setPairUnsignedNormals: chosen on the
  * chair at scale 0.5-2, seeds 100-119); verification by geometry alone (no feature gate) of the 12
  * best pairs ranked by the target points they reach, and of the 3 best fits half-turned about the
- * target's principal axes; the 12 verified candidates distinct poses (setDistinctPoses) and the
- * chosen fit polished by 10 rounds from the target's points onto the scan's
- * (setReverseRefinement), both chosen on the chair at scale 0.5-2, seeds 7000-7019. Chosen on
- * issue 22's problems (registration/README.md: seeds 6000-6007 of bench_registration_real, the
- * half turns on seeds 5000-5019; held out: seeds 9100-9119). The scale range is the caller's
- * (setScaleRange; see scaleRangeFromExtents).
+ * target's principal axes and composed with the target's 4 best near-symmetries
+ * (setSymmetryTurns: chosen on seeds 7000-7019, all three shapes at both scales); the 12 verified
+ * candidates distinct poses (setDistinctPoses) and the chosen fit polished by 10 rounds from the
+ * target's points onto the scan's (setReverseRefinement), both chosen on the chair at scale 0.5-2,
+ * seeds 7000-7019. Chosen on issue 22's problems (registration/README.md: seeds 6000-6007 of
+ * bench_registration_real, the half turns on seeds 5000-5019; held out: seeds 9100-9119). The scale
+ * range is the caller's (setScaleRange; see scaleRangeFromExtents).
  */
 template <typename PointSource, typename PointTarget, typename Scalar>
 void setUpForScanToModel(GeometricHashingRegistration<PointSource, PointTarget, Scalar>& reg) {
@@ -41,6 +42,7 @@ void setUpForScanToModel(GeometricHashingRegistration<PointSource, PointTarget, 
   reg.setCoverageScore(true);
   reg.setVerifiedCandidates(12);
   reg.setTurnedFits(3);
+  reg.setSymmetryTurns(4);
   reg.setDistinctPoses(true);
   reg.setReverseRefinement(10);
 }
