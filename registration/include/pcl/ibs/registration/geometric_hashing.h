@@ -175,7 +175,7 @@ public:
    * see GeometricHashingParameters::coverage_score. */
   void setCoverageScore(bool on) { params_.coverage_score = on; }
   bool getCoverageScore() const { return params_.coverage_score; }
-  /** Verified candidates are distinct poses, from a larger shortlist (default off); see
+  /** Verified candidates are distinct poses, from the same 4x shortlist (default off); see
    * GeometricHashingParameters::distinct_poses. */
   void setDistinctPoses(bool on) { params_.distinct_poses = on; }
   bool getDistinctPoses() const { return params_.distinct_poses; }
