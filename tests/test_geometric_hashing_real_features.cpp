@@ -297,3 +297,29 @@ TEST(GeometricHashingRealFeatures, HalfTurnedChairGuessesComeBackAboutTheChairsN
   EXPECT_GE(with, 3);
   EXPECT_GT(with, without);
 }
+
+// The target's near-symmetries depend on the model alone (setUpForScanToModel verifies the best
+// fits composed with 4 of them): a second align() against the same model does not search them
+// again and gives the transformation a registration object that searched afresh gives; a new
+// target (setInputTarget, even of the same points) searches again. Seed 972, used nowhere else.
+TEST(GeometricHashingRealFeatures, NearSymmetriesAreSearchedOncePerModel) {
+  UnknownScaleProblem kept("furniture/chair.obj", 972), fresh("furniture/chair.obj", 972);
+  ASSERT_GT(kept.reg.getSymmetryTurns(), 0u);
+  ASSERT_GT(kept.reg.getTurnedFits(), 0u);
+  pcl::PointCloud<Point> aligned;
+  kept.reg.align(aligned);
+  ASSERT_TRUE(kept.reg.hasConverged()) << kept.reg.getLastError();
+  EXPECT_EQ(kept.reg.getSymmetrySearches(), 1u);
+  kept.reg.align(aligned);
+  EXPECT_EQ(kept.reg.getSymmetrySearches(), 1u) << "the second align searched again";
+  fresh.reg.align(aligned);
+  ASSERT_TRUE(fresh.reg.hasConverged()) << fresh.reg.getLastError();
+  EXPECT_EQ(fresh.reg.getSymmetrySearches(), 1u);
+  EXPECT_TRUE(kept.reg.getFinalTransformation().isApprox(fresh.reg.getFinalTransformation(), 1e-6f))
+      << "kept:\n"
+      << kept.reg.getFinalTransformation() << "\nfresh:\n"
+      << fresh.reg.getFinalTransformation();
+  kept.reg.setInputTarget(kept.trial.target.points);
+  kept.reg.align(aligned);
+  EXPECT_EQ(kept.reg.getSymmetrySearches(), 2u) << "a new target keeps the old one's symmetries";
+}

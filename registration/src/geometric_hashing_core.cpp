@@ -127,6 +127,7 @@ bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points) {
 
 bool TargetNeighbours::build(const std::vector<Eigen::Vector3f>& points,
                              NearestTargetSearch search) {
+  forgetSymmetries(); // they belong to the points being replaced
   points_ = points;
   search_ = std::move(search);
   std::vector<float> spacing;
@@ -590,13 +591,10 @@ halfTurnsAboutPrincipalAxes(const std::vector<Eigen::Vector3f>& points) {
 
 namespace {
 
-/** Up to k near-symmetries of the target: half turns about 32 directions of a hemisphere
- * through its centroid, each refined from (every 4th point of) the target onto itself, ranked
- * by the target points reached; kept if at least 30 degrees from the identity and 10 degrees
- * from a better one. */
-std::vector<Eigen::Matrix4f> nearSymmetries(const TargetNeighbours& target, std::size_t k,
-                                            float inlier_distance,
-                                            const GeometricHashingParameters& params) {
+/** TargetNeighbours::nearSymmetries without the keeping: ranked by the target points reached. */
+std::vector<Eigen::Matrix4f> searchNearSymmetries(const TargetNeighbours& target, std::size_t k,
+                                                  float inlier_distance,
+                                                  const GeometricHashingParameters& params) {
   std::vector<Eigen::Vector3f> sample;
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
   std::size_t finite = 0;
@@ -652,6 +650,30 @@ std::vector<Eigen::Matrix4f> nearSymmetries(const TargetNeighbours& target, std:
 }
 
 } // namespace
+
+const std::vector<Eigen::Matrix4f>&
+TargetNeighbours::nearSymmetries(std::size_t k, float inlier_distance,
+                                 const GeometricHashingParameters& params) const {
+  const bool same = symmetries_ && symmetries_->k == k &&
+                    symmetries_->inlier_distance == inlier_distance &&
+                    symmetries_->iterations == params.refinement_iterations &&
+                    symmetries_->epsilon == params.transformation_epsilon &&
+                    symmetries_->rotation_epsilon == params.transformation_rotation_epsilon;
+  if (!same) {
+    symmetries_ = Symmetries{k,
+                             inlier_distance,
+                             params.refinement_iterations,
+                             params.transformation_epsilon,
+                             params.transformation_rotation_epsilon,
+                             searchNearSymmetries(*this, k, inlier_distance, params)};
+    ++symmetry_searches_;
+  }
+  return symmetries_->turns;
+}
+
+void TargetNeighbours::forgetSymmetries() {
+  symmetries_.reset();
+}
 
 std::vector<std::pair<int, int>> nearestCompatiblePairs(const TargetNeighbours& target,
                                                         const std::vector<Eigen::Vector3f>& source,
@@ -871,20 +893,9 @@ GeometricHashingMatch matchGeometricHashing(const TargetNeighbours& target,
         verify(turn * fit.second, match.from_guess ? -1 : match.votes);
     if (params.symmetry_turns > 0) {
       for (const Eigen::Matrix4f& turn :
-           nearSymmetries(target, params.symmetry_turns, inlier_distance, params))
+           target.nearSymmetries(params.symmetry_turns, inlier_distance, params))
         for (const auto& fit : tried)
           verify(turn * fit.second, match.from_guess ? -1 : match.votes);
-    }
-    if (params.source_half_turns) {
-      std::vector<Eigen::Vector3f> used;
-      used.reserve(n_usable);
-      for (std::size_t p = 0; p < source.size(); ++p)
-        if (usable[p])
-          used.push_back(source[p]);
-      const auto source_turns = halfTurnsAboutPrincipalAxes(used);
-      for (const auto& fit : tried)
-        for (const Eigen::Matrix4f& turn : source_turns)
-          verify(fit.second * turn, match.from_guess ? -1 : match.votes);
     }
   }
   if (params.reverse_refinement_iterations > 0 && !match.inliers.empty()) {

@@ -248,23 +248,10 @@ const std::vector<HashingVariant>& hashingVariants() {
          reg.setDistinctPoses(false);
        },
        true},
-      {"GH_pairs_srcturns", // also the half turns about the scan's own principal axes
-       [](auto& reg) {
-         pcl::ibs::setUpForScanToModel(reg);
-         reg.setSourceHalfTurns(true);
-       },
-       true},
       {"GH_pairs_turns12", // the half turns of all 12 verified fits
        [](auto& reg) {
          pcl::ibs::setUpForScanToModel(reg);
          reg.setTurnedFits(12);
-       },
-       true},
-      {"GH_pairs_turns12src", // both
-       [](auto& reg) {
-         pcl::ibs::setUpForScanToModel(reg);
-         reg.setTurnedFits(12);
-         reg.setSourceHalfTurns(true);
        },
        true},
       {"GH_pairs_nosym", // without the target's near-symmetries (the preset before them)

@@ -186,11 +186,6 @@ public:
    * axes (GeometricHashingParameters::turned_fits; default 0, off). */
   void setTurnedFits(std::size_t n) { params_.turned_fits = n; }
   std::size_t getTurnedFits() const { return params_.turned_fits; }
-  /** With setTurnedFits(n > 0): also verify the turned fits' half turns about the source's own
-   * principal axes through its centroid (GeometricHashingParameters::source_half_turns; default
-   * off). */
-  void setSourceHalfTurns(bool on) { params_.source_half_turns = on; }
-  bool getSourceHalfTurns() const { return params_.source_half_turns; }
   /** With setTurnedFits(n > 0): also verify the turned fits composed with k of the target's
    * own near-symmetries (GeometricHashingParameters::symmetry_turns; default 0, none). */
   void setSymmetryTurns(std::size_t k) { params_.symmetry_turns = k; }
@@ -242,6 +237,9 @@ public:
   /** Hash tables built since construction: a new (target, seed, table parameters) builds one,
    * a seed seen before with the same target and parameters reuses it. */
   std::size_t getHashTableBuilds() const { return table_builds_; }
+  /** Searches for the target's near-symmetries since construction (setSymmetryTurns): one per
+   * target and settings, kept until setInputTarget; a second align() reuses them. */
+  std::size_t getSymmetrySearches() const { return neighbours_.symmetrySearches(); }
   /** Why the last align() did not converge (empty if it did). */
   const std::string& getLastError() const { return error_; }
 

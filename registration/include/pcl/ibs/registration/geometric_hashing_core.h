@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -115,11 +116,6 @@ struct GeometricHashingParameters {
   /// as the guess, the score kept it in 3 of those 5). 0 (the default): appendix G's
   /// verification of the voted candidates only.
   std::size_t turned_fits = 0;
-  /// With turned_fits > 0: the turned fits are also verified turned by a half turn about each
-  /// principal axis of the usable source points through their centroid (fit * turn: the scan
-  /// flipped in place on the part of the target it covers, where the target's turns move it to
-  /// another part). Off by default.
-  bool source_half_turns = false;
   /// With turned_fits > 0: the turned fits are also verified composed with this many of the
   /// target's own near-symmetries: half turns about directions spread over a hemisphere through
   /// the target's centroid, each refined from the target onto itself, the best self-overlaps
@@ -214,11 +210,43 @@ public:
   int nearest(const Eigen::Vector3f& q, float& sqr_distance) const;
   /** Median distance of a target point to its nearest neighbour. */
   float medianSpacing() const { return spacing_; }
+  /**
+   * \brief Up to k near-symmetries of the target (GeometricHashingParameters::symmetry_turns):
+   * half turns about 32 directions of a hemisphere through its centroid, each refined from
+   * (every 4th point of) the target onto itself, the best self-overlaps kept (at least 30
+   * degrees from the identity and 10 degrees from a better one).
+   *
+   * They depend on the target alone, so they are kept with it until the next build(): a second
+   * match against the same target with the same settings does not search again (the search is
+   * most of the cost of symmetry turns). Not for concurrent matches against one object.
+   * \param k how many to keep
+   * \param inlier_distance the self-registration's inlier distance, in target units
+   * \param params refinement rounds and convergence thresholds of the self-registration
+   * \return the near-symmetries, best first
+   */
+  const std::vector<Eigen::Matrix4f>&
+  nearSymmetries(std::size_t k, float inlier_distance,
+                 const GeometricHashingParameters& params) const;
+  /** \brief How many times nearSymmetries searched (not answered from what it kept).
+   * \return the number of searches since construction */
+  std::size_t symmetrySearches() const { return symmetry_searches_; }
 
 private:
+  /** What nearSymmetries was last asked for, and its answer. */
+  struct Symmetries {
+    std::size_t k = 0;
+    float inlier_distance = 0.f;
+    int iterations = 0;
+    double epsilon = 0., rotation_epsilon = 0.;
+    std::vector<Eigen::Matrix4f> turns;
+  };
+  void forgetSymmetries();
+
   std::vector<Eigen::Vector3f> points_, normals_;
   NearestTargetSearch search_;
   float spacing_ = 0.f;
+  mutable std::optional<Symmetries> symmetries_;
+  mutable std::size_t symmetry_searches_ = 0;
 };
 
 /** The target's hash table for params' seed, basis sampling and quantisation: the bases drawn
