@@ -4,6 +4,7 @@
 // thesis ch. 5 stream. The two differ only where Qhull would merge cells within its round-off
 // and CGAL's exact in-sphere test does not (or the reverse): nearly but not exactly co-spherical
 // sites.
+#include "delaunay_bisector.h"
 #include "bisector_assembly.h"
 
 #include <pcl/ibs/union_find.h>
@@ -11,8 +12,11 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <pcl/console/print.h>
 
@@ -43,31 +47,35 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-} // namespace
-
-BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
-                                       const std::vector<std::uint32_t>& labels) {
-  BisectorResult result;
-  const std::size_t num_sites = xyz.size() / 3;
-  if (num_sites < 5 || labels.size() > num_sites) {
-    result.error = "need at least 5 points in general position";
-    return result;
-  }
-  BisectorStats& stats = result.stats;
-  stats.sites = num_sites;
-  const auto t0 = Clock::now();
+/**
+ * Inserts the sites [from, to) of xyz (vertex info: the site's index), spatially sorted, each
+ * located from the cell of the last. A site at the place of a vertex already there is not a
+ * vertex; the vertex keeps the lower index of the two, so which site a place stands for does not
+ * depend on the order of insertion (CGAL's range insertion keeps the last one's).
+ */
+void insertSites(Delaunay& dt, const std::vector<double>& xyz, std::size_t from, std::size_t to) {
   std::vector<std::pair<Point, std::uint32_t>> points;
-  points.reserve(num_sites);
-  for (std::size_t i = 0; i < num_sites; ++i)
+  points.reserve(to - from);
+  for (std::size_t i = from; i < to; ++i)
     points.emplace_back(Point(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]),
                         static_cast<std::uint32_t>(i));
-  Delaunay dt(points.begin(), points.end()); // spatially sorted; a duplicate point is dropped
-  if (dt.dimension() < 3) {
-    result.error = "the sites span only " + std::to_string(dt.dimension()) +
-                   " dimensions; need at least 5 points in general position";
-    return result;
+  using PointOf = CGAL::First_of_pair_property_map<std::pair<Point, std::uint32_t>>;
+  CGAL::spatial_sort(points.begin(), points.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<Kernel, PointOf>());
+  Delaunay::Cell_handle hint;
+  for (const auto& [p, i] : points) {
+    const std::size_t before = dt.number_of_vertices();
+    const Delaunay::Vertex_handle v = dt.insert(p, hint);
+    v->info() = dt.number_of_vertices() > before ? i : std::min(v->info(), i);
+    hint = v->cell();
   }
-  stats.qhull_ms = msSince(t0);
+}
+
+/** The bisector of the sites \a xyz (vertex info: their index) from their triangulation. */
+void extractBisector(Delaunay& dt, const std::vector<double>& xyz,
+                     const std::vector<std::uint32_t>& labels, BisectorResult& result) {
+  const std::size_t num_sites = xyz.size() / 3;
+  BisectorStats& stats = result.stats;
   const auto t1 = Clock::now();
 
   const auto isObject = [&](std::uint32_t site) { return site < labels.size(); };
@@ -159,16 +167,32 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
     std::uint32_t sa, sb;
     std::vector<std::uint32_t> ring;
   };
+  //
+  // Only edges at an interface site matter, so they are found from those sites' vertices
+  // (each edge once: from its lower interface end) rather than by CGAL's edge iterator, which
+  // visits every edge of the triangulation and circulates around each to report it once.
   std::vector<Ridge> ridges;
   std::vector<std::uint32_t> ring;
-  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const std::uint32_t sa = e->first->vertex(e->second)->info();
-    const std::uint32_t sb = e->first->vertex(e->third)->info();
-    if (!on_interface[sa] && !on_interface[sb])
+  std::vector<Delaunay::Edge> edges, at_site;
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) {
+    if (!on_interface[v->info()])
       continue;
+    const Delaunay::Vertex_handle vh = v;
+    at_site.clear();
+    dt.finite_incident_edges(vh, std::back_inserter(at_site));
+    for (const auto& e : at_site) {
+      const auto a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+      const std::uint32_t other = (a == vh ? b : a)->info();
+      if (!on_interface[other] || v->info() < other)
+        edges.push_back(e);
+    }
+  }
+  for (const auto& edge : edges) {
+    const std::uint32_t sa = edge.first->vertex(edge.second)->info();
+    const std::uint32_t sb = edge.first->vertex(edge.third)->info();
     ring.clear();
     bool unbounded = false;
-    auto cc = dt.incident_cells(*e);
+    auto cc = dt.incident_cells(edge);
     const auto done = cc;
     do {
       if (cc->info() == kInfinite) {
@@ -219,19 +243,90 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
   result.mesh.vertices.width = static_cast<std::uint32_t>(result.mesh.vertices.size());
   result.mesh.vertices.height = 1;
   stats.extraction_ms = msSince(t1);
+}
+
+} // namespace
+
+namespace detail {
+
+struct IncrementalDelaunayBisector::Triangulation {
+  Delaunay dt;
+  std::vector<Delaunay::Vertex_handle> trimming; ///< the vertices of the non-object sites
+};
+
+IncrementalDelaunayBisector::IncrementalDelaunayBisector() = default;
+IncrementalDelaunayBisector::~IncrementalDelaunayBisector() = default;
+
+BisectorResult IncrementalDelaunayBisector::build(const std::vector<double>& xyz,
+                                                  const std::vector<std::uint32_t>& labels) {
+  dt_.reset();
+  object_sites_ = all_sites_ = 0;
+  BisectorResult result;
+  const std::size_t num_sites = xyz.size() / 3;
+  if (num_sites < 5 || labels.size() > num_sites) {
+    result.error = "need at least 5 points in general position";
+    return result;
+  }
+  result.stats.sites = num_sites;
+  const auto t0 = Clock::now();
+  auto t = std::make_unique<Triangulation>();
+  insertSites(t->dt, xyz, 0, num_sites);
+  if (t->dt.dimension() < 3) {
+    result.error = "the sites span only " + std::to_string(t->dt.dimension()) +
+                   " dimensions; need at least 5 points in general position";
+    return result;
+  }
+  result.stats.qhull_ms = msSince(t0);
+  for (auto v = t->dt.finite_vertices_begin(); v != t->dt.finite_vertices_end(); ++v)
+    if (v->info() >= labels.size())
+      t->trimming.push_back(v);
+  extractBisector(t->dt, xyz, labels, result);
+  dt_ = std::move(t);
+  object_sites_ = labels.size();
+  all_sites_ = num_sites;
   return result;
+}
+
+BisectorResult IncrementalDelaunayBisector::insert(const std::vector<double>& xyz,
+                                                   const std::vector<std::uint32_t>& labels) {
+  const std::size_t num_sites = xyz.size() / 3;
+  const std::size_t added = labels.size() - std::min(labels.size(), object_sites_);
+  if (!dt_ || labels.size() < object_sites_ || num_sites != all_sites_ + added)
+    return build(xyz, labels);
+  BisectorResult result;
+  result.stats.sites = num_sites;
+  const auto t0 = Clock::now();
+  // The trimming sites move up by the number of new object sites (the layout keeps the object
+  // sites first); then the new ones go in, spatially sorted, each located from the last.
+  for (const auto& v : dt_->trimming)
+    v->info() += static_cast<std::uint32_t>(added);
+  insertSites(dt_->dt, xyz, object_sites_, labels.size());
+  result.stats.qhull_ms = msSince(t0);
+  object_sites_ = labels.size();
+  all_sites_ = num_sites;
+  extractBisector(dt_->dt, xyz, labels, result);
+  return result;
+}
+
+} // namespace detail
+
+BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
+                                       const std::vector<std::uint32_t>& labels) {
+  return detail::IncrementalDelaunayBisector().build(xyz, labels);
 }
 
 VoronoiEngine defaultVoronoiEngine() {
   static const VoronoiEngine engine = [] {
     const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
-    if (value == nullptr || *value == '\0' || std::strcmp(value, "qhull") == 0)
-      return VoronoiEngine::Qhull;
-    if (std::strcmp(value, "cgal") == 0)
+    // CGAL since issue 20: faster at every size, and it passes the same suite (the *_qhull
+    // ctest entries run the topology and geometry tests on Qhull).
+    if (value == nullptr || *value == '\0' || std::strcmp(value, "cgal") == 0)
       return VoronoiEngine::CGAL;
-    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using qhull\n",
+    if (std::strcmp(value, "qhull") == 0)
+      return VoronoiEngine::Qhull;
+    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using cgal\n",
               value);
-    return VoronoiEngine::Qhull;
+    return VoronoiEngine::CGAL;
   }();
   return engine;
 }

@@ -4,15 +4,19 @@
 #include <pcl/ibs/ibs_computation.h>
 
 #include "benchmark_baselines.h"
+#include "delaunay_bisector.h"
 #include "surface_refinement.h"
 
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace pcl {
 namespace ibs {
@@ -107,16 +111,25 @@ std::vector<Eigen::Vector3d> boundingSphereSamples(const pcl::PointCloud<pcl::Po
   return out;
 }
 
+namespace {
+/** The samples' coordinates, in order: the object sites of a Voronoi bisector. */
+std::vector<double> objectSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                std::size_t reserve_more = 0) {
+  std::vector<double> xyz;
+  xyz.reserve(3 * (samples.size() + reserve_more));
+  for (const auto& p : samples)
+    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+  return xyz;
+}
+} // namespace
+
 std::vector<double> voronoiSites(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                  const IBSParameters& params) {
   const std::size_t sphere_count = params.bounding_sphere_samples > 0
                                        ? params.bounding_sphere_samples
                                        : std::max<std::size_t>(256, samples.size() / 8);
   const auto sphere = boundingSphereSamples(samples, params.bounding_sphere_scale, sphere_count);
-  std::vector<double> xyz;
-  xyz.reserve(3 * (samples.size() + sphere.size()));
-  for (const auto& p : samples)
-    xyz.insert(xyz.end(), {double(p.x), double(p.y), double(p.z)});
+  std::vector<double> xyz = objectSites(samples, sphere.size());
   for (const auto& s : sphere)
     xyz.insert(xyz.end(), {s.x(), s.y(), s.z()});
   return xyz;
@@ -320,6 +333,55 @@ private:
   std::unique_ptr<FlannIndex> new_tree_;
 };
 
+/**
+ * What the surface test of a grown diagram can take from the last one's. A vertex of the grown
+ * diagram at exactly the place of one of the last one's is the same Voronoi vertex: a new site
+ * inside its empty sphere would have moved it. Its test (its position, site distance and the
+ * objects it separates against the surfaces) is the same, so only the other vertices, those of
+ * the cells the new sites changed, need testing; the last offenders at kept vertices stand,
+ * renumbered to the grown mesh.
+ */
+struct CarriedOver {
+  CarriedOver(const IBSMesh& last, const std::vector<detail::SurfaceOffender>& last_offenders,
+              const IBSMesh& grown) {
+    std::unordered_set<Place, PlaceHash> last_places;
+    last_places.reserve(last.vertices.size());
+    for (const auto& p : last.vertices)
+      last_places.insert(place(p.getVector3fMap()));
+    index_.reserve(grown.vertices.size());
+    for (std::uint32_t v = 0; v < grown.vertices.size(); ++v) {
+      const Place p = place(grown.vertices[v].getVector3fMap());
+      if (last_places.count(p))
+        index_.emplace(p, v);
+    }
+    for (const auto& o : last_offenders) {
+      const auto it = index_.find(place(o.vertex_position));
+      if (it == index_.end())
+        continue;
+      offenders.push_back(o);
+      offenders.back().vertex = it->second;
+    }
+  }
+  bool kept(const Eigen::Vector3f& v) const { return index_.count(place(v)) > 0; }
+  std::vector<detail::SurfaceOffender> offenders;
+
+private:
+  using Place = std::array<float, 3>;
+  struct PlaceHash {
+    std::size_t operator()(const Place& p) const {
+      std::size_t h = 0;
+      for (const float f : p) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &f, sizeof bits);
+        h = h * 0x9E3779B97F4A7C15ull + bits;
+      }
+      return h ^ (h >> 29);
+    }
+  };
+  static Place place(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+  std::unordered_map<Place, std::uint32_t, PlaceHash> index_;
+};
+
 IBSResult& finish(IBSResult& res, std::chrono::steady_clock::time_point t0) {
   res.refinement.samples_added =
       res.samples.size() - std::min(res.samples.size(), res.refinement.input_samples);
@@ -454,16 +516,40 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   // what those points change: the Voronoi diagram of the samples near them, whose vertices are
   // those of the full diagram wherever their empty sphere lies inside the covered region.
   // So refinement costs two full diagrams plus small local ones, not one full diagram a round.
+  //
+  // On CGAL the diagram grows instead (issue 20): one triangulation, into which every round
+  // inserts its new samples, and every round tests the whole IBS extracted from it (a round
+  // costs an insertion and an extraction, no local diagram). Its trimming sphere is the first
+  // diagram's throughout, so the sites only ever grow.
   const float radius = std::max(1e-6f * diagonal, std::numeric_limits<float>::min());
+  const bool grow = params.engine == VoronoiEngine::CGAL;
+  detail::IncrementalDelaunayBisector growing;
+  std::vector<double> trimming; // the growing diagram's non-object sites
   auto fullDiagram = [&]() -> std::vector<double> {
-    report.coincident_removed +=
+    const std::size_t removed =
         detail::resolveCoincidentSamples(samples, origin, radius, report.coincident);
+    report.coincident_removed += removed;
     std::vector<std::uint32_t> sample_labels;
     sample_labels.reserve(samples.size());
     for (const auto& p : samples)
       sample_labels.push_back(p.label);
-    std::vector<double> xyz = voronoiSites(samples, params);
-    BisectorResult bisector = computeBisector(params.engine, xyz, sample_labels);
+    std::vector<double> xyz;
+    BisectorResult bisector;
+    if (grow) {
+      if (trimming.empty()) {
+        xyz = voronoiSites(samples, params);
+        trimming.assign(xyz.begin() + 3 * static_cast<std::ptrdiff_t>(samples.size()), xyz.end());
+      } else {
+        xyz = objectSites(samples, trimming.size() / 3);
+        xyz.insert(xyz.end(), trimming.begin(), trimming.end());
+      }
+      // A removed coincident sample renumbers the samples after it: triangulate anew.
+      bisector =
+          removed == 0 ? growing.insert(xyz, sample_labels) : growing.build(xyz, sample_labels);
+    } else {
+      xyz = voronoiSites(samples, params);
+      bisector = computeBisector(params.engine, xyz, sample_labels);
+    }
     res.mesh = std::move(bisector.mesh);
     res.bisector = bisector.stats;
     if (!bisector.ok()) {
@@ -488,11 +574,28 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   report.penetrations_initial = report.per_round.back().offending_vertices;
   bool current = true; // res.mesh is the diagram of the current samples, offenders its test
   auto testWhole = [&]() {
+    // A grown diagram keeps most vertices of the last one; their test stands (carriedOver).
+    IBSMesh previous;
+    std::vector<detail::SurfaceOffender> previous_offenders;
+    if (grow) {
+      previous = std::move(res.mesh);
+      previous_offenders = std::move(offenders);
+    }
     xyz = fullDiagram();
     if (xyz.empty())
       return false;
-    offenders =
-        detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts, params.relative_tolerance);
+    if (grow) {
+      const CarriedOver carried(previous, previous_offenders, res.mesh);
+      const detail::VertexFilter changed = [&](const Eigen::Vector3f& v, float) {
+        return !carried.kept(v);
+      };
+      offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts,
+                                               params.relative_tolerance, &changed);
+      offenders.insert(offenders.end(), carried.offenders.begin(), carried.offenders.end());
+    } else {
+      offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts,
+                                               params.relative_tolerance);
+    }
     record(offenders, true);
     current = true;
     return true;
@@ -527,7 +630,12 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     ++report.rounds;
     current = false;
     if (report.rounds >= params.max_refinement_rounds || added() >= budget)
-      break; // the final full diagram tests what this round added
+      break;    // the final full diagram tests what this round added
+    if (grow) { // the new samples go into the diagram; its whole IBS is tested
+      if (!testWhole())
+        return res;
+      continue;
+    }
     // The bounding sphere is at least (scale - 1) / 2 diagonals from the samples' box.
     LocalDiagram local(samples, first_new, 0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
     if (!local.compute(params.engine))

@@ -351,14 +351,18 @@ void BM_Delaunay(benchmark::State& st, std::string name) {
   runDelaunay(st, s.xyz, s.labels.size());
 }
 
-/** Delaunay of the samples refinement ends with: the lower bound of the refined IBS. */
-void BM_DelaunayRefined(benchmark::State& st, std::string name) {
+/** Delaunay of the samples refinement ends with: the lower bound of the refined IBS. The two
+ * engines' refinements may end with other samples (CGAL tests the whole IBS every round), so
+ * each has its own. */
+void BM_DelaunayRefined(benchmark::State& st, std::string name, pcl::ibs::VoronoiEngine engine) {
   const Scene& s = scene(name);
   static std::map<std::string, std::pair<std::vector<double>, std::size_t>> cache;
-  auto it = cache.find(name);
+  const std::string key = name + pcl::ibs::voronoiEngineName(engine);
+  auto it = cache.find(key);
   if (it == cache.end()) {
     pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
     ibs.setInputCloud(s.samples);
+    ibs.setBackend(engine);
     ibs.setReferenceCloud(s.reference);
     ibs.setObjectSurfaces(s.surfaces);
     pcl::PolygonMesh mesh;
@@ -369,7 +373,7 @@ void BM_DelaunayRefined(benchmark::State& st, std::string name) {
     std::vector<double> xyz;
     std::vector<std::uint32_t> labels;
     qhullInput(refined, xyz, labels);
-    it = cache.emplace(name, std::make_pair(std::move(xyz), refined.size())).first;
+    it = cache.emplace(key, std::make_pair(std::move(xyz), refined.size())).first;
   }
   runDelaunay(st, it->second.first, it->second.second);
 }
@@ -451,11 +455,12 @@ public:
       // Issue 20's measures: the IBS on CGAL against bare Qhull (goal <= 0.5 at 16k and up)
       // and against the IBS on Qhull, both on the same points in the same run.
       const Entry* rec_cgal = find("IBS_reconstruct_cgal/" + sc);
+      const Entry* dr_cgal = find("Delaunay_refined_cgal/" + sc);
       if (d && rec_cgal) {
-        std::snprintf(line, sizeof line,
-                      "ratio IBS(CGAL)/Delaunay  %-11s %s %5.2f   IBS(CGAL) %9.2f ms%s\n",
-                      sc.c_str(), stat, rec_cgal->ms / (dr ? dr->ms : d->ms), rec_cgal->ms,
-                      dr ? "   (of the refined points' Delaunay)" : "");
+        std::snprintf(
+            line, sizeof line, "ratio IBS(CGAL)/Delaunay  %-11s %s %5.2f   IBS(CGAL) %9.2f ms%s\n",
+            sc.c_str(), stat, rec_cgal->ms / (dr_cgal ? dr_cgal->ms : d->ms), rec_cgal->ms,
+            dr_cgal ? "   (goal <= 1.5; of the Delaunay of CGAL's refined points)" : "");
         out << line;
       }
       if (rec && rec_cgal) {
@@ -491,18 +496,19 @@ public:
           out << line;
         }
     for (const auto& sc : scenes)
-      if (const Entry* e = find("IBS_reconstruct/" + sc); e && e->counters.count("rounds")) {
-        std::snprintf(
-            line, sizeof line,
-            "refinement %-11s rounds %.0f  samples added %.0f  penetrations %.0f -> %.0f\n",
-            sc.c_str(), counter(*e, "rounds"), counter(*e, "added"), counter(*e, "pen_init"),
-            counter(*e, "pen_left"));
-        out << line;
-      }
+      for (const char* kind : {"IBS_reconstruct/", "IBS_reconstruct_cgal/"})
+        if (const Entry* e = find(kind + sc); e && e->counters.count("rounds")) {
+          std::snprintf(line, sizeof line,
+                        "refinement %-32s rounds %.0f  samples added %.0f  penetrations %.0f -> "
+                        "%.0f\n",
+                        (kind + sc).c_str(), counter(*e, "rounds"), counter(*e, "added"),
+                        counter(*e, "pen_init"), counter(*e, "pen_left"));
+          out << line;
+        }
     out << "\n== peak memory (VmHWM after the case, and above the RSS at its start) ==\n";
     for (const auto& sc : scenes)
       for (const char* kind : {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/",
-                               "Delaunay/", "Delaunay_refined/"})
+                               "Delaunay/", "Delaunay_refined/", "Delaunay_refined_cgal/"})
         if (const Entry* e = find(kind + sc)) {
           std::snprintf(line, sizeof line, "peak %-28s %8.1f MB   delta %8.1f MB\n",
                         (kind + sc).c_str(), counter(*e, "peak_MB"), counter(*e, "peak_delta_MB"));
@@ -573,8 +579,10 @@ void registerAll() {
   }
   const std::string cup = "cup_table";
   finishReg(benchmark::RegisterBenchmark(("Delaunay/" + cup).c_str(), BM_Delaunay, cup));
-  finishReg(
-      benchmark::RegisterBenchmark(("Delaunay_refined/" + cup).c_str(), BM_DelaunayRefined, cup));
+  finishReg(benchmark::RegisterBenchmark(("Delaunay_refined/" + cup).c_str(), BM_DelaunayRefined,
+                                         cup, VoronoiEngine::Qhull));
+  finishReg(benchmark::RegisterBenchmark(("Delaunay_refined_cgal/" + cup).c_str(),
+                                         BM_DelaunayRefined, cup, VoronoiEngine::CGAL));
   finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct/" + cup).c_str(), BM_Reconstruct, cup,
                                          true, VoronoiEngine::Qhull));
   finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct_cgal/" + cup).c_str(), BM_Reconstruct,
