@@ -5,6 +5,7 @@
 #include "classify_scans.h"
 #include "commands.h"
 #include "dataset_descriptors.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress_bar.h"
 #include "scene_pipeline.h"
@@ -12,15 +13,13 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/relation_json.h>
+#include <pcl/ibs/analysis/scene_ibs_json.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/ibs/features/ibs_layout.h>
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -142,30 +141,6 @@ int train(const Options& opt) {
   return 0;
 }
 
-/** A relation as JSON: who, its descriptor and the class with its per-class votes and decision
- * values (or why there is none). */
-nlohmann::json relationJson(const pcl::ibs::SceneRelation& r, const pcl::ibs::Scene& scene,
-                            const pcl::ibs::RelationClassifier& classifier) {
-  nlohmann::json j = pcl::ibs::pairJson(r, scene);
-  if (!r.described()) {
-    j["class"] = nullptr;
-    j["error"] = r.error;
-    return j;
-  }
-  nlohmann::json votes = nlohmann::json::object(), decision = nlohmann::json::object();
-  for (std::size_t k = 0; k < classifier.classes().size(); ++k) {
-    const std::string c = classifier.className(classifier.classes()[k]);
-    votes[c] = r.prediction.votes[k];
-    decision[c] = r.prediction.decision[k];
-  }
-  j["class_id"] = r.prediction.class_id;
-  j["class"] = classifier.className(r.prediction.class_id);
-  j["votes"] = votes;
-  j["decision_values"] = decision;
-  j["descriptor"] = pcl::ibs::descriptorJson(r.descriptor);
-  return j;
-}
-
 int predict(const Options& opt) {
   if (opt.positional().size() != 2)
     throw UsageError("expected 'pcl_ibs classify predict --model M SCENE' (see --help)");
@@ -201,7 +176,7 @@ int predict(const Options& opt) {
   nlohmann::json relations = nlohmann::json::array();
   for (const auto& r : result.relations) {
     unclassified += !r.described();
-    relations.push_back(relationJson(r, scene, *classifier));
+    relations.push_back(pcl::ibs::classifiedRelationJson(r, scene, *classifier));
   }
   run->timings["scene_ibs"] = result.ibs.sample_ms + result.ibs.ibs_ms;
   run->timings["classify"] = bar.finish(std::to_string(result.relations.size() - unclassified) +
@@ -209,25 +184,18 @@ int predict(const Options& opt) {
                                         std::to_string(unclassified) + " without a descriptor");
   run->timings["total"] = progress.total();
   const Eigen::Vector3f& up = scene.up;
-  const std::string text =
-      nlohmann::json({{"scene", run->scene_path},
-                      {"model", model_path},
-                      {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
-                      {"descriptor_parameters", pcl::ibs::parametersKey(params)},
-                      {"up", {up.x(), up.y(), up.z()}},
-                      {"small_clusters", smallClustersJson(run->small_clusters)},
-                      {"support_points_added", result.support_points_added},
-                      {"relations", relations},
-                      {"timings_ms", run->timings}})
-          .dump(1);
-  if (!opt.has("output")) {
-    std::cout << text << "\n";
+  const nlohmann::json doc = {{"scene", run->scene_path},
+                              {"model", model_path},
+                              {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
+                              {"descriptor_parameters", pcl::ibs::parametersKey(params)},
+                              {"up", {up.x(), up.y(), up.z()}},
+                              {"small_clusters", pcl::ibs::smallClustersJson(run->small_clusters)},
+                              {"support_points_added", result.support_points_added},
+                              {"relations", relations},
+                              {"timings_ms", run->timings}};
+  writeJsonOutput(doc, opt.get("output"), !opt.has("output"));
+  if (!opt.has("output"))
     return 0;
-  }
-  std::ofstream out(opt.get("output"));
-  out << text << "\n";
-  if (!out)
-    throw std::runtime_error("cannot write '" + opt.get("output") + "'");
   // The JSON went to the file: a line per relation for the reader on the terminal.
   for (const auto& r : relations)
     std::printf("%-16s %-22s %s\n", r["reference"].get<std::string>().c_str(),
@@ -256,20 +224,16 @@ int classify(const Options& opt) {
     return report(opt, gridOptions(opt));
   }
   if (what == "predict") {
-    std::set<std::string> allowed = sceneValuedOptions();
-    allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
-    allowed.insert(upOptions().begin(), upOptions().end());
-    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
-    allowed.insert({"output", "reference"});
-    opt.requireOnly(allowed, "classify predict");
+    opt.requireOnly(
+        unite({&sceneValuedOptions(), &sceneFlagOptions(), &upOptions(), &pipelineOptions()},
+              {"output", "reference"}),
+        "classify predict");
     return predict(opt);
   }
   if (what == "scans") {
-    std::set<std::string> allowed = sceneValuedOptions();
-    allowed.insert(sceneFlagOptions().begin(), sceneFlagOptions().end());
-    allowed.insert(scansOptions().begin(), scansOptions().end());
-    allowed.insert(pipelineOptions().begin(), pipelineOptions().end());
-    opt.requireOnly(allowed, "classify scans");
+    opt.requireOnly(
+        unite({&sceneValuedOptions(), &sceneFlagOptions(), &scansOptions(), &pipelineOptions()}),
+        "classify scans");
     return scans(opt);
   }
   throw UsageError("expected 'classify train', 'classify predict', 'classify report' or "
@@ -279,12 +243,10 @@ int classify(const Options& opt) {
 } // namespace
 
 int runClassify(int argc, char** argv) {
-  std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-                 "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets"});
-  valued.insert(upOptions().begin(), upOptions().end());
-  valued.insert(scansOptions().begin(), scansOptions().end());
-  valued.insert(pipelineOptions().begin(), pipelineOptions().end());
+  const std::set<std::string> valued =
+      unite({&sceneValuedOptions(), &upOptions(), &scansOptions(), &pipelineOptions()},
+            {"model", "features", "output", "test", "reference", "ibs-samples", "threads",
+             "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets"});
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =

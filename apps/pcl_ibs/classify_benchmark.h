@@ -4,6 +4,7 @@
 // benchmark_statistics.h, as tables, instead of thesis tables 4.2 / 4.3.
 #include "dataset_descriptors.h"
 
+#include <pcl/ibs/analysis/benchmark_report.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 
 #include <string>
@@ -12,12 +13,10 @@
 namespace pcl_ibs_cli {
 
 struct BenchmarkReportOptions {
-  std::vector<std::string> datasets; ///< the folders, parallel to the described data
-  std::string dir;                   ///< where benchmark.md and benchmark.json go
-  pcl::ibs::GridSearchParameters grid;
-  unsigned splits = 1;        ///< split seeds per data set: grid.seed, grid.seed + 1, ...
-  std::string commit;         ///< recorded in the manifest ("unknown" if empty)
-  std::string descriptor_key; ///< parametersKey of the descriptors, for the manifest
+  std::string dir; ///< where benchmark.md and benchmark.json go
+  /** The data set folders, grid, split count, commit and descriptor key; the runs use its
+   * grid and splits. */
+  pcl::ibs::BenchmarkManifest manifest;
   /** The rows; empty: BenchmarkParameters's. */
   std::vector<pcl::ibs::FeatureSet> sets;
   bool quiet = false;

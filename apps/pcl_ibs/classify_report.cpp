@@ -2,52 +2,23 @@
 
 #include "classify_benchmark.h"
 #include "dataset_descriptors.h"
+#include "json_output.h"
 
 #include <pcl/ibs/analysis/confusion_matrix.h>
 #include <pcl/ibs/analysis/dataset_features.h>
+#include <pcl/ibs/analysis/experiment_report.h>
 #include <pcl/ibs/analysis/relation_benchmark.h>
 #include <pcl/ibs/analysis/relation_experiment.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace pcl_ibs_cli {
 namespace {
 
-using pcl::ibs::ExperimentCell;
 using pcl::ibs::FeatureSet;
-
-std::vector<std::string> namesOf(const pcl::ibs::ConfusionMatrix& m,
-                                 const pcl::ibs::RelationClassifier& c) {
-  std::vector<std::string> names;
-  for (int id : m.classes())
-    names.push_back(c.className(id));
-  return names;
-}
-
-std::string percent(double share) {
-  char s[16];
-  std::snprintf(s, sizeof s, "%.2f", 100.0 * share);
-  return s;
-}
-
-std::string perClassTable(const pcl::ibs::ConfusionMatrix& m,
-                          const pcl::ibs::RelationClassifier& c) {
-  std::ostringstream s;
-  s << "| class | test pairs | accuracy % |\n|---|---|---|\n";
-  for (std::size_t t = 0; t < m.classes().size(); ++t) {
-    std::size_t n = 0;
-    for (std::size_t p = 0; p < m.classes().size(); ++p)
-      n += m.count(t, p);
-    s << "| " << m.classes()[t] << " " << c.className(m.classes()[t]) << " | " << n << " | "
-      << (n ? percent(m.classAccuracy(t)) : "-") << " |\n";
-  }
-  return s.str();
-}
 
 /** The benchmark's rows: --sets A,B,... or the library's, with the layout rows when the
  * descriptors have the layout part. */
@@ -125,14 +96,14 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
     if (!fs::is_directory(out))
       checkWritableOutput(out.string(), false);
     BenchmarkReportOptions options;
-    options.datasets = datasets;
+    options.manifest.datasets = datasets;
     options.dir = dir;
-    options.grid = grid;
-    options.splits = static_cast<unsigned>(opt.getCount("splits", 1, 1000));
-    if (options.splits == 0)
+    options.manifest.grid = grid;
+    options.manifest.splits = static_cast<unsigned>(opt.getCount("splits", 1, 1000));
+    if (options.manifest.splits == 0)
       throw UsageError("--splits must be at least 1");
-    options.commit = opt.get("commit");
-    options.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
+    options.manifest.commit = opt.get("commit");
+    options.manifest.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
     options.sets = benchmarkSets(opt, descriptor_options.pipeline.relation.layout_samples > 0);
     options.quiet = quiet;
     std::vector<LabelledDescriptors> data;
@@ -169,118 +140,30 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
         return trainWithProgress(classifier, descriptors, labels, quiet, search);
       });
 
-  struct Picture {
-    pcl::ibs::ConfusionMatrix matrix;
-    std::vector<std::string> names;
-    std::string title, path;
-  };
-  std::vector<Picture> pictures; // written with the report, at the end
-  nlohmann::json json_rows = nlohmann::json::object();
-  std::string per_class;
-  const ExperimentCell *pddb = nullptr, *dis = nullptr;
-  for (const auto& row : rows) {
-    const bool all = row.rows == pcl::ibs::ExperimentRows::All;
-    for (const ExperimentCell& cell : row.cells) {
-      const std::string name = pcl::ibs::toString(cell.set);
-      const bool pictured = all && (cell.set == FeatureSet::PDDB || cell.set == FeatureSet::DIS);
-      if (pictured) {
-        (cell.set == FeatureSet::PDDB ? pddb : dis) = &cell;
-        pictures.push_back(
-            {cell.test, namesOf(cell.test, *cell.classifier),
-             name + " on S+C, 30 % test split: " + percent(cell.test.accuracy()) + " %",
-             (out / ("confusion_" + name + ".png")).string()});
-        per_class +=
-            "\n### " + name + ", S+C, test split\n\n" + perClassTable(cell.test, *cell.classifier);
-        if (cell.heldout)
-          per_class += "\n### " + name + ", S+C, held-out data set\n\n" +
-                       perClassTable(*cell.heldout, *cell.classifier);
-      }
-      json_rows[pcl::ibs::toString(row.rows)][name] = {
-          {"test_accuracy", cell.test.accuracy()},
-          {"heldout_accuracy", cell.heldout ? cell.heldout->accuracy() : -1.0},
-          {"thesis_accuracy", pcl::ibs::thesisTable42(row.rows, cell.set) / 100.0},
-          {"cv_accuracy", cell.search.best.accuracy},
-          {"log2_c", cell.search.best.log2_c},
-          {"log2_gamma", cell.search.best.log2_gamma},
-          {"grid_points", cell.search.evaluated.size()},
-          {"grid_search_ms", cell.search.milliseconds},
-          {"train_ms", cell.train_ms},
-          {"train_pairs", cell.train_pairs},
-          {"test_pairs", cell.test_pairs}};
-    }
-  }
-
-  std::ostringstream md;
-  md << "## Table 4.2: prediction accuracy %, 30 % test split (thesis in parentheses)\n\n"
-     << "| data | P | PDI | PDD | PDDB | DIS |\n|---|---|---|---|---|---|\n";
-  for (const auto& row : rows) {
-    md << "| " << pcl::ibs::toString(row.rows) << " ("
-       << row.cells[0].train_pairs + row.cells[0].test_pairs << " pairs) |";
-    for (const ExperimentCell& cell : row.cells) {
-      char thesis[16];
-      std::snprintf(thesis, sizeof thesis, "%.2f", pcl::ibs::thesisTable42(row.rows, cell.set));
-      md << " " << percent(cell.test.accuracy()) << " (" << thesis << ") |";
-    }
-    md << "\n";
-  }
-  if (has_heldout) {
-    md << "| S+C model on held-out '" << opt.get("test") << "' (" << heldout.labels.size()
-       << " pairs, seed " << heldout.seed << ") |";
-    for (const ExperimentCell& cell : rows.back().cells)
-      md << " " << percent(cell.heldout->accuracy()) << " |";
-    md << "\n";
-  }
-  md << "\n## Table 4.3: S+C cross-validation and training (thesis in parentheses)\n\n"
-     << "| | PDDB | DIS |\n|---|---|---|\n";
-  const pcl::ibs::ThesisTable43 thesis_pddb = pcl::ibs::thesisTable43(FeatureSet::PDDB);
-  const pcl::ibs::ThesisTable43 thesis_dis = pcl::ibs::thesisTable43(FeatureSet::DIS);
-  char line[256];
-  std::snprintf(line, sizeof line, "| best %u-fold CV accuracy %% | %.2f (%.2f) | %.2f (%.2f) |\n",
-                grid.folds, 100.0 * pddb->search.best.accuracy, thesis_pddb.cv_accuracy,
-                100.0 * dis->search.best.accuracy, thesis_dis.cv_accuracy);
-  md << line;
-  std::snprintf(line, sizeof line, "| grid search s | %.2f (%.2f) | %.2f (%.2f) |\n",
-                pddb->search.milliseconds / 1000.0, thesis_pddb.grid_search_s,
-                dis->search.milliseconds / 1000.0, thesis_dis.grid_search_s);
-  md << line;
-  std::snprintf(line, sizeof line, "| training s | %.3f (%.2f) | %.3f (%.2f) |\n",
-                pddb->train_ms / 1000.0, thesis_pddb.training_s, dis->train_ms / 1000.0,
-                thesis_dis.training_s);
-  md << line;
-  std::snprintf(line, sizeof line,
-                "| grid points (log2 C, log2 gamma best) | %zu (%g, %g) | %zu "
-                "(%g, %g) |\n",
-                pddb->search.evaluated.size(), pddb->search.best.log2_c,
-                pddb->search.best.log2_gamma, dis->search.evaluated.size(), dis->search.best.log2_c,
-                dis->search.best.log2_gamma);
-  md << line;
-  md << "\nFeatures: " << data.descriptors.size() << " pairs of '" << datasets.front() << "' (seed "
-     << data.seed << "), " << data.computed << " computed, " << data.from_cache
-     << " from the cache, " << data.milliseconds / 1000.0 << " s.\n";
-  md << "\n## Per-class accuracy\n" << per_class;
-  md << "\nConfusion matrices (S+C, test split): confusion_PDDB.png, confusion_DIS.png.\n";
-
+  pcl::ibs::ExperimentReportInputs inputs;
+  inputs.dataset = datasets.front();
+  inputs.heldout = has_heldout ? opt.get("test") : "";
+  inputs.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
+  inputs.grid = grid;
+  inputs.computed = data.computed;
+  inputs.from_cache = data.from_cache;
+  inputs.milliseconds = data.milliseconds;
+  const pcl::ibs::ExperimentReport report =
+      pcl::ibs::experimentReport(rows, data, has_heldout ? &heldout : nullptr, inputs);
   std::error_code ec;
   fs::create_directories(out, ec);
-  for (const auto& p : pictures)
-    if (!pcl::ibs::writeConfusionMatrixPNG(p.matrix, p.names, p.title, p.path))
-      throw std::runtime_error("cannot write '" + p.path + "'");
-  std::ofstream md_file(out / "report.md");
-  md_file << md.str();
-  std::ofstream json_file(out / "report.json");
-  json_file << nlohmann::json(
-                   {{"dataset", datasets.front()},
-                    {"dataset_seed", data.seed},
-                    {"heldout", has_heldout ? opt.get("test") : ""},
-                    {"heldout_seed", heldout.seed},
-                    {"descriptor_parameters", pcl::ibs::parametersKey(descriptor_options.pipeline)},
-                    {"split_seed", grid.seed},
-                    {"rows", json_rows}})
-                   .dump(1)
-            << "\n";
-  if (!md_file || !json_file)
+  for (const auto& p : report.pictures) {
+    const std::string path = (out / p.file).string();
+    if (!pcl::ibs::writeConfusionMatrixPNG(p.matrix, p.names, p.title, path))
+      throw std::runtime_error("cannot write '" + path + "'");
+  }
+  try {
+    writeTextFile(report.markdown, (out / "report.md").string());
+    writeJsonFile(report.json, (out / "report.json").string());
+  } catch (const std::runtime_error&) {
     throw std::runtime_error("cannot write the report into '" + dir + "'");
-  std::printf("%s", md.str().c_str());
+  }
+  std::printf("%s", report.markdown.c_str());
   return 0;
 }
 

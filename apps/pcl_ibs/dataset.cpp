@@ -148,19 +148,18 @@ int dataset(const Options& opt) {
 } // namespace
 
 int runDataset(int argc, char** argv) {
-  std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "count", "min-complex", "per-class", "size", "generator", "meshes",
-                 "hard-groups", "min-objects", "max-objects", "mesh-axes", "desks", "chairs",
-                 "lamps", "racks", "bags"});
+  const std::set<std::string> valued = unite(
+      {&sceneValuedOptions()},
+      {"output", "count", "min-complex", "per-class", "size", "generator", "meshes", "hard-groups",
+       "min-objects", "max-objects", "mesh-axes", "desks", "chairs", "lamps", "racks", "bags"});
   const pcl::ibs::SceneDatasetParameters scene_defaults;
   static const std::string usage =
       fillDefaults(std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kUsageOptions,
                    {{"scene_count", std::to_string(scene_defaults.count)},
                     {"min_objects", std::to_string(scene_defaults.min_objects)},
                     {"max_objects", std::to_string(scene_defaults.max_objects)}});
-  std::set<std::string> flags = sceneFlagOptions();
-  flags.insert("canonical");
-  return runCommand("dataset", usage.c_str(), argc, argv, valued, flags, dataset);
+  return runCommand("dataset", usage.c_str(), argc, argv, valued,
+                    unite({&sceneFlagOptions()}, {"canonical"}), dataset);
 }
 
 } // namespace pcl_ibs_cli

@@ -4,6 +4,7 @@
 // scene-wide IBS says which objects interact with the reference, each pair is described on the
 // IBS of the two objects alone (relation_extraction.h, describeScenePair, says why).
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 
@@ -13,7 +14,6 @@
 #include <pcl/io/pcd_io.h>
 
 #include <filesystem>
-#include <fstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -96,16 +96,12 @@ int features(const Options& opt) {
     throw std::runtime_error("cannot write '" + opt.get("ibs-cloud") + "'");
   run->timings["total"] = progress.total();
   const Eigen::Vector3f& up = scene.up;
-  std::ofstream out(output);
-  out << nlohmann::json({{"scene", run->scene_path},
-                         {"up", {up.x(), up.y(), up.z()}},
-                         {"descriptor_parameters", pcl::ibs::parametersKey(params)},
-                         {"relations", relations},
-                         {"timings_ms", run->timings}})
-             .dump(1)
-      << "\n";
-  if (!out)
-    throw std::runtime_error("cannot write '" + output + "'");
+  writeJsonFile({{"scene", run->scene_path},
+                 {"up", {up.x(), up.y(), up.z()}},
+                 {"descriptor_parameters", pcl::ibs::parametersKey(params)},
+                 {"relations", relations},
+                 {"timings_ms", run->timings}},
+                output);
   return 0;
 }
 
@@ -115,9 +111,9 @@ int runFeatures(int argc, char** argv) {
   static const std::string usage =
       fillDefaults(sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
                    {{"ibs_samples", std::to_string(pcl::ibs::RelationParameters().ibs_samples)}});
-  std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"reference", "other", "output", "ibs-samples", "ibs-cloud"});
-  valued.insert(upOptions().begin(), upOptions().end());
+  const std::set<std::string> valued =
+      unite({&sceneValuedOptions(), &upOptions()},
+            {"reference", "other", "output", "ibs-samples", "ibs-cloud"});
   return runCommand("features", usage.c_str(), argc, argv, valued, sceneFlagOptions(), features);
 }
 

@@ -3,20 +3,20 @@
 // The pipeline is pcl::ibs::describeClip and selectKeyframes; this file parses options into their
 // parameters and writes the JSON.
 #include "commands.h"
+#include "json_output.h"
 #include "motion_commands.h"
 #include "options.h"
 #include "progress_bar.h"
 
 #include <pcl/ibs/motion/clip.h>
 #include <pcl/ibs/motion/clip_description.h>
+#include <pcl/ibs/motion/clip_description_json.h>
 #include <pcl/ibs/motion/keyframes.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -63,26 +63,6 @@ void parseFrames(const std::string& text, pcl::ibs::ClipDescriptionParameters& r
     throw UsageError("--frames " + text + " holds no frame");
 }
 
-/** A vector as a JSON array; NaN (an undescribed shape) as null. */
-nlohmann::json numbers(const Eigen::VectorXf& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i < v.size(); ++i)
-    out.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json());
-  return out;
-}
-
-const char* placementName(pcl::ibs::ClipObject::Placement p) {
-  switch (p) {
-  case pcl::ibs::ClipObject::Placement::Fixed:
-    return "fixed";
-  case pcl::ibs::ClipObject::Placement::Track:
-    return "track";
-  case pcl::ibs::ClipObject::Placement::Attached:
-    return "attached";
-  }
-  return "?";
-}
-
 int describe(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one CLIP.json (see --help)");
@@ -91,11 +71,8 @@ int describe(const Options& opt) {
     throw UsageError("--output is required (see --help)");
   checkWritableOutput(output, opt.has("overwrite"));
   pcl::ibs::BodyModelParameters body_params;
-  body_params.samples = opt.getCount("body-samples", body_params.samples, 10000000UL);
   pcl::ibs::MotionIBSParameters ibs_params;
-  ibs_params.object_samples = opt.getCount("object-samples", ibs_params.object_samples, 10000000UL);
-  ibs_params.ibs.max_refinement_rounds = static_cast<unsigned>(
-      opt.getCount("refinement-rounds", ibs_params.ibs.max_refinement_rounds, 100));
+  applyMotionIBSOptions(opt, body_params, ibs_params);
   ibs_params.shape_samples = opt.getCount("shape-samples", ibs_params.shape_samples, 1000000UL);
   pcl::ibs::ClipDescriptionParameters range;
   if (opt.has("frames"))
@@ -125,75 +102,21 @@ int describe(const Options& opt) {
   const double wall_ms = bar.finish(std::to_string(frames.size()) + " frames, " +
                                     std::to_string(keys.indices.size()) + " keyframes");
 
-  nlohmann::json levels = nlohmann::json::array();
-  for (int level = 0; level < pcl::ibs::kBodyLevels; ++level) {
-    nlohmann::json names = nlohmann::json::array();
-    for (std::size_t r = 0; r < body->regionCount(level); ++r)
-      names.push_back(body->regionName(level, r));
-    levels.push_back({{"level", level + 1}, {"regions", names}});
-  }
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < clip->objects.size(); ++i)
-    objects.push_back({{"name", clip->objects[i].name},
-                       {"label", pcl::ibs::MotionIBS::kBodyLabel + 1 + i},
-                       {"placement", placementName(clip->objects[i].placement)},
-                       {"samples", ibs.objectSamples(i).size()}});
-  nlohmann::json described = nlohmann::json::array();
-  for (const auto& f : frames) {
-    nlohmann::json v = nlohmann::json::array();
-    for (int level = 0; level < pcl::ibs::kBodyLevels; ++level)
-      v.push_back(std::vector<double>(f.V.level[level].data(),
-                                      f.V.level[level].data() + f.V.level[level].size()));
-    described.push_back({{"frame", f.frame},
-                         {"time_s", f.frame * clip->motion.frame_time},
-                         {"betti", {f.betti.b0, f.betti.b1, f.betti.b2}},
-                         {"polygons", f.polygons},
-                         {"samples", f.samples},
-                         {"raw_weight", f.raw_weight},
-                         {"V", v},
-                         {"pfh", numbers(f.shape)},
-                         {"pos_obj", numbers(f.pos_obj)},
-                         {"ms", f.milliseconds}});
-  }
-  // Keyframes by frame number (the description's "frames" holds them too); "index" is the
-  // position in "frames", "distance" what each was chosen at (see keyframes.h).
-  nlohmann::json chosen = nlohmann::json::array();
-  for (std::size_t k = 0; k < keys.chosen.size(); ++k)
-    chosen.push_back({{"frame", frames[keys.chosen[k]].frame},
-                      {"index", keys.chosen[k]},
-                      {"distance", keys.distance[k]}});
-  nlohmann::json key_frames = nlohmann::json::array();
-  for (std::size_t k : keys.indices)
-    key_frames.push_back(frames[k].frame);
-  const nlohmann::json keyframes = {{"threshold", key_params.threshold},
-                                    {"measure", "multi"},
-                                    {"frames", key_frames},
-                                    {"chosen", chosen},
-                                    {"coverage", keys.coverage}};
-  nlohmann::json doc = {{"clip", opt.positional()[0]},
-                        {"class", clip->label},
-                        {"skeleton",
-                         {{"joints", clip->motion.skeleton.joints.size()},
-                          {"frames", clip->motion.frameCount()},
-                          {"frame_time_s", clip->motion.frame_time},
-                          {"unit_m", clip->pose.unit}}},
-                        {"body",
-                         {{"samples", body->samples().size()},
-                          {"capsules", body->capsules().size()},
-                          {"levels", levels}}},
-                        {"objects", objects},
-                        {"frames", described},
-                        {"keyframes", keyframes},
-                        {"timings_ms", {{"frames_total", frame_ms}, {"wall", wall_ms}}}};
-  std::ofstream out(output);
-  out << doc.dump(1) << "\n";
-  out.close();
-  if (!out)
-    throw std::runtime_error("cannot write '" + output + "'");
+  writeJsonFile(pcl::ibs::clipDescriptionJson(opt.positional()[0], *clip, *body, ibs, frames, keys,
+                                              key_params, frame_ms, wall_ms),
+                output);
   return 0;
 }
 
 } // namespace
+
+void applyMotionIBSOptions(const Options& opt, pcl::ibs::BodyModelParameters& body,
+                           pcl::ibs::MotionIBSParameters& ibs) {
+  body.samples = opt.getCount("body-samples", body.samples, 10000000UL);
+  ibs.object_samples = opt.getCount("object-samples", ibs.object_samples, 10000000UL);
+  ibs.ibs.max_refinement_rounds =
+      static_cast<unsigned>(opt.getCount("refinement-rounds", ibs.ibs.max_refinement_rounds, 100));
+}
 
 int runMotion(int argc, char** argv) {
   static const std::string usage = fillDefaults(

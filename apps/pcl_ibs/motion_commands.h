@@ -3,9 +3,17 @@
 // options into the motion library's parameter structs, calls the library, writes outputs.
 #include "options.h"
 
+#include <pcl/ibs/motion/body_model.h>
+#include <pcl/ibs/motion/motion_ibs.h>
+
 #include <string>
 
 namespace pcl_ibs_cli {
+
+/** --body-samples, --object-samples and --refinement-rounds over the values `body` and `ibs`
+ * hold (the library's defaults, or a subcommand's own); UsageError on bad values. */
+void applyMotionIBSOptions(const Options& opt, pcl::ibs::BodyModelParameters& body,
+                           pcl::ibs::MotionIBSParameters& ibs);
 
 /** pcl_ibs motion generate --output DIR [--count N] [--seed S] ... */
 int motionGenerate(const Options& opt);

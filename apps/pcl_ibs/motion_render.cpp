@@ -43,11 +43,9 @@ int motionRender(const Options& opt) {
   picture.width = static_cast<int>(opt.getCount("width", picture.width, 8000));
   picture.height = static_cast<int>(opt.getCount("height", picture.height, 8000));
   pcl::ibs::BodyModelParameters body_params;
-  body_params.samples = opt.getCount("body-samples", body_params.samples, 10000000UL);
   pcl::ibs::MotionIBSParameters params;
-  params.object_samples = opt.getCount("object-samples", params.object_samples, 10000000UL);
-  params.ibs.max_refinement_rounds =
-      static_cast<unsigned>(opt.getCount("refinement-rounds", 0, 100));
+  params.ibs.max_refinement_rounds = 0; // a picture of the plain Voronoi IBS unless told
+  applyMotionIBSOptions(opt, body_params, params);
   params.shape_samples = 0;
 
   const auto clip = std::make_shared<const pcl::ibs::Clip>(pcl::ibs::loadClip(opt.positional()[0]));

@@ -3,9 +3,11 @@
 // matrices, precision-recall per class, mAP with a bootstrap interval). The work is
 // pcl::ibs::loadClipDatabase, retrieveClips, clipDistanceMatrix and scoreClipRetrieval; this
 // file parses options, draws the pictures and writes the reports.
+#include "json_output.h"
 #include "motion_commands.h"
 #include "progress_bar.h"
 
+#include <pcl/ibs/motion/clip_retrieval_json.h>
 #include <pcl/ibs/motion/motion_retrieval.h>
 #include <pcl/ibs/visualization/line_plot.h>
 #include <pcl/ibs/visualization/similarity_matrix.h>
@@ -15,8 +17,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <map>
 
 namespace pcl_ibs_cli {
@@ -70,10 +70,7 @@ pcl::ibs::ClipRetrievalDescription describeOptions(const Options& opt) {
   d.frames_per_clip = opt.getCount("frames-per-clip", d.frames_per_clip, 100000);
   if (d.frames_per_clip == 0)
     throw UsageError("--frames-per-clip must be at least 1");
-  d.body.samples = opt.getCount("body-samples", d.body.samples, 10000000UL);
-  d.ibs.object_samples = opt.getCount("object-samples", d.ibs.object_samples, 10000000UL);
-  d.ibs.ibs.max_refinement_rounds = static_cast<unsigned>(
-      opt.getCount("refinement-rounds", d.ibs.ibs.max_refinement_rounds, 100));
+  applyMotionIBSOptions(opt, d.body, d.ibs);
   d.keyframes.threshold = opt.getNumber("keyframe-threshold", d.keyframes.threshold);
   if (!(d.keyframes.threshold >= 0.0) || !std::isfinite(d.keyframes.threshold))
     throw UsageError("--keyframe-threshold must be a number >= 0");
@@ -106,14 +103,6 @@ loadDatabase(const std::string& folder, const pcl::ibs::ClipRetrievalDescription
   return db;
 }
 
-void writeJson(const nlohmann::json& doc, const std::string& path) {
-  std::ofstream out(path);
-  out << doc.dump(1) << "\n";
-  out.close();
-  if (!out)
-    throw std::runtime_error("cannot write '" + path + "'");
-}
-
 int retrieve(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one DB_DIR (see --help)");
@@ -132,32 +121,11 @@ int retrieve(const Options& opt) {
   const pcl::ibs::ClipRetrievalDescription describe = describeOptions(opt);
   const auto db = loadDatabase(opt.positional()[0], describe, opt.has("quiet"));
   // A query inside the database is its cached description (and is left out of its results).
-  pcl::ibs::DescribedClip query;
-  bool found = false;
-  const std::string query_name = fs::path(query_path).filename().string();
-  if (fs::exists(query_path) && fs::equivalent(fs::path(query_path).parent_path().empty()
-                                                   ? fs::path(".")
-                                                   : fs::path(query_path).parent_path(),
-                                               opt.positional()[0]))
-    for (const auto& c : db)
-      if (c.clip == query_name) {
-        query = c;
-        found = true;
-      }
-  if (!found) {
-    query = pcl::ibs::describeClipForRetrieval(query_path, describe);
-    query.clip = query_path; // outside the database: never left out of the results
-  }
-  nlohmann::json results = nlohmann::json::array();
-  for (const auto& m : pcl::ibs::retrieveClips(query, db, distance))
-    results.push_back({{"clip", db[m.index].clip}, {"distance", m.distance}});
-  const nlohmann::json doc = {{"query", query_path},
-                              {"measure", pcl::ibs::frameMeasureName(distance.measure)},
-                              {"results", results}};
-  if (output.empty())
-    std::cout << doc.dump(1) << "\n";
-  else
-    writeJson(doc, output);
+  const pcl::ibs::DescribedClip query =
+      pcl::ibs::describeQueryClip(query_path, opt.positional()[0], db, describe);
+  writeJsonOutput(pcl::ibs::clipRankingJson(query_path, distance.measure,
+                                            pcl::ibs::retrieveClips(query, db, distance), db),
+                  output, output.empty());
   return 0;
 }
 
@@ -194,9 +162,7 @@ int report(const Options& opt) {
     std::replace(file.begin(), file.end(), '+', '_');
     pcl::ibs::writeSimilarityMatrix(d, labels, "similarity, " + name,
                                     (fs::path(output) / ("similarity_" + file + ".png")).string());
-    nlohmann::json classes = nlohmann::json::object();
     for (const auto& c : s.classes) {
-      classes[c.label] = {{"queries", c.queries}, {"mean_ap", c.mean_ap}, {"curve", c.curve}};
       pcl::ibs::LinePlot& plot = per_class[c.label];
       plot.title = "precision-recall, " + c.label;
       plot.x_label = "recall";
@@ -210,14 +176,7 @@ int report(const Options& opt) {
       }
       plot.series.push_back(series);
     }
-    nlohmann::json matrix = nlohmann::json::array();
-    for (Eigen::Index i = 0; i < d.rows(); ++i)
-      matrix.push_back(std::vector<double>(d.row(i).data(), d.row(i).data() + d.cols()));
-    report_measures[name] = {{"mean_ap", s.mean_ap},
-                             {"interval_95", {s.interval.first, s.interval.second}},
-                             {"classes", classes},
-                             {"average_precision", s.average_precision},
-                             {"distances", matrix}};
+    report_measures[name] = pcl::ibs::retrievalScoresJson(s, d);
   }
   std::printf("\n");
   for (std::size_t k = 0; k < all.size(); ++k)
@@ -226,20 +185,14 @@ int report(const Options& opt) {
   std::printf("MULTI+PFH / POS+OBJ mAP: %.2f\n", all[0].mean_ap / std::max(all[2].mean_ap, 1e-12));
   for (auto& [label, plot] : per_class)
     pcl::ibs::writeLinePlot(plot, (fs::path(output) / ("pr_" + label + ".png")).string());
-  nlohmann::json clips = nlohmann::json::array();
-  for (const auto& c : db)
-    clips.push_back({{"clip", c.clip},
-                     {"class", c.label},
-                     {"keyframes", c.keyframes.size()},
-                     {"frames", c.frames.size()}});
-  writeJson(
+  writeJsonFile(
       {{"database", opt.positional()[0]},
        {"description", pcl::ibs::descriptionKey(describe)},
        {"dtw",
         base.dtw.normalisation == pcl::ibs::DTWParameters::Normalisation::None ? "total" : "path"},
        {"w_multi", base.relation.w_multi},
        {"w_pfh", base.relation.w_shape},
-       {"clips", clips},
+       {"clips", pcl::ibs::clipDatabaseJson(db)},
        {"measures", report_measures}},
       (fs::path(output) / "report.json").string());
   return 0;

@@ -107,6 +107,14 @@ int runCommand(const char* name, const char* usage, int argc, char** argv,
   }
 }
 
+std::set<std::string> unite(std::initializer_list<const std::set<std::string>*> groups,
+                            std::initializer_list<const char*> more) {
+  std::set<std::string> all(more.begin(), more.end());
+  for (const auto* group : groups)
+    all.insert(group->begin(), group->end());
+  return all;
+}
+
 Eigen::Vector3f parseAxis(const char* option, const std::string& text) {
   Eigen::Vector3f v;
   char tail = 0;

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -52,6 +53,11 @@ private:
 int runCommand(const char* name, const char* usage, int argc, char** argv,
                const std::set<std::string>& valued, const std::set<std::string>& flags,
                const std::function<int(const Options&)>& body);
+
+/** The union of option groups and more names: a command's options from the groups it shares
+ * with others (sceneValuedOptions, upOptions, ...). */
+std::set<std::string> unite(std::initializer_list<const std::set<std::string>*> groups,
+                            std::initializer_list<const char*> more = {});
 
 /** A unit direction from "x,y,z" (UsageError naming --option unless three finite numbers, not
  * all zero). */

@@ -221,17 +221,6 @@ void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {
   run.timings["refinement"] = report.milliseconds;
 }
 
-nlohmann::json smallClustersJson(const std::vector<pcl::ibs::SmallCluster>& small) {
-  nlohmann::json j = nlohmann::json::array();
-  for (const auto& c : small)
-    j.push_back({{"points", c.points},
-                 {"extent_m", c.extent},
-                 {"largest_extent_m", c.largest_extent},
-                 {"gap_m", c.gap},
-                 {"merged_into", c.merged_into ? nlohmann::json(c.merged_into) : nullptr}});
-  return j;
-}
-
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key) {
   try {
     return pcl::ibs::findSceneObject(scene, key);

@@ -82,10 +82,6 @@ std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::strin
 void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sampling,
                        pcl::ibs::IBSParameters& ibs);
 
-/** What became of the small clusters, as JSON ([{points, extent_m, largest_extent_m, gap_m,
- * merged_into (label, or null when dropped)}]), for a command's summary. */
-nlohmann::json smallClustersJson(const std::vector<pcl::ibs::SmallCluster>& small);
-
 /** Loads the scene (segmenting an unlabelled scan) and computes its IBS; throws on failure
  * (one-line messages). */
 void computeSceneIBS(SceneRun& run, Progress& progress);

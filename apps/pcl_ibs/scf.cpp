@@ -1,6 +1,7 @@
 // pcl_ibs scf: the shape coverage feature (thesis 6.3) of query points around an object, to a
 // PCD that pcl_viewer colours by any signature dimension (one float field per dimension).
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
@@ -19,8 +20,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -95,11 +94,7 @@ int scf(const Options& opt) {
     throw UsageError(engine.getLastError());
 
   Progress progress(opt);
-  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run->scene_path, sceneLoadOptions(*run));
-  if (opt.has("object")) {
-    const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
-    scene.objects = {only};
-  }
+  const pcl::ibs::Scene scene = loadSCFObjects(opt, *run);
   const auto points = queryPoints(opt, scene);
   progress.done("load", std::to_string(scene.objects.size()) + " object(s), " +
                             std::to_string(points.size()) + " query points");
@@ -156,7 +151,7 @@ int scf(const Options& opt) {
           {"cast", t.cast_ms},
           {"transform", t.transform_ms},
           {"total", progress.total()}}}};
-    std::ofstream(summary_path) << summary.dump(2) << "\n";
+    writeJsonFile(summary, summary_path, 2);
   }
   return 0;
 }

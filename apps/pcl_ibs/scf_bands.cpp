@@ -2,6 +2,7 @@
 // 6.12: B = 40 as the benchmark, the mean difference per dimension over the query points), as a
 // plot and a summary, to choose B with the figures in hand.
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
@@ -13,7 +14,6 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -55,9 +55,7 @@ int scfBands(const Options& opt) {
     checkWritableOutput(summary_path, opt.has("overwrite"));
 
   Progress progress(opt.has("quiet"));
-  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run->scene_path, sceneLoadOptions(*run));
-  if (opt.has("object"))
-    scene.objects = {findObject(scene, opt.get("object"))};
+  const pcl::ibs::Scene scene = loadSCFObjects(opt, *run);
   const auto points = queryPoints(opt, scene);
   std::size_t bytes = 0;
   pcl::ibs::ShapeCoverage engine;
@@ -92,13 +90,12 @@ int scfBands(const Options& opt) {
                       {"mean_abs_difference",
                        std::vector<double>(diff[i].data(), diff[i].data() + diff[i].size())},
                       {"worst_relative_to_range", range > 0 ? diff[i].maxCoeff() / range : 0.0}});
-    std::ofstream(summary_path) << nlohmann::json{{"object", run->scene_path},
-                                                  {"points", points.size()},
-                                                  {"benchmark_bands", max_bands},
-                                                  {"value_range", range},
-                                                  {"bandwidths", rows}}
-                                       .dump(2)
-                                << "\n";
+    writeJsonFile({{"object", run->scene_path},
+                   {"points", points.size()},
+                   {"benchmark_bands", max_bands},
+                   {"value_range", range},
+                   {"bandwidths", rows}},
+                  summary_path, 2);
   }
   return 0;
 }

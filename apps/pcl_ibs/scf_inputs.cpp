@@ -1,6 +1,7 @@
 #include "scf_inputs.h"
 
 #include <pcl/ibs/filters/open_space_sampling.h>
+#include <pcl/ibs/scene_io.h>
 
 namespace pcl_ibs_cli {
 
@@ -11,6 +12,15 @@ void checkQueryPointOptions(const Options& opt) {
       opt.getCount("open-space", 0, pcl::ibs::OpenSpaceSampling::kMaxSamples) == 0)
     throw UsageError("--open-space must be at least 1");
   opt.getCount("seed", 0, 0xffffffffUL);
+}
+
+pcl::ibs::Scene loadSCFObjects(const Options& opt, const SceneRun& run) {
+  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run.scene_path, sceneLoadOptions(run));
+  if (opt.has("object")) {
+    const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
+    scene.objects = {only};
+  }
+  return scene;
 }
 
 pcl::ibs::ShapeCoverage::Points queryPoints(const Options& opt, const pcl::ibs::Scene& scene) {

@@ -70,8 +70,8 @@ int section(const Options& opt) {
 
 int runSection(int argc, char** argv) {
   static const std::string usage = sceneUsage(kUsageFormat);
-  std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "normal", "at", "window", "size", "title"});
+  const std::set<std::string> valued =
+      unite({&sceneValuedOptions()}, {"output", "normal", "at", "window", "size", "title"});
   return runCommand("section", usage.c_str(), argc, argv, valued, sceneFlagOptions(), section);
 }
 

@@ -68,6 +68,27 @@ DescribedClip describeClipForRetrieval(const std::string& clip_path,
   return out;
 }
 
+DescribedClip describeQueryClip(const std::string& query_path, const std::string& folder,
+                                const std::vector<DescribedClip>& database,
+                                const ClipRetrievalDescription& params) {
+  const fs::path query(query_path);
+  const fs::path query_folder = query.parent_path().empty() ? fs::path(".") : query.parent_path();
+  const std::string query_name = query.filename().string();
+  DescribedClip found;
+  bool in_database = false;
+  if (fs::exists(query_path) && fs::equivalent(query_folder, folder))
+    for (const auto& c : database)
+      if (c.clip == query_name) {
+        found = c;
+        in_database = true;
+      }
+  if (in_database)
+    return found;
+  DescribedClip described = describeClipForRetrieval(query_path, params);
+  described.clip = query_path; // outside the database: never left out of the results
+  return described;
+}
+
 std::string descriptionCachePath(const std::string& folder, const std::string& clip_name) {
   return (fs::path(folder) / "descriptions" / clip_name).string();
 }

@@ -61,6 +61,19 @@ struct DescribedClip {
 DescribedClip describeClipForRetrieval(const std::string& clip_path,
                                        const ClipRetrievalDescription& params);
 
+/** \brief The description of a query clip: its cached one when the file is a clip of the
+ * database's folder (so retrieveClips leaves it out of its own results), else described now
+ * and named by its path (never left out).
+ * \param[in] query_path the query clip file
+ * \param[in] folder the database's folder
+ * \param[in] database the database (loadClipDatabase of folder)
+ * \param[in] params how the database was described
+ * \return the query's description.
+ * \throws ClipError, std::runtime_error (one line) as describeClipForRetrieval. */
+DescribedClip describeQueryClip(const std::string& query_path, const std::string& folder,
+                                const std::vector<DescribedClip>& database,
+                                const ClipRetrievalDescription& params);
+
 /** The cache file of a clip: FOLDER/descriptions/NAME.json. */
 std::string descriptionCachePath(const std::string& folder, const std::string& clip_name);
 

@@ -1,0 +1,29 @@
+#include "json_output.h"
+
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace pcl_ibs_cli {
+
+void writeTextFile(const std::string& text, const std::string& path) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out)
+    throw std::runtime_error("cannot write '" + path + "'");
+}
+
+void writeJsonFile(const nlohmann::json& doc, const std::string& path, int indent) {
+  writeTextFile(doc.dump(indent) + "\n", path);
+}
+
+void writeJsonOutput(const nlohmann::json& doc, const std::string& path, bool to_stdout,
+                     int indent) {
+  if (to_stdout)
+    std::cout << doc.dump(indent) << "\n";
+  else
+    writeJsonFile(doc, path, indent);
+}
+
+} // namespace pcl_ibs_cli
