@@ -4,8 +4,11 @@
 // unlabelled scan of a table with one box (two objects, the box's points), names and labels.
 #include "ibs_fixtures.h"
 
+#include <pcl/ibs/analysis/scene_ibs_json.h>
 #include <pcl/ibs/analysis/scene_preparation.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/betti_numbers.h>
+#include <pcl/ibs/features/pair_summary.h>
 #include <pcl/ibs/primitives.h>
 
 #include <gtest/gtest.h>
@@ -124,6 +127,39 @@ TEST(ScenePreparation, TheRelationPipelinePreparesItsSceneTheSameWay) {
   const pcl::ibs::SceneRelations r = pipeline.compute(tableWithCube());
   EXPECT_GT(r.scene.up.dot(V::UnitZ()), 0.999f) << r.scene.up.transpose();
   EXPECT_FALSE(r.relations.empty()); // the cube rests on the table: they share IBS
+}
+
+TEST(SceneIBSJson, TheSummaryNamesTheTwoObjectsAndTheirOneTouchingSheet) {
+  // The record `pcl_ibs compute --summary` writes, for a scene whose answer follows from its
+  // construction: two meshes, one pair (table 1 < cube 7), touching (the cube stands on the
+  // slab), and the IBS between a box and the slab under it one connected sheet.
+  const pcl::ibs::Scene scene = tableWithCube();
+  pcl::ibs::SceneIBSParameters params;
+  params.sampling.samples_per_object = 400;
+  const pcl::ibs::SceneIBS s = pcl::ibs::computeSceneIBS(scene, params);
+  const pcl::ibs::IBSMesh& ibs = s.surface->getIBS();
+  const nlohmann::json j = pcl::ibs::sceneIBSJson(scene, s, pcl::ibs::computeBettiNumbers(ibs),
+                                                  pcl::ibs::summarisePairs(ibs));
+  ASSERT_EQ(j["objects"].size(), 2u);
+  EXPECT_EQ(j["objects"][0]["name"], "table");
+  EXPECT_EQ(j["objects"][1]["label"], 7);
+  EXPECT_EQ(j["objects"][1]["source"], "mesh");
+  EXPECT_GE(j["objects"][1]["samples_after_refinement"].get<std::size_t>(),
+            j["objects"][1]["samples"].get<std::size_t>()); // refinement only adds samples
+  ASSERT_EQ(j["pairs"].size(), 1u);
+  const nlohmann::json& pair = j["pairs"][0];
+  EXPECT_EQ(pair["a"], "table");
+  EXPECT_EQ(pair["b"], "cube");
+  EXPECT_EQ(pair["polygons"], j["ibs"]["polygons"]);   // two objects: all of the IBS is theirs
+  EXPECT_LT(pair["min_distance"].get<double>(), 0.01); // touching: the IBS reaches the contact
+  EXPECT_EQ(pair["betti"]["b0"], 1);
+  EXPECT_EQ(j["refinement"]["rounds"], s.surface->getRefinementReport().rounds);
+
+  pcl::ibs::SmallCluster merged, dropped;
+  merged.merged_into = 3;
+  const nlohmann::json small = pcl::ibs::smallClustersJson({merged, dropped});
+  EXPECT_EQ(small[0]["merged_into"], 3);
+  EXPECT_TRUE(small[1]["merged_into"].is_null()); // dropped, not merged into label 0
 }
 
 } // namespace
