@@ -4,9 +4,9 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 83 (the fourth pass's unseen seed), 6 scenes
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41 and 59 were looked
-#                                        # at while developing; docs/hierarchy_and_retrieval.md)
+#   scripts/retrieval.sh                 # seed 131 (the fifth pass's unseen seed), 6 scenes
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59 and 83 were
+#                                        # looked at while developing; docs/hierarchy_and_retrieval.md)
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
 source "$(dirname "$0")/common.sh"
 ensure_packages
@@ -14,7 +14,7 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-83}"
+SEED="${SEED:-131}"
 COUNT="${COUNT:-6}"
 RUN="$OUT/retrieval_seed$SEED"
 # xvfb-run -a takes the first free display from 99 up; two runs that start together (other

@@ -55,6 +55,30 @@ TEST(RelationSimilarity, ExtremesOfEquation45) {
   EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(f, h, p, ranges), 0.0);
 }
 
+TEST(RelationSimilarity, EarthMoverDirectionCostsASplitAcrossTheHalfPiEdgeByHowFarItMoves) {
+  // Bins of [0, pi] 18 degrees wide: horizontal normals (a contact from the side) sit on the
+  // edge between bins 4 and 5, so sampling noise alone splits them; normals straight up (a
+  // contact from below) are bin 0. Direction alone (a = c = 0, b = 1): s_sr = 1 - d_dir.
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.weighting = pcl::ibs::PartWeighting::Fixed;
+  p.a = 0.f;
+  p.b = 1.f;
+  p.c = 0.f;
+  const auto side = descriptor(5, 0, 0), below = descriptor(0, 0, 0);
+  auto split = side;
+  split.direction[4] = split.direction[5] = 0.5f;
+  // L1: the split is half as far as a contact from below is from one from the side.
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(side, split, p, ranges), 0.5, 1e-6);
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(side, below, p, ranges), 0.0, 1e-6);
+  // Earth mover's: half the mass moved one bin of nine, against all of it five bins.
+  p.direction_distance = pcl::ibs::HistogramDistance::EarthMover;
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(side, split, p, ranges), 1.0 - 0.5 / 9, 1e-6);
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(side, below, p, ranges), 1.0 - 5.0 / 9, 1e-6);
+  EXPECT_NEAR(pcl::ibs::relationSimilarity(below, descriptor(9, 0, 0), p, ranges), 0.0, 1e-6);
+  EXPECT_DOUBLE_EQ(pcl::ibs::relationSimilarity(split, split, p, ranges), 1.0);
+}
+
 TEST(RelationSimilarity, BaselinesUseTheDatabaseSpread) {
   const pcl::ibs::FeatureRanges ranges{{0.2f, 1.0f}, std::vector<float>(16, 1.f)};
   RetrievalParameters p;

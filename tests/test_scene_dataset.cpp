@@ -316,6 +316,44 @@ TEST_F(SceneDatasetTest, EveryItemTypeAppearsInSeveralRoles) {
     EXPECT_GT(per_role[role], 0) << role;
 }
 
+TEST_F(SceneDatasetTest, ABoxCarryingABoxIsLabelledApartFromTheBoxesThatCarryNone) {
+  // Read off the supports the generator records, not its role rule: a box that some box rests
+  // on is under a box whatever it stands on; a stacked box carries none; a box on the floor
+  // stands on the floor and carries none.
+  // Seed 1 (the fixture's) stacks no boxes; seed 83's rooms hold a stack of three.
+  auto p = parameters(83);
+  p.count = 6;
+  p.max_objects = 40;
+  const pcl::ibs::SceneDataset data = pcl::ibs::generateScenes(p);
+  std::size_t under = 0, stacked = 0;
+  for (const auto& s : data.scenes) {
+    std::map<std::string, const pcl::ibs::GeneratedSceneObject*> by_name;
+    std::set<std::string> carries_box;
+    for (const auto& o : s.objects)
+      by_name[o.name] = &o;
+    for (const auto& o : s.objects)
+      if (o.type == "box" && !o.support.empty() && by_name.at(o.support)->type == "box")
+        carries_box.insert(o.support);
+    for (const auto& o : s.objects) {
+      if (o.type != "box")
+        continue;
+      const bool on_box = !o.support.empty() && by_name.at(o.support)->type == "box";
+      if (carries_box.count(o.name)) {
+        EXPECT_EQ(o.role, "box_under_box") << s.id << " " << o.name;
+        ++under;
+      } else if (on_box) {
+        EXPECT_EQ(o.role, "box_stacked") << s.id << " " << o.name;
+        ++stacked;
+      } else {
+        EXPECT_NE(o.role, "box_under_box") << s.id << " " << o.name;
+        EXPECT_NE(o.role, "box_stacked") << s.id << " " << o.name;
+      }
+    }
+  }
+  EXPECT_GT(under, 0u);
+  EXPECT_GT(stacked, 0u);
+}
+
 TEST_F(SceneDatasetTest, RestingObjectsStandJustAboveTheirSupportInsideItsFootprint) {
   std::size_t resting = 0, hanging = 0;
   std::set<float> units;

@@ -90,6 +90,8 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
     kv["distance_from_reference"] = "1";
   if (p.relation.layout_samples > 0)
     kv["layout_samples"] = number(p.relation.layout_samples);
+  if (p.relation.importance_from_reference)
+    kv["importance_from_reference"] = "1";
   return kv;
 }
 
@@ -124,6 +126,7 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("reference_rounds", p.ibs.reference_rounds);
   read("distance_from_reference", p.relation.distance_from_reference);
   read("layout_samples", p.relation.layout_samples);
+  read("importance_from_reference", p.relation.importance_from_reference);
   return p;
 }
 
@@ -153,6 +156,9 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
     throw std::runtime_error("objects " + pair + " share no IBS");
   IBSImportanceSampling sampler =
       pairSampler(ibs, samples, reference, other, params.ibs_samples, params.seed);
+  const auto reference_points = pointsWithLabel(*samples, reference);
+  if (params.importance_from_reference)
+    sampler.setSceneDiagonal(boundingBoxDiagonal(*reference_points, *reference_points));
   auto cloud = std::make_shared<pcl::PointCloud<IBSSample>>();
   if (!sampler.filter(*cloud))
     throw std::runtime_error("importance sampling of IBS" + pair +
@@ -161,7 +167,6 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   RelationDescriptorEstimation estimation;
   estimation.setInputCloud(cloud);
   estimation.setIBS(ibs);
-  const auto reference_points = pointsWithLabel(*samples, reference);
   estimation.setObjects(reference_points, pointsWithLabel(*samples, other));
   if (params.distance_from_reference)
     estimation.setDiagonal(boundingBoxDiagonal(*reference_points, *reference_points));

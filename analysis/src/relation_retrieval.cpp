@@ -60,7 +60,31 @@ bool parseProfileKernel(const std::string& text, ProfileKernel& kernel) {
   return parseName(text, {ProfileKernel::Sum, ProfileKernel::BestMatch}, kernel);
 }
 
+const char* toString(HistogramDistance distance) {
+  return distance == HistogramDistance::L1 ? "l1" : "emd";
+}
+
+bool parseHistogramDistance(const std::string& text, HistogramDistance& distance) {
+  return parseName(text, {HistogramDistance::L1, HistogramDistance::EarthMover}, distance);
+}
+
 namespace {
+
+/** The 1-D earth mover's distance of two histograms over the same ordered bins, each summing
+ * to 1: the L1 of their cumulative sums over the first n - 1 bins, divided by n - 1 (all mass
+ * in the first bin against all in the last is 1). */
+double earthMover(const std::vector<float>& x, const std::vector<float>& y) {
+  const std::size_t n = std::min(x.size(), y.size());
+  if (n < 2)
+    return 0.0;
+  double cx = 0.0, cy = 0.0, sum = 0.0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    cx += x[k];
+    cy += y[k];
+    sum += std::abs(cx - cy);
+  }
+  return std::min(1.0, sum / static_cast<double>(n - 1));
+}
 
 /** Half the L1 distance of the first n values (histograms summing to 1: in [0, 1]). */
 double halfL1(const std::vector<float>& x, const std::vector<float>& y, std::size_t n) {
@@ -161,22 +185,24 @@ const std::vector<std::size_t>& profileAt(const ObjectContext& o, std::size_t de
  * first half is the mean histogram, its second the per-bin deviation (ibs_shape.h): both, or
  * the mean alone without shape_deviation. */
 std::array<double, 3> partDistances(const RelationDescriptor& f1, const RelationDescriptor& f2,
-                                    bool shape_deviation) {
-  return {shape_deviation ? normalisedL1(f1.shape, f2.shape)
-                          : halfL1(f1.shape, f2.shape, f1.shape.size() / 2),
-          halfL1(f1.direction, f2.direction, f1.direction.size()),
+                                    const RetrievalParameters& params) {
+  return {params.shape_deviation ? normalisedL1(f1.shape, f2.shape)
+                                 : halfL1(f1.shape, f2.shape, f1.shape.size() / 2),
+          params.direction_distance == HistogramDistance::EarthMover
+              ? earthMover(f1.direction, f2.direction)
+              : halfL1(f1.direction, f2.direction, f1.direction.size()),
           halfL1(f1.distance, f2.distance, f1.distance.size())};
 }
 
 /** Inverse-variance weights of the three parts over pairs of the given relations, normalised
  * to sum to 1; the thesis's a, b, c where fewer than two relations or a part never varies. */
 std::array<double, 3> inverseVarianceWeights(const std::vector<const RelationDescriptor*>& rs,
-                                             bool shape_deviation) {
+                                             const RetrievalParameters& params) {
   std::array<double, 3> sum{}, sum2{};
   double n = 0.0;
   for (std::size_t i = 0; i < rs.size(); ++i)
     for (std::size_t j = i + 1; j < rs.size(); ++j) {
-      const auto d = partDistances(*rs[i], *rs[j], shape_deviation);
+      const auto d = partDistances(*rs[i], *rs[j], params);
       for (int k = 0; k < 3; ++k) {
         sum[k] += d[k];
         sum2[k] += d[k] * d[k];
@@ -222,7 +248,7 @@ FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
     sample.push_back(all[k]);
   FeatureRanges ranges;
   if (all.size() >= params.variance_min_relations)
-    ranges.parts = inverseVarianceWeights(sample, params.shape_deviation);
+    ranges.parts = inverseVarianceWeights(sample, params);
   for (std::size_t k = 0; k < dis_lo.size(); ++k)
     ranges.dis.push_back(dis_hi[k] - dis_lo[k]);
   for (std::size_t k = 0; k < box_lo.size(); ++k)
@@ -242,7 +268,7 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
   }
   if (params.betti_switch != 0 && f1.betti != f2.betti)
     return 0.0; // delta(b1, b2)^w with w = 1
-  const auto d = partDistances(f1, f2, params.shape_deviation);
+  const auto d = partDistances(f1, f2, params);
   const std::array<double, 3> w = params.weighting == PartWeighting::Fixed
                                       ? std::array<double, 3>{{params.a, params.b, params.c}}
                                       : ranges.parts;

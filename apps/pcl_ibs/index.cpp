@@ -45,6 +45,9 @@ const char* kUsage =
     "  --distance-range reference|pair  distance histogram over 0.5 x the diagonal of\n"
     "                          the reference community (default {distance_range}) or of\n"
     "                          both (thesis 3.4.3)\n"
+    "  --importance-range reference|pair  D of the importance weights (eq. 3.3) from\n"
+    "                          the reference community's diagonal or both communities'\n"
+    "                          (default {importance_range})\n"
     "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
     "  --threads N             relations described in parallel (default 0 = all "
     "cores)\n"
@@ -67,6 +70,11 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   if (range != "reference" && range != "pair")
     throw UsageError("--distance-range must be reference or pair, not '" + range + "'");
   from_reference = range == "reference";
+  bool& importance = hierarchy.description.relation.importance_from_reference;
+  const std::string weights = opt.get("importance-range", importance ? "reference" : "pair");
+  if (weights != "reference" && weights != "pair")
+    throw UsageError("--importance-range must be reference or pair, not '" + weights + "'");
+  importance = weights == "reference";
   params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
   if (params.contexts.max_depth < 1)
     throw UsageError("--max-depth must be at least 1");
@@ -250,6 +258,8 @@ int list(const Options& opt) {
 } // namespace
 
 int runIndex(int argc, char** argv) {
+  const pcl::ibs::RelationParameters relation =
+      pcl::ibs::SceneContextParameters().hierarchy.description.relation;
   static const std::string usage = fillDefaults(
       sceneUsage(kUsage, false, pcl::ibs::PairDescriptionParameters().sceneIBS()),
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
@@ -257,10 +267,8 @@ int runIndex(int argc, char** argv) {
        {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)},
        {"partner_ratio",
         std::to_string(pcl::ibs::SceneContextParameters().hierarchy.partner_ratio)},
-       {"distance_range",
-        pcl::ibs::SceneContextParameters().hierarchy.description.relation.distance_from_reference
-            ? "reference"
-            : "pair"}});
+       {"distance_range", relation.distance_from_reference ? "reference" : "pair"},
+       {"importance_range", relation.importance_from_reference ? "reference" : "pair"}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "list")
     return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
@@ -272,7 +280,7 @@ int runIndex(int argc, char** argv) {
       std::freopen("/dev/null", "w", stderr);
     std::set<std::string> valued = sceneValuedOptions();
     valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
-                   "distance-range", "max-depth", "threads"});
+                   "distance-range", "importance-range", "max-depth", "threads"});
     std::set<std::string> flags = sceneFlagOptions();
     flags.insert("force");
     return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);

@@ -23,7 +23,17 @@ std::string retrievalMeasureUsage() {
          "  --kernel sum|match      profiles compared by eq. 4.8's sum over every pair of\n"
          "                          relations (the thesis) or each relation's best match\n"
          "                          (default " +
-         pcl::ibs::toString(defaults.kernel) + ")\n";
+         pcl::ibs::toString(defaults.kernel) +
+         ")\n"
+         "  --direction l1|emd      direction histograms compared by the thesis's L1 or\n"
+         "                          the earth mover's distance over their ordered bins\n"
+         "                          (default " +
+         pcl::ibs::toString(defaults.direction_distance) + ")\n";
+}
+
+std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base) {
+  base.insert({"kernel-power", "weights", "kernel", "pfh", "direction"});
+  return base;
 }
 
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params) {
@@ -38,6 +48,9 @@ void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParamet
   params.shape_deviation = pfh == "full";
   if (opt.has("kernel") && !pcl::ibs::parseProfileKernel(opt.get("kernel"), params.kernel))
     throw UsageError("--kernel is sum or match, not '" + opt.get("kernel") + "'");
+  if (opt.has("direction") &&
+      !pcl::ibs::parseHistogramDistance(opt.get("direction"), params.direction_distance))
+    throw UsageError("--direction is l1 or emd, not '" + opt.get("direction") + "'");
 }
 
 } // namespace pcl_ibs_cli

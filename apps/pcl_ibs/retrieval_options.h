@@ -5,6 +5,7 @@
 
 #include <pcl/ibs/analysis/relation_retrieval.h>
 
+#include <set>
 #include <string>
 
 namespace pcl_ibs_cli {
@@ -12,7 +13,11 @@ namespace pcl_ibs_cli {
 /** Usage lines of --kernel-power and --weights, defaults filled in. */
 std::string retrievalMeasureUsage();
 
-/** --kernel-power P and --weights fixed|variance into `params` (UsageError otherwise). */
+/** `base` with the valued options parseRetrievalMeasureOptions reads, for runCommand. */
+std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base);
+
+/** --kernel-power, --weights, --pfh, --kernel and --direction into `params` (UsageError
+ * otherwise). */
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params);
 
 } // namespace pcl_ibs_cli

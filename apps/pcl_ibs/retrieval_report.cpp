@@ -171,6 +171,7 @@ int report(const Options& opt) {
                           {"weights", pcl::ibs::toString(m.params.weighting)},
                           {"kernel", pcl::ibs::toString(m.params.kernel)},
                           {"pfh", m.params.shape_deviation ? "full" : "mean"},
+                          {"direction", pcl::ibs::toString(m.params.direction_distance)},
                           {"mean_precision_at_50_recall", m.mean},
                           {"interval_95", {m.interval.first, m.interval.second}},
                           {"roles", per_role}});
@@ -289,8 +290,8 @@ int runRetrieval(int argc, char** argv) {
   static const std::string usage =
       fillDefaults(kUsage, {{"measure_options", retrievalMeasureUsage()}});
   return runCommand("retrieval", usage.c_str(), argc, argv,
-                    {"roles", "output", "max-depth", "baseline-depth", "strip-roles",
-                     "strip-results", "kernel-power", "weights", "kernel", "pfh"},
+                    withRetrievalMeasureOptions({"roles", "output", "max-depth", "baseline-depth",
+                                                 "strip-roles", "strip-results"}),
                     {"betti-switch", "overwrite", "quiet", "strips"}, report);
 }
 

@@ -406,8 +406,16 @@ Group floorBoxes(GroupContext& c, int budget) {
     int at = tryAdd(g, makeItem("box", "box_on_floor", m,
                                 poseAt(V3(x - b.min().x(), 0, c.gap), smallYaw(c.r, 0.05f))));
     x += b.sizes().x() + c.r.uni(0.02f, 0.15f);
-    while (at >= 0 && !full(g, budget) && c.r.coin(0.35f))
+    while (at >= 0 && !full(g, budget) && c.r.coin(0.35f)) {
+      const int below = at;
       at = stackOn(g, at, "box", "box_stacked", randomStorageBox(c.r, 0.4f), c);
+      // A box carrying a box relates to the stack on it as much as to what it stands on (its
+      // first community in the hierarchy is the stack above: seed 83, scene_0003), so it is
+      // not in the context of a box on the floor or the top of a stack: its own role. Only the
+      // label changes; the geometry and the random draws are those of before.
+      if (at >= 0)
+        g.items[below].role = "box_under_box";
+    }
   }
   return g;
 }

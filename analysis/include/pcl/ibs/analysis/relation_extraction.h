@@ -42,6 +42,14 @@ struct RelationParameters {
    * histogram says how far the surroundings are at the reference's own scale, and it differs
    * between the two directions of a relation. */
   bool distance_from_reference = false;
+  /** d_diag of eq. 3.3 in the importance weights (1 - d / D)^20: false, the diagonal of both
+   * objects' box (as for a pair described alone); true, of the reference object's box alone.
+   * Why the option: with a wall or a floor on the other side D is metres, so the weights stay
+   * high far from the contact and the samples spread over the bisector's sheet beyond the
+   * reference's edges, whose extent is set by the rest of the room: two pictures on walls,
+   * one 17 cm from a corner, had PFH means half an L1 apart (seed 83). Measured from the
+   * reference, the samples stay where it meets the other side, at its own scale. */
+  bool importance_from_reference = false;
   /** Samples of the layout part (features/ibs_layout.h): 0 (default), no layout part, and the
    * descriptors are those of thesis 3.4 alone. N > 0: N more samples on IBS(a, b), drawn with
    * a linear distance fall-off ((1 - d / D)^1) and no angle cut-off (90 degrees) instead of

@@ -76,6 +76,20 @@ enum class PartWeighting { Fixed, InverseVariance };
  * of either has its like in the other; BestMatch scores that 1, and still scores an unlike
  * relation low whichever profile it is in. */
 enum class ProfileKernel { Sum, BestMatch };
+
+/** How the direction histograms of eq. 4.4 are compared. L1: the thesis's normalised L1 (half
+ * the L1 of two histograms summing to 1). EarthMover: the 1-D earth mover's distance over the
+ * ordered bins, sum_k |C1(k) - C2(k)| of the cumulative histograms over bins - 1, in [0, 1].
+ * Why: the 10 bins of [0, pi] have an edge at pi / 2, so the horizontal normals of every
+ * vertical contact (a picture on its wall, a book beside a book) fall on both sides of it by
+ * sampling noise alone: two pictures on walls had 0.96 of their samples in one bin against 0.47
+ * (seed 83), a half L1 of 0.49, as far apart as a contact from above is from one from the side.
+ * Moved mass costs by how far it moves, so a split across the edge costs a tenth of that. */
+enum class HistogramDistance { L1, EarthMover };
+/** "l1", "emd". */
+const char* toString(HistogramDistance distance);
+/** Inverse of toString (case-insensitive); false for anything else. */
+bool parseHistogramDistance(const std::string& text, HistogramDistance& distance);
 /** "sum", "match". */
 const char* toString(ProfileKernel kernel);
 /** Inverse of toString (case-insensitive); false for anything else. */
@@ -113,6 +127,8 @@ struct RetrievalParameters {
   bool shape_deviation = true;
   /** How the profiles of one depth are compared (the thesis's Sum by default). */
   ProfileKernel kernel = ProfileKernel::Sum;
+  /** How the direction part of eq. 4.4 is compared (the thesis's L1 by default). */
+  HistogramDistance direction_distance = HistogramDistance::L1;
   /** InverseVariance needs a database: with fewer described relations than this the thesis's
    * a, b, c are used. Over a handful of relations one part can vary hundreds of times less than
    * the others and take all the weight (three scenes of boxes stacked on a table, 10
