@@ -296,6 +296,26 @@ TEST(DistanceRange, FromTheReferenceTheSmallObjectSeesItsSurroundingsAtItsOwnSca
   EXPECT_GT(meanBin(own.first.distance), meanBin(own.second.distance));
 }
 
+TEST(ImportanceRange, FromTheReferenceTheSamplesStayNearerTheContact) {
+  // The same box on the same slab. D of eq. 3.3 from both objects' box (the default) is half
+  // of 1.46 m; from the box's own, half of 0.41 m, so the weights (1 - d / D)^20 fall off
+  // 3.5 times as fast with the distance d to the objects and the samples gather nearer the
+  // contact. Both histograms over the box's own range, to be read on one scale.
+  const pcl::ibs::Scene pair = pcl::ibs::isolatePair(pcl_ibs_test::twoTablesWithStacks(), 1, 2);
+  pcl::ibs::PairDescriptionParameters p;
+  p.sampling.samples_per_object = 600;
+  p.relation.ibs_samples = 400;
+  p.relation.distance_from_reference = true;
+  const auto pair_range = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
+  const std::string key_without = pcl::ibs::parametersKey(p);
+  p.relation.importance_from_reference = true;
+  const auto own_range = pcl::ibs::describeScenePairBothWays(pair, 2, 1, p);
+  EXPECT_GT(own_range.first.distance[0], pair_range.first.distance[0] + 0.05);
+  EXPECT_LT(meanBin(own_range.first.distance), meanBin(pair_range.first.distance));
+  // The option is recorded with the descriptors, so caches made without it stay apart.
+  EXPECT_NE(pcl::ibs::parametersKey(p), key_without);
+}
+
 /** The relation of `from` w.r.t. `to` (labels) in c, or null. */
 const pcl::ibs::RelationDescriptor* relation(const pcl::ibs::SceneContexts& c,
                                              std::vector<std::uint32_t> from,
