@@ -54,6 +54,14 @@ const char* kUsage =
     "  --force                 recompute scenes even when already indexed\n"
     "%s";
 
+/** --NAME reference|pair into `from_reference` (unchanged when the option is not given). */
+void readReferenceOrPair(const Options& opt, const std::string& name, bool& from_reference) {
+  const std::string value = opt.get(name, from_reference ? "reference" : "pair");
+  if (value != "reference" && value != "pair")
+    throw UsageError("--" + name + " must be reference or pair, not '" + value + "'");
+  from_reference = value == "reference";
+}
+
 pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   pcl::ibs::IndexParameters params;
   const auto run = parseSceneOptions(opt, "");
@@ -65,16 +73,9 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   // `pcl_ibs hierarchy` does; not over the scene commands' defaults.
   applySceneOptions(opt, hierarchy.description.sampling, hierarchy.description.ibs);
   applyHierarchyOptions(opt, hierarchy);
-  bool& from_reference = hierarchy.description.relation.distance_from_reference;
-  const std::string range = opt.get("distance-range", from_reference ? "reference" : "pair");
-  if (range != "reference" && range != "pair")
-    throw UsageError("--distance-range must be reference or pair, not '" + range + "'");
-  from_reference = range == "reference";
-  bool& importance = hierarchy.description.relation.importance_from_reference;
-  const std::string weights = opt.get("importance-range", importance ? "reference" : "pair");
-  if (weights != "reference" && weights != "pair")
-    throw UsageError("--importance-range must be reference or pair, not '" + weights + "'");
-  importance = weights == "reference";
+  auto& relation = hierarchy.description.relation;
+  readReferenceOrPair(opt, "distance-range", relation.distance_from_reference);
+  readReferenceOrPair(opt, "importance-range", relation.importance_from_reference);
   params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
   if (params.contexts.max_depth < 1)
     throw UsageError("--max-depth must be at least 1");
