@@ -35,6 +35,10 @@ const char* kUsage =
     "  --penetration-depth M  deepest sample inside the other allowed (default {depth})\n"
     "  --contact M            contact band, metres (default {contact})\n"
     "  --tucked S             share of the seat under the top (default {tucked})\n"
+    "  --scan-contact-gap M   a scanned example's on_top_of: its lowest seen point within M\n"
+    "                         metres of the support's top, its footprint over that top is\n"
+    "                         the contact the sensor cannot see (default {scan_gap}; 0: as "
+    "meshes)\n"
     "  --quiet                no summary line\n";
 
 struct Check {
@@ -103,6 +107,10 @@ int oracle(const Options& opt) {
       static_cast<float>(opt.getNumber("penetration-depth", params.penetration_depth));
   params.contact_tolerance = static_cast<float>(opt.getNumber("contact", params.contact_tolerance));
   params.tucked_share = static_cast<float>(opt.getNumber("tucked", params.tucked_share));
+  const float scan_contact_gap = static_cast<float>(
+      opt.getNumber("scan-contact-gap", pcl::ibs::PlacementOracleParameters::kScanContactGap));
+  if (!(scan_contact_gap >= 0.f))
+    throw UsageError("--scan-contact-gap must be at least 0 metres");
   if (params.samples_per_object < 100)
     throw UsageError("--samples must be at least 100");
 
@@ -125,7 +133,12 @@ int oracle(const Options& opt) {
     own[o.at("name")] = canonicalPath(
         (fs::path(example_path).parent_path() / o.at("mesh").get<std::string>()).string());
 
-  results["example_oracle"] = judgeScene(example, example, checks, params);
+  // A scanned example's contacts are hidden from the sensor (PlacementOracleParameters::
+  // hidden_contact_gap); its results are placed surfaces, judged as meshes.
+  pcl::ibs::PlacementOracleParameters example_params = params;
+  if (example_json.contains("scan"))
+    example_params.hidden_contact_gap = scan_contact_gap;
+  results["example_oracle"] = judgeScene(example, example, checks, example_params);
   std::size_t valid = 0;
   for (auto& r : results.at("results")) {
     const pcl::ibs::Scene scene =
@@ -148,7 +161,8 @@ int oracle(const Options& opt) {
                                 {"tucked_share", params.tucked_share},
                                 {"seat_min_height", params.seat_min_height},
                                 {"top_min_height", params.top_min_height},
-                                {"handle_fraction", params.handle_fraction}};
+                                {"handle_fraction", params.handle_fraction},
+                                {"scan_example_contact_gap", example_params.hidden_contact_gap}};
   std::ofstream out(file);
   out << results.dump(2) << "\n";
   if (!out)
@@ -168,11 +182,12 @@ int runOracle(int argc, char** argv) {
                                                   {"floor", std::to_string(d.floor_tolerance)},
                                                   {"depth", std::to_string(d.penetration_depth)},
                                                   {"contact", std::to_string(d.contact_tolerance)},
-                                                  {"tucked", std::to_string(d.tucked_share)}});
-  return runCommand(
-      "oracle", usage.c_str(), argc, argv,
-      {"relation", "samples", "floor-tolerance", "penetration-depth", "contact", "tucked"},
-      {"quiet"}, oracle);
+                                                  {"tucked", std::to_string(d.tucked_share)},
+                                                  {"scan_gap", std::to_string(d.kScanContactGap)}});
+  return runCommand("oracle", usage.c_str(), argc, argv,
+                    {"relation", "samples", "floor-tolerance", "penetration-depth", "contact",
+                     "tucked", "scan-contact-gap"},
+                    {"quiet"}, oracle);
 }
 
 } // namespace pcl_ibs_cli

@@ -101,6 +101,9 @@ const char* kUsage =
     "                         example's holder held it lies on the new holder, free of it\n"
     "                         (default: where its fit put it; not yet better,\n"
     "                         docs/synthesis.md)\n"
+    "  --open-space-inside-open-meshes  a new mesh with holes gets open-space samples inside\n"
+    "                         it too (default: kept out of the inside its winding number\n"
+    "                         bounds, the inside the penetration check gives it)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
     "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
@@ -293,6 +296,7 @@ int synthesize(const Options& opt) {
   params.rest_on_support = !opt.has("free-rest") && !opt.has("independent");
   params.clear_penetrations = !opt.has("independent");
   params.support_ignores_resting = !opt.has("support-fits-resting");
+  params.open_space_outside_open_meshes = !opt.has("open-space-inside-open-meshes");
   params.carry_hung_objects = opt.has("carry-hanging") && !opt.has("independent");
   if (opt.has("hang-held-region")) {
     if (params.carry_hung_objects || opt.has("independent"))
@@ -614,7 +618,8 @@ int runSynthesize(int argc, char** argv) {
                      "max-penetration",
                      "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
-                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region"},
+                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region",
+                     "open-space-inside-open-meshes"},
                     synthesize);
 }
 

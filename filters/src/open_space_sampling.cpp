@@ -46,7 +46,7 @@ bool validFactor(float f) {
 /** The objects prepared for queries, and the test that defines the open space. */
 struct OpenSpaceSampling::Objects {
   std::vector<ObjectSurface::ConstPtr> surfaces;
-  std::vector<MeshInsideTest::Ptr> solids; ///< the closed meshes
+  std::vector<MeshInsideTest::Ptr> solids; ///< the meshes with an inside
   Eigen::AlignedBox3f bounds;
   float margin = 0.f, clearance = 0.f;
   unsigned threads = 0;
@@ -162,10 +162,12 @@ bool OpenSpaceSampling::prepareObjects(Objects& objects) {
     ObjectSurface::ConstPtr surface;
     if (input.mesh) {
       auto solid = std::make_shared<MeshInsideTest>();
+      solid->setOpenMeshesByWindingNumber(open_by_winding_);
+      solid->setAcceptNonManifold(open_by_winding_);
       if (!solid->setMesh(*input.mesh))
         return fail(name + solid->getLastError());
       surface = ObjectSurface::fromMesh(*input.mesh);
-      if (solid->isClosed())
+      if (solid->isClosed() || (open_by_winding_ && solid->hasInside()))
         objects.solids.push_back(solid);
       else
         PCL_WARN("[pcl::ibs::OpenSpaceSampling::filter] %sthe mesh is not closed (%zu boundary, "

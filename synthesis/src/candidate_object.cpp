@@ -46,6 +46,7 @@ const CandidateOpenSpace& CandidateObject::openSpace(float margin_factor,
   // times faster than weighted sample elimination.
   sampler.setLayout(OpenSpaceSampling::Layout::Grid);
   sampler.setNumberOfThreads(params.threads);
+  sampler.setOpenMeshesByWindingNumber(params.open_space_outside_open_meshes);
   pcl::PointCloud<pcl::PointXYZ> samples;
   if (!sampler.filter(samples))
     throw std::runtime_error("'" + id_ + "': open-space sampling: " + sampler.getLastError());
@@ -93,6 +94,9 @@ std::unique_ptr<CandidateSolid> CandidateObject::makeSolid(const SynthesisParame
   sampling.setSeed(params.seed);
   if (!out->surface || !sampling.filter(out->samples))
     throw std::runtime_error("'" + id_ + "': no usable triangle for the penetration check");
+  out->normals.reserve(out->samples.size());
+  for (const auto& s : out->samples) // on the surface: its nearest point's triangle
+    out->normals.push_back(out->surface->nearest(s.getVector3fMap()).normal);
   return out;
 }
 

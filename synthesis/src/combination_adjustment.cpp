@@ -26,6 +26,34 @@ Eigen::Matrix4f shiftedBy(const Eigen::Matrix4f& placement, const Eigen::Vector3
   return out;
 }
 
+/** What of `placed[support]` an object can rest on: its dense samples (own frame) on faces
+ * within acos(params.level_facing_cos) of level at its placement (all with 0). A desk's top's
+ * edge and its legs' sides are at the top's height too, and widened the hull the centre of
+ * mass was tested against past the top's own outline. */
+pcl::PointCloud<pcl::PointXYZ> levelSamples(PlacedCandidate& support, const Eigen::Vector3f& up,
+                                            const SynthesisParameters& params) {
+  const CandidateSolid& solid = support.candidate->denseSolid(params);
+  if (!(params.level_facing_cos > 0.f))
+    return solid.samples;
+  // Normals turn with the placement's rotation (a similarity: its scale divided out).
+  const Eigen::Vector3f own_up =
+      (support.placement.topLeftCorner<3, 3>().transpose() * up).normalized();
+  pcl::PointCloud<pcl::PointXYZ> level;
+  for (std::size_t i = 0; i < solid.samples.size(); ++i)
+    if (std::abs(solid.normals[i].dot(own_up)) >= params.level_facing_cos)
+      level.push_back(solid.samples[i]);
+  return level;
+}
+
+/** restsStably on `level` (levelSamples of the support) with the synthesis's band. */
+bool stableOn(const PlacedCandidate& object, const Eigen::Matrix4f& placement,
+              const pcl::PointCloud<pcl::PointXYZ>& level, const PlacedCandidate& support,
+              const Eigen::Vector3f& up, const SynthesisParameters& params) {
+  const float band = params.stability_band > 0.f ? params.stability_band : params.rest_tolerance;
+  return restsStably(object.candidate->solid(params).samples, placement, level, support.placement,
+                     up, params.footprint_cell, band);
+}
+
 } // namespace
 
 double distanceErrorAt(const PlacedCandidate& placed, const SynthesisParameters& params) {
@@ -75,6 +103,13 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
   const ExampleObject& object = *placed[mover].object;
   const bool standing = (params.stand_on_floor && object.on_floor) ||
                         (params.rest_on_support && object.rests_on >= 0);
+  // An object resting on a support stays resting stably on it (slide_keeps_resting).
+  const bool keep_resting = params.slide_keeps_resting && params.rest_on_support &&
+                            params.max_support_slide > 0.f && object.rests_on >= 0 &&
+                            static_cast<std::size_t>(object.rests_on) < placed.size();
+  pcl::PointCloud<pcl::PointXYZ> level;
+  if (keep_resting)
+    level = levelSamples(placed[object.rests_on], up.normalized(), params);
   if (!standing) {
     directions.push_back(up.normalized());
     directions.push_back(-up.normalized());
@@ -91,6 +126,9 @@ bool clearPenetration(std::vector<PlacedCandidate>& placed, std::size_t mover, f
       placed[mover].placement = shiftedBy(start, length * direction);
       const Penetration p = penetrationWithOthers(placed, mover, contact, params);
       if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
+        continue;
+      if (keep_resting && !stableOn(placed[mover], placed[mover].placement, level,
+                                    placed[object.rests_on], up.normalized(), params))
         continue;
       const double error = distanceErrorAt(placed[mover], params);
       if (error < best_error) {
@@ -115,6 +153,9 @@ bool restOnSupport(std::vector<PlacedCandidate>& placed, std::size_t object, std
   const auto& under_samples = placed[support].candidate->solid(params).samples;
   const Eigen::Matrix4f start = placed[object].placement;
   const Eigen::Matrix4f& held = placed[support].placement;
+  const pcl::PointCloud<pcl::PointXYZ> level = params.max_support_slide > 0.f
+                                                   ? levelSamples(placed[support], u, params)
+                                                   : pcl::PointCloud<pcl::PointXYZ>();
   // Shifted by `shift` across up and lowered or lifted onto the support's surface under it;
   // `stable`: it rests stably there.
   const auto restedAt = [&](const Eigen::Vector3f& shift, bool& stable) {
@@ -127,8 +168,7 @@ bool restOnSupport(std::vector<PlacedCandidate>& placed, std::size_t object, std
     p.topRightCorner<3, 1>() += (under - lowestSample(samples, p, u)) * u;
     // The dense samples: a desk's 3,000 are 2-3 cm apart, as wide as a lamp's base.
     stable = params.max_support_slide <= 0.f ||
-             restsStably(samples, p, placed[support].candidate->denseSolid(params).samples, held, u,
-                         params.footprint_cell, params.rest_tolerance);
+             stableOn(placed[object], p, level, placed[support], u, params);
     return p;
   };
   const auto finish = [&](const Eigen::Matrix4f& p) {

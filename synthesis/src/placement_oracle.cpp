@@ -317,7 +317,16 @@ void onTopOf(const Solid& a, const Solid& b, const Frame& frame,
     if (horizontal(b, i, frame, params) &&
         std::abs(frame.height(b.points[i]) - a.low) <= params.contact_tolerance)
       support.push_back(i);
-  v.com_over_support = insideHull(flatHull(b, support, frame), frame.flat(a.centre));
+  const Polygon2 support_hull = flatHull(b, support, frame);
+  v.com_over_support = insideHull(support_hull, frame.flat(a.centre));
+  // A scan's hidden contact: seen at the support's level, the footprint over it is the contact.
+  if (params.hidden_contact_gap > 0.f && gap <= params.hidden_contact_gap) {
+    Polygon2 over;
+    for (const auto& p : a.points)
+      if (insideHull(support_hull, frame.flat(p)))
+        over.push_back(frame.flat(p));
+    v.contact_area = std::max(v.contact_area, over.size() < 3 ? 0.f : hullArea(convexHull(over)));
+  }
   if (v.contact_area < params.contact_area)
     v.reason = "no contact with the support's top";
   else if (!v.com_over_support)

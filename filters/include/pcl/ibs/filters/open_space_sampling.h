@@ -36,7 +36,8 @@ namespace ibs {
  * margin and clearance are fractions of D, the diagonal of the objects' joint bounding box
  * (defaults kDefaultMarginFactor and kDefaultClearanceFactor), or set in the objects' units. A
  * mesh that is not closed (pcl::ibs::analyseClosure: an edge of one triangle, or of more than
- * two, after welding) and a cloud have no inside: only the clearance keeps points off them.
+ * two, after welding) and a cloud have no inside: only the clearance keeps points off them,
+ * unless setOpenMeshesByWindingNumber gives open meshes the inside of their winding number.
  *
  * Layouts:
  * - BlueNoise (default): a pool of uniform random points in the bounding box grown by the
@@ -53,7 +54,7 @@ namespace ibs {
  */
 class OpenSpaceSampling {
 public:
-  using Ptr = std::shared_ptr<OpenSpaceSampling>; ///< shared pointer
+  using Ptr = std::shared_ptr<OpenSpaceSampling>;            ///< shared pointer
   using ConstPtr = std::shared_ptr<const OpenSpaceSampling>; ///< shared pointer to const
   using Cloud = pcl::PointCloud<pcl::PointXYZ>; ///< an object as points, and the output
 
@@ -111,6 +112,16 @@ public:
   /** clearance in the objects' units; overrides setClearanceFactor. */
   void setClearance(float clearance);
 
+  /** Give a mesh that is not closed the inside its generalized winding number bounds
+   * (MeshInsideTest::setOpenMeshesByWindingNumber, |w| > 1/2; closed but non-manifold meshes
+   * the inside of their rays) and keep points out of it (default false: no inside). A desk
+   * modelled as panels with holes (a drawer pedestal whose fronts are separate open boxes) is
+   * hollow to the clearance test alone: half its bounding box was "open space", and there the
+   * SCF sees walls on every side, as under a desk's top. */
+  void setOpenMeshesByWindingNumber(bool use) { open_by_winding_ = use; }
+  /** \brief The value set by setOpenMeshesByWindingNumber. \return it */
+  bool getOpenMeshesByWindingNumber() const { return open_by_winding_; }
+
   /** \brief Seed of the sampling: the same seed gives the same points on any number of threads.
    * \param seed the seed */
   void setSeed(unsigned seed) { seed_ = seed; }
@@ -138,7 +149,8 @@ public:
   /** \brief The spacing the last filter() used. \return metres */
   float getEffectiveSpacing() const { return effective_spacing_; }
   /** Per input object, in the order added, whether the last filter() treated it as a closed
-   * solid (meshes that pass analyseClosure; never clouds). */
+   * solid (meshes that pass analyseClosure; never clouds; an open mesh given an inside by
+   * setOpenMeshesByWindingNumber is not closed, though points are kept out of it). */
   const std::vector<bool>& getClosedInputs() const { return closed_inputs_; }
 
 private:
@@ -167,6 +179,7 @@ private:
   bool absolute_clearance_ = false;
   unsigned seed_ = 0;
   unsigned threads_ = 0;
+  bool open_by_winding_ = false;
 
   std::string error_;
   float diagonal_ = 0.f;

@@ -21,6 +21,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -45,6 +46,9 @@ struct CandidateSolid {
   MeshInsideTest inside;
   ObjectSurface::ConstPtr surface;        ///< nearest points on the mesh
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
+  /** Per sample, the unit normal of the surface there (its own frame): what faces up, the
+   * level layer an object can rest on (combination_adjustment.h). */
+  std::vector<Eigen::Vector3f> normals;
 };
 
 /** \brief A new object offered to synthesis: its mesh, up axis, and (computed once, cached) its

@@ -70,6 +70,18 @@ struct PlacementOracleParameters {
   float facing_cos = 0.9f;
   /** HangingOn: the handle is the top fraction of the hanging object's height. */
   float handle_fraction = 0.25f;
+  /** OnTopOf on a scan's objects (metres; 0: off, meshes): a scan does not see the faces that
+   * touch (a box's bottom, the part of the box under it), so a's bottom as seen is an edge and
+   * its contact area is about nothing. With this > 0 the contact is judged by what the scan
+   * does see: a's lowest seen point within this of b's upward-facing surface (the gap), and
+   * the area of a's plan-view footprint (its samples over the plan-view convex hull of b's
+   * upward-facing samples at that level) at least contact_area. `pcl_ibs oracle` sets it for
+   * a scanned example only (5 mm: the Kinect's depth noise and quantisation at 1 m are 2-3 mm,
+   * ScanExampleParameters::free_space_tolerance); the results' objects are placed surfaces,
+   * judged as meshes. */
+  float hidden_contact_gap = 0.f;
+  /** hidden_contact_gap for a scanned example (see there). */
+  static constexpr float kScanContactGap = 0.005f;
   /** Sampling seed. */
   unsigned seed = 1;
 };
@@ -85,13 +97,13 @@ struct PlacementVerdict {
   float penetration_depth = 0.f; ///< deepest sample inside the other
   float penetration_share = 0.f; ///< share of one's samples inside the other
   // the relation's own measure
-  float tucked_share = 0.f; ///< TuckedUnder: share of a's seat under b's top
-  float seat_height = 0.f;   ///< TuckedUnder: height of a's seat
-  float top_underside = 0.f; ///< TuckedUnder: height of b's top's underside
+  float tucked_share = 0.f;      ///< TuckedUnder: share of a's seat under b's top
+  float seat_height = 0.f;       ///< TuckedUnder: height of a's seat
+  float top_underside = 0.f;     ///< TuckedUnder: height of b's top's underside
   float hanging_gap_deg = 360.f; ///< HangingOn: widest direction round the peg without handle
   float com_below_peg = 0.f;     ///< HangingOn: peg axis height - a's centre of mass height
-  std::size_t peg_samples = 0; ///< HangingOn: samples of the peg under the handle
-  float contact_area = 0.f; ///< OnTopOf: area of a's bottom touching b's upward surface
+  std::size_t peg_samples = 0;   ///< HangingOn: samples of the peg under the handle
+  float contact_area = 0.f;      ///< OnTopOf: area of a's bottom touching b's upward surface
   float contact_gap =
       0.f; ///< OnTopOf: nearest horizontal surface of b to a's bottom (NaN: none in 10 cm)
   bool com_over_support = false; ///< OnTopOf

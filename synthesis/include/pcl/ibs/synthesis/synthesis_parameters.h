@@ -29,6 +29,15 @@ struct SynthesisParameters {
    * than OpenSpaceSampling's 2 % default: importance sampling favours the IBS near the object,
    * so feature points lie close to it and their candidates must too. */
   float open_space_clearance = 0.005f;
+  /** A new mesh that is not closed has its open-space samples kept out of the inside its
+   * generalized winding number bounds (OpenSpaceSampling::setOpenMeshesByWindingNumber, the
+   * inside the penetration check gives it: penetrate_open_meshes); off, only the clearance
+   * keeps them off it (before). The household desk (panels, its drawer fronts separate open
+   * boxes) is hollow to the clearance alone: half its bounding box was open space, where the
+   * SCF sees walls on every side as under a desk's top, and every fit put the pedestal where
+   * the example's knee space was (chair under household desks: 0 results, each chair 15-19 cm
+   * into the pedestal; docs/synthesis.md). */
+  bool open_space_outside_open_meshes = true;
   /** Samples of each object's surface for the IBS of the example (per object). */
   std::size_t ibs_samples_per_object = 2000;
   /** The example IBS's contact distance as a fraction of its diagonal (the scene-diagonal rule,
@@ -112,6 +121,19 @@ struct SynthesisParameters {
    * (nothing of it under them) and the others at its height beside it (docs/synthesis.md). 0:
    * rested where the fit put it whether stable or not (before). */
   float max_support_slide = 0.5f;
+  /** What "rests stably" (max_support_slide) measures on: the support's dense samples on faces
+   * within acos(this) of level (0.9: 26 degrees) and within stability_band of the object's
+   * lowest point, their plan-view convex hull holding its centre of mass. The same rule as the
+   * oracle's on-top-of (placement_oracle.h: upward-facing samples within its 1 cm contact band),
+   * measured by the synthesis's own samples: before, every sample within rest_tolerance counted,
+   * and 4 of 22 lamps on generated desks (seeds 31-35) rested stably by the synthesis and not
+   * by the oracle. 0: every sample, whatever it faces (before). */
+  float level_facing_cos = 0.9f;
+  float stability_band = 0.01f; ///< see level_facing_cos (metres; 0: rest_tolerance, before)
+  /** An object slid clear of an overlap (clear_penetrations) that rests on a support
+   * (rest_on_support) must still rest stably there after the slide (the same test); off, the
+   * slide may carry it past the support's edge (before). */
+  bool slide_keeps_resting = true;
   /** A support's side of its IBS with an object resting on it (the desk's under the lamp) is
    * left out of the support's fit when the support shares another IBS (the desk's with the
    * chair): the resting object's replacement is put on the support's (rest_on_support)
