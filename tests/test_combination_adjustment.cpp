@@ -170,6 +170,75 @@ TEST(CombinationAdjustment, ABoxBesideATableIsSlidOntoItsTopJustPastTheEdge) {
   EXPECT_TRUE(placed[1].placement.isApprox(beside));
 }
 
+TEST(CombinationAdjustment, WhatItRestsOnIsTheSupportsLevelTopNotItsSidesBesideIt) {
+  // A 1 x 1 m top at z = 0.75 and, beside it, an open tube (r 3 cm, no caps: vertical faces
+  // only) standing to 5 mm under the top's height at x = 0.62. A 20 cm box with its centre at
+  // x = 0.55, 5 cm beyond the top's edge, touches the top but not the tube: it tips over. The
+  // tube's walls within 1.5 cm of its bottom widened the hull it was tested against to the
+  // tube (before); measured on level faces in a 1 cm band, it is slid back over the top.
+  const auto support = candidate(pcl::ibs::primitives::merge(
+      {pcl::ibs::primitives::makeBox({-0.5f, -0.5f, 0.71f}, {0.5f, 0.5f, 0.75f}),
+       pcl::ibs::primitives::makeCylinder({0.62f, 0.f, 0.5f}, kUp, 0.03f, 0.245f, 24, false)}));
+  const auto box =
+      candidate(pcl::ibs::primitives::makeBox({-0.1f, -0.1f, 0.f}, {0.1f, 0.1f, 0.3f}));
+  const pcl::ibs::ExampleObject object = exampleObject();
+  const Eigen::Matrix4f over_edge = shift({0.55f, 0.f, 0.75f});
+  for (const bool level : {false, true}) {
+    pcl::ibs::SynthesisParameters params;
+    if (!level) { // the rule before
+      params.level_facing_cos = 0.f;
+      params.stability_band = 0.f;
+    }
+    std::vector<PlacedCandidate> placed = {{&object, support.get(), Eigen::Matrix4f::Identity()},
+                                           {&object, box.get(), over_edge}};
+    float lift = 0.f, slide = 0.f;
+    ASSERT_TRUE(pcl::ibs::restOnSupport(placed, 1, 0, kUp, params, lift, slide));
+    const float centre = placedBox(placed[1]).center().x();
+    if (level) {
+      EXPECT_LT(centre, 0.5f) << "its centre of mass over the top";
+      EXPECT_GT(slide, 0.05f);
+    } else {
+      EXPECT_NEAR(centre, 0.55f, 1e-4f) << "before: left over the gap";
+    }
+  }
+}
+
+TEST(CombinationAdjustment, AnOverlapSlideKeepsAResterOnItsSupport) {
+  // A 30 x 30 x 40 cm box resting on a 1 x 1 m top (z = 0.75) with its centre 2 cm inside the
+  // edge (x = 0.48), and a larger box on the top whose side runs 2.5 cm into it from the
+  // inside. The only tried shift that clears it (2.5 cm along +x: 5 % of its diagonal allows no
+  // longer one) puts its centre 0.5 cm beyond the edge; kept resting, no shift is taken.
+  const auto table = kTable();
+  const auto box =
+      candidate(pcl::ibs::primitives::makeBox({-0.15f, -0.15f, 0.f}, {0.15f, 0.15f, 0.4f}));
+  const auto wall =
+      candidate(pcl::ibs::primitives::makeBox({0.f, -0.45f, 0.75f}, {0.355f, 0.45f, 1.05f}));
+  pcl::ibs::ExampleObject on_table = exampleObject();
+  on_table.rests_on = 0;
+  const pcl::ibs::ExampleObject object = exampleObject();
+  const Eigen::Matrix4f start = shift({0.48f, 0.f, 0.75f});
+  const float contact = 0.002f, tolerance = 0.003f;
+  for (const bool keep : {false, true}) {
+    pcl::ibs::SynthesisParameters params;
+    params.slide_keeps_resting = keep;
+    std::vector<PlacedCandidate> placed = {{&object, table.get(), Eigen::Matrix4f::Identity()},
+                                           {&on_table, box.get(), start},
+                                           {&object, wall.get(), Eigen::Matrix4f::Identity()}};
+    const float depth = pcl::ibs::penetrationWithOthers(placed, 1, contact, params).depth;
+    ASSERT_NEAR(depth, 0.025f, 0.004f);
+    const bool cleared =
+        pcl::ibs::clearPenetration(placed, 1, depth, kUp, contact, tolerance, params);
+    const float centre = placedBox(placed[1]).center().x();
+    if (keep) {
+      EXPECT_FALSE(cleared);
+      EXPECT_NEAR(centre, 0.48f, 1e-4f) << "not moved";
+    } else {
+      EXPECT_TRUE(cleared);
+      EXPECT_GT(centre, 0.5f) << "before: slid past the edge";
+    }
+  }
+}
+
 TEST(CombinationAdjustment, ARingIsHungOnTheNewRacksPegThroughItsHole) {
   // A rack: a post 40 cm high and one peg 12 cm long along +x at a height `peg` (r 8 mm).
   const auto rack = [](float peg) {

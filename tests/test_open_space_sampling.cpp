@@ -535,6 +535,55 @@ TEST(OpenSpaceSampling, OpenMeshIsKeptOffByClearanceOnly) {
   EXPECT_GT(inside_crate, 50u) << "an open mesh has no inside: the crate's interior is open space";
 }
 
+TEST(OpenSpaceSampling, OpenMeshByWindingNumberHasItsInsideKeptOut) {
+  // The crate without its lid: its winding number is 1 - asin(1 / (1 + 4 d^2)) / pi at depth
+  // d (in crate widths) under the opening's centre, 5/6 at mid-height, more toward the walls
+  // and the floor: the lower half is inside (|w| > 1/2). By default it is open space.
+  const V lo(-1, -1, -1), hi(1, 1, 1);
+  for (const bool winding : {false, true}) {
+    OpenSpaceSampling s;
+    s.setInputMesh(shared(openBox(lo, hi)));
+    s.setTargetSamples(1500);
+    s.setOpenMeshesByWindingNumber(winding);
+    Cloud points;
+    ASSERT_TRUE(s.filter(points)) << s.getLastError();
+    std::size_t lower_half = 0;
+    for (const auto& p : points)
+      lower_half += boxDistance(p.getVector3fMap(), lo, hi) == 0.f && p.z < 0.f;
+    if (winding)
+      EXPECT_EQ(lower_half, 0u) << "samples in the crate's lower half, inside its winding number";
+    else
+      EXPECT_GT(lower_half, 20u) << "no inside by default";
+  }
+}
+
+TEST(OpenSpaceSampling, HouseholdDeskPedestalIsNotOpenSpace) {
+  // homedecor_desk.obj (y up, 2 x 1 x 1 units): a drawer pedestal x in [-0.375, 0.5], walled at
+  // x = -0.375 and 0.5, y = -0.5 (floor) and 0.438-0.5 (the top), z = 0.5 (back) and -0.437
+  // (front, its drawers separate open boxes: the mesh has 58 boundary edges). Inside by its
+  // winding number (0.83 at its centre), a hollow for the clearance test alone.
+  const auto desk =
+      pcl::ibs::loadMesh(pcl_ibs_test::dataDir() + "/meshes/household/homedecor_desk.obj");
+  const Eigen::AlignedBox3f core(V(-0.325f, -0.45f, -0.387f), V(0.45f, 0.388f, 0.45f));
+  for (const bool winding : {false, true}) {
+    OpenSpaceSampling s;
+    s.setInputMesh(desk);
+    s.setTargetSamples(4000);
+    s.setLayout(OpenSpaceSampling::Layout::Grid);
+    s.setClearanceFactor(0.005f); // the synthesis's
+    s.setOpenMeshesByWindingNumber(winding);
+    Cloud points;
+    ASSERT_TRUE(s.filter(points)) << s.getLastError();
+    std::size_t in_pedestal = 0;
+    for (const auto& p : points)
+      in_pedestal += core.contains(p.getVector3fMap());
+    if (winding)
+      EXPECT_EQ(in_pedestal, 0u);
+    else
+      EXPECT_GT(in_pedestal, 100u) << "of 4000: the pedestal's hollow was open space";
+  }
+}
+
 TEST(OpenSpaceSampling, CloudIsKeptOffByClearanceToItsPoints) {
   std::mt19937 rng(5);
   std::normal_distribution<float> g;

@@ -8,8 +8,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <pcl/conversions.h>
+
+#include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <vector>
 
 #include "scratch_dir.h"
 #include "test_paths.h"
@@ -121,6 +126,86 @@ TEST(PlacementOracle, BoxOnTable) {
   EXPECT_FALSE(sunk.valid);
   EXPECT_EQ(sunk.reason, "penetration");
   EXPECT_NEAR(sunk.penetration_depth, 0.01f, 2e-3f);
+}
+
+/** Quads (each 4 corners, counter-clockwise seen from the sensor's side) as one open mesh. */
+pcl::PolygonMesh quads(const std::vector<std::array<Eigen::Vector3f, 4>>& faces) {
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::PolygonMesh mesh;
+  for (const auto& q : faces) {
+    const auto first = static_cast<pcl::index_t>(vertices.size());
+    for (const auto& c : q)
+      vertices.push_back(pcl::PointXYZ(c.x(), c.y(), c.z()));
+    for (const pcl::index_t k : {1, 2}) {
+      pcl::Vertices triangle;
+      triangle.vertices = {first, first + k, first + k + 1};
+      mesh.polygons.push_back(triangle);
+    }
+  }
+  pcl::toPCLPointCloud2(vertices, mesh.cloud);
+  return mesh;
+}
+
+/** A synthetic scan of a 10 x 6 x 20 cm box on a 40 x 30 x 8 cm box (z up), seen from -y and
+ * above as a Kinect sees mOSD's stacked boxes: the top box's front and top faces only (its
+ * bottom, on the other box, is hidden), the bottom box's front face and the part of its top the
+ * top box neither covers nor shadows (in front of it and beside it). The top box `lift` above
+ * the bottom's top and `dx` along x from its middle. */
+Scene scannedBoxOnBox(float lift, float dx) {
+  using V = Eigen::Vector3f;
+  const float x0 = dx - 0.05f, x1 = dx + 0.05f, y0 = -0.03f, y1 = 0.03f, z0 = 0.08f + lift,
+              z1 = 0.28f + lift;
+  const float bx = 0.2f, by = 0.15f, bz = 0.08f;
+  const auto top = quads({{V(x0, y0, z0), V(x1, y0, z0), V(x1, y0, z1), V(x0, y0, z1)},
+                          {V(x0, y0, z1), V(x1, y0, z1), V(x1, y1, z1), V(x0, y1, z1)}});
+  std::vector<std::array<V, 4>> seen = {
+      {V(-bx, -by, 0), V(bx, -by, 0), V(bx, -by, bz), V(-bx, -by, bz)},
+      {V(-bx, -by, bz), V(bx, -by, bz), V(bx, y0, bz), V(-bx, y0, bz)},
+      {V(-bx, y0, bz), V(x0, y0, bz), V(x0, by, bz), V(-bx, by, bz)}};
+  if (x1 < bx) // beside the top box, unless it reaches past the edge
+    seen.push_back({V(x1, y0, bz), V(bx, y0, bz), V(bx, by, bz), V(x1, by, bz)});
+  const auto bottom = quads(seen);
+  Scene s;
+  s.up = V::UnitZ();
+  pcl::ibs::SceneObject a{"top", 1, nullptr, nullptr}, b{"bottom", 2, nullptr, nullptr};
+  a.mesh = std::make_shared<pcl::PolygonMesh>(top);
+  b.mesh = std::make_shared<pcl::PolygonMesh>(bottom);
+  s.objects = {a, b};
+  return s;
+}
+
+TEST(PlacementOracle, AScannedBoxOnABoxRestsByItsSeenGapAndFootprint) {
+  // The scan hides the faces that touch: judged as meshes, the top box's bottom as seen is the
+  // front face's lower edge, no contact area at all.
+  pcl::ibs::PlacementOracleParameters meshes, scan;
+  scan.hidden_contact_gap = pcl::ibs::PlacementOracleParameters::kScanContactGap;
+  const Scene resting = scannedBoxOnBox(0.f, 0.f);
+  const auto as_meshes =
+      judgePlacement(resting, resting, "top", "bottom", PlacementRelation::OnTopOf, meshes);
+  EXPECT_FALSE(as_meshes.valid);
+  EXPECT_EQ(as_meshes.reason, "no contact with the support's top");
+  EXPECT_LT(as_meshes.contact_area, 4e-4f);
+  // As a scan: seen at the bottom's top (gap 0), its footprint over it is the contact, the
+  // 10 x 6 cm = 60 cm^2 of its top face's plan.
+  const auto ok =
+      judgePlacement(resting, resting, "top", "bottom", PlacementRelation::OnTopOf, scan);
+  EXPECT_TRUE(ok.valid) << ok.reason;
+  EXPECT_NEAR(ok.contact_area, 6e-3f, 1e-3f);
+  EXPECT_LT(ok.contact_gap, 1e-3f);
+  // Within the sensor's noise (3 mm above): still resting; 2 cm above: floating.
+  const auto noisy = judgePlacement(scannedBoxOnBox(0.003f, 0.f), resting, "top", "bottom",
+                                    PlacementRelation::OnTopOf, scan);
+  EXPECT_TRUE(noisy.valid) << noisy.reason;
+  const auto floating = judgePlacement(scannedBoxOnBox(0.02f, 0.f), resting, "top", "bottom",
+                                       PlacementRelation::OnTopOf, scan);
+  EXPECT_FALSE(floating.valid);
+  EXPECT_EQ(floating.reason, "no contact with the support's top");
+  // Its middle 2 cm beyond the bottom box's edge (x = 0.2): its footprint over the top is 3 x
+  // 6 cm, its centre of mass over nothing.
+  const auto overhanging = judgePlacement(scannedBoxOnBox(0.f, 0.22f), resting, "top", "bottom",
+                                          PlacementRelation::OnTopOf, scan);
+  EXPECT_FALSE(overhanging.valid);
+  EXPECT_EQ(overhanging.reason, "centre of mass not over the support");
 }
 
 TEST(PlacementOracle, BadInputHasAReason) {
