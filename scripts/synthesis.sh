@@ -8,9 +8,10 @@
 # names them); the classifier is a second check, and `pcl_ibs oracle` a third that uses no IBS at
 # all (one floor, no penetration, the seat under the top, the handle round the peg, contact and
 # centre of mass over the support: synthesis/placement_oracle.h), written into results.json.
-# chair_under_desk_household is held out: its meshes (../shared/data/meshes/household) were never
-# offered to the synthesis while its parameters were set, and the example's own are not among
-# them. Results land in out/synthesis/<name>/.
+# chair_under_desk_household was held out (its meshes, ../shared/data/meshes/household, are not
+# the example's own) until issue 22's second pass looked at its results and changed the open
+# space of open meshes because of them: it is a dev set now; the generated shapes' unseen seeds
+# are the held-out evidence (docs/synthesis.md). Results land in out/synthesis/<name>/.
 # SEED=S runs the synthesis with --seed S (default 1) into out/synthesis_seedS/ instead.
 # SYNTHESIZE_OPTIONS="..." is passed to every `pcl_ibs synthesize` (e.g. --free-height, the thesis's
 # free fit, to compare). CLASSIFIER=0 skips the relation classifier (its model's training and its table): the oracle only.
@@ -86,7 +87,7 @@ timed desk_chair_lamp experiment desk_chair_lamp "$SCENES/desk_chair_lamp.json" 
   --new desk="$F/desk.obj,$F/table.obj,$F/squareTable.obj" \
   --new chair="$F/chair2.obj,$F/stool.obj,$F/armchair2.obj" \
   --new lamp="$F/lamp.obj,$F/plant.obj,$F/laptop.obj"
-# Held out: household desks and chairs (the kitchen chair is z up), none the example's own.
+# Household desks and chairs (the kitchen chair is z up), none the example's own (dev: looked at).
 timed chair_under_desk_household experiment chair_under_desk_household \
   "$SCENES/chair_under_desk.json" -0.6,0.5,1.2 "chair,desk=tucked_under" \
   --new desk="$HH/homedecor_desk.obj,$HH/homedecor_table_small_square.obj" \

@@ -101,6 +101,12 @@ const char* kUsage =
     "                         example's holder held it lies on the new holder, free of it\n"
     "                         (default: where its fit put it; not yet better,\n"
     "                         docs/synthesis.md)\n"
+    "  --level-facing-cos C   resting stably: the support's faces within acos(C) of level\n"
+    "                         (default {level_cos}; 0: every face, as before)\n"
+    "  --stability-band M     ... within M metres of the object's bottom (default\n"
+    "                         {stability_band}; 0: the 1.5 cm rest tolerance, as before)\n"
+    "  --slide-ignores-resting  an overlap slide need not keep an object resting stably on\n"
+    "                         its support (default: it must)\n"
     "  --open-space-inside-open-meshes  a new mesh with holes gets open-space samples inside\n"
     "                         it too (default: kept out of the inside its winding number\n"
     "                         bounds, the inside the penetration check gives it)\n"
@@ -320,6 +326,15 @@ int synthesize(const Options& opt) {
       static_cast<float>(opt.getNumber("max-support-slide", params.max_support_slide));
   if (!(params.max_support_slide >= 0.f && params.max_support_slide <= 1.f))
     throw UsageError("--max-support-slide must be in [0, 1]");
+  params.level_facing_cos =
+      static_cast<float>(opt.getNumber("level-facing-cos", params.level_facing_cos));
+  if (!(params.level_facing_cos >= 0.f && params.level_facing_cos <= 1.f))
+    throw UsageError("--level-facing-cos must be in [0, 1]");
+  params.stability_band =
+      static_cast<float>(opt.getNumber("stability-band", params.stability_band));
+  if (!(params.stability_band >= 0.f && params.stability_band <= 1.f))
+    throw UsageError("--stability-band must be in [0, 1] metres");
+  params.slide_keeps_resting = !opt.has("slide-ignores-resting");
   params.max_real_size_change =
       static_cast<float>(opt.getNumber("real-size-change", params.max_real_size_change));
   if (!(params.max_real_size_change >= 1.f && params.max_real_size_change <= 10.f))
@@ -587,6 +602,8 @@ int runSynthesize(int argc, char** argv) {
                             {"seed", std::to_string(d.seed)},
                             {"clearing", shortNumber(d.max_clearing_shift)},
                             {"support_slide", shortNumber(d.max_support_slide)},
+                            {"level_cos", shortNumber(d.level_facing_cos)},
+                            {"stability_band", shortNumber(d.stability_band)},
                             {"final_samples", std::to_string(d.final_penetration_samples)},
                             {"scale_change", shortNumber(d.max_scale_change)},
                             {"real_change", shortNumber(d.max_real_size_change)},
@@ -612,6 +629,8 @@ int runSynthesize(int argc, char** argv) {
                      "completion",
                      "max-clearing-shift",
                      "max-support-slide",
+                     "level-facing-cos",
+                     "stability-band",
                      "mesh-unit",
                      "size",
                      "real-size-change",
@@ -619,7 +638,7 @@ int runSynthesize(int argc, char** argv) {
                      "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
                      "independent", "support-fits-resting", "carry-hanging", "hang-held-region",
-                     "open-space-inside-open-meshes"},
+                     "open-space-inside-open-meshes", "slide-ignores-resting"},
                     synthesize);
 }
 
