@@ -101,6 +101,10 @@ const char* kUsage =
     "                         example's holder held it lies on the new holder, free of it\n"
     "                         (default: where its fit put it; not yet better,\n"
     "                         docs/synthesis.md)\n"
+    "  --hang-held-part       a hung object hung through the new holder's part like the one\n"
+    "                         that held it (the peg): that part found on the new holder by\n"
+    "                         itself, the object turned so it runs through it as in the\n"
+    "                         example and let down onto it (docs/synthesis.md)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
     "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
@@ -298,6 +302,12 @@ int synthesize(const Options& opt) {
     if (params.carry_hung_objects || opt.has("independent"))
       throw UsageError("--hang-held-region goes with neither --carry-hanging nor --independent");
     params.hang_starts = 12;
+  }
+  if (opt.has("hang-held-part")) {
+    if (params.carry_hung_objects || opt.has("independent") || opt.has("hang-held-region"))
+      throw UsageError("--hang-held-part goes with none of --carry-hanging, --independent and "
+                       "--hang-held-region");
+    params.hang_through_held_part = true;
   }
   params.final_penetration_samples =
       opt.getCount("final-samples", params.final_penetration_samples, 10000000);
@@ -614,7 +624,8 @@ int runSynthesize(int argc, char** argv) {
                      "max-penetration",
                      "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
-                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region"},
+                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region",
+                     "hang-held-part"},
                     synthesize);
 }
 

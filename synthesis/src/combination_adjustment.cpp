@@ -2,6 +2,7 @@
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
 #include <pcl/ibs/synthesis/support_contact.h>
+#include <pcl/ibs/synthesis/upright_box.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <Eigen/Eigenvalues>
@@ -188,46 +189,6 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr heldRegion(const pcl::PointCloud<pcl::PointX
   return held;
 }
 
-namespace {
-
-/** A box round placed samples, upright: its axes (columns) the samples' horizontal principal
- * axes, then up; its centre and half extents along them. */
-struct UprightBox {
-  Eigen::Vector3f centre, half;
-  Eigen::Matrix3f axes;
-};
-
-UprightBox uprightBox(const pcl::PointCloud<pcl::PointXYZ>& samples,
-                      const Eigen::Matrix4f& placement, const Eigen::Vector3f& u) {
-  const Eigen::Vector3f e1 = u.unitOrthogonal(), e2 = u.cross(e1);
-  std::vector<Eigen::Vector3f> points;
-  Eigen::Vector2f mean = Eigen::Vector2f::Zero();
-  for (const auto& s : samples) {
-    points.push_back((placement * s.getVector3fMap().homogeneous()).head<3>());
-    mean += Eigen::Vector2f(e1.dot(points.back()), e2.dot(points.back()));
-  }
-  mean /= static_cast<float>(std::max<std::size_t>(1, points.size()));
-  Eigen::Matrix2f cov = Eigen::Matrix2f::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector2f d = Eigen::Vector2f(e1.dot(p), e2.dot(p)) - mean;
-    cov += d * d.transpose();
-  }
-  const Eigen::Vector2f major =
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2f>(cov).eigenvectors().col(1);
-  UprightBox box;
-  box.axes.col(0) = major.x() * e1 + major.y() * e2;
-  box.axes.col(1) = u.cross(box.axes.col(0));
-  box.axes.col(2) = u;
-  Eigen::AlignedBox3f local;
-  for (const auto& p : points)
-    local.extend(box.axes.transpose() * p);
-  box.centre = box.axes * local.center();
-  box.half = (0.5f * local.sizes()).cwiseMax(1e-6f);
-  return box;
-}
-
-} // namespace
-
 bool hangOnHeldRegion(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
                       const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& held,
                       const Eigen::Vector3f& up, float contact, float depth_tolerance,
@@ -238,17 +199,8 @@ bool hangOnHeldRegion(std::vector<PlacedCandidate>& placed, std::size_t hung, st
   const PlacedCandidate& rack = placed[holder];
   const auto& samples = placed[hung].candidate->solid(params).samples;
   // Hung upright (it hangs from its handle), turned about its centre.
-  Eigen::Matrix4f start = placed[hung].placement;
-  {
-    const Eigen::Vector3f placed_up =
-        (start.topLeftCorner<3, 3>() / similarityScale(start) * placed[hung].candidate->up())
-            .normalized();
-    const Eigen::Vector3f c = uprightBox(samples, start, u).centre;
-    const Eigen::Affine3f straighten = Eigen::Translation3f(c) *
-                                       Eigen::Quaternionf::FromTwoVectors(placed_up, u) *
-                                       Eigen::Translation3f(-c);
-    start = straighten.matrix() * start;
-  }
+  const Eigen::Matrix4f start =
+      stoodUpright(placed[hung].placement, placed[hung].candidate->up(), samples, u);
   // Where it is held, carried from the example's object to this one by their upright boxes
   // (the same place on the box, along its longer and its shorter side, at the same share of
   // its height): its fit to the IBS places it only roughly (generated bags, seed 16: 0.33 of
@@ -262,17 +214,10 @@ bool hangOnHeldRegion(std::vector<PlacedCandidate>& placed, std::size_t hung, st
   const std::size_t stride = (held->size() + kHeldPoints - 1) / kHeldPoints;
   std::vector<pcl::PointCloud<pcl::PointXYZ>::Ptr> variants;
   for (const float side : {1.f, -1.f}) {
-    Eigen::Matrix3f axes = to.axes;
-    axes.col(0) *= side;
-    axes.col(1) *= side;
     variants.push_back(std::make_shared<pcl::PointCloud<pcl::PointXYZ>>());
     for (std::size_t i = 0; i < held->size(); i += stride) {
-      const Eigen::Vector3f local =
-          (from.axes.transpose() * ((*held)[i].getVector3fMap() - from.centre))
-              .cwiseQuotient(from.half)
-              .cwiseProduct(to.half);
       pcl::PointXYZ p;
-      p.getVector3fMap() = to.centre + axes * local;
+      p.getVector3fMap() = carriedBetween(from, to, (*held)[i].getVector3fMap(), side);
       variants.back()->push_back(p);
     }
   }

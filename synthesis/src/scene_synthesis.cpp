@@ -1,6 +1,7 @@
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
+#include <pcl/ibs/synthesis/held_part_hanging.h>
 #include <pcl/ibs/synthesis/placement_penetration.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 #include <pcl/ibs/synthesis/support_contact.h>
@@ -130,10 +131,17 @@ SynthesisResult SceneSynthesis::compute() {
   std::vector<pcl::PointCloud<pcl::PointXYZ>::ConstPtr> held(k);
   for (std::size_t i = 0; i < k; ++i) {
     const int j = example_.objects[i].hangs_on;
-    if (j >= 0 && !params_.carry_hung_objects && params_.hang_starts > 0)
+    if (j >= 0 && !params_.carry_hung_objects &&
+        (params_.hang_starts > 0 || params_.hang_through_held_part))
       held[i] = heldRegion(example_.objects[i].samples, example_.objects[j].samples,
                            params_.hang_peg_reach * example_.diagonal);
   }
+  // ... as a part to find on each new holder (held_part_hanging.h), found once per holder fit.
+  std::vector<HeldPart> held_parts(k);
+  for (std::size_t i = 0; i < k && params_.hang_through_held_part; ++i)
+    if (held[i])
+      held_parts[i] = describeHeldPart(*held[i]);
+  std::map<std::size_t, std::vector<HolderPart>> holder_parts;
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
@@ -201,8 +209,43 @@ SynthesisResult SceneSynthesis::compute() {
           scene.adjustments.push_back(text);
         }
       }
-      // Each hung object hung by where the example's holder held it (hangOnHeldRegion).
+      // Each hung object hung through the part of its holder that held it (held_part_hanging.h).
       for (std::size_t i = 0; i < k && unsupported.empty(); ++i) {
+        const int j = example_.objects[i].hangs_on;
+        if (!held_parts[i].points)
+          continue;
+        auto parts = holder_parts.find(scene.fits[j]);
+        if (parts == holder_parts.end())
+          parts = holder_parts
+                      .emplace(scene.fits[j],
+                               findHolderParts(held_parts[i], example_.objects[j].samples,
+                                               placed[j], up, params_))
+                      .first;
+        float gap = 0.f;
+        if (!hangThroughHeldPart(placed, i, static_cast<std::size_t>(j), held_parts[i],
+                                 parts->second, up, contact, tolerance, params_, gap)) {
+          unsupported = "'" + name(i) + "' hangs on '" + name(j) +
+                        "' in the example, but it rests " + "free on none of the " +
+                        std::to_string(parts->second.size()) +
+                        " parts of the new one like the one that held it";
+          continue;
+        }
+        moved[i] = 1;
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "%s hung on %s through the part that held it: moved %.4g (held part %.3g "
+                      "from it)",
+                      name(i).c_str(), name(j).c_str(),
+                      (placed[i].placement.topRightCorner<3, 1>() -
+                       result.fits[scene.fits[i]].placement.topRightCorner<3, 1>())
+                          .norm(),
+                      gap);
+        scene.adjustments.push_back(text);
+      }
+      // Each hung object hung by where the example's holder held it (hangOnHeldRegion).
+      for (std::size_t i = 0; i < k && unsupported.empty() && params_.hang_starts > 0 &&
+                              !params_.hang_through_held_part;
+           ++i) {
         const int j = example_.objects[i].hangs_on;
         if (!held[i])
           continue;

@@ -153,6 +153,20 @@ struct SynthesisParameters {
    * as it sees it; docs/synthesis.md). `pcl_ibs synthesize --hang-held-region` sets 12. */
   int hang_starts = 0;
   float hang_peg_reach = 0.03f; ///< see hang_starts
+  /** A hung object (ExampleObject::hangs_on, without carry_hung_objects) is hung through the
+   * part of its holder that held it in the example (held_part_hanging.h): the held region
+   * (within hang_peg_reach, a peg's segment) fitted onto the new holder alone, rotation free,
+   * from hang_part_starts azimuths at 5 heights (findHolderParts), and the hung object, upright,
+   * turned and moved so the held part runs through it where it ran through the example's, then
+   * let down onto it until it rests free of it (hangThroughHeldPart). Takes the place of
+   * hang_starts' fit when on. Off by default (see docs/synthesis.md for what it measures). */
+  bool hang_through_held_part = false;
+  int hang_part_starts = 12; ///< see hang_through_held_part
+  /** ... keeping parts of the new holder whose axis's angle to the horizontal is within this of
+   * the held part's (degrees): the hung object stays upright, so the part must pass through it
+   * about as steeply as in the example. The example's peg rises 50 degrees, a rack's post 90;
+   * 30, fixed before any run (the generated pegs rise 30-60 degrees). */
+  float hang_axis_degrees = 30.f;
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
    * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the

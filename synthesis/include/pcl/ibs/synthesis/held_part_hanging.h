@@ -1,0 +1,86 @@
+#pragma once
+/**
+ * \file held_part_hanging.h
+ * Hanging a new object on a new holder through the part of the example's holder that held the
+ * example's object (SynthesisParameters::hang_through_held_part).
+ *
+ * In the example the bag hangs on the rack by one part of it: the rack's samples near the bag
+ * (heldRegion, combination_adjustment.h) are a short segment of its peg, and the peg passes
+ * through the bag's handle along a direction fixed relative to the bag. That part, not the
+ * rack's IBS as a whole, is what a new rack must offer: fitted freely, the rack's side of the
+ * IBS (a tube about the peg and a sheet along the post) fits a new rack's post as well as its
+ * peg, and the posts ended where the example's peg was, through the bag (generated racks, seeds
+ * 1-3 and 16-20).
+ *
+ * So: the held part is fitted onto the new holder on its own (DF-ICP, every original distance
+ * 0, rotation free, from starts round the holder: findHolderParts), keeping parts whose axis
+ * rises as the example's did (a post is vertical, the example's peg 50 degrees); the new object,
+ * upright, is turned about up so that the held part's axis, carried from the example object's
+ * upright box to the same place on its own, points along the found part's, moved so the carried
+ * part lies on it, and let down onto it (hangOnHolder: lowered to where it rests on the part,
+ * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. It must go
+ * more than half way round the found part there, before and after it is let down (seen along
+ * the part, its samples beside the part leave a gap of directions under 180 degrees), as the
+ * example's bag goes round its peg (the handle's loop and the body: the IBS's loop about the
+ * peg); a post the bag only leans on, or a base it stands on, does not hold it through it.
+ */
+#include <pcl/ibs/synthesis/combination_adjustment.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+
+/** The part of the example's holder that held the hung object, as a segment (scene frame). */
+struct HeldPart {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr points; ///< the held region, at most 64 of it; null: none
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the points' mean
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< their principal direction (unit)
+  float half_length = 0.f;                          ///< largest distance from centre along axis
+};
+
+/** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
+HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
+
+/** Where a new holder has a part like the held one (scene frame). */
+struct HolderPart {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the fitted held part's centre
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
+  double error = 0.0; ///< mean distance of the fitted points to the holder's surface
+};
+
+/**
+ * The parts of `holder` (placed) like `part`: `part` carried from the example holder's upright
+ * box (`example_holder`, its surface samples) to the same place on the new holder's, turned
+ * about the new holder's vertical centre line to params.hang_part_starts azimuths at 5 heights
+ * within params.hang_search of its height, each fitted onto the holder by DF-ICP with rotation
+ * free and no scale; kept when its axis's angle to the horizontal is within
+ * params.hang_axis_degrees of the example's; fits within the part's half length and 15 degrees
+ * of a better one dropped. The best 4 (smallest error) first.
+ */
+std::vector<HolderPart> findHolderParts(const HeldPart& part,
+                                        const pcl::PointCloud<pcl::PointXYZ>& example_holder,
+                                        const PlacedCandidate& holder, const Eigen::Vector3f& up,
+                                        const SynthesisParameters& params);
+
+/**
+ * `placed[hung]` hung on `placed[holder]` through one of `parts` (see the file comment): for
+ * each part, both ways round about up, the carried part's centre on the found part's centre or
+ * slid by its half length along it either way, let down onto it (hangOnHolder); of those that
+ * rest on it free of it (no sample deeper than `depth_tolerance`, at most
+ * params.penetration_fraction inside), the one whose carried held part lies nearest the
+ * holder's surface.
+ * \return true with `placed[hung]` moved, its ibs_motion with it, and `error` that mean
+ * distance; false when none rests free on any part (placement kept)
+ */
+bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                         const HeldPart& part, const std::vector<HolderPart>& parts,
+                         const Eigen::Vector3f& up, float contact, float depth_tolerance,
+                         const SynthesisParameters& params, float& error);
+
+} // namespace ibs
+} // namespace pcl

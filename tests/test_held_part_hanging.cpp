@@ -1,0 +1,122 @@
+// Hanging through the part that held (held_part_hanging.h), on shapes whose answer is known by
+// construction: an example bag (a box with a handle loop) hung on a rack's peg rising 35 degrees,
+// and a new rack whose thinner peg rises 45 degrees at another azimuth and height beside a
+// thicker post.
+// The held part (the example peg's segment in the handle) is found on the new rack's peg, not
+// its post; a new bag of other proportions, left where the example's bag was, ends with the new
+// peg's axis through its handle's hole, resting on the peg (its hole's top just over the peg),
+// upright and clear of the post: all checked on the known axes, not with the code's own tests.
+#include <pcl/conversions.h>
+#include <pcl/ibs/primitives.h>
+#include <pcl/ibs/synthesis/held_part_hanging.h>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <memory>
+
+namespace {
+
+namespace prim = pcl::ibs::primitives;
+const Eigen::Vector3f kUp = Eigen::Vector3f::UnitZ();
+constexpr float kDeg = static_cast<float>(M_PI) / 180.f;
+
+std::shared_ptr<pcl::ibs::CandidateObject> candidate(const pcl::PolygonMesh& mesh) {
+  return std::make_shared<pcl::ibs::CandidateObject>("part",
+                                                     std::make_shared<pcl::PolygonMesh>(mesh), kUp);
+}
+
+/** A peg's direction: at `azimuth` about up, rising `rise` (radians). */
+Eigen::Vector3f rising(float azimuth, float rise) {
+  return {std::cos(rise) * std::cos(azimuth), std::cos(rise) * std::sin(azimuth), std::sin(rise)};
+}
+
+/** A post (radius `post`, 40 cm) and one peg (radius `radius`, 15 cm) from its axis at `height`. */
+pcl::PolygonMesh rack(float post, float height, const Eigen::Vector3f& peg, float radius) {
+  return prim::merge({prim::makeCylinder({0.f, 0.f, 0.f}, kUp, post, 0.4f, 24),
+                      prim::makeCylinder({0.f, 0.f, height}, peg, radius, 0.15f, 16)});
+}
+
+/** A bag: a box `w` wide (across `across`), `d` deep (along `along`), `h` high under `top`, and a
+ * handle loop (hole radius 3.9 cm, tube 6 mm) standing on the box's top, its axis `along`. */
+pcl::PolygonMesh bag(const Eigen::Vector3f& top, const Eigen::Vector3f& along, float w, float d,
+                     float h) {
+  pcl::PolygonMesh box = prim::makeBox({-d / 2, -w / 2, -h}, {d / 2, w / 2, 0.f});
+  pcl::PointCloud<pcl::PointXYZ> v;
+  pcl::fromPCLPointCloud2(box.cloud, v);
+  const Eigen::Matrix3f turn =
+      Eigen::Quaternionf::FromTwoVectors(Eigen::Vector3f::UnitX(), along).toRotationMatrix();
+  for (auto& p : v)
+    p.getVector3fMap() = top + turn * p.getVector3fMap();
+  pcl::toPCLPointCloud2(v, box.cloud);
+  return prim::merge({box, prim::makeTorus(top, along, 0.045f, 0.006f, 48, 12)});
+}
+
+pcl::PointCloud<pcl::PointXYZ> samplesOf(pcl::ibs::CandidateObject& c,
+                                         const pcl::ibs::SynthesisParameters& params) {
+  return c.solid(params).samples;
+}
+
+} // namespace
+
+TEST(HeldPartHanging, ANewBagHangsOnTheNewRacksPegThroughItsHandle) {
+  pcl::ibs::SynthesisParameters params;
+  // The example: a peg along +x rising 35 degrees from 25 cm; the bag's handle round it 11 cm
+  // out, its hole's top 5 mm over the peg's top where the peg crosses the loop's plane.
+  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
+  const Eigen::Vector3f axis_point = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0;
+  const Eigen::Vector3f horizontal0 = Eigen::Vector3f::UnitX();
+  const Eigen::Vector3f top0 =
+      axis_point + (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
+  auto example_rack = candidate(rack(0.012f, 0.25f, peg0, 0.008f));
+  auto example_bag = candidate(bag(top0, horizontal0, 0.1f, 0.03f, 0.1f));
+  const auto held = pcl::ibs::heldRegion(samplesOf(*example_bag, params),
+                                         samplesOf(*example_rack, params), 0.015f);
+  const pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(*held);
+  ASSERT_TRUE(part.points);
+  // Within 15 degrees: the held region is lopsided (more of the peg under the handle's top than
+  // by the box), which tilts its principal axis 12 degrees off the peg's.
+  EXPECT_GT(std::abs(part.axis.dot(peg0)), std::cos(15.f * kDeg)) << "the held part runs along";
+
+  // The new rack: a thicker post, its peg (6 mm) at 120 degrees rising 45 from 20 cm.
+  const float azimuth = 120.f * kDeg, rise = 45.f * kDeg, radius = 0.006f;
+  const Eigen::Vector3f peg1 = rising(azimuth, rise), base1(0.f, 0.f, 0.2f);
+  auto new_rack = candidate(rack(0.018f, 0.2f, peg1, radius));
+  // A new bag of other proportions, left where the example's bag was.
+  auto new_bag = candidate(bag(top0, horizontal0, 0.13f, 0.025f, 0.12f));
+  pcl::ibs::ExampleObject rack_object, bag_object;
+  rack_object.samples = samplesOf(*example_rack, params);
+  bag_object.samples = samplesOf(*example_bag, params);
+  std::vector<pcl::ibs::PlacedCandidate> placed = {
+      {&rack_object, new_rack.get(), Eigen::Matrix4f::Identity()},
+      {&bag_object, new_bag.get(), Eigen::Matrix4f::Identity()}};
+
+  const auto parts = pcl::ibs::findHolderParts(part, rack_object.samples, placed[0], kUp, params);
+  ASSERT_FALSE(parts.empty());
+  // The best part is on the peg: its axis along it, its centre within 1.5 cm of its axis.
+  EXPECT_GT(std::abs(parts[0].axis.dot(peg1)), std::cos(10.f * kDeg));
+  const Eigen::Vector3f off = parts[0].centre - base1;
+  EXPECT_LT((off - off.dot(peg1) * peg1).norm(), 0.015f);
+
+  float error = 0.f;
+  ASSERT_TRUE(
+      pcl::ibs::hangThroughHeldPart(placed, 1, 0, part, parts, kUp, 0.002f, 0.005f, params, error));
+  const Eigen::Matrix4f& m = placed[1].placement;
+  EXPECT_GT((m.topLeftCorner<3, 3>() * kUp).dot(kUp), std::cos(1.f * kDeg)) << "upright";
+  // The handle's loop after the move: its centre and axis.
+  const Eigen::Vector3f centre = (m * top0.homogeneous()).head<3>();
+  const Eigen::Vector3f normal = m.topLeftCorner<3, 3>() * horizontal0;
+  // Where the new peg's axis crosses the loop's plane: inside the hole's upper half, and the
+  // peg's top there just under the hole's top (resting on it, not hovering over it).
+  const float t = normal.dot(centre - base1) / normal.dot(peg1);
+  const Eigen::Vector3f cross = base1 + t * peg1;
+  EXPECT_GT(t, 0.02f) << "on the peg, past the post";
+  EXPECT_LT(t, 0.15f) << "not past the peg's end";
+  EXPECT_LT((cross - centre).norm(), 0.039f - radius) << "the peg through the hole";
+  EXPECT_GT((cross - centre).dot(kUp), 0.f) << "above the box's top";
+  const float gap = centre.z() + 0.039f - (cross.z() + radius / std::cos(rise));
+  EXPECT_GT(gap, -0.002f);
+  EXPECT_LT(gap, 0.015f) << "resting on the peg";
+}
