@@ -6,6 +6,7 @@
 // its post; a new bag of other proportions, left where the example's bag was, ends with the new
 // peg's axis through its handle's hole, resting on the peg (its hole's top just over the peg),
 // upright and clear of the post: all checked on the known axes, not with the code's own tests.
+// On a bare post it is refused.
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/held_part_hanging.h>
@@ -119,4 +120,15 @@ TEST(HeldPartHanging, ANewBagHangsOnTheNewRacksPegThroughItsHandle) {
   const float gap = centre.z() + 0.039f - (cross.z() + radius / std::cos(rise));
   EXPECT_GT(gap, -0.002f);
   EXPECT_LT(gap, 0.015f) << "resting on the peg";
+
+  // A bare post (the new rack without its peg) has nothing to go through: the bag is refused,
+  // not leant on the post or stood on nothing.
+  auto post = candidate(prim::makeCylinder({0.f, 0.f, 0.f}, kUp, 0.018f, 0.4f, 24));
+  placed[0].candidate = post.get();
+  placed[1].placement = Eigen::Matrix4f::Identity();
+  const auto post_parts =
+      pcl::ibs::findHolderParts(part, rack_object.samples, placed[0], kUp, params);
+  EXPECT_FALSE(pcl::ibs::hangThroughHeldPart(placed, 1, 0, part, post_parts, kUp, 0.002f, 0.005f,
+                                             params, error));
+  EXPECT_TRUE(placed[1].placement.isIdentity()) << "left where it was";
 }

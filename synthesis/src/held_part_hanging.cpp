@@ -44,6 +44,34 @@ double meanDistanceTo(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen:
   return sum * similarityScale(to.placement) / std::max<std::size_t>(1, points.size());
 }
 
+/** Largest gap of directions (degrees) round the line through `centre` along the unit `axis`
+ * left by the placed `samples` within `half_length` of `centre` along it: under 180, the object
+ * goes more than half way round the line (a handle's loop closed by the bag's body round a peg);
+ * 360 when fewer than 3 samples are there. */
+float gapAbout(const pcl::PointCloud<pcl::PointXYZ>& samples, const Eigen::Matrix4f& placement,
+               const Eigen::Vector3f& centre, const Eigen::Vector3f& axis, float half_length) {
+  const Eigen::Vector3f e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  std::vector<float> angles;
+  for (const auto& s : samples) {
+    const Eigen::Vector3f d = (placement * s.getVector3fMap().homogeneous()).head<3>() - centre;
+    if (std::abs(axis.dot(d)) <= half_length)
+      angles.push_back(std::atan2(e2.dot(d), e1.dot(d)));
+  }
+  if (angles.size() < 3)
+    return 360.f;
+  std::sort(angles.begin(), angles.end());
+  float gap = angles.front() + 2.f * static_cast<float>(M_PI) - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i)
+    gap = std::max(gap, angles[i] - angles[i - 1]);
+  return gap * 180.f / static_cast<float>(M_PI);
+}
+
+/** The hung object must go more than half way round the found part, as the example's goes round
+ * the held part (the bag's handle and body round the peg: the IBS's loop about it): a part the
+ * object only touches from one side (a post beside the bag) or a base it stands on does not
+ * hold it through it. */
+constexpr float kMaxGapDegrees = 180.f;
+
 } // namespace
 
 HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
@@ -171,8 +199,18 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
             (Eigen::Translation3f(target) * Eigen::Affine3f(spin) * Eigen::Translation3f(-centre))
                 .matrix() *
             start;
+        // Through it before and after it is let down (the lowering can take it off the part),
+        // seen along the part from where the carried part's centre is along it.
+        const auto through = [&] {
+          const Eigen::Vector3f c =
+              (placed[hung].placement * start.inverse() * centre.homogeneous()).head<3>();
+          const Eigen::Vector3f on = found.centre + found.axis.dot(c - found.centre) * found.axis;
+          return gapAbout(samples, placed[hung].placement, on, found.axis,
+                          std::max(part.half_length, contact)) < kMaxGapDegrees;
+        };
         float shift = 0.f;
-        if (!hangOnHolder(placed, hung, holder, u, contact, params, shift))
+        if (!through() || !hangOnHolder(placed, hung, holder, u, contact, params, shift) ||
+            !through())
           continue;
         const Penetration p =
             mutualPenetration(placed[hung].candidate->solid(params), placed[hung].placement,
