@@ -209,6 +209,20 @@ SynthesisResult SceneSynthesis::compute() {
           scene.adjustments.push_back(text);
         }
       }
+      // A hung object moved onto its holder, in the adjustments: how far from its fit, and how
+      // far what held it in the example lies from the new holder.
+      const auto noteHung = [&](std::size_t i, int j, const char* how, const char* what,
+                                float gap) {
+        moved[i] = 1;
+        char text[240];
+        std::snprintf(text, sizeof text, "%s hung on %s %s: moved %.4g (%s %.3g from it)",
+                      name(i).c_str(), name(j).c_str(), how,
+                      (placed[i].placement.topRightCorner<3, 1>() -
+                       result.fits[scene.fits[i]].placement.topRightCorner<3, 1>())
+                          .norm(),
+                      what, gap);
+        scene.adjustments.push_back(text);
+      };
       // Each hung object hung through the part of its holder that held it (held_part_hanging.h).
       for (std::size_t i = 0; i < k && unsupported.empty(); ++i) {
         const int j = example_.objects[i].hangs_on;
@@ -225,22 +239,12 @@ SynthesisResult SceneSynthesis::compute() {
         if (!hangThroughHeldPart(placed, i, static_cast<std::size_t>(j), held_parts[i],
                                  parts->second, up, contact, tolerance, params_, gap)) {
           unsupported = "'" + name(i) + "' hangs on '" + name(j) +
-                        "' in the example, but it rests " + "free on none of the " +
+                        "' in the example, but it rests free on none of the " +
                         std::to_string(parts->second.size()) +
                         " parts of the new one like the one that held it";
           continue;
         }
-        moved[i] = 1;
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "%s hung on %s through the part that held it: moved %.4g (held part %.3g "
-                      "from it)",
-                      name(i).c_str(), name(j).c_str(),
-                      (placed[i].placement.topRightCorner<3, 1>() -
-                       result.fits[scene.fits[i]].placement.topRightCorner<3, 1>())
-                          .norm(),
-                      gap);
-        scene.adjustments.push_back(text);
+        noteHung(i, j, "through the part that held it", "held part", gap);
       }
       // Each hung object hung by where the example's holder held it (hangOnHeldRegion).
       for (std::size_t i = 0; i < k && unsupported.empty() && params_.hang_starts > 0 &&
@@ -256,16 +260,7 @@ SynthesisResult SceneSynthesis::compute() {
                         "' in the example, but nothing of the new one holds it there free of it";
           continue;
         }
-        moved[i] = 1;
-        char text[200];
-        std::snprintf(text, sizeof text,
-                      "%s hung on %s by where it was held: moved %.4g (held region %.3g from it)",
-                      name(i).c_str(), name(j).c_str(),
-                      (placed[i].placement.topRightCorner<3, 1>() -
-                       result.fits[scene.fits[i]].placement.topRightCorner<3, 1>())
-                          .norm(),
-                      gap);
-        scene.adjustments.push_back(text);
+        noteHung(i, j, "by where it was held", "held region", gap);
       }
       // The worst pair: its depth and share, and which pair.
       struct Worst {
