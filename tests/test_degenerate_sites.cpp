@@ -15,9 +15,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <set>
 #include <utility>
@@ -58,21 +58,15 @@ double closestVertexPair(const pcl::ibs::IBSMesh& m) {
   return best;
 }
 
-/** A box surface on the lattice of spacing 1/8 (exact in float): n x n cells a face. */
+/** A box surface on the lattice of spacing 1/8 (exact in float), n cells a side: the lattice
+ * points of the cube [0, n]^3 with a coordinate at 0 or n. */
 void dyadicGridBox(Cloud& c, float x0, int n, std::uint32_t label) {
-  std::set<std::array<int, 3>> seen;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side <= n; side += n)
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; j <= n; ++j) {
-          std::array<int, 3> g;
-          g[axis] = side;
-          g[(axis + 1) % 3] = i;
-          g[(axis + 2) % 3] = j;
-          if (seen.insert(g).second)
-            addPoint(c, x0 + 0.125f * float(g[0]), 0.125f * float(g[1]), 0.125f * float(g[2]),
-                     label);
-        }
+  const auto onFace = [n](int i) { return i == 0 || i == n; };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k)
+        if (onFace(i) || onFace(j) || onFace(k))
+          addPoint(c, x0 + 0.125f * float(i), 0.125f * float(j), 0.125f * float(k), label);
 }
 
 void expectSameIBS(const pcl::ibs::IBSMesh& qhull, const pcl::ibs::IBSMesh& cgal) {
@@ -84,6 +78,19 @@ void expectSameIBS(const pcl::ibs::IBSMesh& qhull, const pcl::ibs::IBSMesh& cgal
                            << pair.second;
     EXPECT_NEAR(it->second, area, 1e-4 * std::max(1e-3, area));
   }
+}
+
+/** Computes the IBS of c on both engines, checks each, and expects the two to be the same. */
+void onBothEngines(const Cloud& c, const std::function<void(const pcl::ibs::IBSResult&)>& check) {
+  std::map<VoronoiEngine, pcl::ibs::IBSMesh> meshes;
+  for (const auto engine : kEngines) {
+    SCOPED_TRACE(pcl::ibs::voronoiEngineName(engine));
+    const auto r = computeOn(engine, c);
+    ASSERT_TRUE(r.ok()) << r.error;
+    check(r);
+    meshes[engine] = r.mesh;
+  }
+  expectSameIBS(meshes[VoronoiEngine::Qhull], meshes[VoronoiEngine::CGAL]);
 }
 
 } // namespace
@@ -102,11 +109,7 @@ TEST(DegenerateSites, CosphericalSitesShareTheCentreAsOneVertex) {
           addPoint(c, float(x), float(y), float(z), upper ? 1 : 2);
         }
   ASSERT_EQ(c.size(), 30u);
-  std::map<VoronoiEngine, pcl::ibs::IBSMesh> meshes;
-  for (const auto engine : kEngines) {
-    SCOPED_TRACE(pcl::ibs::voronoiEngineName(engine));
-    const auto r = computeOn(engine, c);
-    ASSERT_TRUE(r.ok()) << r.error;
+  onBothEngines(c, [](const pcl::ibs::IBSResult& r) {
     std::vector<std::uint32_t> at_centre;
     for (std::uint32_t v = 0; v < r.mesh.vertices.size(); ++v)
       if (r.mesh.vertices[v].getVector3fMap().norm() < 1e-5f)
@@ -117,9 +120,7 @@ TEST(DegenerateSites, CosphericalSitesShareTheCentreAsOneVertex) {
                 poly.vertices.end())
           << "every ridge between two of the sites passes through the centre";
     EXPECT_EQ(pcl::ibs::computeBettiNumbers(r.mesh), (pcl::ibs::BettiNumbers{1, 0, 0}));
-    meshes[engine] = r.mesh;
-  }
-  expectSameIBS(meshes[VoronoiEngine::Qhull], meshes[VoronoiEngine::CGAL]);
+  });
 }
 
 // Two boxes on one exact lattice, 0.5 apart: every lattice cube is 8 cospherical sites. Their
@@ -129,11 +130,7 @@ TEST(DegenerateSites, AnExactGridGivesTheSameIBSOnBothEngines) {
   Cloud c;
   dyadicGridBox(c, 0.f, 8, 1);
   dyadicGridBox(c, 1.5f, 8, 2);
-  std::map<VoronoiEngine, pcl::ibs::IBSMesh> meshes;
-  for (const auto engine : kEngines) {
-    SCOPED_TRACE(pcl::ibs::voronoiEngineName(engine));
-    const auto r = computeOn(engine, c);
-    ASSERT_TRUE(r.ok()) << r.error;
+  onBothEngines(c, [](const pcl::ibs::IBSResult& r) {
     EXPECT_EQ(pcl::ibs::computeBettiNumbers(r.mesh), (pcl::ibs::BettiNumbers{1, 0, 0}));
     EXPECT_GT(closestVertexPair(r.mesh), 1e-4) << "cospherical cells left unmerged";
     std::size_t between = 0;
@@ -145,32 +142,22 @@ TEST(DegenerateSites, AnExactGridGivesTheSameIBSOnBothEngines) {
       }
     }
     EXPECT_GT(between, 0u);
-    meshes[engine] = r.mesh;
-  }
-  expectSameIBS(meshes[VoronoiEngine::Qhull], meshes[VoronoiEngine::CGAL]);
+  });
 }
 
 // Two boxes touching along x = 1, both sampled on it: the shared face's samples coincide
-// exactly. Two coincident sites have no bisector (Qhull keeps one at random, CGAL the last
-// inserted), so on both engines computeIBS's coincidence rule keeps one per place first; the
+// exactly. Two coincident sites have no bisector (Qhull keeps one at random, CGAL the one
+// of lowest index), so on both engines computeIBS's coincidence rule keeps one per place first; the
 // rest of the IBS is the lattice's, the same on both.
 TEST(DegenerateSites, CoincidentSamplesOfTwoObjectsAreResolvedTheSameWay) {
   Cloud c;
   dyadicGridBox(c, 0.f, 8, 1);
   dyadicGridBox(c, 1.f, 8, 2);
-  std::map<VoronoiEngine, pcl::ibs::IBSResult> results;
-  for (const auto engine : kEngines) {
-    SCOPED_TRACE(pcl::ibs::voronoiEngineName(engine));
-    auto r = computeOn(engine, c);
-    ASSERT_TRUE(r.ok()) << r.error;
+  onBothEngines(c, [&c](const pcl::ibs::IBSResult& r) {
     EXPECT_EQ(r.refinement.coincident_removed, 81u) << "the 9 x 9 shared face samples";
     EXPECT_EQ(r.samples.size(), c.size() - 81u);
     EXPECT_GT(closestVertexPair(r.mesh), 1e-4);
-    results[engine] = std::move(r);
-  }
-  ASSERT_EQ(results[VoronoiEngine::Qhull].samples.size(),
-            results[VoronoiEngine::CGAL].samples.size());
-  expectSameIBS(results[VoronoiEngine::Qhull].mesh, results[VoronoiEngine::CGAL].mesh);
+  });
 }
 
 // A grid of spacing 0.1 is not exact in float: its cubes are only nearly cospherical. Qhull
