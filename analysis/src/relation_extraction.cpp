@@ -90,6 +90,8 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
     kv["distance_from_reference"] = "1";
   if (p.relation.layout_samples > 0)
     kv["layout_samples"] = number(p.relation.layout_samples);
+  if (p.relation.betti_hole_rim_ratio > 0.f)
+    kv["betti_hole_rim_ratio"] = number(p.relation.betti_hole_rim_ratio);
   return kv;
 }
 
@@ -124,6 +126,7 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("reference_rounds", p.ibs.reference_rounds);
   read("distance_from_reference", p.relation.distance_from_reference);
   read("layout_samples", p.relation.layout_samples);
+  read("betti_hole_rim_ratio", p.relation.betti_hole_rim_ratio);
   return p;
 }
 
@@ -163,6 +166,7 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   estimation.setIBS(ibs);
   const auto reference_points = pointsWithLabel(*samples, reference);
   estimation.setObjects(reference_points, pointsWithLabel(*samples, other));
+  estimation.setHoleRimRatio(params.betti_hole_rim_ratio);
   if (params.distance_from_reference)
     estimation.setDiagonal(boundingBoxDiagonal(*reference_points, *reference_points));
   estimation.setLabels(reference, other);

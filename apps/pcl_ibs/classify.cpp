@@ -86,6 +86,11 @@ const char* kUsage =
     "  --layout-samples N    train, report: add the layout part (features/ibs_layout.h) from N\n"
     "                        samples over the whole IBS (default 0: none; train with a set\n"
     "                        that needs it: {layout_samples}); the model keeps it\n"
+    "  --betti-hole-ratio R  holes of IBS(a, b) whose rim is shorter than R times their\n"
+    "                        distance from the objects, and loops closed through a pinch, are\n"
+    "                        not counted in b1 (features/betti_holes.h; default 0: every loop;\n"
+    "                        the rule: 6.2832 = 2 pi, no material can pass). train, report: the\n"
+    "                        model keeps it; predict, scans: over the model's value\n"
     "  --sets A,B,...        report on benchmark data sets: the rows (default: P, PDI, PDD,\n"
     "                        PDDB, DIS, DISN, BOX, PDDBN, and with --layout-samples also PDIL,\n"
     "                        PDDBL, PDDBBOX, PDDBLBOX)\n"
@@ -238,8 +243,9 @@ int predict(const Options& opt) {
 
 /** The options a data set's descriptors take (train, report). */
 std::set<std::string> datasetOptions(std::initializer_list<const char*> more) {
-  std::set<std::string> o = {"samples", "ibs-samples", "seed",       "threads",       "overwrite",
-                             "quiet",   "split-seed",  "max-rounds", "layout-samples"};
+  std::set<std::string> o = {"samples",        "ibs-samples",     "seed",       "threads",
+                             "overwrite",      "quiet",           "split-seed", "max-rounds",
+                             "layout-samples", "betti-hole-ratio"};
   o.insert(more.begin(), more.end());
   return o;
 }
@@ -281,7 +287,8 @@ int classify(const Options& opt) {
 int runClassify(int argc, char** argv) {
   std::set<std::string> valued = sceneValuedOptions();
   valued.insert({"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-                 "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets"});
+                 "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets",
+                 "betti-hole-ratio"});
   valued.insert(upOptions().begin(), upOptions().end());
   valued.insert(scansOptions().begin(), scansOptions().end());
   valued.insert(pipelineOptions().begin(), pipelineOptions().end());

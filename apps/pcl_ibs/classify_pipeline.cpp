@@ -2,12 +2,14 @@
 
 #include "scene_pipeline.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace pcl_ibs_cli {
 
 const std::set<std::string>& pipelineOptions() {
-  static const std::set<std::string> o = {"model", "ibs-samples", "threads", "complete-support"};
+  static const std::set<std::string> o = {"model", "ibs-samples", "threads", "complete-support",
+                                          "betti-hole-ratio"};
   return o;
 }
 
@@ -31,6 +33,13 @@ pcl::ibs::SceneRelationPipeline scenePipeline(const Options& opt,
       opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
   if (opt.has("seed"))
     params.relation.seed = params.sampling.seed;
+  // Over the model's own value: the rule changes only pairs whose IBS has a hole no material
+  // passes through, which complete training meshes do not make (docs/scan_metrics.md).
+  params.relation.betti_hole_rim_ratio =
+      static_cast<float>(opt.getNumber("betti-hole-ratio", params.relation.betti_hole_rim_ratio));
+  if (!(std::isfinite(params.relation.betti_hole_rim_ratio) &&
+        params.relation.betti_hole_rim_ratio >= 0.f))
+    throw UsageError("--betti-hole-ratio must be a finite number >= 0");
   pipeline.setParameters(params);
   pipeline.setNumberOfThreads(static_cast<unsigned>(opt.getCount("threads", 0, 1024)));
   if (opt.has("complete-support"))

@@ -5,6 +5,7 @@
 #include <pcl/ibs/analysis/dataset_features.h>
 #include <pcl/ibs/features/ibs_layout.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -37,6 +38,10 @@ DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout) {
       50000000UL);
   if (layout && p.relation.layout_samples == 0)
     throw UsageError("--layout-samples 0: the feature set needs the layout part");
+  p.relation.betti_hole_rim_ratio =
+      static_cast<float>(opt.getNumber("betti-hole-ratio", p.relation.betti_hole_rim_ratio));
+  if (!(std::isfinite(p.relation.betti_hole_rim_ratio) && p.relation.betti_hole_rim_ratio >= 0.f))
+    throw UsageError("--betti-hole-ratio must be a finite number >= 0");
   o.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   return o;
 }

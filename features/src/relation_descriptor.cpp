@@ -1,3 +1,4 @@
+#include <pcl/ibs/features/betti_holes.h>
 #include <pcl/ibs/features/ibs_layout.h>
 #include <pcl/ibs/features/relation_descriptor.h>
 
@@ -229,14 +230,15 @@ std::size_t orientToReference(const pcl::PointCloud<IBSSample>& in, std::uint32_
   return out.size();
 }
 
-bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out) {
+bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out,
+                  double hole_rim_ratio) {
   const auto polys = ibs.polygonsOfPair(a, b);
   if (polys.empty()) {
     out.assign(2, std::numeric_limits<float>::quiet_NaN());
     PCL_ERROR("[pcl::ibs::bettiFeature] Objects %u and %u share no IBS polygon.\n", a, b);
     return false;
   }
-  const BettiNumbers betti = computeBettiNumbers(ibs, polys);
+  const BettiNumbers betti = bettiNumbersWithoutSmallHoles(ibs, polys, hole_rim_ratio);
   out = {static_cast<float>(betti.b1), static_cast<float>(betti.b2)};
   return true;
 }
@@ -275,7 +277,7 @@ void RelationDescriptorEstimation::computeSignature(RelationSignature274& signat
 
   if (ibs_) {
     std::vector<float> betti;
-    if (bettiFeature(*ibs_, reference_, other_, betti))
+    if (bettiFeature(*ibs_, reference_, other_, betti, hole_rim_ratio_))
       std::copy(betti.begin(), betti.end(),
                 signature.histogram + RelationSignature274::kBettiOffset);
     else

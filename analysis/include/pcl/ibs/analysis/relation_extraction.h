@@ -49,6 +49,11 @@ struct RelationParameters {
    * in a table top, through an open lid) get samples; they give RelationDescriptor::layout and
    * change no other part. */
   std::size_t layout_samples = 0;
+  /** Betti numbers weighted by cycle size (features/betti_holes.h): a hole of IBS(a, b) whose
+   * rim is shorter than this many times its distance from the objects is not counted in b1.
+   * 0 (default): the thesis's Betti numbers (3.4.1), every loop counted. The rule's value is
+   * kHoleRimRatio = 2 pi: no material of the two objects can pass through such a hole. */
+  float betti_hole_rim_ratio = 0.f;
   /** Threads of the shape descriptor's pair loop (0 = all cores). Set 1 when pairs are
    * themselves processed in parallel. */
   unsigned shape_threads = 0;

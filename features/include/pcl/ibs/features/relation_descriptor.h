@@ -133,9 +133,11 @@ bool toSignature(const RelationDescriptor& d, RelationSignature274& signature);
 std::size_t orientToReference(const pcl::PointCloud<IBSSample>& in, std::uint32_t reference,
                               std::uint32_t other, pcl::PointCloud<IBSSample>& out);
 
-/** {b1, b2} of IBS(a, b) (core's computeBettiNumbers on the pair's polygons). Returns false (and
- * {NaN, NaN}) with a PCL_ERROR when the pair shares no polygon. */
-bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out);
+/** {b1, b2} of IBS(a, b) (core's computeBettiNumbers on the pair's polygons; with
+ * hole_rim_ratio > 0, holes too small for material to pass are not counted: betti_holes.h).
+ * Returns false (and {NaN, NaN}) with a PCL_ERROR when the pair shares no polygon. */
+bool bettiFeature(const IBSMesh& ibs, std::uint32_t a, std::uint32_t b, std::vector<float>& out,
+                  double hole_rim_ratio = 0.0);
 
 /**
  * The relation descriptor of `reference` w.r.t. `other` as a pcl::Feature: one
@@ -166,6 +168,10 @@ public:
 
   /** \brief The IBS the samples were drawn from (for the Betti numbers). \param ibs the IBS */
   void setIBS(const std::shared_ptr<const IBSMesh>& ibs) { ibs_ = ibs; }
+  /** \brief Holes of IBS(a, b) whose rim is shorter than this many times their distance from
+   * the objects are not counted in b1 (betti_holes.h, kHoleRimRatio).
+   * \param ratio 0 (default): the thesis's Betti numbers */
+  void setHoleRimRatio(double ratio) { hole_rim_ratio_ = ratio; }
   /** \brief The two objects (for DIS and the distance range).
    * \param reference object a \param other object b */
   void setObjects(const ObjectCloud::ConstPtr& reference, const ObjectCloud::ConstPtr& other) {
@@ -216,6 +222,7 @@ private:
   std::uint32_t reference_ = 0, other_ = 0;
   Eigen::Vector3f up_ = Eigen::Vector3f::UnitZ();
   float diagonal_ = 0.f;
+  double hole_rim_ratio_ = 0.0;
   IBSShapeEstimation<IBSSample> shape_;
   IBSDirectionEstimation<IBSSample> direction_;
   IBSDistanceEstimation<IBSSample> distance_;
