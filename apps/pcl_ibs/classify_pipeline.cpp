@@ -33,8 +33,9 @@ pcl::ibs::SceneRelationPipeline scenePipeline(const Options& opt,
       opt.getCount("ibs-samples", params.relation.ibs_samples, 50000000UL);
   if (opt.has("seed"))
     params.relation.seed = params.sampling.seed;
-  // Over the model's own value: the rule changes only pairs whose IBS has a hole no material
-  // passes through, which complete training meshes do not make (docs/scan_metrics.md).
+  // Over the model's own value: the rule changes only the b1 of pairs whose IBS has a hole no
+  // material passes through or a pinch, as a scan's open shells and grids make
+  // (docs/scan_metrics.md says what a model trained without it gives).
   params.relation.betti_hole_rim_ratio =
       static_cast<float>(opt.getNumber("betti-hole-ratio", params.relation.betti_hole_rim_ratio));
   if (!(std::isfinite(params.relation.betti_hole_rim_ratio) &&
