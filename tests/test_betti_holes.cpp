@@ -38,7 +38,9 @@ pcl::ibs::IBSMesh squareSheet(int n, float h, float distance,
       if (missing.count({i, j}))
         continue;
       pcl::Vertices square;
-      square.vertices = {vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1)};
+      const int corners[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      for (const auto& c : corners)
+        square.vertices.push_back(vertex(i + c[0], j + c[1]));
       m.polygons.push_back(square);
       pcl::ibs::IBSPolygon info;
       info.label_a = 1;
