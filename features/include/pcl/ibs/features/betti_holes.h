@@ -9,10 +9,10 @@
  * in a sheet adds one loop. A ring around a peg makes a sleeve whose two rims go round the peg
  * (b1 = 1). A scan makes other holes: the thesis (3.4.4) expects none "as they are defined
  * between distinct separate objects", but a scan's objects are open shells, and where both are
- * far from the bisector (behind them, where the camera saw neither) the bounding sphere's cells
- * reach between them and take a face or two out of the sheet; the classifier reads b1 > 0 as
- * `interlocked` (a box on a box of mosd_test47: two holes of 10 edges each, 25-28 sample
- * spacings around).
+ * far from the bisector (behind them, where the camera saw neither) other sites' cells (of two
+ * objects alone: the bounding sphere's, the only other sites) reach between them and take a face or
+ * two out of the sheet; the classifier reads b1 > 0 as `interlocked` (a box on a box of
+ * mosd_test47: two holes of 10 edges each, 25-28 sample spacings around).
  *
  * The rule, with no tuned number. Every point of IBS(a, b) is at its distance d from both
  * objects (the polygon's IBSPolygon::distance). A loop of the IBS that goes round material of
