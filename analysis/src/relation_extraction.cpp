@@ -92,6 +92,8 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
     kv["layout_samples"] = number(p.relation.layout_samples);
   if (p.relation.importance_from_reference)
     kv["importance_from_reference"] = "1";
+  if (p.relation.betti_hole_rim_ratio > 0.f)
+    kv["betti_hole_rim_ratio"] = number(p.relation.betti_hole_rim_ratio);
   return kv;
 }
 
@@ -127,6 +129,7 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("distance_from_reference", p.relation.distance_from_reference);
   read("layout_samples", p.relation.layout_samples);
   read("importance_from_reference", p.relation.importance_from_reference);
+  read("betti_hole_rim_ratio", p.relation.betti_hole_rim_ratio);
   return p;
 }
 
@@ -168,6 +171,7 @@ RelationDescriptor describeRelation(const std::shared_ptr<const IBSMesh>& ibs,
   estimation.setInputCloud(cloud);
   estimation.setIBS(ibs);
   estimation.setObjects(reference_points, pointsWithLabel(*samples, other));
+  estimation.setHoleRimRatio(params.betti_hole_rim_ratio);
   if (params.distance_from_reference)
     estimation.setDiagonal(boundingBoxDiagonal(*reference_points, *reference_points));
   estimation.setLabels(reference, other);
