@@ -144,9 +144,11 @@ void expectRefinedOnBothEngines(const pcl::ibs::Scene& scene, bool sunk) {
     const auto& ibs = r.surface->getIBS();
     EXPECT_EQ(pcl::ibs::computeBettiNumbers(ibs, ibs.polygonsOfPair(1, 2)),
               (pcl::ibs::BettiNumbers{1, 0, 0}));
-    if (engine == VoronoiEngine::CGAL)
-      for (const auto& round : report.per_round)
+    if (engine == VoronoiEngine::CGAL) {
+      for (const auto& round : report.per_round) {
         EXPECT_TRUE(round.whole_ibs) << "CGAL tests the whole grown IBS every round";
+      }
+    }
   }
 }
 
