@@ -17,7 +17,7 @@ namespace detail {
  * The bisector of sites laid out as computeVoronoiBisector's (the labels.size() object sites
  * first, then the trimming sites), from one triangulation that grows: build() triangulates,
  * insert() adds object sites. The IBS extracted after an insertion is the one a new
- * triangulation of the same sites gives (same polygons, same regions, vertex for vertex), since
+ * triangulation of the same sites gives (same polygons and regions, corners within 1e-6), since
  * the Delaunay triangulation of a point set does not depend on the order of insertion (CGAL's
  * exact predicates and symbolic perturbation make it unique even for cospherical sites).
  */

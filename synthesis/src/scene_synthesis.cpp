@@ -136,12 +136,13 @@ SynthesisResult SceneSynthesis::compute() {
       held[i] = heldRegion(example_.objects[i].samples, example_.objects[j].samples,
                            params_.hang_peg_reach * example_.diagonal);
   }
-  // ... as a part to find on each new holder (held_part_hanging.h), found once per holder fit.
+  // ... as a part to find on each new holder (held_part_hanging.h), found once per (hung object,
+  // holder fit) while the holder stays where its fit put it.
   std::vector<HeldPart> held_parts(k);
   for (std::size_t i = 0; i < k && params_.hang_through_held_part; ++i)
     if (held[i])
       held_parts[i] = describeHeldPart(*held[i]);
-  std::map<std::size_t, std::vector<HolderPart>> holder_parts;
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<HolderPart>> holder_parts;
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;
   for (const auto& a : accepted)
@@ -228,19 +229,27 @@ SynthesisResult SceneSynthesis::compute() {
         const int j = example_.objects[i].hangs_on;
         if (!held_parts[i].points)
           continue;
-        auto parts = holder_parts.find(scene.fits[j]);
-        if (parts == holder_parts.end())
+        // The parts are found on the holder as its fit placed it; a holder moved since (rested
+        // on its own support) is searched again, and its parts are not kept.
+        const auto key = std::make_pair(i, scene.fits[j]);
+        const bool where_fitted = placed[j].placement == result.fits[scene.fits[j]].placement;
+        auto parts = holder_parts.find(key);
+        std::vector<HolderPart> moved_parts;
+        if (!where_fitted)
+          moved_parts =
+              findHolderParts(held_parts[i], example_.objects[j].samples, placed[j], up, params_);
+        else if (parts == holder_parts.end())
           parts = holder_parts
-                      .emplace(scene.fits[j],
-                               findHolderParts(held_parts[i], example_.objects[j].samples,
-                                               placed[j], up, params_))
+                      .emplace(key, findHolderParts(held_parts[i], example_.objects[j].samples,
+                                                    placed[j], up, params_))
                       .first;
+        const std::vector<HolderPart>& found = where_fitted ? parts->second : moved_parts;
         float gap = 0.f;
-        if (!hangThroughHeldPart(placed, i, static_cast<std::size_t>(j), held_parts[i],
-                                 parts->second, up, contact, tolerance, params_, gap)) {
+        if (!hangThroughHeldPart(placed, i, static_cast<std::size_t>(j), held_parts[i], found, up,
+                                 contact, tolerance, params_, gap)) {
           unsupported = "'" + name(i) + "' hangs on '" + name(j) +
                         "' in the example, but it rests free on none of the " +
-                        std::to_string(parts->second.size()) +
+                        std::to_string(found.size()) +
                         " parts of the new one like the one that held it";
           continue;
         }

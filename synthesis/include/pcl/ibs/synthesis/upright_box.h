@@ -16,8 +16,9 @@ namespace ibs {
 /** A box round placed samples, upright: its axes (columns) the samples' horizontal principal
  * axes, then up; its centre and half extents along them. */
 struct UprightBox {
-  Eigen::Vector3f centre, half;
-  Eigen::Matrix3f axes;
+  Eigen::Vector3f centre; ///< the box's centre, in the scene's frame
+  Eigen::Vector3f half;   ///< half extents along the three axes
+  Eigen::Matrix3f axes;   ///< columns: the two horizontal principal axes, then up
 };
 
 /** \brief The upright box of `samples` placed by `placement` about the unit up `u`. */
