@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace pcl {
 namespace ibs {
@@ -65,6 +67,13 @@ int rowIndex(const std::vector<BenchmarkRun>& runs, FeatureSet set) {
 BenchmarkReport benchmarkReport(const std::vector<BenchmarkRun>& runs,
                                 const std::vector<const LabelledDescriptors*>& data,
                                 const BenchmarkManifest& manifest) {
+  // A library entry point now (it was the command's own code, which never called it so).
+  if (runs.empty())
+    throw std::invalid_argument("benchmarkReport: no runs");
+  if (data.size() != manifest.datasets.size())
+    throw std::invalid_argument("benchmarkReport: " + std::to_string(data.size()) +
+                                " data sets for " + std::to_string(manifest.datasets.size()) +
+                                " manifest entries");
   const auto& first = runs.front().result;
   std::vector<int> rows;
   for (std::size_t k = 0; k < first.cells.size(); ++k)

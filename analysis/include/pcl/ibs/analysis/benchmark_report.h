@@ -40,7 +40,8 @@ struct BenchmarkReport {
  * \param[in] runs the runs (runBenchmarkRuns), all with the same rows
  * \param[in] data the described data sets, parallel to manifest.datasets (seeds, pair counts)
  * \param[in] manifest what the runs were made with
- * \return the Markdown page and the JSON record. */
+ * \return the Markdown page and the JSON record
+ * \throws std::invalid_argument without runs, or when data and manifest.datasets differ in size */
 BenchmarkReport benchmarkReport(const std::vector<BenchmarkRun>& runs,
                                 const std::vector<const LabelledDescriptors*>& data,
                                 const BenchmarkManifest& manifest);
