@@ -1,5 +1,7 @@
 #include "options.h"
 
+#include <pcl/ibs/canonical_path.h>
+
 #include <pcl/console/print.h>
 
 #include <cerrno>
@@ -147,11 +149,6 @@ std::string fillDefaults(std::string text, const std::map<std::string, std::stri
   return text;
 }
 
-std::string canonicalPath(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path p =
-      std::filesystem::weakly_canonical(std::filesystem::absolute(path), ec);
-  return ec ? path : p.string();
-}
+std::string canonicalPath(const std::string& path) { return pcl::ibs::canonicalPath(path); }
 
 } // namespace pcl_ibs_cli

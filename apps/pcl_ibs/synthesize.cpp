@@ -1,6 +1,7 @@
 // pcl_ibs synthesize: new scenes from an example scene and new objects (thesis ch. 6), written as
 // scenes `compute` reads, a results.json that ranks them, and pictures.
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "progress_bar.h"
 #include "scene_pipeline.h"
@@ -8,6 +9,7 @@
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/ibs/synthesis/synthesis_json.h>
 #include <pcl/ibs/visualization/synthesis_render.h>
 #include <pcl/io/ply_io.h>
 
@@ -17,7 +19,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <regex>
@@ -149,93 +150,9 @@ std::pair<std::string, std::string> nameValue(const char* option, const std::str
   return {text.substr(0, at), text.substr(at + 1)};
 }
 
-nlohmann::json matrixJson(const Eigen::Matrix4f& m) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      rows.push_back(m(r, c));
-  return rows;
-}
-
-nlohmann::json fitJson(const pcl::ibs::ObjectFit& f) {
-  return {{"object", f.object},
-          {"mesh", f.candidate},
-          {"accepted", f.accepted},
-          {"reason", f.reason},
-          {"scale", f.scale},
-          {"transform", matrixJson(f.placement)},
-          {"tilt_deg", f.tilt_degrees},
-          {"relative_distance_error", f.relativeError()},
-          {"scf_mismatch", f.scf_mismatch},
-          {"feature_points", f.feature_points},
-          {"candidate_points", f.candidate_points},
-          {"hashing_inliers", f.hashing_inliers},
-          {"attempts", f.attempts},
-          {"timings_ms",
-           {{"open_space", f.ms.open_space},
-            {"scf", f.ms.scf},
-            {"candidates", f.ms.candidates},
-            {"hashing", f.ms.hashing},
-            {"icp", f.ms.icp},
-            {"total", f.ms.total}}}};
-}
-
-/** A result as a scene file: the example's up, unit 1 (the example's metres), each new mesh by a
- * path relative to the file, placed by its similarity. */
-nlohmann::json sceneJson(const pcl::ibs::SynthesisResult& result,
-                         const pcl::ibs::SynthesizedScene& scene, const Eigen::Vector3f& up,
-                         const fs::path& dir, const nlohmann::json& fixed) {
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < scene.fits.size(); ++i) {
-    const auto& fit = result.fits[scene.fits[i]];
-    objects.push_back({{"name", fit.object},
-                       {"mesh", fs::relative(fit.candidate, fs::absolute(dir)).string()},
-                       {"transform", matrixJson(scene.placements[i])}});
-  }
-  if (fixed.is_array()) // after the new objects, so each keeps the example's colour
-    for (const auto& o : fixed)
-      objects.push_back(o);
-  return {{"up", {up.x(), up.y(), up.z()}}, {"unit", 1.0}, {"objects", objects}};
-}
-
-void writeJson(const nlohmann::json& json, const fs::path& path) {
-  std::ofstream out(path);
-  out << json.dump(2) << "\n";
-  if (!out)
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 void writeMesh(const pcl::PolygonMesh& mesh, const fs::path& path) {
   if (pcl::io::savePLYFileBinary(path.string(), mesh) != 0)
     throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
-/** A scan example as a scene file beside the results: each object's completed surface (what
- * the synthesis used; its seen surface beside it, DIR/example_NAME_seen.ply) and the support's
- * slab as DIR/example_NAME.ply (the oracle and `compute` read it; renders show it).
- * Returns the path; `support` gets the support's entry, which every result also holds. */
-fs::path writeScanExample(const pcl::ibs::ScanExample& scan, const fs::path& dir,
-                          nlohmann::json& support) {
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < scan.scene.objects.size(); ++i) {
-    const auto& o = scan.scene.objects[i];
-    const std::string file = "example_" + o.name + ".ply";
-    writeMesh(*o.mesh, dir / file);
-    writeMesh(*scan.seen[i], dir / ("example_" + o.name + "_seen.ply")); // to look at
-    objects.push_back({{"name", o.name}, {"mesh", file}});
-  }
-  const std::string file = "example_" + scan.support_name + ".ply";
-  writeMesh(*scan.support, dir / file);
-  support = nlohmann::json::array({{{"name", scan.support_name}, {"mesh", file}}});
-  objects.push_back(support[0]);
-  const Eigen::Vector3f up = scan.scene.up;
-  const fs::path path = dir / "example.json";
-  writeJson({{"up", {up.x(), up.y(), up.z()}},
-             {"unit", 1.0},
-             {"scan", canonicalPath(scan.scene.source)},
-             {"objects", objects}},
-            path);
-  return path;
 }
 
 /** A --new item that is an object of a labelled scan: SCAN.pcd:LABEL (or .ply). */
@@ -466,7 +383,7 @@ int synthesize(const Options& opt) {
   nlohmann::json fixed; // a scan's support, in every result
   fs::path example_file = example_path;
   if (scan) {
-    example_file = writeScanExample(*scan, dir, fixed);
+    example_file = pcl::ibs::writeScanExampleScene(*scan, dir.string(), fixed);
     synthesis.setExample(*scan);
   } else {
     synthesis.setExample(example_scene);
@@ -497,7 +414,6 @@ int synthesize(const Options& opt) {
   bar.finish(std::to_string(result.valid_combinations) + " valid of " +
              std::to_string(result.valid_combinations + result.rejected.size()) + " examined");
 
-  nlohmann::json results = nlohmann::json::array();
   std::vector<cv::Mat> panels;
   const int panel = 480;
   if (render)
@@ -505,30 +421,18 @@ int synthesize(const Options& opt) {
                                                       "example", view, panel,
                                                       scan ? scan->support_name : std::string()));
   for (const auto& scene : result.scenes) {
-    char name[32];
-    std::snprintf(name, sizeof name, "result_%02zu", scene.rank);
-    const fs::path file = dir / (std::string(name) + ".json");
-    writeJson(sceneJson(result, scene, example_scene.up, dir, fixed), file);
-    nlohmann::json objects = nlohmann::json::array();
-    for (std::size_t i = 0; i < scene.fits.size(); ++i)
-      objects.push_back({{"name", result.fits[scene.fits[i]].object},
-                         {"mesh", result.fits[scene.fits[i]].candidate},
-                         {"transform", matrixJson(scene.placements[i])}});
-    results.push_back({{"rank", scene.rank},
-                       {"score", scene.score},
-                       {"scene", file.filename().string()},
-                       {"objects", objects},
-                       {"tilt_deg", scene.tilt_degrees},
-                       {"penetration_depth", scene.penetration_depth},
-                       {"penetration_fraction", scene.penetration_fraction},
-                       {"adjustments", scene.adjustments}});
+    const std::string name = pcl::ibs::synthesizedSceneStem(scene.rank);
+    const fs::path file = dir / (name + ".json");
+    writeJsonFile(
+        pcl::ibs::synthesizedSceneFileJson(result, scene, example_scene.up, dir.string(), fixed),
+        file.string(), 2);
     if (render) {
       char title[64];
       std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
       const cv::Mat image =
           pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel,
                                            scan ? scan->support_name : std::string());
-      pcl::ibs::writeSheet({image}, (dir / (std::string(name) + ".png")).string());
+      pcl::ibs::writeSheet({image}, (dir / (name + ".png")).string());
       if (panels.size() < 6)
         panels.push_back(image);
     }
@@ -536,62 +440,14 @@ int synthesize(const Options& opt) {
   if (render)
     pcl::ibs::writeSheet(panels, (dir / "overview.png").string());
 
-  nlohmann::json rejected = nlohmann::json::array();
-  for (const auto& r : result.rejected)
-    rejected.push_back({{"objects", r.objects}, {"reason", r.reason}});
-  nlohmann::json scan_objects = nlohmann::json::object(); // new objects from scans
+  std::map<std::string, pcl::ibs::CandidateObject::Ptr> from_scans; // by the --new item
   for (const auto& [key, candidate] : candidates)
     if (scan_meshes.count(candidate->id()))
-      scan_objects[candidate->id()] = {
-          {"from", key}, {"unseen_open_space_samples", candidate->unseenOpenSpaceSamples()}};
-  nlohmann::json fits = nlohmann::json::array(), per_object = nlohmann::json::object();
-  for (const auto& f : result.fits) {
-    fits.push_back(fitJson(f));
-    per_object[f.candidate] = per_object.value(f.candidate, 0.0) + f.ms.total;
-  }
-  nlohmann::json pairs = nlohmann::json::array();
-  for (const auto& x : example.interactions)
-    pairs.push_back({{"a", example.scene.objects[x.a - 1].name},
-                     {"b", example.scene.objects[x.b - 1].name},
-                     {"gap", x.gap},
-                     {"ibs_polygons", x.ibs_polygons}});
-  nlohmann::json example_objects = nlohmann::json::array();
-  for (const auto& o : example.objects)
-    example_objects.push_back({{"name", o.name},
-                               {"feature_points", o.feature_points->size()},
-                               {"unseen_feature_points_dropped", o.unseen_feature_points}});
-  const nlohmann::json summary = {
-      {"example", canonicalPath(example_file.string())},
-      {"example_objects", example_objects},
-      {"interactions", pairs},
-      {"criteria",
-       {{"score", "sum |d_current - d_original| / sum d_original over every object's IBS feature "
-                  "points (eq. 6.2); lower is better"},
-        {"tilt_deg", "largest angle between a new object's up axis, placed, and the scene's up"},
-        {"penetration_depth",
-         "deepest surface sample of one object inside another, scene units (inside a "
-         "watertight mesh by a 5-ray majority vote, inside an open one by its generalized "
-         "winding number, |w| > 1/2)"},
-        {"penetration_fraction", "largest share of one object's surface samples inside another "
-                                 "deeper than the contact band"},
-        {"penetration_tolerance", params.penetrationToleranceFor(example.diagonal)},
-        {"penetration_fraction_tolerance", params.penetration_fraction},
-        {"contact_band", params.contact_band * example.diagonal},
-        {"upright_deg", params.upright_degrees},
-        {"stand_on_floor", params.stand_on_floor},
-        {"floor_tolerance", params.floor_tolerance},
-        {"rest_on_support", params.rest_on_support},
-        {"clear_penetrations", params.clear_penetrations},
-        {"size", size},
-        {"max_clearing_shift", params.max_clearing_shift}}},
-      {"results", results},
-      {"valid_combinations", result.valid_combinations},
-      {"rejected", rejected},
-      {"fits", fits},
-      {"scan_objects", scan_objects},
-      {"timings_ms",
-       {{"example", example.total_ms}, {"per_object", per_object}, {"total", progress.total()}}}};
-  writeJson(summary, dir / "results.json");
+      from_scans[key] = candidate;
+  writeJsonFile(
+      pcl::ibs::synthesisResultsJson(example, result, params, canonicalPath(example_file.string()),
+                                     pcl::ibs::scanCandidatesJson(from_scans), progress.total()),
+      (dir / "results.json").string(), 2);
   if (!quiet)
     std::fprintf(stderr, "%zu result(s) in %s (best score %s)\n", result.scenes.size(),
                  dir.string().c_str(),

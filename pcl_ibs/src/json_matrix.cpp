@@ -24,6 +24,14 @@ std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m) 
   return "";
 }
 
+nlohmann::json rowMajorJson(const Eigen::Matrix4f& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      rows.push_back(m(r, c));
+  return rows;
+}
+
 std::string readUpAxis(const nlohmann::json& value, Eigen::Vector3f& up) {
   if (!isNumberArray(value, 3))
     return "must be an array of 3 numbers";

@@ -22,6 +22,12 @@ bool isNumberArray(const nlohmann::json& value, std::size_t size);
  * column-major matrix puts its translation in the last row: caught, not read as a shear). */
 std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m);
 
+/** \brief A 4x4 matrix as the project's files write it: 16 numbers, row-major (the order
+ * readRowMajorAffine reads).
+ * \param[in] m the matrix
+ * \return [m(0,0), m(0,1), ..., m(3,3)] */
+nlohmann::json rowMajorJson(const Eigen::Matrix4f& m);
+
 /** Reads `value` as an up axis into `up`, normalised. Returns "" when it is one, else what is
  * wrong, as a phrase to follow the field's name: "must be an array of 3 numbers" or "must be a
  * non-zero vector". */
