@@ -1,16 +1,17 @@
 // pcl_ibs oracle: the geometric verdict (no IBS, no classifier; synthesis/placement_oracle.h) on
 // every result of a `pcl_ibs synthesize` run, written into its results.json.
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 
-#include <pcl/ibs/scene_io.h>
-#include <pcl/ibs/synthesis/placement_oracle.h>
+#include <pcl/ibs/synthesis/placement_oracle_json.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -41,54 +42,14 @@ const char* kUsage =
     "meshes)\n"
     "  --quiet                no summary line\n";
 
-struct Check {
-  std::string a, b;
-  pcl::ibs::PlacementRelation relation;
-};
-
-nlohmann::json verdictJson(const Check& c, const pcl::ibs::PlacementVerdict& v) {
-  return {{"a", c.a},
-          {"b", c.b},
-          {"relation", pcl::ibs::placementRelationName(c.relation)},
-          {"valid", v.valid},
-          {"reason", v.reason},
-          {"floor_checked", v.floor_checked},
-          {"floor_offset", v.floor_offset},
-          {"penetration_depth", v.penetration_depth},
-          {"penetration_share", v.penetration_share},
-          {"tucked_share", v.tucked_share},
-          {"seat_height", v.seat_height},
-          {"top_underside", v.top_underside},
-          {"hanging_gap_deg", v.hanging_gap_deg},
-          {"com_below_peg", v.com_below_peg},
-          {"peg_samples", v.peg_samples},
-          {"contact_area", v.contact_area},
-          {"contact_gap", v.contact_gap},
-          {"com_over_support", v.com_over_support}};
-}
-
-/** Every check on one scene: the verdicts and whether all hold. */
-nlohmann::json judgeScene(const pcl::ibs::Scene& scene, const pcl::ibs::Scene& example,
-                          const std::vector<Check>& checks,
-                          const pcl::ibs::PlacementOracleParameters& params) {
-  nlohmann::json pairs = nlohmann::json::array();
-  bool valid = true;
-  for (const auto& c : checks) {
-    const auto v = pcl::ibs::judgePlacement(scene, example, c.a, c.b, c.relation, params);
-    valid = valid && v.valid;
-    pairs.push_back(verdictJson(c, v));
-  }
-  return {{"valid", valid}, {"pairs", pairs}};
-}
-
 int oracle(const Options& opt) {
   if (opt.positional().size() != 1)
     throw UsageError("oracle takes one synthesis output folder (see --help)");
   const fs::path dir = opt.positional()[0];
-  std::vector<Check> checks;
+  std::vector<pcl::ibs::PlacementCheck> checks;
   for (const auto& text : opt.getAll("relation")) {
     const auto eq = text.find('='), comma = text.find(',');
-    Check c;
+    pcl::ibs::PlacementCheck c;
     if (eq == std::string::npos || comma == std::string::npos || comma > eq || comma == 0 ||
         comma + 1 == eq || !pcl::ibs::parsePlacementRelation(text.substr(eq + 1), c.relation))
       throw UsageError("--relation takes A,B=tucked_under|hanging_on|on_top_of, not '" + text +
@@ -119,54 +80,14 @@ int oracle(const Options& opt) {
   if (!in)
     throw UsageError("cannot read '" + file.string() + "' (run pcl_ibs synthesize first)");
   nlohmann::json results = nlohmann::json::parse(in);
-  const std::string example_path = results.at("example").get<std::string>();
-  const pcl::ibs::Scene example = pcl::ibs::loadScene(example_path);
-  for (const auto& c : checks)
-    for (const auto& name : {c.a, c.b})
-      if (std::none_of(example.objects.begin(), example.objects.end(),
-                       [&](const pcl::ibs::SceneObject& o) { return o.name == name; }))
-        throw UsageError("--relation: the example has no object '" + name + "'");
-  // The example's own mesh per object name, to tell results that re-find the example.
-  const nlohmann::json example_json = nlohmann::json::parse(std::ifstream(example_path));
-  std::map<std::string, std::string> own;
-  for (const auto& o : example_json.at("objects"))
-    own[o.at("name")] = canonicalPath(
-        (fs::path(example_path).parent_path() / o.at("mesh").get<std::string>()).string());
-
-  // A scanned example's contacts are hidden from the sensor (PlacementOracleParameters::
-  // hidden_contact_gap); its results are placed surfaces, judged as meshes.
-  pcl::ibs::PlacementOracleParameters example_params = params;
-  if (example_json.contains("scan"))
-    example_params.hidden_contact_gap = scan_contact_gap;
-  results["example_oracle"] = judgeScene(example, example, checks, example_params);
   std::size_t valid = 0;
-  for (auto& r : results.at("results")) {
-    const pcl::ibs::Scene scene =
-        pcl::ibs::loadScene((dir / r.at("scene").get<std::string>()).string());
-    nlohmann::json verdict = judgeScene(scene, example, checks, params);
-    std::size_t same = 0;
-    for (const auto& o : r.at("objects"))
-      same += own.count(o.at("name")) &&
-              own.at(o.at("name")) == canonicalPath(o.at("mesh").get<std::string>());
-    verdict["example_meshes"] = same;
-    verdict["is_example"] = same == r.at("objects").size();
-    valid += verdict["valid"].get<bool>();
-    r["oracle"] = verdict;
+  try {
+    valid =
+        pcl::ibs::judgeSynthesisResults(results, dir.string(), checks, params, scan_contact_gap);
+  } catch (const std::invalid_argument& e) { // a check naming no example object
+    throw UsageError(std::string("--relation: ") + e.what());
   }
-  results["oracle_criteria"] = {{"samples_per_object", params.samples_per_object},
-                                {"floor_tolerance", params.floor_tolerance},
-                                {"penetration_depth", params.penetration_depth},
-                                {"contact_tolerance", params.contact_tolerance},
-                                {"contact_area", params.contact_area},
-                                {"tucked_share", params.tucked_share},
-                                {"seat_min_height", params.seat_min_height},
-                                {"top_min_height", params.top_min_height},
-                                {"handle_fraction", params.handle_fraction},
-                                {"scan_example_contact_gap", example_params.hidden_contact_gap}};
-  std::ofstream out(file);
-  out << results.dump(2) << "\n";
-  if (!out)
-    throw std::runtime_error("cannot write '" + file.string() + "'");
+  writeJsonFile(results, file.string(), 2);
   if (!opt.has("quiet"))
     std::printf("%zu of %zu result(s) valid by the oracle (example: %s)\n", valid,
                 results.at("results").size(),
