@@ -3,15 +3,16 @@
 // The pipeline is pcl::ibs::SceneHierarchy; this file parses options and writes outputs.
 #include "commands.h"
 #include "hierarchy_options.h"
+#include "json_output.h"
 #include "options.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/scene_hierarchy.h>
+#include <pcl/ibs/analysis/scene_hierarchy_json.h>
 #include <pcl/ibs/visualization/hierarchy_picture.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -38,42 +39,6 @@ const char* kUsageFormat =
     "                          display: run under xvfb-run on a machine without one)\n"
     "  --view x,y,z            the picture's direction from the scene toward the camera\n"
     "%s";
-
-nlohmann::json hierarchyJson(const pcl::ibs::Hierarchy& h,
-                             const std::map<std::uint32_t, std::string>& names) {
-  nlohmann::json levels = nlohmann::json::array();
-  for (std::size_t level = 0; level < h.levels.size(); ++level) {
-    nlohmann::json nodes = nlohmann::json::array();
-    for (const auto& node : h.levels[level]) {
-      nlohmann::json members = nlohmann::json::array();
-      for (const auto label : node.members)
-        members.push_back(names.at(label));
-      nodes.push_back({{"members", members},
-                       {"labels", node.members},
-                       {"children", node.children},
-                       {"closeness", node.closeness},
-                       {"forced", node.forced}});
-    }
-    levels.push_back({{"level", level + 1}, {"nodes", nodes}});
-  }
-  return levels;
-}
-
-nlohmann::json stabilityJson(const pcl::ibs::HierarchyStability& s) {
-  auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  nlohmann::json gammas = nlohmann::json::array();
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < s.taus.size(); ++i)
-    for (std::size_t j = i + 1; j < s.taus.size(); ++j, ++k)
-      gammas.push_back(
-          {{"tau_a", s.taus[i]}, {"tau_b", s.taus[j]}, {"gamma", number(s.gammas[k])}});
-  return {{"criterion", "Goodman-Kruskal gamma of the hierarchies built with each pair of taus; "
-                        "null where no pair of object pairs is ordered by both"},
-          {"mean", number(s.mean)},
-          {"minimum", number(s.minimum)},
-          {"undefined", s.undefined},
-          {"pairs", gammas}};
-}
 
 int hierarchy(const Options& opt) {
   auto run = parseSceneOptions(opt);
@@ -108,47 +73,11 @@ int hierarchy(const Options& opt) {
       std::to_string(r.hierarchy.levels.size()) + " levels, gamma over tau " +
           (std::isnan(stability.mean) ? std::string("undefined") : std::to_string(stability.mean)));
 
-  std::map<std::uint32_t, std::string> names;
-  for (const auto& o : scene.objects)
-    names[o.label] = o.name;
-  nlohmann::json objects = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.interactions.size(); ++i)
-    objects.push_back({{"name", names.at(r.interactions.labels[i])},
-                       {"label", r.interactions.labels[i]},
-                       {"sample_spacing_m", r.interactions.spacing[i]}});
-  // Every pair of objects that shares IBS: what level 1 of Algorithm 1 compares.
-  nlohmann::json pairs = nlohmann::json::array();
-  const auto& in = r.interactions;
-  const Eigen::MatrixXd closeness = pcl::ibs::objectCloseness(in, params.closeness);
-  for (std::size_t i = 0; i < in.size(); ++i)
-    for (std::size_t j = i + 1; j < in.size(); ++j)
-      if (std::isfinite(in.gap(i, j)))
-        pairs.push_back({{"objects", {names.at(in.labels[i]), names.at(in.labels[j])}},
-                         {"weight", in.weight(i, j)},
-                         {"closeness", closeness(i, j)},
-                         {"contact", in.contact(i, j) == 1},
-                         {"gap_m", in.gap(i, j)}});
   run->timings["total"] = progress.total();
-  std::ofstream out(output);
-  out << nlohmann::json(
-             {{"scene", run->scene_path},
-              {"tau", params.tau},
-              {"closeness_rule", params.closeness == pcl::ibs::ClosenessRule::Sum ? "sum" : "min"},
-              {"partner_ratio", params.partner_ratio},
-              {"commitments", params.contact_commitments ? "contacts" : "all"},
-              {"contact_criterion", "closest samples at most " +
-                                        std::to_string(params.interactions.contact_spacings) +
-                                        " x the coarser object's sample spacing apart"},
-              {"objects", objects},
-              {"levels", hierarchyJson(r.hierarchy, names)},
-              {"pairs", pairs},
-              {"stability", stabilityJson(stability)},
-              {"timings_ms", run->timings}})
-             .dump(1)
-      << "\n";
-  out.close(); // on disk before the renderer runs (VTK aborts without a display)
-  if (!out)
-    throw std::runtime_error("cannot write '" + output + "'");
+  // On disk before the renderer runs (VTK aborts without a display).
+  writeJsonFile(
+      pcl::ibs::sceneHierarchyJson(run->scene_path, scene, r, stability, params, run->timings),
+      output);
   // The picture last: the hierarchy is saved even if rendering fails (no display).
   if (!picture.empty()) {
     pcl::ibs::writeHierarchyPicture(scene, r.hierarchy, picture,
