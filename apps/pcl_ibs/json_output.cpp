@@ -20,10 +20,12 @@ void writeJsonFile(const nlohmann::json& doc, const std::string& path, int inden
 
 void writeJsonOutput(const nlohmann::json& doc, const std::string& path, bool to_stdout,
                      int indent) {
-  if (to_stdout)
-    std::cout << doc.dump(indent) << "\n";
-  else
-    writeJsonFile(doc, path, indent);
+  if (!to_stdout)
+    return writeJsonFile(doc, path, indent);
+  // Flushed, so what the command prints on stderr next comes after it.
+  std::cout << doc.dump(indent) << "\n" << std::flush;
+  if (!std::cout)
+    throw std::runtime_error("cannot write the results to stdout");
 }
 
 } // namespace pcl_ibs_cli

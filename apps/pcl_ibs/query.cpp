@@ -2,18 +2,18 @@
 // stored profiles are read (SceneIndex::loadAll) and ranked by pcl::ibs::retrieve; no IBS is
 // computed. This file parses options and writes the JSON.
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "retrieval_options.h"
 
 #include <pcl/ibs/analysis/relation_retrieval.h>
+#include <pcl/ibs/analysis/retrieval_query.h>
 #include <pcl/ibs/analysis/scene_index.h>
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -36,15 +36,6 @@ const char* kUsage =
     "  --output R.json         write there instead of stdout\n"
     "  --overwrite             replace R.json if it exists\n"
     "  --quiet                 no timing line on stderr\n";
-
-/** The names of `items` (name() of each), comma separated, for an error line. */
-template <typename Items, typename Name>
-std::string names(const Items& items, Name name) {
-  std::string text;
-  for (const auto& item : items)
-    text += (text.empty() ? "" : ", ") + name(item);
-  return text.empty() ? "none" : text;
-}
 
 int query(const Options& opt) {
   if (opt.positional().size() != 1)
@@ -69,43 +60,11 @@ int query(const Options& opt) {
   const auto start = std::chrono::steady_clock::now();
   const pcl::ibs::SceneIndex index(opt.positional()[0], pcl::ibs::SceneIndex::Mode::Open);
   const std::vector<pcl::ibs::SceneContexts> database = index.loadAll();
-  std::size_t s = 0;
-  while (s < database.size() && database[s].name != scene_name)
-    ++s;
-  if (s == database.size())
-    throw std::runtime_error("index '" + index.path() + "' has no scene '" + scene_name +
-                             "' (it has: " + names(database, [](const auto& c) { return c.name; }) +
-                             ")");
-  const auto& objects = database[s].objects;
-  std::size_t o = 0;
-  while (o < objects.size() && objects[o].name != object_name)
-    ++o;
-  if (o == objects.size())
-    throw std::runtime_error("scene '" + scene_name + "' has no object '" + object_name +
-                             "' (it has: " + names(objects, [](const auto& x) { return x.name; }) +
-                             ")");
+  const auto [s, o] = pcl::ibs::findIndexedObject(database, scene_name, object_name, index.path());
   const auto results =
       pcl::ibs::retrieve(database, s, o, params, pcl::ibs::featureRanges(database, params), top);
-
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& r : results)
-    list.push_back({{"scene", database[r.scene].name},
-                    {"object", database[r.scene].objects[r.object].name},
-                    {"score", r.score}});
-  const nlohmann::json answer = {{"query", {{"scene", scene_name}, {"object", object_name}}},
-                                 {"measure", pcl::ibs::toString(params.measure)},
-                                 {"depth", params.depth},
-                                 {"results", list}};
-  if (output.empty()) {
-    std::cout << answer.dump(1) << "\n" << std::flush;
-    if (!std::cout)
-      throw std::runtime_error("cannot write the results to stdout");
-  } else {
-    std::ofstream out(output);
-    out << answer.dump(1) << "\n";
-    if (!out)
-      throw std::runtime_error("cannot write '" + output + "'");
-  }
+  writeJsonOutput(pcl::ibs::retrievalAnswerJson(database, s, o, params, results), output,
+                  output.empty());
   if (!opt.has("quiet"))
     std::fprintf(stderr, "[pcl_ibs] query: %zu results from %zu scenes in %.1f ms\n",
                  results.size(), database.size(),
