@@ -3,21 +3,18 @@
 // baselines, from an index alone. The evaluation is pcl::ibs::evaluateRetrieval; this file
 // parses options, draws the precision-recall curves and writes the report.
 #include "commands.h"
+#include "json_output.h"
 #include "options.h"
 #include "retrieval_options.h"
 
-#include <pcl/ibs/analysis/retrieval_evaluation.h>
+#include <pcl/ibs/analysis/retrieval_report.h>
 #include <pcl/ibs/analysis/scene_index.h>
-#include <pcl/ibs/scene_io.h>
-#include <pcl/ibs/visualization/line_plot.h>
-#include <pcl/ibs/visualization/retrieval_strip.h>
+#include <pcl/ibs/visualization/retrieval_report_pictures.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -52,53 +49,6 @@ const char* kUsage =
     "  --overwrite             replace an earlier report in DIR\n"
     "  --quiet                 no progress on stderr\n";
 
-struct Measured {
-  std::string name; ///< "IBS d=2", "DIS", "BOX"
-  pcl::ibs::RetrievalParameters params;
-  std::vector<pcl::ibs::RoleRetrieval> roles;
-  double mean = 0.0;
-  std::pair<double, double> interval;
-};
-
-std::vector<double> recallAxis() {
-  std::vector<double> x;
-  for (int k = 0; k <= 20; ++k)
-    x.push_back(k / 20.0);
-  return x;
-}
-
-/** A file-name-safe form of a role. */
-std::string fileSafe(std::string s) {
-  for (auto& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
-      c = '_';
-  return s;
-}
-
-void writeCurves(const std::vector<Measured>& measured, std::size_t role, const std::string& title,
-                 const std::string& png) {
-  pcl::ibs::LinePlot plot;
-  plot.title = title;
-  plot.x_label = "recall";
-  plot.y_label = "precision";
-  for (const auto& m : measured) {
-    pcl::ibs::PlotSeries s;
-    s.name = m.name;
-    s.x = recallAxis();
-    s.dashed = m.params.measure != pcl::ibs::RetrievalMeasure::IBS;
-    if (role < m.roles.size()) {
-      s.y = m.roles[role].curve;
-    } else { // the mean over roles
-      s.y.assign(21, 0.0);
-      for (const auto& r : m.roles)
-        for (std::size_t i = 0; i < 21; ++i)
-          s.y[i] += r.curve[i] / static_cast<double>(m.roles.size());
-    }
-    plot.series.push_back(std::move(s));
-  }
-  pcl::ibs::writeLinePlot(plot, png);
-}
-
 int report(const Options& opt) {
   if (opt.positional().size() != 2 || opt.positional()[0] != "report")
     throw UsageError("expected 'report DB' (see --help)");
@@ -116,13 +66,7 @@ int report(const Options& opt) {
   const pcl::ibs::RoleTable roles = pcl::ibs::readRoleTable(roles_path);
   const pcl::ibs::SceneIndex index(db, pcl::ibs::SceneIndex::Mode::Open);
   const std::vector<pcl::ibs::SceneContexts> database = index.loadAll();
-  std::size_t with_role = 0;
-  for (const auto& scene : database) {
-    const auto it = roles.find(scene.name);
-    if (it != roles.end())
-      for (const auto& o : scene.objects)
-        with_role += it->second.count(o.name);
-  }
+  const std::size_t with_role = pcl::ibs::objectsWithRole(database, roles);
   if (with_role == 0)
     throw std::runtime_error("no object of '" + db + "' has a role in '" + roles_path +
                              "' (is it the roles file of these scenes?)");
@@ -131,156 +75,40 @@ int report(const Options& opt) {
   pcl::ibs::RetrievalParameters common;
   parseRetrievalMeasureOptions(opt, common); // the same kernel for the IBS and the baselines
   common.betti_switch = opt.has("betti-switch") ? 1 : 0;
-  std::vector<Measured> measured;
-  for (std::size_t d = 1; d <= max_depth; ++d) {
-    Measured m;
-    m.params = common;
-    m.name = "IBS d=" + std::to_string(d);
-    m.params.depth = d;
-    measured.push_back(m);
-  }
-  for (const auto measure : {pcl::ibs::RetrievalMeasure::DIS, pcl::ibs::RetrievalMeasure::Box}) {
-    Measured m;
-    m.params = common;
-    m.name = measure == pcl::ibs::RetrievalMeasure::DIS ? "DIS" : "BOX";
-    m.params.measure = measure;
-    m.params.depth = baseline_depth;
-    measured.push_back(m);
-  }
-  for (auto& m : measured) {
-    m.roles = pcl::ibs::evaluateRetrieval(database, roles, m.params);
-    m.mean = pcl::ibs::meanPrecisionAtHalf(m.roles);
-    m.interval = pcl::ibs::meanPrecisionInterval(m.roles);
-    if (!opt.has("quiet"))
-      std::fprintf(stderr,
-                   "[pcl_ibs] %-8s precision at 50%% recall %.3f [%.3f, %.3f] over %zu roles\n",
-                   m.name.c_str(), m.mean, m.interval.first, m.interval.second, m.roles.size());
-  }
-
-  // report.json and report.md: one row per role, one column per measure.
-  nlohmann::json j_measures = nlohmann::json::array();
-  for (const auto& m : measured) {
-    nlohmann::json per_role = nlohmann::json::object();
-    for (const auto& r : m.roles)
-      per_role[r.role] = {{"queries", r.queries},
-                          {"precision_at_50_recall", r.precision_at_half},
-                          {"curve", r.curve}};
-    j_measures.push_back({{"measure", m.name},
-                          {"depth", m.params.depth},
-                          {"kernel_power", m.params.kernel_power},
-                          {"weights", pcl::ibs::toString(m.params.weighting)},
-                          {"kernel", pcl::ibs::toString(m.params.kernel)},
-                          {"pfh", m.params.shape_deviation ? "full" : "mean"},
-                          {"direction", pcl::ibs::toString(m.params.direction_distance)},
-                          {"mean_precision_at_50_recall", m.mean},
-                          {"interval_95", {m.interval.first, m.interval.second}},
-                          {"roles", per_role}});
-  }
-  std::ofstream json((dir / "report.json").string());
-  json << nlohmann::json({{"index", db},
-                          {"roles", roles_path},
-                          {"scenes", database.size()},
-                          {"objects_with_role", with_role},
-                          {"criterion", "relevant = same role; interpolated precision at 50 % "
-                                        "recall, mean over a role's queries, then over roles"},
-                          {"measures", j_measures}})
-              .dump(1)
-       << "\n";
-  std::ofstream md((dir / "report.md").string());
-  md << "| role | queries |";
-  for (const auto& m : measured)
-    md << " " << m.name << " |";
-  md << "\n|---|---|";
-  for (std::size_t k = 0; k < measured.size(); ++k)
-    md << "---|";
-  md << "\n";
-  char cell[64];
-  for (std::size_t r = 0; r < measured.front().roles.size(); ++r) {
-    md << "| " << measured.front().roles[r].role << " | " << measured.front().roles[r].queries
-       << " |";
-    for (const auto& m : measured) {
-      std::snprintf(cell, sizeof cell, " %.2f |", m.roles[r].precision_at_half);
-      md << cell;
-    }
-    md << "\n";
-  }
-  md << "| **mean (95 % interval)** | |";
-  for (const auto& m : measured) {
-    std::snprintf(cell, sizeof cell, " **%.2f** (%.2f-%.2f) |", m.mean, m.interval.first,
-                  m.interval.second);
-    md << cell;
-  }
-  md << "\n";
-  if (!json || !md)
-    throw std::runtime_error("cannot write the report into '" + output + "'");
+  const bool quiet = opt.has("quiet");
+  const std::vector<pcl::ibs::MeasuredRetrieval> measured = pcl::ibs::evaluateRetrievalMeasures(
+      database, roles, common, max_depth, baseline_depth,
+      [quiet](const pcl::ibs::MeasuredRetrieval& m) {
+        if (!quiet)
+          std::fprintf(stderr,
+                       "[pcl_ibs] %-8s precision at 50%% recall %.3f [%.3f, %.3f] over %zu roles\n",
+                       m.name.c_str(), m.mean, m.interval.first, m.interval.second, m.roles.size());
+      });
+  writeJsonFile(pcl::ibs::retrievalReportJson(db, roles_path, database.size(), with_role, measured),
+                (dir / "report.json").string());
+  writeTextFile(pcl::ibs::retrievalReportMarkdown(measured), (dir / "report.md").string());
 
   if (opt.has("strips")) {
-    // The IBS depth of highest mean precision answers the pictured queries.
-    const Measured* best = &measured.front();
-    for (const auto& m : measured)
-      if (m.params.measure == pcl::ibs::RetrievalMeasure::IBS && m.mean > best->mean)
-        best = &m;
     std::map<std::string, std::string> sources;
     for (const auto& s : index.list())
       sources[s.name] = s.source;
     const std::size_t top = opt.getCount("strip-results", 5, 20);
-    const std::string role_list =
+    std::vector<std::string> strip_roles;
+    std::stringstream roles_in(
         opt.has("strip-roles") ? opt.get("strip-roles")
-                               : std::string("plate_on_table,lamp_on_desk,chair_at_table,desk");
-    nlohmann::json pictured = nlohmann::json::array();
-    std::stringstream roles_in(role_list);
-    for (std::string role; std::getline(roles_in, role, ',');) {
-      const pcl::ibs::RetrievalQueryResults q =
-          pcl::ibs::firstQueryOfRole(database, roles, role, best->params, top);
-      if (!q.found) {
-        std::fprintf(stderr, "[pcl_ibs] no object of role '%s' to picture\n", role.c_str());
-        continue;
-      }
-      std::vector<pcl::ibs::StripPanel> panels;
-      auto panelOf = [&](std::size_t scene, std::size_t object) {
-        const std::string& name = database[scene].name;
-        pcl::ibs::StripPanel p;
-        p.scene = pcl::ibs::loadScene(sources.at(name));
-        p.object = database[scene].objects[object].name;
-        return p;
-      };
-      pcl::ibs::StripPanel query = panelOf(q.scene, q.object);
-      query.caption = "query: " + database[q.scene].name + " " + query.object + " (" + role + ")";
-      panels.push_back(std::move(query));
-      nlohmann::json results = nlohmann::json::array();
-      for (std::size_t k = 0; k < q.results.size(); ++k) {
-        const auto& r = q.results[k];
-        pcl::ibs::StripPanel p = panelOf(r.scene, r.object);
-        const std::string result_role = pcl::ibs::roleOf(roles, database[r.scene].name, p.object);
-        p.kind = result_role == role ? pcl::ibs::StripPanel::Kind::Relevant
-                                     : pcl::ibs::StripPanel::Kind::Irrelevant;
-        char caption[160];
-        std::snprintf(caption, sizeof caption, "%zu: %s (score %.3f)", k + 1,
-                      result_role.empty() ? "no role" : result_role.c_str(), r.score);
-        p.caption = caption;
-        results.push_back({{"scene", database[r.scene].name},
-                           {"object", p.object},
-                           {"role", result_role},
-                           {"score", r.score}});
-        panels.push_back(std::move(p));
-      }
-      const std::string png = (dir / ("query_" + fileSafe(role) + ".png")).string();
-      pcl::ibs::writeRetrievalStrip(panels, png);
-      pictured.push_back({{"role", role},
-                          {"measure", best->name},
-                          {"scene", database[q.scene].name},
-                          {"object", database[q.scene].objects[q.object].name},
-                          {"results", results},
-                          {"picture", png}});
-    }
-    std::ofstream queries((dir / "queries.json").string());
-    queries << pictured.dump(1) << "\n";
+                               : std::string("plate_on_table,lamp_on_desk,chair_at_table,desk"));
+    for (std::string role; std::getline(roles_in, role, ',');)
+      strip_roles.push_back(role);
+    std::vector<std::string> missing;
+    // The IBS depth of highest mean precision answers the pictured queries.
+    const nlohmann::json pictured = pcl::ibs::writeRetrievalQueryStrips(
+        database, roles, sources, pcl::ibs::bestIBSMeasure(measured), strip_roles, top,
+        dir.string(), missing);
+    for (const auto& role : missing)
+      std::fprintf(stderr, "[pcl_ibs] no object of role '%s' to picture\n", role.c_str());
+    writeJsonFile(pictured, (dir / "queries.json").string());
   }
-  writeCurves(measured, measured.front().roles.size(), "mean over roles",
-              (dir / "pr_mean.png").string());
-  for (std::size_t r = 0; r < measured.front().roles.size(); ++r)
-    writeCurves(measured, r, measured.front().roles[r].role,
-                (dir / ("pr_" + fileSafe(measured.front().roles[r].role) + ".png")).string());
+  pcl::ibs::writeRetrievalReportCurves(measured, dir.string());
   return 0;
 }
 
