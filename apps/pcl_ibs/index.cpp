@@ -1,12 +1,13 @@
 // pcl_ibs index add|list: the retrieval index (thesis 4.3) in one SQLite file. The pipeline is
-// pcl::ibs::indexScenes / prepareScene (analysis/scene_index.h); this file parses options,
-// shards scenes across MPI ranks when run under mpirun, and prints outcomes.
+// pcl::ibs::indexScenes (analysis/scene_index.h), under mpirun indexScenesDistributed over
+// MPI's ranks (analysis/distributed_index.h); this file parses options and prints outcomes.
 #include "commands.h"
 #include "hierarchy_options.h"
 #include "mpi_world.h"
 #include "options.h"
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/analysis/distributed_index.h>
 #include <pcl/ibs/analysis/scene_index.h>
 
 #include <chrono>
@@ -14,7 +15,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <set>
-#include <sstream>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -136,100 +136,6 @@ double msSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-/** (name, hash) lines of the indexed scenes, as rank 0 tells the others. */
-std::string indexedText(const pcl::ibs::SceneIndex& index) {
-  std::string text;
-  for (const auto& s : index.list())
-    text += s.name + '\n' + pcl::ibs::hashToHex(s.hash) + '\n';
-  return text;
-}
-
-std::set<std::pair<std::string, std::uint64_t>> parseIndexed(const std::string& text) {
-  std::set<std::pair<std::string, std::uint64_t>> out;
-  std::istringstream in(text);
-  for (std::string name, hex; std::getline(in, name) && std::getline(in, hex);)
-    out.insert({name, std::strtoull(hex.c_str(), nullptr, 16)});
-  return out;
-}
-
-/** index add under mpirun: rank r prepares scenes i with i % size == r and sends them to rank
- * 0, which writes each in its own transaction as it arrives (between its own scenes, then
- * waiting for the rest). Workers never open DB, so it need not be on a shared file system. */
-int addDistributed(const MpiWorld& world, const std::string& db,
-                   const std::vector<std::string>& paths, const pcl::ibs::IndexParameters& params,
-                   bool quiet) {
-  const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<pcl::ibs::SceneIndex> index;
-  std::string opening; // rank 0 -> all: "1" + indexed scenes, or "0" + why DB cannot be used
-  if (world.rank() == 0) {
-    try {
-      index = std::make_unique<pcl::ibs::SceneIndex>(db, pcl::ibs::SceneIndex::Mode::Create);
-      opening = "1" + indexedText(*index);
-    } catch (const std::exception& e) {
-      opening = std::string("0") + e.what();
-    }
-  }
-  world.broadcast(opening);
-  if (opening[0] != '1') {
-    if (world.rank() == 0)
-      throw std::runtime_error(opening.substr(1));
-    return 1;
-  }
-  const auto indexed_set = parseIndexed(opening.substr(1));
-  const pcl::ibs::IndexedPredicate indexed = [&indexed_set](const std::string& name,
-                                                            std::uint64_t hash) {
-    return indexed_set.count({name, hash}) > 0;
-  };
-  const std::vector<std::string> duplicates = pcl::ibs::duplicateNames(paths);
-  auto prepare = [&](std::size_t i) {
-    return duplicates[i].empty() ? pcl::ibs::prepareScene(paths[i], params, indexed)
-                                 : pcl::ibs::rejectedScene(paths[i], duplicates[i]);
-  };
-  const auto size = static_cast<std::size_t>(world.size());
-  const auto rank = static_cast<std::size_t>(world.rank());
-  if (rank != 0) {
-    for (std::size_t i = rank; i < paths.size(); i += size)
-      world.send(0, std::to_string(i) + '\n' + pcl::ibs::encodePrepared(prepare(i)));
-    return 0;
-  }
-
-  const std::string parameters = pcl::ibs::parametersJson(params);
-  std::vector<IndexOutcome> outcomes(paths.size());
-  std::vector<int> computed_by(paths.size(), 0);
-  std::size_t expected = 0;
-  for (std::size_t i = 0; i < paths.size(); ++i)
-    expected += i % size != 0;
-  auto commit = [&](const PreparedScene& p, std::size_t i, int by) {
-    outcomes[i] = pcl::ibs::commitPrepared(*index, p, parameters);
-    computed_by[i] = by;
-    printOutcome(outcomes[i], quiet, by);
-  };
-  auto receive = [&](bool wait) {
-    std::string bytes;
-    int from = 0;
-    if (!world.receive(bytes, from, wait))
-      return false;
-    const std::size_t newline = bytes.find('\n'); // "<scene position>\n<prepared scene>"
-    const std::size_t i = std::strtoull(bytes.c_str(), nullptr, 10);
-    if (newline == std::string::npos || i >= paths.size() || i % size != std::size_t(from))
-      throw std::runtime_error("rank " + std::to_string(from) + " sent a malformed message");
-    commit(pcl::ibs::decodePrepared(bytes.substr(newline + 1)), i, from);
-    --expected;
-    return true;
-  };
-  for (std::size_t i = 0; i < paths.size(); i += size) {
-    commit(prepare(i), i, 0);
-    while (expected > 0 && receive(false)) {
-    }
-  }
-  while (expected > 0)
-    receive(true);
-  pcl::ibs::IndexRun run;
-  for (auto& o : outcomes)
-    pcl::ibs::record(run, std::move(o));
-  return finish(run, msSince(start), quiet);
-}
-
 int add(const Options& opt) {
   const auto& args = opt.positional();
   if (args.size() < 2)
@@ -238,9 +144,13 @@ int add(const Options& opt) {
   const std::vector<std::string> paths(args.begin() + 1, args.end());
   const bool quiet = opt.has("quiet");
   MpiWorld world;
-  if (world.size() > 1)
-    return addDistributed(world, args[0], paths, params, quiet);
   const auto start = std::chrono::steady_clock::now();
+  if (world.size() > 1) { // under mpirun: rank 0 writes DB, the others prepare scenes for it
+    const pcl::ibs::IndexRun run = pcl::ibs::indexScenesDistributed(
+        world, args[0], paths, params,
+        [quiet](const IndexOutcome& o, int rank) { printOutcome(o, quiet, rank); });
+    return world.rank() == 0 ? finish(run, msSince(start), quiet) : 0;
+  }
   pcl::ibs::SceneIndex index(args[0], pcl::ibs::SceneIndex::Mode::Create);
   const pcl::ibs::IndexRun run = pcl::ibs::indexScenes(
       index, paths, params, [quiet](const IndexOutcome& o) { printOutcome(o, quiet); });
