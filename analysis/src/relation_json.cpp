@@ -1,4 +1,6 @@
+#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/relation_json.h>
+#include <pcl/ibs/analysis/scene_ibs_json.h>
 
 #include <string>
 
@@ -46,6 +48,27 @@ nlohmann::json classifiedRelationJson(const SceneRelation& r, const Scene& scene
   j["decision_values"] = decision;
   j["descriptor"] = descriptorJson(r.descriptor);
   return j;
+}
+
+nlohmann::json classifiedSceneJson(const std::string& scene_path, const std::string& model_path,
+                                   const Scene& scene, const SceneRelations& result,
+                                   const RelationClassifier& classifier,
+                                   const PairDescriptionParameters& params,
+                                   const std::vector<SmallCluster>& small_clusters,
+                                   const nlohmann::json& timings) {
+  nlohmann::json relations = nlohmann::json::array();
+  for (const auto& r : result.relations)
+    relations.push_back(classifiedRelationJson(r, scene, classifier));
+  const Eigen::Vector3f& up = scene.up;
+  return {{"scene", scene_path},
+          {"model", model_path},
+          {"feature_set", toString(classifier.getFeatureSet())},
+          {"descriptor_parameters", parametersKey(params)},
+          {"up", {up.x(), up.y(), up.z()}},
+          {"small_clusters", smallClustersJson(small_clusters)},
+          {"support_points_added", result.support_points_added},
+          {"relations", relations},
+          {"timings_ms", timings}};
 }
 
 } // namespace ibs

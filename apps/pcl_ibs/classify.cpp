@@ -11,14 +11,13 @@
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/relation_classifier.h>
-#include <pcl/ibs/analysis/relation_extraction.h>
 #include <pcl/ibs/analysis/relation_json.h>
-#include <pcl/ibs/analysis/scene_ibs_json.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/ibs/features/ibs_layout.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pcl_ibs_cli {
@@ -177,32 +176,22 @@ int predict(const Options& opt) {
       [&](std::size_t done, std::size_t total) { bar.update(done, total); });
   const pcl::ibs::SceneRelations result = pipeline.compute(scene);
 
-  std::size_t unclassified = 0;
-  nlohmann::json relations = nlohmann::json::array();
-  for (const auto& r : result.relations) {
-    unclassified += !r.described();
-    relations.push_back(pcl::ibs::classifiedRelationJson(r, scene, *classifier));
-  }
+  const std::size_t unclassified =
+      std::count_if(result.relations.begin(), result.relations.end(),
+                    [](const pcl::ibs::SceneRelation& r) { return !r.described(); });
   run->timings["scene_ibs"] = result.ibs.sample_ms + result.ibs.ibs_ms;
   run->timings["classify"] = bar.finish(std::to_string(result.relations.size() - unclassified) +
                                         " ordered pairs classified, " +
                                         std::to_string(unclassified) + " without a descriptor");
   run->timings["total"] = progress.total();
-  const Eigen::Vector3f& up = scene.up;
-  const nlohmann::json doc = {{"scene", run->scene_path},
-                              {"model", model_path},
-                              {"feature_set", pcl::ibs::toString(classifier->getFeatureSet())},
-                              {"descriptor_parameters", pcl::ibs::parametersKey(params)},
-                              {"up", {up.x(), up.y(), up.z()}},
-                              {"small_clusters", pcl::ibs::smallClustersJson(run->small_clusters)},
-                              {"support_points_added", result.support_points_added},
-                              {"relations", relations},
-                              {"timings_ms", run->timings}};
+  const nlohmann::json doc =
+      pcl::ibs::classifiedSceneJson(run->scene_path, model_path, scene, result, *classifier, params,
+                                    run->small_clusters, run->timings);
   writeJsonOutput(doc, opt.get("output"), !opt.has("output"));
   if (!opt.has("output"))
     return 0;
   // The JSON went to the file: a line per relation for the reader on the terminal.
-  for (const auto& r : relations)
+  for (const auto& r : doc["relations"])
     std::printf("%-16s %-22s %s\n", r["reference"].get<std::string>().c_str(),
                 r["class"].is_null() ? "(no descriptor)" : r["class"].get<std::string>().c_str(),
                 r["other"].get<std::string>().c_str());

@@ -6,9 +6,13 @@
  * field.
  */
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
+#include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/scene.h>
 
 #include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -34,6 +38,24 @@ nlohmann::json descriptorJson(const RelationDescriptor& d);
  * "descriptor"}, or with {"class": null, "error"} when the relation has no descriptor. */
 nlohmann::json classifiedRelationJson(const SceneRelation& r, const Scene& scene,
                                       const RelationClassifier& classifier);
+
+/** \brief A scene's classified relations as `classify predict` writes them.
+ * \param[in] scene_path the scene's file, as recorded
+ * \param[in] model_path the model's file, as recorded
+ * \param[in] scene the scene (its up and objects' names)
+ * \param[in] result SceneRelationPipeline::compute with `classifier`
+ * \param[in] classifier the model
+ * \param[in] params the description parameters the pipeline used
+ * \param[in] small_clusters an unlabelled scan's small clusters (ScenePreparationResult)
+ * \param[in] timings the run's timings, milliseconds by stage
+ * \return {scene, model, feature_set, descriptor_parameters, up, small_clusters,
+ * support_points_added, relations: [classifiedRelationJson], timings_ms} */
+nlohmann::json classifiedSceneJson(const std::string& scene_path, const std::string& model_path,
+                                   const Scene& scene, const SceneRelations& result,
+                                   const RelationClassifier& classifier,
+                                   const PairDescriptionParameters& params,
+                                   const std::vector<SmallCluster>& small_clusters,
+                                   const nlohmann::json& timings);
 
 } // namespace ibs
 } // namespace pcl
