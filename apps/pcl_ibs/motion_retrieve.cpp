@@ -8,16 +8,14 @@
 #include "progress_bar.h"
 
 #include <pcl/ibs/motion/clip_retrieval_json.h>
+#include <pcl/ibs/motion/clip_retrieval_report.h>
 #include <pcl/ibs/motion/motion_retrieval.h>
-#include <pcl/ibs/visualization/line_plot.h>
-#include <pcl/ibs/visualization/similarity_matrix.h>
+#include <pcl/ibs/visualization/clip_retrieval_pictures.h>
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 
 namespace pcl_ibs_cli {
 
@@ -143,57 +141,12 @@ int report(const Options& opt) {
   std::vector<std::string> labels;
   for (const auto& c : db)
     labels.push_back(c.label);
-
-  const pcl::ibs::FrameMeasure measures[] = {
-      pcl::ibs::FrameMeasure::Relation, pcl::ibs::FrameMeasure::Shape,
-      pcl::ibs::FrameMeasure::PosObj, pcl::ibs::FrameMeasure::Multi};
-  std::map<std::string, pcl::ibs::LinePlot> per_class;
-  nlohmann::json report_measures = nlohmann::json::object();
-  std::printf("%-10s %6s  %-15s", "measure", "mAP", "95% interval");
-  std::vector<pcl::ibs::RetrievalScores> all;
-  for (pcl::ibs::FrameMeasure m : measures) {
-    pcl::ibs::MotionDistanceParameters p = base;
-    p.measure = m;
-    const std::string name = pcl::ibs::frameMeasureName(m);
-    const Eigen::MatrixXd d = pcl::ibs::clipDistanceMatrix(db, p, describe.threads);
-    const pcl::ibs::RetrievalScores s = pcl::ibs::scoreClipRetrieval(d, labels);
-    all.push_back(s);
-    std::string file = name;
-    std::replace(file.begin(), file.end(), '+', '_');
-    pcl::ibs::writeSimilarityMatrix(d, labels, "similarity, " + name,
-                                    (fs::path(output) / ("similarity_" + file + ".png")).string());
-    for (const auto& c : s.classes) {
-      pcl::ibs::LinePlot& plot = per_class[c.label];
-      plot.title = "precision-recall, " + c.label;
-      plot.x_label = "recall";
-      plot.y_label = "precision";
-      pcl::ibs::PlotSeries series;
-      series.name = name;
-      series.dashed = m == pcl::ibs::FrameMeasure::Multi;
-      for (std::size_t k = 0; k < c.curve.size(); ++k) {
-        series.x.push_back(static_cast<double>(k) / static_cast<double>(c.curve.size() - 1));
-        series.y.push_back(c.curve[k]);
-      }
-      plot.series.push_back(series);
-    }
-    report_measures[name] = pcl::ibs::retrievalScoresJson(s, d);
-  }
-  std::printf("\n");
-  for (std::size_t k = 0; k < all.size(); ++k)
-    std::printf("%-10s %6.3f  [%.3f, %.3f]\n", pcl::ibs::frameMeasureName(measures[k]),
-                all[k].mean_ap, all[k].interval.first, all[k].interval.second);
-  std::printf("MULTI+PFH / POS+OBJ mAP: %.2f\n", all[0].mean_ap / std::max(all[2].mean_ap, 1e-12));
-  for (auto& [label, plot] : per_class)
-    pcl::ibs::writeLinePlot(plot, (fs::path(output) / ("pr_" + label + ".png")).string());
+  const std::vector<pcl::ibs::MeasuredClipRetrieval> measured =
+      pcl::ibs::evaluateClipMeasures(db, base, describe.threads);
+  pcl::ibs::writeClipRetrievalPictures(measured, labels, output);
+  std::fputs(pcl::ibs::clipRetrievalReportTable(measured).c_str(), stdout);
   writeJsonFile(
-      {{"database", opt.positional()[0]},
-       {"description", pcl::ibs::descriptionKey(describe)},
-       {"dtw",
-        base.dtw.normalisation == pcl::ibs::DTWParameters::Normalisation::None ? "total" : "path"},
-       {"w_multi", base.relation.w_multi},
-       {"w_pfh", base.relation.w_shape},
-       {"clips", pcl::ibs::clipDatabaseJson(db)},
-       {"measures", report_measures}},
+      pcl::ibs::clipRetrievalReportJson(opt.positional()[0], describe, base, db, measured),
       (fs::path(output) / "report.json").string());
   return 0;
 }
