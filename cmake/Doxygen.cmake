@@ -33,13 +33,19 @@ set(PCL_IBS_DOC_CHECKED
   pcl_ibs/include/pcl/ibs/point_types.h pcl_ibs/include/pcl/ibs/primitives.h
   pcl_ibs/include/pcl/ibs/progress.h pcl_ibs/include/pcl/ibs/ray_caster.h
   pcl_ibs/include/pcl/ibs/scene.h pcl_ibs/include/pcl/ibs/scene_io.h
-  pcl_ibs/include/pcl/ibs/union_find.h
+  pcl_ibs/include/pcl/ibs/union_find.h pcl_ibs/include/pcl/ibs/canonical_path.h
   filters/include/ features/include/ generators/include/ synthesis/include/
   visualization/include/ analysis/include/pcl/ibs/analysis/scene_preparation.h
   analysis/include/pcl/ibs/analysis/scf_inputs.h analysis/include/pcl/ibs/analysis/relation_json.h
   analysis/include/pcl/ibs/analysis/scene_ibs_json.h
   analysis/include/pcl/ibs/analysis/benchmark_report.h
   analysis/include/pcl/ibs/analysis/experiment_report.h
+  analysis/include/pcl/ibs/analysis/scan_evaluation_report.h
+  analysis/include/pcl/ibs/analysis/scene_hierarchy_json.h
+  analysis/include/pcl/ibs/analysis/retrieval_query.h
+  analysis/include/pcl/ibs/analysis/retrieval_report.h
+  analysis/include/pcl/ibs/analysis/distributed_index.h
   motion/include/pcl/ibs/motion/clip_description_json.h
   motion/include/pcl/ibs/motion/clip_retrieval_json.h
+  motion/include/pcl/ibs/motion/clip_retrieval_report.h
   CACHE INTERNAL "headers the doc_warnings test holds to zero Doxygen warnings")
