@@ -6,6 +6,7 @@
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
 
+#include <pcl/ibs/analysis/scf_summary_json.h>
 #include <pcl/ibs/features/scf_cloud.h>
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
@@ -54,11 +55,6 @@ const char* kUsage =
     "                            xvfb-run -a)\n"
     "  --overwrite               replace existing output files\n"
     "  --quiet                   no progress lines\n";
-
-std::size_t countStatus(const std::vector<pcl::ibs::SCFPointStatus>& status,
-                        pcl::ibs::SCFPointStatus which) {
-  return static_cast<std::size_t>(std::count(status.begin(), status.end(), which));
-}
 
 int scf(const Options& opt) {
   if (opt.positional().size() != 1)
@@ -129,30 +125,10 @@ int scf(const Options& opt) {
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)
     throw pcl::ibs::SceneError("cannot write '" + output + "'");
-  if (!summary_path.empty()) {
-    nlohmann::json objects = nlohmann::json::array();
-    for (const auto& o : scene.objects)
-      objects.push_back(o.name);
-    const nlohmann::json summary = {
-        {"object", run->scene_path},
-        {"objects", objects},
-        {"points", points.size()},
-        {"rays_per_point", engine.raysPerPoint()},
-        {"bandwidth", engine.getParameters().bandwidth},
-        {"degrees", engine.getParameters().degrees},
-        {"variant", opt.has("invariant") ? "degree-energies" : "pole-magnitudes"},
-        {"signature_size", engine.signatureSize()},
-        {"points_seeing_nothing", countStatus(status, pcl::ibs::SCFPointStatus::NothingHit)},
-        {"points_on_a_surface", countStatus(status, pcl::ibs::SCFPointStatus::OnSurface)},
-        {"points_inside_a_closed_mesh", std::count(inside.begin(), inside.end(), 1)},
-        {"embree_bytes", memory},
-        {"timings_ms",
-         {{"build", build_ms},
-          {"cast", t.cast_ms},
-          {"transform", t.transform_ms},
-          {"total", progress.total()}}}};
-    writeJsonFile(summary, summary_path, 2);
-  }
+  if (!summary_path.empty())
+    writeJsonFile(pcl::ibs::scfSummaryJson(run->scene_path, scene, points.size(), engine, status,
+                                           inside, memory, build_ms, progress.total()),
+                  summary_path, 2);
   return 0;
 }
 
