@@ -50,6 +50,29 @@ nlohmann::json classifiedRelationJson(const SceneRelation& r, const Scene& scene
   return j;
 }
 
+nlohmann::json describedSceneJson(const std::string& scene_path, const Scene& scene,
+                                  const SceneRelations& result,
+                                  const PairDescriptionParameters& params,
+                                  const nlohmann::json& timings) {
+  nlohmann::json relations = nlohmann::json::array();
+  for (const auto& r : result.relations) {
+    nlohmann::json j = pairJson(r, scene);
+    if (!r.described()) {
+      j["error"] = r.error;
+    } else {
+      j["ibs_samples"] = r.importance_samples ? r.importance_samples->size() : 0;
+      j.update(descriptorJson(r.descriptor));
+    }
+    relations.push_back(std::move(j));
+  }
+  const Eigen::Vector3f& up = scene.up;
+  return {{"scene", scene_path},
+          {"up", {up.x(), up.y(), up.z()}},
+          {"descriptor_parameters", parametersKey(params)},
+          {"relations", relations},
+          {"timings_ms", timings}};
+}
+
 nlohmann::json classifiedSceneJson(const std::string& scene_path, const std::string& model_path,
                                    const Scene& scene, const SceneRelations& result,
                                    const RelationClassifier& classifier,

@@ -78,29 +78,19 @@ int features(const Options& opt) {
                              "' share no IBS");
 
   pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
-  nlohmann::json relations = nlohmann::json::array();
   for (const auto& r : result.relations) {
     if (!r.described())
       throw std::runtime_error(r.error);
     all_samples += *r.importance_samples;
-    nlohmann::json j = pcl::ibs::pairJson(r, scene);
-    j["ibs_samples"] = r.importance_samples->size();
-    j.update(pcl::ibs::descriptorJson(r.descriptor));
-    relations.push_back(std::move(j));
   }
-  run->timings["features"] =
-      progress.report("features", result.describe_ms,
-                      std::to_string(relations.size()) + " relations of '" + reference.name + "'");
+  run->timings["features"] = progress.report("features", result.describe_ms,
+                                             std::to_string(result.relations.size()) +
+                                                 " relations of '" + reference.name + "'");
   if (opt.has("ibs-cloud") &&
       pcl::io::savePCDFileBinaryCompressed(opt.get("ibs-cloud"), all_samples) != 0)
     throw std::runtime_error("cannot write '" + opt.get("ibs-cloud") + "'");
   run->timings["total"] = progress.total();
-  const Eigen::Vector3f& up = scene.up;
-  writeJsonFile({{"scene", run->scene_path},
-                 {"up", {up.x(), up.y(), up.z()}},
-                 {"descriptor_parameters", pcl::ibs::parametersKey(params)},
-                 {"relations", relations},
-                 {"timings_ms", run->timings}},
+  writeJsonFile(pcl::ibs::describedSceneJson(run->scene_path, scene, result, params, run->timings),
                 output);
   return 0;
 }

@@ -39,6 +39,20 @@ nlohmann::json descriptorJson(const RelationDescriptor& d);
 nlohmann::json classifiedRelationJson(const SceneRelation& r, const Scene& scene,
                                       const RelationClassifier& classifier);
 
+/** \brief A scene's described relations as `pcl_ibs features` writes them.
+ * \param[in] scene_path the scene's file, as recorded
+ * \param[in] scene the scene (its up and objects' names)
+ * \param[in] result SceneRelationPipeline::compute (with setKeepImportanceSamples for the
+ * sample counts)
+ * \param[in] params the description parameters the pipeline used
+ * \param[in] timings the run's timings, milliseconds by stage
+ * \return {scene, up, descriptor_parameters, relations: [pairJson with ibs_samples and
+ * descriptorJson's fields, or with "error" when a relation has no descriptor], timings_ms} */
+nlohmann::json describedSceneJson(const std::string& scene_path, const Scene& scene,
+                                  const SceneRelations& result,
+                                  const PairDescriptionParameters& params,
+                                  const nlohmann::json& timings);
+
 /** \brief A scene's classified relations as `classify predict` writes them.
  * \param[in] scene_path the scene's file, as recorded
  * \param[in] model_path the model's file, as recorded
