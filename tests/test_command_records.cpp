@@ -1,5 +1,6 @@
 // The records the commands write, built by the library (issue 21: apps/ only parses and
 // writes): each checked field by field against a known answer on small hand-made inputs.
+#include <pcl/ibs/analysis/relation_json.h>
 #include <pcl/ibs/analysis/retrieval_query.h>
 #include <pcl/ibs/analysis/retrieval_report.h>
 #include <pcl/ibs/analysis/scan_evaluation_report.h>
@@ -168,6 +169,34 @@ TEST(CommandRecords, AScansMistakesAreItsMissedTruthAndItsFalseSupportClaims) {
   EXPECT_EQ(pcl::ibs::scanPercent(std::numeric_limits<double>::quiet_NaN()), "    -");
   const json none = pcl::ibs::relationCountsJson({});
   EXPECT_TRUE(none["precision"].is_null()) << "no claim: precision undefined";
+}
+
+TEST(CommandRecords, ADescribedSceneListsEachRelationOrWhyItHasNoDescriptor) {
+  pcl::ibs::Scene scene = labelled({{1, "desk"}, {2, "lamp"}});
+  scene.up = Eigen::Vector3f::UnitY();
+  pcl::ibs::SceneRelations result;
+  pcl::ibs::SceneRelation described, far;
+  described.reference = 1;
+  described.other = 2;
+  described.importance_samples.reset(new pcl::PointCloud<pcl::ibs::IBSSample>);
+  described.importance_samples->resize(7);
+  far.reference = 2;
+  far.other = 3; // no object has label 3: named by its label
+  far.error = "too far apart";
+  result.relations = {described, far};
+  const json timings = {{"total", 1.0}};
+  const json j = pcl::ibs::describedSceneJson("scene.json", scene, result, {}, timings);
+  EXPECT_EQ(j["scene"], "scene.json");
+  EXPECT_EQ(j["up"], json::array({0.f, 1.f, 0.f}));
+  ASSERT_EQ(j["relations"].size(), 2u);
+  EXPECT_EQ(j["relations"][0]["reference"], "desk");
+  EXPECT_EQ(j["relations"][0]["other"], "lamp");
+  EXPECT_EQ(j["relations"][0]["ibs_samples"].get<std::size_t>(), 7u);
+  EXPECT_TRUE(j["relations"][0].contains("shape")) << "the descriptor's parts";
+  EXPECT_EQ(j["relations"][1]["other"], "3");
+  EXPECT_EQ(j["relations"][1]["error"], "too far apart");
+  EXPECT_FALSE(j["relations"][1].contains("shape"));
+  EXPECT_EQ(j["timings_ms"], timings);
 }
 
 TEST(CommandRecords, StabilityListsEveryPairOfTausWithNullForUndefined) {
