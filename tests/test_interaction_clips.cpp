@@ -137,7 +137,9 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     }
     EXPECT_LT(worst_contact, 0.01f) << g.contacts.size() << " contacts";
 
-    // Objects stand on the floor where nothing holds them up.
+    // Objects stand on the floor where nothing holds them up; with a second object, a support,
+    // on that (RaisedLifts checks how).
+    const bool on_support = g.objects.size() == 2;
     jointFrames(clip.motion, 0, clip.pose, frames);
     const Eigen::Isometry3f first = clip.objectPose(0, 0, frames);
     if (label == InteractionClass::PickUp || label == InteractionClass::Kick ||
@@ -145,11 +147,16 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
         label == InteractionClass::Lean || label == InteractionClass::StepOver ||
         label == InteractionClass::StepThrough || label == InteractionClass::Push ||
         label == InteractionClass::WalkPast) {
-      EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
+      EXPECT_NEAR(lowest(*clip.objects[on_support ? 1 : 0].mesh,
+                         clip.objectPose(on_support ? 1 : 0, 0, frames)),
+                  0.f, 1e-3f);
+      if (!on_support) {
+        EXPECT_NEAR(lowest(*clip.objects[0].mesh, first), 0.f, 1e-3f);
+      }
     }
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
-    if (label == InteractionClass::PutDown || label == InteractionClass::Push) {
+    if ((label == InteractionClass::PutDown && !on_support) || label == InteractionClass::Push) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.f, 1e-3f);
     }
     if (label == InteractionClass::PickUp || label == InteractionClass::Carry) {
@@ -191,7 +198,8 @@ pcl::PointCloud<pcl::PointXYZ> vertices(const pcl::PolygonMesh& mesh) {
 // would be redrawn as another and silently drop out of the class).
 TEST(InteractionClips, PooledClassesDrawEveryVariant) {
   const InteractionClipGenerator gen = pooledGenerator();
-  const std::set<std::string> lifted{"ball", "box", "hoop", "stick"};
+  const std::set<std::string> lifted{"ball",       "box",       "hoop",      "stick",
+                                     "ball_table", "box_table", "box_shelf", "stick_rack"};
   const std::set<std::string> supports{"chair", "table", "tall_box"};
   const std::map<InteractionClass, std::set<std::string>> expected{
       {InteractionClass::PickUp, lifted},
@@ -205,16 +213,138 @@ TEST(InteractionClips, PooledClassesDrawEveryVariant) {
       {InteractionClass::WalkPast, supports}};
   for (const auto& [label, variants] : expected) {
     std::map<std::string, int> seen;
-    for (unsigned seed = 1; seed <= 32; ++seed)
+    // Uniform draws, 8 of each variant expected (32 draws at least): fewer than 3, the variant
+    // mostly fails to be placed.
+    const unsigned draws = 8 * static_cast<unsigned>(std::max<std::size_t>(4, variants.size()));
+    for (unsigned seed = 1; seed <= draws; ++seed)
       ++seen[gen.generate(label, seed).variant];
     std::set<std::string> names;
     for (const auto& [name, count] : seen) {
       names.insert(name);
-      // Uniform draws: 32 / 5 = 6.4 expected or more; fewer than 3: the variant mostly fails.
       EXPECT_GE(count, 3) << interactionClassName(label) << ": " << name;
     }
     EXPECT_EQ(names, variants) << interactionClassName(label);
   }
+}
+
+/** A mesh's triangles placed by a pose (world metres). */
+struct Triangles {
+  std::vector<std::array<Eigen::Vector3f, 3>> t;
+
+  Triangles(const pcl::PolygonMesh& mesh, const Eigen::Isometry3f& pose) {
+    const auto v = vertices(mesh);
+    for (const auto& poly : mesh.polygons)
+      for (std::size_t k = 1; k + 1 < poly.vertices.size(); ++k)
+        t.push_back({pose * v[poly.vertices[0]].getVector3fMap(),
+                     pose * v[poly.vertices[k]].getVector3fMap(),
+                     pose * v[poly.vertices[k + 1]].getVector3fMap()});
+  }
+
+  /** The ray's parameter at each triangle it crosses (Moller-Trumbore). */
+  std::vector<float> hits(const Eigen::Vector3f& from, const Eigen::Vector3f& dir) const {
+    std::vector<float> out;
+    for (const auto& [a, b, c] : t) {
+      const Eigen::Vector3f e1 = b - a, e2 = c - a, p = dir.cross(e2);
+      const float det = e1.dot(p);
+      if (std::abs(det) < 1e-12f)
+        continue;
+      const Eigen::Vector3f s = from - a;
+      const float u = s.dot(p) / det;
+      const Eigen::Vector3f q = s.cross(e1);
+      const float v = dir.dot(q) / det, h = e2.dot(q) / det;
+      if (u >= 0.f && v >= 0.f && u + v <= 1.f && h > 0.f)
+        out.push_back(h);
+    }
+    return out;
+  }
+
+  /** Inside the closed surface(s): an odd number of crossings along a ray in a direction no
+   * face or edge of the boxes is parallel to. */
+  bool inside(const Eigen::Vector3f& p) const {
+    return hits(p, Eigen::Vector3f(0.123f, 0.377f, 1.f).normalized()).size() % 2 == 1;
+  }
+
+  /** How far straight down the surface is (infinity if nothing is below). */
+  float below(const Eigen::Vector3f& p) const {
+    const auto h = hits(p, -Eigen::Vector3f::UnitZ());
+    return h.empty() ? std::numeric_limits<float>::infinity()
+                     : *std::min_element(h.begin(), h.end());
+  }
+};
+
+/** A mesh's vertices and points every 2 cm or less along its triangles' edges (a stick's
+ * cylinder has vertices only at its ends). */
+std::vector<Eigen::Vector3f> surfacePoints(const pcl::PolygonMesh& mesh) {
+  const auto v = vertices(mesh);
+  std::vector<Eigen::Vector3f> out;
+  for (const auto& poly : mesh.polygons)
+    for (std::size_t k = 0; k < poly.vertices.size(); ++k) {
+      const Eigen::Vector3f a = v[poly.vertices[k]].getVector3fMap(),
+                            b = v[poly.vertices[(k + 1) % poly.vertices.size()]].getVector3fMap();
+      const int n = 1 + static_cast<int>((b - a).norm() / 0.02f);
+      for (int i = 0; i < n; ++i)
+        out.push_back(a + (b - a) * (static_cast<float>(i) / static_cast<float>(n)));
+    }
+  return out;
+}
+
+// Picking up from and putting down on a table, a shelf or a rack (the support the clip's second
+// object, fixed): where nothing holds it the object rests on the support (its lowest point within
+// 1 cm above the support's surface straight below, none of it inside), at a real furniture height;
+// the support stands on the floor; no joint and no point of a bone passes through the support at
+// any frame, and neither does the object (points of its edges) while it is moved. Checked on the
+// written meshes, not on the generator's boxes.
+TEST(InteractionClips, RaisedLiftsRestOnTheirSupport) {
+  const InteractionClipGenerator gen = pooledGenerator();
+  std::set<std::string> seen;
+  for (const InteractionClass label : {InteractionClass::PickUp, InteractionClass::PutDown})
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+      const GeneratedClip g = gen.generate(label, seed);
+      if (g.objects.size() != 2)
+        continue;
+      SCOPED_TRACE(std::string(interactionClassName(label)) + " " + g.variant + " seed " +
+                   std::to_string(seed));
+      seen.insert(g.variant);
+      const GeneratedObject &object = g.objects[0], &support = g.objects[1];
+      ASSERT_EQ(object.placement, GeneratedObject::Placement::Track);
+      ASSERT_EQ(support.placement, GeneratedObject::Placement::Fixed);
+      EXPECT_NEAR(lowest(support.mesh, support.transform), 0.f, 1e-3f) << "on the floor";
+      const Triangles furniture(support.mesh, support.transform);
+      const std::size_t rest = label == InteractionClass::PickUp ? 0 : g.frames.size() - 1;
+      float gap = std::numeric_limits<float>::infinity(), height = 0.f;
+      // A resting object's lowest vertices are on the support's top: tested 1 mm up (a point on
+      // a face is neither inside nor out).
+      const Eigen::Vector3f up(0.f, 0.f, 1e-3f);
+      const std::vector<Eigen::Vector3f> surface = surfacePoints(object.mesh);
+      for (const Eigen::Vector3f& v : surface) {
+        const Eigen::Vector3f p = object.track[rest] * v + up;
+        EXPECT_FALSE(furniture.inside(p)) << "the object is not in its support";
+        if (furniture.below(p) - up.z() < gap) {
+          gap = furniture.below(p) - up.z();
+          height = p.z() - furniture.below(p);
+        }
+      }
+      EXPECT_GE(gap, -1e-3f);
+      EXPECT_LT(gap, 0.01f) << "the object rests on the support";
+      EXPECT_GE(height, 0.69f);
+      EXPECT_LE(height, 1.51f);
+      const Skeleton& s = g.motion.skeleton;
+      for (std::size_t f = 0; f < g.frames.size(); ++f) {
+        for (std::size_t j = 1; j < s.joints.size(); ++j) {
+          const Eigen::Vector3f a = g.frames[f][s.joints[j].parent].translation(),
+                                b = g.frames[f][j].translation();
+          for (int k = 0; k <= 8; ++k)
+            ASSERT_FALSE(furniture.inside(a + (b - a) * (static_cast<float>(k) / 8.f)))
+                << "the bone to " << s.joints[j].name << " passes through the " << support.name
+                << " at frame " << f;
+        }
+        for (const Eigen::Vector3f& v : surface)
+          ASSERT_FALSE(furniture.inside(object.track[f] * v + up))
+              << "the " << object.name << " passes through the " << support.name << " at frame "
+              << f;
+      }
+    }
+  EXPECT_EQ(seen, (std::set<std::string>{"ball_table", "box_shelf", "box_table", "stick_rack"}));
 }
 
 // Stepping through an upright hoop: the head and the hips cross the hoop's plane inside the

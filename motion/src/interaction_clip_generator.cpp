@@ -240,6 +240,8 @@ GeneratedClip InteractionClipGenerator::generateOnce(InteractionClass label, uns
     const std::vector<float> values = rig.encode(state.frames);
     clip.motion.values.insert(clip.motion.values.end(), values.begin(), values.end());
     clip.frames.push_back(state.frames);
+    // A body through a table or a shelf is redrawn (generate's retry), not written.
+    detail::requireClearOfSolids(rig, state.frames, script.objects, object_pose);
 
     for (int side = 0; side < 2; ++side) {
       const detail::WristAnchor &wa = a.wrist[side], &wb = b.wrist[side];

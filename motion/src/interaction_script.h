@@ -49,6 +49,10 @@ struct ScriptObject {
   std::vector<ObjectKey> keys;
   /** Linear between keys (a ball rolling away), else minimum jerk (a box carried). */
   bool linear = false;
+  /** The solid parts of furniture (its frame: a table's top and legs, a shelf's boards and
+   * panels) that no bone of the body may pass through; the generator redraws a clip whose body
+   * does (requireClearOfSolids). Empty: not checked. */
+  std::vector<Eigen::AlignedBox3f> solid;
 };
 
 struct Script {
@@ -115,6 +119,14 @@ float uniform(std::mt19937& rng, float lo, float hi);
  * (a skeleton too far from CMU's). */
 Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, float tempo,
                   const InteractionClipParameters& params);
+
+/** Throws std::runtime_error if a bone of \a frames (points along each joint's segment to its
+ * parent) is inside an object's solid parts (\a poses: world_from_object per object), the arms'
+ * bones on the box itself (hands rest on furniture), the legs' 5 cm and the trunk's and head's
+ * 10 cm outside it (their capsules' flesh). */
+void requireClearOfSolids(const Rig& rig, const JointFrames& frames,
+                          const std::vector<ScriptObject>& objects,
+                          const std::vector<Eigen::Isometry3f>& poses);
 
 /** The script done by the other side of the body: mirrored in the character's sagittal plane
  * (y -> -y), left and right limbs swapped, an object attached to a joint moved to the joint of

@@ -356,15 +356,15 @@ Support makeSupport(SupportKind kind, std::mt19937& rng) {
     const float height = uniform(rng, 0.70f, 0.8f), depth = uniform(rng, 0.5f, 0.8f),
                 width = uniform(rng, 0.8f, 1.2f), t = 0.04f, leg = 0.05f;
     const float hd = 0.5f * depth, hw = 0.5f * width;
-    std::vector<pcl::PolygonMesh> parts{primitives::makeBox(Eigen::Vector3f(-hd, -hw, height - t),
-                                                            Eigen::Vector3f(hd, hw, height))};
+    std::vector<Eigen::AlignedBox3f> parts;
+    parts.emplace_back(Eigen::Vector3f(-hd, -hw, height - t), Eigen::Vector3f(hd, hw, height));
     for (float x : {-hd, hd - leg})
       for (float y : {-hw, hw - leg})
-        parts.push_back(primitives::makeBox(Eigen::Vector3f(x, y, 0.f),
-                                            Eigen::Vector3f(x + leg, y + leg, height - t)));
+        parts.emplace_back(Eigen::Vector3f(x, y, 0.f),
+                           Eigen::Vector3f(x + leg, y + leg, height - t));
     sup.object.object.name = "table";
-    sup.object.object.mesh = primitives::merge(parts);
-    sup = {sup.object, height, -hd, 0.04f, 0.1f, hw};
+    sup.object.object.mesh = boxesMesh(parts);
+    sup = {sup.object, height, -hd, 0.04f, 0.1f, hw, parts};
     break;
   }
   case SupportKind::ChairBack: {
@@ -374,7 +374,7 @@ Support makeSupport(SupportKind kind, std::mt19937& rng) {
                 width = uniform(rng, 0.42f, 0.5f), back = uniform(rng, 0.35f, 0.5f), t = 0.04f;
     sup.object.object.name = "chair";
     sup.object.object.mesh = seatMesh(Seat::Chair, seat, 0.5f * depth, 0.5f * width, back, t);
-    sup = {sup.object, seat + back, -0.5f * depth, 0.5f * t, 0.5f * t, 0.5f * width};
+    sup = {sup.object, seat + back, -0.5f * depth, 0.5f * t, 0.5f * t, 0.5f * width, {}};
     break;
   }
   case SupportKind::TallBox: {
@@ -384,7 +384,7 @@ Support makeSupport(SupportKind kind, std::mt19937& rng) {
     sup.object.object.mesh =
         primitives::makeBox(Eigen::Vector3f(-half.x(), -half.y(), 0.f),
                             Eigen::Vector3f(half.x(), half.y(), 2.f * half.z()));
-    sup = {sup.object, 2.f * half.z(), -half.x(), 0.04f, 0.1f, half.y()};
+    sup = {sup.object, 2.f * half.z(), -half.x(), 0.04f, 0.1f, half.y(), {}};
     break;
   }
   }

@@ -296,19 +296,21 @@ Eigen::VectorXf MotionIBS::posObj(std::size_t frame) const {
 }
 
 Eigen::VectorXf MotionIBS::posObj(const JointFrames& frames, std::size_t object_frame) const {
-  const std::size_t joints = frames.size(), objects = object_samples_.size();
-  Eigen::VectorXf out(3 * (joints + objects));
+  // One object centre whatever the scene holds: the thesis's clips track one object (two
+  // sensors on it, 5.5.1), the one the interaction is with; a table it is taken from is scene.
+  // So every clip's vector has the same length and clips with a support compare with those
+  // without.
+  const std::size_t joints = frames.size();
+  Eigen::VectorXf out(3 * (joints + 1));
   const Eigen::Isometry3f root_from_world = frames.at(0).inverse();
   for (std::size_t j = 0; j < joints; ++j)
     out.segment<3>(3 * j) = root_from_world * frames[j].translation();
-  for (std::size_t i = 0; i < objects; ++i) {
-    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-    for (const auto& p : *object_samples_[i])
-      centre += p.getVector3fMap();
-    centre /= static_cast<float>(object_samples_[i]->size());
-    out.segment<3>(3 * (joints + i)) =
-        root_from_world * (clip_->objectPose(i, object_frame, frames) * centre);
-  }
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const auto& p : *object_samples_.at(0))
+    centre += p.getVector3fMap();
+  centre /= static_cast<float>(object_samples_[0]->size());
+  out.segment<3>(3 * joints) =
+      root_from_world * (clip_->objectPose(0, object_frame, frames) * centre);
   return out;
 }
 

@@ -17,23 +17,6 @@ namespace detail {
 
 namespace {
 
-/** An object lying on the floor that one or both hands lift. */
-struct Liftable {
-  ScriptObject object;
-  /** From its origin to its nearest point toward the character (along -x), its origin's height
-   * and y lying on the floor. */
-  float near = 0.f, rest_z = 0.f, lateral = 0.f;
-  std::array<Eigen::Vector3f, 2> grasp{{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()}};
-  std::array<bool, 2> holds{{true, true}};
-  /** Where a hand waits before taking it (object axes, y mirrored for the right hand). */
-  Eigen::Vector3f approach{0.f, 0.08f, 0.06f};
-  /** Its rotation when held (character axes). */
-  Eigen::Matrix3f held_rotation = Eigen::Matrix3f::Identity();
-  /** The crouch that reaches it: the root lowered and the spine bent by draws from these (a box's
-   * grasp is 20-30 cm up; a hoop's or a stick's a few centimetres: a deeper crouch). */
-  float drop_min = 0.5f, drop_max = 0.65f, bend_min = 1.2f, bend_max = 1.5f;
-};
-
 ScriptObject tracked(const std::string& name, pcl::PolygonMesh mesh) {
   ScriptObject o;
   o.object.name = name;
@@ -89,25 +72,6 @@ Liftable stick(const Rig& rig, std::mt19937& rng, float clearance) {
   return l;
 }
 
-/** The farthest holding hand's grasp from its shoulder, over the arm's reach. */
-float holdStretch(const Rig& rig, const KeyPose& k, const Liftable& l,
-                  const Eigen::Isometry3f& pose) {
-  const auto sh = shoulders(rig, k);
-  float worst = 0.f;
-  for (int side = 0; side < 2; ++side)
-    if (l.holds[side])
-      worst = std::max(worst, (pose * l.grasp[side] - sh[side]).norm() / rig.arm_reach);
-  return worst;
-}
-
-/** The holding hands on the object, the others on \a free. */
-std::array<WristAnchor, 2> holding(const Liftable& l, std::array<WristAnchor, 2> free) {
-  for (int side = 0; side < 2; ++side)
-    if (l.holds[side])
-      free[side] = onObject(0, l.grasp[side]);
-  return free;
-}
-
 /** The crouch that takes \a l from the floor (as boxLift's) and the hold standing: both hands in
  * front at the waist, or one hand at the side, the arm nearly straight. */
 BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l) {
@@ -139,6 +103,61 @@ BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l) {
   if (!found)
     throw std::runtime_error("interaction clips: the arms do not reach a " + l.object.object.name +
                              " on the floor");
+  holdStanding(rig, rng, l, b);
+  return b;
+}
+
+/** A box on the right shoulder, the right hand on its outer face steadying it. */
+Script shoulderCarry(const Rig& rig, std::mt19937& rng, const Timing& time,
+                     const InteractionClipParameters& params) {
+  const Eigen::Vector3f half(uniform(rng, 0.12f, 0.18f), uniform(rng, 0.1f, 0.14f),
+                             uniform(rng, 0.08f, 0.12f));
+  KeyPose hold = standing(rig);
+  hold.bend = uniform(rng, 0.f, 0.08f);
+  const auto sh = shoulders(rig, hold);
+  // Its bottom 7 cm above the shoulder joint (on the shoulder's surface), moved out by 8 cm so it
+  // clears the head.
+  const Eigen::Isometry3f held =
+      placed(sh[1] + Eigen::Vector3f(uniform(rng, -0.03f, 0.03f), -0.08f, 0.07f + half.z()));
+  const Eigen::Vector3f palm(0.f, -half.y() - params.hand_clearance, 0.f);
+  if ((held * palm - sh[1]).norm() > kArmReach * rig.arm_reach)
+    throw std::runtime_error("interaction clips: the arm does not reach a box on the shoulder");
+  hold.wrist[1] = onObject(0, palm);
+  Script s = carryHeld(rig, rng, time, hold, held, boxObject(half));
+  s.variant = "box_on_shoulder";
+  return s;
+}
+
+} // namespace
+
+Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance) {
+  if (which == 1)
+    return ball(rig, rng, clearance);
+  if (which == 2)
+    return hoop(rng, clearance);
+  return stick(rig, rng, clearance);
+}
+
+/** The farthest holding hand's grasp from its shoulder, over the arm's reach. */
+float holdStretch(const Rig& rig, const KeyPose& k, const Liftable& l,
+                  const Eigen::Isometry3f& pose) {
+  const auto sh = shoulders(rig, k);
+  float worst = 0.f;
+  for (int side = 0; side < 2; ++side)
+    if (l.holds[side])
+      worst = std::max(worst, (pose * l.grasp[side] - sh[side]).norm() / rig.arm_reach);
+  return worst;
+}
+
+/** The holding hands on the object, the others on \a free. */
+std::array<WristAnchor, 2> holding(const Liftable& l, std::array<WristAnchor, 2> free) {
+  for (int side = 0; side < 2; ++side)
+    if (l.holds[side])
+      free[side] = onObject(0, l.grasp[side]);
+  return free;
+}
+
+void holdStanding(const Rig& rig, std::mt19937& rng, const Liftable& l, BoxLift& b) {
   const bool both = l.holds[0] && l.holds[1];
   const int side = l.holds[0] ? 0 : 1;
   for (int t = 0; t < kTries; ++t) {
@@ -163,43 +182,12 @@ BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l) {
       k.wrist = holding(l, freeArms(rig));
       b.stand_hold = k;
       b.at_chest = held;
-      return b;
+      return;
     }
   }
   throw std::runtime_error("interaction clips: the arms do not reach a held " +
                            l.object.object.name);
 }
-
-/** A box on the right shoulder, the right hand on its outer face steadying it. */
-Script shoulderCarry(const Rig& rig, std::mt19937& rng, const Timing& time,
-                     const InteractionClipParameters& params) {
-  const Eigen::Vector3f half(uniform(rng, 0.12f, 0.18f), uniform(rng, 0.1f, 0.14f),
-                             uniform(rng, 0.08f, 0.12f));
-  KeyPose hold = standing(rig);
-  hold.bend = uniform(rng, 0.f, 0.08f);
-  const auto sh = shoulders(rig, hold);
-  // Its bottom 7 cm above the shoulder joint (on the shoulder's surface), moved out by 8 cm so it
-  // clears the head.
-  const Eigen::Isometry3f held =
-      placed(sh[1] + Eigen::Vector3f(uniform(rng, -0.03f, 0.03f), -0.08f, 0.07f + half.z()));
-  const Eigen::Vector3f palm(0.f, -half.y() - params.hand_clearance, 0.f);
-  if ((held * palm - sh[1]).norm() > kArmReach * rig.arm_reach)
-    throw std::runtime_error("interaction clips: the arm does not reach a box on the shoulder");
-  hold.wrist[1] = onObject(0, palm);
-  Script s = carryHeld(rig, rng, time, hold, held, boxObject(half));
-  s.variant = "box_on_shoulder";
-  return s;
-}
-
-Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance) {
-  if (which == 1)
-    return ball(rig, rng, clearance);
-  if (which == 2)
-    return hoop(rng, clearance);
-  return stick(rig, rng, clearance);
-}
-
-} // namespace
 
 Script push(const Rig& rig, std::mt19937& rng, const Timing& time,
             const InteractionClipParameters& params, bool tall) {
@@ -284,9 +272,13 @@ Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rn
   case InteractionClass::PickUp:
   case InteractionClass::PutDown: {
     const bool pick_up = label == InteractionClass::PickUp;
-    const int which = static_cast<int>(rng() % 4);
+    // From (onto) the floor: a box, a ball, a hoop, a stick; or from (onto) a table, a shelf or
+    // a rack (raised_lift.cpp).
+    const int which = static_cast<int>(rng() % 8);
     if (which == 0)
       return pickUpOrPutDown(rig, rng, time, params, pick_up);
+    if (which >= 4)
+      return raisedLift(rig, rng, time, params, static_cast<Raised>(which - 4), pick_up);
     const Liftable l = liftable(which, rig, rng, c);
     const BoxLift b = liftOf(rig, rng, l);
     Script s = liftScript(rig, b, l.object, time, pick_up, l.approach);

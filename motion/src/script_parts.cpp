@@ -4,6 +4,9 @@
 
 #include <pcl/ibs/primitives.h>
 
+#include <pcl/conversions.h>
+#include <pcl/point_types.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -150,6 +153,13 @@ BoxLift boxLift(const Rig& rig, std::mt19937& rng, const InteractionClipParamete
   return b;
 }
 
+pcl::PolygonMesh boxesMesh(const std::vector<Eigen::AlignedBox3f>& boxes) {
+  std::vector<pcl::PolygonMesh> parts;
+  for (const Eigen::AlignedBox3f& b : boxes)
+    parts.push_back(primitives::makeBox(b.min(), b.max()));
+  return primitives::merge(parts);
+}
+
 ScriptObject boxObject(const Eigen::Vector3f& half) {
   ScriptObject o;
   o.object.name = "box";
@@ -194,6 +204,65 @@ void walk(std::mt19937& rng, const Timing& time, KeyPose& k, float step, int ste
 
 float stepLength(const Rig& rig, std::mt19937& rng) {
   return uniform(rng, 0.28f, 0.42f) * rig.leg_length / 0.82f;
+}
+
+namespace {
+
+/** Whether joint \a j is \a ancestor or below it. */
+bool within(const Skeleton& skeleton, int j, int ancestor) {
+  for (; j >= 0; j = skeleton.joints[j].parent)
+    if (j == ancestor)
+      return true;
+  return false;
+}
+
+} // namespace
+
+void requireClearOfSolids(const Rig& rig, const JointFrames& frames,
+                          const std::vector<ScriptObject>& objects,
+                          const std::vector<Eigen::Isometry3f>& poses) {
+  const Skeleton& skeleton = rig.skeleton();
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].solid.empty())
+      continue;
+    const Eigen::Isometry3f object_from_world = poses.at(i).inverse();
+    for (std::size_t j = 1; j < skeleton.joints.size(); ++j) {
+      const int jj = static_cast<int>(j);
+      // The segment ending at an upper arm, forearm or hand joint is an arm's bone; at a thigh,
+      // shin or foot joint a leg's; the rest (pelvis, spine, collar bones, neck, head) trunk.
+      float margin = 0.1f;
+      for (int side = 0; side < 2; ++side) {
+        if (within(skeleton, jj, rig.forearm[side]))
+          margin = 0.f;
+        else if (within(skeleton, jj, rig.leg[side]))
+          margin = 0.05f;
+      }
+      const Eigen::Vector3f a = object_from_world * frames[skeleton.joints[j].parent].translation();
+      const Eigen::Vector3f b = object_from_world * frames[j].translation();
+      for (int k = 0; k <= 8; ++k) {
+        const Eigen::Vector3f p = a + (b - a) * (static_cast<float>(k) / 8.f);
+        for (const Eigen::AlignedBox3f& box : objects[i].solid)
+          if (box.exteriorDistance(p) < margin || box.contains(p))
+            throw std::runtime_error("interaction clips: the " + skeleton.joints[j].name +
+                                     " bone passes through the " + objects[i].object.name);
+      }
+    }
+    // Nor does a moved object (its vertices; one resting on it touches its top: 1 mm allowed).
+    for (std::size_t m = 0; m < objects.size(); ++m) {
+      if (objects[m].object.placement != GeneratedObject::Placement::Track)
+        continue;
+      pcl::PointCloud<pcl::PointXYZ> v;
+      pcl::fromPCLPointCloud2(objects[m].object.mesh.cloud, v);
+      const Eigen::Isometry3f to_solid = object_from_world * poses.at(m);
+      for (const auto& p : v)
+        for (const Eigen::AlignedBox3f& box : objects[i].solid) {
+          const Eigen::AlignedBox3f shrunk(box.min().array() + 1e-3f, box.max().array() - 1e-3f);
+          if (shrunk.contains(to_solid * p.getVector3fMap()))
+            throw std::runtime_error("interaction clips: the " + objects[m].object.name +
+                                     " passes through the " + objects[i].object.name);
+        }
+    }
+  }
 }
 
 /** Distance in the floor plane from a point to a hoop's rim (a circle of \a radius). */

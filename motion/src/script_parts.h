@@ -30,9 +30,52 @@ struct BoxLift {
   Eigen::Vector3f half;
   std::array<Eigen::Vector3f, 2> grasp;
   std::array<bool, 2> holds{{true, true}};
+  /** Where it rests (the floor; a table, shelf or rack for raisedLift) and where it is held. */
   Eigen::Isometry3f on_floor, at_chest;
+  /** The pose that grasps it where it rests (a crouch to the floor, a reach to a support). */
   KeyPose crouch, stand_hold;
 };
+
+/** An object that one or both hands lift (from the floor, a table, a shelf or a rack). */
+struct Liftable {
+  ScriptObject object;
+  /** From its origin to its nearest point toward the character (along -x), its origin's height
+   * above what it rests on, and its y lying there. */
+  float near = 0.f, rest_z = 0.f, lateral = 0.f;
+  std::array<Eigen::Vector3f, 2> grasp{{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()}};
+  std::array<bool, 2> holds{{true, true}};
+  /** Where a hand waits before taking it (object axes, y mirrored for the right hand). */
+  Eigen::Vector3f approach{0.f, 0.08f, 0.06f};
+  /** Its rotation when held (character axes). */
+  Eigen::Matrix3f held_rotation = Eigen::Matrix3f::Identity();
+  /** The crouch that reaches it on the floor: the root lowered and the spine bent by draws from
+   * these (a box's grasp is 20-30 cm up; a hoop's or a stick's a few centimetres: a deeper
+   * crouch). */
+  float drop_min = 0.5f, drop_max = 0.65f, bend_min = 1.2f, bend_max = 1.5f;
+};
+
+/** A ball (1), a hoop lying flat (2) or a stick lying across (3), drawn (pooled_scripts.cpp). */
+Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance);
+/** The farthest holding hand's grasp from its shoulder, over the arm's reach. */
+float holdStretch(const Rig& rig, const KeyPose& k, const Liftable& l,
+                  const Eigen::Isometry3f& pose);
+/** The holding hands on the object, the others on \a free. */
+std::array<WristAnchor, 2> holding(const Liftable& l, std::array<WristAnchor, 2> free);
+/** Standing holding \a l (not a box: both hands in front at the waist, or one hand at the side,
+ * the arm nearly straight): sets \a b's stand_hold and at_chest. */
+void holdStanding(const Rig& rig, std::mt19937& rng, const Liftable& l, BoxLift& b);
+
+/** A mesh of boxes (furniture's solid parts). */
+pcl::PolygonMesh boxesMesh(const std::vector<Eigen::AlignedBox3f>& boxes);
+
+/** What pick up and put down take from or leave on a support at another height than the floor
+ * (raised_lift.cpp): a box on a table or a shelf, a ball on a table, a stick on a rack. */
+enum class Raised { BoxOnTable, BoxOnShelf, BallOnTable, StickOnRack };
+/** Picking \a what up from its support (standing at it, reaching, lifting it clear, a step back
+ * to the hold) or, the same played backwards, putting it down there. The object is the script's
+ * first object (POS+OBJ's), the support its second. */
+Script raisedLift(const Rig& rig, std::mt19937& rng, const Timing& time,
+                  const InteractionClipParameters& params, Raised what, bool pick_up);
 
 /** What a seat is (sit down / stand up). */
 enum class Seat { Chair, Stool, Box, Bench };
@@ -41,11 +84,14 @@ enum class Obstacle { FlatHoop, UprightHoop, Stick, Beam };
 /** What is leaned on or walked past. */
 enum class SupportKind { Table, ChairBack, TallBox };
 
-/** Something to lean on or walk past: the top the palms go on (its height, the x of its near
- * edge in the object's frame, how far in from that edge the palms go) and its half width. */
+/** Something to lean on, walk past or take from: the top the palms (an object) go on (its
+ * height, the x of its near edge in the object's frame, how far in from that edge the palms go)
+ * and its half width. */
 struct Support {
   ScriptObject object;
   float top = 0.f, edge = 0.f, in_min = 0.f, in_max = 0.f, half_width = 0.f;
+  /** The boxes its mesh is made of (its frame; a table's, a shelf's, a rack's). */
+  std::vector<Eigen::AlignedBox3f> parts;
 };
 
 Eigen::Isometry3f placed(const Eigen::Vector3f& t);

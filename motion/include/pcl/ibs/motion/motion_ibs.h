@@ -18,7 +18,8 @@
  * importance samples of the body's IBS, normals toward the body; d_PFH is half the L1 distance
  * of its mean histograms (in [0, 1]), as the project's relation retrieval compares them.
  * d_relation = w1 d_multi + w2 d_PFH (eq. 5.3). POS+OBJ, the thesis's baseline (5.5.2), is the
- * joint positions and the objects' centres in the root joint's frame, compared by L1.
+ * joint positions and the centre of the object interacted with (the clip's first) in the root
+ * joint's frame, compared by L1.
  */
 #include <pcl/ibs/ibs_computation.h>
 #include <pcl/ibs/ibs_mesh.h>
@@ -115,8 +116,9 @@ public:
   FrameIBS compute(const JointFrames& frames, std::size_t object_frame,
                    const std::vector<std::uint32_t>& guess) const;
 
-  /** POS+OBJ (thesis 5.5.2): every joint's position, then every object's centre (the centroid
-   * of its samples), in the root joint's frame: 3 (joints + objects) numbers. */
+  /** POS+OBJ (thesis 5.5.2): every joint's position, then the centre (the centroid of its
+   * samples) of the clip's first object, the one the interaction is with (further objects are
+   * scene: the table a box is taken from), in the root joint's frame: 3 (joints + 1) numbers. */
   Eigen::VectorXf posObj(const JointFrames& frames, std::size_t object_frame) const;
   /** POS+OBJ of a frame of the clip. */
   Eigen::VectorXf posObj(std::size_t frame) const;
