@@ -6,7 +6,7 @@
 # keyframes; cached in clips/descriptions) -> report (similarity matrices, precision-recall per
 # class, mAP with a 95 % bootstrap interval for MULTI+PFH, PFH, POS+OBJ and MULTI), and one frame
 # of the first clip rendered (fig. 5.8). The measures never read the classes; only the report does.
-#   scripts/motion.sh                   # pooled, seed 5051 (held out: run once, frozen), 54 clips
+#   scripts/motion.sh                   # pooled, seed 6067 (held out: run once, generator 00138d4), 54 clips
 #   SEED=101 COUNT=36 scripts/motion.sh # a development seed of the pooled set (101 and 102)
 #   SET=single SEED=4049 scripts/motion.sh  # the one-object generator's held-out seed
 # Results land in out/motion_SET_seedS/. About 5-15 minutes on 2 loaded cores.
@@ -16,7 +16,7 @@ configure_and_build pcl_ibs
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 SET="${SET:-pooled}"
-SEED="${SEED:-5051}"
+SEED="${SEED:-6067}"
 COUNT="${COUNT:-54}"
 RUN="$OUT/motion_${SET}_seed$SEED"
 mkdir -p "$RUN"
