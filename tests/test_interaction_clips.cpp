@@ -442,6 +442,44 @@ std::map<std::string, double> levelTwo(const GeneratedClip& g, std::size_t frame
   return out;
 }
 
+// POS+OBJ of a clip with a support holds the joints and the centre of the object taken alone
+// (the first object; the support is scene): as long as a floor clip's, and its object part where
+// the box is (its mesh centred on its origin, so its centre is its track's translation, within
+// what 300 surface samples leave of a box's centroid), in the root's frame.
+TEST(InteractionClips, PosObjHoldsTheObjectTakenNotItsSupport) {
+  const InteractionClipGenerator gen = pooledGenerator();
+  pcl_ibs_test::ScratchDir dir("posobj");
+  std::size_t floor_length = 0;
+  std::vector<std::size_t> support_lengths;
+  for (unsigned seed = 1; seed <= 24 && support_lengths.size() < 2; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::PickUp, seed);
+    if (g.objects.size() == 2 && g.objects[0].name != "box")
+      continue;
+    const auto clip = std::make_shared<const Clip>(
+        loadClip(writeGeneratedClip(g, dir.path().string(), "p" + std::to_string(seed))));
+    BodyModelParameters bp;
+    bp.samples = 300;
+    MotionIBSParameters ip;
+    ip.object_samples = 300;
+    const MotionIBS ibs(
+        clip, std::make_shared<const BodyModel>(clip->motion.skeleton, clip->pose, bp), ip);
+    const Eigen::VectorXf v = ibs.posObj(0);
+    if (g.objects.size() == 1) {
+      floor_length = static_cast<std::size_t>(v.size());
+      continue;
+    }
+    SCOPED_TRACE(g.variant + " seed " + std::to_string(seed));
+    support_lengths.push_back(static_cast<std::size_t>(v.size()));
+    EXPECT_EQ(v.size(), 3 * static_cast<int>(g.motion.skeleton.joints.size() + 1));
+    const Eigen::Vector3f expected = g.frames[0][0].inverse() * g.objects[0].track[0].translation();
+    EXPECT_LT((v.tail<3>() - expected).norm(), 0.02f);
+  }
+  ASSERT_EQ(support_lengths.size(), 2u) << "two boxes on a support among 24 seeds";
+  ASSERT_GT(floor_length, 0u);
+  for (std::size_t n : support_lengths)
+    EXPECT_EQ(n, floor_length);
+}
+
 TEST(InteractionClips, IBSWeightWhereTheClassSays) {
   const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
   pcl_ibs_test::ScratchDir dir("weights");

@@ -3,8 +3,8 @@
 // object" (5.5.3) pools clips whose postures differ in this way (a crouch to the floor, a reach to
 // a shelf), which is what a posture-based measure cannot pool; the support is the clip's second
 // object, in the IBS with the body as every object is. Heights are those of real furniture (a
-// table 0.70-0.80 m, a bookcase's shelf 0.9-1.5 m, a wall rack 0.9-1.3 m), each draw checked
-// against the drawn body's reach.
+// table 0.70-0.80 m, a wall shelf 0.9-1.5 m, a wall rack 0.9-1.3 m), each draw checked against
+// the drawn body's reach.
 #include "script_parts.h"
 
 #include <pcl/ibs/primitives.h>
@@ -14,6 +14,7 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace pcl {
