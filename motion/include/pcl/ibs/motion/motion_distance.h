@@ -20,7 +20,7 @@ enum class FrameMeasure {
   Relation, ///< "multi+pfh": d_relation, eq. 5.3 (the thesis's)
   Multi,    ///< "multi": d_multi, eq. 5.2
   Shape,    ///< "pfh": d_PFH, the IBS shape descriptor alone
-  PosObj    ///< "pos+obj": L1 of joint positions and object centres in the root's frame
+  PosObj    ///< "pos+obj": L1 of joint positions and the interacted object's centre (root frame)
 };
 
 /** "multi+pfh", "multi", "pfh", "pos+obj". */
