@@ -159,8 +159,15 @@ std::string encodePrepared(const PreparedScene& p) {
   w.put<std::uint64_t>(p.hash);
   w.putString(p.error);
   w.put<double>(p.compute_ms);
-  if (p.status == PreparedScene::Status::Computed)
+  if (p.status == PreparedScene::Status::Computed) {
     putContexts(w, p.contexts);
+    const HierarchyStability& s = p.stability;
+    w.putVector<double>(s.taus);
+    w.putVector<double>(s.gammas);
+    w.put<double>(s.mean);
+    w.put<double>(s.minimum);
+    w.put<std::uint64_t>(s.undefined);
+  }
   return std::move(w.bytes());
 }
 
@@ -178,8 +185,15 @@ PreparedScene decodePrepared(const std::string& bytes) {
   p.hash = r.get<std::uint64_t>();
   p.error = r.getString();
   p.compute_ms = r.get<double>();
-  if (p.status == PreparedScene::Status::Computed)
+  if (p.status == PreparedScene::Status::Computed) {
     p.contexts = getContexts(r);
+    HierarchyStability& s = p.stability;
+    s.taus = r.getVector<double, double>();
+    s.gammas = r.getVector<double, double>();
+    s.mean = r.get<double>();
+    s.minimum = r.get<double>();
+    s.undefined = static_cast<std::size_t>(r.get<std::uint64_t>());
+  }
   if (!r.atEnd())
     r.fail();
   return p;

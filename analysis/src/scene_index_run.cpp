@@ -4,8 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 namespace pcl {
@@ -50,13 +53,19 @@ PreparedScene prepareScene(const std::string& path, const IndexParameters& param
       return p;
     }
     const Scene scene = loadScene(path, params.load);
-    p.contexts = describeContexts(scene, params.contexts);
-    p.contexts.name = p.name;
+    const SceneHierarchyParameters& h = params.contexts.hierarchy;
+    SceneHierarchy builder;
+    builder.setParameters(h);
+    const SceneHierarchyResult result = builder.compute(scene);
+    p.stability = hierarchyStability(result.interactions, {0.1, 0.2, 0.3, 0.4, 0.5}, h.closeness,
+                                     h.partner_ratio, h.contact_commitments);
+    p.contexts = describeContexts(scene, result, p.name, params.contexts);
     p.status = PreparedScene::Status::Computed;
   } catch (const std::exception& e) {
     p.status = PreparedScene::Status::Failed;
     p.error = e.what();
     p.contexts = SceneContexts();
+    p.stability = HierarchyStability();
   }
   p.compute_ms = msSince(start);
   return p;
@@ -72,6 +81,7 @@ IndexOutcome commitPrepared(SceneIndex& index, const PreparedScene& p,
   o.compute_ms = p.compute_ms;
   if (p.status != PreparedScene::Status::Computed)
     return o;
+  o.stability = p.stability;
   const auto start = Clock::now();
   try {
     index.add(p.contexts, p.path, p.hash, parameters);
@@ -98,6 +108,24 @@ void record(IndexRun& run, IndexOutcome outcome) {
     break;
   }
   run.scenes.push_back(std::move(outcome));
+}
+
+RunStability runStability(const IndexRun& run) {
+  RunStability s;
+  s.mean = s.minimum = std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const IndexOutcome& o : run.scenes) {
+    if (o.status != PreparedScene::Status::Computed)
+      continue;
+    ++s.scenes;
+    if (std::isnan(o.stability.mean) || o.stability.taus.empty())
+      continue;
+    sum += o.stability.mean;
+    s.minimum = s.defined++ == 0 ? o.stability.minimum : std::min(s.minimum, o.stability.minimum);
+  }
+  if (s.defined > 0)
+    s.mean = sum / static_cast<double>(s.defined);
+  return s;
 }
 
 std::vector<std::string> duplicateNames(const std::vector<std::string>& paths) {

@@ -10,6 +10,7 @@
 #include <pcl/ibs/analysis/scene_index.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -96,6 +97,15 @@ const char* statusText(PreparedScene::Status s) {
   return "?";
 }
 
+/** "M (lowest L)" with three decimals, or "undefined" (NaN: e.g. leaves and root only). */
+std::string gammaText(double mean, double minimum) {
+  if (std::isnan(mean))
+    return "undefined";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3f (lowest %.3f)", mean, minimum);
+  return text;
+}
+
 void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
   if (quiet)
     return;
@@ -103,7 +113,8 @@ void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
   if (o.status == PreparedScene::Status::Computed)
     detail = std::to_string(o.objects) + " objects, " + std::to_string(o.relations) +
              " relations, " + std::to_string(static_cast<long>(o.compute_ms)) + " ms + " +
-             std::to_string(static_cast<long>(o.write_ms)) + " ms write";
+             std::to_string(static_cast<long>(o.write_ms)) + " ms write, gamma over tau " +
+             gammaText(o.stability.mean, o.stability.minimum);
   else if (o.status == PreparedScene::Status::Skipped)
     detail = "already indexed with the same content";
   else
@@ -116,9 +127,16 @@ void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
 
 /** The run's summary on stderr and, if any scene failed, the one error line (thrown). */
 int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
-  if (!quiet)
+  if (!quiet) {
     std::fprintf(stderr, "[pcl_ibs] index: %zu added, %zu skipped, %zu failed in %.1f s\n",
                  run.added, run.skipped, run.failed, ms / 1000.0);
+    const pcl::ibs::RunStability s = pcl::ibs::runStability(run);
+    if (s.scenes > 0)
+      std::fprintf(stderr,
+                   "[pcl_ibs] index: gamma over tau 0.1 ... 0.5 of the %zu scenes added: mean "
+                   "%s over %zu defined (thesis: 0.989 / 0.779)\n",
+                   s.scenes, gammaText(s.mean, s.minimum).c_str(), s.defined);
+  }
   if (run.failed == 0)
     return 0;
   std::string line = std::to_string(run.failed) + " of " + std::to_string(run.scenes.size()) +

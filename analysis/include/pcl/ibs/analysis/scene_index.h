@@ -140,6 +140,11 @@ struct PreparedScene {
   std::uint64_t hash = 0;
   std::string error;      ///< one line, when Failed
   SceneContexts contexts; ///< when Computed
+  /** When Computed: the hierarchy's stability over tau = 0.1 ... 0.5 (appendix C), read off the
+   * same interaction matrices as the indexed hierarchy. Computing it costs a few Algorithm 1
+   * runs on those matrices (milliseconds), whereas `pcl_ibs hierarchy` would compute the scene's
+   * IBS again (minutes a room); it is reported, not stored in the index. */
+  HierarchyStability stability;
   double compute_ms = 0.0;
 };
 /** A scene refused before any work (e.g. its name taken by an earlier path): Failed. */
@@ -164,6 +169,7 @@ struct IndexOutcome {
   std::string error;
   std::size_t objects = 0;
   std::size_t relations = 0;
+  HierarchyStability stability; ///< the prepared scene's, when Computed
   double compute_ms = 0.0;
   double write_ms = 0.0;
 };
@@ -171,6 +177,18 @@ struct IndexRun {
   std::vector<IndexOutcome> scenes;
   std::size_t added = 0, skipped = 0, failed = 0;
 };
+
+/** Gamma over tau of the scenes a run computed, over the scenes whose gamma is defined: the
+ * mean of the scenes' means and the lowest gamma of any pair of taus in any scene (as
+ * scripts/retrieval.sh summarises `pcl_ibs hierarchy`'s outputs, beside the thesis's 0.989 /
+ * 0.779). */
+struct RunStability {
+  std::size_t scenes = 0; ///< scenes computed
+  std::size_t defined = 0;
+  double mean = 0.0;    ///< NaN when none is defined
+  double minimum = 0.0; ///< lowest pair gamma; NaN when none is defined
+};
+RunStability runStability(const IndexRun& run);
 
 /** Writes a prepared scene (Computed: add; else nothing) and says what became of it; a write
  * failure becomes a Failed outcome. */
