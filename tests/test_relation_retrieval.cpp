@@ -161,6 +161,48 @@ TEST(RelationKernel, BestMatchScoresAProfileByTheKindsOfRelationsNotTheirCount) 
   EXPECT_FALSE(pcl::ibs::parseProfileKernel("max", k));
 }
 
+/** A cushion (label 1) resting on a support (2) that rests on a floor (3): the cushion's
+ * relation with the support, the support's with the cushion (the reverse) and with what
+ * `below` describes. */
+pcl::ibs::SceneContexts cushionOn(const RelationDescriptor& below) {
+  pcl::ibs::SceneContexts s;
+  s.relations.push_back({{1}, {2}, descriptor(0, 0, 0)}); // the cushion on its support
+  s.relations.push_back({{2}, {1}, descriptor(9, 0, 0)}); // the support under the cushion
+  s.relations.push_back({{2}, {3}, below});
+  s.objects.push_back({1, "cushion", {{0}}});
+  s.objects.push_back({2, "support", {{1, 2}}});
+  s.objects.push_back({3, "floor", {}});
+  return s;
+}
+
+TEST(RelationKernel, ContextTellsApartLikeRelationsWithUnlikeSupports) {
+  // Three cushions whose own relation (flat, from above) is the same; the first two rest on
+  // supports that relate alike to what holds them (a sofa: direction bin 5), the third on one
+  // that relates otherwise (a bed: bin 2). Without context the three tie; with it the cushion
+  // on the other sofa comes first.
+  const std::vector<pcl::ibs::SceneContexts> database = {cushionOn(descriptor(5, 0, 0)),
+                                                         cushionOn(descriptor(5, 0, 0)),
+                                                         cushionOn(descriptor(2, 0, 0))};
+  EXPECT_EQ(pcl::ibs::contextProfile(database[0], 0), (std::vector<std::size_t>{1, 2}));
+  EXPECT_TRUE(pcl::ibs::contextProfile(database[0], 2).empty()); // no depth-1 profile
+  const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
+  RetrievalParameters p;
+  p.weighting = pcl::ibs::PartWeighting::Fixed;
+  const auto score = [&](std::size_t scene) {
+    return pcl::ibs::objectSimilarity(database[0], 0, database[scene], 0, p, ranges);
+  };
+  EXPECT_DOUBLE_EQ(score(1), 1.0);
+  EXPECT_DOUBLE_EQ(score(2), 1.0);
+  p.context_weight = 0.5;
+  EXPECT_DOUBLE_EQ(score(1), 1.5);
+  EXPECT_LT(score(2), 1.5 - 0.1);
+  EXPECT_GT(score(2), 1.0); // the reverse relation is alike, so the context is not all unlike
+  const auto ranked = pcl::ibs::retrieve(database, 0, 0, p, ranges);
+  ASSERT_FALSE(ranked.empty());
+  EXPECT_EQ(ranked[0].scene, 1u);
+  EXPECT_EQ(ranked[0].object, 0u);
+}
+
 TEST(RelationSimilarity, ThePfhPartIsTheThesisWhole250Values) {
   // Same mean histogram (all in bin 0), deviations apart: f has 0.2 in the first deviation bin,
   // g 0.2 in the second. Over the 250 values sum |f - g| = 0.4 and sum f + sum g = 2.4, so the

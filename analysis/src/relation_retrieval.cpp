@@ -276,38 +276,65 @@ double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor
   return std::max(0.0, 1.0 - d_geo);
 }
 
-namespace {
-
-/** K(i, i) of eq. 4.8 at every depth up to d_depth (0 where the profile is empty; not needed,
- * so not computed, by BestMatch). */
-std::vector<double> selfKernels(const SceneContexts& s, std::size_t o,
-                                const RetrievalParameters& params, const FeatureRanges& ranges) {
-  std::vector<double> k(params.depth, 0.0);
-  for (std::size_t d = 0; d < params.depth && params.kernel == ProfileKernel::Sum; ++d) {
-    const auto& p = profileAt(s.objects.at(o), d);
-    k[d] = kernel(s, p, s, p, params, ranges);
-  }
-  return k;
+std::vector<std::size_t> contextProfile(const SceneContexts& s, std::size_t o) {
+  const auto& own = profileAt(s.objects.at(o), 0);
+  std::vector<std::size_t> out;
+  for (std::size_t r = 0; r < s.relations.size(); ++r)
+    for (const auto q : own)
+      if (s.relations[r].from == s.relations[q].to) {
+        out.push_back(r);
+        break;
+      }
+  return out;
 }
 
-/** s_all (eq. 4.12) with the query's self-kernels given: a query compares them with every
- * object of the database, so they are computed once, not once a candidate. */
-double similarityTo(const SceneContexts& s1, std::size_t o1, const std::vector<double>& self1,
-                    const SceneContexts& s2, std::size_t o2, const RetrievalParameters& params,
+namespace {
+
+/** One object's side of a comparison: its profiles up to d_depth (and its context profile when
+ * context_weight > 0) with their self-kernels K(i, i) of eq. 4.8 (0 where a profile is empty;
+ * not needed, so not computed, by BestMatch). A query compares its side with every object of
+ * the database, so it is built once, not once a candidate. */
+struct Side {
+  std::vector<std::vector<std::size_t>> profiles; ///< depth 1 ... d_depth, then the context
+  std::vector<double> self;
+};
+
+Side sideOf(const SceneContexts& s, std::size_t o, const RetrievalParameters& params,
+            const FeatureRanges& ranges) {
+  Side side;
+  for (std::size_t d = 0; d < params.depth; ++d)
+    side.profiles.push_back(profileAt(s.objects.at(o), d));
+  if (params.context_weight > 0.0)
+    side.profiles.push_back(contextProfile(s, o));
+  for (const auto& p : side.profiles)
+    side.self.push_back(params.kernel == ProfileKernel::Sum ? kernel(s, p, s, p, params, ranges)
+                                                            : 0.0);
+  return side;
+}
+
+/** s_ext of one pair of profiles (eq. 4.7 / 4.10, or BestMatch); 0 if either is empty. */
+double profileSimilarity(const SceneContexts& s1, const std::vector<std::size_t>& p1, double self1,
+                         const SceneContexts& s2, const std::vector<std::size_t>& p2, double self2,
+                         const RetrievalParameters& params, const FeatureRanges& ranges) {
+  if (p1.empty() || p2.empty())
+    return 0.0;
+  if (params.kernel == ProfileKernel::BestMatch)
+    return bestMatch(s1, p1, s2, p2, params, ranges);
+  const double norm = std::max(self1, self2);
+  return norm > 0.0 ? kernel(s1, p1, s2, p2, params, ranges) / norm : 0.0;
+}
+
+/** s_all (eq. 4.12), plus context_weight x s_ctx, with the query's side given. */
+double similarityTo(const SceneContexts& s1, const Side& side1, const SceneContexts& s2,
+                    std::size_t o2, const RetrievalParameters& params,
                     const FeatureRanges& ranges) {
-  const ObjectContext &c1 = s1.objects.at(o1), &c2 = s2.objects.at(o2);
+  const Side side2 = sideOf(s2, o2, params, ranges);
   double total = 0.0, discount = 1.0;
-  for (std::size_t d = 0; d < params.depth; ++d, discount *= params.gamma) {
-    const auto &p1 = profileAt(c1, d), &p2 = profileAt(c2, d);
-    if (p1.empty() || p2.empty())
-      continue;
-    if (params.kernel == ProfileKernel::BestMatch) {
-      total += discount * bestMatch(s1, p1, s2, p2, params, ranges);
-      continue;
-    }
-    const double norm = std::max(self1[d], kernel(s2, p2, s2, p2, params, ranges));
-    if (norm > 0.0)
-      total += discount * kernel(s1, p1, s2, p2, params, ranges) / norm;
+  for (std::size_t d = 0; d < side1.profiles.size(); ++d) {
+    const double weight = d < params.depth ? discount : params.context_weight;
+    total += weight * profileSimilarity(s1, side1.profiles[d], side1.self[d], s2, side2.profiles[d],
+                                        side2.self[d], params, ranges);
+    discount *= params.gamma;
   }
   return total;
 }
@@ -317,7 +344,7 @@ double similarityTo(const SceneContexts& s1, std::size_t o1, const std::vector<d
 double objectSimilarity(const SceneContexts& s1, std::size_t o1, const SceneContexts& s2,
                         std::size_t o2, const RetrievalParameters& params,
                         const FeatureRanges& ranges) {
-  return similarityTo(s1, o1, selfKernels(s1, o1, params, ranges), s2, o2, params, ranges);
+  return similarityTo(s1, sideOf(s1, o1, params, ranges), s2, o2, params, ranges);
 }
 
 std::vector<RetrievalResult> retrieve(const std::vector<SceneContexts>& database,
@@ -325,13 +352,12 @@ std::vector<RetrievalResult> retrieve(const std::vector<SceneContexts>& database
                                       const RetrievalParameters& params,
                                       const FeatureRanges& ranges, std::size_t top) {
   const SceneContexts& query = database.at(query_scene);
-  const std::vector<double> self = selfKernels(query, query_object, params, ranges);
+  const Side side = sideOf(query, query_object, params, ranges);
   std::vector<RetrievalResult> results;
   for (std::size_t s = 0; s < database.size(); ++s)
     for (std::size_t o = 0; o < database[s].objects.size(); ++o)
       if (s != query_scene || o != query_object)
-        results.push_back(
-            {s, o, similarityTo(query, query_object, self, database[s], o, params, ranges)});
+        results.push_back({s, o, similarityTo(query, side, database[s], o, params, ranges)});
   std::stable_sort(
       results.begin(), results.end(),
       [](const RetrievalResult& x, const RetrievalResult& y) { return x.score > y.score; });

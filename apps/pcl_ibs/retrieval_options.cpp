@@ -1,15 +1,22 @@
 #include "retrieval_options.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace pcl_ibs_cli {
 
+namespace {
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+} // namespace
+
 std::string retrievalMeasureUsage() {
   const pcl::ibs::RetrievalParameters defaults;
-  char power[32];
-  std::snprintf(power, sizeof power, "%g", defaults.kernel_power);
   return std::string("  --kernel-power P        the kernel of eq. 4.8 sums s_sr^P (default ") +
-         power +
+         number(defaults.kernel_power) +
          "; the thesis: 1)\n"
          "  --weights fixed|variance  a, b, c of eq. 4.4: the thesis's 0.1, 0.4, 0.5, or by\n"
          "                          inverse variance over the database (default " +
@@ -28,11 +35,15 @@ std::string retrievalMeasureUsage() {
          "  --direction l1|emd      direction histograms compared by the thesis's L1 or\n"
          "                          the earth mover's distance over their ordered bins\n"
          "                          (default " +
-         pcl::ibs::toString(defaults.direction_distance) + ")\n";
+         pcl::ibs::toString(defaults.direction_distance) +
+         ")\n"
+         "  --context W             add W x the similarity of the objects' partners' own\n"
+         "                          relations (context profiles; default " +
+         number(defaults.context_weight) + ": the thesis's s_all alone)\n";
 }
 
 std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base) {
-  base.insert({"kernel-power", "weights", "kernel", "pfh", "direction"});
+  base.insert({"kernel-power", "weights", "kernel", "pfh", "direction", "context"});
   return base;
 }
 
@@ -51,6 +62,9 @@ void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParamet
   if (opt.has("direction") &&
       !pcl::ibs::parseHistogramDistance(opt.get("direction"), params.direction_distance))
     throw UsageError("--direction is l1 or emd, not '" + opt.get("direction") + "'");
+  params.context_weight = opt.getNumber("context", params.context_weight);
+  if (!(params.context_weight >= 0.0) || !std::isfinite(params.context_weight))
+    throw UsageError("--context must be a number >= 0");
 }
 
 } // namespace pcl_ibs_cli

@@ -16,7 +16,7 @@ std::string retrievalMeasureUsage();
 /** `base` with the valued options parseRetrievalMeasureOptions reads, for runCommand. */
 std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base);
 
-/** --kernel-power, --weights, --pfh, --kernel and --direction into `params` (UsageError
+/** --kernel-power, --weights, --pfh, --kernel, --direction and --context into `params` (UsageError
  * otherwise). */
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params);
 

@@ -135,6 +135,15 @@ struct RetrievalParameters {
    * relations: the distance histogram 0.997, so s_sr is near 1 for every pair and a table
    * matches a box resting on a box). Not tuned: every generated-room index has over 280. */
   std::size_t variance_min_relations = 30;
+  /** Weight of the partners' context: s_all + context_weight * s_ctx, where s_ctx compares
+   * (with the same s_sr, kernel and normalisation as s_local) the context profiles of the two
+   * objects (contextProfile: how the communities each object joins first relate to their own
+   * partners). 0 (the default) is the thesis's s_all alone. Why: roles that share an object's
+   * own relation differ in what it rests on (a cushion on a sofa or on a bed, a box on the
+   * floor or a book on a desk: one flat contact from above), and its partner's relations tell
+   * the supports apart without going up to depth 2, where the community is often most of the
+   * room. */
+  double context_weight = 0.0;
 };
 
 /** What the measures need to know of a database: the spread (max - min) of each DIS and BOX
@@ -152,6 +161,13 @@ struct FeatureRanges {
 FeatureRanges featureRanges(const std::vector<SceneContexts>& database,
                             const RetrievalParameters& params = {},
                             std::size_t variance_sample = 400);
+
+/** The context profile of object `object` (RetrievalParameters::context_weight): every
+ * relation of the scene whose reference community is one of the object's depth-1 partners (the
+ * `to` of its depth-1 relations), i.e. the partner's own relations with what it joined,
+ * the reverse of the object's own among them; relation indices, ascending. Empty when the
+ * object has no depth-1 profile. */
+std::vector<std::size_t> contextProfile(const SceneContexts& scene, std::size_t object);
 
 /** s_sr of eq. 4.5 (or a baseline's, by params.measure), in [0, 1]. */
 double relationSimilarity(const RelationDescriptor& f1, const RelationDescriptor& f2,
