@@ -4,9 +4,11 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 131 (the fifth pass's unseen seed), 6 scenes
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59 and 83 were
+#   scripts/retrieval.sh                 # seed 173 (the sixth pass's unseen seed), 6 scenes
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83 and 131 were
 #                                        # looked at while developing; docs/hierarchy_and_retrieval.md)
+# `index add` prints each room's gamma over tau (appendix C) and their mean; the hierarchies
+# below print it again from `pcl_ibs hierarchy`'s own IBS.
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
 source "$(dirname "$0")/common.sh"
 ensure_packages
@@ -14,14 +16,19 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-131}"
+SEED="${SEED:-173}"
 COUNT="${COUNT:-6}"
 RUN="$OUT/retrieval_seed$SEED"
 # xvfb-run -a takes the first free display from 99 up; two runs that start together (other
 # scripts on the same host) can pick the same one and one picture then dies with "bad X server
-# connection". Start the search at a display of this run's own.
+# connection". Start the search at a display of this run's own. The strips of seeds 131 and 173
+# died so at the second strip while each panel opened its own render window, with or without
+# Mesa's software GL and no TCP listener; with one window a strip (visualization/src/
+# retrieval_strip.cpp) and these settings all four rendered (the settings alone not tried).
 XVFB_FROM=$((200 + $$ % 700))
-SHOW() { xvfb-run -a -n "$XVFB_FROM" -s "-screen 0 1600x1200x24" "$@"; }
+SHOW() {
+  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -n "$XVFB_FROM" -s "-screen 0 1600x1200x24 -nolisten tcp" "$@"
+}
 mkdir -p "$RUN"
 
 [ -f "$RUN/scenes/roles.json" ] ||
