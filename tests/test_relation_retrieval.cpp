@@ -188,6 +188,7 @@ TEST(RelationKernel, ContextTellsApartLikeRelationsWithUnlikeSupports) {
   const pcl::ibs::FeatureRanges ranges{{1.f, 1.f}, std::vector<float>(16, 1.f)};
   RetrievalParameters p;
   p.weighting = pcl::ibs::PartWeighting::Fixed;
+  p.context_weight = 0.0; // the thesis's s_all
   const auto score = [&](std::size_t scene) {
     return pcl::ibs::objectSimilarity(database[0], 0, database[scene], 0, p, ranges);
   };

@@ -198,6 +198,52 @@ TEST(SceneIndex, ReAddingReplacesTheSceneAndAFailedAddChangesNothing) {
             0);
 }
 
+/** Each scene a run computed carries the stability over tau that `pcl_ibs hierarchy` gives the
+ * same scene (the same IBS and matrices, five taus), so gamma-hat needs no second IBS; the
+ * run's figure is the mean of the scenes' means and the lowest pair gamma. */
+void expectStabilityOfEachHierarchy(const pcl::ibs::IndexRun& run,
+                                    const std::vector<std::string>& paths,
+                                    const pcl::ibs::IndexParameters& params) {
+  double sum = 0.0, lowest = 2.0;
+  std::size_t defined = 0;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const pcl::ibs::HierarchyStability& s = run.scenes[k].stability;
+    ASSERT_EQ(s.taus.size(), 5u);
+    ASSERT_EQ(s.gammas.size(), 10u);
+    pcl::ibs::SceneHierarchy builder;
+    builder.setParameters(params.contexts.hierarchy);
+    const pcl::ibs::SceneHierarchyResult r = builder.compute(pcl::ibs::loadScene(paths[k]));
+    const pcl::ibs::HierarchyStability alone = pcl::ibs::hierarchyStability(r.interactions);
+    for (std::size_t g = 0; g < s.gammas.size(); ++g) {
+      EXPECT_EQ(std::isnan(s.gammas[g]), std::isnan(alone.gammas[g])) << k << " " << g;
+      if (!std::isnan(s.gammas[g])) {
+        EXPECT_NEAR(s.gammas[g], alone.gammas[g], 1e-12) << k << " " << g;
+        EXPECT_GE(s.gammas[g], -1.0);
+        EXPECT_LE(s.gammas[g], 1.0);
+      }
+    }
+    if (!std::isnan(s.mean)) {
+      sum += s.mean;
+      lowest = std::min(lowest, s.minimum);
+      ++defined;
+    }
+  }
+  const pcl::ibs::RunStability total = pcl::ibs::runStability(run);
+  EXPECT_EQ(total.scenes, paths.size());
+  EXPECT_EQ(total.defined, defined);
+  if (defined > 0) {
+    EXPECT_NEAR(total.mean, sum / static_cast<double>(defined), 1e-12);
+    EXPECT_DOUBLE_EQ(total.minimum, lowest);
+  }
+  // Across ranks the stability travels with the prepared scene.
+  const PreparedScene p = pcl::ibs::prepareScene(paths.back(), params, {});
+  const PreparedScene q = pcl::ibs::decodePrepared(pcl::ibs::encodePrepared(p));
+  ASSERT_EQ(q.stability.gammas.size(), p.stability.gammas.size());
+  for (std::size_t g = 0; g < p.stability.gammas.size(); ++g)
+    EXPECT_EQ(std::isnan(q.stability.gammas[g]) ? -9.0 : q.stability.gammas[g],
+              std::isnan(p.stability.gammas[g]) ? -9.0 : p.stability.gammas[g]);
+}
+
 TEST(SceneIndex, IndexScenesSkipsUnchangedScenesAndRedoesChangedOnes) {
   pcl_ibs_test::ScratchDir dir("scene_index");
   const std::vector<std::string> paths = {pcl_ibs_test::writeBoxScene(dir.path(), "s0", 0),
@@ -208,9 +254,12 @@ TEST(SceneIndex, IndexScenesSkipsUnchangedScenesAndRedoesChangedOnes) {
   const auto first = pcl::ibs::indexScenes(index, paths, params);
   EXPECT_EQ(first.added, 2u);
   EXPECT_EQ(first.failed, 0u) << first.scenes[0].error;
+  expectStabilityOfEachHierarchy(first, paths, params);
   const auto again = pcl::ibs::indexScenes(index, paths, params);
   EXPECT_EQ(again.skipped, 2u);
   EXPECT_EQ(again.added, 0u);
+  EXPECT_EQ(pcl::ibs::runStability(again).scenes, 0u); // nothing computed, nothing to report
+  EXPECT_TRUE(std::isnan(pcl::ibs::runStability(again).mean));
 
   // A changed mesh (not the scene file) changes the hash: that scene alone is redone.
   const std::uint64_t before = pcl::ibs::sceneContentHash(paths[1]);
@@ -250,62 +299,6 @@ TEST(SceneIndex, ASceneThatFailsIsReportedAndTheOthersAreIndexed) {
   ASSERT_EQ(listed.size(), 1u);
   EXPECT_EQ(listed[0].name, "good");
   EXPECT_EQ(listed[0].source, good);
-}
-
-TEST(SceneIndex, EachComputedSceneCarriesTheStabilityOfItsHierarchyOverTau) {
-  // The stability an index run reports is that of `pcl_ibs hierarchy` on the same scene (the
-  // same IBS and matrices, five taus), so gamma-hat needs no second IBS; a skipped scene has
-  // none and the run's figure is over the scenes computed.
-  pcl_ibs_test::ScratchDir dir("scene_index");
-  const std::vector<std::string> paths = {pcl_ibs_test::writeBoxScene(dir.path(), "s0", 0),
-                                          pcl_ibs_test::writeBoxScene(dir.path(), "s1", 1)};
-  pcl::ibs::IndexParameters params;
-  params.contexts = pcl_ibs_test::quickContextParameters();
-  SceneIndex index((dir.path() / "index.sqlite").string(), SceneIndex::Mode::Create);
-  const auto run = pcl::ibs::indexScenes(index, paths, params);
-  ASSERT_EQ(run.added, 2u);
-  double sum = 0.0, lowest = 2.0;
-  std::size_t defined = 0;
-  for (std::size_t k = 0; k < paths.size(); ++k) {
-    const pcl::ibs::HierarchyStability& s = run.scenes[k].stability;
-    ASSERT_EQ(s.taus.size(), 5u);
-    ASSERT_EQ(s.gammas.size(), 10u);
-    pcl::ibs::SceneHierarchy builder;
-    builder.setParameters(params.contexts.hierarchy);
-    const pcl::ibs::SceneHierarchyResult r = builder.compute(pcl::ibs::loadScene(paths[k]));
-    const pcl::ibs::HierarchyStability alone = pcl::ibs::hierarchyStability(r.interactions);
-    for (std::size_t g = 0; g < s.gammas.size(); ++g) {
-      EXPECT_EQ(std::isnan(s.gammas[g]), std::isnan(alone.gammas[g])) << k << " " << g;
-      if (!std::isnan(s.gammas[g])) {
-        EXPECT_NEAR(s.gammas[g], alone.gammas[g], 1e-12) << k << " " << g;
-        EXPECT_GE(s.gammas[g], -1.0);
-        EXPECT_LE(s.gammas[g], 1.0);
-      }
-    }
-    if (!std::isnan(s.mean)) {
-      sum += s.mean;
-      lowest = std::min(lowest, s.minimum);
-      ++defined;
-    }
-  }
-  const pcl::ibs::RunStability total = pcl::ibs::runStability(run);
-  EXPECT_EQ(total.scenes, 2u);
-  EXPECT_EQ(total.defined, defined);
-  if (defined > 0) {
-    EXPECT_NEAR(total.mean, sum / static_cast<double>(defined), 1e-12);
-    EXPECT_DOUBLE_EQ(total.minimum, lowest);
-  }
-  // Across ranks the stability travels with the prepared scene.
-  const PreparedScene p = pcl::ibs::prepareScene(paths[1], params, {});
-  const PreparedScene q = pcl::ibs::decodePrepared(pcl::ibs::encodePrepared(p));
-  ASSERT_EQ(q.stability.gammas.size(), p.stability.gammas.size());
-  for (std::size_t g = 0; g < p.stability.gammas.size(); ++g)
-    EXPECT_EQ(std::isnan(q.stability.gammas[g]) ? -9.0 : q.stability.gammas[g],
-              std::isnan(p.stability.gammas[g]) ? -9.0 : p.stability.gammas[g]);
-  const auto again = pcl::ibs::indexScenes(index, paths, params);
-  EXPECT_EQ(again.skipped, 2u);
-  EXPECT_EQ(pcl::ibs::runStability(again).scenes, 0u);
-  EXPECT_TRUE(std::isnan(pcl::ibs::runStability(again).mean));
 }
 
 /** Opening `path` as an index throws an IndexError of one line containing `part`, and the file

@@ -139,6 +139,12 @@ void checkWritableOutput(const std::string& path, bool overwrite) {
     throw UsageError("cannot write '" + path + "': permission denied");
 }
 
+std::string shortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 std::string fillDefaults(std::string text, const std::map<std::string, std::string>& values) {
   for (const auto& [name, value] : values)
     for (auto at = text.find("{" + name + "}"); at != std::string::npos;

@@ -71,6 +71,9 @@ void checkWritableOutput(const std::string& path, bool overwrite);
  * library's defaults this way, so they are stated once, in the library. */
 std::string fillDefaults(std::string text, const std::map<std::string, std::string>& values);
 
+/** A default in a usage text: %g ("0.05", not std::to_string's "0.050000"). */
+std::string shortNumber(double value);
+
 /** The absolute, normalised form of a path (symbolic links resolved as far as it exists), or
  * the path as given when that fails: to compare paths named two ways. */
 std::string canonicalPath(const std::string& path);

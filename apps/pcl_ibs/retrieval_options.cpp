@@ -1,22 +1,13 @@
 #include "retrieval_options.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace pcl_ibs_cli {
-
-namespace {
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-} // namespace
 
 std::string retrievalMeasureUsage() {
   const pcl::ibs::RetrievalParameters defaults;
   return std::string("  --kernel-power P        the kernel of eq. 4.8 sums s_sr^P (default ") +
-         number(defaults.kernel_power) +
+         shortNumber(defaults.kernel_power) +
          "; the thesis: 1)\n"
          "  --weights fixed|variance  a, b, c of eq. 4.4: the thesis's 0.1, 0.4, 0.5, or by\n"
          "                          inverse variance over the database (default " +
@@ -39,7 +30,7 @@ std::string retrievalMeasureUsage() {
          ")\n"
          "  --context W             add W x the similarity of the objects' partners' own\n"
          "                          relations (context profiles; default " +
-         number(defaults.context_weight) + ": the thesis's s_all alone)\n";
+         shortNumber(defaults.context_weight) + "; 0: the thesis's s_all alone)\n";
 }
 
 std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base) {

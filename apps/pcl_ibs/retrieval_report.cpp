@@ -172,6 +172,7 @@ int report(const Options& opt) {
                           {"kernel", pcl::ibs::toString(m.params.kernel)},
                           {"pfh", m.params.shape_deviation ? "full" : "mean"},
                           {"direction", pcl::ibs::toString(m.params.direction_distance)},
+                          {"context_weight", m.params.context_weight},
                           {"mean_precision_at_50_recall", m.mean},
                           {"interval_95", {m.interval.first, m.interval.second}},
                           {"roles", per_role}});

@@ -24,14 +24,6 @@
 
 namespace pcl_ibs_cli {
 namespace {
-/** A default in the usage text: %g ("0.05", not std::to_string's "0.050000"). */
-std::string shortNumber(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-} // namespace
-namespace {
 
 namespace fs = std::filesystem;
 

@@ -26,7 +26,7 @@
  * Defaults: the best-validated setting on the generated rooms (inverse-variance weights, kernel
  * power 16, depth 1, the 250-value PFH; docs/hierarchy_and_retrieval.md). The thesis's own
  * constants: weighting Fixed, kernel_power 1, depth 2 (its fig. 4.5 example), shape_deviation
- * true (its 250-value feature), kernel Sum.
+ * true (its 250-value feature), kernel Sum, context_weight 0 (also the default).
  *
  * Kernel power p (thesis: 1). With p = 1 the kernel counts relation pairs more than it weighs
  * how alike they are: s_sr of unrelated relations is rarely below 0.5 (on the generated rooms
@@ -138,11 +138,18 @@ struct RetrievalParameters {
   /** Weight of the partners' context: s_all + context_weight * s_ctx, where s_ctx compares
    * (with the same s_sr, kernel and normalisation as s_local) the context profiles of the two
    * objects (contextProfile: how the communities each object joins first relate to their own
-   * partners). 0 (the default) is the thesis's s_all alone. Why: roles that share an object's
-   * own relation differ in what it rests on (a cushion on a sofa or on a bed, a box on the
-   * floor or a book on a desk: one flat contact from above), and its partner's relations tell
-   * the supports apart without going up to depth 2, where the community is often most of the
-   * room. */
+   * partners). 0 (the default) is the thesis's s_all alone. 0.05 was the best of 0, 0.02, 0.05,
+   * 0.1, 0.25 by the mean precision at 50 % recall over the development seeds 131, 83 and 41
+   * (0.617 -> 0.635; BOX with the same term 0.593 -> 0.598; seed 173, unseen, 0.67 -> 0.68), a
+   * gain well inside the intervals, for about four times the ranking time (each candidate's
+   * context self-kernel; `retrieval report` on seed 131 0.86 -> 3.4 s of CPU), which would
+   * likely take the 48 ms query against 1,000 rooms past the issue's 100 ms (not measured):
+   * an option, not the default. Small weights let s_local decide and the context order objects
+   * whose own relations are alike (kernel power 16 leaves many near 1); at 0.25 it outweighs them
+   * (0.609). Why: roles that share an object's own relation differ in what it rests on (a cushion
+   * on a sofa or on a bed, a box on the floor or a book on a desk: one flat contact from above),
+   * and its partner's relations tell the supports apart without going up to depth 2, where the
+   * community is often most of the room. */
   double context_weight = 0.0;
 };
 
