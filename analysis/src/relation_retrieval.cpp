@@ -295,20 +295,31 @@ namespace {
  * not needed, so not computed, by BestMatch). A query compares its side with every object of
  * the database, so it is built once, not once a candidate. */
 struct Side {
-  std::vector<std::vector<std::size_t>> profiles; ///< depth 1 ... d_depth, then the context
-  std::vector<double> self;
+  /** Depth 1 ... d_depth, pointing into the scene (a query builds one side per candidate, so
+   * no copies), and the context profile when context_weight > 0. */
+  std::vector<const std::vector<std::size_t>*> depths;
+  std::vector<std::size_t> context;
+  std::vector<double> self; ///< one per depth, then the context's
+  std::size_t size() const { return self.size(); }
+  /** Profile k: a depth, or (k == depths.size()) the context. */
+  const std::vector<std::size_t>& profile(std::size_t k) const {
+    return k < depths.size() ? *depths[k] : context;
+  }
 };
 
 Side sideOf(const SceneContexts& s, std::size_t o, const RetrievalParameters& params,
             const FeatureRanges& ranges) {
   Side side;
   for (std::size_t d = 0; d < params.depth; ++d)
-    side.profiles.push_back(profileAt(s.objects.at(o), d));
+    side.depths.push_back(&profileAt(s.objects.at(o), d));
   if (params.context_weight > 0.0)
-    side.profiles.push_back(contextProfile(s, o));
-  for (const auto& p : side.profiles)
+    side.context = contextProfile(s, o);
+  const std::size_t n = side.depths.size() + (params.context_weight > 0.0 ? 1 : 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& p = side.profile(k);
     side.self.push_back(params.kernel == ProfileKernel::Sum ? kernel(s, p, s, p, params, ranges)
                                                             : 0.0);
+  }
   return side;
 }
 
@@ -330,9 +341,9 @@ double similarityTo(const SceneContexts& s1, const Side& side1, const SceneConte
                     const FeatureRanges& ranges) {
   const Side side2 = sideOf(s2, o2, params, ranges);
   double total = 0.0, discount = 1.0;
-  for (std::size_t d = 0; d < side1.profiles.size(); ++d) {
+  for (std::size_t d = 0; d < side1.size(); ++d) {
     const double weight = d < params.depth ? discount : params.context_weight;
-    total += weight * profileSimilarity(s1, side1.profiles[d], side1.self[d], s2, side2.profiles[d],
+    total += weight * profileSimilarity(s1, side1.profile(d), side1.self[d], s2, side2.profile(d),
                                         side2.self[d], params, ranges);
     discount *= params.gamma;
   }
