@@ -184,7 +184,7 @@ struct IndexRun {
  * 0.779). */
 struct RunStability {
   std::size_t scenes = 0; ///< scenes computed
-  std::size_t defined = 0;
+  std::size_t defined = 0; ///< of those, scenes whose gamma is defined
   double mean = 0.0;    ///< NaN when none is defined
   double minimum = 0.0; ///< lowest pair gamma; NaN when none is defined
 };
