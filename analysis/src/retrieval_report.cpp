@@ -74,6 +74,7 @@ nlohmann::json retrievalReportJson(const std::string& index, const std::string& 
                         {"kernel", toString(m.params.kernel)},
                         {"pfh", m.params.shape_deviation ? "full" : "mean"},
                         {"direction", toString(m.params.direction_distance)},
+                        {"context_weight", m.params.context_weight},
                         {"mean_precision_at_50_recall", m.mean},
                         {"interval_95", {m.interval.first, m.interval.second}},
                         {"roles", per_role}});
