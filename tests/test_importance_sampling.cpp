@@ -412,6 +412,54 @@ TEST(ImportanceSampling, SceneDistanceFalloffFollowsEquation33) {
   EXPECT_NEAR(std::pow(1.125, 20.0), 10.55, 0.01);
 }
 
+TEST(ImportanceSampling, APolygonWeighsTheSameFromWhicheverCornerItIsListed) {
+  // One IBS face, an irregular convex hexagon in z = 0 to one side of its sample pair (0, 0,
+  // -+0.3), listed from each of its six corners and in both windings, as two engines (or one engine
+  // on a turned copy of the scene) may list the same face. Its weight is the face's: every listing
+  // must weigh the same. A fan from the first corner gives triangles whose centres, and so the
+  // steep (1 - d / D)^20 and angle terms, depend on the listing.
+  auto samples = std::make_shared<Cloud>();
+  const auto s = addPair(*samples, 0, 0, 0.3f);
+  const std::array<V, 6> corners = {V(0.05f, -0.2f, 0), V(0.45f, -0.3f, 0), V(0.7f, 0.0f, 0),
+                                    V(0.6f, 0.35f, 0),  V(0.2f, 0.4f, 0),   V(0.0f, 0.1f, 0)};
+  std::vector<double> weights;
+  for (int reversed = 0; reversed < 2; ++reversed)
+    for (int first = 0; first < 6; ++first) {
+      pcl::ibs::IBSMesh m;
+      for (const auto& c : corners)
+        m.vertices.push_back(pcl::PointXYZ(c.x(), c.y(), c.z()));
+      pcl::Vertices poly;
+      for (int k = 0; k < 6; ++k) {
+        const int i = (first + (reversed ? -k : k) + 6) % 6;
+        poly.vertices.push_back(static_cast<pcl::index_t>(i));
+      }
+      m.polygons.push_back(poly);
+      pcl::ibs::IBSPolygon info;
+      info.label_a = 1;
+      info.label_b = 2;
+      info.sample_a = s;
+      info.sample_b = s + 1;
+      m.info.push_back(info);
+      IBSImportanceSampling sampler;
+      sampler.setInputIBS(m);
+      sampler.setInputSamples(samples);
+      sampler.setReferenceObject(1);
+      sampler.setSceneDiagonal(2.f); // D = 1: the falloff is steep across the face
+      ASSERT_TRUE(sampler.weigh());
+      double w = 0.0, area = 0.0;
+      for (const auto& t : sampler.getTriangles()) {
+        w += t.raw_weight;
+        area += t.area;
+      }
+      EXPECT_GT(w, 0.0);
+      // The triangles tile the face, whichever way it is listed (shoelace area: 0.3575).
+      EXPECT_NEAR(area, 0.3575, 1e-6);
+      weights.push_back(w);
+    }
+  for (const double w : weights)
+    EXPECT_NEAR(w, weights.front(), 1e-9 * weights.front());
+}
+
 TEST(ImportanceSampling, SceneDiagonalDefaultsToTheSamplesBoundingBox) {
   auto samples = std::make_shared<Cloud>();
   const auto s = addPair(*samples, 0, 0, 1.f);

@@ -91,6 +91,22 @@ void expectSameBisector(const pcl::ibs::BisectorResult& grown,
       EXPECT_LE(nearest, 1e-6f) << "a corner of the new triangulation's polygon is missing";
     }
   }
+  // Vertex for vertex: a grown triangulation keeps its cells in another order than a new one
+  // (the order of the insertions), and the mesh must not show it. Each polygon's corners in the
+  // same order from the same first corner, which is what a fan or a per-triangle weight sees.
+  ASSERT_EQ(grown.mesh.polygons.size(), scratch.mesh.polygons.size());
+  ASSERT_EQ(grown.mesh.vertices.size(), scratch.mesh.vertices.size());
+  std::size_t other_order = 0, first_other = 0;
+  for (std::size_t k = 0; k < scratch.mesh.polygons.size(); ++k)
+    if (grown.mesh.polygons[k].vertices != scratch.mesh.polygons[k].vertices && !other_order++)
+      first_other = k;
+  EXPECT_EQ(other_order, 0u) << "polygons listed otherwise, the first: " << first_other;
+  float moved = 0.f;
+  for (std::size_t v = 0; v < scratch.mesh.vertices.size(); ++v)
+    moved = std::max(
+        moved, (grown.mesh.vertices[v].getVector3fMap() - scratch.mesh.vertices[v].getVector3fMap())
+                   .norm());
+  EXPECT_LE(moved, 1e-6f) << "a vertex of the grown mesh is not the new mesh's of its index";
   EXPECT_EQ(grown.mesh.num_regions, scratch.mesh.num_regions);
   EXPECT_EQ(grown.mesh.sample_region, scratch.mesh.sample_region);
   EXPECT_EQ(grown.stats.voronoi_vertices, scratch.stats.voronoi_vertices);

@@ -1,5 +1,5 @@
 // MotionIBSStream (issue 19, item 7) against the per-frame IBS computed from scratch (MotionIBS
-// with Qhull, its default) on real CMU frames: the stream computes each frame on its own with
+// with Qhull, the other engine) on real CMU frames: the stream computes each frame on its own with
 // CGAL's Delaunay tetrahedralisation, so every frame must be the same IBS -- the same
 // body-object Voronoi ridges (pairs of samples), the same areas and Betti numbers, V^r within
 // what the weights' fan triangulation changes -- and frames must come out in the order they
@@ -58,6 +58,7 @@ const std::size_t kFrames[] = {0, 450, 900, 1350, 1800, 2250, 2700}; // the walk
 TEST(MotionIBSStream, UnrefinedFramesAreTheFromScratchIBS) {
   MotionIBSParameters plain;
   plain.ibs.max_refinement_rounds = 0;
+  plain.ibs.engine = VoronoiEngine::Qhull; // the baseline on the other engine than the stream's
   const auto scratch = std::make_shared<const MotionIBS>(heldCube(), body(), plain);
   MotionIBSStreamParameters sp;
   sp.ibs = plain;
@@ -79,11 +80,11 @@ TEST(MotionIBSStream, UnrefinedFramesAreTheFromScratchIBS) {
       ASSERT_NE(it, rs.end()) << "frame " << f << ": ridge " << pair.first << "-" << pair.second;
       EXPECT_NEAR(it->second, area, 1e-4f * area + 1e-9f) << "frame " << f;
     }
-    // The eq. 3.1 weights are summed over a fan triangulation of each polygon from its first
-    // corner, with the distance term (1 - d/D)^20 taken at each triangle's centroid; the
-    // engines start a polygon's corners at different places, so the same polygon weighs a
-    // little differently (measured on these frames: V^r up to 0.025 apart in L1). The ridges
-    // and areas above are what is the same.
+    // The eq. 3.1 weights are summed over triangles from each polygon's centre, with the
+    // distance term (1 - d/D)^20 taken at each triangle's centroid, so a polygon weighs the same
+    // whichever corner an engine lists first; with fans from the first corner V^r was up to
+    // 0.025 apart in L1 on these frames (not re-measured since). The ridges and areas above are
+    // what is the same to round-off.
     for (int level = 0; level < kBodyLevels; ++level)
       EXPECT_LT(vL1(s, r, level), 0.05) << "frame " << f << " level " << level + 1;
     EXPECT_LT(multiresolutionDistance(s.V, r.V), 0.01) << "frame " << f;

@@ -4,6 +4,7 @@
 // and for invariance under the scene's unit.
 #include <pcl/ibs/analysis/scene_hierarchy.h>
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/voronoi_bisector.h>
 
 #include "stacked_scenes.h"
 
@@ -232,9 +233,12 @@ TEST(GoodmanKruskalGamma, UndefinedWithoutUntiedPairsAndRefusedOnOtherObjects) {
 
 // --- The whole pipeline on geometry --------------------------------------------------------
 
-pcl::ibs::SceneHierarchyResult hierarchyOf(const pcl::ibs::Scene& scene) {
+pcl::ibs::SceneHierarchyResult
+hierarchyOf(const pcl::ibs::Scene& scene,
+            pcl::ibs::VoronoiEngine engine = pcl::ibs::defaultVoronoiEngine()) {
   pcl::ibs::SceneHierarchyParameters p;
   p.description.sampling.samples_per_object = 600;
+  p.description.ibs.engine = engine;
   pcl::ibs::SceneHierarchy builder;
   builder.setParameters(p);
   return builder.compute(scene);
@@ -270,6 +274,35 @@ TEST(SceneHierarchy, SameHierarchyTurnedAndWrittenInMillimetres) {
   for (std::size_t level = 0; level < metres.hierarchy.levels.size(); ++level)
     EXPECT_EQ(groups(metres.hierarchy, level), groups(millimetres.hierarchy, level));
   EXPECT_DOUBLE_EQ(pcl::ibs::goodmanKruskalGamma(metres.hierarchy, millimetres.hierarchy), 1.0);
+}
+
+TEST(SceneHierarchy, RestingPairsWeighTheSameTurnedInMillimetresAndOnEitherEngine) {
+  // W(IBS(i, j)) (eq. 3.1 summed over the pair's IBS) belongs to the geometry: the scene turned
+  // a quarter and written in millimetres, or its IBS computed by the other Voronoi engine, gives
+  // each resting pair the same weight up to the sampling's rounding and the refinement's other
+  // added samples (about 1 % here). Summed over fans from each polygon's first corner, which
+  // the engines list in orders of their own, these weights were 5-14 % apart, enough to move
+  // box_a2's closeness to its stack across the partner ratio (docs/speed.md, issue 20).
+  using pcl::ibs::VoronoiEngine;
+  const auto reference = hierarchyOf(twoTablesWithStacks(1.f), VoronoiEngine::Qhull);
+  const auto& w0 = reference.interactions;
+  for (const auto engine : {VoronoiEngine::Qhull, VoronoiEngine::CGAL})
+    for (const bool turned : {false, true}) {
+      if (engine == VoronoiEngine::Qhull && !turned)
+        continue;
+      const auto r = hierarchyOf(turned ? twoTablesWithStacks(1000.f, static_cast<float>(M_PI / 2))
+                                        : twoTablesWithStacks(1.f),
+                                 engine);
+      const auto& in = r.interactions;
+      ASSERT_EQ(in.labels, w0.labels);
+      for (const auto& [a, b] : twoTablesResting()) {
+        const auto i = in.indexOf(a), j = in.indexOf(b);
+        EXPECT_GT(w0.weight(i, j), 0.0);
+        EXPECT_NEAR(in.weight(i, j), w0.weight(i, j), 0.03 * w0.weight(i, j))
+            << pcl::ibs::voronoiEngineName(engine) << (turned ? ", turned" : "") << ": objects "
+            << a << ", " << b;
+      }
+    }
 }
 
 TEST(SceneHierarchy, UnambiguousSceneIsStableOverTau) {

@@ -98,6 +98,38 @@ TEST(TriangleSampling, SubTriangleCentroidsAreTheRegularSplitsCentroids) {
   EXPECT_TRUE(mean.isApprox((a + b + c) / 3.0));
 }
 
+TEST(TriangleSampling, CentroidTrianglesOfAQuadMeetAtItsCentreFromEveryFirstCorner) {
+  // The unit square listed from each corner: always the same four triangles from (0.5, 0.5),
+  // a quarter of the area each; a triangle is passed through as it is.
+  pcl::PointCloud<pcl::PointXYZ> v;
+  v.push_back({0, 0, 0});
+  v.push_back({1, 0, 0});
+  v.push_back({1, 1, 0});
+  v.push_back({0, 1, 0});
+  for (int first = 0; first < 4; ++first) {
+    pcl::Vertices quad;
+    for (int k = 0; k < 4; ++k)
+      quad.vertices.push_back((first + k) % 4);
+    int triangles = 0;
+    ts::forEachCentroidTriangle(quad, v, [&](const auto& p0, const auto& p1, const auto& p2) {
+      EXPECT_TRUE(p0.isApprox(Eigen::Vector3f(0.5f, 0.5f, 0.f))) << "first corner " << first;
+      EXPECT_FLOAT_EQ(0.5f * (p1 - p0).cross(p2 - p0).norm(), 0.25f);
+      ++triangles;
+    });
+    EXPECT_EQ(triangles, 4);
+  }
+  pcl::Vertices triangle;
+  triangle.vertices = {2, 0, 1};
+  int calls = 0;
+  ts::forEachCentroidTriangle(triangle, v, [&](const auto& p0, const auto& p1, const auto& p2) {
+    EXPECT_EQ(p0, v[2].getVector3fMap());
+    EXPECT_EQ(p1, v[0].getVector3fMap());
+    EXPECT_EQ(p2, v[1].getVector3fMap());
+    ++calls;
+  });
+  EXPECT_EQ(calls, 1);
+}
+
 TEST(TriangleSampling, FanTriangulationOfAQuad) {
   pcl::PointCloud<pcl::PointXYZ> v;
   v.push_back({0, 0, 0});

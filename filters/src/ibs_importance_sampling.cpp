@@ -178,19 +178,19 @@ bool IBSImportanceSampling::weighTriangles(const std::vector<std::size_t>& selec
     const bool ref_is_a = info.label_a == reference_;
     const std::uint32_t s_index = ref_is_a ? info.sample_a : info.sample_b;
     const Eigen::Vector3d s_a = (*samples_)[s_index].getVector3fMap().cast<double>();
-    ts::forEachFanTriangle(ibs_->polygons[k], ibs_->vertices,
-                           [&](const auto& v0, const auto& v1, const auto& v2) {
-                             WeightedTriangle t;
-                             t.polygon = k;
-                             t.label_b = ref_is_a ? info.label_b : info.label_a;
-                             t.reference_sample = s_index;
-                             t.v0 = v0;
-                             t.v1 = v1;
-                             t.v2 = v2;
-                             weighTriangle(t, s_a, half_diagonal, exponent_, max_angle_);
-                             total += t.raw_weight;
-                             triangles_.push_back(t);
-                           });
+    ts::forEachCentroidTriangle(ibs_->polygons[k], ibs_->vertices,
+                                [&](const auto& v0, const auto& v1, const auto& v2) {
+                                  WeightedTriangle t;
+                                  t.polygon = k;
+                                  t.label_b = ref_is_a ? info.label_b : info.label_a;
+                                  t.reference_sample = s_index;
+                                  t.v0 = v0;
+                                  t.v1 = v1;
+                                  t.v2 = v2;
+                                  weighTriangle(t, s_a, half_diagonal, exponent_, max_angle_);
+                                  total += t.raw_weight;
+                                  triangles_.push_back(t);
+                                });
   }
   if (!(total > 0.0) || !std::isfinite(total)) {
     PCL_ERROR("[pcl::ibs::IBSImportanceSampling::filter] All %zu triangles of the %zu selected "

@@ -21,6 +21,7 @@
 #include <pcl/console/print.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -100,6 +101,25 @@ void extractBisector(Delaunay& dt, const std::vector<double>& xyz,
       if (dt.side_of_sphere(c, n->vertex(n->index(c))->point()) == CGAL::ON_BOUNDARY)
         groups.unite(c->info(), n->info());
     }
+  // Each Voronoi vertex (group) is named by the sites of its cells, not by where CGAL keeps
+  // them: the smallest sorted site quadruple of a cell of the group, and that cell gives the
+  // vertex's position. CGAL's cell storage follows the history of insertions, so a triangulation
+  // grown by the refinement's rounds keeps its cells in another order than a new one of the
+  // same sites; starting each polygon from the group stored first made the same polygon start
+  // from another corner, and so gave it another fan of triangles, which the relation
+  // descriptors weigh one by one (TwoCopies.RelationsAreInvariantToTurnAndUnit, docs/speed.md).
+  using Quad = std::array<std::uint32_t, 4>;
+  std::vector<Quad> name(cells.size(), Quad{kInfinite, kInfinite, kInfinite, kInfinite});
+  std::vector<std::uint32_t> named_by(cells.size(), 0);
+  for (const auto& c : cells) {
+    Quad q;
+    for (int i = 0; i < 4; ++i)
+      q[static_cast<std::size_t>(i)] = c->vertex(i)->info();
+    std::sort(q.begin(), q.end());
+    const std::uint32_t g = groups.find(c->info());
+    if (q < name[g])
+      name[g] = q, named_by[g] = c->info();
+  }
   // A Voronoi vertex is mixed when its sites include two objects' (sphere sites do not count).
   constexpr std::uint32_t kNone = kInfinite;
   std::vector<std::uint32_t> first_label(cells.size(), kNone);
@@ -146,7 +166,7 @@ void extractBisector(Delaunay& dt, const std::vector<double>& xyz,
   const auto meshVertex = [&](std::uint32_t g) {
     int& v = vertex_of_group[g];
     if (v < 0) {
-      const Point p = dt.dual(cells[g]); // the circumcentre (one cell of the group is enough)
+      const Point p = dt.dual(cells[named_by[g]]); // the circumcentre of the naming cell
       v = static_cast<int>(result.mesh.vertices.size());
       result.mesh.vertices.push_back(pcl::PointXYZ(
           static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
@@ -159,9 +179,9 @@ void extractBisector(Delaunay& dt, const std::vector<double>& xyz,
   //
   // The order in which CGAL's edge iterator reports the edges (and the cell each one starts
   // from) is not a function of the input alone: two calls on the same grid pair gave 183 of
-  // its 202 IBS vertices in another order (test_ibs_pcl_contract_cgal). The ridges are
+  // its 202 IBS vertices in another order (test_ibs_pcl_contract on CGAL). The ridges are
   // therefore collected first and the mesh is built in an order of their own (site pairs, each
-  // ring from its lowest cell group), so the same input gives the same mesh, vertex for
+  // ring from its smallest-named Voronoi vertex), so the same sites give the same mesh, vertex for
   // vertex, in every call.
   struct Ridge {
     std::uint32_t sa, sb;
@@ -224,10 +244,13 @@ void extractBisector(Delaunay& dt, const std::vector<double>& xyz,
   });
   std::vector<std::uint32_t> corners;
   for (Ridge& r : ridges) {
-    // One cyclic order whichever way the circulator went: from the lowest group, toward the
-    // lower of its two neighbours (appendRidgePolygon then orients it from a toward b).
-    std::rotate(r.ring.begin(), std::min_element(r.ring.begin(), r.ring.end()), r.ring.end());
-    if (r.ring.back() < r.ring[1])
+    // One cyclic order whichever way the circulator went and wherever CGAL keeps the cells:
+    // from the group of the smallest name, toward the smaller-named of its two neighbours
+    // (appendRidgePolygon then orients it from a toward b).
+    const auto byName = [&](std::uint32_t x, std::uint32_t y) { return name[x] < name[y]; };
+    std::rotate(r.ring.begin(), std::min_element(r.ring.begin(), r.ring.end(), byName),
+                r.ring.end());
+    if (byName(r.ring.back(), r.ring[1]))
       std::reverse(r.ring.begin() + 1, r.ring.end());
     corners.clear();
     for (const std::uint32_t g : r.ring)
@@ -318,15 +341,14 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
 VoronoiEngine defaultVoronoiEngine() {
   static const VoronoiEngine engine = [] {
     const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
-    // Qhull, although CGAL is faster: on CGAL (with its growing refinement) one test of the
-    // suite fails, TwoCopies.RelationsAreInvariantToTurnAndUnit (docs/speed.md).
-    if (value == nullptr || *value == '\0' || std::strcmp(value, "qhull") == 0)
-      return VoronoiEngine::Qhull;
-    if (std::strcmp(value, "cgal") == 0)
+    // CGAL, the faster, which passes the whole suite (issue 20, docs/speed.md).
+    if (value == nullptr || *value == '\0' || std::strcmp(value, "cgal") == 0)
       return VoronoiEngine::CGAL;
-    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using qhull\n",
+    if (std::strcmp(value, "qhull") == 0)
+      return VoronoiEngine::Qhull;
+    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using cgal\n",
               value);
-    return VoronoiEngine::Qhull;
+    return VoronoiEngine::CGAL;
   }();
   return engine;
 }

@@ -41,8 +41,12 @@ namespace ibs {
  * Importance sampling of the IBS between a reference object a and another object b (or every
  * other object), thesis 3.4.2.
  *
- * Each selected IBS polygon is fan-triangulated from its first vertex (IBS polygons are Voronoi
- * faces, hence convex). Every triangle T gets the weight of eq. 3.1-3.3,
+ * Each selected IBS polygon is cut into triangles from the mean of its corners (IBS polygons are
+ * Voronoi faces, hence convex): n triangles for n > 3 corners, a triangle as it is. A fan from
+ * the first corner would make the weights depend on which corner an engine lists first: on the
+ * boxes of TwoCopies (test_relation_retrieval) one pair's W moved by 5-14 % between a scene and
+ * its turned copy, and by as much between the engines (docs/speed.md). Every triangle T gets the
+ * weight of eq. 3.1-3.3,
  *
  *   W(T) = area(T) * (1 - d / D)^n * W_angle(alpha),
  *   W_angle = 1 - alpha / max_angle  if alpha < max_angle, else 0,
@@ -77,22 +81,22 @@ namespace ibs {
  */
 class IBSImportanceSampling {
 public:
-  using Ptr = std::shared_ptr<IBSImportanceSampling>; ///< shared pointer
+  using Ptr = std::shared_ptr<IBSImportanceSampling>;            ///< shared pointer
   using ConstPtr = std::shared_ptr<const IBSImportanceSampling>; ///< shared pointer to const
-  using SampleCloud = pcl::PointCloud<pcl::PointXYZL>; ///< the IBS's labelled samples
-  using OutputCloud = pcl::PointCloud<IBSSample>;      ///< the importance samples
+  using SampleCloud = pcl::PointCloud<pcl::PointXYZL>;           ///< the IBS's labelled samples
+  using OutputCloud = pcl::PointCloud<IBSSample>;                ///< the importance samples
 
   /** More samples than this is refused (about 2.4 GB of IBSSample): a typo, not a job. */
   static constexpr std::size_t kMaxSamples = 50000000;
 
   /** One triangle of the last filter() call, with the terms of its weight. */
   struct WeightedTriangle {
-    std::size_t polygon = 0;            ///< index into the IBS polygons
-    Eigen::Vector3f v0;                 ///< corner (fan: polygon vertex 0)
-    Eigen::Vector3f v1;                 ///< corner (fan: polygon vertex i)
-    Eigen::Vector3f v2;                 ///< corner (fan: polygon vertex i + 1)
-    Eigen::Vector3f normal;             ///< unit, toward the reference object (0 if none)
-    std::uint32_t label_b = 0;          ///< the polygon's other object
+    std::size_t polygon = 0;   ///< index into the IBS polygons
+    Eigen::Vector3f v0;        ///< corner (the polygon's centre, or vertex 0 of a triangle)
+    Eigen::Vector3f v1;        ///< corner (polygon vertex i)
+    Eigen::Vector3f v2;        ///< corner (polygon vertex i + 1)
+    Eigen::Vector3f normal;    ///< unit, toward the reference object (0 if none)
+    std::uint32_t label_b = 0; ///< the polygon's other object
     std::uint32_t reference_sample = 0; ///< index of s_a in the samples
     double area = 0.0;                  ///< W_area
     double distance = 0.0;              ///< d = |centre - s_a|

@@ -2,8 +2,8 @@
 /**
  * \file triangle_sampling.h
  * The sampling core shared by MeshSampling (thesis fig. 3.2) and IBSImportanceSampling (eq.
- * 3.1-3.3): polygons as fans of triangles, N samples allocated over per-triangle weights by
- * systematic sampling, and points drawn inside a triangle.
+ * 3.1-3.3): polygons as triangles (fans for meshes, centroid triangles for the IBS), N samples
+ * allocated over per-triangle weights by systematic sampling, and points drawn inside a triangle.
  */
 #include <pcl/PolygonMesh.h>
 #include <pcl/Vertices.h>
@@ -35,6 +35,33 @@ void forEachFanTriangle(const pcl::Vertices& polygon,
   for (std::size_t i = 1; i + 1 < idx.size(); ++i)
     f(vertices[idx[0]].getVector3fMap(), vertices[idx[i]].getVector3fMap(),
       vertices[idx[i + 1]].getVector3fMap());
+}
+
+/**
+ * Triangulation from the corners' mean (exact for convex polygons): a triangle is itself, a
+ * polygon of n > 3 corners gives the n triangles (centre, v_i, v_{i+1}). Unlike a fan it does not
+ * depend on which corner the polygon lists first or on its winding, so anything weighed per
+ * triangle (eq. 3.1-3.3 weigh each triangle by its centre's distance and angle) is a property of
+ * the polygon itself: the same IBS face listed by another engine, or by the same engine from
+ * another corner, weighs the same. Calls f(a, b, c) with the triangles' corner positions.
+ */
+template <typename Function>
+void forEachCentroidTriangle(const pcl::Vertices& polygon,
+                             const pcl::PointCloud<pcl::PointXYZ>& vertices, Function&& f) {
+  const auto& idx = polygon.vertices;
+  const auto at = [&](std::size_t i) -> Eigen::Vector3f {
+    return vertices[idx[i]].getVector3fMap();
+  };
+  if (idx.size() == 3)
+    f(at(0), at(1), at(2));
+  if (idx.size() <= 3)
+    return;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < idx.size(); ++i)
+    sum += at(i).template cast<double>();
+  const Eigen::Vector3f centre = (sum / static_cast<double>(idx.size())).cast<float>();
+  for (std::size_t i = 0; i < idx.size(); ++i)
+    f(centre, at(i), at((i + 1) % idx.size()));
 }
 
 /**
