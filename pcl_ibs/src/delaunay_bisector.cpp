@@ -341,14 +341,15 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
 VoronoiEngine defaultVoronoiEngine() {
   static const VoronoiEngine engine = [] {
     const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
-    // CGAL, the faster, which passes the whole suite (issue 20, docs/speed.md).
-    if (value == nullptr || *value == '\0' || std::strcmp(value, "cgal") == 0)
-      return VoronoiEngine::CGAL;
-    if (std::strcmp(value, "qhull") == 0)
+    // Qhull, although CGAL is faster: on CGAL one test of the suite fails,
+    // ScanSynthesis.BoxesOfOtherScansAsNewObjects (docs/speed.md).
+    if (value == nullptr || *value == '\0' || std::strcmp(value, "qhull") == 0)
       return VoronoiEngine::Qhull;
-    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using cgal\n",
+    if (std::strcmp(value, "cgal") == 0)
+      return VoronoiEngine::CGAL;
+    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using qhull\n",
               value);
-    return VoronoiEngine::CGAL;
+    return VoronoiEngine::Qhull;
   }();
   return engine;
 }
