@@ -98,14 +98,21 @@ TEST(TriangleSampling, SubTriangleCentroidsAreTheRegularSplitsCentroids) {
   EXPECT_TRUE(mean.isApprox((a + b + c) / 3.0));
 }
 
+namespace {
+/** The corners of the unit square in z = 0, counter-clockwise from the origin. */
+pcl::PointCloud<pcl::PointXYZ> unitSquare() {
+  pcl::PointCloud<pcl::PointXYZ> v;
+  const float xy[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const auto& c : xy)
+    v.push_back({c[0], c[1], 0.f});
+  return v;
+}
+} // namespace
+
 TEST(TriangleSampling, CentroidTrianglesOfAQuadMeetAtItsCentreFromEveryFirstCorner) {
   // The unit square listed from each corner: always the same four triangles from (0.5, 0.5),
   // a quarter of the area each; a triangle is passed through as it is.
-  pcl::PointCloud<pcl::PointXYZ> v;
-  v.push_back({0, 0, 0});
-  v.push_back({1, 0, 0});
-  v.push_back({1, 1, 0});
-  v.push_back({0, 1, 0});
+  const pcl::PointCloud<pcl::PointXYZ> v = unitSquare();
   for (int first = 0; first < 4; ++first) {
     pcl::Vertices quad;
     for (int k = 0; k < 4; ++k)
@@ -131,11 +138,7 @@ TEST(TriangleSampling, CentroidTrianglesOfAQuadMeetAtItsCentreFromEveryFirstCorn
 }
 
 TEST(TriangleSampling, FanTriangulationOfAQuad) {
-  pcl::PointCloud<pcl::PointXYZ> v;
-  v.push_back({0, 0, 0});
-  v.push_back({1, 0, 0});
-  v.push_back({1, 1, 0});
-  v.push_back({0, 1, 0});
+  const pcl::PointCloud<pcl::PointXYZ> v = unitSquare();
   pcl::Vertices quad;
   quad.vertices = {0, 1, 2, 3};
   EXPECT_TRUE(ts::verticesInRange(quad, v.size()));
