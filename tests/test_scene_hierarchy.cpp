@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace {
@@ -298,6 +299,9 @@ TEST(SceneHierarchy, RestingPairsWeighTheSameTurnedInMillimetresAndOnEitherEngin
       for (const auto& [a, b] : twoTablesResting()) {
         const auto i = in.indexOf(a), j = in.indexOf(b);
         EXPECT_GT(w0.weight(i, j), 0.0);
+        std::printf("W(%u, %u) %s%s: %.7f (qhull, metres: %.7f)\n", a, b,
+                    pcl::ibs::voronoiEngineName(engine), turned ? ", turned mm" : "",
+                    in.weight(i, j), w0.weight(i, j));
         EXPECT_NEAR(in.weight(i, j), w0.weight(i, j), 0.03 * w0.weight(i, j))
             << pcl::ibs::voronoiEngineName(engine) << (turned ? ", turned" : "") << ": objects "
             << a << ", " << b;
