@@ -44,6 +44,8 @@ target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
 target_link_libraries(test_motion_cli PRIVATE opencv_core opencv_imgcodecs)
 # The visualization module's own test (its VTK headers only where they are used).
 target_link_libraries(test_visualization PRIVATE pcl_ibs_visualization)
+# The far-coordinates test writes and reads back the IBS files of a scene far from 0.
+target_link_libraries(test_far_coordinates PRIVATE pcl_ibs_visualization)
 
 # The README's IBS snippet and the scene-relations snippet of docs/relations.md are compiled
 # (and run) by test_readme_snippets.

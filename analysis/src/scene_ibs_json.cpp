@@ -113,6 +113,7 @@ nlohmann::json sceneIBSJson(const Scene& scene, const SceneIBS& result, const Be
             {"unbounded_ridges_dropped", stats.unbounded_dropped}}},
           {"betti", bettiJson(betti)},
           {"pairs", pair_list},
+          {"origin", {scene.origin.x(), scene.origin.y(), scene.origin.z()}},
           {"refinement", refinementJson(ibs.getRefinementReport())}};
 }
 

@@ -73,11 +73,12 @@ int compute(const Options& opt) {
                                                       " b2=" + std::to_string(betti.b2));
 
   view.half_diagonal = 0.5 * pcl::ibs::sceneBounds(scene).diagonal().norm();
+  view.origin = scene.origin; // the files go back to the input's frame
   for (const auto& path : meshes)
     if (!pcl::ibs::saveColouredIBS(surface, path, view))
       throw std::runtime_error("cannot write '" + path + "'");
   if (opt.has("scene-cloud") &&
-      !pcl::ibs::saveColouredSamples(*ibs.getSamples(), opt.get("scene-cloud")))
+      !pcl::ibs::saveColouredSamples(*ibs.getSamples(), opt.get("scene-cloud"), scene.origin))
     throw std::runtime_error("cannot write '" + opt.get("scene-cloud") + "'");
   std::string written = output;
   for (std::size_t i = 1; i < meshes.size(); ++i)

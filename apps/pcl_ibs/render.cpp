@@ -7,8 +7,8 @@
 
 #include <pcl/ibs/analysis/paired_ibs.h>
 #include <pcl/ibs/visualization/ibs_render.h>
+#include <pcl/ibs/visualization/ibs_view_io.h>
 #include <pcl/ibs/visualization/offscreen_view.h>
-#include <pcl/io/vtk_lib_io.h>
 
 #include <filesystem>
 
@@ -69,8 +69,9 @@ int render(const Options& opt) {
   loadSceneObjects(*run, quiet);
   const pcl::ibs::Scene& scene = run->scene;
   pcl::PolygonMesh mesh;
-  if (pcl::io::loadPolygonFile(ibs_path, mesh) == 0 || mesh.polygons.empty())
-    throw std::runtime_error("cannot read '" + ibs_path + "' as a mesh");
+  if (const std::string problem = pcl::ibs::loadColouredIBS(ibs_path, scene.origin, mesh);
+      !problem.empty())
+    throw std::runtime_error(problem);
   const pcl::ibs::PairedIBS ibs = pcl::ibs::pairPolygons(mesh, scene);
   const pcl::ibs::ShownIBS shown = pcl::ibs::selectShownIBS(ibs, scene, params);
   if (shown.pairs.empty())

@@ -1,7 +1,9 @@
 #include <flann/flann.hpp>
 #include <pcl/common/common.h>
 #include <pcl/common/io.h>
+#include <pcl/console/print.h>
 #include <pcl/ibs/ibs_computation.h>
+#include <pcl/ibs/scene_origin.h>
 
 #include "benchmark_baselines.h"
 #include "delaunay_bisector.h"
@@ -454,6 +456,12 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     res.error = "the samples' bounding box is not finite";
     return res;
   }
+  // Float samples far from 0 are quantised already (3 cm at x = 4e5): centring here could not
+  // bring back what they lost, so say where the cure is.
+  const std::string far =
+      farFromOriginProblem(Eigen::AlignedBox3f(lo.getVector3fMap(), hi.getVector3fMap()));
+  if (!far.empty())
+    PCL_WARN("[pcl::ibs::InteractionBisectorSurface::compute] %s\n", far.c_str());
   const detail::PairContacts contacts(input, params.contact_spacing_ratio, params.contact_length,
                                       params.contact_distance, diagonal,
                                       params.bisector_tolerance_ratio, params.contact_band_ratio);

@@ -11,17 +11,28 @@ bool isNumberArray(const nlohmann::json& value, std::size_t size) {
                      [](const nlohmann::json& v) { return v.is_number(); });
 }
 
-std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m) {
+namespace {
+template <typename Scalar>
+std::string readAffine(const nlohmann::json& value, Eigen::Matrix<Scalar, 4, 4>& m) {
   if (!isNumberArray(value, 16))
     return "must have 16 numbers (a row-major 4x4 matrix)";
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c)
-      m(r, c) = value[4 * r + c].get<float>();
+      m(r, c) = value[4 * r + c].get<Scalar>();
   if (!m.allFinite())
     return "has non-finite numbers";
-  if ((m.row(3) - Eigen::RowVector4f(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6f)
+  if ((m.row(3) - Eigen::Matrix<Scalar, 1, 4>(0, 0, 0, 1)).cwiseAbs().maxCoeff() > Scalar(1e-6))
     return "must have last row 0 0 0 1 (row-major order)";
   return "";
+}
+} // namespace
+
+std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m) {
+  return readAffine(value, m);
+}
+
+std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4d& m) {
+  return readAffine(value, m);
 }
 
 std::string readUpAxis(const nlohmann::json& value, Eigen::Vector3f& up) {

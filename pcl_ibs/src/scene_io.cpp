@@ -158,44 +158,86 @@ const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& blob, const std::
   return nullptr;
 }
 
-/** Finite points of \a blob, plus the index into the blob of each kept point. */
-Cloud::Ptr finitePoints(const CloudFile& file, const std::string& display,
-                        std::vector<std::size_t>* kept) {
-  const auto& blob = file.blob;
-  for (const char* axis : {"x", "y", "z"}) {
-    const pcl::PCLPointField* field = findField(blob, axis);
-    if (!field)
-      fail(display, std::string("point cloud has no '") + axis + "' field");
-    // fromPCLPointCloud2 silently leaves non-float coordinates at zero.
-    if (field->datatype != pcl::PCLPointField::FLOAT32)
-      fail(display, std::string("field '") + axis + "' must be a 32-bit float");
-  }
-  if (static_cast<std::size_t>(blob.width) * blob.height == 0)
-    fail(display, "point cloud has no points");
-
-  Cloud all;
-  pcl::fromPCLPointCloud2(blob, all);
-  auto cloud = std::make_shared<Cloud>();
-  cloud->header = all.header;
-  cloud->reserve(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (pcl::isFinite(all[i])) {
-      cloud->push_back(all[i]);
-      if (kept)
-        kept->push_back(i);
-    }
-  if (cloud->empty())
-    fail(display, "all points are NaN");
-  cloud->sensor_origin_ = file.origin;
-  cloud->sensor_orientation_ = file.orientation;
-  return cloud;
-}
-
 template <typename T>
 double readAs(const std::uint8_t* data) {
   T value;
   std::memcpy(&value, data, sizeof(T));
   return static_cast<double>(value);
+}
+
+/** Points in double: a file's coordinates until the scene's origin is subtracted. */
+using Points = std::vector<Eigen::Vector3d>;
+
+/** Reads coordinate \a field of point \a i (FLOAT32 or FLOAT64, checked by blobPoints). */
+double readCoordinate(const pcl::PCLPointCloud2& blob, const pcl::PCLPointField& field,
+                      std::size_t i) {
+  const std::size_t row = i / blob.width, col = i % blob.width;
+  const std::uint8_t* data = &blob.data[row * blob.row_step + col * blob.point_step + field.offset];
+  return field.datatype == pcl::PCLPointField::FLOAT64 ? readAs<double>(data) : readAs<float>(data);
+}
+
+/** The finite points of \a blob in double (x y z may be floats or doubles: a survey's file
+ * keeps its millimetres only in double), plus the index into the blob of each kept point;
+ * every point, finite or not, for a mesh's vertices (\a finite_only false). */
+Points blobPoints(const pcl::PCLPointCloud2& blob, const std::string& display,
+                  std::vector<std::size_t>* kept, bool finite_only = true) {
+  std::array<const pcl::PCLPointField*, 3> axes{};
+  for (int a = 0; a < 3; ++a) {
+    const char* name = a == 0 ? "x" : a == 1 ? "y" : "z";
+    axes[a] = findField(blob, name);
+    if (!axes[a])
+      fail(display, std::string("point cloud has no '") + name + "' field");
+    if (axes[a]->datatype != pcl::PCLPointField::FLOAT32 &&
+        axes[a]->datatype != pcl::PCLPointField::FLOAT64)
+      fail(display, std::string("field '") + name + "' must be a 32- or 64-bit float");
+  }
+  const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
+  if (n == 0)
+    fail(display, "point cloud has no points");
+  if (blob.data.size() < static_cast<std::size_t>(blob.row_step) * blob.height)
+    fail(display, "point cloud data is shorter than its header says");
+  Points points;
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d p(readCoordinate(blob, *axes[0], i), readCoordinate(blob, *axes[1], i),
+                            readCoordinate(blob, *axes[2], i));
+    if (!finite_only || p.allFinite()) {
+      points.push_back(p);
+      if (kept)
+        kept->push_back(i);
+    }
+  }
+  if (points.empty())
+    fail(display, "all points are NaN");
+  return points;
+}
+
+Eigen::AlignedBox3d boundsOf(const Points& points) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : points)
+    box.extend(p);
+  return box;
+}
+
+/** Coordinates times the unit, in double: the product of two floats is exact in double, so a
+ * float file gives the same floats as multiplying in float did. */
+void scalePoints(Points& points, float unit) {
+  if (unit != 1.0f)
+    for (auto& p : points)
+      p *= static_cast<double>(unit);
+}
+
+/** \a points less \a origin, as floats; the sensor's viewpoint moves with them. */
+Cloud::Ptr floatCloud(const Points& points, const Eigen::Vector3d& origin, const CloudFile& file) {
+  auto cloud = std::make_shared<Cloud>();
+  cloud->header = file.blob.header;
+  cloud->resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    (*cloud)[i].getVector3fMap() = (points[i] - origin).cast<float>();
+  cloud->sensor_origin_ = file.origin;
+  cloud->sensor_origin_.head<3>() = (file.origin.head<3>().cast<double>() - origin).cast<float>();
+  cloud->sensor_orientation_ = file.orientation;
+  return cloud;
 }
 
 /** Labels of the points at \a indices, whatever integer (or integral float) type the file
@@ -258,13 +300,6 @@ bool applyScheme(LabelScheme scheme, std::uint32_t& label) {
   return true;
 }
 
-/** Coordinates times the unit (metres per file unit). */
-void scalePoints(Cloud& cloud, float unit) {
-  if (unit != 1.0f)
-    for (auto& p : cloud)
-      p.getVector3fMap() *= unit;
-}
-
 Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
   if (!(options.cloud_unit > 0.f) || !std::isfinite(options.cloud_unit))
     fail(path, "the unit must be a positive number of metres");
@@ -273,15 +308,17 @@ Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
   scene.source = path;
   scene.unit = options.cloud_unit;
   const pcl::PCLPointField* label_field = findField(file.blob, "label");
+  std::vector<std::size_t> kept;
+  Points all = blobPoints(file.blob, path, &kept);
+  scalePoints(all, options.cloud_unit);
+  // Chosen from every finite point, labelled or not, so loadOrganizedScan agrees.
+  scene.origin = sceneOriginFor(boundsOf(all), options.centre_beyond_diagonals);
+  const Cloud::Ptr points = floatCloud(all, scene.origin, file);
   if (!label_field) {
-    scene.unlabelled = finitePoints(file, path, nullptr);
-    scalePoints(*scene.unlabelled, options.cloud_unit);
+    scene.unlabelled = points;
     return scene;
   }
 
-  std::vector<std::size_t> kept;
-  const Cloud::Ptr points = finitePoints(file, path, &kept);
-  scalePoints(*points, options.cloud_unit);
   const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
   std::map<std::uint32_t, Cloud::Ptr> groups; // ordered, so objects come out sorted by label
   for (std::size_t i = 0; i < points->size(); ++i) {
@@ -326,8 +363,10 @@ OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions&
   if (!label_field)
     fail(path, "has no 'label' field: a scan's objects must be labelled");
   std::vector<std::size_t> kept;
-  const Cloud::Ptr finite = finitePoints(file, path, &kept); // also checks the x y z fields
+  Points finite = blobPoints(file.blob, path, &kept); // also checks the x y z fields
+  scalePoints(finite, options.cloud_unit);
   OrganizedScan scan;
+  scan.origin = sceneOriginFor(boundsOf(finite), options.centre_beyond_diagonals);
   scan.source = path;
   scan.cloud->width = file.blob.width;
   scan.cloud->height = file.blob.height;
@@ -336,12 +375,14 @@ OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions&
   scan.cloud->points.assign(static_cast<std::size_t>(file.blob.width) * file.blob.height,
                             pcl::PointXYZ(nan, nan, nan));
   scan.cloud->sensor_origin_ = file.origin;
+  scan.cloud->sensor_origin_.head<3>() =
+      (file.origin.head<3>().cast<double>() - scan.origin).cast<float>();
   scan.cloud->sensor_orientation_ = file.orientation;
   scan.labels.assign(scan.cloud->size(), 0);
   const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
   for (std::size_t i = 0; i < kept.size(); ++i) {
     std::uint32_t label = labels[i];
-    (*scan.cloud)[kept[i]].getVector3fMap() = (*finite)[i].getVector3fMap() * options.cloud_unit;
+    (*scan.cloud)[kept[i]].getVector3fMap() = (finite[i] - scan.origin).cast<float>();
     if (applyScheme(options.label_scheme, label))
       scan.labels[kept[i]] = label;
   }
@@ -350,12 +391,19 @@ OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions&
 
 namespace {
 
+/** A mesh as read, before it is placed: polygons over vertices in double (file units). */
+struct MeshData {
+  Points vertices;
+  std::vector<pcl::Vertices> polygons;
+};
+
 /** VTK's OBJ reader splits a vertex wherever its texture or normal index differs between faces
- * (seams); weld bit-identical positions back so the mesh keeps the file's connectivity. */
-pcl::PolygonMesh::Ptr weldedMesh(const Cloud& vertices, const std::vector<pcl::Vertices>& polygons,
-                                 const std::string& display) {
+ * (seams); weld bit-identical positions back so the mesh keeps the file's connectivity. (Float
+ * vertices weld as before: a float's double is as unique as its bits.) */
+MeshData weldedMesh(const Points& vertices, const std::vector<pcl::Vertices>& polygons,
+                    const std::string& display) {
   struct Key {
-    std::array<std::uint32_t, 3> bits;
+    std::array<std::uint64_t, 3> bits;
     bool operator==(const Key& o) const { return bits == o.bits; }
   };
   struct KeyHash {
@@ -366,20 +414,19 @@ pcl::PolygonMesh::Ptr weldedMesh(const Cloud& vertices, const std::vector<pcl::V
   };
   std::unordered_map<Key, std::uint32_t, KeyHash> index_of;
   std::vector<std::uint32_t> remap(vertices.size());
-  Cloud welded;
+  MeshData mesh;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const auto& p = vertices[i];
-    if (!pcl::isFinite(p))
+    const Eigen::Vector3d& p = vertices[i];
+    if (!p.allFinite())
       fail(display, "mesh has non-finite vertex coordinates");
     Key key;
-    std::memcpy(key.bits.data(), p.data, sizeof(key.bits));
-    const auto [it, inserted] = index_of.emplace(key, static_cast<std::uint32_t>(welded.size()));
+    std::memcpy(key.bits.data(), p.data(), sizeof(key.bits));
+    const auto [it, inserted] =
+        index_of.emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
     if (inserted)
-      welded.push_back(p);
+      mesh.vertices.push_back(p);
     remap[i] = it->second;
   }
-
-  auto mesh = std::make_shared<pcl::PolygonMesh>();
   for (const auto& polygon : polygons) {
     pcl::Vertices out;
     for (const auto v : polygon.vertices) {
@@ -388,35 +435,72 @@ pcl::PolygonMesh::Ptr weldedMesh(const Cloud& vertices, const std::vector<pcl::V
       out.vertices.push_back(remap[v]);
     }
     if (out.vertices.size() >= 3)
-      mesh->polygons.push_back(std::move(out));
+      mesh.polygons.push_back(std::move(out));
   }
-  if (welded.empty())
+  if (mesh.vertices.empty())
     fail(display, "empty mesh (no vertices)");
-  if (mesh->polygons.empty())
+  if (mesh.polygons.empty())
     fail(display, "empty mesh (no faces)");
-  pcl::toPCLPointCloud2(welded, mesh->cloud);
   return mesh;
 }
 
-pcl::PolygonMesh::Ptr readMeshFileUnguarded(const std::string& path, const std::string& display) {
+/** Whether a .ply's vertex x is a double: VTK's PLY reader would round it to a float. */
+bool plyVertexIsDouble(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, element;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string keyword, type, name;
+    words >> keyword;
+    if (keyword == "end_header")
+      break;
+    if (keyword == "element")
+      words >> element;
+    else if (keyword == "property" && element == "vertex" && (words >> type >> name) && name == "x")
+      return type == "double" || type == "float64";
+  }
+  return false;
+}
+
+MeshData readMeshFileUnguarded(const std::string& path, const std::string& display) {
   const std::string ext = lowerExtension(path);
   if (ext != ".obj" && ext != ".ply" && ext != ".stl")
     fail(display, "unknown mesh type '" + ext + "' (expected .obj, .ply or .stl)");
   checkHeader(path, ext, display);
   // VTK's readers, not pcl::io::loadOBJFile: PCL 1.13's OBJ reader writes past its buffer when a
   // file has more normals than vertices (e.g. meshes/hanging/backpack_0.obj) and fails on a
-  // missing .mtl; VTK ignores materials and keeps polygons of any size.
+  // missing .mtl; VTK ignores materials and keeps polygons of any size. A PLY of double
+  // vertices goes to PCL's PLY reader, which keeps them double (VTK's gives floats).
   pcl::PolygonMesh raw;
-  if (pcl::io::loadPolygonFile(path, raw) < 0)
+  if (ext == ".ply" && plyVertexIsDouble(path)) {
+    if (pcl::io::loadPLYFile(path, raw) < 0)
+      fail(display, "not a valid ply mesh file");
+  } else if (pcl::io::loadPolygonFile(path, raw) < 0)
     fail(display, "not a valid " + ext.substr(1) + " mesh file");
-  Cloud vertices;
-  if (!raw.cloud.data.empty())
-    pcl::fromPCLPointCloud2(raw.cloud, vertices);
+  const bool no_vertices =
+      raw.cloud.data.empty() || static_cast<std::size_t>(raw.cloud.width) * raw.cloud.height == 0;
+  const Points vertices = no_vertices ? Points() : blobPoints(raw.cloud, display, nullptr, false);
   return weldedMesh(vertices, raw.polygons, display);
 }
 
-pcl::PolygonMesh::Ptr readMeshFile(const std::string& path, const std::string& display) {
+MeshData readMeshFile(const std::string& path, const std::string& display) {
   return guarded(display, [&] { return readMeshFileUnguarded(path, display); });
+}
+
+/** A mesh in PCL's form: its vertices, placed, as floats. */
+pcl::PolygonMesh::Ptr toPolygonMesh(const Cloud& vertices, std::vector<pcl::Vertices> polygons) {
+  auto mesh = std::make_shared<pcl::PolygonMesh>();
+  pcl::toPCLPointCloud2(vertices, mesh->cloud);
+  mesh->polygons = std::move(polygons);
+  return mesh;
+}
+
+Cloud floatPoints(const Points& points) {
+  Cloud cloud;
+  cloud.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    cloud[i].getVector3fMap() = points[i].cast<float>();
+  return cloud;
 }
 
 /* ---- JSON scenes ---------------------------------------------------------------------------- */
@@ -431,16 +515,25 @@ void warnUnknownKeys(const json& object, std::initializer_list<const char*> know
                where.c_str(), item.key().c_str());
 }
 
-Eigen::Affine3f parseTransform(const json& value, const std::string& file,
-                               const std::string& where) {
-  Eigen::Matrix4f m;
+/** A JSON object's transform, as the file gives it: in float (the frame every scene near 0
+ * keeps bit for bit) and in double (a scene far from 0 is placed in double, then centred). */
+struct Placement {
+  Eigen::Affine3f in_float = Eigen::Affine3f::Identity();
+  Eigen::Affine3d in_double = Eigen::Affine3d::Identity();
+};
+
+Placement parseTransform(const json& value, const std::string& file, const std::string& where) {
+  Eigen::Matrix4d m;
   const std::string problem = readRowMajorAffine(value, m);
   if (!problem.empty())
     fail(file, where + ".transform " + problem);
-  if (std::abs(m.topLeftCorner<3, 3>().determinant()) < 1e-12f)
+  Eigen::Matrix4f mf;
+  readRowMajorAffine(value, mf);
+  if (std::abs(mf.topLeftCorner<3, 3>().determinant()) < 1e-12f)
     fail(file, where + ".transform is singular");
-  Eigen::Affine3f t;
-  t.matrix() = m;
+  Placement t;
+  t.in_float.matrix() = mf;
+  t.in_double.matrix() = m;
   return t;
 }
 
@@ -451,7 +544,57 @@ void transformCloud(Cloud& cloud, const Eigen::Affine3f& t) {
   cloud.sensor_orientation_ = Eigen::Quaternionf(t.rotation()) * cloud.sensor_orientation_;
 }
 
-Scene loadJsonScene(const std::string& path) {
+/** One object of a JSON scene, read but not yet placed. */
+struct PendingObject {
+  SceneObject object;
+  Points points;                       ///< mesh vertices or cloud points, file units
+  std::vector<pcl::Vertices> polygons; ///< for a mesh
+  CloudFile file;                      ///< a cloud's header and viewpoint (data dropped)
+  Placement placement;
+};
+
+/** The object's points where the scene puts them, in double (before any origin). */
+Points placedPoints(const PendingObject& pending) {
+  Points placed(pending.points.size());
+  for (std::size_t i = 0; i < placed.size(); ++i)
+    placed[i] = pending.placement.in_double * pending.points[i];
+  return placed;
+}
+
+/** Places a read object: near 0 in float as ever; far from 0 in double, less the origin. */
+void placeObject(PendingObject& pending, const Eigen::Vector3d& origin) {
+  const bool centred = !origin.isZero();
+  Cloud points;
+  if (centred) {
+    const Points placed = placedPoints(pending);
+    points.resize(placed.size());
+    for (std::size_t i = 0; i < placed.size(); ++i)
+      points[i].getVector3fMap() = (placed[i] - origin).cast<float>();
+  } else
+    points = floatPoints(pending.points);
+  SceneObject& object = pending.object;
+  if (!pending.polygons.empty()) {
+    if (!centred)
+      transformCloud(points, pending.placement.in_float);
+    object.mesh = toPolygonMesh(points, std::move(pending.polygons));
+    return;
+  }
+  object.cloud = std::make_shared<Cloud>(std::move(points));
+  object.cloud->header = pending.file.blob.header;
+  object.cloud->sensor_origin_ = pending.file.origin;
+  object.cloud->sensor_orientation_ = pending.file.orientation;
+  if (!centred) {
+    transformCloud(*object.cloud, pending.placement.in_float);
+    return;
+  }
+  const Eigen::Affine3d& t = pending.placement.in_double;
+  object.cloud->sensor_origin_.head<3>() =
+      (t * pending.file.origin.head<3>().cast<double>() - origin).cast<float>();
+  object.cloud->sensor_orientation_ =
+      Eigen::Quaternionf(pending.placement.in_float.rotation()) * pending.file.orientation;
+}
+
+Scene loadJsonScene(const std::string& path, double centre_beyond_diagonals) {
   json root;
   try {
     std::ifstream in(path);
@@ -475,19 +618,24 @@ Scene loadJsonScene(const std::string& path) {
     if (!problem.empty())
       fail(path, "up " + problem);
   }
+  double unit_metres = 1.0;
   if (root.contains("unit")) {
     const json& unit = root["unit"];
     if (!unit.is_number() || !(unit.get<double>() > 0) || !std::isfinite(unit.get<double>()))
       fail(path, "unit must be a positive number (metres per file unit)");
     scene.unit = unit.get<float>();
+    unit_metres = unit.get<double>();
   }
   if (!root.contains("objects") || !root["objects"].is_array())
     fail(path, "objects must be an array");
 
   const fs::path folder = fs::path(path).parent_path();
   const Eigen::Affine3f to_metres(Eigen::Scaling(scene.unit));
+  const Eigen::Affine3d to_metres_double(Eigen::Scaling(unit_metres));
   std::map<std::string, std::size_t> seen_names;
   const json& objects = root["objects"];
+  std::vector<PendingObject> pending;
+  Eigen::AlignedBox3d bounds;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const std::string where = "objects[" + std::to_string(i) + "]";
     const json& entry = objects[i];
@@ -507,32 +655,39 @@ Scene loadJsonScene(const std::string& path) {
     const char* kind = has_mesh ? "mesh" : "cloud";
     if (!entry[kind].is_string() || entry[kind].get<std::string>().empty())
       fail(path, where + "." + kind + " must be a file name (string)");
-    const Eigen::Affine3f transform =
-        to_metres * (entry.contains("transform") ? parseTransform(entry["transform"], path, where)
-                                                 : Eigen::Affine3f::Identity());
+    PendingObject object;
+    if (entry.contains("transform"))
+      object.placement = parseTransform(entry["transform"], path, where);
+    object.placement.in_float = to_metres * object.placement.in_float;
+    object.placement.in_double = to_metres_double * object.placement.in_double;
 
     const std::string file = (folder / entry[kind].get<std::string>()).lexically_normal().string();
     const std::string context = quoted(path) + ": " + where + "." + kind + ": ";
     requireReadableFile(file, context);
-    SceneObject object;
-    object.name = name;
-    object.label = static_cast<std::uint32_t>(i + 1);
+    object.object.name = name;
+    object.object.label = static_cast<std::uint32_t>(i + 1);
     // Messages about the referenced file name both it and the scene that references it.
     try {
       if (has_mesh) {
-        object.mesh = readMeshFile(file, file);
-        Cloud vertices;
-        pcl::fromPCLPointCloud2(object.mesh->cloud, vertices);
-        transformCloud(vertices, transform);
-        pcl::toPCLPointCloud2(vertices, object.mesh->cloud);
+        MeshData mesh = readMeshFile(file, file);
+        object.points = std::move(mesh.vertices);
+        object.polygons = std::move(mesh.polygons);
       } else {
-        object.cloud = finitePoints(readCloudFile(file, file), file, nullptr);
-        transformCloud(*object.cloud, transform);
+        object.file = readCloudFile(file, file);
+        object.points = blobPoints(object.file.blob, file, nullptr);
+        object.file.blob.data.clear();
       }
     } catch (const SceneError& e) {
       throw SceneError(oneLine(context + e.what()));
     }
-    scene.objects.push_back(std::move(object));
+    for (const auto& p : placedPoints(object))
+      bounds.extend(p);
+    pending.push_back(std::move(object));
+  }
+  scene.origin = sceneOriginFor(bounds, centre_beyond_diagonals);
+  for (auto& object : pending) {
+    placeObject(object, scene.origin);
+    scene.objects.push_back(std::move(object.object));
   }
   return scene;
 }
@@ -545,8 +700,15 @@ bool isMeshFile(const std::string& path) {
 }
 
 pcl::PolygonMesh::Ptr loadMesh(const std::string& path) {
+  return loadMesh(path, Eigen::Vector3d::Zero());
+}
+
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path, const Eigen::Vector3d& origin) {
   requireReadableFile(path, "");
-  return readMeshFile(path, path);
+  MeshData mesh = readMeshFile(path, path);
+  for (auto& v : mesh.vertices)
+    v -= origin;
+  return toPolygonMesh(floatPoints(mesh.vertices), std::move(mesh.polygons));
 }
 
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
@@ -556,7 +718,7 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
     if (options.cloud_unit != 1.0f)
       fail(path, "a JSON scene states its own \"unit\"; a unit option applies to .pcd/.ply "
                  "scenes only");
-    return loadJsonScene(path);
+    return loadJsonScene(path, options.centre_beyond_diagonals);
   }
   if (ext == ".pcd" || ext == ".ply")
     return loadCloudScene(path, options);

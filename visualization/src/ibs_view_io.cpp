@@ -3,8 +3,10 @@
 #include <pcl/ibs/analysis/paired_ibs.h>
 
 #include <pcl/conversions.h>
+#include <pcl/ibs/scene_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
 #include <cctype>
@@ -20,6 +22,7 @@
 #include <vtkUnsignedIntArray.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 
@@ -65,6 +68,53 @@ std::uint32_t paletteColour(std::size_t k) {
 
 namespace {
 
+/** \a blob with x y z as doubles, \a origin added: its other fields keep their bytes, the
+ * doubles go in front of each point (the old x y z bytes stay as padding). */
+pcl::PCLPointCloud2 withDoubleXYZ(const pcl::PCLPointCloud2& blob, const Eigen::Vector3d& origin) {
+  pcl::PCLPointCloud2 out;
+  out.header = blob.header;
+  out.width = blob.width;
+  out.height = blob.height;
+  out.is_bigendian = blob.is_bigendian;
+  out.is_dense = blob.is_dense;
+  constexpr std::uint32_t kXYZ = 3 * sizeof(double);
+  out.point_step = kXYZ + blob.point_step;
+  out.row_step = out.point_step * out.width;
+  int axis_offset[3] = {-1, -1, -1};
+  for (const char* name : {"x", "y", "z"}) {
+    pcl::PCLPointField f;
+    f.name = name;
+    f.offset = static_cast<std::uint32_t>(out.fields.size() * sizeof(double));
+    f.datatype = pcl::PCLPointField::FLOAT64;
+    f.count = 1;
+    out.fields.push_back(f);
+  }
+  for (const auto& field : blob.fields) {
+    const int axis = field.name == "x" ? 0 : field.name == "y" ? 1 : field.name == "z" ? 2 : -1;
+    if (axis >= 0) {
+      axis_offset[axis] = static_cast<int>(field.offset);
+      continue;
+    }
+    pcl::PCLPointField f = field;
+    f.offset += kXYZ;
+    out.fields.push_back(f);
+  }
+  const std::size_t n = static_cast<std::size_t>(blob.width) * blob.height;
+  out.data.resize(n * out.point_step);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* from = &blob.data[i * blob.point_step];
+    std::uint8_t* to = &out.data[i * out.point_step];
+    for (int a = 0; a < 3; ++a) {
+      float v = 0.f;
+      std::memcpy(&v, from + axis_offset[a], sizeof(float));
+      const double placed = static_cast<double>(v) + origin[a];
+      std::memcpy(to + a * sizeof(double), &placed, sizeof(double));
+    }
+    std::memcpy(to + kXYZ, from, blob.point_step);
+  }
+  return out;
+}
+
 /** Per polygon, the distance term of its importance weight relative to the IBS's largest. */
 std::vector<double> relativeWeights(const pcl::ibs::IBSMesh& ibs, double half_diagonal) {
   float nearest = std::numeric_limits<float>::infinity();
@@ -85,6 +135,9 @@ bool saveViewVTK(const pcl::ibs::IBSMesh& ibs, const std::vector<std::uint32_t>&
   constexpr vtkIdType kUnused = -1;
   std::vector<vtkIdType> id(ibs.vertices.size(), kUnused);
   auto points = vtkSmartPointer<vtkPoints>::New();
+  const bool placed = !view.origin.isZero(); // far from 0: doubles, in the input's frame
+  if (placed)
+    points->SetDataTypeToDouble();
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   auto colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colour->SetName("rgb");
@@ -105,7 +158,8 @@ bool saveViewVTK(const pcl::ibs::IBSMesh& ibs, const std::vector<std::uint32_t>&
     polys->InsertNextCell(static_cast<vtkIdType>(ibs.polygons[k].vertices.size()));
     for (const auto v : ibs.polygons[k].vertices) {
       if (id[v] == kUnused) { // first polygon of the vertex: its pair and colour
-        id[v] = points->InsertNextPoint(ibs.vertices[v].x, ibs.vertices[v].y, ibs.vertices[v].z);
+        const Eigen::Vector3d at = ibs.vertices[v].getVector3fMap().cast<double>() + view.origin;
+        id[v] = points->InsertNextPoint(at.x(), at.y(), at.z());
         const std::uint32_t rgb = paletteColour(pair_of[k]);
         colour->InsertNextTuple3((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff);
         pair->InsertNextValue(pair_of[k]);
@@ -165,11 +219,14 @@ bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path,
     vertices[i].getVector3fMap() = ibs.vertices[i].getVector3fMap();
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
+  if (!view.origin.isZero())
+    mesh.cloud = withDoubleXYZ(mesh.cloud, view.origin);
   mesh.polygons = ibs.polygons;
   return pcl::io::savePLYFileBinary(path, mesh) == 0;
 }
 
-bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const std::string& path) {
+bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const std::string& path,
+                         const Eigen::Vector3d& origin) {
   pcl::PointCloud<pcl::PointXYZRGBL> out;
   out.resize(samples.size());
   std::map<std::uint32_t, std::size_t> label_index;
@@ -181,7 +238,31 @@ bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const s
     // Offset the walk so objects and IBS pairs do not share the first colours.
     out[i].rgba = paletteColour(label_index[samples[i].label] + 7) | 0xff000000u;
   }
-  return pcl::io::savePCDFileBinaryCompressed(path, out) == 0;
+  if (origin.isZero())
+    return pcl::io::savePCDFileBinaryCompressed(path, out) == 0;
+  pcl::PCLPointCloud2 blob;
+  pcl::toPCLPointCloud2(out, blob);
+  return pcl::PCDWriter().writeBinaryCompressed(path, withDoubleXYZ(blob, origin)) == 0;
+}
+
+std::string loadColouredIBS(const std::string& path, const Eigen::Vector3d& origin,
+                            pcl::PolygonMesh& mesh) {
+  if (!origin.isZero()) {
+    // VTK's readers give floats back, 3 cm apart at x = 4e5; the .ply keeps its doubles.
+    if (hasExtension(path, ".vtk"))
+      return "'" + path + "' is the IBS of a scene far from 0 (origin " +
+             std::to_string(origin.x()) + ", " + std::to_string(origin.y()) + ", " +
+             std::to_string(origin.z()) + "): VTK reads its points back as floats; give its .ply";
+    try {
+      mesh = *pcl::ibs::loadMesh(path, origin);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  }
+  if (pcl::io::loadPolygonFile(path, mesh) == 0 || mesh.polygons.empty())
+    return "cannot read '" + path + "' as a mesh";
+  return "";
 }
 
 } // namespace ibs

@@ -21,6 +21,8 @@ bool isNumberArray(const nlohmann::json& value, std::size_t size);
  * matrix)", "has non-finite numbers", or "must have last row 0 0 0 1 (row-major order)" (a
  * column-major matrix puts its translation in the last row: caught, not read as a shear). */
 std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4f& m);
+/** The same in double: a translation of 4e5 (a survey's frame) keeps its millimetres. */
+std::string readRowMajorAffine(const nlohmann::json& value, Eigen::Matrix4d& m);
 
 /** Reads `value` as an up axis into `up`, normalised. Returns "" when it is one, else what is
  * wrong, as a phrase to follow the field's name: "must be an array of 3 numbers" or "must be a

@@ -41,6 +41,12 @@ struct Scene {
   pcl::PointCloud<pcl::PointXYZ>::Ptr unlabelled;
   /** Path the scene was read from. */
   std::string source;
+  /** Where this frame's 0 lies in the input's frame, metres: a point p of the scene is at
+   * origin + p in the file (after the unit). Zero unless the input lies so far from 0 that
+   * floats would quantise it (a survey's UTM frame; scene_origin.h): loadScene then subtracts
+   * it from the double coordinates before they become floats, and whatever goes back to the
+   * user's frame adds it, in double. */
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
 
 /** \brief Axis-aligned bounds of a scene.

@@ -6,6 +6,7 @@
  * the CLI can print what() as-is.
  */
 #include <pcl/ibs/scene.h>
+#include <pcl/ibs/scene_origin.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -40,9 +41,17 @@ struct SceneLoadOptions {
    * applied at load, so everything after works in metres. JSON scenes state their own "unit";
    * giving both is an error. */
   float cloud_unit = 1.0f;
+  /** Centre the scene (Scene::origin) when its largest |coordinate|, in metres, exceeds this
+   * many of its diagonals: there a float's spacing exceeds 2^-17 of the diagonal. 0 always
+   * centres; infinity never does. Coordinates are read as doubles (x y z fields of type double
+   * or float, JSON transforms) and centred before they become floats. */
+  double centre_beyond_diagonals = kCentreBeyondDiagonals;
 };
 
 /** \brief Load a scene.
+ *
+ * Coordinates may be floats or doubles; a scene far from 0 is centred in double
+ * (SceneLoadOptions::centre_beyond_diagonals, Scene::origin).
  *
  * - `.pcd` / `.ply` point cloud with a `label` field: one object per distinct label (after
  *   options.label_scheme), named "label_<n>", sorted by label; non-finite points dropped.
@@ -72,6 +81,9 @@ struct OrganizedScan {
    * 0 for a pixel of no object (NaN, or dropped by the scheme). */
   std::vector<std::uint32_t> labels;
   std::string source; ///< the file it was read from
+  /** Subtracted from every pixel, as Scene::origin (chosen from all finite pixels, so loadScene
+   * of the same file and options gives the same origin). */
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
 
 /** \brief Reads a labelled, organized .pcd/.ply cloud (height > 1) keeping its grid.
@@ -94,6 +106,15 @@ bool isMeshFile(const std::string& path);
  * units
  * \throws SceneError on a missing or unreadable file or an empty mesh. */
 pcl::PolygonMesh::Ptr loadMesh(const std::string& path);
+
+/** \brief The same, in the frame of a scene with this Scene::origin: the file's vertices (a
+ * .ply's doubles kept as doubles) less \a origin, in double, then as floats. What reads back a
+ * file written in a far scene's input frame (an IBS .ply).
+ * \param path the mesh file
+ * \param origin subtracted from every vertex
+ * \return the mesh
+ * \throws SceneError as loadMesh. */
+pcl::PolygonMesh::Ptr loadMesh(const std::string& path, const Eigen::Vector3d& origin);
 
 /** \brief Checks a scene has an IBS to compute.
  * \param scene the scene

@@ -42,7 +42,9 @@ nlohmann::json smallClustersJson(const std::vector<SmallCluster>& small);
  * \param[in] pairs the per-pair summaries of the surface (summarisePairs)
  * \return {"objects": [{name, label, source, samples, samples_after_refinement}], "ibs":
  * {polygons, vertices, area, voronoi_sites, unbounded_ridges_dropped}, "betti", "pairs": [{a, b,
- * label_a, label_b, polygons, area, min_distance, mean_distance, betti}], "refinement"}. */
+ * label_a, label_b, polygons, area, min_distance, mean_distance, betti}], "origin" (Scene::origin,
+ * metres: added to the summary's frame gives the input's; [0, 0, 0] unless the input lay far
+ * from 0), "refinement"}. */
 nlohmann::json sceneIBSJson(const Scene& scene, const SceneIBS& result, const BettiNumbers& betti,
                             const std::vector<PairSummary>& pairs);
 

@@ -9,6 +9,8 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <Eigen/Core>
+
 #include <cstdint>
 #include <string>
 
@@ -35,6 +37,10 @@ struct IBSViewParameters {
   double min_weight = 0.2;
   /** Half the scene's diagonal: D of eq. 3.3. */
   double half_diagonal = 1.0;
+  /** Added to every vertex, in double, so the file is in the input's frame
+   * (pcl::ibs::Scene::origin of a scene far from 0); when non-zero the coordinates are written
+   * as doubles (a float at x = 4e5 has a spacing of 3 cm). */
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
 
 /** \brief Saves the IBS mesh coloured by object pair.
@@ -57,8 +63,20 @@ bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path,
  * pcl_viewer can show either.
  * \param[in] samples the samples
  * \param[in] path the .pcd file (binary compressed)
+ * \param[in] origin added to every sample, in double, as IBSViewParameters::origin (x y z are
+ * then doubles)
  * \return whether the file was written. */
-bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const std::string& path);
+bool saveColouredSamples(const pcl::PointCloud<pcl::PointXYZL>& samples, const std::string& path,
+                         const Eigen::Vector3d& origin = Eigen::Vector3d::Zero());
+
+/** \brief Reads back an IBS that saveColouredIBS wrote, in the frame of its scene.
+ * \param[in] path the .ply or .vtk file
+ * \param[in] origin the scene's origin (pcl::ibs::Scene::origin), subtracted in double
+ * \param[out] mesh the IBS, float vertices in the scene's frame
+ * \return "" when read; else one line saying why not (unreadable, no polygons, or a .vtk of a
+ * scene far from 0, whose points VTK gives back as floats: read its .ply). */
+std::string loadColouredIBS(const std::string& path, const Eigen::Vector3d& origin,
+                            pcl::PolygonMesh& mesh);
 
 } // namespace ibs
 } // namespace pcl
