@@ -22,9 +22,15 @@ for seed in 1 2; do
 done
 xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" dataset pictures "$OUT/pairs_seed1" \
   --output "$OUT/pair_classes.png" --overwrite
-"$TOOL" classify train "$OUT/pairs_seed1" --features PDDB --model "$OUT/pddb.yml" --overwrite
+# The hole-size Betti rule (features/betti_holes.h, docs/scan_metrics.md): a hole of IBS(a, b)
+# whose rim is shorter than 2 pi times its distance from the objects, or a loop through a pinch,
+# is not counted in b1. It changes no Betti number of the generated pairs (each has its class's)
+# and the model keeps it, so predict and scans describe scans with it.
+BETTI_HOLE_RATIO=6.2832
+"$TOOL" classify train "$OUT/pairs_seed1" --features PDDB --model "$OUT/pddb.yml" \
+  --betti-hole-ratio "$BETTI_HOLE_RATIO" --overwrite
 "$TOOL" classify report "$OUT/pairs_seed1" --test "$OUT/pairs_seed2" --output "$OUT/report" \
-  --overwrite
+  --betti-hole-ratio "$BETTI_HOLE_RATIO" --overwrite
 # The scan's frame is the camera's: up is the table's normal (label 1 after mOSD relabelling).
 "$TOOL" classify predict --model "$OUT/pddb.yml" "$DATA/scans/mosd_test43.pcd" \
   --label-scheme mosd --up-from 1 --output "$OUT/mosd_test43_relations.json" --overwrite

@@ -18,20 +18,23 @@ TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 MODEL="${MODEL:-${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/relations/pddb.yml}"
 [ -f "$MODEL" ] || { echo "scans: no model at $MODEL (run scripts/relations.sh first)" >&2; exit 1; }
 mkdir -p "$OUT"
+# The hole-size Betti rule (docs/scan_metrics.md), over the model's own value, so a model trained
+# before scripts/relations.sh passed it describes the scans the same way.
+RULE=(--betti-hole-ratio 6.2832)
 SCANS=("$DATA"/mosd_test*.pcd)
 [ "${1:-}" = "--learn" ] && SCANS=("$DATA"/mosd_learn*.pcd)
 
 echo "== the thesis's way: complete-mesh training, the scan as it is"
-"$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --label-scheme mosd \
+"$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --label-scheme mosd "${RULE[@]}" \
   --output "$OUT/thesis.json" --overwrite
 echo "== ours: the same model, the table's plane completed under and behind the objects"
 "$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --label-scheme mosd --complete-support 1 \
-  --output "$OUT/completed.json" --overwrite
+  "${RULE[@]}" --output "$OUT/completed.json" --overwrite
 echo "== ours against the hand labels (10 scans)"
 LABELS="$PCL_IBS_ROOT/data/scans/mosd_support_labels.json"
 HAND=()
 for s in mosd_learn17 mosd_learn20 mosd_learn24 mosd_learn33 mosd_learn40 mosd_test16 mosd_test20 \
   mosd_test31 mosd_test43 mosd_test47; do HAND+=("$DATA/$s.pcd"); done
 [ "${1:-}" = "--learn" ] || "$TOOL" classify scans --model "$MODEL" "${HAND[@]}" --label-scheme mosd \
-  --complete-support 1 --labels "$LABELS" --output "$OUT/hand_labels.json" --overwrite
+  --complete-support 1 "${RULE[@]}" --labels "$LABELS" --output "$OUT/hand_labels.json" --overwrite
 echo "results in $OUT"

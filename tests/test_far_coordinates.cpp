@@ -39,8 +39,10 @@ namespace {
 using pcl_ibs_test::ScratchDir;
 namespace fs = std::filesystem;
 
-/** A UTM-like easting, northing and height: not round, so no origin falls on it by chance. */
-const Eigen::Vector3d kFar(412345.3, 5601234.7, 120.2);
+/** A UTM-like easting, northing and height, not whole metres, so the origin (a whole metre) is
+ * not it; the fractions are exact in float, so the scene at 0 placed where the far frame puts it
+ * (kFar - origin) has the same floats as the far one. */
+const Eigen::Vector3d kFar(412345.25, 5601234.75, 120.125);
 
 pcl::ibs::SceneIBSParameters smallRun() {
   pcl::ibs::SceneIBSParameters p;
@@ -86,10 +88,11 @@ double largestVertexOffset(const pcl::ibs::IBSMesh& moved, const Eigen::Vector3d
   return worst;
 }
 
-/** The far IBS is the IBS at 0, moved by `offset`: same Betti numbers, area within 1 %, every
- * vertex within 1 mm of one of the other's, both ways. */
+/** The far IBS is the near one moved by `offset` (far's input = near's input + offset): same
+ * Betti numbers, area within 1 %, and, with `vertices`, every vertex within 1 mm of one of the
+ * other's, both ways. */
 void expectSameIBSMoved(const pcl::ibs::Scene& far, const pcl::ibs::Scene& near,
-                        const Eigen::Vector3d& offset) {
+                        const Eigen::Vector3d& offset, bool vertices = true) {
   const auto a = pcl::ibs::computeSceneIBS(far, smallRun());
   const auto b = pcl::ibs::computeSceneIBS(near, smallRun());
   const pcl::ibs::IBSMesh& fa = a.surface->getIBS();
@@ -107,8 +110,10 @@ void expectSameIBSMoved(const pcl::ibs::Scene& far, const pcl::ibs::Scene& near,
   const Eigen::Vector3d shift = far.origin - offset - near.origin;
   const double far_to_near = largestVertexOffset(fa, shift, nb);
   const double near_to_far = largestVertexOffset(nb, -shift, fa);
-  EXPECT_LT(far_to_near, 1e-3);
-  EXPECT_LT(near_to_far, 1e-3);
+  if (vertices) {
+    EXPECT_LT(far_to_near, 1e-3);
+    EXPECT_LT(near_to_far, 1e-3);
+  }
   std::printf("far: b = (%d, %d, %d), area %.6f, %zu vertices; at 0: b = (%d, %d, %d), area %.6f, "
               "%zu vertices; largest vertex offset %.3g / %.3g m\n",
               betti_far.b0, betti_far.b1, betti_far.b2, area_far, fa.vertices.size(), betti_near.b0,
@@ -122,7 +127,7 @@ TEST(SceneOrigin, OnlyScenesFarFromZeroAreCentredOnARoundNumber) {
   EXPECT_TRUE(pcl::ibs::sceneOriginFor(scan, pcl::ibs::kCentreBeyondDiagonals).isZero());
   // A 2 m scene at x = 4e5 is centred on its centre rounded to a metre (diagonal 2.4 m).
   const Eigen::AlignedBox3d far(Eigen::Vector3d(400000.2, 10.1, 0.0),
-                                Eigen::Vector3d(400002.2, 11.1, 1.0));
+                                Eigen::Vector3d(400002.2, 11.1, 0.8));
   const Eigen::Vector3d origin = pcl::ibs::sceneOriginFor(far, pcl::ibs::kCentreBeyondDiagonals);
   EXPECT_EQ(origin, Eigen::Vector3d(400001.0, 11.0, 0.0));
   EXPECT_FALSE(pcl::ibs::isFarFromOrigin(far, std::numeric_limits<double>::infinity()));
@@ -157,7 +162,17 @@ TEST(FarCoordinates, AJsonTransformFarFromZeroGivesTheIBSAtZeroMoved) {
                                   .norm());
     EXPECT_LT(worst, 1e-5) << far.objects[k].name;
   }
-  expectSameIBSMoved(far, near, kFar);
+  // Against the scene at 0 the inputs differ by a sub-micrometre move of every vertex (the
+  // origin is not kFar, so the floats round differently), which far from the objects moves
+  // Voronoi vertices of nearly degenerate cells by millimetres: topology and area are compared.
+  expectSameIBSMoved(far, near, kFar, false);
+  // The same scene at 0 placed where the far frame puts it (kFar - origin, under a metre) gives
+  // the same floats, so its IBS is the far one to the vertex.
+  const Eigen::Vector3d placed = kFar - far.origin;
+  const pcl::ibs::Scene near_placed =
+      pcl::ibs::loadScene(writeJsonScene(ring.scene, dir.path(), "placed.json", placed));
+  EXPECT_TRUE(near_placed.origin.isZero());
+  expectSameIBSMoved(far, near_placed, kFar - placed);
   EXPECT_EQ(
       pcl::ibs::computeBettiNumbers(pcl::ibs::computeSceneIBS(far, smallRun()).surface->getIBS())
           .b1,
@@ -220,7 +235,15 @@ TEST(FarCoordinates, ALabelledCloudOfDoublesFarFromZeroGivesTheIBSAtZeroMoved) {
   ASSERT_EQ(far.objects.size(), 2u);
   ASSERT_FALSE(far.origin.isZero());
   EXPECT_TRUE(near.origin.isZero());
-  expectSameIBSMoved(far, near, kFar);
+  // Grid-sampled boxes are cospherical, so a sub-micrometre move changes which degenerate
+  // Voronoi vertices come out: against the cloud at 0, topology and area; against the cloud
+  // at 0 placed where the far frame puts it (the same floats), every vertex.
+  expectSameIBSMoved(far, near, kFar, false);
+  const Eigen::Vector3d placed = kFar - far.origin;
+  const pcl::ibs::Scene near_placed =
+      pcl::ibs::loadScene(writeDoublePly(samples, placed, dir.path() / "placed.ply"));
+  EXPECT_TRUE(near_placed.origin.isZero());
+  expectSameIBSMoved(far, near_placed, kFar - placed);
 }
 
 // Float samples that far out are already quantised: the core cannot repair them, so it says so,

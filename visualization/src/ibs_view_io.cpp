@@ -23,6 +23,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
 
@@ -113,6 +115,36 @@ pcl::PCLPointCloud2 withDoubleXYZ(const pcl::PCLPointCloud2& blob, const Eigen::
     std::memcpy(to + kXYZ, from, blob.point_step);
   }
   return out;
+}
+
+/** The IBS .ply of a scene far from 0: PCL's mesh PLY writer writes float x y z only, so this
+ * one writes doubles (vertex + origin) with the colour and the faces, as ASCII (17 digits). */
+bool savePlacedPLY(const pcl::PointCloud<pcl::PointXYZRGB>& vertices,
+                   const std::vector<pcl::Vertices>& polygons, const Eigen::Vector3d& origin,
+                   const std::string& path) {
+  std::ofstream out(path);
+  std::size_t widest = 0;
+  for (const auto& p : polygons)
+    widest = std::max(widest, p.vertices.size());
+  out << "ply\nformat ascii 1.0\ncomment pcl_ibs: in the input's frame, scene origin "
+      << std::setprecision(17) << origin.x() << ' ' << origin.y() << ' ' << origin.z()
+      << "\nelement vertex " << vertices.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\n"
+         "property uchar green\nproperty uchar blue\nelement face "
+      << polygons.size() << "\nproperty list " << (widest < 256 ? "uchar" : "uint")
+      << " int vertex_indices\nend_header\n";
+  for (const auto& v : vertices) {
+    const Eigen::Vector3d at = v.getVector3fMap().cast<double>() + origin;
+    out << at.x() << ' ' << at.y() << ' ' << at.z() << ' ' << int(v.r) << ' ' << int(v.g) << ' '
+        << int(v.b) << '\n';
+  }
+  for (const auto& p : polygons) {
+    out << p.vertices.size();
+    for (const auto i : p.vertices)
+      out << ' ' << i;
+    out << '\n';
+  }
+  return static_cast<bool>(out);
 }
 
 /** Per polygon, the distance term of its importance weight relative to the IBS's largest. */
@@ -217,10 +249,10 @@ bool saveColouredIBS(const pcl::ibs::IBSMesh& ibs, const std::string& path,
   }
   for (std::size_t i = 0; i < vertices.size(); ++i)
     vertices[i].getVector3fMap() = ibs.vertices[i].getVector3fMap();
+  if (!view.origin.isZero())
+    return savePlacedPLY(vertices, ibs.polygons, view.origin, path);
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2(vertices, mesh.cloud);
-  if (!view.origin.isZero())
-    mesh.cloud = withDoubleXYZ(mesh.cloud, view.origin);
   mesh.polygons = ibs.polygons;
   return pcl::io::savePLYFileBinary(path, mesh) == 0;
 }
