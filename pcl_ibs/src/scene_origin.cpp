@@ -17,8 +17,9 @@ double largestCoordinate(const Eigen::AlignedBox3d& bounds) {
 bool isFarFromOrigin(const Eigen::AlignedBox3d& bounds, double beyond_diagonals) {
   if (bounds.isEmpty() || !bounds.min().allFinite() || !bounds.max().allFinite())
     return false;
-  const double largest = largestCoordinate(bounds);
-  return largest > 0.0 && largest > beyond_diagonals * bounds.diagonal().norm();
+  // A scene of one point has no size for a float's spacing to spoil (and no IBS): kept as is.
+  const double diagonal = bounds.diagonal().norm();
+  return diagonal > 0.0 && largestCoordinate(bounds) > beyond_diagonals * diagonal;
 }
 
 Eigen::Vector3d sceneOriginFor(const Eigen::AlignedBox3d& bounds, double beyond_diagonals) {

@@ -24,7 +24,7 @@ constexpr double kCentreBeyondDiagonals = 64.0;
  * \param[in] bounds the points' box, in double
  * \param[in] beyond_diagonals the limit, in diagonals of \a bounds (0: always far)
  * \return whether the largest |coordinate| of the box exceeds beyond_diagonals times its
- * diagonal (false for an empty box; true for a box of one point away from 0). */
+ * diagonal (false for an empty box and for a box of one point: it has no size to spoil). */
 bool isFarFromOrigin(const Eigen::AlignedBox3d& bounds, double beyond_diagonals);
 
 /** \brief The origin to subtract from points within \a bounds so that they fit a float.
