@@ -70,9 +70,9 @@ struct SceneLoadOptions {
  */
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
-/** \brief A labelled scan as the sensor gave it: loadScene's objects lose the pixel grid (finite points
- * only), but the seen surface of an object (its neighbouring pixels joined) and the free space
- * in front of it (what lies between the sensor and a seen point) need it. */
+/** \brief A labelled scan as the sensor gave it: loadScene's objects lose the pixel grid (finite
+ * points only), but the seen surface of an object (its neighbouring pixels joined) and the free
+ * space in front of it (what lies between the sensor and a seen point) need it. */
 struct OrganizedScan {
   /** Every pixel, NaN where the sensor saw nothing; coordinates times the unit (metres), in the
    * file's frame, which for a Kinect scan is the sensor's (the sensor at the origin). */
