@@ -10,6 +10,7 @@
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/held_part_hanging.h>
+#include <pcl/ibs/synthesis/holder_part_room.h>
 
 #include <gtest/gtest.h>
 
@@ -131,4 +132,96 @@ TEST(HeldPartHanging, ANewBagHangsOnTheNewRacksPegThroughItsHandle) {
   EXPECT_FALSE(pcl::ibs::hangThroughHeldPart(placed, 1, 0, part, post_parts, kUp, 0.002f, 0.005f,
                                              params, error));
   EXPECT_TRUE(placed[1].placement.isIdentity()) << "left where it was";
+}
+
+// The room round a part (holder_part_room.h), on a rack whose answer is known by construction: a
+// ring twice a 6 mm peg's thickness out from its axis, 7 cm from the post, is all free; the same
+// ring about a segment lying on the 18 mm post's side (where a fit of the held part can also
+// land, at any slope) has the post across half of it. And findHolderParts, asked for the room
+// the example's peg had, keeps the new rack's peg and no part on its post.
+TEST(HeldPartHanging, APartOnAPostsSideHasNoRoomForALoopAPegHas) {
+  const Eigen::Vector3f peg = rising(120.f * kDeg, 45.f * kDeg), base(0.f, 0.f, 0.2f);
+  const pcl::PolygonMesh mesh = rack(0.018f, 0.2f, peg, 0.006f);
+  const auto surface = pcl::ibs::ObjectSurface::fromMesh(mesh);
+  ASSERT_TRUE(surface);
+  const float clearance = 0.001f, ring = 2.f * 0.006f + clearance;
+  pcl::ibs::PartSegment on_peg;
+  on_peg.centre = base + 0.1f * peg;
+  on_peg.axis = peg;
+  on_peg.half_length = 0.02f;
+  EXPECT_GT(pcl::ibs::freeShareRound(*surface, Eigen::Matrix4f::Identity(), on_peg, ring, clearance),
+            0.95f);
+  // On the post's side facing away from the peg (azimuth 300 degrees), 3 mm in as a fit leaves
+  // it, rising 45 degrees along the post's surface.
+  const Eigen::Vector3f out(std::cos(300.f * kDeg), std::sin(300.f * kDeg), 0.f);
+  pcl::ibs::PartSegment on_post = on_peg;
+  on_post.centre = 0.015f * out + Eigen::Vector3f(0.f, 0.f, 0.3f);
+  on_post.axis = (kUp + kUp.cross(out)).normalized();
+  const float post_share =
+      pcl::ibs::freeShareRound(*surface, Eigen::Matrix4f::Identity(), on_post, ring, clearance);
+  EXPECT_LT(post_share, 0.6f);
+  EXPECT_GT(post_share, 0.2f) << "the post blocks the ring's inner side only";
+
+  // The example: the same rack with a 35-degree peg and a bag on it; the new rack as above.
+  pcl::ibs::SynthesisParameters params;
+  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
+  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0 +
+                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
+  const pcl::PolygonMesh example_mesh = rack(0.012f, 0.25f, peg0, 0.008f);
+  auto example_rack = candidate(example_mesh);
+  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
+  pcl::ibs::ExampleObject rack_object;
+  rack_object.samples = samplesOf(*example_rack, params);
+  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(*pcl::ibs::heldRegion(
+      samplesOf(*example_bag, params), rack_object.samples, 0.015f));
+  ASSERT_TRUE(part.points);
+  EXPECT_NEAR(part.radius, 0.008f, 0.004f) << "the example peg's thickness";
+  pcl::ibs::measureHeldPartRoom(part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh), clearance);
+  // Not all: the held part's axis is 12 degrees off the peg's (above), its ends' rings cut it.
+  EXPECT_GT(part.free_share, 0.8f) << "room round the example's peg";
+  auto new_rack = candidate(mesh);
+  const pcl::ibs::PlacedCandidate placed{&rack_object, new_rack.get(),
+                                         Eigen::Matrix4f::Identity()};
+  const auto parts = pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params);
+  ASSERT_FALSE(parts.empty()) << "the peg kept";
+  for (const auto& p : parts) {
+    const Eigen::Vector3f off = p.centre - base;
+    EXPECT_LT((off - off.dot(peg) * peg).norm(), 0.015f) << "a part off the peg (on the post?)";
+  }
+}
+
+// A bag leaning on a post, its body against the post's side: the segment found there has its
+// axis line running out of the post into the bag's body, and the bag's samples go round that
+// line; they do not go round the post's own samples there, which have the bag on one side.
+TEST(HeldPartHanging, ABagTouchingAPostIsNotRoundIt) {
+  pcl::ibs::SynthesisParameters params;
+  auto post = candidate(prim::makeCylinder({0.f, 0.f, 0.f}, kUp, 0.018f, 0.4f, 24));
+  // The bag's 3 cm deep body along x, 1 mm off the post's side at x = 0.018, its top at 30 cm.
+  auto leaning = candidate(bag({0.034f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
+  pcl::ibs::PartSegment part;
+  part.centre = {0.015f, 0.f, 0.26f}; // on the post's side, beside the bag's body
+  part.axis = rising(0.f, 45.f * kDeg);
+  part.half_length = 0.02f;
+  part.radius = 0.008f;
+  const auto& post_samples = samplesOf(*post, params);
+  const auto& bag_samples = samplesOf(*leaning, params);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  EXPECT_GE(pcl::ibs::gapRoundHolderPart(post_samples, identity, bag_samples, identity, part, kUp,
+                                         0.006f),
+            180.f);
+  // The same bag hung by its handle on a 6 mm peg through the hole (the peg along x through
+  // the loop's centre 2 cm up, resting under the hole's top): round it.
+  auto peg = candidate(prim::makeCylinder({0.f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f,
+                                          0.1f, 16));
+  pcl::ibs::PartSegment through = part;
+  through.centre = {0.034f, 0.f, 0.32f};
+  through.axis = Eigen::Vector3f::UnitX();
+  EXPECT_LT(pcl::ibs::gapRoundHolderPart(samplesOf(*peg, params), identity, bag_samples, identity,
+                                         through, kUp, 0.006f),
+            180.f);
+  // Empty of holder samples there (the segment in the air): nothing to go round.
+  through.centre = {0.2f, 0.f, 0.5f};
+  EXPECT_EQ(pcl::ibs::gapRoundHolderPart(samplesOf(*peg, params), identity, bag_samples, identity,
+                                         through, kUp, 0.006f),
+            360.f);
 }

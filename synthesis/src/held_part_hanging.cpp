@@ -1,11 +1,14 @@
 #include <pcl/ibs/registration/similarity_scale.h>
 #include <pcl/ibs/synthesis/held_part_hanging.h>
+#include <pcl/ibs/synthesis/holder_part_room.h>
 #include <pcl/ibs/synthesis/upright_box.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 
@@ -44,26 +47,15 @@ double meanDistanceTo(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen:
   return sum * similarityScale(to.placement) / std::max<std::size_t>(1, points.size());
 }
 
-/** Largest gap of directions (degrees) round the line through `centre` along the unit `axis`
- * left by the placed `samples` within `half_length` of `centre` along it: under 180, the object
- * goes more than half way round the line (a handle's loop closed by the bag's body round a peg);
- * 360 when fewer than 3 samples are there. */
-float gapAbout(const pcl::PointCloud<pcl::PointXYZ>& samples, const Eigen::Matrix4f& placement,
-               const Eigen::Vector3f& centre, const Eigen::Vector3f& axis, float half_length) {
-  const Eigen::Vector3f e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
-  std::vector<float> angles;
-  for (const auto& s : samples) {
-    const Eigen::Vector3f d = (placement * s.getVector3fMap().homogeneous()).head<3>() - centre;
-    if (std::abs(axis.dot(d)) <= half_length)
-      angles.push_back(std::atan2(e2.dot(d), e1.dot(d)));
-  }
-  if (angles.size() < 3)
-    return 360.f;
-  std::sort(angles.begin(), angles.end());
-  float gap = angles.front() + 2.f * static_cast<float>(M_PI) - angles.back();
-  for (std::size_t i = 1; i < angles.size(); ++i)
-    gap = std::max(gap, angles[i] - angles[i - 1]);
-  return gap * 180.f / static_cast<float>(M_PI);
+/** The held part's segment at `centre` along `axis`, as thick as the example's part. */
+PartSegment segmentOf(const HeldPart& part, const Eigen::Vector3f& centre,
+                      const Eigen::Vector3f& axis) {
+  PartSegment s;
+  s.centre = centre;
+  s.axis = axis;
+  s.half_length = part.half_length;
+  s.radius = part.radius;
+  return s;
 }
 
 /** The hung object must go more than half way round the found part, as the example's goes round
@@ -92,7 +84,21 @@ HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
   for (const auto& p : held)
     part.half_length =
         std::max(part.half_length, std::abs(part.axis.dot(p.getVector3fMap() - part.centre)));
+  part.radius = medianDistanceFromLine(held, part.centre, part.axis);
   return part;
+}
+
+float holdRing(const HeldPart& part, float clearance) { return 2.f * part.radius + clearance; }
+
+void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, float clearance) {
+  if (!part.points)
+    return;
+  part.free_share = freeShareRound(example_holder, Eigen::Matrix4f::Identity(),
+                                   segmentOf(part, part.centre, part.axis),
+                                   holdRing(part, clearance), clearance);
+  if (std::getenv("HANG_DEBUG"))
+    std::fprintf(stderr, "HANGDBG example radius %.4f half %.4f free %.3f ring %.4f\n", part.radius,
+                 part.half_length, part.free_share, holdRing(part, clearance));
 }
 
 std::vector<HolderPart> findHolderParts(const HeldPart& part,
@@ -122,6 +128,8 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
   const float scale = similarityScale(holder.placement);
   const float elevation0 = elevation(part.axis, u);
   const float axis_limit = params.hang_axis_degrees * static_cast<float>(M_PI) / 180.f;
+  const float clearance = params.contact_band * holder.candidate->diagonal() * scale;
+  const float ring = holdRing(part, clearance);
   pcl::PointCloud<pcl::PointXYZ> aligned;
   for (int h = -kHeights; h <= kHeights; ++h)
     for (int k = 0; k < params.hang_part_starts; ++k) {
@@ -141,6 +149,17 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
         continue; // not the way the held part ran (a post where the example had a peg)
       fit.centre = (motion * part.centre.homogeneous()).head<3>();
       fit.error = icp.getDistanceFieldError() * scale / part.points->size();
+      if (part.free_share >= 0.f) {
+        fit.free_share = freeShareRound(*holder.candidate->solid(params).surface,
+                                        holder.placement.inverse(),
+                                        segmentOf(part, fit.centre, fit.axis), ring, clearance);
+        if (std::getenv("HANG_DEBUG"))
+          std::fprintf(stderr, "HANGDBG part elev %.1f free %.3f err %.5f centre %.3f %.3f %.3f\n",
+                       elevation(fit.axis, u) * 180 / M_PI, fit.free_share, fit.error,
+                       fit.centre.x(), fit.centre.y(), fit.centre.z());
+        if (fit.free_share < part.free_share - params.hang_room_slack)
+          continue; // no room for a loop round it (a post's side, a peg's root)
+      }
       found.push_back(fit);
     }
   icp.setRotationAxis(Eigen::Vector3f::Zero());
@@ -171,6 +190,7 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
     return false;
   const Eigen::Vector3f u = up.normalized();
   const auto& samples = placed[hung].candidate->solid(params).samples;
+  const auto& holder_samples = placed[holder].candidate->solid(params).samples;
   const Eigen::Matrix4f original = placed[hung].placement;
   // Upright (it hangs from where it is held), and where the held part ran through it: carried
   // from the example object's upright box to the same place on this one's.
@@ -205,8 +225,9 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
           const Eigen::Vector3f c =
               (placed[hung].placement * start.inverse() * centre.homogeneous()).head<3>();
           const Eigen::Vector3f on = found.centre + found.axis.dot(c - found.centre) * found.axis;
-          return gapAbout(samples, placed[hung].placement, on, found.axis,
-                          std::max(part.half_length, contact)) < kMaxGapDegrees;
+          return gapRoundHolderPart(holder_samples, placed[holder].placement, samples,
+                                    placed[hung].placement, segmentOf(part, on, found.axis), u,
+                                    std::max(part.radius, contact)) < kMaxGapDegrees;
         };
         float shift = 0.f;
         if (!through() || !hangOnHolder(placed, hung, holder, u, contact, params, shift) ||

@@ -140,8 +140,12 @@ SynthesisResult SceneSynthesis::compute() {
   // holder fit) while the holder stays where its fit put it.
   std::vector<HeldPart> held_parts(k);
   for (std::size_t i = 0; i < k && params_.hang_through_held_part; ++i)
-    if (held[i])
+    if (held[i]) {
       held_parts[i] = describeHeldPart(*held[i]);
+      const ExampleObject& holder = example_.objects[example_.objects[i].hangs_on];
+      if (holder.surface)
+        measureHeldPartRoom(held_parts[i], *holder.surface, params_.contact_band * holder.diagonal);
+    }
   std::map<std::pair<std::size_t, std::size_t>, std::vector<HolderPart>> holder_parts;
   std::vector<std::size_t> choice(k, 0);
   std::size_t accepted_combinations = 1;

@@ -20,10 +20,17 @@
  * part lies on it, and let down onto it (hangOnHolder: lowered to where it rests on the part,
  * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. It must go
  * more than half way round the found part there, before and after it is let down (seen along
- * the part, its samples beside the part leave a gap of directions under 180 degrees), as the
- * example's bag goes round its peg (the handle's loop and the body: the IBS's loop about the
- * peg); a post the bag only leans on, or a base it stands on, does not hold it through it.
+ * the part, its samples round the holder's own samples there leave a gap of directions under 180
+ * degrees: holder_part_room.h), as the example's bag goes round its peg (the handle's loop and
+ * the body: the IBS's loop about the peg); a post the bag only leans on, or a base it stands
+ * on, does not hold it through it.
+ *
+ * A segment lies on a post's side at any slope as well as on a peg, so the parts are also asked
+ * for the room the example's part had round it (measureHeldPartRoom, holder_part_room.h): the
+ * dev seeds 41-45 found parts on posts, and bags stood beside the post passed the older test,
+ * which measured the gap round the part's axis line (it ran into the bag's body).
  */
+#include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -41,16 +48,31 @@ struct HeldPart {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the points' mean
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< their principal direction (unit)
   float half_length = 0.f;                          ///< largest distance from centre along axis
+  float radius = 0.f; ///< its thickness: the points' median distance from the axis line
+  /** Share of a ring about it free of the example's holder (holder_part_room.h freeShareRound,
+   * ring holdRing(), measured by measureHeldPartRoom); negative: not measured, no part refused
+   * for its room. */
+  float free_share = -1.f;
 };
 
 /** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
 HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
+
+/** \brief The radius of the ring about a part at which a loop must find room to go round it:
+ * as far out from the part's surface as the example's part is thick (2 radius), plus
+ * `clearance`. */
+float holdRing(const HeldPart& part, float clearance);
+
+/** \brief `part.free_share` measured on the example's holder (scene frame) where it held the
+ * hung object: the room a new holder's part must offer (findHolderParts). */
+void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, float clearance);
 
 /** Where a new holder has a part like the held one (scene frame). */
 struct HolderPart {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the fitted held part's centre
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
   double error = 0.0; ///< mean distance of the fitted points to the holder's surface
+  float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
 };
 
 /**
@@ -59,8 +81,11 @@ struct HolderPart {
  * about the new holder's vertical centre line to params.hang_part_starts azimuths at 5 heights
  * within params.hang_search of its height, each fitted onto the holder by DF-ICP with rotation
  * free and no scale; kept when its axis's angle to the horizontal is within
- * params.hang_axis_degrees of the example's; fits within the part's half length and 15 degrees
- * of a better one dropped. The best 4 (smallest error) first.
+ * params.hang_axis_degrees of the example's, and when the ring about it (holdRing) is free of
+ * the holder for at least the share it was about the example's part less
+ * params.hang_room_slack (part.free_share, when measured: a peg offers a loop room all round
+ * it, a post's side half); fits within the part's half length and 15 degrees of a better one
+ * dropped. The best 4 (smallest error) first.
  */
 std::vector<HolderPart> findHolderParts(const HeldPart& part,
                                         const pcl::PointCloud<pcl::PointXYZ>& example_holder,
@@ -70,8 +95,9 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
 /**
  * `placed[hung]` hung on `placed[holder]` through one of `parts` (see the file comment): for
  * each part, both ways round about up, the carried part's centre on the found part's centre or
- * slid by its half length along it either way, let down onto it (hangOnHolder); of those that
- * rest on it free of it (no sample deeper than `depth_tolerance`, at most
+ * slid by its half length along it either way, let down onto it (hangOnHolder), going more
+ * than half way round the holder's own samples there before and after (gapRoundHolderPart:
+ * the part itself in the loop, not its axis line); of those that rest on it free of it (no sample deeper than `depth_tolerance`, at most
  * params.penetration_fraction inside), the one whose carried held part lies nearest the
  * holder's surface.
  * \return true with `placed[hung]` moved, its ibs_motion with it, and `error` that mean

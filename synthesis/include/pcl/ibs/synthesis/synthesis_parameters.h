@@ -189,6 +189,11 @@ struct SynthesisParameters {
    * about as steeply as in the example. The example's peg rises 50 degrees, a rack's post 90;
    * 30, fixed before any run (the generated pegs rise 30-60 degrees). */
   float hang_axis_degrees = 30.f;
+  /** ... and parts about which a ring (HeldPart::free_share, holder_part_room.h) is free of the
+   * new holder for at least the share it was free about the example's held part less this: a
+   * loop must have room to go round the part. A peg offers it all round, a post's side about
+   * half (dev seeds 41-45: parts found on posts, bags stood beside them). */
+  float hang_room_slack = 0.1f;
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
    * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the

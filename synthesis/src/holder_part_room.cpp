@@ -1,0 +1,111 @@
+#include <pcl/ibs/registration/similarity_scale.h>
+#include <pcl/ibs/synthesis/holder_part_room.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace pcl {
+namespace ibs {
+namespace {
+
+/** Points on each ring: a post's side blocks about half of them, a peg's none. */
+constexpr int kRingPoints = 24;
+
+Eigen::Vector3f placedPoint(const Eigen::Matrix4f& placement, const pcl::PointXYZ& p) {
+  return (placement * p.getVector3fMap().homogeneous()).head<3>();
+}
+
+} // namespace
+
+float medianDistanceFromLine(const pcl::PointCloud<pcl::PointXYZ>& points,
+                             const Eigen::Vector3f& centre, const Eigen::Vector3f& axis) {
+  if (points.empty())
+    return 0.f;
+  std::vector<float> d;
+  d.reserve(points.size());
+  for (const auto& p : points) {
+    const Eigen::Vector3f r = p.getVector3fMap() - centre;
+    d.push_back((r - axis.dot(r) * axis).norm());
+  }
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+float freeShareRound(const ObjectSurface& surface, const Eigen::Matrix4f& to_surface,
+                     const PartSegment& part, float ring, float clearance) {
+  const Eigen::Vector3f e1 = part.axis.unitOrthogonal(), e2 = part.axis.cross(e1);
+  // Scene distances are the surface frame's times this.
+  const float scale = 1.f / similarityScale(to_surface);
+  int free = 0, all = 0;
+  for (const float along : {-part.half_length, 0.f, part.half_length})
+    for (int k = 0; k < kRingPoints; ++k) {
+      const float angle = 2.f * static_cast<float>(M_PI) * k / kRingPoints;
+      const Eigen::Vector3f q = part.centre + along * part.axis +
+                                ring * (std::cos(angle) * e1 + std::sin(angle) * e2);
+      const Eigen::Vector3f local = (to_surface * q.homogeneous()).head<3>();
+      const SurfacePoint s = surface.nearest(local);
+      ++all;
+      // Outside by the outward normal (a merged rack's parts overlap: no one closed solid).
+      const bool outside = !s.found || s.normal.isZero() || s.normal.dot(local - s.point) > 0.f;
+      if (outside && (!s.found || s.distance * scale > clearance))
+        ++free;
+    }
+  return static_cast<float>(free) / static_cast<float>(all);
+}
+
+float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                         const Eigen::Matrix4f& holder_placement,
+                         const pcl::PointCloud<pcl::PointXYZ>& hung,
+                         const Eigen::Matrix4f& hung_placement, const PartSegment& part,
+                         const Eigen::Vector3f& up, float slab) {
+  // The part's own samples: the holder's within its diameter of the segment (a part up to
+  // twice as thick as the segment says still shows all round).
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  std::size_t near = 0;
+  for (const auto& s : holder) {
+    const Eigen::Vector3f p = placedPoint(holder_placement, s);
+    const float along = std::clamp(part.axis.dot(p - part.centre), -part.half_length,
+                                   part.half_length);
+    if ((p - part.centre - along * part.axis).norm() <= 2.f * part.radius) {
+      centre += p;
+      ++near;
+    }
+  }
+  if (near < 3)
+    return 360.f;
+  centre /= static_cast<float>(near);
+  // The upright plane across the part there: a loop hangs in it. Seen along the sloping axis
+  // instead, a body the axis runs into is all round it (a bag leaning on a post).
+  const Eigen::Vector3f u = up.normalized();
+  Eigen::Vector3f normal = part.axis - u.dot(part.axis) * u;
+  normal = normal.norm() > 1e-3f ? normal.normalized() : part.axis;
+  const Eigen::Vector3f e1 = (u - normal.dot(u) * normal).norm() > 1e-3f
+                                 ? (u - normal.dot(u) * normal).normalized()
+                                 : normal.unitOrthogonal();
+  const Eigen::Vector3f e2 = normal.cross(e1);
+  std::vector<float> angles;
+  for (const auto& s : hung) {
+    const Eigen::Vector3f d = placedPoint(hung_placement, s) - centre;
+    if (std::abs(normal.dot(d)) > slab)
+      continue;
+    const Eigen::Vector2f flat(e1.dot(d), e2.dot(d));
+    // The hole round the part must be free of the hung object: a body over the part there (a
+    // bag's side against a post, parallel to this plane) is beside it, not round it.
+    if (flat.norm() < part.radius)
+      return 360.f;
+    angles.push_back(std::atan2(flat.y(), flat.x()));
+  }
+  if (angles.size() < 3)
+    return 360.f;
+  std::sort(angles.begin(), angles.end());
+  float gap = angles.front() + 2.f * static_cast<float>(M_PI) - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i)
+    gap = std::max(gap, angles[i] - angles[i - 1]);
+  return gap * 180.f / static_cast<float>(M_PI);
+}
+
+} // namespace ibs
+} // namespace pcl
