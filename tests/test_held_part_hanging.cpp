@@ -149,8 +149,9 @@ TEST(HeldPartHanging, APartOnAPostsSideHasNoRoomForALoopAPegHas) {
   on_peg.centre = base + 0.1f * peg;
   on_peg.axis = peg;
   on_peg.half_length = 0.02f;
-  EXPECT_GT(pcl::ibs::freeShareRound(*surface, Eigen::Matrix4f::Identity(), on_peg, ring, clearance),
-            0.95f);
+  EXPECT_GT(
+      pcl::ibs::freeShareRound(*surface, Eigen::Matrix4f::Identity(), on_peg, ring, clearance),
+      0.95f);
   // On the post's side facing away from the peg (azimuth 300 degrees), 3 mm in as a fit leaves
   // it, rising 45 degrees along the post's surface.
   const Eigen::Vector3f out(std::cos(300.f * kDeg), std::sin(300.f * kDeg), 0.f);
@@ -172,16 +173,15 @@ TEST(HeldPartHanging, APartOnAPostsSideHasNoRoomForALoopAPegHas) {
   auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
   pcl::ibs::ExampleObject rack_object;
   rack_object.samples = samplesOf(*example_rack, params);
-  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(*pcl::ibs::heldRegion(
-      samplesOf(*example_bag, params), rack_object.samples, 0.015f));
+  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(
+      *pcl::ibs::heldRegion(samplesOf(*example_bag, params), rack_object.samples, 0.015f));
   ASSERT_TRUE(part.points);
   EXPECT_NEAR(part.radius, 0.008f, 0.004f) << "the example peg's thickness";
   pcl::ibs::measureHeldPartRoom(part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh), clearance);
   // Not all: the held part's axis is 12 degrees off the peg's (above), its ends' rings cut it.
   EXPECT_GT(part.free_share, 0.8f) << "room round the example's peg";
   auto new_rack = candidate(mesh);
-  const pcl::ibs::PlacedCandidate placed{&rack_object, new_rack.get(),
-                                         Eigen::Matrix4f::Identity()};
+  const pcl::ibs::PlacedCandidate placed{&rack_object, new_rack.get(), Eigen::Matrix4f::Identity()};
   const auto parts = pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params);
   ASSERT_FALSE(parts.empty()) << "the peg kept";
   for (const auto& p : parts) {
@@ -211,8 +211,8 @@ TEST(HeldPartHanging, ABagTouchingAPostIsNotRoundIt) {
             180.f);
   // The same bag hung by its handle on a 6 mm peg through the hole (the peg along x through
   // the loop's centre 2 cm up, resting under the hole's top): round it.
-  auto peg = candidate(prim::makeCylinder({0.f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f,
-                                          0.1f, 16));
+  auto peg =
+      candidate(prim::makeCylinder({0.f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.1f, 16));
   pcl::ibs::PartSegment through = part;
   through.centre = {0.034f, 0.f, 0.32f};
   through.axis = Eigen::Vector3f::UnitX();

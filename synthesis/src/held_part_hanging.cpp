@@ -7,8 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 
@@ -88,17 +86,16 @@ HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
   return part;
 }
 
-float holdRing(const HeldPart& part, float clearance) { return 2.f * part.radius + clearance; }
+float holdRing(const HeldPart& part, float clearance) {
+  return 2.f * part.radius + clearance;
+}
 
 void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, float clearance) {
   if (!part.points)
     return;
-  part.free_share = freeShareRound(example_holder, Eigen::Matrix4f::Identity(),
-                                   segmentOf(part, part.centre, part.axis),
-                                   holdRing(part, clearance), clearance);
-  if (std::getenv("HANG_DEBUG"))
-    std::fprintf(stderr, "HANGDBG example radius %.4f half %.4f free %.3f ring %.4f\n", part.radius,
-                 part.half_length, part.free_share, holdRing(part, clearance));
+  part.free_share =
+      freeShareRound(example_holder, Eigen::Matrix4f::Identity(),
+                     segmentOf(part, part.centre, part.axis), holdRing(part, clearance), clearance);
 }
 
 std::vector<HolderPart> findHolderParts(const HeldPart& part,
@@ -150,13 +147,9 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
       fit.centre = (motion * part.centre.homogeneous()).head<3>();
       fit.error = icp.getDistanceFieldError() * scale / part.points->size();
       if (part.free_share >= 0.f) {
-        fit.free_share = freeShareRound(*holder.candidate->solid(params).surface,
-                                        holder.placement.inverse(),
-                                        segmentOf(part, fit.centre, fit.axis), ring, clearance);
-        if (std::getenv("HANG_DEBUG"))
-          std::fprintf(stderr, "HANGDBG part elev %.1f free %.3f err %.5f centre %.3f %.3f %.3f\n",
-                       elevation(fit.axis, u) * 180 / M_PI, fit.free_share, fit.error,
-                       fit.centre.x(), fit.centre.y(), fit.centre.z());
+        fit.free_share =
+            freeShareRound(*holder.candidate->solid(params).surface, holder.placement.inverse(),
+                           segmentOf(part, fit.centre, fit.axis), ring, clearance);
         if (fit.free_share < part.free_share - params.hang_room_slack)
           continue; // no room for a loop round it (a post's side, a peg's root)
       }
@@ -196,57 +189,66 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
   // from the example object's upright box to the same place on this one's.
   const Eigen::Matrix4f start = stoodUpright(original, placed[hung].candidate->up(), samples, u);
   const UprightBox from = uprightBox(placed[hung].object->samples, Eigen::Matrix4f::Identity(), u);
-  const UprightBox to = uprightBox(samples, start, u);
-  const Eigen::Matrix3f turn = to.axes * from.axes.transpose();
-  const Eigen::Vector3f centre = carriedBetween(from, to, part.centre);
-  const Eigen::Vector3f axis = turn * part.axis;
-  const Eigen::Matrix4f carry =
-      (Eigen::Translation3f(centre) * Eigen::Affine3f(turn) * Eigen::Translation3f(-part.centre))
-          .matrix();
+  // Its box's horizontal axes in either order: the example's major axis need not be the new
+  // object's (the example bag's box is square in plan, 12 x 12 cm, so its major axis is any;
+  // a generated bag's is its width, across which its handle's hole opens).
+  const UprightBox box = uprightBox(samples, start, u);
+  UprightBox swapped = box;
+  swapped.axes.col(0) = box.axes.col(1);
+  swapped.axes.col(1) = -box.axes.col(0);
+  swapped.half = Eigen::Vector3f(box.half.y(), box.half.x(), box.half.z());
   double best_error = std::numeric_limits<double>::infinity();
   Eigen::Matrix4f best = original;
-  for (const HolderPart& found : parts) {
-    const Eigen::Vector3f a = across(axis, u), b = across(found.axis, u);
-    // Turned about up so the carried axis runs along the found one seen from above (either way
-    // round: the held part's two ends look alike); a part that runs straight up gives no turn.
-    const float turn_to =
-        a.norm() > 1e-3f && b.norm() > 1e-3f ? std::atan2(u.dot(a.cross(b)), a.dot(b)) : 0.f;
-    for (const float half : {0.f, static_cast<float>(M_PI)}) {
-      const Eigen::Matrix3f spin = Eigen::AngleAxisf(turn_to + half, u).toRotationMatrix();
-      for (const float along : {0.f, -part.half_length, part.half_length}) {
-        const Eigen::Vector3f target = found.centre + along * found.axis;
-        placed[hung].placement =
-            (Eigen::Translation3f(target) * Eigen::Affine3f(spin) * Eigen::Translation3f(-centre))
-                .matrix() *
-            start;
-        // Through it before and after it is let down (the lowering can take it off the part),
-        // seen along the part from where the carried part's centre is along it.
-        const auto through = [&] {
-          const Eigen::Vector3f c =
-              (placed[hung].placement * start.inverse() * centre.homogeneous()).head<3>();
-          const Eigen::Vector3f on = found.centre + found.axis.dot(c - found.centre) * found.axis;
-          return gapRoundHolderPart(holder_samples, placed[holder].placement, samples,
-                                    placed[hung].placement, segmentOf(part, on, found.axis), u,
-                                    std::max(part.radius, contact)) < kMaxGapDegrees;
-        };
-        float shift = 0.f;
-        if (!through() || !hangOnHolder(placed, hung, holder, u, contact, params, shift) ||
-            !through())
-          continue;
-        const Penetration p =
-            mutualPenetration(placed[hung].candidate->solid(params), placed[hung].placement,
-                              placed[holder].candidate->solid(params), placed[holder].placement,
-                              contact, params.threads);
-        if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
-          continue;
-        // The carried held part moved as the object was: how near the holder it lies.
-        const Eigen::Matrix4f motion = placed[hung].placement * start.inverse();
-        const double e = meanDistanceTo(*part.points, motion * carry, placed[holder], params);
-        if (e < best_error) {
-          best_error = e;
-          best = placed[hung].placement;
+  for (const UprightBox& to : {box, swapped}) {
+    const Eigen::Matrix3f turn = to.axes * from.axes.transpose();
+    const Eigen::Vector3f centre = carriedBetween(from, to, part.centre);
+    const Eigen::Vector3f axis = turn * part.axis;
+    const Eigen::Matrix4f carry =
+        (Eigen::Translation3f(centre) * Eigen::Affine3f(turn) * Eigen::Translation3f(-part.centre))
+            .matrix();
+    for (const HolderPart& found : parts) {
+      const Eigen::Vector3f a = across(axis, u), b = across(found.axis, u);
+      // Turned about up so the carried axis runs along the found one seen from above (either way
+      // round: the held part's two ends look alike); a part that runs straight up gives no turn.
+      const float turn_to =
+          a.norm() > 1e-3f && b.norm() > 1e-3f ? std::atan2(u.dot(a.cross(b)), a.dot(b)) : 0.f;
+      for (const float half : {0.f, static_cast<float>(M_PI)}) {
+        const Eigen::Matrix3f spin = Eigen::AngleAxisf(turn_to + half, u).toRotationMatrix();
+        for (const float along : {0.f, -part.half_length, part.half_length}) {
+          const Eigen::Vector3f target = found.centre + along * found.axis;
+          placed[hung].placement =
+              (Eigen::Translation3f(target) * Eigen::Affine3f(spin) * Eigen::Translation3f(-centre))
+                  .matrix() *
+              start;
+          // Round the holder's own samples where the carried part's centre is along the part.
+          const auto through = [&] {
+            const Eigen::Vector3f c =
+                (placed[hung].placement * start.inverse() * centre.homogeneous()).head<3>();
+            const Eigen::Vector3f on = found.centre + found.axis.dot(c - found.centre) * found.axis;
+            return gapRoundHolderPart(holder_samples, placed[holder].placement, samples,
+                                      placed[hung].placement, segmentOf(part, on, found.axis), u,
+                                      std::max(part.radius, contact)) < kMaxGapDegrees;
+          };
+          float shift = 0.f;
+          // Through it once let down onto it: placed with the carried part's centre on the
+          // found one, the object can lie over the part until the lowering frees it.
+          if (!hangOnHolder(placed, hung, holder, u, contact, params, shift) || !through())
+            continue;
+          const Penetration p =
+              mutualPenetration(placed[hung].candidate->solid(params), placed[hung].placement,
+                                placed[holder].candidate->solid(params), placed[holder].placement,
+                                contact, params.threads);
+          if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
+            continue;
+          // The carried held part moved as the object was: how near the holder it lies.
+          const Eigen::Matrix4f motion = placed[hung].placement * start.inverse();
+          const double e = meanDistanceTo(*part.points, motion * carry, placed[holder], params);
+          if (e < best_error) {
+            best_error = e;
+            best = placed[hung].placement;
+          }
+          break; // the first slide along the part that hangs it free
         }
-        break; // the first slide along the part that hangs it free
       }
     }
   }

@@ -43,8 +43,8 @@ float freeShareRound(const ObjectSurface& surface, const Eigen::Matrix4f& to_sur
   for (const float along : {-part.half_length, 0.f, part.half_length})
     for (int k = 0; k < kRingPoints; ++k) {
       const float angle = 2.f * static_cast<float>(M_PI) * k / kRingPoints;
-      const Eigen::Vector3f q = part.centre + along * part.axis +
-                                ring * (std::cos(angle) * e1 + std::sin(angle) * e2);
+      const Eigen::Vector3f q =
+          part.centre + along * part.axis + ring * (std::cos(angle) * e1 + std::sin(angle) * e2);
       const Eigen::Vector3f local = (to_surface * q.homogeneous()).head<3>();
       const SurfacePoint s = surface.nearest(local);
       ++all;
@@ -67,8 +67,8 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   std::size_t near = 0;
   for (const auto& s : holder) {
     const Eigen::Vector3f p = placedPoint(holder_placement, s);
-    const float along = std::clamp(part.axis.dot(p - part.centre), -part.half_length,
-                                   part.half_length);
+    const float along =
+        std::clamp(part.axis.dot(p - part.centre), -part.half_length, part.half_length);
     if ((p - part.centre - along * part.axis).norm() <= 2.f * part.radius) {
       centre += p;
       ++near;

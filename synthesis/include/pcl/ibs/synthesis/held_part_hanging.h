@@ -71,7 +71,7 @@ void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, fl
 struct HolderPart {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the fitted held part's centre
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
-  double error = 0.0; ///< mean distance of the fitted points to the holder's surface
+  double error = 0.0;     ///< mean distance of the fitted points to the holder's surface
   float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
 };
 
@@ -97,11 +97,11 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * each part, both ways round about up, the carried part's centre on the found part's centre or
  * slid by its half length along it either way, let down onto it (hangOnHolder), going more
  * than half way round the holder's own samples there before and after (gapRoundHolderPart:
- * the part itself in the loop, not its axis line); of those that rest on it free of it (no sample deeper than `depth_tolerance`, at most
- * params.penetration_fraction inside), the one whose carried held part lies nearest the
- * holder's surface.
- * \return true with `placed[hung]` moved, its ibs_motion with it, and `error` that mean
- * distance; false when none rests free on any part (placement kept)
+ * the part itself in the loop, not its axis line); of those that rest on it free of it (no sample
+ * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
+ * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
+ * ibs_motion with it, and `error` that mean distance; false when none rests free on any part
+ * (placement kept)
  */
 bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
                          const HeldPart& part, const std::vector<HolderPart>& parts,
