@@ -18,17 +18,19 @@
  * upright, is turned about up so that the held part's axis, carried from the example object's
  * upright box to the same place on its own, points along the found part's, moved so the carried
  * part lies on it, and let down onto it (hangOnHolder: lowered to where it rests on the part,
- * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. It must go
- * more than half way round the found part there, before and after it is let down (seen along
- * the part, its samples round the holder's own samples there leave a gap of directions under 180
- * degrees: holder_part_room.h), as the example's bag goes round its peg (the handle's loop and
- * the body: the IBS's loop about the peg); a post the bag only leans on, or a base it stands
- * on, does not hold it through it.
+ * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. Once let down it
+ * must go more than half way round the found part there (in the upright plane across the part,
+ * its samples round the holder's own samples there leave a gap of directions under 180 degrees,
+ * and none lies over the part: holder_part_room.h), as the example's bag goes round its peg (the
+ * handle's loop and the body: the IBS's loop about the peg); a post the bag only leans on, or a
+ * base it stands on, does not hold it through it. The new object's upright box is taken with
+ * its horizontal axes in both orders: the example bag's box is square in plan, so which of its
+ * axes is the major one says nothing about the new bag's.
  *
  * A segment lies on a post's side at any slope as well as on a peg, so the parts are also asked
  * for the room the example's part had round it (measureHeldPartRoom, holder_part_room.h): the
  * dev seeds 41-45 found parts on posts, and bags stood beside the post passed the older test,
- * which measured the gap round the part's axis line (it ran into the bag's body).
+ * which measured the gap round the part's axis line seen along it (it ran into the bag's body).
  */
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
@@ -95,9 +97,10 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
 /**
  * `placed[hung]` hung on `placed[holder]` through one of `parts` (see the file comment): for
  * each part, both ways round about up, the carried part's centre on the found part's centre or
- * slid by its half length along it either way, let down onto it (hangOnHolder), going more
- * than half way round the holder's own samples there before and after (gapRoundHolderPart:
- * the part itself in the loop, not its axis line); of those that rest on it free of it (no sample
+ * slid by its half length along it either way, and its box's horizontal axes in either order,
+ * let down onto it (hangOnHolder), then going more than half way round the holder's own samples
+ * there (gapRoundHolderPart: the part itself in the loop, not its axis line); of those that
+ * rest on it free of it (no sample
  * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
  * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
  * ibs_motion with it, and `error` that mean distance; false when none rests free on any part
