@@ -11,7 +11,6 @@
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 #include <pcl/ibs/synthesis/synthesis_json.h>
 #include <pcl/ibs/visualization/synthesis_render.h>
-#include <pcl/io/ply_io.h>
 
 #include <nlohmann/json.hpp>
 
@@ -140,11 +139,6 @@ std::pair<std::string, std::string> nameValue(const char* option, const std::str
   if (at == std::string::npos || at == 0 || at + 1 == text.size())
     throw UsageError(std::string("--") + option + " takes NAME=VALUE, not '" + text + "'");
   return {text.substr(0, at), text.substr(at + 1)};
-}
-
-void writeMesh(const pcl::PolygonMesh& mesh, const fs::path& path) {
-  if (pcl::io::savePLYFileBinary(path.string(), mesh) != 0)
-    throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
 /** A --new item that is an object of a labelled scan: SCAN.pcd:LABEL (or .ply). */
@@ -361,7 +355,7 @@ int synthesize(const Options& opt) {
     }
   fs::create_directories(dir);
   for (const auto& [file, mesh] : scan_meshes)
-    writeMesh(*mesh, file);
+    pcl::ibs::writeSynthesisMesh(*mesh, file);
   // --overwrite replaces the results of an earlier run: its numbered scenes and pictures go too,
   // so DIR never mixes two runs (nothing else in DIR is touched).
   const std::regex owned("result_[0-9]{2,}\\.(json|png)|overview\\.png");

@@ -196,6 +196,13 @@ Points blobPoints(const pcl::PCLPointCloud2& blob, const std::string& display,
     fail(display, "point cloud has no points");
   if (blob.data.size() < static_cast<std::size_t>(blob.row_step) * blob.height)
     fail(display, "point cloud data is shorter than its header says");
+  // A header whose fields or rows overrun its own point or row size would make the reads below
+  // leave the data: refused, whatever reader made the blob.
+  if (static_cast<std::size_t>(blob.point_step) * blob.width > blob.row_step)
+    fail(display, "point cloud rows are shorter than width x point size");
+  for (const pcl::PCLPointField* axis : axes)
+    if (axis->offset + (axis->datatype == pcl::PCLPointField::FLOAT64 ? 8u : 4u) > blob.point_step)
+      fail(display, "a coordinate field lies past the end of its point");
   Points points;
   points.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -15,8 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void writeMesh(const pcl::PolygonMesh& mesh, const fs::path& path) {
-  if (pcl::io::savePLYFileBinary(path.string(), mesh) != 0)
-    throw std::runtime_error("cannot write '" + path.string() + "'");
+  writeSynthesisMesh(mesh, path.string());
 }
 
 /** An up axis as the scene files write it. */
@@ -35,6 +34,11 @@ nlohmann::json resultObjectsJson(const SynthesisResult& result, const Synthesize
 }
 
 } // namespace
+
+void writeSynthesisMesh(const pcl::PolygonMesh& mesh, const std::string& path) {
+  if (pcl::io::savePLYFileBinary(path, mesh) != 0)
+    throw std::runtime_error("cannot write '" + path + "'");
+}
 
 std::string synthesizedSceneStem(std::size_t rank) {
   char name[32];

@@ -68,7 +68,10 @@ struct IndexedScene {
 
 class SceneIndex {
 public:
-  static constexpr int kSchemaVersion = 1;
+  /** 2 since the IBS importance weights became independent of a polygon's first corner (triangles
+   * from its centre): a version-1 index holds descriptors of the old weights, so it is refused
+   * rather than mixed with new ones. */
+  static constexpr int kSchemaVersion = 2;
   /** PRAGMA application_id of an index: "PIBS". */
   static constexpr std::int32_t kApplicationId = 0x50494253;
 
@@ -183,10 +186,10 @@ struct IndexRun {
  * scripts/retrieval.sh summarises `pcl_ibs hierarchy`'s outputs, beside the thesis's 0.989 /
  * 0.779). */
 struct RunStability {
-  std::size_t scenes = 0; ///< scenes computed
+  std::size_t scenes = 0;  ///< scenes computed
   std::size_t defined = 0; ///< of those, scenes whose gamma is defined
-  double mean = 0.0;    ///< NaN when none is defined
-  double minimum = 0.0; ///< lowest pair gamma; NaN when none is defined
+  double mean = 0.0;       ///< NaN when none is defined
+  double minimum = 0.0;    ///< lowest pair gamma; NaN when none is defined
 };
 RunStability runStability(const IndexRun& run);
 

@@ -60,8 +60,8 @@ struct HeldPart {
 /** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
 HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
 
-/** \brief The radius of the ring about a part at which a loop must find room to go round it:
- * as far out from the part's surface as the example's part is thick (2 radius), plus
+/** \brief The radius, from the part's axis, of the ring about a part at which a loop must find
+ * room to go round it: twice the part's radius (one radius out from its surface) plus
  * `clearance`. */
 float holdRing(const HeldPart& part, float clearance);
 

@@ -23,6 +23,10 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief Writes \a mesh as binary PLY to \a path, the format every written synthesis mesh
+ * has; throws std::runtime_error naming the file when it cannot be written. */
+void writeSynthesisMesh(const pcl::PolygonMesh& mesh, const std::string& path);
+
 /** \brief The file stem of a ranked result: "result_NN", the rank in two digits at least.
  * \param[in] rank SynthesizedScene::rank (1 = best)
  * \return "result_01" for rank 1 */
