@@ -198,14 +198,37 @@ TEST(SceneIndex, ReAddingReplacesTheSceneAndAFailedAddChangesNothing) {
             0);
 }
 
+/** A run's stability on scenes whose gammas are given: the skipped scene and the scene whose
+ * gamma is undefined (no pair of taus comparable) are left out, the others' means averaged. */
+TEST(RunStability, AveragesTheComputedScenesWithADefinedGamma) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto outcome = [](PreparedScene::Status status, double mean, double minimum) {
+    pcl::ibs::IndexOutcome o;
+    o.status = status;
+    o.stability.taus = {0.1, 0.2};
+    o.stability.gammas = {minimum};
+    o.stability.mean = mean;
+    o.stability.minimum = minimum;
+    return o;
+  };
+  pcl::ibs::IndexRun run;
+  run.scenes = {outcome(PreparedScene::Status::Computed, 1.0, 1.0),
+                outcome(PreparedScene::Status::Computed, 0.5, 0.25),
+                outcome(PreparedScene::Status::Computed, nan, nan),
+                outcome(PreparedScene::Status::Skipped, 0.0, -1.0)};
+  const pcl::ibs::RunStability total = pcl::ibs::runStability(run);
+  EXPECT_EQ(total.scenes, 3u);
+  EXPECT_EQ(total.defined, 2u);
+  EXPECT_DOUBLE_EQ(total.mean, 0.75);
+  EXPECT_DOUBLE_EQ(total.minimum, 0.25);
+}
+
 /** Each scene a run computed carries the stability over tau that `pcl_ibs hierarchy` gives the
  * same scene (the same IBS and matrices, five taus), so gamma-hat needs no second IBS; the
  * run's figure is the mean of the scenes' means and the lowest pair gamma. */
 void expectStabilityOfEachHierarchy(const pcl::ibs::IndexRun& run,
                                     const std::vector<std::string>& paths,
                                     const pcl::ibs::IndexParameters& params) {
-  double sum = 0.0, lowest = 2.0;
-  std::size_t defined = 0;
   for (std::size_t k = 0; k < paths.size(); ++k) {
     const pcl::ibs::HierarchyStability& s = run.scenes[k].stability;
     ASSERT_EQ(s.taus.size(), 5u);
@@ -222,19 +245,8 @@ void expectStabilityOfEachHierarchy(const pcl::ibs::IndexRun& run,
         EXPECT_LE(s.gammas[g], 1.0);
       }
     }
-    if (!std::isnan(s.mean)) {
-      sum += s.mean;
-      lowest = std::min(lowest, s.minimum);
-      ++defined;
-    }
   }
-  const pcl::ibs::RunStability total = pcl::ibs::runStability(run);
-  EXPECT_EQ(total.scenes, paths.size());
-  EXPECT_EQ(total.defined, defined);
-  if (defined > 0) {
-    EXPECT_NEAR(total.mean, sum / static_cast<double>(defined), 1e-12);
-    EXPECT_DOUBLE_EQ(total.minimum, lowest);
-  }
+  EXPECT_EQ(pcl::ibs::runStability(run).scenes, paths.size());
   // Across ranks the stability travels with the prepared scene.
   const PreparedScene p = pcl::ibs::prepareScene(paths.back(), params, {});
   const PreparedScene q = pcl::ibs::decodePrepared(pcl::ibs::encodePrepared(p));
