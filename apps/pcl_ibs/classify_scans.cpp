@@ -7,43 +7,17 @@
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/scan_evaluation.h>
 #include <pcl/ibs/analysis/scan_evaluation_report.h>
+#include <pcl/ibs/analysis/scan_run.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
-#include <pcl/ibs/filters/scene_segmentation.h>
-#include <pcl/ibs/scene_io.h>
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <map>
 #include <optional>
 
 namespace pcl_ibs_cli {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-/** Every label of `truth` is an object of `scene` (a labels file written for another scan or
- * another label scheme would otherwise score silently wrong). */
-void checkLabels(const pcl::ibs::SupportLabels& truth, const pcl::ibs::Scene& scene,
-                 const std::string& scan) {
-  auto known = [&](std::uint32_t label) {
-    for (const auto& o : scene.objects)
-      if (o.label == label)
-        return true;
-    return false;
-  };
-  for (const auto& [pair, name] : truth.relations)
-    if (!known(pair.first) || !known(pair.second))
-      throw std::runtime_error("--labels: scan '" + scan + "' has no object " +
-                               std::to_string(known(pair.first) ? pair.second : pair.first));
-}
-
-} // namespace
 
 const std::set<std::string>& scansOptions() {
   static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings",
@@ -80,13 +54,11 @@ int scans(const Options& opt) {
     }
   }
   const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
-  for (const std::string& name : {eval.names.on_top_of, eval.names.supports})
-    if (std::find_if(classifier->classes().begin(), classifier->classes().end(), [&](int c) {
-          return classifier->className(c) == name;
-        }) == classifier->classes().end())
-      throw std::runtime_error("model '" + model_path + "' has no class " + name);
+  pcl::ibs::requireSupportClasses(*classifier, eval.names, model_path);
 
   const pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
+  pcl::ibs::ScenePreparationParameters preparation;
+  preparation.load = parseLoadOptions(opt);
   std::printf("truth: %s\n", hand_labels ? ("hand labels " + opt.get("labels")).c_str()
                                          : "the segmentation (findSupportRelations)");
   std::printf("%s\n", pcl::ibs::scanTableHeader().c_str());
@@ -96,34 +68,18 @@ int scans(const Options& opt) {
   for (std::size_t i = 1; i < opt.positional().size(); ++i) {
     const std::string path = opt.positional()[i];
     const std::string name = std::filesystem::path(path).stem().string();
-    const auto start = Clock::now();
-    const std::clock_t cpu_start = std::clock();
-    std::unique_ptr<SceneRun> run = parseSceneOptions(opt, path);
-    Progress quiet(true);
-    loadSceneObjects(*run, quiet);
-    pcl::ibs::Scene scene = run->scene;
-    scene.up = pcl::ibs::supportPlaneUp(scene, eval.table);
-    pcl::ibs::SupportLabels truth;
-    if (hand_labels) {
-      truth = hand_labels->at(name);
-      checkLabels(truth, scene, name);
-    } else {
-      truth.relations = pcl::ibs::supportTruth(scene, scene.up, {}, eval.names);
-    }
-    const pcl::ibs::SceneRelations result = pipeline.compute(scene);
-    const pcl::ibs::ScanEvaluation e =
-        pcl::ibs::evaluateScan(name, result, *classifier, truth, eval);
-    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    // CPU time of all threads: on a machine shared with other work, cpu / cores is what the
-    // scan takes on that many idle cores.
-    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    seconds += wall;
-    cpu_seconds += cpu;
-    std::printf("%s\n%s", pcl::ibs::scanTableRow(e, wall, cpu).c_str(),
-                pcl::ibs::scanMistakeLines(scene, e, eval.names).c_str());
-    per_scan.push_back(pcl::ibs::scanEvaluationJson(path, scene, e, eval.names, wall, cpu));
+    const pcl::ibs::ScanRun run =
+        pcl::ibs::evaluateScanFile(path, preparation, pipeline, *classifier,
+                                   hand_labels ? &hand_labels->at(name) : nullptr, eval);
+    seconds += run.seconds;
+    cpu_seconds += run.cpu_seconds;
+    std::printf("%s\n%s",
+                pcl::ibs::scanTableRow(run.evaluation, run.seconds, run.cpu_seconds).c_str(),
+                pcl::ibs::scanMistakeLines(run.scene, run.evaluation, eval.names).c_str());
+    per_scan.push_back(pcl::ibs::scanEvaluationJson(path, run.scene, run.evaluation, eval.names,
+                                                    run.seconds, run.cpu_seconds));
     std::fflush(stdout);
-    evaluations.push_back(e);
+    evaluations.push_back(run.evaluation);
   }
 
   // The table: every method measured the same way over the same candidate pairs; intervals are
@@ -134,19 +90,10 @@ int scans(const Options& opt) {
               evaluations.size(), seconds, cpu_seconds, eval.bootstrap_resamples);
   std::fputs(pcl::ibs::methodSummaryTable(summary).c_str(), stdout);
   if (opt.has("output"))
-    writeJsonFile(
-        nlohmann::json(
-            {{"model", model_path},
-             {"descriptor_parameters", pcl::ibs::parametersKey(pipeline.getParameters())},
-             {"truth", hand_labels ? opt.get("labels") : std::string("segmentation")},
-             {"contact_spacings", eval.contact.contact_spacings},
-             {"support_gate",
-              eval.gate == pcl::ibs::SupportGate::TouchingOnly ? "touching" : "unchained"},
-             {"bootstrap",
-              {{"resamples", eval.bootstrap_resamples}, {"seed", eval.bootstrap_seed}}},
-             {"table", pcl::ibs::methodSummaryJson(summary)},
-             {"scans", per_scan}}),
-        opt.get("output"));
+    writeJsonFile(pcl::ibs::scanRunJson(model_path, pipeline.getParameters(),
+                                        hand_labels ? opt.get("labels") : "segmentation", eval,
+                                        summary, per_scan),
+                  opt.get("output"));
   return 0;
 }
 

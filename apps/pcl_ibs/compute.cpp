@@ -90,7 +90,7 @@ int compute(const Options& opt) {
     nlohmann::json summary = pcl::ibs::sceneIBSJson(scene, run->result, betti, pairs);
     nlohmann::json parameters = pcl::ibs::sceneIBSParametersJson(run->params);
     parameters["label_scheme"] = run->label_scheme;
-    parameters["cloud_unit_m"] = run->cloud_unit;
+    parameters["cloud_unit_m"] = run->load.cloud_unit;
     summary.update({{"scene", run->scene_path},
                     {"output", output},
                     {"outputs", meshes},

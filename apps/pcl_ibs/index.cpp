@@ -8,10 +8,10 @@
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/distributed_index.h>
+#include <pcl/ibs/analysis/index_run_report.h>
 #include <pcl/ibs/analysis/scene_index.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -65,10 +65,7 @@ void readReferenceOrPair(const Options& opt, const std::string& name, bool& from
 
 pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   pcl::ibs::IndexParameters params;
-  const auto run = parseSceneOptions(opt, "");
-  params.load.label_scheme =
-      run->label_scheme == "mosd" ? pcl::ibs::LabelScheme::MOSD : pcl::ibs::LabelScheme::AsIs;
-  params.load.cloud_unit = run->cloud_unit;
+  params.load = parseLoadOptions(opt);
   auto& hierarchy = params.contexts.hierarchy;
   // The options given, over the hierarchy's own defaults (what the usage states), as
   // `pcl_ibs hierarchy` does; not over the scene commands' defaults.
@@ -85,68 +82,19 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   return params;
 }
 
-const char* statusText(PreparedScene::Status s) {
-  switch (s) {
-  case PreparedScene::Status::Computed:
-    return "added";
-  case PreparedScene::Status::Skipped:
-    return "skipped";
-  case PreparedScene::Status::Failed:
-    return "failed";
-  }
-  return "?";
-}
-
-/** "M (lowest L)" with three decimals, or "undefined" (NaN: e.g. leaves and root only). */
-std::string gammaText(double mean, double minimum) {
-  if (std::isnan(mean))
-    return "undefined";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.3f (lowest %.3f)", mean, minimum);
-  return text;
-}
-
 void printOutcome(const IndexOutcome& o, bool quiet, int rank = -1) {
-  if (quiet)
-    return;
-  std::string detail;
-  if (o.status == PreparedScene::Status::Computed)
-    detail = std::to_string(o.objects) + " objects, " + std::to_string(o.relations) +
-             " relations, " + std::to_string(static_cast<long>(o.compute_ms)) + " ms + " +
-             std::to_string(static_cast<long>(o.write_ms)) + " ms write, gamma over tau " +
-             gammaText(o.stability.mean, o.stability.minimum);
-  else if (o.status == PreparedScene::Status::Skipped)
-    detail = "already indexed with the same content";
-  else
-    detail = "the reason is on the last line";
-  if (rank >= 0)
-    detail += ", rank " + std::to_string(rank);
-  std::fprintf(stderr, "[pcl_ibs] index %-8s %s (%s)\n", statusText(o.status), o.name.c_str(),
-               detail.c_str());
+  if (!quiet)
+    std::fprintf(stderr, "[pcl_ibs] %s\n", pcl::ibs::indexOutcomeLine(o, rank).c_str());
 }
 
 /** The run's summary on stderr and, if any scene failed, the one error line (thrown). */
 int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
-  if (!quiet) {
-    std::fprintf(stderr, "[pcl_ibs] index: %zu added, %zu skipped, %zu failed in %.1f s\n",
-                 run.added, run.skipped, run.failed, ms / 1000.0);
-    const pcl::ibs::RunStability s = pcl::ibs::runStability(run);
-    if (s.scenes > 0)
-      std::fprintf(stderr,
-                   "[pcl_ibs] index: gamma over tau 0.1 ... 0.5 of the %zu scenes added: mean "
-                   "%s over %zu defined (thesis: 0.989 / 0.779)\n",
-                   s.scenes, gammaText(s.mean, s.minimum).c_str(), s.defined);
-  }
+  if (!quiet)
+    for (const std::string& line : pcl::ibs::indexRunSummary(run, ms))
+      std::fprintf(stderr, "[pcl_ibs] %s\n", line.c_str());
   if (run.failed == 0)
     return 0;
-  std::string line = std::to_string(run.failed) + " of " + std::to_string(run.scenes.size()) +
-                     " scenes failed (the others are indexed):";
-  for (const auto& o : run.scenes)
-    if (o.status == PreparedScene::Status::Failed)
-      line +=
-          " " + (o.error.find(o.path) == std::string::npos ? o.path + ": " : "") + o.error + ";";
-  line.pop_back();
-  throw std::runtime_error(line);
+  throw std::runtime_error(pcl::ibs::indexRunFailure(run));
 }
 
 double msSince(std::chrono::steady_clock::time_point start) {

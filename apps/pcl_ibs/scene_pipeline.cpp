@@ -1,5 +1,6 @@
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/analysis/scene_ibs_report.h>
 #include <pcl/ibs/analysis/scene_preparation.h>
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/scene_io.h>
@@ -108,19 +109,26 @@ std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::strin
   auto run = std::make_unique<SceneRun>();
   run->scene_path = scene_path;
   run->label_scheme = opt.get("label-scheme", "as-is");
-  const std::string unit = opt.get("unit", "m");
-  if (unit == "m")
-    run->cloud_unit = 1.0f;
-  else if (unit == "cm")
-    run->cloud_unit = 0.01f;
-  else if (unit == "mm")
-    run->cloud_unit = 0.001f;
-  else
-    throw UsageError("--unit is 'm', 'cm' or 'mm', not '" + unit + "'");
-  if (run->label_scheme != "as-is" && run->label_scheme != "mosd")
-    throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + run->label_scheme + "'");
+  run->load = parseLoadOptions(opt);
   applySceneOptions(opt, run->params.sampling, run->params.ibs);
   return run;
+}
+
+pcl::ibs::SceneLoadOptions parseLoadOptions(const Options& opt) {
+  pcl::ibs::SceneLoadOptions load;
+  const std::string unit = opt.get("unit", "m");
+  if (unit == "cm")
+    load.cloud_unit = 0.01f;
+  else if (unit == "mm")
+    load.cloud_unit = 0.001f;
+  else if (unit != "m")
+    throw UsageError("--unit is 'm', 'cm' or 'mm', not '" + unit + "'");
+  const std::string scheme = opt.get("label-scheme", "as-is");
+  if (scheme != "as-is" && scheme != "mosd")
+    throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + scheme + "'");
+  if (scheme == "mosd")
+    load.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  return load;
 }
 
 void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sampling,
@@ -153,72 +161,31 @@ void computeSceneIBS(SceneRun& run, Progress& progress) {
   computeLoadedSceneIBS(run, progress);
 }
 
-pcl::ibs::SceneLoadOptions sceneLoadOptions(const SceneRun& run) {
-  pcl::ibs::SceneLoadOptions load;
-  if (run.label_scheme == "mosd")
-    load.label_scheme = pcl::ibs::LabelScheme::MOSD;
-  load.cloud_unit = run.cloud_unit;
-  return load;
-}
-
 void loadSceneObjects(SceneRun& run, Progress& progress) {
   pcl::ibs::ScenePreparationParameters preparation;
-  preparation.load = sceneLoadOptions(run);
+  preparation.load = run.load;
   const pcl::ibs::Scene loaded = pcl::ibs::loadScene(run.scene_path, preparation.load);
   run.timings["load"] = progress.done("load", run.scene_path);
   pcl::ibs::ScenePreparationResult prepared = pcl::ibs::prepareScene(loaded, preparation);
+  if (loaded.unlabelled) {
+    run.timings["segment"] =
+        progress.report("segment", prepared.segment_ms, pcl::ibs::segmentationCounts(prepared));
+    for (const std::string& line : pcl::ibs::smallClusterLines(prepared))
+      progress.detail(line);
+  }
   run.scene = std::move(prepared.scene);
   run.small_clusters = std::move(prepared.small_clusters);
-  if (!loaded.unlabelled)
-    return;
-  // The line counts; which cluster went where is in the summary JSON (small_clusters) and,
-  // with --verbose, on a line of its own each (a cluttered scan has dozens).
-  std::size_t merged = 0;
-  for (const auto& c : run.small_clusters)
-    merged += c.merged_into != 0;
-  std::string counts = std::to_string(run.scene.objects.size()) + " objects (table + clusters)";
-  if (!run.small_clusters.empty())
-    counts += "; " + std::to_string(run.small_clusters.size()) +
-              (run.small_clusters.size() == 1 ? " small cluster: " : " small clusters: ") +
-              std::to_string(merged) + " merged, " +
-              std::to_string(run.small_clusters.size() - merged) + " dropped";
-  run.timings["segment"] = progress.report("segment", prepared.segment_ms, counts);
-  if (!run.small_clusters.empty()) {
-    char rule[128];
-    std::snprintf(rule, sizeof rule, "no object: a cluster under %.0f %% of the widest's %.1f cm",
-                  100 * prepared.min_relative_extent,
-                  100 * run.small_clusters.front().largest_extent);
-    progress.detail(rule);
-  }
-  for (const auto& c : run.small_clusters) {
-    char text[160];
-    if (c.merged_into)
-      std::snprintf(text, sizeof text,
-                    "%zu points, %.1f cm across: merged into object_%u, %.1f cm away", c.points,
-                    100 * c.extent, c.merged_into - 1, 100 * c.gap);
-    else
-      std::snprintf(text, sizeof text,
-                    "%zu points, %.1f cm across: dropped, the nearest object %.1f cm away",
-                    c.points, 100 * c.extent, 100 * c.gap);
-    progress.detail(text);
-  }
 }
 
 void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {
   run.result = pcl::ibs::computeSceneIBS(run.scene, run.params);
-  const pcl::ibs::SceneSamples& sampled = run.result.sampled;
-  const std::string sample_text = std::to_string(sampled.samples->size()) + " samples, " +
-                                  std::to_string(sampled.reference->size()) + " reference points";
-  const auto& report = run.ibs().getRefinementReport();
   const auto& stats = run.ibs().getBisectorStats();
-  const std::string ibs_text = std::to_string(run.ibs().getIBS().size()) + " polygons, " +
-                               std::to_string(report.rounds) + " refinement rounds, " +
-                               std::to_string(report.penetrations_left) + " penetrations left";
-  run.timings["sample"] = progress.report("sample", run.result.sample_ms, sample_text);
-  run.timings["ibs"] = progress.report("ibs", run.result.ibs_ms, ibs_text);
+  run.timings["sample"] =
+      progress.report("sample", run.result.sample_ms, pcl::ibs::sampleCounts(run.result));
+  run.timings["ibs"] = progress.report("ibs", run.result.ibs_ms, pcl::ibs::ibsCounts(run.result));
   run.timings["qhull"] = stats.qhull_ms;
   run.timings["ridge_extraction"] = stats.extraction_ms;
-  run.timings["refinement"] = report.milliseconds;
+  run.timings["refinement"] = run.ibs().getRefinementReport().milliseconds;
 }
 
 const pcl::ibs::SceneObject& findObject(const pcl::ibs::Scene& scene, const std::string& key) {

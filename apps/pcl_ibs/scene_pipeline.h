@@ -54,8 +54,8 @@ const std::set<std::string>& upOptions();
 /** One scene-based command's run: the scene options, the scene, its IBS. */
 struct SceneRun {
   std::string scene_path;
-  std::string label_scheme;
-  float cloud_unit = 1.0f; ///< metres per unit of a .pcd/.ply scene (--unit)
+  std::string label_scheme;        ///< as given (--label-scheme), for the summary
+  pcl::ibs::SceneLoadOptions load; ///< --label-scheme and --unit (metres per unit of a cloud)
   /** --samples, --seed, --keep-all-points, --refine-rounds, --sphere-scale over the library's
    * defaults (SceneIBSParameters). */
   pcl::ibs::SceneIBSParameters params;
@@ -70,8 +70,9 @@ struct SceneRun {
   }
 };
 
-/** How a scene file is read, as --label-scheme and --unit say. */
-pcl::ibs::SceneLoadOptions sceneLoadOptions(const SceneRun& run);
+/** How a scene file is read, as --label-scheme and --unit say (UsageError on bad values): the
+ * one parser of these options for every command. */
+pcl::ibs::SceneLoadOptions parseLoadOptions(const Options& opt);
 
 /** Parses the scene options (UsageError on bad values); call before any output is written. */
 std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt);

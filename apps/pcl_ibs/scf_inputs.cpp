@@ -15,7 +15,7 @@ void checkQueryPointOptions(const Options& opt) {
 }
 
 pcl::ibs::Scene loadSCFObjects(const Options& opt, const SceneRun& run) {
-  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run.scene_path, sceneLoadOptions(run));
+  pcl::ibs::Scene scene = pcl::ibs::loadObjectScene(run.scene_path, run.load);
   if (opt.has("object")) {
     const pcl::ibs::SceneObject only = findObject(scene, opt.get("object"));
     scene.objects = {only};

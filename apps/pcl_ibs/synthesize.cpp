@@ -7,6 +7,7 @@
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/scene_io.h>
+#include <pcl/ibs/synthesis/candidate_set.h>
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 #include <pcl/ibs/synthesis/synthesis_json.h>
@@ -20,7 +21,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <regex>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -141,18 +141,6 @@ std::pair<std::string, std::string> nameValue(const char* option, const std::str
   return {text.substr(0, at), text.substr(at + 1)};
 }
 
-/** A --new item that is an object of a labelled scan: SCAN.pcd:LABEL (or .ply). */
-const std::regex kScanItem("(.*\\.(pcd|ply)):([0-9]{1,9})");
-
-/** The key of a --new item: a mesh by its canonical path, a scan's object by its scan's and
- * its label. */
-std::string candidateKey(const std::string& item) {
-  std::smatch m;
-  if (std::regex_match(item, m, kScanItem))
-    return "scan " + canonicalPath(m[1].str()) + ":" + m[3].str();
-  return canonicalPath(item);
-}
-
 /** A scan's objects as the user named them (--scan-object NAME=LABEL). */
 pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
   pcl::ibs::ScanExampleParameters params;
@@ -167,11 +155,7 @@ pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
   }
   params.support_label =
       static_cast<std::uint32_t>(opt.getCount("support", params.support_label, 0xffffffffUL));
-  const std::string scheme = opt.get("label-scheme", "as-is");
-  if (scheme != "as-is" && scheme != "mosd")
-    throw UsageError("--label-scheme is 'as-is' or 'mosd', not '" + scheme + "'");
-  if (scheme == "mosd")
-    params.load.label_scheme = pcl::ibs::LabelScheme::MOSD;
+  params.load.label_scheme = parseLoadOptions(opt).label_scheme;
   const std::string completion = opt.get("completion", "hull");
   if (completion != "hull" && completion != "seen")
     throw UsageError("--completion is 'hull' or 'seen', not '" + completion + "'");
@@ -295,21 +279,23 @@ int synthesize(const Options& opt) {
                      "NAME=LABEL (see --help)");
   const pcl::ibs::Scene example_scene = scan ? scan->scene : pcl::ibs::loadScene(example_path);
   pcl::ibs::requireAtLeastTwoObjects(example_scene);
-  std::map<std::string, Eigen::Vector3f> mesh_up;
+  pcl::ibs::CandidateSetParameters load;
+  load.default_up = example_scene.up;
+  load.output_dir = dir.string();
   for (const auto& text : opt.getAll("mesh-up")) {
     const auto [mesh, axis] = nameValue("mesh-up", text);
-    mesh_up[canonicalPath(mesh)] = parseAxis("mesh-up", axis);
+    load.mesh_up[canonicalPath(mesh)] = parseAxis("mesh-up", axis);
   }
-  std::map<std::string, float> mesh_unit;
   for (const auto& text : opt.getAll("mesh-unit")) {
     const auto [mesh, unit] = nameValue("mesh-unit", text);
     char* end = nullptr;
     const float metres = std::strtof(unit.c_str(), &end);
     if (end == unit.c_str() || *end != '\0' || !(metres > 0.f) || !std::isfinite(metres))
       throw UsageError("--mesh-unit " + text + ": the unit must be a positive number of metres");
-    mesh_unit[canonicalPath(mesh)] = metres;
+    load.mesh_unit[canonicalPath(mesh)] = metres;
   }
   std::vector<std::pair<std::string, std::vector<std::string>>> offers;
+  std::vector<std::string> items;
   std::string names;
   for (const auto& o : example_scene.objects)
     names += (names.empty() ? "" : ", ") + o.name;
@@ -320,48 +306,20 @@ int synthesize(const Options& opt) {
       throw UsageError("--new " + name + ": the example has no object '" + name +
                        "' (it has: " + names + ")");
     offers.push_back({name, split(meshes, ',')});
+    items.insert(items.end(), offers.back().second.begin(), offers.back().second.end());
   }
   for (const auto& o : example_scene.objects)
     if (std::none_of(offers.begin(), offers.end(),
                      [&](const auto& x) { return x.first == o.name; }))
       throw UsageError("no --new for example object '" + o.name + "'");
-  std::map<std::string, pcl::ibs::CandidateObject::Ptr> candidates; // one per mesh file
-  std::map<std::string, pcl::PolygonMesh::Ptr> scan_meshes;         // written once DIR exists
-  for (const auto& [name, meshes] : offers)
-    for (const auto& mesh : meshes) {
-      if (candidates.count(candidateKey(mesh)))
-        continue;
-      std::smatch item;
-      if (std::regex_match(mesh, item, kScanItem)) { // an object of a scan: its hull
-        const std::uint32_t label = static_cast<std::uint32_t>(std::stoul(item[3].str()));
-        const auto object = pcl::ibs::loadScanObject(item[1].str(), label, scanParameters(opt));
-        const std::string stem = fs::path(item[1].str()).stem().string();
-        const std::string file =
-            (fs::absolute(dir) / ("new_" + stem + "_" + item[3].str() + ".ply"))
-                .lexically_normal()
-                .string();
-        auto candidate = std::make_shared<pcl::ibs::CandidateObject>(file, object.mesh, object.up);
-        candidate->setSeenFreeSpace(object.free_space, object.free_space_tolerance);
-        candidates[candidateKey(mesh)] = candidate;
-        scan_meshes[file] = object.mesh;
-        continue;
-      }
-      const std::string path = canonicalPath(mesh);
-      const auto up = mesh_up.count(path) ? mesh_up.at(path) : example_scene.up;
-      candidates[path] =
-          std::make_shared<pcl::ibs::CandidateObject>(path, pcl::ibs::loadMesh(mesh), up);
-      if (mesh_unit.count(path))
-        candidates[path]->setMetresPerUnit(mesh_unit.at(path));
-    }
+  if (scan_items)
+    load.scan = scanParameters(opt);
+  const pcl::ibs::CandidateSet candidates = pcl::ibs::loadCandidates(items, load);
   fs::create_directories(dir);
-  for (const auto& [file, mesh] : scan_meshes)
-    pcl::ibs::writeSynthesisMesh(*mesh, file);
+  candidates.writeScanMeshes();
   // --overwrite replaces the results of an earlier run: its numbered scenes and pictures go too,
   // so DIR never mixes two runs (nothing else in DIR is touched).
-  const std::regex owned("result_[0-9]{2,}\\.(json|png)|overview\\.png");
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (std::regex_match(entry.path().filename().string(), owned))
-      fs::remove(entry.path());
+  pcl::ibs::removeSynthesisResults(dir.string());
 
   Progress progress(opt);
   pcl::ibs::SceneSynthesis synthesis;
@@ -393,7 +351,7 @@ int synthesize(const Options& opt) {
                           : std::string()));
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes)
-      synthesis.addCandidate(name, candidates.at(candidateKey(mesh)));
+      synthesis.addCandidate(name, candidates.at(mesh));
   ProgressBar bar("fitting and combining", quiet);
   synthesis.setProgressCallback([&](std::size_t done, std::size_t all) { bar.update(done, all); });
   const pcl::ibs::SynthesisResult result = synthesis.compute();
@@ -426,14 +384,10 @@ int synthesize(const Options& opt) {
   if (render)
     pcl::ibs::writeSheet(panels, (dir / "overview.png").string());
 
-  std::map<std::string, pcl::ibs::CandidateObject::Ptr> from_scans; // by the --new item
-  for (const auto& [key, candidate] : candidates)
-    if (scan_meshes.count(candidate->id()))
-      from_scans[key] = candidate;
-  writeJsonFile(
-      pcl::ibs::synthesisResultsJson(example, result, params, canonicalPath(example_file.string()),
-                                     pcl::ibs::scanCandidatesJson(from_scans), progress.total()),
-      (dir / "results.json").string(), 2);
+  writeJsonFile(pcl::ibs::synthesisResultsJson(
+                    example, result, params, canonicalPath(example_file.string()),
+                    pcl::ibs::scanCandidatesJson(candidates.fromScans()), progress.total()),
+                (dir / "results.json").string(), 2);
   if (!quiet)
     std::fprintf(stderr, "%zu result(s) in %s (best score %s)\n", result.scenes.size(),
                  dir.string().c_str(),

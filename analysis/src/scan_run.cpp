@@ -1,0 +1,74 @@
+#include <pcl/ibs/analysis/scan_run.h>
+
+#include <pcl/ibs/analysis/scan_evaluation_report.h>
+#include <pcl/ibs/analysis/support_claims.h>
+#include <pcl/ibs/filters/scene_segmentation.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+
+namespace pcl {
+namespace ibs {
+
+void checkSupportLabels(const SupportLabels& truth, const Scene& scene, const std::string& scan) {
+  const auto known = [&](std::uint32_t label) {
+    return std::any_of(scene.objects.begin(), scene.objects.end(),
+                       [&](const SceneObject& o) { return o.label == label; });
+  };
+  for (const auto& [pair, name] : truth.relations)
+    if (!known(pair.first) || !known(pair.second))
+      throw std::runtime_error("--labels: scan '" + scan + "' has no object " +
+                               std::to_string(known(pair.first) ? pair.second : pair.first));
+}
+
+void requireSupportClasses(const RelationClassifier& model, const SupportClassNames& names,
+                           const std::string& model_path) {
+  for (const std::string& name : {names.on_top_of, names.supports})
+    if (std::none_of(model.classes().begin(), model.classes().end(),
+                     [&](int c) { return model.className(c) == name; }))
+      throw std::runtime_error("model '" + model_path + "' has no class " + name);
+}
+
+ScanRun evaluateScanFile(const std::string& path, const ScenePreparationParameters& preparation,
+                         const SceneRelationPipeline& pipeline, const RelationClassifier& model,
+                         const SupportLabels* hand_truth, const ScanEvaluationParameters& params) {
+  using Clock = std::chrono::steady_clock;
+  const std::string name = std::filesystem::path(path).stem().string();
+  const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
+  ScanRun run;
+  run.scene = loadPreparedScene(path, preparation).scene;
+  run.scene.up = supportPlaneUp(run.scene, params.table);
+  SupportLabels truth;
+  if (hand_truth) {
+    truth = *hand_truth;
+    checkSupportLabels(truth, run.scene, name);
+  } else {
+    truth.relations = supportTruth(run.scene, run.scene.up, {}, params.names);
+  }
+  run.evaluation = evaluateScan(name, pipeline.compute(run.scene), model, truth, params);
+  run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  run.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return run;
+}
+
+nlohmann::json scanRunJson(const std::string& model_path,
+                           const PairDescriptionParameters& description, const std::string& truth,
+                           const ScanEvaluationParameters& params,
+                           const std::vector<MethodSummary>& summary, const nlohmann::json& scans) {
+  return {
+      {"model", model_path},
+      {"descriptor_parameters", parametersKey(description)},
+      {"truth", truth},
+      {"contact_spacings", params.contact.contact_spacings},
+      {"support_gate", params.gate == SupportGate::TouchingOnly ? "touching" : "unchained"},
+      {"bootstrap", {{"resamples", params.bootstrap_resamples}, {"seed", params.bootstrap_seed}}},
+      {"table", methodSummaryJson(summary)},
+      {"scans", scans}};
+}
+
+} // namespace ibs
+} // namespace pcl
