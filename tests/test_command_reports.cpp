@@ -7,10 +7,12 @@
 #include <pcl/ibs/analysis/index_run_report.h>
 #include <pcl/ibs/analysis/scan_run.h>
 #include <pcl/ibs/analysis/scene_ibs_report.h>
+#include <pcl/ibs/analysis/scf_summary_json.h>
 #include <pcl/ibs/canonical_path.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/candidate_set.h>
 #include <pcl/ibs/synthesis/synthesis_json.h>
+#include <pcl/ibs/synthesis/synthesis_progress.h>
 
 #include <gtest/gtest.h>
 
@@ -161,6 +163,46 @@ TEST(ScanRun, HandLabelsNamingNoObjectOfTheScanAreRefused) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "--labels: scan 'scan' has no object 7");
   }
+}
+
+TEST(SynthesisProgress, FeaturePointsCountedOverTheExampleAndPerObject) {
+  pcl::ibs::SynthesisExample example;
+  example.objects.resize(2);
+  example.objects[0].name = "desk";
+  example.objects[0].feature_points->resize(3);
+  example.objects[0].unseen_feature_points = 1;
+  example.objects[1].name = "chair";
+  example.objects[1].feature_points->resize(2);
+  example.interactions.resize(1);
+  EXPECT_EQ(pcl::ibs::exampleCounts(example, false),
+            "1 interacting pair(s), 5 feature points on 2 objects");
+  EXPECT_EQ(pcl::ibs::exampleCounts(example, true),
+            "1 interacting pair(s), 5 feature points on 2 objects (1 unseen dropped)");
+  EXPECT_EQ(pcl::ibs::exampleObjectLines(example, true),
+            (std::vector<std::string>{"desk: 3 feature points (1 unseen dropped)",
+                                      "chair: 2 feature points (0 unseen dropped)"}));
+  EXPECT_EQ(pcl::ibs::exampleObjectLines(example, false).front(), "desk: 3 feature points");
+}
+
+TEST(SCFConvergenceJson, WorstDifferenceIsTheLargestOverTheValueRange) {
+  pcl::ibs::SCFConvergence c;
+  c.bands = {4, 40};
+  c.mean_difference = {Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d::Zero()};
+  c.value_range = 4.0;
+  const nlohmann::json j = pcl::ibs::scfConvergenceJson("cup.obj", 7, 40, c);
+  EXPECT_EQ(j["object"], "cup.obj");
+  EXPECT_EQ(j["points"], 7);
+  EXPECT_EQ(j["benchmark_bands"], 40);
+  ASSERT_EQ(j["bandwidths"].size(), 2u);
+  EXPECT_EQ(j["bandwidths"][0]["bands"], 4);
+  EXPECT_EQ(j["bandwidths"][0]["mean_abs_difference"], (std::vector<double>{1.0, 2.0}));
+  EXPECT_DOUBLE_EQ(j["bandwidths"][0]["worst_relative_to_range"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j["bandwidths"][1]["worst_relative_to_range"].get<double>(), 0.0);
+  c.value_range = 0.0; // nothing seen at the benchmark: no ratio
+  EXPECT_DOUBLE_EQ(
+      pcl::ibs::scfConvergenceJson("cup.obj", 7, 40, c)["bandwidths"][0]["worst_relative_to_range"]
+          .get<double>(),
+      0.0);
 }
 
 } // namespace

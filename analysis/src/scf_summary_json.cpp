@@ -38,5 +38,23 @@ nlohmann::json scfSummaryJson(const std::string& object_path, const Scene& scene
         {"total", total_ms}}}};
 }
 
+nlohmann::json scfConvergenceJson(const std::string& object_path, std::size_t points,
+                                  int benchmark_bands, const SCFConvergence& convergence) {
+  const double range = convergence.value_range;
+  nlohmann::json rows = nlohmann::json::array();
+  for (std::size_t i = 0; i < convergence.bands.size(); ++i) {
+    const Eigen::VectorXd& diff = convergence.mean_difference[i];
+    rows.push_back(
+        {{"bands", convergence.bands[i]},
+         {"mean_abs_difference", std::vector<double>(diff.data(), diff.data() + diff.size())},
+         {"worst_relative_to_range", range > 0 ? diff.maxCoeff() / range : 0.0}});
+  }
+  return {{"object", object_path},
+          {"points", points},
+          {"benchmark_bands", benchmark_bands},
+          {"value_range", range},
+          {"bandwidths", rows}};
+}
+
 } // namespace ibs
 } // namespace pcl

@@ -7,11 +7,10 @@
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
 
+#include <pcl/ibs/analysis/scf_summary_json.h>
 #include <pcl/ibs/features/scf_convergence.h>
 #include <pcl/ibs/visualization/band_curves.h>
 #include <pcl/ibs/visualization/ibs_view_io.h>
-
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -74,29 +73,15 @@ int scfBands(const Options& opt) {
         if (done == 1)
           progress.done("benchmark", "B = " + std::to_string(max_bands));
       });
-  const std::vector<int>& bands = result.bands;
-  const std::vector<Eigen::VectorXd>& diff = result.mean_difference;
-  const double range = result.value_range;
-  progress.done("bands", std::to_string(bands.size()) + " bandwidths");
+  progress.done("bands", std::to_string(result.bands.size()) + " bandwidths");
 
   const std::string title =
       opt.get("title", std::filesystem::path(run->scene_path).filename().string()) +
       ": mean |SCF(B) - SCF(" + std::to_string(max_bands) + ")|";
-  pcl::ibs::writeBandCurves(bands, diff, title, output);
-  if (!summary_path.empty()) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (std::size_t i = 0; i < bands.size(); ++i)
-      rows.push_back({{"bands", bands[i]},
-                      {"mean_abs_difference",
-                       std::vector<double>(diff[i].data(), diff[i].data() + diff[i].size())},
-                      {"worst_relative_to_range", range > 0 ? diff[i].maxCoeff() / range : 0.0}});
-    writeJsonFile({{"object", run->scene_path},
-                   {"points", points.size()},
-                   {"benchmark_bands", max_bands},
-                   {"value_range", range},
-                   {"bandwidths", rows}},
+  pcl::ibs::writeBandCurves(result.bands, result.mean_difference, title, output);
+  if (!summary_path.empty())
+    writeJsonFile(pcl::ibs::scfConvergenceJson(run->scene_path, points.size(), max_bands, result),
                   summary_path, 2);
-  }
   return 0;
 }
 

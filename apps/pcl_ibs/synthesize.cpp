@@ -11,6 +11,7 @@
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
 #include <pcl/ibs/synthesis/synthesis_json.h>
+#include <pcl/ibs/synthesis/synthesis_progress.h>
 #include <pcl/ibs/visualization/synthesis_render.h>
 
 #include <nlohmann/json.hpp>
@@ -335,20 +336,10 @@ int synthesize(const Options& opt) {
   const auto& example = synthesis.getExample();
   // Counts on the line (an example from a scan has many objects); each object's on its own line
   // with --verbose, and in results.json.
-  std::size_t feature_points = 0, unseen = 0;
-  for (const auto& o : example.objects) {
-    feature_points += o.feature_points->size();
-    unseen += o.unseen_feature_points;
-  }
   progress.done("example (IBS, feature points, SCF)",
-                std::to_string(example.interactions.size()) + " interacting pair(s), " +
-                    std::to_string(feature_points) + " feature points on " +
-                    std::to_string(example.objects.size()) + " objects" +
-                    (scan ? " (" + std::to_string(unseen) + " unseen dropped)" : std::string()));
-  for (const auto& o : example.objects)
-    progress.detail(o.name + ": " + std::to_string(o.feature_points->size()) + " feature points" +
-                    (scan ? " (" + std::to_string(o.unseen_feature_points) + " unseen dropped)"
-                          : std::string()));
+                pcl::ibs::exampleCounts(example, scan.has_value()));
+  for (const std::string& line : pcl::ibs::exampleObjectLines(example, scan.has_value()))
+    progress.detail(line);
   for (const auto& [name, meshes] : offers)
     for (const auto& mesh : meshes)
       synthesis.addCandidate(name, candidates.at(mesh));

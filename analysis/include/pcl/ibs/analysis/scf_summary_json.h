@@ -3,8 +3,10 @@
  * \file scf_summary_json.h
  * The SCF of a set of query points as the record `pcl_ibs scf --summary` writes: the objects,
  * the engine's parameters, what became of the points and the timings, so a library user who
- * runs ShapeCoverage gets the same record.
+ * runs ShapeCoverage gets the same record; and the SCF's convergence with the bandwidth as
+ * `pcl_ibs scf-bands --summary` records it.
  */
+#include <pcl/ibs/features/scf_convergence.h>
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/scene.h>
 
@@ -37,6 +39,17 @@ nlohmann::json scfSummaryJson(const std::string& object_path, const Scene& scene
                               const std::vector<SCFPointStatus>& status,
                               const std::vector<std::uint8_t>& inside, std::size_t embree_bytes,
                               double build_ms, double total_ms);
+
+/** \brief `pcl_ibs scf-bands --summary`'s record (thesis fig. 6.12).
+ * \param[in] object_path the object's (scene's) file, as recorded
+ * \param[in] points the number of query points
+ * \param[in] benchmark_bands the benchmark bandwidth
+ * \param[in] convergence what scfBandConvergence returned
+ * \return {object, points, benchmark_bands, value_range, bandwidths: [{bands,
+ * mean_abs_difference (per dimension), worst_relative_to_range (the largest over the value
+ * range; 0 when the range is 0)}]} */
+nlohmann::json scfConvergenceJson(const std::string& object_path, std::size_t points,
+                                  int benchmark_bands, const SCFConvergence& convergence);
 
 } // namespace ibs
 } // namespace pcl
