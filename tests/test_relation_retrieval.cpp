@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace {
 
@@ -304,6 +305,59 @@ TEST(SceneContexts, ProfilesFollowTheCommunities) {
     for (const auto r : o.profile[0])
       EXPECT_EQ(c.relations.at(r).from, std::vector<std::uint32_t>{o.label});
   }
+}
+
+TEST(SceneContexts, NeighboursProfileHoldsEveryObjectItRestsOnOrCarries) {
+  // LocalProfile::Neighbours (eq. 4.9 at level 1): the depth-1 profile is o's relation with
+  // each object it shares a real part of its IBS with, one object at a time. In
+  // twoTablesWithStacks each resting pair (table_a / box_a1, box_a1 / box_a2, table_b / box_b1)
+  // is in contact, so each side of it holds a relation with the other alone; and the middle
+  // box of the stack, between the table under it and the box on it, relates to both, whatever
+  // the hierarchy joined it to first. Deeper profiles stay the siblings'.
+  const pcl::ibs::Scene scene = pcl_ibs_test::twoTablesWithStacks();
+  pcl::ibs::SceneContextParameters p;
+  p.hierarchy.description.sampling.samples_per_object = 600;
+  p.hierarchy.description.relation.ibs_samples = 400;
+  pcl::ibs::SceneHierarchy builder;
+  builder.setParameters(p.hierarchy);
+  const auto hierarchy = builder.compute(scene);
+  const auto siblings = pcl::ibs::describeContexts(scene, hierarchy, "a", p);
+  p.local_profile = pcl::ibs::LocalProfile::Neighbours;
+  const auto neighbours = pcl::ibs::describeContexts(scene, hierarchy, "a", p);
+  ASSERT_EQ(neighbours.objects.size(), 5u);
+  auto partners = [&](std::uint32_t label) {
+    std::set<std::uint32_t> out;
+    for (const auto& o : neighbours.objects)
+      if (o.label == label && !o.profile.empty())
+        for (const auto r : o.profile[0]) {
+          const auto& rel = neighbours.relations.at(r);
+          EXPECT_EQ(rel.from, std::vector<std::uint32_t>{label});
+          EXPECT_EQ(rel.to.size(), 1u); // one object at a time
+          out.insert(rel.to.front());
+        }
+    return out;
+  };
+  for (const auto& [lower, upper] : pcl_ibs_test::twoTablesResting()) {
+    EXPECT_EQ(partners(lower).count(upper), 1u) << lower << " carries " << upper;
+    EXPECT_EQ(partners(upper).count(lower), 1u) << upper << " rests on " << lower;
+  }
+  EXPECT_TRUE(partners(2).count(1) && partners(2).count(3));
+  for (std::size_t i = 0; i < siblings.objects.size(); ++i) {
+    const auto& a = siblings.objects[i].profile;
+    const auto& b = neighbours.objects[i].profile;
+    ASSERT_EQ(a.size(), b.size()) << siblings.objects[i].name;
+    for (std::size_t k = 1; k < a.size(); ++k) {
+      ASSERT_EQ(a[k].size(), b[k].size());
+      for (std::size_t j = 0; j < a[k].size(); ++j) {
+        EXPECT_EQ(siblings.relations[a[k][j]].from, neighbours.relations[b[k][j]].from);
+        EXPECT_EQ(siblings.relations[a[k][j]].to, neighbours.relations[b[k][j]].to);
+      }
+    }
+  }
+  pcl::ibs::LocalProfile parsed = pcl::ibs::LocalProfile::Siblings;
+  EXPECT_TRUE(pcl::ibs::parseLocalProfile("Neighbours", parsed));
+  EXPECT_EQ(parsed, pcl::ibs::LocalProfile::Neighbours);
+  EXPECT_FALSE(pcl::ibs::parseLocalProfile("members", parsed));
 }
 
 /** Mean bin index of a histogram that sums to 1. */

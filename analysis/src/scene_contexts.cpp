@@ -3,6 +3,7 @@
 #include <pcl/ibs/parallel_for.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -55,7 +56,33 @@ double relationShare(const SceneInteractions& in, const std::vector<std::uint32_
   return outside > 0.0 ? between / outside : 0.0;
 }
 
+/** Every other object of the scene as a one-object community, in scene order: the candidates
+ * of LocalProfile::Neighbours (the sliver test and shared IBS then pick the neighbours). */
+std::vector<std::vector<std::uint32_t>> neighboursOf(const Scene& scene, std::uint32_t label) {
+  std::vector<std::vector<std::uint32_t>> out;
+  for (const auto& other : scene.objects)
+    if (other.label != label)
+      out.push_back({other.label});
+  return out;
+}
+
 } // namespace
+
+const char* toString(LocalProfile profile) {
+  return profile == LocalProfile::Siblings ? "siblings" : "neighbours";
+}
+
+bool parseLocalProfile(const std::string& text, LocalProfile& profile) {
+  std::string lower = text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const auto p : {LocalProfile::Siblings, LocalProfile::Neighbours})
+    if (lower == toString(p)) {
+      profile = p;
+      return true;
+    }
+  return false;
+}
 
 SceneContexts describeContexts(const Scene& scene, const SceneHierarchyResult& result,
                                const std::string& name, const SceneContextParameters& params,
@@ -81,7 +108,9 @@ SceneContexts describeContexts(const Scene& scene, const IBSMesh& ibs,
   std::vector<Key> wanted;
   std::vector<std::vector<std::vector<std::size_t>>> profiles; // per object: per depth: wanted
   for (const auto& object : scene.objects) {
-    const CommunityChain chain = communityChain(hierarchy, object.label);
+    CommunityChain chain = communityChain(hierarchy, object.label);
+    if (params.local_profile == LocalProfile::Neighbours && !chain.siblings.empty())
+      chain.siblings.front() = neighboursOf(scene, object.label);
     const std::size_t depths = std::min(params.max_depth, chain.siblings.size());
     profiles.emplace_back(depths);
     for (std::size_t k = 0; k < depths; ++k)

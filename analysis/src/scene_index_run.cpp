@@ -29,6 +29,7 @@ std::string parametersJson(const IndexParameters& params) {
                          {"closeness", h.closeness == ClosenessRule::Sum ? "sum" : "min"},
                          {"partner_ratio", h.partner_ratio},
                          {"max_depth", c.max_depth},
+                         {"local_profile", toString(c.local_profile)},
                          {"description", parametersKey(h.description)}})
       .dump();
 }

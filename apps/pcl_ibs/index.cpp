@@ -49,6 +49,10 @@ const char* kUsage =
     "  --importance-range reference|pair  D of the importance weights (eq. 3.3) from\n"
     "                          the reference community's diagonal or both communities'\n"
     "                          (default {importance_range})\n"
+    "  --local-profile siblings|neighbours  depth-1 profile: the relations with the\n"
+    "                          communities that joined the object first (default\n"
+    "                          {local_profile}, fig. 4.5) or with every neighbour object\n"
+    "                          (eq. 4.9 at level 1)\n"
     "  --max-depth D           profiles kept to this depth (default {max_depth})\n"
     "  --threads N             relations described in parallel (default 0 = all "
     "cores)\n"
@@ -77,6 +81,10 @@ pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   auto& relation = hierarchy.description.relation;
   readReferenceOrPair(opt, "distance-range", relation.distance_from_reference);
   readReferenceOrPair(opt, "importance-range", relation.importance_from_reference);
+  if (opt.has("local-profile") &&
+      !pcl::ibs::parseLocalProfile(opt.get("local-profile"), params.contexts.local_profile))
+    throw UsageError("--local-profile must be siblings or neighbours, not '" +
+                     opt.get("local-profile") + "'");
   params.contexts.max_depth = opt.getCount("max-depth", params.contexts.max_depth, 100);
   if (params.contexts.max_depth < 1)
     throw UsageError("--max-depth must be at least 1");
@@ -194,6 +202,7 @@ int runIndex(int argc, char** argv) {
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
        {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
        {"max_depth", std::to_string(pcl::ibs::SceneContextParameters().max_depth)},
+       {"local_profile", pcl::ibs::toString(pcl::ibs::SceneContextParameters().local_profile)},
        {"partner_ratio",
         std::to_string(pcl::ibs::SceneContextParameters().hierarchy.partner_ratio)},
        {"distance_range", relation.distance_from_reference ? "reference" : "pair"},
@@ -209,7 +218,7 @@ int runIndex(int argc, char** argv) {
       std::freopen("/dev/null", "w", stderr);
     std::set<std::string> valued = sceneValuedOptions();
     valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
-                   "distance-range", "importance-range", "max-depth", "threads"});
+                   "distance-range", "importance-range", "local-profile", "max-depth", "threads"});
     std::set<std::string> flags = sceneFlagOptions();
     flags.insert("force");
     return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);

@@ -66,8 +66,27 @@ struct SceneContexts {
   std::size_t undescribed = 0;
 };
 
+/** Which relations make an object's depth-1 profile (the deeper depths are always the
+ * siblings that joined its community).
+ * Siblings: o's relation with each community that joined {o} into its first community (the
+ * example of fig. 4.5, the default). Neighbours: o's relation with every other object of the
+ * scene, one by one, that passes the sliver test (min_relation_share) and shares IBS with it:
+ * eq. 4.9 read at level 1, where every community is one object (the leaves). Why: the first
+ * community an object joins is the one it commits most of its IBS to, so a chair tucked under
+ * a dining table, one at a desk and a free one all join the floor and keep one relation, the
+ * same for all three, while the table or desk over the chair, which the role is about, is left
+ * to depth 2, where the community is most of the room; and an object that joins only at the
+ * root (a cup on a plate) is described against the whole room as one community. */
+enum class LocalProfile { Siblings, Neighbours };
+/** "siblings", "neighbours". */
+const char* toString(LocalProfile profile);
+/** Inverse of toString (case-insensitive); false for anything else. */
+bool parseLocalProfile(const std::string& text, LocalProfile& profile);
+
 struct SceneContextParameters {
   SceneHierarchyParameters hierarchy;
+  /** The depth-1 profile (LocalProfile): the siblings (default) or every neighbour. */
+  LocalProfile local_profile = LocalProfile::Siblings;
   /** A sibling S enters C's profile if W(IBS(C, S)) / W(IBS(C, G \ C)) >= this (or, with
    * share_either_side, the same share of S's weight). */
   double min_relation_share = 0.05;
