@@ -5,8 +5,9 @@
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
 #   scripts/retrieval.sh                 # seed 173 (the sixth pass's unseen seed), 6 scenes
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83 and 131 were
-#                                        # looked at while developing; docs/hierarchy_and_retrieval.md)
+#   NEIGHBOURS=1 scripts/retrieval.sh    # also --local-profile neighbours (seventh pass)
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83, 131, 173 and 211 were
+#                                        # looked at; 211 was the seventh pass's unseen seed)
 # `index add` prints each room's gamma over tau (appendix C) and their mean; the hierarchies
 # below print it again from `pcl_ibs hierarchy`'s own IBS.
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
@@ -53,6 +54,15 @@ timed "report (thesis kernel and weights)" "$TOOL" retrieval report "$RUN/index.
   --roles "$RUN/scenes/roles.json" --output "$RUN/report_thesis" --overwrite --kernel-power 1 \
   --weights fixed
 cat "$RUN/report_thesis/report.md"
+# NEIGHBOURS=1: the same scenes indexed with every neighbour in the depth-1 profile (eq. 4.9 at
+# level 1; an option, docs/hierarchy_and_retrieval.md seventh pass), and its report.
+if [ "${NEIGHBOURS:-0}" = 1 ]; then
+  timed "index (neighbours)" "$TOOL" index add "$RUN/index_neighbours.sqlite" \
+    "$RUN"/scenes/scene_*.json --local-profile neighbours
+  timed "report (neighbours)" "$TOOL" retrieval report "$RUN/index_neighbours.sqlite" \
+    --roles "$RUN/scenes/roles.json" --output "$RUN/report_neighbours" --overwrite
+  cat "$RUN/report_neighbours/report.md"
+fi
 
 # Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy
 # of every mOSD scan (objects as their labelled points; the Kinect's -y is up) with its picture.

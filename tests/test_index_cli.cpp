@@ -234,6 +234,8 @@ TEST_F(IndexCliTest, BadInputGivesOneErrorLineAndChangesNothingIndexed) {
   expectError(run({"query", db, "--scene", "s0", "--object", "table", "--measure", "pfh"}), "query",
               "--measure");
   expectError(run({"query", db, "--scene", "s0"}), "query", "--object");
+  expectError(run({"index", "add", db, paths[0], "--local-profile", "members"}), "index add",
+              "--local-profile");
   unchanged();
 
   // A scene that fails to load among good ones: the good one is added, the bad one named.
