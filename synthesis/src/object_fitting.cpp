@@ -353,9 +353,20 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   const auto onPlane = [&](const Eigen::Vector3f& p) {
     return Eigen::Vector3f(p - scene_up.dot(p) * scene_up);
   };
-  // A standing object without an upright fit: started stood on its plane under the feature
-  // points' centre (SynthesisParameters::floor_starts).
-  if (stands && params.floor_starts && !upright_pose.found)
+  // How much worse than the best tilted fit the best upright one is, in d_original (0 unless
+  // both were found).
+  const auto forced = [&] {
+    return upright_pose.found && tilted_pose.found && fit.original_distance > 0.0
+               ? (upright_pose.error - tilted_pose.error) / fit.original_distance
+               : 0.0;
+  };
+  // A standing object without an upright fit, or whose upright fit would be rejected as
+  // forced: started stood on its plane under the feature points' centre
+  // (SynthesisParameters::floor_starts). A hashed upright pose that ended in a wrong minimum
+  // must not keep the plane's starts from being tried before the object is declared to fit
+  // only tilted (mOSD test16's bottom box, docs/synthesis.md).
+  if (stands && params.floor_starts &&
+      (!upright_pose.found || forced() > params.upright_error_margin))
     stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true);
   // A holder: also started where the example's object stood (SynthesisParameters::
   // holder_starts), the feature points about its peg fitting any of its cylinders (its post).
@@ -367,10 +378,8 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted
   // (its up axis declared wrong, or it does not belong in this role) and stood upright it was
   // forced.
-  const double forced = upright_pose.found && tilted_pose.found && fit.original_distance > 0.0
-                            ? (upright_pose.error - tilted_pose.error) / fit.original_distance
-                            : 0.0;
-  const bool upright = upright_pose.found && forced <= params.upright_error_margin;
+  const double forced_by = forced();
+  const bool upright = upright_pose.found && forced_by <= params.upright_error_margin;
   const Pose& chosen = upright ? upright_pose : tilted_pose;
   if (chosen.found) {
     fit.placement = chosen.placement;
@@ -385,7 +394,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       fit.reason = format("tilted %.1f degrees from the scene's up (limit %.0f)", chosen.tilt,
                           params.upright_degrees);
     if (!upright && upright_pose.found)
-      fit.reason += format("; upright it fits %.2f of d_original worse (limit %.2f)", forced,
+      fit.reason += format("; upright it fits %.2f of d_original worse (limit %.2f)", forced_by,
                            params.upright_error_margin);
   }
   fit.ms.total = millisecondsSince(start);

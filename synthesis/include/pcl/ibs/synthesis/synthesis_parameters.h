@@ -207,12 +207,14 @@ struct SynthesisParameters {
   /** Plan-view cells of an object's footprint (metres; findSupportRelations' 1 cm). */
   float footprint_cell = 0.01f;
   /** A standing object (on the floor, or resting on another: rest_on_support) whose hashing
-   * gave no upright fit is also started stood on its plane under its feature points' centre,
-   * at refinement_turns turns, and refined as standing objects are: a support's feature points
-   * often lie over one flat face (a box's top under a smaller box), whose open space looks the
-   * same everywhere, so hashing finds no basis pair (mOSD test16's bottom box: none for any of
-   * 4 new boxes); the plane already fixes its height and tilt, and the feature points its
-   * place. */
+   * gave no upright fit, or only one that would be rejected as forced (upright_error_margin),
+   * is also started stood on its plane under its feature points' centre, at refinement_turns
+   * turns, and refined as standing objects are: a support's feature points often lie over one
+   * flat face (a box's top under a smaller box), whose open space looks the same everywhere, so
+   * hashing finds no basis pair (mOSD test16's bottom box: none for any of 4 new boxes); the
+   * plane already fixes its height and tilt, and the feature points its place. A hashed upright
+   * pose can end in a wrong minimum (learn17's bottom box on test16, seed 1 on CGAL: 3.05 of
+   * d_original worse than a 73-degree tilt; from the plane's starts 0.08 better than it). */
   bool floor_starts = true;
   /** A combination whose objects overlap deeper than the contact band has the smaller of the
    * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
