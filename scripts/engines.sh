@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The demo's IBS computations (scripts/demo.sh) on both Voronoi engines, side by side (issue 20:
-# what would move if the default became CGAL; Qhull is the default, docs/speed.md). Per scene and engine: polygons, area, Betti
+# what moves between the default, CGAL, and Qhull; docs/speed.md). Per scene and engine: polygons, area, Betti
 # numbers, refinement rounds, penetrations first -> left, and per object pair its Betti numbers
 # and area. Outputs (summaries) land in out/engines/<scene>_<engine>.json.
 source "$(dirname "$0")/common.sh"

@@ -27,17 +27,16 @@ foreach(src ${test_srcs})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PCL_IBS_TEST_ENVIRONMENT}")
   endif()
 endforeach()
-# The topology and geometry tests run a second time on CGAL's Delaunay engine (issue 20: both
-# engines pass these suites; Qhull is the default, docs/speed.md). PCL_IBS_VORONOI_ENGINE sets the
-# engine every default
-# IBSParameters starts with (pcl/ibs/voronoi_bisector.h, defaultVoronoiEngine).
+# The topology and geometry tests run a second time on Qhull (issue 20: both engines pass these
+# suites; CGAL is the default, docs/speed.md). PCL_IBS_VORONOI_ENGINE sets the engine every
+# default IBSParameters starts with (pcl/ibs/voronoi_bisector.h, defaultVoronoiEngine).
 set(PCL_IBS_BOTH_ENGINE_TESTS test_topology test_ibs_geometry test_scene_topology test_contact
   test_contact_scale test_refinement test_pair_dataset_topology test_core_bad_input
   test_ibs_pcl_contract test_scene_inside test_paired_ibs)
-set(cgal_environment PCL_IBS_VORONOI_ENGINE=cgal ${PCL_IBS_TEST_ENVIRONMENT})
+set(qhull_environment PCL_IBS_VORONOI_ENGINE=qhull ${PCL_IBS_TEST_ENVIRONMENT})
 foreach(name ${PCL_IBS_BOTH_ENGINE_TESTS})
-  add_test(NAME ${name}_cgal COMMAND ${name})
-  set_tests_properties(${name}_cgal PROPERTIES TIMEOUT 900 ENVIRONMENT "${cgal_environment}")
+  add_test(NAME ${name}_qhull COMMAND ${name})
+  set_tests_properties(${name}_qhull PROPERTIES TIMEOUT 900 ENVIRONMENT "${qhull_environment}")
 endforeach()
 # The CLI tests read the pictures the CLI draws.
 target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)

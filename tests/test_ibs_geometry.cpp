@@ -136,11 +136,11 @@ TEST(IBSGeometry, RandomPointsSatisfyTheVoronoiProperty) {
   expectValidBisector(compute(randomPoints(5, 600, 3)));
 }
 
-// The suite runs this file under both engines (ctest's *_cgal entries set the environment);
-// without it the default is Qhull (docs/speed.md: why not CGAL yet).
+// The suite runs this file under both engines (ctest's *_qhull entries set the environment);
+// without it the default is CGAL, the faster (docs/speed.md).
 TEST(IBSGeometry, TheDefaultEngineIsTheOneTheEnvironmentNames) {
   const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
-  const bool cgal = value != nullptr && std::string(value) == "cgal";
+  const bool cgal = value == nullptr || std::string(value) != "qhull";
   EXPECT_EQ(pcl::ibs::IBSParameters().engine,
             cgal ? pcl::ibs::VoronoiEngine::CGAL : pcl::ibs::VoronoiEngine::Qhull);
   EXPECT_STREQ(pcl::ibs::voronoiEngineName(pcl::ibs::defaultVoronoiEngine()),

@@ -1,5 +1,5 @@
 // MotionIBSStream (issue 19, item 7) against the per-frame IBS computed from scratch (MotionIBS
-// with Qhull, its default) on real CMU frames: the stream computes each frame on its own with
+// set to Qhull) on real CMU frames: the stream computes each frame on its own with
 // CGAL's Delaunay tetrahedralisation, so every frame must be the same IBS -- the same
 // body-object Voronoi ridges (pairs of samples), the same areas and Betti numbers, V^r within
 // what the weights' fan triangulation changes -- and frames must come out in the order they

@@ -341,15 +341,14 @@ BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
 VoronoiEngine defaultVoronoiEngine() {
   static const VoronoiEngine engine = [] {
     const char* value = std::getenv("PCL_IBS_VORONOI_ENGINE");
-    // Qhull, although CGAL is faster: on CGAL one test of the suite fails,
-    // ScanSynthesis.BoxesOfOtherScansAsNewObjects (docs/speed.md).
-    if (value == nullptr || *value == '\0' || std::strcmp(value, "qhull") == 0)
-      return VoronoiEngine::Qhull;
-    if (std::strcmp(value, "cgal") == 0)
+    // CGAL: the faster engine (docs/speed.md), and it passes the suite Qhull passes.
+    if (value == nullptr || *value == '\0' || std::strcmp(value, "cgal") == 0)
       return VoronoiEngine::CGAL;
-    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using qhull\n",
+    if (std::strcmp(value, "qhull") == 0)
+      return VoronoiEngine::Qhull;
+    PCL_ERROR("[pcl::ibs] PCL_IBS_VORONOI_ENGINE=%s is neither qhull nor cgal; using cgal\n",
               value);
-    return VoronoiEngine::Qhull;
+    return VoronoiEngine::CGAL;
   }();
   return engine;
 }

@@ -140,7 +140,7 @@ BENCHMARK(BM_FrameIBS)
 constexpr std::size_t kBatch = 32; // consecutive frames an iteration (a repetition)
 
 /** From scratch, the baseline: every consecutive frame computed on its own, one after another.
- * range(0): refinement rounds; range(1): 0 Qhull (MotionIBS's default), 1 CGAL. */
+ * range(0): refinement rounds; range(1): 0 Qhull, 1 CGAL (the default). */
 void BM_Scratch(benchmark::State& state) {
   const auto ibs = motionIBS(static_cast<unsigned>(state.range(0)),
                              state.range(1) ? VoronoiEngine::CGAL : VoronoiEngine::Qhull);

@@ -70,7 +70,7 @@ struct IBSParameters {
   unsigned reference_rounds = 0;
   /// The program under every Voronoi diagram (the full ones and refinement's local ones).
   /// Qhull is the thesis's; CGAL gives the same IBS in general position, faster (see
-  /// VoronoiEngine), and its refinement grows one triangulation. The default is Qhull unless
+  /// VoronoiEngine), and its refinement grows one triangulation. The default is CGAL unless
   /// the environment says otherwise (defaultVoronoiEngine).
   VoronoiEngine engine = defaultVoronoiEngine();
 };

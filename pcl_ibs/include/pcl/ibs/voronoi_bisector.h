@@ -48,11 +48,11 @@ BisectorResult computeVoronoiBisector(const std::vector<double>& xyz,
 
 /** Which program computes the Delaunay tetrahedralisation under the bisector. */
 enum class VoronoiEngine {
-  /** Qhull ('qhull v Qbb'): the thesis's (and PCL's) Voronoi program; the default. */
+  /** Qhull ('qhull v Qbb'): the thesis's (and PCL's) Voronoi program. */
   Qhull,
   /** CGAL's Delaunay_triangulation_3 (exact predicates, spatially sorted insertion): the same
-   * diagram in general position, 2-4x faster (docs/speed.md); not the default (docs/speed.md).
-   * Refinement inserts its samples into one triangulation. Co-spherical
+   * diagram in general position, 2-4x faster (docs/speed.md); the default, since it passes the
+   * suite Qhull passes. Refinement inserts its samples into one triangulation. Co-spherical
    * cells are merged by the exact in-sphere test, where Qhull merges within its round-off. */
   CGAL
 };
@@ -60,11 +60,11 @@ enum class VoronoiEngine {
 /**
  * \brief The engine a default-constructed IBSParameters uses.
  *
- * Qhull, unless the environment variable `PCL_IBS_VORONOI_ENGINE` is `cgal` (or `qhull`) when
+ * CGAL, unless the environment variable `PCL_IBS_VORONOI_ENGINE` is `qhull` (or `cgal`) when
  * the program first asks. It switches every IBS of a program (a command, a test) without a
  * rebuild, which is how the suite runs its topology and geometry tests on both engines
- * (tests/CMakeLists.txt, the `*_cgal` entries); code that sets IBSParameters::engine itself is
- * not affected. An unknown value is reported once (PCL_ERROR) and Qhull is used.
+ * (tests/CMakeLists.txt, the `*_qhull` entries); code that sets IBSParameters::engine itself is
+ * not affected. An unknown value is reported once (PCL_ERROR) and CGAL is used.
  * \return the engine, read from the environment once per process
  */
 VoronoiEngine defaultVoronoiEngine();

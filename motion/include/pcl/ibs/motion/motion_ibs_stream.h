@@ -35,7 +35,7 @@ namespace pcl {
 namespace ibs {
 
 struct MotionIBSStreamParameters {
-  /** The per-frame IBS. Its IBS engine defaults to CGAL here (Qhull in MotionIBSParameters). */
+  /** The per-frame IBS. Its IBS engine is CGAL here, whatever the environment says. */
   MotionIBSParameters ibs;
   /** Worker threads computing frames (0: every core). */
   unsigned threads = 0;
