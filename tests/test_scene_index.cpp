@@ -113,8 +113,10 @@ TEST(SceneIndex, SyntheticContextsRoundTripFieldByField) {
   EXPECT_EQ(listed[1].objects, 3u);
   EXPECT_EQ(listed[1].relations, 3u);
   EXPECT_EQ(listed[1].hash, 0xfedcba9876543210ULL);
-  EXPECT_TRUE(index.contains("b_scene", 0xfedcba9876543210ULL));
-  EXPECT_FALSE(index.contains("b_scene", 1));
+  EXPECT_TRUE(index.contains("b_scene", 0xfedcba9876543210ULL, "{}"));
+  EXPECT_FALSE(index.contains("b_scene", 1, "{}"));
+  EXPECT_FALSE(index.contains("b_scene", 0xfedcba9876543210ULL, R"({"max_depth":2})"))
+      << "the same content computed with other parameters is not what a run with them would add";
   EXPECT_THROW(index.load("c_scene"), IndexError);
   sqlite3* raw = nullptr;
   sqlite3_open(db.c_str(), &raw);
@@ -188,7 +190,7 @@ TEST(SceneIndex, ReAddingReplacesTheSceneAndAFailedAddChangesNothing) {
   broken.objects[2].profile = {{7}};
   EXPECT_THROW(index.add(broken, "room.json", 4), IndexError);
   EXPECT_TRUE(sameContexts(index.load("room"), second));
-  EXPECT_TRUE(index.contains("room", 3));
+  EXPECT_TRUE(index.contains("room", 3, "{}"));
   EXPECT_EQ(count(db, "SELECT count(*) FROM relations"), 5);
   EXPECT_EQ(count(db, "SELECT count(*) FROM pragma_foreign_key_check"), 0) << "dangling rows";
   EXPECT_TRUE(index.remove("room"));
@@ -285,6 +287,18 @@ TEST(SceneIndex, IndexScenesSkipsUnchangedScenesAndRedoesChangedOnes) {
   EXPECT_EQ(changed.added, 1u);
   EXPECT_EQ(changed.scenes[1].status, PreparedScene::Status::Computed);
   EXPECT_EQ(index.list().size(), 2u);
+
+  // Other parameters (each object's depth-1 profile over its neighbours): the same files are not
+  // skipped but recomputed and replaced, so the index never keeps profiles computed another way.
+  params.contexts.local_profile = pcl::ibs::LocalProfile::Neighbours;
+  const auto reprofiled = pcl::ibs::indexScenes(index, paths, params);
+  EXPECT_EQ(reprofiled.skipped, 0u);
+  EXPECT_EQ(reprofiled.added, 2u);
+  const auto listed = index.list();
+  ASSERT_EQ(listed.size(), 2u);
+  for (const auto& s : listed)
+    EXPECT_EQ(s.parameters, pcl::ibs::parametersJson(params)) << s.name;
+  EXPECT_EQ(pcl::ibs::indexScenes(index, paths, params).skipped, 2u);
 }
 
 TEST(SceneIndex, ASceneThatFailsIsReportedAndTheOthersAreIndexed) {

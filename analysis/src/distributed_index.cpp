@@ -12,11 +12,13 @@ namespace pcl {
 namespace ibs {
 namespace {
 
-/** (name, hash) lines of the indexed scenes, as rank 0 tells the others. */
-std::string indexedText(const SceneIndex& index) {
+/** (name, hash) lines of the scenes indexed with these parameters, as rank 0 tells the others
+ * (a scene indexed with other parameters is recomputed, as SceneIndex::contains says). */
+std::string indexedText(const SceneIndex& index, const std::string& parameters) {
   std::string text;
   for (const auto& s : index.list())
-    text += s.name + '\n' + hashToHex(s.hash) + '\n';
+    if (s.parameters == parameters)
+      text += s.name + '\n' + hashToHex(s.hash) + '\n';
   return text;
 }
 
@@ -34,12 +36,13 @@ IndexRun indexScenesDistributed(const IndexMessaging& world, const std::string& 
                                 const std::vector<std::string>& paths,
                                 const IndexParameters& params,
                                 const RankedOutcomeCallback& on_scene) {
+  const std::string parameters = parametersJson(params);
   std::unique_ptr<SceneIndex> index;
   std::string opening; // rank 0 -> all: "1" + indexed scenes, or "0" + why DB cannot be used
   if (world.rank() == 0) {
     try {
       index = std::make_unique<SceneIndex>(db, SceneIndex::Mode::Create);
-      opening = "1" + indexedText(*index);
+      opening = "1" + indexedText(*index, parameters);
     } catch (const std::exception& e) {
       opening = std::string("0") + e.what();
     }
@@ -64,7 +67,6 @@ IndexRun indexScenesDistributed(const IndexMessaging& world, const std::string& 
     return {};
   }
 
-  const std::string parameters = parametersJson(params);
   std::vector<IndexOutcome> outcomes(paths.size());
   std::size_t expected = 0;
   for (std::size_t i = 0; i < paths.size(); ++i)

@@ -245,9 +245,11 @@ SceneIndex::SceneIndex(const std::string& path, Mode mode) : path_(path), db_(ne
 
 SceneIndex::~SceneIndex() = default;
 
-bool SceneIndex::contains(const std::string& name, std::uint64_t hash) const {
-  Statement s = db_->statement("SELECT 1 FROM scenes WHERE name = ? AND hash = ?");
-  s.bind(1, name).bind(2, hashToHex(hash));
+bool SceneIndex::contains(const std::string& name, std::uint64_t hash,
+                          const std::string& parameters) const {
+  Statement s =
+      db_->statement("SELECT 1 FROM scenes WHERE name = ? AND hash = ? AND parameters = ?");
+  s.bind(1, name).bind(2, hashToHex(hash)).bind(3, parameters);
   return s.step();
 }
 

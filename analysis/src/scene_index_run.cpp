@@ -145,8 +145,8 @@ IndexRun indexScenes(SceneIndex& index, const std::vector<std::string>& paths,
                      const IndexParameters& params, const OutcomeCallback& on_scene) {
   const std::string parameters = parametersJson(params);
   const std::vector<std::string> duplicates = duplicateNames(paths);
-  const IndexedPredicate indexed = [&index](const std::string& name, std::uint64_t hash) {
-    return index.contains(name, hash);
+  const IndexedPredicate indexed = [&](const std::string& name, std::uint64_t hash) {
+    return index.contains(name, hash, parameters);
   };
   IndexRun run;
   for (std::size_t k = 0; k < paths.size(); ++k) {

@@ -89,8 +89,11 @@ public:
 
   const std::string& path() const { return path_; }
 
-  /** True if a scene of this name is indexed with this content hash. */
-  bool contains(const std::string& name, std::uint64_t hash) const;
+  /** True if a scene of this name is indexed with this content hash and was computed with these
+   * parameters (parametersJson's text): a scene indexed with other parameters is not "contained",
+   * so a run with new parameters recomputes and replaces it instead of keeping descriptors its
+   * queries would compare with ones computed another way. */
+  bool contains(const std::string& name, std::uint64_t hash, const std::string& parameters) const;
   /** Adds (or replaces, by contexts.name) a scene in one transaction. `parameters`: JSON text
    * recorded with it. \throws IndexError; nothing is changed then. */
   void add(const SceneContexts& contexts, const std::string& source, std::uint64_t hash,
