@@ -107,6 +107,12 @@ const char* kUsage =
     "                         itself, the object turned so it runs through it as in the\n"
     "                         example and let down onto it (not yet valid on the\n"
     "                         generated racks: docs/synthesis.md)\n"
+    "  --prior-starts         a standing object is also started upright at its nominal\n"
+    "                         scale where the example's object stood (default: hashed\n"
+    "                         starts only)\n"
+    "  --hang-fit-judged      with --hang-held-part, the hung object's fit judged as any\n"
+    "                         other's: refused tilted or unmatched (default: its fit gives\n"
+    "                         only its scale, the hanging places and judges it)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
     "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
@@ -223,6 +229,10 @@ int synthesize(const Options& opt) {
                        "--hang-held-region");
     params.hang_through_held_part = true;
   }
+  if (opt.has("hang-fit-judged") && !params.hang_through_held_part)
+    throw UsageError("--hang-fit-judged goes with --hang-held-part");
+  params.hang_fit_scale_only = !opt.has("hang-fit-judged");
+  params.prior_starts = opt.has("prior-starts");
   params.final_penetration_samples =
       opt.getCount("final-samples", params.final_penetration_samples, 10000000);
   const std::string size = opt.get("size", "diagonal");
@@ -491,7 +501,8 @@ int runSynthesize(int argc, char** argv) {
                      "final-samples"},
                     {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
                      "independent", "support-fits-resting", "carry-hanging", "hang-held-region",
-                     "open-space-inside-open-meshes", "slide-ignores-resting", "hang-held-part"},
+                     "open-space-inside-open-meshes", "slide-ignores-resting", "hang-held-part",
+                     "hang-fit-judged", "prior-starts"},
                     synthesize);
 }
 

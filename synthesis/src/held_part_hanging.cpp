@@ -86,16 +86,16 @@ HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
   return part;
 }
 
-float holdRing(const HeldPart& part, float clearance) {
-  return 2.f * part.radius + clearance;
+float holdRing(float radius, float clearance) {
+  return 2.f * radius + clearance;
 }
 
 void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, float clearance) {
   if (!part.points)
     return;
-  part.free_share =
-      freeShareRound(example_holder, Eigen::Matrix4f::Identity(),
-                     segmentOf(part, part.centre, part.axis), holdRing(part, clearance), clearance);
+  part.free_share = freeShareRound(example_holder, Eigen::Matrix4f::Identity(),
+                                   segmentOf(part, part.centre, part.axis),
+                                   holdRing(part.radius, clearance), clearance);
 }
 
 std::vector<HolderPart> findHolderParts(const HeldPart& part,
@@ -126,7 +126,7 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
   const float elevation0 = elevation(part.axis, u);
   const float axis_limit = params.hang_axis_degrees * static_cast<float>(M_PI) / 180.f;
   const float clearance = params.contact_band * holder.candidate->diagonal() * scale;
-  const float ring = holdRing(part, clearance);
+  const auto& holder_samples = holder.candidate->solid(params).samples;
   pcl::PointCloud<pcl::PointXYZ> aligned;
   for (int h = -kHeights; h <= kHeights; ++h)
     for (int k = 0; k < params.hang_part_starts; ++k) {
@@ -146,10 +146,12 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
         continue; // not the way the held part ran (a post where the example had a peg)
       fit.centre = (motion * part.centre.homogeneous()).head<3>();
       fit.error = icp.getDistanceFieldError() * scale / part.points->size();
+      fit.radius = partRadiusOn(holder_samples, holder.placement,
+                                segmentOf(part, fit.centre, fit.axis), part.radius);
       if (part.free_share >= 0.f) {
-        fit.free_share =
-            freeShareRound(*holder.candidate->solid(params).surface, holder.placement.inverse(),
-                           segmentOf(part, fit.centre, fit.axis), ring, clearance);
+        fit.free_share = freeShareRound(
+            *holder.candidate->solid(params).surface, holder.placement.inverse(),
+            segmentOf(part, fit.centre, fit.axis), holdRing(fit.radius, clearance), clearance);
         if (fit.free_share < part.free_share - params.hang_room_slack)
           continue; // no room for a loop round it (a post's side, a peg's root)
       }
@@ -197,6 +199,8 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
   swapped.axes.col(0) = box.axes.col(1);
   swapped.axes.col(1) = -box.axes.col(0);
   swapped.half = Eigen::Vector3f(box.half.y(), box.half.x(), box.half.z());
+  // The planes across the part are a loop's thickness apart (the example's part's radius).
+  const float slab = std::max(part.radius, contact);
   double best_error = std::numeric_limits<double>::infinity();
   Eigen::Matrix4f best = original;
   for (const UprightBox& to : {box, swapped}) {
@@ -208,6 +212,9 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
             .matrix();
     for (const HolderPart& found : parts) {
       const Eigen::Vector3f a = across(axis, u), b = across(found.axis, u);
+      // How far along the part the object reaches: its box's half diagonal in plan, along a
+      // part that rises (at most 60 degrees counted, a steeper part is not followed further).
+      const float reach = to.half.head<2>().norm() / std::max(0.5f, b.norm());
       // Turned about up so the carried axis runs along the found one seen from above (either way
       // round: the held part's two ends look alike); a part that runs straight up gives no turn.
       const float turn_to =
@@ -220,14 +227,17 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
               (Eigen::Translation3f(target) * Eigen::Affine3f(spin) * Eigen::Translation3f(-centre))
                   .matrix() *
               start;
-          // Round the holder's own samples where the carried part's centre is along the part.
+          // Round the holder's own samples somewhere along the part within the object's reach
+          // of the carried part's centre: the carried place is only where the example's loop
+          // was on the example's object (its handle at its box's edge), not where this one's is.
           const auto through = [&] {
             const Eigen::Vector3f c =
                 (placed[hung].placement * start.inverse() * centre.homogeneous()).head<3>();
-            const Eigen::Vector3f on = found.centre + found.axis.dot(c - found.centre) * found.axis;
-            return gapRoundHolderPart(holder_samples, placed[holder].placement, samples,
-                                      placed[hung].placement, segmentOf(part, on, found.axis), u,
-                                      std::max(part.radius, contact)) < kMaxGapDegrees;
+            PartSegment on = segmentOf(
+                part, found.centre + found.axis.dot(c - found.centre) * found.axis, found.axis);
+            on.radius = found.radius > 0.f ? found.radius : part.radius;
+            return gapAlongHolderPart(holder_samples, placed[holder].placement, samples,
+                                      placed[hung].placement, on, u, slab, reach) < kMaxGapDegrees;
           };
           float shift = 0.f;
           // Through it once let down onto it: placed with the carried part's centre on the

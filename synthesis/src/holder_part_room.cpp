@@ -18,6 +18,22 @@ Eigen::Vector3f placedPoint(const Eigen::Matrix4f& placement, const pcl::PointXY
   return (placement * p.getVector3fMap().homogeneous()).head<3>();
 }
 
+/** The holder's samples (placed) within 2 part.radius of the part's segment: the part's own
+ * samples (a part up to twice as thick as the segment says still shows all round). */
+std::vector<Eigen::Vector3f> partSamples(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                                         const Eigen::Matrix4f& holder_placement,
+                                         const PartSegment& part) {
+  std::vector<Eigen::Vector3f> near;
+  for (const auto& s : holder) {
+    const Eigen::Vector3f p = placedPoint(holder_placement, s);
+    const float along =
+        std::clamp(part.axis.dot(p - part.centre), -part.half_length, part.half_length);
+    if ((p - part.centre - along * part.axis).norm() <= 2.f * part.radius)
+      near.push_back(p);
+  }
+  return near;
+}
+
 } // namespace
 
 float medianDistanceFromLine(const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -61,22 +77,13 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const pcl::PointCloud<pcl::PointXYZ>& hung,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
                          const Eigen::Vector3f& up, float slab) {
-  // The part's own samples: the holder's within its diameter of the segment (a part up to
-  // twice as thick as the segment says still shows all round).
-  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-  std::size_t near = 0;
-  for (const auto& s : holder) {
-    const Eigen::Vector3f p = placedPoint(holder_placement, s);
-    const float along =
-        std::clamp(part.axis.dot(p - part.centre), -part.half_length, part.half_length);
-    if ((p - part.centre - along * part.axis).norm() <= 2.f * part.radius) {
-      centre += p;
-      ++near;
-    }
-  }
-  if (near < 3)
+  const std::vector<Eigen::Vector3f> own = partSamples(holder, holder_placement, part);
+  if (own.size() < 3)
     return 360.f;
-  centre /= static_cast<float>(near);
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const Eigen::Vector3f& p : own)
+    centre += p;
+  centre /= static_cast<float>(own.size());
   // The upright plane across the part there: a loop hangs in it. Seen along the sloping axis
   // instead, a body the axis runs into is all round it (a bag leaning on a post).
   const Eigen::Vector3f u = up.normalized();
@@ -105,6 +112,37 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   for (std::size_t i = 1; i < angles.size(); ++i)
     gap = std::max(gap, angles[i] - angles[i - 1]);
   return gap * 180.f / static_cast<float>(M_PI);
+}
+
+float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                         const Eigen::Matrix4f& holder_placement,
+                         const pcl::PointCloud<pcl::PointXYZ>& hung,
+                         const Eigen::Matrix4f& hung_placement, const PartSegment& part,
+                         const Eigen::Vector3f& up, float slab, float reach) {
+  float gap = 360.f;
+  if (!(slab > 0.f))
+    return gap;
+  const int steps = static_cast<int>(std::ceil(std::max(0.f, reach) / slab));
+  PartSegment there = part;
+  there.half_length = slab;
+  for (int k = -steps; k <= steps && gap > 0.f; ++k) {
+    there.centre = part.centre + (k * slab) * part.axis;
+    gap = std::min(
+        gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there, up, slab));
+  }
+  return gap;
+}
+
+float partRadiusOn(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                   const Eigen::Matrix4f& holder_placement, const PartSegment& part,
+                   float fallback) {
+  const std::vector<Eigen::Vector3f> own = partSamples(holder, holder_placement, part);
+  if (own.size() < 3)
+    return fallback;
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const Eigen::Vector3f& p : own)
+    cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  return medianDistanceFromLine(cloud, part.centre, part.axis);
 }
 
 } // namespace ibs

@@ -333,7 +333,9 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // Starts stood on its plane, its bounding box's centre over `centre` (a point on the plane
   // through the origin), at `turns` turns; `stood_start`: refined as standing objects are,
   // else freely first (a holder's, which is then stood carrying its IBS).
-  auto stoodStarts = [&](const Eigen::Vector3f& centre, int turns, bool stood_start) {
+  // The candidate upright at its nominal scale, its bounding box's centre at `centre`, turned
+  // about up by the k-th of `turns` turns.
+  auto uprightAt = [&](const Eigen::Vector3f& centre, int k, int turns) {
     pcl::PointCloud<pcl::PointXYZ> vertices;
     pcl::fromPCLPointCloud2(candidate.mesh()->cloud, vertices);
     Eigen::Vector4f lo, hi;
@@ -343,8 +345,11 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     stood.topLeftCorner<3, 3>() =
         nominal_scale * Eigen::Quaternionf::FromTwoVectors(candidate.up(), scene_up).matrix();
     stood.topRightCorner<3, 1>() = centre - stood.topLeftCorner<3, 3>() * middle;
+    return Eigen::Matrix4f(turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood);
+  };
+  auto stoodStarts = [&](const Eigen::Vector3f& centre, int turns, bool stood_start) {
     for (int k = 0; k < turns; ++k) {
-      Eigen::Matrix4f start = turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood;
+      Eigen::Matrix4f start = uprightAt(centre, k, turns);
       start.topRightCorner<3, 1>() +=
           (stand_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
       refineFrom(start, stood_start);
@@ -357,6 +362,16 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // points' centre (SynthesisParameters::floor_starts).
   if (stands && params.floor_starts && !upright_pose.found)
     stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true);
+  // A standing object also started upright at its nominal scale where the example's object
+  // stood (SynthesisParameters::prior_starts), turned about up only until stood.
+  if (stands && params.prior_starts) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(object.samples, lo, hi);
+    const Eigen::Vector3f free_axis = icp.getRotationAxis();
+    icp.setRotationAxis(candidate.up());
+    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), std::max(1, params.refinement_turns), false);
+    icp.setRotationAxis(free_axis);
+  }
   // A holder: also started where the example's object stood (SynthesisParameters::
   // holder_starts), the feature points about its peg fitting any of its cylinders (its post).
   if (carries && params.holder_starts > 0) {
@@ -364,13 +379,27 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     pcl::getMinMax3D(object.samples, lo, hi);
     stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), params.holder_starts, false);
   }
+  // An object hung through the part that held it (SynthesisParameters::hang_fit_scale_only):
+  // its fit gives only its scale. Without an upright fit it is started upright where the
+  // example's object was, refined turning about its up only.
+  const bool scale_only = params.hang_through_held_part && params.hang_fit_scale_only &&
+                          !params.carry_hung_objects && object.hangs_on >= 0;
+  if (scale_only && !upright_pose.found) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(object.samples, lo, hi);
+    icp.setRotationAxis(candidate.up());
+    const int turns = std::max(1, params.refinement_turns);
+    for (int k = 0; k < turns; ++k)
+      refineFrom(uprightAt(0.5f * (lo + hi).head<3>(), k, turns), false);
+    icp.setRotationAxis(Eigen::Vector3f::Zero());
+  }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted
   // (its up axis declared wrong, or it does not belong in this role) and stood upright it was
-  // forced.
+  // forced. Not asked of an object whose fit gives only its scale (above).
   const double forced = upright_pose.found && tilted_pose.found && fit.original_distance > 0.0
                             ? (upright_pose.error - tilted_pose.error) / fit.original_distance
                             : 0.0;
-  const bool upright = upright_pose.found && forced <= params.upright_error_margin;
+  const bool upright = upright_pose.found && (scale_only || forced <= params.upright_error_margin);
   const Pose& chosen = upright ? upright_pose : tilted_pose;
   if (chosen.found) {
     fit.placement = chosen.placement;

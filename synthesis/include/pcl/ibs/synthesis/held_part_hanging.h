@@ -60,10 +60,12 @@ struct HeldPart {
 /** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
 HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
 
-/** \brief The radius, from the part's axis, of the ring about a part at which a loop must find
- * room to go round it: twice the part's radius (one radius out from its surface) plus
- * `clearance`. */
-float holdRing(const HeldPart& part, float clearance);
+/** \brief The radius, from a part's axis, of the ring about it at which a loop must find room
+ * to go round it: twice the part's `radius` (one radius out from its surface) plus `clearance`.
+ * Each part is asked with its own radius and its own holder's clearance (the example's peg with
+ * the example rack's, a part found on a new rack with the thickness measured there and the
+ * placed rack's): a peg half as thick offers the same room at half the distance. */
+float holdRing(float radius, float clearance);
 
 /** \brief `part.free_share` measured on the example's holder (scene frame) where it held the
  * hung object: the room a new holder's part must offer (findHolderParts). */
@@ -75,6 +77,9 @@ struct HolderPart {
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
   double error = 0.0;     ///< mean distance of the fitted points to the holder's surface
   float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
+  /** Its own thickness on the placed holder (partRadiusOn, holder_part_room.h), scene units: the
+   * fitted segment carries the example peg's radius, the new peg has its own. */
+  float radius = 0.f;
 };
 
 /**

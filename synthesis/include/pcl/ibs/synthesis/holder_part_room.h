@@ -66,5 +66,28 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
                          const Eigen::Vector3f& up, float slab);
 
+/**
+ * The smallest gapRoundHolderPart over the upright planes across `part`'s axis at steps of
+ * `slab` within `reach` of part.centre along it, each taken about the holder's own samples
+ * within `slab` of that place along the part (a short segment there, part.radius thick).
+ * A loop may go round the part anywhere along it: a bag's single handle over the middle of its
+ * depth lies a few centimetres along the part from where the example's handle lay (at its bag's
+ * edge), so one plane at the carried place misses it.
+ */
+float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                         const Eigen::Matrix4f& holder_placement,
+                         const pcl::PointCloud<pcl::PointXYZ>& hung,
+                         const Eigen::Matrix4f& hung_placement, const PartSegment& part,
+                         const Eigen::Vector3f& up, float slab, float reach);
+
+/**
+ * The thickness of the holder's part along `part`'s axis: the median distance from the axis of
+ * the holder's samples (placed by `holder_placement`) within 2 part.radius of the segment (its
+ * own samples, as gapRoundHolderPart takes them). `fallback` when fewer than 3 lie there.
+ */
+float partRadiusOn(const pcl::PointCloud<pcl::PointXYZ>& holder,
+                   const Eigen::Matrix4f& holder_placement, const PartSegment& part,
+                   float fallback);
+
 } // namespace ibs
 } // namespace pcl

@@ -194,6 +194,16 @@ struct SynthesisParameters {
    * loop must have room to go round the part. A peg offers it all round, a post's side about
    * half (dev seeds 41-45: parts found on posts, bags stood beside them). */
   float hang_room_slack = 0.1f;
+  /** ... and the hung object's own fit to the IBS only gives its scale (hangThroughHeldPart
+   * stands it upright and places it by the part): its best upright fit is accepted even when a
+   * tilted one fits better by more than upright_error_margin, and when hashing finds no match it
+   * is started upright at its nominal scale where the example's object was (its box's centre,
+   * refinement_turns turns about up, DF-ICP turning about its up only). Whether it belongs in the
+   * role is decided by the hanging (a loop round the part, free of the holder). Generated bags,
+   * dev seed 55: 4 of 5 refused by their fits (2 "tilted" upside down, 0.48-0.52 of d_original
+   * worse upright; 2 with 12-14 hashing inliers of 17-18 needed). Only with
+   * hang_through_held_part; false: fits judged as every other object's. */
+  bool hang_fit_scale_only = true;
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
    * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the
@@ -214,6 +224,15 @@ struct SynthesisParameters {
    * 4 new boxes); the plane already fixes its height and tilt, and the feature points its
    * place. */
   bool floor_starts = true;
+  /** A standing object (on the floor, or resting on another) is also started upright at its
+   * nominal scale with its bounding box's centre over the example object's, at
+   * refinement_turns turns about up, refined turning about its up only (scale and place free),
+   * then stood as the hashed fits are; the best upright fit of all its starts is kept. The
+   * hashed starts alone fitted the household desk at 0.44-0.49 of its size on 4 of 5 dev seeds
+   * (0.62-0.69 of its prior; stood, the keep-height refinement cannot change the scale), a desk
+   * every chair then ran into. Off by default (the code before; docs/synthesis.md for what it
+   * measures). `pcl_ibs synthesize --prior-starts`. */
+  bool prior_starts = false;
   /** A combination whose objects overlap deeper than the contact band has the smaller of the
    * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
    * diagonal (combination_adjustment.h); off, it is judged as the fits left it (the thesis). */
