@@ -225,3 +225,91 @@ TEST(HeldPartHanging, ABagTouchingAPostIsNotRoundIt) {
                                          through, kUp, 0.006f),
             360.f);
 }
+
+// A bag whose single handle loop stands over the middle of its depth (the generated bags), with
+// the held part carried to its box's edge, where the example's handle was: across the part at
+// that place there is only the bag's side below it, so the loop is missed there; along the part
+// within the bag's reach it is found round the peg. Known by construction: the loop's plane is
+// the bag's middle, 2.9 cm from the carried place.
+TEST(HeldPartHanging, TheLoopIsFoundAlongThePartNotOnlyWhereItWasCarried) {
+  pcl::ibs::SynthesisParameters params;
+  // 6 cm deep along x, the handle's loop (hole 3.9 cm) in the plane x = 0 over the top at 30 cm.
+  auto bag_candidate =
+      candidate(bag({0.f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.1f, 0.06f, 0.1f));
+  // A 6 mm peg along x through the hole, 2 cm over the box's top.
+  auto peg = candidate(
+      prim::makeCylinder({-0.1f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
+  const auto& peg_samples = samplesOf(*peg, params);
+  const auto& bag_samples = samplesOf(*bag_candidate, params);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  pcl::ibs::PartSegment carried;
+  carried.centre = {0.029f, 0.f, 0.32f}; // 0.97 of the half depth: the side of the box
+  carried.axis = Eigen::Vector3f::UnitX();
+  carried.half_length = 0.02f;
+  carried.radius = 0.006f;
+  EXPECT_GE(pcl::ibs::gapRoundHolderPart(peg_samples, identity, bag_samples, identity, carried, kUp,
+                                         0.006f),
+            180.f)
+      << "only the box's side lies across the part at its edge";
+  EXPECT_LT(pcl::ibs::gapAlongHolderPart(peg_samples, identity, bag_samples, identity, carried, kUp,
+                                         0.006f, 0.06f),
+            180.f)
+      << "the loop round the part 2.9 cm along it";
+  // Not when the bag hangs beside the peg (moved 6 cm across it): no loop anywhere along it.
+  Eigen::Matrix4f beside = identity;
+  beside(1, 3) = 0.06f;
+  EXPECT_GE(pcl::ibs::gapAlongHolderPart(peg_samples, identity, bag_samples, beside, carried, kUp,
+                                         0.006f, 0.06f),
+            180.f);
+}
+
+// A part's own thickness (partRadiusOn) on a rack whose pegs' radii are known: the found parts
+// carry the thickness of the peg they lie on, not the example peg's.
+TEST(HeldPartHanging, APartsThicknessIsItsOwnPegs) {
+  const Eigen::Vector3f peg = rising(120.f * kDeg, 45.f * kDeg), base(0.f, 0.f, 0.2f);
+  pcl::ibs::SynthesisParameters params;
+  for (const float radius : {0.003f, 0.006f, 0.01f}) {
+    auto rack_candidate = candidate(rack(0.018f, 0.2f, peg, radius));
+    pcl::ibs::PartSegment on_peg;
+    on_peg.centre = base + 0.1f * peg;
+    on_peg.axis = peg;
+    on_peg.half_length = 0.02f;
+    on_peg.radius = 0.008f; // the example peg's, as a found part carries it
+    const float measured = pcl::ibs::partRadiusOn(samplesOf(*rack_candidate, params),
+                                                  Eigen::Matrix4f::Identity(), on_peg, -1.f);
+    EXPECT_NEAR(measured, radius, 0.1f * radius + 0.0005f) << "peg radius " << radius;
+  }
+  // In the air: nothing there, the fallback.
+  auto rack_candidate = candidate(rack(0.018f, 0.2f, peg, 0.006f));
+  pcl::ibs::PartSegment in_air;
+  in_air.centre = {0.3f, 0.3f, 0.5f};
+  in_air.half_length = 0.02f;
+  in_air.radius = 0.008f;
+  EXPECT_EQ(pcl::ibs::partRadiusOn(samplesOf(*rack_candidate, params), Eigen::Matrix4f::Identity(),
+                                   in_air, -1.f),
+            -1.f);
+
+  // findHolderParts on a rack with a 3 mm peg (the example's is 8 mm): the parts it keeps lie on
+  // the peg and carry its thickness.
+  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
+  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0 +
+                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
+  const pcl::PolygonMesh example_mesh = rack(0.012f, 0.25f, peg0, 0.008f);
+  auto example_rack = candidate(example_mesh);
+  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
+  pcl::ibs::ExampleObject rack_object;
+  rack_object.samples = samplesOf(*example_rack, params);
+  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(
+      *pcl::ibs::heldRegion(samplesOf(*example_bag, params), rack_object.samples, 0.015f));
+  ASSERT_TRUE(part.points);
+  pcl::ibs::measureHeldPartRoom(part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh), 0.001f);
+  auto thin = candidate(rack(0.018f, 0.2f, peg, 0.003f));
+  const pcl::ibs::PlacedCandidate placed{&rack_object, thin.get(), Eigen::Matrix4f::Identity()};
+  const auto parts = pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params);
+  ASSERT_FALSE(parts.empty());
+  for (const auto& p : parts) {
+    const Eigen::Vector3f off = p.centre - base;
+    EXPECT_LT((off - off.dot(peg) * peg).norm(), 0.015f) << "a part off the peg";
+    EXPECT_LT(p.radius, 0.0055f) << "the 3 mm peg's thickness, not the example's 8 mm";
+  }
+}
