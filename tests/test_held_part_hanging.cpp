@@ -61,6 +61,29 @@ pcl::PointCloud<pcl::PointXYZ> samplesOf(pcl::ibs::CandidateObject& c,
   return c.solid(params).samples;
 }
 
+/** The example of the room tests: a rack with an 8 mm peg rising 35 degrees from 25 cm, a bag
+ * hung on it 11 cm out; its rack's samples and the held part, its room measured. */
+struct ExampleHanging {
+  pcl::ibs::ExampleObject rack;
+  pcl::ibs::HeldPart part;
+};
+
+ExampleHanging exampleHanging(const pcl::ibs::SynthesisParameters& params, float clearance) {
+  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
+  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0 +
+                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
+  const pcl::PolygonMesh example_mesh = rack(0.012f, 0.25f, peg0, 0.008f);
+  auto example_rack = candidate(example_mesh);
+  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
+  ExampleHanging example;
+  example.rack.samples = samplesOf(*example_rack, params);
+  example.part = pcl::ibs::describeHeldPart(
+      *pcl::ibs::heldRegion(samplesOf(*example_bag, params), example.rack.samples, 0.015f));
+  pcl::ibs::measureHeldPartRoom(example.part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh),
+                                clearance);
+  return example;
+}
+
 } // namespace
 
 TEST(HeldPartHanging, ANewBagHangsOnTheNewRacksPegThroughItsHandle) {
@@ -165,19 +188,11 @@ TEST(HeldPartHanging, APartOnAPostsSideHasNoRoomForALoopAPegHas) {
 
   // The example: the same rack with a 35-degree peg and a bag on it; the new rack as above.
   pcl::ibs::SynthesisParameters params;
-  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
-  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0 +
-                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
-  const pcl::PolygonMesh example_mesh = rack(0.012f, 0.25f, peg0, 0.008f);
-  auto example_rack = candidate(example_mesh);
-  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
-  pcl::ibs::ExampleObject rack_object;
-  rack_object.samples = samplesOf(*example_rack, params);
-  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(
-      *pcl::ibs::heldRegion(samplesOf(*example_bag, params), rack_object.samples, 0.015f));
+  const ExampleHanging example = exampleHanging(params, clearance);
+  const pcl::ibs::ExampleObject& rack_object = example.rack;
+  const pcl::ibs::HeldPart& part = example.part;
   ASSERT_TRUE(part.points);
   EXPECT_NEAR(part.radius, 0.008f, 0.004f) << "the example peg's thickness";
-  pcl::ibs::measureHeldPartRoom(part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh), clearance);
   // Not all: the held part's axis is 12 degrees off the peg's (above), its ends' rings cut it.
   EXPECT_GT(part.free_share, 0.8f) << "room round the example's peg";
   auto new_rack = candidate(mesh);
@@ -291,18 +306,10 @@ TEST(HeldPartHanging, APartsThicknessIsItsOwnPegs) {
 
   // findHolderParts on a rack with a 3 mm peg (the example's is 8 mm): the parts it keeps lie on
   // the peg and carry its thickness.
-  const Eigen::Vector3f peg0 = rising(0.f, 35.f * kDeg);
-  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * peg0 +
-                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
-  const pcl::PolygonMesh example_mesh = rack(0.012f, 0.25f, peg0, 0.008f);
-  auto example_rack = candidate(example_mesh);
-  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
-  pcl::ibs::ExampleObject rack_object;
-  rack_object.samples = samplesOf(*example_rack, params);
-  pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(
-      *pcl::ibs::heldRegion(samplesOf(*example_bag, params), rack_object.samples, 0.015f));
+  const ExampleHanging example = exampleHanging(params, 0.001f);
+  const pcl::ibs::ExampleObject& rack_object = example.rack;
+  const pcl::ibs::HeldPart& part = example.part;
   ASSERT_TRUE(part.points);
-  pcl::ibs::measureHeldPartRoom(part, *pcl::ibs::ObjectSurface::fromMesh(example_mesh), 0.001f);
   auto thin = candidate(rack(0.018f, 0.2f, peg, 0.003f));
   const pcl::ibs::PlacedCandidate placed{&rack_object, thin.get(), Eigen::Matrix4f::Identity()};
   const auto parts = pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params);

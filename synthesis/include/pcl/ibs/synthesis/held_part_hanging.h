@@ -19,7 +19,9 @@
  * upright box to the same place on its own, points along the found part's, moved so the carried
  * part lies on it, and let down onto it (hangOnHolder: lowered to where it rests on the part,
  * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. Once let down it
- * must go more than half way round the found part there (in the upright plane across the part,
+ * must go more than half way round the found part somewhere along it within its reach (the
+ * carried place is where the example's handle was on its box, at its edge; a generated bag's
+ * single handle is over the middle of its depth) (in the upright plane across the part,
  * its samples round the holder's own samples there leave a gap of directions under 180 degrees,
  * and none lies over the part: holder_part_room.h), as the example's bag goes round its peg (the
  * handle's loop and the body: the IBS's loop about the peg); a post the bag only leans on, or a
@@ -104,7 +106,8 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * each part, both ways round about up, the carried part's centre on the found part's centre or
  * slid by its half length along it either way, and its box's horizontal axes in either order,
  * let down onto it (hangOnHolder), then going more than half way round the holder's own samples
- * there (gapRoundHolderPart: the part itself in the loop, not its axis line); of those that
+ * somewhere along the part within the object's reach (gapAlongHolderPart, at the found part's
+ * own thickness: the part itself in the loop, not its axis line); of those that
  * rest on it free of it (no sample
  * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
  * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
