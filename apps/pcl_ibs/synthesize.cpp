@@ -105,7 +105,7 @@ const char* kUsage =
     "  --hang-held-part       a hung object hung through the new holder's part like the one\n"
     "                         that held it (the peg): that part found on the new holder by\n"
     "                         itself, the object turned so it runs through it as in the\n"
-    "                         example and let down onto it (not yet valid on the\n"
+    "                         example and let down onto it (not yet better on the\n"
     "                         generated racks: docs/synthesis.md)\n"
     "  --prior-starts         a standing object is also started upright at its nominal\n"
     "                         scale where the example's object stood (default: hashed\n"
