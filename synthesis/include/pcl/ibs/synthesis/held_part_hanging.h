@@ -19,7 +19,9 @@
  * upright box to the same place on its own, points along the found part's, moved so the carried
  * part lies on it, and let down onto it (hangOnHolder: lowered to where it rests on the part,
  * free of it, as a bag settles on a peg under its weight): hangThroughHeldPart. Once let down it
- * must go more than half way round the found part there (in the upright plane across the part,
+ * must go more than half way round the found part somewhere along it within its reach (the
+ * carried place is where the example's handle was on its box, at its edge; a generated bag's
+ * single handle is over the middle of its depth) (in the upright plane across the part,
  * its samples round the holder's own samples there leave a gap of directions under 180 degrees,
  * and none lies over the part: holder_part_room.h), as the example's bag goes round its peg (the
  * handle's loop and the body: the IBS's loop about the peg); a post the bag only leans on, or a
@@ -60,10 +62,12 @@ struct HeldPart {
 /** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
 HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
 
-/** \brief The radius, from the part's axis, of the ring about a part at which a loop must find
- * room to go round it: twice the part's radius (one radius out from its surface) plus
- * `clearance`. */
-float holdRing(const HeldPart& part, float clearance);
+/** \brief The radius, from a part's axis, of the ring about it at which a loop must find room
+ * to go round it: twice the part's `radius` (one radius out from its surface) plus `clearance`.
+ * Each part is asked with its own radius and its own holder's clearance (the example's peg with
+ * the example rack's, a part found on a new rack with the thickness measured there and the
+ * placed rack's): a peg half as thick offers the same room at half the distance. */
+float holdRing(float radius, float clearance);
 
 /** \brief `part.free_share` measured on the example's holder (scene frame) where it held the
  * hung object: the room a new holder's part must offer (findHolderParts). */
@@ -75,6 +79,9 @@ struct HolderPart {
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
   double error = 0.0;     ///< mean distance of the fitted points to the holder's surface
   float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
+  /** Its own thickness on the placed holder (partRadiusOn, holder_part_room.h), scene units: the
+   * fitted segment carries the example peg's radius, the new peg has its own. */
+  float radius = 0.f;
 };
 
 /**
@@ -99,7 +106,8 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * each part, both ways round about up, the carried part's centre on the found part's centre or
  * slid by its half length along it either way, and its box's horizontal axes in either order,
  * let down onto it (hangOnHolder), then going more than half way round the holder's own samples
- * there (gapRoundHolderPart: the part itself in the loop, not its axis line); of those that
+ * somewhere along the part within the object's reach (gapAlongHolderPart, at the found part's
+ * own thickness: the part itself in the loop, not its axis line); of those that
  * rest on it free of it (no sample
  * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
  * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
