@@ -5,6 +5,7 @@
 // loadClip gives the joint frames the generator posed; bodies and timings vary; and the IBS puts
 // the weight of a frame where the class says (upper body and both arms for a held box, the
 // kicking leg for a kick).
+#include "mesh_triangles.h"
 #include "motion_fixtures.h"
 #include "scratch_dir.h"
 #include "test_paths.h"
@@ -29,6 +30,7 @@
 namespace {
 
 using namespace pcl::ibs;
+using pcl_ibs_test::Triangles;
 
 const Skeleton& cmuSkeleton() {
   static const Motion m = readBVH(pcl_ibs_test::dataDir() + "/motion/01_01.bvh");
@@ -226,51 +228,6 @@ TEST(InteractionClips, PooledClassesDrawEveryVariant) {
     EXPECT_EQ(names, variants) << interactionClassName(label);
   }
 }
-
-/** A mesh's triangles placed by a pose (world metres). */
-struct Triangles {
-  std::vector<std::array<Eigen::Vector3f, 3>> t;
-
-  Triangles(const pcl::PolygonMesh& mesh, const Eigen::Isometry3f& pose) {
-    const auto v = vertices(mesh);
-    for (const auto& poly : mesh.polygons)
-      for (std::size_t k = 1; k + 1 < poly.vertices.size(); ++k)
-        t.push_back({pose * v[poly.vertices[0]].getVector3fMap(),
-                     pose * v[poly.vertices[k]].getVector3fMap(),
-                     pose * v[poly.vertices[k + 1]].getVector3fMap()});
-  }
-
-  /** The ray's parameter at each triangle it crosses (Moller-Trumbore). */
-  std::vector<float> hits(const Eigen::Vector3f& from, const Eigen::Vector3f& dir) const {
-    std::vector<float> out;
-    for (const auto& [a, b, c] : t) {
-      const Eigen::Vector3f e1 = b - a, e2 = c - a, p = dir.cross(e2);
-      const float det = e1.dot(p);
-      if (std::abs(det) < 1e-12f)
-        continue;
-      const Eigen::Vector3f s = from - a;
-      const float u = s.dot(p) / det;
-      const Eigen::Vector3f q = s.cross(e1);
-      const float v = dir.dot(q) / det, h = e2.dot(q) / det;
-      if (u >= 0.f && v >= 0.f && u + v <= 1.f && h > 0.f)
-        out.push_back(h);
-    }
-    return out;
-  }
-
-  /** Inside the closed surface(s): an odd number of crossings along a ray in a direction no
-   * face or edge of the boxes is parallel to. */
-  bool inside(const Eigen::Vector3f& p) const {
-    return hits(p, Eigen::Vector3f(0.123f, 0.377f, 1.f).normalized()).size() % 2 == 1;
-  }
-
-  /** How far straight down the surface is (infinity if nothing is below). */
-  float below(const Eigen::Vector3f& p) const {
-    const auto h = hits(p, -Eigen::Vector3f::UnitZ());
-    return h.empty() ? std::numeric_limits<float>::infinity()
-                     : *std::min_element(h.begin(), h.end());
-  }
-};
 
 /** A mesh's vertices and points every 2 cm or less along its triangles' edges (a stick's
  * cylinder has vertices only at its ends). */

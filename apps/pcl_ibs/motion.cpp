@@ -88,6 +88,7 @@ int describe(const Options& opt) {
 
   const bool quiet = opt.has("quiet");
   const auto clip = std::make_shared<const pcl::ibs::Clip>(pcl::ibs::loadClip(opt.positional()[0]));
+  body_params.regions = pcl::ibs::boneRegionsFor(clip->motion.skeleton);
   const auto body =
       std::make_shared<const pcl::ibs::BodyModel>(clip->motion.skeleton, clip->pose, body_params);
   const pcl::ibs::MotionIBS ibs(clip, body, ibs_params);
@@ -137,6 +138,9 @@ int runMotion(int argc, char** argv) {
         "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
         {"output", "count", "seed", "set", "classes", "frame-rate", "skeleton", "skeleton-unit"},
         {"overwrite", "quiet"}, motionGenerate);
+  if (sub == "scene")
+    return runCommand("motion scene", kMotionSceneUsage, argc - 1, argv + 1,
+                      {"kind", "unit", "up", "output"}, {"overwrite", "quiet"}, motionScene);
   if (sub == "render")
     return runCommand("motion render", kMotionRenderUsage, argc - 1, argv + 1,
                       {"frame", "output", "level", "body-samples", "object-samples",
@@ -149,7 +153,7 @@ int runMotion(int argc, char** argv) {
     return 0;
   }
   std::fprintf(stderr,
-               "pcl_ibs motion: error: expected describe, generate, render, retrieve or report%s "
+               "pcl_ibs motion: error: expected describe, generate, scene, render, retrieve or report%s "
                "(see --help)\n",
                sub.empty() ? "" : (", not '" + sub + "'").c_str());
   return 2;

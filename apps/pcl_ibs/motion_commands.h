@@ -19,6 +19,10 @@ void applyMotionIBSOptions(const Options& opt, pcl::ibs::BodyModelParameters& bo
 int motionGenerate(const Options& opt);
 extern const char* kMotionGenerateUsage;
 
+/** pcl_ibs motion scene BVH --kind climb-hang|punch --unit U --output CLIP.json ... */
+int motionScene(const Options& opt);
+extern const char* kMotionSceneUsage;
+
 /** pcl_ibs motion render CLIP.json --frame F --output F.png ... */
 int motionRender(const Options& opt);
 extern const char* kMotionRenderUsage;

@@ -52,6 +52,7 @@ int motionRender(const Options& opt) {
   if (frame >= clip->motion.frameCount())
     throw UsageError("--frame " + std::to_string(frame) + ": the clip has " +
                      std::to_string(clip->motion.frameCount()) + " frames");
+  body_params.regions = pcl::ibs::boneRegionsFor(clip->motion.skeleton);
   const auto body =
       std::make_shared<const pcl::ibs::BodyModel>(clip->motion.skeleton, clip->pose, body_params);
   const pcl::ibs::MotionIBS ibs(clip, body, params);

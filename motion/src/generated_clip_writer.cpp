@@ -41,18 +41,18 @@ void writeJson(const nlohmann::json& doc, const fs::path& path) {
 
 } // namespace
 
-std::string writeGeneratedClip(const GeneratedClip& clip, const std::string& folder,
-                               const std::string& name) {
+std::string writeClipFile(const std::vector<GeneratedObject>& objects, const PoseParameters& pose,
+                          const std::string& label, const std::string& skeleton,
+                          const std::string& folder, const std::string& name) {
   const fs::path dir(folder);
   std::error_code error;
   fs::create_directories(dir, error);
   if (error)
     throw std::runtime_error("cannot create the folder '" + folder + "': " + error.message());
-  writeBVH(clip.motion, (dir / (name + ".bvh")).string());
-  const float unit = clip.pose.unit;
-  const Eigen::Isometry3f file_from_world = worldFromFile(clip.pose).inverse();
-  nlohmann::json objects = nlohmann::json::array();
-  for (const GeneratedObject& o : clip.objects) {
+  const float unit = pose.unit;
+  const Eigen::Isometry3f file_from_world = worldFromFile(pose).inverse();
+  nlohmann::json entries = nlohmann::json::array();
+  for (const GeneratedObject& o : objects) {
     const std::string mesh_name = name + "_" + o.name + ".ply";
     pcl::PolygonMesh mesh = o.mesh;
     pcl::PointCloud<pcl::PointXYZ> vertices;
@@ -81,16 +81,26 @@ std::string writeGeneratedClip(const GeneratedClip& clip, const std::string& fol
       break;
     }
     }
-    objects.push_back(entry);
+    entries.push_back(entry);
   }
+  nlohmann::json doc = {{"skeleton", skeleton},
+                        {"unit", unit},
+                        {"up", {pose.up.x(), pose.up.y(), pose.up.z()}}};
+  if (!label.empty())
+    doc["class"] = label;
+  doc["objects"] = entries;
   const fs::path path = dir / (name + ".json");
-  writeJson({{"skeleton", name + ".bvh"},
-             {"unit", unit},
-             {"up", {clip.pose.up.x(), clip.pose.up.y(), clip.pose.up.z()}},
-             {"class", interactionClassName(clip.label)},
-             {"objects", objects}},
-            path);
+  writeJson(doc, path);
   return path.string();
+}
+
+std::string writeGeneratedClip(const GeneratedClip& clip, const std::string& folder,
+                               const std::string& name) {
+  // The clip file first: it creates the folder the BVH goes to.
+  const std::string path = writeClipFile(clip.objects, clip.pose, interactionClassName(clip.label),
+                                         name + ".bvh", folder, name);
+  writeBVH(clip.motion, (fs::path(folder) / (name + ".bvh")).string());
+  return path;
 }
 
 std::vector<std::string> writeGeneratedClipSet(const InteractionClipGenerator& generator,

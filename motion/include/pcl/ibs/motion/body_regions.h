@@ -60,5 +60,17 @@ struct BoneRegion {
  * bones and are not listed. */
 const std::vector<BoneRegion>& cmuBoneRegions();
 
+/** The table for the skeleton of Boxing_Toes.bvh (Hips, Ab, Chest, Neck, Head, Left/RightCollar,
+ * -Shoulder, -Elbow, -Wrist, Left/RightHip, -Knee, -Ankle, -Toes), with the regions of
+ * cmuBoneRegions(): the pelvis, abdomen, chest and collar bones are the torso, the wrist's End
+ * Site the hand (one bone: its distal half the fist). Its Chest -> collar segments lie along
+ * Chest -> Neck; they are thin capsules inside the chest's. */
+const std::vector<BoneRegion>& boxingBoneRegions();
+
+struct Skeleton;
+/** The first of cmuBoneRegions() and boxingBoneRegions() whose every joint \a skeleton has.
+ * \throws std::invalid_argument (one line) if neither fits. */
+const std::vector<BoneRegion>& boneRegionsFor(const Skeleton& skeleton);
+
 } // namespace ibs
 } // namespace pcl

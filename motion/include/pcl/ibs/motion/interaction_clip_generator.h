@@ -188,6 +188,15 @@ private:
   InteractionClipParameters params_;
 };
 
+/** Writes the clip file FOLDER/NAME.json (clip.h) whose skeleton is \a skeleton (a path relative
+ * to the folder, written as given) and \a objects, each as NAME_OBJECT.ply (and
+ * NAME_OBJECT_track.json if tracked) in the units and axes of \a pose; \a label is its "class"
+ * (left out if empty). Creates the folder. Returns the clip file's path. \throws
+ * std::runtime_error (one line) if a file cannot be written. */
+std::string writeClipFile(const std::vector<GeneratedObject>& objects, const PoseParameters& pose,
+                          const std::string& label, const std::string& skeleton,
+                          const std::string& folder, const std::string& name);
+
 /** Writes \a clip as NAME.json (the clip file of clip.h), NAME.bvh, NAME_OBJECT.ply per object
  * and NAME_OBJECT_track.json per tracked object into \a folder (created if missing). Returns the
  * clip file's path. \throws std::runtime_error (one line) if a file cannot be written. */
