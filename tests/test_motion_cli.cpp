@@ -110,6 +110,42 @@ TEST_F(MotionCliTest, DescribeWritesFramesWithVectors) {
   EXPECT_EQ(run("motion shake", err), 2);
 }
 
+// motion scene: a punching bag around Boxing_Toes written as a clip file that names the shipped
+// BVH by a relative path; motion describe reads it (the Boxing skeleton's own region table), and
+// an existing output or an unknown kind is refused with one line.
+TEST_F(MotionCliTest, SceneWritesAClipThatDescribes) {
+  const std::string bvh = pcl_ibs_test::dataDir() + "/motion/Boxing_Toes.bvh";
+  const std::string clip = dir_ + "boxing.json";
+  std::string err;
+  ASSERT_EQ(
+      run("motion scene " + bvh + " --kind punch --unit 0.01 --output " + clip + " --quiet", err),
+      0)
+      << err;
+  const nlohmann::json c = nlohmann::json::parse(std::ifstream(clip));
+  EXPECT_EQ(c["class"], "punch");
+  const fs::path skeleton(c["skeleton"].get<std::string>());
+  EXPECT_TRUE(skeleton.is_relative()) << skeleton;
+  EXPECT_TRUE(fs::equivalent(fs::path(dir_) / skeleton, bvh)) << skeleton;
+  ASSERT_EQ(c["objects"].size(), 1u);
+  EXPECT_TRUE(c["objects"][0].contains("track")) << "the bag swings";
+  ASSERT_EQ(run("motion describe " + clip + " --output " + dir_ +
+                    "d.json --frames 650:652 --body-samples 600 --object-samples 200 "
+                    "--refinement-rounds 0 --quiet",
+                err),
+            0)
+      << err;
+  const nlohmann::json d = nlohmann::json::parse(std::ifstream(dir_ + "d.json"));
+  ASSERT_EQ(d["frames"].size(), 2u);
+  EXPECT_EQ(d["frames"][0]["V"][1].size(), 6u);
+  EXPECT_EQ(run("motion scene " + bvh + " --kind punch --unit 0.01 --output " + clip, err), 2);
+  EXPECT_NE(err.find("exists; pass --overwrite"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1);
+  EXPECT_EQ(
+      run("motion scene " + bvh + " --kind jump --unit 0.01 --output " + dir_ + "j.json", err), 2);
+  EXPECT_NE(err.find("--kind must be climb-hang or punch"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir_ + "j.json"));
+}
+
 /** V of a described frame, read back from the JSON. */
 pcl::ibs::CorrespondenceVectors vectorsOf(const nlohmann::json& frame) {
   pcl::ibs::CorrespondenceVectors v;

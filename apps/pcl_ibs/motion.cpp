@@ -152,10 +152,11 @@ int runMotion(int argc, char** argv) {
     std::fputs(usage.c_str(), stdout);
     return 0;
   }
-  std::fprintf(stderr,
-               "pcl_ibs motion: error: expected describe, generate, scene, render, retrieve or report%s "
-               "(see --help)\n",
-               sub.empty() ? "" : (", not '" + sub + "'").c_str());
+  std::fprintf(
+      stderr,
+      "pcl_ibs motion: error: expected describe, generate, scene, render, retrieve or report%s "
+      "(see --help)\n",
+      sub.empty() ? "" : (", not '" + sub + "'").c_str());
   return 2;
 }
 

@@ -87,12 +87,19 @@ int motionScene(const Options& opt) {
   for (const auto& c : scene.contacts)
     std::printf("  %-7s %-11s %5zu-%-5zu %+.3f\n", scene.objects[c.object].name.c_str(),
                 c.effector.c_str(), c.first, c.last, c.clearance);
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    std::printf("%s: cylinders (radius, ends' heights in m, world z):",
+                scene.objects[i].name.c_str());
+    for (const auto& r : scene.parts[i])
+      std::printf(" (%.3f, %.2f-%.2f)", r.radius, r.a.z(), r.b.z());
+    std::printf("\n");
+  }
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     std::printf("%s: %zu contacts, the body deeper than 3 cm inside it at %zu of %zu frames\n",
                 scene.objects[i].name.c_str(),
-                static_cast<std::size_t>(std::count_if(
-                    scene.contacts.begin(), scene.contacts.end(),
-                    [&](const pcl::ibs::SceneContact& c) { return c.object == i; })),
+                static_cast<std::size_t>(
+                    std::count_if(scene.contacts.begin(), scene.contacts.end(),
+                                  [&](const pcl::ibs::SceneContact& c) { return c.object == i; })),
                 scene.penetrated_frames[i], motion.frameCount());
   return 0;
 }

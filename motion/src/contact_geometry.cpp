@@ -189,8 +189,8 @@ Rod placeRod(const PosedBody& body, const Rod& rod, const Eigen::Vector3f& u,
   long best_score = std::numeric_limits<long>::min();
   for (int i = -steps; i <= steps; ++i)
     for (int j = -steps; j <= steps; ++j) {
-      const Eigen::Vector3f shift = (u * static_cast<float>(i) + v * static_cast<float>(j)) *
-                                    params.shift_step;
+      const Eigen::Vector3f shift =
+          (u * static_cast<float>(i) + v * static_cast<float>(j)) * params.shift_step;
       const Rod moved{rod.a + shift, rod.b + shift, rod.radius};
       long score = 0;
       for (const Touch& t : touches)
@@ -199,7 +199,7 @@ Rod placeRod(const PosedBody& body, const Rod& rod, const Eigen::Vector3f& u,
       for (std::size_t f = 0; f < body.frames.size(); f += 2)
         for (const Rod& c : body.frames[f])
           if (clearance(c, moved) < -params.penetration) {
-            score -= 2;
+            score -= params.penetration_weight;
             break;
           }
       // Ties go to the smallest shift (i, j visited from -steps: compare the shift's length).
@@ -246,9 +246,9 @@ void measureScene(const PosedBody& body, const std::vector<std::vector<Rod>>& pa
     const auto capsules = capsulesOf(body, c.effector);
     c.clearance = std::numeric_limits<float>::infinity();
     for (std::size_t f = c.first; f <= c.last; ++f)
-      c.clearance = std::min(
-          c.clearance,
-          clearance(body, f, capsules, partsAt(parts.at(c.object), offsetsOf(c.object), f)));
+      c.clearance =
+          std::min(c.clearance, clearance(body, f, capsules,
+                                          partsAt(parts.at(c.object), offsetsOf(c.object), f)));
   }
   scene.parts = parts;
   scene.penetrated_frames.clear();

@@ -76,8 +76,8 @@ struct Touch {
 };
 /** \a rod moved by the offset a u + b v (a, b on a grid of ContactSceneParameters::shift_step
  * within +-shift_range) that scores best: the frames at which a touch's capsules are within
- * contact_tolerance of it, less twice the frames at which a body capsule is deeper than
- * penetration inside it (every other frame counted). */
+ * contact_tolerance of it, less penetration_weight times the frames at which a body capsule is
+ * deeper than penetration inside it (every other frame counted). */
 Rod placeRod(const PosedBody& body, const Rod& rod, const Eigen::Vector3f& u,
              const Eigen::Vector3f& v, const std::vector<Touch>& touches,
              const ContactSceneParameters& params);

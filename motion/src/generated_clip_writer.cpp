@@ -83,9 +83,8 @@ std::string writeClipFile(const std::vector<GeneratedObject>& objects, const Pos
     }
     entries.push_back(entry);
   }
-  nlohmann::json doc = {{"skeleton", skeleton},
-                        {"unit", unit},
-                        {"up", {pose.up.x(), pose.up.y(), pose.up.z()}}};
+  nlohmann::json doc = {
+      {"skeleton", skeleton}, {"unit", unit}, {"up", {pose.up.x(), pose.up.y(), pose.up.z()}}};
   if (!label.empty())
     doc["class"] = label;
   doc["objects"] = entries;

@@ -35,8 +35,7 @@ Eigen::Vector3f heldAxis(const PosedBody& body, const std::vector<std::size_t>& 
   const float reach = body.frames[0][widest].radius + radius;
   std::vector<Eigen::Vector3f> centres;
   for (std::size_t f = rest.first; f <= rest.last; ++f) {
-    const Eigen::Vector3f palm =
-        (body.rotations[f][body.joint[widest]] * params.palm).normalized();
+    const Eigen::Vector3f palm = (body.rotations[f][body.joint[widest]] * params.palm).normalized();
     centres.push_back(detail::midPoint(body, f, hand) + reach * palm);
   }
   return detail::median(centres);
@@ -71,9 +70,17 @@ ContactScene ladderAndBarScene(const Motion& motion, const PoseParameters& pose,
     for (const detail::Rest& r : detail::rests(sole, body.frame_time, params)) {
       std::vector<Eigen::Vector3f> points(sole.begin() + static_cast<std::ptrdiff_t>(r.first),
                                           sole.begin() + static_cast<std::ptrdiff_t>(r.last) + 1);
-      const Eigen::Vector3f at = detail::median(points);
+      Eigen::Vector3f at = detail::median(points);
       if (at.z() < floor + params.floor_clearance)
         continue;
+      // The rung's top at the sole's low fifth, not its median: a foot rests on it, and a sole
+      // lower than the rung's top is a foot inside it.
+      std::vector<float> heights;
+      for (const Eigen::Vector3f& p : points)
+        heights.push_back(p.z());
+      auto low = heights.begin() + static_cast<std::ptrdiff_t>(heights.size() / 5);
+      std::nth_element(heights.begin(), low, heights.end());
+      at.z() = *low;
       ladder.push_back({foot, r, at - up * params.rung_radius});
       for (std::size_t f = r.first; f <= r.last; ++f)
         on_ladder[f] = true;
@@ -93,12 +100,10 @@ ContactScene ladderAndBarScene(const Motion& motion, const PoseParameters& pose,
       grip[f] = detail::midPoint(body, f, hand);
     for (const detail::Rest& r : detail::rests(grip, body.frame_time, params)) {
       const float climbing = meanOver(r, [&](std::size_t f) { return on_ladder[f] ? 1.f : 0.f; });
-      const float above = meanOver(r, [&](std::size_t f) {
-        return grip[f].z() - body.frames[f][upper_arm.front()].a.z();
-      });
+      const float above = meanOver(
+          r, [&](std::size_t f) { return grip[f].z() - body.frames[f][upper_arm.front()].a.z(); });
       if (climbing >= 0.5f)
-        ladder.push_back(
-            {hand_name, r, heldAxis(body, hand, r, params.rail_radius, params)});
+        ladder.push_back({hand_name, r, heldAxis(body, hand, r, params.rail_radius, params)});
       else if (above > 0.f)
         bar.push_back({hand_name, r, heldAxis(body, hand, r, params.bar_radius, params)});
     }
@@ -187,18 +192,17 @@ ContactScene ladderAndBarScene(const Motion& motion, const PoseParameters& pose,
     return out;
   };
   std::vector<Rod> rails;
-  for (const auto& [side, hand] : {std::make_pair(left, "left hand"),
-                                   std::make_pair(right, "right hand")})
-    rails.push_back(detail::placeRod(body, {onRail(floor, side), onRail(top, side),
-                                            params.rail_radius},
+  for (const auto& [side, hand] :
+       {std::make_pair(left, "left hand"), std::make_pair(right, "right hand")})
+    rails.push_back(detail::placeRod(body,
+                                     {onRail(floor, side), onRail(top, side), params.rail_radius},
                                      across, forward, touches(hands, hand), params));
   // The rungs run between the rails (their across positions after the placement).
   std::vector<Rod> ladder_parts;
   for (std::size_t r = 0; r < rung_count; ++r) {
     const Eigen::Vector3f c = forward * plane[r].x() + up * plane[r].y();
-    ladder_parts.push_back(
-        {c + across * rails[1].a.dot(across), c + across * rails[0].a.dot(across),
-         params.rung_radius});
+    ladder_parts.push_back({c + across * rails[1].a.dot(across),
+                            c + across * rails[0].a.dot(across), params.rung_radius});
   }
   ladder_parts.insert(ladder_parts.end(), rails.begin(), rails.end());
 
@@ -226,9 +230,9 @@ ContactScene ladderAndBarScene(const Motion& motion, const PoseParameters& pose,
   for (const Hold& h : bar)
     half = std::max(half, std::abs((h.centre - centre).dot(along)));
   half += params.side_margin;
-  const Rod held = detail::placeRod(
-      body, {centre - along * half, centre + along * half, params.bar_radius}, up.cross(along),
-      up, touches(bar, ""), params);
+  const Rod held =
+      detail::placeRod(body, {centre - along * half, centre + along * half, params.bar_radius},
+                       up.cross(along), up, touches(bar, ""), params);
   centre = 0.5f * (held.a + held.b);
   std::vector<Rod> bar_parts = {held};
   // A post at each end, moved out along the bar (up to 0.5 m) while the body walks through it.
@@ -250,8 +254,8 @@ ContactScene ladderAndBarScene(const Motion& motion, const PoseParameters& pose,
 
   ContactScene scene;
   scene.label = "climb_hang";
-  for (const auto& [name, parts] : {std::make_pair("ladder", &ladder_parts),
-                                    std::make_pair("bar", &bar_parts)}) {
+  for (const auto& [name, parts] :
+       {std::make_pair("ladder", &ladder_parts), std::make_pair("bar", &bar_parts)}) {
     GeneratedObject o;
     o.name = name;
     o.mesh = detail::rodsMesh(*parts);

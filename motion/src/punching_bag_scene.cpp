@@ -31,13 +31,15 @@ Eigen::Vector3f fist(const PosedBody& body, std::size_t f, const std::vector<std
   return best;
 }
 
-float horizontal(const Eigen::Vector3f& v) { return std::hypot(v.x(), v.y()); }
+float horizontal(const Eigen::Vector3f& v) {
+  return std::hypot(v.x(), v.y());
+}
 
 /** Punches: a fist at its farthest reach in its window, beyond punch_reach of the arm, thrown
  * forward (within punch_angle of the way the pelvis faces) by a body standing (the pelvis above
  * 0.7 of its median height: not the reach of an arm on the floor after a fall). */
-std::vector<Punch> punches(const PosedBody& body, const Eigen::Vector3f& rest_forward,
-                           float floor, const ContactSceneParameters& params) {
+std::vector<Punch> punches(const PosedBody& body, const Eigen::Vector3f& rest_forward, float floor,
+                           const ContactSceneParameters& params) {
   std::vector<Punch> out;
   const std::size_t n = body.frames.size();
   std::vector<float> pelvis(n);
@@ -164,7 +166,8 @@ ContactScene punchingBagScene(const Motion& motion, const PoseParameters& pose,
       kept = trial;
   }
   if (kept.empty())
-    throw std::runtime_error("no place for the bag meets a punch without the body going through it");
+    throw std::runtime_error(
+        "no place for the bag meets a punch without the body going through it");
 
   ContactScene scene;
   scene.label = "punch";

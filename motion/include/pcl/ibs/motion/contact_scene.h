@@ -49,6 +49,8 @@ struct ContactSceneParameters {
    * holds put it, to where the holds touch it at the most frames and the body goes through it at
    * the fewest (the mocap's hands slide and turn on what they hold). */
   float shift_range = 0.1f, shift_step = 0.01f;
+  /** ... a frame the body goes through it costs this many frames of touch. */
+  int penetration_weight = 4;
   /** The ladder and the bar reach this far (m) beyond the outermost contact on either side. */
   float side_margin = 0.15f;
   /** The bag: radius (m) and how far it reaches above and below the punches that meet it. */
