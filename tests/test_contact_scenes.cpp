@@ -1,17 +1,17 @@
 // The scenes around the CMU clips (contact_scene.h): a ladder and a bar for 01_03, a punching
 // bag for Boxing_Toes, placed from the clips' own joint trajectories. Checked on the clip files as
 // written and read back (loadClip), with the body's surface samples (BodyModel) against the
-// written meshes' triangles: not with the capsules and cylinders the placement reasoned with.
-// What must hold is what the clips show: 01_03 climbs (its feet stand at several heights above
-// the floor) and hangs (its hands hold a bar), Boxing_Toes punches; the props meet the body there
-// and the body is not inside them.
-#include "mesh_triangles.h"
+// written meshes (ObjectSurface: nearest point, inside by ray parity): not with the capsules and
+// cylinders the placement reasoned with. What must hold is what the clips show: 01_03 climbs (its
+// feet stand at several heights above the floor) and hangs (its hands hold a bar), Boxing_Toes
+// punches; the props meet the body there and the body is not inside them.
 #include "scratch_dir.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/motion/bvh_reader.h>
 #include <pcl/ibs/motion/clip.h>
 #include <pcl/ibs/motion/contact_scene.h>
+#include <pcl/ibs/object_surface.h>
 
 #include <gtest/gtest.h>
 
@@ -22,7 +22,6 @@
 namespace {
 
 using namespace pcl::ibs;
-using pcl_ibs_test::Triangles;
 
 constexpr float kCmuUnit = 0.056444f;
 
@@ -36,7 +35,7 @@ struct WrittenScene {
   ContactScene scene;
   Clip clip;
   std::unique_ptr<BodyModel> body;
-  std::vector<Triangles> meshes;
+  std::vector<ObjectSurface::Ptr> meshes;
   /** Each sample's level-3 region name. */
   std::vector<std::string> region;
 };
@@ -56,7 +55,7 @@ WrittenScene build(const std::string& name, float unit, bool punch,
   w.clip = loadClip(writeContactScene(w.scene, pose, motionFile(name), dir.path().string(), name));
   w.body = std::make_unique<BodyModel>(w.clip.motion.skeleton, w.clip.pose, params);
   for (const ClipObject& o : w.clip.objects)
-    w.meshes.emplace_back(*o.mesh, Eigen::Isometry3f::Identity());
+    w.meshes.push_back(ObjectSurface::fromMesh(*o.mesh));
   for (const BodySample& s : w.body->samples())
     w.region.push_back(w.body->regionName(2, s.region[2]));
   return w;
@@ -87,7 +86,7 @@ struct Against {
 
 Against against(const WrittenScene& w, const Frame& fr, std::size_t i, const std::string& region) {
   Against out;
-  Eigen::AlignedBox3f near = w.meshes[i].bounds();
+  Eigen::AlignedBox3f near = w.meshes[i]->bounds();
   near.min() -= Eigen::Vector3f::Constant(0.1f);
   near.max() += Eigen::Vector3f::Constant(0.1f);
   for (std::size_t s = 0; s < fr.samples.size(); ++s) {
@@ -96,13 +95,13 @@ Against against(const WrittenScene& w, const Frame& fr, std::size_t i, const std
     const Eigen::Vector3f p = fr.object_from_world[i] * fr.samples[s].getVector3fMap();
     if (!near.contains(p))
       continue;
-    const float d = w.meshes[i].distance(p);
-    if (w.meshes[i].inside(p))
+    const float d = w.meshes[i]->nearest(p).distance;
+    if (w.meshes[i]->contains(p)) {
       out.deepest = std::max(out.deepest, d);
-    else
-      out.nearest = std::min(out.nearest, d);
-    if (w.meshes[i].inside(p))
       out.nearest = 0.f;
+    } else {
+      out.nearest = std::min(out.nearest, d);
+    }
   }
   return out;
 }
@@ -220,7 +219,8 @@ TEST(ContactScenes, BagMeetsThePunches) {
               strikes, deep, seen);
   EXPECT_GE(strikes, 5u);
   EXPECT_LE(deep, seen / 20);
-  const Eigen::AlignedBox3f box = w.meshes[0].bounds(); // the bag's own frame: z is the world's
+  ASSERT_TRUE(w.meshes[0]->isClosed());
+  const Eigen::AlignedBox3f box = w.meshes[0]->bounds(); // the bag's own frame: z is the world's
   EXPECT_GT(box.min().z(), 0.2f) << "the bag hangs clear of the floor";
   EXPECT_GT(box.max().z(), 2.0f) << "on a rope above the head";
 }

@@ -1,7 +1,7 @@
 #pragma once
 // A mesh's triangles in the world, for tests that ask where points are against a written mesh
-// (inside by the parity of a ray's crossings, the distance to the surface), computed here from
-// the triangles alone, not from how the mesh was made.
+// (inside by the parity of a ray's crossings, the surface straight below), computed here from the
+// triangles alone, not from how the mesh was made.
 #include <pcl/PolygonMesh.h>
 
 #include <Eigen/Geometry>
@@ -26,12 +26,6 @@ struct Triangles {
 
   /** How far straight down the surface is (infinity if nothing is below). */
   float below(const Eigen::Vector3f& p) const;
-
-  /** The least distance from \a p to a triangle. */
-  float distance(const Eigen::Vector3f& p) const;
-
-  /** The box holding every triangle. */
-  Eigen::AlignedBox3f bounds() const;
 };
 
 } // namespace pcl_ibs_test
