@@ -7,7 +7,7 @@
  *
  * - ladderAndBarScene (01_03.bvh, "climb a ladder, hang on a bar"): where a foot rests above the
  *   floor it stands on a rung (the rung's top under the foot's lowest point); where a hand rests
- *   while a foot does, it holds a rung of the same ladder; where a hand rests above its shoulder
+ *   while a foot does, it holds a rail of the same ladder; where a hand rests above its shoulder
  *   while the feet do not stand on the ladder, it holds the bar. A rest is a stretch of frames
  *   in which the hand's or foot's reference point moves slower than a speed threshold.
  * - punchingBagScene (Boxing_Toes.bvh): a punch is a fist at its farthest reach from the shoulder
@@ -41,7 +41,7 @@ struct ContactSceneParameters {
   /** Rests whose heights differ by less than this (m) are on one rung. */
   float rung_merge = 0.06f;
   /** The palm's normal in the hand joint's coordinates. CMU: the palms face -y in the T pose
-   * (the thumbs' End Sites point +z, forward). A held rung or bar lies that way from the hand. */
+   * (the thumbs' End Sites point +z, forward). A held rail or bar lies that way from the hand. */
   Eigen::Vector3f palm = -Eigen::Vector3f::UnitY();
   /** Radii (m): ladder rungs and rails, the bar and its posts. */
   float rung_radius = 0.02f, rail_radius = 0.025f, bar_radius = 0.02f, post_radius = 0.03f;
@@ -63,11 +63,13 @@ struct ContactSceneParameters {
   float punch_angle = 1.3f;
   /** ... and is the farthest within this many seconds either side. */
   double punch_window = 0.15;
-  /** A punch meets the bag when its fist's least clearance to it is within this (m). */
+  /** A hand touches a rail or the bar at a frame when its capsules' clearance to it is within
+   * this (m). */
   float contact_tolerance = 0.03f;
   /** The body is through the bag at a frame when a capsule is deeper than this inside it (m) ... */
   float penetration = 0.03f;
-  /** ... and the bag may be so at no more than this share of the frames. */
+  /** ... and a punch is met only if the bag's swing to it is so at no more than this share of
+   * the frames since the last punch met. */
   float max_penetrated_share = 0.02f;
   /** The bag swings from punch to punch no faster than this (m/s): a heavy bag on a rope. */
   float bag_speed = 1.0f;
