@@ -75,9 +75,12 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
         (r.reference == params.table || r.other == params.table))
       ++e.table_interlocked;
   }
-  const SceneInteractions contacts =
-      measureInteractions(std::make_shared<const IBSMesh>(relations.ibs.surface->getIBS()),
-                          relations.ibs.surface->getSamples(), params.contact);
+  const auto samples = relations.ibs.surface->getSamples();
+  SceneInteractions contacts = measureInteractions(
+      std::make_shared<const IBSMesh>(relations.ibs.surface->getIBS()), samples, params.contact);
+  if (params.table_plane_contact)
+    e.plane_contacts =
+        addPlaneContacts(contacts, *samples, params.table, relations.scene.up, params.contact);
   PairLabels gated = alone, unchained = alone;
   e.gated = gateSupportByContact(gated, contacts, names, params.gate);
   gateSupportByContact(unchained, contacts, names, SupportGate::TouchingOrUnchained);

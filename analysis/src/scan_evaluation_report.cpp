@@ -134,11 +134,17 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
     if (label == names.on_top_of)
       truth.push_back({{"supported", objectNameOf(scene, pair.first)},
                        {"support", objectNameOf(scene, pair.second)}});
-  return {{"scan", path},           {"objects", e.objects},
-          {"rests_on", truth},      {"scores", scores},
-          {"contact_gated", gated}, {"misses", misses},
-          {"false_claims", claims}, {"table_interlocked", e.table_interlocked},
-          {"seconds", seconds},     {"cpu_seconds", cpu_seconds}};
+  return {{"scan", path},
+          {"objects", e.objects},
+          {"rests_on", truth},
+          {"scores", scores},
+          {"contact_gated", gated},
+          {"misses", misses},
+          {"false_claims", claims},
+          {"table_interlocked", e.table_interlocked},
+          {"plane_contacts", e.plane_contacts},
+          {"seconds", seconds},
+          {"cpu_seconds", cpu_seconds}};
 }
 
 std::string scanTableHeader() {

@@ -46,8 +46,8 @@ void checkLabels(const pcl::ibs::SupportLabels& truth, const pcl::ibs::Scene& sc
 } // namespace
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings",
-                                          "support-gate"};
+  static const std::set<std::string> o = {"output",           "table",        "labels",
+                                          "contact-spacings", "support-gate", "table-contact"};
   return o;
 }
 
@@ -69,6 +69,12 @@ int scans(const Options& opt) {
       throw UsageError("--support-gate must be 'unchained' or 'touching'");
     eval.gate = gate == "touching" ? pcl::ibs::SupportGate::TouchingOnly
                                    : pcl::ibs::SupportGate::TouchingOrUnchained;
+  }
+  if (opt.has("table-contact")) {
+    const std::string rule = opt.get("table-contact");
+    if (rule != "plane" && rule != "samples")
+      throw UsageError("--table-contact must be 'plane' or 'samples'");
+    eval.table_plane_contact = rule == "plane";
   }
   std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
   if (opt.has("labels")) {
@@ -142,6 +148,7 @@ int scans(const Options& opt) {
              {"contact_spacings", eval.contact.contact_spacings},
              {"support_gate",
               eval.gate == pcl::ibs::SupportGate::TouchingOnly ? "touching" : "unchained"},
+             {"table_contact", eval.table_plane_contact ? "plane" : "samples"},
              {"bootstrap",
               {{"resamples", eval.bootstrap_resamples}, {"seed", eval.bootstrap_seed}}},
              {"table", pcl::ibs::methodSummaryJson(summary)},

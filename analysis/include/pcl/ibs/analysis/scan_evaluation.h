@@ -24,6 +24,7 @@
  * which helps them (a pair far apart shares no IBS, so the height rule never claims it). True
  * relations outside the candidates count as missed by every method.
  */
+#include <pcl/ibs/analysis/plane_contact.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_metrics.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
@@ -51,6 +52,13 @@ struct ScanEvaluationParameters {
    * truth does not hold (mOSD test scans: precision 72.0 % against 89.7 %, recall 92.3 %
    * against 89.7 %; docs/scan_metrics.md), so touching only is the default. */
   SupportGate gate = SupportGate::TouchingOnly;
+  /** Contact with the table also read from its plane (plane_contact.h): an object whose lowest
+   * sample is at the table's height touches it even where the scan shows no table around its
+   * foot. Off: contact from the closest samples alone, as the scene hierarchy reads it. On by
+   * default since the mOSD learn scans (the tuning set) showed the one case it answers (learn33,
+   * the table not completed: 28 / 0 / 2 -> 30 / 0 / 0) and changed nothing else there; it has
+   * no number of its own (docs/scan_metrics.md). */
+  bool table_plane_contact = true;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
@@ -84,6 +92,9 @@ struct ScanEvaluation {
   /** Pairs with the table the model called interlocked (a hole in a scan's table, see
    * completeSupportPlane). */
   std::size_t table_interlocked = 0;
+  /** Pairs with the table that touch by its plane only (ScanEvaluationParameters::
+   * table_plane_contact), not by their closest samples. */
+  std::size_t plane_contacts = 0;
 };
 
 /**
