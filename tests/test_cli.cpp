@@ -1127,13 +1127,17 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
                  path("report").string(), "--quiet"},
                 {"--sets"}, 2, prefix);
   expectFailure({"classify", "fly", "--quiet"}, {"train"}, 2, prefix);
-  // classify scans: hand labels that do not cover a scan, or a negative contact tolerance.
+  // classify scans: hand labels that do not cover a scan, a negative contact tolerance or an
+  // unknown table-contact rule.
   const std::string labels = write("labels.json", R"({"scans": {"other_scan": {"rests_on": []}}})");
   expectFailure({"classify", "scans", "--model", model(), scene, "--labels", labels, "--quiet"},
                 {"pair_00000"}, 2, prefix);
   expectFailure(
       {"classify", "scans", "--model", model(), scene, "--contact-spacings", "-1", "--quiet"},
       {"--contact-spacings"}, 2, prefix);
+  expectFailure(
+      {"classify", "scans", "--model", model(), scene, "--table-contact", "floor", "--quiet"},
+      {"--table-contact"}, 2, prefix);
   expectFailure({"classify", "train", dataset(), "--model", path("m.yml").string(),
                  "--refine-rounds", "9", "--quiet"},
                 {"--refine-rounds", "classify train"}, 2, prefix);
