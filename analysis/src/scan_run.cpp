@@ -65,6 +65,7 @@ nlohmann::json scanRunJson(const std::string& model_path,
       {"truth", truth},
       {"contact_spacings", params.contact.contact_spacings},
       {"support_gate", params.gate == SupportGate::TouchingOnly ? "touching" : "unchained"},
+      {"table_contact", params.table_plane_contact ? "plane" : "samples"},
       {"bootstrap", {{"resamples", params.bootstrap_resamples}, {"seed", params.bootstrap_seed}}},
       {"table", methodSummaryJson(summary)},
       {"scans", scans}};

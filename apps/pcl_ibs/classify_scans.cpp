@@ -20,8 +20,8 @@
 namespace pcl_ibs_cli {
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output", "table", "labels", "contact-spacings",
-                                          "support-gate"};
+  static const std::set<std::string> o = {"output",           "table",        "labels",
+                                          "contact-spacings", "support-gate", "table-contact"};
   return o;
 }
 
@@ -43,6 +43,12 @@ int scans(const Options& opt) {
       throw UsageError("--support-gate must be 'unchained' or 'touching'");
     eval.gate = gate == "touching" ? pcl::ibs::SupportGate::TouchingOnly
                                    : pcl::ibs::SupportGate::TouchingOrUnchained;
+  }
+  if (opt.has("table-contact")) {
+    const std::string rule = opt.get("table-contact");
+    if (rule != "plane" && rule != "samples")
+      throw UsageError("--table-contact must be 'plane' or 'samples'");
+    eval.table_plane_contact = rule == "plane";
   }
   std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
   if (opt.has("labels")) {
