@@ -47,7 +47,7 @@ TEST(IndexRunReport, ComputedSkippedAndFailedScenesReadAsTheirOutcome) {
             "index added    room (3 objects, 4 relations, 12 ms "
             "+ 3 ms write, gamma over tau 0.500 (lowest 0.250))");
   EXPECT_EQ(pcl::ibs::indexOutcomeLine(outcome(PreparedScene::Status::Skipped, "hall"), 2),
-            "index skipped  hall (already indexed with the same content, rank 2)");
+            "index skipped  hall (already indexed with the same content and parameters, rank 2)");
   EXPECT_EQ(pcl::ibs::indexOutcomeLine(outcome(PreparedScene::Status::Failed, "attic")),
             "index failed   attic (the reason is on the last line)");
   EXPECT_EQ(pcl::ibs::gammaText(std::numeric_limits<double>::quiet_NaN(), 0.0), "undefined");

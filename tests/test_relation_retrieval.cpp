@@ -526,3 +526,21 @@ TEST_F(TwoCopies, FirstQueryOfARoleIsItsFirstObjectWithItsBestResults) {
 }
 
 } // namespace
+
+TEST(RelationDescription, AModelMadeOnQhullDescribesOnQhullAndOneMadeOnCGALOnCGAL) {
+  // Model files and dataset caches written before CGAL became the default name no engine: read
+  // back, they must describe on Qhull (the engine their descriptors came from), whatever this
+  // program's default; a key made on CGAL names it, so the two never share a cache.
+  pcl::ibs::PairDescriptionParameters qhull, cgal;
+  qhull.ibs.engine = pcl::ibs::VoronoiEngine::Qhull;
+  cgal.ibs.engine = pcl::ibs::VoronoiEngine::CGAL;
+  EXPECT_EQ(pcl::ibs::parametersKey(qhull).find("engine"), std::string::npos);
+  EXPECT_NE(pcl::ibs::parametersKey(qhull), pcl::ibs::parametersKey(cgal));
+  EXPECT_EQ(pcl::ibs::descriptionFromKeyValues(pcl::ibs::toKeyValues(qhull)).ibs.engine,
+            pcl::ibs::VoronoiEngine::Qhull);
+  EXPECT_EQ(pcl::ibs::descriptionFromKeyValues(pcl::ibs::toKeyValues(cgal)).ibs.engine,
+            pcl::ibs::VoronoiEngine::CGAL);
+  auto kv = pcl::ibs::toKeyValues(cgal);
+  kv["engine"] = "voro++";
+  EXPECT_THROW(pcl::ibs::descriptionFromKeyValues(kv), std::runtime_error);
+}

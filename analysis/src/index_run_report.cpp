@@ -34,7 +34,7 @@ std::string indexOutcomeLine(const IndexOutcome& o, int rank) {
              std::to_string(static_cast<long>(o.write_ms)) + " ms write, gamma over tau " +
              gammaText(o.stability.mean, o.stability.minimum);
   else if (o.status == PreparedScene::Status::Skipped)
-    detail = "already indexed with the same content";
+    detail = "already indexed with the same content and parameters";
   else
     detail = "the reason is on the last line";
   if (rank >= 0)

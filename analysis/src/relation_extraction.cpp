@@ -94,6 +94,14 @@ std::map<std::string, std::string> toKeyValues(const PairDescriptionParameters& 
     kv["importance_from_reference"] = "1";
   if (p.relation.betti_hole_rim_ratio > 0.f)
     kv["betti_hole_rim_ratio"] = number(p.relation.betti_hole_rim_ratio);
+  if (p.ibs.contact_length > 0.f)
+    kv["contact_length"] = number(p.ibs.contact_length);
+  // The Voronoi engine: every key and model file written before CGAL became the default was made
+  // on Qhull and names no engine, so only another engine is named. A refined IBS on another
+  // engine has other samples (docs/speed.md), so its descriptors are another draw: a cache or a
+  // model of one engine must not be taken for the other's.
+  if (p.ibs.engine != VoronoiEngine::Qhull)
+    kv["engine"] = voronoiEngineName(p.ibs.engine);
   return kv;
 }
 
@@ -130,6 +138,17 @@ PairDescriptionParameters descriptionFromKeyValues(const std::map<std::string, s
   read("layout_samples", p.relation.layout_samples);
   read("importance_from_reference", p.relation.importance_from_reference);
   read("betti_hole_rim_ratio", p.relation.betti_hole_rim_ratio);
+  read("contact_length", p.ibs.contact_length);
+  // A key without an engine was made on Qhull (toKeyValues): a model trained so describes the
+  // pairs it classifies on Qhull too, whatever the program's default.
+  const auto engine = kv.find("engine");
+  if (engine == kv.end() || engine->second == voronoiEngineName(VoronoiEngine::Qhull))
+    p.ibs.engine = VoronoiEngine::Qhull;
+  else if (engine->second == voronoiEngineName(VoronoiEngine::CGAL))
+    p.ibs.engine = VoronoiEngine::CGAL;
+  else
+    throw std::runtime_error("descriptor parameter 'engine' is not 'qhull' or 'cgal' ('" +
+                             engine->second + "')");
   return p;
 }
 

@@ -28,8 +28,14 @@ std::string parametersJson(const IndexParameters& params) {
                          {"contact_spacings", h.interactions.contact_spacings},
                          {"closeness", h.closeness == ClosenessRule::Sum ? "sum" : "min"},
                          {"partner_ratio", h.partner_ratio},
+                         {"contact_commitments", h.contact_commitments},
                          {"max_depth", c.max_depth},
                          {"local_profile", toString(c.local_profile)},
+                         {"min_relation_share", c.min_relation_share},
+                         {"share_either_side", c.share_either_side},
+                         {"cloud_unit", params.load.cloud_unit},
+                         {"mosd_labels", params.load.label_scheme == LabelScheme::MOSD},
+                         {"centre_beyond_diagonals", params.load.centre_beyond_diagonals},
                          {"description", parametersKey(h.description)}})
       .dump();
 }

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 namespace pcl_ibs_cli {
 
@@ -19,9 +18,10 @@ const char* kMotionSceneUsage =
     "       [options]\n\n"
     "Places props where a captured motion meets them, from its hands' and feet's rests and\n"
     "reaches (motion/README.md, \"Scenes around the CMU clips\"): --kind climb-hang (CMU 01_03)\n"
-    "a ladder with rungs under the resting feet and in the resting hands, and a bar in the\n"
-    "hands resting above the shoulders off the ladder; --kind punch (Boxing_Toes) a hanging\n"
-    "bag where the most punches meet it. Writes CLIP.json naming BVH by its relative path and\n"
+    "a ladder with rungs under the resting feet and rails in the resting hands, and a bar in\n"
+    "the hands resting above the shoulders off the ladder; --kind punch (Boxing_Toes) a\n"
+    "hanging bag tracked from punch to punch (it meets each one). Writes CLIP.json naming BVH by "
+    "its relative path and\n"
     "CLIP_OBJECT.ply per prop; prints each contact's least clearance and the frames at which the\n"
     "body is deeper than the tolerance inside a prop.\n\n"
     "options:\n"
@@ -32,20 +32,6 @@ const char* kMotionSceneUsage =
     "  --output CLIP.json        the clip file (required)\n"
     "  --overwrite               replace existing outputs\n"
     "  --quiet                   no summary on stdout\n";
-
-namespace {
-
-Eigen::Vector3f parseAxis(const std::string& text) {
-  std::stringstream in(text);
-  Eigen::Vector3f v;
-  char c1 = 0, c2 = 0;
-  if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof() ||
-      !v.allFinite() || v.norm() < 1e-6f)
-    throw UsageError("--up takes X,Y,Z (a non-zero vector), not '" + text + "'");
-  return v;
-}
-
-} // namespace
 
 int motionScene(const Options& opt) {
   if (opt.positional().size() != 1)
@@ -60,7 +46,7 @@ int motionScene(const Options& opt) {
   if (!(pose.unit > 0.f) || !std::isfinite(pose.unit))
     throw UsageError("--unit must be a number > 0");
   if (opt.has("up"))
-    pose.up = parseAxis(opt.get("up"));
+    pose.up = parseAxis("up", opt.get("up"));
   const std::filesystem::path out(output);
   if (out.extension() != ".json")
     throw UsageError("--output must name a .json clip file, not '" + output + "'");

@@ -272,9 +272,7 @@ int synthesize(const Options& opt) {
   // Everything the user named is read before the long work starts.
   const std::string example_path = opt.positional()[0];
   const bool from_scan = opt.has("scan-object");
-  const bool scan_items = std::any_of(news.begin(), news.end(), [](const std::string& text) {
-    return text.find(".pcd:") != std::string::npos || text.find(".ply:") != std::string::npos;
-  });
+  const bool scan_items = std::any_of(news.begin(), news.end(), pcl::ibs::isScanItem);
   if (!from_scan && !scan_items &&
       (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance") ||
        opt.has("completion")))

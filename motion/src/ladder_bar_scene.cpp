@@ -1,7 +1,7 @@
 // A ladder and a bar around a climbing clip (CMU 01_03: up a ladder, down, then hanging on a
 // bar): each placed from the rests of the hands and feet (contact_geometry.h), where the motion
-// says the props were. A rung goes under a resting foot (its top at the sole) or into a resting
-// hand (beside the palm, touching it); the ladder's rails join the rungs' ends; the bar goes into
+// says the props were. A rung goes under a resting foot (its top at the sole); a rail goes into
+// the hands that rest while a foot is on the ladder; the bar goes into
 // the hands that rest above the shoulders while the feet are off the ladder, between two posts.
 #include "contact_geometry.h"
 
