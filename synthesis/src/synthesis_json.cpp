@@ -116,7 +116,11 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
           {"rest_on_support", params.rest_on_support},
           {"clear_penetrations", params.clear_penetrations},
           {"size", real ? "real" : "diagonal"},
-          {"max_clearing_shift", params.max_clearing_shift}};
+          {"max_clearing_shift", params.max_clearing_shift},
+          // The opt-in paths, so an on/off comparison's outputs say which path made them.
+          {"hang_through_held_part", params.hang_through_held_part},
+          {"hang_fit_scale_only", params.hang_fit_scale_only},
+          {"prior_starts", params.prior_starts}};
 }
 
 nlohmann::json scanCandidatesJson(const std::map<std::string, CandidateObject::Ptr>& from_scans) {
