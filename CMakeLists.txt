@@ -48,6 +48,17 @@ find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_IBS_PCL_COMPONENTS} visualizatio
 find_package(Qhull REQUIRED)
 # CGAL (header-only): the Delaunay engine of the IBS that the motion stream uses (core, private).
 find_package(CGAL 5 REQUIRED)
+# TBB (optional; Debian libtbb-dev): CGAL's Parallel_tag triangulation for an IBS on more than one
+# thread. Without it the build still works and every triangulation is CGAL's Sequential_tag one.
+option(PCL_IBS_WITH_TBB "Use TBB, when found, for CGAL's parallel Delaunay triangulation" ON)
+set(PCL_IBS_HAVE_TBB OFF)
+if(PCL_IBS_WITH_TBB)
+  find_package(TBB CONFIG QUIET COMPONENTS tbb tbbmalloc)
+  if(TARGET TBB::tbb AND TARGET TBB::tbbmalloc)
+    set(PCL_IBS_HAVE_TBB ON)
+  endif()
+endif()
+message(STATUS "pcl_ibs: CGAL's parallel triangulation (TBB): ${PCL_IBS_HAVE_TBB}")
 find_package(nlohmann_json 3 REQUIRED)
 # Ray casting (RayCaster in core: the shape coverage feature, open-space sampling, synthesis).
 find_package(embree 3 REQUIRED)

@@ -9,7 +9,7 @@ PCL_IBS_BUILD="${PCL_IBS_BUILD:-$PCL_IBS_ROOT/build}"
 PCL_IBS_PACKAGES=(build-essential cmake ccache pkg-config libpcl-dev libqhull-dev libeigen3-dev
   libboost-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   libgl1-mesa-dri pcl-tools libopencv-dev libembree-dev libsqlite3-dev libopenmpi-dev openmpi-bin
-  libcgal-dev doxygen graphviz)
+  libcgal-dev libtbb-dev doxygen graphviz)
 
 ensure_packages() {
   local missing=()

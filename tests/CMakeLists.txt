@@ -38,6 +38,10 @@ foreach(name ${PCL_IBS_BOTH_ENGINE_TESTS})
   add_test(NAME ${name}_qhull COMMAND ${name})
   set_tests_properties(${name}_qhull PROPERTIES TIMEOUT 900 ENVIRONMENT "${qhull_environment}")
 endforeach()
+# Built with TBB, two threads must triangulate with CGAL's Parallel_tag (test_parallel_ibs).
+if(PCL_IBS_HAVE_TBB)
+  target_compile_definitions(test_parallel_ibs PRIVATE PCL_IBS_EXPECT_PARALLEL_TRIANGULATION)
+endif()
 # The CLI tests read the pictures the CLI draws.
 target_link_libraries(test_cli PRIVATE opencv_core opencv_imgcodecs)
 target_link_libraries(test_motion_cli PRIVATE opencv_core opencv_imgcodecs)

@@ -26,6 +26,7 @@ namespace {
 using Cloud = pcl::PointCloud<pcl::PointXYZL>;
 using pcl::ibs::VoronoiEngine;
 using pcl_ibs_test::addPoint;
+using pcl_ibs_test::dyadicGridBox;
 
 constexpr VoronoiEngine kEngines[] = {VoronoiEngine::Qhull, VoronoiEngine::CGAL};
 
@@ -56,17 +57,6 @@ double closestVertexPair(const pcl::ibs::IBSMesh& m) {
     for (std::size_t j = i + 1; j < in.size(); ++j)
       best = std::min(best, double((in[i] - in[j]).norm()));
   return best;
-}
-
-/** A box surface on the lattice of spacing 1/8 (exact in float), n cells a side: the lattice
- * points of the cube [0, n]^3 with a coordinate at 0 or n. */
-void dyadicGridBox(Cloud& c, float x0, int n, std::uint32_t label) {
-  const auto onFace = [n](int i) { return i == 0 || i == n; };
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j)
-      for (int k = 0; k <= n; ++k)
-        if (onFace(i) || onFace(j) || onFace(k))
-          addPoint(c, x0 + 0.125f * float(i), 0.125f * float(j), 0.125f * float(k), label);
 }
 
 void expectSameIBS(const pcl::ibs::IBSMesh& qhull, const pcl::ibs::IBSMesh& cgal) {

@@ -60,6 +60,12 @@ nlohmann::json refinementJson(const RefinementReport& r) {
           {"contact_moved", r.contact_moved},
           {"contact_dropped", r.contact_dropped},
           {"coincident_removed", r.coincident_removed},
+          {"timings_ms",
+           {{"triangulation", r.triangulation_ms},
+            {"extraction", r.extraction_ms},
+            {"surface_test", r.surface_test_ms},
+            {"coincident", r.coincident_ms},
+            {"refining", r.milliseconds}}},
           {"per_round", rounds}};
 }
 

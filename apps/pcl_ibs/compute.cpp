@@ -34,6 +34,8 @@ const char* kUsageFormat =
     "  --summary SUMMARY.json    objects, small clusters, Betti numbers, pairs, refinement,\n"
     "                            timings\n"
     "  --scene-cloud SCENE.pcd   the samples, coloured and labelled by object\n"
+    "  --threads N               threads of the IBS (default 0: every core; the IBS is the\n"
+    "                            same on any count)\n"
     "%s";
 
 int compute(const Options& opt) {
@@ -58,6 +60,9 @@ int compute(const Options& opt) {
   view.min_weight = opt.getNumber("min-weight", view.min_weight);
   if (view.min_weight < 0.0 || view.min_weight > 1.0)
     throw UsageError("--min-weight must be in [0, 1]");
+
+  run->params.ibs.threads =
+      static_cast<unsigned>(opt.getCount("threads", run->params.ibs.threads, 1024));
 
   Progress progress(opt);
   computeSceneIBS(*run, progress);
@@ -108,7 +113,7 @@ int compute(const Options& opt) {
 int runCompute(int argc, char** argv) {
   static const std::string usage = sceneUsage(kUsageFormat);
   const std::set<std::string> valued =
-      unite({&sceneValuedOptions()}, {"output", "summary", "scene-cloud", "min-weight"});
+      unite({&sceneValuedOptions()}, {"output", "summary", "scene-cloud", "min-weight", "threads"});
   return runCommand("compute", usage.c_str(), argc, argv, valued, sceneFlagOptions(), compute);
 }
 

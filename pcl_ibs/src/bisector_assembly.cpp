@@ -9,17 +9,27 @@ namespace detail {
 void appendRidgePolygon(std::size_t sa, std::size_t sb, std::uint32_t la, std::uint32_t lb,
                         const Eigen::Vector3d& site_a, const Eigen::Vector3d& site_b,
                         const std::vector<std::uint32_t>& corners, IBSMesh& out) {
+  out.polygons.emplace_back();
+  out.info.emplace_back();
+  makeRidgePolygon(sa, sb, la, lb, site_a, site_b, corners, out.vertices, out.polygons.back(),
+                   out.info.back());
+}
+
+void makeRidgePolygon(std::size_t sa, std::size_t sb, std::uint32_t la, std::uint32_t lb,
+                      const Eigen::Vector3d& site_a, const Eigen::Vector3d& site_b,
+                      const std::vector<std::uint32_t>& corners,
+                      const pcl::PointCloud<pcl::PointXYZ>& vertices, pcl::Vertices& poly,
+                      IBSPolygon& info) {
   Eigen::Vector3d from = site_a, to = site_b;
   if (la > lb) {
     std::swap(sa, sb);
     std::swap(la, lb);
     std::swap(from, to);
   }
-  pcl::Vertices poly;
   poly.vertices.assign(corners.begin(), corners.end());
   const std::size_t n = poly.vertices.size();
   auto at = [&](std::size_t i) -> Eigen::Vector3d {
-    return out.vertices[poly.vertices[i]].getVector3fMap().cast<double>();
+    return vertices[poly.vertices[i]].getVector3fMap().cast<double>();
   };
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i)
@@ -33,15 +43,12 @@ void appendRidgePolygon(std::size_t sa, std::size_t sb, std::uint32_t la, std::u
     twice_area += (at(i) - centroid).cross(at((i + 1) % n) - centroid);
   if (twice_area.dot(to - from) < 0.0)
     std::reverse(poly.vertices.begin(), poly.vertices.end());
-  IBSPolygon info;
   info.label_a = la;
   info.label_b = lb;
   info.sample_a = static_cast<std::uint32_t>(sa);
   info.sample_b = static_cast<std::uint32_t>(sb);
   info.distance = static_cast<float>((centroid - from).norm());
   info.area = static_cast<float>(0.5 * twice_area.norm());
-  out.polygons.push_back(std::move(poly));
-  out.info.push_back(info);
 }
 
 void numberRegions(UnionFind& regions, std::uint32_t outside, const std::vector<char>& is_site,

@@ -22,6 +22,14 @@ void appendRidgePolygon(std::size_t sa, std::size_t sb, std::uint32_t la, std::u
                         const Eigen::Vector3d& site_a, const Eigen::Vector3d& site_b,
                         const std::vector<std::uint32_t>& corners, IBSMesh& out);
 
+/** appendRidgePolygon's polygon and its provenance, made into the given slots instead of
+ * appended, so a mesh's polygons can be made in parallel (its vertices already in place). */
+void makeRidgePolygon(std::size_t sa, std::size_t sb, std::uint32_t la, std::uint32_t lb,
+                      const Eigen::Vector3d& site_a, const Eigen::Vector3d& site_b,
+                      const std::vector<std::uint32_t>& corners,
+                      const pcl::PointCloud<pcl::PointXYZ>& vertices, pcl::Vertices& poly,
+                      IBSPolygon& info);
+
 /** Numbers the regions of space (components of the complement of the IBS, \a outside the node
  * of the unbounded one, region 0) densely and stores them per object site (the first
  * \a object_sites; sites that are not vertices of the diagram, duplicates, get -1). */

@@ -23,7 +23,10 @@ namespace detail {
  */
 class IncrementalDelaunayBisector {
 public:
-  IncrementalDelaunayBisector();
+  /** On `threads` threads (0: every core): more than one extracts in parallel and, with
+   * `parallel_triangulation` (and TBB built in), triangulates with CGAL's Parallel_tag; the
+   * bisector is the same either way. */
+  explicit IncrementalDelaunayBisector(unsigned threads = 1, bool parallel_triangulation = false);
   ~IncrementalDelaunayBisector();
   IncrementalDelaunayBisector(const IncrementalDelaunayBisector&) = delete;
   IncrementalDelaunayBisector& operator=(const IncrementalDelaunayBisector&) = delete;
@@ -42,11 +45,16 @@ public:
   /** Object sites of the current triangulation (0 before the first build). */
   std::size_t objectSites() const { return object_sites_; }
 
+  /** Whether the triangulation is CGAL's parallel one (more than one thread, TBB built in). */
+  bool parallelTriangulation() const;
+
 private:
   struct Triangulation;
   std::unique_ptr<Triangulation> dt_;
   std::size_t object_sites_ = 0;
   std::size_t all_sites_ = 0;
+  unsigned threads_ = 1;
+  bool parallel_triangulation_ = false;
 };
 
 } // namespace detail

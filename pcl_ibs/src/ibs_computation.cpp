@@ -298,11 +298,12 @@ public:
                                              flann::KDTreeSingleIndexParams(15));
     new_tree_->buildIndex();
   }
-  bool compute(VoronoiEngine engine) {
+  bool compute(VoronoiEngine engine, unsigned threads, bool parallel_triangulation) {
     if (labels_.size() < 5)
       return false;
-    BisectorResult local = computeBisector(engine, xyz, labels_);
+    BisectorResult local = computeBisector(engine, xyz, labels_, threads, parallel_triangulation);
     mesh = std::move(local.mesh);
+    stats = local.stats;
     return local.ok();
   }
   /** Every sample within r of v is in the local set (v and its sphere lie within one new
@@ -327,6 +328,7 @@ public:
 
   std::vector<double> xyz;
   IBSMesh mesh;
+  BisectorStats stats;
 
 private:
   float max_radius_;
@@ -484,7 +486,8 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   auto pairContacts = [&](std::size_t from) {
     if (!(contacts.largest() > 0.f))
       return;
-    const auto r = detail::pairContactSamples(samples, origin, from, *surfaces, contacts, 0.25f);
+    const auto r = detail::pairContactSamples(samples, origin, from, *surfaces, contacts, 0.25f,
+                                              params.threads);
     report.contact_paired += r.paired;
     report.contact_moved += r.moved;
     report.contact_dropped += r.dropped;
@@ -531,12 +534,18 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
   // diagram's throughout, so the sites only ever grow.
   const float radius = std::max(1e-6f * diagonal, std::numeric_limits<float>::min());
   const bool grow = params.engine == VoronoiEngine::CGAL;
-  detail::IncrementalDelaunayBisector growing;
+  detail::IncrementalDelaunayBisector growing(params.threads, params.parallel_triangulation);
   std::vector<double> trimming; // the growing diagram's non-object sites
+  using Clock = std::chrono::steady_clock;
+  const auto msSince = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
   auto fullDiagram = [&]() -> std::vector<double> {
+    const auto t_coincident = Clock::now();
     const std::size_t removed =
         detail::resolveCoincidentSamples(samples, origin, radius, report.coincident);
     report.coincident_removed += removed;
+    report.coincident_ms += msSince(t_coincident);
     std::vector<std::uint32_t> sample_labels;
     sample_labels.reserve(samples.size());
     for (const auto& p : samples)
@@ -556,10 +565,13 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
           removed == 0 ? growing.insert(xyz, sample_labels) : growing.build(xyz, sample_labels);
     } else {
       xyz = voronoiSites(samples, params);
-      bisector = computeBisector(params.engine, xyz, sample_labels);
+      bisector = computeBisector(params.engine, xyz, sample_labels, params.threads,
+                                 params.parallel_triangulation);
     }
     res.mesh = std::move(bisector.mesh);
     res.bisector = bisector.stats;
+    report.triangulation_ms += bisector.stats.qhull_ms;
+    report.extraction_ms += bisector.stats.extraction_ms;
     if (!bisector.ok()) {
       res.error = bisector.error;
       xyz.clear();
@@ -576,8 +588,16 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     return res;
   if (!test)
     return finish(res, t0);
-  auto offenders =
-      detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts, params.relative_tolerance);
+  // The surface test of a diagram's vertices (those `accept` takes), timed.
+  const auto surfaceTest = [&](const IBSMesh& mesh, const std::vector<double>& sites,
+                               const detail::VertexFilter* accept) {
+    const auto t_test = Clock::now();
+    auto found = detail::findSurfaceOffenders(mesh, sites, *surfaces, contacts,
+                                              params.relative_tolerance, accept, params.threads);
+    report.surface_test_ms += msSince(t_test);
+    return found;
+  };
+  auto offenders = surfaceTest(res.mesh, xyz, nullptr);
   record(offenders, true);
   report.penetrations_initial = report.per_round.back().offending_vertices;
   bool current = true; // res.mesh is the diagram of the current samples, offenders its test
@@ -593,16 +613,16 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     if (xyz.empty())
       return false;
     if (grow) {
+      const auto t_carry = Clock::now();
       const CarriedOver carried(previous, previous_offenders, res.mesh);
+      report.surface_test_ms += msSince(t_carry);
       const detail::VertexFilter changed = [&](const Eigen::Vector3f& v, float) {
         return !carried.kept(v);
       };
-      offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts,
-                                               params.relative_tolerance, &changed);
+      offenders = surfaceTest(res.mesh, xyz, &changed);
       offenders.insert(offenders.end(), carried.offenders.begin(), carried.offenders.end());
     } else {
-      offenders = detail::findSurfaceOffenders(res.mesh, xyz, *surfaces, contacts,
-                                               params.relative_tolerance);
+      offenders = surfaceTest(res.mesh, xyz, nullptr);
     }
     record(offenders, true);
     current = true;
@@ -646,13 +666,14 @@ IBSResult computeIBS(const pcl::PointCloud<pcl::PointXYZL>& input,
     }
     // The bounding sphere is at least (scale - 1) / 2 diagonals from the samples' box.
     LocalDiagram local(samples, first_new, 0.5f * (params.bounding_sphere_scale - 1.f) * diagonal);
-    if (!local.compute(params.engine))
+    if (!local.compute(params.engine, params.threads, params.parallel_triangulation))
       break;
     const detail::VertexFilter exact = [&](const Eigen::Vector3f& v, float r) {
       return local.exact(v, r);
     };
-    offenders = detail::findSurfaceOffenders(local.mesh, local.xyz, *surfaces, contacts,
-                                             params.relative_tolerance, &exact);
+    report.triangulation_ms += local.stats.qhull_ms;
+    report.extraction_ms += local.stats.extraction_ms;
+    offenders = surfaceTest(local.mesh, local.xyz, &exact);
     record(offenders, false);
     // Clean where the new points reach; what they did not reach (offenders left at the floor,
     // or vertices whose empty sphere the local diagram did not cover) only the whole shows.

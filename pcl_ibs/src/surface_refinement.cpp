@@ -1,9 +1,9 @@
 #include "surface_refinement.h"
+#include "parallel_chunks.h"
 
 #include <pcl/ibs/union_find.h>
 
 #include <flann/flann.hpp>
-#include <pcl/ibs/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,14 +41,11 @@ std::size_t removeMarked(pcl::PointCloud<pcl::PointXYZL>& samples,
   return removed;
 }
 
-/** Jobs of this many items each, so parallelFor's per-job cost stays negligible. */
+/** body(i) for every i in [0, n), on `threads` threads (0: every core), 512 items a job. */
 template <typename F>
-void parallelChunks(std::size_t n, F&& body) {
-  constexpr std::size_t kChunk = 512;
-  const std::size_t jobs = (n + kChunk - 1) / kChunk;
-  parallelFor(jobs, 0, [&](std::size_t j) {
-    const std::size_t end = std::min(n, (j + 1) * kChunk);
-    for (std::size_t i = j * kChunk; i < end; ++i)
+void parallelChunks(std::size_t n, unsigned threads, F&& body) {
+  parallelForChunks(n, 512, threads, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i)
       body(i);
   });
 }
@@ -139,7 +136,7 @@ float PairContacts::smallestFor(std::uint32_t a) const {
 std::vector<SurfaceOffender>
 findSurfaceOffenders(const IBSMesh& ibs, const std::vector<double>& sites,
                      const ObjectSurfaces& surfaces, const PairContacts& contacts,
-                     float relative_tolerance, const VertexFilter* accept) {
+                     float relative_tolerance, const VertexFilter* accept, unsigned threads) {
   // Per vertex: the objects it separates and one generating sample (all its polygons' samples
   // are equidistant from it: it is a Voronoi vertex).
   const std::size_t nv = ibs.vertices.size();
@@ -163,7 +160,7 @@ findSurfaceOffenders(const IBSMesh& ibs, const std::vector<double>& sites,
   };
 
   std::vector<std::vector<SurfaceOffender>> found(nv);
-  parallelChunks(nv, [&](std::size_t v) {
+  parallelChunks(nv, threads, [&](std::size_t v) {
     if (site_of[v] == std::numeric_limits<std::uint32_t>::max())
       return;
     const auto& labels = labels_of[v];
@@ -261,7 +258,7 @@ findSurfaceOffenders(const IBSMesh& ibs, const std::vector<double>& sites,
 ContactResult pairContactSamples(pcl::PointCloud<pcl::PointXYZL>& samples,
                                  std::vector<std::int64_t>& origin, std::size_t from,
                                  const ObjectSurfaces& surfaces, const PairContacts& contacts,
-                                 float offset_ratio) {
+                                 float offset_ratio, unsigned threads) {
   enum class Action { Keep, Pair, Move, Drop };
   struct Pair {
     Action action = Action::Keep;
@@ -272,7 +269,7 @@ ContactResult pairContactSamples(pcl::PointCloud<pcl::PointXYZL>& samples,
   if (from >= end)
     return {};
   std::vector<Pair> pairs(end - from);
-  parallelChunks(end - from, [&](std::size_t k) {
+  parallelChunks(end - from, threads, [&](std::size_t k) {
     const auto& s = samples[from + k];
     const V3 p = s.getVector3fMap();
     float best = std::numeric_limits<float>::infinity();

@@ -53,7 +53,8 @@ struct SurfaceOffender {
   bool inside_solid = false; ///< the vertex lies inside this object's solid (not an overlap)
 };
 
-/** Which vertices to test, by position and site distance (all when null). */
+/** Which vertices to test, by position and site distance (all when null). The tests below run
+ * on `threads` threads (0: every core); their results do not depend on the count. */
 using VertexFilter = std::function<bool(const Eigen::Vector3f&, float)>;
 
 /**
@@ -75,7 +76,8 @@ using VertexFilter = std::function<bool(const Eigen::Vector3f&, float)>;
 std::vector<SurfaceOffender>
 findSurfaceOffenders(const IBSMesh& ibs, const std::vector<double>& sites,
                      const ObjectSurfaces& surfaces, const PairContacts& contacts,
-                     float relative_tolerance, const VertexFilter* accept = nullptr);
+                     float relative_tolerance, const VertexFilter* accept = nullptr,
+                     unsigned threads = 0);
 
 /**
  * Contact pairing. A sample of object A within `contact_distance` of another object B's surface
@@ -102,7 +104,7 @@ struct ContactResult {
 ContactResult pairContactSamples(pcl::PointCloud<pcl::PointXYZL>& samples,
                                  std::vector<std::int64_t>& origin, std::size_t from,
                                  const ObjectSurfaces& surfaces, const PairContacts& contacts,
-                                 float offset_ratio);
+                                 float offset_ratio, unsigned threads = 0);
 
 /**
  * Coincident samples of different objects (closer than `radius`) have no bisector, and Qhull

@@ -11,6 +11,15 @@
 //   IBS_reconstruct_cgal/<scene>, IBS_bisector_cgal/<scene>
 //                            the same with VoronoiEngine::CGAL (issue 20: IBS(CGAL) against
 //                            bare Qhull and against IBS(Qhull), same points, same run)
+//   IBS_reconstruct_cgal_2t/<scene>, IBS_bisector_cgal_2t/<scene>
+//                            CGAL on 2 threads (the default sequential triangulation, the
+//                            extraction in parallel)
+//   IBS_reconstruct_cgal_2tp/<scene>, IBS_bisector_cgal_2tp/<scene>
+//                            the same with CGAL's Parallel_tag triangulation (TBB); every
+//                            other case runs on 1 thread, except
+//   IBS_reconstruct_2t/cup_table  Qhull's refined IBS with its surface tests on 2 threads
+// Wall time is the figure (UseRealTime); CPU time is the process's, all threads
+// (MeasureProcessCPUTime), so a parallel case's CPU / wall says how much of it ran at once.
 //   Delaunay/<scene>         delaunayBaseline on that same xyz (cup_table: the initial points)
 //   Delaunay_refined/<scene> delaunayBaseline on the refined samples (cup_table only)
 //
@@ -48,6 +57,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -247,11 +257,13 @@ benchmark::Counter perIteration(double sum) {
 // Cases
 
 void BM_Reconstruct(benchmark::State& st, std::string name, bool refine,
-                    pcl::ibs::VoronoiEngine engine) {
+                    pcl::ibs::VoronoiEngine engine, unsigned threads, bool parallel_triangulation) {
   const Scene& s = scene(name);
   pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
   ibs.setInputCloud(s.samples);
   ibs.setBackend(engine);
+  ibs.setNumberOfThreads(threads);
+  ibs.setParallelTriangulation(parallel_triangulation);
   if (refine) { // default rounds and budget, as the CLI runs it
     ibs.setReferenceCloud(s.reference);
     ibs.setObjectSurfaces(s.surfaces);
@@ -298,7 +310,8 @@ void BM_Reconstruct(benchmark::State& st, std::string name, bool refine,
   }
 }
 
-void BM_Bisector(benchmark::State& st, std::string name, pcl::ibs::VoronoiEngine engine) {
+void BM_Bisector(benchmark::State& st, std::string name, pcl::ibs::VoronoiEngine engine,
+                 unsigned threads, bool parallel_triangulation) {
   const Scene& s = scene(name);
   PeakMemory mem;
   double qhull = 0, extract = 0, wall = 0;
@@ -307,7 +320,8 @@ void BM_Bisector(benchmark::State& st, std::string name, pcl::ibs::VoronoiEngine
   for (auto _ : st) {
     const auto t0 = Clock::now();
     {
-      const pcl::ibs::BisectorResult out = pcl::ibs::computeBisector(engine, s.xyz, s.labels);
+      const pcl::ibs::BisectorResult out =
+          pcl::ibs::computeBisector(engine, s.xyz, s.labels, threads, parallel_triangulation);
       if (!out.ok()) {
         st.SkipWithError(out.error.c_str());
         break;
@@ -363,6 +377,7 @@ void BM_DelaunayRefined(benchmark::State& st, std::string name, pcl::ibs::Vorono
     pcl::ibs::InteractionBisectorSurface<pcl::PointXYZL> ibs;
     ibs.setInputCloud(s.samples);
     ibs.setBackend(engine);
+    ibs.setNumberOfThreads(1); // the samples are the same on any count (test_parallel_ibs)
     ibs.setReferenceCloud(s.reference);
     ibs.setObjectSurfaces(s.surfaces);
     pcl::PolygonMesh mesh;
@@ -403,10 +418,12 @@ public:
       }
       if (median || e.n == 0) {
         e.ms = toMs(r);
+        e.cpu = toMs(r, r.GetAdjustedCPUTime());
         e.counters = r.counters;
         e.n = 1;
       } else { // no repetitions requested: mean over the plain runs
         e.ms = (e.ms * e.n + toMs(r)) / (e.n + 1);
+        e.cpu = (e.cpu * e.n + toMs(r, r.GetAdjustedCPUTime())) / (e.n + 1);
         ++e.n;
         e.counters = r.counters;
       }
@@ -452,21 +469,35 @@ public:
                       sc.c_str(), stat, bis->ms / d->ms);
         out << line;
       }
-      // Issue 20's measures: the IBS on CGAL against bare Qhull (goal <= 0.5 at 16k and up)
-      // and against the IBS on Qhull, both on the same points in the same run.
-      const Entry* rec_cgal = find("IBS_reconstruct_cgal/" + sc);
+      // Issue 20's measures: the IBS on CGAL (1 and 2 threads) against bare Qhull (goal <= 0.5
+      // at 16k and up) and against the IBS on Qhull, all on the same points in the same run;
+      // wall (the figure) and the process's CPU time (all threads).
       const Entry* dr_cgal = find("Delaunay_refined_cgal/" + sc);
-      if (d && rec_cgal) {
-        std::snprintf(
-            line, sizeof line, "ratio IBS(CGAL)/Delaunay  %-11s %s %5.2f   IBS(CGAL) %9.2f ms%s\n",
-            sc.c_str(), stat, rec_cgal->ms / (dr_cgal ? dr_cgal->ms : d->ms), rec_cgal->ms,
-            dr_cgal ? "   (goal <= 1.5; of the Delaunay of CGAL's refined points)" : "");
-        out << line;
-      }
-      if (rec && rec_cgal) {
-        std::snprintf(line, sizeof line, "ratio IBS(CGAL)/IBS(Qhull)  %-11s %s %5.2f\n", sc.c_str(),
-                      stat, rec_cgal->ms / rec->ms);
-        out << line;
+      for (const char* threads : {"", "_2t", "_2tp"}) {
+        const Entry* rec_cgal = find(std::string("IBS_reconstruct_cgal") + threads + "/" + sc);
+        if (!rec_cgal)
+          continue;
+        const char* t = !*threads ? "1 thread" : threads[3] ? "2 thr, Parallel_tag" : "2 threads";
+        if (d) {
+          const Entry* base = dr_cgal ? dr_cgal : d;
+          std::snprintf(line, sizeof line,
+                        "ratio IBS(CGAL, %s)/Delaunay  %-11s %s wall %5.2f  cpu %5.2f   "
+                        "IBS(CGAL) wall %9.2f ms  cpu %9.2f ms%s\n",
+                        t, sc.c_str(), stat, rec_cgal->ms / base->ms, rec_cgal->cpu / base->cpu,
+                        rec_cgal->ms, rec_cgal->cpu,
+                        dr_cgal ? "   (goal <= 1.5; of the Delaunay of CGAL's refined points)"
+                                : "   (goal <= 0.5 at 16k and up)");
+          out << line;
+        }
+        const Entry* q = find(std::string("IBS_reconstruct") + (*threads ? "_2t" : "") + "/" + sc);
+        if (!q)
+          q = rec; // Qhull's unrefined IBS has no parallel step: its one-thread case
+        if (q) {
+          std::snprintf(line, sizeof line,
+                        "ratio IBS(CGAL, %s)/IBS(Qhull)  %-11s %s wall %5.2f  cpu %5.2f\n", t,
+                        sc.c_str(), stat, rec_cgal->ms / q->ms, rec_cgal->cpu / q->cpu);
+          out << line;
+        }
       }
       if (dr && rec) {
         std::snprintf(line, sizeof line,
@@ -480,7 +511,9 @@ public:
     out << "\n== where the IBS time goes (" << stat << " ms per call) ==\n";
     for (const auto& sc : scenes)
       for (const char* kind :
-           {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/", "IBS_bisector_cgal/"})
+           {"IBS_reconstruct/", "IBS_reconstruct_2t/", "IBS_bisector/", "IBS_reconstruct_cgal/",
+            "IBS_bisector_cgal/", "IBS_reconstruct_cgal_2t/", "IBS_bisector_cgal_2t/",
+            "IBS_reconstruct_cgal_2tp/", "IBS_bisector_cgal_2tp/"})
         if (const Entry* e = find(kind + sc)) {
           const double q = counter(*e, "qhull_ms"), x = counter(*e, "extract_ms"),
                        o = counter(*e, "other_ms"), t = q + x + o;
@@ -496,7 +529,8 @@ public:
           out << line;
         }
     for (const auto& sc : scenes)
-      for (const char* kind : {"IBS_reconstruct/", "IBS_reconstruct_cgal/"})
+      for (const char* kind : {"IBS_reconstruct/", "IBS_reconstruct_2t/", "IBS_reconstruct_cgal/",
+                               "IBS_reconstruct_cgal_2t/", "IBS_reconstruct_cgal_2tp/"})
         if (const Entry* e = find(kind + sc); e && e->counters.count("rounds")) {
           std::snprintf(line, sizeof line,
                         "refinement %-32s rounds %.0f  samples added %.0f  penetrations %.0f -> "
@@ -507,8 +541,9 @@ public:
         }
     out << "\n== peak memory (VmHWM after the case, and above the RSS at its start) ==\n";
     for (const auto& sc : scenes)
-      for (const char* kind : {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/",
-                               "Delaunay/", "Delaunay_refined/", "Delaunay_refined_cgal/"})
+      for (const char* kind :
+           {"IBS_reconstruct/", "IBS_bisector/", "IBS_reconstruct_cgal/",
+            "IBS_reconstruct_cgal_2t/", "Delaunay/", "Delaunay_refined/", "Delaunay_refined_cgal/"})
         if (const Entry* e = find(kind + sc)) {
           std::snprintf(line, sizeof line, "peak %-28s %8.1f MB   delta %8.1f MB\n",
                         (kind + sc).c_str(), counter(*e, "peak_MB"), counter(*e, "peak_delta_MB"));
@@ -519,14 +554,15 @@ public:
 
 private:
   struct Entry {
-    double ms = 0;
+    double ms = 0;  ///< wall
+    double cpu = 0; ///< the process's CPU time, every thread
     bool median = false;
     int n = 0;
     benchmark::UserCounters counters;
   };
 
-  static double toMs(const Run& r) {
-    const double t = r.GetAdjustedRealTime(); // in r.time_unit
+  static double toMs(const Run& r) { return toMs(r, r.GetAdjustedRealTime()); }
+  static double toMs(const Run& r, double t) { // t in r.time_unit
     switch (r.time_unit) {
     case benchmark::kNanosecond:
       return t * 1e-6;
@@ -559,7 +595,7 @@ private:
 void registerAll() {
   using pcl::ibs::VoronoiEngine;
   auto finishReg = [](benchmark::internal::Benchmark* b) {
-    b->Unit(benchmark::kMillisecond)->UseRealTime();
+    b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
   };
   for (const std::string sc : {"2obj/1k", "2obj/4k", "2obj/16k", "20obj/100k", "20obj/1M"}) {
     // A million samples: one iteration a repetition, 3 repetitions (a Qhull run is minutes).
@@ -569,12 +605,16 @@ void registerAll() {
         b->Iterations(1)->Repetitions(3);
     };
     reg(benchmark::RegisterBenchmark(("Delaunay/" + sc).c_str(), BM_Delaunay, sc));
-    for (const auto engine : {VoronoiEngine::Qhull, VoronoiEngine::CGAL}) {
-      const std::string tag = engine == VoronoiEngine::CGAL ? "_cgal/" : "/";
-      reg(benchmark::RegisterBenchmark(("IBS_bisector" + tag + sc).c_str(), BM_Bisector, sc,
-                                       engine));
-      reg(benchmark::RegisterBenchmark(("IBS_reconstruct" + tag + sc).c_str(), BM_Reconstruct, sc,
-                                       false, engine));
+    // Qhull on one thread (its unrefined IBS has no parallel step); CGAL on one and two.
+    for (const auto& [engine, threads, parallel, tag] :
+         {std::make_tuple(VoronoiEngine::Qhull, 1u, false, "/"),
+          std::make_tuple(VoronoiEngine::CGAL, 1u, false, "_cgal/"),
+          std::make_tuple(VoronoiEngine::CGAL, 2u, false, "_cgal_2t/"),
+          std::make_tuple(VoronoiEngine::CGAL, 2u, true, "_cgal_2tp/")}) {
+      reg(benchmark::RegisterBenchmark((std::string("IBS_bisector") + tag + sc).c_str(),
+                                       BM_Bisector, sc, engine, threads, parallel));
+      reg(benchmark::RegisterBenchmark((std::string("IBS_reconstruct") + tag + sc).c_str(),
+                                       BM_Reconstruct, sc, false, engine, threads, parallel));
     }
   }
   const std::string cup = "cup_table";
@@ -583,10 +623,15 @@ void registerAll() {
                                          cup, VoronoiEngine::Qhull));
   finishReg(benchmark::RegisterBenchmark(("Delaunay_refined_cgal/" + cup).c_str(),
                                          BM_DelaunayRefined, cup, VoronoiEngine::CGAL));
-  finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct/" + cup).c_str(), BM_Reconstruct, cup,
-                                         true, VoronoiEngine::Qhull));
-  finishReg(benchmark::RegisterBenchmark(("IBS_reconstruct_cgal/" + cup).c_str(), BM_Reconstruct,
-                                         cup, true, VoronoiEngine::CGAL));
+  // The refined IBS: both engines on one and two threads (Qhull's surface tests run on them).
+  for (const auto& [engine, threads, parallel, tag] :
+       {std::make_tuple(VoronoiEngine::Qhull, 1u, false, "/"),
+        std::make_tuple(VoronoiEngine::Qhull, 2u, false, "_2t/"),
+        std::make_tuple(VoronoiEngine::CGAL, 1u, false, "_cgal/"),
+        std::make_tuple(VoronoiEngine::CGAL, 2u, false, "_cgal_2t/"),
+        std::make_tuple(VoronoiEngine::CGAL, 2u, true, "_cgal_2tp/")})
+    finishReg(benchmark::RegisterBenchmark((std::string("IBS_reconstruct") + tag + cup).c_str(),
+                                           BM_Reconstruct, cup, true, engine, threads, parallel));
 }
 
 } // namespace

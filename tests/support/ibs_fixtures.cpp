@@ -53,4 +53,13 @@ std::string describeRefinement(const pcl::ibs::RefinementReport& r) {
   return out;
 }
 
+void dyadicGridBox(LabelledCloud& cloud, float x0, int n, std::uint32_t label) {
+  const auto onFace = [n](int i) { return i == 0 || i == n; };
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k)
+        if (onFace(i) || onFace(j) || onFace(k))
+          addPoint(cloud, x0 + 0.125f * float(i), 0.125f * float(j), 0.125f * float(k), label);
+}
+
 } // namespace pcl_ibs_test

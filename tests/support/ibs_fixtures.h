@@ -20,6 +20,11 @@ pcl::ibs::SceneObject meshObject(const char* name, std::uint32_t label, pcl::Pol
 /** Appends one labelled point. */
 void addPoint(LabelledCloud& cloud, float x, float y, float z, std::uint32_t label);
 
+/** Appends a box surface on the lattice of spacing 1/8 (exact in float), n cells a side, at
+ * x0 along x: the lattice points of the cube [0, n]^3 with a coordinate at 0 or n. Every
+ * lattice cube is 8 exactly cospherical points. */
+void dyadicGridBox(LabelledCloud& cloud, float x0, int n, std::uint32_t label);
+
 struct SceneIBS {
   pcl::ibs::SceneSamples sampled;  ///< the samples and reference before refinement
   LabelledCloud::ConstPtr samples; ///< the samples the IBS was computed from

@@ -73,6 +73,15 @@ struct IBSParameters {
   /// VoronoiEngine), and its refinement grows one triangulation. The default is CGAL unless
   /// the environment says otherwise (defaultVoronoiEngine).
   VoronoiEngine engine = defaultVoronoiEngine();
+  /// Threads of one IBS (0: every core, std::thread::hardware_concurrency): the surface test
+  /// and contact pairing of refinement and, on CGAL, the extraction of the polygons. The IBS
+  /// is the same on any count (test_parallel_ibs).
+  unsigned threads = 0;
+  /// On CGAL with more than one thread: triangulate with CGAL's Parallel_tag (TBB, when the
+  /// library was built with it) instead of the sequential triangulation. Off: on this 2-core
+  /// machine under load it took 2x the CPU and 2-4x the wall of the sequential one
+  /// (docs/speed.md). The IBS is the same either way.
+  bool parallel_triangulation = false;
 };
 
 /** One test of the surface during refinement: of the whole IBS (the first and the last), or of
@@ -133,6 +142,15 @@ struct RefinementReport {
   std::map<std::uint32_t, float> sample_spacing;
   std::vector<RefinementRound> per_round; ///< one per test, the returned IBS's last
   double milliseconds = 0.0;              ///< time refining (the final Voronoi run excluded)
+  /// Where the whole computation's wall time went, every diagram and round together (ms):
+  /// triangulating (Qhull, or CGAL's building and insertions), extracting the polygons and
+  /// regions, testing vertices against the surfaces (and carrying the last tests over), and
+  /// the coincidence rule; the rest of milliseconds + the final diagram's is sampling the
+  /// candidates, contact pairing and copying.
+  double triangulation_ms = 0.0;
+  double extraction_ms = 0.0;   ///< see triangulation_ms
+  double surface_test_ms = 0.0; ///< see triangulation_ms
+  double coincident_ms = 0.0;   ///< see triangulation_ms
 };
 
 /** Everything one IBS computation gives. */

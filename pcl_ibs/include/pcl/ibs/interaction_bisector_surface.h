@@ -106,6 +106,17 @@ public:
   /** \return the engine reconstruct() will use */
   VoronoiEngine getBackend() const { return params_.engine; }
 
+  /** \brief Threads of one reconstruct (IBSParameters::threads); the IBS is the same on any.
+   * \param threads 0 (default): every core; more than 1 runs CGAL's parallel triangulation */
+  void setNumberOfThreads(unsigned threads) { params_.threads = threads; }
+  /** \return the thread count reconstruct() will use (0: every core) */
+  unsigned getNumberOfThreads() const { return params_.threads; }
+  /** \brief With more than one thread, CGAL's Parallel_tag triangulation (default off; see
+   * IBSParameters::parallel_triangulation). \param on whether to use it */
+  void setParallelTriangulation(bool on) { params_.parallel_triangulation = on; }
+  /** \return whether more than one thread triangulates with CGAL's Parallel_tag */
+  bool getParallelTriangulation() const { return params_.parallel_triangulation; }
+
   /** Refinement rounds at most (default 8); 0 turns refinement off (the IBS is still tested). */
   void setMaxRefinementRounds(unsigned rounds) { params_.max_refinement_rounds = rounds; }
   unsigned getMaxRefinementRounds() const { return params_.max_refinement_rounds; }

@@ -16,12 +16,14 @@ namespace ibs {
 
 /** Counters of one Voronoi bisector computation. */
 struct BisectorStats {
-  std::size_t sites = 0;             ///< points given to Qhull
-  std::size_t voronoi_vertices = 0;  ///< lower Delaunay facets (Voronoi vertices)
-  std::size_t interface_sites = 0;   ///< sites in a Delaunay cell that mixes objects
-  std::size_t unbounded_dropped = 0; ///< object-object ridges left open by the trimming
-  double qhull_ms = 0.0;             ///< time inside Qhull
-  double extraction_ms = 0.0;        ///< time collecting ridges and regions
+  std::size_t sites = 0;               ///< points given to Qhull
+  std::size_t voronoi_vertices = 0;    ///< lower Delaunay facets (Voronoi vertices)
+  std::size_t interface_sites = 0;     ///< sites in a Delaunay cell that mixes objects
+  std::size_t unbounded_dropped = 0;   ///< object-object ridges left open by the trimming
+  double qhull_ms = 0.0;               ///< time inside Qhull
+  double extraction_ms = 0.0;          ///< time collecting ridges and regions
+  unsigned threads = 1;                ///< threads of the CGAL engine's steps (Qhull: 1)
+  bool parallel_triangulation = false; ///< CGAL's Parallel_tag triangulation (TBB) was used
 };
 
 /** What computeVoronoiBisector gives: the IBS, its counters, and why it failed if it did. */
@@ -78,13 +80,21 @@ const char* voronoiEngineName(VoronoiEngine engine);
  * computeVoronoiBisector through CGAL (VoronoiEngine::CGAL): the same inputs, the same IBS
  * polygons (same site pairs, corners, orientation, area, distance; the order of polygons and
  * vertices in the mesh differs), the same regions of space.
+ *
+ * \param threads more than 1 (0: every core) extracts the polygons in parallel
+ * \param parallel_triangulation with more than one thread, triangulate with CGAL's
+ * Parallel_tag (when the library was built with TBB; else sequentially). The mesh is the same,
+ * vertex for vertex and corner for corner, on any number of threads and either triangulation.
  */
 BisectorResult computeDelaunayBisector(const std::vector<double>& xyz,
-                                       const std::vector<std::uint32_t>& labels);
+                                       const std::vector<std::uint32_t>& labels,
+                                       unsigned threads = 1, bool parallel_triangulation = false);
 
-/** The bisector by the given engine. */
+/** The bisector by the given engine (`threads`, `parallel_triangulation`: CGAL's, see
+ * computeDelaunayBisector; Qhull runs on one thread). */
 BisectorResult computeBisector(VoronoiEngine engine, const std::vector<double>& xyz,
-                               const std::vector<std::uint32_t>& labels);
+                               const std::vector<std::uint32_t>& labels, unsigned threads = 1,
+                               bool parallel_triangulation = false);
 
 } // namespace ibs
 } // namespace pcl
