@@ -48,7 +48,7 @@ set(PCL_IBS_DOC_CHECKED
   analysis/include/pcl/ibs/analysis/scf_summary_json.h
   analysis/include/pcl/ibs/analysis/index_run_report.h
   analysis/include/pcl/ibs/analysis/scene_ibs_report.h
-  analysis/include/pcl/ibs/analysis/scan_run.h
+  analysis/include/pcl/ibs/analysis/scan_run.h analysis/include/pcl/ibs/analysis/relation_report.h
   motion/include/pcl/ibs/motion/clip_description_json.h
   motion/include/pcl/ibs/motion/clip_retrieval_json.h
   motion/include/pcl/ibs/motion/clip_retrieval_report.h

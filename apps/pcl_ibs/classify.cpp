@@ -1,10 +1,7 @@
 // pcl_ibs classify: the 16-class relationship classifier of thesis 4.1 (train on a pair data set,
 // predict the relations of a scene's objects, report table 4.2 / 4.3 on the project's data).
-#include "classify_pipeline.h"
-#include "classify_report.h"
-#include "classify_scans.h"
+#include "classify_commands.h"
 #include "commands.h"
-#include "dataset_descriptors.h"
 #include "json_output.h"
 #include "options.h"
 #include "progress_bar.h"
@@ -128,7 +125,7 @@ int train(const Options& opt) {
   const pcl::ibs::FeatureSet set = featureSetOption(opt);
   const DescriptorOptions descriptor_options = parseDescriptorOptions(opt, needsLayout(set));
 
-  const LabelledDescriptors data =
+  const pcl::ibs::DescribedDataset data =
       describeDatasetWithProgress(opt.positional()[1], descriptor_options, opt.has("quiet"));
   pcl::ibs::RelationClassifier classifier;
   classifier.setFeatureSet(set);
@@ -222,17 +219,16 @@ int classify(const Options& opt) {
                     "classify report");
     return report(opt, gridOptions(opt));
   }
+  const OptionNames& scene = sceneOptions();
   if (what == "predict") {
-    opt.requireOnly(
-        unite({&sceneValuedOptions(), &sceneFlagOptions(), &upOptions(), &pipelineOptions()},
-              {"output", "reference"}),
-        "classify predict");
+    opt.requireOnly(unite({&scene.valued, &scene.flags, &upOptions(), &pipelineOptions()},
+                          {"output", "reference"}),
+                    "classify predict");
     return predict(opt);
   }
   if (what == "scans") {
-    opt.requireOnly(
-        unite({&sceneValuedOptions(), &sceneFlagOptions(), &scansOptions(), &pipelineOptions()}),
-        "classify scans");
+    opt.requireOnly(unite({&scene.valued, &scene.flags, &scansOptions(), &pipelineOptions()}),
+                    "classify scans");
     return scans(opt);
   }
   throw UsageError("expected 'classify train', 'classify predict', 'classify report' or "
@@ -242,11 +238,6 @@ int classify(const Options& opt) {
 } // namespace
 
 int runClassify(int argc, char** argv) {
-  const std::set<std::string> valued =
-      unite({&sceneValuedOptions(), &upOptions(), &scansOptions(), &pipelineOptions()},
-            {"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-             "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets",
-             "betti-hole-ratio"});
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =
@@ -256,7 +247,8 @@ int runClassify(int argc, char** argv) {
                             {"split_seed", std::to_string(grid.seed)},
                             {"max_rounds", std::to_string(grid.max_rounds)},
                             {"layout_samples", std::to_string(pcl::ibs::kDefaultLayoutSamples)}});
-  return runCommand("classify", usage.c_str(), argc, argv, valued, sceneFlagOptions(), classify);
+  // predict and scans take the scene options, which the usage names without listing them.
+  return runCommand("classify", usage, argc, argv, classify, sceneOptions());
 }
 
 } // namespace pcl_ibs_cli

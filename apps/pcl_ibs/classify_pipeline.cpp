@@ -1,4 +1,4 @@
-#include "classify_pipeline.h"
+#include "classify_commands.h"
 
 #include "scene_pipeline.h"
 

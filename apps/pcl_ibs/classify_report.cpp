@@ -1,14 +1,7 @@
-#include "classify_report.h"
+#include "classify_commands.h"
 
-#include "classify_benchmark.h"
-#include "dataset_descriptors.h"
-#include "json_output.h"
-
-#include <pcl/ibs/analysis/confusion_matrix.h>
-#include <pcl/ibs/analysis/dataset_features.h>
-#include <pcl/ibs/analysis/experiment_report.h>
-#include <pcl/ibs/analysis/relation_benchmark.h>
-#include <pcl/ibs/analysis/relation_experiment.h>
+#include <pcl/ibs/analysis/relation_report.h>
+#include <pcl/ibs/generators/pair_dataset.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -20,8 +13,7 @@ namespace {
 
 using pcl::ibs::FeatureSet;
 
-/** The benchmark's rows: --sets A,B,... or the library's, with the layout rows when the
- * descriptors have the layout part. */
+/** The benchmark's rows: --sets A,B,... or the library's (defaultBenchmarkSets). */
 std::vector<FeatureSet> benchmarkSets(const Options& opt, bool layout) {
   std::vector<FeatureSet> sets;
   if (opt.has("sets")) {
@@ -36,10 +28,7 @@ std::vector<FeatureSet> benchmarkSets(const Options& opt, bool layout) {
     if (sets.empty())
       throw UsageError("--sets needs at least one feature set");
   } else {
-    sets = pcl::ibs::BenchmarkParameters().sets;
-    if (layout)
-      sets.insert(sets.end(),
-                  {FeatureSet::PDIL, FeatureSet::PDDBL, FeatureSet::PDDBBOX, FeatureSet::PDDBLBOX});
+    sets = pcl::ibs::defaultBenchmarkSets(layout);
   }
   for (const FeatureSet set : sets)
     if (!layout && needsLayout(set))
@@ -75,9 +64,9 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
   const fs::path out(dir);
   // Data sets that record groups (the honest generator's) get the benchmark of issue 8, over
   // every data set and --splits split seeds.
-  const bool benchmark = recordsGroups(datasets.front());
+  const bool benchmark = pcl::ibs::recordsGroups(datasets.front());
   for (const auto& d : datasets)
-    if (recordsGroups(d) != benchmark)
+    if (pcl::ibs::recordsGroups(d) != benchmark)
       throw UsageError("'" + d + "' and '" + datasets.front() +
                        "' are not both benchmark data sets (honest generator)");
   if (!benchmark && (datasets.size() > 1 || opt.has("splits")))
@@ -87,82 +76,44 @@ int report(const Options& opt, const pcl::ibs::GridSearchParameters& grid) {
     throw UsageError("--commit applies to the benchmark's manifest only");
   if (opt.has("sets") && !benchmark)
     throw UsageError("--sets applies to benchmark data sets only (thesis table 4.2 has its own)");
+  if (benchmark && has_heldout)
+    throw UsageError("--test does not apply to a benchmark data set (its splits are inside it)");
+  pcl::ibs::RelationReportParameters params;
+  params.datasets = datasets;
+  params.heldout = opt.get("test");
+  params.grid = grid;
+  params.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
   if (benchmark) {
-    if (has_heldout)
-      throw UsageError("--test does not apply to a benchmark data set (its splits are inside it)");
-    for (const char* f : {"benchmark.md", "benchmark.json"})
-      if (fs::is_directory(out))
-        checkWritableOutput((out / f).string(), opt.has("overwrite"));
-    if (!fs::is_directory(out))
-      checkWritableOutput(out.string(), false);
-    BenchmarkReportOptions options;
-    options.manifest.datasets = datasets;
-    options.dir = dir;
-    options.manifest.grid = grid;
-    options.manifest.splits = static_cast<unsigned>(opt.getCount("splits", 1, 1000));
-    if (options.manifest.splits == 0)
+    params.splits = static_cast<unsigned>(opt.getCount("splits", 1, 1000));
+    if (params.splits == 0)
       throw UsageError("--splits must be at least 1");
-    options.manifest.commit = opt.get("commit");
-    options.manifest.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
-    options.sets = benchmarkSets(opt, descriptor_options.pipeline.relation.layout_samples > 0);
-    options.quiet = quiet;
-    std::vector<LabelledDescriptors> data;
-    for (const auto& d : datasets)
-      data.push_back(describeDatasetWithProgress(d, descriptor_options, quiet));
-    return benchmarkReport(data, options);
+    params.commit = opt.get("commit");
+    params.sets = benchmarkSets(opt, descriptor_options.pipeline.relation.layout_samples > 0);
   }
-  const std::vector<std::string> files = {"report.md", "report.json", "confusion_PDDB.png",
-                                          "confusion_DIS.png"};
   // An existing folder is checked now; a new one is made only when the report is written, so
   // a run that fails leaves nothing behind. Its parent must exist.
   if (fs::is_directory(out))
-    for (const auto& f : files)
+    for (const auto& f : pcl::ibs::relationReportFiles(benchmark))
       checkWritableOutput((out / f).string(), opt.has("overwrite"));
   else
     checkWritableOutput(out.string(), false);
 
-  const LabelledDescriptors data =
-      describeDatasetWithProgress(datasets.front(), descriptor_options, quiet);
-  LabelledDescriptors heldout;
+  std::vector<pcl::ibs::DescribedDataset> data;
+  for (const auto& d : datasets)
+    data.push_back(describeDatasetWithProgress(d, descriptor_options, quiet));
+  pcl::ibs::DescribedDataset heldout;
   if (has_heldout)
     heldout = describeDatasetWithProgress(opt.get("test"), descriptor_options, quiet);
-
-  pcl::ibs::RelationExperimentParameters experiment;
-  experiment.grid = grid;
-  const auto rows = pcl::ibs::runRelationExperiment(
-      data, has_heldout ? &heldout : nullptr, experiment,
-      [&](pcl::ibs::ExperimentRows row, pcl::ibs::RelationClassifier& classifier,
+  const pcl::ibs::RelationReport report = pcl::ibs::relationReport(
+      data, has_heldout ? &heldout : nullptr, params,
+      [&](const std::string& what, pcl::ibs::RelationClassifier& classifier,
           const std::vector<pcl::ibs::RelationDescriptor>& descriptors,
           const std::vector<int>& labels, pcl::ibs::GridSearchResult& search) {
         if (!quiet)
-          std::fprintf(stderr, "[pcl_ibs] %s %s: %zu training pairs\n", pcl::ibs::toString(row),
-                       pcl::ibs::toString(classifier.getFeatureSet()), labels.size());
+          std::fprintf(stderr, "[pcl_ibs] %s: %zu training pairs\n", what.c_str(), labels.size());
         return trainWithProgress(classifier, descriptors, labels, quiet, search);
       });
-
-  pcl::ibs::ExperimentReportInputs inputs;
-  inputs.dataset = datasets.front();
-  inputs.heldout = has_heldout ? opt.get("test") : "";
-  inputs.descriptor_key = pcl::ibs::parametersKey(descriptor_options.pipeline);
-  inputs.grid = grid;
-  inputs.computed = data.computed;
-  inputs.from_cache = data.from_cache;
-  inputs.milliseconds = data.milliseconds;
-  const pcl::ibs::ExperimentReport report =
-      pcl::ibs::experimentReport(rows, data, has_heldout ? &heldout : nullptr, inputs);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  for (const auto& p : report.pictures) {
-    const std::string path = (out / p.file).string();
-    if (!pcl::ibs::writeConfusionMatrixPNG(p.matrix, p.names, p.title, path))
-      throw std::runtime_error("cannot write '" + path + "'");
-  }
-  try {
-    writeTextFile(report.markdown, (out / "report.md").string());
-    writeJsonFile(report.json, (out / "report.json").string());
-  } catch (const std::runtime_error&) {
-    throw std::runtime_error("cannot write the report into '" + dir + "'");
-  }
+  pcl::ibs::writeRelationReport(report, dir);
   std::printf("%s", report.markdown.c_str());
   return 0;
 }

@@ -1,6 +1,4 @@
-#include "classify_scans.h"
-
-#include "classify_pipeline.h"
+#include "classify_commands.h"
 #include "json_output.h"
 #include "scene_pipeline.h"
 

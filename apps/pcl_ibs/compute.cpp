@@ -55,9 +55,7 @@ int compute(const Options& opt) {
     if (!pcl::ibs::hasExtension(path, ".ply") && !pcl::ibs::hasExtension(path, ".vtk"))
       throw UsageError("--output '" + path + "' must end in .ply or .vtk");
   pcl::ibs::IBSViewParameters view;
-  view.min_weight = opt.getNumber("min-weight", view.min_weight);
-  if (view.min_weight < 0.0 || view.min_weight > 1.0)
-    throw UsageError("--min-weight must be in [0, 1]");
+  opt.readNumber("min-weight", view.min_weight, 0, 1);
 
   Progress progress(opt);
   computeSceneIBS(*run, progress);
@@ -106,10 +104,7 @@ int compute(const Options& opt) {
 } // namespace
 
 int runCompute(int argc, char** argv) {
-  static const std::string usage = sceneUsage(kUsageFormat);
-  const std::set<std::string> valued =
-      unite({&sceneValuedOptions()}, {"output", "summary", "scene-cloud", "min-weight"});
-  return runCommand("compute", usage.c_str(), argc, argv, valued, sceneFlagOptions(), compute);
+  return runCommand("compute", sceneUsage(kUsageFormat), argc, argv, compute);
 }
 
 } // namespace pcl_ibs_cli

@@ -2,20 +2,17 @@
 // classes of thesis table 4.1, written as JSON scenes plus an index; pcl_ibs dataset scenes
 // (dataset_scenes.cpp): indoor scenes with ground-truth roles.
 #include "commands.h"
-#include "dataset_furniture.h"
-#include "dataset_pictures.h"
-#include "dataset_scenes.h"
+#include "dataset_commands.h"
 #include "options.h"
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
 #include <pcl/ibs/generators/honest_pair_dataset.h>
 #include <pcl/ibs/generators/pair_dataset.h>
+#include <pcl/ibs/generators/pair_dataset_report.h>
 #include <pcl/ibs/generators/scene_dataset.h>
 
-#include <algorithm>
 #include <cstdio>
-#include <map>
 
 namespace pcl_ibs_cli {
 namespace {
@@ -85,11 +82,7 @@ int honestDataset(const Options& opt, const std::string& dir, std::size_t count)
     throw UsageError("--generator honest needs --meshes MESHDIR (e.g. ../shared/data/meshes)");
   Progress progress(opt.has("quiet"));
   const auto pairs = pcl::ibs::generateHonestPairDataset(params);
-  std::size_t hard = 0;
-  for (const auto& p : pairs)
-    hard += !p.hard.empty();
-  progress.done("generate", std::to_string(pairs.size()) + " pairs, " + std::to_string(hard) +
-                                " of them in hard-negative groups");
+  progress.done("generate", pcl::ibs::honestDatasetCounts(pairs));
   writeWithProgress(pairs, dir, "honest", opt.has("quiet"));
   return 0;
 }
@@ -124,23 +117,15 @@ int dataset(const Options& opt) {
     return honestDataset(opt, dir, count);
   if (opt.has("meshes") || opt.has("hard-groups"))
     throw UsageError("--meshes and --hard-groups need --generator honest");
-  // The thesis's share of complex pairs (92 of 1381), but at least one for each complex class.
-  const std::size_t default_complex = std::min(count, std::max<std::size_t>(5, count * 92 / 1381));
-  const std::size_t min_complex = opt.getCount("min-complex", default_complex, 10000000UL);
+  const std::size_t min_complex =
+      opt.getCount("min-complex", pcl::ibs::defaultComplexPairs(count), 10000000UL);
   if (min_complex > count)
     throw UsageError("--min-complex cannot exceed --count");
   const auto seed = static_cast<unsigned>(opt.getCount("seed", 1, 0xffffffffUL));
 
   Progress progress(opt.has("quiet"));
   const auto pairs = pcl::ibs::generatePairDataset(count, seed, min_complex);
-  std::map<int, std::size_t> per_class;
-  std::size_t complex = 0;
-  for (const auto& p : pairs) {
-    ++per_class[p.class_id];
-    complex += p.complex;
-  }
-  progress.done("generate", std::to_string(pairs.size()) + " pairs, " + std::to_string(complex) +
-                                " complex, " + std::to_string(per_class.size()) + " classes");
+  progress.done("generate", pcl::ibs::pairDatasetCounts(pairs));
   writeWithProgress(pairs, dir, "", opt.has("quiet"));
   return 0;
 }
@@ -148,18 +133,13 @@ int dataset(const Options& opt) {
 } // namespace
 
 int runDataset(int argc, char** argv) {
-  const std::set<std::string> valued = unite(
-      {&sceneValuedOptions()},
-      {"output", "count", "min-complex", "per-class", "size", "generator", "meshes", "hard-groups",
-       "min-objects", "max-objects", "mesh-axes", "desks", "chairs", "lamps", "racks", "bags"});
   const pcl::ibs::SceneDatasetParameters scene_defaults;
   static const std::string usage =
       fillDefaults(std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kUsageOptions,
                    {{"scene_count", std::to_string(scene_defaults.count)},
                     {"min_objects", std::to_string(scene_defaults.min_objects)},
                     {"max_objects", std::to_string(scene_defaults.max_objects)}});
-  return runCommand("dataset", usage.c_str(), argc, argv, valued,
-                    unite({&sceneFlagOptions()}, {"canonical"}), dataset);
+  return runCommand("dataset", usage, argc, argv, dataset);
 }
 
 } // namespace pcl_ibs_cli

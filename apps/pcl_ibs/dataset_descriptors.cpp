@@ -1,4 +1,4 @@
-#include "dataset_descriptors.h"
+#include "classify_commands.h"
 
 #include "progress_bar.h"
 
@@ -46,8 +46,8 @@ DescriptorOptions parseDescriptorOptions(const Options& opt, bool layout) {
   return o;
 }
 
-LabelledDescriptors describeDatasetWithProgress(const std::string& dir, const DescriptorOptions& o,
-                                                bool quiet) {
+pcl::ibs::DescribedDataset describeDatasetWithProgress(const std::string& dir,
+                                                       const DescriptorOptions& o, bool quiet) {
   ProgressBar bar("features", quiet);
   const pcl::ibs::DatasetFeatures features = pcl::ibs::describeDataset(
       dir, o.pipeline, o.threads,
@@ -56,7 +56,7 @@ LabelledDescriptors describeDatasetWithProgress(const std::string& dir, const De
     std::fprintf(stderr, "[pcl_ibs] warning: left out %s\n", f.c_str());
   if (!features.cache_warning.empty() && !quiet)
     std::fprintf(stderr, "[pcl_ibs] warning: %s\n", features.cache_warning.c_str());
-  LabelledDescriptors out;
+  pcl::ibs::DescribedDataset out;
   try {
     static_cast<pcl::ibs::LabelledDescriptors&>(out) = pcl::ibs::labelledDescriptors(features);
   } catch (const std::runtime_error&) {

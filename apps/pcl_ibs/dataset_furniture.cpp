@@ -1,6 +1,6 @@
 // pcl_ibs dataset furniture: seeded desks, chairs, lamps, racks and bags, each in its own unit,
 // yaw, offset and up (generators/furniture_set.h). Options in, library call, one summary line.
-#include "dataset_furniture.h"
+#include "dataset_commands.h"
 
 #include <pcl/ibs/generators/furniture_set.h>
 

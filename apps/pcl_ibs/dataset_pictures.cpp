@@ -1,7 +1,7 @@
 // pcl_ibs dataset pictures: a contact sheet of a pair data set, the first pairs of every class
 // with their IBS (pcl::ibs::writePairSheet), so one can see what each class means and how much
 // it varies. Options in, library call, one summary line.
-#include "dataset_pictures.h"
+#include "dataset_commands.h"
 
 #include "progress_bar.h"
 #include "scene_pipeline.h"

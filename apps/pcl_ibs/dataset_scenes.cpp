@@ -1,6 +1,6 @@
 // pcl_ibs dataset scenes: seeded indoor scenes of 10-60 objects with a ground-truth role per
 // object in roles.json (generators/scene_dataset.h). Options in, library call, one line a scene.
-#include "dataset_scenes.h"
+#include "dataset_commands.h"
 
 #include <pcl/ibs/generators/scene_dataset.h>
 

@@ -98,13 +98,11 @@ int features(const Options& opt) {
 } // namespace
 
 int runFeatures(int argc, char** argv) {
-  static const std::string usage =
+  return runCommand(
+      "features",
       fillDefaults(sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
-                   {{"ibs_samples", std::to_string(pcl::ibs::RelationParameters().ibs_samples)}});
-  const std::set<std::string> valued =
-      unite({&sceneValuedOptions(), &upOptions()},
-            {"reference", "other", "output", "ibs-samples", "ibs-cloud"});
-  return runCommand("features", usage.c_str(), argc, argv, valued, sceneFlagOptions(), features);
+                   {{"ibs_samples", std::to_string(pcl::ibs::RelationParameters().ibs_samples)}}),
+      argc, argv, features);
 }
 
 } // namespace pcl_ibs_cli

@@ -91,16 +91,12 @@ int hierarchy(const Options& opt) {
 } // namespace
 
 int runHierarchy(int argc, char** argv) {
-  static const std::string usage = fillDefaults(
+  const std::string usage = fillDefaults(
       sceneUsage(kUsageFormat, true, pcl::ibs::PairDescriptionParameters().sceneIBS()),
       {{"tau", std::to_string(pcl::ibs::SceneHierarchyParameters().tau)},
        {"contact_spacings", std::to_string(pcl::ibs::InteractionParameters().contact_spacings)},
        {"partner_ratio", std::to_string(pcl::ibs::SceneHierarchyParameters().partner_ratio)}});
-  std::set<std::string> valued = sceneValuedOptions();
-  valued.insert({"output", "tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
-                 "picture", "view"});
-  valued.insert(upOptions().begin(), upOptions().end());
-  return runCommand("hierarchy", usage.c_str(), argc, argv, valued, sceneFlagOptions(), hierarchy);
+  return runCommand("hierarchy", usage, argc, argv, hierarchy);
 }
 
 } // namespace pcl_ibs_cli

@@ -3,9 +3,7 @@
 namespace pcl_ibs_cli {
 
 void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameters& params) {
-  params.tau = opt.getNumber("tau", params.tau);
-  if (!(params.tau >= 0.0 && params.tau <= 2.0))
-    throw UsageError("--tau must be in [0, 2] (the closeness R_c is at most 2)");
+  opt.readNumber("tau", params.tau, 0, 2, " (the closeness R_c is at most 2)");
   params.interactions.contact_spacings =
       static_cast<float>(opt.getNumber("contact-spacings", params.interactions.contact_spacings));
   if (params.interactions.contact_spacings < 0.f)
@@ -18,9 +16,7 @@ void applyHierarchyOptions(const Options& opt, pcl::ibs::SceneHierarchyParameter
     params.closeness = pcl::ibs::ClosenessRule::Min;
   else
     throw UsageError("--closeness must be min or sum (eq. 4.1), not '" + rule + "'");
-  params.partner_ratio = opt.getNumber("partner-ratio", params.partner_ratio);
-  if (!(params.partner_ratio >= 0.0 && params.partner_ratio <= 1.0))
-    throw UsageError("--partner-ratio must be in [0, 1]");
+  opt.readNumber("partner-ratio", params.partner_ratio, 0, 1);
   const std::string commitments =
       opt.get("commitments", params.contact_commitments ? "contacts" : "all");
   if (commitments != "contacts" && commitments != "all")

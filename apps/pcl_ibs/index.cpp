@@ -132,6 +132,7 @@ int add(const Options& opt) {
 }
 
 int list(const Options& opt) {
+  opt.requireOnly({}, "index list");
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one DB (see --help)");
   const pcl::ibs::SceneIndex index(opt.positional()[0], pcl::ibs::SceneIndex::Mode::Open);
@@ -157,19 +158,14 @@ int runIndex(int argc, char** argv) {
        {"importance_range", relation.importance_from_reference ? "reference" : "pair"}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "list")
-    return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
+    return runCommand("index list", usage, argc - 1, argv + 1, list);
   if (sub == "add") {
     // Under mpirun rank 0 speaks for every rank: the others' stderr (the same usage errors,
     // library diagnostics) would only repeat it.
     if (MpiWorld::launchedByMpirun() && std::getenv("OMPI_COMM_WORLD_RANK") &&
         std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
       std::freopen("/dev/null", "w", stderr);
-    std::set<std::string> valued = sceneValuedOptions();
-    valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
-                   "distance-range", "importance-range", "local-profile", "max-depth", "threads"});
-    std::set<std::string> flags = sceneFlagOptions();
-    flags.insert("force");
-    return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);
+    return runCommand("index add", usage, argc - 1, argv + 1, add);
   }
   if (sub == "--help" || sub == "-h") {
     std::fputs(usage.c_str(), stdout);

@@ -129,23 +129,13 @@ int runMotion(int argc, char** argv) {
        {"keyframe_threshold", nlohmann::json(pcl::ibs::KeyframeParameters().threshold).dump()}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "describe")
-    return runCommand("motion describe", usage.c_str(), argc - 1, argv + 1,
-                      {"output", "frames", "step", "body-samples", "object-samples",
-                       "refinement-rounds", "shape-samples", "keyframe-threshold", "threads"},
-                      {"overwrite", "quiet"}, describe);
+    return runCommand("motion describe", usage, argc - 1, argv + 1, describe);
   if (sub == "generate")
-    return runCommand(
-        "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
-        {"output", "count", "seed", "set", "classes", "frame-rate", "skeleton", "skeleton-unit"},
-        {"overwrite", "quiet"}, motionGenerate);
+    return runCommand("motion generate", kMotionGenerateUsage, argc - 1, argv + 1, motionGenerate);
   if (sub == "scene")
-    return runCommand("motion scene", kMotionSceneUsage, argc - 1, argv + 1,
-                      {"kind", "unit", "up", "output"}, {"overwrite", "quiet"}, motionScene);
+    return runCommand("motion scene", kMotionSceneUsage, argc - 1, argv + 1, motionScene);
   if (sub == "render")
-    return runCommand("motion render", kMotionRenderUsage, argc - 1, argv + 1,
-                      {"frame", "output", "level", "body-samples", "object-samples",
-                       "refinement-rounds", "width", "height"},
-                      {"overwrite"}, motionRender);
+    return runCommand("motion render", kMotionRenderUsage, argc - 1, argv + 1, motionRender);
   if (sub == "retrieve" || sub == "report")
     return runMotionRetrieval(sub, argc - 1, argv + 1);
   if (sub == "--help" || sub == "-h") {

@@ -34,16 +34,6 @@ const char* kShared =
     "  --threads T               threads (default: every core)\n"
     "  --quiet                   no progress on stderr\n";
 
-const std::set<std::string> kSharedValued = {"frames-per-clip",
-                                             "body-samples",
-                                             "object-samples",
-                                             "refinement-rounds",
-                                             "keyframe-threshold",
-                                             "normalisation",
-                                             "w-multi",
-                                             "w-pfh",
-                                             "threads"};
-
 /** The distance defaults the evaluation chose (motion/README.md: set on the development seed). */
 pcl::ibs::MotionDistanceParameters defaultDistance() {
   pcl::ibs::MotionDistanceParameters d;
@@ -177,15 +167,9 @@ int runMotionRetrieval(const std::string& sub, int argc, char** argv) {
       "  --output DIR              the report folder (required)\n"
       "  --overwrite               replace an existing report\n" +
       sharedUsage();
-  std::set<std::string> valued = kSharedValued;
-  if (sub == "retrieve") {
-    valued.insert({"query", "measure", "output"});
-    return runCommand("motion retrieve", retrieve_usage.c_str(), argc, argv, valued,
-                      {"overwrite", "quiet"}, retrieve);
-  }
-  valued.insert("output");
-  return runCommand("motion report", report_usage.c_str(), argc, argv, valued,
-                    {"overwrite", "quiet"}, report);
+  if (sub == "retrieve")
+    return runCommand("motion retrieve", retrieve_usage, argc, argv, retrieve);
+  return runCommand("motion report", report_usage, argc, argv, report);
 }
 
 } // namespace pcl_ibs_cli

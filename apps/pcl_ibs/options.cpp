@@ -1,14 +1,14 @@
 #include "options.h"
 
-#include <pcl/ibs/canonical_path.h>
-
 #include <pcl/console/print.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <unistd.h>
 
 namespace pcl_ibs_cli {
@@ -84,17 +84,71 @@ double Options::getNumber(const std::string& name, double fallback) const {
   return v;
 }
 
+void Options::throwOutOfRange(const std::string& name, double min, double max, const char* why) {
+  throw UsageError("--" + name + " must be in [" + shortNumber(min) + ", " + shortNumber(max) +
+                   "]" + why);
+}
+
 int Options::getInt(const std::string& name, int fallback) const {
   return static_cast<int>(getCount(name, static_cast<unsigned long>(fallback), 1000000000UL));
 }
 
-int runCommand(const char* name, const char* usage, int argc, char** argv,
-               const std::set<std::string>& valued, const std::set<std::string>& flags,
-               const std::function<int(const Options&)>& body) {
+namespace {
+/** `word` without the brackets of a synopsis ("[--x", "N]", "(--points") and a list's comma. */
+std::string bare(std::string word) {
+  while (!word.empty() && (word.front() == '[' || word.front() == '('))
+    word.erase(0, 1);
+  while (!word.empty() && std::string("]),").find(word.back()) != std::string::npos)
+    word.pop_back();
+  return word;
+}
+
+/** Whether `word`, right after "--name ", is the option's argument rather than help text. */
+bool isArgumentWord(const std::string& word) {
+  return !word.empty() && word[0] != '-' && word[0] != '[' &&
+         word.find_first_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789|,=.:") != std::string::npos;
+}
+} // namespace
+
+OptionNames documentedOptions(const std::string& usage) {
+  OptionNames names;
+  bool synopsis = true; // the "usage: ..." lines, up to the first empty line
+  std::istringstream lines(usage);
+  for (std::string line; std::getline(lines, line);) {
+    synopsis = synopsis && !line.empty();
+    if (!synopsis && line.compare(0, 4, "  --") != 0)
+      continue;
+    // An option line lists its options before the first two spaces past its start ("  --a
+    // ARG, --b   help"); a synopsis names them anywhere.
+    std::istringstream in(synopsis ? line : line.substr(0, line.find("  ", 2)));
+    std::vector<std::string> words;
+    for (std::string word; in >> word;)
+      words.push_back(word);
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      const std::string word = bare(words[i]);
+      if (word.size() < 3 || word.compare(0, 2, "--") != 0)
+        continue;
+      const std::size_t eq = word.find('=');
+      const bool closed = words[i].back() == ']' || words[i].back() == ')'; // "[--flag]"
+      const bool valued = eq != std::string::npos ||
+                          (!closed && i + 1 < words.size() && isArgumentWord(words[i + 1]));
+      (valued ? names.valued : names.flags).insert(word.substr(2, eq - 2));
+    }
+  }
+  for (const auto& name : names.valued) // a name documented both ways takes a value
+    names.flags.erase(name);
+  return names;
+}
+
+int runCommand(const char* name, const std::string& usage, int argc, char** argv,
+               const std::function<int(const Options&)>& body, const OptionNames& undocumented) {
   try {
-    const Options opt(argc, argv, valued, flags);
+    OptionNames names = documentedOptions(usage);
+    names.valued.insert(undocumented.valued.begin(), undocumented.valued.end());
+    names.flags.insert(undocumented.flags.begin(), undocumented.flags.end());
+    const Options opt(argc, argv, names.valued, names.flags);
     if (opt.help()) {
-      std::fputs(usage, stdout);
+      std::fputs(usage.c_str(), stdout);
       return 0;
     }
     // Library diagnostics would add lines to what must be one clear error line.
@@ -154,7 +208,5 @@ std::string fillDefaults(std::string text, const std::map<std::string, std::stri
       text.replace(at, name.size() + 2, value);
   return text;
 }
-
-std::string canonicalPath(const std::string& path) { return pcl::ibs::canonicalPath(path); }
 
 } // namespace pcl_ibs_cli

@@ -36,11 +36,22 @@ public:
   /** A finite decimal number; UsageError naming the option otherwise. */
   double getNumber(const std::string& name, double fallback) const;
   int getInt(const std::string& name, int fallback) const;
+  /** Sets `value` to the option's number when it is given; UsageError "--name must be in [min,
+   * max]" (then `why`) unless `value` is in that range then. */
+  template <typename T>
+  void readNumber(const std::string& name, T& value, double min, double max,
+                  const char* why = "") const {
+    value = static_cast<T>(getNumber(name, static_cast<double>(value)));
+    if (!(value >= min && value <= max))
+      throwOutOfRange(name, min, max, why);
+  }
   /** UsageError naming the first option given that is not in `allowed` ("--x does not apply to
    * <what>"): for commands whose subcommands take different options. */
   void requireOnly(const std::set<std::string>& allowed, const std::string& what) const;
 
 private:
+  [[noreturn]] static void throwOutOfRange(const std::string& name, double min, double max,
+                                           const char* why);
   bool help_ = false;
   std::vector<std::string> positional_;
   std::map<std::string, std::string> values_;
@@ -48,14 +59,26 @@ private:
   std::set<std::string> set_flags_;
 };
 
-/** Runs a subcommand the way every one runs: parse, --help, quiet PCL, and every error as one
- * line "pcl_ibs <name>: error: ..." with exit 2 for usage errors and 1 otherwise. */
-int runCommand(const char* name, const char* usage, int argc, char** argv,
-               const std::set<std::string>& valued, const std::set<std::string>& flags,
-               const std::function<int(const Options&)>& body);
+/** A command's option names: those that take a value, and the switches. */
+struct OptionNames {
+  std::set<std::string> valued, flags;
+};
 
-/** The union of option groups and more names: a command's options from the groups it shares
- * with others (sceneValuedOptions, upOptions, ...). */
+/** The options a usage text documents, read from it as docopt reads one, so that a command's
+ * usage text is the one list of its options: every line that starts with two spaces and "--"
+ * lists options ("  --name ARG, --other ARG   help"); an option whose next word is an argument
+ * (a word with a capital, a digit or one of "|,=.:", like N, F.pcd, x,y,z, as-is|mosd) takes a
+ * value, any other is a switch. */
+OptionNames documentedOptions(const std::string& usage);
+
+/** Runs a subcommand the way every one runs: parse the options `usage` documents (and
+ * `undocumented`), --help, quiet PCL, and every error as one line "pcl_ibs <name>: error: ..."
+ * with exit 2 for usage errors and 1 otherwise. */
+int runCommand(const char* name, const std::string& usage, int argc, char** argv,
+               const std::function<int(const Options&)>& body,
+               const OptionNames& undocumented = {});
+
+/** The union of option names and more: the options a subcommand may take (requireOnly). */
 std::set<std::string> unite(std::initializer_list<const std::set<std::string>*> groups,
                             std::initializer_list<const char*> more = {});
 
@@ -73,9 +96,5 @@ std::string fillDefaults(std::string text, const std::map<std::string, std::stri
 
 /** A default in a usage text: %g ("0.05", not std::to_string's "0.050000"). */
 std::string shortNumber(double value);
-
-/** The absolute, normalised form of a path (symbolic links resolved as far as it exists), or
- * the path as given when that fails: to compare paths named two ways. */
-std::string canonicalPath(const std::string& path);
 
 } // namespace pcl_ibs_cli

@@ -80,10 +80,7 @@ int runQuery(int argc, char** argv) {
       kUsage, {{"measure", pcl::ibs::toString(pcl::ibs::RetrievalParameters().measure)},
                {"depth", std::to_string(pcl::ibs::RetrievalParameters().depth)},
                {"measure_options", retrievalMeasureUsage()}});
-  return runCommand(
-      "query", usage.c_str(), argc, argv,
-      withRetrievalMeasureOptions({"scene", "object", "measure", "depth", "top", "output"}),
-      {"overwrite", "quiet"}, query);
+  return runCommand("query", usage, argc, argv, query);
 }
 
 } // namespace pcl_ibs_cli

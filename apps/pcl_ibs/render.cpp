@@ -54,11 +54,9 @@ int render(const Options& opt) {
   params.height = static_cast<int>(opt.getCount("height", params.height, 8192));
   if (params.width < 64 || params.height < 64)
     throw UsageError("--width and --height must be at least 64 pixels");
-  params.min_weight = opt.getNumber("min-weight", params.min_weight);
+  opt.readNumber("min-weight", params.min_weight, 0, 1);
   params.crop = opt.getNumber("crop", params.crop);
   params.opacity = opt.getNumber("opacity", params.opacity);
-  if (params.min_weight < 0.0 || params.min_weight > 1.0)
-    throw UsageError("--min-weight must be in [0, 1]");
   if (!(params.opacity > 0.0) || params.opacity > 1.0)
     throw UsageError("--opacity must be in (0, 1]");
   if (!std::filesystem::is_regular_file(ibs_path))
@@ -89,10 +87,8 @@ int render(const Options& opt) {
 } // namespace
 
 int runRender(int argc, char** argv) {
-  return runCommand("render", kUsage, argc, argv,
-                    {"scene-cloud", "ibs", "output", "width", "height", "up", "up-from", "view",
-                     "min-weight", "crop", "opacity", "label-scheme", "unit"},
-                    {"overwrite"}, render);
+  // --scene-cloud is gone; it is still read, to say what replaced it.
+  return runCommand("render", kUsage, argc, argv, render, {{"scene-cloud"}, {}});
 }
 
 } // namespace pcl_ibs_cli

@@ -33,11 +33,6 @@ std::string retrievalMeasureUsage() {
          shortNumber(defaults.context_weight) + "; 0: the thesis's s_all alone)\n";
 }
 
-std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base) {
-  base.insert({"kernel-power", "weights", "kernel", "pfh", "direction", "context"});
-  return base;
-}
-
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params) {
   params.kernel_power = opt.getNumber("kernel-power", params.kernel_power);
   if (!(params.kernel_power > 0.0))

@@ -13,9 +13,6 @@ namespace pcl_ibs_cli {
 /** Usage lines of --kernel-power and --weights, defaults filled in. */
 std::string retrievalMeasureUsage();
 
-/** `base` with the valued options parseRetrievalMeasureOptions reads, for runCommand. */
-std::set<std::string> withRetrievalMeasureOptions(std::set<std::string> base);
-
 /** --kernel-power, --weights, --pfh, --kernel, --direction and --context into `params` (UsageError
  * otherwise). */
 void parseRetrievalMeasureOptions(const Options& opt, pcl::ibs::RetrievalParameters& params);

@@ -117,10 +117,7 @@ int report(const Options& opt) {
 int runRetrieval(int argc, char** argv) {
   static const std::string usage =
       fillDefaults(kUsage, {{"measure_options", retrievalMeasureUsage()}});
-  return runCommand("retrieval", usage.c_str(), argc, argv,
-                    withRetrievalMeasureOptions({"roles", "output", "max-depth", "baseline-depth",
-                                                 "strip-roles", "strip-results"}),
-                    {"betti-switch", "overwrite", "quiet", "strips"}, report);
+  return runCommand("retrieval", usage, argc, argv, report);
 }
 
 } // namespace pcl_ibs_cli

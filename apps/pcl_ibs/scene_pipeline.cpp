@@ -36,17 +36,6 @@ double Progress::total() const {
   return std::chrono::duration<double, std::milli>(Clock::now() - start_).count();
 }
 
-const std::set<std::string>& sceneValuedOptions() {
-  static const std::set<std::string> v = {
-      "samples", "refine-rounds", "seed", "sphere-scale", "label-scheme", "unit", "contact-length"};
-  return v;
-}
-
-const std::set<std::string>& sceneFlagOptions() {
-  static const std::set<std::string> f = {"keep-all-points", "overwrite", "quiet", "verbose"};
-  return f;
-}
-
 namespace {
 /** The help text of the scene options, with the library's defaults. */
 std::string sceneOptionsHelp(const pcl::ibs::SceneIBSParameters& d) {
@@ -82,6 +71,11 @@ std::string sceneUsage(const char* format, bool with_up,
   std::string u(format);
   return u.replace(u.find("%s"), 2,
                    std::string(with_up ? kUpOptionsHelp : "") + sceneOptionsHelp(defaults));
+}
+
+const OptionNames& sceneOptions() {
+  static const OptionNames names = documentedOptions(sceneUsage("%s"));
+  return names;
 }
 
 const std::set<std::string>& upOptions() {

@@ -41,9 +41,8 @@ private:
   Clock::time_point start_, stage_;
 };
 
-/** The options every scene-based subcommand takes (valued, then flags). */
-const std::set<std::string>& sceneValuedOptions();
-const std::set<std::string>& sceneFlagOptions();
+/** The options every scene-based subcommand takes (those sceneUsage documents). */
+const OptionNames& sceneOptions();
 /** A subcommand's usage text: its format with "%s" where the scene options' help goes (with
  * the up-axis options' first when with_up), stating the defaults the subcommand uses. */
 std::string sceneUsage(const char* format, bool with_up = false,

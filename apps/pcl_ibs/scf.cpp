@@ -145,10 +145,7 @@ int runSCF(int argc, char** argv) {
                {"margin", percent(pcl::ibs::OpenSpaceSampling::kDefaultMarginFactor)},
                {"pole_degrees", "4"},
                {"energy_degrees", "10"}});
-  return runCommand("scf", usage.c_str(), argc, argv,
-                    {"points", "open-space", "seed", "output", "bands", "degrees", "pole", "object",
-                     "label-scheme", "summary", "threads", "render"},
-                    {"invariant", "overwrite", "quiet"}, scf);
+  return runCommand("scf", usage, argc, argv, scf);
 }
 
 } // namespace pcl_ibs_cli

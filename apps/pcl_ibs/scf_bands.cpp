@@ -88,10 +88,7 @@ int scfBands(const Options& opt) {
 } // namespace
 
 int runSCFBands(int argc, char** argv) {
-  return runCommand("scf-bands", kUsage, argc, argv,
-                    {"points", "open-space", "seed", "output", "max-bands", "pole", "object",
-                     "label-scheme", "summary", "title", "threads"},
-                    {"overwrite", "quiet"}, scfBands);
+  return runCommand("scf-bands", kUsage, argc, argv, scfBands);
 }
 
 } // namespace pcl_ibs_cli

@@ -69,10 +69,7 @@ int section(const Options& opt) {
 } // namespace
 
 int runSection(int argc, char** argv) {
-  static const std::string usage = sceneUsage(kUsageFormat);
-  const std::set<std::string> valued =
-      unite({&sceneValuedOptions()}, {"output", "normal", "at", "window", "size", "title"});
-  return runCommand("section", usage.c_str(), argc, argv, valued, sceneFlagOptions(), section);
+  return runCommand("section", sceneUsage(kUsageFormat), argc, argv, section);
 }
 
 } // namespace pcl_ibs_cli

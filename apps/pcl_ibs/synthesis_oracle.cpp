@@ -105,10 +105,7 @@ int runOracle(int argc, char** argv) {
                                                   {"contact", std::to_string(d.contact_tolerance)},
                                                   {"tucked", std::to_string(d.tucked_share)},
                                                   {"scan_gap", std::to_string(d.kScanContactGap)}});
-  return runCommand("oracle", usage.c_str(), argc, argv,
-                    {"relation", "samples", "floor-tolerance", "penetration-depth", "contact",
-                     "tucked", "scan-contact-gap"},
-                    {"quiet"}, oracle);
+  return runCommand("oracle", usage, argc, argv, oracle);
 }
 
 } // namespace pcl_ibs_cli

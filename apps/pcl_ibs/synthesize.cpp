@@ -6,10 +6,12 @@
 #include "progress_bar.h"
 #include "scene_pipeline.h"
 
+#include <pcl/ibs/canonical_path.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/synthesis/candidate_set.h>
 #include <pcl/ibs/synthesis/scan_example.h>
 #include <pcl/ibs/synthesis/scene_synthesis.h>
+#include <pcl/ibs/synthesis/synthesis_inputs.h>
 #include <pcl/ibs/synthesis/synthesis_json.h>
 #include <pcl/ibs/synthesis/synthesis_progress.h>
 #include <pcl/ibs/visualization/synthesis_render.h>
@@ -168,10 +170,7 @@ pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
     throw UsageError("--completion is 'hull' or 'seen', not '" + completion + "'");
   params.completion = completion == "hull" ? pcl::ibs::ScanCompletion::ConvexHull
                                            : pcl::ibs::ScanCompletion::SeenSurface;
-  params.free_space_tolerance =
-      static_cast<float>(opt.getNumber("free-space-tolerance", params.free_space_tolerance));
-  if (!(params.free_space_tolerance >= 0.f) || params.free_space_tolerance > 1.f)
-    throw UsageError("--free-space-tolerance must be in [0, 1] metres");
+  opt.readNumber("free-space-tolerance", params.free_space_tolerance, 0, 1, " metres");
   return params;
 }
 
@@ -186,9 +185,7 @@ int synthesize(const Options& opt) {
 
   pcl::ibs::SynthesisParameters params;
   params.top_k = opt.getCount("top", params.top_k, 100000);
-  params.upright_degrees = static_cast<float>(opt.getNumber("upright-deg", params.upright_degrees));
-  if (!(params.upright_degrees >= 0.f && params.upright_degrees <= 180.f))
-    throw UsageError("--upright-deg must be in [0, 180]");
+  opt.readNumber("upright-deg", params.upright_degrees, 0, 180);
   params.open_space_samples = opt.getCount("open-space", params.open_space_samples, 1000000);
   params.feature_points = opt.getCount("feature-points", params.feature_points, 100000);
   params.candidates_per_point = opt.getCount("candidates", params.candidates_per_point, 1000);
@@ -227,27 +224,12 @@ int synthesize(const Options& opt) {
     params.scale_prior = pcl::ibs::SynthesisParameters::ScalePrior::RealSize;
   else if (opt.has("mesh-unit"))
     throw UsageError("--mesh-unit sets a new mesh's real size: it needs --size real");
-  params.max_clearing_shift =
-      static_cast<float>(opt.getNumber("max-clearing-shift", params.max_clearing_shift));
-  if (!(params.max_clearing_shift >= 0.f && params.max_clearing_shift <= 1.f))
-    throw UsageError("--max-clearing-shift must be in [0, 1]");
-  params.max_support_slide =
-      static_cast<float>(opt.getNumber("max-support-slide", params.max_support_slide));
-  if (!(params.max_support_slide >= 0.f && params.max_support_slide <= 1.f))
-    throw UsageError("--max-support-slide must be in [0, 1]");
-  params.level_facing_cos =
-      static_cast<float>(opt.getNumber("level-facing-cos", params.level_facing_cos));
-  if (!(params.level_facing_cos >= 0.f && params.level_facing_cos <= 1.f))
-    throw UsageError("--level-facing-cos must be in [0, 1]");
-  params.stability_band =
-      static_cast<float>(opt.getNumber("stability-band", params.stability_band));
-  if (!(params.stability_band >= 0.f && params.stability_band <= 1.f))
-    throw UsageError("--stability-band must be in [0, 1] metres");
+  opt.readNumber("max-clearing-shift", params.max_clearing_shift, 0, 1);
+  opt.readNumber("max-support-slide", params.max_support_slide, 0, 1);
+  opt.readNumber("level-facing-cos", params.level_facing_cos, 0, 1);
+  opt.readNumber("stability-band", params.stability_band, 0, 1, " metres");
   params.slide_keeps_resting = !opt.has("slide-ignores-resting");
-  params.max_real_size_change =
-      static_cast<float>(opt.getNumber("real-size-change", params.max_real_size_change));
-  if (!(params.max_real_size_change >= 1.f && params.max_real_size_change <= 10.f))
-    throw UsageError("--real-size-change must be in [1, 10]");
+  opt.readNumber("real-size-change", params.max_real_size_change, 1, 10);
   params.max_penetration_depth =
       static_cast<float>(opt.getNumber("max-penetration", params.max_penetration_depth));
   if (!(params.max_penetration_depth >= 0.f))
@@ -271,29 +253,28 @@ int synthesize(const Options& opt) {
 
   // Everything the user named is read before the long work starts.
   const std::string example_path = opt.positional()[0];
-  const bool from_scan = opt.has("scan-object");
   const bool scan_items = std::any_of(news.begin(), news.end(), pcl::ibs::isScanItem);
-  if (!from_scan && !scan_items &&
+  if (!opt.has("scan-object") && !scan_items &&
       (opt.has("support") || opt.has("label-scheme") || opt.has("free-space-tolerance") ||
        opt.has("completion")))
     throw UsageError("--support, --label-scheme and --free-space-tolerance are for scans (an "
                      "example with --scan-object, or new objects SCAN.pcd:LABEL)");
-  std::optional<pcl::ibs::ScanExample> scan;
-  if (from_scan)
-    scan = pcl::ibs::loadScanExample(example_path, scanParameters(opt));
-  else if (fs::path(example_path).extension() == ".pcd" ||
-           (fs::path(example_path).extension() == ".ply" && !pcl::ibs::isMeshFile(example_path)))
+  if (!opt.has("scan-object") &&
+      (fs::path(example_path).extension() == ".pcd" ||
+       (fs::path(example_path).extension() == ".ply" && !pcl::ibs::isMeshFile(example_path))))
     throw UsageError("'" + example_path +
                      "' is a scan: name its objects with --scan-object "
                      "NAME=LABEL (see --help)");
-  const pcl::ibs::Scene example_scene = scan ? scan->scene : pcl::ibs::loadScene(example_path);
-  pcl::ibs::requireAtLeastTwoObjects(example_scene);
-  pcl::ibs::CandidateSetParameters load;
-  load.default_up = example_scene.up;
-  load.output_dir = dir.string();
+  pcl::ibs::SynthesisRequest request;
+  request.example = example_path;
+  if (opt.has("scan-object"))
+    request.scan = scanParameters(opt);
+  if (scan_items)
+    request.candidates.scan = scanParameters(opt);
+  request.candidates.output_dir = dir.string();
   for (const auto& text : opt.getAll("mesh-up")) {
     const auto [mesh, axis] = nameValue("mesh-up", text);
-    load.mesh_up[canonicalPath(mesh)] = parseAxis("mesh-up", axis);
+    request.candidates.mesh_up[pcl::ibs::canonicalPath(mesh)] = parseAxis("mesh-up", axis);
   }
   for (const auto& text : opt.getAll("mesh-unit")) {
     const auto [mesh, unit] = nameValue("mesh-unit", text);
@@ -301,31 +282,24 @@ int synthesize(const Options& opt) {
     const float metres = std::strtof(unit.c_str(), &end);
     if (end == unit.c_str() || *end != '\0' || !(metres > 0.f) || !std::isfinite(metres))
       throw UsageError("--mesh-unit " + text + ": the unit must be a positive number of metres");
-    load.mesh_unit[canonicalPath(mesh)] = metres;
+    request.candidates.mesh_unit[pcl::ibs::canonicalPath(mesh)] = metres;
   }
-  std::vector<std::pair<std::string, std::vector<std::string>>> offers;
-  std::vector<std::string> items;
-  std::string names;
-  for (const auto& o : example_scene.objects)
-    names += (names.empty() ? "" : ", ") + o.name;
   for (const auto& text : news) {
     const auto [name, meshes] = nameValue("new", text);
-    if (std::none_of(example_scene.objects.begin(), example_scene.objects.end(),
-                     [&](const pcl::ibs::SceneObject& o) { return o.name == name; }))
-      throw UsageError("--new " + name + ": the example has no object '" + name +
-                       "' (it has: " + names + ")");
-    offers.push_back({name, split(meshes, ',')});
-    items.insert(items.end(), offers.back().second.begin(), offers.back().second.end());
+    request.offers.push_back({name, split(meshes, ',')});
   }
-  for (const auto& o : example_scene.objects)
-    if (std::none_of(offers.begin(), offers.end(),
-                     [&](const auto& x) { return x.first == o.name; }))
-      throw UsageError("no --new for example object '" + o.name + "'");
-  if (scan_items)
-    load.scan = scanParameters(opt);
-  const pcl::ibs::CandidateSet candidates = pcl::ibs::loadCandidates(items, load);
+  pcl::ibs::SynthesisInputs inputs;
+  try {
+    inputs = pcl::ibs::loadSynthesisInputs(request);
+  } catch (const pcl::ibs::SynthesisOfferError& e) { // a name the user typed (exit 2)
+    throw UsageError(e.unknown ? "--new " + e.object + ": the example has no object '" + e.object +
+                                     "' (it has: " + e.example_objects + ")"
+                               : "no --new for example object '" + e.object + "'");
+  }
+  const std::optional<pcl::ibs::ScanExample>& scan = inputs.scan;
+  const pcl::ibs::Scene& example_scene = inputs.example;
   fs::create_directories(dir);
-  candidates.writeScanMeshes();
+  inputs.candidates.writeScanMeshes();
   // --overwrite replaces the results of an earlier run: its numbered scenes and pictures go too,
   // so DIR never mixes two runs (nothing else in DIR is touched).
   pcl::ibs::removeSynthesisResults(dir.string());
@@ -348,9 +322,7 @@ int synthesize(const Options& opt) {
                 pcl::ibs::exampleCounts(example, scan.has_value()));
   for (const std::string& line : pcl::ibs::exampleObjectLines(example, scan.has_value()))
     progress.detail(line);
-  for (const auto& [name, meshes] : offers)
-    for (const auto& mesh : meshes)
-      synthesis.addCandidate(name, candidates.at(mesh));
+  pcl::ibs::addOffers(synthesis, request, inputs.candidates);
   ProgressBar bar("fitting and combining", quiet);
   synthesis.setProgressCallback([&](std::size_t done, std::size_t all) { bar.update(done, all); });
   const pcl::ibs::SynthesisResult result = synthesis.compute();
@@ -363,29 +335,25 @@ int synthesize(const Options& opt) {
     panels.push_back(pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(example_file.string()),
                                                       "example", view, panel,
                                                       scan ? scan->support_name : std::string()));
-  for (const auto& scene : result.scenes) {
-    const std::string name = pcl::ibs::synthesizedSceneStem(scene.rank);
-    const fs::path file = dir / (name + ".json");
-    writeJsonFile(
-        pcl::ibs::synthesizedSceneFileJson(result, scene, example_scene.up, dir.string(), fixed),
-        file.string(), 2);
-    if (render) {
-      char title[64];
-      std::snprintf(title, sizeof title, "rank %zu, score %.3f", scene.rank, scene.score);
-      const cv::Mat image =
-          pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(file.string()), title, view, panel,
-                                           scan ? scan->support_name : std::string());
-      pcl::ibs::writeSheet({image}, (dir / (name + ".png")).string());
-      if (panels.size() < 6)
-        panels.push_back(image);
-    }
+  const std::vector<std::string> files =
+      pcl::ibs::writeSynthesizedScenes(result, example_scene.up, dir.string(), fixed);
+  for (std::size_t i = 0; render && i < files.size(); ++i) {
+    char title[64];
+    std::snprintf(title, sizeof title, "rank %zu, score %.3f", result.scenes[i].rank,
+                  result.scenes[i].score);
+    const cv::Mat image =
+        pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(files[i]), title, view, panel,
+                                         scan ? scan->support_name : std::string());
+    pcl::ibs::writeSheet({image}, fs::path(files[i]).replace_extension(".png").string());
+    if (panels.size() < 6)
+      panels.push_back(image);
   }
   if (render)
     pcl::ibs::writeSheet(panels, (dir / "overview.png").string());
 
   writeJsonFile(pcl::ibs::synthesisResultsJson(
-                    example, result, params, canonicalPath(example_file.string()),
-                    pcl::ibs::scanCandidatesJson(candidates.fromScans()), progress.total()),
+                    example, result, params, pcl::ibs::canonicalPath(example_file.string()),
+                    pcl::ibs::scanCandidatesJson(inputs.candidates.fromScans()), progress.total()),
                 (dir / "results.json").string(), 2);
   if (!quiet)
     std::fprintf(stderr, "%zu result(s) in %s (best score %s)\n", result.scenes.size(),
@@ -416,37 +384,7 @@ int runSynthesize(int argc, char** argv) {
                             {"penetration", shortNumber(d.max_penetration_depth)},
                             {"support", std::to_string(scan_defaults.support_label)},
                             {"free_tolerance", shortNumber(scan_defaults.free_space_tolerance)}});
-  return runCommand("synthesize", usage.c_str(), argc, argv,
-                    {"new",
-                     "mesh-up",
-                     "output",
-                     "top",
-                     "upright-deg",
-                     "open-space",
-                     "feature-points",
-                     "candidates",
-                     "seed",
-                     "threads",
-                     "view",
-                     "scan-object",
-                     "support",
-                     "label-scheme",
-                     "free-space-tolerance",
-                     "completion",
-                     "max-clearing-shift",
-                     "max-support-slide",
-                     "level-facing-cos",
-                     "stability-band",
-                     "mesh-unit",
-                     "size",
-                     "real-size-change",
-                     "max-penetration",
-                     "final-samples"},
-                    {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest",
-                     "independent", "support-fits-resting", "carry-hanging", "hang-held-region",
-                     "open-space-inside-open-meshes", "slide-ignores-resting", "hang-held-part",
-                     "hang-fit-judged", "prior-starts"},
-                    synthesize);
+  return runCommand("synthesize", usage, argc, argv, synthesize);
 }
 
 } // namespace pcl_ibs_cli
