@@ -10,6 +10,7 @@
 #include <pcl/ibs/analysis/distributed_index.h>
 #include <pcl/ibs/analysis/index_run_report.h>
 #include <pcl/ibs/analysis/scene_index.h>
+#include <pcl/ibs/progress.h>
 
 #include <chrono>
 #include <cstdio>
@@ -105,11 +106,6 @@ int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
   throw std::runtime_error(pcl::ibs::indexRunFailure(run));
 }
 
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 int add(const Options& opt) {
   const auto& args = opt.positional();
   if (args.size() < 2)
@@ -123,12 +119,12 @@ int add(const Options& opt) {
     const pcl::ibs::IndexRun run = pcl::ibs::indexScenesDistributed(
         world, args[0], paths, params,
         [quiet](const IndexOutcome& o, int rank) { printOutcome(o, quiet, rank); });
-    return world.rank() == 0 ? finish(run, msSince(start), quiet) : 0;
+    return world.rank() == 0 ? finish(run, pcl::ibs::millisecondsSince(start), quiet) : 0;
   }
   pcl::ibs::SceneIndex index(args[0], pcl::ibs::SceneIndex::Mode::Create);
   const pcl::ibs::IndexRun run = pcl::ibs::indexScenes(
       index, paths, params, [quiet](const IndexOutcome& o) { printOutcome(o, quiet); });
-  return finish(run, msSince(start), quiet);
+  return finish(run, pcl::ibs::millisecondsSince(start), quiet);
 }
 
 int list(const Options& opt) {

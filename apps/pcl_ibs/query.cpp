@@ -9,6 +9,7 @@
 #include <pcl/ibs/analysis/relation_retrieval.h>
 #include <pcl/ibs/analysis/retrieval_query.h>
 #include <pcl/ibs/analysis/scene_index.h>
+#include <pcl/ibs/progress.h>
 
 #include <nlohmann/json.hpp>
 
@@ -67,9 +68,7 @@ int query(const Options& opt) {
                   output.empty());
   if (!opt.has("quiet"))
     std::fprintf(stderr, "[pcl_ibs] query: %zu results from %zu scenes in %.1f ms\n",
-                 results.size(), database.size(),
-                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
+                 results.size(), database.size(), pcl::ibs::millisecondsSince(start));
   return 0;
 }
 
