@@ -10,6 +10,7 @@
 #include <pcl/ibs/analysis/distributed_index.h>
 #include <pcl/ibs/analysis/index_run_report.h>
 #include <pcl/ibs/analysis/scene_index.h>
+#include <pcl/ibs/progress.h>
 
 #include <chrono>
 #include <cstdio>
@@ -105,11 +106,6 @@ int finish(const pcl::ibs::IndexRun& run, double ms, bool quiet) {
   throw std::runtime_error(pcl::ibs::indexRunFailure(run));
 }
 
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 int add(const Options& opt) {
   const auto& args = opt.positional();
   if (args.size() < 2)
@@ -123,15 +119,16 @@ int add(const Options& opt) {
     const pcl::ibs::IndexRun run = pcl::ibs::indexScenesDistributed(
         world, args[0], paths, params,
         [quiet](const IndexOutcome& o, int rank) { printOutcome(o, quiet, rank); });
-    return world.rank() == 0 ? finish(run, msSince(start), quiet) : 0;
+    return world.rank() == 0 ? finish(run, pcl::ibs::millisecondsSince(start), quiet) : 0;
   }
   pcl::ibs::SceneIndex index(args[0], pcl::ibs::SceneIndex::Mode::Create);
   const pcl::ibs::IndexRun run = pcl::ibs::indexScenes(
       index, paths, params, [quiet](const IndexOutcome& o) { printOutcome(o, quiet); });
-  return finish(run, msSince(start), quiet);
+  return finish(run, pcl::ibs::millisecondsSince(start), quiet);
 }
 
 int list(const Options& opt) {
+  opt.requireOnly({}, "index list");
   if (opt.positional().size() != 1)
     throw UsageError("expected exactly one DB (see --help)");
   const pcl::ibs::SceneIndex index(opt.positional()[0], pcl::ibs::SceneIndex::Mode::Open);
@@ -157,19 +154,14 @@ int runIndex(int argc, char** argv) {
        {"importance_range", relation.importance_from_reference ? "reference" : "pair"}});
   const std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "list")
-    return runCommand("index list", usage.c_str(), argc - 1, argv + 1, {}, {}, list);
+    return runCommand("index list", usage, argc - 1, argv + 1, list);
   if (sub == "add") {
     // Under mpirun rank 0 speaks for every rank: the others' stderr (the same usage errors,
     // library diagnostics) would only repeat it.
     if (MpiWorld::launchedByMpirun() && std::getenv("OMPI_COMM_WORLD_RANK") &&
         std::strcmp(std::getenv("OMPI_COMM_WORLD_RANK"), "0") != 0)
       std::freopen("/dev/null", "w", stderr);
-    std::set<std::string> valued = sceneValuedOptions();
-    valued.insert({"tau", "contact-spacings", "closeness", "partner-ratio", "commitments",
-                   "distance-range", "importance-range", "local-profile", "max-depth", "threads"});
-    std::set<std::string> flags = sceneFlagOptions();
-    flags.insert("force");
-    return runCommand("index add", usage.c_str(), argc - 1, argv + 1, valued, flags, add);
+    return runCommand("index add", usage, argc - 1, argv + 1, add);
   }
   if (sub == "--help" || sub == "-h") {
     std::fputs(usage.c_str(), stdout);
