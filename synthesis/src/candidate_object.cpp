@@ -97,6 +97,7 @@ std::unique_ptr<CandidateSolid> CandidateObject::makeSolid(const SynthesisParame
   out->normals.reserve(out->samples.size());
   for (const auto& s : out->samples) // on the surface: its nearest point's triangle
     out->normals.push_back(out->surface->nearest(s.getVector3fMap()).normal);
+  out->outside.build(out->inside, *out->surface, out->samples);
   return out;
 }
 

@@ -348,10 +348,8 @@ bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::s
   const float step = std::max(contact, range / 16.f);
   const int steps = static_cast<int>(std::ceil(range / step));
   const auto isFree = [&](float t) {
-    const Penetration p = mutualPenetration(
-        placed[hung].candidate->solid(params), shiftedBy(start, t * u),
-        placed[holder].candidate->solid(params), placed[holder].placement, contact, params.threads);
-    return p.depth <= contact;
+    return clearOf(placed[hung].candidate->solid(params), shiftedBy(start, t * u),
+                   placed[holder].candidate->solid(params), placed[holder].placement, contact);
   };
   std::map<int, bool> free; // by step, tried outward from the fit's height
   const auto freeAt = [&](int k) {

@@ -12,6 +12,7 @@
 #include <pcl/ibs/filters/seen_surface.h>
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/registration/distance_field_icp.h>
+#include <pcl/ibs/synthesis/outside_cells.h>
 #include <pcl/ibs/synthesis/synthesis_parameters.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
@@ -44,6 +45,8 @@ struct CandidateSolid {
   /** Watertight meshes (closed, or closed but for non-manifold edges) have the inside rays
    * find; open ones the inside of their winding number (params.penetrate_open_meshes), or none. */
   MeshInsideTest inside;
+  /** Where `inside` is known to say outside without its rays (outside_cells.h). */
+  OutsideCells outside;
   ObjectSurface::ConstPtr surface;        ///< nearest points on the mesh
   pcl::PointCloud<pcl::PointXYZ> samples; ///< params.penetration_samples on its surface
   /** Per sample, the unit normal of the surface there (its own frame): what faces up, the

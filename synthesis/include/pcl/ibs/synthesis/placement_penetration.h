@@ -39,6 +39,12 @@ Penetration mutualPenetration(const CandidateSolid& a, const Eigen::Matrix4f& pl
                               const CandidateSolid& b, const Eigen::Matrix4f& placement_b,
                               float contact, unsigned threads);
 
+/** \brief Whether mutualPenetration(a, placement_a, b, placement_b, ...).depth <= `depth`,
+ * answered on one thread and stopped at the first sample deeper: letting a hung object down onto
+ * its holder (hangOnHolder) asks only this, dozens of times a try. */
+bool clearOf(const CandidateSolid& a, const Eigen::Matrix4f& placement_a, const CandidateSolid& b,
+             const Eigen::Matrix4f& placement_b, float depth);
+
 /** mutualPenetration's depth. */
 float penetrationDepth(const CandidateSolid& a, const Eigen::Matrix4f& placement_a,
                        const CandidateSolid& b, const Eigen::Matrix4f& placement_b,
