@@ -278,6 +278,35 @@ TEST(HeldPartHanging, TheLoopIsFoundAlongThePartNotOnlyWhereItWasCarried) {
             180.f);
 }
 
+// The same bag hooked over a peg's end: the peg stops 4 mm short of the loop's plane, inside its
+// 6 mm tube, as the generated seeds 61-62 left bags (the handle's plane 0.4-1 cm past the tip).
+// Round the tip the loop still leaves no gap, but the peg does not go on through it: not held.
+// The same peg run on 10 cm past the loop holds it (the test above).
+TEST(HeldPartHanging, ALoopHookedOverAPegsEndIsNotThroughIt) {
+  pcl::ibs::SynthesisParameters params;
+  auto bag_candidate =
+      candidate(bag({0.f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.1f, 0.06f, 0.1f));
+  auto stub = candidate(
+      prim::makeCylinder({-0.1f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.096f, 16));
+  auto through = candidate(
+      prim::makeCylinder({-0.1f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
+  const auto& bag_samples = samplesOf(*bag_candidate, params);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  pcl::ibs::PartSegment carried;
+  carried.centre = {-0.01f, 0.f, 0.32f};
+  carried.axis = Eigen::Vector3f::UnitX();
+  carried.half_length = 0.02f;
+  carried.radius = 0.006f;
+  EXPECT_GE(pcl::ibs::gapAlongHolderPart(samplesOf(*stub, params), identity, bag_samples, identity,
+                                         carried, kUp, 0.006f, 0.06f),
+            180.f)
+      << "hooked over the end";
+  EXPECT_LT(pcl::ibs::gapAlongHolderPart(samplesOf(*through, params), identity, bag_samples,
+                                         identity, carried, kUp, 0.006f, 0.06f),
+            180.f)
+      << "the peg through the loop";
+}
+
 // A part's own thickness (partRadiusOn) on a rack whose pegs' radii are known: the found parts
 // carry the thickness of the peg they lie on, not the example peg's.
 TEST(HeldPartHanging, APartsThicknessIsItsOwnPegs) {

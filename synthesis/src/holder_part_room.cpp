@@ -13,6 +13,10 @@ namespace {
 
 /** Points on each ring: a post's side blocks about half of them, a peg's none. */
 constexpr int kRingPoints = 24;
+/** How far, in loop thicknesses (gapAlongHolderPart's `slab`), the part must go on past a loop
+ * each way: the loop's samples reach one thickness from its plane, so 2 leaves the part a
+ * thickness beyond them. */
+constexpr float kPastLoop = 2.f;
 
 Eigen::Vector3f placedPoint(const Eigen::Matrix4f& placement, const pcl::PointXYZ& p) {
   return (placement * p.getVector3fMap().homogeneous()).head<3>();
@@ -123,10 +127,31 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   if (!(slab > 0.f))
     return gap;
   const int steps = static_cast<int>(std::ceil(std::max(0.f, reach) / slab));
+  // Where along the part the holder is (its samples within 2 radii of the axis line): a loop
+  // holds only where the part goes on past it both ways, as a peg runs on through a handle to its
+  // root one way and its tip the other. Hung over a peg's end cap (the generated seeds 61-62: the
+  // handle's plane 0.4-1 cm past the tip, its hole off the peg) a loop passes the gap test there
+  // and slides off.
+  std::vector<float> along;
+  for (const auto& s : holder) {
+    const Eigen::Vector3f r = placedPoint(holder_placement, s) - part.centre;
+    const float t = part.axis.dot(r);
+    if ((r - t * part.axis).norm() <= 2.f * part.radius)
+      along.push_back(t);
+  }
+  std::sort(along.begin(), along.end());
+  const auto holderBetween = [&](float from, float to) {
+    const auto it = std::lower_bound(along.begin(), along.end(), from);
+    return it != along.end() && *it <= to;
+  };
   PartSegment there = part;
   there.half_length = slab;
   for (int k = -steps; k <= steps && gap > 0.f; ++k) {
-    there.centre = part.centre + (k * slab) * part.axis;
+    const float o = k * slab;
+    if (!holderBetween(o + kPastLoop * slab, o + (kPastLoop + 1.f) * slab) ||
+        !holderBetween(o - (kPastLoop + 1.f) * slab, o - kPastLoop * slab))
+      continue;
+    there.centre = part.centre + o * part.axis;
     gap = std::min(
         gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there, up, slab));
   }
