@@ -16,6 +16,7 @@
 # SYNTHESIZE_OPTIONS="..." is passed to every `pcl_ibs synthesize` (e.g. --free-height, the thesis's
 # free fit, to compare). CLASSIFIER=0 skips the relation classifier (its model's training and its table): the oracle only.
 # ONLY="NAME ..." runs only these experiments (e.g. ONLY=scan_box_on_box, the Kinect scan's).
+# RENDER=0 skips the pictures.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
@@ -39,6 +40,9 @@ if [ "$CLASSIFIER" != 0 ] && [ ! -f "$MODEL" ]; then
     --model "$MODEL" --overwrite
 fi
 
+# RENDER=0 writes no pictures (the results, their scenes and the oracle's verdicts are the same).
+render=--render
+[ "${RENDER:-1}" != 0 ] || render=
 experiment() { # name, example, view, oracle relations (A,B=REL, space-separated), synthesize options...
   local name=$1 example=$2 view=$3 relations=$4
   shift 4
@@ -50,7 +54,7 @@ experiment() { # name, example, view, oracle relations (A,B=REL, space-separated
   for attempt in 1 2; do
     rm -f "$RESULTS/$name/results.json"
     xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
-      --render --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" &&
+      ${render} --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" &&
       break
   done
   [ -f "$RESULTS/$name/results.json" ] || return 0

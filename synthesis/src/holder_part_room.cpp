@@ -132,12 +132,18 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   // root one way and its tip the other. Hung over a peg's end cap (the generated seeds 61-62: the
   // handle's plane 0.4-1 cm past the tip, its hole off the peg) a loop passes the gap test there
   // and slides off.
+  // Measured across the upright planes (along their normal, the part's axis seen from above),
+  // as the loop's samples are taken within `slab` of a plane: along a sloping axis a loop's
+  // thick tube reached planes the part's end did not pass (seed 61, a 45-degree peg).
+  const Eigen::Vector3f u = up.normalized();
+  Eigen::Vector3f across = part.axis - u.dot(part.axis) * u;
+  across = across.norm() > 1e-3f ? across.normalized() : part.axis;
+  const float per_step = across.dot(part.axis); // plane offset across per slab along the axis
   std::vector<float> along;
   for (const auto& s : holder) {
     const Eigen::Vector3f r = placedPoint(holder_placement, s) - part.centre;
-    const float t = part.axis.dot(r);
-    if ((r - t * part.axis).norm() <= 2.f * part.radius)
-      along.push_back(t);
+    if ((r - part.axis.dot(r) * part.axis).norm() <= 2.f * part.radius)
+      along.push_back(across.dot(r));
   }
   std::sort(along.begin(), along.end());
   const auto holderBetween = [&](float from, float to) {
@@ -147,11 +153,11 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   PartSegment there = part;
   there.half_length = slab;
   for (int k = -steps; k <= steps && gap > 0.f; ++k) {
-    const float o = k * slab;
+    const float o = k * slab * per_step;
     if (!holderBetween(o + kPastLoop * slab, o + (kPastLoop + 1.f) * slab) ||
         !holderBetween(o - (kPastLoop + 1.f) * slab, o - kPastLoop * slab))
       continue;
-    there.centre = part.centre + o * part.axis;
+    there.centre = part.centre + (k * slab) * part.axis;
     gap = std::min(
         gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there, up, slab));
   }

@@ -73,8 +73,9 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
  * A loop may go round the part anywhere along it: a bag's single handle over the middle of its
  * depth lies a few centimetres along the part from where the example's handle lay (at its bag's
  * edge), so one plane at the carried place misses it. A plane counts only where the holder's
- * samples near the axis line go on at least 2 `slab`s past it both ways (the part continues
- * through the loop): a loop hooked over a peg's end cap is round the part's tip, not on it.
+ * samples near the axis line go on at least 2 `slab`s past it both ways, measured across the
+ * upright planes (the part continues through the loop): a loop hooked over a peg's end cap is
+ * round the part's tip, not on it.
  */
 float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& holder_placement,
