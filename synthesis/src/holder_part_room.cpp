@@ -13,6 +13,10 @@ namespace {
 
 /** Points on each ring: a post's side blocks about half of them, a peg's none. */
 constexpr int kRingPoints = 24;
+/** How far, in loop thicknesses (gapAlongHolderPart's `slab`), the part must go on past a loop
+ * each way: the loop's samples reach one thickness from its plane, so 2 leaves the part a
+ * thickness beyond them. */
+constexpr float kPastLoop = 2.f;
 
 Eigen::Vector3f placedPoint(const Eigen::Matrix4f& placement, const pcl::PointXYZ& p) {
   return (placement * p.getVector3fMap().homogeneous()).head<3>();
@@ -123,9 +127,36 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
   if (!(slab > 0.f))
     return gap;
   const int steps = static_cast<int>(std::ceil(std::max(0.f, reach) / slab));
+  // Where along the part the holder is (its samples within 2 radii of the axis line): a loop
+  // holds only where the part goes on past it both ways, as a peg runs on through a handle to its
+  // root one way and its tip the other. Hung over a peg's end cap (the generated seeds 61-62: the
+  // handle's plane 0.4-1 cm past the tip, its hole off the peg) a loop passes the gap test there
+  // and slides off.
+  // Measured across the upright planes (along their normal, the part's axis seen from above),
+  // as the loop's samples are taken within `slab` of a plane: along a sloping axis a loop's
+  // thick tube reached planes the part's end did not pass (seed 61, a 45-degree peg).
+  const Eigen::Vector3f u = up.normalized();
+  Eigen::Vector3f across = part.axis - u.dot(part.axis) * u;
+  across = across.norm() > 1e-3f ? across.normalized() : part.axis;
+  const float per_step = across.dot(part.axis); // plane offset across per slab along the axis
+  std::vector<float> along;
+  for (const auto& s : holder) {
+    const Eigen::Vector3f r = placedPoint(holder_placement, s) - part.centre;
+    if ((r - part.axis.dot(r) * part.axis).norm() <= 2.f * part.radius)
+      along.push_back(across.dot(r));
+  }
+  std::sort(along.begin(), along.end());
+  const auto holderBetween = [&](float from, float to) {
+    const auto it = std::lower_bound(along.begin(), along.end(), from);
+    return it != along.end() && *it <= to;
+  };
   PartSegment there = part;
   there.half_length = slab;
   for (int k = -steps; k <= steps && gap > 0.f; ++k) {
+    const float o = k * slab * per_step;
+    if (!holderBetween(o + kPastLoop * slab, o + (kPastLoop + 1.f) * slab) ||
+        !holderBetween(o - (kPastLoop + 1.f) * slab, o - kPastLoop * slab))
+      continue;
     there.centre = part.centre + (k * slab) * part.axis;
     gap = std::min(
         gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there, up, slab));
