@@ -5,7 +5,8 @@
 # ground-truth segmentation implies (who rests on whom, pcl::ibs::findSupportRelations): the
 # thesis's way (the scan as it is) beside ours (the table's plane completed under and behind the
 # objects before the IBS: --complete-support 1); then ours against the 10 scans labelled by hand
-# (data/scans/mosd_support_labels.json). Each table also holds the model's claims of each pair
+# (data/scans/mosd_support_labels.json), and the 7 test scans against hand labels (those of the 5
+# test scans there and of 55 and 60, data/scans/mosd_cluttered_support_labels.json). Each table also holds the model's claims of each pair
 # alone, before the contact gate (support_claims.h).
 # Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
 # Tuning was done on the mosd_learn* scans only; the mosd_test* ones are the reported figures.
@@ -37,4 +38,10 @@ for s in mosd_learn17 mosd_learn20 mosd_learn24 mosd_learn33 mosd_learn40 mosd_t
   mosd_test31 mosd_test43 mosd_test47; do HAND+=("$DATA/$s.pcd"); done
 [ "${1:-}" = "--learn" ] || "$TOOL" classify scans --model "$MODEL" "${HAND[@]}" --label-scheme mosd \
   --complete-support 1 "${RULE[@]}" --labels "$LABELS" --output "$OUT/hand_labels.json" --overwrite
+echo "== ours against hand labels of the 7 test scans: the 5 of the set above, 55 and 60 labelled"
+echo "   for issue 23 (data/scans/mosd_cluttered_support_labels.json, a row beside the segmentation's)"
+CLUTTERED="$PCL_IBS_ROOT/data/scans/mosd_cluttered_support_labels.json"
+[ "${1:-}" = "--learn" ] || "$TOOL" classify scans --model "$MODEL" "$DATA"/mosd_test*.pcd --label-scheme mosd \
+  --complete-support 1 "${RULE[@]}" --labels "$LABELS" --labels "$CLUTTERED" \
+  --output "$OUT/test_hand_labels.json" --overwrite
 echo "results in $OUT"

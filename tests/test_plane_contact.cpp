@@ -1,6 +1,7 @@
 // Contact with a scan's table read from its plane (plane_contact.h), on a scan-like scene whose
 // contacts are known by construction: clouds without the faces a camera above cannot see, a
 // table with holes where the camera does not see it round an object's foot.
+#include "stacked_scenes.h"
 #include <pcl/ibs/analysis/plane_contact.h>
 #include <pcl/ibs/analysis/relation_metrics.h>
 #include <pcl/ibs/analysis/scene_ibs.h>
@@ -16,25 +17,7 @@
 namespace {
 
 using pcl::ibs::PairLabels;
-
-/** A box's sides and top (no bottom: a camera above does not see it) at 2 mm. */
-pcl::ibs::SceneObject seenBox(std::uint32_t label, const Eigen::Vector3f& lo,
-                              const Eigen::Vector3f& hi) {
-  pcl::ibs::SceneObject o;
-  o.label = label;
-  o.name = "object_" + std::to_string(label);
-  o.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  const float step = 0.002f;
-  for (float x = lo.x(); x <= hi.x() + 1e-6f; x += step)
-    for (float y = lo.y(); y <= hi.y() + 1e-6f; y += step)
-      for (float z = lo.z(); z <= hi.z() + 1e-6f; z += step) {
-        const bool side = x - lo.x() < step / 2 || hi.x() - x < step / 2 || y - lo.y() < step / 2 ||
-                          hi.y() - y < step / 2;
-        if (side || hi.z() - z < step / 2)
-          o.cloud->push_back(pcl::PointXYZ(x, y, z));
-      }
-  return o;
-}
+using pcl_ibs_test::seenBox;
 
 /**
  * Label 1: a table at z = 0, 80 cm square, seen at 1 cm except in two discs (15 and 12 cm

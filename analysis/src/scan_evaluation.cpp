@@ -12,6 +12,7 @@ namespace ibs {
 namespace {
 
 const char* const kModel = "model";
+const char* const kModelGateOnly = "model, contact gate only";
 const char* const kModelUnchained = "model, unchained gate";
 const char* const kModelAlone = "model, pairs alone";
 const char* const kHeight = "height rule";
@@ -49,8 +50,8 @@ DirectedPair labelPair(const nlohmann::json& pair, const std::string& scan,
 } // namespace
 
 const std::vector<std::string>& scanMethods() {
-  static const std::vector<std::string> methods = {kModel, kModelUnchained, kModelAlone, kHeight,
-                                                   kTable};
+  static const std::vector<std::string> methods = {kModel,      kModelGateOnly, kModelUnchained,
+                                                   kModelAlone, kHeight,        kTable};
   return methods;
 }
 
@@ -84,6 +85,15 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
   PairLabels gated = alone, unchained = alone;
   e.gated = gateSupportByContact(gated, contacts, names, params.gate);
   gateSupportByContact(unchained, contacts, names, SupportGate::TouchingOrUnchained);
+  e.claims[kModelGateOnly] = gated;
+  // After the gate, so a pair that does not touch keeps the gate's loosely_above: only touching
+  // claims are left for the level rule to read as side by side.
+  if (params.level_rule) {
+    e.levelled = gateSupportByLevel(gated, *samples, contacts, params.table, relations.scene.up,
+                                    params.contact, names);
+    gateSupportByLevel(unchained, *samples, contacts, params.table, relations.scene.up,
+                       params.contact, names);
+  }
   e.claims[kModel] = gated;
   e.claims[kModelUnchained] = unchained;
   e.claims[kModelAlone] = alone;

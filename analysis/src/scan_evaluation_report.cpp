@@ -126,6 +126,15 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
     m["spacing"] = g.spacing;
     gated.push_back(m);
   }
+  nlohmann::json levelled = nlohmann::json::array();
+  for (const auto& l : e.levelled) {
+    nlohmann::json m = pairJson(scene, l.pair);
+    m["from"] = l.from;
+    m["to"] = l.to;
+    m["rise"] = l.rise;
+    m["tolerance"] = l.tolerance;
+    levelled.push_back(m);
+  }
   nlohmann::json scores;
   for (const auto& [method, score] : e.scores)
     scores[method] = relationCountsJson(score.overall);
@@ -139,6 +148,7 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
           {"rests_on", truth},
           {"scores", scores},
           {"contact_gated", gated},
+          {"level_rule", levelled},
           {"misses", misses},
           {"false_claims", claims},
           {"table_interlocked", e.table_interlocked},

@@ -66,6 +66,7 @@ nlohmann::json scanRunJson(const std::string& model_path,
       {"contact_spacings", params.contact.contact_spacings},
       {"support_gate", params.gate == SupportGate::TouchingOnly ? "touching" : "unchained"},
       {"table_contact", params.table_plane_contact ? "plane" : "samples"},
+      {"level_rule", params.level_rule},
       {"bootstrap", {{"resamples", params.bootstrap_resamples}, {"seed", params.bootstrap_seed}}},
       {"table", methodSummaryJson(summary)},
       {"scans", scans}};

@@ -48,7 +48,8 @@ const char* kUsage =
     "         out-of-distribution split.\n"
     "scans    predict on each labelled tabletop SCAN (up: the normal of the table's plane),\n"
     "         support claims of pairs that do not touch in the scan's IBS made loosely_above /\n"
-    "         loosely_below, and score the support relations (X on_top_of Y, Y supports X)\n"
+    "         loosely_below, touching ones whose objects' feet are level side_by_side, and score "
+    "the support relations (X on_top_of Y, Y supports X)\n"
     "         against those its ground-truth segmentation implies (or --labels): precision,\n"
     "         recall and F1 per class and overall, with 95 % bootstrap intervals over the\n"
     "         scans, beside the model's claims of the pairs alone, the height rule and\n"
@@ -60,7 +61,8 @@ const char* kUsage =
     "                        folder (required)\n"
     "  --test DATASET2       report: held-out data set, generated with another seed\n"
     "  --table LABEL         scans: the table's label (default 1, as --label-scheme mosd gives)\n"
-    "  --labels F.json       scans: score against these support labels (made by hand)\n"
+    "  --labels F.json       scans: score against these support labels (made by hand;\n"
+    "                        repeatable: the files' scans merged, none in two files)\n"
     "  --contact-spacings K  scans: contact when the closest samples are within K sample\n"
     "                        spacings (default 2, as the scene hierarchy)\n"
     "  --support-gate G      scans: touching (default: only touching supports are kept)\n"
@@ -70,6 +72,9 @@ const char* kUsage =
     "                        object's lowest sample is at the table plane's height, its\n"
     "                        foot's surroundings hidden from the camera) or samples (the\n"
     "                        closest samples alone, as the scene hierarchy)\n"
+    "  --level-rule on|off   scans: on (default: a touching support claim whose objects'\n"
+    "                        lowest samples are level within the contact tolerance becomes\n"
+    "                        side_by_side; the table exempt) or off\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
     "  --complete-support LABEL  predict, scans: complete this object's plane (a scan's\n"
     "                        table) under and behind the objects, where the sensor did not\n"
@@ -242,11 +247,10 @@ int classify(const Options& opt) {
 } // namespace
 
 int runClassify(int argc, char** argv) {
-  const std::set<std::string> valued =
-      unite({&sceneValuedOptions(), &upOptions(), &scansOptions(), &pipelineOptions()},
-            {"model", "features", "output", "test", "reference", "ibs-samples", "threads",
-             "split-seed", "max-rounds", "splits", "commit", "layout-samples", "sets",
-             "betti-hole-ratio"});
+  const std::set<std::string> valued = unite(
+      {&sceneValuedOptions(), &upOptions(), &scansOptions(), &pipelineOptions()},
+      {"model", "features", "output", "test", "reference", "ibs-samples", "threads", "split-seed",
+       "max-rounds", "splits", "commit", "layout-samples", "sets", "betti-hole-ratio"});
   const pcl::ibs::PairDescriptionParameters description;
   const pcl::ibs::GridSearchParameters grid;
   static const std::string usage =

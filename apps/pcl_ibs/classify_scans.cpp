@@ -21,7 +21,8 @@ namespace pcl_ibs_cli {
 
 const std::set<std::string>& scansOptions() {
   static const std::set<std::string> o = {"output",           "table",        "labels",
-                                          "contact-spacings", "support-gate", "table-contact"};
+                                          "contact-spacings", "support-gate", "table-contact",
+                                          "level-rule"};
   return o;
 }
 
@@ -50,13 +51,26 @@ int scans(const Options& opt) {
       throw UsageError("--table-contact must be 'plane' or 'samples'");
     eval.table_plane_contact = rule == "plane";
   }
+  if (opt.has("level-rule")) {
+    const std::string rule = opt.get("level-rule");
+    if (rule != "on" && rule != "off")
+      throw UsageError("--level-rule must be 'on' or 'off'");
+    eval.level_rule = rule == "on";
+  }
   std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
+  std::string labels_names;
   if (opt.has("labels")) {
-    hand_labels = pcl::ibs::readSupportLabels(opt.get("labels"), eval.names);
+    hand_labels.emplace();
+    for (const std::string& file : opt.getAll("labels")) {
+      for (auto& [scan, labels] : pcl::ibs::readSupportLabels(file, eval.names))
+        if (!hand_labels->emplace(scan, std::move(labels)).second)
+          throw UsageError("--labels: scan '" + scan + "' is in two label files");
+      labels_names += (labels_names.empty() ? "" : ", ") + file;
+    }
     for (std::size_t i = 1; i < opt.positional().size(); ++i) {
       const std::string name = std::filesystem::path(opt.positional()[i]).stem().string();
       if (!hand_labels->count(name))
-        throw UsageError("--labels '" + opt.get("labels") + "' has no scan '" + name + "'");
+        throw UsageError("--labels '" + labels_names + "' has no scan '" + name + "'");
     }
   }
   const pcl::ibs::RelationClassifier::Ptr classifier = loadModel(opt);
@@ -65,7 +79,7 @@ int scans(const Options& opt) {
   const pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
   pcl::ibs::ScenePreparationParameters preparation;
   preparation.load = parseLoadOptions(opt);
-  std::printf("truth: %s\n", hand_labels ? ("hand labels " + opt.get("labels")).c_str()
+  std::printf("truth: %s\n", hand_labels ? ("hand labels " + labels_names).c_str()
                                          : "the segmentation (findSupportRelations)");
   std::printf("%s\n", pcl::ibs::scanTableHeader().c_str());
   std::vector<pcl::ibs::ScanEvaluation> evaluations;
@@ -97,8 +111,8 @@ int scans(const Options& opt) {
   std::fputs(pcl::ibs::methodSummaryTable(summary).c_str(), stdout);
   if (opt.has("output"))
     writeJsonFile(pcl::ibs::scanRunJson(model_path, pipeline.getParameters(),
-                                        hand_labels ? opt.get("labels") : "segmentation", eval,
-                                        summary, per_scan),
+                                        hand_labels ? labels_names : "segmentation", eval, summary,
+                                        per_scan),
                   opt.get("output"));
   return 0;
 }

@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include <memory>
+#include <string>
+
 namespace pcl_ibs_test {
 
 namespace {
@@ -19,6 +22,24 @@ pcl::ibs::SceneObject box(const std::string& name, std::uint32_t label, const Ei
 }
 
 } // namespace
+
+pcl::ibs::SceneObject seenBox(std::uint32_t label, const Eigen::Vector3f& lo,
+                              const Eigen::Vector3f& hi) {
+  pcl::ibs::SceneObject o;
+  o.label = label;
+  o.name = "object_" + std::to_string(label);
+  o.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  const float step = 0.002f;
+  for (float x = lo.x(); x <= hi.x() + 1e-6f; x += step)
+    for (float y = lo.y(); y <= hi.y() + 1e-6f; y += step)
+      for (float z = lo.z(); z <= hi.z() + 1e-6f; z += step) {
+        const bool side = x - lo.x() < step / 2 || hi.x() - x < step / 2 || y - lo.y() < step / 2 ||
+                          hi.y() - y < step / 2;
+        if (side || hi.z() - z < step / 2)
+          o.cloud->push_back(pcl::PointXYZ(x, y, z));
+      }
+  return o;
+}
 
 pcl::ibs::Scene twoTablesWithStacks(float file_units_per_metre, float yaw_radians) {
   pcl::ibs::Scene s;

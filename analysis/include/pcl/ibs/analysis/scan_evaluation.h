@@ -29,6 +29,7 @@
 #include <pcl/ibs/analysis/relation_metrics.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/ibs/analysis/support_claims.h>
+#include <pcl/ibs/analysis/support_level.h>
 
 #include <array>
 #include <cstddef>
@@ -59,6 +60,11 @@ struct ScanEvaluationParameters {
    * the table not completed: 28 / 0 / 2 -> 30 / 0 / 0) and changed nothing else there; it has
    * no number of its own (docs/scan_metrics.md). */
   bool table_plane_contact = true;
+  /** After the contact gate, support claims whose objects' feet are level become side by side
+   * (support_level.h: X rests on Y only if X's lowest sample is above Y's by more than the
+   * contact tolerance; the table is exempt). It has no number of its own. The row "model,
+   * contact gate only" is the shipped row without it. */
+  bool level_rule = true;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
@@ -66,7 +72,9 @@ struct ScanEvaluationParameters {
 };
 
 /** The methods of the table, in its row order: the model's claims gated by contact with
- * `ScanEvaluationParameters::gate` (what ships), the same with SupportGate::TouchingOrUnchained,
+ * `ScanEvaluationParameters::gate`, then the level rule when `level_rule` is set (what ships),
+ * the same gate without the level rule, the same with SupportGate::TouchingOrUnchained (and the
+ * level rule when set),
  * the model's claims as the classifier makes them of each pair alone (the thesis's way), the height
  * rule, everything on the table. */
 const std::vector<std::string>& scanMethods();
@@ -89,6 +97,8 @@ struct ScanEvaluation {
   std::map<std::string, RelationScore> scores;
   /** The support claims the shipped row's contact gate changed. */
   std::vector<ContactGateChange> gated;
+  /** The support claims the shipped row's level rule then changed. */
+  std::vector<LevelRuleChange> levelled;
   /** Pairs with the table the model called interlocked (a hole in a scan's table, see
    * completeSupportPlane). */
   std::size_t table_interlocked = 0;

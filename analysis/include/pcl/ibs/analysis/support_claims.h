@@ -37,6 +37,10 @@ struct SupportClassNames {
   /** Thesis table 4.1: above, not touching. */
   std::string above_without_contact = "loosely_above";
   std::string below_without_contact = "loosely_below";
+  /** Thesis table 4.1: beside, in contact (what a support claim with level feet becomes,
+   * support_level.h). */
+  std::string beside_higher = "side_by_side_higher";
+  std::string beside_lower = "side_by_side_lower";
   /** Counted, not scored: a table pair called this means a hole in the scan's table. */
   std::string interlocked = "interlocked";
 };
