@@ -6,8 +6,8 @@
 # thesis's way (the scan as it is) beside ours (the table's plane completed under and behind the
 # objects before the IBS: --complete-support 1); then ours against the 10 scans labelled by hand
 # (data/scans/mosd_support_labels.json), and the 7 test scans against hand labels (those of the 5
-# test scans there and of 55 and 60, data/scans/mosd_cluttered_support_labels.json). Each table also holds the model's claims of each pair
-# alone, before the contact gate (support_claims.h).
+# test scans there and of 55 and 60, data/scans/mosd_cluttered_support_labels.json). Each table
+# also holds the model's claims of each pair alone, before the contact gate (support_claims.h).
 # Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
 # Tuning was done on the mosd_learn* scans only; the mosd_test* ones are the reported figures.
 source "$(dirname "$0")/common.sh"

@@ -1127,7 +1127,7 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
                  path("report").string(), "--quiet"},
                 {"--sets"}, 2, prefix);
   expectFailure({"classify", "fly", "--quiet"}, {"train"}, 2, prefix);
-  // classify scans: hand labels that do not cover a scan, a negative contact tolerance or an
+  // classify scans: hand labels that do not cover a scan, a negative contact tolerance, an
   // unknown table-contact rule.
   const std::string labels = write("labels.json", R"({"scans": {"other_scan": {"rests_on": []}}})");
   expectFailure({"classify", "scans", "--model", model(), scene, "--labels", labels, "--quiet"},
@@ -1138,6 +1138,15 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
   expectFailure(
       {"classify", "scans", "--model", model(), scene, "--table-contact", "floor", "--quiet"},
       {"--table-contact"}, 2, prefix);
+  // An unknown level rule, and a scan labelled in two label files.
+  expectFailure(
+      {"classify", "scans", "--model", model(), scene, "--level-rule", "maybe", "--quiet"},
+      {"--level-rule"}, 2, prefix);
+  const std::string twice =
+      write("twice.json", R"({"scans": {"pair_00000": {"rests_on": [[2, 1]]}}})");
+  expectFailure({"classify", "scans", "--model", model(), scene, "--labels", twice, "--labels",
+                 twice, "--quiet"},
+                {"two label files"}, 2, prefix);
   expectFailure({"classify", "train", dataset(), "--model", path("m.yml").string(),
                  "--refine-rounds", "9", "--quiet"},
                 {"--refine-rounds", "classify train"}, 2, prefix);

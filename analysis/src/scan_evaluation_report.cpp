@@ -34,7 +34,7 @@ std::string withInterval(double v, const MetricInterval& i) {
 
 std::string summaryRow(const std::string& method, const std::string& what, const MetricSummary& s) {
   const auto& c = s.counts;
-  return format("%-20s %-10s %4zu %4zu %4zu  %s  %s  %s\n", method.c_str(), what.c_str(),
+  return format("%-24s %-10s %4zu %4zu %4zu  %s  %s  %s\n", method.c_str(), what.c_str(),
                 c.true_positives, c.false_positives, c.false_negatives,
                 withInterval(c.precision(), s.intervals[0]).c_str(),
                 withInterval(c.recall(), s.intervals[1]).c_str(),
@@ -187,7 +187,7 @@ std::string scanMistakeLines(const Scene& scene, const ScanEvaluation& e,
 }
 
 std::string methodSummaryTable(const std::vector<MethodSummary>& summary) {
-  std::string table = format("%-20s %-10s %4s %4s %4s  %-21s  %-21s  %-21s\n", "method", "class",
+  std::string table = format("%-24s %-10s %4s %4s %4s  %-21s  %-21s  %-21s\n", "method", "class",
                              "TP", "FP", "FN", "precision %", "recall %", "F1 %");
   for (const auto& m : summary) {
     table += summaryRow(m.method, "all", m.overall);
