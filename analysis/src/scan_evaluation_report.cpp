@@ -34,7 +34,7 @@ std::string withInterval(double v, const MetricInterval& i) {
 
 std::string summaryRow(const std::string& method, const std::string& what, const MetricSummary& s) {
   const auto& c = s.counts;
-  return format("%-20s %-10s %4zu %4zu %4zu  %s  %s  %s\n", method.c_str(), what.c_str(),
+  return format("%-24s %-10s %4zu %4zu %4zu  %s  %s  %s\n", method.c_str(), what.c_str(),
                 c.true_positives, c.false_positives, c.false_negatives,
                 withInterval(c.precision(), s.intervals[0]).c_str(),
                 withInterval(c.recall(), s.intervals[1]).c_str(),
@@ -126,6 +126,15 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
     m["spacing"] = g.spacing;
     gated.push_back(m);
   }
+  nlohmann::json levelled = nlohmann::json::array();
+  for (const auto& l : e.levelled) {
+    nlohmann::json m = pairJson(scene, l.pair);
+    m["from"] = l.from;
+    m["to"] = l.to;
+    m["rise"] = l.rise;
+    m["tolerance"] = l.tolerance;
+    levelled.push_back(m);
+  }
   nlohmann::json scores;
   for (const auto& [method, score] : e.scores)
     scores[method] = relationCountsJson(score.overall);
@@ -139,6 +148,7 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
           {"rests_on", truth},
           {"scores", scores},
           {"contact_gated", gated},
+          {"level_rule", levelled},
           {"misses", misses},
           {"false_claims", claims},
           {"table_interlocked", e.table_interlocked},
@@ -177,7 +187,7 @@ std::string scanMistakeLines(const Scene& scene, const ScanEvaluation& e,
 }
 
 std::string methodSummaryTable(const std::vector<MethodSummary>& summary) {
-  std::string table = format("%-20s %-10s %4s %4s %4s  %-21s  %-21s  %-21s\n", "method", "class",
+  std::string table = format("%-24s %-10s %4s %4s %4s  %-21s  %-21s  %-21s\n", "method", "class",
                              "TP", "FP", "FN", "precision %", "recall %", "F1 %");
   for (const auto& m : summary) {
     table += summaryRow(m.method, "all", m.overall);
