@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -471,6 +472,87 @@ TEST(InteractionClips, IBSWeightWhereTheClassSays) {
 // Either side of the body, by the seed: kicks with the left and the right foot, a stick swung
 // in the left and the right hand, the other side's joints doing what the script's did (the
 // kicking toe ahead of the other, the stick's hand raised in the swing).
+/** Distance from \a p to the polyline through \a points. */
+float polylineDistance(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& p) {
+  float best = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Eigen::Vector3f a = points[i], ab = points[i + 1] - points[i];
+    const float t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12f), 0.f, 1.f);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return best;
+}
+
+// Free arms (free_arm_share): only the joints below an elbow move; the rest of the body, the
+// objects and every grasp are those of the clip with hanging arms; a free wrist is somewhere
+// else than hanging at every frame (step over: both arms free throughout) and, where it moved,
+// stays out of the torso (the Hips-Neck line, beyond the torso capsule's 13 cm).
+TEST(InteractionClips, FreeArmsMoveOnlyTheFreeHands) {
+  InteractionClipParameters params;
+  params.pool_variants = true;
+  params.classes = pooledInteractionClasses();
+  const InteractionClipGenerator hanging(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
+  params.free_arm_share = 1.f;
+  const InteractionClipGenerator free(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
+  std::set<std::string> wrists_moved;
+  for (InteractionClass label : pooledInteractionClasses())
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      const GeneratedClip a = hanging.generate(label, seed), b = free.generate(label, seed);
+      SCOPED_TRACE(std::string(interactionClassName(label)) + " (" + b.variant + ") seed " +
+                   std::to_string(seed));
+      ASSERT_EQ(a.variant, b.variant);
+      ASSERT_EQ(a.frames.size(), b.frames.size());
+      ASSERT_EQ(a.contacts.size(), b.contacts.size());
+      for (std::size_t c = 0; c < a.contacts.size(); ++c) {
+        EXPECT_EQ(a.contacts[c].frame, b.contacts[c].frame);
+        EXPECT_EQ(a.contacts[c].joint, b.contacts[c].joint);
+        EXPECT_LE(b.contacts[c].residual, 0.01f);
+      }
+      ASSERT_EQ(a.objects.size(), b.objects.size());
+      for (std::size_t o = 0; o < a.objects.size(); ++o) {
+        ASSERT_EQ(a.objects[o].track.size(), b.objects[o].track.size());
+        for (std::size_t f = 0; f < a.objects[o].track.size(); ++f)
+          EXPECT_LT(
+              (a.objects[o].track[f].translation() - b.objects[o].track[f].translation()).norm(),
+              1e-5f);
+      }
+      const Skeleton& s = b.motion.skeleton;
+      std::vector<int> spine;
+      for (const char* j : {"Hips", "LowerBack", "Spine", "Spine1", "Neck"})
+        spine.push_back(s.find(j));
+      float torso = std::numeric_limits<float>::max(), step_over_apart[2] = {1e9f, 1e9f};
+      for (std::size_t f = 0; f < b.frames.size(); ++f) {
+        std::vector<Eigen::Vector3f> line;
+        for (int j : spine)
+          line.push_back(b.frames[f][j].translation());
+        for (std::size_t j = 0; j < s.joints.size(); ++j) {
+          const std::string& n = s.joints[j].name;
+          const bool below_elbow =
+              n.find("ForeArm") != std::string::npos || n.find("Hand") != std::string::npos ||
+              n.find("Finger") != std::string::npos || n.find("Thumb") != std::string::npos;
+          const float moved = (a.frames[f][j].translation() - b.frames[f][j].translation()).norm();
+          if (!below_elbow) {
+            EXPECT_LT(moved, 1e-4f) << n << " frame " << f;
+          }
+          for (int side = 0; side < 2; ++side)
+            if (n == (side == 0 ? "LeftHand" : "RightHand")) {
+              if (moved > 1e-3f) // the hands the script placed are RaisedLifts' and EveryClass's
+                torso = std::min(torso, polylineDistance(line, b.frames[f][j].translation()));
+              step_over_apart[side] = std::min(step_over_apart[side], moved);
+              if (moved > 0.05f)
+                wrists_moved.insert(n);
+            }
+        }
+      }
+      EXPECT_GT(torso, 0.15f) << "a free hand out of the torso";
+      if (label == InteractionClass::StepOver) {
+        EXPECT_GT(step_over_apart[0], 0.08f) << "the left hand not hanging";
+        EXPECT_GT(step_over_apart[1], 0.08f) << "the right hand not hanging";
+      }
+    }
+  EXPECT_EQ(wrists_moved, (std::set<std::string>{"LeftHand", "RightHand"}));
+}
+
 TEST(InteractionClips, EitherSideOfTheBody) {
   const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit);
   std::set<std::string> feet, hands;

@@ -134,10 +134,10 @@ int runMotion(int argc, char** argv) {
                        "refinement-rounds", "shape-samples", "keyframe-threshold", "threads"},
                       {"overwrite", "quiet"}, describe);
   if (sub == "generate")
-    return runCommand(
-        "motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
-        {"output", "count", "seed", "set", "classes", "frame-rate", "skeleton", "skeleton-unit"},
-        {"overwrite", "quiet"}, motionGenerate);
+    return runCommand("motion generate", kMotionGenerateUsage, argc - 1, argv + 1,
+                      {"output", "count", "seed", "set", "classes", "frame-rate", "skeleton",
+                       "skeleton-unit", "free-arms"},
+                      {"overwrite", "quiet"}, motionGenerate);
   if (sub == "scene")
     return runCommand("motion scene", kMotionSceneUsage, argc - 1, argv + 1,
                       {"kind", "unit", "up", "output"}, {"overwrite", "quiet"}, motionScene);

@@ -37,8 +37,14 @@ const char* kMotionGenerateUsage =
     "  --frame-rate F            frames per second (default 30)\n"
     "  --skeleton BVH            the CMU skeleton to scale (default " PCL_IBS_DEFAULT_SKELETON ")\n"
     "  --skeleton-unit U         metres per unit of its offsets (default 0.056444, CMU's)\n"
+    "  --free-arms F             share of free arms (per side) held on the hip, the belly,\n"
+    "                            behind the back or raised, not hanging (default 0.75\n"
+    "                            pooled, 0 single)\n"
     "  --overwrite               replace an existing set\n"
     "  --quiet                   no progress on stderr\n";
+
+/** The pooled set's share of free arms held otherwise than hanging (per side). */
+constexpr double kPooledFreeArms = 0.75;
 
 int motionGenerate(const Options& opt) {
   if (!opt.positional().empty())
@@ -61,6 +67,12 @@ int motionGenerate(const Options& opt) {
   params.pool_variants = set == "pooled";
   if (params.pool_variants)
     params.classes = pcl::ibs::pooledInteractionClasses();
+  // The pooled set's idle arms vary as its objects and motions do (motion/README.md); 0 gives
+  // the set as it was before (hanging arms).
+  params.free_arm_share = static_cast<float>(
+      opt.getNumber("free-arms", params.pool_variants ? kPooledFreeArms : params.free_arm_share));
+  if (!(params.free_arm_share >= 0.f && params.free_arm_share <= 1.f))
+    throw UsageError("--free-arms must be a share in [0, 1]");
   if (opt.has("classes")) {
     params.classes.clear();
     std::stringstream list(opt.get("classes"));

@@ -115,9 +115,10 @@ InteractionClipGenerator::InteractionClipGenerator(const Skeleton& skeleton, flo
     throw std::invalid_argument("interaction clips: hand_clearance and sole must be in [0, 0.2)");
   if (!(params.mirror_share >= 0.f && params.mirror_share <= 1.f) ||
       !(params.sideways_share >= 0.f && params.sideways_share <= 1.f) ||
-      !(params.low_hold_share >= 0.f && params.low_hold_share <= 1.f))
-    throw std::invalid_argument("interaction clips: mirror_share, sideways_share and "
-                                "low_hold_share must be in [0, 1]");
+      !(params.low_hold_share >= 0.f && params.low_hold_share <= 1.f) ||
+      !(params.free_arm_share >= 0.f && params.free_arm_share <= 1.f))
+    throw std::invalid_argument("interaction clips: mirror_share, sideways_share, "
+                                "low_hold_share and free_arm_share must be in [0, 1]");
   if (params.classes.empty())
     throw std::invalid_argument("interaction clips: no class to generate");
   // Checks the joints (throws naming the first missing one).
@@ -172,6 +173,9 @@ GeneratedClip InteractionClipGenerator::generateOnce(InteractionClass label, uns
   clip.variant = script.variant;
   if (detail::uniform(rng, 0.f, 1.f) < params_.mirror_share)
     detail::mirror(script);
+  // Its own stream (from the clip's seed), so a clip's other draws are those it had without it.
+  std::mt19937 arms(seed ^ 0x5bd1e995u);
+  detail::varyFreeArms(script, rig, arms, params_.free_arm_share);
 
   // Key times on the frame grid, so a key (a kick's contact) is a frame.
   const double dt = 1.0 / params_.frame_rate;

@@ -133,6 +133,14 @@ void requireClearOfSolids(const Rig& rig, const JointFrames& frames,
  * the other side. The scripts' objects are symmetric in their own y, so only their poses move. */
 void mirror(Script& script);
 
+/** What a clip's free hands do (InteractionClipParameters::free_arm_share): each side's hanging
+ * wrist anchors (freeArms, the arm no key gives another place) moved, for the whole clip, to one
+ * drawn from a hand on the hip, on the belly, behind the back or raised in front of the chest,
+ * with probability \a share per side (else left hanging). Only a side that hangs through the
+ * whole script on a trunk bent 0.35 rad or less is varied (never one that grasps, is braced on
+ * the knee or in the lap, or ducks). */
+void varyFreeArms(Script& script, const Rig& rig, std::mt19937& rng, float share);
+
 } // namespace detail
 } // namespace ibs
 } // namespace pcl

@@ -112,8 +112,11 @@ void writeClipDescription(const DescribedClip& clip, const std::string& key,
     json v = json::array();
     for (const auto& level : f.V.level)
       v.push_back(std::vector<double>(level.data(), level.data() + level.size()));
-    frames.push_back(
-        {{"frame", f.frame}, {"V", v}, {"pfh", numbers(f.shape)}, {"pos_obj", numbers(f.pos_obj)}});
+    frames.push_back({{"frame", f.frame},
+                      {"V", v},
+                      {"raw_weight", f.raw_weight},
+                      {"pfh", numbers(f.shape)},
+                      {"pos_obj", numbers(f.pos_obj)}});
   }
   std::vector<std::size_t> keyframes;
   for (std::size_t k : clip.keyframes)
@@ -156,6 +159,8 @@ bool readClipDescription(const std::string& path, const std::string& key, Descri
         fd.V.level[l] = Eigen::Map<const Eigen::VectorXd>(values.data(),
                                                           static_cast<Eigen::Index>(values.size()));
       }
+      // Older caches were written without it; it scales no measure, so they still read.
+      fd.raw_weight = f.value("raw_weight", 0.0);
       fd.shape = readNumbers(f.at("pfh"));
       fd.pos_obj = readNumbers(f.at("pos_obj"));
       index[fd.frame] = d.frames.size();

@@ -108,6 +108,11 @@ struct InteractionClipParameters {
   /** The share of pick-up, put-down and carry clips that hold the box low, at the hips with the
    * arms nearly straight (as a heavier box is carried), rather than at the chest. */
   float low_hold_share = 0.5f;
+  /** The share of free arms (per side, per clip) not left hanging: an arm no key of the script
+   * places (the other hand holds a ball, both walk past a table, step over a hoop, wait before
+   * a grasp) held on the hip, on the belly, behind the back or raised in front of the chest for
+   * the whole clip, as actors hold an idle arm. 0 (the default) leaves them hanging. */
+  float free_arm_share = 0.f;
 };
 
 /** An object of a generated clip, in metres, world z up. */
