@@ -6,9 +6,12 @@
 # keyframes; cached in clips/descriptions) -> report (similarity matrices, precision-recall per
 # class, mAP with a 95 % bootstrap interval for MULTI+PFH, PFH, POS+OBJ and MULTI), and one frame
 # of the first clip rendered (fig. 5.8). The measures never read the classes; only the report does.
-#   scripts/motion.sh                   # pooled, seed 6067 (held out: generator 00138d4; run once before 75077ac, once after), 54 clips
+#   scripts/motion.sh                   # pooled, seed 6067 (a development seed now), 54 clips
+#   SEED=7919 scripts/motion.sh         # the seed held out until motion26's single run (ae5d201)
 #   SEED=101 COUNT=36 scripts/motion.sh # a development seed of the pooled set (101 and 102)
 #   SET=single SEED=4049 scripts/motion.sh  # the one-object generator's held-out seed
+# The pooled set's free arms are on (motion generate's default, 0.75 per side); the figures
+# before motion26 were made with hanging arms (add --free-arms 0 to the generate line).
 # Results land in out/motion_SET_seedS/. About 5-15 minutes on 2 loaded cores.
 source "$(dirname "$0")/common.sh"
 ensure_packages
