@@ -43,9 +43,6 @@ const char* kMotionGenerateUsage =
     "  --overwrite               replace an existing set\n"
     "  --quiet                   no progress on stderr\n";
 
-/** The pooled set's share of free arms held otherwise than hanging (per side). */
-constexpr double kPooledFreeArms = 0.75;
-
 int motionGenerate(const Options& opt) {
   if (!opt.positional().empty())
     throw UsageError("motion generate takes no positional argument (see --help)");
@@ -64,13 +61,9 @@ int motionGenerate(const Options& opt) {
   const std::string set = opt.get("set", "pooled");
   if (set != "pooled" && set != "single")
     throw UsageError("--set must be pooled or single, not '" + set + "'");
-  params.pool_variants = set == "pooled";
-  if (params.pool_variants)
-    params.classes = pcl::ibs::pooledInteractionClasses();
-  // The pooled set's idle arms vary as its objects and motions do (motion/README.md); 0 gives
-  // the set as it was before (hanging arms).
-  params.free_arm_share = static_cast<float>(
-      opt.getNumber("free-arms", params.pool_variants ? kPooledFreeArms : params.free_arm_share));
+  if (set == "pooled")
+    params = pcl::ibs::pooledClipParameters(params);
+  params.free_arm_share = static_cast<float>(opt.getNumber("free-arms", params.free_arm_share));
   if (!(params.free_arm_share >= 0.f && params.free_arm_share <= 1.f))
     throw UsageError("--free-arms must be a share in [0, 1]");
   if (opt.has("classes")) {

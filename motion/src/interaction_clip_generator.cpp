@@ -94,6 +94,13 @@ std::vector<InteractionClass> pooledInteractionClasses() {
           C::StepThrough, C::Push,    C::Lean,  C::WalkPast};
 }
 
+InteractionClipParameters pooledClipParameters(InteractionClipParameters base) {
+  base.pool_variants = true;
+  base.classes = pooledInteractionClasses();
+  base.free_arm_share = 0.75f;
+  return base;
+}
+
 InteractionClipGenerator::InteractionClipGenerator(const Skeleton& skeleton, float unit,
                                                    const InteractionClipParameters& params)
     : skeleton_(skeleton), unit_(unit), params_(params) {

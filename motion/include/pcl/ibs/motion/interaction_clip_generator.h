@@ -115,6 +115,14 @@ struct InteractionClipParameters {
   float free_arm_share = 0.f;
 };
 
+/** \brief The pooled set's parameters (what `pcl_ibs motion generate --set pooled` makes):
+ * \p base with pool_variants on, the pooled classes, and free_arm_share 0.75, so idle arms vary
+ * as the set's objects and motions do (motion/README.md, "Free arms"); set free_arm_share to 0
+ * for the set as it was before (hanging arms).
+ * \param base the other parameters (seed, frame rate, ...), kept
+ * \return the pooled set's parameters */
+InteractionClipParameters pooledClipParameters(InteractionClipParameters base = {});
+
 /** An object of a generated clip, in metres, world z up. */
 struct GeneratedObject {
   enum class Placement { Fixed, Track, Attached };
