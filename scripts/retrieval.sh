@@ -4,10 +4,13 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 173 (the sixth pass's unseen seed), 6 scenes
-#   NEIGHBOURS=1 scripts/retrieval.sh    # also --local-profile neighbours (seventh pass)
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83, 131, 173 and 211 were
-#                                        # looked at; 211 was the seventh pass's unseen seed)
+#   scripts/retrieval.sh                 # seed 307 (the eighth pass's unseen seed), 6 scenes
+#   SIBLINGS=1 scripts/retrieval.sh      # also --local-profile siblings (the default before the
+#                                        # eighth pass, when neighbours became the default)
+#   SCALE=0.7,1.4 scripts/retrieval.sh   # scenes with every furniture group scaled by 0.7-1.4
+#                                        # (dataset scenes --group-scale; out/retrieval_seedS_scaled)
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83, 131, 173, 211
+#                                        # and 307 were looked at; 307 was the eighth pass's unseen seed)
 # `index add` prints each room's gamma over tau (appendix C) and their mean; the hierarchies
 # below print it again from `pcl_ibs hierarchy`'s own IBS.
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
@@ -17,9 +20,11 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-173}"
+SEED="${SEED:-307}"
 COUNT="${COUNT:-6}"
-RUN="$OUT/retrieval_seed$SEED"
+RUN="$OUT/retrieval_seed$SEED${SCALE:+_scaled}"
+SCALE_OPTION=()
+[ -n "${SCALE:-}" ] && SCALE_OPTION=(--group-scale "$SCALE")
 # xvfb-run -a takes the first free display from 99 up; two runs that start together (other
 # scripts on the same host) can pick the same one and one picture then dies with "bad X server
 # connection". Start the search at a display of this run's own. The strips of seeds 131 and 173
@@ -34,7 +39,7 @@ mkdir -p "$RUN"
 
 [ -f "$RUN/scenes/roles.json" ] ||
   timed "scenes" "$TOOL" dataset scenes --output "$RUN/scenes" --count "$COUNT" --seed "$SEED" \
-    --max-objects 40 --quiet
+    --max-objects 40 "${SCALE_OPTION[@]}" --quiet
 # Incremental: a scene already indexed with the same files is skipped.
 timed "index" "$TOOL" index add "$RUN/index.sqlite" "$RUN"/scenes/scene_*.json
 "$TOOL" index list "$RUN/index.sqlite"
@@ -54,14 +59,14 @@ timed "report (thesis kernel and weights)" "$TOOL" retrieval report "$RUN/index.
   --roles "$RUN/scenes/roles.json" --output "$RUN/report_thesis" --overwrite --kernel-power 1 \
   --weights fixed
 cat "$RUN/report_thesis/report.md"
-# NEIGHBOURS=1: the same scenes indexed with every neighbour in the depth-1 profile (eq. 4.9 at
-# level 1; an option, docs/hierarchy_and_retrieval.md seventh pass), and its report.
-if [ "${NEIGHBOURS:-0}" = 1 ]; then
-  timed "index (neighbours)" "$TOOL" index add "$RUN/index_neighbours.sqlite" \
-    "$RUN"/scenes/scene_*.json --local-profile neighbours
-  timed "report (neighbours)" "$TOOL" retrieval report "$RUN/index_neighbours.sqlite" \
-    --roles "$RUN/scenes/roles.json" --output "$RUN/report_neighbours" --overwrite
-  cat "$RUN/report_neighbours/report.md"
+# SIBLINGS=1: the same scenes indexed with the depth-1 profile of the communities that joined
+# each object first (fig. 4.5; the default until the eighth pass), and its report.
+if [ "${SIBLINGS:-0}" = 1 ]; then
+  timed "index (siblings)" "$TOOL" index add "$RUN/index_siblings.sqlite" \
+    "$RUN"/scenes/scene_*.json --local-profile siblings
+  timed "report (siblings)" "$TOOL" retrieval report "$RUN/index_siblings.sqlite" \
+    --roles "$RUN/scenes/roles.json" --output "$RUN/report_siblings" --overwrite
+  cat "$RUN/report_siblings/report.md"
 fi
 
 # Stability of the hierarchies over tau (appendix C) on every generated scene, and the hierarchy

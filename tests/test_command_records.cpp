@@ -225,6 +225,8 @@ TEST(CommandRecords, RetrievalReportTableAndAnswerNameTheirRows) {
   chair.role = "chair";
   chair.queries = 3;
   chair.precision_at_half = 0.5;
+  chair.per_query = {1.0, 0.5, 0.0};
+  chair.query_objects = {{"kitchen", "c1"}, {"kitchen", "c2"}, {"office", "c3"}};
   ibs.roles = {chair};
   dis = ibs;
   dis.name = "DIS";
@@ -239,6 +241,12 @@ TEST(CommandRecords, RetrievalReportTableAndAnswerNameTheirRows) {
   EXPECT_EQ(report["objects_with_role"].get<std::size_t>(), 9u);
   EXPECT_EQ(report["measures"][1]["measure"], "DIS");
   EXPECT_EQ(report["measures"][0]["roles"]["chair"]["queries"].get<std::size_t>(), 3u);
+  // Each query by name beside its own figure, so the queries one measure loses are named.
+  const auto& each = report["measures"][0]["roles"]["chair"]["per_query"];
+  ASSERT_EQ(each.size(), 3u);
+  EXPECT_EQ(each[2]["scene"], "office");
+  EXPECT_EQ(each[2]["object"], "c3");
+  EXPECT_EQ(each[1]["precision_at_50_recall"].get<double>(), 0.5);
 
   std::vector<pcl::ibs::SceneContexts> database(2);
   database[0].name = "kitchen";

@@ -285,8 +285,12 @@ TEST(PrecisionRecall, HandCountedList) {
     EXPECT_LE(curve[k], curve[k - 1]);
 }
 
-pcl::ibs::SceneContexts contextsOf(const pcl::ibs::Scene& scene, const std::string& name) {
+/** The scene's contexts with the library's defaults but for the depth-1 profile. */
+pcl::ibs::SceneContexts
+contextsOf(const pcl::ibs::Scene& scene, const std::string& name,
+           pcl::ibs::LocalProfile profile = pcl::ibs::SceneContextParameters().local_profile) {
   pcl::ibs::SceneContextParameters p;
+  p.local_profile = profile;
   p.hierarchy.description.sampling.samples_per_object = 600;
   p.hierarchy.description.relation.ibs_samples = 400;
   pcl::ibs::SceneHierarchy builder;
@@ -295,7 +299,8 @@ pcl::ibs::SceneContexts contextsOf(const pcl::ibs::Scene& scene, const std::stri
 }
 
 TEST(SceneContexts, ProfilesFollowTheCommunities) {
-  const auto c = contextsOf(pcl_ibs_test::twoTablesWithStacks(), "a");
+  const auto c =
+      contextsOf(pcl_ibs_test::twoTablesWithStacks(), "a", pcl::ibs::LocalProfile::Siblings);
   ASSERT_EQ(c.objects.size(), 5u);
   // Every object joins its table's community at depth 1, and each depth-1 relation is of the
   // object itself (its C_1 = {o}) with respect to a member of that community.
@@ -321,6 +326,7 @@ TEST(SceneContexts, NeighboursProfileHoldsEveryObjectItRestsOnOrCarries) {
   pcl::ibs::SceneHierarchy builder;
   builder.setParameters(p.hierarchy);
   const auto hierarchy = builder.compute(scene);
+  p.local_profile = pcl::ibs::LocalProfile::Siblings;
   const auto siblings = pcl::ibs::describeContexts(scene, hierarchy, "a", p);
   p.local_profile = pcl::ibs::LocalProfile::Neighbours;
   const auto neighbours = pcl::ibs::describeContexts(scene, hierarchy, "a", p);

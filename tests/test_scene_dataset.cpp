@@ -4,6 +4,7 @@
 // objects by a vertical line down onto their support's triangles, interpenetration by the
 // winding number (filters/winding_number.h) at points spread over every surface that reaches
 // into another object's bounding box.
+#include "scratch_dir.h"
 #include "test_paths.h"
 
 #include <pcl/ibs/filters/winding_number.h>
@@ -129,6 +130,26 @@ std::vector<V3> surfacePointsIn(const Solid& s, const Eigen::AlignedBox3f& box, 
       }
   }
   return points;
+}
+
+/** The item stands on its support: inside its footprint (to tol) and, on the vertical line
+ * through its centre, at least half of `gap` and under a fine sample spacing above the
+ * support's highest triangle below it. */
+void expectRestsOn(const Solid& item, const Solid& support, float gap, float tol,
+                   const std::string& where) {
+  EXPECT_TRUE(
+      (item.box.min().head<2>().array() >= support.box.min().head<2>().array() - tol).all() &&
+      (item.box.max().head<2>().array() <= support.box.max().head<2>().array() + tol).all())
+      << where << " overhangs its support's footprint";
+  const V3 c = item.box.center();
+  const float bottom = item.box.min().z();
+  float top = -1e9f;
+  for (float z : verticalHits(support, c.x(), c.y()))
+    if (z < bottom + 0.02f)
+      top = std::max(top, z);
+  ASSERT_GT(top, -1e8f) << where << ": nothing of the support below it";
+  EXPECT_GT(bottom - top, 0.5f * gap) << where;
+  EXPECT_LT(bottom - top, kSpacing) << where;
 }
 
 class SceneDatasetTest : public ::testing::Test {
@@ -382,20 +403,7 @@ TEST_F(SceneDatasetTest, RestingObjectsStandJustAboveTheirSupportInsideItsFootpr
       }
       ++resting;
       units.insert(loaded_[i].unit);
-      const float tol = 1e-4f;
-      EXPECT_TRUE(
-          (item.box.min().head<2>().array() >= support.box.min().head<2>().array() - tol).all() &&
-          (item.box.max().head<2>().array() <= support.box.max().head<2>().array() + tol).all())
-          << where << " overhangs its support's footprint";
-      const V3 c = item.box.center();
-      const float bottom = item.box.min().z();
-      float top = -1e9f;
-      for (float z : verticalHits(support, c.x(), c.y()))
-        if (z < bottom + 0.02f)
-          top = std::max(top, z);
-      ASSERT_GT(top, -1e8f) << where << ": nothing of the support below it";
-      EXPECT_GT(bottom - top, 0.5f * kGap) << where;
-      EXPECT_LT(bottom - top, kSpacing) << where;
+      expectRestsOn(item, support, kGap, 1e-4f, where);
     }
   }
   EXPECT_GT(resting, 100u);
@@ -426,6 +434,60 @@ TEST_F(SceneDatasetTest, NoObjectReachesIntoAnother) {
   }
   EXPECT_GT(pairs, 10u); // books in shelves, chairs under tables, cushions on sofas are checked
   std::printf("[ info ] %zu overlapping-box pairs, %zu surface points tested\n", pairs, points);
+}
+
+TEST(SceneDatasetScale, ScaledGroupsKeepEverySupportAndVaryTheirHeights) {
+  // Groups scaled by 0.7-1.4 (SceneDatasetParameters::group_scale_min, _max): what rests on
+  // something still stands on it, its gap scaled (0.7-1.4 mm) and inside its footprint, while the
+  // tops that things stand on are no longer all at the 0.72-0.77 m of an unscaled desk or
+  // dining table (as seed 2 unscaled: checked beside).
+  auto tableTops = [](const pcl::ibs::SceneDataset& data, const std::vector<pcl::ibs::Scene>& in,
+                      bool check_rest) {
+    std::vector<float> tops;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      std::map<std::string, Solid> by_name;
+      for (const auto& o : in[i].objects)
+        by_name.emplace(o.name, solidOf(o, in[i].up));
+      for (const auto& o : data.scenes[i].objects) {
+        const Solid& item = by_name.at(o.name);
+        if (o.role == "desk" || o.role == "dining_table")
+          tops.push_back(item.box.max().z());
+        if (!check_rest || !o.resting)
+          continue;
+        const std::string where = data.scenes[i].id + " " + o.name + " (" + o.role + ")";
+        expectRestsOn(item, by_name.at(o.support), 0.7f * kGap, 2e-4f, where);
+      }
+    }
+    return tops;
+  };
+  pcl_ibs_test::ScratchDir dir("scene_scale");
+  auto generate = [&](float lo, float hi, const std::string& name) {
+    pcl::ibs::SceneDatasetParameters p = parameters(2);
+    p.count = 4;
+    p.max_objects = 40;
+    p.group_scale_min = lo;
+    p.group_scale_max = hi;
+    const auto data = pcl::ibs::generateScenes(p);
+    pcl::ibs::writeSceneDataset(data, (dir.path() / name).string(), false);
+    std::vector<pcl::ibs::Scene> in;
+    for (const auto& s : data.scenes)
+      in.push_back(pcl::ibs::loadScene((dir.path() / name / (s.id + ".json")).string()));
+    return std::make_pair(data, in);
+  };
+  const auto [plain, plain_in] = generate(1.f, 1.f, "plain");
+  const auto plain_tops = tableTops(plain, plain_in, false);
+  ASSERT_GE(plain_tops.size(), 2u);
+  for (const float z : plain_tops) {
+    EXPECT_GT(z, 0.72f);
+    EXPECT_LT(z, 0.775f);
+  }
+  const auto [scaled, scaled_in] = generate(0.7f, 1.4f, "scaled");
+  const auto tops = tableTops(scaled, scaled_in, true);
+  ASSERT_GE(tops.size(), 3u);
+  const auto [low, high] = std::minmax_element(tops.begin(), tops.end());
+  EXPECT_GT(*high / *low, 1.15f) << "tops from " << *low << " to " << *high << " m";
+  EXPECT_NE(readFile(dir.path() / "scaled" / "roles.json").find("group_scale"), std::string::npos);
+  EXPECT_EQ(readFile(dir.path() / "plain" / "roles.json").find("group_scale"), std::string::npos);
 }
 
 } // namespace

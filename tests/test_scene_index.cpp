@@ -288,9 +288,10 @@ TEST(SceneIndex, IndexScenesSkipsUnchangedScenesAndRedoesChangedOnes) {
   EXPECT_EQ(changed.scenes[1].status, PreparedScene::Status::Computed);
   EXPECT_EQ(index.list().size(), 2u);
 
-  // Other parameters (each object's depth-1 profile over its neighbours): the same files are not
-  // skipped but recomputed and replaced, so the index never keeps profiles computed another way.
-  params.contexts.local_profile = pcl::ibs::LocalProfile::Neighbours;
+  // Other parameters (each object's depth-1 profile over its siblings, not the default's
+  // neighbours): the same files are not skipped but recomputed and replaced, so the index never
+  // keeps profiles computed another way.
+  params.contexts.local_profile = pcl::ibs::LocalProfile::Siblings;
   const auto reprofiled = pcl::ibs::indexScenes(index, paths, params);
   EXPECT_EQ(reprofiled.skipped, 0u);
   EXPECT_EQ(reprofiled.added, 2u);

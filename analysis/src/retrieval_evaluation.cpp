@@ -122,6 +122,8 @@ std::vector<RoleRetrieval> evaluateRetrieval(const std::vector<SceneContexts>& d
     for (std::size_t i = 0; i < curve.size(); ++i)
       r.curve[i] += curve[i];
     r.per_query.push_back(precisionAtRecall(curves[k], 0.5));
+    const auto& [s, o] = queries[k].second;
+    r.query_objects.emplace_back(database[s].name, database[s].objects[o].name);
     ++r.queries;
   }
   for (auto& r : out) {

@@ -63,10 +63,17 @@ nlohmann::json retrievalReportJson(const std::string& index, const std::string& 
   nlohmann::json measures = nlohmann::json::array();
   for (const auto& m : measured) {
     nlohmann::json per_role = nlohmann::json::object();
-    for (const auto& r : m.roles)
+    for (const auto& r : m.roles) {
+      nlohmann::json each = nlohmann::json::array();
+      for (std::size_t k = 0; k < r.per_query.size() && k < r.query_objects.size(); ++k)
+        each.push_back({{"scene", r.query_objects[k].first},
+                        {"object", r.query_objects[k].second},
+                        {"precision_at_50_recall", r.per_query[k]}});
       per_role[r.role] = {{"queries", r.queries},
                           {"precision_at_50_recall", r.precision_at_half},
-                          {"curve", r.curve}};
+                          {"curve", r.curve},
+                          {"per_query", each}};
+    }
     measures.push_back({{"measure", m.name},
                         {"depth", m.params.depth},
                         {"kernel_power", m.params.kernel_power},

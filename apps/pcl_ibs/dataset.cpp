@@ -27,7 +27,7 @@ const char* kUsageHead =
     "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n"
     "       pcl_ibs dataset scenes --output DIR [--count N] [--seed S] [--min-objects A]\n"
     "                              [--max-objects B] [--meshes MESHDIR] [--mesh-axes FILE]\n"
-    "                              [--overwrite]\n"
+    "                              [--group-scale MIN,MAX] [--overwrite]\n"
     "       pcl_ibs dataset furniture --output DIR [--seed S] [--desks N] [--chairs N]\n"
     "                              [--lamps N] [--racks N] [--bags N] [--canonical] "
     "[--overwrite]\n\n"
@@ -149,9 +149,9 @@ int dataset(const Options& opt) {
 
 int runDataset(int argc, char** argv) {
   const std::set<std::string> valued = unite(
-      {&sceneValuedOptions()},
-      {"output", "count", "min-complex", "per-class", "size", "generator", "meshes", "hard-groups",
-       "min-objects", "max-objects", "mesh-axes", "desks", "chairs", "lamps", "racks", "bags"});
+      {&sceneValuedOptions()}, {"output", "count", "min-complex", "per-class", "size", "generator",
+                                "meshes", "hard-groups", "min-objects", "max-objects", "mesh-axes",
+                                "group-scale", "desks", "chairs", "lamps", "racks", "bags"});
   const pcl::ibs::SceneDatasetParameters scene_defaults;
   static const std::string usage =
       fillDefaults(std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kUsageOptions,

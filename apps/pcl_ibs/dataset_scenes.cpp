@@ -14,11 +14,14 @@ const char* kScenesUsage =
     "          real meshes referenced from MESHDIR) of min-max objects each, and\n"
     "          DIR/roles.json with every object's ground-truth role (chair_at_desk,\n"
     "          book_on_shelf, cup_on_plate, ...), for evaluation only. DIR must be empty or\n"
-    "          missing; --overwrite replaces a scene data set written before.\n";
+    "          missing; --overwrite replaces a scene data set written before.\n"
+    "          --group-scale MIN,MAX scales each furniture group as a whole by a factor\n"
+    "          drawn log-uniformly in [MIN, MAX] (default 1,1: unscaled), so distances vary\n"
+    "          within every role while its relations stay.\n";
 
 int datasetScenes(const Options& opt) {
   opt.requireOnly({"output", "count", "seed", "min-objects", "max-objects", "meshes", "mesh-axes",
-                   "overwrite", "quiet"},
+                   "group-scale", "overwrite", "quiet"},
                   "dataset scenes");
   if (opt.positional().size() != 1)
     throw UsageError("'dataset scenes' takes no positional arguments (see --help)");
@@ -34,6 +37,16 @@ int datasetScenes(const Options& opt) {
   params.max_objects = opt.getCount("max-objects", params.max_objects, 200UL);
   if (params.min_objects < 4 || params.min_objects > params.max_objects)
     throw UsageError("--min-objects and --max-objects need 4 <= min <= max <= 200");
+  if (opt.has("group-scale")) {
+    float lo = 0.f, hi = 0.f;
+    char rest = 0;
+    if (std::sscanf(opt.get("group-scale").c_str(), "%f,%f%c", &lo, &hi, &rest) != 2 ||
+        !(lo > 0.f) || !(lo <= hi) || hi > 4.f)
+      throw UsageError("--group-scale must be MIN,MAX with 0 < MIN <= MAX <= 4, not '" +
+                       opt.get("group-scale") + "'");
+    params.group_scale_min = lo;
+    params.group_scale_max = hi;
+  }
   params.mesh_axes_file = opt.get("mesh-axes", PCL_IBS_DEFAULT_MESH_AXES);
   params.mesh_dir =
       opt.has("meshes") ? opt.get("meshes") : pcl::ibs::meshFolderOf(params.mesh_axes_file);

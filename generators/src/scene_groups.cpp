@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace pcl {
 namespace ibs {
@@ -430,6 +431,26 @@ Group plant(GroupContext& c) {
 }
 
 } // namespace
+
+void scaleGroup(Group& g, float s) {
+  for (auto& it : g.items) {
+    Model m = it.model;
+    m.mesh = pair_generator::scaledAbout(m.mesh, V3::Zero(), s);
+    if (m.real >= 0)
+      m.canonical = Eigen::Affine3f(Eigen::Scaling(s)) * m.canonical;
+    else if (m.part)
+      m.part = std::make_shared<const pcl::PolygonMesh>(
+          pair_generator::scaledAbout(*m.part, V3::Zero(), s));
+    for (auto& box : m.cover)
+      box = Eigen::AlignedBox3f(box.min() * s, box.max() * s);
+    Eigen::Affine3f pose = it.pose;
+    pose.translation() *= s;
+    Item scaled = makeItem(it.type, it.role, std::move(m), pose, it.support);
+    scaled.tucked = it.tucked;
+    scaled.resting = it.resting;
+    it = std::move(scaled);
+  }
+}
 
 Group buildGroup(GroupKind kind, GroupContext& c, int budget) {
   switch (kind) {

@@ -14,11 +14,18 @@ struct GroupContext {
   const RealMeshes& real;
   float gap;        ///< contact gap, metres
   float real_share; ///< chance a type with real meshes uses one
+  /** Range of a group's scale (SceneDatasetParameters::group_scale_min); 1, 1: unscaled. */
+  float scale_min = 1.f;
+  float scale_max = 1.f; ///< see scale_min
 };
 
 enum class GroupKind { Desk, Dining, Shelf, Bed, Sofa, FreeChair, FloorBoxes, Plant };
 
 Group buildGroup(GroupKind kind, GroupContext& c, int budget);
+
+/** The group scaled by s about its frame's origin (a point on the floor): every model, cover
+ * and position, so each item keeps its support, tuck and contacts, at s times the distances. */
+void scaleGroup(Group& g, float s);
 
 } // namespace scene_generator
 } // namespace ibs

@@ -8,6 +8,7 @@
 
 #include <pcl/conversions.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -176,7 +177,9 @@ Group room(GroupContext& c, int target, int min_objects) {
   for (int attempt = 0; attempt < 60 && static_cast<int>(g.items.size()) < target; ++attempt) {
     const int remaining = target - static_cast<int>(g.items.size());
     // Leave room for pictures once there is furniture.
-    const Group group = buildGroup(pickKind(c.r, remaining), c, std::min(remaining, 25));
+    Group group = buildGroup(pickKind(c.r, remaining), c, std::min(remaining, 25));
+    if (c.scale_min != 1.f || c.scale_max != 1.f) // no draw at 1, 1: a seed's rooms are kept
+      scaleGroup(group, std::exp(c.r.uni(std::log(c.scale_min), std::log(c.scale_max))));
     if (!group.items.empty())
       tryPlace(g, group, s, c, taken);
     if (attempt % 4 == 3)
@@ -285,10 +288,15 @@ SceneDataset generateScenes(const SceneDatasetParameters& p) {
     throw std::invalid_argument("real meshes need the mesh axes file (data/mesh_axes.json)");
   const RealMeshes real(p.mesh_dir, p.mesh_axes_file);
   Rng r(p.seed);
-  GroupContext c{r, real, p.contact_gap, p.real_mesh_share};
+  if (!(p.group_scale_min > 0.f) || !(p.group_scale_min <= p.group_scale_max) ||
+      p.group_scale_max > 4.f)
+    throw std::invalid_argument("the group scale range must satisfy 0 < min <= max <= 4");
+  GroupContext c{r, real, p.contact_gap, p.real_mesh_share, p.group_scale_min, p.group_scale_max};
   SceneDataset out;
   out.seed = p.seed;
   out.mesh_dir = p.mesh_dir;
+  out.group_scale_min = p.group_scale_min;
+  out.group_scale_max = p.group_scale_max;
   PartStore parts;
   const double units[] = {1.0, 0.01, 0.001};
   for (std::size_t i = 0; i < p.count; ++i) {

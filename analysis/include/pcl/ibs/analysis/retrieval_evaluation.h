@@ -40,6 +40,9 @@ struct RoleRetrieval {
   std::vector<double> curve;      ///< mean interpolated curve over the queries (21 points)
   double precision_at_half = 0.0; ///< mean over the queries of precision at 50 % recall
   std::vector<double> per_query;  ///< precision at 50 % recall of each query
+  /** The query objects of per_query, in its order: (scene name, object name). Which queries
+   * one measure gets right and another wrong is read off these. */
+  std::vector<std::pair<std::string, std::string>> query_objects;
 };
 
 /** roles[scene name][object name] = role. Objects without a role are retrieved (they compete)

@@ -69,9 +69,12 @@ struct SceneContexts {
 /** Which relations make an object's depth-1 profile (the deeper depths are always the
  * siblings that joined its community).
  * Siblings: o's relation with each community that joined {o} into its first community (the
- * example of fig. 4.5, the default). Neighbours: o's relation with every other object of the
- * scene, one by one, that passes the sliver test (min_relation_share) and shares IBS with it:
- * eq. 4.9 read at level 1, where every community is one object (the leaves). Why: the first
+ * example of fig. 4.5). Neighbours (the default since issue 18's eighth pass): o's relation
+ * with every other object of the scene, one by one, that passes the sliver test
+ * (min_relation_share) and shares IBS with it: eq. 4.9 read at level 1, where every community
+ * is one object (the leaves); it measured higher than Siblings on every seed it was run on
+ * (131, 83, 41, 211, 173: +0.04 to +0.10 precision at 50 % recall;
+ * docs/hierarchy_and_retrieval.md). Why: the first
  * community an object joins is the one it commits most of its IBS to, so a chair tucked under
  * a dining table, one at a desk and a free one all join the floor and keep one relation, the
  * same for all three, while the table or desk over the chair, which the role is about, is left
@@ -85,8 +88,8 @@ bool parseLocalProfile(const std::string& text, LocalProfile& profile);
 
 struct SceneContextParameters {
   SceneHierarchyParameters hierarchy;
-  /** The depth-1 profile (LocalProfile): the siblings (default) or every neighbour. */
-  LocalProfile local_profile = LocalProfile::Siblings;
+  /** The depth-1 profile (LocalProfile): every neighbour (default) or the siblings. */
+  LocalProfile local_profile = LocalProfile::Neighbours;
   /** A sibling S enters C's profile if W(IBS(C, S)) / W(IBS(C, G \ C)) >= this (or, with
    * share_either_side, the same share of S's weight). */
   double min_relation_share = 0.05;

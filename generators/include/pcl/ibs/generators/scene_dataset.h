@@ -52,6 +52,17 @@ struct SceneDatasetParameters {
   float real_mesh_share = 0.4f;
   /** Chance that a scene is written with y up (else z up). */
   float y_up_share = 0.5f;
+  /** Each furniture group (a desk with what is on and at it, a shelf with its books, a bed with
+   * its bedside tables, ...) scaled as a whole about its floor point by a factor drawn
+   * log-uniformly in [group_scale_min, group_scale_max]; 1, 1 (the default) draws nothing, so a
+   * seed gives the scenes it gave before. Why: a role is a relation to a context, and scaling
+   * a group keeps every relation in it (what rests on what, what is tucked under what, each
+   * contact's shape and direction) while it varies the distances in metres within every role;
+   * without it a desk top is 0.72-0.77 m high in every room and a support's height alone tells
+   * the roles on it apart. Gaps scale too (a 1 mm gap becomes 0.7-1.4 mm at 0.7-1.4); floor,
+   * walls and the pictures on them are not scaled. */
+  float group_scale_min = 1.f;
+  float group_scale_max = 1.f; ///< see group_scale_min
 };
 
 /** \brief One object of a generated scene, with its ground truth. */
@@ -87,8 +98,11 @@ struct GeneratedScene {
 
 /** \brief A generated set of scenes and the procedural parts they use. */
 struct SceneDataset {
-  unsigned seed = 0;                  ///< SceneDatasetParameters::seed it was made with
-  std::string mesh_dir;               ///< SceneDatasetParameters::mesh_dir
+  unsigned seed = 0;    ///< SceneDatasetParameters::seed it was made with
+  std::string mesh_dir; ///< SceneDatasetParameters::mesh_dir
+  /** SceneDatasetParameters::group_scale_min, _max (written to roles.json when not 1, 1). */
+  float group_scale_min = 1.f;
+  float group_scale_max = 1.f;        ///< see group_scale_min
   std::vector<GeneratedScene> scenes; ///< the scenes, ids in order
   /** Distinct procedural parts, each written once as parts/part_NNNN.obj; vertices in the file
    * units of the scenes using them. */
