@@ -24,7 +24,7 @@ const char* kUsageHead =
     "       pcl_ibs dataset pictures DIR --output SHEET.png [--per-class K] [--size PX]\n"
     "       pcl_ibs dataset scenes --output DIR [--count N] [--seed S] [--min-objects A]\n"
     "                              [--max-objects B] [--meshes MESHDIR] [--mesh-axes FILE]\n"
-    "                              [--overwrite]\n"
+    "                              [--group-scale MIN,MAX] [--overwrite]\n"
     "       pcl_ibs dataset furniture --output DIR [--seed S] [--desks N] [--chairs N]\n"
     "                              [--lamps N] [--racks N] [--bags N] [--canonical] "
     "[--overwrite]\n\n"
