@@ -100,7 +100,8 @@ void insertSites(SequentialDelaunay& dt, const std::vector<double>& xyz, std::si
 struct PlaceHash {
   std::size_t operator()(const std::array<double, 3>& p) const {
     std::size_t h = 0;
-    for (const double d : p) {
+    for (const double c : p) {
+      const double d = c + 0.0; // -0.0 and 0.0 are one place: hash them alike
       std::uint64_t bits;
       std::memcpy(&bits, &d, sizeof bits);
       h = h * 0x9E3779B97F4A7C15ull + bits;

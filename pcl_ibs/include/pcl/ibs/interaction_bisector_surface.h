@@ -107,7 +107,8 @@ public:
   VoronoiEngine getBackend() const { return params_.engine; }
 
   /** \brief Threads of one reconstruct (IBSParameters::threads); the IBS is the same on any.
-   * \param threads 0 (default): every core; more than 1 runs CGAL's parallel triangulation */
+   * \param threads 0 (default): every core; more than 1 extracts the polygons in parallel
+   * (CGAL's parallel triangulation only with setParallelTriangulation) */
   void setNumberOfThreads(unsigned threads) { params_.threads = threads; }
   /** \return the thread count reconstruct() will use (0: every core) */
   unsigned getNumberOfThreads() const { return params_.threads; }

@@ -72,7 +72,8 @@ struct SceneContexts {
  * example of fig. 4.5). Neighbours (the default since issue 18's eighth pass): o's relation
  * with every other object of the scene, one by one, that passes the sliver test
  * (min_relation_share) and shares IBS with it: eq. 4.9 read at level 1, where every community
- * is one object (the leaves); it measured higher than Siblings on every seed it was run on
+ * is one object (the leaves); with the default measure it measured higher than Siblings on
+ * every seed it was run on
  * (131, 83, 41, 211, 173: +0.04 to +0.10 precision at 50 % recall;
  * docs/hierarchy_and_retrieval.md). Why: the first
  * community an object joins is the one it commits most of its IBS to, so a chair tucked under
