@@ -762,8 +762,15 @@ TEST(RelationDescriptor, StackedBoxesEndToEnd) {
   ASSERT_TRUE(est.compute(bottom));
   EXPECT_EQ(bottom.reference, 2u);
   EXPECT_GT(bottom.direction[9], 0.9f);
+  // Mirrored bin for bin, except across 90 degrees: a sample whose normal is exactly
+  // perpendicular to the boxes' axis (the sheet's rim) sits on the edge between bins 4 and 5,
+  // and the half-open bins put it in bin 5 seen from either box. So bins 4 and 5 hold the same
+  // mass together, and every other bin is the mirror of its partner.
+  EXPECT_FLOAT_EQ(bottom.direction[4] + bottom.direction[5], top.direction[4] + top.direction[5]);
   for (int k = 0; k < 10; ++k) {
-    EXPECT_FLOAT_EQ(bottom.direction[k], top.direction[9 - k]);
+    if (k != 4 && k != 5) {
+      EXPECT_FLOAT_EQ(bottom.direction[k], top.direction[9 - k]) << "bin " << k;
+    }
     EXPECT_FLOAT_EQ(bottom.distance[k], top.distance[k]);
   }
   EXPECT_EQ(bottom.betti, top.betti);
