@@ -96,10 +96,7 @@ TEST(PlaneContact, SameAnswerWithTheSceneTurnedAndUpAlongIt) {
   pcl::ibs::Scene scene = hiddenFeet();
   const Eigen::Affine3f turn(
       Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitX()));
-  for (auto& o : scene.objects)
-    for (auto& p : *o.cloud)
-      p.getVector3fMap() = turn * p.getVector3fMap();
-  scene.up = turn.linear() * Eigen::Vector3f::UnitZ();
+  pcl_ibs_test::turnScene(scene, turn);
   const pcl::ibs::SceneIBS ibs = pcl::ibs::computeSceneIBS(scene, {});
   pcl::ibs::SceneInteractions contacts = pcl::ibs::measureInteractions(
       std::make_shared<const pcl::ibs::IBSMesh>(ibs.surface->getIBS()), ibs.surface->getSamples());

@@ -81,10 +81,7 @@ TEST(SupportLevel, SameAnswerWithTheSceneTurnedAndUpAlongIt) {
   pcl::ibs::Scene scene = besideAndOnTop();
   const Eigen::Affine3f turn(
       Eigen::AngleAxisf(static_cast<float>(M_PI / 2), Eigen::Vector3f::UnitX()));
-  for (auto& o : scene.objects)
-    for (auto& p : *o.cloud)
-      p.getVector3fMap() = turn * p.getVector3fMap();
-  scene.up = turn.linear() * Eigen::Vector3f::UnitZ();
+  pcl_ibs_test::turnScene(scene, turn);
   const pcl::ibs::SceneIBS ibs = pcl::ibs::computeSceneIBS(scene, {});
   const auto samples = ibs.surface->getSamples();
   const pcl::ibs::SceneInteractions contacts = pcl::ibs::measureInteractions(

@@ -68,4 +68,11 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> twoTablesResting() {
   return {{1, 2}, {2, 3}, {4, 5}};
 }
 
+void turnScene(pcl::ibs::Scene& scene, const Eigen::Affine3f& turn) {
+  for (auto& o : scene.objects)
+    for (auto& p : *o.cloud)
+      p.getVector3fMap() = turn * p.getVector3fMap();
+  scene.up = turn.linear() * scene.up;
+}
+
 } // namespace pcl_ibs_test

@@ -7,6 +7,7 @@
 #include <pcl/ibs/scene.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <set>
@@ -21,6 +22,9 @@ pcl::ibs::Scene twoTablesWithStacks(float file_units_per_metre = 1.f, float yaw_
 /** A box's sides and top as a cloud at 2 mm (no bottom: a camera above does not see it). */
 pcl::ibs::SceneObject seenBox(std::uint32_t label, const Eigen::Vector3f& lo,
                               const Eigen::Vector3f& hi);
+
+/** Turns every object's cloud and the scene's up by \p turn (the same scene seen turned). */
+void turnScene(pcl::ibs::Scene& scene, const Eigen::Affine3f& turn);
 
 /** The pairs (lower label first) that rest on each other in twoTablesWithStacks. */
 std::set<std::pair<std::uint32_t, std::uint32_t>> twoTablesResting();
