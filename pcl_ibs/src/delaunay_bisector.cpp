@@ -6,6 +6,7 @@
 // sites.
 #include "delaunay_bisector.h"
 #include "bisector_assembly.h"
+#include "exact_place_hash.h"
 #include "parallel_chunks.h"
 
 #include <pcl/ibs/union_find.h>
@@ -96,20 +97,6 @@ void insertSites(SequentialDelaunay& dt, const std::vector<double>& xyz, std::si
 }
 
 #ifdef CGAL_LINKED_WITH_TBB
-/** Hashes a place (exact coordinates). */
-struct PlaceHash {
-  std::size_t operator()(const std::array<double, 3>& p) const {
-    std::size_t h = 0;
-    for (const double c : p) {
-      const double d = c + 0.0; // -0.0 and 0.0 are one place: hash them alike
-      std::uint64_t bits;
-      std::memcpy(&bits, &d, sizeof bits);
-      h = h * 0x9E3779B97F4A7C15ull + bits;
-    }
-    return h ^ (h >> 29);
-  }
-};
-
 /**
  * The same insertion on `threads` threads: CGAL's parallel range insertion (its own spatial
  * sort). Which vertex survives two sites at one place is then a race, so when some site did not
@@ -124,7 +111,8 @@ void insertSites(ParallelDelaunay& dt, const std::vector<double>& xyz, std::size
   arena.execute([&] { dt.insert(points.begin(), points.end()); });
   if (dt.number_of_vertices() - before == to - from)
     return;
-  std::unordered_map<std::array<double, 3>, std::uint32_t, PlaceHash> lowest;
+  std::unordered_map<std::array<double, 3>, std::uint32_t, detail::ExactPlaceHash<double, 3>>
+      lowest;
   const std::size_t n = xyz.size() / 3;
   lowest.reserve(n);
   for (std::size_t i = 0; i < n; ++i)

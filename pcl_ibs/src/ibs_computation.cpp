@@ -7,6 +7,7 @@
 
 #include "benchmark_baselines.h"
 #include "delaunay_bisector.h"
+#include "exact_place_hash.h"
 #include "surface_refinement.h"
 
 #include <array>
@@ -371,17 +372,8 @@ struct CarriedOver {
 
 private:
   using Place = std::array<float, 3>;
-  struct PlaceHash {
-    std::size_t operator()(const Place& p) const {
-      std::size_t h = 0;
-      for (const float f : p) {
-        std::uint32_t bits;
-        std::memcpy(&bits, &f, sizeof bits);
-        h = h * 0x9E3779B97F4A7C15ull + bits;
-      }
-      return h ^ (h >> 29);
-    }
-  };
+  using PlaceHash = detail::ExactPlaceHash<float, 3>;
+
   static Place place(const Eigen::Vector3f& v) { return {v.x(), v.y(), v.z()}; }
   std::unordered_map<Place, std::uint32_t, PlaceHash> index_;
 };
