@@ -11,6 +11,7 @@ struct Command {
 };
 
 int runCompute(int argc, char** argv);
+int runSegment(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runFeatures(int argc, char** argv);
 int runDataset(int argc, char** argv);
@@ -29,6 +30,8 @@ int runMotion(int argc, char** argv);
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       {"compute", "compute the Interaction Bisector Surface of a scene", runCompute},
+      {"segment", "the objects a scene is prepared into (a scan segmented), as a labelled cloud",
+       runSegment},
       {"features", "relation descriptors of an object w.r.t. the others", runFeatures},
       {"dataset", "write data sets: object pairs (16 classes), scenes with roles", runDataset},
       {"classify", "train, apply and evaluate the relationship classifier", runClassify},

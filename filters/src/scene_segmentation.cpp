@@ -15,6 +15,7 @@
 #include <map>
 #include <set>
 #include <utility>
+#include <vector>
 
 namespace pcl {
 namespace ibs {
@@ -66,6 +67,33 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
     result.objects.push_back(std::move(object));
   }
   return result;
+}
+
+pcl::PointCloud<pcl::PointXYZL> labelledSceneCloud(const Scene& scene) {
+  const std::string where = "'" + scene.source + "': ";
+  if (scene.objects.empty())
+    throw SceneError(where + "scene has no objects to write");
+  std::vector<const SceneObject*> objects;
+  for (const auto& o : scene.objects) {
+    if (!o.cloud)
+      throw SceneError(where + "object '" + o.name + "' is a mesh, not points of a cloud");
+    objects.push_back(&o);
+  }
+  std::sort(objects.begin(), objects.end(),
+            [](const SceneObject* a, const SceneObject* b) { return a->label < b->label; });
+  pcl::PointCloud<pcl::PointXYZL> out;
+  for (const SceneObject* o : objects)
+    for (const auto& p : *o->cloud) {
+      // Back in double, as loadScene took the origin out, so a far scan is written where it was.
+      const Eigen::Vector3d q = p.getVector3fMap().cast<double>() + scene.origin;
+      pcl::PointXYZL l;
+      l.x = static_cast<float>(q.x());
+      l.y = static_cast<float>(q.y());
+      l.z = static_cast<float>(q.z());
+      l.label = o->label;
+      out.push_back(l);
+    }
+  return out;
 }
 
 namespace {

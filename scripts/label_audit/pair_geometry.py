@@ -3,17 +3,27 @@
 # fits the table's plane (label 1) for up, and prints per object its heights above the table's
 # median height and per pair X,Y the geometry a viewer can check against the colour image:
 #   python3 scripts/label_audit/pair_geometry.py A.pcd 8,1 11,1 ...
-import sys, math, collections
+# or, on the segments of an unlabelled scan (pcl_ibs segment, then converted to ASCII):
+#   LABELS=as-is python3 scripts/label_audit/pair_geometry.py S.pcd 2,1 3,1 ...
+import sys, os, math, collections
 def load(path):
+    # (label, x, y, z) of every point; the fields found by name, so an mOSD scan (label x y z
+    # rgba) and what `pcl_ibs segment` writes (x y z label) both read.
     pts = []
     with open(path) as f:
+        fields = []
         for line in f:
+            if line.startswith('FIELDS'): fields = line.split()[1:]
             if line.startswith('DATA'): break
-        for i, line in enumerate(f):
-            l, x, y, z, c = line.split()
-            pts.append((int(l), float(x), float(y), float(z), int(c)))
+        il, ix, iy, iz = (fields.index(n) for n in ('label', 'x', 'y', 'z'))
+        for line in f:
+            v = line.split()
+            pts.append((int(v[il]), float(v[ix]), float(v[iy]), float(v[iz])))
     return pts
-def lab(l): return 0 if l == 0 else (1 if l < 10 else l // 10)
+# mOSD's labels (1-9 the table, 20-29 -> 2, ...), or as they are with LABELS=as-is (the labels
+# `pcl_ibs segment` writes: 1 the table, 2, 3, ... the segments).
+AS_IS = os.environ.get('LABELS') == 'as-is'
+def lab(l): return l if AS_IS else (0 if l == 0 else (1 if l < 10 else l // 10))
 def plane(P):
     n = len(P); c = [sum(p[i] for p in P) / n for i in range(3)]
     C = [[0.0]*3 for _ in range(3)]
@@ -37,7 +47,7 @@ def main():
     path = sys.argv[1]; pairs = [tuple(map(int, p.split(','))) for p in sys.argv[2:]]
     pts = load(path)
     objs = collections.defaultdict(list)
-    for l, x, y, z, c in pts:
+    for l, x, y, z in pts:
         if l and not math.isnan(z): objs[lab(l)].append((x, y, z))
     up, c0 = plane(objs[1])
     # plan axes

@@ -20,6 +20,14 @@ Scene segmentUnlabelledScene(const Scene& scene);
  * dropped as too small to be objects at the scan's scale. */
 Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::PointXYZ>& segmenter);
 
+/** The points of every object of \a scene as one cloud, each labelled with its object's label,
+ * in the input's frame (Scene::origin added back). Written as a .pcd it is a labelled cloud that
+ * loadScene (as-is labels) reads as the same objects, so the segments a command made of an
+ * unlabelled scan can be looked at, labelled by hand and fed back. Objects in label order.
+ * \throws SceneError if the scene has no object, or an object has no cloud (a mesh: its
+ * points would be samples, not the scan's). */
+pcl::PointCloud<pcl::PointXYZL> labelledSceneCloud(const Scene& scene);
+
 /**
  * The unit normal of the plane that RANSAC (pcl::SACSegmentation, inliers within
  * distance_threshold metres) fits to the points (or area-spread samples of the mesh) of object
