@@ -44,6 +44,7 @@ std::vector<CommandOptions> commands() {
   return {
       {"compute", with(kSceneValued, {"output", "summary", "scene-cloud", "min-weight"}),
        kSceneFlags},
+      {"segment", with(kSceneValued, {"output", "summary"}), kSceneFlags},
       {"section", with(kSceneValued, {"output", "normal", "at", "window", "size", "title"}),
        kSceneFlags},
       {"features",
