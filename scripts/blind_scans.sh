@@ -18,8 +18,7 @@ DATA="$PCL_IBS_ROOT/../shared/data/scans"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/blind"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 AUDIT="$PCL_IBS_ROOT/scripts/label_audit"
-MODEL="${MODEL:-${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/relations/pddb.yml}"
-[ -f "$MODEL" ] || { echo "blind_scans: no model at $MODEL (run scripts/relations.sh first)" >&2; exit 1; }
+relations_model blind_scans
 mkdir -p "$OUT"
 NAMES=(office1 table_scene_mug_stereo_textured milk_cartoon_all_small_clorox)
 SCANS=()

@@ -49,3 +49,10 @@ timed() {
   "$@"
   echo "[time] $name: $((SECONDS - start)) s"
 }
+
+# relations_model WHO: MODEL is the PDDB model scripts/relations.sh trains (or MODEL as given);
+# without it, WHO says so and the script stops.
+relations_model() {
+  MODEL="${MODEL:-${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/relations/pddb.yml}"
+  [ -f "$MODEL" ] || { echo "$1: no model at $MODEL (run scripts/relations.sh first)" >&2; exit 1; }
+}

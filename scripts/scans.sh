@@ -16,8 +16,7 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data/scans"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/scans"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-MODEL="${MODEL:-${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/relations/pddb.yml}"
-[ -f "$MODEL" ] || { echo "scans: no model at $MODEL (run scripts/relations.sh first)" >&2; exit 1; }
+relations_model scans
 mkdir -p "$OUT"
 # The hole-size Betti rule (docs/scan_metrics.md), over the model's own value, so a model trained
 # before scripts/relations.sh passed it describes the scans the same way.
