@@ -83,14 +83,17 @@ TEST(InteractionClips, SameSeedSameBytesOtherSeedOtherClip) {
                 .motion.values);
 }
 
-/** A class, and whether its objects and motions are pooled (pool_variants). */
-using ClassAndSet = std::tuple<InteractionClass, bool>;
+/** A class, and its set: 0 the one-object set, 1 pooled (pool_variants), 2 the contrast set
+ * (contrast_variants). */
+using ClassAndSet = std::tuple<InteractionClass, int>;
 class EveryClass : public ::testing::TestWithParam<ClassAndSet> {};
 
 TEST_P(EveryClass, ContactsFloorAndReadBack) {
-  const auto [label, pooled] = GetParam();
+  const auto [label, set] = GetParam();
+  const bool pooled = set > 0;
   InteractionClipParameters params;
   params.pool_variants = pooled;
+  params.contrast_variants = set == 2;
   const InteractionClipGenerator gen(cmuSkeleton(), pcl_ibs_test::kCmuUnit, params);
   pcl_ibs_test::ScratchDir dir("clip");
   // Pooled, enough seeds that each class's variants occur.
@@ -128,7 +131,8 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     const bool grasping =
         label != InteractionClass::SitDown && label != InteractionClass::StandUp &&
         label != InteractionClass::Swing && label != InteractionClass::StepOver &&
-        label != InteractionClass::StepThrough && label != InteractionClass::WalkPast;
+        label != InteractionClass::StepThrough && label != InteractionClass::WalkPast &&
+        label != InteractionClass::SquatBeside;
     EXPECT_EQ(!g.contacts.empty(), grasping);
     float worst_contact = 0.f;
     for (const GeneratedContact& c : g.contacts) {
@@ -149,7 +153,8 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
         label == InteractionClass::SitDown || label == InteractionClass::StandUp ||
         label == InteractionClass::Lean || label == InteractionClass::StepOver ||
         label == InteractionClass::StepThrough || label == InteractionClass::Push ||
-        label == InteractionClass::WalkPast) {
+        label == InteractionClass::WalkPast || label == InteractionClass::SquatBeside ||
+        label == InteractionClass::ReachPast || label == InteractionClass::HandsOnBox) {
       EXPECT_NEAR(lowest(*clip.objects[on_support ? 1 : 0].mesh,
                          clip.objectPose(on_support ? 1 : 0, 0, frames)),
                   0.f, 1e-3f);
@@ -159,7 +164,8 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
     }
     const std::size_t last = clip.motion.frameCount() - 1;
     jointFrames(clip.motion, last, clip.pose, frames);
-    if ((label == InteractionClass::PutDown && !on_support) || label == InteractionClass::Push) {
+    if ((label == InteractionClass::PutDown && !on_support) || label == InteractionClass::Push ||
+        label == InteractionClass::ReachPast) {
       EXPECT_NEAR(lowest(*clip.objects[0].mesh, clip.objectPose(0, last, frames)), 0.f, 1e-3f);
     }
     if (label == InteractionClass::PickUp || label == InteractionClass::Carry) {
@@ -170,17 +176,22 @@ TEST_P(EveryClass, ContactsFloorAndReadBack) {
 }
 
 std::string classAndSetName(const ::testing::TestParamInfo<ClassAndSet>& info) {
-  return std::string(std::get<1>(info.param) ? "pooled_" : "single_") +
+  constexpr const char* kSets[] = {"single_", "pooled_", "contrast_"};
+  return std::string(kSets[std::get<1>(info.param)]) +
          interactionClassName(std::get<0>(info.param));
 }
 
 INSTANTIATE_TEST_SUITE_P(Single, EveryClass,
                          ::testing::Combine(::testing::ValuesIn(allInteractionClasses()),
-                                            ::testing::Values(false)),
+                                            ::testing::Values(0)),
                          classAndSetName);
 INSTANTIATE_TEST_SUITE_P(Pooled, EveryClass,
                          ::testing::Combine(::testing::ValuesIn(pooledInteractionClasses()),
-                                            ::testing::Values(true)),
+                                            ::testing::Values(1)),
+                         classAndSetName);
+INSTANTIATE_TEST_SUITE_P(Contrast, EveryClass,
+                         ::testing::Combine(::testing::ValuesIn(contrastInteractionClasses()),
+                                            ::testing::Values(2)),
                          classAndSetName);
 
 InteractionClipGenerator pooledGenerator() {
@@ -357,6 +368,146 @@ TEST(InteractionClips, WalkPastNeverTouches) {
     EXPECT_GT(nearest, 0.15f);
     EXPECT_LT(nearest, 0.8f) << "beside the path, part of the scene";
   }
+}
+
+InteractionClipGenerator contrastGenerator() {
+  return InteractionClipGenerator(cmuSkeleton(), pcl_ibs_test::kCmuUnit, contrastClipParameters());
+}
+
+/** The bounding box of a mesh's vertices in its own frame. */
+Eigen::AlignedBox3f meshBox(const pcl::PolygonMesh& mesh) {
+  Eigen::AlignedBox3f box;
+  for (const auto& p : vertices(mesh))
+    box.extend(p.getVector3fMap());
+  return box;
+}
+
+// The contrast set's first pair: sitting down puts the hips on the seat, squatting beside it
+// takes them as low but no bone comes near the seat (checked on the written mesh's box, not the
+// generator's). A sitter's Hips joint ends above the seat's top (within 20 cm: the pelvis
+// capsule's flesh and the thighs), inside its footprint; a squatter's ends within 15 cm of the
+// height sitters reach, while no point of any bone enters the seat's box at any frame and the
+// Hips joint stays 10 cm or more outside it (nothing sits on it).
+TEST(InteractionClips, SquatBesideGoesAsLowAsSittingButNotOnTheSeat) {
+  const InteractionClipGenerator gen = contrastGenerator();
+  std::set<std::string> seats;
+  float lowest_sitter = 1e9f, highest_sitter = 0.f;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::SitDown, seed);
+    SCOPED_TRACE("sit down " + g.variant + " seed " + std::to_string(seed));
+    ASSERT_EQ(g.objects.size(), 1u);
+    const Eigen::AlignedBox3f seat = meshBox(g.objects[0].mesh);
+    const int hips = g.motion.skeleton.find("Hips");
+    const Eigen::Vector3f end =
+        g.objects[0].transform.inverse() * g.frames.back()[hips].translation();
+    EXPECT_GT(end.z(), 0.38f);
+    EXPECT_LT(end.z(), 0.48f + 0.2f) << "the hips on a seat 40-48 cm high";
+    EXPECT_TRUE(end.x() > seat.min().x() && end.x() < seat.max().x() && end.y() > seat.min().y() &&
+                end.y() < seat.max().y())
+        << "over the seat";
+    lowest_sitter = std::min(lowest_sitter, end.z());
+    highest_sitter = std::max(highest_sitter, end.z());
+  }
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::SquatBeside, seed);
+    SCOPED_TRACE("squat beside " + g.variant + " seed " + std::to_string(seed));
+    seats.insert(g.variant);
+    ASSERT_EQ(g.objects.size(), 1u);
+    EXPECT_NEAR(lowest(g.objects[0].mesh, g.objects[0].transform), 0.f, 1e-3f);
+    const Eigen::AlignedBox3f seat = meshBox(g.objects[0].mesh);
+    const Eigen::Isometry3f seat_from_world = g.objects[0].transform.inverse();
+    const Skeleton& s = g.motion.skeleton;
+    const int hips = s.find("Hips");
+    EXPECT_LT(g.frames.back()[hips].translation().z(), highest_sitter + 0.05f);
+    EXPECT_GT(g.frames.back()[hips].translation().z(), lowest_sitter - 0.15f);
+    float nearest = 1e9f, hips_nearest = 1e9f;
+    for (const JointFrames& frames : g.frames) {
+      hips_nearest = std::min(hips_nearest,
+                              seat.exteriorDistance(seat_from_world * frames[hips].translation()));
+      for (std::size_t j = 1; j < s.joints.size(); ++j) {
+        const Eigen::Vector3f a = seat_from_world * frames[s.joints[j].parent].translation(),
+                              b = seat_from_world * frames[j].translation();
+        for (int k = 0; k <= 8; ++k)
+          nearest =
+              std::min(nearest, seat.exteriorDistance(a + (b - a) * (static_cast<float>(k) / 8.f)));
+      }
+    }
+    EXPECT_GT(nearest, 0.f) << "no bone in the seat";
+    EXPECT_GE(hips_nearest, 0.1f) << "not sat on";
+    EXPECT_LT(nearest, 0.6f) << "beside it";
+  }
+  EXPECT_GE(seats.size(), 3u) << "the seats vary";
+}
+
+// The second pair: picking up lifts the object (EveryClass: above 0.4 m at the end); reaching
+// past it leaves it where it lay (its track constant) while the hands that would take it touch
+// the floor (the wrist under 8 cm) 3 cm or more from the object: outside a box's, ball's or
+// stick's bounding box; from every surface point of a hoop (inside its ring is beside it).
+TEST(InteractionClips, ReachPastTouchesTheFloorBesideTheObject) {
+  const InteractionClipGenerator gen = contrastGenerator();
+  std::set<std::string> objects;
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    const GeneratedClip g = gen.generate(InteractionClass::ReachPast, seed);
+    SCOPED_TRACE(g.variant + " seed " + std::to_string(seed));
+    objects.insert(g.variant);
+    ASSERT_EQ(g.objects.size(), 1u);
+    const GeneratedObject& o = g.objects[0];
+    ASSERT_EQ(o.track.size(), g.frames.size());
+    for (const Eigen::Isometry3f& pose : o.track)
+      EXPECT_TRUE(pose.isApprox(o.track.front(), 1e-6f)) << "never moved";
+    const Eigen::AlignedBox3f box = meshBox(o.mesh);
+    ASSERT_FALSE(g.contacts.empty());
+    for (const GeneratedContact& c : g.contacts) {
+      const Eigen::Vector3f wrist =
+          g.frames[c.frame][g.motion.skeleton.find(c.joint)].translation();
+      EXPECT_LT(wrist.z(), 0.08f) << "on the floor";
+      const Eigen::Vector3f local = o.track[c.frame].inverse() * wrist;
+      float away = box.exteriorDistance(local);
+      if (g.variant == "hoop") {
+        away = 1e9f;
+        for (const Eigen::Vector3f& p : surfacePoints(o.mesh))
+          away = std::min(away, (p - local).norm());
+      }
+      EXPECT_GE(away, 0.03f) << "beside the object, not on it";
+    }
+  }
+  EXPECT_EQ(objects, (std::set<std::string>{"ball", "box", "hoop", "stick"}));
+}
+
+// The third pair: leaning puts the palms on the table (its only object); hands on a box put them
+// on a box standing on the table (the clip's first object, resting on the table's top within
+// 1 mm), the table its second, and no bone passes through the table.
+TEST(InteractionClips, HandsOnBoxRestOnABoxOnTheTable) {
+  const InteractionClipGenerator gen = contrastGenerator();
+  std::set<std::string> variants;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const GeneratedClip lean = gen.generate(InteractionClass::Lean, seed);
+    ASSERT_EQ(lean.objects.size(), 1u);
+    EXPECT_EQ(lean.variant, "table");
+    const GeneratedClip g = gen.generate(InteractionClass::HandsOnBox, seed);
+    SCOPED_TRACE(g.variant + " seed " + std::to_string(seed));
+    variants.insert(g.variant);
+    ASSERT_EQ(g.objects.size(), 2u);
+    const GeneratedObject &box = g.objects[0], &table = g.objects[1];
+    EXPECT_EQ(box.name, "box");
+    EXPECT_EQ(table.name, "table");
+    const float table_top = meshBox(table.mesh).max().z();
+    EXPECT_NEAR(lowest(box.mesh, box.transform), table_top, 1e-3f) << "on the table";
+    ASSERT_FALSE(g.contacts.empty());
+    for (const GeneratedContact& c : g.contacts)
+      EXPECT_EQ(c.object, 0u) << "the hands on the box";
+    const Triangles furniture(table.mesh, table.transform);
+    const Skeleton& s = g.motion.skeleton;
+    for (std::size_t f = 0; f < g.frames.size(); ++f)
+      for (std::size_t j = 1; j < s.joints.size(); ++j) {
+        const Eigen::Vector3f a = g.frames[f][s.joints[j].parent].translation(),
+                              b = g.frames[f][j].translation();
+        for (int k = 0; k <= 8; ++k)
+          ASSERT_FALSE(furniture.inside(a + (b - a) * (static_cast<float>(k) / 8.f)))
+              << "the bone to " << s.joints[j].name << " at frame " << f;
+      }
+  }
+  EXPECT_EQ(variants, (std::set<std::string>{"box_sides_table", "box_top_table"}));
 }
 
 TEST(InteractionClips, BodiesAndTimingsVary) {

@@ -21,7 +21,10 @@ const char* kMotionGenerateUsage =
     "classes defined by the interaction, each pooling objects and motions (pick up / put down\n"
     "a box, ball, hoop or stick; carry one; sit on a chair, stool, box or bench; step over a\n"
     "hoop, stick or beam; step through an upright hoop; push a box; lean on / walk past a\n"
-    "table, chair or tall box). --set single: the one-object classes (pick up / put down /\n"
+    "table, chair or tall box). --set contrast: three pairs of classes that share the body's\n"
+    "motion, not the interaction (sit down / squat beside a seat, pick up / reach past an\n"
+    "object on the floor, lean on a table / hands on a box on it). --set single: the one-object "
+    "classes (pick up / put down /\n"
     "carry a box, sit down / stand up on a chair, kick a ball, lean on a table, swing a stick,\n"
     "step over a hoop). Body proportions, durations, object sizes and placements drawn per\n"
     "clip. Writes\n"
@@ -32,14 +35,14 @@ const char* kMotionGenerateUsage =
     "                            --overwrite)\n"
     "  --count N                 clips (default 16; classes dealt round-robin)\n"
     "  --seed S                  seed of the set (default 1)\n"
-    "  --set pooled|single       the generator (default pooled)\n"
+    "  --set pooled|contrast|single  the generator (default pooled)\n"
     "  --classes A,B,...         only these classes (default the set's nine)\n"
     "  --frame-rate F            frames per second (default 30)\n"
     "  --skeleton BVH            the CMU skeleton to scale (default " PCL_IBS_DEFAULT_SKELETON ")\n"
     "  --skeleton-unit U         metres per unit of its offsets (default 0.056444, CMU's)\n"
     "  --free-arms F             share of free arms (per side) held on the hip, the belly,\n"
     "                            behind the back or raised, not hanging (default 0.75\n"
-    "                            pooled, 0 single)\n"
+    "                            pooled and contrast, 0 single)\n"
     "  --overwrite               replace an existing set\n"
     "  --quiet                   no progress on stderr\n";
 
@@ -59,10 +62,12 @@ int motionGenerate(const Options& opt) {
   params.seed = static_cast<unsigned>(opt.getCount("seed", params.seed, 0xffffffffUL));
   params.frame_rate = opt.getNumber("frame-rate", params.frame_rate);
   const std::string set = opt.get("set", "pooled");
-  if (set != "pooled" && set != "single")
-    throw UsageError("--set must be pooled or single, not '" + set + "'");
+  if (set != "pooled" && set != "contrast" && set != "single")
+    throw UsageError("--set must be pooled, contrast or single, not '" + set + "'");
   if (set == "pooled")
     params = pcl::ibs::pooledClipParameters(params);
+  if (set == "contrast")
+    params = pcl::ibs::contrastClipParameters(params);
   params.free_arm_share = static_cast<float>(opt.getNumber("free-arms", params.free_arm_share));
   if (!(params.free_arm_share >= 0.f && params.free_arm_share <= 1.f))
     throw UsageError("--free-arms must be a share in [0, 1]");

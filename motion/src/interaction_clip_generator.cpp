@@ -15,13 +15,21 @@ struct ClassName {
   InteractionClass label;
   const char* name;
 };
-constexpr ClassName kNames[] = {
-    {InteractionClass::PickUp, "pick_up"},     {InteractionClass::PutDown, "put_down"},
-    {InteractionClass::Carry, "carry"},        {InteractionClass::SitDown, "sit_down"},
-    {InteractionClass::StandUp, "stand_up"},   {InteractionClass::Kick, "kick"},
-    {InteractionClass::Lean, "lean"},          {InteractionClass::Swing, "swing"},
-    {InteractionClass::StepOver, "step_over"}, {InteractionClass::StepThrough, "step_through"},
-    {InteractionClass::Push, "push"},          {InteractionClass::WalkPast, "walk_past"}};
+constexpr ClassName kNames[] = {{InteractionClass::PickUp, "pick_up"},
+                                {InteractionClass::PutDown, "put_down"},
+                                {InteractionClass::Carry, "carry"},
+                                {InteractionClass::SitDown, "sit_down"},
+                                {InteractionClass::StandUp, "stand_up"},
+                                {InteractionClass::Kick, "kick"},
+                                {InteractionClass::Lean, "lean"},
+                                {InteractionClass::Swing, "swing"},
+                                {InteractionClass::StepOver, "step_over"},
+                                {InteractionClass::StepThrough, "step_through"},
+                                {InteractionClass::Push, "push"},
+                                {InteractionClass::WalkPast, "walk_past"},
+                                {InteractionClass::SquatBeside, "squat_beside"},
+                                {InteractionClass::ReachPast, "reach_past"},
+                                {InteractionClass::HandsOnBox, "hands_on_box"}};
 
 /** s(u) = 10u^3 - 15u^4 + 6u^5: minimum jerk from rest to rest. */
 float minimumJerk(float u) {
@@ -94,10 +102,22 @@ std::vector<InteractionClass> pooledInteractionClasses() {
           C::StepThrough, C::Push,    C::Lean,  C::WalkPast};
 }
 
+std::vector<InteractionClass> contrastInteractionClasses() {
+  using C = InteractionClass;
+  return {C::SitDown, C::SquatBeside, C::PickUp, C::ReachPast, C::Lean, C::HandsOnBox};
+}
+
 InteractionClipParameters pooledClipParameters(InteractionClipParameters base) {
   base.pool_variants = true;
   base.classes = pooledInteractionClasses();
   base.free_arm_share = 0.75f;
+  return base;
+}
+
+InteractionClipParameters contrastClipParameters(InteractionClipParameters base) {
+  base = pooledClipParameters(base);
+  base.contrast_variants = true;
+  base.classes = contrastInteractionClasses();
   return base;
 }
 

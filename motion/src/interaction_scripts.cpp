@@ -231,18 +231,31 @@ const char* seatName(Seat seat) {
   return "seat";
 }
 
-Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
-                  const InteractionClipParameters& params, bool sit, Seat kind) {
-  const float seat = uniform(rng, 0.40f, 0.48f), depth = uniform(rng, 0.40f, 0.48f);
+SeatDraw drawSeat(Seat kind, std::mt19937& rng) {
+  SeatDraw d;
+  d.height = uniform(rng, 0.40f, 0.48f);
+  const float depth = uniform(rng, 0.40f, 0.48f);
   float width = uniform(rng, 0.42f, 0.5f);
-  const float back_height = uniform(rng, 0.35f, 0.5f);
+  d.back = uniform(rng, 0.35f, 0.5f);
   if (kind == Seat::Bench) // for two or three
     width *= uniform(rng, 2.4f, 3.2f);
-  const float t = 0.04f, hd = 0.5f * depth, hw = 0.5f * width;
-  ScriptObject chair;
-  chair.object.name = seatName(kind);
-  chair.object.mesh = seatMesh(kind, seat, hd, hw, back_height, t);
-  chair.object.placement = GeneratedObject::Placement::Fixed;
+  d.hd = 0.5f * depth;
+  d.hw = 0.5f * width;
+  d.object.object.name = seatName(kind);
+  d.object.object.mesh = seatMesh(kind, d.height, d.hd, d.hw, d.back, d.t);
+  d.object.object.placement = GeneratedObject::Placement::Fixed;
+  // What no bone may enter when the seat is not sat on: its whole box, the chair's back too.
+  d.bounds = Eigen::AlignedBox3f(
+      Eigen::Vector3f(-d.hd, -d.hw, 0.f),
+      Eigen::Vector3f(d.hd, d.hw, d.height + (kind == Seat::Chair ? d.back : 0.f)));
+  return d;
+}
+
+Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
+                  const InteractionClipParameters& params, bool sit, Seat kind) {
+  const SeatDraw drawn = drawSeat(kind, rng);
+  const float seat = drawn.height, t = drawn.t, hd = drawn.hd, hw = drawn.hw;
+  ScriptObject chair = drawn.object;
   // Behind the heels, facing the way the character faces, or turned by 75-90 degrees either
   // way: people sit sideways on a chair, its back at their side (the thesis's chair clips are
   // sitting down in more than one way).
@@ -392,9 +405,17 @@ Support makeSupport(SupportKind kind, std::mt19937& rng) {
 }
 
 Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
-            const InteractionClipParameters& params, SupportKind kind, bool walk_in) {
+            const InteractionClipParameters& params, SupportKind kind, bool walk_in,
+            const BoxOnTop* box) {
   Support sup = makeSupport(kind, rng);
   ScriptObject& table = sup.object;
+  ScriptObject boxed;
+  if (box) {
+    boxed.object.name = "box";
+    boxed.object.mesh = primitives::makeBox(-box->half, box->half);
+    boxed.object.placement = GeneratedObject::Placement::Fixed;
+    table.solid = sup.parts; // the body clear of the table (the box: where the hands are)
+  }
   const float toes = rig.standingAnkle(0).x() + rig.toe_tip[0].x();
   for (int attempt = 0; attempt < kTries; ++attempt) {
     KeyPose leaning = standing(rig);
@@ -407,17 +428,36 @@ Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
     const float in = uniform(rng, sup.in_min, sup.in_max);
     const float apart = std::min(uniform(rng, 0.18f, 0.28f), sup.half_width - 0.04f);
     const float z = sup.top + 0.5f * params.hand_clearance;
-    const std::array<Eigen::Vector3f, 2> palms{
+    std::array<Eigen::Vector3f, 2> palms{
         {Eigen::Vector3f(sup.edge + in, apart, z), Eigen::Vector3f(sup.edge + in, -apart, z)}};
-    if (!armsReach(rig, leaning, worldPoints(pose, palms)))
+    // With a box: it stands on the top, its near face box->in from the edge; the palms on its
+    // top (as far apart as it allows) or on its side faces, in its frame.
+    Eigen::Isometry3f box_pose = pose;
+    if (box) {
+      box_pose =
+          pose * placed(Eigen::Vector3f(sup.edge + box->in + box->half.x(),
+                                        uniform(rng, -0.05f, 0.05f), sup.top + box->half.z()));
+      const float on = std::min(apart, box->half.y() - 0.03f);
+      const float x = uniform(rng, -0.3f, 0.3f) * box->half.x(),
+                  top = box->half.z() + 0.5f * params.hand_clearance;
+      palms = box->sides ? boxGrasp(box->half, params.hand_clearance)
+                         : std::array<Eigen::Vector3f, 2>{
+                               {Eigen::Vector3f(x, on, top), Eigen::Vector3f(x, -on, top)}};
+    }
+    if (!armsReach(rig, leaning, worldPoints(box ? box_pose : pose, palms)))
       continue;
     leaning.wrist = grasp(0, palms);
     KeyPose near = leaning;
     near.wrist = grasp(0, palms, Eigen::Vector3f(0.f, 0.f, 0.08f));
     table.keys.push_back({0.0, pose});
     Script s;
+    if (box) {
+      boxed.keys.push_back({0.0, box_pose});
+      s.objects.push_back(boxed);
+    }
     s.objects.push_back(table);
-    s.variant = table.object.name;
+    s.variant = box ? std::string(box->sides ? "box_sides_" : "box_top_") + table.object.name
+                    : table.object.name;
     s.keys = {standing(rig),
               after(near, time(0.9)),
               after(leaning, time(0.3)),
@@ -518,6 +558,8 @@ void mirror(Script& script) {
 Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, float tempo,
                   const InteractionClipParameters& params) {
   const Timing time{rng, tempo};
+  if (params.pool_variants && params.contrast_variants)
+    return makeContrastScript(label, rig, rng, time, params);
   if (params.pool_variants)
     return makePooledScript(label, rig, rng, time, params);
   switch (label) {
@@ -545,6 +587,12 @@ Script makeScript(InteractionClass label, const Rig& rig, std::mt19937& rng, flo
     return push(rig, rng, time, params, false);
   case InteractionClass::WalkPast:
     return walkPast(rig, rng, time, SupportKind::Table);
+  case InteractionClass::SquatBeside:
+    return squatBeside(rig, rng, time, params, Seat::Chair);
+  case InteractionClass::ReachPast:
+    return reachPast(rig, rng, time, params, 0);
+  case InteractionClass::HandsOnBox:
+    return handsOnBox(rig, rng, time, params);
   }
   throw std::invalid_argument("interaction clips: unknown class");
 }

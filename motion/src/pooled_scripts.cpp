@@ -72,8 +72,37 @@ Liftable stick(const Rig& rig, std::mt19937& rng, float clearance) {
   return l;
 }
 
-/** The crouch that takes \a l from the floor (as boxLift's) and the hold standing: both hands in
- * front at the waist, or one hand at the side, the arm nearly straight. */
+/** A box on the right shoulder, the right hand on its outer face steadying it. */
+Script shoulderCarry(const Rig& rig, std::mt19937& rng, const Timing& time,
+                     const InteractionClipParameters& params) {
+  const Eigen::Vector3f half(uniform(rng, 0.12f, 0.18f), uniform(rng, 0.1f, 0.14f),
+                             uniform(rng, 0.08f, 0.12f));
+  KeyPose hold = standing(rig);
+  hold.bend = uniform(rng, 0.f, 0.08f);
+  const auto sh = shoulders(rig, hold);
+  // Its bottom 7 cm above the shoulder joint (on the shoulder's surface), moved out by 8 cm so it
+  // clears the head.
+  const Eigen::Isometry3f held =
+      placed(sh[1] + Eigen::Vector3f(uniform(rng, -0.03f, 0.03f), -0.08f, 0.07f + half.z()));
+  const Eigen::Vector3f palm(0.f, -half.y() - params.hand_clearance, 0.f);
+  if ((held * palm - sh[1]).norm() > kArmReach * rig.arm_reach)
+    throw std::runtime_error("interaction clips: the arm does not reach a box on the shoulder");
+  hold.wrist[1] = onObject(0, palm);
+  Script s = carryHeld(rig, rng, time, hold, held, boxObject(half));
+  s.variant = "box_on_shoulder";
+  return s;
+}
+
+} // namespace
+
+Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance) {
+  if (which == 1)
+    return ball(rig, rng, clearance);
+  if (which == 2)
+    return hoop(rng, clearance);
+  return stick(rig, rng, clearance);
+}
+
 BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l) {
   BoxLift b;
   b.half = Eigen::Vector3f::Zero();
@@ -105,37 +134,6 @@ BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l) {
                              " on the floor");
   holdStanding(rig, rng, l, b);
   return b;
-}
-
-/** A box on the right shoulder, the right hand on its outer face steadying it. */
-Script shoulderCarry(const Rig& rig, std::mt19937& rng, const Timing& time,
-                     const InteractionClipParameters& params) {
-  const Eigen::Vector3f half(uniform(rng, 0.12f, 0.18f), uniform(rng, 0.1f, 0.14f),
-                             uniform(rng, 0.08f, 0.12f));
-  KeyPose hold = standing(rig);
-  hold.bend = uniform(rng, 0.f, 0.08f);
-  const auto sh = shoulders(rig, hold);
-  // Its bottom 7 cm above the shoulder joint (on the shoulder's surface), moved out by 8 cm so it
-  // clears the head.
-  const Eigen::Isometry3f held =
-      placed(sh[1] + Eigen::Vector3f(uniform(rng, -0.03f, 0.03f), -0.08f, 0.07f + half.z()));
-  const Eigen::Vector3f palm(0.f, -half.y() - params.hand_clearance, 0.f);
-  if ((held * palm - sh[1]).norm() > kArmReach * rig.arm_reach)
-    throw std::runtime_error("interaction clips: the arm does not reach a box on the shoulder");
-  hold.wrist[1] = onObject(0, palm);
-  Script s = carryHeld(rig, rng, time, hold, held, boxObject(half));
-  s.variant = "box_on_shoulder";
-  return s;
-}
-
-} // namespace
-
-Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance) {
-  if (which == 1)
-    return ball(rig, rng, clearance);
-  if (which == 2)
-    return hoop(rng, clearance);
-  return stick(rig, rng, clearance);
 }
 
 /** The farthest holding hand's grasp from its shoulder, over the arm's reach. */
@@ -275,15 +273,9 @@ Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rn
     // From (onto) the floor: a box, a ball, a hoop, a stick; or from (onto) a table, a shelf or
     // a rack (raised_lift.cpp).
     const int which = static_cast<int>(rng() % 8);
-    if (which == 0)
-      return pickUpOrPutDown(rig, rng, time, params, pick_up);
     if (which >= 4)
       return raisedLift(rig, rng, time, params, static_cast<Raised>(which - 4), pick_up);
-    const Liftable l = liftable(which, rig, rng, c);
-    const BoxLift b = liftOf(rig, rng, l);
-    Script s = liftScript(rig, b, l.object, time, pick_up, l.approach);
-    s.variant = l.object.object.name;
-    return s;
+    return floorLift(rig, rng, time, params, which, pick_up);
   }
   case InteractionClass::Carry: {
     const int which = static_cast<int>(rng() % 5);
@@ -317,8 +309,23 @@ Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rn
     return kick(rig, rng, time);
   case InteractionClass::Swing:
     return swing(rig, rng, time);
+  case InteractionClass::SquatBeside:
+  case InteractionClass::ReachPast:
+  case InteractionClass::HandsOnBox:
+    return makeContrastScript(label, rig, rng, time, params);
   }
   throw std::invalid_argument("interaction clips: unknown class");
+}
+
+Script floorLift(const Rig& rig, std::mt19937& rng, const Timing& time,
+                 const InteractionClipParameters& params, int which, bool pick_up) {
+  if (which == 0)
+    return pickUpOrPutDown(rig, rng, time, params, pick_up);
+  const Liftable l = liftable(which, rig, rng, params.hand_clearance);
+  const BoxLift b = liftOf(rig, rng, l);
+  Script s = liftScript(rig, b, l.object, time, pick_up, l.approach);
+  s.variant = l.object.object.name;
+  return s;
 }
 
 } // namespace detail

@@ -56,6 +56,9 @@ struct Liftable {
 
 /** A ball (1), a hoop lying flat (2) or a stick lying across (3), drawn (pooled_scripts.cpp). */
 Liftable liftable(int which, const Rig& rig, std::mt19937& rng, float clearance);
+/** The crouch that takes \a l from the floor (as boxLift's, a free hand braced on the knee) and
+ * the hold standing (holdStanding). */
+BoxLift liftOf(const Rig& rig, std::mt19937& rng, const Liftable& l);
 /** The farthest holding hand's grasp from its shoulder, over the arm's reach. */
 float holdStretch(const Rig& rig, const KeyPose& k, const Liftable& l,
                   const Eigen::Isometry3f& pose);
@@ -79,6 +82,15 @@ Script raisedLift(const Rig& rig, std::mt19937& rng, const Timing& time,
 
 /** What a seat is (sit down / stand up). */
 enum class Seat { Chair, Stool, Box, Bench };
+/** A seat drawn (sit down's sizes: seat 40-48 cm high, 40-48 deep, 42-50 wide, a bench 2.4-3.2
+ * times as wide, a chair's back 35-50 cm), its object (fixed) and measures; `bounds` is its
+ * whole box in its frame (the chair's back included). */
+struct SeatDraw {
+  ScriptObject object;
+  float height = 0.f, hd = 0.f, hw = 0.f, back = 0.f, t = 0.04f;
+  Eigen::AlignedBox3f bounds;
+};
+SeatDraw drawSeat(Seat kind, std::mt19937& rng);
 /** What is stepped over (or, an upright hoop, through). */
 enum class Obstacle { FlatHoop, UprightHoop, Stick, Beam };
 /** What is leaned on or walked past. */
@@ -161,11 +173,21 @@ Script stepOver(const Rig& rig, std::mt19937& rng, const Timing& time,
 Script sitOrStand(const Rig& rig, std::mt19937& rng, const Timing& time,
                   const InteractionClipParameters& params, bool sit, Seat seat = Seat::Chair);
 Script kick(const Rig& rig, std::mt19937& rng, const Timing& time);
+/** A box standing on a support's top that the palms go on instead of the support (hands on a
+ * box at a table: contrast_scripts.cpp): its half extents, how far its near face is in from the
+ * support's near edge, and whether the palms go on its top or on its left and right faces. */
+struct BoxOnTop {
+  Eigen::Vector3f half = Eigen::Vector3f::Zero();
+  float in = 0.f;
+  bool sides = false;
+};
 /** Leaning with both palms on a support's top, standing in front of it or (\a walk_in) after
- * walking up to it. */
+ * walking up to it. With \a box, the same walk and bend with the palms on that box, which is
+ * the script's first object (POS+OBJ's), the support its second; both are solid to the body
+ * (requireClearOfSolids). */
 Script lean(const Rig& rig, std::mt19937& rng, const Timing& time,
             const InteractionClipParameters& params, SupportKind kind = SupportKind::Table,
-            bool walk_in = false);
+            bool walk_in = false, const BoxOnTop* box = nullptr);
 Script swing(const Rig& rig, std::mt19937& rng, const Timing& time);
 
 /** The pooled classes' own scripts (pooled_scripts.cpp). */
@@ -178,6 +200,28 @@ Script walkPast(const Rig& rig, std::mt19937& rng, const Timing& time, SupportKi
 /** A class's script with its object and motion drawn from the class's pool (README). */
 Script makePooledScript(InteractionClass label, const Rig& rig, std::mt19937& rng,
                         const Timing& time, const InteractionClipParameters& params);
+/** Picking up (putting down) object \a which from (onto) the floor: a box (0), a ball (1), a
+ * hoop (2) or a stick (3). */
+Script floorLift(const Rig& rig, std::mt19937& rng, const Timing& time,
+                 const InteractionClipParameters& params, int which, bool pick_up);
+
+/** The contrast set's twins (contrast_scripts.cpp). */
+/** Squatting beside a seat (\a seat drawn as sit down's; the seat is there, not sat on): sit
+ * down's descent to a squat, the hips at about a seat's height, the trunk forward, the hands on
+ * the knees; the seat beside the squatting body, no bone within 5 cm (legs) or 10 cm (trunk). */
+Script squatBeside(const Rig& rig, std::mt19937& rng, const Timing& time,
+                   const InteractionClipParameters& params, Seat seat);
+/** Crouching over object \a which on the floor (floorLift's) and touching the floor beside it
+ * (past it) with the hands that would take it, then standing up without it. */
+Script reachPast(const Rig& rig, std::mt19937& rng, const Timing& time,
+                 const InteractionClipParameters& params, int which);
+/** Walking up to a table and putting both hands on a box standing on it (lean's walk and bend). */
+Script handsOnBox(const Rig& rig, std::mt19937& rng, const Timing& time,
+                  const InteractionClipParameters& params);
+/** A class's script in the contrast set (contrast_variants): the pairs' classes drawn from the
+ * objects they share; any other class as makePooledScript. */
+Script makeContrastScript(InteractionClass label, const Rig& rig, std::mt19937& rng,
+                          const Timing& time, const InteractionClipParameters& params);
 
 } // namespace detail
 } // namespace ibs

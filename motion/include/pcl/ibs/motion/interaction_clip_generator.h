@@ -51,11 +51,15 @@ enum class InteractionClass {
   StepOver,
   StepThrough,
   Push,
-  WalkPast
+  WalkPast,
+  SquatBeside,
+  ReachPast,
+  HandsOnBox
 };
 
 /** "pick_up", "put_down", "carry", "sit_down", "stand_up", "kick", "lean", "swing",
- * "step_over", "step_through", "push", "walk_past". */
+ * "step_over", "step_through", "push", "walk_past", "squat_beside", "reach_past",
+ * "hands_on_box". */
 const char* interactionClassName(InteractionClass c);
 /** The class of a name of interactionClassName. \throws std::invalid_argument naming them. */
 InteractionClass parseInteractionClass(const std::string& name);
@@ -67,6 +71,10 @@ std::vector<InteractionClass> singleObjectInteractionClasses();
 /** The nine classes of the pooled generator (pool_variants): pick_up, put_down, carry,
  * sit_down, step_over, step_through, push, lean, walk_past. */
 std::vector<InteractionClass> pooledInteractionClasses();
+/** The six classes of the contrast set (contrast_variants), three pairs that share the body's
+ * motion but not the interaction: sit_down / squat_beside, pick_up / reach_past, lean /
+ * hands_on_box. */
+std::vector<InteractionClass> contrastInteractionClasses();
 
 struct InteractionClipParameters {
   /** Seed of the set; clip i draws from (seed, i) alone, so a clip does not depend on how many
@@ -82,6 +90,12 @@ struct InteractionClipParameters {
    * it; and push, step through and walk past (InteractionClass). Off: every class its one
    * object and script (the earlier generator). */
   bool pool_variants = false;
+  /** With pool_variants: each class of a contrast pair (contrastInteractionClasses) draws only
+   * the objects its twin has, so the two share the body's motion and differ in the interaction
+   * alone: pick up and reach past from the floor (a box, a ball, a hoop, a stick), sit down and
+   * squat beside on a chair, stool, box or bench, lean and hands on a box at a table after
+   * walking up to it (motion/README.md, "Contrast set"). */
+  bool contrast_variants = false;
   /** Frames per second of the written BVH. */
   double frame_rate = 30.0;
   /** Metres per unit of the written BVH and meshes (centimetres). */
@@ -122,6 +136,12 @@ struct InteractionClipParameters {
  * \param base the other parameters (seed, frame rate, ...), kept
  * \return the pooled set's parameters */
 InteractionClipParameters pooledClipParameters(InteractionClipParameters base = {});
+
+/** \brief The contrast set's parameters (`pcl_ibs motion generate --set contrast`): the pooled
+ * set's (pooledClipParameters) with contrast_variants on and the contrast classes.
+ * \param base the other parameters (seed, frame rate, ...), kept
+ * \return the contrast set's parameters */
+InteractionClipParameters contrastClipParameters(InteractionClipParameters base = {});
 
 /** An object of a generated clip, in metres, world z up. */
 struct GeneratedObject {
