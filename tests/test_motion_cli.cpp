@@ -19,6 +19,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -210,6 +212,30 @@ TEST_F(MotionCliTest, DescribeWritesKeyframes) {
                 err),
             2);
   EXPECT_NE(err.find("--keyframe-threshold must be a number >= 0"), std::string::npos) << err;
+}
+
+// motion generate --set contrast deals the six classes of the three pairs round-robin (each
+// clip's class in the manifest and its clip file); a set it does not know is a usage error.
+TEST_F(MotionCliTest, GenerateContrastSetWritesItsPairs) {
+  std::string err;
+  ASSERT_EQ(
+      run("motion generate --output " + dir_ + "clips --count 6 --seed 5 --set contrast --quiet",
+          err),
+      0)
+      << err;
+  std::ifstream in(dir_ + "clips/manifest.json");
+  const nlohmann::json manifest = nlohmann::json::parse(in);
+  std::vector<std::string> classes;
+  for (const auto& c : manifest.at("clips")) {
+    classes.push_back(c.at("class"));
+    std::ifstream clip(dir_ + "clips/" + c.at("clip").get<std::string>());
+    EXPECT_EQ(nlohmann::json::parse(clip).at("class"), c.at("class"));
+  }
+  EXPECT_EQ(classes, (std::vector<std::string>{"sit_down", "squat_beside", "pick_up", "reach_past",
+                                               "lean", "hands_on_box"}));
+  EXPECT_EQ(run("motion generate --output " + dir_ + "other --set paired --quiet", err), 2);
+  EXPECT_NE(err.find("--set must be pooled, contrast or single, not 'paired'"), std::string::npos)
+      << err;
 }
 
 // motion render draws a frame offscreen: the body (grey) and the object in its colour outside

@@ -6,6 +6,7 @@
 // floor beside it; hands on a box is lean's walk and bend with the palms on a box on the table.
 #include "script_parts.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
