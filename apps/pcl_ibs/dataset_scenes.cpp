@@ -17,11 +17,14 @@ const char* kScenesUsage =
     "          missing; --overwrite replaces a scene data set written before.\n"
     "          --group-scale MIN,MAX scales each furniture group as a whole by a factor\n"
     "          drawn log-uniformly in [MIN, MAX] (default 1,1: unscaled), so distances vary\n"
-    "          within every role while its relations stay.\n";
+    "          within every role while its relations stay.\n"
+    "          --furniture-sizes varied|narrow: the size ranges of the procedural furniture\n"
+    "          and items (default varied: the spans of real rooms; narrow: the earlier\n"
+    "          generator's, each type in a narrow range, its scenes byte for byte).\n";
 
 int datasetScenes(const Options& opt) {
   opt.requireOnly({"output", "count", "seed", "min-objects", "max-objects", "meshes", "mesh-axes",
-                   "group-scale", "overwrite", "quiet"},
+                   "group-scale", "furniture-sizes", "overwrite", "quiet"},
                   "dataset scenes");
   if (opt.positional().size() != 1)
     throw UsageError("'dataset scenes' takes no positional arguments (see --help)");
@@ -46,6 +49,13 @@ int datasetScenes(const Options& opt) {
                        opt.get("group-scale") + "'");
     params.group_scale_min = lo;
     params.group_scale_max = hi;
+  }
+  if (opt.has("furniture-sizes")) {
+    const std::string sizes = opt.get("furniture-sizes");
+    if (sizes != "varied" && sizes != "narrow")
+      throw UsageError("--furniture-sizes must be varied or narrow, not '" + sizes + "'");
+    params.furniture_sizes =
+        sizes == "narrow" ? pcl::ibs::FurnitureSizes::Narrow : pcl::ibs::FurnitureSizes::Varied;
   }
   params.mesh_axes_file = opt.get("mesh-axes", PCL_IBS_DEFAULT_MESH_AXES);
   params.mesh_dir =

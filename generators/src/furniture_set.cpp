@@ -161,7 +161,7 @@ Mesh chairSled(Rng& r) {
 
 // Lamps: something standing on a desk's top, 0.3-0.6 m tall.
 Mesh lampPole(Rng& r) {
-  return scene_generator::randomLamp(r).mesh;
+  return scene_generator::randomLamp(r, FurnitureSizes::Narrow).mesh; // its sizes as before
 }
 
 Mesh lampArm(Rng& r) {

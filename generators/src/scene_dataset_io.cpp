@@ -106,6 +106,8 @@ void writeSceneDataset(const SceneDataset& dataset, const std::string& dir, bool
   nlohmann::json roles = {{"generator", kGeneratorTag}, {"seed", dataset.seed}};
   if (dataset.group_scale_min != 1.f || dataset.group_scale_max != 1.f)
     roles["group_scale"] = {dataset.group_scale_min, dataset.group_scale_max};
+  roles["furniture_sizes"] =
+      dataset.furniture_sizes == FurnitureSizes::Narrow ? "narrow" : "varied";
   roles["scenes"] = nlohmann::json::object();
   for (std::size_t s = 0; s < dataset.scenes.size(); ++s) {
     const GeneratedScene& scene = dataset.scenes[s];

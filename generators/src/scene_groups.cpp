@@ -66,7 +66,7 @@ int stackOn(Group& g, int lower, const std::string& type, const std::string& rol
 /** A flat book on the surface or, at the given chance, on a book already there. */
 int addBook(Group& g, const Surface& s, const std::string& role, int& last_book, float stack,
             GroupContext& c) {
-  Model book = randomBookFlat(c.r);
+  Model book = randomBookFlat(c.r, c.sizes);
   int at = -1;
   if (last_book >= 0 && c.r.coin(stack))
     at = stackOn(g, last_book, "book", "book_stacked", book, c);
@@ -129,7 +129,7 @@ int tuckChair(Group& g, int table, const TableShape& shape, const Eigen::Vector2
 }
 
 Model chairModel(GroupContext& c) {
-  return pickModel(c, "chair", [&] { return randomChair(c.r); });
+  return pickModel(c, "chair", [&] { return randomChair(c.r, c.sizes); });
 }
 
 int addTable(Group& g, const TableShape& t, const std::string& role, GroupContext& c) {
@@ -139,7 +139,7 @@ int addTable(Group& g, const TableShape& t, const std::string& role, GroupContex
 /** A cabinet beside the group's furniture, its back flush with the group's back line. */
 int addCabinet(Group& g, float x_edge, float side, float back_y, const std::string& role,
                GroupContext& c) {
-  const Model cab = pickModel(c, "cabinet", [&] { return randomCabinet(c.r); });
+  const Model cab = pickModel(c, "cabinet", [&] { return randomCabinet(c.r, c.sizes); });
   const Eigen::AlignedBox3f b = bounds(cab.mesh);
   const float x = x_edge + side * (c.r.uni(0.03f, 0.1f) + b.sizes().x() / 2);
   return tryAdd(g, makeItem("cabinet", role, cab, poseAt(V3(x, back_y - b.min().y(), c.gap))));
@@ -150,7 +150,7 @@ int addCabinet(Group& g, float x_edge, float side, float back_y, const std::stri
 Group desk(GroupContext& c, int budget) {
   Group g;
   g.against_wall = c.r.coin(0.6f);
-  const TableShape t = randomDesk(c.r);
+  const TableShape t = randomDesk(c.r, c.sizes);
   const int desk = addTable(g, t, "desk", c);
   if (!full(g, budget) && c.r.coin(0.85f))
     tuckChair(g, desk, t, Eigen::Vector2f(0, 1), c.r.uni(-0.2f, 0.2f), chairModel(c),
@@ -162,23 +162,24 @@ Group desk(GroupContext& c, int budget) {
     if (c.real.has("laptop") && c.r.coin(0.3f))
       placeOn(g, within(top, front), "laptop", "laptop_on_desk", c.real.pick("laptop", c.r),
               smallYaw(c.r, 0.2f), c.gap, c.r);
-    else if (placeOn(g, within(top, back), "monitor", "monitor_on_desk", randomMonitor(c.r),
-                     smallYaw(c.r, 0.1f), c.gap, c.r) >= 0 &&
+    else if (placeOn(g, within(top, back), "monitor", "monitor_on_desk",
+                     randomMonitor(c.r, c.sizes), smallYaw(c.r, 0.1f), c.gap, c.r) >= 0 &&
              !full(g, budget) && c.r.coin(0.8f))
-      placeOn(g, within(top, front), "keyboard", "keyboard_on_desk", randomKeyboard(c.r),
+      placeOn(g, within(top, front), "keyboard", "keyboard_on_desk", randomKeyboard(c.r, c.sizes),
               smallYaw(c.r, 0.1f), c.gap, c.r);
   }
   if (!full(g, budget) && c.r.coin(0.55f))
-    placeOn(g, top, "lamp", "lamp_on_desk", pickModel(c, "lamp", [&] { return randomLamp(c.r); }),
-            c.r.angle(), c.gap, c.r);
+    placeOn(g, top, "lamp", "lamp_on_desk",
+            pickModel(c, "lamp", [&] { return randomLamp(c.r, c.sizes); }), c.r.angle(), c.gap,
+            c.r);
   int last_book = -1;
   for (int books = c.r.pick(4); books > 0 && !full(g, budget); --books)
     addBook(g, top, "book_on_desk", last_book, 0.5f, c);
   if (!full(g, budget) && c.r.coin(0.5f))
-    placeOn(g, top, "cup", "cup_on_desk", randomCup(c.r), 0, c.gap, c.r);
+    placeOn(g, top, "cup", "cup_on_desk", randomCup(c.r, c.sizes), 0, c.gap, c.r);
   if (!full(g, budget) && c.r.coin(0.45f))
-    placeOn(g, top, "picture", "picture_on_desk", randomPictureFrame(c.r), smallYaw(c.r, 0.5f),
-            c.gap, c.r);
+    placeOn(g, top, "picture", "picture_on_desk", randomPictureFrame(c.r, c.sizes),
+            smallYaw(c.r, 0.5f), c.gap, c.r);
   if (!full(g, budget) && c.real.has("plant") && c.r.coin(0.25f))
     placeOn(g, top, "plant", "plant_on_desk", c.real.pick("plant", c.r), c.r.angle(), c.gap, c.r);
   return g;
@@ -186,7 +187,7 @@ Group desk(GroupContext& c, int budget) {
 
 Group dining(GroupContext& c, int budget) {
   Group g;
-  const TableShape t = randomDiningTable(c.r);
+  const TableShape t = randomDiningTable(c.r, c.sizes);
   const int table = addTable(g, t, "dining_table", c);
   const Surface top = topOf(g, table);
   struct Place {
@@ -216,9 +217,10 @@ Group dining(GroupContext& c, int budget) {
     const Surface setting = within(top, Rect(centre - half, centre + half));
     int plate = -1;
     if (!full(g, budget) && c.r.coin(0.7f))
-      plate = placeOn(g, setting, "plate", "plate_on_table", randomPlate(c.r), 0, c.gap, c.r);
+      plate =
+          placeOn(g, setting, "plate", "plate_on_table", randomPlate(c.r, c.sizes), 0, c.gap, c.r);
     if (!full(g, budget) && c.r.coin(0.6f)) {
-      const Model cup = randomCup(c.r);
+      const Model cup = randomCup(c.r, c.sizes);
       if (plate < 0 || c.r.coin(0.5f) || stackOn(g, plate, "cup", "cup_on_plate", cup, c) < 0)
         placeOn(g, setting, "cup", "cup_on_table", cup, 0, c.gap, c.r);
     }
@@ -243,17 +245,17 @@ void fillBoard(Group& g, int shelf, const ShelfShape& s, float level, float clea
     Model m;
     std::string type = "book", role = "book_on_shelf";
     if (kind < 0.72f) {
-      m = randomBookUpright(c.r, clearance);
+      m = randomBookUpright(c.r, clearance, c.sizes);
     } else if (kind < 0.86f) {
-      m = randomStorageBox(c.r, clearance);
+      m = randomStorageBox(c.r, clearance, c.sizes);
       type = "box";
       role = "box_on_shelf";
     } else if (kind < 0.93f) {
-      m = randomPlate(c.r);
+      m = randomPlate(c.r, c.sizes);
       type = "plate";
       role = "plate_on_shelf";
     } else {
-      m = randomBookFlat(c.r);
+      m = randomBookFlat(c.r, c.sizes);
     }
     const Eigen::AlignedBox3f b = bounds(m.mesh);
     if (b.sizes().y() > front - back || b.sizes().z() > clearance)
@@ -267,7 +269,7 @@ void fillBoard(Group& g, int shelf, const ShelfShape& s, float level, float clea
     // A pile: more flat books on the first.
     if (at >= 0 && role == "book_on_shelf" && b.sizes().z() < 0.06f)
       for (int up = at; !full(g, budget) && c.r.coin(0.5f);) {
-        const Model book = randomBookFlat(c.r);
+        const Model book = randomBookFlat(c.r, c.sizes);
         if (g.items[up].box.max().z() + c.gap + bounds(book.mesh).sizes().z() > level + clearance)
           break;
         up = stackOn(g, up, "book", "book_stacked", book, c);
@@ -281,7 +283,7 @@ Group shelf(GroupContext& c, int budget) {
   Group g;
   g.against_wall = true;
   const bool low = c.r.coin(0.5f);
-  const ShelfShape s = randomShelf(c.r, low);
+  const ShelfShape s = randomShelf(c.r, low, c.sizes);
   const int shelf = tryAdd(g, makeItem("shelf", "shelf", shelfModel(s), poseAt(V3(0, 0, c.gap))));
   for (std::size_t i = 0; i + 1 < s.levels.size() && !full(g, budget); ++i) {
     const float clearance = s.levels[i + 1] - s.board - s.levels[i] - 2 * c.gap - 0.01f;
@@ -290,17 +292,18 @@ Group shelf(GroupContext& c, int budget) {
   }
   const Surface top = topOf(g, shelf);
   // A low shelf as a screen's stand, its keyboard put away beside it.
-  const bool screen =
-      low && !full(g, budget) && c.r.coin(0.6f) &&
-      placeOn(g, top, "monitor", "monitor_on_shelf", randomMonitor(c.r), 0, c.gap, c.r) >= 0;
+  const bool screen = low && !full(g, budget) && c.r.coin(0.6f) &&
+                      placeOn(g, top, "monitor", "monitor_on_shelf", randomMonitor(c.r, c.sizes), 0,
+                              c.gap, c.r) >= 0;
   if (low && !full(g, budget) && c.r.coin(screen ? 0.7f : 0.2f))
-    placeOn(g, top, "keyboard", "keyboard_on_shelf", randomKeyboard(c.r), smallYaw(c.r, 0.1f),
-            c.gap, c.r);
+    placeOn(g, top, "keyboard", "keyboard_on_shelf", randomKeyboard(c.r, c.sizes),
+            smallYaw(c.r, 0.1f), c.gap, c.r);
   if (!full(g, budget) && c.r.coin(low ? 0.5f : 0.2f))
-    placeOn(g, top, "lamp", "lamp_on_shelf", pickModel(c, "lamp", [&] { return randomLamp(c.r); }),
-            c.r.angle(), c.gap, c.r);
+    placeOn(g, top, "lamp", "lamp_on_shelf",
+            pickModel(c, "lamp", [&] { return randomLamp(c.r, c.sizes); }), c.r.angle(), c.gap,
+            c.r);
   if (!full(g, budget) && c.r.coin(0.4f))
-    placeOn(g, top, "box", "box_on_shelf", randomStorageBox(c.r, 0.3f), 0, c.gap, c.r);
+    placeOn(g, top, "box", "box_on_shelf", randomStorageBox(c.r, 0.3f, c.sizes), 0, c.gap, c.r);
   if (!full(g, budget) && c.real.has("plant") && c.r.coin(0.3f))
     placeOn(g, top, "plant", "plant_on_shelf", c.real.pick("plant", c.r), c.r.angle(), c.gap, c.r);
   return g;
@@ -313,12 +316,13 @@ void dressCabinet(Group& g, int cabinet, const std::string& where, int budget, G
   const Surface top = topOf(g, cabinet);
   if (!full(g, budget) && c.r.coin(0.65f))
     placeOn(g, top, "lamp", "lamp_on_" + where,
-            pickModel(c, "lamp", [&] { return randomLamp(c.r); }), c.r.angle(), c.gap, c.r);
+            pickModel(c, "lamp", [&] { return randomLamp(c.r, c.sizes); }), c.r.angle(), c.gap,
+            c.r);
   int last_book = -1;
   if (!full(g, budget) && c.r.coin(0.4f))
     addBook(g, top, "book_on_" + where, last_book, 0.f, c);
   if (!full(g, budget) && c.r.coin(0.3f))
-    placeOn(g, top, "cup", "cup_on_" + where, randomCup(c.r), 0, c.gap, c.r);
+    placeOn(g, top, "cup", "cup_on_" + where, randomCup(c.r, c.sizes), 0, c.gap, c.r);
 }
 
 Group bed(GroupContext& c, int budget) {
@@ -326,7 +330,7 @@ Group bed(GroupContext& c, int budget) {
   g.against_wall = true;
   BedShape shape;
   const bool real = c.real.has("bed") && c.r.coin(c.real_share);
-  Model m = real ? c.real.pick("bed", c.r) : randomBed(c.r, shape);
+  Model m = real ? c.real.pick("bed", c.r) : randomBed(c.r, shape, c.sizes);
   const Eigen::AlignedBox3f b = bounds(m.mesh);
   const int bed = tryAdd(g, makeItem("bed", "bed", m, poseAt(V3(0, 0, c.gap))));
   for (float side : {-1.f, 1.f})
@@ -341,7 +345,7 @@ Group bed(GroupContext& c, int budget) {
   const Rect head(shape.mattress.min(),
                   Eigen::Vector2f(shape.mattress.max().x(), shape.mattress.min().y() + 0.6f));
   for (int k = c.r.pick(4); k > 0 && !full(g, budget); --k)
-    placeOn(g, within(mattress, head), "cushion", "cushion_on_bed", randomCushion(c.r),
+    placeOn(g, within(mattress, head), "cushion", "cushion_on_bed", randomCushion(c.r, c.sizes),
             smallYaw(c.r, 0.2f), c.gap, c.r);
   int last_book = -1;
   if (!full(g, budget) && c.r.coin(0.2f))
@@ -357,13 +361,13 @@ Group sofa(GroupContext& c, int budget) {
   g.against_wall = c.r.coin(0.5f);
   SofaShape shape;
   const int sofa =
-      tryAdd(g, makeItem("sofa", "sofa", randomSofa(c.r, shape), poseAt(V3(0, 0, c.gap))));
+      tryAdd(g, makeItem("sofa", "sofa", randomSofa(c.r, shape, c.sizes), poseAt(V3(0, 0, c.gap))));
   const Surface seat{sofa, shape.seat_area, shape.seat + c.gap};
   for (int k = 1 + c.r.pick(4); k > 0 && !full(g, budget); --k)
-    placeOn(g, seat, "cushion", "cushion_on_sofa", randomCushion(c.r), smallYaw(c.r, 0.25f), c.gap,
-            c.r);
+    placeOn(g, seat, "cushion", "cushion_on_sofa", randomCushion(c.r, c.sizes),
+            smallYaw(c.r, 0.25f), c.gap, c.r);
   if (!full(g, budget) && c.r.coin(0.6f)) {
-    const TableShape t = randomCoffeeTable(c.r);
+    const TableShape t = randomCoffeeTable(c.r, c.sizes);
     const float y = shape.depth / 2 + c.r.uni(0.3f, 0.45f) + t.depth / 2;
     const int table = tryAdd(g, makeItem("table", "coffee_table", tableModel(t),
                                          poseAt(V3(c.r.uni(-0.2f, 0.2f), y, c.gap))));
@@ -373,10 +377,10 @@ Group sofa(GroupContext& c, int budget) {
       for (int k = c.r.pick(3); k > 0 && !full(g, budget); --k)
         addBook(g, top, "book_on_coffee_table", last_book, 0.4f, c);
       if (!full(g, budget) && c.r.coin(0.5f))
-        placeOn(g, top, "cup", "cup_on_coffee_table", randomCup(c.r), 0, c.gap, c.r);
+        placeOn(g, top, "cup", "cup_on_coffee_table", randomCup(c.r, c.sizes), 0, c.gap, c.r);
       if (!full(g, budget) && c.r.coin(0.25f))
-        placeOn(g, top, "keyboard", "keyboard_on_coffee_table", randomKeyboard(c.r), c.r.angle(),
-                c.gap, c.r);
+        placeOn(g, top, "keyboard", "keyboard_on_coffee_table", randomKeyboard(c.r, c.sizes),
+                c.r.angle(), c.gap, c.r);
       if (!full(g, budget) && c.real.has("laptop") && c.r.coin(0.2f))
         placeOn(g, top, "laptop", "laptop_on_coffee_table", c.real.pick("laptop", c.r), c.r.angle(),
                 c.gap, c.r);
@@ -402,14 +406,14 @@ Group floorBoxes(GroupContext& c, int budget) {
   g.against_wall = c.r.coin(0.5f);
   float x = 0;
   for (int k = 1 + c.r.pick(3); k > 0 && !full(g, budget); --k) {
-    const Model m = randomStorageBox(c.r, 0.5f);
+    const Model m = randomStorageBox(c.r, 0.5f, c.sizes);
     const Eigen::AlignedBox3f b = bounds(m.mesh);
     int at = tryAdd(g, makeItem("box", "box_on_floor", m,
                                 poseAt(V3(x - b.min().x(), 0, c.gap), smallYaw(c.r, 0.05f))));
     x += b.sizes().x() + c.r.uni(0.02f, 0.15f);
     while (at >= 0 && !full(g, budget) && c.r.coin(0.35f)) {
       const int below = at;
-      at = stackOn(g, at, "box", "box_stacked", randomStorageBox(c.r, 0.4f), c);
+      at = stackOn(g, at, "box", "box_stacked", randomStorageBox(c.r, 0.4f, c.sizes), c);
       // A box carrying a box relates to the stack on it as much as to what it stands on (its
       // first community in the hierarchy is the stack above: seed 83, scene_0003), so it is
       // not in the context of a box on the floor or the top of a stack: its own role. Only the

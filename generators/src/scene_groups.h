@@ -5,6 +5,8 @@
 #include "scene_model.h"
 #include "scene_real_meshes.h"
 
+#include <pcl/ibs/generators/scene_dataset.h>
+
 namespace pcl {
 namespace ibs {
 namespace scene_generator {
@@ -17,6 +19,8 @@ struct GroupContext {
   /** Range of a group's scale (SceneDatasetParameters::group_scale_min); 1, 1: unscaled. */
   float scale_min = 1.f;
   float scale_max = 1.f; ///< see scale_min
+  /** The size ranges of the procedural parts (SceneDatasetParameters::furniture_sizes). */
+  FurnitureSizes sizes = FurnitureSizes::Varied;
 };
 
 enum class GroupKind { Desk, Dining, Shelf, Bed, Sofa, FreeChair, FloorBoxes, Plant };

@@ -63,31 +63,62 @@ TableShape randomTable(Rng& r, const TableRanges& range) {
   t.inset = v[5];
   return t;
 }
+
+bool varied(FurnitureSizes s) {
+  return s == FurnitureSizes::Varied;
+}
+
+/** One draw from the narrow or the varied range of a size (the same number of draws either
+ * way, so the layout a seed draws changes only where the sizes make things fit otherwise). */
+float size(Rng& r, FurnitureSizes s, float narrow_lo, float narrow_hi, float varied_lo,
+           float varied_hi) {
+  return varied(s) ? r.uni(varied_lo, varied_hi) : r.uni(narrow_lo, narrow_hi);
+}
 } // namespace
 
-TableShape randomDesk(Rng& r) {
-  const TableRanges desk = {{1.1f, 1.6f},    {0.6f, 0.8f},   {0.72f, 0.77f},
-                            {0.025f, 0.04f}, {0.04f, 0.06f}, {0.02f, 0.06f}};
-  return randomTable(r, desk);
+// Where a size was drawn in a call's arguments the draws here follow the order GCC evaluated
+// them in (last argument first), so that FurnitureSizes::Narrow gives the earlier generator's
+// scenes byte for byte (test_scene_dataset).
+//
+// The varied ranges are those of furniture in real rooms (common catalogue and ergonomics
+// figures): a type's height spans what one finds of it, so that the heights of different
+// supports overlap (a coffee table, a sofa seat, a bed and a bedside table; a low desk, a dining
+// table and a counter-height one) and vary within one type, as they do between real rooms.
+
+TableShape randomDesk(Rng& r, FurnitureSizes s) {
+  // Children's and low desks from 0.62 m, the 0.72-0.76 m standard, sit-stand desks raised.
+  const TableRanges narrow = {{1.1f, 1.6f},    {0.6f, 0.8f},   {0.72f, 0.77f},
+                              {0.025f, 0.04f}, {0.04f, 0.06f}, {0.02f, 0.06f}};
+  const TableRanges wide = {{0.8f, 1.8f},    {0.5f, 0.85f},  {0.62f, 1.05f},
+                            {0.018f, 0.05f}, {0.03f, 0.07f}, {0.01f, 0.08f}};
+  return randomTable(r, varied(s) ? wide : narrow);
 }
 
-TableShape randomDiningTable(Rng& r) {
-  const TableRanges dining = {{1.2f, 2.2f},   {0.8f, 1.0f},   {0.72f, 0.77f},
+TableShape randomDiningTable(Rng& r, FurnitureSizes s) {
+  // Low dining tables, the 0.72-0.76 m standard, counter (0.9 m) and bar (1.0 m) heights.
+  const TableRanges narrow = {{1.2f, 2.2f},   {0.8f, 1.0f},   {0.72f, 0.77f},
                               {0.03f, 0.05f}, {0.05f, 0.08f}, {0.03f, 0.08f}};
-  return randomTable(r, dining);
+  const TableRanges wide = {{1.0f, 2.4f},   {0.75f, 1.1f},  {0.68f, 1.02f},
+                            {0.02f, 0.06f}, {0.04f, 0.09f}, {0.02f, 0.1f}};
+  return randomTable(r, varied(s) ? wide : narrow);
 }
 
-TableShape randomCoffeeTable(Rng& r) {
-  const TableRanges coffee = {{0.8f, 1.2f},   {0.5f, 0.7f},   {0.35f, 0.45f},
+TableShape randomCoffeeTable(Rng& r, FurnitureSizes s) {
+  const TableRanges narrow = {{0.8f, 1.2f},   {0.5f, 0.7f},   {0.35f, 0.45f},
                               {0.02f, 0.04f}, {0.04f, 0.06f}, {0.02f, 0.05f}};
-  return randomTable(r, coffee);
+  const TableRanges wide = {{0.6f, 1.3f},   {0.4f, 0.8f},   {0.3f, 0.5f},
+                            {0.02f, 0.05f}, {0.03f, 0.07f}, {0.02f, 0.06f}};
+  return randomTable(r, varied(s) ? wide : narrow);
 }
 
-Model randomChair(Rng& r) {
-  const float w = r.uni(0.40f, 0.48f), d = r.uni(0.40f, 0.46f);
-  const float seat = r.uni(0.42f, 0.47f), thick = r.uni(0.03f, 0.05f);
-  const float leg = r.uni(0.03f, 0.04f), back = r.uni(0.02f, 0.04f);
-  const float back_top = seat + r.uni(0.35f, 0.45f);
+Model randomChair(Rng& r, FurnitureSizes s) {
+  const float w = size(r, s, 0.40f, 0.48f, 0.38f, 0.52f);
+  const float d = size(r, s, 0.40f, 0.46f, 0.38f, 0.50f);
+  const float seat = size(r, s, 0.42f, 0.47f, 0.38f, 0.52f);
+  const float thick = size(r, s, 0.03f, 0.05f, 0.02f, 0.06f);
+  const float leg = size(r, s, 0.03f, 0.04f, 0.025f, 0.045f);
+  const float back = size(r, s, 0.02f, 0.04f, 0.02f, 0.05f);
+  const float back_top = seat + size(r, s, 0.35f, 0.45f, 0.3f, 0.5f);
   std::vector<pcl::PolygonMesh> parts = {slab(w, d, seat - thick, seat),
                                          slab(w, back, seat, back_top, 0, -d / 2 + back / 2)};
   for (int sx : {-1, 1})
@@ -107,24 +138,30 @@ Model shelfModel(const ShelfShape& s) {
   return partModel(prim::merge(parts));
 }
 
-ShelfShape randomShelf(Rng& r, bool low) {
+ShelfShape randomShelf(Rng& r, bool low, FurnitureSizes sizes) {
   ShelfShape s;
-  s.width = r.uni(0.6f, 1.2f);
-  s.depth = r.uni(0.28f, 0.38f);
-  s.side = r.uni(0.015f, 0.025f);
-  s.board = r.uni(0.015f, 0.025f);
+  s.width = size(r, sizes, 0.6f, 1.2f, 0.5f, 1.6f);
+  s.depth = size(r, sizes, 0.28f, 0.38f, 0.24f, 0.45f);
+  s.side = size(r, sizes, 0.015f, 0.025f, 0.015f, 0.03f);
+  s.board = size(r, sizes, 0.015f, 0.025f, 0.015f, 0.03f);
   const int boards = low ? 2 : 3 + r.pick(3);
-  const float spacing = r.uni(0.3f, 0.38f);
-  const float base = r.uni(0.04f, 0.08f) + s.board;
+  // Paperback to folio boards.
+  const float spacing = size(r, sizes, 0.3f, 0.38f, 0.24f, 0.45f);
+  const float base = size(r, sizes, 0.04f, 0.08f, 0.03f, 0.12f) + s.board;
   for (int i = 0; i < boards; ++i)
     s.levels.push_back(base + i * spacing);
   return s;
 }
 
-Model randomBed(Rng& r, BedShape& shape) {
-  const float w = r.coin() ? r.uni(0.85f, 1.0f) : r.uni(1.35f, 1.8f);
-  const float l = r.uni(1.95f, 2.15f), base = r.uni(0.2f, 0.3f), mat = r.uni(0.16f, 0.25f);
-  const float head = r.uni(0.04f, 0.07f), head_h = base + mat + r.uni(0.3f, 0.6f);
+Model randomBed(Rng& r, BedShape& shape, FurnitureSizes s) {
+  const float w =
+      r.coin() ? size(r, s, 0.85f, 1.0f, 0.8f, 1.0f) : size(r, s, 1.35f, 1.8f, 1.35f, 1.9f);
+  const float l = size(r, s, 1.95f, 2.15f, 1.9f, 2.2f);
+  // Platform beds to tall frames: a mattress top from 0.26 to 0.7 m.
+  const float base = size(r, s, 0.2f, 0.3f, 0.1f, 0.4f),
+              mat = size(r, s, 0.16f, 0.25f, 0.14f, 0.3f);
+  const float head = size(r, s, 0.04f, 0.07f, 0.03f, 0.08f);
+  const float head_h = base + mat + size(r, s, 0.3f, 0.6f, 0.2f, 0.7f);
   const float mat_y0 = -l / 2 + head + 0.01f;
   shape.width = w;
   shape.length = l;
@@ -137,10 +174,13 @@ Model randomBed(Rng& r, BedShape& shape) {
                                 slab(w, head, 0, head_h, 0, -l / 2 + head / 2)}));
 }
 
-Model randomSofa(Rng& r, SofaShape& shape) {
-  const float w = r.uni(1.5f, 2.4f), d = r.uni(0.8f, 0.95f), seat = r.uni(0.4f, 0.46f);
-  const float back = r.uni(0.15f, 0.22f), back_h = r.uni(0.78f, 0.9f);
-  const float arm = r.uni(0.12f, 0.2f), arm_h = r.uni(0.55f, 0.65f);
+Model randomSofa(Rng& r, SofaShape& shape, FurnitureSizes s) {
+  const float w = size(r, s, 1.5f, 2.4f, 1.3f, 2.6f), d = size(r, s, 0.8f, 0.95f, 0.75f, 1.05f);
+  const float seat = size(r, s, 0.4f, 0.46f, 0.36f, 0.5f);
+  const float back = size(r, s, 0.15f, 0.22f, 0.12f, 0.25f);
+  const float back_h = size(r, s, 0.78f, 0.9f, 0.72f, 1.0f);
+  const float arm = size(r, s, 0.12f, 0.2f, 0.08f, 0.25f);
+  const float arm_h = size(r, s, 0.55f, 0.65f, 0.52f, 0.7f);
   shape.width = w;
   shape.depth = d;
   shape.seat = seat;
@@ -152,29 +192,41 @@ Model randomSofa(Rng& r, SofaShape& shape) {
                                 slab(arm, d - back, 0, arm_h, w / 2 - arm / 2, back / 2)}));
 }
 
-Model randomCabinet(Rng& r) {
-  const float w = r.uni(0.4f, 0.55f), d = r.uni(0.35f, 0.45f), h = r.uni(0.45f, 0.6f);
+Model randomCabinet(Rng& r, FurnitureSizes s) {
+  // Bedside and side tables from 0.4 to 0.8 m: under and over a mattress's or a sofa arm's top.
+  const float w = size(r, s, 0.4f, 0.55f, 0.35f, 0.65f), d = size(r, s, 0.35f, 0.45f, 0.3f, 0.5f);
+  const float h = size(r, s, 0.45f, 0.6f, 0.4f, 0.8f);
   // A carcass on a plinth, with a drawer front a little proud of it.
   return partModel(
       prim::merge({slab(w - 0.04f, d - 0.04f, 0, 0.06f), slab(w, d - 0.02f, 0.06f, h, 0, -0.01f),
                    slab(w - 0.06f, 0.02f, h - 0.18f, h - 0.04f, 0, d / 2 - 0.01f)}));
 }
 
-Model randomMonitor(Rng& r) {
-  const float sw = r.uni(0.45f, 0.7f), sh = r.uni(0.28f, 0.42f), st = r.uni(0.02f, 0.04f);
-  const float lift = r.uni(0.08f, 0.14f);
-  return partModel(prim::merge({slab(r.uni(0.18f, 0.25f), r.uni(0.14f, 0.2f), 0, 0.015f),
+Model randomMonitor(Rng& r, FurnitureSizes s) {
+  // 17" to 34" screens.
+  const float sw = size(r, s, 0.45f, 0.7f, 0.35f, 0.78f),
+              sh = size(r, s, 0.28f, 0.42f, 0.22f, 0.48f);
+  const float st = size(r, s, 0.02f, 0.04f, 0.015f, 0.05f);
+  const float lift = size(r, s, 0.08f, 0.14f, 0.05f, 0.18f);
+  const float foot_d = size(r, s, 0.14f, 0.2f, 0.12f, 0.22f);
+  const float foot_w = size(r, s, 0.18f, 0.25f, 0.15f, 0.28f);
+  return partModel(prim::merge({slab(foot_w, foot_d, 0, 0.015f),
                                 slab(0.04f, 0.025f, 0.015f, lift + sh / 2, 0, -0.03f),
                                 slab(sw, st, lift, lift + sh, 0, -0.03f + 0.0125f + st / 2)}));
 }
 
-Model randomKeyboard(Rng& r) {
-  return boxModel(r.uni(0.38f, 0.46f), r.uni(0.12f, 0.16f), r.uni(0.018f, 0.03f));
+Model randomKeyboard(Rng& r, FurnitureSizes s) {
+  // Compact to full size.
+  const float h = size(r, s, 0.018f, 0.03f, 0.015f, 0.035f);
+  const float d = size(r, s, 0.12f, 0.16f, 0.1f, 0.18f), w = size(r, s, 0.38f, 0.46f, 0.28f, 0.48f);
+  return boxModel(w, d, h);
 }
 
-Model randomLamp(Rng& r) {
-  const float base_r = r.uni(0.06f, 0.09f), pole = r.uni(0.28f, 0.45f);
-  const float shade_r = r.uni(0.09f, 0.14f), shade_h = r.uni(0.12f, 0.2f);
+Model randomLamp(Rng& r, FurnitureSizes s) {
+  const float base_r = size(r, s, 0.06f, 0.09f, 0.05f, 0.11f);
+  const float pole = size(r, s, 0.28f, 0.45f, 0.2f, 0.6f);
+  const float shade_r = size(r, s, 0.09f, 0.14f, 0.07f, 0.18f);
+  const float shade_h = size(r, s, 0.12f, 0.2f, 0.1f, 0.25f);
   return partModel(prim::merge({disc(base_r, 0, 0.02f),
                                 prim::makeCylinder(V3(0, 0, 0.02f), V3::UnitZ(), 0.01f, pole, 16),
                                 prim::makeSphere(V3(0, 0, 0.02f + pole), 0.03f, 2),
@@ -182,39 +234,53 @@ Model randomLamp(Rng& r) {
                                                shade_r - 0.006f, shade_r, shade_h, 32)}));
 }
 
-Model randomBookFlat(Rng& r) {
-  return boxModel(r.uni(0.14f, 0.24f), r.uni(0.2f, 0.3f), r.uni(0.015f, 0.05f));
+Model randomBookFlat(Rng& r, FurnitureSizes s) {
+  const float h = size(r, s, 0.015f, 0.05f, 0.01f, 0.06f);
+  const float d = size(r, s, 0.2f, 0.3f, 0.17f, 0.34f), w = size(r, s, 0.14f, 0.24f, 0.12f, 0.3f);
+  return boxModel(w, d, h);
 }
 
-Model randomBookUpright(Rng& r, float max_h) {
-  const float h = std::min(max_h, r.uni(0.18f, 0.3f));
-  return boxModel(r.uni(0.015f, 0.06f), r.uni(0.14f, 0.24f), h);
+Model randomBookUpright(Rng& r, float max_h, FurnitureSizes s) {
+  const float h = std::min(max_h, size(r, s, 0.18f, 0.3f, 0.15f, 0.38f));
+  const float d = size(r, s, 0.14f, 0.24f, 0.12f, 0.3f),
+              t = size(r, s, 0.015f, 0.06f, 0.01f, 0.07f);
+  return boxModel(t, d, h);
 }
 
-Model randomPlate(Rng& r) {
-  return partModel(disc(r.uni(0.1f, 0.14f), 0, r.uni(0.012f, 0.02f)));
+Model randomPlate(Rng& r, FurnitureSizes s) {
+  // Side plates to chargers.
+  const float thick = size(r, s, 0.012f, 0.02f, 0.01f, 0.025f);
+  return partModel(disc(size(r, s, 0.1f, 0.14f, 0.08f, 0.16f), 0, thick));
 }
 
-Model randomCup(Rng& r) {
-  return partModel(disc(r.uni(0.03f, 0.045f), 0, r.uni(0.07f, 0.11f), 24));
+Model randomCup(Rng& r, FurnitureSizes s) {
+  // Espresso cups to tall glasses.
+  const float h = size(r, s, 0.07f, 0.11f, 0.06f, 0.14f);
+  return partModel(disc(size(r, s, 0.03f, 0.045f, 0.028f, 0.05f), 0, h, 24));
 }
 
-Model randomStorageBox(Rng& r, float max_h) {
-  return boxModel(r.uni(0.18f, 0.45f), r.uni(0.18f, 0.4f), std::min(max_h, r.uni(0.12f, 0.4f)));
+Model randomStorageBox(Rng& r, float max_h, FurnitureSizes s) {
+  const float h = std::min(max_h, size(r, s, 0.12f, 0.4f, 0.1f, 0.45f));
+  const float d = size(r, s, 0.18f, 0.4f, 0.15f, 0.45f), w = size(r, s, 0.18f, 0.45f, 0.15f, 0.5f);
+  return boxModel(w, d, h);
 }
 
-Model randomCushion(Rng& r) {
-  return boxModel(r.uni(0.32f, 0.48f), r.uni(0.3f, 0.45f), r.uni(0.1f, 0.18f));
+Model randomCushion(Rng& r, FurnitureSizes s) {
+  const float h = size(r, s, 0.1f, 0.18f, 0.08f, 0.2f);
+  const float d = size(r, s, 0.3f, 0.45f, 0.28f, 0.5f), w = size(r, s, 0.32f, 0.48f, 0.3f, 0.55f);
+  return boxModel(w, d, h);
 }
 
-Model randomPictureFrame(Rng& r) {
-  const float w = r.uni(0.1f, 0.22f), h = r.uni(0.12f, 0.25f);
+Model randomPictureFrame(Rng& r, FurnitureSizes s) {
+  const float w = size(r, s, 0.1f, 0.22f, 0.08f, 0.28f), h = size(r, s, 0.12f, 0.25f, 0.1f, 0.3f);
   return partModel(
       prim::merge({slab(w, 0.015f, 0, h), slab(w * 0.6f, 0.06f, 0, 0.01f, 0, -0.0375f)}));
 }
 
-Model randomWallPicture(Rng& r) {
-  return boxModel(r.uni(0.3f, 1.0f), r.uni(0.015f, 0.04f), r.uni(0.25f, 0.8f));
+Model randomWallPicture(Rng& r, FurnitureSizes s) {
+  const float h = size(r, s, 0.25f, 0.8f, 0.2f, 0.9f);
+  const float t = size(r, s, 0.015f, 0.04f, 0.01f, 0.05f), w = size(r, s, 0.3f, 1.0f, 0.25f, 1.2f);
+  return boxModel(w, t, h);
 }
 
 } // namespace scene_generator

@@ -1,9 +1,12 @@
 #pragma once
 // The scene generator's procedural furniture and items (scene_dataset.h), from the boxes and
 // cylinders of pcl/ibs/primitives.h: each in its canonical frame (metres, z up, base centred on
-// the origin, front +y), with random plausible sizes and the measures placement needs (a
-// table's knee space, a shelf's boards, a sofa's seat).
+// the origin, front +y), with random plausible sizes (from the narrow or the varied ranges,
+// SceneDatasetParameters::furniture_sizes) and the measures placement needs (a table's knee
+// space, a shelf's boards, a sofa's seat).
 #include "scene_model.h"
+
+#include <pcl/ibs/generators/scene_dataset.h>
 
 #include <vector>
 
@@ -24,12 +27,12 @@ struct TableShape {
 };
 /** A top on four legs at the corners (inset from the edges). */
 Model tableModel(const TableShape& t);
-TableShape randomDesk(Rng& r);
-TableShape randomDiningTable(Rng& r);
-TableShape randomCoffeeTable(Rng& r);
+TableShape randomDesk(Rng& r, FurnitureSizes s);
+TableShape randomDiningTable(Rng& r, FurnitureSizes s);
+TableShape randomCoffeeTable(Rng& r, FurnitureSizes s);
 
 /** A chair facing +y: seat on four legs, back at -y. */
-Model randomChair(Rng& r);
+Model randomChair(Rng& r, FurnitureSizes s);
 
 struct ShelfShape {
   float width = 0, depth = 0, side = 0;
@@ -41,36 +44,36 @@ struct ShelfShape {
 };
 /** Two sides and the boards between them, open at the front and back. */
 Model shelfModel(const ShelfShape& s);
-ShelfShape randomShelf(Rng& r, bool low);
+ShelfShape randomShelf(Rng& r, bool low, FurnitureSizes s);
 
 struct BedShape {
   float width = 0, length = 0, mattress_top = 0;
   Rect mattress; ///< top of the mattress
 };
-Model randomBed(Rng& r, BedShape& shape);
+Model randomBed(Rng& r, BedShape& shape, FurnitureSizes s);
 
 struct SofaShape {
   float width = 0, depth = 0, seat = 0;
   Rect seat_area; ///< between the arms, in front of the back
 };
-Model randomSofa(Rng& r, SofaShape& shape);
+Model randomSofa(Rng& r, SofaShape& shape, FurnitureSizes s);
 
-Model randomCabinet(Rng& r);
-Model randomMonitor(Rng& r);
-Model randomKeyboard(Rng& r);
-Model randomLamp(Rng& r);
+Model randomCabinet(Rng& r, FurnitureSizes s);
+Model randomMonitor(Rng& r, FurnitureSizes s);
+Model randomKeyboard(Rng& r, FurnitureSizes s);
+Model randomLamp(Rng& r, FurnitureSizes s);
 /** Lying flat (on a desk, a bed, another book). */
-Model randomBookFlat(Rng& r);
+Model randomBookFlat(Rng& r, FurnitureSizes s);
 /** Standing upright on a shelf board, spine along y: at most max_h tall. */
-Model randomBookUpright(Rng& r, float max_h);
-Model randomPlate(Rng& r);
-Model randomCup(Rng& r);
-Model randomStorageBox(Rng& r, float max_h);
-Model randomCushion(Rng& r);
+Model randomBookUpright(Rng& r, float max_h, FurnitureSizes s);
+Model randomPlate(Rng& r, FurnitureSizes s);
+Model randomCup(Rng& r, FurnitureSizes s);
+Model randomStorageBox(Rng& r, float max_h, FurnitureSizes s);
+Model randomCushion(Rng& r, FurnitureSizes s);
 /** Standing upright facing +y (a frame on a desk). */
-Model randomPictureFrame(Rng& r);
+Model randomPictureFrame(Rng& r, FurnitureSizes s);
 /** Flat against a wall: w along x, thickness along y, h tall. */
-Model randomWallPicture(Rng& r);
+Model randomWallPicture(Rng& r, FurnitureSizes s);
 
 } // namespace scene_generator
 } // namespace ibs

@@ -119,7 +119,7 @@ void hangPictures(Group& room, const RoomShape& s, int budget, GroupContext& c) 
     const Eigen::AlignedBox3f wall = room.items[w].box;
     const bool along_x = wall.sizes().x() > wall.sizes().y();
     for (int k = c.r.pick(3); k > 0 && static_cast<int>(room.items.size()) < budget; --k) {
-      const Model pic = randomWallPicture(c.r);
+      const Model pic = randomWallPicture(c.r, c.sizes);
       const Eigen::AlignedBox3f pb = pair_generator::bounds(pic.mesh);
       const float half_t = pb.sizes().y() / 2, z = c.r.uni(1.1f, 1.7f) - pb.sizes().z() / 2;
       const float along = along_x ? c.r.uni(-s.width / 2 + 0.5f, s.width / 2 - 0.5f)
@@ -291,12 +291,19 @@ SceneDataset generateScenes(const SceneDatasetParameters& p) {
   if (!(p.group_scale_min > 0.f) || !(p.group_scale_min <= p.group_scale_max) ||
       p.group_scale_max > 4.f)
     throw std::invalid_argument("the group scale range must satisfy 0 < min <= max <= 4");
-  GroupContext c{r, real, p.contact_gap, p.real_mesh_share, p.group_scale_min, p.group_scale_max};
+  GroupContext c{r,
+                 real,
+                 p.contact_gap,
+                 p.real_mesh_share,
+                 p.group_scale_min,
+                 p.group_scale_max,
+                 p.furniture_sizes};
   SceneDataset out;
   out.seed = p.seed;
   out.mesh_dir = p.mesh_dir;
   out.group_scale_min = p.group_scale_min;
   out.group_scale_max = p.group_scale_max;
+  out.furniture_sizes = p.furniture_sizes;
   PartStore parts;
   const double units[] = {1.0, 0.01, 0.001};
   for (std::size_t i = 0; i < p.count; ++i) {

@@ -32,6 +32,20 @@
 namespace pcl {
 namespace ibs {
 
+/** \brief The size ranges procedural furniture and items are drawn from. */
+enum class FurnitureSizes {
+  /** The earlier generator's (until issue 18's ninth pass): each type from a narrow range (every
+   * desk and dining-table top 0.72-0.77 m high, chair seats 0.42-0.47 m, shelf boards
+   * 0.30-0.38 m apart), so a support's height in metres names its type. */
+  Narrow,
+  /** The spans of real rooms' furniture (low, standard and sit-stand desks 0.62-1.05 m; dining
+   * tables from low to bar height 0.68-1.02 m; coffee tables 0.3-0.5 m; bedside and side tables
+   * 0.4-0.8 m; mattress tops 0.26-0.7 m; sofa seats 0.36-0.5 m; shelf boards 0.24-0.45 m apart;
+   * items from compact to large): the heights of different supports overlap and vary within
+   * one type. */
+  Varied
+};
+
 /** \brief What generateSceneDataset draws (rooms with ground-truth roles, thesis 4.3.4). */
 struct SceneDatasetParameters {
   /** Scenes to generate. */
@@ -63,6 +77,11 @@ struct SceneDatasetParameters {
    * walls and the pictures on them are not scaled. */
   float group_scale_min = 1.f;
   float group_scale_max = 1.f; ///< see group_scale_min
+  /** Size ranges of the procedural parts. Varied (the default since issue 18's ninth pass):
+   * with Narrow the support's height alone told many roles apart (two fifths of the DIS
+   * baseline's retrieval came from metres, docs/hierarchy_and_retrieval.md). Narrow gives the
+   * earlier generator's scenes byte for byte. Real meshes keep their own sizes either way. */
+  FurnitureSizes furniture_sizes = FurnitureSizes::Varied;
 };
 
 /** \brief One object of a generated scene, with its ground truth. */
@@ -102,7 +121,9 @@ struct SceneDataset {
   std::string mesh_dir; ///< SceneDatasetParameters::mesh_dir
   /** SceneDatasetParameters::group_scale_min, _max (written to roles.json when not 1, 1). */
   float group_scale_min = 1.f;
-  float group_scale_max = 1.f;        ///< see group_scale_min
+  float group_scale_max = 1.f; ///< see group_scale_min
+  /** SceneDatasetParameters::furniture_sizes (written to roles.json). */
+  FurnitureSizes furniture_sizes = FurnitureSizes::Varied;
   std::vector<GeneratedScene> scenes; ///< the scenes, ids in order
   /** Distinct procedural parts, each written once as parts/part_NNNN.obj; vertices in the file
    * units of the scenes using them. */
