@@ -4,13 +4,15 @@
 # SQLite) -> a hierarchy picture -> a query -> the precision-recall report by ground-truth role
 # (IBS at depths 1-3 beside the DIS and BOX baselines), and the hierarchy of every shipped mOSD
 # scan with its picture. The method never reads roles.json; only the report does.
-#   scripts/retrieval.sh                 # seed 307 (the eighth pass's unseen seed), 6 scenes
+#   scripts/retrieval.sh                 # seed 409 (the ninth pass's unseen seed), 6 scenes
 #   SIBLINGS=1 scripts/retrieval.sh      # also --local-profile siblings (the default before the
 #                                        # eighth pass, when neighbours became the default)
 #   SCALE=0.7,1.4 scripts/retrieval.sh   # scenes with every furniture group scaled by 0.7-1.4
 #                                        # (dataset scenes --group-scale; out/retrieval_seedS_scaled)
-#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83, 131, 173, 211
-#                                        # and 307 were looked at; 307 was the eighth pass's unseen seed)
+#   SIZES=narrow scripts/retrieval.sh    # the earlier generator's narrow furniture sizes (the
+#                                        # default before the ninth pass; out/retrieval_seedS_narrow)
+#   SEED=23 scripts/retrieval.sh         # a development seed (1-7, 23, 41, 59, 83, 131, 173, 211,
+#                                        # 307 and 409 were looked at; 409 was the ninth pass's unseen seed)
 # `index add` prints each room's gamma over tau (appendix C) and their mean; the hierarchies
 # below print it again from `pcl_ibs hierarchy`'s own IBS.
 # Results land in out/retrieval_seedS/ and out/hierarchy_scans/.
@@ -20,11 +22,12 @@ configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
-SEED="${SEED:-307}"
+SEED="${SEED:-409}"
 COUNT="${COUNT:-6}"
-RUN="$OUT/retrieval_seed$SEED${SCALE:+_scaled}"
+RUN="$OUT/retrieval_seed$SEED${SCALE:+_scaled}${SIZES:+_$SIZES}"
 SCALE_OPTION=()
 [ -n "${SCALE:-}" ] && SCALE_OPTION=(--group-scale "$SCALE")
+[ -n "${SIZES:-}" ] && SCALE_OPTION+=(--furniture-sizes "$SIZES")
 # xvfb-run -a takes the first free display from 99 up; two runs that start together (other
 # scripts on the same host) can pick the same one and one picture then dies with "bad X server
 # connection". Start the search at a display of this run's own. The strips of seeds 131 and 173

@@ -943,6 +943,8 @@ TEST_F(CliTest, DatasetScenesWritesLoadableScenesAndRolesAndRefusesToOverwrite) 
   expectFailure({"dataset", "scenes", "--output", path("s2").string(), "--min-objects", "30",
                  "--max-objects", "20"},
                 {"--min-objects"}, 2, prefix);
+  expectFailure({"dataset", "scenes", "--output", path("s2").string(), "--furniture-sizes", "huge"},
+                {"--furniture-sizes"}, 2, prefix);
   std::vector<std::string> again = args;
   again.push_back("--overwrite");
   again.push_back("--quiet");

@@ -38,6 +38,9 @@ using V3 = Eigen::Vector3f;
 
 constexpr float kGap = 0.001f;     // the generator's default contact gap, metres
 constexpr float kSpacing = 0.005f; // a fine IBS sample spacing, metres: resting gaps stay below
+// The fixture's seed. Seed 1 was until the varied furniture sizes; under them its ten rooms put
+// no plate on a shelf (shallower shelves refuse the larger plates) and no keyboard off a desk.
+constexpr unsigned kFixtureSeed = 3;
 
 pcl::ibs::SceneDatasetParameters parameters(unsigned seed) {
   pcl::ibs::SceneDatasetParameters p;
@@ -158,7 +161,7 @@ protected:
     std::string pattern = ::testing::TempDir() + "pcl_ibs_scenes_XXXXXX";
     ASSERT_NE(mkdtemp(pattern.data()), nullptr);
     root_ = new fs::path(pattern);
-    data_ = new pcl::ibs::SceneDataset(pcl::ibs::generateScenes(parameters(1)));
+    data_ = new pcl::ibs::SceneDataset(pcl::ibs::generateScenes(parameters(kFixtureSeed)));
     pcl::ibs::writeSceneDataset(*data_, (*root_ / "a").string(), false);
     for (const auto& s : data_->scenes)
       loaded_.push_back(pcl::ibs::loadScene((*root_ / "a" / (s.id + ".json")).string()));
@@ -207,13 +210,13 @@ TEST_F(SceneDatasetTest, EverySceneLoadsWithObjectCountsInBoundsInSeveralUnitsAn
 }
 
 TEST_F(SceneDatasetTest, SameSeedSameBytesOtherSeedOtherScenes) {
-  pcl::ibs::writeSceneDataset(pcl::ibs::generateScenes(parameters(1)), (*root_ / "b").string(),
-                              false);
+  pcl::ibs::writeSceneDataset(pcl::ibs::generateScenes(parameters(kFixtureSeed)),
+                              (*root_ / "b").string(), false);
   const auto a = folderBytes(*root_ / "a"), b = folderBytes(*root_ / "b");
   EXPECT_EQ(a.size(), b.size());
   for (const auto& [file, bytes] : a) {
     ASSERT_TRUE(b.count(file)) << file;
-    EXPECT_TRUE(b.at(file) == bytes) << file << " differs between two runs of seed 1";
+    EXPECT_TRUE(b.at(file) == bytes) << file << " differs between two runs of a seed";
   }
   const auto other = pcl::ibs::generateScenes(parameters(2));
   pcl::ibs::writeSceneDataset(other, (*root_ / "c").string(), false);
@@ -232,7 +235,8 @@ TEST_F(SceneDatasetTest, SameSeedSameBytesOtherSeedOtherScenes) {
 TEST_F(SceneDatasetTest, RolesCoverExactlyEveryObjectOfEveryScene) {
   std::ifstream in(*root_ / "a" / "roles.json");
   const auto roles = nlohmann::json::parse(in);
-  EXPECT_EQ(roles["seed"].get<unsigned>(), 1u);
+  EXPECT_EQ(roles["seed"].get<unsigned>(), kFixtureSeed);
+  EXPECT_EQ(roles["furniture_sizes"].get<std::string>(), "varied"); // the default
   ASSERT_EQ(roles["scenes"].size(), loaded_.size());
   for (std::size_t i = 0; i < loaded_.size(); ++i) {
     const auto& of_scene = roles["scenes"][data_->scenes[i].id];
@@ -341,8 +345,8 @@ TEST_F(SceneDatasetTest, ABoxCarryingABoxIsLabelledApartFromTheBoxesThatCarryNon
   // Read off the supports the generator records, not its role rule: a box that some box rests
   // on is under a box whatever it stands on; a stacked box carries none; a box on the floor
   // stands on the floor and carries none.
-  // Seed 1 (the fixture's) stacks no boxes; seed 83's rooms hold a stack of three.
-  auto p = parameters(83);
+  // Seed 1's six rooms of at most 40 objects hold a stack (seed 83's did under the narrow sizes).
+  auto p = parameters(1);
   p.count = 6;
   p.max_objects = 40;
   const pcl::ibs::SceneDataset data = pcl::ibs::generateScenes(p);
@@ -440,7 +444,7 @@ TEST(SceneDatasetScale, ScaledGroupsKeepEverySupportAndVaryTheirHeights) {
   // Groups scaled by 0.7-1.4 (SceneDatasetParameters::group_scale_min, _max): what rests on
   // something still stands on it, its gap scaled (0.7-1.4 mm) and inside its footprint, while the
   // tops that things stand on are no longer all at the 0.72-0.77 m of an unscaled desk or
-  // dining table (as seed 2 unscaled: checked beside).
+  // dining table (as seed 2 unscaled with the narrow sizes: checked beside).
   auto tableTops = [](const pcl::ibs::SceneDataset& data, const std::vector<pcl::ibs::Scene>& in,
                       bool check_rest) {
     std::vector<float> tops;
@@ -467,6 +471,7 @@ TEST(SceneDatasetScale, ScaledGroupsKeepEverySupportAndVaryTheirHeights) {
     p.max_objects = 40;
     p.group_scale_min = lo;
     p.group_scale_max = hi;
+    p.furniture_sizes = pcl::ibs::FurnitureSizes::Narrow; // the desks of the earlier generator
     const auto data = pcl::ibs::generateScenes(p);
     pcl::ibs::writeSceneDataset(data, (dir.path() / name).string(), false);
     std::vector<pcl::ibs::Scene> in;
@@ -488,6 +493,56 @@ TEST(SceneDatasetScale, ScaledGroupsKeepEverySupportAndVaryTheirHeights) {
   EXPECT_GT(*high / *low, 1.15f) << "tops from " << *low << " to " << *high << " m";
   EXPECT_NE(readFile(dir.path() / "scaled" / "roles.json").find("group_scale"), std::string::npos);
   EXPECT_EQ(readFile(dir.path() / "plain" / "roles.json").find("group_scale"), std::string::npos);
+}
+
+TEST(SceneDatasetSizes, DeskAndDiningTopsShareHeightsAndVaryWithinATypeUnlessNarrow) {
+  // With the default (varied) sizes the height of a top names no type of support, as in real
+  // rooms: desk and dining-table tops (low desks, counter-height tables) share heights, and a
+  // desk's or a dining table's top varies by more than the 5 cm of the narrow ranges. Heights are
+  // read off the loaded files (metres, z up), whatever the unit.
+  pcl_ibs_test::ScratchDir dir("scene_sizes");
+  auto heights = [&](pcl::ibs::FurnitureSizes sizes, const std::string& name) {
+    pcl::ibs::SceneDatasetParameters p = parameters(3);
+    p.count = 8;
+    p.max_objects = 40;
+    p.furniture_sizes = sizes;
+    const auto data = pcl::ibs::generateScenes(p);
+    pcl::ibs::writeSceneDataset(data, (dir.path() / name).string(), false);
+    std::map<std::string, std::vector<float>> tops; // role -> top heights
+    for (const auto& s : data.scenes) {
+      const auto in = pcl::ibs::loadScene((dir.path() / name / (s.id + ".json")).string());
+      std::map<std::string, std::string> role;
+      for (const auto& o : s.objects)
+        role[o.name] = o.role;
+      for (const auto& o : in.objects) {
+        const std::string r = role.at(o.name);
+        if (r == "desk" || r == "dining_table")
+          tops[r].push_back(solidOf(o, in.up).box.max().z());
+      }
+    }
+    return tops;
+  };
+  auto span = [](const std::vector<float>& v) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return std::make_pair(*lo, *hi);
+  };
+  auto overlap = [&](const std::vector<float>& a, const std::vector<float>& b) {
+    const auto [alo, ahi] = span(a);
+    const auto [blo, bhi] = span(b);
+    return std::min(ahi, bhi) - std::max(alo, blo);
+  };
+  auto tops = heights(pcl::ibs::FurnitureSizes::Varied, "varied");
+  for (const char* r : {"desk", "dining_table"})
+    ASSERT_GE(tops[r].size(), 2u) << r;
+  const auto [desk_lo, desk_hi] = span(tops["desk"]);
+  EXPECT_GT(desk_hi - desk_lo, 0.1f) << "desk tops from " << desk_lo << " to " << desk_hi;
+  EXPECT_GT(overlap(tops["desk"], tops["dining_table"]), 0.05f);
+  const auto [dining_lo, dining_hi] = span(tops["dining_table"]);
+  EXPECT_GT(dining_hi - dining_lo, 0.1f) << "dining tops from " << dining_lo << " to " << dining_hi;
+  // The narrow sizes, beside: every desk top within 0.72-0.77 m.
+  auto narrow = heights(pcl::ibs::FurnitureSizes::Narrow, "narrow");
+  const auto [ndesk_lo, ndesk_hi] = span(narrow["desk"]);
+  EXPECT_LT(ndesk_hi - ndesk_lo, 0.06f);
 }
 
 } // namespace

@@ -40,6 +40,9 @@ Room& room() {
     p.count = 1;
     p.seed = 3;
     p.min_objects = p.max_objects = 50;
+    // The room the speed figures of docs/hierarchy_and_retrieval.md were measured on (the
+    // earlier generator's sizes): the benchmark times the same scene as before.
+    p.furniture_sizes = pcl::ibs::FurnitureSizes::Narrow;
     p.mesh_axes_file = pcl_ibs_test::sourceDir() + "/data/mesh_axes.json";
     p.mesh_dir = pcl::ibs::meshFolderOf(p.mesh_axes_file);
     const pcl::ibs::SceneDataset data = pcl::ibs::generateScenes(p);
