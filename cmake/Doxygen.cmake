@@ -37,6 +37,7 @@ set(PCL_IBS_DOC_CHECKED
   filters/include/ features/include/ generators/include/ synthesis/include/
   visualization/include/ analysis/include/pcl/ibs/analysis/scene_preparation.h
   analysis/include/pcl/ibs/analysis/scf_inputs.h analysis/include/pcl/ibs/analysis/relation_json.h
+  analysis/include/pcl/ibs/analysis/scene_scf.h
   analysis/include/pcl/ibs/analysis/scene_ibs_json.h
   analysis/include/pcl/ibs/analysis/benchmark_report.h
   analysis/include/pcl/ibs/analysis/experiment_report.h
@@ -52,4 +53,6 @@ set(PCL_IBS_DOC_CHECKED
   motion/include/pcl/ibs/motion/clip_description_json.h
   motion/include/pcl/ibs/motion/clip_retrieval_json.h
   motion/include/pcl/ibs/motion/clip_retrieval_report.h
+  motion/include/pcl/ibs/motion/contact_scene_report.h
+  motion/include/pcl/ibs/motion/clip_file_description.h
   CACHE INTERNAL "headers the doc_warnings test holds to zero Doxygen warnings")

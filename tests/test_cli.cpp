@@ -4,6 +4,7 @@
 // the IBS geometry and topology says it has.
 #include "shaded_pixels.h"
 #include "test_paths.h"
+#include "text_lines.h"
 
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
 #include <pcl/ibs/scene_io.h>
@@ -64,13 +65,7 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> result;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    result.push_back(line);
-  return result;
-}
+using pcl_ibs_test::lines;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),

@@ -5,6 +5,7 @@
 #include "index_scenes.h"
 #include "scratch_dir.h"
 #include "test_paths.h"
+#include "text_lines.h"
 
 #include <pcl/ibs/analysis/scene_index.h>
 #include <pcl/ibs/scene_io.h>
@@ -38,13 +39,7 @@ std::string readBytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
+using pcl_ibs_test::lines;
 
 struct Result {
   int exit_code = -1;

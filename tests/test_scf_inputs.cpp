@@ -1,9 +1,12 @@
 // pcl::ibs's SCF inputs (analysis/scf_inputs.h): a mesh file read as a one-object scene, query
 // points read from a .pcd (and refused when not finite), open-space points around a box (all
-// outside it), and ray casters that hit the box where its faces are.
+// outside it), ray casters that hit the box where its faces are, and the SCF of a scene's
+// query points (computeSceneSCF): a point inside the box flagged inside and seeing it all round,
+// two outside it not, each point's signature computed.
 #include "scratch_dir.h"
 #include "test_paths.h"
 
+#include <pcl/ibs/analysis/scene_scf.h>
 #include <pcl/ibs/analysis/scf_inputs.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/io/pcd_io.h>
@@ -72,6 +75,32 @@ TEST(SCFInputs, RayCastersHitTheBoxAtItsFaces) {
   // From (0.5, 0.5, 3) straight down the top face (z = 1) is 2 away; sideways nothing.
   EXPECT_NEAR(casters[0]->cast(V(0.5f, 0.5f, 3), -V::UnitZ()), 2.f, 1e-4f);
   EXPECT_FALSE(std::isfinite(casters[0]->cast(V(0.5f, 0.5f, 3), V::UnitX())));
+}
+
+TEST(SCFInputs, SceneSCFFlagsThePointInsideTheClosedBoxAndNotThoseOutside) {
+  pcl::ibs::ShapeCoverage engine;
+  pcl::ibs::SCFParameters params;
+  params.bandwidth = 8;
+  ASSERT_TRUE(engine.setParameters(params));
+  const pcl::ibs::ShapeCoverage::Points points = {V(0.5f, 0.5f, 0.5f), V(3, 0.5f, 0.5f),
+                                                  V(0.5f, 0.5f, -2)};
+  const pcl::ibs::SceneSCF scf = pcl::ibs::computeSceneSCF(engine, unitBox(), points);
+  ASSERT_EQ(scf.signatures.cols(), 3);
+  ASSERT_EQ(scf.status.size(), 3u);
+  EXPECT_EQ(scf.signatures.rows(), engine.signatureSize());
+  EXPECT_EQ(scf.inside, (std::vector<std::uint8_t>{1, 0, 0}));
+  // Every point sees the box (the centre all round, the others toward it): all valid, finite.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(scf.status[i], pcl::ibs::SCFPointStatus::Valid) << i;
+    EXPECT_TRUE(scf.signatures.col(i).allFinite()) << i;
+  }
+  // The two outside points, 2 and 2.5 from the box on different sides, see it differently.
+  EXPECT_GT((scf.signatures.col(1) - scf.signatures.col(2)).norm(), 0.f);
+  EXPECT_GT(scf.embree_bytes, 0u);
+  // A scene whose object has nothing to hit cannot give casters: one line naming it.
+  pcl::ibs::Scene empty = unitBox();
+  empty.objects[0].mesh.reset(new pcl::PolygonMesh);
+  EXPECT_THROW(pcl::ibs::computeSceneSCF(engine, empty, points), pcl::ibs::SceneError);
 }
 
 } // namespace

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 namespace pcl {
 namespace ibs {
@@ -125,6 +127,20 @@ SceneRelations SceneRelationPipeline::compute(const Scene& input) const {
   });
   out.describe_ms = millisecondsSince(t);
   return out;
+}
+
+pcl::PointCloud<IBSSample> gatherImportanceSamples(const SceneRelations& relations) {
+  pcl::PointCloud<IBSSample> all;
+  for (const auto& r : relations.relations) {
+    if (!r.described())
+      throw std::runtime_error(r.error);
+    if (!r.importance_samples)
+      throw std::runtime_error("the importance samples of pair (" + std::to_string(r.reference) +
+                               ", " + std::to_string(r.other) +
+                               ") were not kept (setKeepImportanceSamples)");
+    all += *r.importance_samples;
+  }
+  return all;
 }
 
 } // namespace ibs

@@ -172,9 +172,8 @@ int predict(const Options& opt) {
   const pcl::ibs::PairDescriptionParameters& params = pipeline.getParameters();
 
   Progress progress(opt);
-  loadSceneObjects(*run, progress);
-  pcl::ibs::Scene scene = run->scene;
-  scene.up = sceneUp(opt, scene);
+  loadSceneObjects(*run, progress, opt);
+  const pcl::ibs::Scene& scene = run->scene;
   if (opt.has("reference"))
     pipeline.setReferenceObject(findObject(scene, opt.get("reference")).label);
   ProgressBar bar("classify", opt.has("quiet"));

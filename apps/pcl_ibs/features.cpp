@@ -55,9 +55,8 @@ int features(const Options& opt) {
   params.relation.seed = params.sampling.seed;
 
   Progress progress(opt);
-  loadSceneObjects(*run, progress);
-  pcl::ibs::Scene scene = run->scene;
-  scene.up = sceneUp(opt, scene);
+  loadSceneObjects(*run, progress, opt);
+  const pcl::ibs::Scene& scene = run->scene;
   const auto& reference = findObject(scene, opt.get("reference"));
   pcl::ibs::SceneRelationPipeline pipeline;
   pipeline.setParameters(params);
@@ -77,12 +76,8 @@ int features(const Options& opt) {
     throw std::runtime_error("objects '" + reference.name + "' and '" + other->name +
                              "' share no IBS");
 
-  pcl::PointCloud<pcl::ibs::IBSSample> all_samples;
-  for (const auto& r : result.relations) {
-    if (!r.described())
-      throw std::runtime_error(r.error);
-    all_samples += *r.importance_samples;
-  }
+  const pcl::PointCloud<pcl::ibs::IBSSample> all_samples =
+      pcl::ibs::gatherImportanceSamples(result);
   run->timings["features"] = progress.report("features", result.describe_ms,
                                              std::to_string(result.relations.size()) +
                                                  " relations of '" + reference.name + "'");

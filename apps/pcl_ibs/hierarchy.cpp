@@ -57,9 +57,8 @@ int hierarchy(const Options& opt) {
   applySceneOptions(opt, params.description.sampling, params.description.ibs);
 
   Progress progress(opt);
-  loadSceneObjects(*run, progress);
-  pcl::ibs::Scene& scene = run->scene;
-  scene.up = sceneUp(opt, scene); // only the picture looks at it: closeness has no direction
+  loadSceneObjects(*run, progress, opt); // up: only the picture looks at it (closeness has none)
+  const pcl::ibs::Scene& scene = run->scene;
   pcl::ibs::SceneHierarchy builder;
   builder.setParameters(params);
   const pcl::ibs::SceneHierarchyResult r = builder.compute(scene);

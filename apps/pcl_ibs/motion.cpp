@@ -1,17 +1,15 @@
 // pcl_ibs motion describe: per frame of a clip, the IBS between body and objects, its Betti
 // numbers and the correspondence vectors V^r (thesis 5.3.2), and the clip's keyframes (5.4.1).
-// The pipeline is pcl::ibs::describeClip and selectKeyframes; this file parses options into their
-// parameters and writes the JSON.
+// The pipeline is pcl::ibs::describeClipFile (describeClip, selectKeyframes); this file parses
+// options into their parameters and writes the JSON.
 #include "commands.h"
 #include "json_output.h"
 #include "motion_commands.h"
 #include "options.h"
 #include "progress_bar.h"
 
-#include <pcl/ibs/motion/clip.h>
-#include <pcl/ibs/motion/clip_description.h>
 #include <pcl/ibs/motion/clip_description_json.h>
-#include <pcl/ibs/motion/keyframes.h>
+#include <pcl/ibs/motion/clip_file_description.h>
 
 #include <nlohmann/json.hpp>
 
@@ -86,25 +84,15 @@ int describe(const Options& opt) {
   if (!(key_params.threshold >= 0.0) || !std::isfinite(key_params.threshold))
     throw UsageError("--keyframe-threshold must be a number >= 0");
 
-  const bool quiet = opt.has("quiet");
-  const auto clip = std::make_shared<const pcl::ibs::Clip>(pcl::ibs::loadClip(opt.positional()[0]));
-  body_params.regions = pcl::ibs::boneRegionsFor(clip->motion.skeleton);
-  const auto body =
-      std::make_shared<const pcl::ibs::BodyModel>(clip->motion.skeleton, clip->pose, body_params);
-  const pcl::ibs::MotionIBS ibs(clip, body, ibs_params);
-  ProgressBar bar("frames", quiet);
-  const auto frames =
-      pcl::ibs::describeClip(ibs, clip->motion.frameCount(), range,
-                             [&](std::size_t done, std::size_t total) { bar.update(done, total); });
-  double frame_ms = 0.0;
-  for (const auto& f : frames)
-    frame_ms += f.milliseconds;
-  const pcl::ibs::KeyframeSelection keys = pcl::ibs::selectKeyframes(frames, key_params);
-  const double wall_ms = bar.finish(std::to_string(frames.size()) + " frames, " +
-                                    std::to_string(keys.indices.size()) + " keyframes");
-
-  writeJsonFile(pcl::ibs::clipDescriptionJson(opt.positional()[0], *clip, *body, ibs, frames, keys,
-                                              key_params, frame_ms, wall_ms),
+  ProgressBar bar("frames", opt.has("quiet"));
+  const pcl::ibs::ClipFileDescription d = pcl::ibs::describeClipFile(
+      opt.positional()[0], body_params, ibs_params, range, key_params,
+      [&](std::size_t done, std::size_t total) { bar.update(done, total); });
+  const double wall_ms = bar.finish(std::to_string(d.frames.size()) + " frames, " +
+                                    std::to_string(d.keyframes.indices.size()) + " keyframes");
+  writeJsonFile(pcl::ibs::clipDescriptionJson(opt.positional()[0], *d.clip, *d.body, *d.ibs,
+                                              d.frames, d.keyframes, key_params, d.frames_ms,
+                                              wall_ms),
                 output);
   return 0;
 }

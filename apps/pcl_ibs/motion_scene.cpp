@@ -1,11 +1,12 @@
 // pcl_ibs motion scene: the props around a captured clip (a ladder and a bar for a climb, a
 // punching bag for boxing), placed by pcl::ibs::ladderAndBarScene / punchingBagScene from the
 // clip's own contacts, written as a clip file (pcl::ibs::writeContactScene) that names the BVH
-// where it is. This file parses the options and prints what the scene's contacts measure.
+// where it is, with what its contacts measure (contactSceneReport). This file parses the options.
 #include "motion_commands.h"
 
 #include <pcl/ibs/motion/bvh_reader.h>
 #include <pcl/ibs/motion/contact_scene.h>
+#include <pcl/ibs/motion/contact_scene_report.h>
 
 #include <cmath>
 #include <cstdio>
@@ -68,25 +69,7 @@ int motionScene(const Options& opt) {
   pcl::ibs::writeContactScene(scene, pose, bvh, folder, name);
   if (opt.has("quiet"))
     return 0;
-  std::printf("%zu frames; contacts (object, body region, frames, least clearance in m):\n",
-              motion.frameCount());
-  for (const auto& c : scene.contacts)
-    std::printf("  %-7s %-11s %5zu-%-5zu %+.3f\n", scene.objects[c.object].name.c_str(),
-                c.effector.c_str(), c.first, c.last, c.clearance);
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    std::printf("%s: cylinders (radius, ends' heights in m, world z):",
-                scene.objects[i].name.c_str());
-    for (const auto& r : scene.parts[i])
-      std::printf(" (%.3f, %.2f-%.2f)", r.radius, r.a.z(), r.b.z());
-    std::printf("\n");
-  }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    std::printf("%s: %zu contacts, the body deeper than 3 cm inside it at %zu of %zu frames\n",
-                scene.objects[i].name.c_str(),
-                static_cast<std::size_t>(
-                    std::count_if(scene.contacts.begin(), scene.contacts.end(),
-                                  [&](const pcl::ibs::SceneContact& c) { return c.object == i; })),
-                scene.penetrated_frames[i], motion.frameCount());
+  std::fputs(pcl::ibs::contactSceneReport(scene, motion.frameCount()).c_str(), stdout);
   return 0;
 }
 

@@ -86,11 +86,12 @@ const std::set<std::string>& upOptions() {
 Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene) {
   if (opt.has("up") && opt.has("up-from"))
     throw UsageError("give --up or --up-from, not both");
-  if (opt.has("up-from"))
-    return pcl::ibs::supportPlaneUp(scene, findObject(scene, opt.get("up-from")).label);
-  if (!opt.has("up"))
-    return scene.up.normalized();
-  return parseAxis("up", opt.get("up"));
+  if (opt.has("up")) // a unit direction already: not normalised twice
+    return parseAxis("up", opt.get("up"));
+  pcl::ibs::ScenePreparationParameters preparation;
+  if (opt.has("up-from")) // an object the user named: not found is a usage error (exit 2)
+    preparation.up_from = findObject(scene, opt.get("up-from")).name;
+  return pcl::ibs::preparedUp(scene, preparation);
 }
 
 std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt) {
@@ -169,6 +170,11 @@ void loadSceneObjects(SceneRun& run, Progress& progress) {
   }
   run.scene = std::move(prepared.scene);
   run.small_clusters = std::move(prepared.small_clusters);
+}
+
+void loadSceneObjects(SceneRun& run, Progress& progress, const Options& up_options) {
+  loadSceneObjects(run, progress);
+  run.scene.up = sceneUp(up_options, run.scene);
 }
 
 void computeLoadedSceneIBS(SceneRun& run, Progress& progress) {

@@ -87,6 +87,9 @@ void applySceneOptions(const Options& opt, pcl::ibs::SceneSamplingParameters& sa
 void computeSceneIBS(SceneRun& run, Progress& progress);
 /** The two halves of computeSceneIBS, for commands that check object names in between. */
 void loadSceneObjects(SceneRun& run, Progress& progress);
+/** loadSceneObjects, then the scene's up as --up / --up-from say (sceneUp): for the commands
+ * whose descriptors or pictures depend on it. */
+void loadSceneObjects(SceneRun& run, Progress& progress, const Options& up_options);
 void computeLoadedSceneIBS(SceneRun& run, Progress& progress);
 
 /** The up axis the options ask for: --up x,y,z, or --up-from OBJECT (the normal of the plane

@@ -6,11 +6,11 @@
 #include "scene_pipeline.h"
 #include "scf_inputs.h"
 
+#include <pcl/ibs/analysis/scene_scf.h>
 #include <pcl/ibs/analysis/scf_summary_json.h>
 #include <pcl/ibs/features/scf_cloud.h>
 #include <pcl/ibs/features/shape_coverage.h>
 #include <pcl/ibs/filters/open_space_sampling.h>
-#include <pcl/ibs/filters/scene_inside.h>
 #include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/visualization/ibs_view_io.h>
 #include <pcl/ibs/visualization/scf_render.h>
@@ -98,17 +98,10 @@ int scf(const Options& opt) {
     parameters.pole = scene.up;
   engine.setParameters(parameters);
 
-  std::size_t memory = 0;
-  const auto casters = pcl::ibs::objectRayCasters(scene, memory);
-  const double build_ms =
-      progress.done("build", std::to_string(memory / 1024) + " KB of Embree scenes");
-  engine.setObjects(casters);
-  Eigen::MatrixXf signatures;
-  std::vector<pcl::ibs::SCFPointStatus> status;
-  if (!engine.compute(points, signatures, &status))
-    throw pcl::ibs::SceneError(engine.getLastError());
-  const auto& t = engine.getTimings();
-  progress.report("scf", t.total_ms,
+  const pcl::ibs::SceneSCF scf = pcl::ibs::computeSceneSCF(engine, scene, points);
+  progress.report("build", scf.build_ms,
+                  std::to_string(scf.embree_bytes / 1024) + " KB of Embree scenes");
+  progress.report("scf", engine.getTimings().total_ms,
                   std::to_string(engine.raysPerPoint()) + " rays x " +
                       std::to_string(points.size()) + " points");
 
@@ -116,18 +109,18 @@ int scf(const Options& opt) {
     std::vector<std::string> names;
     for (int k = 0; k < std::min(3, engine.signatureSize()); ++k)
       names.push_back(pcl::ibs::scfDimensionName(engine.getParameters().variant, k));
-    pcl::ibs::renderSCF(scene, points, signatures, names, engine.getParameters().pole, 600,
+    pcl::ibs::renderSCF(scene, points, scf.signatures, names, engine.getParameters().pole, 600,
                         render_path);
     progress.done("render", render_path);
   }
-  const auto inside = pcl::ibs::insideClosedMeshes(scene, points);
-  const auto cloud = pcl::ibs::scfSignatureCloud(points, signatures, status, inside);
+  const auto cloud = pcl::ibs::scfSignatureCloud(points, scf.signatures, scf.status, scf.inside);
   if (pcl::io::savePCDFile(output, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
                            true) < 0)
     throw pcl::ibs::SceneError("cannot write '" + output + "'");
   if (!summary_path.empty())
-    writeJsonFile(pcl::ibs::scfSummaryJson(run->scene_path, scene, points.size(), engine, status,
-                                           inside, memory, build_ms, progress.total()),
+    writeJsonFile(pcl::ibs::scfSummaryJson(run->scene_path, scene, points.size(), engine,
+                                           scf.status, scf.inside, scf.embree_bytes, scf.build_ms,
+                                           progress.total()),
                   summary_path, 2);
   return 0;
 }

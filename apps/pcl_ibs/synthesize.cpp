@@ -142,11 +142,12 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-/** "NAME=VALUE" of option --`option`. */
-std::pair<std::string, std::string> nameValue(const char* option, const std::string& text) {
+/** "NAME=VALUE" of option --`option` (`value` names VALUE in the error). */
+std::pair<std::string, std::string> nameValue(const char* option, const std::string& text,
+                                              const char* value = "VALUE") {
   const auto at = text.find('=');
   if (at == std::string::npos || at == 0 || at + 1 == text.size())
-    throw UsageError(std::string("--") + option + " takes NAME=VALUE, not '" + text + "'");
+    throw UsageError(std::string("--") + option + " takes NAME=" + value + ", not '" + text + "'");
   return {text.substr(0, at), text.substr(at + 1)};
 }
 
@@ -154,13 +155,10 @@ std::pair<std::string, std::string> nameValue(const char* option, const std::str
 pcl::ibs::ScanExampleParameters scanParameters(const Options& opt) {
   pcl::ibs::ScanExampleParameters params;
   for (const auto& text : opt.getAll("scan-object")) {
-    const auto at = text.find('=');
-    if (at == std::string::npos || at == 0 || at + 1 == text.size())
-      throw UsageError("--scan-object takes NAME=LABEL, not '" + text + "'");
-    const std::string label = text.substr(at + 1);
+    const auto [name, label] = nameValue("scan-object", text, "LABEL");
     if (label.find_first_not_of("0123456789") != std::string::npos || label.size() > 9)
       throw UsageError("--scan-object " + text + ": the label must be a whole number");
-    params.objects.push_back({text.substr(0, at), static_cast<std::uint32_t>(std::stoul(label))});
+    params.objects.push_back({name, static_cast<std::uint32_t>(std::stoul(label))});
   }
   params.support_label =
       static_cast<std::uint32_t>(opt.getCount("support", params.support_label, 0xffffffffUL));
@@ -329,27 +327,20 @@ int synthesize(const Options& opt) {
   bar.finish(std::to_string(result.valid_combinations) + " valid of " +
              std::to_string(result.valid_combinations + result.rejected.size()) + " examined");
 
-  std::vector<cv::Mat> panels;
-  const int panel = 480;
-  if (render)
-    panels.push_back(pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(example_file.string()),
-                                                      "example", view, panel,
-                                                      scan ? scan->support_name : std::string()));
   const std::vector<std::string> files =
       pcl::ibs::writeSynthesizedScenes(result, example_scene.up, dir.string(), fixed);
-  for (std::size_t i = 0; render && i < files.size(); ++i) {
-    char title[64];
-    std::snprintf(title, sizeof title, "rank %zu, score %.3f", result.scenes[i].rank,
-                  result.scenes[i].score);
-    const cv::Mat image =
-        pcl::ibs::renderSynthesizedScene(pcl::ibs::loadScene(files[i]), title, view, panel,
-                                         scan ? scan->support_name : std::string());
-    pcl::ibs::writeSheet({image}, fs::path(files[i]).replace_extension(".png").string());
-    if (panels.size() < 6)
-      panels.push_back(image);
+  if (render) {
+    std::vector<std::string> titles;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      char title[64];
+      std::snprintf(title, sizeof title, "rank %zu, score %.3f", result.scenes[i].rank,
+                    result.scenes[i].score);
+      titles.push_back(title);
+    }
+    pcl::ibs::writeSynthesisPictures(example_file.string(), files, titles, view,
+                                     scan ? scan->support_name : std::string(),
+                                     (dir / "overview.png").string());
   }
-  if (render)
-    pcl::ibs::writeSheet(panels, (dir / "overview.png").string());
 
   writeJsonFile(pcl::ibs::synthesisResultsJson(
                     example, result, params, pcl::ibs::canonicalPath(example_file.string()),

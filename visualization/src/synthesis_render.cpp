@@ -1,5 +1,6 @@
 #include <pcl/ibs/visualization/synthesis_render.h>
 
+#include <pcl/ibs/scene_io.h>
 #include <pcl/ibs/visualization/offscreen_view.h>
 #include <pcl/ibs/visualization/scene_view.h>
 
@@ -52,6 +53,24 @@ void writeSheet(const std::vector<cv::Mat>& panels, const std::string& png) {
   cv::hconcat(panels, sheet);
   if (!cv::imwrite(png, sheet))
     throw std::runtime_error("cannot write '" + png + "'");
+}
+
+void writeSynthesisPictures(const std::string& example_file,
+                            const std::vector<std::string>& result_files,
+                            const std::vector<std::string>& titles, const Eigen::Vector3f& view,
+                            const std::string& unframed, const std::string& overview_png) {
+  const int panel = 480;
+  const std::size_t overview_panels = 6; // the example and five results: a sheet a screen wide
+  std::vector<cv::Mat> panels = {
+      renderSynthesizedScene(loadScene(example_file), "example", view, panel, unframed)};
+  for (std::size_t i = 0; i < result_files.size(); ++i) {
+    const cv::Mat image =
+        renderSynthesizedScene(loadScene(result_files[i]), titles.at(i), view, panel, unframed);
+    writeSheet({image}, std::filesystem::path(result_files[i]).replace_extension(".png").string());
+    if (panels.size() < overview_panels)
+      panels.push_back(image);
+  }
+  writeSheet(panels, overview_png);
 }
 
 } // namespace ibs

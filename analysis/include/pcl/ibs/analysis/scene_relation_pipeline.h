@@ -135,5 +135,14 @@ private:
   ProgressCallback progress_;
 };
 
+/** \brief Every relation's importance samples in one cloud, in the relations' order: what
+ * `pcl_ibs features --ibs-cloud` writes (each sample keeps its pair's label_a and label_b).
+ * \param[in] relations what SceneRelationPipeline::compute returned with
+ * setKeepImportanceSamples(true)
+ * \return the samples of every relation, concatenated.
+ * \throws std::runtime_error with a relation's error if one has no descriptor, or naming the
+ * pair if its samples were not kept. */
+pcl::PointCloud<IBSSample> gatherImportanceSamples(const SceneRelations& relations);
+
 } // namespace ibs
 } // namespace pcl

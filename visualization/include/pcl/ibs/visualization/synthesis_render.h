@@ -34,5 +34,22 @@ cv::Mat renderSynthesizedScene(const pcl::ibs::Scene& scene, const std::string& 
  * \throws std::runtime_error if it cannot be written. */
 void writeSheet(const std::vector<cv::Mat>& panels, const std::string& png);
 
+/** \brief The pictures of a synthesis run (`pcl_ibs synthesize --render`): each result scene's
+ * panel beside its file (result_NN.json -> result_NN.png) and one sheet, the example's panel
+ * beside the first five results'. Needs a display.
+ * \param[in] example_file the example as a scene file (a scan's: the one writeScanExampleScene
+ * wrote)
+ * \param[in] result_files the ranked results' scene files, best first
+ * \param[in] titles one caption per result file
+ * \param[in] view the direction toward the camera (zero: renderSynthesizedScene's default)
+ * \param[in] unframed an object drawn but not framed (a scan's support); empty: none
+ * \param[in] overview_png the sheet's file
+ * \throws SceneError if a scene cannot be read, std::runtime_error if a picture cannot be
+ * written or there is no display. */
+void writeSynthesisPictures(const std::string& example_file,
+                            const std::vector<std::string>& result_files,
+                            const std::vector<std::string>& titles, const Eigen::Vector3f& view,
+                            const std::string& unframed, const std::string& overview_png);
+
 } // namespace ibs
 } // namespace pcl
