@@ -116,6 +116,18 @@ protected:
     return write("two_boxes.json", kTwoCubesJson);
   }
 
+  /** How to run a command that draws: as it is with a display, else under xvfb-run (in
+   * \a launcher). False if neither can be had. */
+  static bool displayLauncher(std::vector<std::string>& launcher) {
+    const char* display = std::getenv("DISPLAY");
+    if (display && *display)
+      return true;
+    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
+      return false;
+    launcher = {"xvfb-run", "-a", "-s", "-screen 0 1024x768x24"};
+    return true;
+  }
+
   /** Runs the CLI with \a args (stdout and stderr captured in files outside dir_'s listing),
    * through \a launcher when given (e.g. xvfb-run). */
   RunResult run(const std::vector<std::string>& args,
@@ -392,12 +404,8 @@ TEST_F(CliTest, RenderDrawsTheObjectsAndTheirIBSAndRefusesBadInput) {
   EXPECT_EQ(readFile(existing), "keep me");
 
   std::vector<std::string> launcher;
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
-      GTEST_SKIP() << "no X display and no xvfb-run";
-    launcher = {"xvfb-run", "-a", "-s", "-screen 0 1024x768x24"};
-  }
+  if (!displayLauncher(launcher))
+    GTEST_SKIP() << "no X display and no xvfb-run";
   const RunResult r =
       run({"render", scene, "--ibs", ibs, "--output", png, "--width", "640", "--height", "480"},
           launcher);
@@ -835,6 +843,38 @@ TEST_F(CliTest, FeaturesOfAnUnknownObjectIsAUsageError) {
   expectFailure({"features", scene, "--reference", "teapot", "--output", path("f.json").string(),
                  "--samples", "400", "--quiet"},
                 {"teapot", "left_box"}, 2, "pcl_ibs features: error:");
+}
+
+// writeSynthesisPictures through `synthesize --render`: two boxes replaced by the same cube give
+// one result; its panel is 480 pixels square beside its scene file, and the overview is the
+// example's panel (both boxes in their colours) beside that same panel, pixel for pixel.
+TEST_F(CliTest, SynthesizeRenderPutsTheExampleBesideEachResultsPanel) {
+  const auto scene = writeTwoCubeScene();
+  const std::string cube = path("cube.obj").string(), out = path("synthesis").string();
+  std::vector<std::string> launcher;
+  if (!displayLauncher(launcher))
+    GTEST_SKIP() << "no X display and no xvfb-run";
+  const RunResult r = run({"synthesize", scene, "--new", "left_box=" + cube, "--new",
+                           "right_box=" + cube, "--open-space", "500", "--feature-points", "20",
+                           "--top", "2", "--render", "--output", out, "--quiet"},
+                          launcher);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat overview = cv::imread(out + "/overview.png", cv::IMREAD_COLOR);
+  const cv::Mat result = cv::imread(out + "/result_01.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(result.empty()) << "no result_01.png beside result_01.json";
+  EXPECT_TRUE(fs::is_regular_file(out + "/result_01.json"));
+  EXPECT_FALSE(fs::exists(out + "/result_02.png"));
+  EXPECT_EQ(result.cols, 480);
+  EXPECT_EQ(result.rows, 480);
+  ASSERT_EQ(overview.cols, 2 * 480);
+  ASSERT_EQ(overview.rows, 480);
+  EXPECT_EQ(cv::norm(overview(cv::Rect(480, 0, 480, 480)), result, cv::NORM_INF), 0.0);
+  // The example's panel: both boxes, in the palette's first two object colours (scene_view.cpp),
+  // outside the legend.
+  const cv::Mat example = overview(cv::Rect(0, 0, 480, 480)).clone();
+  const cv::Rect legend(0, 0, 300, 110);
+  EXPECT_GT(pcl_ibs_test::shadedPixels(example, {0xc9, 0xa7, 0x7c}, legend), 500);
+  EXPECT_GT(pcl_ibs_test::shadedPixels(example, {0x8d, 0xa0, 0xcb}, legend), 500);
 }
 
 TEST_F(CliTest, SynthesizeBadInputsAreOneLineErrorsAndWriteNothing) {

@@ -89,8 +89,10 @@ Eigen::Vector3f sceneUp(const Options& opt, const pcl::ibs::Scene& scene) {
   if (opt.has("up")) // a unit direction already: not normalised twice
     return parseAxis("up", opt.get("up"));
   pcl::ibs::ScenePreparationParameters preparation;
-  if (opt.has("up-from")) // an object the user named: not found is a usage error (exit 2)
-    preparation.up_from = findObject(scene, opt.get("up-from")).name;
+  if (opt.has("up-from")) { // an object the user named: not found is a usage error (exit 2)
+    findObject(scene, opt.get("up-from"));
+    preparation.up_from = opt.get("up-from"); // the same lookup, so the same object
+  }
   return pcl::ibs::preparedUp(scene, preparation);
 }
 
