@@ -2,6 +2,7 @@
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/object_surface.h>
 #include <pcl/ibs/synthesis/mesh_heights.h>
+#include <pcl/ibs/synthesis/peg_linking.h>
 #include <pcl/ibs/synthesis/placement_oracle.h>
 
 #include <pcl/conversions.h>
@@ -238,8 +239,13 @@ void tuckedUnder(const Solid& a, const Solid& b, const Frame& frame,
     v.reason = "seat not under the top";
 }
 
-void hangingOn(const Solid& a, const Solid& b, const Frame& frame,
-               const PlacementOracleParameters& params, PlacementVerdict& v) {
+/** The earlier curve test, kept to report beside the linking test (PlacementVerdict::
+ * gap_rule_valid): seen along the principal axis of b's samples within reach of a's top
+ * handle_fraction, that quarter's samples leave one gap under 180 degrees, opening downward, and
+ * a's centre of mass is below. Closed loops leave no real gap (its direction is then a few
+ * samples' say) and a loop over a peg's end cap is round the peg's line too. */
+void gapRule(const Solid& a, const Solid& b, const Frame& frame,
+             const PlacementOracleParameters& params, PlacementVerdict& v) {
   const float from = a.high - params.handle_fraction * (a.high - a.low);
   std::vector<Eigen::Vector3f> handle;
   Eigen::AlignedBox3f reach;
@@ -257,11 +263,8 @@ void hangingOn(const Solid& a, const Solid& b, const Frame& frame,
       peg.push_back(p);
       centre += p;
     }
-  v.peg_samples = peg.size();
-  if (peg.size() < 3) {
-    v.reason = "no peg in the handle's reach";
+  if (peg.size() < 3)
     return;
-  }
   centre /= static_cast<float>(peg.size());
   Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
   for (const auto& p : peg)
@@ -286,10 +289,57 @@ void hangingOn(const Solid& a, const Solid& b, const Frame& frame,
       gap_middle = angles[i] + 0.5f * gap;
     }
   }
-  v.hanging_gap_deg = gap * 180.f / float(M_PI);
-  v.com_below_peg = frame.height(centre) - frame.height(a.centre);
+  v.gap_rule_gap_deg = gap * 180.f / float(M_PI);
   const float middle = std::remainder(gap_middle, 2.f * float(M_PI)); // 0 = straight down
-  if (angles.empty() || v.hanging_gap_deg >= 180.f || std::abs(middle) > float(M_PI) / 2.f)
+  v.gap_rule_valid = !angles.empty() && v.gap_rule_gap_deg < 180.f &&
+                     std::abs(middle) <= float(M_PI) / 2.f &&
+                     frame.height(centre) > frame.height(a.centre);
+}
+
+/** The linking test (peg_linking.h): b's pegs among its samples within reach of a (a's box
+ * grown by contact_tolerance), those rising at most peg_max_rise_deg; a hangs when its rim round
+ * one of them links that peg's axis segment and its centre of mass is below the crossing. */
+void hangingOn(const Solid& a, const Solid& b, const Frame& frame,
+               const PlacementOracleParameters& params, PlacementVerdict& v) {
+  gapRule(a, b, frame, params, v);
+  Eigen::AlignedBox3f reach;
+  for (const auto& p : a.points)
+    reach.extend(p);
+  const float size = reach.diagonal().norm();
+  reach.min().array() -= params.contact_tolerance;
+  reach.max().array() += params.contact_tolerance;
+  std::vector<Eigen::Vector3f> points, normals;
+  for (std::size_t i = 0; i < b.points.size(); ++i)
+    if (reach.contains(b.points[i])) {
+      points.push_back(b.points[i]);
+      normals.push_back(b.normals[i]);
+    }
+  v.peg_samples = points.size();
+  const auto pegs = findPegs(points, normals, params.peg_fit_distance, params.peg_fit_distance,
+                             0.25f * size, params.max_pegs, params.peg_min_samples,
+                             [&](const Eigen::Vector3f& p) { return b.inside.isInside(p); });
+  const float max_rise = std::sin(params.peg_max_rise_deg * float(M_PI) / 180.f);
+  bool any = false;
+  for (const auto& peg : pegs) {
+    if (std::abs(peg.direction.dot(frame.up)) > max_rise)
+      continue; // a post: nothing hangs on it
+    const PegLink link = linkWithPeg(a.points, peg, -frame.up);
+    const bool linked = link.linking != 0;
+    // The first peg, or one that does better: linked over not, then the narrower gap.
+    if (any && !(linked && v.linking_number == 0) &&
+        !((linked == (v.linking_number != 0)) && link.gap_deg < v.hanging_gap_deg))
+      continue;
+    any = true;
+    v.linking_number = link.linking;
+    v.hanging_gap_deg = link.gap_deg;
+    v.peg_radius = peg.radius;
+    const Eigen::Vector3f crossing = peg.point + link.crossing * peg.direction;
+    v.peg_reach = std::min(link.crossing - peg.from, peg.to - link.crossing);
+    v.com_below_peg = frame.height(crossing) - frame.height(a.centre);
+  }
+  if (!any)
+    v.reason = "no peg in the handle's reach";
+  else if (v.linking_number == 0)
     v.reason = "handle not round the peg";
   else if (v.com_below_peg <= 0.f)
     v.reason = "centre of mass not below the peg";

@@ -15,13 +15,16 @@
  *   height: a chair's or an armchair's seat, a stool's top), at least tucked_share of it
  *   vertically under b's top (inside the 2D convex hull of b's dominant upward-facing layer
  *   above top_min_height of its height) and below that top's underside;
- * - HangingOn(a, b): a curve test. a's handle is its top handle_fraction of height; the peg is
- *   the part of b within the handle's bounding box (grown by contact_tolerance), its axis the
- *   samples' principal direction. Seen along the peg, the handle must wind round the peg's
- *   centre line: its samples cover the directions round it but for one gap narrower than
- *   180 degrees, opening downward (the handle's loop, closed by the bag's body, links the
- *   peg); and a's centre of mass (area-weighted mean of its surface samples) lies below the
- *   peg's axis;
+ * - HangingOn(a, b): a linking test (peg_linking.h). b's pegs are the cylinders among its
+ *   samples within reach of a (PCL's cylinder RANSAC), each axis as far as b's solid goes along
+ *   it, those rising more than peg_max_rise_deg left out (a post); seen along a peg's axis, a's
+ *   samples nearest the axis in every direction round it are the rim of a hole, and a hangs
+ *   when that rim links the peg's axis segment (Gauss linking number, the crossings of the
+ *   rim's cone within the segment) and a's centre of mass (area-weighted mean of its surface
+ *   samples) is below the crossing. A ring round a peg links it; hooked over the peg's free
+ *   end (its rim past the end cap) or beside it, it does not. The earlier test (the top
+ *   handle_fraction's gap of directions round the principal axis of b's samples near it) is
+ *   reported beside it (gap_rule_valid);
  * - OnTopOf(a, b): a rests on b: a's bottom samples (within contact_tolerance of its lowest
  *   point) that have an upward-facing sample of b within contact_tolerance + sample spacing
  *   span at least contact_area (their 2D convex hull), and a's centre of mass projects inside
@@ -68,8 +71,18 @@ struct PlacementOracleParameters {
   float top_min_height = 0.5f;
   /** A surface faces up when its normal is within this angle of up (cosine). */
   float facing_cos = 0.9f;
-  /** HangingOn: the handle is the top fraction of the hanging object's height. */
+  /** HangingOn, the earlier gap rule only: its handle is the top fraction of the height. */
   float handle_fraction = 0.25f;
+  /** HangingOn: a peg is a cylinder within this of its samples (metres; also its least radius):
+   * facets of a 16-sided 1 cm peg are 0.2 mm off its circle. */
+  float peg_fit_distance = 0.001f;
+  /** HangingOn: at most this many cylinders are looked for, largest first (a post, a base, pegs).
+   */
+  std::size_t max_pegs = 6;
+  /** HangingOn: a cylinder holds at least this many samples. */
+  std::size_t peg_min_samples = 30;
+  /** HangingOn: a peg rises at most this (degrees): a ring on a vertical post slides down it. */
+  float peg_max_rise_deg = 70.f;
   /** OnTopOf on a scan's objects (metres; 0: off, meshes): a scan does not see the faces that
    * touch (a box's bottom, the part of the box under it), so a's bottom as seen is an edge and
    * its contact area is about nothing. With this > 0 the contact is judged by what the scan
@@ -100,10 +113,15 @@ struct PlacementVerdict {
   float tucked_share = 0.f;      ///< TuckedUnder: share of a's seat under b's top
   float seat_height = 0.f;       ///< TuckedUnder: height of a's seat
   float top_underside = 0.f;     ///< TuckedUnder: height of b's top's underside
-  float hanging_gap_deg = 360.f; ///< HangingOn: widest direction round the peg without handle
-  float com_below_peg = 0.f;     ///< HangingOn: peg axis height - a's centre of mass height
-  std::size_t peg_samples = 0;   ///< HangingOn: samples of the peg under the handle
-  float contact_area = 0.f;      ///< OnTopOf: area of a's bottom touching b's upward surface
+  float hanging_gap_deg = 360.f; ///< HangingOn: widest direction round the peg without a sample
+  int linking_number = 0;        ///< HangingOn: of a's rim with the peg's axis segment
+  float peg_reach = 0.f;     ///< HangingOn: the crossing's distance inside the axis segment's ends
+  float peg_radius = 0.f;    ///< HangingOn: of the peg judged
+  float com_below_peg = 0.f; ///< HangingOn: crossing's height - a's centre of mass height
+  std::size_t peg_samples = 0;    ///< HangingOn: b's samples within reach of a
+  bool gap_rule_valid = false;    ///< HangingOn: the earlier gap rule's verdict on the relation
+  float gap_rule_gap_deg = 360.f; ///< HangingOn: the earlier rule's gap (top handle_fraction)
+  float contact_area = 0.f;       ///< OnTopOf: area of a's bottom touching b's upward surface
   float contact_gap =
       0.f; ///< OnTopOf: nearest horizontal surface of b to a's bottom (NaN: none in 10 cm)
   bool com_over_support = false; ///< OnTopOf
