@@ -139,7 +139,7 @@ std::vector<CommandOptions> commands() {
         "final-samples"},
        {"render", "overwrite", "quiet", "verbose", "free-height", "free-rest", "independent",
         "support-fits-resting", "carry-hanging", "hang-held-region",
-        "open-space-inside-open-meshes", "slide-ignores-resting", "hang-held-part",
+        "open-space-inside-open-meshes", "slide-ignores-resting", "hang-held-part", "hang-free",
         "hang-fit-judged", "prior-starts"}},
   };
 }

@@ -278,33 +278,53 @@ TEST(HeldPartHanging, TheLoopIsFoundAlongThePartNotOnlyWhereItWasCarried) {
             180.f);
 }
 
-// The same bag hooked over a peg's end: the peg stops 4 mm short of the loop's plane, inside its
-// 6 mm tube, as the generated seeds 61-62 left bags (the handle's plane 0.4-1 cm past the tip).
-// Round the tip the loop still leaves no gap, but the peg does not go on through it: not held.
-// The same peg run on 10 cm past the loop holds it (the test above).
-TEST(HeldPartHanging, ALoopHookedOverAPegsEndIsNotThroughIt) {
+/** `hung` (its loop in the plane x = 0) on a 6 mm peg along x at height `axis_z` from x = -0.1:
+ * the peg stopped 4 mm short of the loop's plane does not hold it, the peg run on 10 cm past
+ * the loop does. */
+void expectStubRefusedThroughHeld(const pcl::PolygonMesh& hung, float axis_z) {
   pcl::ibs::SynthesisParameters params;
-  auto bag_candidate =
-      candidate(bag({0.f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.1f, 0.06f, 0.1f));
+  auto hung_candidate = candidate(hung);
   auto stub = candidate(
-      prim::makeCylinder({-0.1f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.096f, 16));
+      prim::makeCylinder({-0.1f, 0.f, axis_z}, Eigen::Vector3f::UnitX(), 0.006f, 0.096f, 16));
   auto through = candidate(
-      prim::makeCylinder({-0.1f, 0.f, 0.32f}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
-  const auto& bag_samples = samplesOf(*bag_candidate, params);
+      prim::makeCylinder({-0.1f, 0.f, axis_z}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
+  const auto& hung_samples = samplesOf(*hung_candidate, params);
   const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
   pcl::ibs::PartSegment carried;
-  carried.centre = {-0.01f, 0.f, 0.32f};
+  carried.centre = {-0.01f, 0.f, axis_z};
   carried.axis = Eigen::Vector3f::UnitX();
   carried.half_length = 0.02f;
   carried.radius = 0.006f;
-  EXPECT_GE(pcl::ibs::gapAlongHolderPart(samplesOf(*stub, params), identity, bag_samples, identity,
+  EXPECT_GE(pcl::ibs::gapAlongHolderPart(samplesOf(*stub, params), identity, hung_samples, identity,
                                          carried, kUp, 0.006f, 0.06f),
             180.f)
       << "hooked over the end";
-  EXPECT_LT(pcl::ibs::gapAlongHolderPart(samplesOf(*through, params), identity, bag_samples,
+  EXPECT_LT(pcl::ibs::gapAlongHolderPart(samplesOf(*through, params), identity, hung_samples,
                                          identity, carried, kUp, 0.006f, 0.06f),
             180.f)
       << "the peg through the loop";
+}
+
+// The same bag hooked over a peg's end: the peg stops 4 mm short of the loop's plane, inside its
+// 6 mm tube, as the generated seeds 61-62 left bags (the handle's plane 0.4-1 cm past the tip).
+// Round the tip the loop still leaves no gap, but the peg does not go on through it: not held.
+TEST(HeldPartHanging, ALoopHookedOverAPegsEndIsNotThroughIt) {
+  expectStubRefusedThroughHeld(bag({0.f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.1f, 0.06f, 0.1f),
+                               0.32f);
+}
+
+// A loop resting on a peg whose end lies inside the loop's own thickness: a 2.4 cm thick handle
+// tube (minor radius 1.2 cm) whose core plane is 4 mm past the peg's tip, the peg's top 1 mm under
+// the hole's top. The tube spans 1.2 cm either side of its core, so the peg ends within it and
+// the loop slides off. (The planes' test alone refuses this one too, and a 45-degree version:
+// the dev seeds' hooked loops were not rebuilt here; this states what the loop's span must give.)
+TEST(HeldPartHanging, ALoopRestingOnAPegsEndWithinItsThicknessIsNotThroughIt) {
+  const Eigen::Vector3f top(0.f, 0.f, 0.3f);
+  expectStubRefusedThroughHeld(
+      prim::merge({prim::makeBox(top - Eigen::Vector3f(0.015f, 0.05f, 0.1f),
+                                 top + Eigen::Vector3f(0.015f, 0.05f, 0.f)),
+                   prim::makeTorus(top, Eigen::Vector3f::UnitX(), 0.045f, 0.012f, 48, 12)}),
+      0.3f + 0.045f - 0.012f - 0.006f - 0.001f);
 }
 
 // A part's own thickness (partRadiusOn) on a rack whose pegs' radii are known: the found parts

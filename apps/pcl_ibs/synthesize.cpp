@@ -105,15 +105,16 @@ const char* kUsage =
     "  --open-space-inside-open-meshes  a new mesh with holes gets open-space samples inside\n"
     "                         it too (default: kept out of the inside its winding number\n"
     "                         bounds, the inside the penetration check gives it)\n"
-    "  --hang-held-part       a hung object hung through the new holder's part like the one\n"
-    "                         that held it (the peg): that part found on the new holder by\n"
-    "                         itself, the object turned so it runs through it as in the\n"
-    "                         example and let down onto it (not yet better on the\n"
-    "                         generated racks: docs/synthesis.md)\n"
+    "  --hang-free            a hung object (a bag on a peg) placed where its fit to the\n"
+    "                         IBS put it, as before (default: hung through the new holder's\n"
+    "                         part like the one that held it: that part found on the new\n"
+    "                         holder by itself, the object turned so it runs through it as\n"
+    "                         in the example and let down onto it; docs/synthesis.md)\n"
+    "  --hang-held-part       the default (kept for the scripts that name it)\n"
     "  --prior-starts         a standing object is also started upright at its nominal\n"
     "                         scale where the example's object stood (default: hashed\n"
     "                         starts only)\n"
-    "  --hang-fit-judged      with --hang-held-part, the hung object's fit judged as any\n"
+    "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
@@ -200,19 +201,20 @@ int synthesize(const Options& opt) {
   params.support_ignores_resting = !opt.has("support-fits-resting");
   params.open_space_outside_open_meshes = !opt.has("open-space-inside-open-meshes");
   params.carry_hung_objects = opt.has("carry-hanging") && !opt.has("independent");
+  // Hung through the held part unless another way of hanging is asked for.
+  params.hang_through_held_part = !opt.has("hang-free") && !params.carry_hung_objects &&
+                                  !opt.has("independent") && !opt.has("hang-held-region");
+  if (opt.has("hang-held-part") && !params.hang_through_held_part)
+    throw UsageError("--hang-held-part goes with none of --hang-free, --carry-hanging, "
+                     "--independent and --hang-held-region");
   if (opt.has("hang-held-region")) {
     if (params.carry_hung_objects || opt.has("independent"))
       throw UsageError("--hang-held-region goes with neither --carry-hanging nor --independent");
     params.hang_starts = 12;
   }
-  if (opt.has("hang-held-part")) {
-    if (params.carry_hung_objects || opt.has("independent") || opt.has("hang-held-region"))
-      throw UsageError("--hang-held-part goes with none of --carry-hanging, --independent and "
-                       "--hang-held-region");
-    params.hang_through_held_part = true;
-  }
   if (opt.has("hang-fit-judged") && !params.hang_through_held_part)
-    throw UsageError("--hang-fit-judged goes with --hang-held-part");
+    throw UsageError("--hang-fit-judged goes with hanging through the held part (not with "
+                     "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
   params.prior_starts = opt.has("prior-starts");
   params.final_penetration_samples =

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace pcl {
@@ -150,6 +151,28 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
     const auto it = std::lower_bound(along.begin(), along.end(), from);
     return it != along.end() && *it <= to;
   };
+  // The loop itself, not only a plane 2 thicknesses inside the part's end, must have the part
+  // go on past it: the hung object's samples nearest the axis line (within a loop's thickness
+  // of the nearest, or of the part's surface) span some width across; the holder must go on
+  // past that span both ways. A loop hooked over a peg's end cap (dev seeds 61-65: its core
+  // 0.5-1.3 cm past the tip) reaches past the tip; the planes' test passed it, since the loop's
+  // tube still reached a plane 2 thicknesses inside.
+  std::vector<std::pair<float, float>> off_axis; // (distance from the axis line, across)
+  float nearest = std::numeric_limits<float>::max();
+  for (const auto& s : hung) {
+    const Eigen::Vector3f r = placedPoint(hung_placement, s) - part.centre;
+    off_axis.emplace_back((r - part.axis.dot(r) * part.axis).norm(), across.dot(r));
+    nearest = std::min(nearest, off_axis.back().first);
+  }
+  const float band = std::max(part.radius, nearest) + slab;
+  float lo = std::numeric_limits<float>::max(), hi = -lo;
+  for (const auto& [distance, x] : off_axis)
+    if (distance <= band) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  if (lo > hi || !holderBetween(hi, hi + slab) || !holderBetween(lo - slab, lo))
+    return gap;
   PartSegment there = part;
   there.half_length = slab;
   for (int k = -steps; k <= steps && gap > 0.f; ++k) {

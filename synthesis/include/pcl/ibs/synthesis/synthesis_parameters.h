@@ -181,8 +181,10 @@ struct SynthesisParameters {
    * from hang_part_starts azimuths at 5 heights (findHolderParts), and the hung object, upright,
    * turned and moved so the held part runs through it where it ran through the example's, then
    * let down onto it until it rests free of it (hangThroughHeldPart). Takes the place of
-   * hang_starts' fit when on. Off by default (see docs/synthesis.md for what it measures). */
-  bool hang_through_held_part = false;
+   * hang_starts' fit when on. On by default since issue 22's sixth pass: on every dev seed of the
+   * generated racks (61-65, 71, 72) and the shipped bag on rack it gives more valid results by
+   * the oracle than without it, which gives none on those seeds (docs/synthesis.md). */
+  bool hang_through_held_part = true;
   int hang_part_starts = 12; ///< see hang_through_held_part
   /** ... keeping parts of the new holder whose axis's angle to the horizontal is within this of
    * the held part's (degrees): the hung object stays upright, so the part must pass through it
