@@ -30,9 +30,10 @@ namespace ibs {
 struct PegAxis {
   Eigen::Vector3f point = Eigen::Vector3f::Zero();      ///< on the axis
   Eigen::Vector3f direction = Eigen::Vector3f::UnitX(); ///< unit
-  float radius = 0.f;
-  float from = 0.f, to = 0.f; ///< the axis inside the holder: point + t direction, t in [from, to]
-  std::size_t inliers = 0;
+  float radius = 0.f;                                   ///< the fitted cylinder's
+  float from = 0.f;        ///< the axis inside the holder: point + t direction, t >= from ...
+  float to = 0.f;          ///< ... and t <= to
+  std::size_t inliers = 0; ///< samples within the fit distance of the cylinder
 };
 
 /** \brief What the loop test finds for one peg. */
