@@ -14,7 +14,7 @@ rm -rf "$OUT"; mkdir -p "$OUT"; cd "$OUT"
 run() { local name=$1; shift; mkdir -p "$OUT/$name"; ( cd "$OUT/$name" && "$@" >stdout 2>stderr; echo $? >rc ); }
 X="xvfb-run -a"
 # help texts of every command and subcommand
-for c in compute features render section scf scf-bands synthesize oracle hierarchy query; do run help_$c $BIN $c --help; done
+for c in compute features render section scf scf-bands synthesize oracle hierarchy query segment; do run help_$c $BIN $c --help; done
 for c in "dataset pairs" "dataset scenes" "dataset furniture" "dataset pictures" "classify train" "index add" "index list" "retrieval report" "motion describe" "motion generate" "motion retrieve" "motion report" "motion render" "motion scene"; do run help_${c// /_} $BIN $c --help; done
 run help_top $BIN --help
 run help_classify $BIN classify --help

@@ -40,6 +40,15 @@ SHOW() {
 }
 mkdir -p "$RUN"
 
+# Scenes of an earlier run are reused only if they are of the same generator: roles.json
+# records furniture_sizes since the varied sizes came in (files without it are narrow).
+if [ -f "$RUN/scenes/roles.json" ]; then
+  MADE=$(grep -o '"furniture_sizes": *"[a-z]*"' "$RUN/scenes/roles.json" | grep -o '[a-z]*"$' | tr -d '"' || true)
+  [ "${MADE:-narrow}" = "${SIZES:-varied}" ] || {
+    echo "retrieval: $RUN/scenes is of another generator (furniture sizes ${MADE:-narrow}); move it aside" >&2
+    exit 1
+  }
+fi
 [ -f "$RUN/scenes/roles.json" ] ||
   timed "scenes" "$TOOL" dataset scenes --output "$RUN/scenes" --count "$COUNT" --seed "$SEED" \
     --max-objects 40 "${SCALE_OPTION[@]}" --quiet

@@ -69,7 +69,8 @@ std::vector<PegAxis> findPegs(const std::vector<Eigen::Vector3f>& points,
     pcl::PointIndices inliers;
     pcl::ModelCoefficients coefficients;
     seg.segment(inliers, coefficients);
-    if (inliers.indices.size() < min_inliers || coefficients.values.size() != 7)
+    if (inliers.indices.empty() || inliers.indices.size() < min_inliers ||
+        coefficients.values.size() != 7)
       break;
     PegAxis peg;
     peg.point =

@@ -172,7 +172,8 @@ struct SynthesisParameters {
    * bag's handle needs is elsewhere on it. 0 (the default): the hung object stays where its fit
    * put it (as before). Off by default: not yet better (generated racks and bags, seed 16: 10
    * results where there were none, none valid by the oracle: the handle is not round the peg
-   * as it sees it; docs/synthesis.md). `pcl_ibs synthesize --hang-held-region` sets 12. */
+   * as it sees it; docs/synthesis.md). Acts only with hang_through_held_part off (that
+   * path comes first): `pcl_ibs synthesize --hang-held-region` sets 12 and turns it off. */
   int hang_starts = 0;
   float hang_peg_reach = 0.03f; ///< see hang_starts
   /** A hung object (ExampleObject::hangs_on, without carry_hung_objects) is hung through the
