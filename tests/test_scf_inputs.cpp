@@ -94,7 +94,7 @@ TEST(SCFInputs, SceneSCFFlagsThePointInsideTheClosedBoxAndNotThoseOutside) {
     EXPECT_EQ(scf.status[i], pcl::ibs::SCFPointStatus::Valid) << i;
     EXPECT_TRUE(scf.signatures.col(i).allFinite()) << i;
   }
-  // The two outside points, 2 and 2.5 from the box on different sides, see it differently.
+  // The two outside points, both 2 from the box on different sides, see it differently.
   EXPECT_GT((scf.signatures.col(1) - scf.signatures.col(2)).norm(), 0.f);
   EXPECT_GT(scf.embree_bytes, 0u);
   // A scene whose object has nothing to hit cannot give casters: one line naming it.
