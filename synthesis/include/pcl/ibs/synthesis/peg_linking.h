@@ -16,6 +16,10 @@
  *   (closed far from the rim) is the signed count of the segment's crossings of that cone. A
  *   ring round the peg links it (1); the same ring hooked over the peg's free end has its rim
  *   past the end cap (0); beside the peg the rim is not closed.
+ *   The rim has one point per direction, so it winds once round the axis line: the count is 0 or
+ *   +-1 unless the rim folds back. A rim whose centroid lies on the axis (a ring concentric with
+ *   the peg, which a hung ring is not) makes the cone's apex a crossing shared by every triangle,
+ *   and the count there depends on rounding; nothing here handles that case.
  */
 #include <Eigen/Core>
 
