@@ -38,7 +38,7 @@ def load(folder, v_scale):
         for f in frames:
             s = f["raw_weight"] / top if v_scale == "clip" else 1.0
             fr.append({"V": [[s * x for x in lv] for lv in f["V"]], "pfh": f["pfh"][:125],
-                       "pos": f["pos_obj"]})
+                       "pos": f["pos_obj"], "raw": f.get("raw_weight", 0.0)})
         keyset = set(d["keyframes"]["frames"])
         keys = [i for i, f in enumerate(frames) if f["frame"] in keyset]
         clips.append({"cls": d["class"], "frames": fr, "keys": keys})
@@ -58,7 +58,7 @@ def dpos(a, b):
     return sum(abs(u - v) for u, v in zip(a["pos"], b["pos"]))
 
 
-def keyframes(frames, threshold, keep_pair):
+def keyframes(frames, threshold, keep_pair, contact=False):
     n = len(frames)
     D = [[dmulti(frames[i], frames[j]) if i != j else 0.0 for j in range(n)] for i in range(n)]
     far, first, second = 0.0, 0, 0
@@ -66,6 +66,21 @@ def keyframes(frames, threshold, keep_pair):
         for j in range(i + 1, n):
             if D[i][j] > far:
                 far, first, second = D[i][j], i, j
+    if contact:
+        # The frame of the largest raw eq. 3.1 weight (the body nearest the object) is a
+        # keyframe, then the farthest-point rule from the thesis's keyframes and it.
+        c = max(range(n), key=lambda f: (frames[f]["raw"], -f))
+        chosen = keyframes(frames, threshold, keep_pair)
+        if c not in chosen:
+            chosen.append(c)
+        nearest = [min(D[k][f] for k in chosen) for f in range(n)]
+        while True:
+            k = max(range(n), key=lambda f: nearest[f])
+            if not nearest[k] > threshold:
+                break
+            chosen.append(k)
+            nearest = [min(a, b) for a, b in zip(nearest, D[k])]
+        return sorted(chosen)
     chosen, nearest = [first], D[first][:]
     if (keep_pair and n > 1) or far > threshold:
         chosen.append(second)
@@ -138,17 +153,27 @@ def main():
     ap.add_argument("folder")
     ap.add_argument("--keyframe-threshold", type=float)
     ap.add_argument("--keep-pair", action="store_true")
+    ap.add_argument("--rest-fraction", type=float, default=0.0)
+    ap.add_argument("--contact", action="store_true",
+                    help="add the frame of the largest raw weight to the keyframes")
     ap.add_argument("--v-scale", choices=("frame", "clip"), default="frame")
     ap.add_argument("--w-pfh", type=float, default=1.0)
     ap.add_argument("--confusion", action="store_true")
     o = ap.parse_args()
     clips = load(o.folder, o.v_scale)
     labels = [c["cls"] for c in clips]
-    if o.keyframe_threshold is None and not o.keep_pair and o.v_scale == "frame":
+    if o.keyframe_threshold is None and not o.keep_pair and o.v_scale == "frame" and not o.contact:
         keys = [c["keys"] for c in clips]
     else:
         t = 0.15 if o.keyframe_threshold is None else o.keyframe_threshold
-        keys = [keyframes(c["frames"], t, o.keep_pair) for c in clips]
+        keys = [keyframes(c["frames"], t, o.keep_pair, o.contact) for c in clips]
+    if o.rest_fraction > 0:
+        # Keyframes at which the body is far from the object (raw weight under the fraction of
+        # the clip's largest) left out of DTW, the clip's largest kept.
+        for c, k in zip(clips, keys):
+            top = max(f["raw"] for f in c["frames"])
+            kept = [i for i in k if c["frames"][i]["raw"] >= o.rest_fraction * top]
+            k[:] = kept or [max(k, key=lambda i: c["frames"][i]["raw"])]
     print("%d clips, %.2f keyframes a clip" % (len(clips), sum(map(len, keys)) / len(keys)))
     measures = {"multi+pfh": lambda a, b: dmulti(a, b) + o.w_pfh * dpfh(a, b), "pfh": dpfh,
                 "pos+obj": dpos, "multi": dmulti}

@@ -88,6 +88,21 @@ TEST(Keyframes, PointsOnALineByHand) {
   // The threshold is strict: at exactly d the pair is not taken.
   coarse.threshold = multiresolutionDistance(frames[1], frames[3]);
   EXPECT_EQ(selectKeyframes(frames, coarse).indices.size(), 1u);
+
+  // keep_pair (the thesis's wording): the ends of the segment, t = 0 and t = 1, are keyframes at
+  // any threshold; the later ones still need it: at 0.5 none (t = 0.5 is 0.5 d = 0.215 from an
+  // end), at 0.15 the same three as without the option (the pair passed it anyway).
+  coarse.threshold = 0.5;
+  coarse.keep_pair = true;
+  k = selectKeyframes(frames, coarse);
+  EXPECT_EQ(k.indices, (std::vector<std::size_t>{1, 3}));
+  EXPECT_NEAR(k.coverage, 0.5 * d, 1e-12);
+  KeyframeParameters pair;
+  pair.keep_pair = true;
+  EXPECT_EQ(selectKeyframes(frames, pair).indices, (std::vector<std::size_t>{0, 1, 3}));
+  // No two frames differ: one keyframe, with the option too.
+  const std::vector<CorrespondenceVectors> same(4, a);
+  EXPECT_EQ(selectKeyframes(same, pair).indices, (std::vector<std::size_t>{0}));
 }
 
 /** Pose k of 4: level 1 (1 - k/3, k/3), levels 2-5 all on region k. Two poses differ by at

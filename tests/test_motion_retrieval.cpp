@@ -6,7 +6,10 @@
 #include "scratch_dir.h"
 #include "test_paths.h"
 
+#include <pcl/ibs/motion/body_model.h>
+#include <pcl/ibs/motion/body_regions.h>
 #include <pcl/ibs/motion/bvh_reader.h>
+#include <pcl/ibs/motion/bvh_writer.h>
 #include <pcl/ibs/motion/interaction_clip_generator.h>
 #include <pcl/ibs/motion/motion_retrieval.h>
 
@@ -188,6 +191,69 @@ TEST_F(ClipDatabase, ReportAndRenderCommands) {
             2);
   EXPECT_NE(err.find("frames"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+// A clip on a skeleton other than CMU's (Boxing_Toes's joints: Ab, Chest, LeftWrist...; its first
+// three frames in the rest pose, written as a small BVH) is described with that skeleton's own
+// region table, as `motion describe` describes it: a 10 cm cube held 3 cm beyond the right fist
+// puts most of level 2's V on the right arm and none on the legs at every frame. With CMU's table
+// (the default of BodyModelParameters::regions) the body could not be built at all: the rows name
+// CMU's joints.
+TEST(ClipRetrievalSkeletons, ABoxingClipIsDescribedWithItsOwnRegions) {
+  const pcl_ibs_test::ScratchDir dir("motion_boxing");
+  Motion boxing = readBVH(pcl_ibs_test::dataDir() + "/motion/Boxing_Toes.bvh");
+  boxing.values.resize(3 * boxing.skeleton.channel_count);
+  // The rest pose (every rotation 0: the arms straight out to the sides, as the file's offsets
+  // lie), so nothing but the right hand is near the cube; the root's positions are kept.
+  for (const Joint& j : boxing.skeleton.joints)
+    for (std::size_t c = 0; c < j.channels.size(); ++c)
+      if (j.channels[c] != Channel::Xposition && j.channels[c] != Channel::Yposition &&
+          j.channels[c] != Channel::Zposition)
+        for (std::size_t f = 0; f < 3; ++f)
+          boxing.values[f * boxing.skeleton.channel_count + j.first_channel + c] = 0.f;
+  writeBVH(boxing, (dir.path() / "boxing3.bvh").string());
+  // The cube in file units (cm), centred on the fist's axis: the End Site is 15 cm along -x of
+  // RightWrist, the hand's capsule ends 4 cm beyond it, then 3 cm of air and the 5 cm half side.
+  {
+    std::ofstream obj(dir.path() / "cube.obj");
+    for (int i = 0; i < 8; ++i)
+      obj << "v " << ((i & 1) ? 5 : -5) << " " << ((i & 2) ? 5 : -5) << " " << ((i & 4) ? 5 : -5)
+          << "\n";
+    obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  }
+  {
+    std::ofstream clip(dir.path() / "boxing.json");
+    clip << R"({"skeleton": "boxing3.bvh", "unit": 0.01, "up": [0, 1, 0], "class": "hold",
+      "objects": [{"name": "cube", "mesh": "cube.obj", "attach": {"joint": "RightWrist",
+      "transform": [1, 0, 0, -27, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}}]})";
+  }
+  ClipRetrievalDescription params;
+  params.body.samples = 600;
+  params.ibs.object_samples = 200;
+  params.ibs.shape_samples = 30;
+  params.frames_per_clip = 3;
+  ASSERT_NE(&params.body.regions, &boxingBoneRegions());
+  const DescribedClip d = describeClipForRetrieval((dir.path() / "boxing.json").string(), params);
+  ASSERT_EQ(d.frames.size(), 3u);
+  BodyModelParameters names;
+  names.samples = 10;
+  names.regions = boxingBoneRegions();
+  PoseParameters cm;
+  cm.unit = 0.01f;
+  const BodyModel body(boxing.skeleton, cm, names);
+  for (const FrameDescription& f : d.frames) {
+    ASSERT_EQ(f.V.level[1].size(), 6);
+    double arm = 0.0, legs = 0.0;
+    for (std::size_t r = 0; r < 6; ++r) {
+      const std::string& name = body.regionName(1, r);
+      if (name == "right arm")
+        arm += f.V.level[1][static_cast<Eigen::Index>(r)];
+      if (name == "left leg" || name == "right leg")
+        legs += f.V.level[1][static_cast<Eigen::Index>(r)];
+    }
+    EXPECT_GT(arm, 0.8) << "frame " << f.frame;
+    EXPECT_LT(legs, 0.01) << "frame " << f.frame;
+  }
 }
 
 } // namespace

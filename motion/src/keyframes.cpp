@@ -27,7 +27,7 @@ double checked(const std::function<double(std::size_t, std::size_t)>& distance, 
 
 KeyframeSelection selectKeyframes(std::size_t count,
                                   const std::function<double(std::size_t, std::size_t)>& distance,
-                                  double threshold) {
+                                  double threshold, bool keep_pair) {
   if (!std::isfinite(threshold) || threshold < 0.0)
     throw std::invalid_argument("keyframes: the threshold must be finite and not negative, not " +
                                 std::to_string(threshold));
@@ -56,7 +56,8 @@ KeyframeSelection selectKeyframes(std::size_t count,
                                           : std::min(nearest[f], checked(distance, key, f));
   };
   add(first, farthest);
-  if (farthest > threshold) {
+  // The pair kept on request needs two distinct frames (first == second: no two frames differ).
+  if (farthest > threshold || (keep_pair && first != second)) {
     add(second, farthest);
     while (true) {
       // The frame farthest from the keyframes, the earliest on ties.
@@ -79,7 +80,7 @@ KeyframeSelection selectKeyframes(const std::vector<CorrespondenceVectors>& vect
       [&](std::size_t i, std::size_t j) {
         return multiresolutionDistance(vectors[i], vectors[j], params.multi);
       },
-      params.threshold);
+      params.threshold, params.keep_pair);
 }
 
 KeyframeSelection selectKeyframes(const std::vector<FrameDescription>& frames,
@@ -89,7 +90,7 @@ KeyframeSelection selectKeyframes(const std::vector<FrameDescription>& frames,
       [&](std::size_t i, std::size_t j) {
         return multiresolutionDistance(frames[i].V, frames[j].V, params.multi);
       },
-      params.threshold);
+      params.threshold, params.keep_pair);
 }
 
 } // namespace ibs

@@ -1,6 +1,7 @@
 #include <pcl/ibs/motion/motion_retrieval.h>
 
 #include <pcl/ibs/analysis/retrieval_evaluation.h>
+#include <pcl/ibs/motion/body_regions.h>
 #include <pcl/ibs/motion/clip.h>
 #include <pcl/ibs/parallel_for.h>
 
@@ -45,8 +46,13 @@ DescribedClip describeClipForRetrieval(const std::string& clip_path,
   if (params.frames_per_clip < 1)
     throw std::invalid_argument("motion retrieval: frames_per_clip must be at least 1");
   const auto clip = std::make_shared<const Clip>(loadClip(clip_path));
+  // The skeleton's own region table, as describeClipFile takes it: params.body.regions holds
+  // the CMU table by default, and a clip on another skeleton (Boxing_Toes's) would fail or
+  // get the wrong regions with it.
+  BodyModelParameters body_params = params.body;
+  body_params.regions = boneRegionsFor(clip->motion.skeleton);
   const auto body =
-      std::make_shared<const BodyModel>(clip->motion.skeleton, clip->pose, params.body);
+      std::make_shared<const BodyModel>(clip->motion.skeleton, clip->pose, body_params);
   const MotionIBS ibs(clip, body, params.ibs);
   const std::size_t frames = clip->motion.frameCount();
   ClipDescriptionParameters range;
@@ -102,6 +108,9 @@ std::string descriptionKey(const ClipRetrievalDescription& p) {
     << " keyframes " << p.keyframes.threshold;
   for (double w : p.keyframes.multi.weights)
     s << " " << w;
+  // Only when on, so that the caches made before the option still read.
+  if (p.keyframes.keep_pair)
+    s << " pair";
   return s.str();
 }
 

@@ -38,6 +38,14 @@ struct KeyframeParameters {
   double threshold = 0.15;
   /** The w_r of d_multi (eq. 5.2). */
   MultiDistanceParameters multi;
+  /** Keep both frames of the farthest pair whatever their distance (two distinct frames), as
+   * the thesis words it: "the first two keyframes are the two frames with the maximum
+   * distance"; the later ones still need the threshold. Off (the earlier reading: the pair
+   * too must be farther apart than the threshold, so a clip whose frames all lie within it is
+   * one keyframe) so that the figures made with it stand. Issue 19, motion36: at 0.15 most
+   * generated clips were one keyframe, the standing start two classes share; with the pair a
+   * clip's end (the object held or left) is compared too (motion/README.md). */
+  bool keep_pair = false;
 };
 
 struct KeyframeSelection {
@@ -54,12 +62,13 @@ struct KeyframeSelection {
 };
 
 /** Farthest-point keyframes of \a count frames whose pairwise distance is \a distance (called
- * with i < j; O(count^2) calls, no table is kept). Empty for no frame.
+ * with i < j; O(count^2) calls, no table is kept). Empty for no frame. \a keep_pair:
+ * KeyframeParameters::keep_pair.
  * \throws std::invalid_argument for a negative or non-finite threshold, or a distance that is
  * negative or not finite. */
 KeyframeSelection selectKeyframes(std::size_t count,
                                   const std::function<double(std::size_t, std::size_t)>& distance,
-                                  double threshold);
+                                  double threshold, bool keep_pair = false);
 
 /** Keyframes of a clip's described frames (describeClip) by d_multi of their V. */
 KeyframeSelection selectKeyframes(const std::vector<FrameDescription>& frames,
