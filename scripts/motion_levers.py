@@ -10,7 +10,11 @@ Variants: --keyframe-threshold T re-selects keyframes (farthest point on d_multi
 keyframes.cpp); --keep-pair keeps both frames of the farthest pair whatever their distance (the
 thesis, 5.4.1: "the first two keyframes are the two frames with the maximum distance");
 --v-scale clip multiplies each frame's V^r by its raw eq. 3.1 weight over the clip's largest
-(closeness kept within a clip; the cache must hold raw_weight); --w-pfh W. Prints mAP per
+(closeness kept within a clip; the cache must hold raw_weight); --w-pfh W; --contact adds each
+clip's frame of largest raw weight (the body nearest the object) to its keyframes and goes on by
+the farthest-point rule; --rest-fraction F leaves keyframes under F x the clip's largest raw
+weight out of DTW; --pfh-scale geo|min|max scales d_PFH in MULTI+PFH by the two frames' raw
+weights over their clips' largest (motion/README.md, motion36). Prints mAP per
 measure with a 95 % bootstrap interval (queries resampled, 2,000 draws, seed 1), MULTI+PFH /
 POS+OBJ with its paired interval (the same queries for both), per-class AP, and with --confusion
 the classes of each class's 5 nearest clips.
@@ -58,6 +62,16 @@ def dpos(a, b):
     return sum(abs(u - v) for u, v in zip(a["pos"], b["pos"]))
 
 
+def grow(chosen, nearest, D, threshold):
+    """The farthest-point rule: the frame farthest from the keyframes joins while beyond it."""
+    while True:
+        k = max(range(len(nearest)), key=lambda f: nearest[f])
+        if not nearest[k] > threshold:
+            return sorted(chosen)
+        chosen.append(k)
+        nearest[:] = [min(a, b) for a, b in zip(nearest, D[k])]
+
+
 def keyframes(frames, threshold, keep_pair, contact=False):
     n = len(frames)
     D = [[dmulti(frames[i], frames[j]) if i != j else 0.0 for j in range(n)] for i in range(n)]
@@ -73,25 +87,12 @@ def keyframes(frames, threshold, keep_pair, contact=False):
         chosen = keyframes(frames, threshold, keep_pair)
         if c not in chosen:
             chosen.append(c)
-        nearest = [min(D[k][f] for k in chosen) for f in range(n)]
-        while True:
-            k = max(range(n), key=lambda f: nearest[f])
-            if not nearest[k] > threshold:
-                break
-            chosen.append(k)
-            nearest = [min(a, b) for a, b in zip(nearest, D[k])]
-        return sorted(chosen)
-    chosen, nearest = [first], D[first][:]
-    if (keep_pair and n > 1) or far > threshold:
-        chosen.append(second)
-        nearest = [min(a, b) for a, b in zip(nearest, D[second])]
-        while True:
-            k = max(range(n), key=lambda f: nearest[f])
-            if not nearest[k] > threshold:
-                break
-            chosen.append(k)
-            nearest = [min(a, b) for a, b in zip(nearest, D[k])]
-    return sorted(chosen)
+        return grow(chosen, [min(D[k][f] for k in chosen) for f in range(n)], D, threshold)
+    # keep_pair as KeyframeParameters::keep_pair: two distinct frames, whatever their distance.
+    if (keep_pair and first != second) or far > threshold:
+        return grow([first, second], [min(a, b) for a, b in zip(D[first], D[second])], D,
+                    threshold)
+    return [first]
 
 
 def dtw(C):
@@ -154,6 +155,7 @@ def main():
     ap.add_argument("--keyframe-threshold", type=float)
     ap.add_argument("--keep-pair", action="store_true")
     ap.add_argument("--rest-fraction", type=float, default=0.0)
+    ap.add_argument("--pfh-scale", choices=("none", "geo", "min", "max"), default="none")
     ap.add_argument("--contact", action="store_true",
                     help="add the frame of the largest raw weight to the keyframes")
     ap.add_argument("--v-scale", choices=("frame", "clip"), default="frame")
@@ -175,7 +177,17 @@ def main():
             kept = [i for i in k if c["frames"][i]["raw"] >= o.rest_fraction * top]
             k[:] = kept or [max(k, key=lambda i: c["frames"][i]["raw"])]
     print("%d clips, %.2f keyframes a clip" % (len(clips), sum(map(len, keys)) / len(keys)))
-    measures = {"multi+pfh": lambda a, b: dmulti(a, b) + o.w_pfh * dpfh(a, b), "pfh": dpfh,
+    if o.pfh_scale != "none":
+        # Each frame's share of its clip's largest raw weight: how near the body is to the
+        # object; d_PFH between two frames scaled by the two shares (the IBS's shape of a body
+        # far from the object describes the body, not the interaction). Keyframes unchanged.
+        for c in clips:
+            top = max(f["raw"] for f in c["frames"]) or 1.0
+            for f in c["frames"]:
+                f["s"] = f["raw"] / top
+    scale = {"none": lambda a, b: 1.0, "geo": lambda a, b: math.sqrt(a["s"] * b["s"]),
+             "min": lambda a, b: min(a["s"], b["s"]), "max": lambda a, b: max(a["s"], b["s"])}[o.pfh_scale]
+    measures = {"multi+pfh": lambda a, b: dmulti(a, b) + o.w_pfh * scale(a, b) * dpfh(a, b), "pfh": dpfh,
                 "pos+obj": dpos, "multi": dmulti}
     aps, mats = {}, {}
     for name, cost in measures.items():
