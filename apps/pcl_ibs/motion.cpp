@@ -41,6 +41,8 @@ const char* kUsage =
     "                            {shape_samples})\n"
     "  --keyframe-threshold T    a frame farther than T (d_multi) from every keyframe becomes\n"
     "                            one (default {keyframe_threshold}, the thesis's)\n"
+    "  --keep-pair               keep the farthest pair of frames as keyframes whatever their\n"
+    "                            distance (the thesis's wording; default off)\n"
     "  --threads T               frames computed at once (default: every core)\n"
     "  --overwrite               replace an existing output\n"
     "  --quiet                   no progress on stderr\n";
@@ -83,6 +85,7 @@ int describe(const Options& opt) {
   key_params.threshold = opt.getNumber("keyframe-threshold", key_params.threshold);
   if (!(key_params.threshold >= 0.0) || !std::isfinite(key_params.threshold))
     throw UsageError("--keyframe-threshold must be a number >= 0");
+  key_params.keep_pair = opt.has("keep-pair");
 
   ProgressBar bar("frames", opt.has("quiet"));
   const pcl::ibs::ClipFileDescription d = pcl::ibs::describeClipFile(

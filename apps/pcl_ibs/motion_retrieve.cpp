@@ -29,6 +29,8 @@ const char* kShared =
     "  --object-samples N        samples per object (default {object})\n"
     "  --refinement-rounds R     IBS refinement rounds (default {rounds})\n"
     "  --keyframe-threshold T    keyframes' d_multi threshold (default {threshold})\n"
+    "  --keep-pair               keep the farthest pair of frames as keyframes whatever their\n"
+    "                            distance (the thesis's wording; default off)\n"
     "  --normalisation total|path  DTW's total cost or its mean per path cell (default path)\n"
     "  --w-multi W, --w-pfh W    w1, w2 of d_relation, eq. 5.3 (default {w1}, {w2})\n"
     "  --threads T               threads (default: every core)\n"
@@ -62,6 +64,7 @@ pcl::ibs::ClipRetrievalDescription describeOptions(const Options& opt) {
   d.keyframes.threshold = opt.getNumber("keyframe-threshold", d.keyframes.threshold);
   if (!(d.keyframes.threshold >= 0.0) || !std::isfinite(d.keyframes.threshold))
     throw UsageError("--keyframe-threshold must be a number >= 0");
+  d.keyframes.keep_pair = opt.has("keep-pair");
   d.threads = static_cast<unsigned>(opt.getCount("threads", 0, 1024));
   return d;
 }
