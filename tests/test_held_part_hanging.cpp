@@ -279,13 +279,14 @@ TEST(HeldPartHanging, TheLoopIsFoundAlongThePartNotOnlyWhereItWasCarried) {
 }
 
 /** `hung` (its loop in the plane x = 0) on a 6 mm peg along x at height `axis_z` from x = -0.1:
- * the peg stopped 4 mm short of the loop's plane does not hold it, the peg run on 10 cm past
- * the loop does. */
-void expectStubRefusedThroughHeld(const pcl::PolygonMesh& hung, float axis_z) {
+ * the peg stopped `short_of` short of the loop's plane does not hold it, the peg run on 10 cm
+ * past the loop does. */
+void expectStubRefusedThroughHeld(const pcl::PolygonMesh& hung, float axis_z,
+                                  float short_of = 0.004f) {
   pcl::ibs::SynthesisParameters params;
   auto hung_candidate = candidate(hung);
-  auto stub = candidate(
-      prim::makeCylinder({-0.1f, 0.f, axis_z}, Eigen::Vector3f::UnitX(), 0.006f, 0.096f, 16));
+  auto stub = candidate(prim::makeCylinder({-0.1f, 0.f, axis_z}, Eigen::Vector3f::UnitX(), 0.006f,
+                                           0.1f - short_of, 16));
   auto through = candidate(
       prim::makeCylinder({-0.1f, 0.f, axis_z}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
   const auto& hung_samples = samplesOf(*hung_candidate, params);
@@ -313,18 +314,35 @@ TEST(HeldPartHanging, ALoopHookedOverAPegsEndIsNotThroughIt) {
                                0.32f);
 }
 
+/** A 3 cm deep bag whose loop has a 2.4 cm thick tube (minor radius 1.2 cm, hole radius 3.3 cm) in
+ * the plane x = 0 over its top at 30 cm; a 6 mm peg along x at kThickLoopPegZ has its top 1 mm
+ * under the hole's top. */
+pcl::PolygonMesh thickLoopBag() {
+  const Eigen::Vector3f top(0.f, 0.f, 0.3f);
+  return prim::merge({prim::makeBox(top - Eigen::Vector3f(0.015f, 0.05f, 0.1f),
+                                    top + Eigen::Vector3f(0.015f, 0.05f, 0.f)),
+                      prim::makeTorus(top, Eigen::Vector3f::UnitX(), 0.045f, 0.012f, 48, 12)});
+}
+constexpr float kThickLoopPegZ = 0.3f + 0.045f - 0.012f - 0.006f - 0.001f;
+
 // A loop resting on a peg whose end lies inside the loop's own thickness: a 2.4 cm thick handle
 // tube (minor radius 1.2 cm) whose core plane is 4 mm past the peg's tip, the peg's top 1 mm under
 // the hole's top. The tube spans 1.2 cm either side of its core, so the peg ends within it and
 // the loop slides off. (The planes' test alone refuses this one too, and a 45-degree version:
 // the dev seeds' hooked loops were not rebuilt here; this states what the loop's span must give.)
 TEST(HeldPartHanging, ALoopRestingOnAPegsEndWithinItsThicknessIsNotThroughIt) {
-  const Eigen::Vector3f top(0.f, 0.f, 0.3f);
-  expectStubRefusedThroughHeld(
-      prim::merge({prim::makeBox(top - Eigen::Vector3f(0.015f, 0.05f, 0.1f),
-                                 top + Eigen::Vector3f(0.015f, 0.05f, 0.f)),
-                   prim::makeTorus(top, Eigen::Vector3f::UnitX(), 0.045f, 0.012f, 48, 12)}),
-      0.3f + 0.045f - 0.012f - 0.006f - 0.001f);
+  expectStubRefusedThroughHeld(thickLoopBag(), kThickLoopPegZ);
+}
+
+// The same thick loop with the peg ending 3 mm short of its core: the loop's and the bag's centre
+// of mass (both in the plane x = 0) lie past the last point the peg can bear it on, so it tips
+// off the end. A plane across the part 1.3 cm inside the tip (the holder goes on 1.2-1.8 cm past
+// it both ways) still has the tube's near side within a thickness of it, all round the peg, so
+// the planes' test alone passes it (checked against the code before the loop's own span was
+// asked for, db199ab^); the span of the loop's samples nearest the axis (across x = -1 to +1 cm)
+// runs past the tip.
+TEST(HeldPartHanging, ALoopWhoseCentreIsPastAPegsEndIsNotThroughIt) {
+  expectStubRefusedThroughHeld(thickLoopBag(), kThickLoopPegZ, 0.003f);
 }
 
 // A part's own thickness (partRadiusOn) on a rack whose pegs' radii are known: the found parts
