@@ -9,7 +9,9 @@ line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synth
 classifier) per experiment and seed, zeros shown: results that are the example's own meshes (the
 example found again) counted apart, valid ones among the others and among the top 3 of those,
 why the others fail, and recall (seeds with at least one valid result that is not the
-example)."""
+example). `--gap-rule OUT NAMES...`: the same counts for hanging results by the linking test
+(the oracle's verdict) beside the earlier gap rule's (`gap_rule_valid`, kept in each verdict),
+so that a run judged by either reads both ways."""
 import glob
 import json
 import os
@@ -95,6 +97,45 @@ def oracle_table(out, names):
     for name, (hit, runs) in recall.items():
         print(f"| {name} | {percent(hit, runs)} |")
 
+
+HANGING_REASONS = {"handle not round the peg", "no peg in the handle's reach",
+                   "centre of mass not below the peg"}
+
+
+def gap_rule_valid(result):
+    """The result by the earlier gap rule: every pair valid, a hanging pair's relation by
+    gap_rule_valid instead (its floor and penetration checks as the oracle's)."""
+    for p in result["oracle"]["pairs"]:
+        if "gap_rule_valid" not in p:
+            if not p["valid"]:
+                return False
+        elif not ((p["valid"] or p["reason"] in HANGING_REASONS) and p["gap_rule_valid"]):
+            return False
+    return True
+
+
+def gap_rule_table(out, names):
+    print("| experiment | seed | results (the example found again) | others: valid by linking, "
+          "top 3 | by the gap rule, top 3 |")
+    print("|---|---|---|---|---|")
+    for name in names:
+        for seed, d in sorted(seed_runs(out).items()):
+            path = f"{d}/{name}/results.json"
+            if not os.path.isdir(f"{d}/{name}"):
+                continue
+            r = json.load(open(path)) if os.path.isfile(path) else {"results": []}
+            own = [x for x in r["results"] if x["oracle"]["is_example"]]
+            others = [x for x in r["results"] if not x["oracle"]["is_example"]]
+            link = [x["oracle"]["valid"] for x in others]
+            gap = [gap_rule_valid(x) for x in others]
+            print(f"| {name} | {seed} | {len(r['results'])} ({len(own)}) | {sum(link)} of "
+                  f"{len(others)}, {sum(link[:3])} of {min(3, len(others))} | {sum(gap)} of "
+                  f"{len(others)}, {sum(gap[:3])} of {min(3, len(others))} |")
+
+
+if sys.argv[1] == "--gap-rule":  # synthesis_table.py --gap-rule OUT NAMES...
+    gap_rule_table(sys.argv[2], sys.argv[3:])
+    sys.exit(0)
 
 if sys.argv[1] == "--oracle":  # synthesis_table.py --oracle OUT NAMES...
     oracle_table(sys.argv[2], sys.argv[3:])

@@ -402,6 +402,60 @@ TEST(SimilarityAboutAxis, KeepHeightIsTheBestPlanarMotion) {
   }
 }
 
+// Scaling about a plane (the floor an object stands on): a known turn about the axis, scale
+// about the plane axis . x = h and shift across the axis is recovered exactly; a point on the
+// plane stays on it; with noise no (angle, scale) of a brute-force grid, each with its best
+// shift across, does better.
+TEST(SimilarityAboutPlane, RecoversATurnAndAScaleAboutTheFloor) {
+  std::mt19937 rng(17);
+  std::normal_distribution<float> gauss;
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::Vector3f axis = Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    const Eigen::Vector3f across = axis.unitOrthogonal();
+    const float angle = 2.f * gauss(rng), scale = 0.5f + 0.2f * k, height = gauss(rng);
+    // Scaling about the plane: x -> h axis + scale (x - h axis), then turned and shifted across.
+    const Eigen::Affine3f truth = Eigen::Translation3f(0.7f * gauss(rng) * across) *
+                                  Eigen::AngleAxisf(angle, axis) *
+                                  Eigen::Translation3f(height * axis) * Eigen::Scaling(scale) *
+                                  Eigen::Translation3f(-height * axis);
+    Eigen::Matrix3Xf from = Eigen::Matrix3Xf::Random(3, 60), to(3, 60);
+    for (int i = 0; i < 60; ++i)
+      to.col(i) = truth * Eigen::Vector3f(from.col(i));
+    const Eigen::Matrix4f found = pcl::ibs::similarityAboutPlane(from, to, axis, height);
+    ASSERT_TRUE(found.allFinite());
+    EXPECT_LT((found - truth.matrix()).cwiseAbs().maxCoeff(), 1e-4f) << "trial " << k;
+    const Eigen::Vector3f on_plane = height * axis + 0.3f * across;
+    EXPECT_NEAR(axis.dot((found * on_plane.homogeneous()).head<3>()), height, 1e-4f);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3f axis = Eigen::Vector3f::UnitZ();
+    const float height = 0.5f * k;
+    Eigen::Matrix3Xf from = Eigen::Matrix3Xf::Random(3, 40), to(3, 40);
+    for (int i = 0; i < 40; ++i)
+      to.col(i) = 1.3f * (Eigen::AngleAxisf(1.f + k, axis) * Eigen::Vector3f(from.col(i))) +
+                  0.2f * Eigen::Vector3f(gauss(rng), gauss(rng), gauss(rng));
+    auto cost = [&](const Eigen::Matrix4f& t) -> double {
+      return ((t.topLeftCorner<3, 3>() * from).colwise() + t.topRightCorner<3, 1>() - to)
+          .squaredNorm();
+    };
+    const double found = cost(pcl::ibs::similarityAboutPlane(from, to, axis, height));
+    double best = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 720; ++step)
+      for (int s = 1; s <= 300; ++s) {
+        const float c = 0.01f * s;
+        const Eigen::Matrix3f r =
+            Eigen::AngleAxisf(float(2.0 * M_PI * step / 720), axis).toRotationMatrix();
+        Eigen::Vector3f t = to.rowwise().mean() - c * r * from.rowwise().mean();
+        t = t - axis * axis.dot(t) + axis * height * (1.f - c);
+        Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+        m.topLeftCorner<3, 3>() = c * r;
+        m.topRightCorner<3, 1>() = t;
+        best = std::min(best, cost(m));
+      }
+    EXPECT_LE(found, best * (1.0 + 1e-5)) << "trial " << k;
+  }
+}
+
 TEST(DistanceFieldICP, KeepHeightTurnsAndSlidesButNeverLifts) {
   // The truth turned by 15 degrees about the vertical through the object's centre, shifted
   // across it and lifted by 2 % of the object's diameter: refined with the vertical as rotation

@@ -234,6 +234,8 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   const bool on_floor = params.stand_on_floor && object.on_floor;
   const bool stands = on_floor || (params.rest_on_support && object.rests_on >= 0);
   const float stand_height = on_floor ? object.floor_height : object.rest_height;
+  // Its lowest point's height along its up in its own frame: the floor, seen from the object.
+  const float floor_in_candidate = lowestHeight(*candidate.mesh(), candidate.up());
   // Something hangs on it: stood carrying its free fit's IBS (SynthesisParameters::
   // carry_hung_objects), not refined against the IBS where the example had it.
   const bool carries = stands && params.carry_hung_objects && object.holds;
@@ -276,9 +278,13 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       const Eigen::Vector3f free_axis = icp.getRotationAxis();
       icp.setRotationAxis(candidate.up());
       icp.setKeepHeight(true);
+      // Its size too, about the floor (SynthesisParameters::scale_on_floor): stood, a fit
+      // whose height was set by lifting it (the free fit's cheaper move) can only correct it so.
+      icp.setScaleAboutPlane(params.scale_on_floor && params.refine_scale, floor_in_candidate);
       stage = std::chrono::steady_clock::now();
       icp.align(aligned, stood.inverse());
       fit.ms.icp += millisecondsSince(stage);
+      icp.setScaleAboutPlane(false);
       icp.setKeepHeight(false);
       icp.setRotationAxis(free_axis);
       if (!icp.hasConverged())
@@ -373,6 +379,15 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   if (stands && params.floor_starts &&
       (!upright_pose.found || forced() > params.upright_error_margin))
     stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true);
+  // A standing object also started stood at its nominal scale where the example's object stood
+  // (SynthesisParameters::nominal_stood_starts): hashing's scale can be far from the right one
+  // (the household desk: 0.44-0.64 where it fits at 0.82-0.86), beyond what one refinement
+  // changes (0.8-1.25 of its start's).
+  if (stands && params.nominal_stood_starts) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(object.samples, lo, hi);
+    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), std::max(1, params.refinement_turns), true);
+  }
   // A standing object also started upright at its nominal scale where the example's object
   // stood (SynthesisParameters::prior_starts), turned about up only until stood.
   if (stands && params.prior_starts) {

@@ -120,7 +120,9 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
           // The opt-in paths, so an on/off comparison's outputs say which path made them.
           {"hang_through_held_part", params.hang_through_held_part},
           {"hang_fit_scale_only", params.hang_fit_scale_only},
-          {"prior_starts", params.prior_starts}};
+          {"prior_starts", params.prior_starts},
+          {"scale_on_floor", params.scale_on_floor},
+          {"nominal_stood_starts", params.nominal_stood_starts}};
 }
 
 nlohmann::json scanCandidatesJson(const std::map<std::string, CandidateObject::Ptr>& from_scans) {

@@ -27,5 +27,18 @@ Eigen::Matrix4f similarityAboutAxis(const Eigen::Matrix3Xf& from, const Eigen::M
                                     const Eigen::Vector3f& axis, bool with_scale,
                                     bool keep_height = false);
 
+/**
+ * The transform T = [c R(axis, theta) | t] minimising sum |T from_i - to_i|^2 among those that
+ * keep the plane {x : axis . x = height} in place: heights over it scale by c with the rest, t
+ * lies across the axis but for axis . t = height (1 - c). An object stood on the floor stays on
+ * it and may grow or shrink about it, so a fit whose height is wrong corrects it by its size
+ * rather than by leaving the floor. theta is the free one (the along-axis residuals do not
+ * depend on it); with p, q the points centred across the axis on their centroids and h the
+ * heights over the plane, c = (sum q_across . R p_across + sum h(p) h(q)) / (sum |p_across|^2
+ * + sum h(p)^2). Non-finite if `from` has no extent or c is not positive.
+ */
+Eigen::Matrix4f similarityAboutPlane(const Eigen::Matrix3Xf& from, const Eigen::Matrix3Xf& to,
+                                     const Eigen::Vector3f& axis, float height);
+
 } // namespace ibs
 } // namespace pcl

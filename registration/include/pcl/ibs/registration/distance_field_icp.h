@@ -145,6 +145,15 @@ public:
    * fixed by the floor and not by the distance error. Without an axis it does nothing. */
   void setKeepHeight(bool keep) { keep_height_ = keep; }
   bool getKeepHeight() const { return keep_height_; }
+  /** With a rotation axis, setKeepHeight and setEstimateScale: the motion scales about the
+   * plane {x : axis . x = height} (target frame; similarityAboutPlane) instead of not at all, so
+   * an object stood on the floor may change its size while it stays on the floor (default off).
+   * The scale stays within setEstimateScale's range of the guess's. */
+  void setScaleAboutPlane(bool scale, float height = 0.f) {
+    scale_about_plane_ = scale;
+    plane_height_ = height;
+  }
+  bool getScaleAboutPlane() const { return scale_about_plane_; }
   /** Stop when no point moves more than this fraction of the object's diagonal (1e-5). */
   void setMinUpdate(float fraction) { min_update_ = fraction; }
   float getMinUpdate() const { return min_update_; }
@@ -177,6 +186,8 @@ private:
   float min_scale_ = 0.8f, max_scale_ = 1.25f;
   Eigen::Vector3f axis_ = Eigen::Vector3f::Zero();
   bool keep_height_ = false;
+  bool scale_about_plane_ = false;
+  float plane_height_ = 0.f;
   /** The field of the current target, built on first use. */
   bool prepareField();
 

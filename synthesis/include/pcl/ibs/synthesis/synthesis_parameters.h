@@ -238,6 +238,20 @@ struct SynthesisParameters {
    * every chair then ran into. Off by default (the code before; docs/synthesis.md for what it
    * measures). `pcl_ibs synthesize --prior-starts`. */
   bool prior_starts = false;
+  /** A stood object's refinement (on the floor, or resting on another) also changes its size
+   * about its plane (DistanceFieldICP::setScaleAboutPlane; within refine_scale's 0.8-1.25 of
+   * the stood pose's), heights over the plane with it. Without it the stood refinement keeps
+   * the scale the free fit had, and the free fit fixes a wrong height by moving the object up
+   * or down, not by its size: standing drops it back, its height still wrong. */
+  bool scale_on_floor = true;
+  /** A standing object is also started stood on its plane at its nominal scale with its
+   * bounding box's centre over the example object's, at refinement_turns turns, and refined as
+   * stood objects are (with scale_on_floor, its size about the plane): on the 4 of 10 dev seeds
+   * without a result the hashed fits left the household desk at 0.44-0.64 (its nominal 0.71;
+   * relative error 0.19-0.38), a desk every chair ran into; from these starts it ends at
+   * 0.82-0.86 (error 0.11-0.14), beyond what a refinement of the hashed fits reaches
+   * (docs/synthesis.md, seventh pass). */
+  bool nominal_stood_starts = true;
   /** A combination whose objects overlap deeper than the contact band has the smaller of the
    * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
    * diagonal (combination_adjustment.h); off, it is judged as the fits left it (the thesis). */

@@ -141,8 +141,11 @@ void DistanceFieldICP<PointSource, PointTarget, Scalar>::computeTransformation(
     // Eq. 6.4-6.5: the rigid motion best taking the points to their goals (SVD; with
     // setEstimateScale, the similarity, and the wanted distances scale with the points).
     const auto fitStep = [&](bool with_scale) {
-      return axis_.isZero() ? Eigen::Matrix4f(Eigen::umeyama(v, goal, with_scale))
-                            : similarityAboutAxis(v, goal, axis_, with_scale, keep_height_);
+      if (axis_.isZero())
+        return Eigen::Matrix4f(Eigen::umeyama(v, goal, with_scale));
+      if (with_scale && keep_height_ && scale_about_plane_)
+        return similarityAboutPlane(v, goal, axis_, plane_height_);
+      return similarityAboutAxis(v, goal, axis_, with_scale, keep_height_);
     };
     Eigen::Matrix4f step = fitStep(estimate_scale_);
     if (estimate_scale_ && !step.allFinite())
