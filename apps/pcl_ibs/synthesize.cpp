@@ -114,6 +114,11 @@ const char* kUsage =
     "  --prior-starts         a standing object is also started upright at its nominal\n"
     "                         scale where the example's object stood (default: hashed\n"
     "                         starts only)\n"
+    "  --no-scale-on-floor    a standing object keeps its fitted scale while stood (the\n"
+    "                         code before issue 22's seventh pass; default: its size is\n"
+    "                         refined about the floor too)\n"
+    "  --no-nominal-stood-starts  no extra starts on the floor at the nominal scale where\n"
+    "                         the example's object stood (default: tried beside the hashed)\n"
     "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
@@ -215,6 +220,8 @@ int synthesize(const Options& opt) {
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
   params.prior_starts = opt.has("prior-starts");
+  params.scale_on_floor = !opt.has("no-scale-on-floor");
+  params.nominal_stood_starts = !opt.has("no-nominal-stood-starts");
   params.final_penetration_samples =
       opt.getCount("final-samples", params.final_penetration_samples, 10000000);
   const std::string size = opt.get("size", "diagonal");
