@@ -28,7 +28,10 @@ Scene loadObjectScene(const std::string& path, const SceneLoadOptions& load) {
     SceneObject o;
     o.name = std::filesystem::path(path).stem().string();
     o.label = 1;
-    o.cloud = scene.unlabelled;
+    o.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (const auto& p : *scene.unlabelled) // an organized scan's NaN pixels are no points
+      if (pcl::isFinite(p))
+        o.cloud->push_back(p);
     scene.objects.push_back(std::move(o));
     scene.unlabelled.reset();
   }

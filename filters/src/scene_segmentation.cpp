@@ -34,8 +34,16 @@ Scene segmentUnlabelledScene(const Scene& scene, TabletopSegmentation<pcl::Point
   pcl::PointCloud<pcl::PointXYZL> labelled;
   segmenter.segment(labelled);
   if (labelled.empty()) {
-    if (segmenter.getPlaneInliers().indices.empty())
-      throw SceneError(where + "tabletop segmentation found no supporting plane");
+    if (segmenter.getPlaneInliers().indices.empty()) {
+      const auto& support = segmenter.getSupportParameters();
+      throw SceneError(where + "tabletop segmentation found no supporting plane" +
+                       (segmenter.getUpPrior()
+                            ? " (none seen from above within " +
+                                  std::to_string(static_cast<int>(support.max_up_angle)) +
+                                  " degrees of the camera's up covers " +
+                                  std::to_string(support.min_area).substr(0, 4) + " m^2)"
+                            : std::string()));
+    }
     throw SceneError(where + "tabletop segmentation found a plane (" +
                      std::to_string(segmenter.getPlaneInliers().indices.size()) +
                      " points) but no objects on it");

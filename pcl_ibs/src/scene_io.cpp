@@ -323,6 +323,19 @@ Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
   const Cloud::Ptr points = floatCloud(all, scene.origin, file);
   if (!label_field) {
     scene.unlabelled = points;
+    if (file.blob.height >= 2) {
+      // An organized scan keeps its pixel grid (invalid pixels NaN): the camera's up is read
+      // from it (camera_up.h) when its support is found.
+      auto grid =
+          std::make_shared<Cloud>(file.blob.width, file.blob.height, pcl::PointXYZ(NAN, NAN, NAN));
+      for (std::size_t i = 0; i < kept.size(); ++i)
+        (*grid)[kept[i]] = (*points)[i];
+      grid->header = points->header;
+      grid->sensor_origin_ = points->sensor_origin_;
+      grid->sensor_orientation_ = points->sensor_orientation_;
+      grid->is_dense = false;
+      scene.unlabelled = grid;
+    }
     return scene;
   }
 

@@ -37,7 +37,7 @@ struct Scene {
   /** Metres per file unit; already applied to every coordinate, kept for reporting. */
   float unit = 1.0f;
   std::vector<SceneObject> objects; ///< the objects, labels unique
-  /** Set instead of objects when the input cloud had no label field (finite points only). */
+  /** Set instead of objects when the input had no label field (an organized scan: its grid). */
   pcl::PointCloud<pcl::PointXYZ>::Ptr unlabelled;
   /** Path the scene was read from. */
   std::string source;

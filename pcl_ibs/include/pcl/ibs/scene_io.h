@@ -55,7 +55,7 @@ struct SceneLoadOptions {
  *
  * - `.pcd` / `.ply` point cloud with a `label` field: one object per distinct label (after
  *   options.label_scheme), named "label_<n>", sorted by label; non-finite points dropped.
- * - `.pcd` / `.ply` point cloud without a `label` field: Scene::unlabelled holds its finite points.
+ * - `.pcd` / `.ply` cloud without a `label` field: Scene::unlabelled (organized: its grid, NaNs).
  * - `.json`: {"up": [0,0,1], "unit": 1.0, "objects": [{"name": "chair", "mesh": "chair.obj",
  *   "transform": [16 numbers, row-major 4x4]}, {"name": "cup", "cloud": "cup.pcd"}]}; paths are
  *   relative to the JSON file; up, unit and transform are optional (z up, 1.0, identity); each

@@ -4,12 +4,14 @@
 // raw Kinect-style scan becomes a labelled scene the IBS can use.
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
+#include <pcl/ibs/filters/support_plane.h>
 #include <pcl/pcl_base.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pcl {
@@ -28,8 +30,16 @@ struct SmallCluster {
   std::uint32_t merged_into = 0;
 };
 
-/** Segments a cloud into its dominant plane (label 1) and the clusters standing on it (labels 2,
+/** Segments a cloud into its support plane (label 1) and the clusters standing on it (labels 2,
  * 3, ... by decreasing size). Points that are neither are dropped, as are non-finite points.
+ *
+ * Which plane is the support. When the camera's up is known (setUpAxis, or an organized cloud's
+ * pixel grid: cameraUpFromImage), the support is the highest plane seen from above whose normal
+ * is near up and which covers a table's area (support_plane.h: extractHorizontalPlanes,
+ * selectSupportPlane), not the largest plane: in a room the back wall or the floor under the
+ * desk can be larger. The floor below it (every lower level) is background, as is everything
+ * outside the prism over it (the walls behind). Without an up (an unorganized cloud, no axis
+ * set) the support is the dominant plane (RANSAC), as before.
  *
  * The minimum cluster size in points is PCL's noise floor; whether a cluster is an object is
  * decided relative to the scene (a fixed point count would not do: a Kinect sees an object with
@@ -46,9 +56,9 @@ struct SmallCluster {
 template <typename PointT>
 class TabletopSegmentation : public pcl::PCLBase<PointT> {
 public:
-  using Ptr = std::shared_ptr<TabletopSegmentation<PointT>>; ///< shared pointer
+  using Ptr = std::shared_ptr<TabletopSegmentation<PointT>>;            ///< shared pointer
   using ConstPtr = std::shared_ptr<const TabletopSegmentation<PointT>>; ///< shared pointer to const
-  using PointCloud = pcl::PointCloud<PointT>; ///< the input cloud type
+  using PointCloud = pcl::PointCloud<PointT>;                           ///< the input cloud type
 
   TabletopSegmentation() = default;
 
@@ -97,6 +107,22 @@ public:
   /** \brief The value set by setMinRelativeExtent. \return it */
   double getMinRelativeExtent() const { return min_relative_extent_; }
 
+  /** The camera's up in the cloud's frame, the prior the support is read against (overrides
+   * the one an organized cloud's grid gives). */
+  void setUpAxis(const Eigen::Vector3f& up) { up_axis_ = up.normalized(); }
+  /** \brief Forget setUpAxis: organized clouds use their grid's up again. */
+  void clearUpAxis() { up_axis_.reset(); }
+  /** Read an organized cloud's up from its pixel grid when no axis is set (default true;
+   * false: the dominant plane, the behaviour before the up prior). */
+  void setUseCameraUp(bool use) { use_camera_up_ = use; }
+  /** \brief The value set by setUseCameraUp. \return it */
+  bool getUseCameraUp() const { return use_camera_up_; }
+  /** How the support is chosen among the horizontal planes (distance threshold and iterations
+   * are this class's own, setDistanceThreshold / setMaxIterations). */
+  void setSupportParameters(const SupportPlaneParameters& params) { support_parameters_ = params; }
+  /** \brief The values set by setSupportParameters. \return them */
+  const SupportPlaneParameters& getSupportParameters() const { return support_parameters_; }
+
   /** Run the segmentation. \a out holds the plane inliers (label 1) and the clusters (labels
    * 2, 3, ... by decreasing size), unorganized. On failure (no plane, no clusters) \a out is empty
    * and PCL_ERROR says why. */
@@ -110,6 +136,10 @@ public:
   /** Input indices of each object cluster of the last segment() call (small clusters merged
    * in), largest first: cluster c has output label c + 2. */
   const std::vector<pcl::PointIndices>& getClusters() const { return clusters_; }
+  /** The up prior of the last segment() call (none: the dominant plane was used). */
+  const std::optional<Eigen::Vector3f>& getUpPrior() const { return up_prior_; }
+  /** The horizontal planes of the last segment() call (empty without an up prior). */
+  const std::vector<HorizontalPlane>& getHorizontalPlanes() const { return horizontal_planes_; }
   /** The clusters of the last segment() call that were too small to be objects. */
   const std::vector<SmallCluster>& getSmallClusters() const { return small_clusters_; }
 
@@ -125,6 +155,13 @@ protected:
 private:
   /** True when the side of the plane with positive signed distance is the object side. */
   bool positiveSideHoldsObjects(const pcl::Indices& candidates, const Eigen::Vector4f& plane) const;
+  /** The dominant plane (no up prior): its inliers are plane_inliers_ and background. */
+  bool fitDominantPlane(const pcl::IndicesPtr& finite, std::vector<bool>& background,
+                        Eigen::Vector4f& plane);
+  /** The support against up_prior_: its level's inliers are plane_inliers_; they and every
+   * lower level are background; \a plane is oriented up. */
+  bool fitSupportAgainstUp(const pcl::Indices& finite, std::vector<bool>& background,
+                           Eigen::Vector4f& plane);
   /** Applies the relative extent rule to clusters_ (largest first), filling small_clusters_. */
   void mergeSmallClusters();
 
@@ -136,11 +173,16 @@ private:
   int min_cluster_size_ = 100;
   int max_cluster_size_ = 10000000;
   double min_relative_extent_ = 0.25;
+  std::optional<Eigen::Vector3f> up_axis_;
+  bool use_camera_up_ = true;
+  SupportPlaneParameters support_parameters_;
 
   pcl::ModelCoefficients plane_coefficients_;
   pcl::PointIndices plane_inliers_;
   std::vector<pcl::PointIndices> clusters_;
   std::vector<SmallCluster> small_clusters_;
+  std::optional<Eigen::Vector3f> up_prior_;
+  std::vector<HorizontalPlane> horizontal_planes_;
 };
 
 } // namespace ibs

@@ -2,6 +2,7 @@
 #include <pcl/common/common.h>
 #include <pcl/common/point_tests.h>
 #include <pcl/filters/project_inliers.h>
+#include <pcl/ibs/filters/impl/support_plane.hpp>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
@@ -119,15 +120,78 @@ void TabletopSegmentation<PointT>::mergeSmallClusters() {
 }
 
 template <typename PointT>
+bool TabletopSegmentation<PointT>::fitDominantPlane(const pcl::IndicesPtr& finite,
+                                                    std::vector<bool>& background,
+                                                    Eigen::Vector4f& plane) {
+  pcl::SACSegmentation<PointT> sac;
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(distance_threshold_);
+  sac.setMaxIterations(max_iterations_);
+  sac.setInputCloud(input_);
+  sac.setIndices(finite);
+  pcl::ModelCoefficients coefficients;
+  sac.segment(plane_inliers_, coefficients);
+  if (plane_inliers_.indices.size() < 3 || coefficients.values.size() != 4) {
+    PCL_ERROR("[pcl::ibs::%s::segment] No plane found (distance threshold %g m).\n",
+              getClassName().c_str(), distance_threshold_);
+    return false;
+  }
+  for (const auto i : plane_inliers_.indices)
+    background[i] = true;
+  plane = Eigen::Vector4f(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                          coefficients.values[3]);
+  plane /= plane.head<3>().norm();
+  return true;
+}
+
+template <typename PointT>
+bool TabletopSegmentation<PointT>::fitSupportAgainstUp(const pcl::Indices& finite,
+                                                       std::vector<bool>& background,
+                                                       Eigen::Vector4f& plane) {
+  SupportPlaneParameters params = support_parameters_;
+  params.distance_threshold = distance_threshold_;
+  params.max_iterations = max_iterations_;
+  horizontal_planes_ = extractHorizontalPlanes<PointT>(input_, finite, *up_prior_, params);
+  const auto support = selectSupportPlane(horizontal_planes_, params);
+  if (!support) {
+    PCL_ERROR("[pcl::ibs::%s::segment] No plane seen from above with its normal within %g "
+              "degrees of the camera's up covers %g m^2 (%zu smaller found).\n",
+              getClassName().c_str(), params.max_up_angle, params.min_area,
+              horizontal_planes_.size());
+    return false;
+  }
+  // The support's level is the support; every level under it (the floor below a table) is
+  // background, as is everything outside the prism over the support (walls behind it). Planes
+  // above it (a box's top) stay: they are objects' faces.
+  const HorizontalPlane& chosen = horizontal_planes_[*support];
+  for (const auto& h : horizontal_planes_) {
+    const bool on_support = h.level == *support;
+    if (on_support)
+      plane_inliers_.indices.insert(plane_inliers_.indices.end(), h.inliers.begin(),
+                                    h.inliers.end());
+    if (on_support || horizontal_planes_[h.level].sensor_height > chosen.sensor_height)
+      for (const auto i : h.inliers)
+        background[i] = true;
+  }
+  plane = chosen.coefficients;
+  return true;
+}
+
+template <typename PointT>
 void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out) {
   out.clear();
   plane_coefficients_ = pcl::ModelCoefficients();
   plane_inliers_ = pcl::PointIndices();
   clusters_.clear();
   small_clusters_.clear();
+  horizontal_planes_.clear();
+  up_prior_.reset();
   if (!initCompute())
     return;
   out.header = input_->header;
+  up_prior_ = up_axis_ ? up_axis_ : (use_camera_up_ ? cameraUpFromImage(*input_) : std::nullopt);
 
   // Organized scans hold NaNs; none of the stages below may see them.
   auto finite = std::make_shared<pcl::Indices>();
@@ -142,37 +206,21 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
     return;
   }
 
-  pcl::SACSegmentation<PointT> sac;
-  sac.setOptimizeCoefficients(true);
-  sac.setModelType(pcl::SACMODEL_PLANE);
-  sac.setMethodType(pcl::SAC_RANSAC);
-  sac.setDistanceThreshold(distance_threshold_);
-  sac.setMaxIterations(max_iterations_);
-  sac.setInputCloud(input_);
-  sac.setIndices(finite);
-  pcl::ModelCoefficients coefficients;
-  sac.segment(plane_inliers_, coefficients);
-  if (plane_inliers_.indices.size() < 3 || coefficients.values.size() != 4) {
-    PCL_ERROR("[pcl::ibs::%s::segment] No plane found (distance threshold %g m).\n",
-              getClassName().c_str(), distance_threshold_);
+  // The object side: up when the camera's up is known (the support is seen from above),
+  // else the sensor's side of the dominant plane (positiveSideHoldsObjects).
+  std::vector<bool> background(input_->size(), false);
+  Eigen::Vector4f plane;
+  if (!(up_prior_ ? fitSupportAgainstUp(*finite, background, plane)
+                  : fitDominantPlane(finite, background, plane))) {
     plane_inliers_ = pcl::PointIndices();
     deinitCompute();
     return;
   }
-
-  // Everything finite that is not on the plane may belong to an object.
-  std::vector<bool> on_plane(input_->size(), false);
-  for (const auto i : plane_inliers_.indices)
-    on_plane[i] = true;
   auto candidates = std::make_shared<pcl::Indices>();
   for (const auto i : *finite)
-    if (!on_plane[i])
+    if (!background[i])
       candidates->push_back(i);
-
-  Eigen::Vector4f plane(coefficients.values[0], coefficients.values[1], coefficients.values[2],
-                        coefficients.values[3]);
-  plane /= plane.head<3>().norm();
-  if (!positiveSideHoldsObjects(*candidates, plane))
+  if (!up_prior_ && !positiveSideHoldsObjects(*candidates, plane))
     plane = -plane;
   plane_coefficients_.header = input_->header;
   plane_coefficients_.values = {plane[0], plane[1], plane[2], plane[3]};
@@ -205,6 +253,21 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
       const Eigen::Vector3f vp = (*hull)[0].getVector3fMap() + plane.head<3>();
       prism.setViewPoint(vp[0], vp[1], vp[2]);
       prism.segment(above);
+    }
+    if (up_prior_) {
+      // A point within one depth step of the support (the sensor's depth quantisation at its
+      // range, support_plane.h) cannot be told from it: a far floor warped 1-4 cm off its plane
+      // at 3 m is no object. Near the sensor the step is under min_height and nothing changes.
+      const Eigen::Vector3f eye = input_->sensor_origin_.template head<3>();
+      pcl::Indices kept;
+      for (const auto i : above.indices) {
+        const Eigen::Vector3f p = (*input_)[i].getVector3fMap();
+        const float range = (p - eye).norm();
+        if (plane.head<3>().dot(p) + plane[3] >=
+            support_parameters_.depth_step_per_m2 * range * range)
+          kept.push_back(i);
+      }
+      above.indices = std::move(kept);
     }
 
     if (!above.indices.empty()) {
