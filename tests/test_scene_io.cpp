@@ -7,6 +7,8 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <pcl/common/point_tests.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -222,7 +224,7 @@ TEST_F(SceneIoTest, LabelledPlyAndRgblAreRead) {
   }
 }
 
-TEST_F(SceneIoTest, UnlabelledCloudKeepsFinitePoints) {
+TEST_F(SceneIoTest, UnlabelledOrganizedCloudKeepsItsGrid) {
   pcl::PointCloud<pcl::PointXYZ> cloud(4, 2); // organized, like a Kinect frame
   for (auto& p : cloud)
     p = pcl::PointXYZ(1, 2, 3);
@@ -233,7 +235,16 @@ TEST_F(SceneIoTest, UnlabelledCloudKeepsFinitePoints) {
   const Scene scene = loadScene(dir_ + "plain.pcd");
   EXPECT_TRUE(scene.objects.empty());
   ASSERT_TRUE(scene.unlabelled);
-  EXPECT_EQ(scene.unlabelled->size(), 6u);
+  // The grid is kept (the camera's up is read from it, camera_up.h); the two invalid pixels
+  // are NaN, the other six the file's points.
+  ASSERT_EQ(scene.unlabelled->width, 4u);
+  ASSERT_EQ(scene.unlabelled->height, 2u);
+  std::size_t finite = 0;
+  for (const auto& p : *scene.unlabelled)
+    finite += pcl::isFinite(p) ? 1 : 0;
+  EXPECT_EQ(finite, 6u);
+  EXPECT_FALSE(pcl::isFinite(scene.unlabelled->at(1, 0)));
+  EXPECT_FALSE(pcl::isFinite(scene.unlabelled->at(3, 1)));
   expectBox(pcl::ibs::sceneBounds(scene), {1, 2, 3}, {1, 2, 3});
 }
 

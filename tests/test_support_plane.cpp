@@ -2,10 +2,15 @@
 // camera's up): scans ray-cast here from a pinhole camera into a room whose answer is known by
 // construction (a table with two boxes on it, the floor below, larger than the table, and a wall
 // behind it), under several camera pitches, rolls and cloud frames; and a scan with no plane.
+#include "test_paths.h"
+
 #include <pcl/ibs/camera_up.h>
 #include <pcl/ibs/filters/scene_segmentation.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/scene.h>
+#include <pcl/ibs/scene_io.h>
+
+#include <pcl/common/common.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -22,11 +27,12 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-/** World frame: z up, the floor z = 0, the wall y = 2.2 facing -y, the table top z = 0.75 over
+/** World frame: z up, the floor z = 0, the wall y = 2.2 facing -y, a 5 mm table top at z = 0.75
+ * over
  * [-0.6, 0.6] x [0.8, 1.6] (a thin top: its underside is not seen from above), two boxes on it. */
 struct Room {
   float table_z = 0.75f;
-  Eigen::AlignedBox3f table{Eigen::Vector3f(-0.6f, 0.8f, 0.72f),
+  Eigen::AlignedBox3f table{Eigen::Vector3f(-0.6f, 0.8f, 0.745f),
                             Eigen::Vector3f(0.6f, 1.6f, 0.75f)};
   std::array<Eigen::AlignedBox3f, 2> boxes{
       Eigen::AlignedBox3f(Eigen::Vector3f(-0.35f, 1.0f, 0.75f),
@@ -153,16 +159,18 @@ void expectTableAndTwoBoxes(const Scan& scan, const std::string& what) {
       << "the grid's up is the world's up: " << up_world.transpose();
   const auto counts = partsByLabel(scan, out);
   ASSERT_EQ(counts.size(), 3u) << "the table and the two boxes";
-  // Label 1: the table top only, nearly all of it (a box's bottom edge row may join it).
-  ASSERT_EQ(counts.at(1).size(), 1u);
-  EXPECT_GE(counts.at(1).at(Room::kTable), std::size_t(0.97 * seen(scan, Room::kTable)));
-  // Labels 2 and 3: one box each, the bigger first, each whole but for what lies within the
-  // height band's 5 mm of the table.
+  // Label 1: nearly all of the table top, nothing of the floor or the wall (the boxes' lowest
+  // centimetre, inside the RANSAC band, may join it).
+  EXPECT_GE(counts.at(1).count(Room::kTable) ? counts.at(1).at(Room::kTable) : 0u,
+            std::size_t(0.97 * seen(scan, Room::kTable)));
+  EXPECT_EQ(counts.at(1).count(Room::kFloor), 0u);
+  EXPECT_EQ(counts.at(1).count(Room::kWall), 0u);
+  // Labels 2 and 3: one box each, the bigger first, each whole but for its lowest centimetre.
   std::array<Room::Part, 2> box_of{};
   for (std::uint32_t label : {2u, 3u}) {
     ASSERT_EQ(counts.at(label).size(), 1u) << "label " << label << " is one part";
     box_of[label - 2] = counts.at(label).begin()->first;
-    EXPECT_GE(counts.at(label).begin()->second, std::size_t(0.9 * seen(scan, box_of[label - 2])));
+    EXPECT_GE(counts.at(label).begin()->second, std::size_t(0.85 * seen(scan, box_of[label - 2])));
   }
   EXPECT_EQ(box_of[0], Room::kBox0) << "the bigger box is label 2";
   EXPECT_EQ(box_of[1], Room::kBox1);
@@ -223,8 +231,9 @@ TEST(SupportPlane, TheFloorWhenThereIsNoTable) {
   seg.segment(out);
   const auto counts = partsByLabel(scan, out);
   ASSERT_EQ(counts.size(), 3u);
-  EXPECT_EQ(counts.at(1).begin()->first, Room::kFloor);
-  EXPECT_EQ(counts.at(1).size(), 1u);
+  EXPECT_GE(counts.at(1).count(Room::kFloor) ? counts.at(1).at(Room::kFloor) : 0u,
+            std::size_t(0.97 * seen(scan, Room::kFloor)));
+  EXPECT_EQ(counts.at(1).count(Room::kWall), 0u);
   EXPECT_EQ(counts.at(2).begin()->first, Room::kBox0);
   EXPECT_EQ(counts.at(3).begin()->first, Room::kBox1);
 }
@@ -248,6 +257,48 @@ TEST(SupportPlane, NoPlaneIsRefusedWithOneClearError) {
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_NE(message.find("ball.pcd"), std::string::npos) << message;
     EXPECT_NE(message.find("no supporting plane"), std::string::npos) << message;
+  }
+}
+
+TEST(SupportPlane, Office1IsTheDeskNotTheBackWallOrTheFloor) {
+  // PCL's office1 (Kinect, camera about level): the back wall 5 m away holds the most points
+  // of any plane and the floor 1.55 m under the camera (y grows down the image: the floor's
+  // points have y = 1.45-1.6 m) is larger than the visible desk top. What a person sees: the
+  // desk top at the left is about 0.8 m above the floor; nothing of the floor is an object.
+  const pcl::ibs::Scene scan = pcl::ibs::loadScene(pcl_ibs_test::dataDir() + "/scans/office1.pcd");
+  const pcl::ibs::Scene scene = pcl::ibs::segmentUnlabelledScene(scan);
+  ASSERT_GE(scene.objects.size(), 2u);
+  // Floor plane, read off the image by hand: y = 1.55 m below the camera, level within 7 deg.
+  const auto above_floor = [](const pcl::PointXYZ& p) { return 1.55f - p.y; };
+  for (const auto& o : scene.objects)
+    for (const auto& p : *o.cloud)
+      ASSERT_GT(above_floor(p), 0.3f) << o.name << " has a point on or near the floor";
+  // The support is a level plane at desk height, left of the image's centre (x < 0) and not
+  // the wall (z about 5 m): its normal is the camera's up.
+  const auto& desk = *scene.objects[0].cloud;
+  for (const auto& p : desk) {
+    ASSERT_GT(above_floor(p), 0.6f);
+    ASSERT_LT(above_floor(p), 1.0f);
+    ASSERT_LT(p.z, 4.0f);
+  }
+  EXPECT_GT(scene.up.dot(Eigen::Vector3f(0.f, -1.f, 0.f)), 0.99f);
+}
+
+TEST(SupportPlane, MilkScanIsTheFloorAndItsObjectsApart) {
+  // PCL's milk_cartoon_all_small_clorox: three bottles and a carton on a carpet, no table, the
+  // far carpet seen warped. The carpet is the support (its normal the camera's up within the
+  // camera's pitch), and the carton and the 'all' bottle 14 cm from it are two segments.
+  const pcl::ibs::Scene scan =
+      pcl::ibs::loadScene(pcl_ibs_test::dataDir() + "/scans/milk_cartoon_all_small_clorox.pcd");
+  const pcl::ibs::Scene scene = pcl::ibs::segmentUnlabelledScene(scan);
+  ASSERT_GE(scene.objects.size(), 4u);
+  EXPECT_GT(scene.objects[0].cloud->size(), 150000u) << "the carpet";
+  // The largest three objects (carton, Clorox, 'all') are each under 45 cm across (the carton
+  // and the 'all' bottle merged, as before the up prior, span more than 50 cm).
+  for (std::size_t k = 1; k <= 3; ++k) {
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D(*scene.objects[k].cloud, lo, hi);
+    EXPECT_LT((hi - lo).head<3>().norm(), 0.45f) << scene.objects[k].name;
   }
 }
 
