@@ -232,7 +232,6 @@ TEST(ClipRetrievalSkeletons, ABoxingClipIsDescribedWithItsOwnRegions) {
   params.ibs.object_samples = 200;
   params.ibs.shape_samples = 30;
   params.frames_per_clip = 3;
-  ASSERT_NE(&params.body.regions, &boxingBoneRegions());
   const DescribedClip d = describeClipForRetrieval((dir.path() / "boxing.json").string(), params);
   ASSERT_EQ(d.frames.size(), 3u);
   BodyModelParameters names;

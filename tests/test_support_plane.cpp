@@ -42,7 +42,9 @@ TEST(SupportPlane, NoPlaneIsRefusedWithOneClearError) {
     const std::string message = e.what();
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_NE(message.find("ball.pcd"), std::string::npos) << message;
-    EXPECT_NE(message.find("no supporting plane"), std::string::npos) << message;
+    // No plane against the camera's up, so the dominant plane (a band of the sphere) is tried,
+    // as for an overhead camera, and nothing stands on it.
+    EXPECT_NE(message.find("no objects on it"), std::string::npos) << message;
   }
 }
 

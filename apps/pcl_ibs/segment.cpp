@@ -22,7 +22,9 @@ namespace {
 const char* kUsageFormat =
     "usage: pcl_ibs segment SCENE --output SEGMENTS.pcd [options]\n\n"
     "The scene's objects as 'compute', 'classify predict' and 'classify scans' prepare them (an\n"
-    "unlabelled scan: its dominant plane the table, label 1, the clusters on it 2, 3, ... by\n"
+    "unlabelled scan: the table, label 1, is the highest large plane seen from above (an\n"
+    "organized scan's camera up read from its grid; else its dominant plane), the clusters on it\n"
+    "2, 3, ... by\n"
     "decreasing size; small clusters merged or dropped), as one cloud with a 'label' field per\n"
     "object, in the input's frame. Nothing else is computed.\n\n"
     "options:\n"

@@ -75,6 +75,7 @@ nlohmann::json clipDescriptionJson(const std::string& clip_path, const Clip& cli
   for (std::size_t k : keys.indices)
     key_frames.push_back(frames[k].frame);
   const nlohmann::json keyframes = {{"threshold", key_params.threshold},
+                                    {"keep_pair", key_params.keep_pair},
                                     {"measure", "multi"},
                                     {"frames", key_frames},
                                     {"chosen", chosen},

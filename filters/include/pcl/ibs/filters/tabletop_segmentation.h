@@ -39,7 +39,9 @@ struct SmallCluster {
  * selectSupportPlane), not the largest plane: in a room the back wall or the floor under the
  * desk can be larger. The floor below it (every lower level) is background, as is everything
  * outside the prism over it (the walls behind). Without an up (an unorganized cloud, no axis
- * set) the support is the dominant plane (RANSAC), as before.
+ * set) the support is the dominant plane (RANSAC), as before; so is it, with a warning, when the
+ * grid's up finds no support (a camera looking down steeper than max_up_angle: the image up is
+ * then far from the table's normal). An up given by setUpAxis is never replaced.
  *
  * The minimum cluster size in points is PCL's noise floor; whether a cluster is an object is
  * decided relative to the scene (a fixed point count would not do: a Kinect sees an object with

@@ -210,8 +210,20 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
   // else the sensor's side of the dominant plane (positiveSideHoldsObjects).
   std::vector<bool> background(input_->size(), false);
   Eigen::Vector4f plane;
-  if (!(up_prior_ ? fitSupportAgainstUp(*finite, background, plane)
-                  : fitDominantPlane(finite, background, plane))) {
+  bool fitted = up_prior_ ? fitSupportAgainstUp(*finite, background, plane) : false;
+  // The grid's up is the camera's image up: a camera looking down steeper than max_up_angle
+  // (an overhead tabletop camera) sees the table's normal beyond it. Such a scan is segmented
+  // by its dominant plane, as before the camera's up was read; an up the caller set is kept.
+  if (!fitted && (!up_prior_ || !up_axis_)) {
+    if (up_prior_)
+      PCL_WARN("[pcl::ibs::%s::segment] No support against the camera's up: the dominant "
+               "plane is the support.\n",
+               getClassName().c_str());
+    up_prior_.reset();
+    std::fill(background.begin(), background.end(), false);
+    fitted = fitDominantPlane(finite, background, plane);
+  }
+  if (!fitted) {
     plane_inliers_ = pcl::PointIndices();
     deinitCompute();
     return;
