@@ -7,6 +7,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
+#include <pcl/common/io.h>
 #include <pcl/common/point_tests.h>
 
 #include <gtest/gtest.h>
@@ -202,6 +203,33 @@ TEST_F(SceneIoTest, CloudUnitScalesToMetres) {
   EXPECT_TRUE(contains(expectSceneError(json, "s.json", mm), "unit"));
   mm.cloud_unit = -1.f;
   expectSceneError(dir_ + "mm.pcd", "mm.pcd", mm);
+}
+
+// The viewpoint is where the points say the sensor is, in the loaded frame: a point saved at the
+// viewpoint (in millimetres) is at the loaded sensor origin, for an unlabelled scan and for an
+// organized labelled one (the camera's up and "seen from above" read rays from it).
+TEST_F(SceneIoTest, ViewpointMovesAndScalesWithThePoints) {
+  const Eigen::Vector4f eye_mm(500.f, -200.f, 1000.f, 0.f);
+  pcl::PointCloud<pcl::PointXYZL> cloud(3, 2);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    cloud[i] = pcl::PointXYZL(100.f * float(i), 3000.f, 40.f * float(i), i < 3 ? 1 : 2);
+  cloud.at(2, 1) = pcl::PointXYZL(eye_mm.x(), eye_mm.y(), eye_mm.z(), 2);
+  cloud.sensor_origin_ = eye_mm;
+  pcl::io::savePCDFileBinary(dir_ + "labelled_mm.pcd", cloud);
+  pcl::PointCloud<pcl::PointXYZ> plain;
+  pcl::copyPointCloud(cloud, plain);
+  pcl::io::savePCDFileBinary(dir_ + "plain_mm.pcd", plain);
+  pcl::ibs::SceneLoadOptions mm;
+  mm.cloud_unit = 0.001f;
+  const Scene scene = loadScene(dir_ + "plain_mm.pcd", mm);
+  ASSERT_TRUE(scene.unlabelled);
+  const Eigen::Vector3f seen = scene.unlabelled->at(2, 1).getVector3fMap();
+  EXPECT_LT((scene.unlabelled->sensor_origin_.head<3>() - seen).norm(), 1e-6f)
+      << scene.unlabelled->sensor_origin_.transpose() << " vs " << seen.transpose();
+  const pcl::ibs::OrganizedScan scan = pcl::ibs::loadOrganizedScan(dir_ + "labelled_mm.pcd", mm);
+  const Eigen::Vector3f at = scan.cloud->at(2, 1).getVector3fMap();
+  EXPECT_LT((scan.cloud->sensor_origin_.head<3>() - at).norm(), 1e-6f)
+      << scan.cloud->sensor_origin_.transpose() << " vs " << at.transpose();
 }
 
 TEST_F(SceneIoTest, LabelledPlyAndRgblAreRead) {

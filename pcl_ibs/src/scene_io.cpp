@@ -234,16 +234,24 @@ void scalePoints(Points& points, float unit) {
       p *= static_cast<double>(unit);
 }
 
+/** The file's viewpoint in the loaded frame: in the unit's metres, less \a origin, as the points
+ * are (the camera's up and the "seen from above" test of an unlabelled scan read rays from it). */
+void setViewpoint(Cloud& cloud, const CloudFile& file, float unit, const Eigen::Vector3d& origin) {
+  cloud.sensor_origin_ = file.origin;
+  cloud.sensor_origin_.head<3>() =
+      (file.origin.head<3>().cast<double>() * static_cast<double>(unit) - origin).cast<float>();
+  cloud.sensor_orientation_ = file.orientation;
+}
+
 /** \a points less \a origin, as floats; the sensor's viewpoint moves with them. */
-Cloud::Ptr floatCloud(const Points& points, const Eigen::Vector3d& origin, const CloudFile& file) {
+Cloud::Ptr floatCloud(const Points& points, const Eigen::Vector3d& origin, const CloudFile& file,
+                      float unit) {
   auto cloud = std::make_shared<Cloud>();
   cloud->header = file.blob.header;
   cloud->resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
     (*cloud)[i].getVector3fMap() = (points[i] - origin).cast<float>();
-  cloud->sensor_origin_ = file.origin;
-  cloud->sensor_origin_.head<3>() = (file.origin.head<3>().cast<double>() - origin).cast<float>();
-  cloud->sensor_orientation_ = file.orientation;
+  setViewpoint(*cloud, file, unit, origin);
   return cloud;
 }
 
@@ -320,7 +328,7 @@ Scene loadCloudScene(const std::string& path, const SceneLoadOptions& options) {
   scalePoints(all, options.cloud_unit);
   // Chosen from every finite point, labelled or not, so loadOrganizedScan agrees.
   scene.origin = sceneOriginFor(boundsOf(all), options.centre_beyond_diagonals);
-  const Cloud::Ptr points = floatCloud(all, scene.origin, file);
+  const Cloud::Ptr points = floatCloud(all, scene.origin, file, options.cloud_unit);
   if (!label_field) {
     scene.unlabelled = points;
     if (file.blob.height >= 2) {
@@ -394,10 +402,7 @@ OrganizedScan loadOrganizedScan(const std::string& path, const SceneLoadOptions&
   const float nan = std::numeric_limits<float>::quiet_NaN();
   scan.cloud->points.assign(static_cast<std::size_t>(file.blob.width) * file.blob.height,
                             pcl::PointXYZ(nan, nan, nan));
-  scan.cloud->sensor_origin_ = file.origin;
-  scan.cloud->sensor_origin_.head<3>() =
-      (file.origin.head<3>().cast<double>() - scan.origin).cast<float>();
-  scan.cloud->sensor_orientation_ = file.orientation;
+  setViewpoint(*scan.cloud, file, options.cloud_unit, scan.origin);
   scan.labels.assign(scan.cloud->size(), 0);
   const std::vector<std::uint32_t> labels = readLabels(file.blob, *label_field, kept, path);
   for (std::size_t i = 0; i < kept.size(); ++i) {
