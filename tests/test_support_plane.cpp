@@ -25,8 +25,9 @@
 namespace {
 
 TEST(SupportPlane, NoPlaneIsRefusedWithOneClearError) {
-  // The camera inside a 1 m ball: every pixel sees the sphere, and no plane of it covers a
-  // table's area (a 1 cm band of a plane touches a cap of 0.06 m^2).
+  // The camera inside a 1 m ball: every pixel sees the sphere, and no plane seen against the
+  // camera's up covers a table's area (a 1 cm band of a plane touches a cap of about 0.1 m^2
+  // of which a part is seen), so the dominant-plane fallback runs and finds nothing on its band.
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(320, 240);
   for (int v = 0; v < 240; ++v)
     for (int u = 0; u < 320; ++u)
