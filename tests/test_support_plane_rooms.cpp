@@ -36,6 +36,7 @@ struct Room {
       Eigen::AlignedBox3f(Eigen::Vector3f(0.15f, 1.15f, 0.75f),
                           Eigen::Vector3f(0.3f, 1.3f, 0.87f))};
   float wall_y = 2.2f;
+  bool has_table = true; ///< false: no table, the boxes stand on the floor (floorRoom)
 
   /** kTable: the table's top; kTableSide: its 3 cm front and side faces. */
   enum Part { kNone, kFloor, kWall, kTable, kTableSide, kBox0, kBox1 };
@@ -71,12 +72,23 @@ struct Room {
       if (t0 <= t1)
         take(p, t0);
     };
-    box(table, kTable);
+    if (has_table)
+      box(table, kTable);
     box(boxes[0], kBox0);
     box(boxes[1], kBox1);
     return {part, best};
   }
 };
+
+/** The same room without the table: the two boxes stand on the floor where the table was. */
+Room floorRoom() {
+  Room room;
+  room.has_table = false;
+  for (auto& b : room.boxes)
+    b = Eigen::AlignedBox3f(b.min() - room.table_z * Eigen::Vector3f::UnitZ(),
+                            b.max() - room.table_z * Eigen::Vector3f::UnitZ());
+  return room;
+}
 
 /** An organized scan of \a room: 320 x 240 pixels, focal 285 px, the camera at \a eye pitched
  * down by \a pitch and rolled by \a roll (radians) looking along +y; the points in the optical
@@ -145,13 +157,24 @@ std::size_t seen(const Scan& scan, Room::Part part) {
   return static_cast<std::size_t>(std::count(scan.part.begin(), scan.part.end(), part));
 }
 
-/** The segments are exactly the table (label 1) and the two boxes, whatever the camera. */
-void expectTableAndTwoBoxes(const Scan& scan, const std::string& what) {
+/** The points of \a part the scan saw below world height \a z. */
+std::size_t seenBelow(const Scan& scan, Room::Part part, float z) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < scan.part.size(); ++i)
+    if (scan.part[i] == part && (scan.world_from_cloud * (*scan.cloud)[i].getVector3fMap()).z() < z)
+      ++n;
+  return n;
+}
+
+/** The segments are exactly the support (label 1: the table, or the floor of a room without
+ * one) and the two boxes, whatever the camera; nothing of the wall is an object. */
+void expectSupportAndTwoBoxes(const Scan& scan, Room::Part support, const std::string& what) {
   SCOPED_TRACE(what);
-  // The scene as built: the floor holds more points than the table top (the largest plane is
-  // not the support), and the wall is seen.
-  ASSERT_GT(seen(scan, Room::kFloor), seen(scan, Room::kTable));
+  // The scene as built: the wall is seen, and with a table the floor holds more points than
+  // the table top (the largest plane is not the support).
   ASSERT_GT(seen(scan, Room::kWall), 1000u);
+  if (support == Room::kTable)
+    ASSERT_GT(seen(scan, Room::kFloor), seen(scan, Room::kTable));
   pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
   seg.setInputCloud(scan.cloud);
   pcl::PointCloud<pcl::PointXYZL> out;
@@ -160,22 +183,29 @@ void expectTableAndTwoBoxes(const Scan& scan, const std::string& what) {
   // gates which planes are horizontal; the support's normal below is checked against the world.
   ASSERT_TRUE(seg.getUpPrior().has_value());
   const auto counts = partsByLabel(scan, out);
-  ASSERT_EQ(counts.size(), 3u) << "the table and the two boxes";
-  // Label 1: the table's top, nearly all of it, and nothing but the table: the top centimetre
-  // of its 3 cm faces lies within the plane fit's 1 cm band and may join it, and a box's lowest
-  // centimetre may (1-1.5 % of the label here); the floor and the wall never.
-  std::size_t label1 = 0, table1 = 0;
+  ASSERT_EQ(counts.size(), 3u) << "the support and the two boxes";
+  // Label 1: the support, nearly all of it, and nothing but the support: the top centimetre
+  // of the table's 3 cm faces lies within the plane fit's 1 cm band and may join it, and a
+  // box's lowest centimetre may (1-1.5 % of the label here); the wall never, nor the floor
+  // under a table.
+  std::size_t label1 = 0, support1 = 0;
   for (const auto& [part, n] : counts.at(1)) {
     label1 += n;
-    if (part == Room::kTable || part == Room::kTableSide)
-      table1 += n;
+    if (part == support || (support == Room::kTable && part == Room::kTableSide))
+      support1 += n;
   }
-  ASSERT_TRUE(counts.at(1).count(Room::kTable));
-  EXPECT_GE(counts.at(1).at(Room::kTable), std::size_t(0.97 * seen(scan, Room::kTable)));
-  EXPECT_GE(table1, std::size_t(0.98 * label1)) << "label 1 is the table";
-  EXPECT_FALSE(counts.at(1).count(Room::kFloor) || counts.at(1).count(Room::kWall));
+  ASSERT_TRUE(counts.at(1).count(support));
+  EXPECT_GE(counts.at(1).at(support), std::size_t(0.97 * seen(scan, support)));
+  EXPECT_GE(support1, std::size_t(0.98 * label1)) << "label 1 is the support";
+  // The wall only where it is within the plane fit's 1 cm band of the support (its foot, on the
+  // floor; nowhere for the table).
+  const float support_z = support == Room::kTable ? Room().table_z : 0.f;
+  const std::size_t wall1 = counts.at(1).count(Room::kWall) ? counts.at(1).at(Room::kWall) : 0;
+  EXPECT_LE(wall1, seenBelow(scan, Room::kWall, support_z + 0.01f));
+  if (support == Room::kTable)
+    EXPECT_FALSE(counts.at(1).count(Room::kFloor));
   // Labels 2 and 3: one box each, the bigger first, each whole but for what lies within one
-  // depth step of the table (background, with the support's band).
+  // depth step of the support (background, with the support's band).
   std::array<Room::Part, 2> box_of{};
   for (std::uint32_t label : {2u, 3u}) {
     ASSERT_EQ(counts.at(label).size(), 1u) << "label " << label << " is one part";
@@ -193,23 +223,43 @@ void expectTableAndTwoBoxes(const Scan& scan, const std::string& what) {
 
 TEST(SupportPlane, TheTableNotTheLargerFloorOrWall) {
   const Room room;
-  expectTableAndTwoBoxes(scanRoom(room, 40.f * kPi / 180.f, 0.f, Eigen::Matrix3f::Identity()),
-                         "pitch 40");
+  expectSupportAndTwoBoxes(scanRoom(room, 40.f * kPi / 180.f, 0.f, Eigen::Matrix3f::Identity()),
+                           Room::kTable, "pitch 40");
 }
 
 TEST(SupportPlane, TiltedCamerasAndTurnedCloudFrames) {
   const Room room;
   for (float pitch : {25.f, 45.f})
     for (float roll : {0.f, 12.f})
-      expectTableAndTwoBoxes(
+      expectSupportAndTwoBoxes(
           scanRoom(room, pitch * kPi / 180.f, roll * kPi / 180.f, Eigen::Matrix3f::Identity()),
-          "pitch " + std::to_string(pitch) + " roll " + std::to_string(roll));
+          Room::kTable, "pitch " + std::to_string(pitch) + " roll " + std::to_string(roll));
   // The cloud's frame need not be the optical one (PCL's office1 says it is turned by 180
   // degrees about x in its header): the grid still gives the camera's up.
   const Eigen::Matrix3f turned =
       Eigen::AngleAxisf(0.9f, Eigen::Vector3f(0.3f, -1.f, 0.4f).normalized()).toRotationMatrix();
-  expectTableAndTwoBoxes(scanRoom(room, 40.f * kPi / 180.f, 5.f * kPi / 180.f, turned),
-                         "turned frame");
+  expectSupportAndTwoBoxes(scanRoom(room, 40.f * kPi / 180.f, 5.f * kPi / 180.f, turned),
+                           Room::kTable, "turned frame");
+}
+
+TEST(SupportPlane, WithoutATableTheFloorAndNotTheWall) {
+  // Boxes on the floor before a wall: the floor is the support, the wall (a vertical plane
+  // rising out of the prism over the floor) is background, not an object the boxes merge into.
+  const Room room = floorRoom();
+  for (float pitch : {30.f, 45.f})
+    expectSupportAndTwoBoxes(scanRoom(room, pitch * kPi / 180.f, 0.f, Eigen::Matrix3f::Identity()),
+                             Room::kFloor, "no table, pitch " + std::to_string(pitch));
+}
+
+TEST(SupportPlane, ALargeBoxsFaceOnTheFloorIsNoWall) {
+  // A vertical plane as large as a wall's piece (the bigger box's front: 0.5 x 0.4 m, 0.2 m^2,
+  // over min_area) with the floor going on behind and beside it: the box is an object. (Its
+  // top, 0.5 x 0.1 m, is under min_area: a larger top would be the highest support.)
+  Room room = floorRoom();
+  room.boxes[0] =
+      Eigen::AlignedBox3f(Eigen::Vector3f(-0.6f, 1.0f, 0.f), Eigen::Vector3f(-0.1f, 1.1f, 0.4f));
+  expectSupportAndTwoBoxes(scanRoom(room, 40.f * kPi / 180.f, 0.f, Eigen::Matrix3f::Identity()),
+                           Room::kFloor, "a large box on the floor");
 }
 
 TEST(SupportPlane, ThroughTheSceneLoader) {

@@ -55,6 +55,12 @@ struct SupportPlaneParameters {
   double level_depth_steps = 2.0;     ///< see level_max_angle
   double depth_step_per_m2 = 2.85e-3; ///< see level_max_angle
   double area_cell = 0.02;            ///< cell of the area count, metres
+  /** A plane is vertical (a wall's candidate, findWalls) when its normal is within this of
+   * level (degrees). */
+  double wall_max_angle = 10.0;
+  /** A vertical plane bounds the support (findWalls) when at most this share of the support's
+   * points lies behind it: a far floor's warp and the RANSAC band leave a few. */
+  double wall_max_support_behind = 0.01;
 };
 
 /** \brief The horizontal planes of \a indices (finite points of \a cloud), largest first:
@@ -74,6 +80,21 @@ extractHorizontalPlanes(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
  * \return the index of the level's own plane, or none. */
 std::optional<std::size_t> selectSupportPlane(const std::vector<HorizontalPlane>& planes,
                                               const SupportPlaneParameters& params);
+
+/** \brief The walls among \a indices (the points over a support that TabletopSegmentation
+ * clusters): vertical planes (SACMODEL_PARALLEL_PLANE to the support's normal, within
+ * wall_max_angle), each its largest connected patch, that cover at least min_area and bound
+ * the support: at most wall_max_support_behind of \a support_points lie behind the plane (seen
+ * from the sensor) by more than twice distance_threshold. A wall behind boxes on a floor, or a
+ * cabinet's side at the table's edge; an object's face has the support going on behind it.
+ * Up to max_planes vertical planes are looked at, largest first.
+ * \param support the support's plane, unit normal towards the objects
+ * \param support_points the support's points (its plane's inliers)
+ * \return the walls' points */
+template <typename PointT>
+pcl::Indices findWalls(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
+                       const pcl::Indices& indices, const Eigen::Vector4f& support,
+                       const pcl::Indices& support_points, const SupportPlaneParameters& params);
 
 } // namespace ibs
 } // namespace pcl

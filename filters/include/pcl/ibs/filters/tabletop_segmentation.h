@@ -142,6 +142,9 @@ public:
   const std::optional<Eigen::Vector3f>& getUpPrior() const { return up_prior_; }
   /** The horizontal planes of the last segment() call (empty without an up prior). */
   const std::vector<HorizontalPlane>& getHorizontalPlanes() const { return horizontal_planes_; }
+  /** Input indices of the walls over the support (findWalls) that the last segment() call
+   * left out of the objects. */
+  const pcl::Indices& getWallPoints() const { return wall_points_; }
   /** The clusters of the last segment() call that were too small to be objects. */
   const std::vector<SmallCluster>& getSmallClusters() const { return small_clusters_; }
 
@@ -164,6 +167,8 @@ private:
    * lower level are background; \a plane is oriented up. */
   bool fitSupportAgainstUp(const pcl::Indices& finite, std::vector<bool>& background,
                            Eigen::Vector4f& plane);
+  /** support_parameters_ with this class's distance threshold and iterations. */
+  SupportPlaneParameters planeParameters() const;
   /** Applies the relative extent rule to clusters_ (largest first), filling small_clusters_. */
   void mergeSmallClusters();
 
@@ -185,6 +190,7 @@ private:
   std::vector<SmallCluster> small_clusters_;
   std::optional<Eigen::Vector3f> up_prior_;
   std::vector<HorizontalPlane> horizontal_planes_;
+  pcl::Indices wall_points_;
 };
 
 } // namespace ibs

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -69,6 +70,56 @@ largestPatch(const pcl::PointCloud<PointT>& cloud, const std::vector<pcl::index_
   return patch;
 }
 
+/** One round of a plane extraction: RANSAC (\a model, constrained by \a axis within
+ * \a eps_degrees) on \a rest, the plane oriented by \a orient (its unit normal flipped when
+ * orient(plane) is negative), and its largest connected patch taken out of \a rest (the rest
+ * of its inliers, slices of other things in its plane, stay in the pool).
+ * \return false when no plane of min_plane_points is left or nothing was taken. */
+template <typename PointT, typename Orient>
+bool takeNextPlane(const typename pcl::PointCloud<PointT>::ConstPtr& input,
+                   std::shared_ptr<pcl::Indices>& rest, pcl::SacModel model,
+                   const Eigen::Vector3f& axis, double eps_degrees,
+                   const SupportPlaneParameters& params, Orient orient, Eigen::Vector4f& plane,
+                   std::vector<pcl::index_t>& patch) {
+  constexpr double kPi = 3.14159265358979323846;
+  if (rest->size() < params.min_plane_points)
+    return false;
+  pcl::SACSegmentation<PointT> sac;
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(model);
+  sac.setAxis(axis);
+  sac.setEpsAngle(eps_degrees * kPi / 180.0);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(params.distance_threshold);
+  sac.setMaxIterations(params.max_iterations);
+  sac.setInputCloud(input);
+  sac.setIndices(rest);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  sac.segment(inliers, coefficients);
+  if (inliers.indices.size() < params.min_plane_points || coefficients.values.size() != 4)
+    return false;
+  plane = Eigen::Vector4f(coefficients.values[0], coefficients.values[1], coefficients.values[2],
+                          coefficients.values[3]);
+  plane /= plane.template head<3>().norm();
+  if (orient(plane) < 0.f)
+    plane = -plane;
+  // The plane is its largest connected patch (cells of area_cell, gaps of a cell bridged, as
+  // a far Kinect's depth steps leave): RANSAC's inliers of a plane at table height also hold
+  // slices of whatever else crosses that height (a wall, a chair, a box's rim), which are no
+  // part of the table and go back to the pool.
+  patch = largestPatch(*input, inliers.indices, plane, params);
+  const std::set<pcl::index_t> taken(patch.begin(), patch.end());
+  auto next = std::make_shared<pcl::Indices>();
+  for (const auto i : *rest)
+    if (!taken.count(i))
+      next->push_back(i);
+  if (next->size() == rest->size())
+    return false;
+  rest = next;
+  return true;
+}
+
 template <typename PointT>
 std::vector<HorizontalPlane>
 extractHorizontalPlanes(const typename pcl::PointCloud<PointT>::ConstPtr& input,
@@ -84,41 +135,12 @@ extractHorizontalPlanes(const typename pcl::PointCloud<PointT>::ConstPtr& input,
   // rounds are bounded so that a cluttered scan does not slice its clutter forever.
   for (std::size_t round = 0; round < 2 * params.max_planes && planes.size() < params.max_planes;
        ++round) {
-    if (rest->size() < params.min_plane_points)
+    Eigen::Vector4f plane;
+    std::vector<pcl::index_t> patch;
+    if (!takeNextPlane<PointT>(
+            input, rest, pcl::SACMODEL_PERPENDICULAR_PLANE, axis, params.max_up_angle, params,
+            [&](const Eigen::Vector4f& p) { return p.template head<3>().dot(axis); }, plane, patch))
       break;
-    pcl::SACSegmentation<PointT> sac;
-    sac.setOptimizeCoefficients(true);
-    sac.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-    sac.setAxis(axis);
-    sac.setEpsAngle(params.max_up_angle * kPi / 180.0);
-    sac.setMethodType(pcl::SAC_RANSAC);
-    sac.setDistanceThreshold(params.distance_threshold);
-    sac.setMaxIterations(params.max_iterations);
-    sac.setInputCloud(input);
-    sac.setIndices(rest);
-    pcl::PointIndices inliers;
-    pcl::ModelCoefficients model;
-    sac.segment(inliers, model);
-    if (inliers.indices.size() < params.min_plane_points || model.values.size() != 4)
-      break;
-    Eigen::Vector4f plane(model.values[0], model.values[1], model.values[2], model.values[3]);
-    plane /= plane.template head<3>().norm();
-    if (plane.template head<3>().dot(axis) < 0.f)
-      plane = -plane;
-    // The plane is its largest connected patch (cells of area_cell, gaps of a cell bridged, as
-    // a far Kinect's depth steps leave): RANSAC's inliers of a plane at table height also hold
-    // slices of whatever else crosses that height (a wall, a chair, a box's rim), which are no
-    // part of the table and go back to the pool.
-    const std::vector<pcl::index_t> patch = largestPatch(cloud, inliers.indices, plane, params);
-    const std::set<pcl::index_t> taken(patch.begin(), patch.end());
-    auto next = std::make_shared<pcl::Indices>();
-    for (const auto i : *rest)
-      if (!taken.count(i))
-        next->push_back(i);
-    if (next->size() == rest->size())
-      break;
-    rest = next;
-    inliers.indices = patch;
 
     HorizontalPlane h;
     h.coefficients = plane;
@@ -129,7 +151,7 @@ extractHorizontalPlanes(const typename pcl::PointCloud<PointT>::ConstPtr& input,
     // the normal folded toward up of a wall facing a pitched camera points away from it.
     if (h.sensor_height <= 0.f || h.up_angle > params.max_up_angle)
       continue;
-    h.inliers = std::move(inliers.indices);
+    h.inliers = std::move(patch);
     const Eigen::Vector3f n = plane.template head<3>();
     h.area = static_cast<float>(patchCells(cloud, h.inliers, plane, params).size() *
                                 params.area_cell * params.area_cell);
@@ -171,10 +193,47 @@ extractHorizontalPlanes(const typename pcl::PointCloud<PointT>::ConstPtr& input,
   return planes;
 }
 
+template <typename PointT>
+pcl::Indices findWalls(const typename pcl::PointCloud<PointT>::ConstPtr& input,
+                       const pcl::Indices& indices, const Eigen::Vector4f& support,
+                       const pcl::Indices& support_points, const SupportPlaneParameters& params) {
+  const Eigen::Vector3f up = support.template head<3>();
+  const Eigen::Vector3f eye = input->sensor_origin_.template head<3>();
+  auto rest = std::make_shared<pcl::Indices>(indices);
+  pcl::Indices walls;
+  for (std::size_t round = 0; round < params.max_planes; ++round) {
+    // Oriented towards the sensor, so that "behind" is away from it.
+    Eigen::Vector4f plane;
+    std::vector<pcl::index_t> patch;
+    if (!takeNextPlane<PointT>(
+            input, rest, pcl::SACMODEL_PARALLEL_PLANE, up, params.wall_max_angle, params,
+            [&](const Eigen::Vector4f& p) { return p.template head<3>().dot(eye) + p[3]; }, plane,
+            patch))
+      break;
+    const double area = static_cast<double>(patchCells(*input, patch, plane, params).size()) *
+                        params.area_cell * params.area_cell;
+    if (area < params.min_area)
+      continue;
+    // A wall bounds the support: the support's points are all on the sensor's side of it. The
+    // support goes on behind an object's face (round a box on the floor), not behind a wall.
+    std::size_t behind = 0;
+    for (const auto i : support_points)
+      if (plane.template head<3>().dot((*input)[i].getVector3fMap()) + plane[3] <
+          -2.f * static_cast<float>(params.distance_threshold))
+        ++behind;
+    if (behind <= params.wall_max_support_behind * support_points.size())
+      walls.insert(walls.end(), patch.begin(), patch.end());
+  }
+  return walls;
+}
+
 } // namespace ibs
 } // namespace pcl
 
 #define PCL_INSTANTIATE_SupportPlane(T)                                                            \
   template std::vector<pcl::ibs::HorizontalPlane> pcl::ibs::extractHorizontalPlanes<T>(            \
       const pcl::PointCloud<T>::ConstPtr&, const pcl::Indices&, const Eigen::Vector3f&,            \
-      const pcl::ibs::SupportPlaneParameters&);
+      const pcl::ibs::SupportPlaneParameters&);                                                    \
+  template pcl::Indices pcl::ibs::findWalls<T>(                                                    \
+      const pcl::PointCloud<T>::ConstPtr&, const pcl::Indices&, const Eigen::Vector4f&,            \
+      const pcl::Indices&, const pcl::ibs::SupportPlaneParameters&);

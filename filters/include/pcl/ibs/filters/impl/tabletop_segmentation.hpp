@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <utility>
 
 namespace pcl {
@@ -147,12 +148,18 @@ bool TabletopSegmentation<PointT>::fitDominantPlane(const pcl::IndicesPtr& finit
 }
 
 template <typename PointT>
-bool TabletopSegmentation<PointT>::fitSupportAgainstUp(const pcl::Indices& finite,
-                                                       std::vector<bool>& background,
-                                                       Eigen::Vector4f& plane) {
+SupportPlaneParameters TabletopSegmentation<PointT>::planeParameters() const {
   SupportPlaneParameters params = support_parameters_;
   params.distance_threshold = distance_threshold_;
   params.max_iterations = max_iterations_;
+  return params;
+}
+
+template <typename PointT>
+bool TabletopSegmentation<PointT>::fitSupportAgainstUp(const pcl::Indices& finite,
+                                                       std::vector<bool>& background,
+                                                       Eigen::Vector4f& plane) {
+  const SupportPlaneParameters params = planeParameters();
   horizontal_planes_ = extractHorizontalPlanes<PointT>(input_, finite, *up_prior_, params);
   const auto support = selectSupportPlane(horizontal_planes_, params);
   if (!support) {
@@ -187,6 +194,7 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
   clusters_.clear();
   small_clusters_.clear();
   horizontal_planes_.clear();
+  wall_points_.clear();
   up_prior_.reset();
   if (!initCompute())
     return;
@@ -279,6 +287,19 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
             support_parameters_.depth_step_per_m2 * range * range)
           kept.push_back(i);
       }
+      above.indices = std::move(kept);
+    }
+
+    // A wall over the support (behind boxes on a floor) would be one large object beside
+    // which the boxes are small clusters and dropped (mergeSmallClusters): it is background.
+    wall_points_ =
+        findWalls<PointT>(input_, above.indices, plane, plane_inliers_.indices, planeParameters());
+    if (!wall_points_.empty()) {
+      const std::set<pcl::index_t> wall(wall_points_.begin(), wall_points_.end());
+      pcl::Indices kept;
+      for (const auto i : above.indices)
+        if (!wall.count(i))
+          kept.push_back(i);
       above.indices = std::move(kept);
     }
 
