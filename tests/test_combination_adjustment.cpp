@@ -5,7 +5,8 @@
 // checked on the boxes' coordinates, not by the penetration test the code uses. A box on a table
 // rests stably over its middle, not with its centre beyond the edge nor 3 cm above it; a box
 // beside the table is slid onto its top, just past its edge. A ring hung where a rack's peg was
-// turned a quarter and lowered 4 cm is moved onto the new peg, the peg through its hole.
+// turned a quarter and lowered 4 cm is moved onto the new peg, the peg through its hole. An
+// overlap deeper than the combination's tolerance is beyond its contact band, and slid clear.
 #include <pcl/conversions.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/combination_adjustment.h>
@@ -50,6 +51,15 @@ pcl::ibs::ExampleObject exampleObject() {
   return {};
 }
 
+/** A box slid off the unit cube's x = 0 face: clear of the cube (within `tolerance`) when its x
+ * extent ends at that face or it left the cube's y extent. */
+void expectClearOfTheCube(const Eigen::AlignedBox3f& moved, float tolerance) {
+  const bool clear = moved.max().x() <= tolerance || moved.min().y() >= 1.f - tolerance ||
+                     moved.max().y() <= tolerance;
+  EXPECT_TRUE(clear) << "x " << moved.min().x() << ".." << moved.max().x() << ", y "
+                     << moved.min().y() << ".." << moved.max().y();
+}
+
 } // namespace
 
 TEST(SupportContact, TheTableTopIsUnderABoxAboveOrSunkIntoItAndNothingBesideIt) {
@@ -87,11 +97,7 @@ TEST(CombinationAdjustment, BoxRunIntoAnothersSideIsSlidClearAtItsHeight) {
   EXPECT_NEAR(before.depth, 0.01f, 0.003f);
   ASSERT_TRUE(pcl::ibs::clearPenetration(placed, 1, before.depth, kUp, contact, tolerance, params));
   const Eigen::AlignedBox3f moved = placedBox(placed[1]);
-  // Clear of the cube: its x extent ends at the cube's face, or it left the cube's y-z extent.
-  const bool clear = moved.max().x() <= tolerance || moved.min().y() >= 1.f - tolerance ||
-                     moved.max().y() <= tolerance;
-  EXPECT_TRUE(clear) << "x " << moved.min().x() << ".." << moved.max().x() << ", y "
-                     << moved.min().y() << ".." << moved.max().y();
+  expectClearOfTheCube(moved, tolerance);
   EXPECT_NEAR(moved.min().z(), 0.2f, 1e-6f) << "slid across up only";
   const float distance = (moved.min() - Eigen::Vector3f(-0.29f, 0.3f, 0.2f)).norm();
   EXPECT_LE(distance, 3.f * before.depth + 1e-4f) << "at most 3 x the depth";
@@ -100,6 +106,33 @@ TEST(CombinationAdjustment, BoxRunIntoAnothersSideIsSlidClearAtItsHeight) {
   const pcl::ibs::Penetration deep = pcl::ibs::penetrationWithOthers(placed, 1, contact, params);
   EXPECT_FALSE(pcl::ibs::clearPenetration(placed, 1, deep.depth, kUp, contact, tolerance, params));
   EXPECT_NEAR(placedBox(placed[1]).min().x(), -0.2f, 1e-6f);
+}
+
+TEST(CombinationAdjustment, AnOverlapDeeperThanTheToleranceIsBeyondContactAndSlidClear) {
+  // The desk, chair and lamp example is 2.14 m across: 0.25 % of it is 5.3 mm, more than the
+  // 5 mm a combination may penetrate. A 30 cm box run 5.2 mm into a cube (by construction)
+  // must then not count as touching it: the combination slides clear only what is deeper than
+  // the contact band, and rejects what is deeper than the tolerance, so a band wider than the
+  // tolerance left such overlaps to reject (generated seed 17: every result). Slid with the
+  // band, it ends within the tolerance, checked on the boxes' coordinates.
+  const auto big = candidate(pcl::ibs::primitives::makeBox({0.f, 0.f, 0.f}, {1.f, 1.f, 1.f}));
+  const auto small = candidate(pcl::ibs::primitives::makeBox({-0.3f, 0.f, 0.f}, {0.f, 0.3f, 0.3f}));
+  const pcl::ibs::ExampleObject object = exampleObject();
+  const pcl::ibs::SynthesisParameters params;
+  const float diagonal = 2.14f;
+  const float band = params.contactBandFor(diagonal);
+  const float tolerance = params.penetrationToleranceFor(diagonal);
+  ASSERT_NEAR(tolerance, 0.005f, 1e-6f) << "the 5 mm cap";
+  std::vector<PlacedCandidate> placed = {{&object, big.get(), Eigen::Matrix4f::Identity()},
+                                         {&object, small.get(), shift({0.0052f, 0.3f, 0.2f})}};
+  const pcl::ibs::Penetration before = pcl::ibs::penetrationWithOthers(placed, 1, band, params);
+  ASSERT_NEAR(before.depth, 0.0052f, 1e-4f); // under 5.3 mm: the band of 0.25 % before
+  ASSERT_GT(before.depth, tolerance) << "a combination left so is rejected";
+  EXPECT_GT(before.depth, band) << "deeper than the tolerance, so beyond contact";
+  ASSERT_TRUE(pcl::ibs::clearPenetration(placed, 1, before.depth, kUp, band, band, params));
+  expectClearOfTheCube(placedBox(placed[1]), tolerance);
+  // A small example keeps its relative band (1.9 m, the chair under desk's: 4.7 mm).
+  EXPECT_NEAR(params.contactBandFor(1.9f), 0.0025f * 1.9f, 1e-6f);
 }
 
 namespace {

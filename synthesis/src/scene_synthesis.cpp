@@ -107,7 +107,7 @@ SynthesisResult SceneSynthesis::compute() {
   // every pair checked for penetration. A pair of fits left where their fits put them is checked
   // once, however many combinations share it.
   const float tolerance = params_.penetrationToleranceFor(example_.diagonal);
-  const float contact = params_.contact_band * example_.diagonal;
+  const float contact = params_.contactBandFor(example_.diagonal);
   const Eigen::Vector3f up = example_.scene.up.normalized();
   std::map<std::pair<std::size_t, std::size_t>, Penetration> pair_penetration;
   const std::size_t k = example_.objects.size();

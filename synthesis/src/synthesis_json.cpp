@@ -109,7 +109,7 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
                                    "deeper than the contact band"},
           {"penetration_tolerance", params.penetrationToleranceFor(example_diagonal)},
           {"penetration_fraction_tolerance", params.penetration_fraction},
-          {"contact_band", params.contact_band * example_diagonal},
+          {"contact_band", params.contactBandFor(example_diagonal)},
           {"upright_deg", params.upright_degrees},
           {"stand_on_floor", params.stand_on_floor},
           {"floor_tolerance", params.floor_tolerance},

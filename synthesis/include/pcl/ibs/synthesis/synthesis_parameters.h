@@ -6,6 +6,7 @@
  */
 #include <pcl/ibs/features/shape_coverage.h>
 
+#include <algorithm>
 #include <cstddef>
 
 namespace pcl {
@@ -79,8 +80,18 @@ struct SynthesisParameters {
    * result 0-0.13 % (0.5 % let the coffee table through the chair); seeds 6-10 are held out. */
   float penetration_fraction = 0.002f;
   /** Contact band: a sample inside the other object by less than this fraction of the
-   * example's diagonal touches it. */
+   * example's diagonal touches it (contactBandFor: never deeper than the tolerance). */
   float contact_band = 0.0025f;
+  /** \brief How deep a sample of one object may lie inside another and only touch it, for an
+   * example of this diagonal.
+   * \param example_diagonal the example's diagonal (scene units)
+   * \return contact_band x example_diagonal, at most penetrationToleranceFor(example_diagonal):
+   * an overlap deeper than the tolerance but within a wider band would be neither slid clear
+   * (only what is deeper than the band is) nor allowed (the desk, chair and lamp example:
+   * diagonal 2.14 m, band 5.3 mm, tolerance 5 mm; generated seed 17 lost every result so). */
+  float contactBandFor(float example_diagonal) const {
+    return std::min(contact_band * example_diagonal, penetrationToleranceFor(example_diagonal));
+  }
   /** A hashed pose tilted beyond upright_degrees, while no upright fit is found, is also
    * refined stood upright (turned about the feature points' centre so the candidate's up is the
    * scene's), by DF-ICP turning about the candidate's up only
