@@ -119,6 +119,8 @@ const char* kUsage =
     "                         refined about the floor too)\n"
     "  --no-nominal-stood-starts  no extra starts on the floor at the nominal scale where\n"
     "                         the example's object stood (default: tried beside the hashed)\n"
+    "  --nominal-stood-scale-factor F  ... also at the nominal scale / F and x F (default\n"
+    "                         {stood_scale}; 1: the nominal scale only)\n"
     "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
@@ -222,6 +224,7 @@ int synthesize(const Options& opt) {
   params.prior_starts = opt.has("prior-starts");
   params.scale_on_floor = !opt.has("no-scale-on-floor");
   params.nominal_stood_starts = !opt.has("no-nominal-stood-starts");
+  opt.readNumber("nominal-stood-scale-factor", params.nominal_stood_scale_factor, 1, 10);
   params.final_penetration_samples =
       opt.getCount("final-samples", params.final_penetration_samples, 10000000);
   const std::string size = opt.get("size", "diagonal");
@@ -379,6 +382,7 @@ int runSynthesize(int argc, char** argv) {
                             {"level_cos", shortNumber(d.level_facing_cos)},
                             {"stability_band", shortNumber(d.stability_band)},
                             {"final_samples", std::to_string(d.final_penetration_samples)},
+                            {"stood_scale", shortNumber(d.nominal_stood_scale_factor)},
                             {"scale_change", shortNumber(d.max_scale_change)},
                             {"real_change", shortNumber(d.max_real_size_change)},
                             {"penetration", shortNumber(d.max_penetration_depth)},

@@ -339,9 +339,9 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // Starts stood on its plane, its bounding box's centre over `centre` (a point on the plane
   // through the origin), at `turns` turns; `stood_start`: refined as standing objects are,
   // else freely first (a holder's, which is then stood carrying its IBS).
-  // The candidate upright at its nominal scale, its bounding box's centre at `centre`, turned
-  // about up by the k-th of `turns` turns.
-  auto uprightAt = [&](const Eigen::Vector3f& centre, int k, int turns) {
+  // The candidate upright at `scale`, its bounding box's centre at `centre`, turned about up
+  // by the k-th of `turns` turns.
+  auto uprightAt = [&](const Eigen::Vector3f& centre, int k, int turns, float scale) {
     pcl::PointCloud<pcl::PointXYZ> vertices;
     pcl::fromPCLPointCloud2(candidate.mesh()->cloud, vertices);
     Eigen::Vector4f lo, hi;
@@ -349,13 +349,13 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     const Eigen::Vector3f middle = 0.5f * (lo + hi).head<3>();
     Eigen::Matrix4f stood = Eigen::Matrix4f::Identity();
     stood.topLeftCorner<3, 3>() =
-        nominal_scale * Eigen::Quaternionf::FromTwoVectors(candidate.up(), scene_up).matrix();
+        scale * Eigen::Quaternionf::FromTwoVectors(candidate.up(), scene_up).matrix();
     stood.topRightCorner<3, 1>() = centre - stood.topLeftCorner<3, 3>() * middle;
     return Eigen::Matrix4f(turnAbout(centre, scene_up, 2.0 * M_PI * k / turns) * stood);
   };
-  auto stoodStarts = [&](const Eigen::Vector3f& centre, int turns, bool stood_start) {
+  auto stoodStarts = [&](const Eigen::Vector3f& centre, int turns, bool stood_start, float scale) {
     for (int k = 0; k < turns; ++k) {
-      Eigen::Matrix4f start = uprightAt(centre, k, turns);
+      Eigen::Matrix4f start = uprightAt(centre, k, turns, scale);
       start.topRightCorner<3, 1>() +=
           (stand_height - lowestHeight(*candidate.mesh(), scene_up, start)) * scene_up;
       refineFrom(start, stood_start);
@@ -378,15 +378,24 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // only tilted (mOSD test16's bottom box, docs/synthesis.md).
   if (stands && params.floor_starts &&
       (!upright_pose.found || forced() > params.upright_error_margin))
-    stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true);
+    stoodStarts(onPlane(centroid.head<3>()), std::max(1, params.refinement_turns), true,
+                nominal_scale);
   // A standing object also started stood at its nominal scale where the example's object stood
   // (SynthesisParameters::nominal_stood_starts): hashing's scale can be far from the right one
   // (the household desk: 0.44-0.64 where it fits at 0.82-0.86), beyond what one refinement
-  // changes (0.8-1.25 of its start's).
+  // changes (0.8-1.25 of its start's). The nominal scale is only the diagonal's guess, so also
+  // a refinement's reach smaller and larger (nominal_stood_scale_factor), within the hashing's
+  // range: from the nominal 0.71 the household desk ends at 0.73 on seed 13, from 0.89 at 0.86.
   if (stands && params.nominal_stood_starts) {
     Eigen::Vector4f lo, hi;
     pcl::getMinMax3D(object.samples, lo, hi);
-    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), std::max(1, params.refinement_turns), true);
+    const Eigen::Vector3f where = onPlane(0.5f * (lo + hi).head<3>());
+    const int turns = std::max(1, params.refinement_turns);
+    stoodStarts(where, turns, true, nominal_scale);
+    const float factor = std::min(params.nominal_stood_scale_factor, scale_change);
+    if (factor > 1.f)
+      for (const float scale : {nominal_scale / factor, nominal_scale * factor})
+        stoodStarts(where, turns, true, scale);
   }
   // A standing object also started upright at its nominal scale where the example's object
   // stood (SynthesisParameters::prior_starts), turned about up only until stood.
@@ -395,7 +404,8 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     pcl::getMinMax3D(object.samples, lo, hi);
     const Eigen::Vector3f free_axis = icp.getRotationAxis();
     icp.setRotationAxis(candidate.up());
-    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), std::max(1, params.refinement_turns), false);
+    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), std::max(1, params.refinement_turns), false,
+                nominal_scale);
     icp.setRotationAxis(free_axis);
   }
   // A holder: also started where the example's object stood (SynthesisParameters::
@@ -403,7 +413,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   if (carries && params.holder_starts > 0) {
     Eigen::Vector4f lo, hi;
     pcl::getMinMax3D(object.samples, lo, hi);
-    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), params.holder_starts, false);
+    stoodStarts(onPlane(0.5f * (lo + hi).head<3>()), params.holder_starts, false, nominal_scale);
   }
   // An object hung through the part that held it (SynthesisParameters::hang_fit_scale_only):
   // its fit gives only its scale. Without an upright fit it is started upright where the
@@ -416,7 +426,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     icp.setRotationAxis(candidate.up());
     const int turns = std::max(1, params.refinement_turns);
     for (int k = 0; k < turns; ++k)
-      refineFrom(uprightAt(0.5f * (lo + hi).head<3>(), k, turns), false);
+      refineFrom(uprightAt(0.5f * (lo + hi).head<3>(), k, turns, nominal_scale), false);
     icp.setRotationAxis(Eigen::Vector3f::Zero());
   }
   // The best upright fit, unless one tilted fits far better: then the object fits only tilted
