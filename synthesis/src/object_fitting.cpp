@@ -383,9 +383,10 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // A standing object also started stood at its nominal scale where the example's object stood
   // (SynthesisParameters::nominal_stood_starts): hashing's scale can be far from the right one
   // (the household desk: 0.44-0.64 where it fits at 0.82-0.86), beyond what one refinement
-  // changes (0.8-1.25 of its start's). The nominal scale is only the diagonal's guess, so also
-  // a refinement's reach smaller and larger (nominal_stood_scale_factor), within the hashing's
-  // range: from the nominal 0.71 the household desk ends at 0.73 on seed 13, from 0.89 at 0.86.
+  // changes (0.8-1.25 of its start's). The diagonal's nominal scale is only a guess, so also a
+  // refinement's reach smaller and larger (nominal_stood_scale_factor): from the nominal 0.71
+  // the household desk ends at 0.73 on seed 13, from 0.89 at 0.86. Not for a real-size prior:
+  // there the nominal scale is the object's own size.
   if (stands && params.nominal_stood_starts) {
     Eigen::Vector4f lo, hi;
     pcl::getMinMax3D(object.samples, lo, hi);
@@ -393,7 +394,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
     const int turns = std::max(1, params.refinement_turns);
     stoodStarts(where, turns, true, nominal_scale);
     const float factor = std::min(params.nominal_stood_scale_factor, scale_change);
-    if (factor > 1.f)
+    if (factor > 1.f && params.scale_prior == SynthesisParameters::ScalePrior::Diagonal)
       for (const float scale : {nominal_scale / factor, nominal_scale * factor})
         stoodStarts(where, turns, true, scale);
   }

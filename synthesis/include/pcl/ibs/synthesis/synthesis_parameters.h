@@ -252,14 +252,18 @@ struct SynthesisParameters {
    * 0.82-0.86 (error 0.11-0.14), beyond what a refinement of the hashed fits reaches
    * (docs/synthesis.md, seventh pass). */
   bool nominal_stood_starts = true;
-  /** ... and also at the nominal scale divided and multiplied by this (within the hashing's
-   * range, max_scale_change or max_real_size_change), so that between them the refinements
-   * reach 0.64-1.56 of the nominal scale (1.25: DistanceFieldICP's reach from a start,
-   * 0.8-1.25): the nominal scale is the diagonal's guess, and a standing object's fit depends
-   * on its height. Chair under household desks, dev seed 13: every start at the nominal 0.71
-   * ended at 0.71-0.73 (relative error 0.41-0.52) and the hashed fits at 0.62 (0.36), where
-   * the desk fits at 0.86 (0.13), which the starts at 0.89 reach (docs/synthesis.md, eighth
-   * pass). 1: the nominal scale only (before). */
+  /** ... and, with the diagonal's scale prior (ScalePrior::Diagonal), also at the nominal
+   * scale divided and multiplied by this (at most max_scale_change), so that between them the
+   * refinements reach 0.64-1.56 of the nominal scale (1.25: DistanceFieldICP's reach from a
+   * start, 0.8-1.25): that nominal scale is the diagonal's guess, and a standing object's fit
+   * depends on its height. Chair under household desks, dev seed 13: every start at the
+   * nominal 0.71 ended at 0.71-0.73 (relative error 0.41-0.52) and the hashed fits at 0.62
+   * (0.36), where the desk fits at 0.86 (0.13), which the starts at 0.89 reach. Not with
+   * ScalePrior::RealSize, whose nominal scale is the object's own size: there the extra
+   * starts moved desks' scales by up to 28 % to smaller errors under which the chairs no
+   * longer fitted (generated desks, chairs and lamps, dev seeds 18-20: 6 results, 2 valid,
+   * where there were 21 of 21; docs/synthesis.md, eighth pass). 1: the nominal scale only (before).
+   */
   float nominal_stood_scale_factor = 1.25f;
   /** A combination whose objects overlap deeper than the contact band has the smaller of the
    * deepest pair (not a support) slid clear across up, by at most max_clearing_shift of its
