@@ -122,6 +122,9 @@ const char* kUsage =
     "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
+    "  --hang-not-over        hung through the held part, kept without anything of it lying\n"
+    "                         straight over the part (default: something over it, as a\n"
+    "                         handle's top on a peg)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
     "                         the ranked results (default {final_samples}; 0: none)\n"
     "  --independent          combinations as the fits left them: nothing put on its\n"
@@ -219,6 +222,7 @@ int synthesize(const Options& opt) {
     throw UsageError("--hang-fit-judged goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
+  params.hang_over_part = !opt.has("hang-not-over");
   params.prior_starts = opt.has("prior-starts");
   params.scale_on_floor = !opt.has("no-scale-on-floor");
   params.nominal_stood_starts = !opt.has("no-nominal-stood-starts");

@@ -236,8 +236,11 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
             PartSegment on = segmentOf(
                 part, found.centre + found.axis.dot(c - found.centre) * found.axis, found.axis);
             on.radius = found.radius > 0.f ? found.radius : part.radius;
+            // Over the part: within its thickness and a loop's of the vertical through it.
+            const float over = params.hang_over_part ? on.radius + slab : 0.f;
             return gapAlongHolderPart(holder_samples, placed[holder].placement, samples,
-                                      placed[hung].placement, on, u, slab, reach) < kMaxGapDegrees;
+                                      placed[hung].placement, on, u, slab, reach,
+                                      over) < kMaxGapDegrees;
           };
           float shift = 0.f;
           // Through it once let down onto it: placed with the carried part's centre on the

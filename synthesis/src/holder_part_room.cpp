@@ -81,7 +81,7 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& holder_placement,
                          const pcl::PointCloud<pcl::PointXYZ>& hung,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
-                         const Eigen::Vector3f& up, float slab) {
+                         const Eigen::Vector3f& up, float slab, float over) {
   const std::vector<Eigen::Vector3f> own = partSamples(holder, holder_placement, part);
   if (own.size() < 3)
     return 360.f;
@@ -99,6 +99,7 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                                  : normal.unitOrthogonal();
   const Eigen::Vector3f e2 = normal.cross(e1);
   std::vector<float> angles;
+  bool above = !(over > 0.f);
   for (const auto& s : hung) {
     const Eigen::Vector3f d = placedPoint(hung_placement, s) - centre;
     if (std::abs(normal.dot(d)) > slab)
@@ -109,8 +110,10 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
     if (flat.norm() < part.radius)
       return 360.f;
     angles.push_back(std::atan2(flat.y(), flat.x()));
+    // What hangs from the part lies on it: something of the object straight over it.
+    above = above || (flat.x() > 0.f && std::abs(flat.y()) <= over);
   }
-  if (angles.size() < 3)
+  if (angles.size() < 3 || !above)
     return 360.f;
   std::sort(angles.begin(), angles.end());
   float gap = angles.front() + 2.f * static_cast<float>(M_PI) - angles.back();
@@ -123,7 +126,7 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& holder_placement,
                          const pcl::PointCloud<pcl::PointXYZ>& hung,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
-                         const Eigen::Vector3f& up, float slab, float reach) {
+                         const Eigen::Vector3f& up, float slab, float reach, float over) {
   float gap = 360.f;
   if (!(slab > 0.f))
     return gap;
@@ -181,8 +184,8 @@ float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
         !holderBetween(o - (kPastLoop + 1.f) * slab, o - kPastLoop * slab))
       continue;
     there.centre = part.centre + (k * slab) * part.axis;
-    gap = std::min(
-        gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there, up, slab));
+    gap = std::min(gap, gapRoundHolderPart(holder, holder_placement, hung, hung_placement, there,
+                                           up, slab, over));
   }
   return gap;
 }

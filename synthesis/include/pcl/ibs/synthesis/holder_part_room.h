@@ -58,13 +58,15 @@ float freeShareRound(const ObjectSurface& surface, const Eigen::Matrix4f& to_sur
  * are placed by their placements. 360 when fewer than 3 holder samples lie there (no part
  * there), fewer than 3 hung samples lie in the slab, or one of them lies within part.radius of
  * that centre in the plane (the hole not free: a body over the part, as a bag's side pressed
- * against a post).
+ * against a post). With `over` > 0, also 360 when no hung sample there lies above the centre
+ * within `over` of the vertical through it: the object is not over the part (two handles
+ * either side of a part running between them).
  */
 float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& holder_placement,
                          const pcl::PointCloud<pcl::PointXYZ>& hung,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
-                         const Eigen::Vector3f& up, float slab);
+                         const Eigen::Vector3f& up, float slab, float over = 0.f);
 
 /**
  * The smallest gapRoundHolderPart over the upright planes across `part`'s axis at steps of
@@ -75,13 +77,13 @@ float gapRoundHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
  * edge), so one plane at the carried place misses it. A plane counts only where the holder's
  * samples near the axis line go on at least 2 `slab`s past it both ways, measured across the
  * upright planes (the part continues through the loop): a loop hooked over a peg's end cap is
- * round the part's tip, not on it.
+ * round the part's tip, not on it. `over` as gapRoundHolderPart's.
  */
 float gapAlongHolderPart(const pcl::PointCloud<pcl::PointXYZ>& holder,
                          const Eigen::Matrix4f& holder_placement,
                          const pcl::PointCloud<pcl::PointXYZ>& hung,
                          const Eigen::Matrix4f& hung_placement, const PartSegment& part,
-                         const Eigen::Vector3f& up, float slab, float reach);
+                         const Eigen::Vector3f& up, float slab, float reach, float over = 0.f);
 
 /**
  * The thickness of the holder's part along `part`'s axis: the median distance from the axis of

@@ -197,6 +197,14 @@ struct SynthesisParameters {
    * loop must have room to go round the part. A peg offers it all round, a post's side about
    * half (dev seeds 41-45: parts found on posts, bags stood beside them). */
   float hang_room_slack = 0.1f;
+  /** ... and the hung object, let down onto the part, must lie over it where it goes round it:
+   * some of its samples in the upright plane across the part straight above the part (within
+   * the part's thickness and a loop's of the vertical through its centre), as a handle's top
+   * rests on a peg. Without it a bag whose two handles stand either side of a peg running
+   * between them, parallel to them, passes (the handles above on both sides and the body below
+   * leave a gap under 180 degrees, straight up), and it stands on the rack's base instead
+   * (the shipped backpack, issue 22's eighth pass). false: `--hang-not-over`. */
+  bool hang_over_part = true;
   /** ... and the hung object's own fit to the IBS only gives its scale (hangThroughHeldPart
    * stands it upright and places it by the part): its best upright fit is accepted even when a
    * tilted one fits better by more than upright_error_margin, and when hashing finds no match it
