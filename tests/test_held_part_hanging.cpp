@@ -278,6 +278,55 @@ TEST(HeldPartHanging, TheLoopIsFoundAlongThePartNotOnlyWhereItWasCarried) {
             180.f);
 }
 
+// A bag with two handle loops, like the shipped backpack's two straps: a body 12 cm along x, its
+// top at 30 cm, and two loops (hole 2.5 cm, tube 5 mm) standing on it in the planes x = -4 and
+// x = 4 cm. A 6 mm peg 1.5 cm over the top running along y between the loops, parallel to them,
+// holds nothing (the bag would drop off it): across it the loops' tops lie 4 cm to either side,
+// 69 degrees from straight up, and the body below, so the hung samples leave only a 138 degree
+// gap, straight up, and the half-way-round test alone takes it. Asked for something over the
+// part (within its radius and the slab of the vertical), it is refused. The peg along x through
+// both loops has the loop's top straight over it: taken either way.
+TEST(HeldPartHanging, TwoHandlesEitherSideOfAPegAreNotOverIt) {
+  pcl::ibs::SynthesisParameters params;
+  auto hung = candidate(prim::merge(
+      {prim::makeBox({-0.06f, -0.03f, 0.22f}, {0.06f, 0.03f, 0.3f}),
+       prim::makeTorus({-0.04f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.03f, 0.005f, 48, 12),
+       prim::makeTorus({0.04f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), 0.03f, 0.005f, 48, 12)}));
+  const auto& hung_samples = samplesOf(*hung, params);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  const float slab = 0.006f, over = 0.012f;
+  auto between = candidate(
+      prim::makeCylinder({0.f, -0.1f, 0.315f}, Eigen::Vector3f::UnitY(), 0.006f, 0.2f, 16));
+  pcl::ibs::PartSegment part;
+  part.centre = {0.f, 0.f, 0.315f};
+  part.axis = Eigen::Vector3f::UnitY();
+  part.half_length = 0.02f;
+  part.radius = 0.006f;
+  const auto& between_samples = samplesOf(*between, params);
+  EXPECT_LT(pcl::ibs::gapRoundHolderPart(between_samples, identity, hung_samples, identity, part,
+                                         kUp, slab),
+            180.f)
+      << "more than half way round without the rule";
+  EXPECT_EQ(pcl::ibs::gapRoundHolderPart(between_samples, identity, hung_samples, identity, part,
+                                         kUp, slab, over),
+            360.f);
+  EXPECT_GE(pcl::ibs::gapAlongHolderPart(between_samples, identity, hung_samples, identity, part,
+                                         kUp, slab, 0.06f, over),
+            180.f);
+  auto through = candidate(
+      prim::makeCylinder({-0.1f, 0.f, 0.315f}, Eigen::Vector3f::UnitX(), 0.006f, 0.2f, 16));
+  part.axis = Eigen::Vector3f::UnitX();
+  part.centre = {0.04f, 0.f, 0.315f}; // in the loop's plane
+  const auto& through_samples = samplesOf(*through, params);
+  EXPECT_LT(pcl::ibs::gapRoundHolderPart(through_samples, identity, hung_samples, identity, part,
+                                         kUp, slab, over),
+            180.f);
+  part.centre = {0.f, 0.f, 0.315f}; // between the loops: found along the part
+  EXPECT_LT(pcl::ibs::gapAlongHolderPart(through_samples, identity, hung_samples, identity, part,
+                                         kUp, slab, 0.06f, over),
+            180.f);
+}
+
 /** `hung` (its loop in the plane x = 0) on a 6 mm peg along x at height `axis_z` from x = -0.1:
  * the peg stopped `short_of` short of the loop's plane does not hold it, the peg run on 10 cm
  * past the loop does. */

@@ -127,4 +127,57 @@ TEST(HangingOracle, TallBagWithASmallClosedHandleHangs) {
   EXPECT_LT(v.penetration_depth, 1e-4f);
 }
 
+/** A strapped bag on the horizontal 6 mm rod (its axis y = 0, z = kPegRoot, along x): a box
+ * body 6 cm along the rod (x 4-10 cm, clear of the 1.5 cm post), its back panel facing the rod
+ * at y = -1.2 cm (6 mm from the rod's surface), and a flat strap 2.5 cm wide, 2 mm thick, on
+ * the panel's side: a top tab over the rod (underside `top` above its axis), a strip on the
+ * rod's far side (inner face at y = `strip`) and a bottom tab 5 cm under the axis. Sewn on
+ * (`gap` 0) both tabs reach the panel; with `gap` > 0 they stop that far short of it (a strap
+ * not joined to the body). `shift` moves the whole bag along y. */
+pcl::PolygonMesh strappedBag(float top, float strip, float gap, float shift) {
+  const float panel = -0.012f, x0 = 0.06f, x1 = 0.085f, t = 0.002f;
+  const float ztop = kPegRoot + top, zlow = kPegRoot - 0.05f, end = panel + gap;
+  const V s(0.f, shift, 0.f);
+  return prim::merge(
+      {prim::makeBox(V(0.04f, -0.07f, 0.10f) + s, V(0.10f, panel, ztop + 0.005f) + s),
+       prim::makeBox(V(x0, end, ztop) + s, V(x1, strip + t, ztop + t) + s),
+       prim::makeBox(V(x0, strip, zlow) + s, V(x1, strip + t, ztop + t) + s),
+       prim::makeBox(V(x0, end, zlow - t) + s, V(x1, strip + t, zlow) + s)});
+}
+
+// A strap sewn on at both ends is a loop with the back panel: the rod through the gap between
+// them holds the bag (its centre of mass 4 cm behind and 7 cm under the rod: it swings under it
+// and stays). The strap with room (top tab 1 mm over the rod, strip 6 mm from it) and lying
+// flat against the panel and the rod (0.5 mm clearances) both hang.
+TEST(HangingOracle, StrapSewnToTheBodyIsALoopRoundTheRod) {
+  const pcl::PolygonMesh holder = rack(0.f, 0.006f);
+  for (const auto& [top, strip] : {std::pair<float, float>{0.007f, 0.012f}, {0.0065f, 0.0065f}}) {
+    const auto v = judge(scene(holder, strappedBag(top, strip, 0.f, 0.f)));
+    EXPECT_TRUE(v.valid) << "strip at " << strip << ": " << v.reason << " gap "
+                         << v.hanging_gap_deg;
+    EXPECT_NE(v.linking_number, 0);
+    EXPECT_LT(v.penetration_depth, 1e-4f);
+  }
+}
+
+// The same strap with its tabs stopping 1.5 cm short of the panel is a ribbon in front of the
+// bag, not joined to it: the rod holds the ribbon, not the bag. Seen along the rod, the gaps
+// between the tabs' ends and the panel open over the body's top (the top tab's end and the
+// panel's top edge 30 degrees apart from the axis) and under it.
+TEST(HangingOracle, StrapNotJoinedToTheBodyDoesNotHoldIt) {
+  const auto v = judge(scene(rack(0.f, 0.006f), strappedBag(0.007f, 0.012f, 0.015f, 0.f)));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.reason, "handle not round the peg");
+  EXPECT_EQ(v.linking_number, 0);
+}
+
+// The bag moved 2.2 cm back: the rod passes beside the strap (2 mm in front of its strip),
+// through nothing of the bag.
+TEST(HangingOracle, RodBesideTheStrapDoesNotHoldIt) {
+  const auto v = judge(scene(rack(0.f, 0.006f), strappedBag(0.007f, 0.012f, 0.f, -0.022f)));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.reason, "handle not round the peg");
+  EXPECT_EQ(v.linking_number, 0);
+}
+
 } // namespace
