@@ -58,9 +58,15 @@ def sample(v, f, spacing, rng, keep=None):
 
 
 def check(path, hung='bag', holder='rack'):
-    scene = json.load(open(path))
+    try:
+        scene = json.load(open(path))
+    except (OSError, ValueError) as e:
+        sys.exit(f'hanging_drop_check.py: {path}: {e}')
     d = os.path.dirname(path)
-    objs = {o['name']: o for o in scene['objects']}
+    objs = {o['name']: o for o in scene.get('objects', [])}
+    for name in (hung, holder):
+        if name not in objs or 'mesh' not in objs[name]:
+            sys.exit(f"hanging_drop_check.py: {path}: no mesh object named '{name}'")
     up = scene.get('up', [0, 0, 1])
     u = [x / norm(up) for x in up]
     rng = random.Random(1)

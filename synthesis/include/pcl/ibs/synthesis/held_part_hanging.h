@@ -107,7 +107,8 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * slid by its half length along it either way, and its box's horizontal axes in either order,
  * let down onto it (hangOnHolder), then going more than half way round the holder's own samples
  * somewhere along the part within the object's reach (gapAlongHolderPart, at the found part's
- * own thickness: the part itself in the loop, not its axis line); of those that
+ * own thickness: the part itself in the loop, not its axis line; with params.hang_over_part,
+ * something of it straight over the part, as a handle's top on a peg); of those that
  * rest on it free of it (no sample
  * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
  * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
