@@ -10,8 +10,9 @@ target_compile_options(pcl_ibs PRIVATE ${PCL_IBS_WARNING_FLAGS})
 install(TARGETS pcl_ibs RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Default input paths in the source tree, set on the two files that use them only: an absolute
 # path on every compile line made ccache miss on every command in a fresh clone or worktree.
-# pcl_ibs dataset scenes reads the real meshes' axes from the source tree unless told otherwise.
-set_source_files_properties(pcl_ibs/dataset_scenes.cpp PROPERTIES COMPILE_DEFINITIONS
+# pcl_ibs dataset scenes reads the real meshes' axes from the source tree unless told otherwise
+# (dataset scans: the mesh folder it names).
+set_source_files_properties(pcl_ibs/dataset_scenes.cpp pcl_ibs/dataset_scans.cpp PROPERTIES COMPILE_DEFINITIONS
   "PCL_IBS_DEFAULT_MESH_AXES=\"${PROJECT_SOURCE_DIR}/data/mesh_axes.json\"")
 # motion generate scales the CMU skeleton of the shared data unless told otherwise.
 set_source_files_properties(pcl_ibs/motion_generate.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -89,7 +89,7 @@ std::vector<CommandOptions> commands() {
       {"dataset",
        {"output", "count", "min-complex", "per-class", "size", "generator", "meshes", "hard-groups",
         "min-objects", "max-objects", "mesh-axes", "desks", "chairs", "lamps", "racks", "bags",
-        "samples", "seed"},
+        "samples", "seed", "segment-truth"},
        {"canonical", "overwrite", "quiet"}},
       {"index add",
        with(kSceneValued,

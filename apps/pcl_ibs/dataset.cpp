@@ -28,7 +28,10 @@ const char* kUsageHead =
     "                              [--overwrite]\n"
     "       pcl_ibs dataset furniture --output DIR [--seed S] [--desks N] [--chairs N]\n"
     "                              [--lamps N] [--racks N] [--bags N] [--canonical] "
-    "[--overwrite]\n\n"
+    "[--overwrite]\n"
+    "       pcl_ibs dataset scans --output DIR [--count N] [--seed S] [--min-objects A]\n"
+    "                              [--max-objects B] [--meshes MESHDIR] [--overwrite]\n"
+    "       pcl_ibs dataset scans --segment-truth DIR\n\n"
     "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
     "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
     "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
@@ -61,6 +64,7 @@ const char* kUsageOptions =
     "                    tree's data/mesh_axes.json)\n"
     "  --overwrite       pictures: replace the PNG if it exists; scenes: replace a scene\n"
     "                    data set written before\n"
+    "  --segment-truth DIR  scans: write the unlabelled scans' truth of DIR (see above)\n"
     "  --quiet           no progress lines\n";
 
 void writeWithProgress(const std::vector<pcl::ibs::PairSample>& pairs, const std::string& dir,
@@ -93,6 +97,8 @@ int dataset(const Options& opt) {
     return datasetScenes(opt);
   if (!opt.positional().empty() && opt.positional()[0] == "furniture")
     return datasetFurniture(opt);
+  if (!opt.positional().empty() && opt.positional()[0] == "scans")
+    return datasetScans(opt);
   if (!opt.positional().empty() && opt.positional()[0] == "pictures") {
     opt.requireOnly({"output", "per-class", "size", "samples", "seed", "overwrite", "quiet"},
                     "dataset pictures");
@@ -135,11 +141,11 @@ int dataset(const Options& opt) {
 
 int runDataset(int argc, char** argv) {
   const pcl::ibs::SceneDatasetParameters scene_defaults;
-  static const std::string usage =
-      fillDefaults(std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kUsageOptions,
-                   {{"scene_count", std::to_string(scene_defaults.count)},
-                    {"min_objects", std::to_string(scene_defaults.min_objects)},
-                    {"max_objects", std::to_string(scene_defaults.max_objects)}});
+  static const std::string usage = fillDefaults(
+      std::string(kUsageHead) + kScenesUsage + kFurnitureUsage + kScansUsage + kUsageOptions,
+      {{"scene_count", std::to_string(scene_defaults.count)},
+       {"min_objects", std::to_string(scene_defaults.min_objects)},
+       {"max_objects", std::to_string(scene_defaults.max_objects)}});
   return runCommand("dataset", usage, argc, argv, dataset);
 }
 

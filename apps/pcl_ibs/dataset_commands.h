@@ -15,6 +15,11 @@ int datasetFurniture(const Options& opt);
 /** Its usage lines, for pcl_ibs dataset --help. */
 extern const char* kFurnitureUsage;
 
+/** pcl_ibs dataset scans: simulated Kinect tabletop scans with their support truth. */
+int datasetScans(const Options& opt);
+/** Its usage lines, for pcl_ibs dataset --help. */
+extern const char* kScansUsage;
+
 /** pcl_ibs dataset pictures: a contact sheet of the first pairs of every class. */
 int datasetPictures(const Options& opt);
 

@@ -52,20 +52,7 @@ const MeshFile kSeats[] = {{"furniture/chair.obj", false},
 const MeshFile kPoles[] = {{"household/homedecor_coatrack.obj", false}};
 
 RealMesh load(const std::string& dir, const MeshFile& f) {
-  const std::filesystem::path path = std::filesystem::path(dir) / f.path;
-  if (!std::filesystem::is_regular_file(path))
-    throw std::runtime_error("the mesh folder '" + dir + "' has no " + f.path);
-  RealMesh m;
-  m.name = path.stem().string();
-  m.category = path.parent_path().filename().string();
-  pcl::PolygonMesh mesh = *loadMesh(path.string());
-  if (!f.z_up) // y up -> z up: (x, y, z) -> (x, -z, y), a rotation
-    mesh = prim::transform(mesh, Eigen::Affine3f(Eigen::AngleAxisf(kPi / 2, V3::UnitX())));
-  const Eigen::AlignedBox3f bb = bounds(mesh);
-  const V3 base(bb.center().x(), bb.center().y(), bb.min().z());
-  mesh = translated(mesh, -base);
-  m.mesh = scaledAbout(mesh, V3::Zero(), 1.0f / bb.sizes().maxCoeff());
-  return m;
+  return loadRealMesh(dir, f.path, f.z_up);
 }
 
 template <std::size_t N>
@@ -77,6 +64,23 @@ std::vector<RealMesh> loadAll(const std::string& dir, const MeshFile (&files)[N]
 }
 
 } // namespace
+
+RealMesh loadRealMesh(const std::string& dir, const std::string& relative_path, bool z_up) {
+  const std::filesystem::path path = std::filesystem::path(dir) / relative_path;
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error("the mesh folder '" + dir + "' has no " + relative_path);
+  RealMesh m;
+  m.name = path.stem().string();
+  m.category = path.parent_path().filename().string();
+  pcl::PolygonMesh mesh = *loadMesh(path.string());
+  if (!z_up) // y up -> z up: (x, y, z) -> (x, -z, y), a rotation
+    mesh = prim::transform(mesh, Eigen::Affine3f(Eigen::AngleAxisf(kPi / 2, V3::UnitX())));
+  const Eigen::AlignedBox3f bb = bounds(mesh);
+  const V3 base(bb.center().x(), bb.center().y(), bb.min().z());
+  mesh = translated(mesh, -base);
+  m.mesh = scaledAbout(mesh, V3::Zero(), 1.0f / bb.sizes().maxCoeff());
+  return m;
+}
 
 RealMeshLibrary::RealMeshLibrary(const std::string& dir)
     : items_(loadAll(dir, kItems)), supports_(loadAll(dir, kSupports)),

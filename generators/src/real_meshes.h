@@ -42,6 +42,11 @@ private:
   std::vector<RealMesh> items_, supports_, seats_, poles_;
 };
 
+/** One mesh file of `dir` (relative_path, "classic/teapot.obj"), turned z up (unless it is
+ * already), centred on the z axis with its base at z = 0, scaled to a largest extent of 1.
+ * \throws std::runtime_error naming the file if it is missing or unreadable. */
+RealMesh loadRealMesh(const std::string& dir, const std::string& relative_path, bool z_up);
+
 /** The mesh uniformly scaled by s about the origin and turned about z by angle. */
 pcl::PolygonMesh placedReal(const RealMesh& m, float s, float angle);
 
