@@ -126,7 +126,8 @@ writeSegmentTruths(const std::string& dir,
                                      "mapped onto the labelled scans' objects "
                                      "(pcl::ibs::segmentTruth): segmentation errors rest on "
                                      "nothing."},
-                           {"scans", nlohmann::json::object()}};
+                           {"scans", nlohmann::json::object()},
+                           {"refused", nlohmann::json::object()}};
   nlohmann::json excluded = strict;
   excluded["about"] = "As truth.json, every pair with a fragment or a segment that is no object "
                       "uncertain (left out).";
@@ -134,14 +135,27 @@ writeSegmentTruths(const std::string& dir,
     std::vector<std::array<std::uint32_t, 2>> rests;
     for (const auto& p : entry.at("rests_on"))
       rests.push_back({p.at(0).get<std::uint32_t>(), p.at(1).get<std::uint32_t>()});
-    const ScenePreparationResult prepared =
-        loadPreparedScene((root / "unlabelled" / (id + ".pcd")).string(), {});
-    const OrganizedScan labelled =
-        loadOrganizedScan((root / "labelled" / (id + ".pcd")).string(), mosd);
     SegmentTruthSummary s;
     s.scan = id;
-    s.segments = prepared.scene.objects.size();
     s.objects = rests.size() + 1;
+    ScenePreparationResult prepared;
+    try {
+      prepared = loadPreparedScene((root / "unlabelled" / (id + ".pcd")).string(), {});
+    } catch (const SceneError& e) {
+      // The pipeline refuses the scan (no table found, no object): every relation of it is
+      // lost to the unlabelled path, and classify scans is not given it.
+      s.refused = e.what();
+      s.truth.lost = rests;
+      s.truth.lost_missed = rests.size();
+      strict["refused"][id] = excluded["refused"][id] = s.refused;
+      if (progress)
+        progress(s);
+      out.push_back(std::move(s));
+      continue;
+    }
+    const OrganizedScan labelled =
+        loadOrganizedScan((root / "labelled" / (id + ".pcd")).string(), mosd);
+    s.segments = prepared.scene.objects.size();
     s.truth = segmentTruth(prepared.scene, labelled, rests);
     strict["scans"][id] = segmentTruthJson(s.truth, false);
     excluded["scans"][id] = segmentTruthJson(s.truth, true);

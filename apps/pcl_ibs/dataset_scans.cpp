@@ -31,12 +31,16 @@ namespace {
 int segmentTruth(const Options& opt) {
   opt.requireOnly({"segment-truth", "quiet"}, "dataset scans --segment-truth");
   const std::string dir = opt.get("segment-truth");
-  std::size_t lost = 0, merged = 0, relations = 0;
+  std::size_t lost = 0, merged = 0, relations = 0, refused = 0;
   const auto all = pcl::ibs::writeSegmentTruths(dir, [&](const pcl::ibs::SegmentTruthSummary& s) {
     lost += s.truth.lost.size();
     merged += s.truth.lost_merged;
     relations += s.truth.rests_on.size() + s.truth.lost.size();
-    if (!opt.has("quiet"))
+    refused += !s.refused.empty();
+    if (!opt.has("quiet") && !s.refused.empty())
+      std::printf("%s: refused (%s); its %zu relations lost\n", s.scan.c_str(), s.refused.c_str(),
+                  s.truth.lost.size());
+    else if (!opt.has("quiet"))
       std::printf("%s: %zu segments of %zu objects; %zu fragments, %zu not objects; %zu of %zu "
                   "relations lost (%zu merged, %zu missed)\n",
                   s.scan.c_str(), s.segments, s.objects, s.truth.fragments.size(),
@@ -45,9 +49,10 @@ int segmentTruth(const Options& opt) {
                   s.truth.lost_missed);
     std::fflush(stdout);
   });
-  std::printf("%s/unlabelled/truth.json: %zu scans; %zu of %zu true relations have no segment "
-              "pair (%zu merged into another object's segment, %zu missed)\n",
-              dir.c_str(), all.size(), lost, relations, merged, lost - merged);
+  std::printf("%s/unlabelled/truth.json: %zu scans, %zu refused by the pipeline; %zu of %zu true "
+              "relations have no segment pair (%zu merged into another object's segment, %zu "
+              "missed)\n",
+              dir.c_str(), all.size(), refused, lost, relations, merged, lost - merged);
   return 0;
 }
 

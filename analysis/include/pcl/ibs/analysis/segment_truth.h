@@ -68,13 +68,17 @@ struct SegmentTruthSummary {
   std::string scan;
   std::size_t segments = 0, objects = 0; ///< the scan's segments; its labelled objects (table too)
   SegmentTruth truth;
+  /** Why the pipeline refused the unlabelled scan (SceneError), empty if it did not: then
+   * every relation is lost (missed) and the scan is in the files' "refused", not "scans". */
+  std::string refused;
 };
 
 /** \brief The unlabelled path's truth of a simulated scan folder (writeSimulatedScans,
  * generators/simulated_tabletop_scans.h): every DIR/unlabelled/ID.pcd segmented as `classify
  * scans` segments it (loadPreparedScene, default preparation), mapped onto DIR/labelled/ID.pcd
  * (label scheme mOSD) and DIR/truth.json; writes DIR/unlabelled/truth.json (strict) and
- * DIR/unlabelled/truth_errors_excluded.json, the form `classify scans --labels` reads.
+ * DIR/unlabelled/truth_errors_excluded.json, the form `classify scans --labels` reads (a scan
+ * the pipeline refuses is listed under "refused" with the reason, for classify scans to skip).
  * \param[in] dir the folder
  * \param[in] progress called after each scan with its summary (may be empty)
  * \return every scan's summary.
