@@ -30,6 +30,7 @@ def label(name):
 
 
 claims, misses = collections.Counter(), collections.Counter()
+removed = {'contact gate': collections.Counter(), 'level rule': collections.Counter()}
 examples = collections.defaultdict(list)
 for scan in run['scans']:
     sid = scan['scan'].split('/')[-1].rsplit('.', 1)[0]
@@ -44,27 +45,39 @@ for scan in run['scans']:
         cls = claim.get('predicted') if 'expected' not in claim else claim['expected']
         return (x, y) if cls == 'on_top_of' else (y, x)
 
-    for c in scan['false_claims']:
-        if c['predicted'] not in ('on_top_of', 'supports'):
-            continue
-        sx, sy = resting(c)
+    def cause(sx, sy):
         x, y = obj(sx), obj(sy)
         chain, z = [], rests.get(x)
         while z is not None and z != 1 and z != y and len(chain) < 8:
             chain.append(z)
             z = rests.get(z)
         if sx in errors or sy in errors:
-            cause = 'segmentation'
-        elif chain and z == y:
-            cause = 'transitive'
-        elif rests.get(y) == x:
-            cause = 'reversed'
-        elif x in objects and objects[x].get('neighbour') == y:
-            cause = 'touching pair' if objects[x]['placement'] == 'beside_touching' else 'near pair'
-        else:
-            cause = 'other'
-        claims[cause] += 1
-        examples[cause].append('%s %d on %d' % (sid, sx, sy))
+            return 'segmentation'
+        if chain and z == y:
+            return 'transitive'
+        if rests.get(y) == x:
+            return 'reversed'
+        if x in objects and objects[x].get('neighbour') == y:
+            return 'touching pair' if objects[x]['placement'] == 'beside_touching' else 'near pair'
+        return 'other'
+
+    for c in scan['false_claims']:
+        if c['predicted'] not in ('on_top_of', 'supports'):
+            continue
+        sx, sy = resting(c)
+        claims[cause(sx, sy)] += 1
+        examples[cause(sx, sy)].append('%s %d on %d' % (sid, sx, sy))
+    # The support claims the gate and then the level rule took back that the truth does not
+    # hold: what each stage saved the shipped row from.
+    true = {(label(r['supported']), label(r['support'])) for r in scan['rests_on']}
+    for stage, key in (('contact gate', 'contact_gated'), ('level rule', 'level_rule')):
+        for g in scan.get(key, []):
+            if g['from'] not in ('on_top_of', 'supports'):
+                continue
+            sx, sy = resting({'reference': g['reference'], 'other': g['other'],
+                              'predicted': g['from']})
+            if (sx, sy) not in true:
+                removed[stage][cause(sx, sy)] += 1
     gated = {(g['reference'], g['other'], g['from']) for g in scan['contact_gated']}
     levelled = {(g['reference'], g['other'], g['from']) for g in scan.get('level_rule', [])}
     for m in scan['misses']:
@@ -79,6 +92,9 @@ print('false support claims of the shipped row, by cause (directed relations):')
 for cause in ('segmentation', 'transitive', 'reversed', 'touching pair', 'near pair', 'other'):
     print('  %-14s %4d  %s' % (cause, claims[cause], '; '.join(examples[cause][:4])))
 print('  %-14s %4d' % ('all', sum(claims.values())))
+for stage in ('contact gate', 'level rule'):
+    print('false support claims the %s took back, by cause: %s; all %d' % (stage, ', '.join(
+        '%s %d' % (c, n) for c, n in sorted(removed[stage].items())), sum(removed[stage].values())))
 print('misses of the shipped row, by cause (directed relations):')
 for cause in ('contact gate', 'level rule', 'model'):
     print('  %-14s %4d' % (cause, misses[cause]))
