@@ -86,12 +86,12 @@ enum class Placement {
 
 /** \brief One object of a scan, in the world frame (z up, the floor at z = 0). */
 struct SimulatedObject {
-  std::string source;      ///< "box" or the mesh file, "classic/teapot"
-  std::uint32_t label = 0; ///< its label in the scan (20 + 10 k)
-  pcl::PolygonMesh mesh;   ///< placed
-  Eigen::AlignedBox3f bounds;
-  Placement placement = Placement::OnTable;
-  int support = -1;       ///< the object it rests on (an index), -1: the table
+  std::string source;                       ///< "box" or the mesh file, "classic/teapot"
+  std::uint32_t label = 0;                  ///< its label in the scan (20 + 10 k)
+  pcl::PolygonMesh mesh;                    ///< placed
+  Eigen::AlignedBox3f bounds;               ///< the placed mesh's bounds
+  Placement placement = Placement::OnTable; ///< how it was placed
+  int support = -1;                         ///< the object it rests on (an index), -1: the table
   int neighbour = -1;     ///< BesideTouching / BesideNear: the other object of the pair
   float gap = 0.f;        ///< BesideNear: the gap between the pair's bounds
   std::size_t pixels = 0; ///< valid pixels of it in the scan
@@ -99,19 +99,21 @@ struct SimulatedObject {
 
 /** \brief A scan and its truth. */
 struct SimulatedScan {
-  std::string id; ///< "scan_0007"
-  unsigned seed = 0;
-  std::size_t index = 0;
+  std::string id;        ///< "scan_0007"
+  unsigned seed = 0;     ///< the generator's seed
+  std::size_t index = 0; ///< its index in the seed
   /** 640 x 480, in the camera's optical frame (x right, y down, z forward; the sensor at the
    * origin, as a Kinect writes it), NaN where no depth; labels as the file header says. */
   pcl::PointCloud<pcl::PointXYZRGBL> cloud;
   /** The world from the optical frame (the camera's pose). */
   Eigen::Affine3f world_from_camera = Eigen::Affine3f::Identity();
-  float range = 0.f, pitch = 0.f, roll = 0.f; ///< as drawn (metres, degrees)
-  Eigen::AlignedBox3f table_top;              ///< the table's top (a box), world frame
-  std::vector<pcl::PolygonMesh> table_parts;  ///< top, then the legs (labels 1, 2..5)
-  std::vector<SimulatedObject> objects;
-  std::size_t camera_draws = 0; ///< cameras drawn before every object was seen
+  float range = 0.f; ///< the camera's distance to the objects' centre, as drawn (metres)
+  float pitch = 0.f; ///< its look below the horizontal (degrees)
+  float roll = 0.f;  ///< its roll (degrees)
+  Eigen::AlignedBox3f table_top;             ///< the table's top (a box), world frame
+  std::vector<pcl::PolygonMesh> table_parts; ///< top, then the legs (labels 1, 2..5)
+  std::vector<SimulatedObject> objects;      ///< the objects, labels 20 + 10 k in order
+  std::size_t camera_draws = 0;              ///< cameras drawn before every object was seen
   /** [X, Y]: X rests on Y, in the labels `--label-scheme mosd` gives (table 1, object k k + 2). */
   std::vector<std::array<std::uint32_t, 2>> rests_on() const;
 };
@@ -121,14 +123,15 @@ class SimulatedTabletopScans {
 public:
   /** A real mesh as drawn from: z up, base centred at the origin, largest extent 1. */
   struct UnitMesh {
-    std::string source; ///< "classic/teapot"
-    pcl::PolygonMesh mesh;
+    std::string source;    ///< "classic/teapot"
+    pcl::PolygonMesh mesh; ///< z up, base centred at the origin, largest extent 1
   };
   SimulatedTabletopScans() = default;
   /** \throws std::invalid_argument (one line) on a range that is empty or out of bounds
    * (objects 1..8, sizes > 0, pitch in (0, 90), ...); std::runtime_error when the mesh folder
    * lacks one of the meshes. */
   void setParameters(const SimulatedScanParameters& params);
+  /** The parameters setParameters took. */
   const SimulatedScanParameters& getParameters() const { return params_; }
   /** Scan i of the seed: its own random stream, so the same whatever else is generated.
    * \throws std::runtime_error if setParameters was not called. */
