@@ -14,12 +14,12 @@
 #      with their pairs left out; relations whose object has no segment are counted apart;
 # then the shipped row's false claims and misses by cause (scripts/simulated_scans_causes.py).
 # SEED (default 2027: the unseen seed of branch scan37; 101 and 102 were its dev seeds) and COUNT
-# (default 60). Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
+# (default 100, the figures of docs/scan_metrics.md). Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 SEED="${SEED:-2027}"
-COUNT="${COUNT:-60}"
+COUNT="${COUNT:-100}"
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/simulated_scans/seed$SEED"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 CAUSES="$PCL_IBS_ROOT/scripts/simulated_scans_causes.py"

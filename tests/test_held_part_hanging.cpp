@@ -310,6 +310,10 @@ TEST(HeldPartHanging, TwoHandlesEitherSideOfAPegAreNotOverIt) {
   EXPECT_EQ(pcl::ibs::gapRoundHolderPart(between_samples, identity, hung_samples, identity, part,
                                          kUp, slab, over),
             360.f);
+  EXPECT_LT(pcl::ibs::gapAlongHolderPart(between_samples, identity, hung_samples, identity, part,
+                                         kUp, slab, 0.06f),
+            180.f)
+      << "along the part too, without the rule";
   EXPECT_GE(pcl::ibs::gapAlongHolderPart(between_samples, identity, hung_samples, identity, part,
                                          kUp, slab, 0.06f, over),
             180.f);

@@ -159,7 +159,7 @@ TEST_F(SimulatedScansTest, EveryLabelledPixelLiesOnItsOwnSurface) {
       casters[o.label] = std::make_shared<pcl::ibs::RayCaster>();
       ASSERT_TRUE(casters[o.label]->setMesh(o.mesh));
     }
-    std::size_t checked = 0, floor = 0, table = 0;
+    std::size_t checked = 0, table = 0;
     for (const auto& q : s.cloud) {
       if (!std::isfinite(q.z))
         continue;
@@ -167,7 +167,6 @@ TEST_F(SimulatedScansTest, EveryLabelledPixelLiesOnItsOwnSurface) {
       const float tol = tolerance(p, q.z);
       if (q.label == 0) {
         EXPECT_NEAR(w.z(), 0.f, tol) << s.id;
-        ++floor;
       } else if (q.label < 10) {
         EXPECT_LE(w.z(), s.table_top.max().z() + tol) << s.id;
         ++table;
@@ -182,7 +181,6 @@ TEST_F(SimulatedScansTest, EveryLabelledPixelLiesOnItsOwnSurface) {
     }
     EXPECT_GT(checked, 1000u);
     EXPECT_GT(table, 1000u);
-    EXPECT_GT(floor + table + checked, 0u);
   }
 }
 

@@ -173,8 +173,9 @@ void expectSupportAndTwoBoxes(const Scan& scan, Room::Part support, const std::s
   // The scene as built: the wall is seen, and with a table the floor holds more points than
   // the table top (the largest plane is not the support).
   ASSERT_GT(seen(scan, Room::kWall), 1000u);
-  if (support == Room::kTable)
+  if (support == Room::kTable) {
     ASSERT_GT(seen(scan, Room::kFloor), seen(scan, Room::kTable));
+  }
   pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
   seg.setInputCloud(scan.cloud);
   pcl::PointCloud<pcl::PointXYZL> out;
@@ -197,13 +198,15 @@ void expectSupportAndTwoBoxes(const Scan& scan, Room::Part support, const std::s
   ASSERT_TRUE(counts.at(1).count(support));
   EXPECT_GE(counts.at(1).at(support), std::size_t(0.97 * seen(scan, support)));
   EXPECT_GE(support1, std::size_t(0.98 * label1)) << "label 1 is the support";
-  // The wall only where it is within the plane fit's 1 cm band of the support (its foot, on the
-  // floor; nowhere for the table).
-  const float support_z = support == Room::kTable ? Room().table_z : 0.f;
+  // The wall never with the table; with the floor only its foot, within the plane fit's 1 cm
+  // band of the floor.
   const std::size_t wall1 = counts.at(1).count(Room::kWall) ? counts.at(1).at(Room::kWall) : 0;
-  EXPECT_LE(wall1, seenBelow(scan, Room::kWall, support_z + 0.01f));
-  if (support == Room::kTable)
+  if (support == Room::kTable) {
+    EXPECT_EQ(wall1, 0u);
     EXPECT_FALSE(counts.at(1).count(Room::kFloor));
+  } else {
+    EXPECT_LE(wall1, seenBelow(scan, Room::kWall, 0.01f));
+  }
   // Labels 2 and 3: one box each, the bigger first, each whole but for what lies within one
   // depth step of the support (background, with the support's band).
   std::array<Room::Part, 2> box_of{};

@@ -1,6 +1,7 @@
 #include <pcl/ibs/analysis/segment_truth.h>
 
 #include <pcl/ibs/analysis/scene_preparation.h>
+#include <pcl/io/pcd_io.h>
 
 #include <filesystem>
 #include <fstream>
@@ -138,9 +139,20 @@ writeSegmentTruths(const std::string& dir,
     SegmentTruthSummary s;
     s.scan = id;
     s.objects = rests.size() + 1;
+    // A scan that cannot be read is an error of the data set, not a refusal of the pipeline:
+    // only what loadPreparedScene says of a readable file counts as the pipeline's.
+    const std::string unlabelled = (root / "unlabelled" / (id + ".pcd")).string();
+    pcl::PCLPointCloud2 header;
+    Eigen::Vector4f origin;
+    Eigen::Quaternionf orientation;
+    int version = 0, type = 0;
+    unsigned int offset = 0;
+    if (pcl::PCDReader().readHeader(unlabelled, header, origin, orientation, version, type,
+                                    offset) != 0)
+      throw std::runtime_error("writeSegmentTruths: cannot read scan '" + unlabelled + "'");
     ScenePreparationResult prepared;
     try {
-      prepared = loadPreparedScene((root / "unlabelled" / (id + ".pcd")).string(), {});
+      prepared = loadPreparedScene(unlabelled, {});
     } catch (const SceneError& e) {
       // The pipeline refuses the scan (no table found, no object): every relation of it is
       // lost to the unlabelled path, and classify scans is not given it.

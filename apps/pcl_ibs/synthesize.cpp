@@ -120,7 +120,8 @@ const char* kUsage =
     "  --no-nominal-stood-starts  no extra starts on the floor at the nominal scale where\n"
     "                         the example's object stood (default: tried beside the hashed)\n"
     "  --nominal-stood-scale-factor F  ... also at the nominal scale / F and x F, with\n"
-    "                         --size diagonal (default {stood_scale}; 1: the nominal only)\n"
+    "                         --size diagonal (default {stood_scale}; 1: the nominal only;\n"
+    "                         at most the scale bound, 2)\n"
     "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
@@ -224,6 +225,9 @@ int synthesize(const Options& opt) {
     throw UsageError("--hang-fit-judged goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
+  if (opt.has("hang-not-over") && !params.hang_through_held_part)
+    throw UsageError("--hang-not-over goes with hanging through the held part (not with "
+                     "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_over_part = !opt.has("hang-not-over");
   params.prior_starts = opt.has("prior-starts");
   params.scale_on_floor = !opt.has("no-scale-on-floor");
@@ -238,6 +242,9 @@ int synthesize(const Options& opt) {
     params.scale_prior = pcl::ibs::SynthesisParameters::ScalePrior::RealSize;
   else if (opt.has("mesh-unit"))
     throw UsageError("--mesh-unit sets a new mesh's real size: it needs --size real");
+  if (size == "real" && opt.has("nominal-stood-scale-factor"))
+    throw UsageError("--nominal-stood-scale-factor acts on the diagonal's scale guess: not "
+                     "with --size real");
   opt.readNumber("max-clearing-shift", params.max_clearing_shift, 0, 1);
   opt.readNumber("max-support-slide", params.max_support_slide, 0, 1);
   opt.readNumber("level-facing-cos", params.level_facing_cos, 0, 1);

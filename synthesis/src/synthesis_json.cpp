@@ -122,7 +122,9 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
           {"hang_fit_scale_only", params.hang_fit_scale_only},
           {"prior_starts", params.prior_starts},
           {"scale_on_floor", params.scale_on_floor},
-          {"nominal_stood_starts", params.nominal_stood_starts}};
+          {"nominal_stood_starts", params.nominal_stood_starts},
+          {"nominal_stood_scale_factor", params.nominal_stood_scale_factor},
+          {"hang_over_part", params.hang_over_part}};
 }
 
 nlohmann::json scanCandidatesJson(const std::map<std::string, CandidateObject::Ptr>& from_scans) {

@@ -68,7 +68,9 @@ nlohmann::json synthesizedSceneJson(const SynthesisResult& result, const Synthes
  * \return {score, tilt_deg, penetration_depth, penetration_fraction (in words),
  * penetration_tolerance, penetration_fraction_tolerance, contact_band, upright_deg,
  * stand_on_floor, floor_tolerance, rest_on_support, clear_penetrations, size ("diagonal" or
- * "real"), max_clearing_shift} */
+ * "real"), max_clearing_shift, and the opt-in paths: hang_through_held_part,
+ * hang_fit_scale_only, prior_starts, scale_on_floor, nominal_stood_starts,
+ * nominal_stood_scale_factor, hang_over_part} */
 nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float example_diagonal);
 
 /** \brief The new objects taken from scans (loadScanObject), by candidate id.
