@@ -15,7 +15,11 @@ import json, math, os, random, sys
 
 def load_obj(path):
     v, f = [], []
-    for line in open(path):
+    try:
+        lines = open(path).read().splitlines()
+    except (OSError, UnicodeDecodeError) as e:
+        sys.exit(f'hanging_drop_check.py: cannot read mesh {path}: {e}')
+    for line in lines:
         if line.startswith('v '):
             v.append([float(x) for x in line.split()[1:4]])
         elif line.startswith('f '):
@@ -23,14 +27,16 @@ def load_obj(path):
             idx = [i - 1 if i > 0 else len(v) + i for i in idx]
             for k in range(1, len(idx) - 1):
                 f.append((idx[0], idx[k], idx[k + 1]))
+    if not v or not f:
+        sys.exit(f'hanging_drop_check.py: {path} is no OBJ mesh with faces')
     return v, f
 
 
-def placed(scene_dir, obj):
+def placed(scene_dir, obj, unit):
     path = obj['mesh'] if os.path.isabs(obj['mesh']) else os.path.join(scene_dir, obj['mesh'])
     v, f = load_obj(path)
     T = obj.get('transform', [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
-    return [[T[4 * r] * p[0] + T[4 * r + 1] * p[1] + T[4 * r + 2] * p[2] + T[4 * r + 3]
+    return [[unit * (T[4 * r] * p[0] + T[4 * r + 1] * p[1] + T[4 * r + 2] * p[2] + T[4 * r + 3])
              for r in range(3)] for p in v], f
 
 
@@ -68,9 +74,15 @@ def check(path, hung='bag', holder='rack'):
         if name not in objs or 'mesh' not in objs[name]:
             sys.exit(f"hanging_drop_check.py: {path}: no mesh object named '{name}'")
     up = scene.get('up', [0, 0, 1])
+    if not isinstance(up, list) or len(up) != 3 or norm(up) == 0:
+        sys.exit(f'hanging_drop_check.py: {path}: "up" is no nonzero 3-vector')
     u = [x / norm(up) for x in up]
+    # The cells and spacings are metres: a scene in other units is scaled by its "unit".
+    unit = float(scene.get('unit', 1.0))
+    if not unit > 0:
+        sys.exit(f'hanging_drop_check.py: {path}: "unit" must be positive')
     rng = random.Random(1)
-    bv, bf = placed(d, objs[hung])
+    bv, bf = placed(d, objs[hung], unit)
     bag = sample(bv, bf, 0.003, rng)
     # the centre of mass: area-uniform samples' mean (as the oracle's), and the height
     com = [sum(p[i] for p in bag) / len(bag) for i in range(3)]
@@ -79,7 +91,7 @@ def check(path, hung='bag', holder='rack'):
     lo = [min(p[i] for p in bag) - height for i in range(3)]
     hi = [max(p[i] for p in bag) + height for i in range(3)]
     hcom = dot(com, u)
-    rv, rf = placed(d, objs[holder])
+    rv, rf = placed(d, objs[holder], unit)
     near = lambda a, b, c: all(min(a[i], b[i], c[i]) <= hi[i] and max(a[i], b[i], c[i]) >= lo[i] for i in range(3))
     rack = [p for p in sample(rv, rf, 0.001, rng, near) if dot(p, u) > hcom]
     cell = 0.002
@@ -119,10 +131,16 @@ def check(path, hung='bag', holder='rack'):
 def main():
     args = sys.argv[1:]
     hung, holder = 'bag', 'rack'
-    if '--hung' in args:
-        i = args.index('--hung'); hung = args[i + 1]; del args[i:i + 2]
-    if '--holder' in args:
-        i = args.index('--holder'); holder = args[i + 1]; del args[i:i + 2]
+    for flag in ('--hung', '--holder'):
+        if flag in args:
+            i = args.index(flag)
+            if i + 1 >= len(args) or args[i + 1].startswith('--'):
+                sys.exit(f'hanging_drop_check.py: {flag} needs a name')
+            if flag == '--hung':
+                hung = args[i + 1]
+            else:
+                holder = args[i + 1]
+            del args[i:i + 2]
     if not args:
         sys.exit('usage: hanging_drop_check.py RESULT.json... [--hung NAME] [--holder NAME]')
     for path in args:
