@@ -234,6 +234,10 @@ TEST_F(SimulatedScansTest, BadParametersAreRefused) {
   p.max_objects = 9;
   EXPECT_THROW(gen.setParameters(p), std::invalid_argument);
   p = params(true);
+  p.min_size = 0.05f;
+  p.max_size = 0.10f; // a stack's base box could not be drawn within it
+  EXPECT_THROW(gen.setParameters(p), std::invalid_argument);
+  p = params(true);
   p.min_pitch = 0.f;
   EXPECT_THROW(gen.setParameters(p), std::invalid_argument);
   p = params(true);

@@ -80,6 +80,8 @@ void SimulatedTabletopScans::setParameters(const SimulatedScanParameters& p) {
   require(p.min_objects >= 1 && p.min_objects <= p.max_objects && p.max_objects <= 8,
           "objects need 1 <= min_objects <= max_objects <= 8");
   require(p.min_size > 0.f && p.min_size <= p.max_size, "sizes need 0 < min_size <= max_size");
+  require(p.max_size >= simulated_scans::kStackBaseMinSide,
+          "max_size must be at least 0.12 m (a stack's base box)");
   require(p.min_gap > 0.f && p.min_gap <= p.max_gap, "gaps need 0 < min_gap <= max_gap");
   require(p.width > 2 && p.height > 2 && p.focal > 0.f,
           "the image needs width, height > 2, focal > 0");

@@ -84,7 +84,7 @@ SimulatedObject item(Rng& r, const SimulatedScanParameters& p, const std::vector
 Group stack(Rng& r, const SimulatedScanParameters& p, const std::vector<UnitMesh>& meshes,
             int levels) {
   Group g;
-  const float side = std::max(p.min_size, 0.12f);
+  const float side = std::max(p.min_size, kStackBaseMinSide);
   V3 s(r.uni(side, p.max_size), r.uni(side, p.max_size), r.uni(0.04f, 0.15f));
   g.objects.push_back(box(s, 0.f, 0.f, 0.f));
   for (int level = 1; level < levels; ++level) {

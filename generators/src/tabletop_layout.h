@@ -15,6 +15,10 @@ namespace simulated_scans {
 
 using UnitMesh = SimulatedTabletopScans::UnitMesh;
 
+/** A stack's base box is at least this wide (metres), so that what stands on it fits inside its
+ * top 1 cm in; SimulatedTabletopScans::setParameters refuses a max_size below it. */
+constexpr float kStackBaseMinSide = 0.12f;
+
 /** The table and the objects; false if fewer than params.min_objects could be placed. */
 struct TabletopLayout {
   Eigen::AlignedBox3f top;

@@ -47,7 +47,7 @@ struct SimulatedScanParameters {
   std::size_t min_objects = 2; ///< objects per scan at least
   std::size_t max_objects = 8; ///< and at most (at most 8: mOSD's labels 20..99)
   float min_size = 0.05f;      ///< an object's largest extent at least (5 cm)
-  float max_size = 0.30f;      ///< and at most (30 cm)
+  float max_size = 0.30f;      ///< and at most (30 cm; at least 0.12: a stack's base box)
   float box_share = 0.5f;      ///< chance a free-standing object is a box, not a mesh
   float min_gap = 0.01f;       ///< a near pair's gap between their bounds at least
   float max_gap = 0.03f;       ///< and at most
