@@ -9,7 +9,8 @@ line per seed instead, over every OUT/synthesis*/ run (SEED=S bash scripts/synth
 classifier) per experiment and seed, zeros shown: results that are the example's own meshes (the
 example found again) counted apart, valid ones among the others and among the top 3 of those,
 why the others fail, and recall (seeds with at least one valid result that is not the
-example). `--gap-rule OUT NAMES...`: the same counts for hanging results by the linking test
+example); `--oracle-totals OUT NAMES...` the same summed over the seeds, with Wilson
+intervals. `--gap-rule OUT NAMES...`: the same counts for hanging results by the linking test
 (the oracle's verdict) beside the earlier gap rule's (`gap_rule_valid`, kept in each verdict),
 so that a run judged by either reads both ways."""
 import glob
@@ -62,25 +63,35 @@ def seed_runs(out):
     return runs
 
 
+def oracle_seeds(out, name):
+    """Per seed run of experiment `name`: (seed, its results.json or None without verdicts,
+    the example found again, the others, the valid others, the valid among the top 3 others)."""
+    for seed, d in sorted(seed_runs(out).items()):
+        path = f"{d}/{name}/results.json"
+        if not os.path.isdir(f"{d}/{name}"):
+            continue  # this experiment was not part of that run
+        r = json.load(open(path)) if os.path.isfile(path) else {"results": []}
+        if r["results"] and not all("oracle" in x for x in r["results"]):
+            yield seed, None, [], [], [], []
+            continue
+        own = [x for x in r["results"] if x["oracle"]["is_example"]]
+        others = [x for x in r["results"] if not x["oracle"]["is_example"]]
+        valid = [x for x in others if x["oracle"]["valid"]]
+        top3 = [x for x in others[:3] if x["oracle"]["valid"]]
+        yield seed, r, own, others, valid, top3
+
+
 def oracle_table(out, names):
     print("| experiment | seed | results | the example found again | others | valid (oracle) | "
           "valid in the top 3 | why the others fail |")
     print("|---|---|---|---|---|---|---|---|")
     recall = {name: [0, 0] for name in names}  # seeds with a valid novel result, seeds run
     for name in names:
-        for seed, d in sorted(seed_runs(out).items()):
-            path = f"{d}/{name}/results.json"
-            if not os.path.isdir(f"{d}/{name}"):
-                continue  # this experiment was not part of that run
+        for seed, r, own, others, valid, top3 in oracle_seeds(out, name):
             recall[name][1] += 1
-            r = json.load(open(path)) if os.path.isfile(path) else {"results": []}
-            if r["results"] and not all("oracle" in x for x in r["results"]):
+            if r is None:
                 print(f"| {name} | {seed} | (no oracle verdicts: run pcl_ibs oracle) | | | | | |")
                 continue
-            own = [x for x in r["results"] if x["oracle"]["is_example"]]
-            others = [x for x in r["results"] if not x["oracle"]["is_example"]]
-            valid = [x for x in others if x["oracle"]["valid"]]
-            top3 = [x for x in others[:3] if x["oracle"]["valid"]]
             why = {}
             for x in others:
                 for p in x["oracle"]["pairs"]:
@@ -96,6 +107,44 @@ def oracle_table(out, names):
     print("|---|---|")
     for name, (hit, runs) in recall.items():
         print(f"| {name} | {percent(hit, runs)} |")
+
+
+def wilson(k, n, z=1.96):
+    """The 95 % Wilson score interval of k successes in n, in percent."""
+    if n == 0:
+        return "-"
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * (p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5 / (1 + z * z / n)
+    return f"{100 * max(0, centre - half):.0f}-{100 * min(1, centre + half):.0f} %"
+
+
+def oracle_totals(out, names):
+    """One line per experiment over all its seed runs, and one for all of them: the others
+    valid, the valid among each seed's top 3 others, recall (seeds with a valid other), each
+    with its Wilson interval; seeds without a result count in recall, not in the top 3."""
+    print("| experiment | seeds | others | valid (oracle) | valid in the top 3 | recall |")
+    print("|---|---|---|---|---|---|")
+    total = [0] * 7
+    for name in names:
+        seeds, n_others, n_valid, n_top, top, hit = [], 0, 0, 0, 0, 0
+        for seed, r, _, others, valid, top3 in oracle_seeds(out, name):
+            if r is None:
+                sys.exit(f"{name} seed {seed}: no oracle verdicts (run pcl_ibs oracle)")
+            seeds.append(seed)
+            n_others += len(others)
+            n_valid += len(valid)
+            n_top += min(3, len(others))
+            top += len(top3)
+            hit += bool(valid)
+        span = f"{min(seeds)}-{max(seeds)}" if seeds else "-"
+        print(f"| {name} | {span} | {n_others} | {n_valid} | {top} of {n_top} "
+              f"({wilson(top, n_top)}) | {hit} of {len(seeds)} ({wilson(hit, len(seeds))}) |")
+        for i, v in enumerate([len(seeds), n_others, n_valid, n_top, top, hit]):
+            total[i] += v
+    print(f"| **all** | | {total[1]} | {total[2]} | **{total[4]} of {total[3]} "
+          f"({wilson(total[4], total[3])})** | {total[5]} of {total[0]} "
+          f"({wilson(total[5], total[0])}) |")
 
 
 HANGING_REASONS = {"handle not round the peg", "no peg in the handle's reach",
@@ -139,6 +188,10 @@ if sys.argv[1] == "--gap-rule":  # synthesis_table.py --gap-rule OUT NAMES...
 
 if sys.argv[1] == "--oracle":  # synthesis_table.py --oracle OUT NAMES...
     oracle_table(sys.argv[2], sys.argv[3:])
+    sys.exit(0)
+
+if sys.argv[1] == "--oracle-totals":  # synthesis_table.py --oracle-totals OUT NAMES...
+    oracle_totals(sys.argv[2], sys.argv[3:])
     sys.exit(0)
 
 if sys.argv[1] == "--seeds":  # synthesis_table.py --seeds OUT NAMES... : one line per seed
