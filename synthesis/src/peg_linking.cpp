@@ -112,17 +112,20 @@ PegLink linkWithPeg(const std::vector<Eigen::Vector3f>& hung, const PegAxis& peg
   const Eigen::Vector3f e1 = (reference - reference.dot(d) * d).normalized(), e2 = d.cross(e1);
   const float two_pi = 2.f * float(M_PI);
   std::vector<int> bin(hung.size(), -1);
-  std::vector<float> radial(hung.size(), 0.f), angles;
+  std::vector<float> near(hung.size(), 0.f), angles;
   std::vector<float> nearest(bins, std::numeric_limits<float>::max());
   for (std::size_t i = 0; i < hung.size(); ++i) {
     const Eigen::Vector3f w = hung[i] - peg.point, r = w - d.dot(w) * d;
-    radial[i] = r.norm();
-    if (radial[i] < 1e-6f)
+    if (r.norm() < 1e-6f)
       continue;
+    // Nearness to the segment, not to its line: the line run on past a kink or an end passes
+    // other parts of the object (a bag's second handle, its body), not round the peg.
+    const float past = std::max({0.f, peg.from - d.dot(w), d.dot(w) - peg.to});
+    near[i] = std::sqrt(r.squaredNorm() + past * past);
     const float angle = std::atan2(e2.dot(r), e1.dot(r)) + float(M_PI); // [0, 2 pi]
     angles.push_back(angle);
     bin[i] = std::min<int>(static_cast<int>(angle / two_pi * bins), static_cast<int>(bins) - 1);
-    nearest[bin[i]] = std::min(nearest[bin[i]], radial[i]);
+    nearest[bin[i]] = std::min(nearest[bin[i]], near[i]);
   }
   std::sort(angles.begin(), angles.end());
   float gap = angles.empty() ? two_pi : 0.f;
@@ -133,7 +136,7 @@ PegLink linkWithPeg(const std::vector<Eigen::Vector3f>& hung, const PegAxis& peg
   std::vector<Eigen::Vector3f> rim(bins, Eigen::Vector3f::Zero());
   std::vector<std::size_t> count(bins, 0);
   for (std::size_t i = 0; i < hung.size(); ++i)
-    if (bin[i] >= 0 && radial[i] <= nearest[bin[i]] + rim_band) {
+    if (bin[i] >= 0 && near[i] <= nearest[bin[i]] + rim_band) {
       rim[bin[i]] += hung[i];
       ++count[bin[i]];
     }

@@ -76,9 +76,10 @@ struct PlacementOracleParameters {
   /** HangingOn: a peg is a cylinder within this of its samples (metres; also its least radius):
    * facets of a 16-sided 1 cm peg are 0.2 mm off its circle. */
   float peg_fit_distance = 0.001f;
-  /** HangingOn: at most this many cylinders are looked for, largest first (a post, a base, pegs).
-   */
-  std::size_t max_pegs = 6;
+  /** HangingOn: at most this many cylinders are looked for, largest first (a post, a base, pegs;
+   * a bent hook is one per straight piece: the shipped coat rack's hooks are ten 6-sided pieces
+   * each, and the piece a handle was on came as late as tenth within the bag's reach). */
+  std::size_t max_pegs = 16;
   /** HangingOn: a cylinder holds at least this many samples. */
   std::size_t peg_min_samples = 30;
   /** HangingOn: a peg rises at most this (degrees): a ring on a vertical post slides down it. */
