@@ -216,6 +216,26 @@ TEST(PegLinking, ARingRoundAPegLinksItPastItsEndOrBesideItDoesNot) {
     expectRingVerdicts(rack.peg(k), knownPeg(rack.peg(k)), k ? "45-degree peg" : "level peg");
 }
 
+// A second, smaller loop of the same object 3 cm past the free end, round the axis's line run
+// on (a bag's other handle beyond a short peg's tip; its hole 6 mm in radius, 1 mm off the
+// line, nearer the line than the ring round the peg in every direction): the rim is the ring
+// round the peg, nearest the segment, and the object hangs by it. Taken by nearness to the
+// line, the rim was the loop past the end, and the ring round the peg was not linked.
+TEST(PegLinking, TheRimIsTheLoopRoundThePegNotANearerOnePastItsEnd) {
+  const Rack rack;
+  for (int k = 0; k < 2; ++k) {
+    const Cylinder& c = rack.peg(k);
+    auto hung = ringOn(c, 0.075f, V::Zero());
+    const auto beyond = ringSamples(
+        c.root + (c.length + 0.03f) * c.axis + 0.001f * downAcross(c.axis), c.axis, 0.009f, 0.003f);
+    hung.insert(hung.end(), beyond.begin(), beyond.end());
+    const auto link = pcl::ibs::linkWithPeg(hung, knownPeg(c), -kUp);
+    EXPECT_TRUE(link.closed) << "peg " << k;
+    EXPECT_EQ(std::abs(link.linking), 1) << "peg " << k;
+    EXPECT_NEAR(link.crossing, 0.075f, kSpacing) << "peg " << k;
+  }
+}
+
 // The two together, as the oracle uses them: the same verdicts on the axes findPegs found.
 TEST(PegLinking, TheSameVerdictsOnTheFoundPegs) {
   const Rack rack;

@@ -8,15 +8,18 @@
  *   SACMODEL_CYLINDER, largest first), each axis kept as far as the holder really goes: from
  *   the inliers' middle both ways while the axis point is inside the holder's solid (so a peg's
  *   free end stops at its end cap, and its root runs on through the post it stands out of).
- * - The loop: seen along the axis, the hung object's samples nearest the axis in each of
- *   `bins` directions round it (the mean of those within `rim_band` of the nearest), joined in
- *   order, are the rim of the hole the axis passes through (a ring's inner rim; a bag's handle
- *   above and its body's top below). With a sample in every direction, the rim is closed and the
- *   cone from its centroid spans it; the Gauss linking number of the rim with the axis segment
- *   (closed far from the rim) is the signed count of the segment's crossings of that cone. A
- *   ring round the peg links it (1); the same ring hooked over the peg's free end has its rim
- *   past the end cap (0); beside the peg the rim is not closed.
- *   The rim has one point per direction, so it winds once round the axis line: the count is 0 or
+ * - The loop: seen along the axis, the hung object's samples nearest the axis segment in each
+ *   of `bins` directions round it (the mean of those within `rim_band` of the nearest), joined
+ *   in order, are the rim of the hole the axis passes through (a ring's inner rim; a bag's
+ *   handle above and its body's top below). Nearest the segment, not the line: a bent hook's
+ *   piece, run on as a line past its kink, passes other parts of a bag (its second handle, its
+ *   body) that are nearer the line than the handle round the piece, and taken for the rim they
+ *   put the crossing out there (the shipped coat rack, issue 22's ninth pass). With a sample in
+ * every direction, the rim is closed and the cone from its centroid spans it; the Gauss linking
+ * number of the rim with the axis segment (closed far from the rim) is the signed count of the
+ * segment's crossings of that cone. A ring round the peg links it (1); the same ring hooked over
+ * the peg's free end has its rim past the end cap (0); beside the peg the rim is not closed. The
+ * rim has one point per direction, so it winds once round the axis line: the count is 0 or
  *   +-1 unless the rim folds back. A rim whose centroid lies on the axis (a ring concentric with
  *   the peg, which a hung ring is not) makes the cone's apex a crossing shared by every triangle,
  *   and the count there depends on rounding; nothing here handles that case.

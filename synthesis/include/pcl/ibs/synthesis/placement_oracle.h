@@ -17,8 +17,9 @@
  *   above top_min_height of its height) and below that top's underside;
  * - HangingOn(a, b): a linking test (peg_linking.h). b's pegs are the cylinders among its
  *   samples within reach of a (PCL's cylinder RANSAC), each axis as far as b's solid goes along
- *   it, those rising more than peg_max_rise_deg left out (a post); seen along a peg's axis, a's
- *   samples nearest the axis in every direction round it are the rim of a hole, and a hangs
+ *   it, those rising more than peg_max_rise_deg left out (a post; a hook bent at kinks is one
+ *   cylinder per straight piece); seen along a peg's axis, a's samples nearest the axis segment
+ *   in every direction round it are the rim of a hole, and a hangs
  *   when that rim links the peg's axis segment (Gauss linking number, the crossings of the
  *   rim's cone within the segment) and a's centre of mass (area-weighted mean of its surface
  *   samples) is below the crossing. A ring round a peg links it; hooked over the peg's free
