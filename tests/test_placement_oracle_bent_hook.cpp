@@ -5,6 +5,8 @@
 // object, and a ring or a bag (a body and a handle) placed on it by hand: round the arm or in the
 // kink (linked with the hook: it cannot come off without passing over the tip's end), slid past
 // the tip's end (it slides off) or beside the hook. The clearances are worked out in comments.
+#include "hanging_scenes.h"
+
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/placement_oracle.h>
 
@@ -16,10 +18,7 @@
 
 namespace {
 
-using pcl::ibs::judgePlacement;
-using pcl::ibs::PlacementRelation;
 using pcl::ibs::PlacementVerdict;
-using pcl::ibs::Scene;
 using V = Eigen::Vector3f;
 namespace prim = pcl::ibs::primitives;
 
@@ -75,17 +74,8 @@ pcl::PolygonMesh bag(const V& top, const V& normal, float hole, float depth) {
                       prim::makeTorus(top, normal, hole + 0.006f, 0.006f, 48, 12)});
 }
 
-Scene scene(const pcl::PolygonMesh& holder, const pcl::PolygonMesh& hung) {
-  Scene s;
-  s.up = V::UnitZ();
-  s.objects = {{"rack", 1, std::make_shared<pcl::PolygonMesh>(holder), nullptr},
-               {"bag", 2, std::make_shared<pcl::PolygonMesh>(hung), nullptr}};
-  return s;
-}
-
 PlacementVerdict judge(const pcl::PolygonMesh& holder, const pcl::PolygonMesh& hung) {
-  return judgePlacement(scene(holder, hung), scene(holder, hung), "bag", "rack",
-                        PlacementRelation::HangingOn);
+  return pcl_ibs_test::judgeHanging(pcl_ibs_test::hangingScene(holder, hung));
 }
 
 /** Unit, in the xz plane, square to `normal` (in that plane too) and pointing down. */
@@ -166,8 +156,8 @@ TEST(BentHookOracle, ToteByItsFrontHandleHangs) {
                 "bend " + std::to_string(bend));
 }
 
-// A bag in the kink (a 3 cm hole, body top 1.2 cm under the kink): the tip's line, run back
-// past the kink, goes into the bag's body 1.2 cm / sin(bend) from the kink; the hole's top is
+// A bag in the kink (its hole 3 cm in radius, body top 1.2 cm under the kink): the tip's line, run
+// back past the kink, goes into the bag's body 1.2 cm / sin(bend) from the kink; the hole's top is
 // 1.8 cm over the kink. The arm over the body (6 cm deep) stays 7 mm over its top. It hangs.
 TEST(BentHookOracle, BagInTheKinkHangs) {
   for (const float bend : {30.f, 45.f, 60.f}) {
@@ -180,11 +170,12 @@ TEST(BentHookOracle, BagInTheKinkHangs) {
 }
 
 // The coat rack's arm (six-sided, 4.2 mm), a bag round the kink between its 33- and 63-degree
-// pieces: a 4 cm hole across their bisector, the body's top 3 cm under the kink. The arm run
-// back towards the post is at most 1.1 cm under the kink over the body's 3 cm (its underside
-// 1.5 cm under it, over the top), the hole's top 1 cm over the kink; both pieces' lines run on
-// into the body. It hangs (the post stops it sliding down the arm); moved 6 cm aside it is
-// beside the arm. A ring past the tip's end (as above) does not hang.
+// pieces: its hole 3 cm in radius across their bisector, the body's top 2 cm under the kink,
+// 8 cm deep (from 1.95 cm off the post's axis, clear of its 1.5 cm). The arm run back towards
+// the post is at most 1.4 cm under the kink over the body (its underside 1.9 cm, over the top),
+// the hole's top 1 cm over the kink; both pieces' lines run on into the body (the 33-degree one
+// 3.1 cm back, the 63-degree one 1 cm). It hangs (the post stops it sliding down the arm);
+// moved 16 cm aside it is beside the arm. A ring past the tip's end (as above) does not hang.
 TEST(BentHookOracle, BagOnTheCoatRacksArm) {
   const auto arm = coatRackArm();
   const pcl::PolygonMesh holder = rack(arm, 0.0042f, 6);

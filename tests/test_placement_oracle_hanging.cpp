@@ -4,6 +4,8 @@
 // ring or a bag with a real handle placed on it by hand: round the peg (linked), hooked over the
 // peg's free end (the ring's plane past the tip: it slides off), beside it (6 cm aside). The
 // distances that make each placement clear of the peg are worked out in the comments.
+#include "hanging_scenes.h"
+
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/synthesis/placement_oracle.h>
 
@@ -13,8 +15,6 @@
 
 namespace {
 
-using pcl::ibs::judgePlacement;
-using pcl::ibs::PlacementRelation;
 using pcl::ibs::PlacementVerdict;
 using pcl::ibs::Scene;
 using V = Eigen::Vector3f;
@@ -55,15 +55,11 @@ pcl::PolygonMesh bag(const V& top, float depth, float width, float height, float
 }
 
 Scene scene(const pcl::PolygonMesh& rack_mesh, const pcl::PolygonMesh& hung) {
-  Scene s;
-  s.up = V::UnitZ();
-  s.objects = {{"rack", 1, std::make_shared<pcl::PolygonMesh>(rack_mesh), nullptr},
-               {"bag", 2, std::make_shared<pcl::PolygonMesh>(hung), nullptr}};
-  return s;
+  return pcl_ibs_test::hangingScene(rack_mesh, hung);
 }
 
 PlacementVerdict judge(const Scene& s) {
-  return judgePlacement(s, s, "bag", "rack", PlacementRelation::HangingOn);
+  return pcl_ibs_test::judgeHanging(s);
 }
 
 /** A ring round the peg rising `degrees`, 7.5 cm out, its centre `drop` under the axis: it
