@@ -17,8 +17,9 @@
  *   above top_min_height of its height) and below that top's underside;
  * - HangingOn(a, b): a linking test (peg_linking.h). b's pegs are the cylinders among its
  *   samples within reach of a (PCL's cylinder RANSAC), each axis as far as b's solid goes along
- *   it, those rising more than peg_max_rise_deg left out (a post); seen along a peg's axis, a's
- *   samples nearest the axis in every direction round it are the rim of a hole, and a hangs
+ *   it, those rising more than peg_max_rise_deg left out (a post; a hook bent at kinks is one
+ *   cylinder per straight piece); seen along a peg's axis, a's samples nearest the axis segment
+ *   in every direction round it are the rim of a hole, and a hangs
  *   when that rim links the peg's axis segment (Gauss linking number, the crossings of the
  *   rim's cone within the segment) and a's centre of mass (area-weighted mean of its surface
  *   samples) is below the crossing. A ring round a peg links it; hooked over the peg's free
@@ -76,9 +77,10 @@ struct PlacementOracleParameters {
   /** HangingOn: a peg is a cylinder within this of its samples (metres; also its least radius):
    * facets of a 16-sided 1 cm peg are 0.2 mm off its circle. */
   float peg_fit_distance = 0.001f;
-  /** HangingOn: at most this many cylinders are looked for, largest first (a post, a base, pegs).
-   */
-  std::size_t max_pegs = 6;
+  /** HangingOn: at most this many cylinders are looked for, largest first (a post, a base, pegs;
+   * a bent hook is one per straight piece: the shipped coat rack's hooks are ten 6-sided pieces
+   * each, and the piece a handle was on came as late as tenth within the bag's reach). */
+  std::size_t max_pegs = 16;
   /** HangingOn: a cylinder holds at least this many samples. */
   std::size_t peg_min_samples = 30;
   /** HangingOn: a peg rises at most this (degrees): a ring on a vertical post slides down it. */
