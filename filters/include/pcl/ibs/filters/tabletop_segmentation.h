@@ -5,6 +5,7 @@
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
 #include <pcl/ibs/filters/support_plane.h>
+#include <pcl/ibs/filters/touching_split.h>
 #include <pcl/pcl_base.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -50,6 +51,12 @@ struct SmallCluster {
  * merged into the nearest object if it lies within its own extent of it (a piece cut off by a
  * hole or a shadow, e.g. a handle), otherwise dropped (a speck of noise, the edge of something
  * out of view). getSmallClusters() says which and why.
+ *
+ * Objects that touch (a stack, two side by side) are one Euclidean cluster; with
+ * setSplitTouching (default on) each object cluster is split where the scan shows two objects
+ * (touching_split.h: a horizontal face inside it, the lower object's top, with another object
+ * standing on it or rising beside it), after the small-cluster rule, so an upper object smaller
+ * than the rule's scale stays an object.
  *
  * The objects are taken on the side of the plane that faces the sensor (the cloud's
  * sensor_origin_) when the sensor is clearly off the plane; otherwise (synthetic clouds, sensor
@@ -108,6 +115,18 @@ public:
   void setMinRelativeExtent(double fraction) { min_relative_extent_ = fraction; }
   /** \brief The value set by setMinRelativeExtent. \return it */
   double getMinRelativeExtent() const { return min_relative_extent_; }
+
+  /** Split object clusters into the objects that touch in them (default true; false: the
+   * Euclidean clusters as they are, the behaviour before). */
+  void setSplitTouching(bool split) { split_touching_ = split; }
+  /** \brief The value set by setSplitTouching. \return it */
+  bool getSplitTouching() const { return split_touching_; }
+  /** When a cluster is split (touching_split.h). */
+  void setTouchingSplitParameters(const TouchingSplitParameters& params) {
+    touching_parameters_ = params;
+  }
+  /** \brief The values set by setTouchingSplitParameters. \return them */
+  const TouchingSplitParameters& getTouchingSplitParameters() const { return touching_parameters_; }
 
   /** The camera's up in the cloud's frame, the prior the support is read against (overrides
    * the one an organized cloud's grid gives). */
@@ -171,6 +190,9 @@ private:
   SupportPlaneParameters planeParameters() const;
   /** Applies the relative extent rule to clusters_ (largest first), filling small_clusters_. */
   void mergeSmallClusters();
+  /** Splits clusters_ into the objects that touch (largest first again, small_clusters_'s
+   * merged_into following the part that holds each). */
+  void splitTouching(const Eigen::Vector4f& plane);
 
   double distance_threshold_ = 0.01;
   int max_iterations_ = 1000;
@@ -183,11 +205,15 @@ private:
   std::optional<Eigen::Vector3f> up_axis_;
   bool use_camera_up_ = true;
   SupportPlaneParameters support_parameters_;
+  bool split_touching_ = true;
+  TouchingSplitParameters touching_parameters_;
 
   pcl::ModelCoefficients plane_coefficients_;
   pcl::PointIndices plane_inliers_;
   std::vector<pcl::PointIndices> clusters_;
   std::vector<SmallCluster> small_clusters_;
+  /** A point of each small cluster merged into an object (-1: dropped), as small_clusters_. */
+  std::vector<pcl::index_t> small_cluster_points_;
   std::optional<Eigen::Vector3f> up_prior_;
   std::vector<HorizontalPlane> horizontal_planes_;
   pcl::Indices wall_points_;

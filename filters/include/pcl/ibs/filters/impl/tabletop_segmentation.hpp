@@ -3,6 +3,7 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/filters/project_inliers.h>
 #include <pcl/ibs/filters/impl/support_plane.hpp>
+#include <pcl/ibs/filters/impl/touching_split.hpp>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
@@ -97,12 +98,14 @@ void TabletopSegmentation<PointT>::mergeSmallClusters() {
         nearest = owner[k[0]];
       }
     }
-    if (record.gap <= record.extent) {
+    const bool merge = record.gap <= record.extent;
+    if (merge) {
       auto& into = kept[nearest].indices;
       into.insert(into.end(), clusters_[c].indices.begin(), clusters_[c].indices.end());
       merged.emplace_back(small_clusters_.size(), nearest);
     }
     small_clusters_.push_back(record);
+    small_cluster_points_.push_back(merge ? clusters_[c].indices.front() : -1);
   }
   // Largest first again; an object's output label is its rank + 2.
   std::vector<std::size_t> order(kept.size()), rank(kept.size());
@@ -118,6 +121,35 @@ void TabletopSegmentation<PointT>::mergeSmallClusters() {
   }
   for (const auto& [record, object] : merged)
     small_clusters_[record].merged_into = static_cast<std::uint32_t>(rank[object] + 2);
+}
+
+template <typename PointT>
+void TabletopSegmentation<PointT>::splitTouching(const Eigen::Vector4f& plane) {
+  std::vector<pcl::PointIndices> parts;
+  for (const auto& cluster : clusters_)
+    for (auto& part :
+         splitTouchingObjects<PointT>(input_, cluster.indices, plane, touching_parameters_)) {
+      parts.emplace_back();
+      parts.back().header = cluster.header;
+      parts.back().indices = std::move(part);
+    }
+  if (parts.size() == clusters_.size())
+    return;
+  std::stable_sort(parts.begin(), parts.end(),
+                   [](const pcl::PointIndices& a, const pcl::PointIndices& b) {
+                     return a.indices.size() > b.indices.size();
+                   });
+  clusters_ = std::move(parts);
+  // A merged small cluster is in the part that holds its point.
+  for (std::size_t s = 0; s < small_clusters_.size(); ++s) {
+    if (small_cluster_points_[s] < 0)
+      continue;
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const auto& indices = clusters_[c].indices;
+      if (std::find(indices.begin(), indices.end(), small_cluster_points_[s]) != indices.end())
+        small_clusters_[s].merged_into = static_cast<std::uint32_t>(c + 2);
+    }
+  }
 }
 
 template <typename PointT>
@@ -193,6 +225,7 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
   plane_inliers_ = pcl::PointIndices();
   clusters_.clear();
   small_clusters_.clear();
+  small_cluster_points_.clear();
   horizontal_planes_.clear();
   wall_points_.clear();
   up_prior_.reset();
@@ -319,6 +352,8 @@ void TabletopSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& out)
                          return a.indices.size() > b.indices.size();
                        });
       mergeSmallClusters();
+      if (split_touching_)
+        splitTouching(plane);
     }
   }
 
