@@ -34,16 +34,10 @@ public:
     for (const auto& c : hull)
       corners_.emplace_back(c.x, c.y);
     // The hull's corners come in angular order, either way round: make them counter-clockwise.
-    float twice_area = 0.f;
-    for (std::size_t i = 0; i < corners_.size(); ++i) {
-      const auto& a = corners_[i];
-      const auto& b = corners_[(i + 1) % corners_.size()];
-      twice_area += a.x() * b.y() - b.x() * a.y();
-    }
-    if (twice_area < 0.f)
+    if (area() < 0.f)
       std::reverse(corners_.begin(), corners_.end());
   }
-  /** The area inside the border. */
+  /** The area inside the border (negative while the corners run clockwise). */
   float area() const {
     float twice_area = 0.f;
     for (std::size_t i = 0; i < corners_.size(); ++i) {
