@@ -53,10 +53,12 @@ struct SmallCluster {
  * out of view). getSmallClusters() says which and why.
  *
  * Objects that touch (a stack, two side by side) are one Euclidean cluster; with
- * setSplitTouching (default on) each object cluster is split where the scan shows two objects
+ * setSplitTouching(true) each object cluster is split where the scan shows two objects
  * (touching_split.h: a horizontal face inside it, the lower object's top, with another object
  * standing on it or rising beside it), after the small-cluster rule, so an upper object smaller
- * than the rule's scale stays an object.
+ * than the rule's scale stays an object. Off by default: on the unseen simulated scans it halves
+ * under-segmentation but doubles over-segmentation, and what that does to the relations claimed
+ * on the segments is not measured (docs/scan_metrics.md).
  *
  * The objects are taken on the side of the plane that faces the sensor (the cloud's
  * sensor_origin_) when the sensor is clearly off the plane; otherwise (synthetic clouds, sensor
@@ -116,8 +118,8 @@ public:
   /** \brief The value set by setMinRelativeExtent. \return it */
   double getMinRelativeExtent() const { return min_relative_extent_; }
 
-  /** Split object clusters into the objects that touch in them (default true; false: the
-   * Euclidean clusters as they are, the behaviour before). */
+  /** Split object clusters into the objects that touch in them (default false: the
+   * Euclidean clusters as they are). */
   void setSplitTouching(bool split) { split_touching_ = split; }
   /** \brief The value set by setSplitTouching. \return it */
   bool getSplitTouching() const { return split_touching_; }
@@ -205,7 +207,7 @@ private:
   std::optional<Eigen::Vector3f> up_axis_;
   bool use_camera_up_ = true;
   SupportPlaneParameters support_parameters_;
-  bool split_touching_ = true;
+  bool split_touching_ = false;
   TouchingSplitParameters touching_parameters_;
 
   pcl::ModelCoefficients plane_coefficients_;
