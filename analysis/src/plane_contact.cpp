@@ -5,52 +5,69 @@
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace pcl {
 namespace ibs {
 
-std::size_t addPlaneContacts(SceneInteractions& interactions,
-                             const pcl::PointCloud<pcl::PointXYZL>& samples,
-                             std::uint32_t plane_label, const Eigen::Vector3f& up,
-                             const InteractionParameters& params) {
+void checkPlaneContactInputs(const Eigen::Vector3f& up, const InteractionParameters& params,
+                             const char* what) {
   if (!up.allFinite() || up.norm() == 0.f)
-    throw std::runtime_error("plane contact: the up axis must be a finite non-zero vector");
+    throw std::runtime_error(std::string(what) + ": the up axis must be a finite non-zero vector");
   if (!std::isfinite(params.contact_spacings) || params.contact_spacings < 0.f ||
       !std::isfinite(params.contact_distance) || params.contact_distance < 0.f)
-    throw std::runtime_error("plane contact: the contact tolerance must be finite and >= 0");
-  const std::size_t p = interactions.indexOf(plane_label);
-  if (p >= interactions.size())
-    return 0;
-  const Eigen::Vector3f u = up.normalized();
-  std::vector<float> plane_heights;
-  std::map<std::uint32_t, float> lowest;
+    throw std::runtime_error(std::string(what) + ": the contact tolerance must be finite and >= 0");
+}
+
+double contactTolerance(const InteractionParameters& params, double spacing) {
+  return params.contact_distance > 0.f ? params.contact_distance
+                                       : params.contact_spacings * spacing;
+}
+
+double planeHeight(const pcl::PointCloud<pcl::PointXYZL>& samples, std::uint32_t plane_label,
+                   const Eigen::Vector3f& up) {
+  std::vector<float> heights;
+  for (const auto& s : samples)
+    if (s.label == plane_label)
+      heights.push_back(s.getVector3fMap().dot(up));
+  if (heights.empty())
+    return std::numeric_limits<double>::quiet_NaN();
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
+}
+
+std::map<std::uint32_t, double> lowestHeights(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                              const Eigen::Vector3f& up) {
+  std::map<std::uint32_t, double> lowest;
   for (const auto& s : samples) {
-    const float h = s.getVector3fMap().dot(u);
-    if (s.label == plane_label) {
-      plane_heights.push_back(h);
-      continue;
-    }
+    const double h = s.getVector3fMap().dot(up);
     auto [it, inserted] = lowest.emplace(s.label, h);
     if (!inserted)
       it->second = std::min(it->second, h);
   }
-  if (plane_heights.empty())
+  return lowest;
+}
+
+std::size_t addPlaneContacts(SceneInteractions& interactions,
+                             const pcl::PointCloud<pcl::PointXYZL>& samples,
+                             std::uint32_t plane_label, const Eigen::Vector3f& up,
+                             const InteractionParameters& params) {
+  checkPlaneContactInputs(up, params, "plane contact");
+  const std::size_t p = interactions.indexOf(plane_label);
+  if (p >= interactions.size())
     return 0;
-  // The median: the plane's samples lie on it up to noise, and a few stray ones do not move it.
-  std::nth_element(plane_heights.begin(), plane_heights.begin() + plane_heights.size() / 2,
-                   plane_heights.end());
-  const double plane_height = plane_heights[plane_heights.size() / 2];
+  const Eigen::Vector3f u = up.normalized();
+  const double plane_height = planeHeight(samples, plane_label, u);
+  if (!std::isfinite(plane_height))
+    return 0;
   std::size_t added = 0;
-  for (const auto& [label, height] : lowest) {
+  for (const auto& [label, height] : lowestHeights(samples, u)) {
     const std::size_t i = interactions.indexOf(label);
-    if (i >= interactions.size() || interactions.contact(i, p) != 0 ||
+    if (label == plane_label || i >= interactions.size() || interactions.contact(i, p) != 0 ||
         !std::isfinite(interactions.gap(i, p)))
       continue;
-    const double tolerance = params.contact_distance > 0.f
-                                 ? params.contact_distance
-                                 : params.contact_spacings * interactions.spacing[i];
-    if (std::abs(height - plane_height) <= tolerance) {
+    if (std::abs(height - plane_height) <= contactTolerance(params, interactions.spacing[i])) {
       interactions.contact(i, p) = interactions.contact(p, i) = 1;
       ++added;
     }

@@ -57,7 +57,7 @@ const std::vector<std::string>& scanMethods() {
 
 ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relations,
                             const RelationClassifier& model, const SupportLabels& truth,
-                            const ScanEvaluationParameters& params) {
+                            const ScanEvaluationParameters& params, const ScanView* view) {
   if (!relations.ibs.surface)
     throw std::runtime_error("scan evaluation: the relations of '" + scan + "' hold no IBS");
   const SupportClassNames& names = params.names;
@@ -82,7 +82,15 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
   if (params.table_plane_contact)
     e.plane_contacts =
         addPlaneContacts(contacts, *samples, params.table, relations.scene.up, params.contact);
-  PairLabels gated = alone, unchained = alone;
+  if (params.hidden_table_contact && view && view->seen)
+    e.hidden_contacts =
+        addHiddenPlaneContacts(contacts, *samples, *view->seen, params.table, relations.scene.up,
+                               view->camera, params.contact, params.hidden);
+  PairLabels claimed = alone;
+  if (params.table_rest_claims)
+    e.table_rests = claimPlaneRests(claimed, *samples, contacts, params.table, relations.scene.up,
+                                    params.contact, names);
+  PairLabels gated = claimed, unchained = claimed;
   e.gated = gateSupportByContact(gated, contacts, names, params.gate);
   gateSupportByContact(unchained, contacts, names, SupportGate::TouchingOrUnchained);
   e.claims[kModelGateOnly] = gated;

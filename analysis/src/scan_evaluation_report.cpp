@@ -135,6 +135,14 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
     m["tolerance"] = l.tolerance;
     levelled.push_back(m);
   }
+  nlohmann::json rests = nlohmann::json::array();
+  for (const auto& r : e.table_rests) {
+    nlohmann::json m = pairJson(scene, r.pair);
+    m["from"] = r.from;
+    m["to"] = r.to;
+    m["height"] = r.height;
+    rests.push_back(m);
+  }
   nlohmann::json scores;
   for (const auto& [method, score] : e.scores)
     scores[method] = relationCountsJson(score.overall);
@@ -153,6 +161,8 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
           {"false_claims", claims},
           {"table_interlocked", e.table_interlocked},
           {"plane_contacts", e.plane_contacts},
+          {"hidden_contacts", e.hidden_contacts},
+          {"table_rests", rests},
           {"seconds", seconds},
           {"cpu_seconds", cpu_seconds}};
 }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 namespace pcl {
@@ -32,6 +33,29 @@ void requireSupportClasses(const RelationClassifier& model, const SupportClassNa
       throw std::runtime_error("model '" + model_path + "' has no class " + name);
 }
 
+ScanView scanView(const Scene& scene, std::uint32_t support_label, std::size_t support_added) {
+  auto seen = std::make_shared<pcl::PointCloud<pcl::PointXYZL>>();
+  for (const SceneObject& o : scene.objects) {
+    if (!o.cloud)
+      continue;
+    // completeSupportPlane appends its points after the support's own: what the camera saw
+    // is what comes before them.
+    const std::size_t n =
+        o.cloud->size() - (o.label == support_label ? std::min(support_added, o.cloud->size()) : 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      pcl::PointXYZL p;
+      p.getVector3fMap() = (*o.cloud)[i].getVector3fMap();
+      p.label = o.label;
+      seen->push_back(p);
+    }
+  }
+  ScanView view;
+  view.seen = seen;
+  // A scan's frame is its camera's; the scene's 0 is at `origin` in it.
+  view.camera = (-scene.origin).cast<float>();
+  return view;
+}
+
 ScanRun evaluateScanFile(const std::string& path, const ScenePreparationParameters& preparation,
                          const SceneRelationPipeline& pipeline, const RelationClassifier& model,
                          const SupportLabels* hand_truth, const ScanEvaluationParameters& params) {
@@ -40,8 +64,11 @@ ScanRun evaluateScanFile(const std::string& path, const ScenePreparationParamete
   const auto start = Clock::now();
   const std::clock_t cpu_start = std::clock();
   ScanRun run;
-  run.scene = loadPreparedScene(path, preparation).scene;
+  const ScenePreparationResult prepared = loadPreparedScene(path, preparation);
+  run.scene = prepared.scene;
   run.scene.up = supportPlaneUp(run.scene, params.table);
+  const ScanView view = scanView(run.scene, preparation.support_label.value_or(params.table),
+                                 prepared.support_points_added);
   SupportLabels truth;
   if (hand_truth) {
     truth = *hand_truth;
@@ -49,7 +76,7 @@ ScanRun evaluateScanFile(const std::string& path, const ScenePreparationParamete
   } else {
     truth.relations = supportTruth(run.scene, run.scene.up, {}, params.names);
   }
-  run.evaluation = evaluateScan(name, pipeline.compute(run.scene), model, truth, params);
+  run.evaluation = evaluateScan(name, pipeline.compute(run.scene), model, truth, params, &view);
   run.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   run.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return run;
@@ -67,6 +94,8 @@ nlohmann::json scanRunJson(const std::string& model_path,
       {"support_gate", params.gate == SupportGate::TouchingOnly ? "touching" : "unchained"},
       {"table_contact", params.table_plane_contact ? "plane" : "samples"},
       {"level_rule", params.level_rule},
+      {"hidden_table_contact", params.hidden_table_contact},
+      {"table_rest_claims", params.table_rest_claims},
       {"bootstrap", {{"resamples", params.bootstrap_resamples}, {"seed", params.bootstrap_seed}}},
       {"table", methodSummaryJson(summary)},
       {"scans", scans}};

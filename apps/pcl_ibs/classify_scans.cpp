@@ -18,9 +18,9 @@
 namespace pcl_ibs_cli {
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output",           "table",        "labels",
-                                          "contact-spacings", "support-gate", "table-contact",
-                                          "level-rule"};
+  static const std::set<std::string> o = {"output",           "table",          "labels",
+                                          "contact-spacings", "support-gate",   "table-contact",
+                                          "level-rule",       "hidden-contact", "table-rest"};
   return o;
 }
 
@@ -54,6 +54,18 @@ int scans(const Options& opt) {
     if (rule != "on" && rule != "off")
       throw UsageError("--level-rule must be 'on' or 'off'");
     eval.level_rule = rule == "on";
+  }
+  if (opt.has("hidden-contact")) {
+    const std::string rule = opt.get("hidden-contact");
+    if (rule != "on" && rule != "off")
+      throw UsageError("--hidden-contact must be 'on' or 'off'");
+    eval.hidden_table_contact = rule == "on";
+  }
+  if (opt.has("table-rest")) {
+    const std::string rule = opt.get("table-rest");
+    if (rule != "on" && rule != "off")
+      throw UsageError("--table-rest must be 'on' or 'off'");
+    eval.table_rest_claims = rule == "on";
   }
   std::optional<std::map<std::string, pcl::ibs::SupportLabels>> hand_labels;
   std::string labels_names;

@@ -27,9 +27,29 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 
 namespace pcl {
 namespace ibs {
+
+/** \throws std::runtime_error (one line, starting with `what`) if `up` is not a finite non-zero
+ * vector or the contact tolerance of `params` is negative or not finite. */
+void checkPlaneContactInputs(const Eigen::Vector3f& up, const InteractionParameters& params,
+                             const char* what);
+
+/** The contact tolerance of an object of sample spacing `spacing`: params.contact_distance when
+ * set, else params.contact_spacings x spacing. */
+double contactTolerance(const InteractionParameters& params, double spacing);
+
+/** The plane's height along the unit `up`: the median height of the samples labelled
+ * `plane_label` (they lie on it up to noise, and a few stray ones do not move it); NaN if there
+ * are none. */
+double planeHeight(const pcl::PointCloud<pcl::PointXYZL>& samples, std::uint32_t plane_label,
+                   const Eigen::Vector3f& up);
+
+/** Each label's lowest sample height along the unit `up`. */
+std::map<std::uint32_t, double> lowestHeights(const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                              const Eigen::Vector3f& up);
 
 /**
  * Marks as touching every object that shares IBS with `plane_label` (a finite gap in

@@ -24,7 +24,9 @@
  * which helps them (a pair far apart shares no IBS, so the height rule never claims it). True
  * relations outside the candidates count as missed by every method.
  */
+#include <pcl/ibs/analysis/hidden_contact.h>
 #include <pcl/ibs/analysis/plane_contact.h>
+#include <pcl/ibs/analysis/plane_rest.h>
 #include <pcl/ibs/analysis/relation_classifier.h>
 #include <pcl/ibs/analysis/relation_metrics.h>
 #include <pcl/ibs/analysis/scene_relation_pipeline.h>
@@ -65,6 +67,14 @@ struct ScanEvaluationParameters {
    * contact tolerance; the table is exempt). It has no number of its own. The row "model,
    * contact gate only" is the shipped row without it. */
   bool level_rule = true;
+  /** Contact with the table also where the scan cannot show the gap under an object
+   * (hidden_contact.h: the column under its lowest seen points hidden from the camera, and no
+   * other object under it). Needs the scan's seen points and camera (ScanView). */
+  bool hidden_table_contact = false;
+  HiddenContactParameters hidden;
+  /** An object whose lowest sample lies on the table's plane with no other object under it is
+   * on_top_of the table whatever the model's class (plane_rest.h), before the gate. */
+  bool table_rest_claims = false;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
@@ -86,6 +96,13 @@ struct SupportLabels {
   std::set<DirectedPair> uncertain;
 };
 
+/** What a scan showed before its table was completed: its points, labelled, and the camera's
+ * position, in the scene's frame (what hidden_contact.h probes). */
+struct ScanView {
+  pcl::PointCloud<pcl::PointXYZL>::ConstPtr seen;
+  Eigen::Vector3f camera = Eigen::Vector3f::Zero();
+};
+
 /** One scan, every method. */
 struct ScanEvaluation {
   std::string scan;
@@ -105,15 +122,21 @@ struct ScanEvaluation {
   /** Pairs with the table that touch by its plane only (ScanEvaluationParameters::
    * table_plane_contact), not by their closest samples. */
   std::size_t plane_contacts = 0;
+  /** Pairs with the table that touch because the scan hides their gap (hidden_table_contact). */
+  std::size_t hidden_contacts = 0;
+  /** The model's claims on the table that table_rest_claims changed. */
+  std::vector<PlaneRestChange> table_rests;
 };
 
 /**
  * Scores one scan's relations (SceneRelationPipeline::compute of it, with its IBS) against
- * `truth`. \throws std::runtime_error (one line) if the relations hold no IBS.
+ * `truth`. `view` (may be null: then no hidden contact is read) is what the scan showed.
+ * \throws std::runtime_error (one line) if the relations hold no IBS.
  */
 ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relations,
                             const RelationClassifier& model, const SupportLabels& truth,
-                            const ScanEvaluationParameters& params = {});
+                            const ScanEvaluationParameters& params = {},
+                            const ScanView* view = nullptr);
 
 /** Precision, recall and F1 with their bootstrap intervals over scans. */
 struct MetricSummary {

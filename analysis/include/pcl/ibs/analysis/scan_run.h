@@ -48,6 +48,15 @@ void checkSupportLabels(const SupportLabels& truth, const Scene& scene, const st
 void requireSupportClasses(const RelationClassifier& model, const SupportClassNames& names,
                            const std::string& model_path);
 
+/** \brief What a prepared scan showed: every cloud object's points, labelled, without the
+ * `support_added` points completeSupportPlane appended to `support_label`'s cloud
+ * (ScenePreparationResult::support_points_added), and the camera at the scan frame's 0.
+ * \param[in] scene the prepared scene
+ * \param[in] support_label the completed support's label
+ * \param[in] support_added how many points the completion appended
+ * \return the view hidden_contact.h reads */
+ScanView scanView(const Scene& scene, std::uint32_t support_label, std::size_t support_added);
+
 /** \brief Loads, prepares and scores one labelled tabletop scan.
  * \param[in] path the scan (.pcd/.ply with a label field)
  * \param[in] preparation how it is read and prepared (its up is replaced by the table's normal)
