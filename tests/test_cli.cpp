@@ -1179,6 +1179,11 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
   expectFailure(
       {"classify", "scans", "--model", model(), scene, "--level-rule", "maybe", "--quiet"},
       {"--level-rule"}, 2, prefix);
+  expectFailure(
+      {"classify", "scans", "--model", model(), scene, "--hidden-contact", "yes", "--quiet"},
+      {"--hidden-contact"}, 2, prefix);
+  expectFailure({"classify", "scans", "--model", model(), scene, "--table-rest", "1", "--quiet"},
+                {"--table-rest"}, 2, prefix);
   const std::string twice =
       write("twice.json", R"({"scans": {"pair_00000": {"rests_on": [[2, 1]]}}})");
   expectFailure({"classify", "scans", "--model", model(), scene, "--labels", twice, "--labels",

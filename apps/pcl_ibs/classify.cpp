@@ -77,7 +77,7 @@ const char* kUsage =
     "                        (default off)\n"
     "  --table-rest on|off   scans: an object whose lowest sample is on the table's plane,\n"
     "                        nothing else under it, is on_top_of the table whatever the\n"
-    "                        model's class (default off)\n"
+    "                        model's class (default on)\n"
     "  --reference NAME|LABEL  predict: only relations of this object\n"
     "  --complete-support LABEL  predict, scans: complete this object's plane (a scan's\n"
     "                        table) under and behind the objects, where the sensor did not\n"

@@ -73,8 +73,11 @@ struct ScanEvaluationParameters {
   bool hidden_table_contact = false;
   HiddenContactParameters hidden;
   /** An object whose lowest sample lies on the table's plane with no other object under it is
-   * on_top_of the table whatever the model's class (plane_rest.h), before the gate. */
-  bool table_rest_claims = false;
+   * on_top_of the table whatever the model's class (plane_rest.h), before the gate. On by
+   * default since it raised recall on the simulated dev seeds (101: 87.3 -> 92.8 % on the 35
+   * scans run, precision 100 either way) and on the mOSD test scans (71 / 6 / 7 -> 73 / 6 / 5),
+   * with no new false claim on the hand labels or PCL's scans (docs/scan_metrics.md). */
+  bool table_rest_claims = true;
   SupportClassNames names;
   /** Bootstrap over scans (relation_metrics.h). */
   std::size_t bootstrap_resamples = 2000;
