@@ -202,6 +202,23 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   icp.setNumberOfThreads(params.threads);
   // Hashing's scale comes from candidates on a lattice: let the refinement correct it a little.
   icp.setEstimateScale(params.refine_scale);
+  // A real size is kept by every refinement, not only by hashing's range (each DF-ICP may move a
+  // start's scale by its reach, 0.8-1.25, and a stood refinement follows a free one: lamps
+  // ended at 2.5 x their size): each align() may scale its start only as far as the window
+  // [s0 / max_real_size_change, s0 x max_real_size_change] is left. Refined within it rather
+  // than clamped after: the pose and its eq. 6.2 error stay the ones DF-ICP converged to. Every
+  // start is within it (hashing's range, the stood and upright starts at s0, a refined pose).
+  const bool real_size = params.scale_prior == SynthesisParameters::ScalePrior::RealSize;
+  const float reach_low = icp.getMinScaleFactor(), reach_high = icp.getMaxScaleFactor();
+  const auto scaleWithinWindow = [&](const Eigen::Matrix4f& start_placement) {
+    if (!real_size || !params.refine_scale)
+      return;
+    // DF-ICP moves the scene's points onto the candidate: its scale is 1 / the placement's, so
+    // a factor f on it gives the placement start / f.
+    const float start = similarityScale(start_placement);
+    icp.setEstimateScale(true, std::max(reach_low, start / (nominal_scale * scale_change)),
+                         std::min(reach_high, start * scale_change / nominal_scale));
+  };
   icp.setRotationAxis(Eigen::Vector3f::Zero()); // free, whatever an earlier fit left
   pcl::PointCloud<pcl::PointXYZ> aligned;
   Eigen::Vector4f centroid;
@@ -248,6 +265,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       pose.placement = start_pose;
     } else {
       stage = std::chrono::steady_clock::now();
+      scaleWithinWindow(start_pose);
       // DF-ICP moves the feature points about the candidate: it starts from the inverse.
       icp.align(aligned, start_pose.inverse());
       fit.ms.icp += millisecondsSince(stage);
@@ -281,6 +299,7 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
       // Its size too, about the floor (SynthesisParameters::scale_on_floor): stood, a fit
       // whose height was set by lifting it (the free fit's cheaper move) can only correct it so.
       icp.setScaleAboutPlane(params.scale_on_floor && params.refine_scale, floor_in_candidate);
+      scaleWithinWindow(stood);
       stage = std::chrono::steady_clock::now();
       icp.align(aligned, stood.inverse());
       fit.ms.icp += millisecondsSince(stage);

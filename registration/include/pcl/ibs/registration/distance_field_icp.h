@@ -131,6 +131,9 @@ public:
     max_scale_ = max_factor;
   }
   bool getEstimateScale() const { return estimate_scale_; }
+  /** setEstimateScale's range of factors on the guess's scale. */
+  float getMinScaleFactor() const { return min_scale_; }
+  float getMaxScaleFactor() const { return max_scale_; } ///< see getMinScaleFactor
   /** Turn only about `axis` (target frame; its length is ignored): each step's rotation is the
    * best one about the axis (closed form: the angle whose tangent is the summed cross over the
    * summed dot products of the centred points, projected across the axis), so the angle between
