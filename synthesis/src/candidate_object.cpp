@@ -4,6 +4,7 @@
 #include <pcl/ibs/filters/open_space_sampling.h>
 #include <pcl/ibs/progress.h>
 #include <pcl/ibs/synthesis/candidate_object.h>
+#include <pcl/ibs/synthesis/mesh_heights.h>
 #include <pcl/ibs/synthesis/point_signatures.h>
 
 #include <chrono>
@@ -27,6 +28,7 @@ CandidateObject::CandidateObject(std::string id, pcl::PolygonMesh::ConstPtr mesh
   diagonal_ = (hi.getVector3fMap() - lo.getVector3fMap()).norm();
   if (!(diagonal_ > 0.f) || !std::isfinite(diagonal_))
     throw std::runtime_error("'" + id_ + "': the mesh has no extent");
+  height_ = heightAlong(*mesh_, up_);
   icp_.setInputTargetMesh(*mesh_);
 }
 

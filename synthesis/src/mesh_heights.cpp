@@ -4,6 +4,7 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace pcl {
@@ -23,6 +24,11 @@ float lowestHeight(const pcl::PolygonMesh& mesh, const Eigen::Vector3f& up,
     if (p.getVector3fMap().allFinite())
       low = std::min(low, along.dot(p.getVector3fMap()) + offset);
   return low;
+}
+
+float heightAlong(const pcl::PolygonMesh& mesh, const Eigen::Vector3f& up) {
+  const float low = lowestHeight(mesh, up), high = -lowestHeight(mesh, -up);
+  return std::isfinite(low) && std::isfinite(high) ? high - low : 0.f;
 }
 
 } // namespace ibs

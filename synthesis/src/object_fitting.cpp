@@ -112,10 +112,18 @@ float nominalScale(const ExampleObject& object, const CandidateObject& candidate
     return ratio;
   if (candidate.metresPerUnit() > 0.f)
     return candidate.metresPerUnit();
-  static const float units[] = {0.001f, 0.01f, 0.0254f, 0.1f, 0.3048f, 1.f};
+  // The unit guessed from the heights (along each one's up: a turn about up changes the
+  // bounding box's diagonal, not the height), among units 10 x apart, so that a new object
+  // within sqrt(10) = 3.16 x the example object's height is read in its own unit. Inches (2.54
+  // x a centimetre) are not guessed: a stool in centimetres, 0.54 of the example chair's
+  // height, is nearer to a 1.1 m chair in inches than to itself (the diagonals read 9 of 500
+  // generated shapes of seeds 1-20 so, each in centimetres; docs/synthesis.md, ninth pass).
+  const float heights =
+      object.height > 0.f && candidate.height() > 0.f ? object.height / candidate.height() : ratio;
+  static const float units[] = {0.001f, 0.01f, 1.f};
   float best = 1.f;
   for (const float u : units)
-    if (std::abs(std::log(ratio / u)) < std::abs(std::log(ratio / best)))
+    if (std::abs(std::log(heights / u)) < std::abs(std::log(heights / best)))
       best = u;
   return best;
 }

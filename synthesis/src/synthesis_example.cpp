@@ -247,6 +247,7 @@ SynthesisExample prepare(const Scene& scene, const SynthesisParameters& params,
     if (!object.surface)
       throw SceneError("'" + scene.source + "': object '" + o.name + "' has no usable triangle");
     object.diagonal = diagonalOf(*o.mesh);
+    object.height = heightAlong(*o.mesh, scene.up.normalized());
     MeshSampling sampling;
     sampling.setInputMesh(o.mesh);
     sampling.setTargetSamples(params.penetration_samples);

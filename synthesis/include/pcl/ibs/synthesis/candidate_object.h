@@ -74,6 +74,8 @@ public:
   const Eigen::Vector3f& up() const { return up_; }
   /** Bounding-box diagonal in its own units. */
   float diagonal() const { return diagonal_; }
+  /** Extent along its up axis in its own units (heightAlong). */
+  float height() const { return height_; }
   /** Its file's unit in metres, when known (SynthesisParameters::ScalePrior::RealSize).
    * \param metres metres per unit of its file; 0: unknown (the default) */
   void setMetresPerUnit(float metres) { metres_per_unit_ = metres; }
@@ -111,6 +113,7 @@ private:
   pcl::PolygonMesh::ConstPtr mesh_;
   Eigen::Vector3f up_;
   float diagonal_ = 0.f;
+  float height_ = 0.f;
   float metres_per_unit_ = 0.f;
   std::unique_ptr<CandidateOpenSpace> open_space_;
   float open_space_margin_ = 0.f;

@@ -16,5 +16,10 @@ namespace ibs {
 float lowestHeight(const pcl::PolygonMesh& mesh, const Eigen::Vector3f& up,
                    const Eigen::Matrix4f& placement = Eigen::Matrix4f::Identity());
 
+/** Extent of the mesh's vertices along `up` (unit): its highest height less its lowest; 0 for a
+ * mesh without vertices. An object's height, which turning it about up does not change (its
+ * bounding box's diagonal does, by up to 1.4 x). */
+float heightAlong(const pcl::PolygonMesh& mesh, const Eigen::Vector3f& up);
+
 } // namespace ibs
 } // namespace pcl

@@ -31,6 +31,8 @@ struct ExampleObject {
   ObjectSurface::ConstPtr surface; ///< nearest points on it
   /** Bounding-box diagonal of the object. */
   float diagonal = 0.f;
+  /** Extent of the object along the scene's up (heightAlong). */
+  float height = 0.f;
   /** Importance samples of its side of each IBS it shares (normals toward it), concatenated. */
   pcl::PointCloud<pcl::PointXYZ>::Ptr feature_points{new pcl::PointCloud<pcl::PointXYZ>};
   /** d_original: exact distance of each feature point to this object's surface. */
