@@ -101,7 +101,7 @@ timed chair_under_desk_household experiment chair_under_desk_household \
 # New shapes nobody tuned on: `pcl_ibs dataset furniture` with the run's seed (so each seed
 # offers other desks, chairs, lamps, racks and bags), each in its own unit (m, cm or mm), yaw,
 # offset and up axis (generators/furniture_set.h), each kept at its real size (--size real: its
-# unit guessed from mm, cm, inch, dm, foot, m; docs/synthesis.md "New shapes"). Seeds 1-5 were
+# unit guessed from its height among mm, cm, m; docs/synthesis.md "New shapes"). Seeds 1-5 were
 # used while the synthesis was tuned; the others are held out (11-15 reported).
 FURNITURE="$RESULTS/furniture"
 if [ -z "${ONLY:-}" ] || [[ "$ONLY" == *_generated* ]]; then

@@ -85,8 +85,9 @@ float openSpaceMarginFor(const SynthesisExample& example);
 
 /** s0 of SynthesisParameters::max_scale_change: scene units (metres) per unit of the
  * candidate's file, by params.scale_prior (the diagonal ratio, or the real size: the
- * candidate's known unit, else the diagonal ratio snapped to the nearest of mm, cm, inch, dm,
- * foot and m in log scale).
+ * candidate's known unit, else the ratio of the example object's height along the scene's up to
+ * the candidate's along its up, snapped to the nearest of mm, cm and m in log scale; the
+ * diagonals' ratio when a height is 0).
  * \param object the example object the candidate would replace
  * \param candidate the new object
  * \param params the synthesis parameters

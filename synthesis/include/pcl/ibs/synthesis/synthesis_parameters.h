@@ -335,7 +335,9 @@ struct SynthesisParameters {
    * motion: hashing's scale is only as good as the candidates' lattice. */
   bool refine_scale = true;
   /** A new object is scaled into the scene by s0 x f, s0 = example object's diagonal / its own
-   * (which also absorbs file units: cm, m, Minetest nodes), f within [1 / this, this]. */
+   * (which also absorbs file units: cm, m, Minetest nodes), f within [1 / this, this] for
+   * hashing; with ScalePrior::Diagonal each DF-ICP refinement may move it by a further 0.8-1.25
+   * (kept so: the shipped experiments were measured with it). */
   float max_scale_change = 2.f;
   /** How a new object's size in the scene is set before the fit (s0 above).
    * - Diagonal: s0 = the example object's diagonal / the new one's (the default, the thesis's
@@ -343,15 +345,20 @@ struct SynthesisParameters {
    *   stool offered for a chair is scaled by its diagonal to the chair's, up to twice its
    *   height.
    * - RealSize: a new object keeps its real size within max_real_size_change: s0 = its metres
-   *   per unit when known (CandidateObject::setMetresPerUnit), else the diagonal ratio snapped
-   *   to the nearest of the units files come in (mm, cm, inch, dm, foot, m; nearest in log
-   *   scale), so a chair in millimetres is read in millimetres and a stool stays stool-sized. */
+   *   per unit when known (CandidateObject::setMetresPerUnit), else the ratio of the example
+   *   object's height to its own (along each one's up) snapped to the nearest of mm, cm and m
+   *   (in log scale; 10 x apart, so an object within 3.16 x the example's height is read in
+   *   its unit), so a chair in millimetres is read in millimetres and a stool stays
+   *   stool-sized. Inches, decimetres and feet are not guessed: a stool in centimetres (0.54 of
+   *   a chair's height) is nearer to a tall chair in inches than to itself. */
   enum class ScalePrior {
     Diagonal, ///< the example object's diagonal
     RealSize  ///< the object's own size
   };
   ScalePrior scale_prior = ScalePrior::Diagonal; ///< see ScalePrior
-  /** RealSize: the fitted scale stays within [s0 / this, s0 x this]. */
+  /** RealSize: the fitted scale stays within [s0 / this, s0 x this]: hashing's range, and every
+   * DF-ICP refinement after it (free, stood about the floor) scales its start only as far as
+   * the window is left (object_fitting.cpp; before, the refinements compounded: 2.5 x). */
   float max_real_size_change = 1.25f;
   /** Results kept, best first (all valid combinations are ranked; the rest are counted). */
   std::size_t top_k = 10;
