@@ -377,5 +377,30 @@ bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::s
   return true;
 }
 
+bool settleOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                    const Eigen::Vector3f& up, float contact, float max_lift,
+                    const SynthesisParameters& params, float& lift) {
+  const Eigen::Vector3f u = up.normalized();
+  const Eigen::Matrix4f start = placed[hung].placement;
+  const CandidateSolid& a = placed[hung].candidate->denseSolid(params);
+  const CandidateSolid& b = placed[holder].candidate->denseSolid(params);
+  const auto isFree = [&](float t) {
+    return clearOf(a, shiftedBy(start, t * u), b, placed[holder].placement, contact);
+  };
+  lift = 0.f;
+  if (isFree(0.f))
+    return true;
+  if (!(max_lift > 0.f) || !(contact > 0.f) || !isFree(max_lift))
+    return false;
+  float lo = 0.f, hi = max_lift; // lo sunk, hi clear
+  while (hi - lo > 0.25f * contact) {
+    const float mid = 0.5f * (lo + hi);
+    (isFree(mid) ? hi : lo) = mid;
+  }
+  placed[hung].placement = shiftedBy(start, hi * u);
+  lift = hi;
+  return true;
+}
+
 } // namespace ibs
 } // namespace pcl

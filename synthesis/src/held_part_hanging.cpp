@@ -56,6 +56,27 @@ PartSegment segmentOf(const HeldPart& part, const Eigen::Vector3f& centre,
   return s;
 }
 
+/** A patch of a peg curves about one direction: its normals' scatter has one eigenvalue this
+ * many times under the next. A flat patch (a post's broad side) leaves two near zero. */
+constexpr float kRunEigenRatio = 4.f;
+
+/** The direction `holder`'s outward normals at `held` are all across (a peg's axis), signed as
+ * `along`; zero when the normals do not single one out (kRunEigenRatio). */
+Eigen::Vector3f runAcrossNormals(const pcl::PointCloud<pcl::PointXYZ>& held,
+                                 const ObjectSurface& holder, const Eigen::Vector3f& along) {
+  Eigen::Matrix3f scatter = Eigen::Matrix3f::Zero();
+  for (const auto& p : held) {
+    const SurfacePoint s = holder.nearest(p.getVector3fMap());
+    if (s.found)
+      scatter += s.normal * s.normal.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eigen(scatter);
+  if (!(kRunEigenRatio * eigen.eigenvalues()(0) < eigen.eigenvalues()(1)))
+    return Eigen::Vector3f::Zero();
+  const Eigen::Vector3f run = eigen.eigenvectors().col(0).normalized();
+  return run.dot(along) < 0.f ? Eigen::Vector3f(-run) : run;
+}
+
 /** The hung object must go more than half way round the found part, as the example's goes round
  * the held part (the bag's handle and body round the peg: the IBS's loop about it): a part the
  * object only touches from one side (a post beside the bag) or a base it stands on does not
@@ -64,7 +85,8 @@ constexpr float kMaxGapDegrees = 180.f;
 
 } // namespace
 
-HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
+HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held,
+                          const ObjectSurface* holder) {
   HeldPart part;
   if (held.size() < 3)
     return part;
@@ -83,6 +105,8 @@ HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held) {
     part.half_length =
         std::max(part.half_length, std::abs(part.axis.dot(p.getVector3fMap() - part.centre)));
   part.radius = medianDistanceFromLine(held, part.centre, part.axis);
+  if (holder)
+    part.run = runAcrossNormals(held, *holder, part.axis);
   return part;
 }
 
@@ -123,7 +147,10 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
   icp.setOriginalDistances(std::vector<float>(part.points->size(), 0.f));
   const float range = params.hang_search * 2.f * to.half.z();
   const float scale = similarityScale(holder.placement);
-  const float elevation0 = elevation(part.axis, u);
+  // The slope is the part's own (its run), where the example holder's normals gave one.
+  const bool by_run = params.hang_slope_from_normals && !part.run.isZero();
+  const Eigen::Vector3f& sloped = by_run ? part.run : part.axis;
+  const float elevation0 = elevation(sloped, u);
   const float axis_limit = params.hang_axis_degrees * static_cast<float>(M_PI) / 180.f;
   const float clearance = params.contact_band * holder.candidate->diagonal() * scale;
   const auto& holder_samples = holder.candidate->solid(params).samples;
@@ -142,7 +169,9 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
         continue;
       HolderPart fit;
       fit.axis = (motion.topLeftCorner<3, 3>() * part.axis).normalized();
-      if (std::abs(elevation(fit.axis, u) - elevation0) > axis_limit)
+      if (!part.run.isZero())
+        fit.run = (motion.topLeftCorner<3, 3>() * part.run).normalized();
+      if (std::abs(elevation(by_run ? fit.run : fit.axis, u) - elevation0) > axis_limit)
         continue; // not the way the held part ran (a post where the example had a peg)
       fit.centre = (motion * part.centre.homogeneous()).head<3>();
       fit.error = icp.getDistanceFieldError() * scale / part.points->size();
@@ -253,6 +282,14 @@ bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung,
                                 contact, params.threads);
           if (p.depth > depth_tolerance || p.fraction > params.penetration_fraction)
             continue;
+          // Settled with the dense samples, kept lifted only while still round the part.
+          float lift = 0.f;
+          const Eigen::Matrix4f let_down = placed[hung].placement;
+          if (params.hang_settle_dense &&
+              (!settleOnHolder(placed, hung, holder, u, contact,
+                               found.radius > 0.f ? found.radius : part.radius, params, lift) ||
+               !through()))
+            placed[hung].placement = let_down;
           // The carried held part moved as the object was: how near the holder it lies.
           const Eigen::Matrix4f motion = placed[hung].placement * start.inverse();
           const double e = meanDistanceTo(*part.points, motion * carry, placed[holder], params);

@@ -141,8 +141,8 @@ SynthesisResult SceneSynthesis::compute() {
   std::vector<HeldPart> held_parts(k);
   for (std::size_t i = 0; i < k && params_.hang_through_held_part; ++i)
     if (held[i]) {
-      held_parts[i] = describeHeldPart(*held[i]);
       const ExampleObject& holder = example_.objects[example_.objects[i].hangs_on];
+      held_parts[i] = describeHeldPart(*held[i], holder.surface.get());
       if (holder.surface)
         measureHeldPartRoom(held_parts[i], *holder.surface, params_.contact_band * holder.diagonal);
     }

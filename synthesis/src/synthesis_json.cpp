@@ -124,7 +124,9 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
           {"scale_on_floor", params.scale_on_floor},
           {"nominal_stood_starts", params.nominal_stood_starts},
           {"nominal_stood_scale_factor", params.nominal_stood_scale_factor},
-          {"hang_over_part", params.hang_over_part}};
+          {"hang_over_part", params.hang_over_part},
+          {"hang_slope_from_normals", params.hang_slope_from_normals},
+          {"hang_settle_dense", params.hang_settle_dense}};
 }
 
 nlohmann::json scanCandidatesJson(const std::map<std::string, CandidateObject::Ptr>& from_scans) {

@@ -112,5 +112,19 @@ bool hangOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::s
                   const Eigen::Vector3f& up, float contact, const SynthesisParameters& params,
                   float& shift);
 
+/**
+ * Settling a hung object with the dense samples (SynthesisParameters::hang_settle_dense):
+ * `placed[hung]`, let down onto `placed[holder]` by hangOnHolder's sparser samples, is lifted
+ * along `up` by the least amount (to a quarter of `contact`) within `max_lift` after which the
+ * two objects' denseSolid samples find no sample deeper than `contact` in the other. A thin
+ * handle let down between sparse samples can sink into a peg by more than the penetration
+ * tolerance.
+ * \return true with `placed[hung]` moved and `lift` (0 when already clear), false when even
+ * `max_lift` does not clear it (placement kept)
+ */
+bool settleOnHolder(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
+                    const Eigen::Vector3f& up, float contact, float max_lift,
+                    const SynthesisParameters& params, float& lift);
+
 } // namespace ibs
 } // namespace pcl

@@ -57,10 +57,16 @@ struct HeldPart {
    * ring holdRing(), measured by measureHeldPartRoom); negative: not measured, no part refused
    * for its room. */
   float free_share = -1.f;
+  /** The part's own direction (unit): the one the example holder's outward normals at the held
+   * points are all across (a peg's axis), when they single one out; zero when not read
+   * (describeHeldPart without the holder, or a flat patch whose normals leave two). */
+  Eigen::Vector3f run = Eigen::Vector3f::Zero();
 };
 
-/** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3. */
-HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held);
+/** \brief The held region (heldRegion) as a segment; `points` null when it has fewer than 3.
+ * With `holder` (the example holder's surface, the region's frame) also HeldPart::run. */
+HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held,
+                          const ObjectSurface* holder = nullptr);
 
 /** \brief The radius, from a part's axis, of the ring about it at which a loop must find room
  * to go round it: twice the part's `radius` (one radius out from its surface) plus `clearance`.
@@ -78,6 +84,8 @@ struct HolderPart {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the fitted held part's centre
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
   double error = 0.0;     ///< mean distance of the fitted points to the holder's surface
+  /** HeldPart::run moved as the fitted points were (zero when the held part has none). */
+  Eigen::Vector3f run = Eigen::Vector3f::Zero();
   float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
   /** Its own thickness on the placed holder (partRadiusOn, holder_part_room.h), scene units: the
    * fitted segment carries the example peg's radius, the new peg has its own. */
@@ -89,8 +97,9 @@ struct HolderPart {
  * box (`example_holder`, its surface samples) to the same place on the new holder's, turned
  * about the new holder's vertical centre line to params.hang_part_starts azimuths at 5 heights
  * within params.hang_search of its height, each fitted onto the holder by DF-ICP with rotation
- * free and no scale; kept when its axis's angle to the horizontal is within
- * params.hang_axis_degrees of the example's, and when the ring about it (holdRing) is free of
+ * free and no scale; kept when its axis's angle to the horizontal (its run's, with
+ * params.hang_slope_from_normals and a run) is within params.hang_axis_degrees of the
+ * example's, and when the ring about it (holdRing) is free of
  * the holder for at least the share it was about the example's part less
  * params.hang_room_slack (part.free_share, when measured: a peg offers a loop room all round
  * it, a post's side half); fits within the part's half length and 15 degrees of a better one
@@ -110,8 +119,9 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * own thickness: the part itself in the loop, not its axis line; with params.hang_over_part,
  * something of it straight over the part, as a handle's top on a peg); of those that
  * rest on it free of it (no sample
- * deeper than `depth_tolerance`, at most params.penetration_fraction inside), the one whose carried
- * held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
+ * deeper than `depth_tolerance`, at most params.penetration_fraction inside; with
+ * params.hang_settle_dense, lifted clear by settleOnHolder when it still goes round the part
+ * there), the one whose carried held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
  * ibs_motion with it, and `error` that mean distance; false when none rests free on any part
  * (placement kept)
  */

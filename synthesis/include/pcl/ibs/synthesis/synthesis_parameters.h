@@ -226,6 +226,21 @@ struct SynthesisParameters {
    * worse upright; 2 with 12-14 hashing inliers of 17-18 needed). Only with
    * hang_through_held_part; false: fits judged as every other object's. */
   bool hang_fit_scale_only = true;
+  /** ... and the slope a new holder's part must have (hang_axis_degrees) is measured along the
+   * held part's own direction, read off the example holder's normals there (the direction they
+   * are all across, a peg's axis: HeldPart::run), not along the held region's principal axis.
+   * The region is the peg's top under the handle and lopsided: on the shipped example its
+   * principal axis rose 62-69 degrees by seed where the peg rises 50 (issue 22's ninth pass), so
+   * the coat rack's hooks (about 34 degrees) were dropped on seed 9 and its thin pole (73)
+   * kept on seed 10. false: the principal axis (before). */
+  bool hang_slope_from_normals = true;
+  /** ... and the hung object, once hung, is lifted along up until the holder's and its own dense
+   * samples (final_penetration_samples) find it clear of the contact band, by at most the found
+   * part's thickness, and kept lifted only if it still goes round the part. Let down with
+   * penetration_samples, a bag's thin handle settled 5-6 mm into the shipped rack's peg between
+   * samples (the final check refused seeds 9 and 10's only results; the oracle three more on
+   * seeds 5, 6, 8). false: as let down (before). */
+  bool hang_settle_dense = true;
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
    * freely, then stood carrying its IBS (0: hashed starts only). The feature points about the
