@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -439,4 +440,129 @@ TEST(HeldPartHanging, APartsThicknessIsItsOwnPegs) {
     EXPECT_LT((off - off.dot(peg) * peg).norm(), 0.015f) << "a part off the peg";
     EXPECT_LT(p.radius, 0.0055f) << "the 3 mm peg's thickness, not the example's 8 mm";
   }
+}
+
+namespace {
+
+/** The example of the run tests: exampleHanging's rack (its peg rising 35 degrees) and bag, the
+ * rack's samples and surface and the held region. */
+struct HeldOnPeg {
+  Eigen::Vector3f peg;
+  pcl::PointCloud<pcl::PointXYZ> rack_samples;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr held;
+  pcl::ibs::ObjectSurface::ConstPtr surface;
+};
+
+HeldOnPeg heldOnPeg(const pcl::ibs::SynthesisParameters& params) {
+  HeldOnPeg example;
+  example.peg = rising(0.f, 35.f * kDeg);
+  const Eigen::Vector3f top0 = Eigen::Vector3f(0.f, 0.f, 0.25f) + 0.11f * example.peg +
+                               (0.008f / std::cos(35.f * kDeg) + 0.005f - 0.039f) * kUp;
+  const pcl::PolygonMesh rack_mesh = rack(0.012f, 0.25f, example.peg, 0.008f);
+  auto example_bag = candidate(bag(top0, Eigen::Vector3f::UnitX(), 0.1f, 0.03f, 0.1f));
+  example.rack_samples = samplesOf(*candidate(rack_mesh), params);
+  example.held =
+      pcl::ibs::heldRegion(samplesOf(*example_bag, params), example.rack_samples, 0.015f);
+  example.surface = pcl::ibs::ObjectSurface::fromMesh(rack_mesh);
+  return example;
+}
+
+} // namespace
+
+// The held part's own direction, read off the example rack's normals at the held points (the
+// direction they are all across: the peg's axis), on the example above whose peg rises 35
+// degrees: within 2 degrees of it, where the held region's principal axis, tilted by the
+// lopsided region, is 8 or more off. (The shipped example: 50.0 degrees by the normals on every
+// seed, 62-69 by the principal axis; issue 22's ninth pass.)
+TEST(HeldPartHanging, TheHeldPartRunsAlongThePegByTheHoldersNormals) {
+  pcl::ibs::SynthesisParameters params;
+  const HeldOnPeg example = heldOnPeg(params);
+  ASSERT_TRUE(example.surface);
+  const Eigen::Vector3f& peg0 = example.peg;
+  const pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(*example.held, example.surface.get());
+  ASSERT_TRUE(part.points);
+  ASSERT_FALSE(part.run.isZero()) << "a peg's patch curves about one direction";
+  EXPECT_GT(std::abs(part.run.dot(peg0)), std::cos(2.f * kDeg)) << "along the peg";
+  EXPECT_LT(std::abs(part.axis.dot(peg0)), std::cos(8.f * kDeg)) << "the principal axis is not";
+  EXPECT_TRUE(pcl::ibs::describeHeldPart(*example.held).run.isZero())
+      << "not read without the holder";
+}
+
+// A holder of the kind that gave no part (the coat rack's hooks on shipped seed 9): the example's
+// peg rises 35 degrees; a new rack's peg rising 8 degrees is within hang_axis_degrees (30) of
+// it, but not of the example region's principal axis, which rises 47. Measured along the parts'
+// runs a part lying along the peg (its run within 10 degrees of the peg's axis, its centre on
+// it) is found; along the principal axes none is (the parts kept then lie across the peg or on
+// the post, their runs 26-72 degrees).
+TEST(HeldPartHanging, APegAsSteepAsTheExamplesRunIsFoundWhateverItsRegionsPrincipalAxis) {
+  pcl::ibs::SynthesisParameters params;
+  const HeldOnPeg example = heldOnPeg(params);
+  ASSERT_TRUE(example.surface);
+  pcl::ibs::ExampleObject rack_object;
+  rack_object.samples = example.rack_samples;
+  const pcl::ibs::HeldPart part = pcl::ibs::describeHeldPart(*example.held, example.surface.get());
+  ASSERT_TRUE(part.points);
+  const float principal = std::asin(std::abs(part.axis.z())) / kDeg;
+  const float rise = 8.f;
+  ASSERT_GT(principal - rise, params.hang_axis_degrees) << "the case needs a steeper region";
+
+  const Eigen::Vector3f peg1 = rising(120.f * kDeg, rise * kDeg), base1(0.f, 0.f, 0.2f);
+  auto new_rack = candidate(rack(0.018f, 0.2f, peg1, 0.006f));
+  const pcl::ibs::PlacedCandidate placed{&rack_object, new_rack.get(), Eigen::Matrix4f::Identity()};
+  const auto onPeg = [&](const std::vector<pcl::ibs::HolderPart>& parts) {
+    return std::count_if(parts.begin(), parts.end(), [&](const pcl::ibs::HolderPart& p) {
+      const Eigen::Vector3f off = p.centre - base1;
+      return off.dot(peg1) > 0.02f && (off - off.dot(peg1) * peg1).norm() < 0.015f &&
+             std::abs(p.run.dot(peg1)) > std::cos(10.f * kDeg);
+    });
+  };
+  params.hang_slope_from_normals = true;
+  EXPECT_GT(onPeg(pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params)), 0)
+      << "found along the runs";
+  params.hang_slope_from_normals = false;
+  EXPECT_EQ(onPeg(pcl::ibs::findHolderParts(part, rack_object.samples, placed, kUp, params)), 0)
+      << "not along the principal axes (before)";
+}
+
+// A ring let down 6 mm into a horizontal rod (as sparse samples let a thin handle sink into a
+// peg) is lifted clear by the dense samples (settleOnHolder) and is still round the rod: the rod
+// inside its hole. Known by construction: a 6 mm rod along x; a ring (hole 12 mm, tube 8 mm)
+// in the plane x = 0 whose hole's top rests on the rod's top when its centre is 6 mm under the
+// rod's axis, placed 6 mm lower.
+TEST(HeldPartHanging, ARingSunkIntoARodIsLiftedClearAndStaysRoundIt) {
+  pcl::ibs::SynthesisParameters params;
+  const float radius = 0.006f, hole = 0.012f, tube = 0.008f, contact = 0.001f;
+  auto rod =
+      candidate(prim::makeCylinder({-0.1f, 0.f, 0.3f}, Eigen::Vector3f::UnitX(), radius, 0.2f, 24));
+  const Eigen::Vector3f rest(0.f, 0.f, 0.3f + radius - hole);
+  auto ring = candidate(
+      prim::makeTorus(rest - 0.006f * kUp, Eigen::Vector3f::UnitX(), hole + tube, tube, 64, 16));
+  pcl::ibs::ExampleObject rack_object, bag_object;
+  std::vector<pcl::ibs::PlacedCandidate> placed = {
+      {&rack_object, rod.get(), Eigen::Matrix4f::Identity()},
+      {&bag_object, ring.get(), Eigen::Matrix4f::Identity()}};
+  const auto denseDepth = [&] {
+    return pcl::ibs::mutualPenetration(rod->denseSolid(params), placed[0].placement,
+                                       ring->denseSolid(params), placed[1].placement, contact, 1)
+        .depth;
+  };
+  ASSERT_GT(denseDepth(), 0.005f) << "sunk as constructed";
+  float lift = 0.f;
+  ASSERT_TRUE(pcl::ibs::settleOnHolder(placed, 1, 0, kUp, contact, radius, params, lift));
+  EXPECT_GT(lift, 0.006f - 2.f * contact);
+  EXPECT_LT(lift, 0.006f + contact);
+  EXPECT_LE(denseDepth(), contact + 0.0005f) << "clear of the rod";
+  const Eigen::Vector3f centre =
+      (placed[1].placement * (rest - 0.006f * kUp).homogeneous()).head<3>();
+  EXPECT_NEAR(centre.x(), 0.f, 1e-6f) << "moved along up only";
+  EXPECT_NEAR(centre.y(), 0.f, 1e-6f);
+  // The rod's axis at the ring's plane, and the whole rod there, inside the hole.
+  const float off = (Eigen::Vector3f(0.f, 0.f, 0.3f) - centre).norm();
+  EXPECT_LT(off + radius, hole + contact) << "the rod inside the hole";
+  // A lift it may not make (half the sink) leaves it where it was.
+  const Eigen::Matrix4f settled = placed[1].placement;
+  placed[1].placement = Eigen::Matrix4f::Identity();
+  EXPECT_FALSE(pcl::ibs::settleOnHolder(placed, 1, 0, kUp, contact, 0.003f, params, lift));
+  EXPECT_TRUE(placed[1].placement.isIdentity());
+  EXPECT_FALSE(settled.isIdentity());
 }

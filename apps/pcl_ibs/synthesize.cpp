@@ -128,9 +128,9 @@ const char* kUsage =
     "  --hang-not-over        hung through the held part, kept without anything of it lying\n"
     "                         straight over the part (default: something over it, as a\n"
     "                         handle's top on a peg)\n"
-    "  --hang-slope-principal  hung through the held part, its slope read along the held\n"
-    "                         region's principal axis (default: along the peg's own run,\n"
-    "                         from the example holder's normals)\n"
+    "  --hang-slope-from-normals  hung through the held part, its slope read along the\n"
+    "                         peg's own run, from the example holder's normals (default:\n"
+    "                         along the held region's principal axis)\n"
     "  --hang-let-down        hung through the held part, left as let down with the sparse\n"
     "                         samples (default: lifted clear by the dense ones)\n"
     "  --final-samples N      surface samples an object for the final penetration check of\n"
@@ -234,12 +234,12 @@ int synthesize(const Options& opt) {
     throw UsageError("--hang-not-over goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_over_part = !opt.has("hang-not-over");
-  for (const char* flag : {"hang-slope-principal", "hang-let-down"})
+  for (const char* flag : {"hang-slope-from-normals", "hang-let-down"})
     if (opt.has(flag) && !params.hang_through_held_part)
       throw UsageError(std::string("--") + flag +
                        " goes with hanging through the held part (not with --hang-free, "
                        "--carry-hanging, --independent or --hang-held-region)");
-  params.hang_slope_from_normals = !opt.has("hang-slope-principal");
+  params.hang_slope_from_normals = opt.has("hang-slope-from-normals");
   params.hang_settle_dense = !opt.has("hang-let-down");
   params.prior_starts = opt.has("prior-starts");
   params.scale_on_floor = !opt.has("no-scale-on-floor");

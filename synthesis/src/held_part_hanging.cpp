@@ -85,8 +85,7 @@ constexpr float kMaxGapDegrees = 180.f;
 
 } // namespace
 
-HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held,
-                          const ObjectSurface* holder) {
+HeldPart describeHeldPart(const pcl::PointCloud<pcl::PointXYZ>& held, const ObjectSurface* holder) {
   HeldPart part;
   if (held.size() < 3)
     return part;

@@ -83,7 +83,7 @@ void measureHeldPartRoom(HeldPart& part, const ObjectSurface& example_holder, fl
 struct HolderPart {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero(); ///< the fitted held part's centre
   Eigen::Vector3f axis = Eigen::Vector3f::UnitX();  ///< its axis (the held part's, moved)
-  double error = 0.0;     ///< mean distance of the fitted points to the holder's surface
+  double error = 0.0; ///< mean distance of the fitted points to the holder's surface
   /** HeldPart::run moved as the fitted points were (zero when the held part has none). */
   Eigen::Vector3f run = Eigen::Vector3f::Zero();
   float free_share = 1.f; ///< share of the ring about it free of the holder (freeShareRound)
@@ -121,9 +121,9 @@ std::vector<HolderPart> findHolderParts(const HeldPart& part,
  * rest on it free of it (no sample
  * deeper than `depth_tolerance`, at most params.penetration_fraction inside; with
  * params.hang_settle_dense, lifted clear by settleOnHolder when it still goes round the part
- * there), the one whose carried held part lies nearest the holder's surface. \return true with `placed[hung]` moved, its
- * ibs_motion with it, and `error` that mean distance; false when none rests free on any part
- * (placement kept)
+ * there), the one whose carried held part lies nearest the holder's surface. \return true with
+ * `placed[hung]` moved, its ibs_motion with it, and `error` that mean distance; false when none
+ * rests free on any part (placement kept)
  */
 bool hangThroughHeldPart(std::vector<PlacedCandidate>& placed, std::size_t hung, std::size_t holder,
                          const HeldPart& part, const std::vector<HolderPart>& parts,

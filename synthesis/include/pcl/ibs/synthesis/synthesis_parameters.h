@@ -230,16 +230,18 @@ struct SynthesisParameters {
    * held part's own direction, read off the example holder's normals there (the direction they
    * are all across, a peg's axis: HeldPart::run), not along the held region's principal axis.
    * The region is the peg's top under the handle and lopsided: on the shipped example its
-   * principal axis rose 62-69 degrees by seed where the peg rises 50 (issue 22's ninth pass), so
-   * the coat rack's hooks (about 34 degrees) were dropped on seed 9 and its thin pole (73)
-   * kept on seed 10. false: the principal axis (before). */
-  bool hang_slope_from_normals = true;
+   * principal axis rises 62-69 degrees by seed where the peg rises 50 (the run: 50.0 on every
+   * seed). Off by default: on the shipped bag on rack (issue 22's ninth pass) it lets the coat
+   * rack's hooks in and its thin pole out, but no bag then hangs on a hook (seeds 9, 10), and on
+   * dev seed 2 it lost the three bags on the coat rack the drop test keeps (the oracle refuses
+   * them); with the principal axis as before they stay. `--hang-slope-from-normals`. */
+  bool hang_slope_from_normals = false;
   /** ... and the hung object, once hung, is lifted along up until the holder's and its own dense
    * samples (final_penetration_samples) find it clear of the contact band, by at most the found
    * part's thickness, and kept lifted only if it still goes round the part. Let down with
    * penetration_samples, a bag's thin handle settled 5-6 mm into the shipped rack's peg between
    * samples (the final check refused seeds 9 and 10's only results; the oracle three more on
-   * seeds 5, 6, 8). false: as let down (before). */
+   * seeds 5, 6, 8). false: as let down (before), `--hang-let-down`. */
   bool hang_settle_dense = true;
   /** A holder (carry_hung_objects) is also started stood where the example's object stood (its
    * bounding box's centre over the example object's), at this many turns about up, refined
