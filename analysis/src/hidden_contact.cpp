@@ -57,6 +57,8 @@ struct Rays {
             const HiddenContactParameters& params) {
     const Eigen::Vector3f d = q - camera;
     const float r = d.norm();
+    if (!(r > 0.f) || !std::isfinite(r))
+      return 0; // a probe at the camera has no direction
     const Eigen::Vector3f n = d / r;
     std::vector<int> k(1);
     std::vector<float> d2(1);

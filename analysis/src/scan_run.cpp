@@ -51,8 +51,16 @@ ScanView scanView(const Scene& scene, std::uint32_t support_label, std::size_t s
   }
   ScanView view;
   view.seen = seen;
-  // A scan's frame is its camera's; the scene's 0 is at `origin` in it.
+  // Where the loader put the camera (a file's VIEWPOINT, unit, origin shift and placement
+  // applied: scene_io's sensor_origin_); a cloud without one was taken in the camera's frame,
+  // whose 0 is at -origin in the scene.
   view.camera = (-scene.origin).cast<float>();
+  for (const auto& o : scene.objects)
+    if (o.cloud && o.cloud->sensor_origin_.head<3>().allFinite() &&
+        !o.cloud->sensor_origin_.head<3>().isZero()) {
+      view.camera = o.cloud->sensor_origin_.head<3>();
+      break;
+    }
   return view;
 }
 

@@ -238,7 +238,7 @@ struct SynthesisParameters {
   bool hang_slope_from_normals = false;
   /** ... and the hung object, once hung, is lifted along up until the holder's and its own dense
    * samples (final_penetration_samples) find it clear of the contact band, by at most the found
-   * part's thickness, and kept lifted only if it still goes round the part. Let down with
+   * part's radius, and kept lifted only if it still goes round the part. Let down with
    * penetration_samples, a bag's thin handle settled 5-6 mm into the shipped rack's peg between
    * samples (the final check refused seeds 9 and 10's only results; the oracle three more on
    * seeds 5, 6, 8). false: as let down (before), `--hang-let-down`. */

@@ -107,7 +107,10 @@ std::vector<pcl::Indices>
 splitTouchingObjects(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
                      const pcl::Indices& cluster, const Eigen::Vector4f& support,
                      const TouchingSplitParameters& params) {
-  if (cluster.size() < 2 * params.min_part_points)
+  // Settings that leave nothing to measure (an empty base, a zero voxel) keep the cluster whole.
+  if (!(params.analysis_leaf > 0.f) || !(params.base_band > 0.f) || !(params.normal_radius > 0.f) ||
+      !(params.cluster_tolerance > 0.f) || !(params.patch_half_width > 0.f) ||
+      params.min_part_points < 1 || cluster.size() < 2 * params.min_part_points)
     return {cluster};
   const Eigen::Vector3f up = support.head<3>();
   const Eigen::Vector3f e1 = up.unitOrthogonal(), e2 = up.cross(e1);
