@@ -238,11 +238,11 @@ TEST(StackSplit, ABowlIsOneSegment) {
   }
 }
 
-TEST(StackSplit, DefaultsOnAndSettable) {
+TEST(StackSplit, DefaultsOffAndSettable) {
   pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+  EXPECT_FALSE(seg.getSplitTouching()); // off until its relation figures are measured
+  seg.setSplitTouching(true);
   EXPECT_TRUE(seg.getSplitTouching());
-  seg.setSplitTouching(false);
-  EXPECT_FALSE(seg.getSplitTouching());
   pcl::ibs::TouchingSplitParameters params;
   params.min_lower_height = 0.05;
   seg.setTouchingSplitParameters(params);
