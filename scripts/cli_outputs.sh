@@ -5,14 +5,16 @@
 # runs the set with BIN into OUT_DIR/<run>/ (stdout, stderr, rc and the run's files). Run two
 # binaries into the same OUT_DIR one after the other (paths inside outputs stay equal), moving it
 # aside in between, then compare with scripts/cli_outputs_normalise.py A > a.txt (and B), diff.
-# Pictures need an X server (xvfb-run -a); two xvfb-runs starting at once can collide (VTK then
-# aborts with "bad X server connection"): rerun such a run.
+# Pictures are drawn on an X server of their own (common.sh on_display).
 set -u
 BIN=$(realpath "$1"); OUT=$(realpath -m "$2")
 R=$(cd "$(dirname "$0")/.." && pwd); D=$R/../shared/data
 rm -rf "$OUT"; mkdir -p "$OUT"; cd "$OUT"
 run() { local name=$1; shift; mkdir -p "$OUT/$name"; ( cd "$OUT/$name" && "$@" >stdout 2>stderr; echo $? >rc ); }
-X="xvfb-run -a"
+# common.sh for on_display only: a run that fails is recorded (rc), not the end of the script.
+source "$R/scripts/common.sh"
+set +e +o pipefail
+X="on_display 1280x1024x24"
 # help texts of every command and subcommand
 for c in compute features render section scf scf-bands synthesize oracle hierarchy query segment; do run help_$c $BIN $c --help; done
 for c in "dataset pairs" "dataset scenes" "dataset furniture" "dataset pictures" "classify train" "index add" "index list" "retrieval report" "motion describe" "motion generate" "motion retrieve" "motion report" "motion render" "motion scene"; do run help_${c// /_} $BIN $c --help; done

@@ -56,3 +56,15 @@ relations_model() {
   MODEL="${MODEL:-${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/relations/pddb.yml}"
   [ -f "$MODEL" ] || { echo "$1: no model at $MODEL (run scripts/relations.sh first)" >&2; exit 1; }
 }
+
+# on_display SCREEN COMMAND...: runs a command that draws on an X server of its own (Xvfb,
+# SCREEN e.g. 1280x1024x24). -noreset: by default Xvfb resets when its last client leaves, and a
+# client that connects during the reset is dropped; VTK opens a connection for each render
+# window, so a command drawing several pictures one after the other (or two commands on one
+# server) aborted now and then with "bad X server connection". The search for a free display
+# starts at one of this shell's own (xvfb-run -a starts at :99 for every caller).
+on_display() {
+  local screen=$1
+  shift
+  xvfb-run -a -n "$((200 + 8 * ($$ % 500)))" -s "-screen 0 $screen -noreset -nolisten tcp" "$@"
+}

@@ -22,7 +22,7 @@ run_scene() { # name, render options (one word-split string), scene, extra compu
   "$TOOL" compute "$scene" --output "$OUT/$name/ibs.ply" --output "$OUT/$name/ibs.vtk" \
     --scene-cloud "$OUT/$name/scene.pcd" --summary "$OUT/$name/summary.json" --overwrite "$@"
   # shellcheck disable=SC2086 # the render options are several words
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" render "$scene" --ibs "$OUT/$name/ibs.ply" \
+  on_display 1280x1024x24 "$TOOL" render "$scene" --ibs "$OUT/$name/ibs.ply" \
     --output "$OUT/$name/view.png" --overwrite $render_options
   python3 - "$OUT/$name/summary.json" <<'PY' 2>/dev/null || true
 import json, sys
@@ -62,10 +62,10 @@ timed cup_on_table sections
 mkdir -p "$OUT/scf"
 echo "== scf: chair.obj (mesh), mosd_test43 object 2 (scan points)"
 scf_demo() {
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" scf "$DATA/meshes/furniture/chair.obj" \
+  on_display 1280x1024x24 "$TOOL" scf "$DATA/meshes/furniture/chair.obj" \
     --pole 0,1,0 --open-space 20000 --output "$OUT/scf/chair.pcd" --summary "$OUT/scf/chair.json" \
     --render "$OUT/scf/chair.png" --overwrite --quiet
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" scf "$DATA/scans/mosd_test43.pcd" \
+  on_display 1280x1024x24 "$TOOL" scf "$DATA/scans/mosd_test43.pcd" \
     --label-scheme mosd --object 2 --pole 0,-1,0 --open-space 8000 --output "$OUT/scf/scan_object.pcd" \
     --summary "$OUT/scf/scan_object.json" --render "$OUT/scf/scan_object.png" --overwrite --quiet
   "$TOOL" scf-bands "$DATA/meshes/furniture/chair.obj" --pole 0,1,0 --open-space 2000 \

@@ -30,6 +30,6 @@ mkdir -p "$RUN"
 # Incremental: descriptions cached under clips/descriptions are reused.
 timed "describe + report" "$TOOL" motion report "$RUN/clips" --output "$RUN/report" --overwrite \
   --quiet | tee "$RUN/summary.txt"
-timed "render" xvfb-run -a -s "-screen 0 1600x1200x24" "$TOOL" motion render \
+timed "render" on_display 1600x1200x24 "$TOOL" motion render \
   "$RUN/clips/clip_0000.json" --frame 40 --output "$RUN/clip_0000_frame40.png" --overwrite
 echo "report: $RUN/report"

@@ -20,7 +20,7 @@ for seed in 1 2; do
   [ -f "$OUT/pairs_seed$seed/index.json" ] ||
     "$TOOL" dataset pairs --output "$OUT/pairs_seed$seed" --seed "$seed"
 done
-xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" dataset pictures "$OUT/pairs_seed1" \
+on_display 1280x1024x24 "$TOOL" dataset pictures "$OUT/pairs_seed1" \
   --output "$OUT/pair_classes.png" --overwrite
 # The hole-size Betti rule (features/betti_holes.h, docs/scan_metrics.md): a hole of IBS(a, b)
 # whose rim is shorter than 2 pi times its distance from the objects, or a loop through a pinch,

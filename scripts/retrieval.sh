@@ -28,16 +28,10 @@ RUN="$OUT/retrieval_seed$SEED${SCALE:+_scaled}${SIZES:+_$SIZES}"
 SCALE_OPTION=()
 [ -n "${SCALE:-}" ] && SCALE_OPTION=(--group-scale "$SCALE")
 [ -n "${SIZES:-}" ] && SCALE_OPTION+=(--furniture-sizes "$SIZES")
-# xvfb-run -a takes the first free display from 99 up; two runs that start together (other
-# scripts on the same host) can pick the same one and one picture then dies with "bad X server
-# connection". Start the search at a display of this run's own. The strips of seeds 131 and 173
-# died so at the second strip while each panel opened its own render window, with or without
-# Mesa's software GL and no TCP listener; with one window a strip (visualization/src/
-# retrieval_strip.cpp) and these settings all four rendered (the settings alone not tried).
-XVFB_FROM=$((200 + $$ % 700))
-SHOW() {
-  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -n "$XVFB_FROM" -s "-screen 0 1600x1200x24 -nolisten tcp" "$@"
-}
+# The strips used to die with "bad X server connection" at the second strip (Xvfb's reset
+# between render windows: common.sh on_display); one window a strip
+# (visualization/src/retrieval_strip.cpp) and Mesa's software GL stay.
+SHOW() { LIBGL_ALWAYS_SOFTWARE=1 on_display 1600x1200x24 "$@"; }
 mkdir -p "$RUN"
 
 # Scenes of an earlier run are reused only if they are of the same generator: roles.json

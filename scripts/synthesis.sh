@@ -48,15 +48,13 @@ experiment() { # name, example, view, oracle relations (A,B=REL, space-separated
   shift 4
   [ -z "${ONLY:-}" ] || [[ " $ONLY " == *" $name "* ]] || return 0
   echo "== $name: $(basename "$example")"
-  # Twice at most: two xvfb-run -a starting at once can pick the same display, and VTK then
-  # aborts ("bad X server connection"); a run that fails for its own reasons fails again.
-  local attempt
-  for attempt in 1 2; do
-    rm -f "$RESULTS/$name/results.json"
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
-      ${render} --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" &&
-      break
-  done
+  # Pictures need an X server (common.sh on_display); without them none is started.
+  local show=()
+  [ -z "${render}" ] || show=(on_display 1280x1024x24)
+  rm -f "$RESULTS/$name/results.json"
+  "${show[@]}" "$TOOL" synthesize "$example" --output "$RESULTS/$name" \
+    ${render} --view "$view" --overwrite --top 10 --seed "$SEED" --quiet ${SYNTHESIZE_OPTIONS:-} "$@" ||
+    true
   [ -f "$RESULTS/$name/results.json" ] || return 0
   local r oracle=()
   for r in $relations; do oracle+=(--relation "$r"); done

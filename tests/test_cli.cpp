@@ -2,6 +2,7 @@
 // fresh temporary folder. Bad inputs must give a non-zero exit, exactly one stderr line
 // "pcl_ibs compute: error: ..." naming the problem, and no output files; a two-box scene must give
 // the IBS geometry and topology says it has.
+#include "display_launcher.h"
 #include "shaded_pixels.h"
 #include "test_paths.h"
 #include "text_lines.h"
@@ -116,16 +117,9 @@ protected:
     return write("two_boxes.json", kTwoCubesJson);
   }
 
-  /** How to run a command that draws: as it is with a display, else under xvfb-run (in
-   * \a launcher). False if neither can be had. */
+  /** How to run a command that draws (display_launcher.h). False if it cannot be had. */
   static bool displayLauncher(std::vector<std::string>& launcher) {
-    const char* display = std::getenv("DISPLAY");
-    if (display && *display)
-      return true;
-    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
-      return false;
-    launcher = {"xvfb-run", "-a", "-s", "-screen 0 1024x768x24"};
-    return true;
+    return pcl_ibs_test::displayLauncher("1024x768x24", launcher);
   }
 
   /** Runs the CLI with \a args (stdout and stderr captured in files outside dir_'s listing),

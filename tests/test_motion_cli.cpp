@@ -1,6 +1,7 @@
 // pcl_ibs motion describe: a clip's frames described as JSON (V^r per level summing to 1, Betti
 // numbers), and its errors as one line with exit 2 (usage) or 1 (input).
 #include "cli_run.h"
+#include "display_launcher.h"
 #include "shaded_pixels.h"
 #include "test_paths.h"
 
@@ -243,13 +244,10 @@ TEST_F(MotionCliTest, GenerateContrastSetWritesItsPairs) {
 // hand) and frame 30 is one where the right leg's IBS lies wholly outside the picture's crop,
 // which crashed the renderer (a null VTK actor for the empty mesh).
 TEST_F(MotionCliTest, RenderDrawsTheBodyAndTheObject) {
-  std::string launcher = pcl_ibs_test::cliPath();
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0)
-      GTEST_SKIP() << "no X display and no xvfb-run";
-    launcher = "xvfb-run -a -s '-screen 0 1600x1200x24' " + launcher;
-  }
+  std::vector<std::string> display;
+  if (!pcl_ibs_test::displayLauncher("1600x1200x24", display))
+    GTEST_SKIP() << "no X display and no xvfb-run";
+  const std::string launcher = pcl_ibs_test::shellPrefix(display) + pcl_ibs_test::cliPath();
   std::string err;
   ASSERT_EQ(run("motion generate --output " + dir_ + "clips --count 20 --seed 101 --quiet", err), 0)
       << err;
