@@ -125,6 +125,9 @@ const char* kUsage =
     "  --hang-fit-judged      hung through the held part, the hung object's fit judged as any\n"
     "                         other's: refused tilted or unmatched (default: its fit gives\n"
     "                         only its scale, the hanging places and judges it)\n"
+    "  --rest-fit-judged      an object resting on another (a lamp on a desk): its fit\n"
+    "                         judged as any other's, refused when a tilted one fits better\n"
+    "                         (default: stood upright on the support, judged by resting)\n"
     "  --hang-not-over        hung through the held part, kept without anything of it lying\n"
     "                         straight over the part (default: something over it, as a\n"
     "                         handle's top on a peg)\n"
@@ -230,6 +233,7 @@ int synthesize(const Options& opt) {
     throw UsageError("--hang-fit-judged goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
+  params.resting_stands_upright = !opt.has("rest-fit-judged");
   if (opt.has("hang-not-over") && !params.hang_through_held_part)
     throw UsageError("--hang-not-over goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");

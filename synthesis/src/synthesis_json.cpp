@@ -126,7 +126,8 @@ nlohmann::json synthesisCriteriaJson(const SynthesisParameters& params, float ex
           {"nominal_stood_scale_factor", params.nominal_stood_scale_factor},
           {"hang_over_part", params.hang_over_part},
           {"hang_slope_from_normals", params.hang_slope_from_normals},
-          {"hang_settle_dense", params.hang_settle_dense}};
+          {"hang_settle_dense", params.hang_settle_dense},
+          {"resting_stands_upright", params.resting_stands_upright}};
 }
 
 nlohmann::json scanCandidatesJson(const std::map<std::string, CandidateObject::Ptr>& from_scans) {

@@ -103,6 +103,18 @@ struct SynthesisParameters {
    * a desk's place fit 0.10-0.13 worse upright than tilted; set on seeds 1-5 of
    * scripts/synthesis.sh, between the two). */
   float upright_error_margin = 0.2f;
+  /** ... but not asked of an object that rests on another in the example (ExampleObject::
+   * rests_on, with rest_on_support): its best stood-upright fit (upright on the plane of the
+   * example support's top, refined turning about its up, sliding across that plane and sizing
+   * about it) is accepted even when a tilted one keeps the example's distances better by more
+   * than the margin, scored by its own eq. 6.2 error. An object on top of a support stands on
+   * it, upright, at its own size; whether it belongs there is decided by the same geometric
+   * checks as every combination's (resting stably on the new support's top, restOnSupport;
+   * penetration; the final dense check). The generated lamps at their real size fit the
+   * example lamp's side of its IBS only tilted or blown up (desk, chair and lamp, dev seeds 85
+   * and 86: 5 of 6 lamps refused, 0.23-0.59 of d_original better tilted 43-156 degrees, and no
+   * result). false: judged as every other object's (before; docs/synthesis.md, tenth pass). */
+  bool resting_stands_upright = true;
   /** An example object whose lowest point is level with the example's lowest (within
    * floor_tolerance) stands on the floor; its replacement is stood upright on that floor (its
    * lowest point at the floor's height) and refined turning about its up and sliding across it
