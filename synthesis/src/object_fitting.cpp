@@ -462,11 +462,11 @@ ObjectFit fitObject(const ExampleObject& object, FeaturePointHashing& hashing,
   // forced. Not asked of an object whose fit gives only its scale (above), nor of one resting
   // on a support (SynthesisParameters::resting_stands_upright): it stands on the support's top
   // upright whatever a tilted fit keeps, and resting stably there is judged per combination.
-  const bool rests_stood = params.resting_stands_upright && params.rest_on_support &&
-                           object.rests_on >= 0;
+  const bool rests_stood =
+      params.resting_stands_upright && params.rest_on_support && object.rests_on >= 0;
   const double forced_by = forced();
-  const bool upright = upright_pose.found &&
-                       (scale_only || rests_stood || forced_by <= params.upright_error_margin);
+  const bool upright =
+      upright_pose.found && (scale_only || rests_stood || forced_by <= params.upright_error_margin);
   const Pose& chosen = upright ? upright_pose : tilted_pose;
   if (chosen.found) {
     fit.placement = chosen.placement;
