@@ -207,6 +207,81 @@ TEST(PlaneRest, AnObjectOnThePlaneIsOnTheTableWhateverTheClassAStackTopAndAFloat
   EXPECT_EQ(claims.at({4, 1}), "loosely_above");
 }
 
+/**
+ * A box resting on an object whose top is not level (a two-level stand: a slab with a taller
+ * block at its left end, one object, label 7), its foot and the slab in front of it hidden by a
+ * tall box 3 in front. Box 2 stands on the slab, 4 cm right of the block; 3 and 7 stand on the
+ * table. Box 2's lowest seen points (its front face above box 3's shadow line) are 5 cm above
+ * the slab and far from its seen points, and the block is higher than them: neither the
+ * samples nor objectsOverOthers tell that 2 rests on 7, and the column under its foot is hidden
+ * (by box 3), as under a foot on the table behind a neighbour. What the camera does see is the
+ * slab's top on both sides of box 2 and the block's face beside it: the stand is under 2's foot.
+ */
+struct StandScan {
+  pcl::PointCloud<pcl::PointXYZL> seen;
+  pcl::ibs::Scene scene;
+  V camera = V(0.f, -0.85f, 0.85f);
+  StandScan() {
+    const std::vector<Box> boxes = {{1, V(-0.5f, -0.5f, -0.03f), V(0.5f, 0.5f, 0.f)},
+                                    {7, V(-0.12f, 0.02f, 0.f), V(0.12f, 0.16f, 0.03f)},
+                                    {7, V(-0.12f, 0.02f, 0.03f), V(-0.08f, 0.16f, 0.12f)},
+                                    {2, V(-0.04f, 0.05f, 0.03f), V(0.04f, 0.13f, 0.11f)},
+                                    {3, V(-0.06f, -0.02f, 0.f), V(0.06f, 0.03f, 0.10f)}};
+    scene = scan(boxes, camera, V(0.f, 0.05f, 0.05f), seen);
+  }
+};
+
+TEST(HiddenContact, ABoxOnAStandWithItsFootHiddenRestsOnTheStandNotOnTheTable) {
+  const StandScan s;
+  ASSERT_EQ(s.scene.objects.size(), 4u);
+  const pcl::ibs::SceneIBS ibs = pcl::ibs::computeSceneIBS(s.scene, {});
+  const auto samples = ibs.surface->getSamples();
+  pcl::ibs::SceneInteractions contacts = pcl::ibs::measureInteractions(
+      std::make_shared<const pcl::ibs::IBSMesh>(ibs.surface->getIBS()), samples);
+  pcl::ibs::addPlaneContacts(contacts, *samples, 1, s.scene.up);
+  // The scene is the case objectsOverOthers cannot tell: 2 touches neither 7 nor the table
+  // by its samples or the plane, and is not found over another object.
+  ASSERT_FALSE(touching(contacts, 2, 7));
+  ASSERT_FALSE(touching(contacts, 2, 1));
+  ASSERT_TRUE(std::isfinite(contacts.gap(contacts.indexOf(2), contacts.indexOf(1))));
+  ASSERT_TRUE(touching(contacts, 7, 1));
+  ASSERT_TRUE(touching(contacts, 3, 1));
+  ASSERT_EQ(pcl::ibs::objectsOverOthers(*samples, contacts, 1, s.scene.up).count(2), 0u);
+
+  // Without the guard the hidden column under 2's foot makes it touch the table.
+  pcl::ibs::HiddenContactParameters unguarded;
+  unguarded.seen_under_guard = false;
+  pcl::ibs::SceneInteractions without_guard = contacts;
+  EXPECT_EQ(pcl::ibs::addHiddenPlaneContacts(without_guard, *samples, s.seen, 1, s.scene.up,
+                                             s.camera, {}, unguarded),
+            1u);
+  EXPECT_TRUE(touching(without_guard, 2, 1));
+  // With it (the default), the stand's seen points in the gap under 2 keep it off the table.
+  EXPECT_EQ(pcl::ibs::addHiddenPlaneContacts(contacts, *samples, s.seen, 1, s.scene.up, s.camera),
+            0u);
+  EXPECT_FALSE(touching(contacts, 2, 1));
+
+  // Claims holding every true support and the model's mistake, box 2 on the table. The
+  // unchained gate keeps an untouching object's only support unless it is a chain's shortcut:
+  // with the guard exactly the truth is left (the stand supports 2, the table does not);
+  // without it the false contact keeps 2 on the table and drops the stand.
+  const PairLabels truth = {{{2, 7}, on},  {{7, 2}, sup}, {{7, 1}, on},
+                            {{1, 7}, sup}, {{3, 1}, on},  {{1, 3}, sup}};
+  PairLabels claims = truth;
+  claims[{2, 1}] = on;
+  claims[{1, 2}] = sup;
+  PairLabels guarded = claims, unguarded_claims = claims;
+  pcl::ibs::gateSupportByContact(guarded, contacts, {}, pcl::ibs::SupportGate::TouchingOrUnchained);
+  pcl::ibs::gateSupportByContact(unguarded_claims, without_guard, {},
+                                 pcl::ibs::SupportGate::TouchingOrUnchained);
+  const auto score = pcl::ibs::scoreRelations(truth, guarded, {on, sup});
+  EXPECT_DOUBLE_EQ(score.overall.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(score.overall.recall(), 1.0);
+  const auto before = pcl::ibs::scoreRelations(truth, unguarded_claims, {on, sup});
+  EXPECT_DOUBLE_EQ(before.overall.precision(), 4.0 / 6.0);
+  EXPECT_DOUBLE_EQ(before.overall.recall(), 4.0 / 6.0);
+}
+
 TEST(HiddenContact, BadInputIsOneClearError) {
   pcl::ibs::SceneInteractions s;
   s.labels = {1, 2};

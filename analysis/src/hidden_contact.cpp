@@ -2,11 +2,14 @@
 #include <pcl/ibs/analysis/plane_contact.h>
 #include <pcl/ibs/analysis/plane_rest.h>
 
+#include "footprint_hull.h"
+
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -70,6 +73,37 @@ struct Rays {
   }
 };
 
+/** The seen points projected on the plane (along two axes orthogonal to up) with their heights. */
+struct Projected {
+  footprint::Point2 at;
+  double height;
+  std::uint32_t label;
+};
+
+/**
+ * Whether some other object's seen points lie in the gap under X: at heights above the plane
+ * (beyond X's tolerance) and at most X's lowest seen point plus the tolerance, and either
+ * inside X's footprint (the hull of its seen points) or holding X's foot (its probed points)
+ * inside the hull of those points. A support under X is seen from the side (its face below X's
+ * foot, or its top round X); a neighbour that hides X's foot lies in front of it, outside both.
+ */
+bool seenUnder(const std::vector<Projected>& seen, std::uint32_t x, std::uint32_t plane_label,
+               double floor, double top, const std::vector<footprint::Point2>& x_points,
+               const std::vector<footprint::Point2>& foot) {
+  std::map<std::uint32_t, std::vector<footprint::Point2>> band;
+  for (const Projected& s : seen)
+    if (s.label != x && s.label != plane_label && s.height > floor && s.height <= top)
+      band[s.label].push_back(s.at);
+  if (band.empty())
+    return false;
+  const std::vector<footprint::Point2> x_hull = footprint::convexHull(x_points);
+  for (const auto& [z, points] : band)
+    if (footprint::anyInside(x_hull, points) ||
+        footprint::anyInside(footprint::convexHull(points), foot))
+      return true;
+  return false;
+}
+
 } // namespace
 
 std::size_t addHiddenPlaneContacts(SceneInteractions& interactions,
@@ -99,6 +133,14 @@ std::size_t addHiddenPlaneContacts(SceneInteractions& interactions,
     return 0;
   const std::set<std::uint32_t> over =
       objectsOverOthers(samples, interactions, plane_label, up, contact);
+  const Eigen::Vector3f ax = u.unitOrthogonal(), bx = u.cross(ax);
+  std::vector<Projected> projected;
+  projected.reserve(seen.size());
+  for (const auto& s : seen)
+    if (s.getVector3fMap().allFinite())
+      projected.push_back(
+          {footprint::Point2(s.getVector3fMap().dot(ax), s.getVector3fMap().dot(bx)),
+           static_cast<double>(s.getVector3fMap().dot(u)), s.label});
   std::size_t added = 0;
   for (std::size_t i = 0; i < interactions.size(); ++i) {
     const std::uint32_t x = interactions.labels[i];
@@ -113,7 +155,18 @@ std::size_t addHiddenPlaneContacts(SceneInteractions& interactions,
         points.push_back(s.getVector3fMap());
         low = std::min(low, static_cast<double>(points.back().dot(u)));
       }
-    const double floor = plane_height + contactTolerance(contact, step);
+    const double tolerance = contactTolerance(contact, step);
+    const double floor = plane_height + tolerance;
+    if (params.seen_under_guard && !points.empty()) {
+      std::vector<footprint::Point2> x_points, foot;
+      for (const Eigen::Vector3f& s : points) {
+        x_points.emplace_back(s.dot(ax), s.dot(bx));
+        if (s.dot(u) <= low + step)
+          foot.push_back(x_points.back());
+      }
+      if (seenUnder(projected, x, plane_label, floor, low + tolerance, x_points, foot))
+        continue;
+    }
     std::size_t empty = 0, hidden = 0, probes = 0;
     for (const Eigen::Vector3f& s : points) {
       const double h = s.dot(u);

@@ -1,6 +1,8 @@
 #include <pcl/ibs/analysis/plane_contact.h>
 #include <pcl/ibs/analysis/plane_rest.h>
 
+#include "footprint_hull.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -10,43 +12,7 @@ namespace ibs {
 
 namespace {
 
-using Point2 = Eigen::Vector2d;
-
-double cross(const Point2& o, const Point2& a, const Point2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-/** The convex hull, counter-clockwise (Andrew's monotone chain); fewer than 3 points: as many. */
-std::vector<Point2> convexHull(std::vector<Point2> p) {
-  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3)
-    return p;
-  std::vector<Point2> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0)
-      --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0)
-      --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return h;
-}
-
-bool inside(const std::vector<Point2>& hull, const Point2& q) {
-  if (hull.size() < 3)
-    return false;
-  for (std::size_t i = 0; i < hull.size(); ++i)
-    if (cross(hull[i], hull[(i + 1) % hull.size()], q) < 0)
-      return false;
-  return true;
-}
+using footprint::Point2;
 
 /** One object's samples on the plane (coordinates along two axes orthogonal to up), their hull
  * and their extent along up. */
@@ -56,10 +22,7 @@ struct Footprint {
 };
 
 bool overlap(const Footprint& a, const Footprint& b) {
-  return std::any_of(b.points.begin(), b.points.end(),
-                     [&](const Point2& q) { return inside(a.hull, q); }) ||
-         std::any_of(a.points.begin(), a.points.end(),
-                     [&](const Point2& q) { return inside(b.hull, q); });
+  return footprint::anyInside(a.hull, b.points) || footprint::anyInside(b.hull, a.points);
 }
 
 } // namespace
@@ -84,7 +47,7 @@ std::set<std::uint32_t> objectsOverOthers(const pcl::PointCloud<pcl::PointXYZL>&
     f.points.emplace_back(p.dot(a), p.dot(b));
   }
   for (auto& [label, f] : feet)
-    f.hull = convexHull(f.points);
+    f.hull = footprint::convexHull(f.points);
   auto tolerance = [&](std::uint32_t label) {
     const std::size_t i = interactions.indexOf(label);
     return i < interactions.size() ? contactTolerance(params, interactions.spacing[i]) : 0.0;

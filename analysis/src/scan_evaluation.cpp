@@ -14,6 +14,7 @@ namespace {
 const char* const kModel = "model";
 const char* const kModelGateOnly = "model, contact gate only";
 const char* const kModelUnchained = "model, unchained gate";
+const char* const kModelHidden = "model, hidden contact";
 const char* const kModelAlone = "model, pairs alone";
 const char* const kHeight = "height rule";
 const char* const kTable = "all on the table";
@@ -50,8 +51,8 @@ DirectedPair labelPair(const nlohmann::json& pair, const std::string& scan,
 } // namespace
 
 const std::vector<std::string>& scanMethods() {
-  static const std::vector<std::string> methods = {kModel,      kModelGateOnly, kModelUnchained,
-                                                   kModelAlone, kHeight,        kTable};
+  static const std::vector<std::string> methods = {
+      kModel, kModelGateOnly, kModelUnchained, kModelHidden, kModelAlone, kHeight, kTable};
   return methods;
 }
 
@@ -82,17 +83,25 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
   if (params.table_plane_contact)
     e.plane_contacts =
         addPlaneContacts(contacts, *samples, params.table, relations.scene.up, params.contact);
-  if (params.hidden_table_contact && view && view->seen)
-    e.hidden_contacts =
-        addHiddenPlaneContacts(contacts, *samples, *view->seen, params.table, relations.scene.up,
+  // The hidden contact's row reads the same claims with the hidden contacts added; when
+  // hidden_table_contact is set, every model row does.
+  SceneInteractions with_hidden = contacts;
+  std::size_t hidden = 0;
+  if (view && view->seen)
+    hidden =
+        addHiddenPlaneContacts(with_hidden, *samples, *view->seen, params.table, relations.scene.up,
                                view->camera, params.contact, params.hidden);
+  e.hidden_contacts = hidden;
+  if (params.hidden_table_contact)
+    contacts = with_hidden;
   PairLabels claimed = alone;
   if (params.table_rest_claims)
     e.table_rests = claimPlaneRests(claimed, *samples, contacts, params.table, relations.scene.up,
                                     params.contact, names);
-  PairLabels gated = claimed, unchained = claimed;
+  PairLabels gated = claimed, unchained = claimed, hidden_row = claimed;
   e.gated = gateSupportByContact(gated, contacts, names, params.gate);
   gateSupportByContact(unchained, contacts, names, SupportGate::TouchingOrUnchained);
+  gateSupportByContact(hidden_row, with_hidden, names, params.gate);
   e.claims[kModelGateOnly] = gated;
   // After the gate, so a pair that does not touch keeps the gate's loosely_above: only touching
   // claims are left for the level rule to read as side by side.
@@ -101,9 +110,17 @@ ScanEvaluation evaluateScan(const std::string& scan, const SceneRelations& relat
                                     params.contact, names);
     gateSupportByLevel(unchained, *samples, contacts, params.table, relations.scene.up,
                        params.contact, names);
+    gateSupportByLevel(hidden_row, *samples, with_hidden, params.table, relations.scene.up,
+                       params.contact, names);
   }
   e.claims[kModel] = gated;
   e.claims[kModelUnchained] = unchained;
+  e.claims[kModelHidden] = hidden_row;
+  for (const auto& [pair, name] : hidden_row) {
+    const auto shipped = gated.find(pair);
+    if (shipped == gated.end() || shipped->second != name)
+      e.hidden_changes.push_back({pair, shipped == gated.end() ? "" : shipped->second, name});
+  }
   e.claims[kModelAlone] = alone;
   e.claims[kHeight] = heightRuleClaims(relations.scene, relations.scene.up, e.candidates, names);
   e.claims[kTable] = everythingOnTableClaims(params.table, e.candidates, names);

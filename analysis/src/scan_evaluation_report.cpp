@@ -143,6 +143,17 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
     m["height"] = r.height;
     rests.push_back(m);
   }
+  // What the hidden contact's row changed, beside the truth, to tell its errors apart.
+  nlohmann::json hidden = nlohmann::json::array();
+  for (const HiddenContactChange& c : e.hidden_changes) {
+    nlohmann::json m = pairJson(scene, c.pair);
+    const auto truth = e.truth.relations.find(c.pair);
+    m["from"] = c.from;
+    m["to"] = c.to;
+    m["truth"] =
+        truth == e.truth.relations.end() ? nlohmann::json(nullptr) : nlohmann::json(truth->second);
+    hidden.push_back(m);
+  }
   nlohmann::json scores;
   for (const auto& [method, score] : e.scores)
     scores[method] = relationCountsJson(score.overall);
@@ -162,6 +173,7 @@ nlohmann::json scanEvaluationJson(const std::string& path, const Scene& scene,
           {"table_interlocked", e.table_interlocked},
           {"plane_contacts", e.plane_contacts},
           {"hidden_contacts", e.hidden_contacts},
+          {"hidden_contact_changes", hidden},
           {"table_rests", rests},
           {"seconds", seconds},
           {"cpu_seconds", cpu_seconds}};

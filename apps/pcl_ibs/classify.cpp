@@ -75,6 +75,8 @@ const char* kUsage =
     "  --hidden-contact on|off  scans: contact with the table also where the camera cannot\n"
     "                        see the gap under an object with nothing else under it\n"
     "                        (default off)\n"
+    "  --hidden-guard on|off  scans: no hidden contact for an object with another object's\n"
+    "                        seen points in the gap under it (default on)\n"
     "  --table-rest on|off   scans: an object whose lowest sample is on the table's plane,\n"
     "                        nothing else under it, is on_top_of the table whatever the\n"
     "                        model's class (default on)\n"

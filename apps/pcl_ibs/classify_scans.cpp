@@ -20,7 +20,8 @@ namespace pcl_ibs_cli {
 const std::set<std::string>& scansOptions() {
   static const std::set<std::string> o = {"output",           "table",          "labels",
                                           "contact-spacings", "support-gate",   "table-contact",
-                                          "level-rule",       "hidden-contact", "table-rest"};
+                                          "level-rule",       "hidden-contact", "table-rest",
+                                          "hidden-guard"};
   return o;
 }
 
@@ -60,6 +61,12 @@ int scans(const Options& opt) {
     if (rule != "on" && rule != "off")
       throw UsageError("--hidden-contact must be 'on' or 'off'");
     eval.hidden_table_contact = rule == "on";
+  }
+  if (opt.has("hidden-guard")) {
+    const std::string rule = opt.get("hidden-guard");
+    if (rule != "on" && rule != "off")
+      throw UsageError("--hidden-guard must be 'on' or 'off'");
+    eval.hidden.seen_under_guard = rule == "on";
   }
   if (opt.has("table-rest")) {
     const std::string rule = opt.get("table-rest");

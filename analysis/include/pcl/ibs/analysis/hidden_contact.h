@@ -46,12 +46,21 @@ struct HiddenContactParameters {
   float noise_sigmas = 3.f;
   /** The gap is seen when at least this share of the probes with a return are seen empty. */
   float seen_share = 0.5f;
+  /** No hidden contact for X when another object's seen points lie in the gap under X (above
+   * the plane beyond X's tolerance, at most X's lowest seen point plus it) inside X's footprint,
+   * or round X's foot (X's probed points inside their footprint): X may rest on that object,
+   * whose face under X or top round it the camera sees, though the samples show no contact and
+   * its top is not level under X (a catalogue across a book, a box on it). Off: only
+   * objectsOverOthers keeps X off the table, the rule as first written (it added 4 false pairs
+   * on the mOSD test scans, docs/scan_metrics.md). */
+  bool seen_under_guard = true;
 };
 
 /**
  * Marks as touching `plane_label` every object X that shares IBS with it (a finite gap), does
  * not touch it yet, is in no objectsOverOthers (plane_rest.h), and whose gap to the plane the
- * camera at `camera` cannot see: of the probes under X's lowest seen points (every `seen`
+ * camera at `camera` cannot see (and, with `params.seen_under_guard`, under which no other
+ * object's seen points lie): of the probes under X's lowest seen points (every `seen`
  * point of X within one sample spacing of X's lowest, probed every sample spacing from there
  * down to the plane's height plus X's contact tolerance), fewer than `params.seen_share` of
  * those whose ray has a return are seen empty. The plane's height and the tolerance are

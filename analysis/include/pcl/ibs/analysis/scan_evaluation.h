@@ -69,7 +69,8 @@ struct ScanEvaluationParameters {
   bool level_rule = true;
   /** Contact with the table also where the scan cannot show the gap under an object
    * (hidden_contact.h: the column under its lowest seen points hidden from the camera, and no
-   * other object under it). Needs the scan's seen points and camera (ScanView). */
+   * other object under it). Needs the scan's seen points and camera (ScanView). The row
+   * "model, hidden contact" is the shipped row with it, whatever this says. */
   bool hidden_table_contact = false;
   HiddenContactParameters hidden;
   /** An object whose lowest sample lies on the table's plane with no other object under it is
@@ -87,7 +88,9 @@ struct ScanEvaluationParameters {
 /** The methods of the table, in its row order: the model's claims gated by contact with
  * `ScanEvaluationParameters::gate`, then the level rule when `level_rule` is set (what ships),
  * the same gate without the level rule, the same with SupportGate::TouchingOrUnchained (and the
- * level rule when set),
+ * level rule when set), the shipped row with the hidden contacts of hidden_contact.h added
+ * (whatever hidden_table_contact says; the shipped row itself when it is set, or without a
+ * ScanView),
  * the model's claims as the classifier makes them of each pair alone (the thesis's way), the height
  * rule, everything on the table. */
 const std::vector<std::string>& scanMethods();
@@ -104,6 +107,13 @@ struct SupportLabels {
 struct ScanView {
   pcl::PointCloud<pcl::PointXYZL>::ConstPtr seen;
   Eigen::Vector3f camera = Eigen::Vector3f::Zero();
+};
+
+/** A claim of the row "model, hidden contact" other than the shipped row's (`from`; empty when
+ * the shipped row has none). */
+struct HiddenContactChange {
+  DirectedPair pair;
+  std::string from, to;
 };
 
 /** One scan, every method. */
@@ -125,8 +135,11 @@ struct ScanEvaluation {
   /** Pairs with the table that touch by its plane only (ScanEvaluationParameters::
    * table_plane_contact), not by their closest samples. */
   std::size_t plane_contacts = 0;
-  /** Pairs with the table that touch because the scan hides their gap (hidden_table_contact). */
+  /** Pairs with the table that touch because the scan hides their gap (hidden_contact.h): in
+   * the row "model, hidden contact", and in every model row when hidden_table_contact is set. */
   std::size_t hidden_contacts = 0;
+  /** The claims the row "model, hidden contact" holds other than the shipped row's. */
+  std::vector<HiddenContactChange> hidden_changes;
   /** The model's claims on the table that table_rest_claims changed. */
   std::vector<PlaneRestChange> table_rests;
 };
