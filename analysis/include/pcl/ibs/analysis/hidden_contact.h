@@ -52,7 +52,8 @@ struct HiddenContactParameters {
    * whose face under X or top round it the camera sees, though the samples show no contact and
    * its top is not level under X (a catalogue across a book, a box on it). Off: only
    * objectsOverOthers keeps X off the table, the rule as first written (it added 4 false pairs
-   * on the mOSD test scans, docs/scan_metrics.md). */
+   * on the mOSD test scans, the guard 3; on dev seed 101 and the learn scans it removed no true
+   * contact; docs/scan_metrics.md). */
   bool seen_under_guard = true;
 };
 

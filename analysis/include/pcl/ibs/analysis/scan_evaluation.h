@@ -70,7 +70,10 @@ struct ScanEvaluationParameters {
   /** Contact with the table also where the scan cannot show the gap under an object
    * (hidden_contact.h: the column under its lowest seen points hidden from the camera, and no
    * other object under it). Needs the scan's seen points and camera (ScanView). The row
-   * "model, hidden contact" is the shipped row with it, whatever this says. */
+   * "model, hidden contact" is the shipped row with it, whatever this says. Off: with the
+   * seen-under guard it raised recall on dev seed 101 (92.6 -> 95.2 %, precision 100) and on the
+   * unseen seed 2028 (90.6 -> 93.2 %) but cost precision on the mOSD test scans (92.4 -> 85.9 %)
+   * and PCL's three (87.5 -> 77.8 %; docs/scan_metrics.md, branch feet39). */
   bool hidden_table_contact = false;
   HiddenContactParameters hidden;
   /** An object whose lowest sample lies on the table's plane with no other object under it is
