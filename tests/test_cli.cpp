@@ -1178,6 +1178,9 @@ TEST_F(ClassifyCliTest, BadInputsAreOneLineErrors) {
       {"--hidden-contact"}, 2, prefix);
   expectFailure({"classify", "scans", "--model", model(), scene, "--table-rest", "1", "--quiet"},
                 {"--table-rest"}, 2, prefix);
+  expectFailure(
+      {"classify", "scans", "--model", model(), scene, "--hidden-guard", "yes", "--quiet"},
+      {"--hidden-guard"}, 2, prefix);
   const std::string twice =
       write("twice.json", R"({"scans": {"pair_00000": {"rests_on": [[2, 1]]}}})");
   expectFailure({"classify", "scans", "--model", model(), scene, "--labels", twice, "--labels",
