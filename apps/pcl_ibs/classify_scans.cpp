@@ -18,10 +18,9 @@
 namespace pcl_ibs_cli {
 
 const std::set<std::string>& scansOptions() {
-  static const std::set<std::string> o = {"output",           "table",          "labels",
-                                          "contact-spacings", "support-gate",   "table-contact",
-                                          "level-rule",       "hidden-contact", "table-rest",
-                                          "hidden-guard"};
+  static const std::set<std::string> o = {
+      "output",        "table",      "labels",         "contact-spacings", "support-gate",
+      "table-contact", "level-rule", "hidden-contact", "table-rest",       "hidden-guard"};
   return o;
 }
 
