@@ -15,7 +15,12 @@ source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data/scans"
-OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/blind"
+# SPLIT=on: segmented with --split-touching on (outputs in out/blind_split/; default off).
+SPLIT="${SPLIT:-off}"
+[ "$SPLIT" = on ] || [ "$SPLIT" = off ] || { echo "SPLIT must be on or off" >&2; exit 1; }
+SUFFIX=""
+[ "$SPLIT" = off ] || SUFFIX=_split
+OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/blind$SUFFIX"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 AUDIT="$PCL_IBS_ROOT/scripts/label_audit"
 relations_model blind_scans
@@ -26,7 +31,7 @@ echo "== 1. the segments (no IBS, no classifier) and their pictures"
 for s in "${NAMES[@]}"; do
   SCANS+=("$DATA/$s.pcd")
   "$TOOL" segment "$DATA/$s.pcd" --output "$OUT/$s.segments.pcd" --summary "$OUT/$s.segments.json" \
-    --overwrite --quiet
+    --split-touching "$SPLIT" --overwrite --quiet
   pcl_convert_pcd_ascii_binary "$DATA/$s.pcd" "$OUT/$s.ascii.pcd" 0 >/dev/null
   pcl_convert_pcd_ascii_binary "$OUT/$s.segments.pcd" "$OUT/$s.segments.ascii.pcd" 0 >/dev/null
   SEGMENTS="$OUT/$s.segments.ascii.pcd" python3 "$AUDIT/label_image.py" "$OUT/$s.ascii.pcd" \
@@ -38,7 +43,7 @@ for truth in blind_support_labels blind_support_labels_errors_excluded; do
   for level in on off; do
     echo "== truth $truth, level rule $level"
     "$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --complete-support 1 "${RULE[@]}" \
-      --level-rule "$level" --labels "$PCL_IBS_ROOT/data/scans/$truth.json" \
+      --level-rule "$level" --split-touching "$SPLIT" --labels "$PCL_IBS_ROOT/data/scans/$truth.json" \
       --output "$OUT/${truth}_level_$level.json" --overwrite
   done
 done

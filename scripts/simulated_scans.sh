@@ -15,12 +15,20 @@
 # then the shipped row's false claims and misses by cause (scripts/simulated_scans_causes.py).
 # SEED (default 2027: the unseen seed of branch scan37; 101 and 102 were its dev seeds) and COUNT
 # (default 100, the figures of docs/scan_metrics.md). Needs the PDDB model of scripts/relations.sh (out/relations/pddb.yml) or MODEL=path.
+# SPLIT=on segments the unlabelled path with --split-touching on (default off, the shipped
+# segmentation); its outputs go to seedS_split/, so both settings of a seed can stand side by side.
+# LABELLED=0 skips the labelled path (the split changes only the unlabelled one).
 source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 SEED="${SEED:-2027}"
 COUNT="${COUNT:-100}"
-OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/simulated_scans/seed$SEED"
+SPLIT="${SPLIT:-off}"
+LABELLED="${LABELLED:-1}"
+[ "$SPLIT" = on ] || [ "$SPLIT" = off ] || { echo "SPLIT must be on or off" >&2; exit 1; }
+SUFFIX=""
+[ "$SPLIT" = off ] || SUFFIX=_split
+OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/simulated_scans/seed$SEED$SUFFIX"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 CAUSES="$PCL_IBS_ROOT/scripts/simulated_scans_causes.py"
 relations_model simulated_scans
@@ -33,14 +41,17 @@ python3 "$PCL_IBS_ROOT/scripts/label_audit/label_image.py" "$OUT/scan_0000.ascii
   "$OUT/scan_0000.png"
 rm -f "$OUT/scan_0000.ascii.pcd"
 
+if [ "$LABELLED" != 0 ]; then
 echo "== 1. labelled: the generator's labels, truth by construction"
 "$TOOL" classify scans --model "$MODEL" "$OUT"/labelled/*.pcd --label-scheme mosd \
   --complete-support 1 "${RULE[@]}" --labels "$OUT/truth.json" --output "$OUT/labelled.json" \
   --overwrite
 python3 "$CAUSES" "$OUT/labelled.json" "$OUT/manifest.json"
+fi
 
 echo "== 2. unlabelled: the pipeline's own segments, mapped onto the labelled objects"
-"$TOOL" dataset scans --segment-truth "$OUT"
+"$TOOL" dataset scans --segment-truth "$OUT" --split-touching "$SPLIT"
+python3 "$PCL_IBS_ROOT/scripts/segment_split_counts.py" "$OUT/manifest.json" "$OUT/unlabelled/truth.json"
 # The scans the pipeline segments (a refused scan is in truth.json's "refused", not "scans").
 SCANS=()
 for id in $(python3 -c "import json,sys; print(' '.join(sorted(json.load(open(sys.argv[1]))['scans'])))" \
@@ -48,7 +59,7 @@ for id in $(python3 -c "import json,sys; print(' '.join(sorted(json.load(open(sy
 for truth in truth truth_errors_excluded; do
   echo "== 2. unlabelled, truth $truth"
   "$TOOL" classify scans --model "$MODEL" "${SCANS[@]}" --complete-support 1 "${RULE[@]}" \
-    --labels "$OUT/unlabelled/$truth.json" --output "$OUT/unlabelled_$truth.json" --overwrite
+    --split-touching "$SPLIT" --labels "$OUT/unlabelled/$truth.json" --output "$OUT/unlabelled_$truth.json" --overwrite
   python3 "$CAUSES" "$OUT/unlabelled_$truth.json" "$OUT/manifest.json" "$OUT/unlabelled/$truth.json"
 done
 echo "results in $OUT"

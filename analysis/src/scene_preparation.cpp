@@ -48,6 +48,7 @@ ScenePreparationResult prepareScene(const Scene& input, const ScenePreparationPa
   if (input.unlabelled) {
     const auto start = std::chrono::steady_clock::now();
     TabletopSegmentation<pcl::PointXYZ> segmenter;
+    segmenter.setSplitTouching(params.split_touching);
     scene = segmentUnlabelledScene(input, segmenter);
     small_clusters = segmenter.getSmallClusters();
     min_relative_extent = segmenter.getMinRelativeExtent();

@@ -113,6 +113,12 @@ nlohmann::json segmentTruthJson(const SegmentTruth& t, bool errors_excluded) {
 std::vector<SegmentTruthSummary>
 writeSegmentTruths(const std::string& dir,
                    const std::function<void(const SegmentTruthSummary&)>& progress) {
+  return writeSegmentTruths(dir, ScenePreparationParameters(), progress);
+}
+
+std::vector<SegmentTruthSummary>
+writeSegmentTruths(const std::string& dir, const ScenePreparationParameters& preparation,
+                   const std::function<void(const SegmentTruthSummary&)>& progress) {
   namespace fs = std::filesystem;
   const fs::path root(dir);
   std::ifstream in(root / "truth.json");
@@ -152,7 +158,7 @@ writeSegmentTruths(const std::string& dir,
       throw std::runtime_error("writeSegmentTruths: cannot read scan '" + unlabelled + "'");
     ScenePreparationResult prepared;
     try {
-      prepared = loadPreparedScene(unlabelled, {});
+      prepared = loadPreparedScene(unlabelled, preparation);
     } catch (const SceneError& e) {
       // The pipeline refuses the scan (no table found, no object): every relation of it is
       // lost to the unlabelled path, and classify scans is not given it.

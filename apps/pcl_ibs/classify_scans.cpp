@@ -89,6 +89,7 @@ int scans(const Options& opt) {
   const pcl::ibs::SceneRelationPipeline pipeline = scenePipeline(opt, classifier);
   pcl::ibs::ScenePreparationParameters preparation;
   preparation.load = parseLoadOptions(opt);
+  preparation.split_touching = parseSplitTouching(opt);
   std::printf("truth: %s\n", hand_labels ? ("hand labels " + labels_names).c_str()
                                          : "the segmentation (findSupportRelations)");
   std::printf("%s\n", pcl::ibs::scanTableHeader().c_str());

@@ -31,7 +31,7 @@ const char* kUsageHead =
     "[--overwrite]\n"
     "       pcl_ibs dataset scans --output DIR [--count N] [--seed S] [--min-objects A]\n"
     "                              [--max-objects B] [--meshes MESHDIR] [--overwrite]\n"
-    "       pcl_ibs dataset scans --segment-truth DIR\n\n"
+    "       pcl_ibs dataset scans --segment-truth DIR [--split-touching on|off]\n\n"
     "pairs     writes N labelled object pairs (default 1381, as the thesis) in the 16 classes\n"
     "          of thesis table 4.1, at least M of them complex (classes 1-5; default 92), one\n"
     "          JSON scene each (objects 'a', the reference, and 'b') with its meshes, and\n"
@@ -65,6 +65,8 @@ const char* kUsageOptions =
     "  --overwrite       pictures: replace the PNG if it exists; scenes: replace a scene\n"
     "                    data set written before\n"
     "  --segment-truth DIR  scans: write the unlabelled scans' truth of DIR (see above)\n"
+    "  --split-touching on|off  scans --segment-truth: segment as classify scans\n"
+    "                    --split-touching does (default off)\n"
     "  --quiet           no progress lines\n";
 
 void writeWithProgress(const std::vector<pcl::ibs::PairSample>& pairs, const std::string& dir,

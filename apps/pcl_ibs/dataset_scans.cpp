@@ -1,6 +1,7 @@
 // pcl_ibs dataset scans: seeded Kinect-style tabletop scans whose support relations are known by
 // construction (generators/simulated_tabletop_scans.h). Options in, library call, one line a scan.
 #include "dataset_commands.h"
+#include "scene_pipeline.h"
 
 #include <pcl/ibs/analysis/segment_truth.h>
 #include <pcl/ibs/generators/scene_dataset.h>
@@ -29,10 +30,12 @@ const char* kScansUsage =
 namespace {
 
 int segmentTruth(const Options& opt) {
-  opt.requireOnly({"segment-truth", "quiet"}, "dataset scans --segment-truth");
+  opt.requireOnly({"segment-truth", "split-touching", "quiet"}, "dataset scans --segment-truth");
   const std::string dir = opt.get("segment-truth");
+  pcl::ibs::ScenePreparationParameters preparation;
+  preparation.split_touching = parseSplitTouching(opt);
   std::size_t lost = 0, merged = 0, relations = 0, refused = 0;
-  const auto all = pcl::ibs::writeSegmentTruths(dir, [&](const pcl::ibs::SegmentTruthSummary& s) {
+  const auto all = pcl::ibs::writeSegmentTruths(dir, preparation, [&](const auto& s) {
     lost += s.truth.lost.size();
     merged += s.truth.lost_merged;
     relations += s.truth.rests_on.size() + s.truth.lost.size();

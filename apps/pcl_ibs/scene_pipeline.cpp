@@ -50,6 +50,8 @@ std::string sceneOptionsHelp(const pcl::ibs::SceneIBSParameters& d) {
       "                            %g x the finer object's sample spacing)\n"
       "  --label-scheme as-is|mosd labels as they are, or mOSD's (table parts -> 1, label/10)\n"
       "  --unit m|cm|mm            unit of a .pcd/.ply scene's coordinates (default m)\n"
+      "  --split-touching on|off   an unlabelled scan: split clusters where objects touch (a\n"
+      "                            stack, two side by side; default off)\n"
       "  --keep-all-points         use a cloud's points as they are (no thinning)\n"
       "  --overwrite               replace output files that exist\n"
       "  --quiet                   no progress lines\n"
@@ -107,8 +109,16 @@ std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt, const std::strin
   run->scene_path = scene_path;
   run->label_scheme = opt.get("label-scheme", "as-is");
   run->load = parseLoadOptions(opt);
+  run->split_touching = parseSplitTouching(opt);
   applySceneOptions(opt, run->params.sampling, run->params.ibs);
   return run;
+}
+
+bool parseSplitTouching(const Options& opt) {
+  const std::string split = opt.get("split-touching", "off");
+  if (split != "on" && split != "off")
+    throw UsageError("--split-touching is 'on' or 'off', not '" + split + "'");
+  return split == "on";
 }
 
 pcl::ibs::SceneLoadOptions parseLoadOptions(const Options& opt) {
@@ -161,6 +171,7 @@ void computeSceneIBS(SceneRun& run, Progress& progress) {
 void loadSceneObjects(SceneRun& run, Progress& progress) {
   pcl::ibs::ScenePreparationParameters preparation;
   preparation.load = run.load;
+  preparation.split_touching = run.split_touching;
   const pcl::ibs::Scene loaded = pcl::ibs::loadScene(run.scene_path, preparation.load);
   run.timings["load"] = progress.done("load", run.scene_path);
   pcl::ibs::ScenePreparationResult prepared = pcl::ibs::prepareScene(loaded, preparation);

@@ -55,6 +55,7 @@ struct SceneRun {
   std::string scene_path;
   std::string label_scheme;        ///< as given (--label-scheme), for the summary
   pcl::ibs::SceneLoadOptions load; ///< --label-scheme and --unit (metres per unit of a cloud)
+  bool split_touching = false;     ///< --split-touching (ScenePreparationParameters's)
   /** --samples, --seed, --keep-all-points, --refine-rounds, --sphere-scale over the library's
    * defaults (SceneIBSParameters). */
   pcl::ibs::SceneIBSParameters params;
@@ -72,6 +73,8 @@ struct SceneRun {
 /** How a scene file is read, as --label-scheme and --unit say (UsageError on bad values): the
  * one parser of these options for every command. */
 pcl::ibs::SceneLoadOptions parseLoadOptions(const Options& opt);
+/** --split-touching on|off (default off; UsageError on other values). */
+bool parseSplitTouching(const Options& opt);
 
 /** Parses the scene options (UsageError on bad values); call before any output is written. */
 std::unique_ptr<SceneRun> parseSceneOptions(const Options& opt);

@@ -38,6 +38,10 @@ struct ScenePreparationParameters {
   /** Up = the normal of the plane fitted to this object (supportPlaneUp), toward the others: an
    * object's name, or its label when no object has that name. Empty: not used. */
   std::string up_from;
+  /** An unlabelled scan's clusters split where objects touch in them (a stack, two side by
+   * side: TabletopSegmentation::setSplitTouching, touching_split.h); false: the Euclidean
+   * clusters as they are (the default; docs/scan_metrics.md, "Objects that touch", says why). */
+  bool split_touching = false;
 };
 
 /** \brief A scene ready for the IBS, and what preparing it found. */
@@ -70,7 +74,8 @@ const SceneObject& findSceneObject(const Scene& scene, const std::string& key);
 Eigen::Vector3f preparedUp(const Scene& scene, const ScenePreparationParameters& params);
 
 /** \brief Prepares a loaded scene: segments an unlabelled scan (TabletopSegmentation's
- * defaults), completes the support, sets the up axis when up or up_from is given.
+ * defaults, split_touching as given), completes the support, sets the up axis when up or
+ * up_from is given.
  * \param[in] scene the scene as loaded
  * \param[in] params the preparation (load is not used)
  * \return the prepared scene.

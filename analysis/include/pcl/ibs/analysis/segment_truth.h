@@ -14,6 +14,7 @@
  * every pair with such a segment is uncertain (left out). A true relation whose object has no
  * segment of its own (merged into another's, or not found) is lost: no method can claim it.
  */
+#include <pcl/ibs/analysis/scene_preparation.h>
 #include <pcl/ibs/scene.h>
 #include <pcl/ibs/scene_io.h>
 
@@ -80,9 +81,15 @@ struct SegmentTruthSummary {
  * DIR/unlabelled/truth_errors_excluded.json, the form `classify scans --labels` reads (a scan
  * the pipeline refuses is listed under "refused" with the reason, for classify scans to skip).
  * \param[in] dir the folder
+ * \param[in] preparation how each unlabelled scan is prepared: as `classify scans` will be
+ * given it (split_touching: `--split-touching`)
  * \param[in] progress called after each scan with its summary (may be empty)
  * \return every scan's summary.
  * \throws SceneError / std::runtime_error (one line) on a missing or unreadable file. */
+std::vector<SegmentTruthSummary>
+writeSegmentTruths(const std::string& dir, const ScenePreparationParameters& preparation,
+                   const std::function<void(const SegmentTruthSummary&)>& progress = {});
+/** \brief writeSegmentTruths with the default preparation (the Euclidean clusters unsplit). */
 std::vector<SegmentTruthSummary>
 writeSegmentTruths(const std::string& dir,
                    const std::function<void(const SegmentTruthSummary&)>& progress = {});
