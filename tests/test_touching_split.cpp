@@ -3,9 +3,13 @@
 // scans are ray-cast here from a Kinect-like pinhole camera (640 x 480, f = 525, 45 degrees
 // down, depth noise 1.5 mm x z^2) into scenes whose answer is known by construction: a box on a
 // box (and three high) on a table, two boxes touching side by side, a mug with a handle, a bowl.
+#include "test_paths.h"
+#include <pcl/common/common.h>
+#include <pcl/conversions.h>
 #include <pcl/ibs/filters/tabletop_segmentation.h>
 #include <pcl/ibs/primitives.h>
 #include <pcl/ibs/ray_caster.h>
+#include <pcl/io/obj_io.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -236,6 +240,56 @@ TEST(StackSplit, ABowlIsOneSegment) {
     if (pitch == 35.f)
       expectOneSegmentPerObject(s, 1, what);
   }
+}
+
+/** A shared mesh file (y up, as data/mesh_axes.json says of it) turned z up, scaled to a largest
+ * extent of \a size, standing on the table at the origin turned by \a yaw degrees. */
+Scene meshOnTable(const std::string& file, float size, float yaw) {
+  pcl::PolygonMesh mesh;
+  EXPECT_EQ(pcl::io::loadOBJFile(pcl_ibs_test::dataDir() + "/meshes/" + file, mesh), 0);
+  const Eigen::Affine3f z_up(Eigen::AngleAxisf(yaw * kPi / 180.f, V3::UnitZ()) *
+                             Eigen::AngleAxisf(kPi / 2, V3::UnitX()));
+  pcl::PolygonMesh turned = prim::transform(mesh, z_up);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2(turned.cloud, vertices);
+  pcl::PointXYZ lo, hi;
+  pcl::getMinMax3D(vertices, lo, hi);
+  const V3 extent = hi.getVector3fMap() - lo.getVector3fMap();
+  const float s = size / extent.maxCoeff();
+  const V3 foot(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y), lo.z);
+  Scene scene;
+  scene.parts.push_back(
+      prim::transform(turned, Eigen::Translation3f(V3(0, 0, kTableZ)) * Eigen::Scaling(s) *
+                                  Eigen::Translation3f(-foot)));
+  return scene;
+}
+
+/** A mesh's flat-topped bump is no stack: spot (the cow of the simulated scans, which the split
+ * of branch stack38 cut in two there), her head and hump rising from her back along slopes. Seen
+ * from 135 degrees the rule without the step (max_crease_gap 0: stack38's) cuts her in two, which
+ * the test checks first; with the step she keeps, from there and the other sides listed, the
+ * segments the Euclidean clusters make of her. Not met, so not listed: seen side-on (90, 270 and
+ * 315 degrees) the split still cuts her, step or not (docs/scan_metrics.md). */
+TEST(StackSplit, AMeshsFlatToppedBumpIsKeptWhole) {
+  std::size_t cut_without_step = 0;
+  for (const float yaw : {0.f, 45.f, 135.f, 180.f, 225.f}) {
+    const Scan s =
+        scan(meshOnTable("classic/spot.obj", 0.25f, yaw), 45.f, 20.f, V3(0, 0, 0.85f), 0.9f);
+    const std::string what = "yaw " + std::to_string(yaw);
+    SCOPED_TRACE(what);
+    pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
+    pcl::ibs::TouchingSplitParameters no_step;
+    no_step.max_crease_gap = 0.0;
+    seg.setTouchingSplitParameters(no_step);
+    seg.setSplitTouching(true);
+    seg.setInputCloud(s.cloud);
+    pcl::PointCloud<pcl::PointXYZL> out;
+    seg.segment(out);
+    cut_without_step += seg.getClusters().size() + 1 > segment(s, false).size();
+    expectUntouched(s, what);
+  }
+  EXPECT_GE(cut_without_step, 1u)
+      << "stack38's rule cuts spot in some view: the scene tests the step";
 }
 
 TEST(StackSplit, DefaultsOffAndSettable) {

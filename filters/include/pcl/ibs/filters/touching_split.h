@@ -57,6 +57,17 @@ struct TouchingSplitParameters {
    * (normals within max_normal_angle of level): what a thing is stacked on is a box or a can,
    * and the flat-topped bumps of a cow's back or a rabbit's head have curved sides. */
   double min_wall_fraction = 0.5;
+  /** ... and a step from what rises down to the face (stack and side by side alike): of each
+   * part's lowest points (within upper_clearance of its lowest) that have a point of the face's
+   * level (within patch_half_width / 2 of it) within edge_reach on the support's plane, at least
+   * min_crease_fraction have one no farther than this. An object set on or against another rises
+   * as a wall from the face's edge; the flat-topped bump of a mesh (a cow's hump, a rabbit's head
+   * over its back) rises from it along a slope, its lowest points a slope's run away from the
+   * face's level. Lowest points with no face beside them (hidden from the camera) do not count.
+   * 0 turns the test off (the rule of branch stack38). */
+  double max_crease_gap = 0.008;
+  /** ... see max_crease_gap. */
+  double min_crease_fraction = 0.6;
   /** Side by side (split_side_by_side): the face's edge is its points within this of the
    * base of what rises (on the support's plane); the cut is the vertical plane along that edge,
    * at the face's far side (its 99th percentile across the edge, plus inside_margin). */
@@ -84,8 +95,9 @@ struct TouchingSplitParameters {
  * at least min_lower_height over the support, most points first. For each face, the points more
  * than upper_clearance above it are clustered; a stack when every such part (min_part_points)
  * stands with min_inside_fraction of its base inside_margin inside the footprint of the rest
- * and the face and those bases cover min_top_cover of that footprint, and min_wall_fraction of
- * the rest under the face is walls;
+ * and the face and those bases cover min_top_cover of that footprint, min_wall_fraction of
+ * the rest under the face is walls, and the parts' lowest points beside the face step down to its
+ * level within max_crease_gap (min_crease_fraction of them; the side-by-side cut needs it too);
  * else, with split_side_by_side and one such part, side by side when the vertical plane along
  * the face's edge towards it has min_beyond_fraction of its base beyond, the part beyond is
  * min_side_depth deep and both parts have points below max_foot_height. The first face that

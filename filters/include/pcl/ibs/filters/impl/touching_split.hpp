@@ -234,6 +234,45 @@ splitTouchingObjects(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
     return {near_side, far_side};
   };
 
+  // A step from each part in `uppers` down to the face at height h (of `part`): of its lowest
+  // points that border the face (a point of the face's level within edge_reach on the support's
+  // plane), min_crease_fraction have one within max_crease_gap, as a wall has at its foot and a
+  // slope has not. Lowest points with no face beside them (the far side, hidden from the camera;
+  // a side-by-side pair's free sides) say nothing either way.
+  const auto stepsDown = [&](const pcl::Indices& part, float h,
+                             const std::vector<pcl::PointIndices>& uppers,
+                             const std::vector<bool>& is_upper) {
+    auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    for (const auto k : part)
+      if (!is_upper[k] && std::abs(height[k] - h) <= params.patch_half_width / 2)
+        level->push_back(pcl::PointXYZ(flat[k].x(), flat[k].y(), 0.f));
+    if (level->empty())
+      return false;
+    pcl::KdTreeFLANN<pcl::PointXYZ> near_level;
+    near_level.setInputCloud(level);
+    pcl::Indices k1(1);
+    std::vector<float> d1(1);
+    const double gap2 = params.max_crease_gap * params.max_crease_gap;
+    const double reach2 = params.edge_reach * params.edge_reach;
+    for (const auto& u : uppers) {
+      float lowest = std::numeric_limits<float>::infinity();
+      for (const auto k : u.indices)
+        lowest = std::min(lowest, height[k]);
+      std::size_t bordering = 0, stepped = 0;
+      for (const auto k : u.indices)
+        if (height[k] < lowest + params.upper_clearance &&
+            near_level.nearestKSearch(pcl::PointXYZ(flat[k].x(), flat[k].y(), 0.f), 1, k1, d1) ==
+                1 &&
+            d1[0] <= reach2) {
+          ++bordering;
+          stepped += d1[0] <= gap2;
+        }
+      if (bordering == 0 || stepped < params.min_crease_fraction * bordering)
+        return false;
+    }
+    return true;
+  };
+
   // One split of `part` (positions in local): the lower part first, then what stands on it.
   const auto splitOnce = [&](const pcl::Indices& part) -> std::vector<pcl::Indices> {
     std::vector<float> faces;
@@ -301,6 +340,9 @@ splitTouchingObjects(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
           walls += wall[k];
         }
       stands_inside = stands_inside && walls >= params.min_wall_fraction * under;
+      // A rule that holds for a flat-topped bump must not split it either way below.
+      const bool steps = params.max_crease_gap <= 0.0 || stepsDown(part, h, uppers, is_upper);
+      stands_inside = stands_inside && steps;
       stands_inside = stands_inside && touching_split_detail::Footprint(top).area() >=
                                            params.min_top_cover * footprint.area();
       if (stands_inside) {
@@ -331,7 +373,7 @@ splitTouchingObjects(const typename pcl::PointCloud<PointT>::ConstPtr& cloud,
         }
         return parts;
       }
-      if (params.split_side_by_side && uppers.size() == 1) {
+      if (params.split_side_by_side && uppers.size() == 1 && steps) {
         auto parts = sideBySide(part, h, uppers[0].indices);
         if (!parts.empty())
           return parts;
