@@ -294,7 +294,7 @@ TEST(StackSplit, AMeshsFlatToppedBumpIsKeptWhole) {
 
 TEST(StackSplit, DefaultsOffAndSettable) {
   pcl::ibs::TabletopSegmentation<pcl::PointXYZ> seg;
-  EXPECT_FALSE(seg.getSplitTouching()); // off until its relation figures are measured
+  EXPECT_FALSE(seg.getSplitTouching()); // off: its F1 on the dev scans is not higher
   seg.setSplitTouching(true);
   EXPECT_TRUE(seg.getSplitTouching());
   pcl::ibs::TouchingSplitParameters params;

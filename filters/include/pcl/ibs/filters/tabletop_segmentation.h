@@ -56,9 +56,9 @@ struct SmallCluster {
  * setSplitTouching(true) each object cluster is split where the scan shows two objects
  * (touching_split.h: a horizontal face inside it, the lower object's top, with another object
  * standing on it or rising beside it), after the small-cluster rule, so an upper object smaller
- * than the rule's scale stays an object. Off by default: on the unseen simulated scans it halves
- * under-segmentation but doubles over-segmentation, and what that does to the relations claimed
- * on the segments is not measured (docs/scan_metrics.md).
+ * than the rule's scale stays an object. Off by default: on the dev simulated scans it finds
+ * more supports but the F1 of the relations claimed on the segments does not rise (the fragments
+ * it adds cost precision; docs/scan_metrics.md, branch split39).
  *
  * The objects are taken on the side of the plane that faces the sensor (the cloud's
  * sensor_origin_) when the sensor is clearly off the plane; otherwise (synthetic clouds, sensor
