@@ -16,10 +16,7 @@ ensure_packages
 configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data/scans"
 # SPLIT=on: segmented with --split-touching on (outputs in out/blind_split/; default off).
-SPLIT="${SPLIT:-off}"
-[ "$SPLIT" = on ] || [ "$SPLIT" = off ] || { echo "SPLIT must be on or off" >&2; exit 1; }
-SUFFIX=""
-[ "$SPLIT" = off ] || SUFFIX=_split
+split_setting
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/blind$SUFFIX"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 AUDIT="$PCL_IBS_ROOT/scripts/label_audit"

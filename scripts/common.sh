@@ -68,3 +68,12 @@ on_display() {
   shift
   xvfb-run -a -n "$((200 + 8 * ($$ % 500)))" -s "-screen 0 $screen -noreset -nolisten tcp" "$@"
 }
+
+# split_setting: SPLIT=on|off (default off) for the scripts that segment unlabelled scans
+# (--split-touching); SUFFIX is _split when on, so both settings' outputs stand side by side.
+split_setting() {
+  SPLIT="${SPLIT:-off}"
+  [ "$SPLIT" = on ] || [ "$SPLIT" = off ] || { echo "SPLIT must be on or off" >&2; exit 1; }
+  SUFFIX=""
+  [ "$SPLIT" = off ] || SUFFIX=_split
+}

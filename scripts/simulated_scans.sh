@@ -23,11 +23,8 @@ ensure_packages
 configure_and_build pcl_ibs
 SEED="${SEED:-2027}"
 COUNT="${COUNT:-100}"
-SPLIT="${SPLIT:-off}"
 LABELLED="${LABELLED:-1}"
-[ "$SPLIT" = on ] || [ "$SPLIT" = off ] || { echo "SPLIT must be on or off" >&2; exit 1; }
-SUFFIX=""
-[ "$SPLIT" = off ] || SUFFIX=_split
+split_setting
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/simulated_scans/seed$SEED$SUFFIX"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 CAUSES="$PCL_IBS_ROOT/scripts/simulated_scans_causes.py"
