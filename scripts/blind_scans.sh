@@ -15,8 +15,11 @@ source "$(dirname "$0")/common.sh"
 ensure_packages
 configure_and_build pcl_ibs
 DATA="$PCL_IBS_ROOT/../shared/data/scans"
-# SPLIT=on: segmented with --split-touching on (outputs in out/blind_split/; default off).
+# SPLIT=on is refused: the blind labels (data/scans/blind_support_labels*.json) name the
+# segments of the unsplit segmentation, and a split renumbers every segment, so the claims would
+# be scored against other objects.
 split_setting
+[ "$SPLIT" = off ] || { echo "blind_scans: the blind labels are of the unsplit segments; SPLIT=on cannot be scored" >&2; exit 1; }
 OUT="${PCL_IBS_OUT:-$PCL_IBS_ROOT/out}/blind$SUFFIX"
 TOOL="$PCL_IBS_BUILD/apps/pcl_ibs"
 AUDIT="$PCL_IBS_ROOT/scripts/label_audit"

@@ -231,6 +231,9 @@ TEST_F(IndexCliTest, BadInputGivesOneErrorLineAndChangesNothingIndexed) {
   expectError(run({"query", db, "--scene", "s0"}), "query", "--object");
   expectError(run({"index", "add", db, paths[0], "--local-profile", "members"}), "index add",
               "--local-profile");
+  // Scenes are indexed as they are, never segmented: a segmentation option is refused, not ignored.
+  expectError(run({"index", "add", db, paths[0], "--split-touching", "on"}), "index add",
+              "--split-touching");
   unchanged();
 
   // A scene that fails to load among good ones: the good one is added, the bad one named.

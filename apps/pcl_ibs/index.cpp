@@ -70,6 +70,9 @@ void readReferenceOrPair(const Options& opt, const std::string& name, bool& from
 
 pcl::ibs::IndexParameters indexParameters(const Options& opt) {
   pcl::ibs::IndexParameters params;
+  // The index loads labelled scenes as they are (scene_index_run.cpp): nothing is segmented.
+  if (opt.has("split-touching"))
+    throw UsageError("--split-touching does not apply to 'index' (its scenes are not segmented)");
   params.load = parseLoadOptions(opt);
   auto& hierarchy = params.contexts.hierarchy;
   // The options given, over the hierarchy's own defaults (what the usage states), as
