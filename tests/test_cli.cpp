@@ -909,6 +909,10 @@ TEST_F(CliTest, SynthesizeBadInputsAreOneLineErrorsAndWriteNothing) {
   expectFailure({"synthesize", scene, "--support", "1", "--new", "left_box=" + cube, "--new",
                  "right_box=" + cube, "--output", out, "--quiet"},
                 {"--scan-object"}, 2, prefix);
+  // An option of a way of fitting that is not asked for is refused, not silently ignored.
+  expectFailure({"synthesize", scene, "--new", "left_box=" + cube, "--new", "right_box=" + cube,
+                 "--independent", "--rest-fit-judged", "--output", out, "--quiet"},
+                {"--rest-fit-judged"}, 2, prefix);
 }
 
 // ---------------------------------------------------------------------------------------------

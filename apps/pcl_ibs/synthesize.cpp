@@ -233,6 +233,9 @@ int synthesize(const Options& opt) {
     throw UsageError("--hang-fit-judged goes with hanging through the held part (not with "
                      "--hang-free, --carry-hanging, --independent or --hang-held-region)");
   params.hang_fit_scale_only = !opt.has("hang-fit-judged");
+  if (opt.has("rest-fit-judged") && !params.rest_on_support)
+    throw UsageError("--rest-fit-judged goes with resting on the support (not with --free-rest or "
+                     "--independent)");
   params.resting_stands_upright = !opt.has("rest-fit-judged");
   if (opt.has("hang-not-over") && !params.hang_through_held_part)
     throw UsageError("--hang-not-over goes with hanging through the held part (not with "
