@@ -1,3 +1,4 @@
+#include <pcl/ibs/convex_hull_2d.h>
 #include <pcl/ibs/filters/mesh_inside_test.h>
 #include <pcl/ibs/filters/mesh_sampling.h>
 #include <pcl/ibs/object_surface.h>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 namespace pcl {
 namespace ibs {
@@ -106,41 +108,13 @@ bool horizontal(const Solid& s, std::size_t i, const Frame& frame,
   return std::abs(s.normals[i].dot(frame.up)) >= params.facing_cos;
 }
 
-/** Andrew's monotone chain; counter-clockwise, no repeated first point. */
+/** The convex hull, counter-clockwise (convex_hull_2d.h). */
 Polygon2 convexHull(Polygon2 p) {
-  std::sort(p.begin(), p.end(), [](const Point2& a, const Point2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3)
-    return p;
-  Polygon2 hull(2 * p.size());
-  std::size_t k = 0;
-  auto cross = [](const Point2& o, const Point2& a, const Point2& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0)
-      --k;
-    hull[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0)
-      --k;
-    hull[k++] = p[i - 1];
-  }
-  hull.resize(k - 1);
-  return hull;
+  return convexHull2D(std::move(p));
 }
 
 bool insideHull(const Polygon2& hull, const Point2& q) {
-  if (hull.size() < 3)
-    return false;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const Point2 a = hull[i], b = hull[(i + 1) % hull.size()];
-    if ((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x() < 0)
-      return false;
-  }
-  return true;
+  return insideConvexHull2D(hull, q);
 }
 
 float hullArea(const Polygon2& hull) {
