@@ -121,13 +121,12 @@ std::size_t addHiddenPlaneContacts(SceneInteractions& interactions,
       !(params.seen_share >= 0.f && params.seen_share <= 1.f))
     throw std::runtime_error("hidden contact: the noise must be finite and >= 0, the seen share "
                              "in [0, 1]");
-  const std::size_t p = interactions.indexOf(plane_label);
-  if (p >= interactions.size())
+  const std::optional<PlaneInScene> plane = findPlane(interactions, samples, plane_label, up);
+  if (!plane)
     return 0;
-  const Eigen::Vector3f u = up.normalized();
-  const double plane_height = planeHeight(samples, plane_label, u);
-  if (!std::isfinite(plane_height))
-    return 0;
+  const std::size_t p = plane->index;
+  const Eigen::Vector3f u = plane->up;
+  const double plane_height = plane->height;
   Rays rays(seen, camera);
   if (!rays.usable())
     return 0;

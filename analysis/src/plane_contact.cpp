@@ -37,6 +37,20 @@ double planeHeight(const pcl::PointCloud<pcl::PointXYZL>& samples, std::uint32_t
   return heights[heights.size() / 2];
 }
 
+std::optional<PlaneInScene> findPlane(const SceneInteractions& interactions,
+                                      const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                      std::uint32_t plane_label, const Eigen::Vector3f& up) {
+  PlaneInScene plane;
+  plane.index = interactions.indexOf(plane_label);
+  if (plane.index >= interactions.size())
+    return std::nullopt;
+  plane.up = up.normalized();
+  plane.height = planeHeight(samples, plane_label, plane.up);
+  if (!std::isfinite(plane.height))
+    return std::nullopt;
+  return plane;
+}
+
 std::map<std::uint32_t, double> lowestHeights(const pcl::PointCloud<pcl::PointXYZL>& samples,
                                               const Eigen::Vector3f& up) {
   std::map<std::uint32_t, double> lowest;
@@ -54,13 +68,12 @@ std::size_t addPlaneContacts(SceneInteractions& interactions,
                              std::uint32_t plane_label, const Eigen::Vector3f& up,
                              const InteractionParameters& params) {
   checkPlaneContactInputs(up, params, "plane contact");
-  const std::size_t p = interactions.indexOf(plane_label);
-  if (p >= interactions.size())
+  const std::optional<PlaneInScene> plane = findPlane(interactions, samples, plane_label, up);
+  if (!plane)
     return 0;
-  const Eigen::Vector3f u = up.normalized();
-  const double plane_height = planeHeight(samples, plane_label, u);
-  if (!std::isfinite(plane_height))
-    return 0;
+  const std::size_t p = plane->index;
+  const Eigen::Vector3f u = plane->up;
+  const double plane_height = plane->height;
   std::size_t added = 0;
   for (const auto& [label, height] : lowestHeights(samples, u)) {
     const std::size_t i = interactions.indexOf(label);

@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 
 namespace pcl {
 namespace ibs {
@@ -46,6 +47,20 @@ double contactTolerance(const InteractionParameters& params, double spacing);
  * are none. */
 double planeHeight(const pcl::PointCloud<pcl::PointXYZL>& samples, std::uint32_t plane_label,
                    const Eigen::Vector3f& up);
+
+/** A support plane found in a scene: its index in the interactions, the unit up and the plane's
+ * height along it (planeHeight). */
+struct PlaneInScene {
+  std::size_t index = 0;
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  double height = 0.0;
+};
+
+/** The plane labelled `plane_label` in `interactions` and `samples`; nothing if it is not among
+ * the interactions or has no samples (the rules that add contact with it then add none). */
+std::optional<PlaneInScene> findPlane(const SceneInteractions& interactions,
+                                      const pcl::PointCloud<pcl::PointXYZL>& samples,
+                                      std::uint32_t plane_label, const Eigen::Vector3f& up);
 
 /** Each label's lowest sample height along the unit `up`. */
 std::map<std::uint32_t, double> lowestHeights(const pcl::PointCloud<pcl::PointXYZL>& samples,
